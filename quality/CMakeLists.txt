@@ -1,0 +1,1 @@
+hexloom_add_layer(quality SOURCES src/metrics.cpp DEPENDS hexloom::core)
