@@ -1,0 +1,12 @@
+# Primal construction: quality reporting, untangling/smoothing, placement, pillowing, knives, mesh views.
+set(HEXLOOM_PRIMAL_SOURCES
+  src/adjacency.cpp
+  src/quality_report.cpp
+  src/smooth.cpp
+  src/laplacian.cpp
+  src/projector.cpp
+  src/map_volume.cpp  # the lead's volume mapper
+)
+hexloom_add_layer(primal SOURCES ${HEXLOOM_PRIMAL_SOURCES}
+  DEPENDS hexloom::mesh hexloom::quality hexloom::geom
+  PRIVATE_DEPENDS Eigen3::Eigen PkgConfig::CAIRO)

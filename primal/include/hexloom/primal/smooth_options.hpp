@@ -1,0 +1,77 @@
+#pragma once
+/// @file smooth_options.hpp
+/// Options of the untangler and the smoothers, with their defaults in one place.
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "hexloom/core/ids.hpp"
+#include "hexloom/core/vec3.hpp"
+
+namespace hexloom::primal {
+
+/// Moves a boundary node back onto its geometry. Returns the projected point, or std::nullopt when the
+/// node must stay fixed (geometric vertices, unknown owner). See geom_projector() for the OCCT one.
+using Projector = std::function<std::optional<Vec3>(NodeId node, const Vec3& candidate)>;
+
+/// How boundary nodes are treated.
+enum class BoundaryMode {
+  Fixed,  ///< boundary nodes never move (CUBIT's default for volume smoothing)
+  Slide,  ///< boundary nodes move and are projected back by `projector` (nodes it refuses stay fixed)
+};
+
+/// Shape energy minimised per corner tet (corner Jacobian A_c of Verdict's table).
+enum class ShapeEnergy {
+  MeanRatio,        ///< Winslow / inverse mean ratio |A|_F^2 / (3 det A^(2/3))
+  ConditionNumber,  ///< Knupp's (|A|_F |A^-1|_F / 3)^2
+};
+
+/// Settings shared by every smoother.
+struct BoundaryOptions {
+  BoundaryMode mode = BoundaryMode::Fixed;
+  Projector projector;                ///< required when mode == Slide
+  std::vector<NodeId> fixed_nodes;    ///< extra nodes that never move (in addition to the boundary when Fixed)
+};
+
+/// Foldover-free untangling (Garanzha et al. 2021 energy, Knupp-style local node-by-node solve).
+struct UntangleOptions {
+  BoundaryOptions boundary;
+  int max_passes = 60;          ///< outer passes, each at a fixed regularisation epsilon
+  int sweeps_per_pass = 3;      ///< Gauss-Seidel sweeps over the free nodes per pass
+  double theta = 0.5;           ///< weight of the volume term (1-theta for the Winslow shape term)
+  double eps0 = 1e-4;           ///< floor of epsilon (in units of the target corner volume)
+  double target_min_det = 1e-3; ///< stop when every corner det / target volume exceeds this
+};
+
+/// Shape improvement of an untangled mesh (barrier: never inverts a valid corner).
+struct SmoothOptions {
+  BoundaryOptions boundary;
+  ShapeEnergy energy = ShapeEnergy::ConditionNumber;
+  int max_sweeps = 20;          ///< Gauss-Seidel sweeps
+  double rel_tolerance = 1e-4;  ///< stop when the energy drops by less than this fraction in a sweep
+  double theta = 0.0;           ///< weight of the volume (size) term; 0 = pure shape like CUBIT
+  bool untangle_first = true;   ///< run untangle() first when a corner is inverted
+  UntangleOptions untangle;     ///< used when untangle_first
+};
+
+/// Laplacian smoothing (edge-neighbour average).
+struct LaplacianOptions {
+  BoundaryOptions boundary;
+  int max_sweeps = 10;
+  double relaxation = 1.0;      ///< x <- x + w (avg - x)
+  bool smart = true;            ///< accept a move only if the local minimum corner scaled Jacobian does not drop
+  bool length_weighted = false; ///< weight neighbours by edge length (CUBIT length-weighted Laplacian guess)
+};
+
+/// What a smoother did.
+struct SmoothResult {
+  int passes = 0;                 ///< outer passes (untangle) or sweeps (smoothers) run
+  std::size_t moved_nodes = 0;    ///< node moves accepted over all sweeps
+  std::size_t inverted_before = 0, inverted_after = 0;  ///< hexes with scaled Jacobian <= 0
+  double min_sj_before = 0, min_sj_after = 0;           ///< minimum scaled Jacobian
+  double energy_before = 0, energy_after = 0;           ///< objective (smoothers only)
+  double seconds = 0;
+  bool success = false;           ///< untangle: no inverted hex left; smoothers: valid and converged/finished
+};
+
+}  // namespace hexloom::primal

@@ -1,0 +1,120 @@
+#pragma once
+// Per-corner energies of the hex smoothers (internal). Corner table of Verdict (smoothing-notes.md §1).
+#include <array>
+#include <cmath>
+#include <span>
+#include <vector>
+
+#include "hexloom/core/vec3.hpp"
+#include "hexloom/mesh/hex_mesh.hpp"
+#include "hexloom/primal/adjacency.hpp"
+#include "hexloom/primal/smooth_options.hpp"
+
+namespace hexloom::primal::detail {
+
+/// Corner c: the three nodes spanning A_c = [P_k0 - P_c, P_k1 - P_c, P_k2 - P_c] (right-handed on the unit cube).
+inline constexpr int kCornerCols[8][3] = {{1, 3, 4}, {2, 0, 5}, {3, 1, 6}, {0, 2, 7},
+                                          {7, 5, 0}, {4, 6, 1}, {5, 7, 2}, {6, 4, 3}};
+
+/// A corner tet that involves local node l, and the role of l in it (-1 apex, else column index).
+struct Involve {
+  int corner;
+  int role;
+};
+constexpr std::array<std::array<Involve, 4>, 8> make_involve() {
+  std::array<std::array<Involve, 4>, 8> t{};
+  for (int l = 0; l < 8; ++l) {
+    int k = 0;
+    t[l][k++] = {l, -1};
+    for (int c = 0; c < 8; ++c)
+      for (int r = 0; r < 3; ++r)
+        if (kCornerCols[c][r] == l) t[l][k++] = {c, r};
+  }
+  return t;
+}
+inline constexpr auto kInvolve = make_involve();
+
+/// Regularised determinant chi(D, eps) = (D + sqrt(eps^2 + D^2)) / 2, cancellation-free for D < 0.
+inline double chi(double d, double eps) {
+  double r = std::sqrt(eps * eps + d * d);
+  return d >= 0 ? 0.5 * (d + r) : eps * eps / (2.0 * (r - d));
+}
+inline double chi_prime(double d, double eps) { return 0.5 + 0.5 * d / std::sqrt(eps * eps + d * d); }
+
+struct EnergyParams {
+  ShapeEnergy kind = ShapeEnergy::MeanRatio;
+  double theta = 0;  ///< volume-term weight
+  double eps = 1e-9;
+};
+
+/// Energy of one corner with columns a[0..2]; `s` = target corner volume, `h2` = target edge length squared.
+/// If `grad` is non-null, writes dE/da_k into grad[0..2].
+inline double corner_energy(const Vec3 a[3], double s, double h2, const EnergyParams& p, Vec3* grad) {
+  const Vec3 c[3] = {cross(a[1], a[2]), cross(a[2], a[0]), cross(a[0], a[1])};
+  const double det = dot(a[0], c[0]);
+  const double D = det / s;
+  const double x = chi(D, p.eps);
+  const double xp = chi_prime(D, p.eps);
+  const double g = (D * D + 1.0) / x;
+  double e = 0, dEdD = 0;
+  Vec3 lin[3];  // dE/da_k apart from the D-dependent cofactor part
+  if (p.kind == ShapeEnergy::MeanRatio) {
+    const double fa = (dot(a[0], a[0]) + dot(a[1], a[1]) + dot(a[2], a[2])) / h2;
+    const double x23 = std::cbrt(x * x);
+    const double f = fa / x23;
+    e = (1.0 - p.theta) * f;
+    if (grad) {
+      for (int k = 0; k < 3; ++k) lin[k] = a[k] * ((1.0 - p.theta) * 2.0 / (h2 * x23));
+      dEdD = (1.0 - p.theta) * (-2.0 / 3.0) * f * xp / x;
+    }
+  } else {
+    const double n[3] = {dot(a[0], a[0]), dot(a[1], a[1]), dot(a[2], a[2])};
+    const double fa = (n[0] + n[1] + n[2]) / h2;
+    const double h4 = h2 * h2;
+    const double fc = (dot(c[0], c[0]) + dot(c[1], c[1]) + dot(c[2], c[2])) / h4;
+    const double k2 = fa * fc / (x * x);
+    e = (1.0 - p.theta) * k2 / 9.0;
+    if (grad) {
+      const double w = (1.0 - p.theta) / 9.0 / (x * x);
+      for (int k = 0; k < 3; ++k) {
+        Vec3 dfc{};
+        for (int j = 0; j < 3; ++j)
+          if (j != k) dfc += (a[k] * n[j] - a[j] * dot(a[k], a[j])) * 2.0;
+        lin[k] = (a[k] * (2.0 / h2) * fc + dfc * (fa / h4)) * w;
+      }
+      dEdD = (1.0 - p.theta) / 9.0 * (-2.0) * k2 * xp / x;
+    }
+  }
+  e += p.theta * g;
+  if (grad) {
+    dEdD += p.theta * (2.0 * D - g * xp) / x;
+    for (int k = 0; k < 3; ++k) grad[k] = lin[k] + c[k] * (dEdD / s);
+  }
+  return e;
+}
+
+/// Per-hex target sizes (cube of the mean edge length and its square), from current positions.
+struct HexTargets {
+  std::vector<double> s, h2;
+};
+HexTargets hex_targets(const HexMesh& m);
+
+/// Corner determinants over target volume: minimum over the hex's 8 corners.
+double hex_min_corner_D(const std::vector<Vec3>& x, const Hex& h, double s);
+
+/// Local energy of the node at `node` over its uses (positions in `x`); gradient wrt that node if `grad`.
+double node_energy(const std::vector<Vec3>& x, const std::vector<Hex>& hexes, std::span<const NodeUse> uses,
+                   const HexTargets& t, const EnergyParams& p, Vec3* grad);
+
+/// Energy of a whole hex (its 8 corners).
+double hex_energy(const std::vector<Vec3>& x, const Hex& h, double s, double h2, const EnergyParams& p);
+
+/// Free-node mask from boundary options: 0 fixed, 1 free interior, 2 sliding boundary.
+std::vector<std::uint8_t> node_mobility(const HexMesh& m, const MeshAdjacency& adj, const BoundaryOptions& b);
+
+/// Relax one node by a damped Newton step with back-tracking on its local energy.
+/// @return the distance moved (0 if no step was accepted).
+double relax_node(std::vector<Vec3>& x, const std::vector<Hex>& hexes, const MeshAdjacency& adj, NodeId n,
+                  bool sliding, const Projector& proj, const HexTargets& t, const EnergyParams& p);
+
+}  // namespace hexloom::primal::detail

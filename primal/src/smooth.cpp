@@ -1,0 +1,335 @@
+// Untangling and shape smoothing (Knupp 2000/2001; Garanzha et al., "Foldover-free maps in 50 lines
+// of code", SIGGRAPH 2021). Node-by-node Gauss-Seidel with a Newton step on the regularised
+// corner-tet energy; see smooth.hpp and smoothing-notes.md §2-3.
+#include "hexloom/primal/smooth.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "detail/corner_energy.hpp"
+#include "hexloom/core/error.hpp"
+#include "hexloom/core/log.hpp"
+#include "hexloom/core/timer.hpp"
+#include "hexloom/mesh/numbering.hpp"
+#include "hexloom/quality/metrics.hpp"
+
+namespace hexloom::primal {
+
+namespace detail {
+
+HexTargets hex_targets(const HexMesh& m) {
+  HexTargets t;
+  t.s.resize(m.num_hexes());
+  t.h2.resize(m.num_hexes());
+  const auto& x = m.positions().raw();
+  for (std::size_t h = 0; h < m.num_hexes(); ++h) {
+    const Hex& hx = m.hexes().raw()[h];
+    double sum = 0;
+    for (const auto& e : hexdesc::edge_nodes) sum += distance(x[hx[e[0]].idx()], x[hx[e[1]].idx()]);
+    double len = std::max(sum / 12.0, 1e-300);
+    t.h2[h] = len * len;
+    t.s[h] = len * len * len;
+  }
+  return t;
+}
+
+namespace {
+inline void corner_cols(const std::vector<Vec3>& x, const Hex& h, int c, Vec3 a[3]) {
+  const Vec3& apex = x[h[c].idx()];
+  for (int k = 0; k < 3; ++k) a[k] = x[h[kCornerCols[c][k]].idx()] - apex;
+}
+}  // namespace
+
+double hex_min_corner_D(const std::vector<Vec3>& x, const Hex& h, double s) {
+  double dmin = std::numeric_limits<double>::max();
+  Vec3 a[3];
+  for (int c = 0; c < 8; ++c) {
+    corner_cols(x, h, c, a);
+    dmin = std::min(dmin, dot(a[0], cross(a[1], a[2])) / s);
+  }
+  return dmin;
+}
+
+double hex_energy(const std::vector<Vec3>& x, const Hex& h, double s, double h2, const EnergyParams& p) {
+  double e = 0;
+  Vec3 a[3];
+  for (int c = 0; c < 8; ++c) {
+    corner_cols(x, h, c, a);
+    e += corner_energy(a, s, h2, p, nullptr);
+  }
+  return e;
+}
+
+double node_energy(const std::vector<Vec3>& x, const std::vector<Hex>& hexes, std::span<const NodeUse> uses,
+                   const HexTargets& t, const EnergyParams& p, Vec3* grad) {
+  double e = 0;
+  if (grad) *grad = Vec3{};
+  Vec3 a[3], g[3];
+  for (const NodeUse& u : uses) {
+    const Hex& h = hexes[u.hex];
+    for (const Involve& inv : kInvolve[u.local]) {
+      corner_cols(x, h, inv.corner, a);
+      e += corner_energy(a, t.s[u.hex], t.h2[u.hex], p, grad ? g : nullptr);
+      if (grad) {
+        if (inv.role < 0) *grad -= g[0] + g[1] + g[2];
+        else *grad += g[inv.role];
+      }
+    }
+  }
+  return e;
+}
+
+std::vector<std::uint8_t> node_mobility(const HexMesh& m, const MeshAdjacency& adj, const BoundaryOptions& b) {
+  if (b.mode == BoundaryMode::Slide && !b.projector)
+    throw Error("smooth: boundary mode Slide needs a projector");
+  std::vector<std::uint8_t> mob(m.num_nodes(), 1);
+  for (NodeId n : id_range<NodeId>(m.num_nodes()))
+    if (adj.on_boundary(n)) mob[n.idx()] = b.mode == BoundaryMode::Slide ? 2 : 0;
+  for (NodeId n : b.fixed_nodes)
+    if (n.idx() < mob.size()) mob[n.idx()] = 0;
+  for (NodeId n : id_range<NodeId>(m.num_nodes()))
+    if (adj.uses(n).empty()) mob[n.idx()] = 0;  // orphan nodes
+  return mob;
+}
+
+namespace {
+// Solve (H + mu I) d = -g for symmetric H by Cholesky, raising mu until positive definite.
+bool newton_dir(double H[3][3], const Vec3& g, Vec3& d) {
+  double tr = std::abs(H[0][0]) + std::abs(H[1][1]) + std::abs(H[2][2]);
+  if (!(tr > 0) || !std::isfinite(tr)) return false;
+  double mu = 0;
+  for (int attempt = 0; attempt < 12; ++attempt) {
+    double a00 = H[0][0] + mu, a11 = H[1][1] + mu, a22 = H[2][2] + mu;
+    double l00 = a00 > 0 ? std::sqrt(a00) : -1;
+    if (l00 > 0) {
+      double l10 = H[1][0] / l00, l20 = H[2][0] / l00;
+      double t11 = a11 - l10 * l10;
+      if (t11 > 0) {
+        double l11 = std::sqrt(t11);
+        double l21 = (H[2][1] - l20 * l10) / l11;
+        double t22 = a22 - l20 * l20 - l21 * l21;
+        if (t22 > 1e-14 * tr) {
+          double l22 = std::sqrt(t22);
+          // forward: L y = -g ; back: L^T d = y
+          double y0 = -g.x / l00, y1 = (-g.y - l10 * y0) / l11, y2 = (-g.z - l20 * y0 - l21 * y1) / l22;
+          d.z = y2 / l22;
+          d.y = (y1 - l21 * d.z) / l11;
+          d.x = (y0 - l10 * d.y - l20 * d.z) / l00;
+          return true;
+        }
+      }
+    }
+    mu = mu == 0 ? 1e-6 * tr : mu * 10;
+  }
+  return false;
+}
+}  // namespace
+
+double relax_node(std::vector<Vec3>& x, const std::vector<Hex>& hexes, const MeshAdjacency& adj, NodeId n,
+                  bool sliding, const Projector& proj, const HexTargets& t, const EnergyParams& p) {
+  auto uses = adj.uses(n);
+  const Vec3 x0 = x[n.idx()];
+  double hloc = 0;
+  auto nb = adj.neighbors(n);
+  for (NodeId j : nb) hloc += distance(x0, x[j.idx()]);
+  hloc = nb.empty() ? 0 : hloc / nb.size();
+  if (!(hloc > 0)) return 0;
+  Vec3 g0;
+  const double e0 = node_energy(x, hexes, uses, t, p, &g0);
+  const double gn = norm(g0);
+  if (!(gn > 0) || !std::isfinite(e0) || !std::isfinite(gn)) return 0;
+  // Hessian by forward differences of the analytic gradient.
+  const double delta = 1e-5 * hloc;
+  double H[3][3];
+  for (int k = 0; k < 3; ++k) {
+    x[n.idx()] = x0;
+    x[n.idx()][k] += delta;
+    Vec3 gk;
+    node_energy(x, hexes, uses, t, p, &gk);
+    for (int r = 0; r < 3; ++r) H[r][k] = (gk[r] - g0[r]) / delta;
+  }
+  x[n.idx()] = x0;
+  for (int r = 0; r < 3; ++r)
+    for (int c = r + 1; c < 3; ++c) H[r][c] = H[c][r] = 0.5 * (H[r][c] + H[c][r]);
+  Vec3 d;
+  if (!newton_dir(H, g0, d) || dot(d, g0) >= 0) d = g0 * (-0.1 * hloc / gn);
+  const double dn = norm(d), cap = 0.5 * hloc;
+  if (dn > cap) d *= cap / dn;
+  double tau = 1.0;
+  for (int it = 0; it < 8; ++it, tau *= 0.5) {
+    Vec3 cand = x0 + d * tau;
+    if (sliding) {
+      auto q = proj(n, cand);
+      if (!q) return 0;
+      cand = *q;
+    }
+    x[n.idx()] = cand;
+    double e = node_energy(x, hexes, uses, t, p, nullptr);
+    if (std::isfinite(e) && e < e0) return distance(cand, x0);
+  }
+  x[n.idx()] = x0;
+  return 0;
+}
+
+}  // namespace detail
+
+InversionCount count_inverted(const HexMesh& m) {
+  InversionCount r;
+  quality::HexCoords c;
+  for (const Hex& h : m.hexes()) {
+    for (int i = 0; i < 8; ++i) c[i] = m.position(h[i]);
+    double sj = quality::hex_scaled_jacobian(c);
+    r.min_sj = std::min(r.min_sj, sj);
+    if (sj <= 0) ++r.inverted;
+  }
+  if (m.num_hexes() == 0) r.min_sj = 0;
+  return r;
+}
+
+namespace {
+using detail::EnergyParams;
+
+// Gauss-Seidel sweeps over the active free nodes with culling (Mesquite-style): a node that barely
+// moves is dropped until a neighbour moves. Returns moves accepted.
+std::size_t sweep(HexMesh& m, const MeshAdjacency& adj, const std::vector<std::uint8_t>& mob,
+                  std::vector<std::uint8_t>& active, const BoundaryOptions& b, const detail::HexTargets& t,
+                  const EnergyParams& p, double cull) {
+  auto& x = m.positions().raw();
+  const auto& hexes = m.hexes().raw();
+  std::size_t moves = 0;
+  std::vector<std::uint8_t> next(active.size(), 0);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (!active[i] || mob[i] == 0) continue;
+    NodeId n(i);
+    double moved = detail::relax_node(x, hexes, adj, n, mob[i] == 2, b.projector, t, p);
+    if (moved > 0) ++moves;
+    double hloc = 0;
+    auto nb = adj.neighbors(n);
+    for (NodeId j : nb) hloc += distance(x[i], x[j.idx()]);
+    hloc /= std::max<std::size_t>(nb.size(), 1);
+    if (moved > cull * hloc) {
+      next[i] = 1;
+      for (NodeId j : nb) next[j.idx()] = 1;
+    }
+  }
+  active.swap(next);
+  return moves;
+}
+
+double total_energy(const HexMesh& m, const detail::HexTargets& t, const EnergyParams& p) {
+  const auto& x = m.positions().raw();
+  double e = 0;
+  for (std::size_t h = 0; h < m.num_hexes(); ++h) e += detail::hex_energy(x, m.hexes().raw()[h], t.s[h], t.h2[h], p);
+  return e;
+}
+}  // namespace
+
+SmoothResult untangle(HexMesh& m, const UntangleOptions& opt) {
+  Timer timer;
+  SmoothResult r;
+  auto before = count_inverted(m);
+  r.inverted_before = before.inverted;
+  r.min_sj_before = before.min_sj;
+  MeshAdjacency adj(m);
+  auto mob = detail::node_mobility(m, adj, opt.boundary);
+  auto t = detail::hex_targets(m);
+  const auto& hexes = m.hexes().raw();
+  EnergyParams p{ShapeEnergy::MeanRatio, opt.theta, 1.0};
+  for (; r.passes < opt.max_passes; ++r.passes) {
+    const auto& x = m.positions().raw();
+    double dmin = std::numeric_limits<double>::max();
+    std::vector<std::uint8_t> active(x.size(), 0);
+    std::size_t bad = 0;
+    for (std::size_t h = 0; h < hexes.size(); ++h) {
+      double d = detail::hex_min_corner_D(x, hexes[h], t.s[h]);
+      dmin = std::min(dmin, d);
+      if (d < opt.target_min_det) {
+        ++bad;
+        for (NodeId n : hexes[h])  // the bad hex and one ring of hexes around its nodes
+          for (const NodeUse& u : adj.uses(n))
+            for (NodeId k : hexes[u.hex]) active[k.idx()] = 1;
+      }
+    }
+    if (bad == 0 && count_inverted(m).inverted == 0) break;
+    p.eps = dmin < 0 ? std::sqrt(opt.eps0 * opt.eps0 + 0.04 * dmin * dmin) : opt.eps0;
+    log::debug("primal", "untangle pass {}: {} hexes below target, min corner det {:.3e}, eps {:.2e}", r.passes, bad,
+               dmin, p.eps);
+    for (int s = 0; s < opt.sweeps_per_pass; ++s) {
+      std::vector<std::uint8_t> act = active;
+      r.moved_nodes += sweep(m, adj, mob, act, opt.boundary, t, p, 0.0);
+    }
+  }
+  auto after = count_inverted(m);
+  r.inverted_after = after.inverted;
+  r.min_sj_after = after.min_sj;
+  r.success = after.inverted == 0;
+  r.seconds = timer.seconds();
+  log::info("primal", "untangle: {} -> {} inverted hexes in {} passes, min scaled Jacobian {:.4f} -> {:.4f} ({:.2f} s)",
+            r.inverted_before, r.inverted_after, r.passes, r.min_sj_before, r.min_sj_after, r.seconds);
+  return r;
+}
+
+SmoothResult smooth_shape(HexMesh& m, const SmoothOptions& opt) {
+  Timer timer;
+  SmoothResult r;
+  auto before = count_inverted(m);
+  r.inverted_before = before.inverted;
+  r.min_sj_before = before.min_sj;
+  {
+    // Any non-positive corner makes the barrier infinite: untangle first.
+    auto t0 = detail::hex_targets(m);
+    double dmin = std::numeric_limits<double>::max();
+    for (std::size_t h = 0; h < m.num_hexes(); ++h)
+      dmin = std::min(dmin, detail::hex_min_corner_D(m.positions().raw(), m.hexes().raw()[h], t0.s[h]));
+    if (m.num_hexes() > 0 && dmin <= 0) {
+      if (!opt.untangle_first) {
+        r.inverted_after = r.inverted_before;
+        r.min_sj_after = r.min_sj_before;
+        r.seconds = timer.seconds();
+        return r;
+      }
+      UntangleOptions uo = opt.untangle;
+      uo.boundary = opt.boundary;
+      auto u = untangle(m, uo);
+      if (!u.success) {
+        r.inverted_after = u.inverted_after;
+        r.min_sj_after = u.min_sj_after;
+        r.seconds = timer.seconds();
+        log::warn("primal", "smooth: untangling failed, {} inverted hexes remain; shape smoothing skipped",
+                  u.inverted_after);
+        return r;
+      }
+    }
+  }
+  MeshAdjacency adj(m);
+  auto mob = detail::node_mobility(m, adj, opt.boundary);
+  auto t = detail::hex_targets(m);
+  EnergyParams p{opt.energy, opt.theta, 1e-12};
+  r.energy_before = total_energy(m, t, p);
+  double e_prev = r.energy_before;
+  std::vector<std::uint8_t> active(m.num_nodes(), 1);
+  for (; r.passes < opt.max_sweeps; ++r.passes) {
+    std::size_t moves = sweep(m, adj, mob, active, opt.boundary, t, p, 1e-4);
+    r.moved_nodes += moves;
+    double e = total_energy(m, t, p);
+    bool converged = moves == 0 || (e_prev - e) < opt.rel_tolerance * std::abs(e_prev);
+    e_prev = e;
+    if (converged) {
+      ++r.passes;
+      break;
+    }
+  }
+  r.energy_after = e_prev;
+  auto after = count_inverted(m);
+  r.inverted_after = after.inverted;
+  r.min_sj_after = after.min_sj;
+  r.success = after.inverted == 0;
+  r.seconds = timer.seconds();
+  log::info("primal", "smooth {}: {} sweeps, energy {:.6g} -> {:.6g}, min scaled Jacobian {:.4f} -> {:.4f} ({:.2f} s)",
+            opt.energy == ShapeEnergy::ConditionNumber ? "condition number" : "mean ratio", r.passes,
+            r.energy_before, r.energy_after, r.min_sj_before, r.min_sj_after, r.seconds);
+  return r;
+}
+
+}  // namespace hexloom::primal

@@ -1,0 +1,6 @@
+hexloom_add_test(primal_tests
+  SOURCES quality_report_test.cpp smooth_test.cpp
+  DEPENDS hexloom::primal
+  LABELS primal)
+# White-box tests of the corner energies use the layer's internal header.
+target_include_directories(primal_tests PRIVATE ${PROJECT_SOURCE_DIR}/primal/src)

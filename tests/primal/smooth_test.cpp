@@ -1,0 +1,137 @@
+#include "hexloom/primal/smooth.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "detail/corner_energy.hpp"
+#include "fixtures.hpp"
+#include "hexloom/primal/quality_report.hpp"
+
+using namespace hexloom;
+using namespace hexloom::primal;
+
+namespace {
+double min_sj(const HexMesh& m) { return hex_quality(m, quality::Metric::ScaledJacobian).min; }
+std::vector<NodeId> boundary_nodes(const HexMesh& m) {
+  std::vector<NodeId> b;
+  for (NodeId n : id_range<NodeId>(m.num_nodes()))
+    if (test::on_box(m.position(n), {1, 1, 1})) b.push_back(n);
+  return b;
+}
+std::vector<Vec3> positions_of(const HexMesh& m, const std::vector<NodeId>& ns) {
+  std::vector<Vec3> p;
+  for (NodeId n : ns) p.push_back(m.position(n));
+  return p;
+}
+}  // namespace
+
+TEST(CornerEnergy, AnalyticGradientMatchesFiniteDifferences) {
+  Vec3 a[3] = {{1.1, 0.2, -0.1}, {0.3, 0.8, 0.2}, {-0.2, 0.1, 1.3}};
+  for (auto kind : {ShapeEnergy::MeanRatio, ShapeEnergy::ConditionNumber})
+    for (double theta : {0.0, 0.5})
+      for (double eps : {1e-3, 0.5}) {
+        detail::EnergyParams p{kind, theta, eps};
+        Vec3 g[3];
+        detail::corner_energy(a, 0.9, 1.1, p, g);
+        for (int k = 0; k < 3; ++k)
+          for (int d = 0; d < 3; ++d) {
+            Vec3 ap[3] = {a[0], a[1], a[2]}, am[3] = {a[0], a[1], a[2]};
+            ap[k][d] += 1e-6;
+            am[k][d] -= 1e-6;
+            double fd = (detail::corner_energy(ap, 0.9, 1.1, p, nullptr) - detail::corner_energy(am, 0.9, 1.1, p, nullptr)) / 2e-6;
+            EXPECT_NEAR(g[k][d], fd, 1e-5 * std::max(1.0, std::abs(fd))) << k << " " << d;
+          }
+      }
+}
+
+TEST(CornerEnergy, CubeCornerIsMinimalForMeanRatio) {
+  Vec3 a[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  detail::EnergyParams p{ShapeEnergy::MeanRatio, 0.0, 1e-12};
+  EXPECT_NEAR(detail::corner_energy(a, 1, 1, p, nullptr), 3.0, 1e-9);
+  p.kind = ShapeEnergy::ConditionNumber;
+  EXPECT_NEAR(detail::corner_energy(a, 1, 1, p, nullptr), 1.0, 1e-9);
+}
+
+TEST(Untangle, RecoversInvertedInteriorOfStructuredMesh) {
+  HexMesh m = test::grid(6, 6, 6);
+  auto bnodes = boundary_nodes(m);
+  test::perturb_interior(m, 1.2, 1.0 / 6, 42);  // large enough to fold many hexes
+  auto before = count_inverted(m);
+  ASSERT_GT(before.inverted, 10u) << "the perturbation must invert elements";
+  auto bpos = positions_of(m, bnodes);
+  auto r = untangle(m);
+  EXPECT_TRUE(r.success);
+  EXPECT_EQ(r.inverted_after, 0u);
+  EXPECT_GT(min_sj(m), 0.0);
+  EXPECT_EQ(positions_of(m, bnodes), bpos) << "boundary must stay fixed";
+  EXPECT_TRUE(check_valid(m).empty());
+}
+
+TEST(SmoothShape, ConditionNumberImprovesPerturbedMeshAndKeepsItValid) {
+  for (auto energy : {ShapeEnergy::ConditionNumber, ShapeEnergy::MeanRatio}) {
+    HexMesh m = test::grid(5, 5, 5);
+    test::perturb_interior(m, 0.3, 0.2, 3);
+    double q0 = min_sj(m);
+    ASSERT_GT(q0, 0.0);
+    SmoothOptions o;
+    o.energy = energy;
+    auto r = smooth_shape(m, o);
+    EXPECT_TRUE(r.success);
+    EXPECT_LT(r.energy_after, r.energy_before);
+    EXPECT_GT(min_sj(m), q0);
+    EXPECT_GT(min_sj(m), 0.9);  // a perturbed grid goes back close to the mapped one
+    EXPECT_TRUE(check_valid(m).empty());
+  }
+}
+
+TEST(SmoothShape, UntanglesFirstWhenInverted) {
+  HexMesh m = test::grid(5, 5, 5);
+  test::perturb_interior(m, 1.2, 0.2, 11);
+  ASSERT_GT(count_inverted(m).inverted, 0u);
+  auto r = smooth_shape(m);
+  EXPECT_TRUE(r.success);
+  EXPECT_GT(min_sj(m), 0.5);
+  EXPECT_TRUE(check_valid(m).empty());
+}
+
+TEST(SmoothLaplacian, SmartLaplacianNeverLowersMinimum) {
+  HexMesh m = test::grid(5, 5, 5);
+  test::perturb_interior(m, 0.3, 0.2, 5);
+  double q0 = min_sj(m);
+  auto r = smooth_laplacian(m);
+  EXPECT_GE(min_sj(m), q0);
+  EXPECT_GT(r.moved_nodes, 0u);
+  EXPECT_TRUE(check_valid(m).empty());
+}
+
+TEST(SmoothShape, SlidingBoundaryStaysOnTheBoxFaces) {
+  HexMesh m = test::grid(4, 4, 4);
+  // Shear the nodes of the z=0 face inside the face plane: sliding must be able to fix them.
+  for (NodeId n : id_range<NodeId>(m.num_nodes())) {
+    Vec3 p = m.position(n);
+    if (p.z < 1e-12 && p.x > 1e-12 && p.x < 1 - 1e-12 && p.y > 1e-12 && p.y < 1 - 1e-12)
+      m.set_position(n, {p.x + 0.15 * std::sin(M_PI * p.x) * std::sin(M_PI * p.y), p.y, 0});
+  }
+  double q0 = min_sj(m);
+  // Projector onto the plane z = 0 for nodes strictly inside that face; everything else fixed.
+  SmoothOptions o;
+  o.boundary.mode = BoundaryMode::Slide;
+  o.boundary.projector = [&](NodeId n, const Vec3& c) -> std::optional<Vec3> {
+    Vec3 p = m.position(n);
+    if (p.z > 1e-12 || p.x < 1e-12 || p.x > 1 - 1e-12 || p.y < 1e-12 || p.y > 1 - 1e-12) return std::nullopt;
+    return Vec3{c.x, c.y, 0};
+  };
+  auto fixed_o = o;
+  fixed_o.boundary = {};
+  HexMesh fixed = m;
+  smooth_shape(fixed, fixed_o);
+  smooth_shape(m, o);
+  EXPECT_GT(min_sj(m), q0);
+  EXPECT_GT(min_sj(m), min_sj(fixed) + 0.02) << "sliding must beat fixed boundary here";
+  for (NodeId n : id_range<NodeId>(m.num_nodes())) {
+    if (m.position(n).z < 1e-9) { EXPECT_EQ(m.position(n).z, 0.0); }
+  }
+  EXPECT_TRUE(check_valid(m).empty());
+  EXPECT_TRUE(check_valid(fixed).empty());
+}
