@@ -9,7 +9,7 @@ std::mutex g_mutex;
 Level g_level = Level::Info;
 Sink g_sink = [](Level lv, std::string_view, std::string_view msg) {
   std::FILE* out = lv >= Level::Warning ? stderr : stdout;
-  const char* prefix = lv == Level::Warning ? "warning: " : (lv == Level::Error ? "error: " : "");
+  const char* prefix = lv == Level::Warning ? "warning: " : "";  // errors carry their own location prefix
   std::fprintf(out, "%s%.*s\n", prefix, static_cast<int>(msg.size()), msg.data());
   std::fflush(out);
 };
