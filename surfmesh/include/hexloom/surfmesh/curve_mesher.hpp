@@ -1,0 +1,45 @@
+#pragma once
+/// @file curve_mesher.hpp
+/// Curve sizing (CUBIT interval/size inheritance) and curve meshing by arc length on the true curve.
+#include <vector>
+
+#include "hexloom/geom/model.hpp"
+#include "hexloom/mesh/model_mesh.hpp"
+#include "hexloom/surfmesh/specs.hpp"
+
+namespace hexloom::surfmesh {
+
+/// The interval count a curve asks for before matching.
+struct CurveTarget {
+  int curve = 0;
+  double target = 1;   ///< real-valued wish (length / size, or a soft count)
+  bool fixed = false;  ///< hard interval (or already meshed): matching may not change it
+};
+
+/// Automatic size at a CUBIT size factor (1 fine .. 10 coarse, default 5):
+/// factor/5 * (sum of the lengths of all curves of the model / number of curves) / 4, so that at
+/// factor 5 an average curve gets about 4 intervals.
+/// @pre factor > 0
+double auto_size(const geom::Model& model, double factor = 5.0);
+
+/// Requested intervals of a curve, by priority: a hard or soft curve count; a curve size; a count set
+/// on a surface of the curve (max over them), then on a volume; the mean size of the surfaces that set
+/// one, else of the volumes (CUBIT's averaging); `default_size`; the automatic size. A meshed curve is
+/// fixed at its current count.
+CurveTarget curve_target(const geom::Model& model, const ModelMesh& mesh, const MeshSpecs& specs, int curve);
+
+/// Arc-length positions (0..length, both ends included) of the n+1 nodes of a curve: equal spacing, or
+/// geometric spacing with ratio `bias_factor` starting at the start vertex (or the end vertex when
+/// `from_end`).
+/// @pre n >= 1, length > 0
+std::vector<double> curve_node_lengths(double length, int n, double bias_factor = 1.0, bool from_end = false);
+
+/// Mesh a curve with n intervals: vertex nodes are created if missing and reused otherwise; interior
+/// nodes lie on the true curve at the arc lengths of curve_node_lengths(). No-op if already meshed
+/// with n intervals. @throw MeshError if it is meshed with another count.
+void mesh_curve(const geom::Model& model, ModelMesh& mesh, int curve, int n, const CurveSpec& spec = {});
+
+/// Number of intervals of a meshed curve (nodes - 1), 0 if unmeshed.
+int curve_intervals(const ModelMesh& mesh, int curve);
+
+}  // namespace hexloom::surfmesh

@@ -1,0 +1,61 @@
+#pragma once
+/// @file interval_matching.hpp
+/// Interval assignment as an integer program (T. S. Tam, C. G. Armstrong, "Finite element mesh control
+/// by integer programming", IJNME 36, 1993; S. A. Mitchell, "High fidelity interval assignment", 6th
+/// IMR, 1997), solved with GLPK's branch and cut.
+///
+/// Unknowns: one integer interval count n_c >= 1 per curve. Objective: minimise sum |n_c - t_c| / t_c
+/// (t_c the requested real count). Constraints as below; fixed curves keep their count.
+#include <map>
+#include <string>
+#include <vector>
+
+#include "hexloom/core/error.hpp"
+#include "hexloom/surfmesh/curve_mesher.hpp"
+
+namespace hexloom::surfmesh {
+
+struct IntervalProblem {
+  std::map<int, CurveTarget> curves;
+  /// sum(plus) == sum(minus) (mapping: opposite sides; submapping: +i vs -i, +j vs -j).
+  /// A curve may appear several times (a seam used twice).
+  struct Equality {
+    int surface = 0;
+    std::vector<int> plus, minus;
+  };
+  /// sum(curves) even and >= min_sum (paving: every loop).
+  struct EvenLoop {
+    int surface = 0;
+    int loop = 0;
+    std::vector<int> curves;
+    int min_sum = 2;
+  };
+  /// Even total quad count on a closed volume boundary:
+  /// sum over mapped faces of (a*b) + sum over paved faces of (boundary/2) + constant == even,
+  /// where a, b are the sums over two adjacent sides and the paved contribution is the sum of the
+  /// loops' half counts (the paver's quad count parity is that of half its boundary count).
+  struct VolumeParity {
+    int volume = 0;
+    struct MapFace { int surface; std::vector<int> a, b; };
+    std::vector<MapFace> mapped;
+    std::vector<std::pair<int, int>> paved_loops;  ///< (surface, loop) of EvenLoop entries
+    int constant = 0;                              ///< quads of faces already meshed
+  };
+  std::vector<Equality> equalities;
+  std::vector<EvenLoop> even_loops;
+  std::vector<VolumeParity> parities;
+};
+
+/// The interval constraints of one surface (or volume, when `surface` is 0) cannot be met.
+struct IntervalMatchingError : MeshError {
+  IntervalMatchingError(const std::string& what, int surface_id) : MeshError(what), surface(surface_id) {}
+  int surface = 0;
+};
+
+/// Solve the program. @return the interval count of every curve of the problem.
+/// @throw MeshError when no integer solution exists; the message names the first surface (or volume)
+/// whose constraints make the set infeasible and the curves involved, e.g.
+/// "interval matching: surface 3 cannot be satisfied (curves 1 hard 3, 3 hard 5)".
+std::map<int, int> solve_intervals(const IntervalProblem& problem);
+
+}  // namespace hexloom::surfmesh

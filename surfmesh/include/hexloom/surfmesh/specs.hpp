@@ -1,0 +1,70 @@
+#pragma once
+/// @file specs.hpp
+/// Mesh-density and scheme requests for curves, surfaces and volumes (CUBIT's interval, size and
+/// scheme commands), and the per-surface report of a meshing run.
+#include <cstddef>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace hexloom::surfmesh {
+
+/// Surface meshing schemes. Auto picks Map, Submap or Pave from the surface's corners (CUBIT rules).
+enum class Scheme { Auto, Map, Submap, Pave };
+std::string_view to_string(Scheme s);
+/// Parse "auto", "map", "submap", "pave" (case-insensitive). @return nullopt for anything else.
+std::optional<Scheme> parse_scheme(std::string_view word);
+
+/// CUBIT vertex types used by corner picking (`surface <s> vertex <v> type end|side|corner|reversal`).
+enum class VertexType { End, Side, Corner, Reversal };
+std::string_view to_string(VertexType t);
+
+/// Request on one curve (`curve <c> interval <n>`, `curve <c> size <s>`, `curve <c> scheme bias ...`).
+struct CurveSpec {
+  std::optional<int> intervals;  ///< `curve c interval n`
+  bool hard = false;             ///< true for `curve c interval n` (hard), false for soft counts
+  std::optional<double> size;    ///< `curve c size s`
+  /// `curve c scheme bias factor f [start vertex v]`: each interval is f times the previous one,
+  /// starting at `bias_start_vertex` (the curve's start vertex if unset). Unset = `scheme equal`.
+  std::optional<double> bias_factor;
+  std::optional<int> bias_start_vertex;
+};
+
+/// Request on a surface or a volume (`surface s scheme pave`, `volume v size 2`, `surface s interval 4`).
+/// Interval counts and sizes reach the owned curves as *soft* requests.
+struct SurfaceSpec {
+  Scheme scheme = Scheme::Auto;
+  std::optional<int> intervals;
+  std::optional<double> size;
+  /// `{volume|surface} ... size auto factor f` (1 fine .. 10 coarse).
+  std::optional<double> auto_factor;
+  /// Overrides of the vertex types used by corner picking (vertex id -> type). Surfaces only.
+  std::map<int, VertexType> vertex_types;
+};
+
+/// Everything the journal has set. Keys are geometry ids.
+struct MeshSpecs {
+  std::map<int, CurveSpec> curves;
+  std::map<int, SurfaceSpec> surfaces;
+  std::map<int, SurfaceSpec> volumes;
+  /// Size for curves nothing else sizes (`set auto size default`); if unset, the automatic size at
+  /// factor 5 (see auto_size()).
+  std::optional<double> default_size;
+};
+
+/// One line of `mesh surface` output.
+struct SurfaceMeshReport {
+  int surface = 0;
+  Scheme scheme_used = Scheme::Auto;
+  std::size_t quads = 0;
+  double min_scaled_jacobian = 0;   ///< measured against the surface normal (negative = inverted)
+  double mean_scaled_jacobian = 0;
+  double min_shape = 0;
+  std::size_t irregular_nodes = 0;  ///< interior nodes of valence != 4
+  double seconds = 0;
+};
+/// "surface 3: map, 40 quads, min scaled jacobian 1.000, 0.001 s"
+std::string to_string(const SurfaceMeshReport& r);
+
+}  // namespace hexloom::surfmesh

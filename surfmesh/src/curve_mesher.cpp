@@ -1,0 +1,146 @@
+/// Curve meshing by arc length (CUBIT "scheme equal" and "scheme bias").
+#include "hexloom/surfmesh/curve_mesher.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "hexloom/core/error.hpp"
+
+namespace hexloom::surfmesh {
+
+double auto_size(const geom::Model& model, double factor) {
+  HEXLOOM_PRECONDITION(factor > 0, "auto_size: factor must be positive");
+  double sum = 0;
+  int n = 0;
+  for (int c : model.ids(geom::EntityType::Curve)) {
+    sum += model.curve_length(c);
+    ++n;
+  }
+  if (n == 0) return 1.0;
+  return factor / 5.0 * (sum / n) / 4.0;
+}
+
+CurveTarget curve_target(const geom::Model& model, const ModelMesh& mesh, const MeshSpecs& specs, int curve) {
+  CurveTarget t;
+  t.curve = curve;
+  if (int n = curve_intervals(mesh, curve); n > 0) {
+    t.target = n;
+    t.fixed = true;
+    return t;
+  }
+  const double len = model.curve_length(curve);
+  auto from_size = [&](double s) { return std::max(1.0, len / s); };
+  if (auto it = specs.curves.find(curve); it != specs.curves.end()) {
+    const CurveSpec& cs = it->second;
+    if (cs.intervals) {
+      t.target = *cs.intervals;
+      t.fixed = cs.hard;
+      return t;
+    }
+    if (cs.size) {
+      t.target = from_size(*cs.size);
+      return t;
+    }
+  }
+  const std::vector<int> surfs = model.curve_surfaces(curve);
+  std::vector<int> vols;
+  for (int s : surfs)
+    for (int v : model.surface_volumes(s))
+      if (std::find(vols.begin(), vols.end(), v) == vols.end()) vols.push_back(v);
+  // soft counts: surfaces first, then volumes
+  for (const auto* table : {&specs.surfaces, &specs.volumes}) {
+    const std::vector<int>& owners = table == &specs.surfaces ? surfs : vols;
+    int best = 0;
+    for (int o : owners)
+      if (auto it = table->find(o); it != table->end() && it->second.intervals) best = std::max(best, *it->second.intervals);
+    if (best > 0) {
+      t.target = best;
+      return t;
+    }
+  }
+  // sizes: mean over the owners that set one (surfaces first, then volumes)
+  for (const auto* table : {&specs.surfaces, &specs.volumes}) {
+    const std::vector<int>& owners = table == &specs.surfaces ? surfs : vols;
+    double sum = 0;
+    int n = 0;
+    for (int o : owners) {
+      auto it = table->find(o);
+      if (it == table->end()) continue;
+      if (it->second.size) {
+        sum += *it->second.size;
+        ++n;
+      } else if (it->second.auto_factor) {
+        sum += auto_size(model, *it->second.auto_factor);
+        ++n;
+      }
+    }
+    if (n > 0) {
+      t.target = from_size(sum / n);
+      return t;
+    }
+  }
+  t.target = from_size(specs.default_size ? *specs.default_size : auto_size(model, 5.0));
+  return t;
+}
+
+std::vector<double> curve_node_lengths(double length, int n, double f, bool from_end) {
+  HEXLOOM_PRECONDITION(n >= 1, "curve_node_lengths: need at least one interval");
+  std::vector<double> s(n + 1);
+  if (!(f > 0) || std::abs(f - 1.0) < 1e-12) {
+    for (int i = 0; i <= n; ++i) s[i] = length * i / n;
+  } else {
+    // h0 (1 + f + ... + f^(n-1)) = length
+    double h0 = length * (f - 1.0) / (std::pow(f, n) - 1.0);
+    double acc = 0, h = h0;
+    s[0] = 0;
+    for (int i = 1; i <= n; ++i) {
+      acc += h;
+      h *= f;
+      s[i] = acc;
+    }
+    s[n] = length;
+  }
+  if (from_end) {
+    std::vector<double> r(n + 1);
+    for (int i = 0; i <= n; ++i) r[i] = length - s[n - i];
+    s = r;
+  }
+  s[0] = 0;
+  s[n] = length;
+  return s;
+}
+
+int curve_intervals(const ModelMesh& mesh, int curve) {
+  auto it = mesh.curve_nodes.find(curve);
+  if (it == mesh.curve_nodes.end() || it->second.empty()) return 0;
+  return static_cast<int>(it->second.size()) - 1;
+}
+
+void mesh_curve(const geom::Model& model, ModelMesh& mesh, int curve, int n, const CurveSpec& spec) {
+  if (int have = curve_intervals(mesh, curve); have > 0) {
+    if (have == n) return;
+    throw MeshError(fmt::format("curve {} is already meshed with {} intervals, {} requested", curve, have, n));
+  }
+  if (n < 1) throw MeshError(fmt::format("curve {}: interval count {} must be positive", curve, n));
+  auto ends = model.curve_vertices(curve);
+  auto vnode = [&](int v) {
+    auto it = mesh.vertex_node.find(v);
+    if (it != mesh.vertex_node.end()) return it->second;
+    NodeId id = mesh.add_node(model.vertex_position(v), GeomRef::vertex(v));
+    mesh.vertex_node[v] = id;
+    return id;
+  };
+  NodeId a = vnode(ends[0]), b = vnode(ends[1]);
+  const double len = model.curve_length(curve);
+  bool from_end = spec.bias_start_vertex && *spec.bias_start_vertex == ends[1] && ends[0] != ends[1];
+  auto s = curve_node_lengths(len, n, spec.bias_factor.value_or(1.0), from_end);
+  std::vector<NodeId> nodes;
+  nodes.reserve(n + 1);
+  nodes.push_back(a);
+  for (int i = 1; i < n; ++i) nodes.push_back(mesh.add_node(model.curve_point_at_length(curve, s[i]), GeomRef::curve(curve)));
+  nodes.push_back(b);
+  mesh.curve_nodes[curve] = std::move(nodes);
+}
+
+}  // namespace hexloom::surfmesh

@@ -1,0 +1,25 @@
+#pragma once
+/// @file structured.hpp
+/// Internal: structured schemes. Mapping by transfinite interpolation (Gordon & Hall 1973) and
+/// submapping by integer-coordinate decomposition of a rectilinear loop (Whiteley, Carbonera et al.).
+#include <array>
+#include <vector>
+
+#include "detail/boundary.hpp"
+
+namespace hexloom::surfmesh::detail {
+
+/// Map a single loop with 4 corners at node positions `corner` (increasing along the loop).
+/// Opposite sides must have equal node counts. New interior nodes are added to `mesh`, owned by the surface.
+/// @throw MeshError naming the surface when the sides do not match.
+std::vector<Quad> map_loop(const SurfaceDomain& dom, ModelMesh& mesh, const BoundaryLoop& loop,
+                           const std::array<std::size_t, 4>& corner);
+
+/// Submap a single rectilinear loop: `edge_dir[i]` is the direction (0 +i, 1 +j, 2 -i, 3 -j) of the
+/// boundary edge from node i to node i+1.
+/// Interior nodes are placed by Laplace smoothing from the boundary in the 2-D domain.
+/// @throw MeshError when the loop does not close in integer space.
+std::vector<Quad> submap_loop(const SurfaceDomain& dom, ModelMesh& mesh, const BoundaryLoop& loop,
+                              const std::vector<int>& edge_dir);
+
+}  // namespace hexloom::surfmesh::detail

@@ -1,0 +1,50 @@
+#pragma once
+/// @file surface_domain.hpp
+/// Internal: the 2-D domain a surface is meshed in. Planes use an orthonormal frame (exact, isometric);
+/// other surfaces use (u,v) scaled by the metric at the face centre and flipped if needed so that the
+/// 2-D orientation (counter-clockwise) agrees with the surface normal of geom::Model::surface_normal.
+#include <cmath>
+
+#include "hexloom/core/vec3.hpp"
+#include "hexloom/geom/model.hpp"
+
+namespace hexloom::surfmesh::detail {
+
+struct Vec2 {
+  double x = 0, y = 0;
+  Vec2 operator+(Vec2 o) const { return {x + o.x, y + o.y}; }
+  Vec2 operator-(Vec2 o) const { return {x - o.x, y - o.y}; }
+  Vec2 operator*(double s) const { return {x * s, y * s}; }
+  Vec2& operator+=(Vec2 o) { x += o.x; y += o.y; return *this; }
+};
+inline double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
+inline double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
+inline double norm(Vec2 a) { return std::sqrt(dot(a, a)); }
+
+class SurfaceDomain {
+ public:
+  SurfaceDomain(const geom::Model& model, int surface);
+  [[nodiscard]] int surface() const { return surface_; }
+  [[nodiscard]] bool planar() const { return planar_; }
+  [[nodiscard]] bool u_periodic() const { return u_period_ > 0; }
+  [[nodiscard]] bool v_periodic() const { return v_period_ > 0; }
+  /// 2-D coordinates of a point on (or near) the surface; periodic coordinates are shifted by whole
+  /// periods to lie closest to `near` when given.
+  [[nodiscard]] Vec2 to2d(const Vec3& p) const;
+  [[nodiscard]] Vec2 to2d_near(const Vec3& p, Vec2 near) const;
+  /// Point of the surface at 2-D coordinates.
+  [[nodiscard]] Vec3 to3d(Vec2 q) const;
+  /// Surface normal (geom orientation) at 2-D coordinates.
+  [[nodiscard]] Vec3 normal(Vec2 q) const;
+  /// Closest point of the surface.
+  [[nodiscard]] Vec3 project(const Vec3& p) const;
+
+ private:
+  const geom::Model* model_;
+  int surface_;
+  bool planar_ = false;
+  Vec3 origin_, e1_, e2_, n_;
+  double su_ = 1, sv_ = 1, u_period_ = 0, v_period_ = 0;
+};
+
+}  // namespace hexloom::surfmesh::detail

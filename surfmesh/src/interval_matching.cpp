@@ -1,0 +1,179 @@
+/// Interval assignment by integer programming (Tam & Armstrong 1993; Mitchell 1997) with GLPK.
+#include "hexloom/surfmesh/interval_matching.hpp"
+
+#include <glpk.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <limits>
+#include <set>
+
+#include "hexloom/core/error.hpp"
+#include "hexloom/core/log.hpp"
+
+namespace hexloom::surfmesh {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// One GLPK model; rows are added as sparse maps column -> coefficient.
+class Mip {
+ public:
+  Mip() : lp_(glp_create_prob()) { glp_set_obj_dir(lp_, GLP_MIN); }
+  ~Mip() { glp_delete_prob(lp_); }
+  Mip(const Mip&) = delete;
+  Mip& operator=(const Mip&) = delete;
+  int col(int kind, double lo, double hi, double cost) {
+    int j = glp_add_cols(lp_, 1);
+    if (std::isinf(hi)) glp_set_col_bnds(lp_, j, GLP_LO, lo, 0);
+    else if (hi == lo) glp_set_col_bnds(lp_, j, GLP_FX, lo, lo);
+    else glp_set_col_bnds(lp_, j, GLP_DB, lo, hi);
+    glp_set_col_kind(lp_, j, kind);
+    glp_set_obj_coef(lp_, j, cost);
+    return j;
+  }
+  void row(const std::map<int, double>& terms, int type, double lo, double hi) {
+    int i = glp_add_rows(lp_, 1);
+    glp_set_row_bnds(lp_, i, type, lo, hi);
+    std::vector<int> ind{0};
+    std::vector<double> val{0};
+    for (auto [j, v] : terms)
+      if (v != 0) ind.push_back(j), val.push_back(v);
+    glp_set_mat_row(lp_, i, static_cast<int>(ind.size()) - 1, ind.data(), val.data());
+  }
+  bool solve() {
+    glp_iocp p;
+    glp_init_iocp(&p);
+    p.presolve = GLP_ON;
+    p.msg_lev = GLP_MSG_OFF;
+    p.tm_lim = 20000;
+    int rc = glp_intopt(lp_, &p);
+    if (rc != 0) return false;
+    int st = glp_mip_status(lp_);
+    return st == GLP_OPT || st == GLP_FEAS;
+  }
+  double value(int j) const { return glp_mip_col_val(lp_, j); }
+
+ private:
+  glp_prob* lp_;
+};
+
+struct Built {
+  std::map<int, int> ncol;  // curve -> column
+};
+
+/// Build and solve with a subset of the constraints. @return true if feasible.
+bool build_and_solve(const IntervalProblem& P, const std::set<int>& surfaces, bool all, bool parities,
+                     std::map<int, int>* out) {
+  Mip m;
+  std::map<int, int> ncol;
+  for (const auto& [c, t] : P.curves) {
+    double tgt = std::max(1.0, t.target);
+    if (t.fixed) {
+      ncol[c] = m.col(GLP_IV, std::round(tgt), std::round(tgt), 0);
+      continue;
+    }
+    int n = m.col(GLP_IV, 1, kInf, 0);
+    int dp = m.col(GLP_CV, 0, kInf, 1.0 / tgt), dm = m.col(GLP_CV, 0, kInf, 1.0 / tgt);
+    // n - dp + dm = tgt
+    m.row({{n, 1}, {dp, -1}, {dm, 1}}, GLP_FX, tgt, tgt);
+    ncol[c] = n;
+  }
+  auto add = [&](std::map<int, double>& row, const std::vector<int>& cs, double s) {
+    for (int c : cs) row[ncol.at(c)] += s;
+  };
+  auto on = [&](int s) { return all || surfaces.count(s) != 0; };
+  for (const auto& e : P.equalities) {
+    if (!on(e.surface)) continue;
+    std::map<int, double> r;
+    add(r, e.plus, 1);
+    add(r, e.minus, -1);
+    m.row(r, GLP_FX, 0, 0);
+  }
+  std::map<std::pair<int, int>, int> halfcol;
+  for (const auto& e : P.even_loops) {
+    if (!on(e.surface)) continue;
+    int k = m.col(GLP_IV, std::ceil(e.min_sum / 2.0), kInf, 0);
+    halfcol[{e.surface, e.loop}] = k;
+    std::map<int, double> r;
+    add(r, e.curves, 1);
+    r[k] -= 2;
+    m.row(r, GLP_FX, 0, 0);
+  }
+  if (parities) {
+    for (const auto& vp : P.parities) {
+      std::map<int, double> total;
+      for (const auto& f : vp.mapped) {
+        if (!on(f.surface)) continue;
+        int bits[2];
+        for (int side = 0; side < 2; ++side) {
+          int k = m.col(GLP_IV, 0, kInf, 0), p = m.col(GLP_BV, 0, 1, 0);
+          std::map<int, double> r;
+          add(r, side == 0 ? f.a : f.b, 1);
+          r[k] -= 2;
+          r[p] -= 1;
+          m.row(r, GLP_FX, 0, 0);
+          bits[side] = p;
+        }
+        int z = m.col(GLP_BV, 0, 1, 0);
+        m.row({{z, 1}, {bits[0], -1}}, GLP_UP, 0, 0);
+        m.row({{z, 1}, {bits[1], -1}}, GLP_UP, 0, 0);
+        m.row({{z, 1}, {bits[0], -1}, {bits[1], -1}}, GLP_LO, -1, 0);
+        total[z] += 1;
+      }
+      for (auto key : vp.paved_loops)
+        if (auto it = halfcol.find(key); it != halfcol.end()) total[it->second] += 1;
+      int mm = m.col(GLP_IV, -1e7, 1e7, 0);
+      total[mm] -= 2;
+      m.row(total, GLP_FX, -(vp.constant % 2), -(vp.constant % 2));
+    }
+  }
+  if (!m.solve()) return false;
+  if (out)
+    for (auto [c, j] : ncol) (*out)[c] = static_cast<int>(std::lround(m.value(j)));
+  return true;
+}
+
+std::string curve_list(const IntervalProblem& P, const std::vector<int>& cs) {
+  std::set<int> u(cs.begin(), cs.end());
+  std::string s;
+  for (int c : u) {
+    const CurveTarget& t = P.curves.at(c);
+    if (!s.empty()) s += ", ";
+    s += t.fixed ? fmt::format("{} hard {}", c, static_cast<int>(std::lround(t.target)))
+                 : fmt::format("{} soft {:.3g}", c, t.target);
+  }
+  return s;
+}
+
+}  // namespace
+
+std::map<int, int> solve_intervals(const IntervalProblem& P) {
+  std::map<int, int> out;
+  if (build_and_solve(P, {}, true, true, &out)) return out;
+  // Diagnose: add surfaces one at a time until the set becomes infeasible.
+  std::vector<int> order;
+  for (const auto& e : P.equalities) order.push_back(e.surface);
+  for (const auto& e : P.even_loops) order.push_back(e.surface);
+  std::set<int> seen, active;
+  for (int s : order) {
+    if (!seen.insert(s).second) continue;
+    active.insert(s);
+    if (!build_and_solve(P, active, false, false, nullptr)) {
+      std::vector<int> cs;
+      for (const auto& e : P.equalities)
+        if (e.surface == s) cs.insert(cs.end(), e.plus.begin(), e.plus.end()), cs.insert(cs.end(), e.minus.begin(), e.minus.end());
+      for (const auto& e : P.even_loops)
+        if (e.surface == s) cs.insert(cs.end(), e.curves.begin(), e.curves.end());
+      throw IntervalMatchingError(
+          fmt::format("interval matching: surface {} cannot be satisfied (curves {})", s, curve_list(P, cs)), s);
+    }
+  }
+  std::string vols;
+  for (const auto& vp : P.parities) vols += (vols.empty() ? "" : ", ") + std::to_string(vp.volume);
+  throw IntervalMatchingError(
+      fmt::format("interval matching: no interval assignment gives an even quad count on volume {}", vols), 0);
+}
+
+}  // namespace hexloom::surfmesh

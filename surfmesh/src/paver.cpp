@@ -1,0 +1,185 @@
+/// The Pave scheme: an unstructured all-quadrilateral mesher for faces with holes.
+///
+/// This is *not* the advancing-front paving of Blacker & Stephenson (1991); it is the indirect method
+/// of splitting a triangulation (e.g. S. Ramaswami et al., and the "tri to quad" split used by Gmsh's
+/// older recombination fallback): every other boundary node becomes a vertex of a constrained,
+/// refined Delaunay triangulation (detail/delaunay.hpp) whose boundary edges then have the skipped
+/// boundary nodes as midpoints; each triangle is split into 3 quads through its centroid and edge
+/// midpoints. This always gives an all-quad, conforming mesh when every loop has an even node count,
+/// and a quad count of 3 x triangles, whose parity is that of half the boundary count (used by the
+/// volume parity constraint of interval matching). A length-weighted Laplacian with an inversion guard
+/// then smooths the free nodes, in the 2-D domain, before they are placed on the surface.
+#include "detail/paver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <map>
+#include <numbers>
+
+#include "detail/delaunay.hpp"
+#include "hexloom/core/error.hpp"
+
+namespace hexloom::surfmesh::detail {
+namespace {
+
+double turn_angle(Vec2 prev, Vec2 p, Vec2 next) {
+  // interior angle at p with the region on the left (0..2pi)
+  Vec2 a = prev - p, b = next - p;
+  double ang = std::atan2(cross(b, a), dot(b, a));
+  if (ang < 0) ang += 2 * std::numbers::pi;
+  return ang;
+}
+
+bool quad_ok(const std::vector<Vec2>& P, const std::array<int, 4>& q) {
+  for (int k = 0; k < 4; ++k) {
+    Vec2 a = P[q[(k + 1) % 4]] - P[q[k]], b = P[q[(k + 3) % 4]] - P[q[k]];
+    double la = norm(a), lb = norm(b);
+    if (la == 0 || lb == 0 || cross(a, b) / (la * lb) < 0.05) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::vector<Quad> pave_loops(const SurfaceDomain& dom, ModelMesh& mesh, const std::vector<BoundaryLoop>& loops,
+                             double /*target_size*/) {
+  const int s = dom.surface();
+  Triangulation T;
+  std::vector<std::vector<int>> cloops;
+  // local quad-mesh nodes: 2-D position, fixed flag, mesh node (boundary)
+  std::vector<Vec2> P;
+  std::vector<char> fixed;
+  std::vector<NodeId> gid;
+  std::vector<int> coarse_local;                // triangulation point -> local node
+  std::map<std::pair<int, int>, int> edge_mid;  // (tri point a, tri point b) -> local node
+  for (std::size_t l = 0; l < loops.size(); ++l) {
+    const BoundaryLoop& L = loops[l];
+    const std::size_t N = L.nodes.size();
+    if (N % 2 != 0 || N < 6)
+      throw MeshError(fmt::format("pave surface {}: loop {} has {} intervals (needs an even count >= 6)", s, l + 1, N));
+    // prefer sharp turns as triangle vertices (they cannot be edge midpoints without folding)
+    double score[2] = {0, 0};
+    for (std::size_t k = 0; k < N; ++k) {
+      double a = turn_angle(L.uv[(k + N - 1) % N], L.uv[k], L.uv[(k + 1) % N]);
+      score[k % 2] += std::abs(a - std::numbers::pi) * (a > std::numbers::pi ? 2.0 : 1.0);
+    }
+    const std::size_t off = score[1] > score[0] ? 1 : 0;
+    std::vector<int> cl;
+    const std::size_t base_local = P.size();
+    for (std::size_t k = 0; k < N; ++k) {
+      P.push_back(L.uv[k]);
+      fixed.push_back(1);
+      gid.push_back(L.nodes[k]);
+    }
+    for (std::size_t k = off; k < N; k += 2) {
+      int ti = static_cast<int>(T.points.size());
+      T.points.push_back(L.uv[k]);
+      double e1 = norm(L.uv[(k + 1) % N] - L.uv[k]) + norm(L.uv[(k + 2) % N] - L.uv[(k + 1) % N]);
+      double e0 = norm(L.uv[k] - L.uv[(k + N - 1) % N]) + norm(L.uv[(k + N - 1) % N] - L.uv[(k + N - 2) % N]);
+      T.size.push_back(0.5 * (e0 + e1));
+      coarse_local.push_back(static_cast<int>(base_local + k));
+      cl.push_back(ti);
+    }
+    for (std::size_t m = 0; m < cl.size(); ++m) {
+      int a = cl[m], b = cl[(m + 1) % cl.size()];
+      int mid = static_cast<int>(base_local + (off + 2 * m + 1) % N);
+      edge_mid[{a, b}] = mid;
+      edge_mid[{b, a}] = mid;
+    }
+    cloops.push_back(std::move(cl));
+  }
+  const std::size_t nb = T.points.size();
+  if (!triangulate_domain(T, cloops))
+    throw MeshError(fmt::format("pave surface {}: the boundary could not be triangulated (self-intersecting loops?)", s));
+  // interior triangulation points -> local nodes
+  coarse_local.resize(T.points.size(), -1);
+  for (std::size_t i = nb; i < T.points.size(); ++i) {
+    if (i < nb + 3) continue;  // super-triangle corners
+    coarse_local[i] = static_cast<int>(P.size());
+    P.push_back(T.points[i]);
+    fixed.push_back(0);
+    gid.push_back(NodeId());
+  }
+  auto local_of = [&](int ti) {
+    int l = coarse_local[ti];
+    HEXLOOM_ASSERT(l >= 0, "pave: triangle uses a super-triangle point");
+    return l;
+  };
+  auto mid_of = [&](int a, int b) {
+    auto it = edge_mid.find({a, b});
+    if (it != edge_mid.end()) return it->second;
+    int m = static_cast<int>(P.size());
+    P.push_back((T.points[a] + T.points[b]) * 0.5);
+    fixed.push_back(0);
+    gid.push_back(NodeId());
+    edge_mid[{a, b}] = m;
+    edge_mid[{b, a}] = m;
+    return m;
+  };
+  std::vector<std::array<int, 4>> quads;
+  quads.reserve(3 * T.triangles.size());
+  for (const auto& t : T.triangles) {
+    int a = local_of(t[0]), b = local_of(t[1]), c = local_of(t[2]);
+    int mab = mid_of(t[0], t[1]), mbc = mid_of(t[1], t[2]), mca = mid_of(t[2], t[0]);
+    int g = static_cast<int>(P.size());
+    P.push_back((T.points[t[0]] + T.points[t[1]] + T.points[t[2]]) * (1.0 / 3.0));
+    fixed.push_back(0);
+    gid.push_back(NodeId());
+    quads.push_back({a, mab, g, mca});
+    quads.push_back({b, mbc, g, mab});
+    quads.push_back({c, mca, g, mbc});
+  }
+  // smoothing: length-weighted Laplacian over edge neighbours, moves refused if a quad degrades badly
+  std::vector<std::vector<int>> nbr(P.size()), node_quads(P.size());
+  for (std::size_t q = 0; q < quads.size(); ++q)
+    for (int k = 0; k < 4; ++k) {
+      int a = quads[q][k], b = quads[q][(k + 1) % 4];
+      nbr[a].push_back(b);
+      nbr[b].push_back(a);
+      node_quads[a].push_back(static_cast<int>(q));
+    }
+  for (auto& v : nbr) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+  }
+  for (int sweep = 0; sweep < 30; ++sweep) {
+    double moved = 0, scale = 0;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (fixed[i] || nbr[i].empty()) continue;
+      Vec2 acc;
+      double wsum = 0;
+      for (int j : nbr[i]) {
+        Vec2 d = P[j] - P[i];
+        double w = norm(d);
+        acc += d * w;
+        wsum += w;
+        scale = std::max(scale, w);
+      }
+      if (wsum <= 0) continue;
+      Vec2 old = P[i];
+      Vec2 step = acc * (1.0 / wsum);
+      P[i] = old + step;
+      bool ok = true;
+      for (int q : node_quads[i])
+        if (!quad_ok(P, quads[q])) ok = false;
+      if (!ok) {
+        P[i] = old + step * 0.5;
+        ok = true;
+        for (int q : node_quads[i])
+          if (!quad_ok(P, quads[q])) ok = false;
+        if (!ok) P[i] = old;
+      }
+      moved = std::max(moved, norm(P[i] - old));
+    }
+    if (moved < 1e-4 * scale) break;
+  }
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (!gid[i].valid()) gid[i] = mesh.add_node(dom.to3d(P[i]), GeomRef::surface(s));
+  std::vector<Quad> out;
+  out.reserve(quads.size());
+  for (const auto& q : quads) out.push_back({gid[q[0]], gid[q[1]], gid[q[2]], gid[q[3]]});
+  return out;
+}
+
+}  // namespace hexloom::surfmesh::detail

@@ -1,0 +1,321 @@
+/// Orchestration of `mesh surface` / `mesh volume` surface meshing: scheme choice, interval matching
+/// over all surfaces at once, curve meshing, then one scheme per surface.
+#include "hexloom/surfmesh/surface_mesher.hpp"
+
+#include <algorithm>
+#include <fmt/format.h>
+#include <numeric>
+#include <set>
+
+#include "detail/boundary.hpp"
+#include "detail/paver.hpp"
+#include "detail/structured.hpp"
+#include "hexloom/core/error.hpp"
+#include "hexloom/core/log.hpp"
+#include "hexloom/core/timer.hpp"
+#include "hexloom/surfmesh/curve_mesher.hpp"
+#include "hexloom/surfmesh/interval_matching.hpp"
+#include "hexloom/surfmesh/surface_quality.hpp"
+
+namespace hexloom::surfmesh {
+namespace {
+
+using detail::BoundaryLoop;
+
+struct Plan {
+  int surface = 0;
+  Scheme scheme = Scheme::Pave;
+  bool automatic = false;
+  std::vector<std::vector<geom::CurveUse>> loops;
+  std::array<int, 4> corner_use{};  ///< map: curve uses (of loop 0) starting at the 4 corners
+  std::vector<int> dirs;            ///< submap: direction of each curve use of loop 0
+};
+
+const SurfaceSpec* surface_spec(const MeshSpecs& specs, int s) {
+  auto it = specs.surfaces.find(s);
+  return it == specs.surfaces.end() ? nullptr : &it->second;
+}
+
+/// Corners for mapping: the 4 End vertices when the loop has exactly 4 and no corner/reversal;
+/// when `force`, the 4 vertices of smallest angle.
+std::optional<std::array<int, 4>> map_corners(const geom::Model& model, int s, const std::vector<geom::CurveUse>& loop,
+                                              const std::vector<VertexType>& types, const SurfaceSpec* spec, bool force) {
+  std::vector<int> ends;
+  bool other = false;
+  for (std::size_t i = 0; i < types.size(); ++i) {
+    if (types[i] == VertexType::End) ends.push_back(static_cast<int>(i));
+    else if (types[i] != VertexType::Side) other = true;
+  }
+  if (ends.size() == 4 && !other) return std::array<int, 4>{ends[0], ends[1], ends[2], ends[3]};
+  if (!force || loop.size() < 4) return std::nullopt;
+  std::vector<std::pair<double, int>> by_angle;
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    auto cv = model.curve_vertices(loop[i].curve);
+    int v = loop[i].forward ? cv[0] : cv[1];
+    double a = model.vertex_angle(s, v);
+    if (spec && spec->vertex_types.count(v)) a = spec->vertex_types.at(v) == VertexType::End ? -1 : 1e9;
+    by_angle.push_back({a, static_cast<int>(i)});
+  }
+  std::sort(by_angle.begin(), by_angle.end());
+  std::array<int, 4> c{by_angle[0].second, by_angle[1].second, by_angle[2].second, by_angle[3].second};
+  std::sort(c.begin(), c.end());
+  return c;
+}
+
+Plan plan_surface(const geom::Model& model, const MeshSpecs& specs, int s) {
+  Plan p;
+  p.surface = s;
+  p.loops = model.surface_loops(s);
+  const SurfaceSpec* spec = surface_spec(specs, s);
+  Scheme want = spec ? spec->scheme : Scheme::Auto;
+  p.automatic = want == Scheme::Auto;
+  if (p.loops.empty()) throw MeshError(fmt::format("mesh surface {}: the surface has no boundary loop", s));
+  std::vector<VertexType> types = detail::loop_vertex_types(model, s, p.loops[0], spec);
+  const bool single = p.loops.size() == 1;
+  if (want == Scheme::Auto) {
+    if (single) {
+      if (auto c = map_corners(model, s, p.loops[0], types, spec, false)) {
+        p.scheme = Scheme::Map;
+        p.corner_use = *c;
+        return p;
+      }
+      p.dirs = detail::loop_directions(types);
+      if (!p.dirs.empty()) {
+        p.scheme = Scheme::Submap;
+        return p;
+      }
+    }
+    p.scheme = Scheme::Pave;
+    return p;
+  }
+  p.scheme = want;
+  if (want == Scheme::Map || want == Scheme::Submap) {
+    if (!single)
+      throw MeshError(fmt::format("{} surface {}: surfaces with holes are not supported by this scheme; use pave",
+                                  to_string(want), s));
+    if (want == Scheme::Map) {
+      auto c = map_corners(model, s, p.loops[0], types, spec, true);
+      if (!c)
+        throw MeshError(fmt::format("map surface {}: needs 4 corners, its loop has {} vertices", s, p.loops[0].size()));
+      p.corner_use = *c;
+    } else {
+      p.dirs = detail::loop_directions(types);
+      if (p.dirs.empty())
+        throw MeshError(fmt::format("submap surface {}: the vertex types do not make a rectilinear loop", s));
+    }
+  }
+  return p;
+}
+
+std::vector<int> uses_between(const std::vector<geom::CurveUse>& loop, int a, int b) {
+  std::vector<int> out;
+  const int n = static_cast<int>(loop.size());
+  for (int i = a; i != b; i = (i + 1) % n) out.push_back(loop[i].curve);
+  if (a == b) for (int i = 0; i < n; ++i) out.push_back(loop[(a + i) % n].curve);
+  return out;
+}
+
+void add_constraints(const Plan& p, IntervalProblem& P) {
+  if (p.scheme == Scheme::Map) {
+    const auto& L = p.loops[0];
+    const auto& c = p.corner_use;
+    P.equalities.push_back({p.surface, uses_between(L, c[0], c[1]), uses_between(L, c[2], c[3])});
+    P.equalities.push_back({p.surface, uses_between(L, c[1], c[2]), uses_between(L, c[3], c[0])});
+  } else if (p.scheme == Scheme::Submap) {
+    IntervalProblem::Equality ei{p.surface, {}, {}}, ej{p.surface, {}, {}};
+    for (std::size_t k = 0; k < p.loops[0].size(); ++k) {
+      int c = p.loops[0][k].curve;
+      switch (p.dirs[k]) {
+        case 0: ei.plus.push_back(c); break;
+        case 2: ei.minus.push_back(c); break;
+        case 1: ej.plus.push_back(c); break;
+        default: ej.minus.push_back(c); break;
+      }
+    }
+    P.equalities.push_back(ei);
+    P.equalities.push_back(ej);
+  } else {
+    for (std::size_t l = 0; l < p.loops.size(); ++l) {
+      IntervalProblem::EvenLoop e{p.surface, static_cast<int>(l), {}, 6};
+      for (const auto& cu : p.loops[l]) e.curves.push_back(cu.curve);
+      P.even_loops.push_back(e);
+    }
+  }
+}
+
+/// Reverse a loop in place (material stays on the left once the caller has fixed the orientation).
+void reverse_loop(BoundaryLoop& L) {
+  const std::size_t N = L.nodes.size();
+  auto rev = [N](auto& v) {
+    auto old = v;
+    for (std::size_t k = 0; k < N; ++k) v[k] = old[(N - k) % N];
+  };
+  rev(L.nodes);
+  rev(L.uv);
+  rev(L.vertex);
+  L.signed_area = -L.signed_area;
+}
+
+/// Mean boundary edge length in the 2-D domain.
+double mean_edge(const std::vector<BoundaryLoop>& loops) {
+  double sum = 0;
+  std::size_t n = 0;
+  for (const auto& L : loops)
+    for (std::size_t i = 0; i < L.uv.size(); ++i) {
+      sum += detail::norm(L.uv[(i + 1) % L.uv.size()] - L.uv[i]);
+      ++n;
+    }
+  return n ? sum / n : 1.0;
+}
+
+std::vector<Quad> mesh_one(const geom::Model& model, ModelMesh& mesh, const Plan& p) {
+  detail::SurfaceDomain dom(model, p.surface);
+  std::vector<BoundaryLoop> loops = detail::boundary_loops(model, mesh, dom, p.surface);
+  // node position of each curve-use start, before any reversal
+  std::vector<std::size_t> starts = loops[0].use_start;
+  bool reversed0 = false;
+  for (std::size_t l = 0; l < loops.size(); ++l) {
+    bool want_positive = l == 0;
+    if ((loops[l].signed_area > 0) != want_positive) {
+      reverse_loop(loops[l]);
+      if (l == 0) reversed0 = true;
+    }
+  }
+  const std::size_t N = loops[0].nodes.size();
+  if (p.scheme == Scheme::Map) {
+    std::array<std::size_t, 4> c;
+    for (int k = 0; k < 4; ++k) {
+      std::size_t pos = starts[p.corner_use[k]];
+      c[k] = reversed0 ? (N - pos) % N : pos;
+    }
+    std::sort(c.begin(), c.end());
+    return detail::map_loop(dom, mesh, loops[0], c);
+  }
+  if (p.scheme == Scheme::Submap) {
+    std::vector<int> edge_dir(N);
+    for (std::size_t k = 0; k < p.dirs.size(); ++k) {
+      std::size_t a = starts[k], b = k + 1 < starts.size() ? starts[k + 1] : N;
+      for (std::size_t i = a; i < b; ++i) edge_dir[i] = p.dirs[k];
+    }
+    if (reversed0) {
+      // edge i of the reversed loop is old edge (N - i - 1), run backwards
+      std::vector<int> r(N);
+      for (std::size_t i = 0; i < N; ++i) r[i] = (edge_dir[(2 * N - i - 1) % N] + 2) % 4;
+      edge_dir = r;
+    }
+    return detail::submap_loop(dom, mesh, loops[0], edge_dir);
+  }
+  return detail::pave_loops(dom, mesh, loops, mean_edge(loops));
+}
+
+std::vector<SurfaceMeshReport> run(const geom::Model& model, ModelMesh& mesh, const MeshSpecs& specs,
+                                   const std::vector<int>& surfaces, const std::vector<int>& volumes) {
+  std::vector<int> todo;
+  for (int s : surfaces) {
+    if (!model.exists(geom::EntityType::Surface, s)) throw GeometryError(fmt::format("surface {} does not exist", s));
+    if (!mesh.is_meshed(GeomRef::surface(s)) && std::find(todo.begin(), todo.end(), s) == todo.end()) todo.push_back(s);
+  }
+  std::map<int, Plan> plans;
+  for (int s : todo) plans[s] = plan_surface(model, specs, s);
+  std::map<int, int> n;
+  for (;;) {
+    IntervalProblem P;
+    for (int s : todo)
+      for (const auto& loop : plans[s].loops)  // loops include the seams of periodic faces
+        for (const auto& cu : loop)
+          if (!P.curves.count(cu.curve)) P.curves[cu.curve] = curve_target(model, mesh, specs, cu.curve);
+    for (int s : todo) add_constraints(plans[s], P);
+    for (int v : volumes) {
+      IntervalProblem::VolumeParity vp;
+      vp.volume = v;
+      for (int s : model.volume_surfaces(v)) {
+        if (mesh.is_meshed(GeomRef::surface(s))) {
+          vp.constant += static_cast<int>(mesh.surface_quads.at(s).size());
+          continue;
+        }
+        auto it = plans.find(s);
+        if (it == plans.end()) continue;
+        const Plan& p = it->second;
+        if (p.scheme == Scheme::Map)
+          vp.mapped.push_back({s, uses_between(p.loops[0], p.corner_use[0], p.corner_use[1]),
+                               uses_between(p.loops[0], p.corner_use[1], p.corner_use[2])});
+        else if (p.scheme == Scheme::Pave)
+          for (std::size_t l = 0; l < p.loops.size(); ++l) vp.paved_loops.push_back({s, static_cast<int>(l)});
+      }
+      P.parities.push_back(vp);
+    }
+    try {
+      n = solve_intervals(P);
+      break;
+    } catch (const IntervalMatchingError& e) {
+      auto it = plans.find(e.surface);
+      if (it == plans.end() || !it->second.automatic || it->second.scheme == Scheme::Pave) throw;
+      log::info("surfmesh", "surface {}: {} constraints conflict with the intervals, using pave", e.surface,
+                to_string(it->second.scheme));
+      it->second.scheme = Scheme::Pave;
+    }
+  }
+  for (auto [c, k] : n) {
+    auto it = specs.curves.find(c);
+    mesh_curve(model, mesh, c, k, it == specs.curves.end() ? CurveSpec{} : it->second);
+  }
+  std::vector<SurfaceMeshReport> reports;
+  for (int s : todo) {
+    Timer t;
+    const Plan& p = plans[s];
+    std::vector<Quad> quads = mesh_one(model, mesh, p);
+    mesh.surface_quads[s] = std::move(quads);
+    SurfaceQuality q = surface_quality(model, mesh, s);
+    SurfaceMeshReport r;
+    r.surface = s;
+    r.scheme_used = p.scheme;
+    r.quads = q.quads;
+    r.min_scaled_jacobian = q.min_scaled_jacobian;
+    r.mean_scaled_jacobian = q.mean_scaled_jacobian;
+    r.min_shape = q.min_shape;
+    r.irregular_nodes = q.irregular_nodes;
+    r.seconds = t.seconds();
+    log::info("surfmesh", "{}", to_string(r));
+    reports.push_back(r);
+  }
+  for (int v : volumes) {
+    std::size_t total = 0;
+    for (int s : model.volume_surfaces(v))
+      if (auto it = mesh.surface_quads.find(s); it != mesh.surface_quads.end()) total += it->second.size();
+    if (total % 2 != 0) log::warn("surfmesh", "volume {}: the surface mesh has an odd quad count ({})", v, total);
+  }
+  return reports;
+}
+
+}  // namespace
+
+Scheme auto_scheme(const geom::Model& model, const MeshSpecs& specs, int surface) {
+  MeshSpecs s = specs;
+  s.surfaces[surface].scheme = Scheme::Auto;
+  return plan_surface(model, s, surface).scheme;
+}
+
+std::vector<SurfaceMeshReport> mesh_surfaces(const geom::Model& model, ModelMesh& mesh, const MeshSpecs& specs,
+                                             const std::vector<int>& surfaces) {
+  return run(model, mesh, specs, surfaces, {});
+}
+
+std::vector<SurfaceMeshReport> mesh_volume_surfaces(const geom::Model& model, ModelMesh& mesh, const MeshSpecs& specs,
+                                                    const std::vector<int>& volumes) {
+  std::vector<int> surfaces;
+  for (int v : volumes) {
+    if (!model.exists(geom::EntityType::Volume, v)) throw GeometryError(fmt::format("volume {} does not exist", v));
+    for (int s : model.volume_surfaces(v))
+      if (std::find(surfaces.begin(), surfaces.end(), s) == surfaces.end()) surfaces.push_back(s);
+  }
+  return run(model, mesh, specs, surfaces, volumes);
+}
+
+QuadMesh volume_boundary_quads(const geom::Model& model, const ModelMesh& mesh, int volume,
+                               std::vector<NodeId>& local_to_global) {
+  std::vector<std::pair<int, bool>> fl;
+  for (int s : model.volume_surfaces(volume)) fl.push_back({s, model.surface_sense(s, volume) < 0});
+  return mesh.extract_quads(fl, local_to_global);
+}
+
+}  // namespace hexloom::surfmesh
