@@ -5,6 +5,8 @@ set(HEXLOOM_PRIMAL_SOURCES
   src/smooth.cpp
   src/laplacian.cpp
   src/projector.cpp
+  src/placement.cpp
+  src/pillow.cpp
   src/map_volume.cpp  # the lead's volume mapper
 )
 hexloom_add_layer(primal SOURCES ${HEXLOOM_PRIMAL_SOURCES}

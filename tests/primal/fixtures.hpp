@@ -7,7 +7,7 @@
 namespace hexloom::test {
 
 /// Structured nx*ny*nz grid of the box [0,sx]x[0,sy]x[0,sz]. With `boundary_first`, boundary nodes get ids
-/// 0..k-1 and interior nodes follow (the weave's convention). Boundary nodes own GeomRef surface 1.
+/// 0..k-1 and interior nodes follow (the weave's convention). Boundary nodes own a surface (side), curve or vertex.
 inline HexMesh grid(int nx, int ny, int nz, double sx = 1, double sy = 1, double sz = 1, bool boundary_first = false) {
   HexMesh m;
   auto idx = [&](int i, int j, int k) { return (k * (ny + 1) + j) * (nx + 1) + i; };
@@ -18,7 +18,16 @@ inline HexMesh grid(int nx, int ny, int nz, double sx = 1, double sy = 1, double
         for (int i = 0; i <= nx; ++i) {
           bool b = i == 0 || j == 0 || k == 0 || i == nx || j == ny || k == nz;
           if (boundary_first ? (pass == 0) != b : pass == 1) continue;
-          id[idx(i, j, k)] = m.add_node({sx * i / nx, sy * j / ny, sz * k / nz}, b ? GeomRef::surface(1) : GeomRef{});
+          // Owners like a brick: surface per side (1..6), curves and vertices where sides meet.
+          int planes = 0, surf = 0;
+          if (i == 0 || i == nx) { ++planes; surf = i == 0 ? 4 : 6; }
+          if (j == 0 || j == ny) { ++planes; surf = j == 0 ? 3 : 5; }
+          if (k == 0 || k == nz) { ++planes; surf = k == 0 ? 2 : 1; }
+          GeomRef owner = planes == 1 ? GeomRef::surface(surf)
+                          : planes == 2 ? GeomRef::curve(1 + (i == nx) + 2 * (j == ny) + 4 * (k == nz))
+                          : planes == 3 ? GeomRef::vertex(1 + (i == nx) + 2 * (j == ny) + 4 * (k == nz))
+                                        : GeomRef{};
+          id[idx(i, j, k)] = m.add_node({sx * i / nx, sy * j / ny, sz * k / nz}, owner);
         }
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j)

@@ -1,0 +1,221 @@
+// Pillowing (Mitchell & Tautges, IMR 1995; CUBIT "pillow"; smoothing-notes.md §4) and doublet detection.
+#include "hexloom/primal/pillow.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <unordered_map>
+
+#include "detail/face_key.hpp"
+#include "detail/front_offset.hpp"
+#include "hexloom/core/log.hpp"
+#include "hexloom/mesh/numbering.hpp"
+#include "hexloom/primal/smooth.hpp"
+
+namespace hexloom::primal {
+
+namespace {
+Vec3 face_area_vector(const HexMesh& m, const Quad& q) {
+  return cross(m.position(q[2]) - m.position(q[0]), m.position(q[3]) - m.position(q[1])) * 0.5;
+}
+std::uint32_t find_root(std::vector<std::uint32_t>& p, std::uint32_t i) {
+  while (p[i] != i) i = p[i] = p[p[i]];
+  return i;
+}
+}  // namespace
+
+PillowResult pillow(HexMesh& m, std::span<const HexId> shrink, const PillowOptions& opt) {
+  PillowResult res;
+  const std::size_t nh = m.num_hexes(), nn = m.num_nodes();
+  std::vector<std::uint8_t> in_s(nh, 0);
+  for (HexId h : shrink) {
+    if (!h.valid() || h.idx() >= nh) {
+      res.status = Status::failed(fmt::format("pillow: hex {} does not exist", h.v));
+      return res;
+    }
+    in_s[h.idx()] = 1;
+  }
+  if (std::none_of(in_s.begin(), in_s.end(), [](auto v) { return v != 0; })) {
+    res.status = Status::failed("pillow: the shrink set is empty");
+    return res;
+  }
+  auto faces = detail::face_uses(m);
+  // dS: faces of S hexes that are on the mesh boundary or shared with a hex outside S (outward from S).
+  std::vector<HexFace> ds;
+  for (std::uint32_t h = 0; h < nh; ++h) {
+    if (!in_s[h]) continue;
+    for (int f = 0; f < 6; ++f) {
+      const auto& uses = faces.at(detail::face_key(m.face_nodes(HexId(h), f)));
+      bool inner = false;
+      for (const HexFace& u : uses)
+        if (u.hex.v != h && in_s[u.hex.idx()]) inner = true;
+      if (!inner) ds.push_back({HexId(h), f});
+    }
+  }
+  // dS must be a 2-manifold: every edge in two faces, every node's faces connected through its edges.
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> edge_count;
+  std::vector<std::vector<std::uint32_t>> node_faces(nn);
+  for (std::uint32_t i = 0; i < ds.size(); ++i) {
+    Quad q = m.face_nodes(ds[i].hex, ds[i].face);
+    for (int e = 0; e < 4; ++e) {
+      std::uint32_t a = q[e].v, b = q[(e + 1) % 4].v;
+      ++edge_count[{std::min(a, b), std::max(a, b)}];
+      node_faces[q[e].idx()].push_back(i);
+    }
+  }
+  for (auto& [e, c] : edge_count)
+    if (c != 2) {
+      res.status = Status::failed(fmt::format("pillow: boundary of the shrink set is non-manifold at edge {}-{} "
+                                              "({} faces)", e.first, e.second, c));
+      return res;
+    }
+  std::vector<std::uint32_t> parent;
+  for (std::size_t n = 0; n < nn; ++n) {
+    const auto& fl = node_faces[n];
+    if (fl.size() < 2) continue;
+    parent.resize(fl.size());
+    std::iota(parent.begin(), parent.end(), 0u);
+    for (std::size_t i = 0; i < fl.size(); ++i)
+      for (std::size_t j = i + 1; j < fl.size(); ++j) {
+        Quad a = m.face_nodes(ds[fl[i]].hex, ds[fl[i]].face), b = m.face_nodes(ds[fl[j]].hex, ds[fl[j]].face);
+        int shared = 0;
+        for (NodeId x : a)
+          for (NodeId y : b)
+            if (x == y) ++shared;
+        if (shared >= 2) parent[find_root(parent, i)] = find_root(parent, j);
+      }
+    std::size_t comps = 0;
+    for (std::uint32_t i = 0; i < fl.size(); ++i)
+      if (find_root(parent, i) == i) ++comps;
+    if (comps > 1) {
+      res.status = Status::failed(fmt::format("pillow: boundary of the shrink set is non-manifold at node {}", n));
+      return res;
+    }
+  }
+  // Copies of the dS nodes, offset inward into S.
+  std::vector<NodeId> copy(nn);
+  std::vector<std::vector<Vec3>> normals(nn);
+  std::vector<std::vector<double>> weights(nn);
+  std::vector<double> hsum(nn, 0), hcnt(nn, 0);
+  for (const HexFace& f : ds) {
+    Quad q = m.face_nodes(f.hex, f.face);
+    Vec3 av = face_area_vector(m, q);
+    double a = norm(av);
+    for (int i = 0; i < 4; ++i) {
+      std::size_t n = q[i].idx();
+      if (a > 0) {
+        normals[n].push_back(-av / a);
+        weights[n].push_back(a);
+      }
+      hsum[n] += distance(m.position(q[i]), m.position(q[(i + 1) % 4])) +
+                 distance(m.position(q[i]), m.position(q[(i + 3) % 4]));
+      hcnt[n] += 2;
+    }
+  }
+  HexMesh out;
+  for (NodeId n : id_range<NodeId>(nn)) out.add_node(m.position(n), m.node_owner(n));
+  std::vector<GeomRef> copy_owner(nn);
+  for (const HexFace& f : ds)
+    for (NodeId n : m.face_nodes(f.hex, f.face))
+      if (m.hex_owner(f.hex).dim == 3) copy_owner[n.idx()] = m.hex_owner(f.hex);
+  for (std::size_t n = 0; n < nn; ++n) {
+    if (hcnt[n] == 0) continue;
+    Vec3 t = detail::front_offset(normals[n], weights[n], opt.depth * hsum[n] / hcnt[n]);
+    copy[n] = out.add_node(m.position(NodeId(n)) + t, copy_owner[n]);
+    ++res.new_nodes;
+  }
+  for (HexId h : id_range<HexId>(nh)) {
+    Hex hx = m.hex(h);
+    if (in_s[h.idx()])
+      for (NodeId& n : hx)
+        if (copy[n.idx()].valid()) n = copy[n.idx()];
+    out.add_hex(hx, m.hex_owner(h));
+  }
+  for (const HexFace& f : ds) {
+    Quad q = m.face_nodes(f.hex, f.face);
+    out.add_hex({copy[q[0].idx()], copy[q[1].idx()], copy[q[2].idx()], copy[q[3].idx()], q[0], q[1], q[2], q[3]},
+                m.hex_owner(f.hex));
+    ++res.new_hexes;
+  }
+  auto problems = check_valid(out);
+  if (!problems.empty()) {
+    res = PillowResult{};
+    res.status = Status::failed("pillow: result would be invalid: " + problems.front());
+    return res;
+  }
+  m = std::move(out);
+  log::info("primal", "pillow: {} hexes in the shrink set, {} new hexes, {} new nodes", shrink.size(), res.new_hexes,
+            res.new_nodes);
+  if (opt.smooth) {
+    res.smoothing = smooth_shape(m, opt.smoothing);
+    if (!res.smoothing.success)
+      res.status = Status::degraded(fmt::format("pillow: {} inverted hexes after smoothing",
+                                                res.smoothing.inverted_after));
+  }
+  return res;
+}
+
+std::string DoubletReport::to_string() const {
+  std::string s = fmt::format("{} hexes with two faces on one flat boundary patch, {} hex pairs sharing two faces",
+                              flat_boundary_hexes.size(), face_pairs.size());
+  return s;
+}
+
+DoubletReport find_doublets(const HexMesh& m, const DoubletOptions& opt) {
+  DoubletReport r;
+  auto faces = detail::face_uses(m);
+  const double cos_flat = std::cos(opt.flat_angle_deg * M_PI / 180.0);
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> pair_faces;
+  std::vector<std::vector<int>> bfaces(m.num_hexes());
+  for (auto& [key, uses] : faces) {
+    if (uses.size() == 1) bfaces[uses[0].hex.idx()].push_back(uses[0].face);
+    if (uses.size() == 2) {
+      auto a = uses[0].hex.v, b = uses[1].hex.v;
+      ++pair_faces[{std::min(a, b), std::max(a, b)}];
+    }
+  }
+  for (auto& [p, c] : pair_faces)
+    if (c >= 2) r.face_pairs.emplace_back(HexId(p.first), HexId(p.second));
+  auto surface_of = [&](const Quad& q) {
+    for (NodeId n : q)
+      if (m.node_owner(n).dim == 2) return m.node_owner(n).id;
+    return -1;
+  };
+  for (HexId h : id_range<HexId>(m.num_hexes())) {
+    auto& bf = bfaces[h.idx()];
+    std::sort(bf.begin(), bf.end());
+    bool flagged = false;
+    for (std::size_t i = 0; i < bf.size() && !flagged; ++i)
+      for (std::size_t j = i + 1; j < bf.size() && !flagged; ++j) {
+        Quad a = m.face_nodes(h, bf[i]), b = m.face_nodes(h, bf[j]);
+        std::vector<NodeId> shared;
+        for (NodeId x : a)
+          for (NodeId y : b)
+            if (x == y) shared.push_back(x);
+        if (shared.size() != 2) continue;
+        Vec3 na = normalized(face_area_vector(m, a)), nb = normalized(face_area_vector(m, b));
+        bool flat = dot(na, nb) > cos_flat;
+        int sa = surface_of(a), sb = surface_of(b);
+        bool edge_on_curve = m.node_owner(shared[0]).dim == 0 || m.node_owner(shared[0]).dim == 1 ||
+                             m.node_owner(shared[1]).dim == 0 || m.node_owner(shared[1]).dim == 1;
+        bool same_patch = sa >= 0 && sa == sb && !edge_on_curve;
+        if (flat || same_patch) flagged = true;
+      }
+    if (flagged) r.flat_boundary_hexes.push_back(h);
+  }
+  return r;
+}
+
+PillowResult auto_pillow(HexMesh& m, const PillowOptions& opt, const DoubletOptions& dopt) {
+  DoubletReport d = find_doublets(m, dopt);
+  if (d.empty()) return {};
+  log::info("primal", "auto pillow: {}", d.to_string());
+  std::vector<HexId> all;
+  for (HexId h : id_range<HexId>(m.num_hexes())) all.push_back(h);
+  return pillow(m, all, opt);
+}
+
+}  // namespace hexloom::primal

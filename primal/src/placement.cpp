@@ -1,0 +1,136 @@
+// Initial interior-node placement for connectivity-only hex meshes (see placement.hpp; layered front
+// offset + harmonic fill, smoothing-notes.md §5, then untangling/smoothing, §2-3).
+#include "hexloom/primal/placement.hpp"
+
+#include <Eigen/Sparse>
+#include <fmt/format.h>
+
+#include <deque>
+
+#include "detail/front_offset.hpp"
+#include "hexloom/core/error.hpp"
+#include "hexloom/core/log.hpp"
+#include "hexloom/primal/adjacency.hpp"
+#include "hexloom/primal/smooth.hpp"
+
+namespace hexloom::primal {
+
+std::vector<int> node_layers(const HexMesh& m, std::size_t k) {
+  MeshAdjacency adj(m);
+  std::vector<int> layer(m.num_nodes(), -1);
+  std::deque<NodeId> q;
+  for (std::size_t i = 0; i < std::min(k, m.num_nodes()); ++i) {
+    layer[i] = 0;
+    q.push_back(NodeId(i));
+  }
+  while (!q.empty()) {
+    NodeId n = q.front();
+    q.pop_front();
+    for (NodeId j : adj.neighbors(n))
+      if (layer[j.idx()] < 0) {
+        layer[j.idx()] = layer[n.idx()] + 1;
+        q.push_back(j);
+      }
+  }
+  return layer;
+}
+
+PlacementResult place_interior_nodes(HexMesh& m, std::size_t k, const PlacementOptions& opt) {
+  PlacementResult res;
+  const std::size_t nn = m.num_nodes();
+  if (k > nn) throw MeshError(fmt::format("place interior nodes: {} boundary nodes but the mesh has {} nodes", k, nn));
+  MeshAdjacency adj(m);
+  for (const HexFace& f : adj.boundary_faces())
+    for (NodeId n : m.face_nodes(f.hex, f.face))
+      if (n.idx() >= k)
+        throw MeshError(fmt::format("place interior nodes: node {} of boundary face {} of hex {} is not among the {} "
+                                    "fixed boundary nodes",
+                                    n.v, f.face + 1, f.hex.v, k));
+  std::vector<int> layer = node_layers(m, k);
+  for (int l : layer) res.max_layer = std::max(res.max_layer, l);
+
+  // Inward normals, weights and local edge length of every boundary node.
+  std::vector<std::vector<Vec3>> normals(k);
+  std::vector<std::vector<double>> weights(k);
+  std::vector<double> hsum(k, 0), hcnt(k, 0);
+  for (const HexFace& f : adj.boundary_faces()) {
+    Quad q = m.face_nodes(f.hex, f.face);
+    Vec3 p[4];
+    for (int i = 0; i < 4; ++i) p[i] = m.position(q[i]);
+    Vec3 area = cross(p[2] - p[0], p[3] - p[1]) * 0.5;
+    double a = norm(area);
+    if (!(a > 0)) continue;
+    Vec3 inward = -area / a;
+    for (int i = 0; i < 4; ++i) {
+      std::size_t b = q[i].idx();
+      normals[b].push_back(inward);
+      weights[b].push_back(a);
+      hsum[b] += distance(p[i], p[(i + 1) % 4]) + distance(p[i], p[(i + 3) % 4]);
+      hcnt[b] += 2;
+    }
+  }
+  std::vector<Vec3> offset(k);
+  for (std::size_t b = 0; b < k; ++b)
+    if (hcnt[b] > 0) offset[b] = detail::front_offset(normals[b], weights[b], opt.offset_scale * hsum[b] / hcnt[b]);
+
+  // Layer 1: average of the offsets proposed by the boundary neighbours.
+  auto& x = m.positions().raw();
+  for (std::size_t i = k; i < nn; ++i) {
+    if (layer[i] != 1) continue;
+    Vec3 s{};
+    int c = 0;
+    for (NodeId b : adj.neighbors(NodeId(i)))
+      if (b.idx() < k) {
+        s += x[b.idx()] + offset[b.idx()];
+        ++c;
+      }
+    x[i] = s / c;
+    ++res.placed;
+  }
+  // Deeper layers: harmonic fill (uniform graph Laplacian) with layers 0 and 1 fixed.
+  std::vector<int> unknown(nn, -1);
+  int nu = 0;
+  for (std::size_t i = 0; i < nn; ++i) {
+    if (layer[i] >= 2) unknown[i] = nu++;
+    if (layer[i] < 0 && !adj.uses(NodeId(i)).empty()) ++res.unreachable;
+  }
+  if (nu > 0) {
+    std::vector<Eigen::Triplet<double>> trip;
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(nu, 3);
+    for (std::size_t i = 0; i < nn; ++i) {
+      int r = unknown[i];
+      if (r < 0) continue;
+      auto nb = adj.neighbors(NodeId(i));
+      trip.emplace_back(r, r, static_cast<double>(nb.size()));
+      for (NodeId j : nb) {
+        if (unknown[j.idx()] >= 0) trip.emplace_back(r, unknown[j.idx()], -1.0);
+        else if (layer[j.idx()] >= 0) {
+          rhs(r, 0) += x[j.idx()].x;
+          rhs(r, 1) += x[j.idx()].y;
+          rhs(r, 2) += x[j.idx()].z;
+        }
+      }
+    }
+    Eigen::SparseMatrix<double> L(nu, nu);
+    L.setFromTriplets(trip.begin(), trip.end());
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(L);
+    if (solver.info() != Eigen::Success) throw MeshError("place interior nodes: harmonic system is singular");
+    Eigen::MatrixXd sol = solver.solve(rhs);
+    for (std::size_t i = 0; i < nn; ++i)
+      if (unknown[i] >= 0) {
+        x[i] = {sol(unknown[i], 0), sol(unknown[i], 1), sol(unknown[i], 2)};
+        ++res.placed;
+      }
+  }
+  log::debug("primal", "placement: {} nodes placed in {} layers, {} unreachable", res.placed, res.max_layer,
+             res.unreachable);
+  if (opt.smooth) {
+    SmoothOptions so = opt.smoothing;
+    so.boundary.mode = BoundaryMode::Fixed;
+    for (std::size_t i = 0; i < k; ++i) so.boundary.fixed_nodes.push_back(NodeId(i));
+    res.smoothing = smooth_shape(m, so);
+  }
+  return res;
+}
+
+}  // namespace hexloom::primal
