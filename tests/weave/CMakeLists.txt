@@ -1,0 +1,8 @@
+hexloom_add_test(weave_test
+  SOURCES stc_test.cpp brick_weave_test.cpp
+  DEPENDS hexloom::weave
+  LABELS weave)
+hexloom_add_test(weave_slow_test
+  SOURCES slow_test.cpp
+  DEPENDS hexloom::weave
+  LABELS weave slow)

@@ -1,0 +1,31 @@
+#pragma once
+/// @file sample_surfaces.hpp
+/// Closed quad meshes built in code, for tests, benchmarks and demos of the weave: voxel blocks (bricks, L and
+/// T blocks), a cube with irregular surface nodes, a cylinder with mapped side and O-grid caps.
+#include <array>
+#include <vector>
+
+#include "hexloom/mesh/quad_mesh.hpp"
+
+namespace hexloom::weave {
+
+/// Boundary quads of a set of unit cells of an nx*ny*nz grid (cell (i,j,k) at index i + nx*(j + ny*k)), outward,
+/// scaled by `h`. Quad owners: one surface id per (axis, side, plane); node ids in order of first use.
+QuadMesh voxel_surface(int nx, int ny, int nz, const std::vector<bool>& cells, double h = 1.0);
+/// Mapped a*b*c brick surface.
+QuadMesh brick_surface(int a, int b, int c, double h = 1.0);
+/// L block: an (2n x 2n x m) brick without its (n x n x m) corner (x >= n, y >= n).
+QuadMesh l_block_surface(int n, int m);
+/// T block: a bar (3n x n x m) with a stem (n x 2n x m) under its middle third.
+QuadMesh t_block_surface(int n, int m);
+/// Cube n*n*n (n even, >= 4) where on each face the two quads at one central edge are re-split along the other
+/// diagonal of their hexagon (a quad flip): two valence-3 and two valence-5 nodes per face.
+QuadMesh irregular_cube_surface(int n);
+/// Cylinder: side mapped (4k around, m layers), caps O-grid (k*k centre square plus one ring), so the caps
+/// have four valence-3 nodes each.
+QuadMesh cylinder_surface(int k, int m, double radius = 1.0, double height = 1.0);
+/// Rotate every node about `axis` (through the origin) by `degrees`, then translate by `shift`.
+QuadMesh rotated(const QuadMesh& m, const std::array<double, 3>& axis, double degrees,
+                 const std::array<double, 3>& shift = {0, 0, 0});
+
+}  // namespace hexloom::weave

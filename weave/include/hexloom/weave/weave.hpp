@@ -1,0 +1,85 @@
+#pragma once
+/// @file weave.hpp
+/// Whisker weaving (Tautges, Blacker & Mitchell, IJNME 39, 1996): all-hex connectivity woven inward from a
+/// closed quad surface mesh, as crossings of chords (whisker hexes) and chord joins (seams).
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "hexloom/mesh/hex_mesh.hpp"
+#include "hexloom/mesh/quad_mesh.hpp"
+#include "hexloom/weave/stc.hpp"
+
+namespace hexloom::weave {
+
+/// Settings of the weave; every default lives here.
+struct WeaveOptions {
+  /// Rule 1: two bare whiskers may be crossed only around an edge whose interior dihedral angle is below this.
+  double corner_angle_deg = 150.0;
+  /// Upper bound on applied moves (0: 50 x number of quads + 1000).
+  std::size_t max_moves = 0;
+  /// Allow hexes glued onto two front faces (blind chords) when no three-chord crossing remains.
+  bool allow_blind_chords = true;
+  /// Allow removed-hex seams (undo the hexes in front of a repeated STC edge, then seam).
+  bool allow_removed_hex_seams = true;
+  /// Full validity check of the partial weave after every move (expensive, O(n) per move).
+  bool check_invariants = false;
+  /// Build WeaveResult::stc (the final STC) for inspection, diagrams and dumps.
+  bool build_stc = true;
+  /// Laplacian sweeps for the simple placement of interior nodes (boundary nodes never move).
+  int smooth_iterations = 20;
+};
+
+/// Statistics, named as in the seed paper.
+struct WeaveStats {
+  std::size_t hexes = 0;
+  std::size_t sheets = 0;                    ///< final sheets
+  std::size_t merged_sheets = 0;             ///< final sheets holding two or more surface loops
+  std::size_t self_intersecting_sheets = 0;  ///< final sheets crossing themselves
+  std::size_t chords = 0;                    ///< final chords
+  std::size_t blind_chords = 0;              ///< final chords that never reach the surface
+  std::size_t self_intersecting_chords = 0;  ///< final chords whose two sheets are the same
+  std::size_t seams = 0;                     ///< chord joins (pairs of faces identified)
+  std::size_t removed_hex_seams = 0;         ///< seams that first removed hexes in front of a repeated STC edge
+  std::size_t knives = 0;                    ///< knives left in the mesh (always 0: knife moves are rejected)
+  std::size_t moves = 0;                     ///< applied moves (crossings, blind-chord hexes, removed-hex seams)
+  double seconds = 0;
+  // extra detail
+  std::size_t crossings = 0;                 ///< three-chord whisker hexes
+  std::size_t blind_chord_hexes = 0;         ///< hexes formed from two faces (each starts a blind chord)
+  std::size_t sheet_merges = 0;              ///< sheet unions performed by seams
+  std::size_t rejected_moves = 0;            ///< moves rolled back (invalid connectivity detected)
+  std::size_t knives_prevented = 0;          ///< moves rejected because they would have formed a knife
+  std::size_t removed_hexes = 0;             ///< hexes taken back by removed-hex seams
+  std::size_t initial_sheets = 0;            ///< loops on the surface
+  std::size_t self_intersecting_loops = 0;   ///< loops through some quad twice
+};
+
+/// Outcome of weave().
+struct WeaveResult {
+  bool complete = false;  ///< no dangling whiskers
+  /// Nodes 0..n-1 are the input nodes (same ids, same positions); interior nodes follow. Every input quad is
+  /// the face of exactly one hex. On a stall: the hexes woven so far (a partial mesh).
+  HexMesh hexes;
+  WeaveStats stats;
+  std::string report;  ///< on stall: the unwoven front (faces, whiskers, sheets involved), human readable
+  Stc stc;             ///< final STC (when WeaveOptions::build_stc and complete)
+  std::size_t front_faces = 0;  ///< faces left on the front (0 when complete)
+};
+
+/// Weave the hex connectivity bounded by `surface`.
+/// @param[in] surface closed, consistently oriented (outward) quad mesh; owners are copied to boundary nodes.
+/// @param[in] opts settings.
+/// @return the result; never throws on a stall (see WeaveResult::report). Throws MeshError on open input.
+WeaveResult weave(const QuadMesh& surface, const WeaveOptions& opts = {});
+
+/// Connectivity signature of a hex mesh independent of positions (sorted node lists of all hexes).
+std::vector<std::array<std::uint32_t, 8>> connectivity_signature(const HexMesh& m);
+
+/// Number of interior nodes, and how many of them have 6 edges and lie in 8 hexes (the structured grid test).
+struct NodeValenceSummary {
+  std::size_t interior_nodes = 0, regular_interior_nodes = 0;
+};
+NodeValenceSummary node_valences(const HexMesh& m, std::size_t num_boundary_nodes);
+
+}  // namespace hexloom::weave

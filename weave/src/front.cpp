@@ -1,0 +1,288 @@
+/// @file front.cpp
+/// Journalled mutations of the whisker-weaving front (see front.hpp).
+#include "front.hpp"
+
+#include <algorithm>
+
+#include "hexloom/core/error.hpp"
+
+namespace hexloom::weave::detail {
+
+void Front::begin() {
+  log_.clear();
+  saved_ = counters;
+}
+
+void Front::commit() { log_.clear(); }
+
+void Front::touched_nodes(std::vector<U>& out) const {
+  for (const Undo& u : log_) {
+    switch (u.op) {
+      case Op::FaceNew:
+      case Op::FaceFront:
+      case Op::FaceNode:
+        for (U v : faces[u.a].n) out.push_back(v);
+        break;
+      case Op::FaceListErase:
+      case Op::FaceListPush:
+        out.push_back(u.a);
+        break;
+      default:
+        break;
+    }
+  }
+}
+
+void Front::rollback() {
+  for (auto it = log_.rbegin(); it != log_.rend(); ++it) {
+    const Undo& u = *it;
+    switch (u.op) {
+      case Op::NodeNew: nodes.pop_back(); break;
+      case Op::FaceNew: faces.pop_back(); --front_faces; break;
+      case Op::HexNew: hexes.pop_back(); hex_dead.pop_back(); break;
+      case Op::FaceListPush: nodes[u.a].faces.pop_back(); break;
+      case Op::FaceListErase: {
+        auto& l = nodes[u.a].faces;
+        l.push_back(l[u.b]);
+        l[u.b] = u.c;
+        break;
+      }
+      case Op::HexListPush: nodes[u.a].hexes.pop_back(); break;
+      case Op::FaceNode: faces[u.a].n[u.b] = u.c; break;
+      case Op::FaceFront:
+        faces[u.a].front = u.b != 0;
+        if (u.b) ++front_faces; else --front_faces;
+        break;
+      case Op::FaceTwin: faces[u.a].twin = u.b; break;
+      case Op::FaceHexOut: faces[u.a].hex_out = u.b; break;
+      case Op::HexNode: hexes[u.a].n[u.b] = u.c; break;
+      case Op::NodeDead: nodes[u.a].alive = true; break;
+      case Op::SheetUnion: sheets.parent[u.a] = u.a; sheets.size[u.b] -= sheets.size[u.a]; break;
+      case Op::ChordUnion: chords.parent[u.a] = u.a; chords.size[u.b] -= chords.size[u.a]; break;
+      case Op::ChordNew: chords.parent.pop_back(); chords.size.pop_back(); break;
+    }
+  }
+  log_.clear();
+  counters = saved_;
+}
+
+U Front::new_node(const Vec3& p) {
+  nodes.emplace_back();
+  nodes.back().pos = p;
+  push(Op::NodeNew, static_cast<U>(nodes.size() - 1));
+  return static_cast<U>(nodes.size() - 1);
+}
+
+U Front::new_face(const std::array<U, 4>& n, const std::array<U, 2>& sheet, U chord, U hex_in) {
+  FaceRec f;
+  f.n = n;
+  f.sheet = sheet;
+  f.chord = chord;
+  f.hex_in = hex_in;
+  faces.push_back(f);
+  U id = static_cast<U>(faces.size() - 1);
+  ++front_faces;
+  push(Op::FaceNew, id);
+  for (U v : n) {
+    nodes[v].faces.push_back(id);
+    push(Op::FaceListPush, v);
+  }
+  return id;
+}
+
+void Front::list_erase(U v, U f) {
+  auto& l = nodes[v].faces;
+  for (std::size_t i = 0; i < l.size(); ++i)
+    if (l[i] == f) {
+      push(Op::FaceListErase, v, static_cast<U>(i), f);
+      l[i] = l.back();
+      l.pop_back();
+      return;
+    }
+  HEXLOOM_ASSERT(false, "weave front: face missing from the face list of its node");
+}
+
+void Front::leave_front(U f) {
+  HEXLOOM_ASSERT(faces[f].front, "weave front: face already off the front");
+  push(Op::FaceFront, f, 1);
+  faces[f].front = false;
+  --front_faces;
+  for (U v : faces[f].n) list_erase(v, f);
+}
+
+U Front::new_hex(const HexRec& h) {
+  hexes.push_back(h);
+  hex_dead.push_back(false);
+  U id = static_cast<U>(hexes.size() - 1);
+  push(Op::HexNew, id);
+  for (U v : h.n) {
+    nodes[v].hexes.push_back(id);
+    push(Op::HexListPush, v);
+  }
+  return id;
+}
+
+void Front::set_face_node(U f, int k, U v) {
+  push(Op::FaceNode, f, static_cast<U>(k), faces[f].n[k]);
+  faces[f].n[k] = v;
+}
+void Front::set_twin(U f, U g) {
+  push(Op::FaceTwin, f, faces[f].twin);
+  faces[f].twin = g;
+}
+void Front::set_hex_out(U f, U h) {
+  push(Op::FaceHexOut, f, faces[f].hex_out);
+  faces[f].hex_out = h;
+}
+void Front::set_hex_node(U h, int k, U v) {
+  push(Op::HexNode, h, static_cast<U>(k), hexes[h].n[k]);
+  hexes[h].n[k] = v;
+}
+
+void Front::unite_sheets(U a, U b) {
+  a = sheets.find(a), b = sheets.find(b);
+  if (a == b) return;
+  if (sheets.size[a] > sheets.size[b] || (sheets.size[a] == sheets.size[b] && a < b)) std::swap(a, b);
+  sheets.parent[a] = b;
+  sheets.size[b] += sheets.size[a];
+  push(Op::SheetUnion, a, b);
+  ++counters.sheet_merges;
+}
+void Front::unite_chords(U a, U b) {
+  a = chords.find(a), b = chords.find(b);
+  if (a == b) return;
+  if (chords.size[a] > chords.size[b] || (chords.size[a] == chords.size[b] && a < b)) std::swap(a, b);
+  chords.parent[a] = b;
+  chords.size[b] += chords.size[a];
+  push(Op::ChordUnion, a, b);
+}
+
+void Front::merge_node(U drop, U keep) {
+  std::vector<U> fl = nodes[drop].faces;
+  for (U g : fl) {
+    set_face_node(g, index_in(g, drop), keep);
+    nodes[keep].faces.push_back(g);
+    push(Op::FaceListPush, keep);
+  }
+  for (U g : fl) list_erase(drop, g);
+  std::vector<U> hl = nodes[drop].hexes;
+  for (U h : hl) {
+    for (int k = 0; k < 8; ++k)
+      if (hexes[h].n[k] == drop) set_hex_node(h, k, keep);
+    nodes[keep].hexes.push_back(h);
+    push(Op::HexListPush, keep);
+  }
+  nodes[drop].alive = false;
+  push(Op::NodeDead, drop);
+}
+
+U Front::new_chord() {
+  U c = chords.make();
+  push(Op::ChordNew, c);
+  return c;
+}
+
+std::string Front::verify() const {
+  std::string out;
+  auto bad = [&](const std::string& m) {
+    if (out.size() < 4000) out += m + "\n";
+  };
+  std::size_t nf = 0;
+  for (U f = 0; f < faces.size(); ++f) {
+    const FaceRec& r = faces[f];
+    if (!r.front) continue;
+    ++nf;
+    for (int k = 0; k < 4; ++k) {
+      U v = r.n[k];
+      if (!nodes[v].alive) bad("front face f" + std::to_string(f) + " uses dead node " + std::to_string(v));
+      const auto& l = nodes[v].faces;
+      if (std::count(l.begin(), l.end(), f) != 1)
+        bad("front face f" + std::to_string(f) + " not listed once at node " + std::to_string(v));
+      for (int j = 0; j < k; ++j)
+        if (r.n[j] == v) bad("front face f" + std::to_string(f) + " repeats node " + std::to_string(v));
+      // the edge n[k] -> n[k+1] must be used reversed by exactly one other front face
+      U a = v, b = r.n[(k + 1) % 4];
+      int rev = 0, same = 0;
+      for (U g : nodes[a].faces) {
+        if (g == f) continue;
+        const auto& m = faces[g].n;
+        for (int j = 0; j < 4; ++j) {
+          if (m[j] == b && m[(j + 1) % 4] == a) ++rev;
+          if (m[j] == a && m[(j + 1) % 4] == b) ++same;
+        }
+      }
+      if (rev != 1 || same != 0)
+        bad("front edge n" + std::to_string(a) + "-n" + std::to_string(b) + " of face f" + std::to_string(f) +
+            ": " + std::to_string(rev) + " reversed and " + std::to_string(same) + " parallel neighbours");
+    }
+  }
+  if (nf != front_faces) bad("front face count mismatch");
+  for (U h = 0; h < hexes.size(); ++h) {
+    if (hex_dead[h]) continue;
+    for (int i = 0; i < 8; ++i)
+      for (int j = 0; j < i; ++j)
+        if (hexes[h].n[i] == hexes[h].n[j]) bad("hex h" + std::to_string(h) + " repeats a node");
+  }
+  return out;
+}
+
+int Front::index_in(U f, U v) const {
+  for (int k = 0; k < 4; ++k)
+    if (faces[f].n[k] == v) return k;
+  return -1;
+}
+
+U Front::face_with_next(U v, U nxt) const {
+  U found = kNone;
+  for (U f : nodes[v].faces) {
+    int k = index_in(f, v);
+    if (faces[f].n[(k + 1) % 4] == nxt) {
+      if (found != kNone) return kNone - 1;
+      found = f;
+    }
+  }
+  return found;
+}
+
+U Front::edge_sheet(U f, U a, U b) const {
+  const auto& n = faces[f].n;
+  for (int k = 0; k < 4; ++k) {
+    U x = n[k], y = n[(k + 1) % 4];
+    if ((x == a && y == b) || (x == b && y == a)) return faces[f].sheet[k % 2];
+  }
+  HEXLOOM_ASSERT(false, "weave front: edge not in face");
+  return kNone;
+}
+
+void Front::hex_neighbors(U h, std::vector<U>& out) const {
+  out.clear();
+  for (U f : hexes[h].face) {
+    const FaceRec& r = faces[f];
+    U o = kNone;
+    if (r.hex_in == h) {
+      if (r.hex_out != kNone) o = r.hex_out;
+      else if (r.twin != kNone) o = faces[r.twin].hex_in;
+    } else if (r.hex_out == h) {
+      o = r.hex_in;
+      if (o == kNone && r.twin != kNone) o = faces[r.twin].hex_in;
+    }
+    if (o != kNone) out.push_back(o);
+  }
+}
+
+bool Front::hexes_adjacent(U a, U b) const {
+  std::vector<U> nb;
+  hex_neighbors(a, nb);
+  return std::find(nb.begin(), nb.end(), b) != nb.end();
+}
+
+bool Front::share_hex(U x, U y) const {
+  const auto& hx = nodes[x].hexes;
+  const auto& hy = nodes[y].hexes;
+  for (U a : hx)
+    for (U b : hy)
+      if (a == b) return true;
+  return false;
+}
+
+}  // namespace hexloom::weave::detail

@@ -1,0 +1,128 @@
+#pragma once
+/// @file front.hpp
+/// The advancing front of whisker weaving (Tautges, Blacker & Mitchell 1996) kept in primal form, with its
+/// dual labels: every front face is a whisker (the last STC edge of its chord) and carries its chord and the
+/// two sheets crossing it; two whiskers adjacent on a sheet are two front faces sharing a front edge.
+/// Every mutation is journalled so that a move can be rolled back exactly (moves are transactional).
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "hexloom/core/vec3.hpp"
+
+namespace hexloom::weave::detail {
+
+using U = std::uint32_t;
+inline constexpr U kNone = 0xffffffffu;
+
+/// Union-find without path compression (so unions can be undone); union by size keeps find O(log n).
+struct UnionFind {
+  std::vector<U> parent, size;
+  U make() {
+    parent.push_back(static_cast<U>(parent.size()));
+    size.push_back(1);
+    return parent.back();
+  }
+  [[nodiscard]] U find(U x) const {
+    while (parent[x] != x) x = parent[x];
+    return x;
+  }
+};
+
+/// A face of the weave: a surface quad or a hex face created by a move.
+struct FaceRec {
+  std::array<U, 4> n{};      ///< nodes, oriented outward of the unwoven region while on the front
+  std::array<U, 2> sheet{};  ///< sheet of edges (n0n1, n2n3) and of (n1n2, n3n0)
+  U chord = kNone;
+  U hex_in = kNone;   ///< the hex this face belongs to (kNone for a surface quad)
+  U hex_out = kNone;  ///< the hex glued onto it
+  U twin = kNone;     ///< the face it was seamed with
+  U quad = kNone;     ///< surface quad id
+  bool front = true;
+};
+
+struct HexRec {
+  std::array<U, 8> n{};
+  std::array<U, 6> face{};
+  std::array<U, 3> sheet{};
+};
+
+struct NodeRec {
+  std::vector<U> faces;  ///< front faces using the node
+  std::vector<U> hexes;  ///< hexes using the node
+  Vec3 pos;
+  bool alive = true;
+};
+
+enum class Op : std::uint8_t {
+  NodeNew, FaceNew, HexNew, FaceListPush, FaceListErase, HexListPush, FaceNode, FaceFront, FaceTwin,
+  FaceHexOut, HexNode, NodeDead, SheetUnion, ChordUnion, ChordNew
+};
+struct Undo {
+  Op op;
+  U a, b, c;
+};
+
+/// Counters that roll back with a move.
+struct Counters {
+  std::size_t seams = 0, sheet_merges = 0, crossings = 0, blind_hexes = 0, removed_hex_seams = 0, removed_hexes = 0;
+};
+
+/// The weave state.
+class Front {
+ public:
+  std::vector<NodeRec> nodes;
+  std::vector<FaceRec> faces;
+  std::vector<HexRec> hexes;
+  std::vector<bool> hex_dead;
+  UnionFind sheets, chords;
+  std::size_t num_surface_nodes = 0;
+  std::size_t front_faces = 0;
+  Counters counters;
+  std::vector<std::array<bool, 4>> corner;  ///< corner marks of surface quads
+  std::size_t knives_prevented = 0;         ///< not rolled back: a statistic of rejected moves
+
+  // --- transactions
+  void begin();
+  void commit();
+  void rollback();
+  /// Faces touched since begin() (for re-queueing candidates).
+  void touched_nodes(std::vector<U>& out) const;
+
+  // --- primitive, journalled mutations
+  U new_node(const Vec3& p);
+  U new_face(const std::array<U, 4>& n, const std::array<U, 2>& sheet, U chord, U hex_in);
+  void leave_front(U f);
+  U new_hex(const HexRec& h);
+  void set_face_node(U f, int k, U v);
+  void set_twin(U f, U g);
+  void set_hex_out(U f, U h);
+  void set_hex_node(U h, int k, U v);
+  void unite_sheets(U a, U b);
+  void unite_chords(U a, U b);
+  U new_chord();
+  /// Identify node `drop` with `keep` in every front face and hex (journalled).
+  void merge_node(U drop, U keep);
+  /// Human-readable invariant violations of the front (empty when consistent). O(size).
+  [[nodiscard]] std::string verify() const;
+
+  // --- queries
+  [[nodiscard]] int index_in(U f, U v) const;
+  /// The front face at v whose next node after v is `nxt` (kNone if none, kNone-1 if several).
+  [[nodiscard]] U face_with_next(U v, U nxt) const;
+  /// Sheet of the edge (a,b) of face f.
+  [[nodiscard]] U edge_sheet(U f, U a, U b) const;
+  /// Neighbouring hexes of h across its faces.
+  void hex_neighbors(U h, std::vector<U>& out) const;
+  [[nodiscard]] bool hexes_adjacent(U a, U b) const;
+  [[nodiscard]] bool share_hex(U x, U y) const;
+
+ private:
+  void push(Op op, U a, U b = 0, U c = 0) { log_.push_back({op, a, b, c}); }
+  void list_erase(U v, U f);
+  std::vector<Undo> log_;
+  Counters saved_;
+};
+
+}  // namespace hexloom::weave::detail

@@ -1,0 +1,176 @@
+/// @file weave.cpp
+/// Whisker weaving driver (Tautges, Blacker & Mitchell, IJNME 39, 1996): runs the moves, converts the woven
+/// front into a HexMesh (primal construction of the connectivity, simple node placement) and the statistics.
+#include "hexloom/weave/weave.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "hexloom/core/error.hpp"
+#include "hexloom/core/log.hpp"
+#include "hexloom/core/timer.hpp"
+#include "hexloom/mesh/numbering.hpp"
+#include "weaver.hpp"
+
+namespace hexloom::weave {
+
+using detail::kNone;
+using detail::U;
+
+namespace {
+
+void place_interior_nodes(HexMesh& m, std::size_t nb, int iterations) {
+  const std::size_t nn = m.num_nodes();
+  if (nn == nb || iterations <= 0) return;
+  std::vector<std::uint32_t> off(nn + 1, 0);
+  for (const Hex& h : m.hexes())
+    for (const auto& e : hexdesc::edge_nodes) {
+      ++off[h[e[0]].idx() + 1];
+      ++off[h[e[1]].idx() + 1];
+    }
+  for (std::size_t i = 0; i < nn; ++i) off[i + 1] += off[i];
+  std::vector<std::uint32_t> adj(off.back()), fill(off.begin(), off.end() - 1);
+  for (const Hex& h : m.hexes())
+    for (const auto& e : hexdesc::edge_nodes) {
+      adj[fill[h[e[0]].idx()]++] = h[e[1]].v;
+      adj[fill[h[e[1]].idx()]++] = h[e[0]].v;
+    }
+  auto& pos = m.positions().raw();
+  std::vector<Vec3> next(pos.begin(), pos.end());
+  for (int it = 0; it < iterations; ++it) {
+    for (std::size_t v = nb; v < nn; ++v) {
+      if (off[v] == off[v + 1]) continue;
+      Vec3 s;
+      for (std::uint32_t k = off[v]; k < off[v + 1]; ++k) s += pos[adj[k]];
+      next[v] = s / static_cast<double>(off[v + 1] - off[v]);
+    }
+    std::copy(next.begin() + static_cast<std::ptrdiff_t>(nb), next.end(),
+              pos.begin() + static_cast<std::ptrdiff_t>(nb));
+  }
+}
+
+}  // namespace
+
+WeaveResult weave(const QuadMesh& surface, const WeaveOptions& opts) {
+  Timer timer;
+  WeaveResult res;
+  if (!surface.is_closed())
+    throw MeshError(fmt::format("weave: the surface mesh ({} quads) is not closed", surface.num_quads()));
+  detail::Weaver w(surface, opts);
+  w.run();
+  const detail::Front& F = w.front();
+  res.complete = w.complete();
+  res.front_faces = F.front_faces;
+  // --- primal connectivity: nodes 0..n-1 are the surface nodes, alive interior nodes follow
+  std::vector<U> map(F.nodes.size(), kNone);
+  for (NodeId n : id_range<NodeId>(surface.num_nodes())) {
+    map[n.idx()] = static_cast<U>(n.idx());
+    res.hexes.add_node(surface.position(n), surface.node_owner(n));
+  }
+  for (U v = static_cast<U>(surface.num_nodes()); v < F.nodes.size(); ++v)
+    if (F.nodes[v].alive && !F.nodes[v].hexes.empty()) map[v] = res.hexes.add_node(F.nodes[v].pos).v;
+  for (U h = 0; h < F.hexes.size(); ++h) {
+    if (F.hex_dead[h]) continue;
+    Hex hx;
+    for (int k = 0; k < 8; ++k) hx[k] = NodeId(map[F.hexes[h].n[k]]);
+    res.hexes.add_hex(hx);
+  }
+  place_interior_nodes(res.hexes, surface.num_nodes(), opts.smooth_iterations);
+  // --- statistics from the dual labels
+  WeaveStats& st = res.stats;
+  st.hexes = res.hexes.num_hexes();
+  st.seams = F.counters.seams;
+  st.sheet_merges = F.counters.sheet_merges;
+  st.crossings = F.counters.crossings;
+  st.blind_chord_hexes = F.counters.blind_hexes;
+  st.removed_hex_seams = F.counters.removed_hex_seams;
+  st.removed_hexes = F.counters.removed_hexes;
+  st.knives_prevented = F.knives_prevented;
+  st.knives = 0;
+  st.moves = w.moves();
+  st.rejected_moves = w.rejected();
+  {
+    std::vector<std::array<LoopId, 2>> loop_of;
+    auto loops = surface_loops(surface, loop_of);
+    st.initial_sheets = loops.size();
+    for (const Loop& l : loops) st.self_intersecting_loops += l.self_intersections ? 1 : 0;
+    std::vector<U> loops_on(F.sheets.parent.size(), 0);
+    for (U s = 0; s < loops.size(); ++s) ++loops_on[F.sheets.find(s)];
+    std::vector<char> sheet_self(F.sheets.parent.size(), 0), chord_self(F.chords.parent.size(), 0),
+        chord_surface(F.chords.parent.size(), 0);
+    for (const auto& r : F.faces) {
+      U c = F.chords.find(r.chord);
+      if (r.quad != kNone) chord_surface[c] = 1;
+      if (F.sheets.find(r.sheet[0]) == F.sheets.find(r.sheet[1])) {
+        sheet_self[F.sheets.find(r.sheet[0])] = 1;
+        chord_self[c] = 1;
+      }
+    }
+    for (U h = 0; h < F.hexes.size(); ++h) {
+      if (F.hex_dead[h]) continue;
+      const auto& s = F.hexes[h].sheet;
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < a; ++b)
+          if (F.sheets.find(s[a]) == F.sheets.find(s[b])) sheet_self[F.sheets.find(s[a])] = 1;
+    }
+    for (U s = 0; s < F.sheets.parent.size(); ++s) {
+      if (F.sheets.find(s) != s) continue;
+      ++st.sheets;
+      if (loops_on[s] > 1) ++st.merged_sheets;
+      if (sheet_self[s]) ++st.self_intersecting_sheets;
+    }
+    for (U c = 0; c < F.chords.parent.size(); ++c) {
+      if (F.chords.find(c) != c) continue;
+      ++st.chords;
+      if (!chord_surface[c]) ++st.blind_chords;
+      if (chord_self[c]) ++st.self_intersecting_chords;
+    }
+  }
+  if (!res.complete) {
+    res.report = w.stall_report();
+    log::warn("weave", "{}", res.report);
+  } else if (opts.build_stc) {
+    res.stc = stc_of(res.hexes, surface);
+  }
+  st.seconds = timer.seconds();
+  log::debug("weave", "weave: {} hexes, {} sheets, {} chords, {} seams, {} moves, {:.3f} s", st.hexes, st.sheets,
+             st.chords, st.seams, st.moves, st.seconds);
+  return res;
+}
+
+std::vector<std::array<std::uint32_t, 8>> connectivity_signature(const HexMesh& m) {
+  std::vector<std::array<std::uint32_t, 8>> out;
+  out.reserve(m.num_hexes());
+  for (const Hex& h : m.hexes()) {
+    std::array<std::uint32_t, 8> k;
+    for (int i = 0; i < 8; ++i) k[i] = h[i].v;
+    std::sort(k.begin(), k.end());
+    out.push_back(k);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+NodeValenceSummary node_valences(const HexMesh& m, std::size_t nb) {
+  NodeValenceSummary s;
+  std::vector<std::uint32_t> hexes_at(m.num_nodes(), 0);
+  std::vector<std::vector<std::uint32_t>> nbrs(m.num_nodes());
+  for (const Hex& h : m.hexes()) {
+    for (NodeId n : h) ++hexes_at[n.idx()];
+    for (const auto& e : hexdesc::edge_nodes) {
+      nbrs[h[e[0]].idx()].push_back(h[e[1]].v);
+      nbrs[h[e[1]].idx()].push_back(h[e[0]].v);
+    }
+  }
+  for (std::size_t v = nb; v < m.num_nodes(); ++v) {
+    auto& l = nbrs[v];
+    std::sort(l.begin(), l.end());
+    l.erase(std::unique(l.begin(), l.end()), l.end());
+    ++s.interior_nodes;
+    if (l.size() == 6 && hexes_at[v] == 8) ++s.regular_interior_nodes;
+  }
+  return s;
+}
+
+}  // namespace hexloom::weave

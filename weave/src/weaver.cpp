@@ -1,0 +1,420 @@
+/// @file weaver.cpp
+/// Whisker weaving moves, Tautges, Blacker & Mitchell 1996: step 2 (find three pairwise adjacent chords),
+/// step 3 (cross them into a whisker hex), step 4 (repeated STC edges: seam, or roll the hex back), Rule 1
+/// and Rule 2, and blind chords (a hex from two faces).
+#include "weaver.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "hexloom/core/error.hpp"
+#include "hexloom/core/log.hpp"
+#include "hexloom/mesh/numbering.hpp"
+#include "hexloom/weave/corner_marks.hpp"
+
+namespace hexloom::weave::detail {
+
+namespace {
+int axis_between(int a, int b) {
+  for (int k = 0; k < 3; ++k)
+    if (hexdesc::node_param[a][k] != hexdesc::node_param[b][k]) return k;
+  return -1;
+}
+}  // namespace
+
+Weaver::Weaver(const QuadMesh& surface, const WeaveOptions& opts) : surface_(surface), opts_(opts) {
+  std::vector<std::array<LoopId, 2>> loop_of;
+  auto loops = surface_loops(surface, loop_of);
+  Front& F = front_;
+  F.corner = corner_marks(surface, opts.corner_angle_deg);
+  F.num_surface_nodes = surface.num_nodes();
+  F.nodes.resize(surface.num_nodes());
+  for (NodeId n : id_range<NodeId>(surface.num_nodes())) F.nodes[n.idx()].pos = surface.position(n);
+  for (std::size_t l = 0; l < loops.size(); ++l) F.sheets.make();
+  F.faces.reserve(surface.num_quads() * 4);
+  for (QuadId q : id_range<QuadId>(surface.num_quads())) {
+    FaceRec r;
+    const Quad& qn = surface.quad(q);
+    for (int k = 0; k < 4; ++k) r.n[k] = qn[k].v;
+    r.sheet = {static_cast<U>(loop_of[q.idx()][0].idx()), static_cast<U>(loop_of[q.idx()][1].idx())};
+    r.chord = F.chords.make();
+    r.quad = static_cast<U>(q.idx());
+    F.faces.push_back(r);
+    for (U v : r.n) F.nodes[v].faces.push_back(static_cast<U>(q.idx()));
+  }
+  F.front_faces = surface.num_quads();
+  max_moves_ = opts.max_moves ? opts.max_moves : 50 * surface.num_quads() + 1000;
+  queued_.assign(F.nodes.size(), 0);
+  for (U v = 0; v < F.nodes.size(); ++v) enqueue(v);
+}
+
+void Weaver::enqueue(U v) {
+  if (v >= queued_.size()) queued_.resize(front_.nodes.size(), 0);
+  if (queued_[v]) return;
+  queued_[v] = 1;
+  queue_.push_back(v);
+}
+
+bool Weaver::find_fan3(U v, std::array<U, 3>& fan) const {
+  const Front& F = front_;
+  const auto& L = F.nodes[v].faces;
+  if (L.size() < 3) return false;
+  for (U fa : L) {
+    int ka = F.index_in(fa, v);
+    U p = F.faces[fa].n[(ka + 1) % 4], r = F.faces[fa].n[(ka + 3) % 4];
+    U fb = F.face_with_next(v, r);
+    if (fb >= kNone - 1) continue;
+    int kb = F.index_in(fb, v);
+    U t = F.faces[fb].n[(kb + 3) % 4];
+    U fc = F.face_with_next(v, t);
+    if (fc >= kNone - 1) continue;
+    int kc = F.index_in(fc, v);
+    if (F.faces[fc].n[(kc + 3) % 4] != p) continue;
+    if (fa == fb || fb == fc || fa == fc) continue;
+    fan = {fa, fb, fc};
+    return true;
+  }
+  return false;
+}
+
+bool Weaver::rule1_ok(U f, U g, U a, U b) const {
+  const Front& F = front_;
+  const FaceRec& rf = F.faces[f];
+  const FaceRec& rg = F.faces[g];
+  if (rf.quad == kNone || rg.quad == kNone || rf.hex_in != kNone || rg.hex_in != kNone) return true;
+  // both bare: the surface edge (a,b) must carry a corner mark
+  for (int k = 0; k < 4; ++k) {
+    U x = rf.n[k], y = rf.n[(k + 1) % 4];
+    if ((x == a && y == b) || (x == b && y == a)) return F.corner[rf.quad][k];
+  }
+  return false;
+}
+
+U Weaver::find_partner(U f) const {
+  const Front& F = front_;
+  const auto& n = F.faces[f].n;
+  for (int i = 0; i < 4; ++i) {
+    U u = n[i], a = n[(i + 3) % 4], b = n[(i + 1) % 4];
+    for (U g : F.nodes[u].faces) {
+      if (g == f) continue;
+      int j = F.index_in(g, u);
+      const auto& m = F.faces[g].n;
+      if (m[(j + 3) % 4] == b && m[(j + 1) % 4] == a) return g;
+    }
+  }
+  return kNone;
+}
+
+bool Weaver::node_manifold(U y) {
+  Front& F = front_;
+  // every front edge at y: used once in each direction; unite the sheets of the two uses
+  const auto& L = F.nodes[y].faces;
+  for (std::size_t i = 0; i < L.size(); ++i) {
+    U f = L[i];
+    int k = F.index_in(f, y);
+    U nx = F.faces[f].n[(k + 1) % 4], pv = F.faces[f].n[(k + 3) % 4];
+    if (nx == y || pv == y) return false;
+    int out = 0, in = 0;
+    for (U g : L) {
+      int j = F.index_in(g, y);
+      if (F.faces[g].n[(j + 1) % 4] == nx) ++out;
+      if (F.faces[g].n[(j + 3) % 4] == nx) {
+        ++in;
+        F.unite_sheets(F.edge_sheet(f, y, nx), F.edge_sheet(g, y, nx));
+      }
+    }
+    if (out != 1 || in != 1) return false;
+  }
+  return true;
+}
+
+bool Weaver::merge(U x, U y) {
+  Front& F = front_;
+  if (x == y) return true;
+  const std::size_t ns = F.num_surface_nodes;
+  if (x < ns && y < ns) return false;  // two surface nodes are distinct nodes of the mesh
+  U keep = (x < ns || (y >= ns && x < y)) ? x : y;
+  U drop = keep == x ? y : x;
+  if (F.share_hex(keep, drop)) return false;  // a hex would repeat a node
+  for (U g : F.nodes[drop].faces) {
+    int kd = F.index_in(g, drop);
+    int kk = F.index_in(g, keep);
+    if (kk < 0) continue;
+    if ((kd + 2) % 4 == kk) ++F.knives_prevented;  // the face would fold onto itself: a knife
+    return false;
+  }
+  F.merge_node(drop, keep);
+  return true;
+}
+
+
+bool Weaver::seam(U f, U g) {
+  Front& F = front_;
+  const FaceRec& rf = F.faces[f];
+  const FaceRec& rg = F.faces[g];
+  U A = rf.hex_in, B = rg.hex_in;
+  if (A != kNone && B != kNone && (A == B || F.hexes_adjacent(A, B))) return false;  // two hexes, two faces
+  if (A == kNone && B == kNone) return false;  // two surface quads cannot be one face
+  int shared = 0;
+  U x = kNone, y = kNone;
+  for (U v : rf.n)
+    if (F.index_in(g, v) >= 0) ++shared; else x = v;
+  for (U v : rg.n)
+    if (F.index_in(f, v) < 0) y = v;
+  if (shared < 3) return false;
+  if (shared == 3 && !merge(x, y)) return false;
+  // orientation: f and g must now be the same quad, reversed
+  {
+    int j = F.index_in(g, F.faces[f].n[0]);
+    for (int k = 0; k < 4; ++k)
+      if (F.faces[g].n[(j + 4 - k) % 4] != F.faces[f].n[k]) return false;
+  }
+  std::vector<U> around;
+  for (U v : F.faces[f].n)
+    for (U h : F.nodes[v].faces)
+      if (h != f && h != g) around.push_back(h);
+  F.leave_front(f);
+  F.leave_front(g);
+  F.set_twin(f, g);
+  F.set_twin(g, f);
+  F.unite_chords(F.faces[f].chord, F.faces[g].chord);
+  for (int k = 0; k < 4; ++k)
+    F.unite_sheets(F.faces[f].sheet[k % 2], F.edge_sheet(g, F.faces[f].n[k], F.faces[f].n[(k + 1) % 4]));
+  ++F.counters.seams;
+  for (U v : F.faces[f].n) check_nodes_.push_back(v);
+  for (U h : around) seam_q_.push_back(h);
+  return true;
+}
+
+bool Weaver::seam_cascade() {
+  check_nodes_.clear();
+  while (!seam_q_.empty()) {
+    U f = seam_q_.back();
+    seam_q_.pop_back();
+    if (!front_.faces[f].front) continue;
+    U g = find_partner(f);
+    if (g == kNone) continue;
+    if (!seam(f, g)) return false;
+  }
+  // after all forced seams: the front must be a manifold surface again around every node they touched
+  for (U v : check_nodes_)
+    if (front_.nodes[v].alive && !node_manifold(v)) return false;
+  return true;
+}
+
+bool Weaver::try_cross(U v, const std::array<U, 3>& fan) {
+  Front& F = front_;
+  U fa = fan[0], fb = fan[1], fc = fan[2];
+  int ka = F.index_in(fa, v), kb = F.index_in(fb, v), kc = F.index_in(fc, v);
+  const auto& na = F.faces[fa].n;
+  const auto& nb = F.faces[fb].n;
+  const auto& nc = F.faces[fc].n;
+  U p = na[(ka + 1) % 4], q = na[(ka + 2) % 4], r = na[(ka + 3) % 4];
+  U s = nb[(kb + 2) % 4], t = nb[(kb + 3) % 4];
+  U u = nc[(kc + 2) % 4];
+  std::array<U, 7> all{v, p, q, r, s, t, u};
+  for (int i = 0; i < 7; ++i)
+    for (int j = 0; j < i; ++j)
+      if (all[i] == all[j]) return false;
+  std::array<U, 3> hin{F.faces[fa].hex_in, F.faces[fb].hex_in, F.faces[fc].hex_in};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < i; ++j)
+      if (hin[i] != kNone && hin[i] == hin[j]) return false;
+  if (!rule1_ok(fa, fb, v, r) || !rule1_ok(fb, fc, v, t) || !rule1_ok(fc, fa, v, p)) return false;
+  F.begin();
+  const Vec3 pw = (F.nodes[q].pos + F.nodes[s].pos + F.nodes[u].pos) * 0.5 - F.nodes[v].pos;
+  U w = F.new_node(pw);
+  HexRec h;
+  h.n = {v, r, q, p, t, s, w, u};
+  h.sheet = {F.edge_sheet(fa, v, r), F.edge_sheet(fa, v, p), F.edge_sheet(fb, v, t)};
+  F.unite_sheets(h.sheet[0], F.edge_sheet(fb, v, r));
+  F.unite_sheets(h.sheet[1], F.edge_sheet(fc, v, p));
+  F.unite_sheets(h.sheet[2], F.edge_sheet(fc, v, t));
+  h.face[4] = fa;
+  h.face[0] = fb;
+  h.face[3] = fc;
+  U hid = static_cast<U>(F.hexes.size());
+  const std::array<std::pair<int, U>, 3> fresh{{{1, F.faces[fc].chord}, {2, F.faces[fb].chord}, {5, F.faces[fa].chord}}};
+  for (auto [slot, chord] : fresh) {
+    const auto& L = hexdesc::face_nodes[slot];
+    std::array<int, 4> loc{L[0], L[3], L[2], L[1]};
+    std::array<U, 4> g{h.n[loc[0]], h.n[loc[1]], h.n[loc[2]], h.n[loc[3]]};
+    std::array<U, 2> sh{h.sheet[axis_between(loc[0], loc[1])], h.sheet[axis_between(loc[1], loc[2])]};
+    h.face[slot] = F.new_face(g, sh, chord, hid);
+  }
+  F.new_hex(h);
+  for (U f : fan) {
+    F.leave_front(f);
+    F.set_hex_out(f, hid);
+  }
+  ++F.counters.crossings;
+  seam_q_.clear();
+  for (int slot : {1, 2, 5}) seam_q_.push_back(h.face[slot]);
+  if (!seam_cascade() || (opts_.check_invariants && !F.verify().empty())) {
+    F.rollback();
+    seam_q_.clear();
+    ++rejected_;
+    return false;
+  }
+  finish_move();
+  return true;
+}
+
+bool Weaver::try_glue2(U fa, U fb, U v, U r) {
+  Front& F = front_;
+  // fa = (v, p, q, r) has r -> v ; fb = (v, r, s, t) has v -> r
+  int ka = F.index_in(fa, v), kb = F.index_in(fb, v);
+  const auto& na = F.faces[fa].n;
+  const auto& nb = F.faces[fb].n;
+  if (na[(ka + 3) % 4] != r || nb[(kb + 1) % 4] != r) return false;
+  U p = na[(ka + 1) % 4], q = na[(ka + 2) % 4];
+  U s = nb[(kb + 2) % 4], t = nb[(kb + 3) % 4];
+  std::array<U, 6> all{v, p, q, r, s, t};
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < i; ++j)
+      if (all[i] == all[j]) return false;
+  U ha = F.faces[fa].hex_in, hb = F.faces[fb].hex_in;
+  if (ha != kNone && ha == hb) return false;
+  if (!rule1_ok(fa, fb, v, r)) return false;
+  F.begin();
+  const Vec3 pu = F.nodes[p].pos + F.nodes[t].pos - F.nodes[v].pos;
+  const Vec3 pw = F.nodes[q].pos + F.nodes[s].pos - F.nodes[r].pos;
+  U w = F.new_node(pw);
+  U u = F.new_node(pu);
+  HexRec h;
+  h.n = {v, r, q, p, t, s, w, u};
+  h.sheet = {F.edge_sheet(fa, v, r), F.edge_sheet(fa, v, p), F.edge_sheet(fb, v, t)};
+  F.unite_sheets(h.sheet[0], F.edge_sheet(fb, v, r));
+  h.face[4] = fa;
+  h.face[0] = fb;
+  U hid = static_cast<U>(F.hexes.size());
+  U blind = F.new_chord();
+  const std::array<std::pair<int, U>, 4> fresh{
+      {{1, blind}, {3, blind}, {2, F.faces[fb].chord}, {5, F.faces[fa].chord}}};
+  for (auto [slot, chord] : fresh) {
+    const auto& L = hexdesc::face_nodes[slot];
+    std::array<int, 4> loc{L[0], L[3], L[2], L[1]};
+    std::array<U, 4> g{h.n[loc[0]], h.n[loc[1]], h.n[loc[2]], h.n[loc[3]]};
+    std::array<U, 2> sh{h.sheet[axis_between(loc[0], loc[1])], h.sheet[axis_between(loc[1], loc[2])]};
+    h.face[slot] = F.new_face(g, sh, chord, hid);
+  }
+  F.new_hex(h);
+  for (U f : {fa, fb}) {
+    F.leave_front(f);
+    F.set_hex_out(f, hid);
+  }
+  ++F.counters.blind_hexes;
+  seam_q_.clear();
+  for (int slot : {1, 2, 3, 5}) seam_q_.push_back(h.face[slot]);
+  if (!seam_cascade() || (opts_.check_invariants && !F.verify().empty())) {
+    F.rollback();
+    seam_q_.clear();
+    ++rejected_;
+    return false;
+  }
+  finish_move();
+  return true;
+}
+
+void Weaver::finish_move() {
+  std::vector<U> touched;
+  front_.touched_nodes(touched);
+  front_.commit();
+  ++moves_;
+  for (U v : touched)
+    if (front_.nodes[v].alive) enqueue(v);
+}
+
+namespace {
+Vec3 face_normal(const Front& F, U f) {
+  const auto& n = F.faces[f].n;
+  return normalized(cross(F.nodes[n[2]].pos - F.nodes[n[0]].pos, F.nodes[n[3]].pos - F.nodes[n[1]].pos));
+}
+}  // namespace
+
+bool Weaver::blind_chord_pass() {
+  // Front edges ordered by their estimated dihedral angle inside the unwoven region (most convex first),
+  // ties by node ids: only angles and ids, so the order does not depend on the frame.
+  Front& F = front_;
+  struct Cand { double angle; U v, r, fa, fb; };
+  std::vector<Cand> cands;
+  for (U fb = 0; fb < F.faces.size(); ++fb) {
+    if (!F.faces[fb].front) continue;
+    for (int k = 0; k < 4; ++k) {
+      U v = F.faces[fb].n[k], r = F.faces[fb].n[(k + 1) % 4];
+      U fa = F.face_with_next(r, v);
+      if (fa >= kNone - 1) continue;
+      Vec3 na = face_normal(F, fa), nb = face_normal(F, fb);
+      double bend = std::acos(std::clamp(dot(na, nb), -1.0, 1.0)) * 180.0 / 3.14159265358979323846;
+      Vec3 ca, cb;
+      for (U x : F.faces[fa].n) ca += F.nodes[x].pos;
+      Vec3 mid = (F.nodes[v].pos + F.nodes[r].pos) * 0.5;
+      double side = dot(nb, ca * 0.25 - mid);
+      double ang = side <= 0 ? 180.0 - bend : 180.0 + bend;
+      if (ang > 150.0) continue;
+      cands.push_back({ang, v, r, fa, fb});
+    }
+  }
+  std::sort(cands.begin(), cands.end(), [](const Cand& a, const Cand& b) {
+    if (std::abs(a.angle - b.angle) > 1e-6) return a.angle < b.angle;
+    return std::tie(a.v, a.r) < std::tie(b.v, b.r);
+  });
+  for (const Cand& c : cands)
+    if (try_glue2(c.fa, c.fb, c.v, c.r)) return true;
+  return false;
+}
+
+void Weaver::run() {
+  Front& F = front_;
+  while (F.front_faces > 0 && moves_ < max_moves_) {
+    bool progressed = false;
+    while (!queue_.empty() && moves_ < max_moves_) {
+      U v = queue_.front();
+      queue_.pop_front();
+      queued_[v] = 0;
+      if (!F.nodes[v].alive) continue;
+      std::array<U, 3> fan;
+      if (find_fan3(v, fan) && try_cross(v, fan)) progressed = true;
+    }
+    if (F.front_faces == 0) break;
+    if (opts_.allow_blind_chords && blind_chord_pass()) continue;
+    (void)progressed;
+    break;
+  }
+}
+
+std::string Weaver::stall_report() const {
+  const Front& F = front_;
+  std::string out = fmt::format("weave stalled: {} faces left on the front after {} moves ({} rejected)\n",
+                                F.front_faces, moves_, rejected_);
+  std::vector<U> sheets;
+  std::size_t listed = 0;
+  for (U f = 0; f < F.faces.size(); ++f) {
+    const FaceRec& r = F.faces[f];
+    if (!r.front) continue;
+    U s0 = F.sheets.find(r.sheet[0]), s1 = F.sheets.find(r.sheet[1]);
+    sheets.push_back(s0);
+    sheets.push_back(s1);
+    if (listed++ < 200)
+      out += fmt::format("  whisker f{} nodes n{} n{} n{} n{} chord c{} sheets s{} s{} {}\n", f, r.n[0], r.n[1],
+                         r.n[2], r.n[3], F.chords.find(r.chord), s0, s1,
+                         r.hex_in == kNone ? fmt::format("bare (surface quad q{})", r.quad)
+                                           : fmt::format("on hex h{}", r.hex_in));
+  }
+  std::sort(sheets.begin(), sheets.end());
+  sheets.erase(std::unique(sheets.begin(), sheets.end()), sheets.end());
+  out += "  sheets involved:";
+  for (U s : sheets) out += fmt::format(" s{}", s);
+  out += "\n  front node valences:";
+  std::vector<std::size_t> hist(10, 0);
+  for (U v = 0; v < F.nodes.size(); ++v)
+    if (F.nodes[v].alive && !F.nodes[v].faces.empty()) ++hist[std::min<std::size_t>(F.nodes[v].faces.size(), 9)];
+  for (std::size_t k = 1; k < hist.size(); ++k)
+    if (hist[k]) out += fmt::format(" {}{}:{}", k, k == 9 ? "+" : "", hist[k]);
+  out += "\n";
+  return out;
+}
+
+}  // namespace hexloom::weave::detail

@@ -1,0 +1,52 @@
+#pragma once
+/// @file weaver.hpp
+/// Moves of whisker weaving (Tautges, Blacker & Mitchell 1996, sections 3-5) on the primal front:
+/// crossing three pairwise adjacent chords (a hex glued on a valence-3 front corner), a hex from two faces
+/// (blind chord), and the seams (chord joins) that Rule 2 applies after every hex, with invalid connectivity
+/// (repeated STC edges = two faces sharing two edges that cannot be seamed) rolling the move back.
+#include <deque>
+#include <string>
+
+#include "front.hpp"
+#include "hexloom/mesh/quad_mesh.hpp"
+#include "hexloom/weave/weave.hpp"
+
+namespace hexloom::weave::detail {
+
+class Weaver {
+ public:
+  Weaver(const QuadMesh& surface, const WeaveOptions& opts);
+  /// Run steps 2-4 until no dangling whisker is left or no move applies.
+  void run();
+  [[nodiscard]] bool complete() const { return front_.front_faces == 0; }
+  [[nodiscard]] const Front& front() const { return front_; }
+  [[nodiscard]] std::size_t moves() const { return moves_; }
+  [[nodiscard]] std::size_t rejected() const { return rejected_; }
+  /// Human-readable description of the unwoven front.
+  [[nodiscard]] std::string stall_report() const;
+
+ private:
+  bool find_fan3(U v, std::array<U, 3>& fan) const;
+  bool try_cross(U v, const std::array<U, 3>& fan);
+  bool try_glue2(U fa, U fb, U v, U r);
+  bool blind_chord_pass();
+  bool seam_cascade();
+  bool seam(U f, U g);
+  bool merge(U x, U y);
+  bool node_manifold(U y);
+  U find_partner(U f) const;
+  bool rule1_ok(U f, U g, U a, U b) const;
+  void finish_move();
+  void enqueue(U v);
+
+  const QuadMesh& surface_;
+  WeaveOptions opts_;
+  Front front_;
+  std::deque<U> queue_;
+  std::vector<char> queued_;
+  std::vector<U> seam_q_;
+  std::vector<U> check_nodes_;
+  std::size_t moves_ = 0, rejected_ = 0, max_moves_ = 0;
+};
+
+}  // namespace hexloom::weave::detail
