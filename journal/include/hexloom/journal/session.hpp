@@ -1,0 +1,96 @@
+#pragma once
+/// @file session.hpp
+/// A journal session: the model, its mesh, the meshing requests, the FE definitions and the
+/// APREPRO variables, plus the interpreter that runs commands, lines and files against them.
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hexloom/geom/model.hpp"
+#include "hexloom/io/fe_model.hpp"
+#include "hexloom/journal/aprepro.hpp"
+#include "hexloom/journal/tokens.hpp"
+#include "hexloom/mesh/model_mesh.hpp"
+#include "hexloom/surfmesh/specs.hpp"
+
+namespace hexloom::journal {
+
+/// An error that has already been printed with its FILE:LINE location (the CLI exits non-zero).
+struct ReportedError : JournalError { using JournalError::JournalError; };
+
+/// Volume meshing schemes.
+enum class VolumeScheme { Auto, Map, Weave };
+
+/// Parsed entity list (`volume 1 2 4 to 6`, `surface all except 3`, `curve in volume 2`).
+struct EntityList {
+  geom::EntityType type = geom::EntityType::Volume;
+  std::vector<int> ids;
+};
+
+class Session {
+ public:
+  Session();
+  ~Session();
+
+  /// Run one journal line (APREPRO substitution, comment removal, dispatch). Throws JournalError
+  /// (or another hexloom::Error) without any location prefix.
+  void execute_line(const std::string& line);
+
+  /// Run a file line by line. Errors are reported as `FILE:LINE: error: ...`; returns the number of
+  /// failed commands (stops at the first unless continue_on_error). Nested playback is relative to the file.
+  int run_file(const std::string& path);
+  /// Run text (the `-c` option or stdin) with `label` standing for the file name.
+  int run_text(const std::string& text, const std::string& label);
+
+  bool continue_on_error = false;
+  bool echo = false;  ///< print each command before running it
+
+  // ---- state ----
+  geom::Model model;
+  ModelMesh mesh;
+  surfmesh::MeshSpecs specs;
+  std::map<int, VolumeScheme> volume_schemes;
+  io::FeModel fe;
+  Aprepro aprepro;
+  std::string title = "hexloom";
+
+  /// Weave results kept for `list weave` and `draw sheet` (opaque, defined in the weave commands).
+  struct WeaveRecord;
+  std::map<int, std::shared_ptr<WeaveRecord>> weaves;
+  /// Smoothing scheme per volume (`volume 1 smooth scheme condition number`).
+  std::map<int, std::string> smooth_schemes;
+
+  /// Set by the `stop` command: ends the current journal file.
+  bool stop_requested_ = false;
+
+  /// Clear the whole session (the `reset` command).
+  void reset();
+  /// Directory of the journal being played (for relative playback and file names).
+  [[nodiscard]] std::string current_dir() const;
+  /// Parse an entity list of a known type from the cursor; checks existence.
+  EntityList parse_ids(Args& a, geom::EntityType t);
+  /// Parse `volume|surface|curve|vertex|body <ids>` (type word first).
+  EntityList parse_entities(Args& a, std::initializer_list<geom::EntityType> allowed);
+  /// Resolve a relative path against the current journal's directory.
+  [[nodiscard]] std::string resolve_path(const std::string& p) const;
+
+ private:
+  int run_stream(std::istream& in, const std::string& label);
+  std::vector<std::string> dir_stack_;
+};
+
+/// The command table: one declaration per command (words, usage, help, handler). It drives
+/// parsing, `help <command>` and docs/journal.md.
+struct CommandDef {
+  std::vector<std::string> words;  ///< "<entities>" stands for `{body|volume|surface|curve|vertex} <ids>`
+  std::string usage;
+  std::string help;
+  std::function<void(Session&, Args&, const EntityList*)> run;
+};
+const std::vector<CommandDef>& command_table();
+/// Markdown reference of every command (docs/journal.md is this text).
+std::string command_reference_markdown();
+
+}  // namespace hexloom::journal

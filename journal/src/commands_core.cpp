@@ -1,0 +1,97 @@
+// Session commands: reset, playback, help, settings and the GUI commands journals carry.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "hexloom/core/error.hpp"
+#include "hexloom/core/log.hpp"
+#include "registry.hpp"
+
+namespace hexloom::journal {
+
+using geom::EntityType;
+
+namespace detail {
+
+namespace {
+void ignored(Session&, Args& a, const EntityList*) {
+  log::info("journal", "note: '{}' does not change the model; ignored", a.command());
+}
+}  // namespace
+
+void register_core_commands(std::vector<CommandDef>& t) {
+  t.push_back({{"reset"}, "reset [volume|surface|curve <ids>]",
+               "Clear the model, mesh, meshing requests, blocks and sets (with entities: their meshing requests only).",
+               [](Session& s, Args& a, const EntityList*) {
+                 if (a.done()) { s.reset(); return; }
+                 EntityList e = s.parse_entities(a, {EntityType::Volume, EntityType::Surface, EntityType::Curve});
+                 a.finish();
+                 for (int id : e.ids) {
+                   if (e.type == EntityType::Volume) { s.specs.volumes.erase(id); s.volume_schemes.erase(id); }
+                   if (e.type == EntityType::Surface) s.specs.surfaces.erase(id);
+                   if (e.type == EntityType::Curve) s.specs.curves.erase(id);
+                 }
+               }});
+  t.push_back({{"playback"}, "playback '<file>'",
+               "Run another journal; a relative path is resolved against the calling journal's directory.",
+               [](Session& s, Args& a, const EntityList*) {
+                 std::string f = s.resolve_path(a.string("file name"));
+                 a.finish();
+                 if (!std::filesystem::is_regular_file(f)) throw JournalError(fmt::format("playback: cannot read '{}'", f));
+                 s.run_file(f);
+               }});
+  t.push_back({{"help"}, "help [<command words>]", "List the commands, or the usage of those starting with the words.",
+               [](Session&, Args& a, const EntityList*) {
+                 std::vector<std::string> words;
+                 while (!a.done()) words.push_back(a.next().lower());
+                 int shown = 0;
+                 for (const CommandDef& c : command_table()) {
+                   bool ok = true;
+                   for (std::size_t i = 0; i < words.size() && ok; ++i) {
+                     if (i >= c.words.size()) { ok = false; break; }
+                     const std::string& w = c.words[i];
+                     ok = w == "<entities>" ? entity_word(Token{words[i], false}).has_value() : is_prefix(words[i], w);
+                   }
+                   if (!ok) continue;
+                   log::info("help", "{}\n    {}", c.usage, c.help);
+                   ++shown;
+                 }
+                 if (shown == 0) throw JournalError(fmt::format("help: no command starts with '{}'", fmt::join(words, " ")));
+               }});
+  t.push_back({{"stop"}, "stop", "End the playback of the current journal file.",
+               [](Session& s, Args& a, const EntityList*) { a.finish(); s.stop_requested_ = true; }});
+  t.push_back({{"title"}, "title '<text>'", "Set the Exodus title.", [](Session& s, Args& a, const EntityList*) {
+                 s.title = a.string("title");
+                 a.finish();
+               }});
+  t.push_back({{"set"}, "set <setting> ...",
+               "Settings. `set echo on|off` echoes commands; `set auto size default <s>` sets the default size; "
+               "journal, info, graphics and other GUI settings are accepted and ignored.",
+               [](Session& s, Args& a, const EntityList*) {
+                 if (a.accept("echo")) {
+                   int v = a.choose({"on", "off"});
+                   if (v < 0) a.unexpected("on|off");
+                   s.echo = v == 0;
+                   return;
+                 }
+                 if (a.accept("auto")) {
+                   a.expect("size");
+                   a.expect("default");
+                   s.specs.default_size = a.number("default size");
+                   a.finish();
+                   return;
+                 }
+                 ignored(s, a, nullptr);
+               }});
+  for (const char* w : {"undo", "graphics", "display", "view", "journal", "record", "pause", "echo", "comment", "zoom",
+                        "label", "highlight", "draw", "color"})
+    t.push_back({{w}, fmt::format("{} ...", w), "Recorded GUI/session command: accepted and ignored in batch mode.",
+                 [](Session& s, Args& a, const EntityList* e) {
+                   while (!a.done()) a.next();
+                   ignored(s, a, e);
+                 }});
+}
+
+}  // namespace detail
+}  // namespace hexloom::journal

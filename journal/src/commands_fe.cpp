@@ -1,0 +1,174 @@
+// Finite-element model commands: blocks, node sets, side sets, and Exodus export.
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "hexloom/core/error.hpp"
+#include "hexloom/core/log.hpp"
+#include "hexloom/core/version.hpp"
+#include "hexloom/io/exodus.hpp"
+#include "registry.hpp"
+
+#include <chrono>
+#include <ctime>
+
+namespace hexloom::journal::detail {
+
+using geom::EntityType;
+
+namespace {
+
+std::vector<int> id_list(Args& a, const std::vector<int>& existing, const char* what) {
+  std::vector<int> ids;
+  if (a.accept("all")) return existing;
+  while (!a.done() && a.peek().is_number()) {
+    int first = a.integer(what);
+    if (a.accept("to")) {
+      int last = a.integer("range end");
+      for (int i = first; i <= last; ++i) ids.push_back(i);
+    } else {
+      ids.push_back(first);
+    }
+  }
+  if (ids.empty()) a.unexpected(fmt::format("{} id", what));
+  for (int i : ids)
+    if (i <= 0) throw JournalError(fmt::format("{}: {} id must be positive, got {}", a.command(), what, i));
+  return ids;
+}
+
+template <class Map>
+std::vector<int> keys(const Map& m) {
+  std::vector<int> k;
+  for (auto& [id, v] : m) k.push_back(id);
+  return k;
+}
+
+/// `<set> <ids> [add|remove] <entities>` | `name '<n>'` | `element type <t>` (blocks).
+template <class Def>
+void set_command(Session& s, Args& a, std::map<int, Def>& defs, const char* kind,
+                 std::initializer_list<EntityType> allowed, bool is_block) {
+  std::vector<int> ids = id_list(a, keys(defs), kind);
+  if (a.done()) a.unexpected("an entity list, 'name' or 'element type'");
+  if (a.accept("name")) {
+    if (ids.size() != 1) throw JournalError(fmt::format("{} name: give one {} id", kind, kind));
+    std::string n = a.string("name");
+    a.finish();
+    auto it = defs.find(ids[0]);
+    if (it == defs.end()) throw JournalError(fmt::format("{} {} does not exist", kind, ids[0]));
+    it->second.name = n;
+    return;
+  }
+  if (is_block && a.choose({"element", "elem"}) >= 0) {
+    a.accept("type");
+    std::string type = a.string("element type");
+    a.finish();
+    for (int id : ids) {
+      auto it = defs.find(id);
+      if (it == defs.end()) throw JournalError(fmt::format("block {} does not exist", id));
+      if constexpr (std::is_same_v<Def, io::BlockDef>) it->second.elem_type = type;
+    }
+    return;
+  }
+  bool remove = false;
+  if (a.accept("add")) {}
+  else if (a.accept("remove")) remove = true;
+  if (ids.size() != 1) throw JournalError(fmt::format("{}: give one {} id", kind, kind));
+  EntityList e = s.parse_entities(a, allowed);
+  a.finish();
+  Def& d = defs[ids[0]];
+  d.id = ids[0];
+  for (int id : e.ids) {
+    GeomRef g{static_cast<std::int8_t>(static_cast<int>(e.type)), id};
+    auto it = std::find(d.entities.begin(), d.entities.end(), g);
+    if (remove) {
+      if (it != d.entities.end()) d.entities.erase(it);
+    } else if (it == d.entities.end()) {
+      if (!d.entities.empty() && d.entities.front().dim != g.dim)
+        throw JournalError(fmt::format("{} {}: one {} holds one kind of entity (it has {}s)", kind, d.id, kind,
+                                       entity_name(static_cast<EntityType>(d.entities.front().dim))));
+      d.entities.push_back(g);
+    }
+  }
+}
+
+void export_mesh(Session& s, Args& a, const char* cmd) {
+  std::string f = s.resolve_path(a.string("file name"));
+  bool overwrite = false;
+  int dim = 3;
+  std::vector<int> only_blocks;
+  while (!a.done()) {
+    int k = a.choose({"overwrite", "dimension", "block"});
+    if (k == 0) overwrite = true;
+    else if (k == 1) {
+      dim = a.integer("dimension");
+      if (dim != 2 && dim != 3) throw JournalError(fmt::format("{}: dimension must be 2 or 3", cmd));
+    } else if (k == 2) {
+      auto ids = id_list(a, keys(s.fe.blocks), "block");
+      only_blocks.insert(only_blocks.end(), ids.begin(), ids.end());
+    } else a.unexpected("overwrite, dimension or block");
+  }
+  io::FeModel fe = s.fe;
+  if (!only_blocks.empty()) {
+    std::map<int, io::BlockDef> keep;
+    for (int b : only_blocks) {
+      auto it = fe.blocks.find(b);
+      if (it == fe.blocks.end()) throw JournalError(fmt::format("{}: block {} does not exist", cmd, b));
+      keep[b] = it->second;
+    }
+    fe.blocks = keep;
+  }
+  io::ExodusModel ex = io::assemble_exodus(s.mesh, s.model, fe, dim, s.title);
+  auto now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  char date[32], tim[32];
+  std::strftime(date, sizeof date, "%m/%d/%Y", std::localtime(&now));
+  std::strftime(tim, sizeof tim, "%H:%M:%S", std::localtime(&now));
+  ex.qa.push_back({"hexloom", kVersion, date, tim});
+  ex.info.push_back(fmt::format("hexloom {} all-hex mesh", kVersion));
+  io::write_exodus(ex, f, overwrite);
+  log::info("export", "Exported {} element{} and {} node{} in {} block{} to {}", ex.num_elems(),
+            ex.num_elems() == 1 ? "" : "s", ex.coords.size(), ex.coords.size() == 1 ? "" : "s", ex.blocks.size(),
+            ex.blocks.size() == 1 ? "" : "s", f);
+}
+
+}  // namespace
+
+void register_fe_commands(std::vector<CommandDef>& t) {
+  t.push_back({{"block"},
+               "block <id> [add|remove] {volume|surface} <ids> | block <ids> name '<n>' | block <ids> element type <t>",
+               "Element blocks: HEX8 for volumes, SHELL4 (or QUAD4) for surfaces. Without blocks, export writes one "
+               "block per meshed volume.",
+               [](Session& s, Args& a, const EntityList*) {
+                 set_command(s, a, s.fe.blocks, "block", {EntityType::Volume, EntityType::Surface}, true);
+               }});
+  t.push_back({{"nodeset"}, "nodeset <id> [add|remove] {volume|surface|curve|vertex} <ids> | nodeset <id> name '<n>'",
+               "Node sets of the mesh on geometry entities.", [](Session& s, Args& a, const EntityList*) {
+                 set_command(s, a, s.fe.node_sets, "nodeset",
+                             {EntityType::Volume, EntityType::Surface, EntityType::Curve, EntityType::Vertex}, false);
+               }});
+  t.push_back({{"sideset"}, "sideset <id> [add|remove] surface <ids> | sideset <id> name '<n>'",
+               "Side sets: the hex faces on surfaces, relative to the volume the surface normal points away from.",
+               [](Session& s, Args& a, const EntityList*) {
+                 set_command(s, a, s.fe.side_sets, "sideset", {EntityType::Surface}, false);
+               }});
+  t.push_back({{"delete", "block"}, "delete block <ids>", "Remove blocks.", [](Session& s, Args& a, const EntityList*) {
+                 for (int b : id_list(a, keys(s.fe.blocks), "block")) s.fe.blocks.erase(b);
+                 a.finish();
+               }});
+  t.push_back({{"delete", "nodeset"}, "delete nodeset <ids>", "Remove node sets.",
+               [](Session& s, Args& a, const EntityList*) {
+                 for (int b : id_list(a, keys(s.fe.node_sets), "nodeset")) s.fe.node_sets.erase(b);
+                 a.finish();
+               }});
+  t.push_back({{"delete", "sideset"}, "delete sideset <ids>", "Remove side sets.",
+               [](Session& s, Args& a, const EntityList*) {
+                 for (int b : id_list(a, keys(s.fe.side_sets), "sideset")) s.fe.side_sets.erase(b);
+                 a.finish();
+               }});
+  t.push_back({{"export", "mesh"}, "export mesh '<file>' [dimension 2|3] [block <ids>] [overwrite]",
+               "Write an Exodus II file (written to a temporary file, then renamed).",
+               [](Session& s, Args& a, const EntityList*) { export_mesh(s, a, "export mesh"); }});
+  t.push_back({{"export", "genesis"}, "export genesis '<file>' [dimension 2|3] [block <ids>] [overwrite]",
+               "Same as export mesh.", [](Session& s, Args& a, const EntityList*) { export_mesh(s, a, "export genesis"); }});
+}
+
+}  // namespace hexloom::journal::detail

@@ -1,0 +1,16 @@
+#pragma once
+// Internal: each commands_*.cpp contributes its declarations to the one command table.
+#include <vector>
+
+#include "hexloom/journal/session.hpp"
+
+namespace hexloom::journal::detail {
+void register_core_commands(std::vector<CommandDef>& t);
+void register_geometry_commands(std::vector<CommandDef>& t);
+void register_mesh_commands(std::vector<CommandDef>& t);
+void register_fe_commands(std::vector<CommandDef>& t);
+
+/// Entity type from a word ("vol", "surface", ...), or nullopt.
+std::optional<geom::EntityType> entity_word(const Token& t);
+std::string entity_name(geom::EntityType t);
+}  // namespace hexloom::journal::detail

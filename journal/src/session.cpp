@@ -1,0 +1,353 @@
+#include "hexloom/journal/session.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "hexloom/core/error.hpp"
+#include "hexloom/core/log.hpp"
+#include "registry.hpp"
+#include "weave_record.hpp"
+
+namespace hexloom::journal {
+
+namespace fs = std::filesystem;
+using geom::EntityType;
+
+
+
+namespace detail {
+std::optional<EntityType> entity_word(const Token& t) {
+  if (t.quoted || t.text.empty()) return std::nullopt;
+  static const std::pair<const char*, EntityType> words[] = {{"body", EntityType::Body},
+                                                             {"volume", EntityType::Volume},
+                                                             {"surface", EntityType::Surface},
+                                                             {"curve", EntityType::Curve},
+                                                             {"vertex", EntityType::Vertex}};
+  std::optional<EntityType> hit;
+  int n = 0;
+  for (auto& [w, e] : words) {
+    if (t.text.size() == std::strlen(w) && is_prefix(t.text, w)) return e;
+    if (is_prefix(t.text, w)) { hit = e; ++n; }
+  }
+  if (n == 1) return hit;
+  return std::nullopt;
+}
+std::string entity_name(EntityType t) { return geom::to_string(t); }
+}  // namespace detail
+
+const std::vector<CommandDef>& command_table() {
+  static const std::vector<CommandDef> table = [] {
+    std::vector<CommandDef> t;
+    detail::register_core_commands(t);
+    detail::register_geometry_commands(t);
+    detail::register_mesh_commands(t);
+    detail::register_fe_commands(t);
+    return t;
+  }();
+  return table;
+}
+
+std::string command_reference_markdown() {
+  std::string out =
+      "# Journal command reference\n\n"
+      "Generated from the command table (`hexloom --list-commands`); a test checks that this file matches it.\n"
+      "Keywords are case-insensitive and may be abbreviated to any unambiguous prefix; `create` is optional;\n"
+      "`<entities>` is `{body|volume|surface|curve|vertex} <ids>` where ids are numbers, `a to b [by s]`,\n"
+      "`all`, `except ...`, names, or `in volume|surface|curve <ids>`.\n\n";
+  for (const CommandDef& c : command_table()) out += fmt::format("- `{}`\n  {}\n", c.usage, c.help);
+  return out;
+}
+
+Session::Session() {
+  aprepro.define_function("Id", [this](const std::vector<Value>& a) -> Value {
+    if (a.size() != 1 || a[0].index() != 1) throw JournalError("aprepro: Id() takes one string, e.g. Id(\"volume\")");
+    Token t{std::get<std::string>(a[0]), false};
+    auto e = detail::entity_word(t);
+    if (!e) throw JournalError(fmt::format("aprepro: Id(\"{}\"): unknown entity type", t.text));
+    return static_cast<double>(model.last_id(*e));
+  });
+  auto count = [this](EntityType e) {
+    return [this, e](const std::vector<Value>&) -> Value { return static_cast<double>(model.count(e)); };
+  };
+  aprepro.define_function("NumVolumes", count(EntityType::Volume));
+  aprepro.define_function("NumBodies", count(EntityType::Body));
+  aprepro.define_function("NumSurfaces", count(EntityType::Surface));
+  aprepro.define_function("NumCurves", count(EntityType::Curve));
+  aprepro.define_function("NumVertices", count(EntityType::Vertex));
+}
+Session::~Session() = default;
+
+void Session::reset() {
+  model.reset();
+  mesh.clear();
+  specs = {};
+  volume_schemes.clear();
+  smooth_schemes.clear();
+  fe.clear();
+  weaves.clear();
+  title = "hexloom";
+}
+
+std::string Session::current_dir() const { return dir_stack_.empty() ? std::string(".") : dir_stack_.back(); }
+
+std::string Session::resolve_path(const std::string& p) const {
+  fs::path path(p);
+  if (path.is_absolute() || dir_stack_.empty()) return p;
+  return (fs::path(dir_stack_.back()) / path).lexically_normal().string();
+}
+
+EntityList Session::parse_ids(Args& a, EntityType t) {
+  EntityList out;
+  out.type = t;
+  const std::string tname = detail::entity_name(t);
+  auto all = model.ids(t);
+  std::vector<int> ids;
+  bool except = false;
+  std::vector<int> removed;
+  bool any = false;
+  auto target = [&]() -> std::vector<int>& { return except ? removed : ids; };
+  while (!a.done()) {
+    const Token& tk = a.peek();
+    if (tk.is_number()) {
+      int first = a.integer(tname + " id");
+      any = true;
+      if (a.accept("to")) {
+        int last = a.integer("range end");
+        int step = 1;
+        if (a.choose({"by", "step"}) >= 0) step = a.integer("range step");
+        if (step <= 0) throw JournalError(fmt::format("{}: range step must be positive", a.command()));
+        for (int i = first; i <= last; i += step) target().push_back(i);
+      } else {
+        target().push_back(first);
+      }
+      continue;
+    }
+    if (!tk.quoted && a.accept("all")) {
+      any = true;
+      target().insert(target().end(), all.begin(), all.end());
+      continue;
+    }
+    if (any && !tk.quoted && a.accept("except")) {
+      except = true;
+      continue;
+    }
+    if (!any && !tk.quoted && tk.lower() == "in") {
+      a.next();
+      EntityList parent = parse_entities(a, {EntityType::Body, EntityType::Volume, EntityType::Surface, EntityType::Curve});
+      for (int p : parent.ids) {
+        std::vector<int> ch;
+        if (parent.type == EntityType::Body) {
+          // volumes of the body, then their children
+          for (int v : model.ids(EntityType::Volume))
+            if (model.volume_body(v) == p) {
+              if (t == EntityType::Volume) ch.push_back(v);
+              else if (t == EntityType::Surface) { auto s = model.volume_surfaces(v); ch.insert(ch.end(), s.begin(), s.end()); }
+              else if (t == EntityType::Curve) { auto s = model.volume_curves(v); ch.insert(ch.end(), s.begin(), s.end()); }
+              else if (t == EntityType::Vertex) { auto s = model.volume_vertices(v); ch.insert(ch.end(), s.begin(), s.end()); }
+            }
+        } else if (parent.type == EntityType::Volume) {
+          if (t == EntityType::Surface) ch = model.volume_surfaces(p);
+          else if (t == EntityType::Curve) ch = model.volume_curves(p);
+          else if (t == EntityType::Vertex) ch = model.volume_vertices(p);
+        } else if (parent.type == EntityType::Surface) {
+          if (t == EntityType::Curve) ch = model.surface_curves(p);
+          else if (t == EntityType::Vertex) ch = model.surface_vertices(p);
+          else if (t == EntityType::Volume) ch = model.surface_volumes(p);
+        } else if (parent.type == EntityType::Curve) {
+          if (t == EntityType::Vertex) { auto v = model.curve_vertices(p); ch = {v[0], v[1]}; }
+          else if (t == EntityType::Surface) ch = model.curve_surfaces(p);
+        }
+        ids.insert(ids.end(), ch.begin(), ch.end());
+      }
+      any = true;
+      continue;
+    }
+    // a name
+    if (!detail::entity_word(tk) || tk.quoted) {
+      if (auto id = model.find_by_name(t, tk.text)) {
+        a.next();
+        target().push_back(*id);
+        any = true;
+        continue;
+      }
+    }
+    break;
+  }
+  if (!any) {
+    if (a.done()) throw JournalError(fmt::format("{}: missing {} id", a.command(), tname));
+    throw JournalError(fmt::format("{}: '{}' is not a {} id or name", a.command(), a.peek().text, tname));
+  }
+  std::set<int> rem(removed.begin(), removed.end());
+  std::set<int> seen;
+  for (int i : ids) {
+    if (rem.count(i) || seen.count(i)) continue;
+    if (!model.exists(t, i)) throw JournalError(fmt::format("{}: {} {} does not exist", a.command(), tname, i));
+    seen.insert(i);
+    out.ids.push_back(i);
+  }
+  return out;
+}
+
+EntityList Session::parse_entities(Args& a, std::initializer_list<EntityType> allowed) {
+  if (a.done()) throw JournalError(fmt::format("{}: missing entity type", a.command()));
+  auto e = detail::entity_word(a.peek());
+  if (!e || std::find(allowed.begin(), allowed.end(), *e) == allowed.end()) {
+    std::string list;
+    for (EntityType t : allowed) list += (list.empty() ? "" : "|") + detail::entity_name(t);
+    a.unexpected(list);
+  }
+  a.next();
+  return parse_ids(a, *e);
+}
+
+
+void Session::execute_line(const std::string& raw) {
+  std::string line = aprepro.substitute(raw);
+  std::string cmd = strip_comment(line);
+  std::vector<Token> toks = tokenize(cmd);
+  if (toks.empty()) return;
+  if (echo) log::info("journal", "{}", cmd);
+  // optional 'create'
+  if (!toks[0].quoted && toks.size() > 1 && toks[0].text.size() >= 3 && is_prefix(toks[0].text, "create"))
+    toks.erase(toks.begin());
+
+  const auto& table = command_table();
+  // candidates by word position
+  std::vector<const CommandDef*> cands;
+  for (const CommandDef& c : table) cands.push_back(&c);
+  std::size_t pos = 0;
+  std::string matched;
+  std::optional<EntityList> ents;
+  std::size_t level = 0;
+  Args args(toks, "");
+  for (;; ++level) {
+    // words available at this level
+    std::vector<std::string> words;
+    bool entity_slot = false;
+    for (auto* c : cands)
+      if (c->words.size() > level) {
+        if (c->words[level] == "<entities>") entity_slot = true;
+        else if (std::find(words.begin(), words.end(), c->words[level]) == words.end()) words.push_back(c->words[level]);
+      }
+    const CommandDef* leaf = nullptr;
+    for (auto* c : cands)
+      if (c->words.size() == level) leaf = c;
+    if (pos >= toks.size()) {
+      if (leaf) break;
+      std::string list;
+      for (auto& w : words) list += (list.empty() ? "" : ", ") + w;
+      if (entity_slot) list += std::string(list.empty() ? "" : ", ") + "<entity type>";
+      throw JournalError(fmt::format("{}: incomplete command, expected one of: {}", matched, list));
+    }
+    const Token& t = toks[pos];
+    // fixed word?
+    std::vector<std::string> hits;
+    std::string exact;
+    if (!t.quoted)
+      for (auto& w : words) {
+        if (is_prefix(t.text, w)) hits.push_back(w);
+        if (t.text.size() == w.size() && is_prefix(t.text, w)) exact = w;
+      }
+    // an entity type word competes with the fixed words: "s" is ambiguous (surface, set, sideset, ...)
+    bool entity_hit = entity_slot && exact.empty() && detail::entity_word(t).has_value();
+    if (entity_hit && !hits.empty()) {
+      hits.push_back(detail::entity_name(*detail::entity_word(t)));
+      entity_hit = false;
+    }
+    if (!exact.empty() || hits.size() == 1) {
+      std::string w = exact.empty() ? hits[0] : exact;
+      std::vector<const CommandDef*> next;
+      for (auto* c : cands)
+        if (c->words.size() > level && c->words[level] == w) next.push_back(c);
+      cands = next;
+      matched += (matched.empty() ? "" : " ") + w;
+      ++pos;
+      continue;
+    }
+    if (entity_hit) {
+      Args ea(std::vector<Token>(toks.begin() + pos, toks.end()),
+              matched.empty() ? detail::entity_name(*detail::entity_word(t)) : matched);
+      auto e = detail::entity_word(t);
+      ea.next();
+      ents = parse_ids(ea, *e);
+      pos += ea.position();
+      std::vector<const CommandDef*> next;
+      for (auto* c : cands)
+        if (c->words.size() > level && c->words[level] == "<entities>") next.push_back(c);
+      cands = next;
+      matched += (matched.empty() ? "" : " ") + detail::entity_name(*e) + " <ids>";
+      continue;
+    }
+    if (hits.size() > 1) {
+      std::string list;
+      for (auto& w : hits) list += (list.empty() ? "" : ", ") + w;
+      throw JournalError(fmt::format("'{}' is ambiguous{} ({})", t.text,
+                                     matched.empty() ? std::string() : " after '" + matched + "'", list));
+    }
+    if (leaf) break;
+    if (level == 0) {
+      // nearest known commands
+      std::vector<std::pair<std::size_t, std::string>> d;
+      for (auto& w : words) d.push_back({edit_distance(t.lower(), w), w});
+      if (entity_slot)
+        for (const char* w : {"body", "volume", "surface", "curve", "vertex"}) d.push_back({edit_distance(t.lower(), w), w});
+      std::sort(d.begin(), d.end());
+      std::string near;
+      for (std::size_t i = 0; i < d.size() && i < 3; ++i) near += (i ? ", " : "") + d[i].second;
+      throw JournalError(fmt::format("unknown command '{}' (nearest: {})", t.text, near));
+    }
+    std::string list;
+    for (auto& w : words) list += (list.empty() ? "" : ", ") + w;
+    throw JournalError(fmt::format("{}: unexpected '{}', expected one of: {}", matched, t.text, list));
+  }
+  const CommandDef* def = nullptr;
+  for (auto* c : cands)
+    if (c->words.size() == level) def = c;
+  if (!def) throw JournalError(fmt::format("{}: incomplete command", matched));
+  Args rest(std::vector<Token>(toks.begin() + pos, toks.end()), matched);
+  def->run(*this, rest, ents ? &*ents : nullptr);
+}
+
+int Session::run_stream(std::istream& in, const std::string& label) {
+  std::string line;
+  int lineno = 0, failures = 0;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    try {
+      execute_line(line);
+    } catch (const ReportedError&) {
+      // a nested playback already printed its location; count it once at each level
+      ++failures;
+      if (!continue_on_error) throw;
+    } catch (const std::exception& e) {
+      std::string msg = fmt::format("{}:{}: error: {}", label, lineno, e.what());
+      log::error("journal", "{}", msg);
+      ++failures;
+      if (!continue_on_error) throw ReportedError(msg);
+    }
+    if (stop_requested_) { stop_requested_ = false; break; }
+  }
+  return failures;
+}
+
+int Session::run_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw JournalError(fmt::format("cannot read journal file '{}'", path));
+  fs::path p(path);
+  dir_stack_.push_back(p.has_parent_path() ? p.parent_path().string() : std::string("."));
+  struct Pop { std::vector<std::string>& s; ~Pop() { s.pop_back(); } } pop{dir_stack_};
+  return run_stream(in, path);
+}
+
+int Session::run_text(const std::string& text, const std::string& label) {
+  std::istringstream in(text);
+  return run_stream(in, label);
+}
+
+}  // namespace hexloom::journal

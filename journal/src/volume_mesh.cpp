@@ -1,0 +1,134 @@
+// `mesh volume`: surfaces first (surfmesh), then the volume scheme: map (structured boxes) or weave
+// (whisker weaving + untangling and condition-number smoothing, CUBIT's weave workflow).
+#include "volume_mesh.hpp"
+
+#include <fmt/format.h>
+
+#include <unordered_map>
+
+#include "hexloom/core/error.hpp"
+#include "hexloom/core/log.hpp"
+#include "hexloom/core/timer.hpp"
+#include "hexloom/primal/map_volume.hpp"
+#include "hexloom/primal/quality_report.hpp"
+#include "hexloom/primal/smooth.hpp"
+#include "hexloom/surfmesh/surface_mesher.hpp"
+#include "hexloom/weave/weave.hpp"
+#include "weave_record.hpp"
+
+namespace hexloom::journal::detail {
+
+HexMesh volume_hex_mesh(const Session& s, int v, std::vector<NodeId>& l2g) {
+  HexMesh m;
+  l2g.clear();
+  auto it = s.mesh.volume_hexes.find(v);
+  if (it == s.mesh.volume_hexes.end()) throw MeshError(fmt::format("volume {} is not meshed", v));
+  std::unordered_map<std::uint32_t, NodeId> g2l;
+  auto local = [&](NodeId g) {
+    auto [i, ins] = g2l.try_emplace(g.v, NodeId());
+    if (ins) {
+      i->second = m.add_node(s.mesh.position(g), s.mesh.node_owner(g));
+      l2g.push_back(g);
+    }
+    return i->second;
+  };
+  for (const Hex& h : it->second) {
+    Hex l;
+    for (int k = 0; k < 8; ++k) l[k] = local(h[k]);
+    m.add_hex(l, GeomRef::volume(v));
+  }
+  return m;
+}
+
+void store_positions(Session& s, const HexMesh& m, const std::vector<NodeId>& l2g) {
+  for (NodeId n : id_range<NodeId>(m.num_nodes())) s.mesh.set_position(l2g[n.idx()], m.position(n));
+}
+
+namespace {
+
+HexMesh weave_volume(Session& s, int v, const QuadMesh& qm) {
+  weave::WeaveOptions wo;
+  weave::WeaveResult wr = weave::weave(qm, wo);
+  auto rec = std::make_shared<Session::WeaveRecord>();
+  rec->stats = wr.stats;
+  rec->complete = wr.complete;
+  rec->report = wr.report;
+  rec->stc = std::move(wr.stc);
+  s.weaves[v] = rec;
+  log::info("weave", "volume {}: weave {}: {} hexes, {} sheets ({} merged), {} chords ({} blind), {} seams, {} removed-hex "
+            "seams, {} knives, {:.3f} s",
+            v, wr.complete ? "complete" : "stalled", wr.stats.hexes, wr.stats.sheets, wr.stats.merged_sheets,
+            wr.stats.chords, wr.stats.blind_chords, wr.stats.seams, wr.stats.removed_hex_seams, wr.stats.knives,
+            wr.stats.seconds);
+  if (!wr.complete)
+    throw MeshError(fmt::format("volume {}: whisker weaving stalled with {} faces left on the front ('list weave' "
+                                "shows the report):\n{}",
+                                v, wr.front_faces, wr.report));
+  HexMesh hm = std::move(wr.hexes);
+  // CUBIT's weave workflow: untangle, then condition-number smoothing with the boundary fixed
+  primal::SmoothOptions so;
+  so.energy = primal::ShapeEnergy::ConditionNumber;
+  primal::SmoothResult sr = primal::smooth_shape(hm, so);
+  if (sr.inverted_after > 0)
+    log::warn("weave", "volume {}: {} inverted hexes remain after untangling", v, sr.inverted_after);
+  return hm;
+}
+
+}  // namespace
+
+void mesh_volumes(Session& s, const std::vector<int>& volumes) {
+  for (int v : volumes) {
+    if (s.mesh.is_meshed(GeomRef::volume(v))) {
+      log::info("mesh", "volume {} is already meshed", v);
+      continue;
+    }
+    Timer timer;
+    surfmesh::mesh_volume_surfaces(s.model, s.mesh, s.specs, {v});  // logs one line per surface
+    std::vector<NodeId> l2g;
+    QuadMesh qm = surfmesh::volume_boundary_quads(s.model, s.mesh, v, l2g);
+    if (auto errs = check_valid(qm, true); !errs.empty())
+      throw MeshError(fmt::format("volume {}: its surface mesh is not a closed, consistently oriented quad surface: {}",
+                                  v, errs.front()));
+    if (qm.num_quads() % 2 != 0)
+      throw MeshError(fmt::format("volume {}: its surface mesh has an odd number of quads ({}); no all-hex mesh exists",
+                                  v, qm.num_quads()));
+    VolumeScheme scheme = VolumeScheme::Auto;
+    if (auto it = s.volume_schemes.find(v); it != s.volume_schemes.end()) scheme = it->second;
+    HexMesh hm;
+    std::string used;
+    if (scheme == VolumeScheme::Map || scheme == VolumeScheme::Auto) {
+      try {
+        primal::MapResult r = primal::map_volume(qm);
+        hm = std::move(r.hexes);
+        used = fmt::format("map {}x{}x{}", r.a, r.b, r.c);
+      } catch (const MeshError& e) {
+        if (scheme == VolumeScheme::Map) throw MeshError(fmt::format("volume {}: {}", v, e.what()));
+        log::info("mesh", "volume {}: not a mapped box ({}); weaving", v, e.what());
+      }
+    }
+    if (used.empty()) {
+      hm = weave_volume(s, v, qm);
+      used = "weave";
+    }
+    if (auto errs = check_valid(hm, &qm); !errs.empty())
+      throw MeshError(fmt::format("volume {}: invalid hex mesh ({}), not kept", v, errs.front()));
+    // store: nodes beyond the surface nodes are new interior nodes
+    std::vector<NodeId> all(l2g);
+    for (std::size_t i = qm.num_nodes(); i < hm.num_nodes(); ++i)
+      all.push_back(s.mesh.add_node(hm.position(NodeId(i)), GeomRef::volume(v)));
+    std::vector<Hex>& out = s.mesh.volume_hexes[v];
+    out.clear();
+    out.reserve(hm.num_hexes());
+    for (const Hex& h : hm.hexes()) {
+      Hex g;
+      for (int k = 0; k < 8; ++k) g[k] = all[h[k].idx()];
+      out.push_back(g);
+    }
+    auto sum = primal::mesh_summary(hm, timer.seconds());
+    log::info("mesh", "{} ({})", primal::format_mesh_summary(sum, fmt::format("Volume {}", v)), used);
+    if (sum.negative > 0)
+      log::warn("mesh", "volume {}: {} hexes with non-positive scaled Jacobian", v, sum.negative);
+  }
+}
+
+}  // namespace hexloom::journal::detail

@@ -1,0 +1,17 @@
+#pragma once
+// Internal: moving a volume's part of the model mesh into a HexMesh and back.
+#include <vector>
+
+#include "hexloom/journal/session.hpp"
+#include "hexloom/mesh/hex_mesh.hpp"
+
+namespace hexloom::journal::detail {
+
+/// The hexes of a meshed volume as a HexMesh with local node ids; l2g maps them back.
+HexMesh volume_hex_mesh(const Session& s, int volume, std::vector<NodeId>& l2g);
+/// Copy node positions of a local HexMesh back into the model mesh.
+void store_positions(Session& s, const HexMesh& m, const std::vector<NodeId>& l2g);
+/// Mesh volumes with their schemes (surfaces first). Prints a summary line per volume.
+void mesh_volumes(Session& s, const std::vector<int>& volumes);
+
+}  // namespace hexloom::journal::detail

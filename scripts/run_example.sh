@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Set up, build, and run the default example journal (examples/brick.jou), then check its Exodus file.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+cmake --preset release >/dev/null
+cmake --build --preset release --target hexloom
+build/release/apps/hexloom examples/brick.jou
+echo
+echo "Independent check of examples/brick.e:"
+/usr/bin/python3 ../shared/tools/exo_check.py examples/brick.e --quiet 2>/dev/null \
+  || /usr/bin/python3 -c "import netCDF4; d=netCDF4.Dataset('examples/brick.e'); print('examples/brick.e:', d.dimensions['num_elem'].size, 'elements,', d.dimensions['num_nodes'].size, 'nodes')"

@@ -1,0 +1,5 @@
+# End-to-end: journals run through the hexloom CLI, Exodus files checked by our reader and by the
+# independent checkers in ../shared/tools (python3-netcdf4, python3-vtk9).
+hexloom_add_test(e2e_tests SOURCES e2e_test.cpp DEPENDS hexloom::io LABELS e2e)
+target_compile_definitions(e2e_tests PRIVATE HEXLOOM_EXE="$<TARGET_FILE:hexloom>")
+add_dependencies(e2e_tests hexloom)

@@ -1,0 +1,209 @@
+// End-to-end journal tests through the CLI (issue 2's acceptance criteria).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "hexloom/io/exodus.hpp"
+#include "hexloom/mesh/numbering.hpp"
+
+using namespace hexloom;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CliRun {
+  int rc = -1;
+  std::string out;  ///< stdout and stderr together
+};
+
+CliRun run(const std::string& cmd) {
+  CliRun r;
+  std::string full = cmd + " 2>&1";
+  FILE* p = popen(full.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  int st = pclose(p);
+  r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+class E2E : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("hexloom_e2e_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(dir_);
+  }
+  std::string write(const std::string& name, const std::string& text) {
+    fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  CliRun hexloom(const std::string& args) { return run(std::string(HEXLOOM_EXE) + " " + args); }
+  static bool have_checkers() { return fs::exists(fs::path(HEXLOOM_SHARED_TOOLS) / "exo_check.py"); }
+  /// CliRun an independent checker; @return its output, and fail the test if it rejects the file.
+  std::string check(const std::string& tool, const std::string& args) {
+    CliRun r = run("/usr/bin/python3 " + (fs::path(HEXLOOM_SHARED_TOOLS) / tool).string() + " " + args);
+    EXPECT_EQ(r.rc, 0) << tool << " rejected: " << args << "\n" << r.out;
+    return r.out;
+  }
+  fs::path dir_;
+};
+
+const char* kBrick =
+    "brick x 10 y 4 z 2\n"
+    "volume 1 size 1\n"
+    "mesh volume 1\n"
+    "block 1 volume 1\n"
+    "nodeset 1 surface 4\n"
+    "sideset 2 surface 6\n"
+    "export mesh \"b.e\" overwrite\n";
+
+}  // namespace
+
+TEST_F(E2E, BrickMeshesTo80HexesWithSetsAsSpecified) {
+  std::string j = write("brick.jou", kBrick);
+  CliRun r = hexloom(j);
+  ASSERT_EQ(r.rc, 0) << r.out;
+  fs::path e = dir_ / "b.e";  // relative export paths resolve against the journal's directory
+  ASSERT_TRUE(fs::exists(e)) << r.out;
+  io::ExodusModel m = io::read_exodus(e.string());
+  EXPECT_EQ(m.num_elems(), 80u);
+  EXPECT_EQ(m.coords.size(), 165u);
+  ASSERT_EQ(m.node_sets.size(), 1u);
+  EXPECT_EQ(m.node_sets[0].id, 1);
+  EXPECT_EQ(m.node_sets[0].nodes.size(), 15u);
+  for (auto n : m.node_sets[0].nodes) EXPECT_NEAR(m.coords[n - 1].x, -5.0, 1e-12);
+  ASSERT_EQ(m.side_sets.size(), 1u);
+  EXPECT_EQ(m.side_sets[0].id, 2);
+  ASSERT_EQ(m.side_sets[0].elems.size(), 8u);
+  const auto& blk = m.blocks.at(0);
+  for (std::size_t i = 0; i < 8; ++i) {
+    auto el = m.side_sets[0].elems[i] - 1, side = m.side_sets[0].sides[i] - 1;
+    Vec3 p[4];
+    for (int k = 0; k < 4; ++k) p[k] = m.coords[blk.conn[el * 8 + hexdesc::face_nodes[side][k]] - 1];
+    for (auto& q : p) EXPECT_NEAR(q.x, 5.0, 1e-12);
+    Vec3 n = cross(p[1] - p[0], p[3] - p[0]);
+    EXPECT_GT(n.x, 0) << "side face must point outward (+x)";
+  }
+  if (!have_checkers()) GTEST_SKIP() << "independent checkers not found at " << HEXLOOM_SHARED_TOOLS;
+  std::string a = check("exo_check.py", e.string() + " --min-sj 0.999999");
+  EXPECT_NE(a.find("num_nodes 165  num_elem 80"), std::string::npos) << a;
+  EXPECT_NE(a.find("inward faces 0"), std::string::npos) << a;
+  std::string b = check("exo_vtk_check.py", e.string() + " --min-sj 0.999999");
+  EXPECT_NE(b.find("nodes 165  elements 80"), std::string::npos) << b;
+  check("hexcheck.py", e.string() + " --hexes 80 --volume 80 --min-sj 0.999999");
+}
+
+TEST_F(E2E, CommandLineAliasesAndDashC) {
+  std::string j = write("b.jou", kBrick);
+  CliRun r = hexloom("-batch -nographics -nojournal -input " + j);
+  EXPECT_EQ(r.rc, 0) << r.out;
+  CliRun c = hexloom("-c \"brick x 2; volume 1 interval 2; mesh volume 1; export mesh '" + (dir_ / "c.e").string() +
+                  "' overwrite\"");
+  EXPECT_EQ(c.rc, 0) << c.out;
+  EXPECT_EQ(io::read_exodus((dir_ / "c.e").string()).num_elems(), 8u);
+  EXPECT_EQ(hexloom("--version").rc, 0);
+  EXPECT_NE(hexloom("--help").out.find("usage"), std::string::npos);
+  EXPECT_NE(hexloom("--bogus").rc, 0);
+}
+
+struct BadCase {
+  const char* name;
+  const char* journal;
+  const char* expect;  ///< substring of the error message
+};
+
+TEST_F(E2E, BadInputGivesOneLineErrorWithLocationAndNoFile) {
+  fs::create_directories(dir_ / "sub");
+  std::ofstream(dir_ / "exists.e") << "old";
+  const BadCase cases[] = {
+      {"unknown", "brick x 1\nfrobnicate volume 1\nexport mesh 'out.e'\n", "unknown command 'frobnicate'"},
+      {"ambiguous", "brick x 1\ns 1 size 2\n", "is ambiguous"},
+      {"missing", "brick x 1\nvolume 1 size\n", "missing value for size"},
+      {"noentity", "brick x 1\nvolume 9 size 1\n", "volume 9 does not exist"},
+      {"undefined", "brick x {width}\n", "undefined variable 'width'"},
+      {"playback", "playback 'nowhere.jou'\n", "cannot read"},
+      {"exists", "brick x 1\nmesh volume 1\nexport mesh 'exists.e'\n", "file exists"},
+      {"nodir", "brick x 1\nmesh volume 1\nexport mesh 'no/such/dir/x.e'\n", "does not exist"},
+  };
+  for (const BadCase& c : cases) {
+    std::string j = write(std::string(c.name) + ".jou", c.journal);
+    CliRun r = hexloom(j);
+    EXPECT_NE(r.rc, 0) << c.name;
+    EXPECT_NE(r.out.find(std::string(c.name) + ".jou:"), std::string::npos) << c.name << ": " << r.out;
+    EXPECT_NE(r.out.find(": error: "), std::string::npos) << c.name << ": " << r.out;
+    EXPECT_NE(r.out.find(c.expect), std::string::npos) << c.name << ": " << r.out;
+    EXPECT_EQ(r.out.find("terminate called"), std::string::npos) << c.name;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "out.e"));
+  std::ifstream in(dir_ / "exists.e");
+  std::string s;
+  in >> s;
+  EXPECT_EQ(s, "old") << "an existing file must not be touched without 'overwrite'";
+  for (auto& f : fs::recursive_directory_iterator(dir_))
+    EXPECT_EQ(f.path().string().find(".tmp."), std::string::npos) << "left a temporary file " << f.path();
+}
+
+TEST_F(E2E, ContinueOnErrorRunsTheRestButFails) {
+  std::string j = write("c.jou", "brick x 2\nbogus\nvolume 1 interval 1\nmesh volume 1\nexport mesh 'c.e'\n");
+  CliRun r = hexloom("--continue-on-error " + j);
+  EXPECT_NE(r.rc, 0);
+  EXPECT_TRUE(fs::exists(dir_ / "c.e")) << r.out;
+}
+
+TEST_F(E2E, PlaybackIsRelativeToTheCallingJournal) {
+  fs::create_directories(dir_ / "inc");
+  write("inc/geom.jou", "#{side = 3}\nbrick x {side}\n");
+  std::string j = write("main.jou", "playback 'inc/geom.jou'\nvolume 1 interval {side}\nmesh volume 1\n"
+                                    "export mesh 'p.e' overwrite\n");
+  CliRun r = hexloom(j);
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_EQ(io::read_exodus((dir_ / "p.e").string()).num_elems(), 27u);
+}
+
+TEST_F(E2E, ErrorInsidePlaybackNamesTheInnerFile) {
+  write("inner.jou", "brick x 1\nbrick q 1\n");
+  std::string j = write("outer.jou", "playback 'inner.jou'\n");
+  CliRun r = hexloom(j);
+  EXPECT_NE(r.rc, 0);
+  EXPECT_NE(r.out.find("inner.jou:2: error:"), std::string::npos) << r.out;
+}
+
+TEST_F(E2E, BundledExampleRuns) {
+  fs::path src = fs::path(HEXLOOM_SOURCE_DIR) / "examples" / "brick.jou";
+  fs::copy_file(src, dir_ / "brick.jou");
+  CliRun r = hexloom((dir_ / "brick.jou").string());
+  ASSERT_EQ(r.rc, 0) << r.out;
+  io::ExodusModel m = io::read_exodus((dir_ / "brick.e").string());
+  EXPECT_EQ(m.num_elems(), 80u);
+  EXPECT_EQ(m.blocks.at(0).name, "steel");
+  EXPECT_EQ(m.node_sets.at(0).name, "fixed");
+  EXPECT_EQ(m.side_sets.at(0).name, "load");
+  EXPECT_NE(r.out.find("Scaled Jacobian"), std::string::npos) << r.out;
+  if (!have_checkers()) GTEST_SKIP() << "independent checkers not found at " << HEXLOOM_SHARED_TOOLS;
+  check("exo_check.py", (dir_ / "brick.e").string());
+  check("exo_vtk_check.py", (dir_ / "brick.e").string());
+}
+
+TEST_F(E2E, JournalReferenceDocMatchesTheCommandTable) {
+  CliRun r = hexloom("--list-commands");
+  ASSERT_EQ(r.rc, 0);
+  std::ifstream in(fs::path(HEXLOOM_SOURCE_DIR) / "docs" / "journal.md");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  EXPECT_EQ(ss.str(), r.out) << "docs/journal.md is stale: regenerate with `hexloom --list-commands > docs/journal.md`";
+}

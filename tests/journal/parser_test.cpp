@@ -1,0 +1,115 @@
+#include <gtest/gtest.h>
+
+#include "hexloom/core/error.hpp"
+#include "hexloom/core/log.hpp"
+#include "hexloom/journal/session.hpp"
+
+using namespace hexloom;
+using namespace hexloom::journal;
+
+namespace {
+std::string error_of(Session& s, const std::string& line) {
+  try {
+    s.execute_line(line);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+struct Quiet {
+  log::Sink old = log::set_sink([](log::Level, std::string_view, std::string_view) {});
+  ~Quiet() { log::set_sink(old); }
+};
+}  // namespace
+
+TEST(Tokens, NumbersStringsComments) {
+  auto t = tokenize("brick x 1e-2, y -.5 'a b' \"c\"");
+  ASSERT_EQ(t.size(), 7u);
+  EXPECT_TRUE(t[2].is_number());
+  EXPECT_DOUBLE_EQ(t[2].number(), 0.01);
+  EXPECT_DOUBLE_EQ(t[4].number(), -0.5);
+  EXPECT_TRUE(t[5].quoted);
+  EXPECT_EQ(t[5].text, "a b");
+  EXPECT_EQ(strip_comment("nodeset 1 volume 2 # bottom 'x'"), "nodeset 1 volume 2 ");
+  EXPECT_EQ(strip_comment("title 'a # b'"), "title 'a # b'");
+  EXPECT_FALSE((Token{"inf", false}.is_number()));
+  EXPECT_DOUBLE_EQ((Token{"2d3", false}.number()), 2000);
+}
+
+TEST(Parser, AbbreviationsAndOptionalCreate) {
+  Quiet q;
+  Session s;
+  s.execute_line("bri x 10");
+  s.execute_line("create brick width 2 depth 3 height 4");
+  s.execute_line("BRICK X 1 # trailing comment");
+  EXPECT_EQ(s.model.ids(geom::EntityType::Volume).size(), 3u);
+  s.execute_line("vol 1 size 2");
+  ASSERT_TRUE(s.specs.volumes[1].size.has_value());
+  EXPECT_DOUBLE_EQ(*s.specs.volumes[1].size, 2.0);
+  s.execute_line("curve 1 2 4 to 6 by 2 interval 3");
+  EXPECT_TRUE(s.specs.curves.count(4) && s.specs.curves.count(6) && !s.specs.curves.count(5));
+  EXPECT_TRUE(s.specs.curves[1].hard);
+  s.execute_line("surface all except 2 scheme map");
+  EXPECT_EQ(s.specs.surfaces.count(2), 0u);
+  EXPECT_EQ(s.specs.surfaces.count(3), 1u);
+  s.execute_line("volume 2 scheme weave");
+  EXPECT_EQ(s.volume_schemes[2], VolumeScheme::Weave);
+}
+
+TEST(Parser, ErrorsNameWhatIsWrong) {
+  Quiet q;
+  Session s;
+  EXPECT_NE(error_of(s, "brik x 10").find("unknown command 'brik'"), std::string::npos);
+  EXPECT_NE(error_of(s, "brik x 10").find("brick"), std::string::npos);  // nearest suggestion
+  EXPECT_NE(error_of(s, "s 1 size 1").find("ambiguous"), std::string::npos);
+  EXPECT_NE(error_of(s, "brick x").find("missing value for x"), std::string::npos);
+  EXPECT_NE(error_of(s, "volume 7 size 1").find("volume 7 does not exist"), std::string::npos);
+  EXPECT_NE(error_of(s, "brick x {nope}").find("undefined variable 'nope'"), std::string::npos);
+  EXPECT_NE(error_of(s, "playback 'does_not_exist.jou'").find("cannot read"), std::string::npos);
+  s.execute_line("brick x 1");
+  EXPECT_NE(error_of(s, "volume 1 size -1").find("size must be positive"), std::string::npos);
+  EXPECT_NE(error_of(s, "brick x 1 q 2").find("got 'q'"), std::string::npos);
+}
+
+TEST(Parser, AprereproAndGuiCommandsAreAccepted) {
+  Quiet q;
+  Session s;
+  s.execute_line("#{len = 4}");
+  s.execute_line("brick x {len} y {len/2}");
+  s.execute_line("undo group begin");
+  s.execute_line("graphics off");
+  s.execute_line("set journal off");
+  s.execute_line("view iso");
+  s.execute_line("display");
+  s.execute_line("## Cubit Version 16");
+  auto b = s.model.bbox(geom::EntityType::Volume, 1);
+  EXPECT_NEAR(b.size().x, 4, 1e-9);
+  EXPECT_NEAR(b.size().y, 2, 1e-9);
+  s.execute_line("#{vid = Id(\"volume\")}");
+  EXPECT_EQ(std::get<double>(*s.aprepro.find("vid")), 1.0);
+}
+
+TEST(Parser, CommandTableDrivesHelpAndDocs) {
+  Quiet q;
+  Session s;
+  s.execute_line("help brick");
+  EXPECT_NE(error_of(s, "help nosuchthing").find("no command"), std::string::npos);
+  std::string md = command_reference_markdown();
+  for (const auto& c : command_table()) EXPECT_NE(md.find(c.usage), std::string::npos);
+}
+
+TEST(Parser, RunFileReportsLineNumbers) {
+  Quiet q;
+  Session s;
+  try {
+    s.run_text("brick x 1\n\nbrick q 2\nbrick x 3\n", "t.jou");
+    FAIL() << "run_text should have thrown";
+  } catch (const ReportedError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("t.jou:3: error: brick: ", 0), 0u) << e.what();
+  }
+  EXPECT_EQ(s.model.ids(geom::EntityType::Volume).size(), 1u);  // stopped at the first error
+  Session c;
+  c.continue_on_error = true;
+  EXPECT_EQ(c.run_text("brick x 1\nbrick q 2\nbrick x 3\n", "t.jou"), 1);
+  EXPECT_EQ(c.model.ids(geom::EntityType::Volume).size(), 2u);
+}
