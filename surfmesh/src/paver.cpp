@@ -31,6 +31,18 @@ double turn_angle(Vec2 prev, Vec2 p, Vec2 next) {
   return ang;
 }
 
+/// Min over corners of the sine of the corner angle (the 2-D scaled Jacobian).
+double quad_sj(const std::vector<Vec2>& P, const std::array<int, 4>& q) {
+  double m = 1.0;
+  for (int k = 0; k < 4; ++k) {
+    Vec2 a = P[q[(k + 1) % 4]] - P[q[k]], b = P[q[(k + 3) % 4]] - P[q[k]];
+    double la = norm(a), lb = norm(b);
+    if (la == 0 || lb == 0) return -1;
+    m = std::min(m, cross(a, b) / (la * lb));
+  }
+  return m;
+}
+
 bool quad_ok(const std::vector<Vec2>& P, const std::array<int, 4>& q) {
   for (int k = 0; k < 4; ++k) {
     Vec2 a = P[q[(k + 1) % 4]] - P[q[k]], b = P[q[(k + 3) % 4]] - P[q[k]];
@@ -117,18 +129,56 @@ std::vector<Quad> pave_loops(const SurfaceDomain& dom, ModelMesh& mesh, const st
     edge_mid[{b, a}] = m;
     return m;
   };
+  // Greedy recombination of triangle pairs into coarse quads (best-shaped pairs first), then every
+  // coarse element is split through its centre and edge midpoints: triangles into 3 quads, quads into 4.
+  const std::size_t nt = T.triangles.size();
+  std::map<std::pair<int, int>, int> edge_tri;  // directed edge (a,b) -> triangle holding it
+  for (std::size_t t = 0; t < nt; ++t)
+    for (int k = 0; k < 3; ++k) edge_tri[{T.triangles[t][k], T.triangles[t][(k + 1) % 3]}] = static_cast<int>(t);
+  struct Pair {
+    double score;
+    int t1, t2;
+    std::array<int, 4> quad;
+  };
+  std::vector<Pair> pairs;
+  for (std::size_t t = 0; t < nt; ++t)
+    for (int k = 0; k < 3; ++k) {
+      int a = T.triangles[t][k], b = T.triangles[t][(k + 1) % 3], c = T.triangles[t][(k + 2) % 3];
+      auto it = edge_tri.find({b, a});
+      if (it == edge_tri.end() || it->second < static_cast<int>(t)) continue;
+      const auto& u = T.triangles[it->second];
+      int d = u[0] + u[1] + u[2] - a - b;
+      std::array<int, 4> q{a, d, b, c};
+      double sc = 1.0;
+      for (int j = 0; j < 4; ++j) {
+        Vec2 e1 = T.points[q[(j + 1) % 4]] - T.points[q[j]], e2 = T.points[q[(j + 3) % 4]] - T.points[q[j]];
+        sc = std::min(sc, cross(e1, e2) / (norm(e1) * norm(e2)));
+      }
+      if (sc > 0.5) pairs.push_back({sc, static_cast<int>(t), it->second, q});
+    }
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) { return x.score > y.score; });
+  std::vector<char> used(nt, 0);
+  std::vector<std::vector<int>> coarse;
+  for (const Pair& pr : pairs) {
+    if (used[pr.t1] || used[pr.t2]) continue;
+    used[pr.t1] = used[pr.t2] = 1;
+    coarse.push_back({pr.quad.begin(), pr.quad.end()});
+  }
+  for (std::size_t t = 0; t < nt; ++t)
+    if (!used[t]) coarse.push_back({T.triangles[t].begin(), T.triangles[t].end()});
   std::vector<std::array<int, 4>> quads;
-  quads.reserve(3 * T.triangles.size());
-  for (const auto& t : T.triangles) {
-    int a = local_of(t[0]), b = local_of(t[1]), c = local_of(t[2]);
-    int mab = mid_of(t[0], t[1]), mbc = mid_of(t[1], t[2]), mca = mid_of(t[2], t[0]);
+  quads.reserve(4 * coarse.size());
+  for (const auto& el : coarse) {
+    const std::size_t k = el.size();
+    Vec2 c;
+    for (int v : el) c += T.points[v] * (1.0 / static_cast<double>(k));
     int g = static_cast<int>(P.size());
-    P.push_back((T.points[t[0]] + T.points[t[1]] + T.points[t[2]]) * (1.0 / 3.0));
+    P.push_back(c);
     fixed.push_back(0);
     gid.push_back(NodeId());
-    quads.push_back({a, mab, g, mca});
-    quads.push_back({b, mbc, g, mab});
-    quads.push_back({c, mca, g, mbc});
+    std::vector<int> mids(k);
+    for (std::size_t i = 0; i < k; ++i) mids[i] = mid_of(el[i], el[(i + 1) % k]);
+    for (std::size_t i = 0; i < k; ++i) quads.push_back({local_of(el[i]), mids[i], g, mids[(i + k - 1) % k]});
   }
   // smoothing: length-weighted Laplacian over edge neighbours, moves refused if a quad degrades badly
   std::vector<std::vector<int>> nbr(P.size()), node_quads(P.size());
@@ -173,6 +223,38 @@ std::vector<Quad> pave_loops(const SurfaceDomain& dom, ModelMesh& mesh, const st
       moved = std::max(moved, norm(P[i] - old));
     }
     if (moved < 1e-4 * scale) break;
+  }
+  // optimisation pass: free nodes of poor quads move to maximise the worst scaled Jacobian around them
+  for (int pass = 0; pass < 4; ++pass) {
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (fixed[i] || node_quads[i].empty()) continue;
+      auto worst = [&]() {
+        double w = 1.0;
+        for (int q : node_quads[i]) w = std::min(w, quad_sj(P, quads[q]));
+        return w;
+      };
+      double cur = worst();
+      if (cur > 0.7) continue;
+      double h = 0;
+      for (int j : nbr[i]) h += norm(P[j] - P[i]);
+      h = 0.2 * h / nbr[i].size();
+      for (int it = 0; it < 30 && h > 1e-6; ++it) {
+        bool improved = false;
+        for (Vec2 d : {Vec2{1, 0}, Vec2{-1, 0}, Vec2{0, 1}, Vec2{0, -1}, Vec2{0.7, 0.7}, Vec2{-0.7, 0.7},
+                       Vec2{0.7, -0.7}, Vec2{-0.7, -0.7}}) {
+          Vec2 old = P[i];
+          P[i] = old + d * h;
+          double w = worst();
+          if (w > cur + 1e-9) {
+            cur = w;
+            improved = true;
+            break;
+          }
+          P[i] = old;
+        }
+        if (!improved) h *= 0.5;
+      }
+    }
   }
   for (std::size_t i = 0; i < P.size(); ++i)
     if (!gid[i].valid()) gid[i] = mesh.add_node(dom.to3d(P[i]), GeomRef::surface(s));
