@@ -4,3 +4,7 @@ foreach(layer core mesh quality geom surfmesh weave primal io journal e2e)
     add_subdirectory(${layer})
   endif()
 endforeach()
+
+# Architecture: downward-only layer dependencies, OCCT and Exodus confined to their layers.
+add_test(NAME layering COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_layers.sh)
+set_tests_properties(layering PROPERTIES LABELS "unit;architecture")

@@ -6,6 +6,7 @@
 
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
+#include "hexloom/primal/pillow.hpp"
 #include "hexloom/primal/projector.hpp"
 #include "hexloom/primal/quality_report.hpp"
 #include "hexloom/primal/smooth.hpp"
@@ -410,6 +411,28 @@ void register_mesh_commands(std::vector<CommandDef>& t) {
                "quality {volume|body|surface} <ids> [<metric>...|allmetrics] [global|individual] [draw] [list] [high <v>] [low <v>]",
                "CUBIT-like quality summary (average, std dev, min (id), max (id), negative-Jacobian count). Default metric: shape.",
                quality_command});
+  t.push_back({{"pillow", "<entities>"}, "pillow {volume|body} <ids> [depth <d>]",
+               "Insert a layer of hexes along the boundary of each volume mesh (Mitchell & Tautges), then smooth.",
+               [](Session& s, Args& a, const EntityList* e) {
+                 primal::PillowOptions po;
+                 if (a.accept("depth")) po.depth = a.number("pillow depth");
+                 a.finish();
+                 if (!(po.depth > 0 && po.depth < 1)) throw JournalError("pillow: depth must be between 0 and 1");
+                 for (int v : volumes_of(s, *e)) {
+                   if (!s.mesh.is_meshed(GeomRef::volume(v))) throw JournalError(fmt::format("pillow: volume {} is not meshed", v));
+                   std::vector<NodeId> l2g;
+                   HexMesh m = volume_hex_mesh(s, v, l2g);
+                   std::vector<HexId> all;
+                   for (HexId h : id_range<HexId>(m.num_hexes())) all.push_back(h);
+                   primal::PillowResult r = primal::pillow(m, all, po);
+                   if (r.status.failed()) throw MeshError(fmt::format("pillow volume {}: {}", v, r.status.message));
+                   if (auto errs = check_valid(m); !errs.empty())
+                     throw MeshError(fmt::format("pillow volume {}: invalid result ({}), mesh unchanged", v, errs.front()));
+                   store_volume(s, v, m, l2g);
+                   log::info("mesh", "Volume {} pillowed: {} new hexes, {} new nodes; scaled Jacobian min {:.3f}", v,
+                             r.new_hexes, r.new_nodes, r.smoothing.min_sj_after);
+                 }
+               }});
   t.push_back({{"list", "weave"}, "list weave [volume <ids>]",
                "Statistics of the last weave of each volume (hexes, sheets, chords, seams, knives), and the stall report.",
                [](Session& s, Args& a, const EntityList*) {

@@ -10,6 +10,8 @@
 #include "hexloom/core/log.hpp"
 #include "hexloom/core/timer.hpp"
 #include "hexloom/primal/map_volume.hpp"
+#include "hexloom/primal/pillow.hpp"
+#include "hexloom/primal/placement.hpp"
 #include "hexloom/primal/quality_report.hpp"
 #include "hexloom/primal/smooth.hpp"
 #include "hexloom/surfmesh/surface_mesher.hpp"
@@ -44,6 +46,21 @@ void store_positions(Session& s, const HexMesh& m, const std::vector<NodeId>& l2
   for (NodeId n : id_range<NodeId>(m.num_nodes())) s.mesh.set_position(l2g[n.idx()], m.position(n));
 }
 
+void store_volume(Session& s, int v, const HexMesh& m, std::vector<NodeId> l2g) {
+  // nodes beyond the known ones are new interior nodes of the volume
+  for (std::size_t i = l2g.size(); i < m.num_nodes(); ++i)
+    l2g.push_back(s.mesh.add_node(m.position(NodeId(i)), GeomRef::volume(v)));
+  store_positions(s, m, l2g);
+  std::vector<Hex>& out = s.mesh.volume_hexes[v];
+  out.clear();
+  out.reserve(m.num_hexes());
+  for (const Hex& h : m.hexes()) {
+    Hex g;
+    for (int k = 0; k < 8; ++k) g[k] = l2g[h[k].idx()];
+    out.push_back(g);
+  }
+}
+
 namespace {
 
 HexMesh weave_volume(Session& s, int v, const QuadMesh& qm) {
@@ -65,12 +82,13 @@ HexMesh weave_volume(Session& s, int v, const QuadMesh& qm) {
                                 "shows the report):\n{}",
                                 v, wr.front_faces, wr.report));
   HexMesh hm = std::move(wr.hexes);
-  // CUBIT's weave workflow: untangle, then condition-number smoothing with the boundary fixed
-  primal::SmoothOptions so;
-  so.energy = primal::ShapeEnergy::ConditionNumber;
-  primal::SmoothResult sr = primal::smooth_shape(hm, so);
-  if (sr.inverted_after > 0)
-    log::warn("weave", "volume {}: {} inverted hexes remain after untangling", v, sr.inverted_after);
+  // CUBIT's weave workflow: place the interior nodes (untangle + condition-number smoothing, boundary
+  // fixed), then pillow where boundary hexes have doublets
+  primal::PlacementResult pr = primal::place_interior_nodes(hm, qm.num_nodes());
+  if (pr.smoothing.inverted_after > 0)
+    log::warn("weave", "volume {}: {} inverted hexes remain after placement", v, pr.smoothing.inverted_after);
+  primal::PillowResult pl = primal::auto_pillow(hm);
+  if (pl.new_hexes > 0) log::info("weave", "volume {}: pillowed {} boundary faces (doublets)", v, pl.new_hexes);
   return hm;
 }
 
@@ -112,18 +130,7 @@ void mesh_volumes(Session& s, const std::vector<int>& volumes) {
     }
     if (auto errs = check_valid(hm, &qm); !errs.empty())
       throw MeshError(fmt::format("volume {}: invalid hex mesh ({}), not kept", v, errs.front()));
-    // store: nodes beyond the surface nodes are new interior nodes
-    std::vector<NodeId> all(l2g);
-    for (std::size_t i = qm.num_nodes(); i < hm.num_nodes(); ++i)
-      all.push_back(s.mesh.add_node(hm.position(NodeId(i)), GeomRef::volume(v)));
-    std::vector<Hex>& out = s.mesh.volume_hexes[v];
-    out.clear();
-    out.reserve(hm.num_hexes());
-    for (const Hex& h : hm.hexes()) {
-      Hex g;
-      for (int k = 0; k < 8; ++k) g[k] = all[h[k].idx()];
-      out.push_back(g);
-    }
+    store_volume(s, v, hm, l2g);
     auto sum = primal::mesh_summary(hm, timer.seconds());
     log::info("mesh", "{} ({})", primal::format_mesh_summary(sum, fmt::format("Volume {}", v)), used);
     if (sum.negative > 0)

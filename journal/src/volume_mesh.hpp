@@ -11,6 +11,9 @@ namespace hexloom::journal::detail {
 HexMesh volume_hex_mesh(const Session& s, int volume, std::vector<NodeId>& l2g);
 /// Copy node positions of a local HexMesh back into the model mesh.
 void store_positions(Session& s, const HexMesh& m, const std::vector<NodeId>& l2g);
+/// Replace a volume's hexes by `m`; nodes 0..l2g.size()-1 of `m` are the global nodes l2g, the rest are
+/// added as new interior nodes of the volume.
+void store_volume(Session& s, int volume, const HexMesh& m, std::vector<NodeId> l2g);
 /// Mesh volumes with their schemes (surfaces first). Prints a summary line per volume.
 void mesh_volumes(Session& s, const std::vector<int>& volumes);
 
