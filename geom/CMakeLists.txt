@@ -1,1 +1,4 @@
-hexloom_add_layer(geom SOURCES src/model.cpp DEPENDS hexloom::core PRIVATE_DEPENDS hexloom_occt)
+hexloom_add_layer(geom
+  SOURCES src/model.cpp src/registry.cpp src/evaluation.cpp src/primitives.cpp src/transforms.cpp
+          src/booleans.cpp src/webcut.cpp src/exchange.cpp src/describe.cpp
+  DEPENDS hexloom::core PRIVATE_DEPENDS hexloom_occt)

@@ -1,13 +1,23 @@
 #pragma once
 // Internal: the OCCT side of geom::Model. Only geom/src includes this header.
+//
+// Invariant: the solids of different volumes never share a TShape ("independent topology"). Merging is done
+// at the id level: a merged surface id has one alias (a TopoDS_Face) in each volume it bounds, all of them
+// geometrically coincident. The first alias (lowest volume id) is the representative used for evaluation.
 #include <TopTools_DataMapOfShapeInteger.hxx>
+#include <TopTools_DataMapOfShapeListOfShape.hxx>
+#include <TopTools_DataMapOfShapeShape.hxx>
+#include <TopTools_ListOfShape.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Edge.hxx>
 #include <TopoDS_Face.hxx>
 #include <TopoDS_Shape.hxx>
 #include <TopoDS_Solid.hxx>
 #include <TopoDS_Vertex.hxx>
+#include <gp_Pnt.hxx>
+#include <gp_Vec.hxx>
 
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -16,47 +26,152 @@
 
 namespace hexloom::geom {
 
-/// One id space: id -> shape, shape -> id (IsSame semantics).
+inline Vec3 to_vec(const gp_Pnt& p) { return {p.X(), p.Y(), p.Z()}; }
+inline Vec3 to_vec(const gp_Vec& p) { return {p.X(), p.Y(), p.Z()}; }
+inline gp_Pnt to_pnt(const Vec3& v) { return {v.x, v.y, v.z}; }
+
+[[noreturn]] void no_such(EntityType t, int id);
+
+/// One shape of an id in one volume.
+struct Alias {
+  int volume = 0;
+  TopoDS_Shape shape;
+};
+
+/// One id space of sub-entities (surfaces, curves, vertices): id -> aliases, shape -> id (IsSame).
+/// Positive ids are visible; negative ids are hidden (seams and seam-only vertices).
 struct IdSpace {
-  std::map<int, TopoDS_Shape> shapes;
+  std::map<int, std::vector<Alias>> aliases;
   TopTools_DataMapOfShapeInteger index;
-  int next = 1;
+  int next = 1, next_hidden = -1, last = 0;
+
   int find(const TopoDS_Shape& s) const {
     const int* p = index.Seek(s);
     return p ? *p : 0;
   }
-  int add(const TopoDS_Shape& s) {
-    if (int id = find(s)) return id;
-    int id = next++;
-    shapes[id] = s;
+  bool has(int id) const { return aliases.count(id) != 0; }
+  int fresh(bool hidden) {
+    if (hidden) return next_hidden--;
+    last = next;
+    return next++;
+  }
+  void bind(int id, int volume, const TopoDS_Shape& s) {
+    auto& v = aliases[id];
+    Alias a{volume, s};
+    auto it = v.begin();
+    while (it != v.end() && it->volume < volume) ++it;
+    v.insert(it, a);
     index.Bind(s, id);
-    return id;
   }
-  void remove(int id) {
-    auto it = shapes.find(id);
-    if (it == shapes.end()) return;
-    index.UnBind(it->second);
-    shapes.erase(it);
+  bool used_in(int id, int volume) const {
+    auto it = aliases.find(id);
+    if (it == aliases.end()) return false;
+    for (const Alias& a : it->second)
+      if (a.volume == volume) return true;
+    return false;
   }
-  void clear() { shapes.clear(); index.Clear(); next = 1; }
+  const TopoDS_Shape* in_volume(int id, int volume) const {
+    auto it = aliases.find(id);
+    if (it == aliases.end()) return nullptr;
+    for (const Alias& a : it->second)
+      if (a.volume == volume) return &a.shape;
+    return nullptr;
+  }
+  void unbind_volume(int volume) {
+    for (auto it = aliases.begin(); it != aliases.end();) {
+      auto& v = it->second;
+      for (auto a = v.begin(); a != v.end();) {
+        if (a->volume == volume) {
+          index.UnBind(a->shape);
+          a = v.erase(a);
+        } else {
+          ++a;
+        }
+      }
+      it = v.empty() ? aliases.erase(it) : std::next(it);
+    }
+  }
+  void clear() { *this = IdSpace{}; }
 };
+
+/// A volume to add in Impl::commit.
+struct NewVolume {
+  int id = 0;    ///< volume id (an existing one being replaced, or from Impl::fresh_volume())
+  int body = 0;  ///< body id (existing or from Impl::fresh_body())
+  TopoDS_Shape solid;
+  std::vector<TopoDS_Face> face_order;  ///< optional id order of the faces (primitives)
+};
+
+/// History of an operation: images (in the new solids) of a sub-shape of an old volume.
+using ImageFn = std::function<void(int old_volume, const TopoDS_Shape& old, TopTools_ListOfShape& images)>;
 
 struct Model::Impl {
+  struct Vol {
+    TopoDS_Shape solid;
+    int body = 0;
+  };
+  std::map<int, Vol> vols;
   std::map<int, std::vector<int>> bodies;  ///< body id -> volume ids
-  std::map<int, int> volume_body;
-  IdSpace volumes, surfaces, curves, vertices;
+  int next_volume = 1, last_volume = 0, next_body = 1, last_body = 0;
+  IdSpace surfaces, curves, vertices;
   std::map<int, std::string> names[5];  ///< per EntityType
+  double merge_tol = 5e-4;
+  std::string unit;
 
-  const TopoDS_Solid& solid(int v) const;
-  const TopoDS_Face& face(int s) const;   ///< oriented as in its first volume
-  const TopoDS_Edge& edge(int c) const;   ///< FORWARD
+  int fresh_volume() { last_volume = next_volume; return next_volume++; }
+  int fresh_body() { last_body = next_body; return next_body++; }
+
+  const TopoDS_Shape& solid(int v) const;
+  const TopoDS_Face& face(int s) const;   ///< representative, oriented as in its first volume
+  const TopoDS_Edge& edge(int c) const;   ///< representative, FORWARD
   const TopoDS_Vertex& vertex(int v) const;
+  IdSpace& space(EntityType t);
+  const IdSpace& space(EntityType t) const;
+  void check_volumes(const std::vector<int>& vols_in, const char* cmd) const;
 
-  /// Register a solid as a new volume in a new body (or `body` if given): assigns ids to its
-  /// surfaces (in `face_order` if given, else exploration order), curves and vertices.
-  int add_volume(const TopoDS_Shape& solid, const std::vector<TopoDS_Face>& face_order = {}, int body = 0);
-  /// Sub-shapes of a volume of the given type, as ids (sorted).
-  std::vector<int> sub_ids(const TopoDS_Shape& s, int type) const;
+  /// Replace/remove/add volumes in one step and reassign sub-entity ids: a new sub-shape keeps the lowest id of
+  /// the old sub-shapes it is an image of, unless that id is already used in the same volume, or is held by
+  /// another volume with a non-coincident shape; otherwise it gets a fresh id. Ids left without alias vanish.
+  void commit(const std::vector<int>& removed, std::vector<NewVolume> added, const ImageFn& images = {});
+  /// Register a new body+volume from a solid (primitives, import). @return the volume id.
+  int add_solid(const TopoDS_Shape& solid, const std::vector<TopoDS_Face>& face_order = {}, int body = 0);
+  /// Sub-shapes of a shape of the given type, as ids (sorted, visible only unless `hidden`).
+  std::vector<int> sub_ids(const TopoDS_Shape& s, int type, bool hidden = false) const;
+  /// Id-level merge of coincident entities between the given volumes. @return surface merges made.
+  int merge_ids(const std::vector<int>& volumes);
+  /// Volumes sharing any id with v.
+  std::vector<int> merge_partners(int v) const;
+  /// Forget names of ids that no longer exist.
+  void prune_names();
 };
+
+// ---- helpers shared by the geom sources ----
+/// Sew faces into a closed, outward-oriented solid (null shape if impossible). primitives.cpp.
+TopoDS_Shape solid_from_faces(const std::vector<TopoDS_Shape>& faces, double tol);
+/// Geometric coincidence of two vertices / edges / faces within tol.
+bool coincident(const TopoDS_Shape& a, const TopoDS_Shape& b, double tol);
+/// Deep copies of solids, so that no TShape is shared between them (the invariant), with the map from
+/// each input sub-shape to its copies (several when the input solids shared it).
+class CopySet {
+ public:
+  /// Copy a solid derived from the given old volumes (empty: from any); @return the copy.
+  const TopoDS_Shape& add(const TopoDS_Shape& solid, std::vector<int> origins = {});
+  /// Copies of s, restricted to the copies derived from old volume `origin` (0: all copies).
+  void images(const TopoDS_Shape& s, TopTools_ListOfShape& out, int origin = 0) const;
+  [[nodiscard]] const std::vector<TopoDS_Shape>& solids() const { return copies_; }
+
+ private:
+  std::vector<TopoDS_Shape> copies_;
+  std::vector<std::vector<int>> origins_;
+  std::vector<TopTools_DataMapOfShapeShape> maps_;
+};
+/// Solids of a shape (COMPOUND results included, P5).
+std::vector<TopoDS_Shape> solids_of(const TopoDS_Shape& s);
+/// Area of a face: exact integration on untrimmed rectangular UV domains, BRepGProp otherwise.
+double face_area_accurate(const TopoDS_Face& f);
+/// Measures.
+double shape_volume(const TopoDS_Shape& s);
+Vec3 shape_centroid(const TopoDS_Shape& s);
+BBox shape_bbox(const TopoDS_Shape& s, bool exact = true);
 
 }  // namespace hexloom::geom

@@ -5,6 +5,10 @@
 ///
 /// Ids: each entity type (body, volume, surface, curve, vertex) has its own id space starting at 1.
 /// A body holds one or more volumes; primitives create one body with one volume of the same id.
+/// Seam curves of periodic faces (and vertices used only by seams) get negative "hidden" ids: they are
+/// not listed by ids()/count()/volume_curves()/surface_curves(), matching CUBIT's counts (cylinder 3/2/2,
+/// sphere 1/0/0, torus 1/0/0), but they appear in surface_loops() and every curve query accepts them.
+/// Merged entities: one id shared by several volumes (surface_volumes() lists them). See docs/geometry.md.
 #include <array>
 #include <memory>
 #include <optional>
@@ -13,6 +17,7 @@
 
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/vec3.hpp"
+#include "hexloom/geom/options.hpp"
 
 namespace hexloom::geom {
 
@@ -105,6 +110,162 @@ class Model {
   /// Interior angle (radians) of a surface loop at a vertex, measured on the surface.
   [[nodiscard]] double vertex_angle(int surface, int vertex) const;
 
+  // ---- more primitives (centred at the origin, axis along z; each returns the new volume id) ----
+  /// `cylinder height h radius r`. Surface ids: 1 top (+z), 2 bottom (-z), 3 lateral.
+  int cylinder(double height, double radius);
+  /// `cylinder height h major radius a minor radius b`: elliptic, a along x, b along y.
+  int cylinder(double height, double major_radius, double minor_radius);
+  /// `sphere radius r [inner radius ri] [xpositive|xnegative] [ypositive|...] [zpositive|...]`.
+  int sphere(double radius, const SphereOptions& options = {});
+  /// `torus major radius R minor radius r` about the z axis (requires R > r > 0).
+  int torus(double major_radius, double minor_radius);
+  /// `frustum height h radius r [top t]` (t = 0: cone). Surface ids: 1 top (if t>0), then bottom, lateral.
+  int frustum(double height, double radius, double top);
+  /// `frustum height h major radius a minor radius b top t`: elliptic; the top ellipse is scaled by t/a.
+  int frustum(double height, double major_radius, double minor_radius, double top);
+  /// `prism height h sides n radius r`: regular n-gon (circumradius r, a vertex on +x) extruded along z.
+  int prism(double height, int sides, double radius);
+  /// `prism height h sides n major radius a minor radius b`: the n-gon scaled by a along x and b along y.
+  int prism(double height, int sides, double major_radius, double minor_radius);
+  /// `pyramid height h sides n radius r [top t]`: bottom n-gon of circumradius r, top n-gon of radius t (0: apex).
+  int pyramid(double height, int sides, double radius, double top);
+  /// `pyramid height h sides n major a minor b [top t]`: top scaled by t/a.
+  int pyramid(double height, int sides, double major_radius, double minor_radius, double top);
+
+  // ---- bodies ----
+  /// Volumes of a body (sorted). Throws GeometryError if the body does not exist.
+  [[nodiscard]] std::vector<int> body_volumes(int body) const;
+  /// Volumes of several bodies (sorted, unique): convert `body <ids>` to volume ids for every command below.
+  [[nodiscard]] std::vector<int> bodies_volumes(const std::vector<int>& bodies) const;
+
+  // ---- transforms (volume ids; use bodies_volumes() for bodies). Each returns the transformed volume ids:
+  // ---- the copies (new ids) when options.copy, else the moved volumes (include_merged ones included).
+  /// `move x dx y dy z dz` (relative).
+  std::vector<int> move(const std::vector<int>& volumes, const Vec3& delta, const TransformOptions& options = {});
+  /// `move ... location x y z`: translate so the centre of the volumes' bounding box lands on `location`.
+  std::vector<int> move_to(const std::vector<int>& volumes, const Vec3& location,
+                           const TransformOptions& options = {});
+  /// `rotate ... angle a about x|y|z` (degrees, right-hand rule, axis through `center`, default origin).
+  std::vector<int> rotate(const std::vector<int>& volumes, double angle_deg, Axis axis, const Vec3& center = {},
+                          const TransformOptions& options = {});
+  /// `rotate ... about <dx dy dz> angle a` / `about origin <p> direction <d>`: arbitrary axis through `center`.
+  std::vector<int> rotate(const std::vector<int>& volumes, double angle_deg, const Vec3& axis_direction,
+                          const Vec3& center = {}, const TransformOptions& options = {});
+  /// `reflect x|y|z` / `reflect nx ny nz`: mirror in the plane through `point` (default origin) normal to `normal`.
+  std::vector<int> reflect(const std::vector<int>& volumes, const Vec3& normal, const Vec3& point = {},
+                           const TransformOptions& options = {});
+  /// `scale s [about x y z]`: uniform scale about a point (default origin). s > 0.
+  std::vector<int> scale(const std::vector<int>& volumes, double factor, const Vec3& about = {},
+                         const TransformOptions& options = {});
+  /// `scale x sx y sy z sz [about ...]`: per-axis scale (planes stay planes; curved faces become B-splines).
+  std::vector<int> scale(const std::vector<int>& volumes, const Vec3& factors, const Vec3& about,
+                         const TransformOptions& options = {});
+  /// `volume <ids> copy`: in-place copies, each source body -> one new body. @return new volume ids.
+  std::vector<int> copy(const std::vector<int>& volumes);
+  /// The volumes merged with the given ones, transitively, including them (what include_merged moves).
+  [[nodiscard]] std::vector<int> merged_closure(const std::vector<int>& volumes) const;
+
+  // ---- booleans (volume ids) ----
+  /// `subtract <tools> from <blanks> [keep|keep_tool] [imprint]`: each blank minus all tools. A blank keeps its
+  /// id (unless keep), extra pieces get the next ids; tools are deleted unless keep/keep_tool. @return result ids.
+  std::vector<int> subtract(const std::vector<int>& tools, const std::vector<int>& blanks,
+                            const BooleanOptions& options = {});
+  /// `unite <ids> [with <ids>] [keep]`: one body; the result gets the next free id (see BooleanOptions).
+  std::vector<int> unite(const std::vector<int>& volumes, const BooleanOptions& options = {});
+  /// `intersect <ids> [keep]`: common part; keeps the lowest input id unless keep.
+  std::vector<int> intersect(const std::vector<int>& volumes, const BooleanOptions& options = {});
+
+  // ---- webcut ----
+  /// `webcut volume <ids> [with] plane ...`: split by the plane. Per volume, the piece on the positive side of
+  /// the normal keeps the id, the other piece gets the next id in a new body. @return all resulting volume ids.
+  std::vector<int> webcut(const std::vector<int>& volumes, const Plane& plane, const WebcutOptions& options = {});
+
+  // ---- imprint / merge ----
+  /// `imprint volume <ids>`: split faces/edges where the volumes touch (overlapping volumes are an error).
+  void imprint(const std::vector<int>& volumes);
+  /// `imprint all`.
+  void imprint_all();
+  /// `merge volume <ids>`: give coincident surfaces, curves and vertices of different volumes one id each.
+  /// @return the number of surface merges made.
+  int merge(const std::vector<int>& volumes);
+  /// `merge all`.
+  int merge_all();
+  /// `merge tolerance t` (default 5e-4, floor 1e-6 as CUBIT).
+  void set_merge_tolerance(double tolerance);
+  [[nodiscard]] double merge_tolerance() const;
+  /// `unmerge all`: every volume gets its own ids for formerly shared entities.
+  void unmerge_all();
+
+  // ---- CAD exchange ----
+  /// `import step|iges|brep "<file>" [heal|noheal]`. The model keeps the file's length unit (numbers as written
+  /// in the file). Throws GeometryError naming the file if it is missing, unreadable or holds no solid.
+  ImportResult import_file(const std::string& path, const ImportOptions& options = {});
+  /// `export step|iges|brep "<file>" [overwrite]`: the given volumes (all if empty), written to a temporary file
+  /// then renamed. Throws if the file exists and !overwrite, or on write failure.
+  void export_file(const std::string& path, const std::vector<int>& volumes = {}, const ExportOptions& options = {});
+  /// Length unit of the model ("" until a file with a unit is imported; exports use "MM" then).
+  [[nodiscard]] std::string model_unit() const;
+
+  // ---- ids, names, deletion, listing ----
+  /// Number of (visible) entities of a type: `NumVolumes()` etc.
+  [[nodiscard]] int count(EntityType t) const;
+  /// Id of the last created entity of a type (`Id("volume")`), 0 if none yet.
+  [[nodiscard]] int last_id(EntityType t) const;
+  /// `compress ids`: renumber every id space densely 1..n keeping the order (hidden ids -1..-m).
+  void compress_ids();
+  /// `delete volume <ids>`: removes the volumes (and bodies left empty) and entities no longer used.
+  void delete_volumes(const std::vector<int>& volumes);
+  /// `delete body <ids>`.
+  void delete_bodies(const std::vector<int>& bodies);
+  /// `<type> <id> name "<name>"`: names are case-insensitive; valid = [A-Za-z_][A-Za-z0-9._@]*. If another
+  /// entity of the type has the name, the new one gets name@A, name@B, ... @return the name given.
+  /// `name "default"` or an empty name removes the name.
+  std::string set_name(EntityType t, int id, const std::string& name);
+  /// Name of an entity ("" if none).
+  [[nodiscard]] std::string name(EntityType t, int id) const;
+  /// Id of the entity with this name (case-insensitive), if any.
+  [[nodiscard]] std::optional<int> find_by_name(EntityType t, const std::string& name) const;
+  /// True if `name` is a valid entity name.
+  [[nodiscard]] static bool valid_name(const std::string& name);
+  /// `list volume|surface|curve|vertex|body <id>`: multi-line description (type, bbox, measure, owners, children).
+  [[nodiscard]] std::string describe(EntityType t, int id) const;
+  /// `list model`: counts and one line per body/volume.
+  [[nodiscard]] std::string describe_model() const;
+
+  // ---- more meshers' queries ----
+  /// Hidden seam curves (negative ids) of a surface; empty for non-periodic faces.
+  [[nodiscard]] std::vector<int> surface_seams(int surface) const;
+  /// True for a seam (a curve used twice by one face, hidden id).
+  [[nodiscard]] bool curve_is_seam(int curve) const;
+  /// Degenerate edges of a face (sphere poles, cone apex). Such edges have no curve id.
+  [[nodiscard]] std::vector<SurfaceSingularity> surface_singularities(int surface) const;
+  /// Period in u / v (0 if not periodic).
+  [[nodiscard]] double surface_u_period(int surface) const;
+  [[nodiscard]] double surface_v_period(int surface) const;
+  /// Classify a UV point against the trimmed face.
+  [[nodiscard]] PointClass classify_uv(int surface, double u, double v) const;
+  /// Classify a 3D point against a volume (tolerance `tol` for On).
+  [[nodiscard]] PointClass classify_point(int volume, const Vec3& p, double tol = 1e-7) const;
+  /// Curve parameter range [t0, t1] and point / unit tangent at parameter t (FORWARD sense).
+  [[nodiscard]] std::array<double, 2> curve_parameter_range(int curve) const;
+  [[nodiscard]] Vec3 curve_point(int curve, double t) const;
+  [[nodiscard]] Vec3 curve_tangent(int curve, double t) const;
+  /// Parameter of the closest point of the curve to p.
+  [[nodiscard]] double curve_parameter(int curve, const Vec3& p) const;
+  /// Arc length between two parameters.
+  [[nodiscard]] double curve_length_between(int curve, double t0, double t1) const;
+  /// True when the curve's start and end vertices are the same (full circle, seam of a torus).
+  [[nodiscard]] bool curve_is_closed(int curve) const;
+  /// UV of a curve point at parameter t on a surface, using the pcurve of the given use (`forward` picks the
+  /// side of a seam: forward use / reversed use as listed by surface_loops).
+  [[nodiscard]] std::array<double, 2> curve_uv_on_surface(int curve, int surface, double t, bool forward = true) const;
+  /// An interior point of the face (UV and 3D), e.g. for sense tests.
+  [[nodiscard]] Projection surface_interior_point(int surface) const;
+  /// Derivatives dS/du, dS/dv at (u,v) (for Jacobians; zero length at a singular point).
+  [[nodiscard]] std::array<Vec3, 2> surface_derivatives(int surface, double u, double v) const;
+  /// Unit normal pointing out of `volume` at (u,v) of `surface` (= surface_normal * surface_sense).
+  [[nodiscard]] Vec3 surface_normal_out_of(int surface, int volume, double u, double v) const;
+
   /// Opaque access for geom-internal code (the OCCT shapes). Not usable outside geom/.
   struct Impl;
   Impl& impl() { return *impl_; }
@@ -113,5 +274,9 @@ class Model {
  private:
   std::unique_ptr<Impl> impl_;
 };
+
+/// Consistency of the model: every solid passes BRepCheck, every sub-shape has an id, merged aliases coincide,
+/// ids are unique within a volume. @return the list of problems (empty when valid).
+std::vector<std::string> check_valid(const Model& model);
 
 }  // namespace hexloom::geom

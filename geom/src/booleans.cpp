@@ -1,0 +1,286 @@
+// geom::Model booleans (subtract / unite / intersect) and imprint / merge.
+#include <BRepAlgoAPI_BuilderAlgo.hxx>
+#include <BRepAlgoAPI_Common.hxx>
+#include <BRepAlgoAPI_Cut.hxx>
+#include <BRepAlgoAPI_Fuse.hxx>
+#include <BRepTools_History.hxx>
+#include <ShapeUpgrade_UnifySameDomain.hxx>
+#include <Standard_Failure.hxx>
+#include <TopTools_ListOfShape.hxx>
+
+#include <algorithm>
+#include <fmt/format.h>
+#include <set>
+
+#include "hexloom/core/log.hpp"
+#include "model_impl.hpp"
+
+namespace hexloom::geom {
+
+namespace {
+
+std::vector<int> unique_sorted(std::vector<int> v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+  return v;
+}
+
+/// Images of an input sub-shape in the result of a BOP (itself when unmodified and kept).
+void bop_images(BRepAlgoAPI_BuilderAlgo& op, const TopoDS_Shape& old, TopTools_ListOfShape& out) {
+  const TopTools_ListOfShape& mod = op.Modified(old);
+  if (!mod.IsEmpty()) {
+    for (const TopoDS_Shape& s : mod) out.Append(s);
+  } else if (!op.IsDeleted(old)) {
+    out.Append(old);
+  }
+}
+
+void history_images(const Handle(BRepTools_History)& h, const TopoDS_Shape& s, TopTools_ListOfShape& out) {
+  if (h.IsNull()) { out.Append(s); return; }
+  const TopTools_ListOfShape& mod = h->Modified(s);
+  if (!mod.IsEmpty()) {
+    for (const TopoDS_Shape& x : mod) out.Append(x);
+  } else if (!h->IsRemoved(s)) {
+    out.Append(s);
+  }
+}
+
+void check_done(BRepAlgoAPI_BuilderAlgo& op, const std::string& cmd) {
+  if (!op.IsDone() || op.HasErrors()) throw GeometryError(fmt::format("{}: the boolean operation failed", cmd));
+}
+
+TopTools_ListOfShape list_of(const Model::Impl& m, const std::vector<int>& vols) {
+  TopTools_ListOfShape l;
+  for (int v : vols) l.Append(m.solid(v));
+  return l;
+}
+
+}  // namespace
+
+std::vector<int> Model::subtract(const std::vector<int>& tools_in, const std::vector<int>& blanks_in,
+                                 const BooleanOptions& o) {
+  Impl& m = *impl_;
+  m.check_volumes(tools_in, "subtract");
+  m.check_volumes(blanks_in, "subtract");
+  auto tools = unique_sorted(tools_in), blanks = unique_sorted(blanks_in);
+  for (int t : tools)
+    if (std::binary_search(blanks.begin(), blanks.end(), t))
+      throw GeometryError(fmt::format("subtract: volume {} is both tool and blank", t));
+  std::map<int, std::unique_ptr<BRepAlgoAPI_Cut>> cuts;
+  CopySet cs;
+  std::vector<NewVolume> added;
+  std::vector<int> out;
+  try {
+    for (int b : blanks) {
+      auto cut = std::make_unique<BRepAlgoAPI_Cut>();
+      TopTools_ListOfShape args;
+      args.Append(m.solid(b));
+      cut->SetArguments(args);
+      cut->SetTools(list_of(m, tools));
+      cut->SetRunParallel(Standard_False);
+      cut->Build();
+      check_done(*cut, fmt::format("subtract from volume {}", b));
+      auto pieces = solids_of(cut->Shape());  // P5: a COMPOUND
+      if (pieces.empty()) throw GeometryError(fmt::format("subtract: nothing is left of volume {}", b));
+      for (size_t k = 0; k < pieces.size(); ++k) {
+        bool reuse = !o.keep && k == 0;
+        int id = reuse ? b : m.fresh_volume();
+        int body = reuse ? m.vols.at(b).body : m.fresh_body();
+        added.push_back({id, body, cs.add(pieces[k], {b}), {}});
+        out.push_back(id);
+      }
+      cuts[b] = std::move(cut);
+    }
+  } catch (const Standard_Failure& e) {
+    throw GeometryError(fmt::format("subtract: {}", e.GetMessageString()));
+  }
+  std::vector<int> removed;
+  if (!o.keep) removed = blanks;
+  if (!o.keep && !o.keep_tool) removed.insert(removed.end(), tools.begin(), tools.end());
+  m.commit(removed, added, [&](int ov, const TopoDS_Shape& old, TopTools_ListOfShape& imgs) {
+    auto it = cuts.find(ov);
+    if (it == cuts.end()) return;  // tool shapes: the hole faces get new ids
+    TopTools_ListOfShape mid;
+    bop_images(*it->second, old, mid);
+    for (const TopoDS_Shape& s : mid) cs.images(s, imgs, ov);
+  });
+  std::sort(out.begin(), out.end());
+  if (o.imprint && (o.keep || o.keep_tool)) {
+    std::vector<int> set = out;
+    set.insert(set.end(), tools.begin(), tools.end());
+    imprint(set);
+  }
+  return out;
+}
+
+std::vector<int> Model::unite(const std::vector<int>& vin, const BooleanOptions& o) {
+  Impl& m = *impl_;
+  m.check_volumes(vin, "unite");
+  auto vols = unique_sorted(vin);
+  if (vols.size() < 2) throw GeometryError("unite: need at least two volumes");
+  BRepAlgoAPI_Fuse fuse;
+  ShapeUpgrade_UnifySameDomain usd;
+  CopySet cs;
+  std::vector<NewVolume> added;
+  std::vector<int> out;
+  try {
+    TopTools_ListOfShape args, tools;
+    args.Append(m.solid(vols[0]));
+    for (size_t k = 1; k < vols.size(); ++k) tools.Append(m.solid(vols[k]));
+    fuse.SetArguments(args);
+    fuse.SetTools(tools);
+    fuse.SetRunParallel(Standard_False);
+    fuse.Build();
+    check_done(fuse, "unite");
+    usd.Initialize(fuse.Shape(), Standard_True, Standard_True, Standard_False);
+    usd.Build();
+    auto pieces = solids_of(usd.Shape());
+    if (pieces.empty()) throw GeometryError("unite: empty result");
+    bool reuse = !o.keep && o.unite_keeps_lowest_id;
+    int body = reuse ? m.vols.at(vols[0]).body : m.fresh_body();
+    for (size_t k = 0; k < pieces.size(); ++k) {
+      int id = (reuse && k == 0) ? vols[0] : m.fresh_volume();
+      added.push_back({id, body, cs.add(pieces[k]), {}});
+      out.push_back(id);
+    }
+  } catch (const Standard_Failure& e) {
+    throw GeometryError(fmt::format("unite: {}", e.GetMessageString()));
+  }
+  Handle(BRepTools_History) h = usd.History();
+  m.commit(o.keep ? std::vector<int>{} : vols, added, [&](int, const TopoDS_Shape& old, TopTools_ListOfShape& imgs) {
+    TopTools_ListOfShape a, b;
+    bop_images(fuse, old, a);
+    for (const TopoDS_Shape& s : a) history_images(h, s, b);
+    for (const TopoDS_Shape& s : b) cs.images(s, imgs);
+  });
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<int> Model::intersect(const std::vector<int>& vin, const BooleanOptions& o) {
+  Impl& m = *impl_;
+  m.check_volumes(vin, "intersect");
+  auto vols = unique_sorted(vin);
+  if (vols.size() < 2) throw GeometryError("intersect: need at least two volumes");
+  CopySet cs;
+  std::vector<NewVolume> added;
+  std::vector<int> out;
+  // Common of all: fold pairwise, keeping each step's history
+  std::vector<std::unique_ptr<BRepAlgoAPI_Common>> steps;
+  try {
+    TopoDS_Shape acc = m.solid(vols[0]);
+    for (size_t k = 1; k < vols.size(); ++k) {
+      auto c = std::make_unique<BRepAlgoAPI_Common>();
+      TopTools_ListOfShape a, t;
+      a.Append(acc);
+      t.Append(m.solid(vols[k]));
+      c->SetArguments(a);
+      c->SetTools(t);
+      c->SetRunParallel(Standard_False);
+      c->Build();
+      check_done(*c, "intersect");
+      acc = c->Shape();
+      steps.push_back(std::move(c));
+    }
+    auto pieces = solids_of(acc);
+    if (pieces.empty()) throw GeometryError("intersect: the volumes do not overlap (empty result)");
+    int body = o.keep ? m.fresh_body() : m.vols.at(vols[0]).body;
+    for (size_t k = 0; k < pieces.size(); ++k) {
+      int id = (!o.keep && k == 0) ? vols[0] : m.fresh_volume();
+      added.push_back({id, body, cs.add(pieces[k]), {}});
+      out.push_back(id);
+    }
+  } catch (const Standard_Failure& e) {
+    throw GeometryError(fmt::format("intersect: {}", e.GetMessageString()));
+  }
+  m.commit(o.keep ? std::vector<int>{} : vols, added, [&](int, const TopoDS_Shape& old, TopTools_ListOfShape& imgs) {
+    TopTools_ListOfShape cur;
+    cur.Append(old);
+    for (auto& st : steps) {
+      TopTools_ListOfShape next;
+      for (const TopoDS_Shape& s : cur) bop_images(*st, s, next);
+      cur = next;
+    }
+    for (const TopoDS_Shape& s : cur) cs.images(s, imgs);
+  });
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------------------
+void Model::imprint(const std::vector<int>& vin) {
+  Impl& m = *impl_;
+  m.check_volumes(vin, "imprint");
+  auto vols = unique_sorted(vin);
+  if (vols.size() < 2) return;
+  // pairs merged before: re-merged after the imprint
+  std::vector<std::pair<int, int>> merged_pairs;
+  for (int v : vols)
+    for (int p : m.merge_partners(v))
+      if (p > v && std::binary_search(vols.begin(), vols.end(), p)) merged_pairs.push_back({v, p});
+  BRepAlgoAPI_BuilderAlgo gf;
+  CopySet cs;
+  std::vector<NewVolume> added;
+  try {
+    gf.SetArguments(list_of(m, vols));
+    gf.SetRunParallel(Standard_False);
+    gf.SetNonDestructive(Standard_True);
+    gf.Build();
+    check_done(gf, "imprint");
+    for (int v : vols) {
+      TopTools_ListOfShape imgs;
+      bop_images(gf, m.solid(v), imgs);
+      auto sols = imgs.IsEmpty() ? std::vector<TopoDS_Shape>{} : solids_of(imgs.First());
+      if (imgs.Extent() != 1 || sols.size() != 1)
+        throw GeometryError(fmt::format("imprint: volume {} overlaps another volume (imprint needs touching volumes)", v));
+      added.push_back({v, m.vols.at(v).body, cs.add(sols[0], {v}), {}});
+    }
+  } catch (const Standard_Failure& e) {
+    throw GeometryError(fmt::format("imprint: {}", e.GetMessageString()));
+  }
+  m.commit(vols, added, [&](int ov, const TopoDS_Shape& old, TopTools_ListOfShape& imgs) {
+    TopTools_ListOfShape mid;
+    bop_images(gf, old, mid);
+    for (const TopoDS_Shape& s : mid) cs.images(s, imgs, ov);
+  });
+  for (auto [a, b] : merged_pairs) m.merge_ids({a, b});
+}
+
+void Model::imprint_all() {
+  if (impl_->vols.size() >= 2) imprint(ids(EntityType::Volume));
+}
+
+int Model::merge(const std::vector<int>& vols) {
+  impl_->check_volumes(vols, "merge");
+  return impl_->merge_ids(vols);
+}
+
+int Model::merge_all() { return impl_->merge_ids(ids(EntityType::Volume)); }
+
+void Model::set_merge_tolerance(double t) {
+  if (!(t > 0)) throw GeometryError(fmt::format("merge tolerance {} must be positive", t));
+  if (t < 1e-6) {
+    log::warn("geom", "merge tolerance {} is below the floor 1e-6; using 1e-6", t);
+    t = 1e-6;
+  }
+  impl_->merge_tol = t;
+}
+
+double Model::merge_tolerance() const { return impl_->merge_tol; }
+
+void Model::unmerge_all() {
+  for (IdSpace* sp : {&impl_->surfaces, &impl_->curves, &impl_->vertices}) {
+    std::vector<std::pair<int, Alias>> split;
+    for (auto& [id, al] : sp->aliases)
+      while (al.size() > 1) {
+        split.push_back({id, al.back()});
+        al.pop_back();
+      }
+    for (auto& [id, a] : split) {
+      sp->index.UnBind(a.shape);
+      sp->bind(sp->fresh(id < 0), a.volume, a.shape);
+    }
+  }
+}
+
+}  // namespace hexloom::geom

@@ -1,0 +1,243 @@
+// geom::Model ids, names, deletion, compress and the `list` descriptions.
+#include <algorithm>
+#include <cctype>
+#include <fmt/format.h>
+#include <set>
+#include <sstream>
+
+#include "model_impl.hpp"
+
+namespace hexloom::geom {
+
+namespace {
+std::string lower(std::string s) {
+  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+std::string join(const std::vector<int>& v) {
+  std::string s;
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? " " : "") + std::to_string(v[i]);
+  return s.empty() ? "-" : s;
+}
+const char* kind_name(SurfaceKind k) {
+  switch (k) {
+    case SurfaceKind::Plane: return "plane";
+    case SurfaceKind::Cylinder: return "cylinder";
+    case SurfaceKind::Cone: return "cone";
+    case SurfaceKind::Sphere: return "sphere";
+    case SurfaceKind::Torus: return "torus";
+    case SurfaceKind::BSpline: return "bspline";
+    default: return "other";
+  }
+}
+const char* kind_name(CurveKind k) {
+  switch (k) {
+    case CurveKind::Line: return "line";
+    case CurveKind::Circle: return "circle";
+    case CurveKind::Ellipse: return "ellipse";
+    case CurveKind::BSpline: return "bspline";
+    default: return "other";
+  }
+}
+std::string box(const BBox& b) {
+  return fmt::format("bounding box ({:.6g}, {:.6g}, {:.6g}) to ({:.6g}, {:.6g}, {:.6g})", b.lo.x, b.lo.y, b.lo.z,
+                     b.hi.x, b.hi.y, b.hi.z);
+}
+}  // namespace
+
+int Model::count(EntityType t) const { return static_cast<int>(ids(t).size()); }
+
+int Model::last_id(EntityType t) const {
+  switch (t) {
+    case EntityType::Body: return impl_->last_body;
+    case EntityType::Volume: return impl_->last_volume;
+    default: return impl_->space(t).last;
+  }
+}
+
+void Model::compress_ids() {
+  Impl& m = *impl_;
+  std::map<int, int> vmap, bmap;
+  int n = 0;
+  for (auto& [id, r] : m.vols) vmap[id] = ++n;
+  n = 0;
+  for (auto& [id, vs] : m.bodies) bmap[id] = ++n;
+  std::map<int, Impl::Vol> vols;
+  for (auto& [id, r] : m.vols) vols[vmap[id]] = {r.solid, bmap[r.body]};
+  std::map<int, std::vector<int>> bodies;
+  for (auto& [id, vs] : m.bodies)
+    for (int v : vs) bodies[bmap[id]].push_back(vmap[v]);
+  auto remap_last = [](const std::map<int, int>& mp, int last, int count) {
+    auto it = mp.find(last);
+    return it != mp.end() ? it->second : count;
+  };
+  m.last_volume = remap_last(vmap, m.last_volume, int(vmap.size()));
+  m.last_body = remap_last(bmap, m.last_body, int(bmap.size()));
+  m.next_volume = int(vmap.size()) + 1;
+  m.next_body = int(bmap.size()) + 1;
+  m.vols = std::move(vols);
+  m.bodies = std::move(bodies);
+  std::map<int, int> id_maps[5];
+  id_maps[int(EntityType::Volume)] = vmap;
+  id_maps[int(EntityType::Body)] = bmap;
+  for (EntityType t : {EntityType::Surface, EntityType::Curve, EntityType::Vertex}) {
+    IdSpace& sp = m.space(t);
+    std::map<int, int>& mp = id_maps[int(t)];
+    int pos = 0, neg = 0;
+    for (auto& [id, al] : sp.aliases)
+      if (id > 0) mp[id] = ++pos;
+    for (auto it = sp.aliases.rbegin(); it != sp.aliases.rend(); ++it)
+      if (it->first < 0) mp[it->first] = --neg;
+    IdSpace ns;
+    for (auto& [id, al] : sp.aliases)
+      for (const Alias& a : al) ns.bind(mp[id], vmap[a.volume], a.shape);
+    ns.next = pos + 1;
+    ns.next_hidden = neg - 1;
+    ns.last = remap_last(mp, sp.last, pos);
+    sp = std::move(ns);
+  }
+  for (int t = 0; t < 5; ++t) {
+    std::map<int, std::string> nn;
+    for (auto& [id, name] : m.names[t])
+      if (id_maps[t].count(id)) nn[id_maps[t][id]] = name;
+    m.names[t] = std::move(nn);
+  }
+}
+
+void Model::delete_volumes(const std::vector<int>& vols) {
+  impl_->check_volumes(vols, "delete");
+  impl_->commit(vols, {});
+}
+
+void Model::delete_bodies(const std::vector<int>& bs) {
+  for (int b : bs)
+    if (!impl_->bodies.count(b)) throw GeometryError(fmt::format("delete: body {} does not exist", b));
+  impl_->commit(bodies_volumes(bs), {});
+}
+
+bool Model::valid_name(const std::string& n) {
+  if (n.empty() || !(std::isalpha(static_cast<unsigned char>(n[0])) || n[0] == '_')) return false;
+  for (char c : n)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '@')) return false;
+  return true;
+}
+
+std::string Model::set_name(EntityType t, int id, const std::string& nm) {
+  if (!exists(t, id)) no_such(t, id);
+  auto& names = impl_->names[int(t)];
+  if (nm.empty() || lower(nm) == "default") {
+    names.erase(id);
+    return "";
+  }
+  if (!valid_name(nm))
+    throw GeometryError(fmt::format("{} {}: '{}' is not a valid name (letter or _ first, then letters, digits, . _ @)",
+                                    to_string(t), id, nm));
+  std::string given = nm;
+  auto taken = [&](const std::string& s) {
+    for (auto& [k, v] : names)
+      if (k != id && lower(v) == lower(s)) return true;
+    return false;
+  };
+  for (int k = 0; taken(given); ++k) {
+    std::string suffix;
+    for (int q = k; ; q = q / 26 - 1) {
+      suffix = std::string(1, char('A' + q % 26)) + suffix;
+      if (q < 26) break;
+    }
+    given = nm + "@" + suffix;
+  }
+  names[id] = given;
+  return given;
+}
+
+std::string Model::name(EntityType t, int id) const {
+  auto& names = impl_->names[int(t)];
+  auto it = names.find(id);
+  return it == names.end() ? "" : it->second;
+}
+
+std::optional<int> Model::find_by_name(EntityType t, const std::string& nm) const {
+  for (auto& [k, v] : impl_->names[int(t)])
+    if (lower(v) == lower(nm)) return k;
+  return std::nullopt;
+}
+
+std::string Model::describe(EntityType t, int id) const {
+  if (!exists(t, id)) no_such(t, id);
+  std::ostringstream os;
+  std::string nm = name(t, id);
+  os << to_string(t) << " " << id << (nm.empty() ? "" : " '" + nm + "'") << "\n";
+  switch (t) {
+    case EntityType::Body: {
+      auto vs = body_volumes(id);
+      double vol = 0;
+      for (int v : vs) vol += volume_measure(v);
+      os << "  volumes: " << join(vs) << "\n";
+      os << fmt::format("  volume: {:.10g}\n", vol);
+      os << "  " << box(bbox(t, id)) << "\n";
+      break;
+    }
+    case EntityType::Volume:
+      os << "  body: " << volume_body(id) << "\n";
+      os << fmt::format("  volume: {:.10g}\n", volume_measure(id));
+      { double a = 0; for (int s : volume_surfaces(id)) a += surface_area(s); os << fmt::format("  surface area: {:.10g}\n", a); }
+      os << "  " << box(bbox(t, id)) << "\n";
+      os << "  surfaces: " << join(volume_surfaces(id)) << "\n";
+      os << "  curves: " << join(volume_curves(id)) << "\n";
+      os << "  vertices: " << join(volume_vertices(id)) << "\n";
+      if (auto p = impl_->merge_partners(id); !p.empty()) os << "  merged with volumes: " << join(p) << "\n";
+      break;
+    case EntityType::Surface: {
+      os << "  type: " << kind_name(surface_kind(id)) << (surface_u_periodic(id) || surface_v_periodic(id) ? " (periodic)" : "") << "\n";
+      os << fmt::format("  area: {:.10g}\n", surface_area(id));
+      os << "  " << box(bbox(t, id)) << "\n";
+      auto vs = surface_volumes(id);
+      os << "  volumes: " << join(vs) << (vs.size() > 1 ? " (merged)" : "") << "\n";
+      os << "  curves: " << join(surface_curves(id)) << "\n";
+      if (auto s = surface_seams(id); !s.empty()) os << "  seams (hidden): " << join(s) << "\n";
+      if (auto g = surface_singularities(id); !g.empty()) os << "  degenerate points: " << g.size() << "\n";
+      os << "  vertices: " << join(surface_vertices(id)) << "\n";
+      break;
+    }
+    case EntityType::Curve: {
+      auto v = curve_vertices(id);
+      os << "  type: " << kind_name(curve_kind(id)) << (id < 0 ? " (seam, hidden)" : "") << "\n";
+      os << fmt::format("  length: {:.10g}\n", curve_length(id));
+      os << "  " << box(bbox(t, id)) << "\n";
+      os << "  surfaces: " << join(curve_surfaces(id)) << "\n";
+      os << "  vertices: " << v[0] << " " << v[1] << "\n";
+      break;
+    }
+    case EntityType::Vertex: {
+      Vec3 p = vertex_position(id);
+      os << fmt::format("  position: ({:.10g}, {:.10g}, {:.10g})\n", p.x, p.y, p.z);
+      os << "  curves: " << join(vertex_curves(id)) << "\n";
+      break;
+    }
+  }
+  return os.str();
+}
+
+std::string Model::describe_model() const {
+  std::ostringstream os;
+  os << fmt::format("model: {} bodies, {} volumes, {} surfaces, {} curves, {} vertices", count(EntityType::Body),
+                    count(EntityType::Volume), count(EntityType::Surface), count(EntityType::Curve),
+                    count(EntityType::Vertex));
+  if (!impl_->unit.empty()) os << ", unit " << impl_->unit;
+  os << "\n";
+  if (!impl_->vols.empty()) os << "  " << box(model_bbox()) << "\n";
+  for (int b : ids(EntityType::Body)) {
+    os << "  body " << b;
+    if (auto n = name(EntityType::Body, b); !n.empty()) os << " '" << n << "'";
+    os << ":";
+    for (int v : body_volumes(b)) {
+      os << fmt::format(" volume {}", v);
+      if (auto n = name(EntityType::Volume, v); !n.empty()) os << " '" << n << "'";
+      os << fmt::format(" ({} surfaces, volume {:.10g})", volume_surfaces(v).size(), volume_measure(v));
+    }
+    os << "\n";
+  }
+  return os.str();
+}
+
+}  // namespace hexloom::geom

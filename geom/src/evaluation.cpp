@@ -1,0 +1,336 @@
+// geom::Model: the meshers' interface (curve and surface evaluation, projection, classification).
+#include <BRepAdaptor_Curve.hxx>
+#include <BRepAdaptor_Curve2d.hxx>
+#include <BRepAdaptor_Surface.hxx>
+#include <BRepBuilderAPI_MakeVertex.hxx>
+#include <BRepClass3d_SolidClassifier.hxx>
+#include <BRepExtrema_DistShapeShape.hxx>
+#include <BRepLProp_SLProps.hxx>
+#include <BRepTools.hxx>
+#include <BRepTopAdaptor_FClass2d.hxx>
+#include <BRep_Tool.hxx>
+#include <GCPnts_AbscissaPoint.hxx>
+#include <Geom2d_Curve.hxx>
+#include <GeomAPI_ProjectPointOnCurve.hxx>
+#include <Geom_Curve.hxx>
+#include <Geom_Surface.hxx>
+#include <ShapeAnalysis_Surface.hxx>
+#include <TopExp.hxx>
+#include <TopExp_Explorer.hxx>
+#include <gp_Pnt2d.hxx>
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "model_impl.hpp"
+
+namespace hexloom::geom {
+
+Vec3 Model::vertex_position(int v) const { return to_vec(BRep_Tool::Pnt(impl_->vertex(v))); }
+
+CurveKind Model::curve_kind(int c) const {
+  BRepAdaptor_Curve ac(impl_->edge(c));
+  switch (ac.GetType()) {
+    case GeomAbs_Line: return CurveKind::Line;
+    case GeomAbs_Circle: return CurveKind::Circle;
+    case GeomAbs_Ellipse: return CurveKind::Ellipse;
+    case GeomAbs_BSplineCurve: return CurveKind::BSpline;
+    default: return CurveKind::Other;
+  }
+}
+
+Vec3 Model::curve_point_at_length(int c, double s) const {
+  BRepAdaptor_Curve ac(impl_->edge(c));
+  double t0 = ac.FirstParameter(), t1 = ac.LastParameter();
+  double len = GCPnts_AbscissaPoint::Length(ac);
+  if (s <= 0) return to_vec(ac.Value(t0));
+  if (s >= len) return to_vec(ac.Value(t1));
+  GCPnts_AbscissaPoint ap(ac, s, t0);
+  if (!ap.IsDone()) throw GeometryError(fmt::format("curve {}: no point at arc length {}", c, s));
+  return to_vec(ac.Value(ap.Parameter()));
+}
+
+Projection Model::project_to_curve(int c, const Vec3& p) const {
+  const TopoDS_Edge& e = impl_->edge(c);
+  double f, l;
+  Handle(Geom_Curve) crv = BRep_Tool::Curve(e, f, l);
+  if (crv.IsNull()) throw GeometryError(fmt::format("curve {} has no 3D geometry", c));
+  BRepAdaptor_Curve ac(e);
+  gp_Pnt q = to_pnt(p);
+  // BRep_Tool::Curve gives the curve without the edge location; project in the located frame via the adaptor
+  Handle(Geom_Curve) located = Handle(Geom_Curve)::DownCast(crv->Transformed(e.Location().Transformation()));
+  GeomAPI_ProjectPointOnCurve pr(q, located, f, l);
+  Projection out;
+  double best = 1e300;
+  if (pr.NbPoints() > 0) {
+    out.u = pr.LowerDistanceParameter();
+    best = pr.LowerDistance();
+  }
+  for (double t : {f, l})
+    if (q.Distance(ac.Value(t)) < best - 1e-12) {
+      best = q.Distance(ac.Value(t));
+      out.u = t;
+    }
+  out.point = to_vec(ac.Value(out.u));
+  out.distance = distance(out.point, p);
+  return out;
+}
+
+double Model::curve_length_at_point(int c, const Vec3& p) const {
+  Projection pr = project_to_curve(c, p);
+  BRepAdaptor_Curve ac(impl_->edge(c));
+  return GCPnts_AbscissaPoint::Length(ac, ac.FirstParameter(), pr.u);
+}
+
+SurfaceKind Model::surface_kind(int s) const {
+  BRepAdaptor_Surface as(impl_->face(s));
+  switch (as.GetType()) {
+    case GeomAbs_Plane: return SurfaceKind::Plane;
+    case GeomAbs_Cylinder: return SurfaceKind::Cylinder;
+    case GeomAbs_Cone: return SurfaceKind::Cone;
+    case GeomAbs_Sphere: return SurfaceKind::Sphere;
+    case GeomAbs_Torus: return SurfaceKind::Torus;
+    case GeomAbs_BSplineSurface: return SurfaceKind::BSpline;
+    default: return SurfaceKind::Other;
+  }
+}
+
+UVBox Model::surface_uv_bounds(int s) const {
+  UVBox b;
+  BRepTools::UVBounds(impl_->face(s), b.u0, b.u1, b.v0, b.v1);
+  return b;
+}
+
+Vec3 Model::surface_point(int s, double u, double v) const {
+  BRepAdaptor_Surface as(impl_->face(s));
+  return to_vec(as.Value(u, v));
+}
+
+Vec3 Model::surface_normal(int s, double u, double v) const {
+  const TopoDS_Face& f = impl_->face(s);
+  BRepAdaptor_Surface as(f);
+  BRepLProp_SLProps pr(as, u, v, 1, 1e-9);
+  if (!pr.IsNormalDefined()) return {};
+  Vec3 n = to_vec(gp_Vec(pr.Normal().XYZ()));
+  return f.Orientation() == TopAbs_REVERSED ? -n : n;  // P6
+}
+
+Vec3 Model::surface_normal_out_of(int s, int volume, double u, double v) const {
+  return surface_normal(s, u, v) * double(surface_sense(s, volume));
+}
+
+std::array<Vec3, 2> Model::surface_derivatives(int s, double u, double v) const {
+  BRepAdaptor_Surface as(impl_->face(s));
+  gp_Pnt p;
+  gp_Vec du, dv;
+  as.D1(u, v, p, du, dv);
+  return {to_vec(du), to_vec(dv)};
+}
+
+std::array<double, 2> Model::surface_uv(int s, const Vec3& p) const {
+  const TopoDS_Face& f = impl_->face(s);
+  Handle(Geom_Surface) surf = BRep_Tool::Surface(f);  // located copy (P16)
+  ShapeAnalysis_Surface sas(surf);
+  gp_Pnt2d uv = sas.ValueOfUV(to_pnt(p), 1e-7);
+  double u = uv.X(), v = uv.Y();
+  BRepAdaptor_Surface as(f);
+  UVBox b = surface_uv_bounds(s);
+  if (as.IsUPeriodic()) {  // P7: normalise into the face's range
+    double T = as.UPeriod();
+    while (u < b.u0 - 1e-9) u += T;
+    while (u > b.u1 + 1e-9) u -= T;
+  }
+  if (as.IsVPeriodic()) {
+    double T = as.VPeriod();
+    while (v < b.v0 - 1e-9) v += T;
+    while (v > b.v1 + 1e-9) v -= T;
+  }
+  return {u, v};
+}
+
+PointClass Model::classify_uv(int s, double u, double v) const {
+  BRepTopAdaptor_FClass2d cls(impl_->face(s), 1e-9);
+  switch (cls.Perform(gp_Pnt2d(u, v))) {
+    case TopAbs_IN: return PointClass::In;
+    case TopAbs_ON: return PointClass::On;
+    default: return PointClass::Out;
+  }
+}
+
+Projection Model::project_to_surface(int s, const Vec3& p) const {
+  auto uv = surface_uv(s, p);
+  Projection out;
+  out.u = uv[0];
+  out.v = uv[1];
+  out.point = surface_point(s, uv[0], uv[1]);
+  out.distance = distance(out.point, p);
+  if (classify_uv(s, uv[0], uv[1]) != PointClass::Out) return out;
+  // outside the trim: the closest point of the bounded face (on its boundary, or another local minimum)
+  BRepExtrema_DistShapeShape d(BRepBuilderAPI_MakeVertex(to_pnt(p)).Vertex(), impl_->face(s));
+  if (!d.IsDone() || d.NbSolution() == 0) return out;
+  out.point = to_vec(d.PointOnShape2(1));
+  out.distance = d.Value();
+  if (d.SupportTypeShape2(1) == BRepExtrema_IsInFace) {
+    double u, v;
+    d.ParOnFaceS2(1, u, v);
+    auto n = surface_uv(s, surface_point(s, u, v));
+    out.u = n[0];
+    out.v = n[1];
+  } else {
+    auto n = surface_uv(s, out.point);
+    out.u = n[0];
+    out.v = n[1];
+  }
+  return out;
+}
+
+bool Model::surface_u_periodic(int s) const { return BRepAdaptor_Surface(impl_->face(s)).IsUPeriodic(); }
+bool Model::surface_v_periodic(int s) const { return BRepAdaptor_Surface(impl_->face(s)).IsVPeriodic(); }
+double Model::surface_u_period(int s) const {
+  BRepAdaptor_Surface as(impl_->face(s));
+  return as.IsUPeriodic() ? as.UPeriod() : 0.0;
+}
+double Model::surface_v_period(int s) const {
+  BRepAdaptor_Surface as(impl_->face(s));
+  return as.IsVPeriodic() ? as.VPeriod() : 0.0;
+}
+
+std::vector<int> Model::surface_seams(int s) const {
+  std::vector<int> out;
+  for (TopExp_Explorer ex(impl_->face(s), TopAbs_EDGE); ex.More(); ex.Next()) {
+    int id = impl_->curves.find(ex.Current());
+    if (id < 0 && std::find(out.begin(), out.end(), id) == out.end()) out.push_back(id);
+  }
+  return out;
+}
+
+bool Model::curve_is_seam(int c) const {
+  impl_->edge(c);
+  return c < 0;
+}
+
+bool Model::curve_is_closed(int c) const {
+  auto v = curve_vertices(c);
+  return v[0] == v[1];
+}
+
+std::vector<SurfaceSingularity> Model::surface_singularities(int s) const {
+  const TopoDS_Face& f = impl_->face(s);
+  std::vector<SurfaceSingularity> out;
+  for (TopExp_Explorer ex(f, TopAbs_EDGE); ex.More(); ex.Next()) {
+    const TopoDS_Edge& e = TopoDS::Edge(ex.Current());
+    if (!BRep_Tool::Degenerated(e)) continue;
+    double a, b;
+    Handle(Geom2d_Curve) pc = BRep_Tool::CurveOnSurface(e, f, a, b);
+    SurfaceSingularity sg;
+    TopoDS_Vertex vx = TopExp::FirstVertex(e);
+    sg.point = to_vec(BRep_Tool::Pnt(vx));
+    sg.vertex = impl_->vertices.find(vx);
+    if (!pc.IsNull()) {
+      gp_Pnt2d p0 = pc->Value(a), p1 = pc->Value(b);
+      sg.u0 = p0.X(); sg.v0 = p0.Y(); sg.u1 = p1.X(); sg.v1 = p1.Y();
+    }
+    out.push_back(sg);
+  }
+  return out;
+}
+
+PointClass Model::classify_point(int volume, const Vec3& p, double tol) const {
+  BRepClass3d_SolidClassifier cl(impl_->solid(volume), to_pnt(p), tol);
+  switch (cl.State()) {
+    case TopAbs_IN: return PointClass::In;
+    case TopAbs_ON: return PointClass::On;
+    default: return PointClass::Out;
+  }
+}
+
+std::array<double, 2> Model::curve_parameter_range(int c) const {
+  BRepAdaptor_Curve ac(impl_->edge(c));
+  return {ac.FirstParameter(), ac.LastParameter()};
+}
+Vec3 Model::curve_point(int c, double t) const { return to_vec(BRepAdaptor_Curve(impl_->edge(c)).Value(t)); }
+Vec3 Model::curve_tangent(int c, double t) const {
+  BRepAdaptor_Curve ac(impl_->edge(c));
+  gp_Pnt p;
+  gp_Vec d;
+  ac.D1(t, p, d);
+  return normalized(to_vec(d));
+}
+double Model::curve_parameter(int c, const Vec3& p) const { return project_to_curve(c, p).u; }
+double Model::curve_length_between(int c, double t0, double t1) const {
+  BRepAdaptor_Curve ac(impl_->edge(c));
+  return GCPnts_AbscissaPoint::Length(ac, std::min(t0, t1), std::max(t0, t1));
+}
+
+std::array<double, 2> Model::curve_uv_on_surface(int c, int s, double t, bool forward) const {
+  const TopoDS_Face& f = impl_->face(s);
+  const TopoDS_Edge& rep = impl_->edge(c);
+  TopoDS_Edge use, any;
+  for (TopExp_Explorer ex(f, TopAbs_EDGE); ex.More(); ex.Next()) {  // P7: the edge as oriented in this face
+    if (impl_->curves.find(ex.Current()) != c) continue;
+    const TopoDS_Edge& e = TopoDS::Edge(ex.Current());
+    if (any.IsNull()) any = e;
+    if ((e.Orientation() == TopAbs_FORWARD) == forward) { use = e; break; }
+  }
+  if (use.IsNull()) use = any;
+  if (use.IsNull()) throw GeometryError(fmt::format("curve {} is not on surface {}", c, s));
+  double tt = t;
+  if (!use.IsSame(rep)) {  // merged alias: convert the parameter through the 3D point
+    Vec3 p = curve_point(c, t);
+    double f0, l0;
+    Handle(Geom_Curve) crv = BRep_Tool::Curve(use, f0, l0);
+    Handle(Geom_Curve) located = Handle(Geom_Curve)::DownCast(crv->Transformed(use.Location().Transformation()));
+    GeomAPI_ProjectPointOnCurve pr(to_pnt(p), located, f0, l0);
+    if (pr.NbPoints() > 0) tt = pr.LowerDistanceParameter();
+  }
+  BRepAdaptor_Curve2d pc(use, f);
+  gp_Pnt2d uv = pc.Value(tt);
+  return {uv.X(), uv.Y()};
+}
+
+Projection Model::surface_interior_point(int s) const {
+  const TopoDS_Face& f = impl_->face(s);
+  UVBox b = surface_uv_bounds(s);
+  BRepTopAdaptor_FClass2d cls(f, 1e-9);
+  for (int n : {2, 3, 5, 9, 17})
+    for (int i = 1; i < n; ++i)
+      for (int j = 1; j < n; ++j) {
+        double u = b.u0 + (b.u1 - b.u0) * i / n, v = b.v0 + (b.v1 - b.v0) * j / n;
+        if (cls.Perform(gp_Pnt2d(u, v)) == TopAbs_IN) return {surface_point(s, u, v), u, v, 0};
+      }
+  throw GeometryError(fmt::format("surface {}: no interior point found", s));
+}
+
+double Model::vertex_angle(int s, int vtx) const {
+  Vec3 vp = vertex_position(vtx);
+  for (const auto& loop : surface_loops(s)) {
+    const int n = static_cast<int>(loop.size());
+    for (int i = 0; i < n; ++i) {
+      const CurveUse& in = loop[i];
+      const CurveUse& out = loop[(i + 1) % n];
+      auto iv = curve_vertices(in.curve);
+      int end_in = in.forward ? iv[1] : iv[0];
+      if (end_in != vtx) continue;
+      // tangents in traversal direction at the vertex
+      auto tangent = [&](const CurveUse& cu, bool at_end) {
+        BRepAdaptor_Curve ac(impl_->edge(cu.curve));
+        bool use_last = (at_end == cu.forward);
+        double t = use_last ? ac.LastParameter() : ac.FirstParameter();
+        gp_Pnt p;
+        gp_Vec d;
+        ac.D1(t, p, d);
+        Vec3 dv = normalized(to_vec(d));
+        return cu.forward ? dv : -dv;
+      };
+      Vec3 din = tangent(in, true), dout = tangent(out, false);
+      auto uv = surface_uv(s, vp);
+      Vec3 nrm = surface_normal(s, uv[0], uv[1]);
+      double turn = std::atan2(dot(nrm, cross(din, dout)), dot(din, dout));
+      return M_PI - turn;
+    }
+  }
+  throw GeometryError(fmt::format("vertex {} is not on a loop of surface {}", vtx, s));
+}
+
+}  // namespace hexloom::geom
