@@ -7,6 +7,7 @@ set(HEXLOOM_PRIMAL_SOURCES
   src/projector.cpp
   src/placement.cpp
   src/pillow.cpp
+  src/knife.cpp
   src/map_volume.cpp  # the lead's volume mapper
 )
 hexloom_add_layer(primal SOURCES ${HEXLOOM_PRIMAL_SOURCES}

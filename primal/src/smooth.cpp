@@ -80,6 +80,23 @@ double node_energy(const std::vector<Vec3>& x, const std::vector<Hex>& hexes, st
   return e;
 }
 
+double node_energy_hessian(const std::vector<Vec3>& x, const std::vector<Hex>& hexes, std::span<const NodeUse> uses,
+                           const HexTargets& t, const EnergyParams& p, Vec3& grad, Sym3& H) {
+  double e = 0;
+  grad = Vec3{};
+  H = Sym3{};
+  Vec3 a[3], g;
+  for (const NodeUse& u : uses) {
+    const Hex& h = hexes[u.hex];
+    for (const Involve& inv : kInvolve[u.local]) {
+      corner_cols(x, h, inv.corner, a);
+      e += corner_energy_node(a, inv.role, t.s[u.hex], t.h2[u.hex], p, g, H);
+      grad += g;
+    }
+  }
+  return e;
+}
+
 std::vector<std::uint8_t> node_mobility(const HexMesh& m, const MeshAdjacency& adj, const BoundaryOptions& b) {
   if (b.mode == BoundaryMode::Slide && !b.projector)
     throw Error("smooth: boundary mode Slide needs a projector");
@@ -136,22 +153,13 @@ double relax_node(std::vector<Vec3>& x, const std::vector<Hex>& hexes, const Mes
   hloc = nb.empty() ? 0 : hloc / nb.size();
   if (!(hloc > 0)) return 0;
   Vec3 g0;
-  const double e0 = node_energy(x, hexes, uses, t, p, &g0);
+  Sym3 Hs;
+  const double e0 = node_energy_hessian(x, hexes, uses, t, p, g0, Hs);
   const double gn = norm(g0);
   if (!(gn > 0) || !std::isfinite(e0) || !std::isfinite(gn)) return 0;
-  // Hessian by forward differences of the analytic gradient.
-  const double delta = 1e-5 * hloc;
   double H[3][3];
-  for (int k = 0; k < 3; ++k) {
-    x[n.idx()] = x0;
-    x[n.idx()][k] += delta;
-    Vec3 gk;
-    node_energy(x, hexes, uses, t, p, &gk);
-    for (int r = 0; r < 3; ++r) H[r][k] = (gk[r] - g0[r]) / delta;
-  }
-  x[n.idx()] = x0;
   for (int r = 0; r < 3; ++r)
-    for (int c = r + 1; c < 3; ++c) H[r][c] = H[c][r] = 0.5 * (H[r][c] + H[c][r]);
+    for (int c = 0; c < 3; ++c) H[r][c] = Hs.m[r][c];
   Vec3 d;
   if (!newton_dir(H, g0, d) || dot(d, g0) >= 0) d = g0 * (-0.1 * hloc / gn);
   const double dn = norm(d), cap = 0.5 * hloc;
@@ -166,7 +174,9 @@ double relax_node(std::vector<Vec3>& x, const std::vector<Hex>& hexes, const Mes
     }
     x[n.idx()] = cand;
     double e = node_energy(x, hexes, uses, t, p, nullptr);
-    if (std::isfinite(e) && e < e0) return distance(cand, x0);
+    if (std::isfinite(e) && e < e0) {
+      return distance(cand, x0);
+    }
   }
   x[n.idx()] = x0;
   return 0;
@@ -310,7 +320,7 @@ SmoothResult smooth_shape(HexMesh& m, const SmoothOptions& opt) {
   double e_prev = r.energy_before;
   std::vector<std::uint8_t> active(m.num_nodes(), 1);
   for (; r.passes < opt.max_sweeps; ++r.passes) {
-    std::size_t moves = sweep(m, adj, mob, active, opt.boundary, t, p, 1e-4);
+    std::size_t moves = sweep(m, adj, mob, active, opt.boundary, t, p, opt.cull_tolerance);
     r.moved_nodes += moves;
     double e = total_energy(m, t, p);
     bool converged = moves == 0 || (e_prev - e) < opt.rel_tolerance * std::abs(e_prev);

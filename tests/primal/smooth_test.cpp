@@ -45,6 +45,40 @@ TEST(CornerEnergy, AnalyticGradientMatchesFiniteDifferences) {
       }
 }
 
+TEST(CornerEnergy, NodeHessianMatchesFiniteDifferencesOfGradient) {
+  const Vec3 a0[3] = {{1.1, 0.2, -0.1}, {0.3, 0.8, 0.2}, {-0.2, 0.1, 1.3}};
+  for (auto kind : {ShapeEnergy::MeanRatio, ShapeEnergy::ConditionNumber})
+    for (double theta : {0.0, 0.5})
+      for (double eps : {1e-3, 0.5})
+        for (int role = -1; role < 3; ++role) {
+          detail::EnergyParams p{kind, theta, eps};
+          auto moved = [&](const Vec3& d, Vec3& g, detail::Sym3& H) {
+            Vec3 a[3] = {a0[0], a0[1], a0[2]};
+            for (int k = 0; k < 3; ++k)
+              if (role < 0) a[k] -= d;
+              else if (k == role) a[k] += d;
+            return detail::corner_energy_node(a, role, 0.9, 1.1, p, g, H);
+          };
+          Vec3 g;
+          detail::Sym3 H;
+          const double e = moved({}, g, H);
+          Vec3 a[3] = {a0[0], a0[1], a0[2]};
+          EXPECT_NEAR(e, detail::corner_energy(a, 0.9, 1.1, p, nullptr), 1e-12 * std::max(1.0, e));
+          for (int d = 0; d < 3; ++d) {
+            Vec3 dp{}, dm{};
+            dp[d] = 1e-6;
+            dm[d] = -1e-6;
+            Vec3 gp, gm;
+            detail::Sym3 Hp, Hm;
+            double ep = moved(dp, gp, Hp), em = moved(dm, gm, Hm);
+            EXPECT_NEAR(g[d], (ep - em) / 2e-6, 1e-5 * std::max(1.0, std::abs(g[d]))) << role << " " << d;
+            for (int r = 0; r < 3; ++r)
+              EXPECT_NEAR(H.m[r][d], (gp[r] - gm[r]) / 2e-6, 1e-4 * std::max(1.0, std::abs(H.m[r][d])))
+                  << "kind " << int(kind) << " theta " << theta << " eps " << eps << " role " << role << " H" << r << d;
+          }
+        }
+}
+
 TEST(CornerEnergy, CubeCornerIsMinimalForMeanRatio) {
   Vec3 a[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   detail::EnergyParams p{ShapeEnergy::MeanRatio, 0.0, 1e-12};

@@ -93,6 +93,90 @@ inline double corner_energy(const Vec3 a[3], double s, double h2, const EnergyPa
   return e;
 }
 
+/// Symmetric 3x3 matrix helpers for the local Newton step.
+struct Sym3 {
+  double m[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+  void add_outer(const Vec3& u, const Vec3& v, double w) {  // += w (u v^T + v u^T) / 2 ... symmetric part
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) m[r][c] += 0.5 * w * (u[r] * v[c] + v[r] * u[c]);
+  }
+  void add_diag(double w) {
+    for (int r = 0; r < 3; ++r) m[r][r] += w;
+  }
+};
+
+/// Energy, gradient and Hessian of one corner with respect to the displacement of one of its nodes.
+/// `role` is -1 when the node is the corner's apex (all columns move by -delta), else the column index k
+/// (column k moves by +delta). D = det/s is affine in the displacement, so the Hessian is exact.
+inline double corner_energy_node(const Vec3 a[3], int role, double s, double h2, const EnergyParams& p, Vec3& grad,
+                                 Sym3& H) {
+  const Vec3 c[3] = {cross(a[1], a[2]), cross(a[2], a[0]), cross(a[0], a[1])};
+  const double D = dot(a[0], c[0]) / s;
+  const double r2 = p.eps * p.eps + D * D, r = std::sqrt(r2);
+  const double x = chi(D, p.eps), xp = 0.5 + 0.5 * D / r, xpp = 0.5 * p.eps * p.eps / (r2 * r);
+  const Vec3 G = role < 0 ? -(c[0] + c[1] + c[2]) / s : c[role] / s;
+  // Fa = |A|^2 / h2 and its derivatives.
+  const double fa = (dot(a[0], a[0]) + dot(a[1], a[1]) + dot(a[2], a[2])) / h2;
+  const Vec3 gfa = role < 0 ? -(a[0] + a[1] + a[2]) * (2.0 / h2) : a[role] * (2.0 / h2);
+  const double hfa = (role < 0 ? 6.0 : 2.0) / h2;  // times identity
+  double P, psi, psi1, psi2, w;
+  Vec3 gP;
+  Sym3 HP;
+  if (p.kind == ShapeEnergy::MeanRatio) {
+    P = fa;
+    gP = gfa;
+    HP.add_diag(hfa);
+    const double x13 = std::cbrt(x);
+    psi = 1.0 / (x13 * x13);
+    psi1 = -(2.0 / 3.0) * psi / x * xp;
+    psi2 = (10.0 / 9.0) * psi / (x * x) * xp * xp - (2.0 / 3.0) * psi / x * xpp;
+    w = 1.0 - p.theta;
+  } else {
+    const double h4 = h2 * h2;
+    const double fc = (dot(c[0], c[0]) + dot(c[1], c[1]) + dot(c[2], c[2])) / h4;
+    Vec3 gfc{};
+    Sym3 hfc;
+    if (role < 0) {
+      for (int j = 0; j < 3; ++j) {
+        Vec3 u = a[(j + 1) % 3] - a[(j + 2) % 3];
+        gfc += cross(u, c[j]) * (2.0 / h4);
+        hfc.add_diag(2.0 * dot(u, u) / h4);
+        hfc.add_outer(u, u, -2.0 / h4);
+      }
+    } else {
+      const Vec3& ak = a[role];
+      for (int d = 1; d <= 2; ++d) {
+        const Vec3& u = a[(role + d) % 3];
+        gfc += (ak * dot(u, u) - u * dot(u, ak)) * (2.0 / h4);
+        hfc.add_diag(2.0 * dot(u, u) / h4);
+        hfc.add_outer(u, u, -2.0 / h4);
+      }
+    }
+    P = fa * fc;
+    gP = gfa * fc + gfc * fa;
+    HP = hfc;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) HP.m[i][j] *= fa;
+    HP.add_diag(hfa * fc);
+    HP.add_outer(gfa, gfc, 2.0);
+    psi = 1.0 / (x * x);
+    psi1 = -2.0 * psi / x * xp;
+    psi2 = 6.0 * psi / (x * x) * xp * xp - 2.0 * psi / x * xpp;
+    w = (1.0 - p.theta) / 9.0;
+  }
+  // Volume term g(D) = (D^2 + 1) / chi.
+  const double u = D * D + 1.0;
+  const double g = u / x;
+  const double g1 = 2.0 * D / x - u * xp / (x * x);
+  const double g2 = 2.0 / x - 4.0 * D * xp / (x * x) - u * xpp / (x * x) + 2.0 * u * xp * xp / (x * x * x);
+  grad = (gP * psi + G * (P * psi1)) * w + G * (p.theta * g1);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) H.m[i][j] += w * psi * HP.m[i][j];
+  H.add_outer(gP, G, 2.0 * w * psi1);
+  H.add_outer(G, G, w * P * psi2 + p.theta * g2);
+  return w * P * psi + p.theta * g;
+}
+
 /// Per-hex target sizes (cube of the mean edge length and its square), from current positions.
 struct HexTargets {
   std::vector<double> s, h2;
@@ -105,6 +189,10 @@ double hex_min_corner_D(const std::vector<Vec3>& x, const Hex& h, double s);
 /// Local energy of the node at `node` over its uses (positions in `x`); gradient wrt that node if `grad`.
 double node_energy(const std::vector<Vec3>& x, const std::vector<Hex>& hexes, std::span<const NodeUse> uses,
                    const HexTargets& t, const EnergyParams& p, Vec3* grad);
+
+/// Local energy, gradient and exact Hessian of node n over its uses.
+double node_energy_hessian(const std::vector<Vec3>& x, const std::vector<Hex>& hexes, std::span<const NodeUse> uses,
+                           const HexTargets& t, const EnergyParams& p, Vec3& grad, Sym3& H);
 
 /// Energy of a whole hex (its 8 corners).
 double hex_energy(const std::vector<Vec3>& x, const Hex& h, double s, double h2, const EnergyParams& p);

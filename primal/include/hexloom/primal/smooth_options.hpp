@@ -49,6 +49,7 @@ struct SmoothOptions {
   ShapeEnergy energy = ShapeEnergy::ConditionNumber;
   int max_sweeps = 20;          ///< Gauss-Seidel sweeps
   double rel_tolerance = 1e-4;  ///< stop when the energy drops by less than this fraction in a sweep
+  double cull_tolerance = 1e-3; ///< a node that moves less than this times its edge length is skipped until a neighbour moves
   double theta = 0.0;           ///< weight of the volume (size) term; 0 = pure shape like CUBIT
   bool untangle_first = true;   ///< run untangle() first when a corner is inverted
   UntangleOptions untangle;     ///< used when untangle_first

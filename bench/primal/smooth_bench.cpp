@@ -1,0 +1,88 @@
+// Smoothing cost vs mesh size: a structured n^3 grid with interior nodes perturbed by +-0.3 h
+// (valid but distorted), smoothed with the defaults (condition number, fixed boundary), and the
+// untangler on a grid perturbed by +-1.0 h (many inverted hexes). Run:
+//   build/primal/bench/primal/primal_bench --benchmark_counters_tabular=true
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "hexloom/core/log.hpp"
+#include "hexloom/primal/smooth.hpp"
+
+using namespace hexloom;
+
+namespace {
+HexMesh perturbed_grid(int n, double amp, unsigned seed) {
+  HexMesh m;
+  auto id = [n](int i, int j, int k) { return NodeId((k * (n + 1) + j) * (n + 1) + i); };
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const double h = 1.0 / n;
+  for (int k = 0; k <= n; ++k)
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) {
+        Vec3 p{i * h, j * h, k * h};
+        bool b = i == 0 || j == 0 || k == 0 || i == n || j == n || k == n;
+        if (!b) p += Vec3{u(rng), u(rng), u(rng)} * (amp * h);
+        m.add_node(p);
+      }
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        m.add_hex({id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k), id(i, j, k + 1),
+                   id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1)});
+  return m;
+}
+
+void set_counters(benchmark::State& st, const HexMesh& m, const primal::SmoothResult& r) {
+  st.counters["hexes"] = static_cast<double>(m.num_hexes());
+  st.counters["sweeps"] = r.passes;
+  st.counters["min_sj_before"] = r.min_sj_before;
+  st.counters["min_sj_after"] = r.min_sj_after;
+  st.counters["inverted_after"] = static_cast<double>(r.inverted_after);
+  st.counters["us_per_hex"] = 1e6 * r.seconds / static_cast<double>(m.num_hexes());
+}
+
+void BM_SmoothConditionNumber(benchmark::State& st) {
+  log::set_level(log::Level::Warning);
+  for (auto _ : st) {
+    st.PauseTiming();
+    HexMesh m = perturbed_grid(static_cast<int>(st.range(0)), 0.3, 1);
+    st.ResumeTiming();
+    auto r = primal::smooth_shape(m);
+    st.PauseTiming();
+    set_counters(st, m, r);
+    st.ResumeTiming();
+  }
+}
+void BM_SmoothLaplacian(benchmark::State& st) {
+  log::set_level(log::Level::Warning);
+  for (auto _ : st) {
+    st.PauseTiming();
+    HexMesh m = perturbed_grid(static_cast<int>(st.range(0)), 0.3, 1);
+    st.ResumeTiming();
+    auto r = primal::smooth_laplacian(m);
+    st.PauseTiming();
+    set_counters(st, m, r);
+    st.ResumeTiming();
+  }
+}
+void BM_Untangle(benchmark::State& st) {
+  log::set_level(log::Level::Warning);
+  for (auto _ : st) {
+    st.PauseTiming();
+    HexMesh m = perturbed_grid(static_cast<int>(st.range(0)), 1.0, 2);
+    st.ResumeTiming();
+    auto r = primal::untangle(m);
+    st.PauseTiming();
+    set_counters(st, m, r);
+    st.ResumeTiming();
+  }
+}
+}  // namespace
+
+// 22^3 = 10648, 46^3 = 97336, 74^3 = 405224 hexes (about 1e4, 1e5, 4e5).
+BENCHMARK(BM_SmoothConditionNumber)->Arg(22)->Arg(46)->Arg(74)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_SmoothLaplacian)->Arg(22)->Arg(46)->Arg(74)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_Untangle)->Arg(22)->Arg(46)->Arg(74)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK_MAIN();
