@@ -18,7 +18,7 @@ namespace {
 void created(Session& s, const std::vector<int>& vols, const char* what = "Created") {
   if (vols.empty()) return;
   std::string list;
-  for (int v : vols) list += (list.empty() ? "" : " ") + std::to_string(v);
+  for (int v : vols) { if (!list.empty()) list += " "; list += std::to_string(v); }
   log::info("geom", "{} volume{}: {}", what, vols.size() == 1 ? "" : "s", list);
   (void)s;
 }

@@ -198,7 +198,7 @@ EntityList Session::parse_entities(Args& a, std::initializer_list<EntityType> al
   auto e = detail::entity_word(a.peek());
   if (!e || std::find(allowed.begin(), allowed.end(), *e) == allowed.end()) {
     std::string list;
-    for (EntityType t : allowed) list += (list.empty() ? "" : "|") + detail::entity_name(t);
+    for (EntityType t : allowed) { if (!list.empty()) list += "|"; list += detail::entity_name(t); }
     a.unexpected(list);
   }
   a.next();
@@ -240,7 +240,7 @@ void Session::execute_line(const std::string& raw) {
     if (pos >= toks.size()) {
       if (leaf) break;
       std::string list;
-      for (auto& w : words) list += (list.empty() ? "" : ", ") + w;
+      for (auto& w : words) { if (!list.empty()) list += ", "; list += w; }
       if (entity_slot) list += std::string(list.empty() ? "" : ", ") + "<entity type>";
       throw JournalError(fmt::format("{}: incomplete command, expected one of: {}", matched, list));
     }
@@ -265,7 +265,7 @@ void Session::execute_line(const std::string& raw) {
       for (auto* c : cands)
         if (c->words.size() > level && c->words[level] == w) next.push_back(c);
       cands = next;
-      matched += (matched.empty() ? "" : " ") + w;
+      { if (!matched.empty()) matched += " "; matched += w; }
       ++pos;
       continue;
     }
@@ -280,12 +280,12 @@ void Session::execute_line(const std::string& raw) {
       for (auto* c : cands)
         if (c->words.size() > level && c->words[level] == "<entities>") next.push_back(c);
       cands = next;
-      matched += (matched.empty() ? "" : " ") + detail::entity_name(*e) + " <ids>";
+      { if (!matched.empty()) matched += " "; matched += detail::entity_name(*e) + " <ids>"; }
       continue;
     }
     if (hits.size() > 1) {
       std::string list;
-      for (auto& w : hits) list += (list.empty() ? "" : ", ") + w;
+      for (auto& w : hits) { if (!list.empty()) list += ", "; list += w; }
       throw JournalError(fmt::format("'{}' is ambiguous{} ({})", t.text,
                                      matched.empty() ? std::string() : " after '" + matched + "'", list));
     }
@@ -302,7 +302,7 @@ void Session::execute_line(const std::string& raw) {
       throw JournalError(fmt::format("unknown command '{}' (nearest: {})", t.text, near));
     }
     std::string list;
-    for (auto& w : words) list += (list.empty() ? "" : ", ") + w;
+    for (auto& w : words) { if (!list.empty()) list += ", "; list += w; }
     throw JournalError(fmt::format("{}: unexpected '{}', expected one of: {}", matched, t.text, list));
   }
   const CommandDef* def = nullptr;

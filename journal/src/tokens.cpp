@@ -125,7 +125,7 @@ int Args::choose(std::initializer_list<std::string_view> words) {
   if (count == 0) return -1;
   if (count > 1) {
     std::string list;
-    for (auto h : hits) list += (list.empty() ? "" : ", ") + std::string(h);
+    for (auto h : hits) { if (!list.empty()) list += ", "; list += std::string(h); }
     throw JournalError(fmt::format("{}: '{}' is ambiguous ({})", command_, t, list));
   }
   ++pos_;

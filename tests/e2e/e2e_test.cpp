@@ -207,3 +207,34 @@ TEST_F(E2E, JournalReferenceDocMatchesTheCommandTable) {
   ss << in.rdbuf();
   EXPECT_EQ(ss.str(), r.out) << "docs/journal.md is stale: regenerate with `hexloom --list-commands > docs/journal.md`";
 }
+
+TEST_F(E2E, WovenBrickIsStructuredAndPassesTheCheckers) {
+  std::string j = write("w.jou",
+                        "brick x 3 y 4 z 5\nvolume 1 size 1\nvolume 1 scheme weave\nmesh volume 1\nlist weave\n"
+                        "export mesh 'w.e' overwrite\n");
+  CliRun r = hexloom(j);
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find("weave complete"), std::string::npos) << r.out;
+  io::ExodusModel m = io::read_exodus((dir_ / "w.e").string());
+  EXPECT_EQ(m.num_elems(), 60u);
+  EXPECT_EQ(m.coords.size(), 4u * 5 * 6);
+  if (!have_checkers()) GTEST_SKIP() << "independent checkers not found at " << HEXLOOM_SHARED_TOOLS;
+  std::string h = check("hexcheck.py", (dir_ / "w.e").string() + " --hexes 60 --volume 60 --min-sj 0.999");
+  EXPECT_NE(h.find("irregular 0"), std::string::npos) << h;
+  EXPECT_NE(h.find("12 sheets"), std::string::npos) << h;
+  check("exo_check.py", (dir_ / "w.e").string());
+  check("exo_vtk_check.py", (dir_ / "w.e").string());
+}
+
+TEST_F(E2E, PillowedWovenCubeStaysValid) {
+  std::string j = write("p.jou",
+                        "brick x 3\nvolume 1 interval 3\nvolume 1 scheme weave\nmesh volume 1\npillow volume 1\n"
+                        "export mesh 'p.e' overwrite\n");
+  CliRun r = hexloom(j);
+  ASSERT_EQ(r.rc, 0) << r.out;
+  io::ExodusModel m = io::read_exodus((dir_ / "p.e").string());
+  EXPECT_EQ(m.num_elems(), 27u + 54u);  // one new hex per boundary face
+  if (!have_checkers()) GTEST_SKIP() << "independent checkers not found at " << HEXLOOM_SHARED_TOOLS;
+  check("hexcheck.py", (dir_ / "p.e").string() + " --hexes 81 --volume 27 --min-sj 0.2");
+  check("exo_vtk_check.py", (dir_ / "p.e").string() + " --min-sj 0.2");
+}
