@@ -340,6 +340,25 @@ void register_mesh_commands(std::vector<CommandDef>& t) {
                "{curve <ids> scheme bias factor <f> [start vertex <v>] | equal} | {surface <ids> scheme "
                "map|submap|pave|auto} | {volume <ids> scheme map|weave|auto}",
                "Meshing schemes. Volume auto = map for logical boxes, whisker weaving otherwise.", scheme_command});
+  t.push_back({{"<entities>", "vertex"}, "surface <ids> vertex <ids> type {end|side|corner|reversal}",
+               "Override the vertex types corner picking uses when mapping a surface.",
+               [](Session& s, Args& a, const EntityList* e) {
+                 if (e->type != EntityType::Surface) throw JournalError(fmt::format("{}: vertex types are set on surfaces", a.command()));
+                 EntityList verts = s.parse_ids(a, EntityType::Vertex);
+                 a.expect("type");
+                 int k = a.choose({"end", "side", "corner", "reversal", "triangle", "nonend"});
+                 if (k < 0 || k > 3) a.unexpected("end, side, corner or reversal");
+                 a.finish();
+                 auto vt = static_cast<surfmesh::VertexType>(k);
+                 for (int f : e->ids) {
+                   auto on = s.model.surface_vertices(f);
+                   for (int v : verts.ids) {
+                     if (std::find(on.begin(), on.end(), v) == on.end())
+                       throw JournalError(fmt::format("{}: vertex {} is not on surface {}", a.command(), v, f));
+                     s.specs.surfaces[f].vertex_types[v] = vt;
+                   }
+                 }
+               }});
   t.push_back({{"<entities>", "smooth"}, "{volume|body} <ids> smooth scheme {condition number|mean ratio|laplacian|untangle} [free|fixed]",
                "Set the volume smoothing scheme (boundary fixed by default, free = sliding on the geometry).",
                [](Session& s, Args& a, const EntityList* e) {
