@@ -64,5 +64,10 @@ if(HEXLOOM_BUILD_BENCH)
 endif()
 
 # The independent checkers (outside the project). Tests that need them are skipped with a message when absent.
-set(HEXLOOM_SHARED_TOOLS "${PROJECT_SOURCE_DIR}/../shared/tools" CACHE PATH "Directory of the independent checkers")
+set(_tools "${PROJECT_SOURCE_DIR}/../shared/tools")
+if(NOT EXISTS "${_tools}/exo_check.py" AND EXISTS "/work/shared/tools/exo_check.py")
+  set(_tools "/work/shared/tools")
+endif()
+set(HEXLOOM_SHARED_TOOLS "${_tools}" CACHE PATH "Directory of the independent checkers")
+message(STATUS "independent checkers: ${HEXLOOM_SHARED_TOOLS}")
 find_program(HEXLOOM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
