@@ -16,7 +16,10 @@ std::string lower(std::string s) {
 }
 std::string join(const std::vector<int>& v) {
   std::string s;
-  for (size_t i = 0; i < v.size(); ++i) s += (i ? " " : "") + std::to_string(v[i]);
+  for (size_t i = 0; i < v.size(); ++i) {
+    if (i) s += ' ';
+    s += fmt::format("{}", v[i]);
+  }
   return s.empty() ? "-" : s;
 }
 const char* kind_name(SurfaceKind k) {
@@ -141,10 +144,11 @@ std::string Model::set_name(EntityType t, int id, const std::string& nm) {
   for (int k = 0; taken(given); ++k) {
     std::string suffix;
     for (int q = k; ; q = q / 26 - 1) {
-      suffix = std::string(1, char('A' + q % 26)) + suffix;
+      suffix.push_back(char('A' + q % 26));
       if (q < 26) break;
     }
-    given = nm + "@" + suffix;
+    std::reverse(suffix.begin(), suffix.end());
+    given = fmt::format("{}@{}", nm, suffix);
   }
   names[id] = given;
   return given;
@@ -166,7 +170,9 @@ std::string Model::describe(EntityType t, int id) const {
   if (!exists(t, id)) no_such(t, id);
   std::ostringstream os;
   std::string nm = name(t, id);
-  os << to_string(t) << " " << id << (nm.empty() ? "" : " '" + nm + "'") << "\n";
+  os << to_string(t) << " " << id;
+  if (!nm.empty()) os << " '" << nm << "'";
+  os << "\n";
   switch (t) {
     case EntityType::Body: {
       auto vs = body_volumes(id);

@@ -77,8 +77,17 @@ std::vector<TopoDS_Shape> solids_of(const TopoDS_Shape& s) {
 }
 
 double shape_volume(const TopoDS_Shape& s) {
+  // BRepGProp's default Gauss rule is exact on elementary surfaces but ~1% off on B-splines (non-uniform
+  // scale, lofts); the adaptive mode is right there (and 1e-8-close elsewhere)
+  bool elementary = true;
+  for (TopExp_Explorer ex(s, TopAbs_FACE); ex.More() && elementary; ex.Next()) {
+    GeomAbs_SurfaceType t = BRepAdaptor_Surface(TopoDS::Face(ex.Current())).GetType();
+    elementary = t == GeomAbs_Plane || t == GeomAbs_Cylinder || t == GeomAbs_Cone || t == GeomAbs_Sphere ||
+                 t == GeomAbs_Torus;
+  }
   GProp_GProps g;
-  BRepGProp::VolumeProperties(s, g);
+  if (elementary) BRepGProp::VolumeProperties(s, g);
+  else BRepGProp::VolumeProperties(s, g, 1e-9);
   return g.Mass();
 }
 
@@ -181,7 +190,10 @@ double face_area_accurate(const TopoDS_Face& f) {
     return prev;
   }
   GProp_GProps g;
-  BRepGProp::SurfaceProperties(f, g);
+  if (as.GetType() == GeomAbs_BSplineSurface || as.GetType() == GeomAbs_BezierSurface)
+    BRepGProp::SurfaceProperties(f, g, 1e-9);
+  else
+    BRepGProp::SurfaceProperties(f, g);
   return g.Mass();
 }
 

@@ -51,7 +51,14 @@ std::vector<int> run(Model& model, Model::Impl& m, std::vector<int> vols, const 
       int b = m.vols.at(v).body;
       if (!body_map.count(b)) body_map[b] = m.fresh_body();
       int nv = m.fresh_volume();
-      added.push_back({nv, body_map[b], solids_of(ops[v]->Shape()).front(), {}});
+      std::vector<TopoDS_Face> order;  // the copy numbers its surfaces in the source's id order
+      for (int s : m.sub_ids(m.solid(v), 2))
+        if (const TopoDS_Shape* f = m.surfaces.in_volume(s, v)) try {
+            const TopTools_ListOfShape& l = ops[v]->Modified(*f);
+            if (!l.IsEmpty()) order.push_back(TopoDS::Face(l.First()));
+          } catch (const Standard_Failure&) {
+          }
+      added.push_back({nv, body_map[b], solids_of(ops[v]->Shape()).front(), order});
       out.push_back(nv);
     }
     m.commit({}, added);

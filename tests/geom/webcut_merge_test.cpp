@@ -1,0 +1,121 @@
+// Webcut, imprint, merge, unmerge.
+#include <gtest/gtest.h>
+
+#include "geom_test_util.hpp"
+
+using namespace hexloom;
+using namespace hexloom::geom;
+using namespace hexloom::geom::test;
+
+static std::vector<int> shared_surfaces(const Model& m) {
+  std::vector<int> out;
+  for (int s : m.ids(EntityType::Surface))
+    if (m.surface_volumes(s).size() > 1) out.push_back(s);
+  return out;
+}
+
+TEST(GeomWebcut, BrickXplaneImprintMergeSharesOneSurface) {
+  Model m;
+  m.brick(10, 10, 10);
+  auto r = m.webcut({1}, Plane::axis_plane(Axis::X, 1), {.imprint = true, .merge = true});
+  ASSERT_EQ(r, (std::vector<int>{1, 2}));
+  EXPECT_TRUE(rel_near(m.volume_measure(1), 400));  // positive side keeps the id
+  EXPECT_TRUE(rel_near(m.volume_measure(2), 600));
+  EXPECT_NE(m.volume_body(1), m.volume_body(2));
+  auto sh = shared_surfaces(m);
+  ASSERT_EQ(sh.size(), 1u);
+  int s = sh[0];
+  EXPECT_EQ(m.surface_volumes(s), (std::vector<int>{1, 2}));
+  EXPECT_EQ(m.surface_sense(s, 1) * m.surface_sense(s, 2), -1);
+  EXPECT_NEAR(m.bbox(EntityType::Surface, s).center().x, 1, 1e-9);
+  // shared curves and vertices too: the cut face's 4 curves and 4 vertices are single ids
+  // (each is on the cut face and on the two halves of a split side face)
+  for (int c : m.surface_curves(s)) EXPECT_EQ(m.curve_surfaces(c).size(), 3u) << "curve " << c;
+  EXPECT_EQ(m.count(EntityType::Surface), 11);
+  EXPECT_EQ(m.count(EntityType::Curve), 20);
+  EXPECT_EQ(m.count(EntityType::Vertex), 12);
+  // the sense-corrected normals point out of each volume
+  Projection ip = m.surface_interior_point(s);
+  EXPECT_LT(m.surface_normal_out_of(s, 1, ip.u, ip.v).x, -0.99);
+  EXPECT_GT(m.surface_normal_out_of(s, 2, ip.u, ip.v).x, 0.99);
+  m.compress_ids();
+  expect_valid(m);
+}
+
+TEST(GeomWebcut, NoMergeKeepsTwoSurfaces) {
+  Model m;
+  m.brick(10, 10, 10);
+  m.webcut({1}, Plane::axis_plane(Axis::X, 1));
+  EXPECT_TRUE(shared_surfaces(m).empty());
+  EXPECT_EQ(m.count(EntityType::Surface), 12);
+  EXPECT_EQ(m.merge_all(), 1);
+  EXPECT_EQ(shared_surfaces(m).size(), 1u);
+  m.unmerge_all();
+  EXPECT_TRUE(shared_surfaces(m).empty());
+  expect_valid(m);
+}
+
+TEST(GeomWebcut, RotatedAndGeneralPlanes) {
+  Model m;
+  m.brick(2, 2, 2);
+  // yplane rotated 45 about z: the diagonal plane x = y
+  auto r = m.webcut({1}, Plane::axis_plane(Axis::Y, 0).rotated(45, Axis::Z), {.merge = true});
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_TRUE(rel_near(m.volume_measure(1), 4));
+  EXPECT_TRUE(rel_near(m.volume_measure(2), 4));
+  int c = m.cylinder(4, 1);
+  auto g = m.webcut({c}, Plane::general({0, 0, 1}, 1));
+  ASSERT_EQ(g.size(), 2u);
+  EXPECT_TRUE(rel_near(m.volume_measure(c), M_PI));       // z in [1,2]: positive side
+  EXPECT_TRUE(rel_near(m.volume_measure(g[1]), 3 * M_PI));
+  auto miss = m.webcut({c}, Plane::through({0, 0, 50}, {0, 0, 1}));
+  EXPECT_EQ(miss, std::vector<int>{c});
+  expect_valid(m);
+}
+
+TEST(GeomImprint, TouchingBricksImprintThenMerge) {
+  Model m;
+  int a = m.brick(4, 4, 4), b = m.brick(2, 2, 2);
+  m.move({b}, {3, 0, 0});  // b's -x face lies inside a's +x face
+  EXPECT_EQ(m.merge_all(), 0);  // not imprinted: faces differ, nothing merges (as CUBIT)
+  m.imprint_all();
+  EXPECT_EQ(m.volume_surfaces(a).size(), 7u);  // +x face split in two
+  EXPECT_EQ(m.merge({a, b}), 1);
+  auto sh = shared_surfaces(m);
+  ASSERT_EQ(sh.size(), 1u);
+  EXPECT_TRUE(rel_near(m.surface_area(sh[0]), 4));
+  // imprint again keeps the merge
+  m.imprint({a, b});
+  EXPECT_EQ(shared_surfaces(m).size(), 1u);
+  EXPECT_THROW(m.set_merge_tolerance(-1), GeometryError);
+  m.set_merge_tolerance(1e-9);
+  EXPECT_DOUBLE_EQ(m.merge_tolerance(), 1e-6);
+  expect_valid(m);
+}
+
+TEST(GeomImprint, OverlappingVolumesAreAnError) {
+  Model m;
+  m.brick(2, 2, 2);
+  m.brick(2, 2, 2);
+  m.move({2}, {1, 0, 0});
+  EXPECT_THROW(m.imprint_all(), GeometryError);
+  expect_valid(m);
+}
+
+TEST(GeomImprint, CylinderInBrickHoleMerges) {
+  Model m;
+  int b = m.brick(10, 10, 10);
+  int c = m.cylinder(10, 2);
+  m.subtract({c}, {b}, {.keep_tool = true});
+  m.imprint({b, c});
+  EXPECT_EQ(m.merge({b, c}), 1);
+  auto sh = shared_surfaces(m);
+  ASSERT_EQ(sh.size(), 1u);
+  EXPECT_EQ(m.surface_kind(sh[0]), SurfaceKind::Cylinder);
+  EXPECT_EQ(m.surface_sense(sh[0], b) * m.surface_sense(sh[0], c), -1);
+  // the two circles are shared as well: hole face, brick cap (annulus), cylinder cap
+  int shared_curves = 0;
+  for (int cv : m.ids(EntityType::Curve)) shared_curves += m.curve_surfaces(cv).size() == 3;
+  EXPECT_EQ(shared_curves, 2);
+  expect_valid(m);
+}
