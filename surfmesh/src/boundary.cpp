@@ -9,58 +9,159 @@
 
 namespace hexloom::surfmesh::detail {
 
-std::vector<BoundaryLoop> boundary_loops(const geom::Model& model, const ModelMesh& mesh, const SurfaceDomain& dom,
-                                         int surface) {
-  std::vector<BoundaryLoop> out;
-  const bool periodic = dom.u_periodic() || dom.v_periodic();
-  for (const auto& gl : model.surface_loops(surface)) {
-    BoundaryLoop L;
-    L.curves = gl;
-    bool first = true;
-    Vec2 prev;
-    for (std::size_t k = 0; k < gl.size(); ++k) {
-      const geom::CurveUse& cu = gl[k];
-      auto it = mesh.curve_nodes.find(cu.curve);
-      if (it == mesh.curve_nodes.end())
-        throw MeshError(fmt::format("surface {}: curve {} is not meshed", surface, cu.curve));
-      std::vector<NodeId> cn = it->second;
-      if (!cu.forward) std::reverse(cn.begin(), cn.end());
-      auto cv = model.curve_vertices(cu.curve);
-      int v0 = cu.forward ? cv[0] : cv[1];
-      const double len = model.curve_length(cu.curve);
-      L.use_start.push_back(L.nodes.size());
-      auto arc = [&](std::size_t idx) {
-        if (idx == 0) return cu.forward ? 0.0 : len;
-        if (idx + 1 == cn.size()) return cu.forward ? len : 0.0;
-        return model.curve_length_at_point(cu.curve, mesh.position(cn[idx]));
-      };
-      for (std::size_t i = 0; i + 1 < cn.size(); ++i) {
-        Vec3 p = mesh.position(cn[i]);
-        Vec2 q;
-        if (first) {
-          q = dom.to2d(p);
-          first = false;
-        } else if (periodic && i > 0) {
-          // unwrap through sub-samples of the curve so steps stay far below half a period
-          double s0 = arc(i - 1), s1 = arc(i);
-          Vec2 r = prev;
-          for (int j = 1; j <= 4; ++j) r = dom.to2d_near(model.curve_point_at_length(cu.curve, s0 + (s1 - s0) * j / 4.0), r);
-          q = r;
-        } else {
-          q = dom.to2d_near(p, prev);
+Vec2 use_point(const geom::Model& model, const SurfaceDomain& dom, int surface, const DomainUse& u, double t) {
+  if (dom.planar()) return dom.to2d(model.curve_point(u.curve, t));
+  auto uv = model.curve_uv_on_surface(u.curve, surface, t, u.side);
+  return dom.uv_to2d(uv[0], uv[1]) + u.shift;
+}
+
+namespace {
+
+/// Parameters from the start to the end of a use (9 samples).
+std::vector<double> use_params(const std::array<double, 2>& r, bool forward) {
+  std::vector<double> t(9);
+  for (int j = 0; j <= 8; ++j) t[j] = r[0] + (r[1] - r[0]) * j / 8.0;
+  if (!forward) std::reverse(t.begin(), t.end());
+  return t;
+}
+
+double angle_ccw(Vec2 from, Vec2 to) {
+  double a = std::atan2(cross(from, to), dot(from, to));
+  return a < 0 ? a + 2 * std::numbers::pi : a;
+}
+
+}  // namespace
+
+std::vector<DomainLoop> domain_loops(const geom::Model& model, const SurfaceDomain& dom, int surface) {
+  std::vector<DomainLoop> out;
+  const auto gloops = model.surface_loops(surface);
+  for (std::size_t li = 0; li < gloops.size(); ++li) {
+    const auto& gl = gloops[li];
+    const std::size_t n = gl.size();
+    // free direction bits: closed curves (a seam used twice counts once; its second use is opposite)
+    std::vector<int> var(n, -1);
+    std::vector<int> first_use(n, -1);
+    int nvar = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      for (std::size_t j = 0; j < k; ++j)
+        if (gl[j].curve == gl[k].curve) first_use[k] = static_cast<int>(j);
+      if (first_use[k] < 0 && model.curve_is_closed(gl[k].curve)) var[k] = nvar++;
+    }
+    nvar = std::min(nvar, 10);
+    std::vector<std::array<double, 2>> range(n);
+    double scale = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      range[k] = model.curve_parameter_range(gl[k].curve);
+      scale += model.curve_length(gl[k].curve);
+    }
+    const double tol = 1e-5 * scale + 1e-12;
+    const double pu = dom.u_periodic() ? dom.u_period_2d() : 0, pv = dom.v_periodic() ? dom.v_period_2d() : 0;
+    auto nearest_shift = [&](Vec2 from, Vec2 to) {  // shift for `from` to land closest to `to`
+      Vec2 d{0, 0};
+      if (pu > 0) d.x = pu * std::round((to.x - from.x) / pu);
+      if (pv > 0) d.y = pv * std::round((to.y - from.y) / pv);
+      return d;
+    };
+    bool closed = false;
+    DomainLoop best;
+    for (int combo = 0; combo < (1 << nvar) && !closed; ++combo) {
+      DomainLoop L;
+      Vec2 start, prev;
+      double err = 0;
+      for (std::size_t k = 0; k < n; ++k) {
+        DomainUse u;
+        u.curve = gl[k].curve;
+        if (first_use[k] >= 0) u.forward = !L.uses[first_use[k]].forward;
+        else if (var[k] >= 0 && var[k] < nvar) u.forward = ((combo >> var[k]) & 1) ? !gl[k].forward : gl[k].forward;
+        else u.forward = gl[k].forward;
+        auto t = use_params(range[k], u.forward);
+        // pick the pcurve side (and period shift) continuing the previous use
+        double best_d = 1e300;
+        DomainUse pick = u;
+        for (bool side : {gl[k].forward == u.forward, gl[k].forward != u.forward}) {
+          DomainUse c = u;
+          c.side = side;
+          c.shift = {};
+          Vec2 p0 = use_point(model, dom, surface, c, t.front());
+          if (k > 0) c.shift = nearest_shift(p0, prev);
+          double d = k > 0 ? norm(p0 + c.shift - prev) : 0;
+          if (d < best_d - tol) best_d = d, pick = c;
+          if (!model.curve_is_seam(u.curve)) break;
         }
-        prev = q;
+        if (k > 0) err = std::max(err, best_d);
+        Vec2 p1 = use_point(model, dom, surface, pick, t.back());
+        if (k == 0) start = use_point(model, dom, surface, pick, t.front());
+        prev = p1;
+        L.uses.push_back(pick);
+      }
+      err = std::max(err, norm(prev - start));
+      if (err < tol) closed = true;
+      if (closed || combo == 0) best = L;
+    }
+    if (!closed)
+      throw MeshError(fmt::format("surface {}: loop {} does not close in the parameter domain", surface, li + 1));
+    DomainLoop& L = best;
+    // signed area from samples; orientation: outer loop positive, holes negative
+    std::vector<Vec2> poly;
+    for (std::size_t k = 0; k < n; ++k) {
+      auto t = use_params(range[k], L.uses[k].forward);
+      for (std::size_t j = 0; j + 1 < t.size(); ++j) poly.push_back(use_point(model, dom, surface, L.uses[k], t[j]));
+    }
+    double a = 0;
+    for (std::size_t i = 0; i < poly.size(); ++i) a += cross(poly[i], poly[(i + 1) % poly.size()]);
+    L.signed_area = 0.5 * a;
+    if ((L.signed_area > 0) != (li == 0)) {
+      std::reverse(L.uses.begin(), L.uses.end());
+      for (auto& u : L.uses) u.forward = !u.forward;
+      L.signed_area = -L.signed_area;
+    }
+    // interior angles at the start of each use
+    L.angle.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const DomainUse& in = L.uses[(k + n - 1) % n];
+      const DomainUse& outu = L.uses[k];
+      auto rin = model.curve_parameter_range(in.curve), rout = model.curve_parameter_range(outu.curve);
+      double din = 1e-3 * (rin[1] - rin[0]), dout = 1e-3 * (rout[1] - rout[0]);
+      double tin = in.forward ? rin[1] : rin[0], tout = outu.forward ? rout[0] : rout[1];
+      Vec2 ein = use_point(model, dom, surface, in, tin) -
+                 use_point(model, dom, surface, in, in.forward ? tin - din : tin + din);
+      Vec2 eout = use_point(model, dom, surface, outu, outu.forward ? tout + dout : tout - dout) -
+                  use_point(model, dom, surface, outu, tout);
+      L.angle[k] = angle_ccw(eout, ein * -1.0);
+    }
+    out.push_back(std::move(L));
+  }
+  return out;
+}
+
+std::vector<BoundaryLoop> boundary_loops(const geom::Model& model, const ModelMesh& mesh, const SurfaceDomain& dom,
+                                         int surface, const std::vector<DomainLoop>& dloops) {
+  std::vector<BoundaryLoop> out;
+  for (const DomainLoop& dl : dloops) {
+    BoundaryLoop L;
+    for (std::size_t k = 0; k < dl.uses.size(); ++k) {
+      const DomainUse& u = dl.uses[k];
+      L.curves.push_back({u.curve, u.forward});
+      auto it = mesh.curve_nodes.find(u.curve);
+      if (it == mesh.curve_nodes.end())
+        throw MeshError(fmt::format("surface {}: curve {} is not meshed", surface, u.curve));
+      std::vector<NodeId> cn = it->second;
+      const auto range = model.curve_parameter_range(u.curve);
+      std::vector<double> t(cn.size());
+      for (std::size_t i = 0; i < cn.size(); ++i)
+        t[i] = i == 0 ? range[0] : i + 1 == cn.size() ? range[1] : model.curve_parameter(u.curve, mesh.position(cn[i]));
+      if (!u.forward) {
+        std::reverse(cn.begin(), cn.end());
+        std::reverse(t.begin(), t.end());
+      }
+      auto cv = model.curve_vertices(u.curve);
+      int v0 = u.forward ? cv[0] : cv[1];
+      L.use_start.push_back(L.nodes.size());
+      for (std::size_t i = 0; i + 1 < cn.size(); ++i) {
         L.nodes.push_back(cn[i]);
-        L.uv.push_back(q);
+        L.uv.push_back(dom.planar() ? dom.to2d(mesh.position(cn[i])) : use_point(model, dom, surface, u, t[i]));
         L.use.push_back(static_cast<int>(k));
         L.vertex.push_back(i == 0 ? v0 : 0);
-      }
-      // unwrap the last interval of this curve as well, to carry continuity into the next curve
-      if (periodic && cn.size() >= 2) {
-        double s0 = arc(cn.size() - 2), s1 = arc(cn.size() - 1);
-        Vec2 r = prev;
-        for (int j = 1; j <= 4; ++j) r = dom.to2d_near(model.curve_point_at_length(cu.curve, s0 + (s1 - s0) * j / 4.0), r);
-        prev = r;
       }
     }
     double a = 0;
@@ -89,19 +190,19 @@ int vertex_turn(VertexType t) {
   return 0;
 }
 
-std::vector<VertexType> loop_vertex_types(const geom::Model& model, int surface, const std::vector<geom::CurveUse>& loop,
-                                          const SurfaceSpec* spec) {
+std::vector<VertexType> loop_vertex_types(const geom::Model& model, const DomainLoop& loop, const SurfaceSpec* spec) {
   std::vector<VertexType> t;
-  for (const auto& cu : loop) {
-    auto cv = model.curve_vertices(cu.curve);
-    int v = cu.forward ? cv[0] : cv[1];
+  for (std::size_t k = 0; k < loop.uses.size(); ++k) {
+    const DomainUse& u = loop.uses[k];
+    auto cv = model.curve_vertices(u.curve);
+    int v = u.forward ? cv[0] : cv[1];
     if (spec) {
       if (auto it = spec->vertex_types.find(v); it != spec->vertex_types.end()) {
         t.push_back(it->second);
         continue;
       }
     }
-    t.push_back(vertex_type_from_angle(model.vertex_angle(surface, v)));
+    t.push_back(vertex_type_from_angle(loop.angle[k]));
   }
   return t;
 }

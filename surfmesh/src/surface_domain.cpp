@@ -21,8 +21,9 @@ SurfaceDomain::SurfaceDomain(const geom::Model& model, int surface) : model_(&mo
   const auto kind = model.surface_kind(surface);
   const bool elementary = kind == geom::SurfaceKind::Cylinder || kind == geom::SurfaceKind::Cone ||
                           kind == geom::SurfaceKind::Sphere || kind == geom::SurfaceKind::Torus;
-  if (model.surface_u_periodic(surface)) u_period_ = elementary ? 2 * std::numbers::pi : b.u1 - b.u0;
-  if (model.surface_v_periodic(surface)) v_period_ = elementary ? 2 * std::numbers::pi : b.v1 - b.v0;
+  (void)elementary;
+  u_period_ = model.surface_u_period(surface);
+  v_period_ = model.surface_v_period(surface);
   su_ = std::max(1e-12, norm(su));
   sv_ = std::max(1e-12, norm(sv));
   if (dot(cross(su, sv), n_) < 0) sv_ = -sv_;
@@ -46,6 +47,11 @@ Vec2 SurfaceDomain::to2d_near(const Vec3& p, Vec2 near) const {
   shift(q.x, near.x, u_period_ * su_);
   shift(q.y, near.y, v_period_ * std::abs(sv_));
   return q;
+}
+
+Vec2 SurfaceDomain::uv_to2d(double u, double v) const {
+  if (planar_) return to2d(model_->surface_point(surface_, u, v));
+  return {u * su_, v * sv_};
 }
 
 Vec3 SurfaceDomain::to3d(Vec2 q) const {

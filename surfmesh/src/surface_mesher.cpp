@@ -26,7 +26,8 @@ struct Plan {
   int surface = 0;
   Scheme scheme = Scheme::Pave;
   bool automatic = false;
-  std::vector<std::vector<geom::CurveUse>> loops;
+  std::vector<std::vector<geom::CurveUse>> loops;  ///< as oriented in the 2-D domain
+  std::vector<detail::DomainLoop> dloops;
   std::array<int, 4> corner_use{};  ///< map: curve uses (of loop 0) starting at the 4 corners
   std::vector<int> dirs;            ///< submap: direction of each curve use of loop 0
 };
@@ -38,7 +39,7 @@ const SurfaceSpec* surface_spec(const MeshSpecs& specs, int s) {
 
 /// Corners for mapping: the 4 End vertices when the loop has exactly 4 and no corner/reversal;
 /// when `force`, the 4 vertices of smallest angle.
-std::optional<std::array<int, 4>> map_corners(const geom::Model& model, int s, const std::vector<geom::CurveUse>& loop,
+std::optional<std::array<int, 4>> map_corners(const geom::Model& model, const detail::DomainLoop& loop,
                                               const std::vector<VertexType>& types, const SurfaceSpec* spec, bool force) {
   std::vector<int> ends;
   bool other = false;
@@ -47,12 +48,12 @@ std::optional<std::array<int, 4>> map_corners(const geom::Model& model, int s, c
     else if (types[i] != VertexType::Side) other = true;
   }
   if (ends.size() == 4 && !other) return std::array<int, 4>{ends[0], ends[1], ends[2], ends[3]};
-  if (!force || loop.size() < 4) return std::nullopt;
+  if (!force || loop.uses.size() < 4) return std::nullopt;
   std::vector<std::pair<double, int>> by_angle;
-  for (std::size_t i = 0; i < loop.size(); ++i) {
-    auto cv = model.curve_vertices(loop[i].curve);
-    int v = loop[i].forward ? cv[0] : cv[1];
-    double a = model.vertex_angle(s, v);
+  for (std::size_t i = 0; i < loop.uses.size(); ++i) {
+    auto cv = model.curve_vertices(loop.uses[i].curve);
+    int v = loop.uses[i].forward ? cv[0] : cv[1];
+    double a = loop.angle[i];
     if (spec && spec->vertex_types.count(v)) a = spec->vertex_types.at(v) == VertexType::End ? -1 : 1e9;
     by_angle.push_back({a, static_cast<int>(i)});
   }
@@ -65,16 +66,22 @@ std::optional<std::array<int, 4>> map_corners(const geom::Model& model, int s, c
 Plan plan_surface(const geom::Model& model, const MeshSpecs& specs, int s) {
   Plan p;
   p.surface = s;
-  p.loops = model.surface_loops(s);
+  detail::SurfaceDomain dom(model, s);
+  p.dloops = detail::domain_loops(model, dom, s);
+  for (const auto& dl : p.dloops) {
+    std::vector<geom::CurveUse> l;
+    for (const auto& u : dl.uses) l.push_back({u.curve, u.forward});
+    p.loops.push_back(l);
+  }
   const SurfaceSpec* spec = surface_spec(specs, s);
   Scheme want = spec ? spec->scheme : Scheme::Auto;
   p.automatic = want == Scheme::Auto;
   if (p.loops.empty()) throw MeshError(fmt::format("mesh surface {}: the surface has no boundary loop", s));
-  std::vector<VertexType> types = detail::loop_vertex_types(model, s, p.loops[0], spec);
+  std::vector<VertexType> types = detail::loop_vertex_types(model, p.dloops[0], spec);
   const bool single = p.loops.size() == 1;
   if (want == Scheme::Auto) {
     if (single) {
-      if (auto c = map_corners(model, s, p.loops[0], types, spec, false)) {
+      if (auto c = map_corners(model, p.dloops[0], types, spec, false)) {
         p.scheme = Scheme::Map;
         p.corner_use = *c;
         return p;
@@ -94,7 +101,7 @@ Plan plan_surface(const geom::Model& model, const MeshSpecs& specs, int s) {
       throw MeshError(fmt::format("{} surface {}: surfaces with holes are not supported by this scheme; use pave",
                                   to_string(want), s));
     if (want == Scheme::Map) {
-      auto c = map_corners(model, s, p.loops[0], types, spec, true);
+      auto c = map_corners(model, p.dloops[0], types, spec, true);
       if (!c)
         throw MeshError(fmt::format("map surface {}: needs 4 corners, its loop has {} vertices", s, p.loops[0].size()));
       p.corner_use = *c;
@@ -170,7 +177,7 @@ double mean_edge(const std::vector<BoundaryLoop>& loops) {
 
 std::vector<Quad> mesh_one(const geom::Model& model, ModelMesh& mesh, const Plan& p) {
   detail::SurfaceDomain dom(model, p.surface);
-  std::vector<BoundaryLoop> loops = detail::boundary_loops(model, mesh, dom, p.surface);
+  std::vector<BoundaryLoop> loops = detail::boundary_loops(model, mesh, dom, p.surface, p.dloops);
   // node position of each curve-use start, before any reversal
   std::vector<std::size_t> starts = loops[0].use_start;
   bool reversed0 = false;

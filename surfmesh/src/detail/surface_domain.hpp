@@ -28,10 +28,15 @@ class SurfaceDomain {
   [[nodiscard]] bool planar() const { return planar_; }
   [[nodiscard]] bool u_periodic() const { return u_period_ > 0; }
   [[nodiscard]] bool v_periodic() const { return v_period_ > 0; }
+  /// Periods in 2-D units.
+  [[nodiscard]] double u_period_2d() const { return u_period_ * su_; }
+  [[nodiscard]] double v_period_2d() const { return v_period_ * std::abs(sv_); }
   /// 2-D coordinates of a point on (or near) the surface; periodic coordinates are shifted by whole
   /// periods to lie closest to `near` when given.
   [[nodiscard]] Vec2 to2d(const Vec3& p) const;
   [[nodiscard]] Vec2 to2d_near(const Vec3& p, Vec2 near) const;
+  /// 2-D coordinates of surface parameters (u,v) (planes: through the 3-D point).
+  [[nodiscard]] Vec2 uv_to2d(double u, double v) const;
   /// Point of the surface at 2-D coordinates.
   [[nodiscard]] Vec3 to3d(Vec2 q) const;
   /// Surface normal (geom orientation) at 2-D coordinates.
