@@ -9,6 +9,7 @@
 #include <IGESData_GlobalSection.hxx>
 #include <IGESData_IGESModel.hxx>
 #include <Interface_Static.hxx>
+#include <STEPControl_Controller.hxx>
 #include <STEPControl_Reader.hxx>
 #include <STEPControl_Writer.hxx>
 #include <ShapeFix_Shape.hxx>
@@ -80,6 +81,8 @@ ImportResult Model::import_file(const std::string& path, const ImportOptions& op
   ImportResult res;
   TopoDS_Shape shape;
   try {
+    STEPControl_Controller::Init();  // registers the xstep/step parameters (SetCVal is a no-op before)
+    IGESControl_Controller::Init();
     Interface_Static::SetCVal("xstep.cascade.unit", "MM");  // P9: read in mm, then scale to the file's unit
     if (f == CadFormat::Step) {
       STEPControl_Reader r;
@@ -183,9 +186,11 @@ void Model::export_file(const std::string& path, const std::vector<int>& vin, co
   bb.MakeCompound(comp);
   for (int v : vols) bb.Add(comp, m.solid(v));
   std::string tmp = path + fmt::format(".tmp{}", ::getpid());
-  std::string unit = m.unit.empty() ? "MM" : m.unit;
+  std::string unit = !opt.unit.empty() ? unit_info(opt.unit).first : (m.unit.empty() ? "MM" : m.unit);
   bool ok = false;
   try {
+    STEPControl_Controller::Init();
+    IGESControl_Controller::Init();
     if (f == CadFormat::Step) {
       Interface_Static::SetCVal("write.step.schema", "AP214IS");
       Interface_Static::SetCVal("xstep.cascade.unit", unit.c_str());
@@ -196,7 +201,7 @@ void Model::export_file(const std::string& path, const std::vector<int>& vin, co
     } else if (f == CadFormat::Iges) {
       IGESControl_Controller::Init();
       Interface_Static::SetCVal("xstep.cascade.unit", unit.c_str());
-      IGESControl_Writer w(unit == "INCH" ? "IN" : unit.c_str(), 1);
+      IGESControl_Writer w(unit == "INCH" ? "IN" : unit.c_str(), opt.iges_surfaces ? 0 : 1);
       ok = w.AddShape(comp);
       w.ComputeModel();
       ok = ok && w.Write(tmp.c_str());

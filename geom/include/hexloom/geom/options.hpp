@@ -96,6 +96,10 @@ struct ImportResult {
 struct ExportOptions {
   CadFormat format = CadFormat::Auto;
   bool overwrite = false;  ///< `overwrite`: replace an existing file; without it an existing file is an error
+  /// Unit label written to STEP/IGES for the model's numbers (no conversion). "" = the model unit (MM if none).
+  std::string unit;
+  /// IGES only: write trimmed surfaces (type 144, what most CAD systems send) instead of B-rep solids (186).
+  bool iges_surfaces = false;
 };
 
 /// Point against volume classification.
