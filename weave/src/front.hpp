@@ -46,6 +46,7 @@ struct HexRec {
   std::array<U, 8> n{};
   std::array<U, 6> face{};
   std::array<U, 3> sheet{};
+  U level = 0;  ///< layer: 1 + the deepest hex behind the faces it was glued on
 };
 
 struct NodeRec {

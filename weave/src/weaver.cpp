@@ -17,6 +17,10 @@
 namespace hexloom::weave::detail {
 
 namespace {
+bool reject(const char* why) {
+  log::debug("weave", "move rejected: {}", why);
+  return false;
+}
 int axis_between(int a, int b) {
   for (int k = 0; k < 3; ++k)
     if (hexdesc::node_param[a][k] != hexdesc::node_param[b][k]) return k;
@@ -46,15 +50,38 @@ Weaver::Weaver(const QuadMesh& surface, const WeaveOptions& opts) : surface_(sur
   }
   F.front_faces = surface.num_quads();
   max_moves_ = opts.max_moves ? opts.max_moves : 50 * surface.num_quads() + 1000;
-  queued_.assign(F.nodes.size(), 0);
-  for (U v = 0; v < F.nodes.size(); ++v) enqueue(v);
+}
+
+U Weaver::level_of(const std::array<U, 3>& fan) const {
+  U l = 0;
+  for (U f : fan) {
+    U h = front_.faces[f].hex_in;
+    if (h != kNone) l = std::max(l, front_.hexes[h].level);
+  }
+  return l + 1;
 }
 
 void Weaver::enqueue(U v) {
-  if (v >= queued_.size()) queued_.resize(front_.nodes.size(), 0);
-  if (queued_[v]) return;
-  queued_[v] = 1;
-  queue_.push_back(v);
+  std::array<U, 3> fan;
+  if (!front_.nodes[v].alive || !find_fan3(v, fan)) return;
+  U l = level_of(fan);
+  if (l >= buckets_.size()) buckets_.resize(l + 1);
+  buckets_[l].push_back(v);
+  if (l < cur_level_) cur_level_ = l;
+}
+
+bool Weaver::pop(U& v) {
+  while (cur_level_ < buckets_.size()) {
+    auto& b = buckets_[cur_level_];
+    if (b.empty()) {
+      ++cur_level_;
+      continue;
+    }
+    v = b.front();
+    b.pop_front();
+    return true;
+  }
+  return false;
 }
 
 bool Weaver::find_fan3(U v, std::array<U, 3>& fan) const {
@@ -115,7 +142,7 @@ bool Weaver::node_manifold(U y) {
     U f = L[i];
     int k = F.index_in(f, y);
     U nx = F.faces[f].n[(k + 1) % 4], pv = F.faces[f].n[(k + 3) % 4];
-    if (nx == y || pv == y) return false;
+    if (nx == y || pv == y) return reject("manifold: self edge");
     int out = 0, in = 0;
     for (U g : L) {
       int j = F.index_in(g, y);
@@ -125,7 +152,10 @@ bool Weaver::node_manifold(U y) {
         F.unite_sheets(F.edge_sheet(f, y, nx), F.edge_sheet(g, y, nx));
       }
     }
-    if (out != 1 || in != 1) return false;
+    if (out != 1 || in != 1) {
+      log::debug("weave", "node n{}: edge n{}-n{} used {} out / {} in; faces at node: {}", y, y, nx, out, in, L.size());
+      return reject("manifold: edge use count");
+    }
   }
   return true;
 }
@@ -134,16 +164,16 @@ bool Weaver::merge(U x, U y) {
   Front& F = front_;
   if (x == y) return true;
   const std::size_t ns = F.num_surface_nodes;
-  if (x < ns && y < ns) return false;  // two surface nodes are distinct nodes of the mesh
+  if (x < ns && y < ns) return reject("merge: two surface nodes");  // two surface nodes are distinct nodes of the mesh
   U keep = (x < ns || (y >= ns && x < y)) ? x : y;
   U drop = keep == x ? y : x;
-  if (F.share_hex(keep, drop)) return false;  // a hex would repeat a node
+  if (F.share_hex(keep, drop)) return reject("merge: nodes share a hex");  // a hex would repeat a node
   for (U g : F.nodes[drop].faces) {
     int kd = F.index_in(g, drop);
     int kk = F.index_in(g, keep);
     if (kk < 0) continue;
     if ((kd + 2) % 4 == kk) ++F.knives_prevented;  // the face would fold onto itself: a knife
-    return false;
+    return reject("merge: nodes on one face");
   }
   F.merge_node(drop, keep);
   return true;
@@ -155,21 +185,21 @@ bool Weaver::seam(U f, U g) {
   const FaceRec& rf = F.faces[f];
   const FaceRec& rg = F.faces[g];
   U A = rf.hex_in, B = rg.hex_in;
-  if (A != kNone && B != kNone && (A == B || F.hexes_adjacent(A, B))) return false;  // two hexes, two faces
-  if (A == kNone && B == kNone) return false;  // two surface quads cannot be one face
+  if (A != kNone && B != kNone && (A == B || F.hexes_adjacent(A, B))) return reject("seam: hexes would share two faces");  // two hexes, two faces
+  if (A == kNone && B == kNone) return reject("seam: two surface quads");  // two surface quads cannot be one face
   int shared = 0;
   U x = kNone, y = kNone;
   for (U v : rf.n)
     if (F.index_in(g, v) >= 0) ++shared; else x = v;
   for (U v : rg.n)
     if (F.index_in(f, v) < 0) y = v;
-  if (shared < 3) return false;
+  if (shared < 3) return reject("seam: <3 shared");
   if (shared == 3 && !merge(x, y)) return false;
   // orientation: f and g must now be the same quad, reversed
   {
     int j = F.index_in(g, F.faces[f].n[0]);
     for (int k = 0; k < 4; ++k)
-      if (F.faces[g].n[(j + 4 - k) % 4] != F.faces[f].n[k]) return false;
+      if (F.faces[g].n[(j + 4 - k) % 4] != F.faces[f].n[k]) return reject("seam: orientation");
   }
   std::vector<U> around;
   for (U v : F.faces[f].n)
@@ -224,10 +254,11 @@ bool Weaver::try_cross(U v, const std::array<U, 3>& fan) {
       if (hin[i] != kNone && hin[i] == hin[j]) return false;
   if (!rule1_ok(fa, fb, v, r) || !rule1_ok(fb, fc, v, t) || !rule1_ok(fc, fa, v, p)) return false;
   F.begin();
-  const Vec3 pw = (F.nodes[q].pos + F.nodes[s].pos + F.nodes[u].pos) * 0.5 - F.nodes[v].pos;
+  const Vec3 pw = (F.nodes[q].pos + F.nodes[s].pos + F.nodes[u].pos - F.nodes[v].pos) * 0.5;
   U w = F.new_node(pw);
   HexRec h;
   h.n = {v, r, q, p, t, s, w, u};
+  h.level = level_of(fan);
   h.sheet = {F.edge_sheet(fa, v, r), F.edge_sheet(fa, v, p), F.edge_sheet(fb, v, t)};
   F.unite_sheets(h.sheet[0], F.edge_sheet(fb, v, r));
   F.unite_sheets(h.sheet[1], F.edge_sheet(fc, v, p));
@@ -256,6 +287,7 @@ bool Weaver::try_cross(U v, const std::array<U, 3>& fan) {
     F.rollback();
     seam_q_.clear();
     ++rejected_;
+    log::debug("weave", "crossing at n{} (faces f{} f{} f{}) rolled back at move {}", v, fa, fb, fc, moves_);
     return false;
   }
   finish_move();
@@ -285,6 +317,7 @@ bool Weaver::try_glue2(U fa, U fb, U v, U r) {
   U u = F.new_node(pu);
   HexRec h;
   h.n = {v, r, q, p, t, s, w, u};
+  h.level = level_of({fa, fb, fb});
   h.sheet = {F.edge_sheet(fa, v, r), F.edge_sheet(fa, v, p), F.edge_sheet(fb, v, t)};
   F.unite_sheets(h.sheet[0], F.edge_sheet(fb, v, r));
   h.face[4] = fa;
@@ -367,20 +400,37 @@ bool Weaver::blind_chord_pass() {
 }
 
 void Weaver::run() {
+  // One front at a time: seed with the first node (by id) that admits a crossing, then advance in layers: a
+  // crossing's level is one more than the deepest hex behind its three whiskers, and all crossings of a level
+  // are tried before the next one (a bucket queue, O(1) per move). Only when that front cannot advance, look
+  // for a new seed (again by id). Fronts started at several corners at once, or a front running ahead along
+  // the boundary, meet out of step; layer order keeps the woven region a staircase (every crossing closes a
+  // minimal cell), which on mapped blocks gives the structured grid.
   Front& F = front_;
   while (F.front_faces > 0 && moves_ < max_moves_) {
-    bool progressed = false;
-    while (!queue_.empty() && moves_ < max_moves_) {
-      U v = queue_.front();
-      queue_.pop_front();
-      queued_[v] = 0;
-      if (!F.nodes[v].alive) continue;
+    U v;
+    while (moves_ < max_moves_ && pop(v)) {
       std::array<U, 3> fan;
-      if (find_fan3(v, fan) && try_cross(v, fan)) progressed = true;
+      if (!F.nodes[v].alive || !find_fan3(v, fan)) continue;
+      U l = level_of(fan);
+      if (l != cur_level_) {  // the node's best crossing changed level since it was queued
+        enqueue(v);
+        continue;
+      }
+      try_cross(v, fan);
     }
-    if (F.front_faces == 0) break;
+    if (F.front_faces == 0 || moves_ >= max_moves_) break;
+    bool seeded = false;
+    for (U v = 0; v < F.nodes.size() && !seeded; ++v) {
+      if (!F.nodes[v].alive || F.nodes[v].faces.size() < 3) continue;
+      std::array<U, 3> fan;
+      if (find_fan3(v, fan) && try_cross(v, fan)) {
+        seeded = true;
+        log::debug("weave", "new front seeded at n{} (move {})", v, moves_);
+      }
+    }
+    if (seeded) continue;
     if (opts_.allow_blind_chords && blind_chord_pass()) continue;
-    (void)progressed;
     break;
   }
 }

@@ -38,12 +38,14 @@ class Weaver {
   bool rule1_ok(U f, U g, U a, U b) const;
   void finish_move();
   void enqueue(U v);
+  bool pop(U& v);
+  U level_of(const std::array<U, 3>& fan) const;
 
   const QuadMesh& surface_;
   WeaveOptions opts_;
   Front front_;
-  std::deque<U> queue_;
-  std::vector<char> queued_;
+  std::vector<std::deque<U>> buckets_;  ///< candidate nodes by crossing level
+  U cur_level_ = 0;
   std::vector<U> seam_q_;
   std::vector<U> check_nodes_;
   std::size_t moves_ = 0, rejected_ = 0, max_moves_ = 0;
