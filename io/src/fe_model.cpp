@@ -59,8 +59,8 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
     return file_index[n.idx()];
   };
 
-  // face key -> (file element number, side) for hex faces of each exported volume
-  std::map<int, std::unordered_map<Key, std::pair<std::int64_t, int>, KeyHash>> volume_faces;
+  // file element number of the first hex of each exported volume (for side sets)
+  std::map<int, std::int64_t> volume_first_elem;
   std::int64_t elem_no = 0;
   for (const BlockDef& b : blocks) {
     ExodusBlock eb;
@@ -80,14 +80,10 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
                                       eb.elem_type));
       eb.nodes_per_elem = 8;
       for (const GeomRef& g : b.entities) {
-        auto& faces = volume_faces[g.id];
+        volume_first_elem.emplace(g.id, elem_no + 1);
         for (const Hex& h : mesh.volume_hexes.at(g.id)) {
           ++elem_no;
           for (NodeId n : h) eb.conn.push_back(use(n));
-          for (int f = 0; f < 6; ++f) {
-            const auto& fn = hexdesc::face_nodes[f];
-            faces[key_of({h[fn[0]], h[fn[1]], h[fn[2]], h[fn[3]]})] = {elem_no, f + 1};
-          }
         }
       }
     } else if (dim == 2) {
@@ -138,24 +134,32 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
       if (g.dim != 2) throw ExodusError(fmt::format("sideset {}: only surfaces are supported", id));
       auto it = mesh.surface_quads.find(g.id);
       if (it == mesh.surface_quads.end()) throw ExodusError(fmt::format("sideset {}: surface {} is not meshed", id, g.id));
+      // the surface's quads, looked up among the hex faces of its volumes
+      std::unordered_map<Key, std::size_t, KeyHash> wanted;
+      for (std::size_t i = 0; i < it->second.size(); ++i) wanted.emplace(key_of(it->second[i]), i);
+      std::vector<std::pair<std::int64_t, std::int64_t>> found(it->second.size(), {0, 0});
       // CUBIT's default (forward): sides of the hexes in the volume the surface normal points away from
       std::vector<int> vols = model.surface_volumes(g.id);
       std::stable_sort(vols.begin(), vols.end(),
                        [&](int a, int b) { return model.surface_sense(g.id, a) > model.surface_sense(g.id, b); });
-      for (const Quad& q : it->second) {
-        bool found = false;
-        for (int v : vols) {
-          auto vf = volume_faces.find(v);
-          if (vf == volume_faces.end()) continue;
-          auto f = vf->second.find(key_of(q));
-          if (f == vf->second.end()) continue;
-          ss.elems.push_back(f->second.first);
-          ss.sides.push_back(f->second.second);
-          found = true;
-          break;
-        }
-        if (!found)
+      for (int v : vols) {
+        auto first = volume_first_elem.find(v);
+        if (first == volume_first_elem.end()) continue;
+        const auto& hexes = mesh.volume_hexes.at(v);
+        for (std::size_t e = 0; e < hexes.size(); ++e)
+          for (int f = 0; f < 6; ++f) {
+            const auto& fn = hexdesc::face_nodes[f];
+            const Hex& h = hexes[e];
+            auto w = wanted.find(key_of({h[fn[0]], h[fn[1]], h[fn[2]], h[fn[3]]}));
+            if (w != wanted.end() && found[w->second].first == 0)
+              found[w->second] = {first->second + static_cast<std::int64_t>(e), f + 1};
+          }
+      }
+      for (auto [elem, side] : found) {
+        if (elem == 0)
           throw ExodusError(fmt::format("sideset {}: surface {} has no adjacent hex in an exported block", id, g.id));
+        ss.elems.push_back(elem);
+        ss.sides.push_back(side);
       }
     }
     ex.side_sets.push_back(std::move(ss));

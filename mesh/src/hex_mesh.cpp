@@ -36,6 +36,40 @@ int same_cycle(const Quad& a, const Quad& b) {
 }
 }  // namespace
 
+FaceMatching match_faces(const HexMesh& m) {
+  const std::size_t nf = m.num_hexes() * 6;
+  FaceMatching fm;
+  fm.neighbour.assign(nf, HexFace{});
+  fm.uses.assign(nf, 1);
+  // bucket faces by their smallest node (counting sort), then compare sorted keys inside a bucket
+  std::vector<std::array<std::uint32_t, 4>> keys(nf);
+  std::vector<std::uint32_t> off(m.num_nodes() + 1, 0);
+  for (HexId h : id_range<HexId>(m.num_hexes()))
+    for (int f = 0; f < 6; ++f) {
+      auto k = sorted_key(m.face_nodes(h, f));
+      keys[h.idx() * 6 + f] = k;
+      ++off[k[0] + 1];
+    }
+  for (std::size_t i = 0; i < m.num_nodes(); ++i) off[i + 1] += off[i];
+  std::vector<std::uint32_t> order(nf);
+  std::vector<std::uint32_t> fill(off.begin(), off.end() - 1);
+  for (std::uint32_t i = 0; i < nf; ++i) order[fill[keys[i][0]]++] = i;
+  for (std::size_t n = 0; n < m.num_nodes(); ++n) {
+    for (std::uint32_t a = off[n]; a < off[n + 1]; ++a) {
+      std::uint32_t fa = order[a];
+      for (std::uint32_t b = a + 1; b < off[n + 1]; ++b) {
+        std::uint32_t fb = order[b];
+        if (keys[fa] != keys[fb]) continue;
+        ++fm.uses[fa];
+        ++fm.uses[fb];
+        if (!fm.neighbour[fa].hex.valid()) fm.neighbour[fa] = {HexId(fb / 6), static_cast<int>(fb % 6)};
+        if (!fm.neighbour[fb].hex.valid()) fm.neighbour[fb] = {HexId(fa / 6), static_cast<int>(fa % 6)};
+      }
+    }
+  }
+  return fm;
+}
+
 NodeId HexMesh::add_node(const Vec3& p, GeomRef owner) {
   node_owner_.push_back(owner);
   return pos_.push_back(p);
@@ -59,19 +93,10 @@ Quad HexMesh::face_nodes(HexId h, int f) const {
 }
 
 std::vector<HexFace> HexMesh::boundary_faces() const {
-  std::unordered_map<std::array<std::uint32_t, 4>, std::pair<HexFace, int>, KeyHash> faces;
-  faces.reserve(hexes_.size() * 4);
-  for (HexId h : id_range<HexId>(hexes_.size()))
-    for (int f = 0; f < 6; ++f) {
-      auto [it, ins] = faces.try_emplace(sorted_key(face_nodes(h, f)), std::pair<HexFace, int>{{h, f}, 0});
-      ++it->second.second;
-    }
+  FaceMatching fm = match_faces(*this);
   std::vector<HexFace> out;
-  for (auto& [k, v] : faces)
-    if (v.second == 1) out.push_back(v.first);
-  std::sort(out.begin(), out.end(), [](const HexFace& a, const HexFace& b) {
-    return a.hex != b.hex ? a.hex < b.hex : a.face < b.face;
-  });
+  for (std::size_t i = 0; i < fm.uses.size(); ++i)
+    if (fm.uses[i] == 1) out.push_back({HexId(i / 6), static_cast<int>(i % 6)});
   return out;
 }
 
@@ -97,51 +122,52 @@ std::vector<std::string> check_valid(const HexMesh& m, const QuadMesh* boundary)
   auto report = [&](std::string s) {
     if (out.size() < 50) out.push_back(std::move(s));
   };
-  struct Use { HexFace hf; Quad q; };
-  std::unordered_map<std::array<std::uint32_t, 4>, std::vector<Use>, KeyHash> faces;
-  faces.reserve(m.num_hexes() * 4);
   for (HexId h : id_range<HexId>(m.num_hexes())) {
     const Hex& n = m.hex(h);
     for (int i = 0; i < 8; ++i)
       for (int j = 0; j < i; ++j)
         if (n[i] == n[j]) report(fmt::format("hex {} repeats node {}", h.v, n[i].v));
-    for (int f = 0; f < 6; ++f) faces[sorted_key(m.face_nodes(h, f))].push_back({{h, f}, m.face_nodes(h, f)});
   }
-  std::map<std::pair<std::uint32_t, std::uint32_t>, int> shared;
-  for (auto& [k, uses] : faces) {
-    if (uses.size() > 2) report(fmt::format("face of hex {} is shared by {} hexes", uses[0].hf.hex.v, uses.size()));
-    if (uses.size() == 2) {
-      if (same_cycle(uses[0].q, uses[1].q) != -1)
-        report(fmt::format("hexes {} and {} use their shared face with the same orientation", uses[0].hf.hex.v,
-                           uses[1].hf.hex.v));
-      auto a = uses[0].hf.hex.v, b = uses[1].hf.hex.v;
-      if (a == b) report(fmt::format("hex {} uses the same face twice", a));
-      if (++shared[{std::min(a, b), std::max(a, b)}] == 2)
-        report(fmt::format("hexes {} and {} share more than one face", a, b));
+  FaceMatching fm = match_faces(m);
+  for (HexId h : id_range<HexId>(m.num_hexes())) {
+    int shared_with_same[6] = {};
+    for (int f = 0; f < 6; ++f) {
+      std::size_t i = h.idx() * 6 + f;
+      if (fm.uses[i] > 2) report(fmt::format("face {} of hex {} is shared by {} hexes", f + 1, h.v, fm.uses[i]));
+      const HexFace& nb = fm.neighbour[i];
+      if (!nb.hex.valid()) continue;
+      if (nb.hex == h) {
+        report(fmt::format("hex {} uses the same face twice", h.v));
+        continue;
+      }
+      if (same_cycle(m.face_nodes(h, f), m.face_nodes(nb.hex, nb.face)) != -1)
+        report(fmt::format("hexes {} and {} use their shared face with the same orientation", h.v, nb.hex.v));
+      for (int g = 0; g < f; ++g)
+        if (fm.neighbour[h.idx() * 6 + g].hex == nb.hex && ++shared_with_same[g] == 1 && nb.hex.v > h.v)
+          report(fmt::format("hexes {} and {} share more than one face", h.v, nb.hex.v));
     }
   }
   if (boundary) {
     std::unordered_map<std::array<std::uint32_t, 4>, Quad, KeyHash> bq;
+    bq.reserve(boundary->num_quads() * 2);
     for (const Quad& q : boundary->quads()) bq[sorted_key(q)] = q;
-    std::size_t nbound = 0;
-    for (auto& [k, uses] : faces) {
-      if (uses.size() != 1) continue;
-      ++nbound;
-      auto it = bq.find(k);
-      if (it == bq.end())
-        report(fmt::format("boundary face {} of hex {} is not a quad of the surface mesh", uses[0].hf.face + 1,
-                           uses[0].hf.hex.v));
-      else if (same_cycle(it->second, uses[0].q) != 1)
-        report(fmt::format("boundary face {} of hex {} is oriented against its surface quad", uses[0].hf.face + 1,
-                           uses[0].hf.hex.v));
+    std::size_t matched = 0;
+    for (std::size_t i = 0; i < fm.uses.size(); ++i) {
+      if (fm.uses[i] != 1) continue;
+      HexId h(i / 6);
+      int f = static_cast<int>(i % 6);
+      Quad q = m.face_nodes(h, f);
+      auto it = bq.find(sorted_key(q));
+      if (it == bq.end()) {
+        report(fmt::format("boundary face {} of hex {} is not a quad of the surface mesh", f + 1, h.v));
+      } else {
+        ++matched;
+        if (same_cycle(it->second, q) != 1)
+          report(fmt::format("boundary face {} of hex {} is oriented against its surface quad", f + 1, h.v));
+      }
     }
-    for (auto& [k, q] : bq) {
-      auto it = faces.find(k);
-      if (it == faces.end() || it->second.size() != 1)
-        report(fmt::format("surface quad {}-{}-{}-{} is not a boundary face of the hex mesh", q[0].v, q[1].v,
-                           q[2].v, q[3].v));
-    }
-    (void)nbound;
+    if (matched != bq.size())
+      report(fmt::format("{} of {} surface quads are not boundary faces of the hex mesh", bq.size() - matched, bq.size()));
   }
   return out;
 }

@@ -52,6 +52,14 @@ class HexMesh {
   IdVector<HexId, GeomRef> hex_owner_;
 };
 
+/// Face-to-face adjacency of a hex mesh, indexed by hex * 6 + local face.
+struct FaceMatching {
+  std::vector<HexFace> neighbour;  ///< the other hex face with the same nodes (invalid hex on the boundary)
+  std::vector<std::uint8_t> uses;  ///< number of hex faces with these nodes (1 boundary, 2 interior, more is invalid)
+};
+/// Match hex faces by node set in O(n) (faces bucketed by their smallest node).
+FaceMatching match_faces(const HexMesh& m);
+
 /// Violations: repeated nodes in a hex, a face in more than two hexes, an interior face used twice
 /// with the same orientation, two hexes sharing more than one face, and (when `boundary` is given)
 /// boundary faces that are not quads of `boundary` / quads of `boundary` not on the hex boundary.
