@@ -27,6 +27,8 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
+#include <iostream>
+#include <sstream>
 #include <unistd.h>
 
 #include "hexloom/core/log.hpp"
@@ -72,6 +74,23 @@ std::pair<std::string, double> unit_info(std::string u) {
   return {u, 1.0};
 }
 
+/// Some OCCT readers write straight to std::cout (BRepTools_ShapeSet "Not a ... table"): mute it meanwhile.
+class MuteStdStreams {
+ public:
+  MuteStdStreams() : out_(std::cout.rdbuf(null_.rdbuf())), err_(std::cerr.rdbuf(null_.rdbuf())) {}
+  ~MuteStdStreams() {
+    std::cout.rdbuf(out_);
+    std::cerr.rdbuf(err_);
+  }
+  MuteStdStreams(const MuteStdStreams&) = delete;
+  MuteStdStreams& operator=(const MuteStdStreams&) = delete;
+
+ private:
+  std::ostringstream null_;
+  std::streambuf* out_;
+  std::streambuf* err_;
+};
+
 }  // namespace
 
 ImportResult Model::import_file(const std::string& path, const ImportOptions& opt) {
@@ -80,6 +99,7 @@ ImportResult Model::import_file(const std::string& path, const ImportOptions& op
   CadFormat f = format_of(path, opt.format, "import");
   ImportResult res;
   TopoDS_Shape shape;
+  MuteStdStreams mute;
   try {
     STEPControl_Controller::Init();  // registers the xstep/step parameters (SetCVal is a no-op before)
     IGESControl_Controller::Init();
@@ -188,6 +208,7 @@ void Model::export_file(const std::string& path, const std::vector<int>& vin, co
   std::string tmp = path + fmt::format(".tmp{}", ::getpid());
   std::string unit = !opt.unit.empty() ? unit_info(opt.unit).first : (m.unit.empty() ? "MM" : m.unit);
   bool ok = false;
+  MuteStdStreams mute;
   try {
     STEPControl_Controller::Init();
     IGESControl_Controller::Init();

@@ -16,6 +16,8 @@
 #include <Message.hxx>
 #include <Message_Printer.hxx>
 #include <Message_PrinterOStream.hxx>
+#include <Message_Messenger.hxx>
+#include <TCollection_AsciiString.hxx>
 #include <OSD.hxx>
 #include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
@@ -27,6 +29,7 @@
 #include <mutex>
 #include <set>
 
+#include "hexloom/core/log.hpp"
 #include "model_impl.hpp"
 
 namespace hexloom::geom {
@@ -43,13 +46,21 @@ std::string to_string(EntityType t) {
 }
 
 namespace {
+/// OCCT messenger output goes to hexloom::log (channel "occt", debug level), never to the console (P13).
+class LogPrinter : public Message_Printer {
+ protected:
+  void send(const TCollection_AsciiString& text, const Message_Gravity) const override {
+    log::debug("occt", "{}", text.ToCString());
+  }
+};
+
 void init_occt_once() {
   static std::once_flag once;
   std::call_once(once, [] {
     OSD::SetSignal(Standard_False);  // P14: OCCT's own guards turn signals into exceptions
-    // P13: silence the translators' console statistics
-    for (Message_SequenceOfPrinters::Iterator it(Message::DefaultMessenger()->Printers()); it.More(); it.Next())
-      it.Value()->SetTraceLevel(Message_Fail);
+    const Handle(Message_Messenger)& msg = Message::DefaultMessenger();
+    msg->RemovePrinters(STANDARD_TYPE(Message_PrinterOStream));
+    msg->AddPrinter(new LogPrinter());
   });
 }
 }  // namespace
