@@ -10,7 +10,7 @@
 namespace hexloom::surfmesh::detail {
 
 Vec2 use_point(const geom::Model& model, const SurfaceDomain& dom, int surface, const DomainUse& u, double t) {
-  if (dom.planar()) return dom.to2d(model.curve_point(u.curve, t));
+  if (dom.planar() || dom.sphere()) return dom.to2d(model.curve_point(u.curve, t));
   auto uv = model.curve_uv_on_surface(u.curve, surface, t, u.side);
   return dom.uv_to2d(uv[0], uv[1]) + u.shift;
 }
@@ -34,7 +34,13 @@ double angle_ccw(Vec2 from, Vec2 to) {
 
 std::vector<DomainLoop> domain_loops(const geom::Model& model, const SurfaceDomain& dom, int surface) {
   std::vector<DomainLoop> out;
-  const auto gloops = model.surface_loops(surface);
+  auto gloops = model.surface_loops(surface);
+  if (dom.sphere()) {  // seams are interior lines of the azimuthal domain
+    for (auto& gl : gloops)
+      gl.erase(std::remove_if(gl.begin(), gl.end(), [&](const geom::CurveUse& cu) { return model.curve_is_seam(cu.curve); }),
+               gl.end());
+    gloops.erase(std::remove_if(gloops.begin(), gloops.end(), [](const auto& gl) { return gl.empty(); }), gloops.end());
+  }
   for (std::size_t li = 0; li < gloops.size(); ++li) {
     const auto& gl = gloops[li];
     const std::size_t n = gl.size();
@@ -159,7 +165,7 @@ std::vector<BoundaryLoop> boundary_loops(const geom::Model& model, const ModelMe
       L.use_start.push_back(L.nodes.size());
       for (std::size_t i = 0; i + 1 < cn.size(); ++i) {
         L.nodes.push_back(cn[i]);
-        L.uv.push_back(dom.planar() ? dom.to2d(mesh.position(cn[i])) : use_point(model, dom, surface, u, t[i]));
+        L.uv.push_back(dom.planar() || dom.sphere() ? dom.to2d(mesh.position(cn[i])) : use_point(model, dom, surface, u, t[i]));
         L.use.push_back(static_cast<int>(k));
         L.vertex.push_back(i == 0 ? v0 : 0);
       }

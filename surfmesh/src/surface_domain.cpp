@@ -1,5 +1,6 @@
 #include "detail/surface_domain.hpp"
 
+#include <algorithm>
 #include <numbers>
 
 namespace hexloom::surfmesh::detail {
@@ -18,10 +19,45 @@ SurfaceDomain::SurfaceDomain(const geom::Model& model, int surface) : model_(&mo
     e2_ = cross(n_, e1_);
     return;
   }
-  const auto kind = model.surface_kind(surface);
-  const bool elementary = kind == geom::SurfaceKind::Cylinder || kind == geom::SurfaceKind::Cone ||
-                          kind == geom::SurfaceKind::Sphere || kind == geom::SurfaceKind::Torus;
-  (void)elementary;
+  if (model.surface_kind(surface) == geom::SurfaceKind::Sphere) {
+    // centre and radius from two points and normals: p - R n is the centre for both
+    Vec3 p1 = model.surface_point(surface, uc, vc), n1 = n_;
+    Vec3 p2 = model.surface_point(surface, b.u0 + 0.3 * (b.u1 - b.u0), b.v0 + 0.35 * (b.v1 - b.v0));
+    Vec3 n2 = model.surface_normal(surface, b.u0 + 0.3 * (b.u1 - b.u0), b.v0 + 0.35 * (b.v1 - b.v0));
+    Vec3 dn = n1 - n2;
+    double R = hexloom::dot(p1 - p2, dn) / std::max(1e-300, hexloom::dot(dn, dn));
+    origin_ = p1 - n1 * R;
+    radius_ = std::abs(R);
+    sense_ = R > 0 ? 1 : -1;
+    // mean direction of the face (area-weighted samples inside the trimmed face)
+    Vec3 mean;
+    const int K = 24;
+    for (int i = 0; i < K; ++i)
+      for (int j = 0; j < K; ++j) {
+        double u = b.u0 + (b.u1 - b.u0) * (i + 0.5) / K, v = b.v0 + (b.v1 - b.v0) * (j + 0.5) / K;
+        if (model.classify_uv(surface, u, v) == geom::PointClass::Out) continue;
+        auto d = model.surface_derivatives(surface, u, v);
+        double w = norm(cross(d[0], d[1]));
+        mean += normalized(model.surface_point(surface, u, v) - origin_) * w;
+      }
+    sphere_ = true;
+    Vec3 axis = normalized(mean);
+    double sum_w = 0;
+    for (int i = 0; i < K; ++i)
+      for (int j = 0; j < K; ++j) {
+        double u = b.u0 + (b.u1 - b.u0) * (i + 0.5) / K, v = b.v0 + (b.v1 - b.v0) * (j + 0.5) / K;
+        if (model.classify_uv(surface, u, v) == geom::PointClass::Out) continue;
+        auto d = model.surface_derivatives(surface, u, v);
+        sum_w += norm(cross(d[0], d[1]));
+      }
+    closed_sphere_ = norm(mean) < 0.2 * sum_w || model.surface_area(surface) > 0.9 * 4 * std::numbers::pi * radius_ * radius_;
+    if (norm(axis) == 0) axis = {0, 0, 1};
+    n_ = axis * static_cast<double>(sense_);
+    Vec3 t = std::abs(axis.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+    e1_ = normalized(cross(t, axis));
+    e2_ = cross(axis, e1_) * static_cast<double>(sense_);
+    return;
+  }
   u_period_ = model.surface_u_period(surface);
   v_period_ = model.surface_v_period(surface);
   su_ = std::max(1e-12, norm(su));
@@ -30,6 +66,16 @@ SurfaceDomain::SurfaceDomain(const geom::Model& model, int surface) : model_(&mo
 }
 
 Vec2 SurfaceDomain::to2d(const Vec3& p) const {
+  if (sphere_) {
+    Vec3 d = normalized(p - origin_);
+    Vec3 axis = n_ * static_cast<double>(sense_);
+    double c = std::clamp(hexloom::dot(d, axis), -1.0, 1.0);
+    double rho = radius_ * std::acos(c);
+    double x = hexloom::dot(d, e1_), y = hexloom::dot(d, e2_);
+    double l = std::sqrt(x * x + y * y);
+    if (l < 1e-15) return {0, 0};
+    return {rho * x / l, rho * y / l};
+  }
   if (planar_) {
     Vec3 d = p - origin_;
     return {hexloom::dot(d, e1_), hexloom::dot(d, e2_)};
@@ -50,22 +96,32 @@ Vec2 SurfaceDomain::to2d_near(const Vec3& p, Vec2 near) const {
 }
 
 Vec2 SurfaceDomain::uv_to2d(double u, double v) const {
-  if (planar_) return to2d(model_->surface_point(surface_, u, v));
+  if (planar_ || sphere_) return to2d(model_->surface_point(surface_, u, v));
   return {u * su_, v * sv_};
 }
 
 Vec3 SurfaceDomain::to3d(Vec2 q) const {
+  if (sphere_) {
+    double rho = std::sqrt(q.x * q.x + q.y * q.y);
+    Vec3 axis = n_ * static_cast<double>(sense_);
+    if (rho < 1e-15) return origin_ + axis * radius_;
+    double th = rho / radius_;
+    Vec3 dir = (e1_ * (q.x / rho) + e2_ * (q.y / rho)) * std::sin(th) + axis * std::cos(th);
+    return origin_ + dir * radius_;
+  }
   if (planar_) return origin_ + e1_ * q.x + e2_ * q.y;
   return model_->surface_point(surface_, q.x / su_, q.y / sv_);
 }
 
 Vec3 SurfaceDomain::normal(Vec2 q) const {
   if (planar_) return n_;
+  if (sphere_) return normalized(to3d(q) - origin_) * static_cast<double>(sense_);
   return model_->surface_normal(surface_, q.x / su_, q.y / sv_);
 }
 
 Vec3 SurfaceDomain::project(const Vec3& p) const {
   if (planar_) return to3d(to2d(p));
+  if (sphere_) return origin_ + normalized(p - origin_) * radius_;
   return model_->project_to_surface(surface_, p).point;
 }
 

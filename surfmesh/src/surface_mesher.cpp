@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <fmt/format.h>
+#include <numbers>
 #include <numeric>
 #include <set>
 
@@ -30,7 +31,27 @@ struct Plan {
   std::vector<detail::DomainLoop> dloops;
   std::array<int, 4> corner_use{};  ///< map: curve uses (of loop 0) starting at the 4 corners
   std::vector<int> dirs;            ///< submap: direction of each curve use of loop 0
+  int cubed_n = 0;                  ///< > 0: a whole sphere, meshed as a cubed sphere with n x n per face
 };
+
+/// Target element size of a surface (its own size or count, else its volumes', else the defaults).
+double surface_size(const geom::Model& model, const MeshSpecs& specs, int s, double extent) {
+  auto from = [&](const SurfaceSpec& sp) -> std::optional<double> {
+    if (sp.size) return *sp.size;
+    if (sp.intervals && *sp.intervals > 0) return extent / *sp.intervals;
+    if (sp.auto_factor) return auto_size(model, *sp.auto_factor);
+    return std::nullopt;
+  };
+  if (auto it = specs.surfaces.find(s); it != specs.surfaces.end())
+    if (auto v = from(it->second)) return *v;
+  double sum = 0;
+  int n = 0;
+  for (int v : model.surface_volumes(s))
+    if (auto it = specs.volumes.find(v); it != specs.volumes.end())
+      if (auto x = from(it->second)) sum += *x, ++n;
+  if (n > 0) return sum / n;
+  return specs.default_size ? *specs.default_size : auto_size(model, 5.0);
+}
 
 const SurfaceSpec* surface_spec(const MeshSpecs& specs, int s) {
   auto it = specs.surfaces.find(s);
@@ -76,6 +97,12 @@ Plan plan_surface(const geom::Model& model, const MeshSpecs& specs, int s) {
   const SurfaceSpec* spec = surface_spec(specs, s);
   Scheme want = spec ? spec->scheme : Scheme::Auto;
   p.automatic = want == Scheme::Auto;
+  if (dom.closed_sphere()) {
+    const double quarter = std::numbers::pi / 2 * dom.sphere_radius();  // a cube edge on the sphere
+    p.scheme = Scheme::Map;
+    p.cubed_n = std::max(1, static_cast<int>(std::lround(quarter / surface_size(model, specs, s, quarter))));
+    return p;
+  }
   if (p.loops.empty()) throw MeshError(fmt::format("mesh surface {}: the surface has no boundary loop", s));
   std::vector<VertexType> types = detail::loop_vertex_types(model, p.dloops[0], spec);
   const bool single = p.loops.size() == 1;
@@ -123,6 +150,7 @@ std::vector<int> uses_between(const std::vector<geom::CurveUse>& loop, int a, in
 }
 
 void add_constraints(const Plan& p, IntervalProblem& P) {
+  if (p.cubed_n > 0) return;
   if (p.scheme == Scheme::Map) {
     const auto& L = p.loops[0];
     const auto& c = p.corner_use;
@@ -177,6 +205,7 @@ double mean_edge(const std::vector<BoundaryLoop>& loops) {
 
 std::vector<Quad> mesh_one(const geom::Model& model, ModelMesh& mesh, const Plan& p) {
   detail::SurfaceDomain dom(model, p.surface);
+  if (p.cubed_n > 0) return detail::cubed_sphere(dom, mesh, p.cubed_n);
   std::vector<BoundaryLoop> loops = detail::boundary_loops(model, mesh, dom, p.surface, p.dloops);
   // node position of each curve-use start, before any reversal
   std::vector<std::size_t> starts = loops[0].use_start;
@@ -243,6 +272,7 @@ std::vector<SurfaceMeshReport> run(const geom::Model& model, ModelMesh& mesh, co
         auto it = plans.find(s);
         if (it == plans.end()) continue;
         const Plan& p = it->second;
+        if (p.cubed_n > 0) continue;  // 6 n^2 quads: even
         if (p.scheme == Scheme::Map)
           vp.mapped.push_back({s, uses_between(p.loops[0], p.corner_use[0], p.corner_use[1]),
                                uses_between(p.loops[0], p.corner_use[1], p.corner_use[2])});

@@ -65,9 +65,35 @@ TEST(SurfMeshGeometry, PlateWithThreeHolesMeshesClosed) {
                     return m.subtract(tools, {b}).front();
                   }, 1.0});
 }
-TEST(SurfMeshGeometry, DISABLED_SphereMeshesClosed) {
+TEST(SurfMeshGeometry, SphereMeshesClosed) {
   mesh_and_check({"sphere", [](geom::Model& m) { return m.sphere(3); }, 0.6});
 }
 
+}  // namespace
+}  // namespace hexloom::surfmesh
+
+namespace hexloom::surfmesh {
+namespace {
+TEST(SurfMeshGeometry, HemisphereMeshesClosed) {
+  mesh_and_check({"hemisphere", [](geom::Model& m) {
+                    geom::SphereOptions o;
+                    o.z = 1;
+                    return m.sphere(3, o);
+                  }, 0.5});
+}
+TEST(SurfMeshGeometry, HollowSphereMeshesClosed) {
+  mesh_and_check({"hollow-sphere", [](geom::Model& m) {
+                    geom::SphereOptions o;
+                    o.inner_radius = 1.5;
+                    return m.sphere(3, o);
+                  }, 0.5});
+}
+TEST(SurfMeshGeometry, SphereOctantMeshesClosed) {
+  mesh_and_check({"octant", [](geom::Model& m) {
+                    geom::SphereOptions o;
+                    o.x = o.y = o.z = 1;
+                    return m.sphere(3, o);
+                  }, 0.4});
+}
 }  // namespace
 }  // namespace hexloom::surfmesh

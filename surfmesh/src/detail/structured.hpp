@@ -22,4 +22,8 @@ std::vector<Quad> map_loop(const SurfaceDomain& dom, ModelMesh& mesh, const Boun
 std::vector<Quad> submap_loop(const SurfaceDomain& dom, ModelMesh& mesh, const BoundaryLoop& loop,
                               const std::vector<int>& edge_dir);
 
+/// Mesh a face covering a whole sphere as a cubed sphere (equiangular gnomonic projection of a cube
+/// with n x n quads per face; C. Ronchi et al., J. Comput. Phys. 124, 1996). 6 n^2 quads.
+std::vector<Quad> cubed_sphere(const SurfaceDomain& dom, ModelMesh& mesh, int n);
+
 }  // namespace hexloom::surfmesh::detail

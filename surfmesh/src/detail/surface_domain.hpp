@@ -3,6 +3,9 @@
 /// Internal: the 2-D domain a surface is meshed in. Planes use an orthonormal frame (exact, isometric);
 /// other surfaces use (u,v) scaled by the metric at the face centre and flipped if needed so that the
 /// 2-D orientation (counter-clockwise) agrees with the surface normal of geom::Model::surface_normal.
+/// Sphere faces use an azimuthal equidistant projection about the face's mean direction instead, so
+/// poles and seams are not boundaries (seams are then not meshed); a face covering the whole sphere
+/// is `closed_sphere()` and is meshed as a cubed sphere.
 #include <cmath>
 
 #include "hexloom/core/vec3.hpp"
@@ -26,6 +29,13 @@ class SurfaceDomain {
   SurfaceDomain(const geom::Model& model, int surface);
   [[nodiscard]] int surface() const { return surface_; }
   [[nodiscard]] bool planar() const { return planar_; }
+  /// Sphere mode: 2-D coordinates come from 3-D points (no pcurves), seams are not boundaries.
+  [[nodiscard]] bool sphere() const { return sphere_; }
+  [[nodiscard]] bool closed_sphere() const { return closed_sphere_; }
+  [[nodiscard]] const Vec3& sphere_center() const { return origin_; }
+  [[nodiscard]] double sphere_radius() const { return radius_; }
+  /// +1 when the surface normal points away from the sphere centre.
+  [[nodiscard]] int sphere_sense() const { return sense_; }
   [[nodiscard]] bool u_periodic() const { return u_period_ > 0; }
   [[nodiscard]] bool v_periodic() const { return v_period_ > 0; }
   /// Periods in 2-D units.
@@ -47,7 +57,9 @@ class SurfaceDomain {
  private:
   const geom::Model* model_;
   int surface_;
-  bool planar_ = false;
+  bool planar_ = false, sphere_ = false, closed_sphere_ = false;
+  double radius_ = 0;
+  int sense_ = 1;
   Vec3 origin_, e1_, e2_, n_;
   double su_ = 1, sv_ = 1, u_period_ = 0, v_period_ = 0;
 };
