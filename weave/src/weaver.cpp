@@ -65,6 +65,9 @@ void Weaver::enqueue(U v) {
   std::array<U, 3> fan;
   if (!front_.nodes[v].alive || !find_fan3(v, fan)) return;
   U l = level_of(fan);
+  if (v >= queued_level_.size()) queued_level_.resize(front_.nodes.size(), kNone);
+  if (queued_level_[v] == l) return;  // already waiting in that bucket
+  queued_level_[v] = l;
   if (l >= buckets_.size()) buckets_.resize(l + 1);
   buckets_[l].push_back(v);
   if (l < cur_level_) cur_level_ = l;
@@ -79,28 +82,41 @@ bool Weaver::pop(U& v) {
     }
     v = b.front();
     b.pop_front();
+    if (v < queued_level_.size() && queued_level_[v] == cur_level_) queued_level_[v] = kNone;
     return true;
   }
   return false;
 }
 
 bool Weaver::find_fan3(U v, std::array<U, 3>& fan) const {
+  // A 3-fan at v: faces fa, fb, fc with prev(fa) = next(fb), prev(fb) = next(fc), prev(fc) = next(fa).
+  // On a manifold node that is the whole fan (valence 3); on a pinched node it is one of its fans.
   const Front& F = front_;
   const auto& L = F.nodes[v].faces;
-  if (L.size() < 3) return false;
-  for (U fa : L) {
-    int ka = F.index_in(fa, v);
-    U p = F.faces[fa].n[(ka + 1) % 4], r = F.faces[fa].n[(ka + 3) % 4];
-    U fb = F.face_with_next(v, r);
-    if (fb >= kNone - 1) continue;
-    int kb = F.index_in(fb, v);
-    U t = F.faces[fb].n[(kb + 3) % 4];
-    U fc = F.face_with_next(v, t);
-    if (fc >= kNone - 1) continue;
-    int kc = F.index_in(fc, v);
-    if (F.faces[fc].n[(kc + 3) % 4] != p) continue;
-    if (fa == fb || fb == fc || fa == fc) continue;
-    fan = {fa, fb, fc};
+  const std::size_t k = L.size();
+  if (k < 3 || k > 16) return false;
+  std::array<U, 16> nx, pv;
+  for (std::size_t i = 0; i < k; ++i) {
+    const auto& n = F.faces[L[i]].n;
+    int j = n[0] == v ? 0 : n[1] == v ? 1 : n[2] == v ? 2 : 3;
+    nx[i] = n[(j + 1) & 3];
+    pv[i] = n[(j + 3) & 3];
+  }
+  auto with_next = [&](U x) {
+    std::size_t found = k;
+    for (std::size_t i = 0; i < k; ++i)
+      if (nx[i] == x) {
+        if (found != k) return k + 1;  // non-manifold edge
+        found = i;
+      }
+    return found;
+  };
+  for (std::size_t a = 0; a < k; ++a) {
+    std::size_t b = with_next(pv[a]);
+    if (b >= k) continue;
+    std::size_t c = with_next(pv[b]);
+    if (c >= k || pv[c] != nx[a] || a == b || b == c || a == c) continue;
+    fan = {L[a], L[b], L[c]};
     return true;
   }
   return false;
@@ -354,6 +370,8 @@ bool Weaver::try_glue2(U fa, U fb, U v, U r) {
 void Weaver::finish_move() {
   std::vector<U> touched;
   front_.touched_nodes(touched);
+  std::sort(touched.begin(), touched.end());
+  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
   front_.commit();
   ++moves_;
   for (U v : touched)

@@ -46,6 +46,7 @@ class Weaver {
   Front front_;
   std::vector<std::deque<U>> buckets_;  ///< candidate nodes by crossing level
   U cur_level_ = 0;
+  std::vector<U> queued_level_;  ///< bucket a node waits in (kNone: none)
   std::vector<U> seam_q_;
   std::vector<U> check_nodes_;
   std::size_t moves_ = 0, rejected_ = 0, max_moves_ = 0;
