@@ -1,6 +1,8 @@
 hexloom_add_test(primal_tests
-  SOURCES quality_report_test.cpp smooth_test.cpp placement_test.cpp pillow_test.cpp knife_test.cpp vtk_export_test.cpp
+  SOURCES quality_report_test.cpp smooth_test.cpp placement_test.cpp pillow_test.cpp knife_test.cpp vtk_export_test.cpp picture_test.cpp
   DEPENDS hexloom::primal
   LABELS primal)
 # White-box tests of the corner energies use the layer's internal header.
 target_include_directories(primal_tests PRIVATE ${PROJECT_SOURCE_DIR}/primal/src)
+# The picture test reads the PNG back with cairo.
+target_link_libraries(primal_tests PRIVATE PkgConfig::CAIRO)
