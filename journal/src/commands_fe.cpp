@@ -2,12 +2,15 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <filesystem>
 
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
 #include "hexloom/core/version.hpp"
 #include "hexloom/io/exodus.hpp"
+#include "hexloom/primal/vtk_export.hpp"
 #include "registry.hpp"
+#include "volume_mesh.hpp"
 
 #include <chrono>
 #include <ctime>
@@ -107,6 +110,21 @@ void export_mesh(Session& s, Args& a, const char* cmd) {
       only_blocks.insert(only_blocks.end(), ids.begin(), ids.end());
     } else a.unexpected("overwrite, dimension or block");
   }
+  std::string ext = std::filesystem::path(f).extension().string();
+  if (ext == ".vtu" || ext == ".vtk") {
+    // ParaView view of every meshed volume (blocks and sets are Exodus concepts)
+    std::vector<int> vols;
+    for (auto& [v, h] : s.mesh.volume_hexes)
+      if (!h.empty()) vols.push_back(v);
+    if (vols.empty()) throw JournalError(fmt::format("{}: no volume is meshed", cmd));
+    if (std::filesystem::exists(f) && !overwrite)
+      throw JournalError(fmt::format("{} {}: file exists (add 'overwrite' to replace it)", cmd, f));
+    std::vector<NodeId> l2g;
+    HexMesh m = volumes_hex_mesh(s, vols, l2g);
+    primal::write_vtk(m, f);
+    log::info("export", "Exported {} hexes and {} nodes to {}", m.num_hexes(), m.num_nodes(), f);
+    return;
+  }
   io::FeModel fe = s.fe;
   if (!only_blocks.empty()) {
     std::map<int, io::BlockDef> keep;
@@ -165,7 +183,8 @@ void register_fe_commands(std::vector<CommandDef>& t) {
                  a.finish();
                }});
   t.push_back({{"export", "mesh"}, "export mesh '<file>' [dimension 2|3] [block <ids>] [overwrite]",
-               "Write an Exodus II file (written to a temporary file, then renamed).",
+               "Write an Exodus II file (written to a temporary file, then renamed); a .vtu or .vtk name writes a "
+               "VTK file of the hex meshes for ParaView instead.",
                [](Session& s, Args& a, const EntityList*) { export_mesh(s, a, "export mesh"); }});
   t.push_back({{"export", "genesis"}, "export genesis '<file>' [dimension 2|3] [block <ids>] [overwrite]",
                "Same as export mesh.", [](Session& s, Args& a, const EntityList*) { export_mesh(s, a, "export genesis"); }});

@@ -20,11 +20,9 @@
 
 namespace hexloom::journal::detail {
 
-HexMesh volume_hex_mesh(const Session& s, int v, std::vector<NodeId>& l2g) {
+HexMesh volumes_hex_mesh(const Session& s, const std::vector<int>& volumes, std::vector<NodeId>& l2g) {
   HexMesh m;
   l2g.clear();
-  auto it = s.mesh.volume_hexes.find(v);
-  if (it == s.mesh.volume_hexes.end()) throw MeshError(fmt::format("volume {} is not meshed", v));
   std::unordered_map<std::uint32_t, NodeId> g2l;
   auto local = [&](NodeId g) {
     auto [i, ins] = g2l.try_emplace(g.v, NodeId());
@@ -34,13 +32,19 @@ HexMesh volume_hex_mesh(const Session& s, int v, std::vector<NodeId>& l2g) {
     }
     return i->second;
   };
-  for (const Hex& h : it->second) {
-    Hex l;
-    for (int k = 0; k < 8; ++k) l[k] = local(h[k]);
-    m.add_hex(l, GeomRef::volume(v));
+  for (int v : volumes) {
+    auto it = s.mesh.volume_hexes.find(v);
+    if (it == s.mesh.volume_hexes.end()) throw MeshError(fmt::format("volume {} is not meshed", v));
+    for (const Hex& h : it->second) {
+      Hex l;
+      for (int k = 0; k < 8; ++k) l[k] = local(h[k]);
+      m.add_hex(l, GeomRef::volume(v));
+    }
   }
   return m;
 }
+
+HexMesh volume_hex_mesh(const Session& s, int v, std::vector<NodeId>& l2g) { return volumes_hex_mesh(s, {v}, l2g); }
 
 void store_positions(Session& s, const HexMesh& m, const std::vector<NodeId>& l2g) {
   for (NodeId n : id_range<NodeId>(m.num_nodes())) s.mesh.set_position(l2g[n.idx()], m.position(n));

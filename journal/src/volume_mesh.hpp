@@ -9,6 +9,8 @@ namespace hexloom::journal::detail {
 
 /// The hexes of a meshed volume as a HexMesh with local node ids; l2g maps them back.
 HexMesh volume_hex_mesh(const Session& s, int volume, std::vector<NodeId>& l2g);
+/// The hexes of several meshed volumes as one HexMesh (shared nodes once).
+HexMesh volumes_hex_mesh(const Session& s, const std::vector<int>& volumes, std::vector<NodeId>& l2g);
 /// Copy node positions of a local HexMesh back into the model mesh.
 void store_positions(Session& s, const HexMesh& m, const std::vector<NodeId>& l2g);
 /// Replace a volume's hexes by `m`; nodes 0..l2g.size()-1 of `m` are the global nodes l2g, the rest are

@@ -238,3 +238,16 @@ TEST_F(E2E, PillowedWovenCubeStaysValid) {
   check("hexcheck.py", (dir_ / "p.e").string() + " --hexes 81 --volume 27 --min-sj 0.2");
   check("exo_vtk_check.py", (dir_ / "p.e").string() + " --min-sj 0.2");
 }
+
+TEST_F(E2E, ExportMeshToVtuForParaView) {
+  std::string j = write("v.jou", "brick x 2\nvolume 1 interval 2\nmesh volume 1\nexport mesh 'v.vtu' overwrite\n");
+  CliRun r = hexloom(j);
+  ASSERT_EQ(r.rc, 0) << r.out;
+  std::ifstream in(dir_ / "v.vtu");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  EXPECT_NE(ss.str().find("NumberOfCells=\"8\""), std::string::npos);
+  CliRun again = hexloom(write("v2.jou", "brick x 2\nmesh volume 1\nexport mesh 'v.vtu'\n"));
+  EXPECT_NE(again.rc, 0);
+  EXPECT_NE(again.out.find("file exists"), std::string::npos) << again.out;
+}
