@@ -138,20 +138,29 @@ std::vector<int> Model::vertex_curves(int v) const {
 
 std::vector<std::vector<CurveUse>> Model::surface_loops(int s) const {
   const TopoDS_Face& f = impl_->face(s);
+  // walk the wires of the FORWARD face (counter-clockwise about the surface's natural normal), then reverse the
+  // loops of a REVERSED face so that they run counter-clockwise about the normal returned by surface_normal
+  const TopoDS_Face ff = TopoDS::Face(f.Oriented(TopAbs_FORWARD));
+  const bool reversed = f.Orientation() == TopAbs_REVERSED;
   std::vector<std::vector<CurveUse>> loops;
-  TopoDS_Wire outer = BRepTools::OuterWire(f);
+  TopoDS_Wire outer = BRepTools::OuterWire(ff);
   std::vector<TopoDS_Wire> wires;
-  for (TopExp_Explorer wx(f, TopAbs_WIRE); wx.More(); wx.Next()) {
+  for (TopExp_Explorer wx(ff, TopAbs_WIRE); wx.More(); wx.Next()) {
     TopoDS_Wire w = TopoDS::Wire(wx.Current());
     if (w.IsSame(outer)) wires.insert(wires.begin(), w);
     else wires.push_back(w);
   }
   for (const TopoDS_Wire& w : wires) {
     std::vector<CurveUse> loop;
-    for (BRepTools_WireExplorer ex(w, f); ex.More(); ex.Next()) {
+    for (BRepTools_WireExplorer ex(w, ff); ex.More(); ex.Next()) {
       const TopoDS_Edge& e = ex.Current();
       if (BRep_Tool::Degenerated(e)) continue;
-      loop.push_back({impl_->curves.find(e), ex.Orientation() == TopAbs_FORWARD});
+      // the use orientation is Current().Orientation(); WireExplorer::Orientation() is not the same thing
+      loop.push_back({impl_->curves.find(e), e.Orientation() == TopAbs_FORWARD});
+    }
+    if (reversed) {
+      std::reverse(loop.begin(), loop.end());
+      for (CurveUse& u : loop) u.forward = !u.forward;
     }
     if (!loop.empty()) loops.push_back(std::move(loop));
   }
