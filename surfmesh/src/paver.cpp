@@ -129,6 +129,41 @@ std::vector<Quad> pave_loops(const SurfaceDomain& dom, ModelMesh& mesh, const st
     edge_mid[{b, a}] = m;
     return m;
   };
+  // Ears: a triangle holding two boundary edges at a vertex v where the boundary is nearly straight
+  // would give a quad with a flat angle at v (the corner it cuts is an edge midpoint). Flip its third
+  // edge so that v is shared by two triangles.
+  {
+    std::map<std::pair<int, int>, std::pair<int, int>> etri;  // directed edge -> (triangle, local index)
+    auto rebuild = [&]() {
+      etri.clear();
+      for (std::size_t t = 0; t < T.triangles.size(); ++t)
+        for (int k = 0; k < 3; ++k)
+          etri[{T.triangles[t][k], T.triangles[t][(k + 1) % 3]}] = {static_cast<int>(t), k};
+    };
+    rebuild();
+    auto is_boundary = [&](int a, int b) { return edge_mid.count({a, b}) != 0; };
+    for (std::size_t t = 0; t < T.triangles.size(); ++t) {
+      for (int k = 0; k < 3; ++k) {
+        auto& tr = T.triangles[t];
+        int v = tr[k], a = tr[(k + 1) % 3], b = tr[(k + 2) % 3];
+        if (!is_boundary(b, v) || !is_boundary(v, a)) continue;
+        Vec2 pm = P[edge_mid.at({b, v})], pn = P[edge_mid.at({v, a})], pv = T.points[v];
+        double ang = std::abs(std::atan2(cross(pn - pv, pm - pv), dot(pn - pv, pm - pv)));
+        if (ang < 150.0 * std::numbers::pi / 180.0) continue;
+        auto it = etri.find({b, a});  // neighbour across the third edge (a, b)
+        if (it == etri.end()) continue;
+        int u = it->second.first;
+        auto& tu = T.triangles[u];
+        int y = tu[0] + tu[1] + tu[2] - a - b;
+        // new triangles (v, a, y) and (v, y, b) must be counter-clockwise
+        if (cross(T.points[a] - pv, T.points[y] - pv) <= 0 || cross(T.points[y] - pv, T.points[b] - pv) <= 0) continue;
+        tr = {v, a, y};
+        tu = {v, y, b};
+        rebuild();
+        break;
+      }
+    }
+  }
   // Greedy recombination of triangle pairs into coarse quads (best-shaped pairs first), then every
   // coarse element is split through its centre and edge midpoints: triangles into 3 quads, quads into 4.
   const std::size_t nt = T.triangles.size();
@@ -153,6 +188,14 @@ std::vector<Quad> pave_loops(const SurfaceDomain& dom, ModelMesh& mesh, const st
       for (int j = 0; j < 4; ++j) {
         Vec2 e1 = T.points[q[(j + 1) % 4]] - T.points[q[j]], e2 = T.points[q[(j + 3) % 4]] - T.points[q[j]];
         sc = std::min(sc, cross(e1, e2) / (norm(e1) * norm(e2)));
+      }
+      // a coarse quad holding two boundary edges at a nearly straight boundary vertex gives a flat quad
+      for (int j = 0; j < 4; ++j) {
+        int pv = q[(j + 3) % 4], cv = q[j], nv = q[(j + 1) % 4];
+        auto mp = edge_mid.find({pv, cv}), mn = edge_mid.find({cv, nv});
+        if (mp == edge_mid.end() || mn == edge_mid.end()) continue;
+        Vec2 o = T.points[cv], e1 = P[mn->second] - o, e2 = P[mp->second] - o;
+        if (std::abs(std::atan2(cross(e1, e2), dot(e1, e2))) > 150.0 * std::numbers::pi / 180.0) sc = -1;
       }
       if (sc > 0.5) pairs.push_back({sc, static_cast<int>(t), it->second, q});
     }

@@ -97,3 +97,64 @@ TEST(SurfMeshGeometry, SphereOctantMeshesClosed) {
 }
 }  // namespace
 }  // namespace hexloom::surfmesh
+
+// The paving targets: no inverted quad, min scaled Jacobian >= 0.3, mean >= 0.8.
+namespace hexloom::surfmesh {
+namespace {
+void expect_paved_quality(const char* name, geom::Model& m, int surface, double size) {
+  SCOPED_TRACE(name);
+  ModelMesh mm;
+  MeshSpecs specs;
+  specs.default_size = size;
+  specs.surfaces[surface].scheme = Scheme::Pave;
+  auto reports = mesh_surfaces(m, mm, specs, {surface});
+  ASSERT_EQ(reports.size(), 1u);
+  EXPECT_EQ(reports[0].scheme_used, Scheme::Pave);
+  SurfaceQuality q = surface_quality(m, mm, surface);
+  EXPECT_EQ(q.inverted, 0u);
+  EXPECT_GE(q.min_scaled_jacobian, 0.3);
+  EXPECT_GE(q.mean_scaled_jacobian, 0.8);
+  EXPECT_LT(q.max_distance_to_surface, 1e-6 * m.model_bbox().diagonal());
+  std::vector<NodeId> l2g;
+  QuadMesh qm = mm.extract_quads({{surface, false}}, l2g);
+  EXPECT_TRUE(check_valid(qm, false).empty());
+  std::cout << name << ": " << q.quads << " quads, min SJ " << q.min_scaled_jacobian << ", mean "
+            << q.mean_scaled_jacobian << ", irregular " << q.irregular_nodes << "\n";
+}
+
+TEST(SurfMeshPaveQuality, PlateWithThreeHoles) {
+  geom::Model m;
+  int b = m.brick(20, 20, 2);
+  std::vector<int> tools;
+  for (Vec3 p : {Vec3{-5, -5, 0}, Vec3{5, -4, 0}, Vec3{0, 5, 0}}) {
+    int c = m.cylinder(4, 2);
+    m.move({c}, p);
+    tools.push_back(c);
+  }
+  m.subtract(tools, {b});
+  expect_paved_quality("plate with 3 holes", m, 1, 0.5);
+}
+TEST(SurfMeshPaveQuality, Disk) {
+  geom::Model m;
+  m.cylinder(2, 5);
+  expect_paved_quality("disk", m, 1, 0.4);
+}
+TEST(SurfMeshPaveQuality, CylinderSide) {
+  geom::Model m;
+  m.cylinder(6, 2);
+  expect_paved_quality("cylinder side", m, 3, 0.4);
+}
+TEST(SurfMeshPaveQuality, HemisphereDome) {
+  geom::Model m;
+  geom::SphereOptions o;
+  o.z = 1;
+  m.sphere(3, o);
+  expect_paved_quality("sphere (hemisphere dome)", m, 1, 0.3);
+}
+TEST(SurfMeshPaveQuality, Torus) {
+  geom::Model m;
+  m.torus(5, 1.5);
+  expect_paved_quality("torus", m, 1, 0.5);
+}
+}  // namespace
+}  // namespace hexloom::surfmesh
