@@ -71,3 +71,6 @@ endif()
 set(HEXLOOM_SHARED_TOOLS "${_tools}" CACHE PATH "Directory of the independent checkers")
 message(STATUS "independent checkers: ${HEXLOOM_SHARED_TOOLS}")
 find_program(HEXLOOM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+
+# Gmsh (Debian package gmsh): only for bench/primal/gmsh_reference.sh, the all-hex reference meshes.
+find_program(HEXLOOM_GMSH gmsh)
