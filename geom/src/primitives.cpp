@@ -146,7 +146,8 @@ int Model::sphere(double r, const SphereOptions& o) {
     auto [y0, y1] = range(o.y);
     auto [z0, z1] = range(o.z);
     TopoDS_Shape box = BRepPrimAPI_MakeBox(gp_Pnt(x0, y0, z0), gp_Pnt(x1, y1, z1)).Solid();
-    sol = first_solid(BRepAlgoAPI_Common(sol, box).Shape(), "sphere");
+    if (o.delete_portion) sol = first_solid(BRepAlgoAPI_Cut(sol, box).Shape(), "sphere");
+    else sol = first_solid(BRepAlgoAPI_Common(sol, box).Shape(), "sphere");
   }
   // order: outer spherical face, inner spherical face, planar faces
   std::vector<TopoDS_Face> sph, pl;

@@ -3,6 +3,11 @@
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <Standard_Failure.hxx>
 #include <gp_Pln.hxx>
+#include <BRepAdaptor_Surface.hxx>
+#include <BRepPrimAPI_MakeCylinder.hxx>
+#include <TopExp_Explorer.hxx>
+#include <gp_Ax2.hxx>
+#include <functional>
 
 #include <algorithm>
 #include <fmt/format.h>
@@ -11,39 +16,34 @@
 
 namespace hexloom::geom {
 
-std::vector<int> Model::webcut(const std::vector<int>& vin, const Plane& plane, const WebcutOptions& o) {
-  Impl& m = *impl_;
-  m.check_volumes(vin, "webcut");
+namespace {
+/// Split volumes with a tool face; `score` orders the pieces of a volume (highest keeps the volume id).
+std::vector<int> split_volumes(Model& model, Model::Impl& m, const std::vector<int>& vin, const char* cmd,
+                               const std::function<TopoDS_Shape(int volume)>& tool_for,
+                               const std::function<double(const TopoDS_Shape& piece)>& score, const WebcutOptions& o) {
+  m.check_volumes(vin, cmd);
   std::vector<int> vols = vin;
   std::sort(vols.begin(), vols.end());
   vols.erase(std::unique(vols.begin(), vols.end()), vols.end());
-  const Vec3 n = normalized(plane.normal);
-  if (!(norm(n) > 0)) throw GeometryError("webcut: the plane normal is zero");
   std::map<int, std::unique_ptr<BRepAlgoAPI_Splitter>> ops;
   CopySet cs;
   std::vector<NewVolume> added;
   std::vector<int> out, changed;
   try {
     for (int v : vols) {
-      BBox b = bbox(EntityType::Volume, v);
-      Vec3 c = b.center();
-      Vec3 c_on = c - n * dot(c - plane.point, n);  // centre projected on the plane
-      double S = b.diagonal() + norm(c - c_on) + 1.0;
-      gp_Pln pln(to_pnt(c_on), gp_Dir(n.x, n.y, n.z));
-      TopoDS_Face tool = BRepBuilderAPI_MakeFace(pln, -S, S, -S, S).Face();
       auto sp = std::make_unique<BRepAlgoAPI_Splitter>();
       TopTools_ListOfShape args, tools;
       args.Append(m.solid(v));
-      tools.Append(tool);
+      tools.Append(tool_for(v));
       sp->SetArguments(args);
       sp->SetTools(tools);
       sp->SetRunParallel(Standard_False);
       sp->Build();
-      if (!sp->IsDone() || sp->HasErrors()) throw GeometryError(fmt::format("webcut: splitting volume {} failed", v));
+      if (!sp->IsDone() || sp->HasErrors()) throw GeometryError(fmt::format("{}: splitting volume {} failed", cmd, v));
       auto pieces = solids_of(sp->Shape());
-      if (pieces.size() < 2) continue;  // the plane misses the volume: unchanged
+      if (pieces.size() < 2) continue;  // the tool misses the volume: unchanged
       std::vector<std::pair<double, TopoDS_Shape>> sided;
-      for (auto& p : pieces) sided.push_back({dot(shape_centroid(p) - plane.point, n), p});
+      for (auto& p : pieces) sided.push_back({score(p), p});
       std::stable_sort(sided.begin(), sided.end(), [](auto& a, auto& b) { return a.first > b.first; });
       for (size_t k = 0; k < sided.size(); ++k) {
         int id = k == 0 ? v : m.fresh_volume();
@@ -55,7 +55,7 @@ std::vector<int> Model::webcut(const std::vector<int>& vin, const Plane& plane, 
       ops[v] = std::move(sp);
     }
   } catch (const Standard_Failure& e) {
-    throw GeometryError(fmt::format("webcut: {}", e.GetMessageString()));
+    throw GeometryError(fmt::format("{}: {}", cmd, e.GetMessageString()));
   }
   if (!changed.empty())
     m.commit(changed, added, [&](int ov, const TopoDS_Shape& old, TopTools_ListOfShape& imgs) {
@@ -70,9 +70,58 @@ std::vector<int> Model::webcut(const std::vector<int>& vin, const Plane& plane, 
   for (int v : vols)
     if (std::find(changed.begin(), changed.end(), v) == changed.end()) out.push_back(v);
   std::sort(out.begin(), out.end());
-  if (o.imprint && out.size() >= 2) imprint(out);
-  if (o.merge && out.size() >= 2) merge(out);
+  if (o.imprint && out.size() >= 2) model.imprint(out);
+  if (o.merge && out.size() >= 2) model.merge(out);
   return out;
+}
+}  // namespace
+
+std::vector<int> Model::webcut(const std::vector<int>& vin, const Plane& plane, const WebcutOptions& o) {
+  const Vec3 n = normalized(plane.normal);
+  if (!(norm(n) > 0)) throw GeometryError("webcut: the plane normal is zero");
+  auto tool = [&](int v) {
+    BBox b = bbox(EntityType::Volume, v);
+    Vec3 c = b.center();
+    Vec3 c_on = c - n * dot(c - plane.point, n);  // centre projected on the plane
+    double S = b.diagonal() + norm(c - c_on) + 1.0;
+    gp_Pln pln(to_pnt(c_on), gp_Dir(n.x, n.y, n.z));
+    return TopoDS_Shape(BRepBuilderAPI_MakeFace(pln, -S, S, -S, S).Face());
+  };
+  auto score = [&](const TopoDS_Shape& p) { return dot(shape_centroid(p) - plane.point, n); };
+  return split_volumes(*this, *impl_, vin, "webcut", tool, score, o);
+}
+
+std::vector<int> Model::webcut_cylinder(const std::vector<int>& vin, double r, const Vec3& axis, const Vec3& center,
+                                        const WebcutOptions& o) {
+  if (!(r > 0)) throw GeometryError(fmt::format("webcut: cylinder radius {} must be positive", r));
+  const Vec3 a = normalized(axis);
+  if (!(norm(a) > 0)) throw GeometryError("webcut: the cylinder axis is zero");
+  auto tool = [&](int v) {
+    BBox b = bbox(EntityType::Volume, v);
+    double L = b.diagonal() + norm(b.center() - center) + 1.0;
+    gp_Ax2 ax(to_pnt(center - a * L), gp_Dir(a.x, a.y, a.z));
+    TopoDS_Shape cyl = BRepPrimAPI_MakeCylinder(ax, r, 2 * L).Shape();
+    for (TopExp_Explorer ex(cyl, TopAbs_FACE); ex.More(); ex.Next())
+      if (BRepAdaptor_Surface(TopoDS::Face(ex.Current())).GetType() == GeomAbs_Cylinder) return ex.Current();
+    throw GeometryError("webcut: could not build the cylinder tool");
+  };
+  auto score = [&](const TopoDS_Shape& p) {  // outside first: largest radial extent of the bounding box
+    BBox b = shape_bbox(p);
+    double best = 0;
+    for (int k = 0; k < 8; ++k) {
+      Vec3 q{k & 1 ? b.hi.x : b.lo.x, k & 2 ? b.hi.y : b.lo.y, k & 4 ? b.hi.z : b.lo.z};
+      Vec3 d = q - center;
+      best = std::max(best, norm(d - a * dot(d, a)));
+    }
+    return best;
+  };
+  return split_volumes(*this, *impl_, vin, "webcut", tool, score, o);
+}
+
+std::optional<Plane> Model::surface_plane(int s) const {
+  if (surface_kind(s) != SurfaceKind::Plane) return std::nullopt;
+  Projection ip = surface_interior_point(s);
+  return Plane{ip.point, surface_normal(s, ip.u, ip.v)};
 }
 
 }  // namespace hexloom::geom

@@ -119,3 +119,37 @@ TEST(GeomImprint, CylinderInBrickHoleMerges) {
   EXPECT_EQ(shared_curves, 2);
   expect_valid(m);
 }
+
+TEST(GeomWebcut, CylinderToolAndPlaneOfSurfaceAndThreePoints) {
+  Model m;
+  m.brick(10, 10, 10);
+  auto r = m.webcut_cylinder({1}, 2, {0, 0, 1}, {}, {.imprint = false, .merge = true});
+  ASSERT_EQ(r, (std::vector<int>{1, 2}));
+  EXPECT_TRUE(rel_near(m.volume_measure(1), 1000 - M_PI * 40));  // outside keeps the id
+  EXPECT_TRUE(rel_near(m.volume_measure(2), M_PI * 40));
+  int shared = 0;
+  for (int s : m.ids(EntityType::Surface)) shared += m.surface_volumes(s).size() == 2;
+  EXPECT_EQ(shared, 1);
+  // plane of surface 1 (+z of the brick at z = 5)
+  auto pl = m.surface_plane(1);
+  ASSERT_TRUE(pl.has_value());
+  EXPECT_NEAR(pl->normal.z, 1, 1e-12);
+  EXPECT_NEAR(pl->point.z, 5, 1e-12);
+  int cyl_face = 0;
+  for (int s : m.volume_surfaces(2))
+    if (m.surface_kind(s) == SurfaceKind::Cylinder) cyl_face = s;
+  EXPECT_FALSE(m.surface_plane(cyl_face).has_value());
+  Plane p3 = Plane::from_points({0, 0, 1}, {1, 0, 1}, {0, 1, 1});
+  EXPECT_NEAR(p3.normal.z, 1, 1e-12);
+  auto w = m.webcut({2}, p3);
+  EXPECT_EQ(w.size(), 2u);
+  EXPECT_TRUE(rel_near(m.volume_measure(2), M_PI * 4 * 4));  // z in [1,5]
+  expect_valid(m);
+}
+
+TEST(GeomPrimitivesExtra, SphereDeleteRemovesThePortion) {
+  Model m;
+  int v = m.sphere(1, {.x = 1, .y = 1, .z = 1, .delete_portion = true});
+  EXPECT_TRUE(rel_near(m.volume_measure(v), 4.0 / 3 * M_PI * 7 / 8));
+  expect_valid(m);
+}

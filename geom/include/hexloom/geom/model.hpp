@@ -179,6 +179,13 @@ class Model {
   /// `webcut volume <ids> [with] plane ...`: split by the plane. Per volume, the piece on the positive side of
   /// the normal keeps the id, the other piece gets the next id in a new body. @return all resulting volume ids.
   std::vector<int> webcut(const std::vector<int>& volumes, const Plane& plane, const WebcutOptions& options = {});
+  /// `webcut volume <ids> [with] cylinder radius r axis <dir> [center x y z]`: split by an infinite cylinder.
+  /// Per volume, the piece outside the cylinder keeps the id; pieces inside get the next ids (new bodies).
+  std::vector<int> webcut_cylinder(const std::vector<int>& volumes, double radius, const Vec3& axis,
+                                   const Vec3& center = {}, const WebcutOptions& options = {});
+  /// The plane of a planar surface (`webcut ... plane surface <id>`), oriented like surface_normal; nullopt if
+  /// the surface is not planar.
+  [[nodiscard]] std::optional<Plane> surface_plane(int surface) const;
 
   // ---- imprint / merge ----
   /// `imprint volume <ids>`: split faces/edges where the volumes touch (overlapping volumes are an error).

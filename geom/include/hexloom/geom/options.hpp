@@ -22,6 +22,7 @@ inline Vec3 axis_vector(Axis a) {
 struct SphereOptions {
   double inner_radius = 0;  ///< `inner radius r`: hollow sphere when > 0 (must be < radius)
   int x = 0, y = 0, z = 0;  ///< +1 keep the positive half-space only, -1 the negative, 0 keep both
+  bool delete_portion = false;  ///< `delete`: remove the portion given by x/y/z instead of keeping it
 };
 
 /// Options shared by move / rotate / reflect / scale.
@@ -53,6 +54,10 @@ struct Plane {
   static Plane general(const Vec3& normal, double offset = 0) {
     Vec3 n = normalized(normal);
     return {n * offset, n};
+  }
+  /// `plane vertex v1 v2 v3`: the plane through three points, normal (b-a) x (c-a).
+  static Plane from_points(const Vec3& a, const Vec3& b, const Vec3& c) {
+    return {a, normalized(cross(b - a, c - a))};
   }
   /// A plane through a point with the given normal.
   static Plane through(const Vec3& point, const Vec3& normal) { return {point, normalized(normal)}; }
