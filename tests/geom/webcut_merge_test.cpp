@@ -153,3 +153,23 @@ TEST(GeomPrimitivesExtra, SphereDeleteRemovesThePortion) {
   EXPECT_TRUE(rel_near(m.volume_measure(v), 4.0 / 3 * M_PI * 7 / 8));
   expect_valid(m);
 }
+
+TEST(GeomMerge, GridOfBricksSharesEveryInteriorFace) {
+  Model m;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k) {
+        int v = m.brick(1, 1, 1);
+        m.move({v}, {double(i), double(j), double(k)});
+      }
+  m.imprint_all();
+  EXPECT_EQ(m.merge_all(), 54);
+  EXPECT_EQ(shared_surfaces(m).size(), 54u);
+  EXPECT_EQ(m.count(EntityType::Surface), 27 * 6 - 54);
+  EXPECT_EQ(m.count(EntityType::Vertex), 64);  // a 4x4x4 lattice of points
+  EXPECT_EQ(m.count(EntityType::Curve), 3 * 4 * 4 * 3);
+  // the centre brick (volume 14) shares all six faces
+  for (int s : m.volume_surfaces(14)) EXPECT_EQ(m.surface_volumes(s).size(), 2u);
+  m.compress_ids();
+  expect_valid(m);
+}
