@@ -50,7 +50,7 @@ std::vector<std::array<bool, 4>> corner_marks(const QuadMesh& surface, double co
   auto ang = dihedral_angles(surface);
   std::vector<std::array<bool, 4>> out(ang.size());
   for (std::size_t q = 0; q < ang.size(); ++q)
-    for (int k = 0; k < 4; ++k) out[q][k] = ang[q][k] < corner_angle_deg;
+    for (int k = 0; k < 4; ++k) out[q][k] = ang[q][k] < corner_angle_deg - 1e-6;  // exact-threshold angles: no mark, in every frame
   return out;
 }
 

@@ -9,14 +9,20 @@
 namespace hexloom::weave::detail {
 
 void Front::begin() {
-  log_.clear();
-  saved_ = counters;
+  if (frames_.empty()) log_.clear();
+  frames_.push_back({log_.size(), counters});
 }
 
-void Front::commit() { log_.clear(); }
+void Front::commit() {
+  HEXLOOM_ASSERT(!frames_.empty(), "weave front: commit without begin");
+  frames_.pop_back();
+  if (frames_.empty()) log_.clear();
+}
 
 void Front::touched_nodes(std::vector<U>& out) const {
-  for (const Undo& u : log_) {
+  const std::size_t from = frames_.empty() ? 0 : frames_.back().log_size;
+  for (std::size_t i = from; i < log_.size(); ++i) {
+    const Undo& u = log_[i];
     switch (u.op) {
       case Op::FaceNew:
       case Op::FaceFront:
@@ -34,8 +40,12 @@ void Front::touched_nodes(std::vector<U>& out) const {
 }
 
 void Front::rollback() {
-  for (auto it = log_.rbegin(); it != log_.rend(); ++it) {
-    const Undo& u = *it;
+  HEXLOOM_ASSERT(!frames_.empty(), "weave front: rollback without begin");
+  const Frame fr = frames_.back();
+  frames_.pop_back();
+  while (log_.size() > fr.log_size) {
+    const Undo u = log_.back();
+    log_.pop_back();
     switch (u.op) {
       case Op::NodeNew: nodes.pop_back(); break;
       case Op::FaceNew: faces.pop_back(); --front_faces; break;
@@ -62,8 +72,7 @@ void Front::rollback() {
       case Op::ChordNew: chords.parent.pop_back(); chords.size.pop_back(); break;
     }
   }
-  log_.clear();
-  counters = saved_;
+  counters = fr.counters;
 }
 
 U Front::new_node(const Vec3& p) {

@@ -67,7 +67,7 @@ struct Undo {
 
 /// Counters that roll back with a move.
 struct Counters {
-  std::size_t seams = 0, sheet_merges = 0, crossings = 0, blind_hexes = 0, removed_hex_seams = 0, removed_hexes = 0;
+  std::size_t seams = 0, sheet_merges = 0, crossings = 0, blind_hexes = 0, removed_hex_seams = 0;
 };
 
 /// The weave state.
@@ -84,11 +84,11 @@ class Front {
   std::vector<std::array<bool, 4>> corner;  ///< corner marks of surface quads
   std::size_t knives_prevented = 0;         ///< not rolled back: a statistic of rejected moves
 
-  // --- transactions
+  // --- transactions (nestable: a rollback undoes everything since the matching begin)
   void begin();
   void commit();
   void rollback();
-  /// Faces touched since begin() (for re-queueing candidates).
+  /// Nodes touched since the innermost begin() (for re-queueing candidates).
   void touched_nodes(std::vector<U>& out) const;
 
   // --- primitive, journalled mutations
@@ -123,7 +123,11 @@ class Front {
   void push(Op op, U a, U b = 0, U c = 0) { log_.push_back({op, a, b, c}); }
   void list_erase(U v, U f);
   std::vector<Undo> log_;
-  Counters saved_;
+  struct Frame {
+    std::size_t log_size;
+    Counters counters;
+  };
+  std::vector<Frame> frames_;
 };
 
 }  // namespace hexloom::weave::detail

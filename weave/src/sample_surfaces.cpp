@@ -195,6 +195,39 @@ QuadMesh cylinder_surface(int k, int m, double radius, double height) {
   return q;
 }
 
+QuadMesh prism_surface(int k, int m) {
+  QuadMesh q;
+  // per level: centre, k corners, k midpoints (midpoint i between corner i and i+1)
+  std::vector<NodeId> centre, corner, mid;
+  auto C = [&](int l) { return centre[static_cast<std::size_t>(l)]; };
+  auto K = [&](int l, int i) { return corner[static_cast<std::size_t>(l * k + ((i % k) + k) % k)]; };
+  auto M = [&](int l, int i) { return mid[static_cast<std::size_t>(l * k + ((i % k) + k) % k)]; };
+  for (int l = 0; l <= m; ++l) {
+    double z = l;
+    centre.push_back(q.add_node(Vec3(0, 0, z)));
+    for (int i = 0; i < k; ++i) {
+      double a = 2 * std::numbers::pi * i / k;
+      corner.push_back(q.add_node(Vec3(std::cos(a), std::sin(a), z)));
+    }
+    for (int i = 0; i < k; ++i) {
+      double a = 2 * std::numbers::pi * i / k, b = 2 * std::numbers::pi * (i + 1) / k;
+      mid.push_back(q.add_node(Vec3(0.5 * (std::cos(a) + std::cos(b)), 0.5 * (std::sin(a) + std::sin(b)), z)));
+    }
+  }
+  for (int i = 0; i < k; ++i) {
+    // top cap (+z, counter-clockwise seen from above): corner i, mid i, centre, mid i-1
+    q.add_quad({K(m, i), M(m, i), C(m), M(m, i - 1)}, GeomRef::surface(2));
+    q.add_quad({K(0, i), M(0, i - 1), C(0), M(0, i)}, GeomRef::surface(1));
+  }
+  for (int l = 0; l < m; ++l)
+    for (int i = 0; i < k; ++i) {
+      q.add_quad({K(l, i), M(l, i), M(l + 1, i), K(l + 1, i)},
+                 GeomRef::surface(3 + i));
+      q.add_quad({M(l, i), K(l, i + 1), K(l + 1, i + 1), M(l + 1, i)}, GeomRef::surface(3 + i));
+    }
+  return q;
+}
+
 QuadMesh rotated(const QuadMesh& m, const std::array<double, 3>& axis, double degrees,
                  const std::array<double, 3>& shift) {
   Vec3 k = normalized(Vec3(axis[0], axis[1], axis[2]));

@@ -85,7 +85,6 @@ WeaveResult weave(const QuadMesh& surface, const WeaveOptions& opts) {
   st.crossings = F.counters.crossings;
   st.blind_chord_hexes = F.counters.blind_hexes;
   st.removed_hex_seams = F.counters.removed_hex_seams;
-  st.removed_hexes = F.counters.removed_hexes;
   st.knives_prevented = F.knives_prevented;
   st.knives = 0;
   st.moves = w.moves();

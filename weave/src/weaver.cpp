@@ -82,6 +82,7 @@ bool Weaver::pop(U& v) {
     }
     v = b.front();
     b.pop_front();
+    if (v >= front_.nodes.size()) continue;  // created by a move that was rolled back
     if (v < queued_level_.size() && queued_level_[v] == cur_level_) queued_level_[v] = kNone;
     return true;
   }
@@ -404,16 +405,69 @@ bool Weaver::blind_chord_pass() {
       Vec3 mid = (F.nodes[v].pos + F.nodes[r].pos) * 0.5;
       double side = dot(nb, ca * 0.25 - mid);
       double ang = side <= 0 ? 180.0 - bend : 180.0 + bend;
-      if (ang > 150.0) continue;
+      if (ang > opts_.blind_chord_max_angle_deg - 1e-6) continue;
       cands.push_back({ang, v, r, fa, fb});
     }
   }
+  // angles are compared in 1/16 degree steps, so rounding noise of a rotated frame cannot reorder them
   std::sort(cands.begin(), cands.end(), [](const Cand& a, const Cand& b) {
-    if (std::abs(a.angle - b.angle) > 1e-6) return a.angle < b.angle;
+    long qa = std::lround(a.angle * 16.0), qb = std::lround(b.angle * 16.0);
+    if (qa != qb) return qa < qb;
     return std::tie(a.v, a.r) < std::tie(b.v, b.r);
   });
-  for (const Cand& c : cands)
-    if (try_glue2(c.fa, c.fb, c.v, c.r)) return true;
+  // Transactional lookahead: a hex from two faces (a blind chord) is kept only if the crossings it enables
+  // shrink the front below its size before the hex; otherwise everything is rolled back.
+  const std::size_t before = F.front_faces;
+  for (const Cand& c : cands) {
+    if (!F.faces[c.fa].front || !F.faces[c.fb].front) continue;
+    const std::size_t moves0 = moves_, rejected0 = rejected_;
+    F.begin();
+    if (!try_glue2(c.fa, c.fb, c.v, c.r)) {
+      F.rollback();
+      continue;
+    }
+    advance(opts_.lookahead_moves);
+    while (F.front_faces >= before && moves_ - moves0 < opts_.lookahead_moves && reseed()) advance(opts_.lookahead_moves);
+    if (F.front_faces < before) {
+      F.commit();
+      log::debug("weave", "blind chord hex at edge n{}-n{} kept: front {} -> {}", c.v, c.r, before, F.front_faces);
+      return true;
+    }
+    F.rollback();
+    moves_ = moves0;
+    rejected_ = rejected0 + 1;
+    for (auto& b : buckets_) b.clear();
+    std::fill(queued_level_.begin(), queued_level_.end(), kNone);
+  }
+  return false;
+}
+
+void Weaver::advance(std::size_t limit) {
+  Front& F = front_;
+  U v;
+  const std::size_t stop = std::min(max_moves_, moves_ + limit);
+  while (moves_ < stop && pop(v)) {
+    std::array<U, 3> fan;
+    if (!F.nodes[v].alive || !find_fan3(v, fan)) continue;
+    U l = level_of(fan);
+    if (l != cur_level_) {  // the node's best crossing changed level since it was queued
+      enqueue(v);
+      continue;
+    }
+    try_cross(v, fan);
+  }
+}
+
+bool Weaver::reseed() {
+  Front& F = front_;
+  for (U v = 0; v < F.nodes.size(); ++v) {
+    if (!F.nodes[v].alive || F.nodes[v].faces.size() < 3) continue;
+    std::array<U, 3> fan;
+    if (find_fan3(v, fan) && try_cross(v, fan)) {
+      log::debug("weave", "new front seeded at n{} (move {})", v, moves_);
+      return true;
+    }
+  }
   return false;
 }
 
@@ -426,28 +480,9 @@ void Weaver::run() {
   // minimal cell), which on mapped blocks gives the structured grid.
   Front& F = front_;
   while (F.front_faces > 0 && moves_ < max_moves_) {
-    U v;
-    while (moves_ < max_moves_ && pop(v)) {
-      std::array<U, 3> fan;
-      if (!F.nodes[v].alive || !find_fan3(v, fan)) continue;
-      U l = level_of(fan);
-      if (l != cur_level_) {  // the node's best crossing changed level since it was queued
-        enqueue(v);
-        continue;
-      }
-      try_cross(v, fan);
-    }
+    advance(max_moves_);
     if (F.front_faces == 0 || moves_ >= max_moves_) break;
-    bool seeded = false;
-    for (U v = 0; v < F.nodes.size() && !seeded; ++v) {
-      if (!F.nodes[v].alive || F.nodes[v].faces.size() < 3) continue;
-      std::array<U, 3> fan;
-      if (find_fan3(v, fan) && try_cross(v, fan)) {
-        seeded = true;
-        log::debug("weave", "new front seeded at n{} (move {})", v, moves_);
-      }
-    }
-    if (seeded) continue;
+    if (reseed()) continue;
     if (opts_.allow_blind_chords && blind_chord_pass()) continue;
     break;
   }

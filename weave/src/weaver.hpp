@@ -30,6 +30,8 @@ class Weaver {
   bool try_cross(U v, const std::array<U, 3>& fan);
   bool try_glue2(U fa, U fb, U v, U r);
   bool blind_chord_pass();
+  void advance(std::size_t limit);
+  bool reseed();
   bool seam_cascade();
   bool seam(U f, U g);
   bool merge(U x, U y);

@@ -15,7 +15,8 @@ namespace hexloom::weave {
 std::vector<std::array<double, 4>> dihedral_angles(const QuadMesh& surface);
 
 /// Corner marks: mark[q][k] is true when the dihedral angle at edge slot k of quad q is below
-/// `corner_angle_deg` (the paper's footnote treats 150..225 degrees as co-planar).
+/// `corner_angle_deg` by more than 1e-6 degree (the paper's footnote treats 150..225 degrees as co-planar); an angle
+/// equal to the threshold is not a corner whatever the rounding of the frame.
 std::vector<std::array<bool, 4>> corner_marks(const QuadMesh& surface, double corner_angle_deg);
 
 }  // namespace hexloom::weave

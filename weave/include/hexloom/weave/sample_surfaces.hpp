@@ -24,6 +24,11 @@ QuadMesh irregular_cube_surface(int n);
 /// Cylinder: side mapped (4k around, m layers), caps O-grid (k*k centre square plus one ring), so the caps
 /// have four valence-3 nodes each.
 QuadMesh cylinder_surface(int k, int m, double radius = 1.0, double height = 1.0);
+/// Prism over a regular k-gon, m layers: each cap is the k-gon split into k quads around a centre node of
+/// valence k (corner, edge midpoint, centre, previous midpoint); each side has 2 x m quads. The surface of the
+/// k*m-hex mesh with an interior edge of valence k along the axis (k = 3: valence-3 surface nodes, k = 5:
+/// valence-5).
+QuadMesh prism_surface(int k, int m);
 /// Rotate every node about `axis` (through the origin) by `degrees`, then translate by `shift`.
 QuadMesh rotated(const QuadMesh& m, const std::array<double, 3>& axis, double degrees,
                  const std::array<double, 3>& shift = {0, 0, 0});

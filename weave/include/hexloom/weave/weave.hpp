@@ -20,8 +20,11 @@ struct WeaveOptions {
   std::size_t max_moves = 0;
   /// Allow hexes glued onto two front faces (blind chords) when no three-chord crossing remains.
   bool allow_blind_chords = true;
-  /// Allow removed-hex seams (undo the hexes in front of a repeated STC edge, then seam).
-  bool allow_removed_hex_seams = true;
+  /// Blind-chord hexes are tried at front edges whose estimated dihedral angle (from the simple node placement)
+  /// is below this, most convex first.
+  double blind_chord_max_angle_deg = 150.0;
+  /// Moves tried after a blind-chord hex before deciding whether it is kept (it must shrink the front).
+  std::size_t lookahead_moves = 64;
   /// Full validity check of the partial weave after every move (expensive, O(n) per move).
   bool check_invariants = false;
   /// Build WeaveResult::stc (the final STC) for inspection, diagrams and dumps.
@@ -40,7 +43,7 @@ struct WeaveStats {
   std::size_t blind_chords = 0;              ///< final chords that never reach the surface
   std::size_t self_intersecting_chords = 0;  ///< final chords whose two sheets are the same
   std::size_t seams = 0;                     ///< chord joins (pairs of faces identified)
-  std::size_t removed_hex_seams = 0;         ///< seams that first removed hexes in front of a repeated STC edge
+  std::size_t removed_hex_seams = 0;         ///< always 0: removed-hex seams are not implemented (such moves roll back)
   std::size_t knives = 0;                    ///< knives left in the mesh (always 0: knife moves are rejected)
   std::size_t moves = 0;                     ///< applied moves (crossings, blind-chord hexes, removed-hex seams)
   double seconds = 0;
@@ -50,7 +53,6 @@ struct WeaveStats {
   std::size_t sheet_merges = 0;              ///< sheet unions performed by seams
   std::size_t rejected_moves = 0;            ///< moves rolled back (invalid connectivity detected)
   std::size_t knives_prevented = 0;          ///< moves rejected because they would have formed a knife
-  std::size_t removed_hexes = 0;             ///< hexes taken back by removed-hex seams
   std::size_t initial_sheets = 0;            ///< loops on the surface
   std::size_t self_intersecting_loops = 0;   ///< loops through some quad twice
 };

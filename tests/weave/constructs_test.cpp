@@ -1,0 +1,175 @@
+// Special constructs of whisker weaving on small hand-built cases with known answers.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "hexloom/core/error.hpp"
+#include "hexloom/core/log.hpp"
+#include "hexloom/mesh/numbering.hpp"
+#include "hexloom/weave/diagram.hpp"
+#include "hexloom/weave/sample_surfaces.hpp"
+#include "hexloom/weave/weave.hpp"
+
+using namespace hexloom;
+namespace ww = hexloom::weave;
+
+namespace {
+/// Number of distinct edge neighbours and of hexes at node n.
+std::pair<std::size_t, std::size_t> node_degree(const HexMesh& m, NodeId n) {
+  std::set<std::uint32_t> nb;
+  std::size_t hexes = 0;
+  for (const Hex& h : m.hexes()) {
+    bool in = false;
+    for (const auto& e : hexdesc::edge_nodes) {
+      if (h[e[0]] == n) nb.insert(h[e[1]].v), in = true;
+      if (h[e[1]] == n) nb.insert(h[e[0]].v), in = true;
+    }
+    hexes += in ? 1 : 0;
+  }
+  return {nb.size(), hexes};
+}
+struct Silence {
+  Silence() { log::set_level(log::Level::Error); }
+  ~Silence() { log::set_level(log::Level::Info); }
+};
+}  // namespace
+
+TEST(WeaveConstructs, LBlockWeavesIntoItsStructuredCount) {
+  for (auto [n, m] : {std::pair{1, 1}, std::pair{2, 3}, std::pair{3, 2}}) {
+    QuadMesh s = ww::l_block_surface(n, m);
+    ww::WeaveResult r = ww::weave(s);
+    ASSERT_TRUE(r.complete) << r.report;
+    EXPECT_EQ(r.stats.hexes, static_cast<std::size_t>(3 * n * n * m));
+    auto nv = ww::node_valences(r.hexes, s.num_nodes());
+    EXPECT_EQ(nv.regular_interior_nodes, nv.interior_nodes);
+    EXPECT_EQ(r.stats.blind_chords + r.stats.merged_sheets + r.stats.knives, 0u);
+    EXPECT_TRUE(check_valid(r.hexes, &s).empty());
+  }
+}
+
+TEST(WeaveConstructs, TBlockWeavesIntoItsStructuredCount) {
+  for (auto [n, m] : {std::pair{1, 1}, std::pair{1, 2}, std::pair{2, 3}}) {
+    QuadMesh s = ww::t_block_surface(n, m);
+    ww::WeaveResult r = ww::weave(s);
+    ASSERT_TRUE(r.complete) << r.report;
+    EXPECT_EQ(r.stats.hexes, static_cast<std::size_t>(5 * n * n * m));  // bar 3n*n*m + stem n*2n*m
+    auto nv = ww::node_valences(r.hexes, s.num_nodes());
+    EXPECT_EQ(nv.regular_interior_nodes, nv.interior_nodes);
+    EXPECT_TRUE(check_valid(r.hexes, &s).empty());
+  }
+}
+
+TEST(WeaveConstructs, ValenceThreeAndFiveSurfaceNodesGiveIrregularInteriorEdges) {
+  // A k-gon prism whose caps have a centre node of valence k: the known mesh has k hexes per layer around an
+  // axis of interior edges of valence k. Rule 1 forbids crossing at the flat cap centres.
+  for (int k : {3, 5, 6})
+    for (int m : {1, 3}) {
+      QuadMesh s = ww::prism_surface(k, m);
+      ww::WeaveResult r = ww::weave(s);
+      ASSERT_TRUE(r.complete) << r.report;
+      EXPECT_EQ(r.stats.hexes, static_cast<std::size_t>(k * m));
+      EXPECT_EQ(r.stats.sheets, static_cast<std::size_t>(k + m));
+      EXPECT_EQ(r.hexes.num_nodes(), s.num_nodes() + static_cast<std::size_t>(m - 1));  // the axis nodes
+      for (std::size_t v = s.num_nodes(); v < r.hexes.num_nodes(); ++v) {
+        auto [edges, hexes] = node_degree(r.hexes, NodeId(v));
+        EXPECT_EQ(edges, static_cast<std::size_t>(k + 2));
+        EXPECT_EQ(hexes, static_cast<std::size_t>(2 * k));
+      }
+      EXPECT_EQ(r.stats.knives, 0u);
+      EXPECT_TRUE(check_valid(r.hexes, &s).empty());
+    }
+}
+
+TEST(WeaveConstructs, CylinderWithOGridCapsNeedsABlindChord) {
+  // Mapped side, non-mapped caps: the weave closes with a ring of hexes whose chord never reaches the surface
+  // (the seed paper's blind chord around an end cap).
+  for (auto [k, m] : {std::pair{2, 3}, std::pair{3, 4}, std::pair{4, 2}}) {
+    QuadMesh s = ww::cylinder_surface(k, m);
+    ww::WeaveResult r = ww::weave(s);
+    ASSERT_TRUE(r.complete) << r.report;
+    EXPECT_EQ(r.stats.knives, 0u);
+    EXPECT_GT(r.stats.blind_chord_hexes, 0u);
+    EXPECT_GE(r.stats.blind_chords, 1u);
+    EXPECT_EQ(r.stc.num_blind_chords(), r.stats.blind_chords);
+    EXPECT_EQ(r.stc.chords.size(), r.stats.chords);
+    EXPECT_EQ(r.stc.sheets.size(), r.stats.sheets);
+    for (const ww::Chord& c : r.stc.chords) {
+      if (!c.blind) continue;
+      EXPECT_EQ(c.edges.size(), c.vertices.size());  // a closed ring: as many faces as hexes
+      for (auto e : c.edges) EXPECT_FALSE(r.stc.edges[e].quad.valid());
+    }
+    EXPECT_TRUE(check_valid(r.hexes, &s).empty());
+  }
+}
+
+TEST(WeaveConstructs, RollbacksAreExact) {
+  // The same weave with the expensive invariant check after every move (which also rolls back any move that
+  // would break the front) gives identical connectivity, and moves were rolled back along the way.
+  for (const QuadMesh& s : {ww::l_block_surface(2, 3), ww::cylinder_surface(3, 4), ww::prism_surface(5, 3)}) {
+    ww::WeaveOptions checked;
+    checked.check_invariants = true;
+    ww::WeaveResult a = ww::weave(s), b = ww::weave(s, checked);
+    ASSERT_TRUE(a.complete && b.complete);
+    EXPECT_EQ(ww::connectivity_signature(a.hexes), ww::connectivity_signature(b.hexes));
+    EXPECT_EQ(a.stats.rejected_moves, b.stats.rejected_moves);
+    EXPECT_TRUE(check_valid(b.hexes, &s).empty());
+  }
+}
+
+TEST(WeaveStall, IrregularCubeReportsTheUnwovenFront) {
+  Silence quiet;
+  QuadMesh s = ww::irregular_cube_surface(4);
+  ww::WeaveResult r = ww::weave(s);
+  if (r.complete) {
+    EXPECT_TRUE(check_valid(r.hexes, &s).empty());
+    return;
+  }
+  EXPECT_GT(r.front_faces, 0u);
+  EXPECT_NE(r.report.find("weave stalled"), std::string::npos);
+  EXPECT_NE(r.report.find("whisker f"), std::string::npos);
+  EXPECT_NE(r.report.find("sheets involved"), std::string::npos);
+  EXPECT_EQ(r.front_faces % 2, 0u);  // parity: the front stays an even quad surface
+  EXPECT_TRUE(check_valid(r.hexes).empty());  // the partial mesh itself is a valid hex complex
+}
+
+TEST(SheetDiagrams, OneSvgPerSheetAndATextDump) {
+  QuadMesh s = ww::brick_surface(2, 2, 3);
+  ww::WeaveResult r = ww::weave(s);
+  ASSERT_TRUE(r.complete);
+  auto dir = std::filesystem::temp_directory_path() / "hexloom_weave_diagrams";
+  std::filesystem::create_directories(dir);
+  auto files = ww::write_sheet_diagrams(r.stc, (dir / "sheet").string());
+  EXPECT_EQ(files.size(), 7u);
+  for (const auto& f : files) {
+    std::ifstream in(f);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("<svg"), std::string::npos) << f;
+  }
+  // layout: a z-sheet of a 2x2x3 brick has a loop of 8 faces and 4 STC vertices joined by 4 interior segments
+  for (std::size_t sh = 0; sh < r.stc.sheets.size(); ++sh) {
+    ww::SheetLayout L = ww::sheet_layout(r.stc, ww::SheetId(sh));
+    std::size_t loop_len = r.stc.loops[r.stc.sheets[sh].loops[0].idx()].steps.size();
+    EXPECT_EQ(L.loop_points.size(), loop_len);
+    EXPECT_EQ(L.vertex_points.size(), r.stc.sheets[sh].vertices.size());
+    std::size_t to_loop = 0;
+    for (const auto& sg : L.segments) to_loop += (sg.a < 0 || sg.b < 0) ? 1 : 0;
+    EXPECT_EQ(to_loop, loop_len);  // every loop face starts one sheetchord
+  }
+  std::string dump = ww::dump_stc(r.stc);
+  EXPECT_NE(dump.find("STC: 7 loops, 7 sheets"), std::string::npos) << dump.substr(0, 200);
+  EXPECT_NE(dump.find("chord c0 = "), std::string::npos);
+  EXPECT_NE(dump.find("vertex h11"), std::string::npos);
+  EXPECT_THROW(ww::write_sheet_diagrams(r.stc, "/nonexistent-dir/x/sheet"), Error);
+  EXPECT_TRUE(check_valid(r.hexes, &s).empty());
+}
+
+TEST(SheetDiagrams, InitialStcDumpListsEveryWhisker) {
+  QuadMesh s = ww::prism_surface(3, 1);
+  ww::Stc stc = ww::initial_stc(s);
+  std::string dump = ww::dump_stc(stc);
+  EXPECT_NE(dump.find("12 whiskers"), std::string::npos);
+  EXPECT_NE(dump.find("whiskers: e0"), std::string::npos);
+}
