@@ -1,3 +1,8 @@
 add_executable(primal_bench smooth_bench.cpp)
 target_link_libraries(primal_bench PRIVATE hexloom::primal benchmark::benchmark)
 hexloom_warnings(primal_bench)
+
+add_executable(primal_curved curved_pipeline.cpp)
+target_link_libraries(primal_curved PRIVATE hexloom::primal)
+hexloom_warnings(primal_curved)
+target_include_directories(primal_curved PRIVATE ${PROJECT_SOURCE_DIR}/tests/primal)
