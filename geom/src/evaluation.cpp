@@ -58,9 +58,8 @@ Projection Model::project_to_curve(int c, const Vec3& p) const {
   if (crv.IsNull()) throw GeometryError(fmt::format("curve {} has no 3D geometry", c));
   BRepAdaptor_Curve ac(e);
   gp_Pnt q = to_pnt(p);
-  // BRep_Tool::Curve gives the curve without the edge location; project in the located frame via the adaptor
-  Handle(Geom_Curve) located = Handle(Geom_Curve)::DownCast(crv->Transformed(e.Location().Transformation()));
-  GeomAPI_ProjectPointOnCurve pr(q, located, f, l);
+  // the 3-argument BRep_Tool::Curve already applies the edge location (P16): same frame as the adaptor
+  GeomAPI_ProjectPointOnCurve pr(q, crv, f, l);
   Projection out;
   double best = 1e300;
   if (pr.NbPoints() > 0) {
@@ -279,9 +278,9 @@ std::array<double, 2> Model::curve_uv_on_surface(int c, int s, double t, bool fo
   if (!use.IsSame(rep)) {  // merged alias: convert the parameter through the 3D point
     Vec3 p = curve_point(c, t);
     double f0, l0;
-    Handle(Geom_Curve) crv = BRep_Tool::Curve(use, f0, l0);
-    Handle(Geom_Curve) located = Handle(Geom_Curve)::DownCast(crv->Transformed(use.Location().Transformation()));
-    GeomAPI_ProjectPointOnCurve pr(to_pnt(p), located, f0, l0);
+    Handle(Geom_Curve) crv = BRep_Tool::Curve(use, f0, l0);  // located (P16)
+    if (crv.IsNull()) throw GeometryError(fmt::format("curve {} has no 3D geometry", c));
+    GeomAPI_ProjectPointOnCurve pr(to_pnt(p), crv, f0, l0);
     if (pr.NbPoints() > 0) tt = pr.LowerDistanceParameter();
   }
   BRepAdaptor_Curve2d pc(use, f);
