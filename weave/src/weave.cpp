@@ -89,6 +89,7 @@ WeaveResult weave(const QuadMesh& surface, const WeaveOptions& opts) {
   st.knives = 0;
   st.moves = w.moves();
   st.rejected_moves = w.rejected();
+  st.closure_searches = w.closures();
   {
     std::vector<std::array<LoopId, 2>> loop_of;
     auto loops = surface_loops(surface, loop_of);

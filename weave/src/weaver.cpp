@@ -246,8 +246,14 @@ bool Weaver::seam_cascade() {
     if (!seam(f, g)) return false;
   }
   // after all forced seams: the front must be a manifold surface again around every node they touched
-  for (U v : check_nodes_)
-    if (front_.nodes[v].alive && !node_manifold(v)) return false;
+  for (U v : check_nodes_) {
+    if (!front_.nodes[v].alive) continue;
+    if (!node_manifold(v)) return false;
+    // a priori prevention of folds: an interior node gathering many front faces becomes a hub that no
+    // crossing can resolve (the progress report's "resolve by preventing formation")
+    if (v >= front_.num_surface_nodes && front_.nodes[v].faces.size() > opts_.max_front_valence)
+      return reject("fold: front valence too high");
+  }
   return true;
 }
 
@@ -386,12 +392,11 @@ Vec3 face_normal(const Front& F, U f) {
 }
 }  // namespace
 
-bool Weaver::blind_chord_pass() {
+std::vector<Weaver::GlueCand> Weaver::glue_candidates(double max_angle) const {
   // Front edges ordered by their estimated dihedral angle inside the unwoven region (most convex first),
   // ties by node ids: only angles and ids, so the order does not depend on the frame.
-  Front& F = front_;
-  struct Cand { double angle; U v, r, fa, fb; };
-  std::vector<Cand> cands;
+  const Front& F = front_;
+  std::vector<GlueCand> cands;
   for (U fb = 0; fb < F.faces.size(); ++fb) {
     if (!F.faces[fb].front) continue;
     for (int k = 0; k < 4; ++k) {
@@ -400,44 +405,83 @@ bool Weaver::blind_chord_pass() {
       if (fa >= kNone - 1) continue;
       Vec3 na = face_normal(F, fa), nb = face_normal(F, fb);
       double bend = std::acos(std::clamp(dot(na, nb), -1.0, 1.0)) * 180.0 / 3.14159265358979323846;
-      Vec3 ca, cb;
+      Vec3 ca;
       for (U x : F.faces[fa].n) ca += F.nodes[x].pos;
       Vec3 mid = (F.nodes[v].pos + F.nodes[r].pos) * 0.5;
       double side = dot(nb, ca * 0.25 - mid);
       double ang = side <= 0 ? 180.0 - bend : 180.0 + bend;
-      if (ang > opts_.blind_chord_max_angle_deg - 1e-6) continue;
+      if (ang > max_angle - 1e-6) continue;
       cands.push_back({ang, v, r, fa, fb});
     }
   }
   // angles are compared in 1/16 degree steps, so rounding noise of a rotated frame cannot reorder them
-  std::sort(cands.begin(), cands.end(), [](const Cand& a, const Cand& b) {
+  std::sort(cands.begin(), cands.end(), [](const GlueCand& a, const GlueCand& b) {
     long qa = std::lround(a.angle * 16.0), qb = std::lround(b.angle * 16.0);
     if (qa != qb) return qa < qb;
     return std::tie(a.v, a.r) < std::tie(b.v, b.r);
   });
+  return cands;
+}
+
+bool Weaver::glue_and_advance(const GlueCand& c) {
+  if (!front_.faces[c.fa].front || !front_.faces[c.fb].front) return false;
+  if (!try_glue2(c.fa, c.fb, c.v, c.r)) return false;
+  const std::size_t moves0 = moves_;
+  advance(opts_.lookahead_moves);
+  while (front_.front_faces > 0 && moves_ - moves0 < opts_.lookahead_moves && reseed()) advance(opts_.lookahead_moves);
+  return true;
+}
+
+void Weaver::undo_to(std::size_t moves0, std::size_t rejected0) {
+  front_.rollback();
+  moves_ = moves0;
+  rejected_ = rejected0 + 1;
+  for (auto& b : buckets_) b.clear();
+  std::fill(queued_level_.begin(), queued_level_.end(), kNone);
+}
+
+bool Weaver::blind_chord_pass() {
   // Transactional lookahead: a hex from two faces (a blind chord) is kept only if the crossings it enables
   // shrink the front below its size before the hex; otherwise everything is rolled back.
+  Front& F = front_;
   const std::size_t before = F.front_faces;
-  for (const Cand& c : cands) {
-    if (!F.faces[c.fa].front || !F.faces[c.fb].front) continue;
+  for (const GlueCand& c : glue_candidates(opts_.blind_chord_max_angle_deg)) {
     const std::size_t moves0 = moves_, rejected0 = rejected_;
     F.begin();
-    if (!try_glue2(c.fa, c.fb, c.v, c.r)) {
-      F.rollback();
-      continue;
-    }
-    advance(opts_.lookahead_moves);
-    while (F.front_faces >= before && moves_ - moves0 < opts_.lookahead_moves && reseed()) advance(opts_.lookahead_moves);
-    if (F.front_faces < before) {
+    if (glue_and_advance(c) && F.front_faces < before) {
       F.commit();
       log::debug("weave", "blind chord hex at edge n{}-n{} kept: front {} -> {}", c.v, c.r, before, F.front_faces);
       return true;
     }
-    F.rollback();
-    moves_ = moves0;
-    rejected_ = rejected0 + 1;
-    for (auto& b : buckets_) b.clear();
-    std::fill(queued_level_.begin(), queued_level_.end(), kNone);
+    undo_to(moves0, rejected0);
+  }
+  if (F.front_faces <= opts_.closure_max_front) {
+    budget_ = opts_.closure_budget;
+    if (closure_search(opts_.closure_depth)) {
+      ++closures_;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool Weaver::closure_search(int depth) {
+  // Bounded depth-first search for a sequence of blind-chord hexes (each followed by the greedy crossings it
+  // enables) that closes a small stalled front. Every branch is a transaction; only a closing branch is kept.
+  Front& F = front_;
+  if (F.front_faces == 0) return true;
+  if (depth == 0) return false;
+  const std::size_t before = F.front_faces;
+  for (const GlueCand& c : glue_candidates(360.0)) {
+    if (budget_ == 0) return false;
+    --budget_;
+    const std::size_t moves0 = moves_, rejected0 = rejected_;
+    F.begin();
+    if (glue_and_advance(c) && F.front_faces <= before + 4 && closure_search(depth - 1)) {
+      F.commit();
+      return true;
+    }
+    undo_to(moves0, rejected0);
   }
   return false;
 }

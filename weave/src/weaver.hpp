@@ -22,6 +22,7 @@ class Weaver {
   [[nodiscard]] const Front& front() const { return front_; }
   [[nodiscard]] std::size_t moves() const { return moves_; }
   [[nodiscard]] std::size_t rejected() const { return rejected_; }
+  [[nodiscard]] std::size_t closures() const { return closures_; }
   /// Human-readable description of the unwoven front.
   [[nodiscard]] std::string stall_report() const;
 
@@ -30,6 +31,14 @@ class Weaver {
   bool try_cross(U v, const std::array<U, 3>& fan);
   bool try_glue2(U fa, U fb, U v, U r);
   bool blind_chord_pass();
+  struct GlueCand {
+    double angle;
+    U v, r, fa, fb;
+  };
+  std::vector<GlueCand> glue_candidates(double max_angle) const;
+  bool glue_and_advance(const GlueCand& c);
+  void undo_to(std::size_t moves0, std::size_t rejected0);
+  bool closure_search(int depth);
   void advance(std::size_t limit);
   bool reseed();
   bool seam_cascade();
@@ -51,7 +60,7 @@ class Weaver {
   std::vector<U> queued_level_;  ///< bucket a node waits in (kNone: none)
   std::vector<U> seam_q_;
   std::vector<U> check_nodes_;
-  std::size_t moves_ = 0, rejected_ = 0, max_moves_ = 0;
+  std::size_t moves_ = 0, rejected_ = 0, max_moves_ = 0, budget_ = 0, closures_ = 0;
 };
 
 }  // namespace hexloom::weave::detail

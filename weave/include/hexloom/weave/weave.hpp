@@ -25,6 +25,13 @@ struct WeaveOptions {
   double blind_chord_max_angle_deg = 150.0;
   /// Moves tried after a blind-chord hex before deciding whether it is kept (it must shrink the front).
   std::size_t lookahead_moves = 64;
+  /// A move is rolled back when it leaves an interior front node in more than this many front faces (a fold).
+  std::size_t max_front_valence = 6;
+  /// Closure search when the front stalls with at most this many faces: a bounded depth-first search over
+  /// blind-chord hexes (each followed by greedy crossings), transactional, keeping only a branch that closes.
+  std::size_t closure_max_front = 64;
+  int closure_depth = 3;
+  std::size_t closure_budget = 20000;  ///< blind-chord attempts per search
   /// Full validity check of the partial weave after every move (expensive, O(n) per move).
   bool check_invariants = false;
   /// Build WeaveResult::stc (the final STC) for inspection, diagrams and dumps.
@@ -53,6 +60,7 @@ struct WeaveStats {
   std::size_t sheet_merges = 0;              ///< sheet unions performed by seams
   std::size_t rejected_moves = 0;            ///< moves rolled back (invalid connectivity detected)
   std::size_t knives_prevented = 0;          ///< moves rejected because they would have formed a knife
+  std::size_t closure_searches = 0;          ///< stalls closed by the closure search
   std::size_t initial_sheets = 0;            ///< loops on the surface
   std::size_t self_intersecting_loops = 0;   ///< loops through some quad twice
 };
