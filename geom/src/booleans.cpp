@@ -269,6 +269,7 @@ void Model::set_merge_tolerance(double t) {
 double Model::merge_tolerance() const { return impl_->merge_tol; }
 
 void Model::unmerge_all() {
+  impl_->invalidate();
   for (IdSpace* sp : {&impl_->surfaces, &impl_->curves, &impl_->vertices}) {
     std::vector<std::pair<int, Alias>> split;
     for (auto& [id, al] : sp->aliases)

@@ -60,6 +60,7 @@ int Model::last_id(EntityType t) const {
 
 void Model::compress_ids() {
   Impl& m = *impl_;
+  m.invalidate();
   std::map<int, int> vmap, bmap;
   int n = 0;
   for (auto& [id, r] : m.vols) vmap[id] = ++n;

@@ -129,9 +129,7 @@ std::array<Vec3, 2> Model::surface_derivatives(int s, double u, double v) const 
 
 std::array<double, 2> Model::surface_uv(int s, const Vec3& p) const {
   const TopoDS_Face& f = impl_->face(s);
-  Handle(Geom_Surface) surf = BRep_Tool::Surface(f);  // located copy (P16)
-  ShapeAnalysis_Surface sas(surf);
-  gp_Pnt2d uv = sas.ValueOfUV(to_pnt(p), 1e-7);
+  gp_Pnt2d uv = impl_->uv_inverse(s).ValueOfUV(to_pnt(p), 1e-7);
   double u = uv.X(), v = uv.Y();
   BRepAdaptor_Surface as(f);
   UVBox b = surface_uv_bounds(s);
@@ -149,8 +147,7 @@ std::array<double, 2> Model::surface_uv(int s, const Vec3& p) const {
 }
 
 PointClass Model::classify_uv(int s, double u, double v) const {
-  BRepTopAdaptor_FClass2d cls(impl_->face(s), 1e-9);
-  switch (cls.Perform(gp_Pnt2d(u, v))) {
+  switch (impl_->uv_classifier(s).Perform(gp_Pnt2d(u, v))) {
     case TopAbs_IN: return PointClass::In;
     case TopAbs_ON: return PointClass::On;
     default: return PointClass::Out;
@@ -236,7 +233,8 @@ std::vector<SurfaceSingularity> Model::surface_singularities(int s) const {
 }
 
 PointClass Model::classify_point(int volume, const Vec3& p, double tol) const {
-  BRepClass3d_SolidClassifier cl(impl_->solid(volume), to_pnt(p), tol);
+  BRepClass3d_SolidClassifier& cl = impl_->solid_classifier(volume);
+  cl.Perform(to_pnt(p), tol);
   switch (cl.State()) {
     case TopAbs_IN: return PointClass::In;
     case TopAbs_ON: return PointClass::On;

@@ -4,6 +4,9 @@
 // Invariant: the solids of different volumes never share a TShape ("independent topology"). Merging is done
 // at the id level: a merged surface id has one alias (a TopoDS_Face) in each volume it bounds, all of them
 // geometrically coincident. The first alias (lowest volume id) is the representative used for evaluation.
+#include <BRepClass3d_SolidClassifier.hxx>
+#include <BRepTopAdaptor_FClass2d.hxx>
+#include <ShapeAnalysis_Surface.hxx>
 #include <TopTools_DataMapOfShapeInteger.hxx>
 #include <TopTools_DataMapOfShapeListOfShape.hxx>
 #include <TopTools_DataMapOfShapeShape.hxx>
@@ -19,6 +22,7 @@
 
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -117,6 +121,18 @@ struct Model::Impl {
   std::map<int, std::string> names[5];  ///< per EntityType
   double merge_tol = 5e-4;
   std::string unit;
+
+  /// Evaluation caches (per id; cleared by every change of the model). Model is not thread-safe.
+  struct Caches {
+    std::map<int, std::unique_ptr<BRepTopAdaptor_FClass2d>> uv_classifier;
+    std::map<int, Handle(ShapeAnalysis_Surface)> uv_inverse;
+    std::map<int, std::unique_ptr<BRepClass3d_SolidClassifier>> solid_classifier;
+  };
+  mutable Caches cache;
+  void invalidate() const { cache = Caches{}; }
+  BRepTopAdaptor_FClass2d& uv_classifier(int s) const;
+  ShapeAnalysis_Surface& uv_inverse(int s) const;
+  BRepClass3d_SolidClassifier& solid_classifier(int v) const;
 
   int fresh_volume() { last_volume = next_volume; return next_volume++; }
   int fresh_body() { last_body = next_body; return next_body++; }

@@ -62,6 +62,25 @@ const TopoDS_Vertex& Model::Impl::vertex(int v) const {
   return TopoDS::Vertex(it->second.front().shape);
 }
 
+BRepTopAdaptor_FClass2d& Model::Impl::uv_classifier(int s) const {
+  auto& c = cache.uv_classifier[s];
+  if (!c) c = std::make_unique<BRepTopAdaptor_FClass2d>(face(s), 1e-9);
+  return *c;
+}
+ShapeAnalysis_Surface& Model::Impl::uv_inverse(int s) const {
+  auto& c = cache.uv_inverse[s];
+  if (c.IsNull()) c = new ShapeAnalysis_Surface(BRep_Tool::Surface(face(s)));  // located copy (P16)
+  return *c;
+}
+BRepClass3d_SolidClassifier& Model::Impl::solid_classifier(int v) const {
+  auto& c = cache.solid_classifier[v];
+  if (!c) {
+    c = std::make_unique<BRepClass3d_SolidClassifier>();
+    c->Load(solid(v));
+  }
+  return *c;
+}
+
 void Model::Impl::check_volumes(const std::vector<int>& in, const char* cmd) const {
   if (in.empty()) throw GeometryError(fmt::format("{}: no volume given", cmd));
   for (int v : in)
@@ -354,6 +373,7 @@ struct Registrar {
 }  // namespace
 
 void Model::Impl::commit(const std::vector<int>& removed, std::vector<NewVolume> added, const ImageFn& images) {
+  invalidate();
   TopTools_DataMapOfShapeListOfInteger cand;
   if (images) {
     for (IdSpace* sp : {&surfaces, &curves, &vertices})
@@ -439,6 +459,7 @@ std::vector<int> Model::Impl::merge_partners(int v) const {
 }
 
 int Model::Impl::merge_ids(const std::vector<int>& in) {
+  invalidate();
   int merged_faces = 0;
   std::vector<int> vs = in;
   std::sort(vs.begin(), vs.end());

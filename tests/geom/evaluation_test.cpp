@@ -307,3 +307,24 @@ TEST(GeomEvaluation, MergedSurfaceEvaluatesForBothVolumes) {
   EXPECT_NEAR(distance(m.surface_point(s, uv[0], uv[1]), m.curve_point(c, 0.5 * (r[0] + r[1]))), 0, 1e-9);
   expect_valid(m);
 }
+
+TEST(GeomEvaluation, CachedClassifiersFollowModelChanges) {
+  Model m;
+  int v = m.brick(2, 2, 2);
+  EXPECT_EQ(m.classify_point(v, {0, 0, 0}), PointClass::In);
+  Projection ip = m.surface_interior_point(6);
+  EXPECT_EQ(m.classify_uv(6, ip.u, ip.v), PointClass::In);
+  auto uv0 = m.surface_uv(6, {1, 0.5, 0.5});
+  m.move({v}, {10, 0, 0});
+  EXPECT_EQ(m.classify_point(v, {0, 0, 0}), PointClass::Out);
+  EXPECT_EQ(m.classify_point(v, {10, 0, 0}), PointClass::In);
+  auto uv1 = m.surface_uv(6, {11, 0.5, 0.5});
+  EXPECT_NEAR(distance(m.surface_point(6, uv1[0], uv1[1]), {11, 0.5, 0.5}), 0, 1e-9);
+  (void)uv0;
+  m.webcut({v}, Plane::axis_plane(Axis::X, 10));
+  EXPECT_EQ(m.classify_point(v, {9.5, 0, 0}), PointClass::Out);  // now in the other piece
+  EXPECT_EQ(m.classify_point(2, {9.5, 0, 0}), PointClass::In);
+  m.compress_ids();
+  EXPECT_EQ(m.classify_point(2, {9.5, 0, 0}), PointClass::In);
+  expect_valid(m);
+}
