@@ -5,9 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <numeric>
-#include <unordered_map>
 
 #include "detail/face_key.hpp"
 #include "detail/front_offset.hpp"
@@ -42,36 +40,42 @@ PillowResult pillow(HexMesh& m, std::span<const HexId> shrink, const PillowOptio
     res.status = Status::failed("pillow: the shrink set is empty");
     return res;
   }
-  auto faces = detail::face_uses(m);
   // dS: faces of S hexes that are on the mesh boundary or shared with a hex outside S (outward from S).
+  const auto faces = detail::sorted_faces(m);
   std::vector<HexFace> ds;
-  for (std::uint32_t h = 0; h < nh; ++h) {
-    if (!in_s[h]) continue;
-    for (int f = 0; f < 6; ++f) {
-      const auto& uses = faces.at(detail::face_key(m.face_nodes(HexId(h), f)));
-      bool inner = false;
-      for (const HexFace& u : uses)
-        if (u.hex.v != h && in_s[u.hex.idx()]) inner = true;
-      if (!inner) ds.push_back({HexId(h), f});
-    }
-  }
+  detail::for_each_face(faces, [&](std::size_t i, std::size_t j) {
+    std::size_t ins = 0;
+    for (std::size_t k = i; k < j; ++k) ins += in_s[faces[k].hf.hex.idx()];
+    if (ins == 1)
+      for (std::size_t k = i; k < j; ++k)
+        if (in_s[faces[k].hf.hex.idx()]) ds.push_back(faces[k].hf);
+  });
+  std::sort(ds.begin(), ds.end(), [](const HexFace& x, const HexFace& y) {
+    return x.hex != y.hex ? x.hex < y.hex : x.face < y.face;
+  });
   // dS must be a 2-manifold: every edge in two faces, every node's faces connected through its edges.
-  std::map<std::pair<std::uint32_t, std::uint32_t>, int> edge_count;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
+  edges.reserve(ds.size() * 4);
   std::vector<std::vector<std::uint32_t>> node_faces(nn);
   for (std::uint32_t i = 0; i < ds.size(); ++i) {
     Quad q = m.face_nodes(ds[i].hex, ds[i].face);
     for (int e = 0; e < 4; ++e) {
       std::uint32_t a = q[e].v, b = q[(e + 1) % 4].v;
-      ++edge_count[{std::min(a, b), std::max(a, b)}];
+      edges.emplace_back(std::min(a, b), std::max(a, b));
       node_faces[q[e].idx()].push_back(i);
     }
   }
-  for (auto& [e, c] : edge_count)
-    if (c != 2) {
+  std::sort(edges.begin(), edges.end());
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i + 1;
+    while (j < edges.size() && edges[j] == edges[i]) ++j;
+    if (j - i != 2) {
       res.status = Status::failed(fmt::format("pillow: boundary of the shrink set is non-manifold at edge {}-{} "
-                                              "({} faces)", e.first, e.second, c));
+                                              "({} faces)", edges[i].first, edges[i].second, j - i));
       return res;
     }
+    i = j;
+  }
   std::vector<std::uint32_t> parent;
   for (std::size_t n = 0; n < nn; ++n) {
     const auto& fl = node_faces[n];
@@ -166,19 +170,25 @@ std::string DoubletReport::to_string() const {
 
 DoubletReport find_doublets(const HexMesh& m, const DoubletOptions& opt) {
   DoubletReport r;
-  auto faces = detail::face_uses(m);
+  const auto faces = detail::sorted_faces(m);
   const double cos_flat = std::cos(opt.flat_angle_deg * M_PI / 180.0);
-  std::map<std::pair<std::uint32_t, std::uint32_t>, int> pair_faces;
   std::vector<std::vector<int>> bfaces(m.num_hexes());
-  for (auto& [key, uses] : faces) {
-    if (uses.size() == 1) bfaces[uses[0].hex.idx()].push_back(uses[0].face);
-    if (uses.size() == 2) {
-      auto a = uses[0].hex.v, b = uses[1].hex.v;
-      ++pair_faces[{std::min(a, b), std::max(a, b)}];
+  std::vector<std::array<std::uint32_t, 6>> nbr(m.num_hexes());
+  std::vector<std::uint8_t> nnbr(m.num_hexes(), 0);
+  detail::for_each_face(faces, [&](std::size_t i, std::size_t j) {
+    if (j - i == 1) bfaces[faces[i].hf.hex.idx()].push_back(faces[i].hf.face);
+    if (j - i == 2) {
+      auto a = faces[i].hf.hex.v, b = faces[i + 1].hf.hex.v;
+      if (nnbr[a] < 6) nbr[a][nnbr[a]++] = b;
+      if (nnbr[b] < 6) nbr[b][nnbr[b]++] = a;
     }
+  });
+  for (std::uint32_t h = 0; h < m.num_hexes(); ++h) {
+    std::sort(nbr[h].begin(), nbr[h].begin() + nnbr[h]);
+    for (int k = 1; k < nnbr[h]; ++k)
+      if (nbr[h][k] == nbr[h][k - 1] && h < nbr[h][k] && (k < 2 || nbr[h][k - 2] != nbr[h][k]))
+        r.face_pairs.emplace_back(HexId(h), HexId(nbr[h][k]));
   }
-  for (auto& [p, c] : pair_faces)
-    if (c >= 2) r.face_pairs.emplace_back(HexId(p.first), HexId(p.second));
   auto surface_of = [&](const Quad& q) {
     for (NodeId n : q)
       if (m.node_owner(n).dim == 2) return m.node_owner(n).id;

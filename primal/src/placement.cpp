@@ -2,9 +2,11 @@
 // offset + harmonic fill, smoothing-notes.md §5, then untangling/smoothing, §2-3).
 #include "hexloom/primal/placement.hpp"
 
+#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/Sparse>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <deque>
 
 #include "detail/front_offset.hpp"
@@ -113,9 +115,32 @@ PlacementResult place_interior_nodes(HexMesh& m, std::size_t k, const PlacementO
     }
     Eigen::SparseMatrix<double> L(nu, nu);
     L.setFromTriplets(trip.begin(), trip.end());
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(L);
-    if (solver.info() != Eigen::Success) throw MeshError("place interior nodes: harmonic system is singular");
-    Eigen::MatrixXd sol = solver.solve(rhs);
+    // Initial guess: nodes in layer order take the mean of their already placed neighbours.
+    std::vector<std::size_t> order;
+    for (std::size_t i = 0; i < nn; ++i)
+      if (unknown[i] >= 0) order.push_back(i);
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return layer[a] < layer[b]; });
+    Eigen::MatrixXd guess(nu, 3);
+    for (std::size_t i : order) {
+      Vec3 s{};
+      int c = 0;
+      for (NodeId j : adj.neighbors(NodeId(i)))
+        if (layer[j.idx()] >= 0 && layer[j.idx()] < layer[i]) {
+          s += x[j.idx()];
+          ++c;
+        }
+      x[i] = c > 0 ? s / c : x[i];
+      guess.row(unknown[i]) << x[i].x, x[i].y, x[i].z;
+    }
+    // Conjugate gradients (Jacobi preconditioner): O(nnz) per iteration, no fill-in.
+    Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> cg;
+    cg.setTolerance(1e-11);
+    cg.compute(L);
+    if (cg.info() != Eigen::Success) throw MeshError("place interior nodes: harmonic system is singular");
+    Eigen::MatrixXd sol(nu, 3);
+    for (int c = 0; c < 3; ++c) sol.col(c) = cg.solveWithGuess(rhs.col(c), guess.col(c));
+    log::debug("primal", "placement: harmonic fill of {} nodes, {} CG iterations, error {:.2e}", nu, cg.iterations(),
+               cg.error());
     for (std::size_t i = 0; i < nn; ++i)
       if (unknown[i] >= 0) {
         x[i] = {sol(unknown[i], 0), sol(unknown[i], 1), sol(unknown[i], 2)};

@@ -318,7 +318,17 @@ SmoothResult smooth_shape(HexMesh& m, const SmoothOptions& opt) {
   EnergyParams p{opt.energy, opt.theta, 1e-12};
   r.energy_before = total_energy(m, t, p);
   double e_prev = r.energy_before;
-  std::vector<std::uint8_t> active(m.num_nodes(), 1);
+  // Start from the nodes of imperfect hexes only: around a node whose hexes are all cubes the energy is
+  // already at its minimum (a mapped brick costs one quality pass, no sweep).
+  std::vector<std::uint8_t> active(m.num_nodes(), 0);
+  {
+    quality::HexCoords c;
+    for (const Hex& h : m.hexes()) {
+      for (int i = 0; i < 8; ++i) c[i] = m.position(h[i]);
+      if (quality::hex_scaled_jacobian(c) < 1.0 - 1e-9)
+        for (NodeId n : h) active[n.idx()] = 1;
+    }
+  }
   for (; r.passes < opt.max_sweeps; ++r.passes) {
     std::size_t moves = sweep(m, adj, mob, active, opt.boundary, t, p, opt.cull_tolerance);
     r.moved_nodes += moves;

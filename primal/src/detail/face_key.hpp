@@ -34,4 +34,30 @@ inline FaceUses face_uses(const HexMesh& m) {
   return f;
 }
 
+/// Every hex face with its key, sorted by key: uses of one face are consecutive (O(n log n), no per-face allocation).
+struct FaceRec {
+  FaceKey key;
+  HexFace hf;
+};
+inline std::vector<FaceRec> sorted_faces(const HexMesh& m) {
+  std::vector<FaceRec> f;
+  f.reserve(m.num_hexes() * 6);
+  for (HexId h : id_range<HexId>(m.num_hexes()))
+    for (int i = 0; i < 6; ++i) f.push_back({face_key(m.face_nodes(h, i)), {h, i}});
+  std::sort(f.begin(), f.end(), [](const FaceRec& a, const FaceRec& b) {
+    return a.key != b.key ? a.key < b.key : a.hf.hex < b.hf.hex;
+  });
+  return f;
+}
+/// Calls fn(first, last) for each run of equal keys in a sorted face list.
+template <class Fn>
+void for_each_face(const std::vector<FaceRec>& f, Fn&& fn) {
+  for (std::size_t i = 0; i < f.size();) {
+    std::size_t j = i + 1;
+    while (j < f.size() && f[j].key == f[i].key) ++j;
+    fn(i, j);
+    i = j;
+  }
+}
+
 }  // namespace hexloom::primal::detail
