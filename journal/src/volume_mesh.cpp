@@ -81,10 +81,20 @@ HexMesh weave_volume(Session& s, int v, const QuadMesh& qm) {
             v, wr.complete ? "complete" : "stalled", wr.stats.hexes, wr.stats.sheets, wr.stats.merged_sheets,
             wr.stats.chords, wr.stats.blind_chords, wr.stats.seams, wr.stats.removed_hex_seams, wr.stats.knives,
             wr.stats.seconds);
-  if (!wr.complete)
+  if (!wr.complete) {
+    // the error carries the head of the report; `list weave` prints all of it
+    std::string head;
+    std::size_t pos = 0;
+    for (int line = 0; line < 8 && pos < wr.report.size(); ++line) {
+      std::size_t e = wr.report.find('\n', pos);
+      if (e == std::string::npos) e = wr.report.size();
+      head += "\n  " + wr.report.substr(pos, e - pos);
+      pos = e + 1;
+    }
     throw MeshError(fmt::format("volume {}: whisker weaving stalled with {} faces left on the front ('list weave' "
-                                "shows the report):\n{}",
-                                v, wr.front_faces, wr.report));
+                                "prints the whole report){}{}",
+                                v, wr.front_faces, head, pos < wr.report.size() ? "\n  ..." : ""));
+  }
   HexMesh hm = std::move(wr.hexes);
   // CUBIT's weave workflow: place the interior nodes (untangle + condition-number smoothing, boundary
   // fixed), then pillow where boundary hexes have doublets
