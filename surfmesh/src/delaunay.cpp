@@ -295,10 +295,22 @@ bool triangulate_domain(Triangulation& T, const std::vector<std::vector<int>>& l
       bool skinny = r > 1.25 * lmin && r > 0.3 * s;
       if (!big && !skinny) continue;
       Vec2 g = (a + b + c) * (1.0 / 3.0);
-      for (Vec2 cand : {cc, g}) {
+      // when the circumcentre encroaches a boundary edge of t (which may not be split), try the apex of
+      // a well-shaped triangle on that edge instead
+      Vec2 apex = g;
+      for (int i = 0; i < 3; ++i)
+        if (tri.c[t][i] || tri.n[t][i] < 0) {
+          Vec2 pa = P[vv[(i + 1) % 3]], pb = P[vv[(i + 2) % 3]], e = pb - pa;
+          apex = (pa + pb) * 0.5 + Vec2{-e.y, e.x} * 0.8;
+        }
+      for (Vec2 cand : {cc, apex, g}) {
         int loc = tri.locate(cand, t, true);
         if (loc < 0) continue;
         const auto& lv = tri.v[loc];
+        {
+          double dmin = std::min({norm(P[lv[0]] - cand), norm(P[lv[1]] - cand), norm(P[lv[2]] - cand)});
+          if (dmin < 0.45 * s) continue;  // too close to an existing point
+        }
         // size at the new point: barycentric interpolation in the containing triangle
         Vec2 p0 = P[lv[0]], p1 = P[lv[1]], p2 = P[lv[2]];
         double A = orient(p0, p1, p2);

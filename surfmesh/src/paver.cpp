@@ -14,7 +14,11 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <cstdint>
 #include <map>
+#include <numeric>
+#include <span>
+#include <unordered_map>
 #include <numbers>
 
 #include "detail/delaunay.hpp"
@@ -22,6 +26,36 @@
 
 namespace hexloom::surfmesh::detail {
 namespace {
+
+struct EdgeHash {
+  std::size_t operator()(const std::pair<int, int>& e) const noexcept {
+    return std::hash<std::uint64_t>()((static_cast<std::uint64_t>(static_cast<std::uint32_t>(e.first)) << 32) ^
+                                      static_cast<std::uint32_t>(e.second));
+  }
+};
+template <class V>
+using EdgeMap = std::unordered_map<std::pair<int, int>, V, EdgeHash>;
+
+/// Compressed rows of integers (node -> neighbours, node -> quads).
+struct Csr {
+  std::vector<int> off, val;
+  std::span<const int> operator[](std::size_t i) const {
+    return {val.data() + off[i], static_cast<std::size_t>(off[i + 1] - off[i])};
+  }
+};
+
+/// Interleave the bits of two 32-bit integers (Morton / Z order).
+std::uint64_t morton(std::uint32_t x, std::uint32_t y) {
+  auto spread = [](std::uint64_t v) {
+    v = (v | (v << 16)) & 0x0000FFFF0000FFFFull;
+    v = (v | (v << 8)) & 0x00FF00FF00FF00FFull;
+    v = (v | (v << 4)) & 0x0F0F0F0F0F0F0F0Full;
+    v = (v | (v << 2)) & 0x3333333333333333ull;
+    v = (v | (v << 1)) & 0x5555555555555555ull;
+    return v;
+  };
+  return spread(x) | (spread(y) << 1);
+}
 
 double turn_angle(Vec2 prev, Vec2 p, Vec2 next) {
   // interior angle at p with the region on the left (0..2pi)
@@ -64,7 +98,7 @@ std::vector<Quad> pave_loops(const SurfaceDomain& dom, ModelMesh& mesh, const st
   std::vector<char> fixed;
   std::vector<NodeId> gid;
   std::vector<int> coarse_local;                // triangulation point -> local node
-  std::map<std::pair<int, int>, int> edge_mid;  // (tri point a, tri point b) -> local node
+  EdgeMap<int> edge_mid;  // (tri point a, tri point b) -> local node
   for (std::size_t l = 0; l < loops.size(); ++l) {
     const BoundaryLoop& L = loops[l];
     const std::size_t N = L.nodes.size();
@@ -133,7 +167,7 @@ std::vector<Quad> pave_loops(const SurfaceDomain& dom, ModelMesh& mesh, const st
   // would give a quad with a flat angle at v (the corner it cuts is an edge midpoint). Flip its third
   // edge so that v is shared by two triangles.
   {
-    std::map<std::pair<int, int>, std::pair<int, int>> etri;  // directed edge -> (triangle, local index)
+    EdgeMap<std::pair<int, int>> etri;  // directed edge -> (triangle, local index)
     auto rebuild = [&]() {
       etri.clear();
       for (std::size_t t = 0; t < T.triangles.size(); ++t)
@@ -157,9 +191,16 @@ std::vector<Quad> pave_loops(const SurfaceDomain& dom, ModelMesh& mesh, const st
         int y = tu[0] + tu[1] + tu[2] - a - b;
         // new triangles (v, a, y) and (v, y, b) must be counter-clockwise
         if (cross(T.points[a] - pv, T.points[y] - pv) <= 0 || cross(T.points[y] - pv, T.points[b] - pv) <= 0) continue;
+        for (int j = 0; j < 3; ++j) {
+          etri.erase({tr[j], tr[(j + 1) % 3]});
+          etri.erase({tu[j], tu[(j + 1) % 3]});
+        }
         tr = {v, a, y};
         tu = {v, y, b};
-        rebuild();
+        for (int j = 0; j < 3; ++j) {
+          etri[{tr[j], tr[(j + 1) % 3]}] = {static_cast<int>(t), j};
+          etri[{tu[j], tu[(j + 1) % 3]}] = {u, j};
+        }
         break;
       }
     }
@@ -167,7 +208,7 @@ std::vector<Quad> pave_loops(const SurfaceDomain& dom, ModelMesh& mesh, const st
   // Greedy recombination of triangle pairs into coarse quads (best-shaped pairs first), then every
   // coarse element is split through its centre and edge midpoints: triangles into 3 quads, quads into 4.
   const std::size_t nt = T.triangles.size();
-  std::map<std::pair<int, int>, int> edge_tri;  // directed edge (a,b) -> triangle holding it
+  EdgeMap<int> edge_tri;  // directed edge (a,b) -> triangle holding it
   for (std::size_t t = 0; t < nt; ++t)
     for (int k = 0; k < 3; ++k) edge_tri[{T.triangles[t][k], T.triangles[t][(k + 1) % 3]}] = static_cast<int>(t);
   struct Pair {
@@ -223,21 +264,66 @@ std::vector<Quad> pave_loops(const SurfaceDomain& dom, ModelMesh& mesh, const st
     for (std::size_t i = 0; i < k; ++i) mids[i] = mid_of(el[i], el[(i + 1) % k]);
     for (std::size_t i = 0; i < k; ++i) quads.push_back({local_of(el[i]), mids[i], g, mids[(i + k - 1) % k]});
   }
-  // smoothing: length-weighted Laplacian over edge neighbours, moves refused if a quad degrades badly
-  std::vector<std::vector<int>> nbr(P.size()), node_quads(P.size());
-  for (std::size_t q = 0; q < quads.size(); ++q)
-    for (int k = 0; k < 4; ++k) {
-      int a = quads[q][k], b = quads[q][(k + 1) % 4];
-      nbr[a].push_back(b);
-      nbr[b].push_back(a);
-      node_quads[a].push_back(static_cast<int>(q));
-    }
-  for (auto& v : nbr) {
-    std::sort(v.begin(), v.end());
-    v.erase(std::unique(v.begin(), v.end()), v.end());
+  // renumber the local nodes and quads in Morton order (cache locality of the smoothing sweeps)
+  {
+    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+    for (const Vec2& p : P) x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+    const double sx = 4e9 / std::max(1e-300, x1 - x0), sy = 4e9 / std::max(1e-300, y1 - y0);
+    auto key_of = [&](Vec2 p) {
+      return morton(static_cast<std::uint32_t>((p.x - x0) * sx), static_cast<std::uint32_t>((p.y - y0) * sy));
+    };
+    std::vector<std::uint64_t> key(P.size());
+    for (std::size_t i = 0; i < P.size(); ++i) key[i] = key_of(P[i]);
+    std::vector<int> order(P.size()), inv(P.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return key[a] < key[b]; });
+    for (std::size_t i = 0; i < order.size(); ++i) inv[order[i]] = static_cast<int>(i);
+    std::vector<Vec2> P2(P.size());
+    std::vector<char> f2(P.size());
+    std::vector<NodeId> g2(P.size());
+    for (std::size_t i = 0; i < order.size(); ++i) P2[i] = P[order[i]], f2[i] = fixed[order[i]], g2[i] = gid[order[i]];
+    P.swap(P2);
+    fixed.swap(f2);
+    gid.swap(g2);
+    for (auto& q : quads)
+      for (int& v : q) v = inv[v];
+    std::sort(quads.begin(), quads.end(), [](const auto& a, const auto& b) { return a[2] < b[2]; });
   }
-  for (int sweep = 0; sweep < 30; ++sweep) {
-    double moved = 0, scale = 0;
+  // smoothing: length-weighted Laplacian over edge neighbours, moves refused if a quad degrades badly
+  Csr nbr, node_quads;
+  {
+    const std::size_t n = P.size();
+    std::vector<int> cnt(n + 1, 0);
+    for (const auto& q : quads)
+      for (int v : q) ++cnt[v + 1];
+    node_quads.off.assign(n + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) node_quads.off[i + 1] = node_quads.off[i] + cnt[i + 1];
+    node_quads.val.resize(node_quads.off[n]);
+    std::vector<int> fill(node_quads.off.begin(), node_quads.off.end() - 1);
+    for (std::size_t q = 0; q < quads.size(); ++q)
+      for (int v : quads[q]) node_quads.val[fill[v]++] = static_cast<int>(q);
+    // edge neighbours: the two quad neighbours of each corner, deduplicated per node
+    nbr.off.assign(n + 1, 0);
+    std::vector<int> tmp;
+    for (std::size_t i = 0; i < n; ++i) {
+      tmp.clear();
+      for (int q : node_quads[i])
+        for (int k = 0; k < 4; ++k)
+          if (quads[q][k] == static_cast<int>(i)) tmp.push_back(quads[q][(k + 1) % 4]), tmp.push_back(quads[q][(k + 3) % 4]);
+      std::sort(tmp.begin(), tmp.end());
+      tmp.erase(std::unique(tmp.begin(), tmp.end()), tmp.end());
+      nbr.val.insert(nbr.val.end(), tmp.begin(), tmp.end());
+      nbr.off[i + 1] = static_cast<int>(nbr.val.size());
+    }
+  }
+  double mean_len = 0;
+  std::size_t n_len = 0;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    for (int j : nbr[i]) mean_len += norm(P[j] - P[i]), ++n_len;
+  mean_len /= std::max<std::size_t>(1, n_len);
+  // Gauss-Seidel sweeps until no node moves more than 1% of the mean edge length (FASTQ uses 3%)
+  for (int sweep = 0; sweep < 20; ++sweep) {
+    double moved = 0;
     for (std::size_t i = 0; i < P.size(); ++i) {
       if (fixed[i] || nbr[i].empty()) continue;
       Vec2 acc;
@@ -247,7 +333,6 @@ std::vector<Quad> pave_loops(const SurfaceDomain& dom, ModelMesh& mesh, const st
         double w = norm(d);
         acc += d * w;
         wsum += w;
-        scale = std::max(scale, w);
       }
       if (wsum <= 0) continue;
       Vec2 old = P[i];
@@ -265,7 +350,7 @@ std::vector<Quad> pave_loops(const SurfaceDomain& dom, ModelMesh& mesh, const st
       }
       moved = std::max(moved, norm(P[i] - old));
     }
-    if (moved < 1e-4 * scale) break;
+    if (moved < 0.01 * mean_len) break;
   }
   // optimisation pass: free nodes of poor quads move to maximise the worst scaled Jacobian around them
   for (int pass = 0; pass < 4; ++pass) {
