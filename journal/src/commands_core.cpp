@@ -67,12 +67,22 @@ void register_core_commands(std::vector<CommandDef>& t) {
                }});
   t.push_back({{"set"}, "set <setting> ...",
                "Settings. `set echo on|off` echoes commands; `set auto size default <s>` sets the default size; "
+               "`set keep invalid mesh on|off` keeps volume meshes with inverted hexes (off: such a mesh is an error); "
                "journal, info, graphics and other GUI settings are accepted and ignored.",
                [](Session& s, Args& a, const EntityList*) {
                  if (a.accept("echo")) {
                    int v = a.choose({"on", "off"});
                    if (v < 0) a.unexpected("on|off");
                    s.echo = v == 0;
+                   return;
+                 }
+                 if (a.accept("keep")) {
+                   a.expect("invalid");
+                   a.expect("mesh");
+                   int v = a.choose({"on", "off"});
+                   if (v < 0) a.unexpected("on|off");
+                   a.finish();
+                   s.keep_invalid_mesh = v == 0;
                    return;
                  }
                  if (a.accept("auto")) {

@@ -144,11 +144,18 @@ void mesh_volumes(Session& s, const std::vector<int>& volumes) {
     }
     if (auto errs = check_valid(hm, &qm); !errs.empty())
       throw MeshError(fmt::format("volume {}: invalid hex mesh ({}), not kept", v, errs.front()));
+    primal::InversionCount inv = primal::count_inverted(hm);
+    if (inv.inverted > 0) {
+      // CUBIT prints "Negative Jacobian Element Generated"; a solver cannot use such a mesh
+      std::string msg = fmt::format("volume {}: {} hex{} inverted (min scaled Jacobian {:.3f}) after untangling ({})", v,
+                                    inv.inverted, inv.inverted == 1 ? " is" : "es are", inv.min_sj, used);
+      if (!s.keep_invalid_mesh)
+        throw MeshError(msg + "; the mesh is not kept ('set keep invalid mesh on' keeps it for inspection)");
+      log::error("mesh", "ERROR: Negative Jacobian Element Generated: {}; kept because 'keep invalid mesh' is on", msg);
+    }
     store_volume(s, v, hm, l2g);
     auto sum = primal::mesh_summary(hm, timer.seconds());
     log::info("mesh", "{} ({})", primal::format_mesh_summary(sum, fmt::format("Volume {}", v)), used);
-    if (sum.negative > 0)
-      log::warn("mesh", "volume {}: {} hexes with non-positive scaled Jacobian", v, sum.negative);
   }
 }
 

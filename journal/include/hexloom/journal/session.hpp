@@ -46,6 +46,7 @@ class Session {
 
   bool continue_on_error = false;
   bool echo = false;  ///< print each command before running it
+  bool keep_invalid_mesh = false;  ///< `set keep invalid mesh on`: keep volume meshes with inverted hexes
 
   // ---- state ----
   geom::Model model;
