@@ -90,6 +90,7 @@ WeaveResult weave(const QuadMesh& surface, const WeaveOptions& opts) {
   st.moves = w.moves();
   st.rejected_moves = w.rejected();
   st.closure_searches = w.closures();
+  st.rule1_relaxed_seeds = w.relaxed_seeds();
   {
     std::vector<std::array<LoopId, 2>> loop_of;
     auto loops = surface_loops(surface, loop_of);

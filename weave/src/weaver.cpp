@@ -33,6 +33,7 @@ Weaver::Weaver(const QuadMesh& surface, const WeaveOptions& opts) : surface_(sur
   auto loops = surface_loops(surface, loop_of);
   Front& F = front_;
   F.corner = corner_marks(surface, opts.corner_angle_deg);
+  dihedral_ = dihedral_angles(surface);
   F.num_surface_nodes = surface.num_nodes();
   F.nodes.resize(surface.num_nodes());
   for (NodeId n : id_range<NodeId>(surface.num_nodes())) F.nodes[n.idx()].pos = surface.position(n);
@@ -49,7 +50,22 @@ Weaver::Weaver(const QuadMesh& surface, const WeaveOptions& opts) : surface_(sur
     for (U v : r.n) F.nodes[v].faces.push_back(static_cast<U>(q.idx()));
   }
   F.front_faces = surface.num_quads();
-  max_moves_ = opts.max_moves ? opts.max_moves : 50 * surface.num_quads() + 1000;
+  if (opts.max_moves) {
+    max_moves_ = opts.max_moves;
+  } else {
+    // runaway guard: 8 x the hex count the enclosed volume suggests at the surface's mean quad size
+    double vol = 0, area = 0;
+    for (QuadId q : id_range<QuadId>(surface.num_quads())) {
+      const Quad& n = surface.quad(q);
+      Vec3 a = surface.position(n[0]), b = surface.position(n[1]), c = surface.position(n[2]),
+           d = surface.position(n[3]);
+      vol += (dot(a, cross(b, c)) + dot(a, cross(c, d))) / 6.0;
+      area += 0.5 * norm(cross(c - a, d - b));
+    }
+    double h = std::sqrt(area / std::max<double>(1.0, static_cast<double>(surface.num_quads())));
+    double est = h > 0 ? std::abs(vol) / (h * h * h) : 0.0;
+    max_moves_ = std::min<std::size_t>(50 * surface.num_quads() + 1000, static_cast<std::size_t>(8.0 * est) + 1000);
+  }
 }
 
 U Weaver::level_of(const std::array<U, 3>& fan) const {
@@ -127,7 +143,7 @@ bool Weaver::rule1_ok(U f, U g, U a, U b) const {
   const Front& F = front_;
   const FaceRec& rf = F.faces[f];
   const FaceRec& rg = F.faces[g];
-  if (rf.quad == kNone || rg.quad == kNone || rf.hex_in != kNone || rg.hex_in != kNone) return true;
+  if (relax_rule1_ || rf.quad == kNone || rg.quad == kNone || rf.hex_in != kNone || rg.hex_in != kNone) return true;
   // both bare: the surface edge (a,b) must carry a corner mark
   for (int k = 0; k < 4; ++k) {
     U x = rf.n[k], y = rf.n[(k + 1) % 4];
@@ -515,6 +531,44 @@ bool Weaver::reseed() {
   return false;
 }
 
+bool Weaver::relaxed_seed() {
+  // Last resort when nothing else applies (and on surfaces without geometric corners, such as a sphere): one
+  // crossing that Rule 1 forbids, at the valence-3 front node whose bare-bare edges are the most corner-like
+  // (smallest largest dihedral angle, in 1/16 degree, ties by id): angles only, so frame-free.
+  Front& F = front_;
+  std::vector<std::pair<long, U>> seeds;
+  for (U v = 0; v < F.num_surface_nodes; ++v) {
+    std::array<U, 3> fan;
+    if (!F.nodes[v].alive || F.nodes[v].faces.size() < 3 || !find_fan3(v, fan)) continue;
+    double worst = 0;
+    bool bare_pair = false;
+    for (int i = 0; i < 3; ++i) {
+      const FaceRec& r = F.faces[fan[i]];
+      const FaceRec& o = F.faces[fan[(i + 1) % 3]];
+      if (r.hex_in != kNone || o.hex_in != kNone || r.quad == kNone || o.quad == kNone) continue;
+      bare_pair = true;
+      int k = F.index_in(fan[i], v);
+      // fan[i+1] follows fan[i] across the edge (prev(fan[i]), v): slot k-1 of fan[i]
+      worst = std::max(worst, dihedral_[r.quad][(k + 3) % 4]);
+    }
+    if (bare_pair) seeds.push_back({std::lround(worst * 16.0), v});
+  }
+  std::sort(seeds.begin(), seeds.end());
+  for (auto [a, v] : seeds) {
+    std::array<U, 3> fan;
+    if (!find_fan3(v, fan)) continue;
+    relax_rule1_ = true;
+    bool ok = try_cross(v, fan);
+    relax_rule1_ = false;
+    if (ok) {
+      log::debug("weave", "crossing at n{} without a geometric corner (Rule 1 relaxed)", v);
+      ++relaxed_seeds_;
+      return true;
+    }
+  }
+  return false;
+}
+
 void Weaver::run() {
   // One front at a time: seed with the first node (by id) that admits a crossing, then advance in layers: a
   // crossing's level is one more than the deepest hex behind its three whiskers, and all crossings of a level
@@ -528,6 +582,7 @@ void Weaver::run() {
     if (F.front_faces == 0 || moves_ >= max_moves_) break;
     if (reseed()) continue;
     if (opts_.allow_blind_chords && blind_chord_pass()) continue;
+    if (opts_.relax_rule1_when_stalled && relaxed_seed()) continue;
     break;
   }
 }

@@ -23,6 +23,7 @@ class Weaver {
   [[nodiscard]] std::size_t moves() const { return moves_; }
   [[nodiscard]] std::size_t rejected() const { return rejected_; }
   [[nodiscard]] std::size_t closures() const { return closures_; }
+  [[nodiscard]] std::size_t relaxed_seeds() const { return relaxed_seeds_; }
   /// Human-readable description of the unwoven front.
   [[nodiscard]] std::string stall_report() const;
 
@@ -41,6 +42,7 @@ class Weaver {
   bool closure_search(int depth);
   void advance(std::size_t limit);
   bool reseed();
+  bool relaxed_seed();
   bool seam_cascade();
   bool seam(U f, U g);
   bool merge(U x, U y);
@@ -60,6 +62,9 @@ class Weaver {
   std::vector<U> queued_level_;  ///< bucket a node waits in (kNone: none)
   std::vector<U> seam_q_;
   std::vector<U> check_nodes_;
+  std::vector<std::array<double, 4>> dihedral_;
+  bool relax_rule1_ = false;
+  std::size_t relaxed_seeds_ = 0;
   std::size_t moves_ = 0, rejected_ = 0, max_moves_ = 0, budget_ = 0, closures_ = 0;
 };
 

@@ -16,7 +16,12 @@ namespace hexloom::weave {
 struct WeaveOptions {
   /// Rule 1: two bare whiskers may be crossed only around an edge whose interior dihedral angle is below this.
   double corner_angle_deg = 150.0;
-  /// Upper bound on applied moves (0: 50 x number of quads + 1000).
+  /// When no move applies (always the case at the start on a surface without geometric corners, such as a
+  /// sphere), make one crossing that Rule 1 forbids, at the most corner-like valence-3 node, and go on
+  /// (counted in WeaveStats::rule1_relaxed_seeds).
+  bool relax_rule1_when_stalled = true;
+  /// Upper bound on applied moves (0: the smaller of 50 x quads and 8 x the hex count suggested by the enclosed
+  /// volume at the mean quad size, plus 1000): stops a weave that runs away without closing.
   std::size_t max_moves = 0;
   /// Allow hexes glued onto two front faces (blind chords) when no three-chord crossing remains.
   bool allow_blind_chords = true;
@@ -61,6 +66,7 @@ struct WeaveStats {
   std::size_t rejected_moves = 0;            ///< moves rolled back (invalid connectivity detected)
   std::size_t knives_prevented = 0;          ///< moves rejected because they would have formed a knife
   std::size_t closure_searches = 0;          ///< stalls closed by the closure search
+  std::size_t rule1_relaxed_seeds = 0;       ///< crossings made with Rule 1 relaxed (stall fallback)
   std::size_t initial_sheets = 0;            ///< loops on the surface
   std::size_t self_intersecting_loops = 0;   ///< loops through some quad twice
 };
