@@ -550,6 +550,25 @@ std::vector<std::string> check_valid(const Model& model) {
   for (auto& [b, vs] : m.bodies)
     for (int v : vs)
       if (!m.vols.count(v) || m.vols.at(v).body != b) out.push_back(fmt::format("body {}: bad volume {}", b, v));
+  // every loop is a closed chain of curve uses (meshers walk them)
+  for (auto& [s, al] : m.surfaces.aliases) {
+    auto loops = model.surface_loops(s);
+    for (size_t l = 0; l < loops.size(); ++l) {
+      const auto& loop = loops[l];
+      for (size_t i = 0; i < loop.size(); ++i) {
+        if (loop[i].curve == 0) {
+          out.push_back(fmt::format("surface {} loop {}: a curve has no id", s, l));
+          continue;
+        }
+        const CurveUse& a = loop[i];
+        const CurveUse& b = loop[(i + 1) % loop.size()];
+        if (b.curve == 0) continue;
+        auto va = model.curve_vertices(a.curve), vb = model.curve_vertices(b.curve);
+        if ((a.forward ? va[1] : va[0]) != (b.forward ? vb[0] : vb[1]))
+          out.push_back(fmt::format("surface {} loop {}: curve {} does not end where curve {} starts", s, l, a.curve, b.curve));
+      }
+    }
+  }
   return out;
 }
 

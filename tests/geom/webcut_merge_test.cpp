@@ -173,3 +173,27 @@ TEST(GeomMerge, GridOfBricksSharesEveryInteriorFace) {
   m.compress_ids();
   expect_valid(m);
 }
+
+TEST(GeomWebcut, CutThroughTheSeamMakesItAVisibleCurve) {
+  Model m;
+  int c = m.cylinder(10, 2);
+  auto r = m.webcut({c}, Plane::axis_plane(Axis::Y, 0), {.imprint = false, .merge = true});
+  ASSERT_EQ(r.size(), 2u);
+  for (int v : r) {
+    EXPECT_TRUE(rel_near(m.volume_measure(v), M_PI * 4 * 10 / 2));
+    EXPECT_EQ(m.volume_surfaces(v).size(), 4u);
+    EXPECT_EQ(m.volume_curves(v).size(), 6u);
+    EXPECT_EQ(m.volume_vertices(v).size(), 4u);
+    for (int s : m.volume_surfaces(v)) EXPECT_TRUE(m.surface_seams(s).empty()) << "surface " << s;
+  }
+  EXPECT_EQ(shared_surfaces(m).size(), 1u);
+  // the old seam line x = 2, y = 0 is now an ordinary (positive id) curve shared by both halves
+  int seam_line = 0;
+  for (int cv : m.ids(EntityType::Curve)) {
+    BBox b = m.bbox(EntityType::Curve, cv);
+    if (m.curve_kind(cv) == CurveKind::Line && std::abs(b.lo.x - 2) < 1e-9 && std::abs(b.hi.x - 2) < 1e-9) seam_line = cv;
+  }
+  ASSERT_GT(seam_line, 0);
+  EXPECT_EQ(m.curve_surfaces(seam_line).size(), 3u);
+  expect_valid(m);
+}
