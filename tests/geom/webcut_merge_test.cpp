@@ -197,3 +197,42 @@ TEST(GeomWebcut, CutThroughTheSeamMakesItAVisibleCurve) {
   EXPECT_EQ(m.curve_surfaces(seam_line).size(), 3u);
   expect_valid(m);
 }
+
+TEST(GeomMerge, OperationsOnMergedVolumes) {
+  {  // unite the two merged halves back into one brick
+    Model m;
+    m.brick(10, 10, 10);
+    m.webcut({1}, Plane::axis_plane(Axis::X, 1), {.imprint = true, .merge = true});
+    auto u = m.unite({1, 2});
+    ASSERT_EQ(u.size(), 1u);
+    EXPECT_TRUE(rel_near(m.volume_measure(u[0]), 1000));
+    EXPECT_EQ(m.volume_surfaces(u[0]).size(), 6u);
+    EXPECT_EQ(m.count(EntityType::Surface), 6);
+    expect_valid(m);
+  }
+  {  // deleting one of two merged volumes leaves the other with the shared ids
+    Model m;
+    m.brick(10, 10, 10);
+    m.webcut({1}, Plane::axis_plane(Axis::X, 1), {.imprint = true, .merge = true});
+    int shared = shared_surfaces(m).at(0);
+    m.delete_volumes({2});
+    EXPECT_TRUE(m.exists(EntityType::Surface, shared));
+    EXPECT_EQ(m.surface_volumes(shared), std::vector<int>{1});
+    EXPECT_EQ(m.surface_sense(shared, 1), 1);  // representative is now volume 1's face
+    EXPECT_EQ(m.count(EntityType::Surface), 6);
+    EXPECT_EQ(m.count(EntityType::Curve), 12);
+    expect_valid(m);
+  }
+  {  // subtracting a hole from one merged half keeps the merge with the untouched interface
+    Model m;
+    m.brick(10, 10, 10);
+    m.webcut({1}, Plane::axis_plane(Axis::X, 0), {.imprint = true, .merge = true});
+    int shared = shared_surfaces(m).at(0);
+    int c = m.cylinder(20, 1);
+    m.move({c}, {3, 0, 0});
+    m.subtract({c}, {1});  // hole in the x > 0 half only
+    EXPECT_EQ(m.surface_volumes(shared), (std::vector<int>{1, 2}));
+    EXPECT_TRUE(rel_near(m.volume_measure(1), 500 - M_PI * 10));
+    expect_valid(m);
+  }
+}
