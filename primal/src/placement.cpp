@@ -75,17 +75,26 @@ PlacementResult place_interior_nodes(HexMesh& m, std::size_t k, const PlacementO
   for (std::size_t b = 0; b < k; ++b)
     if (hcnt[b] > 0) offset[b] = detail::front_offset(normals[b], weights[b], opt.offset_scale * hsum[b] / hcnt[b]);
 
-  // Layer 1: average of the offsets proposed by the boundary neighbours.
+  // Layer 1: average of the offsets proposed by the boundary neighbours. Only a boundary node with a single
+  // interior neighbour knows where that neighbour goes (straight inward); at concave edges and corners a
+  // boundary node has several and proposes nothing. Layer-1 nodes without proposals join the harmonic fill.
   auto& x = m.positions().raw();
+  std::vector<int> interior_nbrs(k, 0);
+  for (std::size_t b = 0; b < k; ++b)
+    for (NodeId j : adj.neighbors(NodeId(b))) interior_nbrs[b] += j.idx() >= k;
   for (std::size_t i = k; i < nn; ++i) {
     if (layer[i] != 1) continue;
     Vec3 s{};
     int c = 0;
     for (NodeId b : adj.neighbors(NodeId(i)))
-      if (b.idx() < k) {
+      if (b.idx() < k && interior_nbrs[b.idx()] == 1) {
         s += x[b.idx()] + offset[b.idx()];
         ++c;
       }
+    if (c == 0) {
+      layer[i] = 2;  // placed by the harmonic fill below
+      continue;
+    }
     x[i] = s / c;
     ++res.placed;
   }

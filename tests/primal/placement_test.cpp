@@ -97,3 +97,70 @@ TEST(Placement, RejectsBoundaryNodeOutsideTheFixedRange) {
   EXPECT_THROW(place_interior_nodes(m, 3), MeshError);
   EXPECT_TRUE(check_valid(m).empty());
 }
+
+namespace {
+// L-shaped block: the 4x4x2 grid of [0,4]x[0,4]x[0,2] without the 2x2 quadrant x,y > 2 (a concave edge),
+// boundary nodes first, interior nodes unplaced.
+HexMesh l_block(std::size_t& k, HexMesh& ref) {
+  const int n = 4, nz = 2;
+  auto inside = [&](int i, int j) { return i < 2 || j < 2; };  // cell (i,j) kept
+  std::vector<int> id((n + 1) * (n + 1) * (nz + 1), -1);
+  auto at = [&](int i, int j, int z) -> int& { return id[(z * (n + 1) + j) * (n + 1) + i]; };
+  // node used by a kept cell; boundary if some adjacent cell is missing or outside
+  auto used = [&](int i, int j) {
+    for (int di = -1; di <= 0; ++di)
+      for (int dj = -1; dj <= 0; ++dj) {
+        int ci = i + di, cj = j + dj;
+        if (ci >= 0 && cj >= 0 && ci < n && cj < n && inside(ci, cj)) return true;
+      }
+    return false;
+  };
+  auto boundary = [&](int i, int j, int z) {
+    if (z == 0 || z == nz) return true;
+    for (int di = -1; di <= 0; ++di)
+      for (int dj = -1; dj <= 0; ++dj) {
+        int ci = i + di, cj = j + dj;
+        if (ci < 0 || cj < 0 || ci >= n || cj >= n || !inside(ci, cj)) return true;
+      }
+    return false;
+  };
+  HexMesh m;
+  k = 0;
+  for (int pass = 0; pass < 2; ++pass)
+    for (int z = 0; z <= nz; ++z)
+      for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i) {
+          if (!used(i, j) || boundary(i, j, z) != (pass == 0)) continue;
+          Vec3 p{double(i), double(j), double(z)};
+          at(i, j, z) = static_cast<int>(m.num_nodes());
+          m.add_node(pass == 0 ? p : Vec3{}, pass == 0 ? GeomRef::surface(1) : GeomRef{});
+          ref.add_node(p);
+          if (pass == 0) ++k;
+        }
+  for (int z = 0; z < nz; ++z)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        if (!inside(i, j)) continue;
+        Hex h{NodeId(at(i, j, z)), NodeId(at(i + 1, j, z)), NodeId(at(i + 1, j + 1, z)), NodeId(at(i, j + 1, z)),
+              NodeId(at(i, j, z + 1)), NodeId(at(i + 1, j, z + 1)), NodeId(at(i + 1, j + 1, z + 1)),
+              NodeId(at(i, j + 1, z + 1))};
+        m.add_hex(h);
+        ref.add_hex(h);
+      }
+  return m;
+}
+}  // namespace
+
+TEST(Placement, LBlockWithConcaveEdgeIsReproduced) {
+  std::size_t k = 0;
+  HexMesh ref;
+  HexMesh m = l_block(k, ref);
+  ASSERT_EQ(m.num_hexes(), 24u);
+  auto r = place_interior_nodes(m, k);
+  EXPECT_TRUE(r.smoothing.success);
+  double err = 0;
+  for (NodeId n : id_range<NodeId>(m.num_nodes())) err = std::max(err, distance(m.position(n), ref.position(n)));
+  EXPECT_LT(err, 1e-6);
+  EXPECT_NEAR(hex_quality(m, quality::Metric::ScaledJacobian).min, 1.0, 1e-6);
+  EXPECT_TRUE(check_valid(m).empty());
+}
