@@ -48,7 +48,11 @@ void Front::rollback() {
     log_.pop_back();
     switch (u.op) {
       case Op::NodeNew: nodes.pop_back(); break;
-      case Op::FaceNew: faces.pop_back(); --front_faces; break;
+      case Op::FaceNew:
+        --chords.size[chords.find(faces.back().chord)];
+        faces.pop_back();
+        --front_faces;
+        break;
       case Op::HexNew: hexes.pop_back(); hex_dead.pop_back(); break;
       case Op::FaceListPush: nodes[u.a].faces.pop_back(); break;
       case Op::FaceListErase: {
@@ -92,6 +96,7 @@ U Front::new_face(const std::array<U, 4>& n, const std::array<U, 2>& sheet, U ch
   U id = static_cast<U>(faces.size() - 1);
   ++front_faces;
   push(Op::FaceNew, id);
+  ++chords.size[chords.find(chord)];  // a chord's weight is its number of faces (undone with FaceNew)
   for (U v : n) {
     nodes[v].faces.push_back(id);
     push(Op::FaceListPush, v);
@@ -187,6 +192,7 @@ void Front::merge_node(U drop, U keep) {
 
 U Front::new_chord() {
   U c = chords.make();
+  chords.size.back() = 0;  // weight = number of faces; a blind chord starts with none
   push(Op::ChordNew, c);
   return c;
 }

@@ -37,7 +37,10 @@ Weaver::Weaver(const QuadMesh& surface, const WeaveOptions& opts) : surface_(sur
   F.num_surface_nodes = surface.num_nodes();
   F.nodes.resize(surface.num_nodes());
   for (NodeId n : id_range<NodeId>(surface.num_nodes())) F.nodes[n.idx()].pos = surface.position(n);
-  for (std::size_t l = 0; l < loops.size(); ++l) F.sheets.make();
+  for (std::size_t l = 0; l < loops.size(); ++l) {
+    F.sheets.make();
+    F.sheets.size.back() = static_cast<U>(loops[l].steps.size());  // union weight: loop faces of the sheet
+  }
   F.faces.reserve(surface.num_quads() * 4);
   for (QuadId q : id_range<QuadId>(surface.num_quads())) {
     FaceRec r;
@@ -150,6 +153,16 @@ bool Weaver::rule1_ok(U f, U g, U a, U b) const {
     if ((x == a && y == b) || (x == b && y == a)) return F.corner[rf.quad][k];
   }
   return false;
+}
+
+bool Weaver::chord_too_long(U f) const {
+  // A chord is a column of hexes between two faces of its sheets' loops; a column longer than the longer loop of
+  // its two sheets only arises when the weave spirals without closing (a runaway), never on blocks.
+  const Front& F = front_;
+  const FaceRec& r = F.faces[f];
+  U len = F.chords.size[F.chords.find(r.chord)];
+  U bound = std::max(F.sheets.size[F.sheets.find(r.sheet[0])], F.sheets.size[F.sheets.find(r.sheet[1])]) + 2;
+  return len + 1 > bound;
 }
 
 U Weaver::find_partner(U f) const {
@@ -292,6 +305,8 @@ bool Weaver::try_cross(U v, const std::array<U, 3>& fan) {
     for (int j = 0; j < i; ++j)
       if (hin[i] != kNone && hin[i] == hin[j]) return false;
   if (!rule1_ok(fa, fb, v, r) || !rule1_ok(fb, fc, v, t) || !rule1_ok(fc, fa, v, p)) return false;
+  for (U f : fan)
+    if (chord_too_long(f)) return reject("runaway: chord longer than the loops of its sheets");
   F.begin();
   const Vec3 pw = (F.nodes[q].pos + F.nodes[s].pos + F.nodes[u].pos - F.nodes[v].pos) * 0.5;
   U w = F.new_node(pw);
