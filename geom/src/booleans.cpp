@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <fmt/format.h>
 #include <set>
+#include <functional>
 
 #include "hexloom/core/log.hpp"
 #include "model_impl.hpp"
@@ -256,6 +257,46 @@ int Model::merge(const std::vector<int>& vols) {
 }
 
 int Model::merge_all() { return impl_->merge_ids(ids(EntityType::Volume)); }
+
+int Model::merge_entities(EntityType t, const std::vector<int>& ents) {
+  Impl& m = *impl_;
+  if (t == EntityType::Volume) return merge(ents);
+  if (t == EntityType::Body) return merge(bodies_volumes(ents));
+  // the listed entities and their children: a pair merges when one side is among them
+  std::set<int> own[5];
+  for (int id : ents) {
+    if (!exists(t, id)) no_such(t, id);
+    own[int(t)].insert(id);
+    if (t == EntityType::Surface) {
+      for (int c : surface_curves(id)) own[int(EntityType::Curve)].insert(c);
+      for (int c : surface_seams(id)) own[int(EntityType::Curve)].insert(c);
+      for (int v : surface_vertices(id)) own[int(EntityType::Vertex)].insert(v);
+    } else if (t == EntityType::Curve) {
+      for (int v : curve_vertices(id)) own[int(EntityType::Vertex)].insert(v);
+    }
+  }
+  return m.merge_ids(ids(EntityType::Volume), [&](EntityType et, int a, int b) {
+    return own[int(et)].count(a) != 0 || own[int(et)].count(b) != 0;
+  });
+}
+
+void Model::set_mergeable(EntityType t, const std::vector<int>& ents, bool on) {
+  if (t == EntityType::Body || t == EntityType::Volume) {
+    std::vector<int> vols = t == EntityType::Body ? bodies_volumes(ents) : ents;
+    impl_->check_volumes(vols, "merge off");
+    for (int v : vols) {
+      for (int s : volume_surfaces(v)) set_mergeable(EntityType::Surface, {s}, on);
+      for (int c : volume_curves(v)) set_mergeable(EntityType::Curve, {c}, on);
+      for (int x : volume_vertices(v)) set_mergeable(EntityType::Vertex, {x}, on);
+    }
+    return;
+  }
+  for (int id : ents) {
+    if (!exists(t, id)) no_such(t, id);
+    if (on) impl_->no_merge[int(t)].erase(id);
+    else impl_->no_merge[int(t)].insert(id);
+  }
+}
 
 void Model::set_merge_tolerance(double t) {
   if (!(t > 0)) throw GeometryError(fmt::format("merge tolerance {} must be positive", t));

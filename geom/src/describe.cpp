@@ -105,6 +105,10 @@ void Model::compress_ids() {
     for (auto& [id, name] : m.names[t])
       if (id_maps[t].count(id)) nn[id_maps[t][id]] = name;
     m.names[t] = std::move(nn);
+    std::set<int> nom;
+    for (int id : m.no_merge[t])
+      if (id_maps[t].count(id)) nom.insert(id_maps[t][id]);
+    m.no_merge[t] = std::move(nom);
   }
 }
 

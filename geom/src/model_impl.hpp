@@ -22,6 +22,7 @@
 
 #include <functional>
 #include <map>
+#include <set>
 #include <memory>
 #include <string>
 #include <vector>
@@ -119,6 +120,7 @@ struct Model::Impl {
   int next_volume = 1, last_volume = 0, next_body = 1, last_body = 0;
   IdSpace surfaces, curves, vertices;
   std::map<int, std::string> names[5];  ///< per EntityType
+  std::set<int> no_merge[5];            ///< `<type> <ids> merge off`
   double merge_tol = 5e-4;
   std::string unit;
 
@@ -153,8 +155,9 @@ struct Model::Impl {
   int add_solid(const TopoDS_Shape& solid, const std::vector<TopoDS_Face>& face_order = {}, int body = 0);
   /// Sub-shapes of a shape of the given type, as ids (sorted, visible only unless `hidden`).
   std::vector<int> sub_ids(const TopoDS_Shape& s, int type, bool hidden = false) const;
-  /// Id-level merge of coincident entities between the given volumes. @return surface merges made.
-  int merge_ids(const std::vector<int>& volumes);
+  /// Id-level merge of coincident entities between the given volumes (only pairs `allowed` accepts, if given,
+  /// never entities in no_merge). @return surface merges made.
+  int merge_ids(const std::vector<int>& volumes, const std::function<bool(EntityType, int, int)>& allowed = {});
   /// Volumes sharing any id with v.
   std::vector<int> merge_partners(int v) const;
   /// Forget names of ids that no longer exist.

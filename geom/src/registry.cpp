@@ -422,6 +422,8 @@ void Model::Impl::prune_names() {
   for (EntityType t : {EntityType::Surface, EntityType::Curve, EntityType::Vertex}) {
     auto& nm = names[int(t)];
     for (auto it = nm.begin(); it != nm.end();) it = space(t).has(it->first) ? std::next(it) : nm.erase(it);
+    auto& nom = no_merge[int(t)];
+    for (auto it = nom.begin(); it != nom.end();) it = space(t).has(*it) ? std::next(it) : nom.erase(it);
   }
 }
 
@@ -458,7 +460,7 @@ std::vector<int> Model::Impl::merge_partners(int v) const {
   return {out.begin(), out.end()};
 }
 
-int Model::Impl::merge_ids(const std::vector<int>& in) {
+int Model::Impl::merge_ids(const std::vector<int>& in, const std::function<bool(EntityType, int, int)>& allowed) {
   invalidate();
   int merged_faces = 0;
   std::vector<int> vs = in;
@@ -502,6 +504,8 @@ int Model::Impl::merge_ids(const std::vector<int>& in) {
         for (size_t p = 0; p < la.size(); ++p)
           for (size_t q = 0; q < lb.size(); ++q) {
             if (la[p].first == lb[q].first || (la[p].first < 0) != (lb[q].first < 0)) continue;
+            if (no_merge[int(t)].count(la[p].first) || no_merge[int(t)].count(lb[q].first)) continue;
+            if (allowed && !allowed(t, la[p].first, lb[q].first)) continue;
             if (!boxes_close(bxa[p], bxb[q], 4 * merge_tol + 1e-6)) continue;
             if (coincident(la[p].second, lb[q].second, merge_tol)) pairs.push_back({la[p].first, lb[q].first});
           }

@@ -236,3 +236,24 @@ TEST(GeomMerge, OperationsOnMergedVolumes) {
     expect_valid(m);
   }
 }
+
+TEST(GeomMerge, MergeListedSurfacesAndMergeOff) {
+  Model m;
+  for (int i = 0; i < 3; ++i) {
+    int v = m.brick(1, 1, 1);
+    m.move({v}, {double(i), 0, 0});
+  }
+  // interfaces: volume 1 +x (surface 6) with volume 2 -x (10); volume 2 +x (12) with volume 3 -x (16)
+  EXPECT_EQ(m.merge_entities(EntityType::Surface, {6}), 1);
+  EXPECT_EQ(m.surface_volumes(6), (std::vector<int>{1, 2}));
+  EXPECT_EQ(m.surface_volumes(12).size(), 1u);  // not listed: not merged
+  for (int c : m.surface_curves(6)) EXPECT_EQ(m.curve_surfaces(c).size(), 3u);  // children merged too (6 + a side of each)
+  m.set_mergeable(EntityType::Surface, {12}, false);
+  EXPECT_EQ(m.merge_all(), 0);
+  EXPECT_EQ(m.surface_volumes(12).size(), 1u);
+  m.set_mergeable(EntityType::Surface, {12}, true);
+  EXPECT_EQ(m.merge_all(), 1);
+  EXPECT_EQ(m.surface_volumes(12), (std::vector<int>{2, 3}));
+  EXPECT_THROW(m.merge_entities(EntityType::Surface, {99}), GeometryError);
+  expect_valid(m);
+}

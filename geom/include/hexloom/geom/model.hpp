@@ -197,6 +197,13 @@ class Model {
   int merge(const std::vector<int>& volumes);
   /// `merge all`.
   int merge_all();
+  /// `merge surface|curve|vertex <ids>` (and `merge all surface` with all ids): merge each listed entity with
+  /// its coincident match in another volume; a surface brings its curves and vertices, a curve its vertices.
+  /// Body/Volume forward to merge(). @return the number of surface merges made.
+  int merge_entities(EntityType type, const std::vector<int>& ids);
+  /// `<type> <ids> merge off|on`: exclude (or re-admit) entities from every later merge. Body/Volume apply to
+  /// all their surfaces, curves and vertices.
+  void set_mergeable(EntityType type, const std::vector<int>& ids, bool mergeable);
   /// `merge tolerance t` (default 5e-4, floor 1e-6 as CUBIT).
   void set_merge_tolerance(double tolerance);
   [[nodiscard]] double merge_tolerance() const;
