@@ -23,13 +23,21 @@ HexTargets hex_targets(const HexMesh& m) {
   t.s.resize(m.num_hexes());
   t.h2.resize(m.num_hexes());
   const auto& x = m.positions().raw();
+  std::vector<double> len(m.num_hexes());
+  double total = 0;
   for (std::size_t h = 0; h < m.num_hexes(); ++h) {
     const Hex& hx = m.hexes().raw()[h];
     double sum = 0;
     for (const auto& e : hexdesc::edge_nodes) sum += distance(x[hx[e[0]].idx()], x[hx[e[1]].idx()]);
-    double len = std::max(sum / 12.0, 1e-300);
-    t.h2[h] = len * len;
-    t.s[h] = len * len * len;
+    len[h] = sum / 12.0;
+    total += len[h];
+  }
+  // Collapsed hexes (e.g. unplaced nodes on one point) get a floor of 5 % of the mean size.
+  const double floor_len = std::max(0.05 * total / std::max<std::size_t>(m.num_hexes(), 1), 1e-300);
+  for (std::size_t h = 0; h < m.num_hexes(); ++h) {
+    double l = std::max(len[h], floor_len);
+    t.h2[h] = l * l;
+    t.s[h] = l * l * l;
   }
   return t;
 }
@@ -151,6 +159,7 @@ double relax_node(std::vector<Vec3>& x, const std::vector<Hex>& hexes, const Mes
   auto nb = adj.neighbors(n);
   for (NodeId j : nb) hloc += distance(x0, x[j.idx()]);
   hloc = nb.empty() ? 0 : hloc / nb.size();
+  if (!(hloc > 0) && !uses.empty()) hloc = std::sqrt(t.h2[uses[0].hex]);  // all neighbours on this node
   if (!(hloc > 0)) return 0;
   Vec3 g0;
   Sym3 Hs;
@@ -246,22 +255,53 @@ SmoothResult untangle(HexMesh& m, const UntangleOptions& opt) {
   auto t = detail::hex_targets(m);
   const auto& hexes = m.hexes().raw();
   EnergyParams p{ShapeEnergy::MeanRatio, opt.theta, 1.0};
+  std::size_t best_bad = std::numeric_limits<std::size_t>::max();
+  int since_best = 0, resets = 0;
   for (; r.passes < opt.max_passes; ++r.passes) {
-    const auto& x = m.positions().raw();
+    auto& x = m.positions().raw();
     double dmin = std::numeric_limits<double>::max();
-    std::vector<std::uint8_t> active(x.size(), 0);
+    std::vector<std::uint8_t> active(x.size(), 0), tangled(x.size(), 0);
     std::size_t bad = 0;
     for (std::size_t h = 0; h < hexes.size(); ++h) {
       double d = detail::hex_min_corner_D(x, hexes[h], t.s[h]);
       dmin = std::min(dmin, d);
       if (d < opt.target_min_det) {
         ++bad;
-        for (NodeId n : hexes[h])  // the bad hex and one ring of hexes around its nodes
+        for (NodeId n : hexes[h]) {  // the bad hex and one ring of hexes around its nodes
+          if (d <= 0) tangled[n.idx()] = 1;
           for (const NodeUse& u : adj.uses(n))
             for (NodeId k : hexes[u.hex]) active[k.idx()] = 1;
+        }
       }
     }
     if (bad == 0 && count_inverted(m).inverted == 0) break;
+    // Stall: fewer than 10 % of the bad hexes fixed over the last stall_passes passes.
+    if (since_best == 0) best_bad = bad;
+    if (++since_best > opt.stall_passes && bad > 0.9 * static_cast<double>(best_bad) && resets < opt.laplacian_resets) {
+      // Stalled: reset the tangled region (inverted hexes plus two rings) by plain Laplacian iterations
+      // with everything around it fixed, then untangle again from there.
+      ++resets;
+      since_best = 0;
+      for (int ring = 0; ring < 2; ++ring) {
+        std::vector<std::uint8_t> grown = tangled;
+        for (std::size_t i = 0; i < x.size(); ++i)
+          if (tangled[i])
+            for (NodeId j : adj.neighbors(NodeId(i))) grown[j.idx()] = 1;
+        tangled.swap(grown);
+      }
+      for (int it = 0; it < 100; ++it)
+        for (std::size_t i = 0; i < x.size(); ++i) {
+          if (!tangled[i] || mob[i] != 1) continue;
+          auto nb = adj.neighbors(NodeId(i));
+          Vec3 avg{};
+          for (NodeId j : nb) avg += x[j.idx()];
+          x[i] = avg / static_cast<double>(nb.size());
+        }
+      log::debug("primal", "untangle pass {}: stalled with {} bad hexes, Laplacian reset of the tangled region",
+                 r.passes, bad);
+      continue;
+    }
+    if (since_best > opt.stall_passes) since_best = 0;  // new window
     p.eps = dmin < 0 ? std::sqrt(opt.eps0 * opt.eps0 + 0.04 * dmin * dmin) : opt.eps0;
     log::debug("primal", "untangle pass {}: {} hexes below target, min corner det {:.3e}, eps {:.2e}", r.passes, bad,
                dmin, p.eps);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "detail/corner_energy.hpp"
 #include "fixtures.hpp"
@@ -168,4 +169,27 @@ TEST(SmoothShape, SlidingBoundaryStaysOnTheBoxFaces) {
   }
   EXPECT_TRUE(check_valid(m).empty());
   EXPECT_TRUE(check_valid(fixed).empty());
+}
+
+TEST(Untangle, RecoversCollapsedMirroredAndRandomInteriors) {
+  for (int c = 0; c < 3; ++c) {
+    HexMesh m = test::grid(8, 8, 8);
+    auto bnodes = boundary_nodes(m);
+    std::vector<std::uint8_t> fixed(m.num_nodes(), 0);
+    for (NodeId n : bnodes) fixed[n.idx()] = 1;
+    std::mt19937 rng(1);
+    std::uniform_real_distribution<double> u(0.05, 0.95);
+    for (NodeId n : id_range<NodeId>(m.num_nodes())) {
+      if (fixed[n.idx()]) continue;
+      Vec3 p = m.position(n);
+      if (c == 0) m.set_position(n, {0.5, 0.5, 0.5});          // all interior nodes on one point
+      if (c == 1) m.set_position(n, {1 - p.x, 1 - p.y, p.z});  // interior mirrored through the axis
+      if (c == 2) m.set_position(n, {u(rng), u(rng), u(rng)}); // interior scattered at random
+    }
+    ASSERT_GT(count_inverted(m).inverted, 100u) << "case " << c;
+    auto r = untangle(m);
+    EXPECT_TRUE(r.success) << "case " << c;
+    EXPECT_GT(min_sj(m), 0.0) << "case " << c;
+    EXPECT_TRUE(check_valid(m).empty());
+  }
 }

@@ -41,6 +41,8 @@ struct UntangleOptions {
   double theta = 0.5;           ///< weight of the volume term (1-theta for the Winslow shape term)
   double eps0 = 1e-4;           ///< floor of epsilon (in units of the target corner volume)
   double target_min_det = 1e-3; ///< stop when every corner det / target volume exceeds this
+  int stall_passes = 8;         ///< window: if fewer than 10 % of the bad hexes get fixed in it, reset the tangled region by Laplacian
+  int laplacian_resets = 2;     ///< at most this many resets
 };
 
 /// Shape improvement of an untangled mesh (barrier: never inverts a valid corner).
