@@ -212,21 +212,26 @@ void Model::export_file(const std::string& path, const std::vector<int>& vin, co
   try {
     STEPControl_Controller::Init();
     IGESControl_Controller::Init();
+    // OCCT works in mm and converts to the file unit on writing: give it the model numbers scaled to mm so the
+    // file holds the model's numbers labelled with `unit` (the IGES writer ignores xstep.cascade.unit)
+    TopoDS_Shape out = comp;
+    const double mm = unit_info(unit).second;
+    if (f != CadFormat::Brep && std::abs(mm - 1.0) > 1e-12) {
+      gp_Trsf t;
+      t.SetScale(gp_Pnt(0, 0, 0), mm);
+      out = BRepBuilderAPI_Transform(comp, t, Standard_True).Shape();
+    }
+    Interface_Static::SetCVal("xstep.cascade.unit", "MM");
     if (f == CadFormat::Step) {
       Interface_Static::SetCVal("write.step.schema", "AP214IS");
-      Interface_Static::SetCVal("xstep.cascade.unit", unit.c_str());
       Interface_Static::SetCVal("write.step.unit", unit.c_str());
       STEPControl_Writer w;
-      ok = w.Transfer(comp, STEPControl_AsIs) == IFSelect_RetDone && w.Write(tmp.c_str()) == IFSelect_RetDone;
-      Interface_Static::SetCVal("xstep.cascade.unit", "MM");
+      ok = w.Transfer(out, STEPControl_AsIs) == IFSelect_RetDone && w.Write(tmp.c_str()) == IFSelect_RetDone;
     } else if (f == CadFormat::Iges) {
-      IGESControl_Controller::Init();
-      Interface_Static::SetCVal("xstep.cascade.unit", unit.c_str());
       IGESControl_Writer w(unit == "INCH" ? "IN" : unit.c_str(), opt.iges_surfaces ? 0 : 1);
-      ok = w.AddShape(comp);
+      ok = w.AddShape(out);
       w.ComputeModel();
       ok = ok && w.Write(tmp.c_str());
-      Interface_Static::SetCVal("xstep.cascade.unit", "MM");
     } else {
       ok = BRepTools::Write(comp, tmp.c_str());
     }

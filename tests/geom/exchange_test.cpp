@@ -136,3 +136,20 @@ TEST(GeomExchange, BadFilesGiveErrorsNamingTheFile) {
   expect_error_naming(cut);
   EXPECT_EQ(m.count(EntityType::Volume), 0);
 }
+
+TEST(GeomExchange, IgesUnitIsReportedAndBrepHasNone) {
+  Model m;
+  m.brick(10, 20, 30);
+  std::string path = tmp_path("inch.igs");
+  m.export_file(path, {}, {.overwrite = true, .unit = "INCH", .iges_surfaces = false});
+  Model r;
+  ImportResult res = r.import_file(path);
+  EXPECT_EQ(res.unit, "INCH");
+  EXPECT_NEAR(r.bbox(EntityType::Volume, res.volumes[0]).size().y, 20, 1e-6);
+  std::string b = tmp_path("nounit.brep");
+  m.export_file(b, {}, {.overwrite = true, .unit = "", .iges_surfaces = false});
+  Model rb;
+  EXPECT_EQ(rb.import_file(b).unit, "");
+  EXPECT_EQ(rb.model_unit(), "");
+  expect_valid(r);
+}
