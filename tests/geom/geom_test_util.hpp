@@ -22,7 +22,7 @@ inline ::testing::AssertionResult rel_near(double got, double want, double rel =
 }
 
 inline void expect_valid(const Model& m) {
-  auto problems = check_valid(m);
+  auto problems = hexloom::check_valid(m);
   for (const auto& p : problems) ADD_FAILURE() << p;
   EXPECT_TRUE(problems.empty());
 }

@@ -294,3 +294,8 @@ class Model {
 std::vector<std::string> check_valid(const Model& model);
 
 }  // namespace hexloom::geom
+
+namespace hexloom {
+/// `hexloom::check_valid(model)`, next to the mesh overloads.
+using geom::check_valid;
+}  // namespace hexloom
