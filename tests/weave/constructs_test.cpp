@@ -135,6 +135,25 @@ TEST(WeaveStall, IrregularCubeReportsTheUnwovenFront) {
   EXPECT_TRUE(check_valid(r.hexes).empty());  // the partial mesh itself is a valid hex complex
 }
 
+TEST(WeaveConstructs, RemovedHexSeamsKeepTheFrontConsistent) {
+  // On the irregular cube, fronts meet one layer out of step: a new whisker repeats two edges of an interior
+  // face. The hex in front of that face is taken back and the faces are seamed. With the invariant check after
+  // every move, any inconsistency would roll the move back; the counts must agree with the hexes kept.
+  Silence quiet;
+  QuadMesh s = ww::irregular_cube_surface(4);
+  ww::WeaveOptions checked;
+  checked.check_invariants = true;
+  ww::WeaveResult r = ww::weave(s, checked);
+  EXPECT_GT(r.stats.removed_hex_seams, 0u);
+  EXPECT_EQ(r.stats.hexes, r.stats.crossings + r.stats.blind_chord_hexes - r.stats.removed_hex_seams);
+  ww::WeaveOptions off = checked;
+  off.removed_hex_seams = false;
+  ww::WeaveResult q = ww::weave(s, off);
+  EXPECT_EQ(q.stats.removed_hex_seams, 0u);
+  EXPECT_TRUE(check_valid(r.hexes, r.complete ? &s : nullptr).empty());
+  EXPECT_TRUE(check_valid(q.hexes, q.complete ? &s : nullptr).empty());
+}
+
 TEST(SheetDiagrams, OneSvgPerSheetAndATextDump) {
   QuadMesh s = ww::brick_surface(2, 2, 3);
   ww::WeaveResult r = ww::weave(s);

@@ -27,6 +27,7 @@ void Front::touched_nodes(std::vector<U>& out) const {
       case Op::FaceNew:
       case Op::FaceFront:
       case Op::FaceNode:
+      case Op::FaceReturn:
         for (U v : faces[u.a].n) out.push_back(v);
         break;
       case Op::FaceListErase:
@@ -73,6 +74,19 @@ void Front::rollback() {
       case Op::NodeDead: nodes[u.a].alive = true; break;
       case Op::SheetUnion: sheets.parent[u.a] = u.a; sheets.size[u.b] -= sheets.size[u.a]; break;
       case Op::ChordUnion: chords.parent[u.a] = u.a; chords.size[u.b] -= chords.size[u.a]; break;
+      case Op::FaceReturn: {
+        faces[u.a].front = false;
+        --front_faces;
+        for (std::size_t k = 0; k < 4; ++k) nodes[faces[u.a].n[k]].faces.pop_back();
+        break;
+      }
+      case Op::HexDead: hex_dead[u.a] = false; break;
+      case Op::HexListErase: {
+        auto& l = nodes[u.a].hexes;
+        l.push_back(l[u.b]);
+        l[u.b] = u.c;
+        break;
+      }
       case Op::ChordNew: chords.parent.pop_back(); chords.size.pop_back(); break;
     }
   }
@@ -188,6 +202,47 @@ void Front::merge_node(U drop, U keep) {
   }
   nodes[drop].alive = false;
   push(Op::NodeDead, drop);
+}
+
+bool Front::removable(U h) const {
+  if (hex_dead[h]) return false;
+  for (U f : hexes[h].face) {
+    const FaceRec& r = faces[f];
+    if (r.hex_in == h && !r.front) return false;
+    if (r.hex_in != h && r.hex_out != h) return false;
+  }
+  return true;
+}
+
+void Front::remove_hex(U h) {
+  HEXLOOM_ASSERT(removable(h), "weave front: hex is not removable");
+  for (U f : hexes[h].face) {
+    if (faces[f].hex_in == h) {
+      leave_front(f);
+    } else {
+      set_hex_out(f, kNone);
+      faces[f].front = true;
+      ++front_faces;
+      for (U v : faces[f].n) nodes[v].faces.push_back(f);
+      push(Op::FaceReturn, f);  // undo pops the four list entries pushed here
+    }
+  }
+  hex_dead[h] = true;
+  push(Op::HexDead, h);
+  for (U v : hexes[h].n) {
+    auto& l = nodes[v].hexes;
+    for (std::size_t i = 0; i < l.size(); ++i)
+      if (l[i] == h) {
+        push(Op::HexListErase, v, static_cast<U>(i), h);
+        l[i] = l.back();
+        l.pop_back();
+        break;
+      }
+    if (nodes[v].alive && nodes[v].hexes.empty() && nodes[v].faces.empty() && v >= num_surface_nodes) {
+      nodes[v].alive = false;
+      push(Op::NodeDead, v);
+    }
+  }
 }
 
 U Front::new_chord() {

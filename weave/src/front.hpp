@@ -58,7 +58,7 @@ struct NodeRec {
 
 enum class Op : std::uint8_t {
   NodeNew, FaceNew, HexNew, FaceListPush, FaceListErase, HexListPush, FaceNode, FaceFront, FaceTwin,
-  FaceHexOut, HexNode, NodeDead, SheetUnion, ChordUnion, ChordNew
+  FaceHexOut, HexNode, NodeDead, SheetUnion, ChordUnion, ChordNew, FaceReturn, HexDead, HexListErase
 };
 struct Undo {
   Op op;
@@ -105,6 +105,11 @@ class Front {
   U new_chord();
   /// Identify node `drop` with `keep` in every front face and hex (journalled).
   void merge_node(U drop, U keep);
+  /// True when every own face of hex h is still on the front (nothing was glued or seamed onto it).
+  [[nodiscard]] bool removable(U h) const;
+  /// Take hex h back (journalled): its own faces leave the front, the faces it was glued on return to it, nodes
+  /// left in no hex and no front face die. @pre removable(h).
+  void remove_hex(U h);
   /// Human-readable invariant violations of the front (empty when consistent). O(size).
   [[nodiscard]] std::string verify() const;
 

@@ -264,15 +264,61 @@ bool Weaver::seam(U f, U g) {
   return true;
 }
 
+U Weaver::find_interior_partner(U f) const {
+  // A repeated STC edge whose other STC edge is not a whisker: an interior face sharing two consecutive edges
+  // with the front face f (the seed paper's removed-hex seam case).
+  const Front& F = front_;
+  const auto& n = F.faces[f].n;
+  for (int i = 0; i < 4; ++i) {
+    U u = n[i], a = n[(i + 3) % 4], b = n[(i + 1) % 4];
+    for (U h : F.nodes[u].hexes) {
+      if (F.hex_dead[h]) continue;
+      for (U e : F.hexes[h].face) {
+        if (e == f || F.faces[e].front) continue;
+        int j = F.index_in(e, u);
+        if (j < 0) continue;
+        const auto& m = F.faces[e].n;
+        U p = m[(j + 3) % 4], q = m[(j + 1) % 4];
+        if ((p == a && q == b) || (p == b && q == a)) return e;
+      }
+    }
+  }
+  return kNone;
+}
+
 bool Weaver::seam_cascade() {
   check_nodes_.clear();
+  std::vector<U> seen;
   while (!seam_q_.empty()) {
     U f = seam_q_.back();
     seam_q_.pop_back();
     if (!front_.faces[f].front) continue;
+    seen.push_back(f);
     U g = find_partner(f);
     if (g == kNone) continue;
     if (!seam(f, g)) return false;
+  }
+  // removed-hex seams: a front face repeating two edges of an interior face e; take back the hex in front of e
+  // (when nothing was built on it) so that e is a whisker again, then seam normally; repeat until stable.
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    U f = seen[i];
+    if (!front_.faces[f].front) continue;
+    U e = find_interior_partner(f);
+    if (e == kNone) continue;
+    U h = front_.faces[e].hex_out;
+    if (!opts_.removed_hex_seams || h == kNone || h == front_.faces[f].hex_in || !front_.removable(h))
+      return reject("repeated STC edge with an interior face (removed-hex seam not possible)");
+    front_.remove_hex(h);
+    ++front_.counters.removed_hex_seams;
+    if (!seam(f, e)) return false;
+    while (!seam_q_.empty()) {
+      U g = seam_q_.back();
+      seam_q_.pop_back();
+      if (!front_.faces[g].front) continue;
+      seen.push_back(g);
+      U p = find_partner(g);
+      if (p != kNone && !seam(g, p)) return false;
+    }
   }
   // after all forced seams: the front must be a manifold surface again around every node they touched
   for (U v : check_nodes_) {

@@ -48,6 +48,7 @@ class Weaver {
   bool merge(U x, U y);
   bool node_manifold(U y);
   U find_partner(U f) const;
+  U find_interior_partner(U f) const;
   bool chord_too_long(U f) const;
   bool rule1_ok(U f, U g, U a, U b) const;
   void finish_move();

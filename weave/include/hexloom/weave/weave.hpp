@@ -30,6 +30,9 @@ struct WeaveOptions {
   double blind_chord_max_angle_deg = 150.0;
   /// Moves tried after a blind-chord hex before deciding whether it is kept (it must shrink the front).
   std::size_t lookahead_moves = 64;
+  /// Removed-hex seams: when a new whisker repeats two edges of an interior face, take back the hex in front of
+  /// that face (if nothing was built on it) and seam; otherwise the move is rolled back.
+  bool removed_hex_seams = true;
   /// A move is rolled back when it leaves an interior front node in more than this many front faces (a fold).
   std::size_t max_front_valence = 6;
   /// Closure search when the front stalls with at most this many faces: a bounded depth-first search over
@@ -55,7 +58,7 @@ struct WeaveStats {
   std::size_t blind_chords = 0;              ///< final chords that never reach the surface
   std::size_t self_intersecting_chords = 0;  ///< final chords whose two sheets are the same
   std::size_t seams = 0;                     ///< chord joins (pairs of faces identified)
-  std::size_t removed_hex_seams = 0;         ///< always 0: removed-hex seams are not implemented (such moves roll back)
+  std::size_t removed_hex_seams = 0;         ///< seams that first took back the hex in front of a repeated STC edge
   std::size_t knives = 0;                    ///< knives left in the mesh (always 0: knife moves are rejected)
   std::size_t moves = 0;                     ///< applied moves (crossings, blind-chord hexes, removed-hex seams)
   double seconds = 0;
