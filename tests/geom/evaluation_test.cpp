@@ -328,3 +328,27 @@ TEST(GeomEvaluation, CachedClassifiersFollowModelChanges) {
   EXPECT_EQ(m.classify_point(2, {9.5, 0, 0}), PointClass::In);
   expect_valid(m);
 }
+
+TEST(GeomEvaluation, PcurvesOfMergedCurvesOnEveryFaceOfBothVolumes) {
+  Model m;
+  m.cylinder(10, 3);
+  m.webcut({1}, Plane::axis_plane(Axis::Z, 1), {.imprint = false, .merge = true});
+  m.webcut({1, 2}, Plane::axis_plane(Axis::X, 0.5), {.imprint = true, .merge = true});
+  ASSERT_EQ(m.count(EntityType::Volume), 4);
+  int checked = 0;
+  for (int v : m.ids(EntityType::Volume))
+    for (int s : m.volume_surfaces(v))
+      for (const auto& loop : m.surface_loops(s))
+        for (const CurveUse& u : loop) {
+          auto r = m.curve_parameter_range(u.curve);
+          for (double f : {0.1, 0.5, 0.9}) {
+            double t = r[0] + f * (r[1] - r[0]);
+            auto uv = m.curve_uv_on_surface(u.curve, s, t, u.forward);
+            EXPECT_NEAR(distance(m.surface_point(s, uv[0], uv[1]), m.curve_point(u.curve, t)), 0, 1e-7)
+                << "surface " << s << " curve " << u.curve;
+            ++checked;
+          }
+        }
+  EXPECT_GT(checked, 100);
+  expect_valid(m);
+}

@@ -78,8 +78,8 @@ struct Plane {
 
 /// Options of webcut.
 struct WebcutOptions {
-  bool imprint = false;  ///< `imprint`: imprint the pieces with each other and with touching volumes
-  bool merge = false;    ///< `merge`: merge the pieces' coincident surfaces/curves/vertices (and neighbours' when imprint)
+  bool imprint = false;  ///< `imprint`: imprint all resulting volumes (pieces and volumes the plane missed) together
+  bool merge = false;    ///< `merge`: merge the coincident surfaces/curves/vertices of all resulting volumes
 };
 
 /// CAD file formats of import/export.
