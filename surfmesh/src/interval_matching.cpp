@@ -42,18 +42,21 @@ class Mip {
       if (v != 0) ind.push_back(j), val.push_back(v);
     glp_set_mat_row(lp_, i, static_cast<int>(ind.size()) - 1, ind.data(), val.data());
   }
-  bool solve() {
+  bool solve(int time_limit_ms) {
     glp_iocp p;
     glp_init_iocp(&p);
     p.presolve = GLP_ON;
     p.msg_lev = GLP_MSG_OFF;
-    p.tm_lim = 20000;
+    p.tm_lim = time_limit_ms;
+    p.fp_heur = GLP_ON;
     int rc = glp_intopt(lp_, &p);
     if (rc != 0) return false;
     int st = glp_mip_status(lp_);
     return st == GLP_OPT || st == GLP_FEAS;
   }
   double value(int j) const { return glp_mip_col_val(lp_, j); }
+  double objective() const { return glp_mip_obj_val(lp_); }
+  void fix(int j, double v) { glp_set_col_bnds(lp_, j, GLP_FX, v, v); }
 
  private:
   glp_prob* lp_;
@@ -64,8 +67,12 @@ struct Built {
 };
 
 /// Build and solve with a subset of the constraints. @return true if feasible.
+/// Parity bits (a, b) of the sides of mapped faces, fixed to keep the parity rows linear and easy.
+using MapBits = std::map<int, std::pair<int, int>>;
+
 bool build_and_solve(const IntervalProblem& P, const std::set<int>& surfaces, bool all, bool parities,
-                     std::map<int, int>* out) {
+                     std::map<int, int>* out, const MapBits* bits_fixed = nullptr, double* objective = nullptr,
+                     int time_limit_ms = 5000) {
   Mip m;
   std::map<int, int> ncol;
   for (const auto& [c, t] : P.curves) {
@@ -107,8 +114,15 @@ bool build_and_solve(const IntervalProblem& P, const std::set<int>& surfaces, bo
       for (const auto& f : vp.mapped) {
         if (!on(f.surface)) continue;
         int bits[2];
+        const std::pair<int, int>* fixed_bits = nullptr;
+        if (bits_fixed)
+          if (auto it = bits_fixed->find(f.surface); it != bits_fixed->end()) fixed_bits = &it->second;
         for (int side = 0; side < 2; ++side) {
           int k = m.col(GLP_IV, 0, kInf, 0), p = m.col(GLP_BV, 0, 1, 0);
+          if (fixed_bits) {
+            double b = side == 0 ? fixed_bits->first : fixed_bits->second;
+            m.fix(p, b);
+          }
           std::map<int, double> r;
           add(r, side == 0 ? f.a : f.b, 1);
           r[k] -= 2;
@@ -122,14 +136,22 @@ bool build_and_solve(const IntervalProblem& P, const std::set<int>& surfaces, bo
         m.row({{z, 1}, {bits[0], -1}, {bits[1], -1}}, GLP_LO, -1, 0);
         total[z] += 1;
       }
+      int nterms = static_cast<int>(total.size());
       for (auto key : vp.paved_loops)
-        if (auto it = halfcol.find(key); it != halfcol.end()) total[it->second] += 1;
-      int mm = m.col(GLP_IV, -1e7, 1e7, 0);
+        if (auto it = halfcol.find(key); it != halfcol.end()) {
+          // parity bit of the half count: k = 2 q + r
+          int q = m.col(GLP_IV, 0, kInf, 0), r = m.col(GLP_BV, 0, 1, 0);
+          m.row({{it->second, 1}, {q, -2}, {r, -1}}, GLP_FX, 0, 0);
+          total[r] += 1;
+          ++nterms;
+        }
+      int mm = m.col(GLP_IV, 0, nterms + 1, 0);
       total[mm] -= 2;
       m.row(total, GLP_FX, -(vp.constant % 2), -(vp.constant % 2));
     }
   }
-  if (!m.solve()) return false;
+  if (!m.solve(time_limit_ms)) return false;
+  if (objective) *objective = m.objective();
   if (out)
     for (auto [c, j] : ncol) (*out)[c] = static_cast<int>(std::lround(m.value(j)));
   return true;
@@ -151,7 +173,41 @@ std::string curve_list(const IntervalProblem& P, const std::vector<int>& cs) {
 
 std::map<int, int> solve_intervals(const IntervalProblem& P) {
   std::map<int, int> out;
-  if (build_and_solve(P, {}, true, true, &out)) return out;
+  if (P.parities.empty()) {
+    if (build_and_solve(P, {}, true, false, &out)) return out;
+  } else if (build_and_solve(P, {}, true, false, &out)) {
+    // Volume parity. The products a*b of mapped faces make the program hard for branch and bound, so
+    // their side parities are fixed: first as in the solution without parity, then flipping one face
+    // at a time; the cheapest feasible assignment wins.
+    MapBits bits;
+    std::vector<int> faces;
+    for (const auto& vp : P.parities)
+      for (const auto& f : vp.mapped) {
+        int a = 0, b = 0;
+        for (int c : f.a) a += out.at(c);
+        for (int c : f.b) b += out.at(c);
+        bits[f.surface] = {a % 2, b % 2};
+        faces.push_back(f.surface);
+      }
+    std::map<int, int> best, trial;
+    double best_obj = std::numeric_limits<double>::max(), obj = 0;
+    if (build_and_solve(P, {}, true, true, &trial, &bits, &obj, 500)) best = trial, best_obj = obj;
+    for (int f : faces) {
+      if (!best.empty()) break;
+      const auto keep = bits[f];
+      for (std::pair<int, int> alt : {std::pair{0, 0}, std::pair{0, 1}, std::pair{1, 0}, std::pair{1, 1}}) {
+        if (alt == keep) continue;
+        bits[f] = alt;
+        if (build_and_solve(P, {}, true, true, &trial, &bits, &obj, 500) && obj < best_obj) best = trial, best_obj = obj;
+      }
+      bits[f] = keep;
+    }
+    if (!best.empty()) return best;
+    std::string vols;
+    for (const auto& vp : P.parities) vols += (vols.empty() ? "" : ", ") + std::to_string(vp.volume);
+    log::warn("surfmesh", "interval matching: could not also make the quad count even on volume {}", vols);
+    return out;
+  }
   // Diagnose: add surfaces one at a time until the set becomes infeasible.
   std::vector<int> order;
   for (const auto& e : P.equalities) order.push_back(e.surface);

@@ -158,3 +158,52 @@ TEST(SurfMeshPaveQuality, Torus) {
 }
 }  // namespace
 }  // namespace hexloom::surfmesh
+
+namespace hexloom::surfmesh {
+namespace {
+TEST(SurfMeshGeometry, DISABLED_ConeMeshesClosed) {
+  mesh_and_check({"cone", [](geom::Model& m) { return m.frustum(5, 3, 0); }, 0.6});
+}
+TEST(SurfMeshGeometry, PyramidMeshesClosed) {
+  mesh_and_check({"pyramid", [](geom::Model& m) { return m.pyramid(4, 4, 3, 0); }, 0.6});
+}
+TEST(SurfMeshGeometry, DISABLED_QuarterTorusByWebcutsMeshesClosed) {
+  mesh_and_check({"quarter torus", [](geom::Model& m) {
+                    int t = m.torus(5, 1.5);
+                    geom::Plane px;
+                    px.normal = {1, 0, 0};
+                    m.webcut({t}, px);
+                    geom::Plane py;
+                    py.normal = {0, 1, 0};
+                    m.webcut({t}, py);
+                    return t;
+                  }, 0.5});
+}
+TEST(SurfMeshGeometry, MergedBricksShareTheirSurfaceMesh) {
+  geom::Model m;
+  int a = m.brick(2, 2, 2);
+  int b = m.brick(2, 2, 2);
+  m.move({b}, {2, 0, 0});
+  m.imprint_all();
+  ASSERT_GE(m.merge_all(), 1);
+  ModelMesh mm;
+  MeshSpecs specs;
+  specs.default_size = 0.5;
+  mesh_volume_surfaces(m, mm, specs, {a, b});
+  int shared = 0;
+  for (int s : m.volume_surfaces(a))
+    if (m.surface_volumes(s).size() == 2) shared = s;
+  ASSERT_NE(shared, 0);
+  EXPECT_EQ(m.surface_sense(shared, a), -m.surface_sense(shared, b));
+  test::expect_closed_outward(m, mm, a);
+  test::expect_closed_outward(m, mm, b);
+  // both volumes together: the shared surface is interior, the rest closed
+  std::vector<std::pair<int, bool>> all;
+  for (int s : m.ids(geom::EntityType::Surface))
+    if (s != shared) all.push_back({s, m.surface_sense(s, m.surface_volumes(s)[0]) < 0});
+  std::vector<NodeId> l2g;
+  QuadMesh qm = mm.extract_quads(all, l2g);
+  EXPECT_TRUE(check_valid(qm, true).empty());
+}
+}  // namespace
+}  // namespace hexloom::surfmesh
