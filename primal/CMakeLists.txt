@@ -10,6 +10,7 @@ set(HEXLOOM_PRIMAL_SOURCES
   src/knife.cpp
   src/vtk_export.cpp
   src/picture.cpp
+  src/validity.cpp
   src/map_volume.cpp  # the lead's volume mapper
 )
 hexloom_add_layer(primal SOURCES ${HEXLOOM_PRIMAL_SOURCES}

@@ -10,6 +10,7 @@
 #include "hexloom/primal/pillow.hpp"
 #include "hexloom/primal/placement.hpp"
 #include "hexloom/primal/quality_report.hpp"
+#include "hexloom/primal/validity.hpp"
 
 using namespace hexloom;
 
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
                   {"sphere", shapes::sphere(n(8))}};
   std::printf("%-14s %7s %8s %10s %10s %8s %7s %8s %8s %7s\n", "shape", "hexes", "surf_min", "placed_min",
               "placed_avg", "doublets", "hexes", "min_sj", "mean_sj", "time_s");
+  std::printf("(then: certified = hexes whose det J > 0 is proved by Bezier bounds)\n");
   for (auto& c : cases) {
     Timer t;
     HexMesh& m = c.s.mesh;
@@ -37,9 +39,12 @@ int main(int argc, char** argv) {
     primal::auto_pillow(m);
     auto q2 = primal::hex_quality(m, quality::Metric::ScaledJacobian);
     bool valid = check_valid(m).empty();
+    auto cert = primal::check_jacobians(m);
     std::printf("%-14s %7zu %8.3f %10.3f %10.3f %8zu %7zu %8.3f %8.3f %7.2f%s\n", c.name, hexes0, surf_min, q1.min,
                 q1.average,
                 d.flat_boundary_hexes.size(), m.num_hexes(), q2.min, q2.average, t.seconds(), valid ? "" : " INVALID");
+    std::printf("%-14s certified %zu / %zu, invalid %zu, undetermined %zu\n", "", cert.valid, m.num_hexes(), cert.invalid,
+                cert.undetermined);
   }
   return 0;
 }

@@ -5,6 +5,7 @@
 #include "hexloom/primal/pillow.hpp"
 #include "hexloom/primal/placement.hpp"
 #include "hexloom/primal/quality_report.hpp"
+#include "hexloom/primal/validity.hpp"
 
 using namespace hexloom;
 using namespace hexloom::primal;
@@ -26,6 +27,8 @@ TEST(Pipeline, SpherePillowRemovesCubeEdgeDoublets) {
   EXPECT_GT(q.min, before + 0.3);
   EXPECT_GT(q.average, 0.85);
   EXPECT_EQ(q.negative_jacobian, 0u);
+  auto v = check_jacobians(s.mesh);
+  EXPECT_EQ(v.valid, s.mesh.num_hexes()) << "det J > 0 certified inside every hex";
   EXPECT_TRUE(check_valid(s.mesh, &surface).empty()) << "the surface mesh is unchanged";
 }
 
@@ -37,6 +40,7 @@ TEST(Pipeline, QuarterTorusAndCylinderStayValid) {
     auto q = hex_quality(s.mesh, quality::Metric::ScaledJacobian);
     EXPECT_GT(q.min, 0.1);
     EXPECT_EQ(q.negative_jacobian, 0u);
+    EXPECT_EQ(check_jacobians(s.mesh).invalid, 0u);
     EXPECT_TRUE(check_valid(s.mesh).empty());
   }
 }
