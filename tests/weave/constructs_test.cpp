@@ -132,6 +132,12 @@ TEST(WeaveStall, IrregularCubeReportsTheUnwovenFront) {
   EXPECT_NE(r.report.find("whisker f"), std::string::npos);
   EXPECT_NE(r.report.find("sheets involved"), std::string::npos);
   EXPECT_EQ(r.front_faces % 2, 0u);  // parity: the front stays an even quad surface
+  EXPECT_EQ(r.stc.whiskers.size(), r.front_faces);  // the partial STC's whiskers are the unwoven front
+  EXPECT_EQ(r.stc.vertices.size(), r.stats.hexes);
+  auto dir = std::filesystem::temp_directory_path() / "hexloom_weave_stall";
+  std::filesystem::create_directories(dir);
+  EXPECT_EQ(ww::write_sheet_diagrams(r.stc, (dir / "sheet").string()).size(), r.stc.sheets.size());
+  EXPECT_NE(ww::dump_stc(r.stc).find("whiskers:"), std::string::npos);
   EXPECT_TRUE(check_valid(r.hexes).empty());  // the partial mesh itself is a valid hex complex
 }
 

@@ -68,10 +68,23 @@ Stc stc_of(const HexMesh& hm, const QuadMesh& surface) {
       hex_edges[h][e] = it->second;
     }
   }
+  // surface edges too (a partial weave leaves quads that are in no hex), united across opposite quad edges
+  std::vector<std::array<U, 4>> quad_edges(surface.num_quads());
+  for (QuadId q : id_range<QuadId>(surface.num_quads()))
+    for (int k = 0; k < 4; ++k) {
+      U a = surface.quad(q)[k].v, b = surface.quad(q)[(k + 1) % 4].v;
+      auto [it, ins] = edge_index.try_emplace(pair_key(a, b), static_cast<U>(edge_nodes.size()));
+      if (ins) edge_nodes.push_back({std::min(a, b), std::max(a, b)});
+      quad_edges[q.idx()][k] = it->second;
+    }
   Dsu es(edge_nodes.size());
   for (std::size_t h = 0; h < nh; ++h)
     for (int a = 0; a < 3; ++a)
       for (int j = 1; j < 4; ++j) es.unite(hex_edges[h][4 * a], hex_edges[h][4 * a + j]);
+  for (const auto& qe : quad_edges) {
+    es.unite(qe[0], qe[2]);
+    es.unite(qe[1], qe[3]);
+  }
   std::vector<U> sheet_of_root(edge_nodes.size(), kNone);
   auto sheet_of_edge = [&](U e) {
     U r = es.find(e);
@@ -108,7 +121,12 @@ Stc stc_of(const HexMesh& hm, const QuadMesh& surface) {
     }
   for (QuadId q : id_range<QuadId>(surface.num_quads())) {
     auto it = face_index.find(sorted4(surface.quad(q)));
-    if (it == face_index.end()) throw MeshError(fmt::format("stc_of: surface quad {} is not a hex face", q.v));
+    if (it == face_index.end()) {  // partial weave: a bare whisker still on the front
+      it = face_index.try_emplace(sorted4(surface.quad(q)), static_cast<U>(stc.edges.size())).first;
+      StcEdge e;
+      e.nodes = surface.quad(q);
+      stc.edges.push_back(e);
+    }
     stc.edges[it->second].quad = q;
     stc.edges[it->second].nodes = surface.quad(q);
   }
@@ -137,6 +155,14 @@ Stc stc_of(const HexMesh& hm, const QuadMesh& surface) {
     e.sheets[0] = sheet_of_edge(edge_of(e.nodes[0].v, e.nodes[1].v));
     e.sheets[1] = sheet_of_edge(edge_of(e.nodes[1].v, e.nodes[2].v));
     if (e.quad.valid()) stc.chords[e.chord.idx()].blind = false;
+  }
+  // --- whiskers: the front of a partial weave (hex faces on one hex only that are not surface quads, and surface
+  // quads in no hex); empty for a complete weave
+  for (U f = 0; f < stc.edges.size(); ++f) {
+    const StcEdge& e = stc.edges[f];
+    bool bare = e.quad.valid() && !e.hexes[0].valid();
+    bool open = !e.quad.valid() && !e.hexes[1].valid();
+    if (bare || open) stc.whiskers.push_back(f);
   }
   // --- vertices
   stc.vertices.resize(nh);
@@ -168,7 +194,7 @@ Stc stc_of(const HexMesh& hm, const QuadMesh& surface) {
       c.edges.push_back(f);
       const StcEdge& e = stc.edges[f];
       HexId h = e.hexes[0] == from ? e.hexes[1] : e.hexes[0];
-      if (!h.valid()) return;
+      if (!h.valid() || (f != f0 && !e.quad.valid() && !e.hexes[1].valid())) return;  // surface or front
       int k = 0;
       while (hex_faces[h.idx()][k] != f) ++k;
       U nf = hex_faces[h.idx()][hexdesc::opposite_face[k]];

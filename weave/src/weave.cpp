@@ -131,7 +131,9 @@ WeaveResult weave(const QuadMesh& surface, const WeaveOptions& opts) {
   if (!res.complete) {
     res.report = w.stall_report();
     log::warn("weave", "{}", res.report);
-  } else if (opts.build_stc) {
+  }
+  if (opts.build_stc) {
+    // also for a stall: the STC of the partial weave, whose whiskers are the unwoven front
     res.stc = stc_of(res.hexes, surface);
   }
   st.seconds = timer.seconds();

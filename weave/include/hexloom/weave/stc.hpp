@@ -119,7 +119,8 @@ Stc initial_stc(const QuadMesh& surface);
 
 /// The STC of a hex mesh whose boundary is `surface` (same node ids 0..n-1): sheets, chords (ordered), 2-cells,
 /// vertices with cyclic orders, and the surface loops attached to their sheets. Loops that belong to one
-/// sheet make a merged sheet.
+/// sheet make a merged sheet. For a partial weave (some quads in no hex) the unwoven front is listed in
+/// `whiskers`: surface quads in no hex and hex faces on one hex that are not surface quads.
 Stc stc_of(const HexMesh& hexes, const QuadMesh& surface);
 
 }  // namespace hexloom::weave

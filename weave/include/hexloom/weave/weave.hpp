@@ -82,7 +82,7 @@ struct WeaveResult {
   HexMesh hexes;
   WeaveStats stats;
   std::string report;  ///< on stall: the unwoven front (faces, whiskers, sheets involved), human readable
-  Stc stc;             ///< final STC (when WeaveOptions::build_stc and complete)
+  Stc stc;             ///< final STC (when WeaveOptions::build_stc); on a stall its whiskers are the front
   std::size_t front_faces = 0;  ///< faces left on the front (0 when complete)
 };
 
