@@ -87,7 +87,7 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
         }
       }
     } else if (dim == 2) {
-      eb.elem_type = b.elem_type.empty() ? "SHELL4" : upper(b.elem_type);
+      eb.elem_type = b.elem_type.empty() ? "QUAD4" : upper(b.elem_type);
       if (eb.elem_type == "QUAD") eb.elem_type = "QUAD4";
       if (eb.elem_type == "SHELL") eb.elem_type = "SHELL4";
       if (eb.elem_type != "QUAD4" && eb.elem_type != "SHELL4")

@@ -153,7 +153,7 @@ void export_mesh(Session& s, Args& a, const char* cmd) {
 void register_fe_commands(std::vector<CommandDef>& t) {
   t.push_back({{"block"},
                "block <id> [add|remove] {volume|surface} <ids> | block <ids> name '<n>' | block <ids> element type <t>",
-               "Element blocks: HEX8 for volumes, SHELL4 (or QUAD4) for surfaces. Without blocks, export writes one "
+               "Element blocks: HEX8 for volumes, QUAD4 (or SHELL4) for surfaces. Without blocks, export writes one "
                "block per meshed volume.",
                [](Session& s, Args& a, const EntityList*) {
                  set_command(s, a, s.fe.blocks, "block", {EntityType::Volume, EntityType::Surface}, true);

@@ -251,3 +251,18 @@ TEST_F(E2E, ExportMeshToVtuForParaView) {
   EXPECT_NE(again.rc, 0);
   EXPECT_NE(again.out.find("file exists"), std::string::npos) << again.out;
 }
+
+TEST_F(E2E, SurfaceOnlyJournalExportsQuad4Blocks) {
+  std::string j = write("s.jou",
+                        "brick x 4 y 2 z 1\nsurface 1 size 0.5\nmesh surface 1\nblock 3 surface 1\nblock 3 name 'top'\n"
+                        "export mesh 's.e' dimension 3 overwrite\n");
+  CliRun r = hexloom(j);
+  ASSERT_EQ(r.rc, 0) << r.out;
+  io::ExodusModel m = io::read_exodus((dir_ / "s.e").string());
+  ASSERT_EQ(m.blocks.size(), 1u);
+  EXPECT_EQ(m.blocks[0].elem_type, "QUAD4");
+  EXPECT_EQ(m.blocks[0].name, "top");
+  EXPECT_EQ(m.num_elems(), 32u);
+  if (!have_checkers()) GTEST_SKIP() << "independent checkers not found at " << HEXLOOM_SHARED_TOOLS;
+  check("quadcheck.py", (dir_ / "s.e").string() + " --even --min-sj 0.999");
+}

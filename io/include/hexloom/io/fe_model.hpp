@@ -16,7 +16,7 @@ namespace hexloom::io {
 struct BlockDef {
   int id = 0;
   std::string name;
-  std::string elem_type;          ///< empty: HEX8 for volumes, SHELL4 for surfaces (CUBIT's defaults)
+  std::string elem_type;          ///< empty: HEX8 for volumes, QUAD4 for surfaces
   std::vector<GeomRef> entities;  ///< volumes or surfaces (one dimension per block)
 };
 
