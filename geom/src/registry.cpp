@@ -313,8 +313,11 @@ struct Registrar {
       if ((id < 0) != hidden || sp.used_in(id, vol)) continue;
       auto it = sp.aliases.find(id);
       if (it != sp.aliases.end()) {
+        // identity of images, not a user merge: a tight tolerance (the merge tolerance is absolute, 5e-4 by
+        // default, far too loose on millimetre-sized models)
+        const double tol = std::min(m.merge_tol, 1e-5 * (1 + shape_bbox(s, false).diagonal()));
         bool ok = true;
-        for (const Alias& a : it->second) ok = ok && coincident(a.shape, s, m.merge_tol);
+        for (const Alias& a : it->second) ok = ok && coincident(a.shape, s, tol);
         if (!ok) continue;
       }
       sp.bind(id, vol, s);

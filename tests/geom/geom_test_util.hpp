@@ -16,7 +16,7 @@ inline double total_area(const Model& m, int v) {
 }
 
 inline ::testing::AssertionResult rel_near(double got, double want, double rel = 1e-6) {
-  if (std::abs(got - want) <= rel * std::max(1.0, std::abs(want))) return ::testing::AssertionSuccess();
+  if (std::abs(got - want) <= rel * (want == 0 ? 1.0 : std::abs(want))) return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure() << "got " << got << " want " << want << " (rel err "
                                        << std::abs(got - want) / std::abs(want) << ")";
 }

@@ -257,3 +257,19 @@ TEST(GeomMerge, MergeListedSurfacesAndMergeOff) {
   EXPECT_THROW(m.merge_entities(EntityType::Surface, {99}), GeometryError);
   expect_valid(m);
 }
+
+TEST(GeomWebcut, SmallModelsLikePeridigm) {
+  Model m;
+  m.brick(0.036, 0.01, 0.01);  // create brick x 0.036 y 0.01 z 0.01
+  m.webcut({1}, Plane::axis_plane(Axis::X, 0.003), {.imprint = true, .merge = true});
+  m.webcut({1, 2}, Plane::axis_plane(Axis::X, -0.003), {.imprint = true, .merge = true});
+  EXPECT_EQ(m.count(EntityType::Volume), 3);
+  EXPECT_EQ(shared_surfaces(m).size(), 2u);
+  double total = 0;
+  for (int v : m.ids(EntityType::Volume)) total += m.volume_measure(v);
+  EXPECT_TRUE(rel_near(total, 0.036 * 0.01 * 0.01, 1e-9));
+  m.move({2}, {0, 0, 0.02}, {.copy = false, .include_merged = true});
+  EXPECT_EQ(shared_surfaces(m).size(), 2u);
+  m.compress_ids();
+  expect_valid(m);
+}
