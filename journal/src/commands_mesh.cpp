@@ -6,6 +6,7 @@
 
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
+#include "hexloom/primal/picture.hpp"
 #include "hexloom/primal/pillow.hpp"
 #include "hexloom/primal/projector.hpp"
 #include "hexloom/primal/quality_report.hpp"
@@ -451,6 +452,42 @@ void register_mesh_commands(std::vector<CommandDef>& t) {
                    log::info("mesh", "Volume {} pillowed: {} new hexes, {} new nodes; scaled Jacobian min {:.3f}", v,
                              r.new_hexes, r.new_nodes, r.smoothing.min_sj_after);
                  }
+               }});
+  t.push_back({{"hardcopy"},
+               "hardcopy '<file>.png|.svg|.pdf' [png|svg|pdf] [volume <ids>] [cut x|y|z] [explode <f>] [azimuth <deg>] "
+               "[elevation <deg>] [size <w> <h>]",
+               "Headless picture of the hex meshes: shaded boundary faces with edges, coloured by scaled Jacobian; "
+               "`cut` shows a cut-away through the centre, `explode` an exploded view.",
+               [](Session& s, Args& a, const EntityList*) {
+                 std::string f = s.resolve_path(a.string("file name"));
+                 primal::PictureOptions o;
+                 std::vector<int> vols;
+                 std::optional<int> cut;
+                 while (!a.done()) {
+                   int k = a.choose({"png", "svg", "pdf", "jpg", "volume", "cut", "explode", "azimuth", "elevation", "size"});
+                   if (k >= 0 && k <= 3) continue;  // the format follows the file extension
+                   if (k == 4) { a.back(); vols = s.parse_entities(a, {EntityType::Volume}).ids; continue; }
+                   if (k == 5) {
+                     int ax = a.choose({"x", "y", "z"});
+                     if (ax < 0) a.unexpected("x, y or z");
+                     cut = ax;
+                     continue;
+                   }
+                   if (k == 6) { o.explode = a.number("explode factor"); continue; }
+                   if (k == 7) { o.azimuth_deg = a.number("azimuth"); continue; }
+                   if (k == 8) { o.elevation_deg = a.number("elevation"); continue; }
+                   if (k == 9) { o.width = a.integer("width"); o.height = a.integer("height"); continue; }
+                   a.unexpected();
+                 }
+                 if (vols.empty())
+                   for (auto& [v, h] : s.mesh.volume_hexes)
+                     if (!h.empty()) vols.push_back(v);
+                 if (vols.empty()) throw JournalError("hardcopy: no volume is meshed");
+                 std::vector<NodeId> l2g;
+                 HexMesh m = volumes_hex_mesh(s, vols, l2g);
+                 if (cut) o.cut = primal::centre_cut(m, *cut);
+                 primal::write_picture(m, f, o);
+                 log::info("mesh", "Wrote {}", f);
                }});
   t.push_back({{"list", "weave"}, "list weave [volume <ids>]",
                "Statistics of the last weave of each volume (hexes, sheets, chords, seams, knives), and the stall report.",

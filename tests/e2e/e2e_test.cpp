@@ -266,3 +266,18 @@ TEST_F(E2E, SurfaceOnlyJournalExportsQuad4Blocks) {
   if (!have_checkers()) GTEST_SKIP() << "independent checkers not found at " << HEXLOOM_SHARED_TOOLS;
   check("quadcheck.py", (dir_ / "s.e").string() + " --even --min-sj 0.999");
 }
+
+TEST_F(E2E, HardcopyWritesPngAndSvg) {
+  std::string j = write("h.jou", "brick x 2\nvolume 1 interval 2\nmesh volume 1\nhardcopy 'm.png' cut x\nhardcopy 'm.svg' svg explode 0.5\n");
+  CliRun r = hexloom(j);
+  ASSERT_EQ(r.rc, 0) << r.out;
+  std::ifstream png(dir_ / "m.png", std::ios::binary);
+  char sig[8] = {};
+  png.read(sig, 8);
+  EXPECT_EQ(std::string(sig + 1, 3), "PNG");
+  std::ifstream svg(dir_ / "m.svg");
+  std::stringstream ss;
+  ss << svg.rdbuf();
+  EXPECT_NE(ss.str().find("<svg"), std::string::npos);
+  EXPECT_NE(hexloom(write("h2.jou", "hardcopy 'x.png'\n")).rc, 0);  // nothing meshed
+}
