@@ -188,6 +188,11 @@ TEST(SheetDiagrams, OneSvgPerSheetAndATextDump) {
   EXPECT_NE(dump.find("chord c0 = "), std::string::npos);
   EXPECT_NE(dump.find("vertex h11"), std::string::npos);
   EXPECT_THROW(ww::write_sheet_diagrams(r.stc, "/nonexistent-dir/x/sheet"), Error);
+  for (auto fmt : {ww::DiagramFormat::Png, ww::DiagramFormat::Pdf}) {
+    auto more = ww::write_sheet_diagrams(r.stc, (dir / "sheet").string(), fmt);
+    ASSERT_EQ(more.size(), 7u);
+    EXPECT_GT(std::filesystem::file_size(more[0]), 1000u);
+  }
   EXPECT_TRUE(check_valid(r.hexes, &s).empty());
 }
 

@@ -4,6 +4,7 @@
 /// vertices by a barycentric (Tutte) embedding; drawing with cairo (SVG surface).
 #include "hexloom/weave/diagram.hpp"
 
+#include <cairo-pdf.h>
 #include <cairo-svg.h>
 #include <cairo.h>
 #include <fmt/format.h>
@@ -101,14 +102,17 @@ SheetLayout sheet_layout(const Stc& stc, SheetId s) {
   return L;
 }
 
-std::vector<std::string> write_sheet_diagrams(const Stc& stc, const std::string& prefix) {
+std::vector<std::string> write_sheet_diagrams(const Stc& stc, const std::string& prefix, DiagramFormat format) {
   std::vector<std::string> files;
+  const char* ext = format == DiagramFormat::Svg ? "svg" : format == DiagramFormat::Png ? "png" : "pdf";
   for (std::size_t s = 0; s < stc.sheets.size(); ++s) {
     SheetLayout L = sheet_layout(stc, SheetId(s));
     const Sheet& sh = stc.sheets[s];
-    std::string name = fmt::format("{}{}.svg", prefix, s);
+    std::string name = fmt::format("{}{}.{}", prefix, s, ext);
     const double W = 800, C = 400, R = 330;
-    cairo_surface_t* surf = cairo_svg_surface_create(name.c_str(), W, W);
+    cairo_surface_t* surf = format == DiagramFormat::Svg   ? cairo_svg_surface_create(name.c_str(), W, W)
+                            : format == DiagramFormat::Pdf ? cairo_pdf_surface_create(name.c_str(), W, W)
+                                                           : cairo_image_surface_create(CAIRO_FORMAT_RGB24, 800, 800);
     if (cairo_surface_status(surf) != CAIRO_STATUS_SUCCESS) {
       cairo_surface_destroy(surf);
       throw Error(fmt::format("draw sheet {}: cannot write file '{}'", s, name));
@@ -172,6 +176,10 @@ std::vector<std::string> write_sheet_diagrams(const Stc& stc, const std::string&
       cairo_show_text(cr, fmt::format("{}", sh.vertices[i].first.v).c_str());
     }
     cairo_destroy(cr);
+    if (format == DiagramFormat::Png && cairo_surface_write_to_png(surf, name.c_str()) != CAIRO_STATUS_SUCCESS) {
+      cairo_surface_destroy(surf);
+      throw Error(fmt::format("draw sheet {}: cannot write file '{}'", s, name));
+    }
     cairo_surface_finish(surf);
     auto status = cairo_surface_status(surf);
     cairo_surface_destroy(surf);

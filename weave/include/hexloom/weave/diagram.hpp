@@ -24,9 +24,13 @@ struct SheetLayout {
 /// Layout of sheet `s` of `stc`.
 SheetLayout sheet_layout(const Stc& stc, SheetId s);
 
-/// Write one SVG per sheet, named "<prefix><sheet id>.svg". @return the file names written.
-/// Throws hexloom::Error naming the file when it cannot be written.
-std::vector<std::string> write_sheet_diagrams(const Stc& stc, const std::string& prefix);
+/// File format of sheet diagrams (all drawn by cairo).
+enum class DiagramFormat { Svg, Png, Pdf };
+
+/// Write one file per sheet, named "<prefix><sheet id>.svg" (or .png/.pdf). @return the file names written.
+/// Throws hexloom::Error naming the sheet and the file when it cannot be written.
+std::vector<std::string> write_sheet_diagrams(const Stc& stc, const std::string& prefix,
+                                              DiagramFormat format = DiagramFormat::Svg);
 
 /// Human-readable dump of the STC: loops, sheets, chords with their sequences, vertices, whiskers.
 std::string dump_stc(const Stc& stc);
