@@ -151,6 +151,21 @@ bool newton_dir(double H[3][3], const Vec3& g, Vec3& d) {
 }
 }  // namespace
 
+namespace {
+// Minimum scaled Jacobian over the corners that involve the node (the only ones its move changes).
+double node_corner_sj(const std::vector<Vec3>& x, const std::vector<Hex>& hexes, std::span<const NodeUse> uses) {
+  double m = std::numeric_limits<double>::max();
+  Vec3 a[3];
+  for (const NodeUse& u : uses)
+    for (const Involve& inv : kInvolve[u.local]) {
+      corner_cols(x, hexes[u.hex], inv.corner, a);
+      double l = norm(a[0]) * norm(a[1]) * norm(a[2]);
+      m = std::min(m, l > 0 ? dot(a[0], cross(a[1], a[2])) / l : -1.0);
+    }
+  return m;
+}
+}  // namespace
+
 double relax_node(std::vector<Vec3>& x, const std::vector<Hex>& hexes, const MeshAdjacency& adj, NodeId n,
                   bool sliding, const Projector& proj, const HexTargets& t, const EnergyParams& p) {
   auto uses = adj.uses(n);
@@ -173,6 +188,7 @@ double relax_node(std::vector<Vec3>& x, const std::vector<Hex>& hexes, const Mes
   if (!newton_dir(H, g0, d) || dot(d, g0) >= 0) d = g0 * (-0.1 * hloc / gn);
   const double dn = norm(d), cap = 0.5 * hloc;
   if (dn > cap) d *= cap / dn;
+  const double sj_floor = p.sj_guard > 0 ? std::min(node_corner_sj(x, hexes, uses), p.sj_guard) : 0;
   double tau = 1.0;
   for (int it = 0; it < 8; ++it, tau *= 0.5) {
     Vec3 cand = x0 + d * tau;
@@ -183,9 +199,8 @@ double relax_node(std::vector<Vec3>& x, const std::vector<Hex>& hexes, const Mes
     }
     x[n.idx()] = cand;
     double e = node_energy(x, hexes, uses, t, p, nullptr);
-    if (std::isfinite(e) && e < e0) {
+    if (std::isfinite(e) && e < e0 && (p.sj_guard <= 0 || node_corner_sj(x, hexes, uses) >= sj_floor))
       return distance(cand, x0);
-    }
   }
   x[n.idx()] = x0;
   return 0;
@@ -355,7 +370,7 @@ SmoothResult smooth_shape(HexMesh& m, const SmoothOptions& opt) {
   MeshAdjacency adj(m);
   auto mob = detail::node_mobility(m, adj, opt.boundary);
   auto t = detail::hex_targets(m);
-  EnergyParams p{opt.energy, opt.theta, 1e-12};
+  EnergyParams p{opt.energy, opt.theta, 1e-12, opt.sj_guard};
   r.energy_before = total_energy(m, t, p);
   double e_prev = r.energy_before;
   // Start from the nodes of imperfect hexes only: around a node whose hexes are all cubes the energy is

@@ -45,6 +45,7 @@ struct EnergyParams {
   ShapeEnergy kind = ShapeEnergy::MeanRatio;
   double theta = 0;  ///< volume-term weight
   double eps = 1e-9;
+  double sj_guard = 0;  ///< > 0: a move may not lower the node's min corner SJ below min(current, sj_guard)
 };
 
 /// Energy of one corner with columns a[0..2]; `s` = target corner volume, `h2` = target edge length squared.

@@ -53,6 +53,7 @@ struct SmoothOptions {
   double rel_tolerance = 1e-4;  ///< stop when the energy drops by less than this fraction in a sweep
   double cull_tolerance = 1e-3; ///< a node that moves less than this times its edge length is skipped until a neighbour moves
   double theta = 0.0;           ///< weight of the volume (size) term; 0 = pure shape like CUBIT
+  double sj_guard = 0.0;        ///< > 0: a move may not lower a node's min corner scaled Jacobian below min(current, this)
   bool untangle_first = true;   ///< run untangle() first when a corner is inverted
   UntangleOptions untangle;     ///< used when untangle_first
 };
