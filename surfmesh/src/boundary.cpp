@@ -15,6 +15,26 @@ Vec2 use_point(const geom::Model& model, const SurfaceDomain& dom, int surface, 
   return dom.uv_to2d(uv[0], uv[1]) + u.shift;
 }
 
+std::vector<Vec2> use_polyline(const geom::Model& model, const SurfaceDomain& dom, int surface, const DomainUse& u,
+                               const std::vector<double>& t) {
+  std::vector<Vec2> out;
+  if (t.empty()) return out;
+  out.push_back(use_point(model, dom, surface, u, t[0]));
+  const double pu = dom.u_periodic() ? dom.u_period_2d() : 0, pv = dom.v_periodic() ? dom.v_period_2d() : 0;
+  auto near = [&](Vec2 q, Vec2 ref) {
+    if (pu > 0) q.x += pu * std::round((ref.x - q.x) / pu);
+    if (pv > 0) q.y += pv * std::round((ref.y - q.y) / pv);
+    return q;
+  };
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    Vec2 r = out.back();
+    if (pu > 0 || pv > 0)  // unwrap through sub-samples: pcurve values may be wrapped into the period
+      for (int j = 1; j < 4; ++j) r = near(use_point(model, dom, surface, u, t[i - 1] + (t[i] - t[i - 1]) * j / 4.0), r);
+    out.push_back(near(use_point(model, dom, surface, u, t[i]), r));
+  }
+  return out;
+}
+
 namespace {
 
 /// Parameters from the start to the end of a use (9 samples).
@@ -95,8 +115,9 @@ std::vector<DomainLoop> domain_loops(const geom::Model& model, const SurfaceDoma
           if (!model.curve_is_seam(u.curve)) break;
         }
         if (k > 0) err = std::max(err, best_d);
-        Vec2 p1 = use_point(model, dom, surface, pick, t.back());
-        if (k == 0) start = use_point(model, dom, surface, pick, t.front());
+        auto poly_k = use_polyline(model, dom, surface, pick, t);
+        Vec2 p1 = poly_k.back();
+        if (k == 0) start = poly_k.front();
         prev = p1;
         L.uses.push_back(pick);
       }
@@ -111,7 +132,8 @@ std::vector<DomainLoop> domain_loops(const geom::Model& model, const SurfaceDoma
     std::vector<Vec2> poly;
     for (std::size_t k = 0; k < n; ++k) {
       auto t = use_params(range[k], L.uses[k].forward);
-      for (std::size_t j = 0; j + 1 < t.size(); ++j) poly.push_back(use_point(model, dom, surface, L.uses[k], t[j]));
+      auto pk = use_polyline(model, dom, surface, L.uses[k], t);
+      poly.insert(poly.end(), pk.begin(), pk.end() - 1);
     }
     double a = 0;
     for (std::size_t i = 0; i < poly.size(); ++i) a += cross(poly[i], poly[(i + 1) % poly.size()]);
@@ -129,10 +151,9 @@ std::vector<DomainLoop> domain_loops(const geom::Model& model, const SurfaceDoma
       auto rin = model.curve_parameter_range(in.curve), rout = model.curve_parameter_range(outu.curve);
       double din = 1e-3 * (rin[1] - rin[0]), dout = 1e-3 * (rout[1] - rout[0]);
       double tin = in.forward ? rin[1] : rin[0], tout = outu.forward ? rout[0] : rout[1];
-      Vec2 ein = use_point(model, dom, surface, in, tin) -
-                 use_point(model, dom, surface, in, in.forward ? tin - din : tin + din);
-      Vec2 eout = use_point(model, dom, surface, outu, outu.forward ? tout + dout : tout - dout) -
-                  use_point(model, dom, surface, outu, tout);
+      auto pin = use_polyline(model, dom, surface, in, {in.forward ? tin - din : tin + din, tin});
+      auto pout = use_polyline(model, dom, surface, outu, {tout, outu.forward ? tout + dout : tout - dout});
+      Vec2 ein = pin[1] - pin[0], eout = pout[1] - pout[0];
       L.angle[k] = angle_ccw(eout, ein * -1.0);
     }
     out.push_back(std::move(L));
@@ -163,9 +184,11 @@ std::vector<BoundaryLoop> boundary_loops(const geom::Model& model, const ModelMe
       auto cv = model.curve_vertices(u.curve);
       int v0 = u.forward ? cv[0] : cv[1];
       L.use_start.push_back(L.nodes.size());
+      std::vector<Vec2> pts;
+      if (!dom.planar() && !dom.sphere()) pts = use_polyline(model, dom, surface, u, t);
       for (std::size_t i = 0; i + 1 < cn.size(); ++i) {
         L.nodes.push_back(cn[i]);
-        L.uv.push_back(dom.planar() || dom.sphere() ? dom.to2d(mesh.position(cn[i])) : use_point(model, dom, surface, u, t[i]));
+        L.uv.push_back(pts.empty() ? dom.to2d(mesh.position(cn[i])) : pts[i]);
         L.use.push_back(static_cast<int>(k));
         L.vertex.push_back(i == 0 ? v0 : 0);
       }

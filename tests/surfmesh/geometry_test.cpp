@@ -23,7 +23,8 @@ void mesh_and_check(const Case& c) {
   int v = c.make(m);
   ModelMesh mm;
   MeshSpecs specs;
-  specs.volumes[v].size = c.size;
+  for (int vol : m.ids(geom::EntityType::Volume)) specs.volumes[vol].size = c.size;
+  (void)v;
   auto reports = mesh_volume_surfaces(m, mm, specs, m.ids(geom::EntityType::Volume));
   for (const auto& r : reports) {
     SurfaceQuality q = surface_quality(m, mm, r.surface);
@@ -167,7 +168,7 @@ TEST(SurfMeshGeometry, DISABLED_ConeMeshesClosed) {
 TEST(SurfMeshGeometry, PyramidMeshesClosed) {
   mesh_and_check({"pyramid", [](geom::Model& m) { return m.pyramid(4, 4, 3, 0); }, 0.6});
 }
-TEST(SurfMeshGeometry, DISABLED_QuarterTorusByWebcutsMeshesClosed) {
+TEST(SurfMeshGeometry, QuarterTorusByWebcutsMeshesClosed) {
   mesh_and_check({"quarter torus", [](geom::Model& m) {
                     int t = m.torus(5, 1.5);
                     geom::Plane px;
