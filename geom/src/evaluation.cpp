@@ -287,16 +287,9 @@ std::array<double, 2> Model::curve_uv_on_surface(int c, int s, double t, bool fo
 }
 
 Projection Model::surface_interior_point(int s) const {
-  const TopoDS_Face& f = impl_->face(s);
-  UVBox b = surface_uv_bounds(s);
-  BRepTopAdaptor_FClass2d cls(f, 1e-9);
-  for (int n : {2, 3, 5, 9, 17})
-    for (int i = 1; i < n; ++i)
-      for (int j = 1; j < n; ++j) {
-        double u = b.u0 + (b.u1 - b.u0) * i / n, v = b.v0 + (b.v1 - b.v0) * j / n;
-        if (cls.Perform(gp_Pnt2d(u, v)) == TopAbs_IN) return {surface_point(s, u, v), u, v, 0};
-      }
-  throw GeometryError(fmt::format("surface {}: no interior point found", s));
+  auto uv = face_interior_uvs(impl_->face(s), 1);
+  if (uv.empty()) throw GeometryError(fmt::format("surface {}: no interior point found", s));
+  return {surface_point(s, uv[0][0], uv[0][1]), uv[0][0], uv[0][1], 0};
 }
 
 double Model::vertex_angle(int s, int vtx) const {

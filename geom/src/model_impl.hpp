@@ -20,6 +20,7 @@
 #include <gp_Pnt.hxx>
 #include <gp_Vec.hxx>
 
+#include <array>
 #include <functional>
 #include <map>
 #include <set>
@@ -186,6 +187,8 @@ class CopySet {
 };
 /// Solids of a shape (COMPOUND results included, P5).
 std::vector<TopoDS_Shape> solids_of(const TopoDS_Shape& s);
+/// Up to n UV points strictly inside a face (UV grid, then triangle centroids for slivers); empty if none.
+std::vector<std::array<double, 2>> face_interior_uvs(const TopoDS_Face& f, int n);
 /// Area of a face: exact integration on untrimmed rectangular UV domains, BRepGProp otherwise.
 double face_area_accurate(const TopoDS_Face& f);
 /// Measures.

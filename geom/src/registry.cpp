@@ -6,6 +6,8 @@
 #include <BRepBuilderAPI_Copy.hxx>
 #include <BRepBuilderAPI_MakeVertex.hxx>
 #include <BRepCheck_Analyzer.hxx>
+#include <BRepMesh_IncrementalMesh.hxx>
+#include <Poly_Triangulation.hxx>
 #include <BRepExtrema_DistShapeShape.hxx>
 #include <BRepGProp.hxx>
 #include <BRepTools.hxx>
@@ -150,6 +152,44 @@ void CopySet::images(const TopoDS_Shape& s, TopTools_ListOfShape& out, int origi
   }
 }
 
+std::vector<std::array<double, 2>> face_interior_uvs(const TopoDS_Face& f, int n) {
+  double u0, u1, v0, v1;
+  BRepTools::UVBounds(f, u0, u1, v0, v1);
+  BRepTopAdaptor_FClass2d cls(f, 1e-9);
+  std::vector<std::array<double, 2>> in;
+  for (int g : {9, 33}) {
+    for (int i = 1; i < g; ++i)
+      for (int j = 1; j < g; ++j) {
+        double u = u0 + (u1 - u0) * i / g, v = v0 + (v1 - v0) * j / g;
+        if (cls.Perform(gp_Pnt2d(u, v)) == TopAbs_IN) in.push_back({u, v});
+      }
+    if (int(in.size()) >= n) break;
+  }
+  if (in.empty()) {  // sliver faces: centroids of the triangles of a fine triangulation
+    TopoDS_Face copy = TopoDS::Face(BRepBuilderAPI_Copy(f, Standard_True, Standard_False).Shape());
+    BRepMesh_IncrementalMesh mesh(copy, 1e-3 * (1 + shape_bbox(f, false).diagonal()), Standard_False, 0.2);
+    TopLoc_Location loc;
+    Handle(Poly_Triangulation) tri = BRep_Tool::Triangulation(copy, loc);
+    if (!tri.IsNull() && tri->HasUVNodes())
+      for (int t = 1; t <= tri->NbTriangles(); ++t) {
+        int a, b, c;
+        tri->Triangle(t).Get(a, b, c);
+        gp_Pnt2d p = tri->UVNode(a), q = tri->UVNode(b), r = tri->UVNode(c);
+        double u = (p.X() + q.X() + r.X()) / 3, v = (p.Y() + q.Y() + r.Y()) / 3;
+        if (cls.Perform(gp_Pnt2d(u, v)) == TopAbs_IN) in.push_back({u, v});
+      }
+  }
+  std::vector<std::array<double, 2>> out;
+  if (in.empty()) return out;
+  if (n == 1) {  // the one nearest the centre of the UV box
+    const double cu = 0.5 * (u0 + u1), cv = 0.5 * (v0 + v1), su = std::max(u1 - u0, 1e-300), sv = std::max(v1 - v0, 1e-300);
+    auto d = [&](const std::array<double, 2>& p) { return std::hypot((p[0] - cu) / su, (p[1] - cv) / sv); };
+    return {*std::min_element(in.begin(), in.end(), [&](auto& a, auto& b) { return d(a) < d(b); })};
+  }
+  for (int k = 0; k < n; ++k) out.push_back(in[(in.size() - 1) * k / std::max(1, n - 1)]);
+  return out;
+}
+
 namespace {
 /// Signed area of the face's UV domain (Green's theorem on the pcurves of every edge use).
 double uv_domain_area(const TopoDS_Face& f) {
@@ -227,20 +267,9 @@ double dist_to(const gp_Pnt& p, const TopoDS_Shape& s) {
 
 /// Up to n interior sample points of a face.
 std::vector<gp_Pnt> face_samples(const TopoDS_Face& f, int n) {
-  double u0, u1, v0, v1;
-  BRepTools::UVBounds(f, u0, u1, v0, v1);
-  BRepTopAdaptor_FClass2d cls(f, 1e-9);
   BRepAdaptor_Surface as(f);
-  std::vector<gp_Pnt> in;
-  const int g = 9;
-  for (int i = 1; i < g; ++i)
-    for (int j = 1; j < g; ++j) {
-      double u = u0 + (u1 - u0) * i / g, v = v0 + (v1 - v0) * j / g;
-      if (cls.Perform(gp_Pnt2d(u, v)) == TopAbs_IN) in.push_back(as.Value(u, v));
-    }
   std::vector<gp_Pnt> out;
-  if (in.empty()) return out;
-  for (int k = 0; k < n; ++k) out.push_back(in[(in.size() - 1) * k / std::max(1, n - 1)]);
+  for (const auto& uv : face_interior_uvs(f, n)) out.push_back(as.Value(uv[0], uv[1]));
   return out;
 }
 

@@ -273,3 +273,22 @@ TEST(GeomWebcut, SmallModelsLikePeridigm) {
   m.compress_ids();
   expect_valid(m);
 }
+
+TEST(GeomWebcut, DiagonalSliverFacesStillHaveInteriorPointsAndMerge) {
+  Model m;
+  m.brick(10, 10, 10);
+  m.webcut({1}, Plane::through({0, 0, 0}, {1, -1, 0}), {.imprint = false, .merge = true});
+  m.webcut({1, 2}, Plane::through({0.001, 0, 0}, {1, -1, 0}), {.imprint = true, .merge = true});
+  ASSERT_EQ(m.count(EntityType::Volume), 3);
+  int sliver = 0;
+  for (int v : m.ids(EntityType::Volume))
+    if (m.volume_measure(v) < 1) sliver = v;
+  ASSERT_NE(sliver, 0);
+  EXPECT_TRUE(rel_near(m.volume_measure(sliver), 0.001 / std::sqrt(2.0) * std::sqrt(200.0) * 10, 1e-3));
+  for (int s : m.volume_surfaces(sliver)) {
+    Projection ip = m.surface_interior_point(s);
+    EXPECT_EQ(m.classify_uv(s, ip.u, ip.v), PointClass::In) << "surface " << s;
+  }
+  EXPECT_EQ(shared_surfaces(m).size(), 2u);
+  expect_valid(m);
+}
