@@ -273,6 +273,8 @@ U Weaver::find_interior_partner(U f) const {
     U u = n[i], a = n[(i + 3) % 4], b = n[(i + 1) % 4];
     for (U h : F.nodes[u].hexes) {
       if (F.hex_dead[h]) continue;
+      const auto& hn = F.hexes[h].n;
+      if (std::find(hn.begin(), hn.end(), a) == hn.end() || std::find(hn.begin(), hn.end(), b) == hn.end()) continue;
       for (U e : F.hexes[h].face) {
         if (e == f || F.faces[e].front) continue;
         int j = F.index_in(e, u);
@@ -293,7 +295,7 @@ bool Weaver::seam_cascade() {
     U f = seam_q_.back();
     seam_q_.pop_back();
     if (!front_.faces[f].front) continue;
-    seen.push_back(f);
+    if (f >= first_new_face_) seen.push_back(f);  // whiskers made by this move
     U g = find_partner(f);
     if (g == kNone) continue;
     if (!seam(f, g)) return false;
@@ -315,7 +317,7 @@ bool Weaver::seam_cascade() {
       U g = seam_q_.back();
       seam_q_.pop_back();
       if (!front_.faces[g].front) continue;
-      seen.push_back(g);
+      if (g >= first_new_face_) seen.push_back(g);
       U p = find_partner(g);
       if (p != kNone && !seam(g, p)) return false;
     }
@@ -354,6 +356,7 @@ bool Weaver::try_cross(U v, const std::array<U, 3>& fan) {
   for (U f : fan)
     if (chord_too_long(f)) return reject("runaway: chord longer than the loops of its sheets");
   F.begin();
+  first_new_face_ = static_cast<U>(F.faces.size());
   const Vec3 pw = (F.nodes[q].pos + F.nodes[s].pos + F.nodes[u].pos - F.nodes[v].pos) * 0.5;
   U w = F.new_node(pw);
   HexRec h;
@@ -411,6 +414,7 @@ bool Weaver::try_glue2(U fa, U fb, U v, U r) {
   if (ha != kNone && ha == hb) return false;
   if (!rule1_ok(fa, fb, v, r)) return false;
   F.begin();
+  first_new_face_ = static_cast<U>(F.faces.size());
   const Vec3 pu = F.nodes[p].pos + F.nodes[t].pos - F.nodes[v].pos;
   const Vec3 pw = F.nodes[q].pos + F.nodes[s].pos - F.nodes[r].pos;
   U w = F.new_node(pw);

@@ -64,6 +64,7 @@ class Weaver {
   std::vector<U> queued_level_;  ///< bucket a node waits in (kNone: none)
   std::vector<U> seam_q_;
   std::vector<U> check_nodes_;
+  U first_new_face_ = 0;  ///< faces with this id or more were made by the current move
   std::vector<std::array<double, 4>> dihedral_;
   bool relax_rule1_ = false;
   std::size_t relaxed_seeds_ = 0;
