@@ -1,3 +1,6 @@
 add_executable(surfmesh_bench pave_bench.cpp)
 target_link_libraries(surfmesh_bench PRIVATE hexloom::surfmesh benchmark::benchmark)
 hexloom_warnings(surfmesh_bench)
+add_executable(surfmesh_quality_cases quality_cases.cpp)
+target_link_libraries(surfmesh_quality_cases PRIVATE hexloom::surfmesh)
+hexloom_warnings(surfmesh_quality_cases)
