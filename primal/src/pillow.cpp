@@ -41,19 +41,43 @@ PillowResult pillow(HexMesh& m, std::span<const HexId> shrink, const PillowOptio
     return res;
   }
   // dS: faces of S hexes that are on the mesh boundary or shared with a hex outside S (outward from S).
+  // Mesh-boundary faces on a `through` surface stay out of dS: the pillow passes through them.
   const auto faces = detail::sorted_faces(m);
   std::vector<HexFace> ds;
+  std::vector<Vec3> through_normal(nn);  // summed outward area vectors of the through faces at a node
+  std::vector<int> through_surface(nn, 0);
+  auto through_of = [&](const Quad& q) {
+    for (NodeId n : q) {
+      GeomRef g = m.node_owner(n);
+      if (g.dim == 2 && std::find(opt.through_surfaces.begin(), opt.through_surfaces.end(), g.id) !=
+                            opt.through_surfaces.end())
+        return g.id;
+    }
+    return 0;
+  };
   detail::for_each_face(faces, [&](std::size_t i, std::size_t j) {
     std::size_t ins = 0;
     for (std::size_t k = i; k < j; ++k) ins += in_s[faces[k].hf.hex.idx()];
-    if (ins == 1)
-      for (std::size_t k = i; k < j; ++k)
-        if (in_s[faces[k].hf.hex.idx()]) ds.push_back(faces[k].hf);
+    if (ins != 1) return;
+    if (j - i == 1 && !opt.through_surfaces.empty()) {
+      Quad q = m.face_nodes(faces[i].hf.hex, faces[i].hf.face);
+      if (int sid = through_of(q)) {
+        Vec3 av = face_area_vector(m, q);
+        for (NodeId n : q) {
+          through_normal[n.idx()] += av;
+          through_surface[n.idx()] = sid;
+        }
+        return;
+      }
+    }
+    for (std::size_t k = i; k < j; ++k)
+      if (in_s[faces[k].hf.hex.idx()]) ds.push_back(faces[k].hf);
   });
   std::sort(ds.begin(), ds.end(), [](const HexFace& x, const HexFace& y) {
     return x.hex != y.hex ? x.hex < y.hex : x.face < y.face;
   });
-  // dS must be a 2-manifold: every edge in two faces, every node's faces connected through its edges.
+  // dS must be a 2-manifold: every edge in two faces (one where dS meets a through surface), every node's
+  // faces connected through its edges.
   std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
   edges.reserve(ds.size() * 4);
   std::vector<std::vector<std::uint32_t>> node_faces(nn);
@@ -69,7 +93,8 @@ PillowResult pillow(HexMesh& m, std::span<const HexId> shrink, const PillowOptio
   for (std::size_t i = 0; i < edges.size();) {
     std::size_t j = i + 1;
     while (j < edges.size() && edges[j] == edges[i]) ++j;
-    if (j - i != 2) {
+    const bool open_ok = j - i == 1 && through_surface[edges[i].first] && through_surface[edges[i].second];
+    if (j - i != 2 && !open_ok) {
       res.status = Status::failed(fmt::format("pillow: boundary of the shrink set is non-manifold at edge {}-{} "
                                               "({} faces)", edges[i].first, edges[i].second, j - i));
       return res;
@@ -128,6 +153,11 @@ PillowResult pillow(HexMesh& m, std::span<const HexId> shrink, const PillowOptio
   for (std::size_t n = 0; n < nn; ++n) {
     if (hcnt[n] == 0) continue;
     Vec3 t = detail::front_offset(normals[n], weights[n], opt.depth * hsum[n] / hcnt[n]);
+    if (through_surface[n]) {  // the copy stays on the through surface (exact for planar surfaces)
+      Vec3 tn = normalized(through_normal[n]);
+      t -= tn * dot(t, tn);
+      copy_owner[n] = GeomRef::surface(through_surface[n]);
+    }
     copy[n] = out.add_node(m.position(NodeId(n)) + t, copy_owner[n]);
     ++res.new_nodes;
   }

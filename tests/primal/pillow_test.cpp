@@ -99,3 +99,32 @@ TEST(Pillow, MappedGridNeedsNoPillow) {
   EXPECT_EQ(r.new_hexes, 0u);
   EXPECT_TRUE(check_valid(m).empty());
 }
+
+TEST(Pillow, ThroughSurfacePassesTheLayerThroughIt) {
+  HexMesh m = test::grid(4, 4, 4);
+  std::vector<HexId> s;  // the half x < 0.5
+  for (HexId h : id_range<HexId>(m.num_hexes())) {
+    Vec3 c{};
+    for (NodeId n : m.hex(h)) c += m.position(n) * 0.125;
+    if (c.x < 0.5) s.push_back(h);
+  }
+  ASSERT_EQ(s.size(), 32u);
+  PillowOptions o;
+  o.through_surfaces = {4};  // the fixture's x = 0 side
+  auto r = pillow(m, s, o);
+  EXPECT_TRUE(r.status.is_ok()) << r.status.message;
+  EXPECT_EQ(r.new_hexes, 16u + 4u * 8u);  // interface x = 0.5 and the four sides, not x = 0
+  for (NodeId n : id_range<NodeId>(m.num_nodes())) {
+    if (m.node_owner(n) == GeomRef::surface(4)) { EXPECT_NEAR(m.position(n).x, 0.0, 1e-12); }
+  }
+  std::size_t on_x0 = 0;  // boundary quads on x = 0
+  for (const HexFace& f : m.boundary_faces()) {
+    bool all = true;
+    for (NodeId n : m.face_nodes(f.hex, f.face)) all = all && std::abs(m.position(n).x) < 1e-12;
+    on_x0 += all;
+  }
+  // 16 before, plus one side face of each new hex along the patch's 4 edges (4 per edge)
+  EXPECT_EQ(on_x0, 16u + 4u * 4u);
+  EXPECT_GT(min_sj(m), 0.2);
+  EXPECT_TRUE(check_valid(m).empty());
+}

@@ -21,6 +21,10 @@ struct PillowOptions {
   double depth = 0.4;        ///< copies move inward by depth * mean edge length of dS at the node
   bool smooth = true;        ///< shape-smooth (untangling first if needed) all non-boundary nodes afterwards
   SmoothOptions smoothing;   ///< used when smooth (mesh boundary fixed unless set to slide)
+  /// CUBIT's `through`: S's mesh-boundary faces on these surfaces (a face is on surface s when one of its
+  /// nodes is owned by surface s) are left out of dS, so the pillow layer passes through the surface; the
+  /// copies of nodes there move in the surface (tangentially; exact for planar surfaces) and own it.
+  std::vector<int> through_surfaces;
 };
 
 struct PillowResult {
