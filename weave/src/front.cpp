@@ -96,6 +96,8 @@ void Front::rollback() {
 U Front::new_node(const Vec3& p) {
   nodes.emplace_back();
   nodes.back().pos = p;
+  nodes.back().faces.reserve(6);
+  nodes.back().hexes.reserve(8);
   push(Op::NodeNew, static_cast<U>(nodes.size() - 1));
   return static_cast<U>(nodes.size() - 1);
 }

@@ -68,6 +68,12 @@ Weaver::Weaver(const QuadMesh& surface, const WeaveOptions& opts) : surface_(sur
     double h = std::sqrt(area / std::max<double>(1.0, static_cast<double>(surface.num_quads())));
     double est = h > 0 ? std::abs(vol) / (h * h * h) : 0.0;
     max_moves_ = std::min<std::size_t>(50 * surface.num_quads() + 1000, static_cast<std::size_t>(8.0 * est) + 1000);
+    // capacity for the expected weave (flat arrays, no reallocation in the hot path on blocks)
+    const std::size_t n = std::min<std::size_t>(static_cast<std::size_t>(1.05 * est) + 16, max_moves_);
+    F.hexes.reserve(n);
+    F.hex_dead.reserve(n);
+    F.nodes.reserve(surface.num_nodes() + n);
+    F.faces.reserve(surface.num_quads() + 3 * n);
   }
 }
 
