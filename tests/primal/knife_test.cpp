@@ -93,3 +93,37 @@ TEST(Knife, NonKnifeDegenerateElementIsReportedAndKept) {
   EXPECT_EQ(m.num_hexes(), 1u);
   EXPECT_TRUE(check_valid(m).empty());
 }
+
+TEST(Knife, KnivesBasedOnTheSameFaceCancel) {
+  // 3x3x4 grid of [0,3]^2 x [0,4]; merging the diagonal (2,1)-(1,2) of the centre column at z = 1 and z = 3
+  // makes four knives: (1,1,0) and (1,1,1) around z = 1, (1,1,2) and (1,1,3) around z = 3. The middle two
+  // are based on the same face z = 2 and cancel; the outer two collapse to the boundary.
+  HexMesh g = test::grid(3, 3, 4, 3, 3, 4);
+  std::vector<std::pair<NodeId, NodeId>> merge;
+  for (double z : {1.0, 3.0}) merge.emplace_back(node_at(g, {2, 1, z}), node_at(g, {1, 2, z}));
+  std::vector<std::array<NodeId, 8>> raw;
+  for (const Hex& h : g.hexes()) {
+    Hex e = h;
+    for (NodeId& n : e)
+      for (auto& [keep, gone] : merge)
+        if (n == gone) n = keep;
+    raw.push_back(e);
+  }
+  HexMesh m;
+  for (NodeId n : id_range<NodeId>(g.num_nodes())) m.add_node(g.position(n), g.node_owner(n));
+  for (auto& [keep, gone] : merge) m.set_position(keep, {1.5, 1.5, m.position(keep).z});
+  auto knives = add_elements(m, raw, GeomRef::volume(1));
+  ASSERT_EQ(knives.size(), 4u);
+  auto r = resolve_knives(m, knives);
+  EXPECT_EQ(r.knives, 4u) << r.to_string();
+  EXPECT_EQ(r.cancelled, 2u) << r.to_string();
+  EXPECT_EQ(r.collapsed, 2u) << r.to_string();
+  EXPECT_EQ(r.unresolved, 0u);
+  EXPECT_TRUE(knives.empty());
+  EXPECT_EQ(m.num_hexes(), 36u - 4u);
+  EXPECT_EQ(m.num_nodes(), 80u - 5u);
+  EXPECT_TRUE(check_valid(m).empty());
+  smooth_shape(m);
+  EXPECT_GT(hex_quality(m, quality::Metric::ScaledJacobian).min, 0.3);
+  EXPECT_TRUE(check_valid(m).empty());
+}
