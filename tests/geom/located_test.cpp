@@ -2,7 +2,6 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "geom_test_util.hpp"
@@ -24,10 +23,14 @@ TEST(GeomLocated, ImportedLocatedBrickEvaluatesInTheMovedFrame) {
   const std::string loc = "Locations 1\n1\n  1 0 0 10\n  0 1 0 0\n  0 0 1 0\n";
   ASSERT_NE(text.find("Locations 0\n"), std::string::npos);
   text.replace(text.find("Locations 0\n"), 12, loc);
-  std::smatch mt;
-  std::string tail = text.substr(text.size() - 40);
-  ASSERT_TRUE(std::regex_search(tail, mt, std::regex(R"(\+(\d+) 0\s*$)")));
-  text.replace(text.size() - 40 + mt.position(0), mt.length(0), "+" + mt[1].str() + " 1 \n");
+  const size_t plus = text.rfind('+');  // the root reference "+<shape> <location>" ends the file
+  ASSERT_NE(plus, std::string::npos);
+  std::istringstream ref(text.substr(plus + 1));
+  int shape = 0, location = -1;
+  ref >> shape >> location;
+  ASSERT_GT(shape, 0);
+  ASSERT_EQ(location, 0);
+  text = text.substr(0, plus) + "+" + std::to_string(shape) + " 1 \n";
   std::string moved = tmp_path("located.brep");
   std::ofstream(moved) << text;
   Model m;
