@@ -208,3 +208,30 @@ TEST(SurfMeshGeometry, MergedBricksShareTheirSurfaceMesh) {
 }
 }  // namespace
 }  // namespace hexloom::surfmesh
+
+namespace hexloom::surfmesh {
+namespace {
+TEST(SurfMeshGeometry, LShapedBlockSubmapsItsLFaces) {
+  geom::Model m;
+  int b = m.brick(4, 4, 2);
+  int c = m.brick(2, 2, 4);
+  m.move({c}, {1, 1, 0});
+  int v = m.subtract({c}, {b}).front();
+  ModelMesh mm;
+  MeshSpecs specs;
+  specs.volumes[v].size = 0.5;
+  auto reports = mesh_volume_surfaces(m, mm, specs, {v});
+  int submapped = 0;
+  for (const auto& r : reports) {
+    if (r.scheme_used == Scheme::Submap) {
+      ++submapped;
+      EXPECT_EQ(r.quads, 48u);  // 64 - 16 cells of size 0.5
+      EXPECT_EQ(r.irregular_nodes, 0u);  // the re-entrant corner is a boundary node
+    }
+    EXPECT_GT(r.min_scaled_jacobian, 0.5) << "surface " << r.surface;
+  }
+  EXPECT_EQ(submapped, 2);
+  test::expect_closed_outward(m, mm, v);
+}
+}  // namespace
+}  // namespace hexloom::surfmesh
