@@ -53,6 +53,9 @@ TEST_P(BrickWeave, WeavesTheStructuredGrid) {
     EXPECT_FALSE(ch.blind);
     EXPECT_EQ(ch.edges.size(), ch.vertices.size() + 1);
   }
+  std::string text = to_string(r.stats);
+  EXPECT_NE(text.find("hexes " + std::to_string(abc) + "\n"), std::string::npos);
+  EXPECT_NE(text.find("sheets " + std::to_string(a + b + c) + "\n"), std::string::npos);
   EXPECT_TRUE(check_valid(r.hexes, &m).empty());
 }
 

@@ -142,6 +142,18 @@ WeaveResult weave(const QuadMesh& surface, const WeaveOptions& opts) {
   return res;
 }
 
+std::string to_string(const WeaveStats& s) {
+  return fmt::format(
+      "hexes {}\nsheets {}\nmerged sheets {}\nself-intersecting sheets {}\nchords {}\nblind chords {}\n"
+      "self-intersecting chords {}\nseams {}\nremoved-hex seams {}\nknives {}\nmoves {}\nseconds {:.3f}\n"
+      "crossings {}\nblind-chord hexes {}\nsheet merges {}\nrejected moves {}\nknives prevented {}\n"
+      "closure searches {}\nrule 1 relaxed {}\ninitial sheets {}\nself-intersecting loops {}\n",
+      s.hexes, s.sheets, s.merged_sheets, s.self_intersecting_sheets, s.chords, s.blind_chords,
+      s.self_intersecting_chords, s.seams, s.removed_hex_seams, s.knives, s.moves, s.seconds, s.crossings,
+      s.blind_chord_hexes, s.sheet_merges, s.rejected_moves, s.knives_prevented, s.closure_searches,
+      s.rule1_relaxed_seeds, s.initial_sheets, s.self_intersecting_loops);
+}
+
 std::vector<std::array<std::uint32_t, 8>> connectivity_signature(const HexMesh& m) {
   std::vector<std::array<std::uint32_t, 8>> out;
   out.reserve(m.num_hexes());

@@ -86,6 +86,9 @@ struct WeaveResult {
   std::size_t front_faces = 0;  ///< faces left on the front (0 when complete)
 };
 
+/// One line per statistic, "name value", in the order of WeaveStats (for `list weave`).
+std::string to_string(const WeaveStats& s);
+
 /// Weave the hex connectivity bounded by `surface`.
 /// @param[in] surface closed, consistently oriented (outward) quad mesh; owners are copied to boundary nodes.
 /// @param[in] opts settings.
