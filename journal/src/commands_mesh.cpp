@@ -225,38 +225,32 @@ void quality_command(Session& s, Args& a, const EntityList* e) {
   }
   if (metrics.empty()) metrics.push_back(quality::Metric::Shape);  // CUBIT's default metric
 
-  auto report_hex = [&](const HexMesh& m, const std::string& prefix) {
+  // one report for hexes or quads: `values(m, metric)` and `summary(m, metric)` are the primal functions
+  auto report = [&](const auto& m, std::size_t count, const char* element, auto values, auto summary,
+                    const std::string& prefix) {
     std::vector<quality::Summary> rows;
-    for (auto mt : metrics) rows.push_back(primal::hex_quality(m, mt));
+    for (auto mt : metrics) rows.push_back(summary(m, mt));
     primal::QualityTableOptions opt;
+    opt.element = element;
     opt.prefix = prefix;
     if (draw)
       for (std::size_t i = 0; i < metrics.size(); ++i)
-        log::info("quality", "{}", primal::format_quality_ranges(rows[i], primal::hex_metric_values(m, metrics[i]), opt));
+        log::info("quality", "{}", primal::format_quality_ranges(rows[i], values(m, metrics[i]), opt));
     log::info("quality", "{}", primal::format_quality_table(rows, opt));
     if (list)
       for (auto mt : metrics) {
-        std::vector<std::uint32_t> ids;
-        for (std::uint32_t i = 0; i < m.num_hexes(); ++i) ids.push_back(i);
-        log::info("quality", "{}", primal::format_quality_list(mt, ids, primal::hex_metric_values(m, mt), filter, opt));
+        std::vector<std::uint32_t> ids(count);
+        for (std::uint32_t i = 0; i < count; ++i) ids[i] = i;
+        log::info("quality", "{}", primal::format_quality_list(mt, ids, values(m, mt), filter, opt));
       }
   };
+  auto report_hex = [&](const HexMesh& m, const std::string& prefix) {
+    report(m, m.num_hexes(), "Hex", [](const HexMesh& h, quality::Metric mt) { return primal::hex_metric_values(h, mt); },
+           [](const HexMesh& h, quality::Metric mt) { return primal::hex_quality(h, mt); }, prefix);
+  };
   auto report_quad = [&](const QuadMesh& m, const std::string& prefix) {
-    std::vector<quality::Summary> rows;
-    for (auto mt : metrics) rows.push_back(primal::quad_quality(m, mt));
-    primal::QualityTableOptions opt;
-    opt.element = "Quad";
-    opt.prefix = prefix;
-    if (draw)
-      for (std::size_t i = 0; i < metrics.size(); ++i)
-        log::info("quality", "{}", primal::format_quality_ranges(rows[i], primal::quad_metric_values(m, metrics[i]), opt));
-    log::info("quality", "{}", primal::format_quality_table(rows, opt));
-    if (list)
-      for (auto mt : metrics) {
-        std::vector<std::uint32_t> ids;
-        for (std::uint32_t i = 0; i < m.num_quads(); ++i) ids.push_back(i);
-        log::info("quality", "{}", primal::format_quality_list(mt, ids, primal::quad_metric_values(m, mt), filter, opt));
-      }
+    report(m, m.num_quads(), "Quad", [](const QuadMesh& q, quality::Metric mt) { return primal::quad_metric_values(q, mt); },
+           [](const QuadMesh& q, quality::Metric mt) { return primal::quad_quality(q, mt); }, prefix);
   };
 
   if (e->type == EntityType::Volume || e->type == EntityType::Body) {
