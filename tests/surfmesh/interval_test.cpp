@@ -26,6 +26,8 @@ TEST(SurfMeshIntervals, HardIntervalPropagatesToOppositeCurves) {
   const int c1 = m.surface_curves(1)[0];
   specs.curves[c1].intervals = 3;
   specs.curves[c1].hard = true;
+  // the opposite curves ask for other sizes (soft)
+  for (int s : m.curve_surfaces(c1)) specs.curves[opposite(m, s, c1)].size = 0.5;
   mesh_volume_surfaces(m, mm, specs, {v});
   EXPECT_EQ(curve_intervals(mm, c1), 3);
   // every curve parallel to c1 has 3 intervals
