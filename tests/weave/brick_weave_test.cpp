@@ -5,6 +5,7 @@
 
 #include "hexloom/weave/sample_surfaces.hpp"
 #include "hexloom/weave/weave.hpp"
+#include "mesh_checks.hpp"
 
 using namespace hexloom;
 using namespace hexloom::weave;
@@ -56,6 +57,7 @@ TEST_P(BrickWeave, WeavesTheStructuredGrid) {
   std::string text = to_string(r.stats);
   EXPECT_NE(text.find("hexes " + std::to_string(abc) + "\n"), std::string::npos);
   EXPECT_NE(text.find("sheets " + std::to_string(a + b + c) + "\n"), std::string::npos);
+  EXPECT_EQ(hexloom::weave_test::faces_sharing_two_edges(r.hexes), 0u);
   EXPECT_TRUE(check_valid(r.hexes, &m).empty());
 }
 

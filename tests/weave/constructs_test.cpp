@@ -12,6 +12,7 @@
 #include "hexloom/weave/diagram.hpp"
 #include "hexloom/weave/sample_surfaces.hpp"
 #include "hexloom/weave/weave.hpp"
+#include "mesh_checks.hpp"
 
 using namespace hexloom;
 namespace ww = hexloom::weave;
@@ -47,6 +48,7 @@ TEST(WeaveConstructs, LBlockWeavesIntoItsStructuredCount) {
     EXPECT_EQ(nv.regular_interior_nodes, nv.interior_nodes);
     EXPECT_EQ(r.stats.blind_chords + r.stats.merged_sheets + r.stats.knives, 0u);
     EXPECT_TRUE(check_valid(r.hexes, &s).empty());
+    EXPECT_EQ(hexloom::weave_test::faces_sharing_two_edges(r.hexes), 0u);
   }
 }
 
@@ -59,6 +61,7 @@ TEST(WeaveConstructs, TBlockWeavesIntoItsStructuredCount) {
     auto nv = ww::node_valences(r.hexes, s.num_nodes());
     EXPECT_EQ(nv.regular_interior_nodes, nv.interior_nodes);
     EXPECT_TRUE(check_valid(r.hexes, &s).empty());
+    EXPECT_EQ(hexloom::weave_test::faces_sharing_two_edges(r.hexes), 0u);
   }
 }
 
@@ -80,6 +83,7 @@ TEST(WeaveConstructs, ValenceThreeAndFiveSurfaceNodesGiveIrregularInteriorEdges)
       }
       EXPECT_EQ(r.stats.knives, 0u);
       EXPECT_TRUE(check_valid(r.hexes, &s).empty());
+      EXPECT_EQ(hexloom::weave_test::faces_sharing_two_edges(r.hexes), 0u);
     }
 }
 
@@ -102,6 +106,7 @@ TEST(WeaveConstructs, CylinderWithOGridCapsNeedsABlindChord) {
       for (auto e : c.edges) EXPECT_FALSE(r.stc.edges[e].quad.valid());
     }
     EXPECT_TRUE(check_valid(r.hexes, &s).empty());
+    EXPECT_EQ(hexloom::weave_test::faces_sharing_two_edges(r.hexes), 0u);
   }
 }
 

@@ -5,6 +5,7 @@
 #include "hexloom/geom/model.hpp"
 #include "hexloom/surfmesh/surface_mesher.hpp"
 #include "hexloom/weave/weave.hpp"
+#include "mesh_checks.hpp"
 
 using namespace hexloom;
 
@@ -30,6 +31,7 @@ TEST(SurfmeshWeave, SphereWeavesCompletely) {
     EXPECT_GE(r.stats.rule1_relaxed_seeds, 1u);
     EXPECT_EQ(r.stats.knives, 0u);
     EXPECT_TRUE(check_valid(r.hexes, &q).empty());
+    EXPECT_EQ(hexloom::weave_test::faces_sharing_two_edges(r.hexes), 0u);
   }
 }
 
