@@ -117,7 +117,7 @@ BBox HexMesh::bbox() const {
   return b;
 }
 
-std::vector<std::string> check_valid(const HexMesh& m, const QuadMesh* boundary) {
+std::vector<std::string> check_valid(const HexMesh& m, const QuadMesh* boundary, bool require_owners) {
   std::vector<std::string> out;
   auto report = [&](std::string s) {
     if (out.size() < 50) out.push_back(std::move(s));
@@ -128,6 +128,9 @@ std::vector<std::string> check_valid(const HexMesh& m, const QuadMesh* boundary)
       for (int j = 0; j < i; ++j)
         if (n[i] == n[j]) report(fmt::format("hex {} repeats node {}", h.v, n[i].v));
   }
+  if (require_owners)
+    for (HexId h : id_range<HexId>(m.num_hexes()))
+      if (m.hex_owner(h).dim != 3) report(fmt::format("hex {} is not owned by a volume", h.v));
   FaceMatching fm = match_faces(m);
   for (HexId h : id_range<HexId>(m.num_hexes())) {
     int shared_with_same[6] = {};
@@ -166,6 +169,9 @@ std::vector<std::string> check_valid(const HexMesh& m, const QuadMesh* boundary)
           report(fmt::format("boundary face {} of hex {} is oriented against its surface quad", f + 1, h.v));
       }
     }
+    if (require_owners)
+      for (QuadId q : id_range<QuadId>(boundary->num_quads()))
+        if (boundary->quad_owner(q).dim != 2) report(fmt::format("boundary quad {} is not owned by a surface", q.v));
     if (matched != bq.size())
       report(fmt::format("{} of {} surface quads are not boundary faces of the hex mesh", bq.size() - matched, bq.size()));
   }

@@ -117,3 +117,17 @@ TEST(ModelMesh, ExtractQuadsFlipsAndSharesNodes) {
   mm.delete_mesh(GeomRef::surface(1));
   EXPECT_FALSE(mm.is_meshed(GeomRef::surface(1)));
 }
+
+TEST(HexMesh, OwnershipIsRequiredWhenAsked) {
+  HexMesh m = fixtures::structured_block(1, 1, 1);
+  QuadMesh b = boundary_quads(m);
+  EXPECT_TRUE(check_valid(m, &b).empty());
+  EXPECT_FALSE(check_valid(m, &b, true).empty());  // no owners set
+  HexMesh owned;
+  for (NodeId n : id_range<NodeId>(m.num_nodes())) owned.add_node(m.position(n));
+  owned.add_hex(m.hex(HexId(0)), GeomRef::volume(1));
+  QuadMesh ob;
+  for (NodeId n : id_range<NodeId>(b.num_nodes())) ob.add_node(b.position(n));
+  for (const Quad& q : b.quads()) ob.add_quad(q, GeomRef::surface(1));
+  EXPECT_TRUE(check_valid(owned, &ob, true).empty());
+}

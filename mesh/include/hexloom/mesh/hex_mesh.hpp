@@ -63,8 +63,9 @@ FaceMatching match_faces(const HexMesh& m);
 /// Violations: repeated nodes in a hex, a face in more than two hexes, an interior face used twice
 /// with the same orientation, two hexes sharing more than one face, and (when `boundary` is given)
 /// boundary faces that are not quads of `boundary` / quads of `boundary` not on the hex boundary.
-/// Node order is compared as sets. Empty when valid.
-std::vector<std::string> check_valid(const HexMesh& m, const QuadMesh* boundary = nullptr);
+/// Node order is compared as sets. With `require_owners`, every quad of `boundary` must be owned by a
+/// surface (GeomRef dim 2) and every hex by a volume. Empty when valid.
+std::vector<std::string> check_valid(const HexMesh& m, const QuadMesh* boundary = nullptr, bool require_owners = false);
 
 /// The boundary of a hex mesh as a quad mesh with the same node ids (hex mesh nodes copied in order).
 QuadMesh boundary_quads(const HexMesh& m);
