@@ -201,6 +201,26 @@ TEST(SheetDiagrams, OneSvgPerSheetAndATextDump) {
   EXPECT_TRUE(check_valid(r.hexes, &s).empty());
 }
 
+TEST(WeaveInput, OpenOrMisorientedSurfacesAreRejectedWithAMessage) {
+  QuadMesh open;
+  for (int i = 0; i < 4; ++i) open.add_node(Vec3(i % 2, i / 2, 0));
+  open.add_quad({NodeId(0), NodeId(1), NodeId(3), NodeId(2)});
+  EXPECT_THROW(ww::weave(open), MeshError);
+  QuadMesh cube = ww::brick_surface(1, 1, 1), flipped;
+  for (NodeId n : id_range<NodeId>(cube.num_nodes())) flipped.add_node(cube.position(n));
+  for (QuadId q : id_range<QuadId>(cube.num_quads())) {
+    Quad k = cube.quad(q);
+    if (q.v == 0) std::swap(k[1], k[3]);
+    flipped.add_quad(k);
+  }
+  try {
+    ww::weave(flipped);
+    ADD_FAILURE() << "a misoriented quad was accepted";
+  } catch (const MeshError& e) {
+    EXPECT_NE(std::string(e.what()).find("weave:"), std::string::npos);
+  }
+}
+
 TEST(SheetDiagrams, InitialStcDumpListsEveryWhisker) {
   QuadMesh s = ww::prism_surface(3, 1);
   ww::Stc stc = ww::initial_stc(s);

@@ -57,6 +57,8 @@ WeaveResult weave(const QuadMesh& surface, const WeaveOptions& opts) {
   WeaveResult res;
   if (!surface.is_closed())
     throw MeshError(fmt::format("weave: the surface mesh ({} quads) is not closed", surface.num_quads()));
+  if (auto bad = check_valid(surface, true); !bad.empty())
+    throw MeshError(fmt::format("weave: the surface mesh is not a valid closed oriented quad mesh: {}", bad.front()));
   detail::Weaver w(surface, opts);
   w.run();
   const detail::Front& F = w.front();
