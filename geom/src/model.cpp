@@ -155,8 +155,11 @@ std::vector<std::vector<CurveUse>> Model::surface_loops(int s) const {
     for (BRepTools_WireExplorer ex(w, ff); ex.More(); ex.Next()) {
       const TopoDS_Edge& e = ex.Current();
       if (BRep_Tool::Degenerated(e)) continue;
-      // the use orientation is Current().Orientation(); WireExplorer::Orientation() is not the same thing
-      loop.push_back({impl_->curves.find(e), e.Orientation() == TopAbs_FORWARD});
+      // the use orientation is Current().Orientation(); WireExplorer::Orientation() is not the same thing.
+      // It is relative to this edge; a merged alias may run opposite to the curve's representative.
+      const int c = impl_->curves.find(e);
+      const bool fwd = e.Orientation() == TopAbs_FORWARD;
+      loop.push_back({c, c != 0 && !impl_->same_direction_as_rep(c, e) ? !fwd : fwd});
     }
     if (reversed) {
       std::reverse(loop.begin(), loop.end());

@@ -161,6 +161,8 @@ struct Model::Impl {
   int merge_ids(const std::vector<int>& volumes, const std::function<bool(EntityType, int, int)>& allowed = {});
   /// Volumes sharing any id with v.
   std::vector<int> merge_partners(int v) const;
+  /// True when an alias edge of curve c runs in the same direction as the curve's representative.
+  bool same_direction_as_rep(int c, const TopoDS_Edge& alias) const;
   /// Forget names of ids that no longer exist.
   void prune_names();
 };

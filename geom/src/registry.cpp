@@ -2,6 +2,8 @@
 // compress_ids and check_valid.
 #include <BRepAdaptor_Curve.hxx>
 #include <BRepAdaptor_Curve2d.hxx>
+#include <GeomAPI_ProjectPointOnCurve.hxx>
+#include <Geom_Curve.hxx>
 #include <BRepBndLib.hxx>
 #include <BRepBuilderAPI_Copy.hxx>
 #include <BRepBuilderAPI_MakeVertex.hxx>
@@ -81,6 +83,28 @@ BRepClass3d_SolidClassifier& Model::Impl::solid_classifier(int v) const {
     c->Load(solid(v));
   }
   return *c;
+}
+
+bool Model::Impl::same_direction_as_rep(int c, const TopoDS_Edge& alias) const {
+  const TopoDS_Edge& rep = edge(c);
+  if (alias.IsSame(rep)) return true;
+  const TopoDS_Edge af = TopoDS::Edge(alias.Oriented(TopAbs_FORWARD));
+  const int r0 = vertices.find(TopExp::FirstVertex(rep)), r1 = vertices.find(TopExp::LastVertex(rep));
+  if (r0 != r1) return vertices.find(TopExp::FirstVertex(af)) == r0;
+  // closed curve: compare the tangents at the representative's start point
+  BRepAdaptor_Curve cr(rep), ca(af);
+  gp_Pnt p, q;
+  gp_Vec tr, ta;
+  cr.D1(cr.FirstParameter(), p, tr);
+  double f, l;
+  Handle(Geom_Curve) g = BRep_Tool::Curve(af, f, l);
+  double t = ca.FirstParameter();
+  if (!g.IsNull()) {
+    GeomAPI_ProjectPointOnCurve pr(p, g, f, l);
+    if (pr.NbPoints() > 0) t = pr.LowerDistanceParameter();
+  }
+  ca.D1(t, q, ta);
+  return tr.Dot(ta) > 0;
 }
 
 void Model::Impl::check_volumes(const std::vector<int>& in, const char* cmd) const {
