@@ -5,6 +5,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <set>
 
 #include "hexloom/core/error.hpp"
 
@@ -25,6 +26,8 @@ class Parser {
   Value parse() {
     Value v = assignment();
     skip();
+    if (p_ != s_.size() && s_[p_] == '~')
+      fail(fmt::format("'{}': APREPRO units are not supported; multiply by the conversion factor", s_.substr(p_)));
     if (p_ != s_.size()) fail(fmt::format("unexpected '{}'", s_.substr(p_)));
     return v;
   }
@@ -194,7 +197,15 @@ class Parser {
         return call(name, args);
       }
       auto it = vars_.find(name);
-      if (it == vars_.end()) fail(fmt::format("undefined variable '{}'", name));
+      if (it == vars_.end()) {
+        static const std::set<std::string> units = {"m", "cm", "mm", "um", "km", "in", "inch", "ft", "foot", "feet",
+                                                    "yd", "mi", "mile", "mil", "nm", "s", "sec", "ms", "kg", "g",
+                                                    "lbm", "lbf", "N", "Pa", "MPa", "GPa", "psi", "ksi", "deg", "rad"};
+        if (units.count(name))
+          fail(fmt::format("undefined variable '{}' (APREPRO units are not supported; define {} or write the number)",
+                           name, name));
+        fail(fmt::format("undefined variable '{}'", name));
+      }
       return it->second;
     }
     fail(fmt::format("unexpected '{}'", c));
@@ -202,6 +213,8 @@ class Parser {
   Value call(const std::string& name, const std::vector<Value>& a) {
     auto f = funcs_.find(name);
     if (f != funcs_.end()) return f->second(a);
+    if (name == "Units" || name == "units")
+      fail(fmt::format("{}(): APREPRO unit systems are not supported; write lengths in the model's unit", name));
     auto need = [&](std::size_t n) {
       if (a.size() != n) fail(fmt::format("{}() takes {} argument{}, got {}", name, n, n == 1 ? "" : "s", a.size()));
     };

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -206,15 +208,90 @@ EntityList Session::parse_entities(Args& a, std::initializer_list<EntityType> al
 }
 
 
+namespace {
+
+std::string trim(std::string_view s) {
+  std::size_t b = 0, e = s.size();
+  while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
+  while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
+  return std::string(s.substr(b, e - b));
+}
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+/// An APREPRO line directive: `{loop(n)}`, `{endloop}`, `#{Ifdef(v)}`, `#{Ifndef(v)}`, `#{If(expr)}`,
+/// `#{Else}`, `#{Endif}` (with or without the leading '#'), alone on its line.
+struct Directive {
+  std::string name;     ///< lower case: loop, endloop, ifdef, ifndef, if, else, endif
+  std::string written;  ///< as written in the journal, for messages
+  std::string arg;      ///< text between the parentheses
+};
+
+std::optional<Directive> directive(const std::string& raw) {
+  std::string t = trim(raw);
+  if (!t.empty() && t[0] == '#') t = trim(std::string_view(t).substr(1));
+  if (t.size() < 3 || t.front() != '{' || t.back() != '}') return std::nullopt;
+  std::string in = trim(std::string_view(t).substr(1, t.size() - 2));
+  std::size_t i = 0;
+  while (i < in.size() && std::isalpha(static_cast<unsigned char>(in[i]))) ++i;
+  Directive d{lower(in.substr(0, i)), in.substr(0, i), ""};
+  static const std::set<std::string> names = {"loop", "endloop", "ifdef", "ifndef", "if", "else", "endif"};
+  if (!names.count(d.name)) return std::nullopt;
+  std::string rest = trim(std::string_view(in).substr(i));
+  bool takes_arg = d.name == "loop" || d.name == "ifdef" || d.name == "ifndef" || d.name == "if";
+  if (takes_arg) {
+    if (rest.size() < 2 || rest.front() != '(' || rest.back() != ')') return std::nullopt;
+    d.arg = trim(std::string_view(rest).substr(1, rest.size() - 2));
+  } else if (!rest.empty()) {
+    return std::nullopt;
+  }
+  return d;
+}
+
+bool inline_python(const std::string& raw, bool& python) {
+  std::string t = lower(trim(raw));
+  if (t.rfind("#!python", 0) == 0) { python = true; return true; }
+  if (t.rfind("#!cubit", 0) == 0) { python = false; return true; }
+  return false;
+}
+
+}  // namespace
+
 void Session::execute_line(const std::string& raw) {
+  bool python = false;
+  if (inline_python(raw, python)) {
+    if (python)
+      throw JournalError("inline Python ('#!python' regions) is not supported; write the journal in Cubit commands");
+    return;  // '#!cubit': already in Cubit mode
+  }
+  if (auto d = directive(raw)) {
+    if (d->name == "loop")
+      throw JournalError(fmt::format("{{{}(...)}} spans lines up to {{endloop}}: it only works in a journal file",
+                                     d->written));
+    if (d->name == "endloop") throw JournalError(fmt::format("{{{}}} without a matching {{loop(...)}}", d->written));
+    if (d->name == "else" || d->name == "endif")
+      throw JournalError(fmt::format("#{{{}}} without a matching #{{Ifdef(...)}}, #{{Ifndef(...)}} or #{{If(...)}}",
+                                     d->written));
+    throw JournalError(fmt::format("#{{{}(...)}} spans lines up to #{{Endif}}: it only works in a journal file",
+                                   d->written));
+  }
   std::string line = aprepro.substitute(raw);
   std::string cmd = strip_comment(line);
   std::vector<Token> toks = tokenize(cmd);
   if (toks.empty()) return;
   if (echo) log::info("journal", "{}", cmd);
   // optional 'create'
-  if (!toks[0].quoted && toks.size() > 1 && toks[0].text.size() >= 3 && is_prefix(toks[0].text, "create"))
+  if (!toks[0].quoted && toks.size() > 1 && toks[0].text.size() >= 3 && is_prefix(toks[0].text, "create")) {
     toks.erase(toks.begin());
+    // `create vertex 0 0 0`, `create surface vertex 1 2 3 4`, ...: not an entity list
+    if (auto e = detail::entity_word(toks[0]))
+      throw JournalError(fmt::format("create {}: bottom-up geometry creation is not supported; build solids from "
+                                     "primitives (brick, cylinder, sphere, ...), booleans and webcuts",
+                                     detail::entity_name(*e)));
+  }
 
   const auto& table = command_table();
   // candidates by word position
@@ -314,26 +391,111 @@ void Session::execute_line(const std::string& raw) {
 }
 
 int Session::run_stream(std::istream& in, const std::string& label) {
+  std::vector<std::string> lines;
   std::string line;
-  int lineno = 0, failures = 0;
   while (std::getline(in, line)) {
-    ++lineno;
     if (!line.empty() && line.back() == '\r') line.pop_back();
+    lines.push_back(line);
+  }
+  int failures = 0;
+  run_lines(lines, 0, lines.size(), label, failures);
+  stop_requested_ = false;
+  return failures;
+}
+
+bool Session::run_lines(const std::vector<std::string>& lines, std::size_t begin, std::size_t end,
+                        const std::string& label, int& failures) {
+  // one entry per open conditional: is its current branch active, has a branch been taken
+  struct Cond { bool outer; bool active; bool taken; std::size_t line; std::string written; };
+  std::vector<Cond> conds;
+  auto active = [&] { return conds.empty() || conds.back().active; };
+  bool python = false;
+  std::size_t i = begin;
+  // run `f` for journal line `i`, reporting errors as FILE:LINE (lines are numbered from 1)
+  auto guarded = [&](std::size_t at, auto&& f) {
     try {
-      execute_line(line);
+      f();
     } catch (const ReportedError&) {
-      // a nested playback already printed its location; count it once at each level
       ++failures;
       if (!continue_on_error) throw;
     } catch (const std::exception& e) {
-      std::string msg = fmt::format("{}:{}: error: {}", label, lineno, e.what());
+      std::string msg = fmt::format("{}:{}: error: {}", label, at + 1, e.what());
       log::error("journal", "{}", msg);
       ++failures;
       if (!continue_on_error) throw ReportedError(msg);
     }
-    if (stop_requested_) { stop_requested_ = false; break; }
+  };
+  auto truthy = [&](const Value& v) {
+    if (auto* d = std::get_if<double>(&v)) return *d != 0;
+    return !std::get<std::string>(v).empty();
+  };
+  while (i < end) {
+    const std::string& raw = lines[i];
+    std::size_t at = i++;
+    bool was_python = python;
+    if (inline_python(raw, python)) {
+      if (!active()) { python = was_python; continue; }
+      guarded(at, [&] { execute_line(raw); });  // '#!python' raises the error
+      continue;
+    }
+    if (python) continue;  // the rest of a '#!python' region (already reported)
+    auto d = directive(raw);
+    if (!d) {
+      if (active()) guarded(at, [&] { execute_line(raw); });
+      if (stop_requested_) return true;
+      continue;
+    }
+    if (d->name == "ifdef" || d->name == "ifndef" || d->name == "if") {
+      bool outer = active();
+      bool cond = false;
+      if (outer)
+        guarded(at, [&] {
+          if (d->name == "if") { cond = truthy(aprepro.evaluate(d->arg)); return; }
+          const Value* v = aprepro.find(d->arg);
+          bool defined = v && truthy(*v);  // APREPRO: defined and not zero
+          cond = d->name == "ifdef" ? defined : !defined;
+        });
+      conds.push_back({outer, outer && cond, outer && cond, at, d->written});
+      continue;
+    }
+    if (d->name == "else" || d->name == "endif") {
+      if (conds.empty()) { guarded(at, [&] { execute_line(raw); }); continue; }
+      if (d->name == "endif") { conds.pop_back(); continue; }
+      Cond& c = conds.back();
+      c.active = c.outer && !c.taken;
+      c.taken = true;
+      continue;
+    }
+    if (!active()) continue;  // loop lines in a skipped branch
+    if (d->name == "endloop") { guarded(at, [&] { execute_line(raw); }); continue; }
+    // loop: find the matching endloop
+    std::size_t depth = 1, j = i;
+    for (; j < end; ++j) {
+      auto dj = directive(lines[j]);
+      if (!dj) continue;
+      if (dj->name == "loop") ++depth;
+      if (dj->name == "endloop" && --depth == 0) break;
+    }
+    if (j >= end) {
+      guarded(at, [&] { throw JournalError(fmt::format("{{{}({})}} has no matching {{endloop}}", d->written, d->arg)); });
+      return false;
+    }
+    double n = 0;
+    guarded(at, [&] {
+      Value v = aprepro.evaluate(d->arg);
+      if (!std::holds_alternative<double>(v) || std::get<double>(v) < 0 || std::get<double>(v) > 1e6)
+        throw JournalError(fmt::format("{{{}({})}}: the count must be a number from 0 to 1e6", d->written, d->arg));
+      n = std::floor(std::get<double>(v));
+    });
+    for (int k = 0; k < static_cast<int>(n); ++k)
+      if (run_lines(lines, i, j, label, failures)) return true;
+    i = j + 1;
   }
-  return failures;
+  if (!conds.empty()) {
+    const Cond& c = conds.back();
+    guarded(c.line, [&] { throw JournalError(fmt::format("#{{{}(...)}} has no matching #{{Endif}}", c.written)); });
+  }
+  return false;
 }
 
 int Session::run_file(const std::string& path) {

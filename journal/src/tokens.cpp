@@ -12,6 +12,14 @@
 namespace hexloom::journal {
 
 namespace {
+/// Length of a typographic opening quote at `i` (‘ or “, as printed in the CUBIT manual), else 0;
+/// `close` receives the matching closing quote.
+std::size_t typographic_open(std::string_view line, std::size_t i, std::string_view& close) {
+  if (line.compare(i, 3, "\u2018") == 0) { close = "\u2019"; return 3; }
+  if (line.compare(i, 3, "\u201C") == 0) { close = "\u201D"; return 3; }
+  return 0;
+}
+
 bool parse_number(const std::string& s, double& out) {
   if (s.empty()) return false;
   std::string t = s;
@@ -51,6 +59,10 @@ std::string strip_comment(std::string_view line) {
       if (c == quote) quote = 0;
     } else if (c == '"' || c == '\'') {
       quote = c;
+    } else if (std::string_view close; typographic_open(line, i, close) > 0) {
+      std::size_t e = line.find(close, i + 3);
+      if (e == std::string_view::npos) return std::string(line);
+      i = e + close.size() - 1;
     } else if (c == '#') {
       return std::string(line.substr(0, i));
     }
@@ -71,9 +83,17 @@ std::vector<Token> tokenize(std::string_view line) {
       i = e + 1;
       continue;
     }
+    if (std::string_view close; typographic_open(line, i, close) > 0) {
+      std::size_t e = line.find(close, i + 3);
+      if (e == std::string_view::npos) throw JournalError(fmt::format("unterminated string starting at {}", line.substr(i)));
+      out.push_back({std::string(line.substr(i + 3, e - i - 3)), true});
+      i = e + close.size();
+      continue;
+    }
     std::size_t b = i;
+    std::string_view unused;
     while (i < line.size() && !std::isspace(static_cast<unsigned char>(line[i])) && line[i] != ',' && line[i] != '"' &&
-           line[i] != '\'')
+           line[i] != '\'' && typographic_open(line, i, unused) == 0)
       ++i;
     out.push_back({std::string(line.substr(b, i - b)), false});
   }

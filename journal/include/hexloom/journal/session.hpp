@@ -79,6 +79,9 @@ class Session {
 
  private:
   int run_stream(std::istream& in, const std::string& label);
+  /// Run lines [begin, end) with APREPRO loops and conditionals; true when `stop` ended the journal.
+  bool run_lines(const std::vector<std::string>& lines, std::size_t begin, std::size_t end, const std::string& label,
+                 int& failures);
   std::vector<std::string> dir_stack_;
 };
 

@@ -1,0 +1,503 @@
+// Conformance with real CUBIT journals: every form of journal-syntax.md §5 ("Grammar looseness that
+// real journals rely on") and the literal examples of §2 that hexloom supports, run through a
+// journal::Session. Forms that are out of scope must fail with a clear one-line error, never crash.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "hexloom/core/error.hpp"
+#include "hexloom/core/log.hpp"
+#include "hexloom/journal/session.hpp"
+#include "hexloom/mesh/hex_mesh.hpp"
+
+using namespace hexloom;
+using namespace hexloom::journal;
+using geom::EntityType;
+
+namespace {
+
+struct Quiet {
+  log::Sink old = log::set_sink([](log::Level, std::string_view, std::string_view) {});
+  ~Quiet() { log::set_sink(old); }
+};
+
+/// Message of the error a line raises ("" when it runs).
+std::string error_of(Session& s, const std::string& line) {
+  try {
+    s.execute_line(line);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+/// The error must be one line and mention every word in `words`.
+void expect_clear_error(Session& s, const std::string& line, std::initializer_list<const char*> words) {
+  std::string e = error_of(s, line);
+  ASSERT_FALSE(e.empty()) << "'" << line << "' should fail";
+  EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  for (const char* w : words) EXPECT_NE(e.find(w), std::string::npos) << "'" << line << "' -> " << e;
+}
+
+/// Every volume mesh of the session, as one HexMesh, passes check_valid.
+void expect_valid_mesh(const Session& s) {
+  for (const auto& [v, hexes] : s.mesh.volume_hexes) {
+    HexMesh m;
+    std::map<NodeId, NodeId> local;
+    for (const Hex& h : hexes) {
+      Hex l;
+      for (int k = 0; k < 8; ++k) {
+        auto [it, fresh] = local.try_emplace(h[k], NodeId(local.size()));
+        if (fresh) m.add_node(s.mesh.position(h[k]));
+        l[k] = it->second;
+      }
+      m.add_hex(l);
+    }
+    EXPECT_TRUE(check_valid(m).empty()) << "volume " << v;
+  }
+}
+
+double size_of(const Session& s, int vol, int axis) { return s.model.bbox(EntityType::Volume, vol).size()[axis]; }
+double centre_of(const Session& s, int vol, int axis) {
+  auto b = s.model.bbox(EntityType::Volume, vol);
+  return 0.5 * (b.lo[axis] + b.hi[axis]);
+}
+
+}  // namespace
+
+// ---- §5 abbreviations ----
+
+TEST(Conformance, AbbreviatedPrimitives) {
+  Quiet q;
+  Session s;
+  s.execute_line("bri x 10");
+  s.execute_line("br x 10");
+  s.execute_line("cyl rad 6 z 1");
+  ASSERT_EQ(s.model.count(EntityType::Volume), 3);
+  EXPECT_NEAR(size_of(s, 2, 0), 10, 1e-9);
+  EXPECT_NEAR(size_of(s, 3, 0), 12, 1e-6);
+  EXPECT_NEAR(size_of(s, 3, 2), 1, 1e-9);
+}
+
+TEST(Conformance, AbbreviatedMeshingCommands) {
+  Quiet q;
+  Session s;
+  s.execute_line("brick x 10");
+  s.execute_line("vol 1 interval 2");
+  ASSERT_TRUE(s.specs.volumes.count(1));
+  EXPECT_EQ(s.specs.volumes[1].intervals.value_or(0), 2);
+  s.execute_line("surf 1 scheme Map");
+  EXPECT_TRUE(s.specs.surfaces.count(1));
+  s.execute_line("mesh vol 1");
+  EXPECT_EQ(s.mesh.volume_hexes[1].size(), 8u);
+  s.execute_line("block 1 vol 1");
+  s.execute_line("block 1 elem hex8");
+  EXPECT_EQ(s.fe.blocks[1].elem_type, "hex8");
+  expect_valid_mesh(s);
+}
+
+TEST(Conformance, BlockElemQuad4OnASurface) {
+  Quiet q;
+  Session s;
+  s.execute_line("brick x 1");
+  s.execute_line("block 1 surface 1");
+  s.execute_line("block 1 elem quad4");
+  EXPECT_EQ(s.fe.blocks[1].elem_type, "quad4");
+}
+
+TEST(Conformance, AbbreviatedSubtract) {
+  Quiet q;
+  Session s;
+  s.execute_line("brick x 10");
+  s.execute_line("brick x 2");
+  s.execute_line("sub 2 from 1");
+  EXPECT_EQ(s.model.count(EntityType::Volume), 1);
+  EXPECT_TRUE(s.model.exists(EntityType::Volume, 1));
+  EXPECT_FALSE(s.model.exists(EntityType::Volume, 2));
+}
+
+TEST(Conformance, DelCurveAllIsAClearError) {
+  Quiet q;
+  Session s;
+  s.execute_line("brick x 1");
+  expect_clear_error(s, "del curve all", {"delete", "curve"});
+  EXPECT_EQ(s.model.count(EntityType::Volume), 1);
+  s.execute_line("del vol all");
+  EXPECT_EQ(s.model.count(EntityType::Volume), 0);
+}
+
+// ---- §5 optional words ----
+
+TEST(Conformance, OptionalCreateWithAndInterval) {
+  Quiet q;
+  Session s;
+  s.execute_line("create brick x 0.036 y 0.01 z 0.01");
+  s.execute_line("brick x 10");
+  EXPECT_EQ(s.model.count(EntityType::Volume), 2);
+  s.execute_line("volume all interval size 3.0");
+  EXPECT_DOUBLE_EQ(s.specs.volumes[2].size.value_or(0), 3.0);
+  s.execute_line("volume all size 2.5");
+  EXPECT_DOUBLE_EQ(s.specs.volumes[2].size.value_or(0), 2.5);
+  s.execute_line("delete volume 1");
+  s.execute_line("webcut body all plane xplane offset {.25 - 0.005}");
+  EXPECT_EQ(s.model.count(EntityType::Volume), 2);
+  s.execute_line("webcut volume all with plane yplane offset 0 noimprint nomerge");
+  EXPECT_EQ(s.model.count(EntityType::Volume), 4);
+}
+
+TEST(Conformance, EntityTypeDefaultsToBody) {
+  Quiet q;
+  Session s;
+  for (int i = 0; i < 4; ++i) s.execute_line(i % 2 ? "brick x 1" : "brick x 10");
+  s.execute_line("subtract 2 from 1");
+  s.execute_line("subtract body 4 from body 3");
+  EXPECT_EQ(s.model.count(EntityType::Volume), 2);
+  EXPECT_TRUE(s.model.exists(EntityType::Volume, 1));
+  EXPECT_TRUE(s.model.exists(EntityType::Volume, 3));
+}
+
+// ---- §5 word order ----
+
+TEST(Conformance, EntityFirstOrLast) {
+  Quiet q;
+  Session s;
+  s.execute_line("brick x 1");
+  s.execute_line("brick x 1");
+  s.execute_line("volume 1 move x 0.003 y 0.0 z 0.0");
+  s.execute_line("move volume 2 x 12");
+  EXPECT_NEAR(centre_of(s, 1, 0), 0.003, 1e-9);
+  EXPECT_NEAR(centre_of(s, 2, 0), 12, 1e-9);
+  s.execute_line("volume 1 copy move x 2.0 y 0.0 z 0.0");
+  ASSERT_TRUE(s.model.exists(EntityType::Volume, 3));
+  EXPECT_NEAR(centre_of(s, 3, 0), 2.003, 1e-9);
+  s.execute_line("volume 1 move copy x 5");
+  ASSERT_TRUE(s.model.exists(EntityType::Volume, 4));
+  EXPECT_NEAR(centre_of(s, 4, 0), 5.003, 1e-9);
+  EXPECT_NEAR(centre_of(s, 1, 0), 0.003, 1e-9);
+  s.execute_line("volume 3 copy");
+  EXPECT_EQ(s.model.count(EntityType::Volume), 5);
+  s.execute_line("move volume 2 location 0 0 0.02 include_merged");
+  EXPECT_NEAR(centre_of(s, 2, 2), 0.02, 1e-9);
+  // surfaces cannot be moved on their own: a clear error, not a crash
+  expect_clear_error(s, "surface 1 move copy x 1", {"surface"});
+}
+
+TEST(Conformance, RotateAngleBeforeOrAfterAbout) {
+  Quiet q;
+  Session s;
+  for (int i = 0; i < 3; ++i) s.execute_line("brick x 4 y 2 z 1");
+  s.execute_line("rotate volume 1 angle 90 about z include_merged");
+  s.execute_line("rotate volume 2 about Z angle 90");
+  s.execute_line("Body 3 copy rotate 90 about z");
+  for (int v : {1, 2, 4}) {
+    EXPECT_NEAR(size_of(s, v, 0), 2, 1e-6) << v;
+    EXPECT_NEAR(size_of(s, v, 1), 4, 1e-6) << v;
+  }
+  EXPECT_NEAR(size_of(s, 3, 0), 4, 1e-6);
+}
+
+TEST(Conformance, ReflectScaleAndBooleansFromRealJournals) {
+  Quiet q;
+  Session s;
+  s.execute_line("brick x 2");
+  s.execute_line("volume 1 move x 2");
+  s.execute_line("volume all copy reflect x");
+  ASSERT_TRUE(s.model.exists(EntityType::Volume, 2));
+  EXPECT_NEAR(centre_of(s, 2, 0), -2, 1e-9);
+  s.execute_line("volume all scale 0.5");
+  EXPECT_NEAR(size_of(s, 1, 0), 1, 1e-9);
+  s.execute_line("unite volume all");
+  EXPECT_EQ(s.model.count(EntityType::Body), 1);
+  s.execute_line("reset");
+  s.execute_line("brick x 2");
+  s.execute_line("brick x 2");
+  s.execute_line("volume 2 move x 1");
+  s.execute_line("intersect volume 1 2 keep");
+  EXPECT_EQ(s.model.count(EntityType::Volume), 3);
+  s.execute_line("reset");
+  s.execute_line("brick x 1");
+  s.execute_line("brick x 4");
+  s.execute_line("subtract volume 1 from volume 2 keep_tool");
+  EXPECT_EQ(s.model.count(EntityType::Volume), 2);
+}
+
+// ---- §5 positional values ----
+
+TEST(Conformance, PositionalMoveValues) {
+  Quiet q;
+  Session s;
+  s.execute_line("brick x 1");
+  s.execute_line("volume 1 move 0 -0.5");
+  EXPECT_NEAR(centre_of(s, 1, 0), 0, 1e-9);
+  EXPECT_NEAR(centre_of(s, 1, 1), -0.5, 1e-9);
+  EXPECT_NEAR(centre_of(s, 1, 2), 0, 1e-9);
+  s.execute_line("volume 1 move 1 2 3");
+  EXPECT_NEAR(centre_of(s, 1, 2), 3, 1e-9);
+  expect_clear_error(s, "volume 1 move 1 2 3 4", {"4"});
+}
+
+TEST(Conformance, BottomUpCreationIsAClearError) {
+  Quiet q;
+  Session s;
+  s.execute_line("brick x 1");  // so that "vertex 1" exists and cannot be mistaken for an entity list
+  expect_clear_error(s, "create vertex 1. 0", {"create vertex", "not supported"});
+  expect_clear_error(s, "create vertex x 0.037 y 0.0 z 0.0", {"create vertex", "not supported"});
+  expect_clear_error(s, "create curve vertex 1 2", {"create curve", "not supported"});
+  expect_clear_error(s, "create surface vertex 1,2,3,4", {"create surface", "not supported"});
+  expect_clear_error(s, "create volume loft surface 1 2", {"create volume", "not supported"});
+  EXPECT_EQ(s.model.count(EntityType::Volume), 1);
+}
+
+// ---- §5 lists and case ----
+
+TEST(Conformance, CommaIdLists) {
+  Quiet q;
+  Session s;
+  for (int i = 0; i < 3; ++i) s.execute_line("brick x 1");
+  s.execute_line("volume 1,2,3 size 0.5");
+  s.execute_line("curve 1, 2 ,3 interval 4");
+  for (int v = 1; v <= 3; ++v) EXPECT_DOUBLE_EQ(s.specs.volumes[v].size.value_or(0), 0.5);
+  for (int c = 1; c <= 3; ++c) EXPECT_EQ(s.specs.curves[c].intervals.value_or(0), 4);
+  s.execute_line("block 1 volume 1,2");
+  EXPECT_EQ(s.fe.blocks[1].entities.size(), 2u);
+}
+
+TEST(Conformance, FreeKeywordCaseThroughExport) {
+  Quiet q;
+  Session s;
+  auto dir = std::filesystem::temp_directory_path() / "hexloom_conformance_case";
+  std::filesystem::create_directories(dir);
+  s.execute_line("Brick X 10 Y 4 Z 2");
+  s.execute_line("Webcut Volume 1 With Plane Xplane Offset 0 NoImprint NoMerge");
+  s.execute_line("IMPRINT ALL");
+  s.execute_line("MERGE ALL");
+  s.execute_line("Volume All Size 1");
+  s.execute_line("Mesh Volume All");
+  s.execute_line("Block 1 Volume 1");
+  s.execute_line("Block 2 Volume 2");
+  s.execute_line("Block All Element Type HEX8");
+  s.execute_line("Nodeset 1 Surface 4");
+  s.execute_line("Sideset 2 Surface 6");
+  s.execute_line("Sideset 2 Name 'x_pos'");
+  s.execute_line("export Genesis '" + (dir / "case.g").string() + "' Overwrite");
+  EXPECT_TRUE(std::filesystem::exists(dir / "case.g"));
+  EXPECT_EQ(s.mesh.volume_hexes[1].size() + s.mesh.volume_hexes[2].size(), 80u);
+  expect_valid_mesh(s);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Conformance, TypographicQuotesAreQuotes) {
+  // the CUBIT manual prints `Export Genesis ‘block.g’`; pasted journals carry those quotes
+  Quiet q;
+  Session s;
+  s.execute_line("brick x 1");
+  s.execute_line("volume 1 name \u201Ccore\u201D");
+  EXPECT_EQ(s.model.find_by_name(EntityType::Volume, "core").value_or(0), 1);
+  s.execute_line("title \u2018a title\u2019");
+  EXPECT_EQ(s.title, "a title");
+}
+
+// ---- §5 comments ----
+
+TEST(Conformance, TrailingAndNonAsciiComments) {
+  Quiet q;
+  Session s;
+  s.execute_line("## Cubit Version 10.2");
+  s.execute_line("## Running 06/18/2007 10:26:50 AM");
+  s.execute_line("## create brick x 10 x 10 z 10");
+  s.execute_line("brick x 2 # a cube, don't mesh yet");
+  s.execute_line("nodeset 1 volume 1 # bottom region");
+  s.execute_line("sideset 3 surface 4 # \xE5\xBA\x95\xE9\x9D\xA2\xE3\x81\xAE\xE9\xA0\x98\xE5\x9F\x9F (Japanese)");
+  s.execute_line("# \xE3\x83\xA1\xE3\x83\x83\xE3\x82\xB7\xE3\x83\xA5\xE7\x94\x9F\xE6\x88\x90");
+  EXPECT_EQ(s.model.count(EntityType::Volume), 1);
+  EXPECT_EQ(s.fe.node_sets.count(1), 1u);
+  EXPECT_EQ(s.fe.side_sets.count(3), 1u);
+}
+
+TEST(Conformance, JunkLineIsAnAmbiguityError) {
+  Quiet q;
+  Session s;
+  s.execute_line("brick x 1");
+  expect_clear_error(s, "c#urve ( at 0 0 0 ordinal 1 ordered ) name \"edge_xpos\"", {"'c'", "ambiguous"});
+}
+
+// ---- §5 recorded GUI clutter ----
+
+TEST(Conformance, UndoGroupsAndRepeatedCommands) {
+  Quiet q;
+  Session s;
+  s.run_text(
+      "undo on\n"
+      "undo group begin\n"
+      "brick x 10\n"
+      "undo group end\n"
+      "volume 1 size auto factor 7\n"
+      "volume 1 size auto factor 7\n"
+      "volume 1 scheme map\n"
+      "volume 1 scheme map\n"
+      "set echo off\nset journal off\nset info off\n"
+      "graphics off\n",
+      "gui.jou");
+  EXPECT_EQ(s.model.count(EntityType::Volume), 1);
+  EXPECT_EQ(s.volume_schemes[1], VolumeScheme::Map);
+}
+
+TEST(Conformance, InlinePythonIsRejectedClearly) {
+  Quiet q;
+  Session s;
+  expect_clear_error(s, "#!python", {"python", "not supported"});
+  // and in a file, the error names the line of '#!python', before any Python line is misread
+  try {
+    s.run_text("brick x 1\n#!python\ncubit.cmd('brick x 2')\n#!cubit\n", "py.jou");
+    FAIL() << "should fail";
+  } catch (const ReportedError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("py.jou:2: error:", 0), 0u) << e.what();
+  }
+  EXPECT_EQ(s.model.count(EntityType::Volume), 1);
+  s.execute_line("#!cubit");  // switching (back) to Cubit is a no-op
+}
+
+// ---- §2.15 APREPRO in journals ----
+
+TEST(Conformance, ApreproDefinitionsOnCommentLines) {
+  Quiet q;
+  Session s;
+  s.execute_line("#{x=2}");
+  s.execute_line("# {dx=20*x}");
+  s.execute_line("#{ LENGTH = 10 }");
+  s.execute_line("bri x {dx} y {x*5.0} z {LENGTH/2-1}");
+  EXPECT_NEAR(size_of(s, 1, 0), 40, 1e-9);
+  EXPECT_NEAR(size_of(s, 1, 1), 10, 1e-9);
+  EXPECT_NEAR(size_of(s, 1, 2), 4, 1e-9);
+  s.execute_line("#{ang = atan2(1,1)*DEG}");
+  s.execute_line("brick x {2*cosd(60)}");
+  EXPECT_NEAR(size_of(s, 2, 0), 1, 1e-9);
+}
+
+TEST(Conformance, ApreproUnitsAreAClearError) {
+  Quiet q;
+  Session s;
+  expect_clear_error(s, "# {dx=20*ft}", {"'ft'", "units"});
+  expect_clear_error(s, "#{Units(\"cgs\")}", {"Units", "not supported"});
+  expect_clear_error(s, "#{HOLE_RADIUS=0.125~in}", {"~in", "units"});
+  expect_clear_error(s, "brick x {12.0*km}", {"'km'", "units"});
+}
+
+TEST(Conformance, ApreproLoops) {
+  Quiet q;
+  Session s;
+  s.run_text(
+      "#{n = 3}\n"
+      "#{i = 0}\n"
+      "{loop(n)}\n"
+      "brick x {i = i + 1}\n"
+      "{endloop}\n",
+      "loop.jou");
+  ASSERT_EQ(s.model.count(EntityType::Volume), 3);
+  EXPECT_NEAR(size_of(s, 3, 0), 3, 1e-9);
+  // nested, and the '#{...}' spelling
+  s.run_text(
+      "#{loop(2)}\n"
+      "{loop(2)}\n"
+      "brick x 1\n"
+      "{endloop}\n"
+      "#{endloop}\n",
+      "nested.jou");
+  EXPECT_EQ(s.model.count(EntityType::Volume), 7);
+}
+
+TEST(Conformance, ApreproLoopErrorsAreClear) {
+  Quiet q;
+  Session s;
+  try {
+    s.run_text("{loop(2)}\nbrick x 1\n", "open.jou");
+    FAIL() << "unterminated loop should fail";
+  } catch (const ReportedError& e) {
+    std::string m = e.what();
+    EXPECT_EQ(m.rfind("open.jou:1: error:", 0), 0u) << m;
+    EXPECT_NE(m.find("endloop"), std::string::npos) << m;
+  }
+  EXPECT_EQ(s.model.count(EntityType::Volume), 0);
+  // an error inside the loop body names the body line
+  Session t;
+  try {
+    t.run_text("{loop(2)}\nbrick x 1\nbrick q 1\n{endloop}\n", "body.jou");
+    FAIL() << "should fail";
+  } catch (const ReportedError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("body.jou:3: error:", 0), 0u) << e.what();
+  }
+  EXPECT_EQ(t.model.count(EntityType::Volume), 1);
+  Session u;
+  expect_clear_error(u, "{endloop}", {"endloop", "loop"});
+}
+
+TEST(Conformance, ApreproConditionals) {
+  Quiet q;
+  Session s;
+  s.run_text(
+      "#{fine = 1}\n"
+      "#{Ifdef(fine)}\n"
+      "brick x 1\n"
+      "#{Else}\n"
+      "brick x 2\n"
+      "#{Endif}\n"
+      "#{Ifndef(fine)}\n"
+      "brick x 3\n"
+      "#{Endif}\n"
+      "#{Ifdef(coarse)}\n"
+      "brick q 99\n"  // skipped: never parsed
+      "#{Endif}\n",
+      "if.jou");
+  ASSERT_EQ(s.model.count(EntityType::Volume), 1);
+  EXPECT_NEAR(size_of(s, 1, 0), 1, 1e-9);
+  expect_clear_error(s, "#{Endif}", {"Endif"});
+}
+
+// ---- §2.7 / §2.14: ids, names, playback ----
+
+TEST(Conformance, CompressAndNamesAsRealJournalsWriteThem) {
+  Quiet q;
+  Session s;
+  for (int i = 0; i < 3; ++i) s.execute_line("brick x 1");
+  s.execute_line("delete volume 2");
+  for (const char* c : {"compress", "compress ids", "compress all", "compress ids all"}) s.execute_line(c);
+  EXPECT_TRUE(s.model.exists(EntityType::Volume, 2));
+  EXPECT_FALSE(s.model.exists(EntityType::Volume, 3));
+  s.execute_line("volume 1 rename \"coil\"");
+  s.execute_line("surface 7 name \"fault_surface\"");
+  s.execute_line("volume coil size 0.25");
+  EXPECT_DOUBLE_EQ(s.specs.volumes[1].size.value_or(0), 0.25);
+  s.execute_line("merge tolerance 1e-3");
+  s.execute_line("imprint volume all with volume all");
+  s.execute_line("merge volume all");
+  s.execute_line("reset volume all");
+  EXPECT_EQ(s.specs.volumes.count(1), 0u);
+}
+
+TEST(Conformance, ChainedPlaybackLikePyLith) {
+  Quiet q;
+  auto dir = std::filesystem::temp_directory_path() / "hexloom_conformance_playback";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "geometry.jou") << "## Cubit Version 16\nreset\nbrick x 10 y 4 z 2\n";
+  std::ofstream(dir / "bc.jou") << "nodeset 1 surface 4\nsideset 2 surface 6\nstop\nbrick q 1\n";
+  std::ofstream(dir / "main.jou") << "playback 'geometry.jou'\nplayback 'bc.jou'\nvolume 1 size 1\nmesh volume 1\n";
+  Session s;
+  EXPECT_EQ(s.run_file((dir / "main.jou").string()), 0);
+  EXPECT_EQ(s.mesh.volume_hexes[1].size(), 80u);
+  EXPECT_EQ(s.fe.node_sets.count(1), 1u);
+  expect_valid_mesh(s);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Conformance, OutOfScopeFormsFailClearly) {
+  Quiet q;
+  Session s;
+  s.execute_line("brick x 1");
+  s.execute_line("brick x 1");
+  expect_clear_error(s, "chop volume 1 with volume 2", {"unknown command 'chop'"});
+  expect_clear_error(s, "webcut volume 1 with cylinder radius 1 axis z", {"webcut", "plane"});
+  expect_clear_error(s, "import acis 'a.sat'", {"acis"});
+  expect_clear_error(s, "nodeset 1 add surface in volume all with not is_merged", {"with"});
+  EXPECT_EQ(s.model.count(EntityType::Volume), 2);
+}
