@@ -1,5 +1,6 @@
 // A seeded random sequence of operations; the model must stay valid after every step. Seed 6 found merged
-// curves whose alias runs opposite to the representative (loop use directions); 30 more seeds were run once.
+// curves whose alias runs opposite to the representative (loop use directions); 50 more seeds
+// (with and without imprint/reflect/scale/intersect) were run once.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -20,7 +21,7 @@ TEST_P(GeomSequence, RandomOperationsKeepTheModelValid) {
   for (int step = 0; step < 40; ++step) {
     auto vols = m.ids(EntityType::Volume);
     auto pick = [&] { return vols[std::uniform_int_distribution<size_t>(0, vols.size() - 1)(rng)]; };
-    int op = vols.size() < 2 ? 0 : std::uniform_int_distribution<int>(0, 9)(rng);
+    int op = vols.size() < 2 ? 0 : std::uniform_int_distribution<int>(0, 13)(rng);
     try {
       switch (op) {
         case 0: {
@@ -44,7 +45,15 @@ TEST_P(GeomSequence, RandomOperationsKeepTheModelValid) {
         case 6: m.compress_ids(); break;
         case 7: m.merge_all(); break;
         case 8: m.delete_volumes({pick()}); break;
-        default: m.move({pick()}, {uni(-1, 1), 0, 0}, {.copy = false, .include_merged = true}); break;
+        case 9: m.move({pick()}, {uni(-1, 1), 0, 0}, {.copy = false, .include_merged = true}); break;
+        case 10: m.imprint_all(); break;
+        case 11: m.reflect({pick()}, {0, 1, 0}, {}, {.copy = step % 2 == 0, .include_merged = false}); break;
+        case 12: m.scale({pick()}, uni(0.8, 1.2), {}); break;
+        default: {
+          int a = pick(), b = pick();
+          if (a != b) m.intersect({a, b}, {.keep = true});
+          break;
+        }
       }
       ++ops;
     } catch (const GeometryError&) {
@@ -58,4 +67,4 @@ TEST_P(GeomSequence, RandomOperationsKeepTheModelValid) {
   EXPECT_GT(ops, 30);
   RecordProperty("errors", errors);
 }
-INSTANTIATE_TEST_SUITE_P(Seeds, GeomSequence, ::testing::Values(12345u, 6u, 7u, 101u));
+INSTANTIATE_TEST_SUITE_P(Seeds, GeomSequence, ::testing::Values(12345u, 6u, 7u, 201u));
