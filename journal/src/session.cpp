@@ -112,6 +112,7 @@ EntityList Session::parse_ids(Args& a, EntityType t) {
   bool except = false;
   std::vector<int> removed;
   bool any = false;
+  std::set<int> in_range, listed;  // ids from `a to b` ranges may be absent (CUBIT skips them); listed ids may not
   auto target = [&]() -> std::vector<int>& { return except ? removed : ids; };
   while (!a.done()) {
     const Token& tk = a.peek();
@@ -123,9 +124,13 @@ EntityList Session::parse_ids(Args& a, EntityType t) {
         int step = 1;
         if (a.choose({"by", "step"}) >= 0) step = a.integer("range step");
         if (step <= 0) throw JournalError(fmt::format("{}: range step must be positive", a.command()));
-        for (int i = first; i <= last; i += step) target().push_back(i);
+        for (int i = first; i <= last; i += step) {
+          target().push_back(i);
+          if (!except) in_range.insert(i);
+        }
       } else {
         target().push_back(first);
+        if (!except) listed.insert(first);
       }
       continue;
     }
@@ -186,12 +191,18 @@ EntityList Session::parse_ids(Args& a, EntityType t) {
   }
   std::set<int> rem(removed.begin(), removed.end());
   std::set<int> seen;
+  int skipped = 0;
   for (int i : ids) {
     if (rem.count(i) || seen.count(i)) continue;
-    if (!model.exists(t, i)) throw JournalError(fmt::format("{}: {} {} does not exist", a.command(), tname, i));
+    if (!model.exists(t, i)) {
+      if (in_range.count(i) && !listed.count(i)) { ++skipped; continue; }
+      throw JournalError(fmt::format("{}: {} {} does not exist", a.command(), tname, i));
+    }
     seen.insert(i);
     out.ids.push_back(i);
   }
+  if (out.ids.empty() && skipped > 0)
+    throw JournalError(fmt::format("{}: no {} in the range exists", a.command(), tname));
   return out;
 }
 
@@ -251,6 +262,32 @@ std::optional<Directive> directive(const std::string& raw) {
   return d;
 }
 
+/// True when a line holds nothing but APREPRO blocks (`{x = 2}`, `${Units('si')}`) and maybe a comment:
+/// such a line only evaluates them; its value is not a command.
+bool only_aprepro_blocks(const std::string& raw) {
+  std::size_t i = 0, blocks = 0;
+  while (i < raw.size()) {
+    char c = raw[i];
+    if (std::isspace(static_cast<unsigned char>(c))) { ++i; continue; }
+    if (c == '#') break;
+    if (c == '$' && i + 1 < raw.size() && raw[i + 1] == '{') ++i;
+    else if (c != '{') return false;
+    int depth = 0;
+    char quote = 0;
+    for (; i < raw.size(); ++i) {
+      char d = raw[i];
+      if (quote) { if (d == quote) quote = 0; continue; }
+      if (d == '"' || d == '\'') quote = d;
+      else if (d == '{') ++depth;
+      else if (d == '}' && --depth == 0) break;
+    }
+    if (i >= raw.size()) return false;  // unbalanced: let substitute() report it
+    ++i;
+    ++blocks;
+  }
+  return blocks > 0;
+}
+
 bool inline_python(const std::string& raw, bool& python) {
   std::string t = lower(trim(raw));
   if (t.rfind("#!python", 0) == 0) { python = true; return true; }
@@ -277,6 +314,10 @@ void Session::execute_line(const std::string& raw) {
                                      d->written));
     throw JournalError(fmt::format("#{{{}(...)}} spans lines up to #{{Endif}}: it only works in a journal file",
                                    d->written));
+  }
+  if (only_aprepro_blocks(raw)) {
+    (void)aprepro.substitute(raw);  // definitions such as `{x = 2}`: evaluated, not run as a command
+    return;
   }
   std::string line = aprepro.substitute(raw);
   std::string cmd = strip_comment(line);
@@ -380,6 +421,7 @@ void Session::execute_line(const std::string& raw) {
     }
     std::string list;
     for (auto& w : words) { if (!list.empty()) list += ", "; list += w; }
+    if (entity_slot) list += std::string(list.empty() ? "" : ", ") + "body|volume|surface|curve|vertex <ids>";
     throw JournalError(fmt::format("{}: unexpected '{}', expected one of: {}", matched, t.text, list));
   }
   const CommandDef* def = nullptr;

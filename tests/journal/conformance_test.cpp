@@ -501,3 +501,45 @@ TEST(Conformance, OutOfScopeFormsFailClearly) {
   expect_clear_error(s, "nodeset 1 add surface in volume all with not is_merged", {"with"});
   EXPECT_EQ(s.model.count(EntityType::Volume), 2);
 }
+
+// ---- §2.15 / §2.16: bare APREPRO lines, ranges, messages ----
+
+TEST(Conformance, BareApreproLinesOnlyDefine) {
+  // `{x = 2}` without '#' is common in journals: it defines x and is not a command "2"
+  Quiet q;
+  Session s;
+  s.execute_line("{x = 2}");
+  s.execute_line("  {w = x*3} {name = \"core\"}  # two definitions");
+  s.execute_line("brick x {w}");
+  s.execute_line("volume 1 name '{name}'");
+  EXPECT_NEAR(size_of(s, 1, 0), 6, 1e-9);
+  EXPECT_EQ(s.model.find_by_name(EntityType::Volume, "core").value_or(0), 1);
+  expect_clear_error(s, "{w} x 1", {"unknown command '6'"});  // a value followed by words is still a command
+}
+
+TEST(Conformance, RangesSkipAbsentIdsButListedIdsMustExist) {
+  // the manual's `List Curve 1 to 50 except 2 4 6` on a model with fewer curves
+  Quiet q;
+  Session s;
+  s.execute_line("brick x 1");
+  s.execute_line("curve 1 to 50 except 2 4 6 interval 3");
+  EXPECT_EQ(s.specs.curves.size(), 9u);
+  EXPECT_TRUE(s.specs.curves.count(12));
+  EXPECT_FALSE(s.specs.curves.count(2));
+  s.execute_line("Surface 1 2 4 to 6 by 2 3 4 5 Scheme Map");
+  EXPECT_EQ(s.specs.surfaces.size(), 6u);
+  s.execute_line("curve 3 to 8 step 2 interval 5");
+  EXPECT_EQ(s.specs.curves[5].intervals.value_or(0), 5);
+  EXPECT_EQ(s.specs.curves[8].intervals.value_or(0), 3);
+  expect_clear_error(s, "curve 13 interval 2", {"curve 13 does not exist"});
+  expect_clear_error(s, "curve 12 13 interval 2", {"curve 13 does not exist"});
+  expect_clear_error(s, "volume 5 to 9 size 1", {"no volume", "range"});
+}
+
+TEST(Conformance, UnknownEntityTypeNamesTheExpectedTypes) {
+  Quiet q;
+  Session s;
+  s.execute_line("brick x 1");
+  expect_clear_error(s, "quality hex all scaled jacobian histogram", {"'hex'", "volume"});
+  expect_clear_error(s, "mesh tet all", {"'tet'", "volume"});
+}
