@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
 # Mesh every journal in examples/shapes/ with the hexloom CLI, export, and check with the independent
 # hexcheck.py; prints one row per shape (hexes, min/mean scaled Jacobian, time, verdict).
-# usage: bench/e2e/shapes.sh [path/to/hexloom] [tools dir]
+# usage: bench/e2e/shapes.sh [path/to/hexloom] [tools dir] [journal dir (default examples/shapes)]
 set -uo pipefail
 cd "$(dirname "$0")/../.."
 exe=$(realpath "${1:-build/release/apps/hexloom}")
 tools=$(realpath "${2:-../shared/tools}")
+jdir=${3:-examples/shapes}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 printf "%-16s %-9s %8s %8s %8s %8s  %s\n" shape result hexes min_sj mean_sj time_s check
-for j in examples/shapes/*.jou; do
+for j in "$jdir"/*.jou; do
   name=$(basename "$j" .jou)
   cp "$j" "$tmp/$name.jou"
   echo "export mesh \"$name.e\" overwrite" >> "$tmp/$name.jou"
