@@ -60,7 +60,12 @@ std::string command_reference_markdown() {
       "Generated from the command table (`hexloom --list-commands`); a test checks that this file matches it.\n"
       "Keywords are case-insensitive and may be abbreviated to any unambiguous prefix; `create` is optional;\n"
       "`<entities>` is `{body|volume|surface|curve|vertex} <ids>` where ids are numbers, `a to b [by s]`,\n"
-      "`all`, `except ...`, names, or `in volume|surface|curve <ids>`.\n\n";
+      "`all`, `except ...`, names, or `in volume|surface|curve <ids>`; absent ids inside `a to b` ranges are skipped.\n\n"
+      "APREPRO: `{expr}` is substituted inline; a line of only `{...}` blocks (`{x = 2}`, `#{x = 2}`) just defines.\n"
+      "Line directives (with or without a leading `#`): `{loop(n)}` ... `{endloop}`, `{Ifdef(v)}` / `{Ifndef(v)}` /\n"
+      "`{If(expr)}` ... `{Else}` ... `{Endif}`, `{include(\"f.jou\")}` and `{cinclude(\"f.jou\")}` (skipped when missing).\n"
+      "Not supported, with a one-line error: inline Python (`#!python`), APREPRO units (`Units(...)`, `~in`, `ft`),\n"
+      "bottom-up creation (`create vertex|curve|surface|volume ...`).\n\n";
   for (const CommandDef& c : command_table()) out += fmt::format("- `{}`\n  {}\n", c.usage, c.help);
   return out;
 }
@@ -249,10 +254,11 @@ std::optional<Directive> directive(const std::string& raw) {
   std::size_t i = 0;
   while (i < in.size() && std::isalpha(static_cast<unsigned char>(in[i]))) ++i;
   Directive d{lower(in.substr(0, i)), in.substr(0, i), ""};
-  static const std::set<std::string> names = {"loop", "endloop", "ifdef", "ifndef", "if", "else", "endif"};
+  static const std::set<std::string> names = {"loop", "endloop", "ifdef", "ifndef", "if", "else", "endif",
+                                              "include", "cinclude"};
   if (!names.count(d.name)) return std::nullopt;
   std::string rest = trim(std::string_view(in).substr(i));
-  bool takes_arg = d.name == "loop" || d.name == "ifdef" || d.name == "ifndef" || d.name == "if";
+  bool takes_arg = d.name != "endloop" && d.name != "else" && d.name != "endif";
   if (takes_arg) {
     if (rest.size() < 2 || rest.front() != '(' || rest.back() != ')') return std::nullopt;
     d.arg = trim(std::string_view(rest).substr(1, rest.size() - 2));
@@ -305,6 +311,19 @@ void Session::execute_line(const std::string& raw) {
     return;  // '#!cubit': already in Cubit mode
   }
   if (auto d = directive(raw)) {
+    if (d->name == "include" || d->name == "cinclude") {
+      // `{include("file")}`: play the file here; `cinclude` only warns when it is missing
+      Value v = aprepro.evaluate(d->arg);
+      if (!std::holds_alternative<std::string>(v))
+        throw JournalError(fmt::format("{{{}(...)}}: give the file name as a string", d->written));
+      std::string f = resolve_path(std::get<std::string>(v));
+      if (!fs::is_regular_file(f)) {
+        if (d->name == "cinclude") { log::warn("journal", "{}: '{}' not found; skipped", d->written, f); return; }
+        throw JournalError(fmt::format("{}: cannot read '{}'", d->written, f));
+      }
+      run_file(f);
+      return;
+    }
     if (d->name == "loop")
       throw JournalError(fmt::format("{{{}(...)}} spans lines up to {{endloop}}: it only works in a journal file",
                                      d->written));
@@ -437,6 +456,7 @@ int Session::run_stream(std::istream& in, const std::string& label) {
   std::string line;
   while (std::getline(in, line)) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (lines.empty() && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // UTF-8 byte order mark
     lines.push_back(line);
   }
   int failures = 0;
@@ -509,6 +529,11 @@ bool Session::run_lines(const std::vector<std::string>& lines, std::size_t begin
       continue;
     }
     if (!active()) continue;  // loop lines in a skipped branch
+    if (d->name == "include" || d->name == "cinclude") {
+      guarded(at, [&] { execute_line(raw); });
+      if (stop_requested_) return true;
+      continue;
+    }
     if (d->name == "endloop") { guarded(at, [&] { execute_line(raw); }); continue; }
     // loop: find the matching endloop
     std::size_t depth = 1, j = i;

@@ -499,6 +499,10 @@ TEST(Conformance, OutOfScopeFormsFailClearly) {
   expect_clear_error(s, "webcut volume 1 with cylinder radius 1 axis z", {"webcut", "plane"});
   expect_clear_error(s, "import acis 'a.sat'", {"acis"});
   expect_clear_error(s, "nodeset 1 add surface in volume all with not is_merged", {"with"});
+  expect_clear_error(s, "volume ( at 0 0 0 ordinal 1 ordered ) move x 1", {"'('"});  // IDless journaling
+  expect_clear_error(s, "surface 1 7 merge off", {"'merge'"});
+  expect_clear_error(s, "sideset 2 surface 6 wrt volume 1", {"'wrt'"});
+  expect_clear_error(s, "block 1 description 'd'", {"description"});
   EXPECT_EQ(s.model.count(EntityType::Volume), 2);
 }
 
@@ -542,4 +546,35 @@ TEST(Conformance, UnknownEntityTypeNamesTheExpectedTypes) {
   s.execute_line("brick x 1");
   expect_clear_error(s, "quality hex all scaled jacobian histogram", {"'hex'", "volume"});
   expect_clear_error(s, "mesh tet all", {"'tet'", "volume"});
+}
+
+TEST(Conformance, ApreproIncludeAndCinclude) {
+  Quiet q;
+  auto dir = std::filesystem::temp_directory_path() / "hexloom_conformance_include";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "params.jou") << "#{L = 8}\n{H = L/4}\n";
+  std::ofstream(dir / "main.jou") << "{include(\"params.jou\")}\n#{cinclude(\"optional.jou\")}\nbrick x {L} z {H}\n";
+  Session s;
+  EXPECT_EQ(s.run_file((dir / "main.jou").string()), 0);
+  ASSERT_EQ(s.model.count(EntityType::Volume), 1);
+  EXPECT_NEAR(size_of(s, 1, 0), 8, 1e-9);
+  EXPECT_NEAR(size_of(s, 1, 2), 2, 1e-9);
+  std::ofstream(dir / "bad.jou") << "brick x 1\n{include(\"missing.jou\")}\n";
+  try {
+    s.run_file((dir / "bad.jou").string());
+    FAIL() << "missing include should fail";
+  } catch (const ReportedError& e) {
+    std::string m = e.what();
+    EXPECT_NE(m.find("bad.jou:2: error:"), std::string::npos) << m;
+    EXPECT_NE(m.find("missing.jou"), std::string::npos) << m;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Conformance, ByteOrderMarkIsIgnored) {
+  // journals saved by Windows editors start with a UTF-8 byte order mark
+  Quiet q;
+  Session s;
+  EXPECT_EQ(s.run_text("\xEF\xBB\xBFreset\r\nbrick x 3\r\n", "bom.jou"), 0);
+  EXPECT_EQ(s.model.count(EntityType::Volume), 1);
 }
