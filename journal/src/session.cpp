@@ -249,8 +249,12 @@ struct Directive {
 std::optional<Directive> directive(const std::string& raw) {
   std::string t = trim(raw);
   if (!t.empty() && t[0] == '#') t = trim(std::string_view(t).substr(1));
-  if (t.size() < 3 || t.front() != '{' || t.back() != '}') return std::nullopt;
-  std::string in = trim(std::string_view(t).substr(1, t.size() - 2));
+  if (t.size() < 3 || t.front() != '{') return std::nullopt;
+  std::size_t close = t.find('}');
+  if (close == std::string::npos) return std::nullopt;
+  std::string after = trim(std::string_view(t).substr(close + 1));
+  if (!after.empty() && after[0] != '#') return std::nullopt;  // only a trailing comment may follow
+  std::string in = trim(std::string_view(t).substr(1, close - 1));
   std::size_t i = 0;
   while (i < in.size() && std::isalpha(static_cast<unsigned char>(in[i]))) ++i;
   Directive d{lower(in.substr(0, i)), in.substr(0, i), ""};

@@ -578,3 +578,31 @@ TEST(Conformance, ByteOrderMarkIsIgnored) {
   EXPECT_EQ(s.run_text("\xEF\xBB\xBFreset\r\nbrick x 3\r\n", "bom.jou"), 0);
   EXPECT_EQ(s.model.count(EntityType::Volume), 1);
 }
+
+TEST(Conformance, DirectivesWithTrailingCommentsAndNesting) {
+  Quiet q;
+  Session s;
+  s.run_text(
+      "#{i = 0}\n"
+      "{Loop(3)}   # three bricks\n"
+      "#{i = i + 1}\n"
+      "#{If(i == 2)}  # the middle one is bigger\n"
+      "brick x 5\n"
+      "#{Else}\n"
+      "brick x 1\n"
+      "#{Endif} # if\n"
+      "{EndLoop} # loop\n",
+      "nest.jou");
+  ASSERT_EQ(s.model.count(EntityType::Volume), 3);
+  EXPECT_NEAR(size_of(s, 1, 0), 1, 1e-9);
+  EXPECT_NEAR(size_of(s, 2, 0), 5, 1e-9);
+  EXPECT_NEAR(size_of(s, 3, 0), 1, 1e-9);
+  try {
+    s.run_text("#{Ifdef(i)}\nbrick x 1\n", "open_if.jou");
+    FAIL() << "unterminated Ifdef should fail";
+  } catch (const ReportedError& e) {
+    std::string m = e.what();
+    EXPECT_EQ(m.rfind("open_if.jou:1: error:", 0), 0u) << m;
+    EXPECT_NE(m.find("Endif"), std::string::npos) << m;
+  }
+}
