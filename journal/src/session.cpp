@@ -518,7 +518,8 @@ bool Session::run_lines(const std::vector<std::string>& lines, std::size_t begin
         guarded(at, [&] {
           if (d->name == "if") { cond = truthy(aprepro.evaluate(d->arg)); return; }
           const Value* v = aprepro.find(d->arg);
-          bool defined = v && truthy(*v);  // APREPRO: defined and not zero
+          // APREPRO: defined, and not a numeric zero (a string variable counts as defined)
+          bool defined = v && (std::holds_alternative<std::string>(*v) || std::get<double>(*v) != 0);
           cond = d->name == "ifdef" ? defined : !defined;
         });
       conds.push_back({outer, outer && cond, outer && cond, at, d->written});

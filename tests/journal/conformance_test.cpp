@@ -606,3 +606,45 @@ TEST(Conformance, DirectivesWithTrailingCommentsAndNesting) {
     EXPECT_NE(m.find("Endif"), std::string::npos) << m;
   }
 }
+
+TEST(Conformance, RealLookingJournalReplaysToAnExodusFile) {
+  // a journal in the style of the peridigm/moose/pylith ones: auto-journal header, APREPRO on comment
+  // lines, abbreviations, GUI clutter, free case, trailing and non-ASCII comments
+  Quiet q;
+  auto dir = std::filesystem::temp_directory_path() / "hexloom_conformance_real";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "plate.jou")
+      << "## Cubit Version 16.08\n"
+         "## Running 06/18/2007 10:26:50 AM\n"
+         "#{Ifndef(LENGTH)}\n"
+         "#{LENGTH = 10}\n"
+         "#{Endif}\n"
+         "# {WIDTH = LENGTH*0.4}\n"
+         "{HEIGHT = 2}\n"
+         "reset\n"
+         "undo group begin\n"
+         "bri x {LENGTH} y {WIDTH} z {HEIGHT}   # plate \xE6\x9D\xBF\n"
+         "undo group end\n"
+         "Webcut Volume 1 With Plane Xplane Offset 0 NoImprint NoMerge\n"
+         "imprint all\n"
+         "merge all\n"
+         "vol all interval size 1.0\n"
+         "vol all interval size 1.0\n"
+         "surf 1 to 20 scheme Map\n"
+         "mesh vol all\n"
+         "block 1 vol 1,2\n"
+         "block 1 elem HEX8\n"
+         "block 1 name \"plate\"\n"
+         "Nodeset 1 Surface 4\n"
+         "Sideset 2 Surface 6   # x = +L/2\n"
+         "set large exodus file on\n"
+         "title 'plate'\n"
+         "export Genesis 'plate.g' overwrite\n";
+  Session s;
+  EXPECT_EQ(s.run_file((dir / "plate.jou").string()), 0);
+  EXPECT_TRUE(std::filesystem::exists(dir / "plate.g"));
+  EXPECT_EQ(s.mesh.volume_hexes[1].size() + s.mesh.volume_hexes[2].size(), 80u);
+  EXPECT_EQ(s.title, "plate");
+  expect_valid_mesh(s);
+  std::filesystem::remove_all(dir);
+}
