@@ -272,14 +272,15 @@ std::optional<Directive> directive(const std::string& raw) {
   return d;
 }
 
-/// True when a line holds nothing but APREPRO blocks (`{x = 2}`, `${Units('si')}`) and maybe a comment:
-/// such a line only evaluates them; its value is not a command.
-bool only_aprepro_blocks(const std::string& raw) {
+/// True when a line holds nothing but APREPRO blocks (`{x = 2}`, `${Units('si')}`) and maybe a comment;
+/// `inner` receives the text of each block.
+bool only_aprepro_blocks(const std::string& raw, std::vector<std::string>& inner) {
   std::size_t i = 0, blocks = 0;
   while (i < raw.size()) {
     char c = raw[i];
     if (std::isspace(static_cast<unsigned char>(c))) { ++i; continue; }
     if (c == '#') break;
+    std::size_t start = i;
     if (c == '$' && i + 1 < raw.size() && raw[i + 1] == '{') ++i;
     else if (c != '{') return false;
     int depth = 0;
@@ -292,6 +293,8 @@ bool only_aprepro_blocks(const std::string& raw) {
       else if (d == '}' && --depth == 0) break;
     }
     if (i >= raw.size()) return false;  // unbalanced: let substitute() report it
+    std::size_t open = raw.find('{', start);
+    inner.push_back(raw.substr(open + 1, i - open - 1));
     ++i;
     ++blocks;
   }
@@ -338,11 +341,26 @@ void Session::execute_line(const std::string& raw) {
     throw JournalError(fmt::format("#{{{}(...)}} spans lines up to #{{Endif}}: it only works in a journal file",
                                    d->written));
   }
-  if (only_aprepro_blocks(raw)) {
-    (void)aprepro.substitute(raw);  // definitions such as `{x = 2}`: evaluated, not run as a command
-    return;
+  std::string line;
+  if (std::vector<std::string> blocks; only_aprepro_blocks(raw, blocks)) {
+    // `{x = 2}`, `{s = "a"}`, `{Units(...)}`: evaluated for their effect, not run as a command "2" or "a";
+    // a block that yields a command (`{cmd}` with cmd = "brick x 1") is run
+    line = aprepro.substitute(raw);
+    auto assignment = [](const std::string& b) {
+      std::size_t k = 0;
+      while (k < b.size() && std::isspace(static_cast<unsigned char>(b[k]))) ++k;
+      if (k >= b.size() || !(std::isalpha(static_cast<unsigned char>(b[k])) || b[k] == '_')) return false;
+      while (k < b.size() && (std::isalnum(static_cast<unsigned char>(b[k])) || b[k] == '_')) ++k;
+      while (k < b.size() && std::isspace(static_cast<unsigned char>(b[k]))) ++k;
+      return k + 1 < b.size() && b[k] == '=' && b[k + 1] != '=';
+    };
+    bool defines = std::all_of(blocks.begin(), blocks.end(), assignment);
+    std::vector<Token> vt = tokenize(strip_comment(line));
+    bool numbers = std::all_of(vt.begin(), vt.end(), [](const Token& t) { return t.is_number(); });
+    if (defines || numbers) return;
+  } else {
+    line = aprepro.substitute(raw);
   }
-  std::string line = aprepro.substitute(raw);
   std::string cmd = strip_comment(line);
   std::vector<Token> toks = tokenize(cmd);
   if (toks.empty()) return;

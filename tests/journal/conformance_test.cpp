@@ -519,6 +519,12 @@ TEST(Conformance, BareApreproLinesOnlyDefine) {
   EXPECT_NEAR(size_of(s, 1, 0), 6, 1e-9);
   EXPECT_EQ(s.model.find_by_name(EntityType::Volume, "core").value_or(0), 1);
   expect_clear_error(s, "{w} x 1", {"unknown command '6'"});  // a value followed by words is still a command
+  // a block that yields a command runs it (APREPRO-generated commands)
+  s.execute_line("{cmd = \"brick x \" + tostring(x)}");
+  EXPECT_EQ(s.model.count(EntityType::Volume), 1);
+  s.execute_line("{cmd}");
+  ASSERT_EQ(s.model.count(EntityType::Volume), 2);
+  EXPECT_NEAR(size_of(s, 2, 0), 2, 1e-9);
 }
 
 TEST(Conformance, RangesSkipAbsentIdsButListedIdsMustExist) {
