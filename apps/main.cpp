@@ -54,9 +54,9 @@ int interactive(hexloom::journal::Session& s) {
     std::fprintf(stdout, "hexloom> ");
     std::fflush(stdout);
     if (!std::getline(std::cin, line)) break;
-    if (line == "exit" || line == "quit") break;
     try {
       s.execute_line(line);
+      if (s.exit_requested_) break;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "error: %s\n", e.what());
       ++failures;
@@ -98,9 +98,11 @@ int main(int argc, char** argv) {
   s.echo = echo;
   int failures = 0;
   try {
-    for (const auto& c : commands) failures += s.run_text(split_commands(c), "<command line>");
-    for (const auto& f : files) failures += s.run_file(f);
-    if (files.empty() && commands.empty()) {
+    for (const auto& c : commands)
+      if (!s.exit_requested_) failures += s.run_text(split_commands(c), "<command line>");
+    for (const auto& f : files)
+      if (!s.exit_requested_) failures += s.run_file(f);
+    if (files.empty() && commands.empty() && !s.exit_requested_) {
       if (isatty(STDIN_FILENO)) return interactive(s);
       std::string text((std::istreambuf_iterator<char>(std::cin)), std::istreambuf_iterator<char>());
       failures += s.run_text(text, "<stdin>");

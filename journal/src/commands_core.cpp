@@ -61,6 +61,12 @@ void register_core_commands(std::vector<CommandDef>& t) {
                }});
   t.push_back({{"stop"}, "stop", "End the playback of the current journal file.",
                [](Session& s, Args& a, const EntityList*) { a.finish(); s.stop_requested_ = true; }});
+  for (const char* w : {"exit", "quit"})
+    t.push_back({{w}, w, "End the session: stop every journal being played (the rest of the files are not run).",
+                 [](Session& s, Args& a, const EntityList*) {
+                   a.finish();
+                   s.stop_requested_ = s.exit_requested_ = true;
+                 }});
   t.push_back({{"title"}, "title '<text>'", "Set the Exodus title.", [](Session& s, Args& a, const EntityList*) {
                  s.title = a.string("title");
                  a.finish();

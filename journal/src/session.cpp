@@ -483,7 +483,7 @@ int Session::run_stream(std::istream& in, const std::string& label) {
   }
   int failures = 0;
   run_lines(lines, 0, lines.size(), label, failures);
-  stop_requested_ = false;
+  stop_requested_ = exit_requested_;  // `stop` ends this file only; `exit` ends the callers too
   return failures;
 }
 

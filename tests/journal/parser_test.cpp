@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
 #include "hexloom/journal/session.hpp"
@@ -112,4 +115,22 @@ TEST(Parser, RunFileReportsLineNumbers) {
   c.continue_on_error = true;
   EXPECT_EQ(c.run_text("brick x 1\nbrick q 2\nbrick x 3\n", "t.jou"), 1);
   EXPECT_EQ(c.model.ids(geom::EntityType::Volume).size(), 2u);
+}
+
+TEST(Parser, ExitEndsNestedPlaybackAndTheSession) {
+  Quiet q;
+  auto dir = std::filesystem::temp_directory_path() / ("hexloom_exit_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "inner.jou") << "brick x 1\nexit\nbrick x 2\n";
+  std::ofstream(dir / "outer.jou") << "playback 'inner.jou'\nbrick x 3\n";
+  Session s;
+  EXPECT_EQ(s.run_file((dir / "outer.jou").string()), 0);
+  EXPECT_EQ(s.model.ids(geom::EntityType::Volume).size(), 1u);
+  EXPECT_TRUE(s.exit_requested_);
+  std::ofstream(dir / "stop.jou") << "brick x 1\nstop\nbrick x 2\n";
+  std::ofstream(dir / "outer2.jou") << "playback 'stop.jou'\nbrick x 3\n";
+  Session t;
+  t.run_file((dir / "outer2.jou").string());
+  EXPECT_EQ(t.model.ids(geom::EntityType::Volume).size(), 2u);  // stop ends only the inner file
+  std::filesystem::remove_all(dir);
 }

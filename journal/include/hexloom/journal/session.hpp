@@ -65,6 +65,8 @@ class Session {
 
   /// Set by the `stop` command: ends the current journal file.
   bool stop_requested_ = false;
+  /// Set by `exit`/`quit`: ends every journal being played, and the session.
+  bool exit_requested_ = false;
 
   /// Clear the whole session (the `reset` command).
   void reset();
