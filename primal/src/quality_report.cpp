@@ -41,15 +41,19 @@ std::vector<double> quad_metric_values(const QuadMesh& m, quality::Metric metric
   return v;
 }
 
-quality::Summary hex_quality(const HexMesh& m, quality::Metric metric, std::span<const HexId> hexes) {
-  auto ids = all_or(hexes, m.num_hexes());
+namespace {
+/// Summary over elements `ids`: `coords(id)` gives the corner coordinates, `value(c)` the metric and
+/// `jacobian(c)` the signed Jacobian whose sign counts negative elements; extreme indices become element ids.
+template <class IdT, class Coords, class Value, class Jacobian>
+quality::Summary summarize_elements(quality::Metric metric, const std::vector<IdT>& ids, Coords coords, Value value,
+                                    Jacobian jacobian) {
   std::vector<double> v;
   v.reserve(ids.size());
   std::size_t neg = 0;
-  for (HexId h : ids) {
-    auto c = hex_coords(m, m.hex(h));
-    v.push_back(quality::hex_metric(metric, c));
-    if (quality::hex_jacobian(c) <= 0) ++neg;
+  for (IdT id : ids) {
+    auto c = coords(id);
+    v.push_back(value(c));
+    if (jacobian(c) <= 0) ++neg;
   }
   auto s = quality::summarize(metric, v, neg);
   if (!ids.empty()) {
@@ -58,23 +62,20 @@ quality::Summary hex_quality(const HexMesh& m, quality::Metric metric, std::span
   }
   return s;
 }
+}  // namespace
+
+quality::Summary hex_quality(const HexMesh& m, quality::Metric metric, std::span<const HexId> hexes) {
+  return summarize_elements(
+      metric, all_or(hexes, m.num_hexes()), [&](HexId h) { return hex_coords(m, m.hex(h)); },
+      [&](const quality::HexCoords& c) { return quality::hex_metric(metric, c); },
+      [](const quality::HexCoords& c) { return quality::hex_jacobian(c); });
+}
 
 quality::Summary quad_quality(const QuadMesh& m, quality::Metric metric, std::span<const QuadId> quads) {
-  auto ids = all_or(quads, m.num_quads());
-  std::vector<double> v;
-  v.reserve(ids.size());
-  std::size_t neg = 0;
-  for (QuadId q : ids) {
-    auto c = quad_coords(m, m.quad(q));
-    v.push_back(quality::quad_metric(metric, c));
-    if (quality::quad_jacobian(c) <= 0) ++neg;
-  }
-  auto s = quality::summarize(metric, v, neg);
-  if (!ids.empty()) {
-    s.min_index = ids[s.min_index].idx();
-    s.max_index = ids[s.max_index].idx();
-  }
-  return s;
+  return summarize_elements(
+      metric, all_or(quads, m.num_quads()), [&](QuadId q) { return quad_coords(m, m.quad(q)); },
+      [&](const quality::QuadCoords& c) { return quality::quad_metric(metric, c); },
+      [](const quality::QuadCoords& c) { return quality::quad_jacobian(c); });
 }
 
 std::string format_quality_table(const std::vector<quality::Summary>& rows, const QualityTableOptions& opt) {
