@@ -9,28 +9,17 @@
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
 #include "hexloom/journal/session.hpp"
+#include "journal_test_util.hpp"
 #include "hexloom/mesh/hex_mesh.hpp"
 
 using namespace hexloom;
 using namespace hexloom::journal;
+using namespace hexloom::journal::test;
 using geom::EntityType;
 
 namespace {
 
-struct Quiet {
-  log::Sink old = log::set_sink([](log::Level, std::string_view, std::string_view) {});
-  ~Quiet() { log::set_sink(old); }
-};
 
-/// Message of the error a line raises ("" when it runs).
-std::string error_of(Session& s, const std::string& line) {
-  try {
-    s.execute_line(line);
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
-}
 
 /// The error must be one line and mention every word in `words`.
 void expect_clear_error(Session& s, const std::string& line, std::initializer_list<const char*> words) {

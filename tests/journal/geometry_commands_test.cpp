@@ -9,16 +9,14 @@
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
 #include "hexloom/journal/session.hpp"
+#include "journal_test_util.hpp"
 
 using namespace hexloom;
 using namespace hexloom::journal;
+using namespace hexloom::journal::test;
 using geom::EntityType;
 
 namespace {
-struct Quiet {
-  log::Sink old = log::set_sink([](log::Level, std::string_view, std::string_view) {});
-  ~Quiet() { log::set_sink(old); }
-};
 double rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
 void run(Session& s, const std::string& text) { s.run_text(text, "test.jou"); }
 }  // namespace

@@ -6,24 +6,11 @@
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
 #include "hexloom/journal/session.hpp"
+#include "journal_test_util.hpp"
 
 using namespace hexloom;
 using namespace hexloom::journal;
-
-namespace {
-std::string error_of(Session& s, const std::string& line) {
-  try {
-    s.execute_line(line);
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
-}
-struct Quiet {
-  log::Sink old = log::set_sink([](log::Level, std::string_view, std::string_view) {});
-  ~Quiet() { log::set_sink(old); }
-};
-}  // namespace
+using namespace hexloom::journal::test;
 
 TEST(Tokens, NumbersStringsComments) {
   auto t = tokenize("brick x 1e-2, y -.5 'a b' \"c\"");
