@@ -1,6 +1,8 @@
-/// The Pave scheme: an unstructured all-quadrilateral mesher for faces with holes.
+/// The Pave scheme: advancing-front paving (Blacker & Stephenson 1991, detail/pave_front.hpp) first;
+/// if it fails on a face, the indirect method below, with a warning naming the surface and the reason.
+/// The method used is recorded per surface (last_pave_method) and logged.
 ///
-/// This is *not* the advancing-front paving of Blacker & Stephenson (1991); it is the indirect method
+/// The fallback is *not* the advancing-front paving of Blacker & Stephenson (1991); it is the indirect method
 /// of splitting a triangulation (e.g. S. Ramaswami et al., and the "tri to quad" split used by Gmsh's
 /// older recombination fallback): every other boundary node becomes a vertex of a constrained,
 /// refined Delaunay triangulation (detail/delaunay.hpp) whose boundary edges then have the skipped
@@ -22,7 +24,10 @@
 #include <numbers>
 
 #include "detail/delaunay.hpp"
+#include "detail/pave_front.hpp"
 #include "hexloom/core/error.hpp"
+#include "hexloom/core/log.hpp"
+#include <mutex>
 
 namespace hexloom::surfmesh::detail {
 namespace {
@@ -86,10 +91,16 @@ bool quad_ok(const std::vector<Vec2>& P, const std::array<int, 4>& q) {
   return true;
 }
 
-}  // namespace
+std::mutex g_method_mutex;
+std::map<int, PaveMethod> g_method;
 
-std::vector<Quad> pave_loops(const SurfaceDomain& dom, ModelMesh& mesh, const std::vector<BoundaryLoop>& loops,
-                             double /*target_size*/) {
+void record(int surface, PaveMethod m) {
+  std::lock_guard<std::mutex> lock(g_method_mutex);
+  g_method[surface] = m;
+}
+
+/// The indirect method (see the file comment).
+std::vector<Quad> indirect_pave_loops(const SurfaceDomain& dom, ModelMesh& mesh, const std::vector<BoundaryLoop>& loops) {
   const int s = dom.surface();
   Triangulation T;
   std::vector<std::vector<int>> cloops;
@@ -102,8 +113,6 @@ std::vector<Quad> pave_loops(const SurfaceDomain& dom, ModelMesh& mesh, const st
   for (std::size_t l = 0; l < loops.size(); ++l) {
     const BoundaryLoop& L = loops[l];
     const std::size_t N = L.nodes.size();
-    if (N % 2 != 0 || N < 6)
-      throw MeshError(fmt::format("pave surface {}: loop {} has {} intervals (needs an even count >= 6)", s, l + 1, N));
     // prefer sharp turns as triangle vertices (they cannot be edge midpoints without folding)
     double score[2] = {0, 0};
     for (std::size_t k = 0; k < N; ++k) {
@@ -389,6 +398,66 @@ std::vector<Quad> pave_loops(const SurfaceDomain& dom, ModelMesh& mesh, const st
   std::vector<Quad> out;
   out.reserve(quads.size());
   for (const auto& q : quads) out.push_back({gid[q[0]], gid[q[1]], gid[q[2]], gid[q[3]]});
+  return out;
+}
+
+}  // namespace
+
+const char* to_string(PaveMethod m) { return m == PaveMethod::AdvancingFront ? "advancing front" : "indirect"; }
+
+PaveMethod last_pave_method(int surface) {
+  std::lock_guard<std::mutex> lock(g_method_mutex);
+  auto it = g_method.find(surface);
+  return it == g_method.end() ? PaveMethod::None : it->second;
+}
+
+PaveOptions& default_pave_options() {
+  static PaveOptions o;
+  return o;
+}
+
+std::vector<Quad> pave_loops(const SurfaceDomain& dom, ModelMesh& mesh, const std::vector<BoundaryLoop>& loops,
+                             double target_size) {
+  return pave_loops(dom, mesh, loops, target_size, default_pave_options(), nullptr);
+}
+
+std::vector<Quad> pave_loops(const SurfaceDomain& dom, ModelMesh& mesh, const std::vector<BoundaryLoop>& loops,
+                             double /*target_size*/, const PaveOptions& opt, PaveMethod* used) {
+  const int s = dom.surface();
+  for (std::size_t l = 0; l < loops.size(); ++l) {
+    const std::size_t N = loops[l].nodes.size();
+    if (N % 2 != 0 || N < 6)
+      throw MeshError(fmt::format("pave surface {}: loop {} has {} intervals (needs an even count >= 6)", s, l + 1, N));
+  }
+  if (opt.advancing_front) {
+    std::vector<std::vector<Vec2>> uv;
+    for (const auto& L : loops) uv.push_back(L.uv);
+    try {
+      PaveFrontResult r = pave_front(uv, opt.front);
+      std::vector<NodeId> gid(r.points.size());
+      std::size_t k = 0;
+      for (const auto& L : loops)
+        for (NodeId n : L.nodes) gid[k++] = n;
+      for (std::size_t i = k; i < r.points.size(); ++i) gid[i] = mesh.add_node(dom.to3d(r.points[i]), GeomRef::surface(s));
+      std::vector<Quad> out;
+      out.reserve(r.quads.size());
+      for (const auto& q : r.quads) out.push_back({gid[q[0]], gid[q[1]], gid[q[2]], gid[q[3]]});
+      const auto& t = r.stats;
+      log::info("surfmesh",
+                "pave surface {}: advancing front, {} quads ({} rows, {} tucks, {} wedges, {} seams, {} joins, "
+                "{} splits, {} closures, {} cleanups)",
+                s, out.size(), t.rows, t.tucks, t.wedges, t.seams, t.joins, t.splits, t.closures, t.cleanups);
+      record(s, PaveMethod::AdvancingFront);
+      if (used) *used = PaveMethod::AdvancingFront;
+      return out;
+    } catch (const PaveFailure& e) {
+      log::warn("surfmesh", "pave surface {}: advancing-front paving failed ({}); using the indirect method", s,
+                e.what());
+    }
+  }
+  std::vector<Quad> out = indirect_pave_loops(dom, mesh, loops);
+  record(s, PaveMethod::Indirect);
+  if (used) *used = PaveMethod::Indirect;
   return out;
 }
 

@@ -5,7 +5,7 @@ list(GET _geom_inc 0 _geom_inc0)
 file(READ "${_geom_inc0}/hexloom/geom/model.hpp" _model_hpp)
 string(FIND "${_model_hpp}" "int cylinder(" _has_cylinder)
 if(NOT _has_cylinder EQUAL -1)
-  list(APPEND _sources geometry_test.cpp)
+  list(APPEND _sources geometry_test.cpp pave_front_test.cpp)
 endif()
 hexloom_add_test(surfmesh_tests
   SOURCES ${_sources}

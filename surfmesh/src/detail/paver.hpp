@@ -1,17 +1,39 @@
 #pragma once
 /// @file paver.hpp
-/// Internal: unstructured all-quad meshing of a face with holes (the Pave scheme).
+/// Internal: unstructured all-quad meshing of a face with holes (the Pave scheme): advancing-front
+/// paving (detail/pave_front.hpp), with the indirect triangulation-split method as the fallback.
 #include <vector>
 
 #include "detail/boundary.hpp"
+#include "detail/pave_front.hpp"
 
 namespace hexloom::surfmesh::detail {
 
+/// Which method produced a paved face.
+enum class PaveMethod { None, AdvancingFront, Indirect };
+const char* to_string(PaveMethod m);
+
+struct PaveOptions {
+  bool advancing_front = false;  ///< true: advancing-front paving first (switch while it matures)
+  PaveFrontOptions front;
+};
+
 /// Fill the region bounded by `loops` (outer first, material on the left, every loop with an even
 /// node count >= 6) with quads. Boundary nodes are kept; new nodes are added to `mesh` on the surface.
+/// Advancing-front paving first; if it fails, a warning names the surface and the reason and the
+/// indirect method is used. The quad count parity is that of half the boundary count either way.
 /// @param target_size desired edge length in the 2-D domain.
+/// @param[out] used the method that produced the quads (may be null).
 /// @throw MeshError naming the surface on failure.
 std::vector<Quad> pave_loops(const SurfaceDomain& dom, ModelMesh& mesh, const std::vector<BoundaryLoop>& loops,
                              double target_size);
+std::vector<Quad> pave_loops(const SurfaceDomain& dom, ModelMesh& mesh, const std::vector<BoundaryLoop>& loops,
+                             double target_size, const PaveOptions& opt, PaveMethod* used);
+
+/// Options used by the 4-argument pave_loops (the `scheme pave` path); tests may change them.
+PaveOptions& default_pave_options();
+
+/// The method that paved `surface` most recently in this process (None if never paved).
+PaveMethod last_pave_method(int surface);
 
 }  // namespace hexloom::surfmesh::detail

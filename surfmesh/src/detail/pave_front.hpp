@@ -1,0 +1,84 @@
+#pragma once
+/// @file pave_front.hpp
+/// Internal: advancing-front paving (T. D. Blacker, M. B. Stephenson, "Paving: a new approach to
+/// automated quadrilateral mesh generation", IJNME 32:811-847, 1991), after the structure of the FASTQ
+/// paver: rows of quads from every loop, node status by angle, tucks and wedges from the size ratio of
+/// the new row, seams at small angles, joining of facing fronts (loops merge or split, always even),
+/// closure of the last small loops, topological cleanup and smoothing. Works in the 2-D domain of a
+/// face; the caller places the nodes on the surface.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "detail/pave_front_mesh.hpp"
+#include "hexloom/core/error.hpp"
+
+namespace hexloom::surfmesh::detail {
+
+/// Settings of the advancing-front paver (angles in degrees).
+struct PaveFrontOptions {
+  double seam_angle = 25;        ///< seam (pinch) a free front node whose angle is below this
+  double tuck_ratio = 0.8;       ///< tucks when the new row's edges are below this x the reference size
+  double wedge_ratio = 1.25;     ///< wedges when they are above this
+  double join_factor = 1.6;      ///< join facing fronts closer than this x the local size
+  double min_new_quality = 0.12; ///< a new quad below this (2-D scaled Jacobian) is not built
+  double accept_quality = 0.15;  ///< the final mesh must reach this minimum, else the paver fails
+  int smooth_sweeps = 40;        ///< final length-weighted Laplacian sweeps
+  bool cleanup = true;           ///< doublet and diamond removal
+};
+
+/// What the paver did (for reports and tests).
+struct PaveFrontStats {
+  int rows = 0, tucks = 0, wedges = 0, seams = 0, joins = 0, splits = 0, closures = 0, cleanups = 0;
+};
+
+/// The paver could not finish the face (the caller may fall back to another method).
+struct PaveFailure : MeshError {
+  using MeshError::MeshError;
+};
+
+struct PaveFrontResult {
+  std::vector<Vec2> points;                 ///< boundary nodes first, in loop order, then new nodes
+  std::vector<std::array<int, 4>> quads;    ///< counter-clockwise in 2-D
+  PaveFrontStats stats;
+};
+
+/// Pave the region bounded by `loops` (outer loop counter-clockwise, holes clockwise, material on the
+/// left, each loop's nodes once). Boundary nodes are fixed and kept as points[0..B).
+/// @throw PaveFailure when a row cannot be built, a loop cannot be closed, or the result is invalid.
+PaveFrontResult pave_front(const std::vector<std::vector<Vec2>>& loops, const PaveFrontOptions& opt = {});
+
+// ---- passes (one file each)
+
+/// Row status of a front node from its angle, fixed flag and edge count (FASTQ ndstat).
+enum class RowStatus { End, Side, Corner, Reversal };
+RowStatus row_status(const PaveMesh& m, int n, double angle);
+
+/// Build one row on loop `id` starting the search at `cursor`. Returns false if no row can be built.
+/// On success `cursor` is set to the node after the row and `touched` gets the new front nodes.
+bool add_row(PaveMesh& m, int id, int& cursor, const PaveFrontOptions& opt, PaveFrontStats& st,
+             std::vector<int>& touched);
+
+/// Seam small angles among `nodes` (and their neighbours); returns the number of seams.
+int seam_small_angles(PaveMesh& m, std::vector<int> nodes, const PaveFrontOptions& opt, std::vector<int>& new_loops);
+
+/// Join facing front edges near `nodes`: one bridging quad, merging two loops or splitting one.
+/// @return true if a join was made; `new_loops` receives the ids of the resulting loops.
+bool join_fronts(PaveMesh& m, const std::vector<int>& nodes, double factor, const PaveFrontOptions& opt,
+                 PaveFrontStats& st, std::vector<int>& new_loops);
+
+/// Close a small positive loop (2..10 nodes) with quads; false if no valid closure was found.
+bool close_loop(PaveMesh& m, int id, double min_quality, PaveFrontStats& st);
+
+/// Doublets and diamonds (Canann et al. 1994 style); returns the number of changes.
+int cleanup_mesh(PaveMesh& m);
+/// Change the quad count by one (the diagonal collapse that adds the fewest irregular nodes), so its
+/// parity matches what interval matching assumed. False if no collapse is possible.
+bool flip_parity(PaveMesh& m);
+
+/// Local row smoothing around `nodes` (front: isoparametric with the layer thickness; others: Laplacian).
+void smooth_local(PaveMesh& m, const std::vector<int>& nodes, int sweeps);
+/// Global smoothing: length-weighted Laplacian with an inversion guard, then a quality-driven pass.
+void smooth_global(PaveMesh& m, int sweeps);
+
+}  // namespace hexloom::surfmesh::detail

@@ -1,0 +1,124 @@
+/// Topological cleanup after paving (FASTQ tridel.f and delem.f; S. Canann, S. Muthukrishnan,
+/// B. Phillips, "Topological improvement procedures for quadrilateral finite element meshes", 3rd IMR
+/// 1994): doublets (a free node in only two quads: the two quads become one) and diamonds (a quad
+/// whose opposite free corners are both 3-valent: collapsed along that diagonal when it lowers the
+/// number of irregular nodes). Every change is checked for inverted quads before it is made.
+#include <algorithm>
+
+#include "detail/pave_front.hpp"
+
+namespace hexloom::surfmesh::detail {
+namespace {
+
+/// Rotate quad q so that node n is first.
+std::array<int, 4> from_node(const PaveMesh& m, int q, int n) {
+  auto Q = m.quads[q];
+  while (Q[0] != n) std::rotate(Q.begin(), Q.begin() + 1, Q.end());
+  return Q;
+}
+
+bool remove_doublet(PaveMesh& m, int n) {
+  const int q1 = m.nq[n][0], q2 = m.nq[n][1];
+  auto A = from_node(m, q1, n), Bq = from_node(m, q2, n);
+  // A = (n, a, x, b), Bq = (n, b, y, a)
+  if (Bq[1] != A[3] || Bq[3] != A[1]) return false;
+  const int a = A[1], x = A[2], b = A[3], y = Bq[2];
+  if (x == y) return false;
+  if (pf_quad_quality(m.p[a], m.p[x], m.p[b], m.p[y]) <= 0.0) return false;
+  m.kill_quad(q1);
+  m.kill_quad(q2);
+  m.add_quad(a, x, b, y);
+  m.dead[n] = 1;
+  return true;
+}
+
+int irregular(const PaveMesh& m, int n, int val) { return m.fixed[n] ? 0 : (val != 4 ? 1 : 0); }
+
+/// Collapse quad q along the diagonal (Q[i], Q[i+2]); checks shapes first.
+bool collapse(PaveMesh& m, int q, int i, bool force) {
+  const auto Q = m.quads[q];
+  const int v0 = Q[i], v1 = Q[(i + 1) % 4], v2 = Q[(i + 2) % 4], v3 = Q[(i + 3) % 4];
+  if (m.fixed[v0] || m.fixed[v2]) return false;
+  if (m.fixed[v1] && m.nq[v1].size() < 3) return false;
+  if (m.fixed[v3] && m.nq[v3].size() < 3) return false;
+  const int a0 = static_cast<int>(m.nq[v0].size()), a2 = static_cast<int>(m.nq[v2].size());
+  const int a1 = static_cast<int>(m.nq[v1].size()), a3 = static_cast<int>(m.nq[v3].size());
+  if (!force) {
+    int before = irregular(m, v0, a0) + irregular(m, v2, a2) + irregular(m, v1, a1) + irregular(m, v3, a3);
+    int after = irregular(m, v0, a0 + a2 - 2) + irregular(m, v1, a1 - 1) + irregular(m, v3, a3 - 1);
+    if (after >= before) return false;
+  }
+  // v0 and v2 must not share another quad
+  for (int r : m.nq[v0])
+    if (r != q)
+      for (int u : m.quads[r])
+        if (u == v2) return false;
+  const Vec2 x = (m.p[v0] + m.p[v2]) * 0.5;
+  for (int n : {v0, v2})
+    for (int r : m.nq[n]) {
+      if (r == q) continue;
+      Vec2 v[4];
+      for (int c = 0; c < 4; ++c) {
+        int u = m.quads[r][c];
+        v[c] = (u == v0 || u == v2) ? x : m.p[u];
+      }
+      if (pf_quad_quality(v[0], v[1], v[2], v[3]) < 0.05) return false;
+    }
+  m.kill_quad(q);
+  m.merge_node(v2, v0);
+  m.p[v0] = x;
+  return true;
+}
+
+}  // namespace
+
+int cleanup_mesh(PaveMesh& m) {
+  int changes = 0;
+  for (int pass = 0; pass < 10; ++pass) {
+    int c = 0;
+    for (int n = 0; n < m.num_nodes(); ++n)
+      if (!m.dead[n] && !m.fixed[n] && m.nq[n].size() == 2 && remove_doublet(m, n)) ++c;
+    for (std::size_t q = 0; q < m.quads.size(); ++q) {
+      if (!m.quad_alive[q]) continue;
+      for (int i = 0; i < 2; ++i) {
+        const auto& Q = m.quads[q];
+        if (m.nq[Q[i]].size() == 3 && m.nq[Q[i + 2]].size() == 3 && collapse(m, static_cast<int>(q), i, false)) {
+          ++c;
+          break;
+        }
+      }
+    }
+    changes += c;
+    if (c == 0) break;
+  }
+  return changes;
+}
+
+/// Flip the quad-count parity by one collapse (the one that leaves the fewest irregular nodes).
+bool flip_parity(PaveMesh& m) {
+  int best_q = -1, best_i = 0, best_cost = 1 << 30;
+  for (std::size_t q = 0; q < m.quads.size(); ++q) {
+    if (!m.quad_alive[q]) continue;
+    const auto& Q = m.quads[q];
+    for (int i = 0; i < 2; ++i) {
+      const int v0 = Q[i], v1 = Q[i + 1], v2 = Q[i + 2], v3 = Q[(i + 3) % 4];
+      if (m.fixed[v0] || m.fixed[v2]) continue;
+      const int a0 = static_cast<int>(m.nq[v0].size()), a2 = static_cast<int>(m.nq[v2].size());
+      const int a1 = static_cast<int>(m.nq[v1].size()), a3 = static_cast<int>(m.nq[v3].size());
+      int after = irregular(m, v0, a0 + a2 - 2) + irregular(m, v1, a1 - 1) + irregular(m, v3, a3 - 1);
+      int before = irregular(m, v0, a0) + irregular(m, v2, a2) + irregular(m, v1, a1) + irregular(m, v3, a3);
+      int cost = after - before;
+      if (cost < best_cost) best_cost = cost, best_q = static_cast<int>(q), best_i = i;
+    }
+  }
+  if (best_q < 0) return false;
+  if (collapse(m, best_q, best_i, true)) return true;
+  // the best one was refused on shape: try the others in order
+  for (std::size_t q = 0; q < m.quads.size(); ++q)
+    if (m.quad_alive[q])
+      for (int i = 0; i < 2; ++i)
+        if (collapse(m, static_cast<int>(q), i, true)) return true;
+  return false;
+}
+
+}  // namespace hexloom::surfmesh::detail

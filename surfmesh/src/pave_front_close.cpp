@@ -1,0 +1,134 @@
+/// Closure of the last small loops of the advancing-front paver (FASTQ close2.f, close4.f,
+/// close6.f; Blacker & Stephenson 1991). A loop of 2 nodes is already closed (its two edges are one);
+/// a loop of 4..10 nodes is filled either without interior nodes (the best split of the polygon into
+/// quads by diagonals, found by dynamic programming over sub-chains of even length) or with one centre
+/// node joined to every other loop node (6 nodes: 3 quads, 8: 4, 10: 5), whichever is better shaped.
+#include <algorithm>
+#include <functional>
+#include <map>
+
+#include "detail/pave_front.hpp"
+
+namespace hexloom::surfmesh::detail {
+namespace {
+
+struct Split {
+  double q = -2;
+  int k = -1, l = -1;
+};
+
+/// Best quad split of the polygon P (counter-clockwise) without interior nodes.
+double best_split(const std::vector<Vec2>& P, std::vector<std::array<int, 4>>& out) {
+  const int n = static_cast<int>(P.size());
+  std::vector<std::vector<Split>> f(n, std::vector<Split>(n));
+  for (int len = 1; len < n; len += 2)
+    for (int i = 0; i + len < n; ++i) {
+      const int j = i + len;
+      Split& s = f[i][j];
+      if (len == 1) {
+        s.q = 1;
+        continue;
+      }
+      for (int k = i + 1; k < j; k += 2)
+        for (int l = k + 1; l < j; l += 2) {
+          double q = pf_quad_quality(P[i], P[k], P[l], P[j]);
+          q = std::min({q, f[i][k].q, f[k][l].q, f[l][j].q});
+          if (q > s.q) s = {q, k, l};
+        }
+    }
+  std::function<void(int, int)> emit = [&](int i, int j) {
+    if (j - i <= 1) return;
+    const Split& s = f[i][j];
+    out.push_back({i, s.k, s.l, j});
+    emit(i, s.k);
+    emit(s.k, s.l);
+    emit(s.l, j);
+  };
+  if (f[0][n - 1].q > -2) emit(0, n - 1);
+  return f[0][n - 1].q;
+}
+
+/// Fan of quads (v[2i+par], v[2i+1+par], v[2i+2+par], c) around a centre; the centre is improved by
+/// a small pattern search on the worst quad.
+double best_fan(const std::vector<Vec2>& P, int par, Vec2& c) {
+  const int n = static_cast<int>(P.size());
+  auto worst = [&](Vec2 x) {
+    double w = 1;
+    for (int i = 0; i < n / 2; ++i) {
+      int a = (2 * i + par) % n, b = (a + 1) % n, d = (a + 2) % n;
+      w = std::min(w, pf_quad_quality(P[a], P[b], P[d], x));
+    }
+    return w;
+  };
+  c = {};
+  for (Vec2 x : P) c += x * (1.0 / n);
+  double cur = worst(c), h = 0;
+  for (int i = 0; i < n; ++i) h += norm(P[(i + 1) % n] - P[i]);
+  h *= 0.05;
+  for (int it = 0; it < 40 && h > 1e-12; ++it) {
+    bool better = false;
+    for (Vec2 d : {Vec2{1, 0}, Vec2{-1, 0}, Vec2{0, 1}, Vec2{0, -1}}) {
+      double w = worst(c + d * h);
+      if (w > cur) {
+        cur = w;
+        c = c + d * h;
+        better = true;
+        break;
+      }
+    }
+    if (!better) h *= 0.5;
+  }
+  return cur;
+}
+
+}  // namespace
+
+bool close_loop(PaveMesh& m, int id, double min_quality, PaveFrontStats& st) {
+  std::vector<int> v = m.loop_nodes(id);
+  const int n = static_cast<int>(v.size());
+  auto finish = [&]() {
+    for (int x : v) m.loop_of[x] = -1;
+    m.kill_loop(id);
+    ++st.closures;
+  };
+  if (n == 2) {
+    finish();
+    return true;
+  }
+  if (n % 2 != 0 || n > 10) return false;
+  std::vector<Vec2> P;
+  for (int x : v) P.push_back(m.p[x]);
+  std::vector<std::array<int, 4>> split;
+  const double qs = best_split(P, split);
+  double qf = -2;
+  int par = 0;
+  Vec2 centre;
+  if (n >= 6) {
+    for (int t = 0; t < 2; ++t) {
+      Vec2 c;
+      double q = best_fan(P, t, c);
+      if (q > qf) qf = q, par = t, centre = c;
+    }
+  }
+  // prefer the split (no new irregular node) unless the fan is clearly better
+  if (qs >= min_quality && qs + 0.15 >= qf) {
+    for (const auto& q : split) m.add_quad(v[q[0]], v[q[1]], v[q[2]], v[q[3]]);
+    finish();
+    return true;
+  }
+  if (qf >= min_quality) {
+    double r = 0;
+    int dep = 0;
+    for (int x : v) r += m.ref[x] / n, dep = std::max(dep, m.depth[x]);
+    const int c = m.add_node(centre, false, r, dep + 1, -1);
+    for (int i = 0; i < n / 2; ++i) {
+      int a = (2 * i + par) % n, b = (a + 1) % n, d = (a + 2) % n;
+      m.add_quad(v[a], v[b], v[d], c);
+    }
+    finish();
+    return true;
+  }
+  return false;
+}
+
+}  // namespace hexloom::surfmesh::detail
