@@ -1,5 +1,5 @@
 hexloom_add_test(weave_test
-  SOURCES stc_test.cpp brick_weave_test.cpp constructs_test.cpp
+  SOURCES stc_test.cpp brick_weave_test.cpp constructs_test.cpp closure_test.cpp
   DEPENDS hexloom::weave
   LABELS weave)
 hexloom_add_test(weave_slow_test

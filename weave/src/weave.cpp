@@ -6,11 +6,14 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <memory>
 
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
 #include "hexloom/core/timer.hpp"
 #include "hexloom/mesh/numbering.hpp"
+#include "front_closure.hpp"
+#include "hexloom/weave/closure.hpp"
 #include "weaver.hpp"
 
 namespace hexloom::weave {
@@ -59,11 +62,41 @@ WeaveResult weave(const QuadMesh& surface, const WeaveOptions& opts) {
     throw MeshError(fmt::format("weave: the surface mesh ({} quads) is not closed", surface.num_quads()));
   if (auto bad = check_valid(surface, true); !bad.empty())
     throw MeshError(fmt::format("weave: the surface mesh is not a valid closed oriented quad mesh: {}", bad.front()));
-  detail::Weaver w(surface, opts);
-  w.run();
+  auto wp = std::make_unique<detail::Weaver>(surface, opts);
+  wp->run();
+  detail::FrontClosure fc;
+  if (!wp->complete() && opts.constructive_closure) {
+    fc = detail::close_front(wp->front(), opts);
+    // The moves can leave a cavity whose loops cross themselves, which the closure cannot contract. Earlier
+    // fronts of the same (layer-ordered, deterministic) weave have fewer such crossings: weave again with fewer
+    // moves and close that front instead, down to the bare surface.
+    // (Not tried when the surface's own loops cross themselves: the closure refuses every such front seen so far.)
+    const std::size_t moves = wp->moves();
+    std::vector<CavityQuad> sq;
+    for (const Quad& q : surface.quads()) sq.push_back({q[0].v, q[1].v, q[2].v, q[3].v});
+    const bool retry = loop_self_crossings(sq) == 0;
+    for (std::size_t div : {2, 4, 8, 16, 0}) {
+      if (!retry || fc.closed == fc.cavities) break;
+      WeaveOptions o = opts;
+      o.max_moves = div ? std::max<std::size_t>(moves / div, 1) : 1;
+      if (div && o.max_moves >= moves) continue;
+      auto w2 = std::make_unique<detail::Weaver>(surface, o);
+      w2->run();
+      detail::FrontClosure fc2 = detail::close_front(w2->front(), opts);
+      log::debug("weave", "closure after {} of {} moves: {} of {} cavities closed: {}", w2->moves(), moves, fc2.closed,
+                 fc2.cavities, fc2.report);
+      if (fc2.closed == fc2.cavities) {
+        fc2.report = fmt::format("the front after {} moves could not be closed; the front after {} moves was:\n{}",
+                                 moves, w2->moves(), fc2.report);
+        wp = std::move(w2);
+        fc = std::move(fc2);
+      }
+    }
+  }
+  const detail::Weaver& w = *wp;
   const detail::Front& F = w.front();
-  res.complete = w.complete();
-  res.front_faces = F.front_faces;
+  res.complete = w.complete() || (fc.cavities > 0 && fc.closed == fc.cavities);
+  res.front_faces = res.complete ? 0 : F.front_faces - fc.closed_faces;
   // --- primal connectivity: nodes 0..n-1 are the surface nodes, alive interior nodes follow
   std::vector<U> map(F.nodes.size(), kNone);
   for (NodeId n : id_range<NodeId>(surface.num_nodes())) {
@@ -76,6 +109,13 @@ WeaveResult weave(const QuadMesh& surface, const WeaveOptions& opts) {
     if (F.hex_dead[h]) continue;
     Hex hx;
     for (int k = 0; k < 8; ++k) hx[k] = NodeId(map[F.hexes[h].n[k]]);
+    res.hexes.add_hex(hx);
+  }
+  map.resize(F.nodes.size() + fc.new_pos.size(), kNone);
+  for (std::size_t i = 0; i < fc.new_pos.size(); ++i) map[F.nodes.size() + i] = res.hexes.add_node(fc.new_pos[i]).v;
+  for (const auto& h : fc.hexes) {
+    Hex hx;
+    for (int k = 0; k < 8; ++k) hx[k] = NodeId(map[h[k]]);
     res.hexes.add_hex(hx);
   }
   place_interior_nodes(res.hexes, surface.num_nodes(), opts.smooth_iterations);
@@ -93,6 +133,9 @@ WeaveResult weave(const QuadMesh& surface, const WeaveOptions& opts) {
   st.rejected_moves = w.rejected();
   st.closure_searches = w.closures();
   st.rule1_relaxed_seeds = w.relaxed_seeds();
+  st.closed_cavities = fc.closed;
+  st.closure_hexes = fc.hexes.size();
+  st.closure_sheets = fc.sheets;
   {
     std::vector<std::array<LoopId, 2>> loop_of;
     auto loops = surface_loops(surface, loop_of);
@@ -131,12 +174,23 @@ WeaveResult weave(const QuadMesh& surface, const WeaveOptions& opts) {
     }
   }
   if (!res.complete) {
-    res.report = w.stall_report();
+    res.report = w.stall_report() + fc.report;
     log::warn("weave", "{}", res.report);
   }
-  if (opts.build_stc) {
+  if (opts.build_stc || !fc.hexes.empty()) {
     // also for a stall: the STC of the partial weave, whose whiskers are the unwoven front
     res.stc = stc_of(res.hexes, surface);
+  }
+  if (!fc.hexes.empty()) {
+    // the closure's sheets and chords are not in the moves' union-finds: count them on the final STC
+    st.sheets = res.stc.sheets.size();
+    st.merged_sheets = res.stc.num_merged_sheets();
+    st.self_intersecting_sheets = res.stc.num_self_intersecting_sheets();
+    st.chords = res.stc.chords.size();
+    st.blind_chords = res.stc.num_blind_chords();
+    st.self_intersecting_chords = 0;
+    for (const Chord& c : res.stc.chords) st.self_intersecting_chords += c.self_intersecting ? 1 : 0;
+    if (!opts.build_stc) res.stc = {};
   }
   st.seconds = timer.seconds();
   log::debug("weave", "weave: {} hexes, {} sheets, {} chords, {} seams, {} moves, {:.3f} s", st.hexes, st.sheets,
@@ -149,11 +203,13 @@ std::string to_string(const WeaveStats& s) {
       "hexes {}\nsheets {}\nmerged sheets {}\nself-intersecting sheets {}\nchords {}\nblind chords {}\n"
       "self-intersecting chords {}\nseams {}\nremoved-hex seams {}\nknives {}\nmoves {}\nseconds {:.3f}\n"
       "crossings {}\nblind-chord hexes {}\nsheet merges {}\nrejected moves {}\nknives prevented {}\n"
-      "closure searches {}\nrule 1 relaxed {}\ninitial sheets {}\nself-intersecting loops {}\n",
+      "closure searches {}\nrule 1 relaxed {}\ninitial sheets {}\nself-intersecting loops {}\n"
+      "closed cavities {}\nclosure hexes {}\nclosure sheets {}\n",
       s.hexes, s.sheets, s.merged_sheets, s.self_intersecting_sheets, s.chords, s.blind_chords,
       s.self_intersecting_chords, s.seams, s.removed_hex_seams, s.knives, s.moves, s.seconds, s.crossings,
       s.blind_chord_hexes, s.sheet_merges, s.rejected_moves, s.knives_prevented, s.closure_searches,
-      s.rule1_relaxed_seeds, s.initial_sheets, s.self_intersecting_loops);
+      s.rule1_relaxed_seeds, s.initial_sheets, s.self_intersecting_loops, s.closed_cavities, s.closure_hexes,
+      s.closure_sheets);
 }
 
 std::vector<std::array<std::uint32_t, 8>> connectivity_signature(const HexMesh& m) {

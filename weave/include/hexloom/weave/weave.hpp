@@ -40,6 +40,11 @@ struct WeaveOptions {
   std::size_t closure_max_front = 64;
   int closure_depth = 3;
   std::size_t closure_budget = 20000;  ///< blind-chord attempts per search
+  /// When the moves stall, close each remaining cavity constructively (closure.hpp: loop contraction and sheet
+  /// insertion), so that any even, ball-shaped cavity is filled with hexes; off: report the stall.
+  bool constructive_closure = true;
+  std::size_t closure_max_cavity = 2000;    ///< larger cavities are left open
+  std::size_t closure_cavity_budget = 2000; ///< surfaces expanded per cavity
   /// Full validity check of the partial weave after every move (expensive, O(n) per move).
   bool check_invariants = false;
   /// Build WeaveResult::stc (the final STC) for inspection, diagrams and dumps.
@@ -70,6 +75,9 @@ struct WeaveStats {
   std::size_t knives_prevented = 0;          ///< moves rejected because they would have formed a knife
   std::size_t closure_searches = 0;          ///< stalls closed by the closure search
   std::size_t rule1_relaxed_seeds = 0;       ///< crossings made with Rule 1 relaxed (stall fallback)
+  std::size_t closed_cavities = 0;           ///< cavities filled by the constructive closure
+  std::size_t closure_hexes = 0;             ///< hexes of those fills
+  std::size_t closure_sheets = 0;            ///< sheets inserted by those fills (contracted loops)
   std::size_t initial_sheets = 0;            ///< loops on the surface
   std::size_t self_intersecting_loops = 0;   ///< loops through some quad twice
 };

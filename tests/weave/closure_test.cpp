@@ -1,0 +1,154 @@
+// Constructive cavity closure (loop contraction + sheet insertion) on surfaces with known answers, and the
+// weave's use of it on fronts where the moves alone stall.
+#include <gtest/gtest.h>
+
+#include "hexloom/core/log.hpp"
+#include "hexloom/weave/closure.hpp"
+#include "hexloom/weave/sample_surfaces.hpp"
+#include "hexloom/weave/weave.hpp"
+#include "mesh_checks.hpp"
+
+using namespace hexloom;
+namespace ww = hexloom::weave;
+
+namespace {
+std::vector<ww::CavityQuad> quads_of(const QuadMesh& s) {
+  std::vector<ww::CavityQuad> out;
+  for (const Quad& q : s.quads()) out.push_back({q[0].v, q[1].v, q[2].v, q[3].v});
+  return out;
+}
+
+/// The fill as a HexMesh over the surface's nodes (new nodes at the centroid: topology only).
+HexMesh mesh_of(const QuadMesh& s, const ww::CavityFill& f) {
+  HexMesh m;
+  Vec3 c;
+  for (NodeId n : id_range<NodeId>(s.num_nodes())) {
+    m.add_node(s.position(n));
+    c += s.position(n);
+  }
+  c = c / static_cast<double>(s.num_nodes());
+  for (std::size_t i = 0; i < f.nodes.size(); ++i) m.add_node(c);
+  for (const auto& h : f.hexes) {
+    Hex hx;
+    for (int k = 0; k < 8; ++k) hx[k] = NodeId(h[k]);
+    m.add_hex(hx);
+  }
+  return m;
+}
+}  // namespace
+
+TEST(CavityFill, SingleCubeIsOneHex) {
+  QuadMesh s = ww::brick_surface(1, 1, 1);
+  ww::CavityFill f = ww::fill_cavity(quads_of(s), static_cast<std::uint32_t>(s.num_nodes()));
+  ASSERT_TRUE(f.closed) << f.reason;
+  EXPECT_EQ(f.hexes.size(), 1u);
+  EXPECT_EQ(f.sheets, 0u);
+  EXPECT_TRUE(f.nodes.empty());
+  EXPECT_TRUE(check_valid(mesh_of(s, f), &s).empty());
+}
+
+TEST(CavityFill, TwoByOneByOneIsOneSheetOfOneHex) {
+  // the ring around the middle contracts to the cube; re-inserting it as a sheet gives the structured answer
+  QuadMesh s = ww::brick_surface(2, 1, 1);
+  ww::CavityFill f = ww::fill_cavity(quads_of(s), static_cast<std::uint32_t>(s.num_nodes()));
+  ASSERT_TRUE(f.closed) << f.reason;
+  EXPECT_EQ(f.sheets, 1u);
+  EXPECT_EQ(f.hexes.size(), 2u);  // smaller side of the middle ring: one end quad, all four nodes on the rail
+  EXPECT_TRUE(f.nodes.empty());
+  EXPECT_TRUE(check_valid(mesh_of(s, f), &s).empty());
+}
+
+TEST(CavityFill, ClosesBricksIrregularCubesCylindersAndPrisms) {
+  for (const QuadMesh& s : {ww::brick_surface(2, 2, 2), ww::brick_surface(3, 5, 7), ww::l_block_surface(2, 3),
+                            ww::cylinder_surface(3, 4),
+                            ww::prism_surface(5, 3)}) {
+    ww::CavityFill f = ww::fill_cavity(quads_of(s), static_cast<std::uint32_t>(s.num_nodes()));
+    ASSERT_TRUE(f.closed) << s.num_quads() << " quads: " << f.reason;
+    HexMesh m = mesh_of(s, f);
+    auto bad = check_valid(m, &s);
+    EXPECT_TRUE(bad.empty()) << s.num_quads() << " quads: " << (bad.empty() ? "" : bad.front());
+    EXPECT_EQ(hexloom::weave_test::faces_sharing_two_edges(m), 0u) << s.num_quads() << " quads";
+    EXPECT_GT(f.sheets, 0u);
+  }
+}
+
+TEST(CavityFill, RefusesCavitiesWhoseLoopsCrossThemselves) {
+  // the irregular cube's flipped edges make loops that cross themselves: no contraction sequence exists
+  QuadMesh s = ww::irregular_cube_surface(4);
+  EXPECT_GT(ww::loop_self_crossings(quads_of(s)), 0u);
+  EXPECT_EQ(ww::loop_self_crossings(quads_of(ww::brick_surface(3, 4, 5))), 0u);
+  ww::CavityFill f = ww::fill_cavity(quads_of(s), static_cast<std::uint32_t>(s.num_nodes()));
+  EXPECT_FALSE(f.closed);
+  EXPECT_NE(f.reason.find("crossed twice"), std::string::npos) << f.reason;
+  EXPECT_TRUE(f.hexes.empty());
+}
+
+TEST(CavityFill, RejectsOddOpenAndNonSphereSurfaces) {
+  QuadMesh s = ww::brick_surface(2, 2, 2);
+  auto q = quads_of(s);
+  auto open = q;
+  open.pop_back();
+  open.pop_back();
+  EXPECT_NE(ww::check_cavity_surface(open).find("open"), std::string::npos);
+  auto odd = q;
+  odd.pop_back();
+  EXPECT_NE(ww::check_cavity_surface(odd).find("odd"), std::string::npos);
+  auto flipped = q;
+  std::swap(flipped[0][1], flipped[0][3]);
+  EXPECT_FALSE(ww::check_cavity_surface(flipped).empty());
+  ww::CavityFill f = ww::fill_cavity(odd, 100);
+  EXPECT_FALSE(f.closed);
+  EXPECT_NE(f.reason.find("odd"), std::string::npos);
+  EXPECT_TRUE(f.hexes.empty());
+}
+
+TEST(CavityFill, AcceptanceTestCanRejectEveryFill) {
+  QuadMesh s = ww::brick_surface(2, 2, 1);
+  std::size_t calls = 0;
+  ww::CavityFillOptions small;
+  small.budget = 300;
+  ww::CavityFill f = ww::fill_cavity(quads_of(s), static_cast<std::uint32_t>(s.num_nodes()), small,
+                                     [&](const std::vector<ww::CavityHex>&) { return ++calls, false; });
+  EXPECT_FALSE(f.closed);
+  EXPECT_GT(calls, 1u);  // alternatives were tried
+  EXPECT_NE(f.reason.find("rejected"), std::string::npos);
+}
+
+TEST(WeaveClosure, AStoppedWeaveIsClosedConstructively) {
+  // stop the moves early (max_moves): the front left is an even quad sphere with simple loops, which the
+  // closure fills; the result is a valid hex mesh of the whole brick
+  log::set_level(log::Level::Error);
+  QuadMesh s = ww::brick_surface(4, 4, 4);
+  ww::WeaveOptions stop;
+  stop.max_moves = 20;
+  stop.constructive_closure = false;
+  ww::WeaveResult stalled = ww::weave(s, stop);
+  stop.constructive_closure = true;
+  ww::WeaveResult r = ww::weave(s, stop);
+  log::set_level(log::Level::Info);
+  ASSERT_FALSE(stalled.complete);
+  ASSERT_TRUE(r.complete) << r.report;
+  EXPECT_EQ(r.front_faces, 0u);
+  EXPECT_EQ(r.stats.closed_cavities, 1u);
+  EXPECT_GT(r.stats.closure_hexes, 0u);
+  EXPECT_GT(r.stats.closure_sheets, 0u);
+  EXPECT_EQ(r.stats.hexes, stalled.stats.hexes + r.stats.closure_hexes);
+  EXPECT_TRUE(check_valid(r.hexes, &s).empty());
+  EXPECT_EQ(hexloom::weave_test::faces_sharing_two_edges(r.hexes), 0u);
+  EXPECT_EQ(r.stc.whiskers.size(), 0u);
+  EXPECT_EQ(r.stats.sheets, r.stc.sheets.size());
+}
+
+TEST(WeaveClosure, SelfCrossingCavityStaysAStallWithTheReason) {
+  log::set_level(log::Level::Error);
+  QuadMesh s = ww::irregular_cube_surface(4);
+  ww::WeaveResult r = ww::weave(s);
+  log::set_level(log::Level::Info);
+  if (r.complete) {
+    EXPECT_TRUE(check_valid(r.hexes, &s).empty());
+    return;
+  }
+  EXPECT_NE(r.report.find("crossed twice by one loop"), std::string::npos) << r.report;
+  EXPECT_EQ(r.stats.closed_cavities, 0u);
+  EXPECT_TRUE(check_valid(r.hexes).empty());
+}

@@ -1,0 +1,130 @@
+/// @file front_closure.cpp
+/// Constructive closure of a stalled weave: each connected part of the front (a cavity) is filled by loop
+/// contraction and sheet insertion (closure.hpp); a fill is accepted only if no new hex takes two faces of
+/// one woven hex (the two would share two faces).
+#include "front_closure.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include "hexloom/core/log.hpp"
+#include "hexloom/mesh/numbering.hpp"
+#include "hexloom/weave/closure.hpp"
+
+namespace hexloom::weave::detail {
+
+namespace {
+
+std::array<U, 4> sorted4(std::array<U, 4> k) {
+  std::sort(k.begin(), k.end());
+  return k;
+}
+
+struct Key4Hash {
+  std::size_t operator()(const std::array<U, 4>& k) const noexcept {
+    std::size_t h = 1469598103934665603ull;
+    for (U v : k) h = (h ^ v) * 1099511628211ull;
+    return h;
+  }
+};
+
+/// Connected parts of the front (faces sharing an edge).
+std::vector<std::vector<U>> front_components(const Front& F) {
+  std::vector<U> faces;
+  for (U f = 0; f < F.faces.size(); ++f)
+    if (F.faces[f].front) faces.push_back(f);
+  std::unordered_map<std::uint64_t, U> by_edge;  // undirected edge -> one front face (index into faces)
+  std::vector<U> parent(faces.size());
+  for (U i = 0; i < faces.size(); ++i) parent[i] = i;
+  auto find = [&](U x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (U i = 0; i < faces.size(); ++i) {
+    const auto& n = F.faces[faces[i]].n;
+    for (int k = 0; k < 4; ++k) {
+      U a = n[k], b = n[(k + 1) % 4];
+      std::uint64_t key = (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
+      auto [it, fresh] = by_edge.emplace(key, i);
+      if (!fresh) parent[find(i)] = find(it->second);
+    }
+  }
+  std::unordered_map<U, std::vector<U>> groups;
+  for (U i = 0; i < faces.size(); ++i) groups[find(i)].push_back(faces[i]);
+  std::vector<std::vector<U>> out;
+  for (auto& [root, list] : groups) out.push_back(std::move(list));
+  std::sort(out.begin(), out.end(), [](const auto& x, const auto& y) { return x.front() < y.front(); });
+  return out;
+}
+
+}  // namespace
+
+FrontClosure close_front(const Front& F, const WeaveOptions& opts) {
+  FrontClosure out;
+  const U first_new = static_cast<U>(F.nodes.size());
+  CavityFillOptions fo;
+  fo.max_quads = opts.closure_max_cavity;
+  fo.budget = opts.closure_cavity_budget;
+  for (const std::vector<U>& comp : front_components(F)) {
+    ++out.cavities;
+    std::vector<CavityQuad> quads;
+    std::unordered_map<std::array<U, 4>, U, Key4Hash> woven_hex;  // front face -> the hex it belongs to
+    Vec3 centre;
+    std::vector<U> seen;
+    for (U f : comp) {
+      const FaceRec& r = F.faces[f];
+      quads.push_back(r.n);
+      woven_hex[sorted4(r.n)] = r.hex_in;
+      for (U v : r.n) seen.push_back(v);
+    }
+    std::sort(seen.begin(), seen.end());
+    seen.erase(std::unique(seen.begin(), seen.end()), seen.end());
+    for (U v : seen) centre += F.nodes[v].pos;
+    centre = centre / static_cast<double>(seen.size());
+    const U base = first_new + static_cast<U>(out.new_pos.size());
+    auto accept = [&](const std::vector<CavityHex>& hexes) {
+      for (const CavityHex& h : hexes) {
+        U owners[6];
+        int n = 0;
+        for (const auto& fn : hexdesc::face_nodes) {
+          auto it = woven_hex.find(sorted4({h[fn[0]], h[fn[1]], h[fn[2]], h[fn[3]]}));
+          if (it == woven_hex.end() || it->second == kNone) continue;
+          for (int i = 0; i < n; ++i)
+            if (owners[i] == it->second) return false;  // the two hexes would share two faces
+          owners[n++] = it->second;
+        }
+      }
+      return true;
+    };
+    CavityFill fill = fill_cavity(quads, base, fo, accept);
+    if (!fill.closed) {
+      out.report += fmt::format("cavity of {} front faces not closed: {} ({} surfaces examined)\n", quads.size(),
+                                fill.reason, fill.surfaces_examined);
+      continue;
+    }
+    ++out.closed;
+    out.closed_faces += quads.size();
+    out.sheets += fill.sheets;
+    out.report += fmt::format("cavity of {} front faces closed by {} hexes ({} sheets inserted, {} surfaces examined)\n",
+                              quads.size(), fill.hexes.size(), fill.sheets, fill.surfaces_examined);
+    // initial positions: copies pushed towards the cavity centre, deeper sheets further in
+    for (const CavityNode& c : fill.nodes) {
+      Vec3 p = F.nodes[c.source].pos;
+      if (!c.mean_of.empty()) {
+        p = Vec3{};
+        for (U v : c.mean_of) p += F.nodes[v].pos;
+        p = p / static_cast<double>(c.mean_of.size());
+      }
+      const double t = 1.0 - std::pow(0.7, c.depth + 1);
+      out.new_pos.push_back(p + (centre - p) * t);
+    }
+    for (const CavityHex& h : fill.hexes) out.hexes.push_back(h);
+  }
+  if (out.closed) log::info("weave", "constructive closure: {}", out.report);
+  return out;
+}
+
+}  // namespace hexloom::weave::detail
