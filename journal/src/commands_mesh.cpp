@@ -97,17 +97,25 @@ void interval_command(Session& s, Args& a, const EntityList* e) {
 void scheme_command(Session& s, Args& a, const EntityList* e) {
   if (e->type == EntityType::Curve) {
     int k = a.choose({"bias", "equal", "dualbias"});
-    if (k < 0) a.unexpected("bias or equal");
+    if (k < 0) a.unexpected("bias, dualbias or equal");
     for (int c : e->ids) {
       auto& sp = s.specs.curves[c];
       sp.bias_factor.reset();
       sp.bias_start_vertex.reset();
+      sp.dual_bias = false;
     }
     if (k == 1) { a.finish(); return; }
-    if (k == 2) throw JournalError("curve scheme dualbias is not supported; use bias");
     a.expect("factor");
     double f = a.number("bias factor");
     if (!(f > 0)) throw JournalError(fmt::format("{}: bias factor must be positive", a.command()));
+    if (k == 2) {  // dualbias: fine at both ends
+      a.finish();
+      for (int c : e->ids) {
+        s.specs.curves[c].bias_factor = f;
+        s.specs.curves[c].dual_bias = true;
+      }
+      return;
+    }
     std::optional<int> start;
     if (a.accept("start")) {
       a.expect("vertex");
@@ -332,7 +340,7 @@ void register_mesh_commands(std::vector<CommandDef>& t) {
                "{curve|surface|volume|body} <ids> interval {<n> | size <s> | soft | hard | default}",
                "Interval count: hard on curves, soft (inherited) on surfaces and volumes.", interval_command});
   t.push_back({{"<entities>", "scheme"},
-               "{curve <ids> scheme bias factor <f> [start vertex <v>] | equal} | {surface <ids> scheme "
+               "{curve <ids> scheme bias factor <f> [start vertex <v>] | dualbias factor <f> | equal} | {surface <ids> scheme "
                "map|submap|pave|auto} | {volume <ids> scheme map|weave|auto}",
                "Meshing schemes. Volume auto = map for logical boxes, whisker weaving otherwise.", scheme_command});
   t.push_back({{"<entities>", "vertex"}, "surface <ids> vertex <ids> type {end|side|corner|reversal}",

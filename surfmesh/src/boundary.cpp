@@ -105,6 +105,9 @@ std::vector<DomainLoop> domain_loops(const geom::Model& model, const SurfaceDoma
         double best_d = 1e300;
         DomainUse pick = u;
         for (bool side : {gl[k].forward == u.forward, gl[k].forward != u.forward}) {
+          // the second use of a seam runs on the other pcurve (at a cone apex both sides start at the
+          // same point, so distance alone cannot tell)
+          if (first_use[k] >= 0 && model.curve_is_seam(u.curve) && side == L.uses[first_use[k]].side) continue;
           DomainUse c = u;
           c.side = side;
           c.shift = {};

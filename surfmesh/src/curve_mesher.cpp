@@ -111,6 +111,18 @@ std::vector<double> curve_node_lengths(double length, int n, double f, bool from
   return s;
 }
 
+std::vector<double> curve_node_lengths_dual(double length, int n, double f) {
+  HEXLOOM_PRECONDITION(n >= 1, "curve_node_lengths_dual: need at least one interval");
+  if (!(f > 0)) f = 1.0;
+  std::vector<double> d(n);
+  double sum = 0;
+  for (int i = 0; i < n; ++i) sum += d[i] = std::pow(f, std::min(i, n - 1 - i));
+  std::vector<double> s(n + 1, 0.0);
+  for (int i = 0; i < n; ++i) s[i + 1] = s[i] + length * d[i] / sum;
+  s[n] = length;
+  return s;
+}
+
 int curve_intervals(const ModelMesh& mesh, int curve) {
   auto it = mesh.curve_nodes.find(curve);
   if (it == mesh.curve_nodes.end() || it->second.empty()) return 0;
@@ -134,7 +146,8 @@ void mesh_curve(const geom::Model& model, ModelMesh& mesh, int curve, int n, con
   NodeId a = vnode(ends[0]), b = vnode(ends[1]);
   const double len = model.curve_length(curve);
   bool from_end = spec.bias_start_vertex && *spec.bias_start_vertex == ends[1] && ends[0] != ends[1];
-  auto s = curve_node_lengths(len, n, spec.bias_factor.value_or(1.0), from_end);
+  auto s = spec.dual_bias ? curve_node_lengths_dual(len, n, spec.bias_factor.value_or(1.0))
+                         : curve_node_lengths(len, n, spec.bias_factor.value_or(1.0), from_end);
   std::vector<NodeId> nodes;
   nodes.reserve(n + 1);
   nodes.push_back(a);

@@ -81,7 +81,7 @@ bool build_and_solve(const IntervalProblem& P, const std::set<int>& surfaces, bo
       ncol[c] = m.col(GLP_IV, std::round(tgt), std::round(tgt), 0);
       continue;
     }
-    int n = m.col(GLP_IV, 1, kInf, 0);
+    int n = m.col(GLP_IV, std::max(1, t.min), kInf, 0);
     int dp = m.col(GLP_CV, 0, kInf, 1.0 / tgt), dm = m.col(GLP_CV, 0, kInf, 1.0 / tgt);
     // n - dp + dm = tgt
     m.row({{n, 1}, {dp, -1}, {dm, 1}}, GLP_FX, tgt, tgt);

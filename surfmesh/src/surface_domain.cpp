@@ -63,6 +63,36 @@ SurfaceDomain::SurfaceDomain(const geom::Model& model, int surface) : model_(&mo
   su_ = std::max(1e-12, norm(su));
   sv_ = std::max(1e-12, norm(sv));
   if (dot(cross(su, sv), n_) < 0) sv_ = -sv_;
+  const geom::SurfaceKind kind = model.surface_kind(surface);
+  if (kind == geom::SurfaceKind::Cone ||
+      ((kind == geom::SurfaceKind::BSpline || kind == geom::SurfaceKind::Other) && v_period_ == 0)) {
+    // a face reaching an apex: a degenerate u-line at v = v_apex (cones; on elliptic and other B-spline
+    // cones the development is only approximately isometric)
+    for (const geom::SurfaceSingularity& sg : model.surface_singularities(surface)) {
+      if (std::abs(sg.v1 - sg.v0) > 1e-9 * std::max(1.0, std::abs(sg.v0))) continue;
+      const Vec3 pc = model.surface_point(surface, uc, vc);
+      const double rho = norm(pc - sg.point);
+      if (rho <= 0 || norm(sv) <= 0) break;
+      cone_ = true;
+      apex_ = sg.point;
+      apex_vertex_ = sg.vertex;
+      v_apex_ = sg.v0;
+      dv_ = norm(sv);
+      k_ = std::min(1.0, norm(su) / rho);  // sin of the half angle: the developed sector spans 2 pi k
+      u_mid_ = uc;
+      vsign_ = vc > v_apex_ ? 1.0 : -1.0;
+      const double tau = dot(cross(su, sv), n_) < 0 ? -1.0 : 1.0;
+      sigma_ = -tau * vsign_;
+      u_period_ = v_period_ = 0;  // the seam is a pair of straight boundary sides of the sector
+      break;
+    }
+  }
+}
+
+std::array<double, 2> SurfaceDomain::cone_uv(Vec2 q) const {
+  const double rho = std::sqrt(q.x * q.x + q.y * q.y);
+  const double a = std::atan2(sigma_ * q.y, q.x);
+  return {u_mid_ + a / k_, v_apex_ + vsign_ * rho / dv_};
 }
 
 Vec2 SurfaceDomain::to2d(const Vec3& p) const {
@@ -79,6 +109,10 @@ Vec2 SurfaceDomain::to2d(const Vec3& p) const {
   if (planar_) {
     Vec3 d = p - origin_;
     return {hexloom::dot(d, e1_), hexloom::dot(d, e2_)};
+  }
+  if (cone_) {
+    auto uv = model_->surface_uv(surface_, p);
+    return uv_to2d(uv[0], uv[1]);
   }
   auto uv = model_->surface_uv(surface_, p);
   return {uv[0] * su_, uv[1] * sv_};
@@ -97,6 +131,14 @@ Vec2 SurfaceDomain::to2d_near(const Vec3& p, Vec2 near) const {
 
 Vec2 SurfaceDomain::uv_to2d(double u, double v) const {
   if (planar_ || sphere_) return to2d(model_->surface_point(surface_, u, v));
+  if (cone_) {
+    const double twopi = 2 * std::numbers::pi;
+    // parameters wrapped by a period (projections); the seam sides u_mid -+ pi stay where they are
+    while (u - u_mid_ > std::numbers::pi + 1e-9) u -= twopi;
+    while (u_mid_ - u > std::numbers::pi + 1e-9) u += twopi;
+    const double rho = std::abs(v - v_apex_) * dv_, a = k_ * (u - u_mid_);
+    return {rho * std::cos(a), sigma_ * rho * std::sin(a)};
+  }
   return {u * su_, v * sv_};
 }
 
@@ -110,12 +152,24 @@ Vec3 SurfaceDomain::to3d(Vec2 q) const {
     return origin_ + dir * radius_;
   }
   if (planar_) return origin_ + e1_ * q.x + e2_ * q.y;
+  if (cone_) {
+    if (q.x * q.x + q.y * q.y == 0) return apex_;
+    auto uv = cone_uv(q);
+    return model_->surface_point(surface_, uv[0], uv[1]);
+  }
   return model_->surface_point(surface_, q.x / su_, q.y / sv_);
 }
 
 Vec3 SurfaceDomain::normal(Vec2 q) const {
   if (planar_) return n_;
   if (sphere_) return normalized(to3d(q) - origin_) * static_cast<double>(sense_);
+  if (cone_) {
+    // the normal is undefined at the apex: take it a little way down the generator
+    const double rho = std::sqrt(q.x * q.x + q.y * q.y), eps = 1e-6 / k_;
+    if (rho < eps) q = rho > 0 ? q * (eps / rho) : Vec2{eps, 0};
+    auto uv = cone_uv(q);
+    return model_->surface_normal(surface_, uv[0], uv[1]);
+  }
   return model_->surface_normal(surface_, q.x / su_, q.y / sv_);
 }
 

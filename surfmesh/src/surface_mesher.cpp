@@ -32,6 +32,7 @@ struct Plan {
   std::array<int, 4> corner_use{};  ///< map: curve uses (of loop 0) starting at the 4 corners
   std::vector<int> dirs;            ///< submap: direction of each curve use of loop 0
   int cubed_n = 0;                  ///< > 0: a whole sphere, meshed as a cubed sphere with n x n per face
+  bool apex = false;                ///< a cone reaching its apex (developed domain, fan of quads at the apex)
 };
 
 /// Target element size of a surface (its own size or count, else its volumes', else the defaults).
@@ -104,6 +105,21 @@ Plan plan_surface(const geom::Model& model, const MeshSpecs& specs, int s) {
     return p;
   }
   if (p.loops.empty()) throw MeshError(fmt::format("mesh surface {}: the surface has no boundary loop", s));
+  bool around_apex = false;  // the seam runs into the apex: the face closes around it
+  if (dom.cone_apex())
+    for (const auto& cu : p.loops[0]) {
+      auto cv = model.curve_vertices(cu.curve);
+      if (model.curve_is_seam(cu.curve) && (cv[0] == dom.apex_vertex() || cv[1] == dom.apex_vertex())) around_apex = true;
+    }
+  if (around_apex) {
+    // CUBIT meshes cones with pave: the apex is a boundary node where the two seam sides meet
+    if (want == Scheme::Map || want == Scheme::Submap)
+      throw MeshError(fmt::format("{} surface {}: the surface is a cone reaching its apex (a degenerate side); use pave or auto",
+                                  to_string(want), s));
+    p.scheme = Scheme::Pave;
+    p.apex = true;
+    return p;
+  }
   std::vector<VertexType> types = detail::loop_vertex_types(model, p.dloops[0], spec);
   const bool single = p.loops.size() == 1;
   if (want == Scheme::Auto) {
@@ -203,6 +219,98 @@ double mean_edge(const std::vector<BoundaryLoop>& loops) {
   return n ? sum / n : 1.0;
 }
 
+/// Cone apex. In the developed sector the apex is a boundary node where both seam sides meet; seen in
+/// 3-D the sector closes around it, so a single quad there would have two coincident edges, and on a
+/// sharp cone the sector is too narrow near the apex for paving. The apex corner is replaced by a
+/// polar patch and the loop runs around it:
+/// * ring 1, a fan of m >= 2 kites (apex, ray j, diagonal j, ray j+1; about 90 degrees each in the
+///   sector);
+/// * rings 2..K through the next seam nodes, 2m quads each (columns on the rays and diagonals), while
+///   the ring is still narrow (arc per column <= 1.2 seam spacings). K is odd, so the patch always
+///   changes the face's quad count parity by exactly one (the interval matching counts on that).
+/// Rays 0 and m are the seam nodes. @return the patch quads (counter-clockwise in the domain).
+std::vector<Quad> apex_patch(const detail::SurfaceDomain& dom, ModelMesh& mesh, BoundaryLoop& L) {
+  using detail::Vec2;
+  const std::size_t N = L.nodes.size();
+  std::size_t a = N;
+  for (std::size_t i = 0; i < N; ++i)
+    if (L.vertex[i] == dom.apex_vertex()) a = i;
+  if (a == N) throw MeshError(fmt::format("mesh surface {}: the cone apex is not on the boundary loop", dom.surface()));
+  auto prev = [&](std::size_t k) { return (a + N - k % N) % N; };  // k-th node before the apex (side P)
+  auto next = [&](std::size_t k) { return (a + k) % N; };          // k-th node after the apex (side Q)
+  // seam nodes: the same node on both sides, inside the seam (no vertex)
+  std::size_t ns = 0;
+  while (ns + 1 < N / 2 && L.nodes[prev(ns + 1)] == L.nodes[next(ns + 1)] && L.vertex[next(ns + 1)] == 0) ++ns;
+  if (ns == 0)
+    throw MeshError(fmt::format("mesh surface {}: the seam needs at least 2 intervals to mesh the cone apex", dom.surface()));
+  const Vec2 A = L.uv[a];
+  const Vec2 dq = L.uv[next(1)] - A, dp = L.uv[prev(1)] - A;
+  double theta = std::atan2(detail::cross(dq, dp), detail::dot(dq, dp));
+  if (theta <= 0) theta += 2 * std::numbers::pi;
+  const int m = std::max(2, static_cast<int>(std::lround(theta / (std::numbers::pi / 2))));
+  const double gamma = theta / m;
+  auto rho = [&](std::size_t k) { return 0.5 * (detail::norm(L.uv[prev(k)] - A) + detail::norm(L.uv[next(k)] - A)); };
+  // rings: while the arc of a column stays within 1.2 seam spacings; keep 2 seam intervals for paving
+  std::size_t K = 1;
+  while (K + 1 < ns && theta * rho(K + 1) / (2 * m) <= 1.2 * (rho(K + 1) - rho(K))) ++K;
+  if (K % 2 == 0) --K;
+  const double phi0 = std::atan2(dq.y, dq.x);
+  auto at = [&](double r, double phi) { return A + Vec2{r * std::cos(phi), r * std::sin(phi)}; };
+  const GeomRef owner = GeomRef::surface(dom.surface());
+  // ring nodes: ray[j] (j = 0..m, on angle phi0 + j gamma) and diag[j] (j = 0..m-1, halfway)
+  struct Ring {
+    std::vector<NodeId> ray, diag;
+    std::vector<Vec2> ray_uv, diag_uv;
+  };
+  std::vector<Ring> rings(K + 1);
+  double rd = 0;
+  for (std::size_t k = 1; k <= K; ++k) {
+    Ring& R = rings[k];
+    R.ray.resize(m + 1), R.ray_uv.resize(m + 1), R.diag.resize(m), R.diag_uv.resize(m);
+    const double r = rho(k);
+    R.ray[0] = L.nodes[next(k)], R.ray_uv[0] = L.uv[next(k)];
+    R.ray[m] = L.nodes[prev(k)], R.ray_uv[m] = L.uv[prev(k)];
+    for (int j = 1; j < m; ++j) {
+      R.ray_uv[j] = at(r, phi0 + j * gamma);
+      R.ray[j] = mesh.add_node(dom.to3d(R.ray_uv[j]), owner);
+    }
+    rd = k == 1 ? r * std::min(1.5, 1.0 / std::cos(gamma / 2)) : std::max(r, rd + 0.5 * (r - rho(k - 1)));
+    for (int j = 0; j < m; ++j) {
+      R.diag_uv[j] = at(rd, phi0 + (j + 0.5) * gamma);
+      R.diag[j] = mesh.add_node(dom.to3d(R.diag_uv[j]), owner);
+    }
+  }
+  std::vector<Quad> patch;
+  for (int j = 0; j < m; ++j) patch.push_back({L.nodes[a], rings[1].ray[j], rings[1].diag[j], rings[1].ray[j + 1]});
+  for (std::size_t k = 2; k <= K; ++k) {
+    const Ring &I = rings[k - 1], &O = rings[k];
+    for (int j = 0; j < m; ++j) {
+      patch.push_back({I.ray[j], O.ray[j], O.diag[j], I.diag[j]});
+      patch.push_back({I.diag[j], O.diag[j], O.ray[j + 1], I.ray[j + 1]});
+    }
+  }
+  // the loop: ..., prev(K) (= ray m of ring K), diag m-1, ray m-1, ..., diag 0, next(K) (= ray 0), ...
+  const Ring& O = rings[K];
+  BoundaryLoop out;
+  out.curves = L.curves;
+  auto push = [&](NodeId n, Vec2 q, int use, int vertex) {
+    out.nodes.push_back(n), out.uv.push_back(q), out.use.push_back(use), out.vertex.push_back(vertex);
+  };
+  for (std::size_t k = K; k + K <= N; ++k) {  // from next(K) around to prev(K) = next(N - K)
+    const std::size_t i = next(k);
+    push(L.nodes[i], L.uv[i], L.use[i], L.vertex[i]);
+  }
+  for (int j = m - 1; j >= 0; --j) {
+    push(O.diag[j], O.diag_uv[j], L.use[a], 0);
+    if (j > 0) push(O.ray[j], O.ray_uv[j], L.use[a], 0);
+  }
+  double area = 0;
+  for (std::size_t i = 0; i < out.uv.size(); ++i) area += detail::cross(out.uv[i], out.uv[(i + 1) % out.uv.size()]);
+  out.signed_area = 0.5 * area;
+  L = std::move(out);
+  return patch;
+}
+
 std::vector<Quad> mesh_one(const geom::Model& model, ModelMesh& mesh, const Plan& p) {
   detail::SurfaceDomain dom(model, p.surface);
   if (p.cubed_n > 0) return detail::cubed_sphere(dom, mesh, p.cubed_n);
@@ -241,6 +349,13 @@ std::vector<Quad> mesh_one(const geom::Model& model, ModelMesh& mesh, const Plan
     }
     return detail::submap_loop(dom, mesh, loops[0], edge_dir);
   }
+  if (p.apex) {
+    const double size = mean_edge(loops);
+    std::vector<Quad> fan = apex_patch(dom, mesh, loops[0]);
+    std::vector<Quad> quads = detail::pave_loops(dom, mesh, loops, size);
+    quads.insert(quads.end(), fan.begin(), fan.end());
+    return quads;
+  }
   return detail::pave_loops(dom, mesh, loops, mean_edge(loops));
 }
 
@@ -260,6 +375,10 @@ std::vector<SurfaceMeshReport> run(const geom::Model& model, ModelMesh& mesh, co
       for (const auto& loop : plans[s].loops)  // loops include the seams of periodic faces
         for (const auto& cu : loop)
           if (!P.curves.count(cu.curve)) P.curves[cu.curve] = curve_target(model, mesh, specs, cu.curve);
+    for (int s : todo)  // the apex fan needs room on the seam
+      if (plans[s].apex)
+        for (const auto& cu : plans[s].loops[0])
+          if (model.curve_is_seam(cu.curve)) P.curves[cu.curve].min = std::max(P.curves[cu.curve].min, 3);
     for (int s : todo) add_constraints(plans[s], P);
     for (int v : volumes) {
       IntervalProblem::VolumeParity vp;
@@ -276,8 +395,11 @@ std::vector<SurfaceMeshReport> run(const geom::Model& model, ModelMesh& mesh, co
         if (p.scheme == Scheme::Map)
           vp.mapped.push_back({s, uses_between(p.loops[0], p.corner_use[0], p.corner_use[1]),
                                uses_between(p.loops[0], p.corner_use[1], p.corner_use[2])});
-        else if (p.scheme == Scheme::Pave)
+        else if (p.scheme == Scheme::Pave) {
+          // the apex fan: m quads plus 2m - 2 more loop nodes for the paver, one quad more in parity
+          if (p.apex) vp.constant += 1;
           for (std::size_t l = 0; l < p.loops.size(); ++l) vp.paved_loops.push_back({s, static_cast<int>(l)});
+        }
       }
       P.parities.push_back(vp);
     }

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <map>
+
 #include "hexloom/core/error.hpp"
 #include "hexloom/surfmesh/curve_mesher.hpp"
 #include "hexloom/surfmesh/interval_matching.hpp"
@@ -86,6 +89,122 @@ TEST(SurfMeshIntervals, VolumeParityIsEnforced) {
   // 3 * n1 + 6/2 even -> n1 odd
   EXPECT_EQ((n[1] * n[2] + n[3] / 2) % 2, 0);
   EXPECT_EQ(n[1], 3);
+}
+
+}  // namespace
+}  // namespace hexloom::surfmesh
+
+namespace hexloom::surfmesh {
+namespace {
+
+/// The top face of a brick with a through hole: a paved face with two loops.
+struct HoledTop {
+  geom::Model m;
+  int face = 0;
+  std::vector<int> outer, hole;
+  HoledTop() {
+    int b = m.brick(10, 10, 4);
+    int c = m.cylinder(6, 2);
+    int v = m.subtract({c}, {b}).front();
+    for (int s : m.volume_surfaces(v))
+      if (m.surface_loops(s).size() == 2 && m.surface_kind(s) == geom::SurfaceKind::Plane) face = s;
+    auto loops = m.surface_loops(face);
+    for (const auto& cu : loops[0]) outer.push_back(cu.curve);
+    for (const auto& cu : loops[1]) hole.push_back(cu.curve);
+    if (outer.size() < hole.size()) std::swap(outer, hole);
+  }
+};
+
+int loop_sum(const ModelMesh& mm, const std::vector<int>& cs) {
+  int n = 0;
+  for (int c : cs) n += curve_intervals(mm, c);
+  return n;
+}
+
+TEST(SurfMeshIntervals, OddSoftLoopOnAPavedFaceIsMadeEven) {
+  HoledTop h;
+  ASSERT_NE(h.face, 0);
+  ASSERT_EQ(h.outer.size(), 4u);
+  ASSERT_EQ(h.hole.size(), 1u);
+  ModelMesh mm;
+  MeshSpecs specs;
+  const int soft[4] = {3, 3, 3, 4};  // 13: odd
+  for (int k = 0; k < 4; ++k) specs.curves[h.outer[k]].intervals = soft[k];  // soft (hard = false)
+  specs.curves[h.hole[0]].intervals = 9;                                       // odd
+  auto reports = mesh_surfaces(h.m, mm, specs, {h.face});
+  ASSERT_EQ(reports.size(), 1u);
+  EXPECT_EQ(reports[0].scheme_used, Scheme::Pave);
+  EXPECT_EQ(loop_sum(mm, h.outer) % 2, 0);
+  EXPECT_EQ(loop_sum(mm, h.hole) % 2, 0);
+  // matching stays close: one curve of the outer loop moves by one, the circle by one
+  int moved = 0;
+  for (int k = 0; k < 4; ++k) {
+    int d = std::abs(curve_intervals(mm, h.outer[k]) - soft[k]);
+    EXPECT_LE(d, 1);
+    moved += d;
+  }
+  EXPECT_EQ(moved, 1);
+  EXPECT_EQ(std::abs(curve_intervals(mm, h.hole[0]) - 9), 1);
+  std::vector<NodeId> l2g;
+  QuadMesh qm = mm.extract_quads({{h.face, false}}, l2g);
+  EXPECT_TRUE(check_valid(qm, false).empty());
+}
+
+TEST(SurfMeshIntervals, HardOddLoopOnAPavedFaceNamesTheSurfaceAndCurves) {
+  HoledTop h;
+  ASSERT_EQ(h.outer.size(), 4u);
+  ModelMesh mm;
+  MeshSpecs specs;
+  const int hard[4] = {3, 3, 3, 4};
+  for (int k = 0; k < 4; ++k) {
+    specs.curves[h.outer[k]].intervals = hard[k];
+    specs.curves[h.outer[k]].hard = true;
+  }
+  try {
+    mesh_surfaces(h.m, mm, specs, {h.face});
+    FAIL() << "expected an IntervalMatchingError";
+  } catch (const IntervalMatchingError& e) {
+    std::string w = e.what();
+    EXPECT_EQ(e.surface, h.face);
+    EXPECT_NE(w.find("surface " + std::to_string(h.face)), std::string::npos) << w;
+    for (int k = 0; k < 4; ++k)
+      EXPECT_NE(w.find(std::to_string(h.outer[k]) + " hard " + std::to_string(hard[k])), std::string::npos) << w;
+  }
+  EXPECT_TRUE(mm.surface_quads.empty());
+  EXPECT_TRUE(mm.curve_nodes.empty());
+}
+
+TEST(SurfMeshIntervals, SizeAutoFactorSetsTheSizeOfSurfacesAndVolumes) {
+  geom::Model m;
+  int v = m.brick(10, 4, 2);
+  const int c10 = [&] {
+    for (int c : m.volume_curves(v))
+      if (std::abs(m.curve_length(c) - 10) < 1e-9) return c;
+    return 0;
+  }();
+  ASSERT_NE(c10, 0);
+  std::map<double, int> n10;
+  for (double f : {1.0, 5.0, 10.0}) {
+    ModelMesh mm;
+    MeshSpecs specs;
+    specs.volumes[v].auto_factor = f;
+    mesh_volume_surfaces(m, mm, specs, {v});
+    n10[f] = curve_intervals(mm, c10);
+    EXPECT_NEAR(n10[f], 10 / auto_size(m, f), 1.0) << "factor " << f;
+    test::expect_closed_outward(m, mm, v);
+  }
+  EXPECT_GT(n10[1.0], n10[5.0]);
+  EXPECT_GT(n10[5.0], n10[10.0]);
+  // unset: the default factor 5
+  ModelMesh mm;
+  mesh_volume_surfaces(m, mm, {}, {v});
+  EXPECT_EQ(curve_intervals(mm, c10), n10[5.0]);
+  // on a surface: its curves inherit it, the other curves keep the default
+  ModelMesh ms;
+  MeshSpecs specs;
+  specs.surfaces[m.curve_surfaces(c10)[0]].auto_factor = 1.0;
+  mesh_surfaces(m, ms, specs, {m.curve_surfaces(c10)[0]});
+  EXPECT_NEAR(curve_intervals(ms, c10), 10 / auto_size(m, 1.0), 1.0);
 }
 
 }  // namespace

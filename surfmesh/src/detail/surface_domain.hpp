@@ -6,6 +6,9 @@
 /// Sphere faces use an azimuthal equidistant projection about the face's mean direction instead, so
 /// poles and seams are not boundaries (seams are then not meshed); a face covering the whole sphere
 /// is `closed_sphere()` and is meshed as a cubed sphere.
+/// Cone faces that reach their apex (a degenerate edge, `frustum ... top 0`) are developed (unrolled)
+/// isometrically into a circular sector: the apex is the origin, the seam its two straight sides.
+#include <array>
 #include <cmath>
 
 #include "hexloom/core/vec3.hpp"
@@ -36,6 +39,11 @@ class SurfaceDomain {
   [[nodiscard]] double sphere_radius() const { return radius_; }
   /// +1 when the surface normal points away from the sphere centre.
   [[nodiscard]] int sphere_sense() const { return sense_; }
+  /// Developed cone mode: the face is a cone reaching its apex (the origin of the 2-D domain).
+  [[nodiscard]] bool cone_apex() const { return cone_; }
+  /// Geom vertex at the apex (a hidden, negative id), 0 if not a cone with apex.
+  [[nodiscard]] int apex_vertex() const { return apex_vertex_; }
+  [[nodiscard]] const Vec3& apex() const { return apex_; }
   [[nodiscard]] bool u_periodic() const { return u_period_ > 0; }
   [[nodiscard]] bool v_periodic() const { return v_period_ > 0; }
   /// Periods in 2-D units.
@@ -62,6 +70,12 @@ class SurfaceDomain {
   int sense_ = 1;
   Vec3 origin_, e1_, e2_, n_;
   double su_ = 1, sv_ = 1, u_period_ = 0, v_period_ = 0;
+  // developed cone: 2-D = rho (cos a, sigma sin a), rho = |v - v_apex| dv_, a = k (u - u_mid)
+  bool cone_ = false;
+  int apex_vertex_ = 0;
+  Vec3 apex_;
+  double v_apex_ = 0, dv_ = 1, k_ = 1, u_mid_ = 0, vsign_ = 1, sigma_ = 1;
+  [[nodiscard]] std::array<double, 2> cone_uv(Vec2 q) const;
 };
 
 }  // namespace hexloom::surfmesh::detail

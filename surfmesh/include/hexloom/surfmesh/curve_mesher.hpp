@@ -14,6 +14,7 @@ struct CurveTarget {
   int curve = 0;
   double target = 1;   ///< real-valued wish (length / size, or a soft count)
   bool fixed = false;  ///< hard interval (or already meshed): matching may not change it
+  int min = 1;         ///< lower bound for matching (e.g. the seam of a cone apex face needs 3)
 };
 
 /// Automatic size at a CUBIT size factor (1 fine .. 10 coarse, default 5):
@@ -33,6 +34,11 @@ CurveTarget curve_target(const geom::Model& model, const ModelMesh& mesh, const 
 /// `from_end`).
 /// @pre n >= 1, length > 0
 std::vector<double> curve_node_lengths(double length, int n, double bias_factor = 1.0, bool from_end = false);
+
+/// Arc-length positions of the n+1 nodes of a dual-biased curve (`scheme dualbias factor f`): interval i
+/// has length h0 * f^min(i, n-1-i), so the curve is symmetric, finest at both ends when f > 1.
+/// @pre n >= 1, length > 0
+std::vector<double> curve_node_lengths_dual(double length, int n, double bias_factor);
 
 /// Mesh a curve with n intervals: vertex nodes are created if missing and reused otherwise; interior
 /// nodes lie on the true curve at the arc lengths of curve_node_lengths(). No-op if already meshed

@@ -29,6 +29,9 @@ struct CurveSpec {
   /// starting at `bias_start_vertex` (the curve's start vertex if unset). Unset = `scheme equal`.
   std::optional<double> bias_factor;
   std::optional<int> bias_start_vertex;
+  /// `curve c scheme dualbias factor f`: intervals grow by f from both ends towards the middle
+  /// (fine at both vertices); uses `bias_factor`.
+  bool dual_bias = false;
 };
 
 /// Request on a surface or a volume (`surface s scheme pave`, `volume v size 2`, `surface s interval 4`).
