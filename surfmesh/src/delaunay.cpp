@@ -70,6 +70,23 @@ class Tri {
     return -1;
   }
 
+  /// The triangle that contains p best (largest minimum signed distance to its edges), by a scan of
+  /// all triangles: the fallback when the walk is caught in a cycle among nearly flat triangles.
+  int find(Vec2 p) const {
+    int best = -1;
+    double best_d = -1e300;
+    for (std::size_t t = 0; t < v.size(); ++t) {
+      if (!alive[t]) continue;
+      double d = 1e300;
+      for (int i = 0; i < 3; ++i) {
+        Vec2 a = P_[v[t][(i + 1) % 3]], b = P_[v[t][(i + 2) % 3]];
+        d = std::min(d, orient(a, b, p) / std::max(1e-300, norm(b - a)));
+      }
+      if (d > best_d) best_d = d, best = static_cast<int>(t);
+    }
+    return best;
+  }
+
   /// Bowyer-Watson insertion of point pi found in triangle t0. With `encroach`, refuse points inside
   /// the diametral circle of a constrained cavity edge. @return false (nothing changed) if refused.
   bool insert(int pi, int t0, bool encroach) {
@@ -89,16 +106,29 @@ class Tri {
         }
       }
     }
-    edges_.clear();
-    for (int t : cavity_)
-      for (int i = 0; i < 3; ++i) {
-        int u = n[t][i];
-        if (u >= 0 && mark_[u] == stamp_) continue;
-        int a = v[t][(i + 1) % 3], b = v[t][(i + 2) % 3];
-        if (orient(P_[a], P_[b], p) <= 1e-14 * (dot(P_[b] - P_[a], P_[b] - P_[a]))) return false;
-        if (encroach && (c[t][i] || u < 0) && dot(P_[a] - p, P_[b] - p) < 0) return false;
-        edges_.push_back({a, b, u, c[t][i]});
+    // the cavity boundary as seen from p; a point on a cavity edge (collinear boundary nodes, or an
+    // incircle test lost to rounding against the huge super-triangle) takes in the triangle across it
+    for (bool grown = true; grown;) {
+      grown = false;
+      edges_.clear();
+      for (std::size_t k = 0; k < cavity_.size() && !grown; ++k) {
+        const int t = cavity_[k];
+        for (int i = 0; i < 3; ++i) {
+          int u = n[t][i];
+          if (u >= 0 && mark_[u] == stamp_) continue;
+          int a = v[t][(i + 1) % 3], b = v[t][(i + 2) % 3];
+          if (orient(P_[a], P_[b], p) <= 1e-14 * (dot(P_[b] - P_[a], P_[b] - P_[a]))) {
+            if (u < 0 || c[t][i] || dot(P_[a] - p, P_[b] - p) >= 0) return false;
+            mark_[u] = stamp_;
+            cavity_.push_back(u);
+            grown = true;
+            break;
+          }
+          if (encroach && (c[t][i] || u < 0) && dot(P_[a] - p, P_[b] - p) < 0) return false;
+          edges_.push_back({a, b, u, c[t][i]});
+        }
       }
+    }
     // new triangles reuse the cavity slots
     std::vector<int>& slots = slots_;
     slots.assign(cavity_.begin(), cavity_.end());
@@ -248,6 +278,7 @@ bool triangulate_domain(Triangulation& T, const std::vector<std::vector<int>>& l
   for (const auto& L : loops)
     for (int pi : L) {
       int t = tri.locate(P[pi], tri.last, false);
+      if (t < 0) t = tri.find(P[pi]);
       if (t < 0 || !tri.insert(pi, t, false)) return false;
     }
   for (const auto& L : loops)

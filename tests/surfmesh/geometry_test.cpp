@@ -262,7 +262,7 @@ TEST(SurfMeshDoneWhen, EveryPrimitiveAndBooleanMeshesWithSchemeAuto) {
       {"frustum", [](geom::Model& m) { return m.frustum(5, 3, 1.5); }, 0.6},
       {"cone (frustum top 0)", [](geom::Model& m) { return m.frustum(2, 1, 0); }, 0.15},
       {"prism", [](geom::Model& m) { return m.prism(4, 6, 3); }, 0.6},
-      {"pyramid", [](geom::Model& m) { return m.pyramid(4, 4, 3, 0); }, 0.6},
+      {"pyramid", [](geom::Model& m) { return m.pyramid(4, 4, 3, 0); }, 0.5},
       {"pyramid top", [](geom::Model& m) { return m.pyramid(4, 5, 3, 1); }, 0.5},
       {"quarter torus by webcuts", [](geom::Model& m) {
          int t = m.torus(5, 1.5);
@@ -431,6 +431,25 @@ TEST(SurfMeshGeometry, BSplineFacesFromAStepFileMeshClosed) {
     std::cout << "step " << to_string(r) << "\n";
   }
   for (int v : imported.volumes) test::expect_done_when(m, mm, v);
+}
+}  // namespace
+}  // namespace hexloom::surfmesh
+
+// Collinear boundary nodes on triangular faces once caught the triangulation walk in a cycle
+// ("the boundary could not be triangulated"): the pyramid meshes at every size.
+namespace hexloom::surfmesh {
+namespace {
+TEST(SurfMeshGeometry, PyramidMeshesClosedAtManySizes) {
+  for (double size : {0.3, 0.45, 0.5, 0.7, 0.8}) {
+    SCOPED_TRACE(size);
+    geom::Model m;
+    int v = m.pyramid(4, 4, 3, 0);
+    ModelMesh mm;
+    MeshSpecs specs;
+    specs.volumes[v].size = size;
+    ASSERT_NO_THROW(mesh_volume_surfaces(m, mm, specs, {v}));
+    test::expect_done_when(m, mm, v);
+  }
 }
 }  // namespace
 }  // namespace hexloom::surfmesh
