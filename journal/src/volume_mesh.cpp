@@ -81,6 +81,10 @@ HexMesh weave_volume(Session& s, int v, const QuadMesh& qm) {
             v, wr.complete ? "complete" : "stalled", wr.stats.hexes, wr.stats.sheets, wr.stats.merged_sheets,
             wr.stats.chords, wr.stats.blind_chords, wr.stats.seams, wr.stats.removed_hex_seams, wr.stats.knives,
             wr.stats.seconds);
+  if (wr.stats.closure_hexes)
+    log::info("weave", "volume {}: constructive closure: {} hexes in {} cavit{} ({} sheets inserted)", v,
+              wr.stats.closure_hexes, wr.stats.closed_cavities, wr.stats.closed_cavities == 1 ? "y" : "ies",
+              wr.stats.closure_sheets);
   if (!wr.complete) {
     // the error carries the head of the report; `list weave` prints all of it
     std::string head;

@@ -118,7 +118,9 @@ WeaveResult weave(const QuadMesh& surface, const WeaveOptions& opts) {
     for (int k = 0; k < 8; ++k) hx[k] = NodeId(map[h[k]]);
     res.hexes.add_hex(hx);
   }
-  place_interior_nodes(res.hexes, surface.num_nodes(), opts.smooth_iterations);
+  // a constructive fill is nested sheets whose first positions are rough: let the Laplacian settle them
+  place_interior_nodes(res.hexes, surface.num_nodes(),
+                       fc.hexes.empty() ? opts.smooth_iterations : std::max(opts.smooth_iterations, 300));
   // --- statistics from the dual labels
   WeaveStats& st = res.stats;
   st.hexes = res.hexes.num_hexes();
