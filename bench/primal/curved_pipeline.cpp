@@ -36,15 +36,32 @@ int main(int argc, char** argv) {
     auto q1 = primal::hex_quality(m, quality::Metric::ScaledJacobian);
     std::size_t hexes0 = m.num_hexes();
     auto d = primal::find_doublets(m);
-    primal::auto_pillow(m);
-    auto q2 = primal::hex_quality(m, quality::Metric::ScaledJacobian);
-    bool valid = check_valid(m).empty();
-    auto cert = primal::check_jacobians(m);
-    std::printf("%-14s %7zu %8.3f %10.3f %10.3f %8zu %7zu %8.3f %8.3f %7.2f%s\n", c.name, hexes0, surf_min, q1.min,
-                q1.average,
-                d.flat_boundary_hexes.size(), m.num_hexes(), q2.min, q2.average, t.seconds(), valid ? "" : " INVALID");
-    std::printf("%-14s certified %zu / %zu, invalid %zu, undetermined %zu\n", "", cert.valid, m.num_hexes(), cert.invalid,
-                cert.undetermined);
+    const HexMesh placed = m;
+    // the default auto pillow, then the other shrink sets for comparison
+    struct Scope {
+      const char* name;
+      primal::PillowScope scope;
+      int rings;
+    } scopes[] = {{"default", primal::PillowOptions{}.scope, primal::PillowOptions{}.local_rings},
+                  {"whole", primal::PillowScope::Whole, 0},
+                  {"local+0", primal::PillowScope::Local, 0},
+                  {"local+1", primal::PillowScope::Local, 1},
+                  {"local+2", primal::PillowScope::Local, 2}};
+    for (const Scope& sc : scopes) {
+      m = placed;
+      Timer tp;
+      primal::PillowOptions po;
+      po.scope = sc.scope;
+      po.local_rings = sc.rings;
+      primal::auto_pillow(m, po);
+      auto q2 = primal::hex_quality(m, quality::Metric::ScaledJacobian);
+      bool valid = check_valid(m).empty();
+      auto cert = primal::check_jacobians(m);
+      std::printf("%-14s %7zu %8.3f %10.3f %10.3f %8zu %7zu %8.3f %8.3f %7.2f%s  %s, certified %zu/%zu\n", c.name,
+                  hexes0, surf_min, q1.min, q1.average, d.flat_boundary_hexes.size(), m.num_hexes(), q2.min,
+                  q2.average, tp.seconds(), valid ? "" : " INVALID", sc.name, cert.valid, m.num_hexes());
+    }
+    (void)t;
   }
   return 0;
 }

@@ -4,8 +4,7 @@
 //   build/primal/bench/primal/primal_bench --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
-#include <random>
-
+#include "fixtures/structured.hpp"
 #include "hexloom/core/log.hpp"
 #include "hexloom/primal/smooth.hpp"
 
@@ -13,24 +12,8 @@ using namespace hexloom;
 
 namespace {
 HexMesh perturbed_grid(int n, double amp, unsigned seed) {
-  HexMesh m;
-  auto id = [n](int i, int j, int k) { return NodeId((k * (n + 1) + j) * (n + 1) + i); };
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-1, 1);
-  const double h = 1.0 / n;
-  for (int k = 0; k <= n; ++k)
-    for (int j = 0; j <= n; ++j)
-      for (int i = 0; i <= n; ++i) {
-        Vec3 p{i * h, j * h, k * h};
-        bool b = i == 0 || j == 0 || k == 0 || i == n || j == n || k == n;
-        if (!b) p += Vec3{u(rng), u(rng), u(rng)} * (amp * h);
-        m.add_node(p);
-      }
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i)
-        m.add_hex({id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k), id(i, j, k + 1),
-                   id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1)});
+  HexMesh m = fixtures::structured_grid(n, n, n);
+  fixtures::perturb_interior(m, amp / n, seed);
   return m;
 }
 

@@ -7,8 +7,8 @@
 #include <limits>
 
 #include "detail/corner_energy.hpp"
+#include "detail/smooth_run.hpp"
 #include "hexloom/core/log.hpp"
-#include "hexloom/core/timer.hpp"
 #include "hexloom/primal/smooth.hpp"
 
 namespace hexloom::primal {
@@ -31,19 +31,16 @@ double local_min_corner_sj(const std::vector<Vec3>& x, const std::vector<Hex>& h
 }  // namespace
 
 SmoothResult smooth_laplacian(HexMesh& m, const LaplacianOptions& opt) {
-  Timer timer;
-  SmoothResult r;
-  auto before = count_inverted(m);
-  r.inverted_before = before.inverted;
-  r.min_sj_before = before.min_sj;
-  MeshAdjacency adj(m);
-  auto mob = detail::node_mobility(m, adj, opt.boundary);
+  detail::SmoothRun run(m, opt.boundary);
+  SmoothResult& r = run.result;
+  const MeshAdjacency& adj = run.adj;
+  const auto& mob = run.mob;
   auto& x = m.positions().raw();
   const auto& hexes = m.hexes().raw();
   for (; r.passes < opt.max_sweeps; ++r.passes) {
     std::size_t moves = 0;
     for (std::size_t i = 0; i < x.size(); ++i) {
-      if (mob[i] == 0) continue;
+      if (mob[i] == detail::kFixed) continue;
       NodeId n(i);
       auto nb = adj.neighbors(n);
       if (nb.empty()) continue;
@@ -58,7 +55,7 @@ SmoothResult smooth_laplacian(HexMesh& m, const LaplacianOptions& opt) {
       avg = avg / wsum;
       const Vec3 x0 = x[i];
       Vec3 cand = x0 + (avg - x0) * opt.relaxation;
-      if (mob[i] == 2) {
+      if (mob[i] == detail::kSliding) {
         auto q = opt.boundary.projector(n, cand);
         if (!q) continue;
         cand = *q;
@@ -77,11 +74,7 @@ SmoothResult smooth_laplacian(HexMesh& m, const LaplacianOptions& opt) {
       break;
     }
   }
-  auto after = count_inverted(m);
-  r.inverted_after = after.inverted;
-  r.min_sj_after = after.min_sj;
-  r.success = after.inverted == 0;
-  r.seconds = timer.seconds();
+  run.finish(m);
   log::info("primal", "smooth laplacian: {} sweeps, min scaled Jacobian {:.4f} -> {:.4f} ({:.2f} s)", r.passes,
             r.min_sj_before, r.min_sj_after, r.seconds);
   return r;

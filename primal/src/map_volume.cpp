@@ -8,6 +8,8 @@
 #include <deque>
 
 #include "hexloom/core/error.hpp"
+#include "hexloom/core/log.hpp"
+#include "hexloom/primal/smooth.hpp"
 
 namespace hexloom::primal {
 
@@ -29,7 +31,7 @@ std::vector<NodeId> neighbours(const QuadMesh& m, NodeId n) {
 }
 }  // namespace
 
-MapResult map_volume(const QuadMesh& s) {
+MapResult map_volume(const QuadMesh& s, const MapOptions& opt) {
   if (!s.is_closed()) throw MeshError("map: the surface mesh of the volume is not closed");
   const std::size_t nn = s.num_nodes();
   // corners: valence 3
@@ -202,6 +204,22 @@ MapResult map_volume(const QuadMesh& s) {
         r.hexes.add_hex({grid[lin(i, j, k)], grid[lin(i + 1, j, k)], grid[lin(i + 1, j + 1, k)], grid[lin(i, j + 1, k)],
                          grid[lin(i, j, k + 1)], grid[lin(i + 1, j, k + 1)], grid[lin(i + 1, j + 1, k + 1)],
                          grid[lin(i, j + 1, k + 1)]});
+  r.fill_min_sj = count_inverted(r.hexes).min_sj;
+  if (opt.pillow_doublets) {
+    DoubletReport d = find_doublets(r.hexes, opt.doublets);
+    r.doublet_hexes = d.flat_boundary_hexes.size();
+    if (!d.empty()) {
+      HexMesh pillowed = r.hexes;
+      PillowResult pr = auto_pillow(pillowed, opt.pillow, opt.doublets);
+      const InversionCount after = count_inverted(pillowed);
+      if (pr.status.is_ok() && after.inverted == 0 && after.min_sj > r.fill_min_sj) {
+        r.hexes = std::move(pillowed);
+        r.pillow_hexes = pr.new_hexes;
+      }
+      log::info("primal", "map: {} doublet hexes on smooth surfaces; pillowing {} (min scaled Jacobian {:.3f} -> {:.3f})",
+                r.doublet_hexes, r.pillow_hexes > 0 ? "kept" : "rejected", r.fill_min_sj, after.min_sj);
+    }
+  }
   return r;
 }
 

@@ -249,10 +249,47 @@ DoubletReport find_doublets(const HexMesh& m, const DoubletOptions& opt) {
   return r;
 }
 
+std::vector<HexId> grow_hex_set(const HexMesh& m, std::span<const HexId> seeds, int rings) {
+  std::vector<std::uint8_t> in(m.num_hexes(), 0);
+  for (HexId h : seeds) in[h.idx()] = 1;
+  if (rings > 0) {
+    std::vector<std::vector<std::uint32_t>> node_hexes(m.num_nodes());
+    for (HexId h : id_range<HexId>(m.num_hexes()))
+      for (NodeId n : m.hex(h)) node_hexes[n.idx()].push_back(h.v);
+    for (int r = 0; r < rings; ++r) {
+      std::vector<std::uint8_t> grown = in;
+      for (HexId h : id_range<HexId>(m.num_hexes()))
+        if (in[h.idx()])
+          for (NodeId n : m.hex(h))
+            for (std::uint32_t o : node_hexes[n.idx()]) grown[o] = 1;
+      in.swap(grown);
+    }
+  }
+  std::vector<HexId> out;
+  for (HexId h : id_range<HexId>(m.num_hexes()))
+    if (in[h.idx()]) out.push_back(h);
+  return out;
+}
+
 PillowResult auto_pillow(HexMesh& m, const PillowOptions& opt, const DoubletOptions& dopt) {
   DoubletReport d = find_doublets(m, dopt);
   if (d.empty()) return {};
   log::info("primal", "auto pillow: {}", d.to_string());
+  if (opt.scope == PillowScope::Local) {
+    std::vector<HexId> seeds = d.flat_boundary_hexes;
+    for (auto [a, b] : d.face_pairs) {
+      seeds.push_back(a);
+      seeds.push_back(b);
+    }
+    for (int extra = 0; extra <= opt.max_extra_rings; ++extra) {
+      std::vector<HexId> s = grow_hex_set(m, seeds, opt.local_rings + extra);
+      if (s.size() == m.num_hexes()) break;
+      PillowResult r = pillow(m, s, opt);
+      if (!r.status.failed()) return r;
+      log::debug("primal", "auto pillow: {} hexes ({} rings): {}", s.size(), opt.local_rings + extra, r.status.message);
+    }
+    log::info("primal", "auto pillow: no manifold local shrink set; pillowing the whole mesh");
+  }
   std::vector<HexId> all;
   for (HexId h : id_range<HexId>(m.num_hexes())) all.push_back(h);
   return pillow(m, all, opt);

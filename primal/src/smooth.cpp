@@ -3,14 +3,16 @@
 // corner-tet energy; see smooth.hpp and smoothing-notes.md §2-3.
 #include "hexloom/primal/smooth.hpp"
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "detail/corner_energy.hpp"
+#include "detail/smooth_run.hpp"
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
-#include "hexloom/core/timer.hpp"
 #include "hexloom/mesh/numbering.hpp"
 #include "hexloom/quality/metrics.hpp"
 
@@ -108,13 +110,13 @@ double node_energy_hessian(const std::vector<Vec3>& x, const std::vector<Hex>& h
 std::vector<std::uint8_t> node_mobility(const HexMesh& m, const MeshAdjacency& adj, const BoundaryOptions& b) {
   if (b.mode == BoundaryMode::Slide && !b.projector)
     throw Error("smooth: boundary mode Slide needs a projector");
-  std::vector<std::uint8_t> mob(m.num_nodes(), 1);
+  std::vector<std::uint8_t> mob(m.num_nodes(), kFree);
   for (NodeId n : id_range<NodeId>(m.num_nodes()))
-    if (adj.on_boundary(n)) mob[n.idx()] = b.mode == BoundaryMode::Slide ? 2 : 0;
+    if (adj.on_boundary(n)) mob[n.idx()] = b.mode == BoundaryMode::Slide ? kSliding : kFixed;
   for (NodeId n : b.fixed_nodes)
-    if (n.idx() < mob.size()) mob[n.idx()] = 0;
+    if (n.idx() < mob.size()) mob[n.idx()] = kFixed;
   for (NodeId n : id_range<NodeId>(m.num_nodes()))
-    if (adj.uses(n).empty()) mob[n.idx()] = 0;  // orphan nodes
+    if (adj.uses(n).empty()) mob[n.idx()] = kFixed;  // orphan nodes
   return mob;
 }
 
@@ -166,6 +168,34 @@ double node_corner_sj(const std::vector<Vec3>& x, const std::vector<Hex>& hexes,
 }
 }  // namespace
 
+namespace {
+// Tangent basis of a sliding node: the directions the projector keeps (eigenvectors of the symmetrised
+// projection Jacobian with eigenvalue > 1/2; surface: 2, curve: 1). Mesquite projects the gradient the
+// same way (smoothing-notes.md §3, "boundary nodes that slide"). @return the number of directions.
+int tangent_basis(NodeId n, const Vec3& x0, double hloc, const Projector& proj, Vec3 t[3]) {
+  const double delta = 1e-3 * hloc;
+  auto p0 = proj(n, x0);
+  if (!p0) return 0;
+  Eigen::Matrix3d J;
+  for (int k = 0; k < 3; ++k) {
+    Vec3 e{};
+    (k == 0 ? e.x : k == 1 ? e.y : e.z) = delta;
+    auto pk = proj(n, x0 + e);
+    if (!pk) return 0;
+    Vec3 c = (*pk - *p0) / delta;
+    J.col(k) << c.x, c.y, c.z;
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(0.5 * (J + J.transpose()));
+  int dof = 0;
+  for (int k = 2; k >= 0; --k)
+    if (es.eigenvalues()(k) > 0.5) {
+      const auto v = es.eigenvectors().col(k);
+      t[dof++] = Vec3{v(0), v(1), v(2)};
+    }
+  return dof;
+}
+}  // namespace
+
 double relax_node(std::vector<Vec3>& x, const std::vector<Hex>& hexes, const MeshAdjacency& adj, NodeId n,
                   bool sliding, const Projector& proj, const HexTargets& t, const EnergyParams& p) {
   auto uses = adj.uses(n);
@@ -179,13 +209,43 @@ double relax_node(std::vector<Vec3>& x, const std::vector<Hex>& hexes, const Mes
   Vec3 g0;
   Sym3 Hs;
   const double e0 = node_energy_hessian(x, hexes, uses, t, p, g0, Hs);
-  const double gn = norm(g0);
-  if (!(gn > 0) || !std::isfinite(e0) || !std::isfinite(gn)) return 0;
-  double H[3][3];
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) H[r][c] = Hs.m[r][c];
+  if (!std::isfinite(e0) || !std::isfinite(norm(g0))) return 0;
   Vec3 d;
-  if (!newton_dir(H, g0, d) || dot(d, g0) >= 0) d = g0 * (-0.1 * hloc / gn);
+  if (sliding) {
+    // Newton step restricted to the tangent space, then projection back (below).
+    Vec3 tb[3];
+    const int dof = tangent_basis(n, x0, hloc, proj, tb);
+    if (dof == 0) return 0;
+    Eigen::MatrixXd T(3, dof);
+    for (int k = 0; k < dof; ++k) T.col(k) << tb[k].x, tb[k].y, tb[k].z;
+    Eigen::Matrix3d H;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) H(r, c) = Hs.m[r][c];
+    const Eigen::Vector3d g(g0.x, g0.y, g0.z);
+    const Eigen::VectorXd gt = T.transpose() * g;
+    const double gtn = gt.norm();
+    if (!(gtn > 0)) return 0;
+    Eigen::MatrixXd Ht = T.transpose() * H * T;
+    const double tr = std::max(Ht.diagonal().cwiseAbs().sum(), 1e-300);
+    Eigen::VectorXd st;
+    for (double mu = 0; mu < 1e6 * tr; mu = mu == 0 ? 1e-6 * tr : mu * 10) {
+      Eigen::LLT<Eigen::MatrixXd> llt(Ht + mu * Eigen::MatrixXd::Identity(dof, dof));
+      if (llt.info() != Eigen::Success) continue;
+      st = -llt.solve(gt);
+      if (st.dot(gt) < 0) break;
+      st.resize(0);
+    }
+    if (st.size() == 0) st = gt * (-0.1 * hloc / gtn);
+    const Eigen::Vector3d dv = T * st;
+    d = Vec3{dv(0), dv(1), dv(2)};
+  } else {
+    const double gn = norm(g0);
+    if (!(gn > 0)) return 0;
+    double H[3][3];
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) H[r][c] = Hs.m[r][c];
+    if (!newton_dir(H, g0, d) || dot(d, g0) >= 0) d = g0 * (-0.1 * hloc / gn);
+  }
   const double dn = norm(d), cap = 0.5 * hloc;
   if (dn > cap) d *= cap / dn;
   const double sj_floor = p.sj_guard > 0 ? std::min(node_corner_sj(x, hexes, uses), p.sj_guard) : 0;
@@ -234,9 +294,9 @@ std::size_t sweep(HexMesh& m, const MeshAdjacency& adj, const std::vector<std::u
   std::size_t moves = 0;
   std::vector<std::uint8_t> next(active.size(), 0);
   for (std::size_t i = 0; i < x.size(); ++i) {
-    if (!active[i] || mob[i] == 0) continue;
+    if (!active[i] || mob[i] == detail::kFixed) continue;
     NodeId n(i);
-    double moved = detail::relax_node(x, hexes, adj, n, mob[i] == 2, b.projector, t, p);
+    double moved = detail::relax_node(x, hexes, adj, n, mob[i] == detail::kSliding, b.projector, t, p);
     if (moved > 0) ++moves;
     double hloc = 0;
     auto nb = adj.neighbors(n);
@@ -260,13 +320,10 @@ double total_energy(const HexMesh& m, const detail::HexTargets& t, const EnergyP
 }  // namespace
 
 SmoothResult untangle(HexMesh& m, const UntangleOptions& opt) {
-  Timer timer;
-  SmoothResult r;
-  auto before = count_inverted(m);
-  r.inverted_before = before.inverted;
-  r.min_sj_before = before.min_sj;
-  MeshAdjacency adj(m);
-  auto mob = detail::node_mobility(m, adj, opt.boundary);
+  detail::SmoothRun run(m, opt.boundary);
+  SmoothResult& r = run.result;
+  const MeshAdjacency& adj = run.adj;
+  const auto& mob = run.mob;
   auto t = detail::hex_targets(m);
   const auto& hexes = m.hexes().raw();
   EnergyParams p{ShapeEnergy::MeanRatio, opt.theta, 1.0};
@@ -306,7 +363,7 @@ SmoothResult untangle(HexMesh& m, const UntangleOptions& opt) {
       }
       for (int it = 0; it < 100; ++it)
         for (std::size_t i = 0; i < x.size(); ++i) {
-          if (!tangled[i] || mob[i] != 1) continue;
+          if (!tangled[i] || mob[i] != detail::kFree) continue;
           auto nb = adj.neighbors(NodeId(i));
           Vec3 avg{};
           for (NodeId j : nb) avg += x[j.idx()];
@@ -325,22 +382,15 @@ SmoothResult untangle(HexMesh& m, const UntangleOptions& opt) {
       r.moved_nodes += sweep(m, adj, mob, act, opt.boundary, t, p, 0.0);
     }
   }
-  auto after = count_inverted(m);
-  r.inverted_after = after.inverted;
-  r.min_sj_after = after.min_sj;
-  r.success = after.inverted == 0;
-  r.seconds = timer.seconds();
+  run.finish(m);
   log::info("primal", "untangle: {} -> {} inverted hexes in {} passes, min scaled Jacobian {:.4f} -> {:.4f} ({:.2f} s)",
             r.inverted_before, r.inverted_after, r.passes, r.min_sj_before, r.min_sj_after, r.seconds);
   return r;
 }
 
 SmoothResult smooth_shape(HexMesh& m, const SmoothOptions& opt) {
-  Timer timer;
-  SmoothResult r;
-  auto before = count_inverted(m);
-  r.inverted_before = before.inverted;
-  r.min_sj_before = before.min_sj;
+  detail::SmoothRun run(m, opt.boundary);
+  SmoothResult& r = run.result;
   {
     // Any non-positive corner makes the barrier infinite: untangle first.
     auto t0 = detail::hex_targets(m);
@@ -348,27 +398,20 @@ SmoothResult smooth_shape(HexMesh& m, const SmoothOptions& opt) {
     for (std::size_t h = 0; h < m.num_hexes(); ++h)
       dmin = std::min(dmin, detail::hex_min_corner_D(m.positions().raw(), m.hexes().raw()[h], t0.s[h]));
     if (m.num_hexes() > 0 && dmin <= 0) {
-      if (!opt.untangle_first) {
-        r.inverted_after = r.inverted_before;
-        r.min_sj_after = r.min_sj_before;
-        r.seconds = timer.seconds();
-        return r;
-      }
+      if (!opt.untangle_first) return run.abandon();
       UntangleOptions uo = opt.untangle;
       uo.boundary = opt.boundary;
       auto u = untangle(m, uo);
       if (!u.success) {
-        r.inverted_after = u.inverted_after;
-        r.min_sj_after = u.min_sj_after;
-        r.seconds = timer.seconds();
+        run.finish(m);
         log::warn("primal", "smooth: untangling failed, {} inverted hexes remain; shape smoothing skipped",
                   u.inverted_after);
         return r;
       }
     }
   }
-  MeshAdjacency adj(m);
-  auto mob = detail::node_mobility(m, adj, opt.boundary);
+  const MeshAdjacency& adj = run.adj;
+  const auto& mob = run.mob;
   auto t = detail::hex_targets(m);
   EnergyParams p{opt.energy, opt.theta, 1e-12, opt.sj_guard};
   r.energy_before = total_energy(m, t, p);
@@ -396,11 +439,7 @@ SmoothResult smooth_shape(HexMesh& m, const SmoothOptions& opt) {
     }
   }
   r.energy_after = e_prev;
-  auto after = count_inverted(m);
-  r.inverted_after = after.inverted;
-  r.min_sj_after = after.min_sj;
-  r.success = after.inverted == 0;
-  r.seconds = timer.seconds();
+  run.finish(m);
   log::info("primal", "smooth {}: {} sweeps, energy {:.6g} -> {:.6g}, min scaled Jacobian {:.4f} -> {:.4f} ({:.2f} s)",
             opt.energy == ShapeEnergy::ConditionNumber ? "condition number" : "mean ratio", r.passes,
             r.energy_before, r.energy_after, r.min_sj_before, r.min_sj_after, r.seconds);

@@ -1,8 +1,10 @@
 hexloom_add_test(primal_tests
-  SOURCES quality_report_test.cpp smooth_test.cpp placement_test.cpp pillow_test.cpp knife_test.cpp vtk_export_test.cpp picture_test.cpp projector_test.cpp pipeline_test.cpp validity_test.cpp
+  SOURCES quality_report_test.cpp smooth_test.cpp placement_test.cpp pillow_test.cpp knife_test.cpp vtk_export_test.cpp picture_test.cpp projector_test.cpp pipeline_test.cpp validity_test.cpp map_volume_test.cpp
   DEPENDS hexloom::primal
   LABELS primal)
 # White-box tests of the corner energies use the layer's internal header.
 target_include_directories(primal_tests PRIVATE ${PROJECT_SOURCE_DIR}/primal/src)
 # The picture test reads the PNG back with cairo.
 target_link_libraries(primal_tests PRIVATE PkgConfig::CAIRO)
+# Shared fixtures (tests/fixtures/structured.hpp).
+target_include_directories(primal_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)

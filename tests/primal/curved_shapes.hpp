@@ -8,6 +8,7 @@
 #include <string>
 
 #include "hexloom/mesh/hex_mesh.hpp"
+#include "fixtures/structured.hpp"
 
 namespace hexloom::shapes {
 
@@ -16,28 +17,15 @@ struct ShapeMesh {
   std::size_t k = 0;  ///< boundary nodes are 0..k-1
 };
 
-/// Box grid (nx,ny,nz) of [-1,1]^3 mapped by `f` (applied to boundary nodes only).
+/// Box grid (nx,ny,nz) of [-1,1]^3 whose boundary nodes (ids 0..k-1, owned by surface 1) are mapped by `f`;
+/// interior nodes unplaced.
 inline ShapeMesh mapped_box(int nx, int ny, int nz, const std::function<Vec3(const Vec3&)>& f) {
-  ShapeMesh s;
-  auto idx = [&](int i, int j, int k) { return (k * (ny + 1) + j) * (nx + 1) + i; };
-  std::vector<NodeId> id((nx + 1) * (ny + 1) * (nz + 1));
-  for (int pass = 0; pass < 2; ++pass)
-    for (int k = 0; k <= nz; ++k)
-      for (int j = 0; j <= ny; ++j)
-        for (int i = 0; i <= nx; ++i) {
-          bool b = i == 0 || j == 0 || k == 0 || i == nx || j == ny || k == nz;
-          if ((pass == 0) != b) continue;
-          Vec3 u{-1 + 2.0 * i / nx, -1 + 2.0 * j / ny, -1 + 2.0 * k / nz};
-          id[idx(i, j, k)] = s.mesh.add_node(b ? f(u) : Vec3{}, b ? GeomRef::surface(1) : GeomRef{});
-          if (b) ++s.k;
-        }
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i)
-        s.mesh.add_hex({id[idx(i, j, k)], id[idx(i + 1, j, k)], id[idx(i + 1, j + 1, k)], id[idx(i, j + 1, k)],
-                        id[idx(i, j, k + 1)], id[idx(i + 1, j, k + 1)], id[idx(i + 1, j + 1, k + 1)],
-                        id[idx(i, j + 1, k + 1)]},
-                       GeomRef::volume(1));
+  fixtures::GridOptions o;
+  o.boundary_first = true;
+  o.owners = fixtures::GridOwners::OneSurface;
+  o.boundary_map = f;
+  ShapeMesh s{fixtures::structured_grid(nx, ny, nz, o), 0};
+  s.k = s.mesh.num_nodes() - static_cast<std::size_t>(nx - 1) * (ny - 1) * (nz - 1);
   return s;
 }
 

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "fixtures.hpp"
+#include "fixtures/structured.hpp"
 #include "hexloom/primal/quality_report.hpp"
 #include "hexloom/primal/smooth.hpp"
 
@@ -22,7 +22,7 @@ struct KnifeCase {
   std::vector<DegenerateHex> knives;
 };
 KnifeCase two_knives() {
-  HexMesh g = test::grid(3, 3, 3, 3, 3, 3);
+  HexMesh g = fixtures::structured_grid(3, 3, 3, {3, 3, 3});
   NodeId keep = node_at(g, {2, 1, 2}), gone = node_at(g, {1, 2, 2});
   std::vector<std::array<NodeId, 8>> raw;
   for (const Hex& h : g.hexes()) {
@@ -83,7 +83,7 @@ TEST(Knife, CollapseResolvesBothKnivesToAValidAllHexMesh) {
 }
 
 TEST(Knife, NonKnifeDegenerateElementIsReportedAndKept) {
-  HexMesh m = test::grid(1, 1, 1);
+  HexMesh m = fixtures::structured_grid(1, 1, 1);
   std::vector<DegenerateHex> d{
       {{NodeId(0), NodeId(1), NodeId(2), NodeId(3), NodeId(4), NodeId(4), NodeId(6), NodeId(7)}, {}}};
   auto r = resolve_knives(m, d, {});
@@ -98,7 +98,7 @@ TEST(Knife, KnivesBasedOnTheSameFaceCancel) {
   // 3x3x4 grid of [0,3]^2 x [0,4]; merging the diagonal (2,1)-(1,2) of the centre column at z = 1 and z = 3
   // makes four knives: (1,1,0) and (1,1,1) around z = 1, (1,1,2) and (1,1,3) around z = 3. The middle two
   // are based on the same face z = 2 and cancel; the outer two collapse to the boundary.
-  HexMesh g = test::grid(3, 3, 4, 3, 3, 4);
+  HexMesh g = fixtures::structured_grid(3, 3, 4, {3, 3, 4});
   std::vector<std::pair<NodeId, NodeId>> merge;
   for (double z : {1.0, 3.0}) merge.emplace_back(node_at(g, {2, 1, z}), node_at(g, {1, 2, z}));
   std::vector<std::array<NodeId, 8>> raw;

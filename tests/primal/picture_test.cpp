@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "fixtures.hpp"
+#include "fixtures/structured.hpp"
 #include "hexloom/quality/metrics.hpp"
 
 using namespace hexloom;
@@ -43,7 +43,7 @@ Pixels read_png(const std::string& path) {
 }  // namespace
 
 TEST(Picture, PngOfMappedGridIsBlueShaded) {
-  HexMesh m = test::grid(4, 4, 4);
+  HexMesh m = fixtures::structured_grid(4, 4, 4);
   PictureOptions o;
   o.width = 400;
   o.height = 300;
@@ -60,7 +60,7 @@ TEST(Picture, PngOfMappedGridIsBlueShaded) {
 }
 
 TEST(Picture, PoorHexShowsRedAndCutAwayDiffers) {
-  HexMesh m = test::grid(3, 3, 3);
+  HexMesh m = fixtures::structured_grid(3, 3, 3);
   // Push a corner node inward: the corner hex gets a low (positive) scaled Jacobian.
   m.set_position(NodeId(0), {0.1, 0.1, 0.1});
   quality::HexCoords c0;
@@ -89,7 +89,7 @@ TEST(Picture, PoorHexShowsRedAndCutAwayDiffers) {
 }
 
 TEST(Picture, SvgPdfAndExplodedView) {
-  HexMesh m = test::grid(2, 2, 2);
+  HexMesh m = fixtures::structured_grid(2, 2, 2);
   PictureOptions o;
   o.explode = 0.3;
   std::string svg = tmp("hexloom_primal_exploded.svg"), pdf = tmp("hexloom_primal.pdf");

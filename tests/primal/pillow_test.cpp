@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "fixtures.hpp"
+#include "fixtures/structured.hpp"
 #include "hexloom/primal/quality_report.hpp"
 
 using namespace hexloom;
@@ -31,7 +31,7 @@ HexMesh flat_doublet_mesh() {
 }  // namespace
 
 TEST(Pillow, WholeGridGetsOneLayer) {
-  HexMesh m = test::grid(3, 3, 3);
+  HexMesh m = fixtures::structured_grid(3, 3, 3);
   std::vector<HexId> all;
   for (HexId h : id_range<HexId>(m.num_hexes())) all.push_back(h);
   QuadMesh before = boundary_quads(m);
@@ -47,7 +47,7 @@ TEST(Pillow, WholeGridGetsOneLayer) {
 }
 
 TEST(Pillow, SubsetOfHexesInsideTheVolume) {
-  HexMesh m = test::grid(4, 4, 4);
+  HexMesh m = fixtures::structured_grid(4, 4, 4);
   std::vector<HexId> s;  // the 2x2x2 block in the middle
   for (HexId h : id_range<HexId>(m.num_hexes())) {
     Vec3 c{};
@@ -64,7 +64,7 @@ TEST(Pillow, SubsetOfHexesInsideTheVolume) {
 }
 
 TEST(Pillow, NonManifoldShrinkSetFailsAndLeavesMeshUnchanged) {
-  HexMesh m = test::grid(2, 2, 1);
+  HexMesh m = fixtures::structured_grid(2, 2, 1);
   // Two hexes touching along one edge only: dS is non-manifold there.
   std::vector<HexId> s{HexId(0), HexId(3)};
   auto r = pillow(m, s);
@@ -93,7 +93,7 @@ TEST(Pillow, DetectsAndRemovesFlatBoundaryDoublet) {
 }
 
 TEST(Pillow, MappedGridNeedsNoPillow) {
-  HexMesh m = test::grid(3, 2, 2);
+  HexMesh m = fixtures::structured_grid(3, 2, 2);
   EXPECT_TRUE(find_doublets(m).empty());
   auto r = auto_pillow(m);
   EXPECT_EQ(r.new_hexes, 0u);
@@ -101,7 +101,7 @@ TEST(Pillow, MappedGridNeedsNoPillow) {
 }
 
 TEST(Pillow, ThroughSurfacePassesTheLayerThroughIt) {
-  HexMesh m = test::grid(4, 4, 4);
+  HexMesh m = fixtures::structured_grid(4, 4, 4);
   std::vector<HexId> s;  // the half x < 0.5
   for (HexId h : id_range<HexId>(m.num_hexes())) {
     Vec3 c{};

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "fixtures.hpp"
+#include "fixtures/structured.hpp"
 #include "hexloom/core/error.hpp"
 #include "hexloom/primal/quality_report.hpp"
 
@@ -38,7 +38,7 @@ Vec3 rot(const Vec3& p) {  // a fixed rotation, scale 3 and translation
 }  // namespace
 
 TEST(Placement, MappedBrickIsReproducedExactly) {
-  HexMesh ref = test::grid(4, 3, 5, 4, 3, 5, true);
+  HexMesh ref = fixtures::structured_grid(4, 3, 5, {4, 3, 5}, true);
   std::size_t k = count_boundary(ref);
   HexMesh m = ref;
   scramble_interior(m, k);
@@ -51,7 +51,7 @@ TEST(Placement, MappedBrickIsReproducedExactly) {
 }
 
 TEST(Placement, LayersAreGraphDistances) {
-  HexMesh m = test::grid(6, 6, 6, 1, 1, 1, true);
+  HexMesh m = fixtures::structured_grid(6, 6, 6, {1, 1, 1}, true);
   auto layers = node_layers(m, count_boundary(m));
   int mx = 0;
   for (int l : layers) mx = std::max(mx, l);
@@ -59,7 +59,7 @@ TEST(Placement, LayersAreGraphDistances) {
 }
 
 TEST(Placement, CurvedBoundaryGivesValidMesh) {
-  HexMesh m = test::grid(6, 6, 6, 1, 1, 1, true);
+  HexMesh m = fixtures::structured_grid(6, 6, 6, {1, 1, 1}, true);
   std::size_t k = count_boundary(m);
   spherify_boundary(m, k, 0.8);
   scramble_interior(m, k);
@@ -72,7 +72,7 @@ TEST(Placement, CurvedBoundaryGivesValidMesh) {
 }
 
 TEST(Placement, FrameIndependentAndReproducible) {
-  HexMesh a = test::grid(5, 4, 4, 1, 1, 1, true);
+  HexMesh a = fixtures::structured_grid(5, 4, 4, {1, 1, 1}, true);
   std::size_t k = count_boundary(a);
   spherify_boundary(a, k, 0.5);
   scramble_interior(a, k);
@@ -93,7 +93,7 @@ TEST(Placement, FrameIndependentAndReproducible) {
 }
 
 TEST(Placement, RejectsBoundaryNodeOutsideTheFixedRange) {
-  HexMesh m = test::grid(2, 2, 2, 1, 1, 1, true);
+  HexMesh m = fixtures::structured_grid(2, 2, 2, {1, 1, 1}, true);
   EXPECT_THROW(place_interior_nodes(m, 3), MeshError);
   EXPECT_TRUE(check_valid(m).empty());
 }

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "fixtures.hpp"
+#include "fixtures/structured.hpp"
 #include "hexloom/primal/quality_report.hpp"
 #include "hexloom/primal/smooth.hpp"
 
@@ -16,7 +16,7 @@ using namespace hexloom::primal;
 TEST(GeomProjector, SurfaceNodesSlideOnBrickFaces) {
   geom::Model model;
   model.brick(1, 1, 1);
-  HexMesh m = test::grid(4, 4, 4);
+  HexMesh m = fixtures::structured_grid(4, 4, 4);
   for (NodeId n : id_range<NodeId>(m.num_nodes())) m.set_position(n, m.position(n) - Vec3{0.5, 0.5, 0.5});
   // Distort the +z face inside its plane.
   for (NodeId n : id_range<NodeId>(m.num_nodes())) {
@@ -47,10 +47,10 @@ TEST(GeomProjector, SurfaceNodesSlideOnBrickFaces) {
 TEST(GeomProjector, VertexAndInteriorNodesAreNotProjected) {
   geom::Model model;
   model.brick(1, 1, 1);
-  HexMesh m = test::grid(1, 1, 1);
+  HexMesh m = fixtures::structured_grid(1, 1, 1);
   Projector p = geom_projector(model, m);
   EXPECT_FALSE(p(NodeId(0), {0, 0, 0}));  // a vertex node
-  HexMesh g = test::grid(2, 2, 2);
+  HexMesh g = fixtures::structured_grid(2, 2, 2);
   NodeId centre;
   for (NodeId n : id_range<NodeId>(g.num_nodes()))
     if (!g.node_owner(n).valid()) centre = n;

@@ -3,14 +3,14 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "fixtures.hpp"
+#include "fixtures/structured.hpp"
 
 using namespace hexloom;
 using namespace hexloom::primal;
 using quality::Metric;
 
 TEST(QualityReport, MappedGridHasUnitScaledJacobian) {
-  HexMesh m = test::grid(4, 3, 2, 4, 3, 2);
+  HexMesh m = fixtures::structured_grid(4, 3, 2, {4, 3, 2});
   auto s = hex_quality(m, Metric::ScaledJacobian);
   EXPECT_EQ(s.count, 24u);
   EXPECT_NEAR(s.min, 1.0, 1e-12);
@@ -25,7 +25,7 @@ TEST(QualityReport, MappedGridHasUnitScaledJacobian) {
 }
 
 TEST(QualityReport, InvertedHexIsCountedAndNamedById) {
-  HexMesh m = test::grid(3, 1, 1, 3, 1, 1);
+  HexMesh m = fixtures::structured_grid(3, 1, 1, {3, 1, 1});
   // Push the top of hex 2 (the last one) below its bottom at one corner: node (3,1,1).
   NodeId far;
   for (NodeId n : id_range<NodeId>(m.num_nodes()))
@@ -47,8 +47,8 @@ TEST(QualityReport, InvertedHexIsCountedAndNamedById) {
 }
 
 TEST(QualityReport, RangesAndListFilters) {
-  HexMesh m = test::grid(2, 2, 2);
-  test::perturb_interior(m, 0.2, 0.5, 7);
+  HexMesh m = fixtures::structured_grid(2, 2, 2);
+  fixtures::perturb_interior(m, 0.2 * 0.5, 7);
   auto v = hex_metric_values(m, Metric::ScaledJacobian);
   auto s = hex_quality(m, Metric::ScaledJacobian);
   std::string r = format_quality_ranges(s, v);
@@ -63,7 +63,7 @@ TEST(QualityReport, RangesAndListFilters) {
 }
 
 TEST(QualityReport, QuadMeshTableAndMeshSummaryLine) {
-  HexMesh m = test::grid(2, 2, 2);
+  HexMesh m = fixtures::structured_grid(2, 2, 2);
   QuadMesh q = boundary_quads(m);
   auto s = quad_quality(q, Metric::ScaledJacobian);
   EXPECT_EQ(s.count, 24u);

@@ -6,7 +6,7 @@
 #include <random>
 
 #include "detail/corner_energy.hpp"
-#include "fixtures.hpp"
+#include "fixtures/structured.hpp"
 #include "hexloom/primal/quality_report.hpp"
 
 using namespace hexloom;
@@ -16,8 +16,9 @@ namespace {
 double min_sj(const HexMesh& m) { return hex_quality(m, quality::Metric::ScaledJacobian).min; }
 std::vector<NodeId> boundary_nodes(const HexMesh& m) {
   std::vector<NodeId> b;
+  const std::vector<bool> on = fixtures::boundary_nodes(m);
   for (NodeId n : id_range<NodeId>(m.num_nodes()))
-    if (test::on_box(m.position(n), {1, 1, 1})) b.push_back(n);
+    if (on[n.idx()]) b.push_back(n);
   return b;
 }
 std::vector<Vec3> positions_of(const HexMesh& m, const std::vector<NodeId>& ns) {
@@ -89,9 +90,9 @@ TEST(CornerEnergy, CubeCornerIsMinimalForMeanRatio) {
 }
 
 TEST(Untangle, RecoversInvertedInteriorOfStructuredMesh) {
-  HexMesh m = test::grid(6, 6, 6);
+  HexMesh m = fixtures::structured_grid(6, 6, 6);
   auto bnodes = boundary_nodes(m);
-  test::perturb_interior(m, 1.2, 1.0 / 6, 42);  // large enough to fold many hexes
+  fixtures::perturb_interior(m, 1.2 * 1.0 / 6, 42);  // large enough to fold many hexes
   auto before = count_inverted(m);
   ASSERT_GT(before.inverted, 10u) << "the perturbation must invert elements";
   auto bpos = positions_of(m, bnodes);
@@ -105,8 +106,8 @@ TEST(Untangle, RecoversInvertedInteriorOfStructuredMesh) {
 
 TEST(SmoothShape, ConditionNumberImprovesPerturbedMeshAndKeepsItValid) {
   for (auto energy : {ShapeEnergy::ConditionNumber, ShapeEnergy::MeanRatio}) {
-    HexMesh m = test::grid(5, 5, 5);
-    test::perturb_interior(m, 0.3, 0.2, 3);
+    HexMesh m = fixtures::structured_grid(5, 5, 5);
+    fixtures::perturb_interior(m, 0.3 * 0.2, 3);
     double q0 = min_sj(m);
     ASSERT_GT(q0, 0.0);
     SmoothOptions o;
@@ -121,8 +122,8 @@ TEST(SmoothShape, ConditionNumberImprovesPerturbedMeshAndKeepsItValid) {
 }
 
 TEST(SmoothShape, UntanglesFirstWhenInverted) {
-  HexMesh m = test::grid(5, 5, 5);
-  test::perturb_interior(m, 1.2, 0.2, 11);
+  HexMesh m = fixtures::structured_grid(5, 5, 5);
+  fixtures::perturb_interior(m, 1.2 * 0.2, 11);
   ASSERT_GT(count_inverted(m).inverted, 0u);
   auto r = smooth_shape(m);
   EXPECT_TRUE(r.success);
@@ -131,8 +132,8 @@ TEST(SmoothShape, UntanglesFirstWhenInverted) {
 }
 
 TEST(SmoothLaplacian, SmartLaplacianNeverLowersMinimum) {
-  HexMesh m = test::grid(5, 5, 5);
-  test::perturb_interior(m, 0.3, 0.2, 5);
+  HexMesh m = fixtures::structured_grid(5, 5, 5);
+  fixtures::perturb_interior(m, 0.3 * 0.2, 5);
   double q0 = min_sj(m);
   auto r = smooth_laplacian(m);
   EXPECT_GE(min_sj(m), q0);
@@ -141,7 +142,7 @@ TEST(SmoothLaplacian, SmartLaplacianNeverLowersMinimum) {
 }
 
 TEST(SmoothShape, SlidingBoundaryStaysOnTheBoxFaces) {
-  HexMesh m = test::grid(4, 4, 4);
+  HexMesh m = fixtures::structured_grid(4, 4, 4);
   // Shear the nodes of the z=0 face inside the face plane: sliding must be able to fix them.
   for (NodeId n : id_range<NodeId>(m.num_nodes())) {
     Vec3 p = m.position(n);
@@ -173,7 +174,7 @@ TEST(SmoothShape, SlidingBoundaryStaysOnTheBoxFaces) {
 
 TEST(Untangle, RecoversCollapsedMirroredAndRandomInteriors) {
   for (int c = 0; c < 3; ++c) {
-    HexMesh m = test::grid(8, 8, 8);
+    HexMesh m = fixtures::structured_grid(8, 8, 8);
     auto bnodes = boundary_nodes(m);
     std::vector<std::uint8_t> fixed(m.num_nodes(), 0);
     for (NodeId n : bnodes) fixed[n.idx()] = 1;

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "fixtures.hpp"
+#include "fixtures/structured.hpp"
 
 using namespace hexloom;
 using namespace hexloom::primal;
@@ -102,7 +102,7 @@ TEST(Validity, NeverCertifiesAHexThatSamplingProvesInvalid) {
 }
 
 TEST(Validity, MeshReport) {
-  HexMesh m = test::grid(3, 3, 3);
+  HexMesh m = fixtures::structured_grid(3, 3, 3);
   auto r = check_jacobians(m);
   EXPECT_EQ(r.valid, 27u);
   m.set_position(NodeId(0), {0.3, 0.3, 0.3});  // fold the corner hex

@@ -2,12 +2,14 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
-#include "fixtures.hpp"
+#include "hexloom/primal/quality_report.hpp"
+#include "hexloom/primal/smooth.hpp"
+#include "fixtures/structured.hpp"
 
 using namespace hexloom;
 using namespace hexloom::primal;
@@ -19,54 +21,141 @@ std::string slurp(const std::string& p) {
   s << f.rdbuf();
   return s.str();
 }
-/// Run the VTK-based checker; returns its output, or "SKIP" when /usr/bin/python3 has no VTK.
-std::string vtk_check(const std::string& file, int& status) {
-  std::string cmd = "/usr/bin/python3 " HEXLOOM_SOURCE_DIR "/tests/primal/vtk_check.py " + file + " 2>&1";
-  std::FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[512];
-  while (p && std::fgets(buf, sizeof buf, p)) out += buf;
-  int rc = p ? pclose(p) : -1;
-  status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-  return status == 77 ? "SKIP" : out;
+
+/// What a reader sees in an exported file, parsed here without the writer's code.
+struct ReadBack {
+  std::vector<double> points, sj;
+  std::vector<long> connectivity, offsets, types;
+};
+
+template <class T>
+std::vector<T> numbers(const std::string& text) {
+  std::istringstream in(text);
+  std::vector<T> v;
+  T x;
+  while (in >> x) v.push_back(x);
+  return v;
 }
+
+/// The text between the '>' closing the DataArray tag that contains `attr` (e.g. Name="offsets") and
+/// the next </DataArray>.
+std::string data_array(const std::string& xml, const std::string& attr) {
+  std::size_t a = xml.find(attr);
+  if (a == std::string::npos) return {};
+  std::size_t tag = xml.rfind("<DataArray", a), open = xml.find('>', a), close = xml.find("</DataArray>", open);
+  if (tag == std::string::npos || open == std::string::npos || close == std::string::npos) return {};
+  return xml.substr(open + 1, close - open - 1);
+}
+
+ReadBack read_vtu(const std::string& path) {
+  std::string xml = slurp(path);
+  ReadBack r;
+  std::size_t pts = xml.find("<Points>");
+  std::string after_points = pts == std::string::npos ? std::string{} : xml.substr(pts);
+  r.points = numbers<double>(data_array(after_points, "NumberOfComponents=\"3\""));
+  r.connectivity = numbers<long>(data_array(xml, "Name=\"connectivity\""));
+  r.offsets = numbers<long>(data_array(xml, "Name=\"offsets\""));
+  r.types = numbers<long>(data_array(xml, "Name=\"types\""));
+  r.sj = numbers<double>(data_array(xml, "Name=\"scaled_jacobian\""));
+  return r;
+}
+
+ReadBack read_legacy(const std::string& path) {
+  std::istringstream in(slurp(path));
+  ReadBack r;
+  std::string w;
+  while (in >> w) {
+    if (w == "POINTS") {
+      std::size_t n;
+      in >> n >> w;
+      r.points.resize(3 * n);
+      for (double& x : r.points) in >> x;
+    } else if (w == "CELLS") {
+      std::size_t n, size;
+      in >> n >> size;
+      long off = 0;
+      for (std::size_t c = 0; c < n; ++c) {
+        long k;
+        in >> k;
+        for (long i = 0; i < k; ++i) {
+          long v;
+          in >> v;
+          r.connectivity.push_back(v);
+        }
+        r.offsets.push_back(off += k);
+      }
+    } else if (w == "CELL_TYPES") {
+      std::size_t n;
+      in >> n;
+      r.types.resize(n);
+      for (long& t : r.types) in >> t;
+    } else if (w == "scaled_jacobian") {
+      in >> w >> w >> w >> w;  // double 1 LOOKUP_TABLE default
+      r.sj.resize(r.types.size());
+      for (double& x : r.sj) in >> x;
+    }
+  }
+  return r;
+}
+
+/// The file describes `m` exactly: same points, HEX8 cells in the same node order, and a scaled Jacobian
+/// array equal to the metric of the mesh rebuilt from the file.
+void expect_describes(const ReadBack& r, const HexMesh& m) {
+  ASSERT_EQ(r.points.size(), 3 * m.num_nodes());
+  ASSERT_EQ(r.connectivity.size(), 8 * m.num_hexes());
+  ASSERT_EQ(r.offsets.size(), m.num_hexes());
+  ASSERT_EQ(r.types.size(), m.num_hexes());
+  ASSERT_EQ(r.sj.size(), m.num_hexes());
+  HexMesh back;
+  for (std::size_t i = 0; i < m.num_nodes(); ++i) {
+    Vec3 p{r.points[3 * i], r.points[3 * i + 1], r.points[3 * i + 2]};
+    EXPECT_EQ(p, m.position(NodeId(i))) << "point " << i << " (printed with 17 digits: exact)";
+    back.add_node(p);
+  }
+  for (std::size_t c = 0; c < m.num_hexes(); ++c) {
+    EXPECT_EQ(r.types[c], 12) << "VTK_HEXAHEDRON";
+    EXPECT_EQ(r.offsets[c], static_cast<long>(8 * (c + 1)));
+    Hex h;
+    for (int k = 0; k < 8; ++k) h[k] = NodeId(static_cast<std::uint32_t>(r.connectivity[8 * c + k]));
+    EXPECT_EQ(h, m.hex(HexId(c))) << "cell " << c;
+    back.add_hex(h);
+  }
+  EXPECT_TRUE(check_valid(back).empty());
+  auto sj = hex_metric_values(back, quality::Metric::ScaledJacobian);
+  for (std::size_t c = 0; c < sj.size(); ++c) EXPECT_NEAR(r.sj[c], sj[c], 1e-12) << "cell " << c;
+  EXPECT_GT(count_inverted(back).min_sj, 0.0);
+}
+
 HexMesh sample() {
-  HexMesh m = test::grid(3, 2, 2);
-  test::perturb_interior(m, 0.4, 0.3, 9);
+  HexMesh m = fixtures::structured_grid(3, 2, 2);
+  fixtures::perturb_interior(m, 0.4 * 0.3, 9);
   return m;
 }
 }  // namespace
 
-TEST(VtkExport, VtuHasCountsAndIsReadByVtk) {
+TEST(VtkExport, VtuDescribesTheMesh) {
   HexMesh m = sample();
   std::string path = (std::filesystem::temp_directory_path() / "hexloom_primal_test.vtu").string();
   write_vtk(m, path);
   std::string s = slurp(path);
   EXPECT_NE(s.find("NumberOfPoints=\"36\" NumberOfCells=\"12\""), std::string::npos);
-  EXPECT_NE(s.find("Name=\"scaled_jacobian\""), std::string::npos);
-  int st = 0;
-  std::string out = vtk_check(path, st);
-  if (out == "SKIP") GTEST_SKIP() << "no VTK python modules";
-  EXPECT_EQ(st, 0) << out;
-  EXPECT_NE(out.find("points 36 cells 12 hexes 12"), std::string::npos) << out;
+  expect_describes(read_vtu(path), m);
   std::filesystem::remove(path);
+  EXPECT_TRUE(check_valid(m).empty());
 }
 
-TEST(VtkExport, LegacyVtkIsReadByVtk) {
+TEST(VtkExport, LegacyVtkDescribesTheMesh) {
   HexMesh m = sample();
   std::string path = (std::filesystem::temp_directory_path() / "hexloom_primal_test.vtk").string();
   write_vtk(m, path);
   EXPECT_EQ(slurp(path).rfind("# vtk DataFile Version 3.0", 0), 0u);
-  int st = 0;
-  std::string out = vtk_check(path, st);
-  if (out == "SKIP") GTEST_SKIP() << "no VTK python modules";
-  EXPECT_EQ(st, 0) << out;
-  EXPECT_NE(out.find("points 36 cells 12 hexes 12"), std::string::npos) << out;
+  expect_describes(read_legacy(path), m);
   std::filesystem::remove(path);
+  EXPECT_TRUE(check_valid(m).empty());
 }
 
 TEST(VtkExport, BadPathAndExtensionThrow) {
-  HexMesh m = test::grid(1, 1, 1);
+  HexMesh m = fixtures::structured_grid(1, 1, 1);
   EXPECT_THROW(write_vtk(m, "/nonexistent-dir/x.vtu"), ExportError);
   EXPECT_THROW(write_vtk(m, "mesh.obj"), ExportError);
 }

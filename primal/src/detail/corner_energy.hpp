@@ -198,8 +198,6 @@ double node_energy_hessian(const std::vector<Vec3>& x, const std::vector<Hex>& h
 /// Energy of a whole hex (its 8 corners).
 double hex_energy(const std::vector<Vec3>& x, const Hex& h, double s, double h2, const EnergyParams& p);
 
-/// Free-node mask from boundary options: 0 fixed, 1 free interior, 2 sliding boundary.
-std::vector<std::uint8_t> node_mobility(const HexMesh& m, const MeshAdjacency& adj, const BoundaryOptions& b);
 
 /// Relax one node by a damped Newton step with back-tracking on its local energy.
 /// @return the distance moved (0 if no step was accepted).

@@ -17,6 +17,12 @@
 
 namespace hexloom::primal {
 
+/// Which hexes auto_pillow shrinks.
+enum class PillowScope {
+  Local,  ///< the hexes that need it (doublets), grown ring by ring until their boundary is a manifold
+  Whole,  ///< every hex of the mesh (CUBIT's `pillow volume`)
+};
+
 struct PillowOptions {
   double depth = 0.4;        ///< copies move inward by depth * mean edge length of dS at the node
   bool smooth = true;        ///< shape-smooth (untangling first if needed) all non-boundary nodes afterwards
@@ -25,6 +31,15 @@ struct PillowOptions {
   /// nodes is owned by surface s) are left out of dS, so the pillow layer passes through the surface; the
   /// copies of nodes there move in the surface (tangentially; exact for planar surfaces) and own it.
   std::vector<int> through_surfaces;
+  /// auto_pillow only: shrink set. Local = the doublet hexes plus `local_rings` rings of hexes sharing a node
+  /// with them; when that set's boundary is not a manifold it grows by one more ring (at most
+  /// `max_extra_rings` times) before falling back to the whole mesh. Whole is the default: where a local
+  /// pillow layer ends on the boundary, the rim hexes split a flat boundary angle between two hexes, and on
+  /// the curved test shapes the whole-boundary pillow gives the higher minimum and mean scaled Jacobian
+  /// (bench/primal/curved_pipeline.cpp; figures in docs/primal.md).
+  PillowScope scope = PillowScope::Whole;
+  int local_rings = 0;
+  int max_extra_rings = 3;
 };
 
 struct PillowResult {
@@ -55,8 +70,12 @@ struct DoubletReport {
 };
 DoubletReport find_doublets(const HexMesh& m, const DoubletOptions& opt = {});
 
-/// Pillow the whole mesh (shrink set = all hexes, as CUBIT's weave workflow did) when find_doublets
-/// reports something. @return status Ok with new_hexes = 0 when nothing was needed.
+/// Pillow where find_doublets reports something: the whole mesh (PillowScope::Whole, the default, as
+/// CUBIT's weave workflow did) or only around the doublet hexes (PillowScope::Local).
+/// @return status Ok with new_hexes = 0 when nothing was needed.
 PillowResult auto_pillow(HexMesh& m, const PillowOptions& opt = {}, const DoubletOptions& dopt = {});
+
+/// The hexes of `seeds` plus `rings` rings of hexes sharing a node with them (sorted, unique).
+std::vector<HexId> grow_hex_set(const HexMesh& m, std::span<const HexId> seeds, int rings);
 
 }  // namespace hexloom::primal

@@ -1,0 +1,61 @@
+// Mapped volumes: the transfinite fill, and pillowing when the box's edges lie on one smooth surface.
+#include <gtest/gtest.h>
+
+#include "curved_shapes.hpp"
+#include "hexloom/primal/map_volume.hpp"
+#include "hexloom/primal/quality_report.hpp"
+#include "hexloom/primal/smooth.hpp"
+#include "hexloom/primal/validity.hpp"
+
+using namespace hexloom;
+using namespace hexloom::primal;
+
+namespace {
+// The closed surface (nodes 0..k-1 and the boundary faces) of a boundary-first shape mesh.
+QuadMesh surface_of(const shapes::ShapeMesh& s) {
+  QuadMesh q;
+  for (std::size_t i = 0; i < s.k; ++i) q.add_node(s.mesh.position(NodeId(i)), s.mesh.node_owner(NodeId(i)));
+  for (const HexFace& f : s.mesh.boundary_faces()) q.add_quad(s.mesh.face_nodes(f.hex, f.face));
+  return q;
+}
+}  // namespace
+
+TEST(MapVolume, CubedSphereIsPillowedAtItsBoxEdges) {
+  auto s = shapes::sphere(8);
+  QuadMesh surface = surface_of(s);
+  MapOptions no_pillow;
+  no_pillow.pillow_doublets = false;
+  MapResult plain = map_volume(surface, no_pillow);
+  EXPECT_EQ(plain.hexes.num_hexes(), 512u);
+  EXPECT_LT(plain.fill_min_sj, 0.1) << "the 8 corner hexes have three faces on the sphere";
+  MapResult r = map_volume(surface);
+  EXPECT_EQ(r.a, 8);
+  EXPECT_EQ(r.doublet_hexes, 12u * 6u + 8u);
+  EXPECT_GT(r.pillow_hexes, 0u);
+  EXPECT_EQ(r.hexes.num_hexes(), 512u + r.pillow_hexes);
+  auto q = hex_quality(r.hexes, quality::Metric::ScaledJacobian);
+  EXPECT_GT(q.min, 0.5);
+  EXPECT_GT(q.average, 0.85);
+  EXPECT_EQ(q.negative_jacobian, 0u);
+  EXPECT_TRUE(find_doublets(r.hexes).empty());
+  EXPECT_EQ(check_jacobians(r.hexes).invalid, 0u);
+  EXPECT_TRUE(check_valid(r.hexes, &surface).empty()) << "the surface mesh is kept";
+}
+
+TEST(MapVolume, BrickIsNotPillowed) {
+  // the box edges of a brick are on curves: no doublets, an exact lattice
+  auto s = shapes::mapped_box(4, 3, 2, [](const Vec3& u) { return Vec3{2 * u.x, u.y, 0.5 * u.z}; });
+  for (std::size_t i = 0; i < s.k; ++i) {
+    Vec3 p = s.mesh.position(NodeId(i));
+    int planes = (std::abs(std::abs(p.x) - 2) < 1e-12) + (std::abs(std::abs(p.y) - 1) < 1e-12) +
+                 (std::abs(std::abs(p.z) - 0.5) < 1e-12);
+    s.mesh.set_node_owner(NodeId(i), planes == 1 ? GeomRef::surface(1) : planes == 2 ? GeomRef::curve(1) : GeomRef::vertex(1));
+  }
+  QuadMesh surface = surface_of(s);
+  MapResult r = map_volume(surface);
+  EXPECT_EQ(r.doublet_hexes, 0u);
+  EXPECT_EQ(r.pillow_hexes, 0u);
+  EXPECT_EQ(r.hexes.num_hexes(), 24u);
+  EXPECT_NEAR(count_inverted(r.hexes).min_sj, 1.0, 1e-12);
+  EXPECT_TRUE(check_valid(r.hexes, &surface).empty());
+}
