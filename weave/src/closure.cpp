@@ -403,6 +403,7 @@ struct Search {
       Adjacency adj(S);
       std::vector<LoopCut> loops = simple_even_loops(S, adj);
       std::unordered_map<U, U> to_a;
+      std::size_t contractions = 0;
       for (LoopCut& L : loops) {
         if (L.side_b.size() > L.side_a.size()) L.flip();  // pillow the smaller side
         std::vector<CavityQuad> S2 = contracted(S, L, to_a);
@@ -415,7 +416,10 @@ struct Search {
         for (U q : L.side_b) st.step.side_b.push_back(S[q]);
         st.step.to_a = to_a;
         push(std::move(st));
+        ++contractions;
       }
+      // flips and growing moves only where no loop can be contracted (they multiply the states)
+      if (contractions) continue;
       auto val = valences(S);
       for (const auto& [v, c] : val) {
         if (c != 3) continue;

@@ -69,7 +69,8 @@ WeaveResult weave(const QuadMesh& surface, const WeaveOptions& opts) {
     fc = detail::close_front(wp->front(), opts);
     // The moves can leave a cavity whose loops cross themselves, which the closure cannot contract. Earlier
     // fronts of the same (layer-ordered, deterministic) weave have fewer such crossings: weave again with fewer
-    // moves and close that front instead, down to the bare surface.
+    // moves and close that front instead, down to the bare surface (no move at all: the whole volume is filled
+    // by loop contraction, which gives the structured mesh of a mapped brick and nested sheets otherwise).
     // (Not tried when the surface's own loops cross themselves: the closure refuses every such front seen so far.)
     const std::size_t moves = wp->moves();
     std::vector<CavityQuad> sq;
@@ -81,7 +82,7 @@ WeaveResult weave(const QuadMesh& surface, const WeaveOptions& opts) {
       o.max_moves = div ? std::max<std::size_t>(moves / div, 1) : 1;
       if (div && o.max_moves >= moves) continue;
       auto w2 = std::make_unique<detail::Weaver>(surface, o);
-      w2->run();
+      if (div) w2->run();
       detail::FrontClosure fc2 = detail::close_front(w2->front(), opts);
       log::debug("weave", "closure after {} of {} moves: {} of {} cavities closed: {}", w2->moves(), moves, fc2.closed,
                  fc2.cavities, fc2.report);
