@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <deque>
 #include <fmt/format.h>
 #include <unordered_map>
@@ -33,6 +35,42 @@ bool closable(const PaveMesh& m, int id) {
   return true;
 }
 
+/// Debugging aid: with HEXLOOM_PAVE_DUMP=<file> the working mesh and fronts are written there on failure.
+[[noreturn]] void fail(const PaveMesh& m, const std::string& msg) {
+  if (const char* path = std::getenv("HEXLOOM_PAVE_DUMP")) {
+    if (std::FILE* f = std::fopen(path, "w")) {
+      for (int n = 0; n < m.num_nodes(); ++n) std::fprintf(f, "N %.9g %.9g\n", m.p[n].x, m.p[n].y);
+      for (std::size_t q = 0; q < m.quads.size(); ++q)
+        if (m.quad_alive[q])
+          std::fprintf(f, "Q %d %d %d %d\n", m.quads[q][0], m.quads[q][1], m.quads[q][2], m.quads[q][3]);
+      for (std::size_t l = 0; l < m.loops.size(); ++l)
+        if (m.loops[l].alive) {
+          std::fprintf(f, "F");
+          for (int n : m.loop_nodes(static_cast<int>(l))) std::fprintf(f, " %d", n);
+          std::fprintf(f, "\n");
+        }
+      std::fprintf(f, "M %s\n", msg.c_str());
+      std::fclose(f);
+    }
+  }
+  throw PaveFailure(msg);
+}
+
+/// Debugging aid (HEXLOOM_PAVE_TRACE): true if two front edges cross (quadratic; small cases only).
+bool fronts_cross(const PaveMesh& m) {
+  std::vector<int> f;
+  for (std::size_t l = 0; l < m.loops.size(); ++l)
+    if (m.loops[l].alive)
+      for (int n : m.loop_nodes(static_cast<int>(l))) f.push_back(n);
+  for (std::size_t i = 0; i < f.size(); ++i)
+    for (std::size_t j = i + 1; j < f.size(); ++j) {
+      int a = f[i], b = m.nxt[a], c = f[j], d = m.nxt[c];
+      if (a == c || a == d || b == c || b == d) continue;
+      if (pf_segments_cross(m.p[a], m.p[b], m.p[c], m.p[d])) return true;
+    }
+  return false;
+}
+
 struct EdgeKey {
   std::size_t operator()(const std::pair<int, int>& e) const noexcept {
     return std::hash<long long>()((static_cast<long long>(e.first) << 32) ^ e.second);
@@ -47,7 +85,7 @@ PaveFrontResult pave_front(const std::vector<std::vector<Vec2>>& loops, const Pa
   double sum_edge = 0, area = 0;
   for (const auto& L : loops) {
     const std::size_t N = L.size();
-    if (N < 2) throw PaveFailure("a loop has fewer than 2 nodes");
+    if (N < 2) fail(m, "a loop has fewer than 2 nodes");
     for (std::size_t i = 0; i < N; ++i) {
       double e0 = norm(L[i] - L[(i + N - 1) % N]), e1 = norm(L[(i + 1) % N] - L[i]);
       m.add_node(L[i], true, 0.5 * (e0 + e1), 0, -1);
@@ -56,7 +94,7 @@ PaveFrontResult pave_front(const std::vector<std::vector<Vec2>>& loops, const Pa
     }
     B += N;
   }
-  if (B % 2 != 0) throw PaveFailure(fmt::format("the boundary has an odd number of nodes ({})", B));
+  if (B % 2 != 0) fail(m, fmt::format("the boundary has an odd number of nodes ({})", B));
   const double mean_edge = sum_edge / static_cast<double>(B);
   m.cell = std::max(1e-12, mean_edge);
   {
@@ -78,25 +116,52 @@ PaveFrontResult pave_front(const std::vector<std::vector<Vec2>>& loops, const Pa
   std::deque<int> queue;
   std::vector<char> queued;
   std::vector<int> cursor;
+  std::vector<char> is_hole;  // the loop still bounds a hole of the face (it may grow outwards)
   auto enqueue = [&](int id) {
+    if (is_hole.size() < m.loops.size()) {
+      const std::size_t old = is_hole.size();
+      is_hole.resize(m.loops.size(), 0);
+      for (std::size_t l = old; l < m.loops.size(); ++l)
+        is_hole[l] = m.loops[l].alive && m.loop_area(static_cast<int>(l)) < 0;
+    }
     if (queued.size() < m.loops.size()) queued.resize(m.loops.size(), 0), cursor.resize(m.loops.size(), -1);
     if (!queued[id]) queued[id] = 1, queue.push_back(id);
   };
   for (std::size_t l = 0; l < m.loops.size(); ++l) enqueue(static_cast<int>(l));
   std::vector<int> touched, new_loops, front_nodes;
+  int blocked_rounds = 0;
   while (!queue.empty()) {
     const int id = queue.front();
     queue.pop_front();
     queued[id] = 0;
     if (!m.loops[id].alive) continue;
     if (m.quads.size() > max_quads)
-      throw PaveFailure(fmt::format("no convergence after {} quads ({} rows)", m.quads.size(), st.rows));
+      fail(m, fmt::format("no convergence after {} quads ({} rows)", m.quads.size(), st.rows));
     const int size = m.loops[id].size;
-    if (size <= 10 && closable(m, id)) {
-      if (close_loop(m, id, size <= 6 ? 0.02 : 0.35, st)) continue;
-      if (size <= 4) throw PaveFailure(fmt::format("a {}-node loop cannot be closed with a valid quad", size));
+    if (size <= 16 && closable(m, id)) {
+      if (close_loop(m, id, size <= 6 ? 0.2 : size <= 10 ? 0.35 : 0.45, st)) continue;
+      if (size <= 6 && reopen_and_close(m, id, st)) continue;
+      if (size <= 6 && close_loop(m, id, 0.02, st)) continue;
+      if (size <= 6) fail(m, fmt::format("a {}-node loop cannot be closed with valid quads", size));
     }
+    static const bool trace = std::getenv("HEXLOOM_PAVE_TRACE") != nullptr;
+    auto step = [&](const char* what) {
+      if (!trace) return;
+      if (fronts_cross(m)) fail(m, fmt::format("fronts cross after {}", what));
+      double qa = 0;
+      for (std::size_t q = 0; q < m.quads.size(); ++q)
+        if (m.quad_alive[q]) {
+          const auto& Q = m.quads[q];
+          for (int c = 0; c < 4; ++c) qa += 0.5 * cross(m.p[Q[c]], m.p[Q[(c + 1) % 4]]);
+        }
+      if (qa > area * (1 + 1e-9)) fail(m, fmt::format("quads cover more than the face after {}", what));
+      for (std::size_t l = 0; l < m.loops.size(); ++l)
+        if (m.loops[l].alive && l < is_hole.size() && !is_hole[l] && m.loop_area(static_cast<int>(l)) <= 0)
+          fail(m, fmt::format("a loop turned inside out after {}", what));
+    };
+    step("close");
     bool requeue = true;
+    bool progress = false;
     for (int r = 0; r < 4; ++r) {
       if (!m.loops[id].alive) {
         requeue = false;
@@ -105,36 +170,67 @@ PaveFrontResult pave_front(const std::vector<std::vector<Vec2>>& loops, const Pa
       if (m.loops[id].size <= 6 && closable(m, id)) break;
       touched.clear();
       new_loops.clear();
-      if (!add_row(m, id, cursor[id], opt, st, touched)) {
-        front_nodes = m.loop_nodes(id);
-        bool joined = false;
-        for (double f : {opt.join_factor, 2 * opt.join_factor, 3 * opt.join_factor})
-          if ((joined = join_fronts(m, front_nodes, f, opt, st, new_loops))) break;
-        if (!joined) {
-          Vec2 x = m.p[m.loops[id].head];
-          throw PaveFailure(fmt::format("no row can be added to a {}-node front near ({:.4g}, {:.4g})",
-                                        m.loops[id].size, x.x, x.y));
+      bool row_ok = add_row(m, id, cursor[id], opt, st, touched);
+      if (!row_ok) {
+        // sharp nodes block rows: seam them and try again
+        const int seams = seam_small_angles(m, m.loop_nodes(id), opt, new_loops);
+        st.seams += seams;
+        if (seams > 0 && m.loops[id].alive) {
+          if (m.loops[id].size <= 16 && closable(m, id)) break;
+          row_ok = add_row(m, id, cursor[id], opt, st, touched);
         }
-        for (int l : new_loops) enqueue(l);
-        requeue = false;
+        if (!m.loops[id].alive) {
+          requeue = false;
+          progress = true;
+          break;
+        }
+      }
+      if (!row_ok) {
+        // blocked: join facing fronts near this loop, else let the other loops move first
+        front_nodes = m.loop_nodes(id);
+        const bool stuck = blocked_rounds > static_cast<int>(queue.size()) + 1;
+        bool joined = join_fronts(m, front_nodes, opt.join_factor, opt, st, new_loops) ||
+                      join_fronts(m, front_nodes, 1.5 * opt.join_factor, opt, st, new_loops) ||
+                      (stuck && join_fronts(m, front_nodes, 2.0 * opt.join_factor, opt, st, new_loops));
+        if (joined) {
+          for (int l : new_loops) enqueue(l);
+          requeue = false;
+          progress = true;
+        } else if (m.loops[id].size <= 16 && closable(m, id) && reopen_and_close(m, id, st)) {
+          requeue = false;
+          progress = true;
+        } else if (stuck) {
+          Vec2 x = m.p[m.loops[id].head];
+          fail(m, fmt::format("no row can be added to a {}-node front near ({:.4g}, {:.4g})", m.loops[id].size, x.x,
+                              x.y));
+        }
         break;
       }
+      progress = true;
+      step("row");
+      if (!is_hole[id] && m.loops[id].alive && m.loops[id].size <= 64 && m.loop_area(id) <= 0)
+        fail(m, "a front loop turned inside out");
       smooth_local(m, touched, 2);
+      step("smooth");
       st.seams += seam_small_angles(m, touched, opt, new_loops);
+      step("seam");
       front_nodes.clear();
       for (int n : touched)
         if (!m.dead[n] && m.on_front(n)) front_nodes.push_back(n);
       bool joined = false;
-      while (join_fronts(m, front_nodes, opt.join_factor, opt, st, new_loops)) {
+      for (int j = 0; j < 8 && join_fronts(m, front_nodes, opt.join_factor, opt, st, new_loops); ++j) {
         joined = true;
         std::erase_if(front_nodes, [&](int n) { return !m.on_front(n); });
       }
+      step("join");
       if (joined) {
         for (int l : new_loops) enqueue(l);
         requeue = false;
         break;
       }
     }
+    step("blocked");
+    blocked_rounds = progress ? 0 : blocked_rounds + 1;
     if (requeue && m.loops[id].alive) enqueue(id);
   }
   // smoothing, cleanup, parity, smoothing
@@ -143,7 +239,7 @@ PaveFrontResult pave_front(const std::vector<std::vector<Vec2>>& loops, const Pa
   std::size_t nquads = 0;
   for (char a : m.quad_alive) nquads += a ? 1 : 0;
   if (nquads % 2 != (B / 2) % 2) {
-    if (!flip_parity(m)) throw PaveFailure("the quad count parity cannot be matched");
+    if (!flip_parity(m)) fail(m, "the quad count parity cannot be matched");
     ++st.cleanups;
   }
   smooth_global(m, opt.smooth_sweeps);
@@ -157,12 +253,12 @@ PaveFrontResult pave_front(const std::vector<std::vector<Vec2>>& loops, const Pa
     for (int c = 0; c < 4; ++c) ++edges[{Q[c], Q[(c + 1) % 4]}];
   }
   if (worst < opt.accept_quality)
-    throw PaveFailure(fmt::format("the paved mesh has a quad of scaled Jacobian {:.3f} (2-D)", worst));
+    fail(m, fmt::format("the paved mesh has a quad of scaled Jacobian {:.3f} (2-D)", worst));
   for (const auto& [e, k] : edges) {
     const bool twin = edges.count({e.second, e.first}) != 0;
-    if (k != 1) throw PaveFailure("a quad edge is used twice in the same direction");
+    if (k != 1) fail(m, "a quad edge is used twice in the same direction");
     if (!twin && !(m.fixed[e.first] && m.fixed[e.second]))
-      throw PaveFailure("the paved mesh has a free edge inside the face");
+      fail(m, "the paved mesh has a free edge inside the face");
   }
   {
     int base = 0;
@@ -171,7 +267,7 @@ PaveFrontResult pave_front(const std::vector<std::vector<Vec2>>& loops, const Pa
       for (int i = 0; i < N; ++i) {
         int a = base + i, b = base + (i + 1) % N;
         if (!edges.count({a, b}) || edges.count({b, a}))
-          throw PaveFailure("the paved mesh does not conform to the boundary");
+          fail(m, "the paved mesh does not conform to the boundary");
       }
       base += N;
     }
@@ -179,7 +275,7 @@ PaveFrontResult pave_front(const std::vector<std::vector<Vec2>>& loops, const Pa
   std::size_t boundary_edges = 0;
   for (const auto& [e, k] : edges)
     if (!edges.count({e.second, e.first})) ++boundary_edges;
-  if (boundary_edges != B) throw PaveFailure("the paved mesh has extra boundary edges");
+  if (boundary_edges != B) fail(m, "the paved mesh has extra boundary edges");
   // compact
   std::vector<int> remap(m.num_nodes(), -1);
   for (std::size_t i = 0; i < B; ++i) {

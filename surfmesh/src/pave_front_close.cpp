@@ -83,6 +83,20 @@ double best_fan(const std::vector<Vec2>& P, int par, Vec2& c) {
 
 }  // namespace
 
+double closure_quality(const std::vector<Vec2>& P) {
+  const int n = static_cast<int>(P.size());
+  if (n == 2) return 1;
+  if (n % 2 != 0 || n > 16) return -2;
+  std::vector<std::array<int, 4>> split;
+  double q = best_split(P, split);
+  if (n >= 6 && n <= 10)
+    for (int t = 0; t < 2; ++t) {
+      Vec2 c;
+      q = std::max(q, best_fan(P, t, c));
+    }
+  return q;
+}
+
 bool close_loop(PaveMesh& m, int id, double min_quality, PaveFrontStats& st) {
   std::vector<int> v = m.loop_nodes(id);
   const int n = static_cast<int>(v.size());
@@ -95,7 +109,7 @@ bool close_loop(PaveMesh& m, int id, double min_quality, PaveFrontStats& st) {
     finish();
     return true;
   }
-  if (n % 2 != 0 || n > 10) return false;
+  if (n % 2 != 0 || n > 16) return false;
   std::vector<Vec2> P;
   for (int x : v) P.push_back(m.p[x]);
   std::vector<std::array<int, 4>> split;
@@ -103,7 +117,7 @@ bool close_loop(PaveMesh& m, int id, double min_quality, PaveFrontStats& st) {
   double qf = -2;
   int par = 0;
   Vec2 centre;
-  if (n >= 6) {
+  if (n >= 6 && n <= 10) {
     for (int t = 0; t < 2; ++t) {
       Vec2 c;
       double q = best_fan(P, t, c);
@@ -127,6 +141,51 @@ bool close_loop(PaveMesh& m, int id, double min_quality, PaveFrontStats& st) {
     }
     finish();
     return true;
+  }
+  return false;
+}
+
+bool reopen_and_close(PaveMesh& m, int id, PaveFrontStats& st) {
+  for (int round = 0; round < 3; ++round) {
+    if (!m.loops[id].alive) return true;
+    std::vector<int> v = m.loop_nodes(id);
+    const int n = static_cast<int>(v.size());
+    if (n > 16) return false;
+    // candidate: a quad (v_{i+1}, v_i, y, x) behind front edge v_i -> v_{i+1} with free, interior x and y
+    double best = -3;
+    int best_i = -1, best_q = -1, bx = -1, by = -1;
+    for (int i = 0; i < n; ++i) {
+      const int u = v[i], w = v[(i + 1) % n];
+      for (int q : m.nq[u]) {
+        auto Q = m.quads[q];
+        int c = 0;
+        while (Q[c] != w) ++c;
+        if (Q[(c + 1) % 4] != u) continue;
+        const int y = Q[(c + 2) % 4], x = Q[(c + 3) % 4];
+        if (m.fixed[x] || m.fixed[y] || m.on_front(x) || m.on_front(y)) continue;
+        std::vector<Vec2> P;
+        for (int j = 0; j <= i; ++j) P.push_back(m.p[v[j]]);
+        P.push_back(m.p[y]);
+        P.push_back(m.p[x]);
+        for (int j = i + 1; j < n; ++j) P.push_back(m.p[v[j]]);
+        const double qq = P.size() <= 16 ? closure_quality(P) : -2;
+        if (qq > best) best = qq, best_i = i, best_q = q, bx = x, by = y;
+      }
+    }
+    if (best_q < 0) return false;
+    const int u = v[best_i], w = v[(best_i + 1) % n];
+    m.kill_quad(best_q);
+    m.nxt[u] = by;
+    m.prv[by] = u;
+    m.nxt[by] = bx;
+    m.prv[bx] = by;
+    m.nxt[bx] = w;
+    m.prv[w] = bx;
+    m.loops[id].head = u;
+    m.relabel(id);
+    for (int z : {bx, by})
+      if (m.key_of(m.p[z]) != m.cell_of[z]) m.grid_insert(z);
+    if (best >= 0.2 && close_loop(m, id, 0.2, st)) return true;
   }
   return false;
 }

@@ -78,6 +78,17 @@ bool join_fronts(PaveMesh& m, const std::vector<int>& nodes, double factor, cons
       if (!found) continue;
       const int other = m.loops[la].size - cnt;
       if (cnt % 2 != 0 || cnt < 4 || other < 4) continue;
+      // a part small enough to be closed next must be closable
+      auto part_ok = [&](int from, int to, int count) {
+        if (count > 6) return true;
+        std::vector<Vec2> P;
+        for (int n = from;; n = m.nxt[n]) {
+          P.push_back(m.p[n]);
+          if (n == to) break;
+        }
+        return closure_quality(P) >= 0.2;
+      };
+      if (!part_ok(b, c, cnt) || !part_ok(d, a, other)) continue;
     }
     if (new_edge_crosses(m, b, c) || new_edge_crosses(m, d, a)) continue;
     m.add_quad(a, b, c, d);

@@ -7,6 +7,8 @@
 /// through the front grid) before anything is changed; a row that fails is shortened.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <numbers>
 #include <unordered_map>
 
@@ -102,6 +104,18 @@ struct RowBuilder {
         P.off[i].push_back(-static_cast<int>(P.pts.size()));
       }
     }
+    // next to a row end the new node leans towards the parallelogram completion of the end quad,
+    // so unequal edge lengths on the two sides of the end do not fold it
+    if (!row.circle && k >= 3) {
+      if (P.off[1].size() == 1) {
+        Vec2& x = P.pts[-P.off[1][0] - 1];
+        x = (x + m.p[row.R[1]] + m.p[m.prv[row.R[0]]] - m.p[row.R[0]]) * 0.5;
+      }
+      if (P.off[k - 2].size() == 1) {
+        Vec2& x = P.pts[-P.off[k - 2][0] - 1];
+        x = (x + m.p[row.R[k - 2]] + m.p[m.nxt[row.R[k - 1]]] - m.p[row.R[k - 1]]) * 0.5;
+      }
+    }
     // tucks: the two neighbours share one new node (the mean of theirs)
     for (std::size_t i = 0; i < k; ++i) {
       if (row.kind[i] != Kind::Tuck) continue;
@@ -183,8 +197,10 @@ struct RowBuilder {
       return pos(P, h);
     };
     int bad = -1;
-    auto flag = [&](int src) {
-      if (bad < 0 || src < bad) bad = src;
+    static const bool trace = std::getenv("HEXLOOM_PAVE_TRACE") != nullptr;
+    int why = 0;
+    auto flag = [&](int src, int reason = 0) {
+      if (bad < 0 || src < bad) bad = src, why = reason;
     };
     for (std::size_t q = 0; q < P.quads.size(); ++q) {
       const auto& Q = P.quads[q];
@@ -192,14 +208,56 @@ struct RowBuilder {
         flag(P.quad_src[q]);
         continue;
       }
-      if (pf_quad_quality(at(Q[0]), at(Q[1]), at(Q[2]), at(Q[3])) < opt.min_new_quality) {
-        flag(P.quad_src[q]);
+      const double need = (!row.circle && k == 2) ? std::max(0.3, opt.min_new_quality) : opt.min_new_quality;
+      if (pf_quad_quality(at(Q[0]), at(Q[1]), at(Q[2]), at(Q[3])) < need) {
+        flag(P.quad_src[q], 1);
         continue;
+      }
+      {
+        double lo = 1e300, hi = 0;
+        for (int c = 0; c < 4; ++c) {
+          double l = norm(at(Q[(c + 1) % 4]) - at(Q[c]));
+          lo = std::min(lo, l);
+          hi = std::max(hi, l);
+        }
+        if (hi > 4 * lo) {
+          flag(P.quad_src[q], 4);
+          continue;
+        }
+      }
+      // at existing front nodes the quad must lie inside the front's wedge
+      {
+        bool out = false;
+        for (int c = 0; c < 4 && !out; ++c) {
+          const Handle v = Q[c];
+          if (v < 0 || !m.on_front(v)) continue;
+          bool moved = false;
+          for (const auto& mv : P.moves) moved = moved || mv.first == v;
+          if (moved) continue;
+          const Vec2 pv = at(v);
+          const Vec2 e0 = at(m.nxt[v]) - pv;
+          auto ccw = [&](Vec2 d) {
+            double a = std::atan2(cross(e0, d), dot(e0, d));
+            return a < -1e-9 ? a + 2 * kPi : std::max(0.0, a);
+          };
+          const double wedge = ccw(at(m.prv[v]) - pv) + 1e-6;
+          const Vec2 nb = at(Q[(c + 1) % 4]) - pv, na = at(Q[(c + 3) % 4]) - pv;
+          const double ab = ccw(nb), aa = ccw(na);
+          if (ab > wedge || aa > wedge || ab > aa + 1e-9) {
+            out = true;
+            if (trace)
+              std::fprintf(stderr, "  wedge: corner %d of quad %zu (v %d) ab %.4f aa %.4f wedge %.4f\n", c, q, v, ab, aa, wedge);
+          }
+        }
+        if (out) {
+          flag(P.quad_src[q], 6);
+          continue;
+        }
       }
       // new edges must not cross front edges
       for (int c = 0; c < 4; ++c) {
         Handle h0 = Q[c], h1 = Q[(c + 1) % 4];
-        if (h0 >= 0 && h1 >= 0) continue;
+        if (h0 >= 0 && h1 >= 0 && m.on_front(h0) && (m.nxt[h0] == h1 || m.prv[h0] == h1)) continue;
         Vec2 x0 = at(h0), x1 = at(h1);
         Vec2 mid = (x0 + x1) * 0.5;
         double r = 0.5 * norm(x1 - x0) + 2.0 * m.cell;
@@ -210,7 +268,7 @@ struct RowBuilder {
           if (f == h0 || f == h1 || g == h0 || g == h1) return;
           if (pf_segments_cross(x0, x1, m.p[f], m.p[g])) crossed = true;
         });
-        if (crossed) flag(P.quad_src[q]);
+        if (crossed) flag(P.quad_src[q], 2);
       }
     }
     // clearance of new points to non-local fronts
@@ -223,12 +281,30 @@ struct RowBuilder {
         if (close || local(src, f) || local(src, m.nxt[f])) return;
         if (pf_point_segment_distance(x, m.p[f], m.p[m.nxt[f]]) < need) close = true;
       });
-      if (close) flag(src);
+      if (close) flag(src, 3);
+    }
+    // in a small loop every node is local: new points must lie inside the loop
+    if (m.loops[m.loop_of[row.R[0]]].size <= 40) {
+      const int id = m.loop_of[row.R[0]];
+      for (std::size_t i = 0; i < P.pts.size(); ++i) {
+        const Vec2 x = P.pts[i];
+        bool in = false;
+        int n = m.loops[id].head;
+        do {
+          Vec2 a = m.p[n], b = m.p[m.nxt[n]];
+          if ((a.y > x.y) != (b.y > x.y) && x.x < a.x + (x.y - a.y) * (b.x - a.x) / (b.y - a.y)) in = !in;
+          n = m.nxt[n];
+        } while (n != m.loops[id].head);
+        if (in != (m.loop_area(id) > 0)) flag(P.pt_src[i], 5);
+      }
     }
     // tuck moves must keep the old quads valid
     for (const auto& mv : P.moves)
       for (int q : m.nq[mv.first])
         if (m.quality_with(q, mv.first, mv.second) < opt.min_new_quality) flag(idx[mv.first]);
+    if (trace && bad >= 0)
+      std::fprintf(stderr, "row of %d (circle %d) at (%.3g, %.3g): bad %d reason %d  angB %.0f edges %d ang1 %.0f\n", k, row.circle ? 1 : 0,
+                   m.p[row.R[0]].x, m.p[row.R[0]].y, bad, why, m.angle(row.R[0]) * 57.3, m.edge_count(row.R[0]), m.angle(row.R[1]) * 57.3);
     return bad;
   }
 
@@ -334,129 +410,152 @@ bool add_row(PaveMesh& m, int id, int& cursor, const PaveFrontOptions& opt, Pave
     ends.push_back(best);
     std::sort(ends.begin(), ends.end());
   }
-  Row row;
-  if (ends.empty()) {
-    row.circle = true;
-    row.R = nodes;
-    row.kind = kind;
-    B.th = th;
-  } else {
-    const std::size_t b = ends[0], e = ends[1 % ends.size()];
-    for (std::size_t i = b;; i = (i + 1) % n) {
-      row.R.push_back(nodes[i]);
-      row.kind.push_back(row.R.size() == 1 ? Kind::End : kind[i]);
-      B.th.push_back(th[i]);
-      if (i == e && row.R.size() > 1) break;
+  auto try_row = [&](std::size_t which) -> bool {
+    B.th.clear();
+    Row row;
+    if (ends.empty()) {
+      row.circle = true;
+      row.R = nodes;
+      row.kind = kind;
+      B.th = th;
+    } else {
+      const std::size_t b = ends[which], e = ends[(which + 1) % ends.size()];
+      for (std::size_t i = b;; i = (i + 1) % n) {
+        row.R.push_back(nodes[i]);
+        row.kind.push_back(row.R.size() == 1 ? Kind::End : kind[i]);
+        B.th.push_back(th[i]);
+        if (i == e && row.R.size() > 1) break;
+      }
+      row.kind.back() = Kind::End;
     }
-    row.kind.back() = Kind::End;
-  }
-  const std::size_t k = row.R.size();
-  auto interior = [&](std::size_t i) { return row.circle || (i > 0 && i + 1 < k); };
-  Plan P;
-  if (!B.plan(row, P)) return false;
-  // size ratio of the new row: tucks or wedges (FASTQ adjrow.f, decided before the row is built)
-  {
-    double len = 0, refs = 0;
-    int cnt = 0;
-    for (std::size_t i = 0; i < k; ++i) {
-      std::size_t j = (i + 1) % k;
-      if (!interior(i) || !interior(j) || (!row.circle && j == 0)) continue;
-      len += norm(B.pos(P, P.off[j].front()) - B.pos(P, P.off[i].back()));
-      refs += 0.5 * (m.ref[row.R[i]] + m.ref[row.R[j]]);
-      ++cnt;
-    }
-    const double rho = refs > 0 ? len / refs : 1.0;
-    auto eligible = [&](std::size_t i, bool tuck) {
-      if (!interior(i) || row.kind[i] != Kind::Side || m.fixed[row.R[i]]) return false;
-      if (tuck) {
-        if (m.depth[row.R[i]] < 1 || m.edge_count(row.R[i]) != 3 || B.th[i] > kPi) return false;
-        for (int s : {-2, -1, 1, 2}) {
+    const std::size_t k = row.R.size();
+    auto interior = [&](std::size_t i) { return row.circle || (i > 0 && i + 1 < k); };
+    Plan P;
+    if (!B.plan(row, P)) return false;
+    // size ratio of the new row: tucks or wedges (FASTQ adjrow.f, decided before the row is built)
+    {
+      double len = 0, refs = 0;
+      int cnt = 0;
+      for (std::size_t i = 0; i < k; ++i) {
+        std::size_t j = (i + 1) % k;
+        if (!interior(i) || !interior(j) || (!row.circle && j == 0)) continue;
+        len += norm(B.pos(P, P.off[j].front()) - B.pos(P, P.off[i].back()));
+        refs += 0.5 * (m.ref[row.R[i]] + m.ref[row.R[j]]);
+        ++cnt;
+      }
+      const double rho = refs > 0 ? len / refs : 1.0;
+      auto eligible = [&](std::size_t i, bool tuck) {
+        if (!interior(i) || row.kind[i] != Kind::Side || m.fixed[row.R[i]]) return false;
+        if (tuck) {
+          if (m.depth[row.R[i]] < 1 || m.edge_count(row.R[i]) != 3 || B.th[i] > kPi) return false;
+          for (int s : {-2, -1, 1, 2}) {
+            std::size_t j = (i + k + s) % k;
+            if (!row.circle && (static_cast<int>(i) + s < 0 || i + s >= k)) return false;
+            if (!interior(j) || row.kind[j] != Kind::Side) return false;
+          }
+          return true;
+        }
+        if (B.th[i] < kPi) return false;
+        for (int s : {-1, 1}) {
           std::size_t j = (i + k + s) % k;
-          if (!row.circle && (static_cast<int>(i) + s < 0 || i + s >= k)) return false;
-          if (!interior(j) || row.kind[j] != Kind::Side) return false;
+          if (row.kind[j] == Kind::Corner) return false;
         }
         return true;
-      }
-      if (B.th[i] < kPi) return false;
-      for (int s : {-1, 1}) {
-        std::size_t j = (i + k + s) % k;
-        if (row.kind[j] == Kind::Corner) return false;
-      }
-      return true;
-    };
-    const bool tuck = rho < opt.tuck_ratio, wedge = rho > opt.wedge_ratio;
-    if ((tuck || wedge) && cnt >= 3) {
-      int want = static_cast<int>(std::lround(cnt * (tuck ? 1 - rho : rho - 1) / 2));
-      want = std::clamp(want, 1, std::max(1, cnt / 4));
-      const double step = static_cast<double>(k) / want;
-      int done = 0;
-      const std::vector<Kind> saved = row.kind;
-      for (int t = 0; t < want; ++t) {
-        std::size_t c = static_cast<std::size_t>(step * (t + 0.5)) % k;
-        for (std::size_t off = 0; off < k / (2 * want) + 1; ++off) {
-          std::size_t i1 = (c + off) % k, i2 = (c + k - off) % k;
-          std::size_t pick = eligible(i1, tuck) ? i1 : eligible(i2, tuck) ? i2 : k;
-          if (pick == k) continue;
-          row.kind[pick] = tuck ? Kind::Tuck : Kind::Corner;
-          ++done;
-          break;
+      };
+      const bool tuck = rho < opt.tuck_ratio, wedge = rho > opt.wedge_ratio;
+      if ((tuck || wedge) && cnt >= 3) {
+        int want = static_cast<int>(std::lround(cnt * (tuck ? 1 - rho : rho - 1) / 2));
+        want = std::clamp(want, 1, std::max(1, cnt / 4));
+        const double step = static_cast<double>(k) / want;
+        int done = 0;
+        const std::vector<Kind> saved = row.kind;
+        for (int t = 0; t < want; ++t) {
+          std::size_t c = static_cast<std::size_t>(step * (t + 0.5)) % k;
+          for (std::size_t off = 0; off < k / (2 * want) + 1; ++off) {
+            std::size_t i1 = (c + off) % k, i2 = (c + k - off) % k;
+            std::size_t pick = eligible(i1, tuck) ? i1 : eligible(i2, tuck) ? i2 : k;
+            if (pick == k) continue;
+            row.kind[pick] = tuck ? Kind::Tuck : Kind::Corner;
+            ++done;
+            break;
+          }
         }
-      }
-      if (done > 0) {
-        Plan P2;
-        if (B.plan(row, P2) && B.check(row, P2) < 0) {
-          P = std::move(P2);
-          (tuck ? st.tucks : st.wedges) += done;
-        } else {
-          row.kind = saved;
-          B.plan(row, P);
+        if (done > 0) {
+          Plan P2;
+          if (B.plan(row, P2) && B.check(row, P2) < 0) {
+            P = std::move(P2);
+            (tuck ? st.tucks : st.wedges) += done;
+          } else {
+            row.kind = saved;
+            B.plan(row, P);
+          }
         }
       }
     }
-  }
-  // check and shorten
-  for (int attempt = 0; attempt < 64; ++attempt) {
-    int bad = B.check(row, P);
-    if (bad < 0) {
-      B.commit(row, P, id, touched);
-      cursor = row.circle ? m.loops[id].head : touched.back();
-      ++st.rows;
-      return true;
-    }
-    if (row.circle) {
-      // open the circle: the failing node and the one opposite become row ends
-      Row r2;
-      const std::size_t b = static_cast<std::size_t>(bad) % k, e = (b + k / 2) % k;
-      std::vector<double> th2;
-      for (std::size_t i = b;; i = (i + 1) % k) {
-        r2.R.push_back(row.R[i]);
-        r2.kind.push_back(row.kind[i] == Kind::Tuck ? Kind::Side : row.kind[i]);
-        th2.push_back(B.th[i]);
-        if (i == e) break;
+    // check and shorten
+    for (int attempt = 0; attempt < 64; ++attempt) {
+      int bad = B.check(row, P);
+      if (bad < 0) {
+        B.commit(row, P, id, touched);
+        cursor = row.circle ? m.loops[id].head : touched.back();
+        ++st.rows;
+        return true;
       }
-      r2.kind.front() = r2.kind.back() = Kind::End;
-      row = std::move(r2);
-      B.th = std::move(th2);
-    } else {
-      const std::size_t cut = static_cast<std::size_t>(std::max(1, bad <= 0 ? 1 : bad));
-      if (cut >= row.R.size() - 1 && bad >= 0) {
-        // the problem is at the last quad: shorten by one
-        if (row.R.size() <= 2) return false;
-        row.R.pop_back();
-        row.kind.pop_back();
-        B.th.pop_back();
+      if (row.circle) {
+        // open the circle: the failing node and the one opposite become row ends
+        Row r2;
+        const std::size_t b = static_cast<std::size_t>(bad) % k, e = (b + k / 2) % k;
+        std::vector<double> th2;
+        for (std::size_t i = b;; i = (i + 1) % k) {
+          r2.R.push_back(row.R[i]);
+          r2.kind.push_back(row.kind[i] == Kind::Tuck ? Kind::Side : row.kind[i]);
+          th2.push_back(B.th[i]);
+          if (i == e) break;
+        }
+        r2.kind.front() = r2.kind.back() = Kind::End;
+        row = std::move(r2);
+        B.th = std::move(th2);
       } else {
-        row.R.resize(cut + 1);
-        row.kind.resize(cut + 1);
-        B.th.resize(cut + 1);
+        // end the row earlier, at a node that can be a row end (not a flat one)
+        std::size_t last = row.R.size() - 1;
+        std::size_t e = std::min<std::size_t>(static_cast<std::size_t>(std::max(1, bad)), last - 1);
+        while (e >= 1 && B.th[e] > 160.0 * kPi / 180.0) --e;
+        if (e < 1) return false;
+        row.R.resize(e + 1);
+        row.kind.resize(e + 1);
+        B.th.resize(e + 1);
+        for (auto& kd : row.kind)
+          if (kd == Kind::Tuck) kd = Kind::Side;
+        row.kind.back() = Kind::End;
+        if (row.R.size() < 2) return false;
       }
-      for (auto& kd : row.kind)
-        if (kd == Kind::Tuck) kd = Kind::Side;
-      row.kind.back() = Kind::End;
-      if (row.R.size() < 2) return false;
+      if (!B.plan(row, P)) return false;
+      if (!row.circle && row.R.size() == 2 && B.check(row, P) >= 0) return false;
     }
-    if (!B.plan(row, P)) return false;
-    if (!row.circle && row.R.size() == 2 && B.check(row, P) >= 0) return false;
+    return false;
+  };
+  const std::size_t tries = ends.empty() ? 1 : std::min<std::size_t>(ends.size(), 8);
+  for (std::size_t w = 0; w < tries; ++w)
+    if (try_row(w)) return true;
+  // last resort: one quad on the sharpest pair of adjacent nodes (a notch), whatever their status
+  if (n >= 6) {
+    std::vector<std::size_t> order(n);
+    for (std::size_t i = 0; i < n; ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+      return th[x] + th[(x + 1) % n] < th[y] + th[(y + 1) % n];
+    });
+    for (std::size_t t = 0; t < std::min<std::size_t>(n, 24); ++t) {
+      const std::size_t i = order[t], j = (i + 1) % n;
+      Row row{{nodes[i], nodes[j]}, false, {Kind::End, Kind::End}};
+      B.th = {th[i], th[j]};
+      Plan P;
+      if (B.plan(row, P) && B.check(row, P) < 0) {
+        B.commit(row, P, id, touched);
+        cursor = touched.back();
+        ++st.rows;
+        return true;
+      }
+    }
   }
   return false;
 }

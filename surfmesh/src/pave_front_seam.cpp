@@ -43,7 +43,7 @@ int seam_small_angles(PaveMesh& m, std::vector<int> nodes, const PaveFrontOption
     const int id = m.loop_of[n1];
     if (m.loops[id].size < 4) continue;
     const double th = m.angle(n1);
-    const double lim = m.edge_count(n1) >= 5 ? 2 * limit : limit;
+    const double lim = m.edge_count(n1) >= 5 ? 1.6 * limit : limit;
     if (th >= lim || m.fixed[n1]) continue;
     const int n0 = m.prv[n1], n2 = m.nxt[n1];
     if (m.fixed[n0] && m.fixed[n2]) continue;

@@ -32,13 +32,29 @@ void neighbours(const PaveMesh& m, int n, std::vector<int>& out) {
   }
 }
 
+/// A front node moved to y must not make its front edges cross other front edges.
+bool front_edges_clear(const PaveMesh& m, int n, Vec2 y) {
+  if (!m.on_front(n)) return true;
+  const int a = m.prv[n], b = m.nxt[n];
+  const double r = std::max(norm(m.p[a] - y), norm(m.p[b] - y)) + 2 * m.cell;
+  bool ok = true;
+  m.near(y, r, [&](int f) {
+    const int g = m.nxt[f];
+    if (!ok || f == n || g == n) return;
+    if ((f != a && g != a && pf_segments_cross(m.p[a], y, m.p[f], m.p[g])) ||
+        (f != b && g != b && pf_segments_cross(y, m.p[b], m.p[f], m.p[g])))
+      ok = false;
+  });
+  return ok;
+}
+
 /// Guarded move of n towards x; returns the distance moved.
 double guarded_move(PaveMesh& m, int n, Vec2 x) {
   const Vec2 old = m.p[n];
   const double floor_q = std::min(0.1, worst_around(m, n, old));
   for (double f : {1.0, 0.5, 0.25}) {
     Vec2 y = old + (x - old) * f;
-    if (worst_around(m, n, y) >= floor_q) {
+    if (worst_around(m, n, y) >= floor_q && front_edges_clear(m, n, y)) {
       m.move(n, y);
       return norm(y - old);
     }

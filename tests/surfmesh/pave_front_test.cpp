@@ -137,7 +137,7 @@ TEST(PaveFront, SyntheticDiskBeatsIndirectOnIrregularNodes) {
   EXPECT_LT(af.irregular_fraction(), old.irregular_fraction());
 }
 
-TEST(PaveFront, DISABLED_SyntheticPlateWithThreeHolesBeatsIndirectOnIrregularNodes) {
+TEST(PaveFront, SyntheticPlateWithThreeHolesBeatsIndirectOnIrregularNodes) {
   std::vector<std::function<BoundaryLoop(const SurfaceDomain&, ModelMesh&)>> make{
       [](const SurfaceDomain& d, ModelMesh& mm) { return square_loop(d, mm, 10, 20); },
       [](const SurfaceDomain& d, ModelMesh& mm) { return circle_loop(d, mm, {-4, -4}, 2, 24, true); },
@@ -193,7 +193,7 @@ void plate_with_three_holes(geom::Model& m) {
   m.subtract(tools, {b});
 }
 
-TEST(PaveFront, DISABLED_PlateWithThreeHoles) {
+TEST(PaveFront, PlateWithThreeHoles) {
   geom::Model m;
   plate_with_three_holes(m);
   PaveMethod used = PaveMethod::None, used_old = PaveMethod::None;

@@ -17,7 +17,7 @@ namespace hexloom::surfmesh::detail {
 
 /// Settings of the advancing-front paver (angles in degrees).
 struct PaveFrontOptions {
-  double seam_angle = 25;        ///< seam (pinch) a free front node whose angle is below this
+  double seam_angle = 35;        ///< seam (pinch) a free front node below this (x1.6 with >= 5 edges)
   double tuck_ratio = 0.8;       ///< tucks when the new row's edges are below this x the reference size
   double wedge_ratio = 1.25;     ///< wedges when they are above this
   double join_factor = 1.6;      ///< join facing fronts closer than this x the local size
@@ -69,6 +69,13 @@ bool join_fronts(PaveMesh& m, const std::vector<int>& nodes, double factor, cons
 
 /// Close a small positive loop (2..10 nodes) with quads; false if no valid closure was found.
 bool close_loop(PaveMesh& m, int id, double min_quality, PaveFrontStats& st);
+
+/// A small loop that cannot be closed well takes back the quads behind its edges (up to 3, each
+/// adding 2 loop nodes) until it can; false if it still cannot.
+bool reopen_and_close(PaveMesh& m, int id, PaveFrontStats& st);
+
+/// Best quality close_loop could reach on a polygon of 2..10 points (-2 if none).
+double closure_quality(const std::vector<Vec2>& P);
 
 /// Doublets and diamonds (Canann et al. 1994 style); returns the number of changes.
 int cleanup_mesh(PaveMesh& m);
