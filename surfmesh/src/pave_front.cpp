@@ -173,7 +173,9 @@ PaveFrontResult pave_front(const std::vector<std::vector<Vec2>>& loops, const Pa
       bool row_ok = add_row(m, id, cursor[id], opt, st, touched);
       if (!row_ok) {
         // sharp nodes block rows: seam them and try again
-        const int seams = seam_small_angles(m, m.loop_nodes(id), opt, new_loops);
+        PaveFrontOptions wide = opt;
+        wide.seam_angle = 1.5 * opt.seam_angle;
+        const int seams = seam_small_angles(m, m.loop_nodes(id), wide, new_loops);
         st.seams += seams;
         if (seams > 0 && m.loops[id].alive) {
           if (m.loops[id].size <= 16 && closable(m, id)) break;

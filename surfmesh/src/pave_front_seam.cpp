@@ -49,7 +49,23 @@ int seam_small_angles(PaveMesh& m, std::vector<int> nodes, const PaveFrontOption
     if (m.fixed[n0] && m.fixed[n2]) continue;
     if (share_quad(m, n0, n2)) continue;
     const int keep = m.fixed[n2] ? n2 : n0, gone = keep == n0 ? n2 : n0;
-    const Vec2 x = m.fixed[keep] ? m.p[keep] : (m.p[n0] + m.p[n2]) * 0.5;
+    // the kept node goes to the midpoint when both are free and its new front edges cross nothing
+    Vec2 x = m.p[keep];
+    if (!m.fixed[keep]) {
+      const Vec2 mid = (m.p[n0] + m.p[n2]) * 0.5;
+      const int a = gone == n2 ? m.prv[n0] : m.prv[n0];
+      const int b = gone == n2 ? m.nxt[n2] : m.nxt[n2];
+      bool ok = true;
+      m.near(mid, std::max(norm(m.p[a] - mid), norm(m.p[b] - mid)) + 2 * m.cell, [&](int f) {
+        const int g = m.nxt[f];
+        for (int u : {n0, n1, n2}) if (f == u || g == u) return;
+        if (!ok) return;
+        if ((f != a && g != a && pf_segments_cross(m.p[a], mid, m.p[f], m.p[g])) ||
+            (f != b && g != b && pf_segments_cross(mid, m.p[b], m.p[f], m.p[g])))
+          ok = false;
+      });
+      if (ok) x = mid;
+    }
     if (merged_quality(m, gone, keep, x) < 0.05) continue;
     // relink the front without n1 and gone
     if (gone == n2) {

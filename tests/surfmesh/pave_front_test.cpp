@@ -243,7 +243,7 @@ TEST(PaveFront, HemisphereDome) {
   expect_issue_quality("sphere (hemisphere dome)", af);
 }
 
-TEST(PaveFront, DISABLED_Torus) {
+TEST(PaveFront, Torus) {
   PaveMethod used = PaveMethod::None;
   geom::Model m;
   m.torus(5, 1.5);

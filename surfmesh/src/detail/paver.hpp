@@ -14,7 +14,7 @@ enum class PaveMethod { None, AdvancingFront, Indirect };
 const char* to_string(PaveMethod m);
 
 struct PaveOptions {
-  bool advancing_front = false;  ///< true: advancing-front paving first (switch while it matures)
+  bool advancing_front = true;  ///< false: the indirect method only (comparisons)
   PaveFrontOptions front;
 };
 
