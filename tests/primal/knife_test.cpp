@@ -92,6 +92,7 @@ TEST(Knife, NonKnifeDegenerateElementIsReportedAndKept) {
   EXPECT_EQ(d.size(), 1u);
   EXPECT_EQ(m.num_hexes(), 1u);
   EXPECT_TRUE(check_valid(m).empty());
+  EXPECT_GT(count_inverted(m).min_sj, 0.0);
 }
 
 TEST(Knife, KnivesBasedOnTheSameFaceCancel) {

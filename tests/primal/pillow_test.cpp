@@ -72,6 +72,7 @@ TEST(Pillow, NonManifoldShrinkSetFailsAndLeavesMeshUnchanged) {
   EXPECT_NE(r.status.message.find("non-manifold"), std::string::npos) << r.status.message;
   EXPECT_EQ(m.num_hexes(), 4u);
   EXPECT_TRUE(check_valid(m).empty());
+  EXPECT_GT(min_sj(m), 0.0);
 }
 
 TEST(Pillow, DetectsAndRemovesFlatBoundaryDoublet) {
@@ -98,6 +99,7 @@ TEST(Pillow, MappedGridNeedsNoPillow) {
   auto r = auto_pillow(m);
   EXPECT_EQ(r.new_hexes, 0u);
   EXPECT_TRUE(check_valid(m).empty());
+  EXPECT_DOUBLE_EQ(min_sj(m), 1.0);
 }
 
 TEST(Pillow, ThroughSurfacePassesTheLayerThroughIt) {

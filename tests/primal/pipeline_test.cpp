@@ -7,6 +7,7 @@
 #include "hexloom/primal/pillow.hpp"
 #include "hexloom/primal/placement.hpp"
 #include "hexloom/primal/quality_report.hpp"
+#include "hexloom/primal/smooth.hpp"
 #include "hexloom/primal/validity.hpp"
 
 using namespace hexloom;
@@ -89,4 +90,6 @@ TEST(Pipeline, LocalPillowShrinkSetIsTheDoubletHexes) {
   EXPECT_GT(set1.size(), set0.size());
   EXPECT_LT(set1.size(), s.mesh.num_hexes());
   for (HexId h : set0) EXPECT_TRUE(std::binary_search(set1.begin(), set1.end(), h));
+  EXPECT_TRUE(check_valid(s.mesh).empty());
+  EXPECT_GT(count_inverted(s.mesh).min_sj, 0.0);
 }

@@ -7,6 +7,7 @@
 #include "fixtures/structured.hpp"
 #include "hexloom/core/error.hpp"
 #include "hexloom/primal/quality_report.hpp"
+#include "hexloom/primal/smooth.hpp"
 
 using namespace hexloom;
 using namespace hexloom::primal;
@@ -90,6 +91,7 @@ TEST(Placement, FrameIndependentAndReproducible) {
   EXPECT_EQ(err2, 0.0);
   EXPECT_LT(err, 1e-6);
   EXPECT_TRUE(check_valid(b).empty());
+  EXPECT_GT(count_inverted(b).min_sj, 0.0);
 }
 
 TEST(Placement, RejectsBoundaryNodeOutsideTheFixedRange) {
