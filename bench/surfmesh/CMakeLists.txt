@@ -1,5 +1,7 @@
 add_executable(surfmesh_bench pave_bench.cpp)
 target_link_libraries(surfmesh_bench PRIVATE hexloom::surfmesh benchmark::benchmark)
+# the bench switches the paving method through the internal paver options (detail/paver.hpp)
+target_include_directories(surfmesh_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../surfmesh/src)
 hexloom_warnings(surfmesh_bench)
 add_executable(surfmesh_quality_cases quality_cases.cpp)
 target_link_libraries(surfmesh_quality_cases PRIVATE hexloom::surfmesh)

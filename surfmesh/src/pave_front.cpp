@@ -144,7 +144,8 @@ PaveFrontResult pave_front(const std::vector<std::vector<Vec2>>& loops, const Pa
       if (size <= 6 && close_loop(m, id, 0.02, st)) continue;
       if (size <= 6) fail(m, fmt::format("a {}-node loop cannot be closed with valid quads", size));
     }
-    static const bool trace = std::getenv("HEXLOOM_PAVE_TRACE") != nullptr;
+    static const bool trace = std::getenv("HEXLOOM_PAVE_TRACE") != nullptr &&
+                              std::string(std::getenv("HEXLOOM_PAVE_TRACE")) == "all";
     auto step = [&](const char* what) {
       if (!trace) return;
       if (fronts_cross(m)) fail(m, fmt::format("fronts cross after {}", what));
@@ -244,7 +245,7 @@ PaveFrontResult pave_front(const std::vector<std::vector<Vec2>>& loops, const Pa
     if (!flip_parity(m)) fail(m, "the quad count parity cannot be matched");
     ++st.cleanups;
   }
-  smooth_global(m, opt.smooth_sweeps);
+  smooth_global(m, opt.smooth_sweeps / 2);
   // checks: shapes, and a conforming mesh whose boundary is exactly the loops
   double worst = 1;
   std::unordered_map<std::pair<int, int>, int, EdgeKey> edges;

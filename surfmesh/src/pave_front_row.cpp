@@ -7,12 +7,12 @@
 /// through the front grid) before anything is changed; a row that fails is shortened.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <numbers>
 #include <unordered_map>
 
 #include "detail/pave_front.hpp"
+#include "hexloom/core/log.hpp"
 
 namespace hexloom::surfmesh::detail {
 namespace {
@@ -197,8 +197,9 @@ struct RowBuilder {
       return pos(P, h);
     };
     int bad = -1;
-    static const bool trace = std::getenv("HEXLOOM_PAVE_TRACE") != nullptr;
+    static const bool trace = std::getenv("HEXLOOM_PAVE_TRACE") != nullptr;  // debugging aid
     int why = 0;
+    // reasons (for the trace): 1 shape, 2 crossing, 3 clearance, 4 aspect ratio, 5 outside the loop, 6 outside the wedge
     auto flag = [&](int src, int reason = 0) {
       if (bad < 0 || src < bad) bad = src, why = reason;
     };
@@ -246,7 +247,8 @@ struct RowBuilder {
           if (ab > wedge || aa > wedge || ab > aa + 1e-9) {
             out = true;
             if (trace)
-              std::fprintf(stderr, "  wedge: corner %d of quad %zu (v %d) ab %.4f aa %.4f wedge %.4f\n", c, q, v, ab, aa, wedge);
+              log::debug("pave", "wedge: corner {} of quad {} (node {}) {:.4f} {:.4f} wedge {:.4f}", c, q, v, ab, aa,
+                         wedge);
           }
         }
         if (out) {
@@ -303,8 +305,9 @@ struct RowBuilder {
       for (int q : m.nq[mv.first])
         if (m.quality_with(q, mv.first, mv.second) < opt.min_new_quality) flag(idx[mv.first]);
     if (trace && bad >= 0)
-      std::fprintf(stderr, "row of %d (circle %d) at (%.3g, %.3g): bad %d reason %d  angB %.0f edges %d ang1 %.0f\n", k, row.circle ? 1 : 0,
-                   m.p[row.R[0]].x, m.p[row.R[0]].y, bad, why, m.angle(row.R[0]) * 57.3, m.edge_count(row.R[0]), m.angle(row.R[1]) * 57.3);
+      log::debug("pave", "row of {} (circle {}) at ({:.3g}, {:.3g}): refused at {} (reason {}), angle {:.0f} deg, {} edges", k,
+                 row.circle ? 1 : 0, m.p[row.R[0]].x, m.p[row.R[0]].y, bad, why, m.angle(row.R[0]) * 180 / kPi,
+                 m.edge_count(row.R[0]));
     return bad;
   }
 
@@ -504,7 +507,17 @@ bool add_row(PaveMesh& m, int id, int& cursor, const PaveFrontOptions& opt, Pave
       if (row.circle) {
         // open the circle: the failing node and the one opposite become row ends
         Row r2;
-        const std::size_t b = static_cast<std::size_t>(bad) % k, e = (b + k / 2) % k;
+        // open the circle at the sharpest node near the problem and the sharpest one opposite
+        std::size_t b = static_cast<std::size_t>(bad) % k;
+        for (std::size_t t = 0; t <= (opt.open_at_sharpest ? 10u : 0u); ++t) {
+          std::size_t c = (static_cast<std::size_t>(bad) + k + t - 5) % k;
+          if (B.th[c] < B.th[b]) b = c;
+        }
+        std::size_t e = (b + k / 2) % k;
+        for (std::size_t t = 0; opt.open_at_sharpest && t <= k / 4; ++t) {
+          std::size_t c = (b + k / 2 + k + t - k / 8) % k;
+          if (c != b && c != (b + 1) % k && c != (b + k - 1) % k && B.th[c] < B.th[e]) e = c;
+        }
         std::vector<double> th2;
         for (std::size_t i = b;; i = (i + 1) % k) {
           r2.R.push_back(row.R[i]);
@@ -519,7 +532,7 @@ bool add_row(PaveMesh& m, int id, int& cursor, const PaveFrontOptions& opt, Pave
         // end the row earlier, at a node that can be a row end (not a flat one)
         std::size_t last = row.R.size() - 1;
         std::size_t e = std::min<std::size_t>(static_cast<std::size_t>(std::max(1, bad)), last - 1);
-        while (e >= 1 && B.th[e] > 160.0 * kPi / 180.0) --e;
+        while (e >= 1 && B.th[e] > (opt.open_at_sharpest ? 170.0 : 160.0) * kPi / 180.0) --e;
         if (e < 1) return false;
         row.R.resize(e + 1);
         row.kind.resize(e + 1);

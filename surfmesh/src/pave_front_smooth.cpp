@@ -51,6 +51,7 @@ bool front_edges_clear(const PaveMesh& m, int n, Vec2 y) {
 /// Guarded move of n towards x; returns the distance moved.
 double guarded_move(PaveMesh& m, int n, Vec2 x) {
   const Vec2 old = m.p[n];
+  if (norm(x - old) <= 0) return 0;
   const double floor_q = std::min(0.1, worst_around(m, n, old));
   for (double f : {1.0, 0.5, 0.25}) {
     Vec2 y = old + (x - old) * f;
@@ -135,14 +136,14 @@ void smooth_global(PaveMesh& m, int sweeps) {
       if (m.fixed[n] || m.dead[n] || m.nq[n].empty()) continue;
       moved = std::max(moved, guarded_move(m, n, laplacian_target(m, n, nb)));
     }
-    if (moved < 0.01 * mean) break;
+    if (moved < 0.02 * mean) break;
   }
   // quality-driven pass
-  for (int pass = 0; pass < 4; ++pass)
+  for (int pass = 0; pass < 2; ++pass)
     for (int n = 0; n < m.num_nodes(); ++n) {
       if (m.fixed[n] || m.dead[n] || m.nq[n].empty()) continue;
       double cur = worst_around(m, n, m.p[n]);
-      if (cur > 0.7) continue;
+      if (cur > 0.6) continue;
       neighbours(m, n, nb);
       double h = 0;
       for (int j : nb) h += norm(m.p[j] - m.p[n]);

@@ -28,6 +28,7 @@
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
 #include <mutex>
+#include <string>
 
 namespace hexloom::surfmesh::detail {
 namespace {
@@ -432,8 +433,12 @@ std::vector<Quad> pave_loops(const SurfaceDomain& dom, ModelMesh& mesh, const st
   if (opt.advancing_front) {
     std::vector<std::vector<Vec2>> uv;
     for (const auto& L : loops) uv.push_back(L.uv);
-    try {
-      PaveFrontResult r = pave_front(uv, opt.front);
+    // paving is heuristic: a second variant of the row rules is tried before giving up
+    PaveFrontOptions variant = opt.front;
+    variant.open_at_sharpest = !variant.open_at_sharpest;
+    std::string first_reason;
+    for (int attempt = 0; attempt < 2; ++attempt) try {
+      PaveFrontResult r = pave_front(uv, attempt == 0 ? opt.front : variant);
       std::vector<NodeId> gid(r.points.size());
       std::size_t k = 0;
       for (const auto& L : loops)
@@ -451,8 +456,12 @@ std::vector<Quad> pave_loops(const SurfaceDomain& dom, ModelMesh& mesh, const st
       if (used) *used = PaveMethod::AdvancingFront;
       return out;
     } catch (const PaveFailure& e) {
-      log::warn("surfmesh", "pave surface {}: advancing-front paving failed ({}); using the indirect method", s,
-                e.what());
+      if (attempt == 0) {
+        first_reason = e.what();
+        continue;
+      }
+      log::warn("surfmesh", "pave surface {}: advancing-front paving failed ({}; variant: {}); using the indirect method",
+                s, first_reason, e.what());
     }
   }
   std::vector<Quad> out = indirect_pave_loops(dom, mesh, loops);

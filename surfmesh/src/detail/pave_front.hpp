@@ -25,6 +25,9 @@ struct PaveFrontOptions {
   double accept_quality = 0.15;  ///< the final mesh must reach this minimum, else the paver fails
   int smooth_sweeps = 40;        ///< final length-weighted Laplacian sweeps
   bool cleanup = true;           ///< doublet and diamond removal
+  /// A circular row that fails opens at the sharpest nodes near the problem (else at the problem node);
+  /// row ends may then be as flat as 170 degrees (else 160).
+  bool open_at_sharpest = false;
 };
 
 /// What the paver did (for reports and tests).
