@@ -433,12 +433,15 @@ std::vector<Quad> pave_loops(const SurfaceDomain& dom, ModelMesh& mesh, const st
   if (opt.advancing_front) {
     std::vector<std::vector<Vec2>> uv;
     for (const auto& L : loops) uv.push_back(L.uv);
-    // paving is heuristic: a second variant of the row rules is tried before giving up
-    PaveFrontOptions variant = opt.front;
-    variant.open_at_sharpest = !variant.open_at_sharpest;
+    // paving is heuristic: two variants of the row rules are tried before giving up
+    std::vector<PaveFrontOptions> variants(3, opt.front);
+    variants[1].open_at_sharpest = !opt.front.open_at_sharpest;
+    variants[2].open_at_sharpest = !opt.front.open_at_sharpest;
+    variants[2].seam_angle = 0.85 * opt.front.seam_angle;
+    variants[2].tuck_ratio = 0.75;
     std::string first_reason;
-    for (int attempt = 0; attempt < 2; ++attempt) try {
-      PaveFrontResult r = pave_front(uv, attempt == 0 ? opt.front : variant);
+    for (std::size_t attempt = 0; attempt < variants.size(); ++attempt) try {
+      PaveFrontResult r = pave_front(uv, variants[attempt]);
       std::vector<NodeId> gid(r.points.size());
       std::size_t k = 0;
       for (const auto& L : loops)
@@ -456,11 +459,9 @@ std::vector<Quad> pave_loops(const SurfaceDomain& dom, ModelMesh& mesh, const st
       if (used) *used = PaveMethod::AdvancingFront;
       return out;
     } catch (const PaveFailure& e) {
-      if (attempt == 0) {
-        first_reason = e.what();
-        continue;
-      }
-      log::warn("surfmesh", "pave surface {}: advancing-front paving failed ({}; variant: {}); using the indirect method",
+      if (attempt == 0) first_reason = e.what();
+      if (attempt + 1 < variants.size()) continue;
+      log::warn("surfmesh", "pave surface {}: advancing-front paving failed ({}; last variant: {}); using the indirect method",
                 s, first_reason, e.what());
     }
   }
