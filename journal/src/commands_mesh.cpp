@@ -149,13 +149,35 @@ void scheme_command(Session& s, Args& a, const EntityList* e) {
     return;
   }
   if (e->type == EntityType::Volume || e->type == EntityType::Body) {
-    int k = a.choose({"map", "weave", "auto", "submap", "sweep", "tetmesh", "polyhedron", "tetprimitive"});
-    if (k < 0) a.unexpected("map, weave or auto");
-    if (k >= 3)
-      throw JournalError(fmt::format("{}: volume scheme '{}' is not available in hexloom (use map, weave or auto)",
+    int k = a.choose({"map", "weave", "auto", "sweep", "submap", "tetmesh", "polyhedron", "tetprimitive"});
+    if (k < 0) a.unexpected("map, weave, sweep or auto");
+    if (k >= 4)
+      throw JournalError(fmt::format("{}: volume scheme '{}' is not available in hexloom (use map, weave, sweep or auto)",
                                      a.command(), a.tokens()[a.position() - 1].text));
+    std::array<int, 2> st{0, 0};
+    if (k == 3) {
+      // CUBIT: sweep [source [surface] <id>] [target [surface] <id>] [other options]
+      while (!a.done()) {
+        int which = a.choose({"source", "target"});
+        if (which < 0) {
+          a.next();  // sweep options (propagate, smooth, ...) do not change the one-to-one sweep
+          continue;
+        }
+        a.accept("surface");
+        st[static_cast<std::size_t>(which)] = a.integer(which == 0 ? "source surface id" : "target surface id");
+        if (!s.model.exists(geom::EntityType::Surface, st[static_cast<std::size_t>(which)]))
+          throw JournalError(fmt::format("{}: surface {} does not exist", a.command(), st[static_cast<std::size_t>(which)]));
+      }
+    }
     while (!a.done()) a.next();
-    VolumeScheme vs = k == 0 ? VolumeScheme::Map : k == 1 ? VolumeScheme::Weave : VolumeScheme::Auto;
+    VolumeScheme vs = k == 0   ? VolumeScheme::Map
+                      : k == 1 ? VolumeScheme::Weave
+                      : k == 3 ? VolumeScheme::Sweep
+                               : VolumeScheme::Auto;
+    for (int v : volumes_of(s, *e)) {
+      if (k == 3) s.sweep_surfaces[v] = st;
+      else s.sweep_surfaces.erase(v);
+    }
     for (int v : volumes_of(s, *e)) s.volume_schemes[v] = vs;
     return;
   }
@@ -341,8 +363,10 @@ void register_mesh_commands(std::vector<CommandDef>& t) {
                "Interval count: hard on curves, soft (inherited) on surfaces and volumes.", interval_command});
   t.push_back({{"<entities>", "scheme"},
                "{curve <ids> scheme bias factor <f> [start vertex <v>] | dualbias factor <f> | equal} | {surface <ids> scheme "
-               "map|submap|pave|auto} | {volume <ids> scheme map|weave|auto}",
-               "Meshing schemes. Volume auto = map for logical boxes, whisker weaving otherwise.", scheme_command});
+               "map|submap|pave|auto} | {volume <ids> scheme map|weave|auto|sweep [source [surface] <s>] [target [surface] <t>]}",
+               "Meshing schemes. Volume auto = map for logical boxes, whisker weaving otherwise; sweep = one-to-one "
+               "translational sweep (source and target found when not given).",
+               scheme_command});
   t.push_back({{"<entities>", "vertex"}, "surface <ids> vertex <ids> type {end|side|corner|reversal}",
                "Override the vertex types corner picking uses when mapping a surface.",
                [](Session& s, Args& a, const EntityList* e) {

@@ -14,7 +14,9 @@
 #include "hexloom/primal/placement.hpp"
 #include "hexloom/primal/quality_report.hpp"
 #include "hexloom/primal/smooth.hpp"
+#include "hexloom/surfmesh/curve_mesher.hpp"
 #include "hexloom/surfmesh/surface_mesher.hpp"
+#include "hexloom/sweep/sweep.hpp"
 #include "hexloom/weave/weave.hpp"
 #include "weave_record.hpp"
 
@@ -95,9 +97,14 @@ HexMesh weave_volume(Session& s, int v, const QuadMesh& qm) {
       head += "\n  " + wr.report.substr(pos, e - pos);
       pos = e + 1;
     }
+    // a user with an extrusion wants a mesh: say how to get one
+    std::string hint;
+    if (auto plan = sweep::plan_sweep(s.model, v))
+      hint = fmt::format("\n  volume {} is a straight extrusion of surface {}: 'volume {} scheme sweep' meshes it", v,
+                         plan->source, v);
     throw MeshError(fmt::format("volume {}: whisker weaving stalled with {} faces left on the front ('list weave' "
-                                "prints the whole report){}{}",
-                                v, wr.front_faces, head, pos < wr.report.size() ? "\n  ..." : ""));
+                                "prints the whole report){}{}{}",
+                                v, wr.front_faces, head, pos < wr.report.size() ? "\n  ..." : "", hint));
   }
   HexMesh hm = std::move(wr.hexes);
   // CUBIT's weave workflow: place the interior nodes (untangle + condition-number smoothing, boundary
@@ -112,6 +119,58 @@ HexMesh weave_volume(Session& s, int v, const QuadMesh& qm) {
 
 }  // namespace
 
+namespace {
+
+/// Layers of a sweep: a count set on a linking curve, else the linking length over the size CUBIT would use.
+int sweep_layers(const Session& s, const sweep::SweepPlan& plan) {
+  for (int c : plan.linking_curves)
+    if (auto it = s.specs.curves.find(c); it != s.specs.curves.end() && it->second.intervals) return *it->second.intervals;
+  double size = 0;
+  if (auto it = s.specs.volumes.find(plan.volume); it != s.specs.volumes.end() && it->second.size) size = *it->second.size;
+  else if (auto is = s.specs.surfaces.find(plan.source); is != s.specs.surfaces.end() && is->second.size) size = *is->second.size;
+  else if (s.specs.default_size) size = *s.specs.default_size;
+  else size = surfmesh::auto_size(s.model);
+  if (auto it = s.specs.volumes.find(plan.volume); it != s.specs.volumes.end() && it->second.intervals)
+    return *it->second.intervals;
+  return std::max(1, static_cast<int>(std::lround(norm(plan.delta) / size)));
+}
+
+/// `volume <v> scheme sweep`: mesh the source surface, sweep it, and return the hexes over the volume's boundary
+/// quads (local ids as volume_boundary_quads gives them).
+HexMesh sweep_volume(Session& s, int v, QuadMesh& qm, std::vector<NodeId>& l2g, std::string& used) {
+  auto st = s.sweep_surfaces.count(v) ? s.sweep_surfaces.at(v) : std::array<int, 2>{0, 0};
+  std::string why;
+  auto plan = sweep::plan_sweep(s.model, v, st[0], st[1], &why);
+  if (!plan) throw MeshError(fmt::format("volume {}: cannot sweep: {}", v, why));
+  surfmesh::mesh_surfaces(s.model, s.mesh, s.specs, {plan->source});
+  const int layers = sweep_layers(s, *plan);
+  sweep::SweptVolume sw = sweep::sweep_volume(s.model, s.mesh, *plan, layers);
+  qm = surfmesh::volume_boundary_quads(s.model, s.mesh, v, l2g);
+  std::unordered_map<std::uint32_t, std::uint32_t> g2l;
+  for (std::size_t i = 0; i < l2g.size(); ++i) g2l[l2g[i].v] = static_cast<std::uint32_t>(i);
+  HexMesh hm;
+  for (NodeId n : id_range<NodeId>(qm.num_nodes())) hm.add_node(qm.position(n), qm.node_owner(n));
+  for (const Vec3& p : sw.interior) hm.add_node(p);
+  for (const auto& h : sw.hexes) {
+    Hex hx;
+    for (int k = 0; k < 8; ++k) {
+      const std::uint32_t g = h[k];
+      if (g >= sweep::SweptVolume::kInterior) {
+        hx[k] = NodeId(static_cast<std::uint32_t>(qm.num_nodes()) + (g - sweep::SweptVolume::kInterior));
+      } else {
+        auto it = g2l.find(g);
+        if (it == g2l.end()) throw MeshError(fmt::format("volume {}: swept node {} is not on the volume's boundary", v, g));
+        hx[k] = NodeId(it->second);
+      }
+    }
+    hm.add_hex(hx);
+  }
+  used = fmt::format("sweep {} -> {}, {} layers", plan->source, plan->target, layers);
+  return hm;
+}
+
+}  // namespace
+
 void mesh_volumes(Session& s, const std::vector<int>& volumes) {
   for (int v : volumes) {
     if (s.mesh.is_meshed(GeomRef::volume(v))) {
@@ -119,6 +178,24 @@ void mesh_volumes(Session& s, const std::vector<int>& volumes) {
       continue;
     }
     Timer timer;
+    VolumeScheme scheme0 = VolumeScheme::Auto;
+    if (auto it = s.volume_schemes.find(v); it != s.volume_schemes.end()) scheme0 = it->second;
+    if (scheme0 == VolumeScheme::Sweep) {
+      std::vector<NodeId> l2g;
+      QuadMesh qm;
+      std::string used;
+      HexMesh hm = sweep_volume(s, v, qm, l2g, used);
+      if (auto errs = check_valid(hm, &qm); !errs.empty())
+        throw MeshError(fmt::format("volume {}: invalid swept mesh ({}), not kept", v, errs.front()));
+      primal::InversionCount inv = primal::count_inverted(hm);
+      if (inv.inverted > 0 && !s.keep_invalid_mesh)
+        throw MeshError(fmt::format("volume {}: {} swept hexes are inverted (min scaled Jacobian {:.3f}); not kept", v,
+                                    inv.inverted, inv.min_sj));
+      store_volume(s, v, hm, l2g);
+      auto sum = primal::mesh_summary(hm, timer.seconds());
+      log::info("mesh", "{} ({})", primal::format_mesh_summary(sum, fmt::format("Volume {}", v)), used);
+      continue;
+    }
     surfmesh::mesh_volume_surfaces(s.model, s.mesh, s.specs, {v});  // logs one line per surface
     std::vector<NodeId> l2g;
     QuadMesh qm = surfmesh::volume_boundary_quads(s.model, s.mesh, v, l2g);

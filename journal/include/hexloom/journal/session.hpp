@@ -3,6 +3,7 @@
 /// A journal session: the model, its mesh, the meshing requests, the FE definitions and the
 /// APREPRO variables, plus the interpreter that runs commands, lines and files against them.
 #include <functional>
+#include <array>
 #include <map>
 #include <memory>
 #include <string>
@@ -21,7 +22,7 @@ namespace hexloom::journal {
 struct ReportedError : JournalError { using JournalError::JournalError; };
 
 /// Volume meshing schemes.
-enum class VolumeScheme { Auto, Map, Weave };
+enum class VolumeScheme { Auto, Map, Weave, Sweep };
 
 /// Parsed entity list (`volume 1 2 4 to 6`, `surface all except 3`, `curve in volume 2`).
 struct EntityList {
@@ -53,6 +54,8 @@ class Session {
   ModelMesh mesh;
   surfmesh::MeshSpecs specs;
   std::map<int, VolumeScheme> volume_schemes;
+  /// `volume <v> scheme sweep source <s> target <t>`: the surfaces given (0 = found by the sweeper).
+  std::map<int, std::array<int, 2>> sweep_surfaces;
   io::FeModel fe;
   Aprepro aprepro;
   std::string title = "hexloom";

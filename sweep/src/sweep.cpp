@@ -1,0 +1,276 @@
+/// @file sweep.cpp
+/// One-to-one translational sweep (see sweep.hpp).
+#include "hexloom/sweep/sweep.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <unordered_map>
+
+#include "hexloom/core/error.hpp"
+
+namespace hexloom::sweep {
+
+namespace {
+
+using geom::EntityType;
+
+double model_tol(const geom::Model& model, int volume) {
+  return 1e-6 * std::max(model.bbox(EntityType::Volume, volume).diagonal(), 1e-12);
+}
+
+Vec3 centre(const BBox& b) { return (b.lo + b.hi) * 0.5; }
+
+std::optional<SweepPlan> try_pair(const geom::Model& model, int volume, int s, int t, std::string& why) {
+  const double tol = model_tol(model, volume);
+  auto ps = model.surface_plane(s), pt = model.surface_plane(t);
+  if (!ps || !pt) {
+    why = fmt::format("surface {} is not planar", !ps ? s : t);
+    return std::nullopt;
+  }
+  if (std::abs(std::abs(dot(normalized(ps->normal), normalized(pt->normal))) - 1.0) > 1e-9) {
+    why = fmt::format("surfaces {} and {} are not parallel", s, t);
+    return std::nullopt;
+  }
+  const double as = model.surface_area(s), at = model.surface_area(t);
+  if (std::abs(as - at) > 1e-6 * std::max(as, at)) {
+    why = fmt::format("surfaces {} and {} differ in area ({:.6g}, {:.6g})", s, t, as, at);
+    return std::nullopt;
+  }
+  SweepPlan p;
+  p.volume = volume;
+  p.source = s;
+  p.target = t;
+  p.delta = centre(model.bbox(EntityType::Surface, t)) - centre(model.bbox(EntityType::Surface, s));
+  if (norm(p.delta) < 100 * tol) {
+    why = fmt::format("surfaces {} and {} coincide", s, t);
+    return std::nullopt;
+  }
+  auto vs = model.surface_vertices(s), vt = model.surface_vertices(t);
+  if (vs.size() != vt.size()) {
+    why = fmt::format("surfaces {} and {} have {} and {} vertices", s, t, vs.size(), vt.size());
+    return std::nullopt;
+  }
+  std::vector<int> faces = model.volume_surfaces(volume);
+  for (int v : vs) {
+    const Vec3 q = model.vertex_position(v) + p.delta;
+    int w = 0;
+    for (int c : vt)
+      if (distance(model.vertex_position(c), q) < 100 * tol) w = c;
+    if (!w) {
+      why = fmt::format("vertex {} of surface {} moved by the translation is not a vertex of surface {}", v, s, t);
+      return std::nullopt;
+    }
+    // the straight curve from v to w (a seam of a periodic side surface counts)
+    std::vector<int> cand = model.vertex_curves(v);
+    for (int f : faces)
+      for (int c : model.surface_seams(f)) cand.push_back(c);
+    int link = 0;
+    for (int c : cand) {
+      auto cv = model.curve_vertices(c);
+      if (!((cv[0] == v && cv[1] == w) || (cv[0] == w && cv[1] == v))) continue;
+      if (std::abs(model.curve_length(c) - norm(p.delta)) > 100 * tol) continue;
+      link = c;
+    }
+    if (!link) {
+      why = fmt::format("no straight curve joins vertex {} of surface {} to vertex {} of surface {}", v, s, w, t);
+      return std::nullopt;
+    }
+    p.linking_curves.push_back(link);
+  }
+  for (int c : model.surface_curves(s)) {
+    if (model.curve_is_seam(c)) continue;
+    const Vec3 m = model.curve_point_at_length(c, 0.5 * model.curve_length(c)) + p.delta;
+    bool found = false;
+    for (int tc : model.surface_curves(t)) found = found || model.project_to_curve(tc, m).distance < 100 * tol;
+    if (!found) {
+      why = fmt::format("curve {} of surface {} moved by the translation is not a curve of surface {}", c, s, t);
+      return std::nullopt;
+    }
+  }
+  return p;
+}
+
+}  // namespace
+
+std::optional<SweepPlan> plan_sweep(const geom::Model& model, int volume, int source, int target, std::string* why) {
+  std::string reason = "no pair of planar, parallel, congruent surfaces";
+  std::vector<int> faces = model.volume_surfaces(volume);
+  std::vector<int> ss = source ? std::vector<int>{source} : faces, ts = target ? std::vector<int>{target} : faces;
+  for (int s : ss)
+    for (int t : ts) {
+      if (s == t || (!source && !target && t < s)) continue;
+      std::string r;
+      if (auto p = try_pair(model, volume, s, t, r)) return p;
+      // keep the reason of the pair that got furthest (planar and parallel, then failed)
+      const bool shallow = r.find("not planar") != std::string::npos || r.find("not parallel") != std::string::npos;
+      if (source || target || !shallow) reason = r;
+    }
+  if (why) *why = reason;
+  return std::nullopt;
+}
+
+SweptVolume sweep_volume(const geom::Model& model, ModelMesh& mesh, const SweepPlan& plan, int layers) {
+  const int vol = plan.volume;
+  if (layers < 1) throw MeshError(fmt::format("sweep: volume {}: {} layers", vol, layers));
+  auto sit = mesh.surface_quads.find(plan.source);
+  if (sit == mesh.surface_quads.end())
+    throw MeshError(fmt::format("sweep: volume {}: source surface {} is not meshed", vol, plan.source));
+  const double tol = model_tol(model, vol);
+  std::vector<int> faces = model.volume_surfaces(vol);
+  for (int f : faces)
+    if (f != plan.source && mesh.surface_quads.count(f))
+      throw MeshError(fmt::format("sweep: volume {}: surface {} is already meshed; a swept volume meshes its target "
+                                  "and linking surfaces itself (delete its mesh first)",
+                                  vol, f));
+  // source entities -> target entities
+  std::map<int, int> vmap, link_of_vertex, cmap, linksurf;
+  {
+    auto vs = model.surface_vertices(plan.source);
+    auto vt = model.surface_vertices(plan.target);
+    for (std::size_t i = 0; i < vs.size(); ++i) {
+      const Vec3 q = model.vertex_position(vs[i]) + plan.delta;
+      for (int w : vt)
+        if (distance(model.vertex_position(w), q) < 100 * tol) vmap[vs[i]] = w;
+      link_of_vertex[vs[i]] = plan.linking_curves.at(i);
+    }
+    for (int c : model.surface_curves(plan.source)) {
+      if (model.curve_is_seam(c)) continue;
+      const Vec3 m = model.curve_point_at_length(c, 0.5 * model.curve_length(c)) + plan.delta;
+      for (int tc : model.surface_curves(plan.target))
+        if (model.project_to_curve(tc, m).distance < 100 * tol) cmap[c] = tc;
+      for (int f : model.curve_surfaces(c))
+        if (f != plan.source && std::find(faces.begin(), faces.end(), f) != faces.end()) linksurf[c] = f;
+      if (!cmap.count(c) || !linksurf.count(c))
+        throw MeshError(fmt::format("sweep: volume {}: curve {} of the source has no target curve or linking surface",
+                                    vol, c));
+    }
+  }
+  // source quads, outward of the volume
+  std::vector<Quad> src = sit->second;
+  if (model.surface_sense(plan.source, vol) < 0)
+    for (Quad& q : src) std::swap(q[1], q[3]);
+  // columns of nodes: layer 0 is the source node; new nodes are planned first, written after validation
+  struct NewNode {
+    Vec3 p;
+    GeomRef owner;  // dim 3: volume interior
+  };
+  std::vector<NewNode> planned;
+  std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> col;  // source node -> planned index per layer
+  auto column = [&](NodeId v) -> const std::vector<std::uint32_t>& {
+    auto [it, fresh] = col.try_emplace(v.v);
+    if (!fresh) return it->second;
+    const GeomRef o = mesh.node_owner(v);
+    const Vec3 p0 = mesh.position(v);
+    it->second.push_back(0xffffffffu);  // layer 0 = the source node itself
+    for (int k = 1; k <= layers; ++k) {
+      GeomRef owner;
+      const bool top = k == layers;
+      if (o.dim == 0) owner = top ? GeomRef::vertex(vmap.at(o.id)) : GeomRef::curve(link_of_vertex.at(o.id));
+      else if (o.dim == 1) owner = top ? GeomRef::curve(cmap.at(o.id)) : GeomRef::surface(linksurf.at(o.id));
+      else owner = top ? GeomRef::surface(plan.target) : GeomRef::volume(vol);
+      it->second.push_back(static_cast<std::uint32_t>(planned.size()));
+      planned.push_back({p0 + plan.delta * (static_cast<double>(k) / layers), owner});
+    }
+    return it->second;
+  };
+  for (const Quad& q : src)
+    for (NodeId v : q) {
+      const GeomRef o = mesh.node_owner(v);
+      if ((o.dim == 0 && !vmap.count(o.id)) || (o.dim == 1 && !cmap.count(o.id)) ||
+          (o.dim == 2 && o.id != plan.source) || o.dim < 0 || o.dim > 2)
+        throw MeshError(fmt::format("sweep: volume {}: node {} of the source mesh is not on surface {}", vol, v.v,
+                                    plan.source));
+      column(v);
+    }
+  // every swept boundary node must lie on its entity: otherwise this is not a straight extrusion
+  for (const NewNode& n : planned) {
+    double d = 0;
+    if (n.owner.dim == 0) d = distance(model.vertex_position(n.owner.id), n.p);
+    else if (n.owner.dim == 1) d = model.project_to_curve(n.owner.id, n.p).distance;
+    else if (n.owner.dim == 2) d = model.project_to_surface(n.owner.id, n.p).distance;
+    if (d > 1e3 * tol)
+      throw MeshError(fmt::format("sweep: volume {}: a swept node is {:.3g} off {} {} (not a straight extrusion of "
+                                  "surface {} along ({:.6g}, {:.6g}, {:.6g}))",
+                                  vol, d, n.owner.dim == 2 ? "surface" : n.owner.dim == 1 ? "curve" : "vertex",
+                                  n.owner.id, plan.source, plan.delta.x, plan.delta.y, plan.delta.z));
+  }
+  // write: boundary nodes into the mesh, volume nodes into the result
+  SweptVolume out;
+  out.layers = layers;
+  std::vector<std::uint32_t> id_of(planned.size());
+  for (std::size_t i = 0; i < planned.size(); ++i) {
+    if (planned[i].owner.dim == 3) {
+      id_of[i] = SweptVolume::kInterior + static_cast<std::uint32_t>(out.interior.size());
+      out.interior.push_back(planned[i].p);
+    } else {
+      id_of[i] = mesh.add_node(planned[i].p, planned[i].owner).v;
+    }
+  }
+  auto node = [&](NodeId v, int k) { return k == 0 ? v.v : id_of[col.at(v.v)[static_cast<std::size_t>(k)]]; };
+  // boundary edges of the source mesh (used by one source quad)
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> edge_use;
+  for (const Quad& q : src)
+    for (int i = 0; i < 4; ++i) ++edge_use[{std::min(q[i].v, q[(i + 1) % 4].v), std::max(q[i].v, q[(i + 1) % 4].v)}];
+  std::map<int, std::vector<Quad>> quads;  // outward of the volume
+  auto curve_of_edge = [&](NodeId a, NodeId b) {
+    const GeomRef oa = mesh.node_owner(a), ob = mesh.node_owner(b);
+    if (oa.dim == 1) return oa.id;
+    if (ob.dim == 1) return ob.id;
+    for (auto& [c, tc] : cmap) {
+      auto cv = model.curve_vertices(c);
+      if ((cv[0] == oa.id && cv[1] == ob.id) || (cv[0] == ob.id && cv[1] == oa.id)) return c;
+    }
+    throw MeshError(fmt::format("sweep: volume {}: source edge {}-{} is on no source curve", vol, a.v, b.v));
+  };
+  for (const Quad& q : src) {
+    for (int k = 0; k < layers; ++k) {
+      out.hexes.push_back({node(q[0], k), node(q[3], k), node(q[2], k), node(q[1], k), node(q[0], k + 1),
+                           node(q[3], k + 1), node(q[2], k + 1), node(q[1], k + 1)});
+    }
+    for (int i = 0; i < 4; ++i) {
+      NodeId a = q[i], b = q[(i + 1) % 4];
+      if (edge_use[{std::min(a.v, b.v), std::max(a.v, b.v)}] != 1) continue;
+      const int ls = linksurf.at(curve_of_edge(a, b));
+      for (int k = 0; k < layers; ++k)
+        quads[ls].push_back(Quad{NodeId(node(b, k)), NodeId(node(a, k)), NodeId(node(a, k + 1)), NodeId(node(b, k + 1))});
+    }
+    quads[plan.target].push_back(
+        Quad{NodeId(node(q[0], layers)), NodeId(node(q[3], layers)), NodeId(node(q[2], layers)), NodeId(node(q[1], layers))});
+  }
+  for (auto& [f, qs] : quads) {
+    if (model.surface_sense(f, vol) < 0)
+      for (Quad& q : qs) std::swap(q[1], q[3]);
+    mesh.surface_quads[f] = std::move(qs);
+  }
+  // curves and vertices of the target, linking curves
+  for (auto& [c, tc] : cmap) {
+    const std::vector<NodeId>& cn = mesh.curve_nodes.at(c);
+    std::vector<NodeId> tn;
+    for (NodeId v : cn) tn.push_back(NodeId(node(v, layers)));
+    auto sv = model.curve_vertices(c), tv = model.curve_vertices(tc);
+    bool reverse = false;
+    if (sv[0] != sv[1]) {
+      reverse = vmap.at(sv[0]) != tv[0];
+    } else if (tn.size() > 1) {
+      auto range = model.curve_parameter_range(tc);
+      reverse = dot(model.curve_tangent(tc, range[0]), mesh.position(tn[1]) - mesh.position(tn[0])) < 0;
+    }
+    if (reverse) std::reverse(tn.begin(), tn.end());
+    mesh.curve_nodes[tc] = std::move(tn);
+  }
+  for (auto& [v, w] : vmap) {
+    NodeId s = mesh.vertex_node.at(v);
+    mesh.vertex_node[w] = NodeId(node(s, layers));
+    std::vector<NodeId> ln;
+    for (int k = 0; k <= layers; ++k) ln.push_back(NodeId(node(s, k)));
+    const int lc = link_of_vertex.at(v);
+    if (model.curve_vertices(lc)[0] != v) std::reverse(ln.begin(), ln.end());
+    mesh.curve_nodes[lc] = std::move(ln);
+  }
+  return out;
+}
+
+}  // namespace hexloom::sweep
