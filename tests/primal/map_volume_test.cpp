@@ -3,6 +3,7 @@
 
 #include "curved_shapes.hpp"
 #include "hexloom/primal/map_volume.hpp"
+#include "hexloom/primal/projector.hpp"
 #include "hexloom/primal/quality_report.hpp"
 #include "hexloom/primal/smooth.hpp"
 #include "hexloom/primal/validity.hpp"
@@ -58,4 +59,29 @@ TEST(MapVolume, BrickIsNotPillowed) {
   EXPECT_EQ(r.hexes.num_hexes(), 24u);
   EXPECT_NEAR(count_inverted(r.hexes).min_sj, 1.0, 1e-12);
   EXPECT_TRUE(check_valid(r.hexes, &surface).empty());
+}
+
+// The pillow layer's smoothing can slide the surface nodes on the geometry (owners from the surface mesh).
+TEST(MapVolume, PillowSmoothingCanSlideOnTheSphere) {
+  geom::Model model;
+  model.sphere(1.0);
+  auto s = shapes::sphere(8);
+  QuadMesh surface = surface_of(s);
+  MapResult fixed = map_volume(surface);
+  MapOptions o;
+  o.pillow.smoothing.boundary.mode = BoundaryMode::Slide;
+  o.pillow.smoothing.boundary.projector = geom_projector(model, surface);
+  MapResult r = map_volume(surface, o);
+  ASSERT_GT(r.pillow_hexes, 0u);
+  const double q_fixed = count_inverted(fixed.hexes).min_sj, q = count_inverted(r.hexes).min_sj;
+  EXPECT_GT(q, 0.5);
+  EXPECT_GE(q, q_fixed - 0.02) << "sliding must not make the worst hex much worse";
+  std::size_t moved = 0;
+  for (NodeId n : id_range<NodeId>(surface.num_nodes())) {
+    EXPECT_NEAR(norm(r.hexes.position(n)), 1.0, 1e-6) << "node " << n.v << " stays on the sphere";
+    moved += distance(r.hexes.position(n), surface.position(n)) > 1e-9;
+  }
+  EXPECT_GT(moved, 0u) << "surface nodes slid";
+  EXPECT_EQ(check_jacobians(r.hexes).invalid, 0u);
+  EXPECT_TRUE(check_valid(r.hexes).empty());
 }
