@@ -2,7 +2,8 @@
 /// close6.f; Blacker & Stephenson 1991). A loop of 2 nodes is already closed (its two edges are one);
 /// a loop of 4..10 nodes is filled either without interior nodes (the best split of the polygon into
 /// quads by diagonals, found by dynamic programming over sub-chains of even length) or with one centre
-/// node joined to every other loop node (6 nodes: 3 quads, 8: 4, 10: 5), whichever is better shaped.
+/// node joined to every other loop node (6 nodes: 3 quads, 8: 4, 10: 5) or, for 6 nodes, two centre
+/// nodes (the 3-1-1-1 fill of close6.f, 4 quads), whichever is better shaped.
 #include <algorithm>
 #include <functional>
 #include <map>
@@ -81,6 +82,22 @@ double best_fan(const std::vector<Vec2>& P, int par, Vec2& c) {
   return cur;
 }
 
+/// FASTQ's 3-1-1-1 hexagon (close6.f): two centre nodes between the 3-edge side w0..w3 and the
+/// opposite edge w4 w5, four quads. Best rotation; `c` gets the two centre nodes.
+double best_two_centres(const std::vector<Vec2>& P, int& rot, std::array<Vec2, 2>& c) {
+  double best = -2;
+  for (int r = 0; r < 6; ++r) {
+    Vec2 w[6];
+    for (int i = 0; i < 6; ++i) w[i] = P[(r + i) % 6];
+    const Vec2 b1 = w[5] + (w[4] - w[5]) * (1.0 / 3), b2 = w[5] + (w[4] - w[5]) * (2.0 / 3);
+    const Vec2 c1 = (w[1] + b1) * 0.5, c2 = (w[2] + b2) * 0.5;
+    double q = std::min({pf_quad_quality(w[0], w[1], c1, w[5]), pf_quad_quality(w[1], w[2], c2, c1),
+                         pf_quad_quality(w[2], w[3], w[4], c2), pf_quad_quality(c1, c2, w[4], w[5])});
+    if (q > best) best = q, rot = r, c = {c1, c2};
+  }
+  return best;
+}
+
 }  // namespace
 
 double closure_quality(const std::vector<Vec2>& P) {
@@ -94,6 +111,11 @@ double closure_quality(const std::vector<Vec2>& P) {
       Vec2 c;
       q = std::max(q, best_fan(P, t, c));
     }
+  if (n == 6) {
+    int r = 0;
+    std::array<Vec2, 2> c;
+    q = std::max(q, best_two_centres(P, r, c));
+  }
   return q;
 }
 
@@ -129,6 +151,25 @@ bool close_loop(PaveMesh& m, int id, double min_quality, PaveFrontStats& st) {
     for (const auto& q : split) m.add_quad(v[q[0]], v[q[1]], v[q[2]], v[q[3]]);
     finish();
     return true;
+  }
+  if (n == 6) {
+    int r = 0;
+    std::array<Vec2, 2> c2;
+    const double q2 = best_two_centres(P, r, c2);
+    if (q2 >= min_quality && q2 > qf + 0.1 && q2 > qs) {
+      double ref = 0;
+      int dep = 0;
+      for (int x : v) ref += m.ref[x] / n, dep = std::max(dep, m.depth[x]);
+      const int a = m.add_node(c2[0], false, ref, dep + 1, -1), b = m.add_node(c2[1], false, ref, dep + 1, -1);
+      int w[6];
+      for (int i = 0; i < 6; ++i) w[i] = v[(r + i) % 6];
+      m.add_quad(w[0], w[1], a, w[5]);
+      m.add_quad(w[1], w[2], b, a);
+      m.add_quad(w[2], w[3], w[4], b);
+      m.add_quad(a, b, w[4], w[5]);
+      finish();
+      return true;
+    }
   }
   if (qf >= min_quality) {
     double r = 0;
