@@ -132,7 +132,7 @@ int sweep_layers(const Session& s, const sweep::SweepPlan& plan) {
   else size = surfmesh::auto_size(s.model);
   if (auto it = s.specs.volumes.find(plan.volume); it != s.specs.volumes.end() && it->second.intervals)
     return *it->second.intervals;
-  return std::max(1, static_cast<int>(std::lround(norm(plan.delta) / size)));
+  return std::max(1, static_cast<int>(std::lround(plan.path_length / size)));
 }
 
 /// `volume <v> scheme sweep`: mesh the source surface, sweep it, and return the hexes over the volume's boundary

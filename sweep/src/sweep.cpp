@@ -23,6 +23,14 @@ double model_tol(const geom::Model& model, int volume) {
 
 Vec3 centre(const BBox& b) { return (b.lo + b.hi) * 0.5; }
 
+/// Rotation of p about the axis (point c, unit direction u) by angle a (Rodrigues).
+Vec3 rotate(const Vec3& p, const Vec3& c, const Vec3& u, double a) {
+  const Vec3 v = p - c;
+  return c + v * std::cos(a) + cross(u, v) * std::sin(a) + u * (dot(u, v) * (1 - std::cos(a)));
+}
+
+std::optional<SweepPlan> check_motion(const geom::Model& model, int volume, SweepPlan p, std::string& why);
+
 std::optional<SweepPlan> try_pair(const geom::Model& model, int volume, int s, int t, std::string& why) {
   const double tol = model_tol(model, volume);
   auto ps = model.surface_plane(s), pt = model.surface_plane(t);
@@ -30,24 +38,56 @@ std::optional<SweepPlan> try_pair(const geom::Model& model, int volume, int s, i
     why = fmt::format("surface {} is not planar", !ps ? s : t);
     return std::nullopt;
   }
-  if (std::abs(std::abs(dot(normalized(ps->normal), normalized(pt->normal))) - 1.0) > 1e-9) {
-    why = fmt::format("surfaces {} and {} are not parallel", s, t);
-    return std::nullopt;
-  }
   const double as = model.surface_area(s), at = model.surface_area(t);
   if (std::abs(as - at) > 1e-6 * std::max(as, at)) {
     why = fmt::format("surfaces {} and {} differ in area ({:.6g}, {:.6g})", s, t, as, at);
     return std::nullopt;
   }
-  SweepPlan p;
-  p.volume = volume;
-  p.source = s;
-  p.target = t;
-  p.delta = centre(model.bbox(EntityType::Surface, t)) - centre(model.bbox(EntityType::Surface, s));
-  if (norm(p.delta) < 100 * tol) {
-    why = fmt::format("surfaces {} and {} coincide", s, t);
-    return std::nullopt;
+  std::vector<SweepPlan> motions;
+  {
+    SweepPlan p;
+    p.volume = volume;
+    p.source = s;
+    p.target = t;
+    const Vec3 ns = normalized(ps->normal), nt = normalized(pt->normal);
+    if (std::abs(std::abs(dot(ns, nt)) - 1.0) <= 1e-9) {
+      p.delta = centre(model.bbox(EntityType::Surface, t)) - centre(model.bbox(EntityType::Surface, s));
+      p.path_length = norm(p.delta);
+      if (norm(p.delta) < 100 * tol) {
+        why = fmt::format("surfaces {} and {} coincide", s, t);
+        return std::nullopt;
+      }
+      motions.push_back(p);
+    } else {
+      // rotation about the line where the two planes meet, by the angle between them (or that minus pi)
+      p.rotation = true;
+      const Vec3 u = normalized(cross(ns, nt));
+      const double d1 = dot(ns, ps->point), d2 = dot(nt, pt->point), c = dot(ns, nt);
+      p.axis_point = (ns * (d1 - d2 * c) + nt * (d2 - d1 * c)) / (1 - c * c);
+      p.axis_dir = u;
+      const double theta = std::atan2(dot(cross(ns, nt), u), c);
+      const Vec3 mid = centre(model.bbox(EntityType::Surface, s));
+      const double r = norm(cross(mid - p.axis_point, u));
+      for (double a : {theta, theta - M_PI, theta + M_PI, -theta}) {
+        p.angle = a;
+        p.path_length = r * std::abs(a);
+        motions.push_back(p);
+      }
+    }
   }
+  std::string first_why;
+  for (SweepPlan& p : motions) {
+    why.clear();
+    if (auto ok = check_motion(model, volume, p, why)) return ok;
+    if (first_why.empty()) first_why = why;
+  }
+  why = first_why;
+  return std::nullopt;
+}
+
+std::optional<SweepPlan> check_motion(const geom::Model& model, int volume, SweepPlan p, std::string& why) {
+  const double tol = model_tol(model, volume);
+  const int s = p.source, t = p.target;
   auto vs = model.surface_vertices(s), vt = model.surface_vertices(t);
   if (vs.size() != vt.size()) {
     why = fmt::format("surfaces {} and {} have {} and {} vertices", s, t, vs.size(), vt.size());
@@ -55,12 +95,13 @@ std::optional<SweepPlan> try_pair(const geom::Model& model, int volume, int s, i
   }
   std::vector<int> faces = model.volume_surfaces(volume);
   for (int v : vs) {
-    const Vec3 q = model.vertex_position(v) + p.delta;
+    const Vec3 q = sweep_position(p, model.vertex_position(v), 1.0);
     int w = 0;
     for (int c : vt)
       if (distance(model.vertex_position(c), q) < 100 * tol) w = c;
     if (!w) {
-      why = fmt::format("vertex {} of surface {} moved by the translation is not a vertex of surface {}", v, s, t);
+      why = fmt::format("vertex {} of surface {} moved by the {} is not a vertex of surface {}", v, s,
+                        p.rotation ? "rotation" : "translation", t);
       return std::nullopt;
     }
     // the straight curve from v to w (a seam of a periodic side surface counts)
@@ -71,22 +112,28 @@ std::optional<SweepPlan> try_pair(const geom::Model& model, int volume, int s, i
     for (int c : cand) {
       auto cv = model.curve_vertices(c);
       if (!((cv[0] == v && cv[1] == w) || (cv[0] == w && cv[1] == v))) continue;
-      if (std::abs(model.curve_length(c) - norm(p.delta)) > 100 * tol) continue;
+      // the path of v: a straight segment, or an arc of radius = distance of v from the axis
+      const double r = p.rotation ? norm(cross(model.vertex_position(v) - p.axis_point, p.axis_dir)) : 0;
+      const double path = p.rotation ? r * std::abs(p.angle) : norm(p.delta);
+      if (std::abs(model.curve_length(c) - path) > 100 * tol) continue;
+      if (model.project_to_curve(c, sweep_position(p, model.vertex_position(v), 0.5)).distance > 100 * tol) continue;
       link = c;
     }
     if (!link) {
-      why = fmt::format("no straight curve joins vertex {} of surface {} to vertex {} of surface {}", v, s, w, t);
+      why = fmt::format("no {} curve joins vertex {} of surface {} to vertex {} of surface {}",
+                        p.rotation ? "circular" : "straight", v, s, w, t);
       return std::nullopt;
     }
     p.linking_curves.push_back(link);
   }
   for (int c : model.surface_curves(s)) {
     if (model.curve_is_seam(c)) continue;
-    const Vec3 m = model.curve_point_at_length(c, 0.5 * model.curve_length(c)) + p.delta;
+    const Vec3 m = sweep_position(p, model.curve_point_at_length(c, 0.5 * model.curve_length(c)), 1.0);
     bool found = false;
     for (int tc : model.surface_curves(t)) found = found || model.project_to_curve(tc, m).distance < 100 * tol;
     if (!found) {
-      why = fmt::format("curve {} of surface {} moved by the translation is not a curve of surface {}", c, s, t);
+      why = fmt::format("curve {} of surface {} moved by the {} is not a curve of surface {}", c, s,
+                        p.rotation ? "rotation" : "translation", t);
       return std::nullopt;
     }
   }
@@ -95,8 +142,12 @@ std::optional<SweepPlan> try_pair(const geom::Model& model, int volume, int s, i
 
 }  // namespace
 
+Vec3 sweep_position(const SweepPlan& plan, const Vec3& p, double t) {
+  return plan.rotation ? rotate(p, plan.axis_point, plan.axis_dir, plan.angle * t) : p + plan.delta * t;
+}
+
 std::optional<SweepPlan> plan_sweep(const geom::Model& model, int volume, int source, int target, std::string* why) {
-  std::string reason = "no pair of planar, parallel, congruent surfaces";
+  std::string reason = "no pair of planar, congruent surfaces related by a translation or a rotation";
   std::vector<int> faces = model.volume_surfaces(volume);
   std::vector<int> ss = source ? std::vector<int>{source} : faces, ts = target ? std::vector<int>{target} : faces;
   for (int s : ss)
@@ -105,7 +156,7 @@ std::optional<SweepPlan> plan_sweep(const geom::Model& model, int volume, int so
       std::string r;
       if (auto p = try_pair(model, volume, s, t, r)) return p;
       // keep the reason of the pair that got furthest (planar and parallel, then failed)
-      const bool shallow = r.find("not planar") != std::string::npos || r.find("not parallel") != std::string::npos;
+      const bool shallow = r.find("not planar") != std::string::npos;
       if (source || target || !shallow) reason = r;
     }
   if (why) *why = reason;
@@ -131,14 +182,14 @@ SweptVolume sweep_volume(const geom::Model& model, ModelMesh& mesh, const SweepP
     auto vs = model.surface_vertices(plan.source);
     auto vt = model.surface_vertices(plan.target);
     for (std::size_t i = 0; i < vs.size(); ++i) {
-      const Vec3 q = model.vertex_position(vs[i]) + plan.delta;
+      const Vec3 q = sweep_position(plan, model.vertex_position(vs[i]), 1.0);
       for (int w : vt)
         if (distance(model.vertex_position(w), q) < 100 * tol) vmap[vs[i]] = w;
       link_of_vertex[vs[i]] = plan.linking_curves.at(i);
     }
     for (int c : model.surface_curves(plan.source)) {
       if (model.curve_is_seam(c)) continue;
-      const Vec3 m = model.curve_point_at_length(c, 0.5 * model.curve_length(c)) + plan.delta;
+      const Vec3 m = sweep_position(plan, model.curve_point_at_length(c, 0.5 * model.curve_length(c)), 1.0);
       for (int tc : model.surface_curves(plan.target))
         if (model.project_to_curve(tc, m).distance < 100 * tol) cmap[c] = tc;
       for (int f : model.curve_surfaces(c))
@@ -172,7 +223,7 @@ SweptVolume sweep_volume(const geom::Model& model, ModelMesh& mesh, const SweepP
       else if (o.dim == 1) owner = top ? GeomRef::curve(cmap.at(o.id)) : GeomRef::surface(linksurf.at(o.id));
       else owner = top ? GeomRef::surface(plan.target) : GeomRef::volume(vol);
       it->second.push_back(static_cast<std::uint32_t>(planned.size()));
-      planned.push_back({p0 + plan.delta * (static_cast<double>(k) / layers), owner});
+      planned.push_back({sweep_position(plan, p0, static_cast<double>(k) / layers), owner});
     }
     return it->second;
   };
@@ -192,10 +243,10 @@ SweptVolume sweep_volume(const geom::Model& model, ModelMesh& mesh, const SweepP
     else if (n.owner.dim == 1) d = model.project_to_curve(n.owner.id, n.p).distance;
     else if (n.owner.dim == 2) d = model.project_to_surface(n.owner.id, n.p).distance;
     if (d > 1e3 * tol)
-      throw MeshError(fmt::format("sweep: volume {}: a swept node is {:.3g} off {} {} (not a straight extrusion of "
-                                  "surface {} along ({:.6g}, {:.6g}, {:.6g}))",
+      throw MeshError(fmt::format("sweep: volume {}: a swept node is {:.3g} off {} {} (the volume is not the {} of "
+                                  "surface {})",
                                   vol, d, n.owner.dim == 2 ? "surface" : n.owner.dim == 1 ? "curve" : "vertex",
-                                  n.owner.id, plan.source, plan.delta.x, plan.delta.y, plan.delta.z));
+                                  n.owner.id, plan.rotation ? "revolution" : "straight extrusion", plan.source));
   }
   // write: boundary nodes into the mesh, volume nodes into the result
   SweptVolume out;

@@ -131,6 +131,45 @@ TEST(Sweep, CylinderPrismAndPlateWithHoleSweepToValidMeshes) {
   }
 }
 
+TEST(Sweep, QuarterTorusIsARevolution) {
+  Quiet q;
+  geom::Model model;
+  int vol = model.torus(2.0, 0.5);
+  model.webcut({vol}, geom::Plane{{0, 0, 0}, {1, 0, 0}});
+  model.webcut(model.ids(EntityType::Volume), geom::Plane{{0, 0, 0}, {0, 1, 0}});
+  // keep the piece in the x > 0, y > 0 quadrant
+  int quarter = 0;
+  for (int v : model.ids(EntityType::Volume)) {
+    BBox b = model.bbox(EntityType::Volume, v);
+    if (b.lo.x > -1e-6 && b.lo.y > -1e-6) quarter = v;
+  }
+  ASSERT_NE(quarter, 0);
+  auto plan = sweep::plan_sweep(model, quarter);
+  ASSERT_TRUE(plan);
+  EXPECT_TRUE(plan->rotation);
+  EXPECT_NEAR(std::abs(plan->angle), M_PI / 2, 1e-9);
+  EXPECT_NEAR(std::abs(plan->axis_dir.z), 1.0, 1e-9);
+  EXPECT_NEAR(plan->path_length, 2.0 * M_PI / 2, 1e-6);  // the disk centre runs on the major circle
+  ModelMesh mm;
+  QuadMesh qm;
+  sweep::SweepPlan p2;
+  HexMesh hm = swept(model, mm, quarter, 12, 0.2, qm, p2);
+  EXPECT_EQ(hm.num_hexes(), mm.surface_quads.at(p2.source).size() * 12);
+  auto bad = check_valid(hm, &qm);
+  EXPECT_TRUE(bad.empty()) << (bad.empty() ? "" : bad.front());
+  EXPECT_GT(min_sj(hm), 0.6);
+  double v = 0;
+  for (HexId h : id_range<HexId>(hm.num_hexes())) v += hex_volume(hm, h);
+  const double exact = 2 * M_PI * M_PI * 2.0 * 0.25 / 4;
+  EXPECT_NEAR(v, exact, 0.04 * exact);
+  for (NodeId n : id_range<NodeId>(static_cast<std::uint32_t>(mm.num_nodes()))) {
+    const GeomRef o = mm.node_owner(n);
+    if (o.dim == 2) {
+      EXPECT_LT(model.project_to_surface(o.id, mm.position(n)).distance, 1e-6) << "node " << n.v;
+    }
+  }
+}
+
 TEST(Sweep, RefusesAnAlreadyMeshedLinkingSurfaceAndLeavesTheMeshAlone) {
   Quiet q;
   geom::Model model;

@@ -1,10 +1,10 @@
 #pragma once
 /// @file sweep.hpp
-/// One-to-one translational sweeping (CUBIT's `volume <v> scheme sweep source <s> target <t>`): the quad mesh
-/// of a planar source surface is copied layer by layer along a straight path onto the target surface, which
-/// must be the source translated; every other surface of the volume is a linking surface swept by a source
-/// curve. Extrusions (cylinders, prisms, plates with holes, extruded profiles) mesh this way with the source
-/// quads' quality in every layer.
+/// One-to-one sweeping (CUBIT's `volume <v> scheme sweep source <s> target <t>`): the quad mesh of a planar
+/// source surface is copied layer by layer onto the target surface, which must be the source translated
+/// (extrusions: cylinders, prisms, plates with holes) or rotated about an axis (revolutions: a quarter torus, a
+/// sector of a ring); every other surface of the volume is a linking surface swept by a source curve. Every
+/// layer keeps the source quads' shape.
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -17,12 +17,19 @@
 
 namespace hexloom::sweep {
 
-/// A translational sweep of one volume.
+/// A sweep of one volume along a straight path (translation) or about an axis (rotation).
 struct SweepPlan {
   int volume = 0, source = 0, target = 0;
-  Vec3 delta;                       ///< target = source + delta
+  bool rotation = false;
+  Vec3 delta;                       ///< translation: target = source + delta
+  Vec3 axis_point, axis_dir;        ///< rotation: target = source rotated by `angle` (radians) about this axis
+  double angle = 0;
+  double path_length = 0;           ///< length of the path of the source's centre (for the layer count)
   std::vector<int> linking_curves;  ///< curves from a source vertex to its target vertex (seams included)
 };
+
+/// Position of `p` moved by the fraction `t` (0..1) of the sweep.
+Vec3 sweep_position(const SweepPlan& plan, const Vec3& p, double t);
 
 /// Find the sweep of `volume`: source and target may be given (0 = search every pair of planar faces).
 /// @return nullopt with `why` set when no face pair is related by a translation that maps every vertex and
