@@ -7,3 +7,7 @@ add_executable(primal_curved curved_pipeline.cpp)
 target_link_libraries(primal_curved PRIVATE hexloom::primal)
 hexloom_warnings(primal_curved)
 target_include_directories(primal_curved PRIVATE ${PROJECT_SOURCE_DIR}/tests/primal ${PROJECT_SOURCE_DIR}/tests)
+
+add_executable(primal_vtk_quality vtk_quality.cpp)
+target_link_libraries(primal_vtk_quality PRIVATE hexloom::quality)
+hexloom_warnings(primal_vtk_quality)

@@ -2,13 +2,14 @@
 # Reference all-hex meshes made by Gmsh (Debian package gmsh) for the shapes of the weave tests:
 # cylinder (r 1, h 2), quarter torus (R 2, r 0.5, 90 degrees), sphere (r 1). Gmsh meshes tets and
 # splits each into 4 hexes (Mesh.SubdivisionAlgorithm = 2), the usual way to get an all-hex mesh out of it.
-# Quality is measured independently with VTK's Verdict (tests/primal/vtk_check.py).
-# Usage: bench/primal/gmsh_reference.sh [mesh size = 0.35] [out dir = /tmp/hexloom_gmsh]
+# Quality: hexloom's Verdict-style scaled Jacobian of the hex cells (bench/primal/vtk_quality.cpp).
+# Usage: bench/primal/gmsh_reference.sh [mesh size = 0.35] [out dir = /tmp/hexloom_gmsh] [build dir = build/release]
 set -euo pipefail
 size=${1:-0.35}
 out=${2:-/tmp/hexloom_gmsh}
 here=$(cd "$(dirname "$0")" && pwd)
-check="$here/../../tests/primal/vtk_check.py"
+check="$here/../../${3:-build/release}/bench/primal/primal_vtk_quality"
+[ -x "$check" ] || { echo "$check not built (cmake --build <build dir> --target primal_vtk_quality)"; exit 1; }
 command -v gmsh >/dev/null || { echo "gmsh not installed (apt-get install gmsh)"; exit 77; }
 mkdir -p "$out"
 declare -A shapes=(
@@ -29,7 +30,7 @@ Mesh.SaveAll = 0;
 GEO
   gmsh -3 "$geo" -format vtk -o "$out/$name.vtk" -v 1 >/dev/null
   # keep only the hexes (Gmsh also writes the boundary quads and lines)
-  line=$(/usr/bin/python3 "$check" "$out/$name.vtk" || true)
+  line=$("$check" "$out/$name.vtk" || true)
   hexes=$(sed -E 's/.*hexes ([0-9]+).*/\1/' <<<"$line")
   mn=$(sed -E 's/.*min_sj ([^ ]+).*/\1/' <<<"$line")
   mean=$(sed -E 's/.*mean_sj ([^ ]+).*/\1/' <<<"$line")
