@@ -226,6 +226,29 @@ TEST_F(E2E, WovenBrickIsStructuredAndPassesTheCheckers) {
   check("exo_vtk_check.py", (dir_ / "w.e").string());
 }
 
+TEST_F(E2E, SweptPlateWithHoleAndQuarterTorusPassTheCheckersWithSets) {
+  // two shapes the weave stalls on, meshed by `scheme sweep`; node and side sets on swept surfaces
+  std::string j = write("s.jou",
+            "brick x 10 y 10 z 2\ncylinder height 4 radius 2\nsubtract 2 from 1\n"
+            "volume 1 scheme sweep\nvolume 1 size 0.8\nmesh volume 1\nblock 1 volume 1\n"
+            "nodeset 1 surface 2\nsideset 2 surface all\nexport mesh 'plate.e' overwrite\n");
+  CliRun r = hexloom(j);
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find("(sweep "), std::string::npos) << r.out;
+  std::string t = write("t.jou",
+                        "torus major 2 minor 0.5\nwebcut volume 1 with plane xplane\nwebcut volume all with plane yplane\n"
+                        "delete volume 2 3 4\nvolume 1 scheme sweep\nvolume 1 size 0.2\nmesh volume 1\n"
+                        "export mesh 'torus.e' overwrite\n");
+  CliRun rt = hexloom(t);
+  ASSERT_EQ(rt.rc, 0) << rt.out;
+  if (!have_checkers()) GTEST_SKIP() << "independent checkers not found at " << HEXLOOM_SHARED_TOOLS;
+  check("hexcheck.py", (dir_ / "plate.e").string() + " --min-sj 0.5");
+  check("exo_check.py", (dir_ / "plate.e").string() + " --min-sj 0.5");
+  check("exo_vtk_check.py", (dir_ / "plate.e").string() + " --min-sj 0.5");
+  check("hexcheck.py", (dir_ / "torus.e").string() + " --min-sj 0.4");
+  check("exo_vtk_check.py", (dir_ / "torus.e").string() + " --min-sj 0.4");
+}
+
 TEST_F(E2E, PillowedWovenCubeStaysValid) {
   std::string j = write("p.jou",
                         "brick x 3\nvolume 1 interval 3\nvolume 1 scheme weave\nmesh volume 1\npillow volume 1\n"
