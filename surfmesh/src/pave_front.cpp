@@ -213,7 +213,7 @@ PaveFrontResult pave_front(const std::vector<std::vector<Vec2>>& loops, const Pa
       step("row");
       if (!is_hole[id] && m.loops[id].alive && m.loops[id].size <= 64 && m.loop_area(id) <= 0)
         fail(m, "a front loop turned inside out");
-      smooth_local(m, touched, 2);
+      smooth_local(m, touched, opt.row_smooth_sweeps);
       step("smooth");
       st.seams += seam_small_angles(m, touched, opt, new_loops);
       step("seam");

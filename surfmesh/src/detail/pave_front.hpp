@@ -23,6 +23,7 @@ struct PaveFrontOptions {
   double join_factor = 1.6;      ///< join facing fronts closer than this x the local size
   double min_new_quality = 0.12; ///< a new quad below this (2-D scaled Jacobian) is not built
   double accept_quality = 0.15;  ///< the final mesh must reach this minimum, else the paver fails
+  int row_smooth_sweeps = 4;     ///< row smoothing sweeps after each row
   int smooth_sweeps = 40;        ///< final length-weighted Laplacian sweeps
   bool cleanup = true;           ///< doublet and diamond removal
   /// A circular row that fails opens at the sharpest nodes near the problem (else at the problem node);
