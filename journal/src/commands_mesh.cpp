@@ -364,8 +364,9 @@ void register_mesh_commands(std::vector<CommandDef>& t) {
   t.push_back({{"<entities>", "scheme"},
                "{curve <ids> scheme bias factor <f> [start vertex <v>] | dualbias factor <f> | equal} | {surface <ids> scheme "
                "map|submap|pave|auto} | {volume <ids> scheme map|weave|auto|sweep [source [surface] <s>] [target [surface] <t>]}",
-               "Meshing schemes. Volume auto = map for logical boxes, whisker weaving otherwise; sweep = one-to-one "
-               "translational sweep (source and target found when not given).",
+               "Meshing schemes. Volume auto = sweep for an extrusion or revolution of a non-mapped surface, map for "
+               "logical boxes, whisker weaving otherwise; sweep = one-to-one translational or rotational sweep (source "
+               "and target found when not given).",
                scheme_command});
   t.push_back({{"<entities>", "vertex"}, "surface <ids> vertex <ids> type {end|side|corner|reversal}",
                "Override the vertex types corner picking uses when mapping a surface.",

@@ -135,6 +135,18 @@ int sweep_layers(const Session& s, const sweep::SweepPlan& plan) {
   return std::max(1, static_cast<int>(std::lround(plan.path_length / size)));
 }
 
+/// CUBIT's volume `scheme auto` picks sweep for an extrusion or revolution whose source is not a mapped face (a
+/// mapped box stays mapped, with its interval matching over all surfaces), when none of its surfaces is meshed.
+bool auto_sweeps(const Session& s, int v) {
+  for (int f : s.model.volume_surfaces(v))
+    if (s.mesh.surface_quads.count(f)) return false;
+  auto st = s.sweep_surfaces.count(v) ? s.sweep_surfaces.at(v) : std::array<int, 2>{0, 0};
+  auto plan = sweep::plan_sweep(s.model, v, st[0], st[1]);
+  if (!plan) return false;
+  return surfmesh::auto_scheme(s.model, s.specs, plan->source) != surfmesh::Scheme::Map &&
+         (!s.specs.surfaces.count(plan->source) || s.specs.surfaces.at(plan->source).scheme != surfmesh::Scheme::Map);
+}
+
 /// `volume <v> scheme sweep`: mesh the source surface, sweep it, and return the hexes over the volume's boundary
 /// quads (local ids as volume_boundary_quads gives them).
 HexMesh sweep_volume(Session& s, int v, QuadMesh& qm, std::vector<NodeId>& l2g, std::string& used) {
@@ -180,6 +192,10 @@ void mesh_volumes(Session& s, const std::vector<int>& volumes) {
     Timer timer;
     VolumeScheme scheme0 = VolumeScheme::Auto;
     if (auto it = s.volume_schemes.find(v); it != s.volume_schemes.end()) scheme0 = it->second;
+    if (scheme0 == VolumeScheme::Auto && auto_sweeps(s, v)) {
+      log::info("mesh", "volume {}: an extrusion or revolution of a non-mapped surface; sweeping", v);
+      scheme0 = VolumeScheme::Sweep;
+    }
     if (scheme0 == VolumeScheme::Sweep) {
       std::vector<NodeId> l2g;
       QuadMesh qm;
