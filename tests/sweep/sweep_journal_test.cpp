@@ -42,3 +42,23 @@ TEST(SweepJournal, NonExtrusionsAreClearErrors) {
   EXPECT_NE(error_of(t, "volume 1 scheme sweep source surface 99").find("surface 99 does not exist"), std::string::npos);
   EXPECT_NE(error_of(t, "volume 1 scheme tetmesh").find("not available"), std::string::npos);
 }
+
+TEST(SweepJournal, AutoSweepsExtrusionsButMapsBoxes) {
+  Quiet q;
+  Session s;
+  s.run_text("cylinder height 2 radius 1\nvolume 1 size 0.25\nmesh volume 1\n", "t.jou");
+  ASSERT_TRUE(s.mesh.volume_hexes.count(1));
+  // swept: 8 layers of the cap's quads, and the two caps carry the same mesh
+  EXPECT_EQ(s.mesh.volume_hexes.at(1).size(), s.mesh.surface_quads.at(1).size() * 8);
+  EXPECT_EQ(s.mesh.surface_quads.at(1).size(), s.mesh.surface_quads.at(2).size());
+  Session b;
+  b.run_text("brick x 2 y 3 z 4\ncurve 1 interval 3\nmesh volume 1\n", "b.jou");
+  ASSERT_TRUE(b.mesh.volume_hexes.count(1));
+  EXPECT_EQ(b.mesh.volume_hexes.at(1).size(), 3u * 3 * 5);  // map with the hard interval on curve 1
+  Session w;
+  w.run_text("cylinder height 4 radius 2\nvolume 1 size 1\nvolume 1 scheme weave\nmesh volume 1\n", "w.jou");
+  ASSERT_TRUE(w.mesh.volume_hexes.count(1));
+  EXPECT_TRUE(w.weaves.count(1));  // woven (a weave record), not swept
+  EXPECT_FALSE(s.weaves.count(1));
+  EXPECT_FALSE(b.weaves.count(1));
+}
