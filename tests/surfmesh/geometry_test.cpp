@@ -393,8 +393,11 @@ TEST(SurfMeshGeometry, FacesWithHolesArePavedByAutoAndRefusedByMapAndSubmap) {
   MeshSpecs specs;
   specs.volumes[v].size = 0.8;
   auto reports = mesh_volume_surfaces(m, mm, specs, {v});
-  for (const auto& r : reports)
-    if (std::find(holed.begin(), holed.end(), r.surface) != holed.end()) EXPECT_EQ(r.scheme_used, Scheme::Pave);
+  for (const auto& r : reports) {
+    if (std::find(holed.begin(), holed.end(), r.surface) != holed.end()) {
+      EXPECT_EQ(r.scheme_used, Scheme::Pave);
+    }
+  }
   test::expect_done_when(m, mm, v);
 }
 
