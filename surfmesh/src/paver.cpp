@@ -433,14 +433,13 @@ std::vector<Quad> pave_loops(const SurfaceDomain& dom, ModelMesh& mesh, const st
   if (opt.advancing_front) {
     std::vector<std::vector<Vec2>> uv;
     for (const auto& L : loops) uv.push_back(L.uv);
-    // paving is heuristic: three variants of the row rules (lighter row smoothing, circle opening,
+    // paving is heuristic: four variants of the row rules (circle opening, lighter row smoothing,
     // seam angle, tuck ratio) are tried before giving up
-    std::vector<PaveFrontOptions> variants(4, opt.front);
-    for (std::size_t v = 1; v < variants.size(); ++v) variants[v].row_smooth_sweeps = 2;
-    variants[2].open_at_sharpest = !opt.front.open_at_sharpest;
-    variants[3].open_at_sharpest = !opt.front.open_at_sharpest;
-    variants[3].seam_angle = 0.85 * opt.front.seam_angle;
-    variants[3].tuck_ratio = 0.75;
+    std::vector<PaveFrontOptions> variants(5, opt.front);
+    for (std::size_t v = 2; v < variants.size(); ++v) variants[v].row_smooth_sweeps = 2;
+    for (std::size_t v : {1, 3, 4}) variants[v].open_at_sharpest = !opt.front.open_at_sharpest;
+    variants[4].seam_angle = 0.85 * opt.front.seam_angle;
+    variants[4].tuck_ratio = 0.75;
     std::string first_reason;
     for (std::size_t attempt = 0; attempt < variants.size(); ++attempt) try {
       PaveFrontResult r = pave_front(uv, variants[attempt]);
