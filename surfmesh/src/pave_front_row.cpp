@@ -410,8 +410,8 @@ bool add_row(PaveMesh& m, int id, int& cursor, const PaveFrontOptions& opt, Pave
       if (th[c] < th[best]) best = c;
     }
     kind[best] = Kind::End;
-    ends.push_back(best);
-    std::sort(ends.begin(), ends.end());
+    const std::size_t first = ends[0];
+    ends.assign({std::min(first, best), std::max(first, best)});  // (push_back here trips GCC 12's -Warray-bounds)
   }
   auto try_row = [&](std::size_t which) -> bool {
     B.th.clear();

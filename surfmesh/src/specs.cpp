@@ -37,8 +37,8 @@ std::string_view to_string(VertexType t) {
 }
 
 std::string to_string(const SurfaceMeshReport& r) {
-  return fmt::format("surface {}: {}, {} quads, min scaled jacobian {:.3f}, mean {:.3f}, {} irregular nodes, {:.3f} s",
-                     r.surface, to_string(r.scheme_used), r.quads, r.min_scaled_jacobian, r.mean_scaled_jacobian,
+  return fmt::format("surface {}: {}{}, {} quads, min scaled jacobian {:.3f}, mean {:.3f}, {} irregular nodes, {:.3f} s",
+                     r.surface, to_string(r.scheme_used), r.method.empty() ? "" : " (" + r.method + ")", r.quads, r.min_scaled_jacobian, r.mean_scaled_jacobian,
                      r.irregular_nodes, r.seconds);
 }
 

@@ -428,6 +428,9 @@ std::vector<SurfaceMeshReport> run(const geom::Model& model, ModelMesh& mesh, co
     SurfaceMeshReport r;
     r.surface = s;
     r.scheme_used = p.scheme;
+    if (p.scheme == Scheme::Pave)
+      r.method = detail::last_pave_method(s) == detail::PaveMethod::AdvancingFront ? "advancing front"
+                                                                                  : "indirect fallback";
     r.quads = q.quads;
     r.min_scaled_jacobian = q.min_scaled_jacobian;
     r.mean_scaled_jacobian = q.mean_scaled_jacobian;

@@ -60,6 +60,8 @@ struct MeshSpecs {
 struct SurfaceMeshReport {
   int surface = 0;
   Scheme scheme_used = Scheme::Auto;
+  /// For paved surfaces, how: "advancing front" or "indirect fallback" (empty otherwise).
+  std::string method;
   std::size_t quads = 0;
   double min_scaled_jacobian = 0;   ///< measured against the surface normal (negative = inverted)
   double mean_scaled_jacobian = 0;
