@@ -2,8 +2,12 @@
 /// B. Phillips, "Topological improvement procedures for quadrilateral finite element meshes", 3rd IMR
 /// 1994): doublets (a free node in only two quads: the two quads become one) and diamonds (a quad
 /// whose opposite free corners are both 3-valent: collapsed along that diagonal when it lowers the
-/// number of irregular nodes). Every change is checked for inverted quads before it is made.
+/// number of irregular nodes), and edge swaps (the edge shared by two quads rotated inside their hexagon when
+/// that lowers the sum of |valence - 4| over the four free nodes it touches: this moves a valence-3 or
+/// valence-5 node next to its opposite and cancels valence-3/5 pairs one edge apart). Every change is checked
+/// for inverted quads before it is made.
 #include <algorithm>
+#include <cstdlib>
 
 #include "detail/pave_front.hpp"
 
@@ -70,7 +74,89 @@ bool collapse(PaveMesh& m, int q, int i, bool force) {
   return true;
 }
 
+int valence_cost(int val) { return std::abs(val - 4); }
+
+/// Rotate the edge (Q[k], Q[k+1]) of quad qa inside the hexagon of its two quads, to whichever of the two other
+/// diagonals lowers the irregularity of the four free nodes involved the most; false if neither does, a node is
+/// fixed, or the new quads would be worse than `min_quality` and than the old ones.
+bool swap_edge(PaveMesh& m, int qa, int k, double min_quality) {
+  const auto A = m.quads[qa];
+  const int u = A[k], v = A[(k + 1) % 4];
+  int qb = -1;
+  for (int r : m.nq[u])
+    if (r != qa)
+      for (int c = 0; c < 4; ++c)
+        if (m.quads[r][c] == v && m.quads[r][(c + 1) % 4] == u) qb = r;
+  if (qb < 0) return false;
+  // A = (u, v, x, y) from k; B = (v, u, z, w); hexagon h = v, x, y, u, z, w (the diagonal h0-h3 is u-v)
+  std::array<int, 4> Ar, Br;
+  for (int c = 0; c < 4; ++c) Ar[c] = A[(k + c) % 4];
+  {
+    const auto& B = m.quads[qb];
+    int j = 0;
+    while (B[j] != v) ++j;
+    for (int c = 0; c < 4; ++c) Br[c] = B[(j + c) % 4];
+  }
+  const std::array<int, 6> h{v, Ar[2], Ar[3], u, Br[2], Br[3]};
+  for (int n : h)
+    if (m.fixed[n]) return false;
+  for (int a = 0; a < 6; ++a)
+    for (int b = 0; b < a; ++b)
+      if (h[a] == h[b]) return false;
+  auto val = [&](int n) { return static_cast<int>(m.nq[n].size()); };
+  const double old_q = std::min(pf_quad_quality(m.p[Ar[0]], m.p[Ar[1]], m.p[Ar[2]], m.p[Ar[3]]),
+                                pf_quad_quality(m.p[Br[0]], m.p[Br[1]], m.p[Br[2]], m.p[Br[3]]));
+  int best = -1, best_gain = 0;
+  double best_q = 0;
+  for (int i : {1, 2}) {
+    const int g0 = h[i], g1 = h[i + 3];  // the new diagonal
+    bool linked = false;                 // already an edge elsewhere: the swap would double it
+    for (int r : m.nq[g0])
+      for (int c = 0; c < 4; ++c)
+        if ((m.quads[r][c] == g0 && (m.quads[r][(c + 1) % 4] == g1 || m.quads[r][(c + 3) % 4] == g1))) linked = true;
+    if (linked) continue;
+    const int before = valence_cost(val(u)) + valence_cost(val(v)) + valence_cost(val(g0)) + valence_cost(val(g1));
+    const int after =
+        valence_cost(val(u) - 1) + valence_cost(val(v) - 1) + valence_cost(val(g0) + 1) + valence_cost(val(g1) + 1);
+    if (val(u) - 1 < 3 || val(v) - 1 < 3) continue;
+    const int gain = before - after;
+    if (gain <= 0) continue;
+    const double q = std::min(pf_quad_quality(m.p[h[i]], m.p[h[i + 1]], m.p[h[i + 2]], m.p[h[(i + 3) % 6]]),
+                              pf_quad_quality(m.p[h[(i + 3) % 6]], m.p[h[(i + 4) % 6]], m.p[h[(i + 5) % 6]], m.p[h[i]]));
+    if (q <= 0.0 || (q < min_quality && q < old_q)) continue;
+    if (gain > best_gain || (gain == best_gain && q > best_q)) best = i, best_gain = gain, best_q = q;
+  }
+  if (best < 0) return false;
+  const int i = best;
+  m.kill_quad(qa);
+  m.kill_quad(qb);
+  m.add_quad(h[i], h[i + 1], h[i + 2], h[(i + 3) % 6]);
+  m.add_quad(h[(i + 3) % 6], h[(i + 4) % 6], h[(i + 5) % 6], h[i]);
+  return true;
+}
+
 }  // namespace
+
+int swap_edges(PaveMesh& m, double min_quality) {
+  int changes = 0;
+  for (int pass = 0; pass < 10; ++pass) {
+    int c = 0;
+    for (std::size_t q = 0; q < m.quads.size(); ++q) {
+      if (!m.quad_alive[q]) continue;
+      for (int k = 0; k < 4; ++k) {
+        const int u = m.quads[q][k], v = m.quads[q][(k + 1) % 4];
+        if (m.nq[u].size() == 4 && m.nq[v].size() == 4) continue;  // nothing to gain around two regular nodes
+        if (swap_edge(m, static_cast<int>(q), k, min_quality)) {
+          ++c;
+          break;
+        }
+      }
+    }
+    changes += c;
+    if (c == 0) break;
+  }
+  return changes;
+}
 
 int cleanup_mesh(PaveMesh& m) {
   int changes = 0;
@@ -88,6 +174,7 @@ int cleanup_mesh(PaveMesh& m) {
         }
       }
     }
+    c += swap_edges(m, 0.3);
     changes += c;
     if (c == 0) break;
   }

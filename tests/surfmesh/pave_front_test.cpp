@@ -11,6 +11,7 @@
 #include <map>
 #include <numbers>
 
+#include "detail/pave_front.hpp"
 #include "detail/paver.hpp"
 #include "hexloom/geom/model.hpp"
 #include "hexloom/surfmesh/surface_mesher.hpp"
@@ -152,6 +153,43 @@ TEST(PaveFront, SyntheticPlateWithThreeHolesBeatsIndirectOnIrregularNodes) {
   std::cout << "synthetic plate (indirect): " << old.quads << " quads, irregular " << 100 * old.irregular_fraction()
             << "%\n";
   EXPECT_LT(af.irregular_fraction(), old.irregular_fraction());
+}
+
+TEST(PaveFrontCleanup, EdgeSwapCancelsTwoValence3And5Pairs) {
+  // a 4x4 grid of unit quads with one interior edge rotated: two valence-3 and two valence-5 nodes, one edge
+  // apart; the cleanup's edge swap must rotate it back (irregular nodes 4 -> 0) and keep every quad valid
+  using namespace hexloom::surfmesh::detail;
+  PaveMesh m;
+  auto id = [](int i, int j) { return j * 5 + i; };
+  for (int j = 0; j < 5; ++j)
+    for (int i = 0; i < 5; ++i) m.add_node(Vec2{double(i), double(j)}, i == 0 || j == 0 || i == 4 || j == 4, 1.0, 0, -1);
+  std::vector<int> below_above;
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) {
+      int q = m.add_quad(id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
+      if (i == 2 && (j == 1 || j == 2)) below_above.push_back(q);
+    }
+  for (int q : below_above) m.kill_quad(q);
+  // the hexagon (2,1) (3,1) (3,2) (3,3) (2,3) (2,2) split along (3,1)-(2,3) instead of (2,2)-(3,2)
+  m.add_quad(id(3, 1), id(3, 2), id(3, 3), id(2, 3));
+  m.add_quad(id(2, 3), id(2, 2), id(2, 1), id(3, 1));
+  auto irregular = [&] {
+    int n = 0;
+    for (int v = 0; v < m.num_nodes(); ++v)
+      if (!m.fixed[v] && m.nq[v].size() != 4) ++n;
+    return n;
+  };
+  ASSERT_EQ(irregular(), 4);
+  EXPECT_GT(cleanup_mesh(m), 0);
+  EXPECT_EQ(irregular(), 0);
+  int alive = 0;
+  for (std::size_t q = 0; q < m.quads.size(); ++q) {
+    if (!m.quad_alive[q]) continue;
+    ++alive;
+    const auto& Q = m.quads[q];
+    EXPECT_GT(pf_quad_quality(m.p[Q[0]], m.p[Q[1]], m.p[Q[2]], m.p[Q[3]]), 0.99);
+  }
+  EXPECT_EQ(alive, 16);
 }
 
 TEST(PaveFront, RejectsOddBoundary) {

@@ -81,8 +81,11 @@ bool reopen_and_close(PaveMesh& m, int id, PaveFrontStats& st);
 /// Best quality close_loop could reach on a polygon of 2..10 points (-2 if none).
 double closure_quality(const std::vector<Vec2>& P);
 
-/// Doublets and diamonds (Canann et al. 1994 style); returns the number of changes.
+/// Doublets, diamonds and edge swaps (Canann et al. 1994 style); returns the number of changes.
 int cleanup_mesh(PaveMesh& m);
+/// Edge swaps that lower the irregularity of free nodes (part of cleanup_mesh); new quads keep at least
+/// `min_quality` (or the old quads' quality). @return swaps made.
+int swap_edges(PaveMesh& m, double min_quality);
 /// Change the quad count by one (the diagonal collapse that adds the fewest irregular nodes), so its
 /// parity matches what interval matching assumed. False if no collapse is possible.
 bool flip_parity(PaveMesh& m);
