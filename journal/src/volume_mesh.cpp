@@ -136,10 +136,8 @@ int sweep_layers(const Session& s, const sweep::SweepPlan& plan) {
 }
 
 /// CUBIT's volume `scheme auto` picks sweep for an extrusion or revolution whose source is not a mapped face (a
-/// mapped box stays mapped, with its interval matching over all surfaces), when none of its surfaces is meshed.
+/// mapped box stays mapped, with its interval matching over all surfaces).
 bool auto_sweeps(const Session& s, int v) {
-  for (int f : s.model.volume_surfaces(v))
-    if (s.mesh.surface_quads.count(f)) return false;
   auto st = s.sweep_surfaces.count(v) ? s.sweep_surfaces.at(v) : std::array<int, 2>{0, 0};
   auto plan = sweep::plan_sweep(s.model, v, st[0], st[1]);
   if (!plan) return false;
@@ -192,7 +190,8 @@ void mesh_volumes(Session& s, const std::vector<int>& volumes) {
     Timer timer;
     VolumeScheme scheme0 = VolumeScheme::Auto;
     if (auto it = s.volume_schemes.find(v); it != s.volume_schemes.end()) scheme0 = it->second;
-    if (scheme0 == VolumeScheme::Auto && auto_sweeps(s, v)) {
+    const bool auto_sweep = scheme0 == VolumeScheme::Auto && auto_sweeps(s, v);
+    if (auto_sweep) {
       log::info("mesh", "volume {}: an extrusion or revolution of a non-mapped surface; sweeping", v);
       scheme0 = VolumeScheme::Sweep;
     }
@@ -200,17 +199,29 @@ void mesh_volumes(Session& s, const std::vector<int>& volumes) {
       std::vector<NodeId> l2g;
       QuadMesh qm;
       std::string used;
-      HexMesh hm = sweep_volume(s, v, qm, l2g, used);
-      if (auto errs = check_valid(hm, &qm); !errs.empty())
-        throw MeshError(fmt::format("volume {}: invalid swept mesh ({}), not kept", v, errs.front()));
-      primal::InversionCount inv = primal::count_inverted(hm);
-      if (inv.inverted > 0 && !s.keep_invalid_mesh)
-        throw MeshError(fmt::format("volume {}: {} swept hexes are inverted (min scaled Jacobian {:.3f}); not kept", v,
-                                    inv.inverted, inv.min_sj));
-      store_volume(s, v, hm, l2g);
-      auto sum = primal::mesh_summary(hm, timer.seconds());
-      log::info("mesh", "{} ({})", primal::format_mesh_summary(sum, fmt::format("Volume {}", v)), used);
-      continue;
+      HexMesh hm;
+      bool swept = true;
+      try {
+        hm = sweep_volume(s, v, qm, l2g, used);
+      } catch (const MeshError& e) {
+        if (!auto_sweep) throw;
+        // e.g. a surface a neighbour meshed differently: mesh the volume the usual way (nothing was written
+        // but the source surface's mesh)
+        log::info("mesh", "volume {}: not swept ({}); mapping or weaving instead", v, e.what());
+        swept = false;
+      }
+      if (swept) {
+        if (auto errs = check_valid(hm, &qm); !errs.empty())
+          throw MeshError(fmt::format("volume {}: invalid swept mesh ({}), not kept", v, errs.front()));
+        primal::InversionCount inv = primal::count_inverted(hm);
+        if (inv.inverted > 0 && !s.keep_invalid_mesh)
+          throw MeshError(fmt::format("volume {}: {} swept hexes are inverted (min scaled Jacobian {:.3f}); not kept", v,
+                                      inv.inverted, inv.min_sj));
+        store_volume(s, v, hm, l2g);
+        auto sum = primal::mesh_summary(hm, timer.seconds());
+        log::info("mesh", "{} ({})", primal::format_mesh_summary(sum, fmt::format("Volume {}", v)), used);
+        continue;
+      }
     }
     surfmesh::mesh_volume_surfaces(s.model, s.mesh, s.specs, {v});  // logs one line per surface
     std::vector<NodeId> l2g;

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 #include <unordered_map>
 
 #include "hexloom/core/error.hpp"
@@ -171,11 +172,10 @@ SweptVolume sweep_volume(const geom::Model& model, ModelMesh& mesh, const SweepP
     throw MeshError(fmt::format("sweep: volume {}: source surface {} is not meshed", vol, plan.source));
   const double tol = model_tol(model, vol);
   std::vector<int> faces = model.volume_surfaces(vol);
+  // surfaces a neighbour has meshed already (merged): the sweep must reproduce their mesh exactly
+  std::set<int> premeshed;
   for (int f : faces)
-    if (f != plan.source && mesh.surface_quads.count(f))
-      throw MeshError(fmt::format("sweep: volume {}: surface {} is already meshed; a swept volume meshes its target "
-                                  "and linking surfaces itself (delete its mesh first)",
-                                  vol, f));
+    if (f != plan.source && mesh.surface_quads.count(f)) premeshed.insert(f);
   // source entities -> target entities
   std::map<int, int> vmap, link_of_vertex, cmap, linksurf;
   {
@@ -248,17 +248,35 @@ SweptVolume sweep_volume(const geom::Model& model, ModelMesh& mesh, const SweepP
                                   vol, d, n.owner.dim == 2 ? "surface" : n.owner.dim == 1 ? "curve" : "vertex",
                                   n.owner.id, plan.rotation ? "revolution" : "straight extrusion", plan.source));
   }
-  // write: boundary nodes into the mesh, volume nodes into the result
+  // ids: an existing node of an already meshed entity at the same place, else a new one (written below, after
+  // every check); kNew marks the new boundary nodes until then
+  constexpr std::uint32_t kNew = 0x40000000u;
   SweptVolume out;
   out.layers = layers;
   std::vector<std::uint32_t> id_of(planned.size());
+  std::map<std::pair<int, int>, std::vector<NodeId>> existing;  // (dim, id) -> nodes of its mesh
+  std::vector<std::size_t> fresh;                                // planned indices of the new boundary nodes
   for (std::size_t i = 0; i < planned.size(); ++i) {
-    if (planned[i].owner.dim == 3) {
+    const GeomRef o = planned[i].owner;
+    if (o.dim == 3) {
       id_of[i] = SweptVolume::kInterior + static_cast<std::uint32_t>(out.interior.size());
       out.interior.push_back(planned[i].p);
-    } else {
-      id_of[i] = mesh.add_node(planned[i].p, planned[i].owner).v;
+      continue;
     }
+    auto [it, added] = existing.try_emplace({o.dim, o.id});
+    if (added) it->second = mesh.nodes_of(o);
+    if (it->second.empty()) {
+      id_of[i] = kNew + static_cast<std::uint32_t>(fresh.size());
+      fresh.push_back(i);
+      continue;
+    }
+    std::uint32_t hit = 0xffffffffu;
+    for (NodeId n : it->second)
+      if (distance(mesh.position(n), planned[i].p) < 100 * tol) hit = n.v;
+    if (hit == 0xffffffffu)
+      throw MeshError(fmt::format("sweep: volume {}: {} {} is already meshed, and not as this sweep would mesh it", vol,
+                                  o.dim == 2 ? "surface" : o.dim == 1 ? "curve" : "vertex", o.id));
+    id_of[i] = hit;
   }
   auto node = [&](NodeId v, int k) { return k == 0 ? v.v : id_of[col.at(v.v)[static_cast<std::size_t>(k)]]; };
   // boundary edges of the source mesh (used by one source quad)
@@ -291,7 +309,32 @@ SweptVolume sweep_volume(const geom::Model& model, ModelMesh& mesh, const SweepP
     quads[plan.target].push_back(
         Quad{NodeId(node(q[0], layers)), NodeId(node(q[3], layers)), NodeId(node(q[2], layers)), NodeId(node(q[1], layers))});
   }
+  auto key = [](Quad q) {
+    std::array<std::uint32_t, 4> k{q[0].v, q[1].v, q[2].v, q[3].v};
+    std::sort(k.begin(), k.end());
+    return k;
+  };
+  for (int f : premeshed) {
+    std::set<std::array<std::uint32_t, 4>> want, have;
+    for (const Quad& q : quads[f]) want.insert(key(q));
+    for (const Quad& q : mesh.surface_quads.at(f)) have.insert(key(q));
+    if (want != have)
+      throw MeshError(fmt::format("sweep: volume {}: surface {} is already meshed, and not as this sweep would mesh it",
+                                  vol, f));
+  }
+  // checks done: write the new boundary nodes and replace the placeholders
+  std::vector<std::uint32_t> real(fresh.size());
+  for (std::size_t j = 0; j < fresh.size(); ++j) real[j] = mesh.add_node(planned[fresh[j]].p, planned[fresh[j]].owner).v;
+  auto fix = [&](std::uint32_t& v) {
+    if (v >= kNew && v < SweptVolume::kInterior) v = real[v - kNew];
+  };
+  for (auto& h : out.hexes)
+    for (auto& v : h) fix(v);
+  for (auto& x : id_of) fix(x);
   for (auto& [f, qs] : quads) {
+    if (premeshed.count(f)) continue;
+    for (Quad& q : qs)
+      for (NodeId& v : q) fix(v.v);
     if (model.surface_sense(f, vol) < 0)
       for (Quad& q : qs) std::swap(q[1], q[3]);
     mesh.surface_quads[f] = std::move(qs);
@@ -310,16 +353,16 @@ SweptVolume sweep_volume(const geom::Model& model, ModelMesh& mesh, const SweepP
       reverse = dot(model.curve_tangent(tc, range[0]), mesh.position(tn[1]) - mesh.position(tn[0])) < 0;
     }
     if (reverse) std::reverse(tn.begin(), tn.end());
-    mesh.curve_nodes[tc] = std::move(tn);
+    mesh.curve_nodes.try_emplace(tc, std::move(tn));  // a neighbour's mesh of the curve is the same nodes
   }
   for (auto& [v, w] : vmap) {
     NodeId s = mesh.vertex_node.at(v);
-    mesh.vertex_node[w] = NodeId(node(s, layers));
+    mesh.vertex_node.try_emplace(w, NodeId(node(s, layers)));
     std::vector<NodeId> ln;
     for (int k = 0; k <= layers; ++k) ln.push_back(NodeId(node(s, k)));
     const int lc = link_of_vertex.at(v);
     if (model.curve_vertices(lc)[0] != v) std::reverse(ln.begin(), ln.end());
-    mesh.curve_nodes[lc] = std::move(ln);
+    mesh.curve_nodes.try_emplace(lc, std::move(ln));
   }
   return out;
 }

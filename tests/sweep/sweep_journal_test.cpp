@@ -62,3 +62,26 @@ TEST(SweepJournal, AutoSweepsExtrusionsButMapsBoxes) {
   EXPECT_FALSE(s.weaves.count(1));
   EXPECT_FALSE(b.weaves.count(1));
 }
+
+TEST(SweepJournal, MergedHalvesSweepConformingly) {
+  // the second half finds the shared cut surface meshed by the first and reuses that mesh node for node
+  Quiet q;
+  Session s;
+  s.run_text("cylinder height 4 radius 2\nwebcut volume 1 with plane xplane\nmerge all\nvolume all size 0.5\n"
+             "mesh volume all\n",
+             "t.jou");
+  ASSERT_TRUE(s.mesh.volume_hexes.count(1) && s.mesh.volume_hexes.count(2));
+  HexMesh all;
+  for (NodeId n : id_range<NodeId>(static_cast<std::uint32_t>(s.mesh.num_nodes()))) all.add_node(s.mesh.position(n));
+  for (int v : {1, 2})
+    for (const Hex& h : s.mesh.volume_hexes.at(v)) all.add_hex(h);
+  EXPECT_TRUE(check_valid(all).empty());
+  // faces used by one hex = the outer boundary: every surface's quads except the shared (merged) one
+  std::size_t outer = 0;
+  for (auto& [f, qs] : s.mesh.surface_quads)
+    if (s.model.surface_volumes(f).size() == 1) outer += qs.size();
+  FaceMatching fm = match_faces(all);
+  std::size_t once = 0;
+  for (auto u : fm.uses) once += u == 1 ? 1 : 0;
+  EXPECT_EQ(once, outer);
+}

@@ -170,7 +170,7 @@ TEST(Sweep, QuarterTorusIsARevolution) {
   }
 }
 
-TEST(Sweep, RefusesAnAlreadyMeshedLinkingSurfaceAndLeavesTheMeshAlone) {
+TEST(Sweep, RefusesALinkingSurfaceMeshedDifferentlyAndLeavesTheMeshAlone) {
   Quiet q;
   geom::Model model;
   int vol = model.brick(1, 1, 3);
@@ -186,7 +186,7 @@ TEST(Sweep, RefusesAnAlreadyMeshedLinkingSurfaceAndLeavesTheMeshAlone) {
   const std::size_t nodes = mm.num_nodes();
   try {
     sweep::sweep_volume(model, mm, *plan, 3);
-    FAIL() << "sweeping over a meshed linking surface must fail";
+    FAIL() << "sweeping over a linking surface meshed at another size must fail";
   } catch (const MeshError& e) {
     EXPECT_NE(std::string(e.what()).find("surface " + std::to_string(other)), std::string::npos) << e.what();
   }
