@@ -13,6 +13,7 @@
 
 #include "detail/pave_front.hpp"
 #include "detail/paver.hpp"
+#include "loop_fixtures.hpp"
 #include "hexloom/geom/model.hpp"
 #include "hexloom/surfmesh/surface_mesher.hpp"
 #include "hexloom/surfmesh/surface_quality.hpp"
@@ -25,32 +26,8 @@ using detail::PaveMethod;
 using detail::SurfaceDomain;
 using detail::Vec2;
 
-BoundaryLoop circle_loop(const SurfaceDomain& dom, ModelMesh& mm, Vec2 c, double r, int n, bool hole) {
-  BoundaryLoop L;
-  for (int k = 0; k < n; ++k) {
-    double a = 2 * std::numbers::pi * k / n * (hole ? -1 : 1);
-    Vec2 p{c.x + r * std::cos(a), c.y + r * std::sin(a)};
-    L.uv.push_back(p);
-    L.nodes.push_back(mm.add_node(dom.to3d(p), GeomRef::curve(1)));
-    L.vertex.push_back(0);
-    L.use.push_back(0);
-  }
-  return L;
-}
-
-BoundaryLoop square_loop(const SurfaceDomain& dom, ModelMesh& mm, double half, int per_side) {
-  BoundaryLoop L;
-  Vec2 corners[4] = {{-half, -half}, {half, -half}, {half, half}, {-half, half}};
-  for (int s = 0; s < 4; ++s)
-    for (int k = 0; k < per_side; ++k) {
-      Vec2 p = corners[s] + (corners[(s + 1) % 4] - corners[s]) * (static_cast<double>(k) / per_side);
-      L.uv.push_back(p);
-      L.nodes.push_back(mm.add_node(dom.to3d(p), GeomRef::curve(1)));
-      L.vertex.push_back(0);
-      L.use.push_back(0);
-    }
-  return L;
-}
+using test::circle_loop;
+using test::square_loop;
 
 struct Figures {
   std::size_t quads = 0, interior = 0, irregular = 0;
