@@ -5,6 +5,7 @@ target_include_directories(surfmesh_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..
 hexloom_warnings(surfmesh_bench)
 add_executable(surfmesh_quality_cases quality_cases.cpp)
 target_link_libraries(surfmesh_quality_cases PRIVATE hexloom::surfmesh)
+target_include_directories(surfmesh_quality_cases PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # fixtures/
 hexloom_warnings(surfmesh_quality_cases)
 add_executable(surfmesh_gmsh_quality gmsh_quality.cpp)
 target_link_libraries(surfmesh_gmsh_quality PRIVATE hexloom::surfmesh)

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "fixtures/paving_faces.hpp"
 #include "hexloom/core/log.hpp"
 #include "hexloom/core/timer.hpp"
 #include "hexloom/surfmesh/surface_mesher.hpp"
@@ -22,16 +23,7 @@ int main() {
   };
   std::vector<Case> cases{
       {"plate_3_holes",
-       [](geom::Model& m) {
-         int b = m.brick(20, 20, 2);
-         std::vector<int> tools;
-         for (Vec3 p : {Vec3{-5, -5, 0}, Vec3{5, -4, 0}, Vec3{0, 5, 0}}) {
-           int c = m.cylinder(4, 2);
-           m.move({c}, p);
-           tools.push_back(c);
-         }
-         m.subtract(tools, {b});
-       },
+       [](geom::Model& m) { fixtures::plate_with_three_holes(m); },
        1, 0.5},
       {"disk", [](geom::Model& m) { m.cylinder(2, 5); }, 1, 0.4},
       {"cylinder_side", [](geom::Model& m) { m.cylinder(6, 2); }, 3, 0.4},

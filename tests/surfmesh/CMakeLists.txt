@@ -18,5 +18,5 @@ hexloom_add_test(surfmesh_pave_tests
   SOURCES ${_pave_sources}
   DEPENDS hexloom::surfmesh
   LABELS surfmesh)
-target_include_directories(surfmesh_pave_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../surfmesh/src)
-target_include_directories(surfmesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../surfmesh/src)
+target_include_directories(surfmesh_pave_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../surfmesh/src ${PROJECT_SOURCE_DIR}/tests)
+target_include_directories(surfmesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../surfmesh/src ${PROJECT_SOURCE_DIR}/tests)

@@ -8,6 +8,7 @@
 
 #include "hexloom/surfmesh/surface_mesher.hpp"
 #include "hexloom/surfmesh/surface_quality.hpp"
+#include "fixtures/paving_faces.hpp"
 #include "test_util.hpp"
 
 namespace hexloom::surfmesh {
@@ -57,16 +58,7 @@ TEST(SurfMeshGeometry, BrickMinusCylinderMeshesClosed) {
                   }, 1.0});
 }
 TEST(SurfMeshGeometry, PlateWithThreeHolesMeshesClosed) {
-  mesh_and_check({"plate-3-holes", [](geom::Model& m) {
-                    int b = m.brick(20, 20, 2);
-                    std::vector<int> tools;
-                    for (Vec3 p : {Vec3{-5, -5, 0}, Vec3{5, -4, 0}, Vec3{0, 5, 0}}) {
-                      int c = m.cylinder(4, 2);
-                      m.move({c}, p);
-                      tools.push_back(c);
-                    }
-                    return m.subtract(tools, {b}).front();
-                  }, 1.0});
+  mesh_and_check({"plate-3-holes", [](geom::Model& m) { return fixtures::plate_with_three_holes(m); }, 1.0});
 }
 TEST(SurfMeshGeometry, SphereMeshesClosed) {
   mesh_and_check({"sphere", [](geom::Model& m) { return m.sphere(3); }, 0.6});
@@ -127,14 +119,7 @@ void expect_paved_quality(const char* name, geom::Model& m, int surface, double 
 
 TEST(SurfMeshPaveQuality, PlateWithThreeHoles) {
   geom::Model m;
-  int b = m.brick(20, 20, 2);
-  std::vector<int> tools;
-  for (Vec3 p : {Vec3{-5, -5, 0}, Vec3{5, -4, 0}, Vec3{0, 5, 0}}) {
-    int c = m.cylinder(4, 2);
-    m.move({c}, p);
-    tools.push_back(c);
-  }
-  m.subtract(tools, {b});
+  fixtures::plate_with_three_holes(m);
   expect_paved_quality("plate with 3 holes", m, 1, 0.5);
 }
 TEST(SurfMeshPaveQuality, Disk) {

@@ -13,6 +13,7 @@
 
 #include "detail/pave_front.hpp"
 #include "detail/paver.hpp"
+#include "fixtures/paving_faces.hpp"
 #include "loop_fixtures.hpp"
 #include "hexloom/geom/model.hpp"
 #include "hexloom/surfmesh/surface_mesher.hpp"
@@ -197,16 +198,7 @@ Figures pave_face(geom::Model& m, int surface, double size, bool advancing_front
   return f;
 }
 
-void plate_with_three_holes(geom::Model& m) {
-  int b = m.brick(20, 20, 2);
-  std::vector<int> tools;
-  for (Vec3 p : {Vec3{-5, -5, 0}, Vec3{5, -4, 0}, Vec3{0, 5, 0}}) {
-    int c = m.cylinder(4, 2);
-    m.move({c}, p);
-    tools.push_back(c);
-  }
-  m.subtract(tools, {b});
-}
+using fixtures::plate_with_three_holes;
 
 TEST(PaveFront, PlateWithThreeHoles) {
   geom::Model m;
