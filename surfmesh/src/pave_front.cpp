@@ -15,17 +15,6 @@
 namespace hexloom::surfmesh::detail {
 namespace {
 
-bool point_in_loop(const PaveMesh& m, int id, Vec2 x) {
-  bool in = false;
-  int n = m.loops[id].head;
-  do {
-    Vec2 a = m.p[n], b = m.p[m.nxt[n]];
-    if ((a.y > x.y) != (b.y > x.y) && x.x < a.x + (x.y - a.y) * (b.x - a.x) / (b.y - a.y)) in = !in;
-    n = m.nxt[n];
-  } while (n != m.loops[id].head);
-  return in;
-}
-
 bool closable(const PaveMesh& m, int id) {
   if (m.loop_area(id) <= 0) return false;
   for (std::size_t o = 0; o < m.loops.size(); ++o) {

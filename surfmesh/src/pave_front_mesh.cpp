@@ -176,4 +176,15 @@ double PaveMesh::quad_quality(int q) const {
   return pf_quad_quality(p[Q[0]], p[Q[1]], p[Q[2]], p[Q[3]]);
 }
 
+bool point_in_loop(const PaveMesh& m, int id, Vec2 x) {
+  bool in = false;
+  int n = m.loops[id].head;
+  do {
+    Vec2 a = m.p[n], b = m.p[m.nxt[n]];
+    if ((a.y > x.y) != (b.y > x.y) && x.x < a.x + (x.y - a.y) * (b.x - a.x) / (b.y - a.y)) in = !in;
+    n = m.nxt[n];
+  } while (n != m.loops[id].head);
+  return in;
+}
+
 }  // namespace hexloom::surfmesh::detail

@@ -289,15 +289,7 @@ struct RowBuilder {
     if (m.loops[m.loop_of[row.R[0]]].size <= 40) {
       const int id = m.loop_of[row.R[0]];
       for (std::size_t i = 0; i < P.pts.size(); ++i) {
-        const Vec2 x = P.pts[i];
-        bool in = false;
-        int n = m.loops[id].head;
-        do {
-          Vec2 a = m.p[n], b = m.p[m.nxt[n]];
-          if ((a.y > x.y) != (b.y > x.y) && x.x < a.x + (x.y - a.y) * (b.x - a.x) / (b.y - a.y)) in = !in;
-          n = m.nxt[n];
-        } while (n != m.loops[id].head);
-        if (in != (m.loop_area(id) > 0)) flag(P.pt_src[i], 5);
+        if (point_in_loop(m, id, P.pts[i]) != (m.loop_area(id) > 0)) flag(P.pt_src[i], 5);
       }
     }
     // tuck moves must keep the old quads valid

@@ -94,4 +94,7 @@ struct PaveMesh {
   [[nodiscard]] double quad_quality(int q) const;
 };
 
+/// Even-odd test of point x against the polygon of front loop `id` (whatever the loop's orientation).
+bool point_in_loop(const PaveMesh& m, int id, Vec2 x);
+
 }  // namespace hexloom::surfmesh::detail
