@@ -224,6 +224,50 @@ std::unordered_map<U, int> valences(const std::vector<CavityQuad>& S) {
   return val;
 }
 
+/// What makes `qs` (with its adjacency `adj`) not a closed, oriented, simple quad sphere; empty when it is one.
+std::string surface_problem(const std::vector<CavityQuad>& qs, const Adjacency& adj) {
+  if (qs.size() < 6) return fmt::format("{} quads (a closed quad sphere has at least 6)", qs.size());
+  if (qs.size() % 2) return fmt::format("odd number of quads ({})", qs.size());
+  for (const auto& q : qs)
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < i; ++j)
+        if (q[i] == q[j]) return fmt::format("a quad repeats node {}", q[i]);
+  if (!adj.error.empty()) return adj.error;
+  for (U q = 0; q < qs.size(); ++q)
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < i; ++j)
+        if (adj.nb[q][i] == adj.nb[q][j]) return fmt::format("two quads share two edges (at node {})", qs[q][i]);
+  // node valence (distinct neighbours) and Euler characteristic of one connected component
+  std::unordered_map<U, std::vector<U>> nbr;
+  std::size_t edges = 0;
+  for (const auto& q : qs)
+    for (int k = 0; k < 4; ++k) {
+      U a = q[k], b = q[(k + 1) % 4];
+      if (a < b) ++edges;  // each undirected edge once (it is used in both directions)
+      nbr[a].push_back(b);
+    }
+  for (const auto& [v, l] : nbr)
+    if (l.size() < 3) return fmt::format("node {} has valence {}", v, l.size());
+  const long euler = static_cast<long>(nbr.size()) - static_cast<long>(edges) + static_cast<long>(qs.size());
+  if (euler != 2) return fmt::format("Euler characteristic {} (not a sphere)", euler);
+  std::vector<char> reached(qs.size(), 0);
+  std::vector<U> stack{0};
+  reached[0] = 1;
+  std::size_t count = 0;
+  while (!stack.empty()) {
+    U s = stack.back();
+    stack.pop_back();
+    ++count;
+    for (U t : adj.nb[s])
+      if (!reached[t]) {
+        reached[t] = 1;
+        stack.push_back(t);
+      }
+  }
+  if (count != qs.size()) return "not connected";
+  return {};
+}
+
 /// Weisfeiler-Lehman hash of a quad surface's node graph: equal for isomorphic surfaces (collisions are possible
 /// and only make the search skip a state).
 std::uint64_t surface_hash(const std::vector<CavityQuad>& S) {
@@ -273,7 +317,7 @@ struct State {
 };
 
 /// Hex glued inside the cavity onto the three faces at valence-3 node v (a flip): the child surface has the
-/// hex's other three faces. False if the child would not be a valid surface.
+/// hex's other three faces (validated by the caller). False if the three faces do not form a hex corner.
 bool corner_glue(const std::vector<CavityQuad>& S, U v, U vnew, std::vector<CavityQuad>& child, CavityHex& hex) {
   std::vector<CavityQuad> fan;  // the faces at v, rotated to start at v
   std::vector<std::size_t> at;
@@ -309,11 +353,11 @@ bool corner_glue(const std::vector<CavityQuad>& S, U v, U vnew, std::vector<Cavi
     child.push_back({h[fn[0]], h[fn[3]], h[fn[2]], h[fn[1]]});  // pointing into the hex: away from the cavity
   }
   hex = h;
-  return check_cavity_surface(child).empty();
+  return true;
 }
 
 /// Hex glued inside the cavity onto one face (quads[i]) or two faces sharing an edge (quads[i], quads[j]); the
-/// child surface has the hex's other faces. False if the child would not be a valid surface.
+/// child surface has the hex's other faces (validated by the caller). False if the two quads share no edge.
 bool face_glue(const std::vector<CavityQuad>& S, std::size_t i, std::size_t j, U& ids, std::vector<CavityQuad>& child,
                Step& step) {
   CavityHex h{};
@@ -355,7 +399,7 @@ bool face_glue(const std::vector<CavityQuad>& S, std::size_t i, std::size_t j, U
   }
   step.kind = Step::Glue;
   step.hex = h;
-  return check_cavity_surface(child).empty();
+  return true;
 }
 
 struct Search {
@@ -376,14 +420,18 @@ struct Search {
     seen.insert(surface_hash(S0));
     heap.push_back({{S0.size(), 0}, 0});
     std::size_t order = 0;
-    auto push = [&](State&& st) {
-      if (st.S.size() > opts.max_quads) return;
-      if (!seen.insert(surface_hash(st.S)).second && !is_cube(st.S)) return;  // other cubes: other fills
+    // A child surface that is valid goes on the heap unless an isomorphic one was seen (cubes always: they are other
+    // fills). @return whether the child is a valid surface.
+    auto offer = [&](State&& st) {
+      if (st.S.size() > opts.max_quads) return false;
       Adjacency a(st.S);
+      if (!surface_problem(st.S, a).empty()) return false;
+      if (!seen.insert(surface_hash(st.S)).second && !is_cube(st.S)) return true;
       const std::size_t key = st.S.size() + 4 * self_crossings(st.S, a);
       states.push_back(std::move(st));
       heap.push_back({{key, ++order}, static_cast<int>(states.size() - 1)});
       std::push_heap(heap.begin(), heap.end(), cmp);
+      return true;
     };
     while (!heap.empty()) {
       std::pop_heap(heap.begin(), heap.end(), cmp);
@@ -406,17 +454,14 @@ struct Search {
       std::size_t contractions = 0;
       for (LoopCut& L : loops) {
         if (L.side_b.size() > L.side_a.size()) L.flip();  // pillow the smaller side
-        std::vector<CavityQuad> S2 = contracted(S, L, to_a);
-        if (!check_cavity_surface(S2).empty()) continue;
         State st;
-        st.S = std::move(S2);
+        st.S = contracted(S, L, to_a);
         st.parent = si;
         st.depth = depth + 1;
         st.step.kind = Step::Contract;
         for (U q : L.side_b) st.step.side_b.push_back(S[q]);
         st.step.to_a = to_a;
-        push(std::move(st));
-        ++contractions;
+        if (offer(std::move(st))) ++contractions;
       }
       // flips and growing moves only where no loop can be contracted (they multiply the states)
       if (contractions) continue;
@@ -430,7 +475,7 @@ struct Search {
         st.parent = si;
         st.depth = depth + 1;
         st.step.kind = Step::Glue;
-        push(std::move(st));
+        offer(std::move(st));
       }
       if (opts.growing_moves && S.size() + 4 <= opts.max_quads) {
         for (std::size_t i = 0; i < S.size(); ++i) {
@@ -438,7 +483,7 @@ struct Search {
           if (face_glue(S, i, static_cast<std::size_t>(-1), search_ids, st.S, st.step)) {
             st.parent = si;
             st.depth = depth + 1;
-            push(std::move(st));
+            offer(std::move(st));
           }
           for (int k = 0; k < 4; ++k) {
             std::size_t j = adj.nb[i][k];
@@ -447,7 +492,7 @@ struct Search {
             if (!face_glue(S, i, j, search_ids, s2.S, s2.step)) continue;
             s2.parent = si;
             s2.depth = depth + 1;
-            push(std::move(s2));
+            offer(std::move(s2));
           }
         }
       }
@@ -533,47 +578,8 @@ std::size_t loop_self_crossings(const std::vector<CavityQuad>& quads) {
 }
 
 std::string check_cavity_surface(const std::vector<CavityQuad>& qs) {
-  if (qs.size() < 6) return fmt::format("{} quads (a closed quad sphere has at least 6)", qs.size());
-  if (qs.size() % 2) return fmt::format("odd number of quads ({})", qs.size());
-  for (const auto& q : qs)
-    for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < i; ++j)
-        if (q[i] == q[j]) return fmt::format("a quad repeats node {}", q[i]);
   Adjacency adj(qs);
-  if (!adj.error.empty()) return adj.error;
-  for (U q = 0; q < qs.size(); ++q)
-    for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < i; ++j)
-        if (adj.nb[q][i] == adj.nb[q][j]) return fmt::format("two quads share two edges (at node {})", qs[q][i]);
-  // node valence (distinct neighbours) and Euler characteristic of one connected component
-  std::unordered_map<U, std::vector<U>> nbr;
-  std::size_t edges = 0;
-  for (const auto& q : qs)
-    for (int k = 0; k < 4; ++k) {
-      U a = q[k], b = q[(k + 1) % 4];
-      if (a < b) ++edges;  // each undirected edge once (it is used in both directions)
-      nbr[a].push_back(b);
-    }
-  for (const auto& [v, l] : nbr)
-    if (l.size() < 3) return fmt::format("node {} has valence {}", v, l.size());
-  const long euler = static_cast<long>(nbr.size()) - static_cast<long>(edges) + static_cast<long>(qs.size());
-  if (euler != 2) return fmt::format("Euler characteristic {} (not a sphere)", euler);
-  std::vector<char> reached(qs.size(), 0);
-  std::vector<U> stack{0};
-  reached[0] = 1;
-  std::size_t count = 0;
-  while (!stack.empty()) {
-    U s = stack.back();
-    stack.pop_back();
-    ++count;
-    for (U t : adj.nb[s])
-      if (!reached[t]) {
-        reached[t] = 1;
-        stack.push_back(t);
-      }
-  }
-  if (count != qs.size()) return "not connected";
-  return {};
+  return surface_problem(qs, adj);
 }
 
 CavityFill fill_cavity(const std::vector<CavityQuad>& quads, std::uint32_t first_new_node,
@@ -583,12 +589,12 @@ CavityFill fill_cavity(const std::vector<CavityQuad>& quads, std::uint32_t first
     out.reason = fmt::format("cavity of {} quads is larger than the closure limit of {}", quads.size(), opts.max_quads);
     return out;
   }
-  if (std::string why = check_cavity_surface(quads); !why.empty()) {
-    out.reason = "cavity surface: " + why;
-    return out;
-  }
   {
     Adjacency adj(quads);
+    if (std::string why = surface_problem(quads, adj); !why.empty()) {
+      out.reason = "cavity surface: " + why;
+      return out;
+    }
     if (std::size_t x = self_crossings(quads, adj); x > 0) {
       // contractions remove simple loops only and glued hexes keep every loop's self-crossings
       out.reason = fmt::format("{} quads of the cavity are crossed twice by one loop (self-intersecting sheets); "

@@ -79,10 +79,12 @@ WeaveResult weave(const QuadMesh& surface, const WeaveOptions& opts) {
     for (std::size_t div : {2, 4, 8, 16, 0}) {
       if (!retry || fc.closed == fc.cavities) break;
       WeaveOptions o = opts;
-      o.max_moves = div ? std::max<std::size_t>(moves / div, 1) : 1;
-      if (div && o.max_moves >= moves) continue;
+      if (div) {
+        o.max_moves = std::max<std::size_t>(moves / div, 1);
+        if (o.max_moves >= moves) continue;
+      }
       auto w2 = std::make_unique<detail::Weaver>(surface, o);
-      if (div) w2->run();
+      if (div) w2->run();  // div 0: the bare surface, no move
       detail::FrontClosure fc2 = detail::close_front(w2->front(), opts);
       log::debug("weave", "closure after {} of {} moves: {} of {} cavities closed: {}", w2->moves(), moves, fc2.closed,
                  fc2.cavities, fc2.report);
