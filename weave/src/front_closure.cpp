@@ -13,23 +13,11 @@
 #include "hexloom/core/log.hpp"
 #include "hexloom/mesh/numbering.hpp"
 #include "hexloom/weave/closure.hpp"
+#include "keys.hpp"
 
 namespace hexloom::weave::detail {
 
 namespace {
-
-std::array<U, 4> sorted4(std::array<U, 4> k) {
-  std::sort(k.begin(), k.end());
-  return k;
-}
-
-struct Key4Hash {
-  std::size_t operator()(const std::array<U, 4>& k) const noexcept {
-    std::size_t h = 1469598103934665603ull;
-    for (U v : k) h = (h ^ v) * 1099511628211ull;
-    return h;
-  }
-};
 
 /// Connected parts of the front (faces sharing an edge).
 std::vector<std::vector<U>> front_components(const Front& F) {
@@ -37,23 +25,16 @@ std::vector<std::vector<U>> front_components(const Front& F) {
   for (U f = 0; f < F.faces.size(); ++f)
     if (F.faces[f].front) faces.push_back(f);
   std::unordered_map<std::uint64_t, U> by_edge;  // undirected edge -> one front face (index into faces)
-  std::vector<U> parent(faces.size());
-  for (U i = 0; i < faces.size(); ++i) parent[i] = i;
-  auto find = [&](U x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
+  Dsu parts(faces.size());
   for (U i = 0; i < faces.size(); ++i) {
     const auto& n = F.faces[faces[i]].n;
     for (int k = 0; k < 4; ++k) {
-      U a = n[k], b = n[(k + 1) % 4];
-      std::uint64_t key = (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
-      auto [it, fresh] = by_edge.emplace(key, i);
-      if (!fresh) parent[find(i)] = find(it->second);
+      auto [it, fresh] = by_edge.emplace(pair_key(n[k], n[(k + 1) % 4]), i);
+      if (!fresh) parts.unite(i, it->second);
     }
   }
   std::unordered_map<U, std::vector<U>> groups;
-  for (U i = 0; i < faces.size(); ++i) groups[find(i)].push_back(faces[i]);
+  for (U i = 0; i < faces.size(); ++i) groups[parts.find(i)].push_back(faces[i]);
   std::vector<std::vector<U>> out;
   for (auto& [root, list] : groups) out.push_back(std::move(list));
   std::sort(out.begin(), out.end(), [](const auto& x, const auto& y) { return x.front() < y.front(); });

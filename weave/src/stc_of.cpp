@@ -9,6 +9,7 @@
 #include "hexloom/core/error.hpp"
 #include "hexloom/mesh/numbering.hpp"
 #include "hexloom/weave/stc.hpp"
+#include "keys.hpp"
 
 namespace hexloom::weave {
 
@@ -16,36 +17,10 @@ namespace {
 using U = std::uint32_t;
 constexpr U kNone = 0xffffffffu;
 
-struct Dsu {
-  std::vector<U> p;
-  explicit Dsu(std::size_t n) : p(n) {
-    for (std::size_t i = 0; i < n; ++i) p[i] = static_cast<U>(i);
-  }
-  U find(U x) {
-    while (p[x] != x) x = p[x] = p[p[x]];
-    return x;
-  }
-  void unite(U a, U b) {
-    a = find(a), b = find(b);
-    if (a != b) p[std::max(a, b)] = std::min(a, b);
-  }
-};
-std::uint64_t pair_key(U a, U b) {
-  if (b < a) std::swap(a, b);
-  return (static_cast<std::uint64_t>(a) << 32) | b;
-}
-struct Key4Hash {
-  std::size_t operator()(const std::array<U, 4>& k) const noexcept {
-    std::size_t h = 1469598103934665603ull;
-    for (auto v : k) h = (h ^ v) * 1099511628211ull;
-    return h;
-  }
-};
-std::array<U, 4> sorted4(const Quad& q) {
-  std::array<U, 4> k{q[0].v, q[1].v, q[2].v, q[3].v};
-  std::sort(k.begin(), k.end());
-  return k;
-}
+using detail::Dsu;
+using detail::Key4Hash;
+using detail::pair_key;
+std::array<U, 4> sorted4(const Quad& q) { return detail::sorted4({q[0].v, q[1].v, q[2].v, q[3].v}); }
 // the four faces around local axis a, in cyclic order
 constexpr std::array<std::array<int, 4>, 3> kAround{{{0, 5, 2, 4}, {5, 1, 4, 3}, {0, 1, 2, 3}}};
 }  // namespace
