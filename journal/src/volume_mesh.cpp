@@ -69,6 +69,12 @@ void store_volume(Session& s, int v, const HexMesh& m, std::vector<NodeId> l2g) 
 
 namespace {
 
+/// The sweep of volume v, with the source/target surfaces its `scheme sweep` command named (if any).
+std::optional<sweep::SweepPlan> sweep_plan(const Session& s, int v, std::string* why = nullptr) {
+  auto st = s.sweep_surfaces.count(v) ? s.sweep_surfaces.at(v) : std::array<int, 2>{0, 0};
+  return sweep::plan_sweep(s.model, v, st[0], st[1], why);
+}
+
 HexMesh weave_volume(Session& s, int v, const QuadMesh& qm) {
   weave::WeaveOptions wo;
   weave::WeaveResult wr = weave::weave(qm, wo);
@@ -99,7 +105,7 @@ HexMesh weave_volume(Session& s, int v, const QuadMesh& qm) {
     }
     // a user with an extrusion wants a mesh: say how to get one
     std::string hint;
-    if (auto plan = sweep::plan_sweep(s.model, v))
+    if (auto plan = sweep_plan(s, v))
       hint = fmt::format("\n  volume {} is a straight extrusion of surface {}: 'volume {} scheme sweep' meshes it", v,
                          plan->source, v);
     throw MeshError(fmt::format("volume {}: whisker weaving stalled with {} faces left on the front ('list weave' "
@@ -117,66 +123,40 @@ HexMesh weave_volume(Session& s, int v, const QuadMesh& qm) {
   return hm;
 }
 
-}  // namespace
-
-namespace {
-
 /// Layers of a sweep: a count set on a linking curve, else the linking length over the size CUBIT would use.
 int sweep_layers(const Session& s, const sweep::SweepPlan& plan) {
   for (int c : plan.linking_curves)
     if (auto it = s.specs.curves.find(c); it != s.specs.curves.end() && it->second.intervals) return *it->second.intervals;
+  if (auto it = s.specs.volumes.find(plan.volume); it != s.specs.volumes.end() && it->second.intervals)
+    return *it->second.intervals;
   double size = 0;
   if (auto it = s.specs.volumes.find(plan.volume); it != s.specs.volumes.end() && it->second.size) size = *it->second.size;
   else if (auto is = s.specs.surfaces.find(plan.source); is != s.specs.surfaces.end() && is->second.size) size = *is->second.size;
   else if (s.specs.default_size) size = *s.specs.default_size;
   else size = surfmesh::auto_size(s.model);
-  if (auto it = s.specs.volumes.find(plan.volume); it != s.specs.volumes.end() && it->second.intervals)
-    return *it->second.intervals;
   return std::max(1, static_cast<int>(std::lround(plan.path_length / size)));
 }
 
 /// CUBIT's volume `scheme auto` picks sweep for an extrusion or revolution whose source is not a mapped face (a
-/// mapped box stays mapped, with its interval matching over all surfaces).
-bool auto_sweeps(const Session& s, int v) {
-  auto st = s.sweep_surfaces.count(v) ? s.sweep_surfaces.at(v) : std::array<int, 2>{0, 0};
-  auto plan = sweep::plan_sweep(s.model, v, st[0], st[1]);
-  if (!plan) return false;
-  return surfmesh::auto_scheme(s.model, s.specs, plan->source) != surfmesh::Scheme::Map &&
-         (!s.specs.surfaces.count(plan->source) || s.specs.surfaces.at(plan->source).scheme != surfmesh::Scheme::Map);
+/// mapped box stays mapped, with its interval matching over all surfaces). @return that sweep, if any.
+std::optional<sweep::SweepPlan> auto_sweep_plan(const Session& s, int v) {
+  auto plan = sweep_plan(s, v);
+  if (!plan) return plan;
+  const bool mapped = surfmesh::auto_scheme(s.model, s.specs, plan->source) == surfmesh::Scheme::Map ||
+                      (s.specs.surfaces.count(plan->source) && s.specs.surfaces.at(plan->source).scheme == surfmesh::Scheme::Map);
+  if (mapped) return std::nullopt;
+  return plan;
 }
 
-/// `volume <v> scheme sweep`: mesh the source surface, sweep it, and return the hexes over the volume's boundary
+/// Sweep volume v by `plan`: mesh the source surface, sweep it, and return the hexes over the volume's boundary
 /// quads (local ids as volume_boundary_quads gives them).
-HexMesh sweep_volume(Session& s, int v, QuadMesh& qm, std::vector<NodeId>& l2g, std::string& used) {
-  auto st = s.sweep_surfaces.count(v) ? s.sweep_surfaces.at(v) : std::array<int, 2>{0, 0};
-  std::string why;
-  auto plan = sweep::plan_sweep(s.model, v, st[0], st[1], &why);
-  if (!plan) throw MeshError(fmt::format("volume {}: cannot sweep: {}", v, why));
-  surfmesh::mesh_surfaces(s.model, s.mesh, s.specs, {plan->source});
-  const int layers = sweep_layers(s, *plan);
-  sweep::SweptVolume sw = sweep::sweep_volume(s.model, s.mesh, *plan, layers);
-  qm = surfmesh::volume_boundary_quads(s.model, s.mesh, v, l2g);
-  std::unordered_map<std::uint32_t, std::uint32_t> g2l;
-  for (std::size_t i = 0; i < l2g.size(); ++i) g2l[l2g[i].v] = static_cast<std::uint32_t>(i);
-  HexMesh hm;
-  for (NodeId n : id_range<NodeId>(qm.num_nodes())) hm.add_node(qm.position(n), qm.node_owner(n));
-  for (const Vec3& p : sw.interior) hm.add_node(p);
-  for (const auto& h : sw.hexes) {
-    Hex hx;
-    for (int k = 0; k < 8; ++k) {
-      const std::uint32_t g = h[k];
-      if (g >= sweep::SweptVolume::kInterior) {
-        hx[k] = NodeId(static_cast<std::uint32_t>(qm.num_nodes()) + (g - sweep::SweptVolume::kInterior));
-      } else {
-        auto it = g2l.find(g);
-        if (it == g2l.end()) throw MeshError(fmt::format("volume {}: swept node {} is not on the volume's boundary", v, g));
-        hx[k] = NodeId(it->second);
-      }
-    }
-    hm.add_hex(hx);
-  }
-  used = fmt::format("sweep {} -> {}, {} layers", plan->source, plan->target, layers);
-  return hm;
+HexMesh sweep_volume(Session& s, const sweep::SweepPlan& plan, QuadMesh& qm, std::vector<NodeId>& l2g, std::string& used) {
+  surfmesh::mesh_surfaces(s.model, s.mesh, s.specs, {plan.source});
+  const int layers = sweep_layers(s, plan);
+  sweep::SweptVolume sw = sweep::sweep_volume(s.model, s.mesh, plan, layers);
+  qm = surfmesh::volume_boundary_quads(s.model, s.mesh, plan.volume, l2g);
+  used = fmt::format("sweep {} -> {}, {} layers", plan.source, plan.target, layers);
+  return sweep::swept_hex_mesh(sw, qm, l2g);
 }
 
 }  // namespace
@@ -190,19 +170,26 @@ void mesh_volumes(Session& s, const std::vector<int>& volumes) {
     Timer timer;
     VolumeScheme scheme0 = VolumeScheme::Auto;
     if (auto it = s.volume_schemes.find(v); it != s.volume_schemes.end()) scheme0 = it->second;
-    const bool auto_sweep = scheme0 == VolumeScheme::Auto && auto_sweeps(s, v);
+    std::optional<sweep::SweepPlan> plan;
+    if (scheme0 == VolumeScheme::Auto) plan = auto_sweep_plan(s, v);
+    const bool auto_sweep = plan.has_value();
     if (auto_sweep) {
       log::info("mesh", "volume {}: an extrusion or revolution of a non-mapped surface; sweeping", v);
       scheme0 = VolumeScheme::Sweep;
     }
     if (scheme0 == VolumeScheme::Sweep) {
+      if (!plan) {
+        std::string why;
+        plan = sweep_plan(s, v, &why);
+        if (!plan) throw MeshError(fmt::format("volume {}: cannot sweep: {}", v, why));
+      }
       std::vector<NodeId> l2g;
       QuadMesh qm;
       std::string used;
       HexMesh hm;
       bool swept = true;
       try {
-        hm = sweep_volume(s, v, qm, l2g, used);
+        hm = sweep_volume(s, *plan, qm, l2g, used);
       } catch (const MeshError& e) {
         if (!auto_sweep) throw;
         // e.g. a surface a neighbour meshed differently: mesh the volume the usual way (nothing was written

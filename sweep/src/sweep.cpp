@@ -367,4 +367,28 @@ SweptVolume sweep_volume(const geom::Model& model, ModelMesh& mesh, const SweepP
   return out;
 }
 
+HexMesh swept_hex_mesh(const SweptVolume& swept, const QuadMesh& boundary, const std::vector<NodeId>& local_to_global) {
+  std::unordered_map<std::uint32_t, std::uint32_t> g2l;
+  for (std::size_t i = 0; i < local_to_global.size(); ++i) g2l[local_to_global[i].v] = static_cast<std::uint32_t>(i);
+  HexMesh hm;
+  for (NodeId n : id_range<NodeId>(boundary.num_nodes())) hm.add_node(boundary.position(n), boundary.node_owner(n));
+  for (const Vec3& p : swept.interior) hm.add_node(p);
+  const auto nb = static_cast<std::uint32_t>(boundary.num_nodes());
+  for (const auto& h : swept.hexes) {
+    Hex hx;
+    for (int k = 0; k < 8; ++k) {
+      const std::uint32_t g = h[static_cast<std::size_t>(k)];
+      if (g >= SweptVolume::kInterior) {
+        hx[k] = NodeId(nb + (g - SweptVolume::kInterior));
+      } else {
+        auto it = g2l.find(g);
+        if (it == g2l.end()) throw MeshError(fmt::format("sweep: swept node {} is not on the volume's boundary", g));
+        hx[k] = NodeId(it->second);
+      }
+    }
+    hm.add_hex(hx);
+  }
+  return hm;
+}
+
 }  // namespace hexloom::sweep

@@ -33,20 +33,7 @@ HexMesh swept(geom::Model& model, ModelMesh& mm, int vol, int layers, double siz
   sweep::SweptVolume sw = sweep::sweep_volume(model, mm, plan, layers);
   std::vector<NodeId> l2g;
   qm = surfmesh::volume_boundary_quads(model, mm, vol, l2g);
-  std::map<std::uint32_t, std::uint32_t> g2l;
-  for (std::size_t i = 0; i < l2g.size(); ++i) g2l[l2g[i].v] = static_cast<std::uint32_t>(i);
-  HexMesh hm;
-  for (NodeId n : id_range<NodeId>(qm.num_nodes())) hm.add_node(qm.position(n));
-  for (const Vec3& p2 : sw.interior) hm.add_node(p2);
-  for (const auto& h : sw.hexes) {
-    Hex hx;
-    for (int k = 0; k < 8; ++k)
-      hx[k] = NodeId(h[k] >= sweep::SweptVolume::kInterior
-                         ? static_cast<std::uint32_t>(qm.num_nodes()) + (h[k] - sweep::SweptVolume::kInterior)
-                         : g2l.at(h[k]));
-    hm.add_hex(hx);
-  }
-  return hm;
+  return sweep::swept_hex_mesh(sw, qm, l2g);
 }
 
 quality::HexCoords coords(const HexMesh& m, HexId h) {

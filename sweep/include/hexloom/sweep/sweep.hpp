@@ -13,7 +13,9 @@
 
 #include "hexloom/core/vec3.hpp"
 #include "hexloom/geom/model.hpp"
+#include "hexloom/mesh/hex_mesh.hpp"
 #include "hexloom/mesh/model_mesh.hpp"
+#include "hexloom/mesh/quad_mesh.hpp"
 
 namespace hexloom::sweep {
 
@@ -52,5 +54,10 @@ struct SweptVolume {
 /// @throw MeshError naming the surface when a swept node is off its surface (not a straight extrusion) or when
 ///        a surface to be swept is already meshed.
 SweptVolume sweep_volume(const geom::Model& model, ModelMesh& mesh, const SweepPlan& plan, int layers);
+
+/// The swept hexes over the volume's boundary quad mesh (the convention of the volume meshers: nodes 0..n-1 are
+/// `boundary`'s nodes, whose model-mesh ids are `local_to_global`; the interior nodes follow).
+/// @throw MeshError if a swept boundary node is not a node of `boundary`.
+HexMesh swept_hex_mesh(const SweptVolume& swept, const QuadMesh& boundary, const std::vector<NodeId>& local_to_global);
 
 }  // namespace hexloom::sweep
