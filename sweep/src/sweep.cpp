@@ -30,7 +30,62 @@ Vec3 rotate(const Vec3& p, const Vec3& c, const Vec3& u, double a) {
   return c + v * std::cos(a) + cross(u, v) * std::sin(a) + u * (dot(u, v) * (1 - std::cos(a)));
 }
 
-std::optional<SweepPlan> check_motion(const geom::Model& model, int volume, SweepPlan p, std::string& why);
+/// The motion `p` maps surface p.source onto p.target: vertices, curves and a linking curve per vertex.
+std::optional<SweepPlan> check_motion(const geom::Model& model, int volume, SweepPlan p, std::string& why) {
+  const double tol = model_tol(model, volume);
+  const int s = p.source, t = p.target;
+  auto vs = model.surface_vertices(s), vt = model.surface_vertices(t);
+  if (vs.size() != vt.size()) {
+    why = fmt::format("surfaces {} and {} have {} and {} vertices", s, t, vs.size(), vt.size());
+    return std::nullopt;
+  }
+  std::vector<int> faces = model.volume_surfaces(volume);
+  for (int v : vs) {
+    const Vec3 q = sweep_position(p, model.vertex_position(v), 1.0);
+    int w = 0;
+    for (int c : vt)
+      if (distance(model.vertex_position(c), q) < 100 * tol) w = c;
+    if (!w) {
+      why = fmt::format("vertex {} of surface {} moved by the {} is not a vertex of surface {}", v, s,
+                        p.rotation ? "rotation" : "translation", t);
+      return std::nullopt;
+    }
+    // the straight curve from v to w (a seam of a periodic side surface counts)
+    std::vector<int> cand = model.vertex_curves(v);
+    for (int f : faces)
+      for (int c : model.surface_seams(f)) cand.push_back(c);
+    int link = 0;
+    for (int c : cand) {
+      auto cv = model.curve_vertices(c);
+      if (!((cv[0] == v && cv[1] == w) || (cv[0] == w && cv[1] == v))) continue;
+      // the path of v: a straight segment, or an arc of radius = distance of v from the axis
+      const double r = p.rotation ? norm(cross(model.vertex_position(v) - p.axis_point, p.axis_dir)) : 0;
+      const double path = p.rotation ? r * std::abs(p.angle) : norm(p.delta);
+      if (std::abs(model.curve_length(c) - path) > 100 * tol) continue;
+      if (model.project_to_curve(c, sweep_position(p, model.vertex_position(v), 0.5)).distance > 100 * tol) continue;
+      link = c;
+    }
+    if (!link) {
+      why = fmt::format("no {} curve joins vertex {} of surface {} to vertex {} of surface {}",
+                        p.rotation ? "circular" : "straight", v, s, w, t);
+      return std::nullopt;
+    }
+    p.linking_curves.push_back(link);
+    p.target_vertex[v] = w;
+  }
+  for (int c : model.surface_curves(s)) {
+    if (model.curve_is_seam(c)) continue;
+    const Vec3 m = sweep_position(p, model.curve_point_at_length(c, 0.5 * model.curve_length(c)), 1.0);
+    for (int tc : model.surface_curves(t))
+      if (model.project_to_curve(tc, m).distance < 100 * tol) p.target_curve[c] = tc;
+    if (!p.target_curve.count(c)) {
+      why = fmt::format("curve {} of surface {} moved by the {} is not a curve of surface {}", c, s,
+                        p.rotation ? "rotation" : "translation", t);
+      return std::nullopt;
+    }
+  }
+  return p;
+}
 
 std::optional<SweepPlan> try_pair(const geom::Model& model, int volume, int s, int t, std::string& why) {
   const double tol = model_tol(model, volume);
@@ -86,61 +141,6 @@ std::optional<SweepPlan> try_pair(const geom::Model& model, int volume, int s, i
   return std::nullopt;
 }
 
-std::optional<SweepPlan> check_motion(const geom::Model& model, int volume, SweepPlan p, std::string& why) {
-  const double tol = model_tol(model, volume);
-  const int s = p.source, t = p.target;
-  auto vs = model.surface_vertices(s), vt = model.surface_vertices(t);
-  if (vs.size() != vt.size()) {
-    why = fmt::format("surfaces {} and {} have {} and {} vertices", s, t, vs.size(), vt.size());
-    return std::nullopt;
-  }
-  std::vector<int> faces = model.volume_surfaces(volume);
-  for (int v : vs) {
-    const Vec3 q = sweep_position(p, model.vertex_position(v), 1.0);
-    int w = 0;
-    for (int c : vt)
-      if (distance(model.vertex_position(c), q) < 100 * tol) w = c;
-    if (!w) {
-      why = fmt::format("vertex {} of surface {} moved by the {} is not a vertex of surface {}", v, s,
-                        p.rotation ? "rotation" : "translation", t);
-      return std::nullopt;
-    }
-    // the straight curve from v to w (a seam of a periodic side surface counts)
-    std::vector<int> cand = model.vertex_curves(v);
-    for (int f : faces)
-      for (int c : model.surface_seams(f)) cand.push_back(c);
-    int link = 0;
-    for (int c : cand) {
-      auto cv = model.curve_vertices(c);
-      if (!((cv[0] == v && cv[1] == w) || (cv[0] == w && cv[1] == v))) continue;
-      // the path of v: a straight segment, or an arc of radius = distance of v from the axis
-      const double r = p.rotation ? norm(cross(model.vertex_position(v) - p.axis_point, p.axis_dir)) : 0;
-      const double path = p.rotation ? r * std::abs(p.angle) : norm(p.delta);
-      if (std::abs(model.curve_length(c) - path) > 100 * tol) continue;
-      if (model.project_to_curve(c, sweep_position(p, model.vertex_position(v), 0.5)).distance > 100 * tol) continue;
-      link = c;
-    }
-    if (!link) {
-      why = fmt::format("no {} curve joins vertex {} of surface {} to vertex {} of surface {}",
-                        p.rotation ? "circular" : "straight", v, s, w, t);
-      return std::nullopt;
-    }
-    p.linking_curves.push_back(link);
-  }
-  for (int c : model.surface_curves(s)) {
-    if (model.curve_is_seam(c)) continue;
-    const Vec3 m = sweep_position(p, model.curve_point_at_length(c, 0.5 * model.curve_length(c)), 1.0);
-    bool found = false;
-    for (int tc : model.surface_curves(t)) found = found || model.project_to_curve(tc, m).distance < 100 * tol;
-    if (!found) {
-      why = fmt::format("curve {} of surface {} moved by the {} is not a curve of surface {}", c, s,
-                        p.rotation ? "rotation" : "translation", t);
-      return std::nullopt;
-    }
-  }
-  return p;
-}
-
 }  // namespace
 
 Vec3 sweep_position(const SweepPlan& plan, const Vec3& p, double t) {
@@ -177,26 +177,17 @@ SweptVolume sweep_volume(const geom::Model& model, ModelMesh& mesh, const SweepP
   for (int f : faces)
     if (f != plan.source && mesh.surface_quads.count(f)) premeshed.insert(f);
   // source entities -> target entities
-  std::map<int, int> vmap, link_of_vertex, cmap, linksurf;
+  const std::map<int, int>& vmap = plan.target_vertex;
+  const std::map<int, int>& cmap = plan.target_curve;
+  std::map<int, int> link_of_vertex, linksurf;
   {
     auto vs = model.surface_vertices(plan.source);
-    auto vt = model.surface_vertices(plan.target);
-    for (std::size_t i = 0; i < vs.size(); ++i) {
-      const Vec3 q = sweep_position(plan, model.vertex_position(vs[i]), 1.0);
-      for (int w : vt)
-        if (distance(model.vertex_position(w), q) < 100 * tol) vmap[vs[i]] = w;
-      link_of_vertex[vs[i]] = plan.linking_curves.at(i);
-    }
-    for (int c : model.surface_curves(plan.source)) {
-      if (model.curve_is_seam(c)) continue;
-      const Vec3 m = sweep_position(plan, model.curve_point_at_length(c, 0.5 * model.curve_length(c)), 1.0);
-      for (int tc : model.surface_curves(plan.target))
-        if (model.project_to_curve(tc, m).distance < 100 * tol) cmap[c] = tc;
+    for (std::size_t i = 0; i < vs.size(); ++i) link_of_vertex[vs[i]] = plan.linking_curves.at(i);
+    for (const auto& [c, tc] : cmap) {
       for (int f : model.curve_surfaces(c))
         if (f != plan.source && std::find(faces.begin(), faces.end(), f) != faces.end()) linksurf[c] = f;
-      if (!cmap.count(c) || !linksurf.count(c))
-        throw MeshError(fmt::format("sweep: volume {}: curve {} of the source has no target curve or linking surface",
-                                    vol, c));
+      if (!linksurf.count(c))
+        throw MeshError(fmt::format("sweep: volume {}: curve {} of the source has no linking surface", vol, c));
     }
   }
   // source quads, outward of the volume

@@ -6,6 +6,7 @@
 /// sector of a ring); every other surface of the volume is a linking surface swept by a source curve. Every
 /// layer keeps the source quads' shape.
 #include <array>
+#include <map>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -27,7 +28,10 @@ struct SweepPlan {
   Vec3 axis_point, axis_dir;        ///< rotation: target = source rotated by `angle` (radians) about this axis
   double angle = 0;
   double path_length = 0;           ///< length of the path of the source's centre (for the layer count)
-  std::vector<int> linking_curves;  ///< curves from a source vertex to its target vertex (seams included)
+  std::vector<int> linking_curves;  ///< curves from a source vertex to its target vertex (seams included), in the
+                                    ///< order of the source's vertices
+  std::map<int, int> target_vertex; ///< source vertex -> its image on the target
+  std::map<int, int> target_curve;  ///< source curve (seams aside) -> its image on the target
 };
 
 /// Position of `p` moved by the fraction `t` (0..1) of the sweep.
