@@ -34,7 +34,7 @@ echo
 echo "| face | size | hexloom quads | hexloom min SJ | hexloom mean SJ | hexloom s | Gmsh quads | Gmsh min SJ | Gmsh mean SJ | Gmsh triangles left | Gmsh s (whole run) | Gmsh mode |"
 echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
 # case and size, as in bench/surfmesh/quality_cases.cpp
-for entry in plate_3_holes:0.5 disk:0.4 cylinder_side:0.4 hemisphere:0.3 torus:0.5; do
+for entry in plate_3_holes:0.5 disk:0.4 cylinder_side:0.4 hemisphere:0.3 sphere:0.3 torus:0.5; do
   name=${entry%%:*}
   size=${entry#*:}
   geo=$here/gmsh_$name.geo

@@ -135,6 +135,9 @@ const std::map<std::string, Face>& faces() {
       {"hemisphere",
        {[](const Vec3& p) { return std::abs(hexloom::norm(p) - 3) < 1e-6 && p.z > -1e-9; },
         [](const Vec3& p) { return hexloom::normalized(p); }}},
+      {"sphere",
+       {[](const Vec3& p) { return std::abs(hexloom::norm(p) - 3) < 1e-6; },
+        [](const Vec3& p) { return hexloom::normalized(p); }}},
       {"torus",
        {[](const Vec3&) { return true; },
         [](const Vec3& p) {

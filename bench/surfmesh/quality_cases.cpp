@@ -1,5 +1,6 @@
 // Prints the paving quality of the test faces as CSV (case,quads,min_sj,mean_sj,irregular,seconds),
-// for bench/surfmesh/gmsh_compare.py. The faces and sizes are those of tests/surfmesh/geometry_test.cpp.
+// for bench/surfmesh/gmsh_compare.sh. The faces and sizes are those of tests/surfmesh/geometry_test.cpp
+// (SurfMeshPaveQuality.*) and tests/surfmesh/pave_front_test.cpp (PaveFront.WholeSphere).
 #include <cstdio>
 #include <functional>
 #include <string>
@@ -34,6 +35,7 @@ int main() {
          m.sphere(3, o);
        },
        1, 0.3},
+      {"sphere", [](geom::Model& m) { m.sphere(3); }, 1, 0.3},  // the whole sphere: two paved domes
       {"torus", [](geom::Model& m) { m.torus(5, 1.5); }, 1, 0.5},
   };
   std::printf("case,quads,min_sj,mean_sj,irregular,seconds\n");

@@ -230,7 +230,7 @@ PaveFrontResult pave_front(const std::vector<std::vector<Vec2>>& loops, const Pa
   if (opt.cleanup) st.cleanups = cleanup_mesh(m);
   std::size_t nquads = 0;
   for (char a : m.quad_alive) nquads += a ? 1 : 0;
-  if (nquads % 2 != (B / 2) % 2) {
+  if (opt.match_parity && nquads % 2 != (B / 2) % 2) {
     if (!flip_parity(m)) fail(m, "the quad count parity cannot be matched");
     ++st.cleanups;
   }

@@ -412,6 +412,8 @@ PaveMethod last_pave_method(int surface) {
   return it == g_method.end() ? PaveMethod::None : it->second;
 }
 
+void record_pave_method(int surface, PaveMethod m) { record(surface, m); }
+
 PaveOptions& default_pave_options() {
   static PaveOptions o;
   return o;

@@ -89,6 +89,17 @@ SurfaceDomain::SurfaceDomain(const geom::Model& model, int surface) : model_(&mo
   }
 }
 
+SurfaceDomain SurfaceDomain::sphere_cap(const Vec3& pole) const {
+  SurfaceDomain d = *this;
+  d.closed_sphere_ = false;
+  const Vec3 axis = normalized(pole);
+  d.n_ = axis * static_cast<double>(sense_);
+  const Vec3 t = std::abs(axis.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+  d.e1_ = normalized(cross(t, axis));
+  d.e2_ = cross(axis, d.e1_) * static_cast<double>(sense_);
+  return d;
+}
+
 std::array<double, 2> SurfaceDomain::cone_uv(Vec2 q) const {
   const double rho = std::sqrt(q.x * q.x + q.y * q.y);
   const double a = std::atan2(sigma_ * q.y, q.x);

@@ -10,6 +10,7 @@
 
 #include "detail/boundary.hpp"
 #include "detail/paver.hpp"
+#include "detail/sphere_pave.hpp"
 #include "detail/structured.hpp"
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
@@ -32,6 +33,7 @@ struct Plan {
   std::array<int, 4> corner_use{};  ///< map: curve uses (of loop 0) starting at the 4 corners
   std::vector<int> dirs;            ///< submap: direction of each curve use of loop 0
   int cubed_n = 0;                  ///< > 0: a whole sphere, meshed as a cubed sphere with n x n per face
+  int sphere_ring = 0;              ///< > 0: a whole sphere paved as two domes on an equator of this many nodes
   bool apex = false;                ///< a cone reaching its apex (developed domain, fan of quads at the apex)
 };
 
@@ -99,6 +101,12 @@ Plan plan_surface(const geom::Model& model, const MeshSpecs& specs, int s) {
   Scheme want = spec ? spec->scheme : Scheme::Auto;
   p.automatic = want == Scheme::Auto;
   if (dom.closed_sphere()) {
+    if (want == Scheme::Pave) {  // two domes sharing the equator (detail/sphere_pave.hpp)
+      const double circumference = 2 * std::numbers::pi * dom.sphere_radius();
+      p.scheme = Scheme::Pave;
+      p.sphere_ring = detail::sphere_equator_nodes(dom.sphere_radius(), surface_size(model, specs, s, circumference));
+      return p;
+    }
     const double quarter = std::numbers::pi / 2 * dom.sphere_radius();  // a cube edge on the sphere
     p.scheme = Scheme::Map;
     p.cubed_n = std::max(1, static_cast<int>(std::lround(quarter / surface_size(model, specs, s, quarter))));
@@ -166,7 +174,7 @@ std::vector<int> uses_between(const std::vector<geom::CurveUse>& loop, int a, in
 }
 
 void add_constraints(const Plan& p, IntervalProblem& P) {
-  if (p.cubed_n > 0) return;
+  if (p.cubed_n > 0 || p.sphere_ring > 0) return;
   if (p.scheme == Scheme::Map) {
     const auto& L = p.loops[0];
     const auto& c = p.corner_use;
@@ -314,6 +322,13 @@ std::vector<Quad> apex_patch(const detail::SurfaceDomain& dom, ModelMesh& mesh, 
 std::vector<Quad> mesh_one(const geom::Model& model, ModelMesh& mesh, const Plan& p) {
   detail::SurfaceDomain dom(model, p.surface);
   if (p.cubed_n > 0) return detail::cubed_sphere(dom, mesh, p.cubed_n);
+  if (p.sphere_ring > 0) {
+    // the poles of the sphere's parametrisation (v at its ends); the equator is the great circle between
+    const geom::UVBox b = model.surface_uv_bounds(p.surface);
+    Vec3 pole = model.surface_point(p.surface, 0.5 * (b.u0 + b.u1), b.v1) - dom.sphere_center();
+    if (norm(pole) < 1e-6 * dom.sphere_radius()) pole = {0, 0, 1};
+    return detail::pave_whole_sphere(dom, mesh, p.sphere_ring, pole);
+  }
   std::vector<BoundaryLoop> loops = detail::boundary_loops(model, mesh, dom, p.surface, p.dloops);
   // node position of each curve-use start, before any reversal
   std::vector<std::size_t> starts = loops[0].use_start;
@@ -391,7 +406,7 @@ std::vector<SurfaceMeshReport> run(const geom::Model& model, ModelMesh& mesh, co
         auto it = plans.find(s);
         if (it == plans.end()) continue;
         const Plan& p = it->second;
-        if (p.cubed_n > 0) continue;  // 6 n^2 quads: even
+        if (p.cubed_n > 0 || p.sphere_ring > 0) continue;  // 6 n^2 quads, or two domes of N/2 parity each: even
         if (p.scheme == Scheme::Map)
           vp.mapped.push_back({s, uses_between(p.loops[0], p.corner_use[0], p.corner_use[1]),
                                uses_between(p.loops[0], p.corner_use[1], p.corner_use[2])});

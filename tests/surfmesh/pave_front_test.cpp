@@ -15,6 +15,7 @@
 #include "detail/paver.hpp"
 #include "fixtures/paving_faces.hpp"
 #include "loop_fixtures.hpp"
+#include "test_util.hpp"
 #include "hexloom/geom/model.hpp"
 #include "hexloom/surfmesh/surface_mesher.hpp"
 #include "hexloom/surfmesh/surface_quality.hpp"
@@ -34,6 +35,7 @@ struct Figures {
   std::size_t quads = 0, interior = 0, irregular = 0;
   double min_sj = 1e9, mean_sj = 0;
   std::size_t inverted = 0;
+  std::size_t boundary_edges = 0;  ///< surface-mesh edges in one quad only
   [[nodiscard]] double irregular_fraction() const { return interior ? double(irregular) / double(interior) : 0.0; }
 };
 
@@ -72,6 +74,7 @@ Figures check_surface(const ModelMesh& mm, int s, const std::function<Vec3(const
   if (expected_boundary_edges) {
     EXPECT_EQ(boundary, expected_boundary_edges);
   }
+  f.boundary_edges = boundary;
   return f;
 }
 
@@ -257,6 +260,90 @@ TEST(PaveFront, Torus) {
   Figures af = pave_face(m, 1, 0.5, true, used);
   ASSERT_EQ(used, PaveMethod::AdvancingFront);
   expect_issue_quality("torus", af);
+}
+
+/// `scheme pave` on a face covering a whole sphere (two poles, a periodic seam): two domes paved by
+/// advancing front on a shared equator. The mesh must be closed (every edge in two quads), even, valid,
+/// outward, on the sphere, and meet the issue's quality figures.
+void expect_whole_sphere_paved(const char* name, geom::Model& m, int volume, int surface, double size,
+                               bool fine = true) {
+  SCOPED_TRACE(name);
+  ModelMesh mm;
+  MeshSpecs specs;
+  specs.default_size = size;
+  specs.surfaces[surface].scheme = Scheme::Pave;
+  auto reports = mesh_surfaces(m, mm, specs, {surface});
+  ASSERT_EQ(reports.size(), 1u);
+  EXPECT_EQ(reports[0].scheme_used, Scheme::Pave);
+  EXPECT_EQ(reports[0].method, "advancing front");
+  EXPECT_NE(to_string(reports[0]).find("pave (advancing front)"), std::string::npos) << to_string(reports[0]);
+  ASSERT_EQ(detail::last_pave_method(surface), PaveMethod::AdvancingFront);
+  SurfaceDomain dom(m, surface);
+  ASSERT_TRUE(dom.closed_sphere());
+  SurfaceQuality q = surface_quality(m, mm, surface);
+  EXPECT_LT(q.max_distance_to_surface, 1e-6 * m.model_bbox().diagonal());
+  const Vec3 c = dom.sphere_center();
+  const double sense = dom.sphere_sense();
+  Figures f = check_surface(mm, surface, [&](const Vec3& p) { return normalized(p - c) * sense; }, 0);
+  EXPECT_EQ(f.inverted, q.inverted);
+  EXPECT_EQ(f.boundary_edges, 0u);
+  EXPECT_EQ(f.quads % 2, 0u);
+  expect_issue_quality(name, f);
+  double worst = 0;
+  for (const Quad& quad : mm.surface_quads.at(surface))
+    for (NodeId n : quad) worst = std::max(worst, std::abs(distance(mm.position(n), c) - dom.sphere_radius()));
+  EXPECT_LT(worst, 1e-6 * m.model_bbox().diagonal());
+  if (volume > 0) {  // the volume's whole boundary is this face: watertight, even, outward, on the geometry
+    ASSERT_EQ(m.volume_surfaces(volume).size(), 1u);
+    if (fine) {
+      test::expect_done_when(m, mm, volume);  // also: the enclosed volume within 5% of the ball's
+      return;
+    }
+    std::vector<NodeId> l2g;
+    QuadMesh qm = volume_boundary_quads(m, mm, volume, l2g);
+    auto problems = check_valid(qm, true);
+    EXPECT_TRUE(problems.empty()) << (problems.empty() ? "" : problems.front());
+    EXPECT_TRUE(qm.is_closed());
+    EXPECT_EQ(qm.num_quads() % 2, 0u);
+    EXPECT_GT(test::enclosed_volume(qm), 0);
+    for (std::size_t e = 0; e < qm.num_edges(); ++e) EXPECT_EQ(qm.edge_quads(EdgeId(e)).size(), 2u);
+    EXPECT_LT(test::max_node_distance_to_owner(m, mm, volume), 1e-6 * m.model_bbox().diagonal());
+  }
+}
+
+TEST(PaveFront, WholeSphere) {
+  geom::Model m;
+  const int v = m.sphere(3);
+  expect_whole_sphere_paved("whole sphere", m, v, 1, 0.3);
+}
+
+TEST(PaveFront, WholeSphereCoarseAndFine) {
+  for (double size : {1.0, 0.6, 0.15}) {  // the two coarse ones have too few quads to enclose 95% of the ball
+    geom::Model m;
+    const int v = m.sphere(2);
+    expect_whole_sphere_paved(("whole sphere, size " + std::to_string(size)).c_str(), m, v, 1, size, size < 0.5);
+  }
+}
+
+TEST(PaveFront, HollowSphereBothFaces) {
+  geom::Model m;
+  geom::SphereOptions o;
+  o.inner_radius = 1.5;
+  m.sphere(3, o);
+  for (int s : m.volume_surfaces(1)) expect_whole_sphere_paved("hollow sphere face", m, 0, s, 0.4);
+}
+
+TEST(PaveFront, WholeSphereWithSchemeAutoIsStillACubedSphere) {
+  geom::Model m;
+  m.sphere(3);
+  ModelMesh mm;
+  MeshSpecs specs;
+  specs.default_size = 0.6;
+  auto reports = mesh_surfaces(m, mm, specs, {1});
+  ASSERT_EQ(reports.size(), 1u);
+  EXPECT_EQ(reports[0].scheme_used, Scheme::Map);
+  const std::size_t n = std::lround(std::numbers::pi / 2 * 3 / 0.6);
+  EXPECT_EQ(reports[0].quads, 6 * n * n);
 }
 
 }  // namespace

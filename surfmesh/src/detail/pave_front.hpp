@@ -26,6 +26,9 @@ struct PaveFrontOptions {
   int row_smooth_sweeps = 4;     ///< row smoothing sweeps after each row
   int smooth_sweeps = 40;        ///< final length-weighted Laplacian sweeps
   bool cleanup = true;           ///< doublet and diamond removal
+  /// Make the quad count parity that of half the boundary node count (what interval matching assumes);
+  /// false leaves it as paved (callers that mirror the mesh, e.g. the two domes of a whole sphere).
+  bool match_parity = true;
   /// A circular row that fails opens at the sharpest nodes near the problem (else at the problem node
   /// and the node opposite); row ends may then be as flat as 170 degrees (else 160).
   bool open_at_sharpest = true;

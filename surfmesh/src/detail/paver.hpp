@@ -35,5 +35,7 @@ PaveOptions& default_pave_options();
 
 /// The method that paved `surface` most recently in this process (None if never paved).
 PaveMethod last_pave_method(int surface);
+/// Record the method for `surface` (callers that pave a face in several parts, e.g. a whole sphere).
+void record_pave_method(int surface, PaveMethod m);
 
 }  // namespace hexloom::surfmesh::detail

@@ -39,6 +39,10 @@ class SurfaceDomain {
   [[nodiscard]] double sphere_radius() const { return radius_; }
   /// +1 when the surface normal points away from the sphere centre.
   [[nodiscard]] int sphere_sense() const { return sense_; }
+  /// The azimuthal equidistant domain of the cap of this sphere about `pole` (a direction from the
+  /// centre): the same surface, not closed, projected about `pole` (used to pave a whole sphere as two
+  /// domes). Only for sphere() domains.
+  [[nodiscard]] SurfaceDomain sphere_cap(const Vec3& pole) const;
   /// Developed cone mode: the face is a cone reaching its apex (the origin of the 2-D domain).
   [[nodiscard]] bool cone_apex() const { return cone_; }
   /// Geom vertex at the apex (a hidden, negative id), 0 if not a cone with apex.
