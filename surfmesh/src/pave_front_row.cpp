@@ -311,7 +311,9 @@ struct RowBuilder {
       int& n = made[-h - 1];
       if (n < 0) {
         const int src = row.R[P.pt_src[-h - 1]];
-        n = m.add_node(P.pts[-h - 1], false, m.ref[src], m.depth[src] + 1, src);
+        const Vec2 x = P.pts[-h - 1];
+        const double ref = opt.size_scale ? m.ref[src] * opt.size_scale(x) / opt.size_scale(m.p[src]) : m.ref[src];
+        n = m.add_node(x, false, ref, m.depth[src] + 1, src);
         m.thick[n] = P.pt_d[-h - 1];
       }
       return n;

@@ -437,7 +437,13 @@ std::vector<Quad> pave_loops(const SurfaceDomain& dom, ModelMesh& mesh, const st
     for (const auto& L : loops) uv.push_back(L.uv);
     // paving is heuristic: four variants of the row rules (circle opening, lighter row smoothing,
     // seam angle, tuck ratio) are tried before giving up
-    std::vector<PaveFrontOptions> variants(5, opt.front);
+    PaveFrontOptions front = opt.front;
+    if (dom.sphere() && dom.stereographic() && !front.size_scale) {
+      // conformal domain: quads of one size on the sphere are 1 + (r / 2R)^2 times larger in 2-D
+      const double R = dom.sphere_radius();
+      front.size_scale = [R](Vec2 x) { return 1 + dot(x, x) / (4 * R * R); };
+    }
+    std::vector<PaveFrontOptions> variants(5, front);
     for (std::size_t v = 2; v < variants.size(); ++v) variants[v].row_smooth_sweeps = 2;
     for (std::size_t v : {1, 3, 4}) variants[v].open_at_sharpest = !opt.front.open_at_sharpest;
     variants[4].seam_angle = 0.85 * opt.front.seam_angle;

@@ -64,7 +64,7 @@ std::vector<Quad> pave_whole_sphere(const SurfaceDomain& dom, ModelMesh& mesh, i
   }
   // the north dome is paved; the south dome is its mirror image through the equator's plane (the two
   // domes are congruent and share the ring), so the sphere's quad count is twice the dome's: even
-  const SurfaceDomain cap = dom.sphere_cap(axis);
+  const SurfaceDomain cap = dom.sphere_cap(axis, true);
   const BoundaryLoop L = dome_loop(cap, mesh, ring);
   PaveOptions opt = default_pave_options();
   opt.front.match_parity = false;

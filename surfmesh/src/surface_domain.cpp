@@ -89,9 +89,10 @@ SurfaceDomain::SurfaceDomain(const geom::Model& model, int surface) : model_(&mo
   }
 }
 
-SurfaceDomain SurfaceDomain::sphere_cap(const Vec3& pole) const {
+SurfaceDomain SurfaceDomain::sphere_cap(const Vec3& pole, bool stereographic) const {
   SurfaceDomain d = *this;
   d.closed_sphere_ = false;
+  d.stereographic_ = stereographic;
   const Vec3 axis = normalized(pole);
   d.n_ = axis * static_cast<double>(sense_);
   const Vec3 t = std::abs(axis.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
@@ -111,7 +112,7 @@ Vec2 SurfaceDomain::to2d(const Vec3& p) const {
     Vec3 d = normalized(p - origin_);
     Vec3 axis = n_ * static_cast<double>(sense_);
     double c = std::clamp(hexloom::dot(d, axis), -1.0, 1.0);
-    double rho = radius_ * std::acos(c);
+    double rho = stereographic_ ? 2 * radius_ * std::tan(0.5 * std::acos(c)) : radius_ * std::acos(c);
     double x = hexloom::dot(d, e1_), y = hexloom::dot(d, e2_);
     double l = std::sqrt(x * x + y * y);
     if (l < 1e-15) return {0, 0};
@@ -158,7 +159,7 @@ Vec3 SurfaceDomain::to3d(Vec2 q) const {
     double rho = std::sqrt(q.x * q.x + q.y * q.y);
     Vec3 axis = n_ * static_cast<double>(sense_);
     if (rho < 1e-15) return origin_ + axis * radius_;
-    double th = rho / radius_;
+    double th = stereographic_ ? 2 * std::atan(rho / (2 * radius_)) : rho / radius_;
     Vec3 dir = (e1_ * (q.x / rho) + e2_ * (q.y / rho)) * std::sin(th) + axis * std::cos(th);
     return origin_ + dir * radius_;
   }

@@ -330,6 +330,17 @@ std::vector<Quad> mesh_one(const geom::Model& model, ModelMesh& mesh, const Plan
     return detail::pave_whole_sphere(dom, mesh, p.sphere_ring, pole);
   }
   std::vector<BoundaryLoop> loops = detail::boundary_loops(model, mesh, dom, p.surface, p.dloops);
+  if (p.scheme == Scheme::Pave && dom.sphere() && !p.apex) {
+    // a sphere face within about a hemisphere of its mean direction is paved in the conformal
+    // stereographic domain with a size field (quads of one size on the sphere; detail/paver.hpp)
+    double theta = 0;
+    for (const auto& L : loops)
+      for (detail::Vec2 q : L.uv) theta = std::max(theta, detail::norm(q) / dom.sphere_radius());
+    if (theta < 0.55 * std::numbers::pi) {
+      dom = dom.sphere_cap(dom.sphere_axis(), true);
+      loops = detail::boundary_loops(model, mesh, dom, p.surface, p.dloops);
+    }
+  }
   // node position of each curve-use start, before any reversal
   std::vector<std::size_t> starts = loops[0].use_start;
   bool reversed0 = false;

@@ -7,6 +7,7 @@
 /// closure of the last small loops, topological cleanup and smoothing. Works in the 2-D domain of a
 /// face; the caller places the nodes on the surface.
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,11 @@ struct PaveFrontOptions {
   /// Make the quad count parity that of half the boundary node count (what interval matching assumes);
   /// false leaves it as paved (callers that mirror the mesh, e.g. the two domes of a whole sphere).
   bool match_parity = true;
+  /// Size field: the relative target edge length at a 2-D point (empty: uniform). A new row node gets the
+  /// reference size of its source scaled by size_scale(new) / size_scale(source), so rows grade with it
+  /// (used with the conformal stereographic domain of a sphere dome, where the 2-D size must grow
+  /// outwards as 1 + (r / 2R)^2 for quads of one size on the sphere).
+  std::function<double(Vec2)> size_scale;
   /// A circular row that fails opens at the sharpest nodes near the problem (else at the problem node
   /// and the node opposite); row ends may then be as flat as 170 degrees (else 160).
   bool open_at_sharpest = true;

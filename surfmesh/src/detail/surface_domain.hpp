@@ -39,10 +39,15 @@ class SurfaceDomain {
   [[nodiscard]] double sphere_radius() const { return radius_; }
   /// +1 when the surface normal points away from the sphere centre.
   [[nodiscard]] int sphere_sense() const { return sense_; }
-  /// The azimuthal equidistant domain of the cap of this sphere about `pole` (a direction from the
-  /// centre): the same surface, not closed, projected about `pole` (used to pave a whole sphere as two
-  /// domes). Only for sphere() domains.
-  [[nodiscard]] SurfaceDomain sphere_cap(const Vec3& pole) const;
+  /// The domain of the cap of this sphere about `pole` (a direction from the centre): the same surface,
+  /// not closed, projected about `pole` (used to pave a whole sphere as two domes), azimuthal
+  /// equidistant (2-D radius R theta) or, with `stereographic`, the conformal stereographic projection
+  /// from the opposite pole (2-D radius 2 R tan(theta / 2); angles are kept, lengths scaled by
+  /// 1 / cos^2(theta / 2) = 1 + (r / 2R)^2). Only for sphere() domains.
+  [[nodiscard]] SurfaceDomain sphere_cap(const Vec3& pole, bool stereographic = false) const;
+  [[nodiscard]] bool stereographic() const { return stereographic_; }
+  /// Direction from the centre about which a sphere face is projected (the centre of its 2-D domain).
+  [[nodiscard]] Vec3 sphere_axis() const { return n_ * static_cast<double>(sense_); }
   /// Developed cone mode: the face is a cone reaching its apex (the origin of the 2-D domain).
   [[nodiscard]] bool cone_apex() const { return cone_; }
   /// Geom vertex at the apex (a hidden, negative id), 0 if not a cone with apex.
@@ -69,7 +74,7 @@ class SurfaceDomain {
  private:
   const geom::Model* model_;
   int surface_;
-  bool planar_ = false, sphere_ = false, closed_sphere_ = false;
+  bool planar_ = false, sphere_ = false, closed_sphere_ = false, stereographic_ = false;
   double radius_ = 0;
   int sense_ = 1;
   Vec3 origin_, e1_, e2_, n_;
