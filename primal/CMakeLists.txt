@@ -3,10 +3,12 @@ set(HEXLOOM_PRIMAL_SOURCES
   src/adjacency.cpp
   src/quality_report.cpp
   src/smooth.cpp
+  src/untangle_global.cpp
   src/laplacian.cpp
   src/projector.cpp
   src/placement.cpp
   src/pillow.cpp
+  src/link_repair.cpp
   src/knife.cpp
   src/vtk_export.cpp
   src/picture.cpp

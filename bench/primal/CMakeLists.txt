@@ -11,3 +11,13 @@ target_include_directories(primal_curved PRIVATE ${PROJECT_SOURCE_DIR}/tests/pri
 add_executable(primal_vtk_quality vtk_quality.cpp)
 target_link_libraries(primal_vtk_quality PRIVATE hexloom::quality)
 hexloom_warnings(primal_vtk_quality)
+
+# Raw weave output of a journal's volume, for studying/testing the primal pipeline on it.
+add_executable(primal_weave_dump weave_dump.cpp)
+target_link_libraries(primal_weave_dump PRIVATE hexloom::journal hexloom::weave hexloom::surfmesh)
+hexloom_warnings(primal_weave_dump)
+
+# The primal pipeline of `mesh volume` on a weave dump, with a diagnosis of the hexes that stay inverted.
+add_executable(primal_weave_pipeline weave_pipeline.cpp)
+target_link_libraries(primal_weave_pipeline PRIVATE hexloom::primal)
+hexloom_warnings(primal_weave_pipeline)

@@ -39,8 +39,10 @@ std::vector<int> node_layers(const HexMesh& m, std::size_t k) {
 
 PlacementResult place_interior_nodes(HexMesh& m, std::size_t k, const PlacementOptions& opt) {
   PlacementResult res;
+  if (k > m.num_nodes())
+    throw MeshError(fmt::format("place interior nodes: {} boundary nodes but the mesh has {} nodes", k, m.num_nodes()));
+  if (opt.repair_links) res.links = repair_link_defects(m);
   const std::size_t nn = m.num_nodes();
-  if (k > nn) throw MeshError(fmt::format("place interior nodes: {} boundary nodes but the mesh has {} nodes", k, nn));
   MeshAdjacency adj(m);
   for (const HexFace& f : adj.boundary_faces())
     for (NodeId n : m.face_nodes(f.hex, f.face))

@@ -11,6 +11,7 @@
 
 #include "detail/corner_energy.hpp"
 #include "detail/smooth_run.hpp"
+#include "detail/untangle_global.hpp"
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
 #include "hexloom/mesh/numbering.hpp"
@@ -329,6 +330,17 @@ SmoothResult untangle(HexMesh& m, const UntangleOptions& opt) {
   EnergyParams p{ShapeEnergy::MeanRatio, opt.theta, 1.0};
   std::size_t best_bad = std::numeric_limits<std::size_t>::max();
   int since_best = 0, resets = 0;
+  if (opt.global) {
+    detail::GlobalUntangleOptions go;
+    go.rings = opt.global_rings;
+    go.theta = opt.theta;
+    go.target_min_det = opt.target_min_det;
+    auto g = detail::untangle_global(m, adj, mob, t, go);
+    if (g.free_nodes > 0)
+      log::debug("primal", "global untangle: {} free nodes, {} hexes, {} eps updates, {} L-BFGS iterations, min "
+                 "corner det {:.3e} -> {:.3e}",
+                 g.free_nodes, g.hexes, g.outer, g.iterations, g.dmin_before, g.dmin_after);
+  }
   for (; r.passes < opt.max_passes; ++r.passes) {
     auto& x = m.positions().raw();
     double dmin = std::numeric_limits<double>::max();

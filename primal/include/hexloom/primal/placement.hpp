@@ -14,12 +14,16 @@
 #include <vector>
 
 #include "hexloom/mesh/hex_mesh.hpp"
+#include "hexloom/primal/link_repair.hpp"
 #include "hexloom/primal/smooth_options.hpp"
 
 namespace hexloom::primal {
 
 struct PlacementOptions {
   double offset_scale = 1.0;  ///< layer-1 offset = offset_scale * mean boundary edge length at the node
+  /// First remove node-link defects (connectivity no placement can make valid, link_repair.hpp) by local
+  /// pillows; new nodes and hexes are appended, so nodes 0..k-1 stay the boundary.
+  bool repair_links = true;
   bool smooth = true;         ///< untangle + shape-smooth the interior afterwards
   SmoothOptions smoothing;    ///< used when smooth (boundary nodes 0..k-1 are always fixed)
 };
@@ -29,6 +33,7 @@ struct PlacementResult {
   int max_layer = 0;        ///< deepest graph layer
   std::size_t unreachable = 0;  ///< nodes with no path to the boundary (left where they were)
   SmoothResult smoothing;   ///< what the final smoothing did (when enabled)
+  LinkRepairResult links;   ///< what the link repair did (when enabled)
 };
 
 /// Place nodes k..n-1 of `m`. @pre every node of a boundary face has an id < k.

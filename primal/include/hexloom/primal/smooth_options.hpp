@@ -43,6 +43,11 @@ struct UntangleOptions {
   double target_min_det = 1e-3; ///< stop when every corner det / target volume exceeds this
   int stall_passes = 8;         ///< window: if fewer than 10 % of the bad hexes get fixed in it, reset the tangled region by Laplacian
   int laplacian_resets = 2;     ///< at most this many resets
+  /// Before the node-by-node passes, move all free nodes within `global_rings` rings of the bad hexes
+  /// together (L-BFGS on the same energy, Garanzha et al.'s eps schedule). Gauss-Seidel alone stalls on
+  /// coupled defects such as fans of thin hexes around an edge of high valence.
+  bool global = true;
+  int global_rings = 3;
 };
 
 /// Shape improvement of an untangled mesh (barrier: never inverts a valid corner).

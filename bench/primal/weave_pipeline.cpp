@@ -1,0 +1,211 @@
+// The primal pipeline of `mesh volume` (place_interior_nodes -> auto_pillow) on a weave dump
+// (primal_weave_dump), with a diagnosis of the hexes that stay inverted: boundary faces, boundary
+// edges of valence 1 (two faces of one hex on one surface), interior edges of bad valence. Run:
+//   build/untangle/bench/primal/primal_weave_pipeline DUMP.txt [out.vtu]
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <map>
+#include <set>
+
+#include "hexloom/core/log.hpp"
+#include "hexloom/core/timer.hpp"
+#include "hexloom/mesh/numbering.hpp"
+#include "hexloom/primal/pillow.hpp"
+#include "hexloom/primal/placement.hpp"
+#include "hexloom/primal/quality_report.hpp"
+#include "hexloom/primal/smooth.hpp"
+#include "hexloom/primal/validity.hpp"
+#include "hexloom/primal/vtk_export.hpp"
+#include "weave_case.hpp"
+
+using namespace hexloom;
+
+namespace {
+
+void diagnose(const HexMesh& m, const char* stage) {
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> valence;
+  for (const Hex& h : m.hexes())
+    for (const auto& e : hexdesc::edge_nodes) {
+      auto a = h[e[0]].v, b = h[e[1]].v;
+      valence[{std::min(a, b), std::max(a, b)}]++;
+    }
+  std::set<std::uint32_t> bnode;
+  std::set<std::pair<std::uint32_t, std::uint32_t>> bedge;
+  std::map<std::uint32_t, int> bfaces_of_hex;
+  for (const HexFace& f : m.boundary_faces()) {
+    Quad q = m.face_nodes(f.hex, f.face);
+    bfaces_of_hex[f.hex.v]++;
+    for (int i = 0; i < 4; ++i) {
+      bnode.insert(q[i].v);
+      auto a = q[i].v, b = q[(i + 1) % 4].v;
+      bedge.insert({std::min(a, b), std::max(a, b)});
+    }
+  }
+  std::map<int, int> hist_int, hist_bnd;
+  for (auto& [e, v] : valence) (bedge.count(e) ? hist_bnd : hist_int)[v]++;
+  std::printf("[%s] interior edge valences:", stage);
+  for (auto [v, c] : hist_int) std::printf(" %d:%d", v, c);
+  std::printf("   boundary edge valences:");
+  for (auto [v, c] : hist_bnd) std::printf(" %d:%d", v, c);
+  std::printf("\n");
+  auto sj = primal::hex_metric_values(m, quality::Metric::ScaledJacobian);
+  for (std::size_t h = 0; h < m.num_hexes(); ++h) {
+    if (sj[h] > 0.05) continue;
+    const Hex& x = m.hexes().raw()[h];
+    std::printf("  hex %zu sj %.3f bfaces %d edges:", h, sj[h], bfaces_of_hex.count(h) ? bfaces_of_hex[h] : 0);
+    for (const auto& e : hexdesc::edge_nodes) {
+      auto a = x[e[0]].v, b = x[e[1]].v;
+      std::pair<std::uint32_t, std::uint32_t> k{std::min(a, b), std::max(a, b)};
+      int v = valence[k];
+      bool b_ = bedge.count(k) > 0;
+      bool bad = b_ ? v == 1 || v >= 4 : v <= 2 || v >= 6;
+      std::printf(" %s%d%s", b_ ? "b" : "", v, bad ? "!" : "");
+    }
+    std::printf("  nodes:");
+    for (NodeId n : x) std::printf(" %u%s", n.v, bnode.count(n.v) ? "b" : "");
+    std::printf("\n");
+    // the corners that are bad: node at the corner and its three edge neighbours
+    static const int cols[8][3] = {{1, 3, 4}, {2, 0, 5}, {3, 1, 6}, {0, 2, 7}, {7, 5, 0}, {4, 6, 1}, {5, 7, 2}, {6, 4, 3}};
+    for (int c = 0; c < 8; ++c) {
+      Vec3 p0 = m.position(x[c]);
+      Vec3 a0 = m.position(x[cols[c][0]]) - p0, a1 = m.position(x[cols[c][1]]) - p0, a2 = m.position(x[cols[c][2]]) - p0;
+      double l = norm(a0) * norm(a1) * norm(a2);
+      double sjc = l > 0 ? dot(a0, cross(a1, a2)) / l : -1;
+      if (sjc < 0.02)
+        std::printf("      corner %d node %u%s sj %.4f\n", c, x[c].v, bnode.count(x[c].v) ? "b" : "", sjc);
+    }
+  }
+}
+
+/// Topology: faces sharing two edges, node links that are not spheres/disks.
+void topology(const HexMesh& m, const char* stage) {
+  using E = std::pair<std::uint32_t, std::uint32_t>;
+  auto ek = [](std::uint32_t a, std::uint32_t b) { return E{std::min(a, b), std::max(a, b)}; };
+  // distinct faces by sorted node set
+  std::map<std::array<std::uint32_t, 4>, Quad> faces;
+  for (const Hex& h : m.hexes())
+    for (const auto& f : hexdesc::face_nodes) {
+      Quad q{h[f[0]], h[f[1]], h[f[2]], h[f[3]]};
+      std::array<std::uint32_t, 4> k{q[0].v, q[1].v, q[2].v, q[3].v};
+      std::sort(k.begin(), k.end());
+      faces.emplace(k, q);
+    }
+  std::map<E, std::vector<std::array<std::uint32_t, 4>>> edge_faces;
+  for (auto& [k, q] : faces)
+    for (int i = 0; i < 4; ++i) edge_faces[ek(q[i].v, q[(i + 1) % 4].v)].push_back(k);
+  std::map<std::pair<std::array<std::uint32_t, 4>, std::array<std::uint32_t, 4>>, int> shared;
+  for (auto& [e, fs] : edge_faces)
+    for (std::size_t i = 0; i < fs.size(); ++i)
+      for (std::size_t j = i + 1; j < fs.size(); ++j) shared[{std::min(fs[i], fs[j]), std::max(fs[i], fs[j])}]++;
+  int doublets = 0;
+  for (auto& [pr, c] : shared)
+    if (c >= 2) {
+      ++doublets;
+      std::printf("  [%s] faces {%u %u %u %u} and {%u %u %u %u} share %d edges\n", stage, pr.first[0], pr.first[1],
+                  pr.first[2], pr.first[3], pr.second[0], pr.second[1], pr.second[2], pr.second[3], c);
+    }
+  // node links: corner triangles (3 edge-neighbours of the corner); each link edge in 2 triangles (interior)
+  static const int cols[8][3] = {{1, 3, 4}, {2, 0, 5}, {3, 1, 6}, {0, 2, 7}, {7, 5, 0}, {4, 6, 1}, {5, 7, 2}, {6, 4, 3}};
+  std::map<std::uint32_t, std::map<E, int>> link;
+  std::map<std::uint32_t, std::set<std::uint32_t>> lv;
+  std::map<std::uint32_t, int> lf;
+  for (const Hex& h : m.hexes())
+    for (int c = 0; c < 8; ++c) {
+      auto n = h[c].v;
+      for (int k = 0; k < 3; ++k) {
+        link[n][ek(h[cols[c][k]].v, h[cols[c][(k + 1) % 3]].v)]++;
+        lv[n].insert(h[cols[c][k]].v);
+      }
+      lf[n]++;
+    }
+  int bad = 0;
+  for (auto& [n, es] : link) {
+    int open = 0, over = 0;
+    for (auto& [e, c] : es) {
+      if (c == 1) ++open;
+      if (c > 2) ++over;
+    }
+    long chi = static_cast<long>(lv[n].size()) - static_cast<long>(es.size()) + lf[n];
+    if (over > 0 || (open == 0 && chi != 2) || (open > 0 && chi != 1)) {
+      ++bad;
+      std::printf("  [%s] node %u: link V %zu E %zu F %d chi %ld, open edges %d, over-shared %d\n", stage, n,
+                  lv[n].size(), es.size(), lf[n], chi, open, over);
+    }
+  }
+  std::printf("[%s] topology: %d face pairs sharing two edges, %d nodes with a non-sphere/disk link\n", stage,
+              doublets, bad);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: primal_weave_pipeline DUMP.txt [out.vtu]\n");
+    return 2;
+  }
+  if (std::getenv("PRIMAL_DEBUG")) log::set_level(log::Level::Debug);
+  auto c = weave_case::read(argv[1]);
+  HexMesh& m = c.mesh;
+  std::printf("%zu hexes, %zu nodes, %zu on the surface, check_valid %zu errors\n", m.num_hexes(), m.num_nodes(), c.k,
+              check_valid(m).size());
+  topology(m, "weave");
+  Timer t;
+  auto pr = primal::place_interior_nodes(m, c.k);
+  std::printf("placement: %zu inverted, min sj %.4f\n", pr.smoothing.inverted_after, pr.smoothing.min_sj_after);
+  diagnose(m, "placed");
+  auto d = primal::find_doublets(m);
+  std::printf("doublets: %s\n", d.to_string().c_str());
+  auto pl = primal::auto_pillow(m);
+  auto q = primal::hex_quality(m, quality::Metric::ScaledJacobian);
+  auto cert = primal::check_jacobians(m);
+  std::printf("after pillow: %zu hexes (+%zu), min sj %.4f mean %.4f, inverted %zu, certified %zu/%zu, %.2f s\n",
+              m.num_hexes(), pl.new_hexes, q.min, q.average, primal::count_inverted(m).inverted, cert.valid,
+              m.num_hexes(), t.seconds());
+  diagnose(m, "pillowed");
+  if (argc > 2) primal::write_vtk(m, argv[2]);
+  {
+    // variant: pillow the raw connectivity first, then place
+    auto c2 = weave_case::read(argv[1]);
+    HexMesh& m2 = c2.mesh;
+    std::vector<HexId> all;
+    for (HexId h : id_range<HexId>(m2.num_hexes())) all.push_back(h);
+    primal::PillowOptions po;
+    po.smooth = false;
+    primal::pillow(m2, all, po);
+    auto pr2 = primal::place_interior_nodes(m2, c2.k);
+    auto q2 = primal::hex_quality(m2, quality::Metric::ScaledJacobian);
+    std::printf("pillow first then place: %zu hexes, inverted %zu, min sj %.4f mean %.4f\n", m2.num_hexes(),
+                pr2.smoothing.inverted_after, q2.min, q2.average);
+    diagnose(m2, "pillow-first");
+  }
+  if (argc > 3) {
+    // variant: pillow the given hexes first (comma list), then the journal pipeline
+    auto c3 = weave_case::read(argv[1]);
+    HexMesh& m3 = c3.mesh;
+    for (int a = 3; a < argc; ++a) {
+      std::vector<HexId> set;
+      std::string l = argv[a];
+      for (std::size_t p = 0; p < l.size();) {
+        std::size_t e = l.find(',', p);
+        if (e == std::string::npos) e = l.size();
+        set.push_back(HexId(static_cast<std::uint32_t>(std::stoul(l.substr(p, e - p)))));
+        p = e + 1;
+      }
+      primal::PillowOptions po;
+      po.smooth = false;
+      auto r = primal::pillow(m3, set, po);
+      std::printf("local pillow of %zu hexes: %s, +%zu hexes\n", set.size(), r.status.failed() ? "FAILED" : "ok",
+                  r.new_hexes);
+      topology(m3, "local-pillowed");
+    }
+    auto pr3 = primal::place_interior_nodes(m3, c3.k);
+    std::printf("placed: inverted %zu min sj %.4f\n", pr3.smoothing.inverted_after, pr3.smoothing.min_sj_after);
+    primal::auto_pillow(m3);
+    auto q3 = primal::hex_quality(m3, quality::Metric::ScaledJacobian);
+    std::printf("local pillow + pipeline: %zu hexes, inverted %zu, min sj %.4f mean %.4f\n", m3.num_hexes(),
+                primal::count_inverted(m3).inverted, q3.min, q3.average);
+    topology(m3, "final");
+  }
+  return 0;
+}

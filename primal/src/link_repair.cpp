@@ -1,0 +1,330 @@
+// Node links (the triangle complex of the hex corners at a node), the defects that make a connectivity
+// unrealizable, and their repair by local pillows (see link_repair.hpp).
+#include "hexloom/primal/link_repair.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <array>
+#include <numeric>
+#include <optional>
+
+#include "detail/corner_energy.hpp"
+#include "hexloom/core/log.hpp"
+#include "hexloom/mesh/numbering.hpp"
+#include "hexloom/primal/adjacency.hpp"
+#include "hexloom/primal/pillow.hpp"
+
+namespace hexloom::primal {
+
+namespace {
+
+std::uint32_t root(std::vector<std::uint32_t>& p, std::uint32_t i) {
+  while (p[i] != i) i = p[i] = p[p[i]];
+  return i;
+}
+
+/// One link edge occurrence: triangle `tri` runs from `a` to `b` (dir +1) or from b to a (dir -1), a < b.
+struct LinkEdge {
+  std::uint32_t a, b, tri;
+  int dir;
+  std::array<std::uint32_t, 4> face;  ///< sorted nodes of the mesh face (v, a, ., b) of the triangle's hex
+};
+
+/// kCornerFace[c][k]: the hex face holding corner c and its columns k and k+1 (mod 3).
+constexpr std::array<std::array<int, 3>, 8> make_corner_face() {
+  std::array<std::array<int, 3>, 8> t{};
+  for (int c = 0; c < 8; ++c)
+    for (int k = 0; k < 3; ++k) {
+      const int p = detail::kCornerCols[c][k], q = detail::kCornerCols[c][(k + 1) % 3];
+      for (int f = 0; f < 6; ++f) {
+        int hits = 0;
+        for (int i = 0; i < 4; ++i) {
+          const int n = hexdesc::face_nodes[f][i];
+          hits += n == c || n == p || n == q;
+        }
+        if (hits == 3) t[c][k] = f;
+      }
+    }
+  return t;
+}
+constexpr auto kCornerFace = make_corner_face();
+
+/// The link of one node and what is wrong with it.
+struct NodeLink {
+  std::vector<NodeUse> corners;                 ///< triangle i = corner i
+  std::vector<std::array<std::uint32_t, 3>> tri;
+  std::vector<LinkEdge> edges;                  ///< sorted by (a, b)
+  std::vector<std::pair<std::size_t, std::size_t>> groups;  ///< [begin, end) of each distinct link edge
+  LinkDefect defect;
+  /// Candidate shrink sets (hex ids, sorted) that may remove the defect.
+  std::vector<std::vector<std::uint32_t>> candidates;
+};
+
+/// A link edge is manifold when all its occurrences are one mesh face (a boundary face once, an interior
+/// face twice).
+bool manifold(const std::vector<LinkEdge>& e, const std::pair<std::size_t, std::size_t>& g) {
+  const std::size_t c = g.second - g.first;
+  return c == 1 || (c == 2 && e[g.first].face == e[g.first + 1].face);
+}
+
+void analyse(const HexMesh& m, const MeshAdjacency& adj, NodeId v, NodeLink& L, bool want_candidates) {
+  const auto& hexes = m.hexes().raw();
+  auto uses = adj.uses(v);
+  L.corners.assign(uses.begin(), uses.end());
+  L.tri.clear();
+  L.edges.clear();
+  L.groups.clear();
+  L.candidates.clear();
+  L.defect = LinkDefect{};
+  L.defect.node = v;
+  for (std::uint32_t t = 0; t < L.corners.size(); ++t) {
+    const Hex& h = hexes[L.corners[t].hex];
+    std::array<std::uint32_t, 3> x{};
+    for (int k = 0; k < 3; ++k) x[k] = h[detail::kCornerCols[L.corners[t].local][k]].v;
+    L.tri.push_back(x);
+    for (int k = 0; k < 3; ++k) {
+      std::uint32_t a = x[k], b = x[(k + 1) % 3];
+      const auto& f = hexdesc::face_nodes[kCornerFace[L.corners[t].local][k]];
+      std::array<std::uint32_t, 4> q{h[f[0]].v, h[f[1]].v, h[f[2]].v, h[f[3]].v};
+      std::sort(q.begin(), q.end());
+      L.edges.push_back(a < b ? LinkEdge{a, b, t, 1, q} : LinkEdge{b, a, t, -1, q});
+    }
+  }
+  std::sort(L.edges.begin(), L.edges.end(), [](const LinkEdge& p, const LinkEdge& q) {
+    return p.a != q.a ? p.a < q.a : p.b != q.b ? p.b < q.b : p.face != q.face ? p.face < q.face : p.tri < q.tri;
+  });
+  for (std::size_t i = 0; i < L.edges.size();) {
+    std::size_t j = i;
+    while (j < L.edges.size() && L.edges[j].a == L.edges[i].a && L.edges[j].b == L.edges[i].b) ++j;
+    L.groups.emplace_back(i, j);
+    i = j;
+  }
+  const std::size_t nt = L.tri.size();
+  // corner doublets: two triangles on the same three vertices
+  {
+    std::vector<std::array<std::uint32_t, 3>> s = L.tri;
+    for (auto& x : s) std::sort(x.begin(), x.end());
+    std::sort(s.begin(), s.end());
+    for (std::size_t i = 1; i < s.size(); ++i) L.defect.corner_doublets += s[i] == s[i - 1];
+  }
+  // link components through paired edges; a component is closed when none of its edges is open
+  std::vector<std::uint32_t> par(nt);
+  std::iota(par.begin(), par.end(), 0u);
+  std::vector<std::uint8_t> has_open(nt, 0);
+  // occurrences of one face are consecutive (sorted by face within a link edge)
+  auto unite_faces = [&](const std::pair<std::size_t, std::size_t>& g, std::vector<std::uint32_t>& p,
+                         std::vector<std::uint8_t>& open) {
+    for (std::size_t i = g.first; i < g.second;) {
+      std::size_t j = i + 1;
+      while (j < g.second && L.edges[j].face == L.edges[i].face) ++j;
+      if (j - i == 1) open[L.edges[i].tri] = 1;
+      for (std::size_t k = i + 1; k < j; ++k) p[root(p, L.edges[k].tri)] = root(p, L.edges[i].tri);
+      i = j;
+    }
+  };
+  for (const auto& g : L.groups) {
+    unite_faces(g, par, has_open);
+    if (!manifold(L.edges, g)) ++L.defect.over_shared_edges;
+  }
+  std::vector<std::uint8_t> comp_open(nt, 0);
+  std::size_t ncomp = 0;
+  for (std::uint32_t t = 0; t < nt; ++t) {
+    if (root(par, t) == t) ++ncomp;
+    comp_open[root(par, t)] |= has_open[t];
+  }
+  bool closed_comp = false;
+  for (std::uint32_t t = 0; t < nt; ++t)
+    if (root(par, t) == t && !comp_open[t]) closed_comp = true;
+  L.defect.split_link = ncomp > 1 && closed_comp;
+  // fans around each link vertex w: triangles at w joined through paired edges (w, x)
+  std::vector<std::uint32_t> verts;
+  for (const auto& x : L.tri) verts.insert(verts.end(), x.begin(), x.end());
+  std::sort(verts.begin(), verts.end());
+  verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+  std::vector<std::vector<std::uint32_t>> fans_of_pinched;
+  for (std::uint32_t w : verts) {
+    std::vector<std::uint32_t> ts;
+    for (std::uint32_t t = 0; t < nt; ++t)
+      if (L.tri[t][0] == w || L.tri[t][1] == w || L.tri[t][2] == w) ts.push_back(t);
+    std::vector<std::uint32_t> fp(nt);
+    std::iota(fp.begin(), fp.end(), 0u);
+    std::vector<std::uint8_t> fan_open(nt, 0);
+    for (const auto& g : L.groups)
+      if (L.edges[g.first].a == w || L.edges[g.first].b == w) unite_faces(g, fp, fan_open);
+    std::vector<std::uint32_t> roots;
+    for (std::uint32_t t : ts) {
+      fan_open[root(fp, t)] |= fan_open[t];
+      roots.push_back(root(fp, t));
+    }
+    std::sort(roots.begin(), roots.end());
+    roots.erase(std::unique(roots.begin(), roots.end()), roots.end());
+    if (roots.size() < 2) continue;
+    bool any_closed = false;
+    for (std::uint32_t r : roots) any_closed |= !fan_open[r];
+    if (!any_closed) continue;
+    ++L.defect.pinched_vertices;
+    if (want_candidates)
+      for (std::uint32_t r : roots) {
+        std::vector<std::uint32_t> hs;
+        for (std::uint32_t t : ts)
+          if (root(fp, t) == r) hs.push_back(L.corners[t].hex);
+        L.candidates.push_back(std::move(hs));
+      }
+  }
+  const bool bad = L.defect.over_shared_edges > 0 || L.defect.pinched_vertices > 0 || L.defect.split_link ||
+                   L.defect.corner_doublets > 0;
+  if (!bad) return;
+  for (const NodeUse& u : L.corners) L.defect.hexes.push_back(HexId(u.hex));
+  std::sort(L.defect.hexes.begin(), L.defect.hexes.end());
+  L.defect.hexes.erase(std::unique(L.defect.hexes.begin(), L.defect.hexes.end()), L.defect.hexes.end());
+  if (!want_candidates) return;
+  // face doublets: for each over-shared link edge (a, b), the hexes of each mesh face (v, a, ., b)
+  for (const auto& g : L.groups) {
+    if (manifold(L.edges, g)) continue;
+    const std::uint32_t a = L.edges[g.first].a, b = L.edges[g.first].b;
+    std::vector<std::pair<std::array<std::uint32_t, 4>, std::uint32_t>> faces;  // sorted face nodes, hex
+    for (std::size_t i = g.first; i < g.second; ++i) {
+      const std::uint32_t hx = L.corners[L.edges[i].tri].hex;
+      const Hex& h = hexes[hx];
+      for (const auto& f : hexdesc::face_nodes) {
+        std::array<std::uint32_t, 4> q{h[f[0]].v, h[f[1]].v, h[f[2]].v, h[f[3]].v};
+        auto has = [&](std::uint32_t n) { return std::find(q.begin(), q.end(), n) != q.end(); };
+        if (has(v.v) && has(a) && has(b)) {
+          std::sort(q.begin(), q.end());
+          faces.emplace_back(q, hx);
+        }
+      }
+    }
+    std::sort(faces.begin(), faces.end());
+    for (std::size_t i = 0; i < faces.size();) {
+      std::size_t j = i;
+      std::vector<std::uint32_t> hs;
+      while (j < faces.size() && faces[j].first == faces[i].first) hs.push_back(faces[j++].second);
+      L.candidates.push_back(std::move(hs));
+      i = j;
+    }
+  }
+  // corner doublets: each of the two hexes alone
+  if (L.defect.corner_doublets > 0)
+    for (std::uint32_t t = 0; t < nt; ++t)
+      for (std::uint32_t u = t + 1; u < nt; ++u) {
+        auto x = L.tri[t], y = L.tri[u];
+        std::sort(x.begin(), x.end());
+        std::sort(y.begin(), y.end());
+        if (x != y) continue;
+        L.candidates.push_back({L.corners[t].hex});
+        L.candidates.push_back({L.corners[u].hex});
+      }
+  if (L.defect.split_link)
+    for (std::uint32_t t = 0; t < nt; ++t)
+      if (root(par, t) == t) {
+        std::vector<std::uint32_t> hs;
+        for (std::uint32_t s = 0; s < nt; ++s)
+          if (root(par, s) == t) hs.push_back(L.corners[s].hex);
+        L.candidates.push_back(std::move(hs));
+      }
+  for (auto& c : L.candidates) {
+    std::sort(c.begin(), c.end());
+    c.erase(std::unique(c.begin(), c.end()), c.end());
+  }
+}
+
+std::size_t score(const LinkDefect& d) {
+  return d.over_shared_edges + d.pinched_vertices + d.corner_doublets + (d.split_link ? 1 : 0);
+}
+std::size_t score(const LinkReport& r) {
+  std::size_t s = 0;
+  for (const LinkDefect& d : r.defects) s += score(d);
+  return s;
+}
+
+/// Defect links of every node (with candidate shrink sets when asked).
+std::vector<NodeLink> defect_links(const HexMesh& m, bool want_candidates) {
+  MeshAdjacency adj(m);
+  std::vector<NodeLink> out;
+  NodeLink L;
+  for (NodeId v : id_range<NodeId>(m.num_nodes())) {
+    if (adj.uses(v).empty()) continue;
+    analyse(m, adj, v, L, want_candidates);
+    if (!L.defect.hexes.empty()) out.push_back(L);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string LinkReport::to_string() const {
+  if (defects.empty()) return "every node link is a sphere or a disk";
+  std::string s = fmt::format("{} node{} with a non-manifold link (", defects.size(), defects.size() == 1 ? "" : "s");
+  for (std::size_t i = 0; i < defects.size() && i < 8; ++i) {
+    const LinkDefect& d = defects[i];
+    std::vector<std::string> parts;
+    if (d.over_shared_edges) parts.push_back(fmt::format("{} face doublet edge{}", d.over_shared_edges, d.over_shared_edges == 1 ? "" : "s"));
+    if (d.corner_doublets) parts.push_back(fmt::format("{} corner doublet{}", d.corner_doublets, d.corner_doublets == 1 ? "" : "s"));
+    if (d.pinched_vertices) parts.push_back(fmt::format("{} merged edge{}", d.pinched_vertices, d.pinched_vertices == 1 ? "" : "s"));
+    if (d.split_link) parts.push_back("split link");
+    s += fmt::format("{}node {}: {}", i ? "; " : "", d.node.v, fmt::join(parts, ", "));
+  }
+  if (defects.size() > 8) s += "; ...";
+  return s + ")";
+}
+
+LinkReport find_link_defects(const HexMesh& m) {
+  LinkReport r;
+  for (NodeLink& L : defect_links(m, false)) r.defects.push_back(std::move(L.defect));
+  return r;
+}
+
+LinkRepairResult repair_link_defects(HexMesh& m, const LinkRepairOptions& opt) {
+  LinkRepairResult res;
+  std::vector<NodeLink> links = defect_links(m, true);
+  res.defects_before = links.size();
+  PillowOptions po;
+  po.smooth = false;
+  while (!links.empty() && static_cast<int>(res.pillows) < opt.max_pillows) {
+    std::vector<std::vector<std::uint32_t>> cands;
+    for (const NodeLink& L : links) cands.insert(cands.end(), L.candidates.begin(), L.candidates.end());
+    std::sort(cands.begin(), cands.end());
+    cands.erase(std::unique(cands.begin(), cands.end()), cands.end());
+    std::size_t current = 0;
+    for (const NodeLink& L : links) current += score(L.defect);
+    std::size_t best_defects = current, best_new = 0;
+    std::optional<HexMesh> best;
+    std::vector<std::uint32_t> best_set;
+    for (const auto& c : cands) {
+      HexMesh trial = m;
+      std::vector<HexId> s;
+      for (std::uint32_t h : c) s.push_back(HexId(h));
+      PillowResult pr = pillow(trial, s, po);
+      if (pr.status.failed() || !check_valid(trial).empty()) continue;
+      const LinkReport rep = find_link_defects(trial);
+      const std::size_t d = score(rep);
+      log::debug("primal", "link repair candidate {}: {}", fmt::join(c, " "), rep.to_string());
+      if (d < best_defects || (best && d == best_defects && pr.new_hexes < best_new)) {
+        best_defects = d;
+        best_new = pr.new_hexes;
+        best = std::move(trial);
+        best_set = c;
+      }
+    }
+    if (!best) break;
+    const std::size_t nh = m.num_hexes(), nn = m.num_nodes();
+    m = std::move(*best);
+    ++res.pillows;
+    res.new_hexes += m.num_hexes() - nh;
+    res.new_nodes += m.num_nodes() - nn;
+    res.messages.push_back(fmt::format("pillowed hexes {} ({} new hexes): link defects {} -> {}",
+                                       fmt::join(best_set, " "), m.num_hexes() - nh, current, best_defects));
+    log::debug("primal", "link repair: {}", res.messages.back());
+    links = defect_links(m, true);
+  }
+  res.defects_after = links.size();
+  if (res.defects_before > 0)
+    log::info("primal", "link repair: {} -> {} nodes with a non-manifold link, {} local pillows, {} new hexes",
+              res.defects_before, res.defects_after, res.pillows, res.new_hexes);
+  return res;
+}
+
+}  // namespace hexloom::primal
