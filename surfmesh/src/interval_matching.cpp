@@ -191,18 +191,20 @@ std::map<int, int> solve_intervals(const IntervalProblem& P) {
       }
     std::map<int, int> best, trial;
     double best_obj = std::numeric_limits<double>::max(), obj = 0;
-    if (build_and_solve(P, {}, true, true, &trial, &bits, &obj, 500)) best = trial, best_obj = obj;
+    bool found = false;  // (best may be empty and found: a volume with no curve, e.g. a whole sphere)
+    if (build_and_solve(P, {}, true, true, &trial, &bits, &obj, 500)) best = trial, best_obj = obj, found = true;
     for (int f : faces) {
-      if (!best.empty()) break;
+      if (found) break;
       const auto keep = bits[f];
       for (std::pair<int, int> alt : {std::pair{0, 0}, std::pair{0, 1}, std::pair{1, 0}, std::pair{1, 1}}) {
         if (alt == keep) continue;
         bits[f] = alt;
-        if (build_and_solve(P, {}, true, true, &trial, &bits, &obj, 500) && obj < best_obj) best = trial, best_obj = obj;
+        if (build_and_solve(P, {}, true, true, &trial, &bits, &obj, 500) && obj < best_obj)
+          best = trial, best_obj = obj, found = true;
       }
       bits[f] = keep;
     }
-    if (!best.empty()) return best;
+    if (found) return best;
     std::string vols;
     for (const auto& vp : P.parities) vols += (vols.empty() ? "" : ", ") + std::to_string(vp.volume);
     log::warn("surfmesh", "interval matching: could not also make the quad count even on volume {}", vols);

@@ -333,6 +333,35 @@ TEST(PaveFront, HollowSphereBothFaces) {
   for (int s : m.volume_surfaces(1)) expect_whole_sphere_paved("hollow sphere face", m, 0, s, 0.4);
 }
 
+TEST(PaveFront, MovedSphere) {  // centre away from the origin: the equator and the mirror follow it
+  geom::Model m;
+  const int v = m.sphere(1.5);
+  m.move({v}, Vec3{4, -2, 7});
+  expect_whole_sphere_paved("moved sphere", m, v, 1, 0.2);
+}
+
+TEST(PaveFront, MeshVolumeOfHollowSpherePavesBothFacesClosed) {
+  // `mesh volume` (the volume parity constraint) with both whole-sphere faces paved
+  geom::Model m;
+  geom::SphereOptions o;
+  o.inner_radius = 1.5;
+  const int v = m.sphere(3, o);
+  ModelMesh mm;
+  MeshSpecs specs;
+  specs.default_size = 0.3;
+  for (int s : m.volume_surfaces(v)) specs.surfaces[s].scheme = Scheme::Pave;
+  auto reports = mesh_volume_surfaces(m, mm, specs, {v});
+  ASSERT_EQ(reports.size(), 2u);
+  for (const auto& r : reports) {
+    EXPECT_EQ(r.scheme_used, Scheme::Pave);
+    EXPECT_EQ(r.method, "advancing front");
+    EXPECT_EQ(r.quads % 2, 0u);
+    EXPECT_GE(r.min_scaled_jacobian, 0.3);
+    EXPECT_GE(r.mean_scaled_jacobian, 0.8);
+  }
+  test::expect_done_when(m, mm, v);
+}
+
 TEST(PaveFront, WholeSphereWithSchemeAutoIsStillACubedSphere) {
   geom::Model m;
   m.sphere(3);
