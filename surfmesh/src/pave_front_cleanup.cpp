@@ -181,7 +181,87 @@ int cleanup_mesh(PaveMesh& m) {
   return changes;
 }
 
-/// Flip the quad-count parity by one collapse (the one that leaves the fewest irregular nodes).
+/// The quads around free node v in counter-clockwise order, and for each its first edge's far node
+/// (quad j spans the angle from spoke j to spoke j+1). False if they do not make one closed fan.
+bool node_fan(const PaveMesh& m, int v, std::vector<int>& fan, std::vector<int>& spokes) {
+  fan.clear();
+  spokes.clear();
+  const std::size_t k = m.nq[v].size();
+  if (k == 0) return false;
+  auto at = [&](int q) {
+    int i = 0;
+    while (m.quads[q][i] != v) ++i;
+    return i;
+  };
+  int q = m.nq[v][0];
+  for (std::size_t step = 0; step < k; ++step) {
+    const int i = at(q);
+    fan.push_back(q);
+    spokes.push_back(m.quads[q][(i + 1) % 4]);
+    const int next_spoke = m.quads[q][(i + 3) % 4];
+    int found = -1;
+    for (int r : m.nq[v])
+      if (r != q && m.quads[r][(at(r) + 1) % 4] == next_spoke) found = r;
+    if (found < 0) return false;
+    q = found;
+  }
+  return q == fan[0];
+}
+
+/// The inverse of a diagonal collapse (quad count + 1): a free node v of valence >= 4 is split along two
+/// of its edges (to a and b, with at least 2 quads on each side) into v, which keeps the quads on one
+/// side, and a new node with the others; the quad (a, v, b, v') fills the opening. Both are placed
+/// halfway to the centroid of their side's quads. The split whose quads are best (>= 0.15) is made.
+/// @return false if there is none.
+bool split_node(PaveMesh& m) {
+  struct Best {
+    int v = -1, s = 0, t = 0;
+    double quality = 0;
+    Vec2 x1, x2;
+  } best;
+  std::vector<int> fan, spokes;
+  auto centroid = [&](int q) {
+    const auto& Q = m.quads[q];
+    return (m.p[Q[0]] + m.p[Q[1]] + m.p[Q[2]] + m.p[Q[3]]) * 0.25;
+  };
+  for (int v = 0; v < m.num_nodes(); ++v) {
+    if (m.dead[v] || m.fixed[v] || m.nq[v].size() < 4 || !node_fan(m, v, fan, spokes)) continue;
+    const int k = static_cast<int>(fan.size());
+    for (int s = 0; s < k; ++s)
+      for (int len = 2; len <= k - 2; ++len) {
+        const int t = (s + len) % k;
+        const int a = spokes[s], b = spokes[t];
+        if (a == b) continue;
+        Vec2 c1, c2;
+        for (int j = 0; j < k; ++j) ((j - s + k) % k < len ? c1 : c2) += centroid(fan[j]);
+        const Vec2 x1 = m.p[v] + (c1 * (1.0 / len) - m.p[v]) * 0.5;
+        const Vec2 x2 = m.p[v] + (c2 * (1.0 / (k - len)) - m.p[v]) * 0.5;
+        double q = pf_quad_quality(m.p[a], x1, m.p[b], x2);
+        for (int j = 0; j < k && q >= 0.15; ++j) q = std::min(q, m.quality_with(fan[j], v, (j - s + k) % k < len ? x1 : x2));
+        if (q >= 0.15 && q > best.quality) best = {v, s, t, q, x1, x2};
+      }
+  }
+  if (best.v < 0) return false;
+  const int v = best.v;
+  node_fan(m, v, fan, spokes);
+  const int k = static_cast<int>(fan.size()), len = (best.t - best.s + k) % k;
+  const int w = m.add_node(best.x2, false, m.ref[v], m.depth[v], -1);
+  for (int j = 0; j < k; ++j) {
+    if ((j - best.s + k) % k < len) continue;
+    const int r = fan[j];
+    for (int& u : m.quads[r])
+      if (u == v) u = w;
+    auto& l = m.nq[v];
+    l.erase(std::remove(l.begin(), l.end(), r), l.end());
+    m.nq[w].push_back(r);
+  }
+  m.p[v] = best.x1;
+  m.add_quad(spokes[best.s], v, spokes[best.t], w);
+  return true;
+}
+
+/// Flip the quad-count parity by one collapse (the one that leaves the fewest irregular nodes), else
+/// (no collapse possible: every quad has a boundary node on both diagonals, small faces) by one node split.
 bool flip_parity(PaveMesh& m) {
   int best_q = -1, best_i = 0, best_cost = 1 << 30;
   for (std::size_t q = 0; q < m.quads.size(); ++q) {
@@ -198,14 +278,15 @@ bool flip_parity(PaveMesh& m) {
       if (cost < best_cost) best_cost = cost, best_q = static_cast<int>(q), best_i = i;
     }
   }
-  if (best_q < 0) return false;
-  if (collapse(m, best_q, best_i, true)) return true;
-  // the best one was refused on shape: try the others in order
-  for (std::size_t q = 0; q < m.quads.size(); ++q)
-    if (m.quad_alive[q])
-      for (int i = 0; i < 2; ++i)
-        if (collapse(m, static_cast<int>(q), i, true)) return true;
-  return false;
+  if (best_q >= 0) {
+    if (collapse(m, best_q, best_i, true)) return true;
+    // the best one was refused on shape: try the others in order
+    for (std::size_t q = 0; q < m.quads.size(); ++q)
+      if (m.quad_alive[q])
+        for (int i = 0; i < 2; ++i)
+          if (collapse(m, static_cast<int>(q), i, true)) return true;
+  }
+  return split_node(m);
 }
 
 }  // namespace hexloom::surfmesh::detail

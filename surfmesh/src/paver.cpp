@@ -100,8 +100,36 @@ void record(int surface, PaveMethod m) {
   g_method[surface] = m;
 }
 
+/// A paved face before its new nodes are added to the mesh: 2-D points, the mesh node of each
+/// boundary point (invalid for new points), quads in local indices.
+struct LocalQuads {
+  std::vector<Vec2> P;
+  std::vector<NodeId> gid;
+  std::vector<std::array<int, 4>> quads;
+  [[nodiscard]] double min_quality() const {
+    double m = 1;
+    for (const auto& q : quads) m = std::min(m, quad_sj(P, q));
+    return m;
+  }
+  [[nodiscard]] double mean_quality() const {
+    double m = 0;
+    for (const auto& q : quads) m += quad_sj(P, q);
+    return quads.empty() ? 0 : m / static_cast<double>(quads.size());
+  }
+};
+
+/// Add the new points to the mesh (on the surface) and return the quads.
+std::vector<Quad> commit(const SurfaceDomain& dom, ModelMesh& mesh, LocalQuads& L) {
+  for (std::size_t i = 0; i < L.P.size(); ++i)
+    if (!L.gid[i].valid()) L.gid[i] = mesh.add_node(dom.to3d(L.P[i]), GeomRef::surface(dom.surface()));
+  std::vector<Quad> out;
+  out.reserve(L.quads.size());
+  for (const auto& q : L.quads) out.push_back({L.gid[q[0]], L.gid[q[1]], L.gid[q[2]], L.gid[q[3]]});
+  return out;
+}
+
 /// The indirect method (see the file comment).
-std::vector<Quad> indirect_pave_loops(const SurfaceDomain& dom, ModelMesh& mesh, const std::vector<BoundaryLoop>& loops) {
+LocalQuads indirect_pave_loops(const SurfaceDomain& dom, const std::vector<BoundaryLoop>& loops) {
   const int s = dom.surface();
   Triangulation T;
   std::vector<std::vector<int>> cloops;
@@ -394,12 +422,7 @@ std::vector<Quad> indirect_pave_loops(const SurfaceDomain& dom, ModelMesh& mesh,
       }
     }
   }
-  for (std::size_t i = 0; i < P.size(); ++i)
-    if (!gid[i].valid()) gid[i] = mesh.add_node(dom.to3d(P[i]), GeomRef::surface(s));
-  std::vector<Quad> out;
-  out.reserve(quads.size());
-  for (const auto& q : quads) out.push_back({gid[q[0]], gid[q[1]], gid[q[2]], gid[q[3]]});
-  return out;
+  return LocalQuads{std::move(P), std::move(gid), std::move(quads)};
 }
 
 }  // namespace
@@ -451,14 +474,28 @@ std::vector<Quad> pave_loops(const SurfaceDomain& dom, ModelMesh& mesh, const st
     std::string first_reason;
     for (std::size_t attempt = 0; attempt < variants.size(); ++attempt) try {
       PaveFrontResult r = pave_front(uv, variants[attempt]);
-      std::vector<NodeId> gid(r.points.size());
+      LocalQuads af{std::move(r.points), {}, std::move(r.quads)};
+      af.gid.resize(af.P.size());
       std::size_t k = 0;
       for (const auto& L : loops)
-        for (NodeId n : L.nodes) gid[k++] = n;
-      for (std::size_t i = k; i < r.points.size(); ++i) gid[i] = mesh.add_node(dom.to3d(r.points[i]), GeomRef::surface(s));
-      std::vector<Quad> out;
-      out.reserve(r.quads.size());
-      for (const auto& q : r.quads) out.push_back({gid[q[0]], gid[q[1]], gid[q[2]], gid[q[3]]});
+        for (NodeId n : L.nodes) af.gid[k++] = n;
+      const double q_af = af.min_quality(), m_af = af.mean_quality();
+      if (q_af < opt.compare_below || m_af < opt.compare_mean_below) {
+        // a poor advancing-front mesh (small, coarse faces): kept unless the indirect method's is good, or
+        // both are poor and the indirect one has the higher minimum
+        LocalQuads ind = indirect_pave_loops(dom, loops);
+        const double q_ind = ind.min_quality(), m_ind = ind.mean_quality();
+        const bool ind_good = q_ind >= opt.compare_below && m_ind >= opt.compare_mean_below;
+        if (ind_good || q_ind > q_af) {
+          log::warn("surfmesh", "pave surface {}: the advancing-front mesh reaches only min {:.3f} / mean {:.3f} (2-D), "
+                    "the indirect method {:.3f} / {:.3f}; using the indirect method", s, q_af, m_af, q_ind, m_ind);
+          std::vector<Quad> out = commit(dom, mesh, ind);
+          record(s, PaveMethod::Indirect);
+          if (used) *used = PaveMethod::Indirect;
+          return out;
+        }
+      }
+      std::vector<Quad> out = commit(dom, mesh, af);
       const auto& t = r.stats;
       log::info("surfmesh",
                 "pave surface {}: advancing front, {} quads ({} rows, {} tucks, {} wedges, {} seams, {} joins, "
@@ -474,7 +511,8 @@ std::vector<Quad> pave_loops(const SurfaceDomain& dom, ModelMesh& mesh, const st
                 s, first_reason, e.what());
     }
   }
-  std::vector<Quad> out = indirect_pave_loops(dom, mesh, loops);
+  LocalQuads ind = indirect_pave_loops(dom, loops);
+  std::vector<Quad> out = commit(dom, mesh, ind);
   record(s, PaveMethod::Indirect);
   if (used) *used = PaveMethod::Indirect;
   return out;

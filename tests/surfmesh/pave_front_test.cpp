@@ -173,6 +173,42 @@ TEST(PaveFrontCleanup, EdgeSwapCancelsTwoValence3And5Pairs) {
   EXPECT_EQ(alive, 16);
 }
 
+TEST(PaveFrontCleanup, FlipParitySplitsANodeWhenNoCollapseIsPossible) {
+  // a 2x2 grid: every quad has a boundary node on both diagonals, so no diagonal collapse can change the
+  // quad count; the parity is flipped by splitting the centre node (4 -> 5 quads), conforming and valid
+  using namespace hexloom::surfmesh::detail;
+  PaveMesh m;
+  auto id = [](int i, int j) { return j * 3 + i; };
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) m.add_node(Vec2{double(i), double(j)}, !(i == 1 && j == 1), 1.0, 0, -1);
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 2; ++i) m.add_quad(id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
+  ASSERT_TRUE(flip_parity(m));
+  std::map<std::pair<int, int>, int> edges;
+  int alive = 0;
+  for (std::size_t q = 0; q < m.quads.size(); ++q) {
+    if (!m.quad_alive[q]) continue;
+    ++alive;
+    const auto& Q = m.quads[q];
+    EXPECT_GT(pf_quad_quality(m.p[Q[0]], m.p[Q[1]], m.p[Q[2]], m.p[Q[3]]), 0.15);
+    for (int c = 0; c < 4; ++c) ++edges[{Q[c], Q[(c + 1) % 4]}];
+  }
+  EXPECT_EQ(alive, 5);
+  int boundary = 0;
+  for (const auto& [e, k] : edges) {
+    EXPECT_EQ(k, 1);
+    if (!edges.count({e.second, e.first})) {
+      ++boundary;
+      EXPECT_TRUE(m.fixed[e.first] && m.fixed[e.second]);
+    }
+  }
+  EXPECT_EQ(boundary, 8);
+  int free_nodes = 0;
+  for (int n = 0; n < m.num_nodes(); ++n)
+    if (!m.fixed[n] && !m.nq[n].empty()) ++free_nodes;
+  EXPECT_EQ(free_nodes, 2);
+}
+
 TEST(PaveFront, RejectsOddBoundary) {
   std::vector<std::vector<Vec2>> loops(1);
   for (int k = 0; k < 7; ++k) loops[0].push_back({std::cos(k * 0.9), std::sin(k * 0.9)});
@@ -359,6 +395,27 @@ TEST(PaveFront, MeshVolumeOfHollowSpherePavesBothFacesClosed) {
     EXPECT_GE(r.min_scaled_jacobian, 0.3);
     EXPECT_GE(r.mean_scaled_jacobian, 0.8);
   }
+  test::expect_done_when(m, mm, v);
+}
+
+TEST(PaveFront, CoarsePentagonsKeepTheBetterOfAdvancingFrontAndIndirect) {
+  // the pentagons of a truncated pyramid at size 0.5 have 14 boundary nodes (2-3 per side): the
+  // advancing front reaches only min 0.34 / mean 0.65 and 0.26 / 0.75 there (its parity needs a node
+  // split); the indirect method's meshes are kept, which meet the figures
+  geom::Model m;
+  const int v = m.pyramid(4, 5, 3, 1);
+  ModelMesh mm;
+  MeshSpecs specs;
+  specs.volumes[v].size = 0.5;
+  auto reports = mesh_volume_surfaces(m, mm, specs, {v});
+  int paved = 0;
+  for (const auto& r : reports) {
+    if (r.scheme_used != Scheme::Pave) continue;
+    ++paved;
+    EXPECT_GE(r.min_scaled_jacobian, 0.3) << to_string(r);
+    EXPECT_GE(r.mean_scaled_jacobian, 0.8) << to_string(r);
+  }
+  EXPECT_EQ(paved, 2);
   test::expect_done_when(m, mm, v);
 }
 

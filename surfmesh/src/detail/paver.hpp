@@ -15,13 +15,19 @@ const char* to_string(PaveMethod m);
 
 struct PaveOptions {
   bool advancing_front = true;  ///< false: the indirect method only (comparisons)
+  /// An advancing-front mesh whose minimum 2-D scaled Jacobian is below `compare_below` or whose mean is
+  /// below `compare_mean_below` (the 0.3 and 0.8) is compared with the indirect method's: the
+  /// indirect mesh is used if it meets both, or if both are poor and its minimum is higher.
+  double compare_below = 0.3;
+  double compare_mean_below = 0.8;
   PaveFrontOptions front;
 };
 
 /// Fill the region bounded by `loops` (outer first, material on the left, every loop with an even
 /// node count >= 6) with quads. Boundary nodes are kept; new nodes are added to `mesh` on the surface.
-/// Advancing-front paving first; if it fails, a warning names the surface and the reason and the
-/// indirect method is used. The quad count parity is that of half the boundary count either way.
+/// Advancing-front paving first; if it fails, or its quality is poor and the indirect method's better
+/// (PaveOptions::compare_below), a warning names the surface and the reason and the indirect method is
+/// used. The quad count parity is that of half the boundary count either way.
 /// @param target_size desired edge length in the 2-D domain.
 /// @param[out] used the method that produced the quads (may be null).
 /// @throw MeshError naming the surface on failure.
