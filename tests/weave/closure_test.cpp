@@ -2,7 +2,12 @@
 // weave's use of it on fronts where the moves alone stall.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <fstream>
+#include <map>
+
 #include "hexloom/core/log.hpp"
+#include "hexloom/mesh/numbering.hpp"
 #include "hexloom/weave/closure.hpp"
 #include "hexloom/weave/sample_surfaces.hpp"
 #include "hexloom/weave/weave.hpp"
@@ -72,15 +77,76 @@ TEST(CavityFill, ClosesBricksIrregularCubesCylindersAndPrisms) {
   }
 }
 
-TEST(CavityFill, RefusesCavitiesWhoseLoopsCrossThemselves) {
-  // the irregular cube's flipped edges make loops that cross themselves: no contraction sequence exists
-  QuadMesh s = ww::irregular_cube_surface(4);
-  EXPECT_GT(ww::loop_self_crossings(quads_of(s)), 0u);
-  EXPECT_EQ(ww::loop_self_crossings(quads_of(ww::brick_surface(3, 4, 5))), 0u);
-  ww::CavityFill f = ww::fill_cavity(quads_of(s), static_cast<std::uint32_t>(s.num_nodes()));
-  EXPECT_FALSE(f.closed);
-  EXPECT_NE(f.reason.find("crossed twice"), std::string::npos) << f.reason;
-  EXPECT_TRUE(f.hexes.empty());
+/// A cavity stored as text: a count, then per quad four node ids and the hex behind it ('#' lines are comments).
+std::pair<std::vector<ww::CavityQuad>, std::vector<std::uint32_t>> read_cavity(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::size_t n = 0;
+  while (std::getline(in, line))
+    if (!line.empty() && line[0] != '#') {
+      n = std::stoul(line);
+      break;
+    }
+  std::vector<ww::CavityQuad> q(n);
+  std::vector<std::uint32_t> behind(n);
+  for (std::size_t i = 0; i < n; ++i) in >> q[i][0] >> q[i][1] >> q[i][2] >> q[i][3] >> behind[i];
+  return {q, behind};
+}
+
+TEST(CavityFill, ClosesARealStalledFrontWhoseLoopsCrossThemselvesWithSeams) {
+  // The front the weave's moves leave in a cylinder with paved caps: 20 quads, 10 of them crossed twice by one
+  // loop. Contractions and glued hexes never change a loop's self-crossings; seams reconnect loops, and pillowing
+  // the cavity frees the fill from the woven hexes behind it.
+  auto [q, behind] = read_cavity(std::string(HEXLOOM_SOURCE_DIR) + "/tests/weave/data/cylinder_stall_cavity.txt");
+  ASSERT_EQ(q.size(), 20u);
+  EXPECT_EQ(ww::loop_self_crossings(q), 10u);
+  std::uint32_t first_new = 0;
+  for (const auto& x : q)
+    for (auto v : x) first_new = std::max(first_new, v + 1);
+  ww::CavityFillOptions without_seams_or_pillow;
+  without_seams_or_pillow.seams = false;
+  without_seams_or_pillow.pillow_fallback = false;
+  without_seams_or_pillow.budget = 400;
+  EXPECT_FALSE(ww::fill_cavity(q, first_new, without_seams_or_pillow, {}, behind).closed);
+  ww::CavityFill f = ww::fill_cavity(q, first_new, {}, {}, behind);
+  ASSERT_TRUE(f.closed) << f.reason;
+  EXPECT_TRUE(f.pillowed);
+  EXPECT_GT(f.seams, 0u);
+  // a valid complex bounded by exactly the cavity, no hex sharing two faces with a woven hex behind it
+  HexMesh m;
+  for (std::uint32_t v = 0; v < first_new + f.nodes.size(); ++v) m.add_node(Vec3{});
+  std::map<std::array<std::uint32_t, 4>, int> faces;
+  for (const auto& h : f.hexes) {
+    Hex hx;
+    for (int k = 0; k < 8; ++k) hx[k] = NodeId(h[k]);
+    m.add_hex(hx);
+    std::map<std::uint32_t, int> per_woven;
+    for (const auto& fn : hexdesc::face_nodes) {
+      std::array<std::uint32_t, 4> key{h[fn[0]], h[fn[1]], h[fn[2]], h[fn[3]]};
+      std::sort(key.begin(), key.end());
+      ++faces[key];
+      for (std::size_t i = 0; i < q.size(); ++i) {
+        auto k2 = q[i];
+        std::sort(k2.begin(), k2.end());
+        if (k2 == key && behind[i] != 0xffffffffu) {
+          EXPECT_EQ(++per_woven[behind[i]], 1);
+        }
+      }
+    }
+  }
+  std::size_t once = 0;
+  for (const auto& [k, n] : faces) {
+    EXPECT_LE(n, 2);
+    once += n == 1 ? 1 : 0;
+  }
+  EXPECT_EQ(once, q.size());
+  for (auto x : q) {
+    std::sort(x.begin(), x.end());
+    EXPECT_EQ(faces[x], 1);
+  }
+  auto bad = check_valid(m);
+  EXPECT_TRUE(bad.empty()) << bad.front();
+  for (const auto& n : f.nodes) EXPECT_LT(n.source, first_new);
 }
 
 TEST(CavityFill, RejectsOddOpenAndNonSphereSurfaces) {
@@ -139,7 +205,9 @@ TEST(WeaveClosure, AStoppedWeaveIsClosedConstructively) {
   EXPECT_EQ(r.stats.sheets, r.stc.sheets.size());
 }
 
-TEST(WeaveClosure, SelfCrossingCavityStaysAStallWithTheReason) {
+TEST(WeaveClosure, IrregularCubeStallReportsWhyTheClosureFailed) {
+  // Known limit: the flipped-edge cube's last 20-quad front is not closed within the search budget, with or
+  // without a pillow; the report says so for that cavity.
   log::set_level(log::Level::Error);
   QuadMesh s = ww::irregular_cube_surface(4);
   ww::WeaveResult r = ww::weave(s);
@@ -148,7 +216,8 @@ TEST(WeaveClosure, SelfCrossingCavityStaysAStallWithTheReason) {
     EXPECT_TRUE(check_valid(r.hexes, &s).empty());
     return;
   }
-  EXPECT_NE(r.report.find("crossed twice by one loop"), std::string::npos) << r.report;
+  EXPECT_NE(r.report.find("not closed"), std::string::npos) << r.report;
+  EXPECT_NE(r.report.find("after pillowing the cavity"), std::string::npos) << r.report;
   EXPECT_EQ(r.stats.closed_cavities, 0u);
   EXPECT_TRUE(check_valid(r.hexes).empty());
 }

@@ -5,10 +5,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <map>
+#include <set>
 #include <unordered_map>
 #include <unordered_set>
 
 #include "hexloom/mesh/numbering.hpp"
+#include "keys.hpp"
 
 namespace hexloom::weave {
 
@@ -199,18 +202,30 @@ CavityHex cube_hex(const std::vector<CavityQuad>& qs) {
   return h;
 }
 
-/// The surface left by contracting loop L of S: the ring removed, rail b identified with rail a.
-std::vector<CavityQuad> contracted(const std::vector<CavityQuad>& S, const LoopCut& L,
-                                   std::unordered_map<U, U>& to_a) {
-  to_a.clear();
-  for (std::size_t i = 0; i < L.rail_b.size(); ++i) to_a[L.rail_b[i]] = L.rail_a[i];
+/// The surface left by contracting loop L of S: the ring removed, rail b identified with rail a, and the nodes
+/// inside side b replaced by fresh copies (ids from `ids`). `pillow` gets the sheet that re-inserts the loop: one
+/// hex per side-b quad between the parent's quad (outside) and its copy in the child (inside); `made` lists each
+/// copy with the node it copies.
+std::vector<CavityQuad> contracted(const std::vector<CavityQuad>& S, const LoopCut& L, U& ids,
+                                   std::vector<CavityHex>& pillow, std::vector<std::pair<U, U>>& made) {
+  std::unordered_map<U, U> inner;
+  for (std::size_t i = 0; i < L.rail_b.size(); ++i) inner[L.rail_b[i]] = L.rail_a[i];
   std::vector<CavityQuad> S2;
   S2.reserve(L.side_a.size() + L.side_b.size());
   for (U q : L.side_a) S2.push_back(S[q]);
+  pillow.clear();
+  made.clear();
   for (U q : L.side_b) {
     CavityQuad m = S[q];
-    for (U& v : m)
-      if (auto it = to_a.find(v); it != to_a.end()) v = it->second;
+    CavityHex h{};
+    for (int c = 0; c < 4; ++c) {
+      auto [it, fresh] = inner.emplace(m[c], ids);
+      if (fresh) made.push_back({ids++, m[c]});
+      h[c] = it->second;
+      h[c + 4] = m[c];
+      m[c] = it->second;
+    }
+    pillow.push_back(h);
     S2.push_back(m);
   }
   return S2;
@@ -270,7 +285,7 @@ std::string surface_problem(const std::vector<CavityQuad>& qs, const Adjacency& 
 
 /// Weisfeiler-Lehman hash of a quad surface's node graph: equal for isomorphic surfaces (collisions are possible
 /// and only make the search skip a state).
-std::uint64_t surface_hash(const std::vector<CavityQuad>& S) {
+std::uint64_t surface_hash(const std::vector<CavityQuad>& S, U fixed_below) {
   std::unordered_map<U, U> idx;
   for (const auto& q : S)
     for (U v : q) idx.emplace(v, static_cast<U>(idx.size()));
@@ -278,7 +293,7 @@ std::uint64_t surface_hash(const std::vector<CavityQuad>& S) {
   for (const auto& q : S)
     for (int k = 0; k < 4; ++k) nbr[idx[q[k]]].push_back(idx[q[(k + 1) % 4]]);
   std::vector<std::uint64_t> c(idx.size()), c2(idx.size());
-  for (std::size_t v = 0; v < c.size(); ++v) c[v] = nbr[v].size();
+  for (const auto& [v, i] : idx) c[i] = 2 * nbr[i].size() + (v < fixed_below ? 1 : 0);  // cavity nodes differ
   auto mix = [](std::uint64_t h, std::uint64_t x) {
     h ^= x + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
     return h;
@@ -300,13 +315,14 @@ std::uint64_t surface_hash(const std::vector<CavityQuad>& S) {
   return h;
 }
 
-/// One step of the search: how the child surface was obtained from its parent.
+/// One step of the search: how the child surface was obtained from its parent. Every step but a seam adds
+/// hexes outside the child surface (so the fill is the hexes of the path plus the final cube); a seam identifies
+/// nodes of the hexes added before it.
 struct Step {
-  enum Kind : std::uint8_t { Contract, Glue } kind = Contract;
-  std::vector<CavityQuad> side_b;   ///< Contract: parent quads of the pillowed side
-  std::unordered_map<U, U> to_a;    ///< Contract: rail b -> rail a
-  CavityHex hex{};                  ///< Glue: the glued hex (its new nodes are search ids)
-  std::vector<std::pair<U, U>> made; ///< Glue: new node, the node it is a copy of
+  enum Kind : std::uint8_t { Contract, Glue, Seam } kind = Contract;
+  std::vector<CavityHex> hexes;       ///< Contract: the pillow of side b; Glue: the glued hex (search ids)
+  std::vector<std::pair<U, U>> made;  ///< new node, the node it is a copy of
+  std::vector<std::pair<U, U>> merge; ///< Seam: removed node, the node it is identified with
 };
 
 struct State {
@@ -315,6 +331,56 @@ struct State {
   Step step;
   int depth = 0;
 };
+
+/// Whether `hexes` (all hexes outside surface S so far, seams applied) form a valid complex with S: distinct
+/// nodes per hex, no face in more than two of {hexes, S, the outside of the cavity (root quads)}, no two hexes
+/// sharing two faces (`outside[i]`: the hex behind root quad i, if any, counts too). Seams identify nodes, so two faces that were apart can become one.
+bool complex_ok(const std::vector<CavityHex>& hexes, const std::vector<CavityQuad>& S,
+                const std::vector<CavityQuad>& root, const std::vector<std::uint32_t>& outside) {
+  struct Use {
+    int n = 0;
+    U first = kNo;
+  };
+  std::unordered_map<std::array<U, 4>, Use, detail::Key4Hash> uses;
+  uses.reserve(2 * (root.size() + S.size() + 6 * hexes.size()));
+  for (std::size_t i = 0; i < root.size(); ++i) {
+    Use& u = uses[detail::sorted4(root[i])];
+    ++u.n;
+    if (i < outside.size() && outside[i] != kNo) u.first = (1u << 31) | outside[i];  // the woven hex behind it
+  }
+  for (const auto& q : S) ++uses[detail::sorted4(q)].n;
+  std::unordered_set<std::uint64_t> pairs;
+  for (U h = 0; h < hexes.size(); ++h) {
+    for (int i = 0; i < 8; ++i)
+      for (int j = 0; j < i; ++j)
+        if (hexes[h][i] == hexes[h][j]) return false;
+    for (const auto& fn : hexdesc::face_nodes) {
+      Use& u = uses[detail::sorted4({hexes[h][fn[0]], hexes[h][fn[1]], hexes[h][fn[2]], hexes[h][fn[3]]})];
+      if (++u.n > 2) return false;
+      if (u.first == kNo) u.first = h;
+      else if (!pairs.insert(detail::pair_key(u.first, h)).second) return false;
+    }
+  }
+  return true;
+}
+
+/// The hexes added on the path from the root to state `si`, then by `next` (a step not stored yet), with each
+/// seam's identifications applied to the hexes added before it.
+std::vector<CavityHex> path_hexes(const std::vector<State>& states, int si, const Step* next) {
+  std::vector<CavityHex> out;
+  std::unordered_map<U, U> merged;
+  auto take = [&](const Step& st) {
+    for (const auto& [gone, kept] : st.merge) merged[gone] = kept;
+    for (CavityHex h : st.hexes) {
+      for (U& v : h)
+        for (auto it = merged.find(v); it != merged.end(); it = merged.find(v)) v = it->second;
+      out.push_back(h);
+    }
+  };
+  if (next) take(*next);
+  for (int i = si; i >= 0; i = states[i].parent) take(states[i].step);
+  return out;
+}
 
 /// Hex glued inside the cavity onto the three faces at valence-3 node v (a flip): the child surface has the
 /// hex's other three faces (validated by the caller). False if the three faces do not form a hex corner.
@@ -398,13 +464,51 @@ bool face_glue(const std::vector<CavityQuad>& S, std::size_t i, std::size_t j, U
     child.push_back({h[fn[0]], h[fn[3]], h[fn[2]], h[fn[1]]});  // pointing into the hex: away from the cavity
   }
   step.kind = Step::Glue;
-  step.hex = h;
+  step.hexes = {h};
+  return true;
+}
+
+/// Seam of the two quads across edge k of quad i (the paper's seam, done on faces of hexes the search glued):
+/// f = (u, v, a, b) and g = (v, u, c, d) are folded onto each other along u-v, so a = d and b = c, and both leave
+/// the surface (they become one interior face of the two hexes behind them). A pair of two cavity nodes (ids
+/// below `fixed_below`) is never identified: the cavity surface itself cannot change. Unlike a glued hex, a seam
+/// reconnects the dual loops through f and g, which is what a loop that crosses itself needs.
+bool seam(const std::vector<CavityQuad>& S, const Adjacency& adj, std::size_t i, int k, U fixed_below,
+          std::vector<CavityQuad>& child, Step& step) {
+  const std::size_t j = adj.nb[i][k];
+  if (j == kNo || j == i) return false;
+  const CavityQuad& f = S[i];
+  const CavityQuad& g = S[j];
+  const int kg = static_cast<int>(adj.nbk[i][k]);
+  const U a = f[(k + 2) % 4], b = f[(k + 3) % 4];  // f = (u, v, a, b) with u = f[k], v = f[k+1]
+  const U c = g[(kg + 2) % 4], d = g[(kg + 3) % 4];  // g = (v, u, c, d)
+  step.merge.clear();
+  for (auto [x, y] : {std::pair{a, d}, std::pair{b, c}}) {
+    if (x == y) return false;
+    const bool fx = x < fixed_below, fy = y < fixed_below;
+    if (fx && fy) return false;
+    if (fx || (!fy && x < y)) step.merge.push_back({y, x});  // y removed, x kept
+    else step.merge.push_back({x, y});
+  }
+  if (step.merge[0].first == step.merge[1].first || step.merge[0].first == step.merge[1].second) return false;
+  child.clear();
+  for (std::size_t q = 0; q < S.size(); ++q) {
+    if (q == i || q == j) continue;
+    CavityQuad m = S[q];
+    for (U& v : m)
+      for (auto [gone, kept] : step.merge)
+        if (v == gone) v = kept;
+    child.push_back(m);
+  }
+  step.kind = Step::Seam;
   return true;
 }
 
 struct Search {
   const CavityFillOptions& opts;
+  const std::vector<std::uint32_t>& outside;  ///< hex behind each cavity quad (kNo: none)
   U search_ids;  ///< ids of nodes made by corner glues during the search
+  U fixed_below; ///< ids below this are nodes of the cavity surface
   std::vector<State> states;
   std::size_t examined = 0;
   std::size_t rejected = 0;  ///< complete fills refused by the acceptance test
@@ -417,16 +521,22 @@ struct Search {
     auto cmp = [](const auto& x, const auto& y) { return x.first > y.first; };
     std::unordered_set<std::uint64_t> seen;
     states.push_back({S0, -1, {}, 0});
-    seen.insert(surface_hash(S0));
+    seen.insert(surface_hash(S0, fixed_below));
     heap.push_back({{S0.size(), 0}, 0});
     std::size_t order = 0;
     // A child surface that is valid goes on the heap unless an isomorphic one was seen (cubes always: they are other
     // fills). @return whether the child is a valid surface.
     auto offer = [&](State&& st) {
       if (st.S.size() > opts.max_quads) return false;
+      const std::uint64_t h = surface_hash(st.S, fixed_below);
+      const bool again = seen.count(h) && !is_cube(st.S);
+      // (a contraction's answer must say whether the surface is valid, seen or not: it decides the other moves)
+      if (again && st.step.kind != Step::Contract) return true;
       Adjacency a(st.S);
       if (!surface_problem(st.S, a).empty()) return false;
-      if (!seen.insert(surface_hash(st.S)).second && !is_cube(st.S)) return true;
+      if (again) return true;
+      if (!complex_ok(path_hexes(states, st.parent, &st.step), st.S, S0, outside)) return false;
+      seen.insert(h);
       const std::size_t key = st.S.size() + 4 * self_crossings(st.S, a);
       states.push_back(std::move(st));
       heap.push_back({{key, ++order}, static_cast<int>(states.size() - 1)});
@@ -450,17 +560,14 @@ struct Search {
       const int depth = states[si].depth;
       Adjacency adj(S);
       std::vector<LoopCut> loops = simple_even_loops(S, adj);
-      std::unordered_map<U, U> to_a;
       std::size_t contractions = 0;
       for (LoopCut& L : loops) {
         if (L.side_b.size() > L.side_a.size()) L.flip();  // pillow the smaller side
         State st;
-        st.S = contracted(S, L, to_a);
+        st.S = contracted(S, L, search_ids, st.step.hexes, st.step.made);
         st.parent = si;
         st.depth = depth + 1;
         st.step.kind = Step::Contract;
-        for (U q : L.side_b) st.step.side_b.push_back(S[q]);
-        st.step.to_a = to_a;
         if (offer(std::move(st))) ++contractions;
       }
       // flips and growing moves only where no loop can be contracted (they multiply the states)
@@ -469,14 +576,24 @@ struct Search {
       for (const auto& [v, c] : val) {
         if (c != 3) continue;
         State st;
-        if (!corner_glue(S, v, search_ids, st.S, st.step.hex)) continue;
-        st.step.made = {{search_ids, st.step.hex[0]}};
+        st.step.hexes.resize(1);
+        if (!corner_glue(S, v, search_ids, st.S, st.step.hexes[0])) continue;
+        st.step.made = {{search_ids, v}};
         ++search_ids;
         st.parent = si;
         st.depth = depth + 1;
         st.step.kind = Step::Glue;
         offer(std::move(st));
       }
+      for (std::size_t i = 0; opts.seams && i < S.size(); ++i)
+        for (int k = 0; k < 4; ++k) {
+          if (adj.nb[i][k] <= i) continue;
+          State st;
+          if (!seam(S, adj, i, k, fixed_below, st.S, st.step)) continue;
+          st.parent = si;
+          st.depth = depth + 1;
+          offer(std::move(st));
+        }
       if (opts.growing_moves && S.size() + 4 <= opts.max_quads) {
         for (std::size_t i = 0; i < S.size(); ++i) {
           State st;
@@ -502,71 +619,85 @@ struct Search {
   }
 };
 
-/// The hexes of the path from the root to cube state `leaf`, built from the cube outward. New nodes (pillow
-/// copies and corner-glue nodes) get ids from `next`; `info` records where each came from.
+/// The fill of the path from the root to cube state `leaf`: the hexes of every step (seams applied) and the
+/// cube's hex. Nodes made by the search get final ids from `first_new` in order of use; `nodes` says which cavity
+/// node each copies and at which depth it was made.
 std::vector<CavityHex> rebuild(const std::vector<State>& states, int leaf, U first_new, U search_base,
-                               std::vector<CavityNode>& nodes, std::size_t& sheets) {
-  std::vector<int> path;
-  for (int i = leaf; i >= 0; i = states[i].parent) path.push_back(i);  // leaf ... root
-  std::vector<CavityHex> M{cube_hex(states[leaf].S)};
-  std::unordered_map<U, U> final_id;  // search id (corner glue) -> final id
-  std::unordered_map<U, CavityNode> made;
-  U next = first_new;
+                               std::vector<CavityNode>& nodes, std::size_t& sheets, std::size_t& seams) {
+  std::vector<CavityHex> M = path_hexes(states, leaf, nullptr);
+  M.push_back(cube_hex(states[leaf].S));
+  std::unordered_map<U, std::pair<U, int>> made;  // search id -> (copied node, depth of the parent surface)
   sheets = 0;
-  for (std::size_t p = 0; p + 1 < path.size(); ++p) {
-    const State& child = states[path[p]];
-    const int depth = states[path[p + 1]].depth;  // depth of the parent surface: 0 = the cavity itself
-    if (child.step.kind == Step::Glue) {
-      M.push_back(child.step.hex);
-      for (const auto& [vnew, src] : child.step.made) made[vnew] = CavityNode{src, depth, {}};
+  seams = 0;
+  for (int i = leaf; i > 0; i = states[i].parent) {
+    const Step& st = states[i].step;
+    if (st.kind == Step::Contract) ++sheets;
+    if (st.kind == Step::Seam) ++seams;
+    for (const auto& [vnew, src] : st.made) made[vnew] = {src, states[states[i].parent].depth};
+  }
+  std::unordered_map<U, U> final_id;
+  nodes.clear();
+  for (CavityHex& h : M)
+    for (U& v : h) {
+      if (v < search_base) continue;
+      auto [it, fresh] = final_id.emplace(v, first_new + static_cast<U>(nodes.size()));
+      if (fresh) {
+        // a copy of a copy: follow the sources to a cavity node
+        U src = v;
+        int depth = 0;
+        for (int guard = 0; guard < 100000 && src >= search_base; ++guard) {
+          auto m = made.find(src);
+          if (m == made.end()) break;
+          if (src == v) depth = m->second.second;
+          src = m->second.first;
+        }
+        if (src >= search_base) src = first_new;  // not reached: every search id is recorded in `made`
+        nodes.push_back(CavityNode{src, depth, {}});
+      }
+      v = it->second;
+    }
+  return M;
+}
+
+/// Why `hexes` is not an all-hex complex bounded by exactly the cavity `quads` (empty when it is): every hex has
+/// 8 distinct nodes, every face is used once (a cavity quad, with the hex inside) or twice, and no two hexes share
+/// two faces. Seams identify nodes, so the search's surface checks alone do not ensure this.
+std::string fill_problem(const std::vector<CavityHex>& hexes, const std::vector<CavityQuad>& quads) {
+  auto key = [](std::array<U, 4> f) {
+    std::sort(f.begin(), f.end());
+    return f;
+  };
+  struct Use {
+    int count = 0;
+    U hex[2] = {kNo, kNo};
+  };
+  std::map<std::array<U, 4>, Use> faces;
+  for (U h = 0; h < hexes.size(); ++h) {
+    for (int i = 0; i < 8; ++i)
+      for (int j = 0; j < i; ++j)
+        if (hexes[h][i] == hexes[h][j]) return fmt::format("a hex repeats node {}", hexes[h][i]);
+    for (const auto& fn : hexdesc::face_nodes) {
+      Use& u = faces[key({hexes[h][fn[0]], hexes[h][fn[1]], hexes[h][fn[2]], hexes[h][fn[3]]})];
+      if (u.count == 2) return "a face is shared by three hexes";
+      u.hex[u.count++] = h;
+    }
+  }
+  std::size_t boundary = 0;
+  std::set<std::pair<U, U>> pairs;
+  for (const auto& [f, u] : faces) {
+    if (u.count == 1) {
+      ++boundary;
       continue;
     }
-    ++sheets;
-    std::unordered_map<U, U> fresh;
-    for (const auto& q : child.step.side_b)
-      for (U v : q)
-        if (!child.step.to_a.count(v) && !fresh.count(v)) {
-          fresh[v] = next;
-          made[next] = CavityNode{v, depth, {}};
-          ++next;
-        }
-    for (CavityHex& h : M)
-      for (U& v : h)
-        if (auto it = fresh.find(v); it != fresh.end()) v = it->second;
-    for (const auto& q : child.step.side_b) {
-      CavityHex h{};
-      for (int c = 0; c < 4; ++c) {
-        auto ia = child.step.to_a.find(q[c]);
-        h[c] = ia != child.step.to_a.end() ? ia->second : fresh.at(q[c]);
-        h[c + 4] = q[c];
-      }
-      M.push_back(h);
-    }
+    if (!pairs.insert({std::min(u.hex[0], u.hex[1]), std::max(u.hex[0], u.hex[1])}).second)
+      return "two hexes share two faces";
   }
-  // corner-glue nodes: give them final ids after the pillow copies
-  for (CavityHex& h : M)
-    for (U& v : h)
-      if (v >= search_base) {
-        auto [it, fresh] = final_id.emplace(v, next);
-        if (fresh) {
-          made[next] = made.at(v);
-          ++next;
-        }
-        v = it->second;
-      }
-  nodes.assign(next - first_new, {});
-  for (U id = first_new; id < next; ++id) {
-    CavityNode n = made.at(id);
-    // sources must be nodes of the cavity surface: follow copies of copies
-    for (int guard = 0; guard < 1000 && n.source >= first_new; ++guard) {
-      U src = n.source >= search_base ? final_id.count(n.source) ? final_id.at(n.source) : n.source : n.source;
-      auto it = made.find(src);
-      if (it == made.end()) break;
-      n.source = it->second.source;
-    }
-    nodes[id - first_new] = n;
+  if (boundary != quads.size()) return fmt::format("{} boundary faces for a cavity of {} quads", boundary, quads.size());
+  for (const auto& q : quads) {
+    auto it = faces.find(key(q));
+    if (it == faces.end() || it->second.count != 1) return "a cavity quad is not a boundary face of the fill";
   }
-  return M;
+  return {};
 }
 
 }  // namespace
@@ -582,8 +713,45 @@ std::string check_cavity_surface(const std::vector<CavityQuad>& qs) {
   return surface_problem(qs, adj);
 }
 
+namespace {
+
+/// One search for a fill of `quads` (already checked to be a valid cavity surface).
+CavityFill search_fill(const std::vector<CavityQuad>& quads, U first_new_node, const CavityFillOptions& opts,
+                       const CavityAccept& accept, const std::vector<std::uint32_t>& outside) {
+  CavityFill out;
+  const U search_base = first_new_node + (1u << 30);
+  Search s{opts, outside, search_base, search_base, {}, 0, 0, {}};
+  std::vector<CavityHex> hexes;
+  std::vector<CavityNode> nodes;
+  std::size_t sheets = 0, seams = 0;
+  int leaf = s.run(quads, [&](int si) {
+    hexes = rebuild(s.states, si, first_new_node, search_base, nodes, sheets, seams);
+    if (std::string why = fill_problem(hexes, quads); !why.empty()) {
+      s.last_reason = "fills found were not valid complexes (" + why + ")";
+      return false;
+    }
+    return !accept || accept(hexes);
+  });
+  out.surfaces_examined = s.examined;
+  out.closed = leaf >= 0;
+  if (out.closed) {
+    out.hexes = std::move(hexes);
+    out.nodes = std::move(nodes);
+    out.sheets = sheets;
+    out.seams = seams;
+  } else if (s.rejected) {
+    out.reason = fmt::format("all {} complete fills found were rejected ({})", s.rejected, s.last_reason);
+  } else {
+    out.reason = s.last_reason;
+  }
+  return out;
+}
+
+}  // namespace
+
 CavityFill fill_cavity(const std::vector<CavityQuad>& quads, std::uint32_t first_new_node,
-                       const CavityFillOptions& opts, const CavityAccept& accept) {
+                       const CavityFillOptions& opts, const CavityAccept& accept,
+                       const std::vector<std::uint32_t>& outside) {
   CavityFill out;
   if (quads.size() > opts.max_quads) {
     out.reason = fmt::format("cavity of {} quads is larger than the closure limit of {}", quads.size(), opts.max_quads);
@@ -595,36 +763,51 @@ CavityFill fill_cavity(const std::vector<CavityQuad>& quads, std::uint32_t first
       out.reason = "cavity surface: " + why;
       return out;
     }
-    if (std::size_t x = self_crossings(quads, adj); x > 0) {
-      // contractions remove simple loops only and glued hexes keep every loop's self-crossings
-      out.reason = fmt::format("{} quads of the cavity are crossed twice by one loop (self-intersecting sheets); "
-                               "loop contraction cannot close it",
-                               x);
-      return out;
-    }
   }
-  const U search_base = first_new_node + (1u << 30);
-  Search s{opts, search_base, {}, 0, 0, {}};
-  std::vector<CavityHex> hexes;
+  // The cavity itself first, with a short search when the pillowed search can follow (it is far easier).
+  CavityFillOptions direct = opts;
+  if (opts.pillow_fallback) direct.budget = std::max<std::size_t>(opts.budget / 8, 1);
+  out = search_fill(quads, first_new_node, direct, accept, outside);
+  if (out.closed || !opts.pillow_fallback) return out;
+  // Pillow the whole cavity (one hex on every quad, its inner face a copy of the quad) and fill the copy. The
+  // pillow hexes have one face each on the copy, so no fill hex can take two faces of one hex around it, the
+  // constraint that most often leaves no fill of the cavity itself (two faces of a woven hex at a reentrant edge).
+  std::unordered_map<U, U> copy;
   std::vector<CavityNode> nodes;
-  std::size_t sheets = 0;
-  int leaf = s.run(quads, [&](int si) {
-    hexes = rebuild(s.states, si, first_new_node, search_base, nodes, sheets);
-    return !accept || accept(hexes);
-  });
-  out.surfaces_examined = s.examined;
-  out.closed = leaf >= 0;
-  if (out.closed) {
-    out.hexes = std::move(hexes);
-    out.nodes = std::move(nodes);
-    out.sheets = sheets;
-  } else if (s.rejected) {
-    out.reason = fmt::format("all {} complete fills found were rejected by the acceptance test ({})", s.rejected,
-                             s.last_reason);
-  } else {
-    out.reason = s.last_reason;
+  for (const auto& q : quads)
+    for (U v : q)
+      if (copy.emplace(v, first_new_node + static_cast<U>(nodes.size())).second) nodes.push_back({v, 0, {}});
+  std::vector<CavityQuad> inner;
+  std::vector<CavityHex> pillow;
+  for (const auto& q : quads) {
+    CavityQuad c{copy[q[0]], copy[q[1]], copy[q[2]], copy[q[3]]};
+    inner.push_back(c);
+    pillow.push_back({c[0], c[1], c[2], c[3], q[0], q[1], q[2], q[3]});
   }
-  return out;
+  const U inner_first = first_new_node + static_cast<U>(nodes.size());
+  CavityAccept inner_accept;
+  if (accept)
+    inner_accept = [&](const std::vector<CavityHex>& h) {
+      std::vector<CavityHex> all = pillow;
+      all.insert(all.end(), h.begin(), h.end());
+      return accept(all);
+    };
+  CavityFill in = search_fill(inner, inner_first, opts, inner_accept, {});
+  in.surfaces_examined += out.surfaces_examined;
+  if (!in.closed) {
+    in.reason = fmt::format("{}; after pillowing the cavity: {}", out.reason, in.reason);
+    return in;
+  }
+  for (CavityNode n : in.nodes) {
+    n.source = nodes[n.source - first_new_node].source;  // inner sources are copies of cavity nodes
+    ++n.depth;
+    nodes.push_back(n);
+  }
+  in.nodes = std::move(nodes);
+  in.hexes.insert(in.hexes.begin(), pillow.begin(), pillow.end());
+  ++in.sheets;
+  in.pillowed = true;
+  return in;
 }
 
 }  // namespace hexloom::weave

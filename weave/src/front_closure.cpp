@@ -52,12 +52,14 @@ FrontClosure close_front(const Front& F, const WeaveOptions& opts) {
   for (const std::vector<U>& comp : front_components(F)) {
     ++out.cavities;
     std::vector<CavityQuad> quads;
+    std::vector<std::uint32_t> outside;  // the woven hex behind each quad
     std::unordered_map<std::array<U, 4>, U, Key4Hash> woven_hex;  // front face -> the hex it belongs to
     Vec3 centre;
     std::vector<U> seen;
     for (U f : comp) {
       const FaceRec& r = F.faces[f];
       quads.push_back(r.n);
+      outside.push_back(r.hex_in == kNone ? 0xffffffffu : r.hex_in);
       woven_hex[sorted4(r.n)] = r.hex_in;
       for (U v : r.n) seen.push_back(v);
     }
@@ -80,7 +82,7 @@ FrontClosure close_front(const Front& F, const WeaveOptions& opts) {
       }
       return true;
     };
-    CavityFill fill = fill_cavity(quads, base, fo, accept);
+    CavityFill fill = fill_cavity(quads, base, fo, accept, outside);
     if (!fill.closed) {
       out.report += fmt::format("cavity of {} front faces not closed: {} ({} surfaces examined)\n", quads.size(),
                                 fill.reason, fill.surfaces_examined);
@@ -89,8 +91,11 @@ FrontClosure close_front(const Front& F, const WeaveOptions& opts) {
     ++out.closed;
     out.closed_faces += quads.size();
     out.sheets += fill.sheets;
-    out.report += fmt::format("cavity of {} front faces closed by {} hexes ({} sheets inserted, {} surfaces examined)\n",
-                              quads.size(), fill.hexes.size(), fill.sheets, fill.surfaces_examined);
+    out.report += fmt::format("cavity of {} front faces closed by {} hexes ({} sheets inserted{}, {} seams, {} surfaces "
+                              "examined)\n",
+                              quads.size(), fill.hexes.size(), fill.sheets,
+                              fill.pillowed ? " of which one pillows the whole cavity" : "", fill.seams,
+                              fill.surfaces_examined);
     // initial positions: copies pushed towards the cavity centre, deeper sheets further in
     for (const CavityNode& c : fill.nodes) {
       Vec3 p = F.nodes[c.source].pos;

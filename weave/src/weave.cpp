@@ -71,7 +71,8 @@ WeaveResult weave(const QuadMesh& surface, const WeaveOptions& opts) {
     // fronts of the same (layer-ordered, deterministic) weave have fewer such crossings: weave again with fewer
     // moves and close that front instead, down to the bare surface (no move at all: the whole volume is filled
     // by loop contraction, which gives the structured mesh of a mapped brick and nested sheets otherwise).
-    // (Not tried when the surface's own loops cross themselves: the closure refuses every such front seen so far.)
+    // (Not tried when the surface's own loops cross themselves: the earlier fronts then cross themselves too, and
+    // each retry costs a full closure search with its pillowed second try.)
     const std::size_t moves = wp->moves();
     std::vector<CavityQuad> sq;
     for (const Quad& q : surface.quads()) sq.push_back({q[0].v, q[1].v, q[2].v, q[3].v});

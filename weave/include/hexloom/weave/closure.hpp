@@ -1,16 +1,20 @@
 #pragma once
 /// @file closure.hpp
 /// Constructive closure of a cavity left by a stalled weave: an all-hex complex bounded by a closed, even quad
-/// surface of a ball, built by loop contraction (in the spirit of Folwell & Mitchell's curve contraction and
-/// Müller-Hannemann's shelling; see weaving-successors.md §1.3, §1.5, §4.3).
+/// surface of a ball (see weaving-successors.md §1.3, §1.5, §1.10, §4.3).
 ///
-/// A simple, even dual loop of the cavity surface is contracted: its ring of quads is removed and its two rails
-/// are identified, which leaves a smaller closed quad surface. Recursing down to the surface of a single hex and
-/// then re-inserting each contracted loop as a sheet (one hex per quad on the smaller side of the loop: a pillow
-/// of that side) gives an all-hex mesh whose boundary is the cavity surface. Each insertion is a sheet of the
-/// STC whose surface loop is the contracted loop, so the result is still a (woven) STC. The search over loops
-/// is a bounded depth-first search; each candidate surface is checked (distinct nodes per quad, manifold and
-/// oriented, node valence at least 3, no two quads sharing two edges) before descending.
+/// A best-first search transforms the cavity surface down to the surface of a single hex. Each step puts hexes
+/// outside the smaller surface, so the fill is the hexes of the path plus that last hex:
+/// - loop contraction (Folwell & Mitchell, Müller-Hannemann): a simple, even dual loop is removed and its rails
+///   identified; its sheet comes back as a pillow of the smaller side (one hex per quad), so the fill is an STC;
+/// - a hex glued on the three faces at a valence-3 node (a flip), on one face or on two adjacent faces;
+/// - a seam (the seed paper's): two adjacent faces of glued hexes are folded onto each other. Contractions and
+///   glued hexes never change how often a loop crosses itself; a seam reconnects the loops through its faces, so
+///   cavities whose loops cross themselves (self-intersecting sheets) can close.
+/// Every surface is checked (distinct nodes per quad, manifold, oriented, valence >= 3, no two quads sharing two
+/// edges, Euler characteristic 2) and so is the complex of the hexes so far (no face in three hexes, no two hexes
+/// sharing two faces, also with the woven hexes behind the cavity). When a short search finds nothing, the whole
+/// cavity is pillowed and the copy, free of the woven hexes' constraints, is searched with the full budget.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -27,6 +31,8 @@ struct CavityFillOptions {
   std::size_t max_quads = 2000;  ///< larger cavities are not attempted
   std::size_t budget = 20000;    ///< surfaces expanded by the search before giving up
   bool growing_moves = true;     ///< also glue hexes on one face or two faces (the surface grows)
+  bool seams = true;             ///< also fold two adjacent faces of glued hexes onto each other (a seam)
+  bool pillow_fallback = true;   ///< when no fill is found (budget / 8), pillow the cavity and fill the copy
 };
 
 /// A node created by the fill: a copy of `source` (a node of the cavity surface) pushed inward; `depth` is
@@ -42,7 +48,9 @@ struct CavityFill {
   bool closed = false;
   std::vector<CavityHex> hexes;    ///< nodes: cavity surface ids, or first_new_node + i for nodes[i]
   std::vector<CavityNode> nodes;   ///< the created interior nodes
-  std::size_t sheets = 0;          ///< contracted loops (sheets inserted)
+  std::size_t sheets = 0;          ///< contracted loops (sheets inserted), plus the cavity pillow if any
+  bool pillowed = false;           ///< the fill starts with a pillow layer on every cavity quad
+  std::size_t seams = 0;           ///< seams on the way (each folds two faces of glued hexes together)
   std::size_t surfaces_examined = 0;
   std::string reason;              ///< why it failed (empty when closed)
 };
@@ -52,13 +60,14 @@ struct CavityFill {
 using CavityAccept = std::function<bool(const std::vector<CavityHex>&)>;
 
 /// Fill the cavity bounded by `quads` (closed, consistently oriented with normals pointing away from the cavity,
-/// even count, one connected sphere). Never throws; see CavityFill::reason on failure.
+/// even count, one connected sphere). `outside[i]`, when given, identifies the hex behind quads[i] (0xffffffff:
+/// none, a boundary quad): no new hex may share two faces with one of them. Never throws; see CavityFill::reason.
 CavityFill fill_cavity(const std::vector<CavityQuad>& quads, std::uint32_t first_new_node,
-                       const CavityFillOptions& opts = {}, const CavityAccept& accept = {});
+                       const CavityFillOptions& opts = {}, const CavityAccept& accept = {},
+                       const std::vector<std::uint32_t>& outside = {});
 
 /// Number of quads of a closed quad surface that one dual loop passes twice (self-crossings of the loops). Loop
-/// contraction removes simple loops only and glued hexes keep every loop's self-crossings, so fill_cavity()
-/// refuses a cavity with self-crossings at once.
+/// contraction removes simple loops only and glued hexes keep every loop's self-crossings; only seams change them.
 std::size_t loop_self_crossings(const std::vector<CavityQuad>& quads);
 
 /// Why `quads` is not a closed, oriented, simple quad sphere (empty when it is): the checks applied to every
