@@ -191,6 +191,17 @@ PaveFrontResult pave_front(const std::vector<std::vector<Vec2>>& loops, const Pa
         } else if (m.loops[id].size <= 16 && closable(m, id) && reopen_and_close(m, id, st)) {
           requeue = false;
           progress = true;
+        } else if (stuck && [&] {
+                     // last resort: a sharp fold at a boundary node (a coarse boundary next to a fine one)
+                     PaveFrontOptions last = opt;
+                     last.seam_angle = 1.5 * opt.seam_angle;
+                     last.seam_fixed = true;
+                     const int seams = seam_small_angles(m, m.loop_nodes(id), last, new_loops);
+                     st.seams += seams;
+                     return seams > 0;
+                   }()) {
+          progress = true;
+          requeue = m.loops[id].alive;
         } else if (stuck) {
           Vec2 x = m.p[m.loops[id].head];
           fail(m, fmt::format("no row can be added to a {}-node front near ({:.4g}, {:.4g})", m.loops[id].size, x.x,

@@ -1,6 +1,8 @@
 /// Seams of the advancing-front paver (FASTQ pinch.f; Blacker & Stephenson 1991): at a small front
 /// angle at N1 the neighbours N0 and N2 are merged, so the two front edges become one and N1 leaves
-/// the front (front -2). Fixed nodes never move; two fixed neighbours are never merged.
+/// the front (front -2). Fixed nodes never move; two fixed neighbours are never merged; N1 itself may be
+/// fixed only with PaveFrontOptions::seam_fixed (its front edge to a fixed neighbour is then a boundary
+/// edge that the merged quads cover).
 #include <algorithm>
 #include <numbers>
 
@@ -44,7 +46,7 @@ int seam_small_angles(PaveMesh& m, std::vector<int> nodes, const PaveFrontOption
     if (m.loops[id].size < 4) continue;
     const double th = m.angle(n1);
     const double lim = m.edge_count(n1) >= 5 ? 1.6 * limit : limit;
-    if (th >= lim || m.fixed[n1]) continue;
+    if (th >= lim || (m.fixed[n1] && !opt.seam_fixed)) continue;
     const int n0 = m.prv[n1], n2 = m.nxt[n1];
     if (m.fixed[n0] && m.fixed[n2]) continue;
     if (share_quad(m, n0, n2)) continue;

@@ -17,6 +17,7 @@
 #include "loop_fixtures.hpp"
 #include "test_util.hpp"
 #include "hexloom/geom/model.hpp"
+#include "hexloom/surfmesh/curve_mesher.hpp"
 #include "hexloom/surfmesh/surface_mesher.hpp"
 #include "hexloom/surfmesh/surface_quality.hpp"
 
@@ -417,6 +418,43 @@ TEST(PaveFront, CoarsePentagonsKeepTheBetterOfAdvancingFrontAndIndirect) {
   }
   EXPECT_EQ(paved, 2);
   test::expect_done_when(m, mm, v);
+}
+
+TEST(PaveFront, StuckLoopFoldedAtAHoleNodeIsSeamed) {
+  // the holed top of SurfMeshIntervals.OddSoftLoopOnAPavedFaceIsMadeEven: 3-3-3-5 intervals on a 10x10
+  // square (3.3 spacing) around a radius-2 hole with 10: the rows leave an 8-node loop folded at a hole
+  // node (34 degrees) where no row, join or closure fits; only a seam at that fixed node closes it.
+  // Without it the advancing front failed on every variant.
+  geom::Model m;
+  const int b = m.brick(10, 10, 4);
+  const int c = m.cylinder(6, 2);
+  const int v = m.subtract({c}, {b}).front();
+  int face = 0;
+  for (int s : m.volume_surfaces(v))
+    if (m.surface_loops(s).size() == 2 && m.surface_kind(s) == geom::SurfaceKind::Plane) face = s;
+  ASSERT_NE(face, 0);
+  auto gl = m.surface_loops(face);
+  if (gl[0].size() < gl[1].size()) std::swap(gl[0], gl[1]);
+  ASSERT_EQ(gl[0].size(), 4u);
+  MeshSpecs specs;
+  const int soft[4] = {3, 3, 3, 4};
+  for (int k = 0; k < 4; ++k) specs.curves[gl[0][k].curve].intervals = soft[k];
+  specs.curves[gl[1][0].curve].intervals = 9;
+  auto& opt = detail::default_pave_options();
+  const double saved = opt.compare_below, saved_mean = opt.compare_mean_below;
+  opt.compare_below = opt.compare_mean_below = 0;  // the advancing-front mesh, whatever its quality
+  ModelMesh mm;
+  mesh_surfaces(m, mm, specs, {face});
+  opt.compare_below = saved, opt.compare_mean_below = saved_mean;
+  ASSERT_EQ(detail::last_pave_method(face), PaveMethod::AdvancingFront);
+  std::size_t boundary = 0;
+  for (const auto& loop : gl)
+    for (const auto& cu : loop) boundary += curve_intervals(mm, cu.curve);
+  Figures f = check_surface(mm, face, [&](const Vec3&) { return m.surface_normal(face, 0, 0); }, boundary);
+  EXPECT_EQ(f.inverted, 0u);
+  EXPECT_GT(f.min_sj, 0.15);
+  std::cout << "stuck holed top (advancing front): " << f.quads << " quads, min SJ " << f.min_sj << ", mean "
+            << f.mean_sj << "\n";
 }
 
 TEST(PaveFront, WholeSphereWithSchemeAutoIsStillACubedSphere) {

@@ -30,6 +30,9 @@ struct PaveFrontOptions {
   /// Make the quad count parity that of half the boundary node count (what interval matching assumes);
   /// false leaves it as paved (callers that mirror the mesh, e.g. the two domes of a whole sphere).
   bool match_parity = true;
+  /// Seams may be made at fixed (boundary) nodes too; the driver sets it only for a loop that is stuck
+  /// (no row, join or closure) before it gives up.
+  bool seam_fixed = false;
   /// Size field: the relative target edge length at a 2-D point (empty: uniform). A new row node gets the
   /// reference size of its source scaled by size_scale(new) / size_scale(source), so rows grade with it
   /// (used with the conformal stereographic domain of a sphere dome, where the 2-D size must grow
