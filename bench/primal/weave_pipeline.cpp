@@ -4,6 +4,9 @@
 //   build/untangle/bench/primal/primal_weave_pipeline DUMP.txt [out.vtu]
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
+#include <tuple>
+#include <algorithm>
 #include <string>
 #include <map>
 #include <set>
@@ -133,6 +136,99 @@ void topology(const HexMesh& m, const char* stage) {
                   lv[n].size(), es.size(), lf[n], chi, open, over);
     }
   }
+  {
+    // corner tets on the same four nodes with opposite orientations: det A = -det B for any positions
+    std::map<std::array<std::uint32_t, 4>, std::vector<std::pair<int, std::uint32_t>>> tets;
+    for (std::size_t h = 0; h < m.num_hexes(); ++h) {
+      const Hex& x = m.hexes().raw()[h];
+      for (int c = 0; c < 8; ++c) {
+        std::array<std::uint32_t, 4> t{x[c].v, x[cols[c][0]].v, x[cols[c][1]].v, x[cols[c][2]].v};
+        int parity = 0;
+        for (int i = 0; i < 4; ++i)
+          for (int j = i + 1; j < 4; ++j) parity ^= t[i] > t[j];
+        std::sort(t.begin(), t.end());
+        tets[t].push_back({parity, static_cast<std::uint32_t>(h)});
+      }
+    }
+    int conflicts = 0;
+    for (auto& [t, v] : tets) {
+      bool p0 = false, p1 = false;
+      for (auto& e : v) (e.first ? p1 : p0) = true;
+      if (p0 && p1) {
+        ++conflicts;
+        std::printf("  [%s] tet {%u %u %u %u} in opposite orientations (hexes", stage, t[0], t[1], t[2], t[3]);
+        for (auto& e : v) std::printf(" %u", e.second);
+        std::printf(")\n");
+      }
+    }
+    std::printf("[%s] %d corner tets with opposite orientations\n", stage, conflicts);
+    // interior faces must be traversed in opposite cyclic orders by their two hexes
+    std::map<std::array<std::uint32_t, 4>, std::vector<std::pair<std::uint32_t, std::array<std::uint32_t, 4>>>> fo;
+    for (std::size_t h = 0; h < m.num_hexes(); ++h) {
+      const Hex& x = m.hexes().raw()[h];
+      for (const auto& f : hexdesc::face_nodes) {
+        std::array<std::uint32_t, 4> q{x[f[0]].v, x[f[1]].v, x[f[2]].v, x[f[3]].v}, k = q;
+        std::sort(k.begin(), k.end());
+        fo[k].push_back({static_cast<std::uint32_t>(h), q});
+      }
+    }
+    int same = 0;
+    for (auto& [k, v] : fo) {
+      if (v.size() != 2) continue;
+      auto a = v[0].second, b = v[1].second;
+      int i = 0;
+      while (b[i] != a[0]) ++i;
+      // opposite orientation: b = a reversed starting at a[0]
+      bool opposite = b[(i + 1) % 4] == a[3];
+      if (!opposite) {
+        ++same;
+        std::printf("  [%s] face {%u %u %u %u} has the same orientation in hexes %u and %u\n", stage, k[0], k[1], k[2],
+                    k[3], v[0].first, v[1].first);
+      }
+    }
+    std::printf("[%s] %d interior faces with inconsistent orientation\n", stage, same);
+    // two hexes must meet in nothing, a node, an edge of both or a face of both
+    std::vector<std::vector<std::uint32_t>> nh(m.num_nodes());
+    for (std::size_t h = 0; h < m.num_hexes(); ++h)
+      for (NodeId n : m.hexes().raw()[h]) nh[n.idx()].push_back(static_cast<std::uint32_t>(h));
+    auto local_set = [&](std::uint32_t h, const std::vector<std::uint32_t>& nodes) {
+      int mask = 0;
+      const Hex& x = m.hexes().raw()[h];
+      for (int i = 0; i < 8; ++i)
+        if (std::find(nodes.begin(), nodes.end(), x[i].v) != nodes.end()) mask |= 1 << i;
+      return mask;
+    };
+    auto is_cell = [&](int mask) {
+      int c = __builtin_popcount(mask);
+      if (c <= 1) return true;
+      if (c == 2) {
+        for (const auto& e : hexdesc::edge_nodes) if (mask == ((1 << e[0]) | (1 << e[1]))) return true;
+        return false;
+      }
+      if (c == 4) {
+        for (const auto& f : hexdesc::face_nodes) if (mask == ((1 << f[0]) | (1 << f[1]) | (1 << f[2]) | (1 << f[3]))) return true;
+        return false;
+      }
+      return false;
+    };
+    int improper = 0;
+    for (std::size_t h = 0; h < m.num_hexes(); ++h) {
+      std::map<std::uint32_t, std::vector<std::uint32_t>> shared;
+      for (NodeId n : m.hexes().raw()[h])
+        for (std::uint32_t g : nh[n.idx()])
+          if (g > h) shared[g].push_back(n.v);
+      for (auto& [g, nodes] : shared) {
+        if (nodes.size() < 2) continue;
+        if (!is_cell(local_set(static_cast<std::uint32_t>(h), nodes)) || !is_cell(local_set(g, nodes))) {
+          ++improper;
+          std::printf("  [%s] hexes %zu and %u share nodes", stage, h, g);
+          for (auto n : nodes) std::printf(" %u", n);
+          std::printf(" that are not a common edge or face\n");
+        }
+      }
+    }
+    std::printf("[%s] %d hex pairs meeting improperly\n", stage, improper);
+  }
   std::printf("[%s] topology: %d face pairs sharing two edges, %d nodes with a non-sphere/disk link\n", stage,
               doublets, bad);
 }
@@ -163,7 +259,68 @@ int main(int argc, char** argv) {
               m.num_hexes(), pl.new_hexes, q.min, q.average, primal::count_inverted(m).inverted, cert.valid,
               m.num_hexes(), t.seconds());
   diagnose(m, "pillowed");
-  if (argc > 2) primal::write_vtk(m, argv[2]);
+  topology(m, "pillowed");
+  if (argc > 2 && argv[2][0]) primal::write_vtk(m, argv[2]);
+  if (const char* rings = std::getenv("PRIMAL_LOCAL")) {
+    // experiment: pillow the tangle (inverted hexes + rings) and smooth again
+    for (int round = 0; round < 3; ++round) {
+      std::vector<HexId> bad;
+      auto v = primal::hex_metric_values(m, quality::Metric::ScaledJacobian);
+      for (std::size_t h = 0; h < v.size(); ++h)
+        if (v[h] <= 0) bad.push_back(HexId(static_cast<std::uint32_t>(h)));
+      if (bad.empty()) break;
+      auto S = primal::grow_hex_set(m, bad, std::atoi(rings));
+      auto r = primal::pillow(m, S);
+      auto q = primal::hex_quality(m, quality::Metric::ScaledJacobian);
+      std::printf("local pillow round %d of %zu hexes: %s, inverted %zu, min sj %.4f\n", round, S.size(),
+                  r.status.failed() ? "FAILED" : "ok", primal::count_inverted(m).inverted, q.min);
+    }
+  }
+  if (std::getenv("PRIMAL_WORST")) {
+    // global phase only, then the worst corners (det / mean-edge^3) and whether their nodes are on the boundary
+    HexMesh g = m;
+    primal::UntangleOptions uo;
+    uo.max_passes = 0;
+    uo.global_rings = 30;
+    if (std::getenv("PRIMAL_FREE")) {
+      uo.boundary.mode = primal::BoundaryMode::Slide;
+      uo.boundary.projector = [](NodeId, const Vec3& p) { return std::optional<Vec3>(p); };
+    }
+    primal::untangle(g, uo);
+    std::set<std::uint32_t> bn;
+    for (const HexFace& f : g.boundary_faces())
+      for (NodeId n : g.face_nodes(f.hex, f.face)) bn.insert(n.v);
+    static const int cols[8][3] = {{1, 3, 4}, {2, 0, 5}, {3, 1, 6}, {0, 2, 7}, {7, 5, 0}, {4, 6, 1}, {5, 7, 2}, {6, 4, 3}};
+    std::vector<std::tuple<double, std::size_t, int>> worst;
+    for (std::size_t h = 0; h < g.num_hexes(); ++h) {
+      const Hex& x = g.hexes().raw()[h];
+      for (int c = 0; c < 8; ++c) {
+        Vec3 p0 = g.position(x[c]);
+        Vec3 a0 = g.position(x[cols[c][0]]) - p0, a1 = g.position(x[cols[c][1]]) - p0, a2 = g.position(x[cols[c][2]]) - p0;
+        double l = norm(a0) * norm(a1) * norm(a2);
+        worst.emplace_back(l > 0 ? dot(a0, cross(a1, a2)) / l : -1, h, c);
+      }
+    }
+    std::sort(worst.begin(), worst.end());
+    for (int i = 0; i < 12; ++i) {
+      auto [sjc, h, c] = worst[i];
+      const Hex& x = g.hexes().raw()[h];
+      std::printf("  worst corner sj %.5f hex %zu corner %d: node %u%s, edges to", sjc, h, c, x[c].v, bn.count(x[c].v) ? "b" : "");
+      for (int k = 0; k < 3; ++k) std::printf(" %u%s", x[cols[c][k]].v, bn.count(x[cols[c][k]].v) ? "b" : "");
+      std::printf("\n");
+    }
+    if (argc > 2 && argv[2][0]) primal::write_vtk(g, argv[2]);
+  }
+  if (std::getenv("PRIMAL_FREE")) {
+    // experiment: every node free (the boundary too): is the connectivity realizable at all?
+    HexMesh f = m;
+    primal::UntangleOptions uo;
+    uo.boundary.mode = primal::BoundaryMode::Slide;
+    uo.boundary.projector = [](NodeId, const Vec3& p) { return std::optional<Vec3>(p); };
+    auto r = primal::untangle(f, uo);
+    std::printf("free-boundary untangle: %zu -> %zu inverted, min sj %.4f\n", r.inverted_before, r.inverted_after,
+                r.min_sj_after);
+  }
   {
     // variant: pillow the raw connectivity first, then place
     auto c2 = weave_case::read(argv[1]);

@@ -231,11 +231,57 @@ void analyse(const HexMesh& m, const MeshAdjacency& adj, NodeId v, NodeLink& L, 
   }
 }
 
+/// Hex pairs meeting improperly (shared nodes neither a common edge nor a common face). O(#hexes).
+std::vector<std::pair<HexId, HexId>> improper_pairs(const HexMesh& m) {
+  std::vector<std::uint32_t> off;
+  std::vector<HexId> nh;
+  m.node_hexes(off, nh);
+  const auto& hexes = m.hexes().raw();
+  auto is_cell = [](int mask) {
+    const int c = __builtin_popcount(static_cast<unsigned>(mask));
+    if (c <= 1) return true;
+    if (c == 2) {
+      for (const auto& e : hexdesc::edge_nodes)
+        if (mask == ((1 << e[0]) | (1 << e[1]))) return true;
+      return false;
+    }
+    if (c == 4)
+      for (const auto& f : hexdesc::face_nodes)
+        if (mask == ((1 << f[0]) | (1 << f[1]) | (1 << f[2]) | (1 << f[3]))) return true;
+    return false;
+  };
+  std::vector<std::pair<HexId, HexId>> out;
+  std::vector<std::pair<std::uint32_t, int>> nb;  // (other hex, mask of shared locals in this hex)
+  for (std::uint32_t h = 0; h < hexes.size(); ++h) {
+    nb.clear();
+    for (int i = 0; i < 8; ++i) {
+      const std::uint32_t n = hexes[h][i].v;
+      for (std::uint32_t k = off[n]; k < off[n + 1]; ++k)
+        if (nh[k].v > h) nb.emplace_back(nh[k].v, 1 << i);
+    }
+    std::sort(nb.begin(), nb.end());
+    for (std::size_t i = 0; i < nb.size();) {
+      std::size_t j = i;
+      int mask = 0;
+      while (j < nb.size() && nb[j].first == nb[i].first) mask |= nb[j++].second;
+      const std::uint32_t g = nb[i].first;
+      i = j;
+      if (__builtin_popcount(static_cast<unsigned>(mask)) < 2) continue;
+      int gmask = 0;
+      for (int a = 0; a < 8; ++a)
+        for (int b = 0; b < 8; ++b)
+          if ((mask >> b & 1) && hexes[g][a] == hexes[h][b]) gmask |= 1 << a;
+      if (!is_cell(mask) || !is_cell(gmask)) out.emplace_back(HexId(h), HexId(g));
+    }
+  }
+  return out;
+}
+
 std::size_t score(const LinkDefect& d) {
   return d.over_shared_edges + d.pinched_vertices + d.corner_doublets + (d.split_link ? 1 : 0);
 }
 std::size_t score(const LinkReport& r) {
-  std::size_t s = 0;
+  std::size_t s = r.improper_pairs.size();
   for (const LinkDefect& d : r.defects) s += score(d);
   return s;
 }
@@ -256,8 +302,10 @@ std::vector<NodeLink> defect_links(const HexMesh& m, bool want_candidates) {
 }  // namespace
 
 std::string LinkReport::to_string() const {
-  if (defects.empty()) return "every node link is a sphere or a disk";
-  std::string s = fmt::format("{} node{} with a non-manifold link (", defects.size(), defects.size() == 1 ? "" : "s");
+  if (empty()) return "every node link is a sphere or a disk, every two hexes meet properly";
+  std::string s = fmt::format("{} node{} with a non-manifold link, {} hex pair{} meeting improperly (",
+                              defects.size(), defects.size() == 1 ? "" : "s", improper_pairs.size(),
+                              improper_pairs.size() == 1 ? "" : "s");
   for (std::size_t i = 0; i < defects.size() && i < 8; ++i) {
     const LinkDefect& d = defects[i];
     std::vector<std::string> parts;
@@ -268,28 +316,43 @@ std::string LinkReport::to_string() const {
     s += fmt::format("{}node {}: {}", i ? "; " : "", d.node.v, fmt::join(parts, ", "));
   }
   if (defects.size() > 8) s += "; ...";
+  for (std::size_t i = 0; i < improper_pairs.size() && i < 4; ++i)
+    s += fmt::format("{}hexes {} and {}", i || !defects.empty() ? "; " : "", improper_pairs[i].first.v,
+                     improper_pairs[i].second.v);
+  if (improper_pairs.size() > 4) s += "; ...";
   return s + ")";
 }
 
 LinkReport find_link_defects(const HexMesh& m) {
   LinkReport r;
   for (NodeLink& L : defect_links(m, false)) r.defects.push_back(std::move(L.defect));
+  r.improper_pairs = improper_pairs(m);
   return r;
 }
 
 LinkRepairResult repair_link_defects(HexMesh& m, const LinkRepairOptions& opt) {
   LinkRepairResult res;
   std::vector<NodeLink> links = defect_links(m, true);
-  res.defects_before = links.size();
+  std::vector<std::pair<HexId, HexId>> improper = improper_pairs(m);
+  auto count = [&] {
+    std::size_t c = improper.size();
+    for (const NodeLink& L : links) c += score(L.defect);
+    return c;
+  };
+  res.defects_before = count();
   PillowOptions po;
   po.smooth = false;
-  while (!links.empty() && static_cast<int>(res.pillows) < opt.max_pillows) {
+  while ((!links.empty() || !improper.empty()) && static_cast<int>(res.pillows) < opt.max_pillows) {
     std::vector<std::vector<std::uint32_t>> cands;
     for (const NodeLink& L : links) cands.insert(cands.end(), L.candidates.begin(), L.candidates.end());
+    for (const auto& [a, b] : improper) {
+      cands.push_back({a.v});
+      cands.push_back({b.v});
+      cands.push_back({a.v, b.v});
+    }
     std::sort(cands.begin(), cands.end());
     cands.erase(std::unique(cands.begin(), cands.end()), cands.end());
-    std::size_t current = 0;
-    for (const NodeLink& L : links) current += score(L.defect);
+    const std::size_t current = count();
     std::size_t best_defects = current, best_new = 0;
     std::optional<HexMesh> best;
     std::vector<std::uint32_t> best_set;
@@ -319,10 +382,11 @@ LinkRepairResult repair_link_defects(HexMesh& m, const LinkRepairOptions& opt) {
                                        fmt::join(best_set, " "), m.num_hexes() - nh, current, best_defects));
     log::debug("primal", "link repair: {}", res.messages.back());
     links = defect_links(m, true);
+    improper = improper_pairs(m);
   }
-  res.defects_after = links.size();
+  res.defects_after = count();
   if (res.defects_before > 0)
-    log::info("primal", "link repair: {} -> {} nodes with a non-manifold link, {} local pillows, {} new hexes",
+    log::info("primal", "link repair: {} -> {} connectivity defects, {} local pillows, {} new hexes",
               res.defects_before, res.defects_after, res.pillows, res.new_hexes);
   return res;
 }

@@ -41,7 +41,12 @@ PlacementResult place_interior_nodes(HexMesh& m, std::size_t k, const PlacementO
   PlacementResult res;
   if (k > m.num_nodes())
     throw MeshError(fmt::format("place interior nodes: {} boundary nodes but the mesh has {} nodes", k, m.num_nodes()));
-  if (opt.repair_links) res.links = repair_link_defects(m);
+  if (opt.repair_links) {
+    res.links = repair_link_defects(m);
+    if (res.links.defects_after > 0)
+      log::warn("primal", "placement: this connectivity has no valid embedding (no placement can make every corner "
+                "Jacobian positive): {}", find_link_defects(m).to_string());
+  }
   const std::size_t nn = m.num_nodes();
   MeshAdjacency adj(m);
   for (const HexFace& f : adj.boundary_faces())

@@ -330,68 +330,84 @@ SmoothResult untangle(HexMesh& m, const UntangleOptions& opt) {
   EnergyParams p{ShapeEnergy::MeanRatio, opt.theta, 1.0};
   std::size_t best_bad = std::numeric_limits<std::size_t>::max();
   int since_best = 0, resets = 0;
-  if (opt.global) {
+  // Node-by-node passes (with Laplacian resets of stalled regions); returns when untangled or out of passes.
+  auto local_passes = [&](int max_passes) {
+    best_bad = std::numeric_limits<std::size_t>::max();
+    since_best = 0;
+    resets = 0;
+    for (int pass = 0; pass < max_passes; ++pass, ++r.passes) {
+      auto& x = m.positions().raw();
+      double dmin = std::numeric_limits<double>::max();
+      std::vector<std::uint8_t> active(x.size(), 0), tangled(x.size(), 0);
+      std::size_t bad = 0;
+      for (std::size_t h = 0; h < hexes.size(); ++h) {
+        double d = detail::hex_min_corner_D(x, hexes[h], t.s[h]);
+        dmin = std::min(dmin, d);
+        if (d < opt.target_min_det) {
+          ++bad;
+          for (NodeId n : hexes[h]) {  // the bad hex and one ring of hexes around its nodes
+            if (d <= 0) tangled[n.idx()] = 1;
+            for (const NodeUse& u : adj.uses(n))
+              for (NodeId k : hexes[u.hex]) active[k.idx()] = 1;
+          }
+        }
+      }
+      if (bad == 0 && count_inverted(m).inverted == 0) break;
+      // Stall: fewer than 10 % of the bad hexes fixed over the last stall_passes passes.
+      if (since_best == 0) best_bad = bad;
+      if (++since_best > opt.stall_passes && bad > 0.9 * static_cast<double>(best_bad) && resets < opt.laplacian_resets) {
+        // Stalled: reset the tangled region (inverted hexes plus two rings) by plain Laplacian iterations
+        // with everything around it fixed, then untangle again from there.
+        ++resets;
+        since_best = 0;
+        for (int ring = 0; ring < 2; ++ring) {
+          std::vector<std::uint8_t> grown = tangled;
+          for (std::size_t i = 0; i < x.size(); ++i)
+            if (tangled[i])
+              for (NodeId j : adj.neighbors(NodeId(i))) grown[j.idx()] = 1;
+          tangled.swap(grown);
+        }
+        for (int it = 0; it < 100; ++it)
+          for (std::size_t i = 0; i < x.size(); ++i) {
+            if (!tangled[i] || mob[i] != detail::kFree) continue;
+            auto nb = adj.neighbors(NodeId(i));
+            Vec3 avg{};
+            for (NodeId j : nb) avg += x[j.idx()];
+            x[i] = avg / static_cast<double>(nb.size());
+          }
+        log::debug("primal", "untangle pass {}: stalled with {} bad hexes, Laplacian reset of the tangled region",
+                   r.passes, bad);
+        continue;
+      }
+      if (since_best > opt.stall_passes) since_best = 0;  // new window
+      p.eps = dmin < 0 ? std::sqrt(opt.eps0 * opt.eps0 + 0.04 * dmin * dmin) : opt.eps0;
+      log::debug("primal", "untangle pass {}: {} hexes below target, min corner det {:.3e}, eps {:.2e}", r.passes, bad,
+                 dmin, p.eps);
+      for (int s = 0; s < opt.sweeps_per_pass; ++s) {
+        std::vector<std::uint8_t> act = active;
+        r.moved_nodes += sweep(m, adj, mob, act, opt.boundary, t, p, 0.0);
+      }
+    }
+  };
+  local_passes(opt.max_passes);
+  if (opt.global && count_inverted(m).inverted > 0) {
+    // Gauss-Seidel stalled on a coupled tangle: move the region's free nodes together, then polish locally.
+    // Keep whichever state has fewer inverted hexes (then the higher minimum scaled Jacobian).
+    const auto saved = m.positions().raw();
+    const InversionCount before = count_inverted(m);
     detail::GlobalUntangleOptions go;
     go.rings = opt.global_rings;
     go.theta = opt.theta;
     go.target_min_det = opt.target_min_det;
     auto g = detail::untangle_global(m, adj, mob, t, go);
-    if (g.free_nodes > 0)
+    if (g.free_nodes > 0) {
       log::debug("primal", "global untangle: {} free nodes, {} hexes, {} eps updates, {} L-BFGS iterations, min "
                  "corner det {:.3e} -> {:.3e}",
                  g.free_nodes, g.hexes, g.outer, g.iterations, g.dmin_before, g.dmin_after);
-  }
-  for (; r.passes < opt.max_passes; ++r.passes) {
-    auto& x = m.positions().raw();
-    double dmin = std::numeric_limits<double>::max();
-    std::vector<std::uint8_t> active(x.size(), 0), tangled(x.size(), 0);
-    std::size_t bad = 0;
-    for (std::size_t h = 0; h < hexes.size(); ++h) {
-      double d = detail::hex_min_corner_D(x, hexes[h], t.s[h]);
-      dmin = std::min(dmin, d);
-      if (d < opt.target_min_det) {
-        ++bad;
-        for (NodeId n : hexes[h]) {  // the bad hex and one ring of hexes around its nodes
-          if (d <= 0) tangled[n.idx()] = 1;
-          for (const NodeUse& u : adj.uses(n))
-            for (NodeId k : hexes[u.hex]) active[k.idx()] = 1;
-        }
-      }
-    }
-    if (bad == 0 && count_inverted(m).inverted == 0) break;
-    // Stall: fewer than 10 % of the bad hexes fixed over the last stall_passes passes.
-    if (since_best == 0) best_bad = bad;
-    if (++since_best > opt.stall_passes && bad > 0.9 * static_cast<double>(best_bad) && resets < opt.laplacian_resets) {
-      // Stalled: reset the tangled region (inverted hexes plus two rings) by plain Laplacian iterations
-      // with everything around it fixed, then untangle again from there.
-      ++resets;
-      since_best = 0;
-      for (int ring = 0; ring < 2; ++ring) {
-        std::vector<std::uint8_t> grown = tangled;
-        for (std::size_t i = 0; i < x.size(); ++i)
-          if (tangled[i])
-            for (NodeId j : adj.neighbors(NodeId(i))) grown[j.idx()] = 1;
-        tangled.swap(grown);
-      }
-      for (int it = 0; it < 100; ++it)
-        for (std::size_t i = 0; i < x.size(); ++i) {
-          if (!tangled[i] || mob[i] != detail::kFree) continue;
-          auto nb = adj.neighbors(NodeId(i));
-          Vec3 avg{};
-          for (NodeId j : nb) avg += x[j.idx()];
-          x[i] = avg / static_cast<double>(nb.size());
-        }
-      log::debug("primal", "untangle pass {}: stalled with {} bad hexes, Laplacian reset of the tangled region",
-                 r.passes, bad);
-      continue;
-    }
-    if (since_best > opt.stall_passes) since_best = 0;  // new window
-    p.eps = dmin < 0 ? std::sqrt(opt.eps0 * opt.eps0 + 0.04 * dmin * dmin) : opt.eps0;
-    log::debug("primal", "untangle pass {}: {} hexes below target, min corner det {:.3e}, eps {:.2e}", r.passes, bad,
-               dmin, p.eps);
-    for (int s = 0; s < opt.sweeps_per_pass; ++s) {
-      std::vector<std::uint8_t> act = active;
-      r.moved_nodes += sweep(m, adj, mob, act, opt.boundary, t, p, 0.0);
+      local_passes(opt.max_passes);
+      const InversionCount after = count_inverted(m);
+      if (after.inverted > before.inverted || (after.inverted == before.inverted && after.min_sj < before.min_sj))
+        m.positions().raw() = saved;
     }
   }
   run.finish(m);

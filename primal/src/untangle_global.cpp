@@ -65,14 +65,15 @@ double dotv(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
 /// L-BFGS (two-loop recursion, memory m) with a backtracking Armijo line search at fixed eps.
 /// @return iterations run.
 int lbfgs(const Problem& pb, std::vector<Vec3>& x, const std::vector<Hex>& hexes, const HexTargets& t,
-          const EnergyParams& p, int max_iter, int memory, double step_cap) {
+          const EnergyParams& p, int max_iter, int memory, double step_cap, long& evals) {
   const std::size_t nv = pb.var_node.size();
   std::vector<Vec3> g(nv), gn(nv), d(nv), x0(nv);
   std::deque<std::vector<Vec3>> S, Y;
   std::deque<double> rho;
   double e = energy(pb, x, hexes, t, p, &g, nullptr);
+  ++evals;
   int it = 0;
-  for (; it < max_iter; ++it) {
+  for (; it < max_iter && evals > 0; ++it) {
     const double gg = dotv(g, g);
     if (!(gg > 0) || !std::isfinite(gg)) break;
     // two-loop recursion: d = -H g
@@ -115,6 +116,7 @@ int lbfgs(const Problem& pb, std::vector<Vec3>& x, const std::vector<Hex>& hexes
     for (int ls = 0; ls < 30; ++ls, tau *= 0.5) {
       for (std::size_t i = 0; i < nv; ++i) x[pb.var_node[i]] = x0[i] + d[i] * tau;
       en = energy(pb, x, hexes, t, p, &gn, nullptr);
+      --evals;
       if (std::isfinite(en) && en <= e + 1e-4 * tau * gd) {
         ok = true;
         break;
@@ -175,6 +177,10 @@ GlobalUntangleResult untangle_global(HexMesh& m, const MeshAdjacency& adj, const
       pb.var_node.push_back(static_cast<std::uint32_t>(i));
     }
   if (pb.var_node.empty()) return r;
+  if (pb.var_node.size() > opt.max_free_nodes) {
+    log::debug("primal", "global untangle skipped: {} free nodes (limit {})", pb.var_node.size(), opt.max_free_nodes);
+    return r;
+  }
   std::vector<std::uint8_t> hin(hexes.size(), 0);
   for (std::uint32_t n : pb.var_node)
     for (const NodeUse& u : adj.uses(NodeId(n))) hin[u.hex] = 1;
@@ -193,18 +199,29 @@ GlobalUntangleResult untangle_global(HexMesh& m, const MeshAdjacency& adj, const
   r.dmin_before = dmin;
   p.eps = dmin > 0 ? opt.eps_min : std::sqrt(opt.eps_min * opt.eps_min + 0.04 * dmin * dmin);
   e_prev = energy(pb, x, hexes, t, p, nullptr, &dmin);
-  for (; r.outer < opt.max_outer; ++r.outer) {
-    r.iterations += lbfgs(pb, x, hexes, t, p, opt.max_inner, opt.memory, opt.step_cap * hmean);
+  // work budget in energy evaluations of the region (each is 8 corners per hex)
+  long evals = static_cast<long>(opt.work_budget / std::max<double>(8.0 * static_cast<double>(pb.hexes.size()), 1.0));
+  double best_dmin = dmin;
+  int stalled = 0;
+  for (; r.outer < opt.max_outer && evals > 0; ++r.outer) {
+    r.iterations += lbfgs(pb, x, hexes, t, p, opt.max_inner, opt.memory, opt.step_cap * hmean, evals);
     const double e = energy(pb, x, hexes, t, p, nullptr, &dmin);
+    if (dmin > opt.target_min_det) {  // untangled: the shape smoother takes over
+      ++r.outer;
+      break;
+    }
+    // no progress on the worst corner for a while at the smallest eps: no valid embedding nearby
+    stalled = dmin > best_dmin + 1e-3 * std::abs(best_dmin) ? 0 : stalled + 1;
+    best_dmin = std::max(best_dmin, dmin);
+    if (stalled >= opt.stall_outer) {
+      ++r.outer;
+      break;
+    }
     // Garanzha et al.'s rule: eps shrinks as fast as the energy decrease allows
     const double sigma = std::max(1.0 - e / e_prev, 0.1);
     const double mu = (1.0 - sigma) * chi(dmin, p.eps);
     log::debug("primal", "global untangle outer {}: eps {:.3e}, min corner det {:.3e}, energy {:.6g}", r.outer, p.eps,
                dmin, e);
-    if (dmin > opt.target_min_det && std::abs(e_prev - e) <= opt.rel_tolerance * std::abs(e)) {
-      ++r.outer;
-      break;
-    }
     p.eps = dmin < mu ? std::max(2.0 * std::sqrt(mu * (mu - dmin)), opt.eps_min) : opt.eps_min;
     e_prev = energy(pb, x, hexes, t, p, nullptr, &dmin);
   }

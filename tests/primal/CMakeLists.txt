@@ -1,5 +1,5 @@
 hexloom_add_test(primal_tests
-  SOURCES quality_report_test.cpp smooth_test.cpp placement_test.cpp pillow_test.cpp knife_test.cpp vtk_export_test.cpp picture_test.cpp projector_test.cpp pipeline_test.cpp validity_test.cpp map_volume_test.cpp
+  SOURCES quality_report_test.cpp smooth_test.cpp link_repair_test.cpp placement_test.cpp pillow_test.cpp knife_test.cpp vtk_export_test.cpp picture_test.cpp projector_test.cpp pipeline_test.cpp validity_test.cpp map_volume_test.cpp
   DEPENDS hexloom::primal
   LABELS primal)
 # White-box tests of the corner energies use the layer's internal header.

@@ -6,6 +6,8 @@
 #include <random>
 
 #include "detail/corner_energy.hpp"
+#include "detail/smooth_run.hpp"
+#include "detail/untangle_global.hpp"
 #include "fixtures/structured.hpp"
 #include "hexloom/primal/quality_report.hpp"
 
@@ -192,5 +194,40 @@ TEST(Untangle, RecoversCollapsedMirroredAndRandomInteriors) {
     EXPECT_TRUE(r.success) << "case " << c;
     EXPECT_GT(min_sj(m), 0.0) << "case " << c;
     EXPECT_TRUE(check_valid(m).empty());
+  }
+}
+
+TEST(Untangle, GlobalPhaseAloneUntanglesAMirroredInterior) {
+  // The L-BFGS phase (Garanzha et al.'s eps schedule) without any node-by-node pass.
+  HexMesh m = fixtures::structured_grid(6, 6, 6);
+  for (NodeId n : id_range<NodeId>(m.num_nodes())) {
+    Vec3 p = m.position(n);
+    if (p.x > 0 && p.x < 1 && p.y > 0 && p.y < 1 && p.z > 0 && p.z < 1) m.set_position(n, {1 - p.x, 1 - p.y, p.z});
+  }
+  ASSERT_GT(count_inverted(m).inverted, 50u);
+  MeshAdjacency adj(m);
+  auto mob = detail::node_mobility(m, adj, BoundaryOptions{});
+  auto t = detail::hex_targets(m);
+  auto g = detail::untangle_global(m, adj, mob, t, detail::GlobalUntangleOptions{});
+  EXPECT_LT(g.dmin_before, 0.0);
+  EXPECT_GT(g.dmin_after, 0.0);
+  EXPECT_EQ(count_inverted(m).inverted, 0u);
+  EXPECT_TRUE(check_valid(m).empty());
+}
+
+TEST(Untangle, GlobalFallbackKeepsTheBetterState) {
+  // untangle() with the global fallback never ends worse than without it.
+  for (unsigned seed : {3u, 4u}) {
+    HexMesh a = fixtures::structured_grid(6, 6, 6);
+    fixtures::perturb_interior(a, 1.5, seed);
+    HexMesh b = a;
+    UntangleOptions off;
+    off.global = false;
+    off.max_passes = 5;  // few passes: leave something for the fallback
+    UntangleOptions on = off;
+    on.global = true;
+    auto ra = untangle(a, off), rb = untangle(b, on);
+    EXPECT_LE(rb.inverted_after, ra.inverted_after) << seed;
+    EXPECT_TRUE(check_valid(b).empty());
   }
 }

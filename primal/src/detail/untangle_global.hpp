@@ -15,8 +15,10 @@ struct GlobalUntangleOptions {
   int memory = 8;                ///< L-BFGS memory
   double theta = 0.5;            ///< volume-term weight
   double eps_min = 1e-6;         ///< smallest eps (units of the target corner volume)
-  double target_min_det = 1e-3;  ///< done when every corner det / target volume exceeds this ...
-  double rel_tolerance = 1e-5;   ///< ... and the energy changed by less than this fraction
+  double target_min_det = 1e-3;  ///< done when every corner det / target volume exceeds this
+  std::size_t max_free_nodes = 20000;  ///< larger tangles are left to the node-by-node passes
+  int stall_outer = 20;          ///< give up after this many eps updates without the worst corner improving
+  double work_budget = 4e7;      ///< at most this many corner evaluations (about 1 s on this machine)
   double step_cap = 0.5;         ///< no node moves more than this times the mean edge length per step
 };
 

@@ -13,7 +13,8 @@
 ///   four points in opposite orders, so det A = -det B exactly;
 /// - a link vertex w with two or more fans, one of them closed: the edge v-w is really several edges merged
 ///   (the hexes around it form several face-connected cycles);
-/// - a link with several components, one of them closed.
+/// - a link with several components, one of them closed;
+/// and, beyond single links, two hexes that share nodes which are not a common edge or face of both.
 /// Pillowing a shrink set S (pillow.hpp) replaces S's corners at v by a cone over their boundary, so it
 /// removes such a defect when S holds the hexes of one of the faces of a face doublet, or one fan of a
 /// merged edge; repair_link_defects() tries those shrink sets and keeps the one that removes most defects.
@@ -37,7 +38,10 @@ struct LinkDefect {
 
 struct LinkReport {
   std::vector<LinkDefect> defects;  ///< sorted by node id
-  [[nodiscard]] bool empty() const { return defects.empty(); }
+  /// Hex pairs whose shared nodes are not a common edge or a common face of both (e.g. a face plus one more
+  /// node): in an embedded mesh two cells meet in a node, an edge or a face, so one of them is inverted.
+  std::vector<std::pair<HexId, HexId>> improper_pairs;
+  [[nodiscard]] bool empty() const { return defects.empty() && improper_pairs.empty(); }
   /// "3 nodes with a non-manifold link (node 161: 3 face doublets, 1 merged edge; ...)", one-based nothing.
   [[nodiscard]] std::string to_string() const;
 };
@@ -50,14 +54,15 @@ struct LinkRepairOptions {
 };
 
 struct LinkRepairResult {
-  std::size_t defects_before = 0, defects_after = 0;  ///< nodes with a defect
+  std::size_t defects_before = 0, defects_after = 0;  ///< defects (link defects + improper hex pairs)
   std::size_t pillows = 0, new_hexes = 0, new_nodes = 0;
   std::vector<std::string> messages;  ///< one line per pillow
 };
 
 /// Remove link defects by local pillows (no smoothing: the caller places/smooths afterwards). Greedy: each
 /// step tries the candidate shrink sets of every defect (the hexes of each face of a face doublet, each fan of
-/// a merged edge, each link component) and keeps the pillow that lowers the number of defect nodes most.
+/// a merged edge, each link component, each hex of an improper pair) and keeps the pillow that lowers the
+/// defect count most.
 /// Node and hex ids are kept, new ones appended (so boundary nodes 0..k-1 stay first). check_valid(m) stays
 /// empty; the boundary quads are unchanged.
 LinkRepairResult repair_link_defects(HexMesh& m, const LinkRepairOptions& opt = {});

@@ -43,9 +43,10 @@ struct UntangleOptions {
   double target_min_det = 1e-3; ///< stop when every corner det / target volume exceeds this
   int stall_passes = 8;         ///< window: if fewer than 10 % of the bad hexes get fixed in it, reset the tangled region by Laplacian
   int laplacian_resets = 2;     ///< at most this many resets
-  /// Before the node-by-node passes, move all free nodes within `global_rings` rings of the bad hexes
-  /// together (L-BFGS on the same energy, Garanzha et al.'s eps schedule). Gauss-Seidel alone stalls on
-  /// coupled defects such as fans of thin hexes around an edge of high valence.
+  /// When the node-by-node passes leave inverted hexes, move all free nodes within `global_rings` rings of
+  /// the bad hexes together (L-BFGS on the same energy with Garanzha et al.'s eps schedule; regions of at
+  /// most 20 000 free nodes, about 1 s of work), then run the passes again; the better state is kept.
+  /// Gauss-Seidel alone stalls on coupled defects such as fans of thin hexes around an edge of high valence.
   bool global = true;
   int global_rings = 3;
 };

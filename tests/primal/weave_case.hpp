@@ -1,6 +1,7 @@
 #pragma once
-// Reader of the weave dumps written by primal_weave_dump (weave_dump.cpp): surface nodes 0..k-1 at their
-// final positions, interior nodes wherever the weave left them, HEX8 connectivity.
+// Reader of the weave dumps written by bench/primal/weave_dump.cpp (primal_weave_dump): surface nodes 0..k-1
+// at their final positions, interior nodes wherever the weave left them, HEX8 connectivity. Frozen dumps in
+// tests/primal/data let the primal tests run on real weave output without depending on the weave's code.
 #include <fstream>
 #include <stdexcept>
 #include <string>
