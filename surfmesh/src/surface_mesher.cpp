@@ -417,7 +417,7 @@ std::vector<SurfaceMeshReport> run(const geom::Model& model, ModelMesh& mesh, co
         auto it = plans.find(s);
         if (it == plans.end()) continue;
         const Plan& p = it->second;
-        if (p.cubed_n > 0 || p.sphere_ring > 0) continue;  // 6 n^2 quads, or two domes of N/2 parity each: even
+        if (p.cubed_n > 0 || p.sphere_ring > 0) continue;  // 6 n^2 quads, or twice a dome (mirrored): even
         if (p.scheme == Scheme::Map)
           vp.mapped.push_back({s, uses_between(p.loops[0], p.corner_use[0], p.corner_use[1]),
                                uses_between(p.loops[0], p.corner_use[1], p.corner_use[2])});

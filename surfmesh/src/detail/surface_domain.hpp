@@ -5,7 +5,9 @@
 /// 2-D orientation (counter-clockwise) agrees with the surface normal of geom::Model::surface_normal.
 /// Sphere faces use an azimuthal equidistant projection about the face's mean direction instead, so
 /// poles and seams are not boundaries (seams are then not meshed); a face covering the whole sphere
-/// is `closed_sphere()` and is meshed as a cubed sphere.
+/// is `closed_sphere()` and is meshed as a cubed sphere, or with scheme pave as two paved domes
+/// (detail/sphere_pave.hpp). Paved sphere faces within about a hemisphere use the conformal
+/// stereographic domain of sphere_cap() instead.
 /// Cone faces that reach their apex (a degenerate edge, `frustum ... top 0`) are developed (unrolled)
 /// isometrically into a circular sector: the apex is the origin, the seam its two straight sides.
 #include <array>
