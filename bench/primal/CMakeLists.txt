@@ -19,6 +19,6 @@ hexloom_warnings(primal_weave_dump)
 
 # The primal pipeline of `mesh volume` on a weave dump, with a diagnosis of the hexes that stay inverted.
 add_executable(primal_weave_pipeline weave_pipeline.cpp)
-target_link_libraries(primal_weave_pipeline PRIVATE hexloom::primal)
+target_link_libraries(primal_weave_pipeline PRIVATE hexloom::primal fmt::fmt)
 target_include_directories(primal_weave_pipeline PRIVATE ${PROJECT_SOURCE_DIR}/tests/primal)
 hexloom_warnings(primal_weave_pipeline)

@@ -14,6 +14,8 @@
 #include "hexloom/core/log.hpp"
 #include "hexloom/core/timer.hpp"
 #include "hexloom/mesh/numbering.hpp"
+#include "hexloom/primal/link_repair.hpp"
+#include "hexloom/primal/map_volume.hpp"
 #include "hexloom/primal/pillow.hpp"
 #include "hexloom/primal/placement.hpp"
 #include "hexloom/primal/quality_report.hpp"
@@ -21,6 +23,7 @@
 #include "hexloom/primal/validity.hpp"
 #include "hexloom/primal/vtk_export.hpp"
 #include "weave_case.hpp"
+#include <fmt/format.h>
 
 using namespace hexloom;
 
@@ -246,6 +249,57 @@ int main(int argc, char** argv) {
   std::printf("%zu hexes, %zu nodes, %zu on the surface, check_valid %zu errors\n", m.num_hexes(), m.num_nodes(), c.k,
               check_valid(m).size());
   topology(m, "weave");
+  if (std::getenv("PRIMAL_CAVITY")) {
+    // experiment: is the cavity left by removing the defect hexes (plus rings) a mapped box?
+    for (int stage = 0; stage < 2; ++stage) {
+      HexMesh w = m;
+      if (stage == 1) primal::repair_link_defects(w);
+      auto rep = primal::find_link_defects(w);
+      std::vector<HexId> seeds;
+      for (auto& d : rep.defects) seeds.insert(seeds.end(), d.hexes.begin(), d.hexes.end());
+      for (auto& [a, b] : rep.improper_pairs) {
+        seeds.push_back(a);
+        seeds.push_back(b);
+      }
+      for (int r = 0; r < 4; ++r) {
+        auto C = primal::grow_hex_set(w, seeds, r);
+        std::vector<std::uint8_t> in(w.num_hexes(), 0);
+        for (HexId h : C) in[h.idx()] = 1;
+        // faces of C not shared with another C hex
+        std::map<std::array<std::uint32_t, 4>, std::vector<Quad>> fk;
+        for (HexId h : C)
+          for (int f = 0; f < 6; ++f) {
+            Quad q = w.face_nodes(h, f);
+            std::array<std::uint32_t, 4> k{q[0].v, q[1].v, q[2].v, q[3].v};
+            std::sort(k.begin(), k.end());
+            fk[k].push_back(q);
+          }
+        QuadMesh qm;
+        std::map<std::uint32_t, NodeId> loc;
+        for (auto& [k, qs] : fk) {
+          if (qs.size() != 1) continue;
+          Quad l;
+          for (int i = 0; i < 4; ++i) {
+            auto [it, ins] = loc.try_emplace(qs[0][i].v, NodeId());
+            if (ins) it->second = qm.add_node(w.position(qs[0][i]));
+            l[i] = it->second;
+          }
+          qm.add_quad(l);
+        }
+        std::string what = "ok";
+        try {
+          primal::MapOptions mo;
+          mo.pillow_doublets = false;
+          auto mr = primal::map_volume(qm, mo);
+          what = fmt::format("mapped {}x{}x{}", mr.a, mr.b, mr.c);
+        } catch (const std::exception& e) {
+          what = e.what();
+        }
+        std::printf("cavity stage %d rings %d: %zu hexes, %zu quads: %s\n", stage, r, C.size(), qm.num_quads(),
+                    what.c_str());
+      }
+    }
+  }
   Timer t;
   auto pr = primal::place_interior_nodes(m, c.k);
   std::printf("placement: %zu inverted, min sj %.4f\n", pr.smoothing.inverted_after, pr.smoothing.min_sj_after);

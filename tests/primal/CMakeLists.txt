@@ -8,3 +8,7 @@ target_include_directories(primal_tests PRIVATE ${PROJECT_SOURCE_DIR}/primal/src
 target_link_libraries(primal_tests PRIVATE PkgConfig::CAIRO)
 # Shared fixtures (tests/fixtures/structured.hpp).
 target_include_directories(primal_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+# The weave -> primal pipeline through the CLI, checked by ../shared/tools (runs the hexloom executable).
+hexloom_add_test(primal_cli_tests SOURCES weave_cli_test.cpp DEPENDS hexloom::core LABELS primal)
+target_compile_definitions(primal_cli_tests PRIVATE HEXLOOM_EXE="$<TARGET_FILE:hexloom>")
+add_dependencies(primal_cli_tests hexloom)

@@ -1,0 +1,87 @@
+// The weave -> primal pipeline through the CLI (journal `mesh volume` with scheme weave), the exported Exodus
+// files checked by the independent checkers in ../shared/tools. The weave itself is another layer's and may
+// change, so the checks are on validity and quality, not on exact element counts.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CliRun {
+  int rc = -1;
+  std::string out;  ///< stdout and stderr together
+};
+
+CliRun run(const std::string& cmd) {
+  CliRun r;
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int st = pclose(p);
+  r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+class WeaveCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("hexloom_primal_cli_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(dir_);
+  }
+  /// Run `body` + export to x.e through the CLI.
+  CliRun mesh(const std::string& body) {
+    const fs::path j = dir_ / "x.jou";
+    std::ofstream(j) << body << "export mesh \"" << (dir_ / "x.e").string() << "\" overwrite\n";
+    return run(std::string(HEXLOOM_EXE) + " " + j.string());
+  }
+  void check(const std::string& tool, const std::string& args) {
+    const fs::path t = fs::path(HEXLOOM_SHARED_TOOLS) / tool;
+    if (!fs::exists(t)) GTEST_SKIP() << tool << " not found";
+    CliRun r = run("/usr/bin/python3 " + t.string() + " " + (dir_ / "x.e").string() + " " + args);
+    EXPECT_EQ(r.rc, 0) << tool << " rejected the mesh:\n" << r.out;
+  }
+  fs::path dir_;
+};
+
+}  // namespace
+
+TEST_F(WeaveCli, WovenCylindersAreValidWithMinScaledJacobianAbove03) {
+  for (const char* size : {"1", "0.35"}) {
+    CliRun r = mesh(std::string("cylinder height 4 radius 2\nvolume 1 size ") + size +
+                    "\nvolume 1 scheme weave\nmesh volume 1\n");
+    ASSERT_EQ(r.rc, 0) << "size " << size << "\n" << r.out;
+    EXPECT_NE(r.out.find("(weave)"), std::string::npos) << r.out;
+    check("exo_check.py", "--quiet --min-sj 0.3");
+    // faceted: the coarse mesh (size 1, 8 segments per circle) has 48 of the 50.27
+    check("hexcheck.py", "--min-sj 0.3 --volume 50.265 --rel-tol 0.06");
+  }
+}
+
+TEST_F(WeaveCli, QuarterTorusIsValidOrItsConnectivityIsReportedUnrealizable) {
+  // examples/shapes/quarter_torus.jou: the weave's connectivity has hexes sharing a face and one more node,
+  // which no placement can make valid (docs/primal.md). Either the mesh comes out valid, or the log says why.
+  CliRun r = mesh(
+      "torus major 5 minor 1.5\nwebcut volume 1 with plane xplane\nwebcut volume all with plane yplane\n"
+      "delete volume 2 3 4\nvolume 1 size 0.75\nvolume 1 scheme weave\nmesh volume 1\n");
+  if (r.rc == 0) {
+    check("exo_check.py", "--quiet");
+    check("hexcheck.py", "--min-sj 0.0001");
+  } else {
+    EXPECT_NE(r.out.find("has no valid embedding"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("meeting improperly"), std::string::npos) << r.out;
+  }
+}
