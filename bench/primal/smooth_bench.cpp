@@ -6,7 +6,9 @@
 
 #include "fixtures/structured.hpp"
 #include "hexloom/core/log.hpp"
+#include "hexloom/primal/link_repair.hpp"
 #include "hexloom/primal/smooth.hpp"
+#include "hexloom/core/timer.hpp"
 
 using namespace hexloom;
 
@@ -68,4 +70,20 @@ void BM_Untangle(benchmark::State& st) {
 BENCHMARK(BM_SmoothConditionNumber)->Arg(22)->Arg(46)->Arg(74)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_SmoothLaplacian)->Arg(22)->Arg(46)->Arg(74)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_Untangle)->Arg(22)->Arg(46)->Arg(74)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+// The connectivity scan place_interior_nodes runs first (find_link_defects: node links + improper hex pairs).
+void BM_LinkScan(benchmark::State& st) {
+  const int n = static_cast<int>(st.range(0));
+  HexMesh m = fixtures::structured_grid(n, n, n);
+  std::size_t defects = 0;
+  double seconds = 0;
+  for (auto _ : st) {
+    Timer t;
+    defects = primal::find_link_defects(m).defects.size();
+    seconds = t.seconds();
+  }
+  st.counters["hexes"] = static_cast<double>(m.num_hexes());
+  st.counters["defects"] = static_cast<double>(defects);
+  st.counters["us_per_hex"] = 1e6 * seconds / static_cast<double>(m.num_hexes());
+}
+BENCHMARK(BM_LinkScan)->Arg(22)->Arg(46)->Arg(74)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK_MAIN();

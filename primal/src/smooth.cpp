@@ -389,25 +389,36 @@ SmoothResult untangle(HexMesh& m, const UntangleOptions& opt) {
       }
     }
   };
+  // Node-by-node passes first. With `global`, small tangles (the weave's placements, <= 2000 free nodes)
+  // are also untangled by the global phase from the start, larger ones only when the passes fail (as a
+  // fallback from their result); the better state (fewer inverted hexes, then higher min SJ) is kept.
+  const auto start = m.positions().raw();
   local_passes(opt.max_passes);
-  if (opt.global && count_inverted(m).inverted > 0) {
-    // Gauss-Seidel stalled on a coupled tangle: move the region's free nodes together, then polish locally.
-    // Keep whichever state has fewer inverted hexes (then the higher minimum scaled Jacobian).
-    const auto saved = m.positions().raw();
-    const InversionCount before = count_inverted(m);
+  if (opt.global) {
+    const InversionCount a = count_inverted(m);
+    const auto passes_result = m.positions().raw();
     detail::GlobalUntangleOptions go;
     go.rings = opt.global_rings;
     go.theta = opt.theta;
     go.target_min_det = opt.target_min_det;
+    go.max_free_nodes = 2000;
+    m.positions().raw() = start;
     auto g = detail::untangle_global(m, adj, mob, t, go);
+    if (g.free_nodes == 0) {
+      m.positions().raw() = passes_result;
+      if (a.inverted > 0) {
+        go.max_free_nodes = 20000;
+        g = detail::untangle_global(m, adj, mob, t, go);
+      }
+    }
     if (g.free_nodes > 0) {
       log::debug("primal", "global untangle: {} free nodes, {} hexes, {} eps updates, {} L-BFGS iterations, min "
                  "corner det {:.3e} -> {:.3e}",
                  g.free_nodes, g.hexes, g.outer, g.iterations, g.dmin_before, g.dmin_after);
       local_passes(opt.max_passes);
-      const InversionCount after = count_inverted(m);
-      if (after.inverted > before.inverted || (after.inverted == before.inverted && after.min_sj < before.min_sj))
-        m.positions().raw() = saved;
+      const InversionCount b = count_inverted(m);
+      if (b.inverted > a.inverted || (b.inverted == a.inverted && b.min_sj < a.min_sj))
+        m.positions().raw() = passes_result;
     }
   }
   run.finish(m);
