@@ -366,7 +366,8 @@ int main(int argc, char** argv) {
     if (argc > 2 && argv[2][0]) primal::write_vtk(g, argv[2]);
   }
   if (std::getenv("PRIMAL_FREE")) {
-    // experiment: every node free (the boundary too): is the connectivity realizable at all?
+    // experiment: boundary nodes slide without projection in the node-by-node passes (the global phase keeps
+    // non-free nodes fixed): does freeing the boundary make the connectivity realizable?
     HexMesh f = m;
     primal::UntangleOptions uo;
     uo.boundary.mode = primal::BoundaryMode::Slide;
