@@ -9,6 +9,7 @@
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
 #include "hexloom/core/timer.hpp"
+#include "hexloom/primal/link_repair.hpp"
 #include "hexloom/primal/map_volume.hpp"
 #include "hexloom/primal/pillow.hpp"
 #include "hexloom/primal/placement.hpp"
@@ -244,6 +245,9 @@ void mesh_volumes(Session& s, const std::vector<int>& volumes) {
       // CUBIT prints "Negative Jacobian Element Generated"; a solver cannot use such a mesh
       std::string msg = fmt::format("volume {}: {} hex{} inverted (min scaled Jacobian {:.3f}) after untangling ({})", v,
                                     inv.inverted, inv.inverted == 1 ? " is" : "es are", inv.min_sj, used);
+      // say when no placement can help: the connectivity itself has no valid embedding
+      if (primal::LinkReport links = primal::find_link_defects(hm); !links.empty())
+        msg += fmt::format("; the connectivity has no valid embedding: {}", links.to_string());
       if (!s.keep_invalid_mesh)
         throw MeshError(msg + "; the mesh is not kept ('set keep invalid mesh on' keeps it for inspection)");
       log::error("mesh", "ERROR: Negative Jacobian Element Generated: {}; kept because 'keep invalid mesh' is on", msg);

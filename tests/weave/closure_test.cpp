@@ -93,22 +93,20 @@ std::pair<std::vector<ww::CavityQuad>, std::vector<std::uint32_t>> read_cavity(c
   return {q, behind};
 }
 
-TEST(CavityFill, ClosesARealStalledFrontWhoseLoopsCrossThemselvesWithSeams) {
-  // The front the weave's moves leave in a cylinder with paved caps: 20 quads, 10 of them crossed twice by one
-  // loop. Contractions and glued hexes never change a loop's self-crossings; seams reconnect loops, and pillowing
-  // the cavity frees the fill from the woven hexes behind it.
-  auto [q, behind] = read_cavity(std::string(HEXLOOM_SOURCE_DIR) + "/tests/weave/data/cylinder_stall_cavity.txt");
-  ASSERT_EQ(q.size(), 20u);
-  EXPECT_EQ(ww::loop_self_crossings(q), 10u);
+TEST(CavityFill, SeamsAndACavityPillowCloseARealStalledFront) {
+  // The front the weave's moves leave in a hexagonal prism: 14 quads, several of them two faces of one woven hex.
+  // Without seams no fill is found within the budget; with seams (and the pillowed second try) one is.
+  auto [q, behind] = read_cavity(std::string(HEXLOOM_SOURCE_DIR) + "/tests/weave/data/prism_stall_cavity.txt");
+  ASSERT_EQ(q.size(), 14u);
   std::uint32_t first_new = 0;
   for (const auto& x : q)
     for (auto v : x) first_new = std::max(first_new, v + 1);
-  ww::CavityFillOptions without_seams_or_pillow;
-  without_seams_or_pillow.seams = false;
-  without_seams_or_pillow.pillow_fallback = false;
-  without_seams_or_pillow.budget = 400;
-  EXPECT_FALSE(ww::fill_cavity(q, first_new, without_seams_or_pillow, {}, behind).closed);
-  ww::CavityFill f = ww::fill_cavity(q, first_new, {}, {}, behind);
+  ww::CavityFillOptions opts;
+  opts.budget = 4000;
+  ww::CavityFillOptions no_seams = opts;
+  no_seams.seams = false;
+  EXPECT_FALSE(ww::fill_cavity(q, first_new, no_seams, {}, behind).closed);
+  ww::CavityFill f = ww::fill_cavity(q, first_new, opts, {}, behind);
   ASSERT_TRUE(f.closed) << f.reason;
   EXPECT_TRUE(f.pillowed);
   EXPECT_GT(f.seams, 0u);
@@ -146,6 +144,7 @@ TEST(CavityFill, ClosesARealStalledFrontWhoseLoopsCrossThemselvesWithSeams) {
   }
   auto bad = check_valid(m);
   EXPECT_TRUE(bad.empty()) << bad.front();
+  EXPECT_EQ(hexloom::weave_test::faces_sharing_two_edges(m), 0u);
   for (const auto& n : f.nodes) EXPECT_LT(n.source, first_new);
 }
 

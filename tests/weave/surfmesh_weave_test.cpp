@@ -1,6 +1,11 @@
 // Weaving the surface meshes of the surface-meshing layer (geometry -> surfmesh -> weave).
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <cmath>
+#include <cstdlib>
+#include <map>
+
 #include "hexloom/core/log.hpp"
 #include "hexloom/geom/model.hpp"
 #include "hexloom/surfmesh/surface_mesher.hpp"
@@ -60,5 +65,84 @@ TEST(SurfmeshWeave, MacaroniWeavesOrStallsWithAReport) {
     EXPECT_NE(r.report.find("weave stalled"), std::string::npos);
     EXPECT_GT(r.front_faces, 0u);
     EXPECT_TRUE(check_valid(r.hexes).empty());
+  }
+}
+
+namespace {
+/// The surface of a 2x2x2 cube whose parallel edges alternate between n and m intervals, every face paved: each
+/// face has a transition in both directions, hence irregular surface nodes of valence 3 and 5 (the seed's
+/// "double fold" kind of input). `valence` gets the valences of the nodes inside the faces.
+QuadMesh transition_cube(int n, int m, std::map<std::size_t, std::size_t>& valence) {
+  geom::Model model;
+  int vol = model.brick(2, 2, 2);
+  ModelMesh mm;
+  surfmesh::MeshSpecs specs;
+  for (int c : model.volume_curves(vol)) {
+    auto [a, b] = model.curve_vertices(c);
+    Vec3 pa = model.vertex_position(a), d = model.vertex_position(b) - pa;
+    int axis = std::abs(d.x) > 0.5 ? 0 : std::abs(d.y) > 0.5 ? 1 : 2;
+    double s1 = axis == 0 ? pa.y : pa.x, s2 = axis == 2 ? pa.y : pa.z;
+    specs.curves[c].intervals = (s1 > 0) == (s2 > 0) ? n : m;
+    specs.curves[c].hard = true;
+  }
+  for (int s : model.volume_surfaces(vol)) specs.surfaces[s].scheme = surfmesh::Scheme::Pave;
+  surfmesh::mesh_volume_surfaces(model, mm, specs, {vol});
+  std::vector<NodeId> l2g;
+  QuadMesh q = surfmesh::volume_boundary_quads(model, mm, vol, l2g);
+  valence.clear();
+  for (NodeId v : id_range<NodeId>(q.num_nodes()))
+    if (q.node_owner(v).dim == 2) ++valence[q.node_quads(v).size()];
+  return q;
+}
+}  // namespace
+
+TEST(SurfmeshWeave, TransitionCubesWeaveOrStallWithAReport) {
+  // Known limit: with 4/6 and 6/8 intervals the moves stall on a 34- and a 42-quad front whose loops cross
+  // themselves, and the closure finds no valid fill of them within its budget; the report says so.
+  for (auto [n, m] : {std::pair{4, 6}, std::pair{6, 8}}) {
+    log::set_level(log::Level::Error);
+    std::map<std::size_t, std::size_t> valence;
+    QuadMesh q = transition_cube(n, m, valence);
+    weave::WeaveResult r = weave::weave(q);
+    log::set_level(log::Level::Info);
+    EXPECT_GT(valence[3], 0u);
+    EXPECT_GT(valence[5], 0u);
+    if (r.complete) {
+      EXPECT_TRUE(check_valid(r.hexes, &q).empty()) << n << "/" << m;
+      EXPECT_EQ(hexloom::weave_test::faces_sharing_two_edges(r.hexes), 0u);
+      EXPECT_EQ(r.stats.knives, 0u);
+    } else {
+      EXPECT_NE(r.report.find("not closed"), std::string::npos) << r.report;
+      EXPECT_GT(r.front_faces, 0u);
+      EXPECT_TRUE(check_valid(r.hexes).empty());
+    }
+  }
+}
+
+TEST(SurfmeshWeave, CubeWithPavedFacesWeavesCompletely) {
+  // A cube paved at sizes that do not divide its side: each face closes with two valence-3 nodes and one of
+  // valence 6. The weave completes without closure or knives.
+  for (double size : {0.4, 0.29, 0.15}) {
+    log::set_level(log::Level::Error);
+    geom::Model model;
+    int vol = model.brick(2, 2, 2);
+    ModelMesh mm;
+    surfmesh::MeshSpecs specs;
+    specs.default_size = size;
+    for (int s : model.volume_surfaces(vol)) specs.surfaces[s].scheme = surfmesh::Scheme::Pave;
+    surfmesh::mesh_volume_surfaces(model, mm, specs, {vol});
+    std::vector<NodeId> l2g;
+    QuadMesh q = surfmesh::volume_boundary_quads(model, mm, vol, l2g);
+    weave::WeaveResult r = weave::weave(q);
+    log::set_level(log::Level::Info);
+    std::size_t irregular = 0;
+    for (NodeId v : id_range<NodeId>(q.num_nodes()))
+      if (q.node_owner(v).dim == 2 && q.node_quads(v).size() != 4) ++irregular;
+    EXPECT_GE(irregular, 6u) << "size " << size;
+    ASSERT_TRUE(r.complete) << "size " << size << "\n" << r.report;
+    EXPECT_EQ(r.stats.closed_cavities, 0u);
+    EXPECT_EQ(r.stats.knives, 0u);
+    EXPECT_TRUE(check_valid(r.hexes, &q).empty()) << "size " << size;
+    EXPECT_EQ(hexloom::weave_test::faces_sharing_two_edges(r.hexes), 0u);
   }
 }

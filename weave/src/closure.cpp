@@ -29,19 +29,23 @@ struct Adjacency {
   std::string error;
 
   explicit Adjacency(const std::vector<CavityQuad>& qs) {
-    std::unordered_map<std::uint64_t, U> de;
-    de.reserve(qs.size() * 8);
+    // sorted directed edges (the search builds many small surfaces: a sorted vector beats a hash map here)
+    std::vector<std::pair<std::uint64_t, U>> de;
+    de.reserve(qs.size() * 4);
     for (U q = 0; q < qs.size(); ++q)
-      for (U k = 0; k < 4; ++k)
-        if (!de.emplace(directed(qs[q][k], qs[q][(k + 1) % 4]), q * 4 + k).second && error.empty())
-          error = fmt::format("edge {}-{} is used twice in the same direction (not oriented or not manifold)",
-                              qs[q][k], qs[q][(k + 1) % 4]);
+      for (U k = 0; k < 4; ++k) de.push_back({directed(qs[q][k], qs[q][(k + 1) % 4]), q * 4 + k});
+    std::sort(de.begin(), de.end());
+    for (std::size_t i = 1; i < de.size() && error.empty(); ++i)
+      if (de[i].first == de[i - 1].first)
+        error = fmt::format("edge {}-{} is used twice in the same direction (not oriented or not manifold)",
+                            de[i].first >> 32, de[i].first & 0xffffffffu);
     nb.assign(qs.size(), {kNo, kNo, kNo, kNo});
     nbk = nb;
     for (U q = 0; q < qs.size(); ++q)
       for (U k = 0; k < 4; ++k) {
-        auto it = de.find(directed(qs[q][(k + 1) % 4], qs[q][k]));
-        if (it == de.end()) {
+        const std::uint64_t want = directed(qs[q][(k + 1) % 4], qs[q][k]);
+        auto it = std::lower_bound(de.begin(), de.end(), std::pair<std::uint64_t, U>{want, 0});
+        if (it == de.end() || it->first != want) {
           if (error.empty()) error = fmt::format("edge {}-{} is open", qs[q][k], qs[q][(k + 1) % 4]);
           continue;
         }
@@ -253,17 +257,21 @@ std::string surface_problem(const std::vector<CavityQuad>& qs, const Adjacency& 
       for (int j = 0; j < i; ++j)
         if (adj.nb[q][i] == adj.nb[q][j]) return fmt::format("two quads share two edges (at node {})", qs[q][i]);
   // node valence (distinct neighbours) and Euler characteristic of one connected component
-  std::unordered_map<U, std::vector<U>> nbr;
-  std::size_t edges = 0;
+  std::vector<std::pair<U, U>> dir;  // directed edges (each undirected edge appears both ways when closed)
+  dir.reserve(qs.size() * 4);
   for (const auto& q : qs)
-    for (int k = 0; k < 4; ++k) {
-      U a = q[k], b = q[(k + 1) % 4];
-      if (a < b) ++edges;  // each undirected edge once (it is used in both directions)
-      nbr[a].push_back(b);
-    }
-  for (const auto& [v, l] : nbr)
-    if (l.size() < 3) return fmt::format("node {} has valence {}", v, l.size());
-  const long euler = static_cast<long>(nbr.size()) - static_cast<long>(edges) + static_cast<long>(qs.size());
+    for (int k = 0; k < 4; ++k) dir.push_back({q[k], q[(k + 1) % 4]});
+  std::sort(dir.begin(), dir.end());
+  const std::size_t edges = dir.size() / 2;
+  std::size_t nodes = 0;
+  for (std::size_t i = 0; i < dir.size();) {
+    std::size_t j = i;
+    while (j < dir.size() && dir[j].first == dir[i].first) ++j;
+    if (j - i < 3) return fmt::format("node {} has valence {}", dir[i].first, j - i);
+    ++nodes;
+    i = j;
+  }
+  const long euler = static_cast<long>(nodes) - static_cast<long>(edges) + static_cast<long>(qs.size());
   if (euler != 2) return fmt::format("Euler characteristic {} (not a sphere)", euler);
   std::vector<char> reached(qs.size(), 0);
   std::vector<U> stack{0};
@@ -286,21 +294,25 @@ std::string surface_problem(const std::vector<CavityQuad>& qs, const Adjacency& 
 /// Weisfeiler-Lehman hash of a quad surface's node graph: equal for isomorphic surfaces (collisions are possible
 /// and only make the search skip a state).
 std::uint64_t surface_hash(const std::vector<CavityQuad>& S, U fixed_below) {
-  std::unordered_map<U, U> idx;
+  std::vector<U> ids;
+  ids.reserve(S.size() * 4);
+  for (const auto& q : S) ids.insert(ids.end(), q.begin(), q.end());
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  auto index = [&](U v) { return static_cast<U>(std::lower_bound(ids.begin(), ids.end(), v) - ids.begin()); };
+  std::vector<std::vector<U>> nbr(ids.size());
   for (const auto& q : S)
-    for (U v : q) idx.emplace(v, static_cast<U>(idx.size()));
-  std::vector<std::vector<U>> nbr(idx.size());
-  for (const auto& q : S)
-    for (int k = 0; k < 4; ++k) nbr[idx[q[k]]].push_back(idx[q[(k + 1) % 4]]);
-  std::vector<std::uint64_t> c(idx.size()), c2(idx.size());
-  for (const auto& [v, i] : idx) c[i] = 2 * nbr[i].size() + (v < fixed_below ? 1 : 0);  // cavity nodes differ
+    for (int k = 0; k < 4; ++k) nbr[index(q[k])].push_back(index(q[(k + 1) % 4]));
+  std::vector<std::uint64_t> c(ids.size()), c2(ids.size());
+  for (std::size_t i = 0; i < ids.size(); ++i) c[i] = 2 * nbr[i].size() + (ids[i] < fixed_below ? 1 : 0);  // cavity nodes differ
   auto mix = [](std::uint64_t h, std::uint64_t x) {
     h ^= x + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
     return h;
   };
+  std::vector<std::uint64_t> l;
   for (int round = 0; round < 4; ++round) {
     for (std::size_t v = 0; v < c.size(); ++v) {
-      std::vector<std::uint64_t> l;
+      l.clear();
       for (U w : nbr[v]) l.push_back(c[w]);
       std::sort(l.begin(), l.end());
       std::uint64_t h = mix(0x51ed27ull, c[v]);
@@ -337,31 +349,55 @@ struct State {
 /// sharing two faces (`outside[i]`: the hex behind root quad i, if any, counts too). Seams identify nodes, so two faces that were apart can become one.
 bool complex_ok(const std::vector<CavityHex>& hexes, const std::vector<CavityQuad>& S,
                 const std::vector<CavityQuad>& root, const std::vector<std::uint32_t>& outside) {
+  constexpr U kMark = kNo;  // a use that is no hex: a quad of S, or a root quad with nothing behind it
   struct Use {
-    int n = 0;
-    U first = kNo;
+    std::array<U, 4> key;  ///< sorted nodes
+    U user;                ///< hexes of the path 0.., woven hexes 2^31 + id, kMark
+    std::array<U, 4> cyc;  ///< nodes in cyclic order
+    bool operator<(const Use& o) const { return key != o.key ? key < o.key : user < o.user; }
   };
-  std::unordered_map<std::array<U, 4>, Use, detail::Key4Hash> uses;
-  uses.reserve(2 * (root.size() + S.size() + 6 * hexes.size()));
-  for (std::size_t i = 0; i < root.size(); ++i) {
-    Use& u = uses[detail::sorted4(root[i])];
-    ++u.n;
-    if (i < outside.size() && outside[i] != kNo) u.first = (1u << 31) | outside[i];  // the woven hex behind it
-  }
-  for (const auto& q : S) ++uses[detail::sorted4(q)].n;
-  std::unordered_set<std::uint64_t> pairs;
+  std::vector<Use> uses;
+  uses.reserve(root.size() + S.size() + 6 * hexes.size());
+  for (std::size_t i = 0; i < root.size(); ++i)
+    uses.push_back({detail::sorted4(root[i]),
+                    i < outside.size() && outside[i] != kNo ? (1u << 31) | outside[i] : kMark, root[i]});
+  for (const auto& q : S) uses.push_back({detail::sorted4(q), kMark, q});
   for (U h = 0; h < hexes.size(); ++h) {
     for (int i = 0; i < 8; ++i)
       for (int j = 0; j < i; ++j)
         if (hexes[h][i] == hexes[h][j]) return false;
     for (const auto& fn : hexdesc::face_nodes) {
-      Use& u = uses[detail::sorted4({hexes[h][fn[0]], hexes[h][fn[1]], hexes[h][fn[2]], hexes[h][fn[3]]})];
-      if (++u.n > 2) return false;
-      if (u.first == kNo) u.first = h;
-      else if (!pairs.insert(detail::pair_key(u.first, h)).second) return false;
+      std::array<U, 4> c{hexes[h][fn[0]], hexes[h][fn[1]], hexes[h][fn[2]], hexes[h][fn[3]]};
+      uses.push_back({detail::sorted4(c), h, c});
     }
   }
-  return true;
+  std::sort(uses.begin(), uses.end());
+  std::vector<std::uint64_t> pairs;
+  std::vector<std::pair<std::uint64_t, U>> edge_face;  // (edge, distinct face)
+  U nf = 0;
+  for (std::size_t i = 0; i < uses.size(); ++nf) {
+    std::size_t j = i;
+    while (j < uses.size() && uses[j].key == uses[i].key) ++j;
+    if (j - i > 2) return false;
+    if (j - i == 2 && uses[i].user != kMark && uses[i + 1].user != kMark)
+      pairs.push_back(detail::pair_key(uses[i].user, uses[i + 1].user));
+    for (int k = 0; k < 4; ++k) edge_face.push_back({detail::pair_key(uses[i].cyc[k], uses[i].cyc[(k + 1) % 4]), nf});
+    i = j;
+  }
+  std::sort(pairs.begin(), pairs.end());
+  if (std::adjacent_find(pairs.begin(), pairs.end()) != pairs.end()) return false;  // two hexes share two faces
+  // no two faces share two edges
+  std::sort(edge_face.begin(), edge_face.end());
+  pairs.clear();
+  for (std::size_t i = 0; i < edge_face.size();) {
+    std::size_t j = i;
+    while (j < edge_face.size() && edge_face[j].first == edge_face[i].first) ++j;
+    for (std::size_t a = i; a < j; ++a)
+      for (std::size_t b = a + 1; b < j; ++b) pairs.push_back(detail::pair_key(edge_face[a].second, edge_face[b].second));
+    i = j;
+  }
+  std::sort(pairs.begin(), pairs.end());
+  return std::adjacent_find(pairs.begin(), pairs.end()) == pairs.end();
 }
 
 /// The hexes added on the path from the root to state `si`, then by `next` (a step not stored yet), with each
@@ -730,6 +766,10 @@ CavityFill search_fill(const std::vector<CavityQuad>& quads, U first_new_node, c
       s.last_reason = "fills found were not valid complexes (" + why + ")";
       return false;
     }
+    if (!complex_ok(hexes, {}, quads, outside)) {
+      s.last_reason = "fills found had two faces sharing two edges or a hex sharing two faces with a woven one";
+      return false;
+    }
     return !accept || accept(hexes);
   });
   out.surfaces_examined = s.examined;
@@ -764,9 +804,13 @@ CavityFill fill_cavity(const std::vector<CavityQuad>& quads, std::uint32_t first
       return out;
     }
   }
+  // The work per surface grows with its size: larger cavities get proportionally fewer surfaces (the budget is
+  // for cavities up to 40 quads).
+  CavityFillOptions scaled = opts;
+  scaled.budget = std::max<std::size_t>(opts.budget * 40 / std::max<std::size_t>(40, quads.size()), 1);
   // The cavity itself first, with a short search when the pillowed search can follow (it is far easier).
-  CavityFillOptions direct = opts;
-  if (opts.pillow_fallback) direct.budget = std::max<std::size_t>(opts.budget / 8, 1);
+  CavityFillOptions direct = scaled;
+  if (opts.pillow_fallback) direct.budget = std::max<std::size_t>(scaled.budget / 8, 1);
   out = search_fill(quads, first_new_node, direct, accept, outside);
   if (out.closed || !opts.pillow_fallback) return out;
   // Pillow the whole cavity (one hex on every quad, its inner face a copy of the quad) and fill the copy. The
@@ -792,7 +836,7 @@ CavityFill fill_cavity(const std::vector<CavityQuad>& quads, std::uint32_t first
       all.insert(all.end(), h.begin(), h.end());
       return accept(all);
     };
-  CavityFill in = search_fill(inner, inner_first, opts, inner_accept, {});
+  CavityFill in = search_fill(inner, inner_first, scaled, inner_accept, {});
   in.surfaces_examined += out.surfaces_examined;
   if (!in.closed) {
     in.reason = fmt::format("{}; after pillowing the cavity: {}", out.reason, in.reason);
