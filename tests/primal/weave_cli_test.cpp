@@ -77,9 +77,13 @@ TEST_F(WeaveCli, QuarterTorusIsValidOrItsConnectivityIsReportedUnrealizable) {
   CliRun r = mesh(
       "torus major 5 minor 1.5\nwebcut volume 1 with plane xplane\nwebcut volume all with plane yplane\n"
       "delete volume 2 3 4\nvolume 1 size 0.75\nvolume 1 scheme weave\nmesh volume 1\n");
+  // Since the weave rejects moves whose hexes meet improperly (WeaveOptions::check_hex_contacts), it stalls
+  // here instead, with the unwoven front reported.
   if (r.rc == 0) {
     check("exo_check.py", "--quiet");
     check("hexcheck.py", "--min-sj 0.0001");
+  } else if (r.out.find("whisker weaving stalled") != std::string::npos) {
+    EXPECT_NE(r.out.find("faces left on the front"), std::string::npos) << r.out;
   } else {
     EXPECT_NE(r.out.find("has no valid embedding"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("meeting improperly"), std::string::npos) << r.out;

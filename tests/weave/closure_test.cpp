@@ -205,8 +205,8 @@ TEST(WeaveClosure, AStoppedWeaveIsClosedConstructively) {
 }
 
 TEST(WeaveClosure, IrregularCubeStallReportsWhyTheClosureFailed) {
-  // Known limit: the flipped-edge cube's last 20-quad front is not closed within the search budget, with or
-  // without a pillow; the report says so for that cavity.
+  // Known limit: the flipped-edge cube's last 20-quad front has loops that cross themselves, which the closure
+  // does not search by default; the report says so for that cavity.
   log::set_level(log::Level::Error);
   QuadMesh s = ww::irregular_cube_surface(4);
   ww::WeaveResult r = ww::weave(s);
@@ -216,7 +216,30 @@ TEST(WeaveClosure, IrregularCubeStallReportsWhyTheClosureFailed) {
     return;
   }
   EXPECT_NE(r.report.find("not closed"), std::string::npos) << r.report;
-  EXPECT_NE(r.report.find("after pillowing the cavity"), std::string::npos) << r.report;
+  EXPECT_NE(r.report.find("crossed twice by one loop"), std::string::npos) << r.report;
   EXPECT_EQ(r.stats.closed_cavities, 0u);
   EXPECT_TRUE(check_valid(r.hexes).empty());
+}
+
+TEST(CavityFill, SelfCrossingCavitiesAreSearchedOnlyOnRequest) {
+  QuadMesh s = ww::irregular_cube_surface(4);
+  auto q = quads_of(s);
+  EXPECT_GT(ww::loop_self_crossings(q), 0u);
+  EXPECT_EQ(ww::loop_self_crossings(quads_of(ww::brick_surface(3, 4, 5))), 0u);
+  ww::CavityFill refused = ww::fill_cavity(q, static_cast<std::uint32_t>(s.num_nodes()));
+  EXPECT_FALSE(refused.closed);
+  EXPECT_NE(refused.reason.find("crossed twice"), std::string::npos) << refused.reason;
+  EXPECT_EQ(refused.surfaces_examined, 0u);
+  ww::CavityFillOptions on;
+  on.self_crossing = true;
+  on.budget = 200;
+  ww::CavityFill tried = ww::fill_cavity(q, static_cast<std::uint32_t>(s.num_nodes()), on);
+  EXPECT_GT(tried.surfaces_examined, 0u);
+  if (tried.closed) {  // a fill, if one is found, is a valid complex
+    HexMesh m = mesh_of(s, tried);
+    EXPECT_TRUE(check_valid(m, &s).empty());
+    EXPECT_EQ(hexloom::weave_test::faces_sharing_two_edges(m), 0u);
+  } else {
+    EXPECT_NE(tried.reason.find("budget"), std::string::npos) << tried.reason;
+  }
 }

@@ -146,3 +146,27 @@ TEST(SurfmeshWeave, CubeWithPavedFacesWeavesCompletely) {
     EXPECT_EQ(hexloom::weave_test::faces_sharing_two_edges(r.hexes), 0u);
   }
 }
+
+TEST(SurfmeshWeave, MovesWhoseHexesMeetImproperlyAreRejected) {
+  // examples/shapes/quarter_torus.jou: without the contact check the moves complete a weave in which hexes share
+  // a face and one more node (no placement makes both valid); with it every woven hex meets the others in a node,
+  // an edge or a face, and this front stalls instead.
+  log::set_level(log::Level::Error);
+  geom::Model model;
+  int vol = model.torus(5.0, 1.5);
+  model.webcut({vol}, geom::Plane{{0, 0, 0}, {1, 0, 0}});
+  model.webcut({vol}, geom::Plane{{0, 0, 0}, {0, 1, 0}});
+  QuadMesh q = volume_surface(model, vol, 0.75);
+  weave::WeaveOptions off;
+  off.check_hex_contacts = false;
+  weave::WeaveResult loose = weave::weave(q, off);
+  weave::WeaveResult r = weave::weave(q);
+  log::set_level(log::Level::Info);
+  ASSERT_TRUE(loose.complete) << loose.report;
+  EXPECT_GT(hexloom::weave_test::improper_hex_pairs(loose.hexes), 0u);
+  EXPECT_EQ(hexloom::weave_test::improper_hex_pairs(r.hexes), 0u);
+  EXPECT_TRUE(check_valid(r.hexes).empty());
+  if (!r.complete) {
+    EXPECT_NE(r.report.find("weave stalled"), std::string::npos);
+  }
+}

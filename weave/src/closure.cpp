@@ -803,6 +803,13 @@ CavityFill fill_cavity(const std::vector<CavityQuad>& quads, std::uint32_t first
       out.reason = "cavity surface: " + why;
       return out;
     }
+    if (std::size_t x = self_crossings(quads, adj); x > 0 && !opts.self_crossing) {
+      out.reason = fmt::format("{} quads of the cavity are crossed twice by one loop (self-intersecting sheets); "
+                               "only seams change that, and no valid seam fill of such a front was found in the "
+                               "cases measured, so none is searched (CavityFillOptions::self_crossing)",
+                               x);
+      return out;
+    }
   }
   // The work per surface grows with its size: larger cavities get proportionally fewer surfaces (the budget is
   // for cavities up to 40 quads).

@@ -228,6 +228,54 @@ bool Weaver::merge(U x, U y) {
     return reject("merge: nodes on one face");
   }
   F.merge_node(drop, keep);
+  merged_keep_.push_back(keep);
+  return true;
+}
+
+bool Weaver::meets_properly(U h) const {
+  const Front& F = front_;
+  const auto& hn = F.hexes[h].n;
+  std::vector<U> others;
+  for (U v : hn)
+    for (U g : F.nodes[v].hexes)
+      if (g != h && !F.hex_dead[g]) others.push_back(g);
+  std::sort(others.begin(), others.end());
+  others.erase(std::unique(others.begin(), others.end()), others.end());
+  auto mask_is = [](unsigned m, bool face) {
+    if (face) {
+      for (const auto& fn : hexdesc::face_nodes)
+        if (m == ((1u << fn[0]) | (1u << fn[1]) | (1u << fn[2]) | (1u << fn[3]))) return true;
+      return false;
+    }
+    for (const auto& e : hexdesc::edge_nodes)
+      if (m == ((1u << e[0]) | (1u << e[1]))) return true;
+    return false;
+  };
+  for (U g : others) {
+    const auto& gn = F.hexes[g].n;
+    unsigned mh = 0, mg = 0;
+    int shared = 0;
+    for (int i = 0; i < 8; ++i)
+      for (int j = 0; j < 8; ++j)
+        if (hn[i] == gn[j]) {
+          mh |= 1u << i;
+          mg |= 1u << j;
+          ++shared;
+        }
+    if (shared == 1) continue;
+    if (shared == 2 && mask_is(mh, false) && mask_is(mg, false)) continue;
+    if (shared == 4 && mask_is(mh, true) && mask_is(mg, true)) continue;
+    return false;
+  }
+  return true;
+}
+
+bool Weaver::move_meets_properly(U hid) const {
+  if (!opts_.check_hex_contacts) return true;
+  if (!meets_properly(hid)) return false;
+  for (U v : merged_keep_)
+    for (U g : front_.nodes[v].hexes)
+      if (!front_.hex_dead[g] && g != hid && !meets_properly(g)) return false;
   return true;
 }
 
@@ -391,8 +439,9 @@ bool Weaver::try_cross(U v, const std::array<U, 3>& fan) {
   }
   ++F.counters.crossings;
   seam_q_.clear();
+  merged_keep_.clear();
   for (int slot : {1, 2, 5}) seam_q_.push_back(h.face[slot]);
-  if (!seam_cascade() || (opts_.check_invariants && !F.verify().empty())) {
+  if (!seam_cascade() || !move_meets_properly(hid) || (opts_.check_invariants && !F.verify().empty())) {
     F.rollback();
     seam_q_.clear();
     ++rejected_;
@@ -450,8 +499,9 @@ bool Weaver::try_glue2(U fa, U fb, U v, U r) {
   }
   ++F.counters.blind_hexes;
   seam_q_.clear();
+  merged_keep_.clear();
   for (int slot : {1, 2, 3, 5}) seam_q_.push_back(h.face[slot]);
-  if (!seam_cascade() || (opts_.check_invariants && !F.verify().empty())) {
+  if (!seam_cascade() || !move_meets_properly(hid) || (opts_.check_invariants && !F.verify().empty())) {
     F.rollback();
     seam_q_.clear();
     ++rejected_;

@@ -63,6 +63,12 @@ class Weaver {
   U cur_level_ = 0;
   std::vector<U> queued_level_;  ///< bucket a node waits in (kNone: none)
   std::vector<U> seam_q_;
+  std::vector<U> merged_keep_;  ///< nodes kept by merges in the current move
+  /// Whether hex h meets every hex it shares nodes with in one node, an edge or a face of both (an embedded mesh
+  /// has no other contact: a pair sharing three nodes, or two nodes that are not an edge, cannot both be valid).
+  [[nodiscard]] bool meets_properly(U h) const;
+  /// meets_properly for the new hex and every hex at a node merged during the move.
+  [[nodiscard]] bool move_meets_properly(U hid) const;
   std::vector<U> check_nodes_;
   U first_new_face_ = 0;  ///< faces with this id or more were made by the current move
   std::vector<std::array<double, 4>> dihedral_;

@@ -33,6 +33,10 @@ struct CavityFillOptions {
   bool growing_moves = true;     ///< also glue hexes on one face or two faces (the surface grows)
   bool seams = true;             ///< also fold two adjacent faces of glued hexes onto each other (a seam)
   bool pillow_fallback = true;   ///< when no fill is found (budget / 8), pillow the cavity and fill the copy
+  /// Also search cavities whose loops cross themselves. Off by default: measured on the stalled fronts of the
+  /// cylinder, quarter torus and transition cubes (docs/weave.md), the search found no fill that passes the
+  /// checks (the seam fills all had two faces sharing two edges), and each try costs seconds.
+  bool self_crossing = false;
 };
 
 /// A node created by the fill: a copy of `source` (a node of the cavity surface) pushed inward; `depth` is
@@ -67,7 +71,8 @@ CavityFill fill_cavity(const std::vector<CavityQuad>& quads, std::uint32_t first
                        const std::vector<std::uint32_t>& outside = {});
 
 /// Number of quads of a closed quad surface that one dual loop passes twice (self-crossings of the loops). Loop
-/// contraction removes simple loops only and glued hexes keep every loop's self-crossings; only seams change them.
+/// contraction removes simple loops only and glued hexes keep every loop's self-crossings; only seams change them
+/// (see CavityFillOptions::self_crossing).
 std::size_t loop_self_crossings(const std::vector<CavityQuad>& quads);
 
 /// Why `quads` is not a closed, oriented, simple quad sphere (empty when it is): the checks applied to every

@@ -24,6 +24,9 @@ struct WeaveOptions {
   /// volume at the mean quad size, plus 1000): stops a weave that runs away without closing.
   std::size_t max_moves = 0;
   /// Allow hexes glued onto two front faces (blind chords) when no three-chord crossing remains.
+  /// Reject a move after which a hex meets another in anything but one node, an edge or a face of both (such
+  /// contacts have no valid embedding: one of the two hexes is inverted whatever the node positions).
+  bool check_hex_contacts = true;
   bool allow_blind_chords = true;
   /// Blind-chord hexes are tried at front edges whose estimated dihedral angle (from the simple node placement)
   /// is below this, most convex first.
