@@ -89,3 +89,18 @@ TEST_F(WeaveCli, QuarterTorusIsValidOrItsConnectivityIsReportedUnrealizable) {
     EXPECT_NE(r.out.find("meeting improperly"), std::string::npos) << r.out;
   }
 }
+
+TEST_F(WeaveCli, WovenPavedSpheresAreValidWithMinScaledJacobianAbove02) {
+  // The whole sphere paved (two poles), then woven: the sphere "from the paved surface meshes".
+  for (const char* size : {"1", "0.5", "0.35"}) {
+    CliRun r = mesh(std::string("sphere radius 2\nvolume 1 size ") + size +
+                    "\nsurface 1 scheme pave\nvolume 1 scheme weave\nmesh volume 1\n");
+    ASSERT_EQ(r.rc, 0) << "size " << size << "\n" << r.out;
+    EXPECT_NE(r.out.find("pave (advancing front)"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("weave complete"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("(weave)"), std::string::npos) << r.out;
+    check("exo_check.py", "--quiet --min-sj 0.2");
+    // faceted: the coarse mesh encloses about 91% of the ball's 33.51
+    check("hexcheck.py", "--min-sj 0.2 --volume 33.510 --rel-tol 0.12");
+  }
+}

@@ -23,10 +23,10 @@ struct WeaveOptions {
   /// Upper bound on applied moves (0: the smaller of 50 x quads and 8 x the hex count suggested by the enclosed
   /// volume at the mean quad size, plus 1000): stops a weave that runs away without closing.
   std::size_t max_moves = 0;
-  /// Allow hexes glued onto two front faces (blind chords) when no three-chord crossing remains.
   /// Reject a move after which a hex meets another in anything but one node, an edge or a face of both (such
   /// contacts have no valid embedding: one of the two hexes is inverted whatever the node positions).
   bool check_hex_contacts = true;
+  /// Allow hexes glued onto two front faces (blind chords) when no three-chord crossing remains.
   bool allow_blind_chords = true;
   /// Blind-chord hexes are tried at front edges whose estimated dihedral angle (from the simple node placement)
   /// is below this, most convex first.
@@ -43,8 +43,8 @@ struct WeaveOptions {
   std::size_t closure_max_front = 64;
   int closure_depth = 3;
   std::size_t closure_budget = 20000;  ///< blind-chord attempts per search
-  /// When the moves stall, close each remaining cavity constructively (closure.hpp: loop contraction and sheet
-  /// insertion), so that any even, ball-shaped cavity is filled with hexes; off: report the stall.
+  /// When the moves stall, try to close each remaining cavity constructively (closure.hpp: loop contraction,
+  /// sheet insertion, glued hexes, seams, a cavity pillow); off: report the stall.
   bool constructive_closure = true;
   std::size_t closure_max_cavity = 2000;    ///< larger cavities are left open
   std::size_t closure_cavity_budget = 2000; ///< surfaces expanded per cavity
