@@ -107,8 +107,8 @@ HexMesh weave_volume(Session& s, int v, const QuadMesh& qm) {
     // a user with an extrusion wants a mesh: say how to get one
     std::string hint;
     if (auto plan = sweep_plan(s, v))
-      hint = fmt::format("\n  volume {} is a straight extrusion of surface {}: 'volume {} scheme sweep' meshes it", v,
-                         plan->source, v);
+      hint = fmt::format("\n  volume {} is {} of surface {}: 'volume {} scheme sweep' meshes it", v,
+                         plan->rotation ? "a revolution" : "a straight extrusion", plan->source, v);
     throw MeshError(fmt::format("volume {}: whisker weaving stalled with {} faces left on the front ('list weave' "
                                 "prints the whole report){}{}{}",
                                 v, wr.front_faces, head, pos < wr.report.size() ? "\n  ..." : "", hint));

@@ -85,3 +85,27 @@ TEST(SweepJournal, MergedHalvesSweepConformingly) {
   for (auto u : fm.uses) once += u == 1 ? 1 : 0;
   EXPECT_EQ(once, outer);
 }
+
+TEST(SweepJournal, AStalledWeaveNamesTheSweepForExtrusionsAndRevolutions) {
+  Quiet q;
+  Session s;  // a hexagonal prism: its weave stalls, it is a straight extrusion
+  s.execute_line("prism height 2 sides 6 radius 2");
+  s.execute_line("volume 1 size 0.75");
+  s.execute_line("volume 1 scheme weave");
+  std::string e = error_of(s, "mesh volume 1");
+  if (e.find("stalled") != std::string::npos) {
+    EXPECT_NE(e.find("is a straight extrusion of surface"), std::string::npos) << e;
+  }
+  Session t;  // the quarter torus: a revolution
+  for (const char* l : {"torus major 5 minor 1.5", "webcut volume 1 with plane xplane",
+                        "webcut volume all with plane yplane", "delete volume 2 3 4", "volume 1 size 0.75",
+                        "volume 1 scheme weave"})
+    t.execute_line(l);
+  std::string r = error_of(t, "mesh volume 1");
+  if (r.find("stalled") != std::string::npos) {
+    EXPECT_NE(r.find("is a revolution of surface"), std::string::npos) << r;
+    EXPECT_EQ(r.find("straight extrusion"), std::string::npos) << r;
+  }
+  // both weaves stall today; if one starts to mesh, this test no longer checks its hint
+  EXPECT_TRUE(e.find("stalled") != std::string::npos || r.find("stalled") != std::string::npos) << e << r;
+}
