@@ -4,11 +4,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
 #include "hexloom/mesh/numbering.hpp"
+#include "hexloom/weave/closure.hpp"
 #include "hexloom/weave/diagram.hpp"
 #include "hexloom/weave/sample_surfaces.hpp"
 #include "hexloom/weave/weave.hpp"
@@ -227,4 +229,35 @@ TEST(SheetDiagrams, InitialStcDumpListsEveryWhisker) {
   std::string dump = ww::dump_stc(stc);
   EXPECT_NE(dump.find("12 whiskers"), std::string::npos);
   EXPECT_NE(dump.find("whiskers: e0"), std::string::npos);
+}
+
+TEST(WeaveConstructs, CubeWithPillowedPatchesOnEveryFaceWeavesCompletely) {
+  // Every face has four valence-3 and four valence-5 nodes (the corners of a pillowed patch): the sheet the
+  // patch rings trace must be woven inside as a sheet wrapped around a block, with folds at the patch corners.
+  for (auto [n, k] : {std::pair{4, 2}, std::pair{6, 2}, std::pair{6, 4}, std::pair{5, 1}}) {
+    QuadMesh s = ww::pillowed_patch_cube_surface(n, k);
+    ASSERT_TRUE(check_valid(s, true).empty()) << n << "/" << k;
+    std::map<std::size_t, std::size_t> valence;
+    for (NodeId v : id_range<NodeId>(s.num_nodes())) ++valence[s.node_quads(v).size()];
+    EXPECT_EQ(valence[3], 6u * 4 + 8u) << n << "/" << k;  // the patches' inner corners and the cube's corners
+    EXPECT_EQ(valence[5], 6u * 4) << n << "/" << k;
+    EXPECT_EQ(ww::loop_self_crossings([&] {
+                std::vector<ww::CavityQuad> q;
+                for (const Quad& x : s.quads()) q.push_back({x[0].v, x[1].v, x[2].v, x[3].v});
+                return q;
+              }()),
+              0u);
+    log::set_level(log::Level::Error);
+    ww::WeaveResult r = ww::weave(s);
+    log::set_level(log::Level::Info);
+    std::printf("pillowed-patch cube %d/%d: %zu quads -> %s, %zu hexes, %zu sheets (%zu merged), %zu blind chords, "
+                "%zu closed cavities, %zu knives\n",
+                n, k, s.num_quads(), r.complete ? "complete" : "stalled", r.stats.hexes, r.stats.sheets,
+                r.stats.merged_sheets, r.stats.blind_chords, r.stats.closed_cavities, r.stats.knives);
+    ASSERT_TRUE(r.complete) << n << "/" << k << "\n" << r.report;
+    EXPECT_EQ(r.stats.knives, 0u);
+    EXPECT_TRUE(check_valid(r.hexes, &s).empty()) << n << "/" << k;
+    EXPECT_EQ(hexloom::weave_test::faces_sharing_two_edges(r.hexes), 0u);
+    EXPECT_EQ(hexloom::weave_test::improper_hex_pairs(r.hexes), 0u);
+  }
 }

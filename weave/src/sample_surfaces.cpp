@@ -140,6 +140,65 @@ QuadMesh irregular_cube_surface(int n) {
   return out;
 }
 
+QuadMesh pillowed_patch_cube_surface(int n, int k) {
+  if (k < 1 || k > n - 2 || (n - k) % 2)
+    throw MeshError("pillowed_patch_cube_surface: need 1 <= k <= n - 2 and n - k even");
+  QuadMesh cube = brick_surface(n, n, n);
+  std::vector<Vec3> pos;
+  for (NodeId v : id_range<NodeId>(cube.num_nodes())) pos.push_back(cube.position(v));
+  std::vector<Quad> quads(cube.quads().begin(), cube.quads().end());
+  std::vector<GeomRef> owners;
+  for (QuadId q : id_range<QuadId>(cube.num_quads())) owners.push_back(cube.quad_owner(q));
+  auto coord = [](const Vec3& p, int a) { return a == 0 ? p.x : a == 1 ? p.y : p.z; };
+  const double mid = 0.5 * n, half = 0.5 * k;
+  // the face's normal axis (all four nodes share that coordinate) and whether the quad is in the central patch
+  std::vector<int> normal_axis(quads.size());
+  std::vector<char> in(quads.size(), 0);
+  for (std::size_t i = 0; i < quads.size(); ++i) {
+    Vec3 c;
+    for (NodeId v : quads[i]) c += pos[v.idx()];
+    c = c / 4.0;
+    for (int a = 0; a < 3; ++a)
+      if (std::abs(coord(pos[quads[i][0].idx()], a) - coord(c, a)) < 1e-9) normal_axis[i] = a;
+    bool inside = true;
+    for (int a = 0; a < 3; ++a)
+      if (a != normal_axis[i]) inside = inside && std::abs(coord(c, a) - mid) < half;
+    in[i] = inside ? 1 : 0;
+  }
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t> by_edge;  // directed edge -> quad
+  for (std::size_t i = 0; i < quads.size(); ++i)
+    for (int e = 0; e < 4; ++e) by_edge[{quads[i][e].v, quads[i][(e + 1) % 4].v}] = i;
+  // inner copies of the patch boundary nodes, a quarter cell towards the patch centre
+  std::map<std::uint32_t, NodeId> copy;
+  std::vector<std::pair<Quad, GeomRef>> ring;
+  for (std::size_t i = 0; i < quads.size(); ++i) {
+    if (!in[i]) continue;
+    for (int e = 0; e < 4; ++e) {
+      NodeId a = quads[i][e], b = quads[i][(e + 1) % 4];
+      if (in[by_edge.at({b.v, a.v})]) continue;
+      for (NodeId v : {a, b})
+        if (!copy.count(v.v)) {
+          Vec3 p = pos[v.idx()];
+          double d[3] = {p.x, p.y, p.z};
+          for (int ax = 0; ax < 3; ++ax)
+            if (ax != normal_axis[i] && std::abs(std::abs(d[ax] - mid) - half) < 1e-9) d[ax] -= 0.25 * (d[ax] > mid ? 1 : -1);
+          copy[v.v] = NodeId(static_cast<std::uint32_t>(pos.size()));
+          pos.push_back(Vec3(d[0], d[1], d[2]));
+        }
+      ring.push_back({Quad{a, b, copy.at(b.v), copy.at(a.v)}, owners[i]});
+    }
+  }
+  for (std::size_t i = 0; i < quads.size(); ++i)
+    if (in[i])
+      for (NodeId& v : quads[i])
+        if (auto it = copy.find(v.v); it != copy.end()) v = it->second;
+  QuadMesh out;
+  for (const Vec3& p : pos) out.add_node(p);
+  for (std::size_t i = 0; i < quads.size(); ++i) out.add_quad(quads[i], owners[i]);
+  for (const auto& [q, o] : ring) out.add_quad(q, o);
+  return out;
+}
+
 QuadMesh cylinder_surface(int k, int m, double radius, double height) {
   // cap: centre square of k*k quads (nodes (k+1)^2) at half radius, then a ring to the circle of 4k nodes.
   QuadMesh q;

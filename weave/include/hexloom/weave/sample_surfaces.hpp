@@ -21,6 +21,10 @@ QuadMesh t_block_surface(int n, int m);
 /// Cube n*n*n (n even, >= 4) where on each face the two quads at one central edge are re-split along the other
 /// diagonal of their hexagon (a quad flip): two valence-3 and two valence-5 nodes per face.
 QuadMesh irregular_cube_surface(int n);
+/// Cube n*n*n whose six faces each carry a pillowed k*k patch at their centre (a ring of 4k quads around the
+/// patch, the surface trace of a sheet wrapped around a block of hexes under it): the patch corners give four
+/// valence-5 nodes outside and four valence-3 nodes inside on every face. Needs 1 <= k <= n - 2, n - k even.
+QuadMesh pillowed_patch_cube_surface(int n, int k);
 /// Cylinder: side mapped (4k around, m layers), caps O-grid (k*k centre square plus one ring), so the caps
 /// have four valence-3 nodes each.
 QuadMesh cylinder_surface(int k, int m, double radius = 1.0, double height = 1.0);
