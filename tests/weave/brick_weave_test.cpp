@@ -77,7 +77,8 @@ TEST(BrickWeave, CheckedInvariantsHoldAfterEveryMove) {
 
 TEST(BrickWeave, SameConnectivityAfterRotating37DegreesAboutAnArbitraryAxis) {
   for (const QuadMesh& m : {brick_surface(3, 5, 7), l_block_surface(2, 3), t_block_surface(2, 2),
-                            prism_surface(5, 3), cylinder_surface(3, 4), irregular_cube_surface(4)}) {
+                            prism_surface(5, 3), cylinder_surface(3, 4), irregular_cube_surface(4),
+                            pillowed_patch_cube_surface(6, 2)}) {
     QuadMesh rot = rotated(m, {0.267, -0.534, 0.802}, 37.0, {10.0, -3.0, 7.5});
     WeaveResult a = hexloom::weave::weave(m), b = hexloom::weave::weave(rot);
     EXPECT_EQ(a.complete, b.complete);
