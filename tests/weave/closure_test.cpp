@@ -3,8 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <fstream>
-#include <map>
 
 #include "hexloom/core/log.hpp"
 #include "hexloom/mesh/numbering.hpp"
@@ -75,77 +73,6 @@ TEST(CavityFill, ClosesBricksIrregularCubesCylindersAndPrisms) {
     EXPECT_EQ(hexloom::weave_test::faces_sharing_two_edges(m), 0u) << s.num_quads() << " quads";
     EXPECT_GT(f.sheets, 0u);
   }
-}
-
-/// A cavity stored as text: a count, then per quad four node ids and the hex behind it ('#' lines are comments).
-std::pair<std::vector<ww::CavityQuad>, std::vector<std::uint32_t>> read_cavity(const std::string& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::size_t n = 0;
-  while (std::getline(in, line))
-    if (!line.empty() && line[0] != '#') {
-      n = std::stoul(line);
-      break;
-    }
-  std::vector<ww::CavityQuad> q(n);
-  std::vector<std::uint32_t> behind(n);
-  for (std::size_t i = 0; i < n; ++i) in >> q[i][0] >> q[i][1] >> q[i][2] >> q[i][3] >> behind[i];
-  return {q, behind};
-}
-
-TEST(CavityFill, SeamsAndACavityPillowCloseARealStalledFront) {
-  // The front the weave's moves leave in a hexagonal prism: 14 quads, several of them two faces of one woven hex.
-  // Without seams no fill is found within the budget; with seams (and the pillowed second try) one is.
-  auto [q, behind] = read_cavity(std::string(HEXLOOM_SOURCE_DIR) + "/tests/weave/data/prism_stall_cavity.txt");
-  ASSERT_EQ(q.size(), 14u);
-  std::uint32_t first_new = 0;
-  for (const auto& x : q)
-    for (auto v : x) first_new = std::max(first_new, v + 1);
-  ww::CavityFillOptions opts;
-  opts.budget = 4000;
-  ww::CavityFillOptions no_seams = opts;
-  no_seams.seams = false;
-  EXPECT_FALSE(ww::fill_cavity(q, first_new, no_seams, {}, behind).closed);
-  ww::CavityFill f = ww::fill_cavity(q, first_new, opts, {}, behind);
-  ASSERT_TRUE(f.closed) << f.reason;
-  EXPECT_TRUE(f.pillowed);
-  EXPECT_GT(f.seams, 0u);
-  // a valid complex bounded by exactly the cavity, no hex sharing two faces with a woven hex behind it
-  HexMesh m;
-  for (std::uint32_t v = 0; v < first_new + f.nodes.size(); ++v) m.add_node(Vec3{});
-  std::map<std::array<std::uint32_t, 4>, int> faces;
-  for (const auto& h : f.hexes) {
-    Hex hx;
-    for (int k = 0; k < 8; ++k) hx[k] = NodeId(h[k]);
-    m.add_hex(hx);
-    std::map<std::uint32_t, int> per_woven;
-    for (const auto& fn : hexdesc::face_nodes) {
-      std::array<std::uint32_t, 4> key{h[fn[0]], h[fn[1]], h[fn[2]], h[fn[3]]};
-      std::sort(key.begin(), key.end());
-      ++faces[key];
-      for (std::size_t i = 0; i < q.size(); ++i) {
-        auto k2 = q[i];
-        std::sort(k2.begin(), k2.end());
-        if (k2 == key && behind[i] != 0xffffffffu) {
-          EXPECT_EQ(++per_woven[behind[i]], 1);
-        }
-      }
-    }
-  }
-  std::size_t once = 0;
-  for (const auto& [k, n] : faces) {
-    EXPECT_LE(n, 2);
-    once += n == 1 ? 1 : 0;
-  }
-  EXPECT_EQ(once, q.size());
-  for (auto x : q) {
-    std::sort(x.begin(), x.end());
-    EXPECT_EQ(faces[x], 1);
-  }
-  auto bad = check_valid(m);
-  EXPECT_TRUE(bad.empty()) << bad.front();
-  EXPECT_EQ(hexloom::weave_test::faces_sharing_two_edges(m), 0u);
-  for (const auto& n : f.nodes) EXPECT_LT(n.source, first_new);
 }
 
 TEST(CavityFill, RejectsOddOpenAndNonSphereSurfaces) {

@@ -170,3 +170,27 @@ TEST(SurfmeshWeave, MovesWhoseHexesMeetImproperlyAreRejected) {
     EXPECT_NE(r.report.find("weave stalled"), std::string::npos);
   }
 }
+
+TEST(SurfmeshWeave, PrismFrontWhoseLoopsCrossThemselvesClosesWhenAsked) {
+  // examples/shapes/prism.jou: the moves stall on a 16-quad front with 2 quads crossed twice by one loop. With the
+  // self-crossing search on (and a larger budget) seams, glued hexes, contractions and a cavity pillow close it;
+  // the fill passes every complex check (no improper contact, no two faces sharing two edges).
+  log::set_level(log::Level::Error);
+  geom::Model model;
+  int vol = model.prism(2.0, 6, 2.0);
+  QuadMesh q = volume_surface(model, vol, 0.75);
+  weave::WeaveResult stalled = weave::weave(q);
+  weave::WeaveOptions on;
+  on.closure_self_crossing = true;
+  on.closure_cavity_budget = 8000;
+  weave::WeaveResult r = weave::weave(q, on);
+  log::set_level(log::Level::Info);
+  ASSERT_FALSE(stalled.complete);
+  EXPECT_NE(stalled.report.find("crossed twice by one loop"), std::string::npos) << stalled.report;
+  ASSERT_TRUE(r.complete) << r.report;
+  EXPECT_EQ(r.stats.closed_cavities, 1u);
+  EXPECT_EQ(r.stats.knives, 0u);
+  EXPECT_TRUE(check_valid(r.hexes, &q).empty());
+  EXPECT_EQ(hexloom::weave_test::faces_sharing_two_edges(r.hexes), 0u);
+  EXPECT_EQ(hexloom::weave_test::improper_hex_pairs(r.hexes), 0u);
+}

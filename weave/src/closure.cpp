@@ -346,7 +346,8 @@ struct State {
 
 /// Whether `hexes` (all hexes outside surface S so far, seams applied) form a valid complex with S: distinct
 /// nodes per hex, no face in more than two of {hexes, S, the outside of the cavity (root quads)}, no two hexes
-/// sharing two faces (`outside[i]`: the hex behind root quad i, if any, counts too). Seams identify nodes, so two faces that were apart can become one.
+/// sharing two faces (`outside[i]`: the hex behind root quad i, if any, counts too), every two hexes meeting in a
+/// node, an edge or a face of both, no two faces sharing two edges. Seams identify nodes, so two faces that were apart can become one.
 bool complex_ok(const std::vector<CavityHex>& hexes, const std::vector<CavityQuad>& S,
                 const std::vector<CavityQuad>& root, const std::vector<std::uint32_t>& outside) {
   constexpr U kMark = kNo;  // a use that is no hex: a quad of S, or a root quad with nothing behind it
@@ -386,6 +387,45 @@ bool complex_ok(const std::vector<CavityHex>& hexes, const std::vector<CavityQua
   }
   std::sort(pairs.begin(), pairs.end());
   if (std::adjacent_find(pairs.begin(), pairs.end()) != pairs.end()) return false;  // two hexes share two faces
+  // every two hexes meet in one node, an edge of both or a face of both (anything else has no embedding)
+  {
+    std::vector<std::pair<U, U>> node_hex;
+    for (U h = 0; h < hexes.size(); ++h)
+      for (U v : hexes[h]) node_hex.push_back({v, h});
+    std::sort(node_hex.begin(), node_hex.end());
+    std::vector<std::uint64_t> touching;
+    for (std::size_t i = 0; i < node_hex.size();) {
+      std::size_t j = i;
+      while (j < node_hex.size() && node_hex[j].first == node_hex[i].first) ++j;
+      for (std::size_t a = i; a < j; ++a)
+        for (std::size_t b = a + 1; b < j; ++b) touching.push_back(detail::pair_key(node_hex[a].second, node_hex[b].second));
+      i = j;
+    }
+    std::sort(touching.begin(), touching.end());
+    touching.erase(std::unique(touching.begin(), touching.end()), touching.end());
+    auto is = [](unsigned m, bool face) {
+      if (face) {
+        for (const auto& fn : hexdesc::face_nodes)
+          if (m == ((1u << fn[0]) | (1u << fn[1]) | (1u << fn[2]) | (1u << fn[3]))) return true;
+        return false;
+      }
+      for (const auto& e : hexdesc::edge_nodes)
+        if (m == ((1u << e[0]) | (1u << e[1]))) return true;
+      return false;
+    };
+    for (std::uint64_t key : touching) {
+      const CavityHex& a = hexes[key >> 32];
+      const CavityHex& b = hexes[key & 0xffffffffu];
+      unsigned ma = 0, mb = 0;
+      int shared = 0;
+      for (int i = 0; i < 8; ++i)
+        for (int j = 0; j < 8; ++j)
+          if (a[i] == b[j]) ma |= 1u << i, mb |= 1u << j, ++shared;
+      if (shared == 1 || (shared == 2 && is(ma, false) && is(mb, false)) || (shared == 4 && is(ma, true) && is(mb, true)))
+        continue;
+      return false;
+    }
+  }
   // no two faces share two edges
   std::sort(edge_face.begin(), edge_face.end());
   pairs.clear();

@@ -49,6 +49,7 @@ FrontClosure close_front(const Front& F, const WeaveOptions& opts) {
   CavityFillOptions fo;
   fo.max_quads = opts.closure_max_cavity;
   fo.budget = opts.closure_cavity_budget;
+  fo.self_crossing = opts.closure_self_crossing;
   for (const std::vector<U>& comp : front_components(F)) {
     ++out.cavities;
     std::vector<CavityQuad> quads;

@@ -48,6 +48,9 @@ struct WeaveOptions {
   bool constructive_closure = true;
   std::size_t closure_max_cavity = 2000;    ///< larger cavities are left open
   std::size_t closure_cavity_budget = 2000; ///< surfaces expanded per cavity
+  /// Also search cavities whose loops cross themselves (CavityFillOptions::self_crossing). Off: at the default
+  /// budget no measured stall closed this way, and each try costs seconds (docs/weave.md).
+  bool closure_self_crossing = false;
   /// Full validity check of the partial weave after every move (expensive, O(n) per move).
   bool check_invariants = false;
   /// Build WeaveResult::stc (the final STC) for inspection, diagrams and dumps.
