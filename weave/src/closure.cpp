@@ -5,8 +5,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <map>
-#include <set>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -388,54 +386,20 @@ bool complex_ok(const std::vector<CavityHex>& hexes, const std::vector<CavityQua
   std::sort(pairs.begin(), pairs.end());
   if (std::adjacent_find(pairs.begin(), pairs.end()) != pairs.end()) return false;  // two hexes share two faces
   // every two hexes meet in one node, an edge of both or a face of both (anything else has no embedding)
-  {
-    std::vector<std::pair<U, U>> node_hex;
-    for (U h = 0; h < hexes.size(); ++h)
-      for (U v : hexes[h]) node_hex.push_back({v, h});
-    std::sort(node_hex.begin(), node_hex.end());
-    std::vector<std::uint64_t> touching;
-    for (std::size_t i = 0; i < node_hex.size();) {
-      std::size_t j = i;
-      while (j < node_hex.size() && node_hex[j].first == node_hex[i].first) ++j;
-      for (std::size_t a = i; a < j; ++a)
-        for (std::size_t b = a + 1; b < j; ++b) touching.push_back(detail::pair_key(node_hex[a].second, node_hex[b].second));
-      i = j;
-    }
-    std::sort(touching.begin(), touching.end());
-    touching.erase(std::unique(touching.begin(), touching.end()), touching.end());
-    auto is = [](unsigned m, bool face) {
-      if (face) {
-        for (const auto& fn : hexdesc::face_nodes)
-          if (m == ((1u << fn[0]) | (1u << fn[1]) | (1u << fn[2]) | (1u << fn[3]))) return true;
-        return false;
-      }
-      for (const auto& e : hexdesc::edge_nodes)
-        if (m == ((1u << e[0]) | (1u << e[1]))) return true;
-      return false;
-    };
-    for (std::uint64_t key : touching) {
-      const CavityHex& a = hexes[key >> 32];
-      const CavityHex& b = hexes[key & 0xffffffffu];
-      unsigned ma = 0, mb = 0;
-      int shared = 0;
-      for (int i = 0; i < 8; ++i)
-        for (int j = 0; j < 8; ++j)
-          if (a[i] == b[j]) ma |= 1u << i, mb |= 1u << j, ++shared;
-      if (shared == 1 || (shared == 2 && is(ma, false) && is(mb, false)) || (shared == 4 && is(ma, true) && is(mb, true)))
-        continue;
-      return false;
-    }
-  }
+  std::vector<std::pair<U, U>> node_hex;
+  for (U h = 0; h < hexes.size(); ++h)
+    for (U v : hexes[h]) node_hex.push_back({v, h});
+  std::sort(node_hex.begin(), node_hex.end());
+  pairs.clear();
+  detail::pairs_sharing_a_key(node_hex, pairs);
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  for (std::uint64_t key : pairs)
+    if (!detail::hexes_meet_properly(hexes[key >> 32], hexes[key & 0xffffffffu])) return false;
   // no two faces share two edges
   std::sort(edge_face.begin(), edge_face.end());
   pairs.clear();
-  for (std::size_t i = 0; i < edge_face.size();) {
-    std::size_t j = i;
-    while (j < edge_face.size() && edge_face[j].first == edge_face[i].first) ++j;
-    for (std::size_t a = i; a < j; ++a)
-      for (std::size_t b = a + 1; b < j; ++b) pairs.push_back(detail::pair_key(edge_face[a].second, edge_face[b].second));
-    i = j;
-  }
+  detail::pairs_sharing_a_key(edge_face, pairs);
   std::sort(pairs.begin(), pairs.end());
   return std::adjacent_find(pairs.begin(), pairs.end()) == pairs.end();
 }
@@ -735,45 +699,22 @@ std::vector<CavityHex> rebuild(const std::vector<State>& states, int leaf, U fir
   return M;
 }
 
-/// Why `hexes` is not an all-hex complex bounded by exactly the cavity `quads` (empty when it is): every hex has
-/// 8 distinct nodes, every face is used once (a cavity quad, with the hex inside) or twice, and no two hexes share
-/// two faces. Seams identify nodes, so the search's surface checks alone do not ensure this.
-std::string fill_problem(const std::vector<CavityHex>& hexes, const std::vector<CavityQuad>& quads) {
-  auto key = [](std::array<U, 4> f) {
-    std::sort(f.begin(), f.end());
-    return f;
-  };
-  struct Use {
-    int count = 0;
-    U hex[2] = {kNo, kNo};
-  };
-  std::map<std::array<U, 4>, Use> faces;
-  for (U h = 0; h < hexes.size(); ++h) {
-    for (int i = 0; i < 8; ++i)
-      for (int j = 0; j < i; ++j)
-        if (hexes[h][i] == hexes[h][j]) return fmt::format("a hex repeats node {}", hexes[h][i]);
-    for (const auto& fn : hexdesc::face_nodes) {
-      Use& u = faces[key({hexes[h][fn[0]], hexes[h][fn[1]], hexes[h][fn[2]], hexes[h][fn[3]]})];
-      if (u.count == 2) return "a face is shared by three hexes";
-      u.hex[u.count++] = h;
-    }
+/// Whether the faces that exactly one hex of `hexes` uses are the cavity `quads` (complex_ok checks the rest:
+/// distinct nodes, faces in at most two hexes, contacts).
+bool bounded_by(const std::vector<CavityHex>& hexes, const std::vector<CavityQuad>& quads) {
+  std::vector<std::array<U, 4>> faces, once, cavity;
+  for (const CavityHex& h : hexes)
+    for (const auto& fn : hexdesc::face_nodes) faces.push_back(detail::sorted4({h[fn[0]], h[fn[1]], h[fn[2]], h[fn[3]]}));
+  std::sort(faces.begin(), faces.end());
+  for (std::size_t i = 0; i < faces.size();) {
+    std::size_t j = i;
+    while (j < faces.size() && faces[j] == faces[i]) ++j;
+    if (j - i == 1) once.push_back(faces[i]);
+    i = j;
   }
-  std::size_t boundary = 0;
-  std::set<std::pair<U, U>> pairs;
-  for (const auto& [f, u] : faces) {
-    if (u.count == 1) {
-      ++boundary;
-      continue;
-    }
-    if (!pairs.insert({std::min(u.hex[0], u.hex[1]), std::max(u.hex[0], u.hex[1])}).second)
-      return "two hexes share two faces";
-  }
-  if (boundary != quads.size()) return fmt::format("{} boundary faces for a cavity of {} quads", boundary, quads.size());
-  for (const auto& q : quads) {
-    auto it = faces.find(key(q));
-    if (it == faces.end() || it->second.count != 1) return "a cavity quad is not a boundary face of the fill";
-  }
-  return {};
+  for (const auto& q : quads) cavity.push_back(detail::sorted4(q));
+  std::sort(cavity.begin(), cavity.end());
+  return once == cavity;
 }
 
 }  // namespace
@@ -802,12 +743,13 @@ CavityFill search_fill(const std::vector<CavityQuad>& quads, U first_new_node, c
   std::size_t sheets = 0, seams = 0;
   int leaf = s.run(quads, [&](int si) {
     hexes = rebuild(s.states, si, first_new_node, search_base, nodes, sheets, seams);
-    if (std::string why = fill_problem(hexes, quads); !why.empty()) {
-      s.last_reason = "fills found were not valid complexes (" + why + ")";
+    if (!complex_ok(hexes, {}, quads, outside)) {
+      s.last_reason = "fills found were not valid complexes (a face in three hexes, two hexes sharing two faces, "
+                      "two faces sharing two edges or hexes meeting improperly)";
       return false;
     }
-    if (!complex_ok(hexes, {}, quads, outside)) {
-      s.last_reason = "fills found had two faces sharing two edges or a hex sharing two faces with a woven one";
+    if (!bounded_by(hexes, quads)) {
+      s.last_reason = "fills found were not bounded by the cavity";
       return false;
     }
     return !accept || accept(hexes);

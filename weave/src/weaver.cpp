@@ -13,6 +13,7 @@
 #include "hexloom/core/log.hpp"
 #include "hexloom/mesh/numbering.hpp"
 #include "hexloom/weave/corner_marks.hpp"
+#include "keys.hpp"
 
 namespace hexloom::weave::detail {
 
@@ -234,39 +235,14 @@ bool Weaver::merge(U x, U y) {
 
 bool Weaver::meets_properly(U h) const {
   const Front& F = front_;
-  const auto& hn = F.hexes[h].n;
-  std::vector<U> others;
-  for (U v : hn)
+  contact_scratch_.clear();
+  for (U v : F.hexes[h].n)
     for (U g : F.nodes[v].hexes)
-      if (g != h && !F.hex_dead[g]) others.push_back(g);
-  std::sort(others.begin(), others.end());
-  others.erase(std::unique(others.begin(), others.end()), others.end());
-  auto mask_is = [](unsigned m, bool face) {
-    if (face) {
-      for (const auto& fn : hexdesc::face_nodes)
-        if (m == ((1u << fn[0]) | (1u << fn[1]) | (1u << fn[2]) | (1u << fn[3]))) return true;
-      return false;
-    }
-    for (const auto& e : hexdesc::edge_nodes)
-      if (m == ((1u << e[0]) | (1u << e[1]))) return true;
-    return false;
-  };
-  for (U g : others) {
-    const auto& gn = F.hexes[g].n;
-    unsigned mh = 0, mg = 0;
-    int shared = 0;
-    for (int i = 0; i < 8; ++i)
-      for (int j = 0; j < 8; ++j)
-        if (hn[i] == gn[j]) {
-          mh |= 1u << i;
-          mg |= 1u << j;
-          ++shared;
-        }
-    if (shared == 1) continue;
-    if (shared == 2 && mask_is(mh, false) && mask_is(mg, false)) continue;
-    if (shared == 4 && mask_is(mh, true) && mask_is(mg, true)) continue;
-    return false;
-  }
+      if (g != h && !F.hex_dead[g]) contact_scratch_.push_back(g);
+  std::sort(contact_scratch_.begin(), contact_scratch_.end());
+  contact_scratch_.erase(std::unique(contact_scratch_.begin(), contact_scratch_.end()), contact_scratch_.end());
+  for (U g : contact_scratch_)
+    if (!hexes_meet_properly(F.hexes[h].n, F.hexes[g].n)) return false;
   return true;
 }
 
