@@ -7,24 +7,12 @@
 #include <unordered_map>
 
 #include "hexloom/core/error.hpp"
+#include "hexloom/mesh/face_key.hpp"
 #include "hexloom/mesh/numbering.hpp"
 
 namespace hexloom {
 
 namespace {
-/// Face key independent of orientation and start node.
-std::array<std::uint32_t, 4> sorted_key(const Quad& q) {
-  std::array<std::uint32_t, 4> k{q[0].v, q[1].v, q[2].v, q[3].v};
-  std::sort(k.begin(), k.end());
-  return k;
-}
-struct KeyHash {
-  std::size_t operator()(const std::array<std::uint32_t, 4>& k) const noexcept {
-    std::size_t h = 1469598103934665603ull;
-    for (auto v : k) h = (h ^ v) * 1099511628211ull;
-    return h;
-  }
-};
 /// +1 if b is the same cycle as a, -1 if reversed, 0 if not the same node set.
 int same_cycle(const Quad& a, const Quad& b) {
   for (int s = 0; s < 4; ++s) {
@@ -46,7 +34,7 @@ FaceMatching match_faces(const HexMesh& m) {
   std::vector<std::uint32_t> off(m.num_nodes() + 1, 0);
   for (HexId h : id_range<HexId>(m.num_hexes()))
     for (int f = 0; f < 6; ++f) {
-      auto k = sorted_key(m.face_nodes(h, f));
+      auto k = face_key(m.face_nodes(h, f));
       keys[h.idx() * 6 + f] = k;
       ++off[k[0] + 1];
     }
@@ -151,16 +139,16 @@ std::vector<std::string> check_valid(const HexMesh& m, const QuadMesh* boundary,
     }
   }
   if (boundary) {
-    std::unordered_map<std::array<std::uint32_t, 4>, Quad, KeyHash> bq;
+    std::unordered_map<FaceKey, Quad, FaceKeyHash> bq;
     bq.reserve(boundary->num_quads() * 2);
-    for (const Quad& q : boundary->quads()) bq[sorted_key(q)] = q;
+    for (const Quad& q : boundary->quads()) bq[face_key(q)] = q;
     std::size_t matched = 0;
     for (std::size_t i = 0; i < fm.uses.size(); ++i) {
       if (fm.uses[i] != 1) continue;
       HexId h(i / 6);
       int f = static_cast<int>(i % 6);
       Quad q = m.face_nodes(h, f);
-      auto it = bq.find(sorted_key(q));
+      auto it = bq.find(face_key(q));
       if (it == bq.end()) {
         report(fmt::format("boundary face {} of hex {} is not a quad of the surface mesh", f + 1, h.v));
       } else {

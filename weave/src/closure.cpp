@@ -358,16 +358,16 @@ bool complex_ok(const std::vector<CavityHex>& hexes, const std::vector<CavityQua
   std::vector<Use> uses;
   uses.reserve(root.size() + S.size() + 6 * hexes.size());
   for (std::size_t i = 0; i < root.size(); ++i)
-    uses.push_back({detail::sorted4(root[i]),
+    uses.push_back({face_key(root[i]),
                     i < outside.size() && outside[i] != kNo ? (1u << 31) | outside[i] : kMark, root[i]});
-  for (const auto& q : S) uses.push_back({detail::sorted4(q), kMark, q});
+  for (const auto& q : S) uses.push_back({face_key(q), kMark, q});
   for (U h = 0; h < hexes.size(); ++h) {
     for (int i = 0; i < 8; ++i)
       for (int j = 0; j < i; ++j)
         if (hexes[h][i] == hexes[h][j]) return false;
     for (const auto& fn : hexdesc::face_nodes) {
       std::array<U, 4> c{hexes[h][fn[0]], hexes[h][fn[1]], hexes[h][fn[2]], hexes[h][fn[3]]};
-      uses.push_back({detail::sorted4(c), h, c});
+      uses.push_back({face_key(c), h, c});
     }
   }
   std::sort(uses.begin(), uses.end());
@@ -704,7 +704,7 @@ std::vector<CavityHex> rebuild(const std::vector<State>& states, int leaf, U fir
 bool bounded_by(const std::vector<CavityHex>& hexes, const std::vector<CavityQuad>& quads) {
   std::vector<std::array<U, 4>> faces, once, cavity;
   for (const CavityHex& h : hexes)
-    for (const auto& fn : hexdesc::face_nodes) faces.push_back(detail::sorted4({h[fn[0]], h[fn[1]], h[fn[2]], h[fn[3]]}));
+    for (const auto& fn : hexdesc::face_nodes) faces.push_back(face_key({h[fn[0]], h[fn[1]], h[fn[2]], h[fn[3]]}));
   std::sort(faces.begin(), faces.end());
   for (std::size_t i = 0; i < faces.size();) {
     std::size_t j = i;
@@ -712,7 +712,7 @@ bool bounded_by(const std::vector<CavityHex>& hexes, const std::vector<CavityQua
     if (j - i == 1) once.push_back(faces[i]);
     i = j;
   }
-  for (const auto& q : quads) cavity.push_back(detail::sorted4(q));
+  for (const auto& q : quads) cavity.push_back(face_key(q));
   std::sort(cavity.begin(), cavity.end());
   return once == cavity;
 }

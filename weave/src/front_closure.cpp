@@ -54,14 +54,14 @@ FrontClosure close_front(const Front& F, const WeaveOptions& opts) {
     ++out.cavities;
     std::vector<CavityQuad> quads;
     std::vector<std::uint32_t> outside;  // the woven hex behind each quad
-    std::unordered_map<std::array<U, 4>, U, Key4Hash> woven_hex;  // front face -> the hex it belongs to
+    std::unordered_map<std::array<U, 4>, U, FaceKeyHash> woven_hex;  // front face -> the hex it belongs to
     Vec3 centre;
     std::vector<U> seen;
     for (U f : comp) {
       const FaceRec& r = F.faces[f];
       quads.push_back(r.n);
       outside.push_back(r.hex_in == kNone ? 0xffffffffu : r.hex_in);
-      woven_hex[sorted4(r.n)] = r.hex_in;
+      woven_hex[face_key(r.n)] = r.hex_in;
       for (U v : r.n) seen.push_back(v);
     }
     std::sort(seen.begin(), seen.end());
@@ -74,7 +74,7 @@ FrontClosure close_front(const Front& F, const WeaveOptions& opts) {
         U owners[6];
         int n = 0;
         for (const auto& fn : hexdesc::face_nodes) {
-          auto it = woven_hex.find(sorted4({h[fn[0]], h[fn[1]], h[fn[2]], h[fn[3]]}));
+          auto it = woven_hex.find(face_key({h[fn[0]], h[fn[1]], h[fn[2]], h[fn[3]]}));
           if (it == woven_hex.end() || it->second == kNone) continue;
           for (int i = 0; i < n; ++i)
             if (owners[i] == it->second) return false;  // the two hexes would share two faces

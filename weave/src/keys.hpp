@@ -1,12 +1,13 @@
 #pragma once
 /// @file keys.hpp
-/// Internal: keys for hashing mesh entities by their nodes (edges, faces) and a small disjoint-set forest, shared
+/// Internal: edge keys (face keys: mesh/face_key.hpp), hex contacts and a small disjoint-set forest, shared
 /// by the STC builder, the weaver and the constructive closure.
 #include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
 
+#include "hexloom/mesh/face_key.hpp"
 #include "hexloom/mesh/numbering.hpp"
 
 namespace hexloom::weave::detail {
@@ -16,21 +17,6 @@ inline std::uint64_t pair_key(std::uint32_t a, std::uint32_t b) {
   if (b < a) std::swap(a, b);
   return (static_cast<std::uint64_t>(a) << 32) | b;
 }
-
-/// Face key: its four nodes sorted.
-inline std::array<std::uint32_t, 4> sorted4(std::array<std::uint32_t, 4> k) {
-  std::sort(k.begin(), k.end());
-  return k;
-}
-
-/// FNV-1a hash of a face key.
-struct Key4Hash {
-  std::size_t operator()(const std::array<std::uint32_t, 4>& k) const noexcept {
-    std::size_t h = 1469598103934665603ull;
-    for (auto v : k) h = (h ^ v) * 1099511628211ull;
-    return h;
-  }
-};
 
 /// Disjoint sets with path halving; unite keeps the smaller id as the root.
 struct Dsu {

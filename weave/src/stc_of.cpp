@@ -18,9 +18,7 @@ using U = std::uint32_t;
 constexpr U kNone = 0xffffffffu;
 
 using detail::Dsu;
-using detail::Key4Hash;
 using detail::pair_key;
-std::array<U, 4> sorted4(const Quad& q) { return detail::sorted4({q[0].v, q[1].v, q[2].v, q[3].v}); }
 // the four faces around local axis a, in cyclic order
 constexpr std::array<std::array<int, 4>, 3> kAround{{{0, 5, 2, 4}, {5, 1, 4, 3}, {0, 1, 2, 3}}};
 }  // namespace
@@ -75,13 +73,13 @@ Stc stc_of(const HexMesh& hm, const QuadMesh& surface) {
     return it->second;
   };
   // --- faces (STC edges)
-  std::unordered_map<std::array<U, 4>, U, Key4Hash> face_index;
+  std::unordered_map<std::array<U, 4>, U, FaceKeyHash> face_index;
   face_index.reserve(nh * 4);
   std::vector<std::array<U, 6>> hex_faces(nh);
   for (std::size_t h = 0; h < nh; ++h)
     for (int f = 0; f < 6; ++f) {
       Quad q = hm.face_nodes(HexId(h), f);
-      auto [it, ins] = face_index.try_emplace(sorted4(q), static_cast<U>(stc.edges.size()));
+      auto [it, ins] = face_index.try_emplace(face_key(q), static_cast<U>(stc.edges.size()));
       if (ins) {
         StcEdge e;
         e.nodes = q;
@@ -95,9 +93,9 @@ Stc stc_of(const HexMesh& hm, const QuadMesh& surface) {
       hex_faces[h][f] = it->second;
     }
   for (QuadId q : id_range<QuadId>(surface.num_quads())) {
-    auto it = face_index.find(sorted4(surface.quad(q)));
+    auto it = face_index.find(face_key(surface.quad(q)));
     if (it == face_index.end()) {  // partial weave: a bare whisker still on the front
-      it = face_index.try_emplace(sorted4(surface.quad(q)), static_cast<U>(stc.edges.size())).first;
+      it = face_index.try_emplace(face_key(surface.quad(q)), static_cast<U>(stc.edges.size())).first;
       StcEdge e;
       e.nodes = surface.quad(q);
       stc.edges.push_back(e);
@@ -112,7 +110,7 @@ Stc stc_of(const HexMesh& hm, const QuadMesh& surface) {
   std::vector<U> chord_of_root(stc.edges.size(), kNone);
   // number chords by their first boundary face (surface quad order), then the rest
   std::vector<U> quad_face(surface.num_quads());
-  for (QuadId q : id_range<QuadId>(surface.num_quads())) quad_face[q.idx()] = face_index.at(sorted4(surface.quad(q)));
+  for (QuadId q : id_range<QuadId>(surface.num_quads())) quad_face[q.idx()] = face_index.at(face_key(surface.quad(q)));
   auto assign_chord = [&](U f) {
     U r = cs.find(f);
     if (chord_of_root[r] == kNone) {
