@@ -11,29 +11,15 @@
 
 #include "hexloom/io/exodus.hpp"
 #include "hexloom/mesh/numbering.hpp"
+#include "fixtures/cli_run.hpp"
 
 using namespace hexloom;
 namespace fs = std::filesystem;
 
 namespace {
 
-struct CliRun {
-  int rc = -1;
-  std::string out;  ///< stdout and stderr together
-};
-
-CliRun run(const std::string& cmd) {
-  CliRun r;
-  std::string full = cmd + " 2>&1";
-  FILE* p = popen(full.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  int st = pclose(p);
-  r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+using hexloom::test::CliRun;
+CliRun run(const std::string& cmd) { return hexloom::test::run_command(cmd); }
 
 class E2E : public ::testing::Test {
  protected:

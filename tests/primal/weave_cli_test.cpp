@@ -10,26 +10,14 @@
 #include <filesystem>
 #include <fstream>
 
+#include "fixtures/cli_run.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-struct CliRun {
-  int rc = -1;
-  std::string out;  ///< stdout and stderr together
-};
-
-CliRun run(const std::string& cmd) {
-  CliRun r;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int st = pclose(p);
-  r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+using hexloom::test::CliRun;
+CliRun run(const std::string& cmd) { return hexloom::test::run_command(cmd); }
 
 class WeaveCli : public ::testing::Test {
  protected:

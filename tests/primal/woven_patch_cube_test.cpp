@@ -2,10 +2,8 @@
 // through the journal's primal steps (placement with untangling and smoothing, automatic pillowing), exported
 // to Exodus and checked by the independent checkers in ../shared/tools.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -18,21 +16,10 @@
 #include "hexloom/primal/smooth.hpp"
 #include "hexloom/weave/sample_surfaces.hpp"
 #include "hexloom/weave/weave.hpp"
+#include "fixtures/cli_run.hpp"
 
 using namespace hexloom;
 namespace fs = std::filesystem;
-
-namespace {
-int run(const std::string& cmd, std::string& out) {
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  if (!p) return -1;
-  std::array<char, 4096> buf;
-  std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
-  const int st = pclose(p);
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
-}  // namespace
 
 TEST(WovenPatchCube, ExportsValidWithMinScaledJacobianAbove02) {
   for (auto [n, k] : {std::pair{4, 2}, std::pair{6, 2}, std::pair{6, 4}}) {
@@ -64,17 +51,13 @@ TEST(WovenPatchCube, ExportsValidWithMinScaledJacobianAbove02) {
     io::write_exodus(em, f.string(), true);
     const fs::path tools(HEXLOOM_SHARED_TOOLS);
     ASSERT_TRUE(fs::exists(tools / "hexcheck.py")) << "independent checkers not found at " << tools;
-    std::string out;
-    EXPECT_EQ(run("/usr/bin/python3 " + (tools / "exo_check.py").string() + " " + f.string() + " --quiet --min-sj 0.2",
-                  out),
-              0)
-        << out;
+    test::CliRun exo =
+        test::run_command("/usr/bin/python3 " + (tools / "exo_check.py").string() + " " + f.string() + " --quiet --min-sj 0.2");
+    EXPECT_EQ(exo.rc, 0) << exo.out;
     const double volume = static_cast<double>(n) * n * n;
-    EXPECT_EQ(run("/usr/bin/python3 " + (tools / "hexcheck.py").string() + " " + f.string() +
-                      " --min-sj 0.2 --volume " + std::to_string(volume) + " --rel-tol 0.001",
-                  out),
-              0)
-        << out;
+    test::CliRun hex = test::run_command("/usr/bin/python3 " + (tools / "hexcheck.py").string() + " " + f.string() +
+                                         " --min-sj 0.2 --volume " + std::to_string(volume) + " --rel-tol 0.001");
+    EXPECT_EQ(hex.rc, 0) << hex.out;
     fs::remove(f);
   }
 }

@@ -15,13 +15,26 @@
 using namespace hexloom;
 
 namespace {
-QuadMesh volume_surface(geom::Model& model, int vol, double size) {
+/// The closed surface mesh of volume `vol` as the surface mesher makes it for `specs`.
+QuadMesh volume_surface(geom::Model& model, int vol, const surfmesh::MeshSpecs& specs) {
   ModelMesh mm;
-  surfmesh::MeshSpecs specs;
-  specs.default_size = size;
   surfmesh::mesh_volume_surfaces(model, mm, specs, {vol});
   std::vector<NodeId> l2g;
   return surfmesh::volume_boundary_quads(model, mm, vol, l2g);
+}
+
+QuadMesh volume_surface(geom::Model& model, int vol, double size) {
+  surfmesh::MeshSpecs specs;
+  specs.default_size = size;
+  return volume_surface(model, vol, specs);
+}
+
+/// The macaroni: a torus webcut by the x and y planes; the volume kept is the first one.
+int quarter_torus(geom::Model& model, double major, double minor) {
+  int vol = model.torus(major, minor);
+  model.webcut({vol}, geom::Plane{{0, 0, 0}, {1, 0, 0}});
+  model.webcut({vol}, geom::Plane{{0, 0, 0}, {0, 1, 0}});
+  return vol;
 }
 }  // namespace
 
@@ -53,9 +66,7 @@ TEST(SurfmeshWeave, CylinderAtCoarseSizeWeavesCompletely) {
 TEST(SurfmeshWeave, MacaroniWeavesOrStallsWithAReport) {
   log::set_level(log::Level::Error);
   geom::Model model;
-  int vol = model.torus(3.0, 1.0);
-  model.webcut({vol}, geom::Plane{{0, 0, 0}, {1, 0, 0}});
-  model.webcut({vol}, geom::Plane{{0, 0, 0}, {0, 1, 0}});
+  int vol = quarter_torus(model, 3.0, 1.0);
   QuadMesh q = volume_surface(model, vol, 0.6);
   weave::WeaveResult r = weave::weave(q);
   log::set_level(log::Level::Info);
@@ -75,7 +86,6 @@ namespace {
 QuadMesh transition_cube(int n, int m, std::map<std::size_t, std::size_t>& valence) {
   geom::Model model;
   int vol = model.brick(2, 2, 2);
-  ModelMesh mm;
   surfmesh::MeshSpecs specs;
   for (int c : model.volume_curves(vol)) {
     auto [a, b] = model.curve_vertices(c);
@@ -86,9 +96,7 @@ QuadMesh transition_cube(int n, int m, std::map<std::size_t, std::size_t>& valen
     specs.curves[c].hard = true;
   }
   for (int s : model.volume_surfaces(vol)) specs.surfaces[s].scheme = surfmesh::Scheme::Pave;
-  surfmesh::mesh_volume_surfaces(model, mm, specs, {vol});
-  std::vector<NodeId> l2g;
-  QuadMesh q = surfmesh::volume_boundary_quads(model, mm, vol, l2g);
+  QuadMesh q = volume_surface(model, vol, specs);
   valence.clear();
   for (NodeId v : id_range<NodeId>(q.num_nodes()))
     if (q.node_owner(v).dim == 2) ++valence[q.node_quads(v).size()];
@@ -126,13 +134,10 @@ TEST(SurfmeshWeave, CubeWithPavedFacesWeavesCompletely) {
     log::set_level(log::Level::Error);
     geom::Model model;
     int vol = model.brick(2, 2, 2);
-    ModelMesh mm;
     surfmesh::MeshSpecs specs;
     specs.default_size = size;
     for (int s : model.volume_surfaces(vol)) specs.surfaces[s].scheme = surfmesh::Scheme::Pave;
-    surfmesh::mesh_volume_surfaces(model, mm, specs, {vol});
-    std::vector<NodeId> l2g;
-    QuadMesh q = surfmesh::volume_boundary_quads(model, mm, vol, l2g);
+    QuadMesh q = volume_surface(model, vol, specs);
     weave::WeaveResult r = weave::weave(q);
     log::set_level(log::Level::Info);
     std::size_t irregular = 0;
@@ -153,9 +158,7 @@ TEST(SurfmeshWeave, MovesWhoseHexesMeetImproperlyAreRejected) {
   // an edge or a face, and this front stalls instead.
   log::set_level(log::Level::Error);
   geom::Model model;
-  int vol = model.torus(5.0, 1.5);
-  model.webcut({vol}, geom::Plane{{0, 0, 0}, {1, 0, 0}});
-  model.webcut({vol}, geom::Plane{{0, 0, 0}, {0, 1, 0}});
+  int vol = quarter_torus(model, 5.0, 1.5);
   QuadMesh q = volume_surface(model, vol, 0.75);
   weave::WeaveOptions off;
   off.check_hex_contacts = false;
