@@ -99,10 +99,7 @@ namespace {
 void expect_paved_quality(const char* name, geom::Model& m, int surface, double size) {
   SCOPED_TRACE(name);
   ModelMesh mm;
-  MeshSpecs specs;
-  specs.default_size = size;
-  specs.surfaces[surface].scheme = Scheme::Pave;
-  auto reports = mesh_surfaces(m, mm, specs, {surface});
+  auto reports = fixtures::pave_one(m, mm, surface, size);
   ASSERT_EQ(reports.size(), 1u);
   EXPECT_EQ(reports[0].scheme_used, Scheme::Pave);
   SurfaceQuality q = surface_quality(m, mm, surface);

@@ -222,10 +222,7 @@ Figures pave_face(geom::Model& m, int surface, double size, bool advancing_front
   const bool saved = opt.advancing_front;
   opt.advancing_front = advancing_front;
   ModelMesh mm;
-  MeshSpecs specs;
-  specs.default_size = size;
-  specs.surfaces[surface].scheme = Scheme::Pave;
-  auto reports = mesh_surfaces(m, mm, specs, {surface});
+  auto reports = fixtures::pave_one(m, mm, surface, size);
   opt.advancing_front = saved;
   EXPECT_EQ(reports.size(), 1u);
   used = detail::last_pave_method(surface);
@@ -306,10 +303,7 @@ void expect_whole_sphere_paved(const char* name, geom::Model& m, int volume, int
                                bool fine = true) {
   SCOPED_TRACE(name);
   ModelMesh mm;
-  MeshSpecs specs;
-  specs.default_size = size;
-  specs.surfaces[surface].scheme = Scheme::Pave;
-  auto reports = mesh_surfaces(m, mm, specs, {surface});
+  auto reports = fixtures::pave_one(m, mm, surface, size);
   ASSERT_EQ(reports.size(), 1u);
   EXPECT_EQ(reports[0].scheme_used, Scheme::Pave);
   EXPECT_EQ(reports[0].method, "advancing front");
