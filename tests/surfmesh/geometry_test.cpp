@@ -323,25 +323,31 @@ TEST(SurfMeshGeometry, ConesOfEveryShapeMeshClosedWithTheApexAsANode) {
   }
 }
 
+namespace {
+/// `scheme` on `surface` must fail with a MeshError naming the surface and containing `why`, leaving it unmeshed.
+void expect_refused(geom::Model& m, int surface, Scheme scheme, const std::string& why) {
+  ModelMesh mm;
+  MeshSpecs specs;
+  specs.surfaces[surface].scheme = scheme;
+  try {
+    mesh_surfaces(m, mm, specs, {surface});
+    ADD_FAILURE() << "expected a MeshError for " << to_string(scheme) << " on surface " << surface;
+  } catch (const MeshError& e) {
+    std::string w = e.what();
+    EXPECT_NE(w.find("surface " + std::to_string(surface)), std::string::npos) << w;
+    EXPECT_NE(w.find(why), std::string::npos) << w;
+  }
+  EXPECT_FALSE(mm.is_meshed(GeomRef::surface(surface)));
+}
+}  // namespace
+
 TEST(SurfMeshGeometry, MappingAConeApexFaceIsAClearError) {
   geom::Model m;
   m.frustum(2, 1, 0);
   const int lateral = 2;
   ASSERT_FALSE(m.surface_singularities(lateral).empty());
   EXPECT_EQ(auto_scheme(m, {}, lateral), Scheme::Pave);
-  for (Scheme s : {Scheme::Map, Scheme::Submap}) {
-    ModelMesh mm;
-    MeshSpecs specs;
-    specs.surfaces[lateral].scheme = s;
-    try {
-      mesh_surfaces(m, mm, specs, {lateral});
-      ADD_FAILURE() << "expected a MeshError for " << to_string(s);
-    } catch (const MeshError& e) {
-      std::string w = e.what();
-      EXPECT_NE(w.find("surface 2"), std::string::npos) << w;
-      EXPECT_NE(w.find("apex"), std::string::npos) << w;
-    }
-  }
+  for (Scheme s : {Scheme::Map, Scheme::Submap}) expect_refused(m, lateral, s, "apex");
 }
 
 // Map and submap refuse faces with holes (as CUBIT's map does); auto picks pave for them.
@@ -356,20 +362,7 @@ TEST(SurfMeshGeometry, FacesWithHolesArePavedByAutoAndRefusedByMapAndSubmap) {
   ASSERT_EQ(holed.size(), 2u);
   for (int s : holed) {
     EXPECT_EQ(auto_scheme(m, {}, s), Scheme::Pave) << "surface " << s;
-    for (Scheme sc : {Scheme::Map, Scheme::Submap}) {
-      ModelMesh mm;
-      MeshSpecs specs;
-      specs.surfaces[s].scheme = sc;
-      try {
-        mesh_surfaces(m, mm, specs, {s});
-        ADD_FAILURE() << "expected a MeshError for " << to_string(sc) << " on surface " << s;
-      } catch (const MeshError& e) {
-        std::string w = e.what();
-        EXPECT_NE(w.find("surface " + std::to_string(s)), std::string::npos) << w;
-        EXPECT_NE(w.find("holes"), std::string::npos) << w;
-      }
-      EXPECT_FALSE(mm.is_meshed(GeomRef::surface(s)));
-    }
+    for (Scheme sc : {Scheme::Map, Scheme::Submap}) expect_refused(m, s, sc, "holes");
   }
   ModelMesh mm;
   MeshSpecs specs;
