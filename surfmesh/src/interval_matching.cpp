@@ -145,6 +145,18 @@ bool build_and_solve(const IntervalProblem& P, const std::set<int>& surfaces, bo
           total[r] += 1;
           ++nterms;
         }
+      for (auto key : vp.circle_loops)
+        if (auto it = halfcol.find(key); it != halfcol.end()) {
+          // odd quad count iff the half count k = 2 mod 4: k = 4 q + 2 t + u, bit z = t and not u
+          int q = m.col(GLP_IV, 0, kInf, 0), t = m.col(GLP_BV, 0, 1, 0), u = m.col(GLP_BV, 0, 1, 0);
+          int z = m.col(GLP_BV, 0, 1, 0);
+          m.row({{it->second, 1}, {q, -4}, {t, -2}, {u, -1}}, GLP_FX, 0, 0);
+          m.row({{z, 1}, {t, -1}, {u, 1}}, GLP_LO, 0, 0);  // z >= t - u
+          m.row({{z, 1}, {t, -1}}, GLP_UP, 0, 0);          // z <= t
+          m.row({{z, 1}, {u, 1}}, GLP_UP, 1, 1);           // z <= 1 - u
+          total[z] += 1;
+          ++nterms;
+        }
       int mm = m.col(GLP_IV, 0, nterms + 1, 0);
       total[mm] -= 2;
       m.row(total, GLP_FX, -(vp.constant % 2), -(vp.constant % 2));

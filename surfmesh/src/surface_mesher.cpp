@@ -35,6 +35,7 @@ struct Plan {
   int cubed_n = 0;                  ///< > 0: a whole sphere, meshed as a cubed sphere with n x n per face
   int sphere_ring = 0;              ///< > 0: a whole sphere paved as two domes on an equator of this many nodes
   bool apex = false;                ///< a cone reaching its apex (developed domain, fan of quads at the apex)
+  double circle_size = 0;           ///< circle: target element size (sets the number of rings)
 };
 
 /// Target element size of a surface (its own size or count, else its volumes', else the defaults).
@@ -100,6 +101,27 @@ Plan plan_surface(const geom::Model& model, const MeshSpecs& specs, int s) {
   const SurfaceSpec* spec = surface_spec(specs, s);
   Scheme want = spec ? spec->scheme : Scheme::Auto;
   p.automatic = want == Scheme::Auto;
+  if (want == Scheme::Circle) {
+    // CUBIT's circle scheme: faces bounded by one closed loop (disks, caps)
+    auto refuse = [&](const std::string& why) {
+      return MeshError(fmt::format("circle surface {}: {}; scheme circle needs a face bounded by a single closed curve "
+                                   "loop (a disk); use pave",
+                                   s, why));
+    };
+    if (dom.closed_sphere()) throw refuse("the surface is a whole sphere with no boundary");
+    if (p.loops.empty()) throw refuse("the surface has no boundary loop (a closed periodic face)");
+    if (p.loops.size() > 1) throw refuse(fmt::format("the surface has {} boundary loops (holes)", p.loops.size()));
+    double perimeter = 0;
+    for (const auto& cu : p.loops[0]) {
+      // a loop through a seam closes a periodic face around itself (cylinder side, cone reaching its apex)
+      if (model.curve_is_seam(cu.curve))
+        throw refuse(fmt::format("its loop runs along the seam curve {} (a periodic face, not a disk)", cu.curve));
+      perimeter += model.curve_length(cu.curve);
+    }
+    p.scheme = Scheme::Circle;
+    p.circle_size = surface_size(model, specs, s, perimeter);
+    return p;
+  }
   if (dom.closed_sphere()) {
     if (want == Scheme::Pave) {  // two domes sharing the equator (detail/sphere_pave.hpp)
       const double circumference = 2 * std::numbers::pi * dom.sphere_radius();
@@ -193,6 +215,10 @@ void add_constraints(const Plan& p, IntervalProblem& P) {
     }
     P.equalities.push_back(ei);
     P.equalities.push_back(ej);
+  } else if (p.scheme == Scheme::Circle) {
+    IntervalProblem::EvenLoop e{p.surface, 0, {}, 4};
+    for (const auto& cu : p.loops[0]) e.curves.push_back(cu.curve);
+    P.even_loops.push_back(e);
   } else {
     for (std::size_t l = 0; l < p.loops.size(); ++l) {
       IntervalProblem::EvenLoop e{p.surface, static_cast<int>(l), {}, 6};
@@ -319,7 +345,26 @@ std::vector<Quad> apex_patch(const detail::SurfaceDomain& dom, ModelMesh& mesh, 
   return patch;
 }
 
-std::vector<Quad> mesh_one(const geom::Model& model, ModelMesh& mesh, const Plan& p) {
+/// Fixed interval counts (hard, or curves already meshed) that leave a circle face's loop odd or below 4.
+/// @throw MeshError naming the surface and the curves.
+void check_circle_counts(const Plan& p, const IntervalProblem& P) {
+  int sum = 0;
+  std::string fixed;
+  for (const auto& cu : p.loops[0]) {
+    const CurveTarget& t = P.curves.at(cu.curve);
+    if (!t.fixed) return;
+    const int k = static_cast<int>(std::lround(t.target));
+    sum += k;
+    fixed += fmt::format("{}curve {} has {} intervals", fixed.empty() ? "" : ", ", cu.curve, k);
+  }
+  if (sum % 2 == 0 && sum >= 4) return;
+  throw MeshError(fmt::format("circle surface {}: the interval counts of its loop are fixed ({}: {} in all); scheme "
+                              "circle needs an even count of at least 4",
+                              p.surface, fixed, sum));
+}
+
+std::vector<Quad> mesh_one(const geom::Model& model, ModelMesh& mesh, const Plan& p,
+                           detail::CircleLayout* circle = nullptr) {
   detail::SurfaceDomain dom(model, p.surface);
   if (p.cubed_n > 0) return detail::cubed_sphere(dom, mesh, p.cubed_n);
   if (p.sphere_ring > 0) {
@@ -330,7 +375,7 @@ std::vector<Quad> mesh_one(const geom::Model& model, ModelMesh& mesh, const Plan
     return detail::pave_whole_sphere(dom, mesh, p.sphere_ring, pole);
   }
   std::vector<BoundaryLoop> loops = detail::boundary_loops(model, mesh, dom, p.surface, p.dloops);
-  if (p.scheme == Scheme::Pave && dom.sphere() && !p.apex) {
+  if ((p.scheme == Scheme::Pave || p.scheme == Scheme::Circle) && dom.sphere() && !p.apex) {
     // a sphere face within about a hemisphere of its mean direction is paved in the conformal
     // stereographic domain with a size field (quads of one size on the sphere; detail/paver.hpp)
     double theta = 0;
@@ -375,6 +420,7 @@ std::vector<Quad> mesh_one(const geom::Model& model, ModelMesh& mesh, const Plan
     }
     return detail::submap_loop(dom, mesh, loops[0], edge_dir);
   }
+  if (p.scheme == Scheme::Circle) return detail::circle_loop(dom, mesh, loops[0], p.circle_size, circle);
   if (p.apex) {
     const double size = mean_edge(loops);
     std::vector<Quad> fan = apex_patch(dom, mesh, loops[0]);
@@ -405,7 +451,10 @@ std::vector<SurfaceMeshReport> run(const geom::Model& model, ModelMesh& mesh, co
       if (plans[s].apex)
         for (const auto& cu : plans[s].loops[0])
           if (model.curve_is_seam(cu.curve)) P.curves[cu.curve].min = std::max(P.curves[cu.curve].min, 3);
-    for (int s : todo) add_constraints(plans[s], P);
+    for (int s : todo) {
+      if (plans[s].scheme == Scheme::Circle) check_circle_counts(plans[s], P);
+      add_constraints(plans[s], P);
+    }
     for (int v : volumes) {
       IntervalProblem::VolumeParity vp;
       vp.volume = v;
@@ -425,6 +474,8 @@ std::vector<SurfaceMeshReport> run(const geom::Model& model, ModelMesh& mesh, co
           // the apex fan: m quads plus 2m - 2 more loop nodes for the paver, one quad more in parity
           if (p.apex) vp.constant += 1;
           for (std::size_t l = 0; l < p.loops.size(); ++l) vp.paved_loops.push_back({s, static_cast<int>(l)});
+        } else if (p.scheme == Scheme::Circle) {
+          vp.circle_loops.push_back({s, 0});
         }
       }
       P.parities.push_back(vp);
@@ -448,7 +499,8 @@ std::vector<SurfaceMeshReport> run(const geom::Model& model, ModelMesh& mesh, co
   for (int s : todo) {
     Timer t;
     const Plan& p = plans[s];
-    std::vector<Quad> quads = mesh_one(model, mesh, p);
+    detail::CircleLayout layout;
+    std::vector<Quad> quads = mesh_one(model, mesh, p, &layout);
     mesh.surface_quads[s] = std::move(quads);
     SurfaceQuality q = surface_quality(model, mesh, s);
     SurfaceMeshReport r;
@@ -457,6 +509,10 @@ std::vector<SurfaceMeshReport> run(const geom::Model& model, ModelMesh& mesh, co
     if (p.scheme == Scheme::Pave)
       r.method = detail::last_pave_method(s) == detail::PaveMethod::AdvancingFront ? "advancing front"
                                                                                   : "indirect fallback";
+    if (p.scheme == Scheme::Circle) {
+      r.method = fmt::format("centre {}x{}, {} ring{}", layout.a, layout.b, layout.rings, layout.rings == 1 ? "" : "s");
+      r.circle_a = layout.a, r.circle_b = layout.b, r.circle_rings = layout.rings;
+    }
     r.quads = q.quads;
     r.min_scaled_jacobian = q.min_scaled_jacobian;
     r.mean_scaled_jacobian = q.mean_scaled_jacobian;

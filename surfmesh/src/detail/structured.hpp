@@ -22,6 +22,24 @@ std::vector<Quad> map_loop(const SurfaceDomain& dom, ModelMesh& mesh, const Boun
 std::vector<Quad> submap_loop(const SurfaceDomain& dom, ModelMesh& mesh, const BoundaryLoop& loop,
                               const std::vector<int>& edge_dir);
 
+/// Layout of an O-grid made by circle_loop().
+struct CircleLayout {
+  int a = 0, b = 0;  ///< centre patch a x b quads, 2 (a + b) = N, a - b in {0, 1}
+  int rings = 0;     ///< rings of N quads from the patch boundary to the loop
+  double scale = 0;  ///< patch corners at this fraction of the way from the centroid to the loop
+};
+
+/// CUBIT's circle scheme on a single loop of N nodes (N even, >= 4): an O-grid of a mapped centre
+/// patch a x b (TFI, detail::map_loop) and `rings` rings of N quads out to the loop. The patch is a
+/// rounded square about the loop's centroid; the rings are spaced geometrically (radius fractions
+/// scale^(1 - k / rings)) so that their quads stay about square from the patch out to the loop, and
+/// their count follows the radial distance over the target `size` (at least 1).
+/// New nodes lie on the surface (dom.to3d). @param[out] layout if given.
+/// @throw MeshError naming the surface for an odd or too small N, or if the O-grid folds in the
+/// domain (a loop far from star-shaped about its centroid).
+std::vector<Quad> circle_loop(const SurfaceDomain& dom, ModelMesh& mesh, const BoundaryLoop& loop, double size,
+                              CircleLayout* layout = nullptr);
+
 /// Mesh a face covering a whole sphere as a cubed sphere (equiangular gnomonic projection of a cube
 /// with n x n quads per face; C. Ronchi et al., J. Comput. Phys. 124, 1996). 6 n^2 quads.
 std::vector<Quad> cubed_sphere(const SurfaceDomain& dom, ModelMesh& mesh, int n);

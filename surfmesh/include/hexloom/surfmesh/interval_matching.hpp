@@ -31,14 +31,18 @@ struct IntervalProblem {
     int min_sum = 2;
   };
   /// Even total quad count on a closed volume boundary:
-  /// sum over mapped faces of (a*b) + sum over paved faces of (boundary/2) + constant == even,
+  /// sum over mapped faces of (a*b) + sum over paved faces of (boundary/2) + sum over circle faces
+  /// of [boundary = 4 mod 8] + constant == even,
   /// where a, b are the sums over two adjacent sides and the paved contribution is the sum of the
-  /// loops' half counts (the paver's quad count parity is that of half its boundary count).
+  /// loops' half counts (the paver's quad count parity is that of half its boundary count). A circle
+  /// face (O-grid: a centre patch a x b with a + b = N/2, a - b in {0, 1}, and N quads per ring) has
+  /// a*b + N*rings quads, odd exactly when N/2 = 2 mod 4.
   struct VolumeParity {
     int volume = 0;
     struct MapFace { int surface; std::vector<int> a, b; };
     std::vector<MapFace> mapped;
     std::vector<std::pair<int, int>> paved_loops;  ///< (surface, loop) of EvenLoop entries
+    std::vector<std::pair<int, int>> circle_loops; ///< (surface, loop) of EvenLoop entries of circle faces
     int constant = 0;                              ///< quads of faces already meshed
   };
   std::vector<Equality> equalities;

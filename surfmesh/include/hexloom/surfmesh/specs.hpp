@@ -10,10 +10,11 @@
 
 namespace hexloom::surfmesh {
 
-/// Surface meshing schemes. Auto picks Map, Submap or Pave from the surface's corners (CUBIT rules).
-enum class Scheme { Auto, Map, Submap, Pave };
+/// Surface meshing schemes. Auto picks Map, Submap or Pave from the surface's corners (CUBIT rules);
+/// Circle (an O-grid for faces bounded by one closed loop: disks, caps) is only used when asked for.
+enum class Scheme { Auto, Map, Submap, Pave, Circle };
 std::string_view to_string(Scheme s);
-/// Parse "auto", "map", "submap", "pave" (case-insensitive). @return nullopt for anything else.
+/// Parse "auto", "map", "submap", "pave", "circle" (case-insensitive). @return nullopt for anything else.
 std::optional<Scheme> parse_scheme(std::string_view word);
 
 /// CUBIT vertex types used by corner picking (`surface <s> vertex <v> type end|side|corner|reversal`).
@@ -60,8 +61,11 @@ struct MeshSpecs {
 struct SurfaceMeshReport {
   int surface = 0;
   Scheme scheme_used = Scheme::Auto;
-  /// For paved surfaces, how: "advancing front" or "indirect fallback" (empty otherwise).
+  /// For paved surfaces, how: "advancing front" or "indirect fallback"; for circle surfaces the
+  /// layout, "centre 4x4, 2 rings" (empty otherwise).
   std::string method;
+  int circle_a = 0, circle_b = 0;  ///< circle: the centre patch is circle_a x circle_b quads
+  int circle_rings = 0;            ///< circle: rings of (boundary intervals) quads around the patch
   std::size_t quads = 0;
   double min_scaled_jacobian = 0;   ///< measured against the surface normal (negative = inverted)
   double mean_scaled_jacobian = 0;

@@ -1,0 +1,310 @@
+// Scheme circle (CUBIT's O-grid for faces bounded by one loop): counts, the boundary, quality on a disk,
+// closed even volume surfaces with circle caps (including the parity constraint of interval matching),
+// a spherical cap, and the refusals (holes, periodic faces, odd fixed intervals).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <iostream>
+#include <numbers>
+#include <set>
+#include <string>
+
+#include "hexloom/core/error.hpp"
+#include "hexloom/surfmesh/curve_mesher.hpp"
+#include "hexloom/surfmesh/surface_mesher.hpp"
+#include "hexloom/surfmesh/surface_quality.hpp"
+#include "test_util.hpp"
+
+namespace hexloom::surfmesh {
+namespace {
+
+using EdgeKey = std::pair<std::uint32_t, std::uint32_t>;
+EdgeKey key(NodeId a, NodeId b) { return a.v < b.v ? EdgeKey{a.v, b.v} : EdgeKey{b.v, a.v}; }
+
+/// Boundary intervals of a surface: the sum over its loop's curves (sphere seams are not boundaries).
+int loop_intervals(const geom::Model& m, const ModelMesh& mm, int s) {
+  int n = 0;
+  const auto loops = m.surface_loops(s);
+  for (const auto& cu : loops[0])
+    if (!m.curve_is_seam(cu.curve)) n += curve_intervals(mm, cu.curve);
+  return n;
+}
+
+/// Everything a circle mesh of surface s must satisfy whatever its size: the report's layout adds up,
+/// the mesh is valid, its open boundary is exactly the curve mesh of its loop, the four patch corners
+/// are its only irregular nodes and every node is on the surface.
+void expect_circle_mesh(const geom::Model& m, const ModelMesh& mm, const SurfaceMeshReport& r) {
+  const int s = r.surface;
+  SCOPED_TRACE("surface " + std::to_string(s));
+  EXPECT_EQ(r.scheme_used, Scheme::Circle);
+  const int N = loop_intervals(m, mm, s);
+  EXPECT_EQ(N % 2, 0);
+  EXPECT_GE(N, 4);
+  EXPECT_EQ(2 * (r.circle_a + r.circle_b), N);
+  EXPECT_TRUE(r.circle_a == r.circle_b || r.circle_a == r.circle_b + 1) << r.circle_a << " x " << r.circle_b;
+  EXPECT_GE(r.circle_rings, 1);
+  EXPECT_EQ(r.quads, static_cast<std::size_t>(r.circle_a * r.circle_b + N * r.circle_rings));
+  EXPECT_EQ(mm.surface_quads.at(s).size(), r.quads);
+  std::vector<NodeId> l2g;
+  QuadMesh qm = mm.extract_quads({{s, false}}, l2g);
+  auto problems = check_valid(qm, false);
+  EXPECT_TRUE(problems.empty()) << (problems.empty() ? "" : problems.front());
+  std::set<EdgeKey> open, curve;
+  for (std::size_t e = 0; e < qm.num_edges(); ++e)
+    if (qm.edge_quads(EdgeId(e)).size() == 1) {
+      const auto& ed = qm.edge(EdgeId(e));
+      open.insert(key(l2g[ed.a.v], l2g[ed.b.v]));
+    }
+  const auto loops = m.surface_loops(s);
+  for (const auto& cu : loops[0]) {
+    if (m.curve_is_seam(cu.curve)) continue;
+    const auto& cn = mm.curve_nodes.at(cu.curve);
+    for (std::size_t i = 0; i + 1 < cn.size(); ++i) curve.insert(key(cn[i], cn[i + 1]));
+  }
+  EXPECT_EQ(open, curve) << "the open boundary of the circle mesh is not the curve mesh";
+  SurfaceQuality q = surface_quality(m, mm, s);
+  EXPECT_EQ(q.inverted, 0u);
+  EXPECT_EQ(q.irregular_nodes, 4u);  // the patch corners (valence 3)
+  EXPECT_LT(q.max_distance_to_surface, 1e-6 * m.model_bbox().diagonal());
+}
+
+MeshSpecs circle_specs(const std::vector<int>& surfaces, double size) {
+  MeshSpecs specs;
+  specs.default_size = size;
+  for (int s : surfaces) specs.surfaces[s].scheme = Scheme::Circle;
+  return specs;
+}
+
+TEST(SurfMeshCircle, SchemeNameParses) {
+  EXPECT_EQ(parse_scheme("circle"), Scheme::Circle);
+  EXPECT_EQ(parse_scheme("CIRCLE"), Scheme::Circle);
+  EXPECT_EQ(to_string(Scheme::Circle), "circle");
+}
+
+// A planar disk of radius 5 (the top of a cylinder) at sizes r/2.5, r/5, r/10: an O-grid with the
+// counts above, and at r/5 min scaled Jacobian >= 0.5, mean >= 0.85.
+TEST(SurfMeshCircle, PlanarDiskIsAnOGridOfGoodQuads) {
+  const double r = 5;
+  for (double size : {r / 2.5, r / 5, r / 10}) {
+    SCOPED_TRACE("size " + std::to_string(size));
+    geom::Model m;
+    m.cylinder(2, r);
+    ASSERT_EQ(m.surface_kind(1), geom::SurfaceKind::Plane);
+    ModelMesh mm;
+    auto reports = mesh_surfaces(m, mm, circle_specs({1}, size), {1});
+    ASSERT_EQ(reports.size(), 1u);
+    expect_circle_mesh(m, mm, reports[0]);
+    SurfaceQuality q = surface_quality(m, mm, 1);
+    std::cout << "disk r " << r << " size " << size << ": " << to_string(reports[0]) << ", min shape " << q.min_shape
+              << "\n";
+    EXPECT_GE(q.min_scaled_jacobian, 0.5);
+    EXPECT_GE(q.mean_scaled_jacobian, 0.85);
+    // the rings grow with the radial distance over the size
+    if (size <= r / 10) {
+      EXPECT_GE(reports[0].circle_rings, 2);
+    }
+  }
+}
+
+// Cylinder caps with circle and the side mapped (auto): the volume's surface closes, even, outward and
+// watertight, at sizes giving boundary counts of each residue mod 8.
+TEST(SurfMeshCircle, CylinderCapsCloseWithAMappedSide) {
+  for (double size : {1.0, 0.9, 0.75, 0.6, 0.5}) {
+    SCOPED_TRACE("size " + std::to_string(size));
+    geom::Model m;
+    const int v = m.cylinder(4, 2);
+    std::vector<int> caps;
+    for (int s : m.volume_surfaces(v))
+      if (m.surface_kind(s) == geom::SurfaceKind::Plane) caps.push_back(s);
+    ASSERT_EQ(caps.size(), 2u);
+    ModelMesh mm;
+    MeshSpecs specs = circle_specs(caps, size);
+    specs.default_size.reset();
+    specs.volumes[v].size = size;
+    auto reports = mesh_volume_surfaces(m, mm, specs, {v});
+    ASSERT_EQ(reports.size(), 3u);
+    for (const auto& r : reports) {
+      std::cout << "cylinder size " << size << " " << to_string(r) << "\n";
+      if (std::find(caps.begin(), caps.end(), r.surface) != caps.end()) expect_circle_mesh(m, mm, r);
+      else EXPECT_EQ(r.scheme_used, Scheme::Map);
+    }
+    test::expect_done_when(m, mm, v);
+  }
+}
+
+// One circle cap and one paved cap on a quarter torus: the mapped torus face gives both caps the same
+// count N, and circle (odd iff N = 4 mod 8) plus pave (parity of N/2) is even only for N = 0 mod 8.
+// Size 0.785 asks for N = 12 on the radius 1.5 circles; interval matching must move it.
+TEST(SurfMeshCircle, IntervalMatchingKeepsTheVolumeEvenWithOneCircleCap) {
+  geom::Model m;
+  const int t = m.torus(5, 1.5);
+  m.webcut({t}, geom::Plane::axis_plane(geom::Axis::X));
+  m.webcut({t}, geom::Plane::axis_plane(geom::Axis::Y));
+  std::vector<int> caps;
+  for (int s : m.volume_surfaces(t))
+    if (m.surface_kind(s) == geom::SurfaceKind::Plane) caps.push_back(s);
+  ASSERT_EQ(caps.size(), 2u);
+  ModelMesh mm;
+  MeshSpecs specs;
+  specs.volumes[t].size = 2 * std::numbers::pi * 1.5 / 12;
+  specs.surfaces[caps[0]].scheme = Scheme::Circle;
+  specs.surfaces[caps[1]].scheme = Scheme::Pave;
+  auto reports = mesh_volume_surfaces(m, mm, specs, {t});
+  for (const auto& r : reports) {
+    std::cout << "quarter torus " << to_string(r) << "\n";
+    if (r.surface == caps[0]) expect_circle_mesh(m, mm, r);
+  }
+  EXPECT_EQ(loop_intervals(m, mm, caps[0]) % 8, 0);
+  EXPECT_EQ(loop_intervals(m, mm, caps[1]), loop_intervals(m, mm, caps[0]));
+  test::expect_done_when(m, mm, t);
+}
+
+// Both caps of the quarter torus with circle (the shape of examples/shapes/quarter_torus_circle.jou).
+TEST(SurfMeshCircle, QuarterTorusCapsWithCircleCloseEven) {
+  for (double size : {0.75, 0.5}) {
+    SCOPED_TRACE("size " + std::to_string(size));
+    geom::Model m;
+    const int t = m.torus(5, 1.5);
+    m.webcut({t}, geom::Plane::axis_plane(geom::Axis::X));
+    m.webcut({t}, geom::Plane::axis_plane(geom::Axis::Y));
+    std::vector<int> caps;
+    for (int s : m.volume_surfaces(t))
+      if (m.surface_kind(s) == geom::SurfaceKind::Plane) caps.push_back(s);
+    ASSERT_EQ(caps.size(), 2u);
+    ModelMesh mm;
+    MeshSpecs specs = circle_specs(caps, size);
+    specs.default_size.reset();
+    specs.volumes[t].size = size;
+    auto reports = mesh_volume_surfaces(m, mm, specs, {t});
+    for (const auto& r : reports) {
+      std::cout << "quarter torus size " << size << " " << to_string(r) << "\n";
+      if (std::find(caps.begin(), caps.end(), r.surface) != caps.end()) {
+        expect_circle_mesh(m, mm, r);
+        EXPECT_GE(r.min_scaled_jacobian, 0.5);
+      }
+    }
+    test::expect_done_when(m, mm, t);
+  }
+}
+
+// A spherical cap bounded by one circle (the dome of a hemisphere) takes scheme circle too; with the
+// flat disk also circle the hemisphere closes even.
+TEST(SurfMeshCircle, HemisphereDomeAndDiskWithCircle) {
+  geom::Model m;
+  geom::SphereOptions o;
+  o.z = 1;
+  const int v = m.sphere(3, o);
+  std::vector<int> faces = m.volume_surfaces(v);
+  ASSERT_EQ(faces.size(), 2u);
+  ModelMesh mm;
+  MeshSpecs specs = circle_specs(faces, 0.6);
+  specs.default_size.reset();
+  specs.volumes[v].size = 0.6;
+  auto reports = mesh_volume_surfaces(m, mm, specs, {v});
+  ASSERT_EQ(reports.size(), 2u);
+  for (const auto& r : reports) {
+    std::cout << "hemisphere " << (m.surface_kind(r.surface) == geom::SurfaceKind::Plane ? "disk " : "dome ")
+              << to_string(r) << "\n";
+    expect_circle_mesh(m, mm, r);
+    EXPECT_GE(r.min_scaled_jacobian, 0.5);
+  }
+  test::expect_done_when(m, mm, v);
+}
+
+/// `scheme circle` on surface s is refused with a MeshError naming the surface and containing `why`;
+/// nothing is meshed.
+void expect_refused(const geom::Model& m, int s, const std::string& why) {
+  ModelMesh mm;
+  try {
+    mesh_surfaces(m, mm, circle_specs({s}, 1.0), {s});
+    ADD_FAILURE() << "surface " << s << ": expected a MeshError";
+  } catch (const MeshError& e) {
+    const std::string w = e.what();
+    EXPECT_NE(w.find("circle surface " + std::to_string(s) + ":"), std::string::npos) << w;
+    EXPECT_NE(w.find(why), std::string::npos) << w;
+  }
+  EXPECT_FALSE(mm.is_meshed(GeomRef::surface(s)));
+  EXPECT_TRUE(mm.surface_quads.empty());
+}
+
+TEST(SurfMeshCircle, FacesWithHolesAndPeriodicFacesAreRefused) {
+  geom::Model m;
+  const int b = m.brick(10, 10, 4);
+  const int c = m.cylinder(6, 2);
+  const int v = m.subtract({c}, {b}).front();
+  int holed = 0, side = 0;
+  for (int s : m.volume_surfaces(v)) {
+    if (m.surface_loops(s).size() > 1) {
+      expect_refused(m, s, "2 boundary loops (holes)");
+      ++holed;
+    } else if (m.surface_kind(s) == geom::SurfaceKind::Cylinder) {
+      expect_refused(m, s, "seam");
+      ++side;
+    }
+  }
+  EXPECT_EQ(holed, 2);
+  EXPECT_EQ(side, 1);
+  geom::Model ball;
+  ball.sphere(3);
+  expect_refused(ball, 1, "whole sphere");
+}
+
+// A hard odd (or too small) count on the circle of a cap: a MeshError naming the surface and the curve,
+// from mesh surface and from mesh volume; an even hard count is kept.
+TEST(SurfMeshCircle, FixedOddIntervalsAreRefusedNamingSurfaceAndCurve) {
+  for (int n : {7, 2, 16}) {
+    SCOPED_TRACE("interval " + std::to_string(n));
+    geom::Model m;
+    const int v = m.cylinder(4, 2);
+    const int cap = 1;
+    ASSERT_EQ(m.surface_kind(cap), geom::SurfaceKind::Plane);
+    ASSERT_EQ(m.surface_loops(cap).size(), 1u);
+    ASSERT_EQ(m.surface_loops(cap)[0].size(), 1u);
+    const int curve = m.surface_loops(cap)[0][0].curve;
+    MeshSpecs specs = circle_specs({cap}, 0.5);
+    specs.curves[curve].intervals = n;
+    specs.curves[curve].hard = true;
+    for (bool volume : {false, true}) {
+      ModelMesh mm;
+      if (n % 2 == 0 && n >= 4) {
+        auto reports = volume ? mesh_volume_surfaces(m, mm, specs, {v}) : mesh_surfaces(m, mm, specs, {cap});
+        EXPECT_EQ(curve_intervals(mm, curve), n);
+        for (const auto& r : reports)
+          if (r.surface == cap) expect_circle_mesh(m, mm, r);
+        if (volume) test::expect_done_when(m, mm, v);
+        continue;
+      }
+      try {
+        if (volume) mesh_volume_surfaces(m, mm, specs, {v});
+        else mesh_surfaces(m, mm, specs, {cap});
+        ADD_FAILURE() << "expected a MeshError";
+      } catch (const MeshError& e) {
+        const std::string w = e.what();
+        EXPECT_NE(w.find("circle surface " + std::to_string(cap) + ":"), std::string::npos) << w;
+        EXPECT_NE(w.find("curve " + std::to_string(curve) + " has " + std::to_string(n) + " intervals"),
+                  std::string::npos)
+            << w;
+        EXPECT_NE(w.find("even"), std::string::npos) << w;
+      }
+      EXPECT_TRUE(mm.surface_quads.empty());
+    }
+  }
+}
+
+// Auto does not pick circle: a disk stays paved.
+TEST(SurfMeshCircle, AutoSchemeIsUnchanged) {
+  geom::Model m;
+  m.cylinder(2, 5);
+  EXPECT_NE(auto_scheme(m, {}, 1), Scheme::Circle);
+  ModelMesh mm;
+  MeshSpecs specs;
+  specs.default_size = 1.0;
+  auto reports = mesh_surfaces(m, mm, specs, {1});
+  ASSERT_EQ(reports.size(), 1u);
+  EXPECT_NE(reports[0].scheme_used, Scheme::Circle);
+  std::vector<NodeId> l2g;
+  EXPECT_TRUE(check_valid(mm.extract_quads({{1, false}}, l2g), false).empty());
+}
+
+}  // namespace
+}  // namespace hexloom::surfmesh
