@@ -4,3 +4,8 @@ hexloom_add_test(e2e_tests SOURCES e2e_test.cpp DEPENDS hexloom::io LABELS e2e)
 target_compile_definitions(e2e_tests PRIVATE HEXLOOM_EXE="$<TARGET_FILE:hexloom>")
 add_dependencies(e2e_tests hexloom)
 target_include_directories(e2e_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # fixtures/cli_run.hpp
+# the quarter torus with circle caps, woven (examples/shapes/quarter_torus_circle.jou)
+hexloom_add_test(circle_weave_tests SOURCES circle_weave_test.cpp DEPENDS hexloom::io LABELS e2e)
+target_compile_definitions(circle_weave_tests PRIVATE HEXLOOM_EXE="$<TARGET_FILE:hexloom>")
+add_dependencies(circle_weave_tests hexloom)
+target_include_directories(circle_weave_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # fixtures/cli_run.hpp
