@@ -1,3 +1,8 @@
 add_executable(weave_bench weave_bench.cpp)
 target_link_libraries(weave_bench PRIVATE hexloom::weave benchmark::benchmark)
 hexloom_warnings(weave_bench)
+
+# Weave statistics of a journal's volume under chosen options (knives, geometric sheet merges, closure).
+add_executable(weave_probe weave_probe.cpp)
+target_link_libraries(weave_probe PRIVATE hexloom::journal hexloom::weave hexloom::surfmesh)
+hexloom_warnings(weave_probe)

@@ -261,3 +261,37 @@ TEST(WeaveConstructs, CubeWithPillowedPatchesOnEveryFaceWeavesCompletely) {
     EXPECT_EQ(hexloom::weave_test::improper_hex_pairs(r.hexes), 0u);
   }
 }
+
+namespace {
+/// Square ring of voxels: an (n x n x h) block without its central (k x k x h) column (n - k even), a volume of
+/// genus 1 whose structured mesh has merged sheets: every z-layer is an annulus bounded by two surface loops.
+QuadMesh voxel_ring(int n, int k, int h) {
+  std::vector<bool> cells(static_cast<std::size_t>(n * n * h), true);
+  const int lo = (n - k) / 2;
+  for (int z = 0; z < h; ++z)
+    for (int y = lo; y < lo + k; ++y)
+      for (int x = lo; x < lo + k; ++x) cells[static_cast<std::size_t>(x + n * (y + n * z))] = false;
+  return ww::voxel_surface(n, n, h, cells);
+}
+}  // namespace
+
+TEST(WeaveConstructs, RingWeavesIntoItsStructuredCountWithMergedSheets) {
+  // Known answer: (n^2 - k^2) h hexes; sheets: h annular z-layers (each two surface loops: merged), and per
+  // direction n - k full slabs plus 2k slab pieces on either side of the hole: h + 2 (n - k + 2k) sheets.
+  for (auto [n, k, h] : {std::tuple{3, 1, 1}, std::tuple{3, 1, 2}, std::tuple{4, 2, 3}, std::tuple{5, 1, 2}}) {
+    SCOPED_TRACE(testing::Message() << "ring " << n << "/" << k << "/" << h);
+    QuadMesh s = voxel_ring(n, k, h);
+    ww::WeaveResult r = ww::weave(s);
+    ASSERT_TRUE(r.complete) << r.report;
+    EXPECT_EQ(r.stats.hexes, static_cast<std::size_t>((n * n - k * k) * h));
+    auto nv = ww::node_valences(r.hexes, s.num_nodes());
+    EXPECT_EQ(nv.regular_interior_nodes, nv.interior_nodes);
+    EXPECT_EQ(r.stats.sheets, static_cast<std::size_t>(h + 2 * (n + k)));
+    EXPECT_EQ(r.stats.merged_sheets, static_cast<std::size_t>(h));
+    EXPECT_EQ(r.stc.num_merged_sheets(), static_cast<std::size_t>(h));
+    EXPECT_EQ(r.stats.sheet_merges, static_cast<std::size_t>(h));
+    EXPECT_EQ(r.stats.blind_chords + r.stats.knives, 0u);
+    EXPECT_TRUE(check_valid(r.hexes, &s).empty());
+    EXPECT_EQ(hexloom::weave_test::faces_sharing_two_edges(r.hexes), 0u);
+  }
+}

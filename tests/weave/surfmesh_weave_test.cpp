@@ -8,6 +8,7 @@
 
 #include "hexloom/core/log.hpp"
 #include "hexloom/geom/model.hpp"
+#include "hexloom/mesh/numbering.hpp"
 #include "hexloom/surfmesh/surface_mesher.hpp"
 #include "hexloom/weave/weave.hpp"
 #include "mesh_checks.hpp"
@@ -196,4 +197,42 @@ TEST(SurfmeshWeave, PrismFrontWhoseLoopsCrossThemselvesClosesWhenAsked) {
   EXPECT_TRUE(check_valid(r.hexes, &q).empty());
   EXPECT_EQ(hexloom::weave_test::faces_sharing_two_edges(r.hexes), 0u);
   EXPECT_EQ(hexloom::weave_test::improper_hex_pairs(r.hexes), 0u);
+}
+
+TEST(SurfmeshWeave, KnifeFormationLeavesKnivesOnTheMacaroni) {
+  // The paper's knife formation (WeaveOptions::form_knives): on the macaroni at size 0.6 a seam would fold faces
+  // whose chord crosses itself onto themselves. Off (the default), those moves are refused; on, the face is
+  // collapsed and the hex behind it is left as a knife: a hex whose face has two opposite nodes identified.
+  log::set_level(log::Level::Error);
+  geom::Model model;
+  int vol = quarter_torus(model, 3.0, 1.0);
+  QuadMesh q = volume_surface(model, vol, 0.6);
+  weave::WeaveResult off = weave::weave(q);
+  weave::WeaveOptions on_opts;
+  on_opts.form_knives = true;
+  weave::WeaveResult on = weave::weave(q, on_opts);
+  log::set_level(log::Level::Info);
+  EXPECT_EQ(off.stats.knives, 0u);
+  EXPECT_TRUE(off.knives.empty());
+  EXPECT_GT(off.stats.knives_prevented, 0u);
+  ASSERT_GE(on.stats.knives, 1u);
+  EXPECT_EQ(on.knives.size(), on.stats.knives);
+  EXPECT_LT(on.stats.knives_prevented, off.stats.knives_prevented);
+  for (const auto& k : on.knives) {
+    // exactly one pair of equal nodes, and they are opposite corners of one face of the hex
+    int pairs = 0, diagonal = 0;
+    for (int i = 0; i < 8; ++i)
+      for (int j = 0; j < i; ++j)
+        if (k[i] == k[j]) {
+          ++pairs;
+          for (const auto& fn : hexdesc::face_nodes)
+            if ((fn[0] == i && fn[2] == j) || (fn[2] == i && fn[0] == j) || (fn[1] == i && fn[3] == j) ||
+                (fn[3] == i && fn[1] == j))
+              ++diagonal;
+        }
+    EXPECT_EQ(pairs, 1);
+    EXPECT_EQ(diagonal, 1);
+  }
+  EXPECT_TRUE(check_valid(on.hexes).empty());  // the hexes other than the knives are a valid complex
+  EXPECT_TRUE(check_valid(off.hexes).empty());
 }

@@ -291,9 +291,12 @@ std::string Front::verify() const {
   if (nf != front_faces) bad("front face count mismatch");
   for (U h = 0; h < hexes.size(); ++h) {
     if (hex_dead[h]) continue;
+    int repeats = 0;
     for (int i = 0; i < 8; ++i)
       for (int j = 0; j < i; ++j)
-        if (hexes[h].n[i] == hexes[h].n[j]) bad("hex h" + std::to_string(h) + " repeats a node");
+        if (hexes[h].n[i] == hexes[h].n[j]) ++repeats;
+    // a knife repeats one node (two opposite corners of one face identified)
+    if (repeats > 1) bad("hex h" + std::to_string(h) + " repeats " + std::to_string(repeats) + " nodes");
   }
   return out;
 }
@@ -346,6 +349,14 @@ bool Front::hexes_adjacent(U a, U b) const {
   std::vector<U> nb;
   hex_neighbors(a, nb);
   return std::find(nb.begin(), nb.end(), b) != nb.end();
+}
+
+bool Front::is_knife(U h) const {
+  const auto& n = hexes[h].n;
+  for (int i = 0; i < 8; ++i)
+    for (int j = 0; j < i; ++j)
+      if (n[i] == n[j]) return true;
+  return false;
 }
 
 bool Front::share_hex(U x, U y) const {

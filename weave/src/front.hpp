@@ -67,7 +67,8 @@ struct Undo {
 
 /// Counters that roll back with a move.
 struct Counters {
-  std::size_t seams = 0, sheet_merges = 0, crossings = 0, blind_hexes = 0, removed_hex_seams = 0;
+  std::size_t seams = 0, sheet_merges = 0, crossings = 0, blind_hexes = 0, removed_hex_seams = 0, knives = 0,
+              geometric_merges = 0;
 };
 
 /// The weave state.
@@ -123,6 +124,8 @@ class Front {
   void hex_neighbors(U h, std::vector<U>& out) const;
   [[nodiscard]] bool hexes_adjacent(U a, U b) const;
   [[nodiscard]] bool share_hex(U x, U y) const;
+  /// Whether hex h is a knife (two of its nodes identified by a knife formation).
+  [[nodiscard]] bool is_knife(U h) const;
 
  private:
   void push(Op op, U a, U b = 0, U c = 0) { log_.push_back({op, a, b, c}); }

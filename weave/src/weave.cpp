@@ -113,6 +113,10 @@ WeaveResult weave(const QuadMesh& surface, const WeaveOptions& opts) {
     if (F.hex_dead[h]) continue;
     Hex hx;
     for (int k = 0; k < 8; ++k) hx[k] = NodeId(map[F.hexes[h].n[k]]);
+    if (F.is_knife(h)) {
+      res.knives.push_back({hx[0], hx[1], hx[2], hx[3], hx[4], hx[5], hx[6], hx[7]});
+      continue;
+    }
     res.hexes.add_hex(hx);
   }
   map.resize(F.nodes.size() + fc.new_pos.size(), kNone);
@@ -130,11 +134,12 @@ WeaveResult weave(const QuadMesh& surface, const WeaveOptions& opts) {
   st.hexes = res.hexes.num_hexes();
   st.seams = F.counters.seams;
   st.sheet_merges = F.counters.sheet_merges;
+  st.geometric_sheet_merges = F.counters.geometric_merges;
   st.crossings = F.counters.crossings;
   st.blind_chord_hexes = F.counters.blind_hexes;
   st.removed_hex_seams = F.counters.removed_hex_seams;
   st.knives_prevented = F.knives_prevented;
-  st.knives = 0;
+  st.knives = res.knives.size();
   st.moves = w.moves();
   st.rejected_moves = w.rejected();
   st.closure_searches = w.closures();
@@ -208,12 +213,12 @@ std::string to_string(const WeaveStats& s) {
   return fmt::format(
       "hexes {}\nsheets {}\nmerged sheets {}\nself-intersecting sheets {}\nchords {}\nblind chords {}\n"
       "self-intersecting chords {}\nseams {}\nremoved-hex seams {}\nknives {}\nmoves {}\nseconds {:.3f}\n"
-      "crossings {}\nblind-chord hexes {}\nsheet merges {}\nrejected moves {}\nknives prevented {}\n"
+      "crossings {}\nblind-chord hexes {}\nsheet merges {}\ngeometric sheet merges {}\nrejected moves {}\nknives prevented {}\n"
       "closure searches {}\nrule 1 relaxed {}\ninitial sheets {}\nself-intersecting loops {}\n"
       "closed cavities {}\nclosure hexes {}\nclosure sheets {}\n",
       s.hexes, s.sheets, s.merged_sheets, s.self_intersecting_sheets, s.chords, s.blind_chords,
       s.self_intersecting_chords, s.seams, s.removed_hex_seams, s.knives, s.moves, s.seconds, s.crossings,
-      s.blind_chord_hexes, s.sheet_merges, s.rejected_moves, s.knives_prevented, s.closure_searches,
+      s.blind_chord_hexes, s.sheet_merges, s.geometric_sheet_merges, s.rejected_moves, s.knives_prevented, s.closure_searches,
       s.rule1_relaxed_seeds, s.initial_sheets, s.self_intersecting_loops, s.closed_cavities, s.closure_hexes,
       s.closure_sheets);
 }

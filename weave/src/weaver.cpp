@@ -220,13 +220,38 @@ bool Weaver::merge(U x, U y) {
   if (x < ns && y < ns) return reject("merge: two surface nodes");  // two surface nodes are distinct nodes of the mesh
   U keep = (x < ns || (y >= ns && x < y)) ? x : y;
   U drop = keep == x ? y : x;
-  if (F.share_hex(keep, drop)) return reject("merge: nodes share a hex");  // a hex would repeat a node
+  // A front face with both nodes, at opposite corners, would fold onto itself along its other diagonal: the
+  // two sheetchords of its chord become adjacent. With knife formation on (and that chord crossing itself, as
+  // in the paper) the face is collapsed and the hex behind it left as a knife; otherwise the move is refused.
+  U fold = kNone;
   for (U g : F.nodes[drop].faces) {
     int kd = F.index_in(g, drop);
     int kk = F.index_in(g, keep);
     if (kk < 0) continue;
-    if ((kd + 2) % 4 == kk) ++F.knives_prevented;  // the face would fold onto itself: a knife
+    const FaceRec& r = F.faces[g];
+    const bool opposite = (kd + 2) % 4 == kk;
+    if (opposite && fold == kNone && opts_.form_knives && r.hex_in != kNone && !F.is_knife(r.hex_in) &&
+        F.sheets.find(r.sheet[0]) == F.sheets.find(r.sheet[1])) {
+      fold = g;
+      continue;
+    }
+    if (opposite) ++F.knives_prevented;  // the face would fold onto itself: a knife
     return reject("merge: nodes on one face");
+  }
+  for (U a : F.nodes[keep].hexes)  // a hex would repeat a node (only the knife may)
+    if (!F.hex_dead[a] && (fold == kNone || a != F.faces[fold].hex_in) &&
+        std::find(F.nodes[drop].hexes.begin(), F.nodes[drop].hexes.end(), a) != F.nodes[drop].hexes.end())
+      return reject("merge: nodes share a hex");
+  if (fold != kNone) {
+    const auto n = F.faces[fold].n;
+    log::debug("weave", "knife: face f{} folds onto itself (n{} = n{})", fold, drop, keep);
+    F.leave_front(fold);
+    ++F.counters.knives;
+    for (U v : n)
+      if (v != drop) {
+        check_nodes_.push_back(v);
+        for (U g : F.nodes[v].faces) seam_q_.push_back(g);  // the folded face's neighbours now share an edge
+      }
   }
   F.merge_node(drop, keep);
   merged_keep_.push_back(keep);
@@ -235,10 +260,11 @@ bool Weaver::merge(U x, U y) {
 
 bool Weaver::meets_properly(U h) const {
   const Front& F = front_;
+  if (F.is_knife(h)) return true;  // a knife is degenerate by construction; it is resolved after the weave
   contact_scratch_.clear();
   for (U v : F.hexes[h].n)
     for (U g : F.nodes[v].hexes)
-      if (g != h && !F.hex_dead[g]) contact_scratch_.push_back(g);
+      if (g != h && !F.hex_dead[g] && !F.is_knife(g)) contact_scratch_.push_back(g);
   std::sort(contact_scratch_.begin(), contact_scratch_.end());
   contact_scratch_.erase(std::unique(contact_scratch_.begin(), contact_scratch_.end()), contact_scratch_.end());
   for (U g : contact_scratch_)
@@ -248,10 +274,10 @@ bool Weaver::meets_properly(U h) const {
 
 bool Weaver::move_meets_properly(U hid) const {
   if (!opts_.check_hex_contacts) return true;
-  if (!meets_properly(hid)) return false;
+  if (!meets_properly(hid)) return reject("contact: the new hex meets another improperly");
   for (U v : merged_keep_)
     for (U g : front_.nodes[v].hexes)
-      if (!front_.hex_dead[g] && g != hid && !meets_properly(g)) return false;
+      if (!front_.hex_dead[g] && g != hid && !meets_properly(g)) return reject("contact: a merged node's hexes meet improperly");
   return true;
 }
 
@@ -319,7 +345,6 @@ U Weaver::find_interior_partner(U f) const {
 }
 
 bool Weaver::seam_cascade() {
-  check_nodes_.clear();
   std::vector<U> seen;
   while (!seam_q_.empty()) {
     U f = seam_q_.back();
@@ -416,6 +441,7 @@ bool Weaver::try_cross(U v, const std::array<U, 3>& fan) {
   ++F.counters.crossings;
   seam_q_.clear();
   merged_keep_.clear();
+  check_nodes_.clear();
   for (int slot : {1, 2, 5}) seam_q_.push_back(h.face[slot]);
   if (!seam_cascade() || !move_meets_properly(hid) || (opts_.check_invariants && !F.verify().empty())) {
     F.rollback();
@@ -476,6 +502,7 @@ bool Weaver::try_glue2(U fa, U fb, U v, U r) {
   ++F.counters.blind_hexes;
   seam_q_.clear();
   merged_keep_.clear();
+  check_nodes_.clear();
   for (int slot : {1, 2, 3, 5}) seam_q_.push_back(h.face[slot]);
   if (!seam_cascade() || !move_meets_properly(hid) || (opts_.check_invariants && !F.verify().empty())) {
     F.rollback();
@@ -485,6 +512,100 @@ bool Weaver::try_glue2(U fa, U fb, U v, U r) {
   }
   finish_move();
   return true;
+}
+
+U Weaver::surface_face_at(U h, U a, U b) const {
+  const Front& F = front_;
+  for (U f : F.hexes[h].face) {
+    const FaceRec& r = F.faces[f];
+    if (r.quad == kNone) continue;
+    for (int k = 0; k < 4; ++k)
+      if ((r.n[k] == a && r.n[(k + 1) % 4] == b) || (r.n[k] == b && r.n[(k + 1) % 4] == a)) return f;
+  }
+  return kNone;
+}
+
+bool Weaver::sheet_merge_candidate(U c, int k, U& d) const {
+  // The paper's sheet-merge criteria (section 4): two hexes share an edge; one face of each at that edge is on
+  // the geometric boundary and the two are nearly co-planar; the two other faces at the edge, one per hex (here
+  // the two front faces c and d), do not have the same two sheets. Then c and d are seamed, merging the sheets.
+  const Front& F = front_;
+  const FaceRec& rc = F.faces[c];
+  U e0 = rc.n[k], e1 = rc.n[(k + 1) % 4];
+  d = F.face_with_next(e1, e0);
+  if (d >= kNone - 1 || d == c) return false;
+  const FaceRec& rd = F.faces[d];
+  U A = rc.hex_in, B = rd.hex_in;
+  if (A == kNone || B == kNone || A == B || F.hexes_adjacent(A, B)) return false;
+  U a = surface_face_at(A, e0, e1), b = surface_face_at(B, e0, e1);
+  if (a == kNone || b == kNone || a == b) return false;
+  const U qa = F.faces[a].quad;
+  int slot = -1;
+  for (int j = 0; j < 4; ++j) {
+    U x = F.faces[a].n[j], y = F.faces[a].n[(j + 1) % 4];
+    if ((x == e0 && y == e1) || (x == e1 && y == e0)) slot = j;
+  }
+  if (slot < 0 || F.corner[qa][slot]) return false;  // not co-planar: a corner mark (dihedral below the threshold)
+  if (std::abs(dihedral_[qa][slot] - 180.0) > 180.0 - opts_.corner_angle_deg + 1e-6) return false;
+  std::array<U, 2> sc{F.sheets.find(rc.sheet[0]), F.sheets.find(rc.sheet[1])};
+  std::array<U, 2> sd{F.sheets.find(rd.sheet[0]), F.sheets.find(rd.sheet[1])};
+  std::sort(sc.begin(), sc.end());
+  std::sort(sd.begin(), sd.end());
+  return sc != sd;
+}
+
+bool Weaver::try_sheet_merge(U c, int k, U d) {
+  Front& F = front_;
+  const auto nc = F.faces[c].n;
+  U e1 = nc[(k + 1) % 4], c2 = nc[(k + 2) % 4];
+  int j = F.index_in(d, e1);
+  U d3 = F.faces[d].n[(j + 3) % 4];  // d = (e1, e0, d2, d3): d3 meets e1 as c2 does
+  U A = F.faces[c].hex_in, B = F.faces[d].hex_in;
+  F.begin();
+  first_new_face_ = static_cast<U>(F.faces.size());
+  seam_q_.clear();
+  merged_keep_.clear();
+  check_nodes_.clear();
+  bool ok = merge(c2, d3) && seam(c, d) && seam_cascade();
+  ok = ok && (!opts_.check_hex_contacts || ((A == kNone || meets_properly(A)) && (B == kNone || meets_properly(B))));
+  if (ok && opts_.check_hex_contacts)
+    for (U v : merged_keep_)
+      for (U g : F.nodes[v].hexes)
+        if (ok && !F.hex_dead[g] && !meets_properly(g)) ok = false;
+  if (!ok || (opts_.check_invariants && !F.verify().empty())) {
+    F.rollback();
+    seam_q_.clear();
+    ++rejected_;
+    return false;
+  }
+  ++F.counters.geometric_merges;
+  finish_move();
+  return true;
+}
+
+bool Weaver::sheet_merge_pass() {
+  // Front edges, most acute first (glue_candidates' order: angle, then node ids, frame-independent): seam the
+  // two faces when they meet the paper's criteria or fold onto each other (interior angle below
+  // fold_seam_angle_deg: fronts meeting face to face, or a front closing onto the boundary).
+  Front& F = front_;
+  for (const GlueCand& g : glue_candidates(360.0)) {
+    if (!F.faces[g.fa].front || !F.faces[g.fb].front) continue;
+    const U c = g.fb;
+    const int k = F.index_in(c, g.v);
+    U d = kNone;
+    const bool paper = sheet_merge_candidate(c, k, d);
+    if (!paper && !(g.angle < opts_.fold_seam_angle_deg - 1e-6)) continue;
+    d = g.fa;
+    const U A = F.faces[c].hex_in, B = F.faces[d].hex_in;
+    if (A == kNone && B == kNone) continue;  // two surface quads are two faces of the mesh
+    if (A != kNone && B != kNone && (A == B || F.hexes_adjacent(A, B))) continue;
+    if (try_sheet_merge(c, k, d)) {
+      log::debug("weave", "geometric seam of f{} and f{} at n{}-n{} ({}, front angle {:.1f} deg)", c, d, g.v, g.r,
+                 paper ? "co-planar boundary faces" : "folded front", g.angle);
+      return true;
+    }
+  }
+  return false;
 }
 
 void Weaver::finish_move() {
@@ -539,6 +660,7 @@ void Weaver::run() {
     advance(max_moves_);
     if (F.front_faces == 0 || moves_ >= max_moves_) break;
     if (reseed()) continue;
+    if (opts_.geometric_sheet_merges && sheet_merge_pass()) continue;
     if (opts_.allow_blind_chords && blind_chord_pass()) continue;
     if (opts_.relax_rule1_when_stalled && relaxed_seed()) continue;
     break;

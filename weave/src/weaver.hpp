@@ -44,6 +44,12 @@ class Weaver {
   bool reseed();
   bool relaxed_seed();
   bool seam_cascade();
+  /// Surface face of hex h at the edge (a, b), kNone if none.
+  [[nodiscard]] U surface_face_at(U h, U a, U b) const;
+  /// Whether edge k of front face c and its neighbour d across it meet the paper's sheet-merge criteria.
+  bool sheet_merge_candidate(U c, int k, U& d) const;
+  bool try_sheet_merge(U c, int k, U d);
+  bool sheet_merge_pass();
   bool seam(U f, U g);
   bool merge(U x, U y);
   bool node_manifold(U y);

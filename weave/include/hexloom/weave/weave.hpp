@@ -36,6 +36,20 @@ struct WeaveOptions {
   /// Removed-hex seams: when a new whisker repeats two edges of an interior face, take back the hex in front of
   /// that face (if nothing was built on it) and seam; otherwise the move is rolled back.
   bool removed_hex_seams = true;
+  /// Knife formation (the paper's section 5): when a seam would fold a front face whose chord crosses itself
+  /// onto itself (its two sheetchords adjacent), join them and leave the hex behind it in place as a knife, a
+  /// hex with that face collapsed by identifying two opposite nodes (WeaveResult::knives). Off: such moves are
+  /// rolled back (counted in WeaveStats::knives_prevented). A knife is not a hex: a mesh with knives is not
+  /// exported until they are resolved.
+  bool form_knives = false;
+  /// The paper's geometric sheet-merge criteria, tried when no crossing applies: two hexes that share an edge
+  /// and have nearly co-planar boundary faces there (no corner mark) get their two front faces at that edge
+  /// seamed, merging their sheets.
+  bool geometric_sheet_merges = true;
+  /// With geometric_sheet_merges: also seam two front faces whose interior angle at their common edge (from
+  /// the simple node placement) is below this: fronts that meet face to face, or a front folding onto the
+  /// boundary (a ring's layers meeting the hole's faces).
+  double fold_seam_angle_deg = 30.0;
   /// A move is rolled back when it leaves an interior front node in more than this many front faces (a fold).
   std::size_t max_front_valence = 6;
   /// Closure search when the front stalls with at most this many faces: a bounded depth-first search over
@@ -70,13 +84,14 @@ struct WeaveStats {
   std::size_t self_intersecting_chords = 0;  ///< final chords whose two sheets are the same
   std::size_t seams = 0;                     ///< chord joins (pairs of faces identified)
   std::size_t removed_hex_seams = 0;         ///< seams that first took back the hex in front of a repeated STC edge
-  std::size_t knives = 0;                    ///< knives left in the mesh (always 0: knife moves are rejected)
+  std::size_t knives = 0;                    ///< knives left in the mesh (WeaveOptions::form_knives)
   std::size_t moves = 0;                     ///< applied moves (crossings, blind-chord hexes, removed-hex seams)
   double seconds = 0;
   // extra detail
   std::size_t crossings = 0;                 ///< three-chord whisker hexes
   std::size_t blind_chord_hexes = 0;         ///< hexes formed from two faces (each starts a blind chord)
   std::size_t sheet_merges = 0;              ///< sheet unions performed by seams
+  std::size_t geometric_sheet_merges = 0;    ///< seams made by the geometric criteria (co-planar boundary faces, folded fronts)
   std::size_t rejected_moves = 0;            ///< moves rolled back (invalid connectivity detected)
   std::size_t knives_prevented = 0;          ///< moves rejected because they would have formed a knife
   std::size_t closure_searches = 0;          ///< stalls closed by the closure search
@@ -94,6 +109,9 @@ struct WeaveResult {
   /// Nodes 0..n-1 are the input nodes (same ids, same positions); interior nodes follow. Every input quad is
   /// the face of exactly one hex. On a stall: the hexes woven so far (a partial mesh).
   HexMesh hexes;
+  /// Knives left in place (WeaveOptions::form_knives), in HEX8 order with two opposite nodes of one face equal,
+  /// node ids of `hexes`; they are not in `hexes`, whose boundary then also has the base face of each knife.
+  std::vector<std::array<NodeId, 8>> knives;
   WeaveStats stats;
   std::string report;  ///< on stall: the unwoven front (faces, whiskers, sheets involved), human readable
   Stc stc;             ///< final STC (when WeaveOptions::build_stc); on a stall its whiskers are the front

@@ -1,0 +1,62 @@
+// Weave statistics of a journal's volume under chosen weave options, for measuring the special constructs on
+// real surface meshes. Usage: weave_probe JOURNAL VOLUME [option=value ...]
+// Options: knives=0|1 (form_knives), merges=0|1 (geometric_sheet_merges), closure=0|1 (constructive_closure),
+// self_crossing=0|1 (closure_self_crossing), debug=1 (log every rejected move). The journal's `mesh` and `export` lines are skipped; the volume's
+// surfaces are meshed as `mesh volume` would. Prints the statistics of `list weave` and the head of a stall report.
+#include <fstream>
+#include <iostream>
+#include <string>
+
+#include "hexloom/core/log.hpp"
+#include "hexloom/journal/session.hpp"
+#include "hexloom/surfmesh/surface_mesher.hpp"
+#include "hexloom/weave/weave.hpp"
+
+using namespace hexloom;
+
+int main(int argc, char** argv) {
+  if (argc < 3) {
+    std::cerr << "usage: weave_probe JOURNAL VOLUME [knives=0|1] [merges=0|1] [closure=0|1] [self_crossing=0|1]\n";
+    return 2;
+  }
+  const int v = std::stoi(argv[2]);
+  weave::WeaveOptions o;
+  for (int i = 3; i < argc; ++i) {
+    std::string a = argv[i];
+    auto eq = a.find('=');
+    if (eq == std::string::npos) {
+      std::cerr << "bad option " << a << "\n";
+      return 2;
+    }
+    const std::string key = a.substr(0, eq);
+    const bool on = a.substr(eq + 1) == "1";
+    if (key == "knives") o.form_knives = on;
+    else if (key == "merges") o.geometric_sheet_merges = on;
+    else if (key == "closure") o.constructive_closure = on;
+    else if (key == "self_crossing") o.closure_self_crossing = on;
+    else if (key == "debug") log::set_level(on ? log::Level::Debug : log::Level::Info);
+    else {
+      std::cerr << "unknown option " << key << "\n";
+      return 2;
+    }
+  }
+  journal::Session s;
+  std::ifstream in(argv[1]);
+  if (!in) {
+    std::cerr << "cannot read " << argv[1] << "\n";
+    return 2;
+  }
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("mesh", 0) == 0 || line.rfind("export", 0) == 0) continue;
+    s.execute_line(line);
+  }
+  surfmesh::mesh_volume_surfaces(s.model, s.mesh, s.specs, {v});
+  std::vector<NodeId> l2g;
+  QuadMesh qm = surfmesh::volume_boundary_quads(s.model, s.mesh, v, l2g);
+  weave::WeaveResult wr = weave::weave(qm, o);
+  std::cout << "quads " << qm.num_quads() << "\n" << (wr.complete ? "complete" : "stalled") << "\nfront faces "
+            << wr.front_faces << "\n" << weave::to_string(wr.stats);
+  if (!wr.complete) std::cout << wr.report.substr(0, 400) << "\n";
+  return 0;
+}
