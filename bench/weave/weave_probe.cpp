@@ -1,7 +1,8 @@
 // Weave statistics of a journal's volume under chosen weave options, for measuring the special constructs on
 // real surface meshes. Usage: weave_probe JOURNAL VOLUME [option=value ...]
 // Options: knives=0|1 (form_knives), merges=0|1 (geometric_sheet_merges), closure=0|1 (constructive_closure),
-// self_crossing=0|1 (closure_self_crossing), debug=1 (log every rejected move). The journal's `mesh` and `export` lines are skipped; the volume's
+// self_crossing=0|1 (closure_self_crossing), debug=1 (log every rejected move),
+// fold=<degrees> (fold_seam_angle_deg). The journal's `mesh` and `export` lines are skipped; the volume's
 // surfaces are meshed as `mesh volume` would. Prints the statistics of `list weave` and the head of a stall report.
 #include <fstream>
 #include <iostream>
@@ -30,6 +31,10 @@ int main(int argc, char** argv) {
     }
     const std::string key = a.substr(0, eq);
     const bool on = a.substr(eq + 1) == "1";
+    if (key == "fold") {
+      o.fold_seam_angle_deg = std::stod(a.substr(eq + 1));
+      continue;
+    }
     if (key == "knives") o.form_knives = on;
     else if (key == "merges") o.geometric_sheet_merges = on;
     else if (key == "closure") o.constructive_closure = on;

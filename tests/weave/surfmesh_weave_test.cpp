@@ -236,3 +236,30 @@ TEST(SurfmeshWeave, KnifeFormationLeavesKnivesOnTheMacaroni) {
   EXPECT_TRUE(check_valid(on.hexes).empty());  // the hexes other than the knives are a valid complex
   EXPECT_TRUE(check_valid(off.hexes).empty());
 }
+
+TEST(SurfmeshWeave, SquareTubeWeavesWithGeometricSheetMerges) {
+  // A 4x4x2 brick minus a 2x2x2 one at size 0.5 (genus 1, mapped faces): every z-layer is an annulus whose two
+  // surface loops (outer and inner side faces) must end up on one sheet. Without the geometric seams the
+  // fronts from the outer and the inner faces meet but are never joined; with them the weave is structured.
+  geom::Model model;
+  int vol = model.brick(4, 4, 2);
+  int hole = model.brick(2, 2, 2);
+  model.subtract({hole}, {vol});
+  QuadMesh q = volume_surface(model, vol, 0.5);
+  ASSERT_EQ(q.num_quads(), 288u);
+  weave::WeaveOptions no_merge;
+  no_merge.geometric_sheet_merges = false;
+  log::set_level(log::Level::Error);
+  weave::WeaveResult off = weave::weave(q, no_merge);
+  log::set_level(log::Level::Info);
+  EXPECT_FALSE(off.complete);
+  weave::WeaveResult r = weave::weave(q);
+  ASSERT_TRUE(r.complete) << r.report;
+  EXPECT_EQ(r.stats.hexes, 192u);  // (8 x 8 - 4 x 4) x 4
+  EXPECT_EQ(r.stats.merged_sheets, 4u);  // the four z-layers
+  EXPECT_GE(r.stats.geometric_sheet_merges, 1u);
+  auto nv = weave::node_valences(r.hexes, q.num_nodes());
+  EXPECT_EQ(nv.regular_interior_nodes, nv.interior_nodes);
+  EXPECT_TRUE(check_valid(r.hexes, &q).empty());
+  EXPECT_EQ(hexloom::weave_test::faces_sharing_two_edges(r.hexes), 0u);
+}
