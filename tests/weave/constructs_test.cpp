@@ -295,3 +295,34 @@ TEST(WeaveConstructs, RingWeavesIntoItsStructuredCountWithMergedSheets) {
     EXPECT_EQ(hexloom::weave_test::faces_sharing_two_edges(r.hexes), 0u);
   }
 }
+
+TEST(WeaveConstructs, RemovedHexSeamsRepairFrontsMeetingOutOfStep) {
+  // Hand-built case: the 3x3x3 brick woven depth first (layer_order off) instead of in layers. A front runs
+  // ahead and meets another one layer out of step: a new whisker repeats two edges of an interior face. With
+  // removed-hex seams the hex in front of that face is taken back and the faces are seamed, and the weave
+  // closes with no closure search (a valid but unstructured mesh); without them the same order stalls.
+  Silence quiet;
+  QuadMesh s = ww::brick_surface(3, 3, 3);
+  ww::WeaveOptions o;
+  o.layer_order = false;
+  o.check_invariants = true;
+  o.constructive_closure = false;
+  ww::WeaveResult r = ww::weave(s, o);
+  ASSERT_TRUE(r.complete) << r.report;
+  EXPECT_GE(r.stats.removed_hex_seams, 1u);
+  EXPECT_EQ(r.stats.hexes, r.stats.crossings + r.stats.blind_chord_hexes - r.stats.removed_hex_seams);
+  EXPECT_GT(r.stats.hexes, 27u);  // not the structured grid: the out-of-step fronts leave irregular nodes
+  EXPECT_TRUE(check_valid(r.hexes, &s).empty());
+  EXPECT_EQ(hexloom::weave_test::faces_sharing_two_edges(r.hexes), 0u);
+  EXPECT_EQ(hexloom::weave_test::improper_hex_pairs(r.hexes), 0u);
+  o.removed_hex_seams = false;
+  ww::WeaveResult q = ww::weave(s, o);
+  EXPECT_FALSE(q.complete);
+  EXPECT_EQ(q.stats.removed_hex_seams, 0u);
+  EXPECT_TRUE(check_valid(q.hexes).empty());
+  // in layer order the same brick needs none and is structured
+  ww::WeaveResult l = ww::weave(s);
+  EXPECT_EQ(l.stats.removed_hex_seams, 0u);
+  EXPECT_EQ(l.stats.hexes, 27u);
+  EXPECT_TRUE(check_valid(l.hexes, &s).empty());
+}

@@ -87,10 +87,12 @@ U Weaver::level_of(const std::array<U, 3>& fan) const {
   return l + 1;
 }
 
+U Weaver::queue_level(const std::array<U, 3>& fan) const { return opts_.layer_order ? level_of(fan) : 1; }
+
 void Weaver::enqueue(U v) {
   std::array<U, 3> fan;
   if (!front_.nodes[v].alive || !find_fan3(v, fan)) return;
-  U l = level_of(fan);
+  U l = queue_level(fan);
   if (v >= queued_level_.size()) queued_level_.resize(front_.nodes.size(), kNone);
   if (queued_level_[v] == l) return;  // already waiting in that bucket
   queued_level_[v] = l;
@@ -106,8 +108,13 @@ bool Weaver::pop(U& v) {
       ++cur_level_;
       continue;
     }
-    v = b.front();
-    b.pop_front();
+    if (opts_.layer_order) {
+      v = b.front();
+      b.pop_front();
+    } else {  // depth first: the newest candidate (fronts run ahead and meet out of step)
+      v = b.back();
+      b.pop_back();
+    }
     if (v >= front_.nodes.size()) continue;  // created by a move that was rolled back
     if (v < queued_level_.size() && queued_level_[v] == cur_level_) queued_level_[v] = kNone;
     return true;
@@ -626,7 +633,7 @@ void Weaver::advance(std::size_t limit) {
   while (moves_ < stop && pop(v)) {
     std::array<U, 3> fan;
     if (!F.nodes[v].alive || !find_fan3(v, fan)) continue;
-    U l = level_of(fan);
+    U l = queue_level(fan);
     if (l != cur_level_) {  // the node's best crossing changed level since it was queued
       enqueue(v);
       continue;

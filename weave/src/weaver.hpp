@@ -61,6 +61,8 @@ class Weaver {
   void enqueue(U v);
   bool pop(U& v);
   U level_of(const std::array<U, 3>& fan) const;
+  /// Bucket of a crossing: its level in layer order, one bucket otherwise (WeaveOptions::layer_order).
+  U queue_level(const std::array<U, 3>& fan) const;
 
   const QuadMesh& surface_;
   WeaveOptions opts_;

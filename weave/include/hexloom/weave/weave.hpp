@@ -65,6 +65,10 @@ struct WeaveOptions {
   /// Also search cavities whose loops cross themselves (CavityFillOptions::self_crossing). Off: at the default
   /// budget no measured stall closed this way, and each try costs seconds (docs/weave.md).
   bool closure_self_crossing = false;
+  /// Advance the front in layers (a crossing's level is one more than the deepest hex behind it; every level is
+  /// finished before the next). Off: depth first, newest candidate first, so fronts run ahead and meet one
+  /// layer out of step; the removed-hex seams then repair what layer order avoids (a test of that construct).
+  bool layer_order = true;
   /// Full validity check of the partial weave after every move (expensive, O(n) per move).
   bool check_invariants = false;
   /// Build WeaveResult::stc (the final STC) for inspection, diagrams and dumps.
