@@ -11,6 +11,7 @@
 
 #include "hexloom/core/error.hpp"
 #include "hexloom/surfmesh/curve_mesher.hpp"
+#include "hexloom/surfmesh/interval_matching.hpp"
 #include "hexloom/surfmesh/surface_mesher.hpp"
 #include "hexloom/surfmesh/surface_quality.hpp"
 #include "test_util.hpp"
@@ -209,6 +210,60 @@ TEST(SurfMeshCircle, HemisphereDomeAndDiskWithCircle) {
     EXPECT_GE(r.min_scaled_jacobian, 0.5);
   }
   test::expect_done_when(m, mm, v);
+}
+
+// Other single-loop faces: an elliptic cap (3:1) and the four-sided faces of a brick (patch corners at
+// the face's corners). Valid O-grids with the same counts and nothing inverted; the square patch makes
+// poor quads on elongated faces (measured: min scaled Jacobian 0.41 on the ellipse, 0.20 on a 10 x 2 face).
+TEST(SurfMeshCircle, EllipticCapAndRectangularFaces) {
+  {
+    geom::Model m;
+    const int v = m.cylinder(2, 3, 1);
+    ModelMesh mm;
+    auto reports = mesh_surfaces(m, mm, circle_specs({1}, 0.3), {1});
+    ASSERT_EQ(reports.size(), 1u);
+    expect_circle_mesh(m, mm, reports[0]);
+    std::cout << "ellipse 3 x 1 " << to_string(reports[0]) << "\n";
+    EXPECT_GT(reports[0].min_scaled_jacobian, 0.3);
+    (void)v;
+  }
+  geom::Model m;
+  const int v = m.brick(10, 4, 2);
+  ModelMesh mm;
+  MeshSpecs specs = circle_specs(m.volume_surfaces(v), 0.5);
+  specs.default_size.reset();
+  specs.volumes[v].size = 0.5;
+  auto reports = mesh_volume_surfaces(m, mm, specs, {v});
+  ASSERT_EQ(reports.size(), 6u);
+  for (const auto& r : reports) {
+    std::cout << "brick 10 x 4 x 2 " << to_string(r) << "\n";
+    expect_circle_mesh(m, mm, r);  // valid, nothing inverted (a 5:1 face makes poor O-grid quads)
+  }
+  test::expect_done_when(m, mm, v);
+}
+
+// The solver's circle parity on its own: N = 12 gives a 3 x 3 patch, 9 + 12 rings quads, odd. With
+// the volume's other quads even (constant 0) the target 12 must move to 10 or 14 (3 x 2 or 4 x 3 patch: even); with an odd constant 12 stays.
+TEST(SurfMeshCircle, SolverCircleParityBit) {
+  for (int constant : {0, 1}) {
+    IntervalProblem P;
+    P.curves[1] = CurveTarget{1, 12.0, false, 1};
+    P.even_loops.push_back({5, 0, {1}, 4});
+    IntervalProblem::VolumeParity vp;
+    vp.volume = 1;
+    vp.circle_loops.push_back({5, 0});
+    vp.constant = constant;
+    P.parities.push_back(vp);
+    const int n = solve_intervals(P).at(1);
+    const int k = n / 2, a = (k + 1) / 2, b = k - a;
+    EXPECT_EQ(n % 2, 0);
+    EXPECT_EQ((a * b + constant) % 2, 0) << "N " << n;
+    if (constant == 1) {
+      EXPECT_EQ(n, 12);
+    } else {
+      EXPECT_EQ(std::abs(n - 12), 2);
+    }
+  }
 }
 
 /// `scheme circle` on surface s is refused with a MeshError naming the surface and containing `why`;
