@@ -326,3 +326,93 @@ TEST(WeaveConstructs, RemovedHexSeamsRepairFrontsMeetingOutOfStep) {
   EXPECT_EQ(l.stats.hexes, 27u);
   EXPECT_TRUE(check_valid(l.hexes, &s).empty());
 }
+
+namespace {
+/// The 2x2x2 brick surface with two quads of its z = 2 face (the hexagon around the edge from the face centre to
+/// the midpoint of its edge y = 0) re-split into three quads around a new valence-3 node: 25 quads. An odd
+/// count: no hex mesh has this boundary (Mitchell 1996), but one with an odd number of knives does.
+QuadMesh odd_brick_surface() {
+  QuadMesh b = ww::brick_surface(2, 2, 2);
+  auto find = [&](double x, double y, double z) {
+    for (NodeId n : id_range<NodeId>(b.num_nodes()))
+      if (norm(b.position(n) - Vec3{x, y, z}) < 1e-9) return n;
+    return NodeId{};
+  };
+  const NodeId centre = find(1, 1, 2), mid = find(1, 0, 2);
+  std::vector<QuadId> pair;
+  for (QuadId q : id_range<QuadId>(b.num_quads())) {
+    const Quad& n = b.quad(q);
+    if (std::count(n.begin(), n.end(), centre) && std::count(n.begin(), n.end(), mid)) pair.push_back(q);
+  }
+  // the hexagon bounding the two quads, in their orientation: a has the edge centre -> mid, c has mid -> centre
+  auto at = [](const Quad& q, NodeId n) { return static_cast<int>(std::find(q.begin(), q.end(), n) - q.begin()); };
+  QuadId qa = pair[0], qc = pair[1];
+  if (b.quad(qa)[(at(b.quad(qa), centre) + 1) % 4] != mid) std::swap(qa, qc);
+  const Quad& a = b.quad(qa);
+  const Quad& c2 = b.quad(qc);
+  const int ia = at(a, centre), ic = at(c2, centre);
+  const std::vector<NodeId> hexagon{mid, a[(ia + 2) % 4], a[(ia + 3) % 4], centre, c2[(ic + 1) % 4], c2[(ic + 2) % 4]};
+  QuadMesh out;
+  for (NodeId n : id_range<NodeId>(b.num_nodes())) out.add_node(b.position(n), b.node_owner(n));
+  Vec3 cpos;
+  for (NodeId n : hexagon) cpos += out.position(n);
+  const NodeId c = out.add_node(cpos / 6.0, b.node_owner(centre));
+  for (QuadId q : id_range<QuadId>(b.num_quads()))
+    if (q != pair[0] && q != pair[1]) out.add_quad(b.quad(q), b.quad_owner(q));
+  // the centre of the hexagon joins every second hexagon node, starting with the old face centre
+  const int s = static_cast<int>(std::find(hexagon.begin(), hexagon.end(), centre) - hexagon.begin());
+  for (int k = 0; k < 3; ++k) {
+    NodeId p = hexagon[(s + 2 * k) % 6], q1 = hexagon[(s + 2 * k + 1) % 6], r = hexagon[(s + 2 * k + 2) % 6];
+    out.add_quad({c, p, q1, r}, b.quad_owner(pair[0]));
+  }
+  return out;
+}
+}  // namespace
+
+TEST(WeaveConstructs, OddSurfaceClosesWithAnOddNumberOfKnives) {
+  // The paper: "a volume bounded by an odd number of quadrilaterals can be closed using mostly hexes and an odd
+  // number of knife elements". Known answer here: the 2x2x2 brick's 8 hexes plus one knife under the re-split
+  // hexagon. Without knife formation the weave cannot close (no hex mesh has an odd boundary).
+  QuadMesh s = odd_brick_surface();
+  ASSERT_EQ(s.num_quads(), 25u);
+  ASSERT_TRUE(check_valid(s, true).empty()) << check_valid(s, true).front();
+  Silence quiet;
+  ww::WeaveResult off = ww::weave(s);
+  EXPECT_FALSE(off.complete);
+  EXPECT_EQ(off.stats.knives, 0u);
+  EXPECT_GT(off.stats.knives_prevented, 0u);
+  ww::WeaveOptions o;
+  o.form_knives = true;
+  o.check_invariants = true;
+  ww::WeaveResult r = ww::weave(s, o);
+  ASSERT_TRUE(r.complete) << r.report;
+  EXPECT_EQ(r.stats.hexes, 8u);
+  ASSERT_EQ(r.stats.knives, 1u);
+  ASSERT_EQ(r.knives.size(), 1u);
+  EXPECT_TRUE(check_valid(r.hexes).empty());
+  EXPECT_EQ(hexloom::weave_test::faces_sharing_two_edges(r.hexes), 0u);
+  // hexes and knife together: every surface quad is the face of one element, every other face of two; the
+  // knife has five faces (its sixth is collapsed onto two edges, the blade)
+  std::map<std::array<std::uint32_t, 4>, int> uses;
+  auto add = [&](const std::array<NodeId, 8>& n) {
+    int faces = 0;
+    for (const auto& fn : hexdesc::face_nodes) {
+      std::array<std::uint32_t, 4> k{n[fn[0]].v, n[fn[1]].v, n[fn[2]].v, n[fn[3]].v};
+      std::sort(k.begin(), k.end());
+      if (std::adjacent_find(k.begin(), k.end()) != k.end()) continue;  // the collapsed face
+      ++uses[k];
+      ++faces;
+    }
+    return faces;
+  };
+  for (const Hex& h : r.hexes.hexes()) add({h[0], h[1], h[2], h[3], h[4], h[5], h[6], h[7]});
+  EXPECT_EQ(add(r.knives[0]), 5);
+  std::set<std::array<std::uint32_t, 4>> surface;
+  for (const Quad& q : s.quads()) {
+    std::array<std::uint32_t, 4> k{q[0].v, q[1].v, q[2].v, q[3].v};
+    std::sort(k.begin(), k.end());
+    surface.insert(k);
+  }
+  for (const auto& [k, n] : uses) EXPECT_EQ(n, surface.count(k) ? 1 : 2);
+  for (const auto& k : surface) EXPECT_EQ(uses.count(k), 1u);
+}
