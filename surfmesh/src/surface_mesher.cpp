@@ -115,7 +115,8 @@ Plan plan_surface(const geom::Model& model, const MeshSpecs& specs, int s) {
     for (const auto& cu : p.loops[0]) {
       // a loop through a seam closes a periodic face around itself (cylinder side, cone reaching its apex)
       if (model.curve_is_seam(cu.curve))
-        throw refuse(fmt::format("its loop runs along the seam curve {} (a periodic face, not a disk)", cu.curve));
+        throw refuse(cu.curve > 0 ? fmt::format("its loop runs along the seam curve {} (a periodic face, not a disk)", cu.curve)
+                                  : std::string("its loop runs along the seam (a periodic face such as a cylinder side, not a disk)"));
       perimeter += model.curve_length(cu.curve);
     }
     p.scheme = Scheme::Circle;
