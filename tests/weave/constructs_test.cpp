@@ -328,44 +328,75 @@ TEST(WeaveConstructs, RemovedHexSeamsRepairFrontsMeetingOutOfStep) {
 }
 
 namespace {
-/// The 2x2x2 brick surface with two quads of its z = 2 face (the hexagon around the edge from the face centre to
-/// the midpoint of its edge y = 0) re-split into three quads around a new valence-3 node: 25 quads. An odd
-/// count: no hex mesh has this boundary (Mitchell 1996), but one with an odd number of knives does.
-QuadMesh odd_brick_surface() {
+/// The 2x2x2 brick surface with, on its face z = h for each h in `faces` (0 or 2), the two quads around the edge
+/// from the face centre to the midpoint of its edge y = 0 (a hexagon) re-split into three quads around a new
+/// valence-3 node. One re-split: 25 quads, an odd count, which no hex mesh has as its boundary (Mitchell 1996)
+/// but one with an odd number of knives does; two: 26 quads.
+QuadMesh resplit_brick_surface(const std::vector<std::pair<Vec3, Vec3>>& edges) {
   QuadMesh b = ww::brick_surface(2, 2, 2);
-  auto find = [&](double x, double y, double z) {
-    for (NodeId n : id_range<NodeId>(b.num_nodes()))
-      if (norm(b.position(n) - Vec3{x, y, z}) < 1e-9) return n;
-    return NodeId{};
+  for (const auto& [pc, pm] : edges) {
+    auto find = [&](const Vec3& p) {
+      for (NodeId n : id_range<NodeId>(b.num_nodes()))
+        if (norm(b.position(n) - p) < 1e-9) return n;
+      return NodeId{};
+    };
+    const NodeId centre = find(pc), mid = find(pm);
+    std::vector<QuadId> pair;
+    for (QuadId q : id_range<QuadId>(b.num_quads())) {
+      const Quad& n = b.quad(q);
+      if (std::count(n.begin(), n.end(), centre) && std::count(n.begin(), n.end(), mid)) pair.push_back(q);
+    }
+    // the hexagon bounding the two quads, in their orientation: a has the edge centre -> mid, c has mid -> centre
+    auto at = [](const Quad& q, NodeId n) { return static_cast<int>(std::find(q.begin(), q.end(), n) - q.begin()); };
+    QuadId qa = pair[0], qc = pair[1];
+    if (b.quad(qa)[(at(b.quad(qa), centre) + 1) % 4] != mid) std::swap(qa, qc);
+    const Quad a = b.quad(qa), c2 = b.quad(qc);
+    const int ia = at(a, centre), ic = at(c2, centre);
+    const std::vector<NodeId> hexagon{mid, a[(ia + 2) % 4], a[(ia + 3) % 4], centre, c2[(ic + 1) % 4], c2[(ic + 2) % 4]};
+    QuadMesh out;
+    for (NodeId n : id_range<NodeId>(b.num_nodes())) out.add_node(b.position(n), b.node_owner(n));
+    Vec3 cpos;
+    for (NodeId n : hexagon) cpos += out.position(n);
+    const NodeId c = out.add_node(cpos / 6.0, b.node_owner(centre));
+    for (QuadId q : id_range<QuadId>(b.num_quads()))
+      if (q != qa && q != qc) out.add_quad(b.quad(q), b.quad_owner(q));
+    // the new node joins every second hexagon node, starting with the old face centre (index 3)
+    for (int k = 0; k < 3; ++k)
+      out.add_quad({c, hexagon[(3 + 2 * k) % 6], hexagon[(4 + 2 * k) % 6], hexagon[(5 + 2 * k) % 6]}, b.quad_owner(qa));
+    b = std::move(out);
+  }
+  return b;
+}
+}  // namespace
+
+namespace {
+/// Faces used by the hexes and knives together: every surface quad must be used once, every other face twice.
+/// A knife has five faces (its sixth is collapsed onto two edges, the blade). @return the knives' face counts.
+std::vector<int> expect_elements_close_surface(const ww::WeaveResult& r, const QuadMesh& s) {
+  std::map<std::array<std::uint32_t, 4>, int> uses;
+  auto add = [&](const std::array<NodeId, 8>& n) {
+    int faces = 0;
+    for (const auto& fn : hexdesc::face_nodes) {
+      std::array<std::uint32_t, 4> k{n[fn[0]].v, n[fn[1]].v, n[fn[2]].v, n[fn[3]].v};
+      std::sort(k.begin(), k.end());
+      if (std::adjacent_find(k.begin(), k.end()) != k.end()) continue;  // the collapsed face
+      ++uses[k];
+      ++faces;
+    }
+    return faces;
   };
-  const NodeId centre = find(1, 1, 2), mid = find(1, 0, 2);
-  std::vector<QuadId> pair;
-  for (QuadId q : id_range<QuadId>(b.num_quads())) {
-    const Quad& n = b.quad(q);
-    if (std::count(n.begin(), n.end(), centre) && std::count(n.begin(), n.end(), mid)) pair.push_back(q);
+  for (const Hex& h : r.hexes.hexes()) add({h[0], h[1], h[2], h[3], h[4], h[5], h[6], h[7]});
+  std::vector<int> knife_faces;
+  for (const auto& k : r.knives) knife_faces.push_back(add(k));
+  std::set<std::array<std::uint32_t, 4>> surface;
+  for (const Quad& q : s.quads()) {
+    std::array<std::uint32_t, 4> k{q[0].v, q[1].v, q[2].v, q[3].v};
+    std::sort(k.begin(), k.end());
+    surface.insert(k);
   }
-  // the hexagon bounding the two quads, in their orientation: a has the edge centre -> mid, c has mid -> centre
-  auto at = [](const Quad& q, NodeId n) { return static_cast<int>(std::find(q.begin(), q.end(), n) - q.begin()); };
-  QuadId qa = pair[0], qc = pair[1];
-  if (b.quad(qa)[(at(b.quad(qa), centre) + 1) % 4] != mid) std::swap(qa, qc);
-  const Quad& a = b.quad(qa);
-  const Quad& c2 = b.quad(qc);
-  const int ia = at(a, centre), ic = at(c2, centre);
-  const std::vector<NodeId> hexagon{mid, a[(ia + 2) % 4], a[(ia + 3) % 4], centre, c2[(ic + 1) % 4], c2[(ic + 2) % 4]};
-  QuadMesh out;
-  for (NodeId n : id_range<NodeId>(b.num_nodes())) out.add_node(b.position(n), b.node_owner(n));
-  Vec3 cpos;
-  for (NodeId n : hexagon) cpos += out.position(n);
-  const NodeId c = out.add_node(cpos / 6.0, b.node_owner(centre));
-  for (QuadId q : id_range<QuadId>(b.num_quads()))
-    if (q != pair[0] && q != pair[1]) out.add_quad(b.quad(q), b.quad_owner(q));
-  // the centre of the hexagon joins every second hexagon node, starting with the old face centre
-  const int s = static_cast<int>(std::find(hexagon.begin(), hexagon.end(), centre) - hexagon.begin());
-  for (int k = 0; k < 3; ++k) {
-    NodeId p = hexagon[(s + 2 * k) % 6], q1 = hexagon[(s + 2 * k + 1) % 6], r = hexagon[(s + 2 * k + 2) % 6];
-    out.add_quad({c, p, q1, r}, b.quad_owner(pair[0]));
-  }
-  return out;
+  for (const auto& [k, n] : uses) EXPECT_EQ(n, surface.count(k) ? 1 : 2);
+  for (const auto& k : surface) EXPECT_EQ(uses.count(k), 1u);
+  return knife_faces;
 }
 }  // namespace
 
@@ -373,7 +404,7 @@ TEST(WeaveConstructs, OddSurfaceClosesWithAnOddNumberOfKnives) {
   // The paper: "a volume bounded by an odd number of quadrilaterals can be closed using mostly hexes and an odd
   // number of knife elements". Known answer here: the 2x2x2 brick's 8 hexes plus one knife under the re-split
   // hexagon. Without knife formation the weave cannot close (no hex mesh has an odd boundary).
-  QuadMesh s = odd_brick_surface();
+  QuadMesh s = resplit_brick_surface({{Vec3{1, 1, 2}, Vec3{1, 0, 2}}});
   ASSERT_EQ(s.num_quads(), 25u);
   ASSERT_TRUE(check_valid(s, true).empty()) << check_valid(s, true).front();
   Silence quiet;
@@ -391,28 +422,32 @@ TEST(WeaveConstructs, OddSurfaceClosesWithAnOddNumberOfKnives) {
   ASSERT_EQ(r.knives.size(), 1u);
   EXPECT_TRUE(check_valid(r.hexes).empty());
   EXPECT_EQ(hexloom::weave_test::faces_sharing_two_edges(r.hexes), 0u);
-  // hexes and knife together: every surface quad is the face of one element, every other face of two; the
-  // knife has five faces (its sixth is collapsed onto two edges, the blade)
-  std::map<std::array<std::uint32_t, 4>, int> uses;
-  auto add = [&](const std::array<NodeId, 8>& n) {
-    int faces = 0;
-    for (const auto& fn : hexdesc::face_nodes) {
-      std::array<std::uint32_t, 4> k{n[fn[0]].v, n[fn[1]].v, n[fn[2]].v, n[fn[3]].v};
-      std::sort(k.begin(), k.end());
-      if (std::adjacent_find(k.begin(), k.end()) != k.end()) continue;  // the collapsed face
-      ++uses[k];
-      ++faces;
-    }
-    return faces;
-  };
-  for (const Hex& h : r.hexes.hexes()) add({h[0], h[1], h[2], h[3], h[4], h[5], h[6], h[7]});
-  EXPECT_EQ(add(r.knives[0]), 5);
-  std::set<std::array<std::uint32_t, 4>> surface;
-  for (const Quad& q : s.quads()) {
-    std::array<std::uint32_t, 4> k{q[0].v, q[1].v, q[2].v, q[3].v};
-    std::sort(k.begin(), k.end());
-    surface.insert(k);
-  }
-  for (const auto& [k, n] : uses) EXPECT_EQ(n, surface.count(k) ? 1 : 2);
-  for (const auto& k : surface) EXPECT_EQ(uses.count(k), 1u);
+  EXPECT_EQ(expect_elements_close_surface(r, s), std::vector<int>{5});
+}
+
+
+TEST(WeaveConstructs, EvenSurfaceWithTwoSelfCrossingsClosesWithAKnifePair) {
+  // Re-splits on the faces z = 2 and x = 0: 26 quads whose loops cross themselves twice. The moves stall on a
+  // 14-quad front; with knife formation the weave closes with 9 hexes and two knives (an even count, as the
+  // parity argument requires). Resolving the pair into hexes is not done: the constructive closure finds no
+  // fill of this 26-quad surface at budget 8000 (docs/weave.md).
+  using E = std::pair<Vec3, Vec3>;
+  QuadMesh s = resplit_brick_surface({E{{1, 1, 2}, {1, 0, 2}}, E{{0, 1, 1}, {0, 1, 0}}});
+  ASSERT_EQ(s.num_quads(), 26u);
+  ASSERT_TRUE(check_valid(s, true).empty());
+  std::vector<ww::CavityQuad> sq;
+  for (const Quad& q : s.quads()) sq.push_back({q[0].v, q[1].v, q[2].v, q[3].v});
+  EXPECT_EQ(ww::loop_self_crossings(sq), 2u);
+  Silence quiet;
+  ww::WeaveResult off = ww::weave(s);
+  EXPECT_FALSE(off.complete);
+  ww::WeaveOptions o;
+  o.form_knives = true;
+  o.check_invariants = true;
+  ww::WeaveResult r = ww::weave(s, o);
+  ASSERT_TRUE(r.complete) << r.report;
+  EXPECT_EQ(r.stats.hexes, 9u);
+  EXPECT_EQ(r.stats.knives, 2u);
+  EXPECT_EQ(expect_elements_close_surface(r, s), (std::vector<int>{5, 5}));
+  EXPECT_TRUE(check_valid(r.hexes).empty());
 }
