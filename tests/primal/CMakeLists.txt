@@ -14,6 +14,6 @@ target_compile_definitions(primal_cli_tests PRIVATE HEXLOOM_EXE="$<TARGET_FILE:h
 add_dependencies(primal_cli_tests hexloom)
 target_include_directories(primal_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # fixtures/cli_run.hpp
 # A woven cube with valence-3/5 surface nodes through placement and pillowing, exported and checked.
-hexloom_add_test(primal_weave_tests SOURCES woven_patch_cube_test.cpp
+hexloom_add_test(primal_weave_tests SOURCES woven_patch_cube_test.cpp woven_knives_test.cpp
   DEPENDS hexloom::primal hexloom::weave hexloom::io LABELS primal)
 target_include_directories(primal_weave_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # fixtures/cli_run.hpp

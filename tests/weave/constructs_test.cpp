@@ -328,43 +328,11 @@ TEST(WeaveConstructs, RemovedHexSeamsRepairFrontsMeetingOutOfStep) {
 }
 
 namespace {
-/// The 2x2x2 brick surface with, on its face z = h for each h in `faces` (0 or 2), the two quads around the edge
-/// from the face centre to the midpoint of its edge y = 0 (a hexagon) re-split into three quads around a new
-/// valence-3 node. One re-split: 25 quads, an odd count, which no hex mesh has as its boundary (Mitchell 1996)
-/// but one with an odd number of knives does; two: 26 quads.
+/// The 2x2x2 brick surface with the quad pairs at the given edges (from a face centre to an edge midpoint)
+/// re-split into three quads each (ww::resplit_quad_pair): one re-split gives 25 quads, two give 26.
 QuadMesh resplit_brick_surface(const std::vector<std::pair<Vec3, Vec3>>& edges) {
   QuadMesh b = ww::brick_surface(2, 2, 2);
-  for (const auto& [pc, pm] : edges) {
-    auto find = [&](const Vec3& p) {
-      for (NodeId n : id_range<NodeId>(b.num_nodes()))
-        if (norm(b.position(n) - p) < 1e-9) return n;
-      return NodeId{};
-    };
-    const NodeId centre = find(pc), mid = find(pm);
-    std::vector<QuadId> pair;
-    for (QuadId q : id_range<QuadId>(b.num_quads())) {
-      const Quad& n = b.quad(q);
-      if (std::count(n.begin(), n.end(), centre) && std::count(n.begin(), n.end(), mid)) pair.push_back(q);
-    }
-    // the hexagon bounding the two quads, in their orientation: a has the edge centre -> mid, c has mid -> centre
-    auto at = [](const Quad& q, NodeId n) { return static_cast<int>(std::find(q.begin(), q.end(), n) - q.begin()); };
-    QuadId qa = pair[0], qc = pair[1];
-    if (b.quad(qa)[(at(b.quad(qa), centre) + 1) % 4] != mid) std::swap(qa, qc);
-    const Quad a = b.quad(qa), c2 = b.quad(qc);
-    const int ia = at(a, centre), ic = at(c2, centre);
-    const std::vector<NodeId> hexagon{mid, a[(ia + 2) % 4], a[(ia + 3) % 4], centre, c2[(ic + 1) % 4], c2[(ic + 2) % 4]};
-    QuadMesh out;
-    for (NodeId n : id_range<NodeId>(b.num_nodes())) out.add_node(b.position(n), b.node_owner(n));
-    Vec3 cpos;
-    for (NodeId n : hexagon) cpos += out.position(n);
-    const NodeId c = out.add_node(cpos / 6.0, b.node_owner(centre));
-    for (QuadId q : id_range<QuadId>(b.num_quads()))
-      if (q != qa && q != qc) out.add_quad(b.quad(q), b.quad_owner(q));
-    // the new node joins every second hexagon node, starting with the old face centre (index 3)
-    for (int k = 0; k < 3; ++k)
-      out.add_quad({c, hexagon[(3 + 2 * k) % 6], hexagon[(4 + 2 * k) % 6], hexagon[(5 + 2 * k) % 6]}, b.quad_owner(qa));
-    b = std::move(out);
-  }
+  for (const auto& [c, m] : edges) b = ww::resplit_quad_pair(b, c, m);
   return b;
 }
 }  // namespace

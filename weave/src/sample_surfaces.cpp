@@ -2,6 +2,9 @@
 /// Closed quad meshes built in code (voxel blocks, irregular cube, O-grid cylinder).
 #include "hexloom/weave/sample_surfaces.hpp"
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -298,6 +301,38 @@ QuadMesh rotated(const QuadMesh& m, const std::array<double, 3>& axis, double de
     out.add_node(r + Vec3(shift[0], shift[1], shift[2]), m.node_owner(v));
   }
   for (QuadId q : id_range<QuadId>(m.num_quads())) out.add_quad(m.quad(q), m.quad_owner(q));
+  return out;
+}
+
+QuadMesh resplit_quad_pair(const QuadMesh& m, const Vec3& pa, const Vec3& pb) {
+  auto find = [&](const Vec3& p) {
+    for (NodeId n : id_range<NodeId>(m.num_nodes()))
+      if (norm(m.position(n) - p) < 1e-9) return n;
+    throw MeshError(fmt::format("resplit_quad_pair: no node at ({}, {}, {})", p.x, p.y, p.z));
+  };
+  const NodeId centre = find(pa), mid = find(pb);
+  std::vector<QuadId> pair;
+  for (QuadId q : id_range<QuadId>(m.num_quads())) {
+    const Quad& n = m.quad(q);
+    if (std::count(n.begin(), n.end(), centre) && std::count(n.begin(), n.end(), mid)) pair.push_back(q);
+  }
+  if (pair.size() != 2) throw MeshError(fmt::format("resplit_quad_pair: edge n{}-n{} is in {} quads", centre.v, mid.v, pair.size()));
+  // the hexagon bounding the two quads, in their orientation: qa has the edge centre -> mid, qc mid -> centre
+  auto at = [](const Quad& q, NodeId n) { return static_cast<int>(std::find(q.begin(), q.end(), n) - q.begin()); };
+  QuadId qa = pair[0], qc = pair[1];
+  if (m.quad(qa)[(at(m.quad(qa), centre) + 1) % 4] != mid) std::swap(qa, qc);
+  const Quad a = m.quad(qa), c = m.quad(qc);
+  const int ia = at(a, centre), ic = at(c, centre);
+  const std::array<NodeId, 6> hexagon{mid, a[(ia + 2) % 4], a[(ia + 3) % 4], centre, c[(ic + 1) % 4], c[(ic + 2) % 4]};
+  QuadMesh out;
+  for (NodeId n : id_range<NodeId>(m.num_nodes())) out.add_node(m.position(n), m.node_owner(n));
+  Vec3 p;
+  for (NodeId n : hexagon) p += m.position(n);
+  const NodeId w = out.add_node(p / 6.0, m.node_owner(centre));
+  for (QuadId q : id_range<QuadId>(m.num_quads()))
+    if (q != qa && q != qc) out.add_quad(m.quad(q), m.quad_owner(q));
+  for (int k = 0; k < 3; ++k)
+    out.add_quad({w, hexagon[(3 + 2 * k) % 6], hexagon[(4 + 2 * k) % 6], hexagon[(5 + 2 * k) % 6]}, m.quad_owner(qa));
   return out;
 }
 

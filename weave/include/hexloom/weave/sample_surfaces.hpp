@@ -5,6 +5,7 @@
 #include <array>
 #include <vector>
 
+#include "hexloom/core/vec3.hpp"
 #include "hexloom/mesh/quad_mesh.hpp"
 
 namespace hexloom::weave {
@@ -33,6 +34,12 @@ QuadMesh cylinder_surface(int k, int m, double radius = 1.0, double height = 1.0
 /// k*m-hex mesh with an interior edge of valence k along the axis (k = 3: valence-3 surface nodes, k = 5:
 /// valence-5).
 QuadMesh prism_surface(int k, int m);
+/// The two quads at the surface edge from the node at `a` to the node at `b` (a hexagon) re-split into three
+/// quads around a new valence-3 node joined to every second hexagon node, starting with `a`: one quad more,
+/// which flips the parity of the quad count (an odd count bounds no hex mesh, Mitchell 1996; a weave with knife
+/// formation closes it with an odd number of knives). `b` must have valence 4 or more (it loses one edge).
+/// Throws MeshError when no node lies at `a` or `b` or the edge is not in two quads.
+QuadMesh resplit_quad_pair(const QuadMesh& m, const Vec3& a, const Vec3& b);
 /// Rotate every node about `axis` (through the origin) by `degrees`, then translate by `shift`.
 QuadMesh rotated(const QuadMesh& m, const std::array<double, 3>& axis, double degrees,
                  const std::array<double, 3>& shift = {0, 0, 0});
