@@ -55,6 +55,7 @@ TEST(CircleWeaveE2E, QuarterTorusWithCircleCapsWeavesAndPassesTheCheckers) {
   // a quarter of the torus (R 5, r 1.5): pi r^2 * 2 pi R / 4; the 12-gon cross-section is 4.5% smaller
   const double volume = std::numbers::pi * 1.5 * 1.5 * 2 * std::numbers::pi * 5 / 4;
   check("exo_check.py", exo.string() + " --min-sj 0.2");
+  check("exo_vtk_check.py", exo.string() + " --min-sj 0.2");
   check("hexcheck.py", exo.string() + " --min-sj 0.2 --volume " + std::to_string(volume) + " --rel-tol 0.08");
   if (!HasFailure()) fs::remove_all(dir);
 }
