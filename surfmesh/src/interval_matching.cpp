@@ -107,6 +107,10 @@ bool build_and_solve(const IntervalProblem& P, const std::set<int>& surfaces, bo
     add(r, e.curves, 1);
     r[k] -= 2;
     m.row(r, GLP_FX, 0, 0);
+    if (e.multiple == 4) {  // the half count even: k = 2 w
+      int w = m.col(GLP_IV, std::ceil(e.min_sum / 4.0), kInf, 0);
+      m.row({{k, 1}, {w, -2}}, GLP_FX, 0, 0);
+    }
   }
   if (parities) {
     for (const auto& vp : P.parities) {
@@ -181,46 +185,86 @@ std::string curve_list(const IntervalProblem& P, const std::vector<int>& cs) {
   return s;
 }
 
+/// The outcome of one program: feasible at all, and with the volume parities met too.
+struct Outcome {
+  bool feasible = false;
+  bool parity = true;
+  std::map<int, int> n;
+};
+
+Outcome solve_once(const IntervalProblem& P) {
+  Outcome o;
+  if (!build_and_solve(P, {}, true, false, &o.n)) return o;
+  o.feasible = true;
+  if (P.parities.empty()) return o;
+  // Volume parity. The products a*b of mapped faces make the program hard for branch and bound, so
+  // their side parities are fixed: first as in the solution without parity, then flipping one face
+  // at a time; the cheapest feasible assignment wins.
+  MapBits bits;
+  std::vector<int> faces;
+  for (const auto& vp : P.parities)
+    for (const auto& f : vp.mapped) {
+      int a = 0, b = 0;
+      for (int c : f.a) a += o.n.at(c);
+      for (int c : f.b) b += o.n.at(c);
+      bits[f.surface] = {a % 2, b % 2};
+      faces.push_back(f.surface);
+    }
+  std::map<int, int> best, trial;
+  double best_obj = std::numeric_limits<double>::max(), obj = 0;
+  bool found = false;  // (best may be empty and found: a volume with no curve, e.g. a whole sphere)
+  if (build_and_solve(P, {}, true, true, &trial, &bits, &obj, 500)) best = trial, best_obj = obj, found = true;
+  for (int f : faces) {
+    if (found) break;
+    const auto keep = bits[f];
+    for (std::pair<int, int> alt : {std::pair{0, 0}, std::pair{0, 1}, std::pair{1, 0}, std::pair{1, 1}}) {
+      if (alt == keep) continue;
+      bits[f] = alt;
+      if (build_and_solve(P, {}, true, true, &trial, &bits, &obj, 500) && obj < best_obj)
+        best = trial, best_obj = obj, found = true;
+    }
+    bits[f] = keep;
+  }
+  if (found) o.n = std::move(best);
+  else o.parity = false;
+  return o;
+}
+
 }  // namespace
 
-std::map<int, int> solve_intervals(const IntervalProblem& P) {
-  std::map<int, int> out;
-  if (P.parities.empty()) {
-    if (build_and_solve(P, {}, true, false, &out)) return out;
-  } else if (build_and_solve(P, {}, true, false, &out)) {
-    // Volume parity. The products a*b of mapped faces make the program hard for branch and bound, so
-    // their side parities are fixed: first as in the solution without parity, then flipping one face
-    // at a time; the cheapest feasible assignment wins.
-    MapBits bits;
-    std::vector<int> faces;
-    for (const auto& vp : P.parities)
-      for (const auto& f : vp.mapped) {
-        int a = 0, b = 0;
-        for (int c : f.a) a += out.at(c);
-        for (int c : f.b) b += out.at(c);
-        bits[f.surface] = {a % 2, b % 2};
-        faces.push_back(f.surface);
+std::map<int, int> solve_intervals(const IntervalProblem& problem) {
+  Outcome o = solve_once(problem);
+  // Circle loops that prefer a multiple of 4 give way when the rest cannot be met with them: all are
+  // relaxed to even, then made multiples of 4 again one at a time while that keeps what the relaxed
+  // program reached (feasible, and the volume parities if it met them).
+  IntervalProblem P = problem;
+  std::vector<std::size_t> quad;
+  for (std::size_t i = 0; i < P.even_loops.size(); ++i)
+    if (P.even_loops[i].multiple == 4) quad.push_back(i);
+  if ((!o.feasible || !o.parity) && !quad.empty()) {
+    for (std::size_t i : quad) P.even_loops[i].multiple = 2;
+    Outcome r = solve_once(P);
+    if (r.feasible && (!o.feasible || r.parity)) {
+      for (std::size_t i : quad) {
+        P.even_loops[i].multiple = 4;
+        Outcome t = solve_once(P);
+        if (t.feasible && (t.parity || !r.parity)) r = std::move(t);
+        else {
+          P.even_loops[i].multiple = 2;
+          log::debug("surfmesh", "interval matching: surface {} loop {} cannot have a multiple of 4 intervals",
+                     P.even_loops[i].surface, P.even_loops[i].loop);
+        }
       }
-    std::map<int, int> best, trial;
-    double best_obj = std::numeric_limits<double>::max(), obj = 0;
-    bool found = false;  // (best may be empty and found: a volume with no curve, e.g. a whole sphere)
-    if (build_and_solve(P, {}, true, true, &trial, &bits, &obj, 500)) best = trial, best_obj = obj, found = true;
-    for (int f : faces) {
-      if (found) break;
-      const auto keep = bits[f];
-      for (std::pair<int, int> alt : {std::pair{0, 0}, std::pair{0, 1}, std::pair{1, 0}, std::pair{1, 1}}) {
-        if (alt == keep) continue;
-        bits[f] = alt;
-        if (build_and_solve(P, {}, true, true, &trial, &bits, &obj, 500) && obj < best_obj)
-          best = trial, best_obj = obj, found = true;
-      }
-      bits[f] = keep;
+      o = std::move(r);
     }
-    if (found) return best;
-    std::string vols;
-    for (const auto& vp : P.parities) vols += (vols.empty() ? "" : ", ") + std::to_string(vp.volume);
-    log::warn("surfmesh", "interval matching: could not also make the quad count even on volume {}", vols);
-    return out;
+  }
+  if (o.feasible) {
+    if (!o.parity) {
+      std::string vols;
+      for (const auto& vp : P.parities) vols += (vols.empty() ? "" : ", ") + std::to_string(vp.volume);
+      log::warn("surfmesh", "interval matching: could not also make the quad count even on volume {}", vols);
+    }
+    return o.n;
   }
   // Diagnose: add surfaces one at a time until the set becomes infeasible.
   std::vector<int> order;

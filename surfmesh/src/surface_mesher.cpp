@@ -217,8 +217,12 @@ void add_constraints(const Plan& p, IntervalProblem& P) {
     P.equalities.push_back(ei);
     P.equalities.push_back(ej);
   } else if (p.scheme == Scheme::Circle) {
+    // a multiple of 4 (a square centre patch) unless every count on the loop is fixed
     IntervalProblem::EvenLoop e{p.surface, 0, {}, 4};
-    for (const auto& cu : p.loops[0]) e.curves.push_back(cu.curve);
+    for (const auto& cu : p.loops[0]) {
+      e.curves.push_back(cu.curve);
+      if (!P.curves.at(cu.curve).fixed) e.multiple = 4;
+    }
     P.even_loops.push_back(e);
   } else {
     for (std::size_t l = 0; l < p.loops.size(); ++l) {
@@ -364,6 +368,27 @@ void check_circle_counts(const Plan& p, const IntervalProblem& P) {
                               p.surface, fixed, sum));
 }
 
+/// A circle face left with N = 2 mod 4 intervals (fixed counts allow no multiple of 4) gets an
+/// a x (a+1) centre patch; whisker weaving through it can stall (the long and short patch sides of the
+/// two ends of a sweep-like volume do not face each other, so a sheet crosses itself there).
+void warn_circle_not_square(const Plan& p, const std::map<int, int>& n, const geom::Model& model,
+                            const ModelMesh& mesh, const MeshSpecs& specs) {
+  int N = 0;
+  bool all_fixed = true;
+  for (const auto& cu : p.loops[0]) {
+    N += n.at(cu.curve);
+    all_fixed = all_fixed && curve_target(model, mesh, specs, cu.curve).fixed;
+  }
+  if (N % 4 != 2) return;
+  const int a = (N / 2 + 1) / 2;
+  log::warn("surfmesh",
+            "circle surface {}: {} intervals on its loop ({}), so the centre patch is {} x {}; a whisker weave "
+            "through surface {} may stall (a square patch needs a multiple of 4 intervals)",
+            p.surface, N,
+            all_fixed ? "the interval counts of its curves are fixed" : "the fixed counts and interval matching allow no multiple of 4",
+            a, N / 2 - a, p.surface);
+}
+
 std::vector<Quad> mesh_one(const geom::Model& model, ModelMesh& mesh, const Plan& p,
                            detail::CircleLayout* circle = nullptr) {
   detail::SurfaceDomain dom(model, p.surface);
@@ -492,6 +517,8 @@ std::vector<SurfaceMeshReport> run(const geom::Model& model, ModelMesh& mesh, co
       it->second.scheme = Scheme::Pave;
     }
   }
+  for (int s : todo)
+    if (plans[s].scheme == Scheme::Circle) warn_circle_not_square(plans[s], n, model, mesh, specs);
   for (auto [c, k] : n) {
     auto it = specs.curves.find(c);
     mesh_curve(model, mesh, c, k, it == specs.curves.end() ? CurveSpec{} : it->second);

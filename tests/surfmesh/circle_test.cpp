@@ -1,6 +1,7 @@
 // Scheme circle (CUBIT's O-grid for faces bounded by one loop): counts, the boundary, quality on a disk,
 // closed even volume surfaces with circle caps (including the parity constraint of interval matching),
-// a spherical cap, and the refusals (holes, periodic faces, odd fixed intervals).
+// loop counts moved to multiples of 4 (square centre patch) unless fixed counts forbid it (then a
+// warning), a spherical cap, and the refusals (holes, periodic faces, odd fixed intervals).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 #include <string>
 
 #include "hexloom/core/error.hpp"
+#include "hexloom/core/log.hpp"
 #include "hexloom/surfmesh/curve_mesher.hpp"
 #include "hexloom/surfmesh/interval_matching.hpp"
 #include "hexloom/surfmesh/surface_mesher.hpp"
@@ -31,10 +33,28 @@ int loop_intervals(const geom::Model& m, const ModelMesh& mm, int s) {
   return n;
 }
 
+/// Warnings logged while alive.
+struct WarningCapture {
+  std::vector<std::string> warnings;
+  log::Sink old;
+  WarningCapture()
+      : old(log::set_sink([this](log::Level l, std::string_view, std::string_view msg) {
+          if (l == log::Level::Warning) warnings.emplace_back(msg);
+        })) {}
+  ~WarningCapture() { log::set_sink(old); }
+  /// Warnings containing every one of `parts`.
+  std::size_t count(const std::vector<std::string>& parts) const {
+    return std::count_if(warnings.begin(), warnings.end(), [&](const std::string& w) {
+      return std::all_of(parts.begin(), parts.end(), [&](const std::string& p) { return w.find(p) != std::string::npos; });
+    });
+  }
+};
+
 /// Everything a circle mesh of surface s must satisfy whatever its size: the report's layout adds up,
 /// the mesh is valid, its open boundary is exactly the curve mesh of its loop, the four patch corners
-/// are its only irregular nodes and every node is on the surface.
-void expect_circle_mesh(const geom::Model& m, const ModelMesh& mm, const SurfaceMeshReport& r) {
+/// are its only irregular nodes and every node is on the surface. With `square` (counts not fixed by
+/// the user) the loop count is a multiple of 4 and the centre patch is square.
+void expect_circle_mesh(const geom::Model& m, const ModelMesh& mm, const SurfaceMeshReport& r, bool square = true) {
   const int s = r.surface;
   SCOPED_TRACE("surface " + std::to_string(s));
   EXPECT_EQ(r.scheme_used, Scheme::Circle);
@@ -43,6 +63,10 @@ void expect_circle_mesh(const geom::Model& m, const ModelMesh& mm, const Surface
   EXPECT_GE(N, 4);
   EXPECT_EQ(2 * (r.circle_a + r.circle_b), N);
   EXPECT_TRUE(r.circle_a == r.circle_b || r.circle_a == r.circle_b + 1) << r.circle_a << " x " << r.circle_b;
+  if (square) {
+    EXPECT_EQ(N % 4, 0) << "N " << N;
+    EXPECT_EQ(r.circle_a, r.circle_b);
+  }
   EXPECT_GE(r.circle_rings, 1);
   EXPECT_EQ(r.quads, static_cast<std::size_t>(r.circle_a * r.circle_b + N * r.circle_rings));
   EXPECT_EQ(mm.surface_quads.at(s).size(), r.quads);
@@ -108,9 +132,11 @@ TEST(SurfMeshCircle, PlanarDiskIsAnOGridOfGoodQuads) {
 }
 
 // Cylinder caps with circle and the side mapped (auto): the volume's surface closes, even, outward and
-// watertight, at sizes giving boundary counts of each residue mod 8.
+// watertight, with multiples of 4 on the caps (both residues mod 8 among the sizes: 3x3 odd patches
+// and 4x4 even ones); sizes 0.9, 0.7 and 0.5 ask for N = 14, 18 and 26 (2 mod 4), which must move.
 TEST(SurfMeshCircle, CylinderCapsCloseWithAMappedSide) {
-  for (double size : {1.0, 0.9, 0.75, 0.6, 0.5}) {
+  std::set<int> residues;
+  for (double size : {1.0, 0.9, 0.75, 0.7, 0.6, 0.5}) {
     SCOPED_TRACE("size " + std::to_string(size));
     geom::Model m;
     const int v = m.cylinder(4, 2);
@@ -126,11 +152,18 @@ TEST(SurfMeshCircle, CylinderCapsCloseWithAMappedSide) {
     ASSERT_EQ(reports.size(), 3u);
     for (const auto& r : reports) {
       std::cout << "cylinder size " << size << " " << to_string(r) << "\n";
-      if (std::find(caps.begin(), caps.end(), r.surface) != caps.end()) expect_circle_mesh(m, mm, r);
-      else EXPECT_EQ(r.scheme_used, Scheme::Map);
+      if (std::find(caps.begin(), caps.end(), r.surface) != caps.end()) {
+        expect_circle_mesh(m, mm, r);
+        residues.insert(loop_intervals(m, mm, r.surface) % 8);
+        // the nearest multiple of 4 to the size's count 4 pi / size
+        EXPECT_LE(std::abs(loop_intervals(m, mm, r.surface) - 4 * std::numbers::pi / size), 2.0 + 1e-9);
+      } else {
+        EXPECT_EQ(r.scheme_used, Scheme::Map);
+      }
     }
     test::expect_done_when(m, mm, v);
   }
+  EXPECT_EQ(residues, (std::set<int>{0, 4}));
 }
 
 // One circle cap and one paved cap on a quarter torus: the mapped torus face gives both caps the same
@@ -244,6 +277,7 @@ TEST(SurfMeshCircle, EllipticCapAndRectangularFaces) {
 
 // The solver's circle parity on its own: N = 12 gives a 3 x 3 patch, 9 + 12 rings quads, odd. With
 // the volume's other quads even (constant 0) the target 12 must move to 10 or 14 (3 x 2 or 4 x 3 patch: even); with an odd constant 12 stays.
+// (Loops with the default multiple 2; multiples of 4 below.)
 TEST(SurfMeshCircle, SolverCircleParityBit) {
   for (int constant : {0, 1}) {
     IntervalProblem P;
@@ -263,6 +297,94 @@ TEST(SurfMeshCircle, SolverCircleParityBit) {
     } else {
       EXPECT_EQ(std::abs(n - 12), 2);
     }
+  }
+}
+
+// A loop that prefers a multiple of 4: a target of 10 goes to 8 (2 x 2 patch, even) or 12 (3 x 3, odd),
+// whichever the volume parity allows; a target of 12 with an even rest must leave 12 for 8 or 16
+// (the multiples of 4 with an even patch), not for 10 or 14.
+TEST(SurfMeshCircle, SolverPrefersMultiplesOfFour) {
+  struct Case { double target; int constant; std::set<int> allowed; };
+  for (const Case& c : {Case{10, 0, {8}}, Case{10, 1, {12}}, Case{12, 0, {8, 16}}, Case{12, 1, {12}}, Case{13.6, 0, {16}}}) {
+    SCOPED_TRACE("target " + std::to_string(c.target) + " constant " + std::to_string(c.constant));
+    IntervalProblem P;
+    P.curves[1] = CurveTarget{1, c.target, false, 1};
+    IntervalProblem::EvenLoop e{5, 0, {1}, 4};
+    e.multiple = 4;
+    P.even_loops.push_back(e);
+    IntervalProblem::VolumeParity vp;
+    vp.volume = 1;
+    vp.circle_loops.push_back({5, 0});
+    vp.constant = c.constant;
+    P.parities.push_back(vp);
+    const int n = solve_intervals(P).at(1);
+    EXPECT_TRUE(c.allowed.count(n)) << "N " << n;
+    const int k = n / 2, a = (k + 1) / 2, b = k - a;
+    EXPECT_EQ((a * b + c.constant) % 2, 0) << "N " << n;
+  }
+}
+
+// Relaxation is per loop: loop A (curve 1 fixed at 14, all fixed: multiple 2) is matched to loop B
+// (curve 2, soft), so B cannot reach a multiple of 4 and is relaxed; loop C (curve 3, soft 10, on
+// its own) keeps its multiple of 4. With C fixed at an odd 9 no relaxation helps, and the error still
+// names C's surface.
+TEST(SurfMeshCircle, SolverRelaxesOnlyTheLoopsThatCannotBeMultiplesOfFour) {
+  IntervalProblem P;
+  P.curves[1] = CurveTarget{1, 14.0, true, 1};
+  P.curves[2] = CurveTarget{2, 15.0, false, 1};
+  P.curves[3] = CurveTarget{3, 10.3, false, 1};
+  P.even_loops.push_back({5, 0, {1}, 4});
+  IntervalProblem::EvenLoop b{6, 0, {2}, 4}, c{7, 0, {3}, 4};
+  b.multiple = c.multiple = 4;
+  P.even_loops.push_back(b);
+  P.even_loops.push_back(c);
+  P.equalities.push_back({8, {1}, {2}});
+  const auto n = solve_intervals(P);
+  EXPECT_EQ(n.at(1), 14);
+  EXPECT_EQ(n.at(2), 14);
+  EXPECT_EQ(n.at(3), 12);
+  P.curves[3] = CurveTarget{3, 9.0, true, 1};
+  try {
+    solve_intervals(P);
+    ADD_FAILURE() << "expected an IntervalMatchingError";
+  } catch (const IntervalMatchingError& e) {
+    EXPECT_EQ(e.surface, 7) << e.what();
+  }
+}
+
+// Counts from sizes move to multiples of 4, a user's soft count too; a hard 14 (2 mod 4) on one
+// cap's circle is kept, the other cap follows it through the mapped side, both still mesh (4 x 3
+// patch) and a warning names each surface and the weave.
+TEST(SurfMeshCircle, FixedTwoModFourCountMeshesAndWarns) {
+  for (bool hard : {false, true}) {
+    SCOPED_TRACE(hard ? "hard 14" : "soft 14");
+    geom::Model m;
+    const int v = m.cylinder(4, 2);
+    const int curve = m.surface_loops(1)[0][0].curve;
+    MeshSpecs specs = circle_specs({1, 2}, 0.5);
+    specs.curves[curve].intervals = 14;
+    specs.curves[curve].hard = hard;
+    ModelMesh mm;
+    WarningCapture w;
+    auto reports = mesh_volume_surfaces(m, mm, specs, {v});
+    for (const auto& r : reports) {
+      if (r.scheme_used != Scheme::Circle) continue;
+      const int N = loop_intervals(m, mm, r.surface);
+      expect_circle_mesh(m, mm, r, !hard);
+      const std::string s = "circle surface " + std::to_string(r.surface) + ":";
+      if (hard) {
+        EXPECT_EQ(N, 14);
+        EXPECT_EQ(r.circle_a, 4);
+        EXPECT_EQ(r.circle_b, 3);
+        EXPECT_EQ(w.count({s, "whisker weave", "may stall", "multiple of 4"}), 1u) << (w.warnings.empty() ? "" : w.warnings[0]);
+      } else {
+        EXPECT_TRUE(N == 12 || N == 16) << N;
+        EXPECT_EQ(w.count({s}), 0u);
+      }
+    }
+    EXPECT_EQ(w.count({"circle surface 1:", "the interval counts of its curves are fixed"}), hard ? 1u : 0u);
+    EXPECT_EQ(w.count({"circle surface 2:", "interval matching allow no multiple of 4"}), hard ? 1u : 0u);
+    test::expect_done_when(m, mm, v);
   }
 }
 

@@ -24,11 +24,16 @@ struct IntervalProblem {
     std::vector<int> plus, minus;
   };
   /// sum(curves) even and >= min_sum (paving: every loop).
+  /// `multiple` 4 (circle faces whose loop is not all fixed): the sum should be a multiple of 4, so
+  /// that the O-grid's centre patch is square. This one is a preference: when the other constraints
+  /// (fixed counts, matching, volume parity) leave no multiple of 4, solve_intervals relaxes it to 2
+  /// for as few loops as it can (tried one loop at a time) and the caller warns.
   struct EvenLoop {
     int surface = 0;
     int loop = 0;
     std::vector<int> curves;
     int min_sum = 2;
+    int multiple = 2;
   };
   /// Even total quad count on a closed volume boundary:
   /// sum over mapped faces of (a*b) + sum over paved faces of (boundary/2) + sum over circle faces
