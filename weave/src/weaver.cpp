@@ -351,6 +351,38 @@ U Weaver::find_interior_partner(U f) const {
   return kNone;
 }
 
+bool Weaver::remove_column(U e, U keep) {
+  // The seed's removed-hex seam: "removing hex elements on the meshing front from the chord through the edge
+  // until the edge is on the meshing front". The column: the hex glued on e, the hex glued on its face opposite
+  // e, and so on while the chord runs on through glued hexes (up to `max_removed_column`). Taken back from the
+  // front end, each hex must be removable when its turn comes (nothing else built or seamed on it); the hex of
+  // the new whisker (`keep`) is never taken.
+  Front& F = front_;
+  std::vector<U> column;
+  U face = e;
+  while (column.size() < opts_.max_removed_column) {
+    U h = F.faces[face].hex_out;
+    if (h == kNone || F.hex_dead[h]) break;
+    if (h == keep || F.is_knife(h)) return reject("removed-hex column: reaches the new whisker's hex or a knife");
+    column.push_back(h);
+    const auto& hf = F.hexes[h].face;
+    int slot = -1;
+    for (int k = 0; k < 6; ++k)
+      if (hf[k] == face) slot = k;
+    if (slot < 0) return false;
+    face = hf[hexdesc::opposite_face[slot]];
+    if (F.faces[face].hex_in != h) return reject("removed-hex column: the chord leaves through a seam");
+    if (F.faces[face].front) break;               // the column ends on the front
+  }
+  if (column.empty() || !F.faces[face].front) return reject("removed-hex column: does not end on the front");
+  for (auto it = column.rbegin(); it != column.rend(); ++it) {
+    if (!F.removable(*it)) return reject("removed-hex column: a hex has others built on its sides");  // rolled back
+    F.remove_hex(*it);
+  }
+  F.counters.longest_column = std::max(F.counters.longest_column, column.size());
+  return true;
+}
+
 bool Weaver::seam_cascade() {
   std::vector<U> seen;
   while (!seam_q_.empty()) {
@@ -370,9 +402,9 @@ bool Weaver::seam_cascade() {
     U e = find_interior_partner(f);
     if (e == kNone) continue;
     U h = front_.faces[e].hex_out;
-    if (!opts_.removed_hex_seams || h == kNone || h == front_.faces[f].hex_in || !front_.removable(h))
+    if (h == kNone) log::debug("weave", "removed-hex seam: interior face f{} is a seam (twin f{}), not a glued face", e, front_.faces[e].twin);
+    if (!opts_.removed_hex_seams || h == kNone || !remove_column(e, front_.faces[f].hex_in))
       return reject("repeated STC edge with an interior face (removed-hex seam not possible)");
-    front_.remove_hex(h);
     ++front_.counters.removed_hex_seams;
     if (!seam(f, e)) return false;
     while (!seam_q_.empty()) {
