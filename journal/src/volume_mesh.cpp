@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <map>
 #include <unordered_map>
 
 #include "hexloom/core/error.hpp"
@@ -76,6 +77,30 @@ std::optional<sweep::SweepPlan> sweep_plan(const Session& s, int v, std::string*
   return sweep::plan_sweep(s.model, v, st[0], st[1], why);
 }
 
+/// The surfaces whose quads a surface loop crosses twice (the weave's hardest input, docs/weave.md), and for the
+/// paved ones bounded by one loop the scheme that gives simple loops there. Empty when no loop crosses itself.
+std::string self_crossing_hint(const Session& s, const QuadMesh& qm) {
+  std::vector<std::array<weave::LoopId, 2>> loop_of;
+  weave::surface_loops(qm, loop_of);
+  std::map<int, std::size_t> crossed;  // surface -> quads crossed twice by one loop
+  for (QuadId q : id_range<QuadId>(qm.num_quads()))
+    if (loop_of[q.idx()][0] == loop_of[q.idx()][1] && qm.quad_owner(q).dim == 2) ++crossed[qm.quad_owner(q).id];
+  if (crossed.empty()) return {};
+  std::string list, circle;
+  for (auto [surf, n] : crossed) {
+    list += fmt::format("{}surface {} ({})", list.empty() ? "" : ", ", surf, n);
+    auto it = s.specs.surfaces.find(surf);
+    const surfmesh::Scheme sc = it != s.specs.surfaces.end() && it->second.scheme != surfmesh::Scheme::Auto
+                                    ? it->second.scheme
+                                    : surfmesh::auto_scheme(s.model, s.specs, surf);
+    if (sc == surfmesh::Scheme::Pave && s.model.surface_loops(surf).size() == 1) circle += fmt::format(" {}", surf);
+  }
+  std::string out = "\n  quads crossed twice by one surface loop: " + list;
+  if (!circle.empty())
+    out += fmt::format("\n  'surface{} scheme circle' meshes those disks with simple loops (a square O-grid)", circle);
+  return out;
+}
+
 HexMesh weave_volume(Session& s, int v, const QuadMesh& qm) {
   weave::WeaveOptions wo;
   weave::WeaveResult wr = weave::weave(qm, wo);
@@ -109,6 +134,7 @@ HexMesh weave_volume(Session& s, int v, const QuadMesh& qm) {
     if (auto plan = sweep_plan(s, v))
       hint = fmt::format("\n  volume {} is {} of surface {}: 'volume {} scheme sweep' meshes it", v,
                          plan->rotation ? "a revolution" : "a straight extrusion", plan->source, v);
+    hint += self_crossing_hint(s, qm);
     throw MeshError(fmt::format("volume {}: whisker weaving stalled with {} faces left on the front ('list weave' "
                                 "prints the whole report){}{}{}",
                                 v, wr.front_faces, head, pos < wr.report.size() ? "\n  ..." : "", hint));
