@@ -109,3 +109,22 @@ TEST(SweepJournal, AStalledWeaveNamesTheSweepForExtrusionsAndRevolutions) {
   // both weaves stall today; if one starts to mesh, this test no longer checks its hint
   EXPECT_TRUE(e.find("stalled") != std::string::npos || r.find("stalled") != std::string::npos) << e << r;
 }
+
+TEST(SweepJournal, AStalledWeaveNamesTheSurfacesWhoseLoopsCrossThemselvesAndTheCircleScheme) {
+  // the cylinder at size 0.7: the paved caps' loops cross themselves; the hint names both caps and the scheme
+  // that gives them simple loops, and following it meshes the volume
+  Quiet q;
+  Session s;
+  for (const char* l : {"cylinder height 4 radius 2", "volume 1 size 0.7", "volume 1 scheme weave"}) s.execute_line(l);
+  std::string e = error_of(s, "mesh volume 1");
+  ASSERT_NE(e.find("stalled"), std::string::npos) << e;
+  EXPECT_NE(e.find("quads crossed twice by one surface loop: surface 1 ("), std::string::npos) << e;
+  EXPECT_NE(e.find("'surface 1 2 scheme circle'"), std::string::npos) << e;
+  EXPECT_FALSE(s.mesh.volume_hexes.count(1));
+  Session t;
+  for (const char* l : {"cylinder height 4 radius 2", "volume 1 size 0.7", "surface 1 2 scheme circle",
+                        "volume 1 scheme weave", "mesh volume 1"})
+    t.execute_line(l);
+  ASSERT_TRUE(t.mesh.volume_hexes.count(1));
+  EXPECT_GT(t.mesh.volume_hexes.at(1).size(), 0u);
+}
