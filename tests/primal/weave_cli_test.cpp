@@ -9,6 +9,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "fixtures/cli_run.hpp"
 
@@ -54,6 +56,7 @@ TEST_F(WeaveCli, WovenCylindersAreValidWithMinScaledJacobianAbove03) {
     ASSERT_EQ(r.rc, 0) << "size " << size << "\n" << r.out;
     EXPECT_NE(r.out.find("(weave)"), std::string::npos) << r.out;
     check("exo_check.py", "--quiet --min-sj 0.3");
+    check("exo_vtk_check.py", "--min-sj 0.3");
     // faceted: the coarse mesh (size 1, 8 segments per circle) has 48 of the 50.27
     check("hexcheck.py", "--min-sj 0.3 --volume 50.265 --rel-tol 0.06");
   }
@@ -88,7 +91,46 @@ TEST_F(WeaveCli, WovenPavedSpheresAreValidWithMinScaledJacobianAbove02) {
     EXPECT_NE(r.out.find("weave complete"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("(weave)"), std::string::npos) << r.out;
     check("exo_check.py", "--quiet --min-sj 0.2");
+    check("exo_vtk_check.py", "--min-sj 0.2");
     // faceted: the coarse mesh encloses about 91% of the ball's 33.51
     check("hexcheck.py", "--min-sj 0.2 --volume 33.510 --rel-tol 0.12");
+  }
+}
+
+TEST_F(WeaveCli, TheIssuesWovenShapesPassAllThreeCheckers) {
+  // The woven shapes of the whisker-weaving issue through `mesh volume` with scheme weave: brick, L and T blocks
+  // (unions of bricks), the cylinder with mapped side and circle caps, the quarter torus with circle caps, the
+  // sphere paved whole, and the square tube (merged sheets). Each export passes exo_check, VTK's reader and
+  // hexcheck with min scaled Jacobian above 0.2 (bricks and blocks 1.0).
+  struct Case {
+    const char* name;
+    std::string body;
+    const char* min_sj;
+  };
+  const std::string weave = "volume 1 scheme weave\nmesh volume 1\n";
+  const std::string weave_all = "volume all scheme weave\nmesh volume all\n";  // a union gets a new id
+  const std::vector<Case> cases{
+      {"brick", "brick x 4 y 3 z 5\nvolume 1 size 1\n" + weave, "0.999"},
+      {"L block", "brick x 4 y 2 z 2\nbrick x 2 y 2 z 2\nmove volume 2 x -1 y 2\nunite volume 1 2\nvolume all size 1\n" + weave_all,
+       "0.999"},
+      {"T block", "brick x 6 y 2 z 2\nbrick x 2 y 4 z 2\nmove volume 2 y -3\nunite volume 1 2\nvolume all size 1\n" + weave_all,
+       "0.999"},
+      {"cylinder, circle caps", "cylinder height 4 radius 2\nvolume 1 size 0.7\nsurface 1 2 scheme circle\n" + weave, "0.2"},
+      {"quarter torus, circle caps",
+       "torus major 5 minor 1.5\nwebcut volume 1 with plane xplane\nwebcut volume all with plane yplane\n"
+       "delete volume 2 3 4\nvolume 1 size 0.6\nsurface 3 8 scheme circle\n" + weave,
+       "0.2"},
+      {"sphere, paved", "sphere radius 2\nvolume 1 size 0.5\nsurface 1 scheme pave\n" + weave, "0.2"},
+      {"square tube", "brick x 4 y 4 z 2\nbrick x 2 y 2 z 2\nsubtract volume 2 from volume 1\nvolume 1 size 0.5\n" + weave,
+       "0.999"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    CliRun r = mesh(c.body);
+    ASSERT_EQ(r.rc, 0) << r.out;
+    EXPECT_NE(r.out.find("weave complete"), std::string::npos) << r.out;
+    check("exo_check.py", std::string("--quiet --min-sj ") + c.min_sj);
+    check("exo_vtk_check.py", std::string("--min-sj ") + c.min_sj);
+    check("hexcheck.py", std::string("--min-sj ") + c.min_sj);
   }
 }

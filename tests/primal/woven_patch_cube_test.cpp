@@ -54,6 +54,9 @@ TEST(WovenPatchCube, ExportsValidWithMinScaledJacobianAbove02) {
     test::CliRun exo =
         test::run_command("/usr/bin/python3 " + (tools / "exo_check.py").string() + " " + f.string() + " --quiet --min-sj 0.2");
     EXPECT_EQ(exo.rc, 0) << exo.out;
+    test::CliRun vtk = test::run_command("/usr/bin/python3 " + (tools / "exo_vtk_check.py").string() + " " + f.string() +
+                                         " --min-sj 0.2");
+    EXPECT_EQ(vtk.rc, 0) << vtk.out;
     const double volume = static_cast<double>(n) * n * n;
     test::CliRun hex = test::run_command("/usr/bin/python3 " + (tools / "hexcheck.py").string() + " " + f.string() +
                                          " --min-sj 0.2 --volume " + std::to_string(volume) + " --rel-tol 0.001");

@@ -68,7 +68,7 @@ struct Undo {
 /// Counters that roll back with a move.
 struct Counters {
   std::size_t seams = 0, sheet_merges = 0, crossings = 0, blind_hexes = 0, removed_hex_seams = 0, knives = 0,
-              geometric_merges = 0, longest_column = 0;
+              geometric_merges = 0;
 };
 
 /// The weave state.

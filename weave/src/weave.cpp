@@ -138,7 +138,6 @@ WeaveResult weave(const QuadMesh& surface, const WeaveOptions& opts) {
   st.crossings = F.counters.crossings;
   st.blind_chord_hexes = F.counters.blind_hexes;
   st.removed_hex_seams = F.counters.removed_hex_seams;
-  st.longest_removed_column = F.counters.longest_column;
   st.knives_prevented = F.knives_prevented;
   st.knives = res.knives.size();
   st.moves = w.moves();
@@ -213,12 +212,12 @@ WeaveResult weave(const QuadMesh& surface, const WeaveOptions& opts) {
 std::string to_string(const WeaveStats& s) {
   return fmt::format(
       "hexes {}\nsheets {}\nmerged sheets {}\nself-intersecting sheets {}\nchords {}\nblind chords {}\n"
-      "self-intersecting chords {}\nseams {}\nremoved-hex seams {}\nlongest removed column {}\nknives {}\nmoves {}\nseconds {:.3f}\n"
+      "self-intersecting chords {}\nseams {}\nremoved-hex seams {}\nknives {}\nmoves {}\nseconds {:.3f}\n"
       "crossings {}\nblind-chord hexes {}\nsheet merges {}\ngeometric sheet merges {}\nrejected moves {}\nknives prevented {}\n"
       "closure searches {}\nrule 1 relaxed {}\ninitial sheets {}\nself-intersecting loops {}\n"
       "closed cavities {}\nclosure hexes {}\nclosure sheets {}\n",
       s.hexes, s.sheets, s.merged_sheets, s.self_intersecting_sheets, s.chords, s.blind_chords,
-      s.self_intersecting_chords, s.seams, s.removed_hex_seams, s.longest_removed_column, s.knives, s.moves, s.seconds, s.crossings,
+      s.self_intersecting_chords, s.seams, s.removed_hex_seams, s.knives, s.moves, s.seconds, s.crossings,
       s.blind_chord_hexes, s.sheet_merges, s.geometric_sheet_merges, s.rejected_moves, s.knives_prevented, s.closure_searches,
       s.rule1_relaxed_seeds, s.initial_sheets, s.self_intersecting_loops, s.closed_cavities, s.closure_hexes,
       s.closure_sheets);

@@ -351,35 +351,20 @@ U Weaver::find_interior_partner(U f) const {
   return kNone;
 }
 
-bool Weaver::remove_column(U e, U keep) {
-  // The seed's removed-hex seam: "removing hex elements on the meshing front from the chord through the edge
-  // until the edge is on the meshing front". The column: the hex glued on e, the hex glued on its face opposite
-  // e, and so on while the chord runs on through glued hexes (up to `max_removed_column`). Taken back from the
-  // front end, each hex must be removable when its turn comes (nothing else built or seamed on it); the hex of
-  // the new whisker (`keep`) is never taken.
+bool Weaver::remove_in_front(U e, U keep) {
+  // The seed's removed-hex seam takes hexes back "from the chord through the edge until the edge is on the
+  // meshing front". Here one hex: the one glued on e, when nothing else was built or seamed on it. (Columns of
+  // several hexes were tried: on the whole paved sphere r 2 at size 0.35 they were taken, up to 3 hexes, and the
+  // result had a face pair sharing two edges and 4 hex pairs meeting improperly that the move checks missed.)
   Front& F = front_;
-  std::vector<U> column;
-  U face = e;
-  while (column.size() < opts_.max_removed_column) {
-    U h = F.faces[face].hex_out;
-    if (h == kNone || F.hex_dead[h]) break;
-    if (h == keep || F.is_knife(h)) return reject("removed-hex column: reaches the new whisker's hex or a knife");
-    column.push_back(h);
-    const auto& hf = F.hexes[h].face;
-    int slot = -1;
-    for (int k = 0; k < 6; ++k)
-      if (hf[k] == face) slot = k;
-    if (slot < 0) return false;
-    face = hf[hexdesc::opposite_face[slot]];
-    if (F.faces[face].hex_in != h) return reject("removed-hex column: the chord leaves through a seam");
-    if (F.faces[face].front) break;               // the column ends on the front
-  }
-  if (column.empty() || !F.faces[face].front) return reject("removed-hex column: does not end on the front");
-  for (auto it = column.rbegin(); it != column.rend(); ++it) {
-    if (!F.removable(*it)) return reject("removed-hex column: a hex has others built on its sides");  // rolled back
-    F.remove_hex(*it);
-  }
-  F.counters.longest_column = std::max(F.counters.longest_column, column.size());
+  const U h = F.faces[e].hex_out;
+  if (h == kNone || F.hex_dead[h]) return false;
+  if (h == keep || F.is_knife(h)) return reject("removed-hex seam: the hex is the new whisker's or a knife");
+  if (!F.removable(h)) return reject("removed-hex seam: the hex has others built or seamed on it");
+  // the faces it was glued on come back to the front: they are checked like new whiskers
+  for (U g : F.hexes[h].face)
+    if (F.faces[g].hex_in != h) returned_.push_back(g);
+  F.remove_hex(h);
   return true;
 }
 
@@ -403,9 +388,15 @@ bool Weaver::seam_cascade() {
     if (e == kNone) continue;
     U h = front_.faces[e].hex_out;
     if (h == kNone) log::debug("weave", "removed-hex seam: interior face f{} is a seam (twin f{}), not a glued face", e, front_.faces[e].twin);
-    if (!opts_.removed_hex_seams || h == kNone || !remove_column(e, front_.faces[f].hex_in))
+    returned_.clear();
+    if (!opts_.removed_hex_seams || h == kNone || !remove_in_front(e, front_.faces[f].hex_in))
       return reject("repeated STC edge with an interior face (removed-hex seam not possible)");
     ++front_.counters.removed_hex_seams;
+    for (U g : returned_)
+      if (g != e) {
+        seen.push_back(g);
+        seam_q_.push_back(g);
+      }
     if (!seam(f, e)) return false;
     while (!seam_q_.empty()) {
       U g = seam_q_.back();

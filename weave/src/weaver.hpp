@@ -44,8 +44,9 @@ class Weaver {
   bool reseed();
   bool relaxed_seed();
   bool seam_cascade();
-  /// Take back the column of hexes glued on face e along its chord, front end first (removed-hex seam).
-  bool remove_column(U e, U keep);
+  /// Take back the hex glued on face e (removed-hex seam); never `keep`.
+  bool remove_in_front(U e, U keep);
+  std::vector<U> returned_;  ///< faces put back on the front by the last remove_in_front
   /// Surface face of hex h at the edge (a, b), kNone if none.
   [[nodiscard]] U surface_face_at(U h, U a, U b) const;
   /// Whether edge k of front face c and its neighbour d across it meet the paper's sheet-merge criteria.

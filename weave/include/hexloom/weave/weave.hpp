@@ -36,9 +36,6 @@ struct WeaveOptions {
   /// Removed-hex seams: when a new whisker repeats two edges of an interior face, take back the hex in front of
   /// that face (if nothing was built on it) and seam; otherwise the move is rolled back.
   bool removed_hex_seams = true;
-  /// Longest column of hexes a removed-hex seam may take back along the chord (1: only the hex glued on the
-  /// repeated face, the behaviour before columns).
-  std::size_t max_removed_column = 8;
   /// Knife formation (the paper's section 5): when a seam would fold a front face whose chord crosses itself
   /// onto itself (its two sheetchords adjacent), join them and leave the hex behind it in place as a knife, a
   /// hex with that face collapsed by identifying two opposite nodes (WeaveResult::knives). Off: such moves are
@@ -90,8 +87,7 @@ struct WeaveStats {
   std::size_t blind_chords = 0;              ///< final chords that never reach the surface
   std::size_t self_intersecting_chords = 0;  ///< final chords whose two sheets are the same
   std::size_t seams = 0;                     ///< chord joins (pairs of faces identified)
-  std::size_t removed_hex_seams = 0;         ///< seams that first took back the hexes in front of a repeated STC edge
-  std::size_t longest_removed_column = 0;    ///< most hexes one removed-hex seam took back
+  std::size_t removed_hex_seams = 0;         ///< seams that first took back the hex in front of a repeated STC edge
   std::size_t knives = 0;                    ///< knives left in the mesh (WeaveOptions::form_knives)
   std::size_t moves = 0;                     ///< applied moves (crossings, blind-chord hexes, removed-hex seams)
   double seconds = 0;
