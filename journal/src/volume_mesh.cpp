@@ -77,27 +77,60 @@ std::optional<sweep::SweepPlan> sweep_plan(const Session& s, int v, std::string*
   return sweep::plan_sweep(s.model, v, st[0], st[1], why);
 }
 
+/// A stalled weave (the message carries the head of its report and the hints).
+struct WeaveStalled : MeshError {
+  using MeshError::MeshError;
+};
+
+/// Quads of each surface that one surface loop crosses twice.
+std::map<int, std::size_t> self_crossed_quads(const QuadMesh& qm) {
+  std::vector<std::array<weave::LoopId, 2>> loop_of;
+  weave::surface_loops(qm, loop_of);
+  std::map<int, std::size_t> crossed;
+  for (QuadId q : id_range<QuadId>(qm.num_quads()))
+    if (loop_of[q.idx()][0] == loop_of[q.idx()][1] && qm.quad_owner(q).dim == 2) ++crossed[qm.quad_owner(q).id];
+  return crossed;
+}
+
+/// The scheme surface f is meshed with (its own, or what auto picks).
+surfmesh::Scheme surface_scheme(const Session& s, int f) {
+  auto it = s.specs.surfaces.find(f);
+  return it != s.specs.surfaces.end() && it->second.scheme != surfmesh::Scheme::Auto
+             ? it->second.scheme
+             : surfmesh::auto_scheme(s.model, s.specs, f);
+}
+
 /// The surfaces whose quads a surface loop crosses twice (the weave's hardest input, docs/weave.md), and for the
 /// paved ones bounded by one loop the scheme that gives simple loops there. Empty when no loop crosses itself.
 std::string self_crossing_hint(const Session& s, const QuadMesh& qm) {
-  std::vector<std::array<weave::LoopId, 2>> loop_of;
-  weave::surface_loops(qm, loop_of);
-  std::map<int, std::size_t> crossed;  // surface -> quads crossed twice by one loop
-  for (QuadId q : id_range<QuadId>(qm.num_quads()))
-    if (loop_of[q.idx()][0] == loop_of[q.idx()][1] && qm.quad_owner(q).dim == 2) ++crossed[qm.quad_owner(q).id];
+  const std::map<int, std::size_t> crossed = self_crossed_quads(qm);
   if (crossed.empty()) return {};
   std::string list, circle;
   for (auto [surf, n] : crossed) {
     list += fmt::format("{}surface {} ({})", list.empty() ? "" : ", ", surf, n);
-    auto it = s.specs.surfaces.find(surf);
-    const surfmesh::Scheme sc = it != s.specs.surfaces.end() && it->second.scheme != surfmesh::Scheme::Auto
-                                    ? it->second.scheme
-                                    : surfmesh::auto_scheme(s.model, s.specs, surf);
-    if (sc == surfmesh::Scheme::Pave && s.model.surface_loops(surf).size() == 1) circle += fmt::format(" {}", surf);
+    if (surface_scheme(s, surf) == surfmesh::Scheme::Pave && s.model.surface_loops(surf).size() == 1)
+      circle += fmt::format(" {}", surf);
   }
   std::string out = "\n  quads crossed twice by one surface loop: " + list;
   if (!circle.empty())
     out += fmt::format("\n  'surface{} scheme circle' meshes those disks with simple loops (a square O-grid)", circle);
+  return out;
+}
+
+/// The disks of volume v to remesh with scheme circle after a stalled weave: surfaces whose quads a loop crosses
+/// twice, paved by `scheme auto` (not a scheme the user chose), bounded by one loop. Empty when there is none or
+/// when another meshed volume shares a surface of v (its curves cannot change).
+std::vector<int> circle_retry_surfaces(const Session& s, int v, const QuadMesh& qm) {
+  for (int f : s.model.volume_surfaces(v))
+    for (int o : s.model.surface_volumes(f))
+      if (o != v && s.mesh.is_meshed(GeomRef::volume(o))) return {};
+  std::vector<int> out;
+  for (auto [f, n] : self_crossed_quads(qm)) {
+    auto it = s.specs.surfaces.find(f);
+    const bool user_scheme = it != s.specs.surfaces.end() && it->second.scheme != surfmesh::Scheme::Auto;
+    if (!user_scheme && surface_scheme(s, f) == surfmesh::Scheme::Pave && s.model.surface_loops(f).size() == 1)
+      out.push_back(f);
+  }
   return out;
 }
 
@@ -135,8 +168,8 @@ HexMesh weave_volume(Session& s, int v, const QuadMesh& qm) {
       hint = fmt::format("\n  volume {} is {} of surface {}: 'volume {} scheme sweep' meshes it", v,
                          plan->rotation ? "a revolution" : "a straight extrusion", plan->source, v);
     hint += self_crossing_hint(s, qm);
-    throw MeshError(fmt::format("volume {}: whisker weaving stalled with {} faces left on the front ('list weave' "
-                                "prints the whole report){}{}{}",
+    throw WeaveStalled(fmt::format("volume {}: whisker weaving stalled with {} faces left on the front ('list weave' "
+                                   "prints the whole report){}{}{}",
                                 v, wr.front_faces, head, pos < wr.report.size() ? "\n  ..." : "", hint));
   }
   HexMesh hm = std::move(wr.hexes);
@@ -261,7 +294,33 @@ void mesh_volumes(Session& s, const std::vector<int>& volumes) {
       }
     }
     if (used.empty()) {
-      hm = weave_volume(s, v, qm);
+      try {
+        hm = weave_volume(s, v, qm);
+      } catch (const WeaveStalled&) {
+        // Paved disks whose loops cross themselves are what the weave stalls on most (docs/weave.md); an O-grid
+        // gives them simple loops. If the user left their scheme to auto and no other meshed volume shares this
+        // volume's surfaces, mesh those disks with scheme circle and weave once more.
+        std::vector<int> disks = circle_retry_surfaces(s, v, qm);
+        if (disks.empty()) throw;
+        std::string ids;
+        for (int f : disks) ids += fmt::format(" {}", f);
+        log::info("mesh", "volume {}: the weave stalled on paved disks whose surface loops cross themselves; meshing "
+                  "surface{} with scheme circle (O-grid) and weaving again", v, ids);
+        for (int f : s.model.volume_surfaces(v)) s.mesh.delete_mesh(GeomRef::surface(f));
+        for (int c : s.model.volume_curves(v)) {
+          bool used_elsewhere = false;
+          for (int f : s.model.curve_surfaces(c)) used_elsewhere |= s.mesh.is_meshed(GeomRef::surface(f));
+          if (!used_elsewhere) s.mesh.delete_mesh(GeomRef::curve(c));
+        }
+        for (int f : disks) s.specs.surfaces[f].scheme = surfmesh::Scheme::Circle;
+        surfmesh::mesh_volume_surfaces(s.model, s.mesh, s.specs, {v});
+        l2g.clear();
+        qm = surfmesh::volume_boundary_quads(s.model, s.mesh, v, l2g);
+        if (auto errs = check_valid(qm, true); !errs.empty())
+          throw MeshError(fmt::format("volume {}: its surface mesh is not a closed, consistently oriented quad "
+                                      "surface: {}", v, errs.front()));
+        hm = weave_volume(s, v, qm);
+      }
       used = "weave";
     }
     if (auto errs = check_valid(hm, &qm); !errs.empty())

@@ -3,6 +3,7 @@
 
 #include "hexloom/core/log.hpp"
 #include "hexloom/journal/session.hpp"
+#include "hexloom/surfmesh/surface_mesher.hpp"
 #include "../journal/journal_test_util.hpp"
 
 using namespace hexloom;
@@ -91,6 +92,7 @@ TEST(SweepJournal, AStalledWeaveNamesTheSweepForExtrusionsAndRevolutions) {
   Session s;  // a hexagonal prism: its weave stalls, it is a straight extrusion
   s.execute_line("prism height 2 sides 6 radius 2");
   s.execute_line("volume 1 size 0.75");
+  s.execute_line("surface 1 2 scheme pave");  // explicit: no retry with circle caps
   s.execute_line("volume 1 scheme weave");
   std::string e = error_of(s, "mesh volume 1");
   if (e.find("stalled") != std::string::npos) {
@@ -99,7 +101,7 @@ TEST(SweepJournal, AStalledWeaveNamesTheSweepForExtrusionsAndRevolutions) {
   Session t;  // the quarter torus: a revolution
   for (const char* l : {"torus major 5 minor 1.5", "webcut volume 1 with plane xplane",
                         "webcut volume all with plane yplane", "delete volume 2 3 4", "volume 1 size 0.75",
-                        "volume 1 scheme weave"})
+                        "surface 3 8 scheme pave", "volume 1 scheme weave"})
     t.execute_line(l);
   std::string r = error_of(t, "mesh volume 1");
   if (r.find("stalled") != std::string::npos) {
@@ -111,11 +113,12 @@ TEST(SweepJournal, AStalledWeaveNamesTheSweepForExtrusionsAndRevolutions) {
 }
 
 TEST(SweepJournal, AStalledWeaveNamesTheSurfacesWhoseLoopsCrossThemselvesAndTheCircleScheme) {
-  // the cylinder at size 0.7: the paved caps' loops cross themselves; the hint names both caps and the scheme
-  // that gives them simple loops, and following it meshes the volume
+  // the cylinder at size 0.7 with its caps paved on request: the caps' loops cross themselves, the weave stalls,
+  // and the hint names both caps and the scheme that gives them simple loops; following it meshes the volume
   Quiet q;
   Session s;
-  for (const char* l : {"cylinder height 4 radius 2", "volume 1 size 0.7", "volume 1 scheme weave"}) s.execute_line(l);
+  for (const char* l : {"cylinder height 4 radius 2", "volume 1 size 0.7", "surface 1 2 scheme pave", "volume 1 scheme weave"})
+    s.execute_line(l);
   std::string e = error_of(s, "mesh volume 1");
   ASSERT_NE(e.find("stalled"), std::string::npos) << e;
   EXPECT_NE(e.find("quads crossed twice by one surface loop: surface 1 ("), std::string::npos) << e;
@@ -127,4 +130,21 @@ TEST(SweepJournal, AStalledWeaveNamesTheSurfacesWhoseLoopsCrossThemselvesAndTheC
     t.execute_line(l);
   ASSERT_TRUE(t.mesh.volume_hexes.count(1));
   EXPECT_GT(t.mesh.volume_hexes.at(1).size(), 0u);
+}
+
+TEST(SweepJournal, AStalledWeaveOnAutoPavedDisksIsRetriedWithCircleCaps) {
+  // the same cylinder with the caps left to scheme auto (paved): the weave stalls, the caps are remeshed with
+  // scheme circle and the weave is tried once more, which meshes the volume (a scheme the user chose is kept:
+  // previous test)
+  Quiet q;
+  Session s;
+  for (const char* l : {"cylinder height 4 radius 2", "volume 1 size 0.7", "volume 1 scheme weave", "mesh volume 1"})
+    s.execute_line(l);
+  ASSERT_TRUE(s.mesh.volume_hexes.count(1));
+  EXPECT_GT(s.mesh.volume_hexes.at(1).size(), 0u);
+  for (int cap : {1, 2}) {
+    ASSERT_TRUE(s.specs.surfaces.count(cap));
+    EXPECT_EQ(s.specs.surfaces.at(cap).scheme, surfmesh::Scheme::Circle);
+  }
+  EXPECT_EQ(surfmesh::auto_scheme(s.model, s.specs, 3), surfmesh::Scheme::Map);  // the side stays mapped
 }
