@@ -16,6 +16,7 @@ hexloom_warnings(primal_vtk_quality)
 add_executable(primal_weave_dump weave_dump.cpp)
 target_link_libraries(primal_weave_dump PRIVATE hexloom::journal hexloom::weave hexloom::surfmesh)
 hexloom_warnings(primal_weave_dump)
+target_include_directories(primal_weave_dump PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 
 # The primal pipeline of `mesh volume` on a weave dump, with a diagnosis of the hexes that stay inverted.
 add_executable(primal_weave_pipeline weave_pipeline.cpp)

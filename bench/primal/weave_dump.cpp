@@ -12,8 +12,7 @@
 #include <sstream>
 #include <string>
 
-#include "hexloom/journal/session.hpp"
-#include "hexloom/surfmesh/surface_mesher.hpp"
+#include "journal_surface.hpp"
 #include "hexloom/weave/weave.hpp"
 
 using namespace hexloom;
@@ -24,16 +23,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const int v = std::stoi(argv[2]);
-  journal::Session s;
-  std::ifstream in(argv[1]);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind("mesh", 0) == 0 || line.rfind("export", 0) == 0) continue;
-    s.execute_line(line);
-  }
-  surfmesh::mesh_volume_surfaces(s.model, s.mesh, s.specs, {v});
-  std::vector<NodeId> l2g;
-  QuadMesh qm = surfmesh::volume_boundary_quads(s.model, s.mesh, v, l2g);
+  QuadMesh qm = bench::journal_volume_surface(argv[1], v);
   weave::WeaveResult wr = weave::weave(qm, weave::WeaveOptions{});
   if (!wr.complete) {
     std::cerr << "weave stalled\n";

@@ -4,13 +4,11 @@
 // self_crossing=0|1 (closure_self_crossing), debug=1 (log every rejected move),
 // fold=<degrees> (fold_seam_angle_deg). The journal's `mesh` and `export` lines are skipped; the volume's
 // surfaces are meshed as `mesh volume` would. Prints the statistics of `list weave` and the head of a stall report.
-#include <fstream>
 #include <iostream>
 #include <string>
 
 #include "hexloom/core/log.hpp"
-#include "hexloom/journal/session.hpp"
-#include "hexloom/surfmesh/surface_mesher.hpp"
+#include "journal_surface.hpp"
 #include "hexloom/weave/weave.hpp"
 
 using namespace hexloom;
@@ -45,20 +43,13 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  journal::Session s;
-  std::ifstream in(argv[1]);
-  if (!in) {
-    std::cerr << "cannot read " << argv[1] << "\n";
+  QuadMesh qm;
+  try {
+    qm = bench::journal_volume_surface(argv[1], v);
+  } catch (const std::runtime_error& e) {
+    std::cerr << e.what() << "\n";
     return 2;
   }
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind("mesh", 0) == 0 || line.rfind("export", 0) == 0) continue;
-    s.execute_line(line);
-  }
-  surfmesh::mesh_volume_surfaces(s.model, s.mesh, s.specs, {v});
-  std::vector<NodeId> l2g;
-  QuadMesh qm = surfmesh::volume_boundary_quads(s.model, s.mesh, v, l2g);
   weave::WeaveResult wr = weave::weave(qm, o);
   std::cout << "quads " << qm.num_quads() << "\n" << (wr.complete ? "complete" : "stalled") << "\nfront faces "
             << wr.front_faces << "\n" << weave::to_string(wr.stats);

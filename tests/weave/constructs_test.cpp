@@ -368,6 +368,16 @@ std::vector<int> expect_elements_close_surface(const ww::WeaveResult& r, const Q
 }
 }  // namespace
 
+namespace {
+/// Weave `s` without and with knife formation (invariants checked after every move of the second).
+std::pair<ww::WeaveResult, ww::WeaveResult> weave_without_and_with_knives(const QuadMesh& s) {
+  ww::WeaveOptions o;
+  o.form_knives = true;
+  o.check_invariants = true;
+  return {ww::weave(s), ww::weave(s, o)};
+}
+}  // namespace
+
 TEST(WeaveConstructs, OddSurfaceClosesWithAnOddNumberOfKnives) {
   // The paper: "a volume bounded by an odd number of quadrilaterals can be closed using mostly hexes and an odd
   // number of knife elements". Known answer here: the 2x2x2 brick's 8 hexes plus one knife under the re-split
@@ -376,14 +386,10 @@ TEST(WeaveConstructs, OddSurfaceClosesWithAnOddNumberOfKnives) {
   ASSERT_EQ(s.num_quads(), 25u);
   ASSERT_TRUE(check_valid(s, true).empty()) << check_valid(s, true).front();
   Silence quiet;
-  ww::WeaveResult off = ww::weave(s);
+  auto [off, r] = weave_without_and_with_knives(s);
   EXPECT_FALSE(off.complete);
   EXPECT_EQ(off.stats.knives, 0u);
   EXPECT_GT(off.stats.knives_prevented, 0u);
-  ww::WeaveOptions o;
-  o.form_knives = true;
-  o.check_invariants = true;
-  ww::WeaveResult r = ww::weave(s, o);
   ASSERT_TRUE(r.complete) << r.report;
   EXPECT_EQ(r.stats.hexes, 8u);
   ASSERT_EQ(r.stats.knives, 1u);
@@ -392,7 +398,6 @@ TEST(WeaveConstructs, OddSurfaceClosesWithAnOddNumberOfKnives) {
   EXPECT_EQ(hexloom::weave_test::faces_sharing_two_edges(r.hexes), 0u);
   EXPECT_EQ(expect_elements_close_surface(r, s), std::vector<int>{5});
 }
-
 
 TEST(WeaveConstructs, EvenSurfaceWithTwoSelfCrossingsClosesWithAKnifePair) {
   // Re-splits on the faces z = 2 and x = 0: 26 quads whose loops cross themselves twice. The moves stall on a
@@ -407,12 +412,8 @@ TEST(WeaveConstructs, EvenSurfaceWithTwoSelfCrossingsClosesWithAKnifePair) {
   for (const Quad& q : s.quads()) sq.push_back({q[0].v, q[1].v, q[2].v, q[3].v});
   EXPECT_EQ(ww::loop_self_crossings(sq), 2u);
   Silence quiet;
-  ww::WeaveResult off = ww::weave(s);
+  auto [off, r] = weave_without_and_with_knives(s);
   EXPECT_FALSE(off.complete);
-  ww::WeaveOptions o;
-  o.form_knives = true;
-  o.check_invariants = true;
-  ww::WeaveResult r = ww::weave(s, o);
   ASSERT_TRUE(r.complete) << r.report;
   EXPECT_EQ(r.stats.hexes, 9u);
   EXPECT_EQ(r.stats.knives, 2u);

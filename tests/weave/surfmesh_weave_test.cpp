@@ -37,6 +37,12 @@ int quarter_torus(geom::Model& model, double major, double minor) {
   model.webcut({vol}, geom::Plane{{0, 0, 0}, {0, 1, 0}});
   return vol;
 }
+/// The macaroni of the seed's size ratio (quarter torus R 3, r 1) meshed at size 0.6.
+QuadMesh macaroni_surface() {
+  geom::Model model;
+  int vol = quarter_torus(model, 3.0, 1.0);
+  return volume_surface(model, vol, 0.6);
+}
 }  // namespace
 
 TEST(SurfmeshWeave, SphereWeavesCompletely) {
@@ -66,9 +72,7 @@ TEST(SurfmeshWeave, CylinderAtCoarseSizeWeavesCompletely) {
 
 TEST(SurfmeshWeave, MacaroniWeavesOrStallsWithAReport) {
   log::set_level(log::Level::Error);
-  geom::Model model;
-  int vol = quarter_torus(model, 3.0, 1.0);
-  QuadMesh q = volume_surface(model, vol, 0.6);
+  QuadMesh q = macaroni_surface();
   weave::WeaveResult r = weave::weave(q);
   log::set_level(log::Level::Info);
   if (r.complete) {
@@ -204,9 +208,7 @@ TEST(SurfmeshWeave, KnifeFormationLeavesKnivesOnTheMacaroni) {
   // whose chord crosses itself onto themselves. Off (the default), those moves are refused; on, the face is
   // collapsed and the hex behind it is left as a knife: a hex whose face has two opposite nodes identified.
   log::set_level(log::Level::Error);
-  geom::Model model;
-  int vol = quarter_torus(model, 3.0, 1.0);
-  QuadMesh q = volume_surface(model, vol, 0.6);
+  QuadMesh q = macaroni_surface();
   weave::WeaveResult off = weave::weave(q);
   weave::WeaveOptions on_opts;
   on_opts.form_knives = true;
