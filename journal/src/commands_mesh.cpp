@@ -140,10 +140,10 @@ void scheme_command(Session& s, Args& a, const EntityList* e) {
     auto sc = surfmesh::parse_scheme(w);
     if (!sc) {
       // accept the prefix forms CUBIT does
-      for (const char* name : {"map", "submap", "pave", "auto", "circle"})
+      for (const char* name : {"map", "submap", "pave", "auto", "circle", "hole"})
         if (is_prefix(w, name)) sc = surfmesh::parse_scheme(name);
     }
-    if (!sc) throw JournalError(fmt::format("{}: unknown surface scheme '{}' (map, submap, pave, circle, auto)", a.command(), w));
+    if (!sc) throw JournalError(fmt::format("{}: unknown surface scheme '{}' (map, submap, pave, circle, hole, auto)", a.command(), w));
     while (!a.done()) a.next();  // scheme options (smooth on/off, ...) do not change our result
     for (int id : e->ids) s.specs.surfaces[id].scheme = *sc;
     return;
@@ -363,9 +363,10 @@ void register_mesh_commands(std::vector<CommandDef>& t) {
                "Interval count: hard on curves, soft (inherited) on surfaces and volumes.", interval_command});
   t.push_back({{"<entities>", "scheme"},
                "{curve <ids> scheme bias factor <f> [start vertex <v>] | dualbias factor <f> | equal} | {surface <ids> scheme "
-               "map|submap|pave|circle|auto} | {volume <ids> scheme map|weave|auto|sweep [source [surface] <s>] [target [surface] <t>]}",
+               "map|submap|pave|circle|hole|auto} | {volume <ids> scheme map|weave|auto|sweep [source [surface] <s>] [target [surface] <t>]}",
                "Meshing schemes. Surface circle = an O-grid (mapped centre patch and rings of quads) for a face "
-               "bounded by a single loop, with an even interval count. Volume auto = sweep for an extrusion or revolution of a non-mapped surface, map for "
+               "bounded by a single loop, with an even interval count; surface hole = a polar mapped mesh (spokes by rings) for a "
+               "face bounded by an outer loop and one hole, the same interval count on both. Volume auto = sweep for an extrusion or revolution of a non-mapped surface, map for "
                "logical boxes, whisker weaving otherwise; sweep = one-to-one translational or rotational sweep (source "
                "and target found when not given).",
                scheme_command});

@@ -161,6 +161,18 @@ bool build_and_solve(const IntervalProblem& P, const std::set<int>& surfaces, bo
           total[z] += 1;
           ++nterms;
         }
+      for (const auto& h : vp.holes) {
+        if (!on(h.surface) || h.rings % 2 == 0) continue;  // an even ring count gives an even face
+        // parity bit of N: N = 2 q + r
+        int q = m.col(GLP_IV, 0, kInf, 0), r = m.col(GLP_BV, 0, 1, 0);
+        std::map<int, double> row;
+        add(row, h.loop, 1);
+        row[q] -= 2;
+        row[r] -= 1;
+        m.row(row, GLP_FX, 0, 0);
+        total[r] += 1;
+        ++nterms;
+      }
       int mm = m.col(GLP_IV, 0, nterms + 1, 0);
       total[mm] -= 2;
       m.row(total, GLP_FX, -(vp.constant % 2), -(vp.constant % 2));

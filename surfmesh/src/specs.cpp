@@ -14,6 +14,7 @@ std::string_view to_string(Scheme s) {
     case Scheme::Submap: return "submap";
     case Scheme::Pave: return "pave";
     case Scheme::Circle: return "circle";
+    case Scheme::Hole: return "hole";
   }
   return "?";
 }
@@ -21,7 +22,7 @@ std::string_view to_string(Scheme s) {
 std::optional<Scheme> parse_scheme(std::string_view word) {
   std::string w(word);
   std::transform(w.begin(), w.end(), w.begin(), [](unsigned char c) { return std::tolower(c); });
-  for (Scheme s : {Scheme::Auto, Scheme::Map, Scheme::Submap, Scheme::Pave, Scheme::Circle})
+  for (Scheme s : {Scheme::Auto, Scheme::Map, Scheme::Submap, Scheme::Pave, Scheme::Circle, Scheme::Hole})
     if (w == to_string(s)) return s;
   if (w == "mapping") return Scheme::Map;
   return std::nullopt;

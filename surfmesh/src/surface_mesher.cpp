@@ -36,6 +36,7 @@ struct Plan {
   int sphere_ring = 0;              ///< > 0: a whole sphere paved as two domes on an equator of this many nodes
   bool apex = false;                ///< a cone reaching its apex (developed domain, fan of quads at the apex)
   double circle_size = 0;           ///< circle: target element size (sets the number of rings)
+  int hole_rings = 0;               ///< hole: rings between the two loops (distance between them / size)
 };
 
 /// Target element size of a surface (its own size or count, else its volumes', else the defaults).
@@ -121,6 +122,32 @@ Plan plan_surface(const geom::Model& model, const MeshSpecs& specs, int s) {
     }
     p.scheme = Scheme::Circle;
     p.circle_size = surface_size(model, specs, s, perimeter);
+    return p;
+  }
+  if (want == Scheme::Hole) {
+    // CUBIT's hole scheme: faces bounded by an outer loop and one hole (plates with a hole, annuli)
+    auto refuse = [&](const std::string& why) {
+      return MeshError(fmt::format("hole surface {}: {}; scheme hole needs a face bounded by exactly two curve loops "
+                                   "(an outer loop and one hole); use pave",
+                                   s, why));
+    };
+    if (dom.closed_sphere()) throw refuse("the surface is a whole sphere with no boundary");
+    if (p.loops.empty()) throw refuse("the surface has no boundary loop (a closed periodic face)");
+    if (p.loops.size() == 1) throw refuse("the surface has a single boundary loop (no hole)");
+    if (p.loops.size() > 2) throw refuse(fmt::format("the surface has {} boundary loops ({} holes)", p.loops.size(), p.loops.size() - 1));
+    std::array<double, 2> length{0, 0};
+    for (int l = 0; l < 2; ++l)
+      for (const auto& cu : p.loops[l]) {
+        if (model.curve_is_seam(cu.curve))
+          throw refuse(cu.curve > 0 ? fmt::format("its loop runs along the seam curve {} (a periodic face)", cu.curve)
+                                    : std::string("its loop runs along the seam (a periodic face)"));
+        length[l] += model.curve_length(cu.curve);
+      }
+    p.scheme = Scheme::Hole;
+    // the mean distance between the loops: area over the mean perimeter (exact on a concentric annulus)
+    const double h = surface_size(model, specs, s, std::max(length[0], length[1]));
+    const double dist = model.surface_area(s) / (0.5 * (length[0] + length[1]));
+    p.hole_rings = std::max(1, static_cast<int>(std::lround(dist / h)));
     return p;
   }
   if (dom.closed_sphere()) {
@@ -224,6 +251,12 @@ void add_constraints(const Plan& p, IntervalProblem& P) {
       if (!P.curves.at(cu.curve).fixed) e.multiple = 4;
     }
     P.even_loops.push_back(e);
+  } else if (p.scheme == Scheme::Hole) {
+    // the spokes join the loops node to node: the same count on both
+    IntervalProblem::Equality e{p.surface, {}, {}};
+    for (const auto& cu : p.loops[0]) e.plus.push_back(cu.curve);
+    for (const auto& cu : p.loops[1]) e.minus.push_back(cu.curve);
+    P.equalities.push_back(e);
   } else {
     for (std::size_t l = 0; l < p.loops.size(); ++l) {
       IntervalProblem::EvenLoop e{p.surface, static_cast<int>(l), {}, 6};
@@ -368,6 +401,31 @@ void check_circle_counts(const Plan& p, const IntervalProblem& P) {
                               p.surface, fixed, sum));
 }
 
+/// Fixed interval counts (hard, or curves already meshed) that leave a hole face's two loops with different
+/// counts, or a fixed loop with fewer than 3. @throw MeshError naming the surface and the curves.
+void check_hole_counts(const Plan& p, const IntervalProblem& P) {
+  std::array<int, 2> sum{0, 0};
+  std::array<bool, 2> fixed{true, true};
+  std::array<std::string, 2> what;
+  for (int l = 0; l < 2; ++l)
+    for (const auto& cu : p.loops[l]) {
+      const CurveTarget& t = P.curves.at(cu.curve);
+      const int k = static_cast<int>(std::lround(t.target));
+      fixed[l] = fixed[l] && t.fixed;
+      sum[l] += k;
+      what[l] += fmt::format("{}curve {} {}", what[l].empty() ? "" : ", ", cu.curve, t.fixed ? std::to_string(k) : "free");
+    }
+  for (int l = 0; l < 2; ++l)
+    if (fixed[l] && sum[l] < 3)
+      throw MeshError(fmt::format("hole surface {}: the interval counts of its {} loop are fixed ({}: {} in all); scheme "
+                                  "hole needs at least 3",
+                                  p.surface, l == 0 ? "outer" : "inner", what[l], sum[l]));
+  if (fixed[0] && fixed[1] && sum[0] != sum[1])
+    throw MeshError(fmt::format("hole surface {}: the interval counts of its loops are fixed and differ (outer loop {}: "
+                                "{}; inner loop {}: {}); scheme hole needs the same count on both loops",
+                                p.surface, what[0], sum[0], what[1], sum[1]));
+}
+
 /// A circle face left with N = 2 mod 4 intervals (fixed counts allow no multiple of 4) gets an
 /// a x (a+1) centre patch; whisker weaving through it can stall (the long and short patch sides of the
 /// two ends of a sweep-like volume do not face each other, so a sheet crosses itself there).
@@ -390,7 +448,7 @@ void warn_circle_not_square(const Plan& p, const std::map<int, int>& n, const ge
 }
 
 std::vector<Quad> mesh_one(const geom::Model& model, ModelMesh& mesh, const Plan& p,
-                           detail::CircleLayout* circle = nullptr) {
+                           detail::CircleLayout* circle = nullptr, detail::HoleLayout* hole = nullptr) {
   detail::SurfaceDomain dom(model, p.surface);
   if (p.cubed_n > 0) return detail::cubed_sphere(dom, mesh, p.cubed_n);
   if (p.sphere_ring > 0) {
@@ -447,6 +505,7 @@ std::vector<Quad> mesh_one(const geom::Model& model, ModelMesh& mesh, const Plan
     return detail::submap_loop(dom, mesh, loops[0], edge_dir);
   }
   if (p.scheme == Scheme::Circle) return detail::circle_loop(dom, mesh, loops[0], p.circle_size, circle);
+  if (p.scheme == Scheme::Hole) return detail::hole_loops(dom, mesh, loops[0], loops[1], p.hole_rings, hole);
   if (p.apex) {
     const double size = mean_edge(loops);
     std::vector<Quad> fan = apex_patch(dom, mesh, loops[0]);
@@ -479,6 +538,12 @@ std::vector<SurfaceMeshReport> run(const geom::Model& model, ModelMesh& mesh, co
           if (model.curve_is_seam(cu.curve)) P.curves[cu.curve].min = std::max(P.curves[cu.curve].min, 3);
     for (int s : todo) {
       if (plans[s].scheme == Scheme::Circle) check_circle_counts(plans[s], P);
+      if (plans[s].scheme == Scheme::Hole) {
+        check_hole_counts(plans[s], P);
+        for (const auto& loop : plans[s].loops)  // at least 3 spokes
+          for (const auto& cu : loop)
+            P.curves[cu.curve].min = std::max(P.curves[cu.curve].min, static_cast<int>((3 + loop.size() - 1) / loop.size()));
+      }
       add_constraints(plans[s], P);
     }
     for (int v : volumes) {
@@ -502,6 +567,10 @@ std::vector<SurfaceMeshReport> run(const geom::Model& model, ModelMesh& mesh, co
           for (std::size_t l = 0; l < p.loops.size(); ++l) vp.paved_loops.push_back({s, static_cast<int>(l)});
         } else if (p.scheme == Scheme::Circle) {
           vp.circle_loops.push_back({s, 0});
+        } else if (p.scheme == Scheme::Hole) {
+          IntervalProblem::VolumeParity::HoleFace h{s, {}, p.hole_rings};
+          for (const auto& cu : p.loops[0]) h.loop.push_back(cu.curve);
+          vp.holes.push_back(h);
         }
       }
       P.parities.push_back(vp);
@@ -528,7 +597,8 @@ std::vector<SurfaceMeshReport> run(const geom::Model& model, ModelMesh& mesh, co
     Timer t;
     const Plan& p = plans[s];
     detail::CircleLayout layout;
-    std::vector<Quad> quads = mesh_one(model, mesh, p, &layout);
+    detail::HoleLayout hole;
+    std::vector<Quad> quads = mesh_one(model, mesh, p, &layout, &hole);
     mesh.surface_quads[s] = std::move(quads);
     SurfaceQuality q = surface_quality(model, mesh, s);
     SurfaceMeshReport r;
@@ -540,6 +610,10 @@ std::vector<SurfaceMeshReport> run(const geom::Model& model, ModelMesh& mesh, co
     if (p.scheme == Scheme::Circle) {
       r.method = fmt::format("centre {}x{}, {} ring{}", layout.a, layout.b, layout.rings, layout.rings == 1 ? "" : "s");
       r.circle_a = layout.a, r.circle_b = layout.b, r.circle_rings = layout.rings;
+    }
+    if (p.scheme == Scheme::Hole) {
+      r.method = fmt::format("{} spokes, {} ring{}", hole.spokes, hole.rings, hole.rings == 1 ? "" : "s");
+      r.hole_spokes = hole.spokes, r.hole_rings = hole.rings;
     }
     r.quads = q.quads;
     r.min_scaled_jacobian = q.min_scaled_jacobian;

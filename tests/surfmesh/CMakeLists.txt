@@ -6,7 +6,7 @@ file(READ "${_geom_inc0}/hexloom/geom/model.hpp" _model_hpp)
 string(FIND "${_model_hpp}" "int cylinder(" _has_cylinder)
 set(_pave_sources pave_test.cpp)
 if(NOT _has_cylinder EQUAL -1)
-  list(APPEND _sources geometry_test.cpp circle_test.cpp)
+  list(APPEND _sources geometry_test.cpp circle_test.cpp hole_test.cpp)
   list(APPEND _pave_sources pave_front_test.cpp)
 endif()
 hexloom_add_test(surfmesh_tests

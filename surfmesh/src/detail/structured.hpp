@@ -40,6 +40,22 @@ struct CircleLayout {
 std::vector<Quad> circle_loop(const SurfaceDomain& dom, ModelMesh& mesh, const BoundaryLoop& loop, double size,
                               CircleLayout* layout = nullptr);
 
+/// Layout of a polar mesh made by hole_loops().
+struct HoleLayout {
+  int spokes = 0;      ///< N: intervals of each loop, quads per ring
+  int rings = 0;       ///< rings of N quads from the hole to the outer loop
+  int offset = 0;      ///< inner node paired with the outer loop's start (counter-clockwise indices)
+  double grading = 1;  ///< outer over inner perimeter (the rings' geometric grading)
+};
+
+/// CUBIT's hole scheme on a face bounded by two loops of N nodes each (N >= 3): N straight spokes (in the
+/// domain) from the outer loop's first vertex on, paired with the hole's nodes at the offset of least
+/// twist, cut by `rings` - 1 geometrically graded rings. Either loop may come first and run either way.
+/// New nodes lie on the surface (dom.to3d). @param[out] layout if given.
+/// @throw MeshError naming the surface for unequal or too small counts, or if spokes cross.
+std::vector<Quad> hole_loops(const SurfaceDomain& dom, ModelMesh& mesh, const BoundaryLoop& loop_a,
+                             const BoundaryLoop& loop_b, int rings, HoleLayout* layout = nullptr);
+
 /// Mesh a face covering a whole sphere as a cubed sphere (equiangular gnomonic projection of a cube
 /// with n x n quads per face; C. Ronchi et al., J. Comput. Phys. 124, 1996). 6 n^2 quads.
 std::vector<Quad> cubed_sphere(const SurfaceDomain& dom, ModelMesh& mesh, int n);

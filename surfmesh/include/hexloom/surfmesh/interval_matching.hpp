@@ -17,7 +17,8 @@ namespace hexloom::surfmesh {
 
 struct IntervalProblem {
   std::map<int, CurveTarget> curves;
-  /// sum(plus) == sum(minus) (mapping: opposite sides; submapping: +i vs -i, +j vs -j).
+  /// sum(plus) == sum(minus) (mapping: opposite sides; submapping: +i vs -i, +j vs -j; hole: the outer
+  /// loop vs the inner loop).
   /// A curve may appear several times (a seam used twice).
   struct Equality {
     int surface = 0;
@@ -37,7 +38,7 @@ struct IntervalProblem {
   };
   /// Even total quad count on a closed volume boundary:
   /// sum over mapped faces of (a*b) + sum over paved faces of (boundary/2) + sum over circle faces
-  /// of [boundary = 4 mod 8] + constant == even,
+  /// of [boundary = 4 mod 8] + sum over hole faces of (N * rings) + constant == even,
   /// where a, b are the sums over two adjacent sides and the paved contribution is the sum of the
   /// loops' half counts (the paver's quad count parity is that of half its boundary count). A circle
   /// face (O-grid: a centre patch a x b with a + b = N/2, a - b in {0, 1}, and N quads per ring) has
@@ -48,6 +49,10 @@ struct IntervalProblem {
     std::vector<MapFace> mapped;
     std::vector<std::pair<int, int>> paved_loops;  ///< (surface, loop) of EvenLoop entries
     std::vector<std::pair<int, int>> circle_loops; ///< (surface, loop) of EvenLoop entries of circle faces
+    /// Hole faces (spokes x rings, the rings fixed by the geometry): N * rings quads, odd exactly when the
+    /// rings are odd and the sum N over `loop` (one of its two loops) is odd.
+    struct HoleFace { int surface; std::vector<int> loop; int rings; };
+    std::vector<HoleFace> holes;
     int constant = 0;                              ///< quads of faces already meshed
   };
   std::vector<Equality> equalities;

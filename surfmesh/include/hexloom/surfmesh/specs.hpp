@@ -11,10 +11,11 @@
 namespace hexloom::surfmesh {
 
 /// Surface meshing schemes. Auto picks Map, Submap or Pave from the surface's corners (CUBIT rules);
-/// Circle (an O-grid for faces bounded by one closed loop: disks, caps) is only used when asked for.
-enum class Scheme { Auto, Map, Submap, Pave, Circle };
+/// Circle (an O-grid for faces bounded by one closed loop: disks, caps) and Hole (a polar mapped mesh of
+/// spokes and rings for faces bounded by two loops: plates with a hole, annuli) are only used when asked for.
+enum class Scheme { Auto, Map, Submap, Pave, Circle, Hole };
 std::string_view to_string(Scheme s);
-/// Parse "auto", "map", "submap", "pave", "circle" (case-insensitive). @return nullopt for anything else.
+/// Parse "auto", "map", "submap", "pave", "circle", "hole" (case-insensitive). @return nullopt for anything else.
 std::optional<Scheme> parse_scheme(std::string_view word);
 
 /// CUBIT vertex types used by corner picking (`surface <s> vertex <v> type end|side|corner|reversal`).
@@ -62,10 +63,12 @@ struct SurfaceMeshReport {
   int surface = 0;
   Scheme scheme_used = Scheme::Auto;
   /// For paved surfaces, how: "advancing front" or "indirect fallback"; for circle surfaces the
-  /// layout, "centre 4x4, 2 rings" (empty otherwise).
+  /// layout, "centre 4x4, 2 rings"; for hole surfaces "24 spokes, 3 rings" (empty otherwise).
   std::string method;
   int circle_a = 0, circle_b = 0;  ///< circle: the centre patch is circle_a x circle_b quads
   int circle_rings = 0;            ///< circle: rings of (boundary intervals) quads around the patch
+  int hole_spokes = 0;             ///< hole: spokes (the intervals of each loop) = quads per ring
+  int hole_rings = 0;              ///< hole: rings of quads between the two loops
   std::size_t quads = 0;
   double min_scaled_jacobian = 0;   ///< measured against the surface normal (negative = inverted)
   double mean_scaled_jacobian = 0;
