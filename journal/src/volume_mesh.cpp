@@ -177,9 +177,15 @@ HexMesh weave_volume(Session& s, int v, const QuadMesh& qm) {
   // fixed), then pillow where boundary hexes have doublets
   primal::PlacementResult pr = primal::place_interior_nodes(hm, qm.num_nodes());
   if (pr.smoothing.inverted_after > 0)
-    log::warn("weave", "volume {}: {} inverted hexes remain after placement", v, pr.smoothing.inverted_after);
+    log::info("weave", "volume {}: {} hexes still inverted after placement; pillowing the doublets next", v,
+              pr.smoothing.inverted_after);
   primal::PillowResult pl = primal::auto_pillow(hm);
   if (pl.new_hexes > 0) log::info("weave", "volume {}: pillowed {} boundary faces (doublets)", v, pl.new_hexes);
+  if (pr.smoothing.inverted_after > 0) {
+    const primal::InversionCount inv = primal::count_inverted(hm);
+    if (inv.inverted == 0)
+      log::info("weave", "volume {}: after the pillow every hex is valid (min scaled Jacobian {:.3f})", v, inv.min_sj);
+  }
   return hm;
 }
 
