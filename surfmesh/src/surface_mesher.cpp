@@ -413,7 +413,8 @@ void check_hole_counts(const Plan& p, const IntervalProblem& P) {
       const int k = static_cast<int>(std::lround(t.target));
       fixed[l] = fixed[l] && t.fixed;
       sum[l] += k;
-      what[l] += fmt::format("{}curve {} {}", what[l].empty() ? "" : ", ", cu.curve, t.fixed ? std::to_string(k) : "free");
+      what[l] += fmt::format("{}curve {} {}", what[l].empty() ? "" : ", ", cu.curve,
+                             t.fixed ? fmt::format("has {} interval{}", k, k == 1 ? "" : "s") : std::string("is free"));
     }
   for (int l = 0; l < 2; ++l)
     if (fixed[l] && sum[l] < 3)
@@ -421,8 +422,8 @@ void check_hole_counts(const Plan& p, const IntervalProblem& P) {
                                   "hole needs at least 3",
                                   p.surface, l == 0 ? "outer" : "inner", what[l], sum[l]));
   if (fixed[0] && fixed[1] && sum[0] != sum[1])
-    throw MeshError(fmt::format("hole surface {}: the interval counts of its loops are fixed and differ (outer loop {}: "
-                                "{}; inner loop {}: {}); scheme hole needs the same count on both loops",
+    throw MeshError(fmt::format("hole surface {}: the interval counts of its loops are fixed and differ (outer loop: {}, "
+                                "{} in all; inner loop: {}, {} in all); scheme hole needs the same count on both loops",
                                 p.surface, what[0], sum[0], what[1], sum[1]));
 }
 

@@ -287,6 +287,8 @@ TEST(SurfMeshHole, UnequalFixedCountsAreRefused) {
   specs.curves[loops[1].front().curve].intervals = 10;
   specs.curves[loops[1].front().curve].hard = true;
   expect_refused(m, specs, cap, "fixed and differ");
+  expect_refused(m, specs, cap, "has 12 intervals, 12 in all; inner loop: curve");
+  expect_refused(m, specs, cap, "has 10 intervals, 10 in all)");
   // equal fixed counts are met
   specs.curves[loops[1].front().curve].intervals = 12;
   ModelMesh mm;
