@@ -2,7 +2,7 @@
 // real surface meshes. Usage: weave_probe JOURNAL VOLUME [option=value ...]
 // Options: knives=0|1 (form_knives), merges=0|1 (geometric_sheet_merges), closure=0|1 (constructive_closure),
 // self_crossing=0|1 (closure_self_crossing), debug=1 (log every rejected move),
-// fold=<degrees> (fold_seam_angle_deg). The journal's `mesh` and `export` lines are skipped; the volume's
+// fold=<degrees> (fold_seam_angle_deg), lookahead=<moves> (lookahead_moves). The journal's `mesh` and `export` lines are skipped; the volume's
 // surfaces are meshed as `mesh volume` would. Prints the statistics of `list weave` and the head of a stall report.
 #include <iostream>
 #include <string>
@@ -29,6 +29,10 @@ int main(int argc, char** argv) {
     }
     const std::string key = a.substr(0, eq);
     const bool on = a.substr(eq + 1) == "1";
+    if (key == "lookahead") {
+      o.lookahead_moves = std::stoul(a.substr(eq + 1));
+      continue;
+    }
     if (key == "fold") {
       o.fold_seam_angle_deg = std::stod(a.substr(eq + 1));
       continue;

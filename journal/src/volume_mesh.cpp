@@ -100,38 +100,62 @@ surfmesh::Scheme surface_scheme(const Session& s, int f) {
              : surfmesh::auto_scheme(s.model, s.specs, f);
 }
 
+/// The structured scheme that gives a paved face simple loops: circle (an O-grid) for one boundary loop, hole (a
+/// polar grid) for two; Auto (none) otherwise.
+surfmesh::Scheme structured_alternative(const Session& s, int f) {
+  if (surface_scheme(s, f) != surfmesh::Scheme::Pave) return surfmesh::Scheme::Auto;
+  const std::size_t loops = s.model.surface_loops(f).size();
+  return loops == 1 ? surfmesh::Scheme::Circle : loops == 2 ? surfmesh::Scheme::Hole : surfmesh::Scheme::Auto;
+}
+
 /// The surfaces whose quads a surface loop crosses twice (the weave's hardest input, docs/weave.md), and for the
-/// paved ones bounded by one loop the scheme that gives simple loops there. Empty when no loop crosses itself.
+/// paved ones bounded by one or two loops the scheme that gives simple loops there. Empty when no loop crosses
+/// itself.
 std::string self_crossing_hint(const Session& s, const QuadMesh& qm) {
   const std::map<int, std::size_t> crossed = self_crossed_quads(qm);
   if (crossed.empty()) return {};
-  std::string list, circle;
+  std::string list, circle, hole;
   for (auto [surf, n] : crossed) {
     list += fmt::format("{}surface {} ({})", list.empty() ? "" : ", ", surf, n);
-    if (surface_scheme(s, surf) == surfmesh::Scheme::Pave && s.model.surface_loops(surf).size() == 1)
-      circle += fmt::format(" {}", surf);
+    const surfmesh::Scheme alt = structured_alternative(s, surf);
+    if (alt == surfmesh::Scheme::Circle) circle += fmt::format(" {}", surf);
+    if (alt == surfmesh::Scheme::Hole) hole += fmt::format(" {}", surf);
   }
   std::string out = "\n  quads crossed twice by one surface loop: " + list;
   if (!circle.empty())
     out += fmt::format("\n  'surface{} scheme circle' meshes those disks with simple loops (a square O-grid)", circle);
+  if (!hole.empty())
+    out += fmt::format("\n  'surface{} scheme hole' meshes those faces with one hole with simple loops (a polar grid)",
+                       hole);
   return out;
 }
 
-/// The disks of volume v to remesh with scheme circle after a stalled weave: surfaces whose quads a loop crosses
-/// twice, paved by `scheme auto` (not a scheme the user chose), bounded by one loop. Empty when there is none or
-/// when another meshed volume shares a surface of v (its curves cannot change).
-std::vector<int> circle_retry_surfaces(const Session& s, int v, const QuadMesh& qm) {
+/// The faces of volume v to remesh after a stalled weave, with the scheme to use: surfaces whose quads a loop
+/// crosses twice, paved by `scheme auto` (not a scheme the user chose), bounded by one loop (circle) or two
+/// (hole). Empty when there is none or when another meshed volume shares a surface of v (its curves cannot
+/// change).
+std::vector<std::pair<int, surfmesh::Scheme>> structured_retry_surfaces(const Session& s, int v, const QuadMesh& qm) {
   for (int f : s.model.volume_surfaces(v))
     for (int o : s.model.surface_volumes(f))
       if (o != v && s.mesh.is_meshed(GeomRef::volume(o))) return {};
-  std::vector<int> out;
+  std::vector<std::pair<int, surfmesh::Scheme>> out;
   for (auto [f, n] : self_crossed_quads(qm)) {
     auto it = s.specs.surfaces.find(f);
     const bool user_scheme = it != s.specs.surfaces.end() && it->second.scheme != surfmesh::Scheme::Auto;
-    if (!user_scheme && surface_scheme(s, f) == surfmesh::Scheme::Pave && s.model.surface_loops(f).size() == 1)
-      out.push_back(f);
+    const surfmesh::Scheme alt = structured_alternative(s, f);
+    if (!user_scheme && alt != surfmesh::Scheme::Auto) out.push_back({f, alt});
   }
   return out;
+}
+
+/// Delete the surface and curve meshes of volume v that no other meshed surface uses.
+void delete_volume_surface_meshes(Session& s, int v) {
+  for (int f : s.model.volume_surfaces(v)) s.mesh.delete_mesh(GeomRef::surface(f));
+  for (int c : s.model.volume_curves(v)) {
+    bool used_elsewhere = false;
+    for (int f : s.model.curve_surfaces(c)) used_elsewhere |= s.mesh.is_meshed(GeomRef::surface(f));
+    if (!used_elsewhere) s.mesh.delete_mesh(GeomRef::curve(c));
+  }
 }
 
 HexMesh weave_volume(Session& s, int v, const QuadMesh& qm) {
@@ -302,24 +326,28 @@ void mesh_volumes(Session& s, const std::vector<int>& volumes) {
     if (used.empty()) {
       try {
         hm = weave_volume(s, v, qm);
-      } catch (const WeaveStalled&) {
-        // Paved disks whose loops cross themselves are what the weave stalls on most (docs/weave.md); an O-grid
-        // gives them simple loops. If the user left their scheme to auto and no other meshed volume shares this
-        // volume's surfaces, mesh those disks with scheme circle and weave once more.
-        std::vector<int> disks = circle_retry_surfaces(s, v, qm);
-        if (disks.empty()) throw;
+      } catch (const WeaveStalled& stall) {
+        // Paved faces whose loops cross themselves are what the weave stalls on most (docs/weave.md); an O-grid
+        // (one loop) or a polar grid (one hole) gives them simple loops. If the user left their scheme to auto and
+        // no other meshed volume shares this volume's surfaces, remesh those faces so and weave once more. If that
+        // remeshing fails, the paved meshes are restored and the stall is reported.
+        const auto retry = structured_retry_surfaces(s, v, qm);
+        if (retry.empty()) throw;
         std::string ids;
-        for (int f : disks) ids += fmt::format(" {}", f);
-        log::info("mesh", "volume {}: the weave stalled on paved disks whose surface loops cross themselves; meshing "
-                  "surface{} with scheme circle (O-grid) and weaving again", v, ids);
-        for (int f : s.model.volume_surfaces(v)) s.mesh.delete_mesh(GeomRef::surface(f));
-        for (int c : s.model.volume_curves(v)) {
-          bool used_elsewhere = false;
-          for (int f : s.model.curve_surfaces(c)) used_elsewhere |= s.mesh.is_meshed(GeomRef::surface(f));
-          if (!used_elsewhere) s.mesh.delete_mesh(GeomRef::curve(c));
+        for (auto [f, sc] : retry) ids += fmt::format(" {} ({})", f, surfmesh::to_string(sc));
+        log::info("mesh", "volume {}: the weave stalled on paved faces whose surface loops cross themselves; "
+                  "meshing surface{} and weaving again", v, ids);
+        delete_volume_surface_meshes(s, v);
+        try {
+          for (auto [f, sc] : retry) s.specs.surfaces[f].scheme = sc;
+          surfmesh::mesh_volume_surfaces(s.model, s.mesh, s.specs, {v});
+        } catch (const MeshError& e) {
+          log::info("mesh", "volume {}: remeshing failed ({}); the paved meshes are restored", v, e.what());
+          for (auto [f, sc] : retry) s.specs.surfaces[f].scheme = surfmesh::Scheme::Auto;
+          delete_volume_surface_meshes(s, v);
+          surfmesh::mesh_volume_surfaces(s.model, s.mesh, s.specs, {v});
+          throw stall;
         }
-        for (int f : disks) s.specs.surfaces[f].scheme = surfmesh::Scheme::Circle;
-        surfmesh::mesh_volume_surfaces(s.model, s.mesh, s.specs, {v});
         l2g.clear();
         qm = surfmesh::volume_boundary_quads(s.model, s.mesh, v, l2g);
         if (auto errs = check_valid(qm, true); !errs.empty())

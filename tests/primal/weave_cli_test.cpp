@@ -100,7 +100,8 @@ TEST_F(WeaveCli, WovenPavedSpheresAreValidWithMinScaledJacobianAbove02) {
 TEST_F(WeaveCli, TheIssuesWovenShapesPassAllThreeCheckers) {
   // The woven shapes of the whisker-weaving issue through `mesh volume` with scheme weave: brick, L and T blocks
   // (unions of bricks), the cylinder with mapped side and circle caps, the quarter torus with circle caps, the
-  // sphere paved whole, and the square tube (merged sheets). Each export passes exo_check, VTK's reader and
+  // sphere paved whole, the square tube (merged sheets), and the plate with a hole and the round tube, whose paved
+  // faces stall the weave and are remeshed with scheme hole by `mesh volume`. Each export passes exo_check, VTK's reader and
   // hexcheck with min scaled Jacobian above 0.2 (bricks and blocks 1.0).
   struct Case {
     const char* name;
@@ -123,6 +124,11 @@ TEST_F(WeaveCli, TheIssuesWovenShapesPassAllThreeCheckers) {
       {"sphere, paved", "sphere radius 2\nvolume 1 size 0.5\nsurface 1 scheme pave\n" + weave, "0.2"},
       {"square tube", "brick x 4 y 4 z 2\nbrick x 2 y 2 z 2\nsubtract volume 2 from volume 1\nvolume 1 size 0.5\n" + weave,
        "0.999"},
+      {"plate with a hole, polar faces after the retry",
+       "brick x 10 y 10 z 2\ncylinder height 4 radius 2\nsubtract volume 2 from volume 1\nvolume 1 size 1\n" + weave, "0.2"},
+      {"round tube, polar caps after the retry",
+       "cylinder height 2 radius 2\ncylinder height 2 radius 1\nsubtract volume 2 from volume 1\nvolume 1 size 0.5\n" + weave,
+       "0.2"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);

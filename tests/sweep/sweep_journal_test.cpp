@@ -148,3 +148,19 @@ TEST(SweepJournal, AStalledWeaveOnAutoPavedDisksIsRetriedWithCircleCaps) {
   }
   EXPECT_EQ(surfmesh::auto_scheme(s.model, s.specs, 3), surfmesh::Scheme::Map);  // the side stays mapped
 }
+
+TEST(SweepJournal, AStalledWeaveOnAutoPavedFacesWithAHoleIsRetriedWithPolarFaces) {
+  // examples/shapes/plate_hole.jou woven: the paved top and bottom (an outer loop and a hole) make the weave
+  // stall; they are remeshed with scheme hole and the weave closes
+  Quiet q;
+  Session s;
+  for (const char* l : {"brick x 10 y 10 z 2", "cylinder height 4 radius 2", "subtract volume 2 from volume 1",
+                        "volume 1 size 1", "volume 1 scheme weave", "mesh volume 1"})
+    s.execute_line(l);
+  ASSERT_TRUE(s.mesh.volume_hexes.count(1));
+  EXPECT_EQ(s.mesh.volume_hexes.at(1).size(), 240u);
+  int holes = 0;
+  for (int f : s.model.volume_surfaces(1))
+    if (s.specs.surfaces.count(f) && s.specs.surfaces.at(f).scheme == surfmesh::Scheme::Hole) ++holes;
+  EXPECT_EQ(holes, 2);
+}

@@ -265,3 +265,29 @@ TEST(SurfmeshWeave, SquareTubeWeavesWithGeometricSheetMerges) {
   EXPECT_TRUE(check_valid(r.hexes, &q).empty());
   EXPECT_EQ(hexloom::weave_test::faces_sharing_two_edges(r.hexes), 0u);
 }
+
+TEST(SurfmeshWeave, PlateWithAHoleAndPolarFacesWeavesStructured) {
+  // A 10x10x2 plate minus a cylinder r 2, top and bottom with scheme hole (a polar grid): every surface node lies
+  // in four quads, so no crossing can start a front; a blind-chord hex starts each layer (kept on a front whose
+  // nodes are all in four faces when the crossings it enables do not grow the front), geometric seams join the
+  // annular layers. Known answer: the polar grid's N x R x layers hexes, all interior nodes regular.
+  geom::Model model;
+  int vol = model.brick(10, 10, 2);
+  int tool = model.cylinder(4, 2);
+  model.subtract({tool}, {vol});
+  surfmesh::MeshSpecs specs;
+  specs.default_size = 1.0;
+  for (int s : model.volume_surfaces(vol))
+    if (model.surface_loops(s).size() == 2) specs.surfaces[s].scheme = surfmesh::Scheme::Hole;
+  QuadMesh q = volume_surface(model, vol, specs);
+  weave::WeaveResult r = weave::weave(q);
+  ASSERT_TRUE(r.complete) << r.report;
+  EXPECT_EQ(r.stats.hexes, 240u);  // 40 spokes x 3 rings x 2 layers
+  EXPECT_GE(r.stats.merged_sheets, 1u);
+  EXPECT_EQ(r.stats.knives, 0u);
+  auto nv = weave::node_valences(r.hexes, q.num_nodes());
+  EXPECT_EQ(nv.regular_interior_nodes, nv.interior_nodes);
+  EXPECT_TRUE(check_valid(r.hexes, &q).empty());
+  EXPECT_EQ(hexloom::weave_test::faces_sharing_two_edges(r.hexes), 0u);
+  EXPECT_EQ(hexloom::weave_test::improper_hex_pairs(r.hexes), 0u);
+}

@@ -490,16 +490,16 @@ bool Weaver::try_glue2(U fa, U fb, U v, U r) {
   int ka = F.index_in(fa, v), kb = F.index_in(fb, v);
   const auto& na = F.faces[fa].n;
   const auto& nb = F.faces[fb].n;
-  if (na[(ka + 3) % 4] != r || nb[(kb + 1) % 4] != r) return false;
+  if (na[(ka + 3) % 4] != r || nb[(kb + 1) % 4] != r) return reject("blind chord: faces not around the edge");
   U p = na[(ka + 1) % 4], q = na[(ka + 2) % 4];
   U s = nb[(kb + 2) % 4], t = nb[(kb + 3) % 4];
   std::array<U, 6> all{v, p, q, r, s, t};
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < i; ++j)
-      if (all[i] == all[j]) return false;
+      if (all[i] == all[j]) return reject("blind chord: the two faces share more than the edge");
   U ha = F.faces[fa].hex_in, hb = F.faces[fb].hex_in;
-  if (ha != kNone && ha == hb) return false;
-  if (!rule1_ok(fa, fb, v, r)) return false;
+  if (ha != kNone && ha == hb) return reject("blind chord: both faces are on one hex");
+  if (!rule1_ok(fa, fb, v, r)) return reject("blind chord: Rule 1 (two bare whiskers away from a corner)");
   F.begin();
   first_new_face_ = static_cast<U>(F.faces.size());
   const Vec3 pu = F.nodes[p].pos + F.nodes[t].pos - F.nodes[v].pos;

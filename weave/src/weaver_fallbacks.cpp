@@ -70,14 +70,22 @@ bool Weaver::blind_chord_pass() {
   // shrink the front below its size before the hex; otherwise everything is rolled back.
   Front& F = front_;
   const std::size_t before = F.front_faces;
+  bool flat4 = true;  // no front node in fewer or more than four front faces
+  for (U v = 0; v < F.nodes.size() && flat4; ++v)
+    if (F.nodes[v].alive && !F.nodes[v].faces.empty() && F.nodes[v].faces.size() != 4) flat4 = false;
   for (const GlueCand& c : glue_candidates(opts_.blind_chord_max_angle_deg)) {
     const std::size_t moves0 = moves_, rejected0 = rejected_;
     F.begin();
-    if (glue_and_advance(c) && F.front_faces < before) {
+    // On a front with no valence-3 node (every node in four faces: polar-meshed faces around a hole with mapped
+    // sides, and each layer peeled off them) nothing but a blind-chord hex can start a layer; it is kept when the
+    // crossings it enables do not grow the front.
+    if (glue_and_advance(c) && (F.front_faces < before || (flat4 && F.front_faces <= before && moves_ > moves0 + 1))) {
       F.commit();
       log::debug("weave", "blind chord hex at edge n{}-n{} kept: front {} -> {}", c.v, c.r, before, F.front_faces);
       return true;
     }
+    log::debug("weave", "blind chord hex at edge n{}-n{} ({:.1f} deg) not kept: front {} -> {}", c.v, c.r, c.angle,
+               before, F.front_faces);
     undo_to(moves0, rejected0);
   }
   if (F.front_faces <= opts_.closure_max_front) {
