@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <map>
 #include <unordered_map>
 
@@ -300,7 +301,8 @@ void mesh_volumes(Session& s, const std::vector<int>& volumes) {
         continue;
       }
     }
-    surfmesh::mesh_volume_surfaces(s.model, s.mesh, s.specs, {v});  // logs one line per surface
+    // logs one line per surface; the surfaces meshed here (not before, by the user) may be remeshed below
+    const auto reports = surfmesh::mesh_volume_surfaces(s.model, s.mesh, s.specs, {v});
     std::vector<NodeId> l2g;
     QuadMesh qm = surfmesh::volume_boundary_quads(s.model, s.mesh, v, l2g);
     if (auto errs = check_valid(qm, true); !errs.empty())
@@ -331,7 +333,10 @@ void mesh_volumes(Session& s, const std::vector<int>& volumes) {
         // (one loop) or a polar grid (one hole) gives them simple loops. If the user left their scheme to auto and
         // no other meshed volume shares this volume's surfaces, remesh those faces so and weave once more. If that
         // remeshing fails, the paved meshes are restored and the stall is reported.
-        const auto retry = structured_retry_surfaces(s, v, qm);
+        auto retry = structured_retry_surfaces(s, v, qm);
+        for (int f : s.model.volume_surfaces(v))
+          if (std::none_of(reports.begin(), reports.end(), [&](const auto& r) { return r.surface == f; }))
+            retry.clear();  // a surface meshed before this command: keep what the user has
         if (retry.empty()) throw;
         std::string ids;
         for (auto [f, sc] : retry) ids += fmt::format(" {} ({})", f, surfmesh::to_string(sc));

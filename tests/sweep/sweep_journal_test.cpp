@@ -164,3 +164,16 @@ TEST(SweepJournal, AStalledWeaveOnAutoPavedFacesWithAHoleIsRetriedWithPolarFaces
     if (s.specs.surfaces.count(f) && s.specs.surfaces.at(f).scheme == surfmesh::Scheme::Hole) ++holes;
   EXPECT_EQ(holes, 2);
 }
+
+TEST(SweepJournal, NoRetryWhenTheUserMeshedTheSurfacesFirst) {
+  // surfaces meshed by an earlier command are the user's: a stalled weave does not remesh them
+  Quiet q;
+  Session s;
+  for (const char* l : {"cylinder height 4 radius 2", "volume 1 size 0.7", "volume 1 scheme weave", "mesh surface all"})
+    s.execute_line(l);
+  const std::size_t cap_quads = s.mesh.surface_quads.at(1).size();
+  std::string e = error_of(s, "mesh volume 1");
+  EXPECT_NE(e.find("stalled"), std::string::npos) << e;
+  EXPECT_EQ(s.mesh.surface_quads.at(1).size(), cap_quads);
+  EXPECT_FALSE(s.specs.surfaces.count(1) && s.specs.surfaces.at(1).scheme == surfmesh::Scheme::Circle);
+}
