@@ -37,7 +37,7 @@ class Weaver {
     U v, r, fa, fb;
   };
   std::vector<GlueCand> glue_candidates(double max_angle) const;
-  bool glue_and_advance(const GlueCand& c);
+  bool glue_and_advance(const GlueCand& c, std::size_t lookahead);
   void undo_to(std::size_t moves0, std::size_t rejected0);
   bool closure_search(int depth);
   void advance(std::size_t limit);

@@ -48,12 +48,12 @@ std::vector<Weaver::GlueCand> Weaver::glue_candidates(double max_angle) const {
   return cands;
 }
 
-bool Weaver::glue_and_advance(const GlueCand& c) {
+bool Weaver::glue_and_advance(const GlueCand& c, std::size_t lookahead) {
   if (!front_.faces[c.fa].front || !front_.faces[c.fb].front) return false;
   if (!try_glue2(c.fa, c.fb, c.v, c.r)) return false;
   const std::size_t moves0 = moves_;
-  advance(opts_.lookahead_moves);
-  while (front_.front_faces > 0 && moves_ - moves0 < opts_.lookahead_moves && reseed()) advance(opts_.lookahead_moves);
+  advance(lookahead);
+  while (front_.front_faces > 0 && moves_ - moves0 < lookahead && reseed()) advance(lookahead);
   return true;
 }
 
@@ -79,7 +79,10 @@ bool Weaver::blind_chord_pass() {
     // On a front with no valence-3 node (every node in four faces: polar-meshed faces around a hole with mapped
     // sides, and each layer peeled off them) nothing but a blind-chord hex can start a layer; it is kept when the
     // crossings it enables do not grow the front.
-    if (glue_and_advance(c) && (F.front_faces < before || (flat4 && F.front_faces <= before && moves_ > moves0 + 1))) {
+    // (a layer started so closes as a ring, which can take as many moves as the front has faces)
+    const std::size_t lookahead = flat4 ? std::max(opts_.lookahead_moves, before) : opts_.lookahead_moves;
+    if (glue_and_advance(c, lookahead) &&
+        (F.front_faces < before || (flat4 && F.front_faces <= before && moves_ > moves0 + 1))) {
       F.commit();
       log::debug("weave", "blind chord hex at edge n{}-n{} kept: front {} -> {}", c.v, c.r, before, F.front_faces);
       return true;
@@ -110,7 +113,7 @@ bool Weaver::closure_search(int depth) {
     --budget_;
     const std::size_t moves0 = moves_, rejected0 = rejected_;
     F.begin();
-    if (glue_and_advance(c) && F.front_faces <= before + 4 && closure_search(depth - 1)) {
+    if (glue_and_advance(c, opts_.lookahead_moves) && F.front_faces <= before + 4 && closure_search(depth - 1)) {
       F.commit();
       return true;
     }
