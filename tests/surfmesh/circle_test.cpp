@@ -21,9 +21,6 @@
 namespace hexloom::surfmesh {
 namespace {
 
-using EdgeKey = std::pair<std::uint32_t, std::uint32_t>;
-EdgeKey key(NodeId a, NodeId b) { return a.v < b.v ? EdgeKey{a.v, b.v} : EdgeKey{b.v, a.v}; }
-
 /// Boundary intervals of a surface: the sum over its loop's curves (sphere seams are not boundaries).
 int loop_intervals(const geom::Model& m, const ModelMesh& mm, int s) {
   int n = 0;
@@ -70,41 +67,21 @@ void expect_circle_mesh(const geom::Model& m, const ModelMesh& mm, const Surface
   EXPECT_GE(r.circle_rings, 1);
   EXPECT_EQ(r.quads, static_cast<std::size_t>(r.circle_a * r.circle_b + N * r.circle_rings));
   EXPECT_EQ(mm.surface_quads.at(s).size(), r.quads);
-  std::vector<NodeId> l2g;
-  QuadMesh qm = mm.extract_quads({{s, false}}, l2g);
-  auto problems = check_valid(qm, false);
-  EXPECT_TRUE(problems.empty()) << (problems.empty() ? "" : problems.front());
-  std::set<EdgeKey> open, curve;
-  for (std::size_t e = 0; e < qm.num_edges(); ++e)
-    if (qm.edge_quads(EdgeId(e)).size() == 1) {
-      const auto& ed = qm.edge(EdgeId(e));
-      open.insert(key(l2g[ed.a.v], l2g[ed.b.v]));
-    }
+  std::vector<int> curves;
   const auto loops = m.surface_loops(s);
-  for (const auto& cu : loops[0]) {
-    if (m.curve_is_seam(cu.curve)) continue;
-    const auto& cn = mm.curve_nodes.at(cu.curve);
-    for (std::size_t i = 0; i + 1 < cn.size(); ++i) curve.insert(key(cn[i], cn[i + 1]));
-  }
-  EXPECT_EQ(open, curve) << "the open boundary of the circle mesh is not the curve mesh";
-  SurfaceQuality q = surface_quality(m, mm, s);
-  EXPECT_EQ(q.inverted, 0u);
-  EXPECT_EQ(q.irregular_nodes, 4u);  // the patch corners (valence 3)
-  EXPECT_LT(q.max_distance_to_surface, 1e-6 * m.model_bbox().diagonal());
+  for (const auto& cu : loops[0])
+    if (!m.curve_is_seam(cu.curve)) curves.push_back(cu.curve);
+  test::expect_bounded_by_curves(mm, s, curves, "circle mesh");
+  test::expect_on_surface_uninverted(m, mm, s, 4);  // irregular: the patch corners (valence 3)
 }
 
 MeshSpecs circle_specs(const std::vector<int>& surfaces, double size) {
-  MeshSpecs specs;
+  MeshSpecs specs = test::scheme_specs(surfaces, Scheme::Circle);
   specs.default_size = size;
-  for (int s : surfaces) specs.surfaces[s].scheme = Scheme::Circle;
   return specs;
 }
 
-TEST(SurfMeshCircle, SchemeNameParses) {
-  EXPECT_EQ(parse_scheme("circle"), Scheme::Circle);
-  EXPECT_EQ(parse_scheme("CIRCLE"), Scheme::Circle);
-  EXPECT_EQ(to_string(Scheme::Circle), "circle");
-}
+TEST(SurfMeshCircle, SchemeNameParses) { test::expect_scheme_name(Scheme::Circle, "circle"); }
 
 // A planar disk of radius 5 (the top of a cylinder) at sizes r/2.5, r/5, r/10: an O-grid with the
 // counts above, and at r/5 min scaled Jacobian >= 0.5, mean >= 0.85.
@@ -116,7 +93,7 @@ TEST(SurfMeshCircle, PlanarDiskIsAnOGridOfGoodQuads) {
     m.cylinder(2, r);
     ASSERT_EQ(m.surface_kind(1), geom::SurfaceKind::Plane);
     ModelMesh mm;
-    auto reports = mesh_surfaces(m, mm, circle_specs({1}, size), {1});
+    auto reports = test::mesh_alone(m, mm, 1, Scheme::Circle, size);
     ASSERT_EQ(reports.size(), 1u);
     expect_circle_mesh(m, mm, reports[0]);
     SurfaceQuality q = surface_quality(m, mm, 1);
@@ -140,15 +117,10 @@ TEST(SurfMeshCircle, CylinderCapsCloseWithAMappedSide) {
     SCOPED_TRACE("size " + std::to_string(size));
     geom::Model m;
     const int v = m.cylinder(4, 2);
-    std::vector<int> caps;
-    for (int s : m.volume_surfaces(v))
-      if (m.surface_kind(s) == geom::SurfaceKind::Plane) caps.push_back(s);
+    const std::vector<int> caps = test::plane_faces(m, v);
     ASSERT_EQ(caps.size(), 2u);
     ModelMesh mm;
-    MeshSpecs specs = circle_specs(caps, size);
-    specs.default_size.reset();
-    specs.volumes[v].size = size;
-    auto reports = mesh_volume_surfaces(m, mm, specs, {v});
+    auto reports = mesh_volume_surfaces(m, mm, test::volume_specs(v, size, caps, Scheme::Circle), {v});
     ASSERT_EQ(reports.size(), 3u);
     for (const auto& r : reports) {
       std::cout << "cylinder size " << size << " " << to_string(r) << "\n";
@@ -171,17 +143,11 @@ TEST(SurfMeshCircle, CylinderCapsCloseWithAMappedSide) {
 // Size 0.785 asks for N = 12 on the radius 1.5 circles; interval matching must move it.
 TEST(SurfMeshCircle, IntervalMatchingKeepsTheVolumeEvenWithOneCircleCap) {
   geom::Model m;
-  const int t = m.torus(5, 1.5);
-  m.webcut({t}, geom::Plane::axis_plane(geom::Axis::X));
-  m.webcut({t}, geom::Plane::axis_plane(geom::Axis::Y));
-  std::vector<int> caps;
-  for (int s : m.volume_surfaces(t))
-    if (m.surface_kind(s) == geom::SurfaceKind::Plane) caps.push_back(s);
+  const int t = test::quarter_torus(m);
+  const std::vector<int> caps = test::plane_faces(m, t);
   ASSERT_EQ(caps.size(), 2u);
   ModelMesh mm;
-  MeshSpecs specs;
-  specs.volumes[t].size = 2 * std::numbers::pi * 1.5 / 12;
-  specs.surfaces[caps[0]].scheme = Scheme::Circle;
+  MeshSpecs specs = test::volume_specs(t, 2 * std::numbers::pi * 1.5 / 12, {caps[0]}, Scheme::Circle);
   specs.surfaces[caps[1]].scheme = Scheme::Pave;
   auto reports = mesh_volume_surfaces(m, mm, specs, {t});
   for (const auto& r : reports) {
@@ -198,18 +164,11 @@ TEST(SurfMeshCircle, QuarterTorusCapsWithCircleCloseEven) {
   for (double size : {0.75, 0.5}) {
     SCOPED_TRACE("size " + std::to_string(size));
     geom::Model m;
-    const int t = m.torus(5, 1.5);
-    m.webcut({t}, geom::Plane::axis_plane(geom::Axis::X));
-    m.webcut({t}, geom::Plane::axis_plane(geom::Axis::Y));
-    std::vector<int> caps;
-    for (int s : m.volume_surfaces(t))
-      if (m.surface_kind(s) == geom::SurfaceKind::Plane) caps.push_back(s);
+    const int t = test::quarter_torus(m);
+    const std::vector<int> caps = test::plane_faces(m, t);
     ASSERT_EQ(caps.size(), 2u);
     ModelMesh mm;
-    MeshSpecs specs = circle_specs(caps, size);
-    specs.default_size.reset();
-    specs.volumes[t].size = size;
-    auto reports = mesh_volume_surfaces(m, mm, specs, {t});
+    auto reports = mesh_volume_surfaces(m, mm, test::volume_specs(t, size, caps, Scheme::Circle), {t});
     for (const auto& r : reports) {
       std::cout << "quarter torus size " << size << " " << to_string(r) << "\n";
       if (std::find(caps.begin(), caps.end(), r.surface) != caps.end()) {
@@ -231,10 +190,7 @@ TEST(SurfMeshCircle, HemisphereDomeAndDiskWithCircle) {
   std::vector<int> faces = m.volume_surfaces(v);
   ASSERT_EQ(faces.size(), 2u);
   ModelMesh mm;
-  MeshSpecs specs = circle_specs(faces, 0.6);
-  specs.default_size.reset();
-  specs.volumes[v].size = 0.6;
-  auto reports = mesh_volume_surfaces(m, mm, specs, {v});
+  auto reports = mesh_volume_surfaces(m, mm, test::volume_specs(v, 0.6, faces, Scheme::Circle), {v});
   ASSERT_EQ(reports.size(), 2u);
   for (const auto& r : reports) {
     std::cout << "hemisphere " << (m.surface_kind(r.surface) == geom::SurfaceKind::Plane ? "disk " : "dome ")
@@ -253,7 +209,7 @@ TEST(SurfMeshCircle, EllipticCapAndRectangularFaces) {
     geom::Model m;
     const int v = m.cylinder(2, 3, 1);
     ModelMesh mm;
-    auto reports = mesh_surfaces(m, mm, circle_specs({1}, 0.3), {1});
+    auto reports = test::mesh_alone(m, mm, 1, Scheme::Circle, 0.3);
     ASSERT_EQ(reports.size(), 1u);
     expect_circle_mesh(m, mm, reports[0]);
     std::cout << "ellipse 3 x 1 " << to_string(reports[0]) << "\n";
@@ -263,10 +219,7 @@ TEST(SurfMeshCircle, EllipticCapAndRectangularFaces) {
   geom::Model m;
   const int v = m.brick(10, 4, 2);
   ModelMesh mm;
-  MeshSpecs specs = circle_specs(m.volume_surfaces(v), 0.5);
-  specs.default_size.reset();
-  specs.volumes[v].size = 0.5;
-  auto reports = mesh_volume_surfaces(m, mm, specs, {v});
+  auto reports = mesh_volume_surfaces(m, mm, test::volume_specs(v, 0.5, m.volume_surfaces(v), Scheme::Circle), {v});
   ASSERT_EQ(reports.size(), 6u);
   for (const auto& r : reports) {
     std::cout << "brick 10 x 4 x 2 " << to_string(r) << "\n";
@@ -391,17 +344,7 @@ TEST(SurfMeshCircle, FixedTwoModFourCountMeshesAndWarns) {
 /// `scheme circle` on surface s is refused with a MeshError naming the surface and containing `why`;
 /// nothing is meshed.
 void expect_refused(const geom::Model& m, int s, const std::string& why) {
-  ModelMesh mm;
-  try {
-    mesh_surfaces(m, mm, circle_specs({s}, 1.0), {s});
-    ADD_FAILURE() << "surface " << s << ": expected a MeshError";
-  } catch (const MeshError& e) {
-    const std::string w = e.what();
-    EXPECT_NE(w.find("circle surface " + std::to_string(s) + ":"), std::string::npos) << w;
-    EXPECT_NE(w.find(why), std::string::npos) << w;
-  }
-  EXPECT_FALSE(mm.is_meshed(GeomRef::surface(s)));
-  EXPECT_TRUE(mm.surface_quads.empty());
+  test::expect_scheme_refused(m, circle_specs({s}, 1.0), s, "circle", why);
 }
 
 TEST(SurfMeshCircle, FacesWithHolesAndPeriodicFacesAreRefused) {
@@ -474,9 +417,7 @@ TEST(SurfMeshCircle, AutoSchemeIsUnchanged) {
   m.cylinder(2, 5);
   EXPECT_NE(auto_scheme(m, {}, 1), Scheme::Circle);
   ModelMesh mm;
-  MeshSpecs specs;
-  specs.default_size = 1.0;
-  auto reports = mesh_surfaces(m, mm, specs, {1});
+  auto reports = test::mesh_alone(m, mm, 1, Scheme::Auto, 1.0);
   ASSERT_EQ(reports.size(), 1u);
   EXPECT_NE(reports[0].scheme_used, Scheme::Circle);
   std::vector<NodeId> l2g;

@@ -21,9 +21,6 @@
 namespace hexloom::surfmesh {
 namespace {
 
-using EdgeKey = std::pair<std::uint32_t, std::uint32_t>;
-EdgeKey key(NodeId a, NodeId b) { return a.v < b.v ? EdgeKey{a.v, b.v} : EdgeKey{b.v, a.v}; }
-
 int loop_intervals(const ModelMesh& mm, const std::vector<geom::CurveUse>& loop) {
   int n = 0;
   for (const auto& cu : loop) n += curve_intervals(mm, cu.curve);
@@ -47,10 +44,21 @@ int tube(geom::Model& m) {
 /// The planar faces of volume v with two loops.
 std::vector<int> holed_faces(const geom::Model& m, int v) {
   std::vector<int> out;
-  for (int s : m.volume_surfaces(v))
-    if (m.surface_kind(s) == geom::SurfaceKind::Plane && m.surface_loops(s).size() == 2) out.push_back(s);
+  for (int s : test::plane_faces(m, v))
+    if (m.surface_loops(s).size() == 2) out.push_back(s);
   return out;
 }
+
+/// A volume built by `make` (plate_with_hole or tube), its holed faces and its mesh.
+struct HoledVolume {
+  geom::Model m;
+  int v;
+  std::vector<int> faces;
+  ModelMesh mm;
+  explicit HoledVolume(int (*make)(geom::Model&)) : v(make(m)), faces(holed_faces(m, v)) {}
+  /// Meshes the volume's surfaces with `specs`. @return the reports.
+  std::vector<SurfaceMeshReport> mesh(const MeshSpecs& specs) { return mesh_volume_surfaces(m, mm, specs, {v}); }
+};
 
 /// Everything a hole mesh must satisfy: both loops carry N = spokes intervals, N x R quads, valid, its open
 /// boundary is exactly the curve meshes of both loops, every interior node has valence 4, every node is
@@ -72,40 +80,18 @@ void expect_hole_mesh(const geom::Model& m, const ModelMesh& mm, const SurfaceMe
   EXPECT_EQ(r.hole_rings, std::max(1, static_cast<int>(std::lround(dist / size))));
   EXPECT_EQ(r.quads, static_cast<std::size_t>(N * r.hole_rings));
   EXPECT_EQ(mm.surface_quads.at(s).size(), r.quads);
-  std::vector<NodeId> l2g;
-  QuadMesh qm = mm.extract_quads({{s, false}}, l2g);
-  auto problems = check_valid(qm, false);
-  EXPECT_TRUE(problems.empty()) << (problems.empty() ? "" : problems.front());
-  std::set<EdgeKey> open, curve;
-  for (std::size_t e = 0; e < qm.num_edges(); ++e)
-    if (qm.edge_quads(EdgeId(e)).size() == 1) {
-      const auto& ed = qm.edge(EdgeId(e));
-      open.insert(key(l2g[ed.a.v], l2g[ed.b.v]));
-    }
+  std::vector<int> curves;
   for (const auto& loop : loops)
-    for (const auto& cu : loop) {
-      const auto& cn = mm.curve_nodes.at(cu.curve);
-      for (std::size_t i = 0; i + 1 < cn.size(); ++i) curve.insert(key(cn[i], cn[i + 1]));
-    }
-  EXPECT_EQ(open, curve) << "the open boundary of the hole mesh is not the curve meshes of its two loops";
-  SurfaceQuality q = surface_quality(m, mm, s);
-  EXPECT_EQ(q.inverted, 0u);
-  EXPECT_EQ(q.irregular_nodes, 0u);  // a polar grid: every interior node on one spoke and one ring
-  EXPECT_LT(q.max_distance_to_surface, 1e-6 * m.model_bbox().diagonal());
+    for (const auto& cu : loop) curves.push_back(cu.curve);
+  test::expect_bounded_by_curves(mm, s, curves, "hole mesh (both loops)");
+  test::expect_on_surface_uninverted(m, mm, s, 0);  // a polar grid: every interior node on one spoke and one ring
 }
 
 MeshSpecs hole_specs(int v, const std::vector<int>& surfaces, double size) {
-  MeshSpecs specs;
-  specs.volumes[v].size = size;
-  for (int s : surfaces) specs.surfaces[s].scheme = Scheme::Hole;
-  return specs;
+  return test::volume_specs(v, size, surfaces, Scheme::Hole);
 }
 
-TEST(SurfMeshHole, SchemeNameParses) {
-  EXPECT_EQ(parse_scheme("hole"), Scheme::Hole);
-  EXPECT_EQ(parse_scheme("HOLE"), Scheme::Hole);
-  EXPECT_EQ(to_string(Scheme::Hole), "hole");
-}
+TEST(SurfMeshHole, SchemeNameParses) { test::expect_scheme_name(Scheme::Hole, "hole"); }
 
 // The top face of the plate with a hole alone, at sizes 1, 0.8, 0.6: N x R with R = round(3.33 / size)
 // (area 87.4 over mean perimeter 26.3), measured 40 x 3, 48 x 4, 64 x 6, min scaled Jacobian 0.707 at
@@ -114,15 +100,12 @@ TEST(SurfMeshHole, SchemeNameParses) {
 TEST(SurfMeshHole, PlateWithHoleFaceIsAPolarGrid) {
   for (double size : {1.0, 0.8, 0.6}) {
     SCOPED_TRACE("size " + std::to_string(size));
-    geom::Model m;
-    const int v = plate_with_hole(m);
-    const std::vector<int> faces = holed_faces(m, v);
-    ASSERT_EQ(faces.size(), 2u);
-    ModelMesh mm;
-    auto reports = mesh_surfaces(m, mm, hole_specs(v, {faces[0]}, size), {faces[0]});
+    HoledVolume h(plate_with_hole);
+    ASSERT_EQ(h.faces.size(), 2u);
+    auto reports = mesh_surfaces(h.m, h.mm, hole_specs(h.v, {h.faces[0]}, size), {h.faces[0]});
     ASSERT_EQ(reports.size(), 1u);
     std::cout << "plate size " << size << ": " << to_string(reports[0]) << "\n";
-    expect_hole_mesh(m, mm, reports[0], size);
+    expect_hole_mesh(h.m, h.mm, reports[0], size);
     EXPECT_GE(reports[0].min_scaled_jacobian, 0.70);
     EXPECT_GE(reports[0].mean_scaled_jacobian, 0.85);
   }
@@ -133,17 +116,13 @@ TEST(SurfMeshHole, PlateWithHoleFaceIsAPolarGrid) {
 TEST(SurfMeshHole, PlateWithHoleClosesEven) {
   for (double size : {1.0, 0.6}) {
     SCOPED_TRACE("size " + std::to_string(size));
-    geom::Model m;
-    const int v = plate_with_hole(m);
-    const std::vector<int> faces = holed_faces(m, v);
-    ASSERT_EQ(faces.size(), 2u);
-    ModelMesh mm;
-    auto reports = mesh_volume_surfaces(m, mm, hole_specs(v, faces, size), {v});
+    HoledVolume h(plate_with_hole);
+    ASSERT_EQ(h.faces.size(), 2u);
     std::map<int, SurfaceMeshReport> by;
-    for (const auto& r : reports) by[r.surface] = r;
-    for (int f : faces) expect_hole_mesh(m, mm, by.at(f), size);
-    EXPECT_EQ(by.at(faces[0]).hole_spokes, by.at(faces[1]).hole_spokes);
-    test::expect_done_when(m, mm, v);
+    for (const auto& r : h.mesh(hole_specs(h.v, h.faces, size))) by[r.surface] = r;
+    for (int f : h.faces) expect_hole_mesh(h.m, h.mm, by.at(f), size);
+    EXPECT_EQ(by.at(h.faces[0]).hole_spokes, by.at(h.faces[1]).hole_spokes);
+    test::expect_done_when(h.m, h.mm, h.v);
   }
 }
 
@@ -154,16 +133,14 @@ TEST(SurfMeshHole, PlateWithHoleClosesEven) {
 TEST(SurfMeshHole, TubeCapsAreAnnuliWithGeometricRings) {
   for (double size : {0.5, 0.35}) {
     SCOPED_TRACE("size " + std::to_string(size));
-    geom::Model m;
-    const int v = tube(m);
-    const std::vector<int> caps = holed_faces(m, v);
+    HoledVolume h(tube);
+    const std::vector<int>& caps = h.faces;
     ASSERT_EQ(caps.size(), 2u);
-    ModelMesh mm;
-    auto reports = mesh_volume_surfaces(m, mm, hole_specs(v, caps, size), {v});
-    for (const auto& r : reports) {
+    const ModelMesh& mm = h.mm;
+    for (const auto& r : h.mesh(hole_specs(h.v, caps, size))) {
       std::cout << "tube size " << size << " " << to_string(r) << "\n";
       if (r.surface != caps[0] && r.surface != caps[1]) continue;
-      expect_hole_mesh(m, mm, r, size);
+      expect_hole_mesh(h.m, mm, r, size);
       EXPECT_GE(r.min_scaled_jacobian, 0.95);
       const int R = r.hole_rings;
       std::set<NodeId> nodes;
@@ -180,7 +157,7 @@ TEST(SurfMeshHole, TubeCapsAreAnnuliWithGeometricRings) {
       EXPECT_EQ(per_ring.size(), static_cast<std::size_t>(R + 1));
       for (auto [k, count] : per_ring) EXPECT_EQ(count, r.hole_spokes) << "ring " << k;
     }
-    test::expect_done_when(m, mm, v);
+    test::expect_done_when(h.m, mm, h.v);
   }
 }
 
@@ -189,17 +166,13 @@ TEST(SurfMeshHole, TubeCapsAreAnnuliWithGeometricRings) {
 TEST(SurfMeshHole, VolumeParityWithOneHoleCapAndOnePavedCap) {
   for (double size : {0.5, 0.4, 0.35, 0.3}) {
     SCOPED_TRACE("size " + std::to_string(size));
-    geom::Model m;
-    const int v = tube(m);
-    const std::vector<int> caps = holed_faces(m, v);
-    ASSERT_EQ(caps.size(), 2u);
-    ModelMesh mm;
-    MeshSpecs specs = hole_specs(v, {caps[0]}, size);
-    specs.surfaces[caps[1]].scheme = Scheme::Pave;
-    auto reports = mesh_volume_surfaces(m, mm, specs, {v});
-    for (const auto& r : reports)
-      if (r.surface == caps[0]) expect_hole_mesh(m, mm, r, size);
-    test::expect_done_when(m, mm, v);
+    HoledVolume h(tube);
+    ASSERT_EQ(h.faces.size(), 2u);
+    MeshSpecs specs = hole_specs(h.v, {h.faces[0]}, size);
+    specs.surfaces[h.faces[1]].scheme = Scheme::Pave;
+    for (const auto& r : h.mesh(specs))
+      if (r.surface == h.faces[0]) expect_hole_mesh(h.m, h.mm, r, size);
+    test::expect_done_when(h.m, h.mm, h.v);
   }
 }
 
@@ -227,17 +200,7 @@ TEST(SurfMeshHole, SolverHoleParityBit) {
 }
 
 void expect_refused(const geom::Model& m, const MeshSpecs& specs, int s, const std::string& why) {
-  ModelMesh mm;
-  try {
-    mesh_surfaces(m, mm, specs, {s});
-    ADD_FAILURE() << "surface " << s << " was meshed with scheme hole";
-  } catch (const MeshError& e) {
-    const std::string w = e.what();
-    EXPECT_NE(w.find("hole surface " + std::to_string(s) + ":"), std::string::npos) << w;
-    EXPECT_NE(w.find(why), std::string::npos) << w;
-  }
-  EXPECT_FALSE(mm.is_meshed(GeomRef::surface(s)));
-  EXPECT_TRUE(mm.surface_quads.empty());
+  test::expect_scheme_refused(m, specs, s, "hole", why);
 }
 
 TEST(SurfMeshHole, FacesWithOneLoopAreRefused) {

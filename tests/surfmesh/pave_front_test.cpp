@@ -455,9 +455,7 @@ TEST(PaveFront, WholeSphereWithSchemeAutoIsStillACubedSphere) {
   geom::Model m;
   m.sphere(3);
   ModelMesh mm;
-  MeshSpecs specs;
-  specs.default_size = 0.6;
-  auto reports = mesh_surfaces(m, mm, specs, {1});
+  auto reports = test::mesh_alone(m, mm, 1, Scheme::Auto, 0.6);
   ASSERT_EQ(reports.size(), 1u);
   EXPECT_EQ(reports[0].scheme_used, Scheme::Map);
   const std::size_t n = std::lround(std::numbers::pi / 2 * 3 / 0.6);
