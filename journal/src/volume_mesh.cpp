@@ -159,6 +159,13 @@ void delete_volume_surface_meshes(Session& s, int v) {
   }
 }
 
+/// Undo a structured retry: the faces go back to scheme auto and the volume's surfaces are meshed as before.
+void restore_paved(Session& s, int v, const std::vector<std::pair<int, surfmesh::Scheme>>& retry) {
+  for (auto [f, sc] : retry) s.specs.surfaces[f].scheme = surfmesh::Scheme::Auto;
+  delete_volume_surface_meshes(s, v);
+  surfmesh::mesh_volume_surfaces(s.model, s.mesh, s.specs, {v});
+}
+
 HexMesh weave_volume(Session& s, int v, const QuadMesh& qm) {
   weave::WeaveOptions wo;
   weave::WeaveResult wr = weave::weave(qm, wo);
@@ -338,6 +345,7 @@ void mesh_volumes(Session& s, const std::vector<int>& volumes) {
           if (std::none_of(reports.begin(), reports.end(), [&](const auto& r) { return r.surface == f; }))
             retry.clear();  // a surface meshed before this command: keep what the user has
         if (retry.empty()) throw;
+        const auto first_record = s.weaves[v];  // `list weave` keeps reporting the stall that is thrown
         std::string ids;
         for (auto [f, sc] : retry) ids += fmt::format(" {} ({})", f, surfmesh::to_string(sc));
         log::info("mesh", "volume {}: the weave stalled on paved faces whose surface loops cross themselves; "
@@ -348,17 +356,25 @@ void mesh_volumes(Session& s, const std::vector<int>& volumes) {
           surfmesh::mesh_volume_surfaces(s.model, s.mesh, s.specs, {v});
         } catch (const MeshError& e) {
           log::info("mesh", "volume {}: remeshing failed ({}); the paved meshes are restored", v, e.what());
-          for (auto [f, sc] : retry) s.specs.surfaces[f].scheme = surfmesh::Scheme::Auto;
-          delete_volume_surface_meshes(s, v);
-          surfmesh::mesh_volume_surfaces(s.model, s.mesh, s.specs, {v});
+          restore_paved(s, v, retry);
+          s.weaves[v] = first_record;
           throw stall;
         }
         l2g.clear();
         qm = surfmesh::volume_boundary_quads(s.model, s.mesh, v, l2g);
-        if (auto errs = check_valid(qm, true); !errs.empty())
-          throw MeshError(fmt::format("volume {}: its surface mesh is not a closed, consistently oriented quad "
-                                      "surface: {}", v, errs.front()));
-        hm = weave_volume(s, v, qm);
+        try {
+          if (auto errs = check_valid(qm, true); !errs.empty())
+            throw MeshError(fmt::format("volume {}: its surface mesh is not a closed, consistently oriented quad "
+                                        "surface: {}", v, errs.front()));
+          hm = weave_volume(s, v, qm);
+        } catch (const MeshError& e) {
+          // the second weave stalled too: leave the surfaces as the command found them (paved), report the first
+          log::info("mesh", "volume {}: the weave with the remeshed faces failed too ({}); the paved meshes are "
+                    "restored", v, std::string(e.what()).substr(0, std::string(e.what()).find('\n')));
+          restore_paved(s, v, retry);
+          s.weaves[v] = first_record;
+          throw stall;
+        }
       }
       used = "weave";
     }

@@ -177,3 +177,27 @@ TEST(SweepJournal, NoRetryWhenTheUserMeshedTheSurfacesFirst) {
   EXPECT_EQ(s.mesh.surface_quads.at(1).size(), cap_quads);
   EXPECT_FALSE(s.specs.surfaces.count(1) && s.specs.surfaces.at(1).scheme == surfmesh::Scheme::Circle);
 }
+
+TEST(SweepJournal, AFailedRetryLeavesTheSurfacesAsTheCommandFoundThem) {
+  // the plate with a hole at size 0.8: the paved faces stall the weave, and so do the polar faces of the retry
+  // (a last ring-shaped cavity, docs/weave.md); the paved meshes and the auto schemes are restored and the first
+  // stall is reported
+  Quiet q;
+  Session s;
+  for (const char* l : {"brick x 10 y 10 z 2", "cylinder height 4 radius 2", "subtract volume 2 from volume 1",
+                        "volume 1 size 0.8", "volume 1 scheme weave"})
+    s.execute_line(l);
+  std::string e = error_of(s, "mesh volume 1");
+  ASSERT_NE(e.find("stalled"), std::string::npos) << e;
+  EXPECT_NE(e.find("scheme hole"), std::string::npos) << e;  // the hint of the first (paved) stall
+  EXPECT_FALSE(s.mesh.volume_hexes.count(1));
+  for (int f : s.model.volume_surfaces(1)) {
+    EXPECT_TRUE(s.mesh.is_meshed(GeomRef::surface(f))) << "surface " << f;
+    EXPECT_FALSE(s.specs.surfaces.count(f) && s.specs.surfaces.at(f).scheme == surfmesh::Scheme::Hole) << f;
+  }
+  Session t;  // the same journal meshing only the surfaces: the same paved meshes
+  for (const char* l : {"brick x 10 y 10 z 2", "cylinder height 4 radius 2", "subtract volume 2 from volume 1",
+                        "volume 1 size 0.8", "mesh surface all"})
+    t.execute_line(l);
+  for (int f : s.model.volume_surfaces(1)) EXPECT_EQ(s.mesh.surface_quads.at(f).size(), t.mesh.surface_quads.at(f).size());
+}
