@@ -373,7 +373,9 @@ void mesh_volumes(Session& s, const std::vector<int>& volumes) {
                     "restored", v, std::string(e.what()).substr(0, std::string(e.what()).find('\n')));
           restore_paved(s, v, retry);
           s.weaves[v] = first_record;
-          throw stall;
+          const std::string second(e.what());
+          throw WeaveStalled(fmt::format("{}\n  tried with{}: {}", stall.what(), ids,
+                                         second.substr(0, second.find('\n'))));
         }
       }
       used = "weave";

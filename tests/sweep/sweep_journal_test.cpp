@@ -190,6 +190,7 @@ TEST(SweepJournal, AFailedRetryLeavesTheSurfacesAsTheCommandFoundThem) {
   std::string e = error_of(s, "mesh volume 1");
   ASSERT_NE(e.find("stalled"), std::string::npos) << e;
   EXPECT_NE(e.find("scheme hole"), std::string::npos) << e;  // the hint of the first (paved) stall
+  EXPECT_NE(e.find("tried with 1 (hole) 2 (hole): volume 1: whisker weaving stalled"), std::string::npos) << e;
   EXPECT_FALSE(s.mesh.volume_hexes.count(1));
   for (int f : s.model.volume_surfaces(1)) {
     EXPECT_TRUE(s.mesh.is_meshed(GeomRef::surface(f))) << "surface " << f;
