@@ -291,11 +291,8 @@ std::string Front::verify() const {
   if (nf != front_faces) bad("front face count mismatch");
   for (U h = 0; h < hexes.size(); ++h) {
     if (hex_dead[h]) continue;
-    int repeats = 0;
-    for (int i = 0; i < 8; ++i)
-      for (int j = 0; j < i; ++j)
-        if (hexes[h].n[i] == hexes[h].n[j]) ++repeats;
     // a knife repeats one node (two opposite corners of one face identified)
+    const int repeats = repeated_nodes(h);
     if (repeats > 1) bad("hex h" + std::to_string(h) + " repeats " + std::to_string(repeats) + " nodes");
   }
   return out;
@@ -351,13 +348,16 @@ bool Front::hexes_adjacent(U a, U b) const {
   return std::find(nb.begin(), nb.end(), b) != nb.end();
 }
 
-bool Front::is_knife(U h) const {
+int Front::repeated_nodes(U h) const {
   const auto& n = hexes[h].n;
+  int repeats = 0;
   for (int i = 0; i < 8; ++i)
     for (int j = 0; j < i; ++j)
-      if (n[i] == n[j]) return true;
-  return false;
+      if (n[i] == n[j]) ++repeats;
+  return repeats;
 }
+
+bool Front::is_knife(U h) const { return repeated_nodes(h) > 0; }
 
 bool Front::share_hex(U x, U y) const {
   const auto& hx = nodes[x].hexes;

@@ -124,6 +124,8 @@ class Front {
   void hex_neighbors(U h, std::vector<U>& out) const;
   [[nodiscard]] bool hexes_adjacent(U a, U b) const;
   [[nodiscard]] bool share_hex(U x, U y) const;
+  /// Pairs of equal node slots of hex h (0 for a hex, 1 for a knife).
+  [[nodiscard]] int repeated_nodes(U h) const;
   /// Whether hex h is a knife (two of its nodes identified by a knife formation).
   [[nodiscard]] bool is_knife(U h) const;
 

@@ -267,11 +267,13 @@ bool Weaver::merge(U x, U y) {
 
 bool Weaver::meets_properly(U h) const {
   const Front& F = front_;
-  if (F.is_knife(h)) return true;  // a knife is degenerate by construction; it is resolved after the weave
+  // knives (only with form_knives) are degenerate by construction and resolved after the weave
+  const bool knives = opts_.form_knives;
+  if (knives && F.is_knife(h)) return true;
   contact_scratch_.clear();
   for (U v : F.hexes[h].n)
     for (U g : F.nodes[v].hexes)
-      if (g != h && !F.hex_dead[g] && !F.is_knife(g)) contact_scratch_.push_back(g);
+      if (g != h && !F.hex_dead[g] && !(knives && F.is_knife(g))) contact_scratch_.push_back(g);
   std::sort(contact_scratch_.begin(), contact_scratch_.end());
   contact_scratch_.erase(std::unique(contact_scratch_.begin(), contact_scratch_.end()), contact_scratch_.end());
   for (U g : contact_scratch_)
@@ -279,12 +281,26 @@ bool Weaver::meets_properly(U h) const {
   return true;
 }
 
-bool Weaver::move_meets_properly(U hid) const {
+bool Weaver::move_meets_properly(std::initializer_list<U> moved) const {
   if (!opts_.check_hex_contacts) return true;
-  if (!meets_properly(hid)) return reject("contact: the new hex meets another improperly");
+  for (U h : moved)
+    if (h != kNone && !meets_properly(h)) return reject("contact: the new hex meets another improperly");
   for (U v : merged_keep_)
     for (U g : front_.nodes[v].hexes)
-      if (!front_.hex_dead[g] && g != hid && !meets_properly(g)) return reject("contact: a merged node's hexes meet improperly");
+      if (!front_.hex_dead[g] && std::find(moved.begin(), moved.end(), g) == moved.end() && !meets_properly(g))
+        return reject("contact: a merged node's hexes meet improperly");
+  return true;
+}
+
+bool Weaver::settle_move(bool ok, std::initializer_list<U> moved) {
+  Front& F = front_;
+  if (!ok || !seam_cascade() || !move_meets_properly(moved) || (opts_.check_invariants && !F.verify().empty())) {
+    F.rollback();
+    seam_q_.clear();
+    ++rejected_;
+    return false;
+  }
+  finish_move();
   return true;
 }
 
@@ -351,7 +367,7 @@ U Weaver::find_interior_partner(U f) const {
   return kNone;
 }
 
-bool Weaver::remove_in_front(U e, U keep) {
+bool Weaver::remove_in_front(U e, U keep, std::vector<U>& returned) {
   // The seed's removed-hex seam takes hexes back "from the chord through the edge until the edge is on the
   // meshing front". Here one hex: the one glued on e, when nothing else was built or seamed on it. (Columns of
   // several hexes were tried: on the whole paved sphere r 2 at size 0.35 they were taken, up to 3 hexes, and the
@@ -363,7 +379,7 @@ bool Weaver::remove_in_front(U e, U keep) {
   if (!F.removable(h)) return reject("removed-hex seam: the hex has others built or seamed on it");
   // the faces it was glued on come back to the front: they are checked like new whiskers
   for (U g : F.hexes[h].face)
-    if (F.faces[g].hex_in != h) returned_.push_back(g);
+    if (F.faces[g].hex_in != h && g != e) returned.push_back(g);
   F.remove_hex(h);
   return true;
 }
@@ -388,15 +404,12 @@ bool Weaver::seam_cascade() {
     if (e == kNone) continue;
     U h = front_.faces[e].hex_out;
     if (h == kNone) log::debug("weave", "removed-hex seam: interior face f{} is a seam (twin f{}), not a glued face", e, front_.faces[e].twin);
-    returned_.clear();
-    if (!opts_.removed_hex_seams || h == kNone || !remove_in_front(e, front_.faces[f].hex_in))
+    std::vector<U> returned;
+    if (!opts_.removed_hex_seams || h == kNone || !remove_in_front(e, front_.faces[f].hex_in, returned))
       return reject("repeated STC edge with an interior face (removed-hex seam not possible)");
     ++front_.counters.removed_hex_seams;
-    for (U g : returned_)
-      if (g != e) {
-        seen.push_back(g);
-        seam_q_.push_back(g);
-      }
+    seen.insert(seen.end(), returned.begin(), returned.end());
+    seam_q_.insert(seam_q_.end(), returned.begin(), returned.end());
     if (!seam(f, e)) return false;
     while (!seam_q_.empty()) {
       U g = seam_q_.back();
@@ -473,14 +486,10 @@ bool Weaver::try_cross(U v, const std::array<U, 3>& fan) {
   merged_keep_.clear();
   check_nodes_.clear();
   for (int slot : {1, 2, 5}) seam_q_.push_back(h.face[slot]);
-  if (!seam_cascade() || !move_meets_properly(hid) || (opts_.check_invariants && !F.verify().empty())) {
-    F.rollback();
-    seam_q_.clear();
-    ++rejected_;
+  if (!settle_move(true, {hid})) {
     log::debug("weave", "crossing at n{} (faces f{} f{} f{}) rolled back at move {}", v, fa, fb, fc, moves_);
     return false;
   }
-  finish_move();
   return true;
 }
 
@@ -534,14 +543,7 @@ bool Weaver::try_glue2(U fa, U fb, U v, U r) {
   merged_keep_.clear();
   check_nodes_.clear();
   for (int slot : {1, 2, 3, 5}) seam_q_.push_back(h.face[slot]);
-  if (!seam_cascade() || !move_meets_properly(hid) || (opts_.check_invariants && !F.verify().empty())) {
-    F.rollback();
-    seam_q_.clear();
-    ++rejected_;
-    return false;
-  }
-  finish_move();
-  return true;
+  return settle_move(true, {hid});
 }
 
 U Weaver::surface_face_at(U h, U a, U b) const {
@@ -555,15 +557,13 @@ U Weaver::surface_face_at(U h, U a, U b) const {
   return kNone;
 }
 
-bool Weaver::sheet_merge_candidate(U c, int k, U& d) const {
+bool Weaver::sheet_merge_candidate(U c, int k, U d) const {
   // The paper's sheet-merge criteria (section 4): two hexes share an edge; one face of each at that edge is on
   // the geometric boundary and the two are nearly co-planar; the two other faces at the edge, one per hex (here
   // the two front faces c and d), do not have the same two sheets. Then c and d are seamed, merging the sheets.
   const Front& F = front_;
   const FaceRec& rc = F.faces[c];
   U e0 = rc.n[k], e1 = rc.n[(k + 1) % 4];
-  d = F.face_with_next(e1, e0);
-  if (d >= kNone - 1 || d == c) return false;
   const FaceRec& rd = F.faces[d];
   U A = rc.hex_in, B = rd.hex_in;
   if (A == kNone || B == kNone || A == B || F.hexes_adjacent(A, B)) return false;
@@ -596,20 +596,8 @@ bool Weaver::try_sheet_merge(U c, int k, U d) {
   seam_q_.clear();
   merged_keep_.clear();
   check_nodes_.clear();
-  bool ok = merge(c2, d3) && seam(c, d) && seam_cascade();
-  ok = ok && (!opts_.check_hex_contacts || ((A == kNone || meets_properly(A)) && (B == kNone || meets_properly(B))));
-  if (ok && opts_.check_hex_contacts)
-    for (U v : merged_keep_)
-      for (U g : F.nodes[v].hexes)
-        if (ok && !F.hex_dead[g] && !meets_properly(g)) ok = false;
-  if (!ok || (opts_.check_invariants && !F.verify().empty())) {
-    F.rollback();
-    seam_q_.clear();
-    ++rejected_;
-    return false;
-  }
-  ++F.counters.geometric_merges;
-  finish_move();
+  if (!settle_move(merge(c2, d3) && seam(c, d), {A, B})) return false;
+  ++F.counters.geometric_merges;  // counted once the move is kept
   return true;
 }
 
@@ -620,12 +608,10 @@ bool Weaver::sheet_merge_pass() {
   Front& F = front_;
   for (const GlueCand& g : glue_candidates(360.0)) {
     if (!F.faces[g.fa].front || !F.faces[g.fb].front) continue;
-    const U c = g.fb;
+    const U c = g.fb, d = g.fa;  // d is the front face across c's edge k = (g.v, g.r)
     const int k = F.index_in(c, g.v);
-    U d = kNone;
     const bool paper = sheet_merge_candidate(c, k, d);
     if (!paper && !(g.angle < opts_.fold_seam_angle_deg - 1e-6)) continue;
-    d = g.fa;
     const U A = F.faces[c].hex_in, B = F.faces[d].hex_in;
     if (A == kNone && B == kNone) continue;  // two surface quads are two faces of the mesh
     if (A != kNone && B != kNone && (A == B || F.hexes_adjacent(A, B))) continue;

@@ -5,6 +5,7 @@
 /// (blind chord), and the seams (chord joins) that Rule 2 applies after every hex, with invalid connectivity
 /// (repeated STC edges = two faces sharing two edges that cannot be seamed) rolling the move back.
 #include <deque>
+#include <initializer_list>
 #include <string>
 
 #include "front.hpp"
@@ -44,13 +45,13 @@ class Weaver {
   bool reseed();
   bool relaxed_seed();
   bool seam_cascade();
-  /// Take back the hex glued on face e (removed-hex seam); never `keep`.
-  bool remove_in_front(U e, U keep);
-  std::vector<U> returned_;  ///< faces put back on the front by the last remove_in_front
+  /// Take back the hex glued on face e (removed-hex seam); never `keep`. @param[out] returned the other faces
+  /// it was glued on, back on the front.
+  bool remove_in_front(U e, U keep, std::vector<U>& returned);
   /// Surface face of hex h at the edge (a, b), kNone if none.
   [[nodiscard]] U surface_face_at(U h, U a, U b) const;
-  /// Whether edge k of front face c and its neighbour d across it meet the paper's sheet-merge criteria.
-  bool sheet_merge_candidate(U c, int k, U& d) const;
+  /// Whether edge k of front face c and the front face d across it meet the paper's sheet-merge criteria.
+  [[nodiscard]] bool sheet_merge_candidate(U c, int k, U d) const;
   bool try_sheet_merge(U c, int k, U d);
   bool sheet_merge_pass();
   bool seam(U f, U g);
@@ -79,8 +80,12 @@ class Weaver {
   /// Whether hex h meets every hex it shares nodes with in one node, an edge or a face of both (an embedded mesh
   /// has no other contact: a pair sharing three nodes, or two nodes that are not an edge, cannot both be valid).
   [[nodiscard]] bool meets_properly(U h) const;
-  /// meets_properly for the new hex and every hex at a node merged during the move.
-  [[nodiscard]] bool move_meets_properly(U hid) const;
+  /// meets_properly for the hexes a move made or seamed (kNone entries skipped) and every hex at a node merged
+  /// during the move.
+  [[nodiscard]] bool move_meets_properly(std::initializer_list<U> moved) const;
+  /// End of every move: when `ok` (its own steps succeeded), the seam cascade, the contact check of `moved` and,
+  /// if asked, the invariants; then commit (finish_move) or roll the whole move back. @return whether kept.
+  bool settle_move(bool ok, std::initializer_list<U> moved);
   std::vector<U> check_nodes_;
   U first_new_face_ = 0;  ///< faces with this id or more were made by the current move
   std::vector<std::array<double, 4>> dihedral_;
