@@ -222,11 +222,7 @@ void delete_mesh(Session& s, const EntityList& e, bool propagate) {
       for (int c : s.model.surface_curves(f)) curves.insert(c);
   }
   for (int f : surfs) s.mesh.delete_mesh(GeomRef::surface(f));
-  for (int c : curves) {
-    bool used = false;
-    for (int f : s.model.curve_surfaces(c)) used |= s.mesh.is_meshed(GeomRef::surface(f));
-    if (!used) s.mesh.delete_mesh(GeomRef::curve(c));
-  }
+  delete_unused_curve_meshes(s, curves);
 }
 
 void quality_command(Session& s, Args& a, const EntityList* e) {

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
 #include <unordered_map>
 
 #include "hexloom/core/error.hpp"
@@ -55,6 +56,14 @@ void store_positions(Session& s, const HexMesh& m, const std::vector<NodeId>& l2
   for (NodeId n : id_range<NodeId>(m.num_nodes())) s.mesh.set_position(l2g[n.idx()], m.position(n));
 }
 
+void delete_unused_curve_meshes(Session& s, const std::set<int>& curves) {
+  for (int c : curves) {
+    bool used = false;
+    for (int f : s.model.curve_surfaces(c)) used |= s.mesh.is_meshed(GeomRef::surface(f));
+    if (!used) s.mesh.delete_mesh(GeomRef::curve(c));
+  }
+}
+
 void store_volume(Session& s, int v, const HexMesh& m, std::vector<NodeId> l2g) {
   // nodes beyond the known ones are new interior nodes of the volume
   for (std::size_t i = l2g.size(); i < m.num_nodes(); ++i)
@@ -78,9 +87,12 @@ std::optional<sweep::SweepPlan> sweep_plan(const Session& s, int v, std::string*
   return sweep::plan_sweep(s.model, v, st[0], st[1], why);
 }
 
-/// A stalled weave (the message carries the head of its report and the hints).
+/// A stalled weave: the message carries the head of its report and the hints; `crossed` the quads of each surface
+/// that one surface loop crosses twice (what the retry below looks at).
 struct WeaveStalled : MeshError {
-  using MeshError::MeshError;
+  WeaveStalled(const std::string& what, std::map<int, std::size_t> crossed_quads)
+      : MeshError(what), crossed(std::move(crossed_quads)) {}
+  std::map<int, std::size_t> crossed;
 };
 
 /// Quads of each surface that one surface loop crosses twice.
@@ -93,12 +105,16 @@ std::map<int, std::size_t> self_crossed_quads(const QuadMesh& qm) {
   return crossed;
 }
 
+/// The scheme the user gave surface f (Auto when none).
+surfmesh::Scheme user_scheme(const Session& s, int f) {
+  auto it = s.specs.surfaces.find(f);
+  return it != s.specs.surfaces.end() ? it->second.scheme : surfmesh::Scheme::Auto;
+}
+
 /// The scheme surface f is meshed with (its own, or what auto picks).
 surfmesh::Scheme surface_scheme(const Session& s, int f) {
-  auto it = s.specs.surfaces.find(f);
-  return it != s.specs.surfaces.end() && it->second.scheme != surfmesh::Scheme::Auto
-             ? it->second.scheme
-             : surfmesh::auto_scheme(s.model, s.specs, f);
+  const surfmesh::Scheme own = user_scheme(s, f);
+  return own != surfmesh::Scheme::Auto ? own : surfmesh::auto_scheme(s.model, s.specs, f);
 }
 
 /// The structured scheme that gives a paved face simple loops: circle (an O-grid) for one boundary loop, hole (a
@@ -112,8 +128,7 @@ surfmesh::Scheme structured_alternative(const Session& s, int f) {
 /// The surfaces whose quads a surface loop crosses twice (the weave's hardest input, docs/weave.md), and for the
 /// paved ones bounded by one or two loops the scheme that gives simple loops there. Empty when no loop crosses
 /// itself.
-std::string self_crossing_hint(const Session& s, const QuadMesh& qm) {
-  const std::map<int, std::size_t> crossed = self_crossed_quads(qm);
+std::string self_crossing_hint(const Session& s, const std::map<int, std::size_t>& crossed) {
   if (crossed.empty()) return {};
   std::string list, circle, hole;
   for (auto [surf, n] : crossed) {
@@ -135,16 +150,15 @@ std::string self_crossing_hint(const Session& s, const QuadMesh& qm) {
 /// crosses twice, paved by `scheme auto` (not a scheme the user chose), bounded by one loop (circle) or two
 /// (hole). Empty when there is none or when another meshed volume shares a surface of v (its curves cannot
 /// change).
-std::vector<std::pair<int, surfmesh::Scheme>> structured_retry_surfaces(const Session& s, int v, const QuadMesh& qm) {
+std::vector<std::pair<int, surfmesh::Scheme>> structured_retry_surfaces(const Session& s, int v,
+                                                                        const std::map<int, std::size_t>& crossed) {
   for (int f : s.model.volume_surfaces(v))
     for (int o : s.model.surface_volumes(f))
       if (o != v && s.mesh.is_meshed(GeomRef::volume(o))) return {};
   std::vector<std::pair<int, surfmesh::Scheme>> out;
-  for (auto [f, n] : self_crossed_quads(qm)) {
-    auto it = s.specs.surfaces.find(f);
-    const bool user_scheme = it != s.specs.surfaces.end() && it->second.scheme != surfmesh::Scheme::Auto;
+  for (auto [f, n] : crossed) {
     const surfmesh::Scheme alt = structured_alternative(s, f);
-    if (!user_scheme && alt != surfmesh::Scheme::Auto) out.push_back({f, alt});
+    if (user_scheme(s, f) == surfmesh::Scheme::Auto && alt != surfmesh::Scheme::Auto) out.push_back({f, alt});
   }
   return out;
 }
@@ -152,11 +166,21 @@ std::vector<std::pair<int, surfmesh::Scheme>> structured_retry_surfaces(const Se
 /// Delete the surface and curve meshes of volume v that no other meshed surface uses.
 void delete_volume_surface_meshes(Session& s, int v) {
   for (int f : s.model.volume_surfaces(v)) s.mesh.delete_mesh(GeomRef::surface(f));
-  for (int c : s.model.volume_curves(v)) {
-    bool used_elsewhere = false;
-    for (int f : s.model.curve_surfaces(c)) used_elsewhere |= s.mesh.is_meshed(GeomRef::surface(f));
-    if (!used_elsewhere) s.mesh.delete_mesh(GeomRef::curve(c));
-  }
+  const std::vector<int> curves = s.model.volume_curves(v);
+  delete_unused_curve_meshes(s, std::set<int>(curves.begin(), curves.end()));
+}
+
+/// The closed surface mesh of volume v, checked: closed, oriented, an even count. @param[out] l2g node map.
+QuadMesh checked_volume_quads(const Session& s, int v, std::vector<NodeId>& l2g) {
+  l2g.clear();
+  QuadMesh qm = surfmesh::volume_boundary_quads(s.model, s.mesh, v, l2g);
+  if (auto errs = check_valid(qm, true); !errs.empty())
+    throw MeshError(fmt::format("volume {}: its surface mesh is not a closed, consistently oriented quad surface: {}",
+                                v, errs.front()));
+  if (qm.num_quads() % 2 != 0)
+    throw MeshError(fmt::format("volume {}: its surface mesh has an odd number of quads ({}); no all-hex mesh exists",
+                                v, qm.num_quads()));
+  return qm;
 }
 
 /// Undo a structured retry: the faces go back to scheme auto and the volume's surfaces are meshed as before.
@@ -199,10 +223,12 @@ HexMesh weave_volume(Session& s, int v, const QuadMesh& qm) {
     if (auto plan = sweep_plan(s, v))
       hint = fmt::format("\n  volume {} is {} of surface {}: 'volume {} scheme sweep' meshes it", v,
                          plan->rotation ? "a revolution" : "a straight extrusion", plan->source, v);
-    hint += self_crossing_hint(s, qm);
+    std::map<int, std::size_t> crossed = self_crossed_quads(qm);
+    hint += self_crossing_hint(s, crossed);
     throw WeaveStalled(fmt::format("volume {}: whisker weaving stalled with {} faces left on the front ('list weave' "
                                    "prints the whole report){}{}{}",
-                                v, wr.front_faces, head, pos < wr.report.size() ? "\n  ..." : "", hint));
+                                   v, wr.front_faces, head, pos < wr.report.size() ? "\n  ..." : "", hint),
+                       std::move(crossed));
   }
   HexMesh hm = std::move(wr.hexes);
   // CUBIT's weave workflow: place the interior nodes (untangle + condition-number smoothing, boundary
@@ -311,13 +337,7 @@ void mesh_volumes(Session& s, const std::vector<int>& volumes) {
     // logs one line per surface; the surfaces meshed here (not before, by the user) may be remeshed below
     const auto reports = surfmesh::mesh_volume_surfaces(s.model, s.mesh, s.specs, {v});
     std::vector<NodeId> l2g;
-    QuadMesh qm = surfmesh::volume_boundary_quads(s.model, s.mesh, v, l2g);
-    if (auto errs = check_valid(qm, true); !errs.empty())
-      throw MeshError(fmt::format("volume {}: its surface mesh is not a closed, consistently oriented quad surface: {}",
-                                  v, errs.front()));
-    if (qm.num_quads() % 2 != 0)
-      throw MeshError(fmt::format("volume {}: its surface mesh has an odd number of quads ({}); no all-hex mesh exists",
-                                  v, qm.num_quads()));
+    QuadMesh qm = checked_volume_quads(s, v, l2g);
     VolumeScheme scheme = VolumeScheme::Auto;
     if (auto it = s.volume_schemes.find(v); it != s.volume_schemes.end()) scheme = it->second;
     HexMesh hm;
@@ -340,7 +360,7 @@ void mesh_volumes(Session& s, const std::vector<int>& volumes) {
         // (one loop) or a polar grid (one hole) gives them simple loops. If the user left their scheme to auto and
         // no other meshed volume shares this volume's surfaces, remesh those faces so and weave once more. If that
         // remeshing fails, the paved meshes are restored and the stall is reported.
-        auto retry = structured_retry_surfaces(s, v, qm);
+        auto retry = structured_retry_surfaces(s, v, stall.crossed);
         for (int f : s.model.volume_surfaces(v))
           if (std::none_of(reports.begin(), reports.end(), [&](const auto& r) { return r.surface == f; }))
             retry.clear();  // a surface meshed before this command: keep what the user has
@@ -360,22 +380,17 @@ void mesh_volumes(Session& s, const std::vector<int>& volumes) {
           s.weaves[v] = first_record;
           throw stall;
         }
-        l2g.clear();
-        qm = surfmesh::volume_boundary_quads(s.model, s.mesh, v, l2g);
         try {
-          if (auto errs = check_valid(qm, true); !errs.empty())
-            throw MeshError(fmt::format("volume {}: its surface mesh is not a closed, consistently oriented quad "
-                                        "surface: {}", v, errs.front()));
+          qm = checked_volume_quads(s, v, l2g);
           hm = weave_volume(s, v, qm);
         } catch (const MeshError& e) {
           // the second weave stalled too: leave the surfaces as the command found them (paved), report the first
+          const std::string what(e.what()), second = what.substr(0, what.find('\n'));
           log::info("mesh", "volume {}: the weave with the remeshed faces failed too ({}); the paved meshes are "
-                    "restored", v, std::string(e.what()).substr(0, std::string(e.what()).find('\n')));
+                    "restored", v, second);
           restore_paved(s, v, retry);
           s.weaves[v] = first_record;
-          const std::string second(e.what());
-          throw WeaveStalled(fmt::format("{}\n  tried with{}: {}", stall.what(), ids,
-                                         second.substr(0, second.find('\n'))));
+          throw WeaveStalled(fmt::format("{}\n  tried with{}: {}", stall.what(), ids, second), stall.crossed);
         }
       }
       used = "weave";
