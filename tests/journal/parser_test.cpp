@@ -121,3 +121,21 @@ TEST(Parser, ExitEndsNestedPlaybackAndTheSession) {
   EXPECT_EQ(t.model.ids(geom::EntityType::Volume).size(), 2u);  // stop ends only the inner file
   std::filesystem::remove_all(dir);
 }
+
+TEST(Parser, DeleteMeshKeepsCurvesThatMeshedSurfacesStillUse) {
+  // the curve clean-up that `delete mesh ... propagate` shares with the weave's remeshing retry
+  Quiet q;
+  Session s;
+  for (const char* l : {"brick x 1", "volume 1 interval 2", "mesh surface all"}) s.execute_line(l);
+  const std::vector<int> c1 = s.model.surface_curves(1);
+  s.execute_line("delete mesh surface 1");
+  EXPECT_FALSE(s.mesh.is_meshed(GeomRef::surface(1)));
+  for (int c : c1) EXPECT_TRUE(s.mesh.is_meshed(GeomRef::curve(c))) << "curve " << c;  // its neighbours use them
+  s.execute_line("delete mesh surface all");
+  for (int c : c1) EXPECT_TRUE(s.mesh.is_meshed(GeomRef::curve(c))) << "curve " << c;  // without propagate
+  s.execute_line("mesh surface all");
+  s.execute_line("delete mesh surface 1 propagate");
+  for (int c : c1) EXPECT_TRUE(s.mesh.is_meshed(GeomRef::curve(c))) << "curve " << c;  // its neighbours use them
+  s.execute_line("delete mesh surface all propagate");  // now no meshed surface uses them
+  for (int c : c1) EXPECT_FALSE(s.mesh.is_meshed(GeomRef::curve(c))) << "curve " << c;
+}
