@@ -138,9 +138,7 @@ std::vector<DomainLoop> domain_loops(const geom::Model& model, const SurfaceDoma
       auto pk = use_polyline(model, dom, surface, L.uses[k], t);
       poly.insert(poly.end(), pk.begin(), pk.end() - 1);
     }
-    double a = 0;
-    for (std::size_t i = 0; i < poly.size(); ++i) a += cross(poly[i], poly[(i + 1) % poly.size()]);
-    L.signed_area = 0.5 * a;
+    L.signed_area = signed_area(poly);
     if ((L.signed_area > 0) != (li == 0)) {
       std::reverse(L.uses.begin(), L.uses.end());
       for (auto& u : L.uses) u.forward = !u.forward;
@@ -196,9 +194,7 @@ std::vector<BoundaryLoop> boundary_loops(const geom::Model& model, const ModelMe
         L.vertex.push_back(i == 0 ? v0 : 0);
       }
     }
-    double a = 0;
-    for (std::size_t i = 0; i < L.uv.size(); ++i) a += cross(L.uv[i], L.uv[(i + 1) % L.uv.size()]);
-    L.signed_area = 0.5 * a;
+    L.signed_area = signed_area(L.uv);
     out.push_back(std::move(L));
   }
   return out;

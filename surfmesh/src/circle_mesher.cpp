@@ -20,12 +20,6 @@ constexpr double kRound = 0.35;
 /// The patch corners stay between these fractions of the way from the centroid to the loop.
 constexpr double kMinScale = 0.4, kMaxScale = 0.8;
 
-double polygon_area(const std::vector<Vec2>& p) {
-  double a = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) a += cross(p[i], p[(i + 1) % p.size()]);
-  return 0.5 * a;
-}
-
 Vec2 polygon_centroid(const std::vector<Vec2>& p) {
   // relative to the first point, for accuracy far from the origin
   const Vec2 o = p[0];
@@ -59,8 +53,7 @@ std::vector<Quad> circle_loop(const SurfaceDomain& dom, ModelMesh& mesh, const B
   const int a = (n / 2 + 1) / 2, b = n / 2 - a;
   const std::vector<Vec2>& P = loop.uv;
   const Vec2 C = polygon_centroid(P);
-  double perimeter = 0;
-  for (std::size_t i = 0; i < N; ++i) perimeter += norm(P[(i + 1) % N] - P[i]);
+  const double perimeter = closed_length(P);
   const double rbar = perimeter / (2 * std::numbers::pi), hb = perimeter / n;
   // the target size in domain units, by the domain's scale along the loop (1 on planes, up to 2 on
   // stereographic sphere caps)
@@ -117,32 +110,18 @@ std::vector<Quad> circle_loop(const SurfaceDomain& dom, ModelMesh& mesh, const B
     for (std::size_t k = 0; k < N; ++k) ring_uv[r][k] = inner[k] + (P[at(k)] - inner[k]) * tau;
   }
   // fold check in the domain before any node is added
-  auto quad_ok = [](Vec2 p0, Vec2 p1, Vec2 p2, Vec2 p3) {
-    const std::array<Vec2, 4> q{p0, p1, p2, p3};
-    for (int c = 0; c < 4; ++c)
-      if (cross(q[(c + 1) % 4] - q[c], q[(c + 3) % 4] - q[c]) <= 0) return false;
-    return true;
-  };
-  std::vector<Quad> quads;
-  for (int r = 0; r < rings; ++r)
-    for (std::size_t k = 0; k < N; ++k) {
-      const std::size_t k1 = (k + 1) % N;
-      if (!quad_ok(ring_uv[r][k], ring_uv[r + 1][k], ring_uv[r + 1][k1], ring_uv[r][k1]))
-        throw MeshError(fmt::format("circle surface {}: the O-grid folds (ring {} of {}): the boundary is too far from "
-                                    "star-shaped about its centroid; use pave",
-                                    dom.surface(), r + 1, rings));
-    }
+  if (auto fold = first_folded_ring_quad(ring_uv))
+    throw MeshError(fmt::format("circle surface {}: the O-grid folds (ring {} of {}): the boundary is too far from "
+                                "star-shaped about its centroid; use pave",
+                                dom.surface(), fold->first + 1, rings));
   for (int r = 0; r < rings; ++r)
     for (std::size_t k = 0; k < N; ++k) ring[r][k] = mesh.add_node(dom.to3d(ring_uv[r][k]), owner);
-  for (int r = 0; r < rings; ++r)
-    for (std::size_t k = 0; k < N; ++k) {
-      const std::size_t k1 = (k + 1) % N;
-      quads.push_back({ring[r][k], ring[r + 1][k], ring[r + 1][k1], ring[r][k1]});
-    }
+  std::vector<Quad> quads;
+  append_ring_quads(ring, quads);
   BoundaryLoop patch;
   patch.nodes = ring[0];
   patch.uv = ring_uv[0];
-  patch.signed_area = polygon_area(patch.uv);
+  patch.signed_area = signed_area(patch.uv);
   std::vector<Quad> centre = map_loop(dom, mesh, patch, {corner[0], corner[1], corner[2], corner[3]});
   quads.insert(quads.end(), centre.begin(), centre.end());
   if (layout) *layout = {a, b, rings, s};

@@ -14,26 +14,11 @@
 #include "hexloom/core/error.hpp"
 
 namespace hexloom::surfmesh::detail {
-namespace {
-
-double loop_area(const std::vector<Vec2>& p) {
-  double a = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) a += cross(p[i], p[(i + 1) % p.size()]);
-  return 0.5 * a;
-}
-
-double perimeter(const std::vector<Vec2>& p) {
-  double l = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) l += norm(p[(i + 1) % p.size()] - p[i]);
-  return l;
-}
-
-}  // namespace
 
 std::vector<Quad> hole_loops(const SurfaceDomain& dom, ModelMesh& mesh, const BoundaryLoop& loop_a,
                              const BoundaryLoop& loop_b, int rings, HoleLayout* layout) {
   // the outer loop encloses the larger area; both are run counter-clockwise here
-  const bool a_outer = std::abs(loop_area(loop_a.uv)) >= std::abs(loop_area(loop_b.uv));
+  const bool a_outer = std::abs(signed_area(loop_a.uv)) >= std::abs(signed_area(loop_b.uv));
   const BoundaryLoop& Lo = a_outer ? loop_a : loop_b;
   const BoundaryLoop& Li = a_outer ? loop_b : loop_a;
   const std::size_t N = Lo.nodes.size();
@@ -45,7 +30,7 @@ std::vector<Quad> hole_loops(const SurfaceDomain& dom, ModelMesh& mesh, const Bo
     throw MeshError(fmt::format("hole surface {}: the loops have {} intervals; scheme hole needs at least 3", dom.surface(), N));
   auto ccw = [N](const BoundaryLoop& L, std::vector<NodeId>& nodes, std::vector<Vec2>& uv) {
     nodes = L.nodes, uv = L.uv;
-    if (loop_area(uv) < 0) {
+    if (signed_area(uv) < 0) {
       for (std::size_t k = 0; k < N; ++k) nodes[k] = L.nodes[(N - k) % N], uv[k] = L.uv[(N - k) % N];
     }
   };
@@ -61,7 +46,7 @@ std::vector<Quad> hole_loops(const SurfaceDomain& dom, ModelMesh& mesh, const Bo
       start = k;
       break;
     }
-  if (loop_area(Lo.uv) < 0) start = (N - start) % N;  // its index in the counter-clockwise copy
+  if (signed_area(Lo.uv) < 0) start = (N - start) % N;  // its index in the counter-clockwise copy
   std::size_t offset = 0;
   double best = 1e300;
   for (std::size_t j = 0; j < N; ++j) {
@@ -72,7 +57,7 @@ std::vector<Quad> hole_loops(const SurfaceDomain& dom, ModelMesh& mesh, const Bo
     }
     if (sum < best * (1 - 1e-12)) best = sum, offset = j;
   }
-  const double lo = perimeter(ou), li = perimeter(iu);
+  const double lo = closed_length(ou), li = closed_length(iu);
   const double rho = li > 0 ? lo / li : 1;
   auto t_of = [&](int k) {
     const double s = static_cast<double>(k) / rings;
@@ -87,30 +72,16 @@ std::vector<Quad> hole_loops(const SurfaceDomain& dom, ModelMesh& mesh, const Bo
     ring[rings][k] = on[o], ring_uv[rings][k] = ou[o];
     for (int r = 1; r < rings; ++r) ring_uv[r][k] = iu[i] + (ou[o] - iu[i]) * t_of(r);
   }
-  auto quad_ok = [](Vec2 p0, Vec2 p1, Vec2 p2, Vec2 p3) {
-    const std::array<Vec2, 4> q{p0, p1, p2, p3};
-    for (int c = 0; c < 4; ++c)
-      if (cross(q[(c + 1) % 4] - q[c], q[(c + 3) % 4] - q[c]) <= 0) return false;
-    return true;
-  };
-  for (int r = 0; r < rings; ++r)
-    for (std::size_t k = 0; k < N; ++k) {
-      const std::size_t k1 = (k + 1) % N;
-      if (!quad_ok(ring_uv[r][k], ring_uv[r + 1][k], ring_uv[r + 1][k1], ring_uv[r][k1]))
-        throw MeshError(fmt::format("hole surface {}: the spokes between its loops cross (ring {} of {}, spoke {} of "
-                                    "{}): the hole is too far from the middle of the outer loop; use pave",
-                                    dom.surface(), r + 1, rings, k + 1, N));
-    }
+  if (auto fold = first_folded_ring_quad(ring_uv))
+    throw MeshError(fmt::format("hole surface {}: the spokes between its loops cross (ring {} of {}, spoke {} of "
+                                "{}): the hole is too far from the middle of the outer loop; use pave",
+                                dom.surface(), fold->first + 1, rings, fold->second + 1, N));
   const GeomRef owner = GeomRef::surface(dom.surface());
   for (int r = 1; r < rings; ++r)
     for (std::size_t k = 0; k < N; ++k) ring[r][k] = mesh.add_node(dom.to3d(ring_uv[r][k]), owner);
   std::vector<Quad> quads;
   quads.reserve(static_cast<std::size_t>(rings) * N);
-  for (int r = 0; r < rings; ++r)
-    for (std::size_t k = 0; k < N; ++k) {
-      const std::size_t k1 = (k + 1) % N;
-      quads.push_back({ring[r][k], ring[r + 1][k], ring[r + 1][k1], ring[r][k1]});
-    }
+  append_ring_quads(ring, quads);
   if (layout) *layout = {static_cast<int>(N), rings, static_cast<int>(offset), rho};
   return quads;
 }

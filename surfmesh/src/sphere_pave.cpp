@@ -13,12 +13,6 @@
 namespace hexloom::surfmesh::detail {
 namespace {
 
-double signed_area(const std::vector<Vec2>& uv) {
-  double a = 0;
-  for (std::size_t i = 0; i < uv.size(); ++i) a += cross(uv[i], uv[(i + 1) % uv.size()]);
-  return 0.5 * a;
-}
-
 /// The equator as the boundary loop of the dome about `pole` (counter-clockwise in its domain).
 BoundaryLoop dome_loop(const SurfaceDomain& cap, const ModelMesh& mesh, const std::vector<NodeId>& ring) {
   BoundaryLoop L;

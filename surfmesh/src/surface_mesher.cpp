@@ -376,9 +376,7 @@ std::vector<Quad> apex_patch(const detail::SurfaceDomain& dom, ModelMesh& mesh, 
     push(O.diag[j], O.diag_uv[j], L.use[a], 0);
     if (j > 0) push(O.ray[j], O.ray_uv[j], L.use[a], 0);
   }
-  double area = 0;
-  for (std::size_t i = 0; i < out.uv.size(); ++i) area += detail::cross(out.uv[i], out.uv[(i + 1) % out.uv.size()]);
-  out.signed_area = 0.5 * area;
+  out.signed_area = detail::signed_area(out.uv);
   L = std::move(out);
   return patch;
 }

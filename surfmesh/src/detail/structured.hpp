@@ -3,6 +3,8 @@
 /// Internal: structured schemes. Mapping by transfinite interpolation (Gordon & Hall 1973) and
 /// submapping by integer-coordinate decomposition of a rectilinear loop (Whiteley, Carbonera et al.).
 #include <array>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include "detail/boundary.hpp"
@@ -21,6 +23,29 @@ std::vector<Quad> map_loop(const SurfaceDomain& dom, ModelMesh& mesh, const Boun
 /// @throw MeshError when the loop does not close in integer space.
 std::vector<Quad> submap_loop(const SurfaceDomain& dom, ModelMesh& mesh, const BoundaryLoop& loop,
                               const std::vector<int>& edge_dir);
+
+/// Rows 0..R of closed rings in the 2-D domain, row r + 1 outside row r: the first quad (row r to r + 1, column
+/// k to k + 1 cyclic) with a corner that is not strictly convex and counter-clockwise, as (r, k); none if all are.
+inline std::optional<std::pair<int, std::size_t>> first_folded_ring_quad(const std::vector<std::vector<Vec2>>& uv) {
+  for (std::size_t r = 0; r + 1 < uv.size(); ++r)
+    for (std::size_t k = 0; k < uv[r].size(); ++k) {
+      const std::size_t k1 = (k + 1) % uv[r].size();
+      const std::array<Vec2, 4> q{uv[r][k], uv[r + 1][k], uv[r + 1][k1], uv[r][k1]};
+      for (int c = 0; c < 4; ++c)
+        if (cross(q[(c + 1) % 4] - q[c], q[(c + 3) % 4] - q[c]) <= 0) return std::pair{static_cast<int>(r), k};
+    }
+  return std::nullopt;
+}
+
+/// The quads between consecutive closed rings of nodes (row r to r + 1, column k to k + 1 cyclic), appended to
+/// `out` in the orientation first_folded_ring_quad() checks.
+inline void append_ring_quads(const std::vector<std::vector<NodeId>>& ring, std::vector<Quad>& out) {
+  for (std::size_t r = 0; r + 1 < ring.size(); ++r)
+    for (std::size_t k = 0; k < ring[r].size(); ++k) {
+      const std::size_t k1 = (k + 1) % ring[r].size();
+      out.push_back({ring[r][k], ring[r + 1][k], ring[r + 1][k1], ring[r][k1]});
+    }
+}
 
 /// Layout of an O-grid made by circle_loop().
 struct CircleLayout {

@@ -12,6 +12,7 @@
 /// isometrically into a circular sector: the apex is the origin, the seam its two straight sides.
 #include <array>
 #include <cmath>
+#include <vector>
 
 #include "hexloom/core/vec3.hpp"
 #include "hexloom/geom/model.hpp"
@@ -28,6 +29,18 @@ struct Vec2 {
 inline double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
 inline double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
 inline double norm(Vec2 a) { return std::sqrt(dot(a, a)); }
+/// Signed area of a closed polygon (shoelace formula), positive when counter-clockwise.
+inline double signed_area(const std::vector<Vec2>& p) {
+  double a = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) a += cross(p[i], p[(i + 1) % p.size()]);
+  return 0.5 * a;
+}
+/// Length of a closed polygon.
+inline double closed_length(const std::vector<Vec2>& p) {
+  double l = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) l += norm(p[(i + 1) % p.size()] - p[i]);
+  return l;
+}
 
 class SurfaceDomain {
  public:
