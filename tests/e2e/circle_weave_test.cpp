@@ -12,17 +12,11 @@
 
 #include "hexloom/io/exodus.hpp"
 #include "fixtures/cli_run.hpp"
+#include "fixtures/read_text.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 /// Run an independent checker; fail the test if it rejects the file. @return its output.
 std::string check(const std::string& tool, const std::string& args) {
@@ -39,7 +33,7 @@ TEST(CircleWeaveE2E, QuarterTorusWithCircleCapsWeavesAndPassesTheCheckers) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   const fs::path jou = dir / "qt.jou", exo = dir / "qt.e";
-  std::ofstream(jou) << read_file(example) << "\nexport genesis \"qt.e\" overwrite\n";
+  std::ofstream(jou) << hexloom::test::read_text(example) << "\nexport genesis \"qt.e\" overwrite\n";
   const auto r = hexloom::test::run_command(std::string(HEXLOOM_EXE) + " " + jou.string());
   ASSERT_EQ(r.rc, 0) << r.out;
   // both caps were meshed as O-grids and the volume was woven

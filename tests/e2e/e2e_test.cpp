@@ -12,6 +12,7 @@
 #include "hexloom/io/exodus.hpp"
 #include "hexloom/mesh/numbering.hpp"
 #include "fixtures/cli_run.hpp"
+#include "fixtures/read_text.hpp"
 
 using namespace hexloom;
 namespace fs = std::filesystem;
@@ -188,10 +189,7 @@ TEST_F(E2E, BundledExampleRuns) {
 TEST_F(E2E, JournalReferenceDocMatchesTheCommandTable) {
   CliRun r = hexloom("--list-commands");
   ASSERT_EQ(r.rc, 0);
-  std::ifstream in(fs::path(HEXLOOM_SOURCE_DIR) / "docs" / "journal.md");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  EXPECT_EQ(ss.str(), r.out) << "docs/journal.md is stale: regenerate with `hexloom --list-commands > docs/journal.md`";
+  EXPECT_EQ(hexloom::test::read_text(fs::path(HEXLOOM_SOURCE_DIR) / "docs" / "journal.md"), r.out) << "docs/journal.md is stale: regenerate with `hexloom --list-commands > docs/journal.md`";
 }
 
 TEST_F(E2E, WovenBrickIsStructuredAndPassesTheCheckers) {
@@ -252,10 +250,7 @@ TEST_F(E2E, ExportMeshToVtuForParaView) {
   std::string j = write("v.jou", "brick x 2\nvolume 1 interval 2\nmesh volume 1\nexport mesh 'v.vtu' overwrite\n");
   CliRun r = hexloom(j);
   ASSERT_EQ(r.rc, 0) << r.out;
-  std::ifstream in(dir_ / "v.vtu");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  EXPECT_NE(ss.str().find("NumberOfCells=\"8\""), std::string::npos);
+  EXPECT_NE(hexloom::test::read_text(dir_ / "v.vtu").find("NumberOfCells=\"8\""), std::string::npos);
   CliRun again = hexloom(write("v2.jou", "brick x 2\nmesh volume 1\nexport mesh 'v.vtu'\n"));
   EXPECT_NE(again.rc, 0);
   EXPECT_NE(again.out.find("file exists"), std::string::npos) << again.out;
@@ -284,9 +279,6 @@ TEST_F(E2E, HardcopyWritesPngAndSvg) {
   char sig[8] = {};
   png.read(sig, 8);
   EXPECT_EQ(std::string(sig + 1, 3), "PNG");
-  std::ifstream svg(dir_ / "m.svg");
-  std::stringstream ss;
-  ss << svg.rdbuf();
-  EXPECT_NE(ss.str().find("<svg"), std::string::npos);
+  EXPECT_NE(hexloom::test::read_text(dir_ / "m.svg").find("<svg"), std::string::npos);
   EXPECT_NE(hexloom(write("h2.jou", "hardcopy 'x.png'\n")).rc, 0);  // nothing meshed
 }

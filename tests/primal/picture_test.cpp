@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "fixtures/read_text.hpp"
 #include "fixtures/structured.hpp"
 #include "hexloom/quality/metrics.hpp"
 
@@ -94,10 +95,7 @@ TEST(Picture, SvgPdfAndExplodedView) {
   o.explode = 0.3;
   std::string svg = tmp("hexloom_primal_exploded.svg"), pdf = tmp("hexloom_primal.pdf");
   write_picture(m, svg, o);
-  std::ifstream f(svg);
-  std::stringstream s;
-  s << f.rdbuf();
-  const std::string text = s.str();
+  const std::string text = test::read_text(svg);
   EXPECT_NE(text.find("<svg"), std::string::npos);
   // 8 hexes x 3 visible faces each are drawn as closed paths
   EXPECT_GE(static_cast<int>(std::count(text.begin(), text.end(), 'Z')), 24);

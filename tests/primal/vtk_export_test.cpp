@@ -9,18 +9,14 @@
 
 #include "hexloom/primal/quality_report.hpp"
 #include "hexloom/primal/smooth.hpp"
+#include "fixtures/read_text.hpp"
 #include "fixtures/structured.hpp"
 
 using namespace hexloom;
 using namespace hexloom::primal;
 
 namespace {
-std::string slurp(const std::string& p) {
-  std::ifstream f(p);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+using test::read_text;
 
 /// What a reader sees in an exported file, parsed here without the writer's code.
 struct ReadBack {
@@ -48,7 +44,7 @@ std::string data_array(const std::string& xml, const std::string& attr) {
 }
 
 ReadBack read_vtu(const std::string& path) {
-  std::string xml = slurp(path);
+  std::string xml = read_text(path);
   ReadBack r;
   std::size_t pts = xml.find("<Points>");
   std::string after_points = pts == std::string::npos ? std::string{} : xml.substr(pts);
@@ -61,7 +57,7 @@ ReadBack read_vtu(const std::string& path) {
 }
 
 ReadBack read_legacy(const std::string& path) {
-  std::istringstream in(slurp(path));
+  std::istringstream in(read_text(path));
   ReadBack r;
   std::string w;
   while (in >> w) {
@@ -137,7 +133,7 @@ TEST(VtkExport, VtuDescribesTheMesh) {
   HexMesh m = sample();
   std::string path = (std::filesystem::temp_directory_path() / "hexloom_primal_test.vtu").string();
   write_vtk(m, path);
-  std::string s = slurp(path);
+  std::string s = read_text(path);
   EXPECT_NE(s.find("NumberOfPoints=\"36\" NumberOfCells=\"12\""), std::string::npos);
   expect_describes(read_vtu(path), m);
   std::filesystem::remove(path);
@@ -148,7 +144,7 @@ TEST(VtkExport, LegacyVtkDescribesTheMesh) {
   HexMesh m = sample();
   std::string path = (std::filesystem::temp_directory_path() / "hexloom_primal_test.vtk").string();
   write_vtk(m, path);
-  EXPECT_EQ(slurp(path).rfind("# vtk DataFile Version 3.0", 0), 0u);
+  EXPECT_EQ(read_text(path).rfind("# vtk DataFile Version 3.0", 0), 0u);
   expect_describes(read_legacy(path), m);
   std::filesystem::remove(path);
   EXPECT_TRUE(check_valid(m).empty());
