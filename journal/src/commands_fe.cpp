@@ -9,8 +9,8 @@
 #include "hexloom/core/version.hpp"
 #include "hexloom/io/exodus.hpp"
 #include "hexloom/primal/vtk_export.hpp"
+#include "hexloom/volmesh/model_hexes.hpp"
 #include "registry.hpp"
-#include "volume_mesh.hpp"
 
 #include <chrono>
 #include <ctime>
@@ -120,7 +120,7 @@ void export_mesh(Session& s, Args& a, const char* cmd) {
     if (std::filesystem::exists(f) && !overwrite)
       throw JournalError(fmt::format("{} {}: file exists (add 'overwrite' to replace it)", cmd, f));
     std::vector<NodeId> l2g;
-    HexMesh m = volumes_hex_mesh(s, vols, l2g);
+    HexMesh m = volmesh::volumes_hex_mesh(s.mesh, vols, l2g);
     primal::write_vtk(m, f);
     log::info("export", "Exported {} hexes and {} nodes to {}", m.num_hexes(), m.num_nodes(), f);
     return;

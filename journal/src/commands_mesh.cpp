@@ -14,10 +14,11 @@
 #include "hexloom/quality/metrics.hpp"
 #include "hexloom/surfmesh/curve_mesher.hpp"
 #include "hexloom/surfmesh/surface_mesher.hpp"
+#include "hexloom/volmesh/mesh_volumes.hpp"
+#include "hexloom/volmesh/model_hexes.hpp"
 #include "hexloom/weave/diagram.hpp"
 #include "registry.hpp"
 #include "volume_mesh.hpp"
-#include "weave_record.hpp"
 
 namespace hexloom::journal::detail {
 
@@ -222,7 +223,7 @@ void delete_mesh(Session& s, const EntityList& e, bool propagate) {
       for (int c : s.model.surface_curves(f)) curves.insert(c);
   }
   for (int f : surfs) s.mesh.delete_mesh(GeomRef::surface(f));
-  delete_unused_curve_meshes(s, curves);
+  volmesh::delete_unused_curve_meshes(s.model, s.mesh, curves);
 }
 
 void quality_command(Session& s, Args& a, const EntityList* e) {
@@ -286,7 +287,7 @@ void quality_command(Session& s, Args& a, const EntityList* e) {
     bool any = false;
     for (int v : vols) {
       if (!s.mesh.is_meshed(GeomRef::volume(v))) throw JournalError(fmt::format("quality: volume {} is not meshed", v));
-      HexMesh m = volume_hex_mesh(s, v, l2g);
+      HexMesh m = volmesh::volume_hex_mesh(s.mesh, v, l2g);
       if (!global) report_hex(m, fmt::format("Volume {} ", v));
       else {
         std::size_t base = all.num_nodes();
@@ -320,7 +321,7 @@ void smooth_volumes(Session& s, const std::vector<int>& vols) {
     std::string scheme = "condition number";
     if (auto it = s.smooth_schemes.find(v); it != s.smooth_schemes.end()) scheme = it->second;
     std::vector<NodeId> l2g;
-    HexMesh m = volume_hex_mesh(s, v, l2g);
+    HexMesh m = volmesh::volume_hex_mesh(s.mesh, v, l2g);
     bool slide = scheme.find(" free") != std::string::npos;
     std::string base = scheme.substr(0, scheme.find(" free"));
     primal::BoundaryOptions bo;
@@ -343,7 +344,7 @@ void smooth_volumes(Session& s, const std::vector<int>& vols) {
       o.energy = base == "mean ratio" ? primal::ShapeEnergy::MeanRatio : primal::ShapeEnergy::ConditionNumber;
       r = primal::smooth_shape(m, o);
     }
-    store_positions(s, m, l2g);
+    volmesh::store_positions(s.mesh, m, l2g);
     log::info("smooth", "Volume {} smoothed ({}): scaled Jacobian min {:.3f} -> {:.3f}, {} inverted -> {}, {:.2f} s", v,
               scheme, r.min_sj_before, r.min_sj_after, r.inverted_before, r.inverted_after, r.seconds);
   }
@@ -466,14 +467,14 @@ void register_mesh_commands(std::vector<CommandDef>& t) {
                  for (int v : volumes_of(s, *e)) {
                    if (!s.mesh.is_meshed(GeomRef::volume(v))) throw JournalError(fmt::format("pillow: volume {} is not meshed", v));
                    std::vector<NodeId> l2g;
-                   HexMesh m = volume_hex_mesh(s, v, l2g);
+                   HexMesh m = volmesh::volume_hex_mesh(s.mesh, v, l2g);
                    std::vector<HexId> all;
                    for (HexId h : id_range<HexId>(m.num_hexes())) all.push_back(h);
                    primal::PillowResult r = primal::pillow(m, all, po);
                    if (r.status.failed()) throw MeshError(fmt::format("pillow volume {}: {}", v, r.status.message));
                    if (auto errs = check_valid(m); !errs.empty())
                      throw MeshError(fmt::format("pillow volume {}: invalid result ({}), mesh unchanged", v, errs.front()));
-                   store_volume(s, v, m, l2g);
+                   volmesh::store_volume(s.mesh, v, m, l2g);
                    log::info("mesh", "Volume {} pillowed: {} new hexes, {} new nodes; scaled Jacobian min {:.3f}", v,
                              r.new_hexes, r.new_nodes, r.smoothing.min_sj_after);
                  }
@@ -509,7 +510,7 @@ void register_mesh_commands(std::vector<CommandDef>& t) {
                      if (!h.empty()) vols.push_back(v);
                  if (vols.empty()) throw JournalError("hardcopy: no volume is meshed");
                  std::vector<NodeId> l2g;
-                 HexMesh m = volumes_hex_mesh(s, vols, l2g);
+                 HexMesh m = volmesh::volumes_hex_mesh(s.mesh, vols, l2g);
                  if (cut) o.cut = primal::centre_cut(m, *cut);
                  primal::write_picture(m, f, o);
                  log::info("mesh", "Wrote {}", f);

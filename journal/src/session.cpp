@@ -12,8 +12,8 @@
 
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
+#include "hexloom/volmesh/mesh_volumes.hpp"
 #include "registry.hpp"
-#include "weave_record.hpp"
 
 namespace hexloom::journal {
 

@@ -15,14 +15,19 @@
 #include "hexloom/journal/tokens.hpp"
 #include "hexloom/mesh/model_mesh.hpp"
 #include "hexloom/surfmesh/specs.hpp"
+#include "hexloom/volmesh/volume_scheme.hpp"
+
+namespace hexloom::volmesh {
+struct WeaveRecord;
+}
 
 namespace hexloom::journal {
 
 /// An error that has already been printed with its FILE:LINE location (the CLI exits non-zero).
 struct ReportedError : JournalError { using JournalError::JournalError; };
 
-/// Volume meshing schemes.
-enum class VolumeScheme { Auto, Map, Weave, Sweep };
+/// Volume meshing schemes (hexloom/volmesh/volume_scheme.hpp).
+using VolumeScheme = volmesh::VolumeScheme;
 
 /// Parsed entity list (`volume 1 2 4 to 6`, `surface all except 3`, `curve in volume 2`).
 struct EntityList {
@@ -60,8 +65,8 @@ class Session {
   Aprepro aprepro;
   std::string title = "hexloom";
 
-  /// Weave results kept for `list weave` and `draw sheet` (opaque, defined in the weave commands).
-  struct WeaveRecord;
+  /// Weave results kept for `list weave` and `draw sheet` (hexloom/volmesh/mesh_volumes.hpp).
+  using WeaveRecord = volmesh::WeaveRecord;
   std::map<int, std::shared_ptr<WeaveRecord>> weaves;
   /// Smoothing scheme per volume (`volume 1 smooth scheme condition number`).
   std::map<int, std::string> smooth_schemes;

@@ -1,0 +1,4 @@
+hexloom_add_test(volmesh_tests
+  SOURCES mesh_volumes_test.cpp
+  DEPENDS hexloom::volmesh
+  LABELS volmesh)

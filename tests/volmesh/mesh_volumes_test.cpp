@@ -1,0 +1,197 @@
+// volmesh::mesh_volumes directly (no journal): a mapped brick, a woven sphere, a stalled weave retried with
+// structured faces (meshed, or reported and restored), a stall reported without retry.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "hexloom/core/error.hpp"
+#include "hexloom/surfmesh/surface_mesher.hpp"
+#include "hexloom/volmesh/mesh_volumes.hpp"
+
+using namespace hexloom;
+using volmesh::VolumeScheme;
+using volmesh::WeaveEnd;
+
+namespace {
+
+/// A model, its mesh and the meshing requests of one test.
+struct Case {
+  geom::Model model;
+  ModelMesh mesh;
+  surfmesh::MeshSpecs specs;
+  volmesh::Options opts;
+  Case() {
+    opts.on_message = [this](const volmesh::Message& m) { streamed.push_back(m.text); };
+  }
+  std::vector<std::string> streamed;  ///< every message, as on_message received it
+
+  volmesh::Result mesh_volume(int v, VolumeScheme scheme) {
+    return volmesh::mesh_volumes(model, mesh, specs, {volmesh::VolumeRequest{v, scheme}}, opts);
+  }
+};
+
+/// The volume was meshed: its hexes are valid and bounded by exactly its surface mesh, the ModelMesh holds them,
+/// and the report's summary line is its last message.
+void expect_meshed(const Case& s, const volmesh::VolumeResult& r) {
+  SCOPED_TRACE("volume " + std::to_string(r.report.volume));
+  EXPECT_TRUE(r.report.error.empty()) << r.report.error;
+  ASSERT_GT(r.hexes.num_hexes(), 0u);
+  EXPECT_EQ(r.report.hexes, r.hexes.num_hexes());
+  EXPECT_EQ(r.report.summary.hexes, r.hexes.num_hexes());
+  const std::vector<std::string> errs = check_valid(r.hexes, &r.boundary);
+  EXPECT_TRUE(errs.empty()) << errs.front();
+  ASSERT_EQ(r.nodes.size(), r.hexes.num_nodes());
+  ASSERT_EQ(s.mesh.volume_hexes.at(r.report.volume).size(), r.hexes.num_hexes());
+  for (NodeId n : id_range<NodeId>(r.hexes.num_nodes())) EXPECT_EQ(s.mesh.position(r.nodes[n.idx()]), r.hexes.position(n));
+  ASSERT_FALSE(r.report.messages.empty());
+  EXPECT_EQ(r.report.messages.back().text.rfind("Volume " + std::to_string(r.report.volume) + " meshed: ", 0), 0u)
+      << r.report.messages.back().text;
+  EXPECT_NE(r.report.messages.back().text.find("(" + r.report.method + ")"), std::string::npos);
+  EXPECT_GT(r.report.seconds, 0);
+  EXPECT_EQ(r.report.fill_hexes, 0u);
+  EXPECT_TRUE(r.report.fill_construction.empty());
+}
+
+/// Every message of the report was streamed, in order.
+void expect_streamed(const Case& s, const volmesh::Result& r) {
+  std::vector<std::string> all;
+  for (const auto& v : r.volumes)
+    for (const auto& m : v.report.messages) all.push_back(m.text);
+  EXPECT_EQ(all, s.streamed);
+}
+
+int plate_with_hole(geom::Model& m) {
+  const int plate = m.brick(10, 10, 2);
+  const int hole = m.cylinder(4, 2);
+  m.subtract({hole}, {plate});
+  return plate;
+}
+
+}  // namespace
+
+TEST(Volmesh, BrickIsMappedAndASecondCallSkipsIt) {
+  Case s;
+  const int v = s.model.brick(2, 3, 4);
+  s.specs.default_size = 1;
+  volmesh::Result r = s.mesh_volume(v, VolumeScheme::Auto);
+  ASSERT_TRUE(r.ok()) << r.volumes.back().report.error;
+  ASSERT_EQ(r.volumes.size(), 1u);
+  const volmesh::VolumeReport& rep = r.volumes[0].report;
+  EXPECT_EQ(rep.scheme, VolumeScheme::Map);
+  EXPECT_EQ(rep.method, "map 2x3x4");
+  EXPECT_EQ(rep.hexes, 24u);
+  EXPECT_EQ(rep.weave_end, WeaveEnd::NotWoven);
+  EXPECT_EQ(rep.retries, 0);
+  EXPECT_FALSE(r.volumes[0].weave);
+  expect_meshed(s, r.volumes[0]);
+  expect_streamed(s, r);
+
+  s.streamed.clear();
+  volmesh::Result again = s.mesh_volume(v, VolumeScheme::Auto);
+  ASSERT_TRUE(again.ok());
+  EXPECT_TRUE(again.volumes[0].report.already_meshed);
+  EXPECT_EQ(again.volumes[0].report.hexes, 24u);
+  EXPECT_EQ(s.streamed, std::vector<std::string>{"volume 1 is already meshed"});
+}
+
+TEST(Volmesh, SphereIsWoven) {
+  Case s;
+  const int v = s.model.sphere(1.0);
+  s.specs.default_size = 0.5;
+  volmesh::Result r = s.mesh_volume(v, VolumeScheme::Weave);  // (auto maps its cubed-sphere surface)
+  ASSERT_TRUE(r.ok()) << r.volumes.back().report.error;
+  const volmesh::VolumeResult& vr = r.volumes[0];
+  EXPECT_EQ(vr.report.scheme, VolumeScheme::Weave);
+  EXPECT_EQ(vr.report.method, "weave");
+  EXPECT_EQ(vr.report.weave_end, WeaveEnd::Complete);
+  EXPECT_GT(vr.report.weave_hexes, 0u);
+  EXPECT_EQ(vr.report.retries, 0);
+  EXPECT_GT(vr.report.weave_seconds, 0);
+  ASSERT_TRUE(vr.weave);
+  EXPECT_TRUE(vr.weave->complete);
+  EXPECT_EQ(vr.weave->stats.hexes, vr.report.weave_hexes);
+  EXPECT_EQ(vr.report.messages.front().text.rfind("volume 1: weave complete: ", 0), 0u) << vr.report.messages.front().text;
+  expect_meshed(s, vr);
+  expect_streamed(s, r);
+}
+
+TEST(Volmesh, StalledWeaveIsReportedWithoutRetry) {
+  // the cylinder at size 0.7, caps paved by scheme auto: the weave stalls on the caps' self-crossing loops
+  Case s;
+  const int v = s.model.cylinder(4, 2);
+  s.specs.volumes[v].size = 0.7;
+  s.opts.retry.structured_faces = false;
+  volmesh::Result r = s.mesh_volume(v, VolumeScheme::Weave);
+  ASSERT_FALSE(r.ok());
+  const volmesh::VolumeResult& vr = r.volumes[0];
+  EXPECT_EQ(vr.report.weave_end, WeaveEnd::Stalled);
+  EXPECT_GT(vr.report.front_faces, 0u);
+  EXPECT_NE(vr.report.error.find(fmt::format("stalled with {} faces left", vr.report.front_faces)), std::string::npos);
+  EXPECT_EQ(vr.report.retries, 0);
+  EXPECT_EQ(vr.report.scheme, VolumeScheme::Auto);
+  EXPECT_NE(vr.report.error.find("volume 1: whisker weaving stalled with "), std::string::npos) << vr.report.error;
+  EXPECT_NE(vr.report.error.find("'surface 1 2 scheme circle'"), std::string::npos) << vr.report.error;
+  ASSERT_TRUE(vr.weave);
+  EXPECT_FALSE(vr.weave->complete);
+  EXPECT_FALSE(s.mesh.volume_hexes.count(v));
+  EXPECT_THROW(r.rethrow_if_failed(), MeshError);
+  // what is left is the volume's closed surface mesh, as the call made it
+  std::vector<NodeId> l2g;
+  QuadMesh surface = surfmesh::volume_boundary_quads(s.model, s.mesh, v, l2g);
+  EXPECT_TRUE(check_valid(surface, true).empty());
+}
+
+TEST(Volmesh, StalledWeaveIsRetriedWithCircleCaps) {
+  // the same cylinder with the retry: the caps are remeshed with scheme circle and the second weave closes
+  Case s;
+  const int v = s.model.cylinder(4, 2);
+  s.specs.volumes[v].size = 0.7;
+  volmesh::Result r = s.mesh_volume(v, VolumeScheme::Weave);
+  ASSERT_TRUE(r.ok()) << r.volumes.back().report.error;
+  const volmesh::VolumeResult& vr = r.volumes[0];
+  EXPECT_EQ(vr.report.retries, 1);
+  EXPECT_EQ(vr.report.weave_end, WeaveEnd::Complete);
+  using RS = std::vector<std::pair<int, surfmesh::Scheme>>;
+  EXPECT_EQ(vr.report.remeshed_surfaces, (RS{{1, surfmesh::Scheme::Circle}, {2, surfmesh::Scheme::Circle}}));
+  for (int cap : {1, 2}) EXPECT_EQ(s.specs.surfaces.at(cap).scheme, surfmesh::Scheme::Circle);
+  const auto& msgs = vr.report.messages;
+  EXPECT_TRUE(std::any_of(msgs.begin(), msgs.end(), [](const volmesh::Message& m) {
+    return m.text == "volume 1: the weave stalled on paved faces whose surface loops cross themselves; meshing surface 1 "
+                     "(circle) 2 (circle) and weaving again";
+  }));
+  expect_meshed(s, vr);
+  expect_streamed(s, r);
+}
+
+TEST(Volmesh, FailedRetryIsReportedAndTheSurfacesRestored) {
+  // the plate with a hole at size 0.8: the paved faces stall the weave, and so do the retry's polar faces
+  Case s;
+  const int v = plate_with_hole(s.model);
+  s.specs.volumes[v].size = 0.8;
+  volmesh::Result r = s.mesh_volume(v, VolumeScheme::Weave);
+  ASSERT_FALSE(r.ok());
+  const volmesh::VolumeResult& vr = r.volumes[0];
+  EXPECT_EQ(vr.report.retries, 1);
+  EXPECT_EQ(vr.report.weave_end, WeaveEnd::Stalled);
+  EXPECT_TRUE(vr.report.remeshed_surfaces.empty());
+  EXPECT_NE(vr.report.error.find("tried with 1 (hole) 2 (hole): volume 1: whisker weaving stalled"), std::string::npos)
+      << vr.report.error;
+  ASSERT_TRUE(vr.weave);  // the first stall's record
+  EXPECT_FALSE(vr.weave->complete);
+  EXPECT_NE(vr.report.error.find(fmt::format("stalled with {} faces left", vr.report.front_faces)), std::string::npos);
+  EXPECT_FALSE(s.mesh.volume_hexes.count(v));
+  for (int f : s.model.volume_surfaces(v)) {
+    EXPECT_TRUE(s.mesh.is_meshed(GeomRef::surface(f))) << "surface " << f;
+    EXPECT_FALSE(s.specs.surfaces.count(f) && s.specs.surfaces.at(f).scheme == surfmesh::Scheme::Hole) << f;
+  }
+  const auto& msgs = vr.report.messages;
+  EXPECT_EQ(msgs.back().text.rfind("volume 1: the weave with the remeshed faces failed too (volume 1: whisker weaving "
+                                   "stalled with ", 0),
+            0u)
+      << msgs.back().text;
+  std::vector<NodeId> l2g;
+  QuadMesh surface = surfmesh::volume_boundary_quads(s.model, s.mesh, v, l2g);
+  EXPECT_TRUE(check_valid(surface, true).empty());
+  expect_streamed(s, r);
+}

@@ -1,0 +1,513 @@
+// The strategy of `mesh volume`: surfaces first (surfmesh), then the volume scheme: sweep, map (structured boxes) or
+// weave (whisker weaving + untangling and condition-number smoothing, CUBIT's weave workflow), with the retry of a
+// stalled weave on structured faces.
+#include "hexloom/volmesh/mesh_volumes.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <set>
+
+#include "hexloom/core/error.hpp"
+#include "hexloom/core/timer.hpp"
+#include "hexloom/primal/link_repair.hpp"
+#include "hexloom/primal/map_volume.hpp"
+#include "hexloom/primal/pillow.hpp"
+#include "hexloom/primal/placement.hpp"
+#include "hexloom/primal/smooth.hpp"
+#include "hexloom/surfmesh/curve_mesher.hpp"
+#include "hexloom/surfmesh/surface_mesher.hpp"
+#include "hexloom/sweep/sweep.hpp"
+#include "hexloom/volmesh/model_hexes.hpp"
+
+namespace hexloom::volmesh {
+
+std::string_view to_string(WeaveEnd e) {
+  switch (e) {
+    case WeaveEnd::NotWoven: return "not woven";
+    case WeaveEnd::Complete: return "complete";
+    case WeaveEnd::Stalled: return "stalled";
+  }
+  return "?";
+}
+
+namespace {
+
+using surfmesh::Scheme;
+
+/// One volume being meshed: what the call was given, and where its result goes.
+struct VolumeRun {
+  const geom::Model& model;
+  ModelMesh& mesh;
+  surfmesh::MeshSpecs& specs;
+  const Options& opts;
+  const VolumeRequest& rq;
+  VolumeResult& out;
+
+  [[nodiscard]] int v() const { return rq.volume; }
+  VolumeReport& report() { return out.report; }
+  void say(log::Level level, std::string_view channel, std::string text) {
+    Message m{level, std::string(channel), std::move(text)};
+    if (opts.on_message) opts.on_message(m);
+    out.report.messages.push_back(std::move(m));
+  }
+  template <class... A>
+  void info(std::string_view channel, fmt::format_string<A...> f, A&&... a) {
+    say(log::Level::Info, channel, fmt::format(f, std::forward<A>(a)...));
+  }
+  /// Mesh the volume's surfaces that are not meshed yet (logs one line per surface), timed.
+  std::vector<surfmesh::SurfaceMeshReport> mesh_surfaces() {
+    Timer t;
+    auto reports = surfmesh::mesh_volume_surfaces(model, mesh, specs, {v()});
+    out.report.surface_seconds += t.seconds();
+    return reports;
+  }
+};
+
+/// The sweep of the volume, with the source/target surfaces its request names (if any).
+std::optional<sweep::SweepPlan> sweep_plan(const VolumeRun& r, std::string* why = nullptr) {
+  return sweep::plan_sweep(r.model, r.v(), r.rq.sweep_source, r.rq.sweep_target, why);
+}
+
+/// Quads of each surface that one surface loop crosses twice.
+std::map<int, std::size_t> self_crossed_quads(const QuadMesh& qm) {
+  std::vector<std::array<weave::LoopId, 2>> loop_of;
+  weave::surface_loops(qm, loop_of);
+  std::map<int, std::size_t> crossed;
+  for (QuadId q : id_range<QuadId>(qm.num_quads()))
+    if (loop_of[q.idx()][0] == loop_of[q.idx()][1] && qm.quad_owner(q).dim == 2) ++crossed[qm.quad_owner(q).id];
+  return crossed;
+}
+
+/// The scheme the user gave surface f (Auto when none).
+Scheme user_scheme(const VolumeRun& r, int f) {
+  auto it = r.specs.surfaces.find(f);
+  return it != r.specs.surfaces.end() ? it->second.scheme : Scheme::Auto;
+}
+
+/// The scheme surface f is meshed with (its own, or what auto picks).
+Scheme surface_scheme(const VolumeRun& r, int f) {
+  const Scheme own = user_scheme(r, f);
+  return own != Scheme::Auto ? own : surfmesh::auto_scheme(r.model, r.specs, f);
+}
+
+/// The structured scheme that gives a paved face simple loops: circle (an O-grid) for one boundary loop, hole (a
+/// polar grid) for two; Auto (none) otherwise.
+Scheme structured_alternative(const VolumeRun& r, int f) {
+  if (surface_scheme(r, f) != Scheme::Pave) return Scheme::Auto;
+  const std::size_t loops = r.model.surface_loops(f).size();
+  return loops == 1 ? Scheme::Circle : loops == 2 ? Scheme::Hole : Scheme::Auto;
+}
+
+/// The surfaces whose quads a surface loop crosses twice (the weave's hardest input, docs/weave.md), and for the
+/// paved ones bounded by one or two loops the scheme that gives simple loops there. Empty when no loop crosses
+/// itself.
+std::string self_crossing_hint(const VolumeRun& r, const std::map<int, std::size_t>& crossed) {
+  if (crossed.empty()) return {};
+  std::string list, circle, hole;
+  for (auto [surf, n] : crossed) {
+    list += fmt::format("{}surface {} ({})", list.empty() ? "" : ", ", surf, n);
+    const Scheme alt = structured_alternative(r, surf);
+    if (alt == Scheme::Circle) circle += fmt::format(" {}", surf);
+    if (alt == Scheme::Hole) hole += fmt::format(" {}", surf);
+  }
+  std::string out = "\n  quads crossed twice by one surface loop: " + list;
+  if (!circle.empty())
+    out += fmt::format("\n  'surface{} scheme circle' meshes those disks with simple loops (a square O-grid)", circle);
+  if (!hole.empty())
+    out += fmt::format("\n  'surface{} scheme hole' meshes those faces with one hole with simple loops (a polar grid)",
+                       hole);
+  return out;
+}
+
+/// The faces of the volume to remesh after a stalled weave, with the scheme to use: surfaces whose quads a loop
+/// crosses twice, paved by `scheme auto` (not a scheme the user chose), bounded by one loop (circle) or two
+/// (hole). Empty when there is none, when another meshed volume shares a surface of the volume (its curves cannot
+/// change) or when a surface was meshed before this call (not in `reports`: keep what the user has).
+std::vector<std::pair<int, Scheme>> structured_retry_surfaces(const VolumeRun& r, const std::map<int, std::size_t>& crossed,
+                                                              const std::vector<surfmesh::SurfaceMeshReport>& reports) {
+  for (int f : r.model.volume_surfaces(r.v())) {
+    for (int o : r.model.surface_volumes(f))
+      if (o != r.v() && r.mesh.is_meshed(GeomRef::volume(o))) return {};
+    if (std::none_of(reports.begin(), reports.end(), [&](const auto& rep) { return rep.surface == f; })) return {};
+  }
+  std::vector<std::pair<int, Scheme>> out;
+  for (auto [f, n] : crossed) {
+    const Scheme alt = structured_alternative(r, f);
+    if (user_scheme(r, f) == Scheme::Auto && alt != Scheme::Auto) out.push_back({f, alt});
+  }
+  return out;
+}
+
+/// Delete the surface and curve meshes of the volume that no other meshed surface uses.
+void delete_volume_surface_meshes(VolumeRun& r) {
+  for (int f : r.model.volume_surfaces(r.v())) r.mesh.delete_mesh(GeomRef::surface(f));
+  const std::vector<int> curves = r.model.volume_curves(r.v());
+  delete_unused_curve_meshes(r.model, r.mesh, std::set<int>(curves.begin(), curves.end()));
+}
+
+/// The closed surface mesh of the volume, checked: closed, oriented, an even count. @param[out] l2g node map.
+QuadMesh checked_volume_quads(const VolumeRun& r, std::vector<NodeId>& l2g) {
+  const int v = r.v();
+  l2g.clear();
+  QuadMesh qm = surfmesh::volume_boundary_quads(r.model, r.mesh, v, l2g);
+  if (auto errs = check_valid(qm, true); !errs.empty())
+    throw MeshError(fmt::format("volume {}: its surface mesh is not a closed, consistently oriented quad surface: {}",
+                                v, errs.front()));
+  if (qm.num_quads() % 2 != 0)
+    throw MeshError(fmt::format("volume {}: its surface mesh has an odd number of quads ({}); no all-hex mesh exists",
+                                v, qm.num_quads()));
+  return qm;
+}
+
+/// One weave of the volume's surface.
+struct WeaveAttempt {
+  weave::WeaveResult result;             ///< its hexes (partial on a stall) and front
+  std::shared_ptr<WeaveRecord> record;   ///< what `list weave` shows of it
+  std::string stall;                     ///< on a stall: the error a user reads (head of the report, hints)
+  std::map<int, std::size_t> crossed;    ///< on a stall: quads per surface that one surface loop crosses twice
+  [[nodiscard]] bool complete() const { return result.complete; }
+};
+
+/// Weave `qm` once: the record, the log lines, and on a stall the error message with its hints.
+WeaveAttempt weave_once(VolumeRun& r, const QuadMesh& qm) {
+  const int v = r.v();
+  WeaveAttempt a;
+  a.result = weave::weave(qm, r.opts.weave);
+  const weave::WeaveResult& wr = a.result;
+  a.record = std::make_shared<WeaveRecord>();
+  a.record->stats = wr.stats;
+  a.record->complete = wr.complete;
+  a.record->report = wr.report;
+  a.record->stc = std::move(a.result.stc);
+  r.out.weave = a.record;
+  VolumeReport& rep = r.report();
+  rep.weave_seconds += wr.stats.seconds;
+  rep.weave_end = wr.complete ? WeaveEnd::Complete : WeaveEnd::Stalled;
+  rep.weave_hexes = wr.stats.hexes;
+  rep.front_faces = wr.front_faces;
+  r.info("weave", "volume {}: weave {}: {} hexes, {} sheets ({} merged), {} chords ({} blind), {} seams, {} removed-hex "
+         "seams, {} knives, {:.3f} s",
+         v, wr.complete ? "complete" : "stalled", wr.stats.hexes, wr.stats.sheets, wr.stats.merged_sheets,
+         wr.stats.chords, wr.stats.blind_chords, wr.stats.seams, wr.stats.removed_hex_seams, wr.stats.knives,
+         wr.stats.seconds);
+  if (wr.stats.closure_hexes)
+    r.info("weave", "volume {}: constructive closure: {} hexes in {} cavit{} ({} sheets inserted)", v,
+           wr.stats.closure_hexes, wr.stats.closed_cavities, wr.stats.closed_cavities == 1 ? "y" : "ies",
+           wr.stats.closure_sheets);
+  if (wr.complete) return a;
+  // the error carries the head of the report; `list weave` prints all of it
+  std::string head;
+  std::size_t pos = 0;
+  for (int line = 0; line < 8 && pos < wr.report.size(); ++line) {
+    std::size_t e = wr.report.find('\n', pos);
+    if (e == std::string::npos) e = wr.report.size();
+    head += "\n  " + wr.report.substr(pos, e - pos);
+    pos = e + 1;
+  }
+  // a user with an extrusion wants a mesh: say how to get one
+  std::string hint;
+  if (auto plan = sweep_plan(r))
+    hint = fmt::format("\n  volume {} is {} of surface {}: 'volume {} scheme sweep' meshes it", v,
+                       plan->rotation ? "a revolution" : "a straight extrusion", plan->source, v);
+  a.crossed = self_crossed_quads(qm);
+  hint += self_crossing_hint(r, a.crossed);
+  a.stall = fmt::format("volume {}: whisker weaving stalled with {} faces left on the front ('list weave' prints the "
+                        "whole report){}{}{}",
+                        v, wr.front_faces, head, pos < wr.report.size() ? "\n  ..." : "", hint);
+  return a;
+}
+
+/// CUBIT's weave workflow after a complete weave: place the interior nodes (untangle + condition-number smoothing,
+/// boundary fixed), then pillow where boundary hexes have doublets.
+HexMesh place_woven_hexes(VolumeRun& r, weave::WeaveResult& wr, std::size_t boundary_nodes) {
+  const int v = r.v();
+  Timer t;
+  HexMesh hm = std::move(wr.hexes);
+  primal::PlacementResult pr = primal::place_interior_nodes(hm, boundary_nodes);
+  if (pr.smoothing.inverted_after > 0)
+    r.info("weave", "volume {}: {} hexes still inverted after placement; pillowing the doublets next", v,
+           pr.smoothing.inverted_after);
+  primal::PillowResult pl = primal::auto_pillow(hm);
+  if (pl.new_hexes > 0) r.info("weave", "volume {}: pillowed {} boundary faces (doublets)", v, pl.new_hexes);
+  if (pr.smoothing.inverted_after > 0) {
+    const primal::InversionCount inv = primal::count_inverted(hm);
+    if (inv.inverted == 0)
+      r.info("weave", "volume {}: after the pillow every hex is valid (min scaled Jacobian {:.3f})", v, inv.min_sj);
+  }
+  r.report().placement_seconds += t.seconds();
+  return hm;
+}
+
+/// A structured retry under way: the faces remeshed and the first weave, whose stall is reported if the retry fails.
+struct StructuredRetry {
+  std::vector<std::pair<int, Scheme>> faces;
+  std::string ids;  ///< " 1 (circle) 2 (circle)"
+  WeaveAttempt first;
+};
+
+/// Undo a structured retry (the faces go back to scheme auto and the volume's surfaces are meshed as before) and
+/// report the first stall: `list weave` keeps showing it.
+void restore_paved(VolumeRun& r, const StructuredRetry& retry) {
+  for (auto [f, sc] : retry.faces) r.specs.surfaces[f].scheme = Scheme::Auto;
+  delete_volume_surface_meshes(r);
+  r.mesh_surfaces();
+  r.out.weave = retry.first.record;
+  r.report().weave_end = WeaveEnd::Stalled;
+  r.report().front_faces = retry.first.result.front_faces;
+  r.report().remeshed_surfaces.clear();
+}
+
+/// The weave with the remeshed faces failed too (`why`, a stall or an error): leave the surfaces as the call found
+/// them (paved) and report the first stall, with what was tried.
+[[noreturn]] void fail_retry(VolumeRun& r, const StructuredRetry& retry, const std::string& why) {
+  const std::string second = why.substr(0, why.find('\n'));
+  r.info("mesh", "volume {}: the weave with the remeshed faces failed too ({}); the paved meshes are restored", r.v(),
+         second);
+  restore_paved(r, retry);
+  throw MeshError(fmt::format("{}\n  tried with{}: {}", retry.first.stall, retry.ids, second));
+}
+
+/// What becomes of a stalled weave.
+enum class StallAction {
+  Retry,   ///< remesh the faces in StallDecision::faces with structured schemes and weave again
+  Report,  ///< the volume fails with the stall's message
+  // Fill: a guaranteed fill of the stalled weave's cavity (issue 12) goes here
+};
+struct StallDecision {
+  StallAction action = StallAction::Report;
+  std::vector<std::pair<int, Scheme>> faces;  ///< Retry: the faces to remesh and their scheme
+};
+
+// ============================================================================================================
+// THE DECISION POINT FOR A STALLED WEAVE. Every weave of a volume that stalls (the first one and a retry's) comes
+// here, and only here, and the answer is carried out by weave_volume() below. Today: one structured retry when the
+// RetryPolicy allows it and there are faces to remesh, otherwise the stall is reported. The fill of issue 12 plugs
+// in here: a StallAction::Fill that fills `stalled.result`'s cavity (its partial hexes and front) and sets
+// VolumeReport::fill_hexes, fill_construction and fill_seconds.
+// ============================================================================================================
+StallDecision decide_stalled_weave(const VolumeRun& r, const WeaveAttempt& stalled, bool retried,
+                                   const std::vector<surfmesh::SurfaceMeshReport>& reports) {
+  StallDecision d;
+  // Paved faces whose loops cross themselves are what the weave stalls on most (docs/weave.md); an O-grid (one
+  // loop) or a polar grid (one hole) gives them simple loops. If the user left their scheme to auto and no other
+  // meshed volume shares this volume's surfaces, remesh those faces so and weave once more.
+  if (!retried && r.opts.retry.structured_faces) d.faces = structured_retry_surfaces(r, stalled.crossed, reports);
+  if (!d.faces.empty()) d.action = StallAction::Retry;
+  return d;
+}
+
+/// Weave the volume from `qm` (local ids, `l2g` their ModelMesh nodes), handle its stalls (decide_stalled_weave) and
+/// place the hexes. A retry replaces `qm` and `l2g` by those of the remeshed surfaces. @throw MeshError on a stall
+/// that is reported.
+HexMesh weave_volume(VolumeRun& r, QuadMesh& qm, std::vector<NodeId>& l2g,
+                     const std::vector<surfmesh::SurfaceMeshReport>& reports) {
+  const int v = r.v();
+  WeaveAttempt a = weave_once(r, qm);
+  std::optional<StructuredRetry> retry;
+  while (!a.complete()) {
+    StallDecision d = decide_stalled_weave(r, a, retry.has_value(), reports);
+    if (d.action == StallAction::Report) {
+      if (retry) fail_retry(r, *retry, a.stall);
+      throw MeshError(a.stall);
+    }
+    // StallAction::Retry: remesh the faces and weave once more; if remeshing fails, the paved meshes are restored
+    // and the stall is reported
+    ++r.report().retries;
+    retry = StructuredRetry{std::move(d.faces), {}, std::move(a)};
+    for (auto [f, sc] : retry->faces) retry->ids += fmt::format(" {} ({})", f, surfmesh::to_string(sc));
+    r.info("mesh", "volume {}: the weave stalled on paved faces whose surface loops cross themselves; "
+           "meshing surface{} and weaving again", v, retry->ids);
+    delete_volume_surface_meshes(r);
+    try {
+      for (auto [f, sc] : retry->faces) r.specs.surfaces[f].scheme = sc;
+      r.mesh_surfaces();
+    } catch (const MeshError& e) {
+      r.info("mesh", "volume {}: remeshing failed ({}); the paved meshes are restored", v, e.what());
+      restore_paved(r, *retry);
+      throw MeshError(retry->first.stall);
+    }
+    r.report().remeshed_surfaces = retry->faces;
+    try {
+      qm = checked_volume_quads(r, l2g);
+      a = weave_once(r, qm);
+    } catch (const MeshError& e) {
+      fail_retry(r, *retry, e.what());
+    }
+  }
+  try {
+    return place_woven_hexes(r, a.result, qm.num_nodes());
+  } catch (const MeshError& e) {
+    if (retry) fail_retry(r, *retry, e.what());
+    throw;
+  }
+}
+
+/// Layers of a sweep: a count set on a linking curve, else the linking length over the size CUBIT would use.
+int sweep_layers(const VolumeRun& r, const sweep::SweepPlan& plan) {
+  const surfmesh::MeshSpecs& sp = r.specs;
+  for (int c : plan.linking_curves)
+    if (auto it = sp.curves.find(c); it != sp.curves.end() && it->second.intervals) return *it->second.intervals;
+  if (auto it = sp.volumes.find(plan.volume); it != sp.volumes.end() && it->second.intervals) return *it->second.intervals;
+  double size = 0;
+  if (auto it = sp.volumes.find(plan.volume); it != sp.volumes.end() && it->second.size) size = *it->second.size;
+  else if (auto is = sp.surfaces.find(plan.source); is != sp.surfaces.end() && is->second.size) size = *is->second.size;
+  else if (sp.default_size) size = *sp.default_size;
+  else size = surfmesh::auto_size(r.model);
+  return std::max(1, static_cast<int>(std::lround(plan.path_length / size)));
+}
+
+/// CUBIT's volume `scheme auto` picks sweep for an extrusion or revolution whose source is not a mapped face (a
+/// mapped box stays mapped, with its interval matching over all surfaces). @return that sweep, if any.
+std::optional<sweep::SweepPlan> auto_sweep_plan(const VolumeRun& r) {
+  auto plan = sweep_plan(r);
+  if (!plan) return plan;
+  const bool mapped = surfmesh::auto_scheme(r.model, r.specs, plan->source) == Scheme::Map ||
+                      user_scheme(r, plan->source) == Scheme::Map;
+  if (mapped) return std::nullopt;
+  return plan;
+}
+
+/// Sweep the volume by `plan`: mesh the source surface, sweep it, and return the hexes over the volume's boundary
+/// quads (local ids as volume_boundary_quads gives them).
+HexMesh sweep_hexes(VolumeRun& r, const sweep::SweepPlan& plan, QuadMesh& qm, std::vector<NodeId>& l2g) {
+  Timer t;
+  surfmesh::mesh_surfaces(r.model, r.mesh, r.specs, {plan.source});
+  r.report().surface_seconds += t.seconds();
+  const int layers = sweep_layers(r, plan);
+  sweep::SweptVolume sw = sweep::sweep_volume(r.model, r.mesh, plan, layers);
+  qm = surfmesh::volume_boundary_quads(r.model, r.mesh, plan.volume, l2g);
+  r.report().method = fmt::format("sweep {} -> {}, {} layers", plan.source, plan.target, layers);
+  return sweep::swept_hex_mesh(sw, qm, l2g);
+}
+
+/// Keep the checked hexes of the volume: store them in the ModelMesh, fill the result and print the summary line.
+void keep_volume(VolumeRun& r, VolumeScheme scheme, HexMesh& hm, QuadMesh& qm, std::vector<NodeId>& l2g,
+                 const Timer& timer) {
+  VolumeReport& rep = r.report();
+  std::vector<NodeId> nodes = store_volume(r.mesh, r.v(), hm, std::move(l2g));
+  rep.scheme = scheme;
+  rep.hexes = hm.num_hexes();
+  rep.seconds = timer.seconds();
+  rep.summary = primal::mesh_summary(hm, rep.seconds);
+  r.info("mesh", "{} ({})", primal::format_mesh_summary(rep.summary, fmt::format("Volume {}", r.v())), rep.method);
+  if (r.opts.return_meshes) {
+    r.out.hexes = std::move(hm);
+    r.out.boundary = std::move(qm);
+    r.out.nodes = std::move(nodes);
+  }
+}
+
+/// Sweep the volume (its scheme, or auto's choice `plan`). @return false when an automatic sweep failed and the
+/// volume is to be mapped or woven instead (nothing was written but the source surface's mesh).
+bool try_sweep(VolumeRun& r, std::optional<sweep::SweepPlan> plan, bool auto_sweep, const Timer& timer) {
+  const int v = r.v();
+  if (!plan) {
+    std::string why;
+    plan = sweep_plan(r, &why);
+    if (!plan) throw MeshError(fmt::format("volume {}: cannot sweep: {}", v, why));
+  }
+  std::vector<NodeId> l2g;
+  QuadMesh qm;
+  HexMesh hm;
+  try {
+    hm = sweep_hexes(r, *plan, qm, l2g);
+  } catch (const MeshError& e) {
+    if (!auto_sweep) throw;
+    // e.g. a surface a neighbour meshed differently: mesh the volume the usual way
+    r.info("mesh", "volume {}: not swept ({}); mapping or weaving instead", v, e.what());
+    r.report().method.clear();
+    return false;
+  }
+  if (auto errs = check_valid(hm, &qm); !errs.empty())
+    throw MeshError(fmt::format("volume {}: invalid swept mesh ({}), not kept", v, errs.front()));
+  primal::InversionCount inv = primal::count_inverted(hm);
+  if (inv.inverted > 0 && !r.opts.keep_invalid_mesh)
+    throw MeshError(fmt::format("volume {}: {} swept hexes are inverted (min scaled Jacobian {:.3f}); not kept", v,
+                                inv.inverted, inv.min_sj));
+  keep_volume(r, VolumeScheme::Sweep, hm, qm, l2g, timer);
+  return true;
+}
+
+/// Mesh one volume: its scheme (auto's choice), the surfaces, the hexes, the checks.
+void mesh_volume(VolumeRun& r, const Timer& timer) {
+  const int v = r.v();
+  VolumeScheme scheme = r.rq.scheme;
+  std::optional<sweep::SweepPlan> plan;
+  if (scheme == VolumeScheme::Auto) plan = auto_sweep_plan(r);
+  const bool auto_sweep = plan.has_value();
+  if (auto_sweep) r.info("mesh", "volume {}: an extrusion or revolution of a non-mapped surface; sweeping", v);
+  if ((auto_sweep || scheme == VolumeScheme::Sweep) && try_sweep(r, std::move(plan), auto_sweep, timer)) return;
+  // logs one line per surface; the surfaces meshed here (not before, by the user) may be remeshed by a retry
+  const auto reports = r.mesh_surfaces();
+  std::vector<NodeId> l2g;
+  QuadMesh qm = checked_volume_quads(r, l2g);
+  HexMesh hm;
+  VolumeScheme used = VolumeScheme::Auto;
+  if (scheme == VolumeScheme::Map || scheme == VolumeScheme::Auto) {
+    try {
+      primal::MapResult m = primal::map_volume(qm);
+      hm = std::move(m.hexes);
+      r.report().method = fmt::format("map {}x{}x{}", m.a, m.b, m.c);
+      used = VolumeScheme::Map;
+    } catch (const MeshError& e) {
+      if (scheme == VolumeScheme::Map) throw MeshError(fmt::format("volume {}: {}", v, e.what()));
+      r.info("mesh", "volume {}: not a mapped box ({}); weaving", v, e.what());
+    }
+  }
+  if (used == VolumeScheme::Auto) {
+    hm = weave_volume(r, qm, l2g, reports);
+    r.report().method = "weave";
+    used = VolumeScheme::Weave;
+  }
+  if (auto errs = check_valid(hm, &qm); !errs.empty())
+    throw MeshError(fmt::format("volume {}: invalid hex mesh ({}), not kept", v, errs.front()));
+  primal::InversionCount inv = primal::count_inverted(hm);
+  if (inv.inverted > 0) {
+    // CUBIT prints "Negative Jacobian Element Generated"; a solver cannot use such a mesh
+    std::string msg = fmt::format("volume {}: {} hex{} inverted (min scaled Jacobian {:.3f}) after untangling ({})", v,
+                                  inv.inverted, inv.inverted == 1 ? " is" : "es are", inv.min_sj, r.report().method);
+    // say when no placement can help: the connectivity itself has no valid embedding
+    if (primal::LinkReport links = primal::find_link_defects(hm); !links.empty())
+      msg += fmt::format("; the connectivity has no valid embedding: {}", links.to_string());
+    if (!r.opts.keep_invalid_mesh)
+      throw MeshError(msg + "; the mesh is not kept ('set keep invalid mesh on' keeps it for inspection)");
+    r.say(log::Level::Error, "mesh",
+          fmt::format("ERROR: Negative Jacobian Element Generated: {}; kept because 'keep invalid mesh' is on", msg));
+  }
+  keep_volume(r, used, hm, qm, l2g, timer);
+}
+
+}  // namespace
+
+Result mesh_volumes(const geom::Model& model, ModelMesh& mesh, surfmesh::MeshSpecs& specs,
+                    const std::vector<VolumeRequest>& volumes, const Options& options) {
+  Result res;
+  res.volumes.reserve(volumes.size());
+  for (const VolumeRequest& rq : volumes) {
+    VolumeRun r{model, mesh, specs, options, rq, res.volumes.emplace_back()};
+    r.report().volume = rq.volume;
+    if (mesh.is_meshed(GeomRef::volume(rq.volume))) {
+      r.report().already_meshed = true;
+      if (auto it = mesh.volume_hexes.find(rq.volume); it != mesh.volume_hexes.end()) r.report().hexes = it->second.size();
+      r.info("mesh", "volume {} is already meshed", rq.volume);
+      continue;
+    }
+    Timer timer;
+    try {
+      mesh_volume(r, timer);
+    } catch (const std::exception& e) {
+      r.report().error = e.what();
+      r.report().seconds = timer.seconds();
+      res.error = std::current_exception();
+      break;
+    }
+  }
+  return res;
+}
+
+}  // namespace hexloom::volmesh
