@@ -8,7 +8,7 @@ PKGS=(
   libexodusii-dev libnetcdf-dev netcdf-bin
   libboost-dev libgtest-dev libgmock-dev libbenchmark-dev
   libeigen3-dev libcli11-dev libfmt-dev nlohmann-json3-dev
-  libglpk-dev libcairo2-dev
+  libglpk-dev libcairo2-dev libnglib-dev
   python3 python3-netcdf4 python3-vtk9 python3-numpy
   gmsh
 )

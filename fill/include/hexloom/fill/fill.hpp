@@ -1,0 +1,66 @@
+#pragma once
+/// @file fill.hpp
+/// The guaranteed fill of a closed quad surface by tet dicing (CUBIT's THex construction): every quad is split
+/// into two triangles, the enclosed region is tetrahedralized keeping those triangles, and every tet is diced
+/// into four hexes. The result is a valid all-hex mesh for any closed, non-self-intersecting surface of any
+/// genus and any quad count (parity does not matter), but its boundary is not the input: every input quad is
+/// replaced by the six quads of its two diced triangles (docs/fill.md).
+#include <array>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "hexloom/fill/tets.hpp"
+#include "hexloom/mesh/hex_mesh.hpp"
+#include "hexloom/mesh/quad_mesh.hpp"
+
+namespace hexloom::fill {
+
+struct FillOptions {
+  TetOptions tets;
+  /// Shape smoothing of the interior nodes after dicing (boundary fixed; never inverts a valid hex).
+  bool smooth = true;
+  int smooth_sweeps = 10;
+};
+
+struct FillReport {
+  std::string construction = "tet dicing";
+  std::size_t surface_quads = 0, triangles = 0, tets = 0, hexes = 0, boundary_quads = 0;
+  double seconds_tets = 0, seconds_dice = 0, seconds_smooth = 0;
+  double min_scaled_jacobian = 0, mean_scaled_jacobian = 0;
+  std::size_t inverted = 0;  ///< hexes with a non-positive scaled Jacobian
+};
+
+/// A node of the diced boundary that is not an input node: the midpoint of input edge (a, b) (a quad edge or
+/// the diagonal that split `quad`), or the centroid of one of the two triangles of `quad`.
+struct BoundaryNode {
+  NodeId node;
+  QuadId quad;              ///< input quad it lies in (for a quad edge: one of its two quads)
+  NodeId a, b;              ///< for an edge midpoint: the edge's input nodes; invalid for a centroid
+  bool on_quad_edge = false;  ///< the edge is an edge of the input surface (not a diagonal)
+};
+
+struct FillResult {
+  /// Nodes 0..n-1 are the input surface's nodes (same ids, same positions); the others follow.
+  HexMesh hexes;
+  /// The boundary of `hexes` (same node ids): six quads per input quad, in input order.
+  QuadMesh boundary;
+  std::vector<QuadId> boundary_source;  ///< input quad of each boundary quad
+  std::vector<BoundaryNode> boundary_nodes;
+  FillReport report;
+};
+
+/// Split of a quad into two triangles: true for the diagonal (q0, q2), false for (q1, q3); the one whose two
+/// triangles are closer to equilateral and less folded.
+bool split_on_02(const QuadMesh& s, QuadId q);
+
+/// Fill the region enclosed by `surface` (closed, outward, no self-intersection; several components and any
+/// genus allowed). Throws MeshError when the surface is open or non-manifold (naming an edge) or the tet mesher
+/// refuses it.
+FillResult fill_by_tet_dicing(const QuadMesh& surface, const FillOptions& opts = {});
+
+/// The first problem that makes `surface` unfit for a fill, naming nodes or edges (empty when fit): repeated
+/// nodes in a quad, an edge in one quad or in more than two, inconsistent orientation.
+std::string check_fill_input(const QuadMesh& surface);
+
+}  // namespace hexloom::fill

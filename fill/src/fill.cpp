@@ -1,0 +1,176 @@
+/// @file fill.cpp
+#include "hexloom/fill/fill.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+
+#include "hexloom/core/error.hpp"
+#include "hexloom/fill/dice.hpp"
+#include "hexloom/primal/smooth.hpp"
+#include "hexloom/quality/metrics.hpp"
+
+namespace hexloom::fill {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// Smallest angle of triangle (a, b, c), in radians, and the cosine of the fold between two triangles.
+double min_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
+  auto angle = [](const Vec3& p, const Vec3& q, const Vec3& r) {
+    const Vec3 u = q - p, v = r - p;
+    const double nu = norm(u), nv = norm(v);
+    if (nu == 0 || nv == 0) return 0.0;
+    return std::acos(std::clamp(dot(u, v) / (nu * nv), -1.0, 1.0));
+  };
+  return std::min({angle(a, b, c), angle(b, c, a), angle(c, a, b)});
+}
+
+double split_score(const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& s) {
+  // triangles (p, q, r) and (p, r, s): the smaller minimum angle, penalised by the fold between them
+  const Vec3 n1 = cross(q - p, r - p), n2 = cross(r - p, s - p);
+  const double l1 = norm(n1), l2 = norm(n2);
+  const double fold = (l1 > 0 && l2 > 0) ? dot(n1, n2) / (l1 * l2) : -1.0;
+  return std::min(min_angle(p, q, r), min_angle(p, r, s)) * (0.5 + 0.5 * fold);
+}
+
+}  // namespace
+
+bool split_on_02(const QuadMesh& s, QuadId q) {
+  const Quad& n = s.quad(q);
+  const Vec3 &p0 = s.position(n[0]), &p1 = s.position(n[1]), &p2 = s.position(n[2]), &p3 = s.position(n[3]);
+  return split_score(p0, p1, p2, p3) >= split_score(p1, p2, p3, p0);
+}
+
+std::string check_fill_input(const QuadMesh& surface) {
+  if (surface.num_quads() == 0) return "the surface has no quads";
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::size_t>> directed;
+  for (std::size_t i = 0; i < surface.num_quads(); ++i) {
+    const Quad& q = surface.quad(QuadId{i});
+    for (int k = 0; k < 4; ++k)
+      for (int j = k + 1; j < 4; ++j)
+        if (q[k] == q[j]) return "quad " + std::to_string(i) + " repeats node " + std::to_string(q[k].v);
+    for (int k = 0; k < 4; ++k) directed[{q[k].v, q[(k + 1) % 4].v}].push_back(i);
+  }
+  for (const auto& [e, quads] : directed) {
+    const auto back = directed.find({e.second, e.first});
+    const std::size_t n = quads.size() + (back == directed.end() ? 0 : back->second.size());
+    const std::string edge = "edge " + std::to_string(std::min(e.first, e.second)) + "-" +
+                             std::to_string(std::max(e.first, e.second));
+    if (n == 1) return edge + " is in one quad only (the surface is open)";
+    if (n > 2) return edge + " is in " + std::to_string(n) + " quads (non-manifold)";
+    if (quads.size() != 1) return edge + " is used twice in the same direction (inconsistent orientation)";
+  }
+  return {};
+}
+
+FillResult fill_by_tet_dicing(const QuadMesh& surface, const FillOptions& opts) {
+  if (const std::string why = check_fill_input(surface); !why.empty())
+    throw MeshError("fill: the surface mesh is not closed: " + why);
+  FillResult out;
+  FillReport& rep = out.report;
+  rep.surface_quads = surface.num_quads();
+
+  // 1. two triangles per quad
+  TriSurface tri;
+  tri.points.assign(surface.positions().begin(), surface.positions().end());
+  std::vector<bool> on02(surface.num_quads());
+  for (std::size_t i = 0; i < surface.num_quads(); ++i) {
+    const QuadId q{i};
+    const Quad& n = surface.quad(q);
+    on02[i] = split_on_02(surface, q);
+    if (on02[i]) {
+      tri.triangles.push_back({n[0].v, n[1].v, n[2].v});
+      tri.triangles.push_back({n[0].v, n[2].v, n[3].v});
+    } else {
+      tri.triangles.push_back({n[1].v, n[2].v, n[3].v});
+      tri.triangles.push_back({n[1].v, n[3].v, n[0].v});
+    }
+  }
+  rep.triangles = tri.triangles.size();
+
+  // 2. tets, 3. dicing
+  auto t0 = std::chrono::steady_clock::now();
+  const TetMesh tets = tetrahedralize(tri, opts.tets);
+  rep.seconds_tets = seconds_since(t0);
+  rep.tets = tets.tets.size();
+  t0 = std::chrono::steady_clock::now();
+  DicedNodes where;
+  out.hexes = dice(tets, &where);
+  rep.hexes = out.hexes.num_hexes();
+
+  // the diced boundary, six quads per input quad
+  auto edge_node = [&](std::uint32_t a, std::uint32_t b) {
+    const std::array<std::uint32_t, 2> k{std::min(a, b), std::max(a, b)};
+    auto it = std::lower_bound(where.edge_nodes.begin(), where.edge_nodes.end(), k,
+                               [](const auto& e, const auto& key) { return e.first < key; });
+    HEXLOOM_ASSERT(it != where.edge_nodes.end() && it->first == k, "diced boundary edge without a node");
+    return it->second;
+  };
+  auto face_node = [&](std::array<std::uint32_t, 3> k) {
+    std::sort(k.begin(), k.end());
+    auto it = std::lower_bound(where.face_nodes.begin(), where.face_nodes.end(), k,
+                               [](const auto& e, const auto& key) { return e.first < key; });
+    HEXLOOM_ASSERT(it != where.face_nodes.end() && it->first == k, "diced boundary face without a node");
+    return it->second;
+  };
+  for (const Vec3& p : out.hexes.positions()) out.boundary.add_node(p);
+  for (std::size_t n = 0; n < surface.num_nodes(); ++n) out.boundary.set_node_owner(NodeId{n}, surface.node_owner(NodeId{n}));
+  std::vector<bool> seen(out.hexes.num_nodes(), false);
+  for (std::size_t i = 0; i < surface.num_quads(); ++i) {
+    const QuadId q{i};
+    const Quad& n = surface.quad(q);
+    const int s = on02[i] ? 0 : 1;  // the diagonal joins n[s] and n[s + 2]
+    const std::uint32_t d0 = n[s].v, d1 = n[(s + 2) % 4].v;
+    for (int t = 0; t < 2; ++t) {
+      const auto& tr = tri.triangles[2 * i + t];
+      const NodeId g = face_node({tr[0], tr[1], tr[2]});
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t a = tr[k], b = tr[(k + 1) % 3], c = tr[(k + 2) % 3];
+        out.boundary.add_quad({NodeId{a}, edge_node(a, b), g, edge_node(c, a)}, surface.quad_owner(q));
+        out.boundary_source.push_back(q);
+        const bool diagonal = (std::min(a, b) == std::min(d0, d1) && std::max(a, b) == std::max(d0, d1));
+        const NodeId m = edge_node(a, b);
+        if (!seen[m.idx()]) {
+          seen[m.idx()] = true;
+          out.boundary_nodes.push_back({m, q, NodeId{a}, NodeId{b}, !diagonal});
+        }
+      }
+      if (!seen[g.idx()]) {
+        seen[g.idx()] = true;
+        out.boundary_nodes.push_back({g, q, NodeId{}, NodeId{}, false});
+      }
+    }
+  }
+  for (const BoundaryNode& b : out.boundary_nodes) out.boundary.set_node_owner(b.node, surface.quad_owner(b.quad));
+  rep.boundary_quads = out.boundary.num_quads();
+  rep.seconds_dice = seconds_since(t0);
+
+  // 4. smoothing (boundary fixed)
+  if (opts.smooth) {
+    t0 = std::chrono::steady_clock::now();
+    primal::SmoothOptions so;
+    so.max_sweeps = opts.smooth_sweeps;
+    primal::smooth_shape(out.hexes, so);
+    rep.seconds_smooth = seconds_since(t0);
+  }
+
+  // quality
+  double sum = 0, lo = 1e300;
+  for (std::size_t h = 0; h < out.hexes.num_hexes(); ++h) {
+    quality::HexCoords c;
+    const Hex& hx = out.hexes.hex(HexId{h});
+    for (int k = 0; k < 8; ++k) c[k] = out.hexes.position(hx[k]);
+    const double sj = quality::hex_scaled_jacobian(c);
+    sum += sj;
+    lo = std::min(lo, sj);
+    if (sj <= 0) ++rep.inverted;
+  }
+  rep.min_scaled_jacobian = out.hexes.num_hexes() ? lo : 0;
+  rep.mean_scaled_jacobian = out.hexes.num_hexes() ? sum / static_cast<double>(out.hexes.num_hexes()) : 0;
+  return out;
+}
+
+}  // namespace hexloom::fill

@@ -1,0 +1,158 @@
+/// @file tets.cpp
+/// Netgen's nglib behind fill::tetrahedralize. Netgen writes progress to stdout and keeps global state: calls
+/// are serialised and its output is discarded.
+#include "hexloom/fill/tets.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <map>
+#include <mutex>
+
+#include "hexloom/core/error.hpp"
+
+namespace nglib {
+#include <netgen/nglib.h>
+}
+
+namespace hexloom::fill {
+namespace {
+
+/// Discards what Netgen prints on stdout while alive.
+class QuietStdout {
+ public:
+  QuietStdout() {
+    std::fflush(stdout);
+    saved_ = ::dup(1);
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (saved_ >= 0 && null >= 0) ::dup2(null, 1);
+    if (null >= 0) ::close(null);
+  }
+  ~QuietStdout() {
+    std::fflush(stdout);
+    if (saved_ >= 0) {
+      ::dup2(saved_, 1);
+      ::close(saved_);
+    }
+  }
+  QuietStdout(const QuietStdout&) = delete;
+  QuietStdout& operator=(const QuietStdout&) = delete;
+
+ private:
+  int saved_ = -1;
+};
+
+std::mutex& netgen_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+double mean_edge_length(const TriSurface& s) {
+  double sum = 0;
+  std::size_t n = 0;
+  for (const auto& t : s.triangles)
+    for (int k = 0; k < 3; ++k) {
+      sum += norm(s.points[t[(k + 1) % 3]] - s.points[t[k]]);
+      ++n;
+    }
+  return n ? sum / static_cast<double>(n) : 1.0;
+}
+
+double signed_volume6(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  return dot(cross(b - a, c - a), d - a);
+}
+
+}  // namespace
+
+std::string check_tri_surface(const TriSurface& s) {
+  if (s.triangles.empty()) return "the surface has no triangles";
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> directed;
+  for (std::size_t i = 0; i < s.triangles.size(); ++i) {
+    const auto& t = s.triangles[i];
+    for (int k = 0; k < 3; ++k) {
+      if (t[k] >= s.points.size()) return "triangle " + std::to_string(i) + " uses a point that does not exist";
+      if (t[k] == t[(k + 1) % 3]) return "triangle " + std::to_string(i) + " repeats a point";
+    }
+    for (int k = 0; k < 3; ++k) {
+      const auto key = std::make_pair(t[k], t[(k + 1) % 3]);
+      if (++directed[key] > 1)
+        return "edge " + std::to_string(key.first) + "-" + std::to_string(key.second) +
+               " is used twice in the same direction (inconsistent orientation or a non-manifold edge)";
+    }
+  }
+  for (const auto& [e, n] : directed) {
+    (void)n;
+    if (!directed.count({e.second, e.first}))
+      return "edge " + std::to_string(e.first) + "-" + std::to_string(e.second) + " is in one triangle only (open surface)";
+  }
+  return {};
+}
+
+TetMesh tetrahedralize(const TriSurface& s, const TetOptions& opts) {
+  if (const std::string why = check_tri_surface(s); !why.empty())
+    throw MeshError("tet mesh: the surface is not closed and oriented: " + why);
+  std::lock_guard<std::mutex> lock(netgen_mutex());
+  TetMesh out;
+  std::string failure;
+  {
+    QuietStdout quiet;
+    nglib::Ng_Init();
+    nglib::Ng_Mesh* m = nglib::Ng_NewMesh();
+    for (const Vec3& p : s.points) {
+      double x[3] = {p.x, p.y, p.z};
+      nglib::Ng_AddPoint(m, x);
+    }
+    for (const auto& t : s.triangles) {
+      int pi[3] = {static_cast<int>(t[0]) + 1, static_cast<int>(t[1]) + 1, static_cast<int>(t[2]) + 1};
+      nglib::Ng_AddSurfaceElement(m, nglib::NG_TRIG, pi);
+    }
+    nglib::Ng_Meshing_Parameters mp;
+    mp.maxh = opts.max_size > 0 ? opts.max_size : opts.size_factor * mean_edge_length(s);
+    mp.grading = opts.grading;
+    mp.optsteps_3d = opts.optimize_steps;
+    nglib::Ng_Result r = nglib::NG_ERROR;
+    try {
+      r = nglib::Ng_GenerateVolumeMesh(m, &mp);
+    } catch (const std::exception& e) {
+      failure = e.what();
+    } catch (...) {
+      failure = "unknown error";
+    }
+    if (failure.empty() && r != nglib::NG_OK) failure = "Netgen result " + std::to_string(static_cast<int>(r));
+    if (failure.empty()) {
+      const int np = nglib::Ng_GetNP(m), ne = nglib::Ng_GetNE(m);
+      out.points.resize(static_cast<std::size_t>(np));
+      for (int i = 0; i < np; ++i) {
+        double x[3];
+        nglib::Ng_GetPoint(m, i + 1, x);
+        out.points[static_cast<std::size_t>(i)] = Vec3{x[0], x[1], x[2]};
+      }
+      out.tets.reserve(static_cast<std::size_t>(ne));
+      for (int e = 1; e <= ne; ++e) {
+        int pi[10];
+        if (nglib::Ng_GetVolumeElement(m, e, pi) != nglib::NG_TET) {
+          failure = "the mesher made an element that is not a tetrahedron";
+          break;
+        }
+        std::array<std::uint32_t, 4> t{static_cast<std::uint32_t>(pi[0] - 1), static_cast<std::uint32_t>(pi[1] - 1),
+                                       static_cast<std::uint32_t>(pi[2] - 1), static_cast<std::uint32_t>(pi[3] - 1)};
+        if (signed_volume6(out.points[t[0]], out.points[t[1]], out.points[t[2]], out.points[t[3]]) < 0)
+          std::swap(t[2], t[3]);
+        out.tets.push_back(t);
+      }
+    }
+    nglib::Ng_DeleteMesh(m);
+    nglib::Ng_Exit();
+  }
+  if (!failure.empty()) throw MeshError("tet mesh: the mesher refused the surface (" + failure + ")");
+  if (out.tets.empty()) throw MeshError("tet mesh: the mesher made no tetrahedra");
+  for (std::size_t i = 0; i < s.points.size(); ++i)
+    if (norm(out.points[i] - s.points[i]) > 1e-9 * (1.0 + norm(s.points[i])))
+      throw MeshError("tet mesh: the mesher moved or renumbered a surface point");
+  return out;
+}
+
+}  // namespace hexloom::fill

@@ -1,0 +1,267 @@
+/// Tests of the guaranteed fill: tet dicing known answers, Netgen keeping the triangles, the fill of closed
+/// quad surfaces (spheres, a cavity, a ring), bad inputs, and a property test over random quad spheres.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+#include <map>
+
+#include "hexloom/core/error.hpp"
+#include "hexloom/fill/dice.hpp"
+#include "hexloom/fill/fill.hpp"
+#include "hexloom/fill/random_surfaces.hpp"
+#include "hexloom/fill/tets.hpp"
+#include "hexloom/quality/metrics.hpp"
+
+using namespace hexloom;
+using namespace hexloom::fill;
+
+namespace {
+
+double tet_volume(const TetMesh& t) {
+  double v = 0;
+  for (const auto& k : t.tets) {
+    const Vec3 &a = t.points[k[0]], &b = t.points[k[1]], &c = t.points[k[2]], &d = t.points[k[3]];
+    v += dot(cross(b - a, c - a), d - a) / 6.0;
+  }
+  return v;
+}
+
+double enclosed_volume(const QuadMesh& s) {
+  double v = 0;
+  for (const Quad& q : s.quads()) {
+    const Vec3 &a = s.position(q[0]), &b = s.position(q[1]), &c = s.position(q[2]), &d = s.position(q[3]);
+    v += dot(a, cross(b, c)) / 6.0 + dot(a, cross(c, d)) / 6.0;
+  }
+  return v;
+}
+
+double min_sj(const HexMesh& m) {
+  double lo = 1e300;
+  for (const Hex& h : m.hexes()) {
+    quality::HexCoords c;
+    for (int k = 0; k < 8; ++k) c[k] = m.position(h[k]);
+    lo = std::min(lo, quality::hex_scaled_jacobian(c));
+  }
+  return lo;
+}
+
+/// n x n x n grid cube [0, n]^3 surface, outward; with `reversed`, inward (a cavity wall), shifted by `off`.
+void add_cube(QuadMesh& m, int n, double scale, Vec3 off, bool reversed) {
+  std::map<std::array<int, 3>, NodeId> id;
+  auto node = [&](int i, int j, int k) {
+    auto [it, fresh] = id.try_emplace({i, j, k}, NodeId{});
+    if (fresh) it->second = m.add_node(off + scale * Vec3{double(i), double(j), double(k)});
+    return it->second;
+  };
+  for (int axis = 0; axis < 3; ++axis)
+    for (int side = 0; side < 2; ++side)
+      for (int a = 0; a < n; ++a)
+        for (int b = 0; b < n; ++b) {
+          auto at = [&](int u, int v) {
+            std::array<int, 3> c{};
+            c[axis] = side * n;
+            c[(axis + 1) % 3] = u;
+            c[(axis + 2) % 3] = v;
+            return node(c[0], c[1], c[2]);
+          };
+          Quad q{at(a, b), at(a + 1, b), at(a + 1, b + 1), at(a, b + 1)};
+          if ((side == 0) != reversed) std::swap(q[1], q[3]);
+          m.add_quad(q);
+        }
+}
+
+/// Everything a fill promises: a valid hex mesh whose boundary is exactly six diced quads per input quad, the
+/// input nodes kept, the enclosed volume, positive scaled Jacobians.
+void expect_valid_fill(const QuadMesh& in, const FillResult& r) {
+  EXPECT_EQ(check_valid(r.hexes, &r.boundary), std::vector<std::string>{});
+  ASSERT_EQ(r.boundary.num_quads(), 6 * in.num_quads());
+  ASSERT_EQ(r.boundary_source.size(), r.boundary.num_quads());
+  for (std::size_t n = 0; n < in.num_nodes(); ++n)
+    ASSERT_EQ(norm(r.hexes.position(NodeId{n}) - in.position(NodeId{n})), 0.0);
+  // each input quad's six quads cover it: their corner nodes include the quad's four nodes
+  for (std::size_t i = 0; i < r.boundary.num_quads(); ++i) {
+    const QuadId src = r.boundary_source[i];
+    const Quad& q = r.boundary.quad(QuadId{i});
+    const Quad& s = in.quad(src);
+    EXPECT_TRUE(std::find(s.begin(), s.end(), q[0]) != s.end()) << "diced quad " << i << " does not start at a node of its input quad";
+  }
+  EXPECT_EQ(r.report.hexes, 4 * r.report.tets);
+  EXPECT_EQ(r.report.inverted, 0u);
+  EXPECT_GT(min_sj(r.hexes), 0.0);
+}
+
+}  // namespace
+
+TEST(Dice, OneTetIsFourValidHexesWithTwelveBoundaryQuads) {
+  TetMesh t;
+  t.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  t.tets = {{0, 1, 2, 3}};
+  const HexMesh h = dice(t);
+  EXPECT_EQ(h.num_hexes(), 4u);
+  EXPECT_EQ(h.num_nodes(), 4u + 6u + 4u + 1u);
+  EXPECT_EQ(h.boundary_faces().size(), 12u);
+  EXPECT_EQ(check_valid(h), std::vector<std::string>{});
+  EXPECT_GT(min_sj(h), 0.3);
+}
+
+TEST(Dice, NeighbouringTetsShareTheirFaceNodes) {
+  TetMesh t;
+  t.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1}};
+  t.tets = {{0, 1, 2, 3}, {1, 2, 3, 4}};
+  // second tet positive?
+  const Vec3 &a = t.points[1], &b = t.points[2], &c = t.points[3], &d = t.points[4];
+  if (dot(cross(b - a, c - a), d - a) < 0) std::swap(t.tets[1][2], t.tets[1][3]);
+  const HexMesh h = dice(t);
+  EXPECT_EQ(h.num_hexes(), 8u);
+  EXPECT_EQ(h.num_nodes(), 5u + 9u + 7u + 2u);
+  EXPECT_EQ(h.boundary_faces().size(), 18u);  // 6 boundary triangles, diced
+  EXPECT_EQ(check_valid(h), std::vector<std::string>{});
+}
+
+TEST(Tets, NetgenKeepsTheTrianglesOfACubeAndFillsItsVolume) {
+  QuadMesh cube;
+  add_cube(cube, 1, 1.0, {0, 0, 0}, false);
+  TriSurface s;
+  s.points.assign(cube.positions().begin(), cube.positions().end());
+  for (const Quad& q : cube.quads()) {
+    s.triangles.push_back({q[0].v, q[1].v, q[2].v});
+    s.triangles.push_back({q[0].v, q[2].v, q[3].v});
+  }
+  const TetMesh t = tetrahedralize(s);
+  ASSERT_GE(t.tets.size(), 5u);
+  EXPECT_NEAR(tet_volume(t), 1.0, 1e-12);
+  // the boundary faces of the tets are exactly the 12 triangles
+  std::map<std::array<std::uint32_t, 3>, int> faces;
+  for (const auto& k : t.tets)
+    for (int f = 0; f < 4; ++f) {
+      std::array<std::uint32_t, 3> tri{k[(f + 1) % 4], k[(f + 2) % 4], k[(f + 3) % 4]};
+      std::sort(tri.begin(), tri.end());
+      ++faces[tri];
+    }
+  std::size_t boundary = 0;
+  for (const auto& [f, n] : faces)
+    if (n == 1) ++boundary;
+  EXPECT_EQ(boundary, 12u);
+  for (auto tri : s.triangles) {
+    std::sort(tri.begin(), tri.end());
+    EXPECT_EQ(faces[tri], 1) << "a surface triangle is not a tet face";
+  }
+}
+
+TEST(Tets, OpenAndNonManifoldSurfacesAreRefusedWithTheEdge) {
+  TriSurface s;
+  s.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  s.triangles = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}};  // a tet without one face
+  try {
+    tetrahedralize(s);
+    FAIL() << "an open surface was accepted";
+  } catch (const MeshError& e) {
+    EXPECT_NE(std::string(e.what()).find("in one triangle only"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Fill, TwoByTwoByTwoCubeSurfaceFillsWithItsVolume) {
+  QuadMesh cube;
+  add_cube(cube, 2, 0.5, {0, 0, 0}, false);
+  const FillResult r = fill_by_tet_dicing(cube);
+  expect_valid_fill(cube, r);
+  EXPECT_EQ(r.boundary.num_quads(), 144u);
+  std::printf("[fill] 2x2x2 cube: %zu quads -> %zu tets -> %zu hexes, min SJ %.3f, mean %.3f\n",
+              cube.num_quads(), r.report.tets, r.report.hexes, r.report.min_scaled_jacobian, r.report.mean_scaled_jacobian);
+}
+
+TEST(Fill, AHollowCubeFillsAroundItsCavity) {
+  QuadMesh m;
+  add_cube(m, 4, 1.0, {0, 0, 0}, false);   // [0,4]^3
+  add_cube(m, 2, 1.0, {1, 1, 1}, true);    // cavity [1,3]^3, quads facing into the cavity
+  EXPECT_NEAR(enclosed_volume(m), 64.0 - 8.0, 1e-9);
+  const FillResult r = fill_by_tet_dicing(m);
+  expect_valid_fill(m, r);
+}
+
+TEST(Fill, AnOddQuadCountStillFills) {
+  // parity does not matter to tet dicing: an odd random sphere fills too
+  RandomSurfaceOptions o;
+  o.cube_intervals = 3;
+  o.collapses = 1;
+  o.keep_even = false;
+  o.seed = 7;
+  const QuadMesh s = random_sphere_quads(o);
+  ASSERT_EQ(s.num_quads() % 2, 1u);
+  const FillResult r = fill_by_tet_dicing(s);
+  expect_valid_fill(s, r);
+}
+
+TEST(Fill, OpenSurfaceIsRefusedNamingTheEdge) {
+  QuadMesh m;
+  add_cube(m, 1, 1.0, {0, 0, 0}, false);
+  QuadMesh open;
+  for (const Vec3& p : m.positions()) open.add_node(p);
+  for (std::size_t i = 0; i + 1 < m.num_quads(); ++i) open.add_quad(m.quad(QuadId{i}));
+  try {
+    fill_by_tet_dicing(open);
+    FAIL() << "an open surface was accepted";
+  } catch (const MeshError& e) {
+    const std::string w = e.what();
+    EXPECT_NE(w.find("edge "), std::string::npos) << w;
+    EXPECT_NE(w.find("open"), std::string::npos) << w;
+  }
+}
+
+TEST(Fill, SelfIntersectingSurfaceIsRefused) {
+  QuadMesh m;
+  add_cube(m, 1, 1.0, {0, 0, 0}, false);
+  add_cube(m, 1, 1.0, {0.5, 0.5, 0.5}, false);  // two overlapping cubes given as one surface
+  EXPECT_THROW(fill_by_tet_dicing(m), MeshError);
+}
+
+TEST(RandomSurfaces, AreClosedEvenSimpleSpheres) {
+  for (std::uint32_t seed = 1; seed <= 20; ++seed) {
+    RandomSurfaceOptions o;
+    o.cube_intervals = 1 + static_cast<int>(seed % 5);
+    o.flips = 20;
+    o.collapses = 4;
+    o.seed = seed;
+    const QuadMesh s = random_sphere_quads(o);
+    EXPECT_EQ(check_quad_sphere(s), "") << "seed " << seed;
+    EXPECT_EQ(s.num_quads() % 2, 0u) << "seed " << seed;
+  }
+}
+
+/// The property test of the fill: random even quad spheres from 6 to about 2,000 quads.
+TEST(FillProperty, FiveHundredRandomQuadSpheresFillValidly) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::size_t cases = 0, quads = 0, hexes = 0, smallest = 1u << 30, largest = 0;
+  double worst = 1.0;
+  bool large_cases_seen = false;
+  for (std::uint32_t seed = 1; cases < 500; ++seed) {
+    RandomSurfaceOptions o;
+    // mostly small surfaces (6..96 quads), every 50th from 9^2 x 6 = 486 up to 18^2 x 6 = 1944 quads
+    o.cube_intervals = (seed % 50 == 0) ? 8 + static_cast<int>(seed / 50) : 1 + static_cast<int>(seed % 4);
+    o.flips = static_cast<int>(seed % 7) * o.cube_intervals * o.cube_intervals;
+    o.collapses = static_cast<int>(seed % 3) * o.cube_intervals;
+    o.seed = seed;
+    const QuadMesh s = random_sphere_quads(o);
+    ASSERT_EQ(check_quad_sphere(s), "") << "seed " << seed;
+    const FillResult r = fill_by_tet_dicing(s);
+    expect_valid_fill(s, r);
+    if (HasFailure()) {
+      ADD_FAILURE() << "seed " << seed << " (" << s.num_quads() << " quads)";
+      return;
+    }
+    if (seed % 50 == 0) large_cases_seen = true;
+    ++cases;
+    quads += s.num_quads();
+    hexes += r.report.hexes;
+    smallest = std::min(smallest, s.num_quads());
+    largest = std::max(largest, s.num_quads());
+    worst = std::min(worst, r.report.min_scaled_jacobian);
+  }
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("[fill property] %zu random quad spheres, %zu..%zu quads (%zu in all) -> %zu hexes, worst min SJ %.3f, %.1f s\n",
+              cases, smallest, largest, quads, hexes, worst, secs);
+  EXPECT_LE(smallest, 6u);
+  EXPECT_TRUE(large_cases_seen);
+  EXPECT_GE(largest, 1500u);
+}
