@@ -63,13 +63,15 @@ if(HEXLOOM_BUILD_BENCH)
   find_package(benchmark REQUIRED)
 endif()
 
-# The independent checkers (outside the project). Tests that need them are skipped with a message when absent.
-set(_tools "${PROJECT_SOURCE_DIR}/../shared/tools")
-if(NOT EXISTS "${_tools}/exo_check.py" AND EXISTS "/work/shared/tools/exo_check.py")
-  set(_tools "/work/shared/tools")
+# The independent checkers (outside the project, next to the source tree in ../shared/tools; set
+# HEXLOOM_SHARED_TOOLS to use another directory). Without them the tests that also run them make their in-project
+# checks and are reported skipped (tests/fixtures/outside_checkers.hpp).
+set(HEXLOOM_SHARED_TOOLS "${PROJECT_SOURCE_DIR}/../shared/tools" CACHE PATH "Directory of the independent checkers")
+if(EXISTS "${HEXLOOM_SHARED_TOOLS}")
+  message(STATUS "independent checkers: ${HEXLOOM_SHARED_TOOLS}")
+else()
+  message(STATUS "independent checkers: not found at ${HEXLOOM_SHARED_TOOLS} (the tests that use them will be skipped)")
 endif()
-set(HEXLOOM_SHARED_TOOLS "${_tools}" CACHE PATH "Directory of the independent checkers")
-message(STATUS "independent checkers: ${HEXLOOM_SHARED_TOOLS}")
 find_program(HEXLOOM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 
 # Gmsh (Debian package gmsh): only for bench/primal/gmsh_reference.sh, the all-hex reference meshes.

@@ -8,7 +8,6 @@ cmake --build --preset release --target hexloom
 build/release/apps/hexloom examples/brick.jou
 echo
 tools=../shared/tools
-[ -f "$tools/exo_check.py" ] || tools=/work/shared/tools
 if [ -f "$tools/exo_check.py" ]; then
   echo "Independent checks of examples/brick.e:"
   /usr/bin/python3 "$tools/exo_check.py" examples/brick.e | tail -1

@@ -1,11 +1,11 @@
 # End-to-end: journals run through the hexloom CLI, Exodus files checked by our reader and by the
-# independent checkers in ../shared/tools (python3-netcdf4, python3-vtk9).
-hexloom_add_test(e2e_tests SOURCES e2e_test.cpp DEPENDS hexloom::io LABELS e2e)
+# independent checkers in ../shared/tools (python3-netcdf4, python3-vtk9) when they are there.
+hexloom_add_test(e2e_tests SOURCES e2e_test.cpp DEPENDS hexloom::io hexloom::quality LABELS e2e)
 target_compile_definitions(e2e_tests PRIVATE HEXLOOM_EXE="$<TARGET_FILE:hexloom>")
 add_dependencies(e2e_tests hexloom)
-target_include_directories(e2e_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # fixtures/cli_run.hpp
+target_include_directories(e2e_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # fixtures/cli_run.hpp, exodus_checks.hpp, outside_checkers.hpp
 # the quarter torus with circle caps, woven (examples/shapes/quarter_torus_circle.jou)
-hexloom_add_test(circle_weave_tests SOURCES circle_weave_test.cpp DEPENDS hexloom::io LABELS e2e)
+hexloom_add_test(circle_weave_tests SOURCES circle_weave_test.cpp DEPENDS hexloom::io hexloom::quality LABELS e2e)
 target_compile_definitions(circle_weave_tests PRIVATE HEXLOOM_EXE="$<TARGET_FILE:hexloom>")
 add_dependencies(circle_weave_tests hexloom)
-target_include_directories(circle_weave_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # fixtures/cli_run.hpp
+target_include_directories(circle_weave_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # fixtures/cli_run.hpp, exodus_checks.hpp, outside_checkers.hpp

@@ -1,6 +1,7 @@
 // End to end: the quarter torus of examples/shapes/quarter_torus_circle.jou (mapped torus face, both
-// caps with scheme circle, volume scheme weave) meshes through the CLI, exports, and the independent
-// checkers accept the file with a min scaled Jacobian of at least 0.2 and the torus's volume.
+// caps with scheme circle, volume scheme weave) meshes through the CLI and exports a file that the in-project checks
+// (fixtures/exodus_checks.hpp) and the independent checkers accept with a min scaled Jacobian of at least 0.2 and
+// the torus's volume.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -12,19 +13,13 @@
 
 #include "hexloom/io/exodus.hpp"
 #include "fixtures/cli_run.hpp"
+#include "fixtures/exodus_checks.hpp"
+#include "fixtures/outside_checkers.hpp"
 #include "fixtures/read_text.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
-
-/// Run an independent checker; fail the test if it rejects the file. @return its output.
-std::string check(const std::string& tool, const std::string& args) {
-  const auto r = hexloom::test::run_command("/usr/bin/python3 " + (fs::path(HEXLOOM_SHARED_TOOLS) / tool).string() + " " +
-                                            args);
-  EXPECT_EQ(r.rc, 0) << tool << " rejected: " << args << "\n" << r.out;
-  return r.out;
-}
 
 TEST(CircleWeaveE2E, QuarterTorusWithCircleCapsWeavesAndPassesTheCheckers) {
   const fs::path example = fs::path(HEXLOOM_SOURCE_DIR) / "examples" / "shapes" / "quarter_torus_circle.jou";
@@ -42,15 +37,17 @@ TEST(CircleWeaveE2E, QuarterTorusWithCircleCapsWeavesAndPassesTheCheckers) {
   EXPECT_EQ(circles, 2u) << r.out;
   EXPECT_NE(r.out.find("(weave)"), std::string::npos) << r.out;
   ASSERT_TRUE(fs::exists(exo)) << r.out;
-  hexloom::io::ExodusModel m = hexloom::io::read_exodus(exo.string());
-  EXPECT_GT(m.num_elems(), 0u);
-  if (!fs::exists(fs::path(HEXLOOM_SHARED_TOOLS) / "exo_check.py"))
-    GTEST_SKIP() << "independent checkers not found at " << HEXLOOM_SHARED_TOOLS;
   // a quarter of the torus (R 5, r 1.5): pi r^2 * 2 pi R / 4; the 12-gon cross-section is 4.5% smaller
   const double volume = std::numbers::pi * 1.5 * 1.5 * 2 * std::numbers::pi * 5 / 4;
-  check("exo_check.py", exo.string() + " --min-sj 0.2");
-  check("exo_vtk_check.py", exo.string() + " --min-sj 0.2");
-  check("hexcheck.py", exo.string() + " --min-sj 0.2 --volume " + std::to_string(volume) + " --rel-tol 0.08");
+  hexloom::test::ExodusExpect want;
+  want.min_sj = 0.2;
+  want.volume = volume;
+  want.rel_tol = 0.08;
+  hexloom::test::expect_valid_exodus(exo, want);
+  using hexloom::test::outside_check;
+  outside_check("exo_check.py", exo.string() + " --min-sj 0.2");
+  outside_check("exo_vtk_check.py", exo.string() + " --min-sj 0.2");
+  outside_check("hexcheck.py", exo.string() + " --min-sj 0.2 --volume " + std::to_string(volume) + " --rel-tol 0.08");
   if (!HasFailure()) fs::remove_all(dir);
 }
 

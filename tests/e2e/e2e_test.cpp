@@ -1,4 +1,5 @@
-// End-to-end journal tests through the CLI (issue 2's acceptance criteria).
+// End-to-end journal tests through the CLI (issue 2's acceptance criteria). Every exported mesh is checked in the
+// project (fixtures/exodus_checks.hpp), then by the outside checkers when they are there (fixtures/outside_checkers.hpp).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -7,11 +8,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 
 #include "hexloom/io/exodus.hpp"
 #include "hexloom/mesh/numbering.hpp"
 #include "fixtures/cli_run.hpp"
+#include "fixtures/exodus_checks.hpp"
+#include "fixtures/outside_checkers.hpp"
 #include "fixtures/read_text.hpp"
 
 using namespace hexloom;
@@ -20,6 +24,9 @@ namespace fs = std::filesystem;
 namespace {
 
 using hexloom::test::CliRun;
+using hexloom::test::ExodusExpect;
+using hexloom::test::expect_valid_exodus;
+using hexloom::test::outside_check;
 CliRun run(const std::string& cmd) { return hexloom::test::run_command(cmd); }
 
 class E2E : public ::testing::Test {
@@ -40,13 +47,6 @@ class E2E : public ::testing::Test {
     return p.string();
   }
   CliRun hexloom(const std::string& args) { return run(std::string(HEXLOOM_EXE) + " " + args); }
-  static bool have_checkers() { return fs::exists(fs::path(HEXLOOM_SHARED_TOOLS) / "exo_check.py"); }
-  /// CliRun an independent checker; @return its output, and fail the test if it rejects the file.
-  std::string check(const std::string& tool, const std::string& args) {
-    CliRun r = run("/usr/bin/python3 " + (fs::path(HEXLOOM_SHARED_TOOLS) / tool).string() + " " + args);
-    EXPECT_EQ(r.rc, 0) << tool << " rejected: " << args << "\n" << r.out;
-    return r.out;
-  }
   fs::path dir_;
 };
 
@@ -67,9 +67,14 @@ TEST_F(E2E, BrickMeshesTo80HexesWithSetsAsSpecified) {
   ASSERT_EQ(r.rc, 0) << r.out;
   fs::path e = dir_ / "b.e";  // relative export paths resolve against the journal's directory
   ASSERT_TRUE(fs::exists(e)) << r.out;
-  io::ExodusModel m = io::read_exodus(e.string());
-  EXPECT_EQ(m.num_elems(), 80u);
-  EXPECT_EQ(m.coords.size(), 165u);
+  ExodusExpect want;
+  want.elems = 80;
+  want.nodes = 165;
+  want.node_sets = want.side_sets = 1;
+  want.min_sj = 0.999999;
+  want.volume = 80;
+  want.rel_tol = 1e-9;
+  const io::ExodusModel m = expect_valid_exodus(e, want).model;
   ASSERT_EQ(m.node_sets.size(), 1u);
   EXPECT_EQ(m.node_sets[0].id, 1);
   EXPECT_EQ(m.node_sets[0].nodes.size(), 15u);
@@ -86,13 +91,13 @@ TEST_F(E2E, BrickMeshesTo80HexesWithSetsAsSpecified) {
     Vec3 n = cross(p[1] - p[0], p[3] - p[0]);
     EXPECT_GT(n.x, 0) << "side face must point outward (+x)";
   }
-  if (!have_checkers()) GTEST_SKIP() << "independent checkers not found at " << HEXLOOM_SHARED_TOOLS;
-  std::string a = check("exo_check.py", e.string() + " --min-sj 0.999999");
+  HEXLOOM_SKIP_WITHOUT_OUTSIDE_CHECKERS();
+  std::string a = outside_check("exo_check.py", e.string() + " --min-sj 0.999999");
   EXPECT_NE(a.find("num_nodes 165  num_elem 80"), std::string::npos) << a;
   EXPECT_NE(a.find("inward faces 0"), std::string::npos) << a;
-  std::string b = check("exo_vtk_check.py", e.string() + " --min-sj 0.999999");
+  std::string b = outside_check("exo_vtk_check.py", e.string() + " --min-sj 0.999999");
   EXPECT_NE(b.find("nodes 165  elements 80"), std::string::npos) << b;
-  check("hexcheck.py", e.string() + " --hexes 80 --volume 80 --min-sj 0.999999");
+  outside_check("hexcheck.py", e.string() + " --hexes 80 --volume 80 --min-sj 0.999999");
 }
 
 TEST_F(E2E, CommandLineAliasesAndDashC) {
@@ -175,15 +180,22 @@ TEST_F(E2E, BundledExampleRuns) {
   fs::copy_file(src, dir_ / "brick.jou");
   CliRun r = hexloom((dir_ / "brick.jou").string());
   ASSERT_EQ(r.rc, 0) << r.out;
-  io::ExodusModel m = io::read_exodus((dir_ / "brick.e").string());
-  EXPECT_EQ(m.num_elems(), 80u);
+  ExodusExpect want;
+  want.elems = 80;
+  want.nodes = 165;
+  want.node_sets = want.side_sets = 1;
+  want.min_sj = 0.999999;
+  want.volume = 80;
+  const io::ExodusModel m = expect_valid_exodus(dir_ / "brick.e", want).model;
+  ASSERT_EQ(m.blocks.size(), 1u);
+  ASSERT_EQ(m.node_sets.size(), 1u);
+  ASSERT_EQ(m.side_sets.size(), 1u);
   EXPECT_EQ(m.blocks.at(0).name, "steel");
   EXPECT_EQ(m.node_sets.at(0).name, "fixed");
   EXPECT_EQ(m.side_sets.at(0).name, "load");
   EXPECT_NE(r.out.find("Scaled Jacobian"), std::string::npos) << r.out;
-  if (!have_checkers()) GTEST_SKIP() << "independent checkers not found at " << HEXLOOM_SHARED_TOOLS;
-  check("exo_check.py", (dir_ / "brick.e").string());
-  check("exo_vtk_check.py", (dir_ / "brick.e").string());
+  outside_check("exo_check.py", (dir_ / "brick.e").string());
+  outside_check("exo_vtk_check.py", (dir_ / "brick.e").string());
 }
 
 TEST_F(E2E, JournalReferenceDocMatchesTheCommandTable) {
@@ -199,15 +211,18 @@ TEST_F(E2E, WovenBrickIsStructuredAndPassesTheCheckers) {
   CliRun r = hexloom(j);
   ASSERT_EQ(r.rc, 0) << r.out;
   EXPECT_NE(r.out.find("weave complete"), std::string::npos) << r.out;
-  io::ExodusModel m = io::read_exodus((dir_ / "w.e").string());
-  EXPECT_EQ(m.num_elems(), 60u);
-  EXPECT_EQ(m.coords.size(), 4u * 5 * 6);
-  if (!have_checkers()) GTEST_SKIP() << "independent checkers not found at " << HEXLOOM_SHARED_TOOLS;
-  std::string h = check("hexcheck.py", (dir_ / "w.e").string() + " --hexes 60 --volume 60 --min-sj 0.999");
+  ExodusExpect want;
+  want.elems = 60;
+  want.nodes = 4u * 5 * 6;
+  want.min_sj = 0.999;
+  want.volume = 60;
+  expect_valid_exodus(dir_ / "w.e", want);
+  HEXLOOM_SKIP_WITHOUT_OUTSIDE_CHECKERS();
+  std::string h = outside_check("hexcheck.py", (dir_ / "w.e").string() + " --hexes 60 --volume 60 --min-sj 0.999");
   EXPECT_NE(h.find("irregular 0"), std::string::npos) << h;
   EXPECT_NE(h.find("12 sheets"), std::string::npos) << h;
-  check("exo_check.py", (dir_ / "w.e").string());
-  check("exo_vtk_check.py", (dir_ / "w.e").string());
+  outside_check("exo_check.py", (dir_ / "w.e").string());
+  outside_check("exo_vtk_check.py", (dir_ / "w.e").string());
 }
 
 TEST_F(E2E, SweptPlateWithHoleAndQuarterTorusPassTheCheckersWithSets) {
@@ -225,12 +240,22 @@ TEST_F(E2E, SweptPlateWithHoleAndQuarterTorusPassTheCheckersWithSets) {
                         "export mesh 'torus.e' overwrite\n");
   CliRun rt = hexloom(t);
   ASSERT_EQ(rt.rc, 0) << rt.out;
-  if (!have_checkers()) GTEST_SKIP() << "independent checkers not found at " << HEXLOOM_SHARED_TOOLS;
-  check("hexcheck.py", (dir_ / "plate.e").string() + " --min-sj 0.5");
-  check("exo_check.py", (dir_ / "plate.e").string() + " --min-sj 0.5");
-  check("exo_vtk_check.py", (dir_ / "plate.e").string() + " --min-sj 0.5");
-  check("hexcheck.py", (dir_ / "torus.e").string() + " --min-sj 0.4");
-  check("exo_vtk_check.py", (dir_ / "torus.e").string() + " --min-sj 0.4");
+  ExodusExpect plate;
+  plate.node_sets = plate.side_sets = 1;
+  plate.min_sj = 0.5;
+  plate.volume = 10 * 10 * 2 - std::numbers::pi * 2 * 2 * 2;  // faceted hole: a little more
+  plate.rel_tol = 0.02;
+  expect_valid_exodus(dir_ / "plate.e", plate);
+  ExodusExpect torus;
+  torus.min_sj = 0.4;
+  torus.volume = std::numbers::pi * 0.5 * 0.5 * 2 * std::numbers::pi * 2 / 4;  // a quarter of the torus
+  torus.rel_tol = 0.05;
+  expect_valid_exodus(dir_ / "torus.e", torus);
+  outside_check("hexcheck.py", (dir_ / "plate.e").string() + " --min-sj 0.5");
+  outside_check("exo_check.py", (dir_ / "plate.e").string() + " --min-sj 0.5");
+  outside_check("exo_vtk_check.py", (dir_ / "plate.e").string() + " --min-sj 0.5");
+  outside_check("hexcheck.py", (dir_ / "torus.e").string() + " --min-sj 0.4");
+  outside_check("exo_vtk_check.py", (dir_ / "torus.e").string() + " --min-sj 0.4");
 }
 
 TEST_F(E2E, PillowedWovenCubeStaysValid) {
@@ -239,11 +264,13 @@ TEST_F(E2E, PillowedWovenCubeStaysValid) {
                         "export mesh 'p.e' overwrite\n");
   CliRun r = hexloom(j);
   ASSERT_EQ(r.rc, 0) << r.out;
-  io::ExodusModel m = io::read_exodus((dir_ / "p.e").string());
-  EXPECT_EQ(m.num_elems(), 27u + 54u);  // one new hex per boundary face
-  if (!have_checkers()) GTEST_SKIP() << "independent checkers not found at " << HEXLOOM_SHARED_TOOLS;
-  check("hexcheck.py", (dir_ / "p.e").string() + " --hexes 81 --volume 27 --min-sj 0.2");
-  check("exo_vtk_check.py", (dir_ / "p.e").string() + " --min-sj 0.2");
+  ExodusExpect want;
+  want.elems = 27u + 54u;  // one new hex per boundary face
+  want.min_sj = 0.2;
+  want.volume = 27;
+  expect_valid_exodus(dir_ / "p.e", want);
+  outside_check("hexcheck.py", (dir_ / "p.e").string() + " --hexes 81 --volume 27 --min-sj 0.2");
+  outside_check("exo_vtk_check.py", (dir_ / "p.e").string() + " --min-sj 0.2");
 }
 
 TEST_F(E2E, ExportMeshToVtuForParaView) {
@@ -262,13 +289,17 @@ TEST_F(E2E, SurfaceOnlyJournalExportsQuad4Blocks) {
                         "export mesh 's.e' dimension 3 overwrite\n");
   CliRun r = hexloom(j);
   ASSERT_EQ(r.rc, 0) << r.out;
-  io::ExodusModel m = io::read_exodus((dir_ / "s.e").string());
+  ExodusExpect want;
+  want.elems = 32;  // even, as quadcheck --even asks
+  want.nodes = 9u * 5;
+  want.min_sj = 0.999;
+  const hexloom::test::ExodusFacts f = expect_valid_exodus(dir_ / "s.e", want);
+  const io::ExodusModel& m = f.model;
   ASSERT_EQ(m.blocks.size(), 1u);
   EXPECT_EQ(m.blocks[0].elem_type, "QUAD4");
   EXPECT_EQ(m.blocks[0].name, "top");
-  EXPECT_EQ(m.num_elems(), 32u);
-  if (!have_checkers()) GTEST_SKIP() << "independent checkers not found at " << HEXLOOM_SHARED_TOOLS;
-  check("quadcheck.py", (dir_ / "s.e").string() + " --even --min-sj 0.999");
+  EXPECT_EQ(f.quads.num_quads(), 32u);
+  outside_check("quadcheck.py", (dir_ / "s.e").string() + " --even --min-sj 0.999");
 }
 
 TEST_F(E2E, HardcopyWritesPngAndSvg) {

@@ -8,12 +8,13 @@ target_include_directories(primal_tests PRIVATE ${PROJECT_SOURCE_DIR}/primal/src
 target_link_libraries(primal_tests PRIVATE PkgConfig::CAIRO)
 # Shared fixtures (tests/fixtures/structured.hpp).
 target_include_directories(primal_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-# The weave -> primal pipeline through the CLI, checked by ../shared/tools (runs the hexloom executable).
-hexloom_add_test(primal_cli_tests SOURCES weave_cli_test.cpp DEPENDS hexloom::core LABELS primal)
+# The weave -> primal pipeline through the CLI (runs the hexloom executable), checked in the project
+# (fixtures/exodus_checks.hpp) and by ../shared/tools when they are there.
+hexloom_add_test(primal_cli_tests SOURCES weave_cli_test.cpp DEPENDS hexloom::io hexloom::quality LABELS primal)
 target_compile_definitions(primal_cli_tests PRIVATE HEXLOOM_EXE="$<TARGET_FILE:hexloom>")
 add_dependencies(primal_cli_tests hexloom)
-target_include_directories(primal_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # fixtures/cli_run.hpp
+target_include_directories(primal_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # fixtures/
 # A woven cube with valence-3/5 surface nodes through placement and pillowing, exported and checked.
 hexloom_add_test(primal_weave_tests SOURCES woven_patch_cube_test.cpp woven_knives_test.cpp
   DEPENDS hexloom::primal hexloom::weave hexloom::io LABELS primal)
-target_include_directories(primal_weave_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # fixtures/cli_run.hpp
+target_include_directories(primal_weave_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # fixtures/

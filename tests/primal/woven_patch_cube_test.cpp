@@ -1,6 +1,7 @@
 // A cube with valence-3 and valence-5 nodes on every face (a pillowed patch per face), whisker-woven and taken
 // through the journal's primal steps (placement with untangling and smoothing, automatic pillowing), exported
-// to Exodus and checked by the independent checkers in ../shared/tools.
+// to Exodus and checked in the project (fixtures/exodus_checks.hpp) and by the independent checkers in
+// ../shared/tools when they are there.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -16,7 +17,8 @@
 #include "hexloom/primal/smooth.hpp"
 #include "hexloom/weave/sample_surfaces.hpp"
 #include "hexloom/weave/weave.hpp"
-#include "fixtures/cli_run.hpp"
+#include "fixtures/exodus_checks.hpp"
+#include "fixtures/outside_checkers.hpp"
 
 using namespace hexloom;
 namespace fs = std::filesystem;
@@ -49,18 +51,18 @@ TEST(WovenPatchCube, ExportsValidWithMinScaledJacobianAbove02) {
     em.blocks.push_back(b);
     const fs::path f = fs::temp_directory_path() / ("hexloom_patch_cube_" + std::to_string(::getpid()) + ".e");
     io::write_exodus(em, f.string(), true);
-    const fs::path tools(HEXLOOM_SHARED_TOOLS);
-    ASSERT_TRUE(fs::exists(tools / "hexcheck.py")) << "independent checkers not found at " << tools;
-    test::CliRun exo =
-        test::run_command("/usr/bin/python3 " + (tools / "exo_check.py").string() + " " + f.string() + " --quiet --min-sj 0.2");
-    EXPECT_EQ(exo.rc, 0) << exo.out;
-    test::CliRun vtk = test::run_command("/usr/bin/python3 " + (tools / "exo_vtk_check.py").string() + " " + f.string() +
-                                         " --min-sj 0.2");
-    EXPECT_EQ(vtk.rc, 0) << vtk.out;
     const double volume = static_cast<double>(n) * n * n;
-    test::CliRun hex = test::run_command("/usr/bin/python3 " + (tools / "hexcheck.py").string() + " " + f.string() +
-                                         " --min-sj 0.2 --volume " + std::to_string(volume) + " --rel-tol 0.001");
-    EXPECT_EQ(hex.rc, 0) << hex.out;
+    test::ExodusExpect want;
+    want.elems = hm.num_hexes();
+    want.nodes = hm.num_nodes();
+    want.min_sj = 0.2;
+    want.volume = volume;
+    want.rel_tol = 0.001;
+    const test::ExodusFacts got = test::expect_valid_exodus(f, want);
+    EXPECT_NEAR(got.min_sj, q.min, 1e-9) << "the file's min scaled Jacobian is the mesh's";
+    test::outside_check("exo_check.py", f.string() + " --quiet --min-sj 0.2");
+    test::outside_check("exo_vtk_check.py", f.string() + " --min-sj 0.2");
+    test::outside_check("hexcheck.py", f.string() + " --min-sj 0.2 --volume " + std::to_string(volume) + " --rel-tol 0.001");
     fs::remove(f);
   }
 }
