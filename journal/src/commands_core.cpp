@@ -74,6 +74,8 @@ void register_core_commands(std::vector<CommandDef>& t) {
   t.push_back({{"set"}, "set <setting> ...",
                "Settings. `set echo on|off` echoes commands; `set auto size default <s>` sets the default size; "
                "`set keep invalid mesh on|off` keeps volume meshes with inverted hexes (off: such a mesh is an error); "
+               "`set fill on|off`: where the weave stalls, fill the whole volume by tet dicing (on, the default) or "
+               "report the stall (off); "
                "journal, info, graphics and other GUI settings are accepted and ignored.",
                [](Session& s, Args& a, const EntityList*) {
                  if (a.accept("echo")) {
@@ -89,6 +91,13 @@ void register_core_commands(std::vector<CommandDef>& t) {
                    if (v < 0) a.unexpected("on|off");
                    a.finish();
                    s.keep_invalid_mesh = v == 0;
+                   return;
+                 }
+                 if (a.accept("fill")) {
+                   int v = a.choose({"on", "off"});
+                   if (v < 0) a.unexpected("on|off");
+                   a.finish();
+                   s.fill_after_stall = v == 0;
                    return;
                  }
                  if (a.accept("auto")) {

@@ -150,10 +150,10 @@ void scheme_command(Session& s, Args& a, const EntityList* e) {
     return;
   }
   if (e->type == EntityType::Volume || e->type == EntityType::Body) {
-    int k = a.choose({"map", "weave", "auto", "sweep", "submap", "tetmesh", "polyhedron", "tetprimitive"});
-    if (k < 0) a.unexpected("map, weave, sweep or auto");
-    if (k >= 4)
-      throw JournalError(fmt::format("{}: volume scheme '{}' is not available in hexloom (use map, weave, sweep or auto)",
+    int k = a.choose({"map", "weave", "auto", "sweep", "fill", "submap", "tetmesh", "polyhedron", "tetprimitive"});
+    if (k < 0) a.unexpected("map, weave, sweep, fill or auto");
+    if (k >= 5)
+      throw JournalError(fmt::format("{}: volume scheme '{}' is not available in hexloom (use map, weave, sweep, fill or auto)",
                                      a.command(), a.tokens()[a.position() - 1].text));
     std::array<int, 2> st{0, 0};
     if (k == 3) {
@@ -174,6 +174,7 @@ void scheme_command(Session& s, Args& a, const EntityList* e) {
     VolumeScheme vs = k == 0   ? VolumeScheme::Map
                       : k == 1 ? VolumeScheme::Weave
                       : k == 3 ? VolumeScheme::Sweep
+                      : k == 4 ? VolumeScheme::Fill
                                : VolumeScheme::Auto;
     for (int v : volumes_of(s, *e)) {
       if (k == 3) s.sweep_surfaces[v] = st;
@@ -360,7 +361,7 @@ void register_mesh_commands(std::vector<CommandDef>& t) {
                "Interval count: hard on curves, soft (inherited) on surfaces and volumes.", interval_command});
   t.push_back({{"<entities>", "scheme"},
                "{curve <ids> scheme bias factor <f> [start vertex <v>] | dualbias factor <f> | equal} | {surface <ids> scheme "
-               "map|submap|pave|circle|hole|auto} | {volume <ids> scheme map|weave|auto|sweep [source [surface] <s>] [target [surface] <t>]}",
+               "map|submap|pave|circle|hole|auto} | {volume <ids> scheme map|weave|auto|fill|sweep [source [surface] <s>] [target [surface] <t>]}",
                "Meshing schemes. Surface circle = an O-grid (mapped centre patch and rings of quads) for a face "
                "bounded by a single loop, with an even interval count; surface hole = a polar mapped mesh (spokes by rings) for a "
                "face bounded by an outer loop and one hole, the same interval count on both. Volume auto = sweep for an extrusion or revolution of a non-mapped surface, map for "

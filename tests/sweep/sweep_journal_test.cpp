@@ -90,6 +90,7 @@ TEST(SweepJournal, MergedHalvesSweepConformingly) {
 TEST(SweepJournal, AStalledWeaveNamesTheSweepForExtrusionsAndRevolutions) {
   Quiet q;
   Session s;  // a hexagonal prism: its weave stalls, it is a straight extrusion
+  s.execute_line("set fill off");  // the stall is reported, not filled
   s.execute_line("prism height 2 sides 6 radius 2");
   s.execute_line("volume 1 size 0.75");
   s.execute_line("surface 1 2 scheme pave");  // explicit: no retry with circle caps
@@ -117,7 +118,8 @@ TEST(SweepJournal, AStalledWeaveNamesTheSurfacesWhoseLoopsCrossThemselvesAndTheC
   // and the hint names both caps and the scheme that gives them simple loops; following it meshes the volume
   Quiet q;
   Session s;
-  for (const char* l : {"cylinder height 4 radius 2", "volume 1 size 0.7", "surface 1 2 scheme pave", "volume 1 scheme weave"})
+  for (const char* l : {"set fill off", "cylinder height 4 radius 2", "volume 1 size 0.7", "surface 1 2 scheme pave",
+                        "volume 1 scheme weave"})
     s.execute_line(l);
   std::string e = error_of(s, "mesh volume 1");
   ASSERT_NE(e.find("stalled"), std::string::npos) << e;
@@ -169,7 +171,8 @@ TEST(SweepJournal, NoRetryWhenTheUserMeshedTheSurfacesFirst) {
   // surfaces meshed by an earlier command are the user's: a stalled weave does not remesh them
   Quiet q;
   Session s;
-  for (const char* l : {"cylinder height 4 radius 2", "volume 1 size 0.7", "volume 1 scheme weave", "mesh surface all"})
+  for (const char* l : {"set fill off", "cylinder height 4 radius 2", "volume 1 size 0.7", "volume 1 scheme weave",
+                        "mesh surface all"})
     s.execute_line(l);
   const std::size_t cap_quads = s.mesh.surface_quads.at(1).size();
   std::string e = error_of(s, "mesh volume 1");
@@ -184,8 +187,8 @@ TEST(SweepJournal, AFailedRetryLeavesTheSurfacesAsTheCommandFoundThem) {
   // stall is reported
   Quiet q;
   Session s;
-  for (const char* l : {"brick x 10 y 10 z 2", "cylinder height 4 radius 2", "subtract volume 2 from volume 1",
-                        "volume 1 size 0.8", "volume 1 scheme weave"})
+  for (const char* l : {"set fill off", "brick x 10 y 10 z 2", "cylinder height 4 radius 2",
+                        "subtract volume 2 from volume 1", "volume 1 size 0.8", "volume 1 scheme weave"})
     s.execute_line(l);
   std::string e = error_of(s, "mesh volume 1");
   ASSERT_NE(e.find("stalled"), std::string::npos) << e;

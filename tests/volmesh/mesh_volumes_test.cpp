@@ -33,7 +33,7 @@ struct Case {
 
 /// The volume was meshed: its hexes are valid and bounded by exactly its surface mesh, the ModelMesh holds them,
 /// and the report's summary line is its last message.
-void expect_meshed(const Case& s, const volmesh::VolumeResult& r) {
+void expect_meshed(const Case& s, const volmesh::VolumeResult& r, bool filled = false) {
   SCOPED_TRACE("volume " + std::to_string(r.report.volume));
   EXPECT_TRUE(r.report.error.empty()) << r.report.error;
   ASSERT_GT(r.hexes.num_hexes(), 0u);
@@ -49,8 +49,26 @@ void expect_meshed(const Case& s, const volmesh::VolumeResult& r) {
       << r.report.messages.back().text;
   EXPECT_NE(r.report.messages.back().text.find("(" + r.report.method + ")"), std::string::npos);
   EXPECT_GT(r.report.seconds, 0);
-  EXPECT_EQ(r.report.fill_hexes, 0u);
-  EXPECT_TRUE(r.report.fill_construction.empty());
+  if (!filled) {
+    EXPECT_EQ(r.report.fill_hexes, 0u);
+    EXPECT_TRUE(r.report.fill_construction.empty());
+    return;
+  }
+  // the fill made every hex, the boundary is the diced surface (six quads per quad), stored in the ModelMesh
+  EXPECT_EQ(r.report.scheme, VolumeScheme::Fill);
+  EXPECT_EQ(r.report.fill_hexes, r.hexes.num_hexes());
+  EXPECT_EQ(r.report.fill_construction, "tet dicing");
+  EXPECT_EQ(r.report.fill_hexes, 4 * r.report.fill_tets);
+  EXPECT_EQ(r.report.fill_surface_quads_after, 6 * r.report.fill_surface_quads_before);
+  EXPECT_EQ(r.boundary.num_quads(), r.report.fill_surface_quads_after);
+  EXPECT_GT(r.report.fill_min_scaled_jacobian, 0.0);
+  std::size_t stored = 0;
+  for (int f : s.model.volume_surfaces(r.report.volume)) stored += s.mesh.surface_quads.at(f).size();
+  EXPECT_EQ(stored, r.boundary.num_quads());
+  std::vector<NodeId> l2g;
+  const QuadMesh again = surfmesh::volume_boundary_quads(s.model, s.mesh, r.report.volume, l2g);
+  EXPECT_TRUE(check_valid(again, true).empty());
+  EXPECT_EQ(again.num_quads(), r.boundary.num_quads());
 }
 
 /// Every message of the report was streamed, in order.
@@ -122,6 +140,7 @@ TEST(Volmesh, StalledWeaveIsReportedWithoutRetry) {
   const int v = s.model.cylinder(4, 2);
   s.specs.volumes[v].size = 0.7;
   s.opts.retry.structured_faces = false;
+  s.opts.fill.after_stall = false;
   volmesh::Result r = s.mesh_volume(v, VolumeScheme::Weave);
   ASSERT_FALSE(r.ok());
   const volmesh::VolumeResult& vr = r.volumes[0];
@@ -169,6 +188,7 @@ TEST(Volmesh, FailedRetryIsReportedAndTheSurfacesRestored) {
   Case s;
   const int v = plate_with_hole(s.model);
   s.specs.volumes[v].size = 0.8;
+  s.opts.fill.after_stall = false;
   volmesh::Result r = s.mesh_volume(v, VolumeScheme::Weave);
   ASSERT_FALSE(r.ok());
   const volmesh::VolumeResult& vr = r.volumes[0];
@@ -194,4 +214,59 @@ TEST(Volmesh, FailedRetryIsReportedAndTheSurfacesRestored) {
   QuadMesh surface = surfmesh::volume_boundary_quads(s.model, s.mesh, v, l2g);
   EXPECT_TRUE(check_valid(surface, true).empty());
   expect_streamed(s, r);
+}
+
+TEST(Volmesh, StalledWeaveIsFilledByTetDicing) {
+  // the cylinder at size 0.7 without the structured retry: the weave stalls and the fill meshes the whole volume
+  Case s;
+  const int v = s.model.cylinder(4, 2);
+  s.specs.volumes[v].size = 0.7;
+  s.opts.retry.structured_faces = false;
+  volmesh::Result r = s.mesh_volume(v, VolumeScheme::Weave);
+  ASSERT_TRUE(r.ok()) << r.volumes.back().report.error;
+  const volmesh::VolumeResult& vr = r.volumes[0];
+  EXPECT_EQ(vr.report.weave_end, WeaveEnd::Stalled);
+  EXPECT_GT(vr.report.weave_hexes, 0u);
+  EXPECT_EQ(vr.report.method, "weave stalled, fill: tet dicing");
+  ASSERT_TRUE(vr.weave);  // `list weave` still shows the stalled weave
+  EXPECT_FALSE(vr.weave->complete);
+  const auto& msgs = vr.report.messages;
+  EXPECT_TRUE(std::any_of(msgs.begin(), msgs.end(), [](const volmesh::Message& m) {
+    return m.text.find("the weave stalled with ") != std::string::npos &&
+           m.text.find("filling the whole volume from its surface by tet dicing") != std::string::npos;
+  }));
+  expect_meshed(s, vr, true);
+  expect_streamed(s, r);
+}
+
+TEST(Volmesh, SchemeFillMeshesABrickByTetDicing) {
+  Case s;
+  const int v = s.model.brick(2, 3, 1);
+  s.specs.volumes[v].size = 0.5;
+  volmesh::Result r = s.mesh_volume(v, VolumeScheme::Fill);
+  ASSERT_TRUE(r.ok()) << r.volumes.back().report.error;
+  const volmesh::VolumeResult& vr = r.volumes[0];
+  EXPECT_EQ(vr.report.weave_end, WeaveEnd::NotWoven);
+  EXPECT_EQ(vr.report.method, "fill: tet dicing");
+  expect_meshed(s, vr, true);
+  // every curve mesh was refined with the surfaces: 2x its intervals
+  for (int c : s.model.volume_curves(v)) EXPECT_EQ(s.mesh.curve_nodes.at(c).size() % 2, 1u) << "curve " << c;
+}
+
+TEST(Volmesh, NoFillWhenAMeshedNeighbourSharesASurface) {
+  // two merged bricks: the first is mapped, the second is forced to the fill, which would change their common face
+  Case s;
+  const int a = s.model.brick(1, 1, 1);
+  const int b = s.model.brick(1, 1, 1);
+  s.model.move({b}, {1, 0, 0});
+  s.model.imprint_all();
+  s.model.merge_all();
+  s.specs.default_size = 0.5;
+  ASSERT_TRUE(s.mesh_volume(a, VolumeScheme::Map).ok());
+  volmesh::Result r = s.mesh_volume(b, VolumeScheme::Fill);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.volumes[0].report.error.find("the fill cannot replace its surface mesh: surface "), std::string::npos)
+      << r.volumes[0].report.error;
+  EXPECT_NE(r.volumes[0].report.error.find("is shared with meshed volume 1"), std::string::npos) << r.volumes[0].report.error;
+  EXPECT_FALSE(s.mesh.volume_hexes.count(b));
 }

@@ -23,6 +23,7 @@
 #include "hexloom/surfmesh/surface_mesher.hpp"
 #include "hexloom/sweep/sweep.hpp"
 #include "hexloom/volmesh/model_hexes.hpp"
+#include "fill_volume.hpp"
 
 namespace hexloom::volmesh {
 
@@ -150,15 +151,16 @@ void delete_volume_surface_meshes(VolumeRun& r) {
   delete_unused_curve_meshes(r.model, r.mesh, std::set<int>(curves.begin(), curves.end()));
 }
 
-/// The closed surface mesh of the volume, checked: closed, oriented, an even count. @param[out] l2g node map.
-QuadMesh checked_volume_quads(const VolumeRun& r, std::vector<NodeId>& l2g) {
+/// The closed surface mesh of the volume, checked: closed, oriented, an even count (unless `allow_odd`).
+/// @param[out] l2g node map.
+QuadMesh checked_volume_quads(const VolumeRun& r, std::vector<NodeId>& l2g, bool allow_odd = false) {
   const int v = r.v();
   l2g.clear();
   QuadMesh qm = surfmesh::volume_boundary_quads(r.model, r.mesh, v, l2g);
   if (auto errs = check_valid(qm, true); !errs.empty())
     throw MeshError(fmt::format("volume {}: its surface mesh is not a closed, consistently oriented quad surface: {}",
                                 v, errs.front()));
-  if (qm.num_quads() % 2 != 0)
+  if (qm.num_quads() % 2 != 0 && !allow_odd)
     throw MeshError(fmt::format("volume {}: its surface mesh has an odd number of quads ({}); no all-hex mesh exists",
                                 v, qm.num_quads()));
   return qm;
@@ -275,12 +277,13 @@ void restore_paved(VolumeRun& r, const StructuredRetry& retry) {
 /// What becomes of a stalled weave.
 enum class StallAction {
   Retry,   ///< remesh the faces in StallDecision::faces with structured schemes and weave again
-  Report,  ///< the volume fails with the stall's message
-  // Fill: a guaranteed fill of the stalled weave's cavity (issue 12) goes here
+  Report,  ///< the volume fails with the stall's message (StallDecision::blocker says why it was not filled)
+  Fill,    ///< the whole volume is filled from its surface (FillPolicy)
 };
 struct StallDecision {
   StallAction action = StallAction::Report;
   std::vector<std::pair<int, Scheme>> faces;  ///< Retry: the faces to remesh and their scheme
+  std::string blocker;                         ///< Report: why the fill could not be used (empty: it is off)
 };
 
 // ============================================================================================================
@@ -297,8 +300,44 @@ StallDecision decide_stalled_weave(const VolumeRun& r, const WeaveAttempt& stall
   // loop) or a polar grid (one hole) gives them simple loops. If the user left their scheme to auto and no other
   // meshed volume shares this volume's surfaces, remesh those faces so and weave once more.
   if (!retried && r.opts.retry.structured_faces) d.faces = structured_retry_surfaces(r, stalled.crossed, reports);
-  if (!d.faces.empty()) d.action = StallAction::Retry;
+  if (!d.faces.empty()) {
+    d.action = StallAction::Retry;
+    return d;
+  }
+  // Otherwise the guaranteed fill, unless it would change surface meshes a meshed neighbour uses.
+  if (r.opts.fill.after_stall) {
+    d.blocker = fill_blocker(r.model, r.mesh, r.v());
+    if (d.blocker.empty()) d.action = StallAction::Fill;
+  }
   return d;
+}
+
+/// Fill the whole volume from its surface `qm` (FillPolicy); `stalled`: the weave that stalled, or null (scheme fill,
+/// odd surface). @throw MeshError naming the volume when the tet mesher refuses its surface.
+HexMesh fill_volume(VolumeRun& r, QuadMesh& qm, std::vector<NodeId>& l2g, const std::string& why) {
+  const int v = r.v();
+  Timer t;
+  r.info("mesh", "volume {}: {}; filling the whole volume from its surface by tet dicing (THex)", v, why);
+  VolumeFill vf;
+  try {
+    vf = fill_whole_volume(r.model, r.mesh, v, qm, l2g, r.opts.fill.options);
+  } catch (const MeshError& e) {
+    throw MeshError(fmt::format("volume {}: the fill failed: {}", v, e.what()));
+  }
+  VolumeReport& rep = r.report();
+  rep.fill_hexes = vf.hexes.num_hexes();
+  rep.fill_construction = vf.report.construction;
+  rep.fill_tets = vf.report.tets;
+  rep.fill_surface_quads_before = vf.old_quads;
+  rep.fill_surface_quads_after = vf.report.boundary_quads;
+  rep.fill_seconds = t.seconds();
+  rep.fill_min_scaled_jacobian = vf.report.min_scaled_jacobian;
+  rep.fill_mean_scaled_jacobian = vf.report.mean_scaled_jacobian;
+  r.info("mesh", "volume {}: fill: {} tets (Netgen) diced into {} hexes, min scaled Jacobian {:.3f}, mean {:.3f} "
+         "({:.2f} s); its {} surface quads are each split into two triangles and diced: the surface mesh is now {} quads",
+         v, vf.report.tets, rep.fill_hexes, vf.report.min_scaled_jacobian, vf.report.mean_scaled_jacobian,
+         rep.fill_seconds, vf.old_quads, vf.report.boundary_quads);
+  return std::move(vf.hexes);
 }
 
 /// Weave the volume from `qm` (local ids, `l2g` their ModelMesh nodes), handle its stalls (decide_stalled_weave) and
@@ -311,7 +350,20 @@ HexMesh weave_volume(VolumeRun& r, QuadMesh& qm, std::vector<NodeId>& l2g,
   std::optional<StructuredRetry> retry;
   while (!a.complete()) {
     StallDecision d = decide_stalled_weave(r, a, retry.has_value(), reports);
+    if (d.action == StallAction::Fill) {
+      const WeaveAttempt& first = retry ? retry->first : a;
+      if (retry) {
+        r.info("mesh", "volume {}: the weave with the remeshed faces stalled too; the paved meshes are restored", v);
+        restore_paved(r, *retry);
+        qm = checked_volume_quads(r, l2g);
+      }
+      r.out.weave = first.record;
+      return fill_volume(r, qm, l2g,
+                         fmt::format("the weave stalled with {} faces left after {} hexes", first.result.front_faces,
+                                     first.result.stats.hexes));
+    }
     if (d.action == StallAction::Report) {
+      if (!d.blocker.empty()) a.stall += "\n  not filled: " + d.blocker;
       if (retry) fail_retry(r, *retry, a.stall);
       throw MeshError(a.stall);
     }
@@ -445,10 +497,25 @@ void mesh_volume(VolumeRun& r, const Timer& timer) {
   // logs one line per surface; the surfaces meshed here (not before, by the user) may be remeshed by a retry
   const auto reports = r.mesh_surfaces();
   std::vector<NodeId> l2g;
-  QuadMesh qm = checked_volume_quads(r, l2g);
+  QuadMesh qm = checked_volume_quads(r, l2g, r.opts.fill.after_stall || scheme == VolumeScheme::Fill);
   HexMesh hm;
   VolumeScheme used = VolumeScheme::Auto;
-  if (scheme == VolumeScheme::Map || scheme == VolumeScheme::Auto) {
+  const bool odd = qm.num_quads() % 2 != 0;
+  if (scheme == VolumeScheme::Fill || odd) {
+    if (const std::string why = fill_blocker(r.model, r.mesh, v); !why.empty())
+      throw MeshError(fmt::format("volume {}: {}; the fill cannot replace its surface mesh: {}", v,
+                                  odd ? fmt::format("its surface mesh has an odd number of quads ({}); no all-hex mesh "
+                                                    "with that boundary exists", qm.num_quads())
+                                      : std::string("scheme fill"),
+                                  why));
+    hm = fill_volume(r, qm, l2g,
+                     odd ? fmt::format("its surface mesh has an odd number of quads ({}): no all-hex mesh with that "
+                                       "boundary exists", qm.num_quads())
+                         : std::string("scheme fill"));
+    r.report().method = "fill: tet dicing";
+    used = VolumeScheme::Fill;
+  }
+  if (used == VolumeScheme::Auto && (scheme == VolumeScheme::Map || scheme == VolumeScheme::Auto)) {
     try {
       primal::MapResult m = primal::map_volume(qm);
       hm = std::move(m.hexes);
@@ -461,8 +528,8 @@ void mesh_volume(VolumeRun& r, const Timer& timer) {
   }
   if (used == VolumeScheme::Auto) {
     hm = weave_volume(r, qm, l2g, reports);
-    r.report().method = "weave";
-    used = VolumeScheme::Weave;
+    r.report().method = r.report().fill_hexes ? "weave stalled, fill: tet dicing" : "weave";
+    used = r.report().fill_hexes ? VolumeScheme::Fill : VolumeScheme::Weave;
   }
   if (auto errs = check_valid(hm, &qm); !errs.empty())
     throw MeshError(fmt::format("volume {}: invalid hex mesh ({}), not kept", v, errs.front()));

@@ -52,6 +52,7 @@ class Session {
 
   bool continue_on_error = false;
   bool echo = false;  ///< print each command before running it
+  bool fill_after_stall = true;    ///< `set fill on|off`: the guaranteed fill where the weave stalls (volmesh::FillPolicy)
   bool keep_invalid_mesh = false;  ///< `set keep invalid mesh on`: keep volume meshes with inverted hexes
 
   // ---- state ----

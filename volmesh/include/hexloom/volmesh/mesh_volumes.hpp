@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "hexloom/core/log.hpp"
+#include "hexloom/fill/fill.hpp"
 #include "hexloom/geom/model.hpp"
 #include "hexloom/mesh/hex_mesh.hpp"
 #include "hexloom/mesh/model_mesh.hpp"
@@ -43,6 +44,16 @@ struct RetryPolicy {
   bool structured_faces = true;
 };
 
+/// The guaranteed fill (docs/fill.md): where the weave stalls (after the RetryPolicy), or the surface mesh has an
+/// odd number of quads, the whole volume is filled from its surface by tet dicing (Netgen's tets, four hexes each).
+/// Its boundary is the volume's surface mesh with every quad split into two triangles and diced (six quads each):
+/// the volume's surface and curve meshes are replaced by that refinement, so it is done only when no other meshed
+/// volume shares them (otherwise the stall is reported, saying why). `VolumeScheme::Fill` forces it.
+struct FillPolicy {
+  bool after_stall = true;
+  fill::FillOptions options;
+};
+
 /// A line for the user, in the order it was made.
 struct Message {
   log::Level level = log::Level::Info;
@@ -54,6 +65,7 @@ struct Message {
 struct Options {
   weave::WeaveOptions weave;
   RetryPolicy retry;
+  FillPolicy fill;
   /// Keep a volume mesh with inverted hexes (reported as an error message) instead of failing the volume.
   bool keep_invalid_mesh = false;
   /// Fill VolumeResult::hexes, boundary and nodes (off: the hexes are only stored in the ModelMesh).
@@ -93,10 +105,14 @@ struct VolumeReport {
   /// Faces a retry remeshed and their scheme (they keep it when the retry meshed the volume).
   std::vector<std::pair<int, surfmesh::Scheme>> remeshed_surfaces;
 
-  /// A guaranteed fill of what a stalled weave left (issue 12; not made yet: always 0/empty).
+  /// The guaranteed fill (FillPolicy), when it made the hexes: their count (all of the volume's: the fill replaces
+  /// the stalled weave's partial hexes), the construction ("tet dicing"), its tets, the quads of the volume's surface
+  /// before and after (6 per quad), its time, and the quality of its hexes.
   std::size_t fill_hexes = 0;
   std::string fill_construction;
+  std::size_t fill_tets = 0, fill_surface_quads_before = 0, fill_surface_quads_after = 0;
   double fill_seconds = 0;
+  double fill_min_scaled_jacobian = 0, fill_mean_scaled_jacobian = 0;
 
   double seconds = 0;  ///< the whole volume (the summary line's time)
   double surface_seconds = 0;    ///< surface meshing, remeshing and restoring

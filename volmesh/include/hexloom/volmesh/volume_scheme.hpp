@@ -5,7 +5,8 @@
 
 namespace hexloom::volmesh {
 
-/// Auto = sweep for an extrusion or revolution of a non-mapped surface, map for logical boxes, weave otherwise.
-enum class VolumeScheme { Auto, Map, Weave, Sweep };
+/// Auto = sweep for an extrusion or revolution of a non-mapped surface, map for logical boxes, weave otherwise (and
+/// the fill where the weave stalls). Fill = the guaranteed fill by tet dicing without weaving (docs/fill.md).
+enum class VolumeScheme { Auto, Map, Weave, Sweep, Fill };
 
 }  // namespace hexloom::volmesh

@@ -1,0 +1,147 @@
+// The whole-volume fill of a model volume (see fill_volume.hpp).
+#include "fill_volume.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "hexloom/core/error.hpp"
+#include "hexloom/core/timer.hpp"
+#include "hexloom/primal/projector.hpp"
+#include "hexloom/primal/smooth.hpp"
+#include "hexloom/quality/metrics.hpp"
+
+namespace hexloom::volmesh {
+
+std::string fill_blocker(const geom::Model& model, const ModelMesh& mesh, int v) {
+  const std::vector<int> surfs = model.volume_surfaces(v);
+  const std::set<int> own(surfs.begin(), surfs.end());
+  for (int f : surfs)
+    for (int o : model.surface_volumes(f))
+      if (o != v && mesh.is_meshed(GeomRef::volume(o)))
+        return fmt::format("surface {} is shared with meshed volume {}, whose mesh would no longer conform", f, o);
+  for (int c : model.volume_curves(v))
+    for (int f : model.curve_surfaces(c))
+      if (!own.count(f) && mesh.is_meshed(GeomRef::surface(f)))
+        return fmt::format("curve {} is also on meshed surface {} of another volume, whose mesh would no longer conform",
+                           c, f);
+  return {};
+}
+
+VolumeFill fill_whole_volume(const geom::Model& model, ModelMesh& mesh, int v, QuadMesh& qm, std::vector<NodeId>& l2g,
+                             const fill::FillOptions& opts) {
+  fill::FillOptions fo = opts;
+  fo.smooth = false;  // after the projection below
+  fill::FillResult f = fill::fill_by_tet_dicing(qm, fo);
+  VolumeFill out;
+  out.report = f.report;
+  out.old_quads = qm.num_quads();
+  const std::size_t n0 = qm.num_nodes();
+
+  // renumber: the old surface nodes, the new boundary nodes, the interior
+  std::vector<std::uint32_t> perm(f.hexes.num_nodes(), 0xffffffffu);
+  for (std::size_t i = 0; i < n0; ++i) perm[i] = static_cast<std::uint32_t>(i);
+  std::uint32_t next = static_cast<std::uint32_t>(n0);
+  for (const fill::BoundaryNode& b : f.boundary_nodes) perm[b.node.idx()] = next++;
+  const std::size_t n1 = next;
+  for (auto& p : perm)
+    if (p == 0xffffffffu) p = next++;
+  auto P = [&](NodeId n) { return NodeId{perm[n.idx()]}; };
+
+  // owners of the new boundary nodes: a curve when their edge is a curve edge, else the quad's surface
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> curve_edge;
+  for (int c : model.volume_curves(v))
+    if (auto it = mesh.curve_nodes.find(c); it != mesh.curve_nodes.end())
+      for (std::size_t k = 0; k + 1 < it->second.size(); ++k) {
+        const auto a = it->second[k].v, b = it->second[k + 1].v;
+        curve_edge[{std::min(a, b), std::max(a, b)}] = c;
+      }
+  QuadMesh qb;
+  for (std::size_t i = 0; i < n0; ++i) qb.add_node(qm.position(NodeId{i}), qm.node_owner(NodeId{i}));
+  std::map<std::pair<std::uint32_t, std::uint32_t>, NodeId> mid_of;  // local (old) edge -> new local node
+  for (const fill::BoundaryNode& b : f.boundary_nodes) {
+    GeomRef owner = qm.quad_owner(b.quad);
+    if (b.on_quad_edge) {
+      const auto ga = l2g[b.a.idx()].v, gb = l2g[b.b.idx()].v;
+      if (auto it = curve_edge.find({std::min(ga, gb), std::max(ga, gb)}); it != curve_edge.end())
+        owner = GeomRef::curve(it->second);
+      mid_of[{std::min(b.a.v, b.b.v), std::max(b.a.v, b.b.v)}] = P(b.node);
+    }
+    qb.add_node(f.hexes.position(b.node), owner);
+  }
+  for (std::size_t i = 0; i < f.boundary.num_quads(); ++i) {
+    const Quad& q = f.boundary.quad(QuadId{i});
+    qb.add_quad({P(q[0]), P(q[1]), P(q[2]), P(q[3])}, f.boundary.quad_owner(QuadId{i}));
+  }
+
+  // the new boundary nodes onto their curves and surfaces
+  const primal::Projector proj = primal::geom_projector(model, qb);
+  for (std::size_t n = n0; n < n1; ++n)
+    if (auto p = proj(NodeId{n}, qb.position(NodeId{n}))) qb.set_position(NodeId{n}, *p);
+
+  // the hexes in the new numbering
+  HexMesh& hm = out.hexes;
+  std::vector<Vec3> pos(f.hexes.num_nodes());
+  for (std::size_t i = 0; i < pos.size(); ++i) pos[perm[i]] = f.hexes.position(NodeId{i});
+  for (std::size_t n = n0; n < n1; ++n) pos[n] = qb.position(NodeId{n});
+  for (const Vec3& p : pos) hm.add_node(p);
+  for (const Hex& h : f.hexes.hexes()) hm.add_hex({P(h[0]), P(h[1]), P(h[2]), P(h[3]), P(h[4]), P(h[5]), P(h[6]), P(h[7])});
+
+  // placement of the interior after the projection (boundary fixed)
+  Timer t;
+  if (primal::count_inverted(hm).inverted > 0) primal::untangle(hm);
+  if (opts.smooth) {
+    primal::SmoothOptions so;
+    so.max_sweeps = opts.smooth_sweeps;
+    primal::smooth_shape(hm, so);
+  }
+  out.report.seconds_smooth = t.seconds();
+  double sum = 0, lo = 1e300;
+  out.report.inverted = 0;
+  for (const Hex& h : hm.hexes()) {
+    quality::HexCoords c;
+    for (int k = 0; k < 8; ++k) c[k] = hm.position(h[k]);
+    const double sj = quality::hex_scaled_jacobian(c);
+    sum += sj;
+    lo = std::min(lo, sj);
+    if (sj <= 0) ++out.report.inverted;
+  }
+  out.report.min_scaled_jacobian = hm.num_hexes() ? lo : 0;
+  out.report.mean_scaled_jacobian = hm.num_hexes() ? sum / static_cast<double>(hm.num_hexes()) : 0;
+
+  // the model mesh: new boundary nodes, then the volume's curve and surface meshes refined
+  for (std::size_t n = n0; n < n1; ++n) l2g.push_back(mesh.add_node(qb.position(NodeId{n}), qb.node_owner(NodeId{n})));
+  std::map<std::uint32_t, std::uint32_t> g2l;
+  for (std::size_t i = 0; i < n0; ++i) g2l[l2g[i].v] = static_cast<std::uint32_t>(i);
+  for (int c : model.volume_curves(v)) {
+    auto it = mesh.curve_nodes.find(c);
+    if (it == mesh.curve_nodes.end()) continue;
+    std::vector<NodeId> refined;
+    for (std::size_t k = 0; k < it->second.size(); ++k) {
+      if (k > 0) {
+        const std::uint32_t a = g2l.at(it->second[k - 1].v), b = g2l.at(it->second[k].v);
+        refined.push_back(l2g[mid_of.at({std::min(a, b), std::max(a, b)}).idx()]);
+      }
+      refined.push_back(it->second[k]);
+    }
+    it->second = std::move(refined);
+  }
+  for (int s : model.volume_surfaces(v)) {
+    const bool flip = model.surface_sense(s, v) < 0;
+    std::vector<Quad>& quads = mesh.surface_quads[s];
+    quads.clear();
+    for (std::size_t i = 0; i < qb.num_quads(); ++i) {
+      if (qb.quad_owner(QuadId{i}) != GeomRef::surface(s)) continue;
+      const Quad& q = qb.quad(QuadId{i});
+      Quad g{l2g[q[0].idx()], l2g[q[1].idx()], l2g[q[2].idx()], l2g[q[3].idx()]};
+      if (flip) std::swap(g[1], g[3]);
+      quads.push_back(g);
+    }
+  }
+  qm = std::move(qb);
+  return out;
+}
+
+}  // namespace hexloom::volmesh
