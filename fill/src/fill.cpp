@@ -3,7 +3,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <map>
+#include <set>
+
+#include <fmt/format.h>
 
 #include "hexloom/core/error.hpp"
 #include "hexloom/fill/dice.hpp"
@@ -34,6 +38,17 @@ double split_score(const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& s) {
   const double l1 = norm(n1), l2 = norm(n2);
   const double fold = (l1 > 0 && l2 > 0) ? dot(n1, n2) / (l1 * l2) : -1.0;
   return std::min(min_angle(p, q, r), min_angle(p, r, s)) * (0.5 + 0.5 * fold);
+}
+
+/// 12 (3V)^(2/3) / sum of the squared edge lengths: 1 for a regular tet, 0 for a flat one.
+double tet_mean_ratio(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  const double v = dot(cross(b - a, c - a), d - a) / 6.0;
+  if (v <= 0) return 0;
+  const Vec3 p[4] = {a, b, c, d};
+  double l2 = 0;
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j) l2 += dot(p[i] - p[j], p[i] - p[j]);
+  return 12.0 * std::pow(3.0 * v, 2.0 / 3.0) / l2;
 }
 
 }  // namespace
@@ -77,10 +92,23 @@ FillResult fill_by_tet_dicing(const QuadMesh& surface, const FillOptions& opts) 
   TriSurface tri;
   tri.points.assign(surface.positions().begin(), surface.positions().end());
   std::vector<bool> on02(surface.num_quads());
+  // a diagonal must not be an edge of the surface or another quad's diagonal (two quads sharing two opposite
+  // corners, e.g. around a cone's apex): the triangle surface would not be a manifold
+  std::set<std::pair<std::uint32_t, std::uint32_t>> taken;
+  auto key = [](NodeId a, NodeId b) { return std::make_pair(std::min(a.v, b.v), std::max(a.v, b.v)); };
+  for (const Quad& n : surface.quads())
+    for (int k = 0; k < 4; ++k) taken.insert(key(n[k], n[(k + 1) % 4]));
   for (std::size_t i = 0; i < surface.num_quads(); ++i) {
     const QuadId q{i};
     const Quad& n = surface.quad(q);
     on02[i] = split_on_02(surface, q);
+    const bool free02 = !taken.count(key(n[0], n[2])), free13 = !taken.count(key(n[1], n[3]));
+    if (!free02 && !free13)
+      throw MeshError(fmt::format("fill: quad {} (nodes {} {} {} {}) cannot be split into two triangles: both its "
+                                  "diagonals are edges of the surface or diagonals of other quads",
+                                  i, n[0].v, n[1].v, n[2].v, n[3].v));
+    if (on02[i] ? !free02 : !free13) on02[i] = !on02[i];
+    taken.insert(on02[i] ? key(n[0], n[2]) : key(n[1], n[3]));
     if (on02[i]) {
       tri.triangles.push_back({n[0].v, n[1].v, n[2].v});
       tri.triangles.push_back({n[0].v, n[2].v, n[3].v});
@@ -96,6 +124,16 @@ FillResult fill_by_tet_dicing(const QuadMesh& surface, const FillOptions& opts) 
   const TetMesh tets = tetrahedralize(tri, opts.tets);
   rep.seconds_tets = seconds_since(t0);
   rep.tets = tets.tets.size();
+  {
+    double sum = 0, lo = 1;
+    for (const auto& k : tets.tets) {
+      const double q = tet_mean_ratio(tets.points[k[0]], tets.points[k[1]], tets.points[k[2]], tets.points[k[3]]);
+      sum += q;
+      lo = std::min(lo, q);
+    }
+    rep.tet_min_quality = lo;
+    rep.tet_mean_quality = rep.tets ? sum / static_cast<double>(rep.tets) : 0;
+  }
   t0 = std::chrono::steady_clock::now();
   DicedNodes where;
   out.hexes = dice(tets, &where);

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <map>
 #include <mutex>
@@ -25,6 +26,7 @@ namespace {
 class QuietStdout {
  public:
   QuietStdout() {
+    if (std::getenv("HEXLOOM_NETGEN_VERBOSE")) return;  // Netgen's own progress, for debugging
     std::fflush(stdout);
     saved_ = ::dup(1);
     const int null = ::open("/dev/null", O_WRONLY);
@@ -111,6 +113,7 @@ TetMesh tetrahedralize(const TriSurface& s, const TetOptions& opts) {
     }
     nglib::Ng_Meshing_Parameters mp;
     mp.maxh = opts.max_size > 0 ? opts.max_size : opts.size_factor * mean_edge_length(s);
+    nglib::Ng_RestrictMeshSizeGlobal(m, mp.maxh);  // the parameter alone does not bound the interior size
     mp.grading = opts.grading;
     mp.optsteps_3d = opts.optimize_steps;
     nglib::Ng_Result r = nglib::NG_ERROR;

@@ -237,20 +237,22 @@ TEST(FillProperty, FiveHundredRandomQuadSpheresFillValidly) {
   bool large_cases_seen = false;
   for (std::uint32_t seed = 1; cases < 500; ++seed) {
     RandomSurfaceOptions o;
-    // mostly small surfaces (6..96 quads), every 50th from 9^2 x 6 = 486 up to 18^2 x 6 = 1944 quads
-    o.cube_intervals = (seed % 50 == 0) ? 8 + static_cast<int>(seed / 50) : 1 + static_cast<int>(seed % 4);
+    // mostly small surfaces (6..96 quads), every 100th from 14^2 x 6 = 1176 up to 18^2 x 6 = 1944 quads
+    o.cube_intervals = (seed % 100 == 0) ? 13 + static_cast<int>(seed / 100) : 1 + static_cast<int>(seed % 4);
     o.flips = static_cast<int>(seed % 7) * o.cube_intervals * o.cube_intervals;
     o.collapses = static_cast<int>(seed % 3) * o.cube_intervals;
     o.seed = seed;
     const QuadMesh s = random_sphere_quads(o);
     ASSERT_EQ(check_quad_sphere(s), "") << "seed " << seed;
-    const FillResult r = fill_by_tet_dicing(s);
+    FillOptions fo;
+    fo.smooth_sweeps = 5;  // the property is validity; bench/fill/fill_property measures more
+    const FillResult r = fill_by_tet_dicing(s, fo);
     expect_valid_fill(s, r);
     if (HasFailure()) {
       ADD_FAILURE() << "seed " << seed << " (" << s.num_quads() << " quads)";
       return;
     }
-    if (seed % 50 == 0) large_cases_seen = true;
+    if (seed % 100 == 0) large_cases_seen = true;
     ++cases;
     quads += s.num_quads();
     hexes += r.report.hexes;

@@ -90,13 +90,24 @@ VolumeFill fill_whole_volume(const geom::Model& model, ModelMesh& mesh, int v, Q
   for (const Hex& h : f.hexes.hexes()) hm.add_hex({P(h[0]), P(h[1]), P(h[2]), P(h[3]), P(h[4]), P(h[5]), P(h[6]), P(h[7])});
 
   // placement of the interior after the projection (boundary fixed)
+  // The new boundary nodes slide on their curves and surfaces (the volume's own nodes stay where they are).
   Timer t;
-  if (primal::count_inverted(hm).inverted > 0) primal::untangle(hm);
+  primal::BoundaryOptions bo;
+  bo.mode = primal::BoundaryMode::Slide;
+  bo.projector = proj;
+  for (std::size_t i = 0; i < n0; ++i) bo.fixed_nodes.push_back(NodeId{i});
+  if (primal::count_inverted(hm).inverted > 0) {
+    primal::UntangleOptions uo;
+    uo.boundary = bo;
+    primal::untangle(hm, uo);
+  }
   if (opts.smooth) {
     primal::SmoothOptions so;
+    so.boundary = bo;
     so.max_sweeps = opts.smooth_sweeps;
     primal::smooth_shape(hm, so);
   }
+  for (std::size_t n = n0; n < n1; ++n) qb.set_position(NodeId{n}, hm.position(NodeId{n}));
   out.report.seconds_smooth = t.seconds();
   double sum = 0, lo = 1e300;
   out.report.inverted = 0;

@@ -11,6 +11,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <cstring>
 
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/timer.hpp"
@@ -318,6 +319,7 @@ HexMesh fill_volume(VolumeRun& r, QuadMesh& qm, std::vector<NodeId>& l2g, const 
   const int v = r.v();
   Timer t;
   r.info("mesh", "volume {}: {}; filling the whole volume from its surface by tet dicing (THex)", v, why);
+  r.report().fill_construction = "tet dicing";  // tried (also when it fails)
   VolumeFill vf;
   try {
     vf = fill_whole_volume(r.model, r.mesh, v, qm, l2g, r.opts.fill.options);
@@ -343,7 +345,7 @@ HexMesh fill_volume(VolumeRun& r, QuadMesh& qm, std::vector<NodeId>& l2g, const 
 /// Weave the volume from `qm` (local ids, `l2g` their ModelMesh nodes), handle its stalls (decide_stalled_weave) and
 /// place the hexes. A retry replaces `qm` and `l2g` by those of the remeshed surfaces. @throw MeshError on a stall
 /// that is reported.
-HexMesh weave_volume(VolumeRun& r, QuadMesh& qm, std::vector<NodeId>& l2g,
+HexMesh weave_with_retry(VolumeRun& r, QuadMesh& qm, std::vector<NodeId>& l2g,
                      const std::vector<surfmesh::SurfaceMeshReport>& reports) {
   const int v = r.v();
   WeaveAttempt a = weave_once(r, qm);
@@ -396,6 +398,30 @@ HexMesh weave_volume(VolumeRun& r, QuadMesh& qm, std::vector<NodeId>& l2g,
   } catch (const MeshError& e) {
     if (retry) fail_retry(r, *retry, e.what());
     throw;
+  }
+}
+
+/// Whether the fill may replace the volume's surface mesh (FillPolicy on, no meshed neighbour); `why` says why not.
+bool fill_allowed(const VolumeRun& r, std::string* why = nullptr) {
+  if (!r.opts.fill.after_stall) return false;
+  std::string b = fill_blocker(r.model, r.mesh, r.v());
+  if (why) *why = b;
+  return b.empty();
+}
+
+/// The weave (weave_with_retry); when it ends with a stall that is reported after a retry (the remeshing or the
+/// second weave failed and the paved meshes were restored), the fill takes the volume instead if it may.
+HexMesh weave_volume(VolumeRun& r, QuadMesh& qm, std::vector<NodeId>& l2g,
+                     const std::vector<surfmesh::SurfaceMeshReport>& reports) {
+  try {
+    return weave_with_retry(r, qm, l2g, reports);
+  } catch (const MeshError& e) {
+    if (r.report().retries == 0 || r.report().weave_end != WeaveEnd::Stalled || !r.report().fill_construction.empty() ||
+        !fill_allowed(r))
+      throw;
+    qm = checked_volume_quads(r, l2g, true);
+    const std::string head(e.what(), std::find(e.what(), e.what() + std::strlen(e.what()), '\n'));
+    return fill_volume(r, qm, l2g, fmt::format("the retry did not close the weave ({})", head));
   }
 }
 
@@ -534,6 +560,17 @@ void mesh_volume(VolumeRun& r, const Timer& timer) {
   if (auto errs = check_valid(hm, &qm); !errs.empty())
     throw MeshError(fmt::format("volume {}: invalid hex mesh ({}), not kept", v, errs.front()));
   primal::InversionCount inv = primal::count_inverted(hm);
+  if (inv.inverted > 0 && used == VolumeScheme::Weave && fill_allowed(r)) {
+    // a complete weave whose hexes no placement makes valid: the fill takes the volume
+    hm = fill_volume(r, qm, l2g,
+                     fmt::format("{} woven hexes stay inverted after placement (min scaled Jacobian {:.3f})",
+                                 inv.inverted, inv.min_sj));
+    r.report().method = "weave inverted, fill: tet dicing";
+    used = VolumeScheme::Fill;
+    if (auto errs = check_valid(hm, &qm); !errs.empty())
+      throw MeshError(fmt::format("volume {}: invalid hex mesh ({}), not kept", v, errs.front()));
+    inv = primal::count_inverted(hm);
+  }
   if (inv.inverted > 0) {
     // CUBIT prints "Negative Jacobian Element Generated"; a solver cannot use such a mesh
     std::string msg = fmt::format("volume {}: {} hex{} inverted (min scaled Jacobian {:.3f}) after untangling ({})", v,

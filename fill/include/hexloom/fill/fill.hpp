@@ -20,7 +20,7 @@ struct FillOptions {
   TetOptions tets;
   /// Shape smoothing of the interior nodes after dicing (boundary fixed; never inverts a valid hex).
   bool smooth = true;
-  int smooth_sweeps = 10;
+  int smooth_sweeps = 20;
 };
 
 struct FillReport {
@@ -28,6 +28,8 @@ struct FillReport {
   std::size_t surface_quads = 0, triangles = 0, tets = 0, hexes = 0, boundary_quads = 0;
   double seconds_tets = 0, seconds_dice = 0, seconds_smooth = 0;
   double min_scaled_jacobian = 0, mean_scaled_jacobian = 0;
+  /// Mean ratio of the tets (1 regular, 0 flat), minimum and mean: the dicing inherits their shape.
+  double tet_min_quality = 0, tet_mean_quality = 0;
   std::size_t inverted = 0;  ///< hexes with a non-positive scaled Jacobian
 };
 

@@ -25,9 +25,11 @@ struct TetMesh {
 };
 
 struct TetOptions {
-  /// Largest tet edge inside (0: from the surface's mean edge length times `grading_size_factor`).
+  /// Largest tet edge inside (0: the surface's mean edge length, diagonals included, times `size_factor`).
   double max_size = 0;
-  double size_factor = 1.5;  ///< with max_size 0: max size = this x the surface's mean edge length
+  /// With max_size 0. Measured (bench/fill/fill_probe, docs/fill.md): 0.7 gives better tets than 1.5 on a paved
+  /// cylinder (mean ratio min 0.48 / mean 0.87 against 0.59 / 0.80) and a mapped torus (0.16 / 0.76 against 0.07 / 0.46).
+  double size_factor = 0.7;
   double grading = 0.3;      ///< Netgen's grading (0 uniform .. 1 aggressive)
   int optimize_steps = 3;    ///< Netgen's 3-D optimisation steps
 };
