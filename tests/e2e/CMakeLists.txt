@@ -9,3 +9,8 @@ hexloom_add_test(circle_weave_tests SOURCES circle_weave_test.cpp DEPENDS hexloo
 target_compile_definitions(circle_weave_tests PRIVATE HEXLOOM_EXE="$<TARGET_FILE:hexloom>")
 add_dependencies(circle_weave_tests hexloom)
 target_include_directories(circle_weave_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # fixtures/cli_run.hpp, exodus_checks.hpp, outside_checkers.hpp
+# shapes the weave does not close, meshed by the guaranteed fill (docs/fill.md)
+hexloom_add_test(fill_cli_tests SOURCES fill_cli_test.cpp DEPENDS hexloom::io hexloom::quality LABELS e2e)
+target_compile_definitions(fill_cli_tests PRIVATE HEXLOOM_EXE="$<TARGET_FILE:hexloom>")
+add_dependencies(fill_cli_tests hexloom)
+target_include_directories(fill_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -1,0 +1,99 @@
+// End to end: shapes whose weave stalls (or leaves inverted hexes) mesh all-hex through the guaranteed fill (tet
+// dicing, docs/fill.md): the journal ends with "fill: tet dicing" in the summary line and exports a file that the
+// in-project checks (fixtures/exodus_checks.hpp) and the independent checkers accept: valid hexes, positive scaled
+// Jacobians, the CAD volume.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <string>
+
+#include "fixtures/cli_run.hpp"
+#include "fixtures/exodus_checks.hpp"
+#include "fixtures/outside_checkers.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Shape {
+  const char* name;
+  const char* journal;  ///< the model and its mesh settings; `mesh volume 1` and the export are added
+  double volume;        ///< of the CAD model
+  const char* method;   ///< the summary line's method
+};
+
+constexpr double kPi = std::numbers::pi;
+
+const Shape kShapes[] = {
+    {"pyramid", "pyramid height 2 sides 4 radius 1.5 top 0\nvolume 1 size 0.4\nvolume 1 scheme weave\n",
+     4.5 * 2 / 3, "(weave stalled, fill: tet dicing)"},
+    {"cone", "frustum height 3 radius 1.5 top 0\nvolume 1 size 0.4\nvolume 1 scheme weave\n", kPi * 2.25 * 3 / 3,
+     "(weave stalled, fill: tet dicing)"},
+    {"paved_cylinder", "cylinder height 4 radius 2\nvolume 1 size 0.5\nsurface 1 2 scheme pave\nvolume 1 scheme weave\n",
+     kPi * 4 * 4, "(weave stalled, fill: tet dicing)"},
+    {"hollow_sphere",
+     "sphere radius 2\nsphere radius 1\nsubtract volume 2 from volume 1\nvolume 1 size 0.4\nvolume 1 scheme weave\n",
+     4.0 / 3 * kPi * (8 - 1), "(weave inverted, fill: tet dicing)"},
+    {"forced_brick", "brick x 2 y 1 z 1\nvolume 1 size 0.5\nvolume 1 scheme fill\n", 2.0, "(fill: tet dicing)"},
+};
+
+class FillCli : public ::testing::TestWithParam<Shape> {};
+
+TEST_P(FillCli, MeshesAllHexAndPassesTheCheckers) {
+  const Shape& s = GetParam();
+  const fs::path dir = fs::temp_directory_path() / ("hexloom_fill_" + std::string(s.name) + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path jou = dir / "f.jou", exo = dir / "f.e";
+  std::ofstream(jou) << s.journal << "mesh volume 1\nblock 1 volume 1\nexport mesh \"" << exo.string() << "\" overwrite\n";
+  const auto r = hexloom::test::run_command(std::string(HEXLOOM_EXE) + " " + jou.string());
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find(s.method), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("filling the whole volume from its surface by tet dicing"), std::string::npos) << r.out;
+  hexloom::test::ExodusExpect want;
+  want.min_sj = 0;  // every hex positive; the measured minimum is in docs/fill.md
+  want.volume = s.volume;
+  want.rel_tol = 0.03;  // the faceted surface of the curved shapes
+  hexloom::test::expect_valid_exodus(exo, want);
+  using hexloom::test::outside_check;
+  outside_check("exo_check.py", exo.string());
+  outside_check("exo_vtk_check.py", exo.string());
+  outside_check("hexcheck.py", exo.string() + " --volume " + std::to_string(s.volume) + " --rel-tol 0.03");
+  if (!HasFailure()) fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shapes, FillCli, ::testing::ValuesIn(kShapes),
+                         [](const ::testing::TestParamInfo<Shape>& i) { return std::string(i.param.name); });
+
+}  // namespace
+
+namespace {
+
+TEST(FillCliSets, SideAndNodeSetsOfAFilledVolumeAreItsDicedFaces) {
+  // a 2x1x1 brick at size 0.5, forced to the fill: its surface 1 (the z = +0.5 face, 4x2 quads) becomes 48 diced quads
+  const fs::path dir = fs::temp_directory_path() / ("hexloom_fill_sets_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path jou = dir / "s.jou", exo = dir / "s.e";
+  std::ofstream(jou) << "brick x 2 y 1 z 1\nvolume 1 size 0.5\nvolume 1 scheme fill\nmesh volume 1\nblock 1 volume 1\n"
+                        "sideset 1 surface 1\nnodeset 2 surface 1\nexport mesh \""
+                     << exo.string() << "\" overwrite\n";
+  const auto r = hexloom::test::run_command(std::string(HEXLOOM_EXE) + " " + jou.string());
+  ASSERT_EQ(r.rc, 0) << r.out;
+  hexloom::test::ExodusExpect want;
+  want.node_sets = 1;
+  want.side_sets = 1;
+  want.volume = 2.0;
+  const hexloom::test::ExodusFacts f = hexloom::test::expect_valid_exodus(exo, want);
+  EXPECT_EQ(f.side_faces, 6u * 4 * 2);
+  // its nodes: the 4x2 grid refined 2x (corners, edge midpoints and the diagonals' midpoints at the quad centres:
+  // 9 x 5) and the two triangle centroids of each quad
+  ASSERT_EQ(f.model.node_sets.size(), 1u);
+  EXPECT_EQ(f.model.node_sets[0].nodes.size(), 9u * 5 + 2 * 8);
+  if (!HasFailure()) fs::remove_all(dir);
+}
+
+}  // namespace
