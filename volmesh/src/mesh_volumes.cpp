@@ -504,6 +504,13 @@ bool try_sweep(VolumeRun& r, std::optional<sweep::SweepPlan> plan, bool auto_swe
   if (auto errs = check_valid(hm, &qm); !errs.empty())
     throw MeshError(fmt::format("volume {}: invalid swept mesh ({}), not kept", v, errs.front()));
   primal::InversionCount inv = primal::count_inverted(hm);
+  if (inv.inverted > 0 && auto_sweep && !r.opts.keep_invalid_mesh) {
+    // scheme auto picked the sweep: mesh the volume the usual way (its swept surface meshes stay)
+    r.info("mesh", "volume {}: not swept ({} swept hexes are inverted, min scaled Jacobian {:.3f}); mapping or weaving "
+           "instead", v, inv.inverted, inv.min_sj);
+    r.report().method.clear();
+    return false;
+  }
   if (inv.inverted > 0 && !r.opts.keep_invalid_mesh)
     throw MeshError(fmt::format("volume {}: {} swept hexes are inverted (min scaled Jacobian {:.3f}); not kept", v,
                                 inv.inverted, inv.min_sj));
