@@ -34,7 +34,7 @@ echo "== bash scripts/run_example.sh: exit $example_rc, $((t1 - t0)) s"
 tail -3 "$tmp/example.log"
 echo
 echo "== bash scripts/run_tests.sh: exit $tests_rc, $((t2 - t1)) s (build and tests)"
-grep -E "tests passed|tests failed out of|Total Test time" "$tmp/tests.log" || tail -20 "$tmp/tests.log"
+grep -E "tests passed|tests failed out of|Total Test time|^tests skipped for lack" "$tmp/tests.log" || tail -20 "$tmp/tests.log"
 total=$(sed -n 's/.*tests failed out of \([0-9]*\).*/\1/p' "$tmp/tests.log" | tail -1)
 failed=$(sed -n 's/.* \([0-9]*\) tests failed out of.*/\1/p' "$tmp/tests.log" | tail -1)
 skipped=$(grep -c "(Skipped)" "$tmp/tests.log" || true)
