@@ -121,7 +121,25 @@ FillResult fill_by_tet_dicing(const QuadMesh& surface, const FillOptions& opts) 
 
   // 2. tets, 3. dicing
   auto t0 = std::chrono::steady_clock::now();
-  const TetMesh tets = tetrahedralize(tri, opts.tets);
+  TetMesh tets;
+  try {
+    tets = tetrahedralize(tri, opts.tets);
+  } catch (const MeshError& e) {
+    // say which quads cross each other, when some do
+    const std::vector<TriangleCrossing> c = find_crossings(tri, 3);
+    if (c.empty()) throw;
+    std::string where;
+    for (const TriangleCrossing& x : c) {
+      auto name = [&](std::uint32_t t) {
+        const QuadId q{t / 2};
+        const GeomRef o = surface.quad_owner(q);
+        return o.valid() ? fmt::format("quad {} of surface {}", q.v, o.id) : fmt::format("quad {}", q.v);
+      };
+      where += fmt::format("{}{} crosses {} at ({:.4g}, {:.4g}, {:.4g})", where.empty() ? "" : "; ", name(x.a),
+                           name(x.b), x.at.x, x.at.y, x.at.z);
+    }
+    throw MeshError(fmt::format("{}: the surface mesh crosses itself: {}", e.what(), where));
+  }
   rep.seconds_tets = seconds_since(t0);
   rep.tets = tets.tets.size();
   {

@@ -12,6 +12,9 @@
 #include <exception>
 #include <map>
 #include <mutex>
+#include <optional>
+#include <set>
+#include <algorithm>
 
 #include "hexloom/core/error.hpp"
 
@@ -67,7 +70,72 @@ double signed_volume6(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d
   return dot(cross(b - a, c - a), d - a);
 }
 
+/// Where segment (p, q) passes through triangle (a, b, c) or its edges, if it does (not counting touching at an end
+/// of the segment).
+std::optional<Vec3> segment_through_triangle(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 d = q - p, e1 = b - a, e2 = c - a;
+  const Vec3 h = cross(d, e2);
+  const double det = dot(e1, h);
+  const double scale = norm(e1) * norm(e2) * norm(d);
+  if (std::abs(det) <= 1e-12 * scale) return std::nullopt;  // parallel (coplanar overlaps are not looked for)
+  const Vec3 s = p - a;
+  const double u = dot(s, h) / det;
+  if (u < 0 || u > 1) return std::nullopt;
+  const Vec3 k = cross(s, e1);
+  const double v = dot(d, k) / det;
+  if (v < 0 || u + v > 1) return std::nullopt;
+  const double t = dot(e2, k) / det;
+  if (t <= 0 || t >= 1) return std::nullopt;
+  return p + t * d;
+}
+
 }  // namespace
+
+std::vector<TriangleCrossing> find_crossings(const TriSurface& s, std::size_t limit) {
+  std::vector<TriangleCrossing> out;
+  if (s.triangles.empty()) return out;
+  BBox all;
+  double edge = 0;
+  for (const auto& t : s.triangles)
+    for (int k = 0; k < 3; ++k) {
+      all.add(s.points[t[k]]);
+      edge = std::max(edge, norm(s.points[t[(k + 1) % 3]] - s.points[t[k]]));
+    }
+  const double cell = std::max(edge, 1e-12);
+  auto index = [&](double x, double lo) { return static_cast<long>(std::floor((x - lo) / cell)); };
+  std::map<std::array<long, 3>, std::vector<std::uint32_t>> grid;
+  for (std::uint32_t i = 0; i < s.triangles.size(); ++i) {
+    BBox b;
+    for (auto n : s.triangles[i]) b.add(s.points[n]);
+    for (long x = index(b.lo.x, all.lo.x); x <= index(b.hi.x, all.lo.x); ++x)
+      for (long y = index(b.lo.y, all.lo.y); y <= index(b.hi.y, all.lo.y); ++y)
+        for (long z = index(b.lo.z, all.lo.z); z <= index(b.hi.z, all.lo.z); ++z) grid[{x, y, z}].push_back(i);
+  }
+  std::set<std::pair<std::uint32_t, std::uint32_t>> seen;
+  for (const auto& [key, tris] : grid) {
+    (void)key;
+    for (std::size_t i = 0; i < tris.size(); ++i)
+      for (std::size_t j = i + 1; j < tris.size(); ++j) {
+        const auto &A = s.triangles[tris[i]], &B = s.triangles[tris[j]];
+        bool share = false;
+        for (auto a : A)
+          for (auto b : B) share = share || a == b;
+        if (share) continue;
+        const auto pair = std::minmax(tris[i], tris[j]);
+        if (!seen.insert(pair).second) continue;
+        std::optional<Vec3> at;
+        for (int k = 0; k < 3 && !at; ++k)
+          at = segment_through_triangle(s.points[A[k]], s.points[A[(k + 1) % 3]], s.points[B[0]], s.points[B[1]], s.points[B[2]]);
+        for (int k = 0; k < 3 && !at; ++k)
+          at = segment_through_triangle(s.points[B[k]], s.points[B[(k + 1) % 3]], s.points[A[0]], s.points[A[1]], s.points[A[2]]);
+        if (at) {
+          out.push_back({pair.first, pair.second, *at});
+          if (out.size() >= limit) return out;
+        }
+      }
+  }
+  return out;
+}
 
 std::string check_tri_surface(const TriSurface& s) {
   if (s.triangles.empty()) return "the surface has no triangles";

@@ -212,8 +212,15 @@ TEST(Fill, OpenSurfaceIsRefusedNamingTheEdge) {
 TEST(Fill, SelfIntersectingSurfaceIsRefused) {
   QuadMesh m;
   add_cube(m, 1, 1.0, {0, 0, 0}, false);
-  add_cube(m, 1, 1.0, {0.5, 0.5, 0.5}, false);  // two overlapping cubes given as one surface
-  EXPECT_THROW(fill_by_tet_dicing(m), MeshError);
+  add_cube(m, 1, 1.0, {0.45, 0.55, 0.6}, false);  // two overlapping cubes given as one surface
+  try {
+    fill_by_tet_dicing(m);
+    FAIL() << "a self-intersecting surface was accepted";
+  } catch (const MeshError& e) {
+    const std::string w = e.what();
+    EXPECT_NE(w.find("the surface mesh crosses itself: quad "), std::string::npos) << w;
+    EXPECT_NE(w.find(" crosses quad "), std::string::npos) << w;
+  }
 }
 
 TEST(RandomSurfaces, AreClosedEvenSimpleSpheres) {
@@ -266,4 +273,26 @@ TEST(FillProperty, FiveHundredRandomQuadSpheresFillValidly) {
   EXPECT_LE(smallest, 6u);
   EXPECT_TRUE(large_cases_seen);
   EXPECT_GE(largest, 1500u);
+}
+
+TEST(Tets, CrossingTrianglesAreFoundAndACleanSurfaceHasNone) {
+  QuadMesh m;
+  add_cube(m, 2, 0.5, {0, 0, 0}, false);
+  TriSurface s;
+  s.points.assign(m.positions().begin(), m.positions().end());
+  for (const Quad& q : m.quads()) {
+    s.triangles.push_back({q[0].v, q[1].v, q[2].v});
+    s.triangles.push_back({q[0].v, q[2].v, q[3].v});
+  }
+  EXPECT_TRUE(find_crossings(s).empty());
+  // a triangle through the cube's top face
+  const auto n = static_cast<std::uint32_t>(s.points.size());
+  s.points.push_back({0.4, 0.4, 0.5});
+  s.points.push_back({0.6, 0.45, 0.5});
+  s.points.push_back({0.5, 0.5, 1.5});
+  s.triangles.push_back({n, n + 1, n + 2});
+  const auto c = find_crossings(s);
+  ASSERT_FALSE(c.empty());
+  EXPECT_EQ(c[0].b, static_cast<std::uint32_t>(s.triangles.size() - 1));
+  EXPECT_NEAR(c[0].at.z, 1.0, 1e-9);
 }

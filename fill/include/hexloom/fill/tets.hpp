@@ -38,6 +38,14 @@ struct TetOptions {
 /// triangle, edges in one triangle or in more than two, edges used twice in the same direction.
 std::string check_tri_surface(const TriSurface& s);
 
+/// Pairs of triangles of `s` that cross each other (an edge of one passes through the other), among pairs that
+/// share no point; at most `limit` pairs, each with a point of the crossing. O(n) expected (a bucket grid).
+struct TriangleCrossing {
+  std::uint32_t a = 0, b = 0;  ///< triangle indices, a < b
+  Vec3 at;
+};
+std::vector<TriangleCrossing> find_crossings(const TriSurface& s, std::size_t limit = 8);
+
 /// Tetrahedralize the region enclosed by `s`, keeping its triangles. Throws MeshError (with the mesher's
 /// reason) when the surface is not closed or the mesher refuses it (e.g. a self-intersecting surface).
 TetMesh tetrahedralize(const TriSurface& s, const TetOptions& opts = {});
