@@ -59,31 +59,13 @@ std::string check(const Surf& s) {
   return {};
 }
 
-Surf cube_surface(int n, std::vector<Vec3>& pos) {
+/// The topology of cube_surface(n, 2 / n, (-1, -1, -1)) with its positions.
+Surf cube_topology(int n, std::vector<Vec3>& pos) {
+  const QuadMesh m = cube_surface(n, 2.0 / n, Vec3{-1, -1, -1});
+  pos.assign(m.positions().begin(), m.positions().end());
   Surf s;
-  std::map<std::array<int, 3>, std::uint32_t> id;
-  auto node = [&](int i, int j, int k) {
-    auto [it, fresh] = id.try_emplace({i, j, k}, static_cast<std::uint32_t>(pos.size()));
-    if (fresh) pos.push_back(Vec3{2.0 * i / n - 1, 2.0 * j / n - 1, 2.0 * k / n - 1});
-    return it->second;
-  };
-  // each face: (axis, side); quads counter-clockwise seen from outside
-  for (int axis = 0; axis < 3; ++axis)
-    for (int side = 0; side < 2; ++side)
-      for (int a = 0; a < n; ++a)
-        for (int b = 0; b < n; ++b) {
-          auto at = [&](int u, int v) {
-            std::array<int, 3> c{};
-            c[axis] = side * n;
-            c[(axis + 1) % 3] = u;
-            c[(axis + 2) % 3] = v;
-            return node(c[0], c[1], c[2]);
-          };
-          Q4 q{at(a, b), at(a + 1, b), at(a + 1, b + 1), at(a, b + 1)};
-          if (side == 0) std::swap(q[1], q[3]);
-          s.quads.push_back(q);
-        }
-  s.nodes = pos.size();
+  s.nodes = m.num_nodes();
+  for (const Quad& q : m.quads()) s.quads.push_back({q[0].v, q[1].v, q[2].v, q[3].v});
   return s;
 }
 
@@ -152,6 +134,32 @@ bool outward(const Surf& s, const std::vector<Vec3>& pos) {
 
 }  // namespace
 
+QuadMesh cube_surface(int n, double edge, Vec3 origin, bool inward) {
+  QuadMesh m;
+  std::map<std::array<int, 3>, NodeId> id;
+  auto node = [&](int i, int j, int k) {
+    auto [it, fresh] = id.try_emplace({i, j, k}, NodeId{});
+    if (fresh) it->second = m.add_node(origin + edge * Vec3{double(i), double(j), double(k)});
+    return it->second;
+  };
+  for (int axis = 0; axis < 3; ++axis)
+    for (int side = 0; side < 2; ++side)
+      for (int a = 0; a < n; ++a)
+        for (int b = 0; b < n; ++b) {
+          auto at = [&](int u, int v) {
+            std::array<int, 3> c{};
+            c[axis] = side * n;
+            c[(axis + 1) % 3] = u;
+            c[(axis + 2) % 3] = v;
+            return node(c[0], c[1], c[2]);
+          };
+          Quad q{at(a, b), at(a + 1, b), at(a + 1, b + 1), at(a, b + 1)};
+          if ((side == 0) != inward) std::swap(q[1], q[3]);
+          m.add_quad(q);
+        }
+  return m;
+}
+
 std::string check_quad_sphere(const QuadMesh& m) {
   Surf s;
   s.nodes = m.num_nodes();
@@ -165,7 +173,7 @@ namespace {
 bool attempt(const RandomSurfaceOptions& o, std::uint32_t seed, QuadMesh& out) {
   std::mt19937 rng(seed);
   std::vector<Vec3> pos;
-  Surf s = cube_surface(std::max(1, o.cube_intervals), pos);
+  Surf s = cube_topology(std::max(1, o.cube_intervals), pos);
   for (int i = 0; i < o.flips; ++i) try_flip(s, rng);
   for (int i = 0; i < o.collapses; ++i) {
     if (o.keep_even) {

@@ -46,29 +46,13 @@ double min_sj(const HexMesh& m) {
   return lo;
 }
 
-/// n x n x n grid cube [0, n]^3 surface, outward; with `reversed`, inward (a cavity wall), shifted by `off`.
+/// Append the n x n x n cube surface origin + [0, n scale]^3 (fill::cube_surface) to `m`.
 void add_cube(QuadMesh& m, int n, double scale, Vec3 off, bool reversed) {
-  std::map<std::array<int, 3>, NodeId> id;
-  auto node = [&](int i, int j, int k) {
-    auto [it, fresh] = id.try_emplace({i, j, k}, NodeId{});
-    if (fresh) it->second = m.add_node(off + scale * Vec3{double(i), double(j), double(k)});
-    return it->second;
-  };
-  for (int axis = 0; axis < 3; ++axis)
-    for (int side = 0; side < 2; ++side)
-      for (int a = 0; a < n; ++a)
-        for (int b = 0; b < n; ++b) {
-          auto at = [&](int u, int v) {
-            std::array<int, 3> c{};
-            c[axis] = side * n;
-            c[(axis + 1) % 3] = u;
-            c[(axis + 2) % 3] = v;
-            return node(c[0], c[1], c[2]);
-          };
-          Quad q{at(a, b), at(a + 1, b), at(a + 1, b + 1), at(a, b + 1)};
-          if ((side == 0) != reversed) std::swap(q[1], q[3]);
-          m.add_quad(q);
-        }
+  const QuadMesh c = cube_surface(n, scale, off, reversed);
+  const std::uint32_t first = static_cast<std::uint32_t>(m.num_nodes());
+  for (const Vec3& p : c.positions()) m.add_node(p);
+  for (const Quad& q : c.quads())
+    m.add_quad({NodeId{first + q[0].v}, NodeId{first + q[1].v}, NodeId{first + q[2].v}, NodeId{first + q[3].v}});
 }
 
 /// Everything a fill promises: a valid hex mesh whose boundary is exactly six diced quads per input quad, the

@@ -23,6 +23,10 @@ struct RandomSurfaceOptions {
   int smooth_iterations = 200;
 };
 
+/// The surface of the cube origin + [0, n edge]^3 as n x n quads per face, counter-clockwise seen from outside (with
+/// `inward`, from inside: the wall of a cavity).
+QuadMesh cube_surface(int n, double edge = 1.0, Vec3 origin = {0, 0, 0}, bool inward = false);
+
 /// A random quad sphere; throws MeshError if no valid embedding was reached (rare: try another seed).
 QuadMesh random_sphere_quads(const RandomSurfaceOptions& opts);
 
