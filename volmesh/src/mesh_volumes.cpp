@@ -336,9 +336,10 @@ HexMesh fill_volume(VolumeRun& r, QuadMesh& qm, std::vector<NodeId>& l2g, const 
   rep.fill_min_scaled_jacobian = vf.report.min_scaled_jacobian;
   rep.fill_mean_scaled_jacobian = vf.report.mean_scaled_jacobian;
   r.info("mesh", "volume {}: fill: {} tets (Netgen) diced into {} hexes, min scaled Jacobian {:.3f}, mean {:.3f} "
-         "({:.2f} s); its {} surface quads are each split into two triangles and diced: the surface mesh is now {} quads",
+         "({:.2f} s: tets {:.2f} s, smoothing {:.2f} s); its {} surface quads are each split into two triangles and "
+         "diced: the surface mesh is now {} quads",
          v, vf.report.tets, rep.fill_hexes, vf.report.min_scaled_jacobian, vf.report.mean_scaled_jacobian,
-         rep.fill_seconds, vf.old_quads, vf.report.boundary_quads);
+         rep.fill_seconds, vf.report.seconds_tets, vf.report.seconds_smooth, vf.old_quads, vf.report.boundary_quads);
   return std::move(vf.hexes);
 }
 

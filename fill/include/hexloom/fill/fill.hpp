@@ -20,7 +20,7 @@ struct FillOptions {
   TetOptions tets;
   /// Shape smoothing of the interior nodes after dicing (boundary fixed; never inverts a valid hex).
   bool smooth = true;
-  int smooth_sweeps = 20;
+  int smooth_sweeps = 5;  // measured: the mean gains all it gains in 5 sweeps, the min drops a little more with each (docs/fill.md)
 };
 
 struct FillReport {

@@ -27,9 +27,10 @@ struct TetMesh {
 struct TetOptions {
   /// Largest tet edge inside (0: the surface's mean edge length, diagonals included, times `size_factor`).
   double max_size = 0;
-  /// With max_size 0. Measured (bench/fill/fill_probe, docs/fill.md): 0.7 gives better tets than 1.5 on a paved
-  /// cylinder (mean ratio min 0.48 / mean 0.87 against 0.59 / 0.80) and a mapped torus (0.16 / 0.76 against 0.07 / 0.46).
-  double size_factor = 0.7;
+  /// With max_size 0. Measured (bench/fill/fill_probe, docs/fill.md): 1.0 keeps the tets at the surface's size (a
+  /// 2,400-quad sphere: 31k tets; 0.7 makes 99k, 3x the time), with min hex quality within 0.03 of 0.7's on a paved
+  /// cylinder and better on the sphere; 1.5 lets Netgen grade the interior coarser and its tets get worse.
+  double size_factor = 1.0;
   double grading = 0.3;      ///< Netgen's grading (0 uniform .. 1 aggressive)
   int optimize_steps = 3;    ///< Netgen's 3-D optimisation steps
 };
