@@ -534,6 +534,7 @@ void register_mesh_commands(std::vector<CommandDef>& t) {
                              st.self_intersecting_sheets, st.chords, st.blind_chords, st.self_intersecting_chords, st.seams,
                              st.removed_hex_seams, st.knives, st.moves, st.crossings, st.rejected_moves, st.seconds);
                    if (!r->complete) log::info("weave", "{}", r->report);
+                   if (!r->fill.empty()) log::info("weave", "Volume {} {}", v, r->fill);
                  }
                }});
   t.push_back({{"draw", "sheet"}, "draw sheet [volume <id>] file '<prefix>'",

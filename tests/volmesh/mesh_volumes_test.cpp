@@ -228,8 +228,12 @@ TEST(Volmesh, StalledWeaveIsFilledByTetDicing) {
   EXPECT_EQ(vr.report.weave_end, WeaveEnd::Stalled);
   EXPECT_GT(vr.report.weave_hexes, 0u);
   EXPECT_EQ(vr.report.method, "weave stalled, fill: tet dicing");
-  ASSERT_TRUE(vr.weave);  // `list weave` still shows the stalled weave
+  ASSERT_TRUE(vr.weave);  // `list weave` still shows the stalled weave, and what the fill made
   EXPECT_FALSE(vr.weave->complete);
+  EXPECT_EQ(vr.weave->fill.rfind(fmt::format("filled by tet dicing: {} tets -> {} hexes in ", vr.report.fill_tets,
+                                             vr.report.fill_hexes), 0),
+            0u)
+      << vr.weave->fill;
   const auto& msgs = vr.report.messages;
   EXPECT_TRUE(std::any_of(msgs.begin(), msgs.end(), [](const volmesh::Message& m) {
     return m.text.find("the weave stalled with ") != std::string::npos &&

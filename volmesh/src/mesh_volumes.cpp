@@ -335,6 +335,11 @@ HexMesh fill_volume(VolumeRun& r, QuadMesh& qm, std::vector<NodeId>& l2g, const 
   rep.fill_seconds = t.seconds();
   rep.fill_min_scaled_jacobian = vf.report.min_scaled_jacobian;
   rep.fill_mean_scaled_jacobian = vf.report.mean_scaled_jacobian;
+  if (r.out.weave)
+    r.out.weave->fill = fmt::format("filled by tet dicing: {} tets -> {} hexes in {:.3f} s (the weave's {} hexes were not "
+                                    "kept); the surface mesh is now {} quads",
+                                    vf.report.tets, rep.fill_hexes, rep.fill_seconds, r.out.weave->stats.hexes,
+                                    vf.report.boundary_quads);
   r.info("mesh", "volume {}: fill: {} tets (Netgen) diced into {} hexes, min scaled Jacobian {:.3f}, mean {:.3f} "
          "({:.2f} s: tets {:.2f} s, smoothing {:.2f} s); its {} surface quads are each split into two triangles and "
          "diced: the surface mesh is now {} quads",

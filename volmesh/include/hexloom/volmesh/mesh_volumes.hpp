@@ -85,6 +85,8 @@ struct WeaveRecord {
   bool complete = false;
   std::string report;  ///< the stall report (the unwoven front)
   weave::Stc stc;
+  /// When the fill then meshed the volume: what it made and in what time (empty otherwise).
+  std::string fill;
 };
 
 /// The report of one volume.
