@@ -106,6 +106,12 @@ VolumeFill fill_whole_volume(const geom::Model& model, ModelMesh& mesh, int v, Q
     so.boundary = bo;
     so.max_sweeps = opts.smooth_sweeps;
     primal::smooth_shape(hm, so);
+    // then a smart Laplacian (a move is kept only if the local minimum does not drop): measured, the cone's min
+    // scaled Jacobian 0.085 -> 0.112 and the paved cylinder's 0.196 -> 0.202 for means 0.01 lower (docs/fill.md)
+    primal::LaplacianOptions lo;
+    lo.boundary = bo;
+    lo.max_sweeps = opts.smooth_sweeps;
+    primal::smooth_laplacian(hm, lo);
   }
   for (std::size_t n = n0; n < n1; ++n) qb.set_position(NodeId{n}, hm.position(NodeId{n}));
   out.report.seconds_smooth = t.seconds();
