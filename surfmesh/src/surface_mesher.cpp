@@ -10,6 +10,7 @@
 
 #include "detail/boundary.hpp"
 #include "detail/paver.hpp"
+#include "detail/quad_collapse.hpp"
 #include "detail/sphere_pave.hpp"
 #include "detail/structured.hpp"
 #include "hexloom/core/error.hpp"
@@ -515,6 +516,105 @@ std::vector<Quad> mesh_one(const geom::Model& model, ModelMesh& mesh, const Plan
   return detail::pave_loops(dom, mesh, loops, mean_edge(loops));
 }
 
+/// Quads on the surfaces of volume v.
+std::size_t volume_quad_count(const geom::Model& model, const ModelMesh& mesh, int v) {
+  std::size_t total = 0;
+  for (int s : model.volume_surfaces(v))
+    if (auto it = mesh.surface_quads.find(s); it != mesh.surface_quads.end()) total += it->second.size();
+  return total;
+}
+
+/// "surface 3" / "surfaces 1, 2".
+std::string surface_list(const std::vector<int>& ids) {
+  std::string s = ids.size() == 1 ? "surface " : "surfaces ";
+  for (std::size_t i = 0; i < ids.size(); ++i) s += (i ? ", " : "") + std::to_string(ids[i]);
+  return s;
+}
+
+/// Volume v's surface mesh came out odd (interval matching's parity holds for paved faces but submapped faces
+/// are not in it, a paved face may miss its parity, a neighbour's face is fixed): one quad of one face that this
+/// call paved is removed by a diagonal collapse (detail/quad_collapse.hpp), so no curve mesh changes. Faces
+/// no other volume uses come first, then faces shared only with volumes of this call that are odd too (both
+/// become even), then faces shared with volumes not meshed yet (they take the face's count when they are);
+/// never a face that would make another volume of this call odd. Mapped, submapped, circle, hole and sphere
+/// faces and faces meshed before this call (by the user) are not touched. Among the faces of the first class
+/// that has a valid collapse, the collapse of best quality is made and logged; when there is none, the warning
+/// names the faces' reasons and a curve that could take one more interval.
+void make_volume_even(const geom::Model& model, ModelMesh& mesh, const MeshSpecs& specs,
+                      const std::map<int, Plan>& plans, const std::vector<int>& volumes, int v,
+                      std::vector<SurfaceMeshReport>& reports) {
+  const std::size_t total = volume_quad_count(model, mesh, v);
+  std::map<std::string, std::vector<int>> refused;  // reason -> surfaces
+  std::vector<int> before;                          // surfaces meshed before this call
+  std::optional<detail::QuadCollapse> best;
+  int best_class = 3;
+  for (int s : model.volume_surfaces(v)) {
+    auto it = plans.find(s);
+    if (it == plans.end()) {
+      before.push_back(s);
+      refused["meshed before"].push_back(s);
+      continue;
+    }
+    const Plan& p = it->second;
+    if (p.cubed_n > 0 || p.sphere_ring > 0 || p.scheme != Scheme::Pave) {
+      refused[p.cubed_n > 0 || p.sphere_ring > 0 ? std::string("a whole sphere") : std::string(to_string(p.scheme))].push_back(s);
+      continue;
+    }
+    int cls = 0;  // 0: this volume's only; 1: shared with odd volumes of this call; 2: with volumes not meshed yet
+    for (int w : model.surface_volumes(s)) {
+      if (w == v) continue;
+      const bool in_call = std::find(volumes.begin(), volumes.end(), w) != volumes.end();
+      if (in_call && volume_quad_count(model, mesh, w) % 2 == 0) cls = 3;
+      else cls = std::max(cls, in_call ? 1 : 2);
+    }
+    if (cls == 3) {
+      refused["shared with an even volume"].push_back(s);
+      continue;
+    }
+    if (cls > best_class) continue;
+    std::optional<detail::QuadCollapse> c = detail::best_quad_collapse(model, mesh, s);
+    if (!c) {
+      refused["no quad can collapse"].push_back(s);
+      continue;
+    }
+    if (cls < best_class || c->quality > best->quality) best = c, best_class = cls;
+  }
+  if (best) {
+    detail::apply_quad_collapse(mesh, *best);
+    for (SurfaceMeshReport& r : reports)
+      if (r.surface == best->surface) {
+        const SurfaceQuality q = surface_quality(model, mesh, r.surface);
+        r.quads = q.quads;
+        r.min_scaled_jacobian = q.min_scaled_jacobian;
+        r.mean_scaled_jacobian = q.mean_scaled_jacobian;
+        r.min_shape = q.min_shape;
+        r.irregular_nodes = q.irregular_nodes;
+      }
+    log::info("surfmesh", "volume {}: odd surface mesh ({} quads): collapsed one quad of surface {} (now {})", v,
+              total, best->surface, volume_quad_count(model, mesh, v));
+    return;
+  }
+  std::string why;
+  for (const auto& [reason, ids] : refused) why += fmt::format("{}{}: {}", why.empty() ? "" : "; ", reason, surface_list(ids));
+  // a curve whose count the user or a face meshed before fixed is the likeliest place for one more interval
+  std::vector<int> curves;
+  for (int s : before)
+    for (int c : model.surface_curves(s)) curves.push_back(c);
+  if (curves.empty()) curves = model.volume_curves(v);
+  std::sort(curves.begin(), curves.end());
+  int named = curves.empty() ? 0 : curves.front();
+  for (int c : curves)
+    if (auto it = specs.curves.find(c); it == specs.curves.end() || !it->second.hard) {
+      named = c;
+      break;
+    }
+  std::string hint;
+  if (auto it = mesh.curve_nodes.find(named); it != mesh.curve_nodes.end())
+    hint = fmt::format("; curve {} could take one more interval (it has {})", named, it->second.size() - 1);
+  log::warn("surfmesh", "volume {}: the surface mesh has an odd quad count ({}) and no surface can lose a quad ({}){}",
+            v, total, why, hint);
+}
+
 std::vector<SurfaceMeshReport> run(const geom::Model& model, ModelMesh& mesh, const MeshSpecs& specs,
                                    const std::vector<int>& surfaces, const std::vector<int>& volumes) {
   std::vector<int> todo;
@@ -623,12 +723,8 @@ std::vector<SurfaceMeshReport> run(const geom::Model& model, ModelMesh& mesh, co
     log::info("surfmesh", "{}", to_string(r));
     reports.push_back(r);
   }
-  for (int v : volumes) {
-    std::size_t total = 0;
-    for (int s : model.volume_surfaces(v))
-      if (auto it = mesh.surface_quads.find(s); it != mesh.surface_quads.end()) total += it->second.size();
-    if (total % 2 != 0) log::warn("surfmesh", "volume {}: the surface mesh has an odd quad count ({})", v, total);
-  }
+  for (int v : volumes)
+    if (volume_quad_count(model, mesh, v) % 2 != 0) make_volume_even(model, mesh, specs, plans, volumes, v, reports);
   return reports;
 }
 

@@ -8,6 +8,7 @@ set(_pave_sources pave_test.cpp)
 if(NOT _has_cylinder EQUAL -1)
   list(APPEND _sources geometry_test.cpp circle_test.cpp hole_test.cpp)
   list(APPEND _pave_sources pave_front_test.cpp)
+  set(_parity_sources parity_test.cpp)
 endif()
 hexloom_add_test(surfmesh_tests
   SOURCES ${_sources}
@@ -20,3 +21,11 @@ hexloom_add_test(surfmesh_pave_tests
   LABELS surfmesh)
 target_include_directories(surfmesh_pave_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../surfmesh/src ${PROJECT_SOURCE_DIR}/tests)
 target_include_directories(surfmesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../surfmesh/src ${PROJECT_SOURCE_DIR}/tests)
+# a volume's odd surface mesh made even by one diagonal collapse (detail/quad_collapse.hpp)
+if(_parity_sources)
+  hexloom_add_test(surfmesh_parity_tests
+    SOURCES ${_parity_sources}
+    DEPENDS hexloom::surfmesh
+    LABELS surfmesh)
+  target_include_directories(surfmesh_parity_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../surfmesh/src ${PROJECT_SOURCE_DIR}/tests)
+endif()
