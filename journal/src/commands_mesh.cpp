@@ -365,8 +365,11 @@ void register_mesh_commands(std::vector<CommandDef>& t) {
                "Meshing schemes. Surface circle = an O-grid (mapped centre patch and rings of quads) for a face "
                "bounded by a single loop, with an even interval count; surface hole = a polar mapped mesh (spokes by rings) for a "
                "face bounded by an outer loop and one hole, the same interval count on both. Volume auto = sweep for an extrusion or revolution of a non-mapped surface, map for "
-               "logical boxes, whisker weaving otherwise; sweep = one-to-one translational or rotational sweep (source "
-               "and target found when not given).",
+               "logical boxes, whisker weaving otherwise (and the fill where the weave stalls); sweep = one-to-one translational "
+               "or rotational sweep (source and target found when not given); fill = the guaranteed fill without weaving: "
+               "Netgen's tets inside the surface mesh, each diced into four hexes (THex); the volume's surface mesh becomes "
+               "its refinement (every quad split into two triangles, each diced into three quads), so it is refused next "
+               "to a meshed volume that shares a surface (docs/fill.md).",
                scheme_command});
   t.push_back({{"<entities>", "vertex"}, "surface <ids> vertex <ids> type {end|side|corner|reversal}",
                "Override the vertex types corner picking uses when mapping a surface.",
