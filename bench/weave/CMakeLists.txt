@@ -7,3 +7,8 @@ add_executable(weave_probe weave_probe.cpp)
 target_link_libraries(weave_probe PRIVATE hexloom::journal hexloom::weave hexloom::surfmesh)
 hexloom_warnings(weave_probe)
 target_include_directories(weave_probe PRIVATE ${PROJECT_SOURCE_DIR}/bench)
+
+# The weave's cavity search on the small cells of the boundary-preserving fill (docs/fill.md).
+add_executable(apex_cell_search apex_cell_search.cpp)
+target_link_libraries(apex_cell_search PRIVATE hexloom::weave)
+hexloom_warnings(apex_cell_search)
