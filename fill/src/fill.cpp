@@ -11,8 +11,8 @@
 
 #include "hexloom/core/error.hpp"
 #include "hexloom/fill/dice.hpp"
+#include "hexloom/primal/quality_report.hpp"
 #include "hexloom/primal/smooth.hpp"
-#include "hexloom/quality/metrics.hpp"
 
 namespace hexloom::fill {
 namespace {
@@ -52,6 +52,13 @@ double tet_mean_ratio(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d
 }
 
 }  // namespace
+
+void set_quality(FillReport& rep, const HexMesh& hexes) {
+  const primal::MeshSummary q = primal::mesh_summary(hexes, 0);
+  rep.min_scaled_jacobian = q.min_sj;
+  rep.mean_scaled_jacobian = q.avg_sj;
+  rep.inverted = q.negative;
+}
 
 bool split_on_02(const QuadMesh& s, QuadId q) {
   const Quad& n = s.quad(q);
@@ -213,19 +220,7 @@ FillResult fill_by_tet_dicing(const QuadMesh& surface, const FillOptions& opts) 
     rep.seconds_smooth = seconds_since(t0);
   }
 
-  // quality
-  double sum = 0, lo = 1e300;
-  for (std::size_t h = 0; h < out.hexes.num_hexes(); ++h) {
-    quality::HexCoords c;
-    const Hex& hx = out.hexes.hex(HexId{h});
-    for (int k = 0; k < 8; ++k) c[k] = out.hexes.position(hx[k]);
-    const double sj = quality::hex_scaled_jacobian(c);
-    sum += sj;
-    lo = std::min(lo, sj);
-    if (sj <= 0) ++rep.inverted;
-  }
-  rep.min_scaled_jacobian = out.hexes.num_hexes() ? lo : 0;
-  rep.mean_scaled_jacobian = out.hexes.num_hexes() ? sum / static_cast<double>(out.hexes.num_hexes()) : 0;
+  set_quality(rep, out.hexes);
   return out;
 }
 

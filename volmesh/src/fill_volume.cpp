@@ -11,7 +11,6 @@
 #include "hexloom/core/timer.hpp"
 #include "hexloom/primal/projector.hpp"
 #include "hexloom/primal/smooth.hpp"
-#include "hexloom/quality/metrics.hpp"
 
 namespace hexloom::volmesh {
 
@@ -115,18 +114,7 @@ VolumeFill fill_whole_volume(const geom::Model& model, ModelMesh& mesh, int v, Q
   }
   for (std::size_t n = n0; n < n1; ++n) qb.set_position(NodeId{n}, hm.position(NodeId{n}));
   out.report.seconds_smooth = t.seconds();
-  double sum = 0, lo = 1e300;
-  out.report.inverted = 0;
-  for (const Hex& h : hm.hexes()) {
-    quality::HexCoords c;
-    for (int k = 0; k < 8; ++k) c[k] = hm.position(h[k]);
-    const double sj = quality::hex_scaled_jacobian(c);
-    sum += sj;
-    lo = std::min(lo, sj);
-    if (sj <= 0) ++out.report.inverted;
-  }
-  out.report.min_scaled_jacobian = hm.num_hexes() ? lo : 0;
-  out.report.mean_scaled_jacobian = hm.num_hexes() ? sum / static_cast<double>(hm.num_hexes()) : 0;
+  fill::set_quality(out.report, hm);
 
   // the model mesh: new boundary nodes, then the volume's curve and surface meshes refined
   for (std::size_t n = n0; n < n1; ++n) l2g.push_back(mesh.add_node(qb.position(NodeId{n}), qb.node_owner(NodeId{n})));

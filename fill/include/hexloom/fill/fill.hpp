@@ -52,6 +52,9 @@ struct FillResult {
   FillReport report;
 };
 
+/// Set the report's min / mean scaled Jacobian and inverted count from `hexes` (primal::mesh_summary).
+void set_quality(FillReport& rep, const HexMesh& hexes);
+
 /// Split of a quad into two triangles: true for the diagonal (q0, q2), false for (q1, q3); the one whose two
 /// triangles are closer to equilateral and less folded.
 bool split_on_02(const QuadMesh& s, QuadId q);
