@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <map>
 #include <set>
 
 #include <fmt/format.h>
@@ -66,31 +65,10 @@ bool split_on_02(const QuadMesh& s, QuadId q) {
   return split_score(p0, p1, p2, p3) >= split_score(p1, p2, p3, p0);
 }
 
-std::string check_fill_input(const QuadMesh& surface) {
-  if (surface.num_quads() == 0) return "the surface has no quads";
-  std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::size_t>> directed;
-  for (std::size_t i = 0; i < surface.num_quads(); ++i) {
-    const Quad& q = surface.quad(QuadId{i});
-    for (int k = 0; k < 4; ++k)
-      for (int j = k + 1; j < 4; ++j)
-        if (q[k] == q[j]) return "quad " + std::to_string(i) + " repeats node " + std::to_string(q[k].v);
-    for (int k = 0; k < 4; ++k) directed[{q[k].v, q[(k + 1) % 4].v}].push_back(i);
-  }
-  for (const auto& [e, quads] : directed) {
-    const auto back = directed.find({e.second, e.first});
-    const std::size_t n = quads.size() + (back == directed.end() ? 0 : back->second.size());
-    const std::string edge = "edge " + std::to_string(std::min(e.first, e.second)) + "-" +
-                             std::to_string(std::max(e.first, e.second));
-    if (n == 1) return edge + " is in one quad only (the surface is open)";
-    if (n > 2) return edge + " is in " + std::to_string(n) + " quads (non-manifold)";
-    if (quads.size() != 1) return edge + " is used twice in the same direction (inconsistent orientation)";
-  }
-  return {};
-}
-
 FillResult fill_by_tet_dicing(const QuadMesh& surface, const FillOptions& opts) {
-  if (const std::string why = check_fill_input(surface); !why.empty())
-    throw MeshError("fill: the surface mesh is not closed: " + why);
+  if (surface.num_quads() == 0) throw MeshError("fill: the surface mesh has no quads");
+  if (const std::vector<std::string> why = check_valid(surface, true); !why.empty())
+    throw MeshError("fill: the surface mesh is not closed and oriented: " + why.front());
   FillResult out;
   FillReport& rep = out.report;
   rep.surface_quads = surface.num_quads();

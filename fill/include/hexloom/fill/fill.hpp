@@ -60,12 +60,8 @@ void set_quality(FillReport& rep, const HexMesh& hexes);
 bool split_on_02(const QuadMesh& s, QuadId q);
 
 /// Fill the region enclosed by `surface` (closed, outward, no self-intersection; several components and any
-/// genus allowed). Throws MeshError when the surface is open or non-manifold (naming an edge) or the tet mesher
-/// refuses it.
+/// genus allowed). Throws MeshError when the surface is open, non-manifold or inconsistently oriented (check_valid's
+/// first finding, naming the edge) or the tet mesher refuses it (naming crossing quads, when it finds some).
 FillResult fill_by_tet_dicing(const QuadMesh& surface, const FillOptions& opts = {});
-
-/// The first problem that makes `surface` unfit for a fill, naming nodes or edges (empty when fit): repeated
-/// nodes in a quad, an edge in one quad or in more than two, inconsistent orientation.
-std::string check_fill_input(const QuadMesh& surface);
 
 }  // namespace hexloom::fill
