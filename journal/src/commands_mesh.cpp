@@ -551,8 +551,8 @@ void register_mesh_commands(std::vector<CommandDef>& t) {
                  if (s.weaves.empty()) throw JournalError("draw sheet: no volume has been woven");
                  auto it = v ? s.weaves.find(v) : s.weaves.begin();
                  if (it == s.weaves.end()) throw JournalError(fmt::format("draw sheet: volume {} has not been woven", v));
-                 auto files = weave::write_sheet_diagrams(it->second->stc, prefix);
-                 std::string dump = weave::dump_stc(it->second->stc);
+                 auto files = weave::write_sheet_diagrams(it->second->stc(), prefix);
+                 std::string dump = weave::dump_stc(it->second->stc());
                  std::string txt = prefix + "_stc.txt";
                  if (FILE* f = std::fopen(txt.c_str(), "w")) {
                    std::fwrite(dump.data(), 1, dump.size(), f);

@@ -129,6 +129,13 @@ TEST(Volmesh, SphereIsWoven) {
   ASSERT_TRUE(vr.weave);
   EXPECT_TRUE(vr.weave->complete);
   EXPECT_EQ(vr.weave->stats.hexes, vr.report.weave_hexes);
+  // the STC is built on first use (draw sheet), from the woven hexes (before placement and pillowing)
+  const weave::Stc& stc = vr.weave->stc();
+  EXPECT_EQ(stc.vertices.size(), vr.weave->stats.hexes);
+  EXPECT_EQ(stc.sheets.size(), vr.weave->stats.sheets);
+  EXPECT_EQ(stc.chords.size(), vr.weave->stats.chords);
+  EXPECT_TRUE(stc.whiskers.empty());
+  EXPECT_EQ(&vr.weave->stc(), &stc);  // built once
   EXPECT_EQ(vr.report.messages.front().text.rfind("volume 1: weave complete: ", 0), 0u) << vr.report.messages.front().text;
   expect_meshed(s, vr);
   expect_streamed(s, r);

@@ -180,13 +180,16 @@ struct WeaveAttempt {
 WeaveAttempt weave_once(VolumeRun& r, const QuadMesh& qm) {
   const int v = r.v();
   WeaveAttempt a;
-  a.result = weave::weave(qm, r.opts.weave);
+  weave::WeaveOptions wo = r.opts.weave;
+  wo.build_stc = false;  // built when `draw sheet` asks (WeaveRecord::stc)
+  a.result = weave::weave(qm, wo);
   const weave::WeaveResult& wr = a.result;
   a.record = std::make_shared<WeaveRecord>();
   a.record->stats = wr.stats;
   a.record->complete = wr.complete;
   a.record->report = wr.report;
-  a.record->stc = std::move(a.result.stc);
+  if (!a.result.stc.loops.empty()) a.record->set_stc(std::move(a.result.stc));  // the closure built it
+  else a.record->keep_for_stc(wr.hexes, qm);
   r.out.weave = a.record;
   VolumeReport& rep = r.report();
   rep.weave_seconds += wr.stats.seconds;

@@ -201,7 +201,6 @@ WeaveResult weave(const QuadMesh& surface, const WeaveOptions& opts) {
     st.blind_chords = res.stc.num_blind_chords();
     st.self_intersecting_chords = 0;
     for (const Chord& c : res.stc.chords) st.self_intersecting_chords += c.self_intersecting ? 1 : 0;
-    if (!opts.build_stc) res.stc = {};
   }
   st.seconds = timer.seconds();
   log::debug("weave", "weave: {} hexes, {} sheets, {} chords, {} seams, {} moves, {:.3f} s", st.hexes, st.sheets,

@@ -84,9 +84,22 @@ struct WeaveRecord {
   weave::WeaveStats stats;
   bool complete = false;
   std::string report;  ///< the stall report (the unwoven front)
-  weave::Stc stc;
   /// When the fill then meshed the volume: what it made and in what time (empty otherwise).
   std::string fill;
+
+  /// The STC of the weave (`draw sheet`), built on first use from the woven hexes kept by keep_for_stc(): at 1e6
+  /// hexes building it costs more than the weave's moves, and nothing else in `mesh volume` reads it.
+  const weave::Stc& stc() const;
+  /// Keep the woven hexes (before placement and pillowing, which change them) and the surface they were woven
+  /// from, for stc().
+  void keep_for_stc(const HexMesh& woven, const QuadMesh& surface);
+  /// Use an STC the weave has built already.
+  void set_stc(weave::Stc stc);
+
+ private:
+  mutable std::shared_ptr<const weave::Stc> stc_;
+  mutable std::shared_ptr<const HexMesh> woven_;
+  std::shared_ptr<const QuadMesh> surface_;
 };
 
 /// The report of one volume.

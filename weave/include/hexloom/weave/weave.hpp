@@ -71,7 +71,8 @@ struct WeaveOptions {
   bool layer_order = true;
   /// Full validity check of the partial weave after every move (expensive, O(n) per move).
   bool check_invariants = false;
-  /// Build WeaveResult::stc (the final STC) for inspection, diagrams and dumps.
+  /// Build WeaveResult::stc (the final STC) for inspection, diagrams and dumps. (After a constructive closure it
+  /// is built either way, for the statistics, and kept.) Off, the weave of 1e6 hexes takes a third of the time.
   bool build_stc = true;
   /// Laplacian sweeps for the simple placement of interior nodes (boundary nodes never move).
   int smooth_iterations = 20;
@@ -118,7 +119,7 @@ struct WeaveResult {
   std::vector<std::array<NodeId, 8>> knives;
   WeaveStats stats;
   std::string report;  ///< on stall: the unwoven front (faces, whiskers, sheets involved), human readable
-  Stc stc;             ///< final STC (when WeaveOptions::build_stc); on a stall its whiskers are the front
+  Stc stc;             ///< final STC (WeaveOptions::build_stc, or a closure); on a stall its whiskers are the front
   std::size_t front_faces = 0;  ///< faces left on the front (0 when complete)
 };
 
