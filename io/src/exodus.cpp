@@ -6,11 +6,13 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <system_error>
 
 #include "hexloom/core/error.hpp"
+#include "hexloom/io/element_types.hpp"
 
 namespace hexloom::io {
 
@@ -98,13 +100,27 @@ void write_exodus(const ExodusModel& m, const std::string& path, bool overwrite)
       }
       if (!s.name.empty()) f.check(ex_put_name(f.id, EX_NODE_SET, s.id, s.name.c_str()), "put nodeset name");
     }
+    // distribution factors: one per node of each side (4 on a HEX8 face, 8 on a HEX20 face, 3 on a QUAD8 edge)
+    std::vector<std::int64_t> block_end;  // file element number of the last element of each block
+    for (const ExodusBlock& b : m.blocks)
+      block_end.push_back((block_end.empty() ? 0 : block_end.back()) + static_cast<std::int64_t>(b.num_elems()));
+    auto side_nodes = [&](std::int64_t elem, std::int64_t side) {
+      auto it = std::lower_bound(block_end.begin(), block_end.end(), elem);
+      int k = 0;
+      if (it != block_end.end()) {
+        const ExodusBlock& b = m.blocks[static_cast<std::size_t>(it - block_end.begin())];
+        k = side_node_count(b.elem_type, b.nodes_per_elem, static_cast<int>(side));
+      }
+      return static_cast<int64_t>(k > 0 ? k : m.dimension == 3 ? 4 : 2);
+    };
     for (const ExodusSideSet& s : m.side_sets) {
       auto n = static_cast<int64_t>(s.elems.size());
-      int per = m.dimension == 3 ? 4 : 2;
-      f.check(ex_put_set_param(f.id, EX_SIDE_SET, s.id, n, n * per), "put sideset param");
+      int64_t ndf = 0;
+      for (std::size_t i = 0; i < s.elems.size() && i < s.sides.size(); ++i) ndf += side_nodes(s.elems[i], s.sides[i]);
+      f.check(ex_put_set_param(f.id, EX_SIDE_SET, s.id, n, ndf), "put sideset param");
       if (n > 0) {
         f.check(ex_put_set(f.id, EX_SIDE_SET, s.id, s.elems.data(), s.sides.data()), "put sideset");
-        std::vector<double> df(n * per, 1.0);
+        std::vector<double> df(ndf, 1.0);
         f.check(ex_put_set_dist_fact(f.id, EX_SIDE_SET, s.id, df.data()), "put sideset df");
       }
       if (!s.name.empty()) f.check(ex_put_name(f.id, EX_SIDE_SET, s.id, s.name.c_str()), "put sideset name");

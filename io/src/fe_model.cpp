@@ -4,49 +4,116 @@
 #include <fmt/ostream.h>
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
+#include <set>
 #include <unordered_map>
 
 #include "hexloom/core/error.hpp"
+#include "hexloom/core/log.hpp"
+#include "hexloom/io/element_types.hpp"
+#include "hexloom/mesh/face_key.hpp"
 #include "hexloom/mesh/numbering.hpp"
+#include "mid_nodes.hpp"
 
 namespace hexloom::io {
 
 namespace {
-using Key = std::array<std::uint32_t, 4>;
-Key key_of(const Quad& q) {
-  Key k{q[0].v, q[1].v, q[2].v, q[3].v};
-  std::sort(k.begin(), k.end());
-  return k;
+
+const char* plural_of(int dim) {
+  static const char* names[] = {"vertices", "curves", "surfaces", "volumes"};
+  return dim >= 0 && dim <= 3 ? names[dim] : "entities";
 }
-struct KeyHash {
-  std::size_t operator()(const Key& k) const noexcept {
-    std::size_t h = 1469598103934665603ull;
-    for (auto v : k) h = (h ^ v) * 1099511628211ull;
-    return h;
-  }
+
+std::uint64_t edge_key(NodeId a, NodeId b) {
+  std::uint64_t lo = std::min(a.v, b.v), hi = std::max(a.v, b.v);
+  return (hi << 32) | lo;
+}
+
+/// Exodus HEX27 face-node order: -z, +z, -x, +x, -y, +y (hexdesc face indices).
+constexpr std::array<int, 6> kHex27Faces{4, 5, 3, 1, 0, 2};
+/// Exodus HEX20 edge order: bottom 1-2 2-3 3-4 4-1, vertical 1-5 2-6 3-7 4-8, top 5-6 6-7 7-8 8-5 (0-based here).
+constexpr std::array<std::array<int, 2>, 12> kHex20Edges{{{0, 1}, {1, 2}, {2, 3}, {3, 0}, {0, 4}, {1, 5},
+                                                          {2, 6}, {3, 7}, {4, 5}, {5, 6}, {6, 7}, {7, 4}}};
+
+struct ResolvedBlock {
+  const BlockDef* def;
+  int dim;
+  ElementType type;
 };
-std::string upper(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
-}
+
+/// A quad or shell element written, for side sets on curves.
+struct FaceElem {
+  std::int64_t elem;
+  Quad nodes;  ///< as written (after the 2-D orientation)
+  bool shell;
+};
+
 }  // namespace
 
 ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, const FeModel& fe, int dimension,
                             const std::string& title) {
+  if (dimension != 2 && dimension != 3)
+    throw ExodusError(fmt::format("export: dimension must be 2 or 3, got {}", dimension));
   ExodusModel ex;
   ex.title = title;
   ex.dimension = dimension;
 
-  std::vector<BlockDef> blocks;
-  for (auto& [id, b] : fe.blocks) blocks.push_back(b);
-  if (blocks.empty()) {
-    for (auto& [v, hexes] : mesh.volume_hexes)
-      if (!hexes.empty()) blocks.push_back({v, "", "", {GeomRef::volume(v)}});
-    if (blocks.empty())
+  // ---- the blocks ----
+  std::vector<BlockDef> defaults;  // default blocks (kept alive for ResolvedBlock::def)
+  std::vector<const BlockDef*> chosen;
+  for (auto& [id, b] : fe.blocks)
+    if (!b.entities.empty()) chosen.push_back(&b);
+  std::set<int> used_empty;  // user blocks without entities whose type or name a default block takes
+  if (chosen.empty()) {
+    auto add_default = [&](int id, GeomRef g) {
+      BlockDef d{id, "", "", {g}};
+      if (auto it = fe.blocks.find(id); it != fe.blocks.end()) {
+        d.name = it->second.name;
+        d.elem_type = it->second.elem_type;
+        used_empty.insert(id);
+      }
+      defaults.push_back(std::move(d));
+    };
+    if (dimension == 3)
+      for (auto& [v, hexes] : mesh.volume_hexes)
+        if (!hexes.empty()) add_default(v, GeomRef::volume(v));
+    if (defaults.empty())
       for (auto& [s, quads] : mesh.surface_quads)
-        if (!quads.empty()) blocks.push_back({s, "", "", {GeomRef::surface(s)}});
+        if (!quads.empty()) add_default(s, GeomRef::surface(s));
+    for (const BlockDef& d : defaults) chosen.push_back(&d);
   }
-  if (blocks.empty()) throw ExodusError("nothing is meshed: there are no elements to export");
+  for (auto& [id, b] : fe.blocks)
+    if (b.entities.empty() && !used_empty.count(id))
+      log::warn("export", "block {} has no entities: it is not written", id);
+  if (chosen.empty()) throw ExodusError("nothing is meshed: there are no elements to export");
+
+  std::vector<ResolvedBlock> blocks;
+  bool higher_order = false;
+  for (const BlockDef* b : chosen) {
+    const int dim = b->entities.front().dim;
+    for (const GeomRef& g : b->entities) {
+      if (g.dim != dim)
+        throw ExodusError(fmt::format("block {} mixes {} and {}", b->id, plural_of(dim), plural_of(g.dim)));
+      if (!mesh.is_meshed(g)) throw ExodusError(fmt::format("block {}: {} is not meshed", b->id, fmt::streamed(g)));
+    }
+    if (dim < 1 || dim > 3)
+      throw ExodusError(fmt::format("block {}: only volumes, surfaces and curves can be in blocks", b->id));
+    if (dimension == 2 && dim == 3)
+      throw ExodusError(fmt::format("export dimension 2: block {} holds volumes; a 2-D file holds surface (QUAD, "
+                                    "SHELL) and curve (BAR) blocks (export with dimension 3)",
+                                    b->id));
+    ElementType t = default_element_type(dim);
+    if (!b->elem_type.empty()) {
+      auto given = element_type(b->elem_type);
+      if (!given || given->dim != dim)
+        throw ExodusError(fmt::format("block {}: element type {} is not supported for {} (use {})", b->id,
+                                      b->elem_type, plural_of(dim), element_type_names(dim)));
+      t = *given;
+    }
+    higher_order = higher_order || t.higher_order();
+    blocks.push_back({b, dim, t});
+  }
 
   // node renumbering: global NodeId -> 1-based file index
   std::vector<std::int64_t> file_index(mesh.num_nodes(), 0);
@@ -58,85 +125,177 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
     }
     return file_index[n.idx()];
   };
+  std::optional<detail::MidNodes> mids;
+  if (higher_order) mids.emplace(mesh, model, ex);
 
-  // file element number of the first hex of each exported volume (for side sets)
-  std::map<int, std::int64_t> volume_first_elem;
+  // 2-D: each surface's quads counter-clockwise in the xy plane (flipped when the surface's normal is -z)
+  std::map<int, bool> flip;
+  auto flipped = [&](int s) {
+    if (dimension != 2) return false;
+    auto [it, fresh] = flip.try_emplace(s, false);
+    if (fresh) {
+      double area = 0;
+      for (const Quad& q : mesh.surface_quads.at(s))
+        for (int k = 0; k < 4; ++k) {
+          const Vec3& a = mesh.position(q[k]);
+          const Vec3& b = mesh.position(q[(k + 1) % 4]);
+          area += a.x * b.y - b.x * a.y;
+        }
+      it->second = area < 0;
+    }
+    return it->second;
+  };
+
+  // ---- the elements ----
+  std::map<int, std::int64_t> volume_first_elem;  // file element number of the first hex of each exported volume
+  std::vector<FaceElem> face_elems;
   std::int64_t elem_no = 0;
-  for (const BlockDef& b : blocks) {
+  for (const ResolvedBlock& rb : blocks) {
+    const BlockDef& b = *rb.def;
+    const ElementType& t = rb.type;
     ExodusBlock eb;
     eb.id = b.id;
     eb.name = b.name;
-    if (b.entities.empty()) throw ExodusError(fmt::format("block {} is empty", b.id));
-    int dim = b.entities.front().dim;
-    for (const GeomRef& g : b.entities) {
-      if (g.dim != dim) throw ExodusError(fmt::format("block {} mixes volumes and surfaces", b.id));
-      if (!mesh.is_meshed(g)) throw ExodusError(fmt::format("block {}: {} is not meshed", b.id, fmt::streamed(g)));
-    }
-    if (dim == 3) {
-      eb.elem_type = b.elem_type.empty() ? "HEX8" : upper(b.elem_type);
-      if (eb.elem_type == "HEX") eb.elem_type = "HEX8";
-      if (eb.elem_type != "HEX8")
-        throw ExodusError(fmt::format("block {}: element type {} is not supported for hex meshes (use HEX8)", b.id,
-                                      eb.elem_type));
-      eb.nodes_per_elem = 8;
+    eb.elem_type = t.name;
+    eb.nodes_per_elem = t.nodes;
+    if (rb.dim == 3) {
       for (const GeomRef& g : b.entities) {
         volume_first_elem.emplace(g.id, elem_no + 1);
         for (const Hex& h : mesh.volume_hexes.at(g.id)) {
           ++elem_no;
           for (NodeId n : h) eb.conn.push_back(use(n));
+          if (t.mid_edges)
+            for (const auto& e : kHex20Edges) eb.conn.push_back(mids->edge(h[e[0]], h[e[1]]));
+          if (t.centre) eb.conn.push_back(mids->cell(h));
+          if (t.mid_faces)
+            for (int f : kHex27Faces) {
+              const auto& fn = hexdesc::face_nodes[f];
+              eb.conn.push_back(mids->face({h[fn[0]], h[fn[1]], h[fn[2]], h[fn[3]]}));
+            }
         }
       }
-    } else if (dim == 2) {
-      eb.elem_type = b.elem_type.empty() ? "QUAD4" : upper(b.elem_type);
-      if (eb.elem_type == "QUAD") eb.elem_type = "QUAD4";
-      if (eb.elem_type == "SHELL") eb.elem_type = "SHELL4";
-      if (eb.elem_type != "QUAD4" && eb.elem_type != "SHELL4")
-        throw ExodusError(fmt::format("block {}: element type {} is not supported for quad meshes (use QUAD4 or SHELL4)",
-                                      b.id, eb.elem_type));
-      eb.nodes_per_elem = 4;
-      for (const GeomRef& g : b.entities)
-        for (const Quad& q : mesh.surface_quads.at(g.id)) {
+    } else if (rb.dim == 2) {
+      for (const GeomRef& g : b.entities) {
+        const bool rev = flipped(g.id);
+        for (Quad q : mesh.surface_quads.at(g.id)) {
+          if (rev) std::swap(q[1], q[3]);
           ++elem_no;
           for (NodeId n : q) eb.conn.push_back(use(n));
+          if (t.mid_edges)
+            for (int e = 0; e < 4; ++e) eb.conn.push_back(mids->edge(q[e], q[(e + 1) % 4]));
+          if (t.mid_faces) eb.conn.push_back(mids->face(q));
+          face_elems.push_back({elem_no, q, t.family == ElementFamily::Shell});
         }
+      }
     } else {
-      throw ExodusError(fmt::format("block {}: only volumes and surfaces can be in blocks", b.id));
+      for (const GeomRef& g : b.entities) {
+        const std::vector<NodeId>& cn = mesh.curve_nodes.at(g.id);
+        for (std::size_t i = 0; i + 1 < cn.size(); ++i) {
+          ++elem_no;
+          eb.conn.push_back(use(cn[i]));
+          eb.conn.push_back(use(cn[i + 1]));
+          if (t.mid_edges) eb.conn.push_back(mids->edge(cn[i], cn[i + 1]));
+        }
+      }
     }
     ex.blocks.push_back(std::move(eb));
   }
   for (std::int64_t i = 1; i <= elem_no; ++i) ex.elem_map.push_back(i);
 
+  // ---- node sets: the nodes of the entities' meshes, with their higher-order nodes ----
   for (auto& [id, s] : fe.node_sets) {
     ExodusNodeSet ns;
     ns.id = id;
     ns.name = s.name;
-    std::vector<NodeId> nodes;
+    std::vector<std::int64_t> nodes;
+    auto mid = [&](std::optional<std::int64_t> n) {
+      if (n) nodes.push_back(*n);
+    };
     for (const GeomRef& g : s.entities) {
       if (!mesh.is_meshed(g)) throw ExodusError(fmt::format("nodeset {}: {} is not meshed", id, fmt::streamed(g)));
-      auto n = mesh.nodes_of(g);
-      nodes.insert(nodes.end(), n.begin(), n.end());
+      for (NodeId n : mesh.nodes_of(g)) {
+        if (file_index[n.idx()] == 0)
+          throw ExodusError(fmt::format("nodeset {}: node {} of {} is not in any exported block", id, n.v + 1,
+                                        fmt::streamed(g)));
+        nodes.push_back(file_index[n.idx()]);
+      }
+      if (!mids) continue;
+      if (g.dim == 1) {
+        const auto& cn = mesh.curve_nodes.at(g.id);
+        for (std::size_t i = 0; i + 1 < cn.size(); ++i) mid(mids->find_edge(cn[i], cn[i + 1]));
+      } else if (g.dim == 2) {
+        for (const Quad& q : mesh.surface_quads.at(g.id)) {
+          for (int e = 0; e < 4; ++e) mid(mids->find_edge(q[e], q[(e + 1) % 4]));
+          mid(mids->find_face(q));
+        }
+      } else if (g.dim == 3) {
+        for (const Hex& h : mesh.volume_hexes.at(g.id)) {
+          for (const auto& e : hexdesc::edge_nodes) mid(mids->find_edge(h[e[0]], h[e[1]]));
+          for (const auto& f : hexdesc::face_nodes) mid(mids->find_face({h[f[0]], h[f[1]], h[f[2]], h[f[3]]}));
+          mid(mids->find_cell(h));
+        }
+      }
     }
     std::sort(nodes.begin(), nodes.end());
     nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
-    for (NodeId n : nodes) {
-      if (file_index[n.idx()] == 0)
-        throw ExodusError(fmt::format("nodeset {}: node {} is not in any exported block", id, n.v + 1));
-      ns.nodes.push_back(file_index[n.idx()]);
-    }
+    ns.nodes = std::move(nodes);
     ex.node_sets.push_back(std::move(ns));
   }
 
+  // ---- side sets ----
+  // every written quad/shell edge: (element, side); QUAD sides 1-4 are the edges, SHELL sides 3-6
+  std::unordered_map<std::uint64_t, std::vector<std::pair<std::int64_t, std::int64_t>>> edge_sides;
+  bool edge_sides_built = false;
+  auto hex_has_edge = [&](NodeId a, NodeId b) {
+    for (auto& [v, first] : volume_first_elem)
+      for (const Hex& h : mesh.volume_hexes.at(v))
+        for (const auto& e : hexdesc::edge_nodes)
+          if (edge_key(h[e[0]], h[e[1]]) == edge_key(a, b)) return true;
+    return false;
+  };
   for (auto& [id, s] : fe.side_sets) {
     ExodusSideSet ss;
     ss.id = id;
     ss.name = s.name;
     for (const GeomRef& g : s.entities) {
-      if (g.dim != 2) throw ExodusError(fmt::format("sideset {}: only surfaces are supported", id));
+      if (g.dim == 1) {
+        auto it = mesh.curve_nodes.find(g.id);
+        if (it == mesh.curve_nodes.end()) throw ExodusError(fmt::format("sideset {}: curve {} is not meshed", id, g.id));
+        if (!edge_sides_built) {
+          for (const FaceElem& fe2 : face_elems)
+            for (int e = 0; e < 4; ++e)
+              edge_sides[edge_key(fe2.nodes[e], fe2.nodes[(e + 1) % 4])].push_back({fe2.elem, e + (fe2.shell ? 3 : 1)});
+          edge_sides_built = true;
+        }
+        const auto& cn = it->second;
+        for (std::size_t i = 0; i + 1 < cn.size(); ++i) {
+          auto e = edge_sides.find(edge_key(cn[i], cn[i + 1]));
+          if (e == edge_sides.end()) {
+            if (hex_has_edge(cn[i], cn[i + 1]))
+              throw ExodusError(fmt::format(
+                  "sideset {}: curve {} is next to hexes only: edges of hex faces are not side sets in 3-D (put the "
+                  "curve in a nodeset, or its surfaces in the side set)",
+                  id, g.id));
+            throw ExodusError(fmt::format("sideset {}: curve {} has no adjacent element in an exported surface block",
+                                          id, g.id));
+          }
+          for (auto [elem, side] : e->second) {
+            ss.elems.push_back(elem);
+            ss.sides.push_back(side);
+          }
+        }
+        continue;
+      }
+      if (g.dim != 2) throw ExodusError(fmt::format("sideset {}: only surfaces and curves can be in side sets", id));
+      if (dimension == 2)
+        throw ExodusError(fmt::format("sideset {}: surface {}: a 2-D file has side sets on curves (the edges of its "
+                                      "quads), not on surfaces",
+                                      id, g.id));
       auto it = mesh.surface_quads.find(g.id);
       if (it == mesh.surface_quads.end()) throw ExodusError(fmt::format("sideset {}: surface {} is not meshed", id, g.id));
       // the surface's quads, looked up among the hex faces of its volumes
-      std::unordered_map<Key, std::size_t, KeyHash> wanted;
-      for (std::size_t i = 0; i < it->second.size(); ++i) wanted.emplace(key_of(it->second[i]), i);
+      std::unordered_map<FaceKey, std::size_t, FaceKeyHash> wanted;
+      for (std::size_t i = 0; i < it->second.size(); ++i) wanted.emplace(face_key(it->second[i]), i);
       std::vector<std::pair<std::int64_t, std::int64_t>> found(it->second.size(), {0, 0});
       // CUBIT's default (forward): sides of the hexes in the volume the surface normal points away from
       std::vector<int> vols = model.surface_volumes(g.id);
@@ -150,7 +309,7 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
           for (int f = 0; f < 6; ++f) {
             const auto& fn = hexdesc::face_nodes[f];
             const Hex& h = hexes[e];
-            auto w = wanted.find(key_of({h[fn[0]], h[fn[1]], h[fn[2]], h[fn[3]]}));
+            auto w = wanted.find(face_key(Quad{h[fn[0]], h[fn[1]], h[fn[2]], h[fn[3]]}));
             if (w != wanted.end() && found[w->second].first == 0)
               found[w->second] = {first->second + static_cast<std::int64_t>(e), f + 1};
           }
@@ -163,6 +322,17 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
       }
     }
     ex.side_sets.push_back(std::move(ss));
+  }
+
+  // ---- 2-D: the mesh must lie in a plane z = constant ----
+  if (dimension == 2 && !ex.coords.empty()) {
+    BBox box;
+    for (const Vec3& p : ex.coords) box.add(p);
+    const double tol = 1e-9 * std::max(1.0, box.diagonal());
+    if (box.hi.z - box.lo.z > tol)
+      throw ExodusError(fmt::format("export dimension 2: the mesh is not in a plane z = constant (z from {:g} to {:g}); "
+                                    "a 2-D file keeps x and y only (export with dimension 3)",
+                                    box.lo.z, box.hi.z));
   }
   return ex;
 }

@@ -7,6 +7,7 @@
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
 #include "hexloom/core/version.hpp"
+#include "hexloom/io/element_types.hpp"
 #include "hexloom/io/exodus.hpp"
 #include "hexloom/primal/vtk_export.hpp"
 #include "hexloom/volmesh/model_hexes.hpp"
@@ -47,6 +48,11 @@ std::vector<int> keys(const Map& m) {
 }
 
 /// `<set> <ids> [add|remove] <entities>` | `name '<n>'` | `element type <t>` (blocks).
+const char* dim_plural(int dim) {
+  static const char* names[] = {"vertices", "curves", "surfaces", "volumes"};
+  return dim >= 0 && dim <= 3 ? names[dim] : "entities";
+}
+
 template <class Def>
 void set_command(Session& s, Args& a, std::map<int, Def>& defs, const char* kind,
                  std::initializer_list<EntityType> allowed, bool is_block) {
@@ -65,10 +71,22 @@ void set_command(Session& s, Args& a, std::map<int, Def>& defs, const char* kind
     a.accept("type");
     std::string type = a.string("element type");
     a.finish();
+    auto t = io::element_type(type);
+    if (!t)
+      throw JournalError(fmt::format("block element type: '{}' is not supported (volumes: {}; surfaces: {}; curves: {})",
+                                     type, io::element_type_names(3), io::element_type_names(2),
+                                     io::element_type_names(1)));
     for (int id : ids) {
-      auto it = defs.find(id);
-      if (it == defs.end()) throw JournalError(fmt::format("block {} does not exist", id));
-      if constexpr (std::is_same_v<Def, io::BlockDef>) it->second.elem_type = type;
+      // a block named before it holds entities keeps the type for them (`block 1 element type hex20` first)
+      Def& d = defs[id];
+      d.id = id;
+      if constexpr (std::is_same_v<Def, io::BlockDef>) {
+        if (!d.entities.empty() && d.entities.front().dim != t->dim)
+          throw JournalError(fmt::format("block {}: element type {} is for {}, the block holds {}s", id, t->name,
+                                         dim_plural(t->dim),
+                                         entity_name(static_cast<EntityType>(d.entities.front().dim))));
+        d.elem_type = type;
+      }
     }
     return;
   }
@@ -89,6 +107,23 @@ void set_command(Session& s, Args& a, std::map<int, Def>& defs, const char* kind
       if (!d.entities.empty() && d.entities.front().dim != g.dim)
         throw JournalError(fmt::format("{} {}: one {} holds one kind of entity (it has {}s)", kind, d.id, kind,
                                        entity_name(static_cast<EntityType>(d.entities.front().dim))));
+      if constexpr (std::is_same_v<Def, io::BlockDef>) {
+        if (!d.elem_type.empty()) {
+          auto t = io::element_type(d.elem_type);
+          if (t && t->dim != g.dim)
+            throw JournalError(fmt::format("block {}: its element type {} is for {}; {} {} cannot be added", d.id,
+                                           t->name, dim_plural(t->dim), entity_name(e.type), id));
+        }
+        if (!s.fe.duplicate_block_elements)
+          for (auto& [other, od] : defs) {
+            if (other == d.id) continue;
+            auto o = std::find(od.entities.begin(), od.entities.end(), g);
+            if (o == od.entities.end()) continue;
+            od.entities.erase(o);
+            log::info("block", "{} {} moved from block {} to block {} (set duplicate block elements off)",
+                      entity_name(e.type), id, other, d.id);
+          }
+      }
       d.entities.push_back(g);
     }
   }
@@ -152,21 +187,39 @@ void export_mesh(Session& s, Args& a, const char* cmd) {
 
 void register_fe_commands(std::vector<CommandDef>& t) {
   t.push_back({{"block"},
-               "block <id> [add|remove] {volume|surface} <ids> | block <ids> name '<n>' | block <ids> element type <t>",
-               "Element blocks: HEX8 for volumes, QUAD4 (or SHELL4) for surfaces. Without blocks, export writes one "
-               "block per meshed volume.",
+               "block <id> [add|remove] {volume|surface|curve} <ids> | block <ids> name '<n>' | "
+               "block <ids> element type <t>",
+               "Element blocks. Volumes: HEX8 (default), HEX20, HEX27; surfaces: QUAD4 (default), QUAD8, QUAD9, "
+               "SHELL4, SHELL8, SHELL9; curves: BAR2 (default), BAR3, BEAM2, BEAM3, TRUSS2, TRUSS3. Higher-order nodes "
+               "are made once per mesh edge and face, on the geometry. An element type given before the block holds "
+               "entities applies to them when they are added. Without blocks, export writes one block per meshed "
+               "volume (per meshed surface when none is, or with dimension 2). With `set duplicate block elements "
+               "off` (the default) an entity put in a second block leaves the first.",
                [](Session& s, Args& a, const EntityList*) {
-                 set_command(s, a, s.fe.blocks, "block", {EntityType::Volume, EntityType::Surface}, true);
+                 set_command(s, a, s.fe.blocks, "block", {EntityType::Volume, EntityType::Surface, EntityType::Curve},
+                             true);
                }});
   t.push_back({{"nodeset"}, "nodeset <id> [add|remove] {volume|surface|curve|vertex} <ids> | nodeset <id> name '<n>'",
-               "Node sets of the mesh on geometry entities.", [](Session& s, Args& a, const EntityList*) {
+               "Node sets of the mesh on geometry entities, higher-order nodes included.",
+               [](Session& s, Args& a, const EntityList*) {
                  set_command(s, a, s.fe.node_sets, "nodeset",
                              {EntityType::Volume, EntityType::Surface, EntityType::Curve, EntityType::Vertex}, false);
                }});
-  t.push_back({{"sideset"}, "sideset <id> [add|remove] surface <ids> | sideset <id> name '<n>'",
-               "Side sets: the hex faces on surfaces, relative to the volume the surface normal points away from.",
+  t.push_back({{"sideset"}, "sideset <id> [add|remove] {surface|curve} <ids> | sideset <id> name '<n>'",
+               "Side sets. Surfaces: the hex faces on them, relative to the volume the surface normal points away "
+               "from. Curves: the edges of the exported quads or shells on them, of every adjacent element (QUAD "
+               "sides 1-4, SHELL sides 3-6; a 2-D model's boundary); edges of hex faces are not side sets in 3-D.",
                [](Session& s, Args& a, const EntityList*) {
-                 set_command(s, a, s.fe.side_sets, "sideset", {EntityType::Surface}, false);
+                 set_command(s, a, s.fe.side_sets, "sideset", {EntityType::Surface, EntityType::Curve}, false);
+               }});
+  t.push_back({{"set", "duplicate", "block", "elements"}, "set duplicate block elements on|off",
+               "Off (the default): an entity put in a block leaves any other block it was in. On: it may be in several "
+               "blocks, and its elements are written once per block.",
+               [](Session& s, Args& a, const EntityList*) {
+                 int v = a.choose({"on", "off"});
+                 if (v < 0) a.unexpected("on|off");
+                 a.finish();
+                 s.fe.duplicate_block_elements = v == 0;
                }});
   t.push_back({{"delete", "block"}, "delete block <ids>", "Remove blocks.", [](Session& s, Args& a, const EntityList*) {
                  for (int b : id_list(a, keys(s.fe.blocks), "block")) s.fe.blocks.erase(b);
@@ -184,7 +237,8 @@ void register_fe_commands(std::vector<CommandDef>& t) {
                }});
   t.push_back({{"export", "mesh"}, "export mesh '<file>' [dimension 2|3] [block <ids>] [overwrite]",
                "Write an Exodus II file (written to a temporary file, then renamed); a .vtu or .vtk name writes a "
-               "VTK file of the hex meshes for ParaView instead.",
+               "VTK file of the hex meshes for ParaView instead. `dimension 2` writes x and y only, for surface and "
+               "curve blocks of a mesh in a plane z = constant (quads counter-clockwise in xy).",
                [](Session& s, Args& a, const EntityList*) { export_mesh(s, a, "export mesh"); }});
   t.push_back({{"export", "genesis"}, "export genesis '<file>' [dimension 2|3] [block <ids>] [overwrite]",
                "Same as export mesh.", [](Session& s, Args& a, const EntityList*) { export_mesh(s, a, "export genesis"); }});

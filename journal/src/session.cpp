@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <utility>
 #include <sstream>
 
 #include "hexloom/core/error.hpp"
@@ -482,8 +483,14 @@ int Session::run_stream(std::istream& in, const std::string& label) {
     lines.push_back(line);
   }
   int failures = 0;
+  bool nested = depth_ > 0;
+  ++depth_;
+  struct Depth { int& d; ~Depth() { --d; } } depth{depth_};
   run_lines(lines, 0, lines.size(), label, failures);
   stop_requested_ = exit_requested_;  // `stop` ends this file only; `exit` ends the callers too
+  // a file played from a line of another one (playback, include): the calling line counts its failures too, so
+  // that --continue-on-error still ends with exit code 1
+  if (nested) nested_failures_ += failures;
   return failures;
 }
 
@@ -499,10 +506,13 @@ bool Session::run_lines(const std::vector<std::string>& lines, std::size_t begin
   auto guarded = [&](std::size_t at, auto&& f) {
     try {
       f();
+      failures += std::exchange(nested_failures_, 0);  // errors in a playback or include run by this line
     } catch (const ReportedError&) {
+      nested_failures_ = 0;
       ++failures;
       if (!continue_on_error) throw;
     } catch (const std::exception& e) {
+      nested_failures_ = 0;
       std::string msg = fmt::format("{}:{}: error: {}", label, at + 1, e.what());
       log::error("journal", "{}", msg);
       ++failures;

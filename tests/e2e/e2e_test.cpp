@@ -157,6 +157,17 @@ TEST_F(E2E, ContinueOnErrorRunsTheRestButFails) {
   EXPECT_TRUE(fs::exists(dir_ / "c.e")) << r.out;
 }
 
+TEST_F(E2E, ContinueOnErrorFailsForAnErrorInsidePlayback) {
+  write("inner.jou", "brick x 2\nbrick q 1\n");
+  std::string j = write("outer.jou", "playback 'inner.jou'\nvolume 1 interval 1\nmesh volume 1\nexport mesh 'c.e'\n");
+  CliRun r = hexloom("--continue-on-error " + j);
+  EXPECT_EQ(r.rc, 1) << r.out;
+  EXPECT_NE(r.out.find("inner.jou:2: error:"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(dir_ / "c.e")) << "the rest of the outer journal ran: " << r.out;
+  CliRun ok = hexloom("--continue-on-error -c \"playback '" + write("good.jou", "brick x 1\n") + "'\"");
+  EXPECT_EQ(ok.rc, 0) << ok.out;
+}
+
 TEST_F(E2E, PlaybackIsRelativeToTheCallingJournal) {
   fs::create_directories(dir_ / "inc");
   write("inc/geom.jou", "#{side = 3}\nbrick x {side}\n");

@@ -122,6 +122,31 @@ TEST(Parser, ExitEndsNestedPlaybackAndTheSession) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Parser, ContinueOnErrorCountsFailuresInsidePlaybackAndInclude) {
+  Quiet q;
+  auto dir = std::filesystem::temp_directory_path() / ("hexloom_nested_fail_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "inner.jou") << "brick x 1\nbrick q 2\nbogus\nbrick x 3\n";
+  std::ofstream(dir / "middle.jou") << "playback 'inner.jou'\n";
+  std::ofstream(dir / "outer.jou") << "playback 'middle.jou'\nbrick x 4\n";
+  std::ofstream(dir / "incl.jou") << "{include(\"inner.jou\")}\nbrick x 4\n";
+  Session c;
+  c.continue_on_error = true;
+  // the two failing lines of inner.jou, two playbacks deep, are counted by the top-level file
+  EXPECT_EQ(c.run_file((dir / "outer.jou").string()), 2);
+  EXPECT_EQ(c.model.ids(geom::EntityType::Volume).size(), 3u);  // the rest of each file ran
+  Session d;
+  d.continue_on_error = true;
+  EXPECT_EQ(d.run_file((dir / "incl.jou").string()), 2);
+  Session e;
+  e.continue_on_error = true;
+  std::ofstream(dir / "clean.jou") << "brick x 1\n";
+  EXPECT_EQ(e.run_text("playback '" + (dir / "clean.jou").string() + "'\nbrick x 2\n", "t.jou"), 0);
+  EXPECT_EQ(e.run_text("playback '" + (dir / "inner.jou").string() + "'\n", "t.jou"), 2);
+  EXPECT_EQ(e.run_text("brick x 5\n", "t.jou"), 0) << "a later run does not inherit earlier failures";
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Parser, DeleteMeshKeepsCurvesThatMeshedSurfacesStillUse) {
   // the curve clean-up that `delete mesh ... propagate` shares with the weave's remeshing retry
   Quiet q;

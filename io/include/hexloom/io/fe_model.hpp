@@ -16,8 +16,9 @@ namespace hexloom::io {
 struct BlockDef {
   int id = 0;
   std::string name;
-  std::string elem_type;          ///< empty: HEX8 for volumes, QUAD4 for surfaces
-  std::vector<GeomRef> entities;  ///< volumes or surfaces (one dimension per block)
+  std::string elem_type;          ///< empty: HEX8 for volumes, QUAD4 for surfaces, BAR2 for curves (element_types.hpp)
+  std::vector<GeomRef> entities;  ///< volumes, surfaces or curves (one dimension per block); may be empty until
+                                  ///< entities are added (`block 1 element type hex20` first)
 };
 
 struct SetDef {
@@ -30,12 +31,27 @@ struct FeModel {
   std::map<int, BlockDef> blocks;
   std::map<int, SetDef> node_sets;
   std::map<int, SetDef> side_sets;
+  /// `set duplicate block elements on|off`: off (the default, as in CUBIT) moves an entity put in a second block
+  /// out of the first; on lets it be in both (its elements are written once per block, sharing their nodes).
+  bool duplicate_block_elements = false;
   void clear() { blocks.clear(); node_sets.clear(); side_sets.clear(); }
 };
 
-/// Build the Exodus model. Without user blocks: one block per meshed volume (id = volume id), or,
-/// if no volume is meshed, one per meshed surface. Throws ExodusError when a block or set refers to
-/// an entity without mesh or a side set surface has no adjacent exported element.
+/// Build the Exodus model.
+///
+/// Blocks: the user's blocks that hold entities (a block without entities is left out, with a warning); without
+/// any, one block per meshed volume (id = volume id) or, if no volume is meshed or `dimension` is 2, one per meshed
+/// surface; such a default block takes the element type and name of a user block of its id that has no entities.
+/// Higher-order element types (element_types.hpp) get their mid-edge, mid-face and centre nodes once per mesh edge,
+/// face and hex, placed on the geometry (mid_nodes.hpp); node sets include the higher-order nodes on their entities.
+/// Side sets: surfaces give the faces of the hexes of the volume the surface normal points away from; curves give the
+/// edges of the exported quads and shells on the curve (every adjacent one; QUAD sides 1-4, SHELL sides 3-6).
+/// `dimension` 2 writes x and y only: surface and curve blocks of a mesh in a plane z = constant, each quad
+/// counter-clockwise in the xy plane.
+///
+/// Throws ExodusError when a block or set refers to an entity without mesh, a block's element type does not fit
+/// its entities, a side set entity has no adjacent exported element (a curve next to hexes only: edges of hex faces
+/// are not side sets in 3-D), or a 2-D export has volumes or is not flat.
 ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, const FeModel& fe, int dimension,
                             const std::string& title);
 

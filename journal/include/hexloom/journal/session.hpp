@@ -94,6 +94,8 @@ class Session {
   bool run_lines(const std::vector<std::string>& lines, std::size_t begin, std::size_t end, const std::string& label,
                  int& failures);
   std::vector<std::string> dir_stack_;
+  int depth_ = 0;             ///< journals being run (1 at the top level, more inside playback/include)
+  int nested_failures_ = 0;   ///< failed commands of nested journals, not yet counted by the calling line
 };
 
 /// The command table: one declaration per command (words, usage, help, handler). It drives
