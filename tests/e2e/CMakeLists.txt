@@ -14,3 +14,8 @@ hexloom_add_test(fill_cli_tests SOURCES fill_cli_test.cpp DEPENDS hexloom::io he
 target_compile_definitions(fill_cli_tests PRIVATE HEXLOOM_EXE="$<TARGET_FILE:hexloom>")
 add_dependencies(fill_cli_tests hexloom)
 target_include_directories(fill_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+# issue 14's user-style journals of the FE model (tests/journal/fe/*.jou): curves, higher-order elements, 2-D
+hexloom_add_test(fe_journal_tests SOURCES fe_journals_test.cpp DEPENDS hexloom::io hexloom::quality LABELS e2e)
+target_compile_definitions(fe_journal_tests PRIVATE HEXLOOM_EXE="$<TARGET_FILE:hexloom>")
+add_dependencies(fe_journal_tests hexloom)
+target_include_directories(fe_journal_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
