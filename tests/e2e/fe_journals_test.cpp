@@ -207,7 +207,11 @@ TEST_F(FeJournals, ContactPatches2DWithQuad8AndSideSetsOnCurves) {
   EXPECT_EQ(fixed.nodes.size(), 17u);
   for (std::int64_t v : fixed.nodes) EXPECT_NEAR(m.coords[v - 1].y, -0.5, 1e-12);
   EXPECT_EQ(node_set(m, 2).nodes.size(), 1u);
-  outside_check("exo_check.py", f.string());
+  // distribution factors: 3 per QUAD8 edge
+  const std::string out = outside_check("exo_check.py", f.string());
+  if (!out.empty()) {
+    EXPECT_NE(out.find("sides 8 df 24"), std::string::npos) << out;
+  }
 }
 
 TEST_F(FeJournals, Hex20BrickPair) {
@@ -240,7 +244,12 @@ TEST_F(FeJournals, Hex20BrickPair) {
   EXPECT_EQ(node_set(m, 1).nodes.size(), 225u);
   EXPECT_EQ(node_set(m, 2).nodes.size(), 65u);
   for (std::int64_t v : node_set(m, 2).nodes) EXPECT_NEAR(m.coords[v - 1].z, 1.5, 1e-12);
-  outside_check("exo_check.py", f.string() + " --min-sj 0.999");
+  // distribution factors: one per side node (8 on a HEX20 face)
+  const std::string out = outside_check("exo_check.py", f.string() + " --min-sj 0.999");
+  if (!out.empty()) {
+    EXPECT_NE(out.find("sides 64 df 512"), std::string::npos) << out;
+    EXPECT_NE(out.find("sides 16 df 128"), std::string::npos) << out;
+  }
 }
 
 TEST_F(FeJournals, Hex27HollowSphereOctantHasItsNodesOnTheSpheresAndPlanes) {

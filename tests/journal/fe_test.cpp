@@ -349,6 +349,47 @@ TEST(FeHigherOrder, Hex27CylinderHasNodesOnItsSurfacesAndSharedBetweenBlocks) {
                          s.mesh.surface_quads.at(3).size());
 }
 
+TEST(FeHigherOrder, Quad9AndShellSidesOnCurvesIn3D) {
+  Quiet q;
+  Session s;
+  // the top face of a brick as SHELL9 in a 3-D file: one centre node per quad, edge sides 3-6
+  run(s, {"brick x 2 y 1 z 1", "surface 1 size 0.25", "mesh surface 1", "block 1 surface 1",
+          "block 1 element type shell9", "sideset 1 curve 2"});
+  io::ExodusModel m = export_and_read(s, "shell9.e");
+  const io::ExodusBlock& b = block(m, 1);
+  ASSERT_EQ(b.elem_type, "SHELL9");
+  const std::size_t F = s.mesh.surface_quads.at(1).size();
+  ASSERT_EQ(F, 32u);
+  EXPECT_EQ(m.coords.size(), 9u * 5 + (8u * 5 + 9u * 4) + F);  // V + E + F
+  for (std::size_t k = 0; k < b.num_elems(); ++k) {
+    const std::int64_t* c = &b.conn[k * 9];
+    Vec3 mean{};
+    for (int i = 0; i < 4; ++i) mean += m.coords[c[i] - 1] / 4;
+    EXPECT_LT(distance(m.coords[c[8] - 1], mean), 1e-12) << "centre node of a flat quad";
+  }
+  ASSERT_EQ(m.side_sets.size(), 1u);
+  const io::ExodusSideSet& ss = m.side_sets[0];
+  EXPECT_EQ(ss.elems.size(), s.mesh.curve_nodes.at(2).size() - 1);
+  for (std::int64_t side : ss.sides) {
+    EXPECT_GE(side, 3);
+    EXPECT_LE(side, 6);
+  }
+  // as QUAD9 the same edges are sides 1-4
+  s.execute_line("block 1 element type quad9");
+  io::ExodusModel q9 = export_and_read(s, "quad9.e");
+  for (std::size_t i = 0; i < ss.sides.size(); ++i) EXPECT_EQ(q9.side_sets[0].sides[i], ss.sides[i] - 2);
+}
+
+TEST(FeCommands, ABlockWithoutEntitiesIsLeftOutWhenOthersHaveThem) {
+  Quiet q;
+  Session s;
+  run(s, {"brick x 1", "volume 1 interval 1", "mesh volume 1", "block 1 volume 1", "block 5 element type hex20"});
+  io::ExodusModel m = export_and_read(s, "empty_block.e");
+  ASSERT_EQ(m.blocks.size(), 1u);
+  EXPECT_EQ(m.blocks[0].id, 1);
+  EXPECT_EQ(m.blocks[0].elem_type, "HEX8");
+}
+
 // ---- item 2: dimension 2 ----
 
 TEST(FeDimension2, SurfaceMeshWritesQuad4WithTwoCoordinatesCounterClockwise) {
