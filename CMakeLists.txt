@@ -18,7 +18,7 @@ include(cmake/hexloom.cmake)
 include(cmake/dependencies.cmake)
 
 # Layers, bottom-up. Each depends only on the layers listed before it (see <layer>/DEPENDENCIES).
-foreach(layer core mesh quality geom surfmesh weave primal sweep fill volmesh io journal apps)
+foreach(layer core hexsearch mesh quality geom surfmesh weave primal sweep fill volmesh io journal apps)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

@@ -1,5 +1,5 @@
 # Benchmarks (Google Benchmark or CLI timing harnesses), one folder per layer. Not part of ctest.
-foreach(layer surfmesh weave primal fill io e2e)
+foreach(layer hexsearch surfmesh weave primal fill io e2e)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

@@ -4,7 +4,7 @@
 set -u
 cd "$(dirname "$0")/.."
 fail=0
-for layer in core mesh quality geom surfmesh weave primal sweep fill volmesh io journal; do
+for layer in core hexsearch mesh quality geom surfmesh weave primal sweep fill volmesh io journal; do
   [ -d "$layer" ] || continue
   if [ ! -f "$layer/DEPENDENCIES" ]; then echo "$layer: no DEPENDENCIES file"; fail=1; continue; fi
   allowed=" $layer $(tr '\n' ' ' < "$layer/DEPENDENCIES") "

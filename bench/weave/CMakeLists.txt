@@ -12,3 +12,4 @@ target_include_directories(weave_probe PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 add_executable(apex_cell_search apex_cell_search.cpp)
 target_link_libraries(apex_cell_search PRIVATE hexloom::weave)
 hexloom_warnings(apex_cell_search)
+

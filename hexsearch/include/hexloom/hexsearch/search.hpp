@@ -1,0 +1,115 @@
+#pragma once
+/// @file search.hpp
+/// Hex meshes of small closed quad surfaces by search (guaranteed-fill issue, item 1; closure-constructions.md §3).
+///
+/// The region to fill is bounded by a closed quad surface, every quad counter-clockwise seen from outside (outward
+/// normals, as a QuadMesh of a solid). One move glues a hex inside the region onto k >= 1 of its surface quads that
+/// can be faces of one hex (one quad, two sharing an edge, three at a valence-3 node or in a row, ...): those k
+/// quads leave the surface and the hex's 6 - k other faces join it (count change 6 - 2k). A move is taken only when
+/// the new surface is again a closed, oriented, simple quad sphere (every edge in two quads, every node in at least
+/// three, one fan of quads per node, no two quads sharing two edges, Euler characteristic 2) and no two hexes share
+/// two faces. The search is best-first on a score of the surface (its quad count and how far its node valences are
+/// from 4), with a visited set of canonical codes (the surface up to relabelling, rotation and mirror image), until
+/// the surface is empty. Everything is deterministic; budgets bound the work.
+///
+/// Purely combinatorial: the result is connectivity; positions are the caller's (template embedding, untangling).
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hexloom::hexsearch {
+
+using SQuad = std::array<std::uint32_t, 4>;  ///< counter-clockwise seen from outside the region
+using SHex = std::array<std::uint32_t, 8>;   ///< Exodus HEX8 order (nodes 0-3 bottom, 4-7 top)
+
+class MeshTable;
+
+struct SearchOptions {
+  std::size_t max_expanded = 200000;  ///< surfaces taken from the queue before giving up
+  std::size_t max_quads = 60;         ///< surfaces larger than this are not kept
+  std::size_t max_hexes = 200;        ///< paths longer than this are not extended
+  double seconds = 30.0;              ///< wall-clock limit
+  double valence_weight = 0.5;        ///< score = quads + valence_weight * sum |valence - 4| + hex_weight * hexes
+  double hex_weight = 0.05;
+  /// Surfaces known to be meshable (meet in the middle): the search stops at the first surface of its path that is
+  /// in the table and completes the mesh with the table's. Not owned.
+  const MeshTable* table = nullptr;
+};
+
+struct SearchResult {
+  bool closed = false;
+  std::vector<SHex> hexes;          ///< input node ids, and first_new_node + i for interior node i
+  std::uint32_t new_nodes = 0;      ///< interior nodes created
+  std::size_t expanded = 0;         ///< surfaces expanded
+  std::size_t visited = 0;          ///< distinct surfaces seen
+  double seconds = 0;
+  std::string reason;               ///< why it failed (empty when closed)
+};
+
+/// A table of meshed surfaces: every closed quad sphere of at most `max_quads` quads that is reached from one hex by
+/// gluing hexes onto its outside without the boundary ever exceeding `max_quads` quads (breadth first, so each with
+/// the fewest hexes of those paths), stored by canonical code with its hex mesh.
+class MeshTable {
+ public:
+  struct Options {
+    std::size_t max_quads = 14;
+    std::size_t max_entries = 500000;
+    double seconds = 120.0;
+  };
+  static MeshTable build(const Options& opts);
+  MeshTable();
+  MeshTable(MeshTable&&) noexcept;
+  MeshTable& operator=(MeshTable&&) noexcept;
+  ~MeshTable();
+
+  [[nodiscard]] std::size_t size() const;
+  [[nodiscard]] bool complete() const;  ///< false when a budget stopped the enumeration
+  /// Entries by quad count, and the largest hex count among them.
+  [[nodiscard]] std::map<std::size_t, std::size_t> histogram() const;
+  [[nodiscard]] std::size_t max_hexes() const;
+  /// A hex mesh bounded by `quads` (outward), on its node ids, interior nodes from first_new_node (their number in
+  /// *new_nodes), or nullopt when the surface is not in the table.
+  [[nodiscard]] std::optional<std::vector<SHex>> lookup(const std::vector<SQuad>& quads, std::uint32_t first_new_node,
+                                                        std::uint32_t* new_nodes = nullptr) const;
+  [[nodiscard]] bool contains_code(const std::string& code) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Why `quads` is not a closed, oriented, simple quad sphere (empty when it is).
+std::string check_sphere(const std::vector<SQuad>& quads);
+
+/// A code of the surface (a closed quad sphere, connected) that is the same for every relabelling of its nodes,
+/// every rotation of its quads' node lists and (with `mirror`) its mirror image; two surfaces have the same code iff
+/// they are isomorphic (as oriented surfaces, or up to reflection with `mirror`).
+std::string canonical_code(const std::vector<SQuad>& quads, bool mirror = true);
+
+/// Search a hex mesh bounded by `quads` (node ids below first_new_node). Never throws; see SearchResult::reason.
+SearchResult search_hex_mesh(const std::vector<SQuad>& quads, std::uint32_t first_new_node,
+                             const SearchOptions& opts = {});
+
+/// Why `hexes` is not a hex mesh bounded exactly by `quads` (empty when it is): every hex has 8 distinct nodes,
+/// no face is in more than two hexes, no two hexes share two faces, and the faces in one hex only are exactly the
+/// quads (as oriented faces).
+std::string check_mesh_of(const std::vector<SHex>& hexes, const std::vector<SQuad>& quads);
+
+/// A random closed quad sphere of `quads` quads (even, >= 6): a cube's surface grown by node splits (a node of
+/// valence >= 4 opened into two joined by a new quad, the inverse of a diagonal collapse; +1 quad each) and mixed by
+/// edge flips, every step kept only when the surface stays a simple quad sphere. Deterministic in `seed`.
+std::vector<SQuad> random_sphere(std::size_t quads, std::uint32_t seed, int flips = 20);
+
+/// Known small surfaces (closure-constructions.md §4). Node ids from 0.
+std::vector<SQuad> hex_surface();          ///< 6 quads: one hex
+std::vector<SQuad> diced_tet_surface();    ///< 12 quads: a diced tetrahedron (4 hexes)
+std::vector<SQuad> cube_2x2_surface();     ///< 24 quads: a cube split 2x2 on every face (8 hexes)
+std::vector<SQuad> apex_cell_surface();    ///< 8 quads: the cell a pyramid's apex leaves in a cubical subdivision
+std::vector<SQuad> schneiders_surface();   ///< 16 quads: Schneiders' pyramid
+
+}  // namespace hexloom::hexsearch

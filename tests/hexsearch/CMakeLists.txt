@@ -1,0 +1,4 @@
+hexloom_add_test(hexsearch_test
+  SOURCES search_test.cpp
+  DEPENDS hexloom::hexsearch
+  LABELS hexsearch)
