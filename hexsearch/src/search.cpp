@@ -1,6 +1,7 @@
 // Best-first search of hex meshes of small closed quad surfaces (search.hpp).
 #include <algorithm>
 #include <chrono>
+#include <iterator>
 #include <cmath>
 #include <map>
 #include <queue>
@@ -61,6 +62,41 @@ bool face_on_path(const std::vector<State>& states, std::int32_t s, const std::a
       if (sorted4({h[f[0]], h[f[1]], h[f[2]], h[f[3]]}) == key) return true;
     }
   return false;
+}
+
+constexpr int kHexEdges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6}, {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+
+/// The nodes `ns` (sorted) are an edge (2) or a face (4) of hex h.
+bool is_cell_of(const SHex& h, const std::vector<std::uint32_t>& ns) {
+  if (ns.size() == 2) {
+    for (const auto& e : kHexEdges)
+      if (std::min(h[e[0]], h[e[1]]) == ns[0] && std::max(h[e[0]], h[e[1]]) == ns[1]) return true;
+    return false;
+  }
+  if (ns.size() == 4) {
+    for (const auto& f : kHexFaces)
+      if (sorted4({h[f[0]], h[f[1]], h[f[2]], h[f[3]]}) == std::array<std::uint32_t, 4>{ns[0], ns[1], ns[2], ns[3]})
+        return true;
+    return false;
+  }
+  return ns.size() <= 1;
+}
+
+/// The new hex meets every hex on the path to s in one face, one edge, one node or not at all.
+bool meets_path_properly(const std::vector<State>& states, std::int32_t s, const SHex& hex) {
+  auto mine = hex;
+  std::sort(mine.begin(), mine.end());
+  std::vector<std::uint32_t> common;
+  for (; s >= 0; s = states[s].parent) {
+    if (!states[s].has_hex) continue;
+    auto other = states[s].hex;
+    std::sort(other.begin(), other.end());
+    common.clear();
+    std::set_intersection(mine.begin(), mine.end(), other.begin(), other.end(), std::back_inserter(common));
+    if (common.size() <= 1) continue;
+    if (!is_cell_of(hex, common) || !is_cell_of(states[s].hex, common)) return false;
+  }
+  return true;
 }
 
 double score_of(const std::vector<std::uint32_t>& valence, std::size_t quads, int depth, const SearchOptions& o) {
@@ -159,6 +195,8 @@ void expand(const std::vector<State>& states, std::int32_t si, std::size_t max_q
             added.push_back({face[0], face[3], face[2], face[1]});  // reversed: it bounds what is left
           }
           if (!ok) continue;
+          // the complex stays polyhedral: the new hex meets each older one in a face, an edge, a node or nothing
+          if (!meets_path_properly(states, si, hex)) continue;
           // no two hexes share two faces
           {
             std::vector<std::int32_t> owners;
@@ -330,6 +368,37 @@ std::string check_mesh_of(const std::vector<SHex>& hexes, const std::vector<SQua
   }
   if (boundary.size() != quads.size())
     return "the boundary has " + std::to_string(boundary.size()) + " quads, the surface " + std::to_string(quads.size());
+  // two hexes meet in one face, one edge, one node or not at all (a polyhedral complex)
+  {
+    std::map<std::uint32_t, std::vector<std::size_t>> at;
+    for (std::size_t h = 0; h < hexes.size(); ++h)
+      for (auto n : hexes[h]) at[n].push_back(h);
+    std::map<std::pair<std::size_t, std::size_t>, std::vector<std::uint32_t>> common;
+    for (const auto& [n, hs] : at)
+      for (std::size_t i = 0; i < hs.size(); ++i)
+        for (std::size_t j = i + 1; j < hs.size(); ++j) common[{hs[i], hs[j]}].push_back(n);
+    constexpr int kEdges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6}, {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+    auto is_edge = [&](const SHex& h, std::uint32_t a, std::uint32_t b) {
+      for (const auto& e : kEdges)
+        if ((h[e[0]] == a && h[e[1]] == b) || (h[e[0]] == b && h[e[1]] == a)) return true;
+      return false;
+    };
+    auto is_face = [&](const SHex& h, std::array<std::uint32_t, 4> k) {
+      std::sort(k.begin(), k.end());
+      for (const auto& f : kHexFaces)
+        if (sorted4({h[f[0]], h[f[1]], h[f[2]], h[f[3]]}) == k) return true;
+      return false;
+    };
+    for (const auto& [pair, ns] : common) {
+      const SHex &a = hexes[pair.first], &b = hexes[pair.second];
+      const std::string who = "hexes " + std::to_string(pair.first) + " and " + std::to_string(pair.second);
+      if (ns.size() == 2 && !(is_edge(a, ns[0], ns[1]) && is_edge(b, ns[0], ns[1])))
+        return who + " share two nodes that are not an edge of both";
+      if (ns.size() == 3 || ns.size() > 4) return who + " share " + std::to_string(ns.size()) + " nodes";
+      if (ns.size() == 4 && !(is_face(a, {ns[0], ns[1], ns[2], ns[3]}) && is_face(b, {ns[0], ns[1], ns[2], ns[3]})))
+        return who + " share four nodes that are not a face of both";
+    }
+  }
   std::map<std::array<std::uint32_t, 4>, SQuad> by_key;
   for (const auto& b : boundary) by_key[sorted4(b)] = b;
   for (std::size_t i = 0; i < quads.size(); ++i) {

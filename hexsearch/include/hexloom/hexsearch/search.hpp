@@ -96,8 +96,8 @@ SearchResult search_hex_mesh(const std::vector<SQuad>& quads, std::uint32_t firs
                              const SearchOptions& opts = {});
 
 /// Why `hexes` is not a hex mesh bounded exactly by `quads` (empty when it is): every hex has 8 distinct nodes,
-/// no face is in more than two hexes, no two hexes share two faces, and the faces in one hex only are exactly the
-/// quads (as oriented faces).
+/// no face is in more than two hexes, no two hexes share two faces, two hexes meet in one face, one edge, one node
+/// or not at all, and the faces in one hex only are exactly the quads (as oriented faces).
 std::string check_mesh_of(const std::vector<SHex>& hexes, const std::vector<SQuad>& quads);
 
 /// A random closed quad sphere of `quads` quads (even, >= 6): a cube's surface grown by node splits (a node of
