@@ -16,12 +16,6 @@
 using namespace hexloom::hexsearch;
 
 namespace {
-std::uint32_t first_free(const std::vector<SQuad>& q) {
-  std::uint32_t m = 0;
-  for (const auto& f : q)
-    for (auto n : f) m = std::max(m, n + 1);
-  return m;
-}
 std::unique_ptr<MeshTable> make_table(std::size_t quads) {
   if (quads == 0) return nullptr;
   MeshTable::Options to;
@@ -55,7 +49,7 @@ int main(int argc, char** argv) {
         SearchOptions o;
         o.table = table.get();
         o.seconds = 60;
-        const auto r = search_hex_mesh(s, first_free(s), o);
+        const auto r = search_hex_mesh(s, next_free_node(s), o);
         std::cout << w << " (" << s.size() << " quads): "
                   << (r.closed ? "closed with " + std::to_string(r.hexes.size()) + " hexes, " +
                                      std::to_string(r.new_nodes) + " interior nodes"
@@ -81,7 +75,7 @@ int main(int argc, char** argv) {
                    : which == "tet"      ? diced_tet_surface()
                    : which == "cube"     ? cube_2x2_surface()
                                          : apex_cell_surface();
-    const auto r = search_hex_mesh(s, first_free(s), o);
+    const auto r = search_hex_mesh(s, next_free_node(s), o);
     std::cout << which << " (" << s.size() << " quads): " << (r.closed ? "closed with " + std::to_string(r.hexes.size()) + " hexes" : "open: " + r.reason)
               << "; " << r.expanded << " expanded, " << r.visited << " seen, " << r.seconds << " s\n";
     return r.closed ? 0 : 1;
@@ -100,7 +94,7 @@ int main(int argc, char** argv) {
   for (int c = 0; c < cases; ++c) {
     const std::size_t n = 6 + 2 * (static_cast<std::size_t>(c) % sizes);
     const auto s = random_sphere(n, seed0 + static_cast<std::uint32_t>(c));
-    const auto r = search_hex_mesh(s, first_free(s), o);
+    const auto r = search_hex_mesh(s, next_free_node(s), o);
     auto& row = rows[s.size()];
     ++row.cases;
     row.secs += r.seconds;

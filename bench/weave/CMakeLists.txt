@@ -10,6 +10,6 @@ target_include_directories(weave_probe PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 
 # The weave's cavity search on the small cells of the boundary-preserving fill (docs/fill.md).
 add_executable(apex_cell_search apex_cell_search.cpp)
-target_link_libraries(apex_cell_search PRIVATE hexloom::weave)
+target_link_libraries(apex_cell_search PRIVATE hexloom::weave hexloom::hexsearch)
 hexloom_warnings(apex_cell_search)
 

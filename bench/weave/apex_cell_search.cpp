@@ -9,22 +9,12 @@
 #include <string>
 #include <vector>
 
+#include "hexloom/hexsearch/search.hpp"
 #include "hexloom/weave/closure.hpp"
 
 using namespace hexloom::weave;
 
 namespace {
-
-/// N = 0, S = 1, edge nodes e_i = 2 + i, face nodes F_i = 6 + i (i = 0..3): A_i = (N, e_i, F_i, e_i+1) around N,
-/// B_i = (e_i, F_i-1, S, F_i) around S.
-std::vector<CavityQuad> t4() {
-  std::vector<CavityQuad> q;
-  auto e = [](int i) { return static_cast<std::uint32_t>(2 + (i + 4) % 4); };
-  auto f = [](int i) { return static_cast<std::uint32_t>(6 + (i + 4) % 4); };
-  for (int i = 0; i < 4; ++i) q.push_back({0, e(i), f(i), e(i + 1)});
-  for (int i = 0; i < 4; ++i) q.push_back({e(i), f(i - 1), 1, f(i)});
-  return q;
-}
 
 /// Square a b c d (0..3) with edge midpoints m_ab 4, m_bc 5, m_cd 6, m_da 7; the 2x2 side has centre o = 8; the
 /// diced side splits along a-c with its midpoint 9 and centroids g1 = 10 (abc), g2 = 11 (acd).
@@ -38,26 +28,6 @@ std::vector<CavityQuad> lens() {
   };
 }
 
-/// Square base a b c d (0..3) split 2x2 (edge midpoints 4..7, centre 8), apex p = 9; each triangle diced: apex-edge
-/// midpoints q_a.. = 10..13, face centroids 14..17.
-std::vector<CavityQuad> schneiders() {
-  std::vector<CavityQuad> out;
-  const std::uint32_t o = 8, p = 9;
-  auto corner = [](int i) { return static_cast<std::uint32_t>((i + 4) % 4); };
-  auto mid = [](int i) { return static_cast<std::uint32_t>(4 + (i + 4) % 4); };     // midpoint of corner i - corner i+1
-  auto up = [](int i) { return static_cast<std::uint32_t>(10 + (i + 4) % 4); };     // midpoint of corner i - apex
-  auto cen = [](int i) { return static_cast<std::uint32_t>(14 + (i + 4) % 4); };    // centroid of (corner i, i+1, apex)
-  // base seen from below (outside): corners clockwise seen from above
-  for (int i = 0; i < 4; ++i) out.push_back({corner(i), mid(i - 1), o, mid(i)});
-  // side triangle (corner i, corner i+1, apex), counter-clockwise seen from outside
-  for (int i = 0; i < 4; ++i) {
-    out.push_back({corner(i), mid(i), cen(i), up(i)});
-    out.push_back({mid(i), corner(i + 1), up(i + 1), cen(i)});
-    out.push_back({cen(i), up(i + 1), p, up(i)});
-  }
-  return out;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -65,7 +35,9 @@ int main(int argc, char** argv) {
   CavityFillOptions o;
   o.budget = argc > 2 ? std::strtoul(argv[2], nullptr, 10) : 200000;
   o.self_crossing = argc > 3 ? std::atoi(argv[3]) != 0 : true;
-  const std::vector<CavityQuad> q = cell == "lens" ? lens() : cell == "schneiders" ? schneiders() : t4();
+  const std::vector<CavityQuad> q = cell == "lens"         ? lens()
+                                    : cell == "schneiders" ? hexloom::hexsearch::schneiders_surface()
+                                                           : hexloom::hexsearch::apex_cell_surface();
   if (const std::string why = check_cavity_surface(q); !why.empty()) {
     std::cerr << cell << ": not a closed quad sphere: " << why << "\n";
     return 2;

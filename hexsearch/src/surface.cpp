@@ -27,6 +27,22 @@ std::int64_t Adjacency::find(std::uint32_t a, std::uint32_t b) const {
   return it->second;
 }
 
+void nodes_and_valences(const std::vector<SQuad>& q, std::vector<std::uint32_t>& uniq, std::vector<std::uint32_t>& val) {
+  std::vector<std::uint32_t> nodes;
+  nodes.reserve(q.size() * 4);
+  for (const auto& f : q) nodes.insert(nodes.end(), f.begin(), f.end());
+  std::sort(nodes.begin(), nodes.end());
+  uniq.clear();
+  val.clear();
+  for (std::size_t i = 0; i < nodes.size();) {
+    std::size_t j = i;
+    while (j < nodes.size() && nodes[j] == nodes[i]) ++j;
+    uniq.push_back(nodes[i]);
+    val.push_back(static_cast<std::uint32_t>(j - i));
+    i = j;
+  }
+}
+
 std::string check_surface(const std::vector<SQuad>& q, std::vector<std::uint32_t>* valence_out,
                           std::vector<std::uint32_t>* nodes_out) {
   if (q.empty()) return "the surface is empty";
@@ -60,19 +76,9 @@ std::string check_surface(const std::vector<SQuad>& q, std::vector<std::uint32_t
           return "quads " + std::to_string(i) + " and " + std::to_string(qk) + " share two edges";
     }
   // nodes, valences
-  std::vector<std::uint32_t> nodes;
-  nodes.reserve(q.size() * 4);
-  for (const auto& f : q) nodes.insert(nodes.end(), f.begin(), f.end());
-  std::sort(nodes.begin(), nodes.end());
   std::vector<std::uint32_t> val;
   std::vector<std::uint32_t> uniq;
-  for (std::size_t i = 0; i < nodes.size();) {
-    std::size_t j = i;
-    while (j < nodes.size() && nodes[j] == nodes[i]) ++j;
-    uniq.push_back(nodes[i]);
-    val.push_back(static_cast<std::uint32_t>(j - i));
-    i = j;
-  }
+  nodes_and_valences(q, uniq, val);
   auto index_of = [&](std::uint32_t n) {
     return static_cast<std::size_t>(std::lower_bound(uniq.begin(), uniq.end(), n) - uniq.begin());
   };
@@ -125,6 +131,13 @@ std::string check_surface(const std::vector<SQuad>& q, std::vector<std::uint32_t
 
 std::string check_sphere(const std::vector<SQuad>& quads) { return detail::check_surface(quads, nullptr, nullptr); }
 
+std::uint32_t next_free_node(const std::vector<SQuad>& quads) {
+  std::uint32_t m = 0;
+  for (const auto& f : quads)
+    for (auto n : f) m = std::max(m, n + 1);
+  return m;
+}
+
 std::string canonical_code(const std::vector<SQuad>& q, bool mirror) {
   return detail::canonical(q, mirror, nullptr, nullptr);
 }
@@ -133,18 +146,9 @@ std::string detail::canonical(const std::vector<SQuad>& q, bool mirror, std::vec
                               int* direction) {
   if (q.empty()) return {};
   // compact node labels and valences
-  std::vector<std::uint32_t> nodes;
-  for (const auto& f : q) nodes.insert(nodes.end(), f.begin(), f.end());
-  std::sort(nodes.begin(), nodes.end());
   std::vector<std::uint32_t> val;
   std::vector<std::uint32_t> uniq;
-  for (std::size_t i = 0; i < nodes.size();) {
-    std::size_t j = i;
-    while (j < nodes.size() && nodes[j] == nodes[i]) ++j;
-    uniq.push_back(nodes[i]);
-    val.push_back(static_cast<std::uint32_t>(j - i));
-    i = j;
-  }
+  nodes_and_valences(q, uniq, val);
   const std::size_t nq = q.size();
   std::vector<std::array<std::uint32_t, 4>> lq(nq);
   for (std::size_t i = 0; i < nq; ++i)
@@ -340,9 +344,7 @@ std::vector<SQuad> random_sphere(std::size_t target, std::uint32_t seed, int fli
     if (attempt % 20000 == 0 && (q.empty() || q.size() != target)) {
       // (re)start: random walks towards 6 or 8 quads can get stuck far from them
       q = target == 6 ? hex_surface() : cube_2x2_surface();
-      next = 0;
-      for (const auto& f : q)
-        for (auto n : f) next = std::max(next, n + 1);
+      next = next_free_node(q);
       flips_done = 0;
     }
     detail::Adjacency adj;

@@ -18,6 +18,9 @@ struct Adjacency {
   [[nodiscard]] std::int64_t find(std::uint32_t a, std::uint32_t b) const;
 };
 
+/// The sorted distinct nodes of `q` and the number of quads at each.
+void nodes_and_valences(const std::vector<SQuad>& q, std::vector<std::uint32_t>& nodes, std::vector<std::uint32_t>& valence);
+
 /// Empty when `q` is a closed, oriented, simple quad sphere; then the sorted node ids and their valences.
 std::string check_surface(const std::vector<SQuad>& q, std::vector<std::uint32_t>* valence,
                           std::vector<std::uint32_t>* nodes);

@@ -10,12 +10,6 @@
 namespace hexloom::hexsearch {
 namespace {
 
-std::uint32_t first_free(const std::vector<SQuad>& q) {
-  std::uint32_t m = 0;
-  for (const auto& f : q)
-    for (auto n : f) m = std::max(m, n + 1);
-  return m;
-}
 
 std::vector<SQuad> relabel_rotate(const std::vector<SQuad>& q, std::uint32_t shift) {
   std::vector<SQuad> out;
@@ -80,7 +74,7 @@ TEST(HexSearchSurfaces, RandomSpheresAreValidAndOfTheAskedSize) {
 }
 
 void expect_closes(const std::vector<SQuad>& s, std::size_t hexes, const char* what) {
-  const auto r = search_hex_mesh(s, first_free(s));
+  const auto r = search_hex_mesh(s, next_free_node(s));
   ASSERT_TRUE(r.closed) << what << ": " << r.reason;
   EXPECT_EQ(check_mesh_of(r.hexes, s), "") << what;
   EXPECT_EQ(r.hexes.size(), hexes) << what;

@@ -86,6 +86,9 @@ class MeshTable {
 /// Why `quads` is not a closed, oriented, simple quad sphere (empty when it is).
 std::string check_sphere(const std::vector<SQuad>& quads);
 
+/// One more than the largest node id of `quads` (the first id free for new nodes).
+std::uint32_t next_free_node(const std::vector<SQuad>& quads);
+
 /// A code of the surface (a closed quad sphere, connected) that is the same for every relabelling of its nodes,
 /// every rotation of its quads' node lists and (with `mirror`) its mirror image; two surfaces have the same code iff
 /// they are isomorphic (as oriented surfaces, or up to reflection with `mirror`).
