@@ -12,9 +12,9 @@ std::string upper(std::string s) {
   return s;
 }
 
-const std::array<ElementType, 14>& table() {
+const std::array<ElementType, 20>& table() {
   using F = ElementFamily;
-  static const std::array<ElementType, 14> t{{
+  static const std::array<ElementType, 20> t{{
       {"HEX8", F::Hex, 3, 8, false, false, false},
       {"HEX20", F::Hex, 3, 20, true, false, false},
       {"HEX27", F::Hex, 3, 27, true, true, true},
@@ -29,6 +29,12 @@ const std::array<ElementType, 14>& table() {
       {"BEAM2", F::Bar, 1, 2, false, false, false},
       {"BEAM3", F::Bar, 1, 3, true, false, false},
       {"TRUSS2", F::Bar, 1, 2, false, false, false},
+      {"TETRA4", F::Tet, 3, 4, false, false, false},
+      {"TETRA10", F::Tet, 3, 10, true, false, false},
+      {"TRI3", F::Tri, 2, 3, false, false, false},
+      {"TRI6", F::Tri, 2, 6, true, false, false},
+      {"TRISHELL3", F::TriShell, 2, 3, false, false, false},
+      {"TRISHELL6", F::TriShell, 2, 6, true, false, false},
   }};
   return t;
 }
@@ -43,6 +49,10 @@ std::optional<ElementType> element_type(const std::string& name) {
   else if (n == "QUAD") n = "QUAD4";
   else if (n == "SHELL") n = "SHELL4";
   else if (n == "BAR" || n == "BEAM" || n == "TRUSS") n += "2";
+  else if (n == "TETRA" || n == "TET" || n == "TET4") n = "TETRA4";
+  else if (n == "TET10") n = "TETRA10";
+  else if (n == "TRI") n = "TRI3";
+  else if (n == "TRISHELL") n = "TRISHELL3";
   else if (n == "TRUSS3") {
     ElementType t = table()[10];
     t.name = "TRUSS3";
@@ -57,11 +67,25 @@ ElementType default_element_type(int dim) {
   return *element_type(dim == 3 ? "HEX8" : dim == 2 ? "QUAD4" : "BAR2");
 }
 
+ElementType default_simplex_type(int dim) { return *element_type(dim == 3 ? "TETRA4" : "TRI3"); }
+
+bool is_simplex(const ElementType& t) {
+  return t.family == ElementFamily::Tet || t.family == ElementFamily::Tri || t.family == ElementFamily::TriShell;
+}
+
 std::string element_type_names(int dim) {
   std::string s;
   for (const ElementType& t : table())
     if (t.dim == dim) s += (s.empty() ? "" : ", ") + t.name;
   if (dim == 1) s += ", TRUSS3";
+  return s;
+}
+
+std::string element_type_names(int dim, bool simplex) {
+  if (dim < 2) return element_type_names(dim);
+  std::string s;
+  for (const ElementType& t : table())
+    if (t.dim == dim && is_simplex(t) == simplex) s += (s.empty() ? "" : ", ") + t.name;
   return s;
 }
 

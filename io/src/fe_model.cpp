@@ -35,6 +35,20 @@ constexpr std::array<int, 6> kHex27Faces{4, 5, 3, 1, 0, 2};
 /// Exodus HEX20 edge order: bottom 1-2 2-3 3-4 4-1, vertical 1-5 2-6 3-7 4-8, top 5-6 6-7 7-8 8-5 (0-based here).
 constexpr std::array<std::array<int, 2>, 12> kHex20Edges{{{0, 1}, {1, 2}, {2, 3}, {3, 0}, {0, 4}, {1, 5},
                                                           {2, 6}, {3, 7}, {4, 5}, {5, 6}, {6, 7}, {7, 4}}};
+/// Exodus TETRA10 edge order (nodes 5-10): 1-2, 2-3, 3-1, 1-4, 2-4, 3-4 (0-based here).
+constexpr std::array<std::array<int, 2>, 6> kTet10Edges{{{0, 1}, {1, 2}, {2, 0}, {0, 3}, {1, 3}, {2, 3}}};
+/// Exodus TETRA sides 1..4 as local nodes (outward).
+constexpr std::array<std::array<int, 3>, 4> kTetSides{{{0, 1, 3}, {1, 2, 3}, {0, 3, 2}, {0, 2, 1}}};
+
+/// A triangle's key for the face lookups: its nodes sorted, then a node id no quad has.
+FaceKey tri_key(const Tri& t) {
+  return face_key(Quad{t[0], t[1], t[2], NodeId(NodeId::kInvalid)});
+}
+
+/// Tets in a volume / triangles on a surface (the simplex meshes of scheme tetmesh and trimesh).
+bool has_simplices(const ModelMesh& mesh, const GeomRef& g) {
+  return g.dim == 3 ? mesh.volume_tets.count(g.id) != 0 : g.dim == 2 && mesh.surface_tris.count(g.id) != 0;
+}
 
 struct ResolvedBlock {
   const BlockDef* def;
@@ -75,12 +89,21 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
       }
       defaults.push_back(std::move(d));
     };
-    if (dimension == 3)
+    std::set<int> vols, surfs;
+    if (dimension == 3) {
       for (auto& [v, hexes] : mesh.volume_hexes)
-        if (!hexes.empty()) add_default(v, GeomRef::volume(v));
-    if (defaults.empty())
+        if (!hexes.empty()) vols.insert(v);
+      for (auto& [v, tets] : mesh.volume_tets)
+        if (!tets.empty()) vols.insert(v);
+    }
+    for (int v : vols) add_default(v, GeomRef::volume(v));
+    if (defaults.empty()) {
       for (auto& [s, quads] : mesh.surface_quads)
-        if (!quads.empty()) add_default(s, GeomRef::surface(s));
+        if (!quads.empty()) surfs.insert(s);
+      for (auto& [s, tris] : mesh.surface_tris)
+        if (!tris.empty()) surfs.insert(s);
+      for (int f : surfs) add_default(f, GeomRef::surface(f));
+    }
     for (const BlockDef& d : defaults) chosen.push_back(&d);
   }
   for (auto& [id, b] : fe.blocks)
@@ -103,12 +126,24 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
       throw ExodusError(fmt::format("export dimension 2: block {} holds volumes; a 2-D file holds surface (QUAD, "
                                     "SHELL) and curve (BAR) blocks (export with dimension 3)",
                                     b->id));
-    ElementType t = default_element_type(dim);
+    // one element kind per block: hexes or tets (volumes), quads or triangles (surfaces)
+    const bool simplex = has_simplices(mesh, b->entities.front());
+    for (const GeomRef& g : b->entities)
+      if (has_simplices(mesh, g) != simplex)
+        throw ExodusError(fmt::format("block {}: {} and {} have different element kinds ({} and {}); put them in "
+                                      "different blocks",
+                                      b->id, fmt::streamed(b->entities.front()), fmt::streamed(g),
+                                      dim == 3 ? (simplex ? "tets" : "hexes") : (simplex ? "triangles" : "quads"),
+                                      dim == 3 ? (simplex ? "hexes" : "tets") : (simplex ? "quads" : "triangles")));
+    ElementType t = simplex ? default_simplex_type(dim) : default_element_type(dim);
     if (!b->elem_type.empty()) {
       auto given = element_type(b->elem_type);
-      if (!given || given->dim != dim)
-        throw ExodusError(fmt::format("block {}: element type {} is not supported for {} (use {})", b->id,
-                                      b->elem_type, plural_of(dim), element_type_names(dim)));
+      if (!given || given->dim != dim || (dim >= 2 && is_simplex(*given) != simplex))
+        throw ExodusError(fmt::format("block {}: element type {} is not supported for {} meshed with {} (use {})",
+                                      b->id, b->elem_type, plural_of(dim),
+                                      dim == 3 ? (simplex ? "tets" : "hexes")
+                                               : dim == 2 ? (simplex ? "triangles" : "quads") : "edges",
+                                      element_type_names(dim, simplex)));
       t = *given;
     }
     higher_order = higher_order || t.higher_order();
@@ -135,12 +170,20 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
     auto [it, fresh] = flip.try_emplace(s, false);
     if (fresh) {
       double area = 0;
-      for (const Quad& q : mesh.surface_quads.at(s))
-        for (int k = 0; k < 4; ++k) {
-          const Vec3& a = mesh.position(q[k]);
-          const Vec3& b = mesh.position(q[(k + 1) % 4]);
-          area += a.x * b.y - b.x * a.y;
-        }
+      if (auto iq = mesh.surface_quads.find(s); iq != mesh.surface_quads.end())
+        for (const Quad& q : iq->second)
+          for (int k = 0; k < 4; ++k) {
+            const Vec3& a = mesh.position(q[k]);
+            const Vec3& b = mesh.position(q[(k + 1) % 4]);
+            area += a.x * b.y - b.x * a.y;
+          }
+      if (auto it3 = mesh.surface_tris.find(s); it3 != mesh.surface_tris.end())
+        for (const Tri& tr : it3->second)
+          for (int k = 0; k < 3; ++k) {
+            const Vec3& a = mesh.position(tr[k]);
+            const Vec3& b = mesh.position(tr[(k + 1) % 3]);
+            area += a.x * b.y - b.x * a.y;
+          }
       it->second = area < 0;
     }
     return it->second;
@@ -158,7 +201,28 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
     eb.name = b.name;
     eb.elem_type = t.name;
     eb.nodes_per_elem = t.nodes;
-    if (rb.dim == 3) {
+    if (rb.dim == 3 && is_simplex(t)) {
+      for (const GeomRef& g : b.entities) {
+        volume_first_elem.emplace(g.id, elem_no + 1);
+        for (const Tet& tt : mesh.volume_tets.at(g.id)) {
+          ++elem_no;
+          for (NodeId n : tt) eb.conn.push_back(use(n));
+          if (t.mid_edges)
+            for (const auto& e : kTet10Edges) eb.conn.push_back(mids->edge(tt[e[0]], tt[e[1]]));
+        }
+      }
+    } else if (rb.dim == 2 && is_simplex(t)) {
+      for (const GeomRef& g : b.entities) {
+        const bool rev = flipped(g.id);
+        for (Tri tr : mesh.surface_tris.at(g.id)) {
+          if (rev) std::swap(tr[1], tr[2]);
+          ++elem_no;
+          for (NodeId n : tr) eb.conn.push_back(use(n));
+          if (t.mid_edges)
+            for (int e = 0; e < 3; ++e) eb.conn.push_back(mids->edge(tr[e], tr[(e + 1) % 3]));
+        }
+      }
+    } else if (rb.dim == 3) {
       for (const GeomRef& g : b.entities) {
         volume_first_elem.emplace(g.id, elem_no + 1);
         for (const Hex& h : mesh.volume_hexes.at(g.id)) {
@@ -224,16 +288,24 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
         const auto& cn = mesh.curve_nodes.at(g.id);
         for (std::size_t i = 0; i + 1 < cn.size(); ++i) mid(mids->find_edge(cn[i], cn[i + 1]));
       } else if (g.dim == 2) {
-        for (const Quad& q : mesh.surface_quads.at(g.id)) {
-          for (int e = 0; e < 4; ++e) mid(mids->find_edge(q[e], q[(e + 1) % 4]));
-          mid(mids->find_face(q));
-        }
+        if (auto iq = mesh.surface_quads.find(g.id); iq != mesh.surface_quads.end())
+          for (const Quad& q : iq->second) {
+            for (int e = 0; e < 4; ++e) mid(mids->find_edge(q[e], q[(e + 1) % 4]));
+            mid(mids->find_face(q));
+          }
+        if (auto it3 = mesh.surface_tris.find(g.id); it3 != mesh.surface_tris.end())
+          for (const Tri& tr : it3->second)
+            for (int e = 0; e < 3; ++e) mid(mids->find_edge(tr[e], tr[(e + 1) % 3]));
       } else if (g.dim == 3) {
-        for (const Hex& h : mesh.volume_hexes.at(g.id)) {
-          for (const auto& e : hexdesc::edge_nodes) mid(mids->find_edge(h[e[0]], h[e[1]]));
-          for (const auto& f : hexdesc::face_nodes) mid(mids->find_face({h[f[0]], h[f[1]], h[f[2]], h[f[3]]}));
-          mid(mids->find_cell(h));
-        }
+        if (auto ih = mesh.volume_hexes.find(g.id); ih != mesh.volume_hexes.end())
+          for (const Hex& h : ih->second) {
+            for (const auto& e : hexdesc::edge_nodes) mid(mids->find_edge(h[e[0]], h[e[1]]));
+            for (const auto& f : hexdesc::face_nodes) mid(mids->find_face({h[f[0]], h[f[1]], h[f[2]], h[f[3]]}));
+            mid(mids->find_cell(h));
+          }
+        if (auto it4 = mesh.volume_tets.find(g.id); it4 != mesh.volume_tets.end())
+          for (const Tet& tt : it4->second)
+            for (const auto& e : kTet10Edges) mid(mids->find_edge(tt[e[0]], tt[e[1]]));
       }
     }
     std::sort(nodes.begin(), nodes.end());
@@ -248,7 +320,7 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
   bool edge_sides_built = false;
   auto hex_has_edge = [&](NodeId a, NodeId b) {
     for (auto& [v, first] : volume_first_elem)
-      for (const Hex& h : mesh.volume_hexes.at(v))
+      for (const Hex& h : mesh.volume_hexes.count(v) ? mesh.volume_hexes.at(v) : std::vector<Hex>{})
         for (const auto& e : hexdesc::edge_nodes)
           if (edge_key(h[e[0]], h[e[1]]) == edge_key(a, b)) return true;
     return false;
@@ -291,32 +363,46 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
         throw ExodusError(fmt::format("sideset {}: surface {}: a 2-D file has side sets on curves (the edges of its "
                                       "quads), not on surfaces",
                                       id, g.id));
-      auto it = mesh.surface_quads.find(g.id);
-      if (it == mesh.surface_quads.end()) throw ExodusError(fmt::format("sideset {}: surface {} is not meshed", id, g.id));
-      // the surface's quads, looked up among the hex faces of its volumes
+      if (!mesh.is_meshed(g)) throw ExodusError(fmt::format("sideset {}: surface {} is not meshed", id, g.id));
+      // the surface's quads (triangles), looked up among the hex (tet) faces of its volumes
+      std::vector<FaceKey> faces;
+      if (auto iq = mesh.surface_quads.find(g.id); iq != mesh.surface_quads.end())
+        for (const Quad& q : iq->second) faces.push_back(face_key(q));
+      if (auto it3 = mesh.surface_tris.find(g.id); it3 != mesh.surface_tris.end())
+        for (const Tri& tr : it3->second) faces.push_back(tri_key(tr));
       std::unordered_map<FaceKey, std::size_t, FaceKeyHash> wanted;
-      for (std::size_t i = 0; i < it->second.size(); ++i) wanted.emplace(face_key(it->second[i]), i);
-      std::vector<std::pair<std::int64_t, std::int64_t>> found(it->second.size(), {0, 0});
-      // CUBIT's default (forward): sides of the hexes in the volume the surface normal points away from
+      for (std::size_t i = 0; i < faces.size(); ++i) wanted.emplace(faces[i], i);
+      std::vector<std::pair<std::int64_t, std::int64_t>> found(faces.size(), {0, 0});
+      // CUBIT's default (forward): sides of the elements in the volume the surface normal points away from
       std::vector<int> vols = model.surface_volumes(g.id);
       std::stable_sort(vols.begin(), vols.end(),
                        [&](int a, int b) { return model.surface_sense(g.id, a) > model.surface_sense(g.id, b); });
       for (int v : vols) {
         auto first = volume_first_elem.find(v);
         if (first == volume_first_elem.end()) continue;
-        const auto& hexes = mesh.volume_hexes.at(v);
-        for (std::size_t e = 0; e < hexes.size(); ++e)
-          for (int f = 0; f < 6; ++f) {
-            const auto& fn = hexdesc::face_nodes[f];
-            const Hex& h = hexes[e];
-            auto w = wanted.find(face_key(Quad{h[fn[0]], h[fn[1]], h[fn[2]], h[fn[3]]}));
-            if (w != wanted.end() && found[w->second].first == 0)
-              found[w->second] = {first->second + static_cast<std::int64_t>(e), f + 1};
-          }
+        auto mark = [&](std::size_t e, int side, const FaceKey& k) {
+          auto w = wanted.find(k);
+          if (w != wanted.end() && found[w->second].first == 0)
+            found[w->second] = {first->second + static_cast<std::int64_t>(e), side};
+        };
+        if (auto ih = mesh.volume_hexes.find(v); ih != mesh.volume_hexes.end())
+          for (std::size_t e = 0; e < ih->second.size(); ++e)
+            for (int f = 0; f < 6; ++f) {
+              const auto& fn = hexdesc::face_nodes[f];
+              const Hex& h = ih->second[e];
+              mark(e, f + 1, face_key(Quad{h[fn[0]], h[fn[1]], h[fn[2]], h[fn[3]]}));
+            }
+        if (auto it4 = mesh.volume_tets.find(v); it4 != mesh.volume_tets.end())
+          for (std::size_t e = 0; e < it4->second.size(); ++e)
+            for (int f = 0; f < 4; ++f) {
+              const auto& fn = kTetSides[static_cast<std::size_t>(f)];
+              const Tet& tt = it4->second[e];
+              mark(e, f + 1, tri_key(Tri{tt[fn[0]], tt[fn[1]], tt[fn[2]]}));
+            }
       }
       for (auto [elem, side] : found) {
         if (elem == 0)
-          throw ExodusError(fmt::format("sideset {}: surface {} has no adjacent hex in an exported block", id, g.id));
+          throw ExodusError(fmt::format("sideset {}: surface {} has no adjacent hex or tet in an exported block", id, g.id));
         ss.elems.push_back(elem);
         ss.sides.push_back(side);
       }

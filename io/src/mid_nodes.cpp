@@ -28,6 +28,9 @@ MidNodes::MidNodes(const ModelMesh& mesh, const geom::Model& model, ExodusModel&
       surface_face_.emplace(face_key(q), sid);
       for (int e = 0; e < 4; ++e) surface_edge_.emplace(edge_key(q[e], q[(e + 1) % 4]), sid);
     }
+  for (const auto& [sid, tris] : mesh.surface_tris)
+    for (const Tri& t : tris)
+      for (int e = 0; e < 3; ++e) surface_edge_.emplace(edge_key(t[e], t[(e + 1) % 3]), sid);
 }
 
 std::uint64_t MidNodes::edge_key(NodeId a, NodeId b) {

@@ -12,6 +12,7 @@
 #include "hexloom/primal/vtk_export.hpp"
 #include "hexloom/volmesh/model_hexes.hpp"
 #include "registry.hpp"
+#include "volume_mesh.hpp"
 
 #include <chrono>
 #include <ctime>
@@ -199,9 +200,14 @@ void register_fe_commands(std::vector<CommandDef>& t) {
                  set_command(s, a, s.fe.blocks, "block", {EntityType::Volume, EntityType::Surface, EntityType::Curve},
                              true);
                }});
-  t.push_back({{"nodeset"}, "nodeset <id> [add|remove] {volume|surface|curve|vertex} <ids> | nodeset <id> name '<n>'",
-               "Node sets of the mesh on geometry entities, higher-order nodes included.",
+  t.push_back({{"nodeset"},
+               "nodeset <id> [add|remove] {volume|surface|curve|vertex} <ids> | nodeset <id> name '<n>' | "
+               "nodeset <id> move <dx> <dy> <dz>",
+               "Node sets of the mesh on geometry entities, higher-order nodes included; `nodeset <id> move <dx> <dy> "
+               "<dz>` moves their nodes.",
                [](Session& s, Args& a, const EntityList*) {
+                 if (a.has(1) && a.peek().is_number() && is_prefix(a.peek(1).text, "move") && a.peek(1).text.size() >= 2)
+                   return nodeset_move(s, a);
                  set_command(s, a, s.fe.node_sets, "nodeset",
                              {EntityType::Volume, EntityType::Surface, EntityType::Curve, EntityType::Vertex}, false);
                }});

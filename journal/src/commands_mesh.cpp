@@ -16,6 +16,7 @@
 #include "hexloom/surfmesh/surface_mesher.hpp"
 #include "hexloom/volmesh/mesh_volumes.hpp"
 #include "hexloom/volmesh/model_hexes.hpp"
+#include "hexloom/volmesh/tri_tet.hpp"
 #include "hexloom/weave/diagram.hpp"
 #include "registry.hpp"
 #include "volume_mesh.hpp"
@@ -138,24 +139,37 @@ void scheme_command(Session& s, Args& a, const EntityList* e) {
   }
   if (e->type == EntityType::Surface) {
     std::string w = a.string("scheme");
+    if (w.size() >= 4 && is_prefix(w, "trimesh")) {
+      // TRI3 by splitting the surface's quad mesh (volmesh::trimesh_surfaces); its options do not change our result
+      while (!a.done()) a.next();
+      for (int id : e->ids) {
+        s.trimesh_surfaces.insert(id);
+        s.specs.surfaces[id].scheme = surfmesh::Scheme::Auto;
+      }
+      return;
+    }
     auto sc = surfmesh::parse_scheme(w);
     if (!sc) {
       // accept the prefix forms CUBIT does
       for (const char* name : {"map", "submap", "pave", "auto", "circle", "hole"})
         if (is_prefix(w, name)) sc = surfmesh::parse_scheme(name);
     }
-    if (!sc) throw JournalError(fmt::format("{}: unknown surface scheme '{}' (map, submap, pave, circle, hole, auto)", a.command(), w));
+    if (!sc)
+      throw JournalError(fmt::format("{}: unknown surface scheme '{}' (map, submap, pave, circle, hole, trimesh, auto)",
+                                     a.command(), w));
     while (!a.done()) a.next();  // scheme options (smooth on/off, ...) do not change our result
-    for (int id : e->ids) s.specs.surfaces[id].scheme = *sc;
+    for (int id : e->ids) {
+      s.specs.surfaces[id].scheme = *sc;
+      s.trimesh_surfaces.erase(id);
+    }
     return;
   }
   if (e->type == EntityType::Volume || e->type == EntityType::Body) {
-    int k = a.choose({"map", "weave", "auto", "sweep", "fill", "submap", "tetmesh", "polyhedron", "tetprimitive"});
-    if (k < 0) a.unexpected("map, weave, sweep, fill or auto");
-    if (k >= 5)
-      throw JournalError(fmt::format("{}: volume scheme '{}' is not available in hexloom (use map, weave, sweep, fill or auto)",
-                                     a.command(), a.tokens()[a.position() - 1].text));
+    int k = a.choose({"map", "weave", "auto", "sweep", "fill", "submap", "tetmesh", "polyhedron", "tetprimitive",
+                      "sphere"});
+    if (k < 0) a.unexpected("map, submap, weave, sweep, fill, tetprimitive, sphere, tetmesh or auto");
     std::array<int, 2> st{0, 0};
+    volmesh::SchemeOptions opts;
     if (k == 3) {
       // CUBIT: sweep [source [surface] <id>] [target [surface] <id>] [other options]
       while (!a.done()) {
@@ -170,17 +184,38 @@ void scheme_command(Session& s, Args& a, const EntityList* e) {
           throw JournalError(fmt::format("{}: surface {} does not exist", a.command(), st[static_cast<std::size_t>(which)]));
       }
     }
+    if (k == 9) {
+      // CUBIT: sphere [graded_interval <n>] [az_interval <m>] [bias <b>] [fraction <f>]
+      while (!a.done()) {
+        int o = a.choose({"graded_interval", "az_interval", "bias", "fraction"});
+        if (o < 0) a.unexpected("graded_interval, az_interval, bias or fraction");
+        if (o == 0 || o == 1) {
+          const int n = a.integer(o == 0 ? "graded_interval" : "az_interval");
+          if (n < 1) throw JournalError(fmt::format("{}: {} must be at least 1, got {}", a.command(),
+                                                    o == 0 ? "graded_interval" : "az_interval", n));
+          (o == 0 ? opts.graded_interval : opts.az_interval) = n;
+        } else if (o == 2) {
+          opts.bias = a.number("bias");
+          if (!(opts.bias > 0)) throw JournalError(fmt::format("{}: bias must be positive, got {}", a.command(), opts.bias));
+        } else {
+          opts.fraction = a.number("fraction");
+          if (!(opts.fraction > 0 && opts.fraction < 1))
+            throw JournalError(fmt::format("{}: fraction must be between 0 and 1, got {}", a.command(), opts.fraction));
+        }
+      }
+    }
     while (!a.done()) a.next();
-    VolumeScheme vs = k == 0   ? VolumeScheme::Map
-                      : k == 1 ? VolumeScheme::Weave
-                      : k == 3 ? VolumeScheme::Sweep
-                      : k == 4 ? VolumeScheme::Fill
-                               : VolumeScheme::Auto;
+    static constexpr VolumeScheme kSchemes[] = {VolumeScheme::Map,     VolumeScheme::Weave,      VolumeScheme::Auto,
+                                                VolumeScheme::Sweep,   VolumeScheme::Fill,       VolumeScheme::Submap,
+                                                VolumeScheme::Tetmesh, VolumeScheme::Polyhedron, VolumeScheme::Tetprimitive,
+                                                VolumeScheme::Sphere};
+    const VolumeScheme vs = kSchemes[k];
     for (int v : volumes_of(s, *e)) {
       if (k == 3) s.sweep_surfaces[v] = st;
       else s.sweep_surfaces.erase(v);
+      s.scheme_options[v] = opts;
+      s.volume_schemes[v] = vs;
     }
-    for (int v : volumes_of(s, *e)) s.volume_schemes[v] = vs;
     return;
   }
   throw JournalError(fmt::format("{}: schemes are set on curves, surfaces or volumes", a.command()));
@@ -354,6 +389,7 @@ void smooth_volumes(Session& s, const std::vector<int>& vols) {
 }  // namespace
 
 void register_mesh_commands(std::vector<CommandDef>& t) {
+  register_edit_commands(t);
   t.push_back({{"<entities>", "size"}, "{curve|surface|volume|body} <ids> size {<s> | auto [factor <f>]}",
                "Target element size (soft on surfaces and volumes: their curves inherit it).", size_command});
   t.push_back({{"<entities>", "interval"},
@@ -361,7 +397,9 @@ void register_mesh_commands(std::vector<CommandDef>& t) {
                "Interval count: hard on curves, soft (inherited) on surfaces and volumes.", interval_command});
   t.push_back({{"<entities>", "scheme"},
                "{curve <ids> scheme bias factor <f> [start vertex <v>] | dualbias factor <f> | equal} | {surface <ids> scheme "
-               "map|submap|pave|circle|hole|auto} | {volume <ids> scheme map|weave|auto|fill|sweep [source [surface] <s>] [target [surface] <t>]}",
+               "map|submap|pave|circle|hole|trimesh|auto} | {volume <ids> scheme map|submap|weave|auto|fill|tetprimitive|tetmesh|"
+               "sphere [graded_interval <n>] [az_interval <m>] [bias <b>] [fraction <f>]|sweep [source [surface] <s>] "
+               "[target [surface] <t>]}",
                "Meshing schemes. Surface circle = an O-grid (mapped centre patch and rings of quads) for a face "
                "bounded by a single loop, with an even interval count; surface hole = a polar mapped mesh (spokes by rings) for a "
                "face bounded by an outer loop and one hole, the same interval count on both. Volume auto = sweep for an extrusion or revolution of a non-mapped surface, map for "
@@ -369,7 +407,16 @@ void register_mesh_commands(std::vector<CommandDef>& t) {
                "or rotational sweep (source and target found when not given); fill = the guaranteed fill without weaving: "
                "Netgen's tets inside the surface mesh, each diced into four hexes (THex); the volume's surface mesh becomes "
                "its refinement (every quad split into two triangles, each diced into three quads), so it is refused next "
-               "to a meshed volume that shares a surface (docs/fill.md).",
+               "to a meshed volume that shares a surface (docs/fill.md). Surface trimesh = TRI3: the surface's quad mesh "
+               "with every quad split along its shorter diagonal. Volume tetprimitive = CUBIT's primitive for a volume "
+               "bounded by four three-sided surfaces (a tet, a sphere octant): every surface meshed as three quads "
+               "(the triangle primitive) and the volume as four hexes, n x n x n each with 2n intervals on every "
+               "curve; sphere = a whole or hollow sphere: cubed-sphere surfaces of m x m quads per cube face "
+               "(az_interval), a core cube of m^3 hexes with its corners at `fraction` of the radius (default 0.5) and "
+               "n radial layers (graded_interval), each `bias` times as thick as the one inside it; tetmesh = TET4 "
+               "inside the volume's triangulated surface mesh (Netgen), its unmeshed surfaces triangulated as by "
+               "trimesh, quad-meshed neighbours' surfaces split the same way so that the tets share their nodes; "
+               "polyhedron is refused with an error.",
                scheme_command});
   t.push_back({{"<entities>", "vertex"}, "surface <ids> vertex <ids> type {end|side|corner|reversal}",
                "Override the vertex types corner picking uses when mapping a surface.",
@@ -428,9 +475,15 @@ void register_mesh_commands(std::vector<CommandDef>& t) {
                        log::info("mesh", "curve {}: {} intervals", c, n);
                      }
                      break;
-                   case EntityType::Surface:
-                     surfmesh::mesh_surfaces(s.model, s.mesh, s.specs, e->ids);  // logs one line per surface
+                   case EntityType::Surface: {
+                     std::vector<int> quads, tris;
+                     for (int f : e->ids) (s.trimesh_surfaces.count(f) ? tris : quads).push_back(f);
+                     surfmesh::mesh_surfaces(s.model, s.mesh, s.specs, quads);  // logs one line per surface
+                     for (const volmesh::TrimeshReport& r : volmesh::trimesh_surfaces(s.model, s.mesh, s.specs, tris))
+                       log::info("mesh", "surface {}: trimesh, {} triangles ({} quads split)", r.surface, r.tris,
+                                 r.quads_split);
                      break;
+                   }
                    case EntityType::Volume:
                    case EntityType::Body: mesh_volumes(s, volumes_of(s, *e)); break;
                    case EntityType::Vertex: throw JournalError("mesh vertex: vertices are meshed with their curves");

@@ -95,6 +95,8 @@ void Session::reset() {
   mesh.clear();
   specs = {};
   volume_schemes.clear();
+  scheme_options.clear();
+  trimesh_surfaces.clear();
   smooth_schemes.clear();
   fe.clear();
   weaves.clear();

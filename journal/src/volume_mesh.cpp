@@ -12,6 +12,7 @@ void mesh_volumes(Session& s, const std::vector<int>& volumes) {
     volmesh::VolumeRequest& rq = requests.emplace_back();
     rq.volume = v;
     if (auto it = s.volume_schemes.find(v); it != s.volume_schemes.end()) rq.scheme = it->second;
+    if (auto it = s.scheme_options.find(v); it != s.scheme_options.end()) rq.scheme_options = it->second;
     if (auto it = s.sweep_surfaces.find(v); it != s.sweep_surfaces.end()) {
       rq.sweep_source = it->second[0];
       rq.sweep_target = it->second[1];

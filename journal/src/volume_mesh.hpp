@@ -10,4 +10,9 @@ namespace hexloom::journal::detail {
 /// weave records for `list weave`, and throw the error of a volume that failed.
 void mesh_volumes(Session& s, const std::vector<int>& volumes);
 
+/// `nodeset <id> move <dx> <dy> <dz>` (commands_edit.cpp), from the cursor at the nodeset id.
+void nodeset_move(Session& s, Args& a);
+/// The mesh editing commands (refine, node move), registered with the meshing commands.
+void register_edit_commands(std::vector<CommandDef>& t);
+
 }  // namespace hexloom::journal::detail

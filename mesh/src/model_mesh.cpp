@@ -14,8 +14,8 @@ bool ModelMesh::is_meshed(GeomRef g) const {
   switch (g.dim) {
     case 0: return vertex_node.count(g.id) != 0;
     case 1: return curve_nodes.count(g.id) != 0;
-    case 2: return surface_quads.count(g.id) != 0;
-    case 3: return volume_hexes.count(g.id) != 0;
+    case 2: return surface_quads.count(g.id) != 0 || surface_tris.count(g.id) != 0;
+    case 3: return volume_hexes.count(g.id) != 0 || volume_tets.count(g.id) != 0;
     default: return false;
   }
 }
@@ -24,8 +24,8 @@ void ModelMesh::delete_mesh(GeomRef g) {
   switch (g.dim) {
     case 0: vertex_node.erase(g.id); break;
     case 1: curve_nodes.erase(g.id); break;
-    case 2: surface_quads.erase(g.id); break;
-    case 3: volume_hexes.erase(g.id); break;
+    case 2: surface_quads.erase(g.id); surface_tris.erase(g.id); break;
+    case 3: volume_hexes.erase(g.id); volume_tets.erase(g.id); break;
     default: break;
   }
 }
@@ -35,6 +35,8 @@ void ModelMesh::clear() {
   curve_nodes.clear();
   surface_quads.clear();
   volume_hexes.clear();
+  surface_tris.clear();
+  volume_tets.clear();
   pos_.clear();
   owner_.clear();
 }
@@ -76,10 +78,14 @@ std::vector<NodeId> ModelMesh::nodes_of(GeomRef g) const {
     case 2:
       if (auto it = surface_quads.find(g.id); it != surface_quads.end())
         for (const Quad& q : it->second) out.insert(out.end(), q.begin(), q.end());
+      if (auto it = surface_tris.find(g.id); it != surface_tris.end())
+        for (const Tri& t : it->second) out.insert(out.end(), t.begin(), t.end());
       break;
     case 3:
       if (auto it = volume_hexes.find(g.id); it != volume_hexes.end())
         for (const Hex& h : it->second) out.insert(out.end(), h.begin(), h.end());
+      if (auto it = volume_tets.find(g.id); it != volume_tets.end())
+        for (const Tet& t : it->second) out.insert(out.end(), t.begin(), t.end());
       break;
     default: break;
   }

@@ -19,3 +19,9 @@ hexloom_add_test(fe_journal_tests SOURCES fe_journals_test.cpp DEPENDS hexloom::
 target_compile_definitions(fe_journal_tests PRIVATE HEXLOOM_EXE="$<TARGET_FILE:hexloom>")
 add_dependencies(fe_journal_tests hexloom)
 target_include_directories(fe_journal_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+# the user-style journals of tests/journal/ that name CUBIT's schemes (tetprimitive, sphere, tetmesh)
+hexloom_add_test(named_schemes_cli_tests SOURCES named_schemes_cli_test.cpp DEPENDS hexloom::io hexloom::quality LABELS e2e)
+target_compile_definitions(named_schemes_cli_tests PRIVATE HEXLOOM_EXE="$<TARGET_FILE:hexloom>"
+                           HEXLOOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(named_schemes_cli_tests hexloom)
+target_include_directories(named_schemes_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)

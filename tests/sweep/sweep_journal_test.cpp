@@ -41,7 +41,8 @@ TEST(SweepJournal, NonExtrusionsAreClearErrors) {
   Session t;
   t.execute_line("brick x 1");
   EXPECT_NE(error_of(t, "volume 1 scheme sweep source surface 99").find("surface 99 does not exist"), std::string::npos);
-  EXPECT_NE(error_of(t, "volume 1 scheme tetmesh").find("not available"), std::string::npos);
+  t.execute_line("volume 1 scheme polyhedron");
+  EXPECT_NE(error_of(t, "mesh volume 1").find("scheme polyhedron"), std::string::npos);
 }
 
 TEST(SweepJournal, AutoSweepsExtrusionsButMapsBoxes) {

@@ -25,6 +25,7 @@
 #include "hexloom/sweep/sweep.hpp"
 #include "hexloom/volmesh/model_hexes.hpp"
 #include "fill_volume.hpp"
+#include "named_schemes.hpp"
 
 namespace hexloom::volmesh {
 
@@ -527,10 +528,34 @@ bool try_sweep(VolumeRun& r, std::optional<sweep::SweepPlan> plan, bool auto_swe
   return true;
 }
 
+/// The schemes users name (named_schemes.hpp: tetprimitive, sphere, submap, polyhedron, tetmesh): hexes are checked
+/// and kept as the other schemes' are; tets are stored by the scheme and reported here.
+void mesh_named(VolumeRun& r, const Timer& timer) {
+  const int v = r.v();
+  detail::NamedSchemeResult n = detail::mesh_named_scheme(r.model, r.mesh, r.specs, v, r.rq.scheme, r.rq.scheme_options);
+  for (const std::string& m : n.messages) r.info("mesh", "{}", m);
+  r.report().method = n.method;
+  if (r.rq.scheme == VolumeScheme::Tetmesh) {
+    VolumeReport& rep = r.report();
+    rep.scheme = VolumeScheme::Tetmesh;
+    rep.seconds = timer.seconds();
+    r.info("mesh", "Volume {} meshed: {} tets, shape (mean ratio) min {:.3f}, mean {:.3f}, {:.2f} s ({})", v, n.tets,
+           n.min_tet_shape, n.mean_tet_shape, rep.seconds, n.method);
+    return;
+  }
+  if (auto errs = check_valid(n.hexes, &n.boundary); !errs.empty())
+    throw MeshError(fmt::format("volume {}: invalid hex mesh ({}), not kept", v, errs.front()));
+  if (const primal::InversionCount inv = primal::count_inverted(n.hexes); inv.inverted > 0 && !r.opts.keep_invalid_mesh)
+    throw MeshError(fmt::format("volume {}: {} hex{} inverted (min scaled Jacobian {:.3f}) ({}); the mesh is not kept",
+                                v, inv.inverted, inv.inverted == 1 ? " is" : "es are", inv.min_sj, n.method));
+  keep_volume(r, r.rq.scheme, n.hexes, n.boundary, n.l2g, timer);
+}
+
 /// Mesh one volume: its scheme (auto's choice), the surfaces, the hexes, the checks.
 void mesh_volume(VolumeRun& r, const Timer& timer) {
   const int v = r.v();
   VolumeScheme scheme = r.rq.scheme;
+  if (detail::is_named_scheme(scheme)) return mesh_named(r, timer);
   std::optional<sweep::SweepPlan> plan;
   if (scheme == VolumeScheme::Auto) plan = auto_sweep_plan(r);
   const bool auto_sweep = plan.has_value();

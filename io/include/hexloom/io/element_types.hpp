@@ -10,6 +10,8 @@
 ///          27 +y (3487)
 ///   QUAD8 / SHELL8  5-8 edges 1-2 2-3 3-4 4-1;  QUAD9 / SHELL9  QUAD8 and 9 the centre
 ///   BAR3  3 the middle
+///   TETRA10  5-10 edges 1-2 2-3 3-1 1-4 2-4 3-4;  TRI6 / TRISHELL6  4-6 edges 1-2 2-3 3-1
+/// TETRA sides 1-4 are the faces 124, 234, 143, 132.
 /// Side numbers: HEX sides 1-6 (hexdesc faces); QUAD sides 1-4 are the edges 1-2 .. 4-1; SHELL sides 1 and 2 are
 /// the faces (front, back), 3-6 the edges 1-2 .. 4-1.
 #include <optional>
@@ -17,7 +19,7 @@
 
 namespace hexloom::io {
 
-enum class ElementFamily { Hex, Quad, Shell, Bar };
+enum class ElementFamily { Hex, Quad, Shell, Bar, Tet, Tri, TriShell };
 
 struct ElementType {
   std::string name;              ///< Exodus topology name ("HEX20")
@@ -36,9 +38,15 @@ std::optional<ElementType> element_type(const std::string& name);
 
 /// The default element type of a block holding entities of dimension `dim` (HEX8, QUAD4, BAR2).
 ElementType default_element_type(int dim);
+/// The default element type of a block of tets (TETRA4) or triangles (TRI3), `dim` 3 or 2.
+ElementType default_simplex_type(int dim);
+/// True for the tet and triangle types.
+bool is_simplex(const ElementType& t);
 
 /// The supported names for blocks of dimension `dim`, for error messages ("HEX8, HEX20, HEX27").
 std::string element_type_names(int dim);
+/// The same for blocks of tets or triangles (`simplex`) or of hexes and quads.
+std::string element_type_names(int dim, bool simplex);
 
 /// Nodes on side `side` (1-based) of an element of Exodus type `elem_type` with `nodes_per_elem` nodes (the side
 /// set's distribution factors per side). 0 for a type this table does not know.

@@ -6,6 +6,7 @@
 #include <array>
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,10 @@ class Session {
   std::map<int, VolumeScheme> volume_schemes;
   /// `volume <v> scheme sweep source <s> target <t>`: the surfaces given (0 = found by the sweeper).
   std::map<int, std::array<int, 2>> sweep_surfaces;
+  /// `volume <v> scheme sphere graded_interval <n> az_interval <m> ...`: the options of the named schemes.
+  std::map<int, volmesh::SchemeOptions> scheme_options;
+  /// `surface <ids> scheme trimesh`: surfaces meshed with triangles (volmesh::trimesh_surfaces).
+  std::set<int> trimesh_surfaces;
   io::FeModel fe;
   Aprepro aprepro;
   std::string title = "hexloom";

@@ -10,6 +10,11 @@
 
 namespace hexloom {
 
+/// A linear tetrahedron (Exodus TETRA4 node order; positive volume: (b-a)x(c-a).(d-a) > 0).
+using Tet = std::array<NodeId, 4>;
+/// A linear triangle (Exodus TRI3), counter-clockwise about its outward normal.
+using Tri = std::array<NodeId, 3>;
+
 class ModelMesh {
  public:
   NodeId add_node(const Vec3& p, GeomRef owner);
@@ -24,6 +29,10 @@ class ModelMesh {
   std::map<int, std::vector<NodeId>> curve_nodes;
   std::map<int, std::vector<Quad>> surface_quads;  ///< oriented along the surface's outward normal
   std::map<int, std::vector<Hex>> volume_hexes;
+  /// Triangles of surfaces meshed with `scheme trimesh` (or by a tet-meshed volume), oriented like surface_quads.
+  std::map<int, std::vector<Tri>> surface_tris;
+  /// Tetrahedra of volumes meshed with `scheme tetmesh`.
+  std::map<int, std::vector<Tet>> volume_tets;
 
   [[nodiscard]] bool is_meshed(GeomRef g) const;
   /// Drop the mesh of one entity (not of its children).

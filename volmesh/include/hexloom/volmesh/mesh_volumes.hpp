@@ -33,6 +33,8 @@ struct VolumeRequest {
   VolumeScheme scheme = VolumeScheme::Auto;
   /// `scheme sweep source <s> target <t>`: the surfaces given (0 = found by the sweeper).
   int sweep_source = 0, sweep_target = 0;
+  /// Options of the named schemes (`scheme sphere graded_interval <n> az_interval <m>`).
+  SchemeOptions scheme_options{};
 };
 
 /// What is tried when a weave stalls, before the stall is reported.
