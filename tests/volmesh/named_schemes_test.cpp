@@ -366,3 +366,60 @@ TEST(Trimesh, SplitsEveryQuadAlongItsShorterDiagonal) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(VolumeSubmap, AnLBlockIsItsBoxesOnOneLattice) {
+  Case s;
+  const int a = s.model.brick(2, 2, 1);
+  const int b = s.model.brick(1, 1, 1);
+  s.model.move({b}, {0.5, 0.5, 0});
+  s.model.subtract({b}, {a});
+  s.specs.volumes[a].size = 0.5;
+  volmesh::Result r = s.run(a, VolumeScheme::Submap);
+  ASSERT_TRUE(r.ok()) << r.volumes.back().report.error;
+  const volmesh::VolumeResult& vr = r.volumes.front();
+  expect_valid(s, vr);
+  EXPECT_EQ(vr.hexes.num_hexes(), 4u * 4 * 2 - 2 * 2 * 2);
+  EXPECT_NEAR(mesh_volume(vr.hexes), 3.0, 1e-12);
+  EXPECT_NEAR(primal::count_inverted(vr.hexes).min_sj, 1.0, 1e-12);
+  EXPECT_EQ(vr.report.method, "submap: 3 boxes of 5 slabs (2+2 x 2+2 x 2)");
+  // every curve is meshed from its start vertex, its end nodes at its vertices
+  for (int c : s.model.volume_curves(a)) {
+    const auto& cn = s.mesh.curve_nodes.at(c);
+    const auto cv = s.model.curve_vertices(c);
+    EXPECT_EQ(cn.front(), s.mesh.vertex_node.at(cv[0]));
+    EXPECT_EQ(cn.back(), s.mesh.vertex_node.at(cv[1]));
+    EXPECT_NEAR(static_cast<double>(cn.size() - 1), s.model.curve_length(c) / 0.5, 1e-9);
+  }
+}
+
+TEST(VolumeSubmap, ACubeWithACornerCutAwayIsNotAnExtrusionButSubmaps) {
+  Case s;
+  const int a = s.model.brick(2, 2, 2);
+  const int b = s.model.brick(1, 1, 1);
+  s.model.move({b}, {0.5, 0.5, 0.5});
+  s.model.subtract({b}, {a});
+  s.specs.volumes[a].size = 0.5;
+  volmesh::Result r = s.run(a, VolumeScheme::Submap);
+  ASSERT_TRUE(r.ok()) << r.volumes.back().report.error;
+  const volmesh::VolumeResult& vr = r.volumes.front();
+  expect_valid(s, vr);
+  EXPECT_EQ(vr.hexes.num_hexes(), 64u - 8);
+  EXPECT_NEAR(mesh_volume(vr.hexes), 7.0, 1e-12);
+}
+
+TEST(VolumeSubmap, CurvedAndSlantedVolumesAreClearErrors) {
+  Case s;
+  const int v = s.model.cylinder(1, 1);
+  std::string e = s.error(v, VolumeScheme::Submap);
+  EXPECT_NE(e.find("scheme submap needs an axis-aligned rectilinear volume"), std::string::npos) << e;
+  EXPECT_NE(e.find("is not a plane normal to x, y or z"), std::string::npos) << e;
+  Case t;
+  const int w = t.model.brick(1, 1, 1);
+  t.model.rotate({w}, 30, geom::Axis::Z);
+  e = t.error(w, VolumeScheme::Submap);
+  EXPECT_NE(e.find("is not a plane normal to x, y or z"), std::string::npos) << e;
+}
+
+}  // namespace
