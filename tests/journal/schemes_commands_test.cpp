@@ -1,0 +1,85 @@
+// The journal commands of the schemes users name and of mesh editing: `scheme tetprimitive|sphere|submap|tetmesh|
+// polyhedron`, `surface <ids> scheme trimesh`, `refine`, `node <ids> move`, `nodeset <id> move`: what they set,
+// what they make, and their errors.
+#include <gtest/gtest.h>
+
+#include "journal_test_util.hpp"
+
+using namespace hexloom;
+using namespace hexloom::journal;
+using hexloom::journal::test::error_of;
+using hexloom::journal::test::Quiet;
+
+TEST(SchemeCommands, SphereOptionsAreParsedAndChecked) {
+  Quiet q;
+  Session s;
+  s.execute_line("create sphere radius 1");
+  s.execute_line("volume 1 scheme sphere graded_interval 5 az_interval 10 bias 1.1 fraction 0.4");
+  EXPECT_EQ(s.volume_schemes.at(1), VolumeScheme::Sphere);
+  EXPECT_EQ(s.scheme_options.at(1).graded_interval, 5);
+  EXPECT_EQ(s.scheme_options.at(1).az_interval, 10);
+  EXPECT_DOUBLE_EQ(s.scheme_options.at(1).bias, 1.1);
+  EXPECT_DOUBLE_EQ(s.scheme_options.at(1).fraction, 0.4);
+  EXPECT_NE(error_of(s, "volume 1 scheme sphere az_interval 0").find("az_interval must be at least 1"), std::string::npos);
+  EXPECT_NE(error_of(s, "volume 1 scheme sphere fraction 1.5").find("fraction must be between 0 and 1"), std::string::npos);
+  EXPECT_NE(error_of(s, "volume 1 scheme sphere colour 2").find("graded_interval, az_interval, bias or fraction"),
+            std::string::npos);
+  s.execute_line("volume 1 scheme sphere graded_interval 2 az_interval 3");
+  s.execute_line("mesh volume 1");
+  EXPECT_EQ(s.mesh.volume_hexes.at(1).size(), 27u + 6 * 9 * 2);
+}
+
+TEST(SchemeCommands, TetprimitiveTetmeshAndTrimesh) {
+  Quiet q;
+  Session s;
+  s.run_text("pyramid height 1 sides 3 radius 1 top 0\nvolume 1 scheme tetprimitive\nvolume 1 interval 2\nmesh volume 1\n",
+             "t.jou");
+  EXPECT_EQ(s.mesh.volume_hexes.at(1).size(), 4u);
+  Session t;
+  t.run_text("brick x 1\nvolume 1 scheme tetmesh\nvolume 1 size 0.5\nmesh volume 1\n", "t.jou");
+  EXPECT_FALSE(t.mesh.volume_tets.at(1).empty());
+  EXPECT_EQ(t.mesh.surface_tris.at(1).size(), 8u);
+  Session u;
+  u.run_text("brick x 1\nsurface 1 scheme trimesh\nsurface 1 size 0.25\nmesh surface 1\n", "t.jou");
+  EXPECT_EQ(u.mesh.surface_tris.at(1).size(), 32u);
+  EXPECT_FALSE(u.mesh.surface_quads.count(1));
+  u.execute_line("surface 1 scheme map");
+  EXPECT_FALSE(u.trimesh_surfaces.count(1));
+  Session w;
+  w.execute_line("brick x 1");
+  w.execute_line("volume 1 scheme polyhedron");
+  EXPECT_NE(error_of(w, "mesh volume 1").find("scheme polyhedron"), std::string::npos);
+  EXPECT_NE(error_of(w, "volume 1 scheme hexdominant").find("tetprimitive, sphere, tetmesh"), std::string::npos);
+}
+
+TEST(EditCommands, RefineAsPeridigmWritesIt) {
+  Quiet q;
+  Session s;
+  s.run_text("brick x 1\nvolume 1 interval 2\nmesh volume 1\nrefine volume 1 numsplit 1 bias 1 depth 1 smooth\n", "t.jou");
+  EXPECT_EQ(s.mesh.volume_hexes.at(1).size(), 64u);
+  s.execute_line("refine volume 1 numsplit 2");
+  EXPECT_EQ(s.mesh.volume_hexes.at(1).size(), 64u * 27);
+  EXPECT_NE(error_of(s, "refine volume 1 numsplit 1 bias 2").find("bias 2 is not supported"), std::string::npos);
+  EXPECT_NE(error_of(s, "refine volume 1 numsplit 0").find("numsplit must be at least 1"), std::string::npos);
+  Session t;
+  t.execute_line("brick x 1");
+  EXPECT_NE(error_of(t, "refine volume 1").find("refine volume 1: it is not meshed"), std::string::npos);
+}
+
+TEST(EditCommands, NodeAndNodesetMoves) {
+  Quiet q;
+  Session s;
+  s.run_text("brick x 1\nvolume 1 interval 1\nmesh volume 1\nnodeset 3 surface 1\n", "t.jou");
+  const Vec3 p = s.mesh.position(NodeId(0));
+  s.execute_line("node 1 move 0.1 0 0");
+  EXPECT_NEAR(s.mesh.position(NodeId(0)).x, p.x + 0.1, 1e-15);
+  s.execute_line("node 1 move y 0.05");
+  EXPECT_NEAR(s.mesh.position(NodeId(0)).y, p.y + 0.05, 1e-15);
+  EXPECT_NE(error_of(s, "node 99 move 1 0 0").find("node 99 does not exist"), std::string::npos);
+  const std::vector<NodeId> top = s.mesh.nodes_of(GeomRef::surface(1));
+  s.execute_line("nodeset 3 move 0 0 1");
+  for (NodeId n : top) EXPECT_NEAR(s.mesh.position(n).z, 1.5, 1e-15);
+  EXPECT_NE(error_of(s, "nodeset 3 move 0 0 -5").find("would be inverted"), std::string::npos);
+  for (NodeId n : top) EXPECT_NEAR(s.mesh.position(n).z, 1.5, 1e-15);  // nothing moved
+  EXPECT_NE(error_of(s, "nodeset 7 move 1 0 0").find("nodeset 7 does not exist"), std::string::npos);
+}
