@@ -22,7 +22,11 @@ HexMesh volumes_hex_mesh(const ModelMesh& mesh, const std::vector<int>& volumes,
   };
   for (int v : volumes) {
     auto it = mesh.volume_hexes.find(v);
-    if (it == mesh.volume_hexes.end()) throw MeshError(fmt::format("volume {} is not meshed", v));
+    if (it == mesh.volume_hexes.end()) {
+      if (mesh.volume_tets.count(v))
+        throw MeshError(fmt::format("volume {} is meshed with tets (scheme tetmesh); this takes hex meshes", v));
+      throw MeshError(fmt::format("volume {} is not meshed", v));
+    }
     for (const Hex& h : it->second) {
       Hex l;
       for (int k = 0; k < 8; ++k) l[k] = local(h[k]);
