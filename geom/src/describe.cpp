@@ -94,7 +94,7 @@ void Model::compress_ids() {
       if (it->first < 0) mp[it->first] = --neg;
     IdSpace ns;
     for (auto& [id, al] : sp.aliases)
-      for (const Alias& a : al) ns.bind(mp[id], vmap[a.volume], a.shape);
+      for (const Alias& a : al) ns.bind(mp[id], a.volume < 0 ? a.volume : vmap[a.volume], a.shape);
     ns.next = pos + 1;
     ns.next_hidden = neg - 1;
     ns.last = remap_last(mp, sp.last, pos);

@@ -113,7 +113,7 @@ std::vector<int> Model::curve_surfaces(int c) const {
   std::set<int> out;
   for (const Alias& a : impl_->curves.aliases.at(c)) {
     TopTools_IndexedDataMapOfShapeListOfShape ef;
-    TopExp::MapShapesAndAncestors(impl_->solid(a.volume), TopAbs_EDGE, TopAbs_FACE, ef);
+    TopExp::MapShapesAndAncestors(impl_->owner(a.volume), TopAbs_EDGE, TopAbs_FACE, ef);
     if (const TopTools_ListOfShape* fs = ef.Seek(a.shape))
       for (const TopoDS_Shape& f : *fs)
         if (int id = impl_->surfaces.find(f)) out.insert(id);
@@ -126,7 +126,7 @@ std::vector<int> Model::vertex_curves(int v) const {
   std::set<int> out;
   for (const Alias& a : impl_->vertices.aliases.at(v)) {
     TopTools_IndexedDataMapOfShapeListOfShape ve;
-    TopExp::MapShapesAndAncestors(impl_->solid(a.volume), TopAbs_VERTEX, TopAbs_EDGE, ve);
+    TopExp::MapShapesAndAncestors(impl_->owner(a.volume), TopAbs_VERTEX, TopAbs_EDGE, ve);
     if (const TopTools_ListOfShape* es = ve.Seek(a.shape))
       for (const TopoDS_Shape& e : *es) {
         int id = impl_->curves.find(e);

@@ -117,6 +117,11 @@ struct Model::Impl {
     int body = 0;
   };
   std::map<int, Vol> vols;
+  /// Free vertices and free curves (bottom-up creation, construct.cpp): owner key (negative, never a volume id)
+  /// -> a TopoDS_Vertex or TopoDS_Edge. Their ids' aliases carry the owner key in Alias::volume. Sheet bodies
+  /// (surfaces without a solid) are volumes of `vols` whose shape is a FACE or SHELL.
+  std::map<int, TopoDS_Shape> free;
+  int next_free = -1;
   std::map<int, std::vector<int>> bodies;  ///< body id -> volume ids
   int next_volume = 1, last_volume = 0, next_body = 1, last_body = 0;
   IdSpace surfaces, curves, vertices;
@@ -139,6 +144,13 @@ struct Model::Impl {
 
   int fresh_volume() { last_volume = next_volume; return next_volume++; }
   int fresh_body() { last_body = next_body; return next_body++; }
+  /// Owner key of a new free vertex or curve (a NewVolume with this id is committed into `free`).
+  int fresh_free() { return next_free--; }
+
+  /// The shape an alias lives in: the volume's solid (or sheet) for a volume id, the free shape for a free key.
+  const TopoDS_Shape& owner(int key) const;
+  /// True when the volume is a sheet body's (a face or shell, no solid).
+  bool is_sheet(int v) const;
 
   const TopoDS_Shape& solid(int v) const;
   const TopoDS_Face& face(int s) const;   ///< representative, oriented as in its first volume
@@ -148,10 +160,13 @@ struct Model::Impl {
   const IdSpace& space(EntityType t) const;
   void check_volumes(const std::vector<int>& vols_in, const char* cmd) const;
 
-  /// Replace/remove/add volumes in one step and reassign sub-entity ids: a new sub-shape keeps the lowest id of
+  /// Replace/remove/add volumes in one step (negative ids: free vertices and curves, see `free`) and reassign sub-entity ids: a new sub-shape keeps the lowest id of
   /// the old sub-shapes it is an image of, unless that id is already used in the same volume, or is held by
   /// another volume with a non-coincident shape; otherwise it gets a fresh id. Ids left without alias vanish.
-  void commit(const std::vector<int>& removed, std::vector<NewVolume> added, const ImageFn& images = {});
+  /// `preset` lists extra candidates (a new sub-shape and an existing id it may take), for new shapes that
+  /// continue entities of volumes that stay (a free vertex shared by two free curves).
+  void commit(const std::vector<int>& removed, std::vector<NewVolume> added, const ImageFn& images = {},
+              const std::vector<std::pair<TopoDS_Shape, int>>& preset = {});
   /// Register a new body+volume from a solid (primitives, import). @return the volume id.
   int add_solid(const TopoDS_Shape& solid, const std::vector<TopoDS_Face>& face_order = {}, int body = 0);
   /// Sub-shapes of a shape of the given type, as ids (sorted, visible only unless `hidden`).

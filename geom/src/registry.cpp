@@ -50,6 +50,16 @@ const TopoDS_Shape& Model::Impl::solid(int v) const {
   if (it == vols.end()) no_such(EntityType::Volume, v);
   return it->second.solid;
 }
+const TopoDS_Shape& Model::Impl::owner(int key) const {
+  if (key > 0) return solid(key);
+  auto it = free.find(key);
+  if (it == free.end()) throw GeometryError(fmt::format("internal: free entity owner {} is missing", key));
+  return it->second;
+}
+bool Model::Impl::is_sheet(int v) const {
+  const TopoDS_Shape& s = solid(v);
+  return s.ShapeType() == TopAbs_FACE || s.ShapeType() == TopAbs_SHELL;
+}
 const TopoDS_Face& Model::Impl::face(int s) const {
   auto it = surfaces.aliases.find(s);
   if (it == surfaces.aliases.end()) no_such(EntityType::Surface, s);
@@ -401,7 +411,7 @@ struct Registrar {
     };
     auto hidden_vertex = [&](const TopoDS_Vertex& v) {
       const TopTools_ListOfShape* es = ve.Seek(v);
-      if (!es) return false;
+      if (!es || es->IsEmpty()) return false;  // a free vertex is visible
       for (const TopoDS_Shape& e : *es) {
         const TopoDS_Edge& ed = TopoDS::Edge(e);
         if (!BRep_Tool::Degenerated(ed) && !is_seam(ed)) return false;
@@ -428,9 +438,14 @@ struct Registrar {
 
 }  // namespace
 
-void Model::Impl::commit(const std::vector<int>& removed, std::vector<NewVolume> added, const ImageFn& images) {
+void Model::Impl::commit(const std::vector<int>& removed, std::vector<NewVolume> added, const ImageFn& images,
+                         const std::vector<std::pair<TopoDS_Shape, int>>& preset) {
   invalidate();
   TopTools_DataMapOfShapeListOfInteger cand;
+  for (const auto& [y, id] : preset) {
+    if (!cand.IsBound(y)) cand.Bind(y, TColStd_ListOfInteger());
+    cand.ChangeFind(y).Append(id);
+  }
   if (images) {
     for (IdSpace* sp : {&surfaces, &curves, &vertices})
       for (auto& [id, al] : sp->aliases)
@@ -446,6 +461,7 @@ void Model::Impl::commit(const std::vector<int>& removed, std::vector<NewVolume>
   }
   for (int v : removed) {
     for (IdSpace* sp : {&surfaces, &curves, &vertices}) sp->unbind_volume(v);
+    if (v < 0) { free.erase(v); continue; }
     auto it = vols.find(v);
     if (it == vols.end()) continue;
     auto& bv = bodies[it->second.body];
@@ -455,6 +471,7 @@ void Model::Impl::commit(const std::vector<int>& removed, std::vector<NewVolume>
   }
   std::sort(added.begin(), added.end(), [](const NewVolume& a, const NewVolume& b) { return a.id < b.id; });
   for (const NewVolume& nv : added) {
+    if (nv.id < 0) { free[nv.id] = nv.solid; continue; }
     vols[nv.id] = {nv.solid, nv.body};
     auto& bv = bodies[nv.body];
     bv.push_back(nv.id);
@@ -511,7 +528,7 @@ std::vector<int> Model::Impl::merge_partners(int v) const {
       for (const Alias& a : al) mine = mine || a.volume == v;
       if (mine)
         for (const Alias& a : al)
-          if (a.volume != v) out.insert(a.volume);
+          if (a.volume != v && a.volume > 0) out.insert(a.volume);
     }
   return {out.begin(), out.end()};
 }
@@ -582,7 +599,7 @@ std::vector<std::string> check_valid(const Model& model) {
   for (auto& [v, rec] : m.vols) {
     BRepCheck_Analyzer an(rec.solid);
     if (!an.IsValid()) out.push_back(fmt::format("volume {}: BRepCheck reports an invalid solid", v));
-    if (!(shape_volume(rec.solid) > 0)) out.push_back(fmt::format("volume {}: non-positive volume", v));
+    if (!m.is_sheet(v) && !(shape_volume(rec.solid) > 0)) out.push_back(fmt::format("volume {}: non-positive volume", v));
     if (!m.bodies.count(rec.body)) out.push_back(fmt::format("volume {}: body {} missing", v, rec.body));
     for (auto [type, sp] : {std::pair{TopAbs_FACE, &m.surfaces}, {TopAbs_EDGE, &m.curves}, {TopAbs_VERTEX, &m.vertices}}) {
       TopTools_IndexedMapOfShape map;
@@ -600,11 +617,21 @@ std::vector<std::string> check_valid(const Model& model) {
     for (auto& [id, al] : sp->aliases) {
       std::set<int> seen;
       for (const Alias& a : al) {
-        if (!m.vols.count(a.volume)) out.push_back(fmt::format("{} {}: alias in missing volume {}", to_string(t), id, a.volume));
+        if (a.volume > 0 ? !m.vols.count(a.volume) : !m.free.count(a.volume)) out.push_back(fmt::format("{} {}: alias in missing volume {}", to_string(t), id, a.volume));
         if (!seen.insert(a.volume).second) out.push_back(fmt::format("{} {}: used twice in volume {}", to_string(t), id, a.volume));
         if (!coincident(al.front().shape, a.shape, m.merge_tol))
           out.push_back(fmt::format("{} {}: merged aliases do not coincide", to_string(t), id));
       }
+    }
+  }
+  for (auto& [key, shape] : m.free) {
+    BRepCheck_Analyzer an(shape);
+    if (!an.IsValid()) out.push_back(fmt::format("free entity {}: BRepCheck reports an invalid shape", key));
+    for (auto [type, sp] : {std::pair{TopAbs_EDGE, &m.curves}, {TopAbs_VERTEX, &m.vertices}}) {
+      TopTools_IndexedMapOfShape map;
+      TopExp::MapShapes(shape, type, map);
+      for (int i = 1; i <= map.Extent(); ++i)
+        if (!sp->find(map(i))) out.push_back(fmt::format("free entity {}: a sub-shape has no id", key));
     }
   }
   for (auto& [b, vs] : m.bodies)

@@ -497,9 +497,14 @@ void register_geometry_commands(std::vector<CommandDef>& t) {
                  s.specs = {};
                  s.volume_schemes.clear();
                }});
-  t.push_back({{"delete", "<entities>"}, "delete {volume|body} <ids>", "Delete volumes or bodies (and their mesh).",
+  t.push_back({{"delete", "<entities>"}, "delete {volume|body|surface|curve|vertex} <ids>",
+               "Delete volumes or bodies (and their mesh), or free vertices, free curves and sheet surfaces.",
                [](Session& s, Args& a, const EntityList* e) {
                  a.finish();
+                 if (e->type != EntityType::Volume && e->type != EntityType::Body) {
+                   delete_free_entities(s, *e);
+                   return;
+                 }
                  std::vector<int> vols = volumes_of(s, *e, "delete");
                  for (int v : vols) {
                    s.mesh.delete_mesh(GeomRef::volume(v));

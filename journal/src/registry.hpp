@@ -9,6 +9,9 @@ void register_core_commands(std::vector<CommandDef>& t);
 void register_geometry_commands(std::vector<CommandDef>& t);
 void register_mesh_commands(std::vector<CommandDef>& t);
 void register_fe_commands(std::vector<CommandDef>& t);
+void register_construct_commands(std::vector<CommandDef>& t);
+/// `delete vertex|curve|surface <ids>`: free vertices and curves, sheet surfaces (commands_construct.cpp).
+void delete_free_entities(Session& s, const EntityList& e);
 
 /// Entity type from a word ("vol", "surface", ...), or nullopt.
 std::optional<geom::EntityType> entity_word(const Token& t);

@@ -50,6 +50,7 @@ const std::vector<CommandDef>& command_table() {
     detail::register_geometry_commands(t);
     detail::register_mesh_commands(t);
     detail::register_fe_commands(t);
+    detail::register_construct_commands(t);
     return t;
   }();
   return table;
@@ -65,8 +66,7 @@ std::string command_reference_markdown() {
       "APREPRO: `{expr}` is substituted inline; a line of only `{...}` blocks (`{x = 2}`, `#{x = 2}`) just defines.\n"
       "Line directives (with or without a leading `#`): `{loop(n)}` ... `{endloop}`, `{Ifdef(v)}` / `{Ifndef(v)}` /\n"
       "`{If(expr)}` ... `{Else}` ... `{Endif}`, `{include(\"f.jou\")}` and `{cinclude(\"f.jou\")}` (skipped when missing).\n"
-      "Not supported, with a one-line error: inline Python (`#!python`), APREPRO units (`Units(...)`, `~in`, `ft`),\n"
-      "bottom-up creation (`create vertex|curve|surface|volume ...`).\n\n";
+      "Not supported, with a one-line error: inline Python (`#!python`), APREPRO units (`Units(...)`, `~in`, `ft`).\n\n";
   for (const CommandDef& c : command_table()) out += fmt::format("- `{}`\n  {}\n", c.usage, c.help);
   return out;
 }
@@ -369,14 +369,12 @@ void Session::execute_line(const std::string& raw) {
   if (toks.empty()) return;
   if (echo) log::info("journal", "{}", cmd);
   // optional 'create'
-  if (!toks[0].quoted && toks.size() > 1 && toks[0].text.size() >= 3 && is_prefix(toks[0].text, "create")) {
+  // (`create vertex|curve|surface|volume ...`, `create planar ...`, `create midsurface`: the bottom-up commands
+  // of commands_construct.cpp keep their `create`)
+  if (!toks[0].quoted && toks.size() > 1 && toks[0].text.size() >= 3 && is_prefix(toks[0].text, "create") &&
+      !detail::entity_word(toks[1]) && !(toks[1].text.size() >= 2 && (is_prefix(toks[1].text, "planar") ||
+                                                                      is_prefix(toks[1].text, "midsurface"))))
     toks.erase(toks.begin());
-    // `create vertex 0 0 0`, `create surface vertex 1 2 3 4`, ...: not an entity list
-    if (auto e = detail::entity_word(toks[0]))
-      throw JournalError(fmt::format("create {}: bottom-up geometry creation is not supported; build solids from "
-                                     "primitives (brick, cylinder, sphere, ...), booleans and webcuts",
-                                     detail::entity_name(*e)));
-  }
 
   const auto& table = command_table();
   // candidates by word position

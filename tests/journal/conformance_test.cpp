@@ -226,16 +226,19 @@ TEST(Conformance, PositionalMoveValues) {
   expect_clear_error(s, "volume 1 move 1 2 3 4", {"4"});
 }
 
-TEST(Conformance, BottomUpCreationIsAClearError) {
+TEST(Conformance, BottomUpCreationNextToASolid) {
   Quiet q;
   Session s;
-  s.execute_line("brick x 1");  // so that "vertex 1" exists and cannot be mistaken for an entity list
-  expect_clear_error(s, "create vertex 1. 0", {"create vertex", "not supported"});
-  expect_clear_error(s, "create vertex x 0.037 y 0.0 z 0.0", {"create vertex", "not supported"});
-  expect_clear_error(s, "create curve vertex 1 2", {"create curve", "not supported"});
-  expect_clear_error(s, "create surface vertex 1,2,3,4", {"create surface", "not supported"});
-  expect_clear_error(s, "create volume loft surface 1 2", {"create volume", "not supported"});
+  s.execute_line("brick x 1");  // vertices 1-8 exist: "create vertex" must not be taken for an entity list
+  s.execute_line("create vertex 1. 0");
+  s.execute_line("create vertex x 0.037 y 0.0 z 0.0");
+  EXPECT_EQ(s.model.count(EntityType::Vertex), 10);
+  EXPECT_NEAR(s.model.vertex_position(9).x, 1.0, 1e-12);
+  EXPECT_NEAR(s.model.vertex_position(10).x, 0.037, 1e-12);
+  // a loft is not built: the error names what is expected
+  expect_clear_error(s, "create volume loft surface 1 2", {"create volume", "loft", "surface"});
   EXPECT_EQ(s.model.count(EntityType::Volume), 1);
+  EXPECT_TRUE(check_valid(s.model).empty());
 }
 
 // ---- §5 lists and case ----
