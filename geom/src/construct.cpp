@@ -1,6 +1,7 @@
 // Bottom-up geometry: free vertices and curves, sheet surfaces from vertices, curves or a plane, volumes from
 // surfaces, deletion of free entities (hexloom/geom/construct.hpp; docs/geometry.md, "Bottom-up geometry").
 #include <BRepAdaptor_Surface.hxx>
+#include <BRepAlgoAPI_Common.hxx>
 #include <BRepBuilderAPI_Copy.hxx>
 #include <BRepBuilderAPI_MakeEdge.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
@@ -602,6 +603,47 @@ int create_planar_surface(Model& m, const Plane& pl) {
     if (!mf.IsDone()) fail(fmt::format("{}: the face could not be built", cmd));
     const int v = detail::add_sheet(im, mf.Face(), {}, {});
     return im.sub_ids(im.solid(v), 2).front();
+  });
+}
+
+std::vector<int> create_midsurface(Model& m, int volume, int a, int b) {
+  Model::Impl& im = m.impl();
+  const std::string cmd = fmt::format("create midsurface volume {} surface {} {}", volume, a, b);
+  if (!m.exists(EntityType::Volume, volume)) fail(fmt::format("{}: volume {} does not exist", cmd, volume));
+  if (im.is_sheet(volume)) fail(fmt::format("{}: volume {} is a sheet body", cmd, volume));
+  const auto faces = m.volume_surfaces(volume);
+  for (int s : {a, b})
+    if (std::find(faces.begin(), faces.end(), s) == faces.end())
+      fail(fmt::format("{}: surface {} is not a surface of volume {}", cmd, s, volume));
+  if (a == b) fail(fmt::format("{}: give two different surfaces", cmd));
+  auto pa = m.surface_plane(a), pb = m.surface_plane(b);
+  if (!pa || !pb)
+    fail(fmt::format("{}: surface {} is not planar; only the midsurface between two parallel planar surfaces is "
+                     "supported (OpenCASCADE has no general midsurface extraction)", cmd, !pa ? a : b));
+  if (std::abs(std::abs(dot(pa->normal, pb->normal)) - 1) > 1e-9)
+    fail(fmt::format("{}: surfaces {} and {} are not parallel; only the midsurface between two parallel planar "
+                     "surfaces is supported", cmd, a, b));
+  const double gap = dot(pb->point - pa->point, pa->normal);
+  if (std::abs(gap) <= 1e-9 * detail::model_scale(im)) fail(fmt::format("{}: surfaces {} and {} lie in one plane", cmd, a, b));
+  const Vec3 mid = pa->point + pa->normal * (gap / 2);
+  gp_Dir n(pa->normal.x, pa->normal.y, pa->normal.z);
+  gp_Pln pln(gp_Ax3(to_pnt(mid), n, plane_x(n)));
+  const BBox box = shape_bbox(im.solid(volume), true);
+  const double big = 2 * (box.diagonal() + 1);
+  double u, v;
+  ElSLib::Parameters(pln, to_pnt(box.center()), u, v);
+  return guarded(cmd, [&] {
+    TopoDS_Face tool = BRepBuilderAPI_MakeFace(pln, u - big, u + big, v - big, v + big).Face();
+    BRepAlgoAPI_Common common(im.solid(volume), tool);
+    if (!common.IsDone() || common.HasErrors()) fail(fmt::format("{}: the section of volume {} failed", cmd, volume));
+    std::vector<int> out;
+    for (TopExp_Explorer ex(common.Shape(), TopAbs_FACE); ex.More(); ex.Next()) {
+      TopoDS_Face f = TopoDS::Face(BRepBuilderAPI_Copy(ex.Current(), Standard_True, Standard_False).Shape());
+      const int sv = detail::add_sheet(im, orient_planar(f), {}, {});
+      out.push_back(im.sub_ids(im.solid(sv), 2).front());
+    }
+    if (out.empty()) fail(fmt::format("{}: the mid plane does not cut volume {}", cmd, volume));
+    return out;
   });
 }
 

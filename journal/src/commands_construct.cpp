@@ -315,10 +315,17 @@ void register_construct_commands(std::vector<CommandDef>& t) {
                  log::info("geom", "Created volume {}", v);
                }});
   t.push_back({{"create", "midsurface"}, "create midsurface volume <id> surface <a> <b>",
-               "Not available: OpenCASCADE has no midsurface extraction; the command says so.",
-               [](Session&, Args&, const EntityList*) {
-                 throw JournalError("create midsurface: not supported (OpenCASCADE has no midsurface extraction); "
-                                    "build the mid plane with 'create planar surface with plane ...' instead");
+               "The mid surface of a plate between two parallel planar surfaces (the section by the plane halfway "
+               "between them, a sheet body); other pairs are refused (OpenCASCADE has no general midsurface extraction).",
+               [](Session& s, Args& a, const EntityList*) {
+                 a.expect("volume");
+                 int v = a.integer("volume id");
+                 a.expect("surface");
+                 auto f = s.parse_ids(a, EntityType::Surface).ids;
+                 a.finish();
+                 if (f.size() != 2)
+                   throw JournalError(fmt::format("create midsurface: give two surfaces ({} given)", f.size()));
+                 created("surface", geom::create_midsurface(s.model, v, f[0], f[1]));
                }});
   t.push_back({{"sweep", "<entities>"},
                "sweep {surface|curve} <ids> {vector <x> <y> <z> [distance <d>] | perpendicular distance <d> | "

@@ -1,1 +1,6 @@
 hexloom_add_test(journal_tests SOURCES aprepro_test.cpp parser_test.cpp geometry_commands_test.cpp conformance_test.cpp fe_test.cpp schemes_commands_test.cpp construct_commands_test.cpp DEPENDS hexloom::journal LABELS journal)
+# user-style journals of bottom-up geometry and sweeps (tests/journal/journals), run through the CLI
+hexloom_add_test(construct_journal_tests SOURCES construct_journals_test.cpp DEPENDS hexloom::io hexloom::quality LABELS journal e2e)
+target_compile_definitions(construct_journal_tests PRIVATE HEXLOOM_EXE="$<TARGET_FILE:hexloom>")
+add_dependencies(construct_journal_tests hexloom)
+target_include_directories(construct_journal_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)

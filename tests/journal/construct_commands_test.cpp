@@ -105,7 +105,7 @@ TEST(ConstructCommands, SurfaceForms) {
   expect_error(s, "create surface vertex 1 2", {"create surface vertex", "at least three"});
   expect_error(s, "create surface curve 1 2 3", {"create surface curve", "closed loops"});
   expect_error(s, "create planar surface with plane wplane", {"create planar", "xplane"});
-  expect_error(s, "create midsurface volume 1 surface 1 2", {"create midsurface", "not supported"});
+  expect_error(s, "create midsurface volume 1 surface 1 2", {"create midsurface", "volume 1 is a sheet body"});
   EXPECT_EQ(s.model.count(EntityType::Surface), 6);
   EXPECT_TRUE(check_valid(s.model).empty());
 }
@@ -177,5 +177,23 @@ TEST(ConstructCommands, DeleteFreeEntities) {
   s.execute_line("brick x 1");
   expect_error(s, "delete surface 2", {"delete surface 2", "belongs to volume"});
   EXPECT_EQ(s.model.count(EntityType::Surface), 6);
+  EXPECT_TRUE(check_valid(s.model).empty());
+}
+
+TEST(ConstructCommands, MidsurfaceOfAPlate) {
+  Quiet q;
+  Session s;
+  s.execute_line("brick x 4 y 2 z 0.5");
+  s.execute_line("create midsurface volume 1 surface 1 2");  // +z and -z faces
+  ASSERT_EQ(s.model.count(EntityType::Surface), 7);
+  EXPECT_TRUE(rel(s.model.surface_area(7), 8));
+  EXPECT_NEAR(s.model.bbox(EntityType::Surface, 7).center().z, 0, 1e-12);
+  EXPECT_EQ(s.model.count(EntityType::Volume), 2);
+  expect_error(s, "create midsurface volume 1 surface 1 3", {"create midsurface", "not parallel"});
+  s.execute_line("cylinder height 2 radius 1");
+  expect_error(s, "create midsurface volume 3 surface 8 10", {"create midsurface", "surface 10 is not planar"});
+  expect_error(s, "create midsurface volume 3 surface 1 8", {"surface 1 is not a surface of volume 3"});
+  expect_error(s, "create midsurface volume 1 surface 1", {"create midsurface", "two surfaces"});
+  EXPECT_EQ(s.model.count(EntityType::Volume), 3);
   EXPECT_TRUE(check_valid(s.model).empty());
 }

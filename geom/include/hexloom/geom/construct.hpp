@@ -64,6 +64,11 @@ std::vector<int> create_surfaces_from_curves(Model& m, const std::vector<int>& c
 /// empty). @return the surface id.
 int create_planar_surface(Model& m, const Plane& plane);
 
+/// `create midsurface volume <v> surface <a> <b>`: the mid surface of a plate between two parallel planar
+/// surfaces a and b of volume v: the section of the volume by the plane halfway between them (a sheet body).
+/// Other pairs are refused (OpenCASCADE has no general midsurface extraction). @return the new surface ids.
+std::vector<int> create_midsurface(Model& m, int volume, int a, int b);
+
 /// `create volume surface <ids> [heal]`: sew the surfaces into a closed solid (tolerance: the model's merge
 /// tolerance, larger with heal). Sheet surfaces are consumed (their sheet bodies are replaced; ids kept), surfaces
 /// of solids are copied. @return the new volume id.
