@@ -378,12 +378,15 @@ struct SurfaceBuild {
   std::vector<int> commit(const std::vector<TopoDS_Face>& faces) {
     std::sort(removed.begin(), removed.end());
     removed.erase(std::unique(removed.begin(), removed.end()), removed.end());
+    // every face's presets before the first commit consumes the inputs
+    std::vector<std::vector<std::pair<TopoDS_Shape, int>>> presets(faces.size());
+    for (size_t k = 0; k < faces.size(); ++k) {
+      match_ids(m, faces[k], EntityType::Curve, free_curves, presets[k]);
+      match_ids(m, faces[k], EntityType::Vertex, free_vertices, presets[k]);
+    }
     std::vector<int> out;
     for (size_t k = 0; k < faces.size(); ++k) {
-      std::vector<std::pair<TopoDS_Shape, int>> presets;
-      match_ids(m, faces[k], EntityType::Curve, free_curves, presets);
-      match_ids(m, faces[k], EntityType::Vertex, free_vertices, presets);
-      const int v = detail::add_sheet(m, faces[k], k == 0 ? removed : std::vector<int>{}, presets);
+      const int v = detail::add_sheet(m, faces[k], k == 0 ? removed : std::vector<int>{}, presets[k]);
       out.push_back(m.sub_ids(m.solid(v), 2).front());
     }
     return out;

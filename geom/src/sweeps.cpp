@@ -8,6 +8,7 @@
 #include <BRepAdaptor_Surface.hxx>
 #include <BRepBuilderAPI_Copy.hxx>
 #include <BRepBuilderAPI_MakeWire.hxx>
+#include <BRepCheck_Analyzer.hxx>
 #include <BRepLProp_SLProps.hxx>
 #include <BRepOffsetAPI_MakePipe.hxx>
 #include <BRepPrimAPI_MakePrism.hxx>
@@ -133,6 +134,9 @@ Swept sweep_shape(Model::Impl& m, const TopoDS_Shape& profile, const SweepPath& 
     TopExp_Explorer ex(out.shape, TopAbs_FACE);
     if (!ex.More()) fail(fmt::format("{}: the sweep made no surface", cmd));
   }
+  if (!BRepCheck_Analyzer(out.shape).IsValid())
+    fail(fmt::format("{}: the swept shape is not valid (does the profile cross the path, lie along it, or cross the "
+                     "axis?)", cmd));
   // numbering order (fix may have rebuilt faces: keep only faces present in the final shape)
   std::vector<TopoDS_Face> order;
   for (const TopoDS_Shape& e : edges)

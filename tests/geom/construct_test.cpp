@@ -201,6 +201,9 @@ TEST(GeomConstruct, SeparateLoopsMakeSeparateSurfaces) {
   auto s = create_surfaces_from_curves(m, {1, 2});
   EXPECT_EQ(s, (std::vector<int>{1, 2}));
   EXPECT_EQ(m.count(EntityType::Volume), 2);
+  EXPECT_EQ(m.surface_curves(1), (std::vector<int>{1}));  // both circles keep their ids
+  EXPECT_EQ(m.surface_curves(2), (std::vector<int>{2}));
+  EXPECT_EQ(m.count(EntityType::Vertex), 2);
   EXPECT_TRUE(rel_near(m.surface_area(1) + m.surface_area(2), 2 * M_PI));
   expect_valid(m);
 }

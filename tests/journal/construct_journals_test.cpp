@@ -36,6 +36,10 @@ const Journal kJournals[] = {
     {"hex_duct", 1.5 * std::sqrt(3.0) * (4 - 1) * 6, 0, 0, "Exported"},
     // circles of radius 5 and 0.5, the annulus swept 1 along its normal
     {"borehole", kPi * (25 - 0.25), 1, 1, "(sweep 1 -> 4"},
+    // a 1 x 1 section at radii 2..3 revolved 90 degrees about z: (pi/4)(9 - 4)
+    {"quarter_ring", kPi / 4 * 5, 1, 1, "(map"},
+    // a 1 x 1 section swept along a quarter circle of radius 5 (Pappus: area x centroid path 5 pi / 2)
+    {"bent_bar", 5 * kPi / 2, 0, 0, "Exported"},
 };
 
 class ConstructJournal : public ::testing::TestWithParam<Journal> {};
