@@ -44,18 +44,20 @@ namespace hexloom::geom {
 
 namespace detail {
 
-double model_scale(const Model::Impl& m) {
+BBox model_extent(const Model::Impl& m, bool exact) {
   BBox b;
-  for (auto& [id, rec] : m.vols) {
-    BBox x = shape_bbox(rec.solid, false);
+  auto add = [&](const TopoDS_Shape& s) {
+    BBox x = shape_bbox(s, exact);
     b.add(x.lo);
     b.add(x.hi);
-  }
-  for (auto& [key, s] : m.free) {
-    BBox x = shape_bbox(s, false);
-    b.add(x.lo);
-    b.add(x.hi);
-  }
+  };
+  for (auto& [id, rec] : m.vols) add(rec.solid);
+  for (auto& [key, s] : m.free) add(s);
+  return b;
+}
+
+double model_scale(const Model::Impl& m) {
+  BBox b = model_extent(m, false);
   return 1 + (b.lo.x <= b.hi.x ? b.diagonal() : 0);
 }
 
@@ -122,20 +124,12 @@ const TopoDS_Face& surface_face(const Model::Impl& m, int s) { return m.face(s);
 namespace {
 
 using detail::consumable_owner;
+using detail::guarded;
 using detail::free_id;
 using detail::match_ids;
 
 [[noreturn]] void fail(const std::string& msg) { throw GeometryError(msg); }
 
-/// Run an OCCT construction, turning its exceptions into a GeometryError naming the command.
-template <class F>
-auto guarded(const std::string& cmd, F&& f) -> decltype(f()) {
-  try {
-    return f();
-  } catch (const Standard_Failure& e) {
-    fail(fmt::format("{}: OpenCASCADE failed: {}", cmd, e.GetMessageString()));
-  }
-}
 
 gp_Pnt vertex_point(const Model& m, int v, const std::string& cmd) {
   if (!m.exists(EntityType::Vertex, v)) fail(fmt::format("{}: vertex {} does not exist", cmd, v));
@@ -577,17 +571,7 @@ int create_planar_surface(Model& m, const Plane& pl) {
   if (norm(pl.normal) == 0) fail(fmt::format("{}: the plane's normal is zero", cmd));
   gp_Dir n(pl.normal.x, pl.normal.y, pl.normal.z);
   gp_Pln pln(gp_Ax3(to_pnt(pl.point), n, plane_x(n)));
-  BBox b;
-  for (auto& [id, rec] : im.vols) {
-    BBox x = shape_bbox(rec.solid, true);
-    b.add(x.lo);
-    b.add(x.hi);
-  }
-  for (auto& [key, s] : im.free) {
-    BBox x = shape_bbox(s, true);
-    b.add(x.lo);
-    b.add(x.hi);
-  }
+  const BBox b = detail::model_extent(im, true);
   double u0 = -1, u1 = 1, v0 = -1, v1 = 1;
   if (b.lo.x <= b.hi.x) {
     u0 = v0 = 1e300;

@@ -1,10 +1,14 @@
 #pragma once
 // Internal helpers shared by construct.cpp (bottom-up creation) and sweeps.cpp (sweeps of surfaces and curves).
+#include <Standard_Failure.hxx>
 #include <TopoDS_Edge.hxx>
 #include <TopoDS_Shape.hxx>
 #include <TopoDS_Vertex.hxx>
 
+#include <fmt/format.h>
+
 #include <map>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -25,8 +29,20 @@ int consumable_owner(const Model::Impl& m, EntityType t, int id);
 /// True when every alias of the id lives in a free owner or a sheet volume (no solid uses it).
 bool free_id(const Model::Impl& m, EntityType t, int id);
 
-/// Length scale of the model (for tolerances): 1 + the diagonal of its bounding box and the given points.
+/// Bounding box of every volume, sheet and free entity of the model (empty box for an empty model).
+BBox model_extent(const Model::Impl& m, bool exact);
+/// Length scale of the model (for tolerances): 1 + the diagonal of model_extent.
 double model_scale(const Model::Impl& m);
+
+/// Run an OCCT construction, turning its exceptions into a GeometryError naming the command.
+template <class F>
+auto guarded(const std::string& cmd, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const Standard_Failure& e) {
+    throw GeometryError(fmt::format("{}: OpenCASCADE failed: {}", cmd, e.GetMessageString()));
+  }
+}
 
 /// Register a new sheet body from a face (or shell) with the given presets. @return the new volume id.
 int add_sheet(Model::Impl& m, const TopoDS_Shape& face, const std::vector<int>& removed,

@@ -149,14 +149,7 @@ Swept sweep_shape(Model::Impl& m, const TopoDS_Shape& profile, const SweepPath& 
   return out;
 }
 
-template <class F>
-auto guarded(const std::string& cmd, F&& f) -> decltype(f()) {
-  try {
-    return f();
-  } catch (const Standard_Failure& e) {
-    fail(fmt::format("{}: OpenCASCADE failed: {}", cmd, e.GetMessageString()));
-  }
-}
+using detail::guarded;
 
 }  // namespace
 
