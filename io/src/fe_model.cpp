@@ -400,9 +400,16 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
               mark(e, f + 1, tri_key(Tri{tt[fn[0]], tt[fn[1]], tt[fn[2]]}));
             }
       }
+      // faces no hex has: the front (side 1) of a shell on them
+      for (const FaceElem& fe2 : face_elems) {
+        if (!fe2.shell) continue;
+        auto w = wanted.find(face_key(fe2.nodes));
+        if (w != wanted.end() && found[w->second].first == 0) found[w->second] = {fe2.elem, 1};
+      }
       for (auto [elem, side] : found) {
         if (elem == 0)
-          throw ExodusError(fmt::format("sideset {}: surface {} has no adjacent hex or tet in an exported block", id, g.id));
+          throw ExodusError(fmt::format("sideset {}: surface {} has no adjacent hex, tet or shell in an exported block",
+                                        id, g.id));
         ss.elems.push_back(elem);
         ss.sides.push_back(side);
       }

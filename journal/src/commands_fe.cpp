@@ -213,7 +213,7 @@ void register_fe_commands(std::vector<CommandDef>& t) {
                }});
   t.push_back({{"sideset"}, "sideset <id> [add|remove] {surface|curve} <ids> | sideset <id> name '<n>'",
                "Side sets. Surfaces: the hex faces on them, relative to the volume the surface normal points away "
-               "from. Curves: the edges of the exported quads or shells on them, of every adjacent element (QUAD "
+               "from (without hexes: the front side 1 of the shells on them). Curves: the edges of the exported quads or shells on them, of every adjacent element (QUAD "
                "sides 1-4, SHELL sides 3-6; a 2-D model's boundary); edges of hex faces are not side sets in 3-D.",
                [](Session& s, Args& a, const EntityList*) {
                  set_command(s, a, s.fe.side_sets, "sideset", {EntityType::Surface, EntityType::Curve}, false);

@@ -374,6 +374,13 @@ TEST(FeHigherOrder, Quad9AndShellSidesOnCurvesIn3D) {
     EXPECT_GE(side, 3);
     EXPECT_LE(side, 6);
   }
+  // a side set on the shells' surface: their front faces (side 1)
+  s.execute_line("sideset 2 surface 1");
+  io::ExodusModel sh = export_and_read(s, "shell9_front.e");
+  ASSERT_EQ(sh.side_sets.size(), 2u);
+  EXPECT_EQ(sh.side_sets[1].elems.size(), F);
+  for (std::int64_t side : sh.side_sets[1].sides) EXPECT_EQ(side, 1);
+  s.execute_line("delete sideset 2");
   // as QUAD9 the same edges are sides 1-4
   s.execute_line("block 1 element type quad9");
   io::ExodusModel q9 = export_and_read(s, "quad9.e");

@@ -44,7 +44,8 @@ struct FeModel {
 /// surface; such a default block takes the element type and name of a user block of its id that has no entities.
 /// Higher-order element types (element_types.hpp) get their mid-edge, mid-face and centre nodes once per mesh edge,
 /// face and hex, placed on the geometry (mid_nodes.hpp); node sets include the higher-order nodes on their entities.
-/// Side sets: surfaces give the faces of the hexes of the volume the surface normal points away from; curves give the
+/// Side sets: surfaces give the faces of the hexes of the volume the surface normal points away from (or, without a
+/// hex, the front side 1 of a shell on the surface); curves give the
 /// edges of the exported quads and shells on the curve (every adjacent one; QUAD sides 1-4, SHELL sides 3-6).
 /// `dimension` 2 writes x and y only: surface and curve blocks of a mesh in a plane z = constant, each quad
 /// counter-clockwise in the xy plane.
