@@ -33,6 +33,19 @@ MidNodes::MidNodes(const ModelMesh& mesh, const geom::Model& model, ExodusModel&
       for (int e = 0; e < 3; ++e) surface_edge_.emplace(edge_key(t[e], t[(e + 1) % 3]), sid);
 }
 
+// On a line or a plane the chord's midpoint (the Coons centre) is already on the geometry: no projection.
+bool MidNodes::straight(int curve) {
+  auto [it, fresh] = straight_.try_emplace(curve, false);
+  if (fresh) it->second = model_.curve_kind(curve) == geom::CurveKind::Line;
+  return it->second;
+}
+
+bool MidNodes::planar(int surface) {
+  auto [it, fresh] = planar_.try_emplace(surface, false);
+  if (fresh) it->second = model_.surface_kind(surface) == geom::SurfaceKind::Plane;
+  return it->second;
+}
+
 std::uint64_t MidNodes::edge_key(NodeId a, NodeId b) {
   std::uint64_t lo = std::min(a.v, b.v), hi = std::max(a.v, b.v);
   return (hi << 32) | lo;
@@ -57,9 +70,9 @@ std::int64_t MidNodes::edge(NodeId a, NodeId b) {
   const Vec3 chord_mid = (mesh_.position(a) + mesh_.position(b)) / 2;
   Vec3 p = chord_mid;
   if (auto c = curve_edge_.find(k); c != curve_edge_.end()) {
-    p = model_.curve_point_at_length(c->second.curve, (c->second.s0 + c->second.s1) / 2);
+    if (!straight(c->second.curve)) p = model_.curve_point_at_length(c->second.curve, (c->second.s0 + c->second.s1) / 2);
   } else if (auto s = surface_edge_.find(k); s != surface_edge_.end()) {
-    p = model_.project_to_surface(s->second, chord_mid).point;
+    if (!planar(s->second)) p = model_.project_to_surface(s->second, chord_mid).point;
   }
   const std::int64_t n = add(p);
   edge_node_.emplace(k, n);
@@ -75,7 +88,8 @@ std::int64_t MidNodes::face(const Quad& q) {
     corners += mesh_.position(q[e]);
   }
   Vec3 p = mids / 2 - corners / 4;
-  if (auto s = surface_face_.find(k); s != surface_face_.end()) p = model_.project_to_surface(s->second, p).point;
+  if (auto s = surface_face_.find(k); s != surface_face_.end() && !planar(s->second))
+    p = model_.project_to_surface(s->second, p).point;
   const std::int64_t n = add(p);
   face_node_.emplace(k, n);
   return n;

@@ -4,8 +4,8 @@
 //
 // Placement on the geometry:
 //   - an edge of a curve mesh (two consecutive curve nodes): the point of the curve halfway in arc length between
-//     its two nodes;
-//   - another edge of a surface mesh: the chord's midpoint projected onto the surface;
+//     its two nodes (on a line, the chord's midpoint);
+//   - another edge of a surface mesh: the chord's midpoint projected onto the surface (on a plane, not projected);
 //   - a quad face of a surface mesh: the transfinite (Coons) centre of its corners and mid-edge nodes,
 //     (sum of mid-edges) / 2 - (sum of corners) / 4, projected onto the surface;
 //   - inside a volume: the chord's midpoint, the Coons centre of a face, and the Coons centre of a hex,
@@ -48,6 +48,8 @@ class MidNodes {
   static std::uint64_t edge_key(NodeId a, NodeId b);
   static std::array<std::uint32_t, 8> cell_key(const Hex& h);
   std::int64_t add(const Vec3& p);
+  bool straight(int curve);
+  bool planar(int surface);
   [[nodiscard]] Vec3 pos(std::int64_t file_index) const { return ex_.coords[static_cast<std::size_t>(file_index - 1)]; }
 
   const ModelMesh& mesh_;
@@ -57,6 +59,7 @@ class MidNodes {
   std::unordered_map<std::uint64_t, CurveEdge> curve_edge_;
   std::unordered_map<std::uint64_t, int> surface_edge_;
   std::unordered_map<FaceKey, int, FaceKeyHash> surface_face_;
+  std::unordered_map<int, bool> straight_, planar_;
   std::unordered_map<std::uint64_t, std::int64_t> edge_node_;
   std::unordered_map<FaceKey, std::int64_t, FaceKeyHash> face_node_;
   struct CellHash {
