@@ -77,17 +77,17 @@ void set_command(Session& s, Args& a, std::map<int, Def>& defs, const char* kind
       throw JournalError(fmt::format("block element type: '{}' is not supported (volumes: {}; surfaces: {}; curves: {})",
                                      type, io::element_type_names(3), io::element_type_names(2),
                                      io::element_type_names(1)));
+    for (int id : ids)  // every block checked before any changes
+      if (auto it = defs.find(id); it != defs.end() && !it->second.entities.empty() &&
+                                   it->second.entities.front().dim != t->dim)
+        throw JournalError(fmt::format("block {}: element type {} is for {}, the block holds {}s", id, t->name,
+                                       dim_plural(t->dim),
+                                       entity_name(static_cast<EntityType>(it->second.entities.front().dim))));
     for (int id : ids) {
       // a block named before it holds entities keeps the type for them (`block 1 element type hex20` first)
       Def& d = defs[id];
       d.id = id;
-      if constexpr (std::is_same_v<Def, io::BlockDef>) {
-        if (!d.entities.empty() && d.entities.front().dim != t->dim)
-          throw JournalError(fmt::format("block {}: element type {} is for {}, the block holds {}s", id, t->name,
-                                         dim_plural(t->dim),
-                                         entity_name(static_cast<EntityType>(d.entities.front().dim))));
-        d.elem_type = type;
-      }
+      if constexpr (std::is_same_v<Def, io::BlockDef>) d.elem_type = type;
     }
     return;
   }

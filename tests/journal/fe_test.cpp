@@ -173,6 +173,8 @@ TEST(FeCommands, ElementTypeErrorsNameTheBlockAndTheTypes) {
   EXPECT_NE(error_of(s, "block 3 surface 2").find("block 3: its element type BAR3 is for curves; surface 2 cannot be added"),
             std::string::npos)
       << error_of(s, "block 3 surface 2");
+  EXPECT_NE(error_of(s, "block 7 1 element type quad8").find("block 1: element type QUAD8"), std::string::npos);
+  EXPECT_EQ(s.fe.blocks.count(7), 0u) << "a failed command changes no block";
   EXPECT_EQ(s.fe.blocks.at(1).elem_type, "");  // unchanged by the failures
 }
 
