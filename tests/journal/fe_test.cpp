@@ -173,6 +173,8 @@ TEST(FeCommands, ElementTypeErrorsNameTheBlockAndTheTypes) {
   EXPECT_NE(error_of(s, "block 3 surface 2").find("block 3: its element type BAR3 is for curves; surface 2 cannot be added"),
             std::string::npos)
       << error_of(s, "block 3 surface 2");
+  EXPECT_NE(error_of(s, "block 7 1 element type quad8").find("block 1: element type QUAD8"), std::string::npos);
+  EXPECT_EQ(s.fe.blocks.count(7), 0u) << "a failed command changes no block";
   EXPECT_EQ(s.fe.blocks.at(1).elem_type, "");  // unchanged by the failures
 }
 
@@ -374,6 +376,13 @@ TEST(FeHigherOrder, Quad9AndShellSidesOnCurvesIn3D) {
     EXPECT_GE(side, 3);
     EXPECT_LE(side, 6);
   }
+  // a side set on the shells' surface: their front faces (side 1)
+  s.execute_line("sideset 2 surface 1");
+  io::ExodusModel sh = export_and_read(s, "shell9_front.e");
+  ASSERT_EQ(sh.side_sets.size(), 2u);
+  EXPECT_EQ(sh.side_sets[1].elems.size(), F);
+  for (std::int64_t side : sh.side_sets[1].sides) EXPECT_EQ(side, 1);
+  s.execute_line("delete sideset 2");
   // as QUAD9 the same edges are sides 1-4
   s.execute_line("block 1 element type quad9");
   io::ExodusModel q9 = export_and_read(s, "quad9.e");
