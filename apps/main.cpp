@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <string>
@@ -9,6 +10,8 @@
 
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
+#include "hexloom/core/parallel.hpp"
+#include "hexloom/core/phases.hpp"
 #include "hexloom/core/version.hpp"
 #include "hexloom/journal/session.hpp"
 
@@ -27,6 +30,9 @@ const char* kUsage =
     "  --continue-on-error    keep going after a failing command (exit code is still 1)\n"
     "  -q, --quiet            print only warnings and errors\n"
     "  --echo                 print each command before running it\n"
+    "  --threads N            use at most N threads (default: every core; the mesh is the same for any N)\n"
+    "  --debug                also print the debug messages (iteration counts, the weave's steps)\n"
+    "  --timing               print the time and peak memory of each meshing phase at the end\n"
     "  --list-commands        print the command reference (Markdown) and exit\n"
     "  --help, -h             this help\n"
     "  --version              print the version\n"
@@ -71,7 +77,7 @@ int main(int argc, char** argv) {
   using hexloom::journal::Session;
   std::vector<std::string> files;
   std::vector<std::string> commands;
-  bool cont = false, echo = false;
+  bool cont = false, echo = false, timing = false;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--help" || a == "-h" || a == "-help") { std::fputs(kUsage, stdout); return 0; }
@@ -80,6 +86,19 @@ int main(int argc, char** argv) {
     if (a == "--continue-on-error") { cont = true; continue; }
     if (a == "-q" || a == "--quiet") { hexloom::log::set_level(hexloom::log::Level::Warning); continue; }
     if (a == "--echo") { echo = true; continue; }
+    if (a == "--timing") { timing = true; continue; }
+    if (a == "--debug") { hexloom::log::set_level(hexloom::log::Level::Debug); continue; }
+    if (a == "--threads") {
+      char* end = nullptr;
+      const long n = i + 1 < argc ? std::strtol(argv[i + 1], &end, 10) : 0;
+      if (i + 1 >= argc || *end != '\0' || n < 1 || n > 1024) {
+        std::fprintf(stderr, "hexloom: --threads needs a thread count from 1 to 1024\n");
+        return 2;
+      }
+      hexloom::parallel::set_threads(static_cast<int>(n));
+      ++i;
+      continue;
+    }
     if (a == "-batch" || a == "-nographics" || a == "-nojournal" || a == "-noecho") continue;
     if (a == "-c" || a == "-input") {
       if (i + 1 >= argc) { std::fprintf(stderr, "hexloom: %s needs an argument\n", a.c_str()); return 2; }
@@ -108,10 +127,11 @@ int main(int argc, char** argv) {
       failures += s.run_text(text, "<stdin>");
     }
   } catch (const hexloom::journal::ReportedError&) {
-    return 1;
+    failures = failures ? failures : 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
-    return 1;
+    failures = failures ? failures : 1;
   }
+  if (timing) std::fprintf(stderr, "%s", hexloom::phases::format_table().c_str());
   return failures ? 1 : 0;
 }

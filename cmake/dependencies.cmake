@@ -40,6 +40,8 @@ set_target_properties(Exodus::exodus PROPERTIES IMPORTED_LOCATION "${EXODUS_LIBR
 find_package(fmt REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
+# oneTBB (libtbb-dev, also OCCT's): hexloom's parallel loops (core/parallel.hpp).
+find_package(TBB REQUIRED)
 
 # GLPK for interval matching (no CMake config in Debian).
 find_path(GLPK_INCLUDE_DIR glpk.h)

@@ -7,6 +7,7 @@ set(HEXLOOM_PRIMAL_SOURCES
   src/laplacian.cpp
   src/projector.cpp
   src/placement.cpp
+  src/laplace_solve.cpp
   src/pillow.cpp
   src/link_repair.cpp
   src/knife.cpp

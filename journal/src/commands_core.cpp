@@ -6,6 +6,7 @@
 
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
+#include "hexloom/core/parallel.hpp"
 #include "registry.hpp"
 
 namespace hexloom::journal {
@@ -75,7 +76,8 @@ void register_core_commands(std::vector<CommandDef>& t) {
                "Settings. `set echo on|off` echoes commands; `set auto size default <s>` sets the default size; "
                "`set keep invalid mesh on|off` keeps volume meshes with inverted hexes (off: such a mesh is an error); "
                "`set fill on|off`: where the weave stalls, fill the whole volume by tet dicing (on, the default) or "
-               "report the stall (off); "
+               "report the stall (off); `set threads <n>` uses at most n threads in the parallel phases (0: every core, "
+               "the default; the mesh is the same for any n); "
                "journal, info, graphics and other GUI settings are accepted and ignored.",
                [](Session& s, Args& a, const EntityList*) {
                  if (a.accept("echo")) {
@@ -91,6 +93,15 @@ void register_core_commands(std::vector<CommandDef>& t) {
                    if (v < 0) a.unexpected("on|off");
                    a.finish();
                    s.keep_invalid_mesh = v == 0;
+                   return;
+                 }
+                 if (a.accept("threads")) {
+                   const int n = a.integer("thread count");
+                   a.finish();
+                   if (n < 0 || n > 1024)
+                     throw JournalError(fmt::format("set threads: {} is not a thread count (0 for every core, or 1 to 1024)", n));
+                   parallel::set_threads(n);
+                   log::info("journal", "using {} thread{}", parallel::threads(), parallel::threads() == 1 ? "" : "s");
                    return;
                  }
                  if (a.accept("fill")) {

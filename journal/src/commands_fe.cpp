@@ -3,9 +3,11 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
+#include "hexloom/core/phases.hpp"
 #include "hexloom/core/version.hpp"
 #include "hexloom/io/element_types.hpp"
 #include "hexloom/io/exodus.hpp"
@@ -171,14 +173,18 @@ void export_mesh(Session& s, Args& a, const char* cmd) {
     }
     fe.blocks = keep;
   }
+  std::optional<phases::Scope> phase(std::in_place, "export: assemble");
   io::ExodusModel ex = io::assemble_exodus(s.mesh, s.model, fe, dim, s.title);
+  phase.reset();
   auto now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
   char date[32], tim[32];
   std::strftime(date, sizeof date, "%m/%d/%Y", std::localtime(&now));
   std::strftime(tim, sizeof tim, "%H:%M:%S", std::localtime(&now));
   ex.qa.push_back({"hexloom", kVersion, date, tim});
   ex.info.push_back(fmt::format("hexloom {} all-hex mesh", kVersion));
+  phase.emplace("export: write");
   io::write_exodus(ex, f, overwrite);
+  phase.reset();
   log::info("export", "Exported {} element{} and {} node{} in {} block{} to {}", ex.num_elems(),
             ex.num_elems() == 1 ? "" : "s", ex.coords.size(), ex.coords.size() == 1 ? "" : "s", ex.blocks.size(),
             ex.blocks.size() == 1 ? "" : "s", f);

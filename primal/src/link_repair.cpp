@@ -12,6 +12,7 @@
 
 #include "detail/corner_energy.hpp"
 #include "hexloom/core/log.hpp"
+#include "hexloom/core/parallel.hpp"
 #include "hexloom/mesh/numbering.hpp"
 #include "hexloom/primal/adjacency.hpp"
 #include "hexloom/primal/pillow.hpp"
@@ -60,6 +61,12 @@ struct NodeLink {
   LinkDefect defect;
   /// Candidate shrink sets (hex ids, sorted) that may remove the defect.
   std::vector<std::vector<std::uint32_t>> candidates;
+  // scratch, kept between nodes
+  std::vector<std::array<std::uint32_t, 3>> sorted_tri;
+  std::vector<std::uint32_t> par, slot_par;
+  std::vector<std::uint8_t> has_open, comp_open, slot_open;
+  /// (link vertex, fan root, fan open) of every triangle corner
+  std::vector<std::array<std::uint32_t, 3>> fans;
 };
 
 /// A link edge is manifold when all its occurrences are one mesh face (a boundary face once, an interior
@@ -104,31 +111,54 @@ void analyse(const HexMesh& m, const MeshAdjacency& adj, NodeId v, NodeLink& L, 
   const std::size_t nt = L.tri.size();
   // corner doublets: two triangles on the same three vertices
   {
-    std::vector<std::array<std::uint32_t, 3>> s = L.tri;
-    for (auto& x : s) std::sort(x.begin(), x.end());
-    std::sort(s.begin(), s.end());
-    for (std::size_t i = 1; i < s.size(); ++i) L.defect.corner_doublets += s[i] == s[i - 1];
+    auto& srt = L.sorted_tri;
+    srt = L.tri;
+    for (auto& x : srt) std::sort(x.begin(), x.end());
+    std::sort(srt.begin(), srt.end());
+    for (std::size_t i = 1; i < srt.size(); ++i) L.defect.corner_doublets += srt[i] == srt[i - 1];
   }
   // link components through paired edges; a component is closed when none of its edges is open
-  std::vector<std::uint32_t> par(nt);
+  auto& par = L.par;
+  par.resize(nt);
   std::iota(par.begin(), par.end(), 0u);
-  std::vector<std::uint8_t> has_open(nt, 0);
+  auto& has_open = L.has_open;
+  has_open.assign(nt, 0);
+  // Fans around the link vertices: the corners (triangle t, vertex w) of the triangles, slot 3t+k for w = tri[t][k],
+  // joined when two triangles at w are paired through a link edge (w, x); a fan is open when one of its triangles
+  // has an unpaired edge at w.
+  auto& sp = L.slot_par;
+  sp.resize(3 * nt);
+  std::iota(sp.begin(), sp.end(), 0u);
+  auto& so = L.slot_open;
+  so.assign(3 * nt, 0);
+  auto slot = [&](std::uint32_t t, std::uint32_t w) {
+    const auto& x = L.tri[t];
+    return 3 * t + (x[0] == w ? 0u : x[1] == w ? 1u : 2u);
+  };
   // occurrences of one face are consecutive (sorted by face within a link edge)
-  auto unite_faces = [&](const std::pair<std::size_t, std::size_t>& g, std::vector<std::uint32_t>& p,
-                         std::vector<std::uint8_t>& open) {
+  for (const auto& g : L.groups) {
+    const std::uint32_t a = L.edges[g.first].a, b = L.edges[g.first].b;
     for (std::size_t i = g.first; i < g.second;) {
       std::size_t j = i + 1;
       while (j < g.second && L.edges[j].face == L.edges[i].face) ++j;
-      if (j - i == 1) open[L.edges[i].tri] = 1;
-      for (std::size_t k = i + 1; k < j; ++k) p[root(p, L.edges[k].tri)] = root(p, L.edges[i].tri);
+      const std::uint32_t ti = L.edges[i].tri;
+      if (j - i == 1) {
+        has_open[ti] = 1;
+        so[slot(ti, a)] = 1;
+        so[slot(ti, b)] = 1;
+      }
+      for (std::size_t k = i + 1; k < j; ++k) {
+        const std::uint32_t tk = L.edges[k].tri;
+        par[root(par, tk)] = root(par, ti);
+        sp[root(sp, slot(tk, a))] = root(sp, slot(ti, a));
+        sp[root(sp, slot(tk, b))] = root(sp, slot(ti, b));
+      }
       i = j;
     }
-  };
-  for (const auto& g : L.groups) {
-    unite_faces(g, par, has_open);
     if (!manifold(L.edges, g)) ++L.defect.over_shared_edges;
   }
-  std::vector<std::uint8_t> comp_open(nt, 0);
+  auto& comp_open = L.comp_open;
+  comp_open.assign(nt, 0);
   std::size_t ncomp = 0;
   for (std::uint32_t t = 0; t < nt; ++t) {
     if (root(par, t) == t) ++ncomp;
@@ -138,40 +168,33 @@ void analyse(const HexMesh& m, const MeshAdjacency& adj, NodeId v, NodeLink& L, 
   for (std::uint32_t t = 0; t < nt; ++t)
     if (root(par, t) == t && !comp_open[t]) closed_comp = true;
   L.defect.split_link = ncomp > 1 && closed_comp;
-  // fans around each link vertex w: triangles at w joined through paired edges (w, x)
-  std::vector<std::uint32_t> verts;
-  for (const auto& x : L.tri) verts.insert(verts.end(), x.begin(), x.end());
-  std::sort(verts.begin(), verts.end());
-  verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
-  std::vector<std::vector<std::uint32_t>> fans_of_pinched;
-  for (std::uint32_t w : verts) {
-    std::vector<std::uint32_t> ts;
-    for (std::uint32_t t = 0; t < nt; ++t)
-      if (L.tri[t][0] == w || L.tri[t][1] == w || L.tri[t][2] == w) ts.push_back(t);
-    std::vector<std::uint32_t> fp(nt);
-    std::iota(fp.begin(), fp.end(), 0u);
-    std::vector<std::uint8_t> fan_open(nt, 0);
-    for (const auto& g : L.groups)
-      if (L.edges[g.first].a == w || L.edges[g.first].b == w) unite_faces(g, fp, fan_open);
-    std::vector<std::uint32_t> roots;
-    for (std::uint32_t t : ts) {
-      fan_open[root(fp, t)] |= fan_open[t];
-      roots.push_back(root(fp, t));
-    }
-    std::sort(roots.begin(), roots.end());
-    roots.erase(std::unique(roots.begin(), roots.end()), roots.end());
-    if (roots.size() < 2) continue;
+  // a link vertex w with several fans, one of them closed: a pinched vertex (merged mesh edges)
+  auto& fans = L.fans;
+  fans.clear();
+  for (std::uint32_t sl = 0; sl < 3 * nt; ++sl) so[root(sp, sl)] |= so[sl];
+  for (std::uint32_t sl = 0; sl < 3 * nt; ++sl) fans.push_back({L.tri[sl / 3][sl % 3], root(sp, sl), sl});
+  std::sort(fans.begin(), fans.end());
+  for (std::size_t i = 0; i < fans.size();) {
+    std::size_t j = i;
+    std::size_t roots = 0;
     bool any_closed = false;
-    for (std::uint32_t r : roots) any_closed |= !fan_open[r];
-    if (!any_closed) continue;
-    ++L.defect.pinched_vertices;
-    if (want_candidates)
-      for (std::uint32_t r : roots) {
-        std::vector<std::uint32_t> hs;
-        for (std::uint32_t t : ts)
-          if (root(fp, t) == r) hs.push_back(L.corners[t].hex);
-        L.candidates.push_back(std::move(hs));
+    for (; j < fans.size() && fans[j][0] == fans[i][0]; ++j)
+      if (j == i || fans[j][1] != fans[j - 1][1]) {
+        ++roots;
+        any_closed |= !so[fans[j][1]];
       }
+    if (roots >= 2 && any_closed) {
+      ++L.defect.pinched_vertices;
+      if (want_candidates)
+        for (std::size_t k = i; k < j;) {
+          std::vector<std::uint32_t> hs;
+          std::size_t e = k;
+          for (; e < j && fans[e][1] == fans[k][1]; ++e) hs.push_back(L.corners[fans[e][2] / 3].hex);
+          L.candidates.push_back(std::move(hs));
+          k = e;
+        }
+    }
+    i = j;
   }
   const bool bad = L.defect.over_shared_edges > 0 || L.defect.pinched_vertices > 0 || L.defect.split_link ||
                    L.defect.corner_doublets > 0;
@@ -250,9 +273,14 @@ std::vector<std::pair<HexId, HexId>> improper_pairs(const HexMesh& m) {
         if (mask == ((1 << f[0]) | (1 << f[1]) | (1 << f[2]) | (1 << f[3]))) return true;
     return false;
   };
-  std::vector<std::pair<HexId, HexId>> out;
+  constexpr std::size_t kGrain = 8192;
+  const std::size_t nblocks = (hexes.size() + kGrain - 1) / kGrain;
+  std::vector<std::vector<std::pair<HexId, HexId>>> found(nblocks);
+  parallel::for_each(nblocks, 1, [&](std::size_t blk) {
+  auto& out = found[blk];
   std::vector<std::pair<std::uint32_t, int>> nb;  // (other hex, mask of shared locals in this hex)
-  for (std::uint32_t h = 0; h < hexes.size(); ++h) {
+  const auto hend = static_cast<std::uint32_t>(std::min(hexes.size(), (blk + 1) * kGrain));
+  for (auto h = static_cast<std::uint32_t>(blk * kGrain); h < hend; ++h) {
     nb.clear();
     for (int i = 0; i < 8; ++i) {
       const std::uint32_t n = hexes[h][i].v;
@@ -274,6 +302,9 @@ std::vector<std::pair<HexId, HexId>> improper_pairs(const HexMesh& m) {
       if (!is_cell(mask) || !is_cell(gmask)) out.emplace_back(HexId(h), HexId(g));
     }
   }
+  });
+  std::vector<std::pair<HexId, HexId>> out;
+  for (const auto& f : found) out.insert(out.end(), f.begin(), f.end());
   return out;
 }
 
@@ -289,13 +320,22 @@ std::size_t score(const LinkReport& r) {
 /// Defect links of every node (with candidate shrink sets when asked).
 std::vector<NodeLink> defect_links(const HexMesh& m, bool want_candidates) {
   MeshAdjacency adj(m);
+  // in parallel blocks of nodes, each block's defects in node order, the blocks in order
+  constexpr std::size_t kGrain = 8192;
+  const std::size_t nn = m.num_nodes(), nb = (nn + kGrain - 1) / kGrain;
+  std::vector<std::vector<NodeLink>> found(nb);
+  parallel::for_each(nb, 1, [&](std::size_t b) {
+    NodeLink L;
+    for (std::size_t i = b * kGrain; i < std::min(nn, (b + 1) * kGrain); ++i) {
+      const NodeId v(i);
+      if (adj.uses(v).empty()) continue;
+      analyse(m, adj, v, L, want_candidates);
+      if (!L.defect.hexes.empty()) found[b].push_back(L);
+    }
+  });
   std::vector<NodeLink> out;
-  NodeLink L;
-  for (NodeId v : id_range<NodeId>(m.num_nodes())) {
-    if (adj.uses(v).empty()) continue;
-    analyse(m, adj, v, L, want_candidates);
-    if (!L.defect.hexes.empty()) out.push_back(L);
-  }
+  for (auto& f : found)
+    for (NodeLink& L : f) out.push_back(std::move(L));
   return out;
 }
 

@@ -9,6 +9,7 @@
 
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
+#include "hexloom/core/phases.hpp"
 #include "hexloom/primal/smooth.hpp"
 
 namespace hexloom::primal {
@@ -32,6 +33,7 @@ std::vector<NodeId> neighbours(const QuadMesh& m, NodeId n) {
 }  // namespace
 
 MapResult map_volume(const QuadMesh& s, const MapOptions& opt) {
+  phases::Scope phase("map");
   if (!s.is_closed()) throw MeshError("map: the surface mesh of the volume is not closed");
   const std::size_t nn = s.num_nodes();
   // corners: valence 3

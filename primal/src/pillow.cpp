@@ -10,6 +10,7 @@
 #include "detail/face_key.hpp"
 #include "detail/front_offset.hpp"
 #include "hexloom/core/log.hpp"
+#include "hexloom/core/phases.hpp"
 #include "hexloom/mesh/numbering.hpp"
 #include "hexloom/primal/smooth.hpp"
 
@@ -272,6 +273,7 @@ std::vector<HexId> grow_hex_set(const HexMesh& m, std::span<const HexId> seeds, 
 }
 
 PillowResult auto_pillow(HexMesh& m, const PillowOptions& opt, const DoubletOptions& dopt) {
+  phases::Scope phase("pillow (doublet search)");
   DoubletReport d = find_doublets(m, dopt);
   if (d.empty()) return {};
   log::info("primal", "auto pillow: {}", d.to_string());

@@ -2,26 +2,26 @@
 // offset + harmonic fill, smoothing-notes.md §5, then untangling/smoothing, §2-3).
 #include "hexloom/primal/placement.hpp"
 
-#include <Eigen/IterativeLinearSolvers>
-#include <Eigen/Sparse>
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <deque>
 
 #include "detail/front_offset.hpp"
+#include "detail/laplace_solve.hpp"
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
+#include "hexloom/core/phases.hpp"
 #include "hexloom/primal/adjacency.hpp"
 #include "hexloom/primal/smooth.hpp"
 
 namespace hexloom::primal {
 
-std::vector<int> node_layers(const HexMesh& m, std::size_t k) {
-  MeshAdjacency adj(m);
-  std::vector<int> layer(m.num_nodes(), -1);
+namespace {
+std::vector<int> layers_of(const MeshAdjacency& adj, std::size_t nn, std::size_t k) {
+  std::vector<int> layer(nn, -1);
   std::deque<NodeId> q;
-  for (std::size_t i = 0; i < std::min(k, m.num_nodes()); ++i) {
+  for (std::size_t i = 0; i < std::min(k, nn); ++i) {
     layer[i] = 0;
     q.push_back(NodeId(i));
   }
@@ -36,12 +36,17 @@ std::vector<int> node_layers(const HexMesh& m, std::size_t k) {
   }
   return layer;
 }
+}  // namespace
+
+std::vector<int> node_layers(const HexMesh& m, std::size_t k) { return layers_of(MeshAdjacency(m), m.num_nodes(), k); }
 
 PlacementResult place_interior_nodes(HexMesh& m, std::size_t k, const PlacementOptions& opt) {
+  phases::Scope phase("placement");
   PlacementResult res;
   if (k > m.num_nodes())
     throw MeshError(fmt::format("place interior nodes: {} boundary nodes but the mesh has {} nodes", k, m.num_nodes()));
   if (opt.repair_links) {
+    phases::Scope p("placement/link check");
     res.links = repair_link_defects(m);
     if (res.links.defects_after > 0)
       log::warn("primal", "placement: this connectivity has no valid embedding (no placement can make every corner "
@@ -55,7 +60,7 @@ PlacementResult place_interior_nodes(HexMesh& m, std::size_t k, const PlacementO
         throw MeshError(fmt::format("place interior nodes: node {} of boundary face {} of hex {} is not among the {} "
                                     "fixed boundary nodes",
                                     n.v, f.face + 1, f.hex.v, k));
-  std::vector<int> layer = node_layers(m, k);
+  std::vector<int> layer = layers_of(adj, nn, k);
   for (int l : layer) res.max_layer = std::max(res.max_layer, l);
 
   // Inward normals, weights and local edge length of every boundary node.
@@ -113,30 +118,33 @@ PlacementResult place_interior_nodes(HexMesh& m, std::size_t k, const PlacementO
     if (layer[i] < 0 && !adj.uses(NodeId(i)).empty()) ++res.unreachable;
   }
   if (nu > 0) {
-    std::vector<Eigen::Triplet<double>> trip;
-    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(nu, 3);
+    phases::Scope p("placement/harmonic solve");
+    // the system: row r = unknown node i, degree on the diagonal, -1 per unknown neighbour, fixed ones in b
+    detail::Csr L;
+    L.rows = L.cols = static_cast<std::size_t>(nu);
+    L.off.reserve(L.rows + 1);
+    std::vector<Vec3> rhs(L.rows), sol(L.rows);
     for (std::size_t i = 0; i < nn; ++i) {
-      int r = unknown[i];
+      const int r = unknown[i];
       if (r < 0) continue;
       auto nb = adj.neighbors(NodeId(i));
-      trip.emplace_back(r, r, static_cast<double>(nb.size()));
+      L.col.push_back(static_cast<std::uint32_t>(r));
+      L.val.push_back(static_cast<double>(nb.size()));
       for (NodeId j : nb) {
-        if (unknown[j.idx()] >= 0) trip.emplace_back(r, unknown[j.idx()], -1.0);
-        else if (layer[j.idx()] >= 0) {
-          rhs(r, 0) += x[j.idx()].x;
-          rhs(r, 1) += x[j.idx()].y;
-          rhs(r, 2) += x[j.idx()].z;
+        if (unknown[j.idx()] >= 0) {
+          L.col.push_back(static_cast<std::uint32_t>(unknown[j.idx()]));
+          L.val.push_back(-1.0);
+        } else if (layer[j.idx()] >= 0) {
+          rhs[static_cast<std::size_t>(r)] += x[j.idx()];
         }
       }
+      L.off.push_back(static_cast<std::uint32_t>(L.col.size()));
     }
-    Eigen::SparseMatrix<double> L(nu, nu);
-    L.setFromTriplets(trip.begin(), trip.end());
     // Initial guess: nodes in layer order take the mean of their already placed neighbours.
     std::vector<std::size_t> order;
     for (std::size_t i = 0; i < nn; ++i)
       if (unknown[i] >= 0) order.push_back(i);
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return layer[a] < layer[b]; });
-    Eigen::MatrixXd guess(nu, 3);
     for (std::size_t i : order) {
       Vec3 s{};
       int c = 0;
@@ -146,20 +154,18 @@ PlacementResult place_interior_nodes(HexMesh& m, std::size_t k, const PlacementO
           ++c;
         }
       x[i] = c > 0 ? s / c : x[i];
-      guess.row(unknown[i]) << x[i].x, x[i].y, x[i].z;
+      sol[static_cast<std::size_t>(unknown[i])] = x[i];
     }
-    // Conjugate gradients (Jacobi preconditioner): O(nnz) per iteration, no fill-in.
-    Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> cg;
-    cg.setTolerance(1e-11);
-    cg.compute(L);
-    if (cg.info() != Eigen::Success) throw MeshError("place interior nodes: harmonic system is singular");
-    Eigen::MatrixXd sol(nu, 3);
-    for (int c = 0; c < 3; ++c) sol.col(c) = cg.solveWithGuess(rhs.col(c), guess.col(c));
-    log::debug("primal", "placement: harmonic fill of {} nodes, {} CG iterations, error {:.2e}", nu, cg.iterations(),
-               cg.error());
+    // Conjugate gradients preconditioned by algebraic multigrid: nearly the same iteration count at any size.
+    const detail::SolveInfo si = detail::solve_spd(L, rhs, sol, 1e-10);
+    if (!si.converged)
+      throw MeshError(fmt::format("place interior nodes: the harmonic system of {} nodes did not converge ({} "
+                                  "iterations, relative residual {:.1e})", nu, si.iterations, si.residual));
+    log::debug("primal", "placement: harmonic fill of {} nodes, {} CG iterations ({} multigrid levels), residual {:.2e}",
+               nu, si.iterations, si.levels, si.residual);
     for (std::size_t i = 0; i < nn; ++i)
       if (unknown[i] >= 0) {
-        x[i] = {sol(unknown[i], 0), sol(unknown[i], 1), sol(unknown[i], 2)};
+        x[i] = sol[static_cast<std::size_t>(unknown[i])];
         ++res.placed;
       }
   }
@@ -169,6 +175,7 @@ PlacementResult place_interior_nodes(HexMesh& m, std::size_t k, const PlacementO
     SmoothOptions so = opt.smoothing;
     so.boundary.mode = BoundaryMode::Fixed;
     for (std::size_t i = 0; i < k; ++i) so.boundary.fixed_nodes.push_back(NodeId(i));
+    phases::Scope p("placement/smoothing");
     res.smoothing = smooth_shape(m, so);
   }
   return res;

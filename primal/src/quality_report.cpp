@@ -5,6 +5,9 @@
 
 #include <algorithm>
 
+#include "hexloom/core/parallel.hpp"
+#include "hexloom/core/phases.hpp"
+
 namespace hexloom::primal {
 
 namespace {
@@ -31,8 +34,9 @@ std::uint32_t shown(std::size_t id, const QualityTableOptions& o) {
 }  // namespace
 
 std::vector<double> hex_metric_values(const HexMesh& m, quality::Metric metric, std::span<const HexId> hexes) {
-  std::vector<double> v;
-  for (HexId h : all_or(hexes, m.num_hexes())) v.push_back(quality::hex_metric(metric, hex_coords(m, m.hex(h))));
+  const std::vector<HexId> ids = all_or(hexes, m.num_hexes());
+  std::vector<double> v(ids.size());
+  parallel::for_each(ids.size(), 4096, [&](std::size_t i) { v[i] = quality::hex_metric(metric, hex_coords(m, m.hex(ids[i]))); });
   return v;
 }
 std::vector<double> quad_metric_values(const QuadMesh& m, quality::Metric metric, std::span<const QuadId> quads) {
@@ -133,6 +137,7 @@ std::string format_quality_list(quality::Metric metric, const std::vector<std::u
 }
 
 MeshSummary mesh_summary(const HexMesh& m, double seconds) {
+  phases::Scope phase("quality summary");
   MeshSummary s;
   s.hexes = m.num_hexes();
   s.nodes = m.num_nodes();

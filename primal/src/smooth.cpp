@@ -14,6 +14,8 @@
 #include "detail/untangle_global.hpp"
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
+#include "hexloom/core/parallel.hpp"
+#include "hexloom/core/phases.hpp"
 #include "hexloom/mesh/numbering.hpp"
 #include "hexloom/quality/metrics.hpp"
 
@@ -27,14 +29,17 @@ HexTargets hex_targets(const HexMesh& m) {
   t.h2.resize(m.num_hexes());
   const auto& x = m.positions().raw();
   std::vector<double> len(m.num_hexes());
-  double total = 0;
-  for (std::size_t h = 0; h < m.num_hexes(); ++h) {
-    const Hex& hx = m.hexes().raw()[h];
-    double sum = 0;
-    for (const auto& e : hexdesc::edge_nodes) sum += distance(x[hx[e[0]].idx()], x[hx[e[1]].idx()]);
-    len[h] = sum / 12.0;
-    total += len[h];
-  }
+  const double total = parallel::sum_blocks(m.num_hexes(), 4096, [&](std::size_t b, std::size_t e) {
+    double part = 0;
+    for (std::size_t h = b; h < e; ++h) {
+      const Hex& hx = m.hexes().raw()[h];
+      double sum = 0;
+      for (const auto& ed : hexdesc::edge_nodes) sum += distance(x[hx[ed[0]].idx()], x[hx[ed[1]].idx()]);
+      len[h] = sum / 12.0;
+      part += len[h];
+    }
+    return part;
+  });
   // Collapsed hexes (e.g. unplaced nodes on one point) get a floor of 5 % of the mean size.
   const double floor_len = std::max(0.05 * total / std::max<std::size_t>(m.num_hexes(), 1), 1e-300);
   for (std::size_t h = 0; h < m.num_hexes(); ++h) {
@@ -270,15 +275,27 @@ double relax_node(std::vector<Vec3>& x, const std::vector<Hex>& hexes, const Mes
 }  // namespace detail
 
 InversionCount count_inverted(const HexMesh& m) {
+  // per block of hexes in parallel; min and count do not depend on the order
+  constexpr std::size_t kGrain = 8192;
+  const std::size_t nh = m.num_hexes(), nb = (nh + kGrain - 1) / kGrain;
+  std::vector<InversionCount> part(nb);
+  parallel::for_each(nb, 1, [&](std::size_t b) {
+    InversionCount& r = part[b];
+    quality::HexCoords c;
+    for (std::size_t h = b * kGrain; h < std::min(nh, (b + 1) * kGrain); ++h) {
+      const Hex& hx = m.hexes().raw()[h];
+      for (int i = 0; i < 8; ++i) c[i] = m.position(hx[i]);
+      const double sj = quality::hex_scaled_jacobian(c);
+      r.min_sj = std::min(r.min_sj, sj);
+      if (sj <= 0) ++r.inverted;
+    }
+  });
   InversionCount r;
-  quality::HexCoords c;
-  for (const Hex& h : m.hexes()) {
-    for (int i = 0; i < 8; ++i) c[i] = m.position(h[i]);
-    double sj = quality::hex_scaled_jacobian(c);
-    r.min_sj = std::min(r.min_sj, sj);
-    if (sj <= 0) ++r.inverted;
+  for (const InversionCount& p : part) {
+    r.min_sj = std::min(r.min_sj, p.min_sj);
+    r.inverted += p.inverted;
   }
-  if (m.num_hexes() == 0) r.min_sj = 0;
+  if (nh == 0) r.min_sj = 0;
   return r;
 }
 
@@ -314,13 +331,16 @@ std::size_t sweep(HexMesh& m, const MeshAdjacency& adj, const std::vector<std::u
 
 double total_energy(const HexMesh& m, const detail::HexTargets& t, const EnergyParams& p) {
   const auto& x = m.positions().raw();
-  double e = 0;
-  for (std::size_t h = 0; h < m.num_hexes(); ++h) e += detail::hex_energy(x, m.hexes().raw()[h], t.s[h], t.h2[h], p);
-  return e;
+  return parallel::sum_blocks(m.num_hexes(), 4096, [&](std::size_t b, std::size_t e) {
+    double s = 0;
+    for (std::size_t h = b; h < e; ++h) s += detail::hex_energy(x, m.hexes().raw()[h], t.s[h], t.h2[h], p);
+    return s;
+  });
 }
 }  // namespace
 
 SmoothResult untangle(HexMesh& m, const UntangleOptions& opt) {
+  phases::Scope phase("untangle");
   detail::SmoothRun run(m, opt.boundary);
   SmoothResult& r = run.result;
   const MeshAdjacency& adj = run.adj;
@@ -433,9 +453,15 @@ SmoothResult smooth_shape(HexMesh& m, const SmoothOptions& opt) {
   {
     // Any non-positive corner makes the barrier infinite: untangle first.
     auto t0 = detail::hex_targets(m);
+    std::vector<double> dmins((m.num_hexes() + 4095) / 4096, std::numeric_limits<double>::max());
+    parallel::for_blocks(m.num_hexes(), 4096, [&](std::size_t b, std::size_t e) {
+      double d = std::numeric_limits<double>::max();
+      for (std::size_t h = b; h < e; ++h)
+        d = std::min(d, detail::hex_min_corner_D(m.positions().raw(), m.hexes().raw()[h], t0.s[h]));
+      dmins[b / 4096] = d;
+    });
     double dmin = std::numeric_limits<double>::max();
-    for (std::size_t h = 0; h < m.num_hexes(); ++h)
-      dmin = std::min(dmin, detail::hex_min_corner_D(m.positions().raw(), m.hexes().raw()[h], t0.s[h]));
+    for (double d : dmins) dmin = std::min(dmin, d);
     if (m.num_hexes() > 0 && dmin <= 0) {
       if (!opt.untangle_first) return run.abandon();
       UntangleOptions uo = opt.untangle;
@@ -459,12 +485,18 @@ SmoothResult smooth_shape(HexMesh& m, const SmoothOptions& opt) {
   // already at its minimum (a mapped brick costs one quality pass, no sweep).
   std::vector<std::uint8_t> active(m.num_nodes(), 0);
   {
-    quality::HexCoords c;
-    for (const Hex& h : m.hexes()) {
-      for (int i = 0; i < 8; ++i) c[i] = m.position(h[i]);
-      if (quality::hex_scaled_jacobian(c) < 1.0 - 1e-9)
-        for (NodeId n : h) active[n.idx()] = 1;
-    }
+    std::vector<std::uint8_t> imperfect(m.num_hexes(), 0);
+    parallel::for_blocks(m.num_hexes(), 4096, [&](std::size_t b, std::size_t e) {
+      quality::HexCoords c;
+      for (std::size_t h = b; h < e; ++h) {
+        const Hex& hx = m.hexes().raw()[h];
+        for (int i = 0; i < 8; ++i) c[i] = m.position(hx[i]);
+        imperfect[h] = quality::hex_scaled_jacobian(c) < 1.0 - 1e-9;
+      }
+    });
+    for (std::size_t h = 0; h < m.num_hexes(); ++h)
+      if (imperfect[h])
+        for (NodeId n : m.hexes().raw()[h]) active[n.idx()] = 1;
   }
   for (; r.passes < opt.max_sweeps; ++r.passes) {
     std::size_t moves = sweep(m, adj, mob, active, opt.boundary, t, p, opt.cull_tolerance);

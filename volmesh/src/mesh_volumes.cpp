@@ -14,6 +14,7 @@
 #include <cstring>
 
 #include "hexloom/core/error.hpp"
+#include "hexloom/core/phases.hpp"
 #include "hexloom/core/timer.hpp"
 #include "hexloom/primal/link_repair.hpp"
 #include "hexloom/primal/map_volume.hpp"
@@ -65,6 +66,7 @@ struct VolumeRun {
   /// Mesh the volume's surfaces that are not meshed yet (logs one line per surface), timed.
   std::vector<surfmesh::SurfaceMeshReport> mesh_surfaces() {
     Timer t;
+    phases::Scope phase("surface meshing");
     auto reports = surfmesh::mesh_volume_surfaces(model, mesh, specs, {v()});
     out.report.surface_seconds += t.seconds();
     return reports;
@@ -477,9 +479,11 @@ HexMesh sweep_hexes(VolumeRun& r, const sweep::SweepPlan& plan, QuadMesh& qm, st
 void keep_volume(VolumeRun& r, VolumeScheme scheme, HexMesh& hm, QuadMesh& qm, std::vector<NodeId>& l2g,
                  const Timer& timer) {
   VolumeReport& rep = r.report();
+  std::optional<phases::Scope> phase(std::in_place, "store in the model");
   std::vector<NodeId> nodes = store_volume(r.mesh, r.v(), hm, std::move(l2g));
   rep.scheme = scheme;
   rep.hexes = hm.num_hexes();
+  phase.reset();
   rep.seconds = timer.seconds();
   rep.summary = primal::mesh_summary(hm, rep.seconds);
   r.info("mesh", "{} ({})", primal::format_mesh_summary(rep.summary, fmt::format("Volume {}", r.v())), rep.method);
@@ -598,9 +602,11 @@ void mesh_volume(VolumeRun& r, const Timer& timer) {
     r.report().method = r.report().fill_hexes ? "weave stalled, fill: tet dicing" : "weave";
     used = r.report().fill_hexes ? VolumeScheme::Fill : VolumeScheme::Weave;
   }
+  std::optional<phases::Scope> checks(std::in_place, "final checks");
   if (auto errs = check_valid(hm, &qm); !errs.empty())
     throw MeshError(fmt::format("volume {}: invalid hex mesh ({}), not kept", v, errs.front()));
   primal::InversionCount inv = primal::count_inverted(hm);
+  checks.reset();
   if (inv.inverted > 0 && used == VolumeScheme::Weave && fill_allowed(r)) {
     // a complete weave whose hexes no placement makes valid: the fill takes the volume
     hm = fill_volume(r, qm, l2g,

@@ -7,9 +7,11 @@
 
 #include <algorithm>
 #include <memory>
+#include <optional>
 
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
+#include "hexloom/core/phases.hpp"
 #include "hexloom/core/timer.hpp"
 #include "hexloom/mesh/numbering.hpp"
 #include "front_closure.hpp"
@@ -56,6 +58,7 @@ void place_interior_nodes(HexMesh& m, std::size_t nb, int iterations) {
 }  // namespace
 
 WeaveResult weave(const QuadMesh& surface, const WeaveOptions& opts) {
+  phases::Scope phase("weave");
   Timer timer;
   WeaveResult res;
   if (!surface.is_closed())
@@ -63,9 +66,13 @@ WeaveResult weave(const QuadMesh& surface, const WeaveOptions& opts) {
   if (auto bad = check_valid(surface, true); !bad.empty())
     throw MeshError(fmt::format("weave: the surface mesh is not a valid closed oriented quad mesh: {}", bad.front()));
   auto wp = std::make_unique<detail::Weaver>(surface, opts);
-  wp->run();
+  {
+    phases::Scope p("weave/moves");
+    wp->run();
+  }
   detail::FrontClosure fc;
   if (!wp->complete() && opts.constructive_closure) {
+    phases::Scope p("weave/closure");
     fc = detail::close_front(wp->front(), opts);
     // The moves can leave a cavity whose loops cross themselves, which the closure cannot contract. Earlier
     // fronts of the same (layer-ordered, deterministic) weave have fewer such crossings: weave again with fewer
@@ -102,6 +109,7 @@ WeaveResult weave(const QuadMesh& surface, const WeaveOptions& opts) {
   res.complete = w.complete() || (fc.cavities > 0 && fc.closed == fc.cavities);
   res.front_faces = res.complete ? 0 : F.front_faces - fc.closed_faces;
   // --- primal connectivity: nodes 0..n-1 are the surface nodes, alive interior nodes follow
+  std::optional<phases::Scope> build_phase(std::in_place, "weave/hexes and first positions");
   std::vector<U> map(F.nodes.size(), kNone);
   for (NodeId n : id_range<NodeId>(surface.num_nodes())) {
     map[n.idx()] = static_cast<U>(n.idx());
@@ -129,6 +137,7 @@ WeaveResult weave(const QuadMesh& surface, const WeaveOptions& opts) {
   // a constructive fill is nested sheets whose first positions are rough: let the Laplacian settle them
   place_interior_nodes(res.hexes, surface.num_nodes(),
                        fc.hexes.empty() ? opts.smooth_iterations : std::max(opts.smooth_iterations, 300));
+  build_phase.reset();
   // --- statistics from the dual labels
   WeaveStats& st = res.stats;
   st.hexes = res.hexes.num_hexes();
@@ -189,6 +198,7 @@ WeaveResult weave(const QuadMesh& surface, const WeaveOptions& opts) {
     log::warn("weave", "{}", res.report);
   }
   if (opts.build_stc || !fc.hexes.empty()) {
+    phases::Scope p("weave/STC");
     // also for a stall: the STC of the partial weave, whose whiskers are the unwoven front
     res.stc = stc_of(res.hexes, surface);
   }

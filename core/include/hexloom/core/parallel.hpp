@@ -1,0 +1,34 @@
+#pragma once
+/// @file parallel.hpp
+/// hexloom's parallel loops (oneTBB underneath; no TBB type in this header). Every loop here splits its range into
+/// blocks whose bounds depend only on the range and the block size, never on the number of threads, and a
+/// reduction adds the blocks' partial results in block order: a result is the same, bit for bit, with 1 thread
+/// or many (the `--threads N` option and `set threads N` choose how many).
+#include <cstddef>
+#include <functional>
+
+namespace hexloom::parallel {
+
+/// Use at most n threads in hexloom's loops (n <= 0: as many as the machine has cores). Process-wide.
+void set_threads(int n);
+/// The number of threads the loops may use now.
+int threads();
+/// The machine's cores (what set_threads(0) gives).
+int hardware_threads();
+
+/// Call f(begin, end) for the blocks [b*grain, min(n, (b+1)*grain)) of [0, n), in parallel. Blocks must not write
+/// to the same memory.
+void for_blocks(std::size_t n, std::size_t grain, const std::function<void(std::size_t, std::size_t)>& f);
+
+/// Call f(i) for every i in [0, n), in parallel blocks of `grain`.
+template <class F>
+void for_each(std::size_t n, std::size_t grain, const F& f) {
+  for_blocks(n, grain, [&](std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) f(i);
+  });
+}
+
+/// The sum of block(begin, end) over the blocks of [0, n) (as for_blocks), added in block order: deterministic.
+double sum_blocks(std::size_t n, std::size_t grain, const std::function<double(std::size_t, std::size_t)>& block);
+
+}  // namespace hexloom::parallel

@@ -1,0 +1,62 @@
+// The phase timers (phases.hpp).
+#include "hexloom/core/phases.hpp"
+
+#include <fmt/format.h>
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <cstring>
+#include <mutex>
+
+namespace hexloom::phases {
+
+namespace {
+std::mutex g_mutex;
+std::vector<Row> g_rows;
+}  // namespace
+
+double peak_rss_mb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;  // ru_maxrss is in kB on Linux
+}
+
+Scope::Scope(const char* name) : name_(name) {
+  std::lock_guard<std::mutex> lock(g_mutex);
+  if (std::none_of(g_rows.begin(), g_rows.end(), [&](const Row& r) { return r.name == name_; }))
+    g_rows.push_back(Row{name_, 0, 0, 0});
+  timer_ = Timer();
+}
+
+Scope::~Scope() {
+  const double s = timer_.seconds();
+  const double rss = peak_rss_mb();
+  std::lock_guard<std::mutex> lock(g_mutex);
+  auto it = std::find_if(g_rows.begin(), g_rows.end(), [&](const Row& r) { return r.name == name_; });
+  if (it == g_rows.end()) it = g_rows.insert(g_rows.end(), Row{name_, 0, 0, 0});
+  it->seconds += s;
+  ++it->runs;
+  it->peak_rss_mb = rss;
+}
+
+std::vector<Row> table() {
+  std::lock_guard<std::mutex> lock(g_mutex);
+  return g_rows;
+}
+
+void reset() {
+  std::lock_guard<std::mutex> lock(g_mutex);
+  g_rows.clear();
+}
+
+std::string format_table() {
+  std::string out = fmt::format("{:<44} {:>10} {:>6} {:>9}\n", "phase", "seconds", "runs", "peak MB");
+  for (const Row& r : table()) {
+    const auto depth = static_cast<std::size_t>(std::count(r.name.begin(), r.name.end(), '/'));
+    out += fmt::format("{:<44} {:>10.3f} {:>6} {:>9.0f}\n", std::string(2 * depth, ' ') + r.name, r.seconds, r.runs,
+                       r.peak_rss_mb);
+  }
+  return out;
+}
+
+}  // namespace hexloom::phases
