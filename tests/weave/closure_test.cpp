@@ -119,6 +119,10 @@ TEST(WeaveClosure, AStoppedWeaveIsClosedConstructively) {
   ww::WeaveResult r = ww::weave(s, stop);
   log::set_level(log::Level::Info);
   ASSERT_FALSE(stalled.complete);
+  // the stall says the move budget stopped it
+  EXPECT_NE(stalled.report.find("the move budget ran out (20 moves, WeaveOptions::max_moves)"), std::string::npos)
+      << stalled.report;
+  EXPECT_TRUE(check_valid(stalled.hexes).empty());
   ASSERT_TRUE(r.complete) << r.report;
   EXPECT_EQ(r.front_faces, 0u);
   EXPECT_EQ(r.stats.closed_cavities, 1u);

@@ -56,6 +56,7 @@ Weaver::Weaver(const QuadMesh& surface, const WeaveOptions& opts) : surface_(sur
   F.front_faces = surface.num_quads();
   if (opts.max_moves) {
     max_moves_ = opts.max_moves;
+    max_moves_given_ = true;
   } else {
     // runaway guard: 8 x the hex count the enclosed volume suggests at the surface's mean quad size
     double vol = 0, area = 0;
@@ -639,7 +640,14 @@ void Weaver::advance(std::size_t limit) {
   Front& F = front_;
   U v;
   const std::size_t stop = std::min(max_moves_, moves_ + limit);
+  std::size_t polls = 0;
   while (moves_ < stop && pop(v)) {
+    if ((++polls & 0xfff) == 0 && clock_.seconds() >= next_progress_) {
+      // long work says how far it is, every few seconds
+      log::info("weave", "weave: {} moves ({} rejected), {} hexes, {} faces on the front, {:.0f} s", moves_, rejected_,
+                F.hexes.size(), F.front_faces, clock_.seconds());
+      next_progress_ = clock_.seconds() + 5.0;
+    }
     std::array<U, 3> fan;
     if (!F.nodes[v].alive || !find_fan3(v, fan)) continue;
     U l = queue_level(fan);
@@ -687,6 +695,14 @@ std::string Weaver::stall_report() const {
   const Front& F = front_;
   std::string out = fmt::format("weave stalled: {} faces left on the front after {} moves ({} rejected)\n",
                                 F.front_faces, moves_, rejected_);
+  if (moves_ >= max_moves_)
+    out += max_moves_given_
+               ? fmt::format("  the move budget ran out ({} moves, WeaveOptions::max_moves)\n", max_moves_)
+               : fmt::format("  the move budget ran out ({} moves: 8 x the hexes the enclosed volume holds at the mean "
+                             "quad size, or 50 x the quads): the weave was not closing; a coarser or structured "
+                             "surface mesh (scheme map/circle/hole), a sweep, or the fill ('set fill on') meshes such "
+                             "a volume\n",
+                             max_moves_);
   std::vector<U> sheets;
   std::size_t listed = 0;
   for (U f = 0; f < F.faces.size(); ++f) {

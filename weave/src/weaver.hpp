@@ -9,6 +9,7 @@
 #include <string>
 
 #include "front.hpp"
+#include "hexloom/core/timer.hpp"
 #include "hexloom/mesh/quad_mesh.hpp"
 #include "hexloom/weave/weave.hpp"
 
@@ -92,6 +93,9 @@ class Weaver {
   bool relax_rule1_ = false;
   std::size_t relaxed_seeds_ = 0;
   std::size_t moves_ = 0, rejected_ = 0, max_moves_ = 0, budget_ = 0, closures_ = 0;
+  bool max_moves_given_ = false;  ///< WeaveOptions::max_moves set (else the runaway guard from the volume)
+  Timer clock_;                   ///< since the start, for the progress line
+  double next_progress_ = 5.0;    ///< seconds at which the next progress line is due
 };
 
 }  // namespace hexloom::weave::detail
