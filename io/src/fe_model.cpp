@@ -8,6 +8,7 @@
 #include <optional>
 #include <set>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
@@ -56,6 +57,30 @@ struct ResolvedBlock {
   ElementType type;
 };
 
+using HexKey = std::array<std::uint32_t, 8>;
+HexKey hex_key(const Hex& h) {
+  HexKey k;
+  for (int i = 0; i < 8; ++i) k[i] = h[i].v;
+  std::sort(k.begin(), k.end());
+  return k;
+}
+struct HexKeyHash {
+  std::size_t operator()(const HexKey& k) const noexcept {
+    std::size_t h = 1469598103934665603ull;
+    for (auto v : k) h = (h ^ v) * 1099511628211ull;
+    return h;
+  }
+};
+/// True when b is a as written or cyclically rotated (same orientation); false when reversed or different.
+bool same_orientation(const Quad& a, const Quad& b) {
+  for (int r = 0; r < 4; ++r) {
+    bool eq = true;
+    for (int k = 0; k < 4 && eq; ++k) eq = a[k] == b[(k + r) % 4];
+    if (eq) return true;
+  }
+  return false;
+}
+
 /// A quad or shell element written, for side sets on curves.
 struct FaceElem {
   std::int64_t elem;
@@ -76,12 +101,13 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
   // ---- the blocks ----
   std::vector<BlockDef> defaults;  // default blocks (kept alive for ResolvedBlock::def)
   std::vector<const BlockDef*> chosen;
+  auto has_elements = [](const BlockDef& b) { return !b.entities.empty() || !b.hexes.empty() || !b.faces.empty(); };
   for (auto& [id, b] : fe.blocks)
-    if (!b.entities.empty()) chosen.push_back(&b);
+    if (has_elements(b)) chosen.push_back(&b);
   std::set<int> used_empty;  // user blocks without entities whose type or name a default block takes
   if (chosen.empty()) {
     auto add_default = [&](int id, GeomRef g) {
-      BlockDef d{id, "", "", {g}};
+      BlockDef d{id, "", "", {g}, {}, {}};
       if (auto it = fe.blocks.find(id); it != fe.blocks.end()) {
         d.name = it->second.name;
         d.elem_type = it->second.elem_type;
@@ -107,14 +133,18 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
     for (const BlockDef& d : defaults) chosen.push_back(&d);
   }
   for (auto& [id, b] : fe.blocks)
-    if (b.entities.empty() && !used_empty.count(id))
+    if (!has_elements(b) && !used_empty.count(id))
       log::warn("export", "block {} has no entities: it is not written", id);
   if (chosen.empty()) throw ExodusError("nothing is meshed: there are no elements to export");
 
   std::vector<ResolvedBlock> blocks;
   bool higher_order = false;
   for (const BlockDef* b : chosen) {
-    const int dim = b->entities.front().dim;
+    // hexes and faces given one by one (`block 1 add hex all in volume 1`) count as volumes and surfaces
+    const int dim = !b->entities.empty() ? b->entities.front().dim : !b->hexes.empty() ? 3 : 2;
+    if ((!b->hexes.empty() && dim != 3) || (!b->faces.empty() && dim != 2))
+      throw ExodusError(fmt::format("block {} mixes {} and {}", b->id, plural_of(dim),
+                                    !b->hexes.empty() ? "hexes" : "faces"));
     for (const GeomRef& g : b->entities) {
       if (g.dim != dim)
         throw ExodusError(fmt::format("block {} mixes {} and {}", b->id, plural_of(dim), plural_of(g.dim)));
@@ -192,6 +222,27 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
   // ---- the elements ----
   std::map<int, std::int64_t> volume_first_elem;  // file element number of the first hex of each exported volume
   std::vector<FaceElem> face_elems;
+  // every exported hex with its element number (for side sets of faces given one by one, and of surfaces whose
+  // volumes' hexes were given one by one); the hexes and faces of the mesh now (to refuse ones no longer there)
+  std::vector<std::pair<std::int64_t, Hex>> exported_hexes;
+  std::optional<std::unordered_set<HexKey, HexKeyHash>> hex_keys;
+  std::optional<std::unordered_set<FaceKey, FaceKeyHash>> face_keys;
+  auto current_hex = [&](const Hex& h) {
+    if (!hex_keys) {
+      hex_keys.emplace();
+      for (auto& [v, hexes] : mesh.volume_hexes)
+        for (const Hex& x : hexes) hex_keys->insert(hex_key(x));
+    }
+    return hex_keys->count(hex_key(h)) != 0;
+  };
+  auto current_face = [&](const Quad& q) {
+    if (!face_keys) {
+      face_keys.emplace();
+      for (auto& [sf, quads] : mesh.surface_quads)
+        for (const Quad& x : quads) face_keys->insert(face_key(x));
+    }
+    return face_keys->count(face_key(q)) != 0;
+  };
   std::int64_t elem_no = 0;
   for (const ResolvedBlock& rb : blocks) {
     const BlockDef& b = *rb.def;
@@ -223,33 +274,67 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
         }
       }
     } else if (rb.dim == 3) {
+      auto write_hex = [&](const Hex& h) {
+        ++elem_no;
+        for (NodeId n : h) eb.conn.push_back(use(n));
+        if (t.mid_edges)
+          for (const auto& e : kHex20Edges) eb.conn.push_back(mids->edge(h[e[0]], h[e[1]]));
+        if (t.centre) eb.conn.push_back(mids->cell(h));
+        if (t.mid_faces)
+          for (int f : kHex27Faces) {
+            const auto& fn = hexdesc::face_nodes[f];
+            eb.conn.push_back(mids->face({h[fn[0]], h[fn[1]], h[fn[2]], h[fn[3]]}));
+          }
+        exported_hexes.push_back({elem_no, h});
+      };
+      std::unordered_set<HexKey, HexKeyHash> written;
       for (const GeomRef& g : b.entities) {
         volume_first_elem.emplace(g.id, elem_no + 1);
         for (const Hex& h : mesh.volume_hexes.at(g.id)) {
-          ++elem_no;
-          for (NodeId n : h) eb.conn.push_back(use(n));
-          if (t.mid_edges)
-            for (const auto& e : kHex20Edges) eb.conn.push_back(mids->edge(h[e[0]], h[e[1]]));
-          if (t.centre) eb.conn.push_back(mids->cell(h));
-          if (t.mid_faces)
-            for (int f : kHex27Faces) {
-              const auto& fn = hexdesc::face_nodes[f];
-              eb.conn.push_back(mids->face({h[fn[0]], h[fn[1]], h[fn[2]], h[fn[3]]}));
-            }
+          write_hex(h);
+          if (!b.hexes.empty()) written.insert(hex_key(h));
         }
       }
+      for (const Hex& h : b.hexes) {
+        if (!current_hex(h))
+          throw ExodusError(fmt::format("block {}: a hex given one by one (nodes {} {} ...) is no longer in the mesh "
+                                        "(its volume was remeshed after it was added)", b.id, h[0].v + 1, h[1].v + 1));
+        if (written.insert(hex_key(h)).second) write_hex(h);
+      }
     } else if (rb.dim == 2) {
+      auto write_quad = [&](Quad q, bool rev) {
+        if (rev) std::swap(q[1], q[3]);
+        ++elem_no;
+        for (NodeId n : q) eb.conn.push_back(use(n));
+        if (t.mid_edges)
+          for (int e = 0; e < 4; ++e) eb.conn.push_back(mids->edge(q[e], q[(e + 1) % 4]));
+        if (t.mid_faces) eb.conn.push_back(mids->face(q));
+        face_elems.push_back({elem_no, q, t.family == ElementFamily::Shell});
+      };
+      std::unordered_set<FaceKey, FaceKeyHash> written;
       for (const GeomRef& g : b.entities) {
         const bool rev = flipped(g.id);
-        for (Quad q : mesh.surface_quads.at(g.id)) {
-          if (rev) std::swap(q[1], q[3]);
-          ++elem_no;
-          for (NodeId n : q) eb.conn.push_back(use(n));
-          if (t.mid_edges)
-            for (int e = 0; e < 4; ++e) eb.conn.push_back(mids->edge(q[e], q[(e + 1) % 4]));
-          if (t.mid_faces) eb.conn.push_back(mids->face(q));
-          face_elems.push_back({elem_no, q, t.family == ElementFamily::Shell});
+        for (const Quad& q : mesh.surface_quads.at(g.id)) {
+          write_quad(q, rev);
+          if (!b.faces.empty()) written.insert(face_key(q));
         }
+      }
+      for (const Quad& q : b.faces) {
+        if (!current_face(q))
+          throw ExodusError(fmt::format("block {}: a face given one by one (nodes {} {} {} {}) is no longer in the "
+                                        "mesh", b.id, q[0].v + 1, q[1].v + 1, q[2].v + 1, q[3].v + 1));
+        if (!written.insert(face_key(q)).second) continue;
+        bool rev = false;  // 2-D: counter-clockwise in the xy plane, each face on its own
+        if (dimension == 2) {
+          double area = 0;
+          for (int k = 0; k < 4; ++k) {
+            const Vec3& p = mesh.position(q[k]);
+            const Vec3& r = mesh.position(q[(k + 1) % 4]);
+            area += p.x * r.y - r.x * p.y;
+          }
+          rev = area < 0;
+        }
+        write_quad(q, rev);
       }
     } else {
       for (const GeomRef& g : b.entities) {
@@ -308,6 +393,11 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
             for (const auto& e : kTet10Edges) mid(mids->find_edge(tt[e[0]], tt[e[1]]));
       }
     }
+    for (NodeId n : s.nodes) {  // nodes given one by one (`nodeset 1 node in surface 6`, `nodeset 20 group g`)
+      if (n.idx() >= file_index.size() || file_index[n.idx()] == 0)
+        throw ExodusError(fmt::format("nodeset {}: node {} is not in any exported block", id, n.v + 1));
+      nodes.push_back(file_index[n.idx()]);
+    }
     std::sort(nodes.begin(), nodes.end());
     nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
     ns.nodes = std::move(nodes);
@@ -324,6 +414,29 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
         for (const auto& e : hexdesc::edge_nodes)
           if (edge_key(h[e[0]], h[e[1]]) == edge_key(a, b)) return true;
     return false;
+  };
+  // side of an exported hex for a face: the hex the face points out of (CUBIT's forward), else the other one
+  std::optional<std::unordered_map<FaceKey, std::vector<std::pair<std::size_t, int>>, FaceKeyHash>> hex_sides;
+  auto side_of = [&](const Quad& q) -> std::pair<std::int64_t, std::int64_t> {
+    if (!hex_sides) {
+      hex_sides.emplace();
+      for (std::size_t i = 0; i < exported_hexes.size(); ++i)
+        for (int f = 0; f < 6; ++f) {
+          const auto& fn = hexdesc::face_nodes[f];
+          const Hex& h = exported_hexes[i].second;
+          (*hex_sides)[face_key(Quad{h[fn[0]], h[fn[1]], h[fn[2]], h[fn[3]]})].push_back({i, f});
+        }
+    }
+    auto it = hex_sides->find(face_key(q));
+    if (it == hex_sides->end()) return {0, 0};
+    std::pair<std::int64_t, std::int64_t> other{0, 0};
+    for (auto [i, f] : it->second) {
+      const auto& fn = hexdesc::face_nodes[f];
+      const auto& [elem, h] = exported_hexes[i];
+      if (same_orientation(q, {h[fn[0]], h[fn[1]], h[fn[2]], h[fn[3]]})) return {elem, f + 1};
+      if (other.first == 0) other = {elem, f + 1};
+    }
+    return other;
   };
   for (auto& [id, s] : fe.side_sets) {
     ExodusSideSet ss;
@@ -377,6 +490,17 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
       std::vector<int> vols = model.surface_volumes(g.id);
       std::stable_sort(vols.begin(), vols.end(),
                        [&](int a, int b) { return model.surface_sense(g.id, a) > model.surface_sense(g.id, b); });
+      if (std::none_of(vols.begin(), vols.end(), [&](int v) { return volume_first_elem.count(v) != 0; })) {
+        // the volumes' hexes were put in blocks one by one (`block 1 hex all in volume 1`): the sides by their nodes
+        for (const Quad& q : it->second) {
+          auto [elem, side] = side_of(q);
+          if (elem == 0)
+            throw ExodusError(fmt::format("sideset {}: surface {} has no adjacent hex in an exported block", id, g.id));
+          ss.elems.push_back(elem);
+          ss.sides.push_back(side);
+        }
+        continue;
+      }
       for (int v : vols) {
         auto first = volume_first_elem.find(v);
         if (first == volume_first_elem.end()) continue;
@@ -406,6 +530,16 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
         ss.elems.push_back(elem);
         ss.sides.push_back(side);
       }
+    }
+    for (const Quad& q : s.faces) {  // faces given one by one (`sideset 3 face in surface 3`)
+      if (dimension == 2)
+        throw ExodusError(fmt::format("sideset {}: a 2-D file has side sets on curves, not on faces", id));
+      auto [elem, side] = side_of(q);
+      if (elem == 0)
+        throw ExodusError(fmt::format("sideset {}: the face with nodes {} {} {} {} has no adjacent hex in an exported "
+                                      "block", id, q[0].v + 1, q[1].v + 1, q[2].v + 1, q[3].v + 1));
+      ss.elems.push_back(elem);
+      ss.sides.push_back(side);
     }
     ex.side_sets.push_back(std::move(ss));
   }

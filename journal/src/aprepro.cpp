@@ -5,6 +5,8 @@
 
 #include <cctype>
 #include <cmath>
+#include <algorithm>
+#include <iterator>
 #include <set>
 
 #include "hexloom/core/error.hpp"
@@ -18,6 +20,98 @@ double num(const Value& v, const char* what) {
   throw JournalError(fmt::format("aprepro: {} needs a number, got string \"{}\"", what, std::get<std::string>(v)));
 }
 
+// ---- APREPRO unit systems ----
+// Each system has a unit of length, mass, time and temperature; Units('<system>') defines every unit variable as
+// its size in the system's units (so `12.0*km` is 12000 in 'si' and 1.2e6 in 'cgs'). Sizes are the exact SI
+// definitions (inch 0.0254 m, pound mass 0.45359237 kg, standard gravity 9.80665 m/s^2, ...).
+struct UnitSystem {
+  const char* name;
+  double length, mass, time, temperature;  ///< the system's unit of each, in SI units (m, kg, s, K)
+};
+constexpr double kLbm = 0.45359237, kGravity = 9.80665, kFt = 0.3048, kIn = 0.0254;
+constexpr double kLbf = kLbm * kGravity;  // 4.4482216152605 N
+const UnitSystem kSystems[] = {
+    {"si", 1, 1, 1, 1},
+    {"cgs", 0.01, 1e-3, 1, 1},
+    {"cgs-ev", 0.01, 1e-3, 1, 11604.51812},  // temperature in eV (1 eV / k_B in kelvin)
+    {"shock", 0.01, 1e-3, 1e-6, 1},         // cm, g, microsecond: pressure in Mbar, energy in 1e12 erg
+    {"ft-lbf-s", kFt, kLbf / kFt, 1, 5.0 / 9.0},   // mass in slugs, temperature in degrees Rankine
+    {"ft-lbm-s", kFt, kLbm, 1, 5.0 / 9.0},         // force in poundals
+    {"in-lbf-s", kIn, kLbf / kIn, 1, 5.0 / 9.0},   // mass in lbf s^2/in
+};
+struct UnitDef {
+  const char* name;
+  double si;                   ///< size in SI units
+  int length, mass, time, temperature;  ///< dimension exponents
+};
+const UnitDef kUnits[] = {
+    // length
+    {"m", 1, 1, 0, 0, 0}, {"meter", 1, 1, 0, 0, 0}, {"cm", 1e-2, 1, 0, 0, 0}, {"centimeter", 1e-2, 1, 0, 0, 0},
+    {"mm", 1e-3, 1, 0, 0, 0}, {"millimeter", 1e-3, 1, 0, 0, 0}, {"um", 1e-6, 1, 0, 0, 0},
+    {"micrometer", 1e-6, 1, 0, 0, 0}, {"nm", 1e-9, 1, 0, 0, 0}, {"km", 1e3, 1, 0, 0, 0},
+    {"kilometer", 1e3, 1, 0, 0, 0}, {"in", kIn, 1, 0, 0, 0}, {"inch", kIn, 1, 0, 0, 0}, {"ft", kFt, 1, 0, 0, 0},
+    {"foot", kFt, 1, 0, 0, 0}, {"yd", 0.9144, 1, 0, 0, 0}, {"yard", 0.9144, 1, 0, 0, 0},
+    {"mi", 1609.344, 1, 0, 0, 0}, {"mile", 1609.344, 1, 0, 0, 0}, {"mil", kIn * 1e-3, 1, 0, 0, 0},
+    // time
+    {"s", 1, 0, 0, 1, 0}, {"sec", 1, 0, 0, 1, 0}, {"second", 1, 0, 0, 1, 0}, {"ms", 1e-3, 0, 0, 1, 0},
+    {"us", 1e-6, 0, 0, 1, 0}, {"ns", 1e-9, 0, 0, 1, 0}, {"minute", 60, 0, 0, 1, 0}, {"hr", 3600, 0, 0, 1, 0},
+    {"hour", 3600, 0, 0, 1, 0}, {"day", 86400, 0, 0, 1, 0}, {"yr", 365.25 * 86400, 0, 0, 1, 0},
+    {"year", 365.25 * 86400, 0, 0, 1, 0},
+    // mass
+    {"kg", 1, 0, 1, 0, 0}, {"kilogram", 1, 0, 1, 0, 0}, {"g", 1e-3, 0, 1, 0, 0}, {"gram", 1e-3, 0, 1, 0, 0},
+    {"mg", 1e-6, 0, 1, 0, 0}, {"lbm", kLbm, 0, 1, 0, 0}, {"slug", kLbf / kFt, 0, 1, 0, 0},
+    {"lbfs2pin", kLbf / kIn, 0, 1, 0, 0},
+    // temperature
+    {"degK", 1, 0, 0, 0, 1}, {"kelvin", 1, 0, 0, 0, 1}, {"degR", 5.0 / 9.0, 0, 0, 0, 1},
+    {"rankine", 5.0 / 9.0, 0, 0, 0, 1},
+    // velocity, acceleration
+    {"mps", 1, 1, 0, -1, 0}, {"fps", kFt, 1, 0, -1, 0}, {"ips", kIn, 1, 0, -1, 0}, {"kph", 1 / 3.6, 1, 0, -1, 0},
+    {"mph", 1609.344 / 3600, 1, 0, -1, 0}, {"ga", kGravity, 1, 0, -2, 0},
+    // force
+    {"N", 1, 1, 1, -2, 0}, {"newton", 1, 1, 1, -2, 0}, {"dyne", 1e-5, 1, 1, -2, 0}, {"lbf", kLbf, 1, 1, -2, 0},
+    {"kip", 1e3 * kLbf, 1, 1, -2, 0}, {"kgf", kGravity, 1, 1, -2, 0}, {"pdl", kLbm * kFt, 1, 1, -2, 0},
+    {"poundal", kLbm * kFt, 1, 1, -2, 0},
+    // pressure, stress
+    {"Pa", 1, -1, 1, -2, 0}, {"pascal", 1, -1, 1, -2, 0}, {"kPa", 1e3, -1, 1, -2, 0}, {"MPa", 1e6, -1, 1, -2, 0},
+    {"GPa", 1e9, -1, 1, -2, 0}, {"bar", 1e5, -1, 1, -2, 0}, {"kbar", 1e8, -1, 1, -2, 0},
+    {"Mbar", 1e11, -1, 1, -2, 0}, {"atm", 101325, -1, 1, -2, 0}, {"torr", 101325.0 / 760, -1, 1, -2, 0},
+    {"psi", kLbf / (kIn * kIn), -1, 1, -2, 0}, {"ksi", 1e3 * kLbf / (kIn * kIn), -1, 1, -2, 0},
+    {"psf", kLbf / (kFt * kFt), -1, 1, -2, 0},
+    // energy, power
+    {"J", 1, 2, 1, -2, 0}, {"joule", 1, 2, 1, -2, 0}, {"erg", 1e-7, 2, 1, -2, 0}, {"ftlbf", kLbf * kFt, 2, 1, -2, 0},
+    {"calorie", 4.184, 2, 1, -2, 0}, {"kcal", 4184, 2, 1, -2, 0}, {"W", 1, 2, 1, -3, 0}, {"watt", 1, 2, 1, -3, 0},
+    {"kW", 1e3, 2, 1, -3, 0}, {"hp", 550 * kLbf * kFt, 2, 1, -3, 0},
+    // volume
+    {"liter", 1e-3, 3, 0, 0, 0}, {"gal", 3.785411784e-3, 3, 0, 0, 0},
+};
+
+bool is_unit_name(const std::string& n) {
+  return std::any_of(std::begin(kUnits), std::end(kUnits), [&](const UnitDef& u) { return n == u.name; });
+}
+
+/// Units('<system>'): define the unit variables. The system name is case-insensitive; 'in-lbf' is 'in-lbf-s'.
+bool define_units(const std::string& system, std::map<std::string, Value>& vars, std::string& err) {
+  std::string want;
+  for (char c : system) want += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (want == "in-lbf" || want == "ft-lbf" || want == "ft-lbm") want += "-s";
+  const UnitSystem* sys = nullptr;
+  for (const UnitSystem& u : kSystems)
+    if (want == u.name) sys = &u;
+  if (!sys) {
+    std::string names;
+    for (const UnitSystem& u : kSystems) {
+      if (!names.empty()) names += ", ";
+      names += fmt::format("'{}'", u.name);
+    }
+    err = fmt::format("aprepro: Units('{}'): unknown unit system (known: {})", system, names);
+    return false;
+  }
+  for (const UnitDef& u : kUnits)
+    vars[u.name] = u.si / (std::pow(sys->length, u.length) * std::pow(sys->mass, u.mass) *
+                           std::pow(sys->time, u.time) * std::pow(sys->temperature, u.temperature));
+  return true;
+}
+
 class Parser {
  public:
   Parser(const std::string& s, std::map<std::string, Value>& vars, std::map<std::string, Aprepro::Function>& funcs)
@@ -26,8 +120,6 @@ class Parser {
   Value parse() {
     Value v = assignment();
     skip();
-    if (p_ != s_.size() && s_[p_] == '~')
-      fail(fmt::format("'{}': APREPRO units are not supported; multiply by the conversion factor", s_.substr(p_)));
     if (p_ != s_.size()) fail(fmt::format("unexpected '{}'", s_.substr(p_)));
     return v;
   }
@@ -132,7 +224,9 @@ class Parser {
   Value term() {
     Value a = unary();
     for (;;) {
+      // `0.125~in`: APREPRO's unit operator, a product at the level of '*'
       if (eat("*")) a = num(a, "'*'") * num(unary(), "'*'");
+      else if (eat("~")) a = num(a, "'~'") * num(unary(), "'~' (units)");
       else if (eat("/")) {
         double d = num(unary(), "'/'");
         if (d == 0) fail("division by zero");
@@ -198,12 +292,8 @@ class Parser {
       }
       auto it = vars_.find(name);
       if (it == vars_.end()) {
-        static const std::set<std::string> units = {"m", "cm", "mm", "um", "km", "in", "inch", "ft", "foot", "feet",
-                                                    "yd", "mi", "mile", "mil", "nm", "s", "sec", "ms", "kg", "g",
-                                                    "lbm", "lbf", "N", "Pa", "MPa", "GPa", "psi", "ksi", "deg", "rad"};
-        if (units.count(name))
-          fail(fmt::format("undefined variable '{}' (APREPRO units are not supported; define {} or write the number)",
-                           name, name));
+        if (is_unit_name(name))
+          fail(fmt::format("undefined variable '{}' (a unit: call Units('si') or another unit system first)", name));
         fail(fmt::format("undefined variable '{}'", name));
       }
       return it->second;
@@ -213,8 +303,12 @@ class Parser {
   Value call(const std::string& name, const std::vector<Value>& a) {
     auto f = funcs_.find(name);
     if (f != funcs_.end()) return f->second(a);
-    if (name == "Units" || name == "units")
-      fail(fmt::format("{}(): APREPRO unit systems are not supported; write lengths in the model's unit", name));
+    if (name == "Units" || name == "units") {
+      if (a.size() != 1 || a[0].index() != 1) fail(fmt::format("{}() takes one string, e.g. Units('si')", name));
+      std::string err;
+      if (!define_units(std::get<std::string>(a[0]), vars_, err)) fail(err);
+      return std::string();
+    }
     auto need = [&](std::size_t n) {
       if (a.size() != n) fail(fmt::format("{}() takes {} argument{}, got {}", name, n, n == 1 ? "" : "s", a.size()));
     };

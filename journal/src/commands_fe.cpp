@@ -11,6 +11,7 @@
 #include "hexloom/io/exodus.hpp"
 #include "hexloom/primal/vtk_export.hpp"
 #include "hexloom/volmesh/model_hexes.hpp"
+#include "fe_members.hpp"
 #include "registry.hpp"
 #include "volume_mesh.hpp"
 
@@ -95,12 +96,27 @@ void set_command(Session& s, Args& a, std::map<int, Def>& defs, const char* kind
   if (a.accept("add")) {}
   else if (a.accept("remove")) remove = true;
   if (ids.size() != 1) throw JournalError(fmt::format("{}: give one {} id", kind, kind));
-  EntityList e = s.parse_entities(a, allowed);
+  Selection sel = s.parse_selection(a);
   a.finish();
-  Def& d = defs[ids[0]];
+  Def d = defs.count(ids[0]) ? defs.at(ids[0]) : Def{};
   d.id = ids[0];
-  for (int id : e.ids) {
-    GeomRef g{static_cast<std::int8_t>(static_cast<int>(e.type)), id};
+  // mesh entities go in here; the geometry comes back (groups expanded, types checked) for the loop below
+  std::vector<GeomRef> refs;
+  if constexpr (std::is_same_v<Def, io::BlockDef>) {
+    refs = apply_members(s, d, sel, remove, allowed);
+    if (!d.elem_type.empty() && (!d.hexes.empty() || !d.faces.empty())) {
+      auto t = io::element_type(d.elem_type);
+      int dim = d.hexes.empty() ? 2 : 3;
+      if (t && t->dim != dim)
+        throw JournalError(fmt::format("block {}: its element type {} is for {}; {} cannot be added", d.id, t->name,
+                                       dim_plural(t->dim), dim == 3 ? "hexes" : "faces"));
+    }
+  } else {
+    refs = apply_members(s, d, sel, remove, allowed, std::string_view(kind) == "nodeset");
+  }
+  for (const GeomRef& g : refs) {
+    const EntityType etype = static_cast<EntityType>(g.dim);
+    const int id = g.id;
     auto it = std::find(d.entities.begin(), d.entities.end(), g);
     if (remove) {
       if (it != d.entities.end()) d.entities.erase(it);
@@ -113,7 +129,7 @@ void set_command(Session& s, Args& a, std::map<int, Def>& defs, const char* kind
           auto t = io::element_type(d.elem_type);
           if (t && t->dim != g.dim)
             throw JournalError(fmt::format("block {}: its element type {} is for {}; {} {} cannot be added", d.id,
-                                           t->name, dim_plural(t->dim), entity_name(e.type), id));
+                                           t->name, dim_plural(t->dim), entity_name(etype), id));
         }
         if (!s.fe.duplicate_block_elements)
           for (auto& [other, od] : defs) {
@@ -122,12 +138,13 @@ void set_command(Session& s, Args& a, std::map<int, Def>& defs, const char* kind
             if (o == od.entities.end()) continue;
             od.entities.erase(o);
             log::info("block", "{} {} moved from block {} to block {} (set duplicate block elements off)",
-                      entity_name(e.type), id, other, d.id);
+                      entity_name(etype), id, other, d.id);
           }
       }
       d.entities.push_back(g);
     }
   }
+  defs[ids[0]] = std::move(d);
 }
 
 void export_mesh(Session& s, Args& a, const char* cmd) {

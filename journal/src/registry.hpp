@@ -9,6 +9,7 @@ void register_core_commands(std::vector<CommandDef>& t);
 void register_geometry_commands(std::vector<CommandDef>& t);
 void register_mesh_commands(std::vector<CommandDef>& t);
 void register_fe_commands(std::vector<CommandDef>& t);
+void register_group_commands(std::vector<CommandDef>& t);
 
 /// Entity type from a word ("vol", "surface", ...), or nullopt.
 std::optional<geom::EntityType> entity_word(const Token& t);

@@ -14,6 +14,7 @@
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
 #include "hexloom/volmesh/mesh_volumes.hpp"
+#include "entity_lists.hpp"
 #include "registry.hpp"
 
 namespace hexloom::journal {
@@ -50,6 +51,7 @@ const std::vector<CommandDef>& command_table() {
     detail::register_geometry_commands(t);
     detail::register_mesh_commands(t);
     detail::register_fe_commands(t);
+    detail::register_group_commands(t);
     return t;
   }();
   return table;
@@ -61,12 +63,21 @@ std::string command_reference_markdown() {
       "Generated from the command table (`hexloom --list-commands`); a test checks that this file matches it.\n"
       "Keywords are case-insensitive and may be abbreviated to any unambiguous prefix; `create` is optional;\n"
       "`<entities>` is `{body|volume|surface|curve|vertex} <ids>` where ids are numbers, `a to b [by s]`,\n"
-      "`all`, `except ...`, names, or `in volume|surface|curve <ids>`; absent ids inside `a to b` ranges are skipped.\n\n"
+      "`all`, `except ...`, names, `in <list>` (chained: `curve in surface in volume 2`, `surface in group g`),\n"
+      "`with <filter>` (`is_merged`, `is_meshed`, `x_coord|y_coord|z_coord|length|area|volume|id <op> <v>`,\n"
+      "`name \"a*\"`, with `not`, `and`, `or`, parentheses) and IDless `(at x y z [ordinal n] [ordered])`; absent ids\n"
+      "inside `a to b` ranges are skipped. Blocks, node sets, side sets and groups also take `group <g>` and the mesh\n"
+      "entities `node`, `edge`, `face`, `hex` (`hex all in volume 1`, `face in (surface with not is_merged)`): a node's\n"
+      "id is its Exodus node id; faces, hexes and edges are numbered over the surfaces, volumes and curves in id order.\n\n"
       "APREPRO: `{expr}` is substituted inline; a line of only `{...}` blocks (`{x = 2}`, `#{x = 2}`) just defines.\n"
       "Line directives (with or without a leading `#`): `{loop(n)}` ... `{endloop}`, `{Ifdef(v)}` / `{Ifndef(v)}` /\n"
       "`{If(expr)}` ... `{Else}` ... `{Endif}`, `{include(\"f.jou\")}` and `{cinclude(\"f.jou\")}` (skipped when missing).\n"
-      "Not supported, with a one-line error: inline Python (`#!python`), APREPRO units (`Units(...)`, `~in`, `ft`),\n"
-      "bottom-up creation (`create vertex|curve|surface|volume ...`).\n\n";
+      "APREPRO units: `Units('si'|'cgs'|'cgs-ev'|'shock'|'ft-lbf-s'|'ft-lbm-s'|'in-lbf-s')` ('in-lbf' = 'in-lbf-s')\n"
+      "defines m, cm, mm, km, in, ft, mi, s, ms, us, kg, g, lbm, slug, N, lbf, Pa, MPa, GPa, psi, J, W, ... as their\n"
+      "size in the system's units; `0.125~in` is `0.125*in`. A unit used before `Units(...)` is an undefined variable\n"
+      "(an error, as every undefined variable).\n"
+      "Not supported, with a one-line error: inline Python (`#!python`), bottom-up creation\n"
+      "(`create vertex|curve|surface|volume ...`).\n\n";
   for (const CommandDef& c : command_table()) out += fmt::format("- `{}`\n  {}\n", c.usage, c.help);
   return out;
 }
@@ -75,9 +86,20 @@ Session::Session() {
   aprepro.define_function("Id", [this](const std::vector<Value>& a) -> Value {
     if (a.size() != 1 || a[0].index() != 1) throw JournalError("aprepro: Id() takes one string, e.g. Id(\"volume\")");
     Token t{std::get<std::string>(a[0]), false};
-    auto e = detail::entity_word(t);
-    if (!e) throw JournalError(fmt::format("aprepro: Id(\"{}\"): unknown entity type", t.text));
-    return static_cast<double>(model.last_id(*e));
+    auto k = detail::kind_word(t);
+    if (!k || *k == detail::Kind::Tri) throw JournalError(fmt::format("aprepro: Id(\"{}\"): unknown entity type", t.text));
+    if (detail::is_geometry(*k)) return static_cast<double>(model.last_id(detail::to_geom(*k)));
+    if (*k == detail::Kind::Group) return groups.empty() ? 0.0 : static_cast<double>(groups.rbegin()->first);
+    // mesh entities: the highest id (selection.hpp's numbering)
+    std::size_t n = 0;
+    if (*k == detail::Kind::Node) n = mesh.num_nodes();
+    else if (*k == detail::Kind::Hex) for (auto& [v, h] : mesh.volume_hexes) n += h.size();
+    else if (*k == detail::Kind::Face) for (auto& [f, q] : mesh.surface_quads) n += q.size();
+    else for (auto& [c, nodes] : mesh.curve_nodes) n += nodes.empty() ? 0 : nodes.size() - 1;
+    return static_cast<double>(n);
+  });
+  aprepro.define_function("NumGroups", [this](const std::vector<Value>&) -> Value {
+    return static_cast<double>(groups.size());
   });
   auto count = [this](EntityType e) {
     return [this, e](const std::vector<Value>&) -> Value { return static_cast<double>(model.count(e)); };
@@ -100,6 +122,8 @@ void Session::reset() {
   smooth_schemes.clear();
   fe.clear();
   weaves.clear();
+  groups.clear();
+  next_group_id = 1;
   title = "hexloom";
 }
 
@@ -112,105 +136,14 @@ std::string Session::resolve_path(const std::string& p) const {
 }
 
 EntityList Session::parse_ids(Args& a, EntityType t) {
-  EntityList out;
-  out.type = t;
-  const std::string tname = detail::entity_name(t);
-  auto all = model.ids(t);
-  std::vector<int> ids;
-  bool except = false;
-  std::vector<int> removed;
-  bool any = false;
-  std::set<int> in_range, listed;  // ids from `a to b` ranges may be absent (CUBIT skips them); listed ids may not
-  auto target = [&]() -> std::vector<int>& { return except ? removed : ids; };
-  while (!a.done()) {
-    const Token& tk = a.peek();
-    if (tk.is_number()) {
-      int first = a.integer(tname + " id");
-      any = true;
-      if (a.accept("to")) {
-        int last = a.integer("range end");
-        int step = 1;
-        if (a.choose({"by", "step"}) >= 0) step = a.integer("range step");
-        if (step <= 0) throw JournalError(fmt::format("{}: range step must be positive", a.command()));
-        for (int i = first; i <= last; i += step) {
-          target().push_back(i);
-          if (!except) in_range.insert(i);
-        }
-      } else {
-        target().push_back(first);
-        if (!except) listed.insert(first);
-      }
-      continue;
-    }
-    if (!tk.quoted && a.accept("all")) {
-      any = true;
-      target().insert(target().end(), all.begin(), all.end());
-      continue;
-    }
-    if (any && !tk.quoted && a.accept("except")) {
-      except = true;
-      continue;
-    }
-    if (!any && !tk.quoted && tk.lower() == "in") {
-      a.next();
-      EntityList parent = parse_entities(a, {EntityType::Body, EntityType::Volume, EntityType::Surface, EntityType::Curve});
-      for (int p : parent.ids) {
-        std::vector<int> ch;
-        if (parent.type == EntityType::Body) {
-          // volumes of the body, then their children
-          for (int v : model.ids(EntityType::Volume))
-            if (model.volume_body(v) == p) {
-              if (t == EntityType::Volume) ch.push_back(v);
-              else if (t == EntityType::Surface) { auto s = model.volume_surfaces(v); ch.insert(ch.end(), s.begin(), s.end()); }
-              else if (t == EntityType::Curve) { auto s = model.volume_curves(v); ch.insert(ch.end(), s.begin(), s.end()); }
-              else if (t == EntityType::Vertex) { auto s = model.volume_vertices(v); ch.insert(ch.end(), s.begin(), s.end()); }
-            }
-        } else if (parent.type == EntityType::Volume) {
-          if (t == EntityType::Surface) ch = model.volume_surfaces(p);
-          else if (t == EntityType::Curve) ch = model.volume_curves(p);
-          else if (t == EntityType::Vertex) ch = model.volume_vertices(p);
-        } else if (parent.type == EntityType::Surface) {
-          if (t == EntityType::Curve) ch = model.surface_curves(p);
-          else if (t == EntityType::Vertex) ch = model.surface_vertices(p);
-          else if (t == EntityType::Volume) ch = model.surface_volumes(p);
-        } else if (parent.type == EntityType::Curve) {
-          if (t == EntityType::Vertex) { auto v = model.curve_vertices(p); ch = {v[0], v[1]}; }
-          else if (t == EntityType::Surface) ch = model.curve_surfaces(p);
-        }
-        ids.insert(ids.end(), ch.begin(), ch.end());
-      }
-      any = true;
-      continue;
-    }
-    // a name
-    if (!detail::entity_word(tk) || tk.quoted) {
-      if (auto id = model.find_by_name(t, tk.text)) {
-        a.next();
-        target().push_back(*id);
-        any = true;
-        continue;
-      }
-    }
-    break;
-  }
-  if (!any) {
-    if (a.done()) throw JournalError(fmt::format("{}: missing {} id", a.command(), tname));
-    throw JournalError(fmt::format("{}: '{}' is not a {} id or name", a.command(), a.peek().text, tname));
-  }
-  std::set<int> rem(removed.begin(), removed.end());
-  std::set<int> seen;
-  int skipped = 0;
-  for (int i : ids) {
-    if (rem.count(i) || seen.count(i)) continue;
-    if (!model.exists(t, i)) {
-      if (in_range.count(i) && !listed.count(i)) { ++skipped; continue; }
-      throw JournalError(fmt::format("{}: {} {} does not exist", a.command(), tname, i));
-    }
-    seen.insert(i);
-    out.ids.push_back(i);
-  }
-  if (out.ids.empty() && skipped > 0)
-    throw JournalError(fmt::format("{}: no {} in the range exists", a.command(), tname));
+  return {t, detail::parse_kind_ids(*this, a, detail::to_kind(t))};
+}
+
+Selection Session::parse_selection(Args& a) {
+  Selection out;
+  do {
+    out.add(detail::parse_typed_selection(*this, a));
+  } while (!a.done() && (a.peek().text == "(" || detail::kind_word(a.peek()).has_value()));
   return out;
 }
 

@@ -76,6 +76,11 @@ std::vector<Token> tokenize(std::string_view line) {
   while (i < line.size()) {
     char c = line[i];
     if (std::isspace(static_cast<unsigned char>(c)) || c == ',') { ++i; continue; }
+    if (c == '(' || c == ')') {  // parentheses of entity lists: `face in (surface with not is_merged)`
+      out.push_back({std::string(1, c), false});
+      ++i;
+      continue;
+    }
     if (c == '"' || c == '\'') {
       std::size_t e = line.find(c, i + 1);
       if (e == std::string_view::npos) throw JournalError(fmt::format("unterminated string starting at {}", line.substr(i)));
@@ -93,7 +98,7 @@ std::vector<Token> tokenize(std::string_view line) {
     std::size_t b = i;
     std::string_view unused;
     while (i < line.size() && !std::isspace(static_cast<unsigned char>(line[i])) && line[i] != ',' && line[i] != '"' &&
-           line[i] != '\'' && typographic_open(line, i, unused) == 0)
+           line[i] != '\'' && line[i] != '(' && line[i] != ')' && typographic_open(line, i, unused) == 0)
       ++i;
     out.push_back({std::string(line.substr(b, i - b)), false});
   }

@@ -364,13 +364,17 @@ TEST(Conformance, ApreproDefinitionsOnCommentLines) {
   EXPECT_NEAR(size_of(s, 2, 0), 1, 1e-9);
 }
 
-TEST(Conformance, ApreproUnitsAreAClearError) {
+TEST(Conformance, ApreproUnitsBeforeUnitsAreUndefinedVariables) {
+  // before `Units(...)` a unit is an undefined variable: an error, never a silent 0 (tests/journal/groups_test.cpp
+  // has the unit systems)
   Quiet q;
   Session s;
-  expect_clear_error(s, "# {dx=20*ft}", {"'ft'", "units"});
-  expect_clear_error(s, "#{Units(\"cgs\")}", {"Units", "not supported"});
-  expect_clear_error(s, "#{HOLE_RADIUS=0.125~in}", {"~in", "units"});
-  expect_clear_error(s, "brick x {12.0*km}", {"'km'", "units"});
+  expect_clear_error(s, "# {dx=20*ft}", {"undefined variable 'ft'", "Units("});
+  expect_clear_error(s, "#{HOLE_RADIUS=0.125~in}", {"undefined variable 'in'", "Units("});
+  expect_clear_error(s, "brick x {12.0*km}", {"'km'", "Units("});
+  s.execute_line("#{Units(\"cgs\")}");
+  s.execute_line("#{HOLE_RADIUS=0.125~in}");
+  EXPECT_NEAR(std::get<double>(s.aprepro.evaluate("HOLE_RADIUS")), 0.3175, 1e-12);
 }
 
 TEST(Conformance, ApreproLoops) {
@@ -487,8 +491,6 @@ TEST(Conformance, OutOfScopeFormsFailClearly) {
   expect_clear_error(s, "chop volume 1 with volume 2", {"unknown command 'chop'"});
   expect_clear_error(s, "webcut volume 1 with cylinder radius 1 axis z", {"webcut", "plane"});
   expect_clear_error(s, "import acis 'a.sat'", {"acis"});
-  expect_clear_error(s, "nodeset 1 add surface in volume all with not is_merged", {"with"});
-  expect_clear_error(s, "volume ( at 0 0 0 ordinal 1 ordered ) move x 1", {"'('"});  // IDless journaling
   expect_clear_error(s, "surface 1 7 merge off", {"'merge'"});
   expect_clear_error(s, "sideset 2 surface 6 wrt volume 1", {"'wrt'"});
   expect_clear_error(s, "block 1 description 'd'", {"description"});

@@ -9,6 +9,8 @@
 #include "hexloom/geom/model.hpp"
 #include "hexloom/io/exodus.hpp"
 #include "hexloom/mesh/geom_ref.hpp"
+#include "hexloom/mesh/hex_mesh.hpp"
+#include "hexloom/mesh/quad_mesh.hpp"
 #include "hexloom/mesh/model_mesh.hpp"
 
 namespace hexloom::io {
@@ -19,12 +21,21 @@ struct BlockDef {
   std::string elem_type;          ///< empty: HEX8 for volumes, QUAD4 for surfaces, BAR2 for curves (element_types.hpp)
   std::vector<GeomRef> entities;  ///< volumes, surfaces or curves (one dimension per block); may be empty until
                                   ///< entities are added (`block 1 element type hex20` first)
+  /// Mesh elements given one by one (`block 1 add hex all in volume 1`, `block 2 add face in surface 3`): written
+  /// after the entities' elements, each once. A block holds hexes (and volumes) or faces (and surfaces).
+  std::vector<Hex> hexes;
+  std::vector<Quad> faces;  ///< oriented as on their surface
 };
 
 struct SetDef {
   int id = 0;
   std::string name;
   std::vector<GeomRef> entities;
+  /// Mesh entities given one by one: nodes of a node set (`nodeset 1 node in surface 6`), faces of a side set
+  /// (`sideset 2 face in surface 3`; oriented as on their surface, the side is taken from the hex that face points
+  /// out of, else from the other hex).
+  std::vector<NodeId> nodes;
+  std::vector<Quad> faces;
 };
 
 struct FeModel {

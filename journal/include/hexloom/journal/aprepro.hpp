@@ -1,7 +1,8 @@
 #pragma once
 /// @file aprepro.hpp
 /// The APREPRO subset used in CUBIT journals: `{expr}` substitution, `#{x = 2}` definitions,
-/// arithmetic, comparison, logic, math functions, string variables and model queries (`Id("volume")`).
+/// arithmetic, comparison, logic, math functions, string variables, model queries (`Id("volume")`) and the unit
+/// systems (`Units('si')` defines m, km, in, ft, s, kg, N, Pa, ...; `0.125~in` multiplies by the unit).
 /// An undefined variable is an error (CUBIT only warns and uses 0, which hides typos).
 #include <functional>
 #include <map>

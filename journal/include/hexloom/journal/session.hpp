@@ -13,6 +13,7 @@
 #include "hexloom/geom/model.hpp"
 #include "hexloom/io/fe_model.hpp"
 #include "hexloom/journal/aprepro.hpp"
+#include "hexloom/journal/selection.hpp"
 #include "hexloom/journal/tokens.hpp"
 #include "hexloom/mesh/model_mesh.hpp"
 #include "hexloom/surfmesh/specs.hpp"
@@ -76,6 +77,9 @@ class Session {
   std::map<int, std::shared_ptr<WeaveRecord>> weaves;
   /// Smoothing scheme per volume (`volume 1 smooth scheme condition number`).
   std::map<int, std::string> smooth_schemes;
+  /// Groups by id (`group "bc" add node in surface 6`); ids are never reused within a session.
+  std::map<int, Group> groups;
+  int next_group_id = 1;
 
   /// Set by the `stop` command: ends the current journal file.
   bool stop_requested_ = false;
@@ -90,6 +94,9 @@ class Session {
   EntityList parse_ids(Args& a, geom::EntityType t);
   /// Parse `volume|surface|curve|vertex|body <ids>` (type word first).
   EntityList parse_entities(Args& a, std::initializer_list<geom::EntityType> allowed);
+  /// Parse one or more lists of any kind (`surface 1 2`, `node in surface 6`, `group bc`, `hex all in volume 1`,
+  /// `face in (surface with not is_merged)`) up to the first word that is no entity type; at least one.
+  Selection parse_selection(Args& a);
   /// Resolve a relative path against the current journal's directory.
   [[nodiscard]] std::string resolve_path(const std::string& p) const;
 

@@ -18,7 +18,7 @@ struct Token {
 };
 
 /// Split a command (APREPRO already substituted, comment already removed) into tokens. Commas
-/// separate like blanks (outside quotes). Throws JournalError on an unterminated string.
+/// separate like blanks (outside quotes); '(' and ')' are tokens of their own. Throws JournalError on an unterminated string.
 std::vector<Token> tokenize(std::string_view line);
 
 /// Remove a trailing `#` comment (outside quotes). @return the command part.

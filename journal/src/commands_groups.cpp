@@ -1,0 +1,267 @@
+// Groups (`group "bc" add node in surface 6`, `group 2 name "top"`, `group "c" intersect a with b`,
+// `delete group ...`, `list group`), and the members that blocks, node sets and side sets take from entity lists
+// (geometry, groups, nodes, faces, hexes).
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <set>
+
+#include "entity_lists.hpp"
+#include "fe_members.hpp"
+#include "hexloom/core/error.hpp"
+#include "hexloom/core/log.hpp"
+#include "registry.hpp"
+
+namespace hexloom::journal::detail {
+
+using geom::EntityType;
+
+namespace {
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::optional<int> group_by_name(const Session& s, const std::string& name) {
+  for (auto& [id, g] : s.groups)
+    if (lower(g.name) == lower(name)) return id;
+  return std::nullopt;
+}
+
+/// The group a command names: `"name"` (created when `create` and it does not exist yet), a bare name, or an id.
+int group_target(Session& s, Args& a, bool create) {
+  if (a.done()) a.unexpected("a group name or id");
+  const Token& t = a.peek();
+  if (t.is_number()) {
+    int id = a.integer("group id");
+    if (!s.groups.count(id)) throw JournalError(fmt::format("{}: group {} does not exist", a.command(), id));
+    return id;
+  }
+  std::string name = a.next().text;
+  if (auto id = group_by_name(s, name)) return *id;
+  if (!create) throw JournalError(fmt::format("{}: no group is named '{}'", a.command(), name));
+  if (!geom::Model::valid_name(name))
+    throw JournalError(fmt::format("{}: '{}' is not a valid group name (a letter or '_', then letters, digits, '.', "
+                                   "'_' or '@')", a.command(), name));
+  int id = s.next_group_id++;
+  s.groups[id] = Group{id, name, {}};
+  return id;
+}
+
+/// `[group] <id|name>` operand of intersect/unite/subtract.
+int group_operand(Session& s, Args& a) {
+  if (!a.done() && !a.peek().quoted && a.peek().lower() == "group") a.next();
+  return group_target(s, a, false);
+}
+
+std::string describe(const Session& s, const Group& g) {
+  std::string geo;
+  std::map<EntityType, int> counts;
+  for (auto& [t, id] : g.members.geometry) ++counts[t];
+  for (auto& [t, n] : counts)
+    geo += fmt::format(", {} {}", n, n == 1 ? entity_name(t) : t == EntityType::Vertex ? "vertices" : entity_name(t) + "s");
+  (void)s;
+  return fmt::format("group {} '{}': {} group{}, {} node{}, {} edge{}, {} face{}, {} hex{}{}", g.id, g.name,
+                     g.members.groups.size(), g.members.groups.size() == 1 ? "" : "s", g.members.nodes.size(),
+                     g.members.nodes.size() == 1 ? "" : "s", g.members.edges.size(),
+                     g.members.edges.size() == 1 ? "" : "s", g.members.faces.size(),
+                     g.members.faces.size() == 1 ? "" : "s", g.members.hexes.size(),
+                     g.members.hexes.size() == 1 ? "" : "es", geo);
+}
+
+void group_command(Session& s, Args& a) {
+  if (a.done()) a.unexpected("a group name or id");
+  // operations that create: add, equals, intersect, unite, subtract; the others need the group
+  std::size_t save = a.position();
+  a.next();
+  int op = a.choose({"add", "remove", "equals", "name", "rename", "intersect", "unite", "subtract"});
+  a.seek(save);
+  if (op < 0) {
+    a.next();
+    if (a.done()) a.unexpected("add, remove, equals, name, intersect, unite or subtract");
+    a.unexpected("add, remove, equals, name, intersect, unite or subtract");
+  }
+  bool creates = op == 0 || op == 2 || op >= 5;
+  // an operation that fails leaves no new group behind
+  bool existed = true;
+  if (!a.peek().is_number()) existed = group_by_name(s, a.peek().text).has_value();
+  int gid = group_target(s, a, creates);
+  try {
+    a.next();  // the operation word
+    Group& g = s.groups.at(gid);
+    if (op == 0 || op == 1 || op == 2) {
+      Selection sel = s.parse_selection(a);
+      a.finish();
+      if (std::find(sel.groups.begin(), sel.groups.end(), gid) != sel.groups.end())
+        throw JournalError(fmt::format("{}: a group cannot hold itself", a.command()));
+      if (op == 0) g.members.add(sel);
+      else if (op == 1) g.members.remove(sel);
+      else g.members = sel;
+    } else if (op == 3 || op == 4) {
+      std::string name = a.string("group name");
+      a.finish();
+      if (!geom::Model::valid_name(name))
+        throw JournalError(fmt::format("{}: '{}' is not a valid group name", a.command(), name));
+      if (auto other = group_by_name(s, name); other && *other != gid)
+        throw JournalError(fmt::format("{}: group {} is already named '{}'", a.command(), *other, name));
+      g.name = name;
+    } else {
+      int first = group_operand(s, a);
+      if (op == 7) a.expect("from");
+      else a.expect("with");
+      int second = group_operand(s, a);
+      a.finish();
+      Selection x = expand_groups(s, s.groups.at(first).members);
+      Selection y = expand_groups(s, s.groups.at(second).members);
+      if (op == 5) x.intersect(y);
+      else if (op == 6) x.add(y);
+      else { y.remove(x); x = y; }  // subtract <first> from <second>
+      s.groups.at(gid).members = x;
+    }
+    log::info("group", "{}", describe(s, s.groups.at(gid)));
+  } catch (...) {
+    if (!existed) s.groups.erase(gid);
+    throw;
+  }
+}
+
+}  // namespace
+
+// ---- members of blocks, node sets and side sets ----
+
+namespace {
+
+std::string allowed_list(std::initializer_list<EntityType> allowed) {
+  std::string l;
+  for (EntityType t : allowed) {
+    if (!l.empty()) l += "|";
+    l += entity_name(t);
+  }
+  return l;
+}
+
+/// Geometry of the selection as GeomRefs of the allowed types (bodies become their volumes when volumes are allowed).
+std::vector<GeomRef> geometry_refs(Session& s, const Selection& sel, const char* kind,
+                                   std::initializer_list<EntityType> allowed) {
+  std::vector<GeomRef> out;
+  auto ok = [&](EntityType t) { return std::find(allowed.begin(), allowed.end(), t) != allowed.end(); };
+  for (auto& [t, id] : sel.geometry) {
+    if (t == EntityType::Body && ok(EntityType::Volume) && !ok(EntityType::Body)) {
+      for (int v : s.model.body_volumes(id)) out.push_back(GeomRef::volume(v));
+      continue;
+    }
+    if (!ok(t))
+      throw JournalError(fmt::format("{}: a {} takes {} (or mesh entities), not {} {}", kind, kind, allowed_list(allowed),
+                                     entity_name(t), id));
+    out.push_back(GeomRef{static_cast<std::int8_t>(static_cast<int>(t)), id});
+  }
+  return out;
+}
+
+template <class T, class Key>
+void merge_list(std::vector<T>& to, const std::vector<T>& from, bool remove, Key key) {
+  std::set<decltype(key(from.front()))> have;
+  if (remove) {
+    for (const T& t : from) have.insert(key(t));
+    std::erase_if(to, [&](const T& t) { return have.count(key(t)) != 0; });
+    return;
+  }
+  for (const T& t : to) have.insert(key(t));
+  for (const T& t : from)
+    if (have.insert(key(t)).second) to.push_back(t);
+}
+
+auto node_key = [](NodeId n) { return n.v; };
+template <class A>
+auto sorted_key(const A& a) {
+  std::array<std::uint32_t, std::tuple_size_v<A>> k;
+  for (std::size_t i = 0; i < k.size(); ++i) k[i] = a[i].v;
+  std::sort(k.begin(), k.end());
+  return k;
+}
+auto quad_key = [](const Quad& q) { return sorted_key(q); };
+auto hex_key = [](const Hex& h) { return sorted_key(h); };
+
+}  // namespace
+
+std::vector<GeomRef> apply_members(Session& s, io::BlockDef& d, const Selection& given, bool remove,
+                                   std::initializer_list<EntityType> allowed) {
+  Selection sel = expand_groups(s, given);
+  if (!sel.nodes.empty() || !sel.edges.empty())
+    throw JournalError(fmt::format("block {}: nodes and mesh edges cannot be block elements here (blocks take "
+                                   "volumes, surfaces, hexes and faces)", d.id));
+  std::vector<GeomRef> refs = geometry_refs(s, sel, "block", allowed);
+  if (!remove) {
+    // one block holds one dimension
+    int dim = !d.entities.empty() ? d.entities.front().dim : !d.hexes.empty() ? 3 : !d.faces.empty() ? 2 : -1;
+    auto check = [&](int got, const std::string& what) {
+      if (dim >= 0 && got != dim)
+        throw JournalError(fmt::format("block {}: one block holds one kind of entity (it has {}), not {}", d.id,
+                                       dim == 3 ? "volumes/hexes" : dim == 2 ? "surfaces/faces" : "curves", what));
+      dim = got;
+    };
+    for (const GeomRef& g : refs) check(g.dim, entity_name(static_cast<EntityType>(g.dim)) + "s");
+    if (!sel.hexes.empty()) check(3, "hexes");
+    if (!sel.faces.empty()) check(2, "faces");
+  }
+  merge_list(d.hexes, sel.hexes, remove, hex_key);
+  merge_list(d.faces, sel.faces, remove, quad_key);
+  return refs;
+}
+
+std::vector<GeomRef> apply_members(Session& s, io::SetDef& d, const Selection& given, bool remove,
+                                   std::initializer_list<EntityType> allowed, bool node_set) {
+  Selection sel = expand_groups(s, given);
+  const char* kind = node_set ? "nodeset" : "sideset";
+  std::vector<GeomRef> refs = geometry_refs(s, sel, kind, allowed);
+  if (node_set) {
+    // mesh entities bring their nodes
+    std::vector<NodeId> nodes = sel.nodes;
+    for (auto& e : sel.edges) nodes.insert(nodes.end(), e.begin(), e.end());
+    for (auto& q : sel.faces) nodes.insert(nodes.end(), q.begin(), q.end());
+    for (auto& h : sel.hexes) nodes.insert(nodes.end(), h.begin(), h.end());
+    merge_list(d.nodes, nodes, remove, node_key);
+  } else {
+    if (!sel.nodes.empty() || !sel.edges.empty() || !sel.hexes.empty())
+      throw JournalError(fmt::format("sideset {}: a side set takes surfaces and faces, not {}", d.id,
+                                     !sel.nodes.empty() ? "nodes" : !sel.edges.empty() ? "mesh edges" : "hexes"));
+    merge_list(d.faces, sel.faces, remove, quad_key);
+  }
+  return refs;
+}
+
+void register_group_commands(std::vector<CommandDef>& t) {
+  t.push_back({{"group"},
+               "group {'<name>'|<id>} {add|remove|equals} <lists> | group <g> name '<n>' | group '<name>' "
+               "{intersect|unite} <g1> with <g2> | group '<name>' subtract <g1> from <g2>",
+               "Groups of geometry and mesh entities: `group \"bc\" add node in surface 6`, `group \"f\" add face in "
+               "(surface with not is_merged)`, `group \"top\" add surface with z_coord > 0`. A quoted name that does "
+               "not exist yet creates the group (ids from 1). Lists take every entity-list form: ids, `a to b`, "
+               "`all`, `except`, names, `in <list>` (chained), `with <filter>`, `(at x y z ordinal n)`, `group <g>`.",
+               [](Session& s, Args& a, const EntityList*) { group_command(s, a); }});
+  t.push_back({{"delete", "group"}, "delete group {<ids>|'<names>'|all}", "Remove groups (not their entities).",
+               [](Session& s, Args& a, const EntityList*) {
+                 if (s.groups.empty() && !a.done() && a.peek().lower() == "all") { a.next(); a.finish(); return; }
+                 std::vector<int> ids = parse_kind_ids(s, a, Kind::Group);
+                 a.finish();
+                 for (int g : ids) s.groups.erase(g);
+                 // members that were these groups go too
+                 for (auto& [id, g] : s.groups)
+                   std::erase_if(g.members.groups, [&](int x) { return !s.groups.count(x); });
+               }});
+  t.push_back({{"list", "group"}, "list group [<ids>|'<names>'|all]", "Describe groups: name and member counts.",
+               [](Session& s, Args& a, const EntityList*) {
+                 std::vector<int> ids;
+                 if (a.done()) {
+                   for (auto& [id, g] : s.groups) ids.push_back(id);
+                 } else {
+                   ids = parse_kind_ids(s, a, Kind::Group);
+                 }
+                 a.finish();
+                 if (ids.empty()) log::info("list", "no groups");
+                 for (int id : ids) log::info("list", "{}", describe(s, s.groups.at(id)));
+               }});
+}
+
+}  // namespace hexloom::journal::detail
