@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <map>
 #include <set>
 
 #include "entity_lists.hpp"
@@ -183,15 +184,46 @@ auto sorted_key(const A& a) {
 auto quad_key = [](const Quad& q) { return sorted_key(q); };
 auto hex_key = [](const Hex& h) { return sorted_key(h); };
 
+/// Mesh edges as the curves they cover: blocks (BAR2) and side sets (quad edges in 2-D) hold whole curves, so
+/// `block 3 edge all in (curve with not is_merged in surface 1 2)` becomes those curves. Edges that cover part of a
+/// curve are an error.
+std::vector<GeomRef> curves_of_edges(const Session& s, const std::vector<std::array<NodeId, 2>>& edges,
+                                     const char* kind, int id) {
+  if (edges.empty()) return {};
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> owner;
+  std::map<int, std::size_t> total;
+  for (auto& [c, nodes] : s.mesh.curve_nodes)
+    for (std::size_t i = 0; i + 1 < nodes.size(); ++i) {
+      owner[{std::min(nodes[i].v, nodes[i + 1].v), std::max(nodes[i].v, nodes[i + 1].v)}] = c;
+      ++total[c];
+    }
+  std::map<int, std::size_t> got;
+  for (auto& e : edges) {
+    auto it = owner.find({std::min(e[0].v, e[1].v), std::max(e[0].v, e[1].v)});
+    if (it == owner.end())
+      throw JournalError(fmt::format("{} {}: a mesh edge of the list is no longer in the mesh", kind, id));
+    ++got[it->second];
+  }
+  std::vector<GeomRef> out;
+  for (auto [c, n] : got) {
+    if (n != total[c])
+      throw JournalError(fmt::format("{} {}: the list has {} of the {} mesh edges of curve {}; a {} takes the edges "
+                                     "of whole curves (give 'curve {}')", kind, id, n, total[c], c, kind, c));
+    out.push_back(GeomRef::curve(c));
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<GeomRef> apply_members(Session& s, io::BlockDef& d, const Selection& given, bool remove,
                                    std::initializer_list<EntityType> allowed) {
   Selection sel = expand_groups(s, given);
-  if (!sel.nodes.empty() || !sel.edges.empty())
-    throw JournalError(fmt::format("block {}: nodes and mesh edges cannot be block elements here (blocks take "
-                                   "volumes, surfaces, hexes and faces)", d.id));
+  if (!sel.nodes.empty())
+    throw JournalError(fmt::format("block {}: nodes cannot be block elements (blocks take volumes, surfaces, curves, "
+                                   "hexes, faces and the edges of whole curves)", d.id));
   std::vector<GeomRef> refs = geometry_refs(s, sel, "block", allowed);
+  for (const GeomRef& c : curves_of_edges(s, sel.edges, "block", d.id)) refs.push_back(c);
   if (!remove) {
     // one block holds one dimension
     int dim = !d.entities.empty() ? d.entities.front().dim : !d.hexes.empty() ? 3 : !d.faces.empty() ? 2 : -1;
@@ -223,9 +255,10 @@ std::vector<GeomRef> apply_members(Session& s, io::SetDef& d, const Selection& g
     for (auto& h : sel.hexes) nodes.insert(nodes.end(), h.begin(), h.end());
     merge_list(d.nodes, nodes, remove, node_key);
   } else {
-    if (!sel.nodes.empty() || !sel.edges.empty() || !sel.hexes.empty())
-      throw JournalError(fmt::format("sideset {}: a side set takes surfaces and faces, not {}", d.id,
-                                     !sel.nodes.empty() ? "nodes" : !sel.edges.empty() ? "mesh edges" : "hexes"));
+    if (!sel.nodes.empty() || !sel.hexes.empty())
+      throw JournalError(fmt::format("sideset {}: a side set takes surfaces, curves, faces and edges, not {}", d.id,
+                                     !sel.nodes.empty() ? "nodes" : "hexes"));
+    for (const GeomRef& c : curves_of_edges(s, sel.edges, "sideset", d.id)) refs.push_back(c);
     merge_list(d.faces, sel.faces, remove, quad_key);
   }
   return refs;

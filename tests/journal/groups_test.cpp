@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <unistd.h>
 
 #include "fixtures/exodus_checks.hpp"
@@ -352,8 +353,9 @@ TEST_F(TempDir, PartialBlocksOfHexesByFilter) {
   s.execute_line("block 1 add hex with x_coord > 0");
   s.execute_line("block 2 add hex with x_coord < 0");
   expect_error(s, "block 2 add face in surface 1", {"one block holds one kind"});
-  expect_error(s, "sideset 9 hex 1", {"a side set takes surfaces and faces, not hexes"});
-  expect_error(s, "block 3 node 1", {"nodes and mesh edges cannot be block elements"});
+  expect_error(s, "sideset 9 hex 1", {"a side set takes surfaces, curves, faces and edges, not hexes"});
+  expect_error(s, "block 3 node 1", {"nodes cannot be block elements"});
+  expect_error(s, "block 3 edge 1", {"1 of the 2 mesh edges of curve", "whole curves"});
   EXPECT_EQ(s.fe.side_sets.count(9), 0u);
   EXPECT_EQ(s.fe.blocks.count(3), 0u);
   s.execute_line("sideset 1 surface 6");
@@ -382,6 +384,26 @@ TEST_F(TempDir, PartialBlocksOfHexesByFilter) {
   s.execute_line("mesh volume 1");
   expect_error(s, "export mesh '" + (dir_ / "q.e").string() + "'", {"block 1", "no longer in the mesh"});
   EXPECT_FALSE(fs::exists(dir_ / "q.e"));
+}
+
+TEST_F(TempDir, EdgesOfWholeCurvesMakeCurveBlocks) {
+  // ksugahar hex20.jou: `block 3 edge all in (curve with not is_merged in surface 1 2)`
+  Quiet q;
+  Session s;
+  s.execute_line("brick x 10");
+  s.execute_line("volume 1 interval 2");
+  s.execute_line("mesh volume 1");
+  s.execute_line("block 1 volume 1");
+  s.execute_line("block 3 edge all in (curve with not is_merged in surface 1)");
+  ASSERT_EQ(s.fe.blocks.at(3).entities.size(), 4u);
+  for (const GeomRef& g : s.fe.blocks.at(3).entities) EXPECT_EQ(g.dim, 1);
+  fs::path f = dir_ / "e.e";
+  s.execute_line("export mesh '" + f.string() + "'");
+  const io::ExodusModel m = io::read_exodus(f.string());
+  ASSERT_EQ(m.blocks.size(), 2u);
+  EXPECT_EQ(m.blocks[1].nodes_per_elem, 2);
+  EXPECT_EQ(m.blocks[1].conn.size(), 8u * 2u) << "the 8 mesh edges of the top surface's 4 curves";
+  for (auto n : m.blocks[1].conn) EXPECT_NEAR(m.coords[n - 1].z, 5, 1e-12);
 }
 
 // ---- APREPRO units ----
@@ -437,7 +459,20 @@ struct UserJournal {
   const char* file;
   const char* exodus;
   hexloom::test::ExodusExpect expect;
+  std::function<void(const io::ExodusModel&)> more;  ///< the journal's own known answers
 };
+std::size_t set_size(const io::ExodusModel& m, int id) {  // node set
+  for (auto& n : m.node_sets)
+    if (n.id == id) return n.nodes.size();
+  ADD_FAILURE() << "no node set " << id;
+  return 0;
+}
+std::size_t sides(const io::ExodusModel& m, int id) {  // side set
+  for (auto& n : m.side_sets)
+    if (n.id == id) return n.elems.size();
+  ADD_FAILURE() << "no side set " << id;
+  return 0;
+}
 }  // namespace
 
 class UserJournals : public TempDir {};
@@ -452,7 +487,17 @@ TEST_F(UserJournals, RunUnchangedAndTheirExodusFilesPassTheChecks) {
     e.node_sets = 7;
     e.min_sj = 0.999999;
     e.volume = 12000.0 * 12000 * 9000;
-    cases.push_back({"pylith_box_units.jou", "box.exo", e});
+    cases.push_back({"pylith_box_units.jou", "box.exo", e, [](const io::ExodusModel& m) {
+                       EXPECT_EQ(set_size(m, 20), 5u * 4u) << "x = +6 km: 5 x 4 nodes";
+                       EXPECT_EQ(set_size(m, 21), 5u * 4u);
+                       EXPECT_EQ(set_size(m, 24), 5u * 5u) << "z = -9 km";
+                       EXPECT_EQ(set_size(m, 25), 5u * 5u) << "the ground surface z = 0";
+                       EXPECT_EQ(set_size(m, 26), 6u) << "the ground's x edges without their end points";
+                       for (auto& n : m.node_sets) {
+                         if (n.id != 20) continue;
+                         for (auto i : n.nodes) EXPECT_NEAR(m.coords[i - 1].x, 6000, 1e-6);
+                       }
+                     }});
   }
   {
     hexloom::test::ExodusExpect e;  // two merged 2 x 1 x 1 inch bricks of 4 x 2 x 2 hexes, and their 72 outer faces
@@ -463,7 +508,14 @@ TEST_F(UserJournals, RunUnchangedAndTheirExodusFilesPassTheChecks) {
     e.side_sets = 2;
     e.min_sj = 0.999999;
     e.volume = 2 * 2 * 1 * 1 * 2.54 * 2.54 * 2.54;
-    cases.push_back({"merged_bricks_groups_cgs.jou", "bricks.g", e});
+    cases.push_back({"merged_bricks_groups_cgs.jou", "bricks.g", e, [](const io::ExodusModel& m) {
+                       EXPECT_EQ(sides(m, 1), 4u) << "sideset 1: the -x surface, 2 x 2 faces";
+                       EXPECT_EQ(sides(m, 2), 4u);
+                       for (auto& n : m.node_sets) {
+                         EXPECT_EQ(n.nodes.size(), n.id == 1 ? 9u : 3u) << "nodeset " << n.id;
+                         for (auto i : n.nodes) EXPECT_NEAR(m.coords[i - 1].x, 2.54, 1e-9);
+                       }
+                     }});
   }
   {
     hexloom::test::ExodusExpect e;
@@ -471,7 +523,41 @@ TEST_F(UserJournals, RunUnchangedAndTheirExodusFilesPassTheChecks) {
     e.node_sets = 1;
     e.side_sets = 1;
     e.min_sj = 0.2;
-    cases.push_back({"plate_in_with_filters.jou", "plate.e", e});
+    cases.push_back({"plate_in_with_filters.jou", "plate.e", e, [](const io::ExodusModel& m) {
+                       ASSERT_EQ(m.side_sets.size(), 1u);
+                       EXPECT_GT(m.side_sets[0].elems.size(), 0u);
+                       // every side of the hole's side set lies on the hole (radius 0.5)
+                       const auto& blocks = m.blocks;
+                       std::vector<std::int64_t> first{1};
+                       for (auto& b : blocks) first.push_back(first.back() + static_cast<std::int64_t>(b.conn.size() / 8));
+                       for (std::size_t i = 0; i < m.side_sets[0].elems.size(); ++i) {
+                         auto el = m.side_sets[0].elems[i];
+                         std::size_t b = 0;
+                         while (el >= first[b + 1]) ++b;
+                         auto local = static_cast<std::size_t>(el - first[b]);
+                         for (int k : hexdesc::face_nodes[m.side_sets[0].sides[i] - 1]) {
+                           const Vec3& p = m.coords[blocks[b].conn[local * 8 + k] - 1];
+                           EXPECT_NEAR(std::hypot(p.x, p.y), 0.5, 1e-6);
+                         }
+                       }
+                       for (auto i : m.node_sets.at(0).nodes) EXPECT_NEAR(m.coords[i - 1].x, -2, 1e-9);
+                     }});
+  }
+  {
+    hexloom::test::ExodusExpect e;  // two 60 x 60 x 10 km layers of 6 x 6 x 1 hexes
+    e.elems = 72;
+    e.nodes = 7 * 7 * 3;
+    e.blocks = 2;
+    e.node_sets = 1;
+    e.side_sets = 3;
+    e.min_sj = 0.999999;
+    cases.push_back({"specfem_layers_groups.jou", "layers.e", e, [](const io::ExodusModel& m) {
+                       EXPECT_EQ(set_size(m, 1), 7u * 7u * 2u - 7u * 2u) << "the upper layer's nodes but x = 30 km";
+                       EXPECT_EQ(sides(m, 2), 12u) << "the x = -30 km faces of both layers";
+                       EXPECT_EQ(sides(m, 3), 36u);
+                       EXPECT_EQ(sides(m, 4), 36u);
+                       for (auto i : m.node_sets.at(0).nodes) EXPECT_LT(m.coords[i - 1].x, 29999);
+                     }});
   }
   for (const UserJournal& c : cases) {
     SCOPED_TRACE(c.file);
@@ -486,7 +572,8 @@ TEST_F(UserJournals, RunUnchangedAndTheirExodusFilesPassTheChecks) {
       continue;
     }
     EXPECT_EQ(failures, 0);
-    hexloom::test::expect_valid_exodus(dir_ / c.exodus, c.expect);
+    const io::ExodusModel m = hexloom::test::expect_valid_exodus(dir_ / c.exodus, c.expect).model;
+    if (c.more) c.more(m);
     if (hexloom::test::have_outside_checkers()) hexloom::test::outside_check("exo_check.py", (dir_ / c.exodus).string());
   }
   HEXLOOM_SKIP_WITHOUT_OUTSIDE_CHECKERS();
