@@ -79,6 +79,21 @@ void group_command(Session& s, Args& a) {
   int op = a.choose({"add", "remove", "equals", "name", "rename", "intersect", "unite", "subtract"});
   a.seek(save);
   if (op < 0) {
+    // `group walls size 2`, `group 2 interval 4`: a command on the group's geometry (all of one type)
+    bool named = a.peek().is_number() ? s.groups.count(static_cast<int>(a.peek().number())) != 0
+                                      : group_by_name(s, a.peek().text).has_value();
+    if (named && a.has(1)) {
+      EntityList e = s.group_entities(a);
+      std::string line = entity_name(e.type);
+      for (int id : e.ids) line += fmt::format(" {}", id);
+      while (!a.done()) {
+        const Token& t = a.next();
+        const char* quote = !t.quoted ? "" : t.text.find('"') == std::string::npos ? "\"" : "'";
+        line += fmt::format(" {}{}{}", quote, t.text, quote);
+      }
+      s.execute_line(line);
+      return;
+    }
     a.next();
     if (a.done()) a.unexpected("add, remove, equals, name, intersect, unite or subtract");
     a.unexpected("add, remove, equals, name, intersect, unite or subtract");

@@ -393,7 +393,7 @@ std::vector<int> Resolver::ids(Kind k, bool nested) {
   const std::string kname = kind_name(k);
   if (k == Kind::Tri) no_tris();
   std::vector<int> base;
-  bool have_base = false, except = false, any = false;
+  bool have_base = false, except = false, any = false, used_all = false;
   std::set<int> in_range, listed;
   std::vector<int> removed;
   std::vector<Pred> keep, drop;  // `with` / `in` constraints, and those after `except`
@@ -437,6 +437,7 @@ std::vector<int> Resolver::ids(Kind k, bool nested) {
     if (w == "all") {
       a_.next();
       any = true;
+      if (!except) used_all = true;
       auto v = all(k);
       target().insert(target().end(), v.begin(), v.end());
       continue;
@@ -511,6 +512,8 @@ std::vector<int> Resolver::ids(Kind k, bool nested) {
     if (ok) out.push_back(i);
   }
   if (out.empty()) {
+    // a bare `all` of an empty model stays empty, as before (`delete mesh volume all` with nothing to delete)
+    if (used_all && keep.empty() && drop.empty() && removed.empty() && listed.empty() && in_range.empty()) return out;
     if (skipped > 0 && keep.empty()) fail(fmt::format("no {} in the range exists", kname));
     if (have_base && keep.empty() && drop.empty() && rem.empty()) fail(fmt::format("there is no {}", kname));
     fail(fmt::format("the {} list is empty (no {} matches it)", kname, kname));

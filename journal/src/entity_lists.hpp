@@ -20,7 +20,8 @@ inline geom::EntityType to_geom(Kind k) { return static_cast<geom::EntityType>(s
 inline Kind to_kind(geom::EntityType t) { return static_cast<Kind>(static_cast<int>(t)); }
 
 /// Parse the ids after a type word (`1 2 4 to 6`, `all except 3`, `in volume 2`, `with not is_merged`,
-/// `(at 1 0 0 ordinal 1)`, names, ...). Checks existence; the result is never empty.
+/// `(at 1 0 0 ordinal 1)`, names, ...). Checks existence; the result is empty only for a bare `all` of nothing
+/// (a filter or `in` that selects nothing is an error naming the list).
 std::vector<int> parse_kind_ids(Session& s, Args& a, Kind k);
 /// The same for one typed list (`node in surface 6`, `(surface with is_merged)`), as a Selection.
 Selection parse_typed_selection(Session& s, Args& a);

@@ -139,6 +139,29 @@ EntityList Session::parse_ids(Args& a, EntityType t) {
   return {t, detail::parse_kind_ids(*this, a, detail::to_kind(t))};
 }
 
+EntityList Session::group_entities(Args& a) {
+  Selection sel;
+  sel.groups = detail::parse_kind_ids(*this, a, detail::Kind::Group);
+  Selection all = detail::expand_groups(*this, sel);
+  EntityList out;
+  std::set<EntityType> types;
+  for (auto& [t, id] : all.geometry)
+    if (model.exists(t, id)) {
+      types.insert(t);
+      out.type = t;
+      if (std::find(out.ids.begin(), out.ids.end(), id) == out.ids.end()) out.ids.push_back(id);
+    }
+  if (types.empty())
+    throw JournalError(fmt::format("{}: the group holds no geometry (a group of mesh entities goes in blocks and "
+                                   "sets: 'nodeset 1 group g')", a.command()));
+  if (types.size() > 1) {
+    std::string list;
+    for (EntityType t : types) { if (!list.empty()) list += ", "; list += detail::entity_name(t) + "s"; }
+    throw JournalError(fmt::format("{}: the group holds {}; name one type ('volume in group g')", a.command(), list));
+  }
+  return out;
+}
+
 Selection Session::parse_selection(Args& a) {
   Selection out;
   do {
@@ -364,12 +387,22 @@ void Session::execute_line(const std::string& raw) {
       ++pos;
       continue;
     }
-    if (entity_hit) {
+    // `mesh group 2`, `delete mesh group walls`: the group's geometry, all of one type
+    bool group_hit = entity_slot && exact.empty() && hits.empty() && !entity_hit &&
+                     detail::kind_word(t) == detail::Kind::Group;
+    if (entity_hit || group_hit) {
       Args ea(std::vector<Token>(toks.begin() + pos, toks.end()),
-              matched.empty() ? detail::entity_name(*detail::entity_word(t)) : matched);
-      auto e = detail::entity_word(t);
+              matched.empty() ? (group_hit ? std::string("group") : detail::entity_name(*detail::entity_word(t)))
+                              : matched);
       ea.next();
-      ents = parse_ids(ea, *e);
+      std::optional<EntityType> e;
+      if (group_hit) {
+        ents = group_entities(ea);
+        e = ents->type;
+      } else {
+        e = detail::entity_word(t);
+        ents = parse_ids(ea, *e);
+      }
       pos += ea.position();
       std::vector<const CommandDef*> next;
       for (auto* c : cands)

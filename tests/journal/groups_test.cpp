@@ -143,6 +143,29 @@ TEST(Groups, FailuresAreClearAndLeaveNothingBehind) {
   EXPECT_TRUE(s.fe.side_sets.empty()) << "a failed sideset command must not create the side set";
 }
 
+TEST(Groups, CommandsOnAGroupsGeometry) {
+  // CUBIT's `{Curve|Surface|Volume|Body|Group} <range> ...`: a group where a command takes an entity list
+  Quiet q;
+  Session s;
+  s.execute_line("brick x 2");
+  s.execute_line("brick x 2");
+  s.execute_line("volume 2 move x 4");
+  s.execute_line("group \"both\" add volume 1 2");
+  s.execute_line("group both size 1");
+  ASSERT_TRUE(s.specs.volumes.count(1) && s.specs.volumes.count(2));
+  EXPECT_EQ(s.specs.volumes.at(2).size.value_or(0), 1);
+  s.execute_line("group \"tops\" add surface with z_coord > 0.9");
+  s.execute_line("group tops interval 3");
+  EXPECT_EQ(s.specs.surfaces.at(1).intervals.value_or(0), 3);
+  s.execute_line("mesh group both");
+  EXPECT_TRUE(s.mesh.is_meshed(GeomRef::volume(1)));
+  EXPECT_TRUE(s.mesh.is_meshed(GeomRef::volume(2)));
+  s.execute_line("group \"mixed\" add volume 1 surface 1");
+  expect_error(s, "mesh group mixed", {"volumes", "surfaces", "name one type"});
+  s.execute_line("group \"n\" add node in volume 1");
+  expect_error(s, "group n size 3", {"holds no geometry"});
+}
+
 // ---- with, not, parentheses, in (chained), at ----
 
 TEST(EntityFilters, WithOnMergedBricks) {

@@ -97,6 +97,9 @@ class Session {
   /// Parse one or more lists of any kind (`surface 1 2`, `node in surface 6`, `group bc`, `hex all in volume 1`,
   /// `face in (surface with not is_merged)`) up to the first word that is no entity type; at least one.
   Selection parse_selection(Args& a);
+  /// After the word `group` where a command takes `<entities>` (`mesh group 2`, `group walls size 2`): the geometry
+  /// of the groups, which must all be of one type.
+  EntityList group_entities(Args& a);
   /// Resolve a relative path against the current journal's directory.
   [[nodiscard]] std::string resolve_path(const std::string& p) const;
 
