@@ -492,7 +492,10 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
                        [&](int a, int b) { return model.surface_sense(g.id, a) > model.surface_sense(g.id, b); });
       if (std::none_of(vols.begin(), vols.end(), [&](int v) { return volume_first_elem.count(v) != 0; })) {
         // the volumes' hexes were put in blocks one by one (`block 1 hex all in volume 1`): the sides by their nodes
-        for (const Quad& q : it->second) {
+        auto iq = mesh.surface_quads.find(g.id);
+        if (iq == mesh.surface_quads.end())
+          throw ExodusError(fmt::format("sideset {}: surface {} has no adjacent hex in an exported block", id, g.id));
+        for (const Quad& q : iq->second) {
           auto [elem, side] = side_of(q);
           if (elem == 0)
             throw ExodusError(fmt::format("sideset {}: surface {} has no adjacent hex in an exported block", id, g.id));
