@@ -157,7 +157,12 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
                                     "SHELL) and curve (BAR) blocks (export with dimension 3)",
                                     b->id));
     // one element kind per block: hexes or tets (volumes), quads or triangles (surfaces)
-    const bool simplex = has_simplices(mesh, b->entities.front());
+    // (hexes and faces given one by one are never simplices)
+    const bool simplex = !b->entities.empty() && has_simplices(mesh, b->entities.front());
+    if (simplex && (!b->hexes.empty() || !b->faces.empty()))
+      throw ExodusError(fmt::format("block {}: {} has {} and the block also has {} given one by one; put them in "
+                                    "different blocks", b->id, fmt::streamed(b->entities.front()),
+                                    dim == 3 ? "tets" : "triangles", dim == 3 ? "hexes" : "faces"));
     for (const GeomRef& g : b->entities)
       if (has_simplices(mesh, g) != simplex)
         throw ExodusError(fmt::format("block {}: {} and {} have different element kinds ({} and {}); put them in "
