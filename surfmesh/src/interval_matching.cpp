@@ -49,8 +49,9 @@ class Mip {
     p.msg_lev = GLP_MSG_OFF;
     p.tm_lim = time_limit_ms;
     p.fp_heur = GLP_ON;
+    p.mip_gap = 0.02;
     int rc = glp_intopt(lp_, &p);
-    if (rc != 0) return false;
+    if (rc != 0 && rc != GLP_ETMLIM && rc != GLP_EMIPGAP) return false;
     int st = glp_mip_status(lp_);
     return st == GLP_OPT || st == GLP_FEAS;
   }
@@ -81,10 +82,15 @@ bool build_and_solve(const IntervalProblem& P, const std::set<int>& surfaces, bo
       ncol[c] = m.col(GLP_IV, std::round(tgt), std::round(tgt), 0);
       continue;
     }
+    // cost |n - t| / t through its convex hull over the integers (z >= t - n, z >= n - t and, between
+    // floor(t) and floor(t) + 1, the chord f + (1 - 2 f)(n - floor(t))): the LP relaxation then costs what
+    // the integers cost, so branch and bound closes at once instead of searching a tree whose LP bound is 0
     int n = m.col(GLP_IV, std::max(1, t.min), kInf, 0);
-    int dp = m.col(GLP_CV, 0, kInf, 1.0 / tgt), dm = m.col(GLP_CV, 0, kInf, 1.0 / tgt);
-    // n - dp + dm = tgt
-    m.row({{n, 1}, {dp, -1}, {dm, 1}}, GLP_FX, tgt, tgt);
+    int z = m.col(GLP_CV, 0, kInf, 1.0 / tgt);
+    const double base = std::floor(tgt), f = tgt - base;
+    m.row({{z, 1}, {n, 1}}, GLP_LO, tgt, 0);
+    m.row({{z, 1}, {n, -1}}, GLP_LO, -tgt, 0);
+    m.row({{z, 1}, {n, -(1 - 2 * f)}}, GLP_LO, f - (1 - 2 * f) * base, 0);
     ncol[c] = n;
   }
   auto add = [&](std::map<int, double>& row, const std::vector<int>& cs, double s) {
@@ -172,6 +178,36 @@ bool build_and_solve(const IntervalProblem& P, const std::set<int>& surfaces, bo
         m.row(row, GLP_FX, 0, 0);
         total[r] += 1;
         ++nterms;
+      }
+      for (const auto& f : vp.submapped) {
+        if (!on(f.surface)) continue;
+        // the area's parity: pairs (i-use h before j-use e) with both counts odd, counted mod 2 per curve pair
+        std::map<std::pair<int, int>, int> pairs;
+        std::vector<int> seen_i;
+        for (std::size_t k = 0; k < f.curves.size(); ++k) {
+          if (f.dirs[k] % 2 == 0) {
+            seen_i.push_back(f.curves[k]);
+            continue;
+          }
+          for (int h : seen_i) pairs[{h, f.curves[k]}] ^= 1;
+        }
+        std::map<int, int> bit;  // curve -> its parity bit
+        auto bit_of = [&](int c) {
+          if (auto it = bit.find(c); it != bit.end()) return it->second;
+          int q = m.col(GLP_IV, 0, kInf, 0), r = m.col(GLP_BV, 0, 1, 0);
+          m.row({{ncol.at(c), 1}, {q, -2}, {r, -1}}, GLP_FX, 0, 0);
+          return bit[c] = r;
+        };
+        for (auto [hc, odd] : pairs) {
+          if (!odd) continue;
+          const int a = bit_of(hc.first), b = bit_of(hc.second);
+          int z = m.col(GLP_BV, 0, 1, 0);  // z = a and b
+          m.row({{z, 1}, {a, -1}}, GLP_UP, 0, 0);
+          m.row({{z, 1}, {b, -1}}, GLP_UP, 0, 0);
+          m.row({{z, 1}, {a, -1}, {b, -1}}, GLP_LO, -1, 0);
+          total[z] += 1;
+          ++nterms;
+        }
       }
       int mm = m.col(GLP_IV, 0, nterms + 1, 0);
       total[mm] -= 2;

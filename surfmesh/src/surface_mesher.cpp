@@ -664,6 +664,10 @@ std::vector<SurfaceMeshReport> run(const geom::Model& model, ModelMesh& mesh, co
           // the apex fan: m quads plus 2m - 2 more loop nodes for the paver, one quad more in parity
           if (p.apex) vp.constant += 1;
           for (std::size_t l = 0; l < p.loops.size(); ++l) vp.paved_loops.push_back({s, static_cast<int>(l)});
+        } else if (p.scheme == Scheme::Submap) {
+          IntervalProblem::VolumeParity::SubmapFace f{s, {}, p.dirs};
+          for (const auto& cu : p.loops[0]) f.curves.push_back(cu.curve);
+          vp.submapped.push_back(std::move(f));
         } else if (p.scheme == Scheme::Circle) {
           vp.circle_loops.push_back({s, 0});
         } else if (p.scheme == Scheme::Hole) {
@@ -738,7 +742,21 @@ Scheme auto_scheme(const geom::Model& model, const MeshSpecs& specs, int surface
 
 std::vector<SurfaceMeshReport> mesh_surfaces(const geom::Model& model, ModelMesh& mesh, const MeshSpecs& specs,
                                              const std::vector<int>& surfaces) {
-  return run(model, mesh, specs, surfaces, {});
+  // a volume whose every face this call meshes (or is meshed already) gets an even quad count, as mesh volume
+  // gives it: `mesh surface all` on a part leaves closed, even volume surfaces for the volume meshers
+  std::vector<int> volumes;
+  for (int s : surfaces) {
+    if (!model.exists(geom::EntityType::Surface, s)) throw GeometryError(fmt::format("surface {} does not exist", s));
+    if (mesh.is_meshed(GeomRef::surface(s))) continue;
+    for (int v : model.surface_volumes(s)) {
+      if (std::find(volumes.begin(), volumes.end(), v) != volumes.end()) continue;
+      bool all = true;
+      for (int f : model.volume_surfaces(v))
+        all = all && (mesh.is_meshed(GeomRef::surface(f)) || std::find(surfaces.begin(), surfaces.end(), f) != surfaces.end());
+      if (all) volumes.push_back(v);
+    }
+  }
+  return run(model, mesh, specs, surfaces, volumes);
 }
 
 std::vector<SurfaceMeshReport> mesh_volume_surfaces(const geom::Model& model, ModelMesh& mesh, const MeshSpecs& specs,

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <map>
 
@@ -89,6 +90,48 @@ TEST(SurfMeshIntervals, VolumeParityIsEnforced) {
   // 3 * n1 + 6/2 even -> n1 odd
   EXPECT_EQ((n[1] * n[2] + n[3] / 2) % 2, 0);
   EXPECT_EQ(n[1], 3);
+}
+
+TEST(SurfMeshIntervals, VolumeParityCountsTheAreaOfASubmappedFace) {
+  // an L-shaped submapped face walked +i n1, +j n2, -i n3, +j n4, -i n5, -j n6 has n1 n2 + (n1 - n3) n4 quads;
+  // with n2 = n3 = 1 fixed and n1 = n3 + n5 that is 1 + n5 (1 + n4), even only for n5 odd and n4 even. The
+  // targets (n5 2, n4 3) give 9 quads; the parity row has to move one of them.
+  IntervalProblem P;
+  P.curves[1] = {1, 3.0, false};
+  P.curves[2] = {2, 1.0, true};
+  P.curves[3] = {3, 1.0, true};
+  P.curves[4] = {4, 3.0, false};
+  P.curves[5] = {5, 2.0, false};
+  P.curves[6] = {6, 4.0, false};
+  P.equalities.push_back({9, {1}, {3, 5}});
+  P.equalities.push_back({9, {2, 4}, {6}});
+  IntervalProblem::VolumeParity vp;
+  vp.volume = 1;
+  vp.submapped.push_back({9, {1, 2, 3, 4, 5, 6}, {0, 1, 2, 1, 2, 3}});
+  P.parities.push_back(vp);
+  auto n = solve_intervals(P);
+  EXPECT_EQ(n[1], n[3] + n[5]);
+  EXPECT_EQ(n[2] + n[4], n[6]);
+  const int area = n[1] * n[2] + (n[1] - n[3]) * n[4];
+  EXPECT_EQ(area % 2, 0) << "n5 " << n[5] << ", n4 " << n[4];
+  EXPECT_TRUE(n[5] % 2 == 1 && n[4] % 2 == 0);
+}
+
+TEST(SurfMeshIntervals, SolverProvesItsOptimumQuicklyOnManyFractionalTargets) {
+  // 60 curves with fractional targets in 30 mapped-style equalities and 10 even loops: the |n - t| cost through
+  // its convex hull over the integers lets branch and bound close at once (the plain |n - t| split had an LP
+  // bound of 0, and GLPK ran into its 5 s limit on a 21-face STEP part; the result was taken as infeasible)
+  IntervalProblem P;
+  for (int c = 1; c <= 60; ++c) P.curves[c] = {c, 2.3 + 0.37 * (c % 7), false};
+  for (int k = 0; k < 30; ++k) P.equalities.push_back({100 + k, {2 * k + 1}, {2 * k + 2}});
+  for (int k = 0; k < 10; ++k) P.even_loops.push_back({200 + k, 0, {6 * k + 1, 6 * k + 3, 6 * k + 5}, 6});
+  const auto t0 = std::chrono::steady_clock::now();
+  auto n = solve_intervals(P);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_LT(secs, 1.0);
+  for (int k = 0; k < 30; ++k) EXPECT_EQ(n[2 * k + 1], n[2 * k + 2]);
+  for (int k = 0; k < 10; ++k) EXPECT_EQ((n[6 * k + 1] + n[6 * k + 3] + n[6 * k + 5]) % 2, 0);
+  for (auto [c, k] : n) EXPECT_LE(std::abs(k - P.curves[c].target), 2.5) << "curve " << c;
 }
 
 }  // namespace

@@ -87,7 +87,9 @@ void expect_clean_face(const geom::Model& m, const ModelMesh& mm, int s) {
   EXPECT_EQ(surface_quality(m, mm, s).inverted, 0u) << "surface " << s;
 }
 
-TEST(SurfMeshParity, OddLBracketWithTwoHolesIsMadeEvenByOneCollapse) {
+TEST(SurfMeshParity, LBracketWithTwoHolesIsEvenFromIntervalMatchingWithItsSubmappedFaces) {
+  // issue 12's L bracket came out odd (129 quads) because interval matching left its submapped faces out of
+  // the volume parity; with their area parity in the program it is even with no collapse and no warning
   geom::Model m;
   const int v = l_bracket(m);
   MeshSpecs specs;
@@ -95,7 +97,31 @@ TEST(SurfMeshParity, OddLBracketWithTwoHolesIsMadeEvenByOneCollapse) {
   ModelMesh mm;
   LogCapture log;
   const auto reports = mesh_volume_surfaces(m, mm, specs, {v});
-  // the faces as meshed add up to an odd count (a submapped face is odd); one quad of a paved face went
+  EXPECT_TRUE(std::any_of(reports.begin(), reports.end(), [](const SurfaceMeshReport& r) { return r.scheme_used == Scheme::Submap; }))
+      << "the bracket has submapped faces";
+  EXPECT_TRUE(log.find(log::Level::Info, {"collapsed one quad"}).empty());
+  EXPECT_TRUE(log.find(log::Level::Warning, {"odd quad count"}).empty());
+  EXPECT_TRUE(log.find(log::Level::Warning, {"could not also make the quad count even"}).empty());
+  EXPECT_EQ(volume_quads(m, mm, v) % 2, 0u);
+  std::vector<NodeId> l2g;
+  const QuadMesh qm = volume_boundary_quads(m, mm, v, l2g);
+  const auto problems = check_valid(qm, true);
+  EXPECT_TRUE(problems.empty()) << problems.front();
+  test::expect_done_when(m, mm, v);
+}
+
+TEST(SurfMeshParity, OddBrickWithHardCountsIsMadeEvenByOneCollapse) {
+  // 5 x 5 x 5 hard intervals and one paved face: 4 mapped faces of 25 and the paved face's parity (half its 20
+  // boundary edges) leave the total odd whatever interval matching does, so one quad of the paved face goes
+  geom::Model m;
+  const int v = m.brick(4, 4, 4);
+  MeshSpecs specs;
+  for (int c : m.volume_curves(v)) specs.curves[c].intervals = 5, specs.curves[c].hard = true;
+  specs.surfaces[m.volume_surfaces(v).front()].scheme = Scheme::Pave;
+  ModelMesh mm;
+  LogCapture log;
+  const auto reports = mesh_volume_surfaces(m, mm, specs, {v});
+  // the faces as meshed add up to an odd count; one quad of the paved face went
   std::size_t meshed = 0;
   for (const auto& r : reports) meshed += r.quads;
   const auto done = log.find(log::Level::Info, {fmt::format("volume {}: odd surface mesh (", v), "collapsed one quad of surface"});

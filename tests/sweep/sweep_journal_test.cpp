@@ -183,13 +183,13 @@ TEST(SweepJournal, NoRetryWhenTheUserMeshedTheSurfacesFirst) {
 }
 
 TEST(SweepJournal, AFailedRetryLeavesTheSurfacesAsTheCommandFoundThem) {
-  // the plate with a hole at size 0.8: the paved faces stall the weave, and so do the polar faces of the retry
+  // the plate with a hole at size 0.75: the paved faces stall the weave, and so do the polar faces of the retry
   // (a last ring-shaped cavity, docs/weave.md); the paved meshes and the auto schemes are restored and the first
-  // stall is reported
+  // stall is reported (at 0.8, the size this test had, interval matching's optimum now gives a weave that closes)
   Quiet q;
   Session s;
   for (const char* l : {"set fill off", "brick x 10 y 10 z 2", "cylinder height 4 radius 2",
-                        "subtract volume 2 from volume 1", "volume 1 size 0.8", "volume 1 scheme weave"})
+                        "subtract volume 2 from volume 1", "volume 1 size 0.75", "volume 1 scheme weave"})
     s.execute_line(l);
   std::string e = error_of(s, "mesh volume 1");
   ASSERT_NE(e.find("stalled"), std::string::npos) << e;
@@ -202,7 +202,7 @@ TEST(SweepJournal, AFailedRetryLeavesTheSurfacesAsTheCommandFoundThem) {
   }
   Session t;  // the same journal meshing only the surfaces: the same paved meshes
   for (const char* l : {"brick x 10 y 10 z 2", "cylinder height 4 radius 2", "subtract volume 2 from volume 1",
-                        "volume 1 size 0.8", "mesh surface all"})
+                        "volume 1 size 0.75", "mesh surface all"})
     t.execute_line(l);
   for (int f : s.model.volume_surfaces(1)) EXPECT_EQ(s.mesh.surface_quads.at(f).size(), t.mesh.surface_quads.at(f).size());
 }

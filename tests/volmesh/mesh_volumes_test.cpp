@@ -191,10 +191,11 @@ TEST(Volmesh, StalledWeaveIsRetriedWithCircleCaps) {
 }
 
 TEST(Volmesh, FailedRetryIsReportedAndTheSurfacesRestored) {
-  // the plate with a hole at size 0.8: the paved faces stall the weave, and so do the retry's polar faces
+  // the plate with a hole at size 0.75: the paved faces stall the weave, and so do the retry's polar faces (at
+  // 0.8, the size this test had, interval matching's optimum now gives a weave that closes)
   Case s;
   const int v = plate_with_hole(s.model);
-  s.specs.volumes[v].size = 0.8;
+  s.specs.volumes[v].size = 0.75;
   s.opts.fill.after_stall = false;
   volmesh::Result r = s.mesh_volume(v, VolumeScheme::Weave);
   ASSERT_FALSE(r.ok());

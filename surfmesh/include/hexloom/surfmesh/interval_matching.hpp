@@ -38,7 +38,7 @@ struct IntervalProblem {
   };
   /// Even total quad count on a closed volume boundary:
   /// sum over mapped faces of (a*b) + sum over paved faces of (boundary/2) + sum over circle faces
-  /// of [boundary = 4 mod 8] + sum over hole faces of (N * rings) + constant == even,
+  /// of [boundary = 4 mod 8] + sum over hole faces of (N * rings) + submapped areas + constant == even,
   /// where a, b are the sums over two adjacent sides and the paved contribution is the sum of the
   /// loops' half counts (the paver's quad count parity is that of half its boundary count). A circle
   /// face (O-grid: a centre patch a x b with a + b = N/2, a - b in {0, 1}, and N quads per ring) has
@@ -53,6 +53,12 @@ struct IntervalProblem {
     /// rings are odd and the sum N over `loop` (one of its two loops) is odd.
     struct HoleFace { int surface; std::vector<int> loop; int rings; };
     std::vector<HoleFace> holes;
+    /// Submapped faces: the quads are the cells enclosed by the loop walked in integer (i, j) space, whose
+    /// area is sum over the j-uses e of x(e) dy(e), x(e) the sum of the i-uses before e; so the parity is
+    /// that of the number of (i-use before j-use) pairs whose two counts are both odd. `curves` is loop 0
+    /// in order, `dirs` the logical direction of each use (0 +i, 1 +j, 2 -i, 3 -j).
+    struct SubmapFace { int surface; std::vector<int> curves; std::vector<int> dirs; };
+    std::vector<SubmapFace> submapped;
     int constant = 0;                              ///< quads of faces already meshed
   };
   std::vector<Equality> equalities;

@@ -14,7 +14,8 @@ namespace hexloom::surfmesh {
 
 /// Mesh every listed surface that is not meshed yet, and the unmeshed curves they need.
 /// Schemes come from `specs.surfaces` (Auto if absent); Auto surfaces whose mapping constraints
-/// conflict with hard intervals fall back to Pave, as in CUBIT.
+/// conflict with hard intervals fall back to Pave, as in CUBIT. A volume all of whose faces are meshed by
+/// this call (or were meshed before) gets the even quad count of mesh_volume_surfaces.
 /// @return one report per surface meshed by this call (already meshed surfaces are skipped).
 /// @throw MeshError when intervals cannot be matched (naming surface and curves) or a scheme fails.
 /// @throw GeometryError for unknown ids.
