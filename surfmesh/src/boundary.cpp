@@ -1,5 +1,6 @@
 #include "detail/boundary.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <numbers>
@@ -50,17 +51,84 @@ double angle_ccw(Vec2 from, Vec2 to) {
   return a < 0 ? a + 2 * std::numbers::pi : a;
 }
 
+int use_start_vertex(const geom::Model& model, const geom::CurveUse& cu) {
+  const auto cv = model.curve_vertices(cu.curve);
+  return cu.forward ? cv[0] : cv[1];
+}
+int use_end_vertex(const geom::Model& model, const geom::CurveUse& cu) {
+  const auto cv = model.curve_vertices(cu.curve);
+  return cu.forward ? cv[1] : cv[0];
+}
+
+/// Sphere faces: seams are interior lines of the azimuthal domain, so they are taken out of the loops. A wire
+/// that ran through a seam (a spherical zone: circle, seam, circle, seam back) then falls apart into the
+/// chains between its seam uses, which are joined end to start by their vertices into closed loops (the zone's
+/// two circles). The loop of largest area in the domain comes first (the outer one; the domain is centred on
+/// the face's mean direction).
+std::vector<std::vector<geom::CurveUse>> sphere_loops(const geom::Model& model, const SurfaceDomain& dom,
+                                                      const std::vector<std::vector<geom::CurveUse>>& gloops) {
+  std::vector<std::vector<geom::CurveUse>> chains, out;
+  for (const auto& gl : gloops) {
+    const std::size_t n = gl.size();
+    std::size_t first = n;  // the first use after a seam use
+    for (std::size_t k = 0; k < n && first == n; ++k)
+      if (model.curve_is_seam(gl[k].curve)) first = (k + 1) % n;
+    if (first == n) {
+      chains.push_back(gl);
+      continue;
+    }
+    std::vector<geom::CurveUse> cur;
+    for (std::size_t j = 0; j < n; ++j) {
+      const geom::CurveUse& cu = gl[(first + j) % n];
+      if (model.curve_is_seam(cu.curve)) {
+        if (!cur.empty()) chains.push_back(std::move(cur));
+        cur.clear();
+      } else {
+        cur.push_back(cu);
+      }
+    }
+    if (!cur.empty()) chains.push_back(std::move(cur));
+  }
+  // join open chains end to start
+  std::vector<char> used(chains.size(), 0);
+  for (std::size_t i = 0; i < chains.size(); ++i) {
+    if (used[i]) continue;
+    used[i] = 1;
+    std::vector<geom::CurveUse> loop = chains[i];
+    for (bool grown = true; grown && use_end_vertex(model, loop.back()) != use_start_vertex(model, loop.front());) {
+      grown = false;
+      for (std::size_t j = 0; j < chains.size() && !grown; ++j)
+        if (!used[j] && use_start_vertex(model, chains[j].front()) == use_end_vertex(model, loop.back())) {
+          loop.insert(loop.end(), chains[j].begin(), chains[j].end());
+          used[j] = 1;
+          grown = true;
+        }
+    }
+    out.push_back(std::move(loop));
+  }
+  auto area = [&](const std::vector<geom::CurveUse>& loop) {
+    std::vector<Vec2> poly;
+    for (const auto& cu : loop) {
+      const auto r = model.curve_parameter_range(cu.curve);
+      for (double t : use_params(r, cu.forward)) poly.push_back(dom.to2d(model.curve_point(cu.curve, t)));
+    }
+    return std::abs(signed_area(poly));
+  };
+  std::vector<double> a;
+  for (const auto& l : out) a.push_back(area(l));
+  if (!out.empty()) {
+    const std::size_t big = static_cast<std::size_t>(std::max_element(a.begin(), a.end()) - a.begin());
+    std::swap(out[0], out[big]);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<DomainLoop> domain_loops(const geom::Model& model, const SurfaceDomain& dom, int surface) {
   std::vector<DomainLoop> out;
   auto gloops = model.surface_loops(surface);
-  if (dom.sphere()) {  // seams are interior lines of the azimuthal domain
-    for (auto& gl : gloops)
-      gl.erase(std::remove_if(gl.begin(), gl.end(), [&](const geom::CurveUse& cu) { return model.curve_is_seam(cu.curve); }),
-               gl.end());
-    gloops.erase(std::remove_if(gloops.begin(), gloops.end(), [](const auto& gl) { return gl.empty(); }), gloops.end());
-  }
+  if (dom.sphere()) gloops = sphere_loops(model, dom, gloops);
   for (std::size_t li = 0; li < gloops.size(); ++li) {
     const auto& gl = gloops[li];
     const std::size_t n = gl.size();

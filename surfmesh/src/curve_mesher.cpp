@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <fmt/format.h>
 
 #include "hexloom/core/error.hpp"
@@ -19,6 +20,21 @@ double auto_size(const geom::Model& model, double factor) {
   }
   if (n == 0) return 1.0;
   return factor / 5.0 * (sum / n) / 4.0;
+}
+
+double curve_turning(const geom::Model& model, int curve) {
+  if (model.curve_kind(curve) == geom::CurveKind::Line) return 0;
+  const auto r = model.curve_parameter_range(curve);
+  constexpr int K = 32;
+  double turn = 0;
+  Vec3 prev = model.curve_tangent(curve, r[0]);
+  for (int i = 1; i <= K; ++i) {
+    const Vec3 t = model.curve_tangent(curve, r[0] + (r[1] - r[0]) * i / K);
+    const double c = std::clamp(dot(prev, t) / std::max(1e-300, norm(prev) * norm(t)), -1.0, 1.0);
+    turn += std::acos(c);
+    prev = t;
+  }
+  return turn;
 }
 
 CurveTarget curve_target(const geom::Model& model, const ModelMesh& mesh, const MeshSpecs& specs, int curve) {
@@ -59,11 +75,18 @@ CurveTarget curve_target(const geom::Model& model, const ModelMesh& mesh, const 
       return t;
     }
   }
+  // automatic sizes follow curvature: at least specs.arc_intervals per quarter turn
+  auto curved = [&](double target) {
+    if (specs.arc_intervals <= 0) return target;
+    const double turn = curve_turning(model, curve);
+    return std::max(target, std::ceil(specs.arc_intervals * turn / (0.5 * std::numbers::pi) - 0.05));
+  };
   // sizes: mean over the owners that set one (surfaces first, then volumes)
   for (const auto* table : {&specs.surfaces, &specs.volumes}) {
     const std::vector<int>& owners = table == &specs.surfaces ? surfs : vols;
     double sum = 0;
     int n = 0;
+    bool automatic = false;
     for (int o : owners) {
       auto it = table->find(o);
       if (it == table->end()) continue;
@@ -73,14 +96,15 @@ CurveTarget curve_target(const geom::Model& model, const ModelMesh& mesh, const 
       } else if (it->second.auto_factor) {
         sum += auto_size(model, *it->second.auto_factor);
         ++n;
+        automatic = true;
       }
     }
     if (n > 0) {
-      t.target = from_size(sum / n);
+      t.target = automatic ? curved(from_size(sum / n)) : from_size(sum / n);
       return t;
     }
   }
-  t.target = from_size(specs.default_size ? *specs.default_size : auto_size(model, 5.0));
+  t.target = specs.default_size ? from_size(*specs.default_size) : curved(from_size(auto_size(model, 5.0)));
   return t;
 }
 

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <deque>
+#include <limits>
 #include <fmt/format.h>
 #include <unordered_map>
 
@@ -101,7 +102,9 @@ PaveFrontResult pave_front(const std::vector<std::vector<Vec2>>& loops, const Pa
   for (int n = 0; n < m.num_nodes(); ++n) m.grid_insert(n);
   PaveFrontResult res;
   PaveFrontStats& st = res.stats;
-  const std::size_t max_quads = static_cast<std::size_t>(20.0 * std::abs(area) / (mean_edge * mean_edge)) + 20 * B + 1000;
+  const std::size_t expected = static_cast<std::size_t>(std::abs(area) / (mean_edge * mean_edge)) + 1;
+  const std::size_t max_quads = static_cast<std::size_t>(opt.quad_budget_factor * static_cast<double>(expected)) + 4 * B + 100;
+  std::size_t next_progress = expected > 5000 ? 1000 : std::numeric_limits<std::size_t>::max();
   std::deque<int> queue;
   std::vector<char> queued;
   std::vector<int> cursor;
@@ -125,7 +128,14 @@ PaveFrontResult pave_front(const std::vector<std::vector<Vec2>>& loops, const Pa
     queued[id] = 0;
     if (!m.loops[id].alive) continue;
     if (m.quads.size() > max_quads)
-      fail(m, fmt::format("no convergence after {} quads ({} rows)", m.quads.size(), st.rows));
+      fail(m, fmt::format("no convergence after {} quads ({} rows; about {} expected)", m.quads.size(), st.rows, expected));
+    if (thread_cpu_seconds() > opt.cpu_deadline)
+      fail(m, fmt::format("the time budget ran out after {} quads ({} rows; about {} expected)", m.quads.size(), st.rows,
+                          expected));
+    if (m.quads.size() >= next_progress) {
+      if (opt.progress) opt.progress(m.quads.size(), expected);
+      next_progress += 1000;
+    }
     const int size = m.loops[id].size;
     if (size <= 16 && closable(m, id)) {
       if (close_loop(m, id, size <= 6 ? 0.2 : size <= 10 ? 0.35 : 0.45, st)) continue;

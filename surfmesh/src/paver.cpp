@@ -14,6 +14,7 @@
 #include "detail/paver.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <fmt/format.h>
 #include <cstdint>
@@ -466,6 +467,23 @@ std::vector<Quad> pave_loops(const SurfaceDomain& dom, ModelMesh& mesh, const st
       const double R = dom.sphere_radius();
       front.size_scale = [R](Vec2 x) { return 1 + dot(x, x) / (4 * R * R); };
     }
+    // bounded time: 0.5 s plus 3 ms (CPU) per expected quad for all variants together (the expected count is the
+    // face's 2-D area over its mean boundary edge squared), with progress lines on long faces
+    {
+      double area = 0, len = 0;
+      std::size_t nb = 0;
+      for (const auto& L : loops) {
+        area += L.signed_area;
+        len += closed_length(L.uv);
+        nb += L.uv.size();
+      }
+      const double e = len / static_cast<double>(std::max<std::size_t>(1, nb));
+      const double expected = std::abs(area) / std::max(1e-300, e * e);
+      front.cpu_deadline = thread_cpu_seconds() + opt.budget_seconds + opt.budget_per_quad * expected;
+      front.progress = [s](std::size_t quads, std::size_t expect) {
+        log::info("surfmesh", "pave surface {}: {} quads so far (about {} expected)", s, quads, expect);
+      };
+    }
     std::vector<PaveFrontOptions> variants(5, front);
     for (std::size_t v = 2; v < variants.size(); ++v) variants[v].row_smooth_sweeps = 2;
     for (std::size_t v : {1, 3, 4}) variants[v].open_at_sharpest = !opt.front.open_at_sharpest;
@@ -511,7 +529,14 @@ std::vector<Quad> pave_loops(const SurfaceDomain& dom, ModelMesh& mesh, const st
                 s, first_reason, e.what());
     }
   }
-  LocalQuads ind = indirect_pave_loops(dom, loops);
+  LocalQuads ind;
+  try {
+    ind = indirect_pave_loops(dom, loops);
+  } catch (const MeshError& e) {
+    if (!opt.advancing_front) throw;
+    throw MeshError(fmt::format("{} (tried: advancing-front paving in 5 variants, which failed, then the indirect method)",
+                                e.what()));
+  }
   std::vector<Quad> out = commit(dom, mesh, ind);
   record(s, PaveMethod::Indirect);
   if (used) *used = PaveMethod::Indirect;

@@ -31,27 +31,40 @@ SurfaceDomain::SurfaceDomain(const geom::Model& model, int surface) : model_(&mo
     sense_ = R > 0 ? 1 : -1;
     // mean direction of the face (area-weighted samples inside the trimmed face)
     Vec3 mean;
+    std::vector<Vec3> dirs;
     const int K = 24;
-    for (int i = 0; i < K; ++i)
-      for (int j = 0; j < K; ++j) {
-        double u = b.u0 + (b.u1 - b.u0) * (i + 0.5) / K, v = b.v0 + (b.v1 - b.v0) * (j + 0.5) / K;
-        if (model.classify_uv(surface, u, v) == geom::PointClass::Out) continue;
-        auto d = model.surface_derivatives(surface, u, v);
-        double w = norm(cross(d[0], d[1]));
-        mean += normalized(model.surface_point(surface, u, v) - origin_) * w;
-      }
-    sphere_ = true;
-    Vec3 axis = normalized(mean);
     double sum_w = 0;
     for (int i = 0; i < K; ++i)
       for (int j = 0; j < K; ++j) {
         double u = b.u0 + (b.u1 - b.u0) * (i + 0.5) / K, v = b.v0 + (b.v1 - b.v0) * (j + 0.5) / K;
         if (model.classify_uv(surface, u, v) == geom::PointClass::Out) continue;
         auto d = model.surface_derivatives(surface, u, v);
-        sum_w += norm(cross(d[0], d[1]));
+        double w = norm(cross(d[0], d[1]));
+        const Vec3 dir = normalized(model.surface_point(surface, u, v) - origin_);
+        mean += dir * w;
+        sum_w += w;
+        dirs.push_back(dir);
       }
-    closed_sphere_ = norm(mean) < 0.2 * sum_w || model.surface_area(surface) > 0.9 * 4 * std::numbers::pi * radius_ * radius_;
-    if (norm(axis) == 0) axis = {0, 0, 1};
+    sphere_ = true;
+    // a whole sphere: no boundary but seams (a zone symmetric about its equator also has a mean of about 0)
+    closed_sphere_ = true;
+    for (const auto& loop : model.surface_loops(surface))
+      for (const auto& cu : loop)
+        if (!model.curve_is_seam(cu.curve)) closed_sphere_ = false;
+    // the projection axis: the mean direction, unless a coordinate axis keeps the face closer to it (the
+    // projection is singular at the antipode of the axis, which must stay off the face: an equatorial zone's
+    // mean is about 0 and any axis in its equator plane has its antipode on the face)
+    auto spread = [&](const Vec3& a) {
+      double c = 1;
+      for (const Vec3& d : dirs) c = std::min(c, hexloom::dot(d, a));
+      return c;  // cosine of the largest angle from a
+    };
+    Vec3 axis = norm(mean) > 1e-9 * std::max(1e-300, sum_w) ? normalized(mean) : Vec3{0, 0, 1};
+    if (!closed_sphere_ && norm(mean) < 0.5 * sum_w) {
+      double best = spread(axis);
+      for (Vec3 c : {Vec3{1, 0, 0}, Vec3{-1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, -1, 0}, Vec3{0, 0, 1}, Vec3{0, 0, -1}})
+        if (double sc = spread(c); sc > best + 1e-6) best = sc, axis = c;
+    }
     n_ = axis * static_cast<double>(sense_);
     Vec3 t = std::abs(axis.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
     e1_ = normalized(cross(t, axis));

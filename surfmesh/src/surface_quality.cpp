@@ -43,7 +43,10 @@ SurfaceQuality surface_quality(const geom::Model& model, const ModelMesh& mesh, 
       c += p[k] * 0.25;
       ++valence[quad[k].v];
     }
-    Vec3 n = dom.planar() ? dom.normal({}) : dom.normal(dom.to2d(c));
+    // spheres: the radial direction (a 2-D round trip is ill-conditioned near the antipode of the domain's axis)
+    Vec3 n = dom.planar()   ? dom.normal({})
+             : dom.sphere() ? normalized(c - dom.sphere_center()) * static_cast<double>(dom.sphere_sense())
+                            : dom.normal(dom.to2d(c));
     double sj = quad_scaled_jacobian_about(p, n);
     double sh = sj > 0 ? quality::quad_shape(p) : 0;
     if (sj <= 0) ++q.inverted;

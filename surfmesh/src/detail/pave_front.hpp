@@ -7,6 +7,8 @@
 /// closure of the last small loops, topological cleanup and smoothing. Works in the 2-D domain of a
 /// face; the caller places the nodes on the surface.
 #include <array>
+#include <ctime>
+#include <limits>
 #include <functional>
 #include <string>
 #include <vector>
@@ -15,6 +17,13 @@
 #include "hexloom/core/error.hpp"
 
 namespace hexloom::surfmesh::detail {
+
+/// CPU time of the calling thread in seconds.
+inline double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 /// Settings of the advancing-front paver (angles in degrees).
 struct PaveFrontOptions {
@@ -41,6 +50,15 @@ struct PaveFrontOptions {
   /// A circular row that fails opens at the sharpest nodes near the problem (else at the problem node
   /// and the node opposite); row ends may then be as flat as 170 degrees (else 160).
   bool open_at_sharpest = true;
+  /// Bounded time (issue 13): the paver fails ("the time budget ... ran out") once the calling thread's CPU
+  /// time (thread_cpu_seconds(), not the wall clock, so a loaded machine does not change the result) passes
+  /// this; pave_loops sets it from the expected quad count of the face, shared by all variants.
+  double cpu_deadline = std::numeric_limits<double>::infinity();
+  /// Quad budget: the paver fails when it has made more than this many times the expected quad count (face
+  /// area over the mean boundary edge squared) plus 4 per boundary node (a front that no longer converges).
+  double quad_budget_factor = 6.0;
+  /// Called every 1,000 quads on faces expected to have more than 5,000 (progress on long faces).
+  std::function<void(std::size_t quads, std::size_t expected)> progress;
 };
 
 /// What the paver did (for reports and tests).

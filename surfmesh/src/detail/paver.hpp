@@ -20,6 +20,10 @@ struct PaveOptions {
   /// indirect mesh is used if it meets both, or if both are poor and its minimum is higher.
   double compare_below = 0.3;
   double compare_mean_below = 0.8;
+  /// CPU time budget of the advancing front on one face (all its variants): budget_seconds + budget_per_quad x
+  /// the expected quad count; past it the indirect method meshes the face.
+  double budget_seconds = 0.5;
+  double budget_per_quad = 3e-3;
   PaveFrontOptions front;
 };
 

@@ -23,10 +23,14 @@ struct CurveTarget {
 /// @pre factor > 0
 double auto_size(const geom::Model& model, double factor = 5.0);
 
+/// Total turning of a curve's tangent in radians (0 for lines; 2 pi for a full circle), from 32 samples.
+double curve_turning(const geom::Model& model, int curve);
+
 /// Requested intervals of a curve, by priority: a hard or soft curve count; a curve size; a count set
 /// on a surface of the curve (max over them), then on a volume; the mean size of the surfaces that set
 /// one, else of the volumes (CUBIT's averaging); `default_size`; the automatic size. A meshed curve is
-/// fixed at its current count.
+/// fixed at its current count. Automatic sizes (size auto, or no size) follow curvature: at least
+/// `specs.arc_intervals` intervals per quarter turn of the curve's tangent (curve_turning()).
 CurveTarget curve_target(const geom::Model& model, const ModelMesh& mesh, const MeshSpecs& specs, int curve);
 
 /// Arc-length positions (0..length, both ends included) of the n+1 nodes of a curve: equal spacing, or

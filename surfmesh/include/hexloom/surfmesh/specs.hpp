@@ -56,6 +56,10 @@ struct MeshSpecs {
   /// Size for curves nothing else sizes (`set auto size default`); if unset, the automatic size at
   /// factor 5 (see auto_size()).
   std::optional<double> default_size;
+  /// Curvature sizing of the automatic sizes (`size auto`, or no size at all): a curve gets at least this many
+  /// intervals per quarter turn of its tangent (a fillet or a small hole gets enough intervals; a full circle
+  /// 4 x this); 0 turns it off. Explicit sizes and counts are left as they are.
+  int arc_intervals = 2;
 };
 
 /// One line of `mesh surface` output.
