@@ -502,8 +502,16 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
           throw ExodusError(fmt::format("sideset {}: surface {} has no adjacent hex in an exported block", id, g.id));
         for (const Quad& q : iq->second) {
           auto [elem, side] = side_of(q);
+          if (elem == 0)  // no hex has it: the front (side 1) of a shell on it
+            for (const FaceElem& fe2 : face_elems)
+              if (fe2.shell && face_key(fe2.nodes) == face_key(q)) {
+                elem = fe2.elem;
+                side = 1;
+                break;
+              }
           if (elem == 0)
-            throw ExodusError(fmt::format("sideset {}: surface {} has no adjacent hex in an exported block", id, g.id));
+            throw ExodusError(fmt::format("sideset {}: surface {} has no adjacent hex or shell in an exported block",
+                                          id, g.id));
           ss.elems.push_back(elem);
           ss.sides.push_back(side);
         }
