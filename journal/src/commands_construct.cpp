@@ -30,14 +30,6 @@ void created(const char* what, const std::vector<int>& ids) {
   log::info("geom", "Created {}{} {}", what, ids.size() == 1 ? "" : "s", id_list(ids));
 }
 
-Vec3 three(Args& a, const char* what) {
-  Vec3 v;
-  v.x = a.number(what);
-  v.y = a.number(what);
-  v.z = a.number(what);
-  return v;
-}
-
 /// `[vertex] <ids>`: vertex ids in the order written, repeats kept (`1 2 3`, `1,2,3`, `1 to 4`, `1 2 3 1`);
 /// other forms (`all`, names, `in ...`) go through the session's entity lists.
 std::vector<int> vertex_ids(Session& s, Args& a) {
@@ -66,9 +58,9 @@ geom::Plane plane_spec(Session& s, Args& a, const std::string& cmd) {
     double off = a.accept("offset") ? a.number("offset") : 0.0;
     pl = geom::Plane::axis_plane(static_cast<geom::Axis>(k), off);
   } else if (k == 3) {
-    Vec3 n = three(a, "plane normal");
+    Vec3 n = three_numbers(a, "plane normal");
     if (norm(n) == 0) throw JournalError(fmt::format("{}: the plane normal is zero", cmd));
-    if (a.accept("point")) pl = geom::Plane::through(three(a, "plane point"), n);
+    if (a.accept("point")) pl = geom::Plane::through(three_numbers(a, "plane point"), n);
     else pl = geom::Plane::general(n, a.accept("offset") ? a.number("offset") : 0.0);
   } else if (k == 4) {
     int v[3];
@@ -104,7 +96,7 @@ geom::SweepPath sweep_path(Session& s, Args& a, const std::string& cmd) {
                       "angle", "switchside", "reverse", "keep", "rigid", "make_solid"});
     if (k == 0 || k == 1) {
       p.kind = geom::SweepPath::Kind::Vector;
-      p.vector = three(a, "sweep vector");
+      p.vector = three_numbers(a, "sweep vector");
       have = true;
     } else if (k == 2) {
       p.kind = geom::SweepPath::Kind::Perpendicular;
@@ -125,8 +117,8 @@ geom::SweepPath sweep_path(Session& s, Args& a, const std::string& cmd) {
         p.point = {};
         p.axis = geom::axis_vector(static_cast<geom::Axis>(w % 3));
       } else {
-        p.point = three(a, "axis point");
-        p.axis = three(a, "axis direction");
+        p.point = three_numbers(a, "axis point");
+        p.axis = three_numbers(a, "axis direction");
       }
       have = true;
     } else if (k >= 6 && k <= 8) {
@@ -223,7 +215,7 @@ void register_construct_commands(std::vector<CommandDef>& t) {
                    while (!a.done()) {
                      int w = a.choose({"radius", "normal", "full"});
                      if (w == 0) r = a.number("radius");
-                     else if (w == 1) n = three(a, "normal");
+                     else if (w == 1) n = three_numbers(a, "normal");
                      else if (w == 2) full = true;
                      else a.unexpected("radius, normal or full");
                    }
@@ -234,8 +226,8 @@ void register_construct_commands(std::vector<CommandDef>& t) {
                    double a0 = 0, a1 = 360;
                    while (!a.done()) {
                      int w = a.choose({"center", "normal", "start", "stop"});
-                     if (w == 0) { a.accept("location"); c = three(a, "center"); }
-                     else if (w == 1) n = three(a, "normal");
+                     if (w == 0) { a.accept("location"); c = three_numbers(a, "center"); }
+                     else if (w == 1) n = three_numbers(a, "normal");
                      else if (w == 2) { a.accept("angle"); a0 = a.number("start angle"); }
                      else if (w == 3) { a.accept("angle"); a1 = a.number("stop angle"); }
                      else a.unexpected("center, normal, start angle or stop angle");
@@ -263,9 +255,9 @@ void register_construct_commands(std::vector<CommandDef>& t) {
                        c = s.model.vertex_position(v);
                      } else {
                        a.accept("location");
-                       c = three(a, "center");
+                       c = three_numbers(a, "center");
                      }
-                   } else if (w == 2) n = three(a, "normal");
+                   } else if (w == 2) n = three_numbers(a, "normal");
                    else if (w >= 3) n = geom::axis_vector(static_cast<geom::Axis>(w - 3));
                    else a.unexpected("radius, center, normal or a plane");
                  }

@@ -59,14 +59,6 @@ Axis axis_word(Args& a, const char* what) {
   return static_cast<Axis>(i);
 }
 
-Vec3 three_numbers(Args& a, const char* what) {
-  Vec3 v;
-  v.x = a.number(what);
-  v.y = a.number(what);
-  v.z = a.number(what);
-  return v;
-}
-
 /// The transform part of `<entities> [copy] move|rotate|reflect|scale ...`.
 void transform(Session& s, Args& a, const EntityList& e, int op) {
   const std::string cmd = a.command();
@@ -176,6 +168,15 @@ void transform(Session& s, Args& a, const EntityList& e, int op) {
 void primitive_done(Session& s, int v) { created(s, {v}); }
 
 }  // namespace
+
+Vec3 three_numbers(Args& a, const char* what) {
+  Vec3 v;
+  v.x = a.number(what);
+  v.y = a.number(what);
+  v.z = a.number(what);
+  return v;
+}
+
 
 void register_geometry_commands(std::vector<CommandDef>& t) {
   t.push_back({{"brick"}, "[create] brick {x|width} <w> [{y|depth} <d>] [{z|height} <h>]",

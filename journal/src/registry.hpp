@@ -17,4 +17,6 @@ void register_group_commands(std::vector<CommandDef>& t);
 /// Entity type from a word ("vol", "surface", ...), or nullopt.
 std::optional<geom::EntityType> entity_word(const Token& t);
 std::string entity_name(geom::EntityType t);
+/// Three numbers (x y z) of a command, each named `what` in an error.
+Vec3 three_numbers(Args& a, const char* what);
 }  // namespace hexloom::journal::detail

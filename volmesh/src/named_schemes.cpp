@@ -5,6 +5,7 @@
 
 #include "hexloom/core/error.hpp"
 #include "hexloom/surfmesh/curve_mesher.hpp"
+#include "hexloom/surfmesh/surface_mesher.hpp"
 
 namespace hexloom::volmesh::detail {
 
@@ -61,6 +62,17 @@ NamedSchemeResult mesh_named_scheme(const geom::Model& model, ModelMesh& mesh, c
     default: break;
   }
   throw MeshError(fmt::format("volume {}: not a named scheme", v));
+}
+
+std::unordered_map<std::uint32_t, NodeId> start_from_boundary(const geom::Model& model, const ModelMesh& mesh, int v,
+                                                              NamedSchemeResult& r) {
+  r.boundary = surfmesh::volume_boundary_quads(model, mesh, v, r.l2g);
+  std::unordered_map<std::uint32_t, NodeId> g2l;
+  for (NodeId l : id_range<NodeId>(r.boundary.num_nodes())) {
+    r.hexes.add_node(r.boundary.position(l), r.boundary.node_owner(l));
+    g2l[r.l2g[l.idx()].v] = l;
+  }
+  return g2l;
 }
 
 }  // namespace hexloom::volmesh::detail

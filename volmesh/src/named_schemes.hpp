@@ -3,7 +3,9 @@
 // mesh_volumes.cpp calls mesh_named_scheme() from one dispatch hook and keeps the result as it keeps its own
 // schemes' hexes (check_valid against the boundary, inversion check, store_volume, summary line).
 #include <cstddef>
+#include <cstdint>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "hexloom/geom/model.hpp"
@@ -45,6 +47,11 @@ NamedSchemeResult sphere_volume(const geom::Model& model, ModelMesh& mesh, const
                                 const SchemeOptions& options);
 NamedSchemeResult submap_volume(const geom::Model& model, ModelMesh& mesh, const surfmesh::MeshSpecs& specs, int v);
 NamedSchemeResult tetmesh_volume(const geom::Model& model, ModelMesh& mesh, const surfmesh::MeshSpecs& specs, int v);
+
+/// Start a hex scheme's result: r.boundary and r.l2g from the volume's meshed surfaces (volume_boundary_quads), the
+/// boundary nodes as the first nodes of r.hexes. @return the local node of each boundary ModelMesh node (by id).
+std::unordered_map<std::uint32_t, NodeId> start_from_boundary(const geom::Model& model, const ModelMesh& mesh, int v,
+                                                              NamedSchemeResult& r);
 
 /// The mesh size for a volume: its size, else its interval count over the mean curve length, else the default or
 /// automatic size (as the curve mesher sizes curves).

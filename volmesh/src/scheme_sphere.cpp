@@ -187,13 +187,8 @@ NamedSchemeResult sphere_volume(const geom::Model& model, ModelMesh& mesh, const
   std::map<std::array<int, 3>, NodeId> inner_nodes;
   if (hollow) inner_nodes = sphere_surface(model, mesh, v, faces[1], m, r.messages);
 
-  r.boundary = surfmesh::volume_boundary_quads(model, mesh, v, r.l2g);
+  const std::unordered_map<std::uint32_t, NodeId> g2l = start_from_boundary(model, mesh, v, r);
   HexMesh& hm = r.hexes;
-  std::unordered_map<std::uint32_t, NodeId> g2l;
-  for (NodeId l : id_range<NodeId>(r.boundary.num_nodes())) {
-    hm.add_node(r.boundary.position(l), r.boundary.node_owner(l));
-    g2l[r.l2g[l.idx()].v] = l;
-  }
   auto local = [&](NodeId g) {
     auto it = g2l.find(g.v);
     if (it == g2l.end()) throw MeshError(fmt::format("volume {}: a sphere node is not on its boundary mesh", v));

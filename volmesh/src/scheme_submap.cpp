@@ -274,12 +274,7 @@ NamedSchemeResult submap_volume(const geom::Model& model, ModelMesh& mesh, const
     mesh.surface_quads[f] = quads;
     r.messages.push_back(fmt::format("surface {}: submap (the volume's slabs), {} quads", f, quads.size()));
   }
-  r.boundary = surfmesh::volume_boundary_quads(model, mesh, v, r.l2g);
-  std::unordered_map<std::uint32_t, NodeId> g2l;
-  for (NodeId l : id_range<NodeId>(r.boundary.num_nodes())) {
-    r.hexes.add_node(r.boundary.position(l), r.boundary.node_owner(l));
-    g2l[r.l2g[l.idx()].v] = l;
-  }
+  const std::unordered_map<std::uint32_t, NodeId> g2l = start_from_boundary(model, mesh, v, r);
   std::unordered_map<std::uint32_t, NodeId> interior;
   for (const Hex& h : hexes) {
     Hex l;

@@ -307,13 +307,8 @@ NamedSchemeResult tetprimitive_volume(const geom::Model& model, ModelMesh& mesh,
     }
 
   NamedSchemeResult& r = out;
-  r.boundary = surfmesh::volume_boundary_quads(model, mesh, v, r.l2g);
+  const std::unordered_map<std::uint32_t, NodeId> g2l = start_from_boundary(model, mesh, v, r);
   HexMesh& hm = r.hexes;
-  std::unordered_map<std::uint32_t, NodeId> g2l;
-  for (NodeId l : id_range<NodeId>(r.boundary.num_nodes())) {
-    hm.add_node(r.boundary.position(l), r.boundary.node_owner(l));
-    g2l[r.l2g[l.idx()].v] = l;
-  }
   std::unordered_map<Key, NodeId, KeyHash> node_of;
   // the surface patches: block a's face where the axis toward the opposite slot s is 0
   for (int s = 0; s < 4; ++s) {
