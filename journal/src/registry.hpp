@@ -13,6 +13,8 @@ void register_construct_commands(std::vector<CommandDef>& t);
 /// `delete vertex|curve|surface <ids>`: free vertices and curves, sheet surfaces (commands_construct.cpp).
 void delete_free_entities(Session& s, const EntityList& e);
 void register_group_commands(std::vector<CommandDef>& t);
+/// `tweak curve ... fillet|chamfer`, `modify curve ... blend` (commands_tweak.cpp).
+void register_tweak_commands(std::vector<CommandDef>& t);
 
 /// Entity type from a word ("vol", "surface", ...), or nullopt.
 std::optional<geom::EntityType> entity_word(const Token& t);

@@ -53,6 +53,7 @@ const std::vector<CommandDef>& command_table() {
     detail::register_fe_commands(t);
     detail::register_construct_commands(t);
     detail::register_group_commands(t);
+    detail::register_tweak_commands(t);
     return t;
   }();
   return table;
