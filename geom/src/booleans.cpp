@@ -4,6 +4,9 @@
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepAlgoAPI_Fuse.hxx>
 #include <BRepTools_History.hxx>
+#include <BRep_Builder.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS_Shell.hxx>
 #include <ShapeUpgrade_UnifySameDomain.hxx>
 #include <Standard_Failure.hxx>
 #include <TopTools_ListOfShape.hxx>
@@ -14,7 +17,7 @@
 #include <functional>
 
 #include "hexloom/core/log.hpp"
-#include "model_impl.hpp"
+#include "sheet_detail.hpp"
 
 namespace hexloom::geom {
 
@@ -50,6 +53,31 @@ void check_done(BRepAlgoAPI_BuilderAlgo& op, const std::string& cmd) {
   if (!op.IsDone() || op.HasErrors()) throw GeometryError(fmt::format("{}: the boolean operation failed", cmd));
 }
 
+/// Sheets and solids do not unite: refuse a mix, naming the two volumes.
+void require_one_kind(const Model::Impl& m, const std::vector<int>& vols, const char* cmd) {
+  for (int v : vols)
+    if (m.is_sheet(v) != m.is_sheet(vols[0]))
+      throw GeometryError(fmt::format("{}: volume {} is {} and volume {} is {}; sheets and solids do not {}", cmd,
+                                      vols[0], m.is_sheet(vols[0]) ? "a sheet body" : "a solid", v,
+                                      m.is_sheet(v) ? "a sheet body" : "a solid", cmd));
+}
+
+bool any_sheet(const Model::Impl& m, const std::vector<int>& vols) {
+  for (int v : vols)
+    if (m.is_sheet(v)) return true;
+  return false;
+}
+
+/// One face, or a shell of every face of the images (the imprinted sheet stays one body).
+TopoDS_Shape sheet_of(const TopTools_ListOfShape& faces) {
+  if (faces.Extent() == 1) return faces.First();
+  BRep_Builder bb;
+  TopoDS_Shell sh;
+  bb.MakeShell(sh);
+  for (const TopoDS_Shape& f : faces) bb.Add(sh, f);
+  return sh;
+}
+
 TopTools_ListOfShape list_of(const Model::Impl& m, const std::vector<int>& vols) {
   TopTools_ListOfShape l;
   for (int v : vols) l.Append(m.solid(v));
@@ -67,6 +95,12 @@ std::vector<int> Model::subtract(const std::vector<int>& tools_in, const std::ve
   for (int t : tools)
     if (std::binary_search(blanks.begin(), blanks.end(), t))
       throw GeometryError(fmt::format("subtract: volume {} is both tool and blank", t));
+  for (int b : blanks)
+    if (!m.is_sheet(b))
+      for (int t : tools)
+        if (m.is_sheet(t))
+          throw GeometryError(fmt::format("subtract: volume {} is a sheet body and takes nothing away from the solid "
+                                          "volume {} (cut the solid with 'webcut ... with sheet')", t, b));
   std::map<int, std::unique_ptr<BRepAlgoAPI_Cut>> cuts;
   CopySet cs;
   std::vector<NewVolume> added;
@@ -81,7 +115,7 @@ std::vector<int> Model::subtract(const std::vector<int>& tools_in, const std::ve
       cut->SetRunParallel(Standard_False);
       cut->Build();
       check_done(*cut, fmt::format("subtract from volume {}", b));
-      auto pieces = solids_of(cut->Shape());  // P5: a COMPOUND
+      auto pieces = detail::pieces_of(cut->Shape(), m.is_sheet(b));  // P5: a COMPOUND
       if (pieces.empty()) throw GeometryError(fmt::format("subtract: nothing is left of volume {}", b));
       for (size_t k = 0; k < pieces.size(); ++k) {
         bool reuse = !o.keep && k == 0;
@@ -119,6 +153,8 @@ std::vector<int> Model::unite(const std::vector<int>& vin, const BooleanOptions&
   m.check_volumes(vin, "unite");
   auto vols = unique_sorted(vin);
   if (vols.size() < 2) throw GeometryError("unite: need at least two volumes");
+  const bool sheets = m.is_sheet(vols[0]);
+  require_one_kind(m, vols, "unite");
   BRepAlgoAPI_Fuse fuse;
   ShapeUpgrade_UnifySameDomain usd;
   CopySet cs;
@@ -135,7 +171,7 @@ std::vector<int> Model::unite(const std::vector<int>& vin, const BooleanOptions&
     check_done(fuse, "unite");
     usd.Initialize(fuse.Shape(), Standard_True, Standard_True, Standard_False);
     usd.Build();
-    auto pieces = solids_of(usd.Shape());
+    auto pieces = detail::pieces_of(usd.Shape(), sheets);
     if (pieces.empty()) throw GeometryError("unite: empty result");
     bool reuse = !o.keep && o.unite_keeps_lowest_id;
     int body = reuse ? m.vols.at(vols[0]).body : m.fresh_body();
@@ -183,7 +219,7 @@ std::vector<int> Model::intersect(const std::vector<int>& vin, const BooleanOpti
       acc = c->Shape();
       steps.push_back(std::move(c));
     }
-    auto pieces = solids_of(acc);
+    auto pieces = detail::pieces_of(acc, any_sheet(m, vols));
     if (pieces.empty()) throw GeometryError("intersect: the volumes do not overlap (empty result)");
     int body = o.keep ? m.fresh_body() : m.vols.at(vols[0]).body;
     for (size_t k = 0; k < pieces.size(); ++k) {
@@ -229,6 +265,13 @@ void Model::imprint(const std::vector<int>& vin) {
     gf.Build();
     check_done(gf, "imprint");
     for (int v : vols) {
+      if (m.is_sheet(v)) {  // the images of its faces, one body
+        TopTools_ListOfShape faces;
+        for (TopExp_Explorer ex(m.solid(v), TopAbs_FACE); ex.More(); ex.Next()) bop_images(gf, ex.Current(), faces);
+        if (faces.IsEmpty()) throw GeometryError(fmt::format("imprint: nothing is left of sheet volume {}", v));
+        added.push_back({v, m.vols.at(v).body, cs.add(sheet_of(faces), {v}), {}});
+        continue;
+      }
       TopTools_ListOfShape imgs;
       bop_images(gf, m.solid(v), imgs);
       auto sols = imgs.IsEmpty() ? std::vector<TopoDS_Shape>{} : solids_of(imgs.First());

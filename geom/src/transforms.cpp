@@ -15,7 +15,7 @@
 #include <memory>
 #include <set>
 
-#include "model_impl.hpp"
+#include "sheet_detail.hpp"
 
 namespace hexloom::geom {
 
@@ -58,13 +58,13 @@ std::vector<int> run(Model& model, Model::Impl& m, std::vector<int> vols, const 
             if (!l.IsEmpty()) order.push_back(TopoDS::Face(l.First()));
           } catch (const Standard_Failure&) {
           }
-      added.push_back({nv, body_map[b], solids_of(ops[v]->Shape()).front(), order});
+      added.push_back({nv, body_map[b], detail::one_piece(ops[v]->Shape(), m.is_sheet(v), cmd), order});
       out.push_back(nv);
     }
     m.commit({}, added);
     return out;
   }
-  for (int v : vols) added.push_back({v, m.vols.at(v).body, solids_of(ops[v]->Shape()).front(), {}});
+  for (int v : vols) added.push_back({v, m.vols.at(v).body, detail::one_piece(ops[v]->Shape(), m.is_sheet(v), cmd), {}});
   m.commit(vols, added, [&](int ov, const TopoDS_Shape& old, TopTools_ListOfShape& imgs) {
     try {
       for (const TopoDS_Shape& s : ops.at(ov)->Modified(old)) imgs.Append(s);

@@ -12,12 +12,11 @@
 #include <algorithm>
 #include <fmt/format.h>
 
-#include "model_impl.hpp"
+#include "sheet_detail.hpp"
 
 namespace hexloom::geom {
 
-namespace {
-/// Split volumes with a tool face; `score` orders the pieces of a volume (highest keeps the volume id).
+namespace detail {
 std::vector<int> split_volumes(Model& model, Model::Impl& m, const std::vector<int>& vin, const char* cmd,
                                const std::function<TopoDS_Shape(int volume)>& tool_for,
                                const std::function<double(const TopoDS_Shape& piece)>& score, const WebcutOptions& o) {
@@ -40,7 +39,11 @@ std::vector<int> split_volumes(Model& model, Model::Impl& m, const std::vector<i
       sp->SetRunParallel(Standard_False);
       sp->Build();
       if (!sp->IsDone() || sp->HasErrors()) throw GeometryError(fmt::format("{}: splitting volume {} failed", cmd, v));
-      auto pieces = solids_of(sp->Shape());
+      const bool sheet = m.is_sheet(v);
+      TopTools_MapOfShape cuts;
+      if (sheet)
+        for (const TopoDS_Shape& e : sp->SectionEdges()) cuts.Add(e);
+      auto pieces = pieces_of(sp->Shape(), sheet, cuts);
       if (pieces.size() < 2) continue;  // the tool misses the volume: unchanged
       std::vector<std::pair<double, TopoDS_Shape>> sided;
       for (auto& p : pieces) sided.push_back({score(p), p});
@@ -74,7 +77,9 @@ std::vector<int> split_volumes(Model& model, Model::Impl& m, const std::vector<i
   if (o.merge && out.size() >= 2) model.merge(out);
   return out;
 }
-}  // namespace
+}  // namespace detail
+
+using detail::split_volumes;
 
 std::vector<int> Model::webcut(const std::vector<int>& vin, const Plane& plane, const WebcutOptions& o) {
   const Vec3 n = normalized(plane.normal);

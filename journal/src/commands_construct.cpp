@@ -49,43 +49,6 @@ std::vector<int> vertex_ids(Session& s, Args& a) {
   return out;
 }
 
-/// A plane: `xplane|yplane|zplane [offset d]`, `normal nx ny nz [offset d | point x y z]`,
-/// `vertex a b c`, `surface s`.
-geom::Plane plane_spec(Session& s, Args& a, const std::string& cmd) {
-  int k = a.choose({"xplane", "yplane", "zplane", "normal", "vertex", "surface"});
-  geom::Plane pl;
-  if (k >= 0 && k < 3) {
-    double off = a.accept("offset") ? a.number("offset") : 0.0;
-    pl = geom::Plane::axis_plane(static_cast<geom::Axis>(k), off);
-  } else if (k == 3) {
-    Vec3 n = three_numbers(a, "plane normal");
-    if (norm(n) == 0) throw JournalError(fmt::format("{}: the plane normal is zero", cmd));
-    if (a.accept("point")) pl = geom::Plane::through(three_numbers(a, "plane point"), n);
-    else pl = geom::Plane::general(n, a.accept("offset") ? a.number("offset") : 0.0);
-  } else if (k == 4) {
-    int v[3];
-    for (int i = 0; i < 3; ++i) {
-      if (i > 0) a.accept("vertex");
-      v[i] = a.integer("vertex id");
-      if (!s.model.exists(EntityType::Vertex, v[i])) throw JournalError(fmt::format("{}: vertex {} does not exist", cmd, v[i]));
-    }
-    Vec3 p0 = s.model.vertex_position(v[0]), p1 = s.model.vertex_position(v[1]), p2 = s.model.vertex_position(v[2]);
-    if (norm(cross(p1 - p0, p2 - p0)) == 0)
-      throw JournalError(fmt::format("{}: vertices {} {} {} are collinear; they do not define a plane", cmd, v[0], v[1], v[2]));
-    pl = geom::Plane::from_points(p0, p1, p2);
-    if (a.accept("offset")) pl.point = pl.point + pl.normal * a.number("offset");
-  } else if (k == 5) {
-    int id = a.integer("surface id");
-    if (!s.model.exists(EntityType::Surface, id)) throw JournalError(fmt::format("{}: surface {} does not exist", cmd, id));
-    auto p = s.model.surface_plane(id);
-    if (!p) throw JournalError(fmt::format("{}: surface {} is not planar", cmd, id));
-    pl = *p;
-  } else {
-    a.unexpected("xplane, yplane, zplane, normal, vertex or surface");
-  }
-  return pl;
-}
-
 /// The path of `sweep surface|curve <ids> ...`.
 geom::SweepPath sweep_path(Session& s, Args& a, const std::string& cmd) {
   geom::SweepPath p;
@@ -155,6 +118,44 @@ void require_unmeshed_surfaces(Session& s, const std::vector<int>& surfaces, con
 }
 
 }  // namespace
+
+/// A plane: `xplane|yplane|zplane [offset d]`, `normal nx ny nz [offset d | point x y z]`,
+/// `vertex a [vertex] b [vertex] c [offset d]`, `surface s` (an id or a name).
+geom::Plane plane_spec(Session& s, Args& a, const std::string& cmd) {
+  int k = a.choose({"xplane", "yplane", "zplane", "normal", "vertex", "surface"});
+  geom::Plane pl;
+  if (k >= 0 && k < 3) {
+    double off = a.accept("offset") ? a.number("offset") : 0.0;
+    pl = geom::Plane::axis_plane(static_cast<geom::Axis>(k), off);
+  } else if (k == 3) {
+    Vec3 n = three_numbers(a, "plane normal");
+    if (norm(n) == 0) throw JournalError(fmt::format("{}: the plane normal is zero", cmd));
+    if (a.accept("point")) pl = geom::Plane::through(three_numbers(a, "plane point"), n);
+    else pl = geom::Plane::general(n, a.accept("offset") ? a.number("offset") : 0.0);
+  } else if (k == 4) {
+    int v[3];
+    for (int i = 0; i < 3; ++i) {
+      if (i > 0) a.accept("vertex");
+      v[i] = a.integer("vertex id");
+      if (!s.model.exists(EntityType::Vertex, v[i])) throw JournalError(fmt::format("{}: vertex {} does not exist", cmd, v[i]));
+    }
+    Vec3 p0 = s.model.vertex_position(v[0]), p1 = s.model.vertex_position(v[1]), p2 = s.model.vertex_position(v[2]);
+    if (norm(cross(p1 - p0, p2 - p0)) == 0)
+      throw JournalError(fmt::format("{}: vertices {} {} {} are collinear; they do not define a plane", cmd, v[0], v[1], v[2]));
+    pl = geom::Plane::from_points(p0, p1, p2);
+    if (a.accept("offset")) pl.point = pl.point + pl.normal * a.number("offset");
+  } else if (k == 5) {
+    auto ids = s.parse_ids(a, EntityType::Surface).ids;
+    if (ids.size() != 1) throw JournalError(fmt::format("{}: give one surface for the plane ({} given)", cmd, ids.size()));
+    const int id = ids[0];
+    auto p = s.model.surface_plane(id);
+    if (!p) throw JournalError(fmt::format("{}: surface {} is not planar", cmd, id));
+    pl = *p;
+  } else {
+    a.unexpected("xplane, yplane, zplane, normal, vertex or surface");
+  }
+  return pl;
+}
 
 void register_construct_commands(std::vector<CommandDef>& t) {
   t.push_back({{"create", "vertex"}, "create vertex [x] <x> [[y] <y> [[z] <z>]]",

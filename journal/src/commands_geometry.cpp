@@ -6,22 +6,14 @@
 
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
+#include "hexloom/geom/construct.hpp"
+#include "hexloom/geom/sheets.hpp"
 #include "registry.hpp"
 
 namespace hexloom::journal::detail {
 
 using geom::Axis;
 using geom::EntityType;
-
-namespace {
-
-void created(Session& s, const std::vector<int>& vols, const char* what = "Created") {
-  if (vols.empty()) return;
-  std::string list;
-  for (int v : vols) { if (!list.empty()) list += " "; list += std::to_string(v); }
-  log::info("geom", "{} volume{}: {}", what, vols.size() == 1 ? "" : "s", list);
-  (void)s;
-}
 
 /// Volumes of an entity list (bodies expand to their volumes).
 std::vector<int> volumes_of(Session& s, const EntityList& e, const std::string& cmd) {
@@ -39,6 +31,16 @@ void require_unmeshed(Session& s, const std::vector<int>& vols, const std::strin
       if (s.mesh.is_meshed(GeomRef::surface(f)))
         throw JournalError(fmt::format("{}: surface {} of volume {} is meshed; 'delete mesh' first", cmd, f, v));
   }
+}
+
+namespace {
+
+void created(Session& s, const std::vector<int>& vols, const char* what = "Created") {
+  if (vols.empty()) return;
+  std::string list;
+  for (int v : vols) { if (!list.empty()) list += " "; list += std::to_string(v); }
+  log::info("geom", "{} volume{}: {}", what, vols.size() == 1 ? "" : "s", list);
+  (void)s;
 }
 
 /// `[volume|body] <ids>`, body when no type word is given (CUBIT's boolean default).
@@ -59,10 +61,32 @@ Axis axis_word(Args& a, const char* what) {
   return static_cast<Axis>(i);
 }
 
+/// What a transform moves: volumes, bodies, or the sheet bodies of surfaces (`surface 1 move 0 -0.5`): a surface
+/// must be a sheet body's, and every surface of that sheet must be listed (a sheet moves as one body).
+std::vector<int> transform_targets(Session& s, const EntityList& e, const std::string& cmd) {
+  if (e.type != EntityType::Surface) return volumes_of(s, e, cmd);
+  std::vector<int> vols;
+  for (int f : e.ids) {
+    auto owners = s.model.surface_volumes(f);
+    if (owners.size() != 1 || !geom::is_sheet_volume(s.model, owners[0]))
+      throw JournalError(fmt::format("{}: surface {} belongs to the solid volume {}; only the surfaces of sheet bodies "
+                                     "move on their own (transform volume {})", cmd, f,
+                                     owners.empty() ? 0 : owners[0], owners.empty() ? 0 : owners[0]));
+    for (int g : s.model.volume_surfaces(owners[0]))
+      if (std::find(e.ids.begin(), e.ids.end(), g) == e.ids.end())
+        throw JournalError(fmt::format("{}: surface {} is one of the surfaces of sheet volume {} with surface {}; "
+                                       "transform volume {} (or list all its surfaces)", cmd, f, owners[0], g, owners[0]));
+    vols.push_back(owners[0]);
+  }
+  std::sort(vols.begin(), vols.end());
+  vols.erase(std::unique(vols.begin(), vols.end()), vols.end());
+  return vols;
+}
+
 /// The transform part of `<entities> [copy] move|rotate|reflect|scale ...`.
 void transform(Session& s, Args& a, const EntityList& e, int op) {
   const std::string cmd = a.command();
-  std::vector<int> vols = volumes_of(s, e, cmd);
+  std::vector<int> vols = transform_targets(s, e, cmd);
   geom::TransformOptions opt;
   if (op == 4) { opt.copy = true; op = a.choose({"move", "rotate", "reflect", "scale"}); }
   if (op < 0) {
@@ -305,14 +329,14 @@ void register_geometry_commands(std::vector<CommandDef>& t) {
   static const char* const kOps[] = {"move", "rotate", "reflect", "scale", "copy"};
   for (int opi = 0; opi < 5; ++opi) {
     const char* op = kOps[opi];
-    t.push_back({{"<entities>", op}, fmt::format("{{volume|body}} <ids> {} ...", op),
-                 "Transform volumes: move [x dx] [y dy] [z dz] | move dx [dy [dz]] | move location x y z; "
+    t.push_back({{"<entities>", op}, fmt::format("{{volume|body|surface}} <ids> {} ...", op),
+                 "Transform volumes, bodies (solids or sheets) or the surfaces of sheet bodies: move [x dx] [y dy] [z dz] | move dx [dy [dz]] | move location x y z; "
                  "rotate [angle] a about x|y|z|dx dy dz [center x y z]; reflect x|y|z|nx ny nz; "
                  "scale s | scale x sx y sy z sz [about x y z]; copy [move|rotate|reflect|scale ...]; "
                  "options copy, include_merged.",
                  [opi](Session& s, Args& a, const EntityList* e) { transform(s, a, *e, opi); }});
     if (std::string(op) != "copy")
-      t.push_back({{op, "<entities>"}, fmt::format("{} {{volume|body}} <ids> ...", op),
+      t.push_back({{op, "<entities>"}, fmt::format("{} {{volume|body|surface}} <ids> ...", op),
                    "Same as `<entities> " + std::string(op) + " ...`.",
                    [opi](Session& s, Args& a, const EntityList* e) { transform(s, a, *e, opi); }});
   }
@@ -365,60 +389,25 @@ void register_geometry_commands(std::vector<CommandDef>& t) {
                  require_unmeshed(s, vols, "intersect");
                  created(s, s.model.intersect(vols, o), "Result");
                }});
-  t.push_back({{"webcut"},
-               "webcut {volume|body} <ids> [with] plane {xplane|yplane|zplane [offset <d>] | normal <nx> <ny> <nz> "
-               "[offset <d> | point <x> <y> <z>]} [rotate <a> about x|y|z [center <x> <y> <z>]] [imprint|noimprint] "
-               "[merge|nomerge]",
-               "Split volumes with a plane; the piece on the plane's positive side keeps the id.",
+  t.push_back({{"imprint"}, "imprint {all [with volume all] | [volume|body] <ids> [with {[volume|body] <ids> | curve <ids>}]}",
+               "Imprint touching volumes on each other; `with curve`: imprint the curves on the volumes (solids or "
+               "sheets): the faces they run across are split, the curves they cross are split at the crossing.",
                [](Session& s, Args& a, const EntityList*) {
-                 EntityList e = s.parse_entities(a, {EntityType::Volume, EntityType::Body});
-                 auto vols = volumes_of(s, e, "webcut");
-                 a.accept("with");
-                 if (!a.accept("plane")) {
-                   if (!a.done() && a.choose({"cylinder", "sheet", "tool", "sweep"}) >= 0)
-                     throw JournalError("webcut: only plane cuts are supported");
-                   a.unexpected("'plane'");
+                 if (a.accept("all")) {
+                   if (a.accept("with")) body_or_volume(s, a);  // `imprint all with volume all`: the same
+                   a.finish();
+                   s.model.imprint_all();
+                   return;
                  }
-                 geom::Plane pl;
-                 int k = a.choose({"xplane", "yplane", "zplane", "normal", "surface", "vertex"});
-                 if (k >= 0 && k < 3) {
-                   double off = a.accept("offset") ? a.number("offset") : 0.0;
-                   pl = geom::Plane::axis_plane(static_cast<Axis>(k), off);
-                 } else if (k == 3) {
-                   Vec3 n = three_numbers(a, "plane normal");
-                   if (norm(n) == 0) throw JournalError("webcut: plane normal is zero");
-                   if (a.accept("point")) pl = geom::Plane::through(three_numbers(a, "plane point"), n);
-                   else pl = geom::Plane::general(n, a.accept("offset") ? a.number("offset") : 0.0);
-                 } else if (k >= 4) {
-                   throw JournalError("webcut: 'plane surface' and 'plane vertex' are not supported; use xplane, "
-                                      "yplane, zplane or normal");
-                 } else {
-                   a.unexpected("xplane, yplane, zplane or normal");
-                 }
-                 geom::WebcutOptions o;
-                 while (!a.done()) {
-                   int w = a.choose({"rotate", "imprint", "noimprint", "merge", "nomerge", "group_results", "preview"});
-                   if (w == 0) {
-                     double ang = a.number("rotation angle");
-                     a.expect("about");
-                     Axis ax = axis_word(a, "x, y or z");
-                     Vec3 c;
-                     if (a.accept("center")) c = three_numbers(a, "center");
-                     pl = pl.rotated(ang, ax, c);
-                   } else if (w == 1) o.imprint = true;
-                   else if (w == 2) o.imprint = false;
-                   else if (w == 3) o.merge = true;
-                   else if (w == 4) o.merge = false;
-                   else if (w < 0) a.unexpected("rotate, imprint or merge");
-                 }
-                 require_unmeshed(s, vols, "webcut");
-                 created(s, s.model.webcut(vols, pl, o), "Webcut result");
-               }});
-  t.push_back({{"imprint"}, "imprint {all | [volume|body] <ids> [with [volume|body] <ids>]}",
-               "Imprint touching volumes on each other.", [](Session& s, Args& a, const EntityList*) {
-                 if (a.accept("all")) { a.finish(); s.model.imprint_all(); return; }
                  auto vols = volumes_of(s, body_or_volume(s, a), "imprint");
                  if (a.accept("with")) {
+                   if (a.accept("curve")) {
+                     auto curves = s.parse_ids(a, EntityType::Curve).ids;
+                     a.finish();
+                     require_unmeshed(s, vols, "imprint");
+                     geom::imprint_curves(s.model, vols, curves);
+                     return;
+                   }
                    auto more = volumes_of(s, body_or_volume(s, a), "imprint");
                    vols.insert(vols.end(), more.begin(), more.end());
                  }

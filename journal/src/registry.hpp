@@ -15,6 +15,15 @@ void delete_free_entities(Session& s, const EntityList& e);
 void register_group_commands(std::vector<CommandDef>& t);
 /// `tweak curve ... fillet|chamfer`, `modify curve ... blend` (commands_tweak.cpp).
 void register_tweak_commands(std::vector<CommandDef>& t);
+/// Volumes of an entity list (bodies expand to their volumes); other types are an error naming `cmd`.
+std::vector<int> volumes_of(Session& s, const EntityList& e, const std::string& cmd);
+/// Refuse to change meshed geometry: the mesh would no longer match it.
+void require_unmeshed(Session& s, const std::vector<int>& vols, const std::string& cmd);
+/// 2-D sheet primitives, webcut (every form), split and imprint with curves (commands_cuts.cpp).
+void register_cut_commands(std::vector<CommandDef>& t);
+/// A plane of a command: `xplane|yplane|zplane [offset d]`, `normal nx ny nz [offset d | point x y z]`,
+/// `vertex a [vertex] b [vertex] c [offset d]`, `surface <s>` (commands_construct.cpp).
+geom::Plane plane_spec(Session& s, Args& a, const std::string& cmd);
 
 /// Entity type from a word ("vol", "surface", ...), or nullopt.
 std::optional<geom::EntityType> entity_word(const Token& t);

@@ -492,9 +492,8 @@ TEST(Conformance, OutOfScopeFormsFailClearly) {
   s.execute_line("brick x 1");
   s.execute_line("brick x 1");
   expect_clear_error(s, "chop volume 1 with volume 2", {"unknown command 'chop'"});
-  expect_clear_error(s, "webcut volume 1 with cylinder radius 1 axis z", {"webcut", "plane"});
+  expect_clear_error(s, "webcut volume 1 sweep surface 1 vector 0 0 1", {"webcut", "sweep", "not supported"});
   expect_clear_error(s, "import acis 'a.sat'", {"acis"});
-  expect_clear_error(s, "surface 1 7 merge off", {"'merge'"});
   expect_clear_error(s, "sideset 2 surface 6 wrt volume 1", {"'wrt'"});
   expect_clear_error(s, "block 1 description 'd'", {"description"});
   EXPECT_EQ(s.model.count(EntityType::Volume), 2);

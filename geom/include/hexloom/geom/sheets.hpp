@@ -1,0 +1,65 @@
+#pragma once
+/// @file sheets.hpp
+/// 2-D models and the cuts beyond a plane: sheet primitives (`create surface rectangle|circle|ellipse`), webcuts
+/// with a sphere, a tool body, a sheet or a surface extended, splits of surfaces and curves, and imprints of
+/// curves on volumes. No OCCT type appears here (geom/src/sheets.cpp, geom/src/cuts.cpp).
+///
+/// A sheet body is a body whose volume is a face or a shell, no solid (construct.hpp): every Model transform,
+/// boolean, webcut, imprint and merge takes it like a solid volume (the result of a boolean or a cut of a sheet is
+/// sheets again, one body per connected piece).
+#include <vector>
+
+#include "hexloom/core/vec3.hpp"
+#include "hexloom/geom/model.hpp"
+#include "hexloom/geom/options.hpp"
+
+namespace hexloom::geom {
+
+/// `create surface rectangle width w [height h] [xplane|yplane|zplane]`: a w x h rectangle centred at the origin in
+/// the plane normal to `plane` (default zplane), its normal along +axis; width and height run along the plane's
+/// two axes in cyclic order (zplane: x, y; xplane: y, z; yplane: z, x). @return the surface id (a new sheet body).
+int create_surface_rectangle(Model& m, double width, double height, Axis plane = Axis::Z);
+
+/// `create surface circle radius r [plane]`: a disk centred at the origin (1 surface, 1 curve, 1 vertex).
+int create_surface_circle(Model& m, double radius, Axis plane = Axis::Z);
+
+/// `create surface ellipse major radius a minor radius b [plane]`: an elliptic disk centred at the origin, the
+/// major axis along the plane's first axis (zplane: x). Requires a >= b > 0.
+int create_surface_ellipse(Model& m, double major_radius, double minor_radius, Axis plane = Axis::Z);
+
+/// `webcut volume <ids> with sphere radius r [center x y z]`: per volume the piece outside the sphere keeps the id,
+/// the pieces inside get new ids (new bodies). @return all resulting volume ids.
+std::vector<int> webcut_sphere(Model& m, const std::vector<int>& volumes, double radius, const Vec3& center = {},
+                               const WebcutOptions& options = {});
+
+/// `webcut volume <ids> with tool [body] <tool>`: split by the tool volumes' boundaries (the tool stays). Per
+/// volume the piece outside the tools keeps the id, the pieces inside get new ids.
+std::vector<int> webcut_tool(Model& m, const std::vector<int>& volumes, const std::vector<int>& tool_volumes,
+                             const WebcutOptions& options = {});
+
+/// `webcut volume <ids> with sheet {body|surface} <ids>`: split by the surfaces as they are (the sheets stay; a
+/// sheet that does not cut a volume through leaves it unchanged). Per volume the piece on the positive side of the
+/// first surface's normal keeps the id. With `extended`, each surface is first extended to its whole underlying
+/// surface, as CUBIT's `with sheet extended from surface <id>`: planes, and cylinders and cones along their axis, as
+/// far as the volume reaches (a cone up to its apex); spheres, tori and B-splines over their whole parameter range.
+std::vector<int> webcut_sheet(Model& m, const std::vector<int>& volumes, const std::vector<int>& surfaces,
+                              bool extended, const WebcutOptions& options = {});
+
+/// `split surface <id> across location position <p1> location position <p2>` / `across pair vertex <a> <b>`: split
+/// the surface along the curve between two points of its boundary (the straight line in the surface's parameter
+/// plane: a straight segment on a plane). Every volume the surface bounds is rebuilt (merges kept); the boundary
+/// curves the ends fall inside are split too. Ids: as the model's commit gives them (Model::Impl::commit). Throws, naming the
+/// point, when an end is not on the surface's boundary or when the line does not split the surface.
+/// @return the ids of the pieces.
+std::vector<int> split_surface(Model& m, int surface, const Vec3& p1, const Vec3& p2);
+
+/// `split curve <id> at position x y z` (the closest point of the curve) or `split curve <id> fraction f` (of its
+/// length from the start vertex): the curve becomes two new curves meeting at a new vertex, in every volume or sheet
+/// that uses it. Free curves are refused. @return the ids of the two pieces.
+std::vector<int> split_curve(Model& m, int curve, const Vec3& at);
+
+/// `imprint volume <ids> with curve <ids>`: imprint the curves on the volumes (solids or sheets): faces a curve
+/// lies on are split where it runs across them, curves it crosses are split at the crossing. The curves stay.
+void imprint_curves(Model& m, const std::vector<int>& volumes, const std::vector<int>& curves);
+
+}  // namespace hexloom::geom
