@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 #include <sys/resource.h>
+#include <time.h>
 
 #include <algorithm>
 #include <cstring>
@@ -21,20 +22,29 @@ double peak_rss_mb() {
   return static_cast<double>(u.ru_maxrss) / 1024.0;  // ru_maxrss is in kB on Linux
 }
 
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 Scope::Scope(const char* name) : name_(name) {
   std::lock_guard<std::mutex> lock(g_mutex);
   if (std::none_of(g_rows.begin(), g_rows.end(), [&](const Row& r) { return r.name == name_; }))
-    g_rows.push_back(Row{name_, 0, 0, 0});
+    g_rows.push_back(Row{name_, 0, 0, 0, 0});
   timer_ = Timer();
+  cpu0_ = process_cpu_seconds();
 }
 
 Scope::~Scope() {
   const double s = timer_.seconds();
+  const double cpu = process_cpu_seconds() - cpu0_;
   const double rss = peak_rss_mb();
   std::lock_guard<std::mutex> lock(g_mutex);
   auto it = std::find_if(g_rows.begin(), g_rows.end(), [&](const Row& r) { return r.name == name_; });
-  if (it == g_rows.end()) it = g_rows.insert(g_rows.end(), Row{name_, 0, 0, 0});
+  if (it == g_rows.end()) it = g_rows.insert(g_rows.end(), Row{name_, 0, 0, 0, 0});
   it->seconds += s;
+  it->cpu_seconds += cpu;
   ++it->runs;
   it->peak_rss_mb = rss;
 }
@@ -50,11 +60,11 @@ void reset() {
 }
 
 std::string format_table() {
-  std::string out = fmt::format("{:<44} {:>10} {:>6} {:>9}\n", "phase", "seconds", "runs", "peak MB");
+  std::string out = fmt::format("{:<44} {:>10} {:>9} {:>6} {:>9}\n", "phase", "seconds", "cpu s", "runs", "peak MB");
   for (const Row& r : table()) {
     const auto depth = static_cast<std::size_t>(std::count(r.name.begin(), r.name.end(), '/'));
-    out += fmt::format("{:<44} {:>10.3f} {:>6} {:>9.0f}\n", std::string(2 * depth, ' ') + r.name, r.seconds, r.runs,
-                       r.peak_rss_mb);
+    out += fmt::format("{:<44} {:>10.3f} {:>9.3f} {:>6} {:>9.0f}\n", std::string(2 * depth, ' ') + r.name, r.seconds,
+                       r.cpu_seconds, r.runs, r.peak_rss_mb);
   }
   return out;
 }

@@ -201,19 +201,19 @@ std::string DoubletReport::to_string() const {
 
 DoubletReport find_doublets(const HexMesh& m, const DoubletOptions& opt) {
   DoubletReport r;
-  const auto faces = detail::sorted_faces(m);
+  // faces matched in linear time (buckets by smallest node), not by sorting all 6n faces
+  const FaceMatching fm = match_faces(m);
   const double cos_flat = std::cos(opt.flat_angle_deg * M_PI / 180.0);
   std::vector<std::vector<int>> bfaces(m.num_hexes());
   std::vector<std::array<std::uint32_t, 6>> nbr(m.num_hexes());
   std::vector<std::uint8_t> nnbr(m.num_hexes(), 0);
-  detail::for_each_face(faces, [&](std::size_t i, std::size_t j) {
-    if (j - i == 1) bfaces[faces[i].hf.hex.idx()].push_back(faces[i].hf.face);
-    if (j - i == 2) {
-      auto a = faces[i].hf.hex.v, b = faces[i + 1].hf.hex.v;
-      if (nnbr[a] < 6) nbr[a][nnbr[a]++] = b;
-      if (nnbr[b] < 6) nbr[b][nnbr[b]++] = a;
+  for (std::uint32_t h = 0; h < m.num_hexes(); ++h)
+    for (int f = 0; f < 6; ++f) {
+      const std::size_t i = std::size_t{h} * 6 + static_cast<std::size_t>(f);
+      if (fm.uses[i] == 1) bfaces[h].push_back(f);
+      // a face of exactly two hexes: each hex lists the other once
+      if (fm.uses[i] == 2 && nnbr[h] < 6) nbr[h][nnbr[h]++] = fm.neighbour[i].hex.v;
     }
-  });
   for (std::uint32_t h = 0; h < m.num_hexes(); ++h) {
     std::sort(nbr[h].begin(), nbr[h].begin() + nnbr[h]);
     for (int k = 1; k < nnbr[h]; ++k)

@@ -447,61 +447,124 @@ SmoothResult untangle(HexMesh& m, const UntangleOptions& opt) {
   return r;
 }
 
-SmoothResult smooth_shape(HexMesh& m, const SmoothOptions& opt) {
-  detail::SmoothRun run(m, opt.boundary);
-  SmoothResult& r = run.result;
-  {
-    // Any non-positive corner makes the barrier infinite: untangle first.
-    auto t0 = detail::hex_targets(m);
-    std::vector<double> dmins((m.num_hexes() + 4095) / 4096, std::numeric_limits<double>::max());
-    parallel::for_blocks(m.num_hexes(), 4096, [&](std::size_t b, std::size_t e) {
-      double d = std::numeric_limits<double>::max();
-      for (std::size_t h = b; h < e; ++h)
-        d = std::min(d, detail::hex_min_corner_D(m.positions().raw(), m.hexes().raw()[h], t0.s[h]));
-      dmins[b / 4096] = d;
-    });
+namespace {
+/// What smooth_shape needs to know of the mesh before it moves anything, from one parallel pass over the hexes
+/// (after the targets): the smallest corner determinant over target volume, the inversion count and minimum
+/// scaled Jacobian, the hexes that are not perfect cubes (scaled Jacobian below 1 - 1e-9) and the energy (added
+/// in the same blocks and order as total_energy: the same value bit for bit).
+struct SmoothStart {
+  double dmin = std::numeric_limits<double>::max();
+  InversionCount quality;
+  std::vector<std::uint8_t> imperfect;
+  std::size_t imperfect_count = 0;
+  double energy = 0;
+};
+SmoothStart smooth_start(const HexMesh& m, const detail::HexTargets& t, const EnergyParams& p) {
+  constexpr std::size_t kGrain = 4096;
+  const std::size_t nh = m.num_hexes(), nb = (nh + kGrain - 1) / kGrain;
+  SmoothStart st;
+  st.imperfect.assign(nh, 0);
+  struct Part {
     double dmin = std::numeric_limits<double>::max();
-    for (double d : dmins) dmin = std::min(dmin, d);
-    if (m.num_hexes() > 0 && dmin <= 0) {
-      if (!opt.untangle_first) return run.abandon();
-      UntangleOptions uo = opt.untangle;
-      uo.boundary = opt.boundary;
-      auto u = untangle(m, uo);
-      if (!u.success) {
-        run.finish(m);
-        log::warn("primal", "smooth: untangling failed, {} inverted hexes remain; shape smoothing skipped",
-                  u.inverted_after);
-        return r;
+    InversionCount q;
+    std::size_t imperfect = 0;
+  };
+  std::vector<Part> part(nb);
+  const auto& x = m.positions().raw();
+  st.energy = parallel::sum_blocks(nh, kGrain, [&](std::size_t b, std::size_t e) {
+    Part& pt = part[b / kGrain];
+    quality::HexCoords c;
+    double en = 0;
+    for (std::size_t h = b; h < e; ++h) {
+      const Hex& hx = m.hexes().raw()[h];
+      pt.dmin = std::min(pt.dmin, detail::hex_min_corner_D(x, hx, t.s[h]));
+      for (int i = 0; i < 8; ++i) c[i] = x[hx[i].idx()];
+      const double sj = quality::hex_scaled_jacobian(c);
+      pt.q.min_sj = std::min(pt.q.min_sj, sj);
+      if (sj <= 0) ++pt.q.inverted;
+      if (sj < 1.0 - 1e-9) {
+        st.imperfect[h] = 1;
+        ++pt.imperfect;
       }
+      en += detail::hex_energy(x, hx, t.s[h], t.h2[h], p);
     }
+    return en;
+  });
+  for (const Part& pt : part) {
+    st.dmin = std::min(st.dmin, pt.dmin);
+    st.quality.min_sj = std::min(st.quality.min_sj, pt.q.min_sj);
+    st.quality.inverted += pt.q.inverted;
+    st.imperfect_count += pt.imperfect;
+  }
+  if (nh == 0) st.quality.min_sj = 0;
+  return st;
+}
+}  // namespace
+
+SmoothResult smooth_shape(HexMesh& m, const SmoothOptions& opt) {
+  if (opt.boundary.mode == BoundaryMode::Slide && !opt.boundary.projector)
+    throw Error("smooth: boundary mode Slide needs a projector");
+  Timer timer;
+  EnergyParams p{opt.energy, opt.theta, 1e-12, opt.sj_guard};
+  auto t = detail::hex_targets(m);
+  SmoothStart st = smooth_start(m, t, p);
+  auto log_result = [&](const SmoothResult& r) {
+    log::info("primal", "smooth {}: {} sweeps, energy {:.6g} -> {:.6g}, min scaled Jacobian {:.4f} -> {:.4f} ({:.2f} s)",
+              opt.energy == ShapeEnergy::ConditionNumber ? "condition number" : "mean ratio", r.passes,
+              r.energy_before, r.energy_after, r.min_sj_before, r.min_sj_after, r.seconds);
+  };
+  if (m.num_hexes() > 0 && st.dmin > 0 && st.imperfect_count == 0) {
+    // Every hex is a perfect cube: the energy is at its minimum around every node, no sweep would move a node (the
+    // sweep below starts from the nodes of imperfect hexes only). One pass, nothing moved, no adjacency built.
+    SmoothResult r;
+    r.inverted_before = r.inverted_after = st.quality.inverted;
+    r.min_sj_before = r.min_sj_after = st.quality.min_sj;
+    r.success = st.quality.inverted == 0;
+    r.passes = 1;
+    r.energy_before = r.energy_after = st.energy;
+    r.seconds = timer.seconds();
+    log_result(r);
+    return r;
+  }
+  detail::SmoothRun run(m, opt.boundary, st.quality);
+  SmoothResult& r = run.result;
+  // Any non-positive corner makes the barrier infinite: untangle first.
+  bool untangled = false;
+  if (m.num_hexes() > 0 && st.dmin <= 0) {
+    untangled = true;
+    if (!opt.untangle_first) return run.abandon();
+    UntangleOptions uo = opt.untangle;
+    uo.boundary = opt.boundary;
+    auto u = untangle(m, uo);
+    if (!u.success) {
+      run.finish(m);
+      log::warn("primal", "smooth: untangling failed, {} inverted hexes remain; shape smoothing skipped",
+                u.inverted_after);
+      return r;
+    }
+    // the nodes moved: targets, energy and the imperfect hexes again
+    t = detail::hex_targets(m);
+    const InversionCount keep = st.quality;
+    st = smooth_start(m, t, p);
+    st.quality = keep;
   }
   const MeshAdjacency& adj = run.adj;
   const auto& mob = run.mob;
-  auto t = detail::hex_targets(m);
-  EnergyParams p{opt.energy, opt.theta, 1e-12, opt.sj_guard};
-  r.energy_before = total_energy(m, t, p);
+  r.energy_before = st.energy;
   double e_prev = r.energy_before;
   // Start from the nodes of imperfect hexes only: around a node whose hexes are all cubes the energy is
   // already at its minimum (a mapped brick costs one quality pass, no sweep).
   std::vector<std::uint8_t> active(m.num_nodes(), 0);
-  {
-    std::vector<std::uint8_t> imperfect(m.num_hexes(), 0);
-    parallel::for_blocks(m.num_hexes(), 4096, [&](std::size_t b, std::size_t e) {
-      quality::HexCoords c;
-      for (std::size_t h = b; h < e; ++h) {
-        const Hex& hx = m.hexes().raw()[h];
-        for (int i = 0; i < 8; ++i) c[i] = m.position(hx[i]);
-        imperfect[h] = quality::hex_scaled_jacobian(c) < 1.0 - 1e-9;
-      }
-    });
-    for (std::size_t h = 0; h < m.num_hexes(); ++h)
-      if (imperfect[h])
-        for (NodeId n : m.hexes().raw()[h]) active[n.idx()] = 1;
-  }
+  for (std::size_t h = 0; h < m.num_hexes(); ++h)
+    if (st.imperfect[h])
+      for (NodeId n : m.hexes().raw()[h]) active[n.idx()] = 1;
+  std::size_t total_moves = 0;
   for (; r.passes < opt.max_sweeps; ++r.passes) {
     std::size_t moves = sweep(m, adj, mob, active, opt.boundary, t, p, opt.cull_tolerance);
     r.moved_nodes += moves;
-    double e = total_energy(m, t, p);
+    total_moves += moves;
+    // nothing moved: the energy is the one before, bit for bit
+    double e = moves == 0 ? e_prev : total_energy(m, t, p);
     bool converged = moves == 0 || (e_prev - e) < opt.rel_tolerance * std::abs(e_prev);
     e_prev = e;
     if (converged) {
@@ -510,10 +573,16 @@ SmoothResult smooth_shape(HexMesh& m, const SmoothOptions& opt) {
     }
   }
   r.energy_after = e_prev;
-  run.finish(m);
-  log::info("primal", "smooth {}: {} sweeps, energy {:.6g} -> {:.6g}, min scaled Jacobian {:.4f} -> {:.4f} ({:.2f} s)",
-            opt.energy == ShapeEnergy::ConditionNumber ? "condition number" : "mean ratio", r.passes,
-            r.energy_before, r.energy_after, r.min_sj_before, r.min_sj_after, r.seconds);
+  if (total_moves == 0 && !untangled) {
+    // no node moved since the quality before was measured
+    r.inverted_after = r.inverted_before;
+    r.min_sj_after = r.min_sj_before;
+    r.success = r.inverted_after == 0;
+  } else {
+    run.finish(m);
+  }
+  r.seconds = timer.seconds();
+  log_result(r);
   return r;
 }
 

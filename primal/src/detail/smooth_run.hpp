@@ -21,11 +21,12 @@ std::vector<std::uint8_t> node_mobility(const HexMesh& m, const MeshAdjacency& a
 /// adjacency and the mobility, and fills the result's "after" fields in finish().
 class SmoothRun {
  public:
-  SmoothRun(const HexMesh& m, const BoundaryOptions& b)
+  SmoothRun(const HexMesh& m, const BoundaryOptions& b) : SmoothRun(m, b, count_inverted(m)) {}
+  /// The same with the quality before already known (`before` = count_inverted(m)).
+  SmoothRun(const HexMesh& m, const BoundaryOptions& b, const InversionCount& before)
       : adj(m), mob(node_mobility(m, adj, b)) {
-    InversionCount c = count_inverted(m);
-    result.inverted_before = c.inverted;
-    result.min_sj_before = c.min_sj;
+    result.inverted_before = before.inverted;
+    result.min_sj_before = before.min_sj;
   }
   /// Quality after, success = no inverted hex, elapsed time. @return the result.
   SmoothResult& finish(const HexMesh& m) {
