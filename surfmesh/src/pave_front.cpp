@@ -104,6 +104,8 @@ PaveFrontResult pave_front(const std::vector<std::vector<Vec2>>& loops, const Pa
   PaveFrontStats& st = res.stats;
   const std::size_t expected = static_cast<std::size_t>(std::abs(area) / (mean_edge * mean_edge)) + 1;
   const std::size_t max_quads = static_cast<std::size_t>(opt.quad_budget_factor * static_cast<double>(expected)) + 4 * B + 100;
+  std::size_t next_area_check = expected + expected / 4 + 4 * B;
+  double last_covered = -1;
   std::size_t next_progress = expected > 5000 ? 1000 : std::numeric_limits<std::size_t>::max();
   std::deque<int> queue;
   std::vector<char> queued;
@@ -129,6 +131,22 @@ PaveFrontResult pave_front(const std::vector<std::vector<Vec2>>& loops, const Pa
     if (!m.loops[id].alive) continue;
     if (m.quads.size() > max_quads)
       fail(m, fmt::format("no convergence after {} quads ({} rows; about {} expected)", m.quads.size(), st.rows, expected));
+    if (m.quads.size() >= next_area_check) {
+      // a front that only adds and removes rows: the area its live quads cover stops growing long before the quad
+      // budget ends the run (a 25-hole plate: 10,000 quads made, 1.8 s, where 1,300 fill the face)
+      next_area_check += expected / 4 + 1;
+      double covered = 0;
+      for (std::size_t q = 0; q < m.quads.size(); ++q)
+        if (m.quad_alive[q]) {
+          const auto& Q = m.quads[q];
+          for (int c = 0; c < 4; ++c) covered += 0.5 * cross(m.p[Q[c]], m.p[Q[(c + 1) % 4]]);
+        }
+      if (covered <= last_covered + 1e-9 * std::abs(area))
+        fail(m, fmt::format("no progress: {} quads made, the live ones cover {:.1f} % of the face and no more ({} rows; "
+                            "about {} quads expected)",
+                            m.quads.size(), 100 * covered / std::abs(area), st.rows, expected));
+      last_covered = covered;
+    }
     if (thread_cpu_seconds() > opt.cpu_deadline)
       fail(m, fmt::format("the time budget ran out after {} quads ({} rows; about {} expected)", m.quads.size(), st.rows,
                           expected));

@@ -405,11 +405,16 @@ LocalQuads indirect_pave_loops(const SurfaceDomain& dom, const std::vector<Bound
       double h = 0;
       for (int j : nbr[i]) h += norm(P[j] - P[i]);
       h = 0.2 * h / nbr[i].size();
+      // the node stays within its star: around an inverted quad the worst Jacobian can keep growing (towards 0)
+      // as the node runs away (one went 70 units out of a 20-wide plate with 25 holes)
+      const Vec2 start = P[i];
+      const double reach = 2.5 * h;
       for (int it = 0; it < 30 && h > 1e-6; ++it) {
         bool improved = false;
         for (Vec2 d : {Vec2{1, 0}, Vec2{-1, 0}, Vec2{0, 1}, Vec2{0, -1}, Vec2{0.7, 0.7}, Vec2{-0.7, 0.7},
                        Vec2{0.7, -0.7}, Vec2{-0.7, -0.7}}) {
           Vec2 old = P[i];
+          if (norm(old + d * h - start) > reach) continue;
           P[i] = old + d * h;
           double w = worst();
           if (w > cur + 1e-9) {
@@ -484,6 +489,7 @@ std::vector<Quad> pave_loops(const SurfaceDomain& dom, ModelMesh& mesh, const st
         log::info("surfmesh", "pave surface {}: {} quads so far (about {} expected)", s, quads, expect);
       };
     }
+    const double cpu_start = thread_cpu_seconds();
     std::vector<PaveFrontOptions> variants(5, front);
     for (std::size_t v = 2; v < variants.size(); ++v) variants[v].row_smooth_sweeps = 2;
     for (std::size_t v : {1, 3, 4}) variants[v].open_at_sharpest = !opt.front.open_at_sharpest;
@@ -524,6 +530,8 @@ std::vector<Quad> pave_loops(const SurfaceDomain& dom, ModelMesh& mesh, const st
       return out;
     } catch (const PaveFailure& e) {
       if (attempt == 0) first_reason = e.what();
+      log::info("surfmesh", "pave surface {}: advancing-front variant {} of {} failed ({}, {:.2f} s CPU so far)", s,
+                attempt + 1, variants.size(), e.what(), thread_cpu_seconds() - cpu_start);
       if (attempt + 1 < variants.size()) continue;
       log::warn("surfmesh", "pave surface {}: advancing-front paving failed ({}; last variant: {}); using the indirect method",
                 s, first_reason, e.what());

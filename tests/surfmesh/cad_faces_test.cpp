@@ -1,10 +1,13 @@
 // Faces of real CAD parts (issue 13): each bad case of the corpus (bench/cad/corpus.sh) as a small model.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "hexloom/core/error.hpp"
+#include "hexloom/geom/blends.hpp"
 #include "hexloom/surfmesh/surface_quality.hpp"
 #include "test_util.hpp"
 
@@ -40,6 +43,85 @@ TEST(SurfMeshCadFaces, SphericalZoneBetweenTwoCirclesMeshesClosed) {
   const SurfaceQuality q = surface_quality(m, mm, zone[0]);
   EXPECT_EQ(q.inverted, 0u);
   EXPECT_GT(q.min_scaled_jacobian, 0.3);
+}
+
+/// The curve whose midpoint is p (0 if none).
+int curve_at(const geom::Model& m, const Vec3& p) {
+  for (int c : m.ids(geom::EntityType::Curve))
+    if (norm(m.curve_point_at_length(c, m.curve_length(c) / 2) - p) < 1e-9) return c;
+  return 0;
+}
+
+/// Mesh the surfaces of volume v at `size auto factor f` (or the given size) and check what the issue asks of each
+/// face of a real part: it meshes in under 2 s (the report's seconds), no quad is inverted, the worst scaled
+/// Jacobian is at least `min_sj`, and the volume's mesh is closed, even and on the geometry.
+void expect_every_face_meshes(const geom::Model& m, int v, std::optional<double> size, double factor, double min_sj) {
+  MeshSpecs specs;
+  if (size) specs.volumes[v].size = *size;
+  else specs.volumes[v].auto_factor = factor;
+  ModelMesh mm;
+  const std::vector<SurfaceMeshReport> reports = mesh_volume_surfaces(m, mm, specs, {v});
+  EXPECT_EQ(reports.size(), m.volume_surfaces(v).size());
+
+  for (const SurfaceMeshReport& r : reports) {
+    EXPECT_LT(r.seconds, 2.0) << to_string(r);
+    const SurfaceQuality q = surface_quality(m, mm, r.surface);
+    EXPECT_EQ(q.inverted, 0u) << to_string(r);
+    EXPECT_GE(q.min_scaled_jacobian, min_sj) << to_string(r);
+  }
+  test::expect_done_when(m, mm, v);
+}
+
+// A plate with a 5 x 5 grid of through holes: the top and bottom faces have 25 inner loops each (a bracket's or a
+// flange's bolt pattern). Before: at factor 5 the bottom face's advancing front failed ("a 6-node loop cannot be
+// closed") and the indirect fallback's quality pass pushed a node 70 units off the plate (three inverted quads, min
+// scaled Jacobian -0.38, kept without a word); at factor 2 its first variant cycled to the quad budget (10,000 quads,
+// the face 3.5-4.5 s).
+TEST(SurfMeshCadFaces, PlateWithTwentyFiveHolesMeshesEveryFaceValid) {
+  geom::Model m;
+  const int plate = m.brick(20, 20, 1);
+  std::vector<int> tools;
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j) {
+      const int c = m.cylinder(2, 0.6);
+      m.move({c}, {-8.0 + 4 * i, -8.0 + 4 * j, 0});
+      tools.push_back(c);
+    }
+  const std::vector<int> r = m.subtract(tools, {plate});
+  ASSERT_EQ(r.size(), 1u);
+  for (int s : faces_of_kind(m, r[0], geom::SurfaceKind::Plane))
+    if (m.surface_loops(s).size() > 1) EXPECT_EQ(m.surface_loops(s).size(), 26u);
+  expect_every_face_meshes(m, r[0], std::nullopt, 5, 0.2);
+  expect_every_face_meshes(m, r[0], std::nullopt, 2, 0.2);
+}
+
+// A sliver face between two fillets: a 4 x 2.02 x 2 brick whose two long top edges are rounded with radius 1
+// leaves a planar top strip 0.02 wide between two quarter cylinders.
+TEST(SurfMeshCadFaces, SliverFaceBetweenTwoFilletsMeshes) {
+  geom::Model m;
+  const int v = m.brick(4, 2.02, 2);
+  geom::fillet_curves(m, {curve_at(m, {0, 1.01, 1}), curve_at(m, {0, -1.01, 1})}, 1);
+  int sliver = 0;
+  for (int s : faces_of_kind(m, v, geom::SurfaceKind::Plane))
+    if (std::abs(m.surface_area(s) - 0.08) < 1e-9) sliver = s;
+  ASSERT_GT(sliver, 0) << "the 4 x 0.02 strip";
+  EXPECT_EQ(faces_of_kind(m, v, geom::SurfaceKind::Cylinder).size(), 2u);
+  expect_every_face_meshes(m, v, std::nullopt, 5, 0.2);
+  expect_every_face_meshes(m, v, 0.1, 0, 0.2);
+}
+
+// An edge much shorter than the size: a 1e-3 chamfer on an edge of a 10-cube meshed at size 1 and at size auto
+// factor 5 (a chamfer face 1.4e-3 wide, its end faces with an edge of 1e-3 x sqrt(2)).
+TEST(SurfMeshCadFaces, ChamferAThousandTimesNarrowerThanTheSizeMeshes) {
+  geom::Model m;
+  const int v = m.brick(10, 10, 10);
+  geom::chamfer_curves(m, {curve_at(m, {5, 0, 5})}, 1e-3);
+  int narrow = 0;
+  for (int s : m.volume_surfaces(v))
+    if (std::abs(m.surface_area(s) - 10 * 1e-3 * std::sqrt(2.0)) < 1e-9) narrow = s;
+  ASSERT_GT(narrow, 0) << "the chamfer face";
+  expect_every_face_meshes(m, v, 1.0, 0, 0.2);
+  expect_every_face_meshes(m, v, std::nullopt, 5, 0.2);
 }
 
 }  // namespace
