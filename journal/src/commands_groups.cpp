@@ -11,6 +11,7 @@
 #include "fe_members.hpp"
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
+#include "hexloom/volmesh/mesh_edit.hpp"
 #include "registry.hpp"
 
 namespace hexloom::journal::detail {
@@ -18,6 +19,15 @@ namespace hexloom::journal::detail {
 using geom::EntityType;
 
 namespace {
+
+/// Node ids of a face, tri or hex, sorted: the key that finds it whatever its orientation.
+template <class A>
+auto sorted_key(const A& a) {
+  std::array<std::uint32_t, std::tuple_size_v<A>> k;
+  for (std::size_t i = 0; i < k.size(); ++i) k[i] = a[i].v;
+  std::sort(k.begin(), k.end());
+  return k;
+}
 
 std::string lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -63,11 +73,13 @@ std::string describe(const Session& s, const Group& g) {
   for (auto& [t, n] : counts)
     geo += fmt::format(", {} {}", n, n == 1 ? entity_name(t) : t == EntityType::Vertex ? "vertices" : entity_name(t) + "s");
   (void)s;
-  return fmt::format("group {} '{}': {} group{}, {} node{}, {} edge{}, {} face{}, {} hex{}{}", g.id, g.name,
+  const std::string tris =
+      g.members.tris.empty() ? "" : fmt::format(", {} tri{}", g.members.tris.size(), g.members.tris.size() == 1 ? "" : "s");
+  return fmt::format("group {} '{}': {} group{}, {} node{}, {} edge{}, {} face{}{}, {} hex{}{}", g.id, g.name,
                      g.members.groups.size(), g.members.groups.size() == 1 ? "" : "s", g.members.nodes.size(),
                      g.members.nodes.size() == 1 ? "" : "s", g.members.edges.size(),
                      g.members.edges.size() == 1 ? "" : "s", g.members.faces.size(),
-                     g.members.faces.size() == 1 ? "" : "s", g.members.hexes.size(),
+                     g.members.faces.size() == 1 ? "" : "s", tris, g.members.hexes.size(),
                      g.members.hexes.size() == 1 ? "" : "es", geo);
 }
 
@@ -142,6 +154,68 @@ void group_command(Session& s, Args& a) {
   }
 }
 
+/// `skin {volume|body} <ids> [make group <id|'name'>]`: the boundary faces of the volumes' meshes taken together
+/// (quads of hexes, triangles of tets; faces between two of the volumes are not in it), as a group.
+void skin_command(Session& s, Args& a) {
+  int t = a.choose({"volume", "body"});
+  if (t < 0) a.unexpected("volume or body");
+  std::vector<int> vols = parse_kind_ids(s, a, t == 0 ? Kind::Volume : Kind::Body);
+  if (t == 1) vols = s.model.bodies_volumes(vols);
+  std::optional<int> gid;
+  std::string gname;
+  if (a.accept("make")) {
+    a.expect("group");
+    if (a.done()) a.unexpected("a group id or name");
+    if (a.peek().is_number()) {
+      gid = a.integer("group id");
+      if (*gid < 1) throw JournalError(fmt::format("{}: group id {} is not positive", a.command(), *gid));
+    } else {
+      gname = a.next().text;
+      if (!geom::Model::valid_name(gname))
+        throw JournalError(fmt::format("{}: '{}' is not a valid group name", a.command(), gname));
+    }
+  }
+  a.finish();
+  if (vols.empty()) throw JournalError(fmt::format("{}: no volume to skin", a.command()));
+  volmesh::Skin sk = volmesh::skin(s.mesh, vols);
+  // faces and tris as their surfaces hold them (lists and sets find them by their nodes)
+  std::map<std::array<std::uint32_t, 4>, Quad> quads;
+  for (auto& [sf, qs] : s.mesh.surface_quads)
+    for (const Quad& q : qs) quads.emplace(sorted_key(q), q);
+  std::map<std::array<std::uint32_t, 3>, Tri> tris;
+  for (auto& [sf, ts] : s.mesh.surface_tris)
+    for (const Tri& tr : ts) tris.emplace(sorted_key(tr), tr);
+  Selection sel;
+  for (const Quad& q : sk.quads) {
+    auto it = quads.find(sorted_key(q));
+    sel.faces.push_back(it != quads.end() ? it->second : q);
+  }
+  for (const Tri& tr : sk.tris) {
+    auto it = tris.find(sorted_key(tr));
+    sel.tris.push_back(it != tris.end() ? it->second : tr);
+  }
+  std::string vlist;
+  for (int v : vols) vlist += fmt::format(" {}", v);
+  if (!gid && gname.empty()) {
+    log::info("skin", "skin of volume{}{}: {} faces, {} tris (no group made)", vols.size() == 1 ? "" : "s", vlist,
+              sel.faces.size(), sel.tris.size());
+    return;
+  }
+  int id = 0;
+  if (gid) {
+    id = *gid;
+    if (!s.groups.count(id)) s.groups[id] = Group{id, fmt::format("skin{}", id), {}};
+    s.next_group_id = std::max(s.next_group_id, id + 1);
+  } else if (auto found = group_by_name(s, gname)) {
+    id = *found;
+  } else {
+    id = s.next_group_id++;
+    s.groups[id] = Group{id, gname, {}};
+  }
+  s.groups.at(id).members = sel;
+  log::info("skin", "skin of volume{}{}: {}", vols.size() == 1 ? "" : "s", vlist, describe(s, s.groups.at(id)));
+}
+
 }  // namespace
 
 // ---- members of blocks, node sets and side sets ----
@@ -189,13 +263,6 @@ void merge_list(std::vector<T>& to, const std::vector<T>& from, bool remove, Key
 }
 
 auto node_key = [](NodeId n) { return n.v; };
-template <class A>
-auto sorted_key(const A& a) {
-  std::array<std::uint32_t, std::tuple_size_v<A>> k;
-  for (std::size_t i = 0; i < k.size(); ++i) k[i] = a[i].v;
-  std::sort(k.begin(), k.end());
-  return k;
-}
 auto quad_key = [](const Quad& q) { return sorted_key(q); };
 auto hex_key = [](const Hex& h) { return sorted_key(h); };
 
@@ -229,6 +296,33 @@ std::vector<GeomRef> curves_of_edges(const Session& s, const std::vector<std::ar
   return out;
 }
 
+/// Triangles as the surfaces they cover (skins of tet meshes, `tri in surface 3`): blocks and side sets hold the
+/// triangles of whole surfaces, so a list of tris becomes those surfaces. Tris that cover part of a surface are an
+/// error naming the surface.
+std::vector<GeomRef> surfaces_of_tris(const Session& s, const std::vector<Tri>& tris, const char* kind, int id) {
+  if (tris.empty()) return {};
+  std::map<std::array<std::uint32_t, 3>, int> owner;
+  auto key = [](const Tri& t) { return sorted_key(t); };
+  for (auto& [sf, ts] : s.mesh.surface_tris)
+    for (const Tri& t : ts) owner[key(t)] = sf;
+  std::map<int, std::size_t> got;
+  for (const Tri& t : tris) {
+    auto it = owner.find(key(t));
+    if (it == owner.end())
+      throw JournalError(fmt::format("{} {}: a tri of the list is no longer in the mesh", kind, id));
+    ++got[it->second];
+  }
+  std::vector<GeomRef> out;
+  for (auto [sf, n] : got) {
+    std::size_t total = s.mesh.surface_tris.at(sf).size();
+    if (n != total)
+      throw JournalError(fmt::format("{} {}: the list has {} of the {} tris of surface {}; a {} takes the tris of "
+                                     "whole surfaces (give 'surface {}')", kind, id, n, total, sf, kind, sf));
+    out.push_back(GeomRef::surface(sf));
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<GeomRef> apply_members(Session& s, io::BlockDef& d, const Selection& given, bool remove,
@@ -239,6 +333,7 @@ std::vector<GeomRef> apply_members(Session& s, io::BlockDef& d, const Selection&
                                    "hexes, faces and the edges of whole curves)", d.id));
   std::vector<GeomRef> refs = geometry_refs(s, sel, "block", allowed);
   for (const GeomRef& c : curves_of_edges(s, sel.edges, "block", d.id)) refs.push_back(c);
+  for (const GeomRef& f : surfaces_of_tris(s, sel.tris, "block", d.id)) refs.push_back(f);
   if (!remove) {
     // one block holds one dimension
     int dim = !d.entities.empty() ? d.entities.front().dim : !d.hexes.empty() ? 3 : !d.faces.empty() ? 2 : -1;
@@ -268,12 +363,14 @@ std::vector<GeomRef> apply_members(Session& s, io::SetDef& d, const Selection& g
     for (auto& e : sel.edges) nodes.insert(nodes.end(), e.begin(), e.end());
     for (auto& q : sel.faces) nodes.insert(nodes.end(), q.begin(), q.end());
     for (auto& h : sel.hexes) nodes.insert(nodes.end(), h.begin(), h.end());
+    for (auto& t : sel.tris) nodes.insert(nodes.end(), t.begin(), t.end());
     merge_list(d.nodes, nodes, remove, node_key);
   } else {
     if (!sel.nodes.empty() || !sel.hexes.empty())
       throw JournalError(fmt::format("sideset {}: a side set takes surfaces, curves, faces and edges, not {}", d.id,
                                      !sel.nodes.empty() ? "nodes" : "hexes"));
     for (const GeomRef& c : curves_of_edges(s, sel.edges, "sideset", d.id)) refs.push_back(c);
+    for (const GeomRef& f : surfaces_of_tris(s, sel.tris, "sideset", d.id)) refs.push_back(f);
     merge_list(d.faces, sel.faces, remove, quad_key);
   }
   return refs;
@@ -288,6 +385,11 @@ void register_group_commands(std::vector<CommandDef>& t) {
                "not exist yet creates the group (ids from 1). Lists take every entity-list form: ids, `a to b`, "
                "`all`, `except`, names, `in <list>` (chained), `with <filter>`, `(at x y z ordinal n)`, `group <g>`.",
                [](Session& s, Args& a, const EntityList*) { group_command(s, a); }});
+  t.push_back({{"skin"}, "skin {volume|body} <ids> [make group <id|'<name>'>]",
+               "The boundary faces of the volumes' meshes taken together (quads of hexes, tris of tets; faces shared "
+               "by two of the volumes are left out), printed as counts or made a group (replacing its members): "
+               "`skin volume 1 make group 5`, then `nodeset 1 add node in tri in group 5`.",
+               [](Session& s, Args& a, const EntityList*) { skin_command(s, a); }});
   t.push_back({{"delete", "group"}, "delete group {<ids>|'<names>'|all}", "Remove groups (not their entities).",
                [](Session& s, Args& a, const EntityList*) {
                  if (s.groups.empty() && !a.done() && a.peek().lower() == "all") { a.next(); a.finish(); return; }

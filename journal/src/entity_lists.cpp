@@ -50,6 +50,7 @@ auto node_key = [](NodeId n) { return n.v; };
 auto edge_key = [](const std::array<NodeId, 2>& e) { return std::pair(std::min(e[0].v, e[1].v), std::max(e[0].v, e[1].v)); };
 auto face_key = [](const Quad& q) { return sorted_key<4>(q); };
 auto hex_key = [](const Hex& h) { return sorted_key<8>(h); };
+auto tri_key = [](const Tri& t) { return sorted_key<3>(t); };
 }  // namespace
 
 void Selection::add(const Selection& o) {
@@ -59,6 +60,7 @@ void Selection::add(const Selection& o) {
   add_unique(edges, o.edges, edge_key);
   add_unique(faces, o.faces, face_key);
   add_unique(hexes, o.hexes, hex_key);
+  add_unique(tris, o.tris, tri_key);
 }
 void Selection::remove(const Selection& o) {
   remove_all(geometry, o.geometry, geom_key, false);
@@ -67,6 +69,7 @@ void Selection::remove(const Selection& o) {
   remove_all(edges, o.edges, edge_key, false);
   remove_all(faces, o.faces, face_key, false);
   remove_all(hexes, o.hexes, hex_key, false);
+  remove_all(tris, o.tris, tri_key, false);
 }
 void Selection::intersect(const Selection& o) {
   remove_all(geometry, o.geometry, geom_key, true);
@@ -75,6 +78,7 @@ void Selection::intersect(const Selection& o) {
   remove_all(edges, o.edges, edge_key, true);
   remove_all(faces, o.faces, face_key, true);
   remove_all(hexes, o.hexes, hex_key, true);
+  remove_all(tris, o.tris, tri_key, true);
 }
 
 }  // namespace hexloom::journal
@@ -121,6 +125,8 @@ class MeshIndex {
       for (std::size_t i = 0; i < quads.size(); ++i) faces_.push_back({s, quads[i]});
     for (auto& [v, hexes] : m.volume_hexes)
       for (std::size_t i = 0; i < hexes.size(); ++i) hexes_.push_back({v, hexes[i]});
+    for (auto& [sf, tris] : m.surface_tris)
+      for (const Tri& t : tris) tris_.push_back({sf, t});
     for (auto& [c, nodes] : m.curve_nodes)
       for (std::size_t i = 0; i + 1 < nodes.size(); ++i) edges_.push_back({c, {nodes[i], nodes[i + 1]}});
     used_.assign(m.num_nodes(), 0);
@@ -131,6 +137,11 @@ class MeshIndex {
       for (NodeId n : f.second) used_[n.idx()] = 1;
     for (auto& h : hexes_)
       for (NodeId n : h.second) used_[n.idx()] = 1;
+    for (auto& t : tris_)
+      for (NodeId n : t.second) used_[n.idx()] = 1;
+    for (auto& [v, tets] : m.volume_tets)
+      for (const Tet& t : tets)
+        for (NodeId n : t) used_[n.idx()] = 1;
   }
   [[nodiscard]] std::size_t count(Kind k) const {
     switch (k) {
@@ -138,6 +149,7 @@ class MeshIndex {
       case Kind::Edge: return edges_.size();
       case Kind::Face: return faces_.size();
       case Kind::Hex: return hexes_.size();
+      case Kind::Tri: return tris_.size();
       default: return 0;
     }
   }
@@ -159,6 +171,7 @@ class MeshIndex {
       case Kind::Edge: return {edges_[i].second[0], edges_[i].second[1]};
       case Kind::Face: return {faces_[i].second.begin(), faces_[i].second.end()};
       case Kind::Hex: return {hexes_[i].second.begin(), hexes_[i].second.end()};
+      case Kind::Tri: return {tris_[i].second.begin(), tris_[i].second.end()};
       default: return {};
     }
   }
@@ -170,11 +183,19 @@ class MeshIndex {
       case Kind::Edge: return GeomRef::curve(edges_[i].first);
       case Kind::Face: return GeomRef::surface(faces_[i].first);
       case Kind::Hex: return GeomRef::volume(hexes_[i].first);
+      case Kind::Tri: return GeomRef::surface(tris_[i].first);
       default: return {};
     }
   }
   [[nodiscard]] const Quad& face(int id) const { return faces_[static_cast<std::size_t>(id - 1)].second; }
   [[nodiscard]] const Hex& hex(int id) const { return hexes_[static_cast<std::size_t>(id - 1)].second; }
+  [[nodiscard]] const Tri& tri(int id) const { return tris_[static_cast<std::size_t>(id - 1)].second; }
+  [[nodiscard]] int tri_id(const Tri& t) const {
+    if (tri_ids_.empty())
+      for (std::size_t i = 0; i < tris_.size(); ++i) tri_ids_.emplace(sorted_key<3>(tris_[i].second), static_cast<int>(i + 1));
+    auto it = tri_ids_.find(sorted_key<3>(t));
+    return it == tri_ids_.end() ? 0 : it->second;
+  }
   [[nodiscard]] const std::array<NodeId, 2>& edge(int id) const { return edges_[static_cast<std::size_t>(id - 1)].second; }
   [[nodiscard]] Vec3 centroid(Kind k, int id) const {
     auto ns = nodes(k, id);
@@ -229,10 +250,12 @@ class MeshIndex {
   const ModelMesh& m_;
   std::vector<std::pair<int, Quad>> faces_;
   std::vector<std::pair<int, Hex>> hexes_;
+  std::vector<std::pair<int, Tri>> tris_;
   std::vector<std::pair<int, std::array<NodeId, 2>>> edges_;
   std::vector<char> used_;
   mutable std::unordered_map<Key4, int, ArrHash> face_ids_;
   mutable std::unordered_map<Key8, int, ArrHash> hex_ids_;
+  mutable std::unordered_map<std::array<std::uint32_t, 3>, int, ArrHash> tri_ids_;
   mutable std::unordered_map<std::pair<std::uint32_t, std::uint32_t>, int, ArrHash> edge_ids_;
 };
 
@@ -301,14 +324,10 @@ class Resolver {
     return *mi_;
   }
   [[noreturn]] void fail(const std::string& m) const { throw JournalError(fmt::format("{}: {}", a_.command(), m)); }
-  void no_tris() const {
-    fail("hexloom's surface meshes are quads: there are no tris (use 'face')");
-  }
 
   bool exists(Kind k, int id) {
     if (is_geometry(k)) return s_.model.exists(to_geom(k), id);
     if (k == Kind::Group) return s_.groups.count(id) != 0;
-    if (k == Kind::Tri) return false;
     return mi().exists(k, id);
   }
   std::vector<int> all(Kind k) {
@@ -318,7 +337,6 @@ class Resolver {
       for (auto& [id, grp] : s_.groups) g.push_back(id);
       return g;
     }
-    if (k == Kind::Tri) return {};
     return mi().all(k);
   }
   std::optional<int> by_name(Kind k, const std::string& name) {
@@ -379,7 +397,7 @@ std::pair<Kind, std::vector<int>> Resolver::typed(bool inner) {
   }
   if (a_.done()) fail("missing entity type");
   auto k = kind_word(a_.peek());
-  if (!k) a_.unexpected("an entity type (body, volume, surface, curve, vertex, group, node, edge, face, hex)");
+  if (!k) a_.unexpected("an entity type (body, volume, surface, curve, vertex, group, node, edge, face, tri, hex)");
   a_.next();
   std::vector<int> v = ids(*k, inner && !paren);
   if (paren) {
@@ -391,7 +409,6 @@ std::pair<Kind, std::vector<int>> Resolver::typed(bool inner) {
 
 std::vector<int> Resolver::ids(Kind k, bool nested) {
   const std::string kname = kind_name(k);
-  if (k == Kind::Tri) no_tris();
   std::vector<int> base;
   bool have_base = false, except = false, any = false, used_all = false;
   std::set<int> in_range, listed;
@@ -614,7 +631,6 @@ std::vector<int> Resolver::geom_related(EntityType t, EntityType parent, int p) 
 std::vector<int> Resolver::related(Kind k, Kind parent, const std::vector<int>& ids) {
   std::vector<int> out;
   auto cat = [&](const std::vector<int>& v) { out.insert(out.end(), v.begin(), v.end()); };
-  if (k == Kind::Tri) no_tris();
   if (parent == Kind::Group) {
     // the members of kind k, and what is of kind k in the other members
     Selection members;
@@ -630,13 +646,13 @@ std::vector<int> Resolver::related(Kind k, Kind parent, const std::vector<int>& 
       switch (x) {
         case Kind::Vertex: case Kind::Node: return 0;
         case Kind::Curve: case Kind::Edge: return 1;
-        case Kind::Surface: case Kind::Face: return 2;
+        case Kind::Surface: case Kind::Face: case Kind::Tri: return 2;
         case Kind::Volume: case Kind::Hex: return 3;
         default: return 4;
       }
     };
     for (Kind pk : {Kind::Vertex, Kind::Curve, Kind::Surface, Kind::Volume, Kind::Body, Kind::Node, Kind::Edge,
-                    Kind::Face, Kind::Hex}) {
+                    Kind::Face, Kind::Tri, Kind::Hex}) {
       if (pk != k && (dim(pk) < dim(k) || (dim(pk) == dim(k) && is_geometry(pk) == is_geometry(k)))) continue;
       if (is_geometry(k) && !is_geometry(pk)) continue;
       std::vector<int> pids = selection_ids(s_, members, pk, a_.command());
@@ -687,7 +703,7 @@ std::vector<int> Resolver::related(Kind k, Kind parent, const std::vector<int>& 
     } else if (is_geometry(parent)) {
       // a mesh entity is in a geometry entity when its owner is (faces of a surface, hexes of a volume, edges of a
       // curve), or, for lower-dimensional geometry, when all (faces, hexes: any) of its nodes lie in it
-      int kdim = k == Kind::Edge ? 1 : k == Kind::Face ? 2 : 3;
+      int kdim = k == Kind::Edge ? 1 : (k == Kind::Face || k == Kind::Tri) ? 2 : 3;
       for (const GeomRef& g : geoms) {
         std::vector<int> pids{g.id};
         if (g.dim > kdim) {
@@ -712,8 +728,8 @@ std::vector<int> Resolver::related(Kind k, Kind parent, const std::vector<int>& 
     } else {
       // faces of hexes, edges of faces (all their nodes in one parent); hexes on faces, at nodes (all the parent's
       // nodes in them)
-      int kdim = k == Kind::Edge ? 1 : k == Kind::Face ? 2 : 3;
-      int pdim = parent == Kind::Node ? 0 : parent == Kind::Edge ? 1 : parent == Kind::Face ? 2 : 3;
+      int kdim = k == Kind::Edge ? 1 : (k == Kind::Face || k == Kind::Tri) ? 2 : 3;
+      int pdim = parent == Kind::Node ? 0 : parent == Kind::Edge ? 1 : (parent == Kind::Face || parent == Kind::Tri) ? 2 : 3;
       for (int id : mi().touching(k, in_set, 1)) {
         auto kn = mi().nodes(k, id);
         std::set<std::uint32_t> ks;
@@ -925,6 +941,7 @@ Selection parse_typed_selection(Session& s, Args& a) {
         case Kind::Edge: sel.edges.push_back(mi.edge(id)); break;
         case Kind::Face: sel.faces.push_back(mi.face(id)); break;
         case Kind::Hex: sel.hexes.push_back(mi.hex(id)); break;
+        case Kind::Tri: sel.tris.push_back(mi.tri(id)); break;
         default: break;
       }
     }
@@ -993,6 +1010,13 @@ std::vector<int> selection_ids(Session& s, const Selection& sel, Kind k, const s
       for (auto& h : sel.hexes) {
         int id = index().hex_id(h);
         if (id == 0) stale("hex");
+        out.push_back(id);
+      }
+      break;
+    case Kind::Tri:
+      for (auto& t : sel.tris) {
+        int id = index().tri_id(t);
+        if (id == 0) stale("tri");
         out.push_back(id);
       }
       break;

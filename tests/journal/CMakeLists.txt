@@ -5,3 +5,8 @@ hexloom_add_test(construct_journal_tests SOURCES construct_journals_test.cpp DEP
 target_compile_definitions(construct_journal_tests PRIVATE HEXLOOM_EXE="$<TARGET_FILE:hexloom>")
 add_dependencies(construct_journal_tests hexloom)
 target_include_directories(construct_journal_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+# journals in the style of real users' (tests/journal/real), each stating what its Exodus file must hold
+hexloom_add_test(real_journal_tests SOURCES real_journals_test.cpp DEPENDS hexloom::io hexloom::quality LABELS journal e2e)
+target_compile_definitions(real_journal_tests PRIVATE HEXLOOM_EXE="$<TARGET_FILE:hexloom>")
+add_dependencies(real_journal_tests hexloom)
+target_include_directories(real_journal_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)

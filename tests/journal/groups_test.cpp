@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <set>
 #include <unistd.h>
 
 #include "fixtures/exodus_checks.hpp"
@@ -132,7 +133,7 @@ TEST(Groups, FailuresAreClearAndLeaveNothingBehind) {
   expect_error(s, "group \"g\" add surface with is_merged", {"surface list is empty"});
   expect_error(s, "group \"g\" add surface with bogus > 1", {"unknown 'with' attribute 'bogus'", "is_merged"});
   expect_error(s, "group \"g\" add surface with x_coord >", {"needs a number"});
-  expect_error(s, "group \"g\" add tri all", {"no tris"});
+  expect_error(s, "group \"g\" add tri 1", {"tri 1 does not exist"});
   expect_error(s, "group \"g\" frobnicate surface 1", {"add, remove"});
   expect_error(s, "nodeset 1 group nosuch", {"'nosuch' is not a group id or name"});
   expect_error(s, "group \"g\" intersect x with y", {"no group is named 'x'"});
@@ -600,4 +601,85 @@ TEST_F(UserJournals, RunUnchangedAndTheirExodusFilesPassTheChecks) {
     if (hexloom::test::have_outside_checkers()) hexloom::test::outside_check("exo_check.py", (dir_ / c.exodus).string());
   }
   HEXLOOM_SKIP_WITHOUT_OUTSIDE_CHECKERS();
+}
+
+// ---- skin and tris (issue 15 item 5) ----
+
+// A 2x2x2 mapped brick next to a tet-meshed brick sharing its face: the skin of volume 1 is its 24 boundary quads;
+// the skin of both volumes leaves out the shared face; the skin of the tet volume is tris, whose nodes make a node
+// set (`nodeset 1 add node in tri in group 5`) and whose group makes a side set of whole surfaces.
+TEST_F(TempDir, SkinOfHexAndTetVolumesAsGroups) {
+  Quiet q;
+  Session s;
+  s.execute_line("brick x 10");
+  s.execute_line("brick x 10");
+  s.execute_line("volume 2 move x 10");
+  s.execute_line("merge all");
+  s.execute_line("volume 1 interval 2");
+  s.execute_line("mesh volume 1");
+  s.execute_line("skin volume 1 make group 5");
+  const Group& g5 = s.groups.at(5);
+  EXPECT_EQ(g5.members.faces.size(), 24u);
+  EXPECT_TRUE(g5.members.tris.empty());
+  s.execute_line("volume 2 scheme tetmesh");
+  s.execute_line("volume 2 size 5");
+  s.execute_line("mesh volume 2");
+  ASSERT_TRUE(s.mesh.volume_tets.count(2));
+  s.execute_line("skin volume 2 make group 'tskin'");
+  const Group& ts = group(s, "tskin");
+  // the shared face x = 5 keeps the hexes' 4 quads (the tets split each in two): they are the skin's faces there
+  ASSERT_EQ(ts.members.faces.size(), 4u);
+  for (const Quad& f : ts.members.faces)
+    for (NodeId n : f) EXPECT_NEAR(s.mesh.position(n).x, 5, 1e-9);
+  ASSERT_FALSE(ts.members.tris.empty());
+  // every other face of the tet volume's skin is a tri on its boundary (x = 15, |y| = 5 or |z| = 5)
+  for (const Tri& t : ts.members.tris) {
+    Vec3 c = (s.mesh.position(t[0]) + s.mesh.position(t[1]) + s.mesh.position(t[2])) / 3.0;
+    bool on = std::abs(c.x - 15) < 1e-9 || std::abs(std::abs(c.y) - 5) < 1e-9 || std::abs(std::abs(c.z) - 5) < 1e-9;
+    EXPECT_TRUE(on) << c.x << " " << c.y << " " << c.z;
+  }
+  // both volumes: the shared face x = 5 is inside and left out
+  s.execute_line("skin volume 1 2 make group 50");
+  EXPECT_EQ(group(s, "tskin").members.tris.size(), ts.members.tris.size()) << "group 50 is a new group";
+  for (const Quad& f : s.groups.at(50).members.faces) {
+    double xs = 0;
+    for (NodeId n : f) xs += s.mesh.position(n).x;
+    EXPECT_GT(std::abs(xs / 4 - 5), 1e-9) << "a face of the shared surface is in the skin of both volumes";
+  }
+  EXPECT_EQ(s.groups.at(50).members.faces.size(), 20u);
+  EXPECT_EQ(s.groups.at(50).members.tris.size(), ts.members.tris.size());
+  // tris in lists: in a surface, in a group; their nodes in a node set
+  s.execute_line("group 'tx' add tri in surface with x_coord > 14.9");
+  ASSERT_FALSE(group(s, "tx").members.tris.empty());
+  for (const Tri& t : group(s, "tx").members.tris)
+    for (NodeId n : t) EXPECT_NEAR(s.mesh.position(n).x, 15, 1e-9);
+  s.execute_line("nodeset 1 add node in tri in group tskin");
+  s.execute_line("nodeset 1 add node in face in group tskin");
+  s.execute_line("sideset 2 add tri in group tx");
+  fs::path f = dir_ / "skin.e";
+  s.execute_line("export mesh '" + f.string() + "' overwrite");
+  const io::ExodusModel m = io::read_exodus(f.string());
+  ASSERT_EQ(m.node_sets.size(), 1u);
+  std::set<std::uint32_t> skin_nodes;
+  for (const Tri& t : ts.members.tris)
+    for (NodeId n : t) skin_nodes.insert(n.v);
+  for (const Quad& f : ts.members.faces)
+    for (NodeId n : f) skin_nodes.insert(n.v);
+  EXPECT_EQ(m.node_sets[0].nodes.size(), skin_nodes.size());
+  for (auto n : m.node_sets[0].nodes) {
+    const Vec3& p = m.coords[n - 1];
+    bool on = std::abs(p.x - 5) < 1e-9 || std::abs(p.x - 15) < 1e-9 || std::abs(std::abs(p.y) - 5) < 1e-9 ||
+              std::abs(std::abs(p.z) - 5) < 1e-9;
+    EXPECT_TRUE(on);
+  }
+  ASSERT_EQ(m.side_sets.size(), 1u);
+  EXPECT_EQ(m.side_sets[0].elems.size(), group(s, "tx").members.tris.size());
+  // failures: an unmeshed volume, a part of a surface as a side set, a bad group name
+  s.execute_line("brick x 1");
+  expect_error(s, "skin volume 3 make group 70", {"volume 3 is not meshed"});
+  EXPECT_FALSE(s.groups.count(70));
+  s.execute_line("group 'one' add tri 1");
+  expect_error(s, "sideset 9 add tri in group one", {"sideset 9", "of the", "tris of surface", "whole surfaces"});
+  expect_error(s, "skin volume 1 make group '9bad'", {"not a valid group name"});
+  expect_error(s, "skin surface 1", {"volume or body"});
 }

@@ -334,6 +334,30 @@ Skin skin(const ModelMesh& mesh, const std::vector<int>& volumes) {
           ++i->second.first;
         }
   }
+  // tets next to hexes split each quad of the shared surface into two tris: two boundary tris that make up one quad of
+  // a quad-meshed surface are that quad (so that the face between a hex volume and a tet volume is inside a skin of
+  // both, and a tet volume's skin on a quad surface names the surface's faces)
+  std::map<std::array<std::uint32_t, 3>, std::pair<FaceKey, Quad>> quad_of_tri;
+  for (auto& [sf, qs] : mesh.surface_quads)
+    for (const Quad& q : qs)
+      for (int skip = 0; skip < 4; ++skip) {
+        std::array<std::uint32_t, 3> k{};
+        for (int i = 0, j = 0; i < 4; ++i)
+          if (i != skip) k[static_cast<std::size_t>(j++)] = q[static_cast<std::size_t>(i)].v;
+        std::sort(k.begin(), k.end());
+        quad_of_tri.emplace(k, std::pair{face_key(q), q});
+      }
+  std::map<FaceKey, std::vector<std::array<std::uint32_t, 3>>> halves;
+  for (auto& [key, e] : tris)
+    if (e.first == 1)
+      if (auto it = quad_of_tri.find(key); it != quad_of_tri.end()) halves[it->second.first].push_back(key);
+  for (auto& [fk, ts] : halves) {
+    if (ts.size() != 2) continue;
+    const Quad& q = quad_of_tri.at(ts[0]).second;
+    auto [i, ins] = quads.try_emplace(fk, 0, q);
+    ++i->second.first;
+    for (auto& k : ts) tris.at(k).first = 0;
+  }
   for (auto& [key, e] : quads)
     if (e.first == 1) out.quads.push_back(e.second);
   for (auto& [key, e] : tris)

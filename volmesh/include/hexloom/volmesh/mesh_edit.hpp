@@ -34,7 +34,8 @@ RefineReport refine(const geom::Model& model, ModelMesh& mesh, const std::vector
 void move_nodes(ModelMesh& mesh, const std::vector<NodeId>& nodes, const Vec3& delta);
 
 /// The boundary faces of the meshes of `volumes` taken together (faces used once): quads of hexes and triangles of
-/// tets, outward. @throw MeshError naming a volume that is not meshed.
+/// tets, outward; two boundary tris of tets that split one quad of a quad-meshed surface (tets next to hexes) count
+/// as that quad, so the face between a hex volume and a tet volume is inside the skin of both. @throw MeshError naming a volume that is not meshed.
 struct Skin {
   std::vector<Quad> quads;
   std::vector<Tri> tris;

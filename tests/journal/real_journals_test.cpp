@@ -1,0 +1,112 @@
+// Journals written in the style of real users' CUBIT journals (tests/journal/real/*.jou), run unchanged through the
+// CLI in a scratch directory. Each journal states what its Exodus file must hold in a comment line that CUBIT
+// ignores:
+//   ## expect: volume=<v> blocks=<n> nodesets=<n> sidesets=<n> [min_sj=<s>] [elem=<HEX8|HEX20|TETRA4|QUAD4...>]
+// The file is read back and checked in the project (fixtures/exodus_checks.hpp: counts, validity, closed boundary,
+// sides outward, volume within 1 %), then by the outside checkers exo_check.py (and hexcheck.py for all-hex files)
+// when they are present.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "fixtures/cli_run.hpp"
+#include "fixtures/exodus_checks.hpp"
+#include "fixtures/outside_checkers.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path real_dir() { return fs::path(HEXLOOM_SOURCE_DIR) / "tests" / "journal" / "real"; }
+
+std::vector<std::string> journal_names() {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(real_dir()))
+    if (e.path().extension() == ".jou") out.push_back(e.path().stem().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+struct Expect {
+  std::map<std::string, std::string> kv;
+  std::string exodus;  ///< the file the journal exports (its last `export mesh "<name>"`)
+};
+
+Expect read_expect(const fs::path& jou) {
+  Expect e;
+  std::ifstream in(jou);
+  std::string line;
+  const std::regex exp_re(R"(^##\s*expect:\s*(.*)$)"), kv_re(R"((\w+)=(\S+))"),
+      export_re(R"re(^\s*export\s+mesh\s+["']([^"']+)["'])re", std::regex::icase);
+  std::smatch m;
+  while (std::getline(in, line)) {
+    if (std::regex_match(line, m, exp_re)) {
+      std::string rest = m[1];
+      for (std::sregex_iterator it(rest.begin(), rest.end(), kv_re), end; it != end; ++it) e.kv[(*it)[1]] = (*it)[2];
+    } else if (std::regex_search(line, m, export_re)) {
+      e.exodus = m[1];
+    }
+  }
+  return e;
+}
+
+class RealJournal : public ::testing::TestWithParam<std::string> {};
+
+TEST(RealJournals, TheCorpusIsThere) {
+  // the issues ask for twenty journals of the first kind and fifteen of the second; this directory holds the newer
+  // ones (the others are in tests/journal/user, fe and journals)
+  EXPECT_GE(journal_names().size(), 4u);
+  for (const std::string& n : journal_names()) {
+    const Expect e = read_expect(real_dir() / (n + ".jou"));
+    EXPECT_FALSE(e.exodus.empty()) << n << ": the journal exports no mesh";
+    for (const char* k : {"volume", "blocks", "nodesets", "sidesets"})
+      EXPECT_TRUE(e.kv.count(k)) << n << ": its '## expect:' line has no " << k;
+  }
+}
+
+TEST_P(RealJournal, RunsUnchangedAndItsExodusFilePassesTheChecks) {
+  const std::string name = GetParam();
+  const fs::path src = real_dir() / (name + ".jou");
+  const Expect e = read_expect(src);
+  ASSERT_FALSE(e.exodus.empty());
+  const fs::path dir = fs::temp_directory_path() / ("hexloom_real_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path jou = dir / src.filename(), exo = dir / e.exodus;
+  fs::copy_file(src, jou);
+  const auto r = hexloom::test::run_command("cd " + dir.string() + " && " + std::string(HEXLOOM_EXE) + " " + jou.string());
+  ASSERT_EQ(r.rc, 0) << r.out;
+  ASSERT_TRUE(fs::exists(exo)) << r.out;
+  const std::string elem = e.kv.count("elem") ? e.kv.at("elem") : "HEX8";
+  const bool hexes = elem.rfind("HEX", 0) == 0;
+  const double volume = std::stod(e.kv.at("volume"));
+  hexloom::test::ExodusExpect want;
+  want.blocks = std::stoul(e.kv.at("blocks"));
+  want.node_sets = std::stoul(e.kv.at("nodesets"));
+  want.side_sets = std::stoul(e.kv.at("sidesets"));
+  want.min_sj = e.kv.count("min_sj") ? std::stod(e.kv.at("min_sj")) : 0.2;
+  if (hexes) want.volume = volume;
+  want.rel_tol = 0.01;  // faceted arcs and circles
+  const auto facts = hexloom::test::expect_valid_exodus(exo, want);
+  for (const auto& b : facts.model.blocks) EXPECT_EQ(b.elem_type, elem) << "block " << b.id;
+  if (!hexes && elem.rfind("TETRA", 0) == 0) EXPECT_NEAR(facts.tet_volume, volume, 0.01 * volume);
+  using hexloom::test::outside_check;
+  outside_check("exo_check.py", exo.string());
+  if (elem == "HEX8")
+    outside_check("hexcheck.py", exo.string() + " --volume " + std::to_string(volume) + " --rel-tol 0.01");
+  if (!HasFailure()) fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, RealJournal, ::testing::ValuesIn(journal_names()),
+                         [](const ::testing::TestParamInfo<std::string>& i) { return i.param; });
+
+}  // namespace
