@@ -179,14 +179,20 @@ TEST(Skin, IsTheBoundaryOfTheVolumesTakenTogether) {
   const volmesh::Skin one = volmesh::skin(s.mesh, {a});
   EXPECT_EQ(one.quads.size(), 24u);
   EXPECT_TRUE(one.tris.empty());
-  // the tet volume's skin: its triangles, the shared face's 4 quads split in two
+  // the tet volume's skin: its 40 outer triangles, and the shared face's 4 quads (the tets split each in two: two
+  // tris that make up a quad of the surface are that quad)
   const volmesh::Skin two = volmesh::skin(s.mesh, {b});
-  EXPECT_EQ(two.tris.size(), 6u * 8);
-  // together: the hexes' outer 20 quads, the tets' outer 40 triangles; the shared face is inside, but its quads
-  // and triangles do not cancel (a hex face against two tet faces), so both stay
+  EXPECT_EQ(two.tris.size(), 5u * 8);
+  EXPECT_EQ(two.quads.size(), 4u);
+  // together: the hexes' outer 20 quads and the tets' outer 40 triangles; the shared face is inside
   const volmesh::Skin both = volmesh::skin(s.mesh, {a, b});
-  EXPECT_EQ(both.quads.size(), 24u);
-  EXPECT_EQ(both.tris.size(), 48u);
+  EXPECT_EQ(both.quads.size(), 20u);
+  EXPECT_EQ(both.tris.size(), 40u);
+  for (const Quad& q : both.quads) {
+    double x = 0;
+    for (NodeId n : q) x += s.mesh.position(n).x;
+    EXPECT_GT(std::abs(x / 4 - 0.5), 1e-9) << "a quad of the shared face x = 0.5 is in the skin of both volumes";
+  }
   EXPECT_THROW(volmesh::skin(s.mesh, {99}), MeshError);
 }
 
