@@ -9,6 +9,7 @@
 #include <array>
 #include <numeric>
 #include <optional>
+#include <span>
 
 #include "detail/corner_energy.hpp"
 #include "hexloom/core/log.hpp"
@@ -51,6 +52,70 @@ constexpr std::array<std::array<int, 3>, 8> make_corner_face() {
   return t;
 }
 constexpr auto kCornerFace = make_corner_face();
+
+/// kCornerFourth[c][k]: the node of face kCornerFace[c][k] that is neither corner c nor its columns k, k+1.
+constexpr std::array<std::array<int, 3>, 8> make_corner_fourth() {
+  std::array<std::array<int, 3>, 8> t{};
+  for (int c = 0; c < 8; ++c)
+    for (int k = 0; k < 3; ++k) {
+      const int p = detail::kCornerCols[c][k], q = detail::kCornerCols[c][(k + 1) % 3];
+      for (int i = 0; i < 4; ++i) {
+        const int n = hexdesc::face_nodes[kCornerFace[c][k]][i];
+        if (n != c && n != p && n != q) t[c][k] = n;
+      }
+    }
+  return t;
+}
+constexpr auto kCornerFourth = make_corner_fourth();
+
+/// A quick sufficient test that the link of node v is a sphere with none of analyse()'s defects: every link edge
+/// is in exactly two triangles that come from the same mesh face, the triangles are connected through those pairs,
+/// and V - E + F = 2. (Then no edge is over-shared; the link is a closed connected surface; a pinched vertex would
+/// give its unpinched surface an Euler characteristic above 2, and two triangles on the same three vertices would
+/// pair only with each other, a second component.) False does not mean a defect: analyse() decides then.
+bool surely_sphere(const std::vector<Hex>& hexes, std::span<const NodeUse> uses) {
+  constexpr std::size_t kMax = 16;
+  const std::size_t nt = uses.size();
+  if (nt < 3 || nt > kMax) return false;
+  struct E {
+    std::uint64_t key;
+    std::uint32_t fourth, tri;
+  };
+  std::array<E, 3 * kMax> e;
+  std::array<std::uint32_t, 3 * kMax> verts;
+  std::size_t ne = 0;
+  for (std::uint32_t t = 0; t < nt; ++t) {
+    const Hex& h = hexes[uses[t].hex];
+    const int c = uses[t].local;
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = h[detail::kCornerCols[c][k]].v, b = h[detail::kCornerCols[c][(k + 1) % 3]].v;
+      verts[ne] = a;
+      e[ne++] = {a < b ? (std::uint64_t{a} << 32 | b) : (std::uint64_t{b} << 32 | a), h[kCornerFourth[c][k]].v, t};
+    }
+  }
+  std::sort(e.begin(), e.begin() + static_cast<std::ptrdiff_t>(ne), [](const E& x, const E& y) { return x.key < y.key; });
+  std::array<std::uint32_t, kMax> par;
+  for (std::uint32_t t = 0; t < nt; ++t) par[t] = t;
+  auto find = [&](std::uint32_t i) {
+    while (par[i] != i) i = par[i] = par[par[i]];
+    return i;
+  };
+  std::size_t comps = nt;
+  for (std::size_t i = 0; i < ne; i += 2) {
+    if (i + 1 >= ne || e[i + 1].key != e[i].key || (i + 2 < ne && e[i + 2].key == e[i].key)) return false;
+    if (e[i].fourth != e[i + 1].fourth) return false;
+    const std::uint32_t a = find(e[i].tri), b = find(e[i + 1].tri);
+    if (a != b) {
+      par[a] = b;
+      --comps;
+    }
+  }
+  if (comps != 1) return false;
+  std::sort(verts.begin(), verts.begin() + static_cast<std::ptrdiff_t>(ne));
+  const auto nv = static_cast<std::size_t>(std::unique(verts.begin(), verts.begin() + static_cast<std::ptrdiff_t>(ne)) -
+                                           verts.begin());
+  return nv + nt == ne / 2 + 2;  // V - E + F = 2
+}
 
 /// The link of one node and what is wrong with it.
 struct NodeLink {
@@ -255,10 +320,7 @@ void analyse(const HexMesh& m, const MeshAdjacency& adj, NodeId v, NodeLink& L, 
 }
 
 /// Hex pairs meeting improperly (shared nodes neither a common edge nor a common face). O(#hexes).
-std::vector<std::pair<HexId, HexId>> improper_pairs(const HexMesh& m) {
-  std::vector<std::uint32_t> off;
-  std::vector<HexId> nh;
-  m.node_hexes(off, nh);
+std::vector<std::pair<HexId, HexId>> improper_pairs(const HexMesh& m, const MeshAdjacency& adj) {
   const auto& hexes = m.hexes().raw();
   auto is_cell = [](int mask) {
     const int c = __builtin_popcount(static_cast<unsigned>(mask));
@@ -283,9 +345,8 @@ std::vector<std::pair<HexId, HexId>> improper_pairs(const HexMesh& m) {
   for (auto h = static_cast<std::uint32_t>(blk * kGrain); h < hend; ++h) {
     nb.clear();
     for (int i = 0; i < 8; ++i) {
-      const std::uint32_t n = hexes[h][i].v;
-      for (std::uint32_t k = off[n]; k < off[n + 1]; ++k)
-        if (nh[k].v > h) nb.emplace_back(nh[k].v, 1 << i);
+      for (const NodeUse& u : adj.uses(hexes[h][i]))  // hexes around the node, ascending
+        if (u.hex > h) nb.emplace_back(u.hex, 1 << i);
     }
     std::sort(nb.begin(), nb.end());
     for (std::size_t i = 0; i < nb.size();) {
@@ -317,9 +378,8 @@ std::size_t score(const LinkReport& r) {
   return s;
 }
 
-/// Defect links of every node (with candidate shrink sets when asked).
-std::vector<NodeLink> defect_links(const HexMesh& m, bool want_candidates) {
-  MeshAdjacency adj(m);
+/// Defect links of every node (with candidate shrink sets when asked); `adj` is m's adjacency.
+std::vector<NodeLink> defect_links(const HexMesh& m, const MeshAdjacency& adj, bool want_candidates) {
   // in parallel blocks of nodes, each block's defects in node order, the blocks in order
   constexpr std::size_t kGrain = 8192;
   const std::size_t nn = m.num_nodes(), nb = (nn + kGrain - 1) / kGrain;
@@ -328,7 +388,7 @@ std::vector<NodeLink> defect_links(const HexMesh& m, bool want_candidates) {
     NodeLink L;
     for (std::size_t i = b * kGrain; i < std::min(nn, (b + 1) * kGrain); ++i) {
       const NodeId v(i);
-      if (adj.uses(v).empty()) continue;
+      if (adj.uses(v).empty() || surely_sphere(m.hexes().raw(), adj.uses(v))) continue;
       analyse(m, adj, v, L, want_candidates);
       if (!L.defect.hexes.empty()) found[b].push_back(L);
     }
@@ -365,15 +425,20 @@ std::string LinkReport::to_string() const {
 
 LinkReport find_link_defects(const HexMesh& m) {
   LinkReport r;
-  for (NodeLink& L : defect_links(m, false)) r.defects.push_back(std::move(L.defect));
-  r.improper_pairs = improper_pairs(m);
+  const MeshAdjacency adj(m);
+  for (NodeLink& L : defect_links(m, adj, false)) r.defects.push_back(std::move(L.defect));
+  r.improper_pairs = improper_pairs(m, adj);
   return r;
 }
 
 LinkRepairResult repair_link_defects(HexMesh& m, const LinkRepairOptions& opt) {
+  return repair_link_defects(m, MeshAdjacency(m), opt);
+}
+
+LinkRepairResult repair_link_defects(HexMesh& m, const MeshAdjacency& adj0, const LinkRepairOptions& opt) {
   LinkRepairResult res;
-  std::vector<NodeLink> links = defect_links(m, true);
-  std::vector<std::pair<HexId, HexId>> improper = improper_pairs(m);
+  std::vector<NodeLink> links = defect_links(m, adj0, true);
+  std::vector<std::pair<HexId, HexId>> improper = improper_pairs(m, adj0);
   auto count = [&] {
     std::size_t c = improper.size();
     for (const NodeLink& L : links) c += score(L.defect);
@@ -421,8 +486,9 @@ LinkRepairResult repair_link_defects(HexMesh& m, const LinkRepairOptions& opt) {
     res.messages.push_back(fmt::format("pillowed hexes {} ({} new hexes): link defects {} -> {}",
                                        fmt::join(best_set, " "), m.num_hexes() - nh, current, best_defects));
     log::debug("primal", "link repair: {}", res.messages.back());
-    links = defect_links(m, true);
-    improper = improper_pairs(m);
+    const MeshAdjacency adj(m);
+    links = defect_links(m, adj, true);
+    improper = improper_pairs(m, adj);
   }
   res.defects_after = count();
   if (res.defects_before > 0)

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <deque>
+#include <optional>
 
 #include "detail/front_offset.hpp"
 #include "detail/laplace_solve.hpp"
@@ -45,15 +46,17 @@ PlacementResult place_interior_nodes(HexMesh& m, std::size_t k, const PlacementO
   PlacementResult res;
   if (k > m.num_nodes())
     throw MeshError(fmt::format("place interior nodes: {} boundary nodes but the mesh has {} nodes", k, m.num_nodes()));
+  std::optional<MeshAdjacency> adj_own(std::in_place, m);
   if (opt.repair_links) {
     phases::Scope p("placement/link check");
-    res.links = repair_link_defects(m);
+    res.links = repair_link_defects(m, *adj_own);
     if (res.links.defects_after > 0)
       log::warn("primal", "placement: this connectivity has no valid embedding (no placement can make every corner "
                 "Jacobian positive): {}", find_link_defects(m).to_string());
+    if (res.links.pillows > 0) adj_own.emplace(m);  // the repair added hexes
   }
   const std::size_t nn = m.num_nodes();
-  MeshAdjacency adj(m);
+  const MeshAdjacency& adj = *adj_own;
   for (const HexFace& f : adj.boundary_faces())
     for (NodeId n : m.face_nodes(f.hex, f.face))
       if (n.idx() >= k)

@@ -302,29 +302,90 @@ InversionCount count_inverted(const HexMesh& m) {
 namespace {
 using detail::EnergyParams;
 
+// The movable nodes coloured so that no two nodes of one colour are in a common hex (greedy, in node order): a
+// node's move reads and changes only the corners of its own hexes, so the nodes of one colour can move in any
+// order, or at once on several threads, with the same result.
+struct Colouring {
+  std::vector<std::uint32_t> off;    // colour c: nodes[off[c] .. off[c+1]), ascending
+  std::vector<std::uint32_t> nodes;
+};
+Colouring colour_nodes(const HexMesh& m, const MeshAdjacency& adj, const std::vector<std::uint8_t>& mob) {
+  constexpr std::uint32_t kNone = 0xffffffffu;
+  const std::size_t nn = m.num_nodes();
+  const auto& hexes = m.hexes().raw();
+  std::vector<std::uint32_t> colour(nn, kNone), mark;
+  std::uint32_t ncol = 0;
+  for (std::size_t i = 0; i < nn; ++i) {
+    if (mob[i] == detail::kFixed) continue;
+    const auto stamp = static_cast<std::uint32_t>(i);
+    for (const NodeUse& u : adj.uses(NodeId(i)))
+      for (NodeId k : hexes[u.hex])
+        if (colour[k.idx()] != kNone) mark[colour[k.idx()]] = stamp;
+    std::uint32_t c = 0;
+    while (c < ncol && mark[c] == stamp) ++c;
+    if (c == ncol) {
+      ++ncol;
+      mark.push_back(kNone);
+    }
+    colour[i] = c;
+  }
+  Colouring out;
+  out.off.assign(ncol + 1, 0);
+  for (std::uint32_t c : colour)
+    if (c != kNone) ++out.off[c + 1];
+  for (std::uint32_t c = 0; c < ncol; ++c) out.off[c + 1] += out.off[c];
+  out.nodes.resize(out.off.back());
+  std::vector<std::uint32_t> fill(out.off.begin(), out.off.end() - 1);
+  for (std::size_t i = 0; i < nn; ++i)
+    if (colour[i] != kNone) out.nodes[fill[colour[i]]++] = static_cast<std::uint32_t>(i);
+  return out;
+}
+
 // Gauss-Seidel sweeps over the active free nodes with culling (Mesquite-style): a node that barely
-// moves is dropped until a neighbour moves. Returns moves accepted.
-std::size_t sweep(HexMesh& m, const MeshAdjacency& adj, const std::vector<std::uint8_t>& mob,
+// moves is dropped until a neighbour moves. One colour after the other (colour_nodes); the free nodes of a colour
+// move in parallel blocks, the sliding ones (whose projector may not be thread-safe) one by one: the same result
+// for any number of threads. Returns moves accepted.
+std::size_t sweep(HexMesh& m, const MeshAdjacency& adj, const std::vector<std::uint8_t>& mob, const Colouring& col,
                   std::vector<std::uint8_t>& active, const BoundaryOptions& b, const detail::HexTargets& t,
                   const EnergyParams& p, double cull) {
   auto& x = m.positions().raw();
   const auto& hexes = m.hexes().raw();
-  std::size_t moves = 0;
-  std::vector<std::uint8_t> next(active.size(), 0);
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    if (!active[i] || mob[i] == detail::kFixed) continue;
-    NodeId n(i);
-    double moved = detail::relax_node(x, hexes, adj, n, mob[i] == detail::kSliding, b.projector, t, p);
-    if (moved > 0) ++moves;
+  std::vector<std::uint8_t> big(active.size(), 0);  // moved by more than `cull` of the local size
+  auto relax = [&](std::uint32_t i) {
+    const NodeId n(i);
+    const double moved = detail::relax_node(x, hexes, adj, n, mob[i] == detail::kSliding, b.projector, t, p);
     double hloc = 0;
     auto nb = adj.neighbors(n);
     for (NodeId j : nb) hloc += distance(x[i], x[j.idx()]);
     hloc /= std::max<std::size_t>(nb.size(), 1);
-    if (moved > cull * hloc) {
-      next[i] = 1;
-      for (NodeId j : nb) next[j.idx()] = 1;
-    }
+    if (moved > cull * hloc) big[i] = 1;
+    return moved > 0;
+  };
+  constexpr std::size_t kGrain = 256;
+  std::size_t moves = 0;
+  for (std::size_t c = 0; c + 1 < col.off.size(); ++c) {
+    const std::uint32_t* nodes = col.nodes.data() + col.off[c];
+    const std::size_t n = col.off[c + 1] - col.off[c], nb = (n + kGrain - 1) / kGrain;
+    std::vector<std::size_t> part(nb, 0);
+    parallel::for_blocks(n, kGrain, [&](std::size_t s, std::size_t e) {
+      std::size_t k = 0;
+      for (std::size_t j = s; j < e; ++j)
+        if (active[nodes[j]] && mob[nodes[j]] == detail::kFree) k += relax(nodes[j]);
+      part[s / kGrain] = k;
+    });
+    for (std::size_t k : part) moves += k;
+    for (std::size_t j = 0; j < n; ++j)
+      if (active[nodes[j]] && mob[nodes[j]] == detail::kSliding) moves += relax(nodes[j]);
   }
+  // next sweep: the nodes that moved much and their neighbours
+  std::vector<std::uint8_t> next(active.size(), 0);
+  parallel::for_blocks(next.size(), 8192, [&](std::size_t s, std::size_t e) {
+    for (std::size_t i = s; i < e; ++i) {
+      bool on = big[i] != 0;
+      for (NodeId j : adj.neighbors(NodeId(i))) on = on || big[j.idx()] != 0;
+      next[i] = on ? 1 : 0;
+    }
+  });
   active.swap(next);
   return moves;
 }
@@ -350,6 +411,7 @@ SmoothResult untangle(HexMesh& m, const UntangleOptions& opt) {
   EnergyParams p{ShapeEnergy::MeanRatio, opt.theta, 1.0};
   std::size_t best_bad = std::numeric_limits<std::size_t>::max();
   int since_best = 0, resets = 0;
+  Colouring col;  // built by the first sweep
   // Node-by-node passes (with Laplacian resets of stalled regions); returns when untangled or out of passes.
   auto local_passes = [&](int max_passes) {
     best_bad = std::numeric_limits<std::size_t>::max();
@@ -403,9 +465,10 @@ SmoothResult untangle(HexMesh& m, const UntangleOptions& opt) {
       p.eps = dmin < 0 ? std::sqrt(opt.eps0 * opt.eps0 + 0.04 * dmin * dmin) : opt.eps0;
       log::debug("primal", "untangle pass {}: {} hexes below target, min corner det {:.3e}, eps {:.2e}", r.passes, bad,
                  dmin, p.eps);
+      if (col.off.empty()) col = colour_nodes(m, adj, mob);
       for (int s = 0; s < opt.sweeps_per_pass; ++s) {
         std::vector<std::uint8_t> act = active;
-        r.moved_nodes += sweep(m, adj, mob, act, opt.boundary, t, p, 0.0);
+        r.moved_nodes += sweep(m, adj, mob, col, act, opt.boundary, t, p, 0.0);
       }
     }
   };
@@ -559,8 +622,9 @@ SmoothResult smooth_shape(HexMesh& m, const SmoothOptions& opt) {
     if (st.imperfect[h])
       for (NodeId n : m.hexes().raw()[h]) active[n.idx()] = 1;
   std::size_t total_moves = 0;
+  const Colouring col = colour_nodes(m, adj, mob);
   for (; r.passes < opt.max_sweeps; ++r.passes) {
-    std::size_t moves = sweep(m, adj, mob, active, opt.boundary, t, p, opt.cull_tolerance);
+    std::size_t moves = sweep(m, adj, mob, col, active, opt.boundary, t, p, opt.cull_tolerance);
     r.moved_nodes += moves;
     total_moves += moves;
     // nothing moved: the energy is the one before, bit for bit

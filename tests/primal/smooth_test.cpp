@@ -3,12 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 
 #include "detail/corner_energy.hpp"
 #include "detail/smooth_run.hpp"
 #include "detail/untangle_global.hpp"
 #include "fixtures/structured.hpp"
+#include "hexloom/core/parallel.hpp"
 #include "hexloom/primal/quality_report.hpp"
 
 using namespace hexloom;
@@ -230,4 +232,74 @@ TEST(Untangle, GlobalFallbackKeepsTheBetterState) {
     EXPECT_LE(rb.inverted_after, ra.inverted_after) << seed;
     EXPECT_TRUE(check_valid(b).empty());
   }
+}
+
+namespace {
+/// Smooth (or untangle) a copy of `start` with `threads` threads.
+HexMesh smoothed_with(const HexMesh& start, int threads, bool untangle_only, SmoothResult& r) {
+  parallel::set_threads(threads);
+  HexMesh m = start;
+  r = untangle_only ? untangle(m) : smooth_shape(m);
+  parallel::set_threads(0);
+  return m;
+}
+void expect_same_mesh(const HexMesh& a, const HexMesh& b) {
+  ASSERT_EQ(a.num_hexes(), b.num_hexes());
+  for (std::size_t h = 0; h < a.num_hexes(); ++h) ASSERT_EQ(a.hexes().raw()[h], b.hexes().raw()[h]) << "hex " << h;
+  const auto& pa = a.positions().raw();
+  const auto& pb = b.positions().raw();
+  ASSERT_EQ(pa.size(), pb.size());
+  // bit for bit, not within a tolerance
+  EXPECT_EQ(std::memcmp(pa.data(), pb.data(), pa.size() * sizeof(Vec3)), 0);
+}
+}  // namespace
+
+// The sweeps move the nodes of one colour (no two in a hex) in parallel blocks of 256: a 24^3 grid has about
+// 1,500 free nodes per colour, so both threads take part; the result must not depend on their number.
+TEST(SmoothShape, OneAndTwoThreadsGiveTheSameMesh) {
+  HexMesh start = fixtures::structured_grid(24, 24, 24);
+  fixtures::perturb_interior(start, 0.15 / 24, 5);
+  ASSERT_GT(min_sj(start), 0.0);
+  SmoothResult r1, r2;
+  const HexMesh one = smoothed_with(start, 1, false, r1), two = smoothed_with(start, 2, false, r2);
+  EXPECT_GT(r1.moved_nodes, 10000u);
+  EXPECT_GT(r1.passes, 1);
+  EXPECT_GT(min_sj(one), min_sj(start));
+  EXPECT_LT(r1.energy_after, r1.energy_before);
+  EXPECT_EQ(r1.moved_nodes, r2.moved_nodes);
+  EXPECT_EQ(r1.passes, r2.passes);
+  EXPECT_EQ(r1.energy_after, r2.energy_after);
+  expect_same_mesh(one, two);
+  EXPECT_TRUE(check_valid(one).empty());
+}
+
+TEST(Untangle, OneAndTwoThreadsGiveTheSameMesh) {
+  HexMesh start = fixtures::structured_grid(24, 24, 24);
+  fixtures::perturb_interior(start, 1.2 / 24, 17);
+  ASSERT_GT(count_inverted(start).inverted, 100u) << "the perturbation must invert elements";
+  SmoothResult r1, r2;
+  const HexMesh one = smoothed_with(start, 1, true, r1), two = smoothed_with(start, 2, true, r2);
+  EXPECT_EQ(r1.inverted_after, 0u);
+  EXPECT_EQ(r1.moved_nodes, r2.moved_nodes);
+  EXPECT_EQ(r1.inverted_after, r2.inverted_after);
+  expect_same_mesh(one, two);
+  EXPECT_TRUE(check_valid(one).empty());
+  EXPECT_EQ(count_inverted(one).inverted, 0u);
+}
+
+// Every movable node has a colour: one displaced node in a perfect grid (the only imperfect hexes are its own) is
+// swept and goes most of the way back to its grid point.
+TEST(SmoothShape, ASingleDisplacedNodeGoesBackTowardsTheGridPoint) {
+  HexMesh m = fixtures::structured_grid(6, 6, 6);
+  NodeId mid;
+  for (NodeId n : id_range<NodeId>(m.num_nodes()))
+    if (distance(m.position(n), Vec3{0.5, 0.5, 0.5}) < 1e-12) mid = n;
+  ASSERT_TRUE(mid.valid());
+  const Vec3 d{0.03, -0.02, 0.01};
+  m.positions().raw()[mid.idx()] += d;
+  auto r = smooth_shape(m);
+  EXPECT_TRUE(r.success);
+  EXPECT_GT(r.moved_nodes, 0u);
+  EXPECT_LT(distance(m.position(mid), Vec3{0.5, 0.5, 0.5}), 0.1 * norm(d));
+  EXPECT_TRUE(check_valid(m).empty());
 }

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "hexloom/mesh/hex_mesh.hpp"
+#include "hexloom/primal/adjacency.hpp"
 
 namespace hexloom::primal {
 
@@ -66,5 +67,7 @@ struct LinkRepairResult {
 /// Node and hex ids are kept, new ones appended (so boundary nodes 0..k-1 stay first). check_valid(m) stays
 /// empty; the boundary quads are unchanged.
 LinkRepairResult repair_link_defects(HexMesh& m, const LinkRepairOptions& opt = {});
+/// The same with m's adjacency already built (`adj` = MeshAdjacency(m), used for the first check only).
+LinkRepairResult repair_link_defects(HexMesh& m, const MeshAdjacency& adj, const LinkRepairOptions& opt = {});
 
 }  // namespace hexloom::primal
