@@ -10,3 +10,8 @@ hexloom_add_test(real_journal_tests SOURCES real_journals_test.cpp DEPENDS hexlo
 target_compile_definitions(real_journal_tests PRIVATE HEXLOOM_EXE="$<TARGET_FILE:hexloom>")
 add_dependencies(real_journal_tests hexloom)
 target_include_directories(real_journal_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+# user-style journals of 2-D models and cuts (tests/journal/cuts), run through the CLI
+hexloom_add_test(cuts_journal_tests SOURCES cuts_journals_test.cpp DEPENDS hexloom::io hexloom::quality LABELS journal e2e)
+target_compile_definitions(cuts_journal_tests PRIVATE HEXLOOM_EXE="$<TARGET_FILE:hexloom>")
+add_dependencies(cuts_journal_tests hexloom)
+target_include_directories(cuts_journal_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
