@@ -132,8 +132,9 @@ PaveFrontResult pave_front(const std::vector<std::vector<Vec2>>& loops, const Pa
     if (m.quads.size() > max_quads)
       fail(m, fmt::format("no convergence after {} quads ({} rows; about {} expected)", m.quads.size(), st.rows, expected));
     if (m.quads.size() >= next_area_check) {
-      // a front that only adds and removes rows: the area its live quads cover stops growing long before the quad
-      // budget ends the run (a 25-hole plate: 10,000 quads made, 1.8 s, where 1,300 fill the face)
+      // a front that only adds and removes rows (the area its live quads cover stops growing) or runs over the paved
+      // part (they cover more than the face) fails here, long before the quad budget ends the run (a 25-hole plate:
+      // 10,000 quads made, 1.8 s, where 1,300 fill the face; a filleted shaft's end face covered 6 times over)
       next_area_check += expected / 4 + 1;
       double covered = 0;
       for (std::size_t q = 0; q < m.quads.size(); ++q)
@@ -141,6 +142,10 @@ PaveFrontResult pave_front(const std::vector<std::vector<Vec2>>& loops, const Pa
           const auto& Q = m.quads[q];
           for (int c = 0; c < 4; ++c) covered += 0.5 * cross(m.p[Q[c]], m.p[Q[(c + 1) % 4]]);
         }
+      if (covered > 1.05 * std::abs(area))
+        fail(m, fmt::format("the fronts overlap: {} quads made, the live ones cover {:.0f} % of the face ({} rows; about {} "
+                            "quads expected)",
+                            m.quads.size(), 100 * covered / std::abs(area), st.rows, expected));
       if (covered <= last_covered + 1e-9 * std::abs(area))
         fail(m, fmt::format("no progress: {} quads made, the live ones cover {:.1f} % of the face and no more ({} rows; "
                             "about {} quads expected)",

@@ -701,7 +701,20 @@ std::vector<SurfaceMeshReport> run(const geom::Model& model, ModelMesh& mesh, co
     const Plan& p = plans[s];
     detail::CircleLayout layout;
     detail::HoleLayout hole;
-    std::vector<Quad> quads = mesh_one(model, mesh, p, &layout, &hole);
+    std::vector<Quad> quads;
+    try {
+      quads = mesh_one(model, mesh, p, &layout, &hole);
+    } catch (const MeshError& e) {
+      // the face's type and shape next to what the scheme says it tried (issue 13: name the face, its type, what
+      // was tried)
+      std::size_t curves = 0;
+      for (const auto& l : p.loops) curves += l.size();
+      static const char* const kinds[] = {"plane", "cylinder", "cone", "sphere", "torus", "B-spline", "other"};
+      throw MeshError(fmt::format("{}; surface {} is a {} face with {} loop{} of {} curve{}, area {:.4g}, meshed with {}",
+                                  e.what(), s, kinds[static_cast<int>(model.surface_kind(s))], p.loops.size(),
+                                  p.loops.size() == 1 ? "" : "s", curves, curves == 1 ? "" : "s",
+                                  model.surface_area(s), to_string(p.scheme)));
+    }
     mesh.surface_quads[s] = std::move(quads);
     SurfaceQuality q = surface_quality(model, mesh, s);
     SurfaceMeshReport r;

@@ -63,6 +63,7 @@ void expect_every_face_meshes(const geom::Model& m, int v, std::optional<double>
   const std::vector<SurfaceMeshReport> reports = mesh_volume_surfaces(m, mm, specs, {v});
   EXPECT_EQ(reports.size(), m.volume_surfaces(v).size());
 
+
   for (const SurfaceMeshReport& r : reports) {
     EXPECT_LT(r.seconds, 2.0) << to_string(r);
     const SurfaceQuality q = surface_quality(m, mm, r.surface);
@@ -122,6 +123,69 @@ TEST(SurfMeshCadFaces, ChamferAThousandTimesNarrowerThanTheSizeMeshes) {
   ASSERT_GT(narrow, 0) << "the chamfer face";
   expect_every_face_meshes(m, v, 1.0, 0, 0.2);
   expect_every_face_meshes(m, v, std::nullopt, 5, 0.2);
+}
+
+// Periodic faces with a seam and holes: a cylinder (r 3, h 10) cross-drilled through (r 0.8, along y) has one lateral
+// face with a seam and two inner loops; scaled by 1.5 along x first, that face is a periodic B-spline.
+TEST(SurfMeshCadFaces, SeamFacesWithTwoHolesCylinderAndBSplineMesh) {
+  for (const bool bspline : {false, true}) {
+    SCOPED_TRACE(bspline ? "B-spline (elliptic) cylinder" : "circular cylinder");
+    geom::Model m;
+    const int v = m.cylinder(10, 3);
+    if (bspline) m.scale({v}, Vec3{1.5, 1, 1}, Vec3{});
+    const int bore = m.cylinder(10, 0.8);
+    m.rotate({bore}, 90, geom::Axis::X);
+    m.subtract({bore}, {v});
+    int lateral = 0;
+    for (int s : m.volume_surfaces(v))
+      if (!m.surface_seams(s).empty() && m.surface_loops(s).size() == 3) lateral = s;
+    ASSERT_GT(lateral, 0) << "the drilled lateral face: a seam and two holes";
+    EXPECT_EQ(m.surface_kind(lateral), bspline ? geom::SurfaceKind::BSpline : geom::SurfaceKind::Cylinder);
+    expect_every_face_meshes(m, v, std::nullopt, 5, 0.2);
+    expect_every_face_meshes(m, v, std::nullopt, 2, 0.2);
+  }
+}
+
+/// The curve through p (0 if none).
+int curve_through(const geom::Model& m, const Vec3& p) {
+  for (int c : m.ids(geom::EntityType::Curve))
+    if (m.project_to_curve(c, p).distance < 1e-9) return c;
+  return 0;
+}
+
+// A stepped shaft with a filleted shoulder, a keyway and chamfered ends (bench/cad/parts/shaft_fillet.jou) at size
+// auto factor 5: the shoulder's thin annulus does not mesh at that size (its boundary polygons cross). The contract:
+// each face meshes valid in under 2 s, or the error names the face, its type and shape, and what was tried.
+// (At factor 2 every face meshes but the keyway's face gets nodes inside the slot: not fixed, see docs/results.md.)
+TEST(SurfMeshCadFaces, FilletedShaftMeshesOrNamesTheFaceItsTypeAndWhatWasTried) {
+  geom::Model m;
+  const int v = m.cylinder(6, 1), shoulder = m.cylinder(1, 1.5);
+  m.move({shoulder}, {0, 0, -2.5});
+  const std::vector<int> u = m.unite({v, shoulder});
+  ASSERT_EQ(u.size(), 1u);
+  const int part = u[0];
+  geom::fillet_curves(m, {curve_through(m, {1, 0, -2})}, 0.25);
+  const int key = m.brick(0.4, 0.6, 2.4);
+  m.move({key}, {0, 0.8, 1});
+  m.subtract({key}, {part});
+  geom::chamfer_curves(m, {curve_through(m, {1, 0, 3}), curve_through(m, {1.5, 0, -3})}, 0.1);
+  EXPECT_EQ(faces_of_kind(m, part, geom::SurfaceKind::Torus).size(), 1u) << "the shoulder fillet";
+  MeshSpecs specs;
+  specs.volumes[part].auto_factor = 5;
+  ModelMesh mm;
+  try {
+    for (const SurfaceMeshReport& r : mesh_volume_surfaces(m, mm, specs, {part})) {
+      EXPECT_LT(r.seconds, 2.0) << to_string(r);
+      EXPECT_EQ(surface_quality(m, mm, r.surface).inverted, 0u) << to_string(r);
+    }
+    test::expect_done_when(m, mm, part);
+  } catch (const MeshError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("tried:"), std::string::npos) << msg;
+    EXPECT_NE(msg.find(" face with "), std::string::npos) << msg;
+    EXPECT_NE(msg.find("meshed with pave"), std::string::npos) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+  }
 }
 
 }  // namespace
