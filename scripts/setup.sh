@@ -9,7 +9,7 @@ PKGS=(
   libboost-dev libgtest-dev libgmock-dev libbenchmark-dev
   libeigen3-dev libcli11-dev libfmt-dev nlohmann-json3-dev
   libglpk-dev libcairo2-dev libnglib-dev
-  python3 python3-netcdf4 python3-vtk9 python3-numpy
+  python3 python3-netcdf4 python3-vtk9 python3-numpy python3-meshio
   gmsh
 )
 missing=()

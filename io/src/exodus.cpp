@@ -84,7 +84,10 @@ void write_exodus(const ExodusModel& m, const std::string& path, bool overwrite)
     f.check(ex_put_coord_names(f.id, cnp.data()), "put_coord_names");
 
     for (const ExodusBlock& b : m.blocks) {
-      f.check(ex_put_block(f.id, EX_ELEM_BLOCK, b.id, b.elem_type.c_str(), static_cast<int64_t>(b.num_elems()),
+      // the 4-node tet is written "TETRA", the name every Exodus reader knows (meshio 5.3, Debian 12's, cannot
+      // read "TETRA4", which SEACAS accepts too)
+      const std::string topology = b.elem_type == "TETRA4" ? "TETRA" : b.elem_type;
+      f.check(ex_put_block(f.id, EX_ELEM_BLOCK, b.id, topology.c_str(), static_cast<int64_t>(b.num_elems()),
                            b.nodes_per_elem, 0, 0, 0),
               "put_block");
       if (b.num_elems() > 0) f.check(ex_put_conn(f.id, EX_ELEM_BLOCK, b.id, b.conn.data(), nullptr, nullptr), "put_conn");

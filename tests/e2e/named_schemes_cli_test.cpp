@@ -100,7 +100,7 @@ TEST(TetJournal, ATetBoxNextToAHexBoxRunsUnchangedAndPassesTheCheckers) {
   ASSERT_EQ(m.blocks.size(), 2u);
   EXPECT_EQ(m.blocks[0].elem_type, "HEX8");
   EXPECT_EQ(m.blocks[0].num_elems(), 64u);
-  EXPECT_EQ(m.blocks[1].elem_type, "TETRA4");
+  EXPECT_EQ(m.blocks[1].elem_type, "TETRA");
   ASSERT_EQ(m.blocks[1].nodes_per_elem, 4);
   double vol = 0, min_vol = 1;
   for (std::size_t e = 0; e < m.blocks[1].num_elems(); ++e) {

@@ -1,10 +1,10 @@
 // Journals written in the style of real users' CUBIT journals (tests/journal/real/*.jou), run unchanged through the
 // CLI in a scratch directory. Each journal states what its Exodus file must hold in a comment line that CUBIT
 // ignores:
-//   ## expect: volume=<v> blocks=<n> nodesets=<n> sidesets=<n> [min_sj=<s>] [elem=<HEX8|HEX20|TETRA4|QUAD4...>]
+//   ## expect: volume=<v> blocks=<n> nodesets=<n> sidesets=<n> [min_sj=<s>] [elem=<HEX8|HEX20|TETRA|QUAD4...>] (the type as written in the file)
 // The file is read back and checked in the project (fixtures/exodus_checks.hpp: counts, validity, closed boundary,
-// sides outward, volume within 1 %), then by the outside checkers exo_check.py (and hexcheck.py for all-hex files)
-// when they are present.
+// sides outward, volume within 1 %), then by the outside checkers exo_check.py, exo_meshio_check.py (meshio's reader)
+// and exo_ncdump_check.sh (ncdump and awk), and hexcheck.py for all-hex files, when they are present.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -101,6 +101,8 @@ TEST_P(RealJournal, RunsUnchangedAndItsExodusFilePassesTheChecks) {
   if (!hexes && elem.rfind("TETRA", 0) == 0) EXPECT_NEAR(facts.tet_volume, volume, 0.01 * volume);
   using hexloom::test::outside_check;
   outside_check("exo_check.py", exo.string());
+  outside_check("exo_meshio_check.py", exo.string());
+  outside_check("exo_ncdump_check.sh", exo.string());
   if (elem == "HEX8")
     outside_check("hexcheck.py", exo.string() + " --volume " + std::to_string(volume) + " --rel-tol 0.01");
   if (!HasFailure()) fs::remove_all(dir);
