@@ -285,11 +285,32 @@ void vcycle(Hierarchy& H, std::size_t l, const std::vector<Vec3>& b, std::vector
 
 }  // namespace
 
+namespace {
+double relative(const Vec3& rr, const Vec3& bb) {
+  double worst = 0;
+  for (int c = 0; c < 3; ++c) worst = std::max(worst, bb[c] > 0 ? std::sqrt(rr[c] / bb[c]) : std::sqrt(rr[c]));
+  return worst;
+}
+}  // namespace
+
+double relative_residual(const Csr& A, const std::vector<Vec3>& b, const std::vector<Vec3>& x) {
+  std::vector<Vec3> r;
+  spmv(A, x, r);
+  for (std::size_t i = 0; i < r.size(); ++i) r[i] = b[i] - r[i];
+  return relative(dot3(r, r), dot3(b, b));
+}
+
 SolveInfo solve_spd(const Csr& A, const std::vector<Vec3>& b, std::vector<Vec3>& x, double tol, int max_iter) {
   SolveInfo info;
   const std::size_t n = A.rows;
   x.resize(n);
   if (n == 0) {
+    info.converged = true;
+    return info;
+  }
+  // a guess that is already a solution needs no hierarchy (the same test as after the setup below)
+  if (const double r0 = relative_residual(A, b, x); r0 <= tol) {
+    info.residual = r0;
     info.converged = true;
     return info;
   }

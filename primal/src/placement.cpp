@@ -126,6 +126,13 @@ PlacementResult place_interior_nodes(HexMesh& m, std::size_t k, const PlacementO
     detail::Csr L;
     L.rows = L.cols = static_cast<std::size_t>(nu);
     L.off.reserve(L.rows + 1);
+    {
+      std::size_t nnz = 0;
+      for (std::size_t i = 0; i < nn; ++i)
+        if (unknown[i] >= 0) nnz += 1 + adj.neighbors(NodeId(i)).size();
+      L.col.reserve(nnz);
+      L.val.reserve(nnz);
+    }
     std::vector<Vec3> rhs(L.rows), sol(L.rows);
     for (std::size_t i = 0; i < nn; ++i) {
       const int r = unknown[i];
@@ -143,24 +150,32 @@ PlacementResult place_interior_nodes(HexMesh& m, std::size_t k, const PlacementO
       }
       L.off.push_back(static_cast<std::uint32_t>(L.col.size()));
     }
-    // Initial guess: nodes in layer order take the mean of their already placed neighbours.
-    std::vector<std::size_t> order;
+    // The nodes' own positions (the weave's) may already solve the system (a structured weave of a mapped brick:
+    // the grid): then they stay, no multigrid is built and no CG runs, and the result is a solution to the same
+    // tolerance. Otherwise the guess is as before: nodes in layer order take the mean of their placed neighbours.
+    constexpr double kTol = 1e-10;
     for (std::size_t i = 0; i < nn; ++i)
-      if (unknown[i] >= 0) order.push_back(i);
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return layer[a] < layer[b]; });
-    for (std::size_t i : order) {
-      Vec3 s{};
-      int c = 0;
-      for (NodeId j : adj.neighbors(NodeId(i)))
-        if (layer[j.idx()] >= 0 && layer[j.idx()] < layer[i]) {
-          s += x[j.idx()];
-          ++c;
-        }
-      x[i] = c > 0 ? s / c : x[i];
-      sol[static_cast<std::size_t>(unknown[i])] = x[i];
+      if (unknown[i] >= 0) sol[static_cast<std::size_t>(unknown[i])] = x[i];
+    if (!(detail::relative_residual(L, rhs, sol) <= kTol)) {  // also for NaN positions
+      // Initial guess: nodes in layer order take the mean of their already placed neighbours.
+      std::vector<std::size_t> order;
+      for (std::size_t i = 0; i < nn; ++i)
+        if (unknown[i] >= 0) order.push_back(i);
+      std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return layer[a] < layer[b]; });
+      for (std::size_t i : order) {
+        Vec3 s{};
+        int c = 0;
+        for (NodeId j : adj.neighbors(NodeId(i)))
+          if (layer[j.idx()] >= 0 && layer[j.idx()] < layer[i]) {
+            s += x[j.idx()];
+            ++c;
+          }
+        x[i] = c > 0 ? s / c : x[i];
+        sol[static_cast<std::size_t>(unknown[i])] = x[i];
+      }
     }
     // Conjugate gradients preconditioned by algebraic multigrid: nearly the same iteration count at any size.
-    const detail::SolveInfo si = detail::solve_spd(L, rhs, sol, 1e-10);
+    const detail::SolveInfo si = detail::solve_spd(L, rhs, sol, kTol);
     if (!si.converged)
       throw MeshError(fmt::format("place interior nodes: the harmonic system of {} nodes did not converge ({} "
                                   "iterations, relative residual {:.1e})", nu, si.iterations, si.residual));

@@ -51,6 +51,32 @@ TEST(Placement, MappedBrickIsReproducedExactly) {
   EXPECT_TRUE(check_valid(m).empty());
 }
 
+// Interior nodes that already solve the harmonic system (the weave's positions on a mapped brick) stay where they
+// are, bit for bit: no solve starts from another guess (which would end within the tolerance, not on the grid).
+TEST(Placement, NodesThatAlreadySolveTheSystemStayBitForBit) {
+  // equal spacing: the layer-1 offsets (one boundary edge length inward) are the grid points too
+  HexMesh ref = fixtures::structured_grid(8, 6, 7, {4, 3, 3.5}, true);
+  const std::size_t k = count_boundary(ref);
+  HexMesh m = ref;
+  auto r = place_interior_nodes(m, k);
+  EXPECT_EQ(r.placed, m.num_nodes() - k);
+  for (NodeId n : id_range<NodeId>(m.num_nodes())) ASSERT_EQ(m.position(n), ref.position(n)) << "node " << n.v;
+  EXPECT_TRUE(check_valid(m).empty());
+  // one node of layer 3 off the grid: the system is solved again, and the grid comes back (to the tolerance)
+  HexMesh moved = ref;
+  NodeId mid;
+  for (NodeId n : id_range<NodeId>(m.num_nodes()))
+    if (distance(ref.position(n), Vec3{2, 1.5, 1.5}) < 1e-12) mid = n;
+  ASSERT_TRUE(mid.valid());
+  moved.set_position(mid, moved.position(mid) + Vec3{0.1, 0.05, -0.1});
+  place_interior_nodes(moved, k);
+  double worst = 0;
+  for (NodeId n : id_range<NodeId>(m.num_nodes())) worst = std::max(worst, distance(moved.position(n), ref.position(n)));
+  EXPECT_LT(worst, 1e-8);
+  EXPECT_GT(worst, 0.0);  // a CG solution, not the grid bit for bit
+  EXPECT_TRUE(check_valid(moved).empty());
+}
+
 TEST(Placement, LayersAreGraphDistances) {
   HexMesh m = fixtures::structured_grid(6, 6, 6, {1, 1, 1}, true);
   auto layers = node_layers(m, count_boundary(m));

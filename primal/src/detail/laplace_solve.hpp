@@ -28,8 +28,12 @@ struct SolveInfo {
   bool converged = false;
 };
 
+/// The relative residual of x: max over the three columns of |b - A x| / |b| (|b - A x| where b = 0).
+double relative_residual(const Csr& A, const std::vector<Vec3>& b, const std::vector<Vec3>& x);
+
 /// Solve A x = b for each of the three coordinates; `x` holds the initial guess on entry. Stops when every column's
-/// relative residual is below `tol` or after `max_iter` iterations.
+/// relative residual is below `tol` or after `max_iter` iterations. A guess that already meets `tol` is returned
+/// as it is, before the multigrid hierarchy is built (levels 0).
 SolveInfo solve_spd(const Csr& A, const std::vector<Vec3>& b, std::vector<Vec3>& x, double tol, int max_iter = 500);
 
 }  // namespace hexloom::primal::detail
