@@ -17,6 +17,7 @@
 #include <functional>
 
 #include "hexloom/core/log.hpp"
+#include "ids.hpp"
 #include "sheet_detail.hpp"
 
 namespace hexloom::geom {
@@ -173,7 +174,7 @@ std::vector<int> Model::unite(const std::vector<int>& vin, const BooleanOptions&
     usd.Build();
     auto pieces = detail::pieces_of(usd.Shape(), sheets);
     if (pieces.empty()) throw GeometryError("unite: empty result");
-    bool reuse = !o.keep && o.unite_keeps_lowest_id;
+    bool reuse = !o.keep && (o.unite_keeps_lowest_id || ids::unite_keeps_first_id());
     int body = reuse ? m.vols.at(vols[0]).body : m.fresh_body();
     for (size_t k = 0; k < pieces.size(); ++k) {
       int id = (reuse && k == 0) ? vols[0] : m.fresh_volume();

@@ -1,5 +1,6 @@
 // geom::Model ids, names, deletion, compress and the `list` descriptions.
 #include <algorithm>
+#include <cmath>
 #include <cctype>
 #include <fmt/format.h>
 #include <set>
@@ -41,6 +42,12 @@ const char* kind_name(CurveKind k) {
     case CurveKind::BSpline: return "bspline";
     default: return "other";
   }
+}
+/// A point for listings: no "-0" and no 1e-17 noise (relative to the model size `scale`).
+std::string pt(Vec3 p, double scale) {
+  for (int k = 0; k < 3; ++k)
+    if (std::abs(p[k]) < 1e-12 * (1 + scale)) p[k] = 0;
+  return fmt::format("({:.6g}, {:.6g}, {:.6g})", p.x + 0.0, p.y + 0.0, p.z + 0.0);
 }
 std::string box(const BBox& b) {
   return fmt::format("bounding box ({:.6g}, {:.6g}, {:.6g}) to ({:.6g}, {:.6g}, {:.6g})", b.lo.x, b.lo.y, b.lo.z,
@@ -201,6 +208,8 @@ std::string Model::describe(EntityType t, int id) const {
     case EntityType::Surface: {
       os << "  type: " << kind_name(surface_kind(id)) << (surface_u_periodic(id) || surface_v_periodic(id) ? " (periodic)" : "") << "\n";
       os << fmt::format("  area: {:.10g}\n", surface_area(id));
+      { Projection ip = surface_interior_point(id);
+        os << "  centroid: " << pt(shape_centroid(impl_->face(id)), bbox(t, id).diagonal()) << "  normal: " << pt(surface_normal(id, ip.u, ip.v), 1) << "\n"; }
       os << "  " << box(bbox(t, id)) << "\n";
       auto vs = surface_volumes(id);
       os << "  volumes: " << join(vs) << (vs.size() > 1 ? " (merged)" : "") << "\n";
@@ -214,6 +223,7 @@ std::string Model::describe(EntityType t, int id) const {
       auto v = curve_vertices(id);
       os << "  type: " << kind_name(curve_kind(id)) << (id < 0 ? " (seam, hidden)" : "") << "\n";
       os << fmt::format("  length: {:.10g}\n", curve_length(id));
+      os << "  midpoint: " << pt(curve_point_at_length(id, curve_length(id) / 2), bbox(t, id).diagonal()) << "\n";
       os << "  " << box(bbox(t, id)) << "\n";
       os << "  surfaces: " << join(curve_surfaces(id)) << "\n";
       os << "  vertices: " << v[0] << " " << v[1] << "\n";
@@ -227,6 +237,49 @@ std::string Model::describe(EntityType t, int id) const {
     }
   }
   return os.str();
+}
+
+std::vector<int> Model::owner_volumes(EntityType t, int id) const {
+  if (!exists(t, id)) no_such(t, id);
+  std::set<int> out;
+  switch (t) {
+    case EntityType::Body: for (int v : body_volumes(id)) out.insert(v); break;
+    case EntityType::Volume: out.insert(id); break;
+    default:
+      for (const Alias& a : impl_->space(t).aliases.at(id))
+        if (a.volume > 0) out.insert(a.volume);
+  }
+  return {out.begin(), out.end()};
+}
+
+std::string Model::summary(EntityType t, int id) const {
+  if (!exists(t, id)) no_such(t, id);
+  const double sc = bbox(t, id).diagonal();  // noise scale
+  std::string nm = name(t, id);
+  std::string head = fmt::format("{} {}{}", to_string(t), id, nm.empty() ? "" : " '" + nm + "'");
+  switch (t) {
+    case EntityType::Body:
+      return fmt::format("{}  volumes {}", head, join(body_volumes(id)));
+    case EntityType::Volume:
+      return fmt::format("{}  body {}  centroid {}  volume {:.10g}  surfaces {}", head, volume_body(id),
+                         pt(shape_centroid(impl_->solid(id)), sc), volume_measure(id), join(volume_surfaces(id)));
+    case EntityType::Surface: {
+      Projection ip = surface_interior_point(id);
+      return fmt::format("{}  {}  centroid {}  normal {}  area {:.10g}  volumes {}", head, kind_name(surface_kind(id)),
+                         pt(shape_centroid(impl_->face(id)), sc), pt(surface_normal(id, ip.u, ip.v), 1),
+                         surface_area(id), join(owner_volumes(t, id)));
+    }
+    case EntityType::Curve: {
+      const double len = curve_length(id);
+      auto v = curve_vertices(id);
+      return fmt::format("{}  {}  midpoint {}  length {:.10g}  vertices {} {}  volumes {}", head,
+                         kind_name(curve_kind(id)), pt(curve_point_at_length(id, len / 2), sc), len, v[0], v[1],
+                         join(owner_volumes(t, id)));
+    }
+    case EntityType::Vertex:
+      return fmt::format("{}  position {}  volumes {}", head, pt(vertex_position(id), sc), join(owner_volumes(t, id)));
+  }
+  return head;
 }
 
 std::string Model::describe_model() const {

@@ -160,13 +160,16 @@ struct Model::Impl {
   const IdSpace& space(EntityType t) const;
   void check_volumes(const std::vector<int>& vols_in, const char* cmd) const;
 
-  /// Replace/remove/add volumes in one step (negative ids: free vertices and curves, see `free`) and reassign sub-entity ids: a new sub-shape keeps the lowest id of
-  /// the old sub-shapes it is an image of, unless that id is already used in the same volume, or is held by
-  /// another volume with a non-coincident shape; otherwise it gets a fresh id. Ids left without alias vanish.
-  /// `preset` lists extra candidates (a new sub-shape and an existing id it may take), for new shapes that
-  /// continue entities of volumes that stay (a free vertex shared by two free curves).
+  /// Replace/remove/add volumes in one step (negative ids: free vertices and curves, see `free`) and reassign
+  /// sub-entity ids as CUBIT does (docs/ids.md): the new volumes are registered in the order of `added` (the
+  /// result order); a new sub-shape keeps the id of the old sub-shape it is the only image of, when that one was
+  /// neither split nor trimmed (same area / length; any image when `keep_modified`: transforms), the first image
+  /// of an old vertex keeps its id; an id already used in the same volume, or held by another volume with a
+  /// non-coincident shape, is not taken. Every other sub-shape gets a fresh id, in the order of ids.hpp. Ids
+  /// left without alias vanish. `preset` lists extra candidates (a new sub-shape and an existing id it may take),
+  /// for new shapes that continue entities of volumes that stay (a free vertex shared by two free curves).
   void commit(const std::vector<int>& removed, std::vector<NewVolume> added, const ImageFn& images = {},
-              const std::vector<std::pair<TopoDS_Shape, int>>& preset = {});
+              const std::vector<std::pair<TopoDS_Shape, int>>& preset = {}, bool keep_modified = false);
   /// Register a new body+volume from a solid (primitives, import). @return the volume id.
   int add_solid(const TopoDS_Shape& solid, const std::vector<TopoDS_Face>& face_order = {}, int body = 0);
   /// Sub-shapes of a shape of the given type, as ids (sorted, visible only unless `hidden`).

@@ -31,7 +31,9 @@
 #include <algorithm>
 #include <fmt/format.h>
 #include <set>
+#include <tuple>
 
+#include "ids.hpp"
 #include "model_impl.hpp"
 
 namespace hexloom::geom {
@@ -360,20 +362,63 @@ bool coincident(const TopoDS_Shape& a, const TopoDS_Shape& b, double tol) {
 // ---------------------------------------------------------------------------------------------------------
 namespace {
 
+/// Candidate old ids of the new sub-shapes of one commit (R2, R7, R8; docs/ids.md).
+struct Candidates {
+  /// new shape -> (old id, key of the old alias it continues: old volume, or 0 for presets). An old entity that
+  /// was split or trimmed is no candidate: its pieces are new (R8).
+  TopTools_DataMapOfShapeListOfInteger keep_id, keep_from;
+  /// new face -> lowest old surface id it comes from (split pieces included), for the order of new faces (R6).
+  TopTools_DataMapOfShapeInteger origin;
+  /// (id space, id, old alias key) already taken in this commit: a later image of the same old entity is new (R7).
+  std::set<std::tuple<const IdSpace*, int, int>> claimed;
+
+  void add_keep(const TopoDS_Shape& y, int id, int from) {
+    if (!keep_id.IsBound(y)) {
+      keep_id.Bind(y, TColStd_ListOfInteger());
+      keep_from.Bind(y, TColStd_ListOfInteger());
+    }
+    keep_id.ChangeFind(y).Append(id);
+    keep_from.ChangeFind(y).Append(from);
+  }
+  void add_origin(const TopoDS_Shape& y, int id) {
+    if (int* o = origin.ChangeSeek(y)) *o = std::min(*o, std::abs(id));
+    else origin.Bind(y, std::abs(id));
+  }
+};
+
+/// Same measure (area of a face, length of an edge): an image that is not split nor trimmed.
+bool same_measure(const TopoDS_Shape& a, const TopoDS_Shape& b) {
+  GProp_GProps ga, gb;
+  if (a.ShapeType() == TopAbs_FACE) {
+    BRepGProp::SurfaceProperties(a, ga);
+    BRepGProp::SurfaceProperties(b, gb);
+  } else if (a.ShapeType() == TopAbs_EDGE) {
+    BRepGProp::LinearProperties(a, ga);
+    BRepGProp::LinearProperties(b, gb);
+  } else {
+    return true;
+  }
+  return std::abs(ga.Mass() - gb.Mass()) <= 1e-7 * std::max(std::abs(ga.Mass()), std::abs(gb.Mass())) + 1e-300;
+}
+
 struct Registrar {
   Model::Impl& m;
-  const TopTools_DataMapOfShapeListOfInteger& cand;
+  Candidates& cand;
   int vol;
 
   void assign(IdSpace& sp, const TopoDS_Shape& s, bool hidden) {
     if (sp.find(s)) return;
-    std::vector<int> c;
-    if (const TColStd_ListOfInteger* l = cand.Seek(s))
-      for (int id : *l) c.push_back(id);
-    std::sort(c.begin(), c.end(), [](int a, int b) { return std::abs(a) < std::abs(b); });
+    std::vector<std::pair<int, int>> c;  // (id, from)
+    if (const TColStd_ListOfInteger* l = cand.keep_id.Seek(s)) {
+      const TColStd_ListOfInteger& f = cand.keep_from.Find(s);
+      auto fi = f.begin();
+      for (int id : *l) c.push_back({id, *fi++});
+    }
+    std::sort(c.begin(), c.end(), [](auto a, auto b) { return std::abs(a.first) < std::abs(b.first); });
     c.erase(std::unique(c.begin(), c.end()), c.end());
-    for (int id : c) {
+    for (auto [id, from] : c) {
       if ((id < 0) != hidden || sp.used_in(id, vol)) continue;
+      if (from != 0 && cand.claimed.count({&sp, id, from})) continue;
       auto it = sp.aliases.find(id);
       if (it != sp.aliases.end()) {
         // identity of images, not a user merge: a tight tolerance (the merge tolerance is absolute, 5e-4 by
@@ -383,6 +428,7 @@ struct Registrar {
         for (const Alias& a : it->second) ok = ok && coincident(a.shape, s, tol);
         if (!ok) continue;
       }
+      if (from != 0) cand.claimed.insert({&sp, id, from});
       sp.bind(id, vol, s);
       return;
     }
@@ -390,15 +436,10 @@ struct Registrar {
   }
 
   void run(const TopoDS_Shape& sol, const std::vector<TopoDS_Face>& order) {
-    std::vector<TopoDS_Face> faces;
-    for (const TopoDS_Face& f : order)
-      for (TopExp_Explorer ex(sol, TopAbs_FACE); ex.More(); ex.Next())
-        if (ex.Current().IsSame(f)) { faces.push_back(TopoDS::Face(ex.Current())); break; }
-    for (TopExp_Explorer ex(sol, TopAbs_FACE); ex.More(); ex.Next()) {
-      bool have = false;
-      for (const TopoDS_Face& f : faces) have = have || f.IsSame(ex.Current());
-      if (!have) faces.push_back(TopoDS::Face(ex.Current()));
-    }
+    const std::vector<TopoDS_Face> faces = ids::face_build_order(sol, order, [&](const TopoDS_Face& f) {
+      const int* o = cand.origin.Seek(f);
+      return o ? *o : 0;
+    });
     TopTools_IndexedDataMapOfShapeListOfShape ef, ve;
     TopExp::MapShapesAndAncestors(sol, TopAbs_EDGE, TopAbs_FACE, ef);
     TopExp::MapShapesAndAncestors(sol, TopAbs_VERTEX, TopAbs_EDGE, ve);
@@ -418,44 +459,51 @@ struct Registrar {
       }
       return true;
     };
+    // R4: surfaces in build order; then, walking each surface's loops, each curve when first met, then the
+    // vertex where the walk enters it and the one where it leaves it
     for (const TopoDS_Face& f : faces) assign(m.surfaces, f, false);
-    auto edge_and_vertices = [&](const TopoDS_Edge& e0) {
-      if (BRep_Tool::Degenerated(e0)) return;
-      TopoDS_Edge e = TopoDS::Edge(e0.Oriented(TopAbs_FORWARD));
-      assign(m.curves, e, is_seam(e));
-      TopoDS_Vertex a = TopExp::FirstVertex(e), b = TopExp::LastVertex(e);
-      assign(m.vertices, a, hidden_vertex(a));
-      assign(m.vertices, b, hidden_vertex(b));
-    };
+    auto vertex = [&](const TopoDS_Vertex& v) { assign(m.vertices, v, hidden_vertex(v)); };
     for (const TopoDS_Face& f : faces)
-      for (TopExp_Explorer wx(f, TopAbs_WIRE); wx.More(); wx.Next())
-        for (BRepTools_WireExplorer ex(TopoDS::Wire(wx.Current()), f); ex.More(); ex.Next()) edge_and_vertices(ex.Current());
-    for (TopExp_Explorer ex(sol, TopAbs_EDGE); ex.More(); ex.Next()) edge_and_vertices(TopoDS::Edge(ex.Current()));
-    for (TopExp_Explorer ex(sol, TopAbs_VERTEX); ex.More(); ex.Next())
-      assign(m.vertices, ex.Current(), hidden_vertex(TopoDS::Vertex(ex.Current())));
+      for (const auto& loop : ids::walk_loops(f))
+        for (const ids::EdgeUse& u : loop) {
+          assign(m.curves, u.edge, is_seam(u.edge));
+          vertex(u.start());
+          vertex(u.end());
+        }
+    // curves and vertices of no face (free curves, wire bodies)
+    for (TopExp_Explorer ex(sol, TopAbs_EDGE); ex.More(); ex.Next()) {
+      const TopoDS_Edge e = TopoDS::Edge(ex.Current().Oriented(TopAbs_FORWARD));
+      if (BRep_Tool::Degenerated(e)) continue;
+      assign(m.curves, e, is_seam(e));
+      vertex(TopExp::FirstVertex(e));
+      vertex(TopExp::LastVertex(e));
+    }
+    for (TopExp_Explorer ex(sol, TopAbs_VERTEX); ex.More(); ex.Next()) vertex(TopoDS::Vertex(ex.Current()));
   }
 };
 
 }  // namespace
 
 void Model::Impl::commit(const std::vector<int>& removed, std::vector<NewVolume> added, const ImageFn& images,
-                         const std::vector<std::pair<TopoDS_Shape, int>>& preset) {
+                         const std::vector<std::pair<TopoDS_Shape, int>>& preset, bool keep_modified) {
   invalidate();
-  TopTools_DataMapOfShapeListOfInteger cand;
-  for (const auto& [y, id] : preset) {
-    if (!cand.IsBound(y)) cand.Bind(y, TColStd_ListOfInteger());
-    cand.ChangeFind(y).Append(id);
-  }
+  Candidates cand;
+  for (const auto& [y, id] : preset) cand.add_keep(y, id, 0);
   if (images) {
     for (IdSpace* sp : {&surfaces, &curves, &vertices})
       for (auto& [id, al] : sp->aliases)
         for (const Alias& a : al) {
           if (std::find(removed.begin(), removed.end(), a.volume) == removed.end()) continue;
-          TopTools_ListOfShape imgs;
-          images(a.volume, a.shape, imgs);
-          for (const TopoDS_Shape& y : imgs) {
-            if (!cand.IsBound(y)) cand.Bind(y, TColStd_ListOfInteger());
-            cand.ChangeFind(y).Append(id);
+          TopTools_ListOfShape raw;
+          images(a.volume, a.shape, raw);
+          TopTools_IndexedMapOfShape imgs;
+          for (const TopoDS_Shape& y : raw) imgs.Add(y);
+          // R8: a split or trimmed surface or curve loses its id (vertices are never split: the first image keeps it)
+          const bool vertex = sp == &vertices;
+          const bool kept = vertex || (imgs.Extent() == 1 && (keep_modified || same_measure(a.shape, imgs(1))));
+          for (int i = 1; i <= imgs.Extent(); ++i) {
+            if (kept) cand.add_keep(imgs(i), id, a.volume);
+            if (sp == &surfaces) cand.add_origin(imgs(i), id);
           }
         }
   }
@@ -469,7 +517,6 @@ void Model::Impl::commit(const std::vector<int>& removed, std::vector<NewVolume>
     if (bv.empty()) bodies.erase(it->second.body);
     vols.erase(it);
   }
-  std::sort(added.begin(), added.end(), [](const NewVolume& a, const NewVolume& b) { return a.id < b.id; });
   for (const NewVolume& nv : added) {
     if (nv.id < 0) { free[nv.id] = nv.solid; continue; }
     vols[nv.id] = {nv.solid, nv.body};
@@ -477,6 +524,7 @@ void Model::Impl::commit(const std::vector<int>& removed, std::vector<NewVolume>
     bv.push_back(nv.id);
     std::sort(bv.begin(), bv.end());
   }
+  // R5: the results are built in the order given (the operation's result order), each completely
   for (const NewVolume& nv : added) Registrar{*this, cand, nv.id}.run(nv.solid, nv.face_order);
   prune_names();
 }

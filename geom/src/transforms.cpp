@@ -70,7 +70,7 @@ std::vector<int> run(Model& model, Model::Impl& m, std::vector<int> vols, const 
       for (const TopoDS_Shape& s : ops.at(ov)->Modified(old)) imgs.Append(s);
     } catch (const Standard_Failure&) {
     }
-  });
+  }, {}, /*keep_modified=*/true);
   return vols;
 }
 

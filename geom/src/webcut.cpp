@@ -6,12 +6,14 @@
 #include <BRepAdaptor_Surface.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <TopExp_Explorer.hxx>
+#include <TopTools_MapOfShape.hxx>
 #include <gp_Ax2.hxx>
 #include <functional>
 
 #include <algorithm>
 #include <fmt/format.h>
 
+#include "ids.hpp"
 #include "sheet_detail.hpp"
 
 namespace hexloom::geom {
@@ -25,6 +27,7 @@ std::vector<int> split_volumes(Model& model, Model::Impl& m, const std::vector<i
   std::sort(vols.begin(), vols.end());
   vols.erase(std::unique(vols.begin(), vols.end()), vols.end());
   std::map<int, std::unique_ptr<BRepAlgoAPI_Splitter>> ops;
+  std::map<int, std::vector<Handle(BRepTools_History)>> seam_histories;
   CopySet cs;
   std::vector<NewVolume> added;
   std::vector<int> out, changed;
@@ -45,8 +48,23 @@ std::vector<int> split_volumes(Model& model, Model::Impl& m, const std::vector<i
         for (const TopoDS_Shape& e : sp->SectionEdges()) cuts.Add(e);
       auto pieces = pieces_of(sp->Shape(), sheet, cuts);
       if (pieces.size() < 2) continue;  // the tool misses the volume: unchanged
+      // the old seams' images: a piece whose periodic face was opened has no seam (ids.hpp, drop_dead_seams)
+      TopTools_MapOfShape seams;
+      for (auto& [id, al] : m.curves.aliases)
+        if (id < 0)
+          for (const Alias& a : al)
+            if (a.volume == v) {
+              const TopTools_ListOfShape& mod = sp->Modified(a.shape);
+              if (!mod.IsEmpty()) for (const TopoDS_Shape& e : mod) seams.Add(e);
+              else if (!sp->IsDeleted(a.shape)) seams.Add(a.shape);
+            }
       std::vector<std::pair<double, TopoDS_Shape>> sided;
-      for (auto& p : pieces) sided.push_back({score(p), p});
+      for (auto& p : pieces) {
+        Handle(BRepTools_History) h;
+        TopoDS_Shape q = ids::drop_dead_seams(p, seams, h);
+        if (!h.IsNull()) seam_histories[v].push_back(h);
+        sided.push_back({score(q), q});
+      }
       std::stable_sort(sided.begin(), sided.end(), [](auto& a, auto& b) { return a.first > b.first; });
       for (size_t k = 0; k < sided.size(); ++k) {
         int id = k == 0 ? v : m.fresh_volume();
@@ -68,6 +86,11 @@ std::vector<int> split_volumes(Model& model, Model::Impl& m, const std::vector<i
       const TopTools_ListOfShape& mod = it->second->Modified(old);
       if (!mod.IsEmpty()) mid = mod;
       else if (!it->second->IsDeleted(old)) mid.Append(old);
+      for (const Handle(BRepTools_History)& h : seam_histories[ov]) {
+        TopTools_ListOfShape next;
+        for (const TopoDS_Shape& s : mid) ids::through(h, s, next);
+        mid = next;
+      }
       for (const TopoDS_Shape& s : mid) cs.images(s, imgs, ov);
     });
   for (int v : vols)
@@ -92,7 +115,7 @@ std::vector<int> Model::webcut(const std::vector<int>& vin, const Plane& plane, 
     gp_Pln pln(to_pnt(c_on), gp_Dir(n.x, n.y, n.z));
     return TopoDS_Shape(BRepBuilderAPI_MakeFace(pln, -S, S, -S, S).Face());
   };
-  auto score = [&](const TopoDS_Shape& p) { return dot(shape_centroid(p) - plane.point, n); };
+  auto score = [&](const TopoDS_Shape& p) { return ids::webcut_kept_side() * dot(shape_centroid(p) - plane.point, n); };
   return split_volumes(*this, *impl_, vin, "webcut", tool, score, o);
 }
 

@@ -526,10 +526,20 @@ void register_geometry_commands(std::vector<CommandDef>& t) {
                  log::info("list", "{}", s.model.describe_model());
                }});
   t.push_back({{"list", "<entities>"}, "list {body|volume|surface|curve|vertex} <ids>",
-               "Describe entities: type, bounding box, measure, owners and children.",
+               "Describe entities. One id: type, bounding box, measure, centroid (and normal), owners and children. "
+               "Several ids (`list surface all`): one line each with id, type, centroid (surfaces: and normal; "
+               "curves: midpoint), size and owner volumes, to check CUBIT ids.",
                [](Session& s, Args& a, const EntityList* e) {
                  while (!a.done()) a.next();  // list options (ids, geometry, ...) only change the format in CUBIT
-                 for (int id : e->ids) log::info("list", "{}", s.model.describe(e->type, id));
+                 if (e->ids.size() == 1) {
+                   log::info("list", "{}", s.model.describe(e->type, e->ids[0]));
+                   return;
+                 }
+                 std::string out = fmt::format("{} {}s", e->ids.size(), geom::to_string(e->type));
+                 if (e->type == EntityType::Body) out = fmt::format("{} bodies", e->ids.size());
+                 if (e->type == EntityType::Vertex) out = fmt::format("{} vertices", e->ids.size());
+                 for (int id : e->ids) out += "\n  " + s.model.summary(e->type, id);
+                 log::info("list", "{}", out);
                }});
 }
 

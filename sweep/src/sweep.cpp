@@ -84,6 +84,21 @@ std::optional<SweepPlan> check_motion(const geom::Model& model, int volume, Swee
       return std::nullopt;
     }
   }
+  // every other surface links the source to the target (two parallel side faces of a plate with a hole are
+  // congruent and related by a translation, but the hole does not join them)
+  const std::vector<int> sc = model.surface_curves(s), tc = model.surface_curves(t);
+  for (int f : model.volume_surfaces(volume)) {
+    if (f == s || f == t) continue;
+    bool to_s = false, to_t = false;
+    for (int c : model.surface_curves(f)) {
+      to_s = to_s || std::binary_search(sc.begin(), sc.end(), c);
+      to_t = to_t || std::binary_search(tc.begin(), tc.end(), c);
+    }
+    if (!to_s || !to_t) {
+      why = fmt::format("surface {} does not join surface {} to surface {}", f, s, t);
+      return std::nullopt;
+    }
+  }
   return p;
 }
 

@@ -241,7 +241,7 @@ TEST_F(E2E, SweptPlateWithHoleAndQuarterTorusPassTheCheckersWithSets) {
   std::string j = write("s.jou",
             "brick x 10 y 10 z 2\ncylinder height 4 radius 2\nsubtract 2 from 1\n"
             "volume 1 scheme sweep\nvolume 1 size 0.8\nmesh volume 1\nblock 1 volume 1\n"
-            "nodeset 1 surface 2\nsideset 2 surface all\nexport mesh 'plate.e' overwrite\n");
+            "nodeset 1 surface 12\nsideset 2 surface all\nexport mesh 'plate.e' overwrite\n");
   CliRun r = hexloom(j);
   ASSERT_EQ(r.rc, 0) << r.out;
   EXPECT_NE(r.out.find("(sweep "), std::string::npos) << r.out;

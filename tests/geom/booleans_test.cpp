@@ -23,8 +23,12 @@ TEST(GeomBooleans, SubtractCylinderFromBrickKeepsBlankId) {
   EXPECT_FALSE(m.exists(EntityType::Volume, c));
   EXPECT_TRUE(rel_near(m.volume_measure(b), 1000 - M_PI * 4 * 10));
   EXPECT_EQ(m.volume_surfaces(b).size(), 7u);
-  // the untouched side faces keep their ids 3..6, the caps are modified but keep 1 and 2
-  for (int s : {1, 2, 3, 4, 5, 6}) EXPECT_TRUE(m.exists(EntityType::Surface, s)) << s;
+  // R11: the untouched side faces keep their ids 3..6; the caps (trimmed by the hole) and the hole face (from
+  // the tool) are new: the hole 10, then the caps 11 (+z) and 12 (-z) (docs/ids.md)
+  EXPECT_EQ(m.volume_surfaces(b), (std::vector<int>{3, 4, 5, 6, 10, 11, 12}));
+  EXPECT_EQ(m.surface_kind(10), SurfaceKind::Cylinder);
+  EXPECT_NEAR(m.bbox(EntityType::Surface, 11).center().z, 5, 1e-9);
+  EXPECT_NEAR(m.bbox(EntityType::Surface, 12).center().z, -5, 1e-9);
   EXPECT_NEAR(distance(m.bbox(EntityType::Surface, 6).center(), {5, 0, 0}), 0, 1e-9);
   EXPECT_EQ(m.volume_body(b), 1);
   m.compress_ids();

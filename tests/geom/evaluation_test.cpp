@@ -14,10 +14,13 @@ namespace {
 struct Zoo {
   Model m;
   int holed, cyl, cone, sph, tor, bsp;
+  int top = 0;  ///< the holed brick's +z face (a new id after the subtract: docs/ids.md)
   Zoo() {
     holed = m.brick(10, 10, 10);
     int c = m.cylinder(10, 2);
     m.subtract({c}, {holed});
+    for (int s : m.volume_surfaces(holed))
+      if (m.surface_kind(s) == SurfaceKind::Plane && std::abs(m.bbox(EntityType::Surface, s).center().z - 5) < 1e-9) top = s;
     cyl = m.cylinder(10, 2);
     m.move({cyl}, {20, 0, 0});
     cone = m.frustum(4, 2, 0);
@@ -112,7 +115,8 @@ TEST(GeomEvaluation, LoopsAreClosedAndCounterClockwiseAboutTheNormal) {
       }
     }
   // the holed brick's top face: outer square + the hole circle
-  int top = 1;
+  const int top = z.top;
+  EXPECT_EQ(top, 11);  // the hole face is 10, the caps 11 and 12 (docs/ids.md)
   ASSERT_EQ(z.m.surface_loops(top).size(), 2u);
   EXPECT_EQ(z.m.surface_loops(top)[0].size(), 4u);
   EXPECT_EQ(z.m.surface_loops(top)[1].size(), 1u);
@@ -177,21 +181,21 @@ TEST(GeomEvaluation, DegenerateEdgesAtPolesAndApex) {
   auto apex = z.m.surface_singularities(lat);
   ASSERT_EQ(apex.size(), 1u);
   EXPECT_NEAR(distance(apex[0].point, {40, 0, 2}), 0, 1e-9);
-  EXPECT_TRUE(z.m.surface_singularities(1).empty());
+  EXPECT_TRUE(z.m.surface_singularities(z.top).empty());
 }
 
 TEST(GeomEvaluation, ProjectionRespectsTheTrim) {
   Zoo z;
   // plane: the top face of the holed brick is z = 5, |x|,|y| <= 5, minus the hole r = 2
-  Projection far = z.m.project_to_surface(1, {20, 0, 8});
+  Projection far = z.m.project_to_surface(z.top, {20, 0, 8});
   EXPECT_NEAR(distance(far.point, {5, 0, 5}), 0, 1e-7);
   EXPECT_NEAR(far.distance, std::hypot(15, 3), 1e-7);
-  Projection hole = z.m.project_to_surface(1, {0.5, 0, 7});
+  Projection hole = z.m.project_to_surface(z.top, {0.5, 0, 7});
   EXPECT_NEAR(distance(hole.point, {2, 0, 5}), 0, 1e-7);
-  EXPECT_NEAR(distance(z.m.surface_point(1, hole.u, hole.v), hole.point), 0, 1e-7);
-  Projection in = z.m.project_to_surface(1, {3, 3, 9});
+  EXPECT_NEAR(distance(z.m.surface_point(z.top, hole.u, hole.v), hole.point), 0, 1e-7);
+  Projection in = z.m.project_to_surface(z.top, {3, 3, 9});
   EXPECT_NEAR(distance(in.point, {3, 3, 5}), 0, 1e-9);
-  EXPECT_EQ(z.m.classify_uv(1, in.u, in.v), PointClass::In);
+  EXPECT_EQ(z.m.classify_uv(z.top, in.u, in.v), PointClass::In);
   // cylinder, periodic: a point just below the seam gets u inside the face's range
   int lat = surface_of_kind(z.m, z.cyl, SurfaceKind::Cylinder);
   UVBox b = z.m.surface_uv_bounds(lat);

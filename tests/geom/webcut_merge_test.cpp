@@ -130,8 +130,9 @@ TEST(GeomWebcut, CylinderToolAndPlaneOfSurfaceAndThreePoints) {
   int shared = 0;
   for (int s : m.ids(EntityType::Surface)) shared += m.surface_volumes(s).size() == 2;
   EXPECT_EQ(shared, 1);
-  // plane of surface 1 (+z of the brick at z = 5)
-  auto pl = m.surface_plane(1);
+  // plane of surface 8 (the +z piece of volume 1 at z = 5: the cut face is 7, the split caps 8 and 9, R8/R10)
+  EXPECT_FALSE(m.exists(EntityType::Surface, 1));
+  auto pl = m.surface_plane(8);
   ASSERT_TRUE(pl.has_value());
   EXPECT_NEAR(pl->normal.z, 1, 1e-12);
   EXPECT_NEAR(pl->point.z, 5, 1e-12);

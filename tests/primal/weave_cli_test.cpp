@@ -138,7 +138,7 @@ TEST_F(WeaveCli, TheIssuesWovenShapesPassAllThreeCheckers) {
        pi * 2 * 2 * 4, 0.06},
       {"quarter torus, circle caps",
        "torus major 5 minor 1.5\nwebcut volume 1 with plane xplane\nwebcut volume all with plane yplane\n"
-       "delete volume 2 3 4\nvolume 1 size 0.6\nsurface 3 8 scheme circle\n" + weave,
+       "delete volume 2 3 4\nvolume 1 size 0.6\nsurface 3 9 scheme circle\n" + weave,
        "0.2", pi * 1.5 * 1.5 * 2 * pi * 5 / 4, 0.06},
       {"sphere, paved", "sphere radius 2\nvolume 1 size 0.5\nsurface 1 scheme pave\n" + weave, "0.2",
        4 * pi * 8 / 3, 0.12},

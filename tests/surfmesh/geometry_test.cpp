@@ -116,8 +116,8 @@ void expect_paved_quality(const char* name, geom::Model& m, int surface, double 
 
 TEST(SurfMeshPaveQuality, PlateWithThreeHoles) {
   geom::Model m;
-  fixtures::plate_with_three_holes(m);
-  expect_paved_quality("plate with 3 holes", m, 1, 0.5);
+  const int v = fixtures::plate_with_three_holes(m);
+  expect_paved_quality("plate with 3 holes", m, fixtures::top_face(m, v), 0.5);
 }
 TEST(SurfMeshPaveQuality, Disk) {
   geom::Model m;

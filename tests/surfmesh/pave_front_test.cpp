@@ -239,14 +239,14 @@ using fixtures::plate_with_three_holes;
 
 TEST(PaveFront, PlateWithThreeHoles) {
   geom::Model m;
-  plate_with_three_holes(m);
+  const int v = plate_with_three_holes(m);
   PaveMethod used = PaveMethod::None, used_old = PaveMethod::None;
-  Figures af = pave_face(m, 1, 0.5, true, used);
+  Figures af = pave_face(m, fixtures::top_face(m, v), 0.5, true, used);
   ASSERT_EQ(used, PaveMethod::AdvancingFront);
   expect_issue_quality("plate with 3 holes", af);
   geom::Model m2;
-  plate_with_three_holes(m2);
-  Figures old = pave_face(m2, 1, 0.5, false, used_old);
+  const int v2 = plate_with_three_holes(m2);
+  Figures old = pave_face(m2, fixtures::top_face(m2, v2), 0.5, false, used_old);
   ASSERT_EQ(used_old, PaveMethod::Indirect);
   std::cout << "plate with 3 holes (indirect): irregular " << 100 * old.irregular_fraction() << "%\n";
   EXPECT_LT(af.irregular_fraction(), old.irregular_fraction());

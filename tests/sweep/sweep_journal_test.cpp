@@ -103,7 +103,7 @@ TEST(SweepJournal, AStalledWeaveNamesTheSweepForExtrusionsAndRevolutions) {
   Session t;  // the quarter torus: a revolution
   for (const char* l : {"torus major 5 minor 1.5", "webcut volume 1 with plane xplane",
                         "webcut volume all with plane yplane", "delete volume 2 3 4", "volume 1 size 0.75",
-                        "surface 3 8 scheme pave", "volume 1 scheme weave"})
+                        "surface 3 9 scheme pave", "volume 1 scheme weave"})
     t.execute_line(l);
   std::string r = error_of(t, "mesh volume 1");
   if (r.find("stalled") != std::string::npos) {
@@ -194,7 +194,7 @@ TEST(SweepJournal, AFailedRetryLeavesTheSurfacesAsTheCommandFoundThem) {
   std::string e = error_of(s, "mesh volume 1");
   ASSERT_NE(e.find("stalled"), std::string::npos) << e;
   EXPECT_NE(e.find("scheme hole"), std::string::npos) << e;  // the hint of the first (paved) stall
-  EXPECT_NE(e.find("tried with 1 (hole) 2 (hole): volume 1: whisker weaving stalled"), std::string::npos) << e;
+  EXPECT_NE(e.find("tried with 11 (hole) 12 (hole): volume 1: whisker weaving stalled"), std::string::npos) << e;
   EXPECT_FALSE(s.mesh.volume_hexes.count(1));
   for (int f : s.model.volume_surfaces(1)) {
     EXPECT_TRUE(s.mesh.is_meshed(GeomRef::surface(f))) << "surface " << f;

@@ -203,7 +203,7 @@ TEST(Volmesh, FailedRetryIsReportedAndTheSurfacesRestored) {
   EXPECT_EQ(vr.report.retries, 1);
   EXPECT_EQ(vr.report.weave_end, WeaveEnd::Stalled);
   EXPECT_TRUE(vr.report.remeshed_surfaces.empty());
-  EXPECT_NE(vr.report.error.find("tried with 1 (hole) 2 (hole): volume 1: whisker weaving stalled"), std::string::npos)
+  EXPECT_NE(vr.report.error.find("tried with 11 (hole) 12 (hole): volume 1: whisker weaving stalled"), std::string::npos)
       << vr.report.error;
   ASSERT_TRUE(vr.weave);  // the first stall's record
   EXPECT_FALSE(vr.weave->complete);

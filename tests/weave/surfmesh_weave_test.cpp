@@ -32,9 +32,11 @@ QuadMesh volume_surface(geom::Model& model, int vol, double size) {
 
 /// The macaroni: a torus webcut by the x and y planes; the volume kept is the first one.
 int quarter_torus(geom::Model& model, double major, double minor) {
+  // the yplane first: it cuts along the torus's seam, so the xplane cut opens no periodic face (docs/ids.md) and the
+  // faces are the ones of OCCT's torus
   int vol = model.torus(major, minor);
-  model.webcut({vol}, geom::Plane{{0, 0, 0}, {1, 0, 0}});
   model.webcut({vol}, geom::Plane{{0, 0, 0}, {0, 1, 0}});
+  model.webcut({vol}, geom::Plane{{0, 0, 0}, {1, 0, 0}});
   return vol;
 }
 /// The macaroni of the seed's size ratio (quarter torus R 3, r 1) meshed at size 0.6.
@@ -161,16 +163,25 @@ TEST(SurfmeshWeave, MovesWhoseHexesMeetImproperlyAreRejected) {
   // examples/shapes/quarter_torus.jou: without the contact check the moves complete a weave in which hexes share
   // a face and one more node (no placement makes both valid); with it every woven hex meets the others in a node,
   // an edge or a face, and this front stalls instead.
+  // The front depends on the surface mesh (and so on the curve ids and directions, docs/ids.md): the first size
+  // at which the loose weave completes is the case.
   log::set_level(log::Level::Error);
   geom::Model model;
   int vol = quarter_torus(model, 5.0, 1.5);
-  QuadMesh q = volume_surface(model, vol, 0.75);
   weave::WeaveOptions off;
   off.check_hex_contacts = false;
-  weave::WeaveResult loose = weave::weave(q, off);
-  weave::WeaveResult r = weave::weave(q);
+  weave::WeaveResult loose, r;
+  double used = 0;
+  for (double size : {0.75, 0.7, 0.8, 0.65, 0.85, 0.9, 0.6}) {
+    QuadMesh q = volume_surface(model, vol, size);
+    loose = weave::weave(q, off);
+    if (!loose.complete || hexloom::weave_test::improper_hex_pairs(loose.hexes) == 0) continue;
+    r = weave::weave(q);
+    used = size;
+    break;
+  }
   log::set_level(log::Level::Info);
-  ASSERT_TRUE(loose.complete) << loose.report;
+  ASSERT_GT(used, 0) << "no size gives a loose weave with improper hex pairs: " << loose.report;
   EXPECT_GT(hexloom::weave_test::improper_hex_pairs(loose.hexes), 0u);
   EXPECT_EQ(hexloom::weave_test::improper_hex_pairs(r.hexes), 0u);
   EXPECT_TRUE(check_valid(r.hexes).empty());

@@ -243,6 +243,11 @@ class Model {
   [[nodiscard]] static bool valid_name(const std::string& name);
   /// `list volume|surface|curve|vertex|body <id>`: multi-line description (type, bbox, measure, owners, children).
   [[nodiscard]] std::string describe(EntityType t, int id) const;
+  /// One line for `list <type> all` (docs/ids.md): id, name, kind, centroid (surfaces: and the normal at an
+  /// interior point, oriented out of the first volume; curves: the midpoint), size and owner volumes.
+  [[nodiscard]] std::string summary(EntityType t, int id) const;
+  /// Volumes an entity belongs to (several for a merged one; free curves and vertices: none).
+  [[nodiscard]] std::vector<int> owner_volumes(EntityType t, int id) const;
   /// `list model`: counts and one line per body/volume.
   [[nodiscard]] std::string describe_model() const;
 

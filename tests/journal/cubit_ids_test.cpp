@@ -1,0 +1,477 @@
+// CUBIT-compatible entity ids (issue 14 item 1): the worked examples and rules of
+// ../shared/reference/cubit-ids.md run through the journal, every id they name checked by geometry (volumes by
+// centroid, surfaces by centroid and outward normal, curves by midpoint, vertices by position). Ids marked [J]
+// are the ones real journals use; the others follow hexloom's documented order for what the note leaves open
+// (docs/ids.md).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "hexloom/core/log.hpp"
+#include "hexloom/journal/session.hpp"
+#include "journal_test_util.hpp"
+
+using namespace hexloom;
+using namespace hexloom::journal;
+using namespace hexloom::journal::test;
+using geom::EntityType;
+
+namespace {
+
+void run(Session& s, const std::string& text) { s.run_text(text, "ids.jou"); }
+
+bool near(const Vec3& a, const Vec3& b, double tol = 1e-7) { return norm(a - b) <= tol; }
+std::string str(const Vec3& p) { return "(" + std::to_string(p.x) + ", " + std::to_string(p.y) + ", " + std::to_string(p.z) + ")"; }
+
+Vec3 surface_centroid(const geom::Model& m, int s) {
+  // the centroid as `list surface` prints it
+  const std::string line = m.summary(EntityType::Surface, s);
+  const auto a = line.find("centroid (") + 10;
+  Vec3 c;
+  std::sscanf(line.c_str() + a, "%lf, %lf, %lf", &c.x, &c.y, &c.z);
+  return c;
+}
+
+Vec3 surface_normal(const geom::Model& m, int s) {
+  auto ip = m.surface_interior_point(s);
+  return m.surface_normal(s, ip.u, ip.v);
+}
+
+/// The surface with this centroid and outward normal (0 if none).
+int surface_at(const geom::Model& m, const Vec3& c, const Vec3& n) {
+  for (int s : m.ids(EntityType::Surface))
+    if (near(surface_centroid(m, s), c, 1e-6) && near(surface_normal(m, s), n, 1e-6)) return s;
+  return 0;
+}
+
+Vec3 curve_mid(const geom::Model& m, int c) { return m.curve_point_at_length(c, m.curve_length(c) / 2); }
+
+int curve_at(const geom::Model& m, const Vec3& p) {
+  for (int c : m.ids(EntityType::Curve))
+    if (near(curve_mid(m, c), p)) return c;
+  return 0;
+}
+
+int vertex_at(const geom::Model& m, const Vec3& p) {
+  for (int v : m.ids(EntityType::Vertex))
+    if (near(m.vertex_position(v), p)) return v;
+  return 0;
+}
+
+Vec3 volume_centroid(const geom::Model& m, int v) {
+  const std::string line = m.summary(EntityType::Volume, v);
+  const auto a = line.find("centroid (") + 10;
+  Vec3 c;
+  std::sscanf(line.c_str() + a, "%lf, %lf, %lf", &c.x, &c.y, &c.z);
+  return c;
+}
+
+std::vector<int> range(int a, int b) {
+  std::vector<int> v;
+  for (int i = a; i <= b; ++i) v.push_back(i);
+  return v;
+}
+
+std::vector<int> sorted(std::vector<int> v) {
+  std::sort(v.begin(), v.end());
+  return v;
+}
+std::vector<int> join(std::vector<int> a, const std::vector<int>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return sorted(a);
+}
+
+void expect_valid(const Session& s) {
+  auto problems = geom::check_valid(s.model);
+  EXPECT_TRUE(problems.empty()) << problems.front();
+}
+
+const Vec3 X{1, 0, 0}, Y{0, 1, 0}, Z{0, 0, 1};
+
+}  // namespace
+
+// ---- A and R4: the brick ----------------------------------------------------------------------------------
+TEST(CubitIds, A_BrickSurfacesCurvesVertices) {
+  Quiet q;
+  Session s;
+  run(s, "brick x 2 y 3 z 4\n");
+  const auto& m = s.model;
+  EXPECT_EQ(m.ids(EntityType::Volume), std::vector<int>{1});
+  EXPECT_EQ(m.ids(EntityType::Surface), range(1, 6));
+  EXPECT_EQ(m.ids(EntityType::Curve), range(1, 12));
+  EXPECT_EQ(m.ids(EntityType::Vertex), range(1, 8));
+  // [J] surfaces 1 +z, 2 -z, 3 -y, 4 -x, 5 +y, 6 +x
+  EXPECT_EQ(surface_at(m, {0, 0, 2}, Z), 1);
+  EXPECT_EQ(surface_at(m, {0, 0, -2}, -Z), 2);
+  EXPECT_EQ(surface_at(m, {0, -1.5, 0}, -Y), 3);
+  EXPECT_EQ(surface_at(m, {-1, 0, 0}, -X), 4);
+  EXPECT_EQ(surface_at(m, {0, 1.5, 0}, Y), 5);
+  EXPECT_EQ(surface_at(m, {1, 0, 0}, X), 6);
+  // [J] curve 1 on surface 1 at x = +w/2, curve 3 at x = -w/2; the rest by the walk of docs/ids.md (each loop
+  // counter-clockwise about the outward normal from the curve of largest midpoint x, then y, z)
+  const Vec3 mids[12] = {{1, 0, 2},   {0, 1.5, 2},   {-1, 0, 2},   {0, -1.5, 2},  {1, 0, -2},  {0, -1.5, -2},
+                         {-1, 0, -2}, {0, 1.5, -2},  {1, -1.5, 0}, {-1, -1.5, 0}, {-1, 1.5, 0}, {1, 1.5, 0}};
+  for (int c = 1; c <= 12; ++c) EXPECT_EQ(curve_at(m, mids[c - 1]), c) << "curve " << c << " at " << str(mids[c - 1]);
+  const Vec3 pos[8] = {{1, -1.5, 2},  {1, 1.5, 2},  {-1, 1.5, 2},  {-1, -1.5, 2},
+                       {1, 1.5, -2}, {1, -1.5, -2}, {-1, -1.5, -2}, {-1, 1.5, -2}};
+  for (int v = 1; v <= 8; ++v) EXPECT_EQ(vertex_at(m, pos[v - 1]), v) << "vertex " << v;
+  // the worked example itself: brick x 1
+  Session c;
+  run(c, "reset\nbrick x 1\n");
+  EXPECT_EQ(c.model.ids(EntityType::Surface), range(1, 6));
+  EXPECT_EQ(surface_at(c.model, {0, 0, 0.5}, Z), 1);
+  EXPECT_EQ(surface_at(c.model, {0.5, 0, 0}, X), 6);
+  EXPECT_EQ(curve_at(c.model, {0.5, 0, 0.5}), 1);
+  EXPECT_EQ(curve_at(c.model, {-0.5, 0, 0.5}), 3);
+  expect_valid(s);
+}
+
+TEST(CubitIds, ListSurfaceAllPrintsIdTypeCentroidNormalOwner) {
+  std::vector<std::string> lines;
+  auto old = log::set_sink([&](log::Level, std::string_view, std::string_view msg) { lines.emplace_back(msg); });
+  Session s;
+  run(s, "brick x 2 y 3 z 4\nbrick x 1\nmove volume 2 x 5\nlist surface all\nlist curve all\nlist vertex all\n"
+         "list volume all\nlist surface 6\n");
+  log::set_sink(old);
+  std::string all;
+  for (auto& l : lines) all += l + "\n";
+  EXPECT_NE(all.find("12 surfaces"), std::string::npos) << all;
+  EXPECT_NE(all.find("16 vertices"), std::string::npos) << all;
+  EXPECT_NE(all.find("surface 12  plane  centroid (5.5, 0, 0)  normal (1, 0, 0)  area 1  volumes 2"), std::string::npos) << all;
+  EXPECT_NE(all.find("surface 1  plane  centroid (0, 0, 2)  normal (0, 0, 1)  area 6  volumes 1"), std::string::npos) << all;
+  EXPECT_NE(all.find("surface 4  plane  centroid (-1, 0, 0)  normal (-1, 0, 0)  area 12  volumes 1"), std::string::npos) << all;
+  EXPECT_NE(all.find("curve 1  line  midpoint (1, 0, 2)  length 3  vertices"), std::string::npos) << all;
+  EXPECT_NE(all.find("vertex 1  position (1, -1.5, 2)  volumes 1"), std::string::npos) << all;
+  EXPECT_NE(all.find("volume 1  body 1  centroid (0, 0, 0)  volume 24  surfaces 1 2 3 4 5 6"), std::string::npos) << all;
+  // one id: the full description, with the centroid and normal
+  EXPECT_NE(all.find("centroid: (1, 0, 0)  normal: (1, 0, 0)"), std::string::npos) << all;
+  EXPECT_NE(all.find("volumes: 1\n  curves: 1 5 9 12"), std::string::npos) << all;
+  // a missing id is an error naming it
+  EXPECT_NE(error_of(s, "list surface 99").find("surface 99"), std::string::npos);
+}
+
+// ---- R1, R3, G: counters, compress ----------------------------------------------------------------------
+TEST(CubitIds, R1_IdsAreNeverReusedAfterDelete) {
+  Quiet q;
+  Session s;
+  run(s, "brick x 1\ndelete volume 1\nbrick x 1\n");
+  EXPECT_EQ(s.model.ids(EntityType::Volume), std::vector<int>{2});
+  EXPECT_EQ(s.model.ids(EntityType::Surface), range(7, 12));
+  EXPECT_EQ(s.model.ids(EntityType::Curve), range(13, 24));
+  EXPECT_EQ(s.model.ids(EntityType::Vertex), range(9, 16));
+  EXPECT_EQ(surface_at(s.model, {0, 0, 0.5}, Z), 7);  // the new brick in the order of R4
+  EXPECT_EQ(surface_at(s.model, {0.5, 0, 0}, X), 12);
+  expect_valid(s);
+}
+
+TEST(CubitIds, G_CompressAfterDeletesKeepsTheOrderAndNextIsNPlusOne) {
+  Quiet q;
+  Session s;
+  run(s,
+      "brick x 1\n"
+      "brick x 1\nmove volume 2 x 3\n"
+      "brick x 1\nmove volume 3 x 6\n"
+      "delete volume 2\n"
+      "compress ids\n");
+  const auto& m = s.model;
+  EXPECT_EQ(m.ids(EntityType::Volume), (std::vector<int>{1, 2}));
+  EXPECT_EQ(m.ids(EntityType::Body), (std::vector<int>{1, 2}));
+  EXPECT_EQ(m.ids(EntityType::Surface), range(1, 12));
+  EXPECT_EQ(m.ids(EntityType::Curve), range(1, 24));
+  EXPECT_EQ(m.ids(EntityType::Vertex), range(1, 16));
+  // old volume 3 (at x = 6) is volume 2 with surfaces 7..12 in the same order (old 13..18)
+  EXPECT_TRUE(near(volume_centroid(m, 2), {6, 0, 0}));
+  EXPECT_EQ(surface_at(m, {6, 0, 0.5}, Z), 7);
+  EXPECT_EQ(surface_at(m, {6.5, 0, 0}, X), 12);
+  EXPECT_EQ(curve_at(m, {6.5, 0, 0.5}), 13);
+  run(s, "brick x 1\n");
+  EXPECT_EQ(m.ids(EntityType::Volume), (std::vector<int>{1, 2, 3}));
+  EXPECT_EQ(m.volume_surfaces(3), range(13, 18));
+  EXPECT_EQ(m.volume_curves(3), range(25, 36));
+  expect_valid(s);
+}
+
+// ---- R14: copy and delete -------------------------------------------------------------------------------
+TEST(CubitIds, R14_CopyBuildsAFullNewBody) {
+  Quiet q;
+  Session s;
+  run(s, "brick x 1\nvolume 1 copy move x 2\n");
+  const auto& m = s.model;
+  EXPECT_EQ(m.ids(EntityType::Volume), (std::vector<int>{1, 2}));
+  EXPECT_EQ(m.volume_body(2), 2);
+  EXPECT_EQ(m.volume_surfaces(1), range(1, 6));  // the source keeps everything
+  EXPECT_EQ(m.volume_surfaces(2), range(7, 12));
+  EXPECT_EQ(m.volume_curves(2), range(13, 24));
+  EXPECT_EQ(m.volume_vertices(2), range(9, 16));
+  // in the order of R4, as a brick at x = 2
+  EXPECT_EQ(surface_at(m, {2, 0, 0.5}, Z), 7);
+  EXPECT_EQ(surface_at(m, {2, -0.5, 0}, -Y), 9);
+  EXPECT_EQ(surface_at(m, {2.5, 0, 0}, X), 12);
+  EXPECT_EQ(curve_at(m, {2.5, 0, 0.5}), 13);
+  EXPECT_EQ(curve_at(m, {1.5, 0, 0.5}), 15);
+  run(s, "delete volume 1\nbrick x 1\n");  // delete only removes ids
+  EXPECT_EQ(m.ids(EntityType::Volume), (std::vector<int>{2, 3}));
+  EXPECT_EQ(m.volume_surfaces(3), range(13, 18));
+  expect_valid(s);
+}
+
+// ---- B, C, R8, R10: webcuts of a brick ------------------------------------------------------------------
+TEST(CubitIds, B_BrickWebcutByXplane) {
+  Quiet q;
+  Session s;
+  run(s, "brick x 1\nwebcut volume 1 with plane xplane offset 0.2\n");
+  const auto& m = s.model;
+  ASSERT_EQ(m.ids(EntityType::Volume), (std::vector<int>{1, 2}));
+  EXPECT_TRUE(near(volume_centroid(m, 1), {0.35, 0, 0}));  // [J] volume 1 is x > d
+  EXPECT_TRUE(near(volume_centroid(m, 2), {-0.15, 0, 0}));
+  EXPECT_EQ(m.volume_body(1), 1);
+  EXPECT_EQ(m.volume_body(2), 2);
+  // [J] 1, 2, 3, 5 split: gone; 6 stays in volume 1, 4 in volume 2; 7-11 and 12-16 new
+  for (int gone : {1, 2, 3, 5}) EXPECT_FALSE(m.exists(EntityType::Surface, gone)) << gone;
+  EXPECT_EQ(m.volume_surfaces(1), join({6}, range(7, 11)));
+  EXPECT_EQ(m.volume_surfaces(2), join({4}, range(12, 16)));
+  // the cut face first [J]; then -y, +y, +z, -z (docs/ids.md); the +z piece of volume 2 is 15 [J]
+  EXPECT_EQ(surface_at(m, {0.2, 0, 0}, -X), 7);
+  EXPECT_EQ(surface_at(m, {0.35, -0.5, 0}, -Y), 8);
+  EXPECT_EQ(surface_at(m, {0.35, 0.5, 0}, Y), 9);
+  EXPECT_EQ(surface_at(m, {0.35, 0, 0.5}, Z), 10);
+  EXPECT_EQ(surface_at(m, {0.35, 0, -0.5}, -Z), 11);
+  EXPECT_EQ(surface_at(m, {0.2, 0, 0}, X), 12);
+  EXPECT_EQ(surface_at(m, {-0.15, -0.5, 0}, -Y), 13);
+  EXPECT_EQ(surface_at(m, {-0.15, 0.5, 0}, Y), 14);
+  EXPECT_EQ(surface_at(m, {-0.15, 0, 0.5}, Z), 15);
+  EXPECT_EQ(surface_at(m, {-0.15, 0, -0.5}, -Z), 16);
+  EXPECT_EQ(surface_at(m, {0.5, 0, 0}, X), 6);
+  EXPECT_EQ(surface_at(m, {-0.5, 0, 0}, -X), 4);
+  // [J] curves: the four x-parallel curves (2, 4, 6, 8) are split and vanish; the other eight stay; volume 1
+  // gets 13-20, volume 2 21-28
+  for (int gone : {2, 4, 6, 8}) EXPECT_FALSE(m.exists(EntityType::Curve, gone)) << gone;
+  EXPECT_EQ(m.volume_curves(1), join({1, 5, 9, 12}, range(13, 20)));
+  EXPECT_EQ(m.volume_curves(2), join({3, 7, 10, 11}, range(21, 28)));
+  // the walk of docs/ids.md: the cut face from its +y edge, then the -y and +y pieces
+  const Vec3 c1[8] = {{0.2, 0.5, 0},     {0.2, 0, -0.5},    {0.2, -0.5, 0},   {0.2, 0, 0.5},
+                      {0.35, -0.5, 0.5}, {0.35, -0.5, -0.5}, {0.35, 0.5, -0.5}, {0.35, 0.5, 0.5}};
+  for (int k = 0; k < 8; ++k) EXPECT_EQ(curve_at(m, c1[k]), 13 + k) << "curve " << 13 + k;
+  // [I] vertices 9-12 in volume 1, 13-16 in volume 2
+  EXPECT_EQ(m.volume_vertices(1), join({1, 2, 5, 6}, range(9, 12)));
+  EXPECT_EQ(m.volume_vertices(2), join({3, 4, 7, 8}, range(13, 16)));
+  EXPECT_EQ(vertex_at(m, {0.2, 0.5, 0.5}), 9);
+  expect_valid(s);
+}
+
+TEST(CubitIds, C_SecondWebcutOfBodyAllCutsOnlyBody1) {
+  Quiet q;
+  Session s;
+  run(s, "brick x 1\nwebcut volume 1 with plane xplane offset 0.2\nwebcut body all plane xplane offset 0.35\n");
+  const auto& m = s.model;
+  ASSERT_EQ(m.ids(EntityType::Volume), (std::vector<int>{1, 2, 3}));
+  EXPECT_TRUE(near(volume_centroid(m, 1), {0.425, 0, 0}));  // [J] x > d2
+  EXPECT_TRUE(near(volume_centroid(m, 3), {0.275, 0, 0}));  // [J] d < x < d2
+  EXPECT_TRUE(near(volume_centroid(m, 2), {-0.15, 0, 0}));  // missed: not rebuilt
+  EXPECT_EQ(m.volume_surfaces(2), join({4}, range(12, 16)));
+  EXPECT_EQ(m.volume_curves(2), join({3, 7, 10, 11}, range(21, 28)));
+  // [J] volume 1: 6 + 17-21, volume 3: the first cut face 7 + 22-26; the +z piece of volume 1 is 20
+  EXPECT_EQ(m.volume_surfaces(1), join({6}, range(17, 21)));
+  EXPECT_EQ(m.volume_surfaces(3), join({7}, range(22, 26)));
+  EXPECT_EQ(surface_at(m, {0.2, 0, 0}, -X), 7);
+  EXPECT_EQ(surface_at(m, {0.35, 0, 0}, -X), 17);
+  EXPECT_EQ(surface_at(m, {0.425, 0, 0.5}, Z), 20);
+  EXPECT_EQ(surface_at(m, {0.35, 0, 0}, X), 22);
+  EXPECT_EQ(surface_at(m, {0.275, 0, 0.5}, Z), 25);
+  // [J] curves 29-36 for volume 1, 37-44 for volume 3 (which keeps the four curves of surface 7)
+  EXPECT_EQ(m.volume_curves(1), join({1, 5, 9, 12}, range(29, 36)));
+  EXPECT_EQ(m.volume_curves(3), join(m.surface_curves(7), range(37, 44)));
+  EXPECT_EQ(m.surface_curves(7), (std::vector<int>{13, 14, 15, 16}));
+  expect_valid(s);
+}
+
+TEST(CubitIds, R10_YAndZPlanesKeepThePositiveSide) {
+  Quiet q;
+  Session s;
+  run(s, "brick x 1\nwebcut volume 1 with plane yplane offset 0.1\nbrick x 1\nwebcut volume 3 with plane zplane\n");
+  const auto& m = s.model;
+  EXPECT_GT(volume_centroid(m, 1).y, 0.1);
+  EXPECT_LT(volume_centroid(m, 2).y, 0.1);
+  EXPECT_GT(volume_centroid(m, 3).z, 0);
+  EXPECT_LT(volume_centroid(m, 4).z, 0);
+  // the cut face first in each piece
+  EXPECT_EQ(surface_at(m, {0, 0.1, 0}, -Y), 7);
+  EXPECT_EQ(surface_at(m, {0, 0.1, 0}, Y), 12);
+  expect_valid(s);
+}
+
+TEST(CubitIds, R10_SeveralBodiesAreRebuiltInAscendingOrder) {
+  Quiet q;
+  Session s;
+  run(s, "brick x 1\nbrick x 1\nmove volume 2 x 2\nwebcut volume all with plane yplane\n");
+  const auto& m = s.model;
+  ASSERT_EQ(m.ids(EntityType::Volume), (std::vector<int>{1, 2, 3, 4}));
+  // [b1.r1, b1.r2, b2.r1, b2.r2]: volume 3 is brick 1's y < 0 piece, volume 4 brick 2's
+  EXPECT_TRUE(near(volume_centroid(m, 1), {0, 0.25, 0}));
+  EXPECT_TRUE(near(volume_centroid(m, 3), {0, -0.25, 0}));
+  EXPECT_TRUE(near(volume_centroid(m, 2), {2, 0.25, 0}));
+  EXPECT_TRUE(near(volume_centroid(m, 4), {2, -0.25, 0}));
+  EXPECT_EQ(m.volume_surfaces(1), join({5}, range(13, 17)));
+  EXPECT_EQ(m.volume_surfaces(3), join({3}, range(18, 22)));
+  EXPECT_EQ(m.volume_surfaces(2), join({11}, range(23, 27)));
+  EXPECT_EQ(m.volume_surfaces(4), join({9}, range(28, 32)));
+  EXPECT_EQ(surface_at(m, {2, 0, 0}, Y), 28);  // brick 2's lower piece: its cut face first
+  expect_valid(s);
+}
+
+TEST(CubitIds, R10_CylinderToolNewVolumeIsInside) {
+  Quiet q;
+  Session s;
+  run(s, "brick x 10\n");
+  // the journal form `webcut volume 1 with cylinder radius 2 axis z` is another item's work: the model directly
+  s.model.webcut_cylinder({1}, 2, {0, 0, 1});
+  const auto& m = s.model;
+  ASSERT_EQ(m.ids(EntityType::Volume), (std::vector<int>{1, 2}));
+  EXPECT_NEAR(m.volume_measure(2), M_PI * 4 * 10, 1e-6);  // the inside is the new volume
+  // volume 1 keeps the four sides; its new faces: the cut (cylinder) first, then the +z and -z pieces
+  EXPECT_EQ(m.volume_surfaces(1), (std::vector<int>{3, 4, 5, 6, 7, 8, 9}));
+  EXPECT_EQ(m.surface_kind(7), geom::SurfaceKind::Cylinder);
+  EXPECT_TRUE(near(surface_normal(m, 8), Z));
+  EXPECT_TRUE(near(surface_normal(m, 9), -Z));
+  EXPECT_EQ(m.volume_surfaces(2), (std::vector<int>{10, 11, 12}));
+  EXPECT_EQ(m.surface_kind(10), geom::SurfaceKind::Cylinder);
+  EXPECT_NEAR(m.surface_area(11), M_PI * 4, 1e-9);  // the disks (the annuli 8, 9 have the same centroids)
+  EXPECT_TRUE(near(surface_centroid(m, 11), {0, 0, 5}));
+  EXPECT_TRUE(near(surface_normal(m, 11), Z));
+  EXPECT_TRUE(near(surface_centroid(m, 12), {0, 0, -5}));
+  EXPECT_TRUE(near(surface_normal(m, 12), -Z));
+  EXPECT_NEAR(m.surface_area(8), 100 - M_PI * 4, 1e-9);
+  expect_valid(s);
+}
+
+// ---- R9, R11: booleans ----------------------------------------------------------------------------------
+TEST(CubitIds, R9_KeepMakesEverythingNew) {
+  Quiet q;
+  Session s;
+  run(s, "brick x 2\nbrick x 1\nmove volume 2 x 1\nsubtract volume 2 from volume 1 keep\n");
+  const auto& m = s.model;
+  ASSERT_EQ(m.ids(EntityType::Volume), (std::vector<int>{1, 2, 3}));
+  EXPECT_EQ(m.volume_body(3), 3);
+  EXPECT_EQ(m.volume_surfaces(1), range(1, 6));  // the inputs keep everything
+  EXPECT_EQ(m.volume_surfaces(2), range(7, 12));
+  EXPECT_EQ(m.volume_curves(1), range(1, 12));
+  for (int id : m.volume_surfaces(3)) EXPECT_GT(id, 12) << id;  // the result is entirely new
+  for (int id : m.volume_curves(3)) EXPECT_GT(id, 24) << id;
+  for (int id : m.volume_vertices(3)) EXPECT_GT(id, 16) << id;
+  for (int id : m.volume_surfaces(3)) EXPECT_EQ(m.surface_volumes(id), std::vector<int>{3});
+  run(s, "intersect volume 1 2 keep\nunite volume 1 2 keep\n");
+  for (int v : {4, 5})
+    for (int id : m.volume_surfaces(v)) EXPECT_EQ(m.surface_volumes(id), std::vector<int>{v});
+  expect_valid(s);
+}
+
+TEST(CubitIds, R11_SubtractKeepsTheBlankAndUntouchedFaces) {
+  Quiet q;
+  Session s;
+  run(s, "brick x 10\ncylinder height 20 radius 2\nsubtract volume 2 from volume 1\n");
+  const auto& m = s.model;
+  ASSERT_EQ(m.ids(EntityType::Volume), std::vector<int>{1});
+  EXPECT_EQ(m.volume_body(1), 1);
+  // untouched sides 3-6 keep their ids; the caps are trimmed (new), the hole comes from the tool (new)
+  EXPECT_EQ(m.volume_surfaces(1), (std::vector<int>{3, 4, 5, 6, 10, 11, 12}));
+  EXPECT_EQ(m.surface_kind(10), geom::SurfaceKind::Cylinder);
+  EXPECT_EQ(surface_at(m, {0, 0, 5}, Z), 11);
+  EXPECT_EQ(surface_at(m, {0, 0, -5}, -Z), 12);
+  EXPECT_EQ(surface_at(m, {5, 0, 0}, X), 6);
+  // the vertical curves and every vertex are untouched: they keep their ids
+  for (int c : {9, 10, 11, 12}) EXPECT_TRUE(m.exists(EntityType::Curve, c)) << c;
+  for (int v = 1; v <= 8; ++v) EXPECT_TRUE(m.exists(EntityType::Vertex, v)) << v;
+  expect_valid(s);
+}
+
+TEST(CubitIds, R11_UniteKeepsUntouchedEntitiesOfEveryInput) {
+  Quiet q;
+  Session s;
+  run(s, "brick x 1\nbrick x 1 y 2 z 2\nmove volume 2 x 1\nunite volume 1 2\n");
+  const auto& m = s.model;
+  ASSERT_EQ(m.ids(EntityType::Volume).size(), 1u);
+  const int u = m.ids(EntityType::Volume)[0];
+  // brick 1's +x face (6) is inside brick 2's -x face (10), which becomes a frame: both go, the frame is new
+  auto faces = m.volume_surfaces(u);
+  for (int kept : {1, 2, 3, 4, 5, 7, 8, 9, 11, 12})
+    EXPECT_TRUE(std::count(faces.begin(), faces.end(), kept)) << "surface " << kept;
+  EXPECT_FALSE(m.exists(EntityType::Surface, 6));
+  EXPECT_FALSE(m.exists(EntityType::Surface, 10));
+  EXPECT_EQ(surface_at(m, {0.5, 0, 0}, -X), 13);  // the frame
+  EXPECT_EQ(faces.size(), 11u);
+  expect_valid(s);
+}
+
+// ---- R12, R13: imprint and merge ------------------------------------------------------------------------
+TEST(CubitIds, R12_R13_ImprintSplitsMergeKeepsTheLowestId) {
+  Quiet q;
+  Session s;
+  run(s, "brick x 1\nbrick x 1 y 2 z 2\nmove volume 2 x 1\nimprint volume 1 2\n");
+  const auto& m = s.model;
+  // brick 1 is unchanged: not rebuilt, all its ids stay
+  EXPECT_EQ(m.volume_surfaces(1), range(1, 6));
+  EXPECT_EQ(m.volume_curves(1), range(1, 12));
+  // brick 2's -x face (10) is split: both pieces new (same centroid: the larger first, 13 the frame, 14 the
+  // inner square)
+  EXPECT_FALSE(m.exists(EntityType::Surface, 10));
+  EXPECT_EQ(m.volume_surfaces(2), (std::vector<int>{7, 8, 9, 11, 12, 13, 14}));
+  EXPECT_NEAR(m.surface_area(13), 3, 1e-9);
+  const int square = 14;
+  EXPECT_NEAR(m.surface_area(square), 1, 1e-9);
+  // its four curves are unchanged (kept); the imprinted square's four curves are new: 25-28
+  EXPECT_EQ(m.volume_curves(2), range(13, 28));
+  run(s, "merge volume 1 2\n");
+  // R13: the lowest id survives: surface 6 and brick 1's curves and vertices
+  EXPECT_EQ(m.surface_volumes(6), (std::vector<int>{1, 2}));
+  EXPECT_FALSE(m.exists(EntityType::Surface, square));
+  for (int c : m.surface_curves(6)) EXPECT_LE(c, 12);
+  for (int c = 25; c <= 28; ++c) EXPECT_FALSE(m.exists(EntityType::Curve, c)) << c;
+  run(s, "brick x 1\n");  // the merged-away ids are not reused
+  EXPECT_EQ(m.volume_surfaces(3), range(15, 20));
+  EXPECT_EQ(m.volume_curves(3), range(29, 40));
+  expect_valid(s);
+}
+
+// ---- D: a cylinder cut through its seam --------------------------------------------------
+TEST(CubitIds, D_CylinderCutByXplaneThenYplane) {
+  Quiet q;
+  Session s;
+  run(s, "cylinder height 2 radius 1\n");
+  const auto& m = s.model;
+  EXPECT_EQ(m.ids(EntityType::Surface), range(1, 3));
+  EXPECT_EQ(m.ids(EntityType::Curve), range(1, 2));
+  EXPECT_EQ(m.ids(EntityType::Vertex), range(1, 2));
+  run(s, "webcut volume 1 with plane xplane\n");
+  // [J] volume 1 (x > 0) gets surfaces 4-7, volume 2 8-11; curves 3-8 and 9-14; vertices 3-6 and 7-10: the
+  // opened lateral face is one face without a seam, its arcs one curve each
+  EXPECT_GT(volume_centroid(m, 1).x, 0);
+  EXPECT_EQ(m.volume_surfaces(1), range(4, 7));
+  EXPECT_EQ(m.volume_surfaces(2), range(8, 11));
+  EXPECT_EQ(m.volume_curves(1), range(3, 8));
+  EXPECT_EQ(m.volume_curves(2), range(9, 14));
+  EXPECT_EQ(m.volume_vertices(1), range(3, 6));
+  EXPECT_EQ(m.volume_vertices(2), range(7, 10));
+  for (int v : {1, 2})
+    for (int f : m.volume_surfaces(v)) EXPECT_TRUE(m.surface_seams(f).empty()) << "surface " << f;
+  EXPECT_EQ(surface_at(m, {0, 0, 0}, -X), 4);  // the cut face first
+  EXPECT_EQ(curve_at(m, {0, -1, 0}), 5);       // [J] (kept by volume 3 below)
+  run(s, "webcut volume all with plane yplane\n");
+  // [J] rebuilt in the order 1a, 3, 2a, 4: surfaces 12-16, 17-21 (volume 3), 22-26, 27-31
+  ASSERT_EQ(m.ids(EntityType::Volume), range(1, 4));
+  EXPECT_TRUE(near(volume_centroid(m, 3), {4 / (3 * M_PI), -4 / (3 * M_PI), 0}, 1e-6));
+  EXPECT_EQ(m.volume_surfaces(1), range(12, 16));
+  EXPECT_EQ(m.volume_surfaces(3), range(17, 21));
+  EXPECT_EQ(m.volume_surfaces(2), range(22, 26));
+  EXPECT_EQ(m.volume_surfaces(4), range(27, 31));
+  // [J] curves 15-22 (volume 1) and 23-30 (volume 3), volume 3 keeping curve 5 (and volume 1 curve 3, the other
+  // vertical line of the first cut)
+  EXPECT_EQ(m.volume_curves(1), join({3}, range(15, 22)));
+  EXPECT_EQ(m.volume_curves(3), join({5}, range(23, 30)));
+  EXPECT_EQ(curve_at(m, {0, -1, 0}), 5);
+  // [J] volume 3's vertices 15-18 (and the two it keeps from the first cut)
+  auto v3 = m.volume_vertices(3);
+  for (int v = 15; v <= 18; ++v) EXPECT_TRUE(std::count(v3.begin(), v3.end(), v)) << "vertex " << v;
+  EXPECT_EQ(v3.size(), 6u);
+  expect_valid(s);
+}
