@@ -176,7 +176,7 @@ std::vector<int> blend(Model& model, const std::vector<int>& curves, double size
       return;  // no history for this sub-shape: its images get fresh ids
     }
     for (const TopoDS_Shape& s : mid) cs.images(s, imgs, ov);
-  });
+  }, {}, /*keep_modified=*/true);  // a blend edits the faces and curves it trims, it does not split them (docs/ids.md)
   return changed;
 }
 
