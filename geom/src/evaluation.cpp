@@ -40,15 +40,36 @@ CurveKind Model::curve_kind(int c) const {
   }
 }
 
+double arc_length(const BRepAdaptor_Curve& ac, double t0, double t1) {
+  const GeomAbs_CurveType t = ac.GetType();
+  if (t == GeomAbs_Line || t == GeomAbs_Circle) return GCPnts_AbscissaPoint::Length(ac, t0, t1);  // exact
+  const double rough = GCPnts_AbscissaPoint::Length(ac, t0, t1);
+  return GCPnts_AbscissaPoint::Length(ac, t0, t1, 1e-10 * std::max(rough, 1e-300));
+}
+
+double arc_parameter(const BRepAdaptor_Curve& ac, double s, double t0) {
+  const GeomAbs_CurveType t = ac.GetType();
+  if (t == GeomAbs_Line || t == GeomAbs_Circle) {
+    GCPnts_AbscissaPoint ap(ac, s, t0);
+    if (!ap.IsDone()) throw GeometryError(fmt::format("no point at arc length {}", s));
+    return ap.Parameter();
+  }
+  GCPnts_AbscissaPoint ap(1e-10 * std::max(std::abs(s), 1e-300), ac, s, t0);
+  if (!ap.IsDone()) throw GeometryError(fmt::format("no point at arc length {}", s));
+  return ap.Parameter();
+}
+
 Vec3 Model::curve_point_at_length(int c, double s) const {
   BRepAdaptor_Curve ac(impl_->edge(c));
   double t0 = ac.FirstParameter(), t1 = ac.LastParameter();
-  double len = GCPnts_AbscissaPoint::Length(ac);
+  double len = arc_length(ac, t0, t1);
   if (s <= 0) return to_vec(ac.Value(t0));
   if (s >= len) return to_vec(ac.Value(t1));
-  GCPnts_AbscissaPoint ap(ac, s, t0);
-  if (!ap.IsDone()) throw GeometryError(fmt::format("curve {}: no point at arc length {}", c, s));
-  return to_vec(ac.Value(ap.Parameter()));
+  try {
+    return to_vec(ac.Value(arc_parameter(ac, s, t0)));
+  } catch (const GeometryError&) {
+    throw GeometryError(fmt::format("curve {}: no point at arc length {}", c, s));
+  }
 }
 
 Projection Model::project_to_curve(int c, const Vec3& p) const {
@@ -79,7 +100,7 @@ Projection Model::project_to_curve(int c, const Vec3& p) const {
 double Model::curve_length_at_point(int c, const Vec3& p) const {
   Projection pr = project_to_curve(c, p);
   BRepAdaptor_Curve ac(impl_->edge(c));
-  return GCPnts_AbscissaPoint::Length(ac, ac.FirstParameter(), pr.u);
+  return arc_length(ac, ac.FirstParameter(), pr.u);
 }
 
 SurfaceKind Model::surface_kind(int s) const {
@@ -257,7 +278,7 @@ Vec3 Model::curve_tangent(int c, double t) const {
 double Model::curve_parameter(int c, const Vec3& p) const { return project_to_curve(c, p).u; }
 double Model::curve_length_between(int c, double t0, double t1) const {
   BRepAdaptor_Curve ac(impl_->edge(c));
-  return GCPnts_AbscissaPoint::Length(ac, std::min(t0, t1), std::max(t0, t1));
+  return arc_length(ac, std::min(t0, t1), std::max(t0, t1));
 }
 
 std::array<double, 2> Model::curve_uv_on_surface(int c, int s, double t, bool forward) const {

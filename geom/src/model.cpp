@@ -216,7 +216,7 @@ double Model::surface_area(int s) const {
 }
 double Model::curve_length(int c) const {
   BRepAdaptor_Curve ac(impl_->edge(c));
-  return GCPnts_AbscissaPoint::Length(ac);
+  return arc_length(ac, ac.FirstParameter(), ac.LastParameter());
 }
 
 BBox Model::bbox(EntityType t, int id) const {

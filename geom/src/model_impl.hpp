@@ -4,6 +4,7 @@
 // Invariant: the solids of different volumes never share a TShape ("independent topology"). Merging is done
 // at the id level: a merged surface id has one alias (a TopoDS_Face) in each volume it bounds, all of them
 // geometrically coincident. The first alias (lowest volume id) is the representative used for evaluation.
+#include <BRepAdaptor_Curve.hxx>
 #include <BRepClass3d_SolidClassifier.hxx>
 #include <BRepTopAdaptor_FClass2d.hxx>
 #include <ShapeAnalysis_Surface.hxx>
@@ -212,6 +213,10 @@ std::vector<std::array<double, 2>> face_interior_uvs(const TopoDS_Face& f, int n
 /// Area of a face: exact integration on untrimmed rectangular UV domains, BRepGProp otherwise.
 double face_area_accurate(const TopoDS_Face& f);
 /// Measures.
+/// Arc length of a curve between two parameters, to 1e-10 of the length (GCPnts' default Gauss rule is 0.13 % long
+/// on a full 2:1 ellipse); `arc_point` the parameter at arc length s from t0 with the same accuracy. evaluation.cpp.
+double arc_length(const BRepAdaptor_Curve& ac, double t0, double t1);
+double arc_parameter(const BRepAdaptor_Curve& ac, double s, double t0);
 double shape_volume(const TopoDS_Shape& s);
 Vec3 shape_centroid(const TopoDS_Shape& s);
 BBox shape_bbox(const TopoDS_Shape& s, bool exact = true);

@@ -51,6 +51,15 @@ void expect_valid(const Session& s) {
   for (const auto& m : p) ADD_FAILURE() << m;
 }
 
+/// Ellipse perimeter by composite Simpson (4000 panels; ~1e-12 for this smooth periodic integrand).
+double ellipse_perimeter(double a, double b) {
+  const int n = 4000;
+  auto f = [&](double t) { return std::sqrt(a * a * std::sin(t) * std::sin(t) + b * b * std::cos(t) * std::cos(t)); };
+  double h = 2 * M_PI / n, sum = f(0) + f(2 * M_PI);
+  for (int i = 1; i < n; ++i) sum += f(i * h) * (i % 2 ? 4 : 2);
+  return sum * h / 3;
+}
+
 fs::path out_dir() {
   fs::path d = fs::temp_directory_path() / ("hexloom_sheets_" + std::to_string(::getpid()));
   fs::create_directories(d);
@@ -114,6 +123,9 @@ TEST(SheetPrimitives, RectangleCircleEllipseInEachPlane) {
   EXPECT_TRUE(rel(c.model.surface_area(e), 2 * M_PI));
   auto ec = c.model.surface_curves(e);
   ASSERT_EQ(ec.size(), 1u);
+  EXPECT_TRUE(rel(c.model.curve_length(ec[0]), ellipse_perimeter(2, 1), 1e-9));
+  // the point at half the length is the far end of the major axis (the curve starts at (2, 0, 0))
+  EXPECT_NEAR(distance(c.model.curve_point_at_length(ec[0], c.model.curve_length(ec[0]) / 2), {-2, 0, 0}), 0, 1e-8);
   for (int k = 0; k <= 8; ++k) {  // points of the boundary on x^2/4 + y^2 = 1
     auto tr = c.model.curve_parameter_range(ec[0]);
     const Vec3 p = c.model.curve_point(ec[0], tr[0] + (tr[1] - tr[0]) * k / 8);
