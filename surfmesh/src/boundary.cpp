@@ -129,6 +129,7 @@ std::vector<DomainLoop> domain_loops(const geom::Model& model, const SurfaceDoma
   std::vector<DomainLoop> out;
   auto gloops = model.surface_loops(surface);
   if (dom.sphere()) gloops = sphere_loops(model, dom, gloops);
+  Vec2 outer_lo{0, 0}, outer_hi{0, 0};  // the outer loop's box in the domain
   for (std::size_t li = 0; li < gloops.size(); ++li) {
     const auto& gl = gloops[li];
     const std::size_t n = gl.size();
@@ -207,6 +208,26 @@ std::vector<DomainLoop> domain_loops(const geom::Model& model, const SurfaceDoma
       poly.insert(poly.end(), pk.begin(), pk.end() - 1);
     }
     L.signed_area = signed_area(poly);
+    // on a periodic face each loop is placed on its own: move a hole by whole periods into the outer loop's range
+    // (a keyway's opening on a shaft came out one period away from the outer loop, and the indirect method meshed
+    // the slot while the hole's loop sat outside the face)
+    if (li == 0) {
+      outer_lo = {1e300, 1e300}, outer_hi = {-1e300, -1e300};
+      for (const Vec2& q : poly)
+        outer_lo = {std::min(outer_lo.x, q.x), std::min(outer_lo.y, q.y)},
+        outer_hi = {std::max(outer_hi.x, q.x), std::max(outer_hi.y, q.y)};
+    } else if ((pu > 0 || pv > 0) && !poly.empty()) {
+      Vec2 c{0, 0};
+      for (const Vec2& q : poly) c += q * (1.0 / static_cast<double>(poly.size()));
+      const Vec2 mid = (outer_lo + outer_hi) * 0.5;
+      Vec2 d{0, 0};
+      if (pu > 0) d.x = pu * std::round((mid.x - c.x) / pu);
+      if (pv > 0) d.y = pv * std::round((mid.y - c.y) / pv);
+      if (d.x != 0 || d.y != 0) {
+        for (auto& u : L.uses) u.shift += d;
+        for (auto& q : poly) q += d;
+      }
+    }
     if ((L.signed_area > 0) != (li == 0)) {
       std::reverse(L.uses.begin(), L.uses.end());
       for (auto& u : L.uses) u.forward = !u.forward;

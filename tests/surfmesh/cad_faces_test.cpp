@@ -153,10 +153,12 @@ int curve_through(const geom::Model& m, const Vec3& p) {
   return 0;
 }
 
-// A stepped shaft with a filleted shoulder, a keyway and chamfered ends (bench/cad/parts/shaft_fillet.jou) at size
-// auto factor 5: the shoulder's thin annulus does not mesh at that size (its boundary polygons cross). The contract:
-// each face meshes valid in under 2 s, or the error names the face, its type and shape, and what was tried.
-// (At factor 2 every face meshes but the keyway's face gets nodes inside the slot: not fixed, see docs/results.md.)
+// A stepped shaft with a filleted shoulder, a keyway and chamfered ends (bench/cad/parts/shaft_fillet.jou). At factor
+// 2 every face meshes; before, the keyway's opening (a hole of the periodic cylinder face) was placed one period away
+// from the outer loop in the domain, so paving's fronts overlapped (413 %) and the indirect fallback meshed the slot
+// (nodes 0.19 off the face, 16 edges oppositely oriented). At factor 5 the shoulder's thin annulus does not mesh
+// (its boundary polygons cross at that size); the contract there: each face meshes valid in under 2 s, or the error
+// names the face, its type and shape, and what was tried.
 TEST(SurfMeshCadFaces, FilletedShaftMeshesOrNamesTheFaceItsTypeAndWhatWasTried) {
   geom::Model m;
   const int v = m.cylinder(6, 1), shoulder = m.cylinder(1, 1.5);
@@ -170,6 +172,7 @@ TEST(SurfMeshCadFaces, FilletedShaftMeshesOrNamesTheFaceItsTypeAndWhatWasTried) 
   m.subtract({key}, {part});
   geom::chamfer_curves(m, {curve_through(m, {1, 0, 3}), curve_through(m, {1.5, 0, -3})}, 0.1);
   EXPECT_EQ(faces_of_kind(m, part, geom::SurfaceKind::Torus).size(), 1u) << "the shoulder fillet";
+  expect_every_face_meshes(m, part, std::nullopt, 2, 0.2);
   MeshSpecs specs;
   specs.volumes[part].auto_factor = 5;
   ModelMesh mm;
