@@ -2,6 +2,8 @@
 // interior by 3D transfinite interpolation (Gordon & Hall 1973).
 #include "hexloom/primal/map_volume.hpp"
 
+#include "detail/doublets.hpp"
+
 #include <fmt/format.h>
 
 #include <array>
@@ -10,6 +12,7 @@
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
 #include "hexloom/core/phases.hpp"
+#include "hexloom/mesh/numbering.hpp"
 #include "hexloom/primal/smooth.hpp"
 
 namespace hexloom::primal {
@@ -208,7 +211,36 @@ MapResult map_volume(const QuadMesh& s, const MapOptions& opt) {
                          grid[lin(i, j + 1, k + 1)]});
   r.fill_min_sj = count_inverted(r.hexes).min_sj;
   if (opt.pillow_doublets) {
-    DoubletReport d = find_doublets(r.hexes, opt.doublets);
+    // find_doublets on the grid, knowing its structure: only hexes on two or more sides of the box have two
+    // boundary faces, and no two hexes of a grid share two faces. The same report, without matching 6n faces.
+    DoubletReport d;
+    {
+      int side_face[3][2];  // local face of the x-, x+, y-, y+, z-, z+ side
+      const std::array<std::array<int, 4>, 6> sides{{{0, 3, 4, 7}, {1, 2, 5, 6}, {0, 1, 4, 5}, {2, 3, 6, 7},
+                                                      {0, 1, 2, 3}, {4, 5, 6, 7}}};
+      for (int sd = 0; sd < 6; ++sd)
+        for (int f = 0; f < 6; ++f) {
+          std::array<int, 4> fn{hexdesc::face_nodes[f][0], hexdesc::face_nodes[f][1], hexdesc::face_nodes[f][2],
+                                hexdesc::face_nodes[f][3]};
+          std::sort(fn.begin(), fn.end());
+          if (fn == sides[sd]) side_face[sd / 2][sd % 2] = f;
+        }
+      std::vector<int> bf;
+      std::uint32_t h = 0;
+      for (int k = 0; k < C; ++k)
+        for (int j = 0; j < B; ++j)
+          for (int i = 0; i < A; ++i, ++h) {
+            const int ijk[3] = {i, j, k}, n[3] = {A, B, C};
+            bf.clear();
+            for (int d3 = 0; d3 < 3; ++d3) {
+              if (ijk[d3] == 0) bf.push_back(side_face[d3][0]);
+              if (ijk[d3] == n[d3] - 1) bf.push_back(side_face[d3][1]);
+            }
+            if (bf.size() < 2) continue;
+            std::sort(bf.begin(), bf.end());
+            if (detail::boundary_doublet(r.hexes, HexId(h), bf, opt.doublets)) d.flat_boundary_hexes.push_back(HexId(h));
+          }
+    }
     r.doublet_hexes = d.flat_boundary_hexes.size();
     if (!d.empty()) {
       HexMesh pillowed = r.hexes;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "detail/doublets.hpp"
 #include "detail/face_key.hpp"
 #include "detail/front_offset.hpp"
 #include "hexloom/core/log.hpp"
@@ -199,11 +200,41 @@ std::string DoubletReport::to_string() const {
   return s;
 }
 
+namespace detail {
+
+bool boundary_doublet(const HexMesh& m, HexId h, std::span<const int> bf, const DoubletOptions& opt) {
+  if (bf.size() < 2) return false;
+  const double cos_flat = std::cos(opt.flat_angle_deg * M_PI / 180.0);
+  auto surface_of = [&](const Quad& q) {
+    for (NodeId n : q)
+      if (m.node_owner(n).dim == 2) return m.node_owner(n).id;
+    return -1;
+  };
+  for (std::size_t i = 0; i < bf.size(); ++i)
+    for (std::size_t j = i + 1; j < bf.size(); ++j) {
+      Quad a = m.face_nodes(h, bf[i]), b = m.face_nodes(h, bf[j]);
+      std::vector<NodeId> shared;
+      for (NodeId x : a)
+        for (NodeId y : b)
+          if (x == y) shared.push_back(x);
+      if (shared.size() != 2) continue;
+      Vec3 na = normalized(face_area_vector(m, a)), nb = normalized(face_area_vector(m, b));
+      bool flat = dot(na, nb) > cos_flat;
+      int sa = surface_of(a), sb = surface_of(b);
+      bool edge_on_curve = m.node_owner(shared[0]).dim == 0 || m.node_owner(shared[0]).dim == 1 ||
+                           m.node_owner(shared[1]).dim == 0 || m.node_owner(shared[1]).dim == 1;
+      bool same_patch = sa >= 0 && sa == sb && !edge_on_curve;
+      if (flat || same_patch) return true;
+    }
+  return false;
+}
+
+}  // namespace detail
+
 DoubletReport find_doublets(const HexMesh& m, const DoubletOptions& opt) {
   DoubletReport r;
   // faces matched in linear time (buckets by smallest node), not by sorting all 6n faces
   const FaceMatching fm = match_faces(m);
-  const double cos_flat = std::cos(opt.flat_angle_deg * M_PI / 180.0);
   std::vector<std::vector<int>> bfaces(m.num_hexes());
   std::vector<std::array<std::uint32_t, 6>> nbr(m.num_hexes());
   std::vector<std::uint8_t> nnbr(m.num_hexes(), 0);
@@ -220,32 +251,10 @@ DoubletReport find_doublets(const HexMesh& m, const DoubletOptions& opt) {
       if (nbr[h][k] == nbr[h][k - 1] && h < nbr[h][k] && (k < 2 || nbr[h][k - 2] != nbr[h][k]))
         r.face_pairs.emplace_back(HexId(h), HexId(nbr[h][k]));
   }
-  auto surface_of = [&](const Quad& q) {
-    for (NodeId n : q)
-      if (m.node_owner(n).dim == 2) return m.node_owner(n).id;
-    return -1;
-  };
   for (HexId h : id_range<HexId>(m.num_hexes())) {
     auto& bf = bfaces[h.idx()];
     std::sort(bf.begin(), bf.end());
-    bool flagged = false;
-    for (std::size_t i = 0; i < bf.size() && !flagged; ++i)
-      for (std::size_t j = i + 1; j < bf.size() && !flagged; ++j) {
-        Quad a = m.face_nodes(h, bf[i]), b = m.face_nodes(h, bf[j]);
-        std::vector<NodeId> shared;
-        for (NodeId x : a)
-          for (NodeId y : b)
-            if (x == y) shared.push_back(x);
-        if (shared.size() != 2) continue;
-        Vec3 na = normalized(face_area_vector(m, a)), nb = normalized(face_area_vector(m, b));
-        bool flat = dot(na, nb) > cos_flat;
-        int sa = surface_of(a), sb = surface_of(b);
-        bool edge_on_curve = m.node_owner(shared[0]).dim == 0 || m.node_owner(shared[0]).dim == 1 ||
-                             m.node_owner(shared[1]).dim == 0 || m.node_owner(shared[1]).dim == 1;
-        bool same_patch = sa >= 0 && sa == sb && !edge_on_curve;
-        if (flat || same_patch) flagged = true;
-      }
-    if (flagged) r.flat_boundary_hexes.push_back(h);
+    if (detail::boundary_doublet(m, h, bf, opt)) r.flat_boundary_hexes.push_back(h);
   }
   return r;
 }

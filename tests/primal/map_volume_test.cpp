@@ -32,6 +32,7 @@ TEST(MapVolume, CubedSphereIsPillowedAtItsBoxEdges) {
   MapResult r = map_volume(surface);
   EXPECT_EQ(r.a, 8);
   EXPECT_EQ(r.doublet_hexes, 12u * 6u + 8u);
+  EXPECT_EQ(find_doublets(plain.hexes).flat_boundary_hexes.size(), r.doublet_hexes);
   EXPECT_GT(r.pillow_hexes, 0u);
   EXPECT_EQ(r.hexes.num_hexes(), 512u + r.pillow_hexes);
   auto q = hex_quality(r.hexes, quality::Metric::ScaledJacobian);
@@ -41,6 +42,23 @@ TEST(MapVolume, CubedSphereIsPillowedAtItsBoxEdges) {
   EXPECT_TRUE(find_doublets(r.hexes).empty());
   EXPECT_EQ(check_jacobians(r.hexes).invalid, 0u);
   EXPECT_TRUE(check_valid(r.hexes, &surface).empty()) << "the surface mesh is kept";
+}
+
+// map_volume finds the doublets of its grid from the grid's structure: the same hexes as find_doublets, here a
+// 4 x 3 x 2 box whose whole boundary is one smooth surface (every hex on two sides of the box is a doublet).
+TEST(MapVolume, GridDoubletsAreTheOnesFindDoubletsReports) {
+  auto s = shapes::mapped_box(4, 3, 2, [](const Vec3& u) { return Vec3{2 * u.x, u.y, 0.5 * u.z}; });
+  for (std::size_t i = 0; i < s.k; ++i) s.mesh.set_node_owner(NodeId(i), GeomRef::surface(1));
+  QuadMesh surface = surface_of(s);
+  MapOptions no_pillow;
+  no_pillow.pillow_doublets = false;
+  const MapResult plain = map_volume(surface, no_pillow);
+  const DoubletReport d = find_doublets(plain.hexes);
+  EXPECT_EQ(d.flat_boundary_hexes.size(), 24u - 4u);  // all but the 2 x 1 cells inside each of the 2 layers
+  EXPECT_TRUE(d.face_pairs.empty());
+  const MapResult r = map_volume(surface);
+  EXPECT_EQ(r.doublet_hexes, d.flat_boundary_hexes.size());
+  EXPECT_TRUE(check_valid(r.hexes, &surface).empty());
 }
 
 TEST(MapVolume, BrickIsNotPillowed) {

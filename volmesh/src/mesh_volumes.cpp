@@ -476,8 +476,9 @@ HexMesh sweep_hexes(VolumeRun& r, const sweep::SweepPlan& plan, QuadMesh& qm, st
 }
 
 /// Keep the checked hexes of the volume: store them in the ModelMesh, fill the result and print the summary line.
+/// `quality`: the summary of `hm` when the final checks computed it (it is not computed again).
 void keep_volume(VolumeRun& r, VolumeScheme scheme, HexMesh& hm, QuadMesh& qm, std::vector<NodeId>& l2g,
-                 const Timer& timer) {
+                 const Timer& timer, const primal::MeshSummary* quality = nullptr) {
   VolumeReport& rep = r.report();
   std::optional<phases::Scope> phase(std::in_place, "store in the model");
   std::vector<NodeId> nodes = store_volume(r.mesh, r.v(), hm, std::move(l2g));
@@ -485,7 +486,12 @@ void keep_volume(VolumeRun& r, VolumeScheme scheme, HexMesh& hm, QuadMesh& qm, s
   rep.hexes = hm.num_hexes();
   phase.reset();
   rep.seconds = timer.seconds();
-  rep.summary = primal::mesh_summary(hm, rep.seconds);
+  if (quality) {
+    rep.summary = *quality;
+    rep.summary.seconds = rep.seconds;
+  } else {
+    rep.summary = primal::mesh_summary(hm, rep.seconds);
+  }
   r.info("mesh", "{} ({})", primal::format_mesh_summary(rep.summary, fmt::format("Volume {}", r.v())), rep.method);
   if (r.opts.return_meshes) {
     r.out.hexes = std::move(hm);
@@ -605,8 +611,11 @@ void mesh_volume(VolumeRun& r, const Timer& timer) {
   std::optional<phases::Scope> checks(std::in_place, "final checks");
   if (auto errs = check_valid(hm, &qm); !errs.empty())
     throw MeshError(fmt::format("volume {}: invalid hex mesh ({}), not kept", v, errs.front()));
-  primal::InversionCount inv = primal::count_inverted(hm);
   checks.reset();
+  // the quality of every hex once: the inversion count below and the summary line come from it
+  primal::MeshSummary quality = primal::mesh_summary(hm, 0);
+  auto inversions = [](const primal::MeshSummary& q) { return primal::InversionCount{q.negative, q.min_sj}; };
+  primal::InversionCount inv = inversions(quality);
   if (inv.inverted > 0 && used == VolumeScheme::Weave && fill_allowed(r)) {
     // a complete weave whose hexes no placement makes valid: the fill takes the volume
     hm = fill_volume(r, qm, l2g,
@@ -616,7 +625,8 @@ void mesh_volume(VolumeRun& r, const Timer& timer) {
     used = VolumeScheme::Fill;
     if (auto errs = check_valid(hm, &qm); !errs.empty())
       throw MeshError(fmt::format("volume {}: invalid hex mesh ({}), not kept", v, errs.front()));
-    inv = primal::count_inverted(hm);
+    quality = primal::mesh_summary(hm, 0);
+    inv = inversions(quality);
   }
   if (inv.inverted > 0) {
     // CUBIT prints "Negative Jacobian Element Generated"; a solver cannot use such a mesh
@@ -630,7 +640,7 @@ void mesh_volume(VolumeRun& r, const Timer& timer) {
     r.say(log::Level::Error, "mesh",
           fmt::format("ERROR: Negative Jacobian Element Generated: {}; kept because 'keep invalid mesh' is on", msg));
   }
-  keep_volume(r, used, hm, qm, l2g, timer);
+  keep_volume(r, used, hm, qm, l2g, timer, &quality);
 }
 
 }  // namespace
