@@ -46,6 +46,7 @@ TEST(CircleWeaveE2E, QuarterTorusWithCircleCapsWeavesAndPassesTheCheckers) {
   hexloom::test::expect_valid_exodus(exo, want);
   using hexloom::test::outside_check;
   outside_check("exo_check.py", exo.string() + " --min-sj 0.2");
+  hexloom::test::outside_check_readers(exo.string());
   outside_check("exo_vtk_check.py", exo.string() + " --min-sj 0.2");
   outside_check("hexcheck.py", exo.string() + " --min-sj 0.2 --volume " + std::to_string(volume) + " --rel-tol 0.08");
   if (!HasFailure()) fs::remove_all(dir);

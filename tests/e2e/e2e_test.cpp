@@ -206,6 +206,7 @@ TEST_F(E2E, BundledExampleRuns) {
   EXPECT_EQ(m.side_sets.at(0).name, "load");
   EXPECT_NE(r.out.find("Scaled Jacobian"), std::string::npos) << r.out;
   outside_check("exo_check.py", (dir_ / "brick.e").string());
+  hexloom::test::outside_check_readers((dir_ / "brick.e").string());
   outside_check("exo_vtk_check.py", (dir_ / "brick.e").string());
 }
 
@@ -233,6 +234,7 @@ TEST_F(E2E, WovenBrickIsStructuredAndPassesTheCheckers) {
   EXPECT_NE(h.find("irregular 0"), std::string::npos) << h;
   EXPECT_NE(h.find("12 sheets"), std::string::npos) << h;
   outside_check("exo_check.py", (dir_ / "w.e").string());
+  hexloom::test::outside_check_readers((dir_ / "w.e").string());
   outside_check("exo_vtk_check.py", (dir_ / "w.e").string());
 }
 
@@ -264,6 +266,7 @@ TEST_F(E2E, SweptPlateWithHoleAndQuarterTorusPassTheCheckersWithSets) {
   expect_valid_exodus(dir_ / "torus.e", torus);
   outside_check("hexcheck.py", (dir_ / "plate.e").string() + " --min-sj 0.5");
   outside_check("exo_check.py", (dir_ / "plate.e").string() + " --min-sj 0.5");
+  hexloom::test::outside_check_readers((dir_ / "plate.e").string());
   outside_check("exo_vtk_check.py", (dir_ / "plate.e").string() + " --min-sj 0.5");
   outside_check("hexcheck.py", (dir_ / "torus.e").string() + " --min-sj 0.4");
   outside_check("exo_vtk_check.py", (dir_ / "torus.e").string() + " --min-sj 0.4");

@@ -208,6 +208,7 @@ TEST_F(FeJournals, ContactPatches2DWithQuad8AndSideSetsOnCurves) {
   for (std::int64_t v : fixed.nodes) EXPECT_NEAR(m.coords[v - 1].y, -0.5, 1e-12);
   EXPECT_EQ(node_set(m, 2).nodes.size(), 1u);
   // distribution factors: 3 per QUAD8 edge
+  hexloom::test::outside_check_readers(f.string());
   const std::string out = outside_check("exo_check.py", f.string());
   if (!out.empty()) {
     EXPECT_NE(out.find("sides 8 df 24"), std::string::npos) << out;
@@ -245,6 +246,7 @@ TEST_F(FeJournals, Hex20BrickPair) {
   EXPECT_EQ(node_set(m, 2).nodes.size(), 65u);
   for (std::int64_t v : node_set(m, 2).nodes) EXPECT_NEAR(m.coords[v - 1].z, 1.5, 1e-12);
   // distribution factors: one per side node (8 on a HEX20 face)
+  hexloom::test::outside_check_readers(f.string());
   const std::string out = outside_check("exo_check.py", f.string() + " --min-sj 0.999");
   if (!out.empty()) {
     EXPECT_NE(out.find("sides 64 df 512"), std::string::npos) << out;
@@ -303,6 +305,7 @@ TEST_F(FeJournals, Hex27HollowSphereOctantHasItsNodesOnTheSpheresAndPlanes) {
   EXPECT_GT(inner.elems.size(), 0u);
   for (std::int64_t v : node_set(m, 1).nodes) EXPECT_LT(std::abs(m.coords[v - 1].x), tol);
   outside_check("exo_check.py", f.string());
+  hexloom::test::outside_check_readers(f.string());
 }
 
 TEST_F(FeJournals, SlabWithBarBlocksOnCurves) {
@@ -341,4 +344,5 @@ TEST_F(FeJournals, SlabWithBarBlocksOnCurves) {
   EXPECT_EQ(node_set(m, 1).nodes.size(), 4u);
   EXPECT_EQ(node_set(m, 2).nodes.size(), 9u + 8u);  // the beam's curve: its nodes and mid nodes
   outside_check("exo_check.py", f.string());
+  hexloom::test::outside_check_readers(f.string(), /*meshio=*/false);  // a BAR3 block: meshio 5.3 has no BAR3
 }

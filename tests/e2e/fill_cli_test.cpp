@@ -60,6 +60,7 @@ TEST_P(FillCli, MeshesAllHexAndPassesTheCheckers) {
   hexloom::test::expect_valid_exodus(exo, want);
   using hexloom::test::outside_check;
   outside_check("exo_check.py", exo.string());
+  hexloom::test::outside_check_readers(exo.string());
   outside_check("exo_vtk_check.py", exo.string());
   outside_check("hexcheck.py", exo.string() + " --volume " + std::to_string(s.volume) + " --rel-tol 0.03");
   if (!HasFailure()) fs::remove_all(dir);

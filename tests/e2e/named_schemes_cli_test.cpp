@@ -62,6 +62,7 @@ TEST_P(NamedSchemeJournal, RunsUnchangedAndPassesTheCheckers) {
   hexloom::test::expect_valid_exodus(exo, want);
   using hexloom::test::outside_check;
   outside_check("exo_check.py", exo.string() + " --min-sj 0.5");
+  hexloom::test::outside_check_readers(exo.string());
   outside_check("exo_vtk_check.py", exo.string());
   outside_check("hexcheck.py", exo.string() + " --min-sj 0.5 --volume " + std::to_string(j.volume) + " --rel-tol " +
                                    std::to_string(j.rel_tol));
@@ -134,6 +135,7 @@ TEST(TetJournal, ATetBoxNextToAHexBoxRunsUnchangedAndPassesTheCheckers) {
   EXPECT_EQ(m.node_sets[0].nodes.size(), 25u);
   using hexloom::test::outside_check;
   outside_check("exo_check.py", exo.string());
+  hexloom::test::outside_check_readers(exo.string());
   outside_check("exo_vtk_check.py", exo.string());
   if (!HasFailure()) fs::remove_all(dir);
 }

@@ -66,6 +66,7 @@ TEST_P(ConstructJournal, RunsUnchangedMeshesAndExportsValidExodus) {
   hexloom::test::expect_valid_exodus(exo, want);
   using hexloom::test::outside_check;
   outside_check("exo_check.py", exo.string());
+  hexloom::test::outside_check_readers(exo.string());
   outside_check("hexcheck.py", exo.string() + " --volume " + std::to_string(j.volume) + " --rel-tol 0.01");
   if (!HasFailure()) fs::remove_all(dir);
 }

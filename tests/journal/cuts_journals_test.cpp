@@ -91,6 +91,7 @@ TEST_P(CutsJournal, RunsUnchangedMeshesAndExportsValidExodus) {
   }
   using hexloom::test::outside_check;
   outside_check("exo_check.py", exo.string());
+  hexloom::test::outside_check_readers(exo.string());
   if (j.two_d) outside_check("quadcheck.py", exo.string() + " --min-sj 0.2");
   else outside_check("hexcheck.py", exo.string() + " --volume " + std::to_string(j.measure) + " --rel-tol 0.01");
   if (!HasFailure()) fs::remove_all(dir);

@@ -598,7 +598,10 @@ TEST_F(UserJournals, RunUnchangedAndTheirExodusFilesPassTheChecks) {
     EXPECT_EQ(failures, 0);
     const io::ExodusModel m = hexloom::test::expect_valid_exodus(dir_ / c.exodus, c.expect).model;
     if (c.more) c.more(m);
-    if (hexloom::test::have_outside_checkers()) hexloom::test::outside_check("exo_check.py", (dir_ / c.exodus).string());
+    if (hexloom::test::have_outside_checkers()) {
+      hexloom::test::outside_check("exo_check.py", (dir_ / c.exodus).string());
+      hexloom::test::outside_check_readers((dir_ / c.exodus).string());
+    }
   }
   HEXLOOM_SKIP_WITHOUT_OUTSIDE_CHECKERS();
 }

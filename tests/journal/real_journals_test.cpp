@@ -101,8 +101,7 @@ TEST_P(RealJournal, RunsUnchangedAndItsExodusFilePassesTheChecks) {
   if (!hexes && elem.rfind("TETRA", 0) == 0) EXPECT_NEAR(facts.tet_volume, volume, 0.01 * volume);
   using hexloom::test::outside_check;
   outside_check("exo_check.py", exo.string());
-  outside_check("exo_meshio_check.py", exo.string());
-  outside_check("exo_ncdump_check.sh", exo.string());
+  hexloom::test::outside_check_readers(exo.string());
   if (elem == "HEX8")
     outside_check("hexcheck.py", exo.string() + " --volume " + std::to_string(volume) + " --rel-tol 0.01");
   if (!HasFailure()) fs::remove_all(dir);
