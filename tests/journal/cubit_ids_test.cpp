@@ -38,9 +38,9 @@ Vec3 surface_normal(const geom::Model& m, int s) {
   return m.surface_normal(s, ip.u, ip.v);
 }
 
-/// The surface with this centroid and outward normal (0 if none).
-int surface_at(const geom::Model& m, const Vec3& c, const Vec3& n) {
-  for (int s : m.ids(EntityType::Surface))
+/// The surface with this centroid and outward normal (0 if none), among a volume's surfaces if `volume`.
+int surface_at(const geom::Model& m, const Vec3& c, const Vec3& n, int volume = 0) {
+  for (int s : volume ? m.volume_surfaces(volume) : m.ids(EntityType::Surface))
     if (near(surface_centroid(m, s), c, 1e-6) && near(surface_normal(m, s), n, 1e-6)) return s;
   return 0;
 }
@@ -323,9 +323,7 @@ TEST(CubitIds, R10_SeveralBodiesAreRebuiltInAscendingOrder) {
 TEST(CubitIds, R10_CylinderToolNewVolumeIsInside) {
   Quiet q;
   Session s;
-  run(s, "brick x 10\n");
-  // the journal form `webcut volume 1 with cylinder radius 2 axis z` is another item's work: the model directly
-  s.model.webcut_cylinder({1}, 2, {0, 0, 1});
+  run(s, "brick x 10\nwebcut volume 1 with cylinder radius 2 axis z\n");
   const auto& m = s.model;
   ASSERT_EQ(m.ids(EntityType::Volume), (std::vector<int>{1, 2}));
   EXPECT_NEAR(m.volume_measure(2), M_PI * 4 * 10, 1e-6);  // the inside is the new volume
@@ -342,6 +340,44 @@ TEST(CubitIds, R10_CylinderToolNewVolumeIsInside) {
   EXPECT_TRUE(near(surface_centroid(m, 12), {0, 0, -5}));
   EXPECT_TRUE(near(surface_normal(m, 12), -Z));
   EXPECT_NEAR(m.surface_area(8), 100 - M_PI * 4, 1e-9);
+  expect_valid(s);
+}
+
+TEST(CubitIds, R10_ToolWebcutKeepsBodyMinusTool) {
+  Quiet q;
+  Session s;
+  // a brick x in [-1, 1] cut by a tool brick x in [0, 1] (its +x face on the brick's +x face)
+  run(s, "brick x 2\nbrick x 1\nmove volume 2 x 0.5\nwebcut volume 1 tool volume 2\n");
+  const auto& m = s.model;
+  ASSERT_EQ(m.ids(EntityType::Volume), (std::vector<int>{1, 2, 3}));
+  EXPECT_NEAR(m.volume_measure(1), 7, 1e-9);  // result 1 = body - tool keeps the id
+  EXPECT_NEAR(m.volume_measure(3), 1, 1e-9);  // result 2 = body ^ tool is new
+  EXPECT_EQ(m.volume_surfaces(2), range(7, 12));  // the tool is untouched
+  // volume 1: the five faces the tool misses keep their ids; the +x face (6) is split: gone
+  EXPECT_EQ(m.volume_surfaces(1), join(range(1, 5), range(13, 18)));
+  EXPECT_FALSE(m.exists(EntityType::Surface, 6));
+  // volume 3 entirely new; the faces from the tool first (by normal axis x, y, z), then the +x piece of 6
+  EXPECT_EQ(m.volume_surfaces(3), range(19, 24));
+  EXPECT_EQ(surface_at(m, {0, 0, 0}, -X, 3), 19);
+  EXPECT_EQ(surface_at(m, {0.5, -0.5, 0}, -Y, 3), 20);
+  EXPECT_EQ(surface_at(m, {0.5, 0, 0.5}, Z, 3), 23);
+  EXPECT_EQ(surface_at(m, {1, 0, 0}, X, 3), 24);
+  expect_valid(s);
+}
+
+TEST(CubitIds, R11_IntersectKeepsTheFirstIdAndUntouchedFaces) {
+  Quiet q;
+  Session s;
+  // two cubes x in [-1, 1] and [0, 2]: the common part x in [0, 1]
+  run(s, "brick x 2\nbrick x 2\nmove volume 2 x 1\nintersect volume 1 2\n");
+  const auto& m = s.model;
+  ASSERT_EQ(m.ids(EntityType::Volume), std::vector<int>{1});  // the first id (hexloom's choice, docs/ids.md)
+  EXPECT_NEAR(m.volume_measure(1), 4, 1e-9);
+  // cube 1's +x face (6) and cube 2's -x face (10) are untouched: they keep their ids; the four others are
+  // trimmed: new
+  EXPECT_EQ(m.volume_surfaces(1), join({6, 10}, range(13, 16)));
+  EXPECT_EQ(surface_at(m, {1, 0, 0}, X), 6);
+  EXPECT_EQ(surface_at(m, {0, 0, 0}, -X), 10);
   expect_valid(s);
 }
 
