@@ -786,3 +786,43 @@ TEST(SplitForms, ImprintWithCurveMergeOffAndTolerance) {
   expect_error(t, "merge tolerance -1", {"merge tolerance -1 must be positive"});
   expect_valid(t);
 }
+
+TEST(SheetCuts, WebcutOfSheetsByCylinderSphereToolAndSheet) {
+  Quiet q;
+  auto areas = [](const Session& s) {
+    std::vector<double> a;
+    for (int f : s.model.ids(EntityType::Surface))
+      if (geom::is_sheet_volume(s.model, s.model.surface_volumes(f)[0])) a.push_back(s.model.surface_area(f));
+    std::sort(a.begin(), a.end());
+    return a;
+  };
+  Session c;  // a disk out of a 2 x 2 sheet: the outside keeps the body
+  run(c, {"create surface rectangle width 2 height 2", "webcut body 1 with cylinder radius 0.5 axis z"});
+  auto a = areas(c);
+  ASSERT_EQ(a.size(), 2u);
+  EXPECT_TRUE(rel(a[0], M_PI / 4));
+  EXPECT_TRUE(rel(a[1], 4 - M_PI / 4));
+  EXPECT_TRUE(rel(c.model.surface_area(c.model.volume_surfaces(c.model.body_volumes(1)[0])[0]), 4 - M_PI / 4));
+  expect_valid(c);
+  Session b;  // a sphere of radius 0.6 centred 0.3 off the sheet cuts a disk of radius sqrt(0.36 - 0.09)
+  run(b, {"create surface rectangle width 2 height 2", "webcut body 1 with sphere radius 0.6 center 0 0 0.3"});
+  a = areas(b);
+  ASSERT_EQ(a.size(), 2u);
+  EXPECT_TRUE(rel(a[0], M_PI * 0.27));
+  expect_valid(b);
+  Session t;  // a brick tool through the sheet cuts its 0.5 x 0.5 section out; the tool stays
+  run(t, {"create surface rectangle width 2 height 2", "brick x 0.5 y 0.5 z 3", "webcut body 1 with tool body 2"});
+  a = areas(t);
+  ASSERT_EQ(a.size(), 2u);
+  EXPECT_TRUE(rel(a[0], 0.25));
+  EXPECT_TRUE(rel(a[1], 3.75));
+  EXPECT_TRUE(rel(t.model.volume_measure(t.model.body_volumes(2)[0]), 0.75));
+  expect_valid(t);
+  Session h;  // a sheet across a sheet: two halves
+  run(h, {"create surface rectangle width 2 height 2", "create surface rectangle width 3 height 3 xplane",
+          "webcut body 1 with sheet body 2"});
+  EXPECT_EQ(h.model.count(EntityType::Surface), 3);
+  EXPECT_TRUE(rel(h.model.surface_area(at(h, EntityType::Surface, {0.5, 0, 0})), 2));
+  EXPECT_TRUE(rel(h.model.surface_area(at(h, EntityType::Surface, {-0.5, 0, 0})), 2));
+  expect_valid(h);
+}
