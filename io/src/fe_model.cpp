@@ -187,6 +187,8 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
 
   // node renumbering: global NodeId -> 1-based file index
   std::vector<std::int64_t> file_index(mesh.num_nodes(), 0);
+  ex.coords.reserve(mesh.num_nodes());  // most meshes export every node: no regrowth of a million-node vector
+  ex.node_map.reserve(mesh.num_nodes());
   auto use = [&](NodeId n) {
     if (file_index[n.idx()] == 0) {
       ex.coords.push_back(mesh.position(n));
@@ -293,6 +295,12 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
         exported_hexes.push_back({elem_no, h});
       };
       std::unordered_set<HexKey, HexKeyHash> written;
+      {
+        std::size_t total = b.hexes.size();
+        for (const GeomRef& g : b.entities) total += mesh.volume_hexes.at(g.id).size();
+        eb.conn.reserve(eb.conn.size() + 8 * total);
+        exported_hexes.reserve(exported_hexes.size() + total);
+      }
       for (const GeomRef& g : b.entities) {
         volume_first_elem.emplace(g.id, elem_no + 1);
         for (const Hex& h : mesh.volume_hexes.at(g.id)) {
