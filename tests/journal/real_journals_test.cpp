@@ -36,8 +36,18 @@ std::vector<std::string> journal_names() {
   return out;
 }
 
+/// `## expect-set: sideset|nodeset <id> x|y|z=<v>`: every node of the set lies on that plane (a side set on the
+/// wrong face, the failure that wrong ids give, is caught here).
+struct SetOnPlane {
+  bool side = false;
+  int id = 0;
+  int axis = 0;
+  double value = 0;
+};
+
 struct Expect {
   std::map<std::string, std::string> kv;
+  std::vector<SetOnPlane> sets;
   std::string exodus;  ///< the file the journal exports (its last `export mesh "<name>"`)
 };
 
@@ -46,10 +56,13 @@ Expect read_expect(const fs::path& jou) {
   std::ifstream in(jou);
   std::string line;
   const std::regex exp_re(R"(^##\s*expect:\s*(.*)$)"), kv_re(R"((\w+)=(\S+))"),
+      set_re(R"(^##\s*expect-set:\s*(sideset|nodeset)\s+(\d+)\s+([xyz])=(\S+)\s*$)"),
       export_re(R"re(^\s*export\s+mesh\s+["']([^"']+)["'])re", std::regex::icase);
   std::smatch m;
   while (std::getline(in, line)) {
-    if (std::regex_match(line, m, exp_re)) {
+    if (std::regex_match(line, m, set_re)) {
+      e.sets.push_back({m[1] == "sideset", std::stoi(m[2]), m[3].str()[0] - 'x', std::stod(m[4])});
+    } else if (std::regex_match(line, m, exp_re)) {
       std::string rest = m[1];
       for (std::sregex_iterator it(rest.begin(), rest.end(), kv_re), end; it != end; ++it) e.kv[(*it)[1]] = (*it)[2];
     } else if (std::regex_search(line, m, export_re)) {
@@ -99,6 +112,34 @@ TEST_P(RealJournal, RunsUnchangedAndItsExodusFilePassesTheChecks) {
   const auto facts = hexloom::test::expect_valid_exodus(exo, want);
   for (const auto& b : facts.model.blocks) EXPECT_EQ(b.elem_type, elem) << "block " << b.id;
   if (!hexes && elem.rfind("TETRA", 0) == 0) EXPECT_NEAR(facts.tet_volume, volume, 0.01 * volume);
+  // sets on the planes the journal's author meant
+  const hexloom::io::ExodusModel& m = facts.model;
+  for (const SetOnPlane& sp : e.sets) {
+    std::vector<std::int64_t> nodes;
+    if (sp.side) {
+      const auto it = std::find_if(m.side_sets.begin(), m.side_sets.end(), [&](const auto& x) { return x.id == sp.id; });
+      ASSERT_NE(it, m.side_sets.end()) << "side set " << sp.id;
+      // element k (1-based, file order) of the blocks; its side's corners
+      std::vector<std::pair<const hexloom::io::ExodusBlock*, std::size_t>> at;
+      for (const auto& b : m.blocks)
+        for (std::size_t k = 0; k < b.num_elems(); ++k) at.push_back({&b, k});
+      for (std::size_t i = 0; i < it->elems.size(); ++i) {
+        const auto [b, k] = at.at(static_cast<std::size_t>(it->elems[i] - 1));
+        const std::int64_t* c = &b->conn[k * b->nodes_per_elem];
+        ASSERT_EQ(b->elem_type.rfind("HEX", 0), 0u) << "expect-set checks hex side sets";
+        for (int f : hexloom::hexdesc::face_nodes[it->sides[i] - 1]) nodes.push_back(c[f]);
+      }
+    } else {
+      const auto it = std::find_if(m.node_sets.begin(), m.node_sets.end(), [&](const auto& x) { return x.id == sp.id; });
+      ASSERT_NE(it, m.node_sets.end()) << "node set " << sp.id;
+      nodes = it->nodes;
+    }
+    EXPECT_FALSE(nodes.empty());
+    std::size_t off = 0;
+    for (std::int64_t n : nodes) off += std::abs(m.coords[n - 1][sp.axis] - sp.value) > 1e-9 * (1 + std::abs(sp.value));
+    EXPECT_EQ(off, 0u) << (sp.side ? "side set " : "node set ") << sp.id << ": nodes off the plane "
+                       << static_cast<char>('x' + sp.axis) << " = " << sp.value;
+  }
   using hexloom::test::outside_check;
   outside_check("exo_check.py", exo.string());
   hexloom::test::outside_check_readers(exo.string());
