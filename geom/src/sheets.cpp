@@ -5,6 +5,7 @@
 #include <BRepBuilderAPI_MakeEdge.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepBuilderAPI_MakeWire.hxx>
+#include <BRepPrimAPI_MakePrism.hxx>
 #include <BRepPrimAPI_MakeSphere.hxx>
 #include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
@@ -246,6 +247,49 @@ std::vector<int> webcut_tool(Model& m, const std::vector<int>& vols, const std::
     if (im.is_sheet(t))
       fail(fmt::format("webcut: tool volume {} is a sheet body (use 'with sheet body {}')", t, m.volume_body(t)));
     bb.Add(tool, im.solid(t));
+  }
+  return detail::split_volumes(
+      m, im, vols, "webcut", [&](int) { return TopoDS_Shape(tool); },
+      [&](const TopoDS_Shape& p) { return -inside_fraction(p, tool); }, o);
+}
+
+std::vector<int> webcut_sweep(Model& m, const std::vector<int>& vols, const std::vector<int>& surfaces,
+                              const Vec3& vector, std::optional<double> distance, const WebcutOptions& o) {
+  Model::Impl& im = m.impl();
+  if (surfaces.empty()) fail("webcut: no surface to sweep");
+  const double len = norm(vector);
+  if (!(len > 0)) fail("webcut: the sweep vector is zero");
+  if (distance && !(*distance > 0)) fail(fmt::format("webcut: sweep distance {} must be positive", *distance));
+  for (int s : surfaces)
+    if (!m.exists(EntityType::Surface, s)) no_such(EntityType::Surface, s);
+  // through_all (no distance): far enough to leave the boxes of the surfaces and of every volume cut
+  BBox box;
+  for (int v : vols) {
+    const BBox b = m.bbox(EntityType::Volume, v);
+    box.add(b.lo);
+    box.add(b.hi);
+  }
+  for (int s : surfaces) {
+    const BBox b = m.bbox(EntityType::Surface, s);
+    box.add(b.lo);
+    box.add(b.hi);
+  }
+  const double d = distance ? *distance : 2 * box.diagonal() + 1;
+  const gp_Vec sweep(vector.x / len * d, vector.y / len * d, vector.z / len * d);
+  BRep_Builder bb;
+  TopoDS_Compound tool;
+  bb.MakeCompound(tool);
+  for (int s : surfaces) {
+    TopoDS_Shape prism = guarded("webcut", [&] {
+      BRepPrimAPI_MakePrism mp(TopoDS::Face(im.face(s).Oriented(TopAbs_FORWARD)), sweep);
+      if (!mp.IsDone()) fail(fmt::format("webcut: surface {} could not be swept", s));
+      return mp.Shape();
+    });
+    if (detail::body_measure(prism) < 0) prism.Reverse();
+    if (!(std::abs(detail::body_measure(prism)) > 0))
+      fail(fmt::format("webcut: sweeping surface {} along ({:g}, {:g}, {:g}) gives no volume (the vector lies in the "
+                       "surface)", s, vector.x, vector.y, vector.z));
+    bb.Add(tool, prism);
   }
   return detail::split_volumes(
       m, im, vols, "webcut", [&](int) { return TopoDS_Shape(tool); },

@@ -37,12 +37,13 @@ Axis plane_word(Args& a, std::optional<Axis>& plane) {
 
 /// The webcut tool forms after the volumes (and an optional `with`).
 struct WebcutSpec {
-  enum class Kind { Plane, Cylinder, Sphere, Tool, Sheet } kind = Kind::Plane;
+  enum class Kind { Plane, Cylinder, Sphere, Tool, Sheet, Sweep } kind = Kind::Plane;
   geom::Plane plane;
   double radius = 0;
   Vec3 axis{0, 0, 1}, center;
   std::vector<int> tools;  ///< tool volumes, or sheet surfaces
   bool extended = false;
+  std::optional<double> distance;  ///< sweep distance (none: through_all)
 };
 
 Vec3 axis_spec(Args& a, const std::string& cmd) {
@@ -105,12 +106,32 @@ WebcutSpec webcut_spec(Session& s, Args& a, const std::string& cmd) {
       }
     }
     if (w.tools.empty()) throw JournalError(fmt::format("{}: the sheet has no surface", cmd));
-  } else if (k >= 8) {
+  } else if (k == 8) {
+    // `sweep surface <ids> vector <x> <y> <z> [distance <d>] [through_all]`
+    w.kind = WebcutSpec::Kind::Sweep;
+    a.expect("surface");
+    w.tools = s.parse_ids(a, EntityType::Surface).ids;
+    int f = a.choose({"vector", "along", "direction"});
+    if (f == 1)
+      throw JournalError(fmt::format("{}: 'sweep surface ... along curve' is not supported; use 'vector <x> <y> <z>'", cmd));
+    if (f < 0) a.unexpected("vector <x> <y> <z>");
+    w.axis = three_numbers(a, "sweep vector");
+    if (norm(w.axis) == 0) throw JournalError(fmt::format("{}: the sweep vector is zero", cmd));
+    while (!a.done()) {
+      int o = a.choose({"distance", "through_all", "stop", "up_to_next"});
+      if (o == 0) w.distance = a.number("sweep distance");
+      else if (o == 1) w.distance.reset();
+      else if (o >= 2)
+        throw JournalError(fmt::format("{}: '{}' is not supported; use 'distance <d>' or 'through_all'", cmd,
+                                       o == 2 ? "stop surface" : "up_to_next"));
+      else break;  // the options
+    }
+  } else if (k >= 9) {
     static const char* names[] = {"sweep", "general", "brick", "cone", "torus"};
     throw JournalError(fmt::format("{}: 'with {}' is not supported; use plane, xplane|yplane|zplane, cylinder, sphere, "
-                                   "tool, sheet or sheet extended", cmd, names[k - 8]));
+                                   "tool, sheet, sheet extended or sweep surface", cmd, names[k - 8]));
   } else {
-    a.unexpected("plane, xplane, yplane, zplane, cylinder, sphere, tool or sheet");
+    a.unexpected("plane, xplane, yplane, zplane, cylinder, sphere, tool, sheet or sweep");
   }
   return w;
 }
@@ -196,11 +217,12 @@ void register_cut_commands(std::vector<CommandDef>& t) {
                "webcut {volume|body} <ids> [with] {plane <plane> [rotate <a> about x|y|z [center <x> <y> <z>]] | "
                "xplane|yplane|zplane [offset <d>] | cylinder radius <r> axis {x|y|z|<dx> <dy> <dz>} [center <x> <y> <z>] "
                "| sphere radius <r> [center <x> <y> <z>] | tool [body|volume] <ids> | sheet {body|volume|surface} <ids> | "
-               "sheet extended [from] surface <ids>} [imprint|noimprint] [merge|nomerge] [group_results]",
+               "sheet extended [from] surface <ids> | sweep surface <ids> vector <x> <y> <z> [distance <d>] [through_all]} "
+               "[imprint|noimprint] [merge|nomerge] [group_results]",
                "Split volumes (solids or sheet bodies). <plane> is xplane|yplane|zplane [offset <d>], normal <nx> <ny> "
                "<nz> [offset <d> | point <x> <y> <z>], vertex <a> [vertex] <b> [vertex] <c> [offset <d>] (normal "
                "(b-a)x(c-a)) or surface <id> (its plane and normal). Per volume, the piece on the plane's (or first "
-               "sheet surface's) positive side, outside the cylinder, sphere or tool keeps the id; the others get new "
+               "sheet surface's) positive side, outside the cylinder, sphere, tool or swept solid keeps the id; the others get new "
                "volumes in new bodies. Tools and sheets stay; `extended` cuts with the sheet's whole underlying "
                "surface. imprint / merge: imprint / merge the results together; group_results: a new group "
                "(webcut_group<id>) holding the result volumes.",
@@ -250,6 +272,9 @@ void register_cut_commands(std::vector<CommandDef>& t) {
                    case WebcutSpec::Kind::Sphere: out = geom::webcut_sphere(s.model, vols, w.radius, w.center, o); break;
                    case WebcutSpec::Kind::Tool: out = geom::webcut_tool(s.model, vols, w.tools, o); break;
                    case WebcutSpec::Kind::Sheet: out = geom::webcut_sheet(s.model, vols, w.tools, w.extended, o); break;
+                   case WebcutSpec::Kind::Sweep:
+                     out = geom::webcut_sweep(s.model, vols, w.tools, w.axis, w.distance, o);
+                     break;
                  }
                  log::info("geom", "Webcut result volume{}: {}", out.size() == 1 ? "" : "s", id_list(out));
                  if (group) log::info("geom", "Created group {}", group_results(s, out));

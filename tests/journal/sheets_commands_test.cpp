@@ -541,6 +541,29 @@ TEST(WebcutForms, CylinderSphereAndTool) {
   expect_valid(t);
 }
 
+// `webcut ... sweep surface <ids> vector <x> <y> <z> [distance <d>] [through_all]`: the bottom face of a small block
+// above a slab, swept down, cuts a column out of the slab (through it, or over the distance); the swept face's block
+// is untouched.
+TEST(WebcutForms, SweepSurfaceThroughAllAndByDistance) {
+  Quiet q;
+  for (const char* tail : {" through_all", "", " distance 1.5"}) {
+    Session s;
+    run(s, {"brick x 4 y 4 z 2", "brick x 1", "volume 2 move z 2.5"});
+    const int bottom = at(s, EntityType::Surface, {0, 0, 2});
+    s.execute_line("webcut volume 1 sweep surface " + std::to_string(bottom) + " vector 0 0 -1" + tail);
+    ASSERT_EQ(s.model.count(EntityType::Volume), 3) << tail;
+    const double column = std::string(tail) == " distance 1.5" ? 0.5 : 2.0;  // from z = 2 down to 0.5, or through
+    EXPECT_TRUE(rel(s.model.volume_measure(1), 32 - column)) << tail << ": the outside keeps the id";
+    EXPECT_TRUE(rel(s.model.volume_measure(3), column)) << tail;
+    EXPECT_TRUE(rel(s.model.volume_measure(2), 1)) << "the swept face's block is not cut";
+    const BBox b = s.model.bbox(EntityType::Volume, 3);
+    EXPECT_NEAR(b.lo.x, -0.5, 1e-6);
+    EXPECT_NEAR(b.hi.y, 0.5, 1e-6);
+    EXPECT_NEAR(b.hi.z, 1, 1e-6);
+    expect_valid(s);
+  }
+}
+
 TEST(WebcutForms, SheetsExtendedSheetsAndOptions) {
   Quiet q;
   Session s;  // a sheet body: a planar surface at z = 0.5 covering the brick
@@ -615,7 +638,12 @@ TEST(WebcutForms, BadFormsAreOneLineErrors) {
   for (int id : s.model.ids(EntityType::Vertex))
     if (geom::is_free(s.model, EntityType::Vertex, id)) line += " " + std::to_string(id);
   expect_error(s, line, {"webcut", "collinear"});
-  expect_error(s, "webcut volume 1 with sweep surface 1 vector 0 0 1", {"webcut", "'with sweep' is not supported"});
+  expect_error(s, "webcut volume 1 with sweep surface 1 along curve 1", {"webcut", "along curve' is not supported"});
+  expect_error(s, "webcut volume 1 sweep surface 1 vector 0 0 0", {"webcut", "sweep vector is zero"});
+  expect_error(s, "webcut volume 1 sweep surface 1 vector 0 0 -1 stop surface 2", {"webcut", "'stop surface' is not supported"});
+  expect_error(s, "webcut volume 1 sweep surface 1 vector 0 0 -1 distance -2", {"webcut", "distance -2 must be positive"});
+  expect_error(s, "webcut volume 1 sweep surface 99 vector 0 0 1", {"surface 99"});
+  expect_error(s, "webcut volume 1 with general", {"webcut", "'with general' is not supported"});
   expect_error(s, "webcut volume 1 with tool volume 1", {"webcut", "nothing to cut besides the tool"});
   expect_error(s, "webcut volume 1 with plane xplane frobnicate", {"webcut", "frobnicate"});
   EXPECT_EQ(s.model.count(EntityType::Volume), 2);

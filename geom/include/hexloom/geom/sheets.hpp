@@ -7,6 +7,7 @@
 /// A sheet body is a body whose volume is a face or a shell, no solid (construct.hpp): every Model transform,
 /// boolean, webcut, imprint and merge takes it like a solid volume (the result of a boolean or a cut of a sheet is
 /// sheets again, one body per connected piece).
+#include <optional>
 #include <vector>
 
 #include "hexloom/core/vec3.hpp"
@@ -36,6 +37,12 @@ std::vector<int> webcut_sphere(Model& m, const std::vector<int>& volumes, double
 /// volume the piece outside the tools keeps the id, the pieces inside get new ids.
 std::vector<int> webcut_tool(Model& m, const std::vector<int>& volumes, const std::vector<int>& tool_volumes,
                              const WebcutOptions& options = {});
+
+/// `webcut volume <ids> sweep surface <ids> vector <x> <y> <z> [distance <d>] [through_all]`: split by the solid that
+/// the surfaces sweep along the vector, over the distance or (through_all, the default) through everything cut. Per
+/// volume the piece outside the swept solid keeps the id; the pieces inside get new ids. The surfaces stay.
+std::vector<int> webcut_sweep(Model& m, const std::vector<int>& volumes, const std::vector<int>& surfaces,
+                              const Vec3& vector, std::optional<double> distance, const WebcutOptions& options = {});
 
 /// `webcut volume <ids> with sheet {body|surface} <ids>`: split by the surfaces as they are (the sheets stay; a
 /// sheet that does not cut a volume through leaves it unchanged). Per volume the piece on the positive side of the
