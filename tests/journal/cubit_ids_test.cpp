@@ -365,6 +365,47 @@ TEST(CubitIds, R10_ToolWebcutKeepsBodyMinusTool) {
   expect_valid(s);
 }
 
+// R10 for the other webcut forms, which go through the same numbering: result 1 = body - tool keeps the body's
+// ids and its untouched faces, split faces lose theirs, the piece inside the tool is new.
+TEST(CubitIds, R10_SweepSphereAndSheetWebcutsKeepBodyMinusTool) {
+  Quiet q;
+  {
+    Session s;  // a column swept down from the bottom face (8) of a block resting on the brick's top
+    run(s, "brick x 2\nbrick x 1\nmove volume 2 z 1.5\nwebcut volume 1 sweep surface 8 vector 0 0 -1 through_all\n");
+    const auto& m = s.model;
+    ASSERT_EQ(m.ids(EntityType::Volume), (std::vector<int>{1, 2, 3}));
+    EXPECT_NEAR(m.volume_measure(1), 6, 1e-9);
+    EXPECT_NEAR(m.volume_measure(3), 2, 1e-9);
+    EXPECT_EQ(m.volume_surfaces(2), range(7, 12));  // the swept face's block is untouched
+    for (int f : {3, 4, 5, 6}) EXPECT_EQ(m.surface_volumes(f), (std::vector<int>{1})) << "surface " << f;
+    EXPECT_FALSE(m.exists(EntityType::Surface, 1)) << "the top is split by the column: its id is gone";
+    EXPECT_FALSE(m.exists(EntityType::Surface, 2));
+    for (int f : m.volume_surfaces(3)) EXPECT_GT(f, 12) << "the column is new";
+    expect_valid(s);
+  }
+  {
+    Session s;  // a ball inside the brick: every brick face untouched, the ball new
+    run(s, "brick x 2\nwebcut volume 1 with sphere radius 0.5\n");
+    const auto& m = s.model;
+    ASSERT_EQ(m.ids(EntityType::Volume), (std::vector<int>{1, 2}));
+    EXPECT_NEAR(m.volume_measure(2), 4.0 / 3 * M_PI * 0.125, 1e-6);
+    for (int f = 1; f <= 6; ++f) EXPECT_EQ(m.surface_volumes(f), (std::vector<int>{1})) << "surface " << f;
+    for (int f : m.volume_surfaces(2)) EXPECT_GT(f, 6);
+    expect_valid(s);
+  }
+  {
+    Session s;  // a sheet at z = 0 (surface 7 of sheet body 2): volume 1 keeps the +z side (the sheet's normal)
+    run(s, "brick x 2\ncreate surface rectangle width 4 zplane\nwebcut volume 1 with sheet surface 7\n");
+    const auto& m = s.model;
+    ASSERT_EQ(m.ids(EntityType::Volume), (std::vector<int>{1, 2, 3}));
+    EXPECT_EQ(surface_at(m, {0, 0, 1}, Z, 1), 1) << "the top keeps its id in volume 1";
+    EXPECT_EQ(surface_at(m, {0, 0, -1}, -Z, 3), 2) << "the bottom keeps its id in volume 3";
+    for (int f = 3; f <= 6; ++f) EXPECT_FALSE(m.exists(EntityType::Surface, f)) << "side " << f << " is split";
+    EXPECT_TRUE(m.exists(EntityType::Surface, 7)) << "the sheet stays";
+    expect_valid(s);
+  }
+}
+
 TEST(CubitIds, R11_IntersectKeepsTheFirstIdAndUntouchedFaces) {
   Quiet q;
   Session s;
