@@ -16,15 +16,6 @@ using geom::EntityType;
 
 namespace {
 
-std::string id_list(const std::vector<int>& ids) {
-  std::string s;
-  for (int i : ids) {
-    if (!s.empty()) s += ' ';
-    s += std::to_string(i);
-  }
-  return s;
-}
-
 void created(const char* what, const std::vector<int>& ids) {
   if (ids.empty()) return;
   log::info("geom", "Created {}{} {}", what, ids.size() == 1 ? "" : "s", id_list(ids));

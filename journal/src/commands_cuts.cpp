@@ -18,15 +18,6 @@ using geom::EntityType;
 
 namespace {
 
-std::string id_list(const std::vector<int>& ids) {
-  std::string s;
-  for (int i : ids) {
-    if (!s.empty()) s += ' ';
-    s += std::to_string(i);
-  }
-  return s;
-}
-
 /// `[xplane|yplane|zplane]` at the end of a sheet primitive (default zplane).
 Axis plane_word(Args& a, std::optional<Axis>& plane) {
   int k = a.choose({"xplane", "yplane", "zplane"});

@@ -22,6 +22,15 @@ std::vector<int> volumes_of(Session& s, const EntityList& e, const std::string& 
   throw JournalError(fmt::format("{}: only volumes and bodies can be used here, not {}s", cmd, entity_name(e.type)));
 }
 
+std::string id_list(const std::vector<int>& ids) {
+  std::string s;
+  for (int i : ids) {
+    if (!s.empty()) s += ' ';
+    s += std::to_string(i);
+  }
+  return s;
+}
+
 /// Refuse to change meshed geometry (CUBIT does the same): the mesh would no longer match it.
 void require_unmeshed(Session& s, const std::vector<int>& vols, const std::string& cmd) {
   for (int v : vols) {

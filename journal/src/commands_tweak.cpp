@@ -19,13 +19,7 @@ void blend_curves(Session& s, Args& a, const std::vector<int>& curves, int kind,
   for (int c : curves)
     for (int f : s.model.curve_surfaces(c))
       for (int v : s.model.surface_volumes(f)) vols.push_back(v);
-  for (int v : vols) {
-    if (s.mesh.is_meshed(GeomRef::volume(v)))
-      throw JournalError(fmt::format("{}: volume {} is meshed; 'delete mesh volume {}' first", cmd, v, v));
-    for (int f : s.model.volume_surfaces(v))
-      if (s.mesh.is_meshed(GeomRef::surface(f)))
-        throw JournalError(fmt::format("{}: surface {} of volume {} is meshed; 'delete mesh' first", cmd, f, v));
-  }
+  require_unmeshed(s, vols, cmd);
   for (int c : curves)
     if (s.mesh.is_meshed(GeomRef::curve(c)))
       throw JournalError(fmt::format("{}: curve {} is meshed; 'delete mesh' first", cmd, c));

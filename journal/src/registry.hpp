@@ -30,4 +30,6 @@ std::optional<geom::EntityType> entity_word(const Token& t);
 std::string entity_name(geom::EntityType t);
 /// Three numbers (x y z) of a command, each named `what` in an error.
 Vec3 three_numbers(Args& a, const char* what);
+/// "1 2 5": ids for messages.
+std::string id_list(const std::vector<int>& ids);
 }  // namespace hexloom::journal::detail
