@@ -1,10 +1,12 @@
 // Journals written in the style of real users' CUBIT journals (tests/journal/real/*.jou), run unchanged through the
 // CLI in a scratch directory. Each journal states what its Exodus file must hold in a comment line that CUBIT
 // ignores:
-//   ## expect: volume=<v> blocks=<n> nodesets=<n> sidesets=<n> [min_sj=<s>] [elem=<HEX8|HEX20|TETRA|QUAD4...>] (the type as written in the file)
+//   ## expect: volume=<v, area in 2-D> blocks=<n> nodesets=<n> sidesets=<n> [min_sj=<s>]
+//            [elem=<HEX8|HEX20|TETRA|QUAD4...>, the type as written in the file]
 // The file is read back and checked in the project (fixtures/exodus_checks.hpp: counts, validity, closed boundary,
 // sides outward, volume within 1 %), then by the outside checkers exo_check.py, exo_meshio_check.py (meshio's reader)
-// and exo_ncdump_check.sh (ncdump and awk), and hexcheck.py for all-hex files, when they are present.
+// and exo_ncdump_check.sh (ncdump and awk), hexcheck.py for all-hex files and quadcheck.py for 2-D ones, when
+// they are present.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -112,6 +114,17 @@ TEST_P(RealJournal, RunsUnchangedAndItsExodusFilePassesTheChecks) {
   const auto facts = hexloom::test::expect_valid_exodus(exo, want);
   for (const auto& b : facts.model.blocks) EXPECT_EQ(b.elem_type, elem) << "block " << b.id;
   if (!hexes && elem.rfind("TETRA", 0) == 0) EXPECT_NEAR(facts.tet_volume, volume, 0.01 * volume);
+  if (elem.rfind("QUAD", 0) == 0 || elem.rfind("SHELL", 0) == 0) {
+    // 2-D files: `volume` is the area of the quads (each split at a diagonal into two triangles)
+    double area = 0;
+    for (const auto& b : facts.model.blocks)
+      for (std::size_t k = 0; k < b.num_elems(); ++k) {
+        const std::int64_t* c = &b.conn[k * b.nodes_per_elem];
+        const auto& x = facts.model.coords;
+        area += 0.5 * norm(cross(x[c[2] - 1] - x[c[0] - 1], x[c[3] - 1] - x[c[1] - 1]));
+      }
+    EXPECT_NEAR(area, volume, 0.01 * volume) << "area of the quads";
+  }
   // sets on the planes the journal's author meant
   const hexloom::io::ExodusModel& m = facts.model;
   for (const SetOnPlane& sp : e.sets) {
@@ -143,6 +156,7 @@ TEST_P(RealJournal, RunsUnchangedAndItsExodusFilePassesTheChecks) {
   using hexloom::test::outside_check;
   outside_check("exo_check.py", exo.string());
   hexloom::test::outside_check_readers(exo.string());
+  if (elem.rfind("QUAD", 0) == 0) outside_check("quadcheck.py", exo.string() + " --min-sj 0.2");
   if (elem == "HEX8")
     outside_check("hexcheck.py", exo.string() + " --volume " + std::to_string(volume) + " --rel-tol 0.01");
   if (!HasFailure()) fs::remove_all(dir);
