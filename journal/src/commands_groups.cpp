@@ -194,8 +194,7 @@ void skin_command(Session& s, Args& a) {
     auto it = tris.find(sorted_key(tr));
     sel.tris.push_back(it != tris.end() ? it->second : tr);
   }
-  std::string vlist;
-  for (int v : vols) vlist += fmt::format(" {}", v);
+  const std::string vlist = " " + id_list(vols);
   if (!gid && gname.empty()) {
     log::info("skin", "skin of volume{}{}: {} faces, {} tris (no group made)", vols.size() == 1 ? "" : "s", vlist,
               sel.faces.size(), sel.tris.size());
@@ -302,12 +301,11 @@ std::vector<GeomRef> curves_of_edges(const Session& s, const std::vector<std::ar
 std::vector<GeomRef> surfaces_of_tris(const Session& s, const std::vector<Tri>& tris, const char* kind, int id) {
   if (tris.empty()) return {};
   std::map<std::array<std::uint32_t, 3>, int> owner;
-  auto key = [](const Tri& t) { return sorted_key(t); };
   for (auto& [sf, ts] : s.mesh.surface_tris)
-    for (const Tri& t : ts) owner[key(t)] = sf;
+    for (const Tri& t : ts) owner[sorted_key(t)] = sf;
   std::map<int, std::size_t> got;
   for (const Tri& t : tris) {
-    auto it = owner.find(key(t));
+    auto it = owner.find(sorted_key(t));
     if (it == owner.end())
       throw JournalError(fmt::format("{} {}: a tri of the list is no longer in the mesh", kind, id));
     ++got[it->second];

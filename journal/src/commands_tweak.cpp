@@ -24,10 +24,8 @@ void blend_curves(Session& s, Args& a, const std::vector<int>& curves, int kind,
     if (s.mesh.is_meshed(GeomRef::curve(c)))
       throw JournalError(fmt::format("{}: curve {} is meshed; 'delete mesh' first", cmd, c));
   auto changed = kind == 0 ? geom::fillet_curves(s.model, curves, r) : geom::chamfer_curves(s.model, curves, r);
-  std::string list;
-  for (int v : changed) list += (list.empty() ? "" : " ") + std::to_string(v);
   log::info("geom", "{} curve{} in volume{} {}", kind == 0 ? "Filleted" : "Chamfered", curves.size() == 1 ? "" : "s",
-            changed.size() == 1 ? "" : "s", list);
+            changed.size() == 1 ? "" : "s", id_list(changed));
 }
 
 }  // namespace

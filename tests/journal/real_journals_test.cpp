@@ -127,15 +127,15 @@ TEST_P(RealJournal, RunsUnchangedAndItsExodusFilePassesTheChecks) {
   }
   // sets on the planes the journal's author meant
   const hexloom::io::ExodusModel& m = facts.model;
+  // element k (1-based, file order) of the blocks
+  std::vector<std::pair<const hexloom::io::ExodusBlock*, std::size_t>> at;
+  for (const auto& b : m.blocks)
+    for (std::size_t k = 0; k < b.num_elems(); ++k) at.push_back({&b, k});
   for (const SetOnPlane& sp : e.sets) {
     std::vector<std::int64_t> nodes;
     if (sp.side) {
       const auto it = std::find_if(m.side_sets.begin(), m.side_sets.end(), [&](const auto& x) { return x.id == sp.id; });
       ASSERT_NE(it, m.side_sets.end()) << "side set " << sp.id;
-      // element k (1-based, file order) of the blocks; its side's corners
-      std::vector<std::pair<const hexloom::io::ExodusBlock*, std::size_t>> at;
-      for (const auto& b : m.blocks)
-        for (std::size_t k = 0; k < b.num_elems(); ++k) at.push_back({&b, k});
       for (std::size_t i = 0; i < it->elems.size(); ++i) {
         const auto [b, k] = at.at(static_cast<std::size_t>(it->elems[i] - 1));
         const std::int64_t* c = &b->conn[k * b->nodes_per_elem];
