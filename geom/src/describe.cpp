@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "hexloom/geom/composite.hpp"
 #include "model_impl.hpp"
 
 namespace hexloom::geom {
@@ -68,6 +69,7 @@ int Model::last_id(EntityType t) const {
 void Model::compress_ids() {
   Impl& m = *impl_;
   m.invalidate();
+  m.composites = Composites{};  // composites are views over ids that change here: dropped
   std::map<int, int> vmap, bmap;
   int n = 0;
   for (auto& [id, r] : m.vols) vmap[id] = ++n;
@@ -185,6 +187,13 @@ std::string Model::describe(EntityType t, int id) const {
   os << to_string(t) << " " << id;
   if (!nm.empty()) os << " '" << nm << "'";
   os << "\n";
+  if (auto mem = composite_members(*this, t, id); !mem.empty()) os << "  composite of " << to_string(t) << "s " << join(mem) << "\n";
+  if (int c = composite_of(*this, t, id)) {
+    const Composites& k = impl_->composites;
+    const bool in_surface = t == EntityType::Surface || (t == EntityType::Curve && k.inner_curve_of.count(id)) ||
+                            (t == EntityType::Vertex && !k.vertex_of_curve.count(id));
+    os << "  hidden in composite " << (in_surface ? "surface " : "curve ") << c << "\n";
+  }
   switch (t) {
     case EntityType::Body: {
       auto vs = body_volumes(id);
@@ -246,6 +255,7 @@ std::vector<int> Model::owner_volumes(EntityType t, int id) const {
     case EntityType::Body: for (int v : body_volumes(id)) out.insert(v); break;
     case EntityType::Volume: out.insert(id); break;
     default:
+      if (auto mem = composite_members(*this, t, id); !mem.empty()) return owner_volumes(t, mem.front());
       for (const Alias& a : impl_->space(t).aliases.at(id))
         if (a.volume > 0) out.insert(a.volume);
   }

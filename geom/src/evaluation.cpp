@@ -23,6 +23,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "composite_detail.hpp"
 #include "model_impl.hpp"
 
 namespace hexloom::geom {
@@ -30,6 +31,12 @@ namespace hexloom::geom {
 Vec3 Model::vertex_position(int v) const { return to_vec(BRep_Tool::Pnt(impl_->vertex(v))); }
 
 CurveKind Model::curve_kind(int c) const {
+  if (const CompositeCurve* cc = impl_->ccurve(c)) {  // a line when the members are collinear lines
+    const Vec3 a = vertex_position(cc->ends[0]), b = vertex_position(cc->ends[1]);
+    bool line = std::abs(distance(a, b) - cc->length) <= 1e-9 * (1 + cc->length);
+    for (const CurveUse& u : cc->chain) line = line && curve_kind(u.curve) == CurveKind::Line;
+    return line ? CurveKind::Line : CurveKind::Other;
+  }
   BRepAdaptor_Curve ac(impl_->edge(c));
   switch (ac.GetType()) {
     case GeomAbs_Line: return CurveKind::Line;
@@ -60,6 +67,7 @@ double arc_parameter(const BRepAdaptor_Curve& ac, double s, double t0) {
 }
 
 Vec3 Model::curve_point_at_length(int c, double s) const {
+  if (const CompositeCurve* cc = impl_->ccurve(c)) return detail::cc_locate(*impl_, *cc, s).point;
   BRepAdaptor_Curve ac(impl_->edge(c));
   double t0 = ac.FirstParameter(), t1 = ac.LastParameter();
   double len = arc_length(ac, t0, t1);
@@ -73,6 +81,7 @@ Vec3 Model::curve_point_at_length(int c, double s) const {
 }
 
 Projection Model::project_to_curve(int c, const Vec3& p) const {
+  if (const CompositeCurve* cc = impl_->ccurve(c)) return detail::cc_project(*this, *cc, p);
   const TopoDS_Edge& e = impl_->edge(c);
   double f, l;
   Handle(Geom_Curve) crv = BRep_Tool::Curve(e, f, l);
@@ -98,6 +107,7 @@ Projection Model::project_to_curve(int c, const Vec3& p) const {
 }
 
 double Model::curve_length_at_point(int c, const Vec3& p) const {
+  if (const CompositeCurve* cc = impl_->ccurve(c)) return detail::cc_project(*this, *cc, p).u;
   Projection pr = project_to_curve(c, p);
   BRepAdaptor_Curve ac(impl_->edge(c));
   return arc_length(ac, ac.FirstParameter(), pr.u);
@@ -176,6 +186,16 @@ PointClass Model::classify_uv(int s, double u, double v) const {
 }
 
 Projection Model::project_to_surface(int s, const Vec3& p) const {
+  if (const CompositeSurface* cs = impl_->csurface(s)) {  // the closest member; (u, v) on the first member
+    Projection best;
+    best.distance = 1e300;
+    for (int m : cs->members)
+      if (Projection pr = project_to_surface(m, p); pr.distance < best.distance) best = pr;
+    auto uv = surface_uv(cs->members.front(), best.point);
+    best.u = uv[0];
+    best.v = uv[1];
+    return best;
+  }
   auto uv = surface_uv(s, p);
   Projection out;
   out.u = uv[0];
@@ -223,6 +243,7 @@ std::vector<int> Model::surface_seams(int s) const {
 }
 
 bool Model::curve_is_seam(int c) const {
+  if (impl_->ccurve(c)) return false;
   impl_->edge(c);
   return c < 0;
 }
@@ -264,11 +285,16 @@ PointClass Model::classify_point(int volume, const Vec3& p, double tol) const {
 }
 
 std::array<double, 2> Model::curve_parameter_range(int c) const {
+  if (const CompositeCurve* cc = impl_->ccurve(c)) return {0.0, cc->length};
   BRepAdaptor_Curve ac(impl_->edge(c));
   return {ac.FirstParameter(), ac.LastParameter()};
 }
-Vec3 Model::curve_point(int c, double t) const { return to_vec(BRepAdaptor_Curve(impl_->edge(c)).Value(t)); }
+Vec3 Model::curve_point(int c, double t) const {
+  if (const CompositeCurve* cc = impl_->ccurve(c)) return detail::cc_locate(*impl_, *cc, t).point;
+  return to_vec(BRepAdaptor_Curve(impl_->edge(c)).Value(t));
+}
 Vec3 Model::curve_tangent(int c, double t) const {
+  if (const CompositeCurve* cc = impl_->ccurve(c)) return detail::cc_locate(*impl_, *cc, t).tangent;
   BRepAdaptor_Curve ac(impl_->edge(c));
   gp_Pnt p;
   gp_Vec d;
@@ -277,11 +303,35 @@ Vec3 Model::curve_tangent(int c, double t) const {
 }
 double Model::curve_parameter(int c, const Vec3& p) const { return project_to_curve(c, p).u; }
 double Model::curve_length_between(int c, double t0, double t1) const {
+  if (impl_->ccurve(c)) return std::abs(t1 - t0);
   BRepAdaptor_Curve ac(impl_->edge(c));
   return arc_length(ac, std::min(t0, t1), std::max(t0, t1));
 }
 
 std::array<double, 2> Model::curve_uv_on_surface(int c, int s, double t, bool forward) const {
+  const CompositeCurve* cc = impl_->ccurve(c);
+  const CompositeSurface* cs = impl_->csurface(s);
+  if (cc || cs) {  // through a member curve on a member face; a composite surface's (u, v) are its first member's
+    int mc = c;
+    double mt = t;
+    if (cc) {
+      auto at = detail::cc_locate(*impl_, *cc, t);
+      mc = at.member;
+      mt = at.t;
+    }
+    int ms = s;
+    if (cs) {
+      ms = 0;
+      for (int m : cs->members)
+        for (const auto& loop : raw_surface_loops(*impl_, m))
+          for (const CurveUse& u : loop)
+            if (u.curve == mc && ms == 0) ms = m;
+      if (ms == 0) throw GeometryError(fmt::format("curve {} is not on surface {}", c, s));
+    }
+    auto uv = curve_uv_on_surface(mc, ms, mt, forward);
+    if (cs && ms != cs->members.front()) return surface_uv(cs->members.front(), surface_point(ms, uv[0], uv[1]));
+    return uv;
+  }
   const TopoDS_Face& f = impl_->face(s);
   const TopoDS_Edge& rep = impl_->edge(c);
   TopoDS_Edge use, any;
@@ -325,13 +375,9 @@ double Model::vertex_angle(int s, int vtx) const {
       if (end_in != vtx) continue;
       // tangents in traversal direction at the vertex
       auto tangent = [&](const CurveUse& cu, bool at_end) {
-        BRepAdaptor_Curve ac(impl_->edge(cu.curve));
+        const auto r = curve_parameter_range(cu.curve);  // composite curves too
         bool use_last = (at_end == cu.forward);
-        double t = use_last ? ac.LastParameter() : ac.FirstParameter();
-        gp_Pnt p;
-        gp_Vec d;
-        ac.D1(t, p, d);
-        Vec3 dv = normalized(to_vec(d));
+        Vec3 dv = curve_tangent(cu.curve, use_last ? r[1] : r[0]);
         return cu.forward ? dv : -dv;
       };
       Vec3 din = tangent(in, true), dout = tangent(out, false);

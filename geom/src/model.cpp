@@ -30,6 +30,8 @@
 #include <set>
 
 #include "hexloom/core/log.hpp"
+#include "composite_detail.hpp"
+#include "hexloom/geom/composite.hpp"
 #include "model_impl.hpp"
 
 namespace hexloom::geom {
@@ -78,6 +80,7 @@ std::vector<int> Model::ids(EntityType t) const {
     default:
       for (auto& [k, v] : impl_->space(t).aliases)
         if (k > 0) out.push_back(k);
+      out = impl_->view(t, out);
   }
   return out;
 }
@@ -86,22 +89,48 @@ bool Model::exists(EntityType t, int id) const {
   switch (t) {
     case EntityType::Body: return impl_->bodies.count(id) != 0;
     case EntityType::Volume: return impl_->vols.count(id) != 0;
-    default: return impl_->space(t).has(id);
+    default:
+      return impl_->space(t).has(id) || (t == EntityType::Curve && impl_->ccurve(id)) ||
+             (t == EntityType::Surface && impl_->csurface(id));
   }
 }
 
-std::vector<int> Model::volume_surfaces(int v) const { return impl_->sub_ids(impl_->solid(v), 2); }
-std::vector<int> Model::volume_curves(int v) const { return impl_->sub_ids(impl_->solid(v), 1); }
-std::vector<int> Model::volume_vertices(int v) const { return impl_->sub_ids(impl_->solid(v), 0); }
-std::vector<int> Model::surface_curves(int s) const { return impl_->sub_ids(impl_->face(s), 1); }
-std::vector<int> Model::surface_vertices(int s) const { return impl_->sub_ids(impl_->face(s), 0); }
+std::vector<int> Model::volume_surfaces(int v) const {
+  return impl_->view(EntityType::Surface, impl_->sub_ids(impl_->solid(v), 2));
+}
+std::vector<int> Model::volume_curves(int v) const {
+  return impl_->view(EntityType::Curve, impl_->sub_ids(impl_->solid(v), 1));
+}
+std::vector<int> Model::volume_vertices(int v) const {
+  return impl_->view(EntityType::Vertex, impl_->sub_ids(impl_->solid(v), 0));
+}
+std::vector<int> Model::surface_curves(int s) const {
+  if (const CompositeSurface* cs = impl_->csurface(s)) {
+    std::vector<int> all;
+    for (int m : cs->members)
+      for (int c : impl_->sub_ids(impl_->face(m), 1)) all.push_back(c);
+    return impl_->view(EntityType::Curve, all);
+  }
+  return impl_->view(EntityType::Curve, impl_->sub_ids(impl_->face(s), 1));
+}
+std::vector<int> Model::surface_vertices(int s) const {
+  if (const CompositeSurface* cs = impl_->csurface(s)) {
+    std::vector<int> all;
+    for (int m : cs->members)
+      for (int c : impl_->sub_ids(impl_->face(m), 0)) all.push_back(c);
+    return impl_->view(EntityType::Vertex, all);
+  }
+  return impl_->view(EntityType::Vertex, impl_->sub_ids(impl_->face(s), 0));
+}
 
 std::array<int, 2> Model::curve_vertices(int c) const {
+  if (const CompositeCurve* cc = impl_->ccurve(c)) return cc->ends;
   const TopoDS_Edge& e = impl_->edge(c);
   return {impl_->vertices.find(TopExp::FirstVertex(e)), impl_->vertices.find(TopExp::LastVertex(e))};
 }
 
 std::vector<int> Model::surface_volumes(int s) const {
+  if (const CompositeSurface* cs = impl_->csurface(s)) return surface_volumes(cs->members.front());
   if (!impl_->surfaces.has(s)) no_such(EntityType::Surface, s);
   std::vector<int> out;
   for (const Alias& a : impl_->surfaces.aliases.at(s)) out.push_back(a.volume);
@@ -109,6 +138,7 @@ std::vector<int> Model::surface_volumes(int s) const {
 }
 
 std::vector<int> Model::curve_surfaces(int c) const {
+  if (const CompositeCurve* cc = impl_->ccurve(c)) return curve_surfaces(cc->chain.front().curve);
   if (!impl_->curves.has(c)) no_such(EntityType::Curve, c);
   std::set<int> out;
   for (const Alias& a : impl_->curves.aliases.at(c)) {
@@ -118,7 +148,7 @@ std::vector<int> Model::curve_surfaces(int c) const {
       for (const TopoDS_Shape& f : *fs)
         if (int id = impl_->surfaces.find(f)) out.insert(id);
   }
-  return {out.begin(), out.end()};
+  return impl_->view(EntityType::Surface, {out.begin(), out.end()});
 }
 
 std::vector<int> Model::vertex_curves(int v) const {
@@ -133,11 +163,11 @@ std::vector<int> Model::vertex_curves(int v) const {
         if (id > 0) out.insert(id);
       }
   }
-  return {out.begin(), out.end()};
+  return impl_->view(EntityType::Curve, {out.begin(), out.end()});
 }
 
-std::vector<std::vector<CurveUse>> Model::surface_loops(int s) const {
-  const TopoDS_Face& f = impl_->face(s);
+std::vector<std::vector<CurveUse>> raw_surface_loops(const Model::Impl& impl, int s) {
+  const TopoDS_Face& f = impl.face(s);
   // walk the wires of the FORWARD face (counter-clockwise about the surface's natural normal), then reverse the
   // loops of a REVERSED face so that they run counter-clockwise about the normal returned by surface_normal
   const TopoDS_Face ff = TopoDS::Face(f.Oriented(TopAbs_FORWARD));
@@ -157,9 +187,9 @@ std::vector<std::vector<CurveUse>> Model::surface_loops(int s) const {
       if (BRep_Tool::Degenerated(e)) continue;
       // the use orientation is Current().Orientation(); WireExplorer::Orientation() is not the same thing.
       // It is relative to this edge; a merged alias may run opposite to the curve's representative.
-      const int c = impl_->curves.find(e);
+      const int c = impl.curves.find(e);
       const bool fwd = e.Orientation() == TopAbs_FORWARD;
-      loop.push_back({c, c != 0 && !impl_->same_direction_as_rep(c, e) ? !fwd : fwd});
+      loop.push_back({c, c != 0 && !impl.same_direction_as_rep(c, e) ? !fwd : fwd});
     }
     if (reversed) {
       std::reverse(loop.begin(), loop.end());
@@ -170,7 +200,13 @@ std::vector<std::vector<CurveUse>> Model::surface_loops(int s) const {
   return loops;
 }
 
+std::vector<std::vector<CurveUse>> Model::surface_loops(int s) const {
+  if (const CompositeSurface* cs = impl_->csurface(s)) return impl_->collapse_loops(cs->loops);
+  return impl_->collapse_loops(raw_surface_loops(*impl_, s));
+}
+
 int Model::surface_sense(int s, int v) const {
+  if (const CompositeSurface* cs = impl_->csurface(s)) return surface_sense(cs->members.front(), v);
   const TopoDS_Face& rep = impl_->face(s);
   const TopoDS_Shape* al = impl_->surfaces.in_volume(s, v);
   if (!al) throw GeometryError(fmt::format("surface {} is not in volume {}", s, v));
@@ -212,9 +248,15 @@ std::vector<int> Model::bodies_volumes(const std::vector<int>& bs) const {
 
 double Model::volume_measure(int v) const { return shape_volume(impl_->solid(v)); }
 double Model::surface_area(int s) const {
+  if (const CompositeSurface* cs = impl_->csurface(s)) {
+    double a = 0;
+    for (int m : cs->members) a += surface_area(m);
+    return a;
+  }
   return face_area_accurate(impl_->face(s));
 }
 double Model::curve_length(int c) const {
+  if (const CompositeCurve* cc = impl_->ccurve(c)) return cc->length;
   BRepAdaptor_Curve ac(impl_->edge(c));
   return arc_length(ac, ac.FirstParameter(), ac.LastParameter());
 }
@@ -231,8 +273,18 @@ BBox Model::bbox(EntityType t, int id) const {
       return b;
     }
     case EntityType::Volume: return shape_bbox(impl_->solid(id));
-    case EntityType::Surface: return shape_bbox(impl_->face(id));
-    case EntityType::Curve: return shape_bbox(impl_->edge(id));
+    case EntityType::Surface:
+    case EntityType::Curve:
+      if (auto mem = composite_members(*this, t, id); !mem.empty()) {
+        BBox b;
+        for (int m : mem) {
+          BBox bm = bbox(t, m);
+          b.add(bm.lo);
+          b.add(bm.hi);
+        }
+        return b;
+      }
+      return t == EntityType::Surface ? shape_bbox(impl_->face(id)) : shape_bbox(impl_->edge(id));
     case EntityType::Vertex: return shape_bbox(impl_->vertex(id));
   }
   return {};

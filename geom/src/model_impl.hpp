@@ -112,6 +112,35 @@ struct NewVolume {
 /// History of an operation: images (in the new solids) of a sub-shape of an old volume.
 using ImageFn = std::function<void(int old_volume, const TopoDS_Shape& old, TopTools_ListOfShape& images)>;
 
+/// Virtual topology (composite.cpp, hexloom/geom/composite.hpp): composite curves and surfaces are views over
+/// ordinary entities. A composite has an id of its kind (taken from the id space, so no real entity gets it later)
+/// but no shape; its members stay in the id spaces (addressable) and are hidden from the topology queries.
+struct CompositeCurve {
+  std::vector<CurveUse> chain;      ///< members in the composite's direction (forward: member runs start -> end)
+  std::vector<double> start, len;   ///< arc length where each member starts, member lengths
+  double length = 0;
+  std::array<int, 2> ends{0, 0};    ///< start and end vertex (equal for a closed chain)
+  std::vector<int> hidden;          ///< vertices inside the chain
+};
+struct CompositeSurface {
+  std::vector<int> members;
+  std::vector<int> hidden_curves, hidden_vertices;
+  std::vector<std::vector<CurveUse>> loops;  ///< boundary of the union in member curves, outer loop first
+  Vec3 normal;                               ///< area-weighted mean normal (first volume's orientation)
+  bool planar = false;                       ///< all members in one plane
+};
+struct Composites {
+  std::map<int, CompositeCurve> curves;
+  std::map<int, CompositeSurface> surfaces;
+  std::map<int, int> curve_of;            ///< member curve -> composite curve
+  std::map<int, int> surface_of;          ///< member surface -> composite surface
+  std::map<int, int> inner_curve_of;      ///< curve inside a composite surface -> composite surface
+  std::map<int, int> vertex_of_curve;     ///< vertex hidden by a composite curve -> that composite
+  std::map<int, int> vertex_of_surface;   ///< vertex hidden inside a composite surface -> that composite
+  [[nodiscard]] bool empty() const { return curves.empty() && surfaces.empty(); }
+  void reindex();
+};
+
 struct Model::Impl {
   struct Vol {
     TopoDS_Shape solid;
@@ -184,6 +213,16 @@ struct Model::Impl {
   bool same_direction_as_rep(int c, const TopoDS_Edge& alias) const;
   /// Forget names of ids that no longer exist.
   void prune_names();
+  /// Virtual topology (composite.cpp).
+  Composites composites;
+  const CompositeCurve* ccurve(int c) const;
+  const CompositeSurface* csurface(int s) const;
+  /// A list of ids as the topology queries show it: members replaced by their composite, hidden ids dropped.
+  std::vector<int> view(EntityType t, const std::vector<int>& ids) const;
+  /// Loops with the uses of each composite curve's members replaced by one use of the composite.
+  std::vector<std::vector<CurveUse>> collapse_loops(std::vector<std::vector<CurveUse>> loops) const;
+  /// Drop composites whose members changed (after commit).
+  void prune_composites();
 };
 
 // ---- helpers shared by the geom sources ----

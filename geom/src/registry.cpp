@@ -64,11 +64,15 @@ bool Model::Impl::is_sheet(int v) const {
 }
 const TopoDS_Face& Model::Impl::face(int s) const {
   auto it = surfaces.aliases.find(s);
+  if (it == surfaces.aliases.end() && !composites.surfaces.empty())
+    if (auto c = composites.surfaces.find(s); c != composites.surfaces.end()) return face(c->second.members.front());
   if (it == surfaces.aliases.end()) no_such(EntityType::Surface, s);
   return TopoDS::Face(it->second.front().shape);
 }
 const TopoDS_Edge& Model::Impl::edge(int c) const {
   auto it = curves.aliases.find(c);
+  if (it == curves.aliases.end() && composites.curves.count(c))
+    throw GeometryError(fmt::format("curve {} is a composite curve (this query needs a real curve)", c));
   if (it == curves.aliases.end()) no_such(EntityType::Curve, c);
   return TopoDS::Edge(it->second.front().shape);
 }
@@ -527,6 +531,7 @@ void Model::Impl::commit(const std::vector<int>& removed, std::vector<NewVolume>
   // R5: the results are built in the order given (the operation's result order), each completely
   for (const NewVolume& nv : added) Registrar{*this, cand, nv.id}.run(nv.solid, nv.face_order);
   prune_names();
+  prune_composites();
 }
 
 int Model::Impl::add_solid(const TopoDS_Shape& sol, const std::vector<TopoDS_Face>& face_order, int body) {
@@ -637,6 +642,7 @@ int Model::Impl::merge_ids(const std::vector<int>& in, const std::function<bool(
       }
     }
   prune_names();
+  prune_composites();
   return merged_faces;
 }
 

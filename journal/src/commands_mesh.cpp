@@ -478,6 +478,7 @@ void register_mesh_commands(std::vector<CommandDef>& t) {
                    case EntityType::Surface: {
                      std::vector<int> quads, tris;
                      for (int f : e->ids) (s.trimesh_surfaces.count(f) ? tris : quads).push_back(f);
+                     quads = composite_before_meshing(s, quads);
                      surfmesh::mesh_surfaces(s.model, s.mesh, s.specs, quads);  // logs one line per surface
                      for (const volmesh::TrimeshReport& r : volmesh::trimesh_surfaces(s.model, s.mesh, s.specs, tris))
                        log::info("mesh", "surface {}: trimesh, {} triangles ({} quads split)", r.surface, r.tris,

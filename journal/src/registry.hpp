@@ -15,6 +15,11 @@ void delete_free_entities(Session& s, const EntityList& e);
 void register_group_commands(std::vector<CommandDef>& t);
 /// `tweak curve ... fillet|chamfer`, `modify curve ... blend` (commands_tweak.cpp).
 void register_tweak_commands(std::vector<CommandDef>& t);
+/// `composite create|delete ...`, `set composite ...` (commands_composite.cpp).
+void register_composite_commands(std::vector<CommandDef>& t);
+/// Before surfaces are meshed: refuse members of composites, run the automatic composite pass (unless `set composite
+/// auto off`) and print its lines. @return the surfaces to mesh (composites in place of the members they took).
+std::vector<int> composite_before_meshing(Session& s, const std::vector<int>& surfaces);
 /// Volumes of an entity list (bodies expand to their volumes); other types are an error naming `cmd`.
 std::vector<int> volumes_of(Session& s, const EntityList& e, const std::string& cmd);
 /// Refuse to change meshed geometry: the mesh would no longer match it.

@@ -54,6 +54,7 @@ const std::vector<CommandDef>& command_table() {
     detail::register_construct_commands(t);
     detail::register_group_commands(t);
     detail::register_tweak_commands(t);
+    detail::register_composite_commands(t);
     detail::register_cut_commands(t);
     return t;
   }();

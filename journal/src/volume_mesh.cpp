@@ -3,10 +3,18 @@
 
 #include "hexloom/core/log.hpp"
 #include "hexloom/volmesh/mesh_volumes.hpp"
+#include "registry.hpp"
 
 namespace hexloom::journal::detail {
 
 void mesh_volumes(Session& s, const std::vector<int>& volumes) {
+  {
+    std::vector<int> surfaces;
+    for (int v : volumes)
+      for (int f : s.model.volume_surfaces(v))
+        if (!s.trimesh_surfaces.count(f)) surfaces.push_back(f);
+    composite_before_meshing(s, surfaces);
+  }
   std::vector<volmesh::VolumeRequest> requests;
   for (int v : volumes) {
     volmesh::VolumeRequest& rq = requests.emplace_back();

@@ -1,0 +1,132 @@
+// Virtual topology commands: `composite create curve|surface <ids>`, `composite delete ...`, `set composite ...`,
+// and the automatic pass run before surface meshing (hexloom/geom/composite.hpp, hexloom/surfmesh/composite_auto.hpp).
+#include <algorithm>
+#include <fmt/format.h>
+#include <set>
+
+#include "hexloom/core/error.hpp"
+#include "hexloom/core/log.hpp"
+#include "hexloom/geom/composite.hpp"
+#include "hexloom/surfmesh/composite_auto.hpp"
+#include "registry.hpp"
+
+namespace hexloom::journal::detail {
+
+namespace {
+using geom::EntityType;
+
+/// Refuse to composite entities whose mesh would no longer match: meshed members, meshed inner curves, meshed
+/// surfaces on the curves.
+void require_unmeshed_members(Session& s, EntityType t, const std::vector<int>& ids, const std::string& cmd) {
+  for (int id : ids) {
+    if (!s.model.exists(t, id)) throw JournalError(fmt::format("{}: {} {} does not exist", cmd, entity_name(t), id));
+    if (t == EntityType::Curve) {
+      if (s.mesh.is_meshed(GeomRef::curve(id)))
+        throw JournalError(fmt::format("{}: curve {} is meshed; 'delete mesh' first", cmd, id));
+      for (int f : s.model.curve_surfaces(id))
+        if (s.mesh.is_meshed(GeomRef::surface(f)))
+          throw JournalError(fmt::format("{}: surface {} of curve {} is meshed; 'delete mesh' first", cmd, f, id));
+    } else {
+      if (s.mesh.is_meshed(GeomRef::surface(id)))
+        throw JournalError(fmt::format("{}: surface {} is meshed; 'delete mesh' first", cmd, id));
+      for (int v : s.model.surface_volumes(id))
+        if (s.mesh.is_meshed(GeomRef::volume(v)))
+          throw JournalError(fmt::format("{}: volume {} of surface {} is meshed; 'delete mesh' first", cmd, v, id));
+    }
+  }
+}
+
+void create(Session& s, Args& a, EntityType t) {
+  EntityList e = s.parse_ids(a, t);
+  a.finish();
+  const std::string cmd = fmt::format("composite create {} {}", entity_name(t), id_list(e.ids));
+  require_unmeshed_members(s, t, e.ids, cmd);
+  if (t == EntityType::Surface)
+    for (int f : e.ids)
+      for (int c : s.model.surface_curves(f))
+        if (s.mesh.is_meshed(GeomRef::curve(c)) &&
+            std::count_if(e.ids.begin(), e.ids.end(), [&](int g) {
+              auto cs = s.model.surface_curves(g);
+              return std::find(cs.begin(), cs.end(), c) != cs.end();
+            }) > 1)
+          throw JournalError(fmt::format("{}: curve {} between the surfaces is meshed; 'delete mesh' first", cmd, c));
+  const int id = t == EntityType::Curve ? geom::composite_curves(s.model, e.ids) : geom::composite_surfaces(s.model, e.ids);
+  log::info("geom", "Created composite {} {} from {}s {}", entity_name(t), id, entity_name(t),
+            id_list(geom::composite_members(s.model, t, id)));
+}
+}  // namespace
+
+std::vector<int> composite_before_meshing(Session& s, const std::vector<int>& surfaces) {
+  for (int f : surfaces)
+    if (int c = geom::composite_of(s.model, EntityType::Surface, f))
+      throw JournalError(fmt::format("mesh: surface {} is part of composite surface {}; mesh surface {}", f, c, c));
+  std::vector<int> out = surfaces;
+  if (!s.composite_auto) return out;
+  for (const surfmesh::AutoComposite& r :
+       surfmesh::auto_composite(s.model, s.mesh, s.specs, surfaces, s.composite_fraction)) {
+    log::info("mesh", "{}", r.message);
+    if (r.type == EntityType::Surface) {
+      for (int m : r.members) out.erase(std::remove(out.begin(), out.end(), m), out.end());
+      out.erase(std::remove(out.begin(), out.end(), r.id), out.end());
+      out.push_back(r.id);
+    }
+  }
+  // composites made earlier in the pass may have been merged into later ones
+  std::set<int> keep;
+  for (int f : out) keep.insert(s.model.exists(EntityType::Surface, f) && !geom::composite_of(s.model, EntityType::Surface, f)
+                                    ? f
+                                    : geom::composite_of(s.model, EntityType::Surface, f));
+  keep.erase(0);
+  return {keep.begin(), keep.end()};
+}
+
+void register_composite_commands(std::vector<CommandDef>& t) {
+  t.push_back({{"composite", "create", "curve"}, "composite create curve <ids>",
+               "Virtual topology: one curve from a chain of curves joined at vertices that only those curves use (and "
+               "bounding the same surfaces). The composite gets the next curve id and is meshed as one curve by arc "
+               "length (the joining vertices are not nodes); the curves stay addressable for sets.",
+               [](Session& s, Args& a, const EntityList*) { create(s, a, EntityType::Curve); }});
+  t.push_back({{"composite", "create", "surface"}, "composite create surface <ids>",
+               "Virtual topology: one surface from a connected patch of faces of the same volumes (the curves between "
+               "them are hidden). It gets the next surface id and is meshed as one face (projected to its mean plane; "
+               "a patch that would fold there is refused); the surfaces stay addressable for sets.",
+               [](Session& s, Args& a, const EntityList*) { create(s, a, EntityType::Surface); }});
+  t.push_back({{"composite", "delete"}, "composite delete {curve|surface} <ids>",
+               "Remove composites (unmeshed); their members come back.", [](Session& s, Args& a, const EntityList*) {
+                 const int k = a.choose({"curve", "surface"});
+                 if (k < 0) a.unexpected("curve or surface");
+                 const EntityType t = k == 0 ? EntityType::Curve : EntityType::Surface;
+                 EntityList e = s.parse_ids(a, t);
+                 a.finish();
+                 const std::string cmd = fmt::format("composite delete {} {}", entity_name(t), id_list(e.ids));
+                 for (int id : e.ids) {
+                   if (!geom::is_composite(s.model, t, id))
+                     throw JournalError(fmt::format("{}: {} {} is not a composite", cmd, entity_name(t), id));
+                   if (s.mesh.is_meshed(t == EntityType::Curve ? GeomRef::curve(id) : GeomRef::surface(id)))
+                     throw JournalError(fmt::format("{}: {} {} is meshed; 'delete mesh' first", cmd, entity_name(t), id));
+                 }
+                 for (int id : e.ids) geom::delete_composite(s.model, t, id);
+               }});
+  t.push_back({{"set", "composite"}, "set composite {auto on|off | fraction <f>}",
+               "The automatic composite pass before surface meshing (on by default): curves shorter than f (default "
+               "0.25) times the local size are composited with a neighbour across a vertex only the two use, and "
+               "sliver surfaces narrower than f times their size with a neighbour; one line per composite made.",
+               [](Session& s, Args& a, const EntityList*) {
+                 const int k = a.choose({"auto", "fraction"});
+                 if (k < 0) a.unexpected("auto or fraction");
+                 if (k == 0) {
+                   const int v = a.choose({"on", "off"});
+                   if (v < 0) a.unexpected("on|off");
+                   a.finish();
+                   s.composite_auto = v == 0;
+                   return;
+                 }
+                 const double f = a.number("fraction");
+                 a.finish();
+                 if (!(f > 0 && f < 1))
+                   throw JournalError(fmt::format("set composite fraction: {} must be between 0 and 1", f));
+                 s.composite_fraction = f;
+               }});
+}
+
+}  // namespace hexloom::journal::detail

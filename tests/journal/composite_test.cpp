@@ -1,0 +1,168 @@
+// Virtual topology in the journal: `composite create curve|surface`, `composite delete`, the automatic pass before
+// surface meshing (`set composite auto on|off`, `set composite fraction f`), and what meshing makes of composites.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "hexloom/geom/composite.hpp"
+#include "hexloom/surfmesh/surface_mesher.hpp"
+#include "hexloom/surfmesh/surface_quality.hpp"
+#include "journal_test_util.hpp"
+
+using namespace hexloom;
+using namespace hexloom::journal;
+using geom::EntityType;
+using hexloom::journal::test::error_of;
+using hexloom::journal::test::Quiet;
+
+namespace {
+
+/// Closed, even boundary of a volume and a valid model: every mutating test ends with this.
+void expect_valid(Session& s, int volume) {
+  EXPECT_TRUE(check_valid(s.model).empty());
+  std::vector<NodeId> l2g;
+  QuadMesh q = surfmesh::volume_boundary_quads(s.model, s.mesh, volume, l2g);  // throws if open or odd
+  EXPECT_EQ(q.num_quads() % 2, 0u);
+}
+
+/// Shortest edge of the quads of a surface.
+double min_edge(const Session& s, int surface) {
+  double m = 1e300;
+  for (const Quad& q : s.mesh.surface_quads.at(surface))
+    for (int k = 0; k < 4; ++k) m = std::min(m, distance(s.mesh.position(q[k]), s.mesh.position(q[(k + 1) % 4])));
+  return m;
+}
+
+/// The curve whose midpoint is p (0 if none).
+int curve_at(const geom::Model& m, const Vec3& p) {
+  for (int c : m.ids(EntityType::Curve))
+    if (norm(m.curve_point_at_length(c, m.curve_length(c) / 2) - p) < 1e-9) return c;
+  return 0;
+}
+
+}  // namespace
+
+TEST(CompositeCommands, CurveOfTwoPiecesOfASplitCurveMeshesLikeTheUnsplitCurve) {
+  Quiet q;
+  Session ref;  // the unsplit brick
+  ref.execute_line("brick x 1");
+  ref.execute_line("volume 1 size 0.1");
+  ref.execute_line("mesh volume 1");
+  const int c1 = curve_at(ref.model, {0.5, 0, 0.5});
+  ASSERT_GT(c1, 0);
+  const size_t ref_nodes = ref.mesh.curve_nodes.at(c1).size();
+
+  Session s;
+  s.execute_line("brick x 1");
+  s.execute_line("split curve 1 fraction 0.35");
+  ASSERT_EQ(s.model.count(EntityType::Curve), 13);
+  ASSERT_EQ(s.model.count(EntityType::Vertex), 9);
+  s.execute_line("composite create curve 13 14");
+  const int c = s.model.last_id(EntityType::Curve);
+  EXPECT_EQ(c, 15);  // the next curve id
+  EXPECT_TRUE(geom::is_composite(s.model, EntityType::Curve, c));
+  EXPECT_EQ(s.model.count(EntityType::Curve), 12);  // 13 and 14 hidden, 15 shown
+  EXPECT_EQ(s.model.count(EntityType::Vertex), 8);  // the joining vertex hidden
+  EXPECT_TRUE(s.model.exists(EntityType::Curve, 13));  // members stay addressable
+  EXPECT_NEAR(s.model.curve_length(c), 1.0, 1e-12);
+  EXPECT_EQ(s.model.curve_kind(c), geom::CurveKind::Line);
+  const auto sc = s.model.surface_curves(1);
+  EXPECT_NE(std::find(sc.begin(), sc.end(), c), sc.end());
+  EXPECT_EQ(std::find(sc.begin(), sc.end(), 13), sc.end());
+  const int hidden = geom::composite_of(s.model, EntityType::Vertex, 9) ? 9 : 0;
+  ASSERT_EQ(hidden, 9);
+  const Vec3 hv = s.model.vertex_position(9);
+
+  s.execute_line("volume 1 size 0.1");
+  s.execute_line("mesh volume 1");
+  const auto& nodes = s.mesh.curve_nodes.at(c);
+  EXPECT_EQ(nodes.size(), ref_nodes);
+  EXPECT_EQ(nodes.size(), 11u);
+  double closest = 1e300;
+  for (NodeId n : nodes) closest = std::min(closest, distance(s.mesh.position(n), hv));
+  EXPECT_NEAR(closest, 0.05, 1e-9);  // nodes every 0.1 from the ends; the hidden vertex is at 0.35
+  // equal spacing by arc length over the chain
+  for (size_t i = 1; i < nodes.size(); ++i)
+    EXPECT_NEAR(distance(s.mesh.position(nodes[i]), s.mesh.position(nodes[i - 1])), 0.1, 1e-9);
+  EXPECT_FALSE(s.mesh.vertex_node.count(9));
+  expect_valid(s, 1);
+}
+
+TEST(CompositeCommands, CompositeCurveIgnoresTheHiddenVertexPosition) {
+  Quiet q;
+  Session s;  // the joining vertex at 0.37: with 10 intervals no node can be there
+  s.execute_line("brick x 1");
+  s.execute_line("split curve 1 fraction 0.37");
+  s.execute_line("composite create curve 13 14");
+  s.execute_line("curve 15 interval 4");
+  s.execute_line("mesh curve 15");
+  const auto& nodes = s.mesh.curve_nodes.at(15);
+  ASSERT_EQ(nodes.size(), 5u);
+  const Vec3 hv = s.model.vertex_position(9);
+  for (NodeId n : nodes) EXPECT_GT(distance(s.mesh.position(n), hv), 0.1);
+  EXPECT_TRUE(check_valid(s.model).empty());
+}
+
+TEST(CompositeCommands, ErrorsNameTheEntityAndLeaveTheModelUnchanged) {
+  Quiet q;
+  Session s;
+  s.execute_line("brick x 1");
+  s.execute_line("split curve 1 fraction 0.5");
+  auto unchanged = [&] {
+    EXPECT_EQ(s.model.count(EntityType::Curve), 13);
+    EXPECT_EQ(s.model.count(EntityType::Vertex), 9);
+    EXPECT_TRUE(geom::composite_ids(s.model, EntityType::Curve).empty());
+    EXPECT_TRUE(check_valid(s.model).empty());
+  };
+  EXPECT_NE(error_of(s, "composite create curve 13 99").find("curve 99"), std::string::npos);
+  unchanged();
+  EXPECT_NE(error_of(s, "composite create curve 13").find("at least two curves"), std::string::npos);
+  unchanged();
+  // curves 2 and 6 of the brick share no vertex
+  EXPECT_NE(error_of(s, "composite create curve 2 6").find("not one chain"), std::string::npos);
+  unchanged();
+  // curves 2 and 3 meet at a brick corner that a third curve uses
+  const std::string e = error_of(s, "composite create curve 2 3");
+  EXPECT_NE(e.find("is also used by curves"), std::string::npos) << e;
+  unchanged();
+  EXPECT_NE(error_of(s, "composite delete curve 13").find("curve 13 is not a composite"), std::string::npos);
+  EXPECT_NE(error_of(s, "set composite fraction 2").find("between 0 and 1"), std::string::npos);
+  s.execute_line("mesh curve 13");
+  EXPECT_NE(error_of(s, "composite create curve 13 14").find("curve 13 is meshed"), std::string::npos);
+  unchanged();
+  s.execute_line("delete mesh curve 13");
+  s.execute_line("composite create curve 13 14");
+  EXPECT_NE(error_of(s, "composite create curve 13 14").find("curve 13 is already in composite curve 15"),
+            std::string::npos);
+  s.execute_line("composite delete curve 15");
+  unchanged();
+}
+
+TEST(CompositeCommands, AutoPassCompositesAShortCurveAndCanBeTurnedOff) {
+  Quiet q;
+  double edge[2], sj[2];
+  for (int on = 0; on < 2; ++on) {
+    Session s;
+    std::vector<std::string> lines;
+    log::Sink old = log::set_sink([&](log::Level, std::string_view, std::string_view m) { lines.emplace_back(m); });
+    if (!on) s.execute_line("set composite auto off");
+    s.execute_line("brick x 1");
+    s.execute_line("split curve 1 fraction 0.01");  // a 0.01 piece at size 0.1
+    s.execute_line("volume 1 size 0.1");
+    s.execute_line("mesh volume 1");
+    log::set_sink(old);
+    const bool reported = std::any_of(lines.begin(), lines.end(), [](const std::string& l) {
+      return l == "composite curve 15 from curves 13 14 (curve 14 is 0.01 long, size 0.1)";
+    });
+    EXPECT_EQ(reported, on == 1);
+    edge[on] = std::min(min_edge(s, 1), min_edge(s, 6));
+    sj[on] = std::min(surfmesh::surface_quality(s.model, s.mesh, 1).min_scaled_jacobian,
+                      surfmesh::surface_quality(s.model, s.mesh, 6).min_scaled_jacobian);
+    expect_valid(s, 1);
+  }
+  EXPECT_NEAR(edge[0], 0.01, 1e-9);  // without the pass the 0.01 piece is an element edge
+  EXPECT_NEAR(edge[1], 0.1, 1e-9);   // with it every edge has the size
+  EXPECT_GE(sj[1], 0.3);
+  EXPECT_GE(sj[0], 0.3);  // the mapped faces stay square-ish either way; the tiny edge is the cost
+}
