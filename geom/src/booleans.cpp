@@ -121,7 +121,9 @@ std::vector<int> Model::subtract(const std::vector<int>& tools_in, const std::ve
       for (size_t k = 0; k < pieces.size(); ++k) {
         bool reuse = !o.keep && k == 0;
         int id = reuse ? b : m.fresh_volume();
-        int body = reuse ? m.vols.at(b).body : m.fresh_body();
+        // R5: a lump split off the blank's result is its own body, with its volume's id when free; with keep the
+        // result is a new body
+        int body = reuse ? m.vols.at(b).body : (!o.keep && k > 0 ? m.split_off_body(id, added) : m.fresh_body());
         added.push_back({id, body, cs.add(pieces[k], {b}), {}});
         out.push_back(id);
       }

@@ -9,6 +9,11 @@
 #include <BRepGProp.hxx>
 #include <BRepTools.hxx>
 #include <BRepTools_WireExplorer.hxx>
+#include <BRepTools_ReShape.hxx>
+#include <BRep_Builder.hxx>
+#include <Geom2d_Curve.hxx>
+#include <Geom2d_Line.hxx>
+#include <Geom_Surface.hxx>
 #include <BRep_Tool.hxx>
 #include <BRepCheck_Analyzer.hxx>
 #include <ShapeUpgrade_UnifySameDomain.hxx>
@@ -174,43 +179,228 @@ int uses(const TopoDS_Edge& e, const TopoDS_Face& f) {
 }
 }  // namespace
 
-TopoDS_Shape drop_dead_seams(const TopoDS_Shape& piece, const TopTools_MapOfShape& old_seams,
+namespace {
+
+/// One use of an edge in a face's loop, with its pcurve (translated into the joined face's parameter range).
+struct PUse {
+  TopoDS_Edge e;  ///< oriented as used in the loop
+  Handle(Geom2d_Curve) c;
+  double f = 0, l = 0;
+  bool fresh = false;  ///< a new degenerate edge (its pcurve is already on the joined face)
+};
+
+/// The uses of the loop of `f` that contains `seam`, starting after the seam and leaving it out, their pcurves
+/// translated by -shift; the other loops in `others`. Empty when the seam is in no loop.
+std::vector<PUse> chain_after(const TopoDS_Face& f, const TopoDS_Edge& seam, const gp_Vec2d& shift,
+                              std::vector<std::vector<PUse>>& others) {
+  std::vector<PUse> found;
+  for (TopExp_Explorer wx(f, TopAbs_WIRE); wx.More(); wx.Next()) {
+    std::vector<PUse> loop;
+    long at = -1;
+    for (BRepTools_WireExplorer ex(TopoDS::Wire(wx.Current()), f); ex.More(); ex.Next()) {
+      const TopoDS_Edge& e = ex.Current();
+      if (e.IsSame(seam)) {
+        if (at >= 0) return {};  // used twice: still a seam of this face
+        at = long(loop.size());
+        continue;
+      }
+      double a, b;
+      Handle(Geom2d_Curve) c = BRep_Tool::CurveOnSurface(e, f, a, b);
+      if (c.IsNull()) return {};
+      if (shift.SquareMagnitude() > 0) c = Handle(Geom2d_Curve)::DownCast(c->Translated(shift.Reversed()));
+      loop.push_back({e, c, a, b});
+    }
+    if (at < 0) others.push_back(std::move(loop));
+    else {
+      std::rotate(loop.begin(), loop.begin() + at, loop.end());
+      found = std::move(loop);
+    }
+  }
+  return found;
+}
+
+/// Start and end of a use in the parameter plane (in the direction of the walk).
+gp_Pnt2d use_start(const PUse& u) { return u.c->Value(u.e.Orientation() == TopAbs_REVERSED ? u.l : u.f); }
+gp_Pnt2d use_end(const PUse& u) { return u.c->Value(u.e.Orientation() == TopAbs_REVERSED ? u.f : u.l); }
+
+/// Join the two faces on both sides of `seam` (same surface, one period apart in the parameter plane) into one
+/// face: the loop of the first face without the seam, then the loop of the second translated by one period.
+/// Consecutive degenerate edges (at a pole) become one. ShapeUpgrade_UnifySameDomain of OCCT 7.6 does not do
+/// this for faces with poles (a sphere). Fills `h` (f1, f2 -> the joined face; the seam and the old degenerate
+/// edges removed or replaced) and returns the new solid, or a null shape when the faces do not fit.
+TopoDS_Shape join_at_seam(const TopoDS_Shape& solid, const TopoDS_Edge& seam, const TopoDS_Face& f1,
+                          const TopoDS_Face& f2, const Handle(BRepTools_History)& h) {
+  if (f1.Orientation() != f2.Orientation()) return {};
+  auto seam_pcurve = [&](const TopoDS_Face& f, double& a, double& b) {
+    for (TopExp_Explorer x(f, TopAbs_EDGE); x.More(); x.Next())
+      if (x.Current().IsSame(seam)) return BRep_Tool::CurveOnSurface(TopoDS::Edge(x.Current()), f, a, b);
+    return Handle(Geom2d_Curve)();
+  };
+  double a1, b1, a2, b2;
+  Handle(Geom2d_Curve) c1 = seam_pcurve(f1, a1, b1), c2 = seam_pcurve(f2, a2, b2);
+  if (c1.IsNull() || c2.IsNull()) return {};
+  const double tm = 0.5 * (a1 + b1);
+  const gp_Vec2d shift(c1->Value(tm), c2->Value(tm));  // f2's parameters minus f1's along the seam
+  if (shift.Magnitude() < 1e-9) return {};
+  std::vector<std::vector<PUse>> others1, others2;
+  std::vector<PUse> ch1 = chain_after(f1, seam, gp_Vec2d(0, 0), others1);
+  std::vector<PUse> ch2 = chain_after(f2, seam, shift, others2);
+  if (ch1.empty() || ch2.empty()) return {};
+  std::vector<PUse> loop = ch1;
+  loop.insert(loop.end(), ch2.begin(), ch2.end());
+  for (size_t i = 0; i < loop.size(); ++i)  // the joined loop must close in the parameter plane
+    if (use_end(loop[i]).Distance(use_start(loop[(i + 1) % loop.size()])) > 1e-7) return {};
+  // a copy of the surface: pcurves are stored per surface, and the edges keep their pcurves on the old one
+  TopLoc_Location loc;
+  Handle(Geom_Surface) S = BRep_Tool::Surface(f1, loc);
+  Handle(Geom_Surface) S2 = Handle(Geom_Surface)::DownCast(S->Copy());
+  BRep_Builder B;
+  TopoDS_Face F;
+  B.MakeFace(F, S2, loc, BRep_Tool::Tolerance(f1));
+  auto join_degenerate = [&](const PUse& p, const PUse& u) {
+    const gp_Pnt2d s0 = use_start(p), s1 = use_end(u);
+    const double L = s0.Distance(s1);
+    Handle(Geom2d_Line) ln = new Geom2d_Line(s0, gp_Dir2d(gp_Vec2d(s0, s1)));
+    TopoDS_Edge E;
+    B.MakeEdge(E);
+    B.UpdateEdge(E, ln, F, std::max(BRep_Tool::Tolerance(p.e), BRep_Tool::Tolerance(u.e)));
+    B.Range(E, S2, loc, 0, L);
+    B.Degenerated(E, Standard_True);
+    const TopoDS_Vertex v = TopExp::FirstVertex(p.e);
+    B.Add(E, v.Oriented(TopAbs_FORWARD));
+    B.Add(E, v.Oriented(TopAbs_REVERSED));
+    h->AddModified(p.e, E);
+    h->AddModified(u.e, E);
+    return PUse{E, ln, 0, L, true};
+  };
+  std::vector<PUse> m;
+  for (const PUse& u : loop) {
+    if (!m.empty() && BRep_Tool::Degenerated(m.back().e) && BRep_Tool::Degenerated(u.e) &&
+        gp_Vec2d(use_start(m.back()), use_end(u)).Magnitude() > 1e-9) {
+      m.back() = join_degenerate(m.back(), u);
+      continue;
+    }
+    m.push_back(u);
+  }
+  if (m.size() > 2 && BRep_Tool::Degenerated(m.back().e) && BRep_Tool::Degenerated(m.front().e) &&
+      gp_Vec2d(use_start(m.back()), use_end(m.front())).Magnitude() > 1e-9) {
+    m.front() = join_degenerate(m.back(), m.front());
+    m.pop_back();
+  }
+  auto add_wire = [&](const std::vector<PUse>& uses) {
+    TopoDS_Wire W;
+    B.MakeWire(W);
+    for (const PUse& u : uses) {
+      if (!u.fresh) {
+        const TopoDS_Edge ef = TopoDS::Edge(u.e.Oriented(TopAbs_FORWARD));
+        B.UpdateEdge(ef, u.c, F, BRep_Tool::Tolerance(ef));
+        B.Range(ef, S2, loc, u.f, u.l);
+      }
+      B.Add(W, u.e);
+    }
+    B.Add(F, W);
+  };
+  add_wire(m);
+  for (const auto& w : others1) add_wire(w);
+  for (const auto& w : others2) add_wire(w);
+  F.Orientation(f1.Orientation());
+  BRepTools_ReShape rs;
+  rs.Replace(f1, F);
+  rs.Remove(f2);
+  const TopoDS_Shape out = rs.Apply(solid);
+  h->AddModified(f1, F);
+  h->AddModified(f2, F);
+  h->Remove(seam);
+  return out;
+}
+
+/// Faces of `s` that contain a degenerate edge (a pole).
+bool has_pole(const TopoDS_Face& f) {
+  for (TopExp_Explorer ex(f, TopAbs_EDGE); ex.More(); ex.Next())
+    if (BRep_Tool::Degenerated(TopoDS::Edge(ex.Current()))) return true;
+  return false;
+}
+
+}  // namespace
+
+TopoDS_Shape drop_dead_seams(const TopoDS_Shape& piece_in, const TopTools_MapOfShape& old_seams,
                              Handle(BRepTools_History)& history) {
   history.Nullify();
-  if (old_seams.IsEmpty()) return piece;
-  TopTools_IndexedDataMapOfShapeListOfShape ef;
-  TopExp::MapShapesAndAncestors(piece, TopAbs_EDGE, TopAbs_FACE, ef);
-  TopTools_MapOfShape dead;  // old seams that now separate two faces
-  for (int i = 1; i <= ef.Extent(); ++i) {
-    const TopoDS_Edge& e = TopoDS::Edge(ef.FindKey(i));
-    if (!old_seams.Contains(e)) continue;
-    TopTools_IndexedMapOfShape faces;
-    for (const TopoDS_Shape& f : ef(i)) faces.Add(f);
-    if (faces.Extent() != 2) continue;
-    const TopoDS_Face& f1 = TopoDS::Face(faces(1));
-    const TopoDS_Face& f2 = TopoDS::Face(faces(2));
-    if (uses(e, f1) > 1 || uses(e, f2) > 1) continue;  // still a seam of one face (IsClosed looks at pcurves only)
-    if (BRep_Tool::Surface(f1) != BRep_Tool::Surface(f2)) continue;  // same underlying surface only
-    dead.Add(e);
+  if (old_seams.IsEmpty()) return piece_in;
+  auto find_dead = [&](const TopoDS_Shape& piece, std::vector<std::array<TopoDS_Shape, 3>>& out) {
+    TopTools_IndexedDataMapOfShapeListOfShape ef;
+    TopExp::MapShapesAndAncestors(piece, TopAbs_EDGE, TopAbs_FACE, ef);
+    for (int i = 1; i <= ef.Extent(); ++i) {
+      const TopoDS_Edge& e = TopoDS::Edge(ef.FindKey(i));
+      if (!old_seams.Contains(e)) continue;
+      TopTools_IndexedMapOfShape faces;
+      for (const TopoDS_Shape& f : ef(i)) faces.Add(f);
+      if (faces.Extent() != 2) continue;
+      const TopoDS_Face& f1 = TopoDS::Face(faces(1));
+      const TopoDS_Face& f2 = TopoDS::Face(faces(2));
+      if (uses(e, f1) > 1 || uses(e, f2) > 1) continue;  // still a seam of one face (IsClosed looks at pcurves only)
+      if (BRep_Tool::Surface(f1) != BRep_Tool::Surface(f2)) continue;  // same underlying surface only
+      out.push_back({e, f1, f2});
+    }
+  };
+  std::vector<std::array<TopoDS_Shape, 3>> dead;
+  find_dead(piece_in, dead);
+  if (dead.empty()) return piece_in;
+  // faces with a pole (spheres): joined directly, one seam at a time
+  TopoDS_Shape piece = piece_in;
+  Handle(BRepTools_History) joined = new BRepTools_History;
+  bool any_joined = false;
+  for (size_t guard = 0; guard < dead.size(); ++guard) {
+    std::vector<std::array<TopoDS_Shape, 3>> now;
+    find_dead(piece, now);
+    bool done = false;
+    for (const auto& d : now) {
+      const TopoDS_Face& f1 = TopoDS::Face(d[1]);
+      const TopoDS_Face& f2 = TopoDS::Face(d[2]);
+      if (!has_pole(f1) && !has_pole(f2)) continue;
+      Handle(BRepTools_History) h = new BRepTools_History;
+      const TopoDS_Shape out = join_at_seam(piece, TopoDS::Edge(d[0]), f1, f2, h);
+      TopExp_Explorer sx(out, TopAbs_SOLID);
+      if (out.IsNull() || !sx.More() || !BRepCheck_Analyzer(sx.Current()).IsValid()) continue;
+      piece = sx.Current();
+      joined->Merge(h);
+      any_joined = true;
+      done = true;
+      break;
+    }
+    if (!done) break;
   }
-  if (dead.IsEmpty()) return piece;
+  dead.clear();
+  find_dead(piece, dead);
+  if (dead.empty()) {
+    if (any_joined) history = joined;
+    return any_joined ? piece : piece_in;
+  }
+  // the others (cylinders, tori): ShapeUpgrade_UnifySameDomain, which also joins the curves across the seam's
+  // vertices
   ShapeUpgrade_UnifySameDomain usd(piece, Standard_True, Standard_True, Standard_False);
-  TopTools_MapOfShape keep;
-  TopTools_MapOfShape dead_vertices;
-  for (TopTools_MapOfShape::Iterator it(dead); it.More(); it.Next())
+  TopTools_MapOfShape dead_edges, keep, dead_vertices;
+  for (const auto& d : dead) dead_edges.Add(d[0]);
+  for (TopTools_MapOfShape::Iterator it(dead_edges); it.More(); it.Next())
     for (TopExp_Explorer vx(it.Value(), TopAbs_VERTEX); vx.More(); vx.Next()) dead_vertices.Add(vx.Current());
   for (TopExp_Explorer ex(piece, TopAbs_EDGE); ex.More(); ex.Next())
-    if (!dead.Contains(ex.Current())) keep.Add(ex.Current());
+    if (!dead_edges.Contains(ex.Current())) keep.Add(ex.Current());
   for (TopExp_Explorer ex(piece, TopAbs_VERTEX); ex.More(); ex.Next())
     if (!dead_vertices.Contains(ex.Current())) keep.Add(ex.Current());
   usd.KeepShapes(keep);
   usd.Build();
   const TopoDS_Shape out = usd.Shape();
   TopExp_Explorer sx(out, TopAbs_SOLID);
-  if (!sx.More()) return piece;
-  BRepCheck_Analyzer an(sx.Current());
-  if (!an.IsValid()) return piece;  // keep OCCT's split rather than an invalid merge
-  history = usd.History();
+  if (!sx.More() || !BRepCheck_Analyzer(sx.Current()).IsValid()) {  // keep OCCT's split rather than an invalid merge
+    if (any_joined) history = joined;
+    return any_joined ? piece : piece_in;
+  }
+  if (any_joined) {
+    joined->Merge(usd.History());
+    history = joined;
+  } else {
+    history = usd.History();
+  }
   return sx.Current();
 }
 
@@ -229,8 +419,8 @@ void through(const Handle(BRepTools_History)& h, const TopoDS_Shape& s, TopTools
 
 int webcut_kept_side() { return +1; }
 
-// R11 read in CGM says the first body's ids; the CUBIT pages say the next id. hexloom keeps the next id (what
-// the journals of issue 3 expected); BooleanOptions::unite_keeps_lowest_id asks for the first.
-bool unite_keeps_first_id() { return false; }
+// R11 is read in CGM's source ([V]: the result is a copy of the first body with the others united into it); the
+// "next id" of some CUBIT pages is unverified. The better-supported reading wins: the first body's ids.
+bool unite_keeps_first_id() { return true; }
 
 }  // namespace hexloom::geom::ids

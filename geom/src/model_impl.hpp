@@ -174,6 +174,9 @@ struct Model::Impl {
 
   int fresh_volume() { last_volume = next_volume; return next_volume++; }
   int fresh_body() { last_body = next_body; return next_body++; }
+  /// R5: the body id of a lump split off a result: its volume's id when no body has it (neither a live one nor one
+  /// of `pending`, the bodies of the same operation not yet committed), else the next body id.
+  int split_off_body(int volume, const std::vector<NewVolume>& pending);
   /// Owner key of a new free vertex or curve (a NewVolume with this id is committed into `free`).
   int fresh_free() { return next_free--; }
 

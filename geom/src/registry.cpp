@@ -534,6 +534,15 @@ void Model::Impl::commit(const std::vector<int>& removed, std::vector<NewVolume>
   prune_composites();
 }
 
+int Model::Impl::split_off_body(int volume, const std::vector<NewVolume>& pending) {
+  bool taken = bodies.count(volume) > 0;
+  for (const NewVolume& nv : pending) taken = taken || nv.body == volume;
+  if (taken || volume <= 0) return fresh_body();
+  last_body = volume;
+  next_body = std::max(next_body, volume + 1);
+  return volume;
+}
+
 int Model::Impl::add_solid(const TopoDS_Shape& sol, const std::vector<TopoDS_Face>& face_order, int body) {
   NewVolume nv{fresh_volume(), body ? body : fresh_body(), sol, face_order};
   commit({}, {nv});

@@ -68,7 +68,9 @@ std::vector<int> split_volumes(Model& model, Model::Impl& m, const std::vector<i
       std::stable_sort(sided.begin(), sided.end(), [](auto& a, auto& b) { return a.first > b.first; });
       for (size_t k = 0; k < sided.size(); ++k) {
         int id = k == 0 ? v : m.fresh_volume();
-        int body = k == 0 ? m.vols.at(v).body : m.fresh_body();
+        // result 1 keeps the body, result 2 is a new body (R10); further lumps are split off (R5): their volume's
+        // id when free
+        int body = k == 0 ? m.vols.at(v).body : (k == 1 ? m.fresh_body() : m.split_off_body(id, added));
         added.push_back({id, body, cs.add(sided[k].second, {v}), {}});
         out.push_back(id);
       }

@@ -73,11 +73,11 @@ TEST(GeomBooleans, UniteOverlappingBricks) {
   int a = m.brick(10, 10, 10), b = m.brick(10, 10, 10);
   m.move({b}, {5, 0, 0});
   auto r = m.unite({a, b});
-  ASSERT_EQ(r, std::vector<int>{3});  // next highest id
-  EXPECT_FALSE(m.exists(EntityType::Volume, a));
-  EXPECT_TRUE(rel_near(m.volume_measure(3), 1500));
-  EXPECT_EQ(m.volume_surfaces(3).size(), 6u);  // coplanar faces unified
-  EXPECT_EQ(m.volume_curves(3).size(), 12u);
+  ASSERT_EQ(r, std::vector<int>{a});  // the first body's id (R11 of cubit-ids.md, read in CGM)
+  EXPECT_FALSE(m.exists(EntityType::Volume, b));
+  EXPECT_TRUE(rel_near(m.volume_measure(a), 1500));
+  EXPECT_EQ(m.volume_surfaces(a).size(), 6u);  // coplanar faces unified
+  EXPECT_EQ(m.volume_curves(a).size(), 12u);
   m.compress_ids();
   expect_dense(m);
   EXPECT_EQ(m.ids(EntityType::Volume), std::vector<int>{1});
