@@ -10,7 +10,7 @@ PKGS=(
   libeigen3-dev libcli11-dev libfmt-dev nlohmann-json3-dev
   libglpk-dev libcairo2-dev libnglib-dev
   python3 python3-netcdf4 python3-vtk9 python3-numpy python3-meshio
-  gmsh
+  gmsh gmsh-doc
 )
 missing=()
 for p in "${PKGS[@]}"; do

@@ -86,12 +86,12 @@ for f in "$parts"/*.step "$parts"/*.stp "$parts"/*.brep; do
   t=$(echo "$(date +%s.%N) - $start" | bc)
   log="$run/$name.log"
   # "surface 3: pave (advancing front), 95 quads, min scaled jacobian 0.622, mean 0.912, 12 irregular nodes, 0.002 s"
-  stats=$(sed -nE 's/^surface ([0-9]+): ([a-z]+)[^,]*, ([0-9]+) quads, min scaled jacobian ([-0-9.]+), mean ([-0-9.]+), [0-9]+ irregular nodes, ([0-9.]+) s$/\1 \2 \3 \4 \6/p' "$log")
+  stats=$(sed -nE 's/^surface ([0-9]+): ([a-z]+)( \([^)]*\))?, ([0-9]+) quads, min scaled jacobian ([-0-9.]+), mean ([-0-9.]+), [0-9]+ irregular nodes, ([0-9.]+) s$/\1 \2 \4 \5 \7/p' "$log")
   meshed=$(grep -c . <<< "$stats"); [ -z "$stats" ] && meshed=0
   quads=$(awk '{q += $3} END {print q + 0}' <<< "$stats")
   slow=$(sort -k5 -g -r <<< "$stats" | awk 'NF {printf "s%s %s %.2f s", $1, $2, $5; exit}')
   worst=$(sort -k4 -g <<< "$stats" | awk 'NF {printf "s%s %s %.3f", $1, $2, $4; exit}')
-  below=$(awk '$4 < 0.3 {n++} END {print n + 0}' <<< "$stats")
+  below=$(awk 'NF && $4 < 0.3 {n++} END {print n + 0}' <<< "$stats")
   err=""
   if [ $rc -eq 124 ]; then err="timeout after ${timeout_s} s"
   elif [ $rc -ne 0 ]; then err=$(grep -m1 "error:" "$log" | sed -E 's/.*error: //' | cut -c1-160); fi

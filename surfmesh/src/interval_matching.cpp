@@ -73,7 +73,7 @@ using MapBits = std::map<int, std::pair<int, int>>;
 
 bool build_and_solve(const IntervalProblem& P, const std::set<int>& surfaces, bool all, bool parities,
                      std::map<int, int>* out, const MapBits* bits_fixed = nullptr, double* objective = nullptr,
-                     int time_limit_ms = 5000) {
+                     int time_limit_ms = 5000, bool even = false) {
   Mip m;
   std::map<int, int> ncol;
   for (const auto& [c, t] : P.curves) {
@@ -86,6 +86,10 @@ bool build_and_solve(const IntervalProblem& P, const std::set<int>& surfaces, bo
     // floor(t) and floor(t) + 1, the chord f + (1 - 2 f)(n - floor(t))): the LP relaxation then costs what
     // the integers cost, so branch and bound closes at once instead of searching a tree whose LP bound is 0
     int n = m.col(GLP_IV, std::max(1, t.min), kInf, 0);
+    if (even) {  // n = 2 h: every loop's parity then rests on the fixed curves alone
+      int h = m.col(GLP_IV, std::ceil(std::max(1, t.min) / 2.0), kInf, 0);
+      m.row({{n, 1}, {h, -2}}, GLP_FX, 0, 0);
+    }
     int z = m.col(GLP_CV, 0, kInf, 1.0 / tgt);
     const double base = std::floor(tgt), f = tgt - base;
     m.row({{z, 1}, {n, 1}}, GLP_LO, tgt, 0);
@@ -236,13 +240,21 @@ std::string curve_list(const IntervalProblem& P, const std::vector<int>& cs) {
 /// The outcome of one program: feasible at all, and with the volume parities met too.
 struct Outcome {
   bool feasible = false;
+  bool even = false;  ///< solved with every free count even (the fallback when branch and bound finds nothing)
   bool parity = true;
   std::map<int, int> n;
 };
 
 Outcome solve_once(const IntervalProblem& P) {
   Outcome o;
-  if (!build_and_solve(P, {}, true, false, &o.n)) return o;
+  // GLPK's branch and bound can search for seconds without finding any point on parity-heavy programs (a cube
+  // cut by a sphere and three cylinders: 6 s, nothing found, though every count even is a solution): after 2 s
+  // the free counts are restricted to even numbers, which leaves the loops' parities to the fixed curves
+  if (!build_and_solve(P, {}, true, false, &o.n, nullptr, nullptr, 2000)) {
+    if (!build_and_solve(P, {}, true, false, &o.n, nullptr, nullptr, 3000, true)) return o;
+    o.even = true;
+    log::info("surfmesh", "interval matching: no assignment found in 2 s; every free curve gets an even count");
+  }
   o.feasible = true;
   if (P.parities.empty()) return o;
   // Volume parity. The products a*b of mapped faces make the program hard for branch and bound, so
@@ -261,14 +273,14 @@ Outcome solve_once(const IntervalProblem& P) {
   std::map<int, int> best, trial;
   double best_obj = std::numeric_limits<double>::max(), obj = 0;
   bool found = false;  // (best may be empty and found: a volume with no curve, e.g. a whole sphere)
-  if (build_and_solve(P, {}, true, true, &trial, &bits, &obj, 500)) best = trial, best_obj = obj, found = true;
+  if (build_and_solve(P, {}, true, true, &trial, &bits, &obj, 500, o.even)) best = trial, best_obj = obj, found = true;
   for (int f : faces) {
     if (found) break;
     const auto keep = bits[f];
     for (std::pair<int, int> alt : {std::pair{0, 0}, std::pair{0, 1}, std::pair{1, 0}, std::pair{1, 1}}) {
       if (alt == keep) continue;
       bits[f] = alt;
-      if (build_and_solve(P, {}, true, true, &trial, &bits, &obj, 500) && obj < best_obj)
+      if (build_and_solve(P, {}, true, true, &trial, &bits, &obj, 500, o.even) && obj < best_obj)
         best = trial, best_obj = obj, found = true;
     }
     bits[f] = keep;

@@ -90,6 +90,45 @@ std::optional<std::array<int, 4>> map_corners(const geom::Model& model, const de
   return c;
 }
 
+/// A face with two loops whose gap is narrow against the element size and nearly uniform (a thin ring: a shoulder
+/// between a fillet and a step, the annulus between a bore and its counterbore): paving would have to fit less than
+/// a row between the loops, the hole scheme joins them by single spokes. The gap is the area over the mean
+/// perimeter; it is uniform when every sample of either loop lies within [0.5, 2] gaps of the other loop.
+/// @return the rings for the hole scheme, or 0 when the face is not such a ring.
+int thin_ring_rings(const geom::Model& model, const MeshSpecs& specs, const std::vector<std::vector<geom::CurveUse>>& loops,
+                    const std::vector<detail::DomainLoop>& dloops, int s) {
+  // smooth loops of arcs (circles, ellipses; no corner): the spokes of loops with corners skew and fold where the
+  // two loops' curves are divided differently (a shelled box's rim)
+  if (loops.size() != 2 || dloops.size() != 2) return 0;
+  for (const auto& dl : dloops)
+    for (std::size_t i = 0; i < dl.uses.size(); ++i) {
+      const geom::CurveKind k = model.curve_kind(dl.uses[i].curve);
+      if (k != geom::CurveKind::Circle && k != geom::CurveKind::Ellipse) return 0;
+      if (dl.uses.size() > 1 && std::abs(dl.angle[i] - std::numbers::pi) > 0.35) return 0;
+    }
+  std::array<std::vector<Vec3>, 2> pts;
+  std::array<double, 2> length{0, 0};
+  for (int l = 0; l < 2; ++l)
+    for (const auto& cu : loops[l]) {
+      if (model.curve_is_seam(cu.curve)) return 0;
+      const double len = model.curve_length(cu.curve);
+      length[l] += len;
+      for (int k = 0; k < 24; ++k) pts[l].push_back(model.curve_point_at_length(cu.curve, len * (k + 0.5) / 24));
+    }
+  const double h = surface_size(model, specs, s, std::max(length[0], length[1]));
+  const double gap = model.surface_area(s) / (0.5 * (length[0] + length[1]));
+  if (!(gap > 0) || gap > 0.75 * h) return 0;
+  for (int l = 0; l < 2; ++l)
+    for (const Vec3& p : pts[l]) {
+      double d = 1e300;
+      for (const Vec3& q : pts[1 - l]) d = std::min(d, norm(p - q));
+      // the samples of the other loop are up to about length / 48 apart
+      const double slack = 0.5 * length[1 - l] / static_cast<double>(pts[1 - l].size());
+      if (d > 2 * gap + slack || d < 0.5 * gap - slack) return 0;
+    }
+  return 1;
+}
+
 Plan plan_surface(const geom::Model& model, const MeshSpecs& specs, int s) {
   Plan p;
   p.surface = s;
@@ -182,6 +221,12 @@ Plan plan_surface(const geom::Model& model, const MeshSpecs& specs, int s) {
   std::vector<VertexType> types = detail::loop_vertex_types(model, p.dloops[0], spec);
   const bool single = p.loops.size() == 1;
   if (want == Scheme::Auto) {
+    if (int rings = thin_ring_rings(model, specs, p.loops, p.dloops, s); rings > 0) {
+      log::debug("surfmesh", "surface {}: a thin ring between its two loops, meshed with hole", s);
+      p.scheme = Scheme::Hole;
+      p.hole_rings = rings;
+      return p;
+    }
     if (single) {
       if (auto c = map_corners(model, p.dloops[0], types, spec, false)) {
         p.scheme = Scheme::Map;
@@ -623,7 +668,11 @@ std::vector<SurfaceMeshReport> run(const geom::Model& model, ModelMesh& mesh, co
     if (!mesh.is_meshed(GeomRef::surface(s)) && std::find(todo.begin(), todo.end(), s) == todo.end()) todo.push_back(s);
   }
   std::map<int, Plan> plans;
-  for (int s : todo) plans[s] = plan_surface(model, specs, s);
+  for (int s : todo) {
+    plans[s] = plan_surface(model, specs, s);
+    log::debug("surfmesh", "surface {}: planned {}{} ({} loop{})", s, to_string(plans[s].scheme),
+               plans[s].automatic ? " (auto)" : "", plans[s].loops.size(), plans[s].loops.size() == 1 ? "" : "s");
+  }
   std::map<int, int> n;
   for (;;) {
     IntervalProblem P;

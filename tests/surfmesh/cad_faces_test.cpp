@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
@@ -156,10 +157,11 @@ int curve_through(const geom::Model& m, const Vec3& p) {
 // A stepped shaft with a filleted shoulder, a keyway and chamfered ends (bench/cad/parts/shaft_fillet.jou). At factor
 // 2 every face meshes; before, the keyway's opening (a hole of the periodic cylinder face) was placed one period away
 // from the outer loop in the domain, so paving's fronts overlapped (413 %) and the indirect fallback meshed the slot
-// (nodes 0.19 off the face, 16 edges oppositely oriented). At factor 5 the shoulder's thin annulus does not mesh
-// (its boundary polygons cross at that size); the contract there: each face meshes valid in under 2 s, or the error
-// names the face, its type and shape, and what was tried.
-TEST(SurfMeshCadFaces, FilletedShaftMeshesOrNamesTheFaceItsTypeAndWhatWasTried) {
+// (nodes 0.19 off the face, 16 edges oppositely oriented). At factor 5 the shoulder left by the fillet is a ring
+// 0.25 wide (r 1.25 to 1.5) against a size of about 0.7: paving could not fit a row in it ("pave surface 4: the
+// boundary could not be triangulated"); scheme auto now meshes such a thin ring of arcs with the hole scheme (one
+// ring of spokes), and every face meshes.
+TEST(SurfMeshCadFaces, FilletedShaftMeshesEveryFaceAtFactorsFiveAndTwo) {
   geom::Model m;
   const int v = m.cylinder(6, 1), shoulder = m.cylinder(1, 1.5);
   m.move({shoulder}, {0, 0, -2.5});
@@ -172,23 +174,90 @@ TEST(SurfMeshCadFaces, FilletedShaftMeshesOrNamesTheFaceItsTypeAndWhatWasTried) 
   m.subtract({key}, {part});
   geom::chamfer_curves(m, {curve_through(m, {1, 0, 3}), curve_through(m, {1.5, 0, -3})}, 0.1);
   EXPECT_EQ(faces_of_kind(m, part, geom::SurfaceKind::Torus).size(), 1u) << "the shoulder fillet";
-  expect_every_face_meshes(m, part, std::nullopt, 2, 0.2);
+  int ring = 0;
+  for (int s : faces_of_kind(m, part, geom::SurfaceKind::Plane))
+    if (std::abs(m.surface_area(s) - std::numbers::pi * (1.5 * 1.5 - 1.25 * 1.25)) < 1e-6) ring = s;
+  ASSERT_GT(ring, 0) << "the shoulder ring r 1.25 .. 1.5";
   MeshSpecs specs;
   specs.volumes[part].auto_factor = 5;
-  ModelMesh mm;
-  try {
-    for (const SurfaceMeshReport& r : mesh_volume_surfaces(m, mm, specs, {part})) {
-      EXPECT_LT(r.seconds, 2.0) << to_string(r);
-      EXPECT_EQ(surface_quality(m, mm, r.surface).inverted, 0u) << to_string(r);
+  EXPECT_EQ(auto_scheme(m, specs, ring), Scheme::Hole);
+  {
+    // factor 5: every face valid, the volume closed and even (its enclosed volume is 8 % short of the part's at
+    // 9 intervals around the shaft, so test::expect_done_when's 5 % check is for factor 2)
+    ModelMesh mm;
+    const std::vector<SurfaceMeshReport> reports = mesh_volume_surfaces(m, mm, specs, {part});
+    EXPECT_EQ(reports.size(), m.volume_surfaces(part).size());
+    for (const SurfaceMeshReport& r : reports) {
+      const SurfaceQuality q = surface_quality(m, mm, r.surface);
+      EXPECT_EQ(q.inverted, 0u) << to_string(r);
+      EXPECT_GE(q.min_scaled_jacobian, r.surface == ring ? 0.8 : 0.2) << to_string(r);
+      if (r.surface == ring) EXPECT_EQ(r.scheme_used, Scheme::Hole) << to_string(r);
     }
-    test::expect_done_when(m, mm, part);
-  } catch (const MeshError& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find("tried:"), std::string::npos) << msg;
-    EXPECT_NE(msg.find(" face with "), std::string::npos) << msg;
-    EXPECT_NE(msg.find("meshed with pave"), std::string::npos) << msg;
-    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    std::vector<NodeId> l2g;
+    const QuadMesh qm = volume_boundary_quads(m, mm, part, l2g);
+    EXPECT_TRUE(check_valid(qm, true).empty());
+    EXPECT_TRUE(qm.is_closed());
+    EXPECT_EQ(qm.num_quads() % 2, 0u);
+    EXPECT_LT(test::max_node_distance_to_owner(m, mm, part), 1e-6 * m.model_bbox().diagonal());
   }
+  expect_every_face_meshes(m, part, std::nullopt, 2, 0.2);
+}
+
+// A thin ring needs smooth loops of arcs: the rim of a shelled box (two rectangles 0.1 apart) is no ring for the hole
+// scheme (its spokes skew and fold at the corners where the two loops are divided differently); auto paves it.
+TEST(SurfMeshCadFaces, RimOfRectanglesIsNotMeshedAsAThinRing) {
+  geom::Model m;
+  const int v = m.brick(4, 3, 2), inner = m.brick(3.8, 2.8, 2);
+  m.move({inner}, {0, 0, 1});
+  m.subtract({inner}, {v});
+  int rim = 0;
+  for (int s : faces_of_kind(m, v, geom::SurfaceKind::Plane))
+    if (m.surface_loops(s).size() == 2) rim = s;
+  ASSERT_GT(rim, 0);
+  MeshSpecs specs;
+  specs.volumes[v].auto_factor = 5;
+  EXPECT_EQ(auto_scheme(m, specs, rim), Scheme::Pave);
+}
+
+// Gmsh's boolean demo (boolean.geo): a 2.8 cube cut by a sphere of radius 1.75 and drilled by three cylinders of
+// radius 0.98 along the axes. Its six faces on the cube are rings 0.07 wide (r 0.98 to 1.05); at factor 5 GLPK's
+// branch and bound searched 5 s without finding any interval assignment for the paved loops (though every count
+// even is one) and the diagnosis another 5 s, then "interval matching: surface 7 cannot be satisfied". Now the
+// search stops after 2 s and the free counts are restricted to even numbers, and the rings mesh with the hole scheme.
+TEST(SurfMeshCadFaces, CubeCutBySphereAndThreeCylindersMatchesIntervals) {
+  geom::Model m;
+  const int cube = m.brick(2.8, 2.8, 2.8), ball = m.sphere(1.75);
+  const std::vector<int> body = m.intersect({cube, ball});
+  ASSERT_EQ(body.size(), 1u);
+  std::vector<int> tools;
+  for (int axis = 0; axis < 3; ++axis) {
+    const int c = m.cylinder(5.6, 0.98);
+    if (axis == 1) m.rotate({c}, 90, geom::Axis::X);
+    if (axis == 2) m.rotate({c}, 90, geom::Axis::Y);
+    tools.push_back(c);
+  }
+  const std::vector<int> r = m.subtract(tools, body);
+  ASSERT_EQ(r.size(), 1u);
+  const int v = r[0];
+  MeshSpecs specs;
+  specs.volumes[v].auto_factor = 5;
+  int rings = 0;
+  for (int s : faces_of_kind(m, v, geom::SurfaceKind::Plane)) {
+    EXPECT_EQ(auto_scheme(m, specs, s), Scheme::Hole) << "surface " << s;
+    ++rings;
+  }
+  EXPECT_EQ(rings, 6);
+  ModelMesh mm;
+  const std::vector<SurfaceMeshReport> reports = mesh_volume_surfaces(m, mm, specs, {v});
+  EXPECT_EQ(reports.size(), m.volume_surfaces(v).size());
+  for (const SurfaceMeshReport& rep : reports)
+    if (rep.scheme_used == Scheme::Hole) EXPECT_GT(rep.min_scaled_jacobian, 0.5) << to_string(rep);
+  std::vector<NodeId> l2g;
+  const QuadMesh qm = volume_boundary_quads(m, mm, v, l2g);
+  EXPECT_TRUE(qm.is_closed());
+  EXPECT_EQ(qm.num_quads() % 2, 0u);
+  // not checked yet: the sphere face (the whole sphere less six loops, paved in its raw (u, v) domain) comes out
+  // with inverted quads (min scaled Jacobian -0.95) and nodes up to 0.36 off the sphere
 }
 
 }  // namespace
