@@ -86,8 +86,13 @@ FillResult fill_by_tet_dicing(const QuadMesh& surface, const FillOptions& opts) 
   for (std::size_t i = 0; i < surface.num_quads(); ++i) {
     const QuadId q{i};
     const Quad& n = surface.quad(q);
-    on02[i] = split_on_02(surface, q);
+    const bool forced = i < opts.split.size() && opts.split[i] >= 0;
+    on02[i] = forced ? opts.split[i] == 1 : split_on_02(surface, q);
     const bool free02 = !taken.count(key(n[0], n[2])), free13 = !taken.count(key(n[1], n[3]));
+    if (forced && !(on02[i] ? free02 : free13))
+      throw MeshError(fmt::format("fill: quad {} (nodes {} {} {} {}) must be split along the diagonal a neighbouring "
+                                  "volume's fill used, which is an edge of this surface or another quad's diagonal",
+                                  i, n[0].v, n[1].v, n[2].v, n[3].v));
     if (!free02 && !free13)
       throw MeshError(fmt::format("fill: quad {} (nodes {} {} {} {}) cannot be split into two triangles: both its "
                                   "diagonals are edges of the surface or diagonals of other quads",
@@ -103,6 +108,7 @@ FillResult fill_by_tet_dicing(const QuadMesh& surface, const FillOptions& opts) 
     }
   }
   rep.triangles = tri.triangles.size();
+  out.split02 = on02;
 
   // 2. tets, 3. dicing
   auto t0 = std::chrono::steady_clock::now();
@@ -176,12 +182,12 @@ FillResult fill_by_tet_dicing(const QuadMesh& surface, const FillOptions& opts) 
         const NodeId m = edge_node(a, b);
         if (!seen[m.idx()]) {
           seen[m.idx()] = true;
-          out.boundary_nodes.push_back({m, q, NodeId{a}, NodeId{b}, !diagonal});
+          out.boundary_nodes.push_back({m, q, NodeId{a}, NodeId{b}, {}, !diagonal});
         }
       }
       if (!seen[g.idx()]) {
         seen[g.idx()] = true;
-        out.boundary_nodes.push_back({g, q, NodeId{}, NodeId{}, false});
+        out.boundary_nodes.push_back({g, q, NodeId{}, NodeId{}, {NodeId{tr[0]}, NodeId{tr[1]}, NodeId{tr[2]}}, false});
       }
     }
   }

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <cmath>
 #include <numbers>
 #include <string>
 
@@ -95,6 +96,96 @@ TEST(FillCliSets, SideAndNodeSetsOfAFilledVolumeAreItsDicedFaces) {
   ASSERT_EQ(f.model.node_sets.size(), 1u);
   EXPECT_EQ(f.model.node_sets[0].nodes.size(), 9u * 5 + 2 * 8);
   if (!HasFailure()) fs::remove_all(dir);
+}
+
+}  // namespace
+
+namespace {
+
+// A cone webcut in two (merged): the tip's weave stalls and the fill refines the surface it shares with the frustum
+// below, so both are filled together (fill groups, docs/fill.md) and the two blocks conform: no boundary face of the
+// union lies on the cut plane z = 0.5, the union is closed, and its volume is the cone's.
+struct GroupRun {
+  fs::path dir, exo;
+  hexloom::test::CliRun run;
+};
+
+GroupRun run_cut_cone(const std::string& name, const std::string& meshing) {
+  GroupRun g;
+  g.dir = fs::temp_directory_path() / ("hexloom_fill_group_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(g.dir);
+  fs::create_directories(g.dir);
+  const fs::path jou = g.dir / "g.jou";
+  g.exo = g.dir / "g.e";
+  std::ofstream(jou) << "frustum height 3 radius 1.5 top 0\nwebcut volume 1 zplane offset 0.5\nmerge volume all\n"
+                        "volume all size 0.4\nvolume all scheme auto\n"
+                     << meshing << "block 1 volume 1\nblock 2 volume 2\nexport mesh \"" << g.exo.string()
+                     << "\" overwrite\n";
+  g.run = hexloom::test::run_command(std::string(HEXLOOM_EXE) + " " + jou.string());
+  return g;
+}
+
+void expect_conforming_cone(const GroupRun& g) {
+  hexloom::test::ExodusExpect want;
+  want.blocks = 2;
+  want.volume = kPi * 2.25 * 3 / 3;
+  want.rel_tol = 0.03;
+  const hexloom::test::ExodusFacts f = hexloom::test::expect_valid_exodus(g.exo, want);
+  const hexloom::QuadMesh b = hexloom::boundary_quads(f.hexes);
+  EXPECT_TRUE(hexloom::check_valid(b, true).empty());
+  EXPECT_TRUE(hexloom::check_valid(f.hexes, &b).empty());
+  std::size_t on_cut = 0;
+  for (const hexloom::Quad& q : b.quads()) {
+    bool all = true;
+    for (hexloom::NodeId n : q) all = all && std::abs(b.position(n).z - 0.5) < 1e-9;
+    on_cut += all;
+  }
+  EXPECT_EQ(on_cut, 0u) << "the two volumes' meshes do not conform on the cut";
+  using hexloom::test::outside_check;
+  outside_check("exo_check.py", g.exo.string());
+  outside_check("hexcheck.py", g.exo.string() + " --volume " + std::to_string(kPi * 2.25) + " --rel-tol 0.03");
+}
+
+TEST(FillCliGroups, AStalledVolumeIsFilledWithTheVolumeBelowIt) {
+  const GroupRun g = run_cut_cone("all", "mesh volume all\n");
+  ASSERT_EQ(g.run.rc, 0) << g.run.out;
+  EXPECT_NE(g.run.out.find("volume 1: its fill refines surface meshes that volume 2 uses: they are filled with it"),
+            std::string::npos) << g.run.out;
+  EXPECT_NE(g.run.out.find("(fill: tet dicing, with volume 1)"), std::string::npos) << g.run.out;
+  expect_conforming_cone(g);
+  if (!testing::Test::HasFailure()) fs::remove_all(g.dir);
+}
+
+TEST(FillCliGroups, AMeshedNeighbourIsRefilledAndSaysSo) {
+  const GroupRun g = run_cut_cone("replaced", "mesh volume 2\nmesh volume 1\n");
+  ASSERT_EQ(g.run.rc, 0) << g.run.out;
+  EXPECT_NE(g.run.out.find("(the hexes of volume 2 are replaced)"), std::string::npos) << g.run.out;
+  expect_conforming_cone(g);
+  if (!testing::Test::HasFailure()) fs::remove_all(g.dir);
+}
+
+TEST(FillCliGroups, ANeighbourMeshedWithTetsIsNotReplaced) {
+  // the shared surface is meshed with quads first, which the tets of volume 2 then split into triangles
+  const GroupRun g = run_cut_cone("tets", "volume 2 scheme tetmesh\nmesh surface 3\nmesh volume 2\nmesh volume 1\n");
+  EXPECT_NE(g.run.rc, 0) << g.run.out;
+  EXPECT_NE(g.run.out.find("meshed with tets, whose mesh would no longer conform"), std::string::npos) << g.run.out;
+  EXPECT_FALSE(fs::exists(g.exo));
+  if (!testing::Test::HasFailure()) fs::remove_all(g.dir);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(FillCliGroups, AHexSchemeRefusesASurfaceTetsMeshedWithTriangles) {
+  // was "map::at": volume 2's tets mesh the shared surface 3 with triangles before volume 1 is meshed
+  const GroupRun g = run_cut_cone("tris", "volume 2 scheme tetmesh\nmesh volume 2\nmesh volume 1\n");
+  EXPECT_NE(g.run.rc, 0) << g.run.out;
+  EXPECT_NE(g.run.out.find("volume 1: surface 3 is meshed with triangles (by volume 2's tets); its hex schemes need "
+                           "quads: mesh volume 1 first"),
+            std::string::npos) << g.run.out;
+  EXPECT_FALSE(fs::exists(g.exo));
+  if (!testing::Test::HasFailure()) fs::remove_all(g.dir);
 }
 
 }  // namespace

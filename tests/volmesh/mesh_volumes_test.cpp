@@ -4,10 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "hexloom/core/error.hpp"
 #include "hexloom/surfmesh/surface_mesher.hpp"
+#include "hexloom/primal/smooth.hpp"
 #include "hexloom/volmesh/mesh_volumes.hpp"
+#include "hexloom/volmesh/model_hexes.hpp"
 
 using namespace hexloom;
 using volmesh::VolumeScheme;
@@ -265,8 +268,9 @@ TEST(Volmesh, SchemeFillMeshesABrickByTetDicing) {
   for (int c : s.model.volume_curves(v)) EXPECT_EQ(s.mesh.curve_nodes.at(c).size() % 2, 1u) << "curve " << c;
 }
 
-TEST(Volmesh, NoFillWhenAMeshedNeighbourSharesASurface) {
-  // two merged bricks: the first is mapped, the second is forced to the fill, which would change their common face
+TEST(Volmesh, AMeshedNeighbourIsFilledWithTheVolumeItShares) {
+  // two merged bricks: the first is mapped, the second is forced to the fill, which changes their common face: the
+  // first is filled with it (its hexes replaced) and the two conform
   Case s;
   const int a = s.model.brick(1, 1, 1);
   const int b = s.model.brick(1, 1, 1);
@@ -275,10 +279,28 @@ TEST(Volmesh, NoFillWhenAMeshedNeighbourSharesASurface) {
   s.model.merge_all();
   s.specs.default_size = 0.5;
   ASSERT_TRUE(s.mesh_volume(a, VolumeScheme::Map).ok());
+  const std::size_t mapped = s.mesh.volume_hexes.at(a).size();
   volmesh::Result r = s.mesh_volume(b, VolumeScheme::Fill);
-  ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.volumes[0].report.error.find("the fill cannot replace its surface mesh: surface "), std::string::npos)
-      << r.volumes[0].report.error;
-  EXPECT_NE(r.volumes[0].report.error.find("is shared with meshed volume 1"), std::string::npos) << r.volumes[0].report.error;
-  EXPECT_FALSE(s.mesh.volume_hexes.count(b));
+  ASSERT_TRUE(r.ok()) << r.volumes.back().report.error;
+  expect_meshed(s, r.volumes[0], true);
+  bool said = false;
+  for (const auto& m : r.volumes[0].report.messages)
+    said = said || m.text.find("(the hexes of volume " + std::to_string(a) + " are replaced)") != std::string::npos;
+  EXPECT_TRUE(said);
+  ASSERT_TRUE(s.mesh.volume_hexes.count(a));
+  EXPECT_GT(s.mesh.volume_hexes.at(a).size(), mapped);  // diced: 4 hexes per tet
+  std::vector<NodeId> l2g;
+  const HexMesh both = volmesh::volumes_hex_mesh(s.mesh, {a, b}, l2g);
+  const QuadMesh outer = boundary_quads(both);
+  EXPECT_TRUE(check_valid(outer, true).empty());
+  EXPECT_TRUE(check_valid(both, &outer).empty());
+  // the common face x = 0.5 is inside: no boundary quad lies on it
+  std::size_t on_common = 0;
+  for (const Quad& q : outer.quads()) {
+    bool all = true;
+    for (NodeId n : q) all = all && std::abs(outer.position(n).x - 0.5) < 1e-9;
+    on_common += all;
+  }
+  EXPECT_EQ(on_common, 0u);
+  EXPECT_EQ(primal::count_inverted(both).inverted, 0u);
 }

@@ -14,26 +14,34 @@
 
 namespace hexloom::volmesh {
 
-std::string fill_blocker(const geom::Model& model, const ModelMesh& mesh, int v) {
-  const std::vector<int> surfs = model.volume_surfaces(v);
-  const std::set<int> own(surfs.begin(), surfs.end());
-  for (int f : surfs)
-    for (int o : model.surface_volumes(f))
-      if (o != v && mesh.is_meshed(GeomRef::volume(o)))
-        return fmt::format("surface {} is shared with meshed volume {}, whose mesh would no longer conform", f, o);
-  for (int c : model.volume_curves(v))
-    for (int f : model.curve_surfaces(c))
-      if (!own.count(f) && mesh.is_meshed(GeomRef::surface(f)))
-        return fmt::format("curve {} is also on meshed surface {} of another volume, whose mesh would no longer conform",
-                           c, f);
-  return {};
-}
-
 VolumeFill fill_whole_volume(const geom::Model& model, ModelMesh& mesh, int v, QuadMesh& qm, std::vector<NodeId>& l2g,
-                             const fill::FillOptions& opts) {
+                             const fill::FillOptions& opts, SharedDicing* shared) {
   fill::FillOptions fo = opts;
   fo.smooth = false;  // after the projection below
+  auto quad_key = [&](const Quad& n) {
+    std::array<std::uint32_t, 4> k{l2g[n[0].idx()].v, l2g[n[1].idx()].v, l2g[n[2].idx()].v, l2g[n[3].idx()].v};
+    std::sort(k.begin(), k.end());
+    return k;
+  };
+  if (shared) {
+    // quads a neighbour's fill split already are split along the same diagonal
+    fo.split.assign(qm.num_quads(), -1);
+    for (std::size_t i = 0; i < qm.num_quads(); ++i) {
+      const Quad& n = qm.quad(QuadId{i});
+      if (auto it = shared->diagonal.find(quad_key(n)); it != shared->diagonal.end()) {
+        const std::uint32_t g0 = l2g[n[0].idx()].v, g2 = l2g[n[2].idx()].v;
+        fo.split[i] = (std::min(g0, g2) == it->second.first && std::max(g0, g2) == it->second.second) ? 1 : 0;
+      }
+    }
+  }
   fill::FillResult f = fill::fill_by_tet_dicing(qm, fo);
+  if (shared)
+    for (std::size_t i = 0; i < qm.num_quads(); ++i) {
+      const Quad& n = qm.quad(QuadId{i});
+      const int s = f.split02[i] ? 0 : 1;
+      const std::uint32_t a = l2g[n[s].idx()].v, b = l2g[n[s + 2].idx()].v;
+      shared->diagonal.emplace(quad_key(n), std::make_pair(std::min(a, b), std::max(a, b)));
+    }
   VolumeFill out;
   out.report = f.report;
   out.old_quads = qm.num_quads();
@@ -80,6 +88,26 @@ VolumeFill fill_whole_volume(const geom::Model& model, ModelMesh& mesh, int v, Q
   for (std::size_t n = n0; n < n1; ++n)
     if (auto p = proj(NodeId{n}, qb.position(NodeId{n}))) qb.set_position(NodeId{n}, *p);
 
+  // nodes a neighbour's fill made already (a shared edge's midpoint, a shared triangle's centroid): the same model
+  // node, where that fill left it, and fixed here
+  std::vector<NodeId> reused(n1 - n0);
+  if (shared) {
+    for (const fill::BoundaryNode& b : f.boundary_nodes) {
+      const std::size_t local = P(b.node).idx();
+      if (b.a.valid()) {
+        const std::uint32_t ga = l2g[b.a.idx()].v, gb = l2g[b.b.idx()].v;
+        if (auto it = shared->edge_mid.find({std::min(ga, gb), std::max(ga, gb)}); it != shared->edge_mid.end())
+          reused[local - n0] = it->second;
+      } else {
+        std::array<std::uint32_t, 3> k{l2g[b.tri[0].idx()].v, l2g[b.tri[1].idx()].v, l2g[b.tri[2].idx()].v};
+        std::sort(k.begin(), k.end());
+        if (auto it = shared->centroid.find(k); it != shared->centroid.end()) reused[local - n0] = it->second;
+      }
+    }
+    for (std::size_t n = n0; n < n1; ++n)
+      if (reused[n - n0].valid()) qb.set_position(NodeId{n}, mesh.position(reused[n - n0]));
+  }
+
   // the hexes in the new numbering
   HexMesh& hm = out.hexes;
   std::vector<Vec3> pos(f.hexes.num_nodes());
@@ -95,6 +123,8 @@ VolumeFill fill_whole_volume(const geom::Model& model, ModelMesh& mesh, int v, Q
   bo.mode = primal::BoundaryMode::Slide;
   bo.projector = proj;
   for (std::size_t i = 0; i < n0; ++i) bo.fixed_nodes.push_back(NodeId{i});
+  for (std::size_t n = n0; n < n1; ++n)
+    if (reused[n - n0].valid()) bo.fixed_nodes.push_back(NodeId{n});
   if (primal::count_inverted(hm).inverted > 0) {
     primal::UntangleOptions uo;
     uo.boundary = bo;
@@ -117,12 +147,26 @@ VolumeFill fill_whole_volume(const geom::Model& model, ModelMesh& mesh, int v, Q
   fill::set_quality(out.report, hm);
 
   // the model mesh: new boundary nodes, then the volume's curve and surface meshes refined
-  for (std::size_t n = n0; n < n1; ++n) l2g.push_back(mesh.add_node(qb.position(NodeId{n}), qb.node_owner(NodeId{n})));
+  for (std::size_t n = n0; n < n1; ++n)
+    l2g.push_back(reused[n - n0].valid() ? reused[n - n0] : mesh.add_node(qb.position(NodeId{n}), qb.node_owner(NodeId{n})));
+  if (shared)
+    for (const fill::BoundaryNode& b : f.boundary_nodes) {
+      const NodeId g = l2g[P(b.node).idx()];
+      if (b.a.valid()) {
+        const std::uint32_t ga = l2g[b.a.idx()].v, gb = l2g[b.b.idx()].v;
+        shared->edge_mid.emplace(std::make_pair(std::min(ga, gb), std::max(ga, gb)), g);
+      } else {
+        std::array<std::uint32_t, 3> k{l2g[b.tri[0].idx()].v, l2g[b.tri[1].idx()].v, l2g[b.tri[2].idx()].v};
+        std::sort(k.begin(), k.end());
+        shared->centroid.emplace(k, g);
+      }
+    }
   std::map<std::uint32_t, std::uint32_t> g2l;
   for (std::size_t i = 0; i < n0; ++i) g2l[l2g[i].v] = static_cast<std::uint32_t>(i);
   for (int c : model.volume_curves(v)) {
     auto it = mesh.curve_nodes.find(c);
     if (it == mesh.curve_nodes.end()) continue;
+    if (shared && !shared->refined_curves.insert(c).second) continue;  // a neighbour's fill refined it
     std::vector<NodeId> refined;
     for (std::size_t k = 0; k < it->second.size(); ++k) {
       if (k > 0) {

@@ -51,6 +51,9 @@ struct VolumeRun {
   const Options& opts;
   const VolumeRequest& rq;
   VolumeResult& out;
+  const std::vector<VolumeRequest>* requests = nullptr;  ///< every volume of the call
+  Result* result = nullptr;                              ///< the call's reports so far (this one's included)
+  std::map<int, int>* filled_with = nullptr;             ///< volumes filled with another one (fill groups) -> that one
 
   [[nodiscard]] int v() const { return rq.volume; }
   VolumeReport& report() { return out.report; }
@@ -281,6 +284,56 @@ void restore_paved(VolumeRun& r, const StructuredRetry& retry) {
   throw MeshError(fmt::format("{}\n  tried with{}: {}", retry.first.stall, retry.ids, second));
 }
 
+/// The volumes to fill together with volume v, v first: the fill refines v's surface and curve meshes, so every volume
+/// that shares one of its surfaces and is meshed with hexes (its hexes are replaced) or is to be meshed by this call is
+/// filled with it, and so on from those (their diced boundaries conform through SharedDicing). `why` is set when that
+/// cannot be done: a neighbour meshed with tets, or a meshed surface of another volume or a free surface on one of the
+/// group's curves.
+std::vector<int> fill_group(const VolumeRun& r, std::string& why) {
+  why.clear();
+  auto requested = [&](int u) {
+    if (!r.requests) return false;
+    return std::any_of(r.requests->begin(), r.requests->end(), [&](const VolumeRequest& q) { return q.volume == u; });
+  };
+  auto joins = [&](int u) {
+    return r.mesh.volume_hexes.count(u) > 0 || (!r.mesh.is_meshed(GeomRef::volume(u)) && requested(u));
+  };
+  std::vector<int> group{r.v()};
+  std::set<int> in{r.v()};
+  for (std::size_t i = 0; i < group.size(); ++i)
+    for (int f : r.model.volume_surfaces(group[i]))
+      for (int o : r.model.surface_volumes(f)) {
+        if (in.count(o)) continue;
+        if (r.mesh.volume_tets.count(o)) {
+          why = fmt::format("surface {} is shared with volume {}, meshed with tets, whose mesh would no longer conform", f, o);
+          return {};
+        }
+        if (!joins(o)) {
+          if (r.mesh.is_meshed(GeomRef::volume(o))) {
+            why = fmt::format("surface {} is shared with meshed volume {}, whose mesh would no longer conform", f, o);
+            return {};
+          }
+          continue;  // not meshed, not asked for: its shared surface is simply finer when it is meshed
+        }
+        in.insert(o);
+        group.push_back(o);
+      }
+  std::set<int> own;
+  for (int u : group)
+    for (int f : r.model.volume_surfaces(u)) own.insert(f);
+  for (int u : group)
+    for (int c : r.model.volume_curves(u))
+      for (int f : r.model.curve_surfaces(c))
+        if (!own.count(f) && r.mesh.is_meshed(GeomRef::surface(f))) {
+          const std::vector<int> vs = r.model.surface_volumes(f);
+          why = vs.empty() ? fmt::format("curve {} is also on meshed free surface {}, whose mesh would no longer conform", c, f)
+                           : fmt::format("curve {} is also on meshed surface {} of volume {}, whose mesh would no longer "
+                                         "conform (mesh volume {} with volume {})", c, f, vs.front(), vs.front(), r.v());
+          return {};
+        }
+  return group;
+}
+
 /// What becomes of a stalled weave.
 enum class StallAction {
   Retry,   ///< remesh the faces in StallDecision::faces with structured schemes and weave again
@@ -313,10 +366,83 @@ StallDecision decide_stalled_weave(const VolumeRun& r, const WeaveAttempt& stall
   }
   // Otherwise the guaranteed fill, unless it would change surface meshes a meshed neighbour uses.
   if (r.opts.fill.after_stall) {
-    d.blocker = fill_blocker(r.model, r.mesh, r.v());
+    fill_group(r, d.blocker);
     if (d.blocker.empty()) d.action = StallAction::Fill;
   }
   return d;
+}
+
+/// The other members of a fill group (fill_group; group[0] is the volume being meshed), with their closed surfaces.
+struct FillMember {
+  int volume = 0;
+  QuadMesh qm;
+  std::vector<NodeId> l2g;
+};
+
+/// Before the group's first fill: the other members' hexes (if any) are dropped, their surfaces meshed, and their
+/// closed surfaces taken (before any fill refines a curve they share).
+std::vector<FillMember> prepare_fill_group(VolumeRun& r, const std::vector<int>& group) {
+  const int v = r.v();
+  std::vector<int> replaced, joining;
+  for (std::size_t i = 1; i < group.size(); ++i)
+    (r.mesh.volume_hexes.count(group[i]) ? replaced : joining).push_back(group[i]);
+  r.info("mesh", "volume {}: its fill refines surface meshes that volume{} {} use{}: they are filled with it so that the "
+         "meshes conform{}", v, group.size() > 2 ? "s" : "", fmt::join(group.begin() + 1, group.end(), ", "),
+         group.size() > 2 ? "" : "s",
+         replaced.empty() ? std::string()
+                          : fmt::format(" (the hexes of volume{} {} are replaced)", replaced.size() > 1 ? "s" : "",
+                                        fmt::join(replaced, ", ")));
+  for (int u : replaced) r.mesh.delete_mesh(GeomRef::volume(u));
+  for (int u : joining) surfmesh::mesh_volume_surfaces(r.model, r.mesh, r.specs, {u});
+  std::vector<FillMember> members;
+  for (std::size_t i = 1; i < group.size(); ++i) {
+    FillMember m{group[i], {}, {}};
+    m.qm = surfmesh::volume_boundary_quads(r.model, r.mesh, m.volume, m.l2g);
+    if (auto errs = check_valid(m.qm, true); !errs.empty())
+      throw MeshError(fmt::format("volume {}: the fill of volume {} needs its surface mesh closed and oriented: {}",
+                                  m.volume, v, errs.front()));
+    members.push_back(std::move(m));
+  }
+  return members;
+}
+
+/// After the volume being meshed was filled through `shared`: each other member is filled alike (its nodes on surfaces
+/// and curves shared with volumes filled before stay where those left them), checked and stored.
+void fill_group_members(VolumeRun& r, std::vector<FillMember>& members, SharedDicing& shared) {
+  const int v = r.v();
+  for (FillMember& m : members) {
+    Timer t;
+    VolumeFill f;
+    try {
+      f = fill_whole_volume(r.model, r.mesh, m.volume, m.qm, m.l2g, r.opts.fill.options, &shared);
+    } catch (const MeshError& e) {
+      throw MeshError(fmt::format("volume {}: the fill failed (filled with volume {}): {}", m.volume, v, e.what()));
+    }
+    if (auto errs = check_valid(f.hexes, &m.qm); !errs.empty())
+      throw MeshError(fmt::format("volume {}: invalid filled mesh ({}), not kept", m.volume, errs.front()));
+    primal::MeshSummary q = primal::mesh_summary(f.hexes, 0);
+    if (q.negative > 0 && !r.opts.keep_invalid_mesh)
+      throw MeshError(fmt::format("volume {}: {} hex{} inverted after the fill with volume {} (min scaled Jacobian "
+                                  "{:.3f}); not kept", m.volume, q.negative, q.negative == 1 ? " is" : "es are", v,
+                                  q.min_sj));
+    const std::size_t hexes = f.hexes.num_hexes();
+    store_volume(r.mesh, m.volume, f.hexes, std::move(m.l2g));
+    q.seconds = t.seconds();
+    const std::string method = fmt::format("fill: tet dicing, with volume {}", v);
+    r.info("mesh", "{} ({})", primal::format_mesh_summary(q, fmt::format("Volume {}", m.volume)), method);
+    if (r.filled_with) (*r.filled_with)[m.volume] = v;
+    if (r.result)
+      for (VolumeResult& o : r.result->volumes)
+        if (o.report.volume == m.volume) {
+          o.report.scheme = VolumeScheme::Fill;
+          o.report.method = method;
+          o.report.hexes = hexes;
+          o.report.summary = q;
+          o.report.fill_hexes = hexes;
+          o.report.fill_construction = f.report.construction;
+          o.report.fill_tets = f.report.tets;
+        }
+  }
 }
 
 /// Fill the whole volume from its surface `qm` (FillPolicy); `stalled`: the weave that stalled, or null (scheme fill,
@@ -326,12 +452,19 @@ HexMesh fill_volume(VolumeRun& r, QuadMesh& qm, std::vector<NodeId>& l2g, const 
   Timer t;
   r.info("mesh", "volume {}: {}; filling the whole volume from its surface by tet dicing (THex)", v, why);
   r.report().fill_construction = "tet dicing";  // tried (also when it fails)
+  std::string blocked;
+  const std::vector<int> group = fill_group(r, blocked);
+  if (!blocked.empty()) throw MeshError(fmt::format("volume {}: the fill cannot replace its surface mesh: {}", v, blocked));
+  SharedDicing shared;
+  std::vector<FillMember> members;
+  if (group.size() > 1) members = prepare_fill_group(r, group);
   VolumeFill vf;
   try {
-    vf = fill_whole_volume(r.model, r.mesh, v, qm, l2g, r.opts.fill.options);
+    vf = fill_whole_volume(r.model, r.mesh, v, qm, l2g, r.opts.fill.options, group.size() > 1 ? &shared : nullptr);
   } catch (const MeshError& e) {
     throw MeshError(fmt::format("volume {}: the fill failed: {}", v, e.what()));
   }
+  fill_group_members(r, members, shared);
   VolumeReport& rep = r.report();
   rep.fill_hexes = vf.hexes.num_hexes();
   rep.fill_construction = vf.report.construction;
@@ -416,7 +549,8 @@ HexMesh weave_with_retry(VolumeRun& r, QuadMesh& qm, std::vector<NodeId>& l2g,
 /// Whether the fill may replace the volume's surface mesh (FillPolicy on, no meshed neighbour); `why` says why not.
 bool fill_allowed(const VolumeRun& r, std::string* why = nullptr) {
   if (!r.opts.fill.after_stall) return false;
-  std::string b = fill_blocker(r.model, r.mesh, r.v());
+  std::string b;
+  fill_group(r, b);
   if (why) *why = b;
   return b.empty();
 }
@@ -570,6 +704,19 @@ void mesh_volume(VolumeRun& r, const Timer& timer) {
   if (scheme == VolumeScheme::Auto) plan = auto_sweep_plan(r);
   const bool auto_sweep = plan.has_value();
   if (auto_sweep) r.info("mesh", "volume {}: an extrusion or revolution of a non-mapped surface; sweeping", v);
+  // a surface that a tet volume meshed with triangles first cannot bound hexes
+  for (int f : r.model.volume_surfaces(v))
+    if (auto t = r.mesh.surface_tris.find(f); t != r.mesh.surface_tris.end() && !t->second.empty()) {
+      auto q = r.mesh.surface_quads.find(f);
+      if (q != r.mesh.surface_quads.end() && !q->second.empty()) continue;
+      std::string by;
+      for (int o : r.model.surface_volumes(f))
+        if (o != v && r.mesh.volume_tets.count(o)) by = fmt::format(" (by volume {}'s tets)", o);
+      throw MeshError(fmt::format("volume {}: surface {} is meshed with triangles{}; its hex schemes need quads: mesh "
+                                  "volume {} first (a tet mesh next to it then splits its quads), or delete the "
+                                  "triangle mesh",
+                                  v, f, by, v));
+    }
   if ((auto_sweep || scheme == VolumeScheme::Sweep) && try_sweep(r, std::move(plan), auto_sweep, timer)) return;
   // logs one line per surface; the surfaces meshed here (not before, by the user) may be remeshed by a retry
   const auto reports = r.mesh_surfaces();
@@ -579,7 +726,9 @@ void mesh_volume(VolumeRun& r, const Timer& timer) {
   VolumeScheme used = VolumeScheme::Auto;
   const bool odd = qm.num_quads() % 2 != 0;
   if (scheme == VolumeScheme::Fill || odd) {
-    if (const std::string why = fill_blocker(r.model, r.mesh, v); !why.empty())
+    std::string why;
+    fill_group(r, why);
+    if (!why.empty())
       throw MeshError(fmt::format("volume {}: {}; the fill cannot replace its surface mesh: {}", v,
                                   odd ? fmt::format("its surface mesh has an odd number of quads ({}); no all-hex mesh "
                                                     "with that boundary exists", qm.num_quads())
@@ -649,9 +798,19 @@ Result mesh_volumes(const geom::Model& model, ModelMesh& mesh, surfmesh::MeshSpe
                     const std::vector<VolumeRequest>& volumes, const Options& options) {
   Result res;
   res.volumes.reserve(volumes.size());
+  std::map<int, int> filled_with;
   for (const VolumeRequest& rq : volumes) {
-    VolumeRun r{model, mesh, specs, options, rq, res.volumes.emplace_back()};
+    VolumeRun r{model, mesh, specs, options, rq, res.volumes.emplace_back(), &volumes, &res, &filled_with};
     r.report().volume = rq.volume;
+    if (auto it = filled_with.find(rq.volume); it != filled_with.end()) {
+      // filled with an earlier volume of this call (fill_group_members)
+      VolumeReport& rep = r.report();
+      rep.scheme = VolumeScheme::Fill;
+      rep.method = fmt::format("fill: tet dicing, with volume {}", it->second);
+      if (auto h = mesh.volume_hexes.find(rq.volume); h != mesh.volume_hexes.end()) rep.hexes = rep.fill_hexes = h->second.size();
+      rep.fill_construction = "tet dicing";
+      continue;
+    }
     if (mesh.is_meshed(GeomRef::volume(rq.volume))) {
       r.report().already_meshed = true;
       if (auto it = mesh.volume_hexes.find(rq.volume); it != mesh.volume_hexes.end()) r.report().hexes = it->second.size();

@@ -21,6 +21,9 @@ struct FillOptions {
   /// Shape smoothing of the interior nodes after dicing (boundary fixed; never inverts a valid hex).
   bool smooth = true;
   int smooth_sweeps = 5;  // measured: the mean gains all it gains in 5 sweeps, the min drops a little more with each (docs/fill.md)
+  /// Per input quad, the diagonal to split it along: 1 for (q0, q2), 0 for (q1, q3), -1 (or no entry) to choose
+  /// (split_on_02). Two volumes that share a surface split its quads alike, so that their diced boundaries conform.
+  std::vector<signed char> split;
 };
 
 struct FillReport {
@@ -39,6 +42,7 @@ struct BoundaryNode {
   NodeId node;
   QuadId quad;              ///< input quad it lies in (for a quad edge: one of its two quads)
   NodeId a, b;              ///< for an edge midpoint: the edge's input nodes; invalid for a centroid
+  std::array<NodeId, 3> tri{};  ///< for a centroid: its triangle's input nodes; invalid for an edge midpoint
   bool on_quad_edge = false;  ///< the edge is an edge of the input surface (not a diagonal)
 };
 
@@ -49,6 +53,7 @@ struct FillResult {
   QuadMesh boundary;
   std::vector<QuadId> boundary_source;  ///< input quad of each boundary quad
   std::vector<BoundaryNode> boundary_nodes;
+  std::vector<bool> split02;  ///< per input quad: split along (q0, q2) (else (q1, q3))
   FillReport report;
 };
 
