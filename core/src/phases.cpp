@@ -7,7 +7,10 @@
 
 #include <algorithm>
 #include <cstring>
+#include <atomic>
 #include <mutex>
+
+#include "hexloom/core/log.hpp"
 
 namespace hexloom::phases {
 
@@ -47,6 +50,26 @@ Scope::~Scope() {
   it->cpu_seconds += cpu;
   ++it->runs;
   it->peak_rss_mb = rss;
+}
+
+namespace {
+thread_local std::string t_context;
+std::atomic<double> g_progress_interval{5.0};
+}  // namespace
+
+const std::string& context() { return t_context; }
+Context::Context(std::string label) : previous_(std::move(t_context)) { t_context = std::move(label); }
+Context::~Context() { t_context = std::move(previous_); }
+
+void set_progress_interval(double seconds) { g_progress_interval = std::max(0.0, seconds); }
+double progress_interval() { return g_progress_interval; }
+
+Progress::Progress(const char* phase) : phase_(phase), next_(progress_interval()) {}
+
+void Progress::say(const std::string& how_far) {
+  const double s = timer_.seconds();
+  log::info("progress", "{}{}{}: {} ({:.0f} s)", t_context, t_context.empty() ? "" : ": ", phase_, how_far, s);
+  next_ = s + progress_interval();
 }
 
 std::vector<Row> table() {

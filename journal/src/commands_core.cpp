@@ -77,7 +77,10 @@ void register_core_commands(std::vector<CommandDef>& t) {
                "`set keep invalid mesh on|off` keeps volume meshes with inverted hexes (off: such a mesh is an error); "
                "`set fill on|off`: where the weave stalls, fill the whole volume by tet dicing (on, the default) or "
                "report the stall (off); `set threads <n>` uses at most n threads in the parallel phases (0: every core, "
-               "the default; the mesh is the same for any n); "
+               "the default; the mesh is the same for any n); `set budget weave|closure|untangle <factor>` scales the budget "
+               "of the weave (its moves, and 20 s + 2 ms per surface quad), of the closure searches (blind-chord "
+               "attempts, surfaces per cavity) or of the untangler (10 s + 0.1 ms per hex): 1 is the default, and a "
+               "phase that runs out stops with a message naming the volume and this setting; "
                "journal, info, graphics and other GUI settings are accepted and ignored.",
                [](Session& s, Args& a, const EntityList*) {
                  if (a.accept("echo")) {
@@ -102,6 +105,17 @@ void register_core_commands(std::vector<CommandDef>& t) {
                      throw JournalError(fmt::format("set threads: {} is not a thread count (0 for every core, or 1 to 1024)", n));
                    parallel::set_threads(n);
                    log::info("journal", "using {} thread{}", parallel::threads(), parallel::threads() == 1 ? "" : "s");
+                   return;
+                 }
+                 if (a.accept("budget")) {
+                   const int which = a.choose({"weave", "closure", "untangle"});
+                   if (which < 0) a.unexpected("weave|closure|untangle");
+                   const double f = a.number("budget factor");
+                   a.finish();
+                   if (!(f > 0) || f > 1e6)
+                     throw JournalError(fmt::format("set budget: {} is not a budget factor (above 0, at most 1e6; 1 is "
+                                                    "the default)", f));
+                   (which == 0 ? s.budget_weave : which == 1 ? s.budget_closure : s.budget_untangle) = f;
                    return;
                  }
                  if (a.accept("fill")) {

@@ -412,12 +412,19 @@ SmoothResult untangle(HexMesh& m, const UntangleOptions& opt) {
   std::size_t best_bad = std::numeric_limits<std::size_t>::max();
   int since_best = 0, resets = 0;
   Colouring col;  // built by the first sweep
+  const Timer clock;
+  phases::Progress progress("untangle");
+  auto out_of_time = [&] {
+    if (opt.max_seconds > 0 && clock.seconds() >= opt.max_seconds) r.budget_hit = true;
+    return r.budget_hit;
+  };
   // Node-by-node passes (with Laplacian resets of stalled regions); returns when untangled or out of passes.
   auto local_passes = [&](int max_passes) {
     best_bad = std::numeric_limits<std::size_t>::max();
     since_best = 0;
     resets = 0;
     for (int pass = 0; pass < max_passes; ++pass, ++r.passes) {
+      if (out_of_time()) break;
       auto& x = m.positions().raw();
       double dmin = std::numeric_limits<double>::max();
       std::vector<std::uint8_t> active(x.size(), 0), tangled(x.size(), 0);
@@ -461,6 +468,8 @@ SmoothResult untangle(HexMesh& m, const UntangleOptions& opt) {
                    r.passes, bad);
         continue;
       }
+      if (progress.due())
+        progress.say(fmt::format("pass {}, {} hexes below the target, min corner det {:.3e}", r.passes, bad, dmin));
       if (since_best > opt.stall_passes) since_best = 0;  // new window
       p.eps = dmin < 0 ? std::sqrt(opt.eps0 * opt.eps0 + 0.04 * dmin * dmin) : opt.eps0;
       log::debug("primal", "untangle pass {}: {} hexes below target, min corner det {:.3e}, eps {:.2e}", r.passes, bad,
@@ -477,7 +486,7 @@ SmoothResult untangle(HexMesh& m, const UntangleOptions& opt) {
   // fallback from their result); the better state (fewer inverted hexes, then higher min SJ) is kept.
   const auto start = m.positions().raw();
   local_passes(opt.max_passes);
-  if (opt.global) {
+  if (opt.global && !out_of_time()) {
     const InversionCount a = count_inverted(m);
     const auto passes_result = m.positions().raw();
     detail::GlobalUntangleOptions go;
@@ -485,6 +494,7 @@ SmoothResult untangle(HexMesh& m, const UntangleOptions& opt) {
     go.theta = opt.theta;
     go.target_min_det = opt.target_min_det;
     go.max_free_nodes = 2000;
+    go.work_budget = opt.global_work_budget;
     m.positions().raw() = start;
     auto g = detail::untangle_global(m, adj, mob, t, go);
     if (g.free_nodes == 0) {
@@ -498,15 +508,16 @@ SmoothResult untangle(HexMesh& m, const UntangleOptions& opt) {
       log::debug("primal", "global untangle: {} free nodes, {} hexes, {} eps updates, {} L-BFGS iterations, min "
                  "corner det {:.3e} -> {:.3e}",
                  g.free_nodes, g.hexes, g.outer, g.iterations, g.dmin_before, g.dmin_after);
-      local_passes(opt.max_passes);
+      if (!out_of_time()) local_passes(opt.max_passes);
       const InversionCount b = count_inverted(m);
       if (b.inverted > a.inverted || (b.inverted == a.inverted && b.min_sj < a.min_sj))
         m.positions().raw() = passes_result;
     }
   }
   run.finish(m);
-  log::info("primal", "untangle: {} -> {} inverted hexes in {} passes, min scaled Jacobian {:.4f} -> {:.4f} ({:.2f} s)",
-            r.inverted_before, r.inverted_after, r.passes, r.min_sj_before, r.min_sj_after, r.seconds);
+  log::info("primal", "untangle: {} -> {} inverted hexes in {} passes, min scaled Jacobian {:.4f} -> {:.4f} ({:.2f} s{})",
+            r.inverted_before, r.inverted_after, r.passes, r.min_sj_before, r.min_sj_after, r.seconds,
+            r.budget_hit ? fmt::format(", stopped at the time budget of {:.1f} s", opt.max_seconds) : std::string());
   return r;
 }
 
@@ -599,6 +610,7 @@ SmoothResult smooth_shape(HexMesh& m, const SmoothOptions& opt) {
     UntangleOptions uo = opt.untangle;
     uo.boundary = opt.boundary;
     auto u = untangle(m, uo);
+    r.budget_hit = u.budget_hit;
     if (!u.success) {
       run.finish(m);
       log::warn("primal", "smooth: untangling failed, {} inverted hexes remain; shape smoothing skipped",

@@ -83,3 +83,28 @@ TEST(EditCommands, NodeAndNodesetMoves) {
   for (NodeId n : top) EXPECT_NEAR(s.mesh.position(n).z, 1.5, 1e-15);  // nothing moved
   EXPECT_NE(error_of(s, "nodeset 7 move 1 0 0").find("nodeset 7 does not exist"), std::string::npos);
 }
+
+TEST(SettingCommands, SetBudgetScalesThePhaseBudgetsAndAStoppedWeaveNamesIt) {
+  Quiet q;
+  Session s;
+  s.execute_line("set budget untangle 2.5");
+  EXPECT_DOUBLE_EQ(s.budget_untangle, 2.5);
+  EXPECT_NE(error_of(s, "set budget weave 0").find("set budget: 0 is not a budget factor"), std::string::npos);
+  EXPECT_NE(error_of(s, "set budget paving 2").find("weave|closure|untangle"), std::string::npos);
+  s.execute_line("brick x 4");
+  s.execute_line("volume 1 interval 4");
+  s.execute_line("volume 1 scheme weave");
+  s.execute_line("set fill off");
+  s.execute_line("set budget weave 1e-9");
+  s.execute_line("set budget closure 1e-9");
+  const std::string err = error_of(s, "mesh volume 1");
+  EXPECT_NE(err.find("volume 1: whisker weaving stalled"), std::string::npos) << err;
+  EXPECT_NE(err.find("'set budget weave 4e-09' allows 4 times the moves and time"), std::string::npos) << err;
+  EXPECT_NE(err.find("'set budget closure 4e-09'"), std::string::npos) << err;
+  EXPECT_FALSE(s.mesh.volume_hexes.count(1));
+  // the default budgets mesh it
+  s.execute_line("set budget weave 1");
+  s.execute_line("set budget closure 1");
+  s.execute_line("mesh volume 1");
+  EXPECT_EQ(s.mesh.volume_hexes.at(1).size(), 64u);
+}

@@ -174,3 +174,46 @@ TEST(CavityFill, SelfCrossingCavitiesAreSearchedOnlyOnRequest) {
     EXPECT_NE(tried.reason.find("budget"), std::string::npos) << tried.reason;
   }
 }
+
+TEST(WeaveBudgets, ATinyTimeBudgetStopsTheMovesAndSaysSo) {
+  log::set_level(log::Level::Error);
+  QuadMesh s = ww::brick_surface(4, 4, 4);
+  ww::WeaveOptions o;
+  o.max_seconds = 1e-9;  // runs out at the first clock check, on any machine
+  o.constructive_closure = false;
+  ww::WeaveResult r = ww::weave(s, o);
+  log::set_level(log::Level::Info);
+  ASSERT_FALSE(r.complete);
+  EXPECT_EQ(r.stats.moves, 0u);
+  EXPECT_NE(r.budget_stop.find("the time budget ran out (0.0 s, during the moves)"), std::string::npos) << r.budget_stop;
+  EXPECT_NE(r.report.find("the time budget ran out"), std::string::npos) << r.report;
+  EXPECT_TRUE(check_valid(r.hexes).empty());
+}
+
+TEST(WeaveBudgets, ATinyClosureBudgetLeavesTheCavityOpenAndSaysSo) {
+  // as AStoppedWeaveIsClosedConstructively, with one surface per cavity for the closure's search
+  log::set_level(log::Level::Error);
+  QuadMesh s = ww::brick_surface(4, 4, 4);
+  ww::WeaveOptions o;
+  o.max_moves = 20;
+  o.closure_cavity_budget = 1;
+  ww::WeaveResult r = ww::weave(s, o);
+  log::set_level(log::Level::Info);
+  ASSERT_FALSE(r.complete);
+  EXPECT_NE(r.budget_stop.find("the move budget ran out (20 moves, WeaveOptions::max_moves)"), std::string::npos)
+      << r.budget_stop;
+  EXPECT_NE(r.budget_stop.find("left open when the constructive closure's search ran out of its budget (1 surfaces "
+                               "per cavity)"),
+            std::string::npos)
+      << r.budget_stop;
+  EXPECT_NE(r.report.find("search budget of 1 surfaces exhausted"), std::string::npos) << r.report;
+  EXPECT_TRUE(check_valid(r.hexes).empty());
+}
+
+TEST(WeaveBudgets, NoBudgetStopOnACompleteWeave) {
+  QuadMesh s = ww::brick_surface(3, 3, 3);
+  ww::WeaveResult r = ww::weave(s);
+  ASSERT_TRUE(r.complete);
+  EXPECT_TRUE(r.budget_stop.empty()) << r.budget_stop;
+  EXPECT_TRUE(check_valid(r.hexes, &s).empty());
+}

@@ -188,6 +188,15 @@ WeaveAttempt weave_once(VolumeRun& r, const QuadMesh& qm) {
   WeaveAttempt a;
   weave::WeaveOptions wo = r.opts.weave;
   wo.build_stc = false;  // built when `draw sheet` asks (WeaveRecord::stc)
+  const Budgets& b = r.opts.budgets;
+  wo.move_budget_scale *= b.weave;
+  if (wo.max_seconds == 0)
+    wo.max_seconds = std::max(1.0, b.weave * (20.0 + 2e-3 * static_cast<double>(qm.num_quads())));
+  auto scaled = [](std::size_t n, double f) {
+    return std::max<std::size_t>(1, static_cast<std::size_t>(std::min(f * static_cast<double>(n), 1e15)));
+  };
+  wo.closure_budget = scaled(wo.closure_budget, b.closure);
+  wo.closure_cavity_budget = scaled(wo.closure_cavity_budget, b.closure);
   a.result = weave::weave(qm, wo);
   const weave::WeaveResult& wr = a.result;
   a.record = std::make_shared<WeaveRecord>();
@@ -212,6 +221,23 @@ WeaveAttempt weave_once(VolumeRun& r, const QuadMesh& qm) {
            wr.stats.closure_hexes, wr.stats.closed_cavities, wr.stats.closed_cavities == 1 ? "y" : "ies",
            wr.stats.closure_sheets);
   if (wr.complete) return a;
+  // a budget stopped it: say which, and the setting that changes it
+  std::string budget;
+  if (!wr.budget_stop.empty()) {
+    const bool weave_budget = wr.budget_stop.find("move budget") != std::string::npos ||
+                              wr.budget_stop.find("time budget") != std::string::npos;
+    const bool closure_budget = wr.budget_stop.find("closure") != std::string::npos &&
+                                wr.budget_stop.find("search") != std::string::npos;
+    std::string what = wr.budget_stop.substr(0, wr.budget_stop.size() - 1);
+    for (std::size_t p = what.find('\n'); p != std::string::npos; p = what.find('\n', p)) what.replace(p, 1, "; ");
+    budget = fmt::format("volume {}: the weave stopped at its budget: {}{}{} (factors of the defaults, 1 each)", v,
+                         what,
+                         weave_budget ? fmt::format("; 'set budget weave {}' allows 4 times the moves and time",
+                                                    4 * b.weave) : std::string(),
+                         closure_budget ? fmt::format("; 'set budget closure {}' allows 4 times the closure searches",
+                                                      4 * b.closure) : std::string());
+    r.info("weave", "{}", budget);
+  }
   // the error carries the head of the report; `list weave` prints all of it
   std::string head;
   std::size_t pos = 0;
@@ -229,8 +255,9 @@ WeaveAttempt weave_once(VolumeRun& r, const QuadMesh& qm) {
   a.crossed = self_crossed_quads(qm);
   hint += self_crossing_hint(r, a.crossed);
   a.stall = fmt::format("volume {}: whisker weaving stalled with {} faces left on the front ('list weave' prints the "
-                        "whole report){}{}{}",
-                        v, wr.front_faces, head, pos < wr.report.size() ? "\n  ..." : "", hint);
+                        "whole report){}{}{}{}",
+                        v, wr.front_faces, budget.empty() ? "" : "\n  " + budget.substr(budget.find(": ") + 2), head,
+                        pos < wr.report.size() ? "\n  ..." : "", hint);
   return a;
 }
 
@@ -240,7 +267,15 @@ HexMesh place_woven_hexes(VolumeRun& r, weave::WeaveResult& wr, std::size_t boun
   const int v = r.v();
   Timer t;
   HexMesh hm = std::move(wr.hexes);
-  primal::PlacementResult pr = primal::place_interior_nodes(hm, boundary_nodes);
+  primal::PlacementOptions po;
+  const double f = r.opts.budgets.untangle;
+  po.smoothing.untangle.max_seconds = f * (10.0 + 1e-4 * static_cast<double>(hm.num_hexes()));
+  po.smoothing.untangle.global_work_budget *= f;
+  primal::PlacementResult pr = primal::place_interior_nodes(hm, boundary_nodes, po);
+  if (pr.smoothing.budget_hit)
+    r.info("weave", "volume {}: untangling stopped at its time budget ({:.1f} s for {} hexes) with {} hexes inverted; "
+           "'set budget untangle {}' gives it 4 times as long (factor of the default, 1)", v,
+           po.smoothing.untangle.max_seconds, hm.num_hexes(), pr.smoothing.inverted_after, 4 * f);
   if (pr.smoothing.inverted_after > 0)
     r.info("weave", "volume {}: {} hexes still inverted after placement; pillowing the doublets next", v,
            pr.smoothing.inverted_after);
@@ -818,6 +853,7 @@ Result mesh_volumes(const geom::Model& model, ModelMesh& mesh, surfmesh::MeshSpe
       continue;
     }
     Timer timer;
+    const phases::Context context(fmt::format("volume {}", rq.volume));  // named by progress lines
     try {
       mesh_volume(r, timer);
     } catch (const std::exception& e) {

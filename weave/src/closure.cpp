@@ -8,6 +8,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "hexloom/core/timer.hpp"
 #include "hexloom/mesh/numbering.hpp"
 #include "keys.hpp"
 
@@ -553,6 +554,8 @@ struct Search {
   std::size_t examined = 0;
   std::size_t rejected = 0;  ///< complete fills refused by the acceptance test
   std::string last_reason;
+  bool budget_hit = false;  ///< stopped at opts.budget or opts.max_seconds
+  Timer clock{};
 
   /// Best-first search from S0 down to a cube; returns the state index of a cube accepted by `done`, or -1.
   int run(const std::vector<CavityQuad>& S0, const std::function<bool(int)>& done) {
@@ -589,6 +592,12 @@ struct Search {
       heap.pop_back();
       if (++examined > opts.budget) {
         last_reason = fmt::format("search budget of {} surfaces exhausted", opts.budget);
+        budget_hit = true;
+        return -1;
+      }
+      if (opts.max_seconds > 0 && (examined & 15) == 0 && clock.seconds() >= opts.max_seconds) {
+        last_reason = fmt::format("search time budget of {:.2f} s ran out after {} surfaces", opts.max_seconds, examined);
+        budget_hit = true;
         return -1;
       }
       if (is_cube(states[si].S)) {
@@ -755,6 +764,7 @@ CavityFill search_fill(const std::vector<CavityQuad>& quads, U first_new_node, c
     return !accept || accept(hexes);
   });
   out.surfaces_examined = s.examined;
+  out.budget_exhausted = s.budget_hit;
   out.closed = leaf >= 0;
   if (out.closed) {
     out.hexes = std::move(hexes);
@@ -775,6 +785,7 @@ CavityFill fill_cavity(const std::vector<CavityQuad>& quads, std::uint32_t first
                        const CavityFillOptions& opts, const CavityAccept& accept,
                        const std::vector<std::uint32_t>& outside) {
   CavityFill out;
+  const Timer clock;
   if (quads.size() > opts.max_quads) {
     out.reason = fmt::format("cavity of {} quads is larger than the closure limit of {}", quads.size(), opts.max_quads);
     return out;
@@ -802,6 +813,10 @@ CavityFill fill_cavity(const std::vector<CavityQuad>& quads, std::uint32_t first
   if (opts.pillow_fallback) direct.budget = std::max<std::size_t>(scaled.budget / 8, 1);
   out = search_fill(quads, first_new_node, direct, accept, outside);
   if (out.closed || !opts.pillow_fallback) return out;
+  if (opts.max_seconds > 0) {
+    scaled.max_seconds = opts.max_seconds - clock.seconds();
+    if (scaled.max_seconds <= 0) return out;  // out of time: the pillowed search is not tried
+  }
   // Pillow the whole cavity (one hex on every quad, its inner face a copy of the quad) and fill the copy. The
   // pillow hexes have one face each on the copy, so no fill hex can take two faces of one hex around it, the
   // constraint that most often leaves no fill of the cavity itself (two faces of a woven hex at a reentrant edge).
@@ -827,6 +842,7 @@ CavityFill fill_cavity(const std::vector<CavityQuad>& quads, std::uint32_t first
     };
   CavityFill in = search_fill(inner, inner_first, scaled, inner_accept, {});
   in.surfaces_examined += out.surfaces_examined;
+  in.budget_exhausted = in.budget_exhausted || out.budget_exhausted;
   if (!in.closed) {
     in.reason = fmt::format("{}; after pillowing the cavity: {}", out.reason, in.reason);
     return in;

@@ -11,6 +11,8 @@
 #include <unordered_map>
 
 #include "hexloom/core/log.hpp"
+#include "hexloom/core/phases.hpp"
+#include "hexloom/core/timer.hpp"
 #include "hexloom/mesh/numbering.hpp"
 #include "hexloom/weave/closure.hpp"
 #include "keys.hpp"
@@ -43,15 +45,29 @@ std::vector<std::vector<U>> front_components(const Front& F) {
 
 }  // namespace
 
-FrontClosure close_front(const Front& F, const WeaveOptions& opts) {
+FrontClosure close_front(const Front& F, const WeaveOptions& opts, double max_seconds) {
   FrontClosure out;
+  const Timer clock;
+  phases::Progress progress("weave/closure");
   const U first_new = static_cast<U>(F.nodes.size());
   CavityFillOptions fo;
   fo.max_quads = opts.closure_max_cavity;
   fo.budget = opts.closure_cavity_budget;
   fo.self_crossing = opts.closure_self_crossing;
-  for (const std::vector<U>& comp : front_components(F)) {
+  const std::vector<std::vector<U>> comps = front_components(F);
+  for (const std::vector<U>& comp : comps) {
     ++out.cavities;
+    if (max_seconds > 0) {
+      fo.max_seconds = max_seconds - clock.seconds();
+      if (fo.max_seconds <= 0) {
+        out.out_of_time = true;
+        out.report += fmt::format("cavity of {} front faces not tried: the time budget of {:.1f} s ran out\n",
+                                  comp.size(), max_seconds);
+        continue;
+      }
+    }
+    if (progress.due())
+      progress.say(fmt::format("cavity {} of {} ({} closed so far)", out.cavities, comps.size(), out.closed));
     std::vector<CavityQuad> quads;
     std::vector<std::uint32_t> outside;  // the woven hex behind each quad
     std::unordered_map<std::array<U, 4>, U, FaceKeyHash> woven_hex;  // front face -> the hex it belongs to
@@ -85,6 +101,7 @@ FrontClosure close_front(const Front& F, const WeaveOptions& opts) {
     };
     CavityFill fill = fill_cavity(quads, base, fo, accept, outside);
     if (!fill.closed) {
+      if (fill.budget_exhausted) ++out.budget_exhausted;
       out.report += fmt::format("cavity of {} front faces not closed: {} ({} surfaces examined)\n", quads.size(),
                                 fill.reason, fill.surfaces_examined);
       continue;

@@ -71,9 +71,16 @@ WeaveResult weave(const QuadMesh& surface, const WeaveOptions& opts) {
     wp->run();
   }
   detail::FrontClosure fc;
+  std::size_t closure_budget_hits = 0;  // cavities whose closure search ran out of surfaces or seconds
+  bool closure_out_of_time = false;     // the time budget ran out during the closure or its retries
   if (!wp->complete() && opts.constructive_closure) {
     phases::Scope p("weave/closure");
-    fc = detail::close_front(wp->front(), opts);
+    // what is left of the time budget (0: none; a tiny positive figure when it has run out)
+    auto remaining = [&] { return opts.max_seconds > 0 ? std::max(opts.max_seconds - timer.seconds(), 1e-9) : 0.0; };
+    auto out_of_time = [&] { return opts.max_seconds > 0 && timer.seconds() >= opts.max_seconds; };
+    fc = detail::close_front(wp->front(), opts, remaining());
+    closure_budget_hits += fc.budget_exhausted;
+    closure_out_of_time = closure_out_of_time || fc.out_of_time;
     // The moves can leave a cavity whose loops cross themselves, which the closure cannot contract. Earlier
     // fronts of the same (layer-ordered, deterministic) weave have fewer such crossings: weave again with fewer
     // moves and close that front instead, down to the bare surface (no move at all: the whole volume is filled
@@ -86,14 +93,21 @@ WeaveResult weave(const QuadMesh& surface, const WeaveOptions& opts) {
     const bool retry = loop_self_crossings(sq) == 0;
     for (std::size_t div : {2, 4, 8, 16, 0}) {
       if (!retry || fc.closed == fc.cavities) break;
+      if (out_of_time()) {
+        closure_out_of_time = true;
+        break;
+      }
       WeaveOptions o = opts;
+      o.max_seconds = remaining();
       if (div) {
         o.max_moves = std::max<std::size_t>(moves / div, 1);
         if (o.max_moves >= moves) continue;
       }
       auto w2 = std::make_unique<detail::Weaver>(surface, o);
       if (div) w2->run();  // div 0: the bare surface, no move
-      detail::FrontClosure fc2 = detail::close_front(w2->front(), opts);
+      detail::FrontClosure fc2 = detail::close_front(w2->front(), opts, remaining());
+      closure_budget_hits += fc2.budget_exhausted;
+      closure_out_of_time = closure_out_of_time || fc2.out_of_time || w2->out_of_time();
       log::debug("weave", "closure after {} of {} moves: {} of {} cavities closed: {}", w2->moves(), moves, fc2.closed,
                  fc2.cavities, fc2.report);
       if (fc2.closed == fc2.cavities) {
@@ -194,6 +208,22 @@ WeaveResult weave(const QuadMesh& surface, const WeaveOptions& opts) {
     }
   }
   if (!res.complete) {
+    // the budgets that stopped work, each with its size (the caller adds what to change)
+    if (wp->out_of_moves())
+      res.budget_stop += fmt::format("the move budget ran out ({} moves{})\n", wp->max_moves(),
+                                     opts.max_moves ? ", WeaveOptions::max_moves" : "");
+    if (wp->out_of_time() || closure_out_of_time)
+      res.budget_stop += fmt::format("the time budget ran out ({:.1f} s{})\n", opts.max_seconds,
+                                     wp->out_of_time() ? ", during the moves" : ", during the closure");
+    if (wp->closure_budget_hits())
+      res.budget_stop += fmt::format("{} closure search{} of the moves stopped at {} blind-chord attempts\n",
+                                     wp->closure_budget_hits(), wp->closure_budget_hits() == 1 ? "" : "es",
+                                     opts.closure_budget);
+    if (closure_budget_hits)
+      res.budget_stop += fmt::format("{} cavit{} left open when the constructive closure's search ran out of its "
+                                     "budget ({} surfaces per cavity)\n",
+                                     closure_budget_hits, closure_budget_hits == 1 ? "y was" : "ies were",
+                                     opts.closure_cavity_budget);
     res.report = w.stall_report() + fc.report;
     log::warn("weave", "{}", res.report);
   }

@@ -70,6 +70,9 @@ Weaver::Weaver(const QuadMesh& surface, const WeaveOptions& opts) : surface_(sur
     double h = std::sqrt(area / std::max<double>(1.0, static_cast<double>(surface.num_quads())));
     double est = h > 0 ? std::abs(vol) / (h * h * h) : 0.0;
     max_moves_ = std::min<std::size_t>(50 * surface.num_quads() + 1000, static_cast<std::size_t>(8.0 * est) + 1000);
+    if (opts.move_budget_scale != 1.0)
+      max_moves_ = std::max<std::size_t>(
+          1, static_cast<std::size_t>(std::min(opts.move_budget_scale * static_cast<double>(max_moves_), 1e15)));
     // capacity for the expected weave (flat arrays, no reallocation in the hot path on blocks)
     const std::size_t n = std::min<std::size_t>(static_cast<std::size_t>(1.05 * est) + 16, max_moves_);
     F.hexes.reserve(n);
@@ -636,18 +639,28 @@ void Weaver::finish_move() {
     if (front_.nodes[v].alive) enqueue(v);
 }
 
+bool Weaver::check_clock() {
+  if (out_of_time_) return true;
+  if (opts_.max_seconds > 0 && clock_.seconds() >= opts_.max_seconds) {
+    out_of_time_ = true;
+    log::info("weave", "{}{}weave: time budget of {:.1f} s ran out after {} moves, {} faces on the front",
+              phases::context(), phases::context().empty() ? "" : ": ", opts_.max_seconds, moves_, front_.front_faces);
+    return true;
+  }
+  if (progress_.due())
+    progress_.say(fmt::format("{} moves ({} rejected), {} hexes, {} faces on the front", moves_, rejected_,
+                              front_.hexes.size(), front_.front_faces));
+  return false;
+}
+
 void Weaver::advance(std::size_t limit) {
   Front& F = front_;
   U v;
   const std::size_t stop = std::min(max_moves_, moves_ + limit);
   std::size_t polls = 0;
-  while (moves_ < stop && pop(v)) {
-    if ((++polls & 0xfff) == 0 && clock_.seconds() >= next_progress_) {
-      // long work says how far it is, every few seconds
-      log::info("weave", "weave: {} moves ({} rejected), {} hexes, {} faces on the front, {:.0f} s", moves_, rejected_,
-                F.hexes.size(), F.front_faces, clock_.seconds());
-      next_progress_ = clock_.seconds() + 5.0;
-    }
+  while (moves_ < stop && !out_of_time_ && pop(v)) {
+    // the time budget and the progress line: a clock read every 64 candidates (the first one too)
+    if ((polls++ & 0x3f) == 0 && check_clock()) break;
     std::array<U, 3> fan;
     if (!F.nodes[v].alive || !find_fan3(v, fan)) continue;
     U l = queue_level(fan);
@@ -680,9 +693,9 @@ void Weaver::run() {
   // the boundary, meet out of step; layer order keeps the woven region a staircase (every crossing closes a
   // minimal cell), which on mapped blocks gives the structured grid.
   Front& F = front_;
-  while (F.front_faces > 0 && moves_ < max_moves_) {
+  while (F.front_faces > 0 && moves_ < max_moves_ && !check_clock()) {
     advance(max_moves_);
-    if (F.front_faces == 0 || moves_ >= max_moves_) break;
+    if (F.front_faces == 0 || moves_ >= max_moves_ || out_of_time_) break;
     if (reseed()) continue;
     if (opts_.geometric_sheet_merges && sheet_merge_pass()) continue;
     if (opts_.allow_blind_chords && blind_chord_pass()) continue;
@@ -698,11 +711,19 @@ std::string Weaver::stall_report() const {
   if (moves_ >= max_moves_)
     out += max_moves_given_
                ? fmt::format("  the move budget ran out ({} moves, WeaveOptions::max_moves)\n", max_moves_)
-               : fmt::format("  the move budget ran out ({} moves: 8 x the hexes the enclosed volume holds at the mean "
-                             "quad size, or 50 x the quads): the weave was not closing; a coarser or structured "
+               : fmt::format("  the move budget ran out ({} moves: {}8 x the hexes the enclosed volume holds at the "
+                             "mean quad size, or 50 x the quads): the weave was not closing; a coarser or structured "
                              "surface mesh (scheme map/circle/hole), a sweep, or the fill ('set fill on') meshes such "
                              "a volume\n",
-                             max_moves_);
+                             max_moves_,
+                             opts_.move_budget_scale != 1.0 ? fmt::format("{} x ", opts_.move_budget_scale) : "");
+  if (out_of_time_)
+    out += fmt::format("  the time budget ran out ({:.1f} s, WeaveOptions::max_seconds) after {} moves\n",
+                       opts_.max_seconds, moves_);
+  if (closure_budget_hits_)
+    out += fmt::format("  {} closure search{} stopped at the budget of {} blind-chord attempts "
+                       "(WeaveOptions::closure_budget)\n",
+                       closure_budget_hits_, closure_budget_hits_ == 1 ? "" : "es", opts_.closure_budget);
   std::vector<U> sheets;
   std::size_t listed = 0;
   for (U f = 0; f < F.faces.size(); ++f) {

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "front.hpp"
+#include "hexloom/core/phases.hpp"
 #include "hexloom/core/timer.hpp"
 #include "hexloom/mesh/quad_mesh.hpp"
 #include "hexloom/weave/weave.hpp"
@@ -26,6 +27,12 @@ class Weaver {
   [[nodiscard]] std::size_t rejected() const { return rejected_; }
   [[nodiscard]] std::size_t closures() const { return closures_; }
   [[nodiscard]] std::size_t relaxed_seeds() const { return relaxed_seeds_; }
+  /// Budgets that ran out: the move budget, the time budget (WeaveOptions::max_seconds), and how many closure
+  /// searches stopped at closure_budget.
+  [[nodiscard]] bool out_of_moves() const { return moves_ >= max_moves_; }
+  [[nodiscard]] std::size_t max_moves() const { return max_moves_; }
+  [[nodiscard]] bool out_of_time() const { return out_of_time_; }
+  [[nodiscard]] std::size_t closure_budget_hits() const { return closure_budget_hits_; }
   /// Human-readable description of the unwoven front.
   [[nodiscard]] std::string stall_report() const;
 
@@ -94,8 +101,12 @@ class Weaver {
   std::size_t relaxed_seeds_ = 0;
   std::size_t moves_ = 0, rejected_ = 0, max_moves_ = 0, budget_ = 0, closures_ = 0;
   bool max_moves_given_ = false;  ///< WeaveOptions::max_moves set (else the runaway guard from the volume)
-  Timer clock_;                   ///< since the start, for the progress line
-  double next_progress_ = 5.0;    ///< seconds at which the next progress line is due
+  Timer clock_;                   ///< since the start, for the time budget
+  phases::Progress progress_{"weave"};
+  bool out_of_time_ = false;      ///< WeaveOptions::max_seconds ran out: no more moves
+  std::size_t closure_budget_hits_ = 0;
+  /// Whether the time budget has run out (reads the clock; sets out_of_time_), and the progress line when due.
+  bool check_clock();
 };
 
 }  // namespace hexloom::weave::detail

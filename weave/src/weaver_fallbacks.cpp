@@ -97,6 +97,7 @@ bool Weaver::blind_chord_pass() {
       ++closures_;
       return true;
     }
+    if (budget_ == 0) ++closure_budget_hits_;
   }
   return false;
 }
@@ -109,7 +110,7 @@ bool Weaver::closure_search(int depth) {
   if (depth == 0) return false;
   const std::size_t before = F.front_faces;
   for (const GlueCand& c : glue_candidates(360.0)) {
-    if (budget_ == 0) return false;
+    if (budget_ == 0 || check_clock()) return false;
     --budget_;
     const std::size_t moves0 = moves_, rejected0 = rejected_;
     F.begin();

@@ -45,4 +45,39 @@ double peak_rss_mb();
 /// The CPU seconds the process (all its threads) has used so far.
 double process_cpu_seconds();
 
+/// What the pipeline works on in this thread ("volume 3"), named by progress lines and budget messages; empty
+/// outside a Context.
+const std::string& context();
+/// Sets context() for this thread from construction to destruction (the previous one comes back).
+class Context {
+ public:
+  explicit Context(std::string label);
+  ~Context();
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
+
+ private:
+  std::string previous_;
+};
+
+/// Seconds between two progress lines (default 5; 0: a line at every due() check, for tests).
+void set_progress_interval(double seconds);
+double progress_interval();
+
+/// Progress lines of one long phase: the caller checks due() now and then (it reads a clock) and, when it is,
+/// says how far it is; the line names the context and the phase: "volume 3: weave: 120000 moves ... (12 s)".
+class Progress {
+ public:
+  explicit Progress(const char* phase);
+  [[nodiscard]] bool due() const { return timer_.seconds() >= next_; }
+  /// Log one line (channel "progress", level info) and schedule the next one.
+  void say(const std::string& how_far);
+  [[nodiscard]] double seconds() const { return timer_.seconds(); }
+
+ private:
+  const char* phase_;
+  Timer timer_;
+  double next_;
+};
+
 }  // namespace hexloom::phases

@@ -49,6 +49,10 @@ struct UntangleOptions {
   /// Gauss-Seidel alone stalls on coupled defects such as fans of thin hexes around an edge of high valence.
   bool global = true;
   int global_rings = 3;
+  double global_work_budget = 4e7;  ///< corner evaluations per global region (about 1 s on the reference machine)
+  /// Time budget of the whole untangle() call, seconds (0: none): no pass starts after it; SmoothResult::budget_hit
+  /// then says it stopped early (the hexes still inverted are left to the caller).
+  double max_seconds = 0;
 };
 
 /// Shape improvement of an untangled mesh (barrier: never inverts a valid corner).
@@ -82,6 +86,7 @@ struct SmoothResult {
   double energy_before = 0, energy_after = 0;           ///< objective (smoothers only)
   double seconds = 0;
   bool success = false;           ///< untangle: no inverted hex left; smoothers: valid and converged/finished
+  bool budget_hit = false;        ///< untangle: stopped by UntangleOptions::max_seconds
 };
 
 }  // namespace hexloom::primal

@@ -56,6 +56,21 @@ struct FillPolicy {
   fill::FillOptions options;
 };
 
+/// Budgets of the long phases of a volume, as factors of their defaults (journal: `set budget weave|closure|untangle
+/// <factor>`). Each scales with the input, and when one runs out its phase stops with a message naming the volume,
+/// what ran out and this setting; the volume then goes on as after any stall or failed untangling (the fill, or
+/// the error).
+struct Budgets {
+  /// The weave: moves (the runaway guard, WeaveOptions::max_moves) and seconds (20 s + 2 ms per surface quad,
+  /// at least 1 s; WeaveOptions::max_seconds) for the moves, the closure searches and the constructive closure.
+  double weave = 1.0;
+  /// The closure searches: blind-chord attempts of a stalled front (WeaveOptions::closure_budget) and surfaces per
+  /// cavity of the constructive closure (closure_cavity_budget); at least 1 each.
+  double closure = 1.0;
+  /// The untangler after placement: seconds (10 s + 0.1 ms per hex) and the global phase's work.
+  double untangle = 1.0;
+};
+
 /// A line for the user, in the order it was made.
 struct Message {
   log::Level level = log::Level::Info;
@@ -68,6 +83,7 @@ struct Options {
   weave::WeaveOptions weave;
   RetryPolicy retry;
   FillPolicy fill;
+  Budgets budgets;
   /// Keep a volume mesh with inverted hexes (reported as an error message) instead of failing the volume.
   bool keep_invalid_mesh = false;
   /// Fill VolumeResult::hexes, boundary and nodes (off: the hexes are only stored in the ModelMesh).

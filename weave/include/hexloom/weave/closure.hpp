@@ -30,6 +30,7 @@ using CavityHex = std::array<std::uint32_t, 8>;  ///< Exodus HEX8 order
 struct CavityFillOptions {
   std::size_t max_quads = 2000;  ///< larger cavities are not attempted
   std::size_t budget = 20000;    ///< surfaces expanded by the search before giving up
+  double max_seconds = 0;        ///< time budget of the whole fill_cavity call (0: none)
   bool growing_moves = true;     ///< also glue hexes on one face or two faces (the surface grows)
   bool seams = true;             ///< also fold two adjacent faces of glued hexes onto each other (a seam)
   bool pillow_fallback = true;   ///< when no fill is found (budget / 8), pillow the cavity and fill the copy
@@ -57,6 +58,7 @@ struct CavityFill {
   std::size_t seams = 0;           ///< seams on the way (each folds two faces of glued hexes together)
   std::size_t surfaces_examined = 0;
   std::string reason;              ///< why it failed (empty when closed)
+  bool budget_exhausted = false;   ///< a search stopped at its budget of surfaces or of seconds
 };
 
 /// Extra acceptance test of a complete fill (e.g. against the hexes around the cavity); a rejected fill makes

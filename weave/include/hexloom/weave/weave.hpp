@@ -23,6 +23,11 @@ struct WeaveOptions {
   /// Upper bound on applied moves (0: the smaller of 50 x quads and 8 x the hex count suggested by the enclosed
   /// volume at the mean quad size, plus 1000): stops a weave that runs away without closing.
   std::size_t max_moves = 0;
+  /// With max_moves 0: the move budget is this times the runaway guard's (at least one move).
+  double move_budget_scale = 1.0;
+  /// Time budget of the whole weave (moves, closure searches, constructive closure and its retries), seconds; 0:
+  /// none. When it runs out the weave stops where it is, as a stall (WeaveResult::budget_stop says so).
+  double max_seconds = 0;
   /// Reject a move after which a hex meets another in anything but one node, an edge or a face of both (such
   /// contacts have no valid embedding: one of the two hexes is inverted whatever the node positions).
   bool check_hex_contacts = true;
@@ -121,6 +126,9 @@ struct WeaveResult {
   std::string report;  ///< on stall: the unwoven front (faces, whiskers, sheets involved), human readable
   Stc stc;             ///< final STC (WeaveOptions::build_stc, or a closure); on a stall its whiskers are the front
   std::size_t front_faces = 0;  ///< faces left on the front (0 when complete)
+  /// The budgets that stopped work (one line each, with their size: the moves, the time, the closure searches);
+  /// empty when none ran out.
+  std::string budget_stop;
 };
 
 /// One line per statistic, "name value", in the order of WeaveStats (for `list weave`).
