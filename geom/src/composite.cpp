@@ -108,8 +108,20 @@ std::vector<std::vector<CurveUse>> Model::Impl::collapse_loops(std::vector<std::
                          return c.curve == u.curve;
                        }) - cc.chain.begin());
       const bool fwd = u.forward == cc.chain[j].forward;
+      // the whole chain must follow, in order (a member face inside a composite surface may hold only part of it)
+      const size_t m = cc.chain.size();
+      bool whole = (fwd ? j == 0 : j + 1 == m) && i + m <= n;
+      for (size_t k = 0; whole && k < m; ++k) {
+        const CurveUse& want = fwd ? cc.chain[k] : cc.chain[m - 1 - k];
+        whole = loop[i + k].curve == want.curve && (loop[i + k].forward == want.forward) == fwd;
+      }
+      if (!whole) {
+        out.push_back(u);
+        ++i;
+        continue;
+      }
       out.push_back({it->second, fwd});
-      i += cc.chain.size();
+      i += m;
     }
     loop = std::move(out);
   }

@@ -54,6 +54,19 @@ std::string box(const BBox& b) {
   return fmt::format("bounding box ({:.6g}, {:.6g}, {:.6g}) to ({:.6g}, {:.6g}, {:.6g})", b.lo.x, b.lo.y, b.lo.z,
                      b.hi.x, b.hi.y, b.hi.z);
 }
+/// Centroid of a surface; a composite's is the area-weighted mean of its members'.
+Vec3 surface_centroid(const Model& m, int id) {
+  auto mem = composite_members(m, EntityType::Surface, id);
+  if (mem.empty()) return shape_centroid(m.impl().face(id));
+  Vec3 c;
+  double a = 0;
+  for (int s : mem) {
+    const double w = m.surface_area(s);
+    c += shape_centroid(m.impl().face(s)) * w;
+    a += w;
+  }
+  return c / a;
+}
 }  // namespace
 
 int Model::count(EntityType t) const { return static_cast<int>(ids(t).size()); }
@@ -218,7 +231,7 @@ std::string Model::describe(EntityType t, int id) const {
       os << "  type: " << kind_name(surface_kind(id)) << (surface_u_periodic(id) || surface_v_periodic(id) ? " (periodic)" : "") << "\n";
       os << fmt::format("  area: {:.10g}\n", surface_area(id));
       { Projection ip = surface_interior_point(id);
-        os << "  centroid: " << pt(shape_centroid(impl_->face(id)), bbox(t, id).diagonal()) << "  normal: " << pt(surface_normal(id, ip.u, ip.v), 1) << "\n"; }
+        os << "  centroid: " << pt(surface_centroid(*this, id), bbox(t, id).diagonal()) << "  normal: " << pt(surface_normal(id, ip.u, ip.v), 1) << "\n"; }
       os << "  " << box(bbox(t, id)) << "\n";
       auto vs = surface_volumes(id);
       os << "  volumes: " << join(vs) << (vs.size() > 1 ? " (merged)" : "") << "\n";
@@ -276,7 +289,7 @@ std::string Model::summary(EntityType t, int id) const {
     case EntityType::Surface: {
       Projection ip = surface_interior_point(id);
       return fmt::format("{}  {}  centroid {}  normal {}  area {:.10g}  volumes {}", head, kind_name(surface_kind(id)),
-                         pt(shape_centroid(impl_->face(id)), sc), pt(surface_normal(id, ip.u, ip.v), 1),
+                         pt(surface_centroid(*this, id), sc), pt(surface_normal(id, ip.u, ip.v), 1),
                          surface_area(id), join(owner_volumes(t, id)));
     }
     case EntityType::Curve: {

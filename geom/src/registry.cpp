@@ -701,7 +701,10 @@ std::vector<std::string> check_valid(const Model& model) {
     for (int v : vs)
       if (!m.vols.count(v) || m.vols.at(v).body != b) out.push_back(fmt::format("body {}: bad volume {}", b, v));
   // every loop is a closed chain of curve uses (meshers walk them)
-  for (auto& [s, al] : m.surfaces.aliases) {
+  std::vector<int> loop_surfaces;
+  for (auto& [s, al] : m.surfaces.aliases) loop_surfaces.push_back(s);
+  for (auto& [s, cs] : m.composites.surfaces) loop_surfaces.push_back(s);
+  for (int s : loop_surfaces) {
     auto loops = model.surface_loops(s);
     for (size_t l = 0; l < loops.size(); ++l) {
       const auto& loop = loops[l];

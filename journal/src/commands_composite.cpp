@@ -7,6 +7,7 @@
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
 #include "hexloom/geom/composite.hpp"
+#include "hexloom/io/fe_model.hpp"
 #include "hexloom/surfmesh/composite_auto.hpp"
 #include "registry.hpp"
 
@@ -78,6 +79,90 @@ std::vector<int> composite_before_meshing(Session& s, const std::vector<int>& su
                                     : geom::composite_of(s.model, EntityType::Surface, f));
   keep.erase(0);
   return {keep.begin(), keep.end()};
+}
+
+void resolve_composite_members(Session& s, io::FeModel& fe) {
+  if (geom::composite_ids(s.model, EntityType::Curve).empty() && geom::composite_ids(s.model, EntityType::Surface).empty())
+    return;
+  auto centroid = [&](const Quad& q) {
+    Vec3 c;
+    for (NodeId n : q) c += s.mesh.position(n) * 0.25;
+    return c;
+  };
+  // the quads of composite surface c on member m, the nodes of composite curve c on member m
+  auto member_quads = [&](int c, int m) {
+    std::vector<Quad> out;
+    if (auto it = s.mesh.surface_quads.find(c); it != s.mesh.surface_quads.end())
+      for (const Quad& q : it->second)
+        if (geom::composite_member_at(s.model, EntityType::Surface, c, centroid(q)) == m) out.push_back(q);
+    return out;
+  };
+  auto member_nodes = [&](int c, int m) {
+    std::set<NodeId> out;
+    if (auto it = s.mesh.curve_nodes.find(c); it != s.mesh.curve_nodes.end())
+      for (size_t i = 0; i + 1 < it->second.size(); ++i) {
+        const Vec3 mid = (s.mesh.position(it->second[i]) + s.mesh.position(it->second[i + 1])) * 0.5;
+        if (geom::composite_member_at(s.model, EntityType::Curve, c, mid) == m) {
+          out.insert(it->second[i]);
+          out.insert(it->second[i + 1]);
+        }
+      }
+    return out;
+  };
+  // what set or block, which entity, why
+  auto hidden = [&](const std::string& what, const GeomRef& g) -> int {
+    const EntityType t = g.dim == 0 ? EntityType::Vertex : g.dim == 1 ? EntityType::Curve : EntityType::Surface;
+    if (g.dim < 0 || g.dim > 2) return 0;
+    const int c = geom::composite_of(s.model, t, g.id);
+    if (c == 0) return 0;
+    if (g.dim == 0)
+      throw JournalError(fmt::format("{}: vertex {} is hidden by composite {} and is not a mesh node", what, g.id, c));
+    if (g.dim == 1 && !geom::is_composite(s.model, EntityType::Curve, c))
+      throw JournalError(fmt::format("{}: curve {} is inside composite surface {} and has no mesh", what, g.id, c));
+    if (g.dim == 1 && !s.mesh.is_meshed(GeomRef::curve(c)))
+      throw JournalError(fmt::format("{}: curve {} is in composite curve {}, which is not meshed", what, g.id, c));
+    if (g.dim == 2 && !s.mesh.is_meshed(GeomRef::surface(c)))
+      throw JournalError(fmt::format("{}: surface {} is in composite surface {}, which is not meshed", what, g.id, c));
+    return c;
+  };
+  for (auto& [id, b] : fe.blocks) {
+    std::vector<GeomRef> keep;
+    for (const GeomRef& g : b.entities) {
+      const int c = hidden(fmt::format("block {}", id), g);
+      if (c == 0) keep.push_back(g);
+      else if (g.dim == 2) for (const Quad& q : member_quads(c, g.id)) b.faces.push_back(q);
+      else
+        throw JournalError(fmt::format("block {}: curve {} is in composite curve {}: put curve {} in the block", id,
+                                       g.id, c, c));
+    }
+    b.entities = keep;
+  }
+  for (auto* sets : {&fe.node_sets, &fe.side_sets})
+    for (auto& [id, st] : *sets) {
+      const bool nodes = sets == &fe.node_sets;
+      const std::string what = fmt::format("{} {}", nodes ? "nodeset" : "sideset", id);
+      std::vector<GeomRef> keep;
+      for (const GeomRef& g : st.entities) {
+        const int c = hidden(what, g);
+        if (c == 0) {
+          keep.push_back(g);
+        } else if (g.dim == 2) {
+          for (const Quad& q : member_quads(c, g.id)) {
+            if (!nodes) st.faces.push_back(q);
+            else
+              for (NodeId n : q)
+                if (std::find(st.nodes.begin(), st.nodes.end(), n) == st.nodes.end()) st.nodes.push_back(n);
+          }
+        } else if (nodes) {
+          for (NodeId n : member_nodes(c, g.id))
+            if (std::find(st.nodes.begin(), st.nodes.end(), n) == st.nodes.end()) st.nodes.push_back(n);
+        } else {
+          throw JournalError(fmt::format("{}: curve {} is in composite curve {}: put curve {} in the side set", what,
+                                         g.id, c, c));
+        }
+      }
+      st.entities = keep;
+    }
 }
 
 void register_composite_commands(std::vector<CommandDef>& t) {

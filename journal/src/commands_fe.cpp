@@ -181,6 +181,7 @@ void export_mesh(Session& s, Args& a, const char* cmd) {
     return;
   }
   io::FeModel fe = s.fe;
+  resolve_composite_members(s, fe);
   if (!only_blocks.empty()) {
     std::map<int, io::BlockDef> keep;
     for (int b : only_blocks) {

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "hexloom/journal/session.hpp"
+#include "hexloom/io/fe_model.hpp"
 
 namespace hexloom::journal::detail {
 void register_core_commands(std::vector<CommandDef>& t);
@@ -20,6 +21,10 @@ void register_composite_commands(std::vector<CommandDef>& t);
 /// Before surfaces are meshed: refuse members of composites, run the automatic composite pass (unless `set composite
 /// auto off`) and print its lines. @return the surfaces to mesh (composites in place of the members they took).
 std::vector<int> composite_before_meshing(Session& s, const std::vector<int>& surfaces);
+/// Blocks and sets that name members of composites (hidden in the topology, not meshed themselves) get the mesh
+/// entities of the composite that lie on the member, one by one (faces, nodes). Throws naming the set and the
+/// entity where that is not possible (a member curve in a side set or block, a hidden vertex or inner curve).
+void resolve_composite_members(Session& s, io::FeModel& fe);
 /// Volumes of an entity list (bodies expand to their volumes); other types are an error naming `cmd`.
 std::vector<int> volumes_of(Session& s, const EntityList& e, const std::string& cmd);
 /// Refuse to change meshed geometry: the mesh would no longer match it.

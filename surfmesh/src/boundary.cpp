@@ -11,7 +11,7 @@
 namespace hexloom::surfmesh::detail {
 
 Vec2 use_point(const geom::Model& model, const SurfaceDomain& dom, int surface, const DomainUse& u, double t) {
-  if (dom.planar() || dom.sphere()) return dom.to2d(model.curve_point(u.curve, t));
+  if (dom.planar() || dom.sphere() || dom.projected()) return dom.to2d(model.curve_point(u.curve, t));
   auto uv = model.curve_uv_on_surface(u.curve, surface, t, u.side);
   return dom.uv_to2d(uv[0], uv[1]) + u.shift;
 }
@@ -275,7 +275,7 @@ std::vector<BoundaryLoop> boundary_loops(const geom::Model& model, const ModelMe
       int v0 = u.forward ? cv[0] : cv[1];
       L.use_start.push_back(L.nodes.size());
       std::vector<Vec2> pts;
-      if (!dom.planar() && !dom.sphere()) pts = use_polyline(model, dom, surface, u, t);
+      if (!dom.planar() && !dom.sphere() && !dom.projected()) pts = use_polyline(model, dom, surface, u, t);
       for (std::size_t i = 0; i + 1 < cn.size(); ++i) {
         L.nodes.push_back(cn[i]);
         L.uv.push_back(pts.empty() ? dom.to2d(mesh.position(cn[i])) : pts[i]);

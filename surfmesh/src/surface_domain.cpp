@@ -3,9 +3,15 @@
 #include <algorithm>
 #include <numbers>
 
+#include "hexloom/geom/composite.hpp"
+
 namespace hexloom::surfmesh::detail {
 
 SurfaceDomain::SurfaceDomain(const geom::Model& model, int surface) : model_(&model), surface_(surface) {
+  if (geom::is_composite(model, geom::EntityType::Surface, surface) && !geom::composite_planar(model, surface)) {
+    init_projected();
+    return;
+  }
   const geom::UVBox b = model.surface_uv_bounds(surface);
   const double uc = 0.5 * (b.u0 + b.u1), vc = 0.5 * (b.v0 + b.v1);
   const double du = 1e-4 * std::max(1e-9, b.u1 - b.u0), dv = 1e-4 * std::max(1e-9, b.v1 - b.v0);
@@ -131,7 +137,7 @@ Vec2 SurfaceDomain::to2d(const Vec3& p) const {
     if (l < 1e-15) return {0, 0};
     return {rho * x / l, rho * y / l};
   }
-  if (planar_) {
+  if (planar_ || projected_) {
     Vec3 d = p - origin_;
     return {hexloom::dot(d, e1_), hexloom::dot(d, e2_)};
   }
@@ -155,7 +161,7 @@ Vec2 SurfaceDomain::to2d_near(const Vec3& p, Vec2 near) const {
 }
 
 Vec2 SurfaceDomain::uv_to2d(double u, double v) const {
-  if (planar_ || sphere_) return to2d(model_->surface_point(surface_, u, v));
+  if (planar_ || sphere_ || projected_) return to2d(model_->surface_point(surface_, u, v));
   if (cone_) {
     const double twopi = 2 * std::numbers::pi;
     // parameters wrapped by a period (projections); the seam sides u_mid -+ pi stay where they are
@@ -177,6 +183,7 @@ Vec3 SurfaceDomain::to3d(Vec2 q) const {
     return origin_ + dir * radius_;
   }
   if (planar_) return origin_ + e1_ * q.x + e2_ * q.y;
+  if (projected_) return projected_to3d(q);
   if (cone_) {
     if (q.x * q.x + q.y * q.y == 0) return apex_;
     auto uv = cone_uv(q);
@@ -187,6 +194,7 @@ Vec3 SurfaceDomain::to3d(Vec2 q) const {
 
 Vec3 SurfaceDomain::normal(Vec2 q) const {
   if (planar_) return n_;
+  if (projected_) return geom::composite_normal_at(*model_, surface_, to3d(q));
   if (sphere_) return normalized(to3d(q) - origin_) * static_cast<double>(sense_);
   if (cone_) {
     // the normal is undefined at the apex: take it a little way down the generator

@@ -47,6 +47,9 @@ class SurfaceDomain {
   SurfaceDomain(const geom::Model& model, int surface);
   [[nodiscard]] int surface() const { return surface_; }
   [[nodiscard]] bool planar() const { return planar_; }
+  /// Composite surface whose members are not in one plane (geom/composite.hpp): meshed projected to its mean
+  /// plane; 2-D = the projection, 3-D = the point of the members that projects there (surfmesh/src/composite_domain.cpp).
+  [[nodiscard]] bool projected() const { return projected_; }
   /// Sphere mode: 2-D coordinates come from 3-D points (no pcurves), seams are not boundaries.
   [[nodiscard]] bool sphere() const { return sphere_; }
   [[nodiscard]] bool closed_sphere() const { return closed_sphere_; }
@@ -89,7 +92,9 @@ class SurfaceDomain {
  private:
   const geom::Model* model_;
   int surface_;
-  bool planar_ = false, sphere_ = false, closed_sphere_ = false, stereographic_ = false;
+  bool planar_ = false, sphere_ = false, closed_sphere_ = false, stereographic_ = false, projected_ = false;
+  void init_projected();
+  [[nodiscard]] Vec3 projected_to3d(Vec2 q) const;
   double radius_ = 0;
   int sense_ = 1;
   Vec3 origin_, e1_, e2_, n_;
