@@ -413,6 +413,8 @@ int composite_surfaces(Model& model, const std::vector<int>& in) {
   // mean normal, planarity, fold check
   Vec3 mean;
   std::vector<std::pair<int, Vec3>> normals;
+  double total_area = 0;
+  for (int s : ids) total_area += model.surface_area(s);
   for (int s : ids) {
     const TopoDS_Face& f = m.face(s);
     const double a = model.surface_area(s);
@@ -424,8 +426,10 @@ int composite_surfaces(Model& model, const std::vector<int>& in) {
   }
   if (norm(mean) < 1e-12) throw GeometryError(fmt::format("{}: the surfaces have no common direction", cmd));
   cs.normal = normalized(mean);
+  // a member may stand edge-on to the mean plane (the step face of two bricks united with a small offset) when it
+  // is small: below 2 % of the patch's area its shadow in the plane is a thin strip the lift crosses
   for (const auto& [s, n] : normals)
-    if (dot(n, cs.normal) < std::cos(80.0 * M_PI / 180.0))
+    if (dot(n, cs.normal) < std::cos(80.0 * M_PI / 180.0) && model.surface_area(s) > 0.02 * total_area)
       throw GeometryError(fmt::format("{}: surface {} turns {:.0f} degrees away from the patch's mean normal: the "
                                       "patch cannot be meshed as one face (it folds when projected to a plane)",
                                       cmd, s, std::acos(std::clamp(dot(n, cs.normal), -1.0, 1.0)) * 180 / M_PI));

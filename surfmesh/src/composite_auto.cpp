@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <fmt/format.h>
+#include <array>
+#include <map>
 #include <set>
 
 #include "hexloom/core/error.hpp"
@@ -65,16 +67,17 @@ std::vector<AutoComposite> auto_composite(geom::Model& model, const ModelMesh& m
       if (!model.exists(EntityType::Surface, s) || !unmeshed_surface(s)) continue;
       const std::vector<int> cs = model.surface_curves(s);
       if (cs.empty()) continue;
-      double perimeter = 0, hsum = 0;
+      double perimeter = 0, longest = 0;
       for (int c : cs) {
-        perimeter += model.curve_length(c);
-        hsum += curve_size(model, mesh, specs, c);
+        const double l = model.curve_length(c);
+        perimeter += l;
+        longest = std::max(longest, l);
       }
       const double width = 2 * model.surface_area(s) / std::max(1e-300, perimeter);
-      // the size: the longest curves' (a sliver's short ends would pull the mean down)
+      if (width >= fraction * longest) continue;  // a curve's size is at most its length: cheap test first
+      // the size: the largest its curves ask for (a sliver's short ends would pull a mean down)
       double h = 0;
       for (int c : cs) h = std::max(h, curve_size(model, mesh, specs, c));
-      (void)hsum;
       if (width >= fraction * h) continue;
       // neighbours across curves, longest shared curve first
       std::vector<std::pair<double, int>> nb;
@@ -82,15 +85,43 @@ std::vector<AutoComposite> auto_composite(geom::Model& model, const ModelMesh& m
         for (int n : model.curve_surfaces(c))
           if (n != s && unmeshed_surface(n) && model.surface_volumes(n) == model.surface_volumes(s))
             nb.push_back({-model.curve_length(c), n});
+      if (nb.empty()) continue;
       std::sort(nb.begin(), nb.end());
-      for (const auto& [negl, n] : nb) {
+      auto normal_of = [&](int f) {
+        const geom::Projection ip = model.surface_interior_point(f);
+        return model.surface_normal(f, ip.u, ip.v);
+      };
+      const Vec3 ns = normal_of(s);
+      // the neighbours across all its long sides first when they continue each other (a step face between two
+      // parallel faces joins both, so that the short curves at its ends end up inside one chain), then each
+      // neighbour alone, the smoothest continuation first (the largest normal . normal), then the longest side
+      std::vector<std::vector<int>> groups;
+      {
+        std::vector<int> all;
+        for (const auto& [negl, n] : nb)
+          if (-negl >= 0.5 * -nb.front().first && std::find(all.begin(), all.end(), n) == all.end()) all.push_back(n);
+        bool parallel = all.size() > 1;
+        for (size_t i = 0; parallel && i < all.size(); ++i)
+          for (size_t j = i + 1; parallel && j < all.size(); ++j) parallel = dot(normal_of(all[i]), normal_of(all[j])) > 0.9;
+        if (parallel) groups.push_back(all);
+        std::vector<std::pair<std::pair<double, double>, int>> single;
+        for (const auto& [negl, n] : nb) single.push_back({{-dot(ns, normal_of(n)), negl}, n});
+        std::sort(single.begin(), single.end());
+        for (const auto& [key, n] : single)
+          if (std::none_of(groups.begin(), groups.end(), [&](auto& g) { return g.size() == 1 && g[0] == n; }))
+            groups.push_back({n});
+      }
+      for (const std::vector<int>& group : groups) {
         std::vector<int> members = flat_surface(model, s);
-        for (int m : flat_surface(model, n)) members.push_back(m);
+        for (int n : group)
+          for (int m : flat_surface(model, n)) members.push_back(m);
         std::sort(members.begin(), members.end());
         members.erase(std::unique(members.begin(), members.end()), members.end());
         // composites being merged go away first; put them back if geom refuses the union
         std::vector<int> dropped;
-        for (int x : {s, n})
+        std::vector<int> touched = group;
+        touched.push_back(s);
+        for (int x : touched)
           if (geom::is_composite(model, EntityType::Surface, x)) dropped.push_back(x);
         std::vector<std::vector<int>> old_members;
         for (int x : dropped) {
@@ -108,9 +139,7 @@ std::vector<AutoComposite> auto_composite(geom::Model& model, const ModelMesh& m
         a.message = fmt::format("composite surface {} from surfaces {} (surface {} is {:.3g} wide, size {:.3g})", id,
                                 ids_text(members), s, width, h);
         made.push_back(a);
-        for (int x : dropped) surfaces.erase(x);
-        surfaces.erase(s);
-        surfaces.erase(n);
+        for (int x : touched) surfaces.erase(x);
         surfaces.insert(id);
         again = true;
         break;
@@ -121,15 +150,34 @@ std::vector<AutoComposite> auto_composite(geom::Model& model, const ModelMesh& m
   // 2. short curves
   for (bool again = true; again;) {
     again = false;
+    // the curves at each vertex, from the loops of the surfaces (a cheap stand-in for Model::vertex_curves, which
+    // maps the whole solid; geom checks every composite exactly)
     std::set<int> curves;
-    for (int s : surfaces)
-      if (model.exists(EntityType::Surface, s) && unmeshed_surface(s))
-        for (int c : model.surface_curves(s)) curves.insert(c);
+    std::map<int, std::set<int>> at;
+    std::map<int, double> length;
+    std::map<int, std::array<int, 2>> ends;
+    for (int s : surfaces) {
+      if (!model.exists(EntityType::Surface, s)) continue;
+      for (const auto& loop : model.surface_loops(s))
+        for (const geom::CurveUse& u : loop) {
+          if (!length.count(u.curve)) {
+            length[u.curve] = model.curve_length(u.curve);
+            ends[u.curve] = model.curve_vertices(u.curve);
+          }
+          for (int v : ends[u.curve]) at[v].insert(u.curve);
+          if (unmeshed_surface(s)) curves.insert(u.curve);
+        }
+    }
     for (int c : curves) {
-      if (!unmeshed_curve(c) || model.curve_is_closed(c)) continue;
-      const double len = model.curve_length(c);
+      if (ends[c][0] == ends[c][1]) continue;
+      const double len = length[c];
+      bool candidate = false;  // shorter than fraction times a neighbour's length (a size is at most a length)
+      for (int v : ends[c])
+        for (int d : at[v]) candidate = candidate || (d != c && len < fraction * length[d]);
+      if (!candidate || !unmeshed_curve(c)) continue;
       std::vector<std::pair<double, int>> nb;  // (-size, neighbour)
-      for (int v : model.curve_vertices(c)) {
+      for (int v : ends[c]) {
+        if (at[v].size() > 2) continue;
         const std::vector<int> vc = model.vertex_curves(v);
         if (vc.size() != 2) continue;
         const int d = vc[0] == c ? vc[1] : vc[0];
@@ -139,14 +187,22 @@ std::vector<AutoComposite> auto_composite(geom::Model& model, const ModelMesh& m
       }
       if (nb.empty()) continue;
       std::sort(nb.begin(), nb.end());
-      for (const auto& [negh, d] : nb) {
-        const double h = std::max(-negh, len / std::max(1.0, curve_target(model, mesh, specs, c).target));
+      // both neighbours first (the short curve then lies inside the chain, not at an end where its direction would
+      // make the chain's end look like a corner), then the one asking for the larger size
+      std::vector<std::pair<double, std::vector<int>>> groups;  // (size, neighbours)
+      if (nb.size() == 2 && nb[0].second != nb[1].second) groups.push_back({-nb[0].first, {nb[0].second, nb[1].second}});
+      for (const auto& [negh, d] : nb) groups.push_back({-negh, {d}});
+      for (const auto& [hn, group] : groups) {
+        const double h = std::max(hn, len / std::max(1.0, curve_target(model, mesh, specs, c).target));
         if (len >= fraction * h) continue;
         std::vector<int> members = flat(model, c);
-        for (int m : flat(model, d)) members.push_back(m);
+        for (int d : group)
+          for (int m : flat(model, d)) members.push_back(m);
         std::vector<std::vector<int>> old_members;
         std::vector<int> dropped;
-        for (int x : {c, d})
+        std::vector<int> touched = group;
+        touched.push_back(c);
+        for (int x : touched)
           if (geom::is_composite(model, EntityType::Curve, x)) dropped.push_back(x);
         for (int x : dropped) {
           old_members.push_back(geom::composite_members(model, EntityType::Curve, x));

@@ -194,7 +194,10 @@ Vec3 SurfaceDomain::to3d(Vec2 q) const {
 
 Vec3 SurfaceDomain::normal(Vec2 q) const {
   if (planar_) return n_;
-  if (projected_) return geom::composite_normal_at(*model_, surface_, to3d(q));
+  if (projected_) {  // the closest member's normal, or the mean one where that member stands edge-on
+    const Vec3 m = geom::composite_normal_at(*model_, surface_, to3d(q));
+    return hexloom::dot(m, n_) < std::cos(80.0 * std::numbers::pi / 180.0) ? n_ : m;
+  }
   if (sphere_) return normalized(to3d(q) - origin_) * static_cast<double>(sense_);
   if (cone_) {
     // the normal is undefined at the apex: take it a little way down the generator

@@ -349,3 +349,62 @@ TEST(CompositeCommands, AutoPassCompositesASliverFaceAndItsShortCurves) {
   EXPECT_NEAR(edge[0], 0.01, 1e-9);  // the strip is one row of 0.01-wide quads without the pass
   EXPECT_NEAR(edge[1], 0.1, 1e-9);
 }
+
+TEST(CompositeCommands, AutoPassAbsorbsASmallChamferSoTheTopFaceIsNotForcedIntoAPoorCorner) {
+  Quiet q;
+  double sj[2], edge[2];
+  for (int on = 0; on < 2; ++on) {
+    Session s;
+    if (!on) s.execute_line("set composite auto off");
+    s.execute_line("brick x 1");
+    const int c = curve_at(s.model, {0.5, 0.5, 0});  // a vertical edge
+    ASSERT_GT(c, 0);
+    s.execute_line("tweak curve " + std::to_string(c) + " chamfer radius 0.01");
+    s.execute_line("volume 1 size 0.1");
+    s.execute_line("mesh surface all");
+    sj[on] = std::min(surfmesh::surface_quality(s.model, s.mesh, 1).min_scaled_jacobian,
+                      surfmesh::surface_quality(s.model, s.mesh, 2).min_scaled_jacobian);
+    double m = 1e300;
+    for (int f : s.model.volume_surfaces(1)) m = std::min(m, min_edge(s, f));
+    edge[on] = m;
+    EXPECT_EQ(s.model.volume_surfaces(1).size(), on ? 6u : 7u);
+    expect_valid(s, 1);
+  }
+  EXPECT_LT(sj[0], 0.75);   // measured 0.707: the 135-degree corners of the chamfer
+  EXPECT_LT(edge[0], 0.02);  // the 0.0141-wide chamfer face
+  EXPECT_GE(sj[1], 0.9);    // measured 0.995
+  EXPECT_GT(edge[1], 0.05);
+}
+
+TEST(CompositeCommands, AutoPassHealsTheStepOfTwoBricksUnitedWithASmallOffset) {
+  Quiet q;
+  double sj[2], edge[2];
+  size_t hexes[2];
+  for (int on = 0; on < 2; ++on) {
+    Session s;
+    if (!on) s.execute_line("set composite auto off");
+    s.execute_line("brick x 1");
+    s.execute_line("brick x 1");
+    s.execute_line("move volume 2 x 1 y 0.001");  // a 1e-3 step on the +y and -y sides
+    s.execute_line("unite volume all");
+    ASSERT_EQ(s.model.count(EntityType::Surface), 10);
+    s.execute_line("volume all size 0.1");
+    s.execute_line("mesh volume all");
+    const int v = s.model.ids(EntityType::Volume).front();
+    sj[on] = 1;
+    double m = 1e300;
+    for (int f : s.model.volume_surfaces(v)) {
+      sj[on] = std::min(sj[on], surfmesh::surface_quality(s.model, s.mesh, f).min_scaled_jacobian);
+      m = std::min(m, min_edge(s, f));
+    }
+    edge[on] = m;
+    hexes[on] = s.mesh.volume_hexes.at(v).size();
+    EXPECT_EQ(s.model.volume_surfaces(v).size(), on ? 6u : 10u);
+    expect_valid(s, v);
+  }
+  EXPECT_NEAR(edge[0], 0.001, 1e-6);  // without the pass: the step is an element edge (submapped top, min SJ 0.87)
+  EXPECT_LT(sj[0], 0.9);
+  EXPECT_GT(edge[1], 0.09);           // with it: one mapped 10 x 10 x 20 box
+  EXPECT_GE(sj[1], 0.99);
+  EXPECT_EQ(hexes[1], 2000u);
+}

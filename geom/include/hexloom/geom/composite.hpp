@@ -25,7 +25,7 @@ int composite_curves(Model& model, const std::vector<int>& curves);
 /// than two surfaces, unknown ids, surfaces already in a composite, periodic faces (seams) and faces with
 /// degenerate edges, surfaces of different volumes, a patch that is not connected through shared curves (or only
 /// touches at a vertex), orientations that disagree, and a patch that cannot be projected to one plane without
-/// folding (normals more than 80 degrees from the mean normal).
+/// folding (normals more than 80 degrees from the mean normal, unless the member is below 2 % of the patch area).
 int composite_surfaces(Model& model, const std::vector<int>& surfaces);
 
 /// `composite delete curve|surface <id>`: the members come back. Throws if the id is not a composite (or a composite
