@@ -27,6 +27,7 @@
 
 #include <algorithm>
 #include <array>
+#include <memory>
 #include <cmath>
 
 namespace hexloom::geom::ids {
@@ -343,65 +344,76 @@ TopoDS_Shape drop_dead_seams(const TopoDS_Shape& piece_in, const TopTools_MapOfS
       out.push_back({e, f1, f2});
     }
   };
+  auto valid_solid = [](const TopoDS_Shape& s) {
+    TopExp_Explorer sx(s, TopAbs_SOLID);
+    return s.IsNull() || !sx.More() || !BRepCheck_Analyzer(sx.Current()).IsValid() ? TopoDS_Shape() : sx.Current();
+  };
+  // the vertices of the dead seams that no pole (degenerate edge) uses: the curves across them are joined
+  auto unify = [&](const TopoDS_Shape& piece, const TopTools_MapOfShape& dead_edges, bool faces) {
+    TopTools_MapOfShape keep, dead_vertices, poles;
+    for (TopExp_Explorer ex(piece, TopAbs_EDGE); ex.More(); ex.Next())
+      if (BRep_Tool::Degenerated(TopoDS::Edge(ex.Current())))
+        for (TopExp_Explorer vx(ex.Current(), TopAbs_VERTEX); vx.More(); vx.Next()) poles.Add(vx.Current());
+    for (TopTools_MapOfShape::Iterator it(dead_edges); it.More(); it.Next())
+      for (TopExp_Explorer vx(it.Value(), TopAbs_VERTEX); vx.More(); vx.Next())
+        if (!poles.Contains(vx.Current())) dead_vertices.Add(vx.Current());
+    for (TopExp_Explorer ex(piece, TopAbs_EDGE); ex.More(); ex.Next())
+      if (!dead_edges.Contains(ex.Current())) keep.Add(ex.Current());
+    for (TopExp_Explorer ex(piece, TopAbs_VERTEX); ex.More(); ex.Next())
+      if (!dead_vertices.Contains(ex.Current())) keep.Add(ex.Current());
+    auto usd = std::make_unique<ShapeUpgrade_UnifySameDomain>(piece, faces, Standard_True, Standard_False);
+    usd->KeepShapes(keep);
+    usd->Build();
+    return usd;
+  };
   std::vector<std::array<TopoDS_Shape, 3>> dead;
   find_dead(piece_in, dead);
   if (dead.empty()) return piece_in;
-  // faces with a pole (spheres): joined directly, one seam at a time
+  TopTools_MapOfShape dead_edges;
+  bool pole = false;
+  for (const auto& d : dead) {
+    dead_edges.Add(d[0]);
+    pole = pole || has_pole(TopoDS::Face(d[1])) || has_pole(TopoDS::Face(d[2]));
+  }
+  // cylinders, tori: ShapeUpgrade_UnifySameDomain joins the faces and the curves across the seam's vertices
+  if (!pole) {
+    auto usd = unify(piece_in, dead_edges, true);
+    const TopoDS_Shape out = valid_solid(usd->Shape());
+    std::vector<std::array<TopoDS_Shape, 3>> left;
+    if (!out.IsNull()) find_dead(out, left);
+    if (!out.IsNull() && left.empty()) {
+      history = usd->History();
+      return out;
+    }
+  }
+  // faces with a pole (a sphere cut through its poles) or that UnifySameDomain leaves split or invalid (a
+  // sphere's cap around its seam): joined directly, one seam at a time, then the curves across the seams'
+  // vertices
   TopoDS_Shape piece = piece_in;
   Handle(BRepTools_History) joined = new BRepTools_History;
-  bool any_joined = false;
+  bool any = false;
   for (size_t guard = 0; guard < dead.size(); ++guard) {
     std::vector<std::array<TopoDS_Shape, 3>> now;
     find_dead(piece, now);
     bool done = false;
     for (const auto& d : now) {
-      const TopoDS_Face& f1 = TopoDS::Face(d[1]);
-      const TopoDS_Face& f2 = TopoDS::Face(d[2]);
-      if (!has_pole(f1) && !has_pole(f2)) continue;
       Handle(BRepTools_History) h = new BRepTools_History;
-      const TopoDS_Shape out = join_at_seam(piece, TopoDS::Edge(d[0]), f1, f2, h);
-      TopExp_Explorer sx(out, TopAbs_SOLID);
-      if (out.IsNull() || !sx.More() || !BRepCheck_Analyzer(sx.Current()).IsValid()) continue;
-      piece = sx.Current();
+      const TopoDS_Shape out = valid_solid(join_at_seam(piece, TopoDS::Edge(d[0]), TopoDS::Face(d[1]), TopoDS::Face(d[2]), h));
+      if (out.IsNull()) continue;
+      piece = out;
       joined->Merge(h);
-      any_joined = true;
-      done = true;
+      any = done = true;
       break;
     }
     if (!done) break;
   }
-  dead.clear();
-  find_dead(piece, dead);
-  if (dead.empty()) {
-    if (any_joined) history = joined;
-    return any_joined ? piece : piece_in;
-  }
-  // the others (cylinders, tori): ShapeUpgrade_UnifySameDomain, which also joins the curves across the seam's
-  // vertices
-  ShapeUpgrade_UnifySameDomain usd(piece, Standard_True, Standard_True, Standard_False);
-  TopTools_MapOfShape dead_edges, keep, dead_vertices;
-  for (const auto& d : dead) dead_edges.Add(d[0]);
-  for (TopTools_MapOfShape::Iterator it(dead_edges); it.More(); it.Next())
-    for (TopExp_Explorer vx(it.Value(), TopAbs_VERTEX); vx.More(); vx.Next()) dead_vertices.Add(vx.Current());
-  for (TopExp_Explorer ex(piece, TopAbs_EDGE); ex.More(); ex.Next())
-    if (!dead_edges.Contains(ex.Current())) keep.Add(ex.Current());
-  for (TopExp_Explorer ex(piece, TopAbs_VERTEX); ex.More(); ex.Next())
-    if (!dead_vertices.Contains(ex.Current())) keep.Add(ex.Current());
-  usd.KeepShapes(keep);
-  usd.Build();
-  const TopoDS_Shape out = usd.Shape();
-  TopExp_Explorer sx(out, TopAbs_SOLID);
-  if (!sx.More() || !BRepCheck_Analyzer(sx.Current()).IsValid()) {  // keep OCCT's split rather than an invalid merge
-    if (any_joined) history = joined;
-    return any_joined ? piece : piece_in;
-  }
-  if (any_joined) {
-    joined->Merge(usd.History());
-    history = joined;
-  } else {
-    history = usd.History();
-  }
-  return sx.Current();
+  if (!any) return piece_in;  // keep OCCT's split rather than an invalid join
+  history = joined;
+  auto usd = unify(piece, dead_edges, false);
+  const TopoDS_Shape out = valid_solid(usd->Shape());
+  if (out.IsNull()) return piece;
+  joined->Merge(usd->History());
+  return out;
 }
 
 void through(const Handle(BRepTools_History)& h, const TopoDS_Shape& s, TopTools_ListOfShape& out) {

@@ -39,7 +39,9 @@ void require(bool ok, const std::string& msg) {
   if (!ok) throw GeometryError(msg);
 }
 
-/// Faces ordered: planar top (+z normal), planar bottom (-z), then the rest in exploration order.
+/// Faces ordered: planar top (+z normal), planar bottom (-z), then the rest by the polar angle of their centroid
+/// about the z axis, counter-clockwise from +x (prism and pyramid sides: side k between corners k and k + 1,
+/// corner 0 on +x). CUBIT's order of these sides is not known (docs/ids.md); this one does not depend on OCCT's.
 std::vector<TopoDS_Face> top_bottom_rest(const TopoDS_Shape& sol) {
   std::vector<TopoDS_Face> top, bottom, rest;
   for (TopExp_Explorer ex(sol, TopAbs_FACE); ex.More(); ex.Next()) {
@@ -53,8 +55,18 @@ std::vector<TopoDS_Face> top_bottom_rest(const TopoDS_Shape& sol) {
     }
     rest.push_back(f);
   }
+  auto angle = [](const TopoDS_Face& f) {
+    const Vec3 c = shape_centroid(f);
+    if (std::hypot(c.x, c.y) <= 1e-9 * (1 + std::abs(c.z))) return 0.0;  // a lateral face all around the axis
+    double a = std::atan2(c.y, c.x);
+    if (a < -1e-9) a += 2 * M_PI;
+    return std::max(a, 0.0);
+  };
+  std::vector<std::pair<double, TopoDS_Face>> sides;
+  for (const TopoDS_Face& f : rest) sides.push_back({angle(f), f});
+  std::stable_sort(sides.begin(), sides.end(), [](const auto& a, const auto& b) { return a.first < b.first - 1e-9; });
   top.insert(top.end(), bottom.begin(), bottom.end());
-  top.insert(top.end(), rest.begin(), rest.end());
+  for (const auto& [a, f] : sides) top.push_back(f);
   return top;
 }
 

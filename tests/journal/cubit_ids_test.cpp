@@ -626,6 +626,27 @@ TEST(CubitIds, E_SphereCutByXYAndZPlanes) {
   expect_valid(h);
 }
 
+// A cut off the centre opens the sphere's seam without reaching its poles: the cap around the seam is one face
+// too (OCCT's UnifySameDomain makes it invalid; hexloom joins it), and the next surface id follows.
+TEST(CubitIds, E_SphereCapAroundTheSeamIsOneFace) {
+  Quiet q;
+  Session s;
+  run(s, "sphere radius 1\nwebcut volume all with plane xplane offset 0.5\n");
+  const auto& m = s.model;
+  ASSERT_EQ(m.ids(EntityType::Volume), range(1, 2));
+  EXPECT_EQ(m.volume_surfaces(1), range(2, 3));
+  EXPECT_EQ(m.volume_surfaces(2), range(4, 5));
+  EXPECT_EQ(surface_at(m, {0.5, 0, 0}, -X, 1), 2);
+  EXPECT_EQ(m.surface_kind(3), geom::SurfaceKind::Sphere);
+  EXPECT_NEAR(m.surface_area(3), M_PI, 1e-7);  // 2 pi r h with h = 0.5
+  EXPECT_TRUE(near(surface_centroid(m, 3), {0.75, 0, 0}, 1e-6));
+  EXPECT_TRUE(m.surface_seams(3).empty());
+  expect_valid(s);
+  run(s, "surface 3 size 0.2\nmesh surface 3\nbrick x 1\n");
+  EXPECT_GT(s.mesh.surface_quads[3].size(), 10u);
+  EXPECT_EQ(m.volume_surfaces(3), range(6, 11));
+}
+
 // ---- F: a hollow sphere octant -----------------------------------------------------------------------------
 TEST(CubitIds, F_HollowSphereOctant) {
   Quiet q;
@@ -708,5 +729,42 @@ TEST(CubitIds, R11_UniteKeepsTheFirstBodysIds) {
   run(s, "brick x 1\n");  // no id was used by the unite
   EXPECT_EQ(m.ids(EntityType::Volume), (std::vector<int>{1, 3, 4}));
   EXPECT_EQ(m.volume_body(4), 4);
+  expect_valid(s);
+}
+
+// ---- primitives whose side order the note does not give: prism and pyramid ----------------------------------
+TEST(CubitIds, PrismAndPyramidSidesByAngleFromPlusX) {
+  Quiet q;
+  Session s;
+  // hexloom's documented order (CUBIT's is unknown): top, bottom, then side k (between corners k and k + 1,
+  // corner 0 on +x) counter-clockwise
+  run(s, "create prism height 2 sides 6 radius 1\ncreate pyramid height 2 sides 4 radius 1 top 0.5\n"
+         "move volume 2 x 5\ncreate pyramid height 2 sides 3 radius 1 top 0\nmove volume 3 x 10\n");
+  const auto& m = s.model;
+  ASSERT_EQ(m.volume_surfaces(1), range(1, 8));
+  EXPECT_TRUE(near(surface_normal(m, 1), Z));
+  EXPECT_TRUE(near(surface_normal(m, 2), -Z));
+  for (int k = 0; k < 6; ++k) {
+    const double a = M_PI * (2 * k + 1) / 6;
+    EXPECT_EQ(surface_at(m, {std::cos(a) * std::cos(M_PI / 6), std::sin(a) * std::cos(M_PI / 6), 0},
+                         {std::cos(a), std::sin(a), 0}, 1), 3 + k) << "prism side " << k;
+  }
+  ASSERT_EQ(m.volume_surfaces(2), range(9, 14));
+  EXPECT_TRUE(near(surface_normal(m, 9), Z));
+  EXPECT_TRUE(near(surface_normal(m, 10), -Z));
+  for (int k = 0; k < 4; ++k) {
+    const double a = M_PI * (2 * k + 1) / 4;
+    const Vec3 n = surface_normal(m, 11 + k);
+    EXPECT_NEAR(std::atan2(n.y, n.x) < 0 ? std::atan2(n.y, n.x) + 2 * M_PI : std::atan2(n.y, n.x), a, 1e-9)
+        << "pyramid side " << k;
+  }
+  ASSERT_EQ(m.volume_surfaces(3), range(15, 18));  // the pointed pyramid: bottom, then the three sides
+  EXPECT_TRUE(near(surface_normal(m, 15), -Z));
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 n = surface_normal(m, 16 + k);
+    double a = std::atan2(n.y, n.x);
+    if (a < 0) a += 2 * M_PI;
+    EXPECT_NEAR(a, M_PI * (2 * k + 1) / 3, 1e-9) << "pointed pyramid side " << k;
+  }
   expect_valid(s);
 }
