@@ -76,7 +76,9 @@ void register_core_commands(std::vector<CommandDef>& t) {
                "Settings. `set echo on|off` echoes commands; `set auto size default <s>` sets the default size; "
                "`set keep invalid mesh on|off` keeps volume meshes with inverted hexes (off: such a mesh is an error); "
                "`set fill on|off`: where the weave stalls, fill the whole volume by tet dicing (on, the default) or "
-               "report the stall (off); `set threads <n>` uses at most n threads in the parallel phases (0: every core, "
+               "report the stall (off); `set fill keep size on|off`: the fill halves every surface edge, so it meshes "
+               "the volume's surfaces again at twice the size asked for first (on, the default, where no other volume "
+               "uses them) or keeps the surface meshes as they are (off); `set threads <n>` uses at most n threads in the parallel phases (0: every core, "
                "the default; the mesh is the same for any n); `set budget weave|closure|untangle <factor>` scales the budget "
                "of the weave (its moves, and 20 s + 2 ms per surface quad), of the closure searches (blind-chord "
                "attempts, surfaces per cavity) or of the untangler (10 s + 0.1 ms per hex): 1 is the default, and a "
@@ -119,6 +121,14 @@ void register_core_commands(std::vector<CommandDef>& t) {
                    return;
                  }
                  if (a.accept("fill")) {
+                   if (a.accept("keep")) {
+                     a.expect("size");
+                     const int k = a.choose({"on", "off"});
+                     if (k < 0) a.unexpected("on|off");
+                     a.finish();
+                     s.fill_keep_size = k == 0;
+                     return;
+                   }
                    int v = a.choose({"on", "off"});
                    if (v < 0) a.unexpected("on|off");
                    a.finish();

@@ -54,6 +54,7 @@ TEST_P(FillCli, MeshesAllHexAndPassesTheCheckers) {
   ASSERT_EQ(r.rc, 0) << r.out;
   EXPECT_NE(r.out.find(s.method), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("filling the whole volume from its surface by tet dicing"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("its surfaces are meshed again at twice the size asked for"), std::string::npos) << r.out;
   hexloom::test::ExodusExpect want;
   want.min_sj = 0;  // every hex positive; the measured minimum is in docs/fill.md
   want.volume = s.volume;
@@ -74,28 +75,44 @@ INSTANTIATE_TEST_SUITE_P(Shapes, FillCli, ::testing::ValuesIn(kShapes),
 
 namespace {
 
-TEST(FillCliSets, SideAndNodeSetsOfAFilledVolumeAreItsDicedFaces) {
-  // a 2x1x1 brick at size 0.5, forced to the fill: its surface 1 (the z = +0.5 face, 4x2 quads) becomes 48 diced quads
-  const fs::path dir = fs::temp_directory_path() / ("hexloom_fill_sets_" + std::to_string(::getpid()));
+// A 2x1x1 brick at size 0.5 forced to the fill; `keep` is its `set fill keep size` setting. Its surface 1 (the z = +0.5
+// face) is a grid of a x b quads before the dicing, six diced quads each after it.
+hexloom::test::ExodusFacts filled_brick_sets(const std::string& name, const char* keep) {
+  const fs::path dir = fs::temp_directory_path() / ("hexloom_fill_sets_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   const fs::path jou = dir / "s.jou", exo = dir / "s.e";
-  std::ofstream(jou) << "brick x 2 y 1 z 1\nvolume 1 size 0.5\nvolume 1 scheme fill\nmesh volume 1\nblock 1 volume 1\n"
-                        "sideset 1 surface 1\nnodeset 2 surface 1\nexport mesh \""
+  std::ofstream(jou) << "brick x 2 y 1 z 1\nvolume 1 size 0.5\nvolume 1 scheme fill\nset fill keep size " << keep
+                     << "\nmesh volume 1\nblock 1 volume 1\nsideset 1 surface 1\nnodeset 2 surface 1\nexport mesh \""
                      << exo.string() << "\" overwrite\n";
   const auto r = hexloom::test::run_command(std::string(HEXLOOM_EXE) + " " + jou.string());
-  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_EQ(r.rc, 0) << r.out;
+  EXPECT_EQ(r.out.find("meshed again at twice the size asked for") != std::string::npos, std::string(keep) == "on")
+      << r.out;
   hexloom::test::ExodusExpect want;
   want.node_sets = 1;
   want.side_sets = 1;
   want.volume = 2.0;
-  const hexloom::test::ExodusFacts f = hexloom::test::expect_valid_exodus(exo, want);
+  hexloom::test::ExodusFacts f = hexloom::test::expect_valid_exodus(exo, want);
+  if (!testing::Test::HasFailure()) fs::remove_all(dir);
+  return f;
+}
+
+TEST(FillCliSets, SideAndNodeSetsOfAFilledVolumeAreItsDicedFaces) {
+  // surfaces kept at the size asked for: surface 1 is 4x2 quads, 48 diced quads; its nodes are the grid refined 2x
+  // (corners, edge midpoints and the diagonals' midpoints at the quad centres: 9 x 5) and two centroids per quad
+  const hexloom::test::ExodusFacts f = filled_brick_sets("kept", "off");
   EXPECT_EQ(f.side_faces, 6u * 4 * 2);
-  // its nodes: the 4x2 grid refined 2x (corners, edge midpoints and the diagonals' midpoints at the quad centres:
-  // 9 x 5) and the two triangle centroids of each quad
   ASSERT_EQ(f.model.node_sets.size(), 1u);
   EXPECT_EQ(f.model.node_sets[0].nodes.size(), 9u * 5 + 2 * 8);
-  if (!HasFailure()) fs::remove_all(dir);
+}
+
+TEST(FillCliSets, TheFillKeepsTheSizeAskedForByMeshingTheSurfacesAtTwice) {
+  // the default: surface 1 is meshed at size 1 (2x1 quads) and diced (12 quads, edges of 0.5: the size asked for)
+  const hexloom::test::ExodusFacts f = filled_brick_sets("doubled", "on");
+  EXPECT_EQ(f.side_faces, 6u * 2 * 1);
+  ASSERT_EQ(f.model.node_sets.size(), 1u);
+  EXPECT_EQ(f.model.node_sets[0].nodes.size(), 5u * 3 + 2 * 2);
 }
 
 }  // namespace

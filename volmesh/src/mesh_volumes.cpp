@@ -66,11 +66,14 @@ struct VolumeRun {
   void info(std::string_view channel, fmt::format_string<A...> f, A&&... a) {
     say(log::Level::Info, channel, fmt::format(f, std::forward<A>(a)...));
   }
-  /// Mesh the volume's surfaces that are not meshed yet (logs one line per surface), timed.
-  std::vector<surfmesh::SurfaceMeshReport> mesh_surfaces() {
+  std::set<int> meshed_here;  ///< surfaces this run meshed
+  /// Mesh the volume's surfaces that are not meshed yet (logs one line per surface), timed; with `with`, by those
+  /// requests instead of the model's.
+  std::vector<surfmesh::SurfaceMeshReport> mesh_surfaces(const surfmesh::MeshSpecs* with = nullptr) {
     Timer t;
     phases::Scope phase("surface meshing");
-    auto reports = surfmesh::mesh_volume_surfaces(model, mesh, specs, {v()});
+    auto reports = surfmesh::mesh_volume_surfaces(model, mesh, with ? *with : specs, {v()});
+    for (const auto& rep : reports) meshed_here.insert(rep.surface);
     out.report.surface_seconds += t.seconds();
     return reports;
   }
@@ -153,9 +156,13 @@ std::vector<std::pair<int, Scheme>> structured_retry_surfaces(const VolumeRun& r
 
 /// Delete the surface and curve meshes of the volume that no other meshed surface uses.
 void delete_volume_surface_meshes(VolumeRun& r) {
-  for (int f : r.model.volume_surfaces(r.v())) r.mesh.delete_mesh(GeomRef::surface(f));
   const std::vector<int> curves = r.model.volume_curves(r.v());
-  delete_unused_curve_meshes(r.model, r.mesh, std::set<int>(curves.begin(), curves.end()));
+  std::set<int> unused(curves.begin(), curves.end());
+  for (int f : r.model.volume_surfaces(r.v())) {
+    r.mesh.delete_mesh(GeomRef::surface(f));
+    for (int c : r.model.surface_seams(f)) unused.insert(c);  // a torus has no other curves
+  }
+  delete_unused_curve_meshes(r.model, r.mesh, unused);
 }
 
 /// The closed surface mesh of the volume, checked: closed, oriented, an even count (unless `allow_odd`).
@@ -317,6 +324,41 @@ void restore_paved(VolumeRun& r, const StructuredRetry& retry) {
          second);
   restore_paved(r, retry);
   throw MeshError(fmt::format("{}\n  tried with{}: {}", retry.first.stall, retry.ids, second));
+}
+
+/// The meshing requests at twice the size (half the interval counts, bias factors squared): the fill's dicing halves
+/// every edge, so surfaces meshed with them end at the size asked for.
+surfmesh::MeshSpecs doubled_size_specs(const geom::Model& model, surfmesh::MeshSpecs s) {
+  auto half = [](int n) { return std::max(1, (n + 1) / 2); };
+  for (auto& [c, cs] : s.curves) {
+    if (cs.intervals) cs.intervals = half(*cs.intervals);
+    if (cs.size) *cs.size *= 2;
+    if (cs.bias_factor) *cs.bias_factor *= *cs.bias_factor;
+  }
+  for (auto* m : {&s.surfaces, &s.volumes})
+    for (auto& [k, ss] : *m) {
+      if (ss.intervals) ss.intervals = half(*ss.intervals);
+      if (ss.size) *ss.size *= 2;
+      if (ss.auto_factor) *ss.auto_factor *= 2;
+    }
+  s.default_size = 2 * (s.default_size ? *s.default_size : surfmesh::auto_size(model, 5.0));
+  s.arc_intervals = (s.arc_intervals + 1) / 2;
+  return s;
+}
+
+/// Whether the fill of volume v alone may mesh its surfaces again at twice the size (FillPolicy::keep_size): this run
+/// meshed every one of them and no other volume uses them or their curves.
+bool may_double_size(const VolumeRun& r) {
+  if (!r.opts.fill.keep_size) return false;
+  const std::vector<int> own = r.model.volume_surfaces(r.v());
+  const std::set<int> mine(own.begin(), own.end());
+  for (int f : own) {
+    if (!r.meshed_here.count(f) || r.model.surface_volumes(f).size() > 1) return false;
+  }
+  for (int c : r.model.volume_curves(r.v()))
+    for (int f : r.model.curve_surfaces(c))
+      if (!mine.count(f)) return false;
+  return true;
 }
 
 /// The volumes to fill together with volume v, v first: the fill refines v's surface and curve meshes, so every volume
@@ -490,12 +532,33 @@ HexMesh fill_volume(VolumeRun& r, QuadMesh& qm, std::vector<NodeId>& l2g, const 
   std::string blocked;
   const std::vector<int> group = fill_group(r, blocked);
   if (!blocked.empty()) throw MeshError(fmt::format("volume {}: the fill cannot replace its surface mesh: {}", v, blocked));
+  const bool doubled_size = group.size() == 1 && may_double_size(r);
+  auto remesh_surfaces = [&](const surfmesh::MeshSpecs* with) {
+    delete_volume_surface_meshes(r);
+    r.mesh_surfaces(with);
+    qm = checked_volume_quads(r, l2g, true);
+  };
+  if (doubled_size) {
+    // the dicing halves every edge: mesh the surfaces at twice the size so that the result has the size asked for
+    const surfmesh::MeshSpecs doubled = doubled_size_specs(r.model, r.specs);
+    r.info("mesh", "volume {}: its surfaces are meshed again at twice the size asked for, since the fill halves every "
+           "edge ('set fill keep size off' keeps them)", v);
+    remesh_surfaces(&doubled);
+  }
   SharedDicing shared;
   std::vector<FillMember> members;
   if (group.size() > 1) members = prepare_fill_group(r, group);
   VolumeFill vf;
   try {
     vf = fill_whole_volume(r.model, r.mesh, v, qm, l2g, r.opts.fill.options, group.size() > 1 ? &shared : nullptr);
+    if (const primal::InversionCount inv = primal::count_inverted(vf.hexes); doubled_size && inv.inverted > 0) {
+      // the coarser surfaces gave a worse tet mesh: fill from surfaces at the size asked for (edges halved)
+      r.info("mesh", "volume {}: {} filled hex{} inverted from the surfaces at twice the size (min scaled Jacobian "
+             "{:.3f}); filling from surfaces at the size asked for instead", v, inv.inverted,
+             inv.inverted == 1 ? " is" : "es are", inv.min_sj);
+      remesh_surfaces(nullptr);
+      vf = fill_whole_volume(r.model, r.mesh, v, qm, l2g, r.opts.fill.options, nullptr);
+    }
   } catch (const MeshError& e) {
     throw MeshError(fmt::format("volume {}: the fill failed: {}", v, e.what()));
   }

@@ -53,6 +53,10 @@ struct RetryPolicy {
 /// volume shares them (otherwise the stall is reported, saying why). `VolumeScheme::Fill` forces it.
 struct FillPolicy {
   bool after_stall = true;
+  /// The fill halves every edge of the surface mesh (tet dicing): mesh the volume's surfaces at twice the size asked
+  /// for first (half the interval counts), where this call meshes them and no other volume uses them, so that the
+  /// result has the size asked for (`set fill keep size on|off`).
+  bool keep_size = true;
   fill::FillOptions options;
 };
 
