@@ -231,7 +231,9 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
   std::vector<FaceElem> face_elems;
   // every exported hex with its element number (for side sets of faces given one by one, and of surfaces whose
   // volumes' hexes were given one by one); the hexes and faces of the mesh now (to refuse ones no longer there)
-  std::vector<std::pair<std::int64_t, Hex>> exported_hexes;
+  // (kept only when side sets are exported: a million pairs cost more than the connectivity itself)
+  const bool keep_exported_hexes = !fe.side_sets.empty();
+  std::vector<std::pair<std::int64_t, const Hex*>> exported_hexes;
   std::optional<std::unordered_set<HexKey, HexKeyHash>> hex_keys;
   std::optional<std::unordered_set<FaceKey, FaceKeyHash>> face_keys;
   auto current_hex = [&](const Hex& h) {
@@ -292,14 +294,14 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
             const auto& fn = hexdesc::face_nodes[f];
             eb.conn.push_back(mids->face({h[fn[0]], h[fn[1]], h[fn[2]], h[fn[3]]}));
           }
-        exported_hexes.push_back({elem_no, h});
+        if (keep_exported_hexes) exported_hexes.push_back({elem_no, &h});
       };
       std::unordered_set<HexKey, HexKeyHash> written;
       {
         std::size_t total = b.hexes.size();
         for (const GeomRef& g : b.entities) total += mesh.volume_hexes.at(g.id).size();
         eb.conn.reserve(eb.conn.size() + 8 * total);
-        exported_hexes.reserve(exported_hexes.size() + total);
+        if (keep_exported_hexes) exported_hexes.reserve(exported_hexes.size() + total);
       }
       for (const GeomRef& g : b.entities) {
         volume_first_elem.emplace(g.id, elem_no + 1);
@@ -436,7 +438,7 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
       for (std::size_t i = 0; i < exported_hexes.size(); ++i)
         for (int f = 0; f < 6; ++f) {
           const auto& fn = hexdesc::face_nodes[f];
-          const Hex& h = exported_hexes[i].second;
+          const Hex& h = *exported_hexes[i].second;
           (*hex_sides)[face_key(Quad{h[fn[0]], h[fn[1]], h[fn[2]], h[fn[3]]})].push_back({i, f});
         }
     }
@@ -445,7 +447,8 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
     std::pair<std::int64_t, std::int64_t> other{0, 0};
     for (auto [i, f] : it->second) {
       const auto& fn = hexdesc::face_nodes[f];
-      const auto& [elem, h] = exported_hexes[i];
+      const auto& [elem, hp] = exported_hexes[i];
+      const Hex& h = *hp;
       if (same_orientation(q, {h[fn[0]], h[fn[1]], h[fn[2]], h[fn[3]]})) return {elem, f + 1};
       if (other.first == 0) other = {elem, f + 1};
     }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <unordered_map>
 
 #include "hexloom/core/error.hpp"
@@ -105,7 +106,8 @@ BBox HexMesh::bbox() const {
   return b;
 }
 
-std::vector<std::string> check_valid(const HexMesh& m, const QuadMesh* boundary, bool require_owners) {
+std::vector<std::string> check_valid(const HexMesh& m, const QuadMesh* boundary, bool require_owners,
+                                     const FaceMatching* faces) {
   std::vector<std::string> out;
   auto report = [&](std::string s) {
     if (out.size() < 50) out.push_back(std::move(s));
@@ -119,7 +121,9 @@ std::vector<std::string> check_valid(const HexMesh& m, const QuadMesh* boundary,
   if (require_owners)
     for (HexId h : id_range<HexId>(m.num_hexes()))
       if (m.hex_owner(h).dim != 3) report(fmt::format("hex {} is not owned by a volume", h.v));
-  FaceMatching fm = match_faces(m);
+  std::optional<FaceMatching> own;
+  if (!faces || faces->uses.size() != 6 * m.num_hexes()) faces = &own.emplace(match_faces(m));
+  const FaceMatching& fm = *faces;
   for (HexId h : id_range<HexId>(m.num_hexes())) {
     int shared_with_same[6] = {};
     for (int f = 0; f < 6; ++f) {

@@ -7,7 +7,7 @@
 
 namespace hexloom::primal {
 
-MeshAdjacency::MeshAdjacency(const HexMesh& m) {
+MeshAdjacency::MeshAdjacency(const HexMesh& m, std::shared_ptr<const FaceMatching> faces) : faces_(std::move(faces)) {
   const std::size_t nn = m.num_nodes(), nh = m.num_hexes();
   use_off_.assign(nn + 1, 0);
   for (const Hex& h : m.hexes())
@@ -37,7 +37,9 @@ MeshAdjacency::MeshAdjacency(const HexMesh& m) {
   }
   nbrs_ = std::move(all);
   boundary_.assign(nn, 0);
-  bfaces_ = m.boundary_faces();
+  if (!faces_ || faces_->uses.size() != 6 * nh) faces_ = std::make_shared<const FaceMatching>(match_faces(m));
+  for (std::size_t i = 0; i < faces_->uses.size(); ++i)
+    if (faces_->uses[i] == 1) bfaces_.push_back({HexId(static_cast<std::uint32_t>(i / 6)), static_cast<int>(i % 6)});
   for (const HexFace& f : bfaces_)
     for (NodeId n : m.face_nodes(f.hex, f.face)) boundary_[n.idx()] = 1;
 }

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <numeric>
 
@@ -231,10 +232,12 @@ bool boundary_doublet(const HexMesh& m, HexId h, std::span<const int> bf, const 
 
 }  // namespace detail
 
-DoubletReport find_doublets(const HexMesh& m, const DoubletOptions& opt) {
+DoubletReport find_doublets(const HexMesh& m, const DoubletOptions& opt, const FaceMatching* faces) {
   DoubletReport r;
-  // faces matched in linear time (buckets by smallest node), not by sorting all 6n faces
-  const FaceMatching fm = match_faces(m);
+  // faces matched in linear time (buckets by smallest node), not by sorting all 6n faces; or the caller's
+  std::optional<FaceMatching> own;
+  if (!faces || faces->uses.size() != 6 * m.num_hexes()) faces = &own.emplace(match_faces(m));
+  const FaceMatching& fm = *faces;
   std::vector<std::vector<int>> bfaces(m.num_hexes());
   std::vector<std::array<std::uint32_t, 6>> nbr(m.num_hexes());
   std::vector<std::uint8_t> nnbr(m.num_hexes(), 0);
@@ -281,9 +284,9 @@ std::vector<HexId> grow_hex_set(const HexMesh& m, std::span<const HexId> seeds, 
   return out;
 }
 
-PillowResult auto_pillow(HexMesh& m, const PillowOptions& opt, const DoubletOptions& dopt) {
+PillowResult auto_pillow(HexMesh& m, const PillowOptions& opt, const DoubletOptions& dopt, const FaceMatching* faces) {
   phases::Scope phase("pillow (doublet search)");
-  DoubletReport d = find_doublets(m, dopt);
+  DoubletReport d = find_doublets(m, dopt, faces);
   if (d.empty()) return {};
   log::info("primal", "auto pillow: {}", d.to_string());
   if (opt.scope == PillowScope::Local) {

@@ -57,6 +57,7 @@ PlacementResult place_interior_nodes(HexMesh& m, std::size_t k, const PlacementO
   }
   const std::size_t nn = m.num_nodes();
   const MeshAdjacency& adj = *adj_own;
+  res.faces = adj.faces();
   for (const HexFace& f : adj.boundary_faces())
     for (NodeId n : m.face_nodes(f.hex, f.face))
       if (n.idx() >= k)

@@ -54,6 +54,9 @@ struct VolumeRun {
   const std::vector<VolumeRequest>* requests = nullptr;  ///< every volume of the call
   Result* result = nullptr;                              ///< the call's reports so far (this one's included)
   std::map<int, int>* filled_with = nullptr;             ///< volumes filled with another one (fill groups) -> that one
+  /// The face matching of the hexes the scheme made, when it has one (the weave's placement): the final checks use
+  /// it instead of matching the faces again. Reset by whatever replaces or changes those hexes.
+  std::shared_ptr<const FaceMatching> faces;
 
   [[nodiscard]] int v() const { return rq.volume; }
   VolumeReport& report() { return out.report; }
@@ -286,8 +289,10 @@ HexMesh place_woven_hexes(VolumeRun& r, weave::WeaveResult& wr, std::size_t boun
   if (pr.smoothing.inverted_after > 0)
     r.info("weave", "volume {}: {} hexes still inverted after placement; pillowing the doublets next", v,
            pr.smoothing.inverted_after);
-  primal::PillowResult pl = primal::auto_pillow(hm);
+  // the placement's face matching serves the doublet search and, when no pillow changes the hexes, the final checks
+  primal::PillowResult pl = primal::auto_pillow(hm, {}, {}, pr.faces.get());
   if (pl.new_hexes > 0) r.info("weave", "volume {}: pillowed {} boundary faces (doublets)", v, pl.new_hexes);
+  r.faces = pl.new_hexes == 0 ? pr.faces : nullptr;
   if (pr.smoothing.inverted_after > 0) {
     const primal::InversionCount inv = primal::count_inverted(hm);
     if (inv.inverted == 0)
@@ -527,6 +532,7 @@ void fill_group_members(VolumeRun& r, std::vector<FillMember>& members, SharedDi
 HexMesh fill_volume(VolumeRun& r, QuadMesh& qm, std::vector<NodeId>& l2g, const std::string& why) {
   const int v = r.v();
   Timer t;
+  r.faces = nullptr;  // the fill's hexes replace the woven ones
   r.info("mesh", "volume {}: {}; filling the whole volume from its surface by tet dicing (THex)", v, why);
   r.report().fill_construction = "tet dicing";  // tried (also when it fails)
   std::string blocked;
@@ -856,7 +862,7 @@ void mesh_volume(VolumeRun& r, const Timer& timer) {
     used = r.report().fill_hexes ? VolumeScheme::Fill : VolumeScheme::Weave;
   }
   std::optional<phases::Scope> checks(std::in_place, "final checks");
-  if (auto errs = check_valid(hm, &qm); !errs.empty())
+  if (auto errs = check_valid(hm, &qm, false, r.faces.get()); !errs.empty())
     throw MeshError(fmt::format("volume {}: invalid hex mesh ({}), not kept", v, errs.front()));
   checks.reset();
   // the quality of every hex once: the inversion count below and the summary line come from it

@@ -46,6 +46,10 @@ void store_positions(ModelMesh& mesh, const HexMesh& m, const std::vector<NodeId
 
 std::vector<NodeId> store_volume(ModelMesh& mesh, int volume, const HexMesh& m, std::vector<NodeId> l2g) {
   // nodes beyond the known ones are new interior nodes of the volume
+  if (m.num_nodes() > l2g.size()) {
+    mesh.reserve_more_nodes(m.num_nodes() - l2g.size());
+    l2g.reserve(m.num_nodes());
+  }
   for (std::size_t i = l2g.size(); i < m.num_nodes(); ++i)
     l2g.push_back(mesh.add_node(m.position(NodeId(i)), GeomRef::volume(volume)));
   store_positions(mesh, m, l2g);

@@ -65,7 +65,9 @@ FaceMatching match_faces(const HexMesh& m);
 /// boundary faces that are not quads of `boundary` / quads of `boundary` not on the hex boundary.
 /// Node order is compared as sets. With `require_owners`, every quad of `boundary` must be owned by a
 /// surface (GeomRef dim 2) and every hex by a volume. Empty when valid.
-std::vector<std::string> check_valid(const HexMesh& m, const QuadMesh* boundary = nullptr, bool require_owners = false);
+/// `faces`: the face matching of `m` when the caller has it (else it is computed).
+std::vector<std::string> check_valid(const HexMesh& m, const QuadMesh* boundary = nullptr, bool require_owners = false,
+                                     const FaceMatching* faces = nullptr);
 
 /// The boundary of a hex mesh as a quad mesh with the same node ids (hex mesh nodes copied in order).
 QuadMesh boundary_quads(const HexMesh& m);

@@ -18,6 +18,13 @@ using Tri = std::array<NodeId, 3>;
 class ModelMesh {
  public:
   NodeId add_node(const Vec3& p, GeomRef owner);
+  /// Room for `extra` more nodes (a million-node volume: no regrowth of the node arrays). Only when that at least
+  /// doubles the node count (many small volumes keep the vectors' geometric growth).
+  void reserve_more_nodes(std::size_t extra) {
+    if (extra < pos_.size()) return;
+    pos_.reserve(pos_.size() + extra);
+    owner_.reserve(owner_.size() + extra);
+  }
   [[nodiscard]] const Vec3& position(NodeId n) const { return pos_[n]; }
   void set_position(NodeId n, const Vec3& p) { pos_[n] = p; }
   [[nodiscard]] GeomRef node_owner(NodeId n) const { return owner_[n]; }

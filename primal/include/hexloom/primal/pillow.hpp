@@ -68,12 +68,15 @@ struct DoubletReport {
   [[nodiscard]] bool empty() const { return flat_boundary_hexes.empty() && face_pairs.empty(); }
   [[nodiscard]] std::string to_string() const;
 };
-DoubletReport find_doublets(const HexMesh& m, const DoubletOptions& opt = {});
+/// `faces`: the face matching of `m` when the caller has it (else it is computed).
+DoubletReport find_doublets(const HexMesh& m, const DoubletOptions& opt = {}, const FaceMatching* faces = nullptr);
 
 /// Pillow where find_doublets reports something: the whole mesh (PillowScope::Whole, the default, as
 /// CUBIT's weave workflow did) or only around the doublet hexes (PillowScope::Local).
 /// @return status Ok with new_hexes = 0 when nothing was needed.
-PillowResult auto_pillow(HexMesh& m, const PillowOptions& opt = {}, const DoubletOptions& dopt = {});
+/// `faces`: the face matching of `m` when the caller has it (its doublet search then matches no faces).
+PillowResult auto_pillow(HexMesh& m, const PillowOptions& opt = {}, const DoubletOptions& dopt = {},
+                         const FaceMatching* faces = nullptr);
 
 /// The hexes of `seeds` plus `rings` rings of hexes sharing a node with them (sorted, unique).
 std::vector<HexId> grow_hex_set(const HexMesh& m, std::span<const HexId> seeds, int rings);

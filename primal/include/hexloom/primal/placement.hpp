@@ -11,6 +11,7 @@
 /// differences and averages of positions, so the result is independent of the frame (rotation,
 /// translation, uniform scale) and deterministic.
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "hexloom/mesh/hex_mesh.hpp"
@@ -34,6 +35,9 @@ struct PlacementResult {
   std::size_t unreachable = 0;  ///< nodes with no path to the boundary (left where they were)
   SmoothResult smoothing;   ///< what the final smoothing did (when enabled)
   LinkRepairResult links;   ///< what the link repair did (when enabled)
+  /// The face matching of the placed mesh (its final connectivity, after any link repair), for the checks that
+  /// follow (find_doublets, check_valid) while no hex is added.
+  std::shared_ptr<const FaceMatching> faces;
 };
 
 /// Place nodes k..n-1 of `m`. @pre every node of a boundary face has an id < k.
