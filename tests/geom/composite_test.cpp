@@ -1,0 +1,127 @@
+// Virtual topology in geom (hexloom/geom/composite.hpp): the composite curve's arc-length parametrisation and its
+// queries, the composite surface's loops, which composites survive geometry operations, compress.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "hexloom/geom/composite.hpp"
+#include "hexloom/geom/model.hpp"
+#include "hexloom/geom/sheets.hpp"
+
+using namespace hexloom;
+using namespace hexloom::geom;
+
+namespace {
+int curve_at(const Model& m, const Vec3& p) {
+  for (int c : m.ids(EntityType::Curve))
+    if (norm(m.curve_point_at_length(c, m.curve_length(c) / 2) - p) < 1e-9) return c;
+  return 0;
+}
+}  // namespace
+
+TEST(GeomComposite, CurveIsParametrisedByArcLengthOverItsChain) {
+  Model m;
+  m.brick(1, 1, 1);
+  const int c = curve_at(m, {0.5, 0, 0.5});
+  ASSERT_GT(c, 0);
+  const auto ends = m.curve_vertices(c);
+  const Vec3 a = m.vertex_position(ends[0]), b = m.vertex_position(ends[1]);
+  auto pieces = split_curve(m, c, a + (b - a) * 0.3);
+  ASSERT_EQ(pieces.size(), 2u);
+  const int k = composite_curves(m, {pieces[1], pieces[0]});
+  EXPECT_EQ(m.curve_length(k), 1.0);
+  EXPECT_EQ(m.curve_parameter_range(k)[0], 0.0);
+  EXPECT_NEAR(m.curve_parameter_range(k)[1], 1.0, 1e-12);
+  // it runs like its lowest member
+  const int low = std::min(pieces[0], pieces[1]);
+  const Vec3 tl = m.curve_tangent(low, m.curve_parameter_range(low)[0]);
+  const Vec3 dir = m.vertex_position(m.curve_vertices(k)[1]) - m.vertex_position(m.curve_vertices(k)[0]);
+  EXPECT_GT(dot(tl, dir), 0.99);
+  for (double s : {0.0, 0.1, 0.3, 0.55, 0.999, 1.0}) {
+    const Vec3 p = m.curve_point_at_length(k, s);
+    EXPECT_NEAR(distance(p, m.vertex_position(m.curve_vertices(k)[0])), s, 1e-9);
+    EXPECT_NEAR(distance(m.curve_point(k, s), p), 0, 1e-12);
+    EXPECT_NEAR(m.curve_length_at_point(k, p), s, 1e-9);
+    EXPECT_NEAR(m.project_to_curve(k, p + Vec3{0.2, 0, 0}).u, s, 1e-9);
+    EXPECT_GT(dot(m.curve_tangent(k, s), normalized(dir)), 1 - 1e-9);
+    // the pcurve on each surface gives the same point
+    for (int f : m.curve_surfaces(k)) {
+      auto uv = m.curve_uv_on_surface(k, f, s);
+      EXPECT_NEAR(distance(m.surface_point(f, uv[0], uv[1]), p), 0, 1e-9);
+    }
+  }
+  EXPECT_NEAR(m.curve_length_between(k, 0.2, 0.7), 0.5, 1e-12);
+  EXPECT_FALSE(m.curve_is_closed(k));
+  EXPECT_FALSE(m.curve_is_seam(k));
+  // the loops of both faces use the composite once, in the direction of the face
+  for (int f : m.curve_surfaces(k)) {
+    int uses = 0;
+    for (const auto& loop : m.surface_loops(f))
+      for (const CurveUse& u : loop) {
+        uses += u.curve == k;
+        EXPECT_NE(u.curve, pieces[0]);
+      }
+    EXPECT_EQ(uses, 1);
+  }
+  EXPECT_TRUE(check_valid(m).empty());
+}
+
+TEST(GeomComposite, SurviveOperationsThatLeaveTheirMembersAndGoWithCompress) {
+  Model m;
+  m.brick(1, 1, 1);
+  const int c = curve_at(m, {0.5, 0, 0.5});
+  auto pieces = split_curve(m, c, {0.5, 0.2, 0.5});
+  const int k = composite_curves(m, pieces);
+  const int far = m.brick(1, 1, 1);
+  m.move({far}, {5, 0, 0});
+  EXPECT_TRUE(is_composite(m, EntityType::Curve, k));  // another volume changed: the composite stays
+  m.move({1}, {0, 0, 1});                               // a move keeps every id and length
+  EXPECT_TRUE(is_composite(m, EntityType::Curve, k));
+  EXPECT_TRUE(check_valid(m).empty());
+  // a cut through the members: they are gone, so is the composite, and the model is whole
+  m.webcut({1}, Plane{{0, 0, 0}, {0, 1, 0}});
+  EXPECT_FALSE(is_composite(m, EntityType::Curve, k));
+  EXPECT_TRUE(composite_ids(m, EntityType::Curve).empty());
+  EXPECT_TRUE(check_valid(m).empty());
+  Model n;
+  n.brick(1, 1, 1);
+  auto p2 = split_curve(n, curve_at(n, {0.5, 0, 0.5}), {0.5, 0.2, 0.5});
+  composite_curves(n, p2);
+  n.compress_ids();
+  EXPECT_TRUE(composite_ids(n, EntityType::Curve).empty());
+  EXPECT_EQ(n.count(EntityType::Curve), 13);
+  EXPECT_TRUE(check_valid(n).empty());
+}
+
+TEST(GeomComposite, SurfaceWithAHoleAcrossTheSplitKeepsItsOuterLoopFirst) {
+  // a plate with a hole, its top split through the hole: two faces whose union is the holed top
+  Model m;
+  const int plate = m.brick(4, 4, 1);
+  const int cyl = m.cylinder(2, 0.5);
+  m.subtract({cyl}, {plate});
+  int top = 0;
+  for (int f : m.ids(EntityType::Surface))
+    if (m.surface_kind(f) == SurfaceKind::Plane && std::abs(m.bbox(EntityType::Surface, f).lo.z - 0.5) < 1e-9 &&
+        std::abs(m.bbox(EntityType::Surface, f).hi.z - 0.5) < 1e-9)
+      top = f;
+  ASSERT_GT(top, 0);
+  ASSERT_EQ(m.surface_loops(top).size(), 2u);
+  const double area = m.surface_area(top);
+  auto halves = split_surface(m, top, {-2, 1, 0.5}, {2, 1, 0.5});  // off the hole: two faces, one holed
+  ASSERT_EQ(halves.size(), 2u);
+  const int k = composite_surfaces(m, halves);
+  EXPECT_TRUE(composite_planar(m, k));
+  EXPECT_NEAR(m.surface_area(k), area, 1e-9);
+  const auto loops = m.surface_loops(k);
+  ASSERT_EQ(loops.size(), 2u);
+  // the outer loop is the square's (longer), counter-clockwise about +z
+  auto loop_length = [&](const std::vector<CurveUse>& l) {
+    double s = 0;
+    for (const CurveUse& u : l) s += m.curve_length(u.curve);
+    return s;
+  };
+  EXPECT_GT(loop_length(loops[0]), loop_length(loops[1]));
+  EXPECT_NEAR(loop_length(loops[0]), 16, 1e-9);
+  EXPECT_TRUE(check_valid(m).empty());
+}
