@@ -575,6 +575,23 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
       ss.elems.push_back(elem);
       ss.sides.push_back(side);
     }
+    for (const auto& [a, b] : s.edges) {  // edges given one by one (a member curve of a composite)
+      if (!edge_sides_built) {
+        for (const FaceElem& fe2 : face_elems)
+          for (int e = 0; e < 4; ++e)
+            edge_sides[edge_key(fe2.nodes[e], fe2.nodes[(e + 1) % 4])].push_back({fe2.elem, e + (fe2.shell ? 3 : 1)});
+        edge_sides_built = true;
+      }
+      auto e = edge_sides.find(edge_key(a, b));
+      if (e == edge_sides.end())
+        throw ExodusError(fmt::format("sideset {}: the edge with nodes {} {} has no adjacent element in an exported "
+                                      "surface block",
+                                      id, a.v + 1, b.v + 1));
+      for (auto [elem, side] : e->second) {
+        ss.elems.push_back(elem);
+        ss.sides.push_back(side);
+      }
+    }
     ex.side_sets.push_back(std::move(ss));
   }
 

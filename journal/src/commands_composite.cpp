@@ -156,9 +156,12 @@ void resolve_composite_members(Session& s, io::FeModel& fe) {
         } else if (nodes) {
           for (NodeId n : member_nodes(c, g.id))
             if (std::find(st.nodes.begin(), st.nodes.end(), n) == st.nodes.end()) st.nodes.push_back(n);
-        } else {
-          throw JournalError(fmt::format("{}: curve {} is in composite curve {}: put curve {} in the side set", what,
-                                         g.id, c, c));
+        } else {  // the composite's edges on the member
+          const auto& cn = s.mesh.curve_nodes.at(c);
+          for (size_t i = 0; i + 1 < cn.size(); ++i) {
+            const Vec3 mid = (s.mesh.position(cn[i]) + s.mesh.position(cn[i + 1])) * 0.5;
+            if (geom::composite_member_at(s.model, EntityType::Curve, c, mid) == g.id) st.edges.push_back({cn[i], cn[i + 1]});
+          }
         }
       }
       st.entities = keep;

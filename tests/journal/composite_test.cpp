@@ -408,3 +408,34 @@ TEST(CompositeCommands, AutoPassHealsTheStepOfTwoBricksUnitedWithASmallOffset) {
   EXPECT_GE(sj[1], 0.99);
   EXPECT_EQ(hexes[1], 2000u);
 }
+
+TEST(CompositeCommands, SideSetsAndNodeSetsOnTheMemberCurvesOfA2DModelSplitTheCompositesEdges) {
+  Quiet q;
+  TempDir dir;
+  Session s;
+  s.execute_line("create surface rectangle width 1 height 1 zplane");
+  s.execute_line("split curve 1 fraction 0.35");  // curves 5 (0.65) and 6 (0.35)
+  s.execute_line("composite create curve 5 6");
+  ASSERT_TRUE(geom::is_composite(s.model, EntityType::Curve, 7));
+  s.execute_line("surface 1 size 0.1");
+  s.execute_line("mesh surface 1");
+  ASSERT_EQ(s.mesh.curve_nodes.at(7).size(), 11u);
+  s.execute_line("block 1 surface 1");
+  s.execute_line("sideset 1 curve 5");
+  s.execute_line("sideset 2 curve 6");
+  s.execute_line("sideset 3 curve 7");
+  s.execute_line("nodeset 4 curve 5");
+  const std::string f = (dir.path / "r.e").string();
+  s.execute_line("export mesh '" + f + "' dimension 2 overwrite");
+  const io::ExodusModel ex = io::read_exodus(f);
+  // the edges of the composite by their midpoints: 0.05 .. 0.95 from the start; curve 6 holds the first 0.35
+  EXPECT_EQ(side_count(ex, 1), 6u);
+  EXPECT_EQ(side_count(ex, 2), 4u);
+  EXPECT_EQ(side_count(ex, 3), 10u);
+  EXPECT_EQ(node_count(ex, 4), 7u);
+  // a block of a member curve is refused, naming the block and the composite
+  s.execute_line("block 2 curve 5");
+  const std::string e = error_of(s, "export mesh '" + f + "' dimension 2 overwrite");
+  EXPECT_NE(e.find("block 2: curve 5 is in composite curve 7"), std::string::npos) << e;
+  EXPECT_TRUE(check_valid(s.model).empty());
+}

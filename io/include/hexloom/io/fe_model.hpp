@@ -1,4 +1,5 @@
 #pragma once
+#include <array>
 /// @file fe_model.hpp
 /// The finite-element model definitions of a session (blocks, node sets, side sets by geometry) and
 /// their assembly with the model mesh into an ExodusModel.
@@ -36,6 +37,9 @@ struct SetDef {
   /// out of, else from the other hex).
   std::vector<NodeId> nodes;
   std::vector<Quad> faces;
+  /// Mesh edges given one by one (side sets: every exported quad or shell side on each; the journal gives the edges
+  /// of a composite curve that lie on one of its member curves).
+  std::vector<std::array<NodeId, 2>> edges;
 };
 
 struct FeModel {
