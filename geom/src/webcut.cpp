@@ -21,7 +21,8 @@ namespace hexloom::geom {
 namespace detail {
 std::vector<int> split_volumes(Model& model, Model::Impl& m, const std::vector<int>& vin, const char* cmd,
                                const std::function<TopoDS_Shape(int volume)>& tool_for,
-                               const std::function<double(const TopoDS_Shape& piece)>& score, const WebcutOptions& o) {
+                               const std::function<double(const TopoDS_Shape& piece)>& score, const WebcutOptions& o,
+                               const std::function<bool(const TopoDS_Shape& piece)>& in_result2) {
   m.check_volumes(vin, cmd);
   std::vector<int> vols = vin;
   std::sort(vols.begin(), vols.end());
@@ -66,14 +67,21 @@ std::vector<int> split_volumes(Model& model, Model::Impl& m, const std::vector<i
         sided.push_back({score(q), q});
       }
       std::stable_sort(sided.begin(), sided.end(), [](auto& a, auto& b) { return a.first > b.first; });
+      // R10, R5: volumes in the result order; result 1's first piece keeps the body, result 2's first piece is a
+      // new body; every other piece is split off after both are built (its volume's id as body id when free)
+      const size_t first_added = added.size();
+      size_t r2 = sided.size();
+      for (size_t k = 1; k < sided.size() && r2 == sided.size(); ++k)
+        if (in_result2 ? in_result2(sided[k].second) : k == 1) r2 = k;
       for (size_t k = 0; k < sided.size(); ++k) {
         int id = k == 0 ? v : m.fresh_volume();
-        // result 1 keeps the body, result 2 is a new body (R10); further lumps are split off (R5): their volume's
-        // id when free
-        int body = k == 0 ? m.vols.at(v).body : (k == 1 ? m.fresh_body() : m.split_off_body(id, added));
+        int body = k == 0 ? m.vols.at(v).body : 0;
         added.push_back({id, body, cs.add(sided[k].second, {v}), {}});
         out.push_back(id);
       }
+      if (r2 < sided.size()) added[first_added + r2].body = m.fresh_body();
+      for (size_t k = first_added; k < added.size(); ++k)
+        if (!added[k].body) added[k].body = m.split_off_body(added[k].id, added);
       changed.push_back(v);
       ops[v] = std::move(sp);
     }
@@ -118,7 +126,8 @@ std::vector<int> Model::webcut(const std::vector<int>& vin, const Plane& plane, 
     return TopoDS_Shape(BRepBuilderAPI_MakeFace(pln, -S, S, -S, S).Face());
   };
   auto score = [&](const TopoDS_Shape& p) { return ids::webcut_kept_side() * dot(shape_centroid(p) - plane.point, n); };
-  return split_volumes(*this, *impl_, vin, "webcut", tool, score, o);
+  auto in_result2 = [&](const TopoDS_Shape& p) { return score(p) < 0; };
+  return split_volumes(*this, *impl_, vin, "webcut", tool, score, o, in_result2);
 }
 
 std::vector<int> Model::webcut_cylinder(const std::vector<int>& vin, double r, const Vec3& axis, const Vec3& center,

@@ -768,3 +768,25 @@ TEST(CubitIds, PrismAndPyramidSidesByAngleFromPlusX) {
   }
   expect_valid(s);
 }
+
+TEST(CubitIds, R5_WebcutLumpsAreSplitOffAfterBothResults) {
+  Quiet q;
+  Session s;
+  // a U (a notch taken out of the top of a brick), cut across both legs by z = 0: result 1 (z > 0) is the two
+  // leg tips, result 2 (z < 0) the base. Built in the result order: the tips are volumes 1 and 3, the base 4;
+  // result 1 keeps body 1, result 2 is the new body 3; then the second tip is split off: body 3 is taken, so it
+  // gets the next body id, 4
+  run(s, "brick x 3 y 1 z 3\nbrick x 1 y 2 z 2\nmove volume 2 z 0.5\nsubtract volume 2 from volume 1\n"
+         "webcut volume 1 with plane zplane\n");
+  const auto& m = s.model;
+  ASSERT_EQ(m.ids(EntityType::Volume), (std::vector<int>{1, 3, 4}));
+  EXPECT_GT(volume_centroid(m, 1).z, 0);
+  EXPECT_GT(volume_centroid(m, 3).z, 0);
+  EXPECT_LT(volume_centroid(m, 4).z, 0);
+  EXPECT_EQ(m.volume_body(1), 1);
+  EXPECT_EQ(m.volume_body(4), 3);
+  EXPECT_EQ(m.volume_body(3), 4);
+  run(s, "brick x 1\n");
+  EXPECT_EQ(m.volume_body(5), 5);
+  expect_valid(s);
+}
