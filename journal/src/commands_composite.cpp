@@ -72,6 +72,17 @@ std::vector<int> composite_before_meshing(Session& s, const std::vector<int>& su
       out.push_back(r.id);
     }
   }
+  // settings on members are not used (the composite is meshed): say so once per member
+  std::set<std::pair<int, int>>& warned = s.composite_warned;
+  for (const auto& [c, spec] : s.specs.curves)
+    if (int k = geom::composite_of(s.model, EntityType::Curve, c);
+        k && geom::is_composite(s.model, EntityType::Curve, k) && warned.insert({1, c}).second)
+      log::warn("mesh", "curve {} is in composite curve {}: its interval and size settings are not used (set them on "
+                "curve {})", c, k, k);
+  for (const auto& [f, spec] : s.specs.surfaces)
+    if (int k = geom::composite_of(s.model, EntityType::Surface, f); k && warned.insert({2, f}).second)
+      log::warn("mesh", "surface {} is in composite surface {}: its scheme, interval and size settings are not used "
+                "(set them on surface {})", f, k, k);
   // composites made earlier in the pass may have been merged into later ones
   std::set<int> keep;
   for (int f : out) keep.insert(s.model.exists(EntityType::Surface, f) && !geom::composite_of(s.model, EntityType::Surface, f)

@@ -59,6 +59,7 @@ class Session {
   bool keep_invalid_mesh = false;  ///< `set keep invalid mesh on`: keep volume meshes with inverted hexes
   bool composite_auto = true;      ///< `set composite auto on|off`: the automatic composite pass before surface meshing
   double composite_fraction = 0.25;  ///< `set composite fraction f`: what is small, relative to the local size
+  std::set<std::pair<int, int>> composite_warned;  ///< (dimension, id) of members already warned about their settings
   /// `set budget weave|closure|untangle <factor>`: the budgets of those phases, as factors of their defaults
   /// (volmesh::Budgets).
   double budget_weave = 1.0, budget_closure = 1.0, budget_untangle = 1.0;
