@@ -101,7 +101,9 @@ FrontClosure close_front(const Front& F, const WeaveOptions& opts, double max_se
     };
     CavityFill fill = fill_cavity(quads, base, fo, accept, outside);
     if (!fill.closed) {
-      if (fill.budget_exhausted) ++out.budget_exhausted;
+      // a search stopped by the clock counts as the time budget (the weave reports that one), not the surfaces'
+      if (fill.budget_exhausted && fill.reason.find("time budget") != std::string::npos) out.out_of_time = true;
+      else if (fill.budget_exhausted) ++out.budget_exhausted;
       out.report += fmt::format("cavity of {} front faces not closed: {} ({} surfaces examined)\n", quads.size(),
                                 fill.reason, fill.surfaces_examined);
       continue;
