@@ -556,7 +556,16 @@ HexMesh fill_volume(VolumeRun& r, QuadMesh& qm, std::vector<NodeId>& l2g, const 
   if (group.size() > 1) members = prepare_fill_group(r, group);
   VolumeFill vf;
   try {
-    vf = fill_whole_volume(r.model, r.mesh, v, qm, l2g, r.opts.fill.options, group.size() > 1 ? &shared : nullptr);
+    try {
+      vf = fill_whole_volume(r.model, r.mesh, v, qm, l2g, r.opts.fill.options, group.size() > 1 ? &shared : nullptr);
+    } catch (const MeshError& e) {
+      if (!doubled_size) throw;
+      // e.g. the coarser surface mesh crosses itself where the part is thin: fill from surfaces at the size asked for
+      r.info("mesh", "volume {}: the fill from the surfaces at twice the size failed ({}); filling from surfaces at the "
+             "size asked for instead", v, e.what());
+      remesh_surfaces(nullptr);
+      vf = fill_whole_volume(r.model, r.mesh, v, qm, l2g, r.opts.fill.options, nullptr);
+    }
     if (const primal::InversionCount inv = primal::count_inverted(vf.hexes); doubled_size && inv.inverted > 0) {
       // the coarser surfaces gave a worse tet mesh: fill from surfaces at the size asked for (edges halved)
       r.info("mesh", "volume {}: {} filled hex{} inverted from the surfaces at twice the size (min scaled Jacobian "
