@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <fmt/format.h>
 
+#include "hexloom/core/log.hpp"
 #include "ids.hpp"
 #include "sheet_detail.hpp"
 
@@ -48,7 +49,12 @@ std::vector<int> split_volumes(Model& model, Model::Impl& m, const std::vector<i
       if (sheet)
         for (const TopoDS_Shape& e : sp->SectionEdges()) cuts.Add(e);
       auto pieces = pieces_of(sp->Shape(), sheet, cuts);
-      if (pieces.size() < 2) continue;  // the tool misses the volume: unchanged
+      if (pieces.size() < 2) {  // the tool misses the volume: unchanged
+        if (sp->HasWarnings())
+          log::warn("geom", "{}: volume {} is not cut: the splitter returned one piece with a warning (the tool may "
+                    "touch the volume only along a face or edge); volume {} is unchanged", cmd, v, v);
+        continue;
+      }
       // the old seams' images: a piece whose periodic face was opened has no seam (ids.hpp, drop_dead_seams)
       TopTools_MapOfShape seams;
       for (auto& [id, al] : m.curves.aliases)
@@ -105,6 +111,9 @@ std::vector<int> split_volumes(Model& model, Model::Impl& m, const std::vector<i
     });
   for (int v : vols)
     if (std::find(changed.begin(), changed.end(), v) == changed.end()) out.push_back(v);
+  if (changed.empty())
+    log::warn("geom", "{}: no volume was cut (the tool misses volume{} {})", cmd, vols.size() > 1 ? "s" : "",
+              fmt::join(vols, " "));
   std::sort(out.begin(), out.end());
   if (o.imprint && out.size() >= 2) model.imprint(out);
   if (o.merge && out.size() >= 2) model.merge(out);

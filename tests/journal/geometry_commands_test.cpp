@@ -131,3 +131,16 @@ TEST(GeometryCommands, MeshedGeometryCannotBeChanged) {
     EXPECT_NE(std::string(e.what()).find("is meshed"), std::string::npos);
   }
 }
+
+TEST(GeometryCommands, AWebcutThatCutsNothingSaysSo) {
+  std::vector<std::string> warnings;
+  auto old = log::set_sink([&](log::Level l, std::string_view, std::string_view msg) {
+    if (l == log::Level::Warning) warnings.emplace_back(msg);
+  });
+  Session s;
+  run(s, "brick x 1\nwebcut volume 1 with plane xplane offset 5\n");
+  log::set_sink(old);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0], "webcut: no volume was cut (the tool misses volume 1)");
+  EXPECT_EQ(s.model.ids(geom::EntityType::Volume).size(), 1u);
+}
