@@ -74,6 +74,10 @@ void register_core_commands(std::vector<CommandDef>& t) {
                }});
   t.push_back({{"set"}, "set <setting> ...",
                "Settings. `set echo on|off` echoes commands; `set auto size default <s>` sets the default size; "
+               "`set auto size arc intervals <k>`: automatic sizes give a curve at least k intervals per quarter turn "
+               "(default 2, 0 off); `set auto size thin section <r>|off`: automatic sizes give a curve closer than the "
+               "size to another loop of its faces (a bolt hole near a rim) that gap as its size when the gap is at "
+               "least 1/r of the size (default 4); "
                "`set keep invalid mesh on|off` keeps volume meshes with inverted hexes (off: such a mesh is an error); "
                "`set fill on|off`: where the weave stalls, fill the whole volume by tet dicing (on, the default) or "
                "report the stall (off); `set fill keep size on|off`: the fill halves every surface edge, so it meshes "
@@ -137,6 +141,31 @@ void register_core_commands(std::vector<CommandDef>& t) {
                  }
                  if (a.accept("auto")) {
                    a.expect("size");
+                   if (a.accept("arc")) {
+                     a.expect("intervals");
+                     const int k = a.integer("intervals per quarter circle");
+                     a.finish();
+                     if (k < 0 || k > 64)
+                       throw JournalError(fmt::format("set auto size arc intervals: {} is not a count per quarter circle "
+                                                      "(0 turns curvature sizing off, else 1 to 64)", k));
+                     s.specs.arc_intervals = k;
+                     return;
+                   }
+                   if (a.accept("thin")) {
+                     a.expect("section");
+                     if (a.accept("off")) {
+                       a.finish();
+                       s.specs.thin_section_refine = 1;
+                       return;
+                     }
+                     const double r = a.number("refinement limit");
+                     a.finish();
+                     if (!(r >= 1) || r > 100)
+                       throw JournalError(fmt::format("set auto size thin section: {} is not a refinement limit (1 to 100; "
+                                                      "1 or off turns thin-section sizing off)", r));
+                     s.specs.thin_section_refine = r;
+                     return;
+                   }
                    a.expect("default");
                    s.specs.default_size = a.number("default size");
                    a.finish();

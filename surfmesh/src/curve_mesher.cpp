@@ -5,8 +5,10 @@
 #include <cmath>
 #include <numbers>
 #include <fmt/format.h>
+#include <limits>
 
 #include "hexloom/core/error.hpp"
+#include "hexloom/core/log.hpp"
 
 namespace hexloom::surfmesh {
 
@@ -35,6 +37,43 @@ double curve_turning(const geom::Model& model, int curve) {
     prev = t;
   }
   return turn;
+}
+
+double curve_gap(const geom::Model& model, int curve) {
+  constexpr int K = 12;
+  auto samples = [&](int c) {
+    // evenly in the parameter (arc-length inversion costs 2 ms a point on B-splines; this is a distance estimate)
+    std::vector<Vec3> p;
+    const auto r = model.curve_parameter_range(c);
+    for (int k = 0; k <= K; ++k) p.push_back(model.curve_point(c, r[0] + (r[1] - r[0]) * k / K));
+    return p;
+  };
+  std::vector<Vec3> mine;
+  double gap = std::numeric_limits<double>::infinity();
+  for (int s : model.curve_surfaces(curve)) {
+    const std::vector<std::vector<geom::CurveUse>> loops = model.surface_loops(s);
+    if (loops.size() == 2) {
+      // a ring between two loops of arcs (an annulus, a shoulder): scheme auto meshes a thin one with the hole
+      // scheme, one row of spokes, so its gap is no section to resolve
+      bool arcs = true;
+      for (const auto& loop : loops)
+        for (const auto& cu : loop) {
+          const geom::CurveKind k = model.curve_kind(cu.curve);
+          arcs = arcs && (k == geom::CurveKind::Circle || k == geom::CurveKind::Ellipse);
+        }
+      if (arcs) continue;
+    }
+    for (const auto& loop : loops) {
+      bool own = false;
+      for (const auto& cu : loop) own = own || cu.curve == curve;
+      if (own) continue;
+      if (mine.empty()) mine = samples(curve);
+      for (const auto& cu : loop)
+        for (const Vec3& q : samples(cu.curve))
+          for (const Vec3& p : mine) gap = std::min(gap, norm(p - q));
+    }
+  }
+  return gap;
 }
 
 CurveTarget curve_target(const geom::Model& model, const ModelMesh& mesh, const MeshSpecs& specs, int curve) {
@@ -75,8 +114,25 @@ CurveTarget curve_target(const geom::Model& model, const ModelMesh& mesh, const 
       return t;
     }
   }
-  // automatic sizes follow curvature: at least specs.arc_intervals per quarter turn
-  auto curved = [&](double target) {
+  // automatic sizes follow curvature (at least specs.arc_intervals per quarter turn) and thin sections (the size is
+  // at most the gap to the other loops of the curve's faces when that gap is at least size / thin_section_refine)
+  int thin_min = 0;
+  auto curved = [&](double size) {
+    double target = from_size(size);
+    if (specs.thin_section_refine > 1) {
+      const double gap = curve_gap(model, curve);
+      // a gap below size / refine is no section to resolve (a sliver, a thin ring: composites and the hole scheme)
+      // (and a gap above 0.8 of the size changes too little to be worth a bound for the matching)
+      if (gap < 0.8 * size && gap >= size / specs.thin_section_refine) {
+        log::debug("surfmesh", "curve {}: {:.3g} from another loop of its faces, below the size {:.3g}: size {:.3g}",
+                   curve, gap, size, gap);
+        target = std::max(target, len / gap);
+        thin_min = static_cast<int>(std::lround(len / gap));
+      } else if (gap < 0.8 * size) {
+        log::debug("surfmesh", "curve {}: {:.3g} from another loop of its faces, under 1/{} of the size {:.3g}: left",
+                   curve, gap, specs.thin_section_refine, size);
+      }
+    }
     if (specs.arc_intervals <= 0) return target;
     const double turn = curve_turning(model, curve);
     return std::max(target, std::ceil(specs.arc_intervals * turn / (0.5 * std::numbers::pi) - 0.05));
@@ -100,11 +156,13 @@ CurveTarget curve_target(const geom::Model& model, const ModelMesh& mesh, const 
       }
     }
     if (n > 0) {
-      t.target = automatic ? curved(from_size(sum / n)) : from_size(sum / n);
+      t.target = automatic ? curved(sum / n) : from_size(sum / n);
+      t.thin_min = thin_min;
       return t;
     }
   }
-  t.target = specs.default_size ? from_size(*specs.default_size) : curved(from_size(auto_size(model, 5.0)));
+  t.target = specs.default_size ? from_size(*specs.default_size) : curved(auto_size(model, 5.0));
+  t.thin_min = thin_min;
   return t;
 }
 

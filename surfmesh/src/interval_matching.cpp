@@ -11,6 +11,7 @@
 
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
+#include "hexloom/core/timer.hpp"
 
 namespace hexloom::surfmesh {
 namespace {
@@ -85,9 +86,10 @@ bool build_and_solve(const IntervalProblem& P, const std::set<int>& surfaces, bo
     // cost |n - t| / t through its convex hull over the integers (z >= t - n, z >= n - t and, between
     // floor(t) and floor(t) + 1, the chord f + (1 - 2 f)(n - floor(t))): the LP relaxation then costs what
     // the integers cost, so branch and bound closes at once instead of searching a tree whose LP bound is 0
-    int n = m.col(GLP_IV, std::max(1, t.min), kInf, 0);
+    const int lo = std::max({1, t.min, t.thin_min});
+    int n = m.col(GLP_IV, lo, kInf, 0);
     if (even) {  // n = 2 h: every loop's parity then rests on the fixed curves alone
-      int h = m.col(GLP_IV, std::ceil(std::max(1, t.min) / 2.0), kInf, 0);
+      int h = m.col(GLP_IV, std::ceil(lo / 2.0), kInf, 0);
       m.row({{n, 1}, {h, -2}}, GLP_FX, 0, 0);
     }
     int z = m.col(GLP_CV, 0, kInf, 1.0 / tgt);
@@ -274,8 +276,15 @@ Outcome solve_once(const IntervalProblem& P) {
   double best_obj = std::numeric_limits<double>::max(), obj = 0;
   bool found = false;  // (best may be empty and found: a volume with no curve, e.g. a whole sphere)
   if (build_and_solve(P, {}, true, true, &trial, &bits, &obj, 500, o.even)) best = trial, best_obj = obj, found = true;
+  // bounded: each trial may take its 500 ms, so after 1.5 s of trials the parity is left to the surface mesher's
+  // quad collapse (a bracket with bolt holes: 12 trials, 6 s, before)
+  const Timer clock;
   for (int f : faces) {
     if (found) break;
+    if (clock.seconds() > 1.5) {
+      log::debug("surfmesh", "interval matching: no even assignment within 1.5 s of parity trials");
+      break;
+    }
     const auto keep = bits[f];
     for (std::pair<int, int> alt : {std::pair{0, 0}, std::pair{0, 1}, std::pair{1, 0}, std::pair{1, 1}}) {
       if (alt == keep) continue;

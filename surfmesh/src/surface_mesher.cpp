@@ -38,6 +38,10 @@ struct Plan {
   bool apex = false;                ///< a cone reaching its apex (developed domain, fan of quads at the apex)
   double circle_size = 0;           ///< circle: target element size (sets the number of rings)
   int hole_rings = 0;               ///< hole: rings between the two loops (distance between them / size)
+  /// hole chosen by scheme auto for a thin ring: both loops also even (>= 6), so that the face can be paved instead
+  /// when the spokes fold (the loops' nodes a fraction of the gap out of line)
+  bool thin_ring = false;
+  mutable bool paved_instead = false;  ///< set by mesh_one when a thin ring was paved
 };
 
 /// Target element size of a surface (its own size or count, else its volumes', else the defaults).
@@ -225,6 +229,7 @@ Plan plan_surface(const geom::Model& model, const MeshSpecs& specs, int s) {
       log::debug("surfmesh", "surface {}: a thin ring between its two loops, meshed with hole", s);
       p.scheme = Scheme::Hole;
       p.hole_rings = rings;
+      p.thin_ring = true;
       return p;
     }
     if (single) {
@@ -303,6 +308,12 @@ void add_constraints(const Plan& p, IntervalProblem& P) {
     for (const auto& cu : p.loops[0]) e.plus.push_back(cu.curve);
     for (const auto& cu : p.loops[1]) e.minus.push_back(cu.curve);
     P.equalities.push_back(e);
+    if (p.thin_ring)
+      for (std::size_t l = 0; l < 2; ++l) {
+        IntervalProblem::EvenLoop el{p.surface, static_cast<int>(l), {}, 6};
+        for (const auto& cu : p.loops[l]) el.curves.push_back(cu.curve);
+        P.even_loops.push_back(el);
+      }
   } else {
     for (std::size_t l = 0; l < p.loops.size(); ++l) {
       IntervalProblem::EvenLoop e{p.surface, static_cast<int>(l), {}, 6};
@@ -550,7 +561,17 @@ std::vector<Quad> mesh_one(const geom::Model& model, ModelMesh& mesh, const Plan
     return detail::submap_loop(dom, mesh, loops[0], edge_dir);
   }
   if (p.scheme == Scheme::Circle) return detail::circle_loop(dom, mesh, loops[0], p.circle_size, circle);
-  if (p.scheme == Scheme::Hole) return detail::hole_loops(dom, mesh, loops[0], loops[1], p.hole_rings, hole);
+  if (p.scheme == Scheme::Hole) {
+    if (!p.thin_ring) return detail::hole_loops(dom, mesh, loops[0], loops[1], p.hole_rings, hole);
+    try {
+      return detail::hole_loops(dom, mesh, loops[0], loops[1], p.hole_rings, hole);
+    } catch (const MeshError& e) {
+      // both loops are even (add_constraints), and N quads either way: the volume's parity holds
+      log::warn("surfmesh", "{}; surface {} is a thin ring chosen by scheme auto: paved instead", e.what(), p.surface);
+      p.paved_instead = true;
+      return detail::pave_loops(dom, mesh, loops, mean_edge(loops));
+    }
+  }
   if (p.apex) {
     const double size = mean_edge(loops);
     std::vector<Quad> fan = apex_patch(dom, mesh, loops[0]);
@@ -601,7 +622,7 @@ void make_volume_even(const geom::Model& model, ModelMesh& mesh, const MeshSpecs
       continue;
     }
     const Plan& p = it->second;
-    if (p.cubed_n > 0 || p.sphere_ring > 0 || p.scheme != Scheme::Pave) {
+    if (p.cubed_n > 0 || p.sphere_ring > 0 || (p.scheme != Scheme::Pave && !p.paved_instead)) {
       refused[p.cubed_n > 0 || p.sphere_ring > 0 ? std::string("a whole sphere") : std::string(to_string(p.scheme))].push_back(s);
       continue;
     }
@@ -674,12 +695,16 @@ std::vector<SurfaceMeshReport> run(const geom::Model& model, ModelMesh& mesh, co
                plans[s].automatic ? " (auto)" : "", plans[s].loops.size(), plans[s].loops.size() == 1 ? "" : "s");
   }
   std::map<int, int> n;
+  bool thin_mins = true;  // thin-section lower bounds (CurveTarget::thin_min), dropped if matching fails with them
   for (;;) {
     IntervalProblem P;
     for (int s : todo)
       for (const auto& loop : plans[s].loops)  // loops include the seams of periodic faces
         for (const auto& cu : loop)
-          if (!P.curves.count(cu.curve)) P.curves[cu.curve] = curve_target(model, mesh, specs, cu.curve);
+          if (!P.curves.count(cu.curve)) {
+            P.curves[cu.curve] = curve_target(model, mesh, specs, cu.curve);
+            if (!thin_mins) P.curves[cu.curve].thin_min = 0;
+          }
     for (int s : todo)  // the apex fan needs room on the seam
       if (plans[s].apex)
         for (const auto& cu : plans[s].loops[0])
@@ -731,6 +756,13 @@ std::vector<SurfaceMeshReport> run(const geom::Model& model, ModelMesh& mesh, co
       n = solve_intervals(P);
       break;
     } catch (const IntervalMatchingError& e) {
+      bool any_thin = false;
+      for (const auto& [c, t] : P.curves) any_thin = any_thin || t.thin_min > 1;
+      if (thin_mins && any_thin) {
+        log::info("surfmesh", "{}: matching again without the thin-section lower bounds", e.what());
+        thin_mins = false;
+        continue;
+      }
       auto it = plans.find(e.surface);
       if (it == plans.end() || !it->second.automatic || it->second.scheme == Scheme::Pave) throw;
       log::info("surfmesh", "surface {}: {} constraints conflict with the intervals, using pave", e.surface,
@@ -768,15 +800,15 @@ std::vector<SurfaceMeshReport> run(const geom::Model& model, ModelMesh& mesh, co
     SurfaceQuality q = surface_quality(model, mesh, s);
     SurfaceMeshReport r;
     r.surface = s;
-    r.scheme_used = p.scheme;
-    if (p.scheme == Scheme::Pave)
+    r.scheme_used = p.paved_instead ? Scheme::Pave : p.scheme;
+    if (r.scheme_used == Scheme::Pave)
       r.method = detail::last_pave_method(s) == detail::PaveMethod::AdvancingFront ? "advancing front"
                                                                                   : "indirect fallback";
     if (p.scheme == Scheme::Circle) {
       r.method = fmt::format("centre {}x{}, {} ring{}", layout.a, layout.b, layout.rings, layout.rings == 1 ? "" : "s");
       r.circle_a = layout.a, r.circle_b = layout.b, r.circle_rings = layout.rings;
     }
-    if (p.scheme == Scheme::Hole) {
+    if (r.scheme_used == Scheme::Hole) {
       r.method = fmt::format("{} spokes, {} ring{}", hole.spokes, hole.rings, hole.rings == 1 ? "" : "s");
       r.hole_spokes = hole.spokes, r.hole_rings = hole.rings;
     }

@@ -107,4 +107,31 @@ TEST(SettingCommands, SetBudgetScalesThePhaseBudgetsAndAStoppedWeaveNamesIt) {
   s.execute_line("set budget closure 1");
   s.execute_line("mesh volume 1");
   EXPECT_EQ(s.mesh.volume_hexes.at(1).size(), 64u);
+TEST(SizingSettings, ArcIntervalsAndThinSectionAreSetAndChecked) {
+  Quiet q;
+  Session s;
+  EXPECT_EQ(s.specs.arc_intervals, 2);
+  EXPECT_DOUBLE_EQ(s.specs.thin_section_refine, 4);
+  s.execute_line("set auto size arc intervals 4");
+  EXPECT_EQ(s.specs.arc_intervals, 4);
+  s.execute_line("set auto size thin section 2.5");
+  EXPECT_DOUBLE_EQ(s.specs.thin_section_refine, 2.5);
+  s.execute_line("set auto size thin section off");
+  EXPECT_DOUBLE_EQ(s.specs.thin_section_refine, 1);
+  EXPECT_NE(error_of(s, "set auto size arc intervals -1").find("not a count per quarter circle"), std::string::npos);
+  EXPECT_NE(error_of(s, "set auto size thin section 0.5").find("not a refinement limit"), std::string::npos);
+  // 4 per quarter turn: a full circle of radius 0.1 in a 10-brick gets 16 intervals at size auto
+  s.run_text("brick x 10\ncylinder height 12 radius 0.1\nsubtract volume 2 from volume 1\nvolume 1 size auto factor 5\n"
+             "mesh surface all\n",
+             "t.jou");
+  int circles = 0;
+  for (int c : s.model.ids(geom::EntityType::Curve))
+    if (s.model.curve_kind(c) == geom::CurveKind::Circle) {
+      EXPECT_EQ(static_cast<int>(s.mesh.curve_nodes.at(c).size()) - 1, 16) << "curve " << c;
+      ++circles;
+    }
+  EXPECT_EQ(circles, 2);
+  std::size_t quads = 0;
+  for (int f : s.model.volume_surfaces(1)) quads += s.mesh.surface_quads.at(f).size();
+  EXPECT_EQ(quads % 2, 0u) << "volume 1's surface mesh is even";
 }

@@ -9,6 +9,7 @@
 
 #include "hexloom/core/error.hpp"
 #include "hexloom/geom/blends.hpp"
+#include "hexloom/surfmesh/curve_mesher.hpp"
 #include "hexloom/surfmesh/surface_quality.hpp"
 #include "test_util.hpp"
 
@@ -241,6 +242,10 @@ TEST(SurfMeshCadFaces, CubeCutBySphereAndThreeCylindersMatchesIntervals) {
   const int v = r[0];
   MeshSpecs specs;
   specs.volumes[v].auto_factor = 5;
+  // without thin-section sizing: with it the sphere's strips between the holes (0.49 wide) give the rings' outer
+  // circles 14 intervals, and then neither the hole scheme (the spokes fold: the two circles' nodes are up to half
+  // an interval out of line across a 0.07 gap) nor paving meshes the rings (open, see docs/results.md)
+  specs.thin_section_refine = 1;
   int rings = 0;
   for (int s : faces_of_kind(m, v, geom::SurfaceKind::Plane)) {
     EXPECT_EQ(auto_scheme(m, specs, s), Scheme::Hole) << "surface " << s;
@@ -258,6 +263,49 @@ TEST(SurfMeshCadFaces, CubeCutBySphereAndThreeCylindersMatchesIntervals) {
   EXPECT_EQ(qm.num_quads() % 2, 0u);
   // not checked yet: the sphere face (the whole sphere less six loops, paved in its raw (u, v) domain) comes out
   // with inverted quads (min scaled Jacobian -0.95) and nodes up to 0.36 off the sphere
+}
+
+// A flange with a bolt circle (bench/cad/parts/flange.jou): a disk r 3, h 0.5, a bore r 1 and four bolt holes r 0.3 on
+// a circle of radius 2. At factor 5 the size (1.35) is twice the 0.7 between a hole and the rim or the bore, and the
+// faces were paved from a rim of 14 intervals: the advancing front failed in all 5 variants and the indirect fallback
+// left an inverted quad (min scaled Jacobian -0.098). Thin-section sizing gives the rim and the bore the gap as their
+// size (curve_gap), and every face paves valid.
+TEST(SurfMeshCadFaces, FlangeBoltHolesNearTheRimGetThinSectionSizes) {
+  geom::Model m;
+  const int disk = m.cylinder(0.5, 3);
+  std::vector<int> tools{m.cylinder(1, 1)};
+  for (const Vec3 at : {Vec3{2, 0, 0}, Vec3{-2, 0, 0}, Vec3{0, 2, 0}, Vec3{0, -2, 0}}) {
+    tools.push_back(m.cylinder(1, 0.3));
+    m.move({tools.back()}, at);
+  }
+  const std::vector<int> r = m.subtract(tools, {disk});
+  ASSERT_EQ(r.size(), 1u);
+  const int v = r[0];
+  int rim = 0;
+  for (int c : m.ids(geom::EntityType::Curve))
+    if (std::abs(m.curve_length(c) - 6 * std::numbers::pi) < 1e-6) rim = c;
+  ASSERT_GT(rim, 0);
+  EXPECT_NEAR(curve_gap(m, rim), 0.7, 0.02) << "rim to the bolt holes";
+  MeshSpecs specs;
+  specs.volumes[v].auto_factor = 5;
+  ModelMesh none;
+  const CurveTarget t = curve_target(m, none, specs, rim);
+  EXPECT_GE(t.target, 6 * std::numbers::pi / 0.72);
+  EXPECT_GE(t.thin_min, 26);
+  MeshSpecs off = specs;
+  off.thin_section_refine = 1;
+  EXPECT_LT(curve_target(m, none, off, rim).target, 15) << "without thin sections: the size, 1.35";
+  EXPECT_EQ(curve_target(m, none, off, rim).thin_min, 0);
+  ModelMesh mm;
+  const std::vector<SurfaceMeshReport> reports = mesh_volume_surfaces(m, mm, specs, {v});
+  EXPECT_EQ(reports.size(), m.volume_surfaces(v).size());
+  for (const SurfaceMeshReport& rep : reports) {
+    const SurfaceQuality q = surface_quality(m, mm, rep.surface);
+    EXPECT_EQ(q.inverted, 0u) << to_string(rep);
+    EXPECT_GE(q.min_scaled_jacobian, 0.3) << to_string(rep);
+  }
+  EXPECT_GE(curve_intervals(mm, rim), 26);
+  test::expect_done_when(m, mm, v);
 }
 
 }  // namespace

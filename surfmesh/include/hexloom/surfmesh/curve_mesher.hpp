@@ -15,6 +15,10 @@ struct CurveTarget {
   double target = 1;   ///< real-valued wish (length / size, or a soft count)
   bool fixed = false;  ///< hard interval (or already meshed): matching may not change it
   int min = 1;         ///< lower bound for matching (e.g. the seam of a cone apex face needs 3)
+  /// Lower bound from thin-section sizing (length / gap): it holds through the matching equalities (a chamfer ring
+  /// next to the rim would otherwise vote the rim's count back down); the surface mesher drops it when it makes the
+  /// matching infeasible.
+  int thin_min = 0;
 };
 
 /// Automatic size at a CUBIT size factor (1 fine .. 10 coarse, default 5):
@@ -26,11 +30,17 @@ double auto_size(const geom::Model& model, double factor = 5.0);
 /// Total turning of a curve's tangent in radians (0 for lines; 2 pi for a full circle), from 32 samples.
 double curve_turning(const geom::Model& model, int curve);
 
+/// The smallest distance (from 13 samples per curve) between a curve and the other loops of its faces (infinity when
+/// its faces have one loop): the thin section the curve's size should not exceed. Rings between two loops of arcs
+/// (circles, ellipses) do not count: scheme auto meshes a thin one with the hole scheme.
+double curve_gap(const geom::Model& model, int curve);
+
 /// Requested intervals of a curve, by priority: a hard or soft curve count; a curve size; a count set
 /// on a surface of the curve (max over them), then on a volume; the mean size of the surfaces that set
 /// one, else of the volumes (CUBIT's averaging); `default_size`; the automatic size. A meshed curve is
 /// fixed at its current count. Automatic sizes (size auto, or no size) follow curvature: at least
-/// `specs.arc_intervals` intervals per quarter turn of the curve's tangent (curve_turning()).
+/// `specs.arc_intervals` intervals per quarter turn of the curve's tangent (curve_turning()) and thin sections (a size
+/// of at most curve_gap() when that gap is at least 1 / `specs.thin_section_refine` of the size).
 CurveTarget curve_target(const geom::Model& model, const ModelMesh& mesh, const MeshSpecs& specs, int curve);
 
 /// Arc-length positions (0..length, both ends included) of the n+1 nodes of a curve: equal spacing, or

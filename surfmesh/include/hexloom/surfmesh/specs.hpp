@@ -60,6 +60,11 @@ struct MeshSpecs {
   /// intervals per quarter turn of its tangent (a fillet or a small hole gets enough intervals; a full circle
   /// 4 x this); 0 turns it off. Explicit sizes and counts are left as they are.
   int arc_intervals = 2;
+  /// Thin-section sizing of the automatic sizes: a curve closer to another loop of one of its faces than the size
+  /// (a bolt hole near a rim) gets the gap as its size when the gap is at least size / thin_section_refine (a
+  /// narrower gap is a sliver or a thin ring, left to virtual topology and the hole scheme); 1 (or less) turns it
+  /// off.
+  double thin_section_refine = 4;
 };
 
 /// One line of `mesh surface` output.
