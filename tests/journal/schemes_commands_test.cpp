@@ -107,6 +107,8 @@ TEST(SettingCommands, SetBudgetScalesThePhaseBudgetsAndAStoppedWeaveNamesIt) {
   s.execute_line("set budget closure 1");
   s.execute_line("mesh volume 1");
   EXPECT_EQ(s.mesh.volume_hexes.at(1).size(), 64u);
+}
+
 TEST(SizingSettings, ArcIntervalsAndThinSectionAreSetAndChecked) {
   Quiet q;
   Session s;
