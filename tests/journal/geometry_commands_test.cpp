@@ -144,3 +144,21 @@ TEST(GeometryCommands, AWebcutThatCutsNothingSaysSo) {
   EXPECT_EQ(warnings[0], "webcut: no volume was cut (the tool misses volume 1)");
   EXPECT_EQ(s.model.ids(geom::EntityType::Volume).size(), 1u);
 }
+
+TEST(GeometryCommands, TheBenchmarkPartJournalsBuildTheirParts) {
+  // bench/cad/parts: the parts of the real-CAD benchmark (bench/cad/corpus.sh) are built by journals; an id rule that
+  // changes (unite keeping the first volume's id) must not break them unnoticed
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(HEXLOOM_SOURCE_DIR) / "bench" / "cad" / "parts";
+  std::size_t n = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().extension() != ".jou") continue;
+    SCOPED_TRACE(e.path().filename().string());
+    ++n;
+    Quiet q;
+    Session s;
+    EXPECT_EQ(s.run_file(e.path().string()), 0);
+    EXPECT_GE(s.model.ids(geom::EntityType::Volume).size(), 1u);
+  }
+  EXPECT_GE(n, 9u);
+}
