@@ -77,7 +77,9 @@ void register_core_commands(std::vector<CommandDef>& t) {
                "`set auto size arc intervals <k>`: automatic sizes give a curve at least k intervals per quarter turn "
                "(default 2, 0 off); `set auto size thin section <r>|off`: automatic sizes give a curve closer than the "
                "size to another loop of its faces (a bolt hole near a rim) that gap as its size when the gap is at "
-               "least 1/r of the size (default 4); "
+               "least 1/r of the size (default 4); `set pave budget <f>` scales the advancing front's CPU budget per "
+               "face (0.5 s + 3 ms per expected quad; past it a warning names the surface and the indirect method "
+               "meshes it); "
                "`set keep invalid mesh on|off` keeps volume meshes with inverted hexes (off: such a mesh is an error); "
                "`set fill on|off`: where the weave stalls, fill the whole volume by tet dicing (on, the default) or "
                "report the stall (off); `set fill keep size on|off`: the fill halves every surface edge, so it meshes "
@@ -137,6 +139,16 @@ void register_core_commands(std::vector<CommandDef>& t) {
                    if (v < 0) a.unexpected("on|off");
                    a.finish();
                    s.fill_after_stall = v == 0;
+                   return;
+                 }
+                 if (a.accept("pave")) {
+                   a.expect("budget");
+                   const double f = a.number("budget factor");
+                   a.finish();
+                   if (!(f > 0) || f > 1000)
+                     throw JournalError(fmt::format("set pave budget: {} is not a budget factor (above 0, at most 1000; "
+                                                    "1 is the default)", f));
+                   s.specs.pave_budget = f;
                    return;
                  }
                  if (a.accept("auto")) {

@@ -107,6 +107,7 @@ PaveFrontResult pave_front(const std::vector<std::vector<Vec2>>& loops, const Pa
   std::size_t next_area_check = expected + expected / 4 + 4 * B;
   double last_covered = -1;
   std::size_t next_progress = expected > 5000 ? 1000 : std::numeric_limits<std::size_t>::max();
+  double next_progress_cpu = thread_cpu_seconds() + opt.progress_seconds;
   std::deque<int> queue;
   std::vector<char> queued;
   std::vector<int> cursor;
@@ -158,6 +159,9 @@ PaveFrontResult pave_front(const std::vector<std::vector<Vec2>>& loops, const Pa
     if (m.quads.size() >= next_progress) {
       if (opt.progress) opt.progress(m.quads.size(), expected);
       next_progress += 1000;
+    } else if (opt.progress && thread_cpu_seconds() > next_progress_cpu) {
+      opt.progress(m.quads.size(), expected);
+      next_progress_cpu = thread_cpu_seconds() + opt.progress_seconds;
     }
     const int size = m.loops[id].size;
     if (size <= 16 && closable(m, id)) {

@@ -474,6 +474,7 @@ std::vector<Quad> pave_loops(const SurfaceDomain& dom, ModelMesh& mesh, const st
     }
     // bounded time: 0.5 s plus 3 ms (CPU) per expected quad for all variants together (the expected count is the
     // face's 2-D area over its mean boundary edge squared), with progress lines on long faces
+    double budget = 0, expected_quads = 0;
     {
       double area = 0, len = 0;
       std::size_t nb = 0;
@@ -484,7 +485,9 @@ std::vector<Quad> pave_loops(const SurfaceDomain& dom, ModelMesh& mesh, const st
       }
       const double e = len / static_cast<double>(std::max<std::size_t>(1, nb));
       const double expected = std::abs(area) / std::max(1e-300, e * e);
-      front.cpu_deadline = thread_cpu_seconds() + opt.budget_seconds + opt.budget_per_quad * expected;
+      budget = opt.budget_factor * (opt.budget_seconds + opt.budget_per_quad * expected);
+      expected_quads = expected;
+      front.cpu_deadline = thread_cpu_seconds() + budget;
       front.progress = [s](std::size_t quads, std::size_t expect) {
         log::info("surfmesh", "pave surface {}: {} quads so far (about {} expected)", s, quads, expect);
       };
@@ -530,6 +533,14 @@ std::vector<Quad> pave_loops(const SurfaceDomain& dom, ModelMesh& mesh, const st
       return out;
     } catch (const PaveFailure& e) {
       if (attempt == 0) first_reason = e.what();
+      if (thread_cpu_seconds() > front.cpu_deadline) {
+        // the budget is shared by the variants: the others would stop at once
+        log::warn("surfmesh",
+                  "pave surface {}: the paving budget ({:.2g} s CPU for about {:.0f} quads; `set pave budget <f>` scales "
+                  "it) ran out in variant {} of {} ({}); using the indirect method",
+                  s, budget, expected_quads, attempt + 1, variants.size(), e.what());
+        break;
+      }
       log::info("surfmesh", "pave surface {}: advancing-front variant {} of {} failed ({}, {:.2f} s CPU so far)", s,
                 attempt + 1, variants.size(), e.what(), thread_cpu_seconds() - cpu_start);
       if (attempt + 1 < variants.size()) continue;

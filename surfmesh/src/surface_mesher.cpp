@@ -503,8 +503,11 @@ void warn_circle_not_square(const Plan& p, const std::map<int, int>& n, const ge
             a, N / 2 - a, p.surface);
 }
 
-std::vector<Quad> mesh_one(const geom::Model& model, ModelMesh& mesh, const Plan& p,
-                           detail::CircleLayout* circle = nullptr, detail::HoleLayout* hole = nullptr) {
+std::vector<Quad> mesh_one(const geom::Model& model, ModelMesh& mesh, const Plan& p, detail::CircleLayout* circle,
+                           detail::HoleLayout* hole, const detail::PaveOptions& popt) {
+  auto pave = [&](const detail::SurfaceDomain& d, const std::vector<BoundaryLoop>& ls, double size) {
+    return detail::pave_loops(d, mesh, ls, size, popt, nullptr);
+  };
   detail::SurfaceDomain dom(model, p.surface);
   if (p.cubed_n > 0) return detail::cubed_sphere(dom, mesh, p.cubed_n);
   if (p.sphere_ring > 0) {
@@ -569,17 +572,17 @@ std::vector<Quad> mesh_one(const geom::Model& model, ModelMesh& mesh, const Plan
       // both loops are even (add_constraints), and N quads either way: the volume's parity holds
       log::warn("surfmesh", "{}; surface {} is a thin ring chosen by scheme auto: paved instead", e.what(), p.surface);
       p.paved_instead = true;
-      return detail::pave_loops(dom, mesh, loops, mean_edge(loops));
+      return pave(dom, loops, mean_edge(loops));
     }
   }
   if (p.apex) {
     const double size = mean_edge(loops);
     std::vector<Quad> fan = apex_patch(dom, mesh, loops[0]);
-    std::vector<Quad> quads = detail::pave_loops(dom, mesh, loops, size);
+    std::vector<Quad> quads = pave(dom, loops, size);
     quads.insert(quads.end(), fan.begin(), fan.end());
     return quads;
   }
-  return detail::pave_loops(dom, mesh, loops, mean_edge(loops));
+  return pave(dom, loops, mean_edge(loops));
 }
 
 /// Quads on the surfaces of volume v.
@@ -784,7 +787,9 @@ std::vector<SurfaceMeshReport> run(const geom::Model& model, ModelMesh& mesh, co
     detail::HoleLayout hole;
     std::vector<Quad> quads;
     try {
-      quads = mesh_one(model, mesh, p, &layout, &hole);
+      detail::PaveOptions popt = detail::default_pave_options();
+      popt.budget_factor *= specs.pave_budget;
+      quads = mesh_one(model, mesh, p, &layout, &hole, popt);
     } catch (const MeshError& e) {
       // the face's type and shape next to what the scheme says it tried (issue 13: name the face, its type, what
       // was tried)

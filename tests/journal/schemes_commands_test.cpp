@@ -137,3 +137,36 @@ TEST(SizingSettings, ArcIntervalsAndThinSectionAreSetAndChecked) {
   for (int f : s.model.volume_surfaces(1)) quads += s.mesh.surface_quads.at(f).size();
   EXPECT_EQ(quads % 2, 0u) << "volume 1's surface mesh is even";
 }
+
+TEST(SizingSettings, TinyPaveBudgetNamesTheSurfaceAndTheIndirectMethodMeshesIt) {
+  std::vector<std::string> warnings;
+  log::Sink old = log::set_sink([&](log::Level l, std::string_view, std::string_view msg) {
+    if (l == log::Level::Warning) warnings.emplace_back(msg);
+  });
+  Session s;
+  EXPECT_DOUBLE_EQ(s.specs.pave_budget, 1);
+  const std::string bad = error_of(s, "set pave budget 0");
+  s.execute_line("set pave budget 1e-9");
+  EXPECT_DOUBLE_EQ(s.specs.pave_budget, 1e-9);
+  // a 4 x 4 plate with a hole: its two plane faces are paved; with no budget the advancing front stops at once
+  s.run_text("brick x 4 y 4 z 1\ncylinder height 2 radius 0.5\nsubtract volume 2 from volume 1\nvolume 1 size 0.25\n"
+             "mesh surface all\n",
+             "t.jou");
+  log::set_sink(old);
+  EXPECT_NE(bad.find("not a budget factor"), std::string::npos) << bad;
+  int named = 0;
+  for (int f : s.model.volume_surfaces(1))
+    if (s.model.surface_loops(f).size() == 2) {
+      const std::string key = fmt::format("pave surface {}: the paving budget", f);
+      bool found = false;
+      for (const std::string& w : warnings) found = found || (w.find(key) != std::string::npos &&
+                                                              w.find("using the indirect method") != std::string::npos);
+      EXPECT_TRUE(found) << key;
+      named += found ? 1 : 0;
+      EXPECT_FALSE(s.mesh.surface_quads.at(f).empty());
+    }
+  EXPECT_EQ(named, 2);
+  std::size_t quads = 0;
+  for (int f : s.model.volume_surfaces(1)) quads += s.mesh.surface_quads.at(f).size();
+  EXPECT_EQ(quads % 2, 0u);
+}

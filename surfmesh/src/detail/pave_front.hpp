@@ -57,8 +57,10 @@ struct PaveFrontOptions {
   /// Quad budget: the paver fails when it has made more than this many times the expected quad count (face
   /// area over the mean boundary edge squared) plus 4 per boundary node (a front that no longer converges).
   double quad_budget_factor = 6.0;
-  /// Called every 1,000 quads on faces expected to have more than 5,000 (progress on long faces).
+  /// Called every 1,000 quads on faces expected to have more than 5,000, and every `progress_seconds` of CPU time
+  /// (progress on long faces).
   std::function<void(std::size_t quads, std::size_t expected)> progress;
+  double progress_seconds = 2.0;
 };
 
 /// What the paver did (for reports and tests).
