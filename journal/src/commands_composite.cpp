@@ -61,17 +61,25 @@ std::vector<int> composite_before_meshing(Session& s, const std::vector<int>& su
   for (int f : surfaces)
     if (int c = geom::composite_of(s.model, EntityType::Surface, f))
       throw JournalError(fmt::format("mesh: surface {} is part of composite surface {}; mesh surface {}", f, c, c));
-  std::vector<int> out = surfaces;
-  if (!s.composite_auto) return out;
+  if (!s.composite_auto) return surfaces;
   for (const surfmesh::AutoComposite& r :
-       surfmesh::auto_composite(s.model, s.mesh, s.specs, surfaces, s.composite_fraction)) {
+       surfmesh::auto_composite(s.model, s.mesh, s.specs, surfaces, s.composite_fraction))
     log::info("mesh", "{}", r.message);
-    if (r.type == EntityType::Surface) {
-      for (int m : r.members) out.erase(std::remove(out.begin(), out.end(), m), out.end());
-      out.erase(std::remove(out.begin(), out.end(), r.id), out.end());
-      out.push_back(r.id);
+  // the surfaces to mesh: those asked for that no composite hides, then the composites that hide the others. Taken
+  // from the model after the whole pass: a composite curve made after a composite surface may have dropped it (its
+  // members are then meshed one by one; before, they were left out and the dropped id skipped, silently)
+  std::vector<int> out, composites;
+  for (int f : surfaces) {
+    const int c = geom::composite_of(s.model, EntityType::Surface, f);
+    if (c == 0 || c == f) {
+      if (std::find(out.begin(), out.end(), f) == out.end()) out.push_back(f);
+    } else if (std::find(composites.begin(), composites.end(), c) == composites.end()) {
+      composites.push_back(c);
     }
   }
+  std::sort(composites.begin(), composites.end());
+  for (int c : composites)
+    if (std::find(out.begin(), out.end(), c) == out.end()) out.push_back(c);
   // settings on members are not used (the composite is meshed): say so once per member
   std::set<std::pair<int, int>>& warned = s.composite_warned;
   for (const auto& [c, spec] : s.specs.curves)
