@@ -90,20 +90,19 @@ VolumeFill fill_whole_volume(const geom::Model& model, ModelMesh& mesh, int v, Q
 
   // nodes a neighbour's fill made already (a shared edge's midpoint, a shared triangle's centroid): the same model
   // node, where that fill left it, and fixed here
+  // a new boundary node's entry in `shared`: its edge's midpoint or its triangle's centroid (invalid until made)
+  auto slot = [&](const fill::BoundaryNode& b) -> NodeId& {
+    if (b.a.valid()) {
+      const std::uint32_t ga = l2g[b.a.idx()].v, gb = l2g[b.b.idx()].v;
+      return shared->edge_mid[{std::min(ga, gb), std::max(ga, gb)}];
+    }
+    std::array<std::uint32_t, 3> k{l2g[b.tri[0].idx()].v, l2g[b.tri[1].idx()].v, l2g[b.tri[2].idx()].v};
+    std::sort(k.begin(), k.end());
+    return shared->centroid[k];
+  };
   std::vector<NodeId> reused(n1 - n0);
   if (shared) {
-    for (const fill::BoundaryNode& b : f.boundary_nodes) {
-      const std::size_t local = P(b.node).idx();
-      if (b.a.valid()) {
-        const std::uint32_t ga = l2g[b.a.idx()].v, gb = l2g[b.b.idx()].v;
-        if (auto it = shared->edge_mid.find({std::min(ga, gb), std::max(ga, gb)}); it != shared->edge_mid.end())
-          reused[local - n0] = it->second;
-      } else {
-        std::array<std::uint32_t, 3> k{l2g[b.tri[0].idx()].v, l2g[b.tri[1].idx()].v, l2g[b.tri[2].idx()].v};
-        std::sort(k.begin(), k.end());
-        if (auto it = shared->centroid.find(k); it != shared->centroid.end()) reused[local - n0] = it->second;
-      }
-    }
+    for (const fill::BoundaryNode& b : f.boundary_nodes) reused[P(b.node).idx() - n0] = slot(b);
     for (std::size_t n = n0; n < n1; ++n)
       if (reused[n - n0].valid()) qb.set_position(NodeId{n}, mesh.position(reused[n - n0]));
   }
@@ -150,17 +149,8 @@ VolumeFill fill_whole_volume(const geom::Model& model, ModelMesh& mesh, int v, Q
   for (std::size_t n = n0; n < n1; ++n)
     l2g.push_back(reused[n - n0].valid() ? reused[n - n0] : mesh.add_node(qb.position(NodeId{n}), qb.node_owner(NodeId{n})));
   if (shared)
-    for (const fill::BoundaryNode& b : f.boundary_nodes) {
-      const NodeId g = l2g[P(b.node).idx()];
-      if (b.a.valid()) {
-        const std::uint32_t ga = l2g[b.a.idx()].v, gb = l2g[b.b.idx()].v;
-        shared->edge_mid.emplace(std::make_pair(std::min(ga, gb), std::max(ga, gb)), g);
-      } else {
-        std::array<std::uint32_t, 3> k{l2g[b.tri[0].idx()].v, l2g[b.tri[1].idx()].v, l2g[b.tri[2].idx()].v};
-        std::sort(k.begin(), k.end());
-        shared->centroid.emplace(k, g);
-      }
-    }
+    for (const fill::BoundaryNode& b : f.boundary_nodes)
+      if (NodeId& g = slot(b); !g.valid()) g = l2g[P(b.node).idx()];
   std::map<std::uint32_t, std::uint32_t> g2l;
   for (std::size_t i = 0; i < n0; ++i) g2l[l2g[i].v] = static_cast<std::uint32_t>(i);
   for (int c : model.volume_curves(v)) {

@@ -555,25 +555,25 @@ HexMesh fill_volume(VolumeRun& r, QuadMesh& qm, std::vector<NodeId>& l2g, const 
   std::vector<FillMember> members;
   if (group.size() > 1) members = prepare_fill_group(r, group);
   VolumeFill vf;
+  // after the fill from the surfaces at twice the size went wrong (`what`): the surfaces at the size asked for
+  auto refill_at_asked_size = [&](const std::string& what) {
+    r.info("mesh", "volume {}: {}; filling from surfaces at the size asked for instead", v, what);
+    remesh_surfaces(nullptr);
+    vf = fill_whole_volume(r.model, r.mesh, v, qm, l2g, r.opts.fill.options, nullptr);
+  };
   try {
     try {
       vf = fill_whole_volume(r.model, r.mesh, v, qm, l2g, r.opts.fill.options, group.size() > 1 ? &shared : nullptr);
     } catch (const MeshError& e) {
       if (!doubled_size) throw;
-      // e.g. the coarser surface mesh crosses itself where the part is thin: fill from surfaces at the size asked for
-      r.info("mesh", "volume {}: the fill from the surfaces at twice the size failed ({}); filling from surfaces at the "
-             "size asked for instead", v, e.what());
-      remesh_surfaces(nullptr);
-      vf = fill_whole_volume(r.model, r.mesh, v, qm, l2g, r.opts.fill.options, nullptr);
+      // e.g. the coarser surface mesh crosses itself where the part is thin
+      refill_at_asked_size(fmt::format("the fill from the surfaces at twice the size failed ({})", e.what()));
     }
-    if (const primal::InversionCount inv = primal::count_inverted(vf.hexes); doubled_size && inv.inverted > 0) {
-      // the coarser surfaces gave a worse tet mesh: fill from surfaces at the size asked for (edges halved)
-      r.info("mesh", "volume {}: {} filled hex{} inverted from the surfaces at twice the size (min scaled Jacobian "
-             "{:.3f}); filling from surfaces at the size asked for instead", v, inv.inverted,
-             inv.inverted == 1 ? " is" : "es are", inv.min_sj);
-      remesh_surfaces(nullptr);
-      vf = fill_whole_volume(r.model, r.mesh, v, qm, l2g, r.opts.fill.options, nullptr);
-    }
+    if (const primal::InversionCount inv = primal::count_inverted(vf.hexes); doubled_size && inv.inverted > 0)
+      // the coarser surfaces gave a worse tet mesh
+      refill_at_asked_size(fmt::format("{} filled hex{} inverted from the surfaces at twice the size (min scaled "
+                                       "Jacobian {:.3f})", inv.inverted, inv.inverted == 1 ? " is" : "es are",
+                                       inv.min_sj));
   } catch (const MeshError& e) {
     throw MeshError(fmt::format("volume {}: the fill failed: {}", v, e.what()));
   }
@@ -913,7 +913,7 @@ Result mesh_volumes(const geom::Model& model, ModelMesh& mesh, surfmesh::MeshSpe
   res.volumes.reserve(volumes.size());
   std::map<int, int> filled_with;
   for (const VolumeRequest& rq : volumes) {
-    VolumeRun r{model, mesh, specs, options, rq, res.volumes.emplace_back(), &volumes, &res, &filled_with};
+    VolumeRun r{model, mesh, specs, options, rq, res.volumes.emplace_back(), &volumes, &res, &filled_with, {}, {}};
     r.report().volume = rq.volume;
     if (auto it = filled_with.find(rq.volume); it != filled_with.end()) {
       // filled with an earlier volume of this call (fill_group_members)
