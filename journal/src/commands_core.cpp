@@ -77,18 +77,18 @@ void register_core_commands(std::vector<CommandDef>& t) {
                "`set auto size arc intervals <k>`: automatic sizes give a curve at least k intervals per quarter turn "
                "(default 2, 0 off); `set auto size thin section <r>|off`: automatic sizes give a curve closer than the "
                "size to another loop of its faces (a bolt hole near a rim) that gap as its size when the gap is at "
-               "least 1/r of the size (default 4); `set pave budget <f>` scales the advancing front's CPU budget per "
-               "face (0.5 s + 3 ms per expected quad; past it a warning names the surface and the indirect method "
-               "meshes it); "
+               "least 1/r of the size (default 4); "
                "`set keep invalid mesh on|off` keeps volume meshes with inverted hexes (off: such a mesh is an error); "
                "`set fill on|off`: where the weave stalls, fill the whole volume by tet dicing (on, the default) or "
                "report the stall (off); `set fill keep size on|off`: the fill halves every surface edge, so it meshes "
                "the volume's surfaces again at twice the size asked for first (on, the default, where no other volume "
                "uses them) or keeps the surface meshes as they are (off); `set threads <n>` uses at most n threads in the parallel phases (0: every core, "
-               "the default; the mesh is the same for any n); `set budget weave|closure|untangle <factor>` scales the budget "
-               "of the weave (its moves, and 20 s + 2 ms per surface quad), of the closure searches (blind-chord "
-               "attempts, surfaces per cavity) or of the untangler (10 s + 0.1 ms per hex): 1 is the default, and a "
-               "phase that runs out stops with a message naming the volume and this setting; "
+               "the default; the mesh is the same for any n); `set budget weave|closure|untangle|pave <factor>` scales the "
+               "budget of the weave (its moves, and 20 s + 2 ms per surface quad), of the closure searches (blind-chord "
+               "attempts, surfaces per cavity), of the untangler (10 s + 0.1 ms per hex) or of the advancing front "
+               "per face (0.5 s + 3 ms per expected quad): 1 is the default; a volume phase that runs out stops with a "
+               "message naming the volume and this setting, a face whose paving runs out is named in a warning and "
+               "meshed by the indirect method (`set pave budget <f>` is an alias of `set budget pave <f>`); "
                "journal, info, graphics and other GUI settings are accepted and ignored.",
                [](Session& s, Args& a, const EntityList*) {
                  if (a.accept("echo")) {
@@ -115,9 +115,22 @@ void register_core_commands(std::vector<CommandDef>& t) {
                    log::info("journal", "using {} thread{}", parallel::threads(), parallel::threads() == 1 ? "" : "s");
                    return;
                  }
+                 // `set budget pave <f>` and its older spelling `set pave budget <f>` are one setting
+                 const auto set_pave_budget = [&](const char* spelling) {
+                   const double f = a.number("budget factor");
+                   a.finish();
+                   if (!(f > 0) || f > 1000)
+                     throw JournalError(fmt::format("{}: {} is not a budget factor (above 0, at most 1000; 1 is the "
+                                                    "default)", spelling, f));
+                   s.specs.pave_budget = f;
+                 };
                  if (a.accept("budget")) {
-                   const int which = a.choose({"weave", "closure", "untangle"});
-                   if (which < 0) a.unexpected("weave|closure|untangle");
+                   const int which = a.choose({"weave", "closure", "untangle", "pave"});
+                   if (which < 0) a.unexpected("weave|closure|untangle|pave");
+                   if (which == 3) {
+                     set_pave_budget("set budget pave");
+                     return;
+                   }
                    const double f = a.number("budget factor");
                    a.finish();
                    if (!(f > 0) || f > 1e6)
@@ -143,12 +156,7 @@ void register_core_commands(std::vector<CommandDef>& t) {
                  }
                  if (a.accept("pave")) {
                    a.expect("budget");
-                   const double f = a.number("budget factor");
-                   a.finish();
-                   if (!(f > 0) || f > 1000)
-                     throw JournalError(fmt::format("set pave budget: {} is not a budget factor (above 0, at most 1000; "
-                                                    "1 is the default)", f));
-                   s.specs.pave_budget = f;
+                   set_pave_budget("set pave budget");
                    return;
                  }
                  if (a.accept("auto")) {

@@ -536,7 +536,7 @@ std::vector<Quad> pave_loops(const SurfaceDomain& dom, ModelMesh& mesh, const st
       if (thread_cpu_seconds() > front.cpu_deadline) {
         // the budget is shared by the variants: the others would stop at once
         log::warn("surfmesh",
-                  "pave surface {}: the paving budget ({:.2g} s CPU for about {:.0f} quads; `set pave budget <f>` scales "
+                  "pave surface {}: the paving budget ({:.2g} s CPU for about {:.0f} quads; `set budget pave <f>` scales "
                   "it) ran out in variant {} of {} ({}); using the indirect method",
                   s, budget, expected_quads, attempt + 1, variants.size(), e.what());
         break;

@@ -145,9 +145,16 @@ TEST(SizingSettings, TinyPaveBudgetNamesTheSurfaceAndTheIndirectMethodMeshesIt) 
   });
   Session s;
   EXPECT_DOUBLE_EQ(s.specs.pave_budget, 1);
-  const std::string bad = error_of(s, "set pave budget 0");
-  s.execute_line("set pave budget 1e-9");
+  const std::string bad = error_of(s, "set budget pave 0");
+  const std::string bad_alias = error_of(s, "set pave budget -1");
+  EXPECT_DOUBLE_EQ(s.specs.pave_budget, 1) << "a refused factor leaves the setting";
+  // `set budget pave` is the documented form, `set pave budget` its alias: both set the same factor
+  s.execute_line("set pave budget 3");
+  EXPECT_DOUBLE_EQ(s.specs.pave_budget, 3);
+  s.execute_line("set budget pave 1e-9");
   EXPECT_DOUBLE_EQ(s.specs.pave_budget, 1e-9);
+  EXPECT_NE(bad_alias.find("set pave budget: -1 is not a budget factor"), std::string::npos) << bad_alias;
+  EXPECT_NE(bad.find("set budget pave: 0 is not a budget factor"), std::string::npos) << bad;
   // a 4 x 4 plate with a hole: its two plane faces are paved; with no budget the advancing front stops at once
   s.run_text("brick x 4 y 4 z 1\ncylinder height 2 radius 0.5\nsubtract volume 2 from volume 1\nvolume 1 size 0.25\n"
              "mesh surface all\n",

@@ -24,7 +24,7 @@ struct PaveOptions {
   /// the expected quad count; past it the indirect method meshes the face.
   double budget_seconds = 0.5;
   double budget_per_quad = 3e-3;
-  /// Scales the budget (`set pave budget <f>`); past it a warning names the surface and the indirect method meshes it.
+  /// Scales the budget (`set budget pave <f>`); past it a warning names the surface and the indirect method meshes it.
   double budget_factor = 1.0;
   PaveFrontOptions front;
 };

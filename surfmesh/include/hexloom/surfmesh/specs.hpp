@@ -65,7 +65,7 @@ struct MeshSpecs {
   /// narrower gap is a sliver or a thin ring, left to virtual topology and the hole scheme); 1 (or less) turns it
   /// off.
   double thin_section_refine = 4;
-  /// Scales the advancing front's CPU budget on a face (0.5 s plus 3 ms per expected quad; `set pave budget <f>`):
+  /// Scales the advancing front's CPU budget on a face (0.5 s plus 3 ms per expected quad; `set budget pave <f>`):
   /// past it a warning names the surface and the budget, and the indirect method meshes the face.
   double pave_budget = 1;
 };
