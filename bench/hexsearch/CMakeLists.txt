@@ -2,3 +2,8 @@
 add_executable(small_spheres small_spheres.cpp)
 target_link_libraries(small_spheres PRIVATE hexloom::hexsearch)
 hexloom_warnings(small_spheres)
+
+# The weak-rule apex cell mesh, its embedding and its 2x2x2 refinement (docs/hexsearch.md).
+add_executable(apex_template apex_template.cpp)
+target_link_libraries(apex_template PRIVATE hexloom::hexsearch hexloom::primal)
+hexloom_warnings(apex_template)

@@ -108,7 +108,7 @@ double score_of(const std::vector<std::uint32_t>& valence, std::size_t quads, in
 /// Every admissible move from states[si]: calls emit(child, valences of the child's surface) for each child whose
 /// surface is empty or a closed quad sphere of at most max_quads quads; stops when emit returns false.
 template <class Emit>
-void expand(const std::vector<State>& states, std::int32_t si, std::size_t max_quads, Emit&& emit) {
+void expand(const std::vector<State>& states, std::int32_t si, std::size_t max_quads, bool complex, Emit&& emit) {
   // copy what we need: states may reallocate while children are added
     const std::vector<SQuad> q = states[si].quads;
     const std::vector<std::int32_t> own = states[si].owner;
@@ -196,7 +196,7 @@ void expand(const std::vector<State>& states, std::int32_t si, std::size_t max_q
           }
           if (!ok) continue;
           // the complex stays polyhedral: the new hex meets each older one in a face, an edge, a node or nothing
-          if (!meets_path_properly(states, si, hex)) continue;
+          if (complex && !meets_path_properly(states, si, hex)) continue;
           // no two hexes share two faces
           {
             std::vector<std::int32_t> owners;
@@ -251,6 +251,11 @@ SearchResult search_hex_mesh(const std::vector<SQuad>& input, std::uint32_t firs
         return res;
       }
 
+  if (opts.table && opts.polyhedral_complex && !opts.table->polyhedral_complex()) {
+    res.reason = "the table was built without the polyhedral-complex rule that this search enforces";
+    return res;
+  }
+
   std::vector<State> states;
   states.reserve(1024);
   {
@@ -292,7 +297,7 @@ SearchResult search_hex_mesh(const std::vector<SQuad>& input, std::uint32_t firs
     open.pop();
     ++res.expanded;
     if (states[si].depth >= static_cast<std::int32_t>(opts.max_hexes)) continue;
-    expand(states, si, opts.max_quads, [&](State&& child, const std::vector<std::uint32_t>& val) {
+    expand(states, si, opts.max_quads, opts.polyhedral_complex, [&](State&& child, const std::vector<std::uint32_t>& val) {
       if (child.quads.empty()) {
         states.push_back(std::move(child));
         found = static_cast<std::int32_t>(states.size() - 1);
@@ -305,7 +310,7 @@ SearchResult search_hex_mesh(const std::vector<SQuad>& input, std::uint32_t firs
           auto hexes = path_hexes(states, si);
           hexes.push_back(child.hex);
           hexes.insert(hexes.end(), rest->begin(), rest->end());
-          if (check_mesh_of(hexes, input).empty()) {
+          if (check_mesh_of(hexes, input, opts.polyhedral_complex).empty()) {
             table_mesh = std::move(hexes);
             found = si;
             return false;
@@ -329,7 +334,7 @@ SearchResult search_hex_mesh(const std::vector<SQuad>& input, std::uint32_t firs
     for (const auto& h : res.hexes)
       for (auto n : h) top = std::max(top, n + 1);
     res.new_nodes = top - first_new_node;
-    if (const std::string why = check_mesh_of(res.hexes, input); !why.empty()) {
+    if (const std::string why = check_mesh_of(res.hexes, input, opts.polyhedral_complex); !why.empty()) {
       res.closed = false;
       res.reason = "internal: the mesh found fails its check: " + why;
       res.hexes.clear();
@@ -341,7 +346,7 @@ SearchResult search_hex_mesh(const std::vector<SQuad>& input, std::uint32_t firs
   return res;
 }
 
-std::string check_mesh_of(const std::vector<SHex>& hexes, const std::vector<SQuad>& quads) {
+std::string check_mesh_of(const std::vector<SHex>& hexes, const std::vector<SQuad>& quads, bool polyhedral_complex) {
   std::map<std::array<std::uint32_t, 4>, std::vector<std::pair<std::size_t, SQuad>>> faces;
   for (std::size_t h = 0; h < hexes.size(); ++h) {
     auto s = hexes[h];
@@ -369,7 +374,7 @@ std::string check_mesh_of(const std::vector<SHex>& hexes, const std::vector<SQua
   if (boundary.size() != quads.size())
     return "the boundary has " + std::to_string(boundary.size()) + " quads, the surface " + std::to_string(quads.size());
   // two hexes meet in one face, one edge, one node or not at all (a polyhedral complex)
-  {
+  if (polyhedral_complex) {
     std::map<std::uint32_t, std::vector<std::size_t>> at;
     for (std::size_t h = 0; h < hexes.size(); ++h)
       for (auto n : hexes[h]) at[n].push_back(h);
@@ -416,6 +421,7 @@ struct MeshTable::Impl {
   std::vector<State> states;                         // cavity orientation: each surface is its mesh's boundary reversed
   std::unordered_map<std::string, std::int32_t> by_code;
   bool complete = true;
+  bool polyhedral_complex = true;
 };
 
 MeshTable::MeshTable() : impl_(std::make_unique<Impl>()) {}
@@ -425,6 +431,7 @@ MeshTable::~MeshTable() = default;
 
 MeshTable MeshTable::build(const Options& opts) {
   MeshTable t;
+  t.impl_->polyhedral_complex = opts.polyhedral_complex;
   auto& st = t.impl_->states;
   const auto t0 = std::chrono::steady_clock::now();
   {
@@ -444,7 +451,7 @@ MeshTable MeshTable::build(const Options& opts) {
       t.impl_->complete = false;
       break;
     }
-    expand(st, static_cast<std::int32_t>(head), opts.max_quads, [&](State&& child, const std::vector<std::uint32_t>&) {
+    expand(st, static_cast<std::int32_t>(head), opts.max_quads, opts.polyhedral_complex, [&](State&& child, const std::vector<std::uint32_t>&) {
       if (child.quads.empty()) return true;
       std::string code = canonical_code(child.quads);
       if (t.impl_->by_code.count(code)) return true;
@@ -472,6 +479,7 @@ std::size_t MeshTable::max_hexes() const {
 }
 
 bool MeshTable::contains_code(const std::string& code) const { return impl_->by_code.count(code) != 0; }
+bool MeshTable::polyhedral_complex() const { return impl_->polyhedral_complex; }
 
 std::optional<std::vector<SHex>> MeshTable::lookup(const std::vector<SQuad>& quads, std::uint32_t first_new_node,
                                                    std::uint32_t* new_nodes) const {
@@ -499,7 +507,7 @@ std::optional<std::vector<SHex>> MeshTable::lookup(const std::vector<SQuad>& qua
     if (mirror) h = {h[4], h[5], h[6], h[7], h[0], h[1], h[2], h[3]};
   }
   if (new_nodes) *new_nodes = fresh - first_new_node;
-  if (!check_mesh_of(out, quads).empty()) return std::nullopt;
+  if (!check_mesh_of(out, quads, impl_->polyhedral_complex).empty()) return std::nullopt;
   return out;
 }
 

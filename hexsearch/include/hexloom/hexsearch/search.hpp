@@ -39,6 +39,11 @@ struct SearchOptions {
   /// Surfaces known to be meshable (meet in the middle): the search stops at the first surface of its path that is
   /// in the table and completes the mesh with the table's. Not owned.
   const MeshTable* table = nullptr;
+  /// Every glued hex meets every older one in one face, one edge, one node or not at all (a polyhedral complex).
+  /// false keeps only the weak rules (a simple quad sphere after each move, no face in three hexes, no two hexes
+  /// sharing two faces): the results may then be gluings of cubes that are not hex meshes (docs/hexsearch.md), and
+  /// they are checked with check_mesh_of(..., false). The table, when given, must have been built with the same rule.
+  bool polyhedral_complex = true;
 };
 
 struct SearchResult {
@@ -60,6 +65,7 @@ class MeshTable {
     std::size_t max_quads = 14;
     std::size_t max_entries = 500000;
     double seconds = 120.0;
+    bool polyhedral_complex = true;  ///< as SearchOptions::polyhedral_complex
   };
   static MeshTable build(const Options& opts);
   MeshTable();
@@ -77,6 +83,7 @@ class MeshTable {
   [[nodiscard]] std::optional<std::vector<SHex>> lookup(const std::vector<SQuad>& quads, std::uint32_t first_new_node,
                                                         std::uint32_t* new_nodes = nullptr) const;
   [[nodiscard]] bool contains_code(const std::string& code) const;
+  [[nodiscard]] bool polyhedral_complex() const;  ///< the rule it was built with
 
  private:
   struct Impl;
@@ -100,8 +107,10 @@ SearchResult search_hex_mesh(const std::vector<SQuad>& quads, std::uint32_t firs
 
 /// Why `hexes` is not a hex mesh bounded exactly by `quads` (empty when it is): every hex has 8 distinct nodes,
 /// no face is in more than two hexes, no two hexes share two faces, two hexes meet in one face, one edge, one node
-/// or not at all, and the faces in one hex only are exactly the quads (as oriented faces).
-std::string check_mesh_of(const std::vector<SHex>& hexes, const std::vector<SQuad>& quads);
+/// or not at all, and the faces in one hex only are exactly the quads (as oriented faces). With
+/// `polyhedral_complex` false the "meet in one face, one edge, one node or not at all" condition is not checked.
+std::string check_mesh_of(const std::vector<SHex>& hexes, const std::vector<SQuad>& quads,
+                          bool polyhedral_complex = true);
 
 /// A random closed quad sphere of `quads` quads (even, >= 6): a cube's surface grown by node splits (a node of
 /// valence >= 4 opened into two joined by a new quad, the inverse of a diagonal collapse; +1 quad each) and mixed by
