@@ -5,6 +5,7 @@ set(HEXLOOM_PRIMAL_SOURCES
   src/smooth.cpp
   src/untangle_global.cpp
   src/laplacian.cpp
+  src/worst.cpp
   src/projector.cpp
   src/placement.cpp
   src/laplace_solve.cpp

@@ -12,6 +12,7 @@
 #include "hexloom/fill/dice.hpp"
 #include "hexloom/primal/quality_report.hpp"
 #include "hexloom/primal/smooth.hpp"
+#include "hexloom/primal/worst.hpp"
 
 namespace hexloom::fill {
 namespace {
@@ -201,6 +202,7 @@ FillResult fill_by_tet_dicing(const QuadMesh& surface, const FillOptions& opts) 
     primal::SmoothOptions so;
     so.max_sweeps = opts.smooth_sweeps;
     primal::smooth_shape(out.hexes, so);
+    primal::improve_worst(out.hexes);
     rep.seconds_smooth = seconds_since(t0);
   }
 

@@ -12,6 +12,7 @@
 #include "fixtures/structured.hpp"
 #include "hexloom/core/parallel.hpp"
 #include "hexloom/primal/quality_report.hpp"
+#include "hexloom/primal/worst.hpp"
 
 using namespace hexloom;
 using namespace hexloom::primal;
@@ -302,4 +303,66 @@ TEST(SmoothShape, ASingleDisplacedNodeGoesBackTowardsTheGridPoint) {
   EXPECT_GT(r.moved_nodes, 0u);
   EXPECT_LT(distance(m.position(mid), Vec3{0.5, 0.5, 0.5}), 0.1 * norm(d));
   EXPECT_TRUE(check_valid(m).empty());
+}
+
+// A single interior node pulled towards a corner of its cell, the only node free to move: its eight hexes are the
+// worst, the optimum is the grid point (every hex a cube, scaled Jacobian 1); the pass gets there, nothing else
+// moves. With every interior node free the minimum rises too.
+TEST(ImproveWorst, ADisplacedNodeReturnsToTheGridPointAndTheMinimumRises) {
+  HexMesh m = fixtures::structured_grid(4, 4, 4);
+  NodeId mid;
+  for (NodeId n : id_range<NodeId>(m.num_nodes()))
+    if (distance(m.position(n), Vec3{0.5, 0.5, 0.5}) < 1e-12) mid = n;
+  ASSERT_TRUE(mid.valid());
+  const HexMesh start = [&] {
+    HexMesh s = m;
+    s.positions().raw()[mid.idx()] += Vec3{0.09, 0.07, -0.06};
+    return s;
+  }();
+  m = start;
+  const double q0 = min_sj(m);
+  ASSERT_GT(q0, 0.0);
+  ASSERT_LT(q0, 0.5);
+  WorstOptions o;
+  for (NodeId n : id_range<NodeId>(m.num_nodes()))
+    if (n != mid) o.boundary.fixed_nodes.push_back(n);
+  const SmoothResult r = improve_worst(m, o);
+  EXPECT_TRUE(r.success);
+  EXPECT_GT(r.moved_nodes, 0u);
+  EXPECT_GT(min_sj(m), 0.99);
+  EXPECT_LT(distance(m.position(mid), Vec3{0.5, 0.5, 0.5}), 0.01);
+  for (NodeId n : id_range<NodeId>(m.num_nodes()))
+    if (n != mid) {
+      EXPECT_EQ(m.position(n), start.position(n)) << n.v;
+    }
+  EXPECT_TRUE(check_valid(m).empty());
+  HexMesh all = start;
+  improve_worst(all);
+  EXPECT_GT(min_sj(all), q0 + 0.2);
+  for (NodeId n : boundary_nodes(all)) EXPECT_EQ(all.position(n), start.position(n));
+  EXPECT_TRUE(check_valid(all).empty());
+}
+
+// On a randomly perturbed grid the minimum never drops, the mean stays close, and an inverted mesh is refused.
+TEST(ImproveWorst, NeverLowersTheMinimumAndLeavesInvertedMeshesAlone) {
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    HexMesh m = fixtures::structured_grid(5, 5, 5);
+    fixtures::perturb_interior(m, 0.3 * 0.2, seed);
+    const double q0 = min_sj(m);
+    const double mean0 = hex_quality(m, quality::Metric::ScaledJacobian).average;
+    improve_worst(m);
+    EXPECT_GT(min_sj(m), q0 + 0.05) << seed;
+    EXPECT_GT(hex_quality(m, quality::Metric::ScaledJacobian).average, mean0 - 0.02) << seed;
+    EXPECT_TRUE(check_valid(m).empty());
+  }
+  HexMesh bad = fixtures::structured_grid(4, 4, 4);
+  NodeId mid;
+  for (NodeId n : id_range<NodeId>(bad.num_nodes()))
+    if (distance(bad.position(n), Vec3{0.5, 0.5, 0.5}) < 1e-12) mid = n;
+  ASSERT_TRUE(mid.valid());
+  bad.positions().raw()[mid.idx()] = Vec3{1.4, 0.5, 0.5};  // outside: inverted hexes
+  const HexMesh before = bad;
+  const SmoothResult r = improve_worst(bad);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(bad.position(mid), before.position(mid));
 }

@@ -11,6 +11,7 @@
 #include "hexloom/core/timer.hpp"
 #include "hexloom/primal/projector.hpp"
 #include "hexloom/primal/smooth.hpp"
+#include "hexloom/primal/worst.hpp"
 
 namespace hexloom::volmesh {
 
@@ -140,6 +141,10 @@ VolumeFill fill_whole_volume(const geom::Model& model, ModelMesh& mesh, int v, Q
     lo.boundary = bo;
     lo.max_sweeps = opts.smooth_sweeps;
     primal::smooth_laplacian(hm, lo);
+    // then the worst hexes alone (the smoothers above improve an average and leave the minimum where it is)
+    primal::WorstOptions wo;
+    wo.boundary = bo;
+    primal::improve_worst(hm, wo);
   }
   for (std::size_t n = n0; n < n1; ++n) qb.set_position(NodeId{n}, hm.position(NodeId{n}));
   out.report.seconds_smooth = t.seconds();

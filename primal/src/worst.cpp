@@ -1,0 +1,147 @@
+// Worst-element optimisation (see worst.hpp).
+#include "hexloom/primal/worst.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "detail/smooth_run.hpp"
+#include "hexloom/core/log.hpp"
+#include "hexloom/quality/metrics.hpp"
+
+namespace hexloom::primal {
+
+namespace {
+
+double hex_sj(const std::vector<Vec3>& x, const Hex& h) {
+  quality::HexCoords p;
+  for (int c = 0; c < 8; ++c) p[c] = x[h[c].idx()];
+  return quality::hex_scaled_jacobian(p);
+}
+
+// The smallest scaled Jacobian of the hexes around a node and a smooth lower bound of it (soft-min), whose
+// gradient gives the ascent direction when several hexes are nearly as bad.
+struct Local {
+  double min = 1.0;
+  double soft = 1.0;
+  double mean = 1.0;
+  /// what a move must raise: the minimum, with a little of the mean so that the other hexes are not sacrificed
+  [[nodiscard]] double score() const { return min + 0.25 * mean; }
+};
+Local local_quality(const std::vector<Vec3>& x, const std::vector<Hex>& hexes, std::span<const NodeUse> uses) {
+  constexpr double k = 40.0;
+  Local r;
+  r.min = std::numeric_limits<double>::max();
+  r.mean = 0;
+  double s = 0;
+  double sj[64];
+  std::size_t n = 0;
+  for (const NodeUse& u : uses) {
+    const double q = hex_sj(x, hexes[u.hex]);
+    if (n < 64) sj[n++] = q;
+    r.min = std::min(r.min, q);
+    r.mean += q;
+  }
+  r.mean = uses.empty() ? 1.0 : r.mean / static_cast<double>(uses.size());
+  for (std::size_t i = 0; i < n; ++i) s += std::exp(-k * (sj[i] - r.min));
+  r.soft = r.min - std::log(s) / k;
+  return r;
+}
+
+}  // namespace
+
+SmoothResult improve_worst(HexMesh& m, const WorstOptions& opt) {
+  const InversionCount before = count_inverted(m);
+  detail::SmoothRun run(m, opt.boundary, before);
+  SmoothResult& r = run.result;
+  if (before.inverted > 0) return run.abandon();
+  const MeshAdjacency& adj = run.adj;
+  const auto& mob = run.mob;
+  auto& x = m.positions().raw();
+  const auto& hexes = m.hexes().raw();
+  std::vector<double> sj(hexes.size());
+  std::vector<std::uint8_t> mark(x.size(), 0);
+  for (; r.passes < opt.max_passes; ++r.passes) {
+    if (opt.max_seconds > 0 && run.timer.seconds() > opt.max_seconds) {
+      r.budget_hit = true;
+      break;
+    }
+    // the free nodes of the hexes below the target, worst first
+    for (std::size_t h = 0; h < hexes.size(); ++h) sj[h] = hex_sj(x, hexes[h]);
+    std::vector<std::pair<double, std::uint32_t>> todo;
+    std::fill(mark.begin(), mark.end(), 0);
+    for (std::size_t h = 0; h < hexes.size(); ++h) {
+      if (sj[h] >= opt.target) continue;
+      for (int c = 0; c < 8; ++c) {
+        const std::uint32_t i = hexes[h][c].v;
+        if (mob[i] == detail::kFixed || mark[i]) continue;
+        mark[i] = 1;
+        double lo = 1.0;
+        for (const NodeUse& u : adj.uses(NodeId{i})) lo = std::min(lo, sj[u.hex]);
+        todo.emplace_back(lo, i);
+      }
+    }
+    if (todo.empty()) break;
+    std::sort(todo.begin(), todo.end());
+    std::size_t moved = 0;
+    for (const auto& [lo, i] : todo) {
+      const NodeId n{i};
+      const auto uses = adj.uses(n);
+      double h = 0;
+      const auto nb = adj.neighbors(n);
+      for (NodeId j : nb) h += distance(x[i], x[j.idx()]);
+      if (nb.empty() || !(h > 0)) continue;
+      h /= static_cast<double>(nb.size());
+      Local cur = local_quality(x, hexes, uses);
+      double step = 0.1 * h;
+      bool any = false;
+      for (int it = 0; it < opt.iterations && step > 1e-4 * h; ++it) {
+        // numerical gradient of the soft-min
+        const Vec3 x0 = x[i];
+        const double d = 1e-4 * h;
+        Vec3 g{};
+        for (int a = 0; a < 3; ++a) {
+          Vec3 e{};
+          e[a] = d;
+          x[i] = x0 + e;
+          const Local lp = local_quality(x, hexes, uses);
+          x[i] = x0 - e;
+          const Local lm = local_quality(x, hexes, uses);
+          const double fp = lp.soft + 0.25 * lp.mean, fm = lm.soft + 0.25 * lm.mean;
+          g[a] = (fp - fm) / (2 * d);
+        }
+        x[i] = x0;
+        const double gn = norm(g);
+        if (!(gn > 0)) break;
+        Vec3 cand = x0 + g * (step / gn);
+        if (mob[i] == detail::kSliding) {
+          auto q = opt.boundary.projector(n, cand);
+          if (!q) break;
+          cand = *q;
+        }
+        x[i] = cand;
+        const Local next = local_quality(x, hexes, uses);
+        if (next.min >= cur.min && next.score() > cur.score() + 1e-9) {
+          cur = next;
+          any = true;
+          step = std::min(step * 1.5, 0.3 * h);
+        } else {
+          x[i] = x0;
+          step *= 0.4;
+        }
+      }
+      if (any) ++moved;
+    }
+    r.moved_nodes += moved;
+    if (moved == 0) {
+      ++r.passes;
+      break;
+    }
+  }
+  run.finish(m);
+  log::info("primal", "worst-element optimisation: {} passes, {} node moves, min scaled Jacobian {:.4f} -> {:.4f} ({:.2f} s)",
+            r.passes, r.moved_nodes, r.min_sj_before, r.min_sj_after, r.seconds);
+  return r;
+}
+
+}  // namespace hexloom::primal
