@@ -11,6 +11,8 @@
 #include <BRepTools_WireExplorer.hxx>
 #include <BRepTools_ReShape.hxx>
 #include <BRep_Builder.hxx>
+#include <BRep_TEdge.hxx>
+#include <BRep_TVertex.hxx>
 #include <Geom2d_Curve.hxx>
 #include <Geom2d_Line.hxx>
 #include <Geom_Surface.hxx>
@@ -315,6 +317,32 @@ TopoDS_Shape join_at_seam(const TopoDS_Shape& solid, const TopoDS_Edge& seam, co
   return out;
 }
 
+/// The tolerances of a shape's vertices and edges, to undo what a rejected ShapeUpgrade_UnifySameDomain did to
+/// them. OCCT's UnifySameDomain raises tolerances of the shapes it is given in place (not of copies): on a
+/// sphere's cap around its old seam it merges the cap's two arcs and gives the vertex it keeps a tolerance of the
+/// cap's diameter. A piece shares its cut vertices and edges with the other pieces of the split, so the other
+/// piece was changed too, and the next webcut of either piece found nothing to cut (the splitter saw the whole
+/// volume inside one vertex's tolerance and returned it whole, without a warning).
+class Tolerances {
+ public:
+  explicit Tolerances(const TopoDS_Shape& s) {
+    for (TopExp_Explorer ex(s, TopAbs_VERTEX); ex.More(); ex.Next())
+      if (v_.Add(ex.Current())) vt_.push_back(BRep_Tool::Tolerance(TopoDS::Vertex(ex.Current())));
+    for (TopExp_Explorer ex(s, TopAbs_EDGE); ex.More(); ex.Next())
+      if (e_.Add(ex.Current())) et_.push_back(BRep_Tool::Tolerance(TopoDS::Edge(ex.Current())));
+  }
+  /// Sets every tolerance back (exactly: BRep_Builder only raises them).
+  void restore() const {
+    for (int i = 1; i <= v_.Extent(); ++i)
+      Handle(BRep_TVertex)::DownCast(v_(i).TShape())->Tolerance(vt_[size_t(i - 1)]);
+    for (int i = 1; i <= e_.Extent(); ++i) Handle(BRep_TEdge)::DownCast(e_(i).TShape())->Tolerance(et_[size_t(i - 1)]);
+  }
+
+ private:
+  TopTools_IndexedMapOfShape v_, e_;
+  std::vector<double> vt_, et_;
+};
+
 /// Faces of `s` that contain a degenerate edge (a pole).
 bool has_pole(const TopoDS_Face& f) {
   for (TopExp_Explorer ex(f, TopAbs_EDGE); ex.More(); ex.Next())
@@ -376,6 +404,7 @@ TopoDS_Shape drop_dead_seams(const TopoDS_Shape& piece_in, const TopTools_MapOfS
     pole = pole || has_pole(TopoDS::Face(d[1])) || has_pole(TopoDS::Face(d[2]));
   }
   // cylinders, tori: ShapeUpgrade_UnifySameDomain joins the faces and the curves across the seam's vertices
+  const Tolerances before(piece_in);
   if (!pole) {
     auto usd = unify(piece_in, dead_edges, true);
     const TopoDS_Shape out = valid_solid(usd->Shape());
@@ -385,6 +414,7 @@ TopoDS_Shape drop_dead_seams(const TopoDS_Shape& piece_in, const TopTools_MapOfS
       history = usd->History();
       return out;
     }
+    before.restore();
   }
   // faces with a pole (a sphere cut through its poles) or that UnifySameDomain leaves split or invalid (a
   // sphere's cap around its seam): joined directly, one seam at a time, then the curves across the seams'
@@ -407,11 +437,17 @@ TopoDS_Shape drop_dead_seams(const TopoDS_Shape& piece_in, const TopTools_MapOfS
     }
     if (!done) break;
   }
-  if (!any) return piece_in;  // keep OCCT's split rather than an invalid join
+  if (!any) {  // keep OCCT's split rather than an invalid join
+    before.restore();
+    return piece_in;
+  }
   history = joined;
   auto usd = unify(piece, dead_edges, false);
   const TopoDS_Shape out = valid_solid(usd->Shape());
-  if (out.IsNull()) return piece;
+  if (out.IsNull()) {
+    before.restore();
+    return piece;
+  }
   joined->Merge(usd->History());
   return out;
 }

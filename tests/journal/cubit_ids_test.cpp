@@ -647,6 +647,39 @@ TEST(CubitIds, E_SphereCapAroundTheSeamIsOneFace) {
   EXPECT_EQ(m.volume_surfaces(3), range(6, 11));
 }
 
+// A sphere cut once off its centre is cut again: each piece is split. (OCCT's UnifySameDomain, tried first on the
+// cap around the old seam and rejected, had raised the tolerance of a vertex the cap shares with the other piece
+// to the cap's diameter, in place: the splitter then returned both pieces whole, with no warning.)
+TEST(CubitIds, SphereCutOffCentreCanBeCutAgain) {
+  Quiet q;
+  Session s;
+  const double V = 4.0 / 3.0 * M_PI, cap = M_PI * 0.25 * (3 - 0.5) / 3;  // cap of height h = 0.5: pi h^2 (3r - h) / 3
+  run(s, "sphere radius 1\nwebcut volume all with plane xplane offset 0.5\n");
+  const auto& m = s.model;
+  ASSERT_EQ(m.ids(EntityType::Volume), range(1, 2));
+  EXPECT_NEAR(m.volume_measure(1), cap, 1e-6);
+  run(s, "webcut volume all with plane zplane\n");
+  ASSERT_EQ(m.ids(EntityType::Volume), range(1, 4));
+  // the result order [1.r1, 1.r2, 2.r1, 2.r2]: volumes 1 and 3 are the cap's halves, 2 and 4 the rest's
+  for (int v : {1, 3}) EXPECT_NEAR(m.volume_measure(v), cap / 2, 1e-6) << "volume " << v;
+  for (int v : {2, 4}) EXPECT_NEAR(m.volume_measure(v), (V - cap) / 2, 1e-6) << "volume " << v;
+  EXPECT_GT(volume_centroid(m, 1).z, 0);
+  EXPECT_LT(volume_centroid(m, 3).z, 0);
+  EXPECT_GT(volume_centroid(m, 2).z, 0);
+  EXPECT_LT(volume_centroid(m, 4).z, 0);
+  expect_valid(s);
+  // a plane that crosses neither the first cut nor the seam, on the larger piece's half, and a second off-centre
+  // cut of the cap's half
+  run(s, "webcut volume 2 with plane xplane offset -0.5\nwebcut volume 1 with plane xplane offset 0.75\n");
+  ASSERT_EQ(m.ids(EntityType::Volume), range(1, 6));
+  EXPECT_NEAR(m.volume_measure(2) + m.volume_measure(5), (V - cap) / 2, 1e-6);
+  EXPECT_NEAR(m.volume_measure(5), cap / 2, 1e-6);  // x < -0.5: a cap's half, the mirror image of volume 1's
+  const double cap75 = M_PI * 0.0625 * (3 - 0.25) / 3;
+  EXPECT_NEAR(m.volume_measure(1), cap75 / 2, 1e-6);
+  EXPECT_NEAR(m.volume_measure(6), (cap - cap75) / 2, 1e-6);
+  expect_valid(s);
+}
+
 // ---- F: a hollow sphere octant -----------------------------------------------------------------------------
 TEST(CubitIds, F_HollowSphereOctant) {
   Quiet q;
