@@ -1,3 +1,3 @@
-add_executable(hexloom main.cpp)
+add_executable(hexloom main.cpp large_pages.cpp)
 target_link_libraries(hexloom PRIVATE hexloom::journal)
 hexloom_warnings(hexloom)

@@ -297,6 +297,10 @@ double relative_residual(const Csr& A, const std::vector<Vec3>& b, const std::ve
   std::vector<Vec3> r;
   spmv(A, x, r);
   for (std::size_t i = 0; i < r.size(); ++i) r[i] = b[i] - r[i];
+  return relative_residual_of(r, b);
+}
+
+double relative_residual_of(const std::vector<Vec3>& r, const std::vector<Vec3>& b) {
   return relative(dot3(r, r), dot3(b, b));
 }
 

@@ -12,6 +12,7 @@
 #include "detail/laplace_solve.hpp"
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
+#include "hexloom/core/parallel.hpp"
 #include "hexloom/core/phases.hpp"
 #include "hexloom/primal/adjacency.hpp"
 #include "hexloom/primal/smooth.hpp"
@@ -121,9 +122,49 @@ PlacementResult place_interior_nodes(HexMesh& m, std::size_t k, const PlacementO
     if (layer[i] >= 2) unknown[i] = nu++;
     if (layer[i] < 0 && !adj.uses(NodeId(i)).empty()) ++res.unreachable;
   }
+  constexpr double kTol = 1e-10;
+  std::vector<Vec3> rhs, sol;
+  bool solved = false;
+  std::optional<phases::Scope> harmonic_phase;  // the check and, when it fails, the solve
   if (nu > 0) {
-    phases::Scope p("placement/harmonic solve");
-    // the system: row r = unknown node i, degree on the diagonal, -1 per unknown neighbour, fixed ones in b
+    harmonic_phase.emplace("placement/harmonic solve");
+    // The system: row r = unknown node i, degree on the diagonal, -1 per unknown neighbour, fixed ones in b.
+    // The nodes' own positions (the weave's) may already solve it (a structured weave of a mapped brick: the
+    // grid): then they stay, no matrix or multigrid is built and no CG runs, and the result is a solution to the
+    // same tolerance. The test is matrix-free: b and the residual b - A x row by row, in the order the matrix
+    // product would add them (so the same bits as relative_residual with the matrix).
+    std::vector<std::uint32_t> row_node(static_cast<std::size_t>(nu));
+    for (std::size_t i = 0; i < nn; ++i)
+      if (unknown[i] >= 0) row_node[static_cast<std::size_t>(unknown[i])] = static_cast<std::uint32_t>(i);
+    rhs.resize(row_node.size());
+    sol.resize(row_node.size());
+    {
+      std::vector<Vec3> res_vec(row_node.size());
+      parallel::for_blocks(row_node.size(), 4096, [&](std::size_t rb, std::size_t re) {
+        for (std::size_t r = rb; r < re; ++r) {
+          const std::size_t i = row_node[r];
+          auto nb = adj.neighbors(NodeId(i));
+          Vec3 b, ax;
+          ax += static_cast<double>(nb.size()) * x[i];
+          for (NodeId j : nb) {
+            if (unknown[j.idx()] >= 0)
+              ax += -1.0 * x[j.idx()];
+            else if (layer[j.idx()] >= 0)
+              b += x[j.idx()];
+          }
+          rhs[r] = b;
+          sol[r] = x[i];
+          res_vec[r] = b - ax;
+        }
+      });
+      solved = detail::relative_residual_of(res_vec, rhs) <= kTol;  // false for NaN positions
+    }
+    if (solved) {
+      log::debug("primal", "placement: the weave's positions of the {} deeper nodes solve the harmonic system", nu);
+      res.placed += static_cast<std::size_t>(nu);
+    }
+  }
+  if (nu > 0 && !solved) {
     detail::Csr L;
     L.rows = L.cols = static_cast<std::size_t>(nu);
     L.off.reserve(L.rows + 1);
@@ -134,30 +175,20 @@ PlacementResult place_interior_nodes(HexMesh& m, std::size_t k, const PlacementO
       L.col.reserve(nnz);
       L.val.reserve(nnz);
     }
-    std::vector<Vec3> rhs(L.rows), sol(L.rows);
     for (std::size_t i = 0; i < nn; ++i) {
       const int r = unknown[i];
       if (r < 0) continue;
       auto nb = adj.neighbors(NodeId(i));
       L.col.push_back(static_cast<std::uint32_t>(r));
       L.val.push_back(static_cast<double>(nb.size()));
-      for (NodeId j : nb) {
+      for (NodeId j : nb)
         if (unknown[j.idx()] >= 0) {
           L.col.push_back(static_cast<std::uint32_t>(unknown[j.idx()]));
           L.val.push_back(-1.0);
-        } else if (layer[j.idx()] >= 0) {
-          rhs[static_cast<std::size_t>(r)] += x[j.idx()];
         }
-      }
       L.off.push_back(static_cast<std::uint32_t>(L.col.size()));
     }
-    // The nodes' own positions (the weave's) may already solve the system (a structured weave of a mapped brick:
-    // the grid): then they stay, no multigrid is built and no CG runs, and the result is a solution to the same
-    // tolerance. Otherwise the guess is as before: nodes in layer order take the mean of their placed neighbours.
-    constexpr double kTol = 1e-10;
-    for (std::size_t i = 0; i < nn; ++i)
-      if (unknown[i] >= 0) sol[static_cast<std::size_t>(unknown[i])] = x[i];
-    if (!(detail::relative_residual(L, rhs, sol) <= kTol)) {  // also for NaN positions
+    {
       // Initial guess: nodes in layer order take the mean of their already placed neighbours.
       std::vector<std::size_t> order;
       for (std::size_t i = 0; i < nn; ++i)
@@ -188,6 +219,7 @@ PlacementResult place_interior_nodes(HexMesh& m, std::size_t k, const PlacementO
         ++res.placed;
       }
   }
+  harmonic_phase.reset();
   log::debug("primal", "placement: {} nodes placed in {} layers, {} unreachable", res.placed, res.max_layer,
              res.unreachable);
   if (opt.smooth) {

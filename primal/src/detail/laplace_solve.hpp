@@ -30,6 +30,9 @@ struct SolveInfo {
 
 /// The relative residual of x: max over the three columns of |b - A x| / |b| (|b - A x| where b = 0).
 double relative_residual(const Csr& A, const std::vector<Vec3>& b, const std::vector<Vec3>& x);
+/// The same from the residual r = b - A x itself (computed by the caller without the matrix): the same sums in the
+/// same order, so the same bits as relative_residual(A, b, x) when r holds the same values.
+double relative_residual_of(const std::vector<Vec3>& r, const std::vector<Vec3>& b);
 
 /// Solve A x = b for each of the three coordinates; `x` holds the initial guess on entry. Stops when every column's
 /// relative residual is below `tol` or after `max_iter` iterations. A guess that already meets `tol` is returned
