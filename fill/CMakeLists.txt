@@ -13,6 +13,6 @@ set_target_properties(Netgen::nglib PROPERTIES IMPORTED_LOCATION "${NGLIB_LIBRAR
                       INTERFACE_LINK_OPTIONS "-Wl,-rpath,${NGLIB_DIR}")
 
 hexloom_add_layer(fill
-  SOURCES src/tets.cpp src/dice.cpp src/fill.cpp src/random_surfaces.cpp
+  SOURCES src/tets.cpp src/sharp.cpp src/dice.cpp src/fill.cpp src/random_surfaces.cpp
   DEPENDS hexloom::mesh hexloom::quality hexloom::primal
   PRIVATE_DEPENDS Netgen::nglib)

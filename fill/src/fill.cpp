@@ -132,6 +132,7 @@ FillResult fill_by_tet_dicing(const QuadMesh& surface, const FillOptions& opts) 
     }
     throw MeshError(fmt::format("{}: the surface mesh crosses itself: {}", e.what(), where));
   }
+  rep.sharp_points = open_sharp_vertices(tets, surface.num_nodes());
   rep.seconds_tets = seconds_since(t0);
   rep.tets = tets.tets.size();
   {

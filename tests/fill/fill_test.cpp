@@ -2,7 +2,9 @@
 /// quad surfaces (spheres, a cavity, a ring), bad inputs, and a property test over random quad spheres.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <map>
 
@@ -130,6 +132,79 @@ TEST(Tets, NetgenKeepsTheTrianglesOfACubeAndFillsItsVolume) {
   for (auto tri : s.triangles) {
     std::sort(tri.begin(), tri.end());
     EXPECT_EQ(faces[tri], 1) << "a surface triangle is not a tet face";
+  }
+}
+
+// A double cone: apex v (z = 1) over a ring of 3 (or 4) points at z = 0.5, apex w (z = -1) under it, one interior
+// point p (z = 0.2) on the axis, every tet on an edge (v, p) or (w, p). The tets of v are remade as (v, fan) and
+// (p, fan): v's tets then have only v and its ring; w's are kept (p is on w's side of the ring, the segment w-p
+// does not cross it). The volume, the surface triangles as faces and the positivity are checked.
+TEST(Tets, ASharpApexGetsTetsSpannedByItsSurfaceEdges) {
+  for (const std::uint32_t k : {3u, 4u}) {
+    TetMesh m;
+    m.points.push_back({0, 0, 1});  // v = 0
+    for (std::uint32_t i = 0; i < k; ++i) {
+      const double a = 2 * M_PI * i / k;
+      m.points.push_back({0.4 * std::cos(a), 0.4 * std::sin(a), 0.5});  // ring 1..k
+    }
+    m.points.push_back({0, 0, -1});   // w = k + 1
+    m.points.push_back({0, 0, 0.2});  // p = k + 2, interior
+    const std::uint32_t v = 0, w = k + 1, p = k + 2;
+    std::vector<std::array<std::uint32_t, 3>> surface;
+    auto positive = [&](std::array<std::uint32_t, 4> t) {
+      const Vec3 &a = m.points[t[0]], &b = m.points[t[1]], &c = m.points[t[2]], &d = m.points[t[3]];
+      if (dot(cross(b - a, c - a), d - a) < 0) std::swap(t[2], t[3]);
+      return t;
+    };
+    for (std::uint32_t i = 0; i < k; ++i) {
+      const std::uint32_t a = 1 + i, b = 1 + (i + 1) % k;
+      m.tets.push_back(positive({v, p, a, b}));
+      m.tets.push_back(positive({w, p, a, b}));
+      surface.push_back({v, a, b});
+      surface.push_back({w, a, b});
+    }
+    const double vol = tet_volume(m);
+    const auto corner_at_v = [&] {
+      double q = 1;
+      for (const auto& t : m.tets) {
+        const auto it = std::find(t.begin(), t.end(), v);
+        if (it == t.end()) continue;
+        std::vector<Vec3> e;
+        for (std::uint32_t c : t)
+          if (c != v) e.push_back(normalized(m.points[c] - m.points[v]));
+        q = std::min(q, std::abs(dot(cross(e[0], e[1]), e[2])));
+      }
+      return q;
+    };
+    const double q0 = corner_at_v();
+    ASSERT_EQ(open_sharp_vertices(m, k + 2), 1u) << k;
+    EXPECT_EQ(m.tets.size(), k + 2 * (k - 2)) << k;  // w's k tets, v's star of k became 2 (k - 2)
+    EXPECT_NEAR(tet_volume(m), vol, 1e-12);
+    for (const auto& t : m.tets) {
+      const Vec3 &a = m.points[t[0]], &b = m.points[t[1]], &c = m.points[t[2]], &d = m.points[t[3]];
+      EXPECT_GT(dot(cross(b - a, c - a), d - a), 0);
+      if (std::find(t.begin(), t.end(), v) != t.end()) {
+        EXPECT_EQ(std::count(t.begin(), t.end(), p), 0);
+      }
+    }
+    EXPECT_GT(corner_at_v(), q0 + 0.2) << k;
+    std::map<std::array<std::uint32_t, 3>, int> faces;
+    for (const auto& t : m.tets)
+      for (int f = 0; f < 4; ++f) {
+        std::array<std::uint32_t, 3> tri{t[(f + 1) % 4], t[(f + 2) % 4], t[(f + 3) % 4]};
+        std::sort(tri.begin(), tri.end());
+        ++faces[tri];
+      }
+    std::size_t boundary = 0;
+    for (const auto& [f, n] : faces) {
+      EXPECT_LE(n, 2);
+      if (n == 1) ++boundary;
+    }
+    EXPECT_EQ(boundary, surface.size());
+    for (auto tri : surface) {
+      std::sort(tri.begin(), tri.end());
+      EXPECT_EQ(faces[tri], 1);
+    }
   }
 }
 

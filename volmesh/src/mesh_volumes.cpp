@@ -592,10 +592,15 @@ HexMesh fill_volume(VolumeRun& r, QuadMesh& qm, std::vector<NodeId>& l2g, const 
                                     "kept); the surface mesh is now {} quads",
                                     vf.report.tets, rep.fill_hexes, rep.fill_seconds, r.out.weave->stats.hexes,
                                     vf.report.boundary_quads);
-  r.info("mesh", "volume {}: fill: {} tets (Netgen) diced into {} hexes, min scaled Jacobian {:.3f}, mean {:.3f} "
+  r.info("mesh", "volume {}: fill: {} tets (Netgen{}) diced into {} hexes, min scaled Jacobian {:.3f}, mean {:.3f} "
          "({:.2f} s: tets {:.2f} s, smoothing {:.2f} s); its {} surface quads are each split into two triangles and "
          "diced: the surface mesh is now {} quads",
-         v, vf.report.tets, rep.fill_hexes, vf.report.min_scaled_jacobian, vf.report.mean_scaled_jacobian,
+         v, vf.report.tets,
+         vf.report.sharp_points > 0
+             ? fmt::format("; the tets at {} sharp surface point{} remade from their surface edges", vf.report.sharp_points,
+                           vf.report.sharp_points == 1 ? "" : "s")
+             : std::string(),
+         rep.fill_hexes, vf.report.min_scaled_jacobian, vf.report.mean_scaled_jacobian,
          rep.fill_seconds, vf.report.seconds_tets, vf.report.seconds_smooth, vf.old_quads, vf.report.boundary_quads);
   return std::move(vf.hexes);
 }

@@ -29,6 +29,7 @@ struct FillOptions {
 struct FillReport {
   std::string construction = "tet dicing";
   std::size_t surface_quads = 0, triangles = 0, tets = 0, hexes = 0, boundary_quads = 0;
+  std::size_t sharp_points = 0;  ///< surface points whose tets were remade from their surface edges (open_sharp_vertices)
   double seconds_tets = 0, seconds_dice = 0, seconds_smooth = 0;
   double min_scaled_jacobian = 0, mean_scaled_jacobian = 0;
   /// Mean ratio of the tets (1 regular, 0 flat), minimum and mean: the dicing inherits their shape.

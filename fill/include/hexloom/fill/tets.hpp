@@ -47,6 +47,15 @@ struct TriangleCrossing {
 };
 std::vector<TriangleCrossing> find_crossings(const TriSurface& s, std::size_t limit = 8);
 
+/// Sharp surface points (a cone's apex): where every tet at surface point v (3 or 4 of them) shares one interior
+/// edge (v, p), the diced hexes at v have that edge and two surface edges, and their corner is as thin as the
+/// surface's solid angle divided among them (on a cone of half-angle 26.6 degrees at best 0.173). Replaced by the
+/// tets spanned by v and a fan of its ring of surface neighbours (plus the same fan with p), v's hexes have only
+/// surface edges (about 0.46 on that cone). Done where every new tet is positive and the smallest corner quality
+/// (triple product of unit edge vectors) of the tets rises by at least `min_gain`; the surface triangles stay faces.
+/// Points 0..surface_points-1 are the surface's. @return the number of points opened.
+std::size_t open_sharp_vertices(TetMesh& m, std::size_t surface_points, double min_gain = 0.02);
+
 /// Tetrahedralize the region enclosed by `s`, keeping its triangles. Throws MeshError (with the mesher's
 /// reason) when the surface is not closed or the mesher refuses it (e.g. a self-intersecting surface).
 TetMesh tetrahedralize(const TriSurface& s, const TetOptions& opts = {});
