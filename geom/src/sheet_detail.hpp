@@ -23,9 +23,13 @@ TopoDS_Shape one_piece(const TopoDS_Shape& result, bool sheet, const std::string
 /// The measure of a body: its volume (solids), else its area (sheets).
 double body_measure(const TopoDS_Shape& s);
 
+/// Fraction of a piece (volume, or area for sheets) inside a solid.
+double inside_fraction(const TopoDS_Shape& piece, const TopoDS_Shape& solid);
+
 /// Split volumes (solids or sheets) with one tool shape per volume; `score` orders the pieces of a volume (the
-/// highest keeps the volume id, the others get new volumes in new bodies). `in_result2` tells the pieces of
-/// result 2 (body ^ tool, R10) when it is known (a plane: the other side); by default the second piece is result
+/// highest keeps the volume id, the others get new volumes in new bodies). `in_result2(score)` tells the pieces
+/// of result 2 (body ^ tool, R10: the other side of a plane or sheet, the inside of a cylinder, sphere, tool or
+/// sweep); the pieces of result 1 come first, each result in score order; by default the second piece is result
 /// 2. Each result's first piece is its body (result 1 the volume's, result 2 a new one), the others are split off
 /// after both (R5: their volume's id as body id when free). Volumes the tool misses are unchanged.
 /// Then imprint and merge as the options say. @return every resulting volume id (sorted).
@@ -33,6 +37,6 @@ std::vector<int> split_volumes(Model& model, Model::Impl& m, const std::vector<i
                                const std::function<TopoDS_Shape(int volume)>& tool_for,
                                const std::function<double(const TopoDS_Shape& piece)>& score,
                                const WebcutOptions& options,
-                               const std::function<bool(const TopoDS_Shape& piece)>& in_result2 = {});
+                               const std::function<bool(double score)>& in_result2 = {});
 
 }  // namespace hexloom::geom::detail

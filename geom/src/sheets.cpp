@@ -179,16 +179,18 @@ int create_surface_ellipse(Model& m, double a, double b, Axis plane) {
 // webcuts with a sphere, a tool, a sheet
 namespace hexloom::geom {
 
-namespace {
-
-/// Fraction of a piece (volume, or area for sheets) inside a solid.
-double inside_fraction(const TopoDS_Shape& piece, const TopoDS_Shape& solid) {
+double detail::inside_fraction(const TopoDS_Shape& piece, const TopoDS_Shape& solid) {
   const double all = detail::body_measure(piece);
   if (!(all > 0)) return 0;
   BRepAlgoAPI_Common c(piece, solid);
   if (!c.IsDone()) return 0;
   return detail::body_measure(c.Shape()) / all;
 }
+
+namespace {
+using detail::inside_fraction;
+/// R10: result 2 of a webcut by a closed tool is body ^ tool, the pieces mostly inside it (score: -inside fraction)
+bool inside_tool(double score) { return score < -0.5; }
 
 /// The whole underlying surface of a face, over the region of the target box: planes and the infinite direction
 /// of cylinders and cones are bounded to cover the box (a cone stops at its apex); finite surfaces are whole.
@@ -230,7 +232,7 @@ std::vector<int> webcut_sphere(Model& m, const std::vector<int>& vols, double r,
   for (TopExp_Explorer ex(ball, TopAbs_FACE); ex.More(); ex.Next()) face = ex.Current();
   return detail::split_volumes(
       m, m.impl(), vols, "webcut", [&](int) { return face; },
-      [&](const TopoDS_Shape& p) { return -inside_fraction(p, ball); }, o);
+      [&](const TopoDS_Shape& p) { return -inside_fraction(p, ball); }, o, inside_tool);
 }
 
 std::vector<int> webcut_tool(Model& m, const std::vector<int>& vols, const std::vector<int>& tools,
@@ -250,7 +252,7 @@ std::vector<int> webcut_tool(Model& m, const std::vector<int>& vols, const std::
   }
   return detail::split_volumes(
       m, im, vols, "webcut", [&](int) { return TopoDS_Shape(tool); },
-      [&](const TopoDS_Shape& p) { return -inside_fraction(p, tool); }, o);
+      [&](const TopoDS_Shape& p) { return -inside_fraction(p, tool); }, o, inside_tool);
 }
 
 std::vector<int> webcut_sweep(Model& m, const std::vector<int>& vols, const std::vector<int>& surfaces,
@@ -293,7 +295,7 @@ std::vector<int> webcut_sweep(Model& m, const std::vector<int>& vols, const std:
   }
   return detail::split_volumes(
       m, im, vols, "webcut", [&](int) { return TopoDS_Shape(tool); },
-      [&](const TopoDS_Shape& p) { return -inside_fraction(p, tool); }, o);
+      [&](const TopoDS_Shape& p) { return -inside_fraction(p, tool); }, o, inside_tool);
 }
 
 std::vector<int> webcut_sheet(Model& m, const std::vector<int>& vols, const std::vector<int>& surfaces, bool extended,
@@ -344,7 +346,8 @@ std::vector<int> webcut_sheet(Model& m, const std::vector<int>& vols, const std:
     }
     return best;
   };
-  return detail::split_volumes(m, im, vols, "webcut", tool, score, o);
+  // R10: result 1 is the side the first surface's normal points to, result 2 the other
+  return detail::split_volumes(m, im, vols, "webcut", tool, score, o, [](double side) { return side < 0; });
 }
 
 }  // namespace hexloom::geom

@@ -23,7 +23,7 @@ namespace detail {
 std::vector<int> split_volumes(Model& model, Model::Impl& m, const std::vector<int>& vin, const char* cmd,
                                const std::function<TopoDS_Shape(int volume)>& tool_for,
                                const std::function<double(const TopoDS_Shape& piece)>& score, const WebcutOptions& o,
-                               const std::function<bool(const TopoDS_Shape& piece)>& in_result2) {
+                               const std::function<bool(double score)>& in_result2) {
   m.check_volumes(vin, cmd);
   std::vector<int> vols = vin;
   std::sort(vols.begin(), vols.end());
@@ -73,12 +73,15 @@ std::vector<int> split_volumes(Model& model, Model::Impl& m, const std::vector<i
         sided.push_back({score(q), q});
       }
       std::stable_sort(sided.begin(), sided.end(), [](auto& a, auto& b) { return a.first > b.first; });
-      // R10, R5: volumes in the result order; result 1's first piece keeps the body, result 2's first piece is a
-      // new body; every other piece is split off after both are built (its volume's id as body id when free)
+      // R10, R5: volumes in the result order (result 1's pieces, then result 2's); result 1's first piece keeps
+      // the body, result 2's first piece is a new body; every other piece is split off after both are built (its
+      // volume's id as body id when free)
+      if (in_result2)
+        std::stable_partition(sided.begin(), sided.end(), [&](auto& p) { return !in_result2(p.first); });
       const size_t first_added = added.size();
       size_t r2 = sided.size();
       for (size_t k = 1; k < sided.size() && r2 == sided.size(); ++k)
-        if (in_result2 ? in_result2(sided[k].second) : k == 1) r2 = k;
+        if (in_result2 ? in_result2(sided[k].first) : k == 1) r2 = k;
       for (size_t k = 0; k < sided.size(); ++k) {
         int id = k == 0 ? v : m.fresh_volume();
         int body = k == 0 ? m.vols.at(v).body : 0;
@@ -135,7 +138,7 @@ std::vector<int> Model::webcut(const std::vector<int>& vin, const Plane& plane, 
     return TopoDS_Shape(BRepBuilderAPI_MakeFace(pln, -S, S, -S, S).Face());
   };
   auto score = [&](const TopoDS_Shape& p) { return ids::webcut_kept_side() * dot(shape_centroid(p) - plane.point, n); };
-  auto in_result2 = [&](const TopoDS_Shape& p) { return score(p) < 0; };
+  auto in_result2 = [](double score) { return score < 0; };
   return split_volumes(*this, *impl_, vin, "webcut", tool, score, o, in_result2);
 }
 
@@ -153,7 +156,9 @@ std::vector<int> Model::webcut_cylinder(const std::vector<int>& vin, double r, c
       if (BRepAdaptor_Surface(TopoDS::Face(ex.Current())).GetType() == GeomAbs_Cylinder) return ex.Current();
     throw GeometryError("webcut: could not build the cylinder tool");
   };
-  auto score = [&](const TopoDS_Shape& p) {  // outside first: largest radial extent of the bounding box
+  // R10: result 1 is body - cylinder (outside), result 2 body ^ cylinder (inside: the new volume); the score is the
+  // largest radial extent of the piece's bounding box, negative inside (outside first, then the inside pieces)
+  auto score = [&](const TopoDS_Shape& p) {
     BBox b = shape_bbox(p);
     double best = 0;
     for (int k = 0; k < 8; ++k) {
@@ -161,9 +166,11 @@ std::vector<int> Model::webcut_cylinder(const std::vector<int>& vin, double r, c
       Vec3 d = q - center;
       best = std::max(best, norm(d - a * dot(d, a)));
     }
-    return best;
+    const double L = b.diagonal() + norm(b.center() - center) + 1.0;
+    const TopoDS_Shape solid = BRepPrimAPI_MakeCylinder(gp_Ax2(to_pnt(center - a * L), gp_Dir(a.x, a.y, a.z)), r, 2 * L).Shape();
+    return detail::inside_fraction(p, solid) > 0.5 ? -best : best;
   };
-  return split_volumes(*this, *impl_, vin, "webcut", tool, score, o);
+  return split_volumes(*this, *impl_, vin, "webcut", tool, score, o, [](double s) { return s < 0; });
 }
 
 std::optional<Plane> Model::surface_plane(int s) const {

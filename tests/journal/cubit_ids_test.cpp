@@ -823,3 +823,58 @@ TEST(CubitIds, R5_WebcutLumpsAreSplitOffAfterBothResults) {
   EXPECT_EQ(m.volume_body(5), 5);
   expect_valid(s);
 }
+
+// R5 and R10 in the webcuts that are not by a plane: result 1 (body - tool: outside a cylinder, sphere, tool or
+// sweep; the side a sheet's normal points to) keeps the body, result 2 (the rest) is a new body, and the other
+// lumps of both are split off after both are built, taking their volume's id as body id when it is free.
+TEST(CubitIds, R5_LumpsOfCylinderToolAndSheetWebcuts) {
+  Quiet q;
+  {
+    // a bar cut by a cylinder across its middle: result 1 is the two ends (volumes 1 and 2), result 2 the middle
+    // (volume 3, new body 2); the second end is split off after it: body 2 is taken, so body 3
+    Session s;
+    run(s, "brick x 6 y 1 z 1\nwebcut volume 1 with cylinder radius 1 axis z\n");
+    const auto& m = s.model;
+    ASSERT_EQ(m.ids(EntityType::Volume), range(1, 3));
+    EXPECT_LT(volume_centroid(m, 1).x, -1);
+    EXPECT_GT(volume_centroid(m, 2).x, 1);
+    EXPECT_TRUE(near(volume_centroid(m, 3), {0, 0, 0}, 1e-6));
+    EXPECT_EQ(m.volume_body(1), 1);
+    EXPECT_EQ(m.volume_body(3), 2) << "result 2 (inside the cylinder) is the new body";
+    EXPECT_EQ(m.volume_body(2), 3) << "the second lump of result 1 is split off after result 2";
+    expect_valid(s);
+  }
+  {
+    // the same with a tool brick: the ends are volumes 1 and 3 (volume 2 is the tool), the middle 4 (body 3); the
+    // second end's volume id 3 is taken as a body id, so it gets body 4
+    Session s;
+    run(s, "brick x 6 y 1 z 1\nbrick x 1 y 2 z 2\nwebcut volume 1 tool volume 2\n");
+    const auto& m = s.model;
+    ASSERT_EQ(m.ids(EntityType::Volume), range(1, 4));
+    EXPECT_NEAR(m.volume_measure(4), 1, 1e-9);
+    EXPECT_NEAR(std::abs(volume_centroid(m, 3).x), 1.75, 1e-9);
+    EXPECT_EQ(m.volume_body(1), 1);
+    EXPECT_EQ(m.volume_body(2), 2) << "the tool is untouched";
+    EXPECT_EQ(m.volume_body(4), 3);
+    EXPECT_EQ(m.volume_body(3), 4);
+    expect_valid(s);
+  }
+  {
+    // a U cut across both legs by a sheet at z = 0 (normal +z): result 1 is the two tips (volumes 1 and 4; the
+    // sheet is volume 3), result 2 the base (volume 5, new body 4); the second tip gets body 5 (4 is taken)
+    Session s;
+    run(s, "brick x 3 y 1 z 3\nbrick x 1 y 2 z 2\nmove volume 2 z 0.5\nsubtract volume 2 from volume 1\n"
+           "create surface rectangle width 6 zplane\n");
+    const auto& m = s.model;
+    const int sheet = m.ids(EntityType::Surface).back();
+    run(s, "webcut volume 1 with sheet surface " + std::to_string(sheet) + "\n");
+    ASSERT_EQ(m.ids(EntityType::Volume), (std::vector<int>{1, 3, 4, 5}));
+    EXPECT_GT(volume_centroid(m, 1).z, 0);
+    EXPECT_GT(volume_centroid(m, 4).z, 0);
+    EXPECT_LT(volume_centroid(m, 5).z, 0);
+    EXPECT_EQ(m.volume_body(1), 1);
+    EXPECT_EQ(m.volume_body(5), 4);
+    EXPECT_EQ(m.volume_body(4), 5);
+    expect_valid(s);
+  }
+}
