@@ -519,12 +519,15 @@ std::vector<Quad> mesh_one(const geom::Model& model, ModelMesh& mesh, const Plan
   }
   std::vector<BoundaryLoop> loops = detail::boundary_loops(model, mesh, dom, p.surface, p.dloops);
   if ((p.scheme == Scheme::Pave || p.scheme == Scheme::Circle) && dom.sphere() && !p.apex) {
-    // a sphere face within about a hemisphere of its mean direction is paved in the conformal
-    // stereographic domain with a size field (quads of one size on the sphere; detail/paver.hpp)
+    // a sphere face within 153 degrees of its axis is paved in the conformal stereographic domain with a size field
+    // (quads of one size on the sphere; detail/paver.hpp; the 2-D scale reaches 1 / cos^2(76.5 deg) = 18 there). Up to
+    // 99 degrees only, the sphere less six caps of Gmsh's boolean demo (143 degrees) was paved in the azimuthal domain,
+    // whose circles shrink to sin(t) / t of their length (a quarter there): inverted quads, nodes 0.36 off the sphere
+    // (beyond 153 degrees the azimuthal domain is kept: the stereographic scale grows without bound)
     double theta = 0;
     for (const auto& L : loops)
       for (detail::Vec2 q : L.uv) theta = std::max(theta, detail::norm(q) / dom.sphere_radius());
-    if (theta < 0.55 * std::numbers::pi) {
+    if (theta < 0.85 * std::numbers::pi) {
       dom = dom.sphere_cap(dom.sphere_axis(), true);
       loops = detail::boundary_loops(model, mesh, dom, p.surface, p.dloops);
     }

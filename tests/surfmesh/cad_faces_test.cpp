@@ -261,8 +261,18 @@ TEST(SurfMeshCadFaces, CubeCutBySphereAndThreeCylindersMatchesIntervals) {
   const QuadMesh qm = volume_boundary_quads(m, mm, v, l2g);
   EXPECT_TRUE(qm.is_closed());
   EXPECT_EQ(qm.num_quads() % 2, 0u);
-  // not checked yet: the sphere face (the whole sphere less six loops, paved in its raw (u, v) domain) comes out
-  // with inverted quads (min scaled Jacobian -0.95) and nodes up to 0.36 off the sphere
+  // the sphere face, the whole sphere less six caps, reaches 143 degrees from its axis: it was paved in the
+  // azimuthal domain, whose circles of latitude shrink to a quarter there, and came out with inverted quads (min
+  // scaled Jacobian -0.815 at factor 5, Gmsh's boolean demo); it is paved in the conformal stereographic domain
+  // with a size field now (quads the size asked for on the sphere)
+  test::expect_done_when(m, mm, v);
+  const std::vector<int> ball_face = faces_of_kind(m, v, geom::SurfaceKind::Sphere);
+  ASSERT_EQ(ball_face.size(), 1u);
+  const SurfaceQuality q = surface_quality(m, mm, ball_face[0]);
+  EXPECT_EQ(q.inverted, 0u);
+  EXPECT_GE(q.min_scaled_jacobian, 0.25);  // 0.257: its six loops have 8 intervals each here (0.501 in the corpus)
+  // open: with thin-section sizing (the default) the ring of the rotated cylinder on the y = +1.4 face fails as the
+  // comment above says ("the boundary could not be triangulated"); the Gmsh-written STEP of this part meshes
 }
 
 // A flange with a bolt circle (bench/cad/parts/flange.jou): a disk r 3, h 0.5, a bore r 1 and four bolt holes r 0.3 on
