@@ -9,6 +9,7 @@
 #include <BRepBuilderAPI_MakeWire.hxx>
 #include <BRepBuilderAPI_Sewing.hxx>
 #include <BRepGProp.hxx>
+#include <BRep_Tool.hxx>
 #include <BRepOffsetAPI_ThruSections.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCone.hxx>
@@ -95,13 +96,16 @@ TopoDS_Shape first_solid(const TopoDS_Shape& s, const char* what) {
 
 }  // namespace
 
-/// Sew planar faces into a closed, outward-oriented solid (used by pyramid and by import healing).
+/// Sew faces into a closed, outward-oriented solid (used by pyramid and by import healing). Only a closed shell (every
+/// edge but seams and degenerate ones shared by two faces) makes a solid: an open tube of two faces (a STEP surface
+/// model, Gmsh's `ThruSections{}` without caps) is no volume, though MakeSolid takes it and gives it a positive measure.
 TopoDS_Shape solid_from_faces(const std::vector<TopoDS_Shape>& faces, double tol) {
   BRepBuilderAPI_Sewing sew(tol);
   for (const TopoDS_Shape& f : faces) sew.Add(f);
   sew.Perform();
   TopoDS_Shape sewn = sew.SewedShape();
   for (TopExp_Explorer ex(sewn, TopAbs_SHELL); ex.More(); ex.Next()) {
+    if (!BRep_Tool::IsClosed(ex.Current())) continue;
     BRepBuilderAPI_MakeSolid ms(TopoDS::Shell(ex.Current()));
     if (!ms.IsDone()) continue;
     ShapeFix_Solid fix(ms.Solid());

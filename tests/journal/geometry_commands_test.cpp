@@ -120,6 +120,43 @@ TEST(GeometryCommands, StepRoundTripAndBadFiles) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(GeometryCommands, AnOpenTubeOfLooseFacesInAStepFileIsNoVolume) {
+  // Gmsh's thrusections demo writes uncapped lofts as STEP surface models; `heal` sews loose faces into solids, and
+  // an open tube of two half-cylinders was taken for a volume (measure 4.19, its surface mesh not closed)
+  std::vector<std::string> warnings;
+  auto old = log::set_sink([&](log::Level l, std::string_view, std::string_view msg) {
+    if (l == log::Level::Warning) warnings.emplace_back(msg);
+  });
+  char tmpl[] = "/tmp/hexloom_opentube_XXXXXX";
+  const std::filesystem::path dir = mkdtemp(tmpl);
+  const std::string f = (dir / "tube.step").string(), g = (dir / "tube_and_brick.step").string();
+  Session s;
+  run(s, "create curve arc radius 1 center location 0 0 0 normal 0 0 1 start angle 0 stop angle 180\n"
+         "create curve arc radius 1 center location 0 0 0 normal 0 0 1 start angle 180 stop angle 360\n"
+         "sweep curve 1 2 vector 0 0 1 distance 2\n"
+         "export step '" + f + "' overwrite\n"
+         "brick x 1\nmove volume 3 x 5\n"
+         "export step '" + g + "' overwrite\n");
+  Session r;
+  std::string err;
+  try {
+    run(r, "import step '" + f + "' heal\n");
+  } catch (const ReportedError& e) {
+    err = e.what();
+  }
+  Session both;
+  run(both, "import step '" + g + "' heal\n");
+  log::set_sink(old);
+  std::filesystem::remove_all(dir);
+  EXPECT_NE(err.find("holds no solid"), std::string::npos) << err;
+  EXPECT_TRUE(r.model.ids(EntityType::Volume).empty());
+  ASSERT_EQ(both.model.ids(EntityType::Volume).size(), 1u) << "the brick only";
+  EXPECT_LT(rel(both.model.volume_measure(both.model.ids(EntityType::Volume).front()), 1), 1e-9);
+  int named = 0;
+  for (const std::string& w : warnings) named += w.find("2 face(s) do not bound a solid") != std::string::npos;
+  EXPECT_EQ(named, 2) << "both imports skip the tube's two faces";
+}
+
 TEST(GeometryCommands, MeshedGeometryCannotBeChanged) {
   Quiet q;
   Session s;
