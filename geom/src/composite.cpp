@@ -296,7 +296,7 @@ int composite_curves(Model& model, const std::vector<int>& in) {
     acc += l;
   }
   cc.length = acc;
-  m.invalidate();
+  m.invalidate_composites();
   const int id = m.curves.fresh(false);
   m.composites.curves[id] = std::move(cc);
   m.composites.reindex();
@@ -467,7 +467,7 @@ int composite_surfaces(Model& model, const std::vector<int>& in) {
     const size_t o = size_t(std::max_element(area.begin(), area.end()) - area.begin());
     std::swap(cs.loops[0], cs.loops[o]);
   }
-  m.invalidate();
+  m.invalidate_composites();
   const int id = m.surfaces.fresh(false);
   m.composites.surfaces[id] = std::move(cs);
   m.composites.reindex();
@@ -483,7 +483,7 @@ void delete_composite(Model& model, EntityType type, int id) {
   } else {
     throw GeometryError(fmt::format("composite delete: {} {} is not a composite", to_string(type), id));
   }
-  m.invalidate();
+  m.invalidate_composites();
   m.composites.reindex();
 }
 

@@ -185,41 +185,67 @@ PointClass Model::classify_uv(int s, double u, double v) const {
   }
 }
 
-Projection Model::project_to_surface(int s, const Vec3& p) const {
-  if (const CompositeSurface* cs = impl_->csurface(s)) {  // the closest member; (u, v) on the first member
-    Projection best;
-    best.distance = 1e300;
-    for (int m : cs->members)
-      if (Projection pr = project_to_surface(m, p); pr.distance < best.distance) best = pr;
-    auto uv = surface_uv(cs->members.front(), best.point);
-    best.u = uv[0];
-    best.v = uv[1];
-    return best;
-  }
-  auto uv = surface_uv(s, p);
+namespace {
+/// The foot of p on face s's untrimmed surface; *inside: whether it lies in the face.
+Projection project_untrimmed(const Model& m, int s, const Vec3& p, bool* inside) {
+  auto uv = m.surface_uv(s, p);
   Projection out;
   out.u = uv[0];
   out.v = uv[1];
-  out.point = surface_point(s, uv[0], uv[1]);
+  out.point = m.surface_point(s, uv[0], uv[1]);
   out.distance = distance(out.point, p);
-  if (classify_uv(s, uv[0], uv[1]) != PointClass::Out) return out;
+  *inside = m.classify_uv(s, uv[0], uv[1]) != PointClass::Out;
+  return out;
+}
+
+/// The closest point of the bounded face s to p when its untrimmed foot `out` is outside the trim.
+Projection project_outside_trim(const Model& m, int s, const Vec3& p, Projection out) {
   // outside the trim: the closest point of the bounded face (on its boundary, or another local minimum)
-  BRepExtrema_DistShapeShape d(BRepBuilderAPI_MakeVertex(to_pnt(p)).Vertex(), impl_->face(s));
+  BRepExtrema_DistShapeShape d(BRepBuilderAPI_MakeVertex(to_pnt(p)).Vertex(), m.impl().face(s));
   if (!d.IsDone() || d.NbSolution() == 0) return out;
   out.point = to_vec(d.PointOnShape2(1));
   out.distance = d.Value();
   if (d.SupportTypeShape2(1) == BRepExtrema_IsInFace) {
     double u, v;
     d.ParOnFaceS2(1, u, v);
-    auto n = surface_uv(s, surface_point(s, u, v));
+    auto n = m.surface_uv(s, m.surface_point(s, u, v));
     out.u = n[0];
     out.v = n[1];
   } else {
-    auto n = surface_uv(s, out.point);
+    auto n = m.surface_uv(s, out.point);
     out.u = n[0];
     out.v = n[1];
   }
   return out;
+}
+}  // namespace
+
+Projection Model::project_to_surface(int s, const Vec3& p) const {
+  if (const CompositeSurface* cs = impl_->csurface(s)) {  // the closest member; (u, v) on the first member
+    // each member's untrimmed foot first; the trimmed search (BRepExtrema, 10-100 ms on a B-spline face) only for a
+    // member whose foot is outside its trim and nearer than the best foot inside one (the trimmed distance is never
+    // below the untrimmed one): every projection onto a composite of two B-spline faces paid one such search before
+    // (Gmsh's pipe demo: 5-7 s per composite face of 24 quads)
+    Projection best;
+    best.distance = 1e300;
+    std::vector<std::pair<int, Projection>> outside;
+    for (int m : cs->members) {
+      bool inside = false;
+      Projection pr = project_untrimmed(*this, m, p, &inside);
+      if (!inside) outside.push_back({m, pr});
+      else if (pr.distance < best.distance) best = pr;
+    }
+    for (const auto& [m, pr] : outside)
+      if (pr.distance < best.distance)
+        if (Projection t = project_outside_trim(*this, m, p, pr); t.distance < best.distance) best = t;
+    auto uv = surface_uv(cs->members.front(), best.point);
+    best.u = uv[0];
+    best.v = uv[1];
+    return best;
+  }
+  bool inside = false;
+  Projection out = project_untrimmed(*this, s, p, &inside);
+  return inside ? out : project_outside_trim(*this, s, p, out);
 }
 
 bool Model::surface_u_periodic(int s) const { return BRepAdaptor_Surface(impl_->face(s)).IsUPeriodic(); }

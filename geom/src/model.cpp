@@ -253,7 +253,11 @@ double Model::surface_area(int s) const {
     for (int m : cs->members) a += surface_area(m);
     return a;
   }
-  return face_area_accurate(impl_->face(s));
+  // cached: the automatic composite pass asks for every face's area on each of its rounds (Gmsh's pipe demo: 10 s)
+  if (auto it = impl_->cache.face_area.find(s); it != impl_->cache.face_area.end()) return it->second;
+  const double a = face_area_accurate(impl_->face(s));
+  impl_->cache.face_area[s] = a;
+  return a;
 }
 double Model::curve_length(int c) const {
   if (const CompositeCurve* cc = impl_->ccurve(c)) return cc->length;

@@ -125,3 +125,43 @@ TEST(GeomComposite, SurfaceWithAHoleAcrossTheSplitKeepsItsOuterLoopFirst) {
   EXPECT_NEAR(loop_length(loops[0]), 16, 1e-9);
   EXPECT_TRUE(check_valid(m).empty());
 }
+
+// Projection onto a composite surface searches a member's trimmed face (BRepExtrema, slow on B-spline faces) only
+// when that member's untrimmed foot is outside its trim and nearer than the best foot inside a member: the answer is
+// still the nearest of the members' own projections, for points on, near and far from the patch.
+TEST(GeomComposite, ProjectionOntoACompositeIsTheNearestMemberProjection) {
+  Model m;
+  const int v = m.brick(4, 3, 2);
+  const std::vector<int> top = m.volume_surfaces(v);
+  int up = 0, side = 0;  // the +z face and the +y face, joined along their common curve
+  for (int s : top) {
+    const Vec3 c = m.surface_interior_point(s).point;
+    if (std::abs(c.z - 1) < 1e-9) up = s;
+    if (std::abs(c.y - 1.5) < 1e-9) side = s;
+  }
+  ASSERT_GT(up, 0);
+  ASSERT_GT(side, 0);
+  const int cs = composite_surfaces(m, {up, side});
+  int checked = 0, outside_both = 0;
+  for (double x : {-3.0, -1.0, 0.5, 2.5})
+    for (double y : {-2.0, 0.0, 1.2, 1.5, 2.5})
+      for (double z : {-1.5, 0.0, 0.9, 1.0, 2.0}) {
+        const Vec3 p{x, y, z};
+        const Projection a = m.project_to_surface(up, p), b = m.project_to_surface(side, p);
+        const Projection c = m.project_to_surface(cs, p);
+        EXPECT_NEAR(c.distance, std::min(a.distance, b.distance), 1e-9) << p.x << " " << p.y << " " << p.z;
+        EXPECT_NEAR(norm(c.point - (a.distance <= b.distance ? a.point : b.point)), 0, 1e-7);
+        ++checked;
+        outside_both += std::abs(x) > 2 || y > 1.5 || z > 1;
+      }
+  EXPECT_EQ(checked, 100);
+  EXPECT_GT(outside_both, 20) << "points whose feet leave the trims";
+  // the surface areas (cached per face, kept across composite changes) are still right after the composite goes
+  EXPECT_NEAR(m.surface_area(cs), 4 * 3 + 4 * 2, 1e-9);
+  delete_composite(m, EntityType::Surface, cs);
+  EXPECT_NEAR(m.surface_area(up), 12, 1e-9);
+  m.scale({v}, 2);
+  double total = 0;
+  for (int s : m.volume_surfaces(v)) total += m.surface_area(s);
+  EXPECT_NEAR(total, 2 * (8 * 6 + 8 * 4 + 6 * 4), 1e-8) << "a change of the model drops the cached areas";
+}

@@ -8,7 +8,9 @@
 #include <vector>
 
 #include "hexloom/core/error.hpp"
+#include "detail/surface_domain.hpp"
 #include "hexloom/geom/blends.hpp"
+#include "hexloom/geom/composite.hpp"
 #include "hexloom/surfmesh/curve_mesher.hpp"
 #include "hexloom/surfmesh/surface_quality.hpp"
 #include "test_util.hpp"
@@ -316,6 +318,46 @@ TEST(SurfMeshCadFaces, FlangeBoltHolesNearTheRimGetThinSectionSizes) {
   }
   EXPECT_GE(curve_intervals(mm, rim), 26);
   test::expect_done_when(m, mm, v);
+}
+
+// The domain of a composite surface that is not flat (a plane and a fillet, projected to their mean plane): a 2-D
+// point goes back to the point of the members that projects onto it. The lift was a plain fixed-point iteration whose
+// error shrinks by sin^2 of the tilt per step, run to 1e-12 though the projection is good to 1e-7 (always 20
+// projections onto every member: 5-7 s per face on Gmsh's pipe demo); it is a Broyden-corrected iteration stopping at
+// 1e-9 of the extent now. Every lifted point is on a member and projects back onto the 2-D point.
+TEST(SurfMeshCadFaces, CompositeOfAPlaneAndAFilletLiftsItsDomainPointsOntoTheMembers) {
+  geom::Model m;
+  const int v = m.brick(4, 3, 2);
+  int edge = 0;  // the curve between the +z and +y faces
+  for (int c : m.volume_curves(v)) {
+    const Vec3 mid = m.curve_point_at_length(c, m.curve_length(c) / 2);
+    if (std::abs(mid.z - 1) < 1e-9 && std::abs(mid.y - 1.5) < 1e-9) edge = c;
+  }
+  ASSERT_GT(edge, 0);
+  geom::fillet_curves(m, {edge}, 0.8);
+  std::vector<int> members;
+  for (int s : m.volume_surfaces(v)) {
+    const geom::SurfaceKind k = m.surface_kind(s);
+    const Vec3 c = m.surface_interior_point(s).point;
+    if (k == geom::SurfaceKind::Cylinder || (k == geom::SurfaceKind::Plane && std::abs(c.z - 1) < 1e-9)) members.push_back(s);
+  }
+  ASSERT_EQ(members.size(), 2u);
+  const int cs = geom::composite_surfaces(m, members);
+  ASSERT_FALSE(geom::composite_planar(m, cs));
+  const detail::SurfaceDomain dom(m, cs);
+  ASSERT_TRUE(dom.projected());
+  int lifted = 0;
+  for (int i = -6; i <= 6; ++i)
+    for (int j = -6; j <= 6; ++j) {
+      const double a = 0.3 * i, b = 0.3 * j;
+      const Vec3 guess = m.surface_interior_point(members[0]).point + Vec3{a, b, 0};
+      const detail::Vec2 q = dom.to2d(m.project_to_surface(cs, guess).point);
+      const Vec3 p = dom.to3d(q);
+      EXPECT_LT(m.project_to_surface(cs, p).distance, 1e-7);
+      EXPECT_LT(detail::norm(dom.to2d(p) - q), 1e-7) << a << " " << b;
+      ++lifted;
+    }
+  EXPECT_EQ(lifted, 169);
 }
 
 }  // namespace
