@@ -1,6 +1,6 @@
-// apex_template search <table_quads=20> <out_prefix>
-//   Builds the weak-rule MeshTable (no polyhedral-complex rule) up to table_quads quads, searches the apex cell and
-//   Schneiders' pyramid with the weak rule, and writes each mesh found to <out_prefix>_apex.hexes and
+// apex_template search <table_quads=20> <out_prefix> [weak|manifold_links|complex] [seconds=1200]
+//   Builds the MeshTable with the rule (default weak) up to table_quads quads, searches the apex cell and
+//   Schneiders' pyramid with the same rule, and writes each mesh found to <out_prefix>_apex.hexes and
 //   <out_prefix>_schneiders.hexes (one hex per line, the surfaces' node ids, interior nodes after them).
 //   Prints, for each, the hex count and the number of hex pairs that are not glued as in a polyhedral complex.
 // apex_template diagnose <mesh.hexes> [apex|schneiders]
@@ -232,8 +232,9 @@ int embed(const std::string& path, bool refine, double height, const std::string
     return 2;
   }
   const auto surface = apex_cell_surface();
-  std::cout << "G: " << g.size() << " hexes; weak check '" << check_mesh_of(g, surface, false) << "', strict check '"
-            << check_mesh_of(g, surface, true) << "'\n";
+  std::cout << "G: " << g.size() << " hexes; weak check '" << check_mesh_of(g, surface, Rule::weak)
+            << "', manifold-links check '" << check_mesh_of(g, surface, Rule::manifold_links) << "', strict check '"
+            << check_mesh_of(g, surface, Rule::complex) << "'\n";
   std::uint32_t nn = 0;
   for (const auto& h : g)
     for (auto n : h) nn = std::max(nn, n + 1);
@@ -291,7 +292,7 @@ int embed(const std::string& path, bool refine, double height, const std::string
     std::cout << "G refined: " << r.hexes.size() << " hexes, " << r.node_count << " nodes; boundary "
               << r.quads.size() << " quads, the 2x2 refinement of the cell's surface: "
               << (canonical_code(r.quads) == canonical_code(want) ? "yes" : "NO") << "; strict check_mesh_of: '"
-              << check_mesh_of(r.hexes, r.quads, true) << "'\n";
+              << check_mesh_of(r.hexes, r.quads, Rule::complex) << "'\n";
     hexloom::HexMesh mr;
     for (std::uint32_t n = 0; n < r.node_count; ++n) {
       if (n < r.first_new_node) {
@@ -353,7 +354,7 @@ int main(int argc, char** argv) {
     diagnose_links(g, s, "links");
     const Refinement r = refine_2x2x2(g, s);
     diagnose_links(r.hexes, r.quads, "links after 2x2x2 refinement");
-    std::cout << "refined strict check_mesh_of: '" << check_mesh_of(r.hexes, r.quads, true) << "'\n";
+    std::cout << "refined strict check_mesh_of: '" << check_mesh_of(r.hexes, r.quads, Rule::complex) << "'\n";
     return 0;
   }
   if (argc > 2 && std::string(argv[1]) == "embed")
@@ -365,14 +366,16 @@ int main(int argc, char** argv) {
   }
   const std::size_t tq = argc > 2 ? std::strtoul(argv[2], nullptr, 10) : 20;
   const std::string prefix = argc > 3 ? argv[3] : "weak";
+  const std::string rule_arg = argc > 4 ? argv[4] : "weak";
+  const Rule rule = rule_arg == "complex" ? Rule::complex : rule_arg == "manifold_links" ? Rule::manifold_links : Rule::weak;
   MeshTable::Options to;
   to.max_quads = tq;
-  to.seconds = 1200;
+  to.seconds = argc > 5 ? std::atof(argv[5]) : 1200;
   to.max_entries = 2000000;
-  to.polyhedral_complex = false;
+  to.rule = rule;
   const auto t0 = std::chrono::steady_clock::now();
   const MeshTable table = MeshTable::build(to);
-  std::cout << "weak table up to " << tq << " quads: " << table.size() << " entries ("
+  std::cout << rule_name(rule) << " table up to " << tq << " quads: " << table.size() << " entries ("
             << (table.complete() ? "complete" : "budget reached") << "), at most " << table.max_hexes() << " hexes, "
             << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n";
   int rc = 0;
@@ -380,7 +383,7 @@ int main(int argc, char** argv) {
     const auto s = which == "apex" ? apex_cell_surface() : schneiders_surface();
     SearchOptions o;
     o.table = &table;
-    o.polyhedral_complex = false;
+    o.rule = rule;
     o.seconds = 120;
     const auto r = search_hex_mesh(s, next_free_node(s), o);
     if (!r.closed) {
@@ -390,10 +393,11 @@ int main(int argc, char** argv) {
     }
     std::cout << which << " (" << s.size() << " quads): " << r.hexes.size() << " hexes, " << r.new_nodes
               << " interior nodes, " << r.expanded << " expanded, " << r.seconds << " s; weak check: '"
-              << check_mesh_of(r.hexes, s, false) << "'; strict check: '" << check_mesh_of(r.hexes, s, true)
+              << check_mesh_of(r.hexes, s, Rule::weak) << "'; manifold-links check: '"
+              << check_mesh_of(r.hexes, s, Rule::manifold_links) << "'; strict check: '" << check_mesh_of(r.hexes, s, Rule::complex)
               << "'; pairs not glued as a complex: " << bad_pairs(r.hexes) << "\n";
     std::ofstream out(prefix + "_" + which + ".hexes");
-    out << "# weak-rule hex mesh of hexsearch::" << (which == "apex" ? "apex_cell_surface" : "schneiders_surface")
+    out << "# " << rule_name(rule) << "-rule hex mesh of hexsearch::" << (which == "apex" ? "apex_cell_surface" : "schneiders_surface")
         << "(), table up to " << tq << " quads\n"
         << r.hexes.size() << "\n";
     for (const auto& h : r.hexes) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "hexloom/hexsearch/search.hpp"
+#include "links.hpp"
 #include "surface_ops.hpp"
 
 namespace hexloom::hexsearch {
@@ -99,6 +100,36 @@ bool meets_path_properly(const std::vector<State>& states, std::int32_t s, const
   return true;
 }
 
+/// Rule::manifold_links: after gluing `hex` (the child of states[s], whose surface is `surface`), the link of each of
+/// its nodes is still what it can be (links.hpp). Nodes below input_limit are the search's input surface.
+bool links_stay_manifold(const std::vector<State>& states, std::int32_t s, const SHex& hex,
+                         const std::vector<SQuad>& surface, std::uint32_t input_limit) {
+  std::vector<std::pair<std::size_t, SHex>> around{{0, hex}};
+  auto touches = [&](const SHex& h) {
+    for (auto a : h)
+      for (auto b : hex)
+        if (a == b) return true;
+    return false;
+  };
+  for (std::size_t i = 1; s >= 0; s = states[s].parent)
+    if (states[s].has_hex && touches(states[s].hex)) around.push_back({i++, states[s].hex});
+  std::vector<std::pair<std::size_t, SHex>> at;
+  for (auto p : hex) {
+    at.clear();
+    for (const auto& e : around)
+      if (std::find(e.second.begin(), e.second.end(), p) != e.second.end()) at.push_back(e);
+    bool on_surface = false;
+    for (const auto& q : surface)
+      if (q[0] == p || q[1] == p || q[2] == p || q[3] == p) { on_surface = true; break; }
+    const bool input = p < input_limit;
+    using detail::LinkState;
+    const LinkState st = !on_surface ? (input ? LinkState::final_boundary : LinkState::final_interior)
+                                     : (input ? LinkState::open_partial : LinkState::open_disc);
+    if (!detail::check_link(p, at, st).empty()) return false;
+  }
+  return true;
+}
+
 double score_of(const std::vector<std::uint32_t>& valence, std::size_t quads, int depth, const SearchOptions& o) {
   double irregular = 0;
   for (auto v : valence) irregular += std::abs(static_cast<double>(v) - 4.0);
@@ -108,7 +139,8 @@ double score_of(const std::vector<std::uint32_t>& valence, std::size_t quads, in
 /// Every admissible move from states[si]: calls emit(child, valences of the child's surface) for each child whose
 /// surface is empty or a closed quad sphere of at most max_quads quads; stops when emit returns false.
 template <class Emit>
-void expand(const std::vector<State>& states, std::int32_t si, std::size_t max_quads, bool complex, Emit&& emit) {
+void expand(const std::vector<State>& states, std::int32_t si, std::size_t max_quads, Rule rule,
+            std::uint32_t input_limit, Emit&& emit) {
   // copy what we need: states may reallocate while children are added
     const std::vector<SQuad> q = states[si].quads;
     const std::vector<std::int32_t> own = states[si].owner;
@@ -196,7 +228,7 @@ void expand(const std::vector<State>& states, std::int32_t si, std::size_t max_q
           }
           if (!ok) continue;
           // the complex stays polyhedral: the new hex meets each older one in a face, an edge, a node or nothing
-          if (complex && !meets_path_properly(states, si, hex)) continue;
+          if (rule == Rule::complex && !meets_path_properly(states, si, hex)) continue;
           // no two hexes share two faces
           {
             std::vector<std::int32_t> owners;
@@ -223,6 +255,8 @@ void expand(const std::vector<State>& states, std::int32_t si, std::size_t max_q
             if (child.quads.size() > max_quads) continue;
             if (!detail::check_surface(child.quads, &val, nullptr).empty()) continue;
           }
+          // every node's link stays a sphere or a disc (or can still become one), without digons
+          if (rule == Rule::manifold_links && !links_stay_manifold(states, si, hex, child.quads, input_limit)) continue;
           if (!emit(std::move(child), val)) return;
         }
       }
@@ -251,8 +285,9 @@ SearchResult search_hex_mesh(const std::vector<SQuad>& input, std::uint32_t firs
         return res;
       }
 
-  if (opts.table && opts.polyhedral_complex && !opts.table->polyhedral_complex()) {
-    res.reason = "the table was built without the polyhedral-complex rule that this search enforces";
+  if (opts.table && opts.rule != Rule::weak && opts.table->rule() != opts.rule) {
+    res.reason = std::string("the table was built with the ") + rule_name(opts.table->rule()) +
+                 " rule, not the " + rule_name(opts.rule) + " rule that this search enforces";
     return res;
   }
 
@@ -297,7 +332,7 @@ SearchResult search_hex_mesh(const std::vector<SQuad>& input, std::uint32_t firs
     open.pop();
     ++res.expanded;
     if (states[si].depth >= static_cast<std::int32_t>(opts.max_hexes)) continue;
-    expand(states, si, opts.max_quads, opts.polyhedral_complex, [&](State&& child, const std::vector<std::uint32_t>& val) {
+    expand(states, si, opts.max_quads, opts.rule, first_new_node, [&](State&& child, const std::vector<std::uint32_t>& val) {
       if (child.quads.empty()) {
         states.push_back(std::move(child));
         found = static_cast<std::int32_t>(states.size() - 1);
@@ -310,7 +345,7 @@ SearchResult search_hex_mesh(const std::vector<SQuad>& input, std::uint32_t firs
           auto hexes = path_hexes(states, si);
           hexes.push_back(child.hex);
           hexes.insert(hexes.end(), rest->begin(), rest->end());
-          if (check_mesh_of(hexes, input, opts.polyhedral_complex).empty()) {
+          if (check_mesh_of(hexes, input, opts.rule).empty()) {
             table_mesh = std::move(hexes);
             found = si;
             return false;
@@ -334,7 +369,7 @@ SearchResult search_hex_mesh(const std::vector<SQuad>& input, std::uint32_t firs
     for (const auto& h : res.hexes)
       for (auto n : h) top = std::max(top, n + 1);
     res.new_nodes = top - first_new_node;
-    if (const std::string why = check_mesh_of(res.hexes, input, opts.polyhedral_complex); !why.empty()) {
+    if (const std::string why = check_mesh_of(res.hexes, input, opts.rule); !why.empty()) {
       res.closed = false;
       res.reason = "internal: the mesh found fails its check: " + why;
       res.hexes.clear();
@@ -346,7 +381,16 @@ SearchResult search_hex_mesh(const std::vector<SQuad>& input, std::uint32_t firs
   return res;
 }
 
-std::string check_mesh_of(const std::vector<SHex>& hexes, const std::vector<SQuad>& quads, bool polyhedral_complex) {
+const char* rule_name(Rule r) {
+  switch (r) {
+    case Rule::weak: return "weak";
+    case Rule::manifold_links: return "manifold_links";
+    case Rule::complex: return "complex";
+  }
+  return "?";
+}
+
+std::string check_mesh_of(const std::vector<SHex>& hexes, const std::vector<SQuad>& quads, Rule rule) {
   std::map<std::array<std::uint32_t, 4>, std::vector<std::pair<std::size_t, SQuad>>> faces;
   for (std::size_t h = 0; h < hexes.size(); ++h) {
     auto s = hexes[h];
@@ -374,7 +418,24 @@ std::string check_mesh_of(const std::vector<SHex>& hexes, const std::vector<SQua
   if (boundary.size() != quads.size())
     return "the boundary has " + std::to_string(boundary.size()) + " quads, the surface " + std::to_string(quads.size());
   // two hexes meet in one face, one edge, one node or not at all (a polyhedral complex)
-  if (polyhedral_complex) {
+  if (rule == Rule::manifold_links) {
+    std::map<std::uint32_t, std::vector<std::pair<std::size_t, SHex>>> at;
+    for (std::size_t h = 0; h < hexes.size(); ++h)
+      for (auto n : hexes[h]) at[n].push_back({h, hexes[h]});
+    std::vector<char> on_boundary;
+    for (const auto& q : quads)
+      for (auto n : q) {
+        if (n >= on_boundary.size()) on_boundary.resize(n + 1, 0);
+        on_boundary[n] = 1;
+      }
+    for (const auto& [n, hs] : at) {
+      const bool bnd = n < on_boundary.size() && on_boundary[n];
+      const std::string why =
+          detail::check_link(n, hs, bnd ? detail::LinkState::final_boundary : detail::LinkState::final_interior);
+      if (!why.empty()) return why;
+    }
+  }
+  if (rule == Rule::complex) {
     std::map<std::uint32_t, std::vector<std::size_t>> at;
     for (std::size_t h = 0; h < hexes.size(); ++h)
       for (auto n : hexes[h]) at[n].push_back(h);
@@ -421,7 +482,7 @@ struct MeshTable::Impl {
   std::vector<State> states;                         // cavity orientation: each surface is its mesh's boundary reversed
   std::unordered_map<std::string, std::int32_t> by_code;
   bool complete = true;
-  bool polyhedral_complex = true;
+  Rule rule = Rule::complex;
 };
 
 MeshTable::MeshTable() : impl_(std::make_unique<Impl>()) {}
@@ -431,7 +492,7 @@ MeshTable::~MeshTable() = default;
 
 MeshTable MeshTable::build(const Options& opts) {
   MeshTable t;
-  t.impl_->polyhedral_complex = opts.polyhedral_complex;
+  t.impl_->rule = opts.rule;
   auto& st = t.impl_->states;
   const auto t0 = std::chrono::steady_clock::now();
   {
@@ -451,7 +512,7 @@ MeshTable MeshTable::build(const Options& opts) {
       t.impl_->complete = false;
       break;
     }
-    expand(st, static_cast<std::int32_t>(head), opts.max_quads, opts.polyhedral_complex, [&](State&& child, const std::vector<std::uint32_t>&) {
+    expand(st, static_cast<std::int32_t>(head), opts.max_quads, opts.rule, 0, [&](State&& child, const std::vector<std::uint32_t>&) {
       if (child.quads.empty()) return true;
       std::string code = canonical_code(child.quads);
       if (t.impl_->by_code.count(code)) return true;
@@ -479,7 +540,7 @@ std::size_t MeshTable::max_hexes() const {
 }
 
 bool MeshTable::contains_code(const std::string& code) const { return impl_->by_code.count(code) != 0; }
-bool MeshTable::polyhedral_complex() const { return impl_->polyhedral_complex; }
+Rule MeshTable::rule() const { return impl_->rule; }
 
 std::optional<std::vector<SHex>> MeshTable::lookup(const std::vector<SQuad>& quads, std::uint32_t first_new_node,
                                                    std::uint32_t* new_nodes) const {
@@ -507,7 +568,7 @@ std::optional<std::vector<SHex>> MeshTable::lookup(const std::vector<SQuad>& qua
     if (mirror) h = {h[4], h[5], h[6], h[7], h[0], h[1], h[2], h[3]};
   }
   if (new_nodes) *new_nodes = fresh - first_new_node;
-  if (!check_mesh_of(out, quads, impl_->polyhedral_complex).empty()) return std::nullopt;
+  if (!check_mesh_of(out, quads, impl_->rule).empty()) return std::nullopt;
   return out;
 }
 

@@ -1,4 +1,4 @@
-// The weak gluing rule (SearchOptions/MeshTable::Options::polyhedral_complex = false), the 2x2x2 refinement of hex
+// The weak gluing rule (SearchOptions/MeshTable::Options::rule = Rule::weak), the 2x2x2 refinement of hex
 // connectivity and the .hxt template format (hexsearch/template.hpp).
 #include <gtest/gtest.h>
 
@@ -25,8 +25,8 @@ TEST(HexSearchWeakRule, CheckMeshOfAcceptsCubeGluingsOnlyWhenAsked) {
   // two hexes whose only common nodes, 0 and 2, are a face diagonal of both: a gluing of cubes, not a complex
   const std::vector<SHex> g{{0, 1, 2, 3, 4, 5, 6, 7}, {0, 8, 2, 9, 10, 11, 12, 13}};
   const auto boundary = faces_of(g);
-  EXPECT_EQ(check_mesh_of(g, boundary, false), "");
-  const std::string why = check_mesh_of(g, boundary, true);
+  EXPECT_EQ(check_mesh_of(g, boundary, Rule::weak), "");
+  const std::string why = check_mesh_of(g, boundary, Rule::complex);
   EXPECT_NE(why.find("hexes 0 and 1 share two nodes that are not an edge of both"), std::string::npos) << why;
 }
 
@@ -34,12 +34,12 @@ TEST(HexSearchWeakRule, WeakTableHoldsMoreSurfacesAndIsRefusedByAStrictSearch) {
   MeshTable::Options o;
   o.max_quads = 18;
   const MeshTable strict = MeshTable::build(o);
-  o.polyhedral_complex = false;
+  o.rule = Rule::weak;
   const MeshTable weak = MeshTable::build(o);
   ASSERT_TRUE(strict.complete());
   ASSERT_TRUE(weak.complete());
-  EXPECT_TRUE(strict.polyhedral_complex());
-  EXPECT_FALSE(weak.polyhedral_complex());
+  EXPECT_EQ(strict.rule(), Rule::complex);
+  EXPECT_EQ(weak.rule(), Rule::weak);
   EXPECT_GT(weak.size(), strict.size());  // 58 and 35 surfaces measured
   std::cout << "tables up to 18 quads: strict " << strict.size() << ", weak " << weak.size() << " surfaces\n";
 
@@ -47,13 +47,13 @@ TEST(HexSearchWeakRule, WeakTableHoldsMoreSurfacesAndIsRefusedByAStrictSearch) {
   so.table = &weak;
   const auto refused = search_hex_mesh(diced_tet_surface(), 100, so);
   EXPECT_FALSE(refused.closed);
-  EXPECT_NE(refused.reason.find("built without the polyhedral-complex rule"), std::string::npos) << refused.reason;
+  EXPECT_NE(refused.reason.find("built with the weak rule, not the complex rule"), std::string::npos) << refused.reason;
   // the weak search with the weak table closes the diced tet; its result passes the weak check
-  so.polyhedral_complex = false;
+  so.rule = Rule::weak;
   const auto tet = diced_tet_surface();
   const auto r = search_hex_mesh(tet, next_free_node(tet), so);
   ASSERT_TRUE(r.closed) << r.reason;
-  EXPECT_EQ(check_mesh_of(r.hexes, tet, false), "");
+  EXPECT_EQ(check_mesh_of(r.hexes, tet, Rule::weak), "");
 }
 
 TEST(HexSearchRefine, OneHexBecomesTheTwoByTwoByTwoCube) {

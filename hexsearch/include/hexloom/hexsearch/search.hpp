@@ -29,6 +29,20 @@ using SHex = std::array<std::uint32_t, 8>;   ///< Exodus HEX8 order (nodes 0-3 b
 
 class MeshTable;
 
+/// How hexes may be glued to each other (from weakest to strictest):
+/// - weak: only a simple quad sphere after each move, no face in three hexes, no two hexes sharing two faces; the
+///   results may be gluings of cubes that no geometry realises (docs/hexsearch.md);
+/// - manifold_links: also, after every move, the link of every node (one vertex per edge at it, one edge per face,
+///   one triangle per hex corner) is a sphere at a node no more hexes can reach, a disc at a boundary node (or one
+///   still on the surface with one fan of hexes), never has a digon (two hexes sharing two edges at a node share the
+///   face they span) and never a closed piece beside others: a necessary condition for positive corner Jacobians
+///   with straight edges. Two hexes may share nodes that are no common edge or face elsewhere;
+/// - complex: every hex meets every other in one face, one edge, one node or not at all (a polyhedral complex).
+///   It does not check links (a complex may still be non-manifold at an edge), so it is not a superset of
+///   manifold_links; it is the default and the rule of every result before manifold_links existed.
+enum class Rule { weak, manifold_links, complex };
+const char* rule_name(Rule r);  ///< "weak", "manifold_links", "complex"
+
 struct SearchOptions {
   std::size_t max_expanded = 200000;  ///< surfaces taken from the queue before giving up
   std::size_t max_quads = 60;         ///< surfaces larger than this are not kept
@@ -39,11 +53,9 @@ struct SearchOptions {
   /// Surfaces known to be meshable (meet in the middle): the search stops at the first surface of its path that is
   /// in the table and completes the mesh with the table's. Not owned.
   const MeshTable* table = nullptr;
-  /// Every glued hex meets every older one in one face, one edge, one node or not at all (a polyhedral complex).
-  /// false keeps only the weak rules (a simple quad sphere after each move, no face in three hexes, no two hexes
-  /// sharing two faces): the results may then be gluings of cubes that are not hex meshes (docs/hexsearch.md), and
-  /// they are checked with check_mesh_of(..., false). The table, when given, must have been built with the same rule.
-  bool polyhedral_complex = true;
+  /// The gluing rule enforced on every move and by the final check_mesh_of(..., rule). The table, when given, must
+  /// have been built with the same rule (a weak search takes any table).
+  Rule rule = Rule::complex;
 };
 
 struct SearchResult {
@@ -65,7 +77,7 @@ class MeshTable {
     std::size_t max_quads = 14;
     std::size_t max_entries = 500000;
     double seconds = 120.0;
-    bool polyhedral_complex = true;  ///< as SearchOptions::polyhedral_complex
+    Rule rule = Rule::complex;  ///< as SearchOptions::rule
   };
   static MeshTable build(const Options& opts);
   MeshTable();
@@ -83,7 +95,7 @@ class MeshTable {
   [[nodiscard]] std::optional<std::vector<SHex>> lookup(const std::vector<SQuad>& quads, std::uint32_t first_new_node,
                                                         std::uint32_t* new_nodes = nullptr) const;
   [[nodiscard]] bool contains_code(const std::string& code) const;
-  [[nodiscard]] bool polyhedral_complex() const;  ///< the rule it was built with
+  [[nodiscard]] Rule rule() const;  ///< the rule it was built with
 
  private:
   struct Impl;
@@ -107,10 +119,10 @@ SearchResult search_hex_mesh(const std::vector<SQuad>& quads, std::uint32_t firs
 
 /// Why `hexes` is not a hex mesh bounded exactly by `quads` (empty when it is): every hex has 8 distinct nodes,
 /// no face is in more than two hexes, no two hexes share two faces, two hexes meet in one face, one edge, one node
-/// or not at all, and the faces in one hex only are exactly the quads (as oriented faces). With
-/// `polyhedral_complex` false the "meet in one face, one edge, one node or not at all" condition is not checked.
-std::string check_mesh_of(const std::vector<SHex>& hexes, const std::vector<SQuad>& quads,
-                          bool polyhedral_complex = true);
+/// or not at all, and the faces in one hex only are exactly the quads (as oriented faces). Rule::weak skips the
+/// "meet in one face, one edge, one node or not at all" condition; Rule::manifold_links replaces it by: the link of
+/// every node is a sphere (inside) or a disc (a node of `quads`) without a digon (the message names the node).
+std::string check_mesh_of(const std::vector<SHex>& hexes, const std::vector<SQuad>& quads, Rule rule = Rule::complex);
 
 /// A random closed quad sphere of `quads` quads (even, >= 6): a cube's surface grown by node splits (a node of
 /// valence >= 4 opened into two joined by a new quad, the inverse of a diagonal collapse; +1 quad each) and mixed by
