@@ -135,13 +135,10 @@ VolumeFill fill_whole_volume(const geom::Model& model, ModelMesh& mesh, int v, Q
     so.boundary = bo;
     so.max_sweeps = opts.smooth_sweeps;
     primal::smooth_shape(hm, so);
-    // then a smart Laplacian (a move is kept only if the local minimum does not drop): measured, the cone's min
-    // scaled Jacobian 0.085 -> 0.112 and the paved cylinder's 0.196 -> 0.202 for means 0.01 lower (docs/fill.md)
-    primal::LaplacianOptions lo;
-    lo.boundary = bo;
-    lo.max_sweeps = opts.smooth_sweeps;
-    primal::smooth_laplacian(hm, lo);
-    // then the worst hexes alone (the smoothers above improve an average and leave the minimum where it is)
+    // then the worst hexes alone (the smoother above improves an average and leaves the minimum where it is). The
+    // smart Laplacian that ran between them was dropped: measured on seven filled shapes (docs/fill.md) it never
+    // raised the final minimum, lowered it on the cone (0.286 -> 0.145: it slid the apex's edge midpoints to one side)
+    // and took 23 s of the 125 s of placement on a 1.36M-hex fill
     primal::WorstOptions wo;
     wo.boundary = bo;
     primal::improve_worst(hm, wo);
