@@ -64,6 +64,13 @@ NodeId HexMesh::add_node(const Vec3& p, GeomRef owner) {
   return pos_.push_back(p);
 }
 
+void HexMesh::reserve(std::size_t nodes, std::size_t hexes) {
+  pos_.raw().reserve(nodes);
+  node_owner_.raw().reserve(nodes);
+  hexes_.raw().reserve(hexes);
+  hex_owner_.raw().reserve(hexes);
+}
+
 HexId HexMesh::add_hex(const Hex& h, GeomRef owner) {
   for (int i = 0; i < 8; ++i) {
     if (!h[i].valid() || h[i].idx() >= pos_.size())

@@ -339,30 +339,33 @@ std::vector<std::pair<HexId, HexId>> improper_pairs(const HexMesh& m, const Mesh
   const std::size_t nblocks = (hexes.size() + kGrain - 1) / kGrain;
   std::vector<std::vector<std::pair<HexId, HexId>>> found(nblocks);
   parallel::for_each(nblocks, 1, [&](std::size_t blk) {
-  auto& out = found[blk];
-  std::vector<std::pair<std::uint32_t, int>> nb;  // (other hex, mask of shared locals in this hex)
-  const auto hend = static_cast<std::uint32_t>(std::min(hexes.size(), (blk + 1) * kGrain));
-  for (auto h = static_cast<std::uint32_t>(blk * kGrain); h < hend; ++h) {
-    nb.clear();
-    for (int i = 0; i < 8; ++i) {
-      for (const NodeUse& u : adj.uses(hexes[h][i]))  // hexes around the node, ascending
-        if (u.hex > h) nb.emplace_back(u.hex, 1 << i);
+    auto& out = found[blk];
+    // Per other hex g: the corners of h it shares (low byte) and its own corners at them (high byte), from the node
+    // uses (which carry g's local corner), gathered in a per-thread array that is all zero between hexes (no sort;
+    // the few improper pairs of a hex are sorted by g, the order a sorted scan gave).
+    thread_local std::vector<std::uint16_t> masks;
+    thread_local std::vector<std::uint32_t> seen, bad;
+    if (masks.size() < hexes.size()) masks.assign(hexes.size(), 0);
+    const auto hend = static_cast<std::uint32_t>(std::min(hexes.size(), (blk + 1) * kGrain));
+    for (auto h = static_cast<std::uint32_t>(blk * kGrain); h < hend; ++h) {
+      seen.clear();
+      for (int i = 0; i < 8; ++i)
+        for (const NodeUse& u : adj.uses(hexes[h][i]))
+          if (u.hex > h) {
+            std::uint16_t& mk = masks[u.hex];
+            if (mk == 0) seen.push_back(u.hex);
+            mk = static_cast<std::uint16_t>(mk | (1u << i) | (1u << (8 + u.local)));
+          }
+      bad.clear();
+      for (std::uint32_t g : seen) {
+        const int mask = masks[g] & 0xff, gmask = masks[g] >> 8;
+        masks[g] = 0;
+        if (__builtin_popcount(static_cast<unsigned>(mask)) < 2) continue;
+        if (!is_cell(mask) || !is_cell(gmask)) bad.push_back(g);
+      }
+      std::sort(bad.begin(), bad.end());
+      for (std::uint32_t g : bad) out.emplace_back(HexId(h), HexId(g));
     }
-    std::sort(nb.begin(), nb.end());
-    for (std::size_t i = 0; i < nb.size();) {
-      std::size_t j = i;
-      int mask = 0;
-      while (j < nb.size() && nb[j].first == nb[i].first) mask |= nb[j++].second;
-      const std::uint32_t g = nb[i].first;
-      i = j;
-      if (__builtin_popcount(static_cast<unsigned>(mask)) < 2) continue;
-      int gmask = 0;
-      for (int a = 0; a < 8; ++a)
-        for (int b = 0; b < 8; ++b)
-          if ((mask >> b & 1) && hexes[g][a] == hexes[h][b]) gmask |= 1 << a;
-      if (!is_cell(mask) || !is_cell(gmask)) out.emplace_back(HexId(h), HexId(g));
-    }
-  }
   });
   std::vector<std::pair<HexId, HexId>> out;
   for (const auto& f : found) out.insert(out.end(), f.begin(), f.end());

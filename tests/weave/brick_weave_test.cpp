@@ -1,7 +1,10 @@
 // Steps 2-4 of whisker weaving on mapped bricks: exactly abc hexes, structured topology, a+b+c sheets.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <set>
+
+#include "hexloom/core/parallel.hpp"
 
 #include "hexloom/weave/sample_surfaces.hpp"
 #include "hexloom/weave/weave.hpp"
@@ -89,4 +92,24 @@ TEST(BrickWeave, SameConnectivityAfterRotating37DegreesAboutAnArbitraryAxis) {
       EXPECT_TRUE(check_valid(b.hexes, &rot).empty());
     }
   }
+}
+
+TEST(BrickWeave, FirstPositionsAreTheSameForOneAndTwoThreads) {
+  // the first positions' Laplacian sweeps run in parallel blocks of 8192 nodes: 27,342 nodes are four blocks; the
+  // rotated brick's coordinates are not integers, so the sweeps do not stop at a fixed point after the first
+  QuadMesh m = rotated(brick_surface(30, 20, 41, 0.1), {0.267, -0.534, 0.802}, 37.0, {10.0, -3.0, 7.5});
+  parallel::set_threads(1);
+  WeaveResult one = hexloom::weave::weave(m);
+  parallel::set_threads(2);
+  WeaveResult two = hexloom::weave::weave(m);
+  parallel::set_threads(0);
+  ASSERT_TRUE(one.complete && two.complete);
+  ASSERT_EQ(one.hexes.num_nodes(), 31u * 21 * 42);
+  ASSERT_EQ(one.hexes.num_nodes(), two.hexes.num_nodes());
+  std::size_t differ = 0;
+  for (NodeId n : id_range<NodeId>(one.hexes.num_nodes()))
+    differ += std::memcmp(&one.hexes.position(n), &two.hexes.position(n), sizeof(Vec3)) != 0;
+  EXPECT_EQ(differ, 0u);
+  EXPECT_EQ(one.hexes.hexes().raw(), two.hexes.hexes().raw());
+  EXPECT_TRUE(check_valid(one.hexes, &m).empty());
 }

@@ -298,12 +298,6 @@ std::string Front::verify() const {
   return out;
 }
 
-int Front::index_in(U f, U v) const {
-  for (int k = 0; k < 4; ++k)
-    if (faces[f].n[k] == v) return k;
-  return -1;
-}
-
 U Front::face_with_next(U v, U nxt) const {
   U found = kNone;
   for (U f : nodes[v].faces) {
@@ -316,48 +310,16 @@ U Front::face_with_next(U v, U nxt) const {
   return found;
 }
 
-U Front::edge_sheet(U f, U a, U b) const {
-  const auto& n = faces[f].n;
-  for (int k = 0; k < 4; ++k) {
-    U x = n[k], y = n[(k + 1) % 4];
-    if ((x == a && y == b) || (x == b && y == a)) return faces[f].sheet[k % 2];
-  }
+void Front::edge_not_in_face() {
   HEXLOOM_ASSERT(false, "weave front: edge not in face");
-  return kNone;
+  std::abort();
 }
 
 void Front::hex_neighbors(U h, std::vector<U>& out) const {
   out.clear();
-  for (U f : hexes[h].face) {
-    const FaceRec& r = faces[f];
-    U o = kNone;
-    if (r.hex_in == h) {
-      if (r.hex_out != kNone) o = r.hex_out;
-      else if (r.twin != kNone) o = faces[r.twin].hex_in;
-    } else if (r.hex_out == h) {
-      o = r.hex_in;
-      if (o == kNone && r.twin != kNone) o = faces[r.twin].hex_in;
-    }
-    if (o != kNone) out.push_back(o);
-  }
+  for (U f : hexes[h].face)
+    if (U o = hex_across(h, f); o != kNone) out.push_back(o);
 }
-
-bool Front::hexes_adjacent(U a, U b) const {
-  std::vector<U> nb;
-  hex_neighbors(a, nb);
-  return std::find(nb.begin(), nb.end(), b) != nb.end();
-}
-
-int Front::repeated_nodes(U h) const {
-  const auto& n = hexes[h].n;
-  int repeats = 0;
-  for (int i = 0; i < 8; ++i)
-    for (int j = 0; j < i; ++j)
-      if (n[i] == n[j]) ++repeats;
-  return repeats;
-}
-
-bool Front::is_knife(U h) const { return repeated_nodes(h) > 0; }
 
 bool Front::share_hex(U x, U y) const {
   const auto& hx = nodes[x].hexes;

@@ -114,22 +114,57 @@ class Front {
   /// Human-readable invariant violations of the front (empty when consistent). O(size).
   [[nodiscard]] std::string verify() const;
 
-  // --- queries
-  [[nodiscard]] int index_in(U f, U v) const;
+  // --- queries (the small ones are defined inline: the moves call them millions of times)
+  [[nodiscard]] int index_in(U f, U v) const {
+    const auto& n = faces[f].n;
+    return n[0] == v ? 0 : n[1] == v ? 1 : n[2] == v ? 2 : n[3] == v ? 3 : -1;
+  }
   /// The front face at v whose next node after v is `nxt` (kNone if none, kNone-1 if several).
   [[nodiscard]] U face_with_next(U v, U nxt) const;
   /// Sheet of the edge (a,b) of face f.
-  [[nodiscard]] U edge_sheet(U f, U a, U b) const;
+  [[nodiscard]] U edge_sheet(U f, U a, U b) const {
+    const auto& n = faces[f].n;
+    for (int k = 0; k < 4; ++k) {
+      U x = n[k], y = n[(k + 1) % 4];
+      if ((x == a && y == b) || (x == b && y == a)) return faces[f].sheet[k % 2];
+    }
+    edge_not_in_face();
+    return kNone;
+  }
+  /// The hex across face f of hex h (kNone if none).
+  [[nodiscard]] U hex_across(U h, U f) const {
+    const FaceRec& r = faces[f];
+    if (r.hex_in == h) {
+      if (r.hex_out != kNone) return r.hex_out;
+      if (r.twin != kNone) return faces[r.twin].hex_in;
+    } else if (r.hex_out == h) {
+      if (r.hex_in != kNone) return r.hex_in;
+      if (r.twin != kNone) return faces[r.twin].hex_in;
+    }
+    return kNone;
+  }
   /// Neighbouring hexes of h across its faces.
   void hex_neighbors(U h, std::vector<U>& out) const;
-  [[nodiscard]] bool hexes_adjacent(U a, U b) const;
+  [[nodiscard]] bool hexes_adjacent(U a, U b) const {
+    for (U f : hexes[a].face)
+      if (hex_across(a, f) == b && b != kNone) return true;
+    return false;
+  }
   [[nodiscard]] bool share_hex(U x, U y) const;
   /// Pairs of equal node slots of hex h (0 for a hex, 1 for a knife).
-  [[nodiscard]] int repeated_nodes(U h) const;
+  [[nodiscard]] int repeated_nodes(U h) const {
+    const auto& n = hexes[h].n;
+    int repeats = 0;
+    for (int i = 0; i < 8; ++i)
+      for (int j = 0; j < i; ++j)
+        if (n[i] == n[j]) ++repeats;
+    return repeats;
+  }
   /// Whether hex h is a knife (two of its nodes identified by a knife formation).
-  [[nodiscard]] bool is_knife(U h) const;
+  [[nodiscard]] bool is_knife(U h) const { return repeated_nodes(h) > 0; }
 
  private:
+  [[noreturn]] static void edge_not_in_face();
   void push(Op op, U a, U b = 0, U c = 0) { log_.push_back({op, a, b, c}); }
   void list_erase(U v, U f);
   std::vector<Undo> log_;

@@ -6,11 +6,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstring>
 #include <memory>
 #include <optional>
 
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
+#include "hexloom/core/parallel.hpp"
 #include "hexloom/core/phases.hpp"
 #include "hexloom/core/timer.hpp"
 #include "hexloom/mesh/numbering.hpp"
@@ -41,17 +43,33 @@ void place_interior_nodes(HexMesh& m, std::size_t nb, int iterations) {
       adj[fill[h[e[0]].idx()]++] = h[e[1]].v;
       adj[fill[h[e[1]].idx()]++] = h[e[0]].v;
     }
+  // Jacobi sweeps: every node's new position from the old ones, so the nodes move in parallel blocks with the
+  // same result for any thread count. A sweep that moves no node (bit for bit) is a fixed point: the remaining
+  // sweeps would repeat it, so they are skipped (the grid of a mapped brick after one sweep).
   auto& pos = m.positions().raw();
   std::vector<Vec3> next(pos.begin(), pos.end());
+  constexpr std::size_t kGrain = 8192;
+  const std::size_t nfree = nn - nb, nblocks = (nfree + kGrain - 1) / kGrain;
+  std::vector<char> moved(nblocks);
   for (int it = 0; it < iterations; ++it) {
-    for (std::size_t v = nb; v < nn; ++v) {
-      if (off[v] == off[v + 1]) continue;
-      Vec3 s;
-      for (std::uint32_t k = off[v]; k < off[v + 1]; ++k) s += pos[adj[k]];
-      next[v] = s / static_cast<double>(off[v + 1] - off[v]);
-    }
+    parallel::for_each(nblocks, 1, [&](std::size_t blk) {
+      bool any = false;
+      const std::size_t e = std::min(nn, nb + (blk + 1) * kGrain);
+      for (std::size_t v = nb + blk * kGrain; v < e; ++v) {
+        if (off[v] == off[v + 1]) continue;
+        Vec3 s;
+        for (std::uint32_t k = off[v]; k < off[v + 1]; ++k) s += pos[adj[k]];
+        next[v] = s / static_cast<double>(off[v + 1] - off[v]);
+        any = any || std::memcmp(&next[v], &pos[v], sizeof(Vec3)) != 0;
+      }
+      moved[blk] = any;
+    });
     std::copy(next.begin() + static_cast<std::ptrdiff_t>(nb), next.end(),
               pos.begin() + static_cast<std::ptrdiff_t>(nb));
+    if (std::find(moved.begin(), moved.end(), char(1)) == moved.end()) {
+      log::debug("weave", "first positions: sweep {} of {} moved no node; the others are skipped", it + 1, iterations);
+      break;
+    }
   }
 }
 
@@ -125,6 +143,7 @@ WeaveResult weave(const QuadMesh& surface, const WeaveOptions& opts) {
   // --- primal connectivity: nodes 0..n-1 are the surface nodes, alive interior nodes follow
   std::optional<phases::Scope> build_phase(std::in_place, "weave/hexes and first positions");
   std::vector<U> map(F.nodes.size(), kNone);
+  res.hexes.reserve(F.nodes.size() + fc.new_pos.size(), F.hexes.size() + fc.hexes.size());
   for (NodeId n : id_range<NodeId>(surface.num_nodes())) {
     map[n.idx()] = static_cast<U>(n.idx());
     res.hexes.add_node(surface.position(n), surface.node_owner(n));

@@ -274,14 +274,21 @@ bool Weaver::meets_properly(U h) const {
   // knives (only with form_knives) are degenerate by construction and resolved after the weave
   const bool knives = opts_.form_knives;
   if (knives && F.is_knife(h)) return true;
-  contact_scratch_.clear();
-  for (U v : F.hexes[h].n)
-    for (U g : F.nodes[v].hexes)
-      if (g != h && !F.hex_dead[g] && !(knives && F.is_knife(g))) contact_scratch_.push_back(g);
-  std::sort(contact_scratch_.begin(), contact_scratch_.end());
-  contact_scratch_.erase(std::unique(contact_scratch_.begin(), contact_scratch_.end()), contact_scratch_.end());
-  for (U g : contact_scratch_)
-    if (!hexes_meet_properly(F.hexes[h].n, F.hexes[g].n)) return false;
+  // every hex sharing a node with h, once (a stamp per hex instead of sorting: the answer does not depend on the
+  // order in which they are tested)
+  if (contact_stamp_.size() < F.hexes.size()) contact_stamp_.resize(F.hexes.size() + F.hexes.size() / 2 + 64, 0);
+  if (++contact_epoch_ == 0) {  // wrapped: clear the stamps
+    std::fill(contact_stamp_.begin(), contact_stamp_.end(), 0);
+    contact_epoch_ = 1;
+  }
+  const auto& hn = F.hexes[h].n;
+  for (U v : hn)
+    for (U g : F.nodes[v].hexes) {
+      if (g == h || contact_stamp_[g] == contact_epoch_) continue;
+      contact_stamp_[g] = contact_epoch_;
+      if (F.hex_dead[g] || (knives && F.is_knife(g))) continue;
+      if (!hexes_meet_properly(hn, F.hexes[g].n)) return false;
+    }
   return true;
 }
 
@@ -330,7 +337,8 @@ bool Weaver::seam(U f, U g) {
     for (int k = 0; k < 4; ++k)
       if (F.faces[g].n[(j + 4 - k) % 4] != F.faces[f].n[k]) return reject("seam: orientation");
   }
-  std::vector<U> around;
+  std::vector<U>& around = around_scratch_;
+  around.clear();
   for (U v : F.faces[f].n)
     for (U h : F.nodes[v].faces)
       if (h != f && h != g) around.push_back(h);
@@ -389,7 +397,8 @@ bool Weaver::remove_in_front(U e, U keep, std::vector<U>& returned) {
 }
 
 bool Weaver::seam_cascade() {
-  std::vector<U> seen;
+  std::vector<U>& seen = seen_scratch_;
+  seen.clear();
   while (!seam_q_.empty()) {
     U f = seam_q_.back();
     seam_q_.pop_back();
@@ -629,7 +638,8 @@ bool Weaver::sheet_merge_pass() {
 }
 
 void Weaver::finish_move() {
-  std::vector<U> touched;
+  std::vector<U>& touched = touched_scratch_;
+  touched.clear();
   front_.touched_nodes(touched);
   std::sort(touched.begin(), touched.end());
   touched.erase(std::unique(touched.begin(), touched.end()), touched.end());

@@ -84,7 +84,11 @@ class Weaver {
   std::vector<U> queued_level_;  ///< bucket a node waits in (kNone: none)
   std::vector<U> seam_q_;
   std::vector<U> merged_keep_;  ///< nodes kept by merges in the current move
-  mutable std::vector<U> contact_scratch_;  ///< hexes around the hex meets_properly() checks (reused buffer)
+  mutable std::vector<U> contact_stamp_;  ///< per hex: the meets_properly() call that last saw it
+  mutable U contact_epoch_ = 0;
+  std::vector<U> touched_scratch_;         ///< finish_move()'s touched nodes (reused buffer)
+  std::vector<U> around_scratch_;          ///< seam()'s faces around the seamed face (reused buffer)
+  std::vector<U> seen_scratch_;            ///< seam_cascade()'s whiskers of the move (reused buffer)
   /// Whether hex h meets every hex it shares nodes with in one node, an edge or a face of both (an embedded mesh
   /// has no other contact: a pair sharing three nodes, or two nodes that are not an edge, cannot both be valid).
   [[nodiscard]] bool meets_properly(U h) const;

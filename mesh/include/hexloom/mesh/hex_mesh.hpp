@@ -25,6 +25,8 @@ class HexMesh {
   NodeId add_node(const Vec3& p, GeomRef owner = {});
   /// Add a hex of 8 distinct existing nodes (hexdesc order). Throws MeshError on bad input.
   HexId add_hex(const Hex& h, GeomRef owner = {});
+  /// Room for `nodes` nodes and `hexes` hexes in all (no regrowth while they are added).
+  void reserve(std::size_t nodes, std::size_t hexes);
 
   [[nodiscard]] std::size_t num_nodes() const { return pos_.size(); }
   [[nodiscard]] std::size_t num_hexes() const { return hexes_.size(); }
