@@ -110,7 +110,9 @@ void require_unmeshed_surfaces(Session& s, const std::vector<int>& surfaces, con
 
 }  // namespace
 
-/// A plane: `xplane|yplane|zplane [offset d]`, `normal nx ny nz [offset d | point x y z]`,
+/// A plane: `xplane|yplane|zplane [offset d]`, `normal nx ny nz [offset d | point x y z]`, `normal to curve c
+/// {fraction f | distance d} [[from] vertex v] | position x y z | close_to vertex v` (through that point of the
+/// curve, normal to its tangent),
 /// `vertex a [vertex] b [vertex] c [offset d]`, `surface s` (an id or a name).
 geom::Plane plane_spec(Session& s, Args& a, const std::string& cmd) {
   int k = a.choose({"xplane", "yplane", "zplane", "normal", "vertex", "surface"});
@@ -118,6 +120,45 @@ geom::Plane plane_spec(Session& s, Args& a, const std::string& cmd) {
   if (k >= 0 && k < 3) {
     double off = a.accept("offset") ? a.number("offset") : 0.0;
     pl = geom::Plane::axis_plane(static_cast<geom::Axis>(k), off);
+  } else if (k == 3 && a.accept("to")) {
+    // normal to curve <id> {fraction <f> | distance <d>} [[from] vertex <v>] | position <x> <y> <z> | close_to vertex <v>
+    a.accept("curve");
+    const int c = a.integer("curve id");
+    if (!s.model.exists(EntityType::Curve, c)) throw JournalError(fmt::format("{}: curve {} does not exist", cmd, c));
+    const double L = s.model.curve_length(c);
+    const auto ends = s.model.curve_vertices(c);
+    double at = 0;  // arc length from the curve's start vertex
+    int w = a.choose({"fraction", "distance", "position", "close_to"});
+    if (w == 0 || w == 1) {
+      const double x = a.number(w == 0 ? "fraction" : "distance");
+      const double d = w == 0 ? x * L : x;
+      if (d < 0 || d > L * (1 + 1e-12))
+        throw JournalError(fmt::format("{}: {} {} is off curve {} (length {:g})", cmd, w == 0 ? "fraction" : "distance",
+                                       x, c, L));
+      at = d;
+      const bool from = a.accept("from");
+      if (from) a.expect("vertex");
+      if (from || a.accept("vertex")) {
+        const int v = a.integer("vertex id");
+        if (v != ends[0] && v != ends[1])
+          throw JournalError(fmt::format("{}: vertex {} is not an end of curve {} (its ends are {} and {})", cmd, v, c,
+                                         ends[0], ends[1]));
+        if (v == ends[1] && v != ends[0]) at = L - d;
+      }
+    } else if (w == 2) {
+      at = s.model.curve_length_at_point(c, three_numbers(a, "position"));
+    } else if (w == 3) {
+      a.expect("vertex");
+      const int v = a.integer("vertex id");
+      if (!s.model.exists(EntityType::Vertex, v)) throw JournalError(fmt::format("{}: vertex {} does not exist", cmd, v));
+      at = s.model.curve_length_at_point(c, s.model.vertex_position(v));
+    } else {
+      a.unexpected("fraction, distance, position or close_to");
+    }
+    const Vec3 p = s.model.curve_point_at_length(c, std::clamp(at, 0.0, L));
+    const Vec3 n = s.model.curve_tangent(c, s.model.curve_parameter(c, p));
+    if (!(norm(n) > 0)) throw JournalError(fmt::format("{}: curve {} has no tangent there", cmd, c));
+    pl = geom::Plane::through(p, n);
   } else if (k == 3) {
     Vec3 n = three_numbers(a, "plane normal");
     if (norm(n) == 0) throw JournalError(fmt::format("{}: the plane normal is zero", cmd));

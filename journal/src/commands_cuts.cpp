@@ -211,7 +211,8 @@ void register_cut_commands(std::vector<CommandDef>& t) {
                "sheet extended [from] surface <ids> | sweep surface <ids> vector <x> <y> <z> [distance <d>] [through_all]} "
                "[imprint|noimprint] [merge|nomerge] [group_results]",
                "Split volumes (solids or sheet bodies). <plane> is xplane|yplane|zplane [offset <d>], normal <nx> <ny> "
-               "<nz> [offset <d> | point <x> <y> <z>], vertex <a> [vertex] <b> [vertex] <c> [offset <d>] (normal "
+               "<nz> [offset <d> | point <x> <y> <z>], normal to curve <id> {fraction <f> | distance <d>} [[from] vertex <v>] | "
+               "position <x> <y> <z> | close_to vertex <v>} (through that point of the curve, normal to it), vertex <a> [vertex] <b> [vertex] <c> [offset <d>] (normal "
                "(b-a)x(c-a)) or surface <id> (its plane and normal). Per volume, the piece on the plane's (or first "
                "sheet surface's) positive side, outside the cylinder, sphere, tool or swept solid keeps the id; the others get new "
                "volumes in new bodies. Tools and sheets stay; `extended` cuts with the sheet's whole underlying "

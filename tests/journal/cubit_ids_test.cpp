@@ -878,3 +878,47 @@ TEST(CubitIds, R5_LumpsOfCylinderToolAndSheetWebcuts) {
     expect_valid(s);
   }
 }
+
+// `webcut ... plane normal to curve <id> {fraction|distance} [from vertex] | position | close_to vertex`: the plane
+// through that point of the curve, normal to its tangent; like every plane webcut, the positive side (here the
+// curve's direction from its start vertex) keeps the volume id (R10)
+TEST(CubitIds, R10_PlaneNormalToCurve) {
+  Quiet q;
+  Session s;
+  // curve 1 of the brick runs along +y at x = z = +1, from vertex 1 (+, -, +) to vertex 2 (+, +, +)
+  run(s, "brick x 2\n");
+  const auto& m = s.model;
+  ASSERT_EQ(m.curve_vertices(1), (std::array<int, 2>{1, 2}));
+  run(s, "webcut volume 1 with plane normal to curve 1 fraction 0.25 from vertex 1\n");  // y = -0.5
+  ASSERT_EQ(m.ids(EntityType::Volume), range(1, 2));
+  EXPECT_NEAR(m.volume_measure(1), 6, 1e-9);
+  EXPECT_TRUE(near(volume_centroid(m, 1), {0, 0.25, 0}, 1e-6));
+  EXPECT_EQ(surface_at(m, {0, 1, 0}, Y, 1), 5) << "the +y face stays in volume 1";
+  EXPECT_EQ(surface_at(m, {0, -1, 0}, -Y, 2), 3) << "the -y face stays in volume 2";
+  // from the other end: curve 8 runs along +x (vertex 8 to vertex 5) at y = +1, z = -1; 0.5 from vertex 5 is
+  // x = 0.5, and the +x side keeps the id. A position is projected onto the curve (y = 0.5 on curve 1).
+  ASSERT_EQ(m.curve_vertices(8), (std::array<int, 2>{8, 5}));
+  run(s, "webcut volume 1 with plane normal to curve 8 distance 0.5 from vertex 5\n");
+  EXPECT_EQ(m.ids(EntityType::Volume), range(1, 3));
+  EXPECT_NEAR(m.volume_measure(1), 0.5 * 1.5 * 2, 1e-9);
+  EXPECT_NEAR(m.volume_measure(3), 1.5 * 1.5 * 2, 1e-9);
+  EXPECT_GT(volume_centroid(m, 1).x, 0.5);
+  Session t;
+  run(t, "brick x 2\nwebcut volume 1 with plane normal to curve 1 position 5 0.5 7\n");
+  EXPECT_NEAR(t.model.volume_measure(1), 2, 1e-9);
+  EXPECT_NEAR(t.model.volume_measure(2), 6, 1e-9);
+  expect_valid(s);
+  expect_valid(t);
+  // failures name the command, the curve and what is wrong
+  Session u;
+  run(u, "brick x 2\n");
+  EXPECT_THROW(run(u, "webcut volume 1 with plane normal to curve 1 fraction 1.5\n"), JournalError);
+  EXPECT_THROW(run(u, "webcut volume 1 with plane normal to curve 99 fraction 0.5\n"), JournalError);
+  EXPECT_EQ(u.model.ids(EntityType::Volume), range(1, 1));
+  try {
+    run(u, "webcut volume 1 with plane normal to curve 1 fraction 0.5 from vertex 7\n");
+    ADD_FAILURE() << "vertex 7 is not an end of curve 1";
+  } catch (const JournalError& e) {
+    EXPECT_NE(std::string(e.what()).find("vertex 7 is not an end of curve 1"), std::string::npos) << e.what();
+  }
+}
