@@ -24,21 +24,22 @@ struct Shape {
   const char* journal;  ///< the model and its mesh settings; `mesh volume 1` and the export are added
   double volume;        ///< of the CAD model
   const char* method;   ///< the summary line's method
+  double min_sj;        ///< a floor below the minimum scaled Jacobian measured (docs/fill.md), to catch regressions
 };
 
 constexpr double kPi = std::numbers::pi;
 
 const Shape kShapes[] = {
     {"pyramid", "pyramid height 2 sides 4 radius 1.5 top 0\nvolume 1 size 0.4\nvolume 1 scheme weave\n",
-     4.5 * 2 / 3, "(weave stalled, fill: tet dicing)"},
+     4.5 * 2 / 3, "(weave stalled, fill: tet dicing)", 0.2},  // 0.232
     {"cone", "frustum height 3 radius 1.5 top 0\nvolume 1 size 0.4\nvolume 1 scheme weave\n", kPi * 2.25 * 3 / 3,
-     "(weave stalled, fill: tet dicing)"},
+     "(weave stalled, fill: tet dicing)", 0.2},  // 0.286
     {"paved_cylinder", "cylinder height 4 radius 2\nvolume 1 size 0.5\nsurface 1 2 scheme pave\nvolume 1 scheme weave\n",
-     kPi * 4 * 4, "(weave stalled, fill: tet dicing)"},
+     kPi * 4 * 4, "(weave stalled, fill: tet dicing)", 0.15},  // 0.176
     {"hollow_sphere",
      "sphere radius 2\nsphere radius 1\nsubtract volume 2 from volume 1\nvolume 1 size 0.4\nvolume 1 scheme weave\n",
-     4.0 / 3 * kPi * (8 - 1), "(weave inverted, fill: tet dicing)"},
-    {"forced_brick", "brick x 2 y 1 z 1\nvolume 1 size 0.5\nvolume 1 scheme fill\n", 2.0, "(fill: tet dicing)"},
+     4.0 / 3 * kPi * (8 - 1), "(weave inverted, fill: tet dicing)", 0.3},  // 0.341
+    {"forced_brick", "brick x 2 y 1 z 1\nvolume 1 size 0.5\nvolume 1 scheme fill\n", 2.0, "(fill: tet dicing)", 0.3},  // 0.363
 };
 
 class FillCli : public ::testing::TestWithParam<Shape> {};
@@ -56,7 +57,7 @@ TEST_P(FillCli, MeshesAllHexAndPassesTheCheckers) {
   EXPECT_NE(r.out.find("filling the whole volume from its surface by tet dicing"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("its surfaces are meshed again at twice the size asked for"), std::string::npos) << r.out;
   hexloom::test::ExodusExpect want;
-  want.min_sj = 0;  // every hex positive; the measured minimum is in docs/fill.md
+  want.min_sj = s.min_sj;
   want.volume = s.volume;
   want.rel_tol = 0.03;  // the faceted surface of the curved shapes
   hexloom::test::expect_valid_exodus(exo, want);
