@@ -106,7 +106,6 @@ PaveFrontResult pave_front(const std::vector<std::vector<Vec2>>& loops, const Pa
   const std::size_t max_quads = static_cast<std::size_t>(opt.quad_budget_factor * static_cast<double>(expected)) + 4 * B + 100;
   std::size_t next_area_check = expected + expected / 4 + 4 * B;
   double last_covered = -1;
-  std::size_t next_progress = expected > 5000 ? 1000 : std::numeric_limits<std::size_t>::max();
   double next_progress_cpu = thread_cpu_seconds() + opt.progress_seconds;
   std::deque<int> queue;
   std::vector<char> queued;
@@ -156,10 +155,7 @@ PaveFrontResult pave_front(const std::vector<std::vector<Vec2>>& loops, const Pa
     if (thread_cpu_seconds() > opt.cpu_deadline)
       fail(m, fmt::format("the time budget ran out after {} quads ({} rows; about {} expected)", m.quads.size(), st.rows,
                           expected));
-    if (m.quads.size() >= next_progress) {
-      if (opt.progress) opt.progress(m.quads.size(), expected);
-      next_progress += 1000;
-    } else if (opt.progress && thread_cpu_seconds() > next_progress_cpu) {
+    if (opt.progress && thread_cpu_seconds() > next_progress_cpu) {
       opt.progress(m.quads.size(), expected);
       next_progress_cpu = thread_cpu_seconds() + opt.progress_seconds;
     }

@@ -5,6 +5,7 @@
 // plate the irregular interior node fraction is measured for both methods and must be lower here.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <iostream>
@@ -214,6 +215,26 @@ TEST(PaveFront, RejectsOddBoundary) {
   std::vector<std::vector<Vec2>> loops(1);
   for (int k = 0; k < 7; ++k) loops[0].push_back({std::cos(k * 0.9), std::sin(k * 0.9)});
   EXPECT_THROW(detail::pave_front(loops), detail::PaveFailure);
+}
+
+// Progress lines come from CPU time only: a disk of about 8,000 quads paved in well under 2 s says nothing at the
+// default interval (it used to print a line every 1,000 quads), and at an interval of 0 it reports while it paves,
+// with quad counts that grow.
+TEST(PaveFront, ProgressIsReportedByTimeNotByQuadCount) {
+  std::vector<std::vector<Vec2>> loops(1);
+  const int n = 320;  // boundary edge 2 pi / 320: about 8,000 quads in the unit disk
+  for (int k = 0; k < n; ++k) loops[0].push_back({std::cos(2 * std::numbers::pi * k / n), std::sin(2 * std::numbers::pi * k / n)});
+  std::vector<std::size_t> calls;
+  detail::PaveFrontOptions o;
+  o.progress = [&](std::size_t quads, std::size_t) { calls.push_back(quads); };
+  o.progress_seconds = 1e9;
+  const auto quiet = detail::pave_front(loops, o);
+  ASSERT_GT(quiet.quads.size(), 5000u);
+  EXPECT_TRUE(calls.empty()) << calls.size() << " progress lines for a fast face";
+  o.progress_seconds = 0;
+  detail::pave_front(loops, o);
+  ASSERT_GT(calls.size(), 10u);
+  EXPECT_TRUE(std::is_sorted(calls.begin(), calls.end()));
 }
 
 /// Pave one face of a real model through `mesh surface` with scheme pave and the chosen method.

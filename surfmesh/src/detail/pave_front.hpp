@@ -57,8 +57,8 @@ struct PaveFrontOptions {
   /// Quad budget: the paver fails when it has made more than this many times the expected quad count (face
   /// area over the mean boundary edge squared) plus 4 per boundary node (a front that no longer converges).
   double quad_budget_factor = 6.0;
-  /// Called every 1,000 quads on faces expected to have more than 5,000, and every `progress_seconds` of CPU time
-  /// (progress on long faces).
+  /// Called every `progress_seconds` of CPU time on a face (progress on long faces; a face that takes less says
+  /// nothing: it used to be called every 1,000 quads as well, five lines for a 0.16 s face).
   std::function<void(std::size_t quads, std::size_t expected)> progress;
   double progress_seconds = 2.0;
 };
