@@ -1,6 +1,6 @@
 // small_spheres [cases=1000] [max_quads=20] [max_expanded=20000] [seconds=10] [seed=1] [table_quads=0]
 // small_spheres cell apex|schneiders|tet|cube [max_expanded] [seconds] [table_quads]
-// small_spheres table [table_quads=14]
+// small_spheres table [table_quads=14] [weak|manifold_links|complex]
 // With table_quads > 0 a MeshTable of that size is built first and the search completes meshes from it.
 // The hex search (hexsearch::search_hex_mesh) on random even quad spheres of 6 .. max_quads quads
 // (hexsearch::random_sphere), one line per quad count (cases, closed, hex counts, time), or on one known cell.
@@ -16,14 +16,15 @@
 using namespace hexloom::hexsearch;
 
 namespace {
-std::unique_ptr<MeshTable> make_table(std::size_t quads) {
+std::unique_ptr<MeshTable> make_table(std::size_t quads, Rule rule = Rule::complex) {
   if (quads == 0) return nullptr;
   MeshTable::Options to;
+  to.rule = rule;
   to.max_quads = quads;
   to.seconds = 600;
   const auto t0 = std::chrono::steady_clock::now();
   auto t = std::make_unique<MeshTable>(MeshTable::build(to));
-  std::cout << "table of surfaces up to " << quads << " quads: " << t->size() << " entries ("
+  std::cout << rule_name(rule) << " table of surfaces up to " << quads << " quads: " << t->size() << " entries ("
             << (t->complete() ? "complete" : "budget reached") << "), at most " << t->max_hexes() << " hexes, "
             << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s; by quads:";
   for (const auto& [n, c] : t->histogram()) std::cout << " " << n << ":" << c;
@@ -35,7 +36,9 @@ std::unique_ptr<MeshTable> make_table(std::size_t quads) {
 
 int main(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "table") {
-    make_table(argc > 2 ? std::strtoul(argv[2], nullptr, 10) : 14);
+    const std::string r = argc > 3 ? argv[3] : "complex";
+    make_table(argc > 2 ? std::strtoul(argv[2], nullptr, 10) : 14,
+               r == "weak" ? Rule::weak : r == "manifold_links" ? Rule::manifold_links : Rule::complex);
     return 0;
   }
   if (argc > 1 && std::string(argv[1]) == "cell") {

@@ -58,6 +58,23 @@ TEST(HexSearchManifoldLinks, TheWeakApexMeshFailsNamingTheNode) {
       << why;
 }
 
+TEST(HexSearchManifoldLinks, TheStoredManifoldMeshesOfTheCellsPassItButAreNoComplexes) {
+  // found by `apex_template search 24 ml24 manifold_links 300` (docs/hexsearch.md); not positive when embedded
+  const std::string dir = std::string(HEXLOOM_SOURCE_DIR) + "/bench/hexsearch/data/";
+  const auto apex = read_hexes(dir + "manifold_apex.hexes");
+  const auto pyr = read_hexes(dir + "manifold_schneiders.hexes");
+  ASSERT_EQ(apex.size(), 31u);
+  ASSERT_EQ(pyr.size(), 35u);
+  EXPECT_EQ(check_mesh_of(apex, apex_cell_surface(), Rule::manifold_links), "");
+  EXPECT_EQ(check_mesh_of(pyr, schneiders_surface(), Rule::manifold_links), "");
+  EXPECT_EQ(check_mesh_of(apex, apex_cell_surface(), Rule::complex), "hexes 1 and 12 share 3 nodes");
+  EXPECT_EQ(check_mesh_of(pyr, schneiders_surface(), Rule::complex), "hexes 0 and 20 share 3 nodes");
+  // one hex of the apex mesh replaced by its mirror image is no longer bounded by the cell's surface
+  auto bad = apex;
+  bad[0] = {bad[0][4], bad[0][5], bad[0][6], bad[0][7], bad[0][0], bad[0][1], bad[0][2], bad[0][3]};
+  EXPECT_NE(check_mesh_of(bad, apex_cell_surface(), Rule::manifold_links), "");
+}
+
 TEST(HexSearchManifoldLinks, DigonAndPinchAreNamed) {
   // hex 1 shares the edges 0-1 and 0-3 of hex 0 but not the face 0-1-2-3 they span: a digon at node 0
   const std::vector<SHex> digon{{0, 1, 2, 3, 4, 5, 6, 7}, {0, 3, 8, 1, 9, 10, 11, 12}};
