@@ -226,10 +226,21 @@ Projection Model::project_to_surface(int s, const Vec3& p) const {
     // member whose foot is outside its trim and nearer than the best foot inside one (the trimmed distance is never
     // below the untrimmed one): every projection onto a composite of two B-spline faces paid one such search before
     // (Gmsh's pipe demo: 5-7 s per composite face of 24 quads)
+    // members nearest their boxes first; a member whose box is farther than the best foot so far is skipped
+    std::vector<std::pair<double, int>> order;
+    for (int m : cs->members) {
+      auto it = impl_->cache.face_box.find(m);
+      if (it == impl_->cache.face_box.end()) it = impl_->cache.face_box.emplace(m, shape_bbox(impl_->face(m))).first;
+      const BBox& b = it->second;
+      const Vec3 q{std::clamp(p.x, b.lo.x, b.hi.x), std::clamp(p.y, b.lo.y, b.hi.y), std::clamp(p.z, b.lo.z, b.hi.z)};
+      order.push_back({distance(q, p), m});
+    }
+    std::sort(order.begin(), order.end());
     Projection best;
     best.distance = 1e300;
     std::vector<std::pair<int, Projection>> outside;
-    for (int m : cs->members) {
+    for (const auto& [box_distance, m] : order) {
+      if (box_distance > best.distance) break;
       bool inside = false;
       Projection pr = project_untrimmed(*this, m, p, &inside);
       if (!inside) outside.push_back({m, pr});

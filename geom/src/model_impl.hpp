@@ -166,14 +166,17 @@ struct Model::Impl {
     std::map<int, Handle(ShapeAnalysis_Surface)> uv_inverse;
     std::map<int, std::unique_ptr<BRepClass3d_SolidClassifier>> solid_classifier;
     std::map<int, double> face_area;  ///< Model::surface_area of faces (B-spline faces take 0.3-0.8 s each)
+    std::map<int, BBox> face_box;     ///< exact boxes of faces (members of composites, projections)
   };
   mutable Caches cache;
   void invalidate() const { cache = Caches{}; }
   /// After a change of virtual topology only (composites): the faces are the same, so their areas are kept.
   void invalidate_composites() const {
     std::map<int, double> areas = std::move(cache.face_area);
+    std::map<int, BBox> boxes = std::move(cache.face_box);
     cache = Caches{};
     cache.face_area = std::move(areas);
+    cache.face_box = std::move(boxes);
   }
   BRepTopAdaptor_FClass2d& uv_classifier(int s) const;
   ShapeAnalysis_Surface& uv_inverse(int s) const;

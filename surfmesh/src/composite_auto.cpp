@@ -2,6 +2,7 @@
 #include "hexloom/surfmesh/composite_auto.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fmt/format.h>
 #include <array>
 #include <map>
@@ -38,6 +39,32 @@ std::vector<int> flat(const geom::Model& model, int c) {
   if (geom::is_composite(model, EntityType::Curve, c)) return geom::composite_members(model, EntityType::Curve, c);
   return {c};
 }
+/// Whether two curves of surface s leave one of its vertices in the same direction (a corner under 5 degrees): the
+/// flanks of a chamfered hex nut meet the top circle tangentially, and no quad at such a corner is better than flat
+/// (component8.step at factor 2: inverted quads on all six corner faces, 0.9 wide for a size of 1.7).
+bool has_cusp(const geom::Model& model, int s) {
+  const std::vector<int> cs = model.surface_curves(s);
+  std::map<int, std::vector<Vec3>> leaving;  // vertex -> unit directions of the curves leaving it
+  for (int c : cs) {
+    const auto ends = model.curve_vertices(c);
+    if (ends[0] == ends[1]) continue;
+    const double len = model.curve_length(c), d = 0.02 * len;
+    if (!(len > 0)) continue;
+    const Vec3 a = model.vertex_position(ends[0]), b = model.vertex_position(ends[1]);
+    const Vec3 da = model.curve_point_at_length(c, d) - a, db = model.curve_point_at_length(c, len - d) - b;
+    if (norm(da) > 0) leaving[ends[0]].push_back(normalized(da));
+    if (norm(db) > 0) leaving[ends[1]].push_back(normalized(db));
+  }
+  for (const auto& [v, dirs] : leaving)
+    for (size_t i = 0; i < dirs.size(); ++i)
+      for (size_t j = i + 1; j < dirs.size(); ++j)
+        if (dot(dirs[i], dirs[j]) > std::cos(5.0 * M_PI / 180.0)) return true;
+  return false;
+}
+
+/// A face with a corner under 5 degrees is a sliver up to this fraction of its size (whatever `fraction` is).
+constexpr double kCuspFraction = 0.75;
+
 std::vector<int> flat_surface(const geom::Model& model, int s) {
   if (geom::is_composite(model, EntityType::Surface, s)) return geom::composite_members(model, EntityType::Surface, s);
   return {s};
@@ -74,11 +101,13 @@ std::vector<AutoComposite> auto_composite(geom::Model& model, const ModelMesh& m
         longest = std::max(longest, l);
       }
       const double width = 2 * model.surface_area(s) / std::max(1e-300, perimeter);
-      if (width >= fraction * longest) continue;  // a curve's size is at most its length: cheap test first
+      // a curve's size is at most its length: cheap test first
+      if (width >= std::max(fraction, kCuspFraction) * longest) continue;
       // the size: the largest its curves ask for (a sliver's short ends would pull a mean down)
       double h = 0;
       for (int c : cs) h = std::max(h, curve_size(model, mesh, specs, c));
-      if (width >= fraction * h) continue;
+      const bool cusp = width < fraction * h ? false : width < kCuspFraction * h && has_cusp(model, s);
+      if (width >= fraction * h && !cusp) continue;
       // neighbours across curves, longest shared curve first
       std::vector<std::pair<double, int>> nb;
       for (int c : cs)
@@ -136,8 +165,8 @@ std::vector<AutoComposite> auto_composite(geom::Model& model, const ModelMesh& m
           continue;
         }
         AutoComposite a{EntityType::Surface, id, members, s, width, h, ""};
-        a.message = fmt::format("composite surface {} from surfaces {} (surface {} is {:.3g} wide, size {:.3g})", id,
-                                ids_text(members), s, width, h);
+        a.message = fmt::format("composite surface {} from surfaces {} (surface {} is {:.3g} wide{}, size {:.3g})", id,
+                                ids_text(members), s, width, cusp ? " with a corner under 5 degrees" : "", h);
         made.push_back(a);
         for (int x : touched) surfaces.erase(x);
         surfaces.insert(id);

@@ -11,6 +11,7 @@
 #include "detail/surface_domain.hpp"
 #include "hexloom/geom/blends.hpp"
 #include "hexloom/geom/composite.hpp"
+#include "hexloom/surfmesh/composite_auto.hpp"
 #include "hexloom/surfmesh/curve_mesher.hpp"
 #include "hexloom/surfmesh/surface_quality.hpp"
 #include "test_util.hpp"
@@ -358,6 +359,39 @@ TEST(SurfMeshCadFaces, CompositeOfAPlaneAndAFilletLiftsItsDomainPointsOntoTheMem
       ++lifted;
     }
   EXPECT_EQ(lifted, 169);
+}
+
+// The chamfer of a hex nut (component8.step): a hexagonal prism cut by a cone through its inscribed circle leaves a
+// cone face at each corner with three sides, the top arc and two hyperbolas that meet the arc tangentially at the
+// middles of the flanks (corners of 0 degrees, where no quad is better than flat). Paving failed there and the
+// indirect method's mesh had inverted quads (component8 at factor 2: -0.054; this nut at factor 5: -0.152 on the two
+// halves the cone's seam cuts, at factor 3: -0.063). The automatic pass takes a face with a corner under 5 degrees
+// for a sliver up to 3/4 of its size wide: no inverted quad at factors 5, 3 and 2.
+TEST(SurfMeshCadFaces, ChamferedHexNutCornerFacesHaveNoInvertedQuads) {
+  for (const double factor : {5.0, 3.0, 2.0}) {
+    geom::Model m;
+    const int hex = m.prism(2, 6, 1), cone = m.frustum(2, 1.5, std::sqrt(3.0) / 2);
+    const std::vector<int> r = m.intersect({hex, cone});
+    ASSERT_EQ(r.size(), 1u);
+    const int v = r[0];
+    const std::vector<int> corners = faces_of_kind(m, v, geom::SurfaceKind::Cone);
+    ASSERT_EQ(corners.size(), 7u) << "six corners, one cut by the seam";
+    for (int s : corners) ASSERT_EQ(m.surface_curves(s).size(), 3u) << "surface " << s;
+    MeshSpecs specs;
+    specs.volumes[v].auto_factor = factor;
+    ModelMesh mm;
+    const std::vector<AutoComposite> made = auto_composite(m, mm, specs, m.volume_surfaces(v));
+    int cusps = 0;
+    for (const AutoComposite& c : made) cusps += c.message.find("with a corner under 5 degrees") != std::string::npos;
+    const std::vector<SurfaceMeshReport> reports = mesh_volume_surfaces(m, mm, specs, {v});
+    test::expect_done_when(m, mm, v);
+    for (const SurfaceMeshReport& rep : reports) {
+      const SurfaceQuality q = surface_quality(m, mm, rep.surface);
+      EXPECT_EQ(q.inverted, 0u) << "factor " << factor << ": " << to_string(rep);
+      EXPECT_GT(q.min_scaled_jacobian, 0.0) << "factor " << factor << ": " << to_string(rep);
+    }
+    if (factor > 2.5) EXPECT_GT(cusps, 0) << "factor " << factor;
+  }
 }
 
 }  // namespace
