@@ -8,12 +8,21 @@
 #include <fmt/format.h>
 #include <limits>
 #include <set>
+#include <time.h>
 
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
 #include "hexloom/core/timer.hpp"
 
 namespace hexloom::surfmesh {
+namespace {
+/// CPU seconds of the calling thread (budgets that do not depend on the machine's load).
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+}  // namespace
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -43,17 +52,36 @@ class Mip {
       if (v != 0) ind.push_back(j), val.push_back(v);
     glp_set_mat_row(lp_, i, static_cast<int>(ind.size()) - 1, ind.data(), val.data());
   }
+  /// Branch and bound for at most `time_limit_ms` of this thread's CPU time (GLPK's own limit is wall-clock time, so on
+  /// a loaded machine the search stopped early at its first feasible point: an L bracket at factor 2 got 21,890 quads
+  /// on a face of 44 and inverted submaps, while the same run alone gave 864 quads; the wall-clock limit stays, 20 x
+  /// longer, as a backstop). A search stopped by a limit with a point more than twice its bound counts as none.
   bool solve(int time_limit_ms) {
     glp_iocp p;
     glp_init_iocp(&p);
     p.presolve = GLP_ON;
     p.msg_lev = GLP_MSG_OFF;
-    p.tm_lim = time_limit_ms;
+    p.tm_lim = 20 * time_limit_ms;
     p.fp_heur = GLP_ON;
     p.mip_gap = 0.02;
+    struct Clock {
+      double deadline;
+      double bound = -std::numeric_limits<double>::max();  ///< best lower bound of the search so far
+    } clock{cpu_seconds() + 1e-3 * time_limit_ms};
+    p.cb_info = &clock;
+    p.cb_func = [](glp_tree* tree, void* info) {
+      auto* c = static_cast<Clock*>(info);
+      if (const int node = glp_ios_best_node(tree); node != 0) c->bound = glp_ios_node_bound(tree, node);
+      if (cpu_seconds() > c->deadline) glp_ios_terminate(tree);
+    };
     int rc = glp_intopt(lp_, &p);
-    if (rc != 0 && rc != GLP_ETMLIM && rc != GLP_EMIPGAP) return false;
+    if (rc != 0 && rc != GLP_ETMLIM && rc != GLP_ESTOP && rc != GLP_EMIPGAP) return false;
     int st = glp_mip_status(lp_);
+    if (st == GLP_FEAS && (rc == GLP_ETMLIM || rc == GLP_ESTOP) && clock.bound > -1e300) {
+      // stopped with a point far from the bound (the heuristic's first point: counts tens of times the targets)
+      const double obj = glp_mip_obj_val(lp_);
+      if (obj - clock.bound > std::max(1.0, std::abs(clock.bound))) return false;
+    }
     return st == GLP_OPT || st == GLP_FEAS;
   }
   double value(int j) const { return glp_mip_col_val(lp_, j); }
@@ -278,10 +306,10 @@ Outcome solve_once(const IntervalProblem& P) {
   if (build_and_solve(P, {}, true, true, &trial, &bits, &obj, 500, o.even)) best = trial, best_obj = obj, found = true;
   // bounded: each trial may take its 500 ms, so after 1.5 s of trials the parity is left to the surface mesher's
   // quad collapse (a bracket with bolt holes: 12 trials, 6 s, before)
-  const Timer clock;
+  const double trials_start = cpu_seconds();
   for (int f : faces) {
     if (found) break;
-    if (clock.seconds() > 1.5) {
+    if (cpu_seconds() - trials_start > 1.5) {
       log::debug("surfmesh", "interval matching: no even assignment within 1.5 s of parity trials");
       break;
     }
