@@ -304,3 +304,38 @@ TEST(Volmesh, AMeshedNeighbourIsFilledWithTheVolumeItShares) {
   EXPECT_EQ(on_common, 0u);
   EXPECT_EQ(primal::count_inverted(both).inverted, 0u);
 }
+
+TEST(Volmesh, AVolumeFilledWithAnotherOfTheSameCallHasItsOwnFillReport) {
+  // two merged bricks meshed by one call, the second forced to the fill: the first is filled with it, and its report
+  // says so with its own figures (its own hexes, tets, surface quads, time and quality), not the second's
+  Case s;
+  const int a = s.model.brick(1, 1, 1);
+  const int b = s.model.brick(2, 1, 1);
+  s.model.move({b}, {1.5, 0, 0});
+  s.model.imprint_all();
+  s.model.merge_all();
+  s.specs.default_size = 0.5;
+  const volmesh::Result r = volmesh::mesh_volumes(
+      s.model, s.mesh, s.specs, {volmesh::VolumeRequest{b, VolumeScheme::Fill}, volmesh::VolumeRequest{a, VolumeScheme::Map}},
+      s.opts);
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(r.volumes.size(), 2u);
+  const volmesh::VolumeReport& rb = r.volumes[0].report;
+  const volmesh::VolumeReport& ra = r.volumes[1].report;
+  ASSERT_EQ(ra.volume, a);
+  EXPECT_EQ(ra.scheme, VolumeScheme::Fill);
+  EXPECT_EQ(ra.fill_hexes, s.mesh.volume_hexes.at(a).size());
+  EXPECT_EQ(rb.fill_hexes, s.mesh.volume_hexes.at(b).size());
+  EXPECT_LT(ra.fill_hexes, rb.fill_hexes);  // the first brick is half the second
+  EXPECT_EQ(ra.fill_hexes, 4 * ra.fill_tets);
+  EXPECT_GT(ra.fill_seconds, 0.0);
+  EXPECT_GT(ra.fill_surface_quads_before, 0u);
+  EXPECT_EQ(ra.fill_surface_quads_after, 6 * ra.fill_surface_quads_before);
+  EXPECT_GT(ra.fill_min_scaled_jacobian, 0.0);
+  EXPECT_GE(ra.fill_mean_scaled_jacobian, ra.fill_min_scaled_jacobian);
+  std::vector<NodeId> l2g;
+  const HexMesh both = volmesh::volumes_hex_mesh(s.mesh, {a, b}, l2g);
+  const QuadMesh outer = boundary_quads(both);
+  EXPECT_TRUE(check_valid(both, &outer).empty());
+  EXPECT_EQ(primal::count_inverted(both).inverted, 0u);
+}

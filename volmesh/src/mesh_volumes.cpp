@@ -53,7 +53,8 @@ struct VolumeRun {
   VolumeResult& out;
   const std::vector<VolumeRequest>* requests = nullptr;  ///< every volume of the call
   Result* result = nullptr;                              ///< the call's reports so far (this one's included)
-  std::map<int, int>* filled_with = nullptr;             ///< volumes filled with another one (fill groups) -> that one
+  /// volumes filled with another one (fill groups) -> their report (scheme, method, hexes, summary, fill figures)
+  std::map<int, VolumeReport>* filled_with = nullptr;
   /// The face matching of the hexes the scheme made, when it has one (the weave's placement): the final checks use
   /// it instead of matching the faces again. Reset by whatever replaces or changes those hexes.
   std::shared_ptr<const FaceMatching> faces;
@@ -454,6 +455,34 @@ StallDecision decide_stalled_weave(const VolumeRun& r, const WeaveAttempt& stall
   return d;
 }
 
+/// The fill fields of a volume's report, from its fill (`seconds`: the fill's own time).
+void set_fill_report(VolumeReport& rep, const VolumeFill& vf, double seconds) {
+  rep.fill_hexes = vf.hexes.num_hexes();
+  rep.fill_construction = vf.report.construction;
+  rep.fill_tets = vf.report.tets;
+  rep.fill_surface_quads_before = vf.old_quads;
+  rep.fill_surface_quads_after = vf.report.boundary_quads;
+  rep.fill_seconds = seconds;
+  rep.fill_min_scaled_jacobian = vf.report.min_scaled_jacobian;
+  rep.fill_mean_scaled_jacobian = vf.report.mean_scaled_jacobian;
+}
+
+/// A fill group member's figures onto its report in the call (its messages kept).
+void apply_member_report(VolumeReport& dst, const VolumeReport& src) {
+  dst.scheme = src.scheme;
+  dst.method = src.method;
+  dst.hexes = src.hexes;
+  dst.summary = src.summary;
+  dst.fill_hexes = src.fill_hexes;
+  dst.fill_construction = src.fill_construction;
+  dst.fill_tets = src.fill_tets;
+  dst.fill_surface_quads_before = src.fill_surface_quads_before;
+  dst.fill_surface_quads_after = src.fill_surface_quads_after;
+  dst.fill_seconds = src.fill_seconds;
+  dst.fill_min_scaled_jacobian = src.fill_min_scaled_jacobian;
+  dst.fill_mean_scaled_jacobian = src.fill_mean_scaled_jacobian;
+}
+
 /// The other members of a fill group (fill_group; group[0] is the volume being meshed), with their closed surfaces.
 struct FillMember {
   int volume = 0;
@@ -507,23 +536,21 @@ void fill_group_members(VolumeRun& r, std::vector<FillMember>& members, SharedDi
       throw MeshError(fmt::format("volume {}: {} hex{} inverted after the fill with volume {} (min scaled Jacobian "
                                   "{:.3f}); not kept", m.volume, q.negative, q.negative == 1 ? " is" : "es are", v,
                                   q.min_sj));
-    const std::size_t hexes = f.hexes.num_hexes();
+    VolumeReport filled;
+    filled.volume = m.volume;
+    set_fill_report(filled, f, t.seconds());
     store_volume(r.mesh, m.volume, f.hexes, std::move(m.l2g));
     q.seconds = t.seconds();
-    const std::string method = fmt::format("fill: tet dicing, with volume {}", v);
-    r.info("mesh", "{} ({})", primal::format_mesh_summary(q, fmt::format("Volume {}", m.volume)), method);
-    if (r.filled_with) (*r.filled_with)[m.volume] = v;
+    filled.scheme = VolumeScheme::Fill;
+    filled.method = fmt::format("fill: tet dicing, with volume {}", v);
+    filled.hexes = filled.fill_hexes;
+    filled.summary = q;
+    r.info("mesh", "{} ({})", primal::format_mesh_summary(q, fmt::format("Volume {}", m.volume)), filled.method);
+    // the member's report: now if it came earlier in this call (its hexes replaced), when its turn comes otherwise
     if (r.result)
       for (VolumeResult& o : r.result->volumes)
-        if (o.report.volume == m.volume) {
-          o.report.scheme = VolumeScheme::Fill;
-          o.report.method = method;
-          o.report.hexes = hexes;
-          o.report.summary = q;
-          o.report.fill_hexes = hexes;
-          o.report.fill_construction = f.report.construction;
-          o.report.fill_tets = f.report.tets;
-        }
+        if (o.report.volume == m.volume) apply_member_report(o.report, filled);
+    if (r.filled_with) (*r.filled_with)[m.volume] = std::move(filled);
   }
 }
 
@@ -577,16 +604,9 @@ HexMesh fill_volume(VolumeRun& r, QuadMesh& qm, std::vector<NodeId>& l2g, const 
   } catch (const MeshError& e) {
     throw MeshError(fmt::format("volume {}: the fill failed: {}", v, e.what()));
   }
-  fill_group_members(r, members, shared);
   VolumeReport& rep = r.report();
-  rep.fill_hexes = vf.hexes.num_hexes();
-  rep.fill_construction = vf.report.construction;
-  rep.fill_tets = vf.report.tets;
-  rep.fill_surface_quads_before = vf.old_quads;
-  rep.fill_surface_quads_after = vf.report.boundary_quads;
-  rep.fill_seconds = t.seconds();
-  rep.fill_min_scaled_jacobian = vf.report.min_scaled_jacobian;
-  rep.fill_mean_scaled_jacobian = vf.report.mean_scaled_jacobian;
+  set_fill_report(rep, vf, t.seconds());  // this volume's own fill, before the other members'
+  fill_group_members(r, members, shared);
   if (r.out.weave)
     r.out.weave->fill = fmt::format("filled by tet dicing: {} tets -> {} hexes in {:.3f} s (the weave's {} hexes were not "
                                     "kept); the surface mesh is now {} quads",
@@ -916,17 +936,13 @@ Result mesh_volumes(const geom::Model& model, ModelMesh& mesh, surfmesh::MeshSpe
                     const std::vector<VolumeRequest>& volumes, const Options& options) {
   Result res;
   res.volumes.reserve(volumes.size());
-  std::map<int, int> filled_with;
+  std::map<int, VolumeReport> filled_with;
   for (const VolumeRequest& rq : volumes) {
     VolumeRun r{model, mesh, specs, options, rq, res.volumes.emplace_back(), &volumes, &res, &filled_with, {}, {}};
     r.report().volume = rq.volume;
     if (auto it = filled_with.find(rq.volume); it != filled_with.end()) {
       // filled with an earlier volume of this call (fill_group_members)
-      VolumeReport& rep = r.report();
-      rep.scheme = VolumeScheme::Fill;
-      rep.method = fmt::format("fill: tet dicing, with volume {}", it->second);
-      if (auto h = mesh.volume_hexes.find(rq.volume); h != mesh.volume_hexes.end()) rep.hexes = rep.fill_hexes = h->second.size();
-      rep.fill_construction = "tet dicing";
+      apply_member_report(r.report(), it->second);
       continue;
     }
     if (mesh.is_meshed(GeomRef::volume(rq.volume))) {
