@@ -5,6 +5,9 @@
 #include <BRepBuilderAPI_MakeEdge.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepBuilderAPI_MakeWire.hxx>
+#include <BRepBuilderAPI_Copy.hxx>
+#include <BRepOffsetAPI_MakePipe.hxx>
+#include <TopoDS_Wire.hxx>
 #include <BRepPrimAPI_MakePrism.hxx>
 #include <BRepPrimAPI_MakeSphere.hxx>
 #include <BRep_Builder.hxx>
@@ -292,6 +295,38 @@ std::vector<int> webcut_sweep(Model& m, const std::vector<int>& vols, const std:
       fail(fmt::format("webcut: sweeping surface {} along ({:g}, {:g}, {:g}) gives no volume (the vector lies in the "
                        "surface)", s, vector.x, vector.y, vector.z));
     bb.Add(tool, prism);
+  }
+  return detail::split_volumes(
+      m, im, vols, "webcut", [&](int) { return TopoDS_Shape(tool); },
+      [&](const TopoDS_Shape& p) { return -inside_fraction(p, tool); }, o, inside_tool);
+}
+
+std::vector<int> webcut_sweep_along(Model& m, const std::vector<int>& vols, const std::vector<int>& surfaces, int curve,
+                                    const WebcutOptions& o) {
+  Model::Impl& im = m.impl();
+  if (surfaces.empty()) fail("webcut: no surface to sweep");
+  for (int s : surfaces)
+    if (!m.exists(EntityType::Surface, s)) no_such(EntityType::Surface, s);
+  if (!m.exists(EntityType::Curve, curve)) fail(fmt::format("webcut: path curve {} does not exist", curve));
+  const TopoDS_Wire spine = guarded("webcut", [&] {
+    const TopoDS_Edge e = TopoDS::Edge(BRepBuilderAPI_Copy(im.edge(curve), Standard_True, Standard_False).Shape());
+    return BRepBuilderAPI_MakeWire(e).Wire();
+  });
+  BRep_Builder bb;
+  TopoDS_Compound tool;
+  bb.MakeCompound(tool);
+  for (int s : surfaces) {
+    TopoDS_Shape pipe = guarded("webcut", [&] {
+      BRepOffsetAPI_MakePipe mp(spine, TopoDS::Face(im.face(s).Oriented(TopAbs_FORWARD)));
+      mp.Build();
+      if (!mp.IsDone()) fail(fmt::format("webcut: surface {} could not be swept along curve {}", s, curve));
+      return mp.Shape();
+    });
+    if (detail::body_measure(pipe) < 0) pipe.Reverse();
+    if (!(std::abs(detail::body_measure(pipe)) > 0))
+      fail(fmt::format("webcut: sweeping surface {} along curve {} gives no volume (the curve lies in the surface)", s,
+                       curve));
+    bb.Add(tool, pipe);
   }
   return detail::split_volumes(
       m, im, vols, "webcut", [&](int) { return TopoDS_Shape(tool); },

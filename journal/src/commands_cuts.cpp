@@ -35,6 +35,7 @@ struct WebcutSpec {
   std::vector<int> tools;  ///< tool volumes, or sheet surfaces
   bool extended = false;
   std::optional<double> distance;  ///< sweep distance (none: through_all)
+  int curve = 0;                   ///< sweep along this curve (0: along `axis`)
 };
 
 Vec3 axis_spec(Args& a, const std::string& cmd) {
@@ -103,9 +104,14 @@ WebcutSpec webcut_spec(Session& s, Args& a, const std::string& cmd) {
     a.expect("surface");
     w.tools = s.parse_ids(a, EntityType::Surface).ids;
     int f = a.choose({"vector", "along", "direction"});
-    if (f == 1)
-      throw JournalError(fmt::format("{}: 'sweep surface ... along curve' is not supported; use 'vector <x> <y> <z>'", cmd));
-    if (f < 0) a.unexpected("vector <x> <y> <z>");
+    if (f == 1) {
+      a.expect("curve");
+      w.curve = a.integer("path curve id");
+      if (!s.model.exists(EntityType::Curve, w.curve))
+        throw JournalError(fmt::format("{}: path curve {} does not exist", cmd, w.curve));
+      return w;
+    }
+    if (f < 0) a.unexpected("vector <x> <y> <z> or along curve <id>");
     w.axis = three_numbers(a, "sweep vector");
     if (norm(w.axis) == 0) throw JournalError(fmt::format("{}: the sweep vector is zero", cmd));
     while (!a.done()) {
@@ -208,7 +214,8 @@ void register_cut_commands(std::vector<CommandDef>& t) {
                "webcut {volume|body} <ids> [with] {plane <plane> [rotate <a> about x|y|z [center <x> <y> <z>]] | "
                "xplane|yplane|zplane [offset <d>] | cylinder radius <r> axis {x|y|z|<dx> <dy> <dz>} [center <x> <y> <z>] "
                "| sphere radius <r> [center <x> <y> <z>] | tool [body|volume] <ids> | sheet {body|volume|surface} <ids> | "
-               "sheet extended [from] surface <ids> | sweep surface <ids> vector <x> <y> <z> [distance <d>] [through_all]} "
+               "sheet extended [from] surface <ids> | sweep surface <ids> {vector <x> <y> <z> [distance <d>] [through_all] | "
+               "along curve <id>}} "
                "[imprint|noimprint] [merge|nomerge] [group_results]",
                "Split volumes (solids or sheet bodies). <plane> is xplane|yplane|zplane [offset <d>], normal <nx> <ny> "
                "<nz> [offset <d> | point <x> <y> <z>], normal to curve <id> {fraction <f> | distance <d>} [[from] vertex <v>] | "
@@ -265,7 +272,8 @@ void register_cut_commands(std::vector<CommandDef>& t) {
                    case WebcutSpec::Kind::Tool: out = geom::webcut_tool(s.model, vols, w.tools, o); break;
                    case WebcutSpec::Kind::Sheet: out = geom::webcut_sheet(s.model, vols, w.tools, w.extended, o); break;
                    case WebcutSpec::Kind::Sweep:
-                     out = geom::webcut_sweep(s.model, vols, w.tools, w.axis, w.distance, o);
+                     out = w.curve ? geom::webcut_sweep_along(s.model, vols, w.tools, w.curve, o)
+                                   : geom::webcut_sweep(s.model, vols, w.tools, w.axis, w.distance, o);
                      break;
                  }
                  log::info("geom", "Webcut result volume{}: {}", out.size() == 1 ? "" : "s", id_list(out));

@@ -922,3 +922,26 @@ TEST(CubitIds, R10_PlaneNormalToCurve) {
     EXPECT_NE(std::string(e.what()).find("vertex 7 is not an end of curve 1"), std::string::npos) << e.what();
   }
 }
+
+// `webcut ... sweep surface <ids> along curve <id>`: the tool is the solid the surface sweeps along the curve; the
+// piece outside keeps the id, the piece inside is new (R10), the untouched faces keep theirs
+TEST(CubitIds, R10_SweepAlongCurveWebcut) {
+  Quiet q;
+  Session s;
+  // a block resting 0.5 above the brick's top; its bottom face (8) swept down a straight curve through the brick
+  run(s, "brick x 2\nbrick x 1\nmove volume 2 z 1.5\ncreate vertex 0 0 1\ncreate vertex 0 0 -3\n");
+  const auto& m = s.model;
+  const auto vs = m.ids(EntityType::Vertex);
+  run(s, "create curve vertex " + std::to_string(vs[vs.size() - 2]) + " " + std::to_string(vs.back()) + "\n");
+  const int path = m.ids(EntityType::Curve).back();
+  run(s, "webcut volume 1 sweep surface 8 along curve " + std::to_string(path) + "\n");
+  ASSERT_EQ(m.ids(EntityType::Volume), (std::vector<int>{1, 2, 3}));
+  EXPECT_NEAR(m.volume_measure(1), 6, 1e-9);  // the brick with a square hole
+  EXPECT_NEAR(m.volume_measure(3), 2, 1e-9);  // the column inside
+  EXPECT_EQ(m.volume_surfaces(2), range(7, 12));
+  for (int f : {3, 4, 5, 6}) EXPECT_EQ(m.surface_volumes(f), (std::vector<int>{1})) << "surface " << f;
+  EXPECT_FALSE(m.exists(EntityType::Surface, 1)) << "the top is split by the column: its id is gone";
+  EXPECT_TRUE(m.exists(EntityType::Curve, path)) << "the path stays";
+  expect_valid(s);
+  EXPECT_THROW(run(s, "webcut volume 1 sweep surface 8 along curve 999\n"), JournalError);
+}

@@ -638,7 +638,7 @@ TEST(WebcutForms, BadFormsAreOneLineErrors) {
   for (int id : s.model.ids(EntityType::Vertex))
     if (geom::is_free(s.model, EntityType::Vertex, id)) line += " " + std::to_string(id);
   expect_error(s, line, {"webcut", "collinear"});
-  expect_error(s, "webcut volume 1 with sweep surface 1 along curve 1", {"webcut", "along curve' is not supported"});
+  expect_error(s, "webcut volume 1 with sweep surface 1 along curve 999", {"webcut", "path curve 999 does not exist"});
   expect_error(s, "webcut volume 1 sweep surface 1 vector 0 0 0", {"webcut", "sweep vector is zero"});
   expect_error(s, "webcut volume 1 sweep surface 1 vector 0 0 -1 stop surface 2", {"webcut", "'stop surface' is not supported"});
   expect_error(s, "webcut volume 1 sweep surface 1 vector 0 0 -1 distance -2", {"webcut", "distance -2 must be positive"});

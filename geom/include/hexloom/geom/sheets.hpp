@@ -44,6 +44,12 @@ std::vector<int> webcut_tool(Model& m, const std::vector<int>& volumes, const st
 std::vector<int> webcut_sweep(Model& m, const std::vector<int>& volumes, const std::vector<int>& surfaces,
                               const Vec3& vector, std::optional<double> distance, const WebcutOptions& options = {});
 
+/// `webcut volume <ids> sweep surface <ids> along curve <id>`: split by the solid that the surfaces sweep along the
+/// curve (a pipe; the surfaces should sit at the curve's start, as for `sweep surface ... along curve`). Per volume
+/// the piece outside the swept solid keeps the id (R10). The surfaces and the curve stay.
+std::vector<int> webcut_sweep_along(Model& m, const std::vector<int>& volumes, const std::vector<int>& surfaces,
+                                    int curve, const WebcutOptions& options = {});
+
 /// `webcut volume <ids> with sheet {body|surface} <ids>`: split by the surfaces as they are (the sheets stay; a
 /// sheet that does not cut a volume through leaves it unchanged). Per volume the piece on the positive side of the
 /// first surface's normal keeps the id. With `extended`, each surface is first extended to its whole underlying
