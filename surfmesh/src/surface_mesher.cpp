@@ -687,6 +687,25 @@ void make_volume_even(const geom::Model& model, ModelMesh& mesh, const MeshSpecs
             v, total, why, hint);
 }
 
+/// One warning naming the surfaces of this call whose worst quad is below the scaled Jacobian the real-CAD issue
+/// asks for (0.3), worst first, with the scheme that made it: the faces to look at before a volume is meshed.
+void warn_poor_surfaces(const std::vector<SurfaceMeshReport>& reports) {
+  constexpr double kPoor = 0.3;
+  std::vector<const SurfaceMeshReport*> poor;
+  for (const SurfaceMeshReport& r : reports)
+    if (r.quads > 0 && r.min_scaled_jacobian < kPoor) poor.push_back(&r);
+  if (poor.empty()) return;
+  std::sort(poor.begin(), poor.end(),
+            [](const auto* a, const auto* b) { return a->min_scaled_jacobian < b->min_scaled_jacobian; });
+  std::string list;
+  for (std::size_t i = 0; i < poor.size() && i < 10; ++i)
+    list += fmt::format("{}surface {} ({:.3f}, {})", i ? ", " : "", poor[i]->surface, poor[i]->min_scaled_jacobian,
+                        to_string(poor[i]->scheme_used));
+  if (poor.size() > 10) list += fmt::format(" and {} more", poor.size() - 10);
+  log::warn("surfmesh", "{} of {} surface{} meshed ha{} quads below scaled Jacobian {}: {}", poor.size(), reports.size(),
+            reports.size() == 1 ? "" : "s", poor.size() == 1 ? "s" : "ve", kPoor, list);
+}
+
 std::vector<SurfaceMeshReport> run(const geom::Model& model, ModelMesh& mesh, const MeshSpecs& specs,
                                    const std::vector<int>& surfaces, const std::vector<int>& volumes) {
   std::vector<int> todo;
@@ -831,6 +850,7 @@ std::vector<SurfaceMeshReport> run(const geom::Model& model, ModelMesh& mesh, co
   }
   for (int v : volumes)
     if (volume_quad_count(model, mesh, v) % 2 != 0) make_volume_even(model, mesh, specs, plans, volumes, v, reports);
+  warn_poor_surfaces(reports);
   return reports;
 }
 

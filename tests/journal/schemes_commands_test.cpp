@@ -177,3 +177,27 @@ TEST(SizingSettings, TinyPaveBudgetNamesTheSurfaceAndTheIndirectMethodMeshesIt) 
   for (int f : s.model.volume_surfaces(1)) quads += s.mesh.surface_quads.at(f).size();
   EXPECT_EQ(quads % 2, 0u);
 }
+
+// `mesh surface` names the surfaces whose worst quad is below scaled Jacobian 0.3, worst first, in one warning: a
+// parallelogram with a 11.3 degree corner (mapped: every quad a copy of its shape, sin 11.3 = 0.196) is named, a
+// square meshed with it is not.
+TEST(SchemeCommands, MeshSurfaceNamesTheSurfacesBelowScaledJacobianPointThree) {
+  std::vector<std::string> warnings;
+  log::Sink old = log::set_sink([&](log::Level l, std::string_view, std::string_view msg) {
+    if (l == log::Level::Warning) warnings.emplace_back(msg);
+  });
+  Session s;
+  for (const char* line : {"create vertex 0 0 0", "create vertex 1 0 0", "create vertex 2 0.2 0", "create vertex 1 0.2 0",
+                           "create surface vertex 1 2 3 4", "create vertex 0 0 1", "create vertex 1 0 1",
+                           "create vertex 1 1 1", "create vertex 0 1 1", "create surface vertex 5 6 7 8",
+                           "surface all size 0.25", "surface all scheme map", "mesh surface all"})
+    s.execute_line(line);
+  log::set_sink(old);
+  ASSERT_TRUE(s.mesh.is_meshed(GeomRef::surface(1)));
+  ASSERT_TRUE(s.mesh.is_meshed(GeomRef::surface(2)));
+  ASSERT_EQ(warnings.size(), 1u) << (warnings.empty() ? "" : warnings[0]);
+  EXPECT_NE(warnings[0].find("1 of 2 surfaces meshed has quads below scaled Jacobian 0.3: surface 1 (0.19"),
+            std::string::npos)
+      << warnings[0];
+  EXPECT_EQ(warnings[0].find("surface 2"), std::string::npos) << warnings[0];
+}
