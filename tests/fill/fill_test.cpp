@@ -29,6 +29,18 @@ double tet_volume(const TetMesh& t) {
   return v;
 }
 
+/// How many tets have each (sorted) triangle as a face.
+std::map<std::array<std::uint32_t, 3>, int> tet_faces(const TetMesh& t) {
+  std::map<std::array<std::uint32_t, 3>, int> faces;
+  for (const auto& k : t.tets)
+    for (int f = 0; f < 4; ++f) {
+      std::array<std::uint32_t, 3> tri{k[(f + 1) % 4], k[(f + 2) % 4], k[(f + 3) % 4]};
+      std::sort(tri.begin(), tri.end());
+      ++faces[tri];
+    }
+  return faces;
+}
+
 double enclosed_volume(const QuadMesh& s) {
   double v = 0;
   for (const Quad& q : s.quads()) {
@@ -118,13 +130,7 @@ TEST(Tets, NetgenKeepsTheTrianglesOfACubeAndFillsItsVolume) {
   ASSERT_GE(t.tets.size(), 5u);
   EXPECT_NEAR(tet_volume(t), 1.0, 1e-12);
   // the boundary faces of the tets are exactly the 12 triangles
-  std::map<std::array<std::uint32_t, 3>, int> faces;
-  for (const auto& k : t.tets)
-    for (int f = 0; f < 4; ++f) {
-      std::array<std::uint32_t, 3> tri{k[(f + 1) % 4], k[(f + 2) % 4], k[(f + 3) % 4]};
-      std::sort(tri.begin(), tri.end());
-      ++faces[tri];
-    }
+  std::map<std::array<std::uint32_t, 3>, int> faces = tet_faces(t);
   std::size_t boundary = 0;
   for (const auto& [f, n] : faces)
     if (n == 1) ++boundary;
@@ -188,13 +194,7 @@ TEST(Tets, ASharpApexGetsTetsSpannedByItsSurfaceEdges) {
       }
     }
     EXPECT_GT(corner_at_v(), q0 + 0.2) << k;
-    std::map<std::array<std::uint32_t, 3>, int> faces;
-    for (const auto& t : m.tets)
-      for (int f = 0; f < 4; ++f) {
-        std::array<std::uint32_t, 3> tri{t[(f + 1) % 4], t[(f + 2) % 4], t[(f + 3) % 4]};
-        std::sort(tri.begin(), tri.end());
-        ++faces[tri];
-      }
+    std::map<std::array<std::uint32_t, 3>, int> faces = tet_faces(m);
     std::size_t boundary = 0;
     for (const auto& [f, n] : faces) {
       EXPECT_LE(n, 2);

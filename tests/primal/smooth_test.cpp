@@ -26,6 +26,12 @@ std::vector<NodeId> boundary_nodes(const HexMesh& m) {
     if (on[n.idx()]) b.push_back(n);
   return b;
 }
+/// The node at `p` (invalid when none).
+NodeId node_at(const HexMesh& m, const Vec3& p) {
+  for (NodeId n : id_range<NodeId>(m.num_nodes()))
+    if (distance(m.position(n), p) < 1e-12) return n;
+  return {};
+}
 std::vector<Vec3> positions_of(const HexMesh& m, const std::vector<NodeId>& ns) {
   std::vector<Vec3> p;
   for (NodeId n : ns) p.push_back(m.position(n));
@@ -292,9 +298,7 @@ TEST(Untangle, OneAndTwoThreadsGiveTheSameMesh) {
 // swept and goes most of the way back to its grid point.
 TEST(SmoothShape, ASingleDisplacedNodeGoesBackTowardsTheGridPoint) {
   HexMesh m = fixtures::structured_grid(6, 6, 6);
-  NodeId mid;
-  for (NodeId n : id_range<NodeId>(m.num_nodes()))
-    if (distance(m.position(n), Vec3{0.5, 0.5, 0.5}) < 1e-12) mid = n;
+  const NodeId mid = node_at(m, {0.5, 0.5, 0.5});
   ASSERT_TRUE(mid.valid());
   const Vec3 d{0.03, -0.02, 0.01};
   m.positions().raw()[mid.idx()] += d;
@@ -310,9 +314,7 @@ TEST(SmoothShape, ASingleDisplacedNodeGoesBackTowardsTheGridPoint) {
 // moves. With every interior node free the minimum rises too.
 TEST(ImproveWorst, ADisplacedNodeReturnsToTheGridPointAndTheMinimumRises) {
   HexMesh m = fixtures::structured_grid(4, 4, 4);
-  NodeId mid;
-  for (NodeId n : id_range<NodeId>(m.num_nodes()))
-    if (distance(m.position(n), Vec3{0.5, 0.5, 0.5}) < 1e-12) mid = n;
+  const NodeId mid = node_at(m, {0.5, 0.5, 0.5});
   ASSERT_TRUE(mid.valid());
   const HexMesh start = [&] {
     HexMesh s = m;
@@ -356,9 +358,7 @@ TEST(ImproveWorst, NeverLowersTheMinimumAndLeavesInvertedMeshesAlone) {
     EXPECT_TRUE(check_valid(m).empty());
   }
   HexMesh bad = fixtures::structured_grid(4, 4, 4);
-  NodeId mid;
-  for (NodeId n : id_range<NodeId>(bad.num_nodes()))
-    if (distance(bad.position(n), Vec3{0.5, 0.5, 0.5}) < 1e-12) mid = n;
+  const NodeId mid = node_at(bad, {0.5, 0.5, 0.5});
   ASSERT_TRUE(mid.valid());
   bad.positions().raw()[mid.idx()] = Vec3{1.4, 0.5, 0.5};  // outside: inverted hexes
   const HexMesh before = bad;

@@ -268,16 +268,22 @@ TEST(Volmesh, SchemeFillMeshesABrickByTetDicing) {
   for (int c : s.model.volume_curves(v)) EXPECT_EQ(s.mesh.curve_nodes.at(c).size() % 2, 1u) << "curve " << c;
 }
 
+/// A unit brick and a brick `length` long beside it along x, imprinted and merged, size 0.5: their ids.
+std::pair<int, int> two_merged_bricks(Case& s, double length) {
+  const int a = s.model.brick(1, 1, 1);
+  const int b = s.model.brick(length, 1, 1);
+  s.model.move({b}, {0.5 + length / 2, 0, 0});
+  s.model.imprint_all();
+  s.model.merge_all();
+  s.specs.default_size = 0.5;
+  return {a, b};
+}
+
 TEST(Volmesh, AMeshedNeighbourIsFilledWithTheVolumeItShares) {
   // two merged bricks: the first is mapped, the second is forced to the fill, which changes their common face: the
   // first is filled with it (its hexes replaced) and the two conform
   Case s;
-  const int a = s.model.brick(1, 1, 1);
-  const int b = s.model.brick(1, 1, 1);
-  s.model.move({b}, {1, 0, 0});
-  s.model.imprint_all();
-  s.model.merge_all();
-  s.specs.default_size = 0.5;
+  const auto [a, b] = two_merged_bricks(s, 1);
   ASSERT_TRUE(s.mesh_volume(a, VolumeScheme::Map).ok());
   const std::size_t mapped = s.mesh.volume_hexes.at(a).size();
   volmesh::Result r = s.mesh_volume(b, VolumeScheme::Fill);
@@ -309,12 +315,7 @@ TEST(Volmesh, AVolumeFilledWithAnotherOfTheSameCallHasItsOwnFillReport) {
   // two merged bricks meshed by one call, the second forced to the fill: the first is filled with it, and its report
   // says so with its own figures (its own hexes, tets, surface quads, time and quality), not the second's
   Case s;
-  const int a = s.model.brick(1, 1, 1);
-  const int b = s.model.brick(2, 1, 1);
-  s.model.move({b}, {1.5, 0, 0});
-  s.model.imprint_all();
-  s.model.merge_all();
-  s.specs.default_size = 0.5;
+  const auto [a, b] = two_merged_bricks(s, 2);
   const volmesh::Result r = volmesh::mesh_volumes(
       s.model, s.mesh, s.specs, {volmesh::VolumeRequest{b, VolumeScheme::Fill}, volmesh::VolumeRequest{a, VolumeScheme::Map}},
       s.opts);

@@ -467,20 +467,11 @@ void set_fill_report(VolumeReport& rep, const VolumeFill& vf, double seconds) {
   rep.fill_mean_scaled_jacobian = vf.report.mean_scaled_jacobian;
 }
 
-/// A fill group member's figures onto its report in the call (its messages kept).
+/// A fill group member's report (fill_group_members) as its report in the call, keeping the messages it has.
 void apply_member_report(VolumeReport& dst, const VolumeReport& src) {
-  dst.scheme = src.scheme;
-  dst.method = src.method;
-  dst.hexes = src.hexes;
-  dst.summary = src.summary;
-  dst.fill_hexes = src.fill_hexes;
-  dst.fill_construction = src.fill_construction;
-  dst.fill_tets = src.fill_tets;
-  dst.fill_surface_quads_before = src.fill_surface_quads_before;
-  dst.fill_surface_quads_after = src.fill_surface_quads_after;
-  dst.fill_seconds = src.fill_seconds;
-  dst.fill_min_scaled_jacobian = src.fill_min_scaled_jacobian;
-  dst.fill_mean_scaled_jacobian = src.fill_mean_scaled_jacobian;
+  std::vector<Message> messages = std::move(dst.messages);
+  dst = src;
+  dst.messages = std::move(messages);
 }
 
 /// The other members of a fill group (fill_group; group[0] is the volume being meshed), with their closed surfaces.
