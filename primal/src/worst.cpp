@@ -22,28 +22,31 @@ double hex_sj(const std::vector<Vec3>& x, const Hex& h) {
 // The smallest scaled Jacobian of the hexes around a node and a smooth lower bound of it (soft-min), whose
 // gradient gives the ascent direction when several hexes are nearly as bad.
 struct Local {
+  static constexpr double kMeanWeight = 0.25;  ///< a little of the mean, so that the other hexes are not sacrificed
   double min = 1.0;
   double soft = 1.0;
   double mean = 1.0;
-  /// what a move must raise: the minimum, with a little of the mean so that the other hexes are not sacrificed
-  [[nodiscard]] double score() const { return min + 0.25 * mean; }
+  /// what a move must raise
+  [[nodiscard]] double score() const { return min + kMeanWeight * mean; }
+  /// its smooth version, whose gradient is the ascent direction
+  [[nodiscard]] double soft_score() const { return soft + kMeanWeight * mean; }
 };
 Local local_quality(const std::vector<Vec3>& x, const std::vector<Hex>& hexes, std::span<const NodeUse> uses) {
   constexpr double k = 40.0;
+  thread_local std::vector<double> sj;  // every hex around the node (a fixed buffer of 64 left the others out)
+  sj.clear();
   Local r;
   r.min = std::numeric_limits<double>::max();
   r.mean = 0;
-  double s = 0;
-  double sj[64];
-  std::size_t n = 0;
   for (const NodeUse& u : uses) {
     const double q = hex_sj(x, hexes[u.hex]);
-    if (n < 64) sj[n++] = q;
+    sj.push_back(q);
     r.min = std::min(r.min, q);
     r.mean += q;
   }
   r.mean = uses.empty() ? 1.0 : r.mean / static_cast<double>(uses.size());
-  for (std::size_t i = 0; i < n; ++i) s += std::exp(-k * (sj[i] - r.min));
+  double s = 0;
+  for (const double q : sj) s += std::exp(-k * (q - r.min));
   r.soft = r.min - std::log(s) / k;
   return r;
 }
@@ -104,10 +107,9 @@ SmoothResult improve_worst(HexMesh& m, const WorstOptions& opt) {
           Vec3 e{};
           e[a] = d;
           x[i] = x0 + e;
-          const Local lp = local_quality(x, hexes, uses);
+          const double fp = local_quality(x, hexes, uses).soft_score();
           x[i] = x0 - e;
-          const Local lm = local_quality(x, hexes, uses);
-          const double fp = lp.soft + 0.25 * lp.mean, fm = lm.soft + 0.25 * lm.mean;
+          const double fm = local_quality(x, hexes, uses).soft_score();
           g[a] = (fp - fm) / (2 * d);
         }
         x[i] = x0;
