@@ -29,14 +29,15 @@ double inside_fraction(const TopoDS_Shape& piece, const TopoDS_Shape& solid);
 /// Split volumes (solids or sheets) with one tool shape per volume; `score` orders the pieces of a volume (the
 /// highest keeps the volume id, the others get new volumes in new bodies). `in_result2(score)` tells the pieces
 /// of result 2 (body ^ tool, R10: the other side of a plane or sheet, the inside of a cylinder, sphere, tool or
-/// sweep); the pieces of result 1 come first, each result in score order; by default the second piece is result
-/// 2. Each result's first piece is its body (result 1 the volume's, result 2 a new one), the others are split off
+/// sweep); the pieces of result 1 come first, each result in score order. Each result's first piece is its body (result 1 the volume's, result 2 a new one), the others are split off
 /// after both (R5: their volume's id as body id when free). Volumes the tool misses are unchanged.
 /// Then imprint and merge as the options say. @return every resulting volume id (sorted).
 std::vector<int> split_volumes(Model& model, Model::Impl& m, const std::vector<int>& volumes, const char* cmd,
                                const std::function<TopoDS_Shape(int volume)>& tool_for,
                                const std::function<double(const TopoDS_Shape& piece)>& score,
-                               const WebcutOptions& options,
-                               const std::function<bool(double score)>& in_result2 = {});
+                               const WebcutOptions& options, const std::function<bool(double score)>& in_result2);
+
+/// in_result2 of the cuts whose score is signed: a plane's other side, the inside of a cylinder or a sheet's back.
+inline bool negative_side(double score) { return score < 0; }
 
 }  // namespace hexloom::geom::detail

@@ -382,7 +382,7 @@ std::vector<int> webcut_sheet(Model& m, const std::vector<int>& vols, const std:
     return best;
   };
   // R10: result 1 is the side the first surface's normal points to, result 2 the other
-  return detail::split_volumes(m, im, vols, "webcut", tool, score, o, [](double side) { return side < 0; });
+  return detail::split_volumes(m, im, vols, "webcut", tool, score, o, detail::negative_side);
 }
 
 }  // namespace hexloom::geom

@@ -76,12 +76,11 @@ std::vector<int> split_volumes(Model& model, Model::Impl& m, const std::vector<i
       // R10, R5: volumes in the result order (result 1's pieces, then result 2's); result 1's first piece keeps
       // the body, result 2's first piece is a new body; every other piece is split off after both are built (its
       // volume's id as body id when free)
-      if (in_result2)
-        std::stable_partition(sided.begin(), sided.end(), [&](auto& p) { return !in_result2(p.first); });
+      std::stable_partition(sided.begin(), sided.end(), [&](auto& p) { return !in_result2(p.first); });
       const size_t first_added = added.size();
-      size_t r2 = sided.size();
-      for (size_t k = 1; k < sided.size() && r2 == sided.size(); ++k)
-        if (in_result2 ? in_result2(sided[k].first) : k == 1) r2 = k;
+      const size_t r2 = static_cast<size_t>(
+          std::find_if(sided.begin() + (sided.empty() ? 0 : 1), sided.end(), [&](auto& p) { return in_result2(p.first); }) -
+          sided.begin());
       for (size_t k = 0; k < sided.size(); ++k) {
         int id = k == 0 ? v : m.fresh_volume();
         int body = k == 0 ? m.vols.at(v).body : 0;
@@ -138,8 +137,7 @@ std::vector<int> Model::webcut(const std::vector<int>& vin, const Plane& plane, 
     return TopoDS_Shape(BRepBuilderAPI_MakeFace(pln, -S, S, -S, S).Face());
   };
   auto score = [&](const TopoDS_Shape& p) { return ids::webcut_kept_side() * dot(shape_centroid(p) - plane.point, n); };
-  auto in_result2 = [](double score) { return score < 0; };
-  return split_volumes(*this, *impl_, vin, "webcut", tool, score, o, in_result2);
+  return split_volumes(*this, *impl_, vin, "webcut", tool, score, o, detail::negative_side);
 }
 
 std::vector<int> Model::webcut_cylinder(const std::vector<int>& vin, double r, const Vec3& axis, const Vec3& center,
@@ -170,7 +168,7 @@ std::vector<int> Model::webcut_cylinder(const std::vector<int>& vin, double r, c
     const TopoDS_Shape solid = BRepPrimAPI_MakeCylinder(gp_Ax2(to_pnt(center - a * L), gp_Dir(a.x, a.y, a.z)), r, 2 * L).Shape();
     return detail::inside_fraction(p, solid) > 0.5 ? -best : best;
   };
-  return split_volumes(*this, *impl_, vin, "webcut", tool, score, o, [](double s) { return s < 0; });
+  return split_volumes(*this, *impl_, vin, "webcut", tool, score, o, detail::negative_side);
 }
 
 std::optional<Plane> Model::surface_plane(int s) const {
