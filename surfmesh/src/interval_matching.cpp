@@ -8,21 +8,12 @@
 #include <fmt/format.h>
 #include <limits>
 #include <set>
-#include <time.h>
 
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
 #include "hexloom/core/timer.hpp"
 
 namespace hexloom::surfmesh {
-namespace {
-/// CPU seconds of the calling thread (budgets that do not depend on the machine's load).
-double cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-}  // namespace
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -67,12 +58,12 @@ class Mip {
     struct Clock {
       double deadline;
       double bound = -std::numeric_limits<double>::max();  ///< best lower bound of the search so far
-    } clock{cpu_seconds() + 1e-3 * time_limit_ms};
+    } clock{thread_cpu_seconds() + 1e-3 * time_limit_ms};
     p.cb_info = &clock;
     p.cb_func = [](glp_tree* tree, void* info) {
       auto* c = static_cast<Clock*>(info);
       if (const int node = glp_ios_best_node(tree); node != 0) c->bound = glp_ios_node_bound(tree, node);
-      if (cpu_seconds() > c->deadline) glp_ios_terminate(tree);
+      if (thread_cpu_seconds() > c->deadline) glp_ios_terminate(tree);
     };
     int rc = glp_intopt(lp_, &p);
     if (rc != 0 && rc != GLP_ETMLIM && rc != GLP_ESTOP && rc != GLP_EMIPGAP) return false;
@@ -306,10 +297,10 @@ Outcome solve_once(const IntervalProblem& P) {
   if (build_and_solve(P, {}, true, true, &trial, &bits, &obj, 500, o.even)) best = trial, best_obj = obj, found = true;
   // bounded: each trial may take its 500 ms, so after 1.5 s of trials the parity is left to the surface mesher's
   // quad collapse (a bracket with bolt holes: 12 trials, 6 s, before)
-  const double trials_start = cpu_seconds();
+  const double trials_start = thread_cpu_seconds();
   for (int f : faces) {
     if (found) break;
-    if (cpu_seconds() - trials_start > 1.5) {
+    if (thread_cpu_seconds() - trials_start > 1.5) {
       log::debug("surfmesh", "interval matching: no even assignment within 1.5 s of parity trials");
       break;
     }

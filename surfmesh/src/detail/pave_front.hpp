@@ -7,7 +7,6 @@
 /// closure of the last small loops, topological cleanup and smoothing. Works in the 2-D domain of a
 /// face; the caller places the nodes on the surface.
 #include <array>
-#include <ctime>
 #include <limits>
 #include <functional>
 #include <string>
@@ -15,15 +14,11 @@
 
 #include "detail/pave_front_mesh.hpp"
 #include "hexloom/core/error.hpp"
+#include "hexloom/core/timer.hpp"
 
 namespace hexloom::surfmesh::detail {
 
-/// CPU time of the calling thread in seconds.
-inline double thread_cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
+using hexloom::thread_cpu_seconds;  // CPU time of the calling thread (core/timer.hpp)
 
 /// Settings of the advancing-front paver (angles in degrees).
 struct PaveFrontOptions {

@@ -1,6 +1,7 @@
 #pragma once
 /// @file timer.hpp
 #include <chrono>
+#include <ctime>
 
 namespace hexloom {
 /// Wall-clock stopwatch.
@@ -13,4 +14,11 @@ class Timer {
  private:
   std::chrono::steady_clock::time_point t0_;
 };
+
+/// CPU seconds of the calling thread: budgets that do not depend on the machine's load.
+inline double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 }  // namespace hexloom
