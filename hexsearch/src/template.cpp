@@ -28,7 +28,21 @@ struct Centres {
     }
     return it->second;
   }
+  /// The midpoints of a quad's four edges, edge k from corner k to corner k + 1.
+  std::array<std::uint32_t, 4> edge_midpoints(const SQuad& q) {
+    std::array<std::uint32_t, 4> m{};
+    for (int k = 0; k < 4; ++k) m[k] = get({q[k], q[(k + 1) & 3]});
+    return m;
+  }
 };
+
+/// The four quads of q split 2x2 at its edge midpoints m and its centre o, in q's orientation.
+void push_split_quad(const SQuad& q, const std::array<std::uint32_t, 4>& m, std::uint32_t o, std::vector<SQuad>& out) {
+  out.push_back({q[0], m[0], o, m[3]});
+  out.push_back({m[0], q[1], m[1], o});
+  out.push_back({o, m[1], q[2], m[2]});
+  out.push_back({m[3], o, m[2], q[3]});
+}
 
 }  // namespace
 
@@ -81,17 +95,12 @@ Refinement refine_2x2x2(const std::vector<SHex>& hexes, const std::vector<SQuad>
     const SQuad& q = quads[qi];
     std::vector<std::uint32_t> key{q.begin(), q.end()};
     std::sort(key.begin(), key.end());
-    if (!c.ids.count(key)) {
+    const auto face = c.ids.find(key);
+    if (face == c.ids.end()) {
       r.error = "quad " + std::to_string(qi) + " is not a face of any hex";
       return r;
     }
-    const std::uint32_t o = c.ids[key];
-    std::array<std::uint32_t, 4> m{};
-    for (int k = 0; k < 4; ++k) m[k] = c.get({q[k], q[(k + 1) & 3]});
-    r.quads.push_back({q[0], m[0], o, m[3]});
-    r.quads.push_back({m[0], q[1], m[1], o});
-    r.quads.push_back({o, m[1], q[2], m[2]});
-    r.quads.push_back({m[3], o, m[2], q[3]});
+    push_split_quad(q, c.edge_midpoints(q), face->second, r.quads);
   }
   r.parents = std::move(c.parents);
   r.node_count = c.next;
@@ -102,14 +111,10 @@ std::vector<SQuad> refine_surface_2x2(const std::vector<SQuad>& quads) {
   Centres c{{}, {}, next_free_node(quads)};
   std::vector<SQuad> out;
   for (const SQuad& q : quads) {
-    std::array<std::uint32_t, 4> m{};
-    for (int k = 0; k < 4; ++k) m[k] = c.get({q[k], q[(k + 1) & 3]});
+    const std::array<std::uint32_t, 4> m = c.edge_midpoints(q);
     const std::uint32_t o = c.next++;
     c.parents.emplace_back();
-    out.push_back({q[0], m[0], o, m[3]});
-    out.push_back({m[0], q[1], m[1], o});
-    out.push_back({o, m[1], q[2], m[2]});
-    out.push_back({m[3], o, m[2], q[3]});
+    push_split_quad(q, m, o, out);
   }
   return out;
 }

@@ -106,7 +106,7 @@ std::vector<AutoComposite> auto_composite(geom::Model& model, const ModelMesh& m
       // the size: the largest its curves ask for (a sliver's short ends would pull a mean down)
       double h = 0;
       for (int c : cs) h = std::max(h, curve_size(model, mesh, specs, c));
-      const bool cusp = width < fraction * h ? false : width < kCuspFraction * h && has_cusp(model, s);
+      const bool cusp = width >= fraction * h && width < kCuspFraction * h && has_cusp(model, s);
       if (width >= fraction * h && !cusp) continue;
       // neighbours across curves, longest shared curve first
       std::vector<std::pair<double, int>> nb;
