@@ -4,6 +4,7 @@
 #include <TopoDS_Edge.hxx>
 #include <TopoDS_Shape.hxx>
 #include <TopoDS_Vertex.hxx>
+#include <TopoDS_Wire.hxx>
 
 #include <fmt/format.h>
 
@@ -43,6 +44,10 @@ auto guarded(const std::string& cmd, F&& f) -> decltype(f()) {
     throw GeometryError(fmt::format("{}: OpenCASCADE failed: {}", cmd, e.GetMessageString()));
   }
 }
+
+/// The spine of a sweep along a curve (BRepOffsetAPI_MakePipe): a wire of a copy of the curve's edge. Throws
+/// "<cmd>: path curve <id> does not exist" for an unknown curve.
+TopoDS_Wire path_spine(const Model::Impl& m, int curve, const std::string& cmd);
 
 /// Register a new sheet body from a face (or shell) with the given presets. @return the new volume id.
 int add_sheet(Model::Impl& m, const TopoDS_Shape& face, const std::vector<int>& removed,

@@ -7,6 +7,7 @@
 #include <BRepBuilderAPI_MakeWire.hxx>
 #include <BRepBuilderAPI_Copy.hxx>
 #include <BRepOffsetAPI_MakePipe.hxx>
+#include <BRepPrimAPI_MakeSweep.hxx>
 #include <TopoDS_Wire.hxx>
 #include <BRepPrimAPI_MakePrism.hxx>
 #include <BRepPrimAPI_MakeSphere.hxx>
@@ -35,6 +36,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <memory>
 #include <numeric>
 
 #include "construct_detail.hpp"
@@ -259,74 +261,57 @@ std::vector<int> webcut_tool(Model& m, const std::vector<int>& vols, const std::
 }
 
 std::vector<int> webcut_sweep(Model& m, const std::vector<int>& vols, const std::vector<int>& surfaces,
-                              const Vec3& vector, std::optional<double> distance, const WebcutOptions& o) {
+                              const SweepPath& path, const WebcutOptions& o) {
   Model::Impl& im = m.impl();
   if (surfaces.empty()) fail("webcut: no surface to sweep");
-  const double len = norm(vector);
-  if (!(len > 0)) fail("webcut: the sweep vector is zero");
-  if (distance && !(*distance > 0)) fail(fmt::format("webcut: sweep distance {} must be positive", *distance));
+  const bool along = path.kind == SweepPath::Kind::Curve;
+  if (!along && path.kind != SweepPath::Kind::Vector)
+    fail("webcut: a sweep webcut goes along a vector or a curve");
+  const double len = norm(path.vector);
+  if (!along && !(len > 0)) fail("webcut: the sweep vector is zero");
+  if (!along && path.distance && !(*path.distance > 0))
+    fail(fmt::format("webcut: sweep distance {} must be positive", *path.distance));
   for (int s : surfaces)
     if (!m.exists(EntityType::Surface, s)) no_such(EntityType::Surface, s);
-  // through_all (no distance): far enough to leave the boxes of the surfaces and of every volume cut
-  BBox box;
-  for (int v : vols) {
-    const BBox b = m.bbox(EntityType::Volume, v);
-    box.add(b.lo);
-    box.add(b.hi);
+  const TopoDS_Wire spine = along ? guarded("webcut", [&] { return detail::path_spine(im, path.curve, "webcut"); })
+                                  : TopoDS_Wire();
+  // along a vector, through_all (no distance): far enough to leave the boxes of the surfaces and of every volume cut
+  gp_Vec sweep;
+  if (!along) {
+    BBox box;
+    for (int v : vols) {
+      const BBox b = m.bbox(EntityType::Volume, v);
+      box.add(b.lo);
+      box.add(b.hi);
+    }
+    for (int s : surfaces) {
+      const BBox b = m.bbox(EntityType::Surface, s);
+      box.add(b.lo);
+      box.add(b.hi);
+    }
+    const double d = path.distance ? *path.distance : 2 * box.diagonal() + 1;
+    sweep = gp_Vec(path.vector.x / len * d, path.vector.y / len * d, path.vector.z / len * d);
   }
-  for (int s : surfaces) {
-    const BBox b = m.bbox(EntityType::Surface, s);
-    box.add(b.lo);
-    box.add(b.hi);
-  }
-  const double d = distance ? *distance : 2 * box.diagonal() + 1;
-  const gp_Vec sweep(vector.x / len * d, vector.y / len * d, vector.z / len * d);
+  const std::string how = along ? fmt::format("along curve {}", path.curve)
+                                : fmt::format("along ({:g}, {:g}, {:g})", path.vector.x, path.vector.y, path.vector.z);
   BRep_Builder bb;
   TopoDS_Compound tool;
   bb.MakeCompound(tool);
   for (int s : surfaces) {
-    TopoDS_Shape prism = guarded("webcut", [&] {
-      BRepPrimAPI_MakePrism mp(TopoDS::Face(im.face(s).Oriented(TopAbs_FORWARD)), sweep);
-      if (!mp.IsDone()) fail(fmt::format("webcut: surface {} could not be swept", s));
-      return mp.Shape();
+    const TopoDS_Face face = TopoDS::Face(im.face(s).Oriented(TopAbs_FORWARD));
+    TopoDS_Shape swept = guarded("webcut", [&] {
+      std::unique_ptr<BRepPrimAPI_MakeSweep> mk;
+      if (along) mk = std::make_unique<BRepOffsetAPI_MakePipe>(spine, face);
+      else mk = std::make_unique<BRepPrimAPI_MakePrism>(face, sweep);
+      mk->Build();
+      if (!mk->IsDone()) fail(fmt::format("webcut: surface {} could not be swept {}", s, how));
+      return mk->Shape();
     });
-    if (detail::body_measure(prism) < 0) prism.Reverse();
-    if (!(std::abs(detail::body_measure(prism)) > 0))
-      fail(fmt::format("webcut: sweeping surface {} along ({:g}, {:g}, {:g}) gives no volume (the vector lies in the "
-                       "surface)", s, vector.x, vector.y, vector.z));
-    bb.Add(tool, prism);
-  }
-  return detail::split_volumes(
-      m, im, vols, "webcut", [&](int) { return TopoDS_Shape(tool); },
-      [&](const TopoDS_Shape& p) { return -inside_fraction(p, tool); }, o, inside_tool);
-}
-
-std::vector<int> webcut_sweep_along(Model& m, const std::vector<int>& vols, const std::vector<int>& surfaces, int curve,
-                                    const WebcutOptions& o) {
-  Model::Impl& im = m.impl();
-  if (surfaces.empty()) fail("webcut: no surface to sweep");
-  for (int s : surfaces)
-    if (!m.exists(EntityType::Surface, s)) no_such(EntityType::Surface, s);
-  if (!m.exists(EntityType::Curve, curve)) fail(fmt::format("webcut: path curve {} does not exist", curve));
-  const TopoDS_Wire spine = guarded("webcut", [&] {
-    const TopoDS_Edge e = TopoDS::Edge(BRepBuilderAPI_Copy(im.edge(curve), Standard_True, Standard_False).Shape());
-    return BRepBuilderAPI_MakeWire(e).Wire();
-  });
-  BRep_Builder bb;
-  TopoDS_Compound tool;
-  bb.MakeCompound(tool);
-  for (int s : surfaces) {
-    TopoDS_Shape pipe = guarded("webcut", [&] {
-      BRepOffsetAPI_MakePipe mp(spine, TopoDS::Face(im.face(s).Oriented(TopAbs_FORWARD)));
-      mp.Build();
-      if (!mp.IsDone()) fail(fmt::format("webcut: surface {} could not be swept along curve {}", s, curve));
-      return mp.Shape();
-    });
-    if (detail::body_measure(pipe) < 0) pipe.Reverse();
-    if (!(std::abs(detail::body_measure(pipe)) > 0))
-      fail(fmt::format("webcut: sweeping surface {} along curve {} gives no volume (the curve lies in the surface)", s,
-                       curve));
-    bb.Add(tool, pipe);
+    if (detail::body_measure(swept) < 0) swept.Reverse();
+    if (!(std::abs(detail::body_measure(swept)) > 0))
+      fail(fmt::format("webcut: sweeping surface {} {} gives no volume (the {} lies in the surface)", s, how,
+                       along ? "curve" : "vector"));
+    bb.Add(tool, swept);
   }
   return detail::split_volumes(
       m, im, vols, "webcut", [&](int) { return TopoDS_Shape(tool); },

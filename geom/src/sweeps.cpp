@@ -106,10 +106,7 @@ Swept sweep_shape(Model::Impl& m, const TopoDS_Shape& profile, const SweepPath& 
       break;
     }
     case SweepPath::Kind::Curve: {
-      if (!m.curves.has(p.curve)) fail(fmt::format("{}: path curve {} does not exist", cmd, p.curve));
-      TopoDS_Edge e = TopoDS::Edge(BRepBuilderAPI_Copy(m.edge(p.curve), Standard_True, Standard_False).Shape());
-      TopoDS_Wire spine = BRepBuilderAPI_MakeWire(e).Wire();
-      auto pp = std::make_unique<BRepOffsetAPI_MakePipe>(spine, profile);
+      auto pp = std::make_unique<BRepOffsetAPI_MakePipe>(detail::path_spine(m, p.curve, cmd), profile);
       pp->Build();
       if (pp->IsDone()) last = pp->LastShape();
       mk = std::move(pp);
@@ -152,6 +149,12 @@ Swept sweep_shape(Model::Impl& m, const TopoDS_Shape& profile, const SweepPath& 
 using detail::guarded;
 
 }  // namespace
+
+TopoDS_Wire detail::path_spine(const Model::Impl& m, int curve, const std::string& cmd) {
+  if (!m.curves.has(curve)) fail(fmt::format("{}: path curve {} does not exist", cmd, curve));
+  const TopoDS_Edge e = TopoDS::Edge(BRepBuilderAPI_Copy(m.edge(curve), Standard_True, Standard_False).Shape());
+  return BRepBuilderAPI_MakeWire(e).Wire();
+}
 
 std::vector<int> sweep_surfaces(Model& m, const std::vector<int>& surfaces, const SweepPath& path) {
   Model::Impl& im = m.impl();

@@ -41,7 +41,7 @@ std::vector<int> vertex_ids(Session& s, Args& a) {
 }
 
 /// The path of `sweep surface|curve <ids> ...`.
-geom::SweepPath sweep_path(Session& s, Args& a, const std::string& cmd) {
+geom::SweepPath sweep_path(Args& a, const std::string& cmd) {
   geom::SweepPath p;
   bool have = false;
   bool flip = false;
@@ -60,9 +60,7 @@ geom::SweepPath sweep_path(Session& s, Args& a, const std::string& cmd) {
     } else if (k == 4) {
       a.expect("curve");
       p.kind = geom::SweepPath::Kind::Curve;
-      p.curve = a.integer("path curve id");
-      if (!s.model.exists(EntityType::Curve, p.curve))
-        throw JournalError(fmt::format("{}: path curve {} does not exist", cmd, p.curve));
+      p.curve = a.integer("path curve id");  // geom says when it does not exist
       have = true;
     } else if (k == 5) {
       p.kind = geom::SweepPath::Kind::Axis;
@@ -361,7 +359,7 @@ void register_construct_commands(std::vector<CommandDef>& t) {
                "surface's body becomes the volume (ids kept); a surface of a solid is copied into a new body.",
                [](Session& s, Args& a, const EntityList* e) {
                  const std::string cmd = fmt::format("sweep {}", entity_name(e->type));
-                 geom::SweepPath p = sweep_path(s, a, cmd);
+                 geom::SweepPath p = sweep_path(a, cmd);
                  if (e->type == EntityType::Surface) {
                    require_unmeshed_surfaces(s, e->ids, cmd);
                    auto v = geom::sweep_surfaces(s.model, e->ids, p);

@@ -34,8 +34,7 @@ struct WebcutSpec {
   Vec3 axis{0, 0, 1}, center;
   std::vector<int> tools;  ///< tool volumes, or sheet surfaces
   bool extended = false;
-  std::optional<double> distance;  ///< sweep distance (none: through_all)
-  int curve = 0;                   ///< sweep along this curve (0: along `axis`)
+  geom::SweepPath sweep;  ///< the sweep's path (a vector, distance none: through_all; or a curve)
 };
 
 Vec3 axis_spec(Args& a, const std::string& cmd) {
@@ -106,18 +105,17 @@ WebcutSpec webcut_spec(Session& s, Args& a, const std::string& cmd) {
     int f = a.choose({"vector", "along", "direction"});
     if (f == 1) {
       a.expect("curve");
-      w.curve = a.integer("path curve id");
-      if (!s.model.exists(EntityType::Curve, w.curve))
-        throw JournalError(fmt::format("{}: path curve {} does not exist", cmd, w.curve));
+      w.sweep.kind = geom::SweepPath::Kind::Curve;
+      w.sweep.curve = a.integer("path curve id");  // geom says when it does not exist
       return w;
     }
     if (f < 0) a.unexpected("vector <x> <y> <z> or along curve <id>");
-    w.axis = three_numbers(a, "sweep vector");
-    if (norm(w.axis) == 0) throw JournalError(fmt::format("{}: the sweep vector is zero", cmd));
+    w.sweep.vector = three_numbers(a, "sweep vector");
+    if (norm(w.sweep.vector) == 0) throw JournalError(fmt::format("{}: the sweep vector is zero", cmd));
     while (!a.done()) {
       int o = a.choose({"distance", "through_all", "stop", "up_to_next"});
-      if (o == 0) w.distance = a.number("sweep distance");
-      else if (o == 1) w.distance.reset();
+      if (o == 0) w.sweep.distance = a.number("sweep distance");
+      else if (o == 1) w.sweep.distance.reset();
       else if (o >= 2)
         throw JournalError(fmt::format("{}: '{}' is not supported; use 'distance <d>' or 'through_all'", cmd,
                                        o == 2 ? "stop surface" : "up_to_next"));
@@ -272,8 +270,7 @@ void register_cut_commands(std::vector<CommandDef>& t) {
                    case WebcutSpec::Kind::Tool: out = geom::webcut_tool(s.model, vols, w.tools, o); break;
                    case WebcutSpec::Kind::Sheet: out = geom::webcut_sheet(s.model, vols, w.tools, w.extended, o); break;
                    case WebcutSpec::Kind::Sweep:
-                     out = w.curve ? geom::webcut_sweep_along(s.model, vols, w.tools, w.curve, o)
-                                   : geom::webcut_sweep(s.model, vols, w.tools, w.axis, w.distance, o);
+                     out = geom::webcut_sweep(s.model, vols, w.tools, w.sweep, o);
                      break;
                  }
                  log::info("geom", "Webcut result volume{}: {}", out.size() == 1 ? "" : "s", id_list(out));

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "hexloom/core/vec3.hpp"
+#include "hexloom/geom/construct.hpp"
 #include "hexloom/geom/model.hpp"
 #include "hexloom/geom/options.hpp"
 
@@ -38,17 +39,14 @@ std::vector<int> webcut_sphere(Model& m, const std::vector<int>& volumes, double
 std::vector<int> webcut_tool(Model& m, const std::vector<int>& volumes, const std::vector<int>& tool_volumes,
                              const WebcutOptions& options = {});
 
-/// `webcut volume <ids> sweep surface <ids> vector <x> <y> <z> [distance <d>] [through_all]`: split by the solid that
-/// the surfaces sweep along the vector, over the distance or (through_all, the default) through everything cut. Per
-/// volume the piece outside the swept solid keeps the id; the pieces inside get new ids. The surfaces stay.
+/// `webcut volume <ids> sweep surface <ids> {vector <x> <y> <z> [distance <d>] [through_all] | along curve <id>}`:
+/// split by the solid that the surfaces sweep along the path. A vector path (SweepPath::Kind::Vector) goes over its
+/// distance or, without one (through_all, the default), through everything cut; a curve path (Kind::Curve) is a
+/// pipe along the whole curve (the surfaces should sit at the curve's start, as for `sweep surface ... along
+/// curve`). Other path kinds are refused. Per volume the piece outside the swept solid keeps the id (R10); the
+/// pieces inside get new ids. The surfaces and the curve stay.
 std::vector<int> webcut_sweep(Model& m, const std::vector<int>& volumes, const std::vector<int>& surfaces,
-                              const Vec3& vector, std::optional<double> distance, const WebcutOptions& options = {});
-
-/// `webcut volume <ids> sweep surface <ids> along curve <id>`: split by the solid that the surfaces sweep along the
-/// curve (a pipe; the surfaces should sit at the curve's start, as for `sweep surface ... along curve`). Per volume
-/// the piece outside the swept solid keeps the id (R10). The surfaces and the curve stay.
-std::vector<int> webcut_sweep_along(Model& m, const std::vector<int>& volumes, const std::vector<int>& surfaces,
-                                    int curve, const WebcutOptions& options = {});
+                              const SweepPath& path, const WebcutOptions& options = {});
 
 /// `webcut volume <ids> with sheet {body|surface} <ids>`: split by the surfaces as they are (the sheets stay; a
 /// sheet that does not cut a volume through leaves it unchanged). Per volume the piece on the positive side of the
