@@ -145,15 +145,26 @@ std::vector<int> Model::webcut_cylinder(const std::vector<int>& vin, double r, c
   if (!(r > 0)) throw GeometryError(fmt::format("webcut: cylinder radius {} must be positive", r));
   const Vec3 a = normalized(axis);
   if (!(norm(a) > 0)) throw GeometryError("webcut: the cylinder axis is zero");
-  auto tool = [&](int v) {
-    BBox b = bbox(EntityType::Volume, v);
-    double L = b.diagonal() + norm(b.center() - center) + 1.0;
-    gp_Ax2 ax(to_pnt(center - a * L), gp_Dir(a.x, a.y, a.z));
-    TopoDS_Shape cyl = BRepPrimAPI_MakeCylinder(ax, r, 2 * L).Shape();
-    for (TopExp_Explorer ex(cyl, TopAbs_FACE); ex.More(); ex.Next())
-      if (BRepAdaptor_Surface(TopoDS::Face(ex.Current())).GetType() == GeomAbs_Cylinder) return ex.Current();
-    throw GeometryError("webcut: could not build the cylinder tool");
-  };
+  // one cylinder for the whole call, long enough to pass through every volume cut: its side is the tool, the solid
+  // tells the inside pieces
+  impl_->check_volumes(vin, "webcut");
+  BBox all;
+  for (int v : vin) {
+    const BBox b = bbox(EntityType::Volume, v);
+    all.add(b.lo);
+    all.add(b.hi);
+  }
+  const double L = all.diagonal() + norm(all.center() - center) + 1.0;
+  TopoDS_Shape solid, side;
+  try {
+    solid = BRepPrimAPI_MakeCylinder(gp_Ax2(to_pnt(center - a * L), gp_Dir(a.x, a.y, a.z)), r, 2 * L).Shape();
+  } catch (const Standard_Failure& e) {
+    throw GeometryError(fmt::format("webcut: {}", e.GetMessageString()));
+  }
+  for (TopExp_Explorer ex(solid, TopAbs_FACE); ex.More() && side.IsNull(); ex.Next())
+    if (BRepAdaptor_Surface(TopoDS::Face(ex.Current())).GetType() == GeomAbs_Cylinder) side = ex.Current();
+  if (side.IsNull()) throw GeometryError("webcut: could not build the cylinder tool");
+  auto tool = [&](int) { return side; };
   // R10: result 1 is body - cylinder (outside), result 2 body ^ cylinder (inside: the new volume); the score is the
   // largest radial extent of the piece's bounding box, negative inside (outside first, then the inside pieces)
   auto score = [&](const TopoDS_Shape& p) {
@@ -164,8 +175,6 @@ std::vector<int> Model::webcut_cylinder(const std::vector<int>& vin, double r, c
       Vec3 d = q - center;
       best = std::max(best, norm(d - a * dot(d, a)));
     }
-    const double L = b.diagonal() + norm(b.center() - center) + 1.0;
-    const TopoDS_Shape solid = BRepPrimAPI_MakeCylinder(gp_Ax2(to_pnt(center - a * L), gp_Dir(a.x, a.y, a.z)), r, 2 * L).Shape();
     return detail::inside_fraction(p, solid) > 0.5 ? -best : best;
   };
   return split_volumes(*this, *impl_, vin, "webcut", tool, score, o, detail::negative_side);
