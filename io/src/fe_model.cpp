@@ -420,9 +420,20 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
   }
 
   // ---- side sets ----
-  // every written quad/shell edge: (element, side); QUAD sides 1-4 are the edges, SHELL sides 3-6
-  std::unordered_map<std::uint64_t, std::vector<std::pair<std::int64_t, std::int64_t>>> edge_sides;
-  bool edge_sides_built = false;
+  // every written quad/shell edge: (element, side); QUAD sides 1-4 are the edges, SHELL sides 3-6 (the map is built
+  // when a side set first asks for an edge: of a curve, or given one by one)
+  using Sides = std::vector<std::pair<std::int64_t, std::int64_t>>;
+  std::optional<std::unordered_map<std::uint64_t, Sides>> edge_sides;
+  auto sides_of_edge = [&](NodeId a, NodeId b) -> const Sides* {
+    if (!edge_sides) {
+      edge_sides.emplace();
+      for (const FaceElem& fe2 : face_elems)
+        for (int e = 0; e < 4; ++e)
+          (*edge_sides)[edge_key(fe2.nodes[e], fe2.nodes[(e + 1) % 4])].push_back({fe2.elem, e + (fe2.shell ? 3 : 1)});
+    }
+    auto it = edge_sides->find(edge_key(a, b));
+    return it == edge_sides->end() ? nullptr : &it->second;
+  };
   auto hex_has_edge = [&](NodeId a, NodeId b) {
     for (auto& [v, first] : volume_first_elem)
       for (const Hex& h : mesh.volume_hexes.count(v) ? mesh.volume_hexes.at(v) : std::vector<Hex>{})
@@ -462,16 +473,10 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
       if (g.dim == 1) {
         auto it = mesh.curve_nodes.find(g.id);
         if (it == mesh.curve_nodes.end()) throw ExodusError(fmt::format("sideset {}: curve {} is not meshed", id, g.id));
-        if (!edge_sides_built) {
-          for (const FaceElem& fe2 : face_elems)
-            for (int e = 0; e < 4; ++e)
-              edge_sides[edge_key(fe2.nodes[e], fe2.nodes[(e + 1) % 4])].push_back({fe2.elem, e + (fe2.shell ? 3 : 1)});
-          edge_sides_built = true;
-        }
         const auto& cn = it->second;
         for (std::size_t i = 0; i + 1 < cn.size(); ++i) {
-          auto e = edge_sides.find(edge_key(cn[i], cn[i + 1]));
-          if (e == edge_sides.end()) {
+          const Sides* e = sides_of_edge(cn[i], cn[i + 1]);
+          if (!e) {
             if (hex_has_edge(cn[i], cn[i + 1]))
               throw ExodusError(fmt::format(
                   "sideset {}: curve {} is next to hexes only: edges of hex faces are not side sets in 3-D (put the "
@@ -480,7 +485,7 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
             throw ExodusError(fmt::format("sideset {}: curve {} has no adjacent element in an exported surface block",
                                           id, g.id));
           }
-          for (auto [elem, side] : e->second) {
+          for (auto [elem, side] : *e) {
             ss.elems.push_back(elem);
             ss.sides.push_back(side);
           }
@@ -576,18 +581,12 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
       ss.sides.push_back(side);
     }
     for (const auto& [a, b] : s.edges) {  // edges given one by one (a member curve of a composite)
-      if (!edge_sides_built) {
-        for (const FaceElem& fe2 : face_elems)
-          for (int e = 0; e < 4; ++e)
-            edge_sides[edge_key(fe2.nodes[e], fe2.nodes[(e + 1) % 4])].push_back({fe2.elem, e + (fe2.shell ? 3 : 1)});
-        edge_sides_built = true;
-      }
-      auto e = edge_sides.find(edge_key(a, b));
-      if (e == edge_sides.end())
+      const Sides* e = sides_of_edge(a, b);
+      if (!e)
         throw ExodusError(fmt::format("sideset {}: the edge with nodes {} {} has no adjacent element in an exported "
                                       "surface block",
                                       id, a.v + 1, b.v + 1));
-      for (auto [elem, side] : e->second) {
+      for (auto [elem, side] : *e) {
         ss.elems.push_back(elem);
         ss.sides.push_back(side);
       }
