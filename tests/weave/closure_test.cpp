@@ -106,6 +106,57 @@ TEST(CavityFill, AcceptanceTestCanRejectEveryFill) {
   EXPECT_NE(f.reason.find("rejected"), std::string::npos);
 }
 
+TEST(CavityFill, ASearchWithoutProgressStopsBeforeItsBudget) {
+  // Every fill is rejected, so the search of the pillowed-patch cube (144 quads) reaches cubes, its smallest
+  // surfaces, after 16 surfaces and then finds nothing smaller: it stops 64 surfaces later (max(64, 16)). Without
+  // the rule it goes on, rejecting fills, until its budget (500 * 40 / 144 = 138 surfaces) runs out.
+  QuadMesh s = ww::pillowed_patch_cube_surface(4, 2);
+  ww::CavityFillOptions o;
+  o.budget = 500;
+  o.pillow_fallback = false;
+  auto reject_all = [](const std::vector<ww::CavityHex>&) { return false; };
+  ww::CavityFill stopped = ww::fill_cavity(quads_of(s), static_cast<std::uint32_t>(s.num_nodes()), o, reject_all);
+  o.stop_without_progress = false;
+  ww::CavityFill full = ww::fill_cavity(quads_of(s), static_cast<std::uint32_t>(s.num_nodes()), o, reject_all);
+  EXPECT_FALSE(stopped.closed);
+  EXPECT_FALSE(stopped.budget_exhausted);
+  EXPECT_NE(stopped.reason.find("no progress: the smallest surface (6 quads) was reached after 16 surfaces and the "
+                                "next 64 brought nothing smaller"),
+            std::string::npos)
+      << stopped.reason;
+  EXPECT_EQ(stopped.surfaces_examined, 81u);
+  EXPECT_FALSE(full.closed);
+  EXPECT_TRUE(full.budget_exhausted);
+  EXPECT_NE(full.reason.find("search budget of 138 surfaces exhausted"), std::string::npos) << full.reason;
+  EXPECT_EQ(full.surfaces_examined, 139u);
+}
+
+TEST(CavityFill, ChecksNearTheStepAgreeWithChecksOfTheWholeComplex) {
+  // The search checks each child's complex only near what its step changed; with verify_local_checks it also
+  // checks the whole complex. On fills of bricks, an L block, a cylinder and a prism, and on the long search of
+  // the pillowed-patch cube with every fill rejected (556 surfaces: contractions, flips, glued hexes, seams),
+  // the two must agree on every child, and the fills close as before.
+  for (const QuadMesh& s : {ww::brick_surface(2, 2, 2), ww::brick_surface(3, 5, 7), ww::l_block_surface(2, 3),
+                            ww::cylinder_surface(3, 4), ww::prism_surface(5, 3)}) {
+    ww::CavityFillOptions o;
+    o.verify_local_checks = true;
+    ww::CavityFill f = ww::fill_cavity(quads_of(s), static_cast<std::uint32_t>(s.num_nodes()), o);
+    ASSERT_TRUE(f.closed) << s.num_quads() << " quads: " << f.reason;
+    EXPECT_EQ(f.check_mismatches, 0u) << s.num_quads() << " quads";
+    EXPECT_TRUE(check_valid(mesh_of(s, f), &s).empty());
+  }
+  QuadMesh s = ww::pillowed_patch_cube_surface(4, 2);
+  ww::CavityFillOptions o;
+  o.budget = 2000;  // 2000 * 40 / 144 = 555 surfaces
+  o.verify_local_checks = true;
+  o.stop_without_progress = false;
+  o.pillow_fallback = false;
+  ww::CavityFill f = ww::fill_cavity(quads_of(s), static_cast<std::uint32_t>(s.num_nodes()), o,
+                                     [](const std::vector<ww::CavityHex>&) { return false; });
+  EXPECT_EQ(f.surfaces_examined, 556u);
+  EXPECT_EQ(f.check_mismatches, 0u);
+}
+
 TEST(WeaveClosure, AStoppedWeaveIsClosedConstructively) {
   // stop the moves early (max_moves): the front left is an even quad sphere with simple loops, which the
   // closure fills; the result is a valid hex mesh of the whole brick
@@ -133,6 +184,31 @@ TEST(WeaveClosure, AStoppedWeaveIsClosedConstructively) {
   EXPECT_EQ(hexloom::weave_test::faces_sharing_two_edges(r.hexes), 0u);
   EXPECT_EQ(r.stc.whiskers.size(), 0u);
   EXPECT_EQ(r.stats.sheets, r.stc.sheets.size());
+}
+
+TEST(WeaveClosure, EarlierFrontsTooLargeToCloseAreNotWovenAgain) {
+  // The 4x4x4 brick stopped at 20 moves leaves a 90-face front. With the closure limited to 80-quad cavities that
+  // front is not attempted, and the earlier fronts the closure would weave again (after 10, 5, 2 and 1 moves, and
+  // the bare surface of 96 quads) are all larger than 90: none is woven again, all five are skipped. With the
+  // default limit the first front closes and no earlier one is needed.
+  log::set_level(log::Level::Error);
+  QuadMesh s = ww::brick_surface(4, 4, 4);
+  ww::WeaveOptions stop;
+  stop.max_moves = 20;
+  stop.closure_max_cavity = 80;
+  ww::WeaveResult r = ww::weave(s, stop);
+  stop.closure_max_cavity = ww::WeaveOptions{}.closure_max_cavity;
+  ww::WeaveResult closed = ww::weave(s, stop);
+  log::set_level(log::Level::Info);
+  EXPECT_FALSE(r.complete);
+  EXPECT_EQ(r.front_faces, 90u);
+  EXPECT_EQ(r.stats.closure_retries, 0u);
+  EXPECT_EQ(r.stats.closure_retries_skipped, 5u);
+  EXPECT_NE(ww::to_string(r.stats).find("closure retries skipped 5\n"), std::string::npos);
+  EXPECT_TRUE(check_valid(r.hexes).empty());
+  ASSERT_TRUE(closed.complete) << closed.report;
+  EXPECT_EQ(closed.stats.closure_retries + closed.stats.closure_retries_skipped, 0u);
+  EXPECT_TRUE(check_valid(closed.hexes, &s).empty());
 }
 
 TEST(WeaveClosure, IrregularCubeStallReportsWhyTheClosureFailed) {

@@ -8,6 +8,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "hexloom/core/phases.hpp"
 #include "hexloom/core/timer.hpp"
 #include "hexloom/mesh/numbering.hpp"
 #include "keys.hpp"
@@ -423,6 +424,99 @@ std::vector<CavityHex> path_hexes(const std::vector<State>& states, int si, cons
   return out;
 }
 
+/// The hexes of the path to one state (seams applied) with a node -> hex index and the state's quads, so that the
+/// complex of each child can be checked near what the child's step changes instead of as a whole.
+///
+/// Why that is enough: the parent's complex passed complex_ok. A child changes it only where its step acts: the
+/// parent quads it drops, the quads it adds, the hexes it adds and, for a seam, the hexes holding the two nodes it
+/// identifies. Every violation the child can have that its parent had not (a face used three times, two hexes
+/// sharing two faces, two hexes meeting improperly, two faces sharing two edges) pairs such a changed element
+/// with one that shares a node of it in the set A of the changed elements' nodes (after the identification). So
+/// the check of the hexes touching A, the root quads touching A and the child's quads finds exactly the new
+/// violations; a check of a subset never finds one that is not there.
+struct PathIndex {
+  std::vector<CavityHex> hexes;            ///< the path's hexes, seams applied
+  std::vector<std::pair<U, U>> by_node;    ///< (node, hex) sorted
+  std::vector<CavityQuad> quads;           ///< the state's surface, sorted
+  std::vector<U> mark;                     ///< scratch: hex stamps
+  U stamp = 0;
+
+  void reset(std::vector<CavityHex> path, const std::vector<CavityQuad>& S) {
+    hexes = std::move(path);
+    by_node.clear();
+    by_node.reserve(hexes.size() * 8);
+    for (U h = 0; h < hexes.size(); ++h)
+      for (U v : hexes[h]) by_node.push_back({v, h});
+    std::sort(by_node.begin(), by_node.end());
+    quads = S;
+    std::sort(quads.begin(), quads.end());
+    mark.assign(hexes.size(), 0);
+    stamp = 0;
+  }
+
+  /// complex_ok of the child reached from this state by `step` with surface `child`, checked near the change.
+  bool child_ok(const std::vector<CavityQuad>& child, const Step& step, const std::vector<CavityQuad>& root,
+                const std::vector<std::uint32_t>& outside) {
+    std::vector<CavityQuad> cq = child;
+    std::sort(cq.begin(), cq.end());
+    std::vector<U> A;
+    {
+      // quads in one of the two surfaces only
+      std::size_t i = 0, j = 0;
+      auto take = [&](const CavityQuad& q) { A.insert(A.end(), q.begin(), q.end()); };
+      while (i < quads.size() || j < cq.size()) {
+        if (j == cq.size() || (i < quads.size() && quads[i] < cq[j])) take(quads[i++]);
+        else if (i == quads.size() || cq[j] < quads[i]) take(cq[j++]);
+        else ++i, ++j;
+      }
+    }
+    for (const CavityHex& h : step.hexes) A.insert(A.end(), h.begin(), h.end());
+    for (const auto& [gone, kept] : step.merge) {
+      A.push_back(gone);
+      A.push_back(kept);
+    }
+    std::sort(A.begin(), A.end());
+    A.erase(std::unique(A.begin(), A.end()), A.end());
+    auto resolve = [&](U v) {
+      for (bool changed = true; changed;) {
+        changed = false;
+        for (const auto& [gone, kept] : step.merge)
+          if (v == gone) v = kept, changed = true;
+      }
+      return v;
+    };
+    if (++stamp == 0) {
+      std::fill(mark.begin(), mark.end(), 0);
+      stamp = 1;
+    }
+    std::vector<CavityHex> local;
+    for (U v : A) {
+      auto it = std::lower_bound(by_node.begin(), by_node.end(), std::pair<U, U>{v, 0});
+      for (; it != by_node.end() && it->first == v; ++it) {
+        if (mark[it->second] == stamp) continue;
+        mark[it->second] = stamp;
+        CavityHex h = hexes[it->second];
+        for (U& x : h) x = resolve(x);
+        local.push_back(h);
+      }
+    }
+    for (CavityHex h : step.hexes) {
+      for (U& x : h) x = resolve(x);
+      local.push_back(h);
+    }
+    std::vector<CavityQuad> lroot;
+    std::vector<std::uint32_t> lout;
+    for (std::size_t i = 0; i < root.size(); ++i) {
+      bool touches = false;
+      for (U v : root[i]) touches = touches || std::binary_search(A.begin(), A.end(), v);
+      if (!touches) continue;
+      lroot.push_back(root[i]);
+      lout.push_back(i < outside.size() ? outside[i] : kNo);
+    }
+    return complex_ok(local, child, lroot, lout);
+  }
+};
+
 /// Hex glued inside the cavity onto the three faces at valence-3 node v (a flip): the child surface has the
 /// hex's other three faces (validated by the caller). False if the three faces do not form a hex corner.
 bool corner_glue(const std::vector<CavityQuad>& S, U v, U vnew, std::vector<CavityQuad>& child, CavityHex& hex) {
@@ -555,6 +649,7 @@ struct Search {
   std::size_t rejected = 0;  ///< complete fills refused by the acceptance test
   std::string last_reason;
   bool budget_hit = false;  ///< stopped at opts.budget or opts.max_seconds
+  std::size_t mismatches = 0;  ///< CavityFillOptions::verify_local_checks
   Timer clock{};
 
   /// Best-first search from S0 down to a cube; returns the state index of a cube accepted by `done`, or -1.
@@ -567,6 +662,7 @@ struct Search {
     seen.insert(surface_hash(S0, fixed_below));
     heap.push_back({{S0.size(), 0}, 0});
     std::size_t order = 0;
+    PathIndex index;  // the hexes of the state being expanded
     // A child surface that is valid goes on the heap unless an isomorphic one was seen (cubes always: they are other
     // fills). @return whether the child is a valid surface.
     auto offer = [&](State&& st) {
@@ -578,7 +674,10 @@ struct Search {
       Adjacency a(st.S);
       if (!surface_problem(st.S, a).empty()) return false;
       if (again) return true;
-      if (!complex_ok(path_hexes(states, st.parent, &st.step), st.S, S0, outside)) return false;
+      const bool ok = index.child_ok(st.S, st.step, S0, outside);
+      if (opts.verify_local_checks && ok != complex_ok(path_hexes(states, st.parent, &st.step), st.S, S0, outside))
+        ++mismatches;
+      if (!ok) return false;
       seen.insert(h);
       const std::size_t key = st.S.size() + 4 * self_crossings(st.S, a);
       states.push_back(std::move(st));
@@ -586,15 +685,33 @@ struct Search {
       std::push_heap(heap.begin(), heap.end(), cmp);
       return true;
     };
+    // progress: the smallest key popped so far and when it was reached (CavityFillOptions::stop_without_progress)
+    std::size_t best_key = ~std::size_t{0}, best_at = 0, best_quads = 0;
+    phases::Progress progress("weave/closure");
     while (!heap.empty()) {
       std::pop_heap(heap.begin(), heap.end(), cmp);
       const int si = heap.back().second;
+      const std::size_t key = heap.back().first.first;
       heap.pop_back();
       if (++examined > opts.budget) {
         last_reason = fmt::format("search budget of {} surfaces exhausted", opts.budget);
         budget_hit = true;
         return -1;
       }
+      if (key < best_key) {
+        best_key = key;
+        best_at = examined;
+        best_quads = states[si].S.size();
+      } else if (opts.stop_without_progress && !opts.self_crossing &&
+                 examined - best_at > std::max<std::size_t>(64, best_at)) {
+        last_reason = fmt::format("no progress: the smallest surface ({} quads) was reached after {} surfaces and "
+                                  "the next {} brought nothing smaller",
+                                  best_quads, best_at, examined - best_at - 1);
+        return -1;
+      }
+      if ((examined & 15) == 0 && progress.due())
+        progress.say(fmt::format("cavity of {} quads: {} surfaces examined (budget {}), smallest {} quads", S0.size(),
+                                 examined, opts.budget, best_quads));
       if (opts.max_seconds > 0 && (examined & 15) == 0 && clock.seconds() >= opts.max_seconds) {
         last_reason = fmt::format("search time budget of {:.2f} s ran out after {} surfaces", opts.max_seconds, examined);
         budget_hit = true;
@@ -607,6 +724,7 @@ struct Search {
       }
       const std::vector<CavityQuad> S = states[si].S;  // copy: states may reallocate
       const int depth = states[si].depth;
+      index.reset(path_hexes(states, si, nullptr), S);
       Adjacency adj(S);
       std::vector<LoopCut> loops = simple_even_loops(S, adj);
       std::size_t contractions = 0;
@@ -765,6 +883,7 @@ CavityFill search_fill(const std::vector<CavityQuad>& quads, U first_new_node, c
   });
   out.surfaces_examined = s.examined;
   out.budget_exhausted = s.budget_hit;
+  out.check_mismatches = s.mismatches;
   out.closed = leaf >= 0;
   if (out.closed) {
     out.hexes = std::move(hexes);
@@ -842,7 +961,8 @@ CavityFill fill_cavity(const std::vector<CavityQuad>& quads, std::uint32_t first
     };
   CavityFill in = search_fill(inner, inner_first, scaled, inner_accept, {});
   in.surfaces_examined += out.surfaces_examined;
-  in.budget_exhausted = in.budget_exhausted || out.budget_exhausted;
+  in.check_mismatches += out.check_mismatches;
+  // (the direct search's budget is the short one chosen above: the pillowed search's end says why the fill failed)
   if (!in.closed) {
     in.reason = fmt::format("{}; after pillowing the cavity: {}", out.reason, in.reason);
     return in;

@@ -89,6 +89,7 @@ WeaveResult weave(const QuadMesh& surface, const WeaveOptions& opts) {
     wp->run();
   }
   detail::FrontClosure fc;
+  std::size_t retries = 0, retries_skipped = 0;  // earlier fronts woven again for the closure, or skipped
   std::size_t closure_budget_hits = 0;  // cavities whose closure search ran out of surfaces or seconds
   bool closure_out_of_time = false;     // the time budget ran out during the closure or its retries
   if (!wp->complete() && opts.constructive_closure) {
@@ -109,6 +110,8 @@ WeaveResult weave(const QuadMesh& surface, const WeaveOptions& opts) {
     std::vector<CavityQuad> sq;
     for (const Quad& q : surface.quads()) sq.push_back({q[0].v, q[1].v, q[2].v, q[3].v});
     const bool retry = loop_self_crossings(sq) == 0;
+    std::vector<std::size_t> first_front_at(moves + 1);
+    for (std::size_t m = 0; m <= moves; ++m) first_front_at[m] = wp->front_faces_first_at(m);
     for (std::size_t div : {2, 4, 8, 16, 0}) {
       if (!retry || fc.closed == fc.cavities) break;
       if (out_of_time()) {
@@ -121,6 +124,16 @@ WeaveResult weave(const QuadMesh& surface, const WeaveOptions& opts) {
         o.max_moves = std::max<std::size_t>(moves / div, 1);
         if (o.max_moves >= moves) continue;
       }
+      // A front with more faces than the closure attempts is not woven again to find that out (one part of it at
+      // least is too large, unless it falls into several parts under the limit, which no measured front did).
+      if (const std::size_t front = div ? first_front_at[o.max_moves] : surface.num_quads();
+          front > opts.closure_max_cavity) {
+        log::debug("weave", "closure after {} of {} moves not tried: that front had {} faces (closure limit {})",
+                   o.max_moves, moves, front, opts.closure_max_cavity);
+        ++retries_skipped;
+        continue;
+      }
+      ++retries;
       auto w2 = std::make_unique<detail::Weaver>(surface, o);
       if (div) w2->run();  // div 0: the bare surface, no move
       detail::FrontClosure fc2 = detail::close_front(w2->front(), opts, remaining());
@@ -189,6 +202,8 @@ WeaveResult weave(const QuadMesh& surface, const WeaveOptions& opts) {
   st.closed_cavities = fc.closed;
   st.closure_hexes = fc.hexes.size();
   st.closure_sheets = fc.sheets;
+  st.closure_retries = retries;
+  st.closure_retries_skipped = retries_skipped;
   {
     std::vector<std::array<LoopId, 2>> loop_of;
     auto loops = surface_loops(surface, loop_of);
@@ -273,12 +288,12 @@ std::string to_string(const WeaveStats& s) {
       "self-intersecting chords {}\nseams {}\nremoved-hex seams {}\nknives {}\nmoves {}\nseconds {:.3f}\n"
       "crossings {}\nblind-chord hexes {}\nsheet merges {}\ngeometric sheet merges {}\nrejected moves {}\nknives prevented {}\n"
       "closure searches {}\nrule 1 relaxed {}\ninitial sheets {}\nself-intersecting loops {}\n"
-      "closed cavities {}\nclosure hexes {}\nclosure sheets {}\n",
+      "closed cavities {}\nclosure hexes {}\nclosure sheets {}\nclosure retries {}\nclosure retries skipped {}\n",
       s.hexes, s.sheets, s.merged_sheets, s.self_intersecting_sheets, s.chords, s.blind_chords,
       s.self_intersecting_chords, s.seams, s.removed_hex_seams, s.knives, s.moves, s.seconds, s.crossings,
       s.blind_chord_hexes, s.sheet_merges, s.geometric_sheet_merges, s.rejected_moves, s.knives_prevented, s.closure_searches,
       s.rule1_relaxed_seeds, s.initial_sheets, s.self_intersecting_loops, s.closed_cavities, s.closure_hexes,
-      s.closure_sheets);
+      s.closure_sheets, s.closure_retries, s.closure_retries_skipped);
 }
 
 std::vector<std::array<std::uint32_t, 8>> connectivity_signature(const HexMesh& m) {

@@ -54,6 +54,7 @@ Weaver::Weaver(const QuadMesh& surface, const WeaveOptions& opts) : surface_(sur
     for (U v : r.n) F.nodes[v].faces.push_back(static_cast<U>(q.idx()));
   }
   F.front_faces = surface.num_quads();
+  first_front_at_.push_back(static_cast<U>(F.front_faces));
   if (opts.max_moves) {
     max_moves_ = opts.max_moves;
     max_moves_given_ = true;
@@ -645,6 +646,7 @@ void Weaver::finish_move() {
   touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
   front_.commit();
   ++moves_;
+  if (first_front_at_.size() == moves_) first_front_at_.push_back(static_cast<U>(front_.front_faces));
   for (U v : touched)
     if (front_.nodes[v].alive) enqueue(v);
 }

@@ -33,6 +33,12 @@ class Weaver {
   [[nodiscard]] std::size_t max_moves() const { return max_moves_; }
   [[nodiscard]] bool out_of_time() const { return out_of_time_; }
   [[nodiscard]] std::size_t closure_budget_hits() const { return closure_budget_hits_; }
+  /// Faces on the front when the move count first reached `m` (the initial front for 0; 0 past the last move).
+  /// A weave with the same options stopped at m moves has that front unless a lookahead running over m was rolled
+  /// back; the closure's retries use it to skip fronts too large to close.
+  [[nodiscard]] std::size_t front_faces_first_at(std::size_t m) const {
+    return m < first_front_at_.size() ? first_front_at_[m] : 0;
+  }
   /// Human-readable description of the unwoven front.
   [[nodiscard]] std::string stall_report() const;
 
@@ -107,6 +113,7 @@ class Weaver {
   bool max_moves_given_ = false;  ///< WeaveOptions::max_moves set (else the runaway guard from the volume)
   Timer clock_;                   ///< since the start, for the time budget
   phases::Progress progress_{"weave"};
+  std::vector<U> first_front_at_;  ///< front_faces_first_at()
   bool out_of_time_ = false;      ///< WeaveOptions::max_seconds ran out: no more moves
   std::size_t closure_budget_hits_ = 0;
   /// Whether the time budget has run out (reads the clock; sets out_of_time_), and the progress line when due.

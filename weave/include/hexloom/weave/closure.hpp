@@ -38,6 +38,15 @@ struct CavityFillOptions {
   /// cylinder, quarter torus and transition cubes (docs/weave.md), the search found no fill that passes the
   /// checks (the seam fills all had two faces sharing two edges), and each try costs seconds.
   bool self_crossing = false;
+  /// Stop a search that has made no progress: when the smallest surface it has reached (in quads, plus 4 per
+  /// quad crossed twice by one loop) was reached after n surfaces and the next max(64, n) surfaces bring nothing
+  /// smaller, the search ends there (CavityFill::reason says so; not a budget stop). Measured: every fill found
+  /// without the self-crossing search came down to its cube without a plateau; the self-crossing fill of the
+  /// prism (tests) sat 2319 surfaces on one, so the rule does not apply when self_crossing is on.
+  bool stop_without_progress = true;
+  /// For tests: check every child surface's complex as a whole too (the search checks it only near what the step
+  /// changed) and count the disagreements in CavityFill::check_mismatches. Slow.
+  bool verify_local_checks = false;
 };
 
 /// A node created by the fill: a copy of `source` (a node of the cavity surface) pushed inward; `depth` is
@@ -59,6 +68,7 @@ struct CavityFill {
   std::size_t surfaces_examined = 0;
   std::string reason;              ///< why it failed (empty when closed)
   bool budget_exhausted = false;   ///< a search stopped at its budget of surfaces or of seconds
+  std::size_t check_mismatches = 0;  ///< CavityFillOptions::verify_local_checks: local and whole checks disagreed
 };
 
 /// Extra acceptance test of a complete fill (e.g. against the hexes around the cavity); a rejected fill makes

@@ -109,6 +109,9 @@ struct WeaveStats {
   std::size_t closed_cavities = 0;           ///< cavities filled by the constructive closure
   std::size_t closure_hexes = 0;             ///< hexes of those fills
   std::size_t closure_sheets = 0;            ///< sheets inserted by those fills (contracted loops)
+  /// Earlier fronts of the same weave woven again for the closure when it could not close the last one, and those
+  /// not woven again because they had more faces than the closure attempts (closure_max_cavity).
+  std::size_t closure_retries = 0, closure_retries_skipped = 0;
   std::size_t initial_sheets = 0;            ///< loops on the surface
   std::size_t self_intersecting_loops = 0;   ///< loops through some quad twice
 };
