@@ -318,6 +318,146 @@ Outcome solve_once(const IntervalProblem& P) {
   return o;
 }
 
+/// The spread of a solution: sum over the free curves of (n - t)^2 / t^2 (the program minimises sum |n - t| / t).
+double spread_cost(const CurveTarget& t, int n) {
+  const double tgt = std::max(1.0, t.target), d = n - tgt;
+  return d * d / (tgt * tgt);
+}
+
+/// The parity of volume vp's quad count under the counts n (the formulas of IntervalProblem::VolumeParity).
+int volume_parity(const IntervalProblem& P, const IntervalProblem::VolumeParity& vp, const std::map<int, int>& n) {
+  auto sum = [&](const std::vector<int>& cs) {
+    long s = 0;
+    for (int c : cs) s += n.at(c);
+    return s;
+  };
+  auto loop_sum = [&](std::pair<int, int> key) -> long {
+    for (const auto& e : P.even_loops)
+      if (e.surface == key.first && e.loop == key.second) return sum(e.curves);
+    return 0;
+  };
+  long parity = vp.constant;
+  for (const auto& f : vp.mapped) parity += (sum(f.a) % 2) * (sum(f.b) % 2);
+  for (auto key : vp.paved_loops) parity += (loop_sum(key) / 2) % 2;
+  for (auto key : vp.circle_loops) parity += (loop_sum(key) / 2) % 4 == 2 ? 1 : 0;
+  for (const auto& h : vp.holes) parity += h.rings % 2 == 1 ? sum(h.loop) % 2 : 0;
+  for (const auto& f : vp.submapped) {
+    long x = 0, area = 0;  // the cells enclosed in (i, j) space: sum over the j-uses of x dy
+    for (std::size_t k = 0; k < f.curves.size(); ++k) {
+      const int c = n.at(f.curves[k]);
+      switch (f.dirs[k]) {
+        case 0: x += c; break;
+        case 2: x -= c; break;
+        case 1: area += x * c; break;
+        default: area -= x * c; break;
+      }
+    }
+    parity += std::abs(area) % 2;
+  }
+  return static_cast<int>(parity % 2);
+}
+
+/// Spread what the program left piled up. Its cost |n - t| / t is the same for every split of a side's surplus
+/// between curves of equal targets, and GLPK's vertex puts all of it on one curve: the outer side of a filleted L
+/// bracket's mapped face got 8 + 3 + 15 intervals against 12 + 2 + 12 inside, and that leg's quads skewed to min SJ 0.2.
+/// A square term in the program made branch and bound slow (its LP optimum is fractional: the parity trials of an L
+/// bracket ran out of time), so the spread is a local search afterwards: move d = 1 or 2 intervals from one free curve
+/// to another that shares a side of an equality or a loop with it, when every constraint still holds as it did (each
+/// equality's difference the same, each loop's sum the same modulo 2 or 4 and not below its minimum, each volume's quad
+/// count parity the same) and the sum of |n - t| / t does not grow, while the spread goes down.
+void spread_counts(const IntervalProblem& P, std::map<int, int>& n) {
+  // candidate pairs: curves on one side of an equality, or in one loop
+  std::set<std::pair<int, int>> pairs;
+  auto add_group = [&](const std::vector<int>& cs) {
+    for (int a : cs)
+      for (int b : cs)
+        if (a != b && !P.curves.at(a).fixed && !P.curves.at(b).fixed) pairs.insert({a, b});
+  };
+  for (const auto& e : P.equalities) add_group(e.plus), add_group(e.minus);
+  for (const auto& e : P.even_loops) add_group(e.curves);
+  if (pairs.empty()) return;
+  // the constraints each curve is in, so a move is checked against those only
+  std::map<int, std::vector<std::size_t>> in_eq, in_loop, in_vol;
+  for (std::size_t i = 0; i < P.equalities.size(); ++i) {
+    for (int c : P.equalities[i].plus) in_eq[c].push_back(i);
+    for (int c : P.equalities[i].minus) in_eq[c].push_back(i);
+  }
+  for (std::size_t i = 0; i < P.even_loops.size(); ++i)
+    for (int c : P.even_loops[i].curves) in_loop[c].push_back(i);
+  for (std::size_t i = 0; i < P.parities.size(); ++i) {
+    const auto& vp = P.parities[i];
+    std::set<int> cs;
+    for (const auto& f : vp.mapped) cs.insert(f.a.begin(), f.a.end()), cs.insert(f.b.begin(), f.b.end());
+    for (auto key : vp.paved_loops)
+      for (const auto& e : P.even_loops)
+        if (e.surface == key.first && e.loop == key.second) cs.insert(e.curves.begin(), e.curves.end());
+    for (auto key : vp.circle_loops)
+      for (const auto& e : P.even_loops)
+        if (e.surface == key.first && e.loop == key.second) cs.insert(e.curves.begin(), e.curves.end());
+    for (const auto& h : vp.holes) cs.insert(h.loop.begin(), h.loop.end());
+    for (const auto& f : vp.submapped) cs.insert(f.curves.begin(), f.curves.end());
+    for (int c : cs) in_vol[c].push_back(i);
+  }
+  auto eq_value = [&](std::size_t i) {
+    long v = 0;
+    for (int c : P.equalities[i].plus) v += n.at(c);
+    for (int c : P.equalities[i].minus) v -= n.at(c);
+    return v;
+  };
+  auto loop_value = [&](std::size_t i) {
+    long v = 0;
+    for (int c : P.even_loops[i].curves) v += n.at(c);
+    return v;
+  };
+  auto l1 = [&](int c, int k) {
+    const double tgt = std::max(1.0, P.curves.at(c).target);
+    return std::abs(k - tgt) / tgt;
+  };
+  for (int round = 0; round < 1000; ++round) {
+    double best_gain = 1e-12;
+    std::pair<int, int> best{0, 0};
+    int best_d = 0;
+    for (auto [a, b] : pairs)
+      for (int d : {1, 2}) {
+        const CurveTarget &ta = P.curves.at(a), &tb = P.curves.at(b);
+        const int na = n.at(a), nb = n.at(b);
+        if (na - d < std::max({1, ta.min, ta.thin_min})) continue;
+        const double dl1 = l1(a, na - d) + l1(b, nb + d) - l1(a, na) - l1(b, nb);
+        if (dl1 > 1e-12) continue;  // the program's own cost may not grow
+        const double gain = spread_cost(ta, na) + spread_cost(tb, nb) - spread_cost(ta, na - d) - spread_cost(tb, nb + d);
+        if (gain <= best_gain) continue;
+        // every constraint of a or b keeps its value
+        std::vector<long> before_eq, before_loop;
+        std::vector<int> before_vol;
+        std::set<std::size_t> eqs, loops, vols;
+        for (int c : {a, b}) {
+          for (auto i : in_eq[c]) eqs.insert(i);
+          for (auto i : in_loop[c]) loops.insert(i);
+          for (auto i : in_vol[c]) vols.insert(i);
+        }
+        for (auto i : eqs) before_eq.push_back(eq_value(i));
+        for (auto i : loops) before_loop.push_back(loop_value(i));
+        for (auto i : vols) before_vol.push_back(volume_parity(P, P.parities[i], n));
+        n[a] = na - d, n[b] = nb + d;
+        bool same = true;
+        std::size_t k = 0;
+        for (auto i : eqs) same = same && eq_value(i) == before_eq[k++];
+        k = 0;
+        for (auto i : loops) {  // the same residue (even, or a multiple of 4) and still at least its minimum
+          const long now = loop_value(i), was = before_loop[k++];
+          same = same && (now - was) % P.even_loops[i].multiple == 0 && (now >= P.even_loops[i].min_sum || now >= was);
+        }
+        k = 0;
+        for (auto i : vols) same = same && volume_parity(P, P.parities[i], n) == before_vol[k++];
+        n[a] = na, n[b] = nb;
+        if (same) best_gain = gain, best = {a, b}, best_d = d;
+      }
+    if (best_d == 0) return;
+    n[best.first] -= best_d;
+    n[best.second] += best_d;
+  }
+}
+
 }  // namespace
 
 std::map<int, int> solve_intervals(const IntervalProblem& problem) {
@@ -347,6 +487,7 @@ std::map<int, int> solve_intervals(const IntervalProblem& problem) {
     }
   }
   if (o.feasible) {
+    spread_counts(P, o.n);
     if (!o.parity) {
       std::string vols;
       for (const auto& vp : P.parities) vols += (vols.empty() ? "" : ", ") + std::to_string(vp.volume);

@@ -134,6 +134,30 @@ TEST(SurfMeshIntervals, SolverProvesItsOptimumQuicklyOnManyFractionalTargets) {
   for (auto [c, k] : n) EXPECT_LE(std::abs(k - P.curves[c].target), 2.5) << "curve " << c;
 }
 
+// The long sides of a filleted L bracket's face (bench/cad/parts/bracket_fillets.jou at factor 2): mapped, the outer
+// side (leg 15.5, fillet 3.5, leg 15.5 intervals asked) must match the inner one (12, 2.1, 12). With the cost
+// |n - t| / t alone every way of taking the 8 surplus intervals off the outer legs costs the same and GLPK took them
+// all off one leg (15 + 3 + 8): against 12 inside, that leg's mapped quads skewed to min SJ 0.2. The spreading pass
+// after the program moves them: the two outer legs differ by at most one interval.
+TEST(SurfMeshIntervals, SurplusOfAMappedSideIsSpreadOverItsCurves) {
+  IntervalProblem P;
+  P.curves[1] = {1, 15.5, false};
+  P.curves[2] = {2, 3.5, false};
+  P.curves[3] = {3, 15.5, false};
+  P.curves[4] = {4, 12.0, false};
+  P.curves[5] = {5, 2.1, false};
+  P.curves[6] = {6, 12.0, false};
+  P.curves[7] = {7, 4.0, false};
+  P.curves[8] = {8, 4.0, false};
+  P.equalities.push_back({1, {1, 2, 3}, {4, 5, 6}});
+  P.equalities.push_back({1, {7}, {8}});
+  auto n = solve_intervals(P);
+  EXPECT_EQ(n[1] + n[2] + n[3], n[4] + n[5] + n[6]);
+  EXPECT_LE(std::abs(n[1] - n[3]), 1) << n[1] << " + " << n[2] << " + " << n[3];
+  EXPECT_LE(std::abs(n[4] - n[6]), 1) << n[4] << " + " << n[5] << " + " << n[6];
+  EXPECT_EQ(n[7], 4);
+}
+
 }  // namespace
 }  // namespace hexloom::surfmesh
 

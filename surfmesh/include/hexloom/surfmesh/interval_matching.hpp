@@ -5,7 +5,9 @@
 /// IMR, 1997), solved with GLPK's branch and cut.
 ///
 /// Unknowns: one integer interval count n_c >= 1 per curve. Objective: minimise sum |n_c - t_c| / t_c
-/// (t_c the requested real count). Constraints as below; fixed curves keep their count.
+/// (t_c the requested real count); then, among the moves of 1 or 2 intervals between curves of one side or loop that
+/// keep every constraint and that cost, the ones that lower sum (n_c - t_c)^2 / t_c^2 are made (a side's surplus is
+/// spread over its curves instead of piled on one). Constraints as below; fixed curves keep their count.
 #include <map>
 #include <string>
 #include <vector>
