@@ -39,7 +39,7 @@ double curve_turning(const geom::Model& model, int curve) {
   return turn;
 }
 
-double curve_gap(const geom::Model& model, int curve) {
+double curve_gap(const geom::Model& model, int curve, double* width) {
   constexpr int K = 12;
   auto samples = [&](int c) {
     // evenly in the parameter (arc-length inversion costs 2 ms a point on B-splines; this is a distance estimate)
@@ -68,9 +68,17 @@ double curve_gap(const geom::Model& model, int curve) {
       for (const auto& cu : loop) own = own || cu.curve == curve;
       if (own) continue;
       if (mine.empty()) mine = samples(curve);
+      double g = gap;
       for (const auto& cu : loop)
         for (const Vec3& q : samples(cu.curve))
-          for (const Vec3& p : mine) gap = std::min(gap, norm(p - q));
+          for (const Vec3& p : mine) g = std::min(g, norm(p - q));
+      if (g < gap && width) {
+        double perimeter = 0;
+        for (const auto& l : loops)
+          for (const auto& cu : l) perimeter += model.curve_length(cu.curve);
+        *width = perimeter > 0 ? 2 * model.surface_area(s) / perimeter : 0;
+      }
+      gap = g;
     }
   }
   return gap;
@@ -120,14 +128,20 @@ CurveTarget curve_target(const geom::Model& model, const ModelMesh& mesh, const 
   auto curved = [&](double size) {
     double target = from_size(size);
     if (specs.thin_section_refine > 1) {
-      const double gap = curve_gap(model, curve);
-      // a gap below size / refine is no section to resolve (a sliver, a thin ring: composites and the hole scheme)
-      // (and a gap above 0.8 of the size changes too little to be worth a bound for the matching)
-      if (gap < 0.8 * size && gap >= size / specs.thin_section_refine) {
+      double width = 0;  // the mean width of the face with that gap
+      const double gap = curve_gap(model, curve, &width);
+      // a gap below size / refine is no section to resolve when the face is that narrow all along (a sliver, a thin
+      // ring: composites and the hole scheme); in a face at least twice as wide it is a neck (bolt holes 0.35 from
+      // a hub in a flange face 0.93 wide, size 1.54: the hub's 8 intervals left no room for paving rows), and the
+      // size goes down to the limit, size / refine (and a gap above 0.8 of the size changes too little to be worth a
+      // bound for the matching)
+      const double limit = size / specs.thin_section_refine;
+      const double h = gap >= limit ? gap : width >= 2 * gap ? limit : 0;
+      if (gap < 0.8 * size && h > 0) {
         log::debug("surfmesh", "curve {}: {:.3g} from another loop of its faces, below the size {:.3g}: size {:.3g}",
-                   curve, gap, size, gap);
-        target = std::max(target, len / gap);
-        thin_min = static_cast<int>(std::lround(len / gap));
+                   curve, gap, size, h);
+        target = std::max(target, len / h);
+        thin_min = static_cast<int>(std::lround(len / h));
       } else if (gap < 0.8 * size) {
         log::debug("surfmesh", "curve {}: {:.3g} from another loop of its faces, under 1/{} of the size {:.3g}: left",
                    curve, gap, specs.thin_section_refine, size);

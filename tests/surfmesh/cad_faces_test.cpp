@@ -321,6 +321,51 @@ TEST(SurfMeshCadFaces, FlangeBoltHolesNearTheRimGetThinSectionSizes) {
   test::expect_done_when(m, mm, v);
 }
 
+// A neck between the loops of a wide face (bench/cad/parts/flange_chamfers.jou at factor 5: six bolt holes r 0.25 on a
+// circle of radius 2.2 around a hub r 1.6, 0.35 apart, in a face 0.93 wide on average, size 1.54): the gap is under
+// size / 4, which thin-section sizing left alone as a sliver's, so the hub circle kept 8 intervals (1.26 each) next to
+// the holes' 0.2, paving failed in all five variants and the indirect fallback reached min SJ 0.099. In a face at
+// least twice as wide as the gap the size goes down to size / 4: here a plate r 3 with a bore r 1.6 and the six holes
+// at factor 9 (size 2.16, limit 0.54: the hub gets 19 intervals, not 8; before, both plate faces had inverted quads).
+TEST(SurfMeshCadFaces, BoltHolesNearAHubInAWideFaceRefineTheHubToTheLimit) {
+  geom::Model m;
+  const int disk = m.cylinder(0.5, 3);
+  std::vector<int> tools{m.cylinder(1, 1.6)};
+  for (int k = 0; k < 6; ++k) {
+    tools.push_back(m.cylinder(1, 0.25));
+    m.move({tools.back()}, {2.2 * std::cos(k * std::numbers::pi / 3), 2.2 * std::sin(k * std::numbers::pi / 3), 0});
+  }
+  const std::vector<int> r = m.subtract(tools, {disk});
+  ASSERT_EQ(r.size(), 1u);
+  const int v = r[0];
+  std::vector<int> hub;
+  for (int c : m.ids(geom::EntityType::Curve))
+    if (std::abs(m.curve_length(c) - 3.2 * std::numbers::pi) < 1e-6) hub.push_back(c);
+  ASSERT_EQ(hub.size(), 2u);
+  double width = 0;
+  EXPECT_NEAR(curve_gap(m, hub[0], &width), 0.35, 0.02) << "hub to the bolt holes";
+  EXPECT_NEAR(width, 2 * (std::numbers::pi * (9 - 2.56 - 6 * 0.0625)) / (2 * std::numbers::pi * (3 + 1.6 + 1.5)), 0.01);
+  MeshSpecs specs;
+  specs.volumes[v].auto_factor = 9;
+  const double size = auto_size(m, 9);
+  ASSERT_GT(size / 4, 0.36) << "the gap is under the refinement limit";
+  ModelMesh none;
+  const CurveTarget t = curve_target(m, none, specs, hub[0]);
+  EXPECT_GE(t.target, 3.2 * std::numbers::pi / (size / 4) - 1e-9);
+  EXPECT_EQ(t.thin_min, static_cast<int>(std::lround(3.2 * std::numbers::pi / (size / 4))));
+  ModelMesh mm;
+  const std::vector<SurfaceMeshReport> reports = mesh_volume_surfaces(m, mm, specs, {v});
+  EXPECT_EQ(reports.size(), m.volume_surfaces(v).size());
+  for (const SurfaceMeshReport& rep : reports) {
+    const SurfaceQuality q = surface_quality(m, mm, rep.surface);
+    EXPECT_EQ(q.inverted, 0u) << to_string(rep);
+    EXPECT_GE(q.min_scaled_jacobian, 0.3) << to_string(rep);
+  }
+  EXPECT_GE(curve_intervals(mm, hub[0]), t.thin_min);
+  EXPECT_GE(t.thin_min, 18) << "the hub's 10.05 at size " << size << " / 4";
+  test::expect_done_when(m, mm, v);
+}
+
 // The domain of a composite surface that is not flat (a plane and a fillet, projected to their mean plane): a 2-D
 // point goes back to the point of the members that projects onto it. The lift was a plain fixed-point iteration whose
 // error shrinks by sin^2 of the tilt per step, run to 1e-12 though the projection is good to 1e-7 (always 20

@@ -32,15 +32,17 @@ double curve_turning(const geom::Model& model, int curve);
 
 /// The smallest distance (from 13 samples per curve) between a curve and the other loops of its faces (infinity when
 /// its faces have one loop): the thin section the curve's size should not exceed. Rings between two loops of arcs
-/// (circles, ellipses) do not count: scheme auto meshes a thin one with the hole scheme.
-double curve_gap(const geom::Model& model, int curve);
+/// (circles, ellipses) do not count: scheme auto meshes a thin one with the hole scheme. @param[out] width if given
+/// and the gap is finite: the mean width (2 area / perimeter) of the face where the gap is.
+double curve_gap(const geom::Model& model, int curve, double* width = nullptr);
 
 /// Requested intervals of a curve, by priority: a hard or soft curve count; a curve size; a count set
 /// on a surface of the curve (max over them), then on a volume; the mean size of the surfaces that set
 /// one, else of the volumes (CUBIT's averaging); `default_size`; the automatic size. A meshed curve is
 /// fixed at its current count. Automatic sizes (size auto, or no size) follow curvature: at least
 /// `specs.arc_intervals` intervals per quarter turn of the curve's tangent (curve_turning()) and thin sections (a size
-/// of at most curve_gap() when that gap is at least 1 / `specs.thin_section_refine` of the size).
+/// of at most curve_gap() when that gap is at least 1 / `specs.thin_section_refine` of the size; a narrower gap in a
+/// face at least twice as wide on average, a neck, gives that limit as the size).
 CurveTarget curve_target(const geom::Model& model, const ModelMesh& mesh, const MeshSpecs& specs, int curve);
 
 /// Arc-length positions (0..length, both ends included) of the n+1 nodes of a curve: equal spacing, or
