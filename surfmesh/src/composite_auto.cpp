@@ -28,11 +28,27 @@ bool hard(const MeshSpecs& specs, int c) {
   return it != specs.curves.end() && it->second.intervals && it->second.hard;
 }
 
-/// The size a curve asks for: its length over its target intervals.
-double curve_size(const geom::Model& model, const ModelMesh& mesh, const MeshSpecs& specs, int c) {
-  const CurveTarget t = curve_target(model, mesh, specs, c);
-  return model.curve_length(c) / std::max(1.0, t.target);
-}
+/// The targets of the curves (curve_target), each computed once until the model changes: a round of the pass asks for
+/// a curve's target from every face it bounds, and a target costs about 13 x 13 distance checks per other loop of
+/// those faces (curve_gap). A composite changes the curves' faces, so every made composite drops them (clear()).
+class Targets {
+ public:
+  Targets(const geom::Model& model, const ModelMesh& mesh, const MeshSpecs& specs) : model_(model), mesh_(mesh), specs_(specs) {}
+  const CurveTarget& operator()(int c) {
+    auto it = cache_.find(c);
+    if (it == cache_.end()) it = cache_.emplace(c, curve_target(model_, mesh_, specs_, c)).first;
+    return it->second;
+  }
+  /// The size a curve asks for: its length over its target intervals.
+  double size(int c) { return model_.curve_length(c) / std::max(1.0, (*this)(c).target); }
+  void clear() { cache_.clear(); }
+
+ private:
+  const geom::Model& model_;
+  const ModelMesh& mesh_;
+  const MeshSpecs& specs_;
+  std::map<int, CurveTarget> cache_;
+};
 
 /// Members to composite when `c` joins `d`: composites are flattened (a composite of composites is one chain).
 std::vector<int> flat(const geom::Model& model, int c) {
@@ -76,6 +92,7 @@ std::vector<AutoComposite> auto_composite(geom::Model& model, const ModelMesh& m
   std::vector<AutoComposite> made;
   if (!(fraction > 0)) return made;
   std::set<int> surfaces(surfaces_in.begin(), surfaces_in.end());
+  Targets targets(model, mesh, specs);
   auto unmeshed_surface = [&](int s) {
     if (mesh.is_meshed(GeomRef::surface(s))) return false;
     for (int m : flat_surface(model, s))
@@ -105,7 +122,7 @@ std::vector<AutoComposite> auto_composite(geom::Model& model, const ModelMesh& m
       if (width >= std::max(fraction, kCuspFraction) * longest) continue;
       // the size: the largest its curves ask for (a sliver's short ends would pull a mean down)
       double h = 0;
-      for (int c : cs) h = std::max(h, curve_size(model, mesh, specs, c));
+      for (int c : cs) h = std::max(h, targets.size(c));
       const bool cusp = width >= fraction * h && width < kCuspFraction * h && has_cusp(model, s);
       if (width >= fraction * h && !cusp) continue;
       // neighbours across curves, longest shared curve first
@@ -116,10 +133,16 @@ std::vector<AutoComposite> auto_composite(geom::Model& model, const ModelMesh& m
             nb.push_back({-model.curve_length(c), n});
       if (nb.empty()) continue;
       std::sort(nb.begin(), nb.end());
-      auto normal_of = [&](int f) {
+      // one normal per face (at an interior point), before the pairwise comparisons below
+      std::map<int, Vec3> normals;
+      auto normal_at_interior = [&](int f) {
         const geom::Projection ip = model.surface_interior_point(f);
         return model.surface_normal(f, ip.u, ip.v);
       };
+      normals[s] = normal_at_interior(s);
+      for (const auto& [negl, n] : nb)
+        if (!normals.count(n)) normals[n] = normal_at_interior(n);
+      auto normal_of = [&](int f) -> const Vec3& { return normals.at(f); };
       const Vec3 ns = normal_of(s);
       // the neighbours across all its long sides first when they continue each other (a step face between two
       // parallel faces joins both, so that the short curves at its ends end up inside one chain), then each
@@ -168,6 +191,7 @@ std::vector<AutoComposite> auto_composite(geom::Model& model, const ModelMesh& m
         a.message = fmt::format("composite surface {} from surfaces {} (surface {} is {:.3g} wide{}, size {:.3g})", id,
                                 ids_text(members), s, width, cusp ? " with a corner under 5 degrees" : "", h);
         made.push_back(a);
+        targets.clear();
         for (int x : touched) surfaces.erase(x);
         surfaces.insert(id);
         again = true;
@@ -212,7 +236,7 @@ std::vector<AutoComposite> auto_composite(geom::Model& model, const ModelMesh& m
         const int d = vc[0] == c ? vc[1] : vc[0];
         if (d == c || !unmeshed_curve(d) || model.curve_is_closed(d)) continue;
         if (model.curve_surfaces(d) != model.curve_surfaces(c)) continue;
-        nb.push_back({-curve_size(model, mesh, specs, d), d});
+        nb.push_back({-targets.size(d), d});
       }
       if (nb.empty()) continue;
       std::sort(nb.begin(), nb.end());
@@ -222,7 +246,7 @@ std::vector<AutoComposite> auto_composite(geom::Model& model, const ModelMesh& m
       if (nb.size() == 2 && nb[0].second != nb[1].second) groups.push_back({-nb[0].first, {nb[0].second, nb[1].second}});
       for (const auto& [negh, d] : nb) groups.push_back({-negh, {d}});
       for (const auto& [hn, group] : groups) {
-        const double h = std::max(hn, len / std::max(1.0, curve_target(model, mesh, specs, c).target));
+        const double h = std::max(hn, len / std::max(1.0, targets(c).target));
         if (len >= fraction * h) continue;
         std::vector<int> members = flat(model, c);
         for (int d : group)
@@ -250,6 +274,7 @@ std::vector<AutoComposite> auto_composite(geom::Model& model, const ModelMesh& m
         a.message = fmt::format("composite curve {} from curves {} (curve {} is {:.3g} long, size {:.3g})", id,
                                 ids_text(sorted), c, len, h);
         made.push_back(a);
+        targets.clear();
         again = true;
         break;
       }

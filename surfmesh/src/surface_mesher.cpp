@@ -485,13 +485,12 @@ void check_hole_counts(const Plan& p, const IntervalProblem& P) {
 /// A circle face left with N = 2 mod 4 intervals (fixed counts allow no multiple of 4) gets an
 /// a x (a+1) centre patch; whisker weaving through it can stall (the long and short patch sides of the
 /// two ends of a sweep-like volume do not face each other, so a sheet crosses itself there).
-void warn_circle_not_square(const Plan& p, const std::map<int, int>& n, const geom::Model& model,
-                            const ModelMesh& mesh, const MeshSpecs& specs) {
+void warn_circle_not_square(const Plan& p, const std::map<int, int>& n, const std::map<int, CurveTarget>& targets) {
   int N = 0;
   bool all_fixed = true;
   for (const auto& cu : p.loops[0]) {
     N += n.at(cu.curve);
-    all_fixed = all_fixed && curve_target(model, mesh, specs, cu.curve).fixed;
+    all_fixed = all_fixed && targets.at(cu.curve).fixed;
   }
   if (N % 4 != 2) return;
   const int a = (N / 2 + 1) / 2;
@@ -719,17 +718,21 @@ std::vector<SurfaceMeshReport> run(const geom::Model& model, ModelMesh& mesh, co
     log::debug("surfmesh", "surface {}: planned {}{} ({} loop{})", s, to_string(plans[s].scheme),
                plans[s].automatic ? " (auto)" : "", plans[s].loops.size(), plans[s].loops.size() == 1 ? "" : "s");
   }
+  // each curve's target once (curve_gap makes about 13 x 13 distance checks per other loop of its faces): the
+  // matching's retries and the circle warning use these
+  std::map<int, CurveTarget> targets;
+  for (int s : todo)
+    for (const auto& loop : plans[s].loops)  // loops include the seams of periodic faces
+      for (const auto& cu : loop)
+        if (!targets.count(cu.curve)) targets[cu.curve] = curve_target(model, mesh, specs, cu.curve);
   std::map<int, int> n;
   bool thin_mins = true;  // thin-section lower bounds (CurveTarget::thin_min), dropped if matching fails with them
   for (;;) {
     IntervalProblem P;
-    for (int s : todo)
-      for (const auto& loop : plans[s].loops)  // loops include the seams of periodic faces
-        for (const auto& cu : loop)
-          if (!P.curves.count(cu.curve)) {
-            P.curves[cu.curve] = curve_target(model, mesh, specs, cu.curve);
-            if (!thin_mins) P.curves[cu.curve].thin_min = 0;
-          }
+    for (const auto& [c, t] : targets) {
+      P.curves[c] = t;
+      if (!thin_mins) P.curves[c].thin_min = 0;
+    }
     for (int s : todo)  // the apex fan needs room on the seam
       if (plans[s].apex)
         for (const auto& cu : plans[s].loops[0])
@@ -796,7 +799,7 @@ std::vector<SurfaceMeshReport> run(const geom::Model& model, ModelMesh& mesh, co
     }
   }
   for (int s : todo)
-    if (plans[s].scheme == Scheme::Circle) warn_circle_not_square(plans[s], n, model, mesh, specs);
+    if (plans[s].scheme == Scheme::Circle) warn_circle_not_square(plans[s], n, targets);
   for (auto [c, k] : n) {
     auto it = specs.curves.find(c);
     mesh_curve(model, mesh, c, k, it == specs.curves.end() ? CurveSpec{} : it->second);
