@@ -88,13 +88,19 @@ Quad HexMesh::face_nodes(HexId h, int f) const {
   return {n[fn[0]], n[fn[1]], n[fn[2]], n[fn[3]]};
 }
 
-std::vector<HexFace> HexMesh::boundary_faces() const {
-  FaceMatching fm = match_faces(*this);
+const FaceMatching& given_or_matched(const HexMesh& m, const FaceMatching* given, std::optional<FaceMatching>& own) {
+  if (given && given->uses.size() == 6 * m.num_hexes()) return *given;
+  return own.emplace(match_faces(m));
+}
+
+std::vector<HexFace> boundary_faces(const FaceMatching& fm) {
   std::vector<HexFace> out;
   for (std::size_t i = 0; i < fm.uses.size(); ++i)
     if (fm.uses[i] == 1) out.push_back({HexId(i / 6), static_cast<int>(i % 6)});
   return out;
 }
+
+std::vector<HexFace> HexMesh::boundary_faces() const { return hexloom::boundary_faces(match_faces(*this)); }
 
 void HexMesh::node_hexes(std::vector<std::uint32_t>& off, std::vector<HexId>& out) const {
   off.assign(pos_.size() + 1, 0);
@@ -129,8 +135,7 @@ std::vector<std::string> check_valid(const HexMesh& m, const QuadMesh* boundary,
     for (HexId h : id_range<HexId>(m.num_hexes()))
       if (m.hex_owner(h).dim != 3) report(fmt::format("hex {} is not owned by a volume", h.v));
   std::optional<FaceMatching> own;
-  if (!faces || faces->uses.size() != 6 * m.num_hexes()) faces = &own.emplace(match_faces(m));
-  const FaceMatching& fm = *faces;
+  const FaceMatching& fm = given_or_matched(m, faces, own);
   for (HexId h : id_range<HexId>(m.num_hexes())) {
     int shared_with_same[6] = {};
     for (int f = 0; f < 6; ++f) {

@@ -2,6 +2,7 @@
 #include "hexloom/primal/adjacency.hpp"
 
 #include <algorithm>
+#include <optional>
 
 #include "hexloom/mesh/numbering.hpp"
 
@@ -37,9 +38,9 @@ MeshAdjacency::MeshAdjacency(const HexMesh& m, std::shared_ptr<const FaceMatchin
   }
   nbrs_ = std::move(all);
   boundary_.assign(nn, 0);
-  if (!faces_ || faces_->uses.size() != 6 * nh) faces_ = std::make_shared<const FaceMatching>(match_faces(m));
-  for (std::size_t i = 0; i < faces_->uses.size(); ++i)
-    if (faces_->uses[i] == 1) bfaces_.push_back({HexId(static_cast<std::uint32_t>(i / 6)), static_cast<int>(i % 6)});
+  std::optional<FaceMatching> own;
+  bfaces_ = hexloom::boundary_faces(given_or_matched(m, faces_.get(), own));
+  if (own) faces_ = std::make_shared<const FaceMatching>(std::move(*own));
   for (const HexFace& f : bfaces_)
     for (NodeId n : m.face_nodes(f.hex, f.face)) boundary_[n.idx()] = 1;
 }

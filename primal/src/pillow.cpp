@@ -236,8 +236,7 @@ DoubletReport find_doublets(const HexMesh& m, const DoubletOptions& opt, const F
   DoubletReport r;
   // faces matched in linear time (buckets by smallest node), not by sorting all 6n faces; or the caller's
   std::optional<FaceMatching> own;
-  if (!faces || faces->uses.size() != 6 * m.num_hexes()) faces = &own.emplace(match_faces(m));
-  const FaceMatching& fm = *faces;
+  const FaceMatching& fm = given_or_matched(m, faces, own);
   std::vector<std::vector<int>> bfaces(m.num_hexes());
   std::vector<std::array<std::uint32_t, 6>> nbr(m.num_hexes());
   std::vector<std::uint8_t> nnbr(m.num_hexes(), 0);

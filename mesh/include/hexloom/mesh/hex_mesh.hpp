@@ -2,6 +2,7 @@
 /// @file hex_mesh.hpp
 /// All-hex volume mesh with node order of hexloom::hexdesc (= Exodus HEX8).
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,11 @@ struct FaceMatching {
 };
 /// Match hex faces by node set in O(n) (faces bucketed by their smallest node).
 FaceMatching match_faces(const HexMesh& m);
+/// The face matching of `m`: `given` when it has one entry per face of m's hexes (a matching of m the caller kept),
+/// else m's faces matched here and kept in `own`.
+const FaceMatching& given_or_matched(const HexMesh& m, const FaceMatching* given, std::optional<FaceMatching>& own);
+/// The faces used once in `fm` (the boundary of the mesh it matched), outward, in hex and face order.
+std::vector<HexFace> boundary_faces(const FaceMatching& fm);
 
 /// Violations: repeated nodes in a hex, a face in more than two hexes, an interior face used twice
 /// with the same orientation, two hexes sharing more than one face, and (when `boundary` is given)
