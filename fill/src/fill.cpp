@@ -4,11 +4,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <set>
 
 #include <fmt/format.h>
 
 #include "hexloom/core/error.hpp"
+#include "hexloom/core/phases.hpp"
 #include "hexloom/fill/dice.hpp"
 #include "hexloom/primal/quality_report.hpp"
 #include "hexloom/primal/smooth.hpp"
@@ -114,6 +116,7 @@ FillResult fill_by_tet_dicing(const QuadMesh& surface, const FillOptions& opts) 
   // 2. tets, 3. dicing
   auto t0 = std::chrono::steady_clock::now();
   TetMesh tets;
+  std::optional<phases::Scope> tet_phase(std::in_place, "fill: tets (Netgen)");
   try {
     tets = tetrahedralize(tri, opts.tets);
   } catch (const MeshError& e) {
@@ -133,6 +136,7 @@ FillResult fill_by_tet_dicing(const QuadMesh& surface, const FillOptions& opts) 
     throw MeshError(fmt::format("{}: the surface mesh crosses itself: {}", e.what(), where));
   }
   rep.sharp_points = open_sharp_vertices(tets, surface.num_nodes());
+  tet_phase.reset();
   rep.seconds_tets = seconds_since(t0);
   rep.tets = tets.tets.size();
   {
@@ -146,6 +150,7 @@ FillResult fill_by_tet_dicing(const QuadMesh& surface, const FillOptions& opts) 
     rep.tet_mean_quality = rep.tets ? sum / static_cast<double>(rep.tets) : 0;
   }
   t0 = std::chrono::steady_clock::now();
+  std::optional<phases::Scope> dice_phase(std::in_place, "fill: dice");
   DicedNodes where;
   out.hexes = dice(tets, &where);
   rep.hexes = out.hexes.num_hexes();
@@ -196,6 +201,7 @@ FillResult fill_by_tet_dicing(const QuadMesh& surface, const FillOptions& opts) 
   for (const BoundaryNode& b : out.boundary_nodes) out.boundary.set_node_owner(b.node, surface.quad_owner(b.quad));
   rep.boundary_quads = out.boundary.num_quads();
   rep.seconds_dice = seconds_since(t0);
+  dice_phase.reset();
 
   // 4. smoothing (boundary fixed)
   if (opts.smooth) {

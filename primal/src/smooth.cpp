@@ -578,6 +578,7 @@ SmoothStart smooth_start(const HexMesh& m, const detail::HexTargets& t, const En
 SmoothResult smooth_shape(HexMesh& m, const SmoothOptions& opt) {
   if (opt.boundary.mode == BoundaryMode::Slide && !opt.boundary.projector)
     throw Error("smooth: boundary mode Slide needs a projector");
+  phases::Scope phase("smooth");
   Timer timer;
   EnergyParams p{opt.energy, opt.theta, 1e-12, opt.sj_guard};
   auto t = detail::hex_targets(m);
@@ -635,12 +636,17 @@ SmoothResult smooth_shape(HexMesh& m, const SmoothOptions& opt) {
       for (NodeId n : m.hexes().raw()[h]) active[n.idx()] = 1;
   std::size_t total_moves = 0;
   const Colouring col = colour_nodes(m, adj, mob);
-  for (; r.passes < opt.max_sweeps; ++r.passes) {
+  // Past max_sweeps, sweeps go on while a hex is still inverted (its centre Jacobian, which the corner barrier does not
+  // see, e.g. after an untangling that left one) and the energy still drops, up to max_sweeps + extra_sweeps_inverted.
+  const int most = opt.max_sweeps + std::max(opt.extra_sweeps_inverted, 0);
+  for (; r.passes < most; ++r.passes) {
+    if (r.passes >= opt.max_sweeps && count_inverted(m).inverted == 0) break;
     std::size_t moves = sweep(m, adj, mob, col, active, opt.boundary, t, p, opt.cull_tolerance);
     r.moved_nodes += moves;
     total_moves += moves;
     // nothing moved: the energy is the one before, bit for bit
     double e = moves == 0 ? e_prev : total_energy(m, t, p);
+    log::debug("primal", "smooth sweep {}: {} node moves, energy {:.6g}", r.passes, moves, e);
     bool converged = moves == 0 || (e_prev - e) < opt.rel_tolerance * std::abs(e_prev);
     e_prev = e;
     if (converged) {

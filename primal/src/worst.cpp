@@ -7,6 +7,7 @@
 
 #include "detail/smooth_run.hpp"
 #include "hexloom/core/log.hpp"
+#include "hexloom/core/phases.hpp"
 #include "hexloom/quality/metrics.hpp"
 
 namespace hexloom::primal {
@@ -54,6 +55,7 @@ Local local_quality(const std::vector<Vec3>& x, const std::vector<Hex>& hexes, s
 }  // namespace
 
 SmoothResult improve_worst(HexMesh& m, const WorstOptions& opt) {
+  phases::Scope phase("worst-element pass");
   const InversionCount before = count_inverted(m);
   detail::SmoothRun run(m, opt.boundary, before);
   SmoothResult& r = run.result;
@@ -63,14 +65,27 @@ SmoothResult improve_worst(HexMesh& m, const WorstOptions& opt) {
   auto& x = m.positions().raw();
   const auto& hexes = m.hexes().raw();
   std::vector<double> sj(hexes.size());
+  for (std::size_t h = 0; h < hexes.size(); ++h) sj[h] = hex_sj(x, hexes[h]);
   std::vector<std::uint8_t> mark(x.size(), 0);
+  // A node's ascent reads only the positions of the nodes of its hexes (and the projector, a function of the
+  // position): when it moved nothing and none of those nodes moved since, it would move nothing again, and is
+  // skipped. `tick` counts the ascents; moved_at[i] is the tick of node i's last accepted move, failed_at[i] that of
+  // its last ascent that moved nothing (0: none).
+  std::uint64_t tick = 0;
+  std::vector<std::uint64_t> moved_at(x.size(), 0), failed_at(x.size(), 0);
+  auto unchanged_since_failure = [&](std::uint32_t i) {
+    if (failed_at[i] == 0) return false;
+    for (const NodeUse& u : adj.uses(NodeId{i}))
+      for (NodeId k : hexes[u.hex])
+        if (moved_at[k.idx()] > failed_at[i]) return false;
+    return true;
+  };
   for (; r.passes < opt.max_passes; ++r.passes) {
     if (opt.max_seconds > 0 && run.timer.seconds() > opt.max_seconds) {
       r.budget_hit = true;
       break;
     }
-    // the free nodes of the hexes below the target, worst first
-    for (std::size_t h = 0; h < hexes.size(); ++h) sj[h] = hex_sj(x, hexes[h]);
+    // the free nodes of the hexes below the target, worst first (sj is kept up to date after every move)
     std::vector<std::pair<double, std::uint32_t>> todo;
     std::fill(mark.begin(), mark.end(), 0);
     for (std::size_t h = 0; h < hexes.size(); ++h) {
@@ -86,14 +101,22 @@ SmoothResult improve_worst(HexMesh& m, const WorstOptions& opt) {
     }
     if (todo.empty()) break;
     std::sort(todo.begin(), todo.end());
-    std::size_t moved = 0;
+    std::size_t moved = 0, skipped = 0;
     for (const auto& [lo, i] : todo) {
+      if (unchanged_since_failure(i)) {
+        ++skipped;
+        continue;
+      }
+      ++tick;
       const NodeId n{i};
       const auto uses = adj.uses(n);
       double h = 0;
       const auto nb = adj.neighbors(n);
       for (NodeId j : nb) h += distance(x[i], x[j.idx()]);
-      if (nb.empty() || !(h > 0)) continue;
+      if (nb.empty() || !(h > 0)) {
+        failed_at[i] = tick;
+        continue;
+      }
       h /= static_cast<double>(nb.size());
       Local cur = local_quality(x, hexes, uses);
       double step = 0.1 * h;
@@ -132,9 +155,17 @@ SmoothResult improve_worst(HexMesh& m, const WorstOptions& opt) {
           step *= 0.4;
         }
       }
-      if (any) ++moved;
+      if (any) {
+        ++moved;
+        moved_at[i] = tick;
+        for (const NodeUse& u : uses) sj[u.hex] = hex_sj(x, hexes[u.hex]);
+      } else {
+        failed_at[i] = tick;
+      }
     }
     r.moved_nodes += moved;
+    log::debug("primal", "worst-element pass {}: {} nodes, {} skipped (nothing moved around them since they failed), {} moved",
+               r.passes, todo.size(), skipped, moved);
     if (moved == 0) {
       ++r.passes;
       break;

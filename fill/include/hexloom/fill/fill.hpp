@@ -20,7 +20,11 @@ struct FillOptions {
   TetOptions tets;
   /// Shape smoothing of the interior nodes after dicing (boundary fixed; never inverts a valid hex).
   bool smooth = true;
-  int smooth_sweeps = 5;  // measured: the mean gains all it gains in 5 sweeps, the min drops a little more with each (docs/fill.md)
+  /// Sweeps of the condition-number smoother before the worst-element pass. Measured on the plate with a hole
+  /// (bench/fill, docs/fill.md): the third and later sweeps each lower the energy by less than 1 %, and after the
+  /// worst-element pass the minimum and mean of 2 sweeps are those of 5, at half the smoothing time; 1 sweep loses
+  /// 0.004 of the mean, none 0.04 and a third of the minimum.
+  int smooth_sweeps = 2;
   /// Per input quad, the diagonal to split it along: 1 for (q0, q2), 0 for (q1, q3), -1 (or no entry) to choose
   /// (split_on_02). Two volumes that share a surface split its quads alike, so that their diced boundaries conform.
   std::vector<signed char> split;

@@ -60,6 +60,9 @@ struct SmoothOptions {
   BoundaryOptions boundary;
   ShapeEnergy energy = ShapeEnergy::ConditionNumber;
   int max_sweeps = 20;          ///< Gauss-Seidel sweeps
+  /// More sweeps after max_sweeps while a hex is inverted (scaled Jacobian <= 0: its centre Jacobian, which the corner
+  /// barrier does not see) and the energy still drops by rel_tolerance; at most this many.
+  int extra_sweeps_inverted = 10;
   double rel_tolerance = 1e-4;  ///< stop when the energy drops by less than this fraction in a sweep
   double cull_tolerance = 1e-3; ///< a node that moves less than this times its edge length is skipped until a neighbour moves
   double theta = 0.0;           ///< weight of the volume (size) term; 0 = pure shape like CUBIT
