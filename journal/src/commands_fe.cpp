@@ -208,6 +208,127 @@ void export_mesh(Session& s, Args& a, const char* cmd) {
             ex.blocks.size() == 1 ? "" : "s", f);
 }
 
+/// The geometry and the mesh entities given one by one of a block or set, e.g. "volumes 1 2, 12 hexes".
+std::string members_text(const std::vector<GeomRef>& ents, std::size_t hexes, std::size_t faces, std::size_t nodes,
+                         std::size_t edges) {
+  std::string out;
+  if (!ents.empty()) {
+    out = dim_plural(ents.front().dim);
+    for (const GeomRef& g : ents) out += fmt::format(" {}", g.id);
+  }
+  for (auto [n, what] : {std::pair{hexes, "hexes"}, {faces, "faces"}, {nodes, "nodes"}, {edges, "edges"}})
+    if (n) out += fmt::format("{}{} {} given one by one", out.empty() ? "" : ", ", n, what);
+  return out.empty() ? "no entities" : out;
+}
+
+/// `list block|nodeset|sideset [<ids>|all]`: each definition (name, element type, entities) with what an export
+/// would write for it now (elements and nodes, nodes, sides), or why it cannot be counted yet.
+void list_fe_sets(Session& s, Args& a, const char* kind) {
+  const std::string k = kind;
+  const std::vector<int> existing =
+      k == "block" ? keys(s.fe.blocks) : k == "nodeset" ? keys(s.fe.node_sets) : keys(s.fe.side_sets);
+  const std::vector<int> ids = a.done() ? existing : id_list(a, existing, kind);
+  a.finish();
+  for (int id : ids)
+    if (std::find(existing.begin(), existing.end(), id) == existing.end())
+      throw JournalError(fmt::format("list {}: {} {} does not exist", kind, kind, id));
+  std::optional<io::ExodusModel> ex;
+  std::string why;
+  try {
+    io::FeModel fe = s.fe;
+    resolve_composite_members(s, fe);
+    ex = io::assemble_exodus(s.mesh, s.model, fe, 3, s.title);
+  } catch (const std::exception& e) {
+    why = e.what();
+  }
+  std::string out;
+  if (k == "block") {
+    for (int id : ids) {
+      const io::BlockDef& d = s.fe.blocks.at(id);
+      out += fmt::format("\n  block {}{}: {}", id, d.name.empty() ? "" : " '" + d.name + "'",
+                         members_text(d.entities, d.hexes.size(), d.faces.size(), 0, 0));
+      const io::ExodusBlock* b = nullptr;
+      if (ex)
+        for (const auto& eb : ex->blocks)
+          if (eb.id == id) b = &eb;
+      if (b) {
+        std::vector<std::int64_t> nodes = b->conn;
+        std::sort(nodes.begin(), nodes.end());
+        nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+        out += fmt::format(", {} {} elements, {} nodes", b->num_elems(), b->elem_type, nodes.size());
+      } else {
+        out += fmt::format(", element type {}", d.elem_type.empty() ? "by its entities" : d.elem_type);
+        if (ex) out += ", not written (no entities)";
+      }
+    }
+    if (ids.empty() && ex && !ex->blocks.empty()) {
+      out += "\n  no blocks defined: export writes one per meshed entity:";
+      for (const auto& b : ex->blocks) out += fmt::format("\n  block {}: {} {} elements", b.id, b.num_elems(), b.elem_type);
+    }
+  } else {
+    const auto& defs = k == "nodeset" ? s.fe.node_sets : s.fe.side_sets;
+    for (int id : ids) {
+      const io::SetDef& d = defs.at(id);
+      out += fmt::format("\n  {} {}{}: {}", kind, id, d.name.empty() ? "" : " '" + d.name + "'",
+                         members_text(d.entities, 0, d.faces.size(), d.nodes.size(), d.edges.size()));
+      if (!ex) continue;
+      if (k == "nodeset") {
+        for (const auto& ns : ex->node_sets)
+          if (ns.id == id) out += fmt::format(", {} nodes", ns.nodes.size());
+      } else {
+        for (const auto& ss : ex->side_sets)
+          if (ss.id == id) out += fmt::format(", {} sides", ss.elems.size());
+      }
+    }
+  }
+  std::string head = ids.size() == 1 ? fmt::format("1 {}", kind) : fmt::format("{} {}s", ids.size(), kind);
+  if (ids.empty()) head = fmt::format("no {}s", kind);
+  if (!ex && !ids.empty()) out += fmt::format("\n  (not counted: an export now would fail: {})", why);
+  log::info("list", "{}{}", head, out);
+}
+
+/// `list totals`: the model's entity counts and the mesh's: nodes in use, hexes, tets, quads, triangles, curve
+/// edges, and the blocks and sets defined.
+void list_totals(Session& s, Args& a) {
+  a.finish();
+  std::vector<char> used(s.mesh.num_nodes(), 0);
+  auto use = [&](NodeId n) { used[n.idx()] = 1; };
+  std::size_t hexes = 0, tets = 0, quads = 0, tris = 0, edges = 0;
+  for (const auto& [v, n] : s.mesh.vertex_node) use(n);
+  for (const auto& [c, ns] : s.mesh.curve_nodes) {
+    for (NodeId n : ns) use(n);
+    if (ns.size() > 1) edges += ns.size() - 1;
+  }
+  for (const auto& [f, qs] : s.mesh.surface_quads) {
+    quads += qs.size();
+    for (const Quad& q : qs)
+      for (NodeId n : q) use(n);
+  }
+  for (const auto& [f, ts] : s.mesh.surface_tris) {
+    tris += ts.size();
+    for (const Tri& t : ts)
+      for (NodeId n : t) use(n);
+  }
+  for (const auto& [v, hs] : s.mesh.volume_hexes) {
+    hexes += hs.size();
+    for (const Hex& h : hs)
+      for (NodeId n : h) use(n);
+  }
+  for (const auto& [v, ts] : s.mesh.volume_tets) {
+    tets += ts.size();
+    for (const Tet& t : ts)
+      for (NodeId n : t) use(n);
+  }
+  const auto nodes = static_cast<std::size_t>(std::count(used.begin(), used.end(), 1));
+  log::info("list",
+            "totals: bodies {}, volumes {}, surfaces {}, curves {}, vertices {}\n"
+            "  mesh: nodes {}, hexes {}, tets {}, surface quads {}, surface triangles {}, curve edges {}\n"
+            "  blocks {}, nodesets {}, sidesets {}",
+            s.model.count(EntityType::Body), s.model.count(EntityType::Volume), s.model.count(EntityType::Surface),
+            s.model.count(EntityType::Curve), s.model.count(EntityType::Vertex), nodes, hexes, tets, quads, tris,
+            edges, s.fe.blocks.size(), s.fe.node_sets.size(), s.fe.side_sets.size());
+}
+
 }  // namespace
 
 void register_fe_commands(std::vector<CommandDef>& t) {
@@ -272,6 +393,17 @@ void register_fe_commands(std::vector<CommandDef>& t) {
                [](Session& s, Args& a, const EntityList*) { export_mesh(s, a, "export mesh"); }});
   t.push_back({{"export", "genesis"}, "export genesis '<file>' [dimension 2|3] [block <ids>] [overwrite]",
                "Same as export mesh.", [](Session& s, Args& a, const EntityList*) { export_mesh(s, a, "export genesis"); }});
+  for (const char* kind : {"block", "nodeset", "sideset"})
+    t.push_back({{"list", kind}, fmt::format("list {} [<ids>|all]", kind),
+                 fmt::format("Describe {}s: name, {}entities, and what an export now would write for each ({}).", kind,
+                             std::string_view(kind) == "block" ? "element type, " : "",
+                             std::string_view(kind) == "block" ? "elements and their nodes" :
+                             std::string_view(kind) == "nodeset" ? "nodes" : "sides"),
+                 [kind](Session& s, Args& a, const EntityList*) { list_fe_sets(s, a, kind); }});
+  t.push_back({{"list", "totals"}, "list totals",
+               "Counts of the model's entities, of the mesh (nodes in use, hexes, tets, surface quads and triangles, "
+               "curve edges) and of the blocks and sets.",
+               [](Session& s, Args& a, const EntityList*) { list_totals(s, a); }});
 }
 
 }  // namespace hexloom::journal::detail

@@ -437,3 +437,56 @@ TEST(FeDimension2, VolumesAndCurvedSurfacesAreRefused) {
   EXPECT_FALSE(fs::exists(out_dir() / "v2.e"));
   EXPECT_FALSE(fs::exists(out_dir() / "c2.e"));
 }
+
+// ---- listing what an export would write ----
+
+TEST(FeCommands, ListBlockNodesetSidesetAndTotalsCountWhatTheExportWrites) {
+  std::string all;
+  auto old = log::set_sink([&](log::Level, std::string_view, std::string_view msg) { all += std::string(msg) + "\n"; });
+  Session s;
+  // before any mesh: the definitions, and why nothing is counted
+  run(s, {"brick x 2", "block 1 volume 1", "block 1 name 'solid'", "block 1 element type hex20",
+          "nodeset 1 surface 1", "sideset 2 surface 1", "list block 1"});
+  EXPECT_NE(all.find("block 1 'solid': volumes 1, element type hex20"), std::string::npos) << all;
+  EXPECT_NE(all.find("(not counted: an export now would fail:"), std::string::npos) << all;
+  all.clear();
+  // a 2x2x2 brick: 27 vertices + 54 edge midpoints in HEX20; the top face has 9 + 12 nodes and 4 sides
+  run(s, {"volume 1 interval 2", "mesh volume 1", "list block", "list nodeset all", "list sideset 2", "list totals"});
+  log::set_sink(old);
+  EXPECT_NE(all.find("1 block\n  block 1 'solid': volumes 1, 8 HEX20 elements, 81 nodes"), std::string::npos) << all;
+  EXPECT_NE(all.find("nodeset 1: surfaces 1, 21 nodes"), std::string::npos) << all;
+  EXPECT_NE(all.find("sideset 2: surfaces 1, 4 sides"), std::string::npos) << all;
+  EXPECT_NE(all.find("totals: bodies 1, volumes 1, surfaces 6, curves 12, vertices 8\n"
+                     "  mesh: nodes 27, hexes 8, tets 0, surface quads 24, surface triangles 0, curve edges 24\n"
+                     "  blocks 1, nodesets 1, sidesets 1"),
+            std::string::npos)
+      << all;
+  // a missing id is an error naming it
+  EXPECT_NE(error_of(s, "list block 7").find("block 7 does not exist"), std::string::npos);
+  EXPECT_NE(error_of(s, "list totals 3").find("3"), std::string::npos);
+  // the file holds what the list said
+  const io::ExodusModel m = export_and_read(s, "listed.e");
+  ASSERT_EQ(m.blocks.size(), 1u);
+  EXPECT_EQ(m.blocks[0].num_elems(), 8u);
+  EXPECT_EQ(m.coords.size(), 81u);
+  ASSERT_EQ(m.node_sets.size(), 1u);
+  EXPECT_EQ(m.node_sets[0].nodes.size(), 21u);
+  ASSERT_EQ(m.side_sets.size(), 1u);
+  EXPECT_EQ(m.side_sets[0].elems.size(), 4u);
+}
+
+TEST(FeCommands, ListBlockWithoutBlocksShowsTheDefaultBlocksOfTheExport) {
+  std::string all;
+  auto old = log::set_sink([&](log::Level, std::string_view, std::string_view msg) { all += std::string(msg) + "\n"; });
+  Session s;
+  run(s, {"brick x 1", "brick x 1", "move volume 2 x 3", "volume all interval 1", "mesh volume all", "list block",
+          "list nodeset"});
+  log::set_sink(old);
+  EXPECT_NE(all.find("no blocks\n  no blocks defined: export writes one per meshed entity:\n  block 1: 1 HEX8 elements\n"
+                     "  block 2: 1 HEX8 elements"),
+            std::string::npos)
+      << all;
+  EXPECT_NE(all.find("no nodesets"), std::string::npos) << all;
+  const io::ExodusModel m = export_and_read(s, "defaults.e");
+  EXPECT_EQ(m.blocks.size(), 2u);
+}
