@@ -13,3 +13,9 @@ add_executable(apex_cell_search apex_cell_search.cpp)
 target_link_libraries(apex_cell_search PRIVATE hexloom::weave hexloom::hexsearch)
 hexloom_warnings(apex_cell_search)
 
+
+# The weave's cost per hex on paved spheres and cylinders against woven bricks (issue 16, docs/profile.md).
+add_executable(unstructured_weave unstructured_weave.cpp)
+target_link_libraries(unstructured_weave PRIVATE hexloom::journal hexloom::weave hexloom::surfmesh)
+hexloom_warnings(unstructured_weave)
+target_include_directories(unstructured_weave PRIVATE ${PROJECT_SOURCE_DIR}/bench)

@@ -251,6 +251,36 @@ TEST(CavityFill, SelfCrossingCavitiesAreSearchedOnlyOnRequest) {
   }
 }
 
+TEST(WeaveBudgets, ATinyTrialBudgetStopsTheBlindChordTrialsAndSaysSo) {
+  // The flipped-edge cube stalls after 60 moves and blind-chord lookaheads and closure searches that roll moves
+  // back. With a budget of one trial move the first rolled-back trial ends the trials: the same 60 moves, fewer
+  // rejected ones (34 against 126), and the stall says which budget stopped it. The brick needs no trial: it weaves to its structured 27 hexes with the same budget.
+  log::set_level(log::Level::Error);
+  QuadMesh s = ww::irregular_cube_surface(4);
+  ww::WeaveOptions o;
+  o.constructive_closure = false;
+  ww::WeaveResult free_run = ww::weave(s, o);
+  o.max_trial_moves = 1;
+  ww::WeaveResult r = ww::weave(s, o);
+  QuadMesh b = ww::brick_surface(3, 3, 3);
+  ww::WeaveResult brick = ww::weave(b, o);
+  log::set_level(log::Level::Info);
+  ASSERT_FALSE(free_run.complete);
+  EXPECT_EQ(free_run.budget_stop.find("trial moves"), std::string::npos) << free_run.budget_stop;
+  ASSERT_FALSE(r.complete);
+  EXPECT_EQ(r.stats.moves, free_run.stats.moves);
+  EXPECT_LT(r.stats.rejected_moves, free_run.stats.rejected_moves)
+      << r.stats.rejected_moves << " against " << free_run.stats.rejected_moves;
+  EXPECT_NE(r.budget_stop.find("the budget of trial moves ran out"), std::string::npos) << r.budget_stop;
+  EXPECT_NE(r.budget_stop.find("WeaveOptions::max_trial_moves"), std::string::npos) << r.budget_stop;
+  EXPECT_NE(r.report.find("the budget of trial moves ran out"), std::string::npos) << r.report;
+  EXPECT_TRUE(check_valid(r.hexes).empty());
+  ASSERT_TRUE(brick.complete);
+  EXPECT_EQ(brick.stats.hexes, 27u);
+  EXPECT_TRUE(brick.budget_stop.empty());
+  EXPECT_TRUE(check_valid(brick.hexes, &b).empty());
+}
+
 TEST(WeaveBudgets, ATinyTimeBudgetStopsTheMovesAndSaysSo) {
   log::set_level(log::Level::Error);
   QuadMesh s = ww::brick_surface(4, 4, 4);

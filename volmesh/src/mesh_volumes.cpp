@@ -236,7 +236,8 @@ WeaveAttempt weave_once(VolumeRun& r, const QuadMesh& qm) {
   std::string budget;
   if (!wr.budget_stop.empty()) {
     const bool weave_budget = wr.budget_stop.find("move budget") != std::string::npos ||
-                              wr.budget_stop.find("time budget") != std::string::npos;
+                              wr.budget_stop.find("time budget") != std::string::npos ||
+                              wr.budget_stop.find("trial moves") != std::string::npos;
     const bool closure_budget = wr.budget_stop.find("closure") != std::string::npos &&
                                 wr.budget_stop.find("search") != std::string::npos;
     std::string what = wr.budget_stop.substr(0, wr.budget_stop.size() - 1);

@@ -47,6 +47,7 @@ void Front::rollback() {
   while (log_.size() > fr.log_size) {
     const Undo u = log_.back();
     log_.pop_back();
+    if (u.op != Op::NodeNew && u.op != Op::FaceNew) mark_op(u.op, u.a);  // before: a face's old nodes
     switch (u.op) {
       case Op::NodeNew: nodes.pop_back(); break;
       case Op::FaceNew:
@@ -63,7 +64,10 @@ void Front::rollback() {
         break;
       }
       case Op::HexListPush: nodes[u.a].hexes.pop_back(); break;
-      case Op::FaceNode: faces[u.a].n[u.b] = u.c; break;
+      case Op::FaceNode:
+        faces[u.a].n[u.b] = u.c;
+        mark_fan_changed(u.c);
+        break;
       case Op::FaceFront:
         faces[u.a].front = u.b != 0;
         if (u.b) ++front_faces; else --front_faces;
@@ -155,6 +159,7 @@ U Front::new_hex(const HexRec& h) {
 void Front::set_face_node(U f, int k, U v) {
   push(Op::FaceNode, f, static_cast<U>(k), faces[f].n[k]);
   faces[f].n[k] = v;
+  mark_fan_changed(v);
 }
 void Front::set_twin(U f, U g) {
   push(Op::FaceTwin, f, faces[f].twin);

@@ -84,6 +84,15 @@ class Front {
   Counters counters;
   std::vector<std::array<bool, 4>> corner;  ///< corner marks of surface quads
   std::size_t knives_prevented = 0;         ///< not rolled back: a statistic of rejected moves
+  /// One bit per node, set by every mutation (and every undo) that can change what find_fan3 sees at the node:
+  /// its liveness, its face list, or the nodes of a face in that list. The weaver clears the bits it has looked
+  /// at (its reseed skips nodes known to have no 3-fan whose bit is clear).
+  std::vector<std::uint64_t> fan_changed;
+  void mark_fan_changed(U v) {
+    const std::size_t w = v >> 6;
+    if (w >= fan_changed.size()) fan_changed.resize(w + 1 + (w >> 2), 0);
+    fan_changed[w] |= std::uint64_t{1} << (v & 63);
+  }
 
   // --- transactions (nestable: a rollback undoes everything since the matching begin)
   void begin();
@@ -165,7 +174,26 @@ class Front {
 
  private:
   [[noreturn]] static void edge_not_in_face();
-  void push(Op op, U a, U b = 0, U c = 0) { log_.push_back({op, a, b, c}); }
+  void push(Op op, U a, U b = 0, U c = 0) {
+    log_.push_back({op, a, b, c});
+    mark_op(op, a);
+  }
+  /// Marks the nodes whose 3-fans op (done or undone) on a may change (fan_changed).
+  void mark_op(Op op, U a) {
+    switch (op) {
+      case Op::NodeNew:
+      case Op::NodeDead:
+      case Op::FaceListPush:
+      case Op::FaceListErase: mark_fan_changed(a); break;
+      case Op::FaceNew:
+      case Op::FaceNode:
+      case Op::FaceFront:
+      case Op::FaceReturn:
+        for (U v : faces[a].n) mark_fan_changed(v);
+        break;
+      default: break;
+    }
+  }
   void list_erase(U v, U f);
   std::vector<Undo> log_;
   struct Frame {

@@ -249,6 +249,9 @@ WeaveResult weave(const QuadMesh& surface, const WeaveOptions& opts) {
     if (wp->out_of_time() || closure_out_of_time)
       res.budget_stop += fmt::format("the time budget ran out ({:.1f} s{})\n", opts.max_seconds,
                                      wp->out_of_time() ? ", during the moves" : ", during the closure");
+    if (wp->out_of_trials())
+      res.budget_stop += fmt::format("the budget of trial moves ran out ({} moves rolled back{})\n", wp->trial_moves(),
+                                     opts.max_trial_moves ? ", WeaveOptions::max_trial_moves" : "");
     if (wp->closure_budget_hits())
       res.budget_stop += fmt::format("{} closure search{} of the moves stopped at {} blind-chord attempts\n",
                                      wp->closure_budget_hits(), wp->closure_budget_hits() == 1 ? "" : "es",

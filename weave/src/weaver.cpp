@@ -55,6 +55,11 @@ Weaver::Weaver(const QuadMesh& surface, const WeaveOptions& opts) : surface_(sur
   }
   F.front_faces = surface.num_quads();
   first_front_at_.push_back(static_cast<U>(F.front_faces));
+  max_trial_moves_ = opts.max_trial_moves;
+  if (max_trial_moves_ == 0)
+    max_trial_moves_ = std::max<std::size_t>(
+        1, static_cast<std::size_t>(std::min(
+               opts.move_budget_scale * (20000.0 + 100.0 * static_cast<double>(surface.num_quads())), 1e15)));
   if (opts.max_moves) {
     max_moves_ = opts.max_moves;
     max_moves_given_ = true;
@@ -615,12 +620,12 @@ bool Weaver::try_sheet_merge(U c, int k, U d) {
   return true;
 }
 
-bool Weaver::sheet_merge_pass() {
+bool Weaver::sheet_merge_pass(const std::vector<GlueCand>& front_edges) {
   // Front edges, most acute first (glue_candidates' order: angle, then node ids, frame-independent): seam the
   // two faces when they meet the paper's criteria or fold onto each other (interior angle below
   // fold_seam_angle_deg: fronts meeting face to face, or a front closing onto the boundary).
   Front& F = front_;
-  for (const GlueCand& g : glue_candidates(360.0)) {
+  for (const GlueCand& g : front_edges) {
     if (!F.faces[g.fa].front || !F.faces[g.fb].front) continue;
     const U c = g.fb, d = g.fa;  // d is the front face across c's edge k = (g.v, g.r)
     const int k = F.index_in(c, g.v);
@@ -685,13 +690,32 @@ void Weaver::advance(std::size_t limit) {
 }
 
 bool Weaver::reseed() {
+  // The first node by id with a 3-fan whose crossing is accepted. Nodes already seen without a 3-fan are skipped
+  // while no mutation has touched them since (Front::fan_changed): find_fan3 would say the same. (A crossing that is
+  // tried and rolled back marks the nodes it touched; they are looked at again next time, which is only slower.)
   Front& F = front_;
-  for (U v = 0; v < F.nodes.size(); ++v) {
-    if (!F.nodes[v].alive || F.nodes[v].faces.size() < 3) continue;
-    std::array<U, 3> fan;
-    if (find_fan3(v, fan) && try_cross(v, fan)) {
-      log::debug("weave", "new front seeded at n{} (move {})", v, moves_);
-      return true;
+  const std::size_t n = F.nodes.size(), words = (n + 63) / 64;
+  if (no_fan_.size() < words) no_fan_.resize(words, 0);
+  if (F.fan_changed.size() < words) F.fan_changed.resize(words, 0);
+  for (std::size_t w = 0; w < words; ++w) {
+    std::uint64_t todo = ~no_fan_[w] | F.fan_changed[w];
+    if (w + 1 == words && (n & 63)) todo &= (std::uint64_t{1} << (n & 63)) - 1;
+    while (todo) {
+      const int b = __builtin_ctzll(todo);
+      todo &= todo - 1;
+      const std::uint64_t bit = std::uint64_t{1} << b;
+      const U v = static_cast<U>(w * 64 + static_cast<std::size_t>(b));
+      F.fan_changed[w] &= ~bit;
+      std::array<U, 3> fan;
+      if (!F.nodes[v].alive || F.nodes[v].faces.size() < 3 || !find_fan3(v, fan)) {
+        no_fan_[w] |= bit;
+        continue;
+      }
+      no_fan_[w] &= ~bit;
+      if (try_cross(v, fan)) {
+        log::debug("weave", "new front seeded at n{} (move {})", v, moves_);
+        return true;
+      }
     }
   }
   return false;
@@ -709,8 +733,15 @@ void Weaver::run() {
     advance(max_moves_);
     if (F.front_faces == 0 || moves_ >= max_moves_ || out_of_time_) break;
     if (reseed()) continue;
-    if (opts_.geometric_sheet_merges && sheet_merge_pass()) continue;
-    if (opts_.allow_blind_chords && blind_chord_pass()) continue;
+    // both passes look at the front's edges most acute first: one list for both (a pass that changes nothing
+    // leaves the front as it was, bit for bit)
+    std::vector<GlueCand> edges;
+    if (opts_.geometric_sheet_merges) {
+      edges = glue_candidates(360.0);
+      if (sheet_merge_pass(edges)) continue;
+    }
+    if (opts_.allow_blind_chords && blind_chord_pass(opts_.geometric_sheet_merges ? &edges : nullptr)) continue;
+    if (out_of_trials()) break;  // the passes stopped at the trial budget: a stall, not a relaxed seed
     if (opts_.relax_rule1_when_stalled && relaxed_seed()) continue;
     break;
   }
@@ -732,6 +763,10 @@ std::string Weaver::stall_report() const {
   if (out_of_time_)
     out += fmt::format("  the time budget ran out ({:.1f} s, WeaveOptions::max_seconds) after {} moves\n",
                        opts_.max_seconds, moves_);
+  if (out_of_trials())
+    out += fmt::format("  the budget of trial moves ran out ({} moves rolled back by blind-chord lookaheads and "
+                       "closure searches, WeaveOptions::max_trial_moves)\n",
+                       trial_moves_);
   if (closure_budget_hits_)
     out += fmt::format("  {} closure search{} stopped at the budget of {} blind-chord attempts "
                        "(WeaveOptions::closure_budget)\n",

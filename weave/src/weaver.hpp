@@ -32,6 +32,10 @@ class Weaver {
   [[nodiscard]] bool out_of_moves() const { return moves_ >= max_moves_; }
   [[nodiscard]] std::size_t max_moves() const { return max_moves_; }
   [[nodiscard]] bool out_of_time() const { return out_of_time_; }
+  /// The budget of trial moves ran out (WeaveOptions::max_trial_moves): moves rolled back so far, and the budget.
+  [[nodiscard]] bool out_of_trials() const { return trial_moves_ >= max_trial_moves_; }
+  [[nodiscard]] std::size_t trial_moves() const { return trial_moves_; }
+  [[nodiscard]] std::size_t max_trial_moves() const { return max_trial_moves_; }
   [[nodiscard]] std::size_t closure_budget_hits() const { return closure_budget_hits_; }
   /// Faces on the front when the move count first reached `m` (the initial front for 0; 0 past the last move).
   /// A weave with the same options stopped at m moves has that front unless a lookahead running over m was rolled
@@ -46,11 +50,14 @@ class Weaver {
   bool find_fan3(U v, std::array<U, 3>& fan) const;
   bool try_cross(U v, const std::array<U, 3>& fan);
   bool try_glue2(U fa, U fb, U v, U r);
-  bool blind_chord_pass();
   struct GlueCand {
     double angle;
     U v, r, fa, fb;
+    long q;  ///< the angle in 1/16 degree steps (the sort key)
   };
+  /// @param[in] front_edges glue_candidates(360) of the current front when the caller has them (the blind-chord
+  /// candidates are those below blind_chord_max_angle_deg, in the same order), else null.
+  bool blind_chord_pass(const std::vector<GlueCand>* front_edges = nullptr);
   std::vector<GlueCand> glue_candidates(double max_angle) const;
   bool glue_and_advance(const GlueCand& c, std::size_t lookahead);
   void undo_to(std::size_t moves0, std::size_t rejected0);
@@ -67,7 +74,8 @@ class Weaver {
   /// Whether edge k of front face c and the front face d across it meet the paper's sheet-merge criteria.
   [[nodiscard]] bool sheet_merge_candidate(U c, int k, U d) const;
   bool try_sheet_merge(U c, int k, U d);
-  bool sheet_merge_pass();
+  /// @param[in] front_edges glue_candidates(360) of the current front.
+  bool sheet_merge_pass(const std::vector<GlueCand>& front_edges);
   bool seam(U f, U g);
   bool merge(U x, U y);
   bool node_manifold(U y);
@@ -114,6 +122,8 @@ class Weaver {
   Timer clock_;                   ///< since the start, for the time budget
   phases::Progress progress_{"weave"};
   std::vector<U> first_front_at_;  ///< front_faces_first_at()
+  std::size_t trial_moves_ = 0, max_trial_moves_ = 0;  ///< out_of_trials()
+  std::vector<std::uint64_t> no_fan_;  ///< reseed(): nodes seen without a 3-fan (valid while Front::fan_changed is clear)
   bool out_of_time_ = false;      ///< WeaveOptions::max_seconds ran out: no more moves
   std::size_t closure_budget_hits_ = 0;
   /// Whether the time budget has run out (reads the clock; sets out_of_time_), and the progress line when due.

@@ -36,15 +36,12 @@ std::vector<Weaver::GlueCand> Weaver::glue_candidates(double max_angle) const {
       double side = dot(nb, ca * 0.25 - mid);
       double ang = side <= 0 ? 180.0 - bend : 180.0 + bend;
       if (ang > max_angle - 1e-6) continue;
-      cands.push_back({ang, v, r, fa, fb});
+      cands.push_back({ang, v, r, fa, fb, std::lround(ang * 16.0)});
     }
   }
   // angles are compared in 1/16 degree steps, so rounding noise of a rotated frame cannot reorder them
-  std::sort(cands.begin(), cands.end(), [](const GlueCand& a, const GlueCand& b) {
-    long qa = std::lround(a.angle * 16.0), qb = std::lround(b.angle * 16.0);
-    if (qa != qb) return qa < qb;
-    return std::tie(a.v, a.r) < std::tie(b.v, b.r);
-  });
+  std::sort(cands.begin(), cands.end(),
+            [](const GlueCand& a, const GlueCand& b) { return std::tie(a.q, a.v, a.r) < std::tie(b.q, b.v, b.r); });
   return cands;
 }
 
@@ -58,6 +55,7 @@ bool Weaver::glue_and_advance(const GlueCand& c, std::size_t lookahead) {
 }
 
 void Weaver::undo_to(std::size_t moves0, std::size_t rejected0) {
+  trial_moves_ += moves_ - moves0;
   front_.rollback();
   moves_ = moves0;
   rejected_ = rejected0 + 1;
@@ -65,7 +63,7 @@ void Weaver::undo_to(std::size_t moves0, std::size_t rejected0) {
   std::fill(queued_level_.begin(), queued_level_.end(), kNone);
 }
 
-bool Weaver::blind_chord_pass() {
+bool Weaver::blind_chord_pass(const std::vector<GlueCand>* front_edges) {
   // Transactional lookahead: a hex from two faces (a blind chord) is kept only if the crossings it enables
   // shrink the front below its size before the hex; otherwise everything is rolled back.
   Front& F = front_;
@@ -73,7 +71,17 @@ bool Weaver::blind_chord_pass() {
   bool flat4 = true;  // no front node in fewer or more than four front faces
   for (U v = 0; v < F.nodes.size() && flat4; ++v)
     if (F.nodes[v].alive && !F.nodes[v].faces.empty() && F.nodes[v].faces.size() != 4) flat4 = false;
-  for (const GlueCand& c : glue_candidates(opts_.blind_chord_max_angle_deg)) {
+  // the candidates below the angle, most convex first: the caller's list filtered (glue_candidates keeps the same
+  // ones in the same order: a total order on (angle step, node ids))
+  std::vector<GlueCand> cands;
+  if (front_edges) {
+    for (const GlueCand& c : *front_edges)
+      if (!(c.angle > opts_.blind_chord_max_angle_deg - 1e-6)) cands.push_back(c);
+  } else {
+    cands = glue_candidates(opts_.blind_chord_max_angle_deg);
+  }
+  for (const GlueCand& c : cands) {
+    if (out_of_trials()) return false;
     const std::size_t moves0 = moves_, rejected0 = rejected_;
     F.begin();
     // On a front with no valence-3 node (every node in four faces: polar-meshed faces around a hole with mapped
@@ -110,7 +118,7 @@ bool Weaver::closure_search(int depth) {
   if (depth == 0) return false;
   const std::size_t before = F.front_faces;
   for (const GlueCand& c : glue_candidates(360.0)) {
-    if (budget_ == 0 || check_clock()) return false;
+    if (budget_ == 0 || out_of_trials() || check_clock()) return false;
     --budget_;
     const std::size_t moves0 = moves_, rejected0 = rejected_;
     F.begin();

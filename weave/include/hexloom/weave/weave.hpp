@@ -25,6 +25,12 @@ struct WeaveOptions {
   std::size_t max_moves = 0;
   /// With max_moves 0: the move budget is this times the runaway guard's (at least one move).
   double move_budget_scale = 1.0;
+  /// Budget of trial moves: the moves made and rolled back by the blind-chord lookaheads and closure searches of
+  /// the moves (0: 20000 + 100 x the quads, times move_budget_scale). When it runs out the weave stops as a stall
+  /// (WeaveResult::budget_stop says so). Measured (docs/profile.md): every weave of the tests and example journals
+  /// that completes rolls back fewer than 13000 moves, while paved spheres and cylinders of 1e4 hexes rolled back
+  /// 0.3-3.7 million before they stalled anyway.
+  std::size_t max_trial_moves = 0;
   /// Time budget of the whole weave (moves, closure searches, constructive closure and its retries), seconds; 0:
   /// none. When it runs out the weave stops where it is, as a stall (WeaveResult::budget_stop says so).
   double max_seconds = 0;
