@@ -10,6 +10,11 @@
 #include <BRepPrimAPI_MakeSweep.hxx>
 #include <TopoDS_Wire.hxx>
 #include <BRepPrimAPI_MakePrism.hxx>
+#include <BRepAlgoAPI_Splitter.hxx>
+#include <BRepPrimAPI_MakeBox.hxx>
+#include <BRepPrimAPI_MakeCone.hxx>
+#include <BRepPrimAPI_MakeCylinder.hxx>
+#include <BRepPrimAPI_MakeTorus.hxx>
 #include <BRepPrimAPI_MakeSphere.hxx>
 #include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
@@ -240,6 +245,17 @@ std::vector<int> webcut_sphere(Model& m, const std::vector<int>& vols, double r,
       [&](const TopoDS_Shape& p) { return -inside_fraction(p, ball); }, o, inside_tool);
 }
 
+namespace {
+/// A webcut by a closed solid (tool volumes, a primitive, swept surfaces): split by its boundary; per volume the
+/// pieces mostly inside it are result 2 (R10).
+std::vector<int> split_by_solid(Model& m, const std::vector<int>& vols, const TopoDS_Shape& solid,
+                                const WebcutOptions& o) {
+  return detail::split_volumes(
+      m, m.impl(), vols, "webcut", [&](int) { return solid; },
+      [&](const TopoDS_Shape& p) { return -inside_fraction(p, solid); }, o, inside_tool);
+}
+}  // namespace
+
 std::vector<int> webcut_tool(Model& m, const std::vector<int>& vols, const std::vector<int>& tools,
                              const WebcutOptions& o) {
   Model::Impl& im = m.impl();
@@ -255,13 +271,77 @@ std::vector<int> webcut_tool(Model& m, const std::vector<int>& vols, const std::
       fail(fmt::format("webcut: tool volume {} is a sheet body (use 'with sheet body {}')", t, m.volume_body(t)));
     bb.Add(tool, im.solid(t));
   }
-  return detail::split_volumes(
-      m, im, vols, "webcut", [&](int) { return TopoDS_Shape(tool); },
-      [&](const TopoDS_Shape& p) { return -inside_fraction(p, tool); }, o, inside_tool);
+  return split_by_solid(m, vols, tool, o);
 }
 
+std::vector<int> webcut_primitive(Model& m, const std::vector<int>& vols, const ToolPrimitive& t,
+                                  const WebcutOptions& o) {
+  using K = ToolPrimitive::Kind;
+  const Vec3 a = normalized(t.axis);
+  if (t.kind != K::Brick && !(norm(a) > 0)) fail("webcut: the tool's axis is zero");
+  if (t.kind == K::Brick && !(t.size.x > 0 && t.size.y > 0 && t.size.z > 0))
+    fail(fmt::format("webcut: brick width {:g}, depth {:g} and height {:g} must be positive", t.size.x, t.size.y,
+                     t.size.z));
+  if (t.kind == K::Frustum) {
+    if (!(t.height > 0)) fail(fmt::format("webcut: cone height {:g} must be positive", t.height));
+    if (t.radius < 0 || t.top_radius < 0 || !(t.radius + t.top_radius > 0))
+      fail(fmt::format("webcut: cone radius {:g} and top radius {:g} must be >= 0, not both 0", t.radius,
+                       t.top_radius));
+  }
+  if (t.kind == K::Torus && !(t.minor_radius > 0 && t.major_radius > t.minor_radius))
+    fail(fmt::format("webcut: torus radii must satisfy major > minor > 0 (major {:g}, minor {:g})", t.major_radius,
+                     t.minor_radius));
+  const TopoDS_Shape solid = guarded("webcut", [&]() -> TopoDS_Shape {
+    switch (t.kind) {
+      case K::Brick:
+        return BRepPrimAPI_MakeBox(to_pnt(t.center - t.size * 0.5), t.size.x, t.size.y, t.size.z).Shape();
+      case K::Frustum: {
+        const gp_Ax2 ax(to_pnt(t.center - a * (t.height / 2)), gp_Dir(a.x, a.y, a.z));
+        if (t.radius == t.top_radius) return BRepPrimAPI_MakeCylinder(ax, t.radius, t.height).Shape();
+        return BRepPrimAPI_MakeCone(ax, t.radius, t.top_radius, t.height).Shape();
+      }
+      case K::Torus:
+        return BRepPrimAPI_MakeTorus(gp_Ax2(to_pnt(t.center), gp_Dir(a.x, a.y, a.z)), t.major_radius, t.minor_radius)
+            .Shape();
+    }
+    return {};
+  });
+  return split_by_solid(m, vols, solid, o);
+}
+
+namespace {
+/// The part of a swept solid next to the face it was swept from, after cutting it with `cutter` (the faces met
+/// there). @return the kept pieces (a compound) and how many pieces the cut made.
+std::pair<TopoDS_Shape, int> part_next_to(const TopoDS_Shape& swept, const TopoDS_Shape& first,
+                                          const TopoDS_Shape& cutter) {
+  BRepAlgoAPI_Splitter sp;
+  TopTools_ListOfShape args, tools;
+  args.Append(swept);
+  tools.Append(cutter);
+  sp.SetArguments(args);
+  sp.SetTools(tools);
+  sp.SetRunParallel(Standard_False);
+  sp.Build();
+  if (!sp.IsDone() || sp.HasErrors()) fail("webcut: cutting the swept solid at the stop failed");
+  TopTools_MapOfShape starts;  // the images of the face swept from
+  const TopTools_ListOfShape& mod = sp.Modified(first);
+  for (const TopoDS_Shape& f : mod) starts.Add(f);
+  if (mod.IsEmpty() && !sp.IsDeleted(first)) starts.Add(first);
+  const auto pieces = solids_of(sp.Shape());
+  BRep_Builder bb;
+  TopoDS_Compound kept;
+  bb.MakeCompound(kept);
+  for (const TopoDS_Shape& p : pieces) {
+    bool next = false;
+    for (TopExp_Explorer ex(p, TopAbs_FACE); ex.More() && !next; ex.Next()) next = starts.Contains(ex.Current());
+    if (next) bb.Add(kept, p);
+  }
+  return {kept, static_cast<int>(pieces.size())};
+}
+}  // namespace
+
 std::vector<int> webcut_sweep(Model& m, const std::vector<int>& vols, const std::vector<int>& surfaces,
-                              const SweepPath& path, const WebcutOptions& o) {
+                              const SweepPath& path, const SweepStop& stop, const WebcutOptions& o) {
   Model::Impl& im = m.impl();
   if (surfaces.empty()) fail("webcut: no surface to sweep");
   const bool along = path.kind == SweepPath::Kind::Curve;
@@ -271,8 +351,15 @@ std::vector<int> webcut_sweep(Model& m, const std::vector<int>& vols, const std:
   if (!along && !(len > 0)) fail("webcut: the sweep vector is zero");
   if (!along && path.distance && !(*path.distance > 0))
     fail(fmt::format("webcut: sweep distance {} must be positive", *path.distance));
+  if (stop.kind != SweepStop::Kind::Path && path.distance)
+    fail("webcut: give a sweep distance or where the sweep stops (stop surface, up_to_next), not both");
   for (int s : surfaces)
     if (!m.exists(EntityType::Surface, s)) no_such(EntityType::Surface, s);
+  if (stop.kind == SweepStop::Kind::Surface && !m.exists(EntityType::Surface, stop.surface))
+    fail(fmt::format("webcut: stop surface {} does not exist", stop.surface));
+  if (stop.kind == SweepStop::Kind::Surface)
+    for (int s : surfaces)
+      if (s == stop.surface) fail(fmt::format("webcut: surface {} is both swept and the stop surface", s));
   const TopoDS_Wire spine = along ? guarded("webcut", [&] { return detail::path_spine(im, path.curve, "webcut"); })
                                   : TopoDS_Wire();
   // along a vector, through_all (no distance): far enough to leave the boxes of the surfaces and of every volume cut
@@ -289,33 +376,75 @@ std::vector<int> webcut_sweep(Model& m, const std::vector<int>& vols, const std:
       box.add(b.lo);
       box.add(b.hi);
     }
+    if (stop.kind == SweepStop::Kind::Surface) {
+      const BBox b = m.bbox(EntityType::Surface, stop.surface);
+      box.add(b.lo);
+      box.add(b.hi);
+    }
     const double d = path.distance ? *path.distance : 2 * box.diagonal() + 1;
     sweep = gp_Vec(path.vector.x / len * d, path.vector.y / len * d, path.vector.z / len * d);
   }
   const std::string how = along ? fmt::format("along curve {}", path.curve)
                                 : fmt::format("along ({:g}, {:g}, {:g})", path.vector.x, path.vector.y, path.vector.z);
-  BRep_Builder bb;
-  TopoDS_Compound tool;
-  bb.MakeCompound(tool);
+  struct Swept {
+    int surface;
+    TopoDS_Shape solid, first;  ///< the swept solid and the face it starts from
+  };
+  std::vector<Swept> swept;
   for (int s : surfaces) {
     const TopoDS_Face face = TopoDS::Face(im.face(s).Oriented(TopAbs_FORWARD));
-    TopoDS_Shape swept = guarded("webcut", [&] {
+    Swept sw{s, {}, {}};
+    guarded("webcut", [&] {
       std::unique_ptr<BRepPrimAPI_MakeSweep> mk;
       if (along) mk = std::make_unique<BRepOffsetAPI_MakePipe>(spine, face);
       else mk = std::make_unique<BRepPrimAPI_MakePrism>(face, sweep);
       mk->Build();
       if (!mk->IsDone()) fail(fmt::format("webcut: surface {} could not be swept {}", s, how));
-      return mk->Shape();
+      sw.solid = mk->Shape();
+      sw.first = mk->FirstShape();
     });
-    if (detail::body_measure(swept) < 0) swept.Reverse();
-    if (!(std::abs(detail::body_measure(swept)) > 0))
+    if (detail::body_measure(sw.solid) < 0) sw.solid.Reverse();
+    if (!(std::abs(detail::body_measure(sw.solid)) > 0))
       fail(fmt::format("webcut: sweeping surface {} {} gives no volume (the {} lies in the surface)", s, how,
                        along ? "curve" : "vector"));
-    bb.Add(tool, swept);
+    swept.push_back(sw);
   }
+  BRep_Builder bb;
+  if (stop.kind == SweepStop::Kind::Path) {
+    TopoDS_Compound tool;
+    bb.MakeCompound(tool);
+    for (const Swept& sw : swept) bb.Add(tool, sw.solid);
+    return split_by_solid(m, vols, tool, o);
+  }
+  // stop surface: the same tool for every volume; up_to_next: each volume's own (its surfaces stop the sweep)
+  auto tool_for = [&](const TopoDS_Shape* volume) {
+    TopoDS_Compound tool;
+    bb.MakeCompound(tool);
+    for (const Swept& sw : swept) {
+      const TopoDS_Shape cutter =
+          volume ? *volume
+                 : guarded("webcut", [&] {
+                     return TopoDS_Shape(extended_face(im.face(stop.surface), shape_bbox(sw.solid), "webcut"));
+                   });
+      auto [part, pieces] = guarded("webcut", [&] { return part_next_to(sw.solid, sw.first, cutter); });
+      if (!volume && pieces < 2)
+        fail(fmt::format("webcut: the sweep of surface {} {} does not reach stop surface {}", sw.surface, how,
+                         stop.surface));
+      if (pieces < 2) part = sw.solid;  // the sweep meets no surface of the volume
+      bb.Add(tool, part);
+    }
+    return TopoDS_Shape(tool);
+  };
+  if (stop.kind == SweepStop::Kind::Surface) return split_by_solid(m, vols, tool_for(nullptr), o);
+  // split_volumes asks for a volume's tool, then scores that volume's pieces: the score uses the last tool made
+  TopoDS_Shape current;
   return detail::split_volumes(
-      m, im, vols, "webcut", [&](int) { return TopoDS_Shape(tool); },
-      [&](const TopoDS_Shape& p) { return -inside_fraction(p, tool); }, o, inside_tool);
+      m, im, vols, "webcut",
+      [&](int v) {
+        current = tool_for(&im.solid(v));
+        return current;
+      },
+      [&](const TopoDS_Shape& p) { return -inside_fraction(p, current); }, o, inside_tool);
 }
 
 std::vector<int> webcut_sheet(Model& m, const std::vector<int>& vols, const std::vector<int>& surfaces, bool extended,

@@ -108,12 +108,59 @@ void require_unmeshed_surfaces(Session& s, const std::vector<int>& surfaces, con
 
 }  // namespace
 
-/// A plane: `xplane|yplane|zplane [offset d]`, `normal nx ny nz [offset d | point x y z]`, `normal to curve c
+Vec3 location_spec(Session& s, Args& a, const std::string& cmd) {
+  if (a.accept("vertex")) {
+    int v = a.integer("vertex id");
+    if (!s.model.exists(EntityType::Vertex, v)) throw JournalError(fmt::format("{}: vertex {} does not exist", cmd, v));
+    return s.model.vertex_position(v);
+  }
+  a.accept("position");
+  return three_numbers(a, "location");
+}
+
+Vec3 direction_spec(Session& s, Args& a, const std::string& cmd) {
+  int k = a.choose({"x", "y", "z", "xaxis", "yaxis", "zaxis", "-x", "-y", "-z", "vertex", "normal", "surface"});
+  if (k >= 0 && k < 6) return geom::axis_vector(static_cast<geom::Axis>(k % 3));
+  if (k >= 6 && k < 9) return -geom::axis_vector(static_cast<geom::Axis>(k - 6));
+  Vec3 d;
+  if (k == 9) {
+    int v[2];
+    for (int i = 0; i < 2; ++i) {
+      if (i > 0) a.accept("vertex");
+      v[i] = a.integer("vertex id");
+      if (!s.model.exists(EntityType::Vertex, v[i]))
+        throw JournalError(fmt::format("{}: vertex {} does not exist", cmd, v[i]));
+    }
+    d = s.model.vertex_position(v[1]) - s.model.vertex_position(v[0]);
+    if (!(norm(d) > 0))
+      throw JournalError(fmt::format("{}: vertices {} and {} coincide; they give no direction", cmd, v[0], v[1]));
+    return d;
+  }
+  if (k == 10 || k == 11) {
+    if (k == 10) {
+      a.accept("of");
+      a.expect("surface");
+    }
+    auto ids = s.parse_ids(a, EntityType::Surface).ids;
+    if (ids.size() != 1)
+      throw JournalError(fmt::format("{}: give one surface for the direction ({} given)", cmd, ids.size()));
+    auto p = s.model.surface_plane(ids[0]);
+    if (!p) throw JournalError(fmt::format("{}: surface {} is not planar; it has no one normal", cmd, ids[0]));
+    return p->normal;
+  }
+  if (a.done() || !a.peek().is_number()) a.unexpected("x, y, z, -x, -y, -z, <dx> <dy> <dz>, vertex or surface");
+  d = three_numbers(a, "direction");
+  if (!(norm(d) > 0)) throw JournalError(fmt::format("{}: the direction is zero", cmd));
+  return d;
+}
+
+/// A plane: `xplane|yplane|zplane [offset d]`, `normal nx ny nz [offset d | point <loc>]`, `normal to curve c
 /// {fraction f | distance d} [[from] vertex v] | position x y z | close_to vertex v` (through that point of the
 /// curve, normal to its tangent),
-/// `vertex a [vertex] b [vertex] c [offset d]`, `surface s` (an id or a name).
+/// `vertex a [vertex] b [vertex] c [offset d]`, `surface s` (an id or a name), `location <loc> location <loc>
+/// location <loc>`, `location <loc> {direction|normal} <dir>`, `direction <dir> location <loc>`.
 geom::Plane plane_spec(Session& s, Args& a, const std::string& cmd) {
-  int k = a.choose({"xplane", "yplane", "zplane", "normal", "vertex", "surface"});
+  int k = a.choose({"xplane", "yplane", "zplane", "normal", "vertex", "surface", "location", "direction"});
   geom::Plane pl;
   if (k >= 0 && k < 3) {
     double off = a.accept("offset") ? a.number("offset") : 0.0;
@@ -160,7 +207,7 @@ geom::Plane plane_spec(Session& s, Args& a, const std::string& cmd) {
   } else if (k == 3) {
     Vec3 n = three_numbers(a, "plane normal");
     if (norm(n) == 0) throw JournalError(fmt::format("{}: the plane normal is zero", cmd));
-    if (a.accept("point")) pl = geom::Plane::through(three_numbers(a, "plane point"), n);
+    if (a.accept("point") || a.accept("location")) pl = geom::Plane::through(location_spec(s, a, cmd), n);
     else pl = geom::Plane::general(n, a.accept("offset") ? a.number("offset") : 0.0);
   } else if (k == 4) {
     int v[3];
@@ -181,8 +228,26 @@ geom::Plane plane_spec(Session& s, Args& a, const std::string& cmd) {
     auto p = s.model.surface_plane(id);
     if (!p) throw JournalError(fmt::format("{}: surface {} is not planar", cmd, id));
     pl = *p;
+  } else if (k == 6) {
+    const Vec3 p0 = location_spec(s, a, cmd);
+    if (a.accept("location")) {  // three points
+      const Vec3 p1 = location_spec(s, a, cmd);
+      a.expect("location");
+      const Vec3 p2 = location_spec(s, a, cmd);
+      if (!(norm(cross(p1 - p0, p2 - p0)) > 0))
+        throw JournalError(fmt::format("{}: the three locations are collinear; they do not define a plane", cmd));
+      pl = geom::Plane::from_points(p0, p1, p2);
+    } else if (a.accept("direction") || a.accept("normal")) {
+      pl = geom::Plane::through(p0, direction_spec(s, a, cmd));
+    } else {
+      a.unexpected("'location <loc> location <loc>' or 'direction <dir>' after the first location");
+    }
+  } else if (k == 7) {
+    const Vec3 n = direction_spec(s, a, cmd);
+    a.expect("location");
+    pl = geom::Plane::through(location_spec(s, a, cmd), n);
   } else {
-    a.unexpected("xplane, yplane, zplane, normal, vertex or surface");
+    a.unexpected("xplane, yplane, zplane, normal, vertex, surface, location or direction");
   }
   return pl;
 }

@@ -28,24 +28,58 @@ Axis plane_word(Args& a, std::optional<Axis>& plane) {
 
 /// The webcut tool forms after the volumes (and an optional `with`).
 struct WebcutSpec {
-  enum class Kind { Plane, Cylinder, Sphere, Tool, Sheet, Sweep } kind = Kind::Plane;
+  enum class Kind { Plane, Cylinder, Sphere, Tool, Sheet, Sweep, Primitive } kind = Kind::Plane;
   geom::Plane plane;
   double radius = 0;
   Vec3 axis{0, 0, 1}, center;
   std::vector<int> tools;  ///< tool volumes, or sheet surfaces
   bool extended = false;
   geom::SweepPath sweep;  ///< the sweep's path (a vector, distance none: through_all; or a curve)
+  geom::SweepStop stop;   ///< where the sweep stops
+  geom::ToolPrimitive primitive;
 };
 
-Vec3 axis_spec(Args& a, const std::string& cmd) {
-  int k = a.choose({"x", "y", "z", "xaxis", "yaxis", "zaxis"});
-  if (k >= 0) return geom::axis_vector(static_cast<Axis>(k % 3));
-  if (!a.done() && a.peek().is_number()) {
-    Vec3 d = three_numbers(a, "axis direction");
-    if (norm(d) == 0) throw JournalError(fmt::format("{}: the cylinder axis is zero", cmd));
-    return d;
+/// `brick|cone|torus` tool options, in any order, up to the first word that is not one (the webcut options):
+/// brick `[center|location <loc>] {width|x} <w> [{depth|y} <d>] [{height|z} <h>]` (a cube when only the width is
+/// given, as `brick x <w>`); cone `[center|location <loc>] [axis|direction <dir>] {height|z} <h> radius <r>
+/// [top [radius] <t>]` (CUBIT's frustum; top 0 by default: a cone); torus `[center|location <loc>] [axis|direction
+/// <dir>] major [radius] <R> minor [radius] <r>`.
+geom::ToolPrimitive primitive_spec(Session& s, Args& a, geom::ToolPrimitive::Kind kind, const std::string& cmd) {
+  using K = geom::ToolPrimitive::Kind;
+  geom::ToolPrimitive t;
+  t.kind = kind;
+  std::optional<double> w, d, h, r, R;
+  while (!a.done()) {
+    int o = a.choose({"center", "location", "axis", "direction", "width", "x", "depth", "y", "height", "z", "radius",
+                      "top", "major", "minor"});
+    if (o == 0 || o == 1) t.center = location_spec(s, a, cmd);
+    else if ((o == 2 || o == 3) && kind != K::Brick) t.axis = direction_spec(s, a, cmd);
+    else if ((o == 4 || o == 5) && kind == K::Brick) w = a.number("width");
+    else if ((o == 6 || o == 7) && kind == K::Brick) d = a.number("depth");
+    else if ((o == 8 || o == 9) && kind != K::Torus) h = a.number("height");
+    else if (o == 10 && kind == K::Frustum) r = a.number("radius");
+    else if (o == 11 && kind == K::Frustum) { a.accept("radius"); t.top_radius = a.number("top radius"); }
+    else if (o == 12 && kind == K::Torus) { a.accept("radius"); R = a.number("major radius"); }
+    else if (o == 13 && kind == K::Torus) { a.accept("radius"); r = a.number("minor radius"); }
+    else if (o >= 0) {
+      a.back();
+      a.unexpected(kind == K::Brick ? "center, width, depth or height" : kind == K::Frustum
+                   ? "center, axis, height, radius or top" : "center, axis, major radius or minor radius");
+    } else break;  // the webcut options
   }
-  a.unexpected("x, y, z or an axis direction");
+  if (kind == K::Brick) {
+    if (!w) throw JournalError(fmt::format("{}: missing 'width <w>' of the brick", cmd));
+    t.size = {*w, d.value_or(*w), h.value_or(*w)};
+  } else if (kind == K::Frustum) {
+    if (!h || !r) throw JournalError(fmt::format("{}: the cone needs 'height <h>' and 'radius <r>'", cmd));
+    t.height = *h;
+    t.radius = *r;
+  } else {
+    if (!R || !r) throw JournalError(fmt::format("{}: the torus needs 'major radius <R>' and 'minor radius <r>'", cmd));
+    t.major_radius = *R;
+    t.minor_radius = *r;
+  }
+  return t;
 }
 
 WebcutSpec webcut_spec(Session& s, Args& a, const std::string& cmd) {
@@ -53,7 +87,8 @@ WebcutSpec webcut_spec(Session& s, Args& a, const std::string& cmd) {
   a.accept("with");
   int k = a.choose({"plane", "xplane", "yplane", "zplane", "cylinder", "sphere", "tool", "sheet", "sweep", "general",
                     "brick", "cone", "torus"});
-  if (k == 0) {
+  if (k == 0 || k == 9) {  // `[general] plane <plane>`
+    if (k == 9) a.expect("plane");
     w.plane = plane_spec(s, a, cmd);
   } else if (k >= 1 && k <= 3) {  // the short form: `webcut body all xplane [offset d]`
     double off = a.accept("offset") ? a.number("offset") : 0.0;
@@ -64,7 +99,7 @@ WebcutSpec webcut_spec(Session& s, Args& a, const std::string& cmd) {
     while (!a.done()) {
       int o = a.choose({"radius", "axis", "center"});
       if (o == 0) { w.radius = a.number("radius"); have_r = true; }
-      else if (o == 1 && k == 4) w.axis = axis_spec(a, cmd);
+      else if (o == 1 && k == 4) w.axis = direction_spec(s, a, cmd);
       else if (o == 2) { a.accept("location"); w.center = three_numbers(a, "center"); }
       else break;  // the options
     }
@@ -107,39 +142,31 @@ WebcutSpec webcut_spec(Session& s, Args& a, const std::string& cmd) {
       a.expect("curve");
       w.sweep.kind = geom::SweepPath::Kind::Curve;
       w.sweep.curve = a.integer("path curve id");  // geom says when it does not exist
-      return w;
+    } else if (f >= 0) {
+      w.sweep.vector = three_numbers(a, "sweep vector");
+      if (norm(w.sweep.vector) == 0) throw JournalError(fmt::format("{}: the sweep vector is zero", cmd));
+    } else {
+      a.unexpected("vector <x> <y> <z> or along curve <id>");
     }
-    if (f < 0) a.unexpected("vector <x> <y> <z> or along curve <id>");
-    w.sweep.vector = three_numbers(a, "sweep vector");
-    if (norm(w.sweep.vector) == 0) throw JournalError(fmt::format("{}: the sweep vector is zero", cmd));
     while (!a.done()) {
       int o = a.choose({"distance", "through_all", "stop", "up_to_next"});
+      if (o == 0 && f == 1) throw JournalError(fmt::format("{}: a sweep along a curve has no distance", cmd));
       if (o == 0) w.sweep.distance = a.number("sweep distance");
-      else if (o == 1) w.sweep.distance.reset();
-      else if (o >= 2)
-        throw JournalError(fmt::format("{}: '{}' is not supported; use 'distance <d>' or 'through_all'", cmd,
-                                       o == 2 ? "stop surface" : "up_to_next"));
+      else if (o == 1) w.sweep.distance.reset(), w.stop = {};
+      else if (o == 2) {
+        a.expect("surface");
+        w.stop = {geom::SweepStop::Kind::Surface, a.integer("stop surface id")};
+      } else if (o == 3) w.stop = {geom::SweepStop::Kind::UpToNext, 0};
       else break;  // the options
     }
-  } else if (k >= 9) {
-    static const char* names[] = {"sweep", "general", "brick", "cone", "torus"};
-    throw JournalError(fmt::format("{}: 'with {}' is not supported; use plane, xplane|yplane|zplane, cylinder, sphere, "
-                                   "tool, sheet, sheet extended or sweep surface", cmd, names[k - 8]));
+  } else if (k >= 10) {  // brick, cone, torus
+    w.kind = WebcutSpec::Kind::Primitive;
+    using PK = geom::ToolPrimitive::Kind;
+    w.primitive = primitive_spec(s, a, k == 10 ? PK::Brick : k == 11 ? PK::Frustum : PK::Torus, cmd);
   } else {
     a.unexpected("plane, xplane, yplane, zplane, cylinder, sphere, tool, sheet or sweep");
   }
   return w;
-}
-
-/// A location of `split ... across location ...`: `position x y z`, `x y z`, or `vertex <id>`.
-Vec3 location_spec(Session& s, Args& a, const std::string& cmd) {
-  if (a.accept("vertex")) {
-    int v = a.integer("vertex id");
-    if (!s.model.exists(EntityType::Vertex, v)) throw JournalError(fmt::format("{}: vertex {} does not exist", cmd, v));
-    return s.model.vertex_position(v);
-  }
-  a.accept("position");
-  return three_numbers(a, "location");
 }
 
 /// `group_results`: a new group holding the result volumes. @return its id.
@@ -209,18 +236,27 @@ void register_cut_commands(std::vector<CommandDef>& t) {
                }});
 
   t.push_back({{"webcut"},
-               "webcut {volume|body} <ids> [with] {plane <plane> [rotate <a> about x|y|z [center <x> <y> <z>]] | "
-               "xplane|yplane|zplane [offset <d>] | cylinder radius <r> axis {x|y|z|<dx> <dy> <dz>} [center <x> <y> <z>] "
-               "| sphere radius <r> [center <x> <y> <z>] | tool [body|volume] <ids> | sheet {body|volume|surface} <ids> | "
-               "sheet extended [from] surface <ids> | sweep surface <ids> {vector <x> <y> <z> [distance <d>] [through_all] | "
-               "along curve <id>}} "
+               "webcut {volume|body} <ids> [with] {[general] plane <plane> [rotate <a> about x|y|z [center <x> <y> <z>]] | "
+               "xplane|yplane|zplane [offset <d>] | cylinder radius <r> axis <dir> [center <x> <y> <z>] "
+               "| sphere radius <r> [center <x> <y> <z>] | brick [center <loc>] width <w> [depth <d>] [height <h>] | "
+               "cone [center <loc>] [axis <dir>] height <h> radius <r> [top <t>] | torus [center <loc>] [axis <dir>] "
+               "major [radius] <R> minor [radius] <r> | tool [body|volume] <ids> | sheet {body|volume|surface} <ids> | "
+               "sheet extended [from] surface <ids> | sweep surface <ids> {vector <x> <y> <z> [distance <d>] | "
+               "along curve <id>} [through_all | stop surface <id> | up_to_next]} "
                "[imprint|noimprint] [merge|nomerge] [group_results]",
                "Split volumes (solids or sheet bodies). <plane> is xplane|yplane|zplane [offset <d>], normal <nx> <ny> "
-               "<nz> [offset <d> | point <x> <y> <z>], normal to curve <id> {fraction <f> | distance <d>} [[from] vertex <v>] | "
+               "<nz> [offset <d> | point <loc>], normal to curve <id> {fraction <f> | distance <d>} [[from] vertex <v>] | "
                "position <x> <y> <z> | close_to vertex <v>} (through that point of the curve, normal to it), vertex <a> [vertex] <b> [vertex] <c> [offset <d>] (normal "
-               "(b-a)x(c-a)) or surface <id> (its plane and normal). Per volume, the piece on the plane's (or first "
-               "sheet surface's) positive side, outside the cylinder, sphere, tool or swept solid keeps the id; the others get new "
-               "volumes in new bodies. Tools and sheets stay; `extended` cuts with the sheet's whole underlying "
+               "(b-a)x(c-a)), surface <id> (its plane and normal), location <loc> location <loc> location <loc> (three "
+               "points, the same normal), or location <loc> {direction|normal} <dir> / direction <dir> location <loc> "
+               "(a point and the normal). <loc> is [position] <x> <y> <z> or vertex <id>; <dir> is x|y|z|-x|-y|-z, "
+               "<dx> <dy> <dz>, vertex <a> vertex <b> or [normal of] surface <id>. brick, cone (CUBIT's frustum, top 0 "
+               "by default) and torus are tools placed as CUBIT's primitives, centred on <loc>, the cone and torus "
+               "about <dir> (default z); nothing is added to the model. A sweep goes through_all by default; stop "
+               "surface ends it at that surface (extended), up_to_next at the first surface of each volume it meets "
+               "after leaving the swept surface. Per volume, the piece on the plane's (or first "
+               "sheet surface's) positive side, outside the cylinder, sphere, primitive, tool or swept solid keeps the id; the "
+               "others get new volumes in new bodies. Tools and sheets stay; `extended` cuts with the sheet's whole underlying "
                "surface. imprint / merge: imprint / merge the results together; group_results: a new group "
                "(webcut_group<id>) holding the result volumes.",
                [](Session& s, Args& a, const EntityList*) {
@@ -269,9 +305,8 @@ void register_cut_commands(std::vector<CommandDef>& t) {
                    case WebcutSpec::Kind::Sphere: out = geom::webcut_sphere(s.model, vols, w.radius, w.center, o); break;
                    case WebcutSpec::Kind::Tool: out = geom::webcut_tool(s.model, vols, w.tools, o); break;
                    case WebcutSpec::Kind::Sheet: out = geom::webcut_sheet(s.model, vols, w.tools, w.extended, o); break;
-                   case WebcutSpec::Kind::Sweep:
-                     out = geom::webcut_sweep(s.model, vols, w.tools, w.sweep, o);
-                     break;
+                   case WebcutSpec::Kind::Sweep: out = geom::webcut_sweep(s.model, vols, w.tools, w.sweep, w.stop, o); break;
+                   case WebcutSpec::Kind::Primitive: out = geom::webcut_primitive(s.model, vols, w.primitive, o); break;
                  }
                  log::info("geom", "Webcut result volume{}: {}", out.size() == 1 ? "" : "s", id_list(out));
                  if (group) log::info("geom", "Created group {}", group_results(s, out));

@@ -31,9 +31,16 @@ std::vector<int> volumes_of(Session& s, const EntityList& e, const std::string& 
 void require_unmeshed(Session& s, const std::vector<int>& vols, const std::string& cmd);
 /// 2-D sheet primitives, webcut (every form), split and imprint with curves (commands_cuts.cpp).
 void register_cut_commands(std::vector<CommandDef>& t);
-/// A plane of a command: `xplane|yplane|zplane [offset d]`, `normal nx ny nz [offset d | point x y z]`,
-/// `vertex a [vertex] b [vertex] c [offset d]`, `surface <s>` (commands_construct.cpp).
+/// A plane of a command: `xplane|yplane|zplane [offset d]`, `normal nx ny nz [offset d | point <loc>]`,
+/// `vertex a [vertex] b [vertex] c [offset d]`, `surface <s>`, and the general forms `location <loc> location <loc>
+/// location <loc>` (three points), `location <loc> {direction|normal} <dir>` and `direction <dir> location <loc>`
+/// (a point and the normal) (commands_construct.cpp).
 geom::Plane plane_spec(Session& s, Args& a, const std::string& cmd);
+/// A location: `[position] <x> <y> <z>` or `vertex <id>`.
+Vec3 location_spec(Session& s, Args& a, const std::string& cmd);
+/// A direction: `x|y|z|xaxis|yaxis|zaxis`, `-x|-y|-z`, `<dx> <dy> <dz>`, `vertex <a> [vertex] <b>` (from a to b), or
+/// `[normal [of]] surface <id>` (a planar surface's normal). Never zero.
+Vec3 direction_spec(Session& s, Args& a, const std::string& cmd);
 
 /// Entity type from a word ("vol", "surface", ...), or nullopt.
 std::optional<geom::EntityType> entity_word(const Token& t);

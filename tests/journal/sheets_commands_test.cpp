@@ -46,6 +46,15 @@ int at(const Session& s, EntityType t, const Vec3& c, double tol = 1e-5) {
   return found;
 }
 
+/// The centroid as `list volume|surface` prints it (6 significant digits).
+Vec3 centroid(const Session& s, EntityType t, int id) {
+  const std::string line = s.model.summary(t, id);
+  const auto a = line.find("centroid (");
+  Vec3 c{1e300, 1e300, 1e300};
+  if (a != std::string::npos) std::sscanf(line.c_str() + a + 10, "%lf, %lf, %lf", &c.x, &c.y, &c.z);
+  return c;
+}
+
 void expect_valid(const Session& s) {
   auto p = check_valid(s.model);
   for (const auto& m : p) ADD_FAILURE() << m;
@@ -564,6 +573,221 @@ TEST(WebcutForms, SweepSurfaceThroughAllAndByDistance) {
   }
 }
 
+// `webcut ... with general plane location ...` (issue 14): three locations (the normal (b-a)x(c-a), as `plane vertex`),
+// a location and a direction (the normal), and the plane forms after `general plane`. The positive side keeps the id
+// (R10), result 2 is volume 2 in body 2.
+TEST(WebcutForms, GeneralPlaneByThreeLocationsAndByPointAndNormal) {
+  Quiet q;
+  Session s;  // the corner x + y + z > 1 of a 2-cube: a tetrahedron with legs 2, volume 4/3
+  run(s, {"brick x 2", "webcut volume 1 with general plane location 1 0 0 location 0 1 0 location 0 0 1"});
+  ASSERT_EQ(s.model.count(EntityType::Volume), 2);
+  EXPECT_TRUE(rel(s.model.volume_measure(1), 4.0 / 3));
+  EXPECT_TRUE(rel(s.model.volume_measure(2), 8 - 4.0 / 3));
+  EXPECT_NEAR(distance(centroid(s, EntityType::Volume, 1), {0.5, 0.5, 0.5}), 0, 1e-5);  // the tetrahedron's centroid
+  EXPECT_EQ(s.model.volume_body(2), 2);
+  expect_valid(s);
+
+  Session v;  // the same plane through three vertices given as locations, reversed order: normal -(1,1,1)
+  run(v, {"brick x 2", "create vertex 1 0 0", "create vertex 0 1 0", "create vertex 0 0 1"});
+  std::vector<int> fv;
+  for (int id : v.model.ids(EntityType::Vertex))
+    if (geom::is_free(v.model, EntityType::Vertex, id)) fv.push_back(id);
+  ASSERT_EQ(fv.size(), 3u);
+  v.execute_line("webcut volume 1 general plane location vertex " + std::to_string(fv[0]) + " location vertex " +
+                 std::to_string(fv[2]) + " location vertex " + std::to_string(fv[1]));
+  ASSERT_EQ(v.model.count(EntityType::Volume), 2);
+  EXPECT_TRUE(rel(v.model.volume_measure(1), 8 - 4.0 / 3));  // now the far side is positive
+  expect_valid(v);
+
+  // a point and a normal: x = 0.5 with normal -x keeps x < 0.5 (volume 6) as volume 1
+  for (const char* form : {"general plane location 0.5 0 0 direction -x", "plane location position 0.5 0 0 normal -1 0 0",
+                           "general plane direction -x location 0.5 0 0", "general plane normal -1 0 0 point 0.5 0 0",
+                           "general plane xplane offset 0.5 rotate 180 about z center 0.5 0 0"}) {
+    Session p;
+    run(p, {"brick x 2"});
+    p.execute_line(std::string("webcut volume 1 with ") + form);
+    ASSERT_EQ(p.model.count(EntityType::Volume), 2) << form;
+    EXPECT_TRUE(rel(p.model.volume_measure(1), 6)) << form;
+    EXPECT_NEAR(p.model.bbox(EntityType::Volume, 1).hi.x, 0.5, 1e-9) << form;
+    EXPECT_TRUE(rel(p.model.volume_measure(2), 2)) << form;
+    expect_valid(p);
+  }
+
+  Session n;  // the normal of a planar surface: the +z face (surface 1) through z = 0.5 keeps the top as volume 1
+  run(n, {"brick x 2", "webcut volume 1 with general plane location 0 0 0.5 direction normal of surface 1"});
+  ASSERT_EQ(n.model.count(EntityType::Volume), 2);
+  EXPECT_TRUE(rel(n.model.volume_measure(1), 2));
+  EXPECT_NEAR(n.model.bbox(EntityType::Volume, 1).lo.z, 0.5, 1e-9);
+  expect_valid(n);
+}
+
+// `webcut ... with brick|cone|torus` (issue 14): the tools are CUBIT's primitives moved to the centre; the outside
+// keeps the volume (and the untouched surfaces), the inside is a new volume in a new body (R10), and the new surfaces
+// come in the face build order (the cut faces first: docs/ids.md).
+TEST(WebcutForms, BrickConeAndTorusTools) {
+  Quiet q;
+  Session b;  // a 4-cube centred on the corner (5, 5, 5) of a 10-cube cuts off the corner 2-cube
+  run(b, {"brick x 10", "webcut volume 1 with brick center 5 5 5 width 4"});
+  ASSERT_EQ(b.model.count(EntityType::Volume), 2);
+  EXPECT_TRUE(rel(b.model.volume_measure(1), 1000 - 8));
+  EXPECT_TRUE(rel(b.model.volume_measure(2), 8));
+  EXPECT_NEAR(distance(centroid(b, EntityType::Volume, 2), {4, 4, 4}), 0, 1e-5);
+  EXPECT_EQ(b.model.volume_body(2), 2);
+  // the -z, -y, -x faces (2, 3, 4) are untouched; the +z, +y, +x faces are trimmed: new ids. Volume 1: the three cut
+  // faces (x, y, z) then the trimmed faces (x, y, z): 7-12; volume 2: its cut faces 13-15, then its faces on the
+  // +x, +y, +z sides 16-18.
+  EXPECT_EQ(b.model.volume_surfaces(1), (std::vector<int>{2, 3, 4, 7, 8, 9, 10, 11, 12}));
+  EXPECT_EQ(b.model.volume_surfaces(2), (std::vector<int>{13, 14, 15, 16, 17, 18}));
+  const Vec3 want[] = {{3, 4, 4}, {4, 3, 4}, {4, 4, 3}, {5, -1.0 / 6, -1.0 / 6}, {-1.0 / 6, 5, -1.0 / 6},
+                       {-1.0 / 6, -1.0 / 6, 5}, {3, 4, 4}, {4, 3, 4}, {4, 4, 3}, {5, 4, 4}, {4, 5, 4}, {4, 4, 5}};
+  for (int f = 7; f <= 18; ++f)
+    EXPECT_NEAR(distance(centroid(b, EntityType::Surface, f), want[f - 7]), 0, 1e-5) << "surface " << f;
+  expect_valid(b);
+
+  Session c;  // a cone (CUBIT's frustum with top 0) of height 4, radius 2, centred at the origin: pi r^2 h / 3
+  run(c, {"brick x 10", "webcut volume 1 with cone height 4 radius 2"});
+  ASSERT_EQ(c.model.count(EntityType::Volume), 2);
+  EXPECT_TRUE(rel(c.model.volume_measure(2), M_PI * 4 * 4 / 3));
+  EXPECT_NEAR(distance(centroid(c, EntityType::Volume, 2), {0, 0, -1}), 0, 1e-5);  // a cone's centroid: h/4 above its base
+  EXPECT_EQ(c.model.volume_surfaces(1), (std::vector<int>{1, 2, 3, 4, 5, 6, 7, 8}));  // the brick's faces untouched
+  expect_valid(c);
+
+  Session f;  // a frustum sticking out of the top: z from 3 to 7, radius 2 -> 1; inside the brick z <= 5
+  run(f, {"brick x 10", "webcut volume 1 with cone center 0 0 5 axis z height 4 radius 2 top radius 1"});
+  ASSERT_EQ(f.model.count(EntityType::Volume), 2);
+  EXPECT_TRUE(rel(f.model.volume_measure(2), M_PI * 2 / 3 * (4 + 2 * 1.5 + 1.5 * 1.5)));
+  expect_valid(f);
+
+  Session t;  // a torus about x through (0, 0, 1): 2 pi^2 R r^2, one ring inside, the brick with a toroidal hole
+  run(t, {"brick x 10", "webcut volume 1 with torus center 0 0 1 axis x major radius 3 minor radius 1"});
+  ASSERT_EQ(t.model.count(EntityType::Volume), 2);
+  EXPECT_TRUE(rel(t.model.volume_measure(2), 2 * M_PI * M_PI * 3));
+  EXPECT_TRUE(rel(t.model.volume_measure(1), 1000 - 2 * M_PI * M_PI * 3));
+  EXPECT_NEAR(distance(centroid(t, EntityType::Volume, 2), {0, 0, 1}), 0, 1e-5);
+  EXPECT_EQ(t.model.volume_surfaces(1), (std::vector<int>{1, 2, 3, 4, 5, 6, 7}));
+  EXPECT_EQ(t.model.volume_surfaces(2), (std::vector<int>{8}));
+  expect_valid(t);
+
+  Session two;  // two bricks cut by one tool: rebuilt as [v1.r1, v1.r2, v2.r1, v2.r2] (R10): insides 3 and 4
+  run(two, {"brick x 2", "brick x 2", "volume 2 move x 2", "webcut volume all with brick center 1 0 0 width 1"});
+  ASSERT_EQ(two.model.count(EntityType::Volume), 4);
+  EXPECT_NEAR(distance(centroid(two, EntityType::Volume, 3), {0.75, 0, 0}), 0, 1e-5);
+  EXPECT_NEAR(distance(centroid(two, EntityType::Volume, 4), {1.25, 0, 0}), 0, 1e-5);
+  EXPECT_EQ(two.model.volume_body(3), 3);
+  EXPECT_EQ(two.model.volume_body(4), 4);
+  for (int v : {3, 4}) EXPECT_TRUE(rel(two.model.volume_measure(v), 0.5));
+  for (int v : {1, 2}) EXPECT_TRUE(rel(two.model.volume_measure(v), 7.5));
+  expect_valid(two);
+}
+
+// `webcut ... sweep surface ... stop surface <id> | up_to_next` (issue 14). A 2 x 2 sheet on the top of a 10-cube
+// with a 4-cube cavity in its middle, swept down: through_all cuts two columns (above and below the cavity, 2 x 2 x 3
+// each), up_to_next only the one above it (the sweep ends at the cavity's top, z = 2), stop surface at a sheet at
+// z = 0 a 2 x 2 x 5 column.
+TEST(WebcutForms, SweepStopSurfaceAndUpToNext) {
+  Quiet q;
+  auto hollow = [](Session& s) {
+    run(s, {"brick x 10", "brick x 4", "subtract volume 2 from volume 1", "create surface rectangle width 2"});
+    const int sheet = s.model.last_id(EntityType::Surface);
+    s.execute_line("surface " + std::to_string(sheet) + " move z 5");
+    return sheet;
+  };
+  {
+    Session s;
+    const int sheet = hollow(s);
+    s.execute_line("webcut volume 1 sweep surface " + std::to_string(sheet) + " vector 0 0 -1 through_all");
+    EXPECT_EQ(s.model.count(EntityType::Volume), 4);  // the cut brick, two columns, the sheet
+    EXPECT_TRUE(rel(s.model.volume_measure(1), 1000 - 64 - 24));
+    expect_valid(s);
+  }
+  {
+    Session s;
+    const int sheet = hollow(s);
+    s.execute_line("webcut volume 1 sweep surface " + std::to_string(sheet) + " vector 0 0 -1 up_to_next");
+    ASSERT_EQ(s.model.count(EntityType::Volume), 3);
+    EXPECT_TRUE(rel(s.model.volume_measure(1), 1000 - 64 - 12));
+    const int column = s.model.ids(EntityType::Volume).back();
+    EXPECT_EQ(column, 4);
+    EXPECT_TRUE(rel(s.model.volume_measure(column), 12));
+    const BBox b = s.model.bbox(EntityType::Volume, column);
+    EXPECT_NEAR(b.lo.z, 2, 1e-6);
+    EXPECT_NEAR(b.hi.z, 5, 1e-6);
+    expect_valid(s);
+  }
+  {
+    Session s;  // a sheet above the brick, up_to_next: the sweep ends where it meets the brick's top, nothing is cut
+    run(s, {"brick x 10", "create surface rectangle width 2"});
+    s.execute_line("surface " + std::to_string(s.model.last_id(EntityType::Surface)) + " move z 8");
+    s.execute_line("webcut volume 1 sweep surface " + std::to_string(s.model.last_id(EntityType::Surface)) +
+                   " vector 0 0 -1 up_to_next");
+    EXPECT_EQ(s.model.count(EntityType::Volume), 2);
+    EXPECT_TRUE(rel(s.model.volume_measure(1), 1000));
+    expect_valid(s);
+  }
+  for (const char* path : {"vector 0 0 -1", "along curve PATH"}) {
+    Session s;  // stop surface: a large sheet at z = 0 (it stays), the column from z = 5 down to 0
+    run(s, {"brick x 10", "create surface rectangle width 2"});
+    const int sheet = s.model.last_id(EntityType::Surface);
+    run(s, {"create surface rectangle width 20", "create vertex 0 0 5", "create vertex 0 0 -5"});
+    const int stop = s.model.last_id(EntityType::Surface);
+    const int v0 = s.model.last_id(EntityType::Vertex);
+    s.execute_line("create curve vertex " + std::to_string(v0 - 1) + " vertex " + std::to_string(v0));
+    s.execute_line("surface " + std::to_string(sheet) + " move z 5");
+    std::string p = path;
+    if (p.find("PATH") != std::string::npos) p.replace(p.find("PATH"), 4, std::to_string(s.model.last_id(EntityType::Curve)));
+    s.execute_line("webcut volume 1 sweep surface " + std::to_string(sheet) + " " + p + " stop surface " +
+                   std::to_string(stop));
+    ASSERT_EQ(s.model.count(EntityType::Volume), 4) << path;
+    EXPECT_TRUE(rel(s.model.volume_measure(1), 1000 - 20)) << path;
+    EXPECT_TRUE(rel(s.model.volume_measure(4), 20)) << path;
+    EXPECT_NEAR(distance(centroid(s, EntityType::Volume, 4), {0, 0, 2.5}), 0, 1e-5) << path;
+    EXPECT_EQ(s.model.volume_body(4), 4) << path;
+    expect_valid(s);
+  }
+}
+
+// The new forms' errors: one line each, naming the journal file and line, the command, the entity or size and what
+// is wrong; nothing is changed.
+TEST(WebcutForms, NewFormsFailWithTheJournalLine) {
+  Quiet q;
+  Session s;
+  run(s, {"brick x 10", "create surface rectangle width 2", "surface 7 move z 5", "create surface rectangle width 20",
+          "create vertex 0 0 0", "create vertex 1 0 0", "create vertex 2 0 0"});
+  std::string collinear = "webcut volume 1 with general plane";
+  for (int id = s.model.last_id(EntityType::Vertex) - 2; id <= s.model.last_id(EntityType::Vertex); ++id)
+    collinear += " location vertex " + std::to_string(id);  // the three created on the x axis
+  const std::pair<std::string, const char*> bad[] = {
+      {"webcut volume 1 sweep surface 7 vector 0 0 1 stop surface 8", "does not reach stop surface 8"},
+      {"webcut volume 1 sweep surface 7 vector 0 0 -1 stop surface 99", "stop surface 99 does not exist"},
+      {"webcut volume 1 sweep surface 7 vector 0 0 -1 distance 2 stop surface 8", "not both"},
+      {"webcut volume 1 sweep surface 7 vector 0 0 -1 stop surface 7", "both swept and the stop surface"},
+      {"webcut volume 1 with torus major radius 1 minor radius 2", "major > minor > 0"},
+      {"webcut volume 1 with torus major radius 3", "needs 'major radius <R>' and 'minor radius <r>'"},
+      {"webcut volume 1 with brick center 0 0 0 depth 2", "missing 'width <w>'"},
+      {"webcut volume 1 with brick width 2 radius 1", "center, width, depth or height"},
+      {"webcut volume 1 with cone height 2 radius -1", "radius -1 and top radius 0"},
+      {"webcut volume 1 with cone height 0 radius 1", "cone height 0 must be positive"},
+      {collinear, "the three locations are collinear"},
+      {"webcut volume 1 with general plane location 0 0 0 direction 0 0 0", "the direction is zero"},
+      {"webcut volume 1 with general plane location 0 0 0", "after the first location"},
+      {"webcut volume 1 with general xplane", "expected 'plane', got 'xplane'"},
+  };
+  for (const auto& [line, what] : bad) {
+    try {
+      s.run_text("# a webcut\n" + line + "\n", "cut.jou");
+      ADD_FAILURE() << line << " should fail";
+    } catch (const ReportedError& e) {
+      const std::string m = e.what();
+      EXPECT_EQ(m.rfind("cut.jou:2: error: webcut: ", 0), 0u) << m;
+      EXPECT_NE(m.find(what), std::string::npos) << line << " -> " << m;
+      EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+    }
+  }
+  EXPECT_EQ(s.model.count(EntityType::Volume), 3);
+  EXPECT_TRUE(rel(s.model.volume_measure(1), 1000));
+  expect_valid(s);
+}
+
 TEST(WebcutForms, SheetsExtendedSheetsAndOptions) {
   Quiet q;
   Session s;  // a sheet body: a planar surface at z = 0.5 covering the brick
@@ -640,10 +864,9 @@ TEST(WebcutForms, BadFormsAreOneLineErrors) {
   expect_error(s, line, {"webcut", "collinear"});
   expect_error(s, "webcut volume 1 with sweep surface 1 along curve 999", {"webcut", "path curve 999 does not exist"});
   expect_error(s, "webcut volume 1 sweep surface 1 vector 0 0 0", {"webcut", "sweep vector is zero"});
-  expect_error(s, "webcut volume 1 sweep surface 1 vector 0 0 -1 stop surface 2", {"webcut", "'stop surface' is not supported"});
   expect_error(s, "webcut volume 1 sweep surface 1 vector 0 0 -1 distance -2", {"webcut", "distance -2 must be positive"});
   expect_error(s, "webcut volume 1 sweep surface 99 vector 0 0 1", {"surface 99"});
-  expect_error(s, "webcut volume 1 with general", {"webcut", "'with general' is not supported"});
+  expect_error(s, "webcut volume 1 with general", {"webcut", "missing 'plane'"});
   expect_error(s, "webcut volume 1 with tool volume 1", {"webcut", "nothing to cut besides the tool"});
   expect_error(s, "webcut volume 1 with plane xplane frobnicate", {"webcut", "frobnicate"});
   EXPECT_EQ(s.model.count(EntityType::Volume), 2);

@@ -39,14 +39,45 @@ std::vector<int> webcut_sphere(Model& m, const std::vector<int>& volumes, double
 std::vector<int> webcut_tool(Model& m, const std::vector<int>& volumes, const std::vector<int>& tool_volumes,
                              const WebcutOptions& options = {});
 
-/// `webcut volume <ids> sweep surface <ids> {vector <x> <y> <z> [distance <d>] [through_all] | along curve <id>}`:
-/// split by the solid that the surfaces sweep along the path. A vector path (SweepPath::Kind::Vector) goes over its
-/// distance or, without one (through_all, the default), through everything cut; a curve path (Kind::Curve) is a
-/// pipe along the whole curve (the surfaces should sit at the curve's start, as for `sweep surface ... along
-/// curve`). Other path kinds are refused. Per volume the piece outside the swept solid keeps the id (R10); the
-/// pieces inside get new ids. The surfaces and the curve stay.
+/// A primitive tool of `webcut ... with brick|cone|torus`, placed as CUBIT places its primitives (`brick`,
+/// `frustum`/`cone`, `torus`) and then moved to `center`: a brick centred on `center` with its edges along x, y, z;
+/// a frustum whose axis runs along `axis` from center - height/2 (the base, `radius`) to center + height/2 (the top,
+/// `top_radius`; 0 is a cone); a torus about `axis` through `center`.
+struct ToolPrimitive {
+  enum class Kind { Brick, Frustum, Torus } kind = Kind::Brick;
+  Vec3 center;
+  Vec3 axis{0, 0, 1};  ///< frustum and torus
+  Vec3 size;           ///< brick: the extents along x, y, z
+  double radius = 0, top_radius = 0, height = 0;  ///< frustum
+  double major_radius = 0, minor_radius = 0;      ///< torus
+};
+
+/// `webcut volume <ids> with brick|cone|torus ...`: split by the primitive's boundary, as `with tool` by a volume
+/// of that shape (nothing is added to the model). Per volume the piece outside keeps the id (R10, result 1 = body -
+/// tool); the pieces inside get new volumes in new bodies. Throws, naming the size, for a degenerate primitive.
+std::vector<int> webcut_primitive(Model& m, const std::vector<int>& volumes, const ToolPrimitive& tool,
+                                  const WebcutOptions& options = {});
+
+/// Where the sweep of a webcut ends: where the path ends (Path: a vector's distance, or through_all without one; the
+/// whole curve), at a surface (`stop surface <id>`: the surface's underlying surface, extended over the sweep as
+/// `sheet extended` does) or at the next surface of each volume cut (`up_to_next`).
+struct SweepStop {
+  enum class Kind { Path, Surface, UpToNext } kind = Kind::Path;
+  int surface = 0;  ///< Kind::Surface
+};
+
+/// `webcut volume <ids> sweep surface <ids> {vector <x> <y> <z> [distance <d>] [through_all] | along curve <id>}
+/// [stop surface <id> | up_to_next]`: split by the solid that the surfaces sweep along the path. A vector path
+/// (SweepPath::Kind::Vector) goes over its distance or, without one (through_all, the default), through everything
+/// cut; a curve path (Kind::Curve) is a pipe along the whole curve (the surfaces should sit at the curve's start, as
+/// for `sweep surface ... along curve`). Other path kinds are refused. With a stop (no distance then), the swept
+/// solid is cut by the stop surface, or for each volume by that volume's surfaces, and only its part next to the
+/// swept surface is kept (up_to_next: the sweep ends at the first surface of the volume it meets after leaving the
+/// swept surface; a swept surface outside a volume therefore ends at the volume's near side and leaves it uncut).
+/// Per volume the piece outside the swept solid keeps the id (R10); the pieces inside get new ids. The surfaces
+/// and the curve stay.
 std::vector<int> webcut_sweep(Model& m, const std::vector<int>& volumes, const std::vector<int>& surfaces,
-                              const SweepPath& path, const WebcutOptions& options = {});
+                              const SweepPath& path, const SweepStop& stop = {}, const WebcutOptions& options = {});
 
 /// `webcut volume <ids> with sheet {body|surface} <ids>`: split by the surfaces as they are (the sheets stay; a
 /// sheet that does not cut a volume through leaves it unchanged). Per volume the piece on the positive side of the
