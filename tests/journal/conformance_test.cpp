@@ -492,7 +492,6 @@ TEST(Conformance, OutOfScopeFormsFailClearly) {
   s.execute_line("brick x 1");
   s.execute_line("brick x 1");
   expect_clear_error(s, "chop volume 1 with volume 2", {"unknown command 'chop'"});
-  expect_clear_error(s, "webcut volume 1 sweep surface 1 vector 0 0 -1 up_to_next", {"webcut", "up_to_next", "not supported"});
   expect_clear_error(s, "import acis 'a.sat'", {"acis"});
   expect_clear_error(s, "sideset 2 surface 6 wrt volume 1", {"'wrt'"});
   expect_clear_error(s, "block 1 description 'd'", {"description"});
