@@ -123,7 +123,9 @@ void set_command(Session& s, Args& a, std::map<int, Def>& defs, const char* kind
     if (remove) {
       if (it != d.entities.end()) d.entities.erase(it);
     } else if (it == d.entities.end()) {
-      if (!d.entities.empty() && d.entities.front().dim != g.dim)
+      // blocks and side sets hold one kind of entity; a node set is only nodes, of any entities (CUBIT's
+      // `nodeset 1 surface 2` then `nodeset 1 add curve 5`, or a group of a volume and a surface)
+      if (std::string_view(kind) != "nodeset" && !d.entities.empty() && d.entities.front().dim != g.dim)
         throw JournalError(fmt::format("{} {}: one {} holds one kind of entity (it has {}s)", kind, d.id, kind,
                                        entity_name(static_cast<EntityType>(d.entities.front().dim))));
       if constexpr (std::is_same_v<Def, io::BlockDef>) {
@@ -348,8 +350,9 @@ void register_fe_commands(std::vector<CommandDef>& t) {
   t.push_back({{"nodeset"},
                "nodeset <id> [add|remove] {volume|surface|curve|vertex} <ids> | nodeset <id> name '<n>' | "
                "nodeset <id> move <dx> <dy> <dz>",
-               "Node sets of the mesh on geometry entities, higher-order nodes included; `nodeset <id> move <dx> <dy> "
-               "<dz>` moves their nodes.",
+               "Node sets of the mesh on geometry entities, higher-order nodes included (a node set may hold "
+               "entities of several kinds, and groups of any entities); `nodeset <id> move <dx> <dy> <dz>` moves their "
+               "nodes.",
                [](Session& s, Args& a, const EntityList*) {
                  if (a.has(1) && a.peek().is_number() && is_prefix(a.peek(1).text, "move") && a.peek(1).text.size() >= 2)
                    return nodeset_move(s, a);
@@ -359,7 +362,10 @@ void register_fe_commands(std::vector<CommandDef>& t) {
   t.push_back({{"sideset"}, "sideset <id> [add|remove] {surface|curve} <ids> | sideset <id> name '<n>'",
                "Side sets. Surfaces: the hex faces on them, relative to the volume the surface normal points away "
                "from (without hexes: the front side 1 of the shells on them). Curves: the edges of the exported quads or shells on them, of every adjacent element (QUAD "
-               "sides 1-4, SHELL sides 3-6; a 2-D model's boundary); edges of hex faces are not side sets in 3-D.",
+               "sides 1-4, SHELL sides 3-6; a 2-D model's boundary); edges of hex faces are not side sets in 3-D. "
+               "`add group <g>` takes the group's surfaces, curves, faces and edges (nested groups too); a group that "
+               "holds a volume, body, vertex, nodes or hexes is an error naming the group and the entity (for a "
+               "volume's boundary give 'surface in volume <v>').",
                [](Session& s, Args& a, const EntityList*) {
                  set_command(s, a, s.fe.side_sets, "sideset", {EntityType::Surface, EntityType::Curve}, false);
                }});

@@ -321,10 +321,54 @@ std::vector<GeomRef> surfaces_of_tris(const Session& s, const std::vector<Tri>& 
   return out;
 }
 
+/// What a block or side set cannot take, said for the entity list or, through nested groups (each once), for the
+/// group that holds it: a geometry entity of another type (bodies count as their volumes where volumes are taken),
+/// nodes, hexes. Node sets take every kind. CUBIT's behaviour for a group holding such an entity is not in the
+/// reference notes; silently leaving it out would make a smaller set than the journal asked for, so it is an error.
+void refuse_members(const Session& s, const Selection& sel, const char* kind, int id,
+                    std::initializer_list<EntityType> allowed, const Group* in, std::set<int>& seen) {
+  const bool side_set = std::string_view(kind) == "sideset";
+  const char* takes = side_set ? "a side set takes surfaces, curves, faces and edges"
+                               : "a block takes volumes, surfaces, curves, hexes, faces and the edges of whole curves";
+  auto ok = [&](EntityType t) { return std::find(allowed.begin(), allowed.end(), t) != allowed.end(); };
+  auto refuse = [&](const std::string& what, const std::string& plural, const std::string& hint) {
+    if (in)
+      throw JournalError(fmt::format("{} {}: group '{}' holds {}; {}, not {}{}", kind, id, in->name, what, takes, plural,
+                                     hint));
+    throw JournalError(fmt::format("{} {}: {}, not {}{}", kind, id, takes, what, hint));
+  };
+  for (auto& [t, eid] : sel.geometry) {
+    if (ok(t) || (t == EntityType::Body && ok(EntityType::Volume))) continue;
+    std::string hint;
+    if (side_set && (t == EntityType::Volume || t == EntityType::Body))
+      hint = fmt::format(" (for the boundary of {0} {1}: 'sideset {2} add surface in {0} {1}')", entity_name(t), eid, id);
+    if (!side_set && t == EntityType::Vertex) hint = fmt::format(" (the nodes of a vertex go in a nodeset)");
+    const std::string name = entity_name(t);
+    refuse(fmt::format("{} {}", name, eid),
+           t == EntityType::Body ? "bodies" : t == EntityType::Vertex ? "vertices" : name + "s", hint);
+  }
+  // nodes and hexes given directly have their own messages (apply_members); in a group they are said here
+  if (in && !sel.nodes.empty()) refuse(fmt::format("{} node{}", sel.nodes.size(), sel.nodes.size() == 1 ? "" : "s"), "nodes",
+                                 " (nodes go in a nodeset)");
+  if (in && side_set && !sel.hexes.empty())
+    refuse(fmt::format("{} hex{}", sel.hexes.size(), sel.hexes.size() == 1 ? "" : "es"), "hexes",
+           " (give the faces: 'face in hex ...' or the surfaces)");
+  for (int g : sel.groups)
+    if (seen.insert(g).second && s.groups.count(g))
+      refuse_members(s, s.groups.at(g).members, kind, id, allowed, &s.groups.at(g), seen);
+}
+
+void refuse_members(const Session& s, const Selection& given, const char* kind, int id,
+                    std::initializer_list<EntityType> allowed) {
+  std::set<int> seen;
+  refuse_members(s, given, kind, id, allowed, nullptr, seen);
+}
+
 }  // namespace
 
 std::vector<GeomRef> apply_members(Session& s, io::BlockDef& d, const Selection& given, bool remove,
                                    std::initializer_list<EntityType> allowed) {
+  refuse_members(s, given, "block", d.id, allowed);
   Selection sel = expand_groups(s, given);
   if (!sel.nodes.empty())
     throw JournalError(fmt::format("block {}: nodes cannot be block elements (blocks take volumes, surfaces, curves, "
@@ -352,8 +396,9 @@ std::vector<GeomRef> apply_members(Session& s, io::BlockDef& d, const Selection&
 
 std::vector<GeomRef> apply_members(Session& s, io::SetDef& d, const Selection& given, bool remove,
                                    std::initializer_list<EntityType> allowed, bool node_set) {
-  Selection sel = expand_groups(s, given);
   const char* kind = node_set ? "nodeset" : "sideset";
+  if (!node_set) refuse_members(s, given, kind, d.id, allowed);
+  Selection sel = expand_groups(s, given);
   std::vector<GeomRef> refs = geometry_refs(s, sel, kind, allowed);
   if (node_set) {
     // mesh entities bring their nodes

@@ -368,6 +368,49 @@ TEST_F(TempDir, SetsOfMeshEntitiesExportAsGiven) {
   EXPECT_NE(out.find("inward faces 0"), std::string::npos) << out;
 }
 
+// `sideset <id> add group <g>` (issue 14): a group's surfaces, curves, faces and edges (through nested groups) go in;
+// a group holding what a side set cannot take (a volume, a body, a vertex, nodes, hexes) is an error naming the
+// group, the entity and what to give instead, and changes nothing. Node sets take every kind (a volume's nodes).
+TEST_F(TempDir, SideSetOfAGroupTakesItsSidesAndRefusesVolumes) {
+  Quiet q;
+  Session s;
+  for (const char* l : {"brick x 10", "volume 1 interval 2", "mesh volume 1", "group \"walls\" add surface 1 2",
+                        "group \"mixed\" add group walls face in surface 3", "sideset 1 add group mixed",
+                        "group \"solid\" add surface 6 volume 1", "group \"outer\" add group solid",
+                        "group \"b\" add body 1", "group \"hx\" add hex in surface 4", "group \"n\" add node in surface 5",
+                        "group \"v\" add vertex 1"})
+    s.execute_line(l);
+  expect_error(s, "sideset 2 add group solid",
+               {"sideset 2: group 'solid' holds volume 1", "a side set takes surfaces, curves, faces and edges",
+                "not volumes", "'sideset 2 add surface in volume 1'"});
+  expect_error(s, "sideset 2 add group outer", {"sideset 2: group 'solid' holds volume 1"});  // found inside 'outer'
+  expect_error(s, "sideset 2 group b", {"group 'b' holds body 1", "not bodies"});
+  expect_error(s, "sideset 2 group hx", {"group 'hx' holds 4 hexes", "not hexes"});
+  expect_error(s, "sideset 2 group n", {"group 'n' holds 9 nodes", "nodeset"});
+  expect_error(s, "sideset 2 group v", {"group 'v' holds vertex 1", "not vertices"});
+  expect_error(s, "sideset 1 add group solid", {"group 'solid' holds volume 1"});
+  expect_error(s, "sideset 2 volume 1", {"sideset 2: a side set takes", "not volume 1"});
+  expect_error(s, "block 3 group v", {"block 3: group 'v' holds vertex 1", "nodeset"});
+  EXPECT_EQ(s.fe.side_sets.size(), 1u) << "the failed commands made no side set";
+  EXPECT_EQ(s.fe.side_sets.at(1).entities.size(), 2u) << "sideset 1 keeps surfaces 1 and 2";
+  EXPECT_EQ(s.fe.side_sets.at(1).faces.size(), 4u) << "and the faces of surface 3";
+  EXPECT_TRUE(s.fe.blocks.empty());
+  s.execute_line("nodeset 7 group solid");  // the volume's nodes (all 27) and surface 6's
+  fs::path f = dir_ / "g.e";
+  s.execute_line("export mesh '" + f.string() + "'");
+  hexloom::test::ExodusExpect want;
+  want.elems = 8;
+  want.nodes = 27;
+  want.node_sets = 1;
+  want.side_sets = 1;
+  want.volume = 1000;
+  const io::ExodusModel m = hexloom::test::expect_valid_exodus(f, want).model;
+  ASSERT_EQ(m.side_sets.size(), 1u);
+  EXPECT_EQ(m.side_sets[0].elems.size(), 12u) << "4 faces on each of surfaces 1, 2 and 3";
+  ASSERT_EQ(m.node_sets.size(), 1u);
+  EXPECT_EQ(m.node_sets[0].nodes.size(), 27u);
+}
+
 TEST_F(TempDir, PartialBlocksOfHexesByFilter) {
   Quiet q;
   Session s;
