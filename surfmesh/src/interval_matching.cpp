@@ -138,9 +138,9 @@ bool build_and_solve(const IntervalProblem& P, const std::set<int>& surfaces, bo
     add(r, e.curves, 1);
     r[k] -= 2;
     m.row(r, GLP_FX, 0, 0);
-    if (e.multiple == 4) {  // the half count even: k = 2 w
-      int w = m.col(GLP_IV, std::ceil(e.min_sum / 4.0), kInf, 0);
-      m.row({{k, 1}, {w, -2}}, GLP_FX, 0, 0);
+    if (e.multiple > 2) {  // the half count a multiple of multiple / 2: k = (multiple / 2) w
+      int w = m.col(GLP_IV, std::ceil(e.min_sum / static_cast<double>(e.multiple)), kInf, 0);
+      m.row({{k, 1}, {w, -e.multiple / 2.0}}, GLP_FX, 0, 0);
     }
   }
   if (parities) {
@@ -468,19 +468,19 @@ std::map<int, int> solve_intervals(const IntervalProblem& problem) {
   IntervalProblem P = problem;
   std::vector<std::size_t> quad;
   for (std::size_t i = 0; i < P.even_loops.size(); ++i)
-    if (P.even_loops[i].multiple == 4) quad.push_back(i);
+    if (P.even_loops[i].multiple > 2) quad.push_back(i);
   if ((!o.feasible || !o.parity) && !quad.empty()) {
     for (std::size_t i : quad) P.even_loops[i].multiple = 2;
     Outcome r = solve_once(P);
     if (r.feasible && (!o.feasible || r.parity)) {
       for (std::size_t i : quad) {
-        P.even_loops[i].multiple = 4;
+        P.even_loops[i].multiple = problem.even_loops[i].multiple;
         Outcome t = solve_once(P);
         if (t.feasible && (t.parity || !r.parity)) r = std::move(t);
         else {
           P.even_loops[i].multiple = 2;
-          log::debug("surfmesh", "interval matching: surface {} loop {} cannot have a multiple of 4 intervals",
-                     P.even_loops[i].surface, P.even_loops[i].loop);
+          log::debug("surfmesh", "interval matching: surface {} loop {} cannot have a multiple of {} intervals",
+                     P.even_loops[i].surface, P.even_loops[i].loop, problem.even_loops[i].multiple);
         }
       }
       o = std::move(r);

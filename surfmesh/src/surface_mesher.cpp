@@ -41,6 +41,8 @@ struct Plan {
   /// hole chosen by scheme auto for a thin ring: both loops also even (>= 6), so that the face can be paved instead
   /// when the spokes fold (the loops' nodes a fraction of the gap out of line)
   bool thin_ring = false;
+  /// thin ring: the loops' counts a multiple of this (2, 4 or 8), so that their nodes line up across the gap
+  int ring_multiple = 2;
   mutable bool paved_instead = false;  ///< set by mesh_one when a thin ring was paved
 };
 
@@ -131,6 +133,36 @@ int thin_ring_rings(const geom::Model& model, const MeshSpecs& specs, const std:
       if (d > 2 * gap + slack || d < 0.5 * gap - slack) return 0;
     }
   return 1;
+}
+
+/// A thin ring whose loops are one closed curve each: their nodes lie at theta_k + 2 pi k / N about the ring's centre,
+/// theta_k their vertices' angles, so they line up across the gap when N (theta_1 - theta_0) / 2 pi is an integer.
+/// Gmsh's boolean demo's rings (a cylinder's circle, vertex at 0 degrees, in a sphere's circle, vertex at 90): 14
+/// intervals put every spoke half an interval (0.23) askew across a gap of 0.07, and the hole scheme's spokes crossed,
+/// paving failed and the face could not be meshed; a multiple of 4 lines them up. @return the smallest multiple
+/// (2, 4 or 8) that puts the nodes within 1.8 degrees of each other, 2 when none does or the loops are not single
+/// closed curves.
+int ring_alignment_multiple(const geom::Model& model, const std::vector<std::vector<geom::CurveUse>>& loops, int s) {
+  if (loops.size() != 2 || loops[0].size() != 1 || loops[1].size() != 1) return 2;
+  std::array<Vec3, 2> vertex;
+  Vec3 centre;
+  for (int l = 0; l < 2; ++l) {
+    const int c = loops[l][0].curve;
+    if (!model.curve_is_closed(c)) return 2;
+    vertex[l] = model.vertex_position(model.curve_vertices(c)[0]);
+    const double len = model.curve_length(c);
+    if (l == 1)
+      for (int k = 0; k < 24; ++k) centre += model.curve_point_at_length(c, len * k / 24) * (1.0 / 24);
+  }
+  const geom::Projection ip = model.surface_interior_point(s);
+  const Vec3 n = model.surface_normal(s, ip.u, ip.v);
+  const Vec3 a = vertex[0] - centre, b = vertex[1] - centre;
+  const double turn = std::atan2(dot(n, cross(a, b)), dot(a, b)) / (2 * std::numbers::pi);
+  for (int m : {2, 4, 8}) {
+    const double x = turn * m;
+    if (std::abs(x - std::round(x)) <= 0.005 * m) return m;  // within 1.8 degrees
+  }
+  return 2;
 }
 
 Plan plan_surface(const geom::Model& model, const MeshSpecs& specs, int s) {
@@ -230,6 +262,7 @@ Plan plan_surface(const geom::Model& model, const MeshSpecs& specs, int s) {
       p.scheme = Scheme::Hole;
       p.hole_rings = rings;
       p.thin_ring = true;
+      p.ring_multiple = ring_alignment_multiple(model, p.loops, s);
       return p;
     }
     if (single) {
@@ -310,7 +343,7 @@ void add_constraints(const Plan& p, IntervalProblem& P) {
     P.equalities.push_back(e);
     if (p.thin_ring)
       for (std::size_t l = 0; l < 2; ++l) {
-        IntervalProblem::EvenLoop el{p.surface, static_cast<int>(l), {}, 6};
+        IntervalProblem::EvenLoop el{p.surface, static_cast<int>(l), {}, 6, p.ring_multiple};
         for (const auto& cu : p.loops[l]) el.curves.push_back(cu.curve);
         P.even_loops.push_back(el);
       }

@@ -245,10 +245,12 @@ TEST(SurfMeshCadFaces, CubeCutBySphereAndThreeCylindersMatchesIntervals) {
   const int v = r[0];
   MeshSpecs specs;
   specs.volumes[v].auto_factor = 5;
-  // without thin-section sizing: with it the sphere's strips between the holes (0.49 wide) give the rings' outer
-  // circles 14 intervals, and then neither the hole scheme (the spokes fold: the two circles' nodes are up to half
-  // an interval out of line across a 0.07 gap) nor paving meshes the rings (open, see docs/results.md)
-  specs.thin_section_refine = 1;
+  // with thin-section sizing (the default): the sphere's strips between the holes (0.49 wide) give the rings' outer
+  // circles 14 intervals, and the two circles' nodes were then up to half an interval out of line across the 0.07
+  // gap (a cylinder's circle starts at 0 degrees, the sphere's at 90): the hole scheme's spokes crossed, paving failed,
+  // "pave surface 32: the boundary could not be triangulated". A thin ring's counts are now a multiple of 4 when
+  // that lines its circles' nodes up (ring_alignment_multiple)
+  EXPECT_GT(specs.thin_section_refine, 1);
   int rings = 0;
   for (int s : faces_of_kind(m, v, geom::SurfaceKind::Plane)) {
     EXPECT_EQ(auto_scheme(m, specs, s), Scheme::Hole) << "surface " << s;
@@ -258,8 +260,13 @@ TEST(SurfMeshCadFaces, CubeCutBySphereAndThreeCylindersMatchesIntervals) {
   ModelMesh mm;
   const std::vector<SurfaceMeshReport> reports = mesh_volume_surfaces(m, mm, specs, {v});
   EXPECT_EQ(reports.size(), m.volume_surfaces(v).size());
+  int holes = 0;
   for (const SurfaceMeshReport& rep : reports)
-    if (rep.scheme_used == Scheme::Hole) EXPECT_GT(rep.min_scaled_jacobian, 0.5) << to_string(rep);
+    if (rep.scheme_used == Scheme::Hole) {
+      EXPECT_GT(rep.min_scaled_jacobian, 0.9) << to_string(rep);  // spokes straight across the gap (0.975, 0.981)
+      ++holes;
+    }
+  EXPECT_EQ(holes, 6) << "no ring paved instead";
   std::vector<NodeId> l2g;
   const QuadMesh qm = volume_boundary_quads(m, mm, v, l2g);
   EXPECT_TRUE(qm.is_closed());
@@ -273,9 +280,9 @@ TEST(SurfMeshCadFaces, CubeCutBySphereAndThreeCylindersMatchesIntervals) {
   ASSERT_EQ(ball_face.size(), 1u);
   const SurfaceQuality q = surface_quality(m, mm, ball_face[0]);
   EXPECT_EQ(q.inverted, 0u);
-  EXPECT_GE(q.min_scaled_jacobian, 0.25);  // 0.257: its six loops have 8 intervals each here (0.501 in the corpus)
-  // open: with thin-section sizing (the default) the ring of the rotated cylinder on the y = +1.4 face fails as the
-  // comment above says ("the boundary could not be triangulated"); the Gmsh-written STEP of this part meshes
+  // 0.196 with its six loops of 14-16 intervals (0.257 without thin-section sizing, 8 intervals each; 0.501 for the
+  // Gmsh-written STEP of the part in the corpus): below the 0.3, open
+  EXPECT_GE(q.min_scaled_jacobian, 0.15);
 }
 
 // A flange with a bolt circle (bench/cad/parts/flange.jou): a disk r 3, h 0.5, a bore r 1 and four bolt holes r 0.3 on

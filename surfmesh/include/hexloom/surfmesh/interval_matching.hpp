@@ -28,9 +28,10 @@ struct IntervalProblem {
   };
   /// sum(curves) even and >= min_sum (paving: every loop).
   /// `multiple` 4 (circle faces whose loop is not all fixed): the sum should be a multiple of 4, so
-  /// that the O-grid's centre patch is square. This one is a preference: when the other constraints
-  /// (fixed counts, matching, volume parity) leave no multiple of 4, solve_intervals relaxes it to 2
-  /// for as few loops as it can (tried one loop at a time) and the caller warns.
+  /// that the O-grid's centre patch is square; 4 or 8 on a thin ring's loops, so that the nodes of its two circles
+  /// line up across the gap. This one is a preference: when the other constraints
+  /// (fixed counts, matching, volume parity) leave no such multiple, solve_intervals relaxes it to 2
+  /// for as few loops as it can (tried one loop at a time) and the caller warns (circles).
   struct EvenLoop {
     int surface = 0;
     int loop = 0;
