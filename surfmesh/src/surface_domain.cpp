@@ -192,6 +192,15 @@ Vec3 SurfaceDomain::to3d(Vec2 q) const {
   return model_->surface_point(surface_, q.x / su_, q.y / sv_);
 }
 
+Vec3 SurfaceDomain::normal_on(const Vec3& p) const {
+  if (planar_) return n_;
+  if (projected_) {  // as normal(): the closest member's normal, or the mean one where that member stands edge-on
+    const Vec3 m = geom::composite_normal_at(*model_, surface_, p);
+    return hexloom::dot(m, n_) < std::cos(80.0 * std::numbers::pi / 180.0) ? n_ : m;
+  }
+  return normal(to2d(p));
+}
+
 Vec3 SurfaceDomain::normal(Vec2 q) const {
   if (planar_) return n_;
   if (projected_) {  // the closest member's normal, or the mean one where that member stands edge-on

@@ -3,6 +3,7 @@
 #include "hexloom/surfmesh/surface_quality.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fmt/format.h>
 #include <map>
 
@@ -35,6 +36,20 @@ SurfaceQuality surface_quality(const geom::Model& model, const ModelMesh& mesh, 
   q.min_shape = 1e300;
   std::map<std::uint32_t, int> valence;
   double sum_sj = 0, sum_shape = 0;
+  // the surface normal at a node (nodes lie on the surface: their projection is well posed), once per node; zero where
+  // the surface has none (a cone's apex: the normal OCCT gives there is that of one generator)
+  std::map<std::uint32_t, Vec3> node_normal;
+  const GeomRef apex = dom.cone_apex() ? GeomRef::vertex(dom.apex_vertex()) : GeomRef{};
+  auto normal_at = [&](NodeId id, const Vec3& p) {
+    auto [it, fresh] = node_normal.try_emplace(id.v);
+    if (fresh && dom.cone_apex() && mesh.node_owner(id) == apex) it->second = Vec3{};
+    else if (fresh) {
+      const Vec3 n = dom.normal_on(p);
+      const double l = norm(n);
+      it->second = std::isfinite(l) && l > 0 ? n * (1 / l) : Vec3{};
+    }
+    return it->second;
+  };
   for (const Quad& quad : it->second) {
     std::array<Vec3, 4> p;
     Vec3 c;
@@ -43,10 +58,21 @@ SurfaceQuality surface_quality(const geom::Model& model, const ModelMesh& mesh, 
       c += p[k] * 0.25;
       ++valence[quad[k].v];
     }
-    // spheres: the radial direction (a 2-D round trip is ill-conditioned near the antipode of the domain's axis)
-    Vec3 n = dom.planar()   ? dom.normal({})
-             : dom.sphere() ? normalized(c - dom.sphere_center()) * static_cast<double>(dom.sphere_sense())
-                            : dom.normal(dom.to2d(c));
+    // spheres: the radial direction (a 2-D round trip is ill-conditioned near the antipode of the domain's axis);
+    // other curved faces: the mean of the normals at the quad's corners. The normal at the projection of the quad's
+    // centroid was used before, but a centroid can lie off the face by more than the face is wide (Gmsh's pipe demo:
+    // quads 0.69 long on a fillet strip 0.03 wide of radius 0.02 bent along the pipe, their centroids 0.04 off it),
+    // and its projection then lands round the fillet's cylinder, 70 degrees from the quad's own normal: min SJ 0.27
+    // for quads whose corner angles are all above 54 degrees (the independent quadcheck.py: 0.81). The corners lie on
+    // the surface, so their normals are well posed
+    Vec3 n;
+    if (dom.planar()) n = dom.normal({});
+    else if (dom.sphere()) n = normalized(c - dom.sphere_center()) * static_cast<double>(dom.sphere_sense());
+    else {
+      for (int k = 0; k < 4; ++k) n += normal_at(quad[k], p[k]);
+      if (norm(n) > 1e-6) n = normalized(n);
+      else n = dom.normal(dom.to2d(c));
+    }
     double sj = quad_scaled_jacobian_about(p, n);
     double sh = sj > 0 ? quality::quad_shape(p) : 0;
     if (sj <= 0) ++q.inverted;

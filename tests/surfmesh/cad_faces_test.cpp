@@ -373,6 +373,40 @@ TEST(SurfMeshCadFaces, BoltHolesNearAHubInAWideFaceRefineTheHubToTheLimit) {
   test::expect_done_when(m, mm, v);
 }
 
+// The scaled Jacobian of a coarse quad on a thin tube (Gmsh's pipe demo at factor 5: mapped quads 0.69 long on fillet
+// strips of radius 0.02 bent along the pipe): the quad's centroid lies 0.04 off the surface, nearer the tube's axis
+// than its radius, so the normal at the centroid's projection pointed anywhere round the tube (min SJ 0.27 and 0.17
+// for quads whose corner angles quadcheck.py puts at 0.81 and 0.88). The measure takes the mean of the normals at the
+// quad's corners now: one quad on a torus R 1.4, r 0.02, 0.5 rad along the ring and a quarter turn round the tube,
+// measured as the independent checker does (about the normal of its diagonals), and the same quad flipped is inverted.
+TEST(SurfMeshCadFaces, CoarseQuadOnAThinTubeIsMeasuredAboutTheNormalsAtItsCorners) {
+  geom::Model m;
+  const int v = m.torus(1.4, 0.02);
+  ASSERT_EQ(m.volume_surfaces(v).size(), 1u);
+  const int s = m.volume_surfaces(v)[0];
+  const geom::UVBox b = m.surface_uv_bounds(s);
+  // u along the ring, v round the tube (OCCT's torus), the quad across the outer equator
+  const double u0 = b.u0 + 0.1, u1 = u0 + 0.5, dv = 0.25 * std::numbers::pi;
+  std::array<Vec3, 4> p{m.surface_point(s, u0, -dv), m.surface_point(s, u1, -dv), m.surface_point(s, u1, dv),
+                        m.surface_point(s, u0, dv)};
+  const Vec3 diag = cross(p[2] - p[0], p[3] - p[1]);
+  if (dot(diag, m.surface_normal(s, u0, 0)) < 0) std::swap(p[1], p[3]);  // counter-clockwise about the normal
+  const Vec3 nd = normalized(cross(p[2] - p[0], p[3] - p[1]));
+  const double expected = quad_scaled_jacobian_about(p, nd);
+  ASSERT_GT(expected, 0.5);
+  ModelMesh mm;
+  Quad q;
+  for (int k = 0; k < 4; ++k) q[k] = mm.add_node(p[k], GeomRef::surface(s));
+  mm.surface_quads[s] = {q};
+  const SurfaceQuality good = surface_quality(m, mm, s);
+  EXPECT_NEAR(good.min_scaled_jacobian, expected, 0.05);
+  EXPECT_EQ(good.inverted, 0u);
+  mm.surface_quads[s] = {Quad{q[0], q[3], q[2], q[1]}};
+  const SurfaceQuality flipped = surface_quality(m, mm, s);
+  EXPECT_NEAR(flipped.min_scaled_jacobian, -expected, 0.05);
+  EXPECT_EQ(flipped.inverted, 1u);
+}
+
 // The domain of a composite surface that is not flat (a plane and a fillet, projected to their mean plane): a 2-D
 // point goes back to the point of the members that projects onto it. The lift was a plain fixed-point iteration whose
 // error shrinks by sin^2 of the tilt per step, run to 1e-12 though the projection is good to 1e-7 (always 20

@@ -86,6 +86,8 @@ class SurfaceDomain {
   [[nodiscard]] Vec3 to3d(Vec2 q) const;
   /// Surface normal (geom orientation) at 2-D coordinates.
   [[nodiscard]] Vec3 normal(Vec2 q) const;
+  /// Surface normal at a point of the surface (a mesh node): normal(to2d(p)), without the composite domain's lift.
+  [[nodiscard]] Vec3 normal_on(const Vec3& p) const;
   /// Closest point of the surface.
   [[nodiscard]] Vec3 project(const Vec3& p) const;
 
