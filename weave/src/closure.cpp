@@ -300,11 +300,18 @@ std::uint64_t surface_hash(const std::vector<CavityQuad>& S, U fixed_below) {
   std::sort(ids.begin(), ids.end());
   ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
   auto index = [&](U v) { return static_cast<U>(std::lower_bound(ids.begin(), ids.end(), v) - ids.begin()); };
-  std::vector<std::vector<U>> nbr(ids.size());
-  for (const auto& q : S)
-    for (int k = 0; k < 4; ++k) nbr[index(q[k])].push_back(index(q[(k + 1) % 4]));
+  // the directed edges as one array per node (CSR): node i's successors are nbr[off[i] .. off[i+1])
+  std::vector<U> local(S.size() * 4), off(ids.size() + 1, 0), nbr(S.size() * 4);
+  for (std::size_t i = 0; i < local.size(); ++i) local[i] = index(S[i / 4][i % 4]);
+  for (std::size_t i = 0; i < local.size(); ++i) ++off[local[i] + 1];
+  for (std::size_t i = 0; i < ids.size(); ++i) off[i + 1] += off[i];
+  {
+    std::vector<U> fill(off.begin(), off.end() - 1);
+    for (std::size_t i = 0; i < local.size(); ++i) nbr[fill[local[i]]++] = local[(i / 4) * 4 + (i % 4 + 1) % 4];
+  }
   std::vector<std::uint64_t> c(ids.size()), c2(ids.size());
-  for (std::size_t i = 0; i < ids.size(); ++i) c[i] = 2 * nbr[i].size() + (ids[i] < fixed_below ? 1 : 0);  // cavity nodes differ
+  for (std::size_t i = 0; i < ids.size(); ++i)
+    c[i] = 2 * (off[i + 1] - off[i]) + (ids[i] < fixed_below ? 1 : 0);  // cavity nodes differ
   auto mix = [](std::uint64_t h, std::uint64_t x) {
     h ^= x + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
     return h;
@@ -313,7 +320,7 @@ std::uint64_t surface_hash(const std::vector<CavityQuad>& S, U fixed_below) {
   for (int round = 0; round < 4; ++round) {
     for (std::size_t v = 0; v < c.size(); ++v) {
       l.clear();
-      for (U w : nbr[v]) l.push_back(c[w]);
+      for (U k = off[v]; k < off[v + 1]; ++k) l.push_back(c[nbr[k]]);
       std::sort(l.begin(), l.end());
       std::uint64_t h = mix(0x51ed27ull, c[v]);
       for (auto x : l) h = mix(h, x);
