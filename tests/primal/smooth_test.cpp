@@ -366,3 +366,31 @@ TEST(ImproveWorst, NeverLowersTheMinimumAndLeavesInvertedMeshesAlone) {
   EXPECT_FALSE(r.success);
   EXPECT_EQ(bad.position(mid), before.position(mid));
 }
+
+// The worst hexes' nodes move colour by colour (no two nodes of a colour in one hex), the free ones of a colour in
+// parallel blocks of 64: a perturbed 20^3 grid has hundreds of such nodes per colour, so both threads take part; the
+// result must not depend on their number.
+TEST(ImproveWorst, OneAndTwoThreadsGiveTheSameMesh) {
+  HexMesh start = fixtures::structured_grid(20, 20, 20);
+  fixtures::perturb_interior(start, 0.2 / 20, 11);
+  const double q0 = min_sj(start);
+  ASSERT_GT(q0, 0.0);
+  WorstOptions o;
+  o.target = 0.8;  // most hexes: thousands of nodes
+  auto run = [&](int threads, SmoothResult& r) {
+    parallel::set_threads(threads);
+    HexMesh m = start;
+    r = improve_worst(m, o);
+    parallel::set_threads(0);
+    return m;
+  };
+  SmoothResult r1, r2;
+  const HexMesh one = run(1, r1), two = run(2, r2);
+  EXPECT_GT(r1.moved_nodes, 1000u);
+  EXPECT_GT(min_sj(one), q0 + 0.1);
+  EXPECT_EQ(r1.moved_nodes, r2.moved_nodes);
+  EXPECT_EQ(r1.passes, r2.passes);
+  expect_same_mesh(one, two);
+  EXPECT_TRUE(check_valid(one).empty());
+  EXPECT_EQ(count_inverted(one).inverted, 0u);
+}

@@ -3,10 +3,12 @@
 /// Worst-element optimisation: raise the minimum scaled Jacobian of a valid hex mesh by moving, one at a time, the
 /// free (and sliding) nodes of its worst hexes to maximise the smallest scaled Jacobian of the hexes around them
 /// (a max-min local optimisation, Freitag & Plassmann, "Local optimization-based simplicial mesh untangling and
-/// improvement", IJNME 49, 2000; here with Verdict's hex scaled Jacobian and a numerical soft-min ascent
-/// direction). The smoothers minimise an average energy and leave the worst hexes where the average is best; this
-/// pass works on the minimum only. A move is kept only when the local minimum rises, so the global minimum never
-/// drops and a valid mesh stays valid.
+/// improvement", IJNME 49, 2000; here with Verdict's hex scaled Jacobian and the analytic gradient of a soft minimum
+/// over the frames around the node as the ascent direction). The smoothers minimise an average energy and leave the
+/// worst hexes where the average is best; this pass works on the minimum only. A move is kept only when the local
+/// minimum does not drop, so the global minimum never drops and a valid mesh stays valid. The nodes of a pass are
+/// coloured (no two of a colour in one hex) and each colour's free nodes move in parallel: the result is the same for
+/// any number of threads.
 #include "hexloom/mesh/hex_mesh.hpp"
 #include "hexloom/primal/smooth_options.hpp"
 
