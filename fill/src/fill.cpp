@@ -208,6 +208,7 @@ FillResult fill_by_tet_dicing(const QuadMesh& surface, const FillOptions& opts) 
     t0 = std::chrono::steady_clock::now();
     primal::SmoothOptions so;
     so.max_sweeps = opts.smooth_sweeps;
+    so.rel_tolerance = opts.smooth_rel_tolerance;
     primal::smooth_shape(out.hexes, so);
     primal::improve_worst(out.hexes);
     rep.seconds_smooth = seconds_since(t0);

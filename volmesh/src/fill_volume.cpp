@@ -134,6 +134,7 @@ VolumeFill fill_whole_volume(const geom::Model& model, ModelMesh& mesh, int v, Q
     primal::SmoothOptions so;
     so.boundary = bo;
     so.max_sweeps = opts.smooth_sweeps;
+    so.rel_tolerance = opts.smooth_rel_tolerance;
     primal::smooth_shape(hm, so);
     // then the worst hexes alone (the smoother above improves an average and leaves the minimum where it is). The
     // smart Laplacian that ran between them was dropped: measured on seven filled shapes (docs/fill.md) it never

@@ -20,11 +20,13 @@ struct FillOptions {
   TetOptions tets;
   /// Shape smoothing of the interior nodes after dicing (boundary fixed; never inverts a valid hex).
   bool smooth = true;
-  /// Sweeps of the condition-number smoother before the worst-element pass. Measured on the plate with a hole
-  /// (bench/fill, docs/fill.md): the third and later sweeps each lower the energy by less than 1 %, and after the
-  /// worst-element pass the minimum and mean of 2 sweeps are those of 5, at half the smoothing time; 1 sweep loses
-  /// 0.004 of the mean, none 0.04 and a third of the minimum.
-  int smooth_sweeps = 2;
+  /// Sweeps of the condition-number smoother before the worst-element pass, at most; it stops after the first sweep
+  /// that lowers the energy by less than smooth_rel_tolerance. Measured (bench/fill, docs/fill.md): on the plate with
+  /// a hole the sweeps lower the energy by 8.5, 2.3, 0.85, 0.38, 0.19 % and after the worst-element pass 2 or 3 sweeps
+  /// give the minimum and mean of 5 at half the smoothing time; on the cone (r1.5 h3 at 0.4) every sweep counts
+  /// (energy 29,322 -> 12,895 in 5): 2 sweeps end at min SJ 0.229, 5 at 0.286.
+  int smooth_sweeps = 5;
+  double smooth_rel_tolerance = 0.01;
   /// Per input quad, the diagonal to split it along: 1 for (q0, q2), 0 for (q1, q3), -1 (or no entry) to choose
   /// (split_on_02). Two volumes that share a surface split its quads alike, so that their diced boundaries conform.
   std::vector<signed char> split;
