@@ -46,6 +46,9 @@ const Journal kJournals[] = {
     {"fault_merge_off", false, 2, 1e-9, 2, 0, 0, 16, 54},
     // a tube 1.8 < r < 2 of height 0.5 cut at r = 1.9
     {"ring_cylinder_cut", false, kPi * (4 - 1.8 * 1.8) * 0.5, 5e-3, 1, 0, 0, {}, {}},
+    // 2 x 1 x 1 cut by a brick tool (x > 0.5) and by a sheet swept 0.5 into it (x < -0.5), merged: 8 x 4 x 4 hexes
+    // on one 9 x 5 x 5 grid of nodes, a block per piece, a side set on both ends from a group, a node set on top
+    {"slot_tool_cut", false, 2, 1e-9, 3, 1, 1, 128, 225},
 };
 
 double quad_area(const hexloom::QuadMesh& q) {
