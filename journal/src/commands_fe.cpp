@@ -301,26 +301,18 @@ void list_totals(Session& s, Args& a) {
     for (NodeId n : ns) use(n);
     if (ns.size() > 1) edges += ns.size() - 1;
   }
-  for (const auto& [f, qs] : s.mesh.surface_quads) {
-    quads += qs.size();
-    for (const Quad& q : qs)
-      for (NodeId n : q) use(n);
-  }
-  for (const auto& [f, ts] : s.mesh.surface_tris) {
-    tris += ts.size();
-    for (const Tri& t : ts)
-      for (NodeId n : t) use(n);
-  }
-  for (const auto& [v, hs] : s.mesh.volume_hexes) {
-    hexes += hs.size();
-    for (const Hex& h : hs)
-      for (NodeId n : h) use(n);
-  }
-  for (const auto& [v, ts] : s.mesh.volume_tets) {
-    tets += ts.size();
-    for (const Tet& t : ts)
-      for (NodeId n : t) use(n);
-  }
+  // the elements of every entity of one kind: counted, and their nodes marked
+  auto add = [&](const auto& by_entity, std::size_t& count) {
+    for (const auto& [id, elems] : by_entity) {
+      count += elems.size();
+      for (const auto& e : elems)
+        for (NodeId n : e) use(n);
+    }
+  };
+  add(s.mesh.surface_quads, quads);
+  add(s.mesh.surface_tris, tris);
+  add(s.mesh.volume_hexes, hexes);
+  add(s.mesh.volume_tets, tets);
   const auto nodes = static_cast<std::size_t>(std::count(used.begin(), used.end(), 1));
   log::info("list",
             "totals: bodies {}, volumes {}, surfaces {}, curves {}, vertices {}\n"
