@@ -73,6 +73,21 @@ class TempDir : public ::testing::Test {
   void TearDown() override {
     if (!HasFailure()) fs::remove_all(dir_);
   }
+  /// Export the session's mesh of the 10-cube in 2x2x2 hexes to dir_/name (without overwrite) and check it: 8 hexes,
+  /// 27 nodes, volume 1000, and the given numbers of blocks and sets.
+  io::ExodusModel export_brick_2x2x2(Session& s, const std::string& name, std::size_t blocks, std::size_t node_sets,
+                                     std::size_t side_sets) {
+    const fs::path f = dir_ / name;
+    s.execute_line("export mesh '" + f.string() + "'");
+    hexloom::test::ExodusExpect want;
+    want.elems = 8;
+    want.nodes = 27;
+    want.blocks = blocks;
+    want.node_sets = node_sets;
+    want.side_sets = side_sets;
+    want.volume = 1000;
+    return hexloom::test::expect_valid_exodus(f, want).model;
+  }
   fs::path dir_;
 };
 
@@ -396,15 +411,7 @@ TEST_F(TempDir, SideSetOfAGroupTakesItsSidesAndRefusesVolumes) {
   EXPECT_EQ(s.fe.side_sets.at(1).faces.size(), 4u) << "and the faces of surface 3";
   EXPECT_TRUE(s.fe.blocks.empty());
   s.execute_line("nodeset 7 group solid");  // the volume's nodes (all 27) and surface 6's
-  fs::path f = dir_ / "g.e";
-  s.execute_line("export mesh '" + f.string() + "'");
-  hexloom::test::ExodusExpect want;
-  want.elems = 8;
-  want.nodes = 27;
-  want.node_sets = 1;
-  want.side_sets = 1;
-  want.volume = 1000;
-  const io::ExodusModel m = hexloom::test::expect_valid_exodus(f, want).model;
+  const io::ExodusModel m = export_brick_2x2x2(s, "g.e", 1, 1, 1);
   ASSERT_EQ(m.side_sets.size(), 1u);
   EXPECT_EQ(m.side_sets[0].elems.size(), 12u) << "4 faces on each of surfaces 1, 2 and 3";
   ASSERT_EQ(m.node_sets.size(), 1u);
@@ -429,15 +436,7 @@ TEST_F(TempDir, PartialBlocksOfHexesByFilter) {
   s.execute_line("block 2 remove hex 1 to 8");
   EXPECT_TRUE(s.fe.blocks.at(2).hexes.empty());
   s.execute_line("block 2 add hex with x_coord < 0");
-  fs::path f = dir_ / "p.e";
-  s.execute_line("export mesh '" + f.string() + "'");
-  hexloom::test::ExodusExpect want;
-  want.elems = 8;
-  want.nodes = 27;
-  want.blocks = 2;
-  want.side_sets = 1;
-  want.volume = 1000;
-  const io::ExodusModel m = hexloom::test::expect_valid_exodus(f, want).model;
+  const io::ExodusModel m = export_brick_2x2x2(s, "p.e", 2, 0, 1);
   ASSERT_EQ(m.blocks.size(), 2u);
   EXPECT_EQ(m.blocks[0].conn.size(), 4u * 8u);
   EXPECT_EQ(m.blocks[1].conn.size(), 4u * 8u);

@@ -27,6 +27,16 @@ std::vector<int> faces_of_kind(const geom::Model& m, int v, geom::SurfaceKind k)
   return out;
 }
 
+/// Every surface meshed: no inverted quad and min scaled Jacobian at least `min`.
+void expect_no_quad_below(const geom::Model& m, const ModelMesh& mm, const std::vector<SurfaceMeshReport>& reports,
+                          double min) {
+  for (const SurfaceMeshReport& rep : reports) {
+    const SurfaceQuality q = surface_quality(m, mm, rep.surface);
+    EXPECT_EQ(q.inverted, 0u) << to_string(rep);
+    EXPECT_GE(q.min_scaled_jacobian, min) << to_string(rep);
+  }
+}
+
 TEST(SurfMeshCadFaces, SphericalZoneBetweenTwoCirclesMeshesClosed) {
   // a sphere cut by two parallel planes: the zone's wire runs circle, seam, circle, seam back; the sphere
   // domain drops the seam, and the two circles are its loops (before: "surface 2: loop 1 does not close in the
@@ -319,11 +329,7 @@ TEST(SurfMeshCadFaces, FlangeBoltHolesNearTheRimGetThinSectionSizes) {
   ModelMesh mm;
   const std::vector<SurfaceMeshReport> reports = mesh_volume_surfaces(m, mm, specs, {v});
   EXPECT_EQ(reports.size(), m.volume_surfaces(v).size());
-  for (const SurfaceMeshReport& rep : reports) {
-    const SurfaceQuality q = surface_quality(m, mm, rep.surface);
-    EXPECT_EQ(q.inverted, 0u) << to_string(rep);
-    EXPECT_GE(q.min_scaled_jacobian, 0.3) << to_string(rep);
-  }
+  expect_no_quad_below(m, mm, reports, 0.3);
   EXPECT_GE(curve_intervals(mm, rim), 26);
   test::expect_done_when(m, mm, v);
 }
@@ -363,11 +369,7 @@ TEST(SurfMeshCadFaces, BoltHolesNearAHubInAWideFaceRefineTheHubToTheLimit) {
   ModelMesh mm;
   const std::vector<SurfaceMeshReport> reports = mesh_volume_surfaces(m, mm, specs, {v});
   EXPECT_EQ(reports.size(), m.volume_surfaces(v).size());
-  for (const SurfaceMeshReport& rep : reports) {
-    const SurfaceQuality q = surface_quality(m, mm, rep.surface);
-    EXPECT_EQ(q.inverted, 0u) << to_string(rep);
-    EXPECT_GE(q.min_scaled_jacobian, 0.3) << to_string(rep);
-  }
+  expect_no_quad_below(m, mm, reports, 0.3);
   EXPECT_GE(curve_intervals(mm, hub[0]), t.thin_min);
   EXPECT_GE(t.thin_min, 18) << "the hub's 10.05 at size " << size << " / 4";
   test::expect_done_when(m, mm, v);
