@@ -72,6 +72,37 @@ TEST_P(FillCli, MeshesAllHexAndPassesTheCheckers) {
 INSTANTIATE_TEST_SUITE_P(Shapes, FillCli, ::testing::ValuesIn(kShapes),
                          [](const ::testing::TestParamInfo<Shape>& i) { return std::string(i.param.name); });
 
+// The guaranteed-fill issue's real-part case: a shaft with a keyway written to STEP, imported, `size auto factor 5`,
+// `scheme auto`. The weave stalls; the first fill's worst hexes (0.156) are corners of coarse tets at the keyway's
+// concave edges, so the fill is made again with finer tets inside (FillOptions::retry_below) and reaches 0.219.
+// The volume: the cylinder less the slot's part inside it (x in [-0.2, 0.2], y in [0.5, sqrt(1 - x^2)], 3 long).
+TEST(FillCliRetry, AKeywayShaftFromStepIsFilledAgainWithFinerTets) {
+  const fs::path dir = fs::temp_directory_path() / ("hexloom_fill_keyway_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path jou = dir / "f.jou", stp = dir / "shaft.stp", exo = dir / "f.e";
+  std::ofstream(jou) << "cylinder height 6 radius 1\nbrick x 0.4 y 0.6 z 3\nmove volume 2 y 0.8 z 1\n"
+                        "subtract volume 2 from volume 1\nexport step \"" << stp.string() << "\" overwrite\nreset\n"
+                        "import step \"" << stp.string() << "\" heal\nvolume all size auto factor 5\n"
+                        "volume all scheme auto\nmesh volume all\nexport mesh \"" << exo.string() << "\" overwrite\n";
+  const auto r = hexloom::test::run_command(std::string(HEXLOOM_EXE) + " " + jou.string());
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find("(weave stalled, fill: tet dicing)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("made again with finer tets inside (size factor 0.4), since the first fill's min scaled "
+                       "Jacobian was 0.1"), std::string::npos) << r.out;
+  const double volume = 6 * kPi - 3 * (0.2 * std::sqrt(0.96) + std::asin(0.2) - 0.2);
+  hexloom::test::ExodusExpect want;
+  want.min_sj = 0.2;
+  want.volume = volume;
+  want.rel_tol = 0.02;  // the bound for real parts
+  hexloom::test::expect_valid_exodus(exo, want);
+  using hexloom::test::outside_check;
+  outside_check("exo_check.py", exo.string());
+  outside_check("exo_vtk_check.py", exo.string());
+  outside_check("hexcheck.py", exo.string() + " --volume " + std::to_string(volume) + " --rel-tol 0.02");
+  if (!HasFailure()) fs::remove_all(dir);
+}
+
 }  // namespace
 
 namespace {

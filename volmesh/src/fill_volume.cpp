@@ -15,8 +15,33 @@
 
 namespace hexloom::volmesh {
 
-VolumeFill fill_whole_volume(const geom::Model& model, ModelMesh& mesh, int v, QuadMesh& qm, std::vector<NodeId>& l2g,
-                             const fill::FillOptions& opts, SharedDicing* shared) {
+namespace {
+
+/// A fill of the volume, placed and measured, before it goes into the model mesh (a retry may replace it).
+struct Attempt {
+  VolumeFill out;
+  std::vector<fill::BoundaryNode> boundary_nodes;
+  QuadMesh qb;                        ///< the diced boundary: the old nodes, then the new boundary nodes
+  std::vector<NodeId> reused;         ///< per new boundary node: the node a neighbour's fill made (invalid: none)
+  std::vector<std::uint32_t> perm;    ///< fill node -> node of `out.hexes`
+  std::map<std::pair<std::uint32_t, std::uint32_t>, NodeId> mid_of;  ///< local (old) edge -> its new midpoint node
+  std::size_t n0 = 0, n1 = 0;         ///< old nodes [0, n0), new boundary nodes [n0, n1)
+};
+
+/// A new boundary node's entry in `shared`: its edge's midpoint or its triangle's centroid (invalid until made).
+NodeId& shared_slot(SharedDicing& shared, const std::vector<NodeId>& l2g, const fill::BoundaryNode& b) {
+  if (b.a.valid()) {
+    const std::uint32_t ga = l2g[b.a.idx()].v, gb = l2g[b.b.idx()].v;
+    return shared.edge_mid[{std::min(ga, gb), std::max(ga, gb)}];
+  }
+  std::array<std::uint32_t, 3> k{l2g[b.tri[0].idx()].v, l2g[b.tri[1].idx()].v, l2g[b.tri[2].idx()].v};
+  std::sort(k.begin(), k.end());
+  return shared.centroid[k];
+}
+
+/// One fill of the volume's surface, placed, but not yet in the model mesh (commit_fill puts it there).
+Attempt fill_attempt(const geom::Model& model, const ModelMesh& mesh, int v, const QuadMesh& qm,
+                     const std::vector<NodeId>& l2g, const fill::FillOptions& opts, SharedDicing* shared) {
   fill::FillOptions fo = opts;
   fo.smooth = false;  // after the projection below
   auto quad_key = [&](const Quad& n) {
@@ -43,17 +68,19 @@ VolumeFill fill_whole_volume(const geom::Model& model, ModelMesh& mesh, int v, Q
       const std::uint32_t a = l2g[n[s].idx()].v, b = l2g[n[s + 2].idx()].v;
       shared->diagonal.emplace(quad_key(n), std::make_pair(std::min(a, b), std::max(a, b)));
     }
-  VolumeFill out;
+  Attempt at;
+  VolumeFill& out = at.out;
   out.report = f.report;
   out.old_quads = qm.num_quads();
-  const std::size_t n0 = qm.num_nodes();
+  const std::size_t n0 = at.n0 = qm.num_nodes();
 
   // renumber: the old surface nodes, the new boundary nodes, the interior
-  std::vector<std::uint32_t> perm(f.hexes.num_nodes(), 0xffffffffu);
+  std::vector<std::uint32_t>& perm = at.perm;
+  perm.assign(f.hexes.num_nodes(), 0xffffffffu);
   for (std::size_t i = 0; i < n0; ++i) perm[i] = static_cast<std::uint32_t>(i);
   std::uint32_t next = static_cast<std::uint32_t>(n0);
   for (const fill::BoundaryNode& b : f.boundary_nodes) perm[b.node.idx()] = next++;
-  const std::size_t n1 = next;
+  const std::size_t n1 = at.n1 = next;
   for (auto& p : perm)
     if (p == 0xffffffffu) p = next++;
   auto P = [&](NodeId n) { return NodeId{perm[n.idx()]}; };
@@ -66,9 +93,9 @@ VolumeFill fill_whole_volume(const geom::Model& model, ModelMesh& mesh, int v, Q
         const auto a = it->second[k].v, b = it->second[k + 1].v;
         curve_edge[{std::min(a, b), std::max(a, b)}] = c;
       }
-  QuadMesh qb;
+  QuadMesh& qb = at.qb;
   for (std::size_t i = 0; i < n0; ++i) qb.add_node(qm.position(NodeId{i}), qm.node_owner(NodeId{i}));
-  std::map<std::pair<std::uint32_t, std::uint32_t>, NodeId> mid_of;  // local (old) edge -> new local node
+  auto& mid_of = at.mid_of;  // local (old) edge -> new local node
   for (const fill::BoundaryNode& b : f.boundary_nodes) {
     GeomRef owner = qm.quad_owner(b.quad);
     if (b.on_quad_edge) {
@@ -91,19 +118,10 @@ VolumeFill fill_whole_volume(const geom::Model& model, ModelMesh& mesh, int v, Q
 
   // nodes a neighbour's fill made already (a shared edge's midpoint, a shared triangle's centroid): the same model
   // node, where that fill left it, and fixed here
-  // a new boundary node's entry in `shared`: its edge's midpoint or its triangle's centroid (invalid until made)
-  auto slot = [&](const fill::BoundaryNode& b) -> NodeId& {
-    if (b.a.valid()) {
-      const std::uint32_t ga = l2g[b.a.idx()].v, gb = l2g[b.b.idx()].v;
-      return shared->edge_mid[{std::min(ga, gb), std::max(ga, gb)}];
-    }
-    std::array<std::uint32_t, 3> k{l2g[b.tri[0].idx()].v, l2g[b.tri[1].idx()].v, l2g[b.tri[2].idx()].v};
-    std::sort(k.begin(), k.end());
-    return shared->centroid[k];
-  };
-  std::vector<NodeId> reused(n1 - n0);
+  std::vector<NodeId>& reused = at.reused;
+  reused.assign(n1 - n0, NodeId{});
   if (shared) {
-    for (const fill::BoundaryNode& b : f.boundary_nodes) reused[P(b.node).idx() - n0] = slot(b);
+    for (const fill::BoundaryNode& b : f.boundary_nodes) reused[P(b.node).idx() - n0] = shared_slot(*shared, l2g, b);
     for (std::size_t n = n0; n < n1; ++n)
       if (reused[n - n0].valid()) qb.set_position(NodeId{n}, mesh.position(reused[n - n0]));
   }
@@ -147,13 +165,27 @@ VolumeFill fill_whole_volume(const geom::Model& model, ModelMesh& mesh, int v, Q
   for (std::size_t n = n0; n < n1; ++n) qb.set_position(NodeId{n}, hm.position(NodeId{n}));
   out.report.seconds_smooth = t.seconds();
   fill::set_quality(out.report, hm);
+  at.boundary_nodes = std::move(f.boundary_nodes);
+  return at;
+}
+
+/// Put a fill into the model mesh: its new boundary nodes, the volume's curve and surface meshes refined; `qm`
+/// becomes the diced boundary and `l2g` maps its nodes.
+VolumeFill commit_fill(Attempt&& at, const geom::Model& model, ModelMesh& mesh, int v, QuadMesh& qm,
+                       std::vector<NodeId>& l2g, SharedDicing* shared) {
+  VolumeFill& out = at.out;
+  QuadMesh& qb = at.qb;
+  const std::size_t n0 = at.n0, n1 = at.n1;
+  const std::vector<NodeId>& reused = at.reused;
+  auto P = [&](NodeId n) { return NodeId{at.perm[n.idx()]}; };
+  const auto& mid_of = at.mid_of;
 
   // the model mesh: new boundary nodes, then the volume's curve and surface meshes refined
   for (std::size_t n = n0; n < n1; ++n)
     l2g.push_back(reused[n - n0].valid() ? reused[n - n0] : mesh.add_node(qb.position(NodeId{n}), qb.node_owner(NodeId{n})));
   if (shared)
-    for (const fill::BoundaryNode& b : f.boundary_nodes)
-      if (NodeId& g = slot(b); !g.valid()) g = l2g[P(b.node).idx()];
+    for (const fill::BoundaryNode& b : at.boundary_nodes)
+      if (NodeId& g = shared_slot(*shared, l2g, b); !g.valid()) g = l2g[P(b.node).idx()];
   std::map<std::uint32_t, std::uint32_t> g2l;
   for (std::size_t i = 0; i < n0; ++i) g2l[l2g[i].v] = static_cast<std::uint32_t>(i);
   for (int c : model.volume_curves(v)) {
@@ -183,7 +215,33 @@ VolumeFill fill_whole_volume(const geom::Model& model, ModelMesh& mesh, int v, Q
     }
   }
   qm = std::move(qb);
-  return out;
+  return std::move(out);
+}
+
+}  // namespace
+
+
+VolumeFill fill_whole_volume(const geom::Model& model, ModelMesh& mesh, int v, QuadMesh& qm, std::vector<NodeId>& l2g,
+                             const fill::FillOptions& opts, SharedDicing* shared) {
+  Attempt best = fill_attempt(model, mesh, v, qm, l2g, opts, shared);
+  best.out.report.tet_size_factor = opts.tets.size_factor;
+  const double first_min = best.out.report.min_scaled_jacobian;
+  // a poor minimum where Netgen's interior tets are coarse (a keyway's concave edges): finer tets inside, kept when
+  // their minimum is higher (docs/fill.md)
+  for (double factor : opts.retry_size_factors) {
+    if (best.out.report.min_scaled_jacobian >= opts.retry_below || best.out.report.tets > opts.retry_max_tets) break;
+    fill::FillOptions finer = opts;
+    finer.tets.size_factor = factor;
+    Attempt a = fill_attempt(model, mesh, v, qm, l2g, finer, shared);
+    ++best.out.report.retries;
+    a.out.report.retries = best.out.report.retries;
+    if (a.out.report.min_scaled_jacobian > best.out.report.min_scaled_jacobian) {
+      a.out.report.tet_size_factor = factor;
+      best = std::move(a);
+    }
+  }
+  best.out.report.first_min_scaled_jacobian = first_min;
+  return commit_fill(std::move(best), model, mesh, v, qm, l2g, shared);
 }
 
 }  // namespace hexloom::volmesh

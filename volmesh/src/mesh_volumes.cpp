@@ -604,14 +604,22 @@ HexMesh fill_volume(VolumeRun& r, QuadMesh& qm, std::vector<NodeId>& l2g, const 
                                     "kept); the surface mesh is now {} quads",
                                     vf.report.tets, rep.fill_hexes, rep.fill_seconds, r.out.weave->stats.hexes,
                                     vf.report.boundary_quads);
+  std::string tets_note;
+  if (vf.report.sharp_points > 0)
+    tets_note += fmt::format("; the tets at {} sharp surface point{} remade from their surface edges",
+                             vf.report.sharp_points, vf.report.sharp_points == 1 ? "" : "s");
+  if (vf.report.retries > 0)
+    tets_note += vf.report.tet_size_factor != r.opts.fill.options.tets.size_factor
+                     ? fmt::format("; made again with finer tets inside (size factor {:g}), since the first fill's min "
+                                   "scaled Jacobian was {:.3f}", vf.report.tet_size_factor,
+                                   vf.report.first_min_scaled_jacobian)
+                     : fmt::format("; {} fill{} with finer tets inside did not raise the first one's min scaled "
+                                   "Jacobian {:.3f}", vf.report.retries, vf.report.retries == 1 ? "" : "s",
+                                   vf.report.first_min_scaled_jacobian);
   r.info("mesh", "volume {}: fill: {} tets (Netgen{}) diced into {} hexes, min scaled Jacobian {:.3f}, mean {:.3f} "
          "({:.2f} s: tets {:.2f} s, smoothing {:.2f} s); its {} surface quads are each split into two triangles and "
          "diced: the surface mesh is now {} quads",
-         v, vf.report.tets,
-         vf.report.sharp_points > 0
-             ? fmt::format("; the tets at {} sharp surface point{} remade from their surface edges", vf.report.sharp_points,
-                           vf.report.sharp_points == 1 ? "" : "s")
-             : std::string(),
+         v, vf.report.tets, tets_note,
          rep.fill_hexes, vf.report.min_scaled_jacobian, vf.report.mean_scaled_jacobian,
          rep.fill_seconds, vf.report.seconds_tets, vf.report.seconds_smooth, vf.old_quads, vf.report.boundary_quads);
   return std::move(vf.hexes);

@@ -30,6 +30,15 @@ struct FillOptions {
   /// Per input quad, the diagonal to split it along: 1 for (q0, q2), 0 for (q1, q3), -1 (or no entry) to choose
   /// (split_on_02). Two volumes that share a surface split its quads alike, so that their diced boundaries conform.
   std::vector<signed char> split;
+  /// A fill of a model volume (volmesh::fill_whole_volume) whose minimum scaled Jacobian is below `retry_below` is
+  /// made again with finer tets inside (TetOptions::size_factor set to each of `retry_size_factors` in turn, while the
+  /// minimum stays below), keeping the fill with the highest minimum; not when the first fill has more than
+  /// `retry_max_tets` tets. Measured (docs/fill.md): a shaft with a keyway, whose worst hexes are corners of coarse
+  /// tets at the keyway's concave edges, 0.156 -> 0.3 with twice the hexes; most small shapes' tets do not change
+  /// (Netgen keeps their interior at the surface's size).
+  double retry_below = 0.2;
+  std::vector<double> retry_size_factors{0.6, 0.4};
+  std::size_t retry_max_tets = 100000;
 };
 
 struct FillReport {
@@ -41,6 +50,11 @@ struct FillReport {
   /// Mean ratio of the tets (1 regular, 0 flat), minimum and mean: the dicing inherits their shape.
   double tet_min_quality = 0, tet_mean_quality = 0;
   std::size_t inverted = 0;  ///< hexes with a non-positive scaled Jacobian
+  /// FillOptions::retry_below: the fills made again with finer tets, the size factor of the one kept (1 when the first)
+  /// and the first fill's minimum scaled Jacobian.
+  int retries = 0;
+  double tet_size_factor = 1.0;
+  double first_min_scaled_jacobian = 0;
 };
 
 /// A node of the diced boundary that is not an input node: the midpoint of input edge (a, b) (a quad edge or
