@@ -12,9 +12,9 @@ std::string upper(std::string s) {
   return s;
 }
 
-const std::array<ElementType, 20>& table() {
+const std::array<ElementType, 21>& table() {
   using F = ElementFamily;
-  static const std::array<ElementType, 20> t{{
+  static const std::array<ElementType, 21> t{{
       {"HEX8", F::Hex, 3, 8, false, false, false},
       {"HEX20", F::Hex, 3, 20, true, false, false},
       {"HEX27", F::Hex, 3, 27, true, true, true},
@@ -35,6 +35,7 @@ const std::array<ElementType, 20>& table() {
       {"TRI6", F::Tri, 2, 6, true, false, false},
       {"TRISHELL3", F::TriShell, 2, 3, false, false, false},
       {"TRISHELL6", F::TriShell, 2, 6, true, false, false},
+      {"SPHERE", F::Sphere, 0, 1, false, false, false},
   }};
   return t;
 }
@@ -64,7 +65,7 @@ std::optional<ElementType> element_type(const std::string& name) {
 }
 
 ElementType default_element_type(int dim) {
-  return *element_type(dim == 3 ? "HEX8" : dim == 2 ? "QUAD4" : "BAR2");
+  return *element_type(dim == 3 ? "HEX8" : dim == 2 ? "QUAD4" : dim == 1 ? "BAR2" : "SPHERE");
 }
 
 ElementType default_simplex_type(int dim) { return *element_type(dim == 3 ? "TETRA4" : "TRI3"); }
@@ -107,6 +108,7 @@ int side_node_count(const std::string& elem_type, int nodes_per_elem, int side) 
   if (starts(t, "WEDGE") && n == 6) return side <= 3 ? 4 : 3;
   if (starts(t, "PYRAMID") && n == 5) return side <= 4 ? 3 : 4;
   if (starts(t, "BAR") || starts(t, "BEAM") || starts(t, "TRUSS")) return 1;
+  if (t == "SPHERE") return 0;  // a point has no sides
   return 0;
 }
 

@@ -101,13 +101,15 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
   // ---- the blocks ----
   std::vector<BlockDef> defaults;  // default blocks (kept alive for ResolvedBlock::def)
   std::vector<const BlockDef*> chosen;
-  auto has_elements = [](const BlockDef& b) { return !b.entities.empty() || !b.hexes.empty() || !b.faces.empty(); };
+  auto has_elements = [](const BlockDef& b) {
+    return !b.entities.empty() || !b.hexes.empty() || !b.faces.empty() || !b.nodes.empty();
+  };
   for (auto& [id, b] : fe.blocks)
     if (has_elements(b)) chosen.push_back(&b);
   std::set<int> used_empty;  // user blocks without entities whose type or name a default block takes
   if (chosen.empty()) {
     auto add_default = [&](int id, GeomRef g) {
-      BlockDef d{id, "", "", {g}, {}, {}};
+      BlockDef d{id, "", "", {g}, {}, {}, {}};
       if (auto it = fe.blocks.find(id); it != fe.blocks.end()) {
         d.name = it->second.name;
         d.elem_type = it->second.elem_type;
@@ -140,18 +142,22 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
   std::vector<ResolvedBlock> blocks;
   bool higher_order = false;
   for (const BlockDef* b : chosen) {
-    // hexes and faces given one by one (`block 1 add hex all in volume 1`) count as volumes and surfaces
-    const int dim = !b->entities.empty() ? b->entities.front().dim : !b->hexes.empty() ? 3 : 2;
-    if ((!b->hexes.empty() && dim != 3) || (!b->faces.empty() && dim != 2))
+    // hexes, faces and nodes given one by one (`block 1 add hex all in volume 1`, `block 3 node 7`) count as
+    // volumes, surfaces and vertices
+    const int dim = !b->entities.empty() ? b->entities.front().dim
+                    : !b->hexes.empty()  ? 3
+                    : !b->faces.empty()  ? 2
+                                         : 0;
+    if ((!b->hexes.empty() && dim != 3) || (!b->faces.empty() && dim != 2) || (!b->nodes.empty() && dim != 0))
       throw ExodusError(fmt::format("block {} mixes {} and {}", b->id, plural_of(dim),
-                                    !b->hexes.empty() ? "hexes" : "faces"));
+                                    !b->hexes.empty() ? "hexes" : !b->faces.empty() ? "faces" : "nodes"));
     for (const GeomRef& g : b->entities) {
       if (g.dim != dim)
         throw ExodusError(fmt::format("block {} mixes {} and {}", b->id, plural_of(dim), plural_of(g.dim)));
       if (!mesh.is_meshed(g)) throw ExodusError(fmt::format("block {}: {} is not meshed", b->id, fmt::streamed(g)));
     }
-    if (dim < 1 || dim > 3)
-      throw ExodusError(fmt::format("block {}: only volumes, surfaces and curves can be in blocks", b->id));
+    if (dim < 0 || dim > 3)
+      throw ExodusError(fmt::format("block {}: only volumes, surfaces, curves and vertices can be in blocks", b->id));
     if (dimension == 2 && dim == 3)
       throw ExodusError(fmt::format("export dimension 2: block {} holds volumes; a 2-D file holds surface (QUAD, "
                                     "SHELL) and curve (BAR) blocks (export with dimension 3)",
@@ -176,8 +182,10 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
       if (!given || given->dim != dim || (dim >= 2 && is_simplex(*given) != simplex))
         throw ExodusError(fmt::format("block {}: element type {} is not supported for {} meshed with {} (use {})",
                                       b->id, b->elem_type, plural_of(dim),
-                                      dim == 3 ? (simplex ? "tets" : "hexes")
-                                               : dim == 2 ? (simplex ? "triangles" : "quads") : "edges",
+                                      dim == 3   ? (simplex ? "tets" : "hexes")
+                                      : dim == 2 ? (simplex ? "triangles" : "quads")
+                                      : dim == 1 ? "edges"
+                                                 : "nodes",
                                       element_type_names(dim, simplex)));
       t = *given;
     }
@@ -251,6 +259,27 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
         for (const Quad& x : quads) face_keys->insert(face_key(x));
     }
     return face_keys->count(face_key(q)) != 0;
+  };
+  // the nodes of the meshes of every entity now (a node the pool still holds may belong to a mesh since deleted)
+  std::optional<std::vector<char>> live_nodes;
+  auto current_node = [&](NodeId n) {
+    if (!live_nodes) {
+      live_nodes.emplace(mesh.num_nodes(), 0);
+      auto mark = [&](NodeId m) { (*live_nodes)[m.idx()] = 1; };
+      for (const auto& [v, n0] : mesh.vertex_node) mark(n0);
+      for (const auto& [c, ns] : mesh.curve_nodes)
+        for (NodeId m : ns) mark(m);
+      auto mark_all = [&](const auto& by_entity) {
+        for (const auto& [id, elems] : by_entity)
+          for (const auto& e : elems)
+            for (NodeId m : e) mark(m);
+      };
+      mark_all(mesh.surface_quads);
+      mark_all(mesh.surface_tris);
+      mark_all(mesh.volume_hexes);
+      mark_all(mesh.volume_tets);
+    }
+    return n.idx() < live_nodes->size() && (*live_nodes)[n.idx()] != 0;
   };
   std::int64_t elem_no = 0;
   for (const ResolvedBlock& rb : blocks) {
@@ -350,6 +379,22 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
           rev = area < 0;
         }
         write_quad(q, rev);
+      }
+    } else if (rb.dim == 0) {
+      // point elements: the vertices' nodes, then the nodes given one by one, each once
+      std::unordered_set<std::uint32_t> written;
+      auto write_point = [&](NodeId n) {
+        if (!written.insert(n.v).second) return;
+        ++elem_no;
+        eb.conn.push_back(use(n));
+      };
+      for (const GeomRef& g : b.entities) write_point(mesh.vertex_node.at(g.id));
+      for (NodeId n : b.nodes) {
+        if (!current_node(n))
+          throw ExodusError(fmt::format("block {}: node {} given one by one is no longer in the mesh (the entity it "
+                                        "was on was remeshed or its mesh deleted after it was added)",
+                                        b.id, n.v + 1));
+        write_point(n);
       }
     } else {
       for (const GeomRef& g : b.entities) {

@@ -57,6 +57,19 @@ const char* dim_plural(int dim) {
   return dim >= 0 && dim <= 3 ? names[dim] : "entities";
 }
 
+/// The dimension of what a block or set holds now (its entities, or its hexes, faces or nodes given one by one);
+/// -1 when it holds nothing.
+template <class Def>
+int held_dim(const Def& d) {
+  if (!d.entities.empty()) return d.entities.front().dim;
+  if constexpr (std::is_same_v<Def, io::BlockDef>) {
+    if (!d.hexes.empty()) return 3;
+    if (!d.faces.empty()) return 2;
+    if (!d.nodes.empty()) return 0;
+  }
+  return -1;
+}
+
 template <class Def>
 void set_command(Session& s, Args& a, std::map<int, Def>& defs, const char* kind,
                  std::initializer_list<EntityType> allowed, bool is_block) {
@@ -77,15 +90,15 @@ void set_command(Session& s, Args& a, std::map<int, Def>& defs, const char* kind
     a.finish();
     auto t = io::element_type(type);
     if (!t)
-      throw JournalError(fmt::format("block element type: '{}' is not supported (volumes: {}; surfaces: {}; curves: {})",
+      throw JournalError(fmt::format("block element type: '{}' is not supported (volumes: {}; surfaces: {}; curves: {}; "
+                                     "vertices and nodes: {})",
                                      type, io::element_type_names(3), io::element_type_names(2),
-                                     io::element_type_names(1)));
+                                     io::element_type_names(1), io::element_type_names(0)));
     for (int id : ids)  // every block checked before any changes
-      if (auto it = defs.find(id); it != defs.end() && !it->second.entities.empty() &&
-                                   it->second.entities.front().dim != t->dim)
-        throw JournalError(fmt::format("block {}: element type {} is for {}, the block holds {}s", id, t->name,
-                                       dim_plural(t->dim),
-                                       entity_name(static_cast<EntityType>(it->second.entities.front().dim))));
+      if (auto it = defs.find(id); it != defs.end())
+        if (const int held = held_dim(it->second); held >= 0 && held != t->dim)
+          throw JournalError(fmt::format("block {}: element type {} is for {}, the block holds {}", id, t->name,
+                                         dim_plural(t->dim), held == 0 ? "vertices or nodes" : dim_plural(held)));
     for (int id : ids) {
       // a block named before it holds entities keeps the type for them (`block 1 element type hex20` first)
       Def& d = defs[id];
@@ -106,12 +119,12 @@ void set_command(Session& s, Args& a, std::map<int, Def>& defs, const char* kind
   std::vector<GeomRef> refs;
   if constexpr (std::is_same_v<Def, io::BlockDef>) {
     refs = apply_members(s, d, sel, remove, allowed);
-    if (!d.elem_type.empty() && (!d.hexes.empty() || !d.faces.empty())) {
+    if (!d.elem_type.empty() && (!d.hexes.empty() || !d.faces.empty() || !d.nodes.empty())) {
       auto t = io::element_type(d.elem_type);
-      int dim = d.hexes.empty() ? 2 : 3;
+      int dim = !d.hexes.empty() ? 3 : !d.faces.empty() ? 2 : 0;
       if (t && t->dim != dim)
         throw JournalError(fmt::format("block {}: its element type {} is for {}; {} cannot be added", d.id, t->name,
-                                       dim_plural(t->dim), dim == 3 ? "hexes" : "faces"));
+                                       dim_plural(t->dim), dim == 3 ? "hexes" : dim == 2 ? "faces" : "nodes"));
     }
   } else {
     refs = apply_members(s, d, sel, remove, allowed, std::string_view(kind) == "nodeset");
@@ -126,8 +139,8 @@ void set_command(Session& s, Args& a, std::map<int, Def>& defs, const char* kind
       // blocks and side sets hold one kind of entity; a node set is only nodes, of any entities (CUBIT's
       // `nodeset 1 surface 2` then `nodeset 1 add curve 5`, or a group of a volume and a surface)
       if (std::string_view(kind) != "nodeset" && !d.entities.empty() && d.entities.front().dim != g.dim)
-        throw JournalError(fmt::format("{} {}: one {} holds one kind of entity (it has {}s)", kind, d.id, kind,
-                                       entity_name(static_cast<EntityType>(d.entities.front().dim))));
+        throw JournalError(fmt::format("{} {}: one {} holds one kind of entity (it has {})", kind, d.id, kind,
+                                       dim_plural(d.entities.front().dim)));
       if constexpr (std::is_same_v<Def, io::BlockDef>) {
         if (!d.elem_type.empty()) {
           auto t = io::element_type(d.elem_type);
@@ -248,7 +261,7 @@ void list_fe_sets(Session& s, Args& a, const char* kind) {
     for (int id : ids) {
       const io::BlockDef& d = s.fe.blocks.at(id);
       out += fmt::format("\n  block {}{}: {}", id, d.name.empty() ? "" : " '" + d.name + "'",
-                         members_text(d.entities, d.hexes.size(), d.faces.size(), 0, 0));
+                         members_text(d.entities, d.hexes.size(), d.faces.size(), d.nodes.size(), 0));
       const io::ExodusBlock* b = nullptr;
       if (ex)
         for (const auto& eb : ex->blocks)
@@ -327,17 +340,19 @@ void list_totals(Session& s, Args& a) {
 
 void register_fe_commands(std::vector<CommandDef>& t) {
   t.push_back({{"block"},
-               "block <id> [add|remove] {volume|surface|curve} <ids> | block <ids> name '<n>' | "
+               "block <id> [add|remove] {volume|surface|curve|vertex|node} <ids> | block <ids> name '<n>' | "
                "block <ids> element type <t>",
                "Element blocks. Volumes: HEX8 (default), HEX20, HEX27; surfaces: QUAD4 (default), QUAD8, QUAD9, "
-               "SHELL4, SHELL8, SHELL9; curves: BAR2 (default), BAR3, BEAM2, BEAM3, TRUSS2, TRUSS3. Higher-order nodes "
+               "SHELL4, SHELL8, SHELL9; curves: BAR2 (default), BAR3, BEAM2, BEAM3, TRUSS2, TRUSS3; vertices and "
+               "nodes: SPHERE (one point element per node, sharing the node with the other blocks; `block 5 vertex "
+               "3`, `block 6 node 12 to 15`, `block 6 node in vertex 2`). Higher-order nodes "
                "are made once per mesh edge and face, on the geometry. An element type given before the block holds "
                "entities applies to them when they are added. Without blocks, export writes one block per meshed "
                "volume (per meshed surface when none is, or with dimension 2). With `set duplicate block elements "
                "off` (the default) an entity put in a second block leaves the first.",
                [](Session& s, Args& a, const EntityList*) {
-                 set_command(s, a, s.fe.blocks, "block", {EntityType::Volume, EntityType::Surface, EntityType::Curve},
-                             true);
+                 set_command(s, a, s.fe.blocks, "block",
+                             {EntityType::Volume, EntityType::Surface, EntityType::Curve, EntityType::Vertex}, true);
                }});
   t.push_back({{"nodeset"},
                "nodeset <id> [add|remove] {volume|surface|curve|vertex} <ids> | nodeset <id> name '<n>' | "

@@ -329,7 +329,8 @@ void refuse_members(const Session& s, const Selection& sel, const char* kind, in
                     std::initializer_list<EntityType> allowed, const Group* in, std::set<int>& seen) {
   const bool side_set = std::string_view(kind) == "sideset";
   const char* takes = side_set ? "a side set takes surfaces, curves, faces and edges"
-                               : "a block takes volumes, surfaces, curves, hexes, faces and the edges of whole curves";
+                               : "a block takes volumes, surfaces, curves, vertices, hexes, faces, nodes and the edges "
+                                 "of whole curves";
   auto ok = [&](EntityType t) { return std::find(allowed.begin(), allowed.end(), t) != allowed.end(); };
   auto refuse = [&](const std::string& what, const std::string& plural, const std::string& hint) {
     if (in)
@@ -342,13 +343,12 @@ void refuse_members(const Session& s, const Selection& sel, const char* kind, in
     std::string hint;
     if (side_set && (t == EntityType::Volume || t == EntityType::Body))
       hint = fmt::format(" (for the boundary of {0} {1}: 'sideset {2} add surface in {0} {1}')", entity_name(t), eid, id);
-    if (!side_set && t == EntityType::Vertex) hint = fmt::format(" (the nodes of a vertex go in a nodeset)");
     const std::string name = entity_name(t);
     refuse(fmt::format("{} {}", name, eid),
            t == EntityType::Body ? "bodies" : t == EntityType::Vertex ? "vertices" : name + "s", hint);
   }
   // nodes and hexes given directly have their own messages (apply_members); in a group they are said here
-  if (in && !sel.nodes.empty()) refuse(fmt::format("{} node{}", sel.nodes.size(), sel.nodes.size() == 1 ? "" : "s"), "nodes",
+  if (in && side_set && !sel.nodes.empty()) refuse(fmt::format("{} node{}", sel.nodes.size(), sel.nodes.size() == 1 ? "" : "s"), "nodes",
                                  " (nodes go in a nodeset)");
   if (in && side_set && !sel.hexes.empty())
     refuse(fmt::format("{} hex{}", sel.hexes.size(), sel.hexes.size() == 1 ? "" : "es"), "hexes",
@@ -370,27 +370,35 @@ std::vector<GeomRef> apply_members(Session& s, io::BlockDef& d, const Selection&
                                    std::initializer_list<EntityType> allowed) {
   refuse_members(s, given, "block", d.id, allowed);
   Selection sel = expand_groups(s, given);
-  if (!sel.nodes.empty())
-    throw JournalError(fmt::format("block {}: nodes cannot be block elements (blocks take volumes, surfaces, curves, "
-                                   "hexes, faces and the edges of whole curves)", d.id));
   std::vector<GeomRef> refs = geometry_refs(s, sel, "block", allowed);
   for (const GeomRef& c : curves_of_edges(s, sel.edges, "block", d.id)) refs.push_back(c);
   for (const GeomRef& f : surfaces_of_tris(s, sel.tris, "block", d.id)) refs.push_back(f);
   if (!remove) {
     // one block holds one dimension
-    int dim = !d.entities.empty() ? d.entities.front().dim : !d.hexes.empty() ? 3 : !d.faces.empty() ? 2 : -1;
+    int dim = !d.entities.empty() ? d.entities.front().dim
+              : !d.hexes.empty()    ? 3
+              : !d.faces.empty()    ? 2
+              : !d.nodes.empty()    ? 0
+                                    : -1;
     auto check = [&](int got, const std::string& what) {
       if (dim >= 0 && got != dim)
         throw JournalError(fmt::format("block {}: one block holds one kind of entity (it has {}), not {}", d.id,
-                                       dim == 3 ? "volumes/hexes" : dim == 2 ? "surfaces/faces" : "curves", what));
+                                       dim == 3   ? "volumes/hexes"
+                                       : dim == 2 ? "surfaces/faces"
+                                       : dim == 1 ? "curves"
+                                                  : "vertices/nodes",
+                                       what));
       dim = got;
     };
-    for (const GeomRef& g : refs) check(g.dim, entity_name(static_cast<EntityType>(g.dim)) + "s");
+    for (const GeomRef& g : refs)
+      check(g.dim, g.dim == 0 ? std::string("vertices") : entity_name(static_cast<EntityType>(g.dim)) + "s");
     if (!sel.hexes.empty()) check(3, "hexes");
     if (!sel.faces.empty()) check(2, "faces");
+    if (!sel.nodes.empty()) check(0, "nodes");
   }
   merge_list(d.hexes, sel.hexes, remove, hex_key);
   merge_list(d.faces, sel.faces, remove, quad_key);
+  merge_list(d.nodes, sel.nodes, remove, node_key);
   return refs;
 }
 

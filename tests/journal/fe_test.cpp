@@ -11,6 +11,8 @@
 #include <set>
 #include <string>
 
+#include "fixtures/exodus_checks.hpp"
+#include "fixtures/outside_checkers.hpp"
 #include "hexloom/core/error.hpp"
 #include "hexloom/io/exodus.hpp"
 #include "hexloom/journal/session.hpp"
@@ -101,6 +103,107 @@ TEST(FeCommands, NodesetsOnCurvesAndVertices) {
     for (int v : {1, 2, 3}) at_vertex = at_vertex || distance(m.coords[n - 1], s.model.vertex_position(v)) < 1e-12;
     EXPECT_TRUE(at_vertex);
   }
+}
+
+// Blocks of vertices and nodes: CUBIT's default element type for nodes is SPHERE (journal-syntax.md, 2.12), a point
+// element of one node; each vertex's node, and each node given one by one, is one element, and shares its node with
+// the hex block.
+TEST(FeCommands, BlockOfVerticesAndNodesWritesSpherePointElementsOnTheirNodes) {
+  Quiet q;
+  Session s;
+  run(s, {"brick x 2", "volume 1 interval 2", "mesh volume 1", "block 1 volume 1", "block 2 vertex 1 7",
+          "block 2 name 'corners'"});
+  // brick vertex 1 is (+1, -1, +1), vertex 7 (-1, -1, -1), vertex 5 (+1, +1, -1) (docs/ids.md)
+  ASSERT_LT(distance(s.model.vertex_position(1), {1, -1, 1}), 1e-12);
+  ASSERT_LT(distance(s.model.vertex_position(7), {-1, -1, -1}), 1e-12);
+  ASSERT_LT(distance(s.model.vertex_position(5), {1, 1, -1}), 1e-12);
+  // block 3: a node by its id (vertex 5's), the node of vertex 3 through a group (`node in vertex 3`), and the centre
+  // node of the brick
+  NodeId centre(NodeId::kInvalid);
+  for (const Hex& h : s.mesh.volume_hexes.at(1))
+    for (NodeId n : h)
+      if (distance(s.mesh.position(n), {0, 0, 0}) < 1e-12) centre = n;
+  ASSERT_TRUE(centre.valid());
+  const std::uint32_t v5 = s.mesh.vertex_node.at(5).v + 1;
+  run(s, {("block 3 node " + std::to_string(v5)).c_str(), "group \"pts\" add node in vertex 3", "block 3 add group pts",
+          ("block 3 add node " + std::to_string(centre.v + 1) + " " + std::to_string(v5)).c_str()});
+  const fs::path f = out_dir() / "points.e";
+  s.execute_line("export mesh '" + f.string() + "' overwrite");
+  hexloom::test::ExodusExpect want;
+  want.blocks = 3;
+  want.elems = 8 + 2 + 3;  // 8 hexes, 2 vertices, 3 nodes (vertex 5's node given twice is one element)
+  want.nodes = 27;         // no node of its own: the points are hex nodes
+  const io::ExodusModel m = hexloom::test::expect_valid_exodus(f, want).model;
+  const io::ExodusBlock& b2 = block(m, 2);
+  EXPECT_EQ(b2.elem_type, "SPHERE");
+  EXPECT_EQ(b2.name, "corners");
+  EXPECT_EQ(b2.nodes_per_elem, 1);
+  ASSERT_EQ(b2.num_elems(), 2u);
+  EXPECT_LT(distance(m.coords[b2.conn[0] - 1], {1, -1, 1}), 1e-12);
+  EXPECT_LT(distance(m.coords[b2.conn[1] - 1], {-1, -1, -1}), 1e-12);
+  const io::ExodusBlock& b3 = block(m, 3);
+  EXPECT_EQ(b3.elem_type, "SPHERE");
+  ASSERT_EQ(b3.num_elems(), 3u);
+  EXPECT_LT(distance(m.coords[b3.conn[0] - 1], {1, 1, -1}), 1e-12);  // vertex 5, given first
+  EXPECT_LT(distance(m.coords[b3.conn[1] - 1], s.model.vertex_position(3)), 1e-12);
+  EXPECT_LT(distance(m.coords[b3.conn[2] - 1], {0, 0, 0}), 1e-12);
+  const io::ExodusBlock& h = block(m, 1);
+  const std::set<std::int64_t> hex_nodes(h.conn.begin(), h.conn.end());
+  for (const io::ExodusBlock* b : {&b2, &b3})
+    for (std::int64_t n : b->conn) EXPECT_TRUE(hex_nodes.count(n)) << "point node " << n << " is not a hex node";
+  // the outside checkers read the SPHERE blocks too
+  const std::string out = hexloom::test::outside_check("exo_check.py", f.string());
+  if (!out.empty()) {
+    EXPECT_NE(out.find("block id 2 name 'corners' type SPHERE elems 2 nodes/elem 1"), std::string::npos) << out;
+    EXPECT_NE(out.find("block id 3 name '' type SPHERE elems 3 nodes/elem 1"), std::string::npos) << out;
+    hexloom::test::outside_check_readers(f.string());
+  }
+  // removing a node takes its element out
+  run(s, {("block 3 remove node " + std::to_string(centre.v + 1)).c_str()});
+  EXPECT_EQ(block(export_and_read(s, "points2.e"), 3).num_elems(), 2u);
+  EXPECT_TRUE(geom::check_valid(s.model).empty());
+}
+
+TEST(FeCommands, BlockOfVerticesOrNodesRefusalsNameTheBlockAndWhatIsWrong) {
+  Quiet q;
+  Session s;
+  run(s, {"brick x 2", "volume 1 interval 2"});
+  // a vertex without mesh: at export, naming the block and the vertex; nothing is written
+  run(s, {"block 4 vertex 2"});
+  const fs::path bad = out_dir() / "points_bad.e";
+  EXPECT_NE(error_of(s, "export mesh '" + bad.string() + "' overwrite").find("block 4: vertex 2 is not meshed"),
+            std::string::npos);
+  EXPECT_FALSE(fs::exists(bad));
+  run(s, {"mesh volume 1", "block 1 volume 1"});
+  // one kind of entity per block; element types of another dimension
+  EXPECT_NE(error_of(s, "block 4 add curve 1").find("block 4: one block holds one kind of entity (it has "
+                                                     "vertices/nodes), not curves"),
+            std::string::npos);
+  EXPECT_NE(error_of(s, "block 4 element type hex8").find("block 4: element type HEX8 is for volumes, the block "
+                                                           "holds vertices"),
+            std::string::npos);
+  EXPECT_NE(error_of(s, "block 1 add vertex 3").find("block 1: one block holds one kind of entity (it has "
+                                                      "volumes/hexes), not vertices"),
+            std::string::npos);
+  run(s, {"block 5 element type bar2"});
+  EXPECT_NE(error_of(s, "block 5 node 1").find("block 5: its element type BAR2 is for curves; nodes cannot be added"),
+            std::string::npos);
+  EXPECT_NE(error_of(s, "block 6 node 99999").find("node 99999 does not exist"), std::string::npos);
+  run(s, {"delete block 5"});
+  // a node given one by one whose mesh was deleted and remeshed: the centre node of the 2x2x2 mesh is gone
+  NodeId centre(NodeId::kInvalid);
+  for (const Hex& h : s.mesh.volume_hexes.at(1))
+    for (NodeId n : h)
+      if (distance(s.mesh.position(n), {0, 0, 0}) < 1e-12) centre = n;
+  ASSERT_TRUE(centre.valid());
+  run(s, {("block 6 node " + std::to_string(centre.v + 1)).c_str(), "delete mesh volume 1 propagate",
+          "volume 1 interval 3", "mesh volume 1"});
+  const std::string e = error_of(s, "export mesh '" + bad.string() + "' overwrite");
+  EXPECT_NE(e.find("block 6: node " + std::to_string(centre.v + 1) + " given one by one is no longer in the mesh"),
+            std::string::npos)
+      << e;
+  EXPECT_FALSE(fs::exists(bad));
+  EXPECT_TRUE(geom::check_valid(s.model).empty());
 }
 
 TEST(FeCommands, SidesetOnACurveNextToHexesSaysEdgesAreNotSideSetsIn3D) {

@@ -385,7 +385,7 @@ TEST_F(TempDir, SetsOfMeshEntitiesExportAsGiven) {
 
 // `sideset <id> add group <g>` (issue 14): a group's surfaces, curves, faces and edges (through nested groups) go in;
 // a group holding what a side set cannot take (a volume, a body, a vertex, nodes, hexes) is an error naming the
-// group, the entity and what to give instead, and changes nothing. Node sets take every kind (a volume's nodes).
+// group, the entity and what to give instead, and changes nothing; so is a group of two kinds in a block. Node sets take every kind (a volume's nodes).
 TEST_F(TempDir, SideSetOfAGroupTakesItsSidesAndRefusesVolumes) {
   Quiet q;
   Session s;
@@ -405,7 +405,9 @@ TEST_F(TempDir, SideSetOfAGroupTakesItsSidesAndRefusesVolumes) {
   expect_error(s, "sideset 2 group v", {"group 'v' holds vertex 1", "not vertices"});
   expect_error(s, "sideset 1 add group solid", {"group 'solid' holds volume 1"});
   expect_error(s, "sideset 2 volume 1", {"sideset 2: a side set takes", "not volume 1"});
-  expect_error(s, "block 3 group v", {"block 3: group 'v' holds vertex 1", "nodeset"});
+  // a block takes a group's vertices (SPHERE points) but one kind of entity only
+  expect_error(s, "block 3 group solid", {"block 3: one block holds one kind of entity (it has surfaces/faces), not "
+                                          "volumes"});
   EXPECT_EQ(s.fe.side_sets.size(), 1u) << "the failed commands made no side set";
   EXPECT_EQ(s.fe.side_sets.at(1).entities.size(), 2u) << "sideset 1 keeps surfaces 1 and 2";
   EXPECT_EQ(s.fe.side_sets.at(1).faces.size(), 4u) << "and the faces of surface 3";
@@ -428,7 +430,7 @@ TEST_F(TempDir, PartialBlocksOfHexesByFilter) {
   s.execute_line("block 2 add hex with x_coord < 0");
   expect_error(s, "block 2 add face in surface 1", {"one block holds one kind"});
   expect_error(s, "sideset 9 hex 1", {"a side set takes surfaces, curves, faces and edges, not hexes"});
-  expect_error(s, "block 3 node 1", {"nodes cannot be block elements"});
+  expect_error(s, "block 2 add node 1", {"block 2: one block holds one kind of entity (it has volumes/hexes), not nodes"});
   expect_error(s, "block 3 edge 1", {"1 of the 2 mesh edges of curve", "whole curves"});
   EXPECT_EQ(s.fe.side_sets.count(9), 0u);
   EXPECT_EQ(s.fe.blocks.count(3), 0u);

@@ -11,6 +11,7 @@
 ///   QUAD8 / SHELL8  5-8 edges 1-2 2-3 3-4 4-1;  QUAD9 / SHELL9  QUAD8 and 9 the centre
 ///   BAR3  3 the middle
 ///   TETRA10  5-10 edges 1-2 2-3 3-1 1-4 2-4 3-4;  TRI6 / TRISHELL6  4-6 edges 1-2 2-3 3-1
+///   SPHERE   one node (a point element: a block of vertices or nodes; CUBIT's default type for them)
 /// TETRA sides 1-4 are the faces 124, 234, 143, 132.
 /// Side numbers: HEX sides 1-6 (hexdesc faces); QUAD sides 1-4 are the edges 1-2 .. 4-1; SHELL sides 1 and 2 are
 /// the faces (front, back), 3-6 the edges 1-2 .. 4-1.
@@ -19,12 +20,13 @@
 
 namespace hexloom::io {
 
-enum class ElementFamily { Hex, Quad, Shell, Bar, Tet, Tri, TriShell };
+enum class ElementFamily { Hex, Quad, Shell, Bar, Tet, Tri, TriShell, Sphere };
 
 struct ElementType {
   std::string name;              ///< Exodus topology name ("HEX20")
   ElementFamily family = ElementFamily::Hex;
-  int dim = 3;                   ///< dimension of the entities the block holds (3 volumes, 2 surfaces, 1 curves)
+  int dim = 3;                   ///< dimension of the entities the block holds (3 volumes, 2 surfaces, 1 curves,
+                                 ///< 0 vertices and nodes)
   int nodes = 8;                 ///< nodes per element
   bool mid_edges = false;        ///< a node at the middle of every edge
   bool mid_faces = false;        ///< a node at the centre of every quad face
@@ -36,7 +38,7 @@ struct ElementType {
 /// `bar`/`beam`/`truss` = BAR2/BEAM2/TRUSS2). nullopt for a name that is not supported.
 std::optional<ElementType> element_type(const std::string& name);
 
-/// The default element type of a block holding entities of dimension `dim` (HEX8, QUAD4, BAR2).
+/// The default element type of a block holding entities of dimension `dim` (HEX8, QUAD4, BAR2, SPHERE).
 ElementType default_element_type(int dim);
 /// The default element type of a block of tets (TETRA4) or triangles (TRI3), `dim` 3 or 2.
 ElementType default_simplex_type(int dim);

@@ -19,13 +19,17 @@ namespace hexloom::io {
 struct BlockDef {
   int id = 0;
   std::string name;
-  std::string elem_type;          ///< empty: HEX8 for volumes, QUAD4 for surfaces, BAR2 for curves (element_types.hpp)
-  std::vector<GeomRef> entities;  ///< volumes, surfaces or curves (one dimension per block); may be empty until
-                                  ///< entities are added (`block 1 element type hex20` first)
+  std::string elem_type;          ///< empty: HEX8 for volumes, QUAD4 for surfaces, BAR2 for curves, SPHERE for
+                                  ///< vertices and nodes (element_types.hpp)
+  std::vector<GeomRef> entities;  ///< volumes, surfaces, curves or vertices (one dimension per block); may be empty
+                                  ///< until entities are added (`block 1 element type hex20` first)
   /// Mesh elements given one by one (`block 1 add hex all in volume 1`, `block 2 add face in surface 3`): written
   /// after the entities' elements, each once. A block holds hexes (and volumes) or faces (and surfaces).
   std::vector<Hex> hexes;
   std::vector<Quad> faces;  ///< oriented as on their surface
+  /// Nodes given one by one (`block 3 node 12 14`, `block 3 node in vertex 2`): one SPHERE (point) element each,
+  /// written after the vertices' nodes, each node once. A block holds vertices and nodes or none of them.
+  std::vector<NodeId> nodes;
 };
 
 struct SetDef {
@@ -59,13 +63,15 @@ struct FeModel {
 /// surface; such a default block takes the element type and name of a user block of its id that has no entities.
 /// Higher-order element types (element_types.hpp) get their mid-edge, mid-face and centre nodes once per mesh edge,
 /// face and hex, placed on the geometry (mid_nodes.hpp); node sets include the higher-order nodes on their entities.
+/// Blocks of vertices and nodes are point elements (SPHERE, one node each: the vertex's node, each node given one by
+/// one), sharing their nodes with the other blocks; they have no sides.
 /// Side sets: surfaces give the faces of the hexes of the volume the surface normal points away from (or, without a
 /// hex, the front side 1 of a shell on the surface); curves give the
 /// edges of the exported quads and shells on the curve (every adjacent one; QUAD sides 1-4, SHELL sides 3-6).
 /// `dimension` 2 writes x and y only: surface and curve blocks of a mesh in a plane z = constant, each quad
 /// counter-clockwise in the xy plane.
 ///
-/// Throws ExodusError when a block or set refers to an entity without mesh, a block's element type does not fit
+/// Throws ExodusError when a block or set refers to an entity without mesh (or a node no longer in the mesh), a block's element type does not fit
 /// its entities, a side set entity has no adjacent exported element (a curve next to hexes only: edges of hex faces
 /// are not side sets in 3-D), or a 2-D export has volumes or is not flat.
 ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, const FeModel& fe, int dimension,
