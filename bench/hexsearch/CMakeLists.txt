@@ -7,3 +7,8 @@ hexloom_warnings(small_spheres)
 add_executable(apex_template apex_template.cpp)
 target_link_libraries(apex_template PRIVATE hexloom::hexsearch hexloom::primal)
 hexloom_warnings(apex_template)
+
+# The slab cell S (18 quads) of the boundary-preserving fill: checks and searches (docs/hexsearch.md).
+add_executable(slab_template slab_template.cpp)
+target_link_libraries(slab_template PRIVATE hexloom::hexsearch hexloom::primal)
+hexloom_warnings(slab_template)

@@ -1,16 +1,19 @@
 // Best-first search of hex meshes of small closed quad surfaces (search.hpp).
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <iterator>
 #include <cmath>
 #include <map>
 #include <queue>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
 #include "hexloom/hexsearch/search.hpp"
+#include "geometry.hpp"
 #include "links.hpp"
 #include "surface_ops.hpp"
 
@@ -43,7 +46,21 @@ struct State {
   bool has_hex = false;
   std::int32_t depth = 0;           ///< hexes on the path (the index of the next one)
   std::uint32_t next_node = 0;
+  std::vector<std::array<double, 3>> fresh_pos;  ///< rule from geometry: positions of the hex's new nodes
 };
+
+/// Rule from geometry: every node's position on the path to state s (the input's, then each move's new nodes).
+std::vector<std::array<double, 3>> path_positions(const std::vector<State>& states, std::int32_t s,
+                                                  const std::vector<std::array<double, 3>>& input) {
+  std::vector<std::array<double, 3>> pos = input;
+  pos.resize(states[s].next_node);
+  for (std::int32_t t = s; t >= 0; t = states[t].parent) {
+    if (!states[t].has_hex) continue;
+    const std::uint32_t first = states[t].next_node - static_cast<std::uint32_t>(states[t].fresh_pos.size());
+    for (std::size_t k = 0; k < states[t].fresh_pos.size(); ++k) pos[first + k] = states[t].fresh_pos[k];
+  }
+  return pos;
+}
 
 /// The hexes on the path to state s, in order.
 std::vector<SHex> path_hexes(const std::vector<State>& states, std::int32_t s) {
@@ -140,7 +157,7 @@ double score_of(const std::vector<std::uint32_t>& valence, std::size_t quads, in
 /// surface is empty or a closed quad sphere of at most max_quads quads; stops when emit returns false.
 template <class Emit>
 void expand(const std::vector<State>& states, std::int32_t si, std::size_t max_quads, Rule rule,
-            std::uint32_t input_limit, Emit&& emit) {
+            std::uint32_t input_limit, Emit&& emit, std::int64_t only_quad = -1) {
   // copy what we need: states may reallocate while children are added
     const std::vector<SQuad> q = states[si].quads;
     const std::vector<std::int32_t> own = states[si].owner;
@@ -151,6 +168,7 @@ void expand(const std::vector<State>& states, std::int32_t si, std::size_t max_q
     auto across = [&](std::uint32_t a, std::uint32_t b) -> std::int64_t { return adj.find(a, b); };
 
     for (std::uint32_t i = 0; i < q.size(); ++i) {
+      if (only_quad >= 0 && i != static_cast<std::uint32_t>(only_quad)) continue;
       for (std::uint32_t r = 0; r < 4; ++r) {
         SHex h{};
         h[0] = q[i][r];
@@ -265,6 +283,132 @@ void expand(const std::vector<State>& states, std::int32_t si, std::size_t max_q
 
 }  // namespace
 
+namespace {
+
+/// The rule from geometry, depth first: at each surface, every quad's admissible moves (with their new nodes
+/// placed) are counted, and the search branches on the moves of the quad that the fewest of them take (among the
+/// quads that some move takes), best placed first. A heuristic, not an exhaustive search: the hex that a mesh has on
+/// that quad may only be gluable after others (every surface on the way must stay a sphere), and surfaces that led
+/// nowhere are remembered by canonical code only, whatever their geometry.
+struct DepthFirst {
+  const SearchOptions& opts;
+  std::uint32_t first_new_node;
+  std::vector<State> states;
+  std::unordered_set<std::string> dead;
+  SearchResult& res;
+  std::chrono::steady_clock::time_point t0;
+  std::int32_t found = -1;
+  bool stop = false;
+
+  double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); }
+
+  void run(std::int32_t si) {
+    if (stop || found >= 0) return;
+    if (res.expanded >= opts.max_expanded) {
+      res.reason = "search budget of " + std::to_string(opts.max_expanded) + " surfaces exhausted";
+      stop = true;
+      return;
+    }
+    if (elapsed() > opts.seconds) {
+      res.reason = "time limit of " + std::to_string(opts.seconds) + " s reached after " +
+                   std::to_string(res.expanded) + " surfaces";
+      stop = true;
+      return;
+    }
+    ++res.expanded;
+    if (states[si].depth >= static_cast<std::int32_t>(opts.max_hexes)) return;
+    const std::vector<std::array<double, 3>> parent_pos = path_positions(states, si, opts.positions);
+    const std::uint32_t parent_next = states[si].next_node;
+    const std::vector<SQuad> parent_quads = states[si].quads;
+    struct Move {
+      State child;
+      double min_sj;
+    };
+    // every admissible move, placed; then the quad that the fewest of them take
+    std::vector<Move> all;
+    std::vector<std::vector<std::uint32_t>> takes;  // per move: the parent quads it absorbs
+    std::map<std::array<std::uint32_t, 4>, std::uint32_t> index_of;
+    for (std::uint32_t k = 0; k < parent_quads.size(); ++k) index_of[sorted4(parent_quads[k])] = k;
+    std::set<SHex> seen;
+    expand(states, si, opts.max_quads, opts.rule, first_new_node, [&](State&& child, const std::vector<std::uint32_t>&) {
+      // (a hex is fixed by its old nodes and how many new ones it has)
+      const auto key = old_nodes_key(child.hex, parent_next);
+      if (!seen.insert(key).second) return true;
+      std::vector<std::array<double, 3>> pos = parent_pos;
+      pos.resize(child.next_node);
+      const double m = detail::place_new_nodes(child.hex, parent_next, parent_quads, pos);
+      if (states[si].depth < opts.trace_depth) {
+        std::fprintf(stderr, "  hex");
+        for (auto n : child.hex) std::fprintf(stderr, " %u", n);
+        std::fprintf(stderr, ": %g\n", m);
+      }
+      if (!(m > opts.min_corner)) {
+        ++res.rejected_by_geometry;
+        return true;
+      }
+      child.fresh_pos.assign(pos.begin() + parent_next, pos.end());
+      std::vector<std::uint32_t> absorbed;
+      for (const auto& f : kHexFaces) {
+        auto it = index_of.find(sorted4({child.hex[f[0]], child.hex[f[1]], child.hex[f[2]], child.hex[f[3]]}));
+        if (it != index_of.end()) absorbed.push_back(it->second);
+      }
+      takes.push_back(std::move(absorbed));
+      all.push_back({std::move(child), m});
+      return true;
+    });
+    std::vector<std::size_t> count(parent_quads.size(), 0);
+    for (const auto& t : takes)
+      for (auto k : t) ++count[k];
+    // (a quad no move can take now may still be taken after others, since every surface on the way must stay a
+    // sphere: the branching is on the quad with the fewest moves among those with some)
+    std::uint32_t pick = 0;
+    for (std::uint32_t k = 1; k < parent_quads.size(); ++k)
+      if (count[k] > 0 && (count[pick] == 0 || count[k] < count[pick])) pick = k;
+    if (states[si].depth < opts.trace_depth) {
+      std::fprintf(stderr, "depth %d: %zu moves; quad %u (%u %u %u %u) taken by %zu\n", states[si].depth, all.size(),
+                   pick, parent_quads[pick][0], parent_quads[pick][1], parent_quads[pick][2], parent_quads[pick][3],
+                   count[pick]);
+    }
+    std::vector<Move> best;
+    for (std::size_t m = 0; m < all.size(); ++m)
+      if (std::find(takes[m].begin(), takes[m].end(), pick) != takes[m].end()) best.push_back(std::move(all[m]));
+    std::stable_sort(best.begin(), best.end(), [](const Move& a, const Move& b) {
+      if (a.child.quads.size() != b.child.quads.size()) return a.child.quads.size() < b.child.quads.size();
+      return a.min_sj > b.min_sj;
+    });
+    for (auto& mv : best) {
+      if (stop || found >= 0) return;
+      if (mv.child.quads.empty()) {
+        states.push_back(std::move(mv.child));
+        found = static_cast<std::int32_t>(states.size() - 1);
+        return;
+      }
+      std::string code = canonical_code(mv.child.quads);
+      if (dead.count(code)) continue;
+      if (states[si].depth < opts.trace_depth) {
+        std::fprintf(stderr, "depth %d takes hex", states[si].depth);
+        for (auto n : mv.child.hex) std::fprintf(stderr, " %u", n);
+        std::fprintf(stderr, " (%g)\n", mv.min_sj);
+      }
+      const std::size_t mark = states.size();
+      states.push_back(std::move(mv.child));
+      run(static_cast<std::int32_t>(mark));
+      if (found >= 0 || stop) return;
+      states.resize(mark);
+      dead.insert(std::move(code));
+    }
+  }
+
+  static SHex old_nodes_key(SHex h, std::uint32_t first_fresh) {
+    for (auto& n : h)
+      if (n >= first_fresh) n = 0xffffffffu;
+    std::sort(h.begin(), h.end());
+    return h;
+  }
+};
+
+}  // namespace
+
 SearchResult search_hex_mesh(const std::vector<SQuad>& input, std::uint32_t first_new_node, const SearchOptions& opts) {
   SearchResult res;
   const auto t0 = std::chrono::steady_clock::now();
@@ -285,9 +429,47 @@ SearchResult search_hex_mesh(const std::vector<SQuad>& input, std::uint32_t firs
         return res;
       }
 
-  if (opts.table && opts.rule != Rule::weak && opts.table->rule() != opts.rule) {
-    res.reason = std::string("the table was built with the ") + rule_name(opts.table->rule()) +
+  const bool geometry = !opts.positions.empty();
+  if (geometry && opts.positions.size() < first_new_node) {
+    res.reason = "the positions do not cover the input nodes (" + std::to_string(opts.positions.size()) +
+                 " positions, first_new_node " + std::to_string(first_new_node) + ")";
+    return res;
+  }
+  const MeshTable* table = geometry ? nullptr : opts.table;
+  if (table && opts.rule != Rule::weak && table->rule() != opts.rule) {
+    res.reason = std::string("the table was built with the ") + rule_name(table->rule()) +
                  " rule, not the " + rule_name(opts.rule) + " rule that this search enforces";
+    return res;
+  }
+
+  if (geometry && opts.depth_first) {
+    DepthFirst df{opts, first_new_node, {}, {}, res, t0};
+    State s0;
+    s0.quads = input;
+    s0.owner.assign(input.size(), -1);
+    s0.next_node = first_new_node;
+    df.states.push_back(std::move(s0));
+    df.run(0);
+    res.visited = df.dead.size();
+    res.seconds = elapsed();
+    if (df.found < 0) {
+      if (res.reason.empty())
+        res.reason = "no sequence of glued hexes empties the surface (" + std::to_string(df.dead.size()) +
+                     " surfaces led nowhere)";
+      return res;
+    }
+    res.hexes = path_hexes(df.states, df.found);
+    res.positions = path_positions(df.states, df.found, opts.positions);
+    std::uint32_t top = first_new_node;
+    for (const auto& h : res.hexes)
+      for (auto n : h) top = std::max(top, n + 1);
+    res.new_nodes = top - first_new_node;
+    res.closed = true;
+    if (const std::string why = check_mesh_of(res.hexes, input, opts.rule); !why.empty()) {
+      res.closed = false;
+      res.reason = "internal: the mesh found fails its check: " + why;
+      res.hexes.clear();
+    }
     return res;
   }
 
@@ -312,8 +494,8 @@ SearchResult search_hex_mesh(const std::vector<SQuad>& input, std::uint32_t firs
 
   std::int32_t found = -1;
   std::vector<SHex> table_mesh;  // a complete mesh that ends with a table's mesh
-  if (opts.table) {
-    if (auto m = opts.table->lookup(input, first_new_node)) {
+  if (table) {
+    if (auto m = table->lookup(input, first_new_node)) {
       table_mesh = std::move(*m);
       found = 0;
     }
@@ -332,15 +514,29 @@ SearchResult search_hex_mesh(const std::vector<SQuad>& input, std::uint32_t firs
     open.pop();
     ++res.expanded;
     if (states[si].depth >= static_cast<std::int32_t>(opts.max_hexes)) continue;
+    std::vector<std::array<double, 3>> parent_pos;
+    if (geometry) parent_pos = path_positions(states, si, opts.positions);
+    const std::uint32_t parent_next = states[si].next_node;
+    const std::vector<SQuad> parent_quads = geometry ? states[si].quads : std::vector<SQuad>{};
     expand(states, si, opts.max_quads, opts.rule, first_new_node, [&](State&& child, const std::vector<std::uint32_t>& val) {
+      if (geometry) {
+        std::vector<std::array<double, 3>> pos = parent_pos;
+        pos.resize(child.next_node);
+        const double m = detail::place_new_nodes(child.hex, parent_next, parent_quads, pos);
+        if (!(m > opts.min_corner)) {
+          ++res.rejected_by_geometry;
+          return true;
+        }
+        child.fresh_pos.assign(pos.begin() + parent_next, pos.end());
+      }
       if (child.quads.empty()) {
         states.push_back(std::move(child));
         found = static_cast<std::int32_t>(states.size() - 1);
         return false;
       }
       std::string code = canonical_code(child.quads);
-      if (opts.table && opts.table->contains_code(code)) {
-        auto rest = opts.table->lookup(child.quads, child.next_node);
+      if (table && table->contains_code(code)) {
+        auto rest = table->lookup(child.quads, child.next_node);
         if (rest) {
           auto hexes = path_hexes(states, si);
           hexes.push_back(child.hex);
@@ -365,6 +561,7 @@ SearchResult search_hex_mesh(const std::vector<SQuad>& input, std::uint32_t firs
     res.closed = true;
     res.reason.clear();
     res.hexes = table_mesh.empty() ? path_hexes(states, found) : std::move(table_mesh);
+    if (geometry) res.positions = path_positions(states, found, opts.positions);
     std::uint32_t top = first_new_node;
     for (const auto& h : res.hexes)
       for (auto n : h) top = std::max(top, n + 1);

@@ -308,6 +308,33 @@ std::vector<SQuad> schneiders_surface() {
   return b.quads;
 }
 
+std::vector<SQuad> slab_cell_surface(bool mirror) {
+  std::vector<SQuad> q{
+      // top z = 1 (outward +z)
+      {11, 15, 19, 18}, {15, 12, 16, 19}, {19, 16, 13, 17}, {18, 19, 17, 14},
+      // sides, each two full-height quads
+      {0, 4, 15, 11}, {4, 1, 12, 15},    // y = 0
+      {1, 5, 16, 12}, {5, 2, 13, 16},    // x = 1
+      {2, 6, 17, 13}, {6, 3, 14, 17},    // y = 1
+      {3, 7, 18, 14}, {7, 0, 11, 18},    // x = 0
+      // bottom z = 0 (outward -z): triangles A = (a, b, c) and B = (a, c, e), diced
+      {0, 8, 9, 4}, {4, 9, 5, 1}, {5, 9, 8, 2},
+      {2, 8, 10, 6}, {6, 10, 7, 3}, {7, 10, 8, 0}};
+  if (mirror)
+    for (auto& f : q) std::swap(f[1], f[3]);
+  return q;
+}
+
+std::vector<std::array<double, 3>> slab_cell_nodes(bool mirror) {
+  std::vector<std::array<double, 3>> p{
+      {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5, 0, 0}, {1, 0.5, 0}, {0.5, 1, 0}, {0, 0.5, 0}, {0.5, 0.5, 0},
+      {2.0 / 3.0, 1.0 / 3.0, 0}, {1.0 / 3.0, 2.0 / 3.0, 0},
+      {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}, {0.5, 0, 1}, {1, 0.5, 1}, {0.5, 1, 1}, {0, 0.5, 1}, {0.5, 0.5, 1}};
+  if (mirror)
+    for (auto& x : p) x[0] = 1.0 - x[0];
+  return p;
+}
+
 // ---- random spheres ------------------------------------------------------------------------------------------
 
 namespace {

@@ -56,6 +56,18 @@ struct SearchOptions {
   /// The gluing rule enforced on every move and by the final check_mesh_of(..., rule). The table, when given, must
   /// have been built with the same rule (a weak search takes any table).
   Rule rule = Rule::complex;
+  /// The rule from geometry, on when not empty: the positions of the input's nodes, indexed by node id (at least
+  /// first_new_node entries), quads outward. Every move must then place the new nodes of its hex (a deterministic
+  /// local search from a few starts: parallelogram completion, or the base quad offset inward) so that all 8 corner
+  /// scaled Jacobians of the hex exceed min_corner, with its new nodes and its centre inside the region that is left
+  /// (winding number of the surface); nodes never move once placed. The table is not used in this mode.
+  std::vector<std::array<double, 3>> positions;
+  double min_corner = 0.05;
+  /// With positions: depth first, branching on the moves of the quad with the fewest admissible moves (a heuristic:
+  /// a hex that has to come later is not among them).
+  bool depth_first = false;
+  /// Depth first: print the moves (hex, smallest corner Jacobian) of the surfaces above this depth to stderr.
+  int trace_depth = 0;
 };
 
 struct SearchResult {
@@ -66,6 +78,9 @@ struct SearchResult {
   std::size_t visited = 0;          ///< distinct surfaces seen
   double seconds = 0;
   std::string reason;               ///< why it failed (empty when closed)
+  /// with SearchOptions::positions: every node's position (input nodes as given, interior nodes as placed)
+  std::vector<std::array<double, 3>> positions;
+  std::size_t rejected_by_geometry = 0;  ///< moves refused by the rule from geometry
 };
 
 /// A table of meshed surfaces: every closed quad sphere of at most `max_quads` quads that is reached from one hex by
@@ -135,5 +150,15 @@ std::vector<SQuad> diced_tet_surface();    ///< 12 quads: a diced tetrahedron (4
 std::vector<SQuad> cube_2x2_surface();     ///< 24 quads: a cube split 2x2 on every face (8 hexes)
 std::vector<SQuad> apex_cell_surface();    ///< 8 quads: the cell a pyramid's apex leaves in a cubical subdivision
 std::vector<SQuad> schneiders_surface();   ///< 16 quads: Schneiders' pyramid
+/// 18 quads: the slab cell S of the boundary-preserving fill (docs/hexsearch.md), the unit cube [0,1]^3 with its top
+/// z = 1 split 2x2, each side split into two full-height quads at its midpoint, and its bottom z = 0 split by the
+/// diagonal (0,0)-(1,1) into two triangles, each diced. Node ids 0..19 (positions: slab_cell_nodes()):
+/// bottom 0 a(0,0) 1 b(1,0) 2 c(1,1) 3 e(0,1) 4 m1(.5,0) 5 m2(1,.5) 6 m3(.5,1) 7 m4(0,.5) 8 d(.5,.5) 9 cA(2/3,1/3)
+/// 10 cB(1/3,2/3); top 11 (0,0) 12 (1,0) 13 (1,1) 14 (0,1) 15 (.5,0) 16 (1,.5) 17 (.5,1) 18 (0,.5) 19 (.5,.5).
+/// mirror = true: the mirror image in the plane x = 1/2 (its bottom diagonal is (1,0)-(0,1); same node meaning
+/// with x -> 1 - x, quads reoriented). S is achiral: the image is S turned by 90 degrees about the vertical axis.
+std::vector<SQuad> slab_cell_surface(bool mirror = false);
+/// The canonical positions of slab_cell_surface(mirror)'s 20 nodes (x, y, z).
+std::vector<std::array<double, 3>> slab_cell_nodes(bool mirror = false);
 
 }  // namespace hexloom::hexsearch
