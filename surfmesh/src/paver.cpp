@@ -20,12 +20,14 @@
 #include <cstdint>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <span>
 #include <unordered_map>
 #include <numbers>
 
 #include "detail/delaunay.hpp"
 #include "detail/pave_front.hpp"
+#include "detail/structured.hpp"
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
 #include <mutex>
@@ -129,9 +131,28 @@ std::vector<Quad> commit(const SurfaceDomain& dom, ModelMesh& mesh, LocalQuads& 
   return out;
 }
 
-/// The indirect method (see the file comment).
-LocalQuads indirect_pave_loops(const SurfaceDomain& dom, const std::vector<BoundaryLoop>& loops) {
-  const int s = dom.surface();
+/// Which nodes of each loop the indirect method makes triangulation vertices: 0 the even ones, 1 the odd ones; it
+/// prefers sharp turns as vertices (they cannot be edge midpoints without folding).
+std::vector<int> preferred_vertex_offsets(const std::vector<BoundaryLoop>& loops) {
+  std::vector<int> offs;
+  for (const BoundaryLoop& L : loops) {
+    const std::size_t N = L.nodes.size();
+    double score[2] = {0, 0};
+    for (std::size_t k = 0; k < N; ++k) {
+      double a = turn_angle(L.uv[(k + N - 1) % N], L.uv[k], L.uv[(k + 1) % N]);
+      score[k % 2] += std::abs(a - std::numbers::pi) * (a > std::numbers::pi ? 2.0 : 1.0);
+    }
+    offs.push_back(score[1] > score[0] ? 1 : 0);
+  }
+  return offs;
+}
+
+/// The coarse polygons of the indirect method cannot be triangulated with these vertex offsets.
+struct UntriangulableOffsets {};
+
+/// The indirect method (see the file comment) with the given vertex offsets per loop.
+LocalQuads indirect_pave_loops_at(const std::vector<BoundaryLoop>& loops,
+                                  const std::vector<int>& offsets) {
   Triangulation T;
   std::vector<std::vector<int>> cloops;
   // local quad-mesh nodes: 2-D position, fixed flag, mesh node (boundary)
@@ -143,13 +164,7 @@ LocalQuads indirect_pave_loops(const SurfaceDomain& dom, const std::vector<Bound
   for (std::size_t l = 0; l < loops.size(); ++l) {
     const BoundaryLoop& L = loops[l];
     const std::size_t N = L.nodes.size();
-    // prefer sharp turns as triangle vertices (they cannot be edge midpoints without folding)
-    double score[2] = {0, 0};
-    for (std::size_t k = 0; k < N; ++k) {
-      double a = turn_angle(L.uv[(k + N - 1) % N], L.uv[k], L.uv[(k + 1) % N]);
-      score[k % 2] += std::abs(a - std::numbers::pi) * (a > std::numbers::pi ? 2.0 : 1.0);
-    }
-    const std::size_t off = score[1] > score[0] ? 1 : 0;
+    const std::size_t off = static_cast<std::size_t>(offsets[l]);
     std::vector<int> cl;
     const std::size_t base_local = P.size();
     for (std::size_t k = 0; k < N; ++k) {
@@ -175,8 +190,7 @@ LocalQuads indirect_pave_loops(const SurfaceDomain& dom, const std::vector<Bound
     cloops.push_back(std::move(cl));
   }
   const std::size_t nb = T.points.size();
-  if (!triangulate_domain(T, cloops))
-    throw MeshError(fmt::format("pave surface {}: the boundary could not be triangulated (self-intersecting loops?)", s));
+  if (!triangulate_domain(T, cloops)) throw UntriangulableOffsets{};
   // interior triangulation points -> local nodes
   coarse_local.resize(T.points.size(), -1);
   for (std::size_t i = nb; i < T.points.size(); ++i) {
@@ -431,6 +445,61 @@ LocalQuads indirect_pave_loops(const SurfaceDomain& dom, const std::vector<Bound
   return LocalQuads{std::move(P), std::move(gid), std::move(quads)};
 }
 
+/// The indirect method: with the preferred vertex offsets, else (the coarse polygons of every other node cross or
+/// touch: a coarse annulus whose hole's vertices land on the outer polygon's chords) with one loop's offset flipped
+/// at a time, then all of them.
+LocalQuads indirect_pave_loops(const SurfaceDomain& dom, const std::vector<BoundaryLoop>& loops) {
+  const std::vector<int> pref = preferred_vertex_offsets(loops);
+  std::vector<std::vector<int>> tries{pref};
+  for (std::size_t l = 0; l < loops.size(); ++l) {
+    tries.push_back(pref);
+    tries.back()[l] ^= 1;
+  }
+  if (loops.size() > 1) {
+    tries.push_back(pref);
+    for (int& o : tries.back()) o ^= 1;
+  }
+  // the first choice that triangulates into quads that do not fold in 2-D, else the best that triangulates
+  std::optional<LocalQuads> best;
+  std::size_t best_t = 0;
+  for (std::size_t t = 0; t < tries.size(); ++t) try {
+      LocalQuads q = indirect_pave_loops_at(loops, tries[t]);
+      if (!best || q.min_quality() > best->min_quality()) best = std::move(q), best_t = t;
+      if (best->min_quality() > 0) break;
+    } catch (const UntriangulableOffsets&) {
+    }
+  if (!best)
+    throw MeshError(fmt::format("pave surface {}: the boundary could not be triangulated (self-intersecting loops?)",
+                                dom.surface()));
+  if (best_t > 0)
+    log::info("surfmesh", "pave surface {}: indirect method: triangulated with the other vertex choice on {}",
+              dom.surface(), best_t <= loops.size() ? fmt::format("loop {}", best_t) : std::string("every loop"));
+  return std::move(*best);
+}
+
+/// A face of two loops with the same node count as one ring of spokes (the hole scheme with one ring: N quads, the
+/// parity of half the boundary count, no new node): the 2-D quads, or nothing when the spokes cross.
+std::optional<LocalQuads> one_ring_of_spokes(const SurfaceDomain& dom, ModelMesh& mesh,
+                                             const std::vector<BoundaryLoop>& loops) {
+  if (loops.size() != 2 || loops[0].nodes.size() != loops[1].nodes.size()) return std::nullopt;
+  std::vector<Quad> ring;
+  try {
+    ring = hole_loops(dom, mesh, loops[0], loops[1], 1);
+  } catch (const MeshError&) {
+    return std::nullopt;
+  }
+  LocalQuads L;
+  std::unordered_map<std::uint32_t, int> local;
+  for (const BoundaryLoop& lp : loops)
+    for (std::size_t k = 0; k < lp.nodes.size(); ++k) {
+      local[lp.nodes[k].v] = static_cast<int>(L.P.size());
+      L.P.push_back(lp.uv[k]);
+      L.gid.push_back(lp.nodes[k]);
+    }
+  for (const Quad& q : ring) L.quads.push_back({local.at(q[0].v), local.at(q[1].v), local.at(q[2].v), local.at(q[3].v)});
+  return L;
+}
+
 }  // namespace
 
 const char* to_string(PaveMethod m) { return m == PaveMethod::AdvancingFront ? "advancing front" : "indirect"; }
@@ -553,9 +622,26 @@ std::vector<Quad> pave_loops(const SurfaceDomain& dom, ModelMesh& mesh, const st
     ind = indirect_pave_loops(dom, loops);
   } catch (const MeshError& e) {
     if (!opt.advancing_front) throw;
-    throw MeshError(fmt::format("{} (tried: advancing-front paving in 5 variants, which failed, then the indirect method)",
-                                e.what()));
+    // a coarse ring (two loops of N nodes each) whose coarse polygons cannot be triangulated: one ring of N spokes
+    if (std::optional<LocalQuads> ring = one_ring_of_spokes(dom, mesh, loops); ring && ring->min_quality() > 0) {
+      log::warn("surfmesh", "pave surface {}: {}; meshed as one ring of {} spokes between its two loops (min {:.3f}, "
+                "2-D)", s, e.what(), ring->quads.size(), ring->min_quality());
+      std::vector<Quad> out = commit(dom, mesh, *ring);
+      record(s, PaveMethod::Indirect);
+      if (used) *used = PaveMethod::Indirect;
+      return out;
+    }
+    throw MeshError(fmt::format("{} (tried: advancing-front paving in 5 variants, which failed, then the indirect method"
+                                "{})", e.what(), loops.size() == 2 ? ", then one ring of spokes" : ""));
   }
+  if (opt.advancing_front && ind.min_quality() < opt.compare_below)
+    if (std::optional<LocalQuads> ring = one_ring_of_spokes(dom, mesh, loops);
+        ring && ring->min_quality() > ind.min_quality()) {
+      log::warn("surfmesh", "pave surface {}: the indirect method reaches only min {:.3f} (2-D); one ring of {} spokes "
+                "between its two loops {:.3f}: using the ring", s, ind.min_quality(), ring->quads.size(),
+                ring->min_quality());
+      ind = std::move(*ring);
+    }
   std::vector<Quad> out = commit(dom, mesh, ind);
   record(s, PaveMethod::Indirect);
   if (used) *used = PaveMethod::Indirect;

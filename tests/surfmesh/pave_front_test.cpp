@@ -121,6 +121,41 @@ TEST(PaveFront, SyntheticDiskBeatsIndirectOnIrregularNodes) {
   EXPECT_LT(af.irregular_fraction(), old.irregular_fraction());
 }
 
+/// A loop of nodes on a circle at the given angles (degrees, increasing), run clockwise for a hole.
+BoundaryLoop arc_nodes_loop(const SurfaceDomain& dom, ModelMesh& mm, double r, std::vector<double> deg, bool hole) {
+  if (hole) std::reverse(deg.begin(), deg.end());
+  BoundaryLoop L;
+  for (double d : deg) {
+    const double a = d * std::numbers::pi / 180;
+    const Vec2 p{r * std::cos(a), r * std::sin(a)};
+    L.uv.push_back(p);
+    L.nodes.push_back(mm.add_node(dom.to3d(p), GeomRef::curve(1)));
+    L.vertex.push_back(0);
+    L.use.push_back(0);
+  }
+  return L;
+}
+
+TEST(PaveFront, CoarseAnnulusWhoseEveryOtherNodePolygonsTouchIsMeshedAsOneRingOfSpokes) {
+  // doc_as1-tu-203's ring face 22 (radii 7.5 and 5) at twice the size (the fill's first surface mesh): each loop's
+  // lower half has 4 intervals and its upper half 2, nodes at 0, 90, 180, 225, 270, 315 degrees. The paver finds no
+  // row; the indirect method's coarse polygons of every other node were the triangles (0, 180, 270) of both loops,
+  // whose hole vertices at 0 and 180 degrees lie on the outer triangle's edge: "the boundary could not be
+  // triangulated" and the volume's fill stopped. The other choice of nodes on one loop triangulates but its quads
+  // fold (the skipped nodes are far off the coarse edges' midpoints); one ring of 6 spokes meshes it.
+  const std::vector<double> deg{0, 90, 180, 225, 270, 315};
+  std::vector<std::function<BoundaryLoop(const SurfaceDomain&, ModelMesh&)>> make{
+      [&](const SurfaceDomain& d, ModelMesh& mm) { return arc_nodes_loop(d, mm, 7.5, deg, false); },
+      [&](const SurfaceDomain& d, ModelMesh& mm) { return arc_nodes_loop(d, mm, 5, deg, true); }};
+  PaveMethod used = PaveMethod::None;
+  Figures f;
+  ASSERT_NO_THROW(f = pave_synthetic(make, true, used));
+  EXPECT_EQ(f.quads, 6u) << "one ring of 6 spokes";
+  EXPECT_EQ(f.inverted, 0u);
+  EXPECT_EQ(f.boundary_edges, 12u);
+  EXPECT_GE(f.min_sj, 0.7) << "the ring's quads span 45 to 90 degrees";
+}
+
 TEST(PaveFront, SyntheticPlateWithThreeHolesBeatsIndirectOnIrregularNodes) {
   std::vector<std::function<BoundaryLoop(const SurfaceDomain&, ModelMesh&)>> make{
       [](const SurfaceDomain& d, ModelMesh& mm) { return square_loop(d, mm, 10, 20); },
