@@ -4,6 +4,6 @@ hexloom_add_layer(surfmesh
           src/pave_front.cpp src/pave_front_mesh.cpp src/pave_front_classify.cpp src/pave_front_row.cpp
           src/pave_front_seam.cpp src/pave_front_join.cpp src/pave_front_close.cpp src/pave_front_cleanup.cpp
           src/pave_front_smooth.cpp src/quad_collapse.cpp src/interval_matching.cpp src/surface_quality.cpp
-          src/surface_mesher.cpp src/composite_auto.cpp src/composite_domain.cpp
+          src/surface_mesher.cpp src/surface_crossings.cpp src/composite_auto.cpp src/composite_domain.cpp
   DEPENDS hexloom::geom hexloom::mesh hexloom::quality
   PRIVATE_DEPENDS GLPK::glpk Eigen3::Eigen)

@@ -13,6 +13,7 @@
 #include "detail/quad_collapse.hpp"
 #include "detail/sphere_pave.hpp"
 #include "detail/structured.hpp"
+#include "detail/surface_crossings.hpp"
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
 #include "hexloom/core/timer.hpp"
@@ -758,131 +759,184 @@ std::vector<SurfaceMeshReport> run(const geom::Model& model, ModelMesh& mesh, co
     for (const auto& loop : plans[s].loops)  // loops include the seams of periodic faces
       for (const auto& cu : loop)
         if (!targets.count(cu.curve)) targets[cu.curve] = curve_target(model, mesh, specs, cu.curve);
-  std::map<int, int> n;
-  bool thin_mins = true;  // thin-section lower bounds (CurveTarget::thin_min), dropped if matching fails with them
-  for (;;) {
-    IntervalProblem P;
-    for (const auto& [c, t] : targets) {
-      P.curves[c] = t;
-      if (!thin_mins) P.curves[c].thin_min = 0;
-    }
-    for (int s : todo)  // the apex fan needs room on the seam
-      if (plans[s].apex)
-        for (const auto& cu : plans[s].loops[0])
-          if (model.curve_is_seam(cu.curve)) P.curves[cu.curve].min = std::max(P.curves[cu.curve].min, 3);
-    for (int s : todo) {
-      if (plans[s].scheme == Scheme::Circle) check_circle_counts(plans[s], P);
-      if (plans[s].scheme == Scheme::Hole) {
-        check_hole_counts(plans[s], P);
-        for (const auto& loop : plans[s].loops)  // at least 3 spokes
-          for (const auto& cu : loop)
-            P.curves[cu.curve].min = std::max(P.curves[cu.curve].min, static_cast<int>((3 + loop.size() - 1) / loop.size()));
+  std::vector<SurfaceMeshReport> reports;
+  const std::map<int, Plan> first_plans = plans;
+  for (int round = 0;; ++round) {
+    plans = first_plans;
+    std::vector<int> curves_meshed;  // by this round
+    std::map<int, int> n;
+    bool thin_mins = true;  // thin-section lower bounds (CurveTarget::thin_min), dropped if matching fails with them
+    for (;;) {
+      IntervalProblem P;
+      for (const auto& [c, t] : targets) {
+        P.curves[c] = t;
+        if (!thin_mins) P.curves[c].thin_min = 0;
       }
-      add_constraints(plans[s], P);
-    }
-    for (int v : volumes) {
-      IntervalProblem::VolumeParity vp;
-      vp.volume = v;
-      for (int s : model.volume_surfaces(v)) {
-        if (mesh.is_meshed(GeomRef::surface(s))) {
-          vp.constant += static_cast<int>(mesh.surface_quads.at(s).size());
+      for (int s : todo)  // the apex fan needs room on the seam
+        if (plans[s].apex)
+          for (const auto& cu : plans[s].loops[0])
+            if (model.curve_is_seam(cu.curve)) P.curves[cu.curve].min = std::max(P.curves[cu.curve].min, 3);
+      for (int s : todo) {
+        if (plans[s].scheme == Scheme::Circle) check_circle_counts(plans[s], P);
+        if (plans[s].scheme == Scheme::Hole) {
+          check_hole_counts(plans[s], P);
+          for (const auto& loop : plans[s].loops)  // at least 3 spokes
+            for (const auto& cu : loop)
+              P.curves[cu.curve].min = std::max(P.curves[cu.curve].min, static_cast<int>((3 + loop.size() - 1) / loop.size()));
+        }
+        add_constraints(plans[s], P);
+      }
+      for (int v : volumes) {
+        IntervalProblem::VolumeParity vp;
+        vp.volume = v;
+        for (int s : model.volume_surfaces(v)) {
+          if (mesh.is_meshed(GeomRef::surface(s))) {
+            vp.constant += static_cast<int>(mesh.surface_quads.at(s).size());
+            continue;
+          }
+          auto it = plans.find(s);
+          if (it == plans.end()) continue;
+          const Plan& p = it->second;
+          if (p.cubed_n > 0 || p.sphere_ring > 0) continue;  // 6 n^2 quads, or twice a dome (mirrored): even
+          if (p.scheme == Scheme::Map)
+            vp.mapped.push_back({s, uses_between(p.loops[0], p.corner_use[0], p.corner_use[1]),
+                                 uses_between(p.loops[0], p.corner_use[1], p.corner_use[2])});
+          else if (p.scheme == Scheme::Pave) {
+            // the apex fan: m quads plus 2m - 2 more loop nodes for the paver, one quad more in parity
+            if (p.apex) vp.constant += 1;
+            for (std::size_t l = 0; l < p.loops.size(); ++l) vp.paved_loops.push_back({s, static_cast<int>(l)});
+          } else if (p.scheme == Scheme::Submap) {
+            IntervalProblem::VolumeParity::SubmapFace f{s, {}, p.dirs};
+            for (const auto& cu : p.loops[0]) f.curves.push_back(cu.curve);
+            vp.submapped.push_back(std::move(f));
+          } else if (p.scheme == Scheme::Circle) {
+            vp.circle_loops.push_back({s, 0});
+          } else if (p.scheme == Scheme::Hole) {
+            IntervalProblem::VolumeParity::HoleFace h{s, {}, p.hole_rings};
+            for (const auto& cu : p.loops[0]) h.loop.push_back(cu.curve);
+            vp.holes.push_back(h);
+          }
+        }
+        P.parities.push_back(vp);
+      }
+      try {
+        n = solve_intervals(P);
+        break;
+      } catch (const IntervalMatchingError& e) {
+        bool any_thin = false;
+        for (const auto& [c, t] : P.curves) any_thin = any_thin || t.thin_min > 1;
+        if (thin_mins && any_thin) {
+          log::info("surfmesh", "{}: matching again without the thin-section lower bounds", e.what());
+          thin_mins = false;
           continue;
         }
-        auto it = plans.find(s);
-        if (it == plans.end()) continue;
-        const Plan& p = it->second;
-        if (p.cubed_n > 0 || p.sphere_ring > 0) continue;  // 6 n^2 quads, or twice a dome (mirrored): even
-        if (p.scheme == Scheme::Map)
-          vp.mapped.push_back({s, uses_between(p.loops[0], p.corner_use[0], p.corner_use[1]),
-                               uses_between(p.loops[0], p.corner_use[1], p.corner_use[2])});
-        else if (p.scheme == Scheme::Pave) {
-          // the apex fan: m quads plus 2m - 2 more loop nodes for the paver, one quad more in parity
-          if (p.apex) vp.constant += 1;
-          for (std::size_t l = 0; l < p.loops.size(); ++l) vp.paved_loops.push_back({s, static_cast<int>(l)});
-        } else if (p.scheme == Scheme::Submap) {
-          IntervalProblem::VolumeParity::SubmapFace f{s, {}, p.dirs};
-          for (const auto& cu : p.loops[0]) f.curves.push_back(cu.curve);
-          vp.submapped.push_back(std::move(f));
-        } else if (p.scheme == Scheme::Circle) {
-          vp.circle_loops.push_back({s, 0});
-        } else if (p.scheme == Scheme::Hole) {
-          IntervalProblem::VolumeParity::HoleFace h{s, {}, p.hole_rings};
-          for (const auto& cu : p.loops[0]) h.loop.push_back(cu.curve);
-          vp.holes.push_back(h);
-        }
+        auto it = plans.find(e.surface);
+        if (it == plans.end() || !it->second.automatic || it->second.scheme == Scheme::Pave) throw;
+        log::info("surfmesh", "surface {}: {} constraints conflict with the intervals, using pave", e.surface,
+                  to_string(it->second.scheme));
+        it->second.scheme = Scheme::Pave;
       }
-      P.parities.push_back(vp);
     }
-    try {
-      n = solve_intervals(P);
+    for (int s : todo)
+      if (plans[s].scheme == Scheme::Circle) warn_circle_not_square(plans[s], n, targets);
+    for (auto [c, k] : n) {
+      if (!mesh.is_meshed(GeomRef::curve(c))) curves_meshed.push_back(c);
+      auto it = specs.curves.find(c);
+      mesh_curve(model, mesh, c, k, it == specs.curves.end() ? CurveSpec{} : it->second);
+    }
+    reports.clear();
+    for (int s : todo) {
+      Timer t;
+      const Plan& p = plans[s];
+      detail::CircleLayout layout;
+      detail::HoleLayout hole;
+      std::vector<Quad> quads;
+      try {
+        detail::PaveOptions popt = detail::default_pave_options();
+        popt.budget_factor *= specs.pave_budget;
+        quads = mesh_one(model, mesh, p, &layout, &hole, popt);
+      } catch (const MeshError& e) {
+        // the face's type and shape next to what the scheme says it tried (issue 13: name the face, its type, what
+        // was tried)
+        std::size_t curves = 0;
+        for (const auto& l : p.loops) curves += l.size();
+        static const char* const kinds[] = {"plane", "cylinder", "cone", "sphere", "torus", "B-spline", "other"};
+        throw MeshError(fmt::format("{}; surface {} is a {} face with {} loop{} of {} curve{}, area {:.4g}, meshed with {}",
+                                    e.what(), s, kinds[static_cast<int>(model.surface_kind(s))], p.loops.size(),
+                                    p.loops.size() == 1 ? "" : "s", curves, curves == 1 ? "" : "s",
+                                    model.surface_area(s), to_string(p.scheme)));
+      }
+      mesh.surface_quads[s] = std::move(quads);
+      SurfaceQuality q = surface_quality(model, mesh, s);
+      SurfaceMeshReport r;
+      r.surface = s;
+      r.scheme_used = p.paved_instead ? Scheme::Pave : p.scheme;
+      if (r.scheme_used == Scheme::Pave)
+        r.method = detail::last_pave_method(s) == detail::PaveMethod::AdvancingFront ? "advancing front"
+                                                                                    : "indirect fallback";
+      if (p.scheme == Scheme::Circle) {
+        r.method = fmt::format("centre {}x{}, {} ring{}", layout.a, layout.b, layout.rings, layout.rings == 1 ? "" : "s");
+        r.circle_a = layout.a, r.circle_b = layout.b, r.circle_rings = layout.rings;
+      }
+      if (r.scheme_used == Scheme::Hole) {
+        r.method = fmt::format("{} spokes, {} ring{}", hole.spokes, hole.rings, hole.rings == 1 ? "" : "s");
+        r.hole_spokes = hole.spokes, r.hole_rings = hole.rings;
+      }
+      r.quads = q.quads;
+      r.min_scaled_jacobian = q.min_scaled_jacobian;
+      r.mean_scaled_jacobian = q.mean_scaled_jacobian;
+      r.min_shape = q.min_shape;
+      r.irregular_nodes = q.irregular_nodes;
+      r.seconds = t.seconds();
+      log::info("surfmesh", "{}", to_string(r));
+      reports.push_back(r);
+    }
+    // faces of a volume crossing one another in 3-D (each is valid in its own domain): the curves of the faces
+    // involved get twice their intervals, and every face and curve this call meshed is meshed again (twice at most)
+    std::set<int> crossing;
+    std::set<std::uint32_t> at_crossings;  // the nodes of the crossing quads
+    for (int v : volumes)
+      for (const detail::QuadCrossing& x : detail::volume_surface_crossings(model, mesh, v)) {
+        for (NodeId q : x.nodes_a) at_crossings.insert(q.v);
+        for (NodeId q : x.nodes_b) at_crossings.insert(q.v);
+        const bool a_here = plans.count(x.surface_a) != 0, b_here = plans.count(x.surface_b) != 0;
+        log::info("surfmesh", "volume {}: quad {} of surface {} crosses quad {} of surface {} at ({:.4g}, {:.4g}, {:.4g}){}", v,
+                  x.quad_a + 1, x.surface_a, x.quad_b + 1, x.surface_b, x.at.x, x.at.y, x.at.z,
+                  a_here || b_here ? "" : " (both meshed before: not changed)");
+        if (a_here) crossing.insert(x.surface_a);
+        if (b_here) crossing.insert(x.surface_b);
+      }
+    if (crossing.empty()) break;
+    if (round >= 2) {
+      log::warn("surfmesh", "{} still cross in 3-D after two refinements of their curves; a volume mesher may refuse "
+                "them (set their sizes smaller)", surface_list(std::vector<int>(crossing.begin(), crossing.end())));
       break;
-    } catch (const IntervalMatchingError& e) {
-      bool any_thin = false;
-      for (const auto& [c, t] : P.curves) any_thin = any_thin || t.thin_min > 1;
-      if (thin_mins && any_thin) {
-        log::info("surfmesh", "{}: matching again without the thin-section lower bounds", e.what());
-        thin_mins = false;
-        continue;
-      }
-      auto it = plans.find(e.surface);
-      if (it == plans.end() || !it->second.automatic || it->second.scheme == Scheme::Pave) throw;
-      log::info("surfmesh", "surface {}: {} constraints conflict with the intervals, using pave", e.surface,
-                to_string(it->second.scheme));
-      it->second.scheme = Scheme::Pave;
     }
-  }
-  for (int s : todo)
-    if (plans[s].scheme == Scheme::Circle) warn_circle_not_square(plans[s], n, targets);
-  for (auto [c, k] : n) {
-    auto it = specs.curves.find(c);
-    mesh_curve(model, mesh, c, k, it == specs.curves.end() ? CurveSpec{} : it->second);
-  }
-  std::vector<SurfaceMeshReport> reports;
-  for (int s : todo) {
-    Timer t;
-    const Plan& p = plans[s];
-    detail::CircleLayout layout;
-    detail::HoleLayout hole;
-    std::vector<Quad> quads;
-    try {
-      detail::PaveOptions popt = detail::default_pave_options();
-      popt.budget_factor *= specs.pave_budget;
-      quads = mesh_one(model, mesh, p, &layout, &hole, popt);
-    } catch (const MeshError& e) {
-      // the face's type and shape next to what the scheme says it tried (issue 13: name the face, its type, what
-      // was tried)
-      std::size_t curves = 0;
-      for (const auto& l : p.loops) curves += l.size();
-      static const char* const kinds[] = {"plane", "cylinder", "cone", "sphere", "torus", "B-spline", "other"};
-      throw MeshError(fmt::format("{}; surface {} is a {} face with {} loop{} of {} curve{}, area {:.4g}, meshed with {}",
-                                  e.what(), s, kinds[static_cast<int>(model.surface_kind(s))], p.loops.size(),
-                                  p.loops.size() == 1 ? "" : "s", curves, curves == 1 ? "" : "s",
-                                  model.surface_area(s), to_string(p.scheme)));
+    // the curves through the crossing quads' nodes, else (quads away from the boundary) every curve of their faces
+    std::set<int> refined;
+    for (bool all_curves : {false, true}) {
+      for (int s : crossing)
+        for (const auto& loop : plans.at(s).loops)
+          for (const auto& cu : loop) {
+            CurveTarget& t = targets.at(cu.curve);
+            if (t.fixed || !n.count(cu.curve) || refined.count(cu.curve)) continue;
+            bool near = all_curves;
+            if (auto it = mesh.curve_nodes.find(cu.curve); !near && it != mesh.curve_nodes.end())
+              for (NodeId q : it->second) near = near || at_crossings.count(q.v) != 0;
+            if (!near) continue;
+            refined.insert(cu.curve);
+            t.target = std::max(t.target, 2.0 * n.at(cu.curve));
+            t.min = std::max(t.min, 2 * n.at(cu.curve));
+          }
+      if (!refined.empty()) break;
     }
-    mesh.surface_quads[s] = std::move(quads);
-    SurfaceQuality q = surface_quality(model, mesh, s);
-    SurfaceMeshReport r;
-    r.surface = s;
-    r.scheme_used = p.paved_instead ? Scheme::Pave : p.scheme;
-    if (r.scheme_used == Scheme::Pave)
-      r.method = detail::last_pave_method(s) == detail::PaveMethod::AdvancingFront ? "advancing front"
-                                                                                  : "indirect fallback";
-    if (p.scheme == Scheme::Circle) {
-      r.method = fmt::format("centre {}x{}, {} ring{}", layout.a, layout.b, layout.rings, layout.rings == 1 ? "" : "s");
-      r.circle_a = layout.a, r.circle_b = layout.b, r.circle_rings = layout.rings;
-    }
-    if (r.scheme_used == Scheme::Hole) {
-      r.method = fmt::format("{} spokes, {} ring{}", hole.spokes, hole.rings, hole.rings == 1 ? "" : "s");
-      r.hole_spokes = hole.spokes, r.hole_rings = hole.rings;
-    }
-    r.quads = q.quads;
-    r.min_scaled_jacobian = q.min_scaled_jacobian;
-    r.mean_scaled_jacobian = q.mean_scaled_jacobian;
-    r.min_shape = q.min_shape;
-    r.irregular_nodes = q.irregular_nodes;
-    r.seconds = t.seconds();
-    log::info("surfmesh", "{}", to_string(r));
-    reports.push_back(r);
+    if (refined.empty()) break;
+    std::string curves;
+    for (int c : refined) curves += (curves.empty() ? "" : " ") + std::to_string(c);
+    log::warn("surfmesh", "{} cross in 3-D: meshing again with twice the intervals on their curves (curves {})",
+              surface_list(std::vector<int>(crossing.begin(), crossing.end())), curves);
+    for (int s : todo) mesh.delete_mesh(GeomRef::surface(s));
+    for (int c : curves_meshed) mesh.delete_mesh(GeomRef::curve(c));
   }
   for (int v : volumes)
     if (volume_quad_count(model, mesh, v) % 2 != 0) make_volume_even(model, mesh, specs, plans, volumes, v, reports);

@@ -2,12 +2,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "hexloom/core/error.hpp"
+#include "detail/surface_crossings.hpp"
 #include "detail/surface_domain.hpp"
 #include "hexloom/geom/blends.hpp"
 #include "hexloom/geom/composite.hpp"
@@ -479,6 +481,73 @@ TEST(SurfMeshCadFaces, ChamferedHexNutCornerFacesHaveNoInvertedQuads) {
       EXPECT_GT(q.min_scaled_jacobian, 0.0) << "factor " << factor << ": " << to_string(rep);
     }
     if (factor > 2.5) EXPECT_GT(cusps, 0) << "factor " << factor;
+  }
+}
+
+TEST(SurfMeshCadFaces, PyramidTipInsideACylinderIsMeshedWithoutCrossingFaces) {
+  // Gmsh's boolean demo simple4: a cylinder of radius 0.2 through a pyramid's apex; the piece above the pyramid has
+  // four plane faces rising 63 degrees to the apex, 27 degrees from the cylinder wall at the rim. Before: at sizes
+  // 0.3 and 0.2 quads of the cylinder face closed three rim nodes each; the rim lies in a plane face's plane, so
+  // such a quad's triangle of rim nodes lay on that face's quads (folded onto them about a rim edge, less than 1
+  // degree apart; the demo's STEP file at factor 5 also had a rim node in two quads only), and the fill's tet mesher
+  // refused the volume's surface ("too many attempts"; on the demo's file "the boundary mesh is overlapping"). The
+  // faces that cross are meshed again with twice the intervals on the curves through the crossing quads.
+  geom::Model m;
+  const int pyr = m.pyramid(1, 4, std::sqrt(0.5), 0);
+  m.rotate({pyr}, 45, geom::Axis::Z);
+  const int cyl = m.cylinder(2, 0.2);
+  const std::vector<int> pieces = m.subtract({pyr}, {cyl});
+  int v = 0;
+  for (int p : pieces)
+    if (m.volume_surfaces(p).size() == 6) v = p;  // the tip piece: 4 plane faces, the top, the cylinder
+  ASSERT_NE(v, 0);
+  for (double size : {0.3, 0.2}) {
+    MeshSpecs specs;
+    specs.volumes[v].size = size;
+    ModelMesh mm;
+    const std::vector<SurfaceMeshReport> reports = mesh_volume_surfaces(m, mm, specs, {v});
+    test::expect_done_when(m, mm, v);
+    EXPECT_TRUE(detail::volume_surface_crossings(m, mm, v).empty()) << "size " << size;
+    expect_no_quad_below(m, mm, reports, 0.3);
+  }
+}
+
+TEST(SurfMeshCadFaces, CrossingQuadsOfAVolumeAreFoundAndNeighboursAreNot) {
+  // quads laid by hand on the faces of a brick's volume (the check reads only the volume's surfaces and the nodes)
+  geom::Model m;
+  const int v = m.brick(1, 1, 1);
+  const std::vector<int> f = m.volume_surfaces(v);
+  ASSERT_GE(f.size(), 3u);
+  ModelMesh mm;
+  const GeomRef on_face = GeomRef::surface(f[0]);
+  auto node = [&](double x, double y, double z, GeomRef owner) { return mm.add_node({x, y, z}, owner); };
+  const NodeId a = node(0, 0, 0, on_face), b = node(1, 0, 0, on_face), c = node(1, 1, 0, on_face),
+               d = node(0, 1, 0, on_face);
+  mm.surface_quads[f[0]] = {{a, b, c, d}};
+  // a neighbour across edge b-c, at 90 degrees: no crossing
+  const NodeId e = node(1, 0, 1, on_face), g = node(1, 1, 1, on_face);
+  mm.surface_quads[f[1]] = {{b, e, g, c}};
+  EXPECT_TRUE(detail::volume_surface_crossings(m, mm, v).empty());
+  // a quad standing through the middle of the first one: one crossing, at its edge's point in the plane z = 0
+  const NodeId p = node(0.4, 0.5, -0.5, on_face), q = node(0.6, 0.5, -0.5, on_face), r = node(0.6, 0.5, 0.5, on_face),
+               t = node(0.4, 0.5, 0.5, on_face);
+  mm.surface_quads[f[2]] = {{p, q, r, t}};
+  std::vector<detail::QuadCrossing> x = detail::volume_surface_crossings(m, mm, v);
+  ASSERT_EQ(x.size(), 1u);
+  EXPECT_EQ(std::min(x[0].surface_a, x[0].surface_b), std::min(f[0], f[2]));
+  EXPECT_NEAR(x[0].at.z, 0, 1e-12);
+  EXPECT_NEAR(x[0].at.y, 0.5, 1e-12);
+  // two quads sharing two edges a-b, b-c (b in these two only), folded onto each other: found when b is a curve's
+  // node, not when b is a geometric vertex's (no refinement changes that)
+  for (int dim : {1, 0}) {
+    ModelMesh m2;
+    const GeomRef mid = dim == 1 ? GeomRef::curve(1) : GeomRef::vertex(1);
+    const NodeId a2 = m2.add_node({0, 0, 0}, GeomRef::curve(1)), b2 = m2.add_node({1, 0, 0}, mid),
+                 c2 = m2.add_node({1, 1, 0}, GeomRef::curve(1)), d2 = m2.add_node({0, 1, 0.1}, on_face),
+                 e2 = m2.add_node({0.2, 0.9, 0.5}, on_face);
+    m2.surface_quads[f[0]] = {{a2, b2, c2, d2}};
+    m2.surface_quads[f[1]] = {{c2, b2, a2, e2}};
+    EXPECT_EQ(detail::volume_surface_crossings(m, m2, v).size(), dim == 1 ? 1u : 0u) << "middle node dim " << dim;
   }
 }
 
