@@ -3,6 +3,7 @@
 #include "hexloom/surfmesh/surface_mesher.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <fmt/format.h>
 #include <numbers>
 #include <numeric>
@@ -386,8 +387,10 @@ double mean_edge(const std::vector<BoundaryLoop>& loops) {
 /// 3-D the sector closes around it, so a single quad there would have two coincident edges, and on a
 /// sharp cone the sector is too narrow near the apex for paving. The apex corner is replaced by a
 /// polar patch and the loop runs around it:
-/// * ring 1, a fan of m >= 2 kites (apex, ray j, diagonal j, ray j+1; about 90 degrees each in the
-///   sector);
+/// * ring 1, a fan of m >= 3 kites (apex, ray j, diagonal j, ray j+1; about 90 degrees each in the
+///   sector, narrower on sharp cones: with 2 kites the apex's two quads would share both their edges there, a
+///   doublet that no valid hex mesh has on its boundary; the fill's tets at such an apex gave hexes of min scaled
+///   Jacobian 0.06 to 0.18 on a cone r1.5 h3 at most sizes, docs/fill.md);
 /// * rings 2..K through the next seam nodes, 2m quads each (columns on the rays and diagonals), while
 ///   the ring is still narrow (arc per column <= 1.2 seam spacings). K is odd, so the patch always
 ///   changes the face's quad count parity by exactly one (the interval matching counts on that).
@@ -410,7 +413,7 @@ std::vector<Quad> apex_patch(const detail::SurfaceDomain& dom, ModelMesh& mesh, 
   const Vec2 dq = L.uv[next(1)] - A, dp = L.uv[prev(1)] - A;
   double theta = std::atan2(detail::cross(dq, dp), detail::dot(dq, dp));
   if (theta <= 0) theta += 2 * std::numbers::pi;
-  const int m = std::max(2, static_cast<int>(std::lround(theta / (std::numbers::pi / 2))));
+  const int m = std::max(3, static_cast<int>(std::lround(theta / (std::numbers::pi / 2))));
   const double gamma = theta / m;
   auto rho = [&](std::size_t k) { return 0.5 * (detail::norm(L.uv[prev(k)] - A) + detail::norm(L.uv[next(k)] - A)); };
   // rings: while the arc of a column stays within 1.2 seam spacings; keep 2 seam intervals for paving

@@ -32,8 +32,11 @@ constexpr double kPi = std::numbers::pi;
 const Shape kShapes[] = {
     {"pyramid", "pyramid height 2 sides 4 radius 1.5 top 0\nvolume 1 size 0.4\nvolume 1 scheme weave\n",
      4.5 * 2 / 3, "(weave stalled, fill: tet dicing)", 0.2},  // 0.232
+    // the apex is a node of 3 quads (surfmesh's apex patch; with 2, a doublet, the fill gave 0.057 at 0.3, 0.288 at 0.4)
     {"cone", "frustum height 3 radius 1.5 top 0\nvolume 1 size 0.4\nvolume 1 scheme weave\n", kPi * 2.25 * 3 / 3,
-     "(weave stalled, fill: tet dicing)", 0.25},  // 0.286 (0.229 with 2 smoothing sweeps)
+     "(weave stalled, fill: tet dicing)", 0.2},  // 0.243
+    {"cone_at_0_3", "frustum height 3 radius 1.5 top 0\nvolume 1 size 0.3\nvolume 1 scheme weave\n", kPi * 2.25 * 3 / 3,
+     "(weave stalled, fill: tet dicing)", 0.2},  // 0.255
     {"paved_cylinder", "cylinder height 4 radius 2\nvolume 1 size 0.5\nsurface 1 2 scheme pave\nvolume 1 scheme weave\n",
      kPi * 4 * 4, "(weave stalled, fill: tet dicing)", 0.15},  // 0.176
     {"hollow_sphere",

@@ -310,15 +310,16 @@ TEST(SurfMeshGeometry, ConesOfEveryShapeMeshClosedWithTheApexAsANode) {
     specs.default_size = c.size;
     mesh_volume_surfaces(m, mm, specs, m.ids(geom::EntityType::Volume));
     for (int v : m.ids(geom::EntityType::Volume)) test::expect_done_when(m, mm, v);
-    // each apex is a mesh node used by at least 2 quads of its cone face
+    // each apex is a mesh node used by at least 3 quads of its cone face (2 would share both their apex edges: a
+    // doublet, which no valid hex mesh has on its boundary)
     for (int s : m.ids(geom::EntityType::Surface))
       for (const auto& sg : m.surface_singularities(s)) {
         std::size_t uses = 0;
         for (const Quad& q : mm.surface_quads.at(s))
           for (NodeId n : q)
             if (distance(mm.position(n), sg.point) < 1e-9) ++uses;
-        // closed around the apex (a seam runs into it): at least 2 quads; else the apex is a corner
-        EXPECT_GE(uses, m.surface_seams(s).empty() ? 1u : 2u) << c.name << " surface " << s;
+        // closed around the apex (a seam runs into it): at least 3 quads; else the apex is a corner
+        EXPECT_GE(uses, m.surface_seams(s).empty() ? 1u : 3u) << c.name << " surface " << s;
       }
   }
 }
