@@ -1,5 +1,6 @@
 // Meshing commands: sizes, intervals, schemes, mesh, delete mesh, smooth, quality, weave reports.
 #include <fmt/format.h>
+#include <fmt/ostream.h>
 
 #include <algorithm>
 #include <set>
@@ -18,6 +19,7 @@
 #include "hexloom/volmesh/model_hexes.hpp"
 #include "hexloom/volmesh/tri_tet.hpp"
 #include "hexloom/weave/diagram.hpp"
+#include "entity_lists.hpp"
 #include "registry.hpp"
 #include "volume_mesh.hpp"
 
@@ -386,10 +388,64 @@ void smooth_volumes(Session& s, const std::vector<int>& vols) {
   }
 }
 
+
+/// `locate {node|vertex} <ids>`: where the entities are. CUBIT's locate marks them in the graphics window and says
+/// where they are; headless, hexloom prints the position and the owner (a node's geometry entity, a vertex's
+/// volumes), one line each.
+void locate_command(Session& s, Args& a) {
+  const int k = a.choose({"node", "vertex"});
+  if (k < 0) a.unexpected("node or vertex");
+  const std::vector<int> ids = parse_kind_ids(s, a, k == 0 ? Kind::Node : Kind::Vertex);
+  a.finish();
+  std::string out;
+  for (int id : ids) {
+    if (k == 0) {
+      const NodeId n(static_cast<std::uint32_t>(id - 1));
+      const Vec3 p = s.mesh.position(n);
+      out += fmt::format("\n  node {} at {:.9g} {:.9g} {:.9g} on {}", id, p.x, p.y, p.z,
+                         fmt::streamed(s.mesh.node_owner(n)));
+    } else {
+      const Vec3 p = s.model.vertex_position(id);
+      std::set<int> owners;
+      for (int c : s.model.vertex_curves(id))
+        for (int f : s.model.curve_surfaces(c))
+          for (int v : s.model.surface_volumes(f)) owners.insert(v);
+      std::string vols;
+      for (int v : owners) vols += fmt::format(" {}", v);
+      out += fmt::format("\n  vertex {} at {:.9g} {:.9g} {:.9g}, volume{}{}", id, p.x, p.y, p.z,
+                         owners.size() == 1 ? "" : "s", vols.empty() ? " none" : vols);
+    }
+  }
+  const bool one = ids.size() == 1;
+  log::info("locate", "{} {}{}", ids.size(), k == 0 ? (one ? "node" : "nodes") : (one ? "vertex" : "vertices"), out);
+}
+
 }  // namespace
 
 void register_mesh_commands(std::vector<CommandDef>& t) {
   register_edit_commands(t);
+  t.push_back({{"locate"}, "locate {node|vertex} <ids>",
+               "Print where nodes or vertices are: each one's coordinates and its owner (the geometry entity whose mesh "
+               "holds a node; a vertex's volumes). Lists take every entity-list form (`locate node in vertex 3`, "
+               "`locate node with x_coord > 1`). CUBIT's locate also marks them in the graphics window; hexloom has "
+               "none.",
+               [](Session& s, Args& a, const EntityList*) { locate_command(s, a); }});
+  t.push_back({{"<entities>", "redistribute"}, "volume <ids> redistribute nodes on|off",
+               "Refused with an error: CUBIT's sweep option is not described in the reference notes hexloom follows, "
+               "so what `on` and `off` change in the sweep's node placement is not known, and accepting it would "
+               "silently mesh differently from CUBIT. Remove the line to mesh with hexloom's sweep (docs/sweep.md).",
+               [](Session&, Args& a, const EntityList* e) {
+                 throw JournalError(fmt::format(
+                     "{} {}redistribute nodes: not supported: what CUBIT's sweep does with nodes on or off is not in "
+                     "hexloom's reference notes, so it cannot be reproduced; remove the line to sweep with hexloom's "
+                     "node placement (docs/sweep.md)",
+                     entity_name(e->type), [&] {
+                       std::string ids;
+                       for (int i : e->ids) ids += fmt::format("{} ", i);
+                       return ids;
+                     }()));
+                 (void)a;
+               }});
   t.push_back({{"<entities>", "size"}, "{curve|surface|volume|body} <ids> size {<s> | auto [factor <f>]}",
                "Target element size (soft on surfaces and volumes: their curves inherit it).", size_command});
   t.push_back({{"<entities>", "interval"},

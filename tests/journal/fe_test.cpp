@@ -206,6 +206,50 @@ TEST(FeCommands, BlockOfVerticesOrNodesRefusalsNameTheBlockAndWhatIsWrong) {
   EXPECT_TRUE(geom::check_valid(s.model).empty());
 }
 
+// `locate node|vertex <ids>`: each one's coordinates and owner, one line each (what CUBIT's locate says besides
+// marking them in the graphics window).
+TEST(MeshQueries, LocateNodeAndVertexPrintTheirPositionsAndOwners) {
+  std::string said;
+  const log::Sink old = log::set_sink([&](log::Level, std::string_view ch, std::string_view msg) {
+    if (ch == "locate") said += std::string(msg) + "\n";
+  });
+  Session s;
+  run(s, {"brick x 2", "volume 1 interval 2", "mesh volume 1"});
+  // the brick's vertex 3 is (-1, +1, +1) (docs/ids.md); its node, and the centre node of the 2x2x2 mesh
+  const std::uint32_t v3 = s.mesh.vertex_node.at(3).v + 1;
+  NodeId centre(NodeId::kInvalid);
+  for (const Hex& h : s.mesh.volume_hexes.at(1))
+    for (NodeId n : h)
+      if (distance(s.mesh.position(n), {0, 0, 0}) < 1e-12) centre = n;
+  ASSERT_TRUE(centre.valid());
+  // and the mid node of curve 1 (x = +1 on the top face, along y: its mid node at (1, 0, 1)) through `in` and `with`
+  run(s, {("locate node " + std::to_string(v3) + " " + std::to_string(centre.v + 1)).c_str(), "locate vertex 3",
+          "locate node in curve 1 with y_coord = 0"});
+  log::set_sink(old);
+  EXPECT_NE(said.find(" at 1 0 1 on curve 1"), std::string::npos) << said;
+  EXPECT_NE(said.find("2 nodes\n  node " + std::to_string(v3) + " at -1 1 1 on vertex 3\n  node " +
+                      std::to_string(centre.v + 1) + " at 0 0 0 on volume 1"),
+            std::string::npos)
+      << said;
+  EXPECT_NE(said.find("1 vertex\n  vertex 3 at -1 1 1, volume 1"), std::string::npos) << said;
+  Quiet q;
+  EXPECT_NE(error_of(s, "locate node 99999").find("node 99999 does not exist"), std::string::npos);
+  EXPECT_NE(error_of(s, "locate surface 1").find("locate: expected node or vertex, got 'surface'"), std::string::npos);
+  EXPECT_TRUE(geom::check_valid(s.model).empty());
+}
+
+// `volume <ids> redistribute nodes on|off` (CUBIT's sweep option) is refused with its reason: its effect is not in
+// the reference notes, and accepting it would mesh differently from CUBIT without saying so.
+TEST(MeshQueries, RedistributeNodesIsRefusedWithItsReason) {
+  Quiet q;
+  Session s;
+  run(s, {"brick x 2"});
+  const std::string e = error_of(s, "volume 1 redistribute nodes off");
+  EXPECT_NE(e.find("volume 1 redistribute nodes: not supported"), std::string::npos) << e;
+  EXPECT_NE(e.find("not in hexloom's reference notes"), std::string::npos) << e;
+  EXPECT_TRUE(geom::check_valid(s.model).empty());
+}
+
 TEST(FeCommands, SidesetOnACurveNextToHexesSaysEdgesAreNotSideSetsIn3D) {
   Quiet q;
   Session s;
