@@ -479,6 +479,15 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
     auto it = edge_sides->find(edge_key(a, b));
     return it == edge_sides->end() ? nullptr : &it->second;
   };
+  // the sides of every exported quad or shell on edge a-b into the side set; `missing()` says why there are none
+  auto add_edge_sides = [&](ExodusSideSet& ss, NodeId a, NodeId b, const auto& missing) {
+    const Sides* e = sides_of_edge(a, b);
+    if (!e) throw ExodusError(missing());
+    for (auto [elem, side] : *e) {
+      ss.elems.push_back(elem);
+      ss.sides.push_back(side);
+    }
+  };
   auto hex_has_edge = [&](NodeId a, NodeId b) {
     for (auto& [v, first] : volume_first_elem)
       for (const Hex& h : mesh.volume_hexes.count(v) ? mesh.volume_hexes.at(v) : std::vector<Hex>{})
@@ -519,22 +528,15 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
         auto it = mesh.curve_nodes.find(g.id);
         if (it == mesh.curve_nodes.end()) throw ExodusError(fmt::format("sideset {}: curve {} is not meshed", id, g.id));
         const auto& cn = it->second;
-        for (std::size_t i = 0; i + 1 < cn.size(); ++i) {
-          const Sides* e = sides_of_edge(cn[i], cn[i + 1]);
-          if (!e) {
+        for (std::size_t i = 0; i + 1 < cn.size(); ++i)
+          add_edge_sides(ss, cn[i], cn[i + 1], [&] {
             if (hex_has_edge(cn[i], cn[i + 1]))
-              throw ExodusError(fmt::format(
+              return fmt::format(
                   "sideset {}: curve {} is next to hexes only: edges of hex faces are not side sets in 3-D (put the "
                   "curve in a nodeset, or its surfaces in the side set)",
-                  id, g.id));
-            throw ExodusError(fmt::format("sideset {}: curve {} has no adjacent element in an exported surface block",
-                                          id, g.id));
-          }
-          for (auto [elem, side] : *e) {
-            ss.elems.push_back(elem);
-            ss.sides.push_back(side);
-          }
-        }
+                  id, g.id);
+            return fmt::format("sideset {}: curve {} has no adjacent element in an exported surface block", id, g.id);
+          });
         continue;
       }
       if (g.dim != 2) throw ExodusError(fmt::format("sideset {}: only surfaces and curves can be in side sets", id));
@@ -625,17 +627,11 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
       ss.elems.push_back(elem);
       ss.sides.push_back(side);
     }
-    for (const auto& [a, b] : s.edges) {  // edges given one by one (a member curve of a composite)
-      const Sides* e = sides_of_edge(a, b);
-      if (!e)
-        throw ExodusError(fmt::format("sideset {}: the edge with nodes {} {} has no adjacent element in an exported "
-                                      "surface block",
-                                      id, a.v + 1, b.v + 1));
-      for (auto [elem, side] : *e) {
-        ss.elems.push_back(elem);
-        ss.sides.push_back(side);
-      }
-    }
+    for (const auto& [a, b] : s.edges)  // edges given one by one (a member curve of a composite)
+      add_edge_sides(ss, a, b, [&] {
+        return fmt::format("sideset {}: the edge with nodes {} {} has no adjacent element in an exported surface block",
+                           id, a.v + 1, b.v + 1);
+      });
     ex.side_sets.push_back(std::move(ss));
   }
 
