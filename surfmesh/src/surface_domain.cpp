@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numbers>
 
+#include "hexloom/core/log.hpp"
 #include "hexloom/geom/composite.hpp"
 
 namespace hexloom::surfmesh::detail {
@@ -83,6 +84,7 @@ SurfaceDomain::SurfaceDomain(const geom::Model& model, int surface) : model_(&mo
   sv_ = std::max(1e-12, norm(sv));
   if (dot(cross(su, sv), n_) < 0) sv_ = -sv_;
   const geom::SurfaceKind kind = model.surface_kind(surface);
+  if (kind == geom::SurfaceKind::BSpline || kind == geom::SurfaceKind::Other) init_metric_axes(b);
   if (kind == geom::SurfaceKind::Cone ||
       ((kind == geom::SurfaceKind::BSpline || kind == geom::SurfaceKind::Other) && v_period_ == 0)) {
     // a face reaching an apex: a degenerate u-line at v = v_apex (cones; on elliptic and other B-spline
@@ -103,6 +105,7 @@ SurfaceDomain::SurfaceDomain(const geom::Model& model, int surface) : model_(&mo
       const double tau = dot(cross(su, sv), n_) < 0 ? -1.0 : 1.0;
       sigma_ = -tau * vsign_;
       u_period_ = v_period_ = 0;  // the seam is a pair of straight boundary sides of the sector
+      au_.on = av_.on = false;
       break;
     }
   }
@@ -146,7 +149,7 @@ Vec2 SurfaceDomain::to2d(const Vec3& p) const {
     return uv_to2d(uv[0], uv[1]);
   }
   auto uv = model_->surface_uv(surface_, p);
-  return {uv[0] * su_, uv[1] * sv_};
+  return from_uv(uv[0], uv[1]);
 }
 
 Vec2 SurfaceDomain::to2d_near(const Vec3& p, Vec2 near) const {
@@ -155,8 +158,8 @@ Vec2 SurfaceDomain::to2d_near(const Vec3& p, Vec2 near) const {
     if (period <= 0) return;
     x += period * std::round((ref - x) / period);
   };
-  shift(q.x, near.x, u_period_ * su_);
-  shift(q.y, near.y, v_period_ * std::abs(sv_));
+  shift(q.x, near.x, u_period_2d());
+  shift(q.y, near.y, v_period_2d());
   return q;
 }
 
@@ -170,7 +173,7 @@ Vec2 SurfaceDomain::uv_to2d(double u, double v) const {
     const double rho = std::abs(v - v_apex_) * dv_, a = k_ * (u - u_mid_);
     return {rho * std::cos(a), sigma_ * rho * std::sin(a)};
   }
-  return {u * su_, v * sv_};
+  return from_uv(u, v);
 }
 
 Vec3 SurfaceDomain::to3d(Vec2 q) const {
@@ -189,7 +192,8 @@ Vec3 SurfaceDomain::to3d(Vec2 q) const {
     auto uv = cone_uv(q);
     return model_->surface_point(surface_, uv[0], uv[1]);
   }
-  return model_->surface_point(surface_, q.x / su_, q.y / sv_);
+  const auto uv = to_uv(q);
+  return model_->surface_point(surface_, uv[0], uv[1]);
 }
 
 Vec3 SurfaceDomain::normal_on(const Vec3& p) const {
@@ -215,13 +219,96 @@ Vec3 SurfaceDomain::normal(Vec2 q) const {
     auto uv = cone_uv(q);
     return model_->surface_normal(surface_, uv[0], uv[1]);
   }
-  return model_->surface_normal(surface_, q.x / su_, q.y / sv_);
+  const auto uv = to_uv(q);
+  return model_->surface_normal(surface_, uv[0], uv[1]);
 }
 
 Vec3 SurfaceDomain::project(const Vec3& p) const {
   if (planar_) return to3d(to2d(p));
   if (sphere_) return origin_ + normalized(p - origin_) * radius_;
   return model_->project_to_surface(surface_, p).point;
+}
+
+double SurfaceDomain::MetricAxis::map(double x) const {
+  double k = 0;
+  if (period > 0) {
+    k = std::floor((x - t0) / period);
+    x -= k * period;
+  }
+  const double y = x - t0;
+  double out;
+  if (y <= 0) out = s[1] / (t[1] - t[0]) * y;
+  else if (x >= t.back()) out = s.back() + (s.back() - s[s.size() - 2]) / (t.back() - t[t.size() - 2]) * (x - t.back());
+  else {
+    const std::size_t i = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), x) - t.begin()) - 1;
+    out = s[i] + (s[i + 1] - s[i]) * (x - t[i]) / (t[i + 1] - t[i]);
+  }
+  return out + k * s_period;
+}
+
+double SurfaceDomain::MetricAxis::inverse(double y) const {
+  double k = 0;
+  if (period > 0) {
+    k = std::floor(y / s_period);
+    y -= k * s_period;
+  }
+  double out;
+  if (y <= 0) out = t0 + y * (t[1] - t[0]) / s[1];
+  else if (y >= s.back()) out = t.back() + (y - s.back()) * (t.back() - t[t.size() - 2]) / (s.back() - s[s.size() - 2]);
+  else {
+    const std::size_t i = static_cast<std::size_t>(std::upper_bound(s.begin(), s.end(), y) - s.begin()) - 1;
+    out = t[i] + (t[i + 1] - t[i]) * (y - s[i]) / (s[i + 1] - s[i]);
+  }
+  return out + k * period;
+}
+
+void SurfaceDomain::init_metric_axes(const geom::UVBox& b) {
+  // the mean parameter speed |dP/du| across the face (7 lines of constant v), tabulated along u; the same for v. A
+  // periodic axis is tabulated over one whole period from its bound. A coarse probe first: most faces are uniform.
+  auto build = [&](bool along_u, int n, int across) {
+    MetricAxis a;
+    const double period = along_u ? u_period_ : v_period_;
+    const double lo = along_u ? b.u0 : b.v0, hi = period > 0 ? lo + period : (along_u ? b.u1 : b.v1);
+    const double olo = along_u ? b.v0 : b.u0, ohi = along_u ? b.v1 : b.u1;
+    if (!(hi > lo)) return a;
+    a.t0 = lo;
+    a.period = period;
+    std::vector<double> speed(n + 1);
+    for (int i = 0; i <= n; ++i) {
+      const double t = lo + (hi - lo) * i / n;
+      double sum = 0;
+      for (int j = 0; j < across; ++j) {
+        const double o = olo + (ohi - olo) * (j + 0.5) / across;
+        const auto d = along_u ? model_->surface_derivatives(surface_, t, o) : model_->surface_derivatives(surface_, o, t);
+        sum += norm(along_u ? d[0] : d[1]);
+      }
+      speed[i] = sum / across;
+      a.t.push_back(t);
+    }
+    const auto [mn, mx] = std::minmax_element(speed.begin(), speed.end());
+    if (!(*mn > 1e-12 * std::max(1.0, *mx)) || *mx < MetricAxis::kNonUniform * *mn) return a;
+    a.s.assign(n + 1, 0.0);
+    for (int i = 1; i <= n; ++i) a.s[i] = a.s[i - 1] + 0.5 * (speed[i - 1] + speed[i]) * (a.t[i] - a.t[i - 1]);
+    a.s_period = period > 0 ? a.s.back() : 0;
+    a.on = true;
+    if (n > 16)
+      log::debug("surfmesh", "surface {}: the 2-D domain follows the arc length along {} (parameter speed {:.3g} to {:.3g})",
+                 surface_, along_u ? "u" : "v", *mn, *mx);
+    return a;
+  };
+  for (bool along_u : {true, false}) {
+    MetricAxis& a = along_u ? au_ : av_;
+    if (!build(along_u, 16, 5).on) continue;  // uniform enough: the centre scale
+    a = build(along_u, 48, 7);
+  }
+}
+
+Vec2 SurfaceDomain::from_uv(double u, double v) const {
+  return {au_.on ? au_.map(u) : u * su_, av_.on ? (sv_ < 0 ? -1.0 : 1.0) * av_.map(v) : v * sv_};
+}
+
+std::array<double, 2> SurfaceDomain::to_uv(Vec2 q) const {
+  return {au_.on ? au_.inverse(q.x) : q.x / su_, av_.on ? av_.inverse(sv_ < 0 ? -q.y : q.y) : q.y / sv_};
 }
 
 }  // namespace hexloom::surfmesh::detail

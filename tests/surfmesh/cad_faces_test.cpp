@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <map>
 #include <numbers>
 #include <optional>
@@ -72,7 +73,8 @@ int curve_at(const geom::Model& m, const Vec3& p) {
 /// Mesh the surfaces of volume v at `size auto factor f` (or the given size) and check what the issue asks of each
 /// face of a real part: it meshes in under 2 s (the report's seconds), no quad is inverted, the worst scaled
 /// Jacobian is at least `min_sj`, and the volume's mesh is closed, even and on the geometry.
-void expect_every_face_meshes(const geom::Model& m, int v, std::optional<double> size, double factor, double min_sj) {
+void expect_every_face_meshes(const geom::Model& m, int v, std::optional<double> size, double factor, double min_sj,
+                              double volume_tol = 0.05) {
   MeshSpecs specs;
   if (size) specs.volumes[v].size = *size;
   else specs.volumes[v].auto_factor = factor;
@@ -87,7 +89,7 @@ void expect_every_face_meshes(const geom::Model& m, int v, std::optional<double>
     EXPECT_EQ(q.inverted, 0u) << to_string(r);
     EXPECT_GE(q.min_scaled_jacobian, min_sj) << to_string(r);
   }
-  test::expect_done_when(m, mm, v);
+  test::expect_done_when(m, mm, v, volume_tol);
 }
 
 // A plate with a 5 x 5 grid of through holes: the top and bottom faces have 25 inner loops each (a bracket's or a
@@ -158,7 +160,11 @@ TEST(SurfMeshCadFaces, SeamFacesWithTwoHolesCylinderAndBSplineMesh) {
       if (!m.surface_seams(s).empty() && m.surface_loops(s).size() == 3) lateral = s;
     ASSERT_GT(lateral, 0) << "the drilled lateral face: a seam and two holes";
     EXPECT_EQ(m.surface_kind(lateral), bspline ? geom::SurfaceKind::BSpline : geom::SurfaceKind::Cylinder);
-    expect_every_face_meshes(m, v, std::nullopt, 5, 0.2);
+    // at factor 5 the end ellipses (perimeter 23.8) get 8 intervals (2 per quarter turn): a prism on their 8-gons
+    // holds 90 % of the volume, and the lateral face's paving follows them (48 quads, 92.4 % of the volume). Until the
+    // B-spline face's domain followed its arc length the advancing front failed there and the indirect fallback's
+    // 248 smaller quads bulged out to the wall (within 5 %); factor 5's curvature sizing, not the face, sets this.
+    expect_every_face_meshes(m, v, std::nullopt, 5, 0.2, bspline ? 0.1 : 0.05);
     expect_every_face_meshes(m, v, std::nullopt, 2, 0.2);
   }
 }
@@ -549,6 +555,54 @@ TEST(SurfMeshCadFaces, CrossingQuadsOfAVolumeAreFoundAndNeighboursAreNot) {
     m2.surface_quads[f[1]] = {{c2, b2, a2, e2}};
     EXPECT_EQ(detail::volume_surface_crossings(m, m2, v).size(), dim == 1 ? 1u : 0u) << "middle node dim " << dim;
   }
+}
+
+/// Over the quads of surface s: the largest ratio of a quad's longest edge to its shortest (in 3-D).
+double max_edge_ratio(const ModelMesh& mm, int s) {
+  double worst = 1;
+  for (const Quad& q : mm.surface_quads.at(s)) {
+    double lo = 1e300, hi = 0;
+    for (int k = 0; k < 4; ++k) {
+      const double l = norm(mm.position(q[(k + 1) % 4]) - mm.position(q[k]));
+      lo = std::min(lo, l), hi = std::max(hi, l);
+    }
+    worst = std::max(worst, hi / std::max(lo, 1e-300));
+  }
+  return worst;
+}
+
+TEST(SurfMeshCadFaces, PavedStretchedCylinderFollowsTheArcLengthOfItsParameters) {
+  // a cylinder of radius 1 scaled 6 times along x: its side is a periodic B-spline whose u is still the angle, so
+  // the parameter speed runs from 1 (at the ends of the long axis) to 6 (along the flat sides). Paved in (u, v)
+  // scaled at the face's centre (speed 1 there), the boundary's 2-D edges were 6 times shorter on the flat sides than
+  // at the ends; at size 0.5 the advancing front failed in all variants ("no progress") and the indirect method made
+  // 1574 quads, min SJ 0.158, edge ratio 14.2. In the domain whose u is the arc length averaged over the face: 400
+  // quads, min SJ 0.97, edge ratio 1.06.
+  geom::Model m;
+  const int v = m.cylinder(4, 1);
+  m.scale({v}, Vec3{6, 1, 1}, Vec3{});
+  std::vector<int> side;  // the caps are B-splines too
+  for (int s : faces_of_kind(m, v, geom::SurfaceKind::BSpline))
+    if (m.surface_u_periodic(s)) side.push_back(s);
+  ASSERT_EQ(side.size(), 1u);
+  const detail::SurfaceDomain dom(m, side[0]);
+  EXPECT_TRUE(dom.u_metric());
+  EXPECT_FALSE(dom.v_metric()) << "v (along the axis) is uniform";
+  EXPECT_NEAR(dom.u_period_2d(), 4 * std::comp_ellint_2(std::sqrt(1 - 1.0 / 36)) * 6, 0.01 * dom.u_period_2d())
+      << "the period is the ellipse's perimeter";
+  MeshSpecs specs;
+  specs.volumes[v].size = 0.5;
+  specs.surfaces[side[0]].scheme = Scheme::Pave;
+  ModelMesh mm;
+  const std::vector<SurfaceMeshReport> reports = mesh_volume_surfaces(m, mm, specs, {v});
+  test::expect_done_when(m, mm, v);
+  expect_no_quad_below(m, mm, reports, 0.3);
+  const double ratio = max_edge_ratio(mm, side[0]);
+  const SurfaceQuality q = surface_quality(m, mm, side[0]);
+  std::cout << "stretched cylinder side: " << q.quads << " quads, min SJ " << q.min_scaled_jacobian << ", mean "
+            << q.mean_scaled_jacobian << ", max edge ratio " << ratio << "\n";
+  EXPECT_LT(ratio, 2.5);
+  EXPECT_GE(q.min_scaled_jacobian, 0.5);
 }
 
 }  // namespace

@@ -26,8 +26,9 @@ inline double enclosed_volume(const QuadMesh& qm) {
   return v;
 }
 
-/// The closed surface mesh of a volume: valid, closed, outward, even.
-inline void expect_closed_outward(const geom::Model& m, const ModelMesh& mm, int volume) {
+/// The closed surface mesh of a volume: valid, closed, outward, even, enclosing the volume's measure within
+/// `volume_tol` (relative).
+inline void expect_closed_outward(const geom::Model& m, const ModelMesh& mm, int volume, double volume_tol = 0.05) {
   std::vector<NodeId> l2g;
   QuadMesh qm = volume_boundary_quads(m, mm, volume, l2g);
   auto problems = check_valid(qm, true);
@@ -36,7 +37,7 @@ inline void expect_closed_outward(const geom::Model& m, const ModelMesh& mm, int
   EXPECT_EQ(qm.num_quads() % 2, 0u) << "odd quad count on volume " << volume;
   double vol = enclosed_volume(qm);
   EXPECT_GT(vol, 0) << "surface mesh of volume " << volume << " is not outward";
-  EXPECT_NEAR(vol, m.volume_measure(volume), 0.05 * m.volume_measure(volume));
+  EXPECT_NEAR(vol, m.volume_measure(volume), volume_tol * m.volume_measure(volume));
 }
 
 /// Every node of the closed surface mesh of a volume lies on the geometry entity that owns it (vertex,
@@ -63,8 +64,8 @@ inline double max_node_distance_to_owner(const geom::Model& m, const ModelMesh& 
 
 /// The Done-when check on a volume: even quad count, watertight (every edge in exactly two
 /// quads, valid, outward) and every node on its geometry within 1e-6 of the model size.
-inline void expect_done_when(const geom::Model& m, const ModelMesh& mm, int volume) {
-  expect_closed_outward(m, mm, volume);
+inline void expect_done_when(const geom::Model& m, const ModelMesh& mm, int volume, double volume_tol = 0.05) {
+  expect_closed_outward(m, mm, volume, volume_tol);
   std::vector<NodeId> l2g;
   QuadMesh qm = volume_boundary_quads(m, mm, volume, l2g);
   for (std::size_t e = 0; e < qm.num_edges(); ++e)

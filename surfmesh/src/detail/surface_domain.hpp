@@ -74,8 +74,24 @@ class SurfaceDomain {
   [[nodiscard]] bool u_periodic() const { return u_period_ > 0; }
   [[nodiscard]] bool v_periodic() const { return v_period_ > 0; }
   /// Periods in 2-D units.
-  [[nodiscard]] double u_period_2d() const { return u_period_ * su_; }
-  [[nodiscard]] double v_period_2d() const { return v_period_ * std::abs(sv_); }
+  [[nodiscard]] double u_period_2d() const { return au_.on ? au_.s_period : u_period_ * su_; }
+  [[nodiscard]] double v_period_2d() const { return av_.on ? av_.s_period : v_period_ * std::abs(sv_); }
+  /// The face's (u, v) are mapped to 2-D through the arc length along each parameter (averaged across the face)
+  /// instead of one scale at the centre: a B-spline or other free-form face whose parameter speed varies by more
+  /// than MetricAxis::kNonUniform along u (resp. v). @return whether that axis is on.
+  [[nodiscard]] bool u_metric() const { return au_.on; }
+  [[nodiscard]] bool v_metric() const { return av_.on; }
+
+  /// 2-D coordinate along one parameter: its arc length from the start, as a table of (parameter, length) pairs,
+  /// periodic or extended linearly past its ends.
+  struct MetricAxis {
+    static constexpr double kNonUniform = 1.3;  ///< max / min of the mean parameter speed that turns an axis on
+    bool on = false;
+    double t0 = 0, period = 0, s_period = 0;  ///< table start; parameter period and its length (periodic axes)
+    std::vector<double> t, s;                 ///< increasing, s[0] = 0
+    [[nodiscard]] double map(double x) const;
+    [[nodiscard]] double inverse(double y) const;
+  };
   /// 2-D coordinates of a point on (or near) the surface; periodic coordinates are shifted by whole
   /// periods to lie closest to `near` when given.
   [[nodiscard]] Vec2 to2d(const Vec3& p) const;
@@ -101,6 +117,10 @@ class SurfaceDomain {
   int sense_ = 1;
   Vec3 origin_, e1_, e2_, n_;
   double su_ = 1, sv_ = 1, u_period_ = 0, v_period_ = 0;
+  MetricAxis au_, av_;  // when on: 2-D x = au_.map(u), y = sign(sv_) av_.map(v)
+  void init_metric_axes(const geom::UVBox& b);
+  [[nodiscard]] Vec2 from_uv(double u, double v) const;
+  [[nodiscard]] std::array<double, 2> to_uv(Vec2 q) const;
   // developed cone: 2-D = rho (cos a, sigma sin a), rho = |v - v_apex| dv_, a = k (u - u_mid)
   bool cone_ = false;
   int apex_vertex_ = 0;
