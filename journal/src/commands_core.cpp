@@ -82,7 +82,10 @@ void register_core_commands(std::vector<CommandDef>& t) {
                "`set fill on|off`: where the weave stalls, fill the whole volume by tet dicing (on, the default) or "
                "report the stall (off); `set fill keep size on|off`: the fill halves every surface edge, so it meshes "
                "the volume's surfaces again at twice the size asked for first (on, the default, where no other volume "
-               "uses them) or keeps the surface meshes as they are (off); `set threads <n>` uses at most n threads in the parallel phases (0: every core, "
+               "uses them) or keeps the surface meshes as they are (off); `set fill quality <sj>|off`: a fill whose "
+               "min scaled Jacobian is below sj (0.2 by default) is made again with finer tets inside and, when its "
+               "surfaces were meshed at twice the size, from the surfaces at the size asked for; the fill with the "
+               "highest minimum is kept and the output says which (off: the first fill is kept); `set threads <n>` uses at most n threads in the parallel phases (0: every core, "
                "the default; the mesh is the same for any n); `set budget weave|closure|untangle|pave <factor>` scales the "
                "budget of the weave (its moves, and 20 s + 2 ms per surface quad), of the closure searches (blind-chord "
                "attempts, surfaces per cavity), of the untangler (10 s + 0.1 ms per hex) or of the advancing front "
@@ -140,6 +143,18 @@ void register_core_commands(std::vector<CommandDef>& t) {
                    return;
                  }
                  if (a.accept("fill")) {
+                   if (a.accept("quality")) {
+                     double q = 0;
+                     if (!a.accept("off")) {
+                       q = a.number("scaled Jacobian");
+                       if (!(q >= 0 && q <= 1))
+                         throw JournalError(fmt::format("set fill quality: {} is not a scaled Jacobian (0 to 1, or off; "
+                                                        "0.2 is the default)", q));
+                     }
+                     a.finish();
+                     s.fill_quality = q;
+                     return;
+                   }
                    if (a.accept("keep")) {
                      a.expect("size");
                      const int k = a.choose({"on", "off"});

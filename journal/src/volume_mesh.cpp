@@ -33,6 +33,7 @@ void mesh_volumes(Session& s, const std::vector<int>& volumes) {
   opts.budgets.closure = s.budget_closure;
   opts.budgets.untangle = s.budget_untangle;
   opts.fill.keep_size = s.fill_keep_size;
+  opts.fill.options.retry_below = s.fill_quality;
   opts.return_meshes = false;  // the hexes are in s.mesh
   // the report's messages are printed as they are made, between the surface mesher's lines
   opts.on_message = [](const volmesh::Message& m) { log::write(m.level, m.channel, m.text); };

@@ -37,8 +37,9 @@ const Shape kShapes[] = {
      "(weave stalled, fill: tet dicing)", 0.2},  // 0.243
     {"cone_at_0_3", "frustum height 3 radius 1.5 top 0\nvolume 1 size 0.3\nvolume 1 scheme weave\n", kPi * 2.25 * 3 / 3,
      "(weave stalled, fill: tet dicing)", 0.2},  // 0.255
+    // from the surfaces at twice the size 0.182; from those at the size asked for 0.350 (kept: FillCliRetry)
     {"paved_cylinder", "cylinder height 4 radius 2\nvolume 1 size 0.5\nsurface 1 2 scheme pave\nvolume 1 scheme weave\n",
-     kPi * 4 * 4, "(weave stalled, fill: tet dicing)", 0.15},  // 0.176
+     kPi * 4 * 4, "(weave stalled, fill: tet dicing)", 0.3},  // 0.350
     {"hollow_sphere",
      "sphere radius 2\nsphere radius 1\nsubtract volume 2 from volume 1\nvolume 1 size 0.4\nvolume 1 scheme weave\n",
      4.0 / 3 * kPi * (8 - 1), "(weave inverted, fill: tet dicing)", 0.3},  // 0.341
@@ -241,3 +242,96 @@ TEST(FillCliGroups, AHexSchemeRefusesASurfaceTetsMeshedWithTriangles) {
 }
 
 }  // namespace
+
+namespace {
+
+/// Runs `journal` (with `mesh volume 1` and an export added) in a fresh folder; the output, the exit code and the file.
+struct FillRun {
+  hexloom::test::CliRun run;
+  fs::path exo;
+  fs::path dir;
+};
+FillRun run_fill_journal(const std::string& name, const std::string& journal) {
+  FillRun f;
+  f.dir = fs::temp_directory_path() / ("hexloom_fill_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(f.dir);
+  fs::create_directories(f.dir);
+  const fs::path jou = f.dir / "f.jou";
+  f.exo = f.dir / "f.e";
+  std::ofstream(jou) << journal << "mesh volume 1\nexport mesh \"" << f.exo.string() << "\" overwrite\n";
+  f.run = hexloom::test::run_command(std::string(HEXLOOM_EXE) + " " + jou.string());
+  return f;
+}
+
+/// The summary line's minimum scaled Jacobian ("scaled Jacobian min X avg").
+double summary_min(const std::string& out) {
+  const std::size_t at = out.rfind("scaled Jacobian min ");
+  return at == std::string::npos ? -1 : std::stod(out.substr(at + 20));
+}
+
+const char* const kCoarseCylinder =
+    "cylinder height 4 radius 2\nvolume 1 size 0.5\nsurface 1 2 scheme pave\nvolume 1 scheme weave\n";
+
+}  // namespace
+
+// The cylinder's surfaces at twice the size (caps of 14 quads) fill at 0.182, below the quality floor (`set fill
+// quality`, 0.2 by default): the fill from the surfaces at the size asked for reaches 0.350 and is kept, with its
+// edges at half the size asked for; the output says both.
+TEST(FillCliRetry, ACoarseCylinderIsFilledFromTheSurfacesAtTheSizeAskedFor) {
+  const FillRun f = run_fill_journal("coarse_cyl", kCoarseCylinder);
+  ASSERT_EQ(f.run.rc, 0) << f.run.out;
+  EXPECT_NE(f.run.out.find("reaches min scaled Jacobian 0.1"), std::string::npos) << f.run.out;
+  EXPECT_NE(f.run.out.find("kept the fill from the surfaces at the size asked for (min scaled Jacobian 0.3"),
+            std::string::npos) << f.run.out;
+  hexloom::test::ExodusExpect want;
+  want.min_sj = 0.3;
+  want.volume = kPi * 4 * 4;
+  want.rel_tol = 0.03;
+  const auto facts = hexloom::test::expect_valid_exodus(f.exo, want);
+  EXPECT_NEAR(facts.min_sj, summary_min(f.run.out), 1e-3);
+  hexloom::test::outside_check("hexcheck.py", f.exo.string());
+  if (!HasFailure()) fs::remove_all(f.dir);
+}
+
+// `set fill quality off` keeps the first fill (no retry); `set fill quality 0.99` makes every fill compare, and where
+// the fill from the surfaces at the size asked for is worse (the quarter torus) the model mesh goes back to the first:
+// the exported mesh is that fill's (its minimum, its hex count), valid and closed.
+TEST(FillCliRetry, TheQualityFloorIsASettingAndAWorseSecondFillIsUndone) {
+  {
+    const FillRun f = run_fill_journal("cyl_off", std::string(kCoarseCylinder) + "set fill quality off\n");
+    ASSERT_EQ(f.run.rc, 0) << f.run.out;
+    EXPECT_EQ(f.run.out.find("kept the fill"), std::string::npos) << f.run.out;
+    EXPECT_EQ(f.run.out.find("made again with finer tets"), std::string::npos) << f.run.out;
+    EXPECT_LT(summary_min(f.run.out), 0.2) << f.run.out;
+    hexloom::test::expect_valid_exodus(f.exo, {});
+    if (!HasFailure()) fs::remove_all(f.dir);
+  }
+  const FillRun f = run_fill_journal(
+      "qtorus_099", "torus major 3 minor 0.75\nwebcut volume 1 with plane xplane\nwebcut volume all with plane yplane\n"
+                    "delete volume 2 3 4\nvolume 1 size 0.3\nsurface all scheme pave\nvolume 1 scheme weave\n"
+                    "set fill quality 0.99\n");
+  ASSERT_EQ(f.run.rc, 0) << f.run.out;
+  const std::string key = "kept the fill from the surfaces at twice the size (min scaled Jacobian ";
+  const std::size_t kept = f.run.out.find(key);
+  ASSERT_NE(kept, std::string::npos) << f.run.out;
+  const double first = std::stod(f.run.out.substr(kept + key.size()));
+  EXPECT_NEAR(summary_min(f.run.out), first, 1e-3) << f.run.out;
+  hexloom::test::ExodusExpect want;
+  want.min_sj = first - 1e-3;
+  want.volume = kPi * kPi * 3 * 0.75 * 0.75 / 2;  // a quarter of 2 pi^2 R r^2
+  want.rel_tol = 0.03;
+  const auto facts = hexloom::test::expect_valid_exodus(f.exo, want);
+  EXPECT_NEAR(facts.min_sj, first, 1e-3);
+  hexloom::test::outside_check("hexcheck.py", f.exo.string());
+  if (!HasFailure()) fs::remove_all(f.dir);
+}
+
+TEST(FillCliRetry, AQualityFloorOutsideZeroToOneIsAnErrorNamingTheLine) {
+  const FillRun f = run_fill_journal("quality_bad", "brick x 1\nset fill quality 2\n");
+  EXPECT_NE(f.run.rc, 0);
+  EXPECT_NE(f.run.out.find("f.jou:2: "), std::string::npos) << f.run.out;
+  EXPECT_NE(f.run.out.find("set fill quality: 2 is not a scaled Jacobian (0 to 1, or off"), std::string::npos)
+      << f.run.out;
+  EXPECT_FALSE(fs::exists(f.exo));
+  fs::remove_all(f.dir);
+}

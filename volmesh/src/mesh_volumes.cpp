@@ -43,6 +43,10 @@ namespace {
 
 using surfmesh::Scheme;
 
+/// Fills up to this size are compared with a fill from the surfaces at the size asked for when their minimum is poor
+/// (fill_volume); the comparison copies the model mesh.
+constexpr std::size_t kMaxHexesToCompareFills = 200000;
+
 /// One volume being meshed: what the call was given, and where its result goes.
 struct VolumeRun {
   const geom::Model& model;
@@ -588,11 +592,43 @@ HexMesh fill_volume(VolumeRun& r, QuadMesh& qm, std::vector<NodeId>& l2g, const 
       // e.g. the coarser surface mesh crosses itself where the part is thin
       refill_at_asked_size(fmt::format("the fill from the surfaces at twice the size failed ({})", e.what()));
     }
-    if (const primal::InversionCount inv = primal::count_inverted(vf.hexes); doubled_size && inv.inverted > 0)
+    if (const primal::InversionCount inv = primal::count_inverted(vf.hexes); doubled_size && inv.inverted > 0) {
       // the coarser surfaces gave a worse tet mesh
       refill_at_asked_size(fmt::format("{} filled hex{} inverted from the surfaces at twice the size (min scaled "
                                        "Jacobian {:.3f})", inv.inverted, inv.inverted == 1 ? " is" : "es are",
                                        inv.min_sj));
+    } else if (doubled_size && vf.report.min_scaled_jacobian < r.opts.fill.options.retry_below &&
+               vf.hexes.num_hexes() <= kMaxHexesToCompareFills) {
+      // surfaces at twice the size can be too coarse for good tets (a cylinder r2 at size 1: 14 quads per cap). The
+      // surfaces at the size asked for give hexes at half that size (every edge halved); kept only if their minimum
+      // is higher, else the model mesh goes back to the first fill.
+      const double first = vf.report.min_scaled_jacobian;
+      ModelMesh saved_mesh = r.mesh;
+      QuadMesh saved_qm = qm;
+      std::vector<NodeId> saved_l2g = l2g;
+      VolumeFill saved = std::move(vf);
+      const std::set<int> saved_meshed_here = r.meshed_here;
+      bool better = false;
+      try {
+        refill_at_asked_size(fmt::format("the fill from the surfaces at twice the size reaches min scaled Jacobian "
+                                         "{:.3f} only (below {:g})", first, r.opts.fill.options.retry_below));
+        better = vf.report.min_scaled_jacobian > first && primal::count_inverted(vf.hexes).inverted == 0;
+      } catch (const MeshError& e) {
+        r.info("mesh", "volume {}: the fill from the surfaces at the size asked for failed ({})", v, e.what());
+      }
+      if (better) {
+        r.info("mesh", "volume {}: kept the fill from the surfaces at the size asked for (min scaled Jacobian {:.3f} "
+               "against {:.3f}; its edges are half the size asked for)", v, vf.report.min_scaled_jacobian, first);
+      } else {
+        r.info("mesh", "volume {}: kept the fill from the surfaces at twice the size (min scaled Jacobian {:.3f})", v,
+               first);
+        r.mesh = std::move(saved_mesh);
+        qm = std::move(saved_qm);
+        l2g = std::move(saved_l2g);
+        vf = std::move(saved);
+        r.meshed_here = saved_meshed_here;
+      }
+    }
   } catch (const MeshError& e) {
     throw MeshError(fmt::format("volume {}: the fill failed: {}", v, e.what()));
   }

@@ -35,7 +35,8 @@ struct FillOptions {
   /// minimum stays below), keeping the fill with the highest minimum; not when the first fill has more than
   /// `retry_max_tets` tets. Measured (docs/fill.md): a shaft with a keyway, whose worst hexes are corners of coarse
   /// tets at the keyway's concave edges, 0.156 -> 0.3 with twice the hexes; most small shapes' tets do not change
-  /// (Netgen keeps their interior at the surface's size).
+  /// (Netgen keeps their interior at the surface's size). volmesh also compares, below this floor, a fill from
+  /// surfaces meshed at twice the size with one from the surfaces at the size asked for (`set fill quality`).
   double retry_below = 0.2;
   std::vector<double> retry_size_factors{0.6, 0.4};
   std::size_t retry_max_tets = 100000;
