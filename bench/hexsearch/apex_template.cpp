@@ -1,4 +1,4 @@
-// apex_template search <table_quads=20> <out_prefix> [weak|manifold_links|complex] [seconds=1200]
+// apex_template search <table_quads=20> <out_prefix> [weak|manifold_links|links_faces|complex] [seconds=1200]
 //   Builds the MeshTable with the rule (default weak) up to table_quads quads, searches the apex cell and
 //   Schneiders' pyramid with the same rule, and writes each mesh found to <out_prefix>_apex.hexes and
 //   <out_prefix>_schneiders.hexes (one hex per line, the surfaces' node ids, interior nodes after them).
@@ -367,7 +367,10 @@ int main(int argc, char** argv) {
   const std::size_t tq = argc > 2 ? std::strtoul(argv[2], nullptr, 10) : 20;
   const std::string prefix = argc > 3 ? argv[3] : "weak";
   const std::string rule_arg = argc > 4 ? argv[4] : "weak";
-  const Rule rule = rule_arg == "complex" ? Rule::complex : rule_arg == "manifold_links" ? Rule::manifold_links : Rule::weak;
+  const Rule rule = rule_arg == "complex"          ? Rule::complex
+                    : rule_arg == "manifold_links" ? Rule::manifold_links
+                    : rule_arg == "links_faces"    ? Rule::links_faces
+                                                   : Rule::weak;
   MeshTable::Options to;
   to.max_quads = tq;
   to.seconds = argc > 5 ? std::atof(argv[5]) : 1200;

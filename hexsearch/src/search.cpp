@@ -117,6 +117,23 @@ bool meets_path_properly(const std::vector<State>& states, std::int32_t s, const
   return true;
 }
 
+/// Rule::links_faces: the new hex shares 3 or more nodes with no older hex unless exactly a face of both.
+bool meets_path_in_faces(const std::vector<State>& states, std::int32_t s, const SHex& hex) {
+  auto mine = hex;
+  std::sort(mine.begin(), mine.end());
+  std::vector<std::uint32_t> common;
+  for (; s >= 0; s = states[s].parent) {
+    if (!states[s].has_hex) continue;
+    auto other = states[s].hex;
+    std::sort(other.begin(), other.end());
+    common.clear();
+    std::set_intersection(mine.begin(), mine.end(), other.begin(), other.end(), std::back_inserter(common));
+    if (common.size() <= 2) continue;
+    if (common.size() != 4 || !is_cell_of(hex, common) || !is_cell_of(states[s].hex, common)) return false;
+  }
+  return true;
+}
+
 /// Rule::manifold_links: after gluing `hex` (the child of states[s], whose surface is `surface`), the link of each of
 /// its nodes is still what it can be (links.hpp). Nodes below input_limit are the search's input surface.
 bool links_stay_manifold(const std::vector<State>& states, std::int32_t s, const SHex& hex,
@@ -247,6 +264,7 @@ void expand(const std::vector<State>& states, std::int32_t si, std::size_t max_q
           if (!ok) continue;
           // the complex stays polyhedral: the new hex meets each older one in a face, an edge, a node or nothing
           if (rule == Rule::complex && !meets_path_properly(states, si, hex)) continue;
+          if (rule == Rule::links_faces && !meets_path_in_faces(states, si, hex)) continue;
           // no two hexes share two faces
           {
             std::vector<std::int32_t> owners;
@@ -274,7 +292,9 @@ void expand(const std::vector<State>& states, std::int32_t si, std::size_t max_q
             if (!detail::check_surface(child.quads, &val, nullptr).empty()) continue;
           }
           // every node's link stays a sphere or a disc (or can still become one), without digons
-          if (rule == Rule::manifold_links && !links_stay_manifold(states, si, hex, child.quads, input_limit)) continue;
+          if ((rule == Rule::manifold_links || rule == Rule::links_faces) &&
+              !links_stay_manifold(states, si, hex, child.quads, input_limit))
+            continue;
           if (!emit(std::move(child), val)) return;
         }
       }
@@ -542,6 +562,10 @@ SearchResult search_hex_mesh(const std::vector<SQuad>& input, std::uint32_t firs
           hexes.push_back(child.hex);
           hexes.insert(hexes.end(), rest->begin(), rest->end());
           if (check_mesh_of(hexes, input, opts.rule).empty()) {
+            if (res.alternatives.size() + 1 < opts.max_results) {
+              res.alternatives.push_back(std::move(hexes));  // keep it, and look for more
+              return true;
+            }
             table_mesh = std::move(hexes);
             found = si;
             return false;
@@ -557,6 +581,11 @@ SearchResult search_hex_mesh(const std::vector<SQuad>& input, std::uint32_t firs
   }
   res.visited = visited.size();
   res.seconds = elapsed();
+  if (found < 0 && !res.alternatives.empty()) {  // fewer than max_results found: the last one is the result
+    table_mesh = std::move(res.alternatives.back());
+    res.alternatives.pop_back();
+    found = 0;
+  }
   if (found >= 0) {
     res.closed = true;
     res.reason.clear();
@@ -583,6 +612,7 @@ const char* rule_name(Rule r) {
     case Rule::weak: return "weak";
     case Rule::manifold_links: return "manifold_links";
     case Rule::complex: return "complex";
+    case Rule::links_faces: return "links_faces";
   }
   return "?";
 }
@@ -615,7 +645,7 @@ std::string check_mesh_of(const std::vector<SHex>& hexes, const std::vector<SQua
   if (boundary.size() != quads.size())
     return "the boundary has " + std::to_string(boundary.size()) + " quads, the surface " + std::to_string(quads.size());
   // two hexes meet in one face, one edge, one node or not at all (a polyhedral complex)
-  if (rule == Rule::manifold_links) {
+  if (rule == Rule::manifold_links || rule == Rule::links_faces) {
     std::map<std::uint32_t, std::vector<std::pair<std::size_t, SHex>>> at;
     for (std::size_t h = 0; h < hexes.size(); ++h)
       for (auto n : hexes[h]) at[n].push_back({h, hexes[h]});
@@ -632,7 +662,7 @@ std::string check_mesh_of(const std::vector<SHex>& hexes, const std::vector<SQua
       if (!why.empty()) return why;
     }
   }
-  if (rule == Rule::complex) {
+  if (rule == Rule::complex || rule == Rule::links_faces) {
     std::map<std::uint32_t, std::vector<std::size_t>> at;
     for (std::size_t h = 0; h < hexes.size(); ++h)
       for (auto n : hexes[h]) at[n].push_back(h);
@@ -655,7 +685,7 @@ std::string check_mesh_of(const std::vector<SHex>& hexes, const std::vector<SQua
     for (const auto& [pair, ns] : common) {
       const SHex &a = hexes[pair.first], &b = hexes[pair.second];
       const std::string who = "hexes " + std::to_string(pair.first) + " and " + std::to_string(pair.second);
-      if (ns.size() == 2 && !(is_edge(a, ns[0], ns[1]) && is_edge(b, ns[0], ns[1])))
+      if (rule == Rule::complex && ns.size() == 2 && !(is_edge(a, ns[0], ns[1]) && is_edge(b, ns[0], ns[1])))
         return who + " share two nodes that are not an edge of both";
       if (ns.size() == 3 || ns.size() > 4) return who + " share " + std::to_string(ns.size()) + " nodes";
       if (ns.size() == 4 && !(is_face(a, {ns[0], ns[1], ns[2], ns[3]}) && is_face(b, {ns[0], ns[1], ns[2], ns[3]})))

@@ -325,10 +325,11 @@ std::vector<SQuad> slab_cell_surface(bool mirror) {
   return q;
 }
 
-std::vector<std::array<double, 3>> slab_cell_nodes(bool mirror) {
+std::vector<std::array<double, 3>> slab_cell_nodes(bool mirror, double fold) {
+  const double h = fold;
   std::vector<std::array<double, 3>> p{
-      {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5, 0, 0}, {1, 0.5, 0}, {0.5, 1, 0}, {0, 0.5, 0}, {0.5, 0.5, 0},
-      {2.0 / 3.0, 1.0 / 3.0, 0}, {1.0 / 3.0, 2.0 / 3.0, 0},
+      {0, 0, 0}, {1, 0, h}, {1, 1, 0}, {0, 1, h}, {0.5, 0, h / 2}, {1, 0.5, h / 2}, {0.5, 1, h / 2}, {0, 0.5, h / 2},
+      {0.5, 0.5, 0}, {2.0 / 3.0, 1.0 / 3.0, h / 3}, {1.0 / 3.0, 2.0 / 3.0, h / 3},
       {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}, {0.5, 0, 1}, {1, 0.5, 1}, {0.5, 1, 1}, {0, 0.5, 1}, {0.5, 0.5, 1}};
   if (mirror)
     for (auto& x : p) x[0] = 1.0 - x[0];

@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <fstream>
 #include <map>
+#include <string>
 
 #include "hexloom/hexsearch/search.hpp"
 
@@ -108,6 +110,26 @@ TEST(HexSearchSlabCell, IsAClosedSphereOfEighteenQuadsEnclosingTheUnitCube) {
   EXPECT_EQ(canonical_code(s, false), canonical_code(slab_cell_surface(true), false));
 }
 
+TEST(HexSearchSlabCell, FoldRaisesTheOffDiagonalCornersIntoAValley) {
+  // b and e raised to h: the cube loses two tets of volume h / 6 under the triangles; every side stays planar
+  const auto s = slab_cell_surface();
+  for (double h : {0.0, 0.3, 0.5}) {
+    const auto x = slab_cell_nodes(false, h);
+    EXPECT_NEAR(enclosed_volume(s, x), 1.0 - h / 3.0, 1e-12) << h;
+    EXPECT_EQ(x[1][2], h);
+    EXPECT_EQ(x[3][2], h);
+    EXPECT_EQ(x[8][2], 0.0);  // the diagonal stays down: a valley seen from inside
+    for (std::size_t q = 4; q < 12; ++q) {  // side quads: x or y constant on all four nodes
+      bool x_const = true, y_const = true;
+      for (auto n : s[q]) {
+        x_const = x_const && x[n][0] == x[s[q][0]][0];
+        y_const = y_const && x[n][1] == x[s[q][0]][1];
+      }
+      EXPECT_TRUE(x_const || y_const) << "side quad " << q;
+    }
+  }
+}
+
 TEST(HexSearchGeometry, ClosesOneHexAndTheCubeWithPositiveCorners) {
   for (bool depth_first : {false, true}) {
     {
@@ -152,6 +174,76 @@ TEST(HexSearchGeometry, RefusesAnInvertedEmbeddingAndTooFewPositions) {
   const auto r2 = search_hex_mesh(hex_surface(), 8, o);
   EXPECT_FALSE(r2.closed);
   EXPECT_NE(r2.reason.find("the positions do not cover the input nodes"), std::string::npos) << r2.reason;
+}
+
+std::vector<SHex> read_hexes(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::size_t n = 0;
+  while (std::getline(in, line))
+    if (!line.empty() && line[0] != '#') {
+      n = std::stoul(line);
+      break;
+    }
+  std::vector<SHex> out(n);
+  for (auto& h : out)
+    for (auto& v : h) in >> v;
+  return in ? out : std::vector<SHex>{};
+}
+
+TEST(HexSearchLinksFaces, ClosesTheKnownCellsAndRefusesThreeSharedNodes) {
+  MeshTable::Options to;
+  to.max_quads = 16;
+  to.rule = Rule::links_faces;
+  const MeshTable table = MeshTable::build(to);
+  ASSERT_TRUE(table.complete());
+  EXPECT_EQ(table.rule(), Rule::links_faces);
+  for (const auto& [s, hexes] : {std::pair{hex_surface(), 1u}, std::pair{diced_tet_surface(), 4u}, std::pair{cube_2x2_surface(), 8u}}) {
+    SearchOptions o;
+    o.rule = Rule::links_faces;
+    o.table = &table;
+    const auto r = search_hex_mesh(s, next_free_node(s), o);
+    ASSERT_TRUE(r.closed) << r.reason;
+    EXPECT_EQ(r.hexes.size(), hexes);
+    EXPECT_EQ(check_mesh_of(r.hexes, s, Rule::links_faces), "");
+  }
+  // the manifold-links mesh of S (37 hexes, bench/hexsearch/data/manifold_slab.hexes): links fine, but two of its
+  // hexes share three nodes
+  const auto g = read_hexes(std::string(HEXLOOM_SOURCE_DIR) + "/bench/hexsearch/data/manifold_slab.hexes");
+  ASSERT_EQ(g.size(), 37u);
+  EXPECT_EQ(check_mesh_of(g, slab_cell_surface(), Rule::manifold_links), "");
+  const std::string why = check_mesh_of(g, slab_cell_surface(), Rule::links_faces);
+  EXPECT_NE(why.find("share 3 nodes"), std::string::npos) << why;
+  // a links_faces search refuses a complex table
+  SearchOptions o;
+  o.rule = Rule::links_faces;
+  const MeshTable complex_table = MeshTable::build(MeshTable::Options{});
+  o.table = &complex_table;
+  const auto r = search_hex_mesh(hex_surface(), 8, o);
+  EXPECT_FALSE(r.closed);
+  EXPECT_NE(r.reason.find("built with the complex rule"), std::string::npos) << r.reason;
+}
+
+TEST(HexSearchResults, GoesOnAfterTheFirstMeshWhenAsked) {
+  MeshTable::Options to;
+  to.max_quads = 16;
+  const MeshTable table = MeshTable::build(to);
+  const auto s = cube_2x2_surface();  // 24 quads: not in the table, found through it
+  SearchOptions o;
+  o.table = &table;
+  const auto one = search_hex_mesh(s, next_free_node(s), o);
+  ASSERT_TRUE(one.closed) << one.reason;
+  EXPECT_TRUE(one.alternatives.empty());
+  o.max_results = 4;
+  const auto more = search_hex_mesh(s, next_free_node(s), o);
+  ASSERT_TRUE(more.closed) << more.reason;
+  EXPECT_GE(more.alternatives.size(), 1u);
+  EXPECT_LE(more.alternatives.size(), 3u);
+  for (const auto& m : more.alternatives) {
+    EXPECT_EQ(check_mesh_of(m, s), "");
+    EXPECT_NE(m, more.hexes);  // other meshes than the result
+  }
+  EXPECT_EQ(check_mesh_of(more.hexes, s), "");
 }
 
 }  // namespace

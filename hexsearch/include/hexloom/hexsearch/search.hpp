@@ -40,8 +40,10 @@ class MeshTable;
 /// - complex: every hex meets every other in one face, one edge, one node or not at all (a polyhedral complex).
 ///   It does not check links (a complex may still be non-manifold at an edge), so it is not a superset of
 ///   manifold_links; it is the default and the rule of every result before manifold_links existed.
-enum class Rule { weak, manifold_links, complex };
-const char* rule_name(Rule r);  ///< "weak", "manifold_links", "complex"
+/// - links_faces: manifold_links, and two hexes that share 3 or more nodes share exactly a face of both (between
+///   manifold_links and complex: two hexes may still touch at two separate nodes, or at a node and an edge's end).
+enum class Rule { weak, manifold_links, complex, links_faces };
+const char* rule_name(Rule r);  ///< "weak", "manifold_links", "complex", "links_faces"
 
 struct SearchOptions {
   std::size_t max_expanded = 200000;  ///< surfaces taken from the queue before giving up
@@ -66,6 +68,9 @@ struct SearchOptions {
   /// With positions: depth first, branching on the moves of the quad with the fewest admissible moves (a heuristic:
   /// a hex that has to come later is not among them).
   bool depth_first = false;
+  /// Best first with a table: go on after a mesh is found until this many are (SearchResult::alternatives holds
+  /// all but the last, the result).
+  std::size_t max_results = 1;
   /// Depth first: print the moves (hex, smallest corner Jacobian) of the surfaces above this depth to stderr.
   int trace_depth = 0;
 };
@@ -81,6 +86,7 @@ struct SearchResult {
   /// with SearchOptions::positions: every node's position (input nodes as given, interior nodes as placed)
   std::vector<std::array<double, 3>> positions;
   std::size_t rejected_by_geometry = 0;  ///< moves refused by the rule from geometry
+  std::vector<std::vector<SHex>> alternatives;  ///< with max_results > 1: the other meshes found, each checked
 };
 
 /// A table of meshed surfaces: every closed quad sphere of at most `max_quads` quads that is reached from one hex by
@@ -158,7 +164,10 @@ std::vector<SQuad> schneiders_surface();   ///< 16 quads: Schneiders' pyramid
 /// mirror = true: the mirror image in the plane x = 1/2 (its bottom diagonal is (1,0)-(0,1); same node meaning
 /// with x -> 1 - x, quads reoriented). S is achiral: the image is S turned by 90 degrees about the vertical axis.
 std::vector<SQuad> slab_cell_surface(bool mirror = false);
-/// The canonical positions of slab_cell_surface(mirror)'s 20 nodes (x, y, z).
-std::vector<std::array<double, 3>> slab_cell_nodes(bool mirror = false);
+/// The canonical positions of slab_cell_surface(mirror)'s 20 nodes (x, y, z). fold > 0 raises the bottom's two
+/// corners off the diagonal to height fold (and the bottom's other nodes with their triangles, linearly): the two
+/// triangles then meet along the diagonal in a valley seen from inside (the interior dihedral angle there below
+/// 180 degrees), which the fill can give every inner face.
+std::vector<std::array<double, 3>> slab_cell_nodes(bool mirror = false, double fold = 0.0);
 
 }  // namespace hexloom::hexsearch
