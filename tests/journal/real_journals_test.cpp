@@ -2,7 +2,7 @@
 // CLI in a scratch directory. Each journal states what its Exodus file must hold in a comment line that CUBIT
 // ignores:
 //   ## expect: volume=<v, area in 2-D> blocks=<n> nodesets=<n> sidesets=<n> [min_sj=<s>]
-//            [elem=<HEX8|HEX20|TETRA|QUAD4...>, the type as written in the file]
+//            [elem=<HEX8|HEX20|TETRA|QUAD4...>, the type as written in the file] [points=<n>, SPHERE blocks]
 // The file is read back and checked in the project (fixtures/exodus_checks.hpp: counts, validity, closed boundary,
 // sides outward, volume within 1 %), then by the outside checkers exo_check.py, exo_meshio_check.py (meshio's reader)
 // and exo_ncdump_check.sh (ncdump and awk), hexcheck.py for all-hex files and quadcheck.py for 2-D ones, when
@@ -38,10 +38,11 @@ std::vector<std::string> journal_names() {
   return out;
 }
 
-/// `## expect-set: sideset|nodeset <id> x|y|z=<v>`: every node of the set lies on that plane (a side set on the
+/// `## expect-set: sideset|nodeset|block <id> x|y|z=<v>`: every node of the set lies on that plane (a side set on the
 /// wrong face, the failure that wrong ids give, is caught here).
 struct SetOnPlane {
   bool side = false;
+  bool block = false;  ///< `block <id>`: every node of the block (point blocks)
   int id = 0;
   int axis = 0;
   double value = 0;
@@ -58,12 +59,12 @@ Expect read_expect(const fs::path& jou) {
   std::ifstream in(jou);
   std::string line;
   const std::regex exp_re(R"(^##\s*expect:\s*(.*)$)"), kv_re(R"((\w+)=(\S+))"),
-      set_re(R"(^##\s*expect-set:\s*(sideset|nodeset)\s+(\d+)\s+([xyz])=(\S+)\s*$)"),
+      set_re(R"(^##\s*expect-set:\s*(sideset|nodeset|block)\s+(\d+)\s+([xyz])=(\S+)\s*$)"),
       export_re(R"re(^\s*export\s+mesh\s+["']([^"']+)["'])re", std::regex::icase);
   std::smatch m;
   while (std::getline(in, line)) {
     if (std::regex_match(line, m, set_re)) {
-      e.sets.push_back({m[1] == "sideset", std::stoi(m[2]), m[3].str()[0] - 'x', std::stod(m[4])});
+      e.sets.push_back({m[1] == "sideset", m[1] == "block", std::stoi(m[2]), m[3].str()[0] - 'x', std::stod(m[4])});
     } else if (std::regex_match(line, m, exp_re)) {
       std::string rest = m[1];
       for (std::sregex_iterator it(rest.begin(), rest.end(), kv_re), end; it != end; ++it) e.kv[(*it)[1]] = (*it)[2];
@@ -112,7 +113,17 @@ TEST_P(RealJournal, RunsUnchangedAndItsExodusFilePassesTheChecks) {
   if (hexes) want.volume = volume;
   want.rel_tol = 0.01;  // faceted arcs and circles
   const auto facts = hexloom::test::expect_valid_exodus(exo, want);
-  for (const auto& b : facts.model.blocks) EXPECT_EQ(b.elem_type, elem) << "block " << b.id;
+  // `points=<n>`: n blocks of point elements (SPHERE: vertices and nodes); every other block is of type `elem`
+  std::size_t points = 0;
+  for (const auto& b : facts.model.blocks) {
+    if (b.elem_type == "SPHERE") {
+      ++points;
+      EXPECT_EQ(b.nodes_per_elem, 1) << "block " << b.id;
+      continue;
+    }
+    EXPECT_EQ(b.elem_type, elem) << "block " << b.id;
+  }
+  EXPECT_EQ(points, e.kv.count("points") ? std::stoul(e.kv.at("points")) : 0u) << "SPHERE blocks";
   if (!hexes && elem.rfind("TETRA", 0) == 0) EXPECT_NEAR(facts.tet_volume, volume, 0.01 * volume);
   if (elem.rfind("QUAD", 0) == 0 || elem.rfind("SHELL", 0) == 0) {
     // 2-D files: `volume` is the area of the quads (each split at a diagonal into two triangles)
@@ -133,7 +144,11 @@ TEST_P(RealJournal, RunsUnchangedAndItsExodusFilePassesTheChecks) {
     for (std::size_t k = 0; k < b.num_elems(); ++k) at.push_back({&b, k});
   for (const SetOnPlane& sp : e.sets) {
     std::vector<std::int64_t> nodes;
-    if (sp.side) {
+    if (sp.block) {
+      const auto it = std::find_if(m.blocks.begin(), m.blocks.end(), [&](const auto& x) { return x.id == sp.id; });
+      ASSERT_NE(it, m.blocks.end()) << "block " << sp.id;
+      nodes = it->conn;
+    } else if (sp.side) {
       const auto it = std::find_if(m.side_sets.begin(), m.side_sets.end(), [&](const auto& x) { return x.id == sp.id; });
       ASSERT_NE(it, m.side_sets.end()) << "side set " << sp.id;
       for (std::size_t i = 0; i < it->elems.size(); ++i) {
@@ -150,7 +165,7 @@ TEST_P(RealJournal, RunsUnchangedAndItsExodusFilePassesTheChecks) {
     EXPECT_FALSE(nodes.empty());
     std::size_t off = 0;
     for (std::int64_t n : nodes) off += std::abs(m.coords[n - 1][sp.axis] - sp.value) > 1e-9 * (1 + std::abs(sp.value));
-    EXPECT_EQ(off, 0u) << (sp.side ? "side set " : "node set ") << sp.id << ": nodes off the plane "
+    EXPECT_EQ(off, 0u) << (sp.block ? "block " : sp.side ? "side set " : "node set ") << sp.id << ": nodes off the plane "
                        << static_cast<char>('x' + sp.axis) << " = " << sp.value;
   }
   using hexloom::test::outside_check;
