@@ -6,7 +6,8 @@
 // closure with its retries and building the hexes) (closure and its retries, building the hexes),
 // the CPU microseconds per hex and their ratio to the brick of the same order.
 // usage: unstructured_weave [sphere|cylinder|all] [largest order of hexes: 3, 4 or 5 (default 4)]
-//        unstructured_weave sphere|cylinder SIZE      (one case, no brick)
+//        unstructured_weave sphere|cylinder SIZE [nocache|verify]   (one case, no brick; without the cache of
+//        lookaheads, or with every lookahead the cache skips run as well and the disagreements counted)
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -28,13 +29,15 @@ namespace {
 struct Row {
   std::string shape;
   double size = 0;
-  std::size_t quads = 0, hexes = 0, closure_hexes = 0, moves = 0, rejected = 0;
+  std::size_t quads = 0, hexes = 0, closure_hexes = 0, moves = 0, rejected = 0, cached = 0, disagreements = 0;
   bool complete = false;
   double cpu = 0, moves_cpu = 0;
 };
 
-Row run(const std::string& shape, double size, const QuadMesh& q) {
+Row run(const std::string& shape, double size, const QuadMesh& q, const std::string& mode = "") {
   weave::WeaveOptions o;
+  o.cache_lookaheads = mode != "nocache";
+  o.verify_lookahead_cache = mode == "verify";
   o.build_stc = false;
   o.max_seconds = std::max(1.0, 20.0 + 2e-3 * static_cast<double>(q.num_quads()));
   phases::reset();
@@ -52,6 +55,8 @@ Row run(const std::string& shape, double size, const QuadMesh& q) {
   row.closure_hexes = r.stats.closure_hexes;
   row.moves = r.stats.moves;
   row.rejected = r.stats.rejected_moves;
+  row.cached = r.stats.cached_lookaheads;
+  row.disagreements = r.stats.lookahead_cache_disagreements;
   return row;
 }
 
@@ -74,11 +79,12 @@ int main(int argc, char** argv) {
   const auto dir = std::filesystem::temp_directory_path() / ("unstructured_weave." + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   if (arg2.find('.') != std::string::npos) {
-    const Row r = run(which, std::stod(arg2), paved(which, std::stod(arg2), dir));
+    const Row r = run(which, std::stod(arg2), paved(which, std::stod(arg2), dir), argc > 3 ? argv[3] : "");
     std::filesystem::remove_all(dir);
-    std::printf("%s %g: %zu quads, %s, %zu hexes (%zu closed), %zu moves, %zu rejected, %.3f CPU s (moves %.3f)\n",
+    std::printf("%s %g: %zu quads, %s, %zu hexes (%zu closed), %zu moves, %zu rejected, %zu lookaheads from the "
+                "cache (%zu disagreements), %.3f CPU s (moves %.3f)\n",
                 which.c_str(), r.size, r.quads, r.complete ? "complete" : "stalled", r.hexes, r.closure_hexes, r.moves,
-                r.rejected, r.cpu, r.moves_cpu);
+                r.rejected, r.cached, r.disagreements, r.cpu, r.moves_cpu);
     return 0;
   }
   const int order = std::stoi(arg2);

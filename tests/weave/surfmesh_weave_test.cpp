@@ -302,3 +302,54 @@ TEST(SurfmeshWeave, PlateWithAHoleAndPolarFacesWeavesStructured) {
   EXPECT_EQ(hexloom::weave_test::faces_sharing_two_edges(r.hexes), 0u);
   EXPECT_EQ(hexloom::weave_test::improper_hex_pairs(r.hexes), 0u);
 }
+
+namespace {
+/// The fully paved surface of a unit sphere or of a cylinder (radius 1, height 2) at `size`.
+QuadMesh paved_surface(bool sphere, double size) {
+  geom::Model model;
+  int vol = sphere ? model.sphere(1.0) : model.cylinder(2.0, 1.0);
+  surfmesh::MeshSpecs specs;
+  specs.default_size = size;
+  for (int s : model.volume_surfaces(vol)) specs.surfaces[s].scheme = surfmesh::Scheme::Pave;
+  return volume_surface(model, vol, specs);
+}
+}  // namespace
+
+TEST(WeaveLookaheadCache, SkipsLookaheadsAndWeavesTheSameMesh) {
+  // Paved fronts stall and retry the same blind-chord edges pass after pass (docs/weave.md): the cache skips the
+  // lookaheads whose outcome it knows. The weave must be the same one, bit for bit, with the cache, without it, and
+  // with every skipped lookahead run anyway (no disagreement). The sphere completes through the constructive
+  // closure; the cylinder stalls.
+  for (bool sphere : {true, false}) {
+    const double size = sphere ? 0.2 : 0.15;
+    SCOPED_TRACE(sphere ? "sphere 0.2" : "cylinder 0.15");
+    QuadMesh q = paved_surface(sphere, size);
+    weave::WeaveOptions off, on, verify;
+    off.cache_lookaheads = false;
+    verify.verify_lookahead_cache = true;
+    weave::WeaveResult a = weave::weave(q, off), b = weave::weave(q, on), c = weave::weave(q, verify);
+    EXPECT_EQ(a.complete, sphere);
+    EXPECT_EQ(a.stats.cached_lookaheads, 0u);
+    EXPECT_GT(b.stats.cached_lookaheads, 100u);  // the cache is used
+    EXPECT_EQ(c.stats.cached_lookaheads, b.stats.cached_lookaheads);
+    EXPECT_EQ(c.stats.lookahead_cache_disagreements, 0u);
+    for (const weave::WeaveResult* r : {&b, &c}) {
+      EXPECT_EQ(r->complete, a.complete);
+      EXPECT_EQ(r->stats.moves, a.stats.moves);
+      EXPECT_EQ(r->stats.rejected_moves, a.stats.rejected_moves);
+      EXPECT_EQ(r->stats.blind_chord_hexes, a.stats.blind_chord_hexes);
+      EXPECT_EQ(r->stats.closure_hexes, a.stats.closure_hexes);
+      ASSERT_EQ(r->hexes.num_hexes(), a.hexes.num_hexes());
+      ASSERT_EQ(r->hexes.num_nodes(), a.hexes.num_nodes());
+      for (HexId h : id_range<HexId>(a.hexes.num_hexes())) ASSERT_EQ(r->hexes.hex(h), a.hexes.hex(h));
+      for (NodeId n : id_range<NodeId>(a.hexes.num_nodes())) {
+        ASSERT_EQ(r->hexes.position(n).x, a.hexes.position(n).x);
+        ASSERT_EQ(r->hexes.position(n).y, a.hexes.position(n).y);
+        ASSERT_EQ(r->hexes.position(n).z, a.hexes.position(n).z);
+      }
+      EXPECT_EQ(r->report, a.report);
+    }
+    EXPECT_TRUE(check_valid(b.hexes).empty());
+    if (sphere) EXPECT_TRUE(check_valid(b.hexes, &q).empty());
+  }
+}

@@ -16,7 +16,61 @@ void Front::begin() {
 void Front::commit() {
   HEXLOOM_ASSERT(!frames_.empty(), "weave front: commit without begin");
   frames_.pop_back();
-  if (frames_.empty()) log_.clear();
+  if (frames_.empty()) {
+    if (track_versions) {
+      commit_scratch_.clear();
+      journal_nodes_from(0, commit_scratch_);
+      for (U v : commit_scratch_) {
+        if (v >= node_version.size()) node_version.resize(v + 1 + (v >> 2), 0);
+        node_version[v] = ++version_clock;
+      }
+      for (const Undo& u : log_)
+        if (u.op == Op::SheetUnion) ++committed_sheet_unions;
+    }
+    log_.clear();
+  }
+}
+
+void Front::journal_nodes(std::vector<U>& out) const {
+  journal_nodes_from(frames_.empty() ? 0 : frames_.back().log_size, out);
+}
+
+bool Front::journal_unites_sheets() const {
+  for (std::size_t i = frames_.empty() ? 0 : frames_.back().log_size; i < log_.size(); ++i)
+    if (log_[i].op == Op::SheetUnion) return true;
+  return false;
+}
+
+void Front::journal_nodes_from(std::size_t from, std::vector<U>& out) const {
+  for (std::size_t i = from; i < log_.size(); ++i) {
+    const Undo& u = log_[i];
+    switch (u.op) {
+      case Op::NodeNew:
+      case Op::NodeDead:
+      case Op::FaceListPush:
+      case Op::FaceListErase:
+      case Op::HexListPush:
+      case Op::HexListErase: out.push_back(u.a); break;
+      case Op::FaceNode:
+        out.push_back(u.c);
+        [[fallthrough]];
+      case Op::FaceNew:
+      case Op::FaceFront:
+      case Op::FaceReturn:
+      case Op::FaceTwin:
+      case Op::FaceHexOut:
+        for (U v : faces[u.a].n) out.push_back(v);
+        break;
+      case Op::HexNode:
+        out.push_back(u.c);
+        [[fallthrough]];
+      case Op::HexNew:
+      case Op::HexDead:
+        for (U v : hexes[u.a].n) out.push_back(v);
+        break;
+      default: break;
+    }
+  }
 }
 
 void Front::touched_nodes(std::vector<U>& out) const {

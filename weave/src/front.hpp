@@ -94,9 +94,25 @@ class Front {
     fan_changed[w] |= std::uint64_t{1} << (v & 63);
   }
 
+  /// Committed versions, for the weaver's cache of blind-chord lookaheads (kept when track_versions is set): when
+  /// the outermost transaction commits, every node its journal names (the nodes of every face and hex it changed,
+  /// old and new, and every node whose face or hex list it changed) gets version_clock + 1, and real unions of two
+  /// sheets are counted. Rolled-back changes leave no trace: a state read only through nodes whose version is at
+  /// most t is the committed state of time t there.
+  bool track_versions = false;
+  std::vector<std::uint64_t> node_version;
+  std::uint64_t version_clock = 0;
+  std::size_t committed_sheet_unions = 0;
+  [[nodiscard]] std::uint64_t version_of(U v) const { return v < node_version.size() ? node_version[v] : 0; }
+  /// Every node the journal of the innermost transaction names (as above): call before its rollback or commit.
+  void journal_nodes(std::vector<U>& out) const;
+  /// Whether the journal of the innermost transaction has a real union of two sheets.
+  [[nodiscard]] bool journal_unites_sheets() const;
+
   // --- transactions (nestable: a rollback undoes everything since the matching begin)
   void begin();
   void commit();
+  [[nodiscard]] bool in_transaction() const { return !frames_.empty(); }
   void rollback();
   /// Nodes touched since the innermost begin() (for re-queueing candidates).
   void touched_nodes(std::vector<U>& out) const;
@@ -195,6 +211,8 @@ class Front {
     }
   }
   void list_erase(U v, U f);
+  void journal_nodes_from(std::size_t from, std::vector<U>& out) const;
+  std::vector<U> commit_scratch_;
   std::vector<Undo> log_;
   struct Frame {
     std::size_t log_size;

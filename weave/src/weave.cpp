@@ -197,6 +197,8 @@ WeaveResult weave(const QuadMesh& surface, const WeaveOptions& opts) {
   st.knives = res.knives.size();
   st.moves = w.moves();
   st.rejected_moves = w.rejected();
+  st.cached_lookaheads = w.cached_lookaheads();
+  st.lookahead_cache_disagreements = w.lookahead_cache_disagreements();
   st.closure_searches = w.closures();
   st.rule1_relaxed_seeds = w.relaxed_seeds();
   st.closed_cavities = fc.closed;

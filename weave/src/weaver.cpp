@@ -55,6 +55,8 @@ Weaver::Weaver(const QuadMesh& surface, const WeaveOptions& opts) : surface_(sur
   }
   F.front_faces = surface.num_quads();
   first_front_at_.push_back(static_cast<U>(F.front_faces));
+  lookahead_cache_on_ = opts.cache_lookaheads && !opts.form_knives && !opts.check_invariants;
+  F.track_versions = lookahead_cache_on_;
   max_trial_moves_ = opts.max_trial_moves;
   if (max_trial_moves_ == 0)
     max_trial_moves_ = std::max<std::size_t>(
@@ -192,6 +194,7 @@ bool Weaver::chord_too_long(U f) const {
 U Weaver::find_partner(U f) const {
   const Front& F = front_;
   const auto& n = F.faces[f].n;
+  read(n);
   for (int i = 0; i < 4; ++i) {
     U u = n[i], a = n[(i + 3) % 4], b = n[(i + 1) % 4];
     for (U g : F.nodes[u].faces) {
@@ -207,6 +210,7 @@ U Weaver::find_partner(U f) const {
 bool Weaver::node_manifold(U y) {
   Front& F = front_;
   // every front edge at y: used once in each direction; unite the sheets of the two uses
+  read(y);
   const auto& L = F.nodes[y].faces;
   for (std::size_t i = 0; i < L.size(); ++i) {
     U f = L[i];
@@ -233,6 +237,8 @@ bool Weaver::node_manifold(U y) {
 bool Weaver::merge(U x, U y) {
   Front& F = front_;
   if (x == y) return true;
+  read(x);
+  read(y);
   const std::size_t ns = F.num_surface_nodes;
   if (x < ns && y < ns) return reject("merge: two surface nodes");  // two surface nodes are distinct nodes of the mesh
   U keep = (x < ns || (y >= ns && x < y)) ? x : y;
@@ -288,6 +294,7 @@ bool Weaver::meets_properly(U h) const {
     contact_epoch_ = 1;
   }
   const auto& hn = F.hexes[h].n;
+  read(hn);
   for (U v : hn)
     for (U g : F.nodes[v].hexes) {
       if (g == h || contact_stamp_[g] == contact_epoch_) continue;
@@ -312,6 +319,7 @@ bool Weaver::move_meets_properly(std::initializer_list<U> moved) const {
 bool Weaver::settle_move(bool ok, std::initializer_list<U> moved) {
   Front& F = front_;
   if (!ok || !seam_cascade() || !move_meets_properly(moved) || (opts_.check_invariants && !F.verify().empty())) {
+    if (track_reads_) F.journal_nodes(reads_);  // what the try changed counts as read
     F.rollback();
     seam_q_.clear();
     ++rejected_;
@@ -327,6 +335,10 @@ bool Weaver::seam(U f, U g) {
   const FaceRec& rf = F.faces[f];
   const FaceRec& rg = F.faces[g];
   U A = rf.hex_in, B = rg.hex_in;
+  read(rf.n);
+  read(rg.n);
+  if (A != kNone) read(F.hexes[A].n);
+  if (B != kNone) read(F.hexes[B].n);
   if (A != kNone && B != kNone && (A == B || F.hexes_adjacent(A, B))) return reject("seam: hexes would share two faces");  // two hexes, two faces
   if (A == kNone && B == kNone) return reject("seam: two surface quads");  // two surface quads cannot be one face
   int shared = 0;
@@ -366,12 +378,14 @@ U Weaver::find_interior_partner(U f) const {
   // with the front face f (the seed paper's removed-hex seam case).
   const Front& F = front_;
   const auto& n = F.faces[f].n;
+  read(n);
   for (int i = 0; i < 4; ++i) {
     U u = n[i], a = n[(i + 3) % 4], b = n[(i + 1) % 4];
     for (U h : F.nodes[u].hexes) {
       if (F.hex_dead[h]) continue;
       const auto& hn = F.hexes[h].n;
       if (std::find(hn.begin(), hn.end(), a) == hn.end() || std::find(hn.begin(), hn.end(), b) == hn.end()) continue;
+      read(hn);  // the fields of its faces are read below
       for (U e : F.hexes[h].face) {
         if (e == f || F.faces[e].front) continue;
         int j = F.index_in(e, u);
@@ -393,6 +407,7 @@ bool Weaver::remove_in_front(U e, U keep, std::vector<U>& returned) {
   Front& F = front_;
   const U h = F.faces[e].hex_out;
   if (h == kNone || F.hex_dead[h]) return false;
+  read(F.hexes[h].n);
   if (h == keep || F.is_knife(h)) return reject("removed-hex seam: the hex is the new whisker's or a knife");
   if (!F.removable(h)) return reject("removed-hex seam: the hex has others built or seamed on it");
   // the faces it was glued on come back to the front: they are checked like new whiskers
@@ -441,6 +456,7 @@ bool Weaver::seam_cascade() {
   }
   // after all forced seams: the front must be a manifold surface again around every node they touched
   for (U v : check_nodes_) {
+    read(v);
     if (!front_.nodes[v].alive) continue;
     if (!node_manifold(v)) return false;
     // a priori prevention of folds: an interior node gathering many front faces becomes a hub that no
@@ -452,6 +468,19 @@ bool Weaver::seam_cascade() {
 }
 
 bool Weaver::try_cross(U v, const std::array<U, 3>& fan) {
+  if (!track_reads_) return try_cross_impl(v, fan);
+  // tracked: the crossing's reads (its fan first: the checks before the transaction read only those faces), and
+  // when it is rejected, which reads were its own
+  const auto begin = static_cast<std::uint32_t>(reads_.size());
+  read(v);
+  for (U f : fan) read(front_.faces[f].n);
+  const bool ok = try_cross_impl(v, fan);
+  if (!ok) tried_.push_back({v, begin, static_cast<std::uint32_t>(reads_.size())});
+  else kept_tries_.push_back(v);
+  return ok;
+}
+
+bool Weaver::try_cross_impl(U v, const std::array<U, 3>& fan) {
   Front& F = front_;
   U fa = fan[0], fb = fan[1], fc = fan[2];
   int ka = F.index_in(fa, v), kb = F.index_in(fb, v), kc = F.index_in(fc, v);
@@ -651,6 +680,7 @@ void Weaver::finish_move() {
   touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
   front_.commit();
   ++moves_;
+  if (front_trace_) front_trace_->push_back(static_cast<std::int32_t>(front_.front_faces));
   if (first_front_at_.size() == moves_) first_front_at_.push_back(static_cast<U>(front_.front_faces));
   for (U v : touched)
     if (front_.nodes[v].alive) enqueue(v);
@@ -714,10 +744,12 @@ bool Weaver::reseed() {
       no_fan_[w] &= ~bit;
       if (try_cross(v, fan)) {
         log::debug("weave", "new front seeded at n{} (move {})", v, moves_);
+        if (track_reads_) scan_max_ = std::max(scan_max_, v);
         return true;
       }
     }
   }
+  if (track_reads_) scan_max_ = kNone;
   return false;
 }
 
@@ -732,7 +764,22 @@ void Weaver::run() {
   while (F.front_faces > 0 && moves_ < max_moves_ && !check_clock()) {
     advance(max_moves_);
     if (F.front_faces == 0 || moves_ >= max_moves_ || out_of_time_) break;
-    if (reseed()) continue;
+    // a stall state: reseed tries every node with a 3-fan; with the lookahead cache, what each rejected crossing
+    // read is kept for the blind-chord pass below
+    stall_valid_ = false;
+    if (lookahead_cache_on_) {
+      reads_.clear();
+      tried_.clear();
+      track_reads_ = true;
+    }
+    const bool seeded = reseed();
+    track_reads_ = false;
+    if (seeded) continue;
+    if (lookahead_cache_on_) {
+      stall_reads_.swap(reads_);
+      stall_tried_.swap(tried_);
+      stall_valid_ = true;
+    }
     // both passes look at the front's edges most acute first: one list for both (a pass that changes nothing
     // leaves the front as it was, bit for bit)
     std::vector<GlueCand> edges;

@@ -6,6 +6,7 @@
 /// (repeated STC edges = two faces sharing two edges that cannot be seamed) rolling the move back.
 #include <deque>
 #include <initializer_list>
+#include <unordered_map>
 #include <string>
 
 #include "front.hpp"
@@ -37,6 +38,8 @@ class Weaver {
   [[nodiscard]] std::size_t trial_moves() const { return trial_moves_; }
   [[nodiscard]] std::size_t max_trial_moves() const { return max_trial_moves_; }
   [[nodiscard]] std::size_t closure_budget_hits() const { return closure_budget_hits_; }
+  [[nodiscard]] std::size_t cached_lookaheads() const { return lookahead_hits_; }
+  [[nodiscard]] std::size_t lookahead_cache_disagreements() const { return lookahead_disagreements_; }
   /// Faces on the front when the move count first reached `m` (the initial front for 0; 0 past the last move).
   /// A weave with the same options stopped at m moves has that front unless a lookahead running over m was rolled
   /// back; the closure's retries use it to skip fronts too large to close.
@@ -49,6 +52,7 @@ class Weaver {
  private:
   bool find_fan3(U v, std::array<U, 3>& fan) const;
   bool try_cross(U v, const std::array<U, 3>& fan);
+  bool try_cross_impl(U v, const std::array<U, 3>& fan);
   bool try_glue2(U fa, U fb, U v, U r);
   struct GlueCand {
     double angle;
@@ -58,7 +62,12 @@ class Weaver {
   /// @param[in] front_edges glue_candidates(360) of the current front when the caller has them (the blind-chord
   /// candidates are those below blind_chord_max_angle_deg, in the same order), else null.
   bool blind_chord_pass(const std::vector<GlueCand>* front_edges = nullptr);
-  std::vector<GlueCand> glue_candidates(double max_angle) const;
+  std::vector<GlueCand> glue_candidates(double max_angle);
+  void face_glue_candidates(U fb, double max_angle, std::vector<GlueCand>& out) const;
+  std::vector<GlueCand> gc_sorted_;  ///< glue_candidates(360) of the committed front at gc_stamp_
+  std::uint64_t gc_stamp_ = 0;
+  bool gc_valid_ = false;
+  std::vector<char> gc_changed_;
   bool glue_and_advance(const GlueCand& c, std::size_t lookahead);
   void undo_to(std::size_t moves0, std::size_t rejected0);
   bool closure_search(int depth);
@@ -126,6 +135,50 @@ class Weaver {
   std::vector<std::uint64_t> no_fan_;  ///< reseed(): nodes seen without a 3-fan (valid while Front::fan_changed is clear)
   bool out_of_time_ = false;      ///< WeaveOptions::max_seconds ran out: no more moves
   std::size_t closure_budget_hits_ = 0;
+  // --- the cache of blind-chord lookaheads (WeaveOptions::cache_lookaheads; the argument is at blind_chord_pass)
+  /// A crossing tried and rejected while reads are tracked: its node and its range of reads_.
+  struct Tried {
+    U node;
+    std::uint32_t begin, end;
+  };
+  /// A lookahead that was not kept, from the stall state of time `stamp`.
+  struct Lookahead {
+    std::uint64_t stamp = 0;
+    std::size_t sheet_unions = 0, lookahead = 0, moves = 0, knives = 0;
+    U v = 0, r = 0;
+    bool flat4 = false;
+    std::vector<U> depends;          ///< nodes read or changed by what it kept and by the crossings that depended on it
+    std::vector<U> writes;           ///< nodes it changed
+    std::vector<U> dependent_tries;  ///< nodes of crossings it kept, or rejected that read what it changed (sorted)
+    U scan_max = 0;                  ///< the highest node its reseeds reached (kNone: one found none, so all)
+    std::vector<std::int32_t> front_delta;  ///< front faces after each move, minus the front before it
+  };
+  bool lookahead_cache_on_ = false;
+  bool track_reads_ = false;  ///< record what crossings read (reads_, tried_)
+  mutable std::vector<U> reads_;
+  std::vector<Tried> tried_;
+  std::vector<U> kept_tries_;  ///< while tracking: nodes of the crossings kept
+  U scan_max_ = 0;             ///< while tracking: the highest node reseed reached (kNone: all)
+  std::vector<std::int32_t>* front_trace_ = nullptr;  ///< finish_move(): front faces after each move
+  std::unordered_map<std::uint64_t, Lookahead> lookaheads_;
+  bool stall_valid_ = false;  ///< stall_reads_/stall_tried_ are the rejected crossings of this stall state
+  std::size_t stall_nodes_ = 0;  ///< nodes of the stall state (blind_chord_pass)
+  std::vector<U> stall_reads_;
+  std::vector<Tried> stall_tried_;
+  std::vector<U> mark_;  ///< per node: the epoch that last marked it
+  U mark_epoch_ = 0;
+  std::size_t lookahead_hits_ = 0, lookahead_disagreements_ = 0;
+  void read(U v) const {
+    if (track_reads_) reads_.push_back(v);
+  }
+  template <std::size_t N>
+  void read(const std::array<U, N>& nodes) const {
+    if (track_reads_) reads_.insert(reads_.end(), nodes.begin(), nodes.end());
+  }
+  U new_mark_epoch();
+  [[nodiscard]] bool lookahead_still_holds(const Lookahead& e, const GlueCand& c, std::size_t lookahead, bool flat4);
+  void remember_lookahead(const GlueCand& c, std::size_t lookahead, bool flat4, std::size_t moves, std::size_t knives,
+                          std::vector<std::int32_t>&& front_delta);
   /// Whether the time budget has run out (reads the clock; sets out_of_time_), and the progress line when due.
   bool check_clock();
 };

@@ -80,6 +80,17 @@ struct WeaveOptions {
   /// finished before the next). Off: depth first, newest candidate first, so fronts run ahead and meet one
   /// layer out of step; the removed-hex seams then repair what layer order avoids (a test of that construct).
   bool layer_order = true;
+  /// Remember the blind-chord lookaheads that were not kept, with what they read and changed, and skip them in the
+  /// next passes while none of that has changed (the same outcome: the same moves in the same order, rolled back
+  /// again). A stalled front tries the same edges pass after pass; a pass keeps one hex far down its list and
+  /// changes the front only near it. Only at the top level (not in the closure search), not with form_knives or
+  /// check_invariants.
+  bool cache_lookaheads = true;
+  /// With cache_lookaheads: run every lookahead the cache would skip anyway and count the ones that were kept or
+  /// made a different number of moves, and make every list of front edges from scratch too and count the ones that
+  /// differ from the list kept up to date (WeaveStats::lookahead_cache_disagreements); the weave is the one without
+  /// the cache. For tests.
+  bool verify_lookahead_cache = false;
   /// Full validity check of the partial weave after every move (expensive, O(n) per move).
   bool check_invariants = false;
   /// Build WeaveResult::stc (the final STC) for inspection, diagrams and dumps. (After a constructive closure it
@@ -110,6 +121,8 @@ struct WeaveStats {
   std::size_t geometric_sheet_merges = 0;    ///< seams made by the geometric criteria (co-planar boundary faces, folded fronts)
   std::size_t rejected_moves = 0;            ///< moves rolled back (invalid connectivity detected)
   std::size_t knives_prevented = 0;          ///< moves rejected because they would have formed a knife
+  std::size_t cached_lookaheads = 0;         ///< blind-chord lookaheads skipped because the cache knew their outcome
+  std::size_t lookahead_cache_disagreements = 0;  ///< verify_lookahead_cache: skipped lookaheads that came out otherwise
   std::size_t closure_searches = 0;          ///< stalls closed by the closure search
   std::size_t rule1_relaxed_seeds = 0;       ///< crossings made with Rule 1 relaxed (stall fallback)
   std::size_t closed_cavities = 0;           ///< cavities filled by the constructive closure
