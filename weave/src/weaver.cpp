@@ -55,8 +55,9 @@ Weaver::Weaver(const QuadMesh& surface, const WeaveOptions& opts) : surface_(sur
   }
   F.front_faces = surface.num_quads();
   first_front_at_.push_back(static_cast<U>(F.front_faces));
+  // versions are kept from the first stall on (run()): nothing before it reads them, so a weave that never stalls
+  // (every mapped block) pays nothing for them
   lookahead_cache_on_ = opts.cache_lookaheads && !opts.form_knives && !opts.check_invariants;
-  F.track_versions = lookahead_cache_on_;
   max_trial_moves_ = opts.max_trial_moves;
   if (max_trial_moves_ == 0)
     max_trial_moves_ = std::max<std::size_t>(
@@ -768,6 +769,7 @@ void Weaver::run() {
     // read is kept for the blind-chord pass below
     stall_valid_ = false;
     if (lookahead_cache_on_) {
+      F.track_versions = true;
       reads_.clear();
       tried_.clear();
       track_reads_ = true;

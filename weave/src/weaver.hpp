@@ -163,6 +163,8 @@ class Weaver {
   std::unordered_map<std::uint64_t, Lookahead> lookaheads_;
   bool stall_valid_ = false;  ///< stall_reads_/stall_tried_ are the rejected crossings of this stall state
   std::size_t stall_nodes_ = 0;  ///< nodes of the stall state (blind_chord_pass)
+  std::vector<std::uint32_t> stall_by_node_start_, stall_by_node_;  ///< index_stall_reads(): node -> stall_tried_
+  void index_stall_reads();
   std::vector<U> stall_reads_;
   std::vector<Tried> stall_tried_;
   std::vector<U> mark_;  ///< per node: the epoch that last marked it

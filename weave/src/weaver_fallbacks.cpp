@@ -145,6 +145,7 @@ bool Weaver::blind_chord_pass(const std::vector<GlueCand>* front_edges) {
   // argument by running every skipped lookahead (tests).
   const bool cache = lookahead_cache_on_ && stall_valid_;
   stall_nodes_ = F.nodes.size();
+  if (cache) index_stall_reads();
   for (const GlueCand& c : cands) {
     if (front_edges && c.angle > opts_.blind_chord_max_angle_deg - 1e-6) continue;
     if (out_of_trials()) return false;
@@ -231,17 +232,39 @@ bool Weaver::lookahead_still_holds(const Lookahead& e, const GlueCand& c, std::s
     if (F.version_of(x) > e.stamp) return false;
   const U ep = new_mark_epoch();
   for (U x : e.writes) mark_[x] = ep;
-  for (const Tried& t : stall_tried_) {
-    if (e.scan_max != kNone && t.node > e.scan_max) continue;  // the replay's reseeds stop before it
-    if (t.node < mark_.size() && mark_[t.node] == ep) continue;  // changed by L: tried in the replay as in L
-    bool reads_w = false;
-    for (std::uint32_t i = t.begin; i < t.end && !reads_w; ++i) {
-      const U x = stall_reads_[i];
-      reads_w = x < mark_.size() && mark_[x] == ep;
+  // the stall state's rejected crossings that read a node L changed (stall_by_node_: per node, the crossings whose
+  // reads include it)
+  for (U x : e.writes) {
+    if (x + 1 >= stall_by_node_start_.size()) continue;
+    for (std::uint32_t k = stall_by_node_start_[x]; k < stall_by_node_start_[x + 1]; ++k) {
+      const U y = stall_tried_[stall_by_node_[k]].node;
+      if (e.scan_max != kNone && y > e.scan_max) continue;  // the replay's reseeds stop before it
+      if (y < mark_.size() && mark_[y] == ep) continue;      // changed by L: tried in the replay as in L
+      if (!std::binary_search(e.dependent_tries.begin(), e.dependent_tries.end(), y)) return false;
     }
-    if (reads_w && !std::binary_search(e.dependent_tries.begin(), e.dependent_tries.end(), t.node)) return false;
   }
   return true;
+}
+
+void Weaver::index_stall_reads() {
+  // per node, the rejected crossings of the stall state whose reads include it (each crossing once per node)
+  const std::size_t n = front_.nodes.size();
+  stall_by_node_start_.assign(n + 2, 0);
+  std::vector<std::pair<U, std::uint32_t>> pairs;
+  for (std::uint32_t t = 0; t < stall_tried_.size(); ++t) {
+    const U ep_t = new_mark_epoch();
+    for (std::uint32_t i = stall_tried_[t].begin; i < stall_tried_[t].end; ++i) {
+      const U x = stall_reads_[i];
+      if (x >= n || mark_[x] == ep_t) continue;
+      mark_[x] = ep_t;
+      pairs.push_back({x, t});
+    }
+  }
+  for (const auto& [x, t] : pairs) ++stall_by_node_start_[x + 1];
+  for (std::size_t i = 1; i < stall_by_node_start_.size(); ++i) stall_by_node_start_[i] += stall_by_node_start_[i - 1];
+  stall_by_node_.assign(pairs.size(), 0);
+  std::vector<std::uint32_t> fill(stall_by_node_start_.begin(), stall_by_node_start_.end() - 1);
+  for (const auto& [x, t] : pairs) stall_by_node_[fill[x]++] = t;
 }
 
 void Weaver::remember_lookahead(const GlueCand& c, std::size_t lookahead, bool flat4, std::size_t moves,
