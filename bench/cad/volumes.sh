@@ -13,6 +13,7 @@
 # usage: bench/cad/volumes.sh [hexloom] [factor (5)] [out dir (build/cad_corpus)] [tools dir (../shared/tools)]
 #        PARTS="gmsh_fillet3 jou_flange" bench/cad/volumes.sh ...   (only these parts)
 #        TIMEOUT=300 (seconds per part)
+#        EXTRA="set auto size arc intervals 4" (a journal line after the import), TAG=arc4 (its run directory's suffix)
 set -uo pipefail
 cd "$(dirname "$0")/../.."
 exe=$(realpath "${1:-build/release/apps/hexloom}")
@@ -21,7 +22,7 @@ out=$(realpath -m "${3:-build/cad_corpus}")
 tools=$(realpath -m "${4:-../shared/tools}")
 timeout_s=${TIMEOUT:-300}
 parts="$out/parts"
-run="$out/vol_f$factor"
+run="$out/vol_f$factor${TAG:+_$TAG}"
 mkdir -p "$run"
 [ -d "$parts" ] || { echo "volumes: $parts absent: run bench/cad/corpus.sh first" >&2; exit 2; }
 
@@ -39,6 +40,7 @@ for f in "$parts"/*.step "$parts"/*.stp "$parts"/*.brep; do
   exo="$run/$name.e"
   {
     echo "import $kind \"$f\" heal"
+    [ -n "${EXTRA:-}" ] && echo "$EXTRA"
     echo "volume all size auto factor $factor"
     echo "volume all scheme auto"
     echo "list volume all"
