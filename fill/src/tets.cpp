@@ -14,6 +14,7 @@
 #include <mutex>
 #include <optional>
 #include <set>
+#include <string>
 #include <algorithm>
 
 #include "hexloom/core/error.hpp"
@@ -26,28 +27,64 @@ namespace hexloom::fill {
 namespace {
 
 /// Discards what Netgen prints on stdout while alive.
-class QuietStdout {
+/// Netgen writes its progress to stdout and some diagnostics to stderr (its 3-D optimiser's "BFGS update error2",
+/// harmless): while it runs, stdout goes to /dev/null and stderr to a temporary file, whose text `captured()` returns
+/// (for the error message when Netgen fails; dropped otherwise). HEXLOOM_NETGEN_VERBOSE keeps both.
+class QuietNetgen {
  public:
-  QuietStdout() {
-    if (std::getenv("HEXLOOM_NETGEN_VERBOSE")) return;  // Netgen's own progress, for debugging
+  QuietNetgen() {
+    if (std::getenv("HEXLOOM_NETGEN_VERBOSE")) return;
     std::fflush(stdout);
-    saved_ = ::dup(1);
+    std::fflush(stderr);
+    saved_out_ = ::dup(1);
     const int null = ::open("/dev/null", O_WRONLY);
-    if (saved_ >= 0 && null >= 0) ::dup2(null, 1);
+    if (saved_out_ >= 0 && null >= 0) ::dup2(null, 1);
     if (null >= 0) ::close(null);
+    err_ = std::tmpfile();
+    saved_err_ = err_ ? ::dup(2) : -1;
+    if (saved_err_ >= 0) ::dup2(::fileno(err_), 2);
   }
-  ~QuietStdout() {
-    std::fflush(stdout);
-    if (saved_ >= 0) {
-      ::dup2(saved_, 1);
-      ::close(saved_);
-    }
+  ~QuietNetgen() { restore(); }
+  QuietNetgen(const QuietNetgen&) = delete;
+  QuietNetgen& operator=(const QuietNetgen&) = delete;
+
+  /// Puts stdout and stderr back; the text Netgen wrote to stderr (trimmed, at most 300 characters).
+  std::string captured() {
+    restore();
+    return text_;
   }
-  QuietStdout(const QuietStdout&) = delete;
-  QuietStdout& operator=(const QuietStdout&) = delete;
 
  private:
-  int saved_ = -1;
+  void restore() {
+    std::fflush(stdout);
+    std::fflush(stderr);
+    if (saved_out_ >= 0) {
+      ::dup2(saved_out_, 1);
+      ::close(saved_out_);
+      saved_out_ = -1;
+    }
+    if (saved_err_ >= 0) {
+      ::dup2(saved_err_, 2);
+      ::close(saved_err_);
+      saved_err_ = -1;
+    }
+    if (err_) {
+      std::rewind(err_);
+      char buf[512];
+      std::size_t n = 0;
+      while ((n = std::fread(buf, 1, sizeof buf, err_)) > 0 && text_.size() < 4096) text_.append(buf, n);
+      std::fclose(err_);
+      err_ = nullptr;
+      for (char& c : text_)
+        if (c == '\n' || c == '\r' || c == '\t') c = ' ';
+      const auto b = text_.find_first_not_of(' '), e = text_.find_last_not_of(' ');
+      text_ = b == std::string::npos ? std::string() : text_.substr(b, e - b + 1);
+      if (text_.size() > 300) text_ = text_.substr(0, 300) + "...";
+    }
+  }
+  int saved_out_ = -1, saved_err_ = -1;
+  std::FILE* err_ = nullptr;
+  std::string text_;
 };
 
 std::mutex& netgen_mutex() {
@@ -168,7 +205,7 @@ TetMesh tetrahedralize(const TriSurface& s, const TetOptions& opts) {
   TetMesh out;
   std::string failure;
   {
-    QuietStdout quiet;
+    QuietNetgen quiet;
     nglib::Ng_Init();
     nglib::Ng_Mesh* m = nglib::Ng_NewMesh();
     for (const Vec3& p : s.points) {
@@ -217,6 +254,8 @@ TetMesh tetrahedralize(const TriSurface& s, const TetOptions& opts) {
     }
     nglib::Ng_DeleteMesh(m);
     nglib::Ng_Exit();
+    if (const std::string said = quiet.captured(); !failure.empty() && !said.empty())
+      failure += "; Netgen said: " + said;
   }
   if (!failure.empty()) throw MeshError("tet mesh: the mesher refused the surface (" + failure + ")");
   if (out.tets.empty()) throw MeshError("tet mesh: the mesher made no tetrahedra");
