@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <limits>
 
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
@@ -144,7 +145,7 @@ void register_core_commands(std::vector<CommandDef>& t) {
                  }
                  if (a.accept("fill")) {
                    if (a.accept("quality")) {
-                     double q = 0;
+                     double q = -std::numeric_limits<double>::infinity();  // off: no fill is below it
                      if (!a.accept("off")) {
                        q = a.number("scaled Jacobian");
                        if (!(q >= 0 && q <= 1))

@@ -34,7 +34,7 @@ const Shape kShapes[] = {
      4.5 * 2 / 3, "(weave stalled, fill: tet dicing)", 0.2},  // 0.232
     // the apex is a node of 3 quads (surfmesh's apex patch; with 2, a doublet, the fill gave 0.057 at 0.3, 0.288 at 0.4)
     {"cone", "frustum height 3 radius 1.5 top 0\nvolume 1 size 0.4\nvolume 1 scheme weave\n", kPi * 2.25 * 3 / 3,
-     "(weave stalled, fill: tet dicing)", 0.2},  // 0.243
+     "(weave stalled, fill: tet dicing)", 0.23},  // 0.243 (0.288 with the doublet apex, the one size where it did well)
     {"cone_at_0_3", "frustum height 3 radius 1.5 top 0\nvolume 1 size 0.3\nvolume 1 scheme weave\n", kPi * 2.25 * 3 / 3,
      "(weave stalled, fill: tet dicing)", 0.2},  // 0.255
     // from the surfaces at twice the size 0.182; from those at the size asked for 0.350 (kept: FillCliRetry)
@@ -92,8 +92,9 @@ TEST(FillCliRetry, AKeywayShaftFromStepIsFilledAgainWithFinerTets) {
   const auto r = hexloom::test::run_command(std::string(HEXLOOM_EXE) + " " + jou.string());
   ASSERT_EQ(r.rc, 0) << r.out;
   EXPECT_NE(r.out.find("(weave stalled, fill: tet dicing)"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("made again with finer tets inside (size factor 0.4), since the first fill's min scaled "
-                       "Jacobian was 0.1"), std::string::npos) << r.out;
+  // the factor kept (0.4 measured) may change with Netgen's tets; the minimum must reach the floor (below)
+  EXPECT_NE(r.out.find("made again with finer tets inside (size factor 0."), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("since the first fill's min scaled Jacobian was 0.1"), std::string::npos) << r.out;
   const double volume = 6 * kPi - 3 * (0.2 * std::sqrt(0.96) + std::asin(0.2) - 0.2);
   hexloom::test::ExodusExpect want;
   want.min_sj = 0.2;

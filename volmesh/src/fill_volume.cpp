@@ -26,22 +26,42 @@ struct Attempt {
   std::vector<std::uint32_t> perm;    ///< fill node -> node of `out.hexes`
   std::map<std::pair<std::uint32_t, std::uint32_t>, NodeId> mid_of;  ///< local (old) edge -> its new midpoint node
   std::size_t n0 = 0, n1 = 0;         ///< old nodes [0, n0), new boundary nodes [n0, n1)
+  /// the diagonal each quad was split along (model node ids), for SharedDicing::diagonal when committed
+  std::vector<std::pair<std::array<std::uint32_t, 4>, std::pair<std::uint32_t, std::uint32_t>>> diagonals;
 };
 
-/// A new boundary node's entry in `shared`: its edge's midpoint or its triangle's centroid (invalid until made).
-NodeId& shared_slot(SharedDicing& shared, const std::vector<NodeId>& l2g, const fill::BoundaryNode& b) {
+/// A new boundary node's key in `shared`: its edge's model nodes (an edge midpoint) or its triangle's (a centroid).
+std::pair<std::pair<std::uint32_t, std::uint32_t>, std::array<std::uint32_t, 3>> shared_key(
+    const std::vector<NodeId>& l2g, const fill::BoundaryNode& b) {
   if (b.a.valid()) {
     const std::uint32_t ga = l2g[b.a.idx()].v, gb = l2g[b.b.idx()].v;
-    return shared.edge_mid[{std::min(ga, gb), std::max(ga, gb)}];
+    return {{std::min(ga, gb), std::max(ga, gb)}, {}};
   }
   std::array<std::uint32_t, 3> k{l2g[b.tri[0].idx()].v, l2g[b.tri[1].idx()].v, l2g[b.tri[2].idx()].v};
   std::sort(k.begin(), k.end());
-  return shared.centroid[k];
+  return {{}, k};
+}
+
+/// The node a neighbour's fill made for this boundary node (invalid: none yet); `shared` is not changed.
+NodeId shared_node(const SharedDicing& shared, const std::vector<NodeId>& l2g, const fill::BoundaryNode& b) {
+  const auto [edge, tri] = shared_key(l2g, b);
+  if (b.a.valid()) {
+    const auto it = shared.edge_mid.find(edge);
+    return it == shared.edge_mid.end() ? NodeId{} : it->second;
+  }
+  const auto it = shared.centroid.find(tri);
+  return it == shared.centroid.end() ? NodeId{} : it->second;
+}
+
+/// The same entry, to set (created invalid when absent).
+NodeId& shared_slot(SharedDicing& shared, const std::vector<NodeId>& l2g, const fill::BoundaryNode& b) {
+  const auto [edge, tri] = shared_key(l2g, b);
+  return b.a.valid() ? shared.edge_mid[edge] : shared.centroid[tri];
 }
 
 /// One fill of the volume's surface, placed, but not yet in the model mesh (commit_fill puts it there).
 Attempt fill_attempt(const geom::Model& model, const ModelMesh& mesh, int v, const QuadMesh& qm,
-                     const std::vector<NodeId>& l2g, const fill::FillOptions& opts, SharedDicing* shared) {
+                     const std::vector<NodeId>& l2g, const fill::FillOptions& opts, const SharedDicing* shared) {
   fill::FillOptions fo = opts;
   fo.smooth = false;  // after the projection below
   auto quad_key = [&](const Quad& n) {
@@ -61,14 +81,14 @@ Attempt fill_attempt(const geom::Model& model, const ModelMesh& mesh, int v, con
     }
   }
   fill::FillResult f = fill::fill_by_tet_dicing(qm, fo);
+  Attempt at;
   if (shared)
     for (std::size_t i = 0; i < qm.num_quads(); ++i) {
       const Quad& n = qm.quad(QuadId{i});
       const int s = f.split02[i] ? 0 : 1;
       const std::uint32_t a = l2g[n[s].idx()].v, b = l2g[n[s + 2].idx()].v;
-      shared->diagonal.emplace(quad_key(n), std::make_pair(std::min(a, b), std::max(a, b)));
+      at.diagonals.emplace_back(quad_key(n), std::make_pair(std::min(a, b), std::max(a, b)));
     }
-  Attempt at;
   VolumeFill& out = at.out;
   out.report = f.report;
   out.old_quads = qm.num_quads();
@@ -121,7 +141,7 @@ Attempt fill_attempt(const geom::Model& model, const ModelMesh& mesh, int v, con
   std::vector<NodeId>& reused = at.reused;
   reused.assign(n1 - n0, NodeId{});
   if (shared) {
-    for (const fill::BoundaryNode& b : f.boundary_nodes) reused[P(b.node).idx() - n0] = shared_slot(*shared, l2g, b);
+    for (const fill::BoundaryNode& b : f.boundary_nodes) reused[P(b.node).idx() - n0] = shared_node(*shared, l2g, b);
     for (std::size_t n = n0; n < n1; ++n)
       if (reused[n - n0].valid()) qb.set_position(NodeId{n}, mesh.position(reused[n - n0]));
   }
@@ -179,6 +199,8 @@ VolumeFill commit_fill(Attempt&& at, const geom::Model& model, ModelMesh& mesh, 
   const std::vector<NodeId>& reused = at.reused;
   auto P = [&](NodeId n) { return NodeId{at.perm[n.idx()]}; };
   const auto& mid_of = at.mid_of;
+  if (shared)
+    for (const auto& [quad, diagonal] : at.diagonals) shared->diagonal.emplace(quad, diagonal);
 
   // the model mesh: new boundary nodes, then the volume's curve and surface meshes refined
   for (std::size_t n = n0; n < n1; ++n)
@@ -231,12 +253,12 @@ VolumeFill fill_whole_volume(const geom::Model& model, ModelMesh& mesh, int v, Q
   for (double factor : opts.retry_size_factors) {
     if (best.out.report.min_scaled_jacobian >= opts.retry_below || best.out.report.tets > opts.retry_max_tets) break;
     fill::FillOptions finer = opts;
-    finer.tets.size_factor = factor;
+    finer.tets.size_factor = factor * opts.tets.size_factor;
     Attempt a = fill_attempt(model, mesh, v, qm, l2g, finer, shared);
     ++best.out.report.retries;
     a.out.report.retries = best.out.report.retries;
     if (a.out.report.min_scaled_jacobian > best.out.report.min_scaled_jacobian) {
-      a.out.report.tet_size_factor = factor;
+      a.out.report.tet_size_factor = finer.tets.size_factor;
       best = std::move(a);
     }
   }

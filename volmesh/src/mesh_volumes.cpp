@@ -44,8 +44,9 @@ namespace {
 using surfmesh::Scheme;
 
 /// Fills up to this size are compared with a fill from the surfaces at the size asked for when their minimum is poor
-/// (fill_volume); the comparison copies the model mesh.
+/// (fill_volume); the comparison copies the model mesh, so not in a model mesh of more nodes than the second bound.
 constexpr std::size_t kMaxHexesToCompareFills = 200000;
+constexpr std::size_t kMaxNodesToCompareFills = 2000000;
 
 /// One volume being meshed: what the call was given, and where its result goes.
 struct VolumeRun {
@@ -579,7 +580,9 @@ HexMesh fill_volume(VolumeRun& r, QuadMesh& qm, std::vector<NodeId>& l2g, const 
   if (group.size() > 1) members = prepare_fill_group(r, group);
   VolumeFill vf;
   // after the fill from the surfaces at twice the size went wrong (`what`): the surfaces at the size asked for
+  bool refilled = false;  // the fill is from the surfaces at the size asked for
   auto refill_at_asked_size = [&](const std::string& what) {
+    refilled = true;
     r.info("mesh", "volume {}: {}; filling from surfaces at the size asked for instead", v, what);
     remesh_surfaces(nullptr);
     vf = fill_whole_volume(r.model, r.mesh, v, qm, l2g, r.opts.fill.options, nullptr);
@@ -597,8 +600,8 @@ HexMesh fill_volume(VolumeRun& r, QuadMesh& qm, std::vector<NodeId>& l2g, const 
       refill_at_asked_size(fmt::format("{} filled hex{} inverted from the surfaces at twice the size (min scaled "
                                        "Jacobian {:.3f})", inv.inverted, inv.inverted == 1 ? " is" : "es are",
                                        inv.min_sj));
-    } else if (doubled_size && vf.report.min_scaled_jacobian < r.opts.fill.options.retry_below &&
-               vf.hexes.num_hexes() <= kMaxHexesToCompareFills) {
+    } else if (doubled_size && !refilled && vf.report.min_scaled_jacobian < r.opts.fill.options.retry_below &&
+               vf.hexes.num_hexes() <= kMaxHexesToCompareFills && r.mesh.num_nodes() <= kMaxNodesToCompareFills) {
       // surfaces at twice the size can be too coarse for good tets (a cylinder r2 at size 1: 14 quads per cap). The
       // surfaces at the size asked for give hexes at half that size (every edge halved); kept only if their minimum
       // is higher, else the model mesh goes back to the first fill.
@@ -608,6 +611,13 @@ HexMesh fill_volume(VolumeRun& r, QuadMesh& qm, std::vector<NodeId>& l2g, const 
       std::vector<NodeId> saved_l2g = l2g;
       VolumeFill saved = std::move(vf);
       const std::set<int> saved_meshed_here = r.meshed_here;
+      auto restore = [&] {
+        r.mesh = std::move(saved_mesh);
+        qm = std::move(saved_qm);
+        l2g = std::move(saved_l2g);
+        vf = std::move(saved);
+        r.meshed_here = saved_meshed_here;
+      };
       bool better = false;
       try {
         refill_at_asked_size(fmt::format("the fill from the surfaces at twice the size reaches min scaled Jacobian "
@@ -615,6 +625,9 @@ HexMesh fill_volume(VolumeRun& r, QuadMesh& qm, std::vector<NodeId>& l2g, const 
         better = vf.report.min_scaled_jacobian > first && primal::count_inverted(vf.hexes).inverted == 0;
       } catch (const MeshError& e) {
         r.info("mesh", "volume {}: the fill from the surfaces at the size asked for failed ({})", v, e.what());
+      } catch (...) {
+        restore();  // the first fill stands, whatever went wrong with the second
+        throw;
       }
       if (better) {
         r.info("mesh", "volume {}: kept the fill from the surfaces at the size asked for (min scaled Jacobian {:.3f} "
@@ -622,11 +635,7 @@ HexMesh fill_volume(VolumeRun& r, QuadMesh& qm, std::vector<NodeId>& l2g, const 
       } else {
         r.info("mesh", "volume {}: kept the fill from the surfaces at twice the size (min scaled Jacobian {:.3f})", v,
                first);
-        r.mesh = std::move(saved_mesh);
-        qm = std::move(saved_qm);
-        l2g = std::move(saved_l2g);
-        vf = std::move(saved);
-        r.meshed_here = saved_meshed_here;
+        restore();
       }
     }
   } catch (const MeshError& e) {

@@ -31,12 +31,13 @@ struct FillOptions {
   /// (split_on_02). Two volumes that share a surface split its quads alike, so that their diced boundaries conform.
   std::vector<signed char> split;
   /// A fill of a model volume (volmesh::fill_whole_volume) whose minimum scaled Jacobian is below `retry_below` is
-  /// made again with finer tets inside (TetOptions::size_factor set to each of `retry_size_factors` in turn, while the
+  /// made again with finer tets inside (TetOptions::size_factor times each of `retry_size_factors` in turn, while the
   /// minimum stays below), keeping the fill with the highest minimum; not when the first fill has more than
   /// `retry_max_tets` tets. Measured (docs/fill.md): a shaft with a keyway, whose worst hexes are corners of coarse
-  /// tets at the keyway's concave edges, 0.156 -> 0.3 with twice the hexes; most small shapes' tets do not change
-  /// (Netgen keeps their interior at the surface's size). volmesh also compares, below this floor, a fill from
-  /// surfaces meshed at twice the size with one from the surfaces at the size asked for (`set fill quality`).
+  /// tets at the keyway's concave edges, 0.156 -> 0.219 through the CLI (2,720 -> 6,528 hexes); most small shapes'
+  /// tets do not change (Netgen keeps their interior at the surface's size). volmesh also compares, below this floor,
+  /// a fill from surfaces meshed at twice the size with one from the surfaces at the size asked for (`set fill
+  /// quality <sj>|off`; off is minus infinity: no fill is below it).
   double retry_below = 0.2;
   std::vector<double> retry_size_factors{0.6, 0.4};
   std::size_t retry_max_tets = 100000;

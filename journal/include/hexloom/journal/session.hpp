@@ -56,7 +56,7 @@ class Session {
   bool echo = false;  ///< print each command before running it
   bool fill_after_stall = true;    ///< `set fill on|off`: the guaranteed fill where the weave stalls (volmesh::FillPolicy)
   bool fill_keep_size = true;      ///< `set fill keep size on|off` (volmesh::FillPolicy::keep_size)
-  double fill_quality = 0.2;       ///< `set fill quality <sj>|off` (fill::FillOptions::retry_below; off: 0)
+  double fill_quality = 0.2;       ///< `set fill quality <sj>|off` (fill::FillOptions::retry_below; off: -infinity)
   bool keep_invalid_mesh = false;  ///< `set keep invalid mesh on`: keep volume meshes with inverted hexes
   bool composite_auto = true;      ///< `set composite auto on|off`: the automatic composite pass before surface meshing
   double composite_fraction = 0.25;  ///< `set composite fraction f`: what is small, relative to the local size
