@@ -214,6 +214,16 @@ TEST(HexSearchLinksFaces, ClosesTheKnownCellsAndRefusesThreeSharedNodes) {
   EXPECT_EQ(check_mesh_of(g, slab_cell_surface(), Rule::manifold_links), "");
   const std::string why = check_mesh_of(g, slab_cell_surface(), Rule::links_faces);
   EXPECT_NE(why.find("share 3 nodes"), std::string::npos) << why;
+  // the links_faces mesh of S (50 hexes, bench/hexsearch/data/links_faces_slab.hexes) is a polyhedral complex;
+  // the links_faces apex cell mesh (48 hexes) is not (two of its hexes share two nodes that are no edge of both)
+  const auto lf = read_hexes(std::string(HEXLOOM_SOURCE_DIR) + "/bench/hexsearch/data/links_faces_slab.hexes");
+  ASSERT_EQ(lf.size(), 50u);
+  EXPECT_EQ(check_mesh_of(lf, slab_cell_surface(), Rule::complex), "");
+  EXPECT_EQ(check_mesh_of(lf, slab_cell_surface(), Rule::links_faces), "");
+  const auto apex = read_hexes(std::string(HEXLOOM_SOURCE_DIR) + "/bench/hexsearch/data/links_faces_apex.hexes");
+  ASSERT_EQ(apex.size(), 48u);
+  EXPECT_EQ(check_mesh_of(apex, apex_cell_surface(), Rule::links_faces), "");
+  EXPECT_NE(check_mesh_of(apex, apex_cell_surface(), Rule::complex).find("not an edge of both"), std::string::npos);
   // a links_faces search refuses a complex table
   SearchOptions o;
   o.rule = Rule::links_faces;
