@@ -86,7 +86,9 @@ for f in "$parts"/*.step "$parts"/*.stp "$parts"/*.brep; do
   t=$(echo "$(date +%s.%N) - $start" | bc)
   log="$run/$name.log"
   # "surface 3: pave (advancing front), 95 quads, min scaled jacobian 0.622, mean 0.912, 12 irregular nodes, 0.002 s"
-  stats=$(sed -nE 's/^surface ([0-9]+): ([a-z]+)( \([^)]*\))?, ([0-9]+) quads, min scaled jacobian ([-0-9.]+), mean ([-0-9.]+), [0-9]+ irregular nodes, ([0-9.]+) s$/\1 \2 \4 \5 \7/p' "$log")
+  stats=$(sed -nE 's/^surface ([0-9]+): ([a-z]+)( \([^)]*\))?, ([0-9]+) quads, min scaled jacobian ([-0-9.]+), mean ([-0-9.]+), [0-9]+ irregular nodes, ([0-9.]+) s$/\1 \2 \4 \5 \7/p' "$log" |
+    awk '!($1 in last) {order[++n] = $1} {last[$1] = $0} END {for (i = 1; i <= n; ++i) print last[order[i]]}')
+  # (a face meshed again, e.g. after faces of its volume crossed in 3-D, counts once: its last summary line)
   meshed=$(grep -c . <<< "$stats"); [ -z "$stats" ] && meshed=0
   quads=$(awk '{q += $3} END {print q + 0}' <<< "$stats")
   slow=$(sort -k5 -g -r <<< "$stats" | awk 'NF {printf "s%s %s %.2f s", $1, $2, $5; exit}')
