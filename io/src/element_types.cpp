@@ -108,8 +108,7 @@ int side_node_count(const std::string& elem_type, int nodes_per_elem, int side) 
   if (starts(t, "WEDGE") && n == 6) return side <= 3 ? 4 : 3;
   if (starts(t, "PYRAMID") && n == 5) return side <= 4 ? 3 : 4;
   if (starts(t, "BAR") || starts(t, "BEAM") || starts(t, "TRUSS")) return 1;
-  if (t == "SPHERE") return 0;  // a point has no sides
-  return 0;
+  return 0;  // SPHERE: a point has no sides
 }
 
 }  // namespace hexloom::io

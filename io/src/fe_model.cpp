@@ -144,10 +144,7 @@ ExodusModel assemble_exodus(const ModelMesh& mesh, const geom::Model& model, con
   for (const BlockDef* b : chosen) {
     // hexes, faces and nodes given one by one (`block 1 add hex all in volume 1`, `block 3 node 7`) count as
     // volumes, surfaces and vertices
-    const int dim = !b->entities.empty() ? b->entities.front().dim
-                    : !b->hexes.empty()  ? 3
-                    : !b->faces.empty()  ? 2
-                                         : 0;
+    const int dim = std::max(0, b->held_dim());
     if ((!b->hexes.empty() && dim != 3) || (!b->faces.empty() && dim != 2) || (!b->nodes.empty() && dim != 0))
       throw ExodusError(fmt::format("block {} mixes {} and {}", b->id, plural_of(dim),
                                     !b->hexes.empty() ? "hexes" : !b->faces.empty() ? "faces" : "nodes"));

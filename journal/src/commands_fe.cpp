@@ -61,13 +61,8 @@ const char* dim_plural(int dim) {
 /// -1 when it holds nothing.
 template <class Def>
 int held_dim(const Def& d) {
-  if (!d.entities.empty()) return d.entities.front().dim;
-  if constexpr (std::is_same_v<Def, io::BlockDef>) {
-    if (!d.hexes.empty()) return 3;
-    if (!d.faces.empty()) return 2;
-    if (!d.nodes.empty()) return 0;
-  }
-  return -1;
+  if constexpr (std::is_same_v<Def, io::BlockDef>) return d.held_dim();
+  return d.entities.empty() ? -1 : d.entities.front().dim;
 }
 
 template <class Def>

@@ -375,11 +375,7 @@ std::vector<GeomRef> apply_members(Session& s, io::BlockDef& d, const Selection&
   for (const GeomRef& f : surfaces_of_tris(s, sel.tris, "block", d.id)) refs.push_back(f);
   if (!remove) {
     // one block holds one dimension
-    int dim = !d.entities.empty() ? d.entities.front().dim
-              : !d.hexes.empty()    ? 3
-              : !d.faces.empty()    ? 2
-              : !d.nodes.empty()    ? 0
-                                    : -1;
+    int dim = d.held_dim();
     auto check = [&](int got, const std::string& what) {
       if (dim >= 0 && got != dim)
         throw JournalError(fmt::format("block {}: one block holds one kind of entity (it has {}), not {}", d.id,

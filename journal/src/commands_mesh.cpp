@@ -434,7 +434,7 @@ void register_mesh_commands(std::vector<CommandDef>& t) {
                "Refused with an error: CUBIT's sweep option is not described in the reference notes hexloom follows, "
                "so what `on` and `off` change in the sweep's node placement is not known, and accepting it would "
                "silently mesh differently from CUBIT. Remove the line to mesh with hexloom's sweep (docs/sweep.md).",
-               [](Session&, Args& a, const EntityList* e) {
+               [](Session&, Args&, const EntityList* e) {
                  throw JournalError(fmt::format(
                      "{} {}redistribute nodes: not supported: what CUBIT's sweep does with nodes on or off is not in "
                      "hexloom's reference notes, so it cannot be reproduced; remove the line to sweep with hexloom's "
@@ -444,7 +444,6 @@ void register_mesh_commands(std::vector<CommandDef>& t) {
                        for (int i : e->ids) ids += fmt::format("{} ", i);
                        return ids;
                      }()));
-                 (void)a;
                }});
   t.push_back({{"<entities>", "size"}, "{curve|surface|volume|body} <ids> size {<s> | auto [factor <f>]}",
                "Target element size (soft on surfaces and volumes: their curves inherit it).", size_command});

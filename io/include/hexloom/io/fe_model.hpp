@@ -30,6 +30,13 @@ struct BlockDef {
   /// Nodes given one by one (`block 3 node 12 14`, `block 3 node in vertex 2`): one SPHERE (point) element each,
   /// written after the vertices' nodes, each node once. A block holds vertices and nodes or none of them.
   std::vector<NodeId> nodes;
+
+  /// The dimension of what the block holds: its entities', else 3 for hexes, 2 for faces, 0 for nodes given one by
+  /// one; -1 when it holds nothing yet.
+  [[nodiscard]] int held_dim() const {
+    if (!entities.empty()) return entities.front().dim;
+    return !hexes.empty() ? 3 : !faces.empty() ? 2 : !nodes.empty() ? 0 : -1;
+  }
 };
 
 struct SetDef {
