@@ -54,18 +54,6 @@ double point_triangle_distance(const P3& p, const P3& a, const P3& b, const P3& 
 
 }  // namespace
 
-double distance_to_surface(const std::vector<SQuad>& quads, const std::vector<P3>& pos, const P3& p) {
-  double d = 1e300;
-  for (const auto& q : quads) {
-    P3 c{0, 0, 0};
-    for (auto n : q) c = add(c, pos[n]);
-    c = scale(c, 0.25);
-    for (int k = 0; k < 4; ++k)
-      d = std::min(d, point_triangle_distance(p, pos[q[static_cast<std::size_t>(k)]], pos[q[static_cast<std::size_t>((k + 1) & 3)]], c));
-  }
-  return d;
-}
-
 double signed_distance(const std::vector<SQuad>& quads, const std::vector<P3>& pos, const P3& p) {
   double d = 1e300, w = 0;
   for (const auto& q : quads) {
@@ -209,11 +197,9 @@ double place_new_nodes(const SHex& hex, std::uint32_t first_fresh, const std::ve
     }
     return v;
   };
-  std::array<P3, 8> best = x;
-  double best_v = value(best);
   // deterministic pattern search over the new nodes' coordinates, from the guess and shrunken/grown copies
   const double factors[3] = {1.0, 0.6, 1.4};
-  std::array<P3, 8> overall = best;
+  std::array<P3, 8> overall = x;
   double overall_v = -3;
   for (double fct : factors) {
     std::array<P3, 8> y = x;
@@ -255,7 +241,6 @@ double place_new_nodes(const SHex& hex, std::uint32_t first_fresh, const std::ve
     if (v > overall_v) { overall_v = v; overall = y; }
     if (overall_v > 0.5) break;
   }
-  (void)best_v;
   for (int k : fresh) pos[hex[static_cast<std::size_t>(k)]] = overall[static_cast<std::size_t>(k)];
   return overall_v;
 }

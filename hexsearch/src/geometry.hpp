@@ -18,8 +18,6 @@ double min_corner_sj(const std::array<P3, 8>& x);
 /// surface with outward quads, 0 outside. Each quad is taken as four triangles about its centroid.
 double winding_number(const std::vector<SQuad>& quads, const std::vector<P3>& pos, const P3& p);
 
-/// The distance from p to the surface `quads` (each quad as four triangles about its centroid).
-double distance_to_surface(const std::vector<SQuad>& quads, const std::vector<P3>& pos, const P3& p);
 
 /// The distance from p to the surface, negative outside (winding number below 1/2).
 double signed_distance(const std::vector<SQuad>& quads, const std::vector<P3>& pos, const P3& p);

@@ -1,7 +1,6 @@
 // Best-first search of hex meshes of small closed quad surfaces (search.hpp).
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <iterator>
 #include <cmath>
 #include <map>
@@ -13,6 +12,10 @@
 #include <vector>
 
 #include "hexloom/hexsearch/search.hpp"
+
+#include <fmt/ranges.h>
+
+#include "hexloom/core/log.hpp"
 #include "geometry.hpp"
 #include "links.hpp"
 #include "surface_ops.hpp"
@@ -357,11 +360,7 @@ struct DepthFirst {
       std::vector<std::array<double, 3>> pos = parent_pos;
       pos.resize(child.next_node);
       const double m = detail::place_new_nodes(child.hex, parent_next, parent_quads, pos);
-      if (states[si].depth < opts.trace_depth) {
-        std::fprintf(stderr, "  hex");
-        for (auto n : child.hex) std::fprintf(stderr, " %u", n);
-        std::fprintf(stderr, ": %g\n", m);
-      }
+      if (states[si].depth < opts.trace_depth) log::info("hexsearch", "  hex {}: {:g}", fmt::join(child.hex, " "), m);
       if (!(m > opts.min_corner)) {
         ++res.rejected_by_geometry;
         return true;
@@ -384,11 +383,9 @@ struct DepthFirst {
     std::uint32_t pick = 0;
     for (std::uint32_t k = 1; k < parent_quads.size(); ++k)
       if (count[k] > 0 && (count[pick] == 0 || count[k] < count[pick])) pick = k;
-    if (states[si].depth < opts.trace_depth) {
-      std::fprintf(stderr, "depth %d: %zu moves; quad %u (%u %u %u %u) taken by %zu\n", states[si].depth, all.size(),
-                   pick, parent_quads[pick][0], parent_quads[pick][1], parent_quads[pick][2], parent_quads[pick][3],
-                   count[pick]);
-    }
+    if (states[si].depth < opts.trace_depth)
+      log::info("hexsearch", "depth {}: {} moves; quad {} ({}) taken by {}", states[si].depth, all.size(), pick,
+                fmt::join(parent_quads[pick], " "), count[pick]);
     std::vector<Move> best;
     for (std::size_t m = 0; m < all.size(); ++m)
       if (std::find(takes[m].begin(), takes[m].end(), pick) != takes[m].end()) best.push_back(std::move(all[m]));
@@ -405,11 +402,8 @@ struct DepthFirst {
       }
       std::string code = canonical_code(mv.child.quads);
       if (dead.count(code)) continue;
-      if (states[si].depth < opts.trace_depth) {
-        std::fprintf(stderr, "depth %d takes hex", states[si].depth);
-        for (auto n : mv.child.hex) std::fprintf(stderr, " %u", n);
-        std::fprintf(stderr, " (%g)\n", mv.min_sj);
-      }
+      if (states[si].depth < opts.trace_depth)
+        log::info("hexsearch", "depth {} takes hex {} ({:g})", states[si].depth, fmt::join(mv.child.hex, " "), mv.min_sj);
       const std::size_t mark = states.size();
       states.push_back(std::move(mv.child));
       run(static_cast<std::int32_t>(mark));
