@@ -74,7 +74,7 @@ std::optional<Vec3> triangles_cross(const ModelMesh& mesh, const std::array<Node
 }  // namespace
 
 std::vector<QuadCrossing> volume_surface_crossings(const geom::Model& model, const ModelMesh& mesh, int volume,
-                                                   std::size_t limit) {
+                                                   std::size_t limit, std::size_t* outside_grid) {
   struct QuadRef {
     int surface;
     std::size_t index;
@@ -106,54 +106,86 @@ std::vector<QuadCrossing> volume_surface_crossings(const geom::Model& model, con
     return (static_cast<std::uint64_t>(x & 0x1FFFFF) << 42) | (static_cast<std::uint64_t>(y & 0x1FFFFF) << 21) |
            static_cast<std::uint64_t>(z & 0x1FFFFF);
   };
+  // the four triangles of both diagonal splits of a quad
+  static constexpr std::array<std::array<int, 3>, 4> kTri{{{0, 1, 2}, {0, 2, 3}, {0, 1, 3}, {1, 2, 3}}};
+  // whether quads A and B cross (appended to `out`)
+  auto test_pair = [&](const QuadRef& A, const QuadRef& B) {
+    std::vector<NodeId> common;
+    for (NodeId x : A.n)
+      for (NodeId y : B.n)
+        if (x == y) common.push_back(x);
+    std::optional<Vec3> hit;
+    if (common.size() >= 3) {
+      // two quads sharing two edges: the node between them is in these two quads only, which fold onto each
+      // other about it (a coarse quad of a cylinder closing three nodes of a rim that lies in a plane face's
+      // plane, 27 degrees from the cylinder). Not at a geometric vertex where only two faces meet at a sharp
+      // angle: there no refinement changes it.
+      NodeId mid;
+      for (NodeId m : common) {
+        int edges = 0;  // edges of A from m to another common node (2 for the middle one)
+        for (int k = 0; k < 4; ++k)
+          if (A.n[k] == m)
+            for (NodeId o : {A.n[(k + 1) % 4], A.n[(k + 3) % 4]})
+              edges += std::find(common.begin(), common.end(), o) != common.end() ? 1 : 0;
+        if (edges == 2) mid = m;
+      }
+      if (!mid.valid() || mesh.node_owner(mid).dim == 0) return;
+      hit = mesh.position(mid);
+    }
+    for (int ta = 0; ta < 4 && !hit; ++ta)
+      for (int tb = 0; tb < 4 && !hit; ++tb) {
+        std::array<NodeId, 3> na{A.n[kTri[ta][0]], A.n[kTri[ta][1]], A.n[kTri[ta][2]]};
+        std::array<NodeId, 3> nb{B.n[kTri[tb][0]], B.n[kTri[tb][1]], B.n[kTri[tb][2]]};
+        hit = triangles_cross(mesh, na, nb);
+      }
+    if (!hit) return;
+    out.push_back({A.surface, B.surface, A.index, B.index, A.n, B.n, *hit});
+  };
+  auto overlap = [](const QuadRef& A, const QuadRef& B, Vec3& lo) {
+    lo = {std::max(A.lo.x, B.lo.x), std::max(A.lo.y, B.lo.y), std::max(A.lo.z, B.lo.z)};
+    const Vec3 hi{std::min(A.hi.x, B.hi.x), std::min(A.hi.y, B.hi.y), std::min(A.hi.z, B.hi.z)};
+    return lo.x <= hi.x && lo.y <= hi.y && lo.z <= hi.z;
+  };
+  // A quad much larger than the mean edge (a coarse face beside fine fillets) would fill (L / cell)^3 cells: such
+  // quads stay out of the grid and are tested against every quad (they are few: their boxes span thousands of cells
+  // of the mean edge)
+  constexpr long kMaxCellsPerQuad = 4096;
   std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> grid;
-  for (std::uint32_t q = 0; q < quads.size(); ++q)
+  std::vector<std::uint32_t> big;
+  for (std::uint32_t q = 0; q < quads.size(); ++q) {
+    const long nx = c(quads[q].hi.x) - c(quads[q].lo.x) + 1, ny = c(quads[q].hi.y) - c(quads[q].lo.y) + 1,
+               nz = c(quads[q].hi.z) - c(quads[q].lo.z) + 1;
+    if (nx > kMaxCellsPerQuad || ny > kMaxCellsPerQuad || nz > kMaxCellsPerQuad || nx * ny * nz > kMaxCellsPerQuad) {
+      big.push_back(q);
+      continue;
+    }
     for (long x = c(quads[q].lo.x); x <= c(quads[q].hi.x); ++x)
       for (long y = c(quads[q].lo.y); y <= c(quads[q].hi.y); ++y)
         for (long z = c(quads[q].lo.z); z <= c(quads[q].hi.z); ++z) grid[key(x, y, z)].push_back(q);
-  // the four triangles of both diagonal splits of a quad
-  static constexpr std::array<std::array<int, 3>, 4> kTri{{{0, 1, 2}, {0, 2, 3}, {0, 1, 3}, {1, 2, 3}}};
+  }
   for (const auto& [k, members] : grid) {
     for (std::size_t i = 0; i < members.size(); ++i)
       for (std::size_t j = i + 1; j < members.size(); ++j) {
         const QuadRef& A = quads[members[i]];
         const QuadRef& B = quads[members[j]];
-        const Vec3 lo{std::max(A.lo.x, B.lo.x), std::max(A.lo.y, B.lo.y), std::max(A.lo.z, B.lo.z)};
-        const Vec3 hi{std::min(A.hi.x, B.hi.x), std::min(A.hi.y, B.hi.y), std::min(A.hi.z, B.hi.z)};
-        if (lo.x > hi.x || lo.y > hi.y || lo.z > hi.z) continue;
+        Vec3 lo;
+        if (!overlap(A, B, lo)) continue;
         if (key(c(lo.x), c(lo.y), c(lo.z)) != k) continue;  // each pair once: in the cell of its overlap's low corner
-        std::vector<NodeId> common;
-        for (NodeId x : A.n)
-          for (NodeId y : B.n)
-            if (x == y) common.push_back(x);
-        std::optional<Vec3> hit;
-        if (common.size() >= 3) {
-          // two quads sharing two edges: the node between them is in these two quads only, which fold onto each
-          // other about it (a coarse quad of a cylinder closing three nodes of a rim that lies in a plane face's
-          // plane, 27 degrees from the cylinder). Not at a geometric vertex where only two faces meet at a sharp
-          // angle: there no refinement changes it.
-          NodeId mid;
-          for (NodeId m : common) {
-            int edges = 0;  // edges of A from m to another common node (2 for the middle one)
-            for (int k = 0; k < 4; ++k)
-              if (A.n[k] == m)
-                for (NodeId o : {A.n[(k + 1) % 4], A.n[(k + 3) % 4]})
-                  edges += std::find(common.begin(), common.end(), o) != common.end() ? 1 : 0;
-            if (edges == 2) mid = m;
-          }
-          if (!mid.valid() || mesh.node_owner(mid).dim == 0) continue;
-          hit = mesh.position(mid);
-        }
-        for (int ta = 0; ta < 4 && !hit; ++ta)
-          for (int tb = 0; tb < 4 && !hit; ++tb) {
-            std::array<NodeId, 3> na{A.n[kTri[ta][0]], A.n[kTri[ta][1]], A.n[kTri[ta][2]]};
-            std::array<NodeId, 3> nb{B.n[kTri[tb][0]], B.n[kTri[tb][1]], B.n[kTri[tb][2]]};
-            hit = triangles_cross(mesh, na, nb);
-          }        if (!hit) continue;
-        out.push_back({A.surface, B.surface, A.index, B.index, A.n, B.n, *hit});
+        test_pair(A, B);
         if (out.size() >= limit) return out;
       }
   }
+  if (outside_grid) *outside_grid = big.size();
+  std::vector<bool> is_big(quads.size(), false);
+  for (std::uint32_t q : big) is_big[q] = true;
+  for (std::uint32_t a : big)
+    for (std::uint32_t b = 0; b < quads.size(); ++b) {
+      if (b == a || (is_big[b] && b < a)) continue;  // a pair of big quads once
+      Vec3 lo;
+      if (!overlap(quads[a], quads[b], lo)) continue;
+      test_pair(quads[a], quads[b]);
+      if (out.size() >= limit) return out;
+    }
   return out;
 }
 

@@ -557,6 +557,44 @@ TEST(SurfMeshCadFaces, CrossingQuadsOfAVolumeAreFoundAndNeighboursAreNot) {
   }
 }
 
+// A large oblique quad among 400 small ones: its box would fill 80 x 80 x 40 grid cells of the mean edge (a coarse face
+// beside fine fillets; a box ten times wider would fill 10^8); it is tested against every quad instead, and its
+// crossing with the small quad standing through it is found.
+TEST(SurfMeshCadFaces, AQuadFarLargerThanTheMeanEdgeIsTestedOutsideTheGrid) {
+  // quads laid by hand on the faces of a brick's volume (the check reads only the volume's surfaces and the nodes)
+  geom::Model m;
+  const int v = m.brick(1, 1, 1);
+  const std::vector<int> f = m.volume_surfaces(v);
+  ASSERT_GE(f.size(), 3u);
+  ModelMesh mm;
+  const GeomRef on_face = GeomRef::surface(f[0]);
+  auto node = [&](double x, double y, double z) { return mm.add_node({x, y, z}, on_face); };
+  // 400 small quads of edge 0.01 in a row far from the big one (they set the mean edge, hence the grid's cell)
+  std::vector<Quad> small;
+  for (int i = 0; i < 400; ++i) {
+    const double x0 = 10 + 0.02 * i;
+    small.push_back({node(x0, 0, 0), node(x0 + 0.01, 0, 0), node(x0 + 0.01, 0.01, 0), node(x0, 0.01, 0)});
+  }
+  // one standing through the big quad's middle
+  small.push_back({node(0.45, 0.5, -0.005), node(0.46, 0.5, -0.005), node(0.46, 0.5, 0.005), node(0.45, 0.5, 0.005)});
+  mm.surface_quads[f[1]] = small;
+  // the big quad: the unit square tilted out of every axis plane (z = 0.3 x - 0.2 y)
+  mm.surface_quads[f[0]] = {{node(0, 0, 0), node(1, 0, 0.3), node(1, 1, 0.1), node(0, 1, -0.2)}};
+  // move the standing quad onto the big quad's plane at (0.455, 0.5): z = 0.3 * 0.455 - 0.2 * 0.5 = 0.0365
+  for (NodeId n : small.back()) {
+    Vec3 p = mm.position(n);
+    p.z += 0.0365;
+    mm.set_position(n, p);
+  }
+  std::size_t outside = 0;
+  const std::vector<detail::QuadCrossing> x = detail::volume_surface_crossings(m, mm, v, 16, &outside);
+  EXPECT_EQ(outside, 1u);  // the big quad (80 x 80 x 40 cells of the mean edge)
+  ASSERT_EQ(x.size(), 1u);
+  EXPECT_EQ(std::min(x[0].surface_a, x[0].surface_b), std::min(f[0], f[1]));
+  EXPECT_NEAR(x[0].at.y, 0.5, 1e-9);
+  EXPECT_NEAR(x[0].at.z, 0.3 * x[0].at.x - 0.2 * x[0].at.y, 1e-9);
+}
+
 /// Over the quads of surface s: the largest ratio of a quad's longest edge to its shortest (in 3-D).
 double max_edge_ratio(const ModelMesh& mm, int s) {
   double worst = 1;

@@ -24,8 +24,10 @@ struct QuadCrossing {
 /// Pairs of quads of volume `volume`'s meshed surfaces that share no node and cross: an edge of one of the four
 /// triangles of either diagonal split of one quad passes through the interior of such a triangle of the other (so no
 /// split of the quads into triangles, as the fill makes, can cross). At most `limit` pairs, found through a uniform
-/// grid of the triangles' bounding boxes (cells of the mean edge length).
+/// grid of the triangles' bounding boxes (cells of the mean edge length; a quad whose box would fill more than 4096
+/// cells is tested against every quad instead).
+/// `outside_grid`, when given, is set to the number of such large quads.
 std::vector<QuadCrossing> volume_surface_crossings(const geom::Model& model, const ModelMesh& mesh, int volume,
-                                                   std::size_t limit = 16);
+                                                   std::size_t limit = 16, std::size_t* outside_grid = nullptr);
 
 }  // namespace hexloom::surfmesh::detail
