@@ -103,8 +103,10 @@ bool is_cell_of(const SHex& h, const std::vector<std::uint32_t>& ns) {
   return ns.size() <= 1;
 }
 
-/// The new hex meets every hex on the path to s in one face, one edge, one node or not at all.
-bool meets_path_properly(const std::vector<State>& states, std::int32_t s, const SHex& hex) {
+/// The new hex against every hex on the path to s: a pair sharing more than `free_up_to` nodes must share them as a
+/// cell of both hexes (an edge or a face), or with `face_only` exactly as a face of both.
+bool meets_path(const std::vector<State>& states, std::int32_t s, const SHex& hex, std::size_t free_up_to,
+                bool face_only) {
   auto mine = hex;
   std::sort(mine.begin(), mine.end());
   std::vector<std::uint32_t> common;
@@ -114,27 +116,21 @@ bool meets_path_properly(const std::vector<State>& states, std::int32_t s, const
     std::sort(other.begin(), other.end());
     common.clear();
     std::set_intersection(mine.begin(), mine.end(), other.begin(), other.end(), std::back_inserter(common));
-    if (common.size() <= 1) continue;
-    if (!is_cell_of(hex, common) || !is_cell_of(states[s].hex, common)) return false;
+    if (common.size() <= free_up_to) continue;
+    if ((face_only && common.size() != 4) || !is_cell_of(hex, common) || !is_cell_of(states[s].hex, common))
+      return false;
   }
   return true;
 }
 
+/// The new hex meets every hex on the path to s in one face, one edge, one node or not at all.
+bool meets_path_properly(const std::vector<State>& states, std::int32_t s, const SHex& hex) {
+  return meets_path(states, s, hex, 1, false);
+}
+
 /// Rule::links_faces: the new hex shares 3 or more nodes with no older hex unless exactly a face of both.
 bool meets_path_in_faces(const std::vector<State>& states, std::int32_t s, const SHex& hex) {
-  auto mine = hex;
-  std::sort(mine.begin(), mine.end());
-  std::vector<std::uint32_t> common;
-  for (; s >= 0; s = states[s].parent) {
-    if (!states[s].has_hex) continue;
-    auto other = states[s].hex;
-    std::sort(other.begin(), other.end());
-    common.clear();
-    std::set_intersection(mine.begin(), mine.end(), other.begin(), other.end(), std::back_inserter(common));
-    if (common.size() <= 2) continue;
-    if (common.size() != 4 || !is_cell_of(hex, common) || !is_cell_of(states[s].hex, common)) return false;
-  }
-  return true;
+  return meets_path(states, s, hex, 2, true);
 }
 
 /// Rule::manifold_links: after gluing `hex` (the child of states[s], whose surface is `surface`), the link of each of
