@@ -21,9 +21,10 @@ struct QuadCrossing {
   Vec3 at;  ///< a point where they cross
 };
 
-/// Pairs of quads of volume `volume`'s meshed surfaces that share no node and cross: an edge of one of the four
-/// triangles of either diagonal split of one quad passes through the interior of such a triangle of the other (so no
-/// split of the quads into triangles, as the fill makes, can cross). At most `limit` pairs, found through a uniform
+/// Pairs of quads of volume `volume`'s meshed surfaces that cross: an edge of one of the four triangles of either
+/// diagonal split of one quad passes through the interior of such a triangle of the other (so no split of the quads
+/// into triangles, as the fill makes, can cross; quads sharing nodes are tested too), or two quads share two edges and
+/// fold onto each other about the node between them (reported unless that node is a geometric vertex). At most `limit` pairs, found through a uniform
 /// grid of the triangles' bounding boxes (cells of the mean edge length; a quad whose box would fill more than 4096
 /// cells is tested against every quad instead).
 /// `outside_grid`, when given, is set to the number of such large quads.
