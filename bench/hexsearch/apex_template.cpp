@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "hexloom/hexsearch/search.hpp"
+#include "hexes_file.hpp"
 #include "hexloom/hexsearch/template.hpp"
 #include "hexloom/mesh/hex_mesh.hpp"
 #include "hexloom/primal/smooth.hpp"
@@ -31,6 +32,7 @@
 #include "hexloom/quality/metrics.hpp"
 
 using namespace hexloom::hexsearch;
+using hexloom::bench::read_hexes;
 
 namespace {
 
@@ -131,22 +133,6 @@ void diagnose_links(const std::vector<SHex>& hexes, const std::vector<SQuad>& bo
             << "); first digon: " << first << "\n";
 }
 
-bool read_hexes(const std::string& path, std::vector<SHex>& hexes) {
-  std::ifstream in(path);
-  std::string line;
-  std::size_t n = 0;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    n = std::stoul(line);
-    break;
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    SHex h{};
-    for (auto& v : h) in >> v;
-    hexes.push_back(h);
-  }
-  return in.good() && n > 0;
-}
 
 using hexloom::Vec3;
 

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "hexloom/hexsearch/search.hpp"
+#include "hexes_file.hpp"
 #include "hexloom/hexsearch/template.hpp"
 #include "hexloom/mesh/hex_mesh.hpp"
 #include "hexloom/primal/smooth.hpp"
@@ -33,6 +34,7 @@
 #include "hexloom/quality/metrics.hpp"
 
 using namespace hexloom::hexsearch;
+using hexloom::bench::read_hexes;
 
 namespace {
 
@@ -158,22 +160,6 @@ std::vector<std::array<double, 3>> cube_2x2_positions(const std::vector<SQuad>& 
   return p;
 }
 
-bool read_hexes(const std::string& path, std::vector<SHex>& hexes) {
-  std::ifstream in(path);
-  std::string line;
-  std::size_t n = 0;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    n = std::stoul(line);
-    break;
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    SHex h{};
-    for (auto& v : h) in >> v;
-    hexes.push_back(h);
-  }
-  return !in.fail() && n > 0;
-}
 
 /// Untangle and smooth with the boundary fixed (the settings of apex_template embed); prints what happened.
 void untangle_and_smooth(hexloom::HexMesh& m) {
