@@ -19,6 +19,29 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// One CLI run of a journal in a fresh folder: `body` and then an export to `<dir>/f.e`; the output, the exit code
+/// and the file.
+struct JournalRun {
+  hexloom::test::CliRun run;
+  fs::path exo;
+  fs::path dir;
+};
+using GroupRun = JournalRun;
+using FillRun = JournalRun;
+
+JournalRun run_journal(const std::string& name, const std::string& body) {
+  JournalRun r;
+  r.dir = fs::temp_directory_path() / ("hexloom_fill_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(r.dir);
+  fs::create_directories(r.dir);
+  const fs::path jou = r.dir / "f.jou";
+  r.exo = r.dir / "f.e";
+  std::ofstream(jou) << body << "export mesh \"" << r.exo.string() << "\" overwrite\n";
+  r.run = hexloom::test::run_command(std::string(HEXLOOM_EXE) + " " + jou.string());
+  return r;
+}
+
+
 struct Shape {
   const char* name;
   const char* journal;  ///< the model and its mesh settings; `mesh volume 1` and the export are added
@@ -50,12 +73,9 @@ class FillCli : public ::testing::TestWithParam<Shape> {};
 
 TEST_P(FillCli, MeshesAllHexAndPassesTheCheckers) {
   const Shape& s = GetParam();
-  const fs::path dir = fs::temp_directory_path() / ("hexloom_fill_" + std::string(s.name) + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const fs::path jou = dir / "f.jou", exo = dir / "f.e";
-  std::ofstream(jou) << s.journal << "mesh volume 1\nblock 1 volume 1\nexport mesh \"" << exo.string() << "\" overwrite\n";
-  const auto r = hexloom::test::run_command(std::string(HEXLOOM_EXE) + " " + jou.string());
+  const JournalRun j = run_journal(s.name, std::string(s.journal) + "mesh volume 1\nblock 1 volume 1\n");
+  const auto& r = j.run;
+  const fs::path& exo = j.exo;
   ASSERT_EQ(r.rc, 0) << r.out;
   EXPECT_NE(r.out.find(s.method), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("filling the whole volume from its surface by tet dicing"), std::string::npos) << r.out;
@@ -70,7 +90,7 @@ TEST_P(FillCli, MeshesAllHexAndPassesTheCheckers) {
   hexloom::test::outside_check_readers(exo.string());
   outside_check("exo_vtk_check.py", exo.string());
   outside_check("hexcheck.py", exo.string() + " --volume " + std::to_string(s.volume) + " --rel-tol 0.03");
-  if (!HasFailure()) fs::remove_all(dir);
+  if (!HasFailure()) fs::remove_all(j.dir);
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, FillCli, ::testing::ValuesIn(kShapes),
@@ -81,15 +101,15 @@ INSTANTIATE_TEST_SUITE_P(Shapes, FillCli, ::testing::ValuesIn(kShapes),
 // concave edges, so the fill is made again with finer tets inside (FillOptions::retry_below) and reaches 0.219.
 // The volume: the cylinder less the slot's part inside it (x in [-0.2, 0.2], y in [0.5, sqrt(1 - x^2)], 3 long).
 TEST(FillCliRetry, AKeywayShaftFromStepIsFilledAgainWithFinerTets) {
-  const fs::path dir = fs::temp_directory_path() / ("hexloom_fill_keyway_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const fs::path jou = dir / "f.jou", stp = dir / "shaft.stp", exo = dir / "f.e";
-  std::ofstream(jou) << "cylinder height 6 radius 1\nbrick x 0.4 y 0.6 z 3\nmove volume 2 y 0.8 z 1\n"
-                        "subtract volume 2 from volume 1\nexport step \"" << stp.string() << "\" overwrite\nreset\n"
-                        "import step \"" << stp.string() << "\" heal\nvolume all size auto factor 5\n"
-                        "volume all scheme auto\nmesh volume all\nexport mesh \"" << exo.string() << "\" overwrite\n";
-  const auto r = hexloom::test::run_command(std::string(HEXLOOM_EXE) + " " + jou.string());
+  const fs::path stp = fs::temp_directory_path() / ("hexloom_fill_keyway_" + std::to_string(::getpid()) + ".stp");
+  const JournalRun j = run_journal(
+      "keyway", "cylinder height 6 radius 1\nbrick x 0.4 y 0.6 z 3\nmove volume 2 y 0.8 z 1\n"
+                "subtract volume 2 from volume 1\nexport step \"" + stp.string() + "\" overwrite\nreset\n"
+                "import step \"" + stp.string() + "\" heal\nvolume all size auto factor 5\n"
+                "volume all scheme auto\nmesh volume all\n");
+  fs::remove(stp);
+  const auto& r = j.run;
+  const fs::path& exo = j.exo;
   ASSERT_EQ(r.rc, 0) << r.out;
   EXPECT_NE(r.out.find("(weave stalled, fill: tet dicing)"), std::string::npos) << r.out;
   // the factor kept (0.4 measured) may change with Netgen's tets; the minimum must reach the floor (below)
@@ -105,7 +125,7 @@ TEST(FillCliRetry, AKeywayShaftFromStepIsFilledAgainWithFinerTets) {
   outside_check("exo_check.py", exo.string());
   outside_check("exo_vtk_check.py", exo.string());
   outside_check("hexcheck.py", exo.string() + " --volume " + std::to_string(volume) + " --rel-tol 0.02");
-  if (!HasFailure()) fs::remove_all(dir);
+  if (!HasFailure()) fs::remove_all(j.dir);
 }
 
 }  // namespace
@@ -115,14 +135,10 @@ namespace {
 // A 2x1x1 brick at size 0.5 forced to the fill; `keep` is its `set fill keep size` setting. Its surface 1 (the z = +0.5
 // face) is a grid of a x b quads before the dicing, six diced quads each after it.
 hexloom::test::ExodusFacts filled_brick_sets(const std::string& name, const char* keep) {
-  const fs::path dir = fs::temp_directory_path() / ("hexloom_fill_sets_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const fs::path jou = dir / "s.jou", exo = dir / "s.e";
-  std::ofstream(jou) << "brick x 2 y 1 z 1\nvolume 1 size 0.5\nvolume 1 scheme fill\nset fill keep size " << keep
-                     << "\nmesh volume 1\nblock 1 volume 1\nsideset 1 surface 1\nnodeset 2 surface 1\nexport mesh \""
-                     << exo.string() << "\" overwrite\n";
-  const auto r = hexloom::test::run_command(std::string(HEXLOOM_EXE) + " " + jou.string());
+  const JournalRun j = run_journal(
+      "sets_" + name, std::string("brick x 2 y 1 z 1\nvolume 1 size 0.5\nvolume 1 scheme fill\nset fill keep size ") +
+                          keep + "\nmesh volume 1\nblock 1 volume 1\nsideset 1 surface 1\nnodeset 2 surface 1\n");
+  const auto& r = j.run;
   EXPECT_EQ(r.rc, 0) << r.out;
   EXPECT_EQ(r.out.find("meshed again at twice the size asked for") != std::string::npos, std::string(keep) == "on")
       << r.out;
@@ -130,8 +146,8 @@ hexloom::test::ExodusFacts filled_brick_sets(const std::string& name, const char
   want.node_sets = 1;
   want.side_sets = 1;
   want.volume = 2.0;
-  hexloom::test::ExodusFacts f = hexloom::test::expect_valid_exodus(exo, want);
-  if (!testing::Test::HasFailure()) fs::remove_all(dir);
+  hexloom::test::ExodusFacts f = hexloom::test::expect_valid_exodus(j.exo, want);
+  if (!testing::Test::HasFailure()) fs::remove_all(j.dir);
   return f;
 }
 
@@ -159,24 +175,11 @@ namespace {
 // A cone webcut in two (merged): the tip's weave stalls and the fill refines the surface it shares with the frustum
 // below, so both are filled together (fill groups, docs/fill.md) and the two blocks conform: no boundary face of the
 // union lies on the cut plane z = 0.5, the union is closed, and its volume is the cone's.
-struct GroupRun {
-  fs::path dir, exo;
-  hexloom::test::CliRun run;
-};
-
 GroupRun run_cut_cone(const std::string& name, const std::string& meshing) {
-  GroupRun g;
-  g.dir = fs::temp_directory_path() / ("hexloom_fill_group_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(g.dir);
-  fs::create_directories(g.dir);
-  const fs::path jou = g.dir / "g.jou";
-  g.exo = g.dir / "g.e";
-  std::ofstream(jou) << "frustum height 3 radius 1.5 top 0\nwebcut volume 1 zplane offset 0.5\nmerge volume all\n"
-                        "volume all size 0.4\nvolume all scheme auto\n"
-                     << meshing << "block 1 volume 1\nblock 2 volume 2\nexport mesh \"" << g.exo.string()
-                     << "\" overwrite\n";
-  g.run = hexloom::test::run_command(std::string(HEXLOOM_EXE) + " " + jou.string());
-  return g;
+  return run_journal("group_" + name,
+                     "frustum height 3 radius 1.5 top 0\nwebcut volume 1 zplane offset 0.5\nmerge volume all\n"
+                     "volume all size 0.4\nvolume all scheme auto\n" +
+                         meshing + "block 1 volume 1\nblock 2 volume 2\n");
 }
 
 void expect_conforming_cone(const GroupRun& g) {
@@ -246,22 +249,9 @@ TEST(FillCliGroups, AHexSchemeRefusesASurfaceTetsMeshedWithTriangles) {
 
 namespace {
 
-/// Runs `journal` (with `mesh volume 1` and an export added) in a fresh folder; the output, the exit code and the file.
-struct FillRun {
-  hexloom::test::CliRun run;
-  fs::path exo;
-  fs::path dir;
-};
+/// Runs `journal` with `mesh volume 1` and the export added.
 FillRun run_fill_journal(const std::string& name, const std::string& journal) {
-  FillRun f;
-  f.dir = fs::temp_directory_path() / ("hexloom_fill_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(f.dir);
-  fs::create_directories(f.dir);
-  const fs::path jou = f.dir / "f.jou";
-  f.exo = f.dir / "f.e";
-  std::ofstream(jou) << journal << "mesh volume 1\nexport mesh \"" << f.exo.string() << "\" overwrite\n";
-  f.run = hexloom::test::run_command(std::string(HEXLOOM_EXE) + " " + jou.string());
-  return f;
+  return run_journal(name, journal + "mesh volume 1\n");
 }
 
 /// The summary line's minimum scaled Jacobian ("scaled Jacobian min X avg").
