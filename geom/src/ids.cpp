@@ -231,9 +231,15 @@ gp_Pnt2d use_end(const PUse& u) { return u.c->Value(u.e.Orientation() == TopAbs_
 /// Consecutive degenerate edges (at a pole) become one. ShapeUpgrade_UnifySameDomain of OCCT 7.6 does not do
 /// this for faces with poles (a sphere). Fills `h` (f1, f2 -> the joined face; the seam and the old degenerate
 /// edges removed or replaced) and returns the new solid, or a null shape when the faces do not fit.
-TopoDS_Shape join_at_seam(const TopoDS_Shape& solid, const TopoDS_Edge& seam, const TopoDS_Face& f1,
-                          const TopoDS_Face& f2, const Handle(BRepTools_History)& h) {
-  if (f1.Orientation() != f2.Orientation()) return {};
+TopoDS_Shape join_at_seam(const TopoDS_Shape& solid, const TopoDS_Edge& seam, const TopoDS_Face& f1_in_solid,
+                          const TopoDS_Face& f2_in_solid, const Handle(BRepTools_History)& h) {
+  if (f1_in_solid.Orientation() != f2_in_solid.Orientation()) return {};
+  // the loops are walked and rebuilt on the FORWARD faces (counter-clockwise in the parameter plane); the joined
+  // face takes the orientation the faces have in the solid at the end. (Walking a REVERSED face, e.g. the inner
+  // sphere of a hollow sphere, gave a joined loop running clockwise, which BRepCheck refused: the hollow sphere's
+  // inner hemisphere stayed split in two at its old seam.)
+  const TopoDS_Face f1 = TopoDS::Face(f1_in_solid.Oriented(TopAbs_FORWARD));
+  const TopoDS_Face f2 = TopoDS::Face(f2_in_solid.Oriented(TopAbs_FORWARD));
   auto seam_pcurve = [&](const TopoDS_Face& f, double& a, double& b) {
     for (TopExp_Explorer x(f, TopAbs_EDGE); x.More(); x.Next())
       if (x.Current().IsSame(seam)) return BRep_Tool::CurveOnSurface(TopoDS::Edge(x.Current()), f, a, b);
@@ -306,9 +312,8 @@ TopoDS_Shape join_at_seam(const TopoDS_Shape& solid, const TopoDS_Edge& seam, co
   add_wire(m);
   for (const auto& w : others1) add_wire(w);
   for (const auto& w : others2) add_wire(w);
-  F.Orientation(f1.Orientation());
   BRepTools_ReShape rs;
-  rs.Replace(f1, F);
+  rs.Replace(f1, F);  // FORWARD for FORWARD: ReShape carries the orientation in the solid over to F
   rs.Remove(f2);
   const TopoDS_Shape out = rs.Apply(solid);
   h->AddModified(f1, F);

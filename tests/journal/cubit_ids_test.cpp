@@ -681,6 +681,66 @@ TEST(CubitIds, SphereCutOffCentreCanBeCutAgain) {
 }
 
 // ---- F: a hollow sphere octant -----------------------------------------------------------------------------
+namespace {
+/// The sphere face of `volume` (a piece of a hollow sphere centred at the origin) on the outer (`outer`) or inner
+/// sphere, checked to face out of the material: away from the centre on the outer sphere, towards it on the inner.
+int hollow_sphere_face(const geom::Model& m, int volume, bool outer, double r_mid) {
+  int found = 0;
+  for (int f : m.volume_surfaces(volume)) {
+    if (m.surface_kind(f) != geom::SurfaceKind::Sphere) continue;
+    const auto ip = m.surface_interior_point(f);
+    const Vec3 p = m.surface_point(f, ip.u, ip.v), n = m.surface_normal(f, ip.u, ip.v);
+    if ((norm(p) > r_mid) != outer) continue;
+    EXPECT_EQ(found, 0) << "two " << (outer ? "outer" : "inner") << " sphere faces in volume " << volume;
+    EXPECT_EQ(dot(n, p) > 0, outer) << "surface " << f << " faces the wrong way";
+    found = f;
+  }
+  return found;
+}
+}  // namespace
+
+// A hollow sphere cut through its poles: each piece has ONE face on each sphere. OCCT splits the x > 0 half of
+// both spheres at their seam (+x); the outer one was joined back, but the inner one (a face used REVERSED in the
+// solid) stayed two quarter spheres, and every later id was shifted (example F's ids before compress: volume 3 had
+// surfaces 5-8 where CUBIT has 5-7).
+TEST(CubitIds, HollowSphereCutThroughItsPolesHasOneFacePerSphere) {
+  Quiet q;
+  Session s;
+  run(s, "sphere radius 10 inner radius 5\nwebcut volume 1 with plane xplane\n");
+  const auto& m = s.model;
+  ASSERT_EQ(m.ids(EntityType::Volume), range(1, 2));
+  EXPECT_GT(volume_centroid(m, 1).x, 0);
+  EXPECT_EQ(m.ids(EntityType::Surface), range(3, 8));
+  EXPECT_EQ(m.volume_surfaces(1), range(3, 5));
+  EXPECT_EQ(m.volume_surfaces(2), range(6, 8));
+  // cut face, then the curved faces by their old id: outer (1), inner (2)
+  EXPECT_EQ(surface_at(m, {0, 0, 0}, -X, 1), 3);
+  EXPECT_EQ(hollow_sphere_face(m, 1, true, 7.5), 4);
+  EXPECT_EQ(hollow_sphere_face(m, 1, false, 7.5), 5);
+  EXPECT_EQ(surface_at(m, {0, 0, 0}, X, 2), 6);
+  EXPECT_EQ(hollow_sphere_face(m, 2, true, 7.5), 7);
+  EXPECT_EQ(hollow_sphere_face(m, 2, false, 7.5), 8);
+  for (int f : {4, 7}) {
+    EXPECT_NEAR(m.surface_area(f), 2 * M_PI * 100, 1e-7) << f;
+    EXPECT_TRUE(near(surface_centroid(m, f), {f == 4 ? 5.0 : -5.0, 0, 0}, 1e-6)) << f;
+  }
+  for (int f : {5, 8}) {
+    EXPECT_NEAR(m.surface_area(f), 2 * M_PI * 25, 1e-7) << f;
+    EXPECT_TRUE(near(surface_centroid(m, f), {f == 5 ? 2.5 : -2.5, 0, 0}, 1e-6)) << f;
+    EXPECT_TRUE(m.surface_seams(f).empty()) << "surface " << f << " is opened: no seam";
+  }
+  expect_valid(s);
+  // the octants: 5 faces each (CUBIT's count), and the joined inner hemisphere is split by the next cut
+  run(s, "webcut volume all with plane yplane\nwebcut volume all with plane zplane\n");
+  ASSERT_EQ(m.ids(EntityType::Volume), range(1, 8));
+  for (int v = 1; v <= 8; ++v) EXPECT_EQ(m.volume_surfaces(v).size(), 5u) << "volume " << v;
+  EXPECT_EQ(m.ids(EntityType::Surface).size(), 40u);
+  expect_valid(s);
+}
+
+// Example F. compress keeps the order of the surviving ids (R3), so the ids after compress are the order in which
+// the last cut built the octant's five (all new: every face is split by each cut) surfaces; the ids before compress
+// are checked at every step.
 TEST(CubitIds, F_HollowSphereOctant) {
   Quiet q;
   Session s;
@@ -691,31 +751,52 @@ TEST(CubitIds, F_HollowSphereOctant) {
   EXPECT_EQ(m.volume_surfaces(1), std::vector<int>{1});
   EXPECT_EQ(m.volume_surfaces(2), std::vector<int>{2});
   EXPECT_EQ(m.volume_surfaces(3), range(3, 4));
-  run(s, "delete volume 1 2\n"
-         "webcut volume 3 with plane xplane\ndelete volume 4\n"
-         "webcut volume 3 with plane yplane\ndelete volume 5\n"
-         "webcut volume 3 with plane zplane\ndelete volume 6\n"
-         "compress\n");
+  run(s, "delete volume 1 2\nwebcut volume 3 with plane xplane\n");
+  // R8, R4: both sphere faces split, each piece one cut face and one face on each sphere: 5-7 and 8-10
+  ASSERT_EQ(m.ids(EntityType::Volume), range(3, 4));
+  EXPECT_EQ(m.volume_surfaces(3), range(5, 7));
+  EXPECT_EQ(m.volume_surfaces(4), range(8, 10));
+  EXPECT_EQ(surface_at(m, {0, 0, 0}, -X, 3), 5);
+  EXPECT_EQ(hollow_sphere_face(m, 3, true, 7.5), 6);
+  EXPECT_EQ(hollow_sphere_face(m, 3, false, 7.5), 7);
+  run(s, "delete volume 4\nwebcut volume 3 with plane yplane\n");
+  // every face of the half is split again: 11-14 (volume 3, y > 0) and 15-18 (volume 5)
+  const double a = 4 * (1000.0 - 125.0) / (3 * M_PI * (100.0 - 25.0));  // centroid offset of a half annulus
+  ASSERT_EQ(m.ids(EntityType::Volume), (std::vector<int>{3, 5}));
+  EXPECT_EQ(m.volume_surfaces(3), range(11, 14));
+  EXPECT_EQ(m.volume_surfaces(5), range(15, 18));
+  EXPECT_EQ(surface_at(m, {a, 0, 0}, -Y, 3), 11);
+  EXPECT_EQ(surface_at(m, {0, a, 0}, -X, 3), 12);
+  EXPECT_EQ(hollow_sphere_face(m, 3, true, 7.5), 13);
+  EXPECT_EQ(hollow_sphere_face(m, 3, false, 7.5), 14);
+  run(s, "delete volume 5\nwebcut volume 3 with plane zplane\n");
+  ASSERT_EQ(m.ids(EntityType::Volume), (std::vector<int>{3, 6}));
+  EXPECT_EQ(m.volume_surfaces(3), range(19, 23));
+  EXPECT_EQ(m.volume_surfaces(6), range(24, 28));
+  const double c = a;  // the quarter annuli of the octant have the same centroid offset in each of their axes
+  // before compress: hexloom's order of the octant's faces (z cut, x = 0, y = 0, outer, inner)
+  EXPECT_EQ(surface_at(m, {c, c, 0}, -Z, 3), 19);
+  EXPECT_EQ(surface_at(m, {0, c, c}, -X, 3), 20);
+  EXPECT_EQ(surface_at(m, {c, 0, c}, -Y, 3), 21);
+  EXPECT_EQ(hollow_sphere_face(m, 3, true, 7.5), 22);
+  EXPECT_EQ(hollow_sphere_face(m, 3, false, 7.5), 23);
+  run(s, "delete volume 6\ncompress\n");
   // [J] the last volume is volume 1 with surfaces 1-5; surface 1 is the z cut (the cut face of the last cut)
   ASSERT_EQ(m.ids(EntityType::Volume), std::vector<int>{1});
   EXPECT_NEAR(m.volume_measure(1), (1000.0 - 125.0) * 4 / 3 * M_PI / 8, 1e-6);
   EXPECT_EQ(m.ids(EntityType::Surface), range(1, 5));
   EXPECT_EQ(m.volume_surfaces(1), range(1, 5));
-  const double c = 4 * (1000.0 - 125.0) / (3 * M_PI * (100.0 - 25.0));  // centroid offset of a quarter annulus
   EXPECT_EQ(surface_at(m, {c, c, 0}, -Z), 1);
-  // the note's [J] order of 2-5 is outer sphere, y = 0, x = 0, inner sphere; hexloom's documented order (the
-  // one example E needs: planar faces by axis x, y, z, then the curved ones) gives x = 0, y = 0, then the
-  // spheres. No single geometric order fits both E and F (docs/ids.md, "Known gaps"); these are hexloom's ids.
+  // compress keeps the relative order: 19-23 become 1-5. The note's [J] order of 2-5 is outer sphere, y = 0,
+  // x = 0, inner sphere; hexloom's documented order (the one example E needs: planar faces by axis x, y, z, then
+  // the curved ones by old id) gives x = 0, y = 0, outer, inner: the inner sphere last agrees, 2-4 do not. No
+  // geometric order fits both E and F (docs/ids.md, "Known gaps"); these are hexloom's ids.
   EXPECT_EQ(surface_at(m, {0, c, c}, -X), 2);
   EXPECT_EQ(surface_at(m, {c, 0, c}, -Y), 3);
-  int outer = 0, inner = 0;
-  for (int f : {4, 5}) {
-    ASSERT_EQ(m.surface_kind(f), geom::SurfaceKind::Sphere) << f;
-    (norm(surface_centroid(m, f)) > 7 ? outer : inner) = f;
-  }
-  EXPECT_TRUE(outer && inner);
-  EXPECT_TRUE(near(surface_centroid(m, outer), {5, 5, 5}, 1e-6));
-  EXPECT_TRUE(near(surface_centroid(m, inner), {2.5, 2.5, 2.5}, 1e-6));
+  EXPECT_EQ(hollow_sphere_face(m, 1, true, 7.5), 4);
+  EXPECT_EQ(hollow_sphere_face(m, 1, false, 7.5), 5);
+  EXPECT_TRUE(near(surface_centroid(m, 4), {5, 5, 5}, 1e-6));
+  EXPECT_TRUE(near(surface_centroid(m, 5), {2.5, 2.5, 2.5}, 1e-6));
   expect_valid(s);
 }
 
