@@ -23,3 +23,9 @@ add_executable(primal_weave_pipeline weave_pipeline.cpp)
 target_link_libraries(primal_weave_pipeline PRIVATE hexloom::primal fmt::fmt)
 target_include_directories(primal_weave_pipeline PRIVATE ${PROJECT_SOURCE_DIR}/tests/primal)
 hexloom_warnings(primal_weave_pipeline)
+
+# The untangler alone on a weave dump (placement without smoothing, then primal::untangle), timed.
+add_executable(primal_untangle_bench untangle_bench.cpp)
+target_link_libraries(primal_untangle_bench PRIVATE hexloom::primal)
+target_include_directories(primal_untangle_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/primal)
+hexloom_warnings(primal_untangle_bench)

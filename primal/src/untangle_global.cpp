@@ -12,47 +12,74 @@
 
 #include "detail/corner_energy.hpp"
 #include "hexloom/core/log.hpp"
+#include "hexloom/core/parallel.hpp"
 
 namespace hexloom::primal::detail {
 
 namespace {
-
-inline void corner_cols(const std::vector<Vec3>& x, const Hex& h, int c, Vec3 a[3]) {
-  const Vec3& apex = x[h[c].idx()];
-  for (int k = 0; k < 3; ++k) a[k] = x[h[kCornerCols[c][k]].idx()] - apex;
-}
 
 /// The optimisation problem: free nodes (variables), hexes touching them (terms).
 struct Problem {
   std::vector<std::uint32_t> var_node;  ///< variable -> node
   std::vector<int> node_var;            ///< node -> variable or -1
   std::vector<std::uint32_t> hexes;     ///< hexes with at least one free node
+  std::vector<double> inv_s, inv_h2;    ///< per term: reciprocals of the hex's target corner volume and edge^2
+  /// per term: does corner c (bit c) have a free node (the others cannot change and stay out of D_min)
+  std::vector<std::uint8_t> movable;
+  /// variable i's gradient is the sum of the term slots use_slot[use_off[i] .. use_off[i+1]) (slot = 8 term + local)
+  std::vector<std::uint32_t> use_off, use_slot;
 };
 
-double energy(const Problem& pb, std::vector<Vec3>& x, const std::vector<Hex>& hexes, const HexTargets& t,
+constexpr std::size_t kGrain = 64;  ///< hexes per block of the energy loop (fixed: the same sums for any threads)
+
+/// Scratch of the energy evaluation: the gradient of each hex with respect to its 8 nodes, block minima of D.
+struct Work {
+  std::vector<Vec3> slot;
+  std::vector<double> block_dmin;
+};
+
+/// Energy over the region's hexes at `x`; with `grad`, its gradient with respect to the variables; with `dmin`, the
+/// smallest corner det / target volume among the corners that have a free node. The hexes are cut into fixed blocks
+/// computed in parallel and added in block order, and each variable's gradient is gathered from its hexes in the order
+/// of the adjacency: the result is the same, bit for bit, for any number of threads.
+double energy(const Problem& pb, Work& w, const std::vector<Vec3>& x, const std::vector<Hex>& hexes,
               const EnergyParams& p, std::vector<Vec3>* grad, double* dmin) {
-  if (grad) std::fill(grad->begin(), grad->end(), Vec3{});
-  double e = 0, dm = std::numeric_limits<double>::max();
-  Vec3 a[3], g[3];
-  for (std::uint32_t h : pb.hexes) {
-    const Hex& hx = hexes[h];
-    for (int c = 0; c < 8; ++c) {
-      corner_cols(x, hx, c, a);
-      e += corner_energy(a, t.s[h], t.h2[h], p, grad ? g : nullptr);
-      const int va = pb.node_var[hx[c].idx()];
-      int vk[3];
-      for (int k = 0; k < 3; ++k) vk[k] = pb.node_var[hx[kCornerCols[c][k]].idx()];
-      // corners of fixed nodes only (a hex with two faces on the fixed boundary) cannot change
-      if (dmin && (va >= 0 || vk[0] >= 0 || vk[1] >= 0 || vk[2] >= 0))
-        dm = std::min(dm, dot(a[0], cross(a[1], a[2])) / t.s[h]);
-      if (grad) {
-        if (va >= 0) (*grad)[va] -= g[0] + g[1] + g[2];
-        for (int k = 0; k < 3; ++k)
-          if (vk[k] >= 0) (*grad)[vk[k]] += g[k];
+  const std::size_t nh = pb.hexes.size(), nb = (nh + kGrain - 1) / kGrain;
+  if (grad) w.slot.resize(8 * nh);
+  w.block_dmin.assign(nb, std::numeric_limits<double>::max());
+  const double e = parallel::sum_blocks(nh, kGrain, [&](std::size_t b, std::size_t end) {
+    double eb = 0, dm = std::numeric_limits<double>::max();
+    Vec3 P[8], a[3], g[3];
+    for (std::size_t i = b; i < end; ++i) {
+      const Hex& hx = hexes[pb.hexes[i]];
+      for (int l = 0; l < 8; ++l) P[l] = x[hx[l].idx()];
+      Vec3* gs = grad ? &w.slot[8 * i] : nullptr;
+      if (gs)
+        for (int l = 0; l < 8; ++l) gs[l] = Vec3{};
+      for (int c = 0; c < 8; ++c) {
+        for (int k = 0; k < 3; ++k) a[k] = P[kCornerCols[c][k]] - P[c];
+        eb += corner_energy_inv(a, pb.inv_s[i], pb.inv_h2[i], p, gs ? g : nullptr);
+        if (dmin && (pb.movable[i] >> c & 1)) dm = std::min(dm, dot(a[0], cross(a[1], a[2])) * pb.inv_s[i]);
+        if (gs) {
+          gs[c] -= g[0] + g[1] + g[2];
+          for (int k = 0; k < 3; ++k) gs[kCornerCols[c][k]] += g[k];
+        }
       }
     }
+    w.block_dmin[b / kGrain] = dm;
+    return eb;
+  });
+  if (grad)
+    parallel::for_each(pb.var_node.size(), 256, [&](std::size_t v) {
+      Vec3 s{};
+      for (std::uint32_t k = pb.use_off[v]; k < pb.use_off[v + 1]; ++k) s += w.slot[pb.use_slot[k]];
+      (*grad)[v] = s;
+    });
+  if (dmin) {
+    double dm = std::numeric_limits<double>::max();
+    for (double d : w.block_dmin) dm = std::min(dm, d);
+    *dmin = dm;
   }
-  if (dmin) *dmin = dm;
   return e;
 }
 
@@ -64,13 +91,13 @@ double dotv(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
 
 /// L-BFGS (two-loop recursion, memory m) with a backtracking Armijo line search at fixed eps.
 /// @return iterations run.
-int lbfgs(const Problem& pb, std::vector<Vec3>& x, const std::vector<Hex>& hexes, const HexTargets& t,
-          const EnergyParams& p, int max_iter, int memory, double step_cap, long& evals) {
+int lbfgs(const Problem& pb, Work& w, std::vector<Vec3>& x, const std::vector<Hex>& hexes, const EnergyParams& p,
+          int max_iter, int memory, double step_cap, long& evals) {
   const std::size_t nv = pb.var_node.size();
   std::vector<Vec3> g(nv), gn(nv), d(nv), x0(nv);
   std::deque<std::vector<Vec3>> S, Y;
   std::deque<double> rho;
-  double e = energy(pb, x, hexes, t, p, &g, nullptr);
+  double e = energy(pb, w, x, hexes, p, &g, nullptr);
   ++evals;
   int it = 0;
   for (; it < max_iter && evals > 0; ++it) {
@@ -115,7 +142,7 @@ int lbfgs(const Problem& pb, std::vector<Vec3>& x, const std::vector<Hex>& hexes
     bool ok = false;
     for (int ls = 0; ls < 30; ++ls, tau *= 0.5) {
       for (std::size_t i = 0; i < nv; ++i) x[pb.var_node[i]] = x0[i] + d[i] * tau;
-      en = energy(pb, x, hexes, t, p, &gn, nullptr);
+      en = energy(pb, w, x, hexes, p, &gn, nullptr);
       --evals;
       if (std::isfinite(en) && en <= e + 1e-4 * tau * gd) {
         ok = true;
@@ -186,6 +213,28 @@ GlobalUntangleResult untangle_global(HexMesh& m, const MeshAdjacency& adj, const
     for (const NodeUse& u : adj.uses(NodeId(n))) hin[u.hex] = 1;
   for (std::size_t h = 0; h < hexes.size(); ++h)
     if (hin[h]) pb.hexes.push_back(static_cast<std::uint32_t>(h));
+  const std::size_t nh = pb.hexes.size();
+  pb.inv_s.resize(nh);
+  pb.inv_h2.resize(nh);
+  pb.movable.assign(nh, 0);
+  std::vector<std::uint32_t> term(hexes.size(), 0);
+  for (std::size_t i = 0; i < nh; ++i) {
+    const std::uint32_t h = pb.hexes[i];
+    term[h] = static_cast<std::uint32_t>(i);
+    pb.inv_s[i] = 1.0 / t.s[h];
+    pb.inv_h2[i] = 1.0 / t.h2[h];
+    for (int c = 0; c < 8; ++c) {
+      bool free = pb.node_var[hexes[h][c].idx()] >= 0;
+      for (int k = 0; k < 3; ++k) free = free || pb.node_var[hexes[h][kCornerCols[c][k]].idx()] >= 0;
+      if (free) pb.movable[i] |= static_cast<std::uint8_t>(1u << c);
+    }
+  }
+  pb.use_off.assign(1, 0);
+  for (std::uint32_t n : pb.var_node) {
+    for (const NodeUse& u : adj.uses(NodeId(n))) pb.use_slot.push_back(8 * term[u.hex] + u.local);
+    pb.use_off.push_back(static_cast<std::uint32_t>(pb.use_slot.size()));
+  }
+  Work w;
   r.free_nodes = pb.var_node.size();
   r.hexes = pb.hexes.size();
 
@@ -195,17 +244,17 @@ GlobalUntangleResult untangle_global(HexMesh& m, const MeshAdjacency& adj, const
 
   EnergyParams p{ShapeEnergy::MeanRatio, opt.theta, 1.0};
   double dmin = 0;
-  double e_prev = energy(pb, x, hexes, t, p, nullptr, &dmin);
+  double e_prev = energy(pb, w, x, hexes, p, nullptr, &dmin);
   r.dmin_before = dmin;
   p.eps = dmin > 0 ? opt.eps_min : std::sqrt(opt.eps_min * opt.eps_min + 0.04 * dmin * dmin);
-  e_prev = energy(pb, x, hexes, t, p, nullptr, &dmin);
+  e_prev = energy(pb, w, x, hexes, p, nullptr, &dmin);
   // work budget in energy evaluations of the region (each is 8 corners per hex)
   long evals = static_cast<long>(opt.work_budget / std::max<double>(8.0 * static_cast<double>(pb.hexes.size()), 1.0));
   double best_dmin = dmin;
   int stalled = 0;
   for (; r.outer < opt.max_outer && evals > 0; ++r.outer) {
-    r.iterations += lbfgs(pb, x, hexes, t, p, opt.max_inner, opt.memory, opt.step_cap * hmean, evals);
-    const double e = energy(pb, x, hexes, t, p, nullptr, &dmin);
+    r.iterations += lbfgs(pb, w, x, hexes, p, opt.max_inner, opt.memory, opt.step_cap * hmean, evals);
+    const double e = energy(pb, w, x, hexes, p, nullptr, &dmin);
     if (dmin > opt.target_min_det) {  // untangled: the shape smoother takes over
       ++r.outer;
       break;
@@ -223,9 +272,9 @@ GlobalUntangleResult untangle_global(HexMesh& m, const MeshAdjacency& adj, const
     log::debug("primal", "global untangle outer {}: eps {:.3e}, min corner det {:.3e}, energy {:.6g}", r.outer, p.eps,
                dmin, e);
     p.eps = dmin < mu ? std::max(2.0 * std::sqrt(mu * (mu - dmin)), opt.eps_min) : opt.eps_min;
-    e_prev = energy(pb, x, hexes, t, p, nullptr, &dmin);
+    e_prev = energy(pb, w, x, hexes, p, nullptr, &dmin);
   }
-  energy(pb, x, hexes, t, p, nullptr, &dmin);
+  energy(pb, w, x, hexes, p, nullptr, &dmin);
   r.dmin_after = dmin;
   return r;
 }

@@ -40,7 +40,10 @@ std::vector<Vec3> positions_of(const HexMesh& m, const std::vector<NodeId>& ns) 
 }  // namespace
 
 TEST(CornerEnergy, AnalyticGradientMatchesFiniteDifferences) {
-  Vec3 a[3] = {{1.1, 0.2, -0.1}, {0.3, 0.8, 0.2}, {-0.2, 0.1, 1.3}};
+  // a valid corner and an inverted one (the regularised chi has a separate branch for det < 0)
+  for (double flip : {1.0, -1.0}) {
+  Vec3 a[3] = {{1.1, 0.2, -0.1}, {0.3, 0.8, 0.2}, {-0.2, 0.1, 1.3 * flip}};
+  ASSERT_EQ(dot(a[0], cross(a[1], a[2])) > 0, flip > 0);
   for (auto kind : {ShapeEnergy::MeanRatio, ShapeEnergy::ConditionNumber})
     for (double theta : {0.0, 0.5})
       for (double eps : {1e-3, 0.5}) {
@@ -53,9 +56,25 @@ TEST(CornerEnergy, AnalyticGradientMatchesFiniteDifferences) {
             ap[k][d] += 1e-6;
             am[k][d] -= 1e-6;
             double fd = (detail::corner_energy(ap, 0.9, 1.1, p, nullptr) - detail::corner_energy(am, 0.9, 1.1, p, nullptr)) / 2e-6;
-            EXPECT_NEAR(g[k][d], fd, 1e-5 * std::max(1.0, std::abs(fd))) << k << " " << d;
+            EXPECT_NEAR(g[k][d], fd, 1e-5 * std::max(1.0, std::abs(fd))) << k << " " << d << " flip " << flip;
           }
       }
+  }
+}
+
+// The global untangler's x^(-1/3): within 4 ulp of 1 / std::cbrt over the whole normal range, exact on cubes.
+TEST(CornerEnergy, InverseCubeRootIsExact) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> exponent(-300, 300);
+  double worst = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const double x = std::pow(10.0, exponent(rng)), ref = 1.0 / std::cbrt(x);
+    worst = std::max(worst, std::abs(detail::inv_cbrt(x) - ref) / ref);
+  }
+  EXPECT_LT(worst, 4 * 2.3e-16);
+  EXPECT_NEAR(detail::inv_cbrt(8.0), 0.5, 1e-16);
+  EXPECT_NEAR(detail::inv_cbrt(1e-12), 1e4, 1e-11);
+  EXPECT_NEAR(detail::inv_cbrt(2.0), 0.7937005259840998, 1e-15);
 }
 
 TEST(CornerEnergy, NodeHessianMatchesFiniteDifferencesOfGradient) {
@@ -222,6 +241,37 @@ TEST(Untangle, GlobalPhaseAloneUntanglesAMirroredInterior) {
   EXPECT_GT(g.dmin_after, 0.0);
   EXPECT_EQ(count_inverted(m).inverted, 0u);
   EXPECT_TRUE(check_valid(m).empty());
+}
+
+// The global phase's energy runs in parallel blocks of 64 hexes (a 7^3 grid: 343 hexes, 6 blocks) and gathers each
+// node's gradient in a fixed order: the same positions, bit for bit, with 1 and 2 threads.
+TEST(Untangle, GlobalPhaseIsTheSameForOneAndTwoThreads) {
+  HexMesh start = fixtures::structured_grid(7, 7, 7);
+  for (NodeId n : id_range<NodeId>(start.num_nodes())) {
+    Vec3 p = start.position(n);
+    if (p.x > 0 && p.x < 1 && p.y > 0 && p.y < 1 && p.z > 0 && p.z < 1) start.set_position(n, {1 - p.x, 1 - p.y, p.z});
+  }
+  ASSERT_GT(count_inverted(start).inverted, 100u);
+  detail::GlobalUntangleResult g[2];
+  HexMesh out[2] = {start, start};
+  for (int k = 0; k < 2; ++k) {
+    parallel::set_threads(k + 1);
+    MeshAdjacency adj(out[k]);
+    auto mob = detail::node_mobility(out[k], adj, BoundaryOptions{});
+    g[k] = detail::untangle_global(out[k], adj, mob, detail::hex_targets(out[k]), detail::GlobalUntangleOptions{});
+  }
+  parallel::set_threads(0);
+  EXPECT_GT(g[0].hexes, 4 * 64u);
+  EXPECT_GT(g[0].dmin_after, 0.0);
+  EXPECT_EQ(g[0].iterations, g[1].iterations);
+  EXPECT_EQ(g[0].outer, g[1].outer);
+  EXPECT_EQ(g[0].dmin_after, g[1].dmin_after);
+  const auto& pa = out[0].positions().raw();
+  const auto& pb = out[1].positions().raw();
+  ASSERT_EQ(pa.size(), pb.size());
+  EXPECT_EQ(std::memcmp(pa.data(), pb.data(), pa.size() * sizeof(Vec3)), 0);
+  EXPECT_EQ(count_inverted(out[0]).inverted, 0u);
+  EXPECT_TRUE(check_valid(out[0]).empty());
 }
 
 TEST(Untangle, GlobalFallbackKeepsTheBetterState) {

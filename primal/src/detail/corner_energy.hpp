@@ -1,6 +1,8 @@
 #pragma once
 // Per-corner energies of the hex smoothers (internal). Corner table of Verdict (smoothing-notes.md §1).
 #include <array>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <span>
 #include <vector>
@@ -48,50 +50,70 @@ struct EnergyParams {
   double sj_guard = 0;  ///< > 0: a move may not lower the node's min corner SJ below min(current, sj_guard)
 };
 
-/// Energy of one corner with columns a[0..2]; `s` = target corner volume, `h2` = target edge length squared.
-/// If `grad` is non-null, writes dE/da_k into grad[0..2].
-inline double corner_energy(const Vec3 a[3], double s, double h2, const EnergyParams& p, Vec3* grad) {
+/// x^(-1/3) for a positive normal x, within 4 ulp (test CornerEnergy.InverseCubeRootIsExact): the exponent bits
+/// give a first guess within 3.5 %, four Newton steps on y^-3 = x (each squares the error) the rest. Three times as
+/// cheap as 1 / std::cbrt, whose glibc version splits and rebuilds the exponent (frexp, scalbn); the untangler's
+/// global phase spent a third of its time there.
+inline double inv_cbrt(double x) {
+  double y = std::bit_cast<double>(0x553ef0ff289dd796ULL - std::bit_cast<std::uint64_t>(x) / 3);
+  const double x3 = x * (1.0 / 3.0);
+  for (int k = 0; k < 4; ++k) y *= 4.0 / 3.0 - x3 * (y * y * y);
+  return y;
+}
+
+/// Energy of one corner with columns a[0..2], given the reciprocals of the target corner volume `s` and of the target
+/// edge length squared `h2`. If `grad` is non-null, writes dE/da_k into grad[0..2]. With r = sqrt(eps^2 + D^2),
+/// chi' = chi / r, and chi (r - D) = eps^2 / 2: one square root, no cube root call, few divisions.
+inline double corner_energy_inv(const Vec3 a[3], double inv_s, double inv_h2, const EnergyParams& p, Vec3* grad) {
   const Vec3 c[3] = {cross(a[1], a[2]), cross(a[2], a[0]), cross(a[0], a[1])};
-  const double det = dot(a[0], c[0]);
-  const double D = det / s;
-  const double x = chi(D, p.eps);
-  const double xp = chi_prime(D, p.eps);
-  const double g = (D * D + 1.0) / x;
+  const double D = dot(a[0], c[0]) * inv_s;
+  const double e2 = p.eps * p.eps;
+  const double r = std::sqrt(e2 + D * D);
+  const double x = D >= 0 ? 0.5 * (D + r) : e2 / (2.0 * (r - D));
+  const double inv_x = D >= 0 ? 1.0 / x : 2.0 * (r - D) / e2;
+  const double inv_r = 1.0 / r;  // chi' / chi
+  const double g = (D * D + 1.0) * inv_x;
   double e = 0, dEdD = 0;
   Vec3 lin[3];  // dE/da_k apart from the D-dependent cofactor part
   if (p.kind == ShapeEnergy::MeanRatio) {
-    const double fa = (dot(a[0], a[0]) + dot(a[1], a[1]) + dot(a[2], a[2])) / h2;
-    const double x23 = std::cbrt(x * x);
-    const double f = fa / x23;
+    const double fa = (dot(a[0], a[0]) + dot(a[1], a[1]) + dot(a[2], a[2])) * inv_h2;
+    const double y = inv_cbrt(x), w = y * y;  // chi^(-2/3)
+    const double f = fa * w;
     e = (1.0 - p.theta) * f;
     if (grad) {
-      for (int k = 0; k < 3; ++k) lin[k] = a[k] * ((1.0 - p.theta) * 2.0 / (h2 * x23));
-      dEdD = (1.0 - p.theta) * (-2.0 / 3.0) * f * xp / x;
+      for (int k = 0; k < 3; ++k) lin[k] = a[k] * ((1.0 - p.theta) * 2.0 * inv_h2 * w);
+      dEdD = (1.0 - p.theta) * (-2.0 / 3.0) * f * inv_r;
     }
   } else {
     const double n[3] = {dot(a[0], a[0]), dot(a[1], a[1]), dot(a[2], a[2])};
-    const double fa = (n[0] + n[1] + n[2]) / h2;
-    const double h4 = h2 * h2;
-    const double fc = (dot(c[0], c[0]) + dot(c[1], c[1]) + dot(c[2], c[2])) / h4;
-    const double k2 = fa * fc / (x * x);
+    const double fa = (n[0] + n[1] + n[2]) * inv_h2;
+    const double inv_h4 = inv_h2 * inv_h2;
+    const double fc = (dot(c[0], c[0]) + dot(c[1], c[1]) + dot(c[2], c[2])) * inv_h4;
+    const double k2 = fa * fc * inv_x * inv_x;
     e = (1.0 - p.theta) * k2 / 9.0;
     if (grad) {
-      const double w = (1.0 - p.theta) / 9.0 / (x * x);
+      const double w = (1.0 - p.theta) / 9.0 * inv_x * inv_x;
       for (int k = 0; k < 3; ++k) {
         Vec3 dfc{};
         for (int j = 0; j < 3; ++j)
           if (j != k) dfc += (a[k] * n[j] - a[j] * dot(a[k], a[j])) * 2.0;
-        lin[k] = (a[k] * (2.0 / h2) * fc + dfc * (fa / h4)) * w;
+        lin[k] = (a[k] * (2.0 * inv_h2) * fc + dfc * (fa * inv_h4)) * w;
       }
-      dEdD = (1.0 - p.theta) / 9.0 * (-2.0) * k2 * xp / x;
+      dEdD = (1.0 - p.theta) / 9.0 * (-2.0) * k2 * inv_r;
     }
   }
   e += p.theta * g;
   if (grad) {
-    dEdD += p.theta * (2.0 * D - g * xp) / x;
-    for (int k = 0; k < 3; ++k) grad[k] = lin[k] + c[k] * (dEdD / s);
+    dEdD += p.theta * (2.0 * D * inv_x - g * inv_r);
+    for (int k = 0; k < 3; ++k) grad[k] = lin[k] + c[k] * (dEdD * inv_s);
   }
   return e;
+}
+
+/// Energy of one corner with columns a[0..2]; `s` = target corner volume, `h2` = target edge length squared.
+/// If `grad` is non-null, writes dE/da_k into grad[0..2].
+inline double corner_energy(const Vec3 a[3], double s, double h2, const EnergyParams& p, Vec3* grad) {
+  return corner_energy_inv(a, 1.0 / s, 1.0 / h2, p, grad);
 }
 
 /// Symmetric 3x3 matrix helpers for the local Newton step.
