@@ -127,6 +127,7 @@ std::vector<std::vector<geom::CurveUse>> sphere_loops(const geom::Model& model, 
 
 std::vector<DomainLoop> domain_loops(const geom::Model& model, const SurfaceDomain& dom, int surface) {
   std::vector<DomainLoop> out;
+  if (dom.closed_ovoid()) return out;  // its loop is only the seam: nothing bounds the face (cubed_sphere meshes it)
   auto gloops = model.surface_loops(surface);
   if (dom.sphere()) gloops = sphere_loops(model, dom, gloops);
   Vec2 outer_lo{0, 0}, outer_hi{0, 0};  // the outer loop's box in the domain

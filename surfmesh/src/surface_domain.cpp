@@ -80,6 +80,24 @@ SurfaceDomain::SurfaceDomain(const geom::Model& model, int surface) : model_(&mo
   }
   u_period_ = model.surface_u_period(surface);
   v_period_ = model.surface_v_period(surface);
+  if (model.surface_kind(surface) != geom::SurfaceKind::Cone && model.surface_kind(surface) != geom::SurfaceKind::Torus &&
+      (u_period_ > 0 || v_period_ > 0) && model.surface_singularities(surface).size() == 2) {
+    // no curve but seams, and two poles: the face is a sphere's topology closed on itself (an ellipsoid's B-spline
+    // face: a hidden seam, two poles; a torus has no pole)
+    bool curveless = true;
+    for (const auto& loop : model.surface_loops(surface))
+      for (const auto& cu : loop)
+        if (!model.curve_is_seam(cu.curve)) curveless = false;
+    const BBox box = model.bbox(geom::EntityType::Surface, surface);
+    const Vec3 half = box.size() * 0.5;
+    if (curveless && half.x > 0 && half.y > 0 && half.z > 0) {
+      closed_ovoid_ = true;
+      origin_ = box.center();
+      axes_ = half;
+      radius_ = (half.x + half.y + half.z) / 3;
+      sense_ = hexloom::dot(n_, model.surface_point(surface, uc, vc) - origin_) >= 0 ? 1 : -1;
+    }
+  }
   su_ = std::max(1e-12, norm(su));
   sv_ = std::max(1e-12, norm(sv));
   if (dot(cross(su, sv), n_) < 0) sv_ = -sv_;

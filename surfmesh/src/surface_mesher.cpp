@@ -36,6 +36,7 @@ struct Plan {
   std::array<int, 4> corner_use{};  ///< map: curve uses (of loop 0) starting at the 4 corners
   std::vector<int> dirs;            ///< submap: direction of each curve use of loop 0
   int cubed_n = 0;                  ///< > 0: a whole sphere, meshed as a cubed sphere with n x n per face
+  std::array<int, 3> cubed_axes{};  ///< a closed ovoid: intervals along each axis of its cube (cubed_n their maximum)
   int sphere_ring = 0;              ///< > 0: a whole sphere paved as two domes on an equator of this many nodes
   bool apex = false;                ///< a cone reaching its apex (developed domain, fan of quads at the apex)
   double circle_size = 0;           ///< circle: target element size (sets the number of rings)
@@ -238,6 +239,21 @@ Plan plan_surface(const geom::Model& model, const MeshSpecs& specs, int s) {
     const double quarter = std::numbers::pi / 2 * dom.sphere_radius();  // a cube edge on the sphere
     p.scheme = Scheme::Map;
     p.cubed_n = std::max(1, static_cast<int>(std::lround(quarter / surface_size(model, specs, s, quarter))));
+    return p;
+  }
+  if (dom.closed_ovoid()) {
+    // no curve to pave from or to map: a cubed sphere on the face's box ellipsoid, each axis with the intervals of a
+    // quarter of its ellipse (about pi / 2 times its half size); 2 (nx ny + ny nz + nz nx) quads, even
+    if (want == Scheme::Pave)
+      log::info("surfmesh", "surface {}: a closed face without curves is meshed as a cubed sphere, not paved", s);
+    p.scheme = Scheme::Map;
+    const Vec3 a = dom.ovoid_axes();
+    for (int k = 0; k < 3; ++k) {
+      const double quarter = std::numbers::pi / 2 * a[k];
+      p.cubed_axes[static_cast<std::size_t>(k)] =
+          std::max(1, static_cast<int>(std::lround(quarter / surface_size(model, specs, s, quarter))));
+    }
+    p.cubed_n = std::max({p.cubed_axes[0], p.cubed_axes[1], p.cubed_axes[2]});
     return p;
   }
   if (p.loops.empty()) throw MeshError(fmt::format("mesh surface {}: the surface has no boundary loop", s));
@@ -545,6 +561,7 @@ std::vector<Quad> mesh_one(const geom::Model& model, ModelMesh& mesh, const Plan
     return detail::pave_loops(d, mesh, ls, size, popt, nullptr);
   };
   detail::SurfaceDomain dom(model, p.surface);
+  if (p.cubed_n > 0 && dom.closed_ovoid()) return detail::cubed_sphere(dom, mesh, p.cubed_axes);
   if (p.cubed_n > 0) return detail::cubed_sphere(dom, mesh, p.cubed_n);
   if (p.sphere_ring > 0) {
     // the poles of the sphere's parametrisation (v at its ends); the equator is the great circle between

@@ -84,5 +84,8 @@ std::vector<Quad> hole_loops(const SurfaceDomain& dom, ModelMesh& mesh, const Bo
 /// Mesh a face covering a whole sphere as a cubed sphere (equiangular gnomonic projection of a cube
 /// with n x n quads per face; C. Ronchi et al., J. Comput. Phys. 124, 1996). 6 n^2 quads.
 std::vector<Quad> cubed_sphere(const SurfaceDomain& dom, ModelMesh& mesh, int n);
+/// The same with na[a] intervals along axis a of the cube (faces of na[b] x na[c] quads); on a closed_ovoid() domain
+/// the nodes are on the ellipsoid of the face's box, projected onto the face.
+std::vector<Quad> cubed_sphere(const SurfaceDomain& dom, ModelMesh& mesh, std::array<int, 3> na);
 
 }  // namespace hexloom::surfmesh::detail

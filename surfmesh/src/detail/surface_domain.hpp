@@ -53,6 +53,12 @@ class SurfaceDomain {
   /// Sphere mode: 2-D coordinates come from 3-D points (no pcurves), seams are not boundaries.
   [[nodiscard]] bool sphere() const { return sphere_; }
   [[nodiscard]] bool closed_sphere() const { return closed_sphere_; }
+  /// A closed face without curves that is not a sphere (an ellipsoid: a sphere scaled unevenly is a B-spline face
+  /// with a hidden seam and two poles; any egg-like free-form face): meshed as a cubed sphere on the ellipsoid of its
+  /// box, each node projected onto the face (cubed_sphere). sphere_center() is the box centre, ovoid_axes() the
+  /// box's half sizes, sphere_sense() +1 when the normal points away from the centre.
+  [[nodiscard]] bool closed_ovoid() const { return closed_ovoid_; }
+  [[nodiscard]] const Vec3& ovoid_axes() const { return axes_; }
   [[nodiscard]] const Vec3& sphere_center() const { return origin_; }
   [[nodiscard]] double sphere_radius() const { return radius_; }
   /// +1 when the surface normal points away from the sphere centre.
@@ -111,6 +117,8 @@ class SurfaceDomain {
   const geom::Model* model_;
   int surface_;
   bool planar_ = false, sphere_ = false, closed_sphere_ = false, stereographic_ = false, projected_ = false;
+  bool closed_ovoid_ = false;
+  Vec3 axes_;
   void init_projected();
   [[nodiscard]] Vec3 projected_to3d(Vec2 q) const;
   double radius_ = 0;

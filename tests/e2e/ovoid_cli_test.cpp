@@ -1,0 +1,102 @@
+// End to end: a closed face without curves that is not a sphere (an ellipsoid: `sphere` then an uneven `scale`, which
+// OCCT turns into a B-spline face with a hidden seam and two poles) is meshed as a cubed sphere on the face's box
+// ellipsoid with every node projected onto the face (surfmesh, SurfaceDomain::closed_ovoid). It used to stop at
+// "surface 1: loop 1 does not close in the parameter domain". The files are checked by the in-project reader and the
+// independent checkers; every boundary node lies on the ellipsoid.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <string>
+
+#include "fixtures/cli_run.hpp"
+#include "fixtures/exodus_checks.hpp"
+#include "fixtures/outside_checkers.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct OvoidRun {
+  hexloom::test::CliRun run;
+  fs::path dir, exo;
+};
+
+OvoidRun run_journal(const std::string& name, const std::string& body) {
+  OvoidRun r;
+  r.dir = fs::temp_directory_path() / ("hexloom_ovoid_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(r.dir);
+  fs::create_directories(r.dir);
+  r.exo = r.dir / "o.e";
+  const fs::path jou = r.dir / "o.jou";
+  std::ofstream(jou) << body << "export mesh \"" << r.exo.string() << "\" overwrite\n";
+  r.run = hexloom::test::run_command(std::string(HEXLOOM_EXE) + " " + jou.string());
+  return r;
+}
+
+constexpr double kPi = std::numbers::pi;
+
+/// Checks the file (the volume within `tol`), the checkers, and that every boundary node is on the ellipsoid
+/// (x/a)^2 + (y/b)^2 + (z/c)^2 = 1 after the rotation by `deg` about z.
+void expect_ellipsoid(const OvoidRun& r, double a, double b, double c, double deg, double min_sj, double tol) {
+  const double volume = 4.0 / 3 * kPi * a * b * c;
+  hexloom::test::ExodusExpect want;
+  want.min_sj = min_sj;
+  want.volume = volume;
+  want.rel_tol = tol;
+  const hexloom::test::ExodusFacts f = hexloom::test::expect_valid_exodus(r.exo, want);
+  const hexloom::QuadMesh s = hexloom::boundary_quads(f.hexes);
+  EXPECT_TRUE(hexloom::check_valid(s, true).empty());
+  EXPECT_TRUE(hexloom::check_valid(f.hexes, &s).empty());
+  const double t = -deg * kPi / 180;
+  double worst = 0;
+  std::size_t on = 0;
+  for (const hexloom::Quad& q : s.quads())
+    for (hexloom::NodeId n : q) {
+      const hexloom::Vec3 p = s.position(n);
+      const double x = std::cos(t) * p.x - std::sin(t) * p.y, y = std::sin(t) * p.x + std::cos(t) * p.y;
+      worst = std::max(worst, std::abs(std::sqrt(x * x / (a * a) + y * y / (b * b) + p.z * p.z / (c * c)) - 1));
+      ++on;
+    }
+  EXPECT_GT(on, 0u);
+  EXPECT_LT(worst, 1e-5) << "a boundary node is off the ellipsoid";
+  using hexloom::test::outside_check;
+  outside_check("exo_check.py", r.exo.string());
+  outside_check("exo_vtk_check.py", r.exo.string());
+  outside_check("hexcheck.py", r.exo.string() + " --volume " + std::to_string(volume) + " --rel-tol " + std::to_string(tol));
+}
+
+TEST(OvoidCli, AnEllipsoidIsMeshedAsACubedSphereOnItsBoxAndMapped) {
+  // intervals per axis: the quarter ellipse over the size, pi / 2 * 2 / 0.3 -> 10 along x, 5 along y and z; the
+  // surface 2 (10 * 5 + 5 * 5 + 5 * 10) = 250 quads, the volume mapped 5 x 5 x 10 and pillowed
+  const OvoidRun r = run_journal("map", "sphere radius 1\nvolume 1 scale x 2\nvolume 1 size 0.3\nvolume 1 scheme auto\n"
+                           "mesh volume 1\nblock 1 volume 1\n");
+  ASSERT_EQ(r.run.rc, 0) << r.run.out;
+  EXPECT_EQ(r.run.out.find("does not close"), std::string::npos) << r.run.out;
+  EXPECT_NE(r.run.out.find("(map 5x5x10)"), std::string::npos) << r.run.out;
+  expect_ellipsoid(r, 2, 1, 1, 0, 0.5, 0.05);  // 0.661 measured; the faceted volume is 3.2 % low at this size
+  if (!testing::Test::HasFailure()) fs::remove_all(r.dir);
+}
+
+TEST(OvoidCli, ARotatedEllipsoidWithThreeAxesIsWoven) {
+  const OvoidRun r = run_journal("weave", "sphere radius 1\nvolume 1 scale x 2 y 1.5\nrotate volume 1 angle 30 about z\n"
+                             "volume 1 size 0.25\nvolume 1 scheme weave\nmesh volume 1\nblock 1 volume 1\n");
+  ASSERT_EQ(r.run.rc, 0) << r.run.out;
+  EXPECT_NE(r.run.out.find("(weave)"), std::string::npos) << r.run.out;
+  expect_ellipsoid(r, 2, 1.5, 1, 30, 0.5, 0.03);  // 0.608, volume -1.7 %
+  if (!testing::Test::HasFailure()) fs::remove_all(r.dir);
+}
+
+TEST(OvoidCli, ThePaveSchemeOnAClosedFaceWithoutCurvesSaysItIsCubed) {
+  const OvoidRun r = run_journal("pave", "sphere radius 1\nvolume 1 scale z 0.5\nvolume 1 size 0.3\nsurface 1 scheme pave\n"
+                            "mesh surface 1\n");
+  ASSERT_EQ(r.run.rc, 0) << r.run.out;
+  EXPECT_NE(r.run.out.find("surface 1: a closed face without curves is meshed as a cubed sphere, not paved"),
+            std::string::npos) << r.run.out;
+  if (!testing::Test::HasFailure()) fs::remove_all(r.dir);
+}
+
+}  // namespace
