@@ -494,10 +494,17 @@ SmoothResult untangle(HexMesh& m, const UntangleOptions& opt) {
     go.theta = opt.theta;
     go.target_min_det = opt.target_min_det;
     go.max_free_nodes = 2000;
-    go.work_budget = opt.global_work_budget;
-    m.positions().raw() = start;
-    auto g = detail::untangle_global(m, adj, mob, t, go);
+    // When the passes have untangled the mesh, the run from the start is only a try for a better state (kept when it
+    // ends with a higher min SJ): it gets the smaller budget (on a paved sphere at 0.35 the full one was 1.4 s of
+    // L-BFGS that ended tangled, against 0.1 s of passes)
+    go.work_budget = a.inverted == 0 ? opt.global_try_budget : opt.global_work_budget;
+    detail::GlobalUntangleResult g;
+    if (go.work_budget > 0) {
+      m.positions().raw() = start;
+      g = detail::untangle_global(m, adj, mob, t, go);
+    }
     if (g.free_nodes == 0) {
+      go.work_budget = opt.global_work_budget;
       m.positions().raw() = passes_result;
       if (a.inverted > 0) {
         go.max_free_nodes = 20000;

@@ -291,6 +291,28 @@ TEST(Untangle, GlobalFallbackKeepsTheBetterState) {
   }
 }
 
+// When the node-by-node passes untangle the mesh, the global run from the start is a try for a better state on a small
+// budget: without a budget it is skipped (the passes' result, bit for bit), with one the result is never worse.
+TEST(Untangle, TryFromTheStartAfterSuccessfulPassesNeverEndsWorse) {
+  HexMesh start = fixtures::structured_grid(6, 6, 6);
+  fixtures::perturb_interior(start, 0.9 / 6, 11);
+  ASSERT_GT(count_inverted(start).inverted, 5u);
+  UntangleOptions off;
+  off.global = false;
+  UntangleOptions none;
+  none.global_try_budget = 0;
+  HexMesh a = start, b = start, c = start;
+  const SmoothResult ra = untangle(a, off), rb = untangle(b, none), rc = untangle(c);
+  ASSERT_EQ(ra.inverted_after, 0u) << "the passes alone must untangle this case";
+  const auto& pa = a.positions().raw();
+  const auto& pb = b.positions().raw();
+  EXPECT_EQ(std::memcmp(pa.data(), pb.data(), pa.size() * sizeof(Vec3)), 0);
+  EXPECT_EQ(rb.min_sj_after, ra.min_sj_after);
+  EXPECT_EQ(rc.inverted_after, 0u);
+  EXPECT_GT(rc.min_sj_after, ra.min_sj_after);  // here the try wins: min SJ 0.97 against the passes' 0.70
+  EXPECT_TRUE(check_valid(c).empty());
+}
+
 namespace {
 /// Smooth (or untangle) a copy of `start` with `threads` threads.
 HexMesh smoothed_with(const HexMesh& start, int threads, bool untangle_only, SmoothResult& r) {

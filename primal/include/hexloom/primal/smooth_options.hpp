@@ -50,6 +50,9 @@ struct UntangleOptions {
   bool global = true;
   int global_rings = 3;
   double global_work_budget = 4e7;  ///< corner evaluations per global region (about 1 s on the reference machine)
+  /// Corner evaluations of the global run from the start when the passes have already untangled the mesh: it is then
+  /// only a try for a better state (about 70 ms; 0: no try).
+  double global_try_budget = 2e6;
   /// Time budget of the whole untangle() call, seconds (0: none): no pass starts after it; SmoothResult::budget_hit
   /// then says it stopped early (the hexes still inverted are left to the caller).
   double max_seconds = 0;
