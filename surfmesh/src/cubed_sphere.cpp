@@ -54,7 +54,8 @@ std::vector<Quad> cubed_sphere(const SurfaceDomain& dom, ModelMesh& mesh, std::a
           // orient along the surface normal
           Vec3 p0 = mesh.position(q[0]), p1 = mesh.position(q[1]), p3 = mesh.position(q[3]);
           Vec3 ctr = (p0 + mesh.position(q[2])) * 0.5;
-          Vec3 nrm = (ovoid ? dom.normal_on(ctr) : normalized(ctr - c) * static_cast<double>(dom.sphere_sense()));
+          // away from the centre (an ovoid is star-shaped about its box centre; its normal is undefined at its poles)
+          Vec3 nrm = normalized(ctr - c) * static_cast<double>(dom.sphere_sense());
           if (dot(cross(p1 - p0, p3 - p0), nrm) < 0) std::swap(q[1], q[3]);
           quads.push_back(q);
         }

@@ -90,6 +90,15 @@ TEST(OvoidCli, ARotatedEllipsoidWithThreeAxesIsWoven) {
   if (!testing::Test::HasFailure()) fs::remove_all(r.dir);
 }
 
+TEST(OvoidCli, AFlatEllipsoidIsOrientedAwayFromItsCentreAtThePoles) {
+  // the quads were oriented by the face normal, undefined at the poles: "quads 567 and 572 have opposite orientation"
+  const OvoidRun r = run_journal("flat", "sphere radius 1\nvolume 1 scale x 2 y 0.5\nvolume 1 size 0.15\n"
+                                         "volume 1 scheme auto\nmesh volume 1\nblock 1 volume 1\n");
+  ASSERT_EQ(r.run.rc, 0) << r.run.out;
+  expect_ellipsoid(r, 2, 0.5, 1, 0, 0.4, 0.03);  // map 5x10x21, min 0.444
+  if (!testing::Test::HasFailure()) fs::remove_all(r.dir);
+}
+
 TEST(OvoidCli, ThePaveSchemeOnAClosedFaceWithoutCurvesSaysItIsCubed) {
   const OvoidRun r = run_journal("pave", "sphere radius 1\nvolume 1 scale z 0.5\nvolume 1 size 0.3\nsurface 1 scheme pave\n"
                             "mesh surface 1\n");
