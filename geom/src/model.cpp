@@ -246,7 +246,14 @@ std::vector<int> Model::bodies_volumes(const std::vector<int>& bs) const {
   return {out.begin(), out.end()};
 }
 
-double Model::volume_measure(int v) const { return shape_volume(impl_->solid(v)); }
+double Model::volume_measure(int v) const {
+  // cached: the curvature sizing of the automatic sizes asks for the volumes of each curve (B-spline solids take the
+  // adaptive integration, tenths of a second)
+  if (auto it = impl_->cache.solid_volume.find(v); it != impl_->cache.solid_volume.end()) return it->second;
+  const double m = shape_volume(impl_->solid(v));
+  impl_->cache.solid_volume[v] = m;
+  return m;
+}
 double Model::surface_area(int s) const {
   if (const CompositeSurface* cs = impl_->csurface(s)) {
     double a = 0;

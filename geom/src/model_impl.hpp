@@ -167,16 +167,20 @@ struct Model::Impl {
     std::map<int, std::unique_ptr<BRepClass3d_SolidClassifier>> solid_classifier;
     std::map<int, double> face_area;  ///< Model::surface_area of faces (B-spline faces take 0.3-0.8 s each)
     std::map<int, BBox> face_box;     ///< exact boxes of faces (members of composites, projections)
+    std::map<int, double> solid_volume;  ///< Model::volume_measure (curvature sizing asks for it per curve)
   };
   mutable Caches cache;
   void invalidate() const { cache = Caches{}; }
-  /// After a change of virtual topology only (composites): the faces are the same, so their areas are kept.
+  /// After a change of virtual topology only (composites): the faces and solids are the same, so their areas and
+  /// volumes are kept.
   void invalidate_composites() const {
     std::map<int, double> areas = std::move(cache.face_area);
     std::map<int, BBox> boxes = std::move(cache.face_box);
+    std::map<int, double> volumes = std::move(cache.solid_volume);
     cache = Caches{};
     cache.face_area = std::move(areas);
     cache.face_box = std::move(boxes);
+    cache.solid_volume = std::move(volumes);
   }
   BRepTopAdaptor_FClass2d& uv_classifier(int s) const;
   ShapeAnalysis_Surface& uv_inverse(int s) const;

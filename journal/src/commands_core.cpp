@@ -76,7 +76,10 @@ void register_core_commands(std::vector<CommandDef>& t) {
   t.push_back({{"set"}, "set <setting> ...",
                "Settings. `set echo on|off` echoes commands; `set auto size default <s>` sets the default size; "
                "`set auto size arc intervals <k>`: automatic sizes give a curve at least k intervals per quarter turn "
-               "(default 2, 0 off); `set auto size thin section <r>|off`: automatic sizes give a curve closer than the "
+               "(default 2, 0 off); `set auto size volume tolerance <f>|off`: automatic sizes give a curved curve "
+               "intervals enough that faceting the curved faces of its volumes at its chord error would change each "
+               "volume by at most the fraction f (sagitta <= 1.5 f volume / curved area; default 0.01, 0 or off: off); "
+               "`set auto size thin section <r>|off`: automatic sizes give a curve closer than the "
                "size to another loop of its faces (a bolt hole near a rim) that gap as its size when the gap is at "
                "least 1/r of the size (default 4); "
                "`set keep invalid mesh on|off` keeps volume meshes with inverted hexes (off: such a mesh is an error); "
@@ -185,6 +188,21 @@ void register_core_commands(std::vector<CommandDef>& t) {
                        throw JournalError(fmt::format("set auto size arc intervals: {} is not a count per quarter circle "
                                                       "(0 turns curvature sizing off, else 1 to 64)", k));
                      s.specs.arc_intervals = k;
+                     return;
+                   }
+                   if (a.accept("volume")) {
+                     a.expect("tolerance");
+                     if (a.accept("off")) {
+                       a.finish();
+                       s.specs.volume_tolerance = 0;
+                       return;
+                     }
+                     const double f = a.number("volume fraction");
+                     a.finish();
+                     if (!(f >= 0) || !(f <= 0.5))
+                       throw JournalError(fmt::format("set auto size volume tolerance: {} is not a fraction of the volume "
+                                                      "(0 to 0.5, e.g. 0.01 for 1 %; 0 or off turns chord sizing off)", f));
+                     s.specs.volume_tolerance = f;
                      return;
                    }
                    if (a.accept("thin")) {

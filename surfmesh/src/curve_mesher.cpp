@@ -39,6 +39,26 @@ double curve_turning(const geom::Model& model, int curve) {
   return turn;
 }
 
+double sagitta_limit(const geom::Model& model, const MeshSpecs& specs, int volume) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  if (!(specs.volume_tolerance > 0)) return inf;
+  double curved_area = 0;
+  for (int s : model.volume_surfaces(volume))
+    if (model.surface_kind(s) != geom::SurfaceKind::Plane) curved_area += model.surface_area(s);
+  const double v = model.volume_measure(volume);
+  if (!(curved_area > 0) || !(v > 0)) return inf;
+  return 1.5 * specs.volume_tolerance * v / curved_area;
+}
+
+int chord_intervals(double length, double turn, double sagitta) {
+  HEXLOOM_PRECONDITION(sagitta > 0, "chord_intervals: the sagitta must be positive");
+  if (!(turn > 1e-9) || !(length > 0)) return 1;
+  const double r = length / turn;
+  if (sagitta >= r) return 1;
+  const double step = 2 * std::acos(1 - sagitta / r);  // the turn of one chord of that sagitta
+  return std::max(1, static_cast<int>(std::ceil(turn / step - 1e-9)));
+}
+
 double curve_gap(const geom::Model& model, int curve, double* width) {
   constexpr int K = 12;
   auto samples = [&](int c) {
@@ -124,7 +144,7 @@ CurveTarget curve_target(const geom::Model& model, const ModelMesh& mesh, const 
   }
   // automatic sizes follow curvature (at least specs.arc_intervals per quarter turn) and thin sections (the size is
   // at most the gap to the other loops of the curve's faces when that gap is at least size / thin_section_refine)
-  int thin_min = 0;
+  int thin_min = 0, chord_min = 0;
   auto curved = [&](double size) {
     double target = from_size(size);
     if (specs.thin_section_refine > 1) {
@@ -147,9 +167,23 @@ CurveTarget curve_target(const geom::Model& model, const ModelMesh& mesh, const 
                    curve, gap, specs.thin_section_refine, size);
       }
     }
-    if (specs.arc_intervals <= 0) return target;
+    if (specs.arc_intervals <= 0 && !(specs.volume_tolerance > 0)) return target;
     const double turn = curve_turning(model, curve);
-    return std::max(target, std::ceil(specs.arc_intervals * turn / (0.5 * std::numbers::pi) - 0.05));
+    if (specs.arc_intervals > 0)
+      target = std::max(target, std::ceil(specs.arc_intervals * turn / (0.5 * std::numbers::pi) - 0.05));
+    if (specs.volume_tolerance > 0 && turn > 1e-6) {
+      double sagitta = std::numeric_limits<double>::infinity();
+      for (int v : vols) sagitta = std::min(sagitta, sagitta_limit(model, specs, v));
+      if (std::isfinite(sagitta)) {
+        const int n = chord_intervals(len, turn, sagitta);
+        if (n > target)
+          log::debug("surfmesh", "curve {}: {} intervals for a chord error of {:.3g} (turn {:.3g}, length {:.3g})", curve,
+                     n, sagitta, turn, len);
+        target = std::max(target, static_cast<double>(n));
+        chord_min = n;
+      }
+    }
+    return target;
   };
   // sizes: mean over the owners that set one (surfaces first, then volumes)
   for (const auto* table : {&specs.surfaces, &specs.volumes}) {
@@ -172,11 +206,13 @@ CurveTarget curve_target(const geom::Model& model, const ModelMesh& mesh, const 
     if (n > 0) {
       t.target = automatic ? curved(sum / n) : from_size(sum / n);
       t.thin_min = thin_min;
+      t.chord_min = chord_min;
       return t;
     }
   }
   t.target = specs.default_size ? from_size(*specs.default_size) : curved(auto_size(model, 5.0));
   t.thin_min = thin_min;
+  t.chord_min = chord_min;
   return t;
 }
 

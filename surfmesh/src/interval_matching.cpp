@@ -105,7 +105,7 @@ bool build_and_solve(const IntervalProblem& P, const std::set<int>& surfaces, bo
     // cost |n - t| / t through its convex hull over the integers (z >= t - n, z >= n - t and, between
     // floor(t) and floor(t) + 1, the chord f + (1 - 2 f)(n - floor(t))): the LP relaxation then costs what
     // the integers cost, so branch and bound closes at once instead of searching a tree whose LP bound is 0
-    const int lo = std::max({1, t.min, t.thin_min});
+    const int lo = std::max({1, t.min, t.thin_min, t.chord_min});
     int n = m.col(GLP_IV, lo, kInf, 0);
     if (even) {  // n = 2 h: every loop's parity then rests on the fixed curves alone
       int h = m.col(GLP_IV, std::ceil(lo / 2.0), kInf, 0);
@@ -421,7 +421,7 @@ void spread_counts(const IntervalProblem& P, std::map<int, int>& n) {
       for (int d : {1, 2}) {
         const CurveTarget &ta = P.curves.at(a), &tb = P.curves.at(b);
         const int na = n.at(a), nb = n.at(b);
-        if (na - d < std::max({1, ta.min, ta.thin_min})) continue;
+        if (na - d < std::max({1, ta.min, ta.thin_min, ta.chord_min})) continue;
         const double dl1 = l1(a, na - d) + l1(b, nb + d) - l1(a, na) - l1(b, nb);
         if (dl1 > 1e-12) continue;  // the program's own cost may not grow
         const double gain = spread_cost(ta, na) + spread_cost(tb, nb) - spread_cost(ta, na - d) - spread_cost(tb, nb + d);

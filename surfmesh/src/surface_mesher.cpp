@@ -3,8 +3,10 @@
 #include "hexloom/surfmesh/surface_mesher.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <fmt/format.h>
+#include <limits>
 #include <numbers>
 #include <numeric>
 #include <set>
@@ -68,6 +70,75 @@ double surface_size(const geom::Model& model, const MeshSpecs& specs, int s, dou
   return specs.default_size ? *specs.default_size : auto_size(model, 5.0);
 }
 
+/// The smallest radius of curvature of surface s across the rings of the hole and circle schemes, estimated from the
+/// turn of its normal between neighbours of a 7 x 7 grid over its (u, v) bounds: infinity on planes, cylinders and
+/// cones (straight along their generators, the direction of those rings there; their circles are sized as curves).
+double surface_min_radius(const geom::Model& model, int s) {
+  const geom::SurfaceKind kind = model.surface_kind(s);
+  if (kind == geom::SurfaceKind::Plane || kind == geom::SurfaceKind::Cylinder || kind == geom::SurfaceKind::Cone)
+    return std::numeric_limits<double>::infinity();
+  const geom::UVBox b = model.surface_uv_bounds(s);
+  constexpr int K = 6;
+  std::vector<Vec3> p, n;
+  for (int i = 0; i <= K; ++i)
+    for (int j = 0; j <= K; ++j) {
+      const double u = b.u0 + (b.u1 - b.u0) * i / K, v = b.v0 + (b.v1 - b.v0) * j / K;
+      p.push_back(model.surface_point(s, u, v));
+      n.push_back(model.surface_normal(s, u, v));
+    }
+  double kappa = 0;
+  auto pair = [&](int a, int c) {
+    const double d = norm(p[a] - p[c]), ln = norm(n[a]) * norm(n[c]);
+    if (!(d > 1e-12) || !(ln > 1e-12)) return;  // a pole or a degenerate side
+    kappa = std::max(kappa, std::acos(std::clamp(dot(n[a], n[c]) / ln, -1.0, 1.0)) / d);
+  };
+  for (int i = 0; i <= K; ++i)
+    for (int j = 0; j <= K; ++j) {
+      if (i < K) pair(i * (K + 1) + j, (i + 1) * (K + 1) + j);
+      if (j < K) pair(i * (K + 1) + j, i * (K + 1) + j + 1);
+    }
+  return kappa > 0 ? 1 / kappa : std::numeric_limits<double>::infinity();
+}
+
+/// The size inside a curved face of smallest radius of curvature r (a whole sphere, a hole or circle face: the
+/// schemes that set their interior spacing themselves): surface_size(), and when that is an automatic size (size
+/// auto, or none), with the curvature sizing of the curves (curve_target()): at least specs.arc_intervals intervals per
+/// quarter circle, and a chord error of at most the smallest sagitta_limit() of its volumes, half of it on faces that
+/// may curve both ways (the bilinear quads of a sphere lie below it by 4/3 of their edges' sagitta on average, a
+/// cylinder's strips by 2/3).
+double curved_surface_size(const geom::Model& model, const MeshSpecs& specs, int s, double r, double extent) {
+  double size = surface_size(model, specs, s, extent);
+  if (!std::isfinite(r) || !(r > 0)) return size;
+  auto automatic = [&](const SurfaceSpec& sp) { return !sp.size && !(sp.intervals && *sp.intervals > 0); };
+  bool is_auto = true;
+  bool from_surface = false;
+  if (auto it = specs.surfaces.find(s); it != specs.surfaces.end() && !automatic(it->second)) is_auto = false;
+  else if (it != specs.surfaces.end() && it->second.auto_factor) from_surface = true;
+  if (is_auto && !from_surface) {
+    bool any = false;
+    for (int v : model.surface_volumes(s))
+      if (auto it = specs.volumes.find(v); it != specs.volumes.end()) {
+        if (!automatic(it->second)) is_auto = false;
+        any = any || it->second.auto_factor.has_value();
+      }
+    if (!any && specs.default_size) is_auto = false;
+  }
+  if (!is_auto) return size;
+  if (specs.arc_intervals > 0) size = std::min(size, 0.5 * std::numbers::pi * r / specs.arc_intervals);
+  const geom::SurfaceKind kind = model.surface_kind(s);
+  const bool one_way = kind == geom::SurfaceKind::Cylinder || kind == geom::SurfaceKind::Cone;
+  double sagitta = std::numeric_limits<double>::infinity();
+  for (int v : model.surface_volumes(s)) sagitta = std::min(sagitta, (one_way ? 1.0 : 0.5) * sagitta_limit(model, specs, v));
+  if (std::isfinite(sagitta) && sagitta < r) {
+    const double h = 2 * std::acos(1 - sagitta / r) * r;  // the arc of one chord of that sagitta
+    if (h < size)
+      log::debug("surfmesh", "surface {}: size {:.3g} inside (radius of curvature {:.3g}) for a chord error of {:.3g}", s,
+                 h, r, sagitta);
+    size = std::min(size, h);
+  }
+  return size;
+}
+
 const SurfaceSpec* surface_spec(const MeshSpecs& specs, int s) {
   auto it = specs.surfaces.find(s);
   return it == specs.surfaces.end() ? nullptr : &it->second;
@@ -124,7 +195,8 @@ int thin_ring_rings(const geom::Model& model, const MeshSpecs& specs, const std:
       length[l] += len;
       for (int k = 0; k < 24; ++k) pts[l].push_back(model.curve_point_at_length(cu.curve, len * (k + 0.5) / 24));
     }
-  const double h = surface_size(model, specs, s, std::max(length[0], length[1]));
+  // the size across: with the curvature sizing on a curved ring (a sphere zone is no thin ring at a coarse size)
+  const double h = curved_surface_size(model, specs, s, surface_min_radius(model, s), std::max(length[0], length[1]));
   const double gap = model.surface_area(s) / (0.5 * (length[0] + length[1]));
   if (!(gap > 0) || gap > 0.75 * h) return 0;
   for (int l = 0; l < 2; ++l)
@@ -200,7 +272,7 @@ Plan plan_surface(const geom::Model& model, const MeshSpecs& specs, int s) {
       perimeter += model.curve_length(cu.curve);
     }
     p.scheme = Scheme::Circle;
-    p.circle_size = surface_size(model, specs, s, perimeter);
+    p.circle_size = curved_surface_size(model, specs, s, surface_min_radius(model, s), perimeter);
     return p;
   }
   if (want == Scheme::Hole) {
@@ -227,18 +299,25 @@ Plan plan_surface(const geom::Model& model, const MeshSpecs& specs, int s) {
     const double h = surface_size(model, specs, s, std::max(length[0], length[1]));
     const double dist = model.surface_area(s) / (0.5 * (length[0] + length[1]));
     p.hole_rings = std::max(1, static_cast<int>(std::lround(dist / h)));
+    // across a curved ring (a sphere zone between two circles) the curvature sizing of automatic sizes
+    const double hc = curved_surface_size(model, specs, s, surface_min_radius(model, s), std::max(length[0], length[1]));
+    if (hc < h) p.hole_rings = std::max(p.hole_rings, static_cast<int>(std::ceil(dist / hc - 0.05)));
     return p;
   }
   if (dom.closed_sphere()) {
     if (want == Scheme::Pave) {  // two domes sharing the equator (detail/sphere_pave.hpp)
       const double circumference = 2 * std::numbers::pi * dom.sphere_radius();
       p.scheme = Scheme::Pave;
-      p.sphere_ring = detail::sphere_equator_nodes(dom.sphere_radius(), surface_size(model, specs, s, circumference));
+      p.sphere_ring = detail::sphere_equator_nodes(
+          dom.sphere_radius(), curved_surface_size(model, specs, s, dom.sphere_radius(), circumference));
       return p;
     }
     const double quarter = std::numbers::pi / 2 * dom.sphere_radius();  // a cube edge on the sphere
     p.scheme = Scheme::Map;
+    // n per cube edge: the grid lines through a cube face's centre span a quarter circle
     p.cubed_n = std::max(1, static_cast<int>(std::lround(quarter / surface_size(model, specs, s, quarter))));
+    p.cubed_n = std::max(p.cubed_n, static_cast<int>(std::ceil(
+                                        quarter / curved_surface_size(model, specs, s, dom.sphere_radius(), quarter) - 0.05)));
     return p;
   }
   if (dom.closed_ovoid()) {
@@ -785,12 +864,13 @@ std::vector<SurfaceMeshReport> run(const geom::Model& model, ModelMesh& mesh, co
     plans = first_plans;
     std::vector<int> curves_meshed;  // by this round
     std::map<int, int> n;
-    bool thin_mins = true;  // thin-section lower bounds (CurveTarget::thin_min), dropped if matching fails with them
+    // thin-section and chord lower bounds (CurveTarget::thin_min, chord_min), dropped if matching fails with them
+    bool thin_mins = true;
     for (;;) {
       IntervalProblem P;
       for (const auto& [c, t] : targets) {
         P.curves[c] = t;
-        if (!thin_mins) P.curves[c].thin_min = 0;
+        if (!thin_mins) P.curves[c].thin_min = P.curves[c].chord_min = 0;
       }
       for (int s : todo)  // the apex fan needs room on the seam
         if (plans[s].apex)
@@ -844,9 +924,9 @@ std::vector<SurfaceMeshReport> run(const geom::Model& model, ModelMesh& mesh, co
         break;
       } catch (const IntervalMatchingError& e) {
         bool any_thin = false;
-        for (const auto& [c, t] : P.curves) any_thin = any_thin || t.thin_min > 1;
+        for (const auto& [c, t] : P.curves) any_thin = any_thin || t.thin_min > 1 || t.chord_min > 1;
         if (thin_mins && any_thin) {
-          log::info("surfmesh", "{}: matching again without the thin-section lower bounds", e.what());
+          log::info("surfmesh", "{}: matching again without the thin-section and chord lower bounds", e.what());
           thin_mins = false;
           continue;
         }

@@ -98,14 +98,17 @@ INSTANTIATE_TEST_SUITE_P(Shapes, FillCli, ::testing::ValuesIn(kShapes),
 
 // The guaranteed-fill issue's real-part case: a shaft with a keyway written to STEP, imported, `size auto factor 5`,
 // `scheme auto`. The weave stalls; the first fill's worst hexes (0.156) are corners of coarse tets at the keyway's
-// concave edges, so the fill is made again with finer tets inside (FillOptions::retry_below) and reaches 0.219.
+// concave edges, so the fill is made again with finer tets inside (FillOptions::retry_below) and reaches 0.219. (The
+// chord sizing's default, `set auto size volume tolerance 0.01`, gives the circles 3 times the intervals and a first
+// fill of 0.269 with no retry: it is turned off here, the sizing this test is about.)
 // The volume: the cylinder less the slot's part inside it (x in [-0.2, 0.2], y in [0.5, sqrt(1 - x^2)], 3 long).
 TEST(FillCliRetry, AKeywayShaftFromStepIsFilledAgainWithFinerTets) {
   const fs::path stp = fs::temp_directory_path() / ("hexloom_fill_keyway_" + std::to_string(::getpid()) + ".stp");
   const JournalRun j = run_journal(
       "keyway", "cylinder height 6 radius 1\nbrick x 0.4 y 0.6 z 3\nmove volume 2 y 0.8 z 1\n"
                 "subtract volume 2 from volume 1\nexport step \"" + stp.string() + "\" overwrite\nreset\n"
-                "import step \"" + stp.string() + "\" heal\nvolume all size auto factor 5\n"
+                "import step \"" + stp.string() + "\" heal\nset auto size volume tolerance off\n"
+                "volume all size auto factor 5\n"
                 "volume all scheme auto\nmesh volume all\n");
   fs::remove(stp);
   const auto& r = j.run;

@@ -1,4 +1,4 @@
-hexloom_add_test(journal_tests SOURCES aprepro_test.cpp parser_test.cpp geometry_commands_test.cpp conformance_test.cpp fe_test.cpp schemes_commands_test.cpp construct_commands_test.cpp groups_test.cpp tweak_test.cpp sheets_commands_test.cpp composite_test.cpp cubit_ids_test.cpp DEPENDS hexloom::journal LABELS journal)
+hexloom_add_test(journal_tests SOURCES aprepro_test.cpp parser_test.cpp geometry_commands_test.cpp conformance_test.cpp fe_test.cpp schemes_commands_test.cpp construct_commands_test.cpp groups_test.cpp tweak_test.cpp chord_sizing_test.cpp sheets_commands_test.cpp composite_test.cpp cubit_ids_test.cpp DEPENDS hexloom::journal LABELS journal)
 target_include_directories(journal_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # fixtures/exodus_checks.hpp, outside_checkers.hpp
 # user-style journals of bottom-up geometry and sweeps (tests/journal/journals), run through the CLI
 hexloom_add_test(construct_journal_tests SOURCES construct_journals_test.cpp DEPENDS hexloom::io hexloom::quality LABELS journal e2e)

@@ -332,6 +332,7 @@ TEST(SurfMeshCadFaces, FlangeBoltHolesNearTheRimGetThinSectionSizes) {
   EXPECT_GE(t.thin_min, 26);
   MeshSpecs off = specs;
   off.thin_section_refine = 1;
+  off.volume_tolerance = 0;  // the chord sizing alone gives the rim 37 (ChordSizing tests)
   EXPECT_LT(curve_target(m, none, off, rim).target, 15) << "without thin sections: the size, 1.35";
   EXPECT_EQ(curve_target(m, none, off, rim).thin_min, 0);
   ModelMesh mm;

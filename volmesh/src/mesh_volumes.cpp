@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <optional>
 #include <set>
 #include <cstring>
@@ -355,6 +356,7 @@ surfmesh::MeshSpecs doubled_size_specs(const geom::Model& model, surfmesh::MeshS
     }
   s.default_size = 2 * (s.default_size ? *s.default_size : surfmesh::auto_size(model, 5.0));
   s.arc_intervals = (s.arc_intervals + 1) / 2;
+  s.volume_tolerance *= 4;  // the dicing's midpoints lie on the geometry: chords of half the length, a quarter the sagitta
   return s;
 }
 
@@ -764,8 +766,36 @@ int sweep_layers(const VolumeRun& r, const sweep::SweepPlan& plan) {
   if (auto it = sp.volumes.find(plan.volume); it != sp.volumes.end() && it->second.size) size = *it->second.size;
   else if (auto is = sp.surfaces.find(plan.source); is != sp.surfaces.end() && is->second.size) size = *is->second.size;
   else if (sp.default_size) size = *sp.default_size;
+  else if (auto it = sp.volumes.find(plan.volume); it != sp.volumes.end() && it->second.auto_factor)
+    size = surfmesh::auto_size(r.model, *it->second.auto_factor);
   else size = surfmesh::auto_size(r.model);
-  return std::max(1, static_cast<int>(std::lround(plan.path_length / size)));
+  int layers = std::max(1, static_cast<int>(std::lround(plan.path_length / size)));
+  const bool automatic = !(sp.volumes.count(plan.volume) && sp.volumes.at(plan.volume).size) &&
+                         !(sp.surfaces.count(plan.source) && sp.surfaces.at(plan.source).size) && !sp.default_size;
+  if (!plan.rotation || !automatic || !(std::abs(plan.angle) > 0)) return layers;
+  // a revolution at an automatic size: the curvature sizing of the curves (surfmesh::curve_target) along the path of
+  // the source's point farthest from the axis (its chords there have the largest sagitta)
+  const double turn = std::abs(plan.angle);
+  if (sp.arc_intervals > 0)
+    layers = std::max(layers, static_cast<int>(std::ceil(sp.arc_intervals * turn / (0.5 * std::numbers::pi) - 0.05)));
+  const double sagitta = surfmesh::sagitta_limit(r.model, sp, plan.volume);
+  if (!std::isfinite(sagitta)) return layers;
+  const Vec3 axis = normalized(plan.axis_dir);
+  double reach = 0;
+  for (const auto& loop : r.model.surface_loops(plan.source))
+    for (const auto& cu : loop) {
+      const double len = r.model.curve_length(cu.curve);
+      for (int k = 0; k <= 12; ++k) {
+        const Vec3 d = r.model.curve_point_at_length(cu.curve, len * k / 12) - plan.axis_point;
+        reach = std::max(reach, norm(d - dot(d, axis) * axis));
+      }
+    }
+  if (reach > 0) {
+    const int n = surfmesh::chord_intervals(reach * turn, turn, sagitta);
+    if (n > layers) log::debug("mesh", "volume {}: {} sweep layers for a chord error of {:.3g} on the revolution", plan.volume, n, sagitta);
+    layers = std::max(layers, n);
+  }
+  return layers;
 }
 
 /// CUBIT's volume `scheme auto` picks sweep for an extrusion or revolution whose source is not a mapped face (a

@@ -19,6 +19,10 @@ struct CurveTarget {
   /// next to the rim would otherwise vote the rim's count back down); the surface mesher drops it when it makes the
   /// matching infeasible.
   int thin_min = 0;
+  /// Lower bound from chord sizing (chord_intervals() at sagitta_limit()): like thin_min, it holds through the matching
+  /// equalities (a cylinder's circles opposite its seam's neighbours) and is dropped with it when the matching is
+  /// infeasible.
+  int chord_min = 0;
 };
 
 /// Automatic size at a CUBIT size factor (1 fine .. 10 coarse, default 5):
@@ -30,6 +34,16 @@ double auto_size(const geom::Model& model, double factor = 5.0);
 /// Total turning of a curve's tangent in radians (0 for lines; 2 pi for a full circle), from 32 samples.
 double curve_turning(const geom::Model& model, int curve);
 
+/// The chord error (sagitta) allowed on the curves of volume v by `specs.volume_tolerance` f: 1.5 f V / A, V the
+/// volume, A the area of its non-planar faces (faceting all of them at sagitta s cuts off about 2/3 s A); infinity
+/// when f is 0, the volume has no non-planar face or no positive measure.
+double sagitta_limit(const geom::Model& model, const MeshSpecs& specs, int volume);
+
+/// Intervals a curve of length `length` turning `turn` radians needs so that its chords deviate at most `sagitta`
+/// from it: the mean radius r = length / turn, each interval turning at most 2 acos(1 - sagitta / r). 1 for a
+/// straight curve or a sagitta of r or more. @pre sagitta > 0
+int chord_intervals(double length, double turn, double sagitta);
+
 /// The smallest distance (from 13 samples per curve) between a curve and the other loops of its faces (infinity when
 /// its faces have one loop): the thin section the curve's size should not exceed. Rings between two loops of arcs
 /// (circles, ellipses) do not count: scheme auto meshes a thin one with the hole scheme. @param[out] width if given
@@ -40,7 +54,9 @@ double curve_gap(const geom::Model& model, int curve, double* width = nullptr);
 /// on a surface of the curve (max over them), then on a volume; the mean size of the surfaces that set
 /// one, else of the volumes (CUBIT's averaging); `default_size`; the automatic size. A meshed curve is
 /// fixed at its current count. Automatic sizes (size auto, or no size) follow curvature: at least
-/// `specs.arc_intervals` intervals per quarter turn of the curve's tangent (curve_turning()) and thin sections (a size
+/// `specs.arc_intervals` intervals per quarter turn of the curve's tangent (curve_turning()), at least the chord count
+/// of the smallest sagitta_limit() of its volumes (chord_intervals(); also a lower bound for the matching, chord_min),
+/// and thin sections (a size
 /// of at most curve_gap() when that gap is at least 1 / `specs.thin_section_refine` of the size; a narrower gap in a
 /// face at least twice as wide on average, a neck, gives that limit as the size).
 CurveTarget curve_target(const geom::Model& model, const ModelMesh& mesh, const MeshSpecs& specs, int curve);

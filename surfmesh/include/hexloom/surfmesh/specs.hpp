@@ -60,6 +60,12 @@ struct MeshSpecs {
   /// intervals per quarter turn of its tangent (a fillet or a small hole gets enough intervals; a full circle
   /// 4 x this); 0 turns it off. Explicit sizes and counts are left as they are.
   int arc_intervals = 2;
+  /// Chord sizing of the automatic sizes (`set auto size volume tolerance <f>`): a curved curve gets intervals enough
+  /// that faceting the curved faces of each of its volumes at its chord error (sagitta) would cut off or add at most
+  /// this fraction of the volume: sagitta <= 1.5 f V / A (V the volume, A the area of its non-planar faces; a chord
+  /// of sagitta s cuts off 2/3 s of area per unit length), so large curved faces get fine and small fillets and holes
+  /// keep the arc_intervals rule. 0 turns it off.
+  double volume_tolerance = 0.01;
   /// Thin-section sizing of the automatic sizes: a curve closer to another loop of one of its faces than the size
   /// (a bolt hole near a rim) gets the gap as its size when the gap is at least size / thin_section_refine (a
   /// narrower gap is a sliver or a thin ring, left to virtual topology and the hole scheme); 1 (or less) turns it
