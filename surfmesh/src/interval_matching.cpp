@@ -47,7 +47,8 @@ class Mip {
   /// a loaded machine the search stopped early at its first feasible point: an L bracket at factor 2 got 21,890 quads
   /// on a face of 44 and inverted submaps, while the same run alone gave 864 quads; the wall-clock limit stays, 20 x
   /// longer, as a backstop). A search stopped by a limit with a point more than twice its bound counts as none.
-  bool solve(int time_limit_ms) {
+  /// `stopped` (optional): set when a limit stopped the search (what it found, if anything, is not proven best).
+  bool solve(int time_limit_ms, bool* stopped = nullptr) {
     glp_iocp p;
     glp_init_iocp(&p);
     p.presolve = GLP_ON;
@@ -66,6 +67,7 @@ class Mip {
       if (thread_cpu_seconds() > c->deadline) glp_ios_terminate(tree);
     };
     int rc = glp_intopt(lp_, &p);
+    if (stopped) *stopped = rc == GLP_ETMLIM || rc == GLP_ESTOP;
     if (rc != 0 && rc != GLP_ETMLIM && rc != GLP_ESTOP && rc != GLP_EMIPGAP) return false;
     int st = glp_mip_status(lp_);
     if (st == GLP_FEAS && (rc == GLP_ETMLIM || rc == GLP_ESTOP) && clock.bound > -1e300) {
@@ -91,11 +93,14 @@ struct Built {
 /// Parity bits (a, b) of the sides of mapped faces, fixed to keep the parity rows linear and easy.
 using MapBits = std::map<int, std::pair<int, int>>;
 
+/// `cutoff` (finite): only assignments of cost below it count (a row on the cost: a program that cannot beat it has an
+/// infeasible LP, which GLPK sees at once); `stopped`: set when the time limit stopped the search.
 bool build_and_solve(const IntervalProblem& P, const std::set<int>& surfaces, bool all, bool parities,
                      std::map<int, int>* out, const MapBits* bits_fixed = nullptr, double* objective = nullptr,
-                     int time_limit_ms = 5000, bool even = false) {
+                     int time_limit_ms = 5000, bool even = false, double cutoff = kInf, bool* stopped = nullptr) {
   Mip m;
   std::map<int, int> ncol;
+  std::map<int, double> cost;  // column -> its cost
   for (const auto& [c, t] : P.curves) {
     double tgt = std::max(1.0, t.target);
     if (t.fixed) {
@@ -112,6 +117,7 @@ bool build_and_solve(const IntervalProblem& P, const std::set<int>& surfaces, bo
       m.row({{n, 1}, {h, -2}}, GLP_FX, 0, 0);
     }
     int z = m.col(GLP_CV, 0, kInf, 1.0 / tgt);
+    cost[z] = 1.0 / tgt;
     const double base = std::floor(tgt), f = tgt - base;
     m.row({{z, 1}, {n, 1}}, GLP_LO, tgt, 0);
     m.row({{z, 1}, {n, -1}}, GLP_LO, -tgt, 0);
@@ -239,7 +245,8 @@ bool build_and_solve(const IntervalProblem& P, const std::set<int>& surfaces, bo
       m.row(total, GLP_FX, -(vp.constant % 2), -(vp.constant % 2));
     }
   }
-  if (!m.solve(time_limit_ms)) return false;
+  if (std::isfinite(cutoff)) m.row(cost, GLP_UP, 0, cutoff - 1e-9 * std::max(1.0, std::abs(cutoff)));
+  if (!m.solve(time_limit_ms, stopped)) return false;
   if (objective) *objective = m.objective();
   if (out)
     for (auto [c, j] : ncol) (*out)[c] = static_cast<int>(std::lround(m.value(j)));
@@ -294,7 +301,28 @@ Outcome solve_once(const IntervalProblem& P) {
   std::map<int, int> best, trial;
   double best_obj = std::numeric_limits<double>::max(), obj = 0;
   bool found = false;  // (best may be empty and found: a volume with no curve, e.g. a whole sphere)
-  if (build_and_solve(P, {}, true, true, &trial, &bits, &obj, 500, o.even)) best = trial, best_obj = obj, found = true;
+  // Each trial first gets kQuickMs; one that a limit stops is tried again with the full 500 ms after the other trials
+  // of its round, under the cost of the best found by then as a cutoff. With the bits fixed, branch and bound can
+  // search its whole time without a point (the LP relaxation does not see parities, and the counts are unbounded):
+  // the paved pyramid of examples/shapes spent 3 x 0.5 s of each of its two runs so, 3 of its 4.0 s, while the trial
+  // that succeeded took 1 ms; under the cutoff the LP of a trial that cannot beat the best is infeasible at once.
+  constexpr int kQuickMs = 40, kFullMs = 500;
+  std::vector<MapBits> pending;
+  auto attempt = [&](const MapBits& b, int ms) {
+    bool stopped = false;
+    const bool ok = build_and_solve(P, {}, true, true, &trial, &b, &obj, ms, o.even, found ? best_obj : kInf, &stopped);
+    if (stopped && ms < kFullMs) {
+      pending.push_back(b);
+      return;
+    }
+    if (ok && obj < best_obj) best = trial, best_obj = obj, found = true;
+  };
+  auto retry_pending = [&] {
+    std::vector<MapBits> again;
+    again.swap(pending);
+    for (const MapBits& b : again) attempt(b, kFullMs);
+  };
+  attempt(bits, kQuickMs);  // when the quick try does not settle it, the first face's flips are tried before its retry
   // bounded: each trial may take its 500 ms, so after 1.5 s of trials the parity is left to the surface mesher's
   // quad collapse (a bracket with bolt holes: 12 trials, 6 s, before)
   const double trials_start = thread_cpu_seconds();
@@ -308,11 +336,12 @@ Outcome solve_once(const IntervalProblem& P) {
     for (std::pair<int, int> alt : {std::pair{0, 0}, std::pair{0, 1}, std::pair{1, 0}, std::pair{1, 1}}) {
       if (alt == keep) continue;
       bits[f] = alt;
-      if (build_and_solve(P, {}, true, true, &trial, &bits, &obj, 500, o.even) && obj < best_obj)
-        best = trial, best_obj = obj, found = true;
+      attempt(bits, kQuickMs);
     }
     bits[f] = keep;
+    retry_pending();
   }
+  retry_pending();  // the first trial, when there was no face to flip
   if (found) o.n = std::move(best);
   else o.parity = false;
   return o;

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "hexloom/core/error.hpp"
+#include "hexloom/core/timer.hpp"
 #include "hexloom/surfmesh/curve_mesher.hpp"
 #include "hexloom/surfmesh/interval_matching.hpp"
 #include "hexloom/surfmesh/surface_mesher.hpp"
@@ -132,6 +133,44 @@ TEST(SurfMeshIntervals, SolverProvesItsOptimumQuicklyOnManyFractionalTargets) {
   for (int k = 0; k < 30; ++k) EXPECT_EQ(n[2 * k + 1], n[2 * k + 2]);
   for (int k = 0; k < 10; ++k) EXPECT_EQ((n[6 * k + 1] + n[6 * k + 3] + n[6 * k + 5]) % 2, 0);
   for (auto [c, k] : n) EXPECT_LE(std::abs(k - P.curves[c].target), 2.5) << "curve " << c;
+}
+
+// The paved pyramid of examples/shapes/pyramid_fill.jou (square base mapped n2 x n3, four paved triangles): the volume
+// parity n2 n3 + the sum of the half loops must be even. With the base's side parities fixed as in the solution without
+// parity, branch and bound searched its whole 0.5 s without a point (the LP relaxation does not see parity), and two of
+// the three flips did the same: 1.5 s of CPU for an answer found in 1 ms. The trials now get 40 ms first and are
+// retried under the best cost found, which their LP cannot beat.
+TEST(SurfMeshIntervals, ParityTrialsThatCannotBeatTheBestStopAtOnce) {
+  IntervalProblem P;
+  for (int c = 1; c <= 4; ++c) P.curves[c] = {c, 5.303300858899106, false};
+  for (int c = 5; c <= 8; ++c) P.curves[c] = {c, 6.25, false};
+  P.equalities.push_back({1, {2}, {4}});
+  P.equalities.push_back({1, {3}, {1}});
+  P.even_loops.push_back({2, 0, {1, 5, 6}, 6});
+  P.even_loops.push_back({3, 0, {4, 7, 5}, 6});
+  P.even_loops.push_back({4, 0, {3, 8, 7}, 6});
+  P.even_loops.push_back({5, 0, {2, 6, 8}, 6});
+  IntervalProblem::VolumeParity vp;
+  vp.volume = 1;
+  vp.mapped.push_back({1, {2}, {3}});
+  for (int s = 2; s <= 5; ++s) vp.paved_loops.push_back({s, 0});
+  P.parities.push_back(vp);
+  const double t0 = thread_cpu_seconds();
+  auto n = solve_intervals(P);
+  const double cpu = thread_cpu_seconds() - t0;
+  EXPECT_LT(cpu, 0.4) << "the parity trials ran to their time limits";
+  EXPECT_EQ(n[2], n[4]);
+  EXPECT_EQ(n[3], n[1]);
+  int half = 0;
+  for (const auto& e : P.even_loops) {
+    int sum = 0;
+    for (int c : e.curves) sum += n[c];
+    EXPECT_EQ(sum % 2, 0) << "surface " << e.surface;
+    EXPECT_GE(sum, 6);
+    half += sum / 2;
+  }
+  EXPECT_EQ((n[2] * n[3] + half) % 2, 0) << "odd quad count on the volume";
+  for (auto [c, k] : n) EXPECT_LE(std::abs(k - P.curves[c].target), 2.0) << "curve " << c;
 }
 
 // The long sides of a filleted L bracket's face (bench/cad/parts/bracket_fillets.jou at factor 2): mapped, the outer
