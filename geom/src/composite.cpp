@@ -557,13 +557,11 @@ bool composite_planar(const Model& model, int s) {
 Vec3 composite_normal_at(const Model& model, int s, const Vec3& p) {
   const CompositeSurface* cs = model.impl().csurface(s);
   if (!cs) throw GeometryError(fmt::format("surface {} is not a composite surface", s));
-  int best = 0;
-  Projection bp;
-  bp.distance = 1e300;
-  for (int mbr : cs->members) {
-    Projection pr = model.project_to_surface(mbr, p);
-    if (pr.distance < bp.distance) bp = pr, best = mbr;
-  }
+  // the closest member as project_to_surface finds it (boxes, untrimmed feet first): a trimmed search on every member
+  // not holding p made this most of the quality measure of composite faces (component8's composite surface 27 of 7
+  // members at factor 2: 1.5-2.2 s of its 2 s)
+  int best = cs->members.front();
+  const Projection bp = closest_member(model, *cs, p, &best);
   return model.surface_normal(best, bp.u, bp.v);
 }
 

@@ -220,35 +220,43 @@ Projection project_outside_trim(const Model& m, int s, const Vec3& p, Projection
 }
 }  // namespace
 
+Projection closest_member(const Model& model, const CompositeSurface& cs, const Vec3& p, int* member) {
+  const Model::Impl& impl = model.impl();
+  // each member's untrimmed foot first; the trimmed search (BRepExtrema, 10-100 ms on a B-spline face) only for a
+  // member whose foot is outside its trim and nearer than the best foot inside one (the trimmed distance is never
+  // below the untrimmed one): every projection onto a composite of two B-spline faces paid one such search before
+  // (Gmsh's pipe demo: 5-7 s per composite face of 24 quads)
+  // members nearest their boxes first; a member whose box is farther than the best foot so far is skipped
+  std::vector<std::pair<double, int>> order;
+  for (int m : cs.members) {
+    auto it = impl.cache.face_box.find(m);
+    if (it == impl.cache.face_box.end()) it = impl.cache.face_box.emplace(m, shape_bbox(impl.face(m))).first;
+    const BBox& b = it->second;
+    const Vec3 q{std::clamp(p.x, b.lo.x, b.hi.x), std::clamp(p.y, b.lo.y, b.hi.y), std::clamp(p.z, b.lo.z, b.hi.z)};
+    order.push_back({distance(q, p), m});
+  }
+  std::sort(order.begin(), order.end());
+  Projection best;
+  best.distance = 1e300;
+  int best_member = cs.members.front();
+  std::vector<std::pair<int, Projection>> outside;
+  for (const auto& [box_distance, m] : order) {
+    if (box_distance > best.distance) break;
+    bool inside = false;
+    Projection pr = project_untrimmed(model, m, p, &inside);
+    if (!inside) outside.push_back({m, pr});
+    else if (pr.distance < best.distance) best = pr, best_member = m;
+  }
+  for (const auto& [m, pr] : outside)
+    if (pr.distance < best.distance)
+      if (Projection t = project_outside_trim(model, m, p, pr); t.distance < best.distance) best = t, best_member = m;
+  if (member) *member = best_member;
+  return best;
+}
+
 Projection Model::project_to_surface(int s, const Vec3& p) const {
   if (const CompositeSurface* cs = impl_->csurface(s)) {  // the closest member; (u, v) on the first member
-    // each member's untrimmed foot first; the trimmed search (BRepExtrema, 10-100 ms on a B-spline face) only for a
-    // member whose foot is outside its trim and nearer than the best foot inside one (the trimmed distance is never
-    // below the untrimmed one): every projection onto a composite of two B-spline faces paid one such search before
-    // (Gmsh's pipe demo: 5-7 s per composite face of 24 quads)
-    // members nearest their boxes first; a member whose box is farther than the best foot so far is skipped
-    std::vector<std::pair<double, int>> order;
-    for (int m : cs->members) {
-      auto it = impl_->cache.face_box.find(m);
-      if (it == impl_->cache.face_box.end()) it = impl_->cache.face_box.emplace(m, shape_bbox(impl_->face(m))).first;
-      const BBox& b = it->second;
-      const Vec3 q{std::clamp(p.x, b.lo.x, b.hi.x), std::clamp(p.y, b.lo.y, b.hi.y), std::clamp(p.z, b.lo.z, b.hi.z)};
-      order.push_back({distance(q, p), m});
-    }
-    std::sort(order.begin(), order.end());
-    Projection best;
-    best.distance = 1e300;
-    std::vector<std::pair<int, Projection>> outside;
-    for (const auto& [box_distance, m] : order) {
-      if (box_distance > best.distance) break;
-      bool inside = false;
-      Projection pr = project_untrimmed(*this, m, p, &inside);
-      if (!inside) outside.push_back({m, pr});
-      else if (pr.distance < best.distance) best = pr;
-    }
-    for (const auto& [m, pr] : outside)
-      if (pr.distance < best.distance)
-        if (Projection t = project_outside_trim(*this, m, p, pr); t.distance < best.distance) best = t;
+    Projection best = closest_member(*this, *cs, p, nullptr);
     auto uv = surface_uv(cs->members.front(), best.point);
     best.u = uv[0];
     best.v = uv[1];

@@ -277,4 +277,9 @@ double shape_volume(const TopoDS_Shape& s);
 Vec3 shape_centroid(const TopoDS_Shape& s);
 BBox shape_bbox(const TopoDS_Shape& s, bool exact = true);
 
+/// The projection of p onto the closest member of composite surface cs ((u, v) on that member, returned in `member`
+/// if given): members by the distance to their boxes, each one's untrimmed foot first and the trimmed search only for
+/// a member whose foot is outside its trim and nearer than the best so far (evaluation.cpp).
+Projection closest_member(const Model& model, const CompositeSurface& cs, const Vec3& p, int* member);
+
 }  // namespace hexloom::geom

@@ -165,3 +165,35 @@ TEST(GeomComposite, ProjectionOntoACompositeIsTheNearestMemberProjection) {
   for (int s : m.volume_surfaces(v)) total += m.surface_area(s);
   EXPECT_NEAR(total, 2 * (8 * 6 + 8 * 4 + 6 * 4), 1e-8) << "a change of the model drops the cached areas";
 }
+
+// composite_normal_at (the surface mesher's quality measure and its normals on composite faces): the normal of the
+// nearest member at the foot of p, found as project_to_surface finds it (boxes, untrimmed feet first), for points on
+// either member, off both and beyond both trims; an L of two faces at right angles, so each member's normal is known.
+TEST(GeomComposite, NormalAtIsTheNormalOfTheNearestMember) {
+  Model m;
+  const int v = m.brick(4, 3, 2);
+  int up = 0, side = 0;  // the +z face (normal +z) and the +y face (normal +y)
+  for (int s : m.volume_surfaces(v)) {
+    const Vec3 c = m.surface_interior_point(s).point;
+    if (std::abs(c.z - 1) < 1e-9) up = s;
+    if (std::abs(c.y - 1.5) < 1e-9) side = s;
+  }
+  ASSERT_GT(up, 0);
+  ASSERT_GT(side, 0);
+  const int cs = composite_surfaces(m, {up, side});
+  int on_up = 0, on_side = 0;
+  for (double x : {-3.0, 0.5, 2.5})
+    for (double y : {-2.0, 0.0, 1.0, 2.5})
+      for (double z : {-1.5, 0.0, 0.5, 2.0}) {
+        const Vec3 p{x, y, z};
+        const double a = m.project_to_surface(up, p).distance, b = m.project_to_surface(side, p).distance;
+        if (std::abs(a - b) < 1e-9) continue;  // equidistant: either member
+        const Vec3 n = normalized(composite_normal_at(m, cs, p));
+        const Vec3 want = a < b ? Vec3{0, 0, 1} : Vec3{0, 1, 0};
+        EXPECT_NEAR(std::abs(dot(n, want)), 1, 1e-9) << p.x << " " << p.y << " " << p.z;
+        (a < b ? on_up : on_side)++;
+      }
+  EXPECT_GT(on_up, 5);
+  EXPECT_GT(on_side, 5);
+  EXPECT_THROW(composite_normal_at(m, up, {0, 0, 1}), GeometryError) << "not a composite";
+}
