@@ -2,7 +2,8 @@
 // OCCT turns into a B-spline face with a hidden seam and two poles) is meshed as a cubed sphere on the face's box
 // ellipsoid with every node projected onto the face (surfmesh, SurfaceDomain::closed_ovoid). It used to stop at
 // "surface 1: loop 1 does not close in the parameter domain". The files are checked by the in-project reader and the
-// independent checkers; every boundary node lies on the ellipsoid.
+// independent checkers; every boundary node lies on the ellipsoid. Also: a hollow sphere (two whole concentric spheres)
+// left to scheme auto gets the sphere scheme's cubed-sphere layers.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -105,6 +106,41 @@ TEST(OvoidCli, ThePaveSchemeOnAClosedFaceWithoutCurvesSaysItIsCubed) {
   ASSERT_EQ(r.run.rc, 0) << r.run.out;
   EXPECT_NE(r.run.out.find("surface 1: a closed face without curves is meshed as a cubed sphere, not paved"),
             std::string::npos) << r.run.out;
+  if (!testing::Test::HasFailure()) fs::remove_all(r.dir);
+}
+
+TEST(AutoSphereCli, AHollowSphereLeftToSchemeAutoGetsCubedSphereLayers) {
+  // it was "weave inverted, fill: tet dicing": 2,452 hexes, min 0.229, mean 0.511, 1.4 s
+  const OvoidRun r = run_journal("hollow", "sphere radius 1\nsphere radius 0.5\nsubtract volume 2 from volume 1\n"
+                                           "volume 1 size 0.15\nvolume 1 scheme auto\nmesh volume 1\nblock 1 volume 1\n");
+  ASSERT_EQ(r.run.rc, 0) << r.run.out;
+  EXPECT_NE(r.run.out.find("volume 1: a hollow sphere; meshed with scheme sphere (cubed-sphere layers)"), std::string::npos)
+      << r.run.out;
+  // pi / 2 / 0.15 -> 10 x 10 quads per cube face, (1 - 0.5) / 0.15 -> 3 layers: 6 x 100 x 3 hexes
+  EXPECT_NE(r.run.out.find("1800 hexes"), std::string::npos) << r.run.out;
+  const double volume = 4.0 / 3 * kPi * (1 - 0.125);
+  hexloom::test::ExodusExpect want;
+  want.elems = 1800;
+  want.min_sj = 0.8;  // 0.862 measured
+  want.volume = volume;
+  want.rel_tol = 0.03;
+  hexloom::test::expect_valid_exodus(r.exo, want);
+  using hexloom::test::outside_check;
+  outside_check("exo_check.py", r.exo.string());
+  outside_check("hexcheck.py", r.exo.string() + " --volume " + std::to_string(volume) + " --rel-tol 0.03");
+  if (!testing::Test::HasFailure()) fs::remove_all(r.dir);
+}
+
+TEST(AutoSphereCli, ASurfaceSchemeGivenByTheUserKeepsTheHollowSphereOutOfTheSphereScheme) {
+  const OvoidRun r = run_journal("hollow_pave", "sphere radius 1\nsphere radius 0.5\nsubtract volume 2 from volume 1\n"
+                                                "volume 1 size 0.25\nsurface 3 scheme pave\nvolume 1 scheme auto\n"
+                                                "mesh volume 1\nblock 1 volume 1\n");
+  ASSERT_EQ(r.run.rc, 0) << r.run.out;
+  EXPECT_EQ(r.run.out.find("a hollow sphere; meshed with scheme sphere"), std::string::npos) << r.run.out;
+  hexloom::test::ExodusExpect want;
+  want.volume = 4.0 / 3 * kPi * (1 - 0.125);
+  want.rel_tol = 0.05;
+  hexloom::test::expect_valid_exodus(r.exo, want);
   if (!testing::Test::HasFailure()) fs::remove_all(r.dir);
 }
 

@@ -887,12 +887,12 @@ bool try_sweep(VolumeRun& r, std::optional<sweep::SweepPlan> plan, bool auto_swe
 
 /// The schemes users name (named_schemes.hpp: tetprimitive, sphere, submap, polyhedron, tetmesh): hexes are checked
 /// and kept as the other schemes' are; tets are stored by the scheme and reported here.
-void mesh_named(VolumeRun& r, const Timer& timer) {
+void mesh_named(VolumeRun& r, const Timer& timer, VolumeScheme scheme, const SchemeOptions& options) {
   const int v = r.v();
-  detail::NamedSchemeResult n = detail::mesh_named_scheme(r.model, r.mesh, r.specs, v, r.rq.scheme, r.rq.scheme_options);
+  detail::NamedSchemeResult n = detail::mesh_named_scheme(r.model, r.mesh, r.specs, v, scheme, options);
   for (const std::string& m : n.messages) r.info("mesh", "{}", m);
   r.report().method = n.method;
-  if (r.rq.scheme == VolumeScheme::Tetmesh) {
+  if (scheme == VolumeScheme::Tetmesh) {
     VolumeReport& rep = r.report();
     rep.scheme = VolumeScheme::Tetmesh;
     rep.seconds = timer.seconds();
@@ -905,14 +905,38 @@ void mesh_named(VolumeRun& r, const Timer& timer) {
   if (const primal::InversionCount inv = primal::count_inverted(n.hexes); inv.inverted > 0 && !r.opts.keep_invalid_mesh)
     throw MeshError(fmt::format("volume {}: {} hex{} inverted (min scaled Jacobian {:.3f}) ({}); the mesh is not kept",
                                 v, inv.inverted, inv.inverted == 1 ? " is" : "es are", inv.min_sj, n.method));
-  keep_volume(r, r.rq.scheme, n.hexes, n.boundary, n.l2g, timer);
+  keep_volume(r, scheme, n.hexes, n.boundary, n.l2g, timer);
+}
+
+/// A hollow sphere left to scheme auto (two whole concentric spheres, neither meshed nor given a surface scheme): the
+/// sphere scheme's cubed-sphere layers (named schemes) instead of a weave that leaves hexes inverted and the fill.
+bool auto_hollow_sphere(const VolumeRun& r) {
+  const std::vector<int> surfs = r.model.volume_surfaces(r.v());
+  if (surfs.size() != 2) return false;
+  BBox box[2];
+  for (std::size_t i = 0; i < 2; ++i) {
+    const int f = surfs[i];
+    if (r.model.surface_kind(f) != geom::SurfaceKind::Sphere || user_scheme(r, f) != Scheme::Auto ||
+        r.mesh.is_meshed(GeomRef::surface(f)))
+      return false;
+    for (const auto& loop : r.model.surface_loops(f))
+      for (const auto& cu : loop)
+        if (!r.model.curve_is_seam(cu.curve)) return false;  // a part of a sphere
+    box[i] = r.model.bbox(geom::EntityType::Surface, f);
+  }
+  const double tol = 1e-6 * std::max(box[0].diagonal(), box[1].diagonal());
+  return distance(box[0].center(), box[1].center()) < tol;
 }
 
 /// Mesh one volume: its scheme (auto's choice), the surfaces, the hexes, the checks.
 void mesh_volume(VolumeRun& r, const Timer& timer) {
   const int v = r.v();
   VolumeScheme scheme = r.rq.scheme;
-  if (detail::is_named_scheme(scheme)) return mesh_named(r, timer);
+  if (detail::is_named_scheme(scheme)) return mesh_named(r, timer, scheme, r.rq.scheme_options);
+  if (scheme == VolumeScheme::Auto && auto_hollow_sphere(r)) {
+    r.info("mesh", "volume {}: a hollow sphere; meshed with scheme sphere (cubed-sphere layers)", v);
+    return mesh_named(r, timer, VolumeScheme::Sphere, SchemeOptions{});
+  }
   std::optional<sweep::SweepPlan> plan;
   if (scheme == VolumeScheme::Auto) plan = auto_sweep_plan(r);
   const bool auto_sweep = plan.has_value();
