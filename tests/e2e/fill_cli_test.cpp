@@ -333,7 +333,7 @@ TEST(FillCliRetry, AQualityFloorOutsideZeroToOneIsAnErrorNamingTheLine) {
 // Netgen's 3-D optimiser writes "BFGS update error2" to stderr on this torus's tets (harmless: the fill is valid);
 // the user's output must show hexloom's lines only (fill/src/tets.cpp captures Netgen's stderr for its errors).
 TEST(FillCliOutput, NetgenDiagnosticsStayOutOfTheOutput) {
-  const FillRun f = run_fill_journal("torus_quiet", "torus major 2 minor 0.5\nvolume 1 size 0.2\nvolume 1 scheme auto\n");
+  const FillRun f = run_fill_journal("torus_quiet", "torus major 2 minor 0.5\nvolume 1 size 0.2\nvolume 1 scheme weave\n");
   ASSERT_EQ(f.run.rc, 0) << f.run.out;
   EXPECT_NE(f.run.out.find("fill: tet dicing"), std::string::npos) << f.run.out;
   EXPECT_EQ(f.run.out.find("BFGS"), std::string::npos) << f.run.out;

@@ -3,7 +3,7 @@
 // ellipsoid with every node projected onto the face (surfmesh, SurfaceDomain::closed_ovoid). It used to stop at
 // "surface 1: loop 1 does not close in the parameter domain". The files are checked by the in-project reader and the
 // independent checkers; every boundary node lies on the ellipsoid. Also: a hollow sphere (two whole concentric spheres)
-// left to scheme auto gets the sphere scheme's cubed-sphere layers.
+// left to scheme auto gets the sphere scheme's cubed-sphere layers, and a whole torus its tube's O-grid revolved.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -141,6 +141,65 @@ TEST(AutoSphereCli, ASurfaceSchemeGivenByTheUserKeepsTheHollowSphereOutOfTheSphe
   want.volume = 4.0 / 3 * kPi * (1 - 0.125);
   want.rel_tol = 0.05;
   hexloom::test::expect_valid_exodus(r.exo, want);
+  if (!testing::Test::HasFailure()) fs::remove_all(r.dir);
+}
+
+TEST(AutoTorusCli, AWholeTorusLeftToSchemeAutoIsItsTubesOGridRevolved) {
+  // it was "weave stalled, fill: tet dicing": 31,504 hexes, min 0.321, mean 0.534, 15.8 s
+  const OvoidRun r = run_journal("torus", "torus major 1.5 minor 0.5\nvolume 1 size 0.15\nvolume 1 scheme auto\n"
+                                          "mesh volume 1\nblock 1 volume 1\n");
+  ASSERT_EQ(r.run.rc, 0) << r.run.out;
+  EXPECT_NE(r.run.out.find("volume 1: a whole torus; its tube's O-grid revolved about the axis"), std::string::npos)
+      << r.run.out;
+  // per quarter tube round(pi / 2 * 0.5 / 0.15) = 5, rings round(0.25 / 0.15) = 2, steps round(2 pi 1.5 / 0.15) = 63:
+  // (5 * 5 + 4 * 5 * 2) * 63 hexes, (36 + 20 * 2) * 63 nodes; the surface 20 x 63 quads
+  EXPECT_NE(r.run.out.find("surface 1: mapped 20 x 63 around the torus, 1260 quads"), std::string::npos) << r.run.out;
+  const double volume = 2 * kPi * kPi * 1.5 * 0.25;
+  hexloom::test::ExodusExpect want;
+  want.elems = 4095;
+  want.nodes = 4788;
+  want.min_sj = 0.65;  // 0.706 measured
+  want.volume = volume;
+  want.rel_tol = 0.03;  // -1.8 %
+  const hexloom::test::ExodusFacts f = hexloom::test::expect_valid_exodus(r.exo, want);
+  const hexloom::QuadMesh s = hexloom::boundary_quads(f.hexes);
+  EXPECT_EQ(s.num_quads(), 1260u);
+  EXPECT_TRUE(hexloom::check_valid(s, true).empty());
+  EXPECT_TRUE(hexloom::check_valid(f.hexes, &s).empty());
+  double worst = 0;
+  for (const hexloom::Quad& q : s.quads())
+    for (hexloom::NodeId n : q) {
+      const hexloom::Vec3 p = s.position(n);
+      worst = std::max(worst, std::abs(std::hypot(std::hypot(p.x, p.y) - 1.5, p.z) - 0.5));
+    }
+  EXPECT_LT(worst, 1e-7) << "a boundary node is off the torus";
+  using hexloom::test::outside_check;
+  outside_check("exo_check.py", r.exo.string());
+  outside_check("exo_vtk_check.py", r.exo.string());
+  outside_check("hexcheck.py", r.exo.string() + " --volume " + std::to_string(volume) + " --rel-tol 0.03");
+  if (!testing::Test::HasFailure()) fs::remove_all(r.dir);
+}
+
+TEST(AutoTorusCli, ARotatedAndMovedTorusHasTheSameStructuredMesh) {
+  const OvoidRun r = run_journal("torus_moved", "torus major 3 minor 1\nrotate volume 1 angle 40 about x\n"
+                                                "move volume 1 x 1 y 2 z -1\nvolume 1 size 0.3\nvolume 1 scheme auto\n"
+                                                "mesh volume 1\nblock 1 volume 1\n");
+  ASSERT_EQ(r.run.rc, 0) << r.run.out;
+  hexloom::test::ExodusExpect want;
+  want.elems = 4095;  // the same counts as the torus above: every length doubled
+  want.min_sj = 0.65;
+  want.volume = 2 * kPi * kPi * 3;
+  want.rel_tol = 0.03;
+  hexloom::test::expect_valid_exodus(r.exo, want);
+  if (!testing::Test::HasFailure()) fs::remove_all(r.dir);
+}
+
+TEST(AutoTorusCli, ASurfaceSchemeGivenByTheUserKeepsTheTorusOutOfTheTorusMesh) {
+  const OvoidRun r = run_journal("torus_user", "torus major 2 minor 0.5\nvolume 1 size 0.4\nsurface 1 scheme map\n"
+                                               "volume 1 scheme auto\nmesh volume 1\nblock 1 volume 1\n");
+  ASSERT_EQ(r.run.rc, 0) << r.run.out;
+  EXPECT_EQ(r.run.out.find("a whole torus; its tube's O-grid"), std::string::npos) << r.run.out;
+  hexloom::test::expect_valid_exodus(r.exo, {});
   if (!testing::Test::HasFailure()) fs::remove_all(r.dir);
 }
 

@@ -887,9 +887,9 @@ bool try_sweep(VolumeRun& r, std::optional<sweep::SweepPlan> plan, bool auto_swe
 
 /// The schemes users name (named_schemes.hpp: tetprimitive, sphere, submap, polyhedron, tetmesh): hexes are checked
 /// and kept as the other schemes' are; tets are stored by the scheme and reported here.
-void mesh_named(VolumeRun& r, const Timer& timer, VolumeScheme scheme, const SchemeOptions& options) {
+/// Keep what a named scheme made (its messages, checks, the hexes) as `scheme`.
+void keep_named(VolumeRun& r, const Timer& timer, VolumeScheme scheme, detail::NamedSchemeResult& n) {
   const int v = r.v();
-  detail::NamedSchemeResult n = detail::mesh_named_scheme(r.model, r.mesh, r.specs, v, scheme, options);
   for (const std::string& m : n.messages) r.info("mesh", "{}", m);
   r.report().method = n.method;
   if (scheme == VolumeScheme::Tetmesh) {
@@ -906,6 +906,11 @@ void mesh_named(VolumeRun& r, const Timer& timer, VolumeScheme scheme, const Sch
     throw MeshError(fmt::format("volume {}: {} hex{} inverted (min scaled Jacobian {:.3f}) ({}); the mesh is not kept",
                                 v, inv.inverted, inv.inverted == 1 ? " is" : "es are", inv.min_sj, n.method));
   keep_volume(r, scheme, n.hexes, n.boundary, n.l2g, timer);
+}
+
+void mesh_named(VolumeRun& r, const Timer& timer, VolumeScheme scheme, const SchemeOptions& options) {
+  detail::NamedSchemeResult n = detail::mesh_named_scheme(r.model, r.mesh, r.specs, r.v(), scheme, options);
+  keep_named(r, timer, scheme, n);
 }
 
 /// A hollow sphere left to scheme auto (two whole concentric spheres, neither meshed nor given a surface scheme): the
@@ -936,6 +941,14 @@ void mesh_volume(VolumeRun& r, const Timer& timer) {
   if (scheme == VolumeScheme::Auto && auto_hollow_sphere(r)) {
     r.info("mesh", "volume {}: a hollow sphere; meshed with scheme sphere (cubed-sphere layers)", v);
     return mesh_named(r, timer, VolumeScheme::Sphere, SchemeOptions{});
+  }
+  if (scheme == VolumeScheme::Auto && detail::is_whole_torus(r.model, v)) {
+    const int f = r.model.volume_surfaces(v).front();
+    if (user_scheme(r, f) == Scheme::Auto && !r.mesh.is_meshed(GeomRef::surface(f))) {
+      r.info("mesh", "volume {}: a whole torus; its tube's O-grid revolved about the axis", v);
+      detail::NamedSchemeResult n = detail::torus_volume(r.model, r.mesh, r.specs, v);
+      return keep_named(r, timer, VolumeScheme::Sweep, n);
+    }
   }
   std::optional<sweep::SweepPlan> plan;
   if (scheme == VolumeScheme::Auto) plan = auto_sweep_plan(r);

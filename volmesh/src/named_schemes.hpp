@@ -47,6 +47,9 @@ NamedSchemeResult sphere_volume(const geom::Model& model, ModelMesh& mesh, const
                                 const SchemeOptions& options);
 NamedSchemeResult submap_volume(const geom::Model& model, ModelMesh& mesh, const surfmesh::MeshSpecs& specs, int v);
 NamedSchemeResult tetmesh_volume(const geom::Model& model, ModelMesh& mesh, const surfmesh::MeshSpecs& specs, int v);
+/// A whole torus (scheme_torus.cpp; chosen by scheme auto, see is_whole_torus): an O-grid of its tube revolved.
+bool is_whole_torus(const geom::Model& model, int v);
+NamedSchemeResult torus_volume(const geom::Model& model, ModelMesh& mesh, const surfmesh::MeshSpecs& specs, int v);
 
 /// Start a hex scheme's result: r.boundary and r.l2g from the volume's meshed surfaces (volume_boundary_quads), the
 /// boundary nodes as the first nodes of r.hexes. @return the local node of each boundary ModelMesh node (by id).
