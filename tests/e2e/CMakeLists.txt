@@ -25,8 +25,8 @@ target_compile_definitions(named_schemes_cli_tests PRIVATE HEXLOOM_EXE="$<TARGET
                            HEXLOOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(named_schemes_cli_tests hexloom)
 target_include_directories(named_schemes_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-# closed faces without curves that are not spheres (ellipsoids), meshed as cubed spheres projected onto the face
-hexloom_add_test(ovoid_cli_tests SOURCES ovoid_cli_test.cpp DEPENDS hexloom::io hexloom::quality LABELS e2e)
-target_compile_definitions(ovoid_cli_tests PRIVATE HEXLOOM_EXE="$<TARGET_FILE:hexloom>")
-add_dependencies(ovoid_cli_tests hexloom)
-target_include_directories(ovoid_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+# shapes scheme auto meshes its own way: ellipsoids (cubed on their box), hollow spheres, tori, tet-like and rectilinear volumes
+hexloom_add_test(auto_shapes_cli_tests SOURCES auto_shapes_cli_test.cpp DEPENDS hexloom::io hexloom::quality LABELS e2e)
+target_compile_definitions(auto_shapes_cli_tests PRIVATE HEXLOOM_EXE="$<TARGET_FILE:hexloom>")
+add_dependencies(auto_shapes_cli_tests hexloom)
+target_include_directories(auto_shapes_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)

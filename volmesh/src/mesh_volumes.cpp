@@ -933,6 +933,43 @@ bool auto_hollow_sphere(const VolumeRun& r) {
   return distance(box[0].center(), box[1].center()) < tol;
 }
 
+/// A named scheme that scheme auto takes before weaving, with the reason: tetprimitive for a volume shaped like a
+/// tet (four three-sided surfaces, four vertices, six curves: a tet, a sphere octant), submap for an axis-aligned
+/// rectilinear volume that is no box (a box is mapped; an L or T is swept first). Only when none of its surfaces is
+/// meshed or has a scheme given: the named schemes mesh the surfaces their own way.
+std::optional<std::pair<VolumeScheme, std::string>> auto_named_scheme(const VolumeRun& r) {
+  const int v = r.v();
+  const std::vector<int> surfs = r.model.volume_surfaces(v);
+  for (int f : surfs)
+    if (user_scheme(r, f) != Scheme::Auto || r.mesh.is_meshed(GeomRef::surface(f))) return std::nullopt;
+  const std::size_t nv = r.model.volume_vertices(v).size(), nc = r.model.volume_curves(v).size();
+  if (surfs.size() == 4 && nv == 4 && nc == 6) {
+    bool three_sided = true;
+    for (int f : surfs) {
+      const auto loops = r.model.surface_loops(f);
+      three_sided = three_sided && loops.size() == 1 && loops[0].size() == 3;
+    }
+    if (three_sided) return std::make_pair(VolumeScheme::Tetprimitive, std::string("shaped like a tet"));
+  }
+  if (nv <= 8) return std::nullopt;
+  auto along_axis = [](const Vec3& d) {
+    const double m = std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)});
+    return m > (1 - 1e-9) * norm(d);
+  };
+  for (int f : surfs) {
+    const geom::Projection p = r.model.surface_interior_point(f);
+    if (r.model.surface_kind(f) != geom::SurfaceKind::Plane || !along_axis(r.model.surface_normal(f, p.u, p.v)))
+      return std::nullopt;
+  }
+  for (int c : r.model.volume_curves(v)) {
+    const auto cv = r.model.curve_vertices(c);
+    if (r.model.curve_kind(c) != geom::CurveKind::Line || cv[0] == cv[1] ||
+        !along_axis(r.model.vertex_position(cv[1]) - r.model.vertex_position(cv[0])))
+      return std::nullopt;
+  }
+  return std::make_pair(VolumeScheme::Submap, std::string("axis-aligned and rectilinear"));
+}
+
 /// Mesh one volume: its scheme (auto's choice), the surfaces, the hexes, the checks.
 void mesh_volume(VolumeRun& r, const Timer& timer) {
   const int v = r.v();
@@ -968,6 +1005,20 @@ void mesh_volume(VolumeRun& r, const Timer& timer) {
                                   v, f, by, v));
     }
   if ((auto_sweep || scheme == VolumeScheme::Sweep) && try_sweep(r, std::move(plan), auto_sweep, timer)) return;
+  if (scheme == VolumeScheme::Auto)
+    if (const auto named = auto_named_scheme(r)) {
+      const char* name = named->first == VolumeScheme::Tetprimitive ? "tetprimitive" : "submap";
+      r.info("mesh", "volume {}: {}; meshing it with scheme {}", v, named->second, name);
+      try {
+        detail::NamedSchemeResult n = detail::mesh_named_scheme(r.model, r.mesh, r.specs, v, named->first, SchemeOptions{});
+        return keep_named(r, timer, named->first, n);
+      } catch (const MeshError& e) {
+        // its refusals come before any surface is meshed (curves may be): the usual path takes the volume then
+        for (int f : r.model.volume_surfaces(v))
+          if (r.mesh.is_meshed(GeomRef::surface(f))) throw;
+        r.info("mesh", "volume {}: scheme {} refused it ({}); meshing it as scheme auto does otherwise", v, name, e.what());
+      }
+    }
   // logs one line per surface; the surfaces meshed here (not before, by the user) may be remeshed by a retry
   const auto reports = r.mesh_surfaces();
   std::vector<NodeId> l2g;

@@ -3,7 +3,8 @@
 // ellipsoid with every node projected onto the face (surfmesh, SurfaceDomain::closed_ovoid). It used to stop at
 // "surface 1: loop 1 does not close in the parameter domain". The files are checked by the in-project reader and the
 // independent checkers; every boundary node lies on the ellipsoid. Also: a hollow sphere (two whole concentric spheres)
-// left to scheme auto gets the sphere scheme's cubed-sphere layers, and a whole torus its tube's O-grid revolved.
+// left to scheme auto gets the sphere scheme's cubed-sphere layers, a whole torus its tube's O-grid revolved, a
+// tet-like volume scheme tetprimitive and an axis-aligned rectilinear one that is no box scheme submap.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -199,6 +200,53 @@ TEST(AutoTorusCli, ASurfaceSchemeGivenByTheUserKeepsTheTorusOutOfTheTorusMesh) {
                                                "volume 1 scheme auto\nmesh volume 1\nblock 1 volume 1\n");
   ASSERT_EQ(r.run.rc, 0) << r.run.out;
   EXPECT_EQ(r.run.out.find("a whole torus; its tube's O-grid"), std::string::npos) << r.run.out;
+  hexloom::test::expect_valid_exodus(r.exo, {});
+  if (!testing::Test::HasFailure()) fs::remove_all(r.dir);
+}
+
+TEST(AutoNamedCli, ASphereOctantIsShapedLikeATetAndGetsTetprimitive) {
+  // it was "weave stalled, fill: tet dicing": 452 hexes, min 0.243, mean 0.569, 2.3 s
+  const OvoidRun r = run_journal("octant", "sphere radius 1 xpositive ypositive zpositive\nvolume 1 size 0.2\n"
+                                           "volume 1 scheme auto\nmesh volume 1\nblock 1 volume 1\n");
+  ASSERT_EQ(r.run.rc, 0) << r.run.out;
+  EXPECT_NE(r.run.out.find("volume 1: shaped like a tet; meshing it with scheme tetprimitive"), std::string::npos)
+      << r.run.out;
+  EXPECT_NE(r.run.out.find("(tetprimitive: "), std::string::npos) << r.run.out;
+  hexloom::test::ExodusExpect want;
+  want.min_sj = 0.7;  // 0.743
+  want.volume = kPi / 6;
+  want.rel_tol = 0.05;
+  hexloom::test::expect_valid_exodus(r.exo, want);
+  hexloom::test::outside_check("hexcheck.py", r.exo.string() + " --volume " + std::to_string(kPi / 6) + " --rel-tol 0.05");
+  if (!testing::Test::HasFailure()) fs::remove_all(r.dir);
+}
+
+TEST(AutoNamedCli, ABoxWithABoxCavityIsRectilinearAndGetsSubmap) {
+  // it was "weave inverted, fill: tet dicing": 3,256 hexes, min 0.290, mean 0.538
+  const OvoidRun r = run_journal("hollow_box", "brick x 3 y 3 z 3\nbrick x 1 y 1 z 1\nsubtract volume 2 from volume 1\n"
+                                               "volume 1 size 0.3\nvolume 1 scheme auto\nmesh volume 1\nblock 1 volume 1\n");
+  ASSERT_EQ(r.run.rc, 0) << r.run.out;
+  EXPECT_NE(r.run.out.find("volume 1: axis-aligned and rectilinear; meshing it with scheme submap"), std::string::npos)
+      << r.run.out;
+  hexloom::test::ExodusExpect want;
+  want.elems = 27 * 27 - 27;  // 9 x 9 x 9 hexes of size 1/3 less the cavity's 3 x 3 x 3
+  want.min_sj = 0.999;
+  want.volume = 26;
+  want.rel_tol = 1e-9;
+  hexloom::test::expect_valid_exodus(r.exo, want);
+  hexloom::test::outside_check("hexcheck.py", r.exo.string() + " --volume 26 --rel-tol 1e-6");
+  if (!testing::Test::HasFailure()) fs::remove_all(r.dir);
+}
+
+TEST(AutoNamedCli, ATetprimitiveRefusalFallsBackToTheUsualPathAndSaysWhy) {
+  const OvoidRun r = run_journal("tet_odd", "pyramid height 1 sides 3 radius 1 top 0\nvolume 1 size 0.25\n"
+                                            "curve 1 interval 3\nvolume 1 scheme auto\nmesh volume 1\nblock 1 volume 1\n");
+  ASSERT_EQ(r.run.rc, 0) << r.run.out;
+  EXPECT_NE(r.run.out.find("volume 1: scheme tetprimitive refused it (volume 1: scheme tetprimitive needs the same even "
+                           "interval count on its six curves; curve 1 has the hard count 3); meshing it as scheme auto "
+                           "does otherwise"),
+            std::string::npos) << r.run.out;
+  EXPECT_EQ(r.run.out.find("(tetprimitive: "), std::string::npos) << r.run.out;
   hexloom::test::expect_valid_exodus(r.exo, {});
   if (!testing::Test::HasFailure()) fs::remove_all(r.dir);
 }
