@@ -79,7 +79,7 @@ int Model::last_id(EntityType t) const {
   }
 }
 
-void Model::compress_ids() {
+std::array<std::map<int, int>, 5> Model::compress_ids() {
   Impl& m = *impl_;
   m.invalidate();
   m.composites = Composites{};  // composites are views over ids that change here: dropped
@@ -132,6 +132,11 @@ void Model::compress_ids() {
       if (id_maps[t].count(id)) nom.insert(id_maps[t][id]);
     m.no_merge[t] = std::move(nom);
   }
+  std::array<std::map<int, int>, 5> out;
+  for (int t = 0; t < 5; ++t)
+    for (auto [from, to] : id_maps[t])
+      if (from > 0) out[size_t(t)][from] = to;
+  return out;
 }
 
 void Model::delete_volumes(const std::vector<int>& vols) {

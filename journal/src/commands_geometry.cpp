@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <map>
+#include <set>
+#include <type_traits>
 
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
@@ -43,6 +46,70 @@ void require_unmeshed(Session& s, const std::vector<int>& vols, const std::strin
 }
 
 namespace {
+
+/// After `compress`: what the session keeps by id follows its entities, as in CUBIT, where groups, blocks, side
+/// sets and mesh settings hold the entities themselves (cubit-ids R3: groups are compressed too, first). Entries of
+/// entities that no longer exist (composites, which compress drops) are dropped.
+void follow_compressed_ids(Session& s, const std::array<std::map<int, int>, 5>& maps) {
+  auto to = [&](EntityType t, int id) {
+    const auto& mp = maps[size_t(int(t))];
+    auto it = mp.find(id);
+    return it == mp.end() ? 0 : it->second;
+  };
+  auto rekey = [&](auto& by_id, EntityType t) {
+    std::decay_t<decltype(by_id)> out;
+    for (auto& [id, v] : by_id)
+      if (int n = to(t, id)) out.emplace(n, std::move(v));
+    by_id = std::move(out);
+  };
+  rekey(s.specs.curves, EntityType::Curve);
+  rekey(s.specs.surfaces, EntityType::Surface);
+  rekey(s.specs.volumes, EntityType::Volume);
+  for (auto& [c, cs] : s.specs.curves)
+    if (cs.bias_start_vertex) {
+      if (int n = to(EntityType::Vertex, *cs.bias_start_vertex)) cs.bias_start_vertex = n;
+      else cs.bias_start_vertex.reset();
+    }
+  for (auto& [f, fs] : s.specs.surfaces) rekey(fs.vertex_types, EntityType::Vertex);
+  rekey(s.volume_schemes, EntityType::Volume);
+  rekey(s.scheme_options, EntityType::Volume);
+  rekey(s.smooth_schemes, EntityType::Volume);
+  rekey(s.weaves, EntityType::Volume);
+  rekey(s.sweep_surfaces, EntityType::Volume);
+  for (auto& [v, st] : s.sweep_surfaces)
+    for (int& f : st) f = f ? to(EntityType::Surface, f) : 0;
+  std::set<int> tri;
+  for (int f : s.trimesh_surfaces)
+    if (int n = to(EntityType::Surface, f)) tri.insert(n);
+  s.trimesh_surfaces = std::move(tri);
+  auto refs = [&](std::vector<GeomRef>& es) {
+    std::vector<GeomRef> out;
+    for (const GeomRef& g : es)
+      if (g.valid())
+        if (int n = to(EntityType(g.dim), g.id)) out.push_back({g.dim, n});
+    es = std::move(out);
+  };
+  for (auto& [id, b] : s.fe.blocks) refs(b.entities);
+  for (auto& [id, d] : s.fe.node_sets) refs(d.entities);
+  for (auto& [id, d] : s.fe.side_sets) refs(d.entities);
+  // groups: 1..n in id order, their geometry and the groups they hold renumbered
+  std::map<int, int> gmap;
+  for (auto& [id, g] : s.groups) gmap[id] = int(gmap.size()) + 1;
+  std::map<int, Group> groups;
+  for (auto& [id, g] : s.groups) {
+    Group h = g;
+    h.id = gmap.at(id);
+    h.members.geometry.clear();
+    for (auto [t, e] : g.members.geometry)
+      if (int n = to(t, e)) h.members.geometry.push_back({t, n});
+    h.members.groups.clear();
+    for (int sub : g.members.groups)
+      if (gmap.count(sub)) h.members.groups.push_back(gmap.at(sub));
+    groups.emplace(h.id, std::move(h));
+  }
+  s.groups = std::move(groups);
+  s.next_group_id = int(s.groups.size()) + 1;
+}
 
 void created(Session& s, const std::vector<int>& vols, const char* what = "Created") {
   if (vols.empty()) return;
@@ -486,15 +553,13 @@ void register_geometry_commands(std::vector<CommandDef>& t) {
                    log::info("geom", "Exported {}", f);
                  }});
   }
-  t.push_back({{"compress"}, "compress [ids] [all]", "Renumber every id space densely from 1.",
+  t.push_back({{"compress"}, "compress [ids] [all]", "Renumber every id space densely from 1, keeping the order (groups too). Groups, blocks, side and node sets, interval, size and scheme settings follow their entities.",
                [](Session& s, Args& a, const EntityList*) {
                  while (!a.done())
                    if (a.choose({"ids", "all", "body", "volume", "surface", "curve", "vertex"}) < 0) a.unexpected();
                  bool meshed = !s.mesh.volume_hexes.empty() || !s.mesh.surface_quads.empty() || !s.mesh.curve_nodes.empty();
                  if (meshed) throw JournalError("compress: the model is meshed; 'delete mesh' first");
-                 s.model.compress_ids();
-                 s.specs = {};
-                 s.volume_schemes.clear();
+                 follow_compressed_ids(s, s.model.compress_ids());
                }});
   t.push_back({{"delete", "<entities>"}, "delete {volume|body|surface|curve|vertex} <ids>",
                "Delete volumes or bodies (and their mesh), or free vertices, free curves and sheet surfaces.",

@@ -193,6 +193,53 @@ TEST(CubitIds, G_CompressAfterDeletesKeepsTheOrderAndNextIsNPlusOne) {
   expect_valid(s);
 }
 
+// R3: compress renumbers the groups too (first), and what the journal gave by id before it (groups' members,
+// blocks, side and node sets, interval and size settings, schemes) follows its entities, as in CUBIT, where these
+// hold the entities themselves. Until the fourth session of 25 Dec the group ids and their members, the blocks and
+// the sets kept the old ids (a side set given before compress then named another face), and the mesh settings
+// were dropped.
+TEST(CubitIds, R3_CompressRenumbersGroupsAndWhatRefersToIdsFollows) {
+  Quiet q;
+  Session s;
+  run(s,
+      "brick x 1\n"
+      "brick x 1\nmove volume 2 x 3\n"
+      "brick x 2\nmove volume 3 x 6\n"  // volume 3: surfaces 13-18, curves 25-36, vertices 17-24
+      "group \"scratch\" add volume 1\n"                  // group 1
+      "group \"ends\" add surface 18 13 volume 3 volume 2\n"  // group 2
+      "group \"outer\" add group ends\n"                  // group 3, holding group 2
+      "block 4 volume 3 2\nsideset 5 surface 18 7\nnodeset 6 surface 13\n"
+      "volume 3 size 0.5\ncurve 25 interval 7\nvolume 3 scheme map\n"
+      "delete group scratch\ndelete volume 1 2\ncompress ids\n");
+  const auto& m = s.model;
+  ASSERT_EQ(m.ids(EntityType::Volume), std::vector<int>{1});
+  EXPECT_EQ(m.ids(EntityType::Surface), range(1, 6));
+  EXPECT_EQ(surface_at(m, {7, 0, 0}, X), 6);   // old 18
+  EXPECT_EQ(surface_at(m, {6, 0, 1}, Z), 1);   // old 13
+  EXPECT_EQ(curve_at(m, {7, 0, 1}), 1);        // old 25
+  // groups 2, 3 -> 1, 2; their members renumbered, the deleted volume 2 gone from "ends"
+  ASSERT_EQ(s.groups.size(), 2u);
+  const Group& ends = s.groups.at(1);
+  EXPECT_EQ(ends.name, "ends");
+  EXPECT_EQ(ends.id, 1);
+  using P = std::pair<EntityType, int>;
+  EXPECT_EQ(ends.members.geometry, (std::vector<P>{{EntityType::Surface, 6}, {EntityType::Surface, 1}, {EntityType::Volume, 1}}));
+  EXPECT_EQ(s.groups.at(2).name, "outer");
+  EXPECT_EQ(s.groups.at(2).members.groups, std::vector<int>{1});
+  run(s, "group \"new\" add surface 2\n");
+  EXPECT_TRUE(s.groups.count(3));  // the next group id is n + 1
+  // the block, the sets and the settings follow their entities
+  EXPECT_EQ(s.fe.blocks.at(4).entities, std::vector<GeomRef>{GeomRef::volume(1)});
+  EXPECT_EQ(s.fe.side_sets.at(5).entities, std::vector<GeomRef>{GeomRef::surface(6)});
+  EXPECT_EQ(s.fe.node_sets.at(6).entities, std::vector<GeomRef>{GeomRef::surface(1)});
+  run(s, "mesh volume 1\n");
+  ASSERT_TRUE(s.mesh.curve_nodes.count(1));
+  EXPECT_EQ(s.mesh.curve_nodes.at(1).size(), 8u);  // curve 25's 7 intervals
+  ASSERT_TRUE(s.mesh.curve_nodes.count(9));
+  EXPECT_EQ(s.mesh.curve_nodes.at(9).size(), 5u);  // volume 3's size 0.5 on a vertical curve of length 2
+  expect_valid(s);
+}
+
 // ---- R14: copy and delete -------------------------------------------------------------------------------
 TEST(CubitIds, R14_CopyBuildsAFullNewBody) {
   Quiet q;

@@ -10,6 +10,7 @@
 /// sphere 1/0/0, torus 1/0/0), but they appear in surface_loops() and every curve query accepts them.
 /// Merged entities: one id shared by several volumes (surface_volumes() lists them). See docs/geometry.md.
 #include <array>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -225,8 +226,10 @@ class Model {
   [[nodiscard]] int count(EntityType t) const;
   /// Id of the last created entity of a type (`Id("volume")`), 0 if none yet.
   [[nodiscard]] int last_id(EntityType t) const;
-  /// `compress ids`: renumber every id space densely 1..n keeping the order (hidden ids -1..-m).
-  void compress_ids();
+  /// `compress ids`: renumber every id space densely 1..n keeping the order (hidden ids -1..-m). @return old id ->
+  /// new id of every visible entity, per type (index int(EntityType)), so that what refers to ids outside the model
+  /// (groups, blocks, side sets, mesh settings) can follow its entities.
+  std::array<std::map<int, int>, 5> compress_ids();
   /// `delete volume <ids>`: removes the volumes (and bodies left empty) and entities no longer used.
   void delete_volumes(const std::vector<int>& volumes);
   /// `delete body <ids>`.
