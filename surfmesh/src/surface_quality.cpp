@@ -39,12 +39,23 @@ SurfaceQuality surface_quality(const geom::Model& model, const ModelMesh& mesh, 
   // the surface normal at a node (nodes lie on the surface: their projection is well posed), once per node; zero where
   // the surface has none (a cone's apex: the normal OCCT gives there is that of one generator)
   std::map<std::uint32_t, Vec3> node_normal;
+  // on a face of no special domain (not planar, spherical, composite or a cone) the normal and the distance to the face
+  // come from one projection of the node (each was one before: half the measure's time on B-spline faces)
+  const bool generic = !dom.planar() && !dom.sphere() && !dom.projected() && !dom.cone_apex();
+  std::map<std::uint32_t, double> node_distance;
   const GeomRef apex = dom.cone_apex() ? GeomRef::vertex(dom.apex_vertex()) : GeomRef{};
   auto normal_at = [&](NodeId id, const Vec3& p) {
     auto [it, fresh] = node_normal.try_emplace(id.v);
     if (fresh && dom.cone_apex() && mesh.node_owner(id) == apex) it->second = Vec3{};
     else if (fresh) {
-      const Vec3 n = dom.normal_on(p);
+      Vec3 n;
+      if (generic) {
+        const geom::Projection pr = model.project_to_surface(surface, p);
+        n = model.surface_normal(surface, pr.u, pr.v);
+        node_distance[id.v] = pr.distance;
+      } else {
+        n = dom.normal_on(p);
+      }
       const double l = norm(n);
       it->second = std::isfinite(l) && l > 0 ? n * (1 / l) : Vec3{};
     }
@@ -88,7 +99,8 @@ SurfaceQuality surface_quality(const geom::Model& model, const ModelMesh& mesh, 
     if (mesh.node_owner(id) == GeomRef::surface(surface)) {
       if (val != 4) ++q.irregular_nodes;
     }
-    double d = distance(dom.project(mesh.position(id)), mesh.position(id));
+    const auto known = node_distance.find(n);
+    const double d = known != node_distance.end() ? known->second : distance(dom.project(mesh.position(id)), mesh.position(id));
     q.max_distance_to_surface = std::max(q.max_distance_to_surface, d);
   }
   return q;

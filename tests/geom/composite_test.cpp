@@ -195,5 +195,5 @@ TEST(GeomComposite, NormalAtIsTheNormalOfTheNearestMember) {
       }
   EXPECT_GT(on_up, 5);
   EXPECT_GT(on_side, 5);
-  EXPECT_THROW(composite_normal_at(m, up, {0, 0, 1}), GeometryError) << "not a composite";
+  EXPECT_THROW((void)composite_normal_at(m, up, {0, 0, 1}), GeometryError) << "not a composite";
 }
