@@ -418,6 +418,25 @@ SmoothResult untangle(HexMesh& m, const UntangleOptions& opt) {
     if (opt.max_seconds > 0 && clock.seconds() >= opt.max_seconds) r.budget_hit = true;
     return r.budget_hit;
   };
+  // A corner whose four nodes are all fixed never changes: a hex with such a corner at det <= 0 (a woven hex with two
+  // faces on the boundary) stays inverted, so it is left out of the passes' goal (they stop when every other hex is
+  // untangled instead of running all their passes).
+  std::vector<std::uint8_t> frozen(hexes.size(), 0);
+  {
+    const auto& x = m.positions().raw();
+    for (std::size_t h = 0; h < hexes.size(); ++h) {
+      const Hex& hx = hexes[h];
+      for (int c = 0; c < 8 && !frozen[h]; ++c) {
+        bool fixed = mob[hx[c].idx()] == detail::kFixed;
+        for (int k = 0; k < 3; ++k) fixed = fixed && mob[hx[detail::kCornerCols[c][k]].idx()] == detail::kFixed;
+        if (!fixed) continue;
+        Vec3 a[3];
+        for (int k = 0; k < 3; ++k) a[k] = x[hx[detail::kCornerCols[c][k]].idx()] - x[hx[c].idx()];
+        if (dot(a[0], cross(a[1], a[2])) <= 0) frozen[h] = 1;
+      }
+      r.frozen_inverted += frozen[h];
+    }
+  }
   // Node-by-node passes (with Laplacian resets of stalled regions); returns when untangled or out of passes.
   auto local_passes = [&](int max_passes) {
     best_bad = std::numeric_limits<std::size_t>::max();
@@ -430,6 +449,7 @@ SmoothResult untangle(HexMesh& m, const UntangleOptions& opt) {
       std::vector<std::uint8_t> active(x.size(), 0), tangled(x.size(), 0);
       std::size_t bad = 0;
       for (std::size_t h = 0; h < hexes.size(); ++h) {
+        if (frozen[h]) continue;
         double d = detail::hex_min_corner_D(x, hexes[h], t.s[h]);
         dmin = std::min(dmin, d);
         if (d < opt.target_min_det) {
@@ -441,10 +461,17 @@ SmoothResult untangle(HexMesh& m, const UntangleOptions& opt) {
           }
         }
       }
-      if (bad == 0 && count_inverted(m).inverted == 0) break;
+      if (bad == 0 && count_inverted(m).inverted == r.frozen_inverted) break;
       // Stall: fewer than 10 % of the bad hexes fixed over the last stall_passes passes.
       if (since_best == 0) best_bad = bad;
-      if (++since_best > opt.stall_passes && bad > 0.9 * static_cast<double>(best_bad) && resets < opt.laplacian_resets) {
+      if (++since_best > opt.stall_passes && bad > 0.9 * static_cast<double>(best_bad) && resets >= opt.laplacian_resets) {
+        // every reset used and no progress since: the passes that are left would repeat this window
+        r.gave_up = true;
+        log::debug("primal", "untangle pass {}: {} bad hexes, no progress in {} passes after {} Laplacian resets; "
+                   "the passes stop", r.passes, bad, opt.stall_passes, resets);
+        break;
+      }
+      if (since_best > opt.stall_passes && bad > 0.9 * static_cast<double>(best_bad) && resets < opt.laplacian_resets) {
         // Stalled: reset the tangled region (inverted hexes plus two rings) by plain Laplacian iterations
         // with everything around it fixed, then untangle again from there.
         ++resets;
@@ -497,14 +524,16 @@ SmoothResult untangle(HexMesh& m, const UntangleOptions& opt) {
     // When the passes have untangled the mesh, the run from the start is only a try for a better state (kept when it
     // ends with a higher min SJ): it gets the smaller budget (on a paved sphere at 0.35 the full one was 1.4 s of
     // L-BFGS that ended tangled, against 0.1 s of passes)
-    go.work_budget = a.inverted == 0 ? opt.global_try_budget : opt.global_work_budget;
+    // So it is too when a hex has an inverted corner of fixed nodes only: then no run can untangle every hex.
+    const bool only_try = a.inverted == 0 || r.frozen_inverted > 0;
+    go.work_budget = only_try ? opt.global_try_budget : opt.global_work_budget;
     detail::GlobalUntangleResult g;
     if (go.work_budget > 0) {
       m.positions().raw() = start;
       g = detail::untangle_global(m, adj, mob, t, go);
     }
     if (g.free_nodes == 0) {
-      go.work_budget = opt.global_work_budget;
+      go.work_budget = r.frozen_inverted > 0 ? opt.global_try_budget : opt.global_work_budget;
       m.positions().raw() = passes_result;
       if (a.inverted > 0) {
         go.max_free_nodes = 20000;
@@ -522,9 +551,13 @@ SmoothResult untangle(HexMesh& m, const UntangleOptions& opt) {
     }
   }
   run.finish(m);
+  std::string why;
+  if (r.budget_hit) why += fmt::format(", stopped at the time budget of {:.1f} s", opt.max_seconds);
+  if (r.frozen_inverted > 0)
+    why += fmt::format(", {} hexes with an inverted corner of fixed nodes only stay inverted", r.frozen_inverted);
+  if (r.gave_up && !r.success) why += fmt::format(", gave up: no progress in {} passes after every reset", opt.stall_passes);
   log::info("primal", "untangle: {} -> {} inverted hexes in {} passes, min scaled Jacobian {:.4f} -> {:.4f} ({:.2f} s{})",
-            r.inverted_before, r.inverted_after, r.passes, r.min_sj_before, r.min_sj_after, r.seconds,
-            r.budget_hit ? fmt::format(", stopped at the time budget of {:.1f} s", opt.max_seconds) : std::string());
+            r.inverted_before, r.inverted_after, r.passes, r.min_sj_before, r.min_sj_after, r.seconds, why);
   return r;
 }
 

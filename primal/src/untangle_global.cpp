@@ -249,7 +249,8 @@ GlobalUntangleResult untangle_global(HexMesh& m, const MeshAdjacency& adj, const
   p.eps = dmin > 0 ? opt.eps_min : std::sqrt(opt.eps_min * opt.eps_min + 0.04 * dmin * dmin);
   e_prev = energy(pb, w, x, hexes, p, nullptr, &dmin);
   // work budget in energy evaluations of the region (each is 8 corners per hex)
-  long evals = static_cast<long>(opt.work_budget / std::max<double>(8.0 * static_cast<double>(pb.hexes.size()), 1.0));
+  long evals = std::min(opt.max_evaluations, static_cast<long>(opt.work_budget / std::max<double>(
+                                                 8.0 * static_cast<double>(pb.hexes.size()), 1.0)));
   double best_dmin = dmin;
   int stalled = 0;
   for (; r.outer < opt.max_outer && evals > 0; ++r.outer) {

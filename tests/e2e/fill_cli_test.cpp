@@ -48,6 +48,7 @@ struct Shape {
   double volume;        ///< of the CAD model
   const char* method;   ///< the summary line's method
   double min_sj;        ///< a floor below the minimum scaled Jacobian measured (docs/fill.md), to catch regressions
+  const char* also_says = nullptr;  ///< a line the run must print too
 };
 
 constexpr double kPi = std::numbers::pi;
@@ -65,7 +66,9 @@ const Shape kShapes[] = {
      kPi * 4 * 4, "(weave stalled, fill: tet dicing)", 0.3},  // 0.350
     {"hollow_sphere",
      "sphere radius 2\nsphere radius 1\nsubtract volume 2 from volume 1\nvolume 1 size 0.4\nvolume 1 scheme weave\n",
-     4.0 / 3 * kPi * (8 - 1), "(weave inverted, fill: tet dicing)", 0.3},  // 0.341
+     4.0 / 3 * kPi * (8 - 1), "(weave inverted, fill: tet dicing)", 0.3,  // 0.341
+     // the woven hexes cannot be untangled: the untangler stops early and says why (issue 16: 2.8 s before)
+     "gave up: no progress in 8 passes after every reset"},
     {"forced_brick", "brick x 2 y 1 z 1\nvolume 1 size 0.5\nvolume 1 scheme fill\n", 2.0, "(fill: tet dicing)", 0.3},  // 0.363
 };
 
@@ -78,6 +81,9 @@ TEST_P(FillCli, MeshesAllHexAndPassesTheCheckers) {
   const fs::path& exo = j.exo;
   ASSERT_EQ(r.rc, 0) << r.out;
   EXPECT_NE(r.out.find(s.method), std::string::npos) << r.out;
+  if (s.also_says) {
+    EXPECT_NE(r.out.find(s.also_says), std::string::npos) << r.out;
+  }
   EXPECT_NE(r.out.find("filling the whole volume from its surface by tet dicing"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("its surfaces are meshed again at twice the size asked for"), std::string::npos) << r.out;
   hexloom::test::ExodusExpect want;

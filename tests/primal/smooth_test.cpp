@@ -5,11 +5,14 @@
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "detail/corner_energy.hpp"
 #include "detail/smooth_run.hpp"
 #include "detail/untangle_global.hpp"
 #include "fixtures/structured.hpp"
+#include "hexloom/core/log.hpp"
 #include "hexloom/core/parallel.hpp"
 #include "hexloom/primal/quality_report.hpp"
 #include "hexloom/primal/worst.hpp"
@@ -311,6 +314,30 @@ TEST(Untangle, TryFromTheStartAfterSuccessfulPassesNeverEndsWorse) {
   EXPECT_EQ(rc.inverted_after, 0u);
   EXPECT_GT(rc.min_sj_after, ra.min_sj_after);  // here the try wins: min SJ 0.97 against the passes' 0.70
   EXPECT_TRUE(check_valid(c).empty());
+}
+
+// A hex with an inverted corner whose four nodes are fixed (a grid corner pushed inside the mesh; its three edge
+// neighbours are on the boundary too) stays inverted whatever the free nodes do: the untangler counts it, says so,
+// untangles every other hex and stops there instead of running all its passes.
+TEST(Untangle, HexWithAnInvertedCornerOfFixedNodesIsReportedAndLeftAlone) {
+  HexMesh m = fixtures::structured_grid(4, 4, 4);
+  fixtures::perturb_interior(m, 0.9 / 4, 3);
+  const NodeId corner = node_at(m, {0, 0, 0});
+  ASSERT_TRUE(corner.valid());
+  m.set_position(corner, {0.4, 0.4, 0.4});  // past the plane of its neighbours (0.25, 0, 0), (0, 0.25, 0), (0, 0, 0.25)
+  ASSERT_GT(count_inverted(m).inverted, 3u);
+  std::vector<std::string> lines;
+  auto old = log::set_sink([&](log::Level, std::string_view, std::string_view text) { lines.emplace_back(text); });
+  const SmoothResult r = untangle(m);
+  log::set_sink(old);
+  EXPECT_EQ(r.frozen_inverted, 1u);
+  EXPECT_EQ(r.inverted_after, 1u);  // only that hex
+  EXPECT_FALSE(r.success);
+  EXPECT_LT(r.passes, UntangleOptions{}.max_passes);
+  bool said = false;
+  for (const auto& l : lines) said = said || l.find("1 hexes with an inverted corner of fixed nodes only stay inverted") != std::string::npos;
+  EXPECT_TRUE(said);
+  EXPECT_TRUE(check_valid(m).empty());
 }
 
 namespace {

@@ -19,6 +19,10 @@ struct GlobalUntangleOptions {
   std::size_t max_free_nodes = 20000;  ///< larger tangles are left to the node-by-node passes
   int stall_outer = 20;          ///< give up after this many eps updates without the worst corner improving
   double work_budget = 4e7;      ///< at most this many corner evaluations (about 1 s on this machine)
+  /// and at most this many evaluations of the region's energy, so that the work of a small region is bounded by its
+  /// size too (the runs that untangled the measured weaves took at most about 3,000; a hollow sphere's pillowed weave
+  /// of 188 hexes ran 24,000 L-BFGS iterations on the corner budget alone and stayed tangled)
+  long max_evaluations = 4000;
   double step_cap = 0.5;         ///< no node moves more than this times the mean edge length per step
 };
 

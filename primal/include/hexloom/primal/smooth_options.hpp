@@ -93,6 +93,12 @@ struct SmoothResult {
   double seconds = 0;
   bool success = false;           ///< untangle: no inverted hex left; smoothers: valid and converged/finished
   bool budget_hit = false;        ///< untangle: stopped by UntangleOptions::max_seconds
+  /// untangle: hexes with a non-positive corner whose four nodes are all fixed (no move of the free nodes changes that
+  /// corner, so they stay inverted; the passes leave them out of their goal)
+  std::size_t frozen_inverted = 0;
+  /// untangle: the node-by-node passes stopped early, every Laplacian reset used and no progress in a window of
+  /// UntangleOptions::stall_passes passes after it
+  bool gave_up = false;
 };
 
 }  // namespace hexloom::primal
