@@ -158,12 +158,11 @@ std::array<Vec3, 2> Model::surface_derivatives(int s, double u, double v) const 
   return {to_vec(du), to_vec(dv)};
 }
 
-std::array<double, 2> Model::surface_uv(int s, const Vec3& p) const {
-  const TopoDS_Face& f = impl_->face(s);
-  gp_Pnt2d uv = impl_->uv_inverse(s).ValueOfUV(to_pnt(p), 1e-7);
-  double u = uv.X(), v = uv.Y();
+namespace {
+/// (u, v) with periodic parameters moved by whole periods into face s's range.
+std::array<double, 2> normalised_uv(const Model& m, const TopoDS_Face& f, int s, double u, double v) {
   BRepAdaptor_Surface as(f);
-  UVBox b = surface_uv_bounds(s);
+  UVBox b = m.surface_uv_bounds(s);
   if (as.IsUPeriodic()) {  // P7: normalise into the face's range
     double T = as.UPeriod();
     while (u < b.u0 - 1e-9) u += T;
@@ -175,6 +174,12 @@ std::array<double, 2> Model::surface_uv(int s, const Vec3& p) const {
     while (v > b.v1 + 1e-9) v -= T;
   }
   return {u, v};
+}
+}  // namespace
+
+std::array<double, 2> Model::surface_uv(int s, const Vec3& p) const {
+  const gp_Pnt2d uv = impl_->uv_inverse(s).ValueOfUV(to_pnt(p), 1e-7);
+  return normalised_uv(*this, impl_->face(s), s, uv.X(), uv.Y());
 }
 
 PointClass Model::classify_uv(int s, double u, double v) const {
@@ -208,11 +213,13 @@ Projection project_outside_trim(const Model& m, int s, const Vec3& p, Projection
   if (d.SupportTypeShape2(1) == BRepExtrema_IsInFace) {
     double u, v;
     d.ParOnFaceS2(1, u, v);
-    auto n = m.surface_uv(s, m.surface_point(s, u, v));
+    const auto n = normalised_uv(m, m.impl().face(s), s, u, v);  // the parameters found (no second search)
     out.u = n[0];
     out.v = n[1];
   } else {
-    auto n = m.surface_uv(s, out.point);
+    // on an edge or a vertex: its parameters from the untrimmed foot's, which is near
+    const gp_Pnt2d uv = m.impl().uv_inverse(s).NextValueOfUV(gp_Pnt2d(out.u, out.v), to_pnt(out.point), 1e-7);
+    const auto n = normalised_uv(m, m.impl().face(s), s, uv.X(), uv.Y());
     out.u = n[0];
     out.v = n[1];
   }
@@ -256,7 +263,11 @@ Projection closest_member(const Model& model, const CompositeSurface& cs, const 
 
 Projection Model::project_to_surface(int s, const Vec3& p) const {
   if (const CompositeSurface* cs = impl_->csurface(s)) {  // the closest member; (u, v) on the first member
-    Projection best = closest_member(*this, *cs, p, nullptr);
+    int member = 0;
+    Projection best = closest_member(*this, *cs, p, &member);
+    best.member = member;  // and its (u, v) there, for project_to_surface_near
+    best.member_u = best.u;
+    best.member_v = best.v;
     auto uv = surface_uv(cs->members.front(), best.point);
     best.u = uv[0];
     best.v = uv[1];
@@ -264,6 +275,40 @@ Projection Model::project_to_surface(int s, const Vec3& p) const {
   }
   bool inside = false;
   Projection out = project_untrimmed(*this, s, p, &inside);
+  return inside ? out : project_outside_trim(*this, s, p, out);
+}
+
+Projection Model::project_to_surface_near(int s, const Vec3& p, const Projection& previous) const {
+  // the Newton step on face f from (u, v); whether its foot lies in the trim
+  auto step = [&](int f, double u, double v, bool* inside) {
+    const gp_Pnt2d uv = impl_->uv_inverse(f).NextValueOfUV(gp_Pnt2d(u, v), to_pnt(p), 1e-7);
+    const std::array<double, 2> n = normalised_uv(*this, impl_->face(f), f, uv.X(), uv.Y());
+    Projection out;
+    out.u = n[0];
+    out.v = n[1];
+    out.point = surface_point(f, n[0], n[1]);
+    out.distance = distance(out.point, p);
+    *inside = classify_uv(f, n[0], n[1]) != PointClass::Out;
+    return out;
+  };
+  bool inside = false;
+  if (const CompositeSurface* cs = impl_->csurface(s)) {
+    const int m = previous.member;
+    if (m == 0 || std::find(cs->members.begin(), cs->members.end(), m) == cs->members.end())
+      return project_to_surface(s, p);
+    Projection out = step(m, previous.member_u, previous.member_v, &inside);
+    if (!inside) return project_to_surface(s, p);  // it crossed into another member, or onto the boundary
+    out.member = m;
+    out.member_u = out.u;
+    out.member_v = out.v;
+    const int first = cs->members.front();
+    const gp_Pnt2d uv = impl_->uv_inverse(first).NextValueOfUV(gp_Pnt2d(previous.u, previous.v), to_pnt(out.point), 1e-7);
+    const std::array<double, 2> n = normalised_uv(*this, impl_->face(first), first, uv.X(), uv.Y());
+    out.u = n[0];
+    out.v = n[1];
+    return out;
+  }
+  Projection out = step(s, previous.u, previous.v, &inside);
   return inside ? out : project_outside_trim(*this, s, p, out);
 }
 

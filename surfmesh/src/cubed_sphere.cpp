@@ -51,7 +51,7 @@ std::vector<Quad> cubed_sphere(const SurfaceDomain& dom, ModelMesh& mesh, std::a
             return node(k);
           };
           Quad q{at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)};
-          // orient along the surface normal
+          // orient along the surface normal: away from the centre times the sense
           Vec3 p0 = mesh.position(q[0]), p1 = mesh.position(q[1]), p3 = mesh.position(q[3]);
           Vec3 ctr = (p0 + mesh.position(q[2])) * 0.5;
           // away from the centre (an ovoid is star-shaped about its box centre; its normal is undefined at its poles)

@@ -91,11 +91,28 @@ SurfaceDomain::SurfaceDomain(const geom::Model& model, int surface) : model_(&mo
     const BBox box = model.bbox(geom::EntityType::Surface, surface);
     const Vec3 half = box.size() * 0.5;
     if (curveless && half.x > 0 && half.y > 0 && half.z > 0) {
-      closed_ovoid_ = true;
-      origin_ = box.center();
-      axes_ = half;
-      radius_ = (half.x + half.y + half.z) / 3;
-      sense_ = hexloom::dot(n_, model.surface_point(surface, uc, vc) - origin_) >= 0 ? 1 : -1;
+      // the cubed sphere's nodes are rays from the box centre projected onto the face and its quads are oriented
+      // away from the centre: only for a face star-shaped about it, checked on a grid of its normals (a kidney
+      // shape is not; it keeps the domain of other faces and its error)
+      const Vec3 c = box.center();
+      int sense = 0;
+      bool star = true;
+      constexpr int K = 12;
+      for (int i = 0; i < K && star; ++i)
+        for (int j = 0; j < K && star; ++j) {
+          const double u = b.u0 + (b.u1 - b.u0) * (i + 0.5) / K, v = b.v0 + (b.v1 - b.v0) * (j + 0.5) / K;
+          const double d = hexloom::dot(model.surface_normal(surface, u, v), model.surface_point(surface, u, v) - c);
+          const int sg = d > 1e-9 * half.x ? 1 : d < -1e-9 * half.x ? -1 : 0;
+          if (sg == 0 || (sense != 0 && sg != sense)) star = false;
+          sense = sg;
+        }
+      if (star) {
+        closed_ovoid_ = true;
+        origin_ = c;
+        axes_ = half;
+        radius_ = (half.x + half.y + half.z) / 3;
+        sense_ = sense;
+      }
     }
   }
   su_ = std::max(1e-12, norm(su));

@@ -327,10 +327,15 @@ Plan plan_surface(const geom::Model& model, const MeshSpecs& specs, int s) {
       log::info("surfmesh", "surface {}: a closed face without curves is meshed as a cubed sphere, not paved", s);
     p.scheme = Scheme::Map;
     const Vec3 a = dom.ovoid_axes();
+    // an automatic size also follows the curvature as on a sphere (curved_surface_size), with the smallest radius of
+    // curvature of the box ellipsoid: (smallest half size)^2 / largest, at the ends of its longest axis
+    const double lo = std::min({a.x, a.y, a.z}), hi = std::max({a.x, a.y, a.z});
     for (int k = 0; k < 3; ++k) {
       const double quarter = std::numbers::pi / 2 * a[k];
-      p.cubed_axes[static_cast<std::size_t>(k)] =
-          std::max(1, static_cast<int>(std::lround(quarter / surface_size(model, specs, s, quarter))));
+      int& n = p.cubed_axes[static_cast<std::size_t>(k)];
+      n = std::max(1, static_cast<int>(std::lround(quarter / surface_size(model, specs, s, quarter))));
+      n = std::max(n, static_cast<int>(std::ceil(quarter / curved_surface_size(model, specs, s, lo * lo / hi, quarter) -
+                                                 0.05)));
     }
     p.cubed_n = std::max({p.cubed_axes[0], p.cubed_axes[1], p.cubed_axes[2]});
     return p;
@@ -761,7 +766,10 @@ void make_volume_even(const geom::Model& model, ModelMesh& mesh, const MeshSpecs
     }
     const Plan& p = it->second;
     if (p.cubed_n > 0 || p.sphere_ring > 0 || (p.scheme != Scheme::Pave && !p.paved_instead)) {
-      refused[p.cubed_n > 0 || p.sphere_ring > 0 ? std::string("a whole sphere") : std::string(to_string(p.scheme))].push_back(s);
+      refused[p.cubed_n > 0 && p.cubed_axes[0] > 0 ? std::string("a closed face without curves (cubed)")
+              : p.cubed_n > 0 || p.sphere_ring > 0    ? std::string("a whole sphere")
+                                                      : std::string(to_string(p.scheme))]
+          .push_back(s);
       continue;
     }
     int cls = 0;  // 0: this volume's only; 1: shared with odd volumes of this call; 2: with volumes not meshed yet

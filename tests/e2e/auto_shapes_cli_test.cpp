@@ -22,21 +22,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct OvoidRun {
-  hexloom::test::CliRun run;
-  fs::path dir, exo;
-};
+using OvoidRun = hexloom::test::JournalRun;
 
 OvoidRun run_journal(const std::string& name, const std::string& body) {
-  OvoidRun r;
-  r.dir = fs::temp_directory_path() / ("hexloom_ovoid_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(r.dir);
-  fs::create_directories(r.dir);
-  r.exo = r.dir / "o.e";
-  const fs::path jou = r.dir / "o.jou";
-  std::ofstream(jou) << body << "export mesh \"" << r.exo.string() << "\" overwrite\n";
-  r.run = hexloom::test::run_command(std::string(HEXLOOM_EXE) + " " + jou.string());
-  return r;
+  return hexloom::test::run_journal(HEXLOOM_EXE, "auto_" + name, body);
 }
 
 constexpr double kPi = std::numbers::pi;
@@ -72,14 +61,16 @@ void expect_ellipsoid(const OvoidRun& r, double a, double b, double c, double de
 }
 
 TEST(OvoidCli, AnEllipsoidIsMeshedAsACubedSphereOnItsBoxAndMapped) {
-  // intervals per axis: the quarter ellipse over the size, pi / 2 * 2 / 0.3 -> 10 along x, 5 along y and z; the
-  // surface 2 (10 * 5 + 5 * 5 + 5 * 10) = 250 quads, the volume mapped 5 x 5 x 10 and pillowed
+  // intervals per axis: at least the quarter ellipse over the size, ceil(pi / 2 * 2 / 0.3 - 0.05) = 11 along x and
+  // ceil(pi / 2 / 0.3 - 0.05) = 6 along y and z (the rounding of whole spheres); the surface 2 (11 * 6 + 6 * 6 + 6 * 11)
+  // = 336 quads, the volume mapped 6 x 6 x 11 and pillowed
   const OvoidRun r = run_journal("map", "sphere radius 1\nvolume 1 scale x 2\nvolume 1 size 0.3\nvolume 1 scheme auto\n"
                            "mesh volume 1\nblock 1 volume 1\n");
   ASSERT_EQ(r.run.rc, 0) << r.run.out;
   EXPECT_EQ(r.run.out.find("does not close"), std::string::npos) << r.run.out;
-  EXPECT_NE(r.run.out.find("(map 5x5x10)"), std::string::npos) << r.run.out;
-  expect_ellipsoid(r, 2, 1, 1, 0, 0.5, 0.05);  // 0.661 measured; the faceted volume is 3.2 % low at this size
+  EXPECT_NE(r.run.out.find("surface 1: map, 336 quads"), std::string::npos) << r.run.out;
+  EXPECT_NE(r.run.out.find("(map 6x6x11)"), std::string::npos) << r.run.out;
+  expect_ellipsoid(r, 2, 1, 1, 0, 0.5, 0.05);  // 0.638 measured; the faceted volume is a few % low at this size
   if (!testing::Test::HasFailure()) fs::remove_all(r.dir);
 }
 
@@ -97,7 +88,7 @@ TEST(OvoidCli, AFlatEllipsoidIsOrientedAwayFromItsCentreAtThePoles) {
   const OvoidRun r = run_journal("flat", "sphere radius 1\nvolume 1 scale x 2 y 0.5\nvolume 1 size 0.15\n"
                                          "volume 1 scheme auto\nmesh volume 1\nblock 1 volume 1\n");
   ASSERT_EQ(r.run.rc, 0) << r.run.out;
-  expect_ellipsoid(r, 2, 0.5, 1, 0, 0.4, 0.03);  // map 5x10x21, min 0.444
+  expect_ellipsoid(r, 2, 0.5, 1, 0, 0.4, 0.03);  // a mapped cubed ellipsoid
   if (!testing::Test::HasFailure()) fs::remove_all(r.dir);
 }
 
@@ -107,6 +98,8 @@ TEST(OvoidCli, ThePaveSchemeOnAClosedFaceWithoutCurvesSaysItIsCubed) {
   ASSERT_EQ(r.run.rc, 0) << r.run.out;
   EXPECT_NE(r.run.out.find("surface 1: a closed face without curves is meshed as a cubed sphere, not paved"),
             std::string::npos) << r.run.out;
+  // axes 1, 1, 0.5 at 0.3: 6, 6 and ceil(pi / 4 / 0.3 - 0.05) = 3 intervals, 2 (36 + 18 + 18) quads
+  EXPECT_NE(r.run.out.find("surface 1: map, 144 quads"), std::string::npos) << r.run.out;
   if (!testing::Test::HasFailure()) fs::remove_all(r.dir);
 }
 

@@ -19,28 +19,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// One CLI run of a journal in a fresh folder: `body` and then an export to `<dir>/f.e`; the output, the exit code
-/// and the file.
-struct JournalRun {
-  hexloom::test::CliRun run;
-  fs::path exo;
-  fs::path dir;
-};
+using JournalRun = hexloom::test::JournalRun;
 using GroupRun = JournalRun;
 using FillRun = JournalRun;
 
 JournalRun run_journal(const std::string& name, const std::string& body) {
-  JournalRun r;
-  r.dir = fs::temp_directory_path() / ("hexloom_fill_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(r.dir);
-  fs::create_directories(r.dir);
-  const fs::path jou = r.dir / "f.jou";
-  r.exo = r.dir / "f.e";
-  std::ofstream(jou) << body << "export mesh \"" << r.exo.string() << "\" overwrite\n";
-  r.run = hexloom::test::run_command(std::string(HEXLOOM_EXE) + " " + jou.string());
-  return r;
+  return hexloom::test::run_journal(HEXLOOM_EXE, "fill_" + name, body);
 }
-
 
 struct Shape {
   const char* name;

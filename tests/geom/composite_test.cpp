@@ -156,6 +156,16 @@ TEST(GeomComposite, ProjectionOntoACompositeIsTheNearestMemberProjection) {
       }
   EXPECT_EQ(checked, 100);
   EXPECT_GT(outside_both, 20) << "points whose feet leave the trims";
+  // from the foot of a point nearby (project_to_surface_near, the smoother's projections): the same answer, within a
+  // member (the Newton step on it), across into the other member and off the patch (the global search again)
+  const Projection start = m.project_to_surface(cs, {0.5, 0, 1.2});
+  EXPECT_EQ(start.member, up);
+  for (const Vec3& p : {Vec3{0.7, 0.2, 1.1}, Vec3{0.7, 1.49, 1.1}, Vec3{0.7, 1.7, 0.5}, Vec3{3, 0, 1.1}}) {
+    const Projection near = m.project_to_surface_near(cs, p, start), global = m.project_to_surface(cs, p);
+    EXPECT_NEAR(norm(near.point - global.point), 0, 1e-7) << p.x << " " << p.y << " " << p.z;
+    EXPECT_EQ(near.member, global.member) << p.x << " " << p.y << " " << p.z;
+    EXPECT_NEAR(norm(m.surface_point(up, near.u, near.v) - m.surface_point(up, global.u, global.v)), 0, 1e-7);
+  }
   // the surface areas (cached per face, kept across composite changes) are still right after the composite goes
   EXPECT_NEAR(m.surface_area(cs), 4 * 3 + 4 * 2, 1e-9);
   delete_composite(m, EntityType::Surface, cs);

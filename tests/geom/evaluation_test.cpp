@@ -184,6 +184,32 @@ TEST(GeomEvaluation, DegenerateEdgesAtPolesAndApex) {
   EXPECT_TRUE(z.m.surface_singularities(z.top).empty());
 }
 
+TEST(GeomEvaluation, ProjectionFromANearbyFootIsTheGlobalProjection) {
+  // project_to_surface_near starts from the foot of a point nearby (a node before a smoothing step) instead of the
+  // global search: on every kind of face, for points offset from the surface and steps along it, the same foot
+  Zoo z;
+  for (int v : {z.cyl, z.cone, z.sph, z.tor, z.bsp}) {
+    for (int s : z.m.volume_surfaces(v)) {
+      const Projection ip = z.m.surface_interior_point(s);
+      const auto d = z.m.surface_derivatives(s, ip.u, ip.v);
+      const Vec3 n = z.m.surface_normal(s, ip.u, ip.v);
+      const double h = 0.05 * z.m.bbox(EntityType::Surface, s).diagonal();
+      for (const Vec3& step : {normalized(d[0]) * h, normalized(d[1]) * h, (normalized(d[0]) - normalized(d[1])) * h}) {
+        const Vec3 p = ip.point + step + n * (0.1 * h);
+        const Projection global = z.m.project_to_surface(s, p);
+        const Projection near = z.m.project_to_surface_near(s, p, ip);
+        EXPECT_NEAR(distance(near.point, global.point), 0, 1e-6 * h) << "volume " << v << " surface " << s;
+        EXPECT_NEAR(near.distance, global.distance, 1e-6 * h) << "volume " << v << " surface " << s;
+        EXPECT_NEAR(distance(z.m.surface_point(s, near.u, near.v), near.point), 0, 1e-7 * h);
+      }
+    }
+  }
+  // the trim holds as for project_to_surface: a point over the holed brick's hole lands on the hole's rim
+  const Projection in = z.m.project_to_surface(z.top, {3, 0, 6});
+  const Projection rim = z.m.project_to_surface_near(z.top, {0.5, 0, 7}, in);
+  EXPECT_NEAR(distance(rim.point, {2, 0, 5}), 0, 1e-7);
+}
+
 TEST(GeomEvaluation, ProjectionRespectsTheTrim) {
   Zoo z;
   // plane: the top face of the holed brick is z = 5, |x|,|y| <= 5, minus the hole r = 2

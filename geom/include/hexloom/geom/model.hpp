@@ -42,6 +42,9 @@ struct Projection {
   Vec3 point;
   double u = 0, v = 0;  ///< surface (u,v), or curve parameter in u
   double distance = 0;
+  /// Composite surfaces: the member face the point lies on and its (u, v) there (u, v above are on the first member).
+  int member = 0;
+  double member_u = 0, member_v = 0;
 };
 
 class Model {
@@ -104,6 +107,11 @@ class Model {
   [[nodiscard]] Vec3 surface_normal(int surface, double u, double v) const;
   /// Closest point on the (trimmed) surface; u is normalised into the face's UV range on periodic faces.
   [[nodiscard]] Projection project_to_surface(int surface, const Vec3& p) const;
+  /// The same, starting the search from `previous`, the projection of a point nearby (a node's before a smoothing
+  /// step): a Newton step from its (u, v) instead of the global search over the surface, which on a B-spline face
+  /// costs a scan of its sample grid per call; the global search when the step fails. On a composite surface the step
+  /// is on the member of `previous`, and the global search over the members when its foot leaves that member's trim.
+  [[nodiscard]] Projection project_to_surface_near(int surface, const Vec3& p, const Projection& previous) const;
   /// UV of a point on the surface (fast inverse; handles periodic and singular surfaces).
   [[nodiscard]] std::array<double, 2> surface_uv(int surface, const Vec3& p) const;
   [[nodiscard]] bool surface_u_periodic(int surface) const;
