@@ -314,7 +314,7 @@ TEST(FillCliRetry, TheQualityFloorIsASettingAndAWorseSecondFillIsUndone) {
 TEST(FillCliRetry, AQualityFloorOutsideZeroToOneIsAnErrorNamingTheLine) {
   const FillRun f = run_fill_journal("quality_bad", "brick x 1\nset fill quality 2\n");
   EXPECT_NE(f.run.rc, 0);
-  EXPECT_NE(f.run.out.find("f.jou:2: "), std::string::npos) << f.run.out;
+  EXPECT_NE(f.run.out.find("fill_quality_bad.jou:2: "), std::string::npos) << f.run.out;
   EXPECT_NE(f.run.out.find("set fill quality: 2 is not a scaled Jacobian (0 to 1, or off"), std::string::npos)
       << f.run.out;
   EXPECT_FALSE(fs::exists(f.exo));
