@@ -191,9 +191,18 @@ PointClass Model::classify_uv(int s, double u, double v) const {
 }
 
 namespace {
-/// The foot of p on face s's untrimmed surface; *inside: whether it lies in the face.
-Projection project_untrimmed(const Model& m, int s, const Vec3& p, bool* inside) {
-  auto uv = m.surface_uv(s, p);
+/// (u, v) of p on face s by a Newton step from (u0, v0), the foot of a point nearby (OCCT's global search when the
+/// step fails), normalised as surface_uv's.
+std::array<double, 2> surface_uv_near(const Model& m, int s, const Vec3& p, double u0, double v0) {
+  const gp_Pnt2d uv = m.impl().uv_inverse(s).NextValueOfUV(gp_Pnt2d(u0, v0), to_pnt(p), 1e-7);
+  return normalised_uv(m, m.impl().face(s), s, uv.X(), uv.Y());
+}
+
+/// The foot of p on face s's untrimmed surface, from the global search or, with `near` (a foot (u, v) nearby), from a
+/// Newton step; *inside: whether it lies in the face.
+Projection project_untrimmed(const Model& m, int s, const Vec3& p, bool* inside,
+                             const std::array<double, 2>* near = nullptr) {
+  const auto uv = near ? surface_uv_near(m, s, p, (*near)[0], (*near)[1]) : m.surface_uv(s, p);
   Projection out;
   out.u = uv[0];
   out.v = uv[1];
@@ -218,8 +227,7 @@ Projection project_outside_trim(const Model& m, int s, const Vec3& p, Projection
     out.v = n[1];
   } else {
     // on an edge or a vertex: its parameters from the untrimmed foot's, which is near
-    const gp_Pnt2d uv = m.impl().uv_inverse(s).NextValueOfUV(gp_Pnt2d(out.u, out.v), to_pnt(out.point), 1e-7);
-    const auto n = normalised_uv(m, m.impl().face(s), s, uv.X(), uv.Y());
+    const auto n = surface_uv_near(m, s, out.point, out.u, out.v);
     out.u = n[0];
     out.v = n[1];
   }
@@ -279,36 +287,24 @@ Projection Model::project_to_surface(int s, const Vec3& p) const {
 }
 
 Projection Model::project_to_surface_near(int s, const Vec3& p, const Projection& previous) const {
-  // the Newton step on face f from (u, v); whether its foot lies in the trim
-  auto step = [&](int f, double u, double v, bool* inside) {
-    const gp_Pnt2d uv = impl_->uv_inverse(f).NextValueOfUV(gp_Pnt2d(u, v), to_pnt(p), 1e-7);
-    const std::array<double, 2> n = normalised_uv(*this, impl_->face(f), f, uv.X(), uv.Y());
-    Projection out;
-    out.u = n[0];
-    out.v = n[1];
-    out.point = surface_point(f, n[0], n[1]);
-    out.distance = distance(out.point, p);
-    *inside = classify_uv(f, n[0], n[1]) != PointClass::Out;
-    return out;
-  };
   bool inside = false;
   if (const CompositeSurface* cs = impl_->csurface(s)) {
     const int m = previous.member;
     if (m == 0 || std::find(cs->members.begin(), cs->members.end(), m) == cs->members.end())
       return project_to_surface(s, p);
-    Projection out = step(m, previous.member_u, previous.member_v, &inside);
+    const std::array<double, 2> at{previous.member_u, previous.member_v};
+    Projection out = project_untrimmed(*this, m, p, &inside, &at);
     if (!inside) return project_to_surface(s, p);  // it crossed into another member, or onto the boundary
     out.member = m;
     out.member_u = out.u;
     out.member_v = out.v;
-    const int first = cs->members.front();
-    const gp_Pnt2d uv = impl_->uv_inverse(first).NextValueOfUV(gp_Pnt2d(previous.u, previous.v), to_pnt(out.point), 1e-7);
-    const std::array<double, 2> n = normalised_uv(*this, impl_->face(first), first, uv.X(), uv.Y());
+    const auto n = surface_uv_near(*this, cs->members.front(), out.point, previous.u, previous.v);
     out.u = n[0];
     out.v = n[1];
     return out;
   }
-  Projection out = step(s, previous.u, previous.v, &inside);
+  const std::array<double, 2> at{previous.u, previous.v};
+  Projection out = project_untrimmed(*this, s, p, &inside, &at);
   return inside ? out : project_outside_trim(*this, s, p, out);
 }
 
