@@ -1,10 +1,23 @@
 #include "detail/surface_domain.hpp"
 
+#include "hexloom/surfmesh/surface_mesher.hpp"
+
 #include <algorithm>
 #include <numbers>
 
 #include "hexloom/core/log.hpp"
 #include "hexloom/geom/composite.hpp"
+
+namespace hexloom::surfmesh {
+
+bool bounded_by_seams_only(const geom::Model& model, int surface) {
+  for (const auto& loop : model.surface_loops(surface))
+    for (const auto& cu : loop)
+      if (!model.curve_is_seam(cu.curve)) return false;
+  return true;
+}
+
+}  // namespace hexloom::surfmesh
 
 namespace hexloom::surfmesh::detail {
 
@@ -54,10 +67,7 @@ SurfaceDomain::SurfaceDomain(const geom::Model& model, int surface) : model_(&mo
       }
     sphere_ = true;
     // a whole sphere: no boundary but seams (a zone symmetric about its equator also has a mean of about 0)
-    closed_sphere_ = true;
-    for (const auto& loop : model.surface_loops(surface))
-      for (const auto& cu : loop)
-        if (!model.curve_is_seam(cu.curve)) closed_sphere_ = false;
+    closed_sphere_ = bounded_by_seams_only(model, surface);
     // the projection axis: the mean direction, unless a coordinate axis keeps the face closer to it (the
     // projection is singular at the antipode of the axis, which must stay off the face: an equatorial zone's
     // mean is about 0 and any axis in its equator plane has its antipode on the face)
@@ -84,10 +94,7 @@ SurfaceDomain::SurfaceDomain(const geom::Model& model, int surface) : model_(&mo
       (u_period_ > 0 || v_period_ > 0) && model.surface_singularities(surface).size() == 2) {
     // no curve but seams, and two poles: the face is a sphere's topology closed on itself (an ellipsoid's B-spline
     // face: a hidden seam, two poles; a torus has no pole)
-    bool curveless = true;
-    for (const auto& loop : model.surface_loops(surface))
-      for (const auto& cu : loop)
-        if (!model.curve_is_seam(cu.curve)) curveless = false;
+    const bool curveless = bounded_by_seams_only(model, surface);
     const BBox box = model.bbox(geom::EntityType::Surface, surface);
     const Vec3 half = box.size() * 0.5;
     if (curveless && half.x > 0 && half.y > 0 && half.z > 0) {

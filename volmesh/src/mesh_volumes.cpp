@@ -922,11 +922,8 @@ bool auto_hollow_sphere(const VolumeRun& r) {
   for (std::size_t i = 0; i < 2; ++i) {
     const int f = surfs[i];
     if (r.model.surface_kind(f) != geom::SurfaceKind::Sphere || user_scheme(r, f) != Scheme::Auto ||
-        r.mesh.is_meshed(GeomRef::surface(f)))
+        r.mesh.is_meshed(GeomRef::surface(f)) || !surfmesh::bounded_by_seams_only(r.model, f))  // not a part of a sphere
       return false;
-    for (const auto& loop : r.model.surface_loops(f))
-      for (const auto& cu : loop)
-        if (!r.model.curve_is_seam(cu.curve)) return false;  // a part of a sphere
     box[i] = r.model.bbox(geom::EntityType::Surface, f);
   }
   const double tol = 1e-6 * std::max(box[0].diagonal(), box[1].diagonal());

@@ -11,6 +11,7 @@
 #include <unordered_map>
 
 #include "hexloom/core/error.hpp"
+#include "hexloom/surfmesh/surface_mesher.hpp"
 #include "named_schemes.hpp"
 #include "structured.hpp"
 
@@ -53,11 +54,8 @@ TorusFrame torus_frame(const geom::Model& model, int f) {
 
 bool is_whole_torus(const geom::Model& model, int v) {
   const std::vector<int> surfs = model.volume_surfaces(v);
-  if (surfs.size() != 1 || model.surface_kind(surfs[0]) != geom::SurfaceKind::Torus) return false;
-  for (const auto& loop : model.surface_loops(surfs[0]))
-    for (const auto& cu : loop)
-      if (!model.curve_is_seam(cu.curve)) return false;  // a part of a torus
-  return true;
+  return surfs.size() == 1 && model.surface_kind(surfs[0]) == geom::SurfaceKind::Torus &&
+         surfmesh::bounded_by_seams_only(model, surfs[0]);  // not a part of a torus
 }
 
 NamedSchemeResult torus_volume(const geom::Model& model, ModelMesh& mesh, const surfmesh::MeshSpecs& specs, int v) {

@@ -38,4 +38,7 @@ Scheme auto_scheme(const geom::Model& model, const MeshSpecs& specs, int surface
 QuadMesh volume_boundary_quads(const geom::Model& model, const ModelMesh& mesh, int volume,
                                std::vector<NodeId>& local_to_global);
 
+/// True when no curve bounds the surface but its seams: a whole sphere, torus or ellipsoid (not a part of one).
+bool bounded_by_seams_only(const geom::Model& model, int surface);
+
 }  // namespace hexloom::surfmesh
