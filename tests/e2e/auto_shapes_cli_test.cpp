@@ -30,6 +30,13 @@ OvoidRun run_journal(const std::string& name, const std::string& body) {
 
 constexpr double kPi = std::numbers::pi;
 
+/// hexcheck.py on the file, with the CAD volume and a relative tolerance (skips without the outside checkers).
+void hexcheck_volume(const OvoidRun& r, double volume, double tol) {
+  hexloom::test::outside_check("hexcheck.py", r.exo.string() + " --volume " + std::to_string(volume) + " --rel-tol " +
+                                                  std::to_string(tol));
+}
+
+
 /// Checks the file (the volume within `tol`), the checkers, and that every boundary node is on the ellipsoid
 /// (x/a)^2 + (y/b)^2 + (z/c)^2 = 1 after the rotation by `deg` about z.
 void expect_ellipsoid(const OvoidRun& r, double a, double b, double c, double deg, double min_sj, double tol) {
@@ -57,7 +64,7 @@ void expect_ellipsoid(const OvoidRun& r, double a, double b, double c, double de
   using hexloom::test::outside_check;
   outside_check("exo_check.py", r.exo.string());
   outside_check("exo_vtk_check.py", r.exo.string());
-  outside_check("hexcheck.py", r.exo.string() + " --volume " + std::to_string(volume) + " --rel-tol " + std::to_string(tol));
+  hexcheck_volume(r, volume, tol);
 }
 
 TEST(OvoidCli, AnEllipsoidIsMeshedAsACubedSphereOnItsBoxAndMapped) {
@@ -121,7 +128,7 @@ TEST(AutoSphereCli, AHollowSphereLeftToSchemeAutoGetsCubedSphereLayers) {
   hexloom::test::expect_valid_exodus(r.exo, want);
   using hexloom::test::outside_check;
   outside_check("exo_check.py", r.exo.string());
-  outside_check("hexcheck.py", r.exo.string() + " --volume " + std::to_string(volume) + " --rel-tol 0.03");
+  hexcheck_volume(r, volume, 0.03);
   if (!testing::Test::HasFailure()) fs::remove_all(r.dir);
 }
 
@@ -170,7 +177,7 @@ TEST(AutoTorusCli, AWholeTorusLeftToSchemeAutoIsItsTubesOGridRevolved) {
   using hexloom::test::outside_check;
   outside_check("exo_check.py", r.exo.string());
   outside_check("exo_vtk_check.py", r.exo.string());
-  outside_check("hexcheck.py", r.exo.string() + " --volume " + std::to_string(volume) + " --rel-tol 0.03");
+  hexcheck_volume(r, volume, 0.03);
   if (!testing::Test::HasFailure()) fs::remove_all(r.dir);
 }
 
@@ -210,7 +217,7 @@ TEST(AutoNamedCli, ASphereOctantIsShapedLikeATetAndGetsTetprimitive) {
   want.volume = kPi / 6;
   want.rel_tol = 0.05;
   hexloom::test::expect_valid_exodus(r.exo, want);
-  hexloom::test::outside_check("hexcheck.py", r.exo.string() + " --volume " + std::to_string(kPi / 6) + " --rel-tol 0.05");
+  hexcheck_volume(r, kPi / 6, 0.05);
   if (!testing::Test::HasFailure()) fs::remove_all(r.dir);
 }
 
@@ -222,12 +229,12 @@ TEST(AutoNamedCli, ABoxWithABoxCavityIsRectilinearAndGetsSubmap) {
   EXPECT_NE(r.run.out.find("volume 1: axis-aligned and rectilinear; meshing it with scheme submap"), std::string::npos)
       << r.run.out;
   hexloom::test::ExodusExpect want;
-  want.elems = 27 * 27 - 27;  // 9 x 9 x 9 hexes of size 1/3 less the cavity's 3 x 3 x 3
+  want.elems = 9 * 9 * 9 - 3 * 3 * 3;  // hexes of size 1/3 in the 3 x 3 x 3 box, less the cavity's
   want.min_sj = 0.999;
   want.volume = 26;
   want.rel_tol = 1e-9;
   hexloom::test::expect_valid_exodus(r.exo, want);
-  hexloom::test::outside_check("hexcheck.py", r.exo.string() + " --volume 26 --rel-tol 1e-6");
+  hexcheck_volume(r, 26, 1e-6);
   if (!testing::Test::HasFailure()) fs::remove_all(r.dir);
 }
 
