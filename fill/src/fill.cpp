@@ -55,6 +55,23 @@ double tet_mean_ratio(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d
 
 }  // namespace
 
+double boundary_corner_bound(const QuadMesh& boundary) {
+  double bound = 1.0;
+  for (const Quad& q : boundary.quads())
+    for (int k = 0; k < 4; ++k) {
+      const Vec3& p = boundary.position(q[k]);
+      const Vec3 e1 = boundary.position(q[(k + 1) % 4]) - p, e2 = boundary.position(q[(k + 3) % 4]) - p;
+      const double l = norm(e1) * norm(e2);
+      bound = std::min(bound, l > 0 ? norm(cross(e1, e2)) / l : 0.0);
+    }
+  return bound;
+}
+
+bool finer_tets_may_help(const FillReport& rep, const FillOptions& opts) {
+  return rep.min_scaled_jacobian < opts.retry_below && rep.tets <= opts.retry_max_tets &&
+         rep.min_scaled_jacobian < opts.retry_bound_share * rep.boundary_bound;
+}
+
 void set_quality(FillReport& rep, const HexMesh& hexes) {
   const primal::MeshSummary q = primal::mesh_summary(hexes, 0);
   rep.min_scaled_jacobian = q.min_sj;
@@ -215,6 +232,7 @@ FillResult fill_by_tet_dicing(const QuadMesh& surface, const FillOptions& opts) 
   }
 
   set_quality(rep, out.hexes);
+  rep.boundary_bound = boundary_corner_bound(out.boundary);
   return out;
 }
 

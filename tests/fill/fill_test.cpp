@@ -230,6 +230,41 @@ TEST(Fill, TwoByTwoByTwoCubeSurfaceFillsWithItsVolume) {
               cube.num_quads(), r.report.tets, r.report.hexes, r.report.min_scaled_jacobian, r.report.mean_scaled_jacobian);
 }
 
+// A hex's corner on a boundary quad has two edges in the quad, so its scaled Jacobian is at most the sine of the
+// quad's angle there. The diced cube's worst corner is at a triangle's centroid in the quad of its right angle:
+// from (2/3, 1/3) to (1, 1/2) and to (1/2, 0) on a unit square, a sine of 3/5; no filled hex gets above it.
+TEST(Fill, TheBoundaryQuadsBoundTheFillsMinimum) {
+  QuadMesh rhombus;
+  for (const Vec3& p : {Vec3{0, 0, 0}, Vec3{1, 0, 0}, Vec3{1.5, std::sqrt(0.75), 0}, Vec3{0.5, std::sqrt(0.75), 0}})
+    rhombus.add_node(p);
+  rhombus.add_quad({NodeId{0}, NodeId{1}, NodeId{2}, NodeId{3}});
+  EXPECT_NEAR(boundary_corner_bound(rhombus), std::sqrt(0.75), 1e-12);
+  EXPECT_EQ(boundary_corner_bound(QuadMesh{}), 1.0);
+
+  QuadMesh cube;
+  add_cube(cube, 2, 0.5, {0, 0, 0}, false);
+  EXPECT_NEAR(boundary_corner_bound(cube), 1.0, 1e-12);
+  const FillResult r = fill_by_tet_dicing(cube);
+  expect_valid_fill(cube, r);
+  EXPECT_NEAR(r.report.boundary_bound, 0.6, 1e-9);
+  EXPECT_LE(r.report.min_scaled_jacobian, r.report.boundary_bound);
+
+  // finer tets are tried below the floor only while the minimum is clearly under the bound
+  FillOptions o;
+  FillReport rep = r.report;
+  rep.min_scaled_jacobian = 0.1;
+  rep.boundary_bound = 0.5;
+  EXPECT_TRUE(finer_tets_may_help(rep, o));
+  rep.boundary_bound = 0.12;  // 0.1 is more than 0.8 of it
+  EXPECT_FALSE(finer_tets_may_help(rep, o));
+  rep.boundary_bound = 0.5;
+  rep.min_scaled_jacobian = 0.25;  // above retry_below
+  EXPECT_FALSE(finer_tets_may_help(rep, o));
+  rep.min_scaled_jacobian = 0.1;
+  rep.tets = o.retry_max_tets + 1;
+  EXPECT_FALSE(finer_tets_may_help(rep, o));
+}
+
 TEST(Fill, AHollowCubeFillsAroundItsCavity) {
   QuadMesh m;
   add_cube(m, 4, 1.0, {0, 0, 0}, false);   // [0,4]^3

@@ -185,6 +185,7 @@ Attempt fill_attempt(const geom::Model& model, const ModelMesh& mesh, int v, con
   for (std::size_t n = n0; n < n1; ++n) qb.set_position(NodeId{n}, hm.position(NodeId{n}));
   out.report.seconds_smooth = t.seconds();
   fill::set_quality(out.report, hm);
+  out.report.boundary_bound = fill::boundary_corner_bound(qb);
   at.boundary_nodes = std::move(f.boundary_nodes);
   return at;
 }
@@ -251,7 +252,7 @@ VolumeFill fill_whole_volume(const geom::Model& model, ModelMesh& mesh, int v, Q
   // a poor minimum where Netgen's interior tets are coarse (a keyway's concave edges): finer tets inside, kept when
   // their minimum is higher (docs/fill.md)
   for (double factor : opts.retry_size_factors) {
-    if (best.out.report.min_scaled_jacobian >= opts.retry_below || best.out.report.tets > opts.retry_max_tets) break;
+    if (!fill::finer_tets_may_help(best.out.report, opts)) break;
     fill::FillOptions finer = opts;
     finer.tets.size_factor = factor * opts.tets.size_factor;
     Attempt a = fill_attempt(model, mesh, v, qm, l2g, finer, shared);

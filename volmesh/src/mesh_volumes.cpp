@@ -655,6 +655,11 @@ HexMesh fill_volume(VolumeRun& r, QuadMesh& qm, std::vector<NodeId>& l2g, const 
   if (vf.report.sharp_points > 0)
     tets_note += fmt::format("; the tets at {} sharp surface point{} remade from their surface edges",
                              vf.report.sharp_points, vf.report.sharp_points == 1 ? "" : "s");
+  const fill::FillOptions& fo = r.opts.fill.options;
+  if (vf.report.retries == 0 && vf.report.min_scaled_jacobian < fo.retry_below &&
+      vf.report.tets <= fo.retry_max_tets && !fill::finer_tets_may_help(vf.report, fo))
+    tets_note += fmt::format("; not made again with finer tets: its surface quads bound the minimum (their worst "
+                             "corner has sine {:.3f})", vf.report.boundary_bound);
   if (vf.report.retries > 0)
     tets_note += vf.report.tet_size_factor != r.opts.fill.options.tets.size_factor
                      ? fmt::format("; made again with finer tets inside (size factor {:g}), since the first fill's min "

@@ -41,6 +41,9 @@ struct FillOptions {
   double retry_below = 0.2;
   std::vector<double> retry_size_factors{0.6, 0.4};
   std::size_t retry_max_tets = 100000;
+  /// No retry either when the first fill's minimum is at least this share of the boundary's bound
+  /// (FillReport::boundary_bound): finer tets inside cannot lift a minimum that the surface quads set.
+  double retry_bound_share = 0.8;
 };
 
 struct FillReport {
@@ -52,6 +55,9 @@ struct FillReport {
   /// Mean ratio of the tets (1 regular, 0 flat), minimum and mean: the dicing inherits their shape.
   double tet_min_quality = 0, tet_mean_quality = 0;
   std::size_t inverted = 0;  ///< hexes with a non-positive scaled Jacobian
+  /// The smallest |sine| of a corner angle of the fill's boundary quads (boundary_corner_bound): no hex on the
+  /// boundary, and so no fill of this boundary, has a scaled Jacobian above it.
+  double boundary_bound = 1.0;
   /// FillOptions::retry_below: the fills made again with finer tets, the size factor of the one kept (1 when the first)
   /// and the first fill's minimum scaled Jacobian.
   int retries = 0;
@@ -79,6 +85,15 @@ struct FillResult {
   std::vector<bool> split02;  ///< per input quad: split along (q0, q2) (else (q1, q3))
   FillReport report;
 };
+
+/// The smallest |sine| of a corner angle over the quads of `boundary`: an upper bound of the scaled Jacobian of every
+/// hex that has one of these quads as a face (a hex's corner on a face has two of its three edges in the face, so
+/// its scaled Jacobian is at most the sine of the face's angle there). 1 for an empty mesh; 0 at a degenerate corner.
+double boundary_corner_bound(const QuadMesh& boundary);
+
+/// Whether a fill with finer tets inside may raise this fill's minimum (FillOptions::retry_below, retry_max_tets,
+/// retry_bound_share): below the floor, not too big, and not already near the bound its boundary quads set.
+bool finer_tets_may_help(const FillReport& rep, const FillOptions& opts);
 
 /// Set the report's min / mean scaled Jacobian and inverted count from `hexes` (primal::mesh_summary).
 void set_quality(FillReport& rep, const HexMesh& hexes);
