@@ -11,12 +11,20 @@
 
 #include "hexloom/core/error.hpp"
 #include "hexloom/core/log.hpp"
-#include "hexloom/core/timer.hpp"
 
 namespace hexloom::surfmesh {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// The limits are counts of steps of GLPK's search (IntervalWork), not time: a search stopped at its limit stops at the
+/// same point in every run, whatever the load of the machine, so the counts chosen (and the mesh) are the same run after
+/// run. (They were CPU-time limits: a parity trial that needed about its 40 ms was stopped in some runs and not in
+/// others.) What the last program's search did, for the parity trials:
+struct LastSearch {
+  long steps = 0, nodes = 0;
+  bool stopped = false;
+};
 
 /// One GLPK model; rows are added as sparse maps column -> coefficient.
 class Mip {
@@ -43,37 +51,43 @@ class Mip {
       if (v != 0) ind.push_back(j), val.push_back(v);
     glp_set_mat_row(lp_, i, static_cast<int>(ind.size()) - 1, ind.data(), val.data());
   }
-  /// Branch and bound for at most `time_limit_ms` of this thread's CPU time (GLPK's own limit is wall-clock time, so on
-  /// a loaded machine the search stopped early at its first feasible point: an L bracket at factor 2 got 21,890 quads
-  /// on a face of 44 and inverted submaps, while the same run alone gave 864 quads; the wall-clock limit stays, 20 x
-  /// longer, as a backstop). A search stopped by a limit with a point more than twice its bound counts as none.
-  /// `stopped` (optional): set when a limit stopped the search (what it found, if anything, is not proven best).
-  bool solve(int time_limit_ms, bool* stopped = nullptr) {
+  /// Branch and bound for at most `max_steps` steps of GLPK's search (Work). A search stopped by its limit with a
+  /// point more than twice its bound counts as none (the heuristic's first point: counts tens of times the targets).
+  /// `work` (optional): what the search did is added to it.
+  bool solve(long max_steps, IntervalWork* work = nullptr, LastSearch* last = nullptr) {
     glp_iocp p;
     glp_init_iocp(&p);
     p.presolve = GLP_ON;
     p.msg_lev = GLP_MSG_OFF;
-    p.tm_lim = 20 * time_limit_ms;
     p.fp_heur = GLP_ON;
     p.mip_gap = 0.02;
-    struct Clock {
-      double deadline;
+    struct Search {
+      long max_steps;
+      long steps = 0;
+      int nodes = 0;
       double bound = -std::numeric_limits<double>::max();  ///< best lower bound of the search so far
-    } clock{thread_cpu_seconds() + 1e-3 * time_limit_ms};
-    p.cb_info = &clock;
+    } search{max_steps};
+    p.cb_info = &search;
     p.cb_func = [](glp_tree* tree, void* info) {
-      auto* c = static_cast<Clock*>(info);
-      if (const int node = glp_ios_best_node(tree); node != 0) c->bound = glp_ios_node_bound(tree, node);
-      if (thread_cpu_seconds() > c->deadline) glp_ios_terminate(tree);
+      auto* s = static_cast<Search*>(info);
+      if (const int node = glp_ios_best_node(tree); node != 0) s->bound = glp_ios_node_bound(tree, node);
+      glp_ios_tree_size(tree, nullptr, nullptr, &s->nodes);
+      if (++s->steps >= s->max_steps) glp_ios_terminate(tree);
     };
-    int rc = glp_intopt(lp_, &p);
-    if (stopped) *stopped = rc == GLP_ETMLIM || rc == GLP_ESTOP;
-    if (rc != 0 && rc != GLP_ETMLIM && rc != GLP_ESTOP && rc != GLP_EMIPGAP) return false;
+    const int rc = glp_intopt(lp_, &p);
+    const bool stopped = rc == GLP_ESTOP;
+    if (work) {
+      ++work->programs;
+      work->steps += search.steps;
+      work->nodes += search.nodes;
+      if (stopped) ++work->stopped;
+    }
+    if (last) *last = {search.steps, search.nodes, stopped};
+    if (rc != 0 && rc != GLP_ESTOP && rc != GLP_EMIPGAP) return false;
     int st = glp_mip_status(lp_);
-    if (st == GLP_FEAS && (rc == GLP_ETMLIM || rc == GLP_ESTOP) && clock.bound > -1e300) {
-      // stopped with a point far from the bound (the heuristic's first point: counts tens of times the targets)
+    if (st == GLP_FEAS && stopped && search.bound > -1e300) {
       const double obj = glp_mip_obj_val(lp_);
-      if (obj - clock.bound > std::max(1.0, std::abs(clock.bound))) return false;
+      if (obj - search.bound > std::max(1.0, std::abs(search.bound))) return false;
     }
     return st == GLP_OPT || st == GLP_FEAS;
   }
@@ -94,10 +108,11 @@ struct Built {
 using MapBits = std::map<int, std::pair<int, int>>;
 
 /// `cutoff` (finite): only assignments of cost below it count (a row on the cost: a program that cannot beat it has an
-/// infeasible LP, which GLPK sees at once); `stopped`: set when the time limit stopped the search.
+/// infeasible LP, which GLPK sees at once); `max_steps`: the search's step limit; `work`: what it did is added there;
+/// `last`: what it did.
 bool build_and_solve(const IntervalProblem& P, const std::set<int>& surfaces, bool all, bool parities,
-                     std::map<int, int>* out, const MapBits* bits_fixed = nullptr, double* objective = nullptr,
-                     int time_limit_ms = 5000, bool even = false, double cutoff = kInf, bool* stopped = nullptr) {
+                     std::map<int, int>* out, const MapBits* bits_fixed, double* objective, long max_steps,
+                     IntervalWork* work, bool even = false, double cutoff = kInf, LastSearch* last = nullptr) {
   Mip m;
   std::map<int, int> ncol;
   std::map<int, double> cost;  // column -> its cost
@@ -246,7 +261,7 @@ bool build_and_solve(const IntervalProblem& P, const std::set<int>& surfaces, bo
     }
   }
   if (std::isfinite(cutoff)) m.row(cost, GLP_UP, 0, cutoff - 1e-9 * std::max(1.0, std::abs(cutoff)));
-  if (!m.solve(time_limit_ms, stopped)) return false;
+  if (!m.solve(max_steps, work, last)) return false;
   if (objective) *objective = m.objective();
   if (out)
     for (auto [c, j] : ncol) (*out)[c] = static_cast<int>(std::lround(m.value(j)));
@@ -273,15 +288,17 @@ struct Outcome {
   std::map<int, int> n;
 };
 
-Outcome solve_once(const IntervalProblem& P) {
+Outcome solve_once(const IntervalProblem& P, IntervalWork* work) {
   Outcome o;
   // GLPK's branch and bound can search for seconds without finding any point on parity-heavy programs (a cube
-  // cut by a sphere and three cylinders: 6 s, nothing found, though every count even is a solution): after 2 s
-  // the free counts are restricted to even numbers, which leaves the loops' parities to the fixed curves
-  if (!build_and_solve(P, {}, true, false, &o.n, nullptr, nullptr, 2000)) {
-    if (!build_and_solve(P, {}, true, false, &o.n, nullptr, nullptr, 3000, true)) return o;
+  // cut by a sphere and three cylinders: 6 s, nothing found, though every count even is a solution): after
+  // kFirstSteps (about 2 s) the free counts are restricted to even numbers, which leaves the loops' parities to the
+  // fixed curves
+  if (!build_and_solve(P, {}, true, false, &o.n, nullptr, nullptr, kFirstSteps, work)) {
+    if (!build_and_solve(P, {}, true, false, &o.n, nullptr, nullptr, kEvenSteps, work, true)) return o;
     o.even = true;
-    log::info("surfmesh", "interval matching: no assignment found in 2 s; every free curve gets an even count");
+    log::info("surfmesh", "interval matching: no assignment found in {} search steps; every free curve gets an even count",
+              kFirstSteps);
   }
   o.feasible = true;
   if (P.parities.empty()) return o;
@@ -301,17 +318,24 @@ Outcome solve_once(const IntervalProblem& P) {
   std::map<int, int> best, trial;
   double best_obj = std::numeric_limits<double>::max(), obj = 0;
   bool found = false;  // (best may be empty and found: a volume with no curve, e.g. a whole sphere)
-  // Each trial first gets kQuickMs; one that a limit stops is tried again with the full 500 ms after the other trials
-  // of its round, under the cost of the best found by then as a cutoff. With the bits fixed, branch and bound can
-  // search its whole time without a point (the LP relaxation does not see parities, and the counts are unbounded):
-  // the paved pyramid of examples/shapes spent 3 x 0.5 s of each of its two runs so, 3 of its 4.0 s, while the trial
-  // that succeeded took 1 ms; under the cutoff the LP of a trial that cannot beat the best is infeasible at once.
-  constexpr int kQuickMs = 40, kFullMs = 500;
+  // Each trial first gets kParityQuickSteps; one that its limit stops is tried again with kParityFullSteps after the
+  // other trials of its round, under the cost of the best found by then as a cutoff. With the bits fixed, branch and
+  // bound can search its whole limit without a point (the LP relaxation does not see parities, and the counts are
+  // unbounded: GLPK's branching tightens a count's bound by one and solves the node again, round after round): the
+  // paved pyramid of examples/shapes spent 3 x 0.5 s of each of its two runs so, 3 of its 4.0 s, while the trial that
+  // succeeded took 1 ms; under the cutoff the LP of a trial that cannot beat the best is infeasible at once.
   std::vector<MapBits> pending;
-  auto attempt = [&](const MapBits& b, int ms) {
-    bool stopped = false;
-    const bool ok = build_and_solve(P, {}, true, true, &trial, &b, &obj, ms, o.even, found ? best_obj : kInf, &stopped);
-    if (stopped && ms < kFullMs) {
+  long trial_steps = 0;
+  auto attempt = [&](const MapBits& b, long limit) {
+    LastSearch last;
+    const bool ok = build_and_solve(P, {}, true, true, &trial, &b, &obj, limit, work, o.even, found ? best_obj : kInf,
+                                    &last);
+    trial_steps += last.steps;
+    if (work) work->trials.push_back({limit, last.steps, last.nodes, last.stopped, ok});
+    if (last.stopped)
+      log::debug("surfmesh", "interval matching: a parity trial stopped at its limit of {} search steps ({} nodes){}",
+                 limit, last.nodes, limit < kParityFullSteps ? "; tried again later under the best cost" : "");
+    if (last.stopped && limit < kParityFullSteps) {
       pending.push_back(b);
       return;
     }
@@ -320,23 +344,23 @@ Outcome solve_once(const IntervalProblem& P) {
   auto retry_pending = [&] {
     std::vector<MapBits> again;
     again.swap(pending);
-    for (const MapBits& b : again) attempt(b, kFullMs);
+    for (const MapBits& b : again) attempt(b, kParityFullSteps);
   };
-  attempt(bits, kQuickMs);  // when the quick try does not settle it, the first face's flips are tried before its retry
-  // bounded: each trial may take its 500 ms, so after 1.5 s of trials the parity is left to the surface mesher's
-  // quad collapse (a bracket with bolt holes: 12 trials, 6 s, before)
-  const double trials_start = thread_cpu_seconds();
+  attempt(bits, kParityQuickSteps);  // when the quick try does not settle it, the first face's flips are tried first
+  // bounded: each trial may take its kParityFullSteps, so after kParityTrialsSteps (about 1.5 s) the parity is left
+  // to the surface mesher's quad collapse (a bracket with bolt holes: 12 trials, 6 s, before)
   for (int f : faces) {
     if (found) break;
-    if (thread_cpu_seconds() - trials_start > 1.5) {
-      log::debug("surfmesh", "interval matching: no even assignment within 1.5 s of parity trials");
+    if (trial_steps > kParityTrialsSteps) {
+      log::debug("surfmesh", "interval matching: no even assignment within {} search steps of parity trials",
+                 kParityTrialsSteps);
       break;
     }
     const auto keep = bits[f];
     for (std::pair<int, int> alt : {std::pair{0, 0}, std::pair{0, 1}, std::pair{1, 0}, std::pair{1, 1}}) {
       if (alt == keep) continue;
       bits[f] = alt;
-      attempt(bits, kQuickMs);
+      attempt(bits, kParityQuickSteps);
     }
     bits[f] = keep;
     retry_pending();
@@ -489,8 +513,18 @@ void spread_counts(const IntervalProblem& P, std::map<int, int>& n) {
 
 }  // namespace
 
-std::map<int, int> solve_intervals(const IntervalProblem& problem) {
-  Outcome o = solve_once(problem);
+std::map<int, int> solve_intervals(const IntervalProblem& problem, IntervalWork* work_out) {
+  IntervalWork own;
+  IntervalWork* work = work_out ? work_out : &own;
+  const IntervalWork before = *work;
+  struct Report {  // one debug line with the work of this solve, however it ends
+    const IntervalWork &w, &b;
+    ~Report() {
+      log::debug("surfmesh", "interval matching: {} programs, {} search steps, {} nodes, {} stopped by their limit",
+                 w.programs - b.programs, w.steps - b.steps, w.nodes - b.nodes, w.stopped - b.stopped);
+    }
+  } report{*work, before};
+  Outcome o = solve_once(problem, work);
   // Circle loops that prefer a multiple of 4 give way when the rest cannot be met with them: all are
   // relaxed to even, then made multiples of 4 again one at a time while that keeps what the relaxed
   // program reached (feasible, and the volume parities if it met them).
@@ -500,11 +534,11 @@ std::map<int, int> solve_intervals(const IntervalProblem& problem) {
     if (P.even_loops[i].multiple > 2) quad.push_back(i);
   if ((!o.feasible || !o.parity) && !quad.empty()) {
     for (std::size_t i : quad) P.even_loops[i].multiple = 2;
-    Outcome r = solve_once(P);
+    Outcome r = solve_once(P, work);
     if (r.feasible && (!o.feasible || r.parity)) {
       for (std::size_t i : quad) {
         P.even_loops[i].multiple = problem.even_loops[i].multiple;
-        Outcome t = solve_once(P);
+        Outcome t = solve_once(P, work);
         if (t.feasible && (t.parity || !r.parity)) r = std::move(t);
         else {
           P.even_loops[i].multiple = 2;
@@ -532,7 +566,7 @@ std::map<int, int> solve_intervals(const IntervalProblem& problem) {
   for (int s : order) {
     if (!seen.insert(s).second) continue;
     active.insert(s);
-    if (!build_and_solve(P, active, false, false, nullptr)) {
+    if (!build_and_solve(P, active, false, false, nullptr, nullptr, nullptr, kDiagnosisSteps, work)) {
       std::vector<int> cs;
       for (const auto& e : P.equalities)
         if (e.surface == s) cs.insert(cs.end(), e.plus.begin(), e.plus.end()), cs.insert(cs.end(), e.minus.begin(), e.minus.end());

@@ -1,11 +1,9 @@
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <map>
 
 #include "hexloom/core/error.hpp"
-#include "hexloom/core/timer.hpp"
 #include "hexloom/surfmesh/curve_mesher.hpp"
 #include "hexloom/surfmesh/interval_matching.hpp"
 #include "hexloom/surfmesh/surface_mesher.hpp"
@@ -126,10 +124,11 @@ TEST(SurfMeshIntervals, SolverProvesItsOptimumQuicklyOnManyFractionalTargets) {
   for (int c = 1; c <= 60; ++c) P.curves[c] = {c, 2.3 + 0.37 * (c % 7), false};
   for (int k = 0; k < 30; ++k) P.equalities.push_back({100 + k, {2 * k + 1}, {2 * k + 2}});
   for (int k = 0; k < 10; ++k) P.even_loops.push_back({200 + k, 0, {6 * k + 1, 6 * k + 3, 6 * k + 5}, 6});
-  const auto t0 = std::chrono::steady_clock::now();
-  auto n = solve_intervals(P);
-  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_LT(secs, 1.0);
+  IntervalWork w;
+  auto n = solve_intervals(P, &w);
+  EXPECT_EQ(w.programs, 1);
+  EXPECT_EQ(w.stopped, 0);
+  EXPECT_LT(w.nodes, 200) << "branch and bound should close at once (13 nodes)";
   for (int k = 0; k < 30; ++k) EXPECT_EQ(n[2 * k + 1], n[2 * k + 2]);
   for (int k = 0; k < 10; ++k) EXPECT_EQ((n[6 * k + 1] + n[6 * k + 3] + n[6 * k + 5]) % 2, 0);
   for (auto [c, k] : n) EXPECT_LE(std::abs(k - P.curves[c].target), 2.5) << "curve " << c;
@@ -138,8 +137,9 @@ TEST(SurfMeshIntervals, SolverProvesItsOptimumQuicklyOnManyFractionalTargets) {
 // The paved pyramid of examples/shapes/pyramid_fill.jou (square base mapped n2 x n3, four paved triangles): the volume
 // parity n2 n3 + the sum of the half loops must be even. With the base's side parities fixed as in the solution without
 // parity, branch and bound searched its whole 0.5 s without a point (the LP relaxation does not see parity), and two of
-// the three flips did the same: 1.5 s of CPU for an answer found in 1 ms. The trials now get 40 ms first and are
-// retried under the best cost found, which their LP cannot beat.
+// the three flips did the same: 1.5 s of CPU for an answer found in 1 ms. The trials now get kParityQuickSteps first
+// and are retried under the best cost found, which their LP cannot beat. The limits count GLPK's search steps, so the
+// trials stop at the same points in every run.
 TEST(SurfMeshIntervals, ParityTrialsThatCannotBeatTheBestStopAtOnce) {
   IntervalProblem P;
   for (int c = 1; c <= 4; ++c) P.curves[c] = {c, 5.303300858899106, false};
@@ -155,10 +155,35 @@ TEST(SurfMeshIntervals, ParityTrialsThatCannotBeatTheBestStopAtOnce) {
   vp.mapped.push_back({1, {2}, {3}});
   for (int s = 2; s <= 5; ++s) vp.paved_loops.push_back({s, 0});
   P.parities.push_back(vp);
-  const double t0 = thread_cpu_seconds();
-  auto n = solve_intervals(P);
-  const double cpu = thread_cpu_seconds() - t0;
-  EXPECT_LT(cpu, 0.4) << "the parity trials ran to their time limits";
+  IntervalWork w, again;
+  auto n = solve_intervals(P, &w);
+  // the first trial (the side parities of the solution without parity) is the one whose search finds nothing: its
+  // limit stops it, at exactly that many steps (a limit of work, not of time); the flips find the answer, and the
+  // first trial's retry under their cost ends at once
+  ASSERT_GE(w.trials.size(), 3u);
+  const auto& first = w.trials.front();
+  EXPECT_TRUE(first.stopped);
+  EXPECT_EQ(first.limit, kParityQuickSteps);
+  EXPECT_EQ(first.steps, kParityQuickSteps);
+  EXPECT_GT(first.nodes, 100);
+  const auto& retry = w.trials.back();
+  EXPECT_EQ(retry.limit, kParityFullSteps);
+  EXPECT_FALSE(retry.stopped);
+  EXPECT_FALSE(retry.found);
+  EXPECT_LT(retry.steps, 1000) << "the retry could not beat the best and should end at once";
+  long trial_steps = 0;
+  for (const auto& t : w.trials) trial_steps += t.steps;
+  EXPECT_LT(trial_steps, kParityQuickSteps + 2000) << "the parity trials ran to their limits";
+  EXPECT_EQ(w.stopped, 1);
+  // the same problem again: the same counts, and the same work to the step
+  EXPECT_EQ(solve_intervals(P, &again), n);
+  ASSERT_EQ(again.trials.size(), w.trials.size());
+  for (std::size_t i = 0; i < w.trials.size(); ++i) {
+    EXPECT_EQ(again.trials[i].steps, w.trials[i].steps) << "trial " << i;
+    EXPECT_EQ(again.trials[i].nodes, w.trials[i].nodes) << "trial " << i;
+    EXPECT_EQ(again.trials[i].found, w.trials[i].found) << "trial " << i;
+  }
+  EXPECT_EQ(again.steps, w.steps);
   EXPECT_EQ(n[2], n[4]);
   EXPECT_EQ(n[3], n[1]);
   int half = 0;

@@ -75,10 +75,37 @@ struct IntervalMatchingError : MeshError {
   int surface = 0;
 };
 
+/// What solve_intervals did: its GLPK programs and the work of their branch-and-bound searches, counted in steps (the
+/// calls of GLPK's search callback, one per stage of every round of a node). Every search is limited by a count of
+/// steps, never by time, so the same problem gives the same counts (and the same work) in every run.
+struct IntervalWork {
+  int programs = 0;  ///< programs solved
+  long steps = 0;    ///< steps of their searches
+  long nodes = 0;    ///< branch-and-bound nodes they made
+  int stopped = 0;   ///< programs stopped by their step limit
+  /// One volume-parity trial (a program with the side parities of the mapped faces fixed), in the order tried.
+  struct Trial {
+    long limit = 0;        ///< its step limit: kParityQuickSteps, or kParityFullSteps for a retry
+    long steps = 0;        ///< steps its search made (the limit when the limit stopped it)
+    long nodes = 0;        ///< nodes its search made
+    bool stopped = false;  ///< the limit stopped it (a quick trial is then retried under the best cost found)
+    bool found = false;    ///< it gave an assignment (the best so far when it is cheaper than the earlier ones)
+  };
+  std::vector<Trial> trials;
+};
+
+/// Step limits (IntervalWork) of the programs: the first, without the volume parities; the one with every free count
+/// even when that finds nothing; a volume-parity trial on its first try and on its retry; all parity trials of one
+/// solve together (after that the parity is left to the surface mesher's quad collapse); the diagnosis of an
+/// infeasible set. A step took 5-8 us on the programs of examples/shapes and of the CAD corpus (40-80 columns).
+inline constexpr long kFirstSteps = 300000, kEvenSteps = 450000, kParityQuickSteps = 5000, kParityFullSteps = 60000,
+                      kParityTrialsSteps = 200000, kDiagnosisSteps = 750000;
+
 /// Solve the program. @return the interval count of every curve of the problem.
 /// @throw MeshError when no integer solution exists; the message names the first surface (or volume)
 /// whose constraints make the set infeasible and the curves involved, e.g.
 /// "interval matching: surface 3 cannot be satisfied (curves 1 hard 3, 3 hard 5)".
-std::map<int, int> solve_intervals(const IntervalProblem& problem);
+/// `work` (optional): what the searches did is added to it.
+std::map<int, int> solve_intervals(const IntervalProblem& problem, IntervalWork* work = nullptr);
 
 }  // namespace hexloom::surfmesh
