@@ -247,7 +247,8 @@ TEST(Untangle, GlobalPhaseAloneUntanglesAMirroredInterior) {
 }
 
 // The global phase's energy runs in parallel blocks of 64 hexes (a 7^3 grid: 343 hexes, 6 blocks) and gathers each
-// node's gradient in a fixed order: the same positions, bit for bit, with 1 and 2 threads.
+// node's gradient in a fixed order: the same positions, bit for bit, with 1 and 2 threads. The 2-thread run must have
+// run blocks on two threads (counted), also on a one-core machine, or the test fails.
 TEST(Untangle, GlobalPhaseIsTheSameForOneAndTwoThreads) {
   HexMesh start = fixtures::structured_grid(7, 7, 7);
   for (NodeId n : id_range<NodeId>(start.num_nodes())) {
@@ -257,13 +258,18 @@ TEST(Untangle, GlobalPhaseIsTheSameForOneAndTwoThreads) {
   ASSERT_GT(count_inverted(start).inverted, 100u);
   detail::GlobalUntangleResult g[2];
   HexMesh out[2] = {start, start};
+  int used[2] = {0, 0};
   for (int k = 0; k < 2; ++k) {
-    parallel::set_threads(k + 1);
+    parallel::set_threads(k + 1);  // 2 threads even on a one-core machine (an arena of 2 slots)
+    parallel::ThreadCensus census;
     MeshAdjacency adj(out[k]);
     auto mob = detail::node_mobility(out[k], adj, BoundaryOptions{});
     g[k] = detail::untangle_global(out[k], adj, mob, detail::hex_targets(out[k]), detail::GlobalUntangleOptions{});
+    used[k] = census.threads();
   }
   parallel::set_threads(0);
+  EXPECT_EQ(used[0], 1);
+  ASSERT_EQ(used[1], 2) << "the 2-thread run used one thread: the comparison below would prove nothing";
   EXPECT_GT(g[0].hexes, 4 * 64u);
   EXPECT_GT(g[0].dmin_after, 0.0);
   EXPECT_EQ(g[0].iterations, g[1].iterations);

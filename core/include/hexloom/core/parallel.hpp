@@ -6,12 +6,13 @@
 /// or many (the `--threads N` option and `set threads N` choose how many).
 #include <cstddef>
 #include <functional>
+#include <memory>
 
 namespace hexloom::parallel {
 
 /// Use at most n threads in hexloom's loops (n <= 0: as many as the machine has cores). Process-wide.
 void set_threads(int n);
-/// The number of threads the loops may use now.
+/// The number of threads the loops may use now. With n set, the loops get n threads even on a machine with fewer cores.
 int threads();
 /// The machine's cores (what set_threads(0) gives).
 int hardware_threads();
@@ -30,5 +31,22 @@ void for_each(std::size_t n, std::size_t grain, const F& f) {
 
 /// The sum of block(begin, end) over the blocks of [0, n) (as for_blocks), added in block order: deterministic.
 double sum_blocks(std::size_t n, std::size_t grain, const std::function<double(std::size_t, std::size_t)>& block);
+
+/// While one lives, counts the threads that run blocks of the loops above (for tests: that a loop meant to use two
+/// threads did, so that a comparison of 1 and 2 threads can fail). One at a time; costs the loops an atomic load per
+/// block when none lives.
+class ThreadCensus {
+ public:
+  ThreadCensus();
+  ~ThreadCensus();
+  ThreadCensus(const ThreadCensus&) = delete;
+  ThreadCensus& operator=(const ThreadCensus&) = delete;
+  /// The threads that ran at least one block since construction.
+  int threads() const;
+  struct State;
+
+ private:
+  std::unique_ptr<State> state_;
+};
 
 }  // namespace hexloom::parallel
