@@ -40,6 +40,14 @@ std::vector<std::vector<EdgeUse>> walk_loops(const TopoDS_Face& face_in_solid);
 TopoDS_Shape drop_dead_seams(const TopoDS_Shape& piece, const TopTools_MapOfShape& old_seams,
                              Handle(BRepTools_History)& history);
 
+/// The circles of a cut sphere as ACIS has them (ids_sphere.cpp, docs/ids.md): in a piece of a webcut, the arcs of
+/// one circle that meet at a vertex only they use (OCCT's pole or seam crossing on the cut) become one curve (one
+/// closed curve with one vertex for a whole circle), and each sphere face along them is rebuilt on a sphere whose
+/// poles and seam cost no visible vertex (a cap or hemisphere: the pole at its middle; a lune: at its corners).
+/// @return the piece (unchanged when there is nothing to join or when a face is of another kind) and, when
+/// changed, the history.
+TopoDS_Shape join_sphere_circles(const TopoDS_Shape& piece, Handle(BRepTools_History)& history);
+
 /// Images through a drop_dead_seams history (the shape itself when unchanged or when there is no history).
 void through(const Handle(BRepTools_History)& history, const TopoDS_Shape& s, TopTools_ListOfShape& out);
 

@@ -70,6 +70,9 @@ std::vector<int> split_volumes(Model& model, Model::Impl& m, const std::vector<i
         Handle(BRepTools_History) h;
         TopoDS_Shape q = ids::drop_dead_seams(p, seams, h);
         if (!h.IsNull()) seam_histories[v].push_back(h);
+        Handle(BRepTools_History) hc;
+        q = ids::join_sphere_circles(q, hc);
+        if (!hc.IsNull()) seam_histories[v].push_back(hc);
         sided.push_back({score(q), q});
       }
       std::stable_sort(sided.begin(), sided.end(), [](auto& a, auto& b) { return a.first > b.first; });

@@ -637,9 +637,32 @@ TEST(CubitIds, E_SphereCutByXYAndZPlanes) {
   EXPECT_TRUE(near(surface_centroid(m, 3), {r / 2, 0, 0}, 1e-6));
   EXPECT_TRUE(near(surface_centroid(m, 5), {-r / 2, 0, 0}, 1e-6));
   EXPECT_NEAR(m.surface_area(3), 2 * M_PI * r * r, 1e-9);
-  for (int f : {3, 5}) EXPECT_TRUE(m.surface_seams(f).empty()) << "surface " << f << " is opened: no seam";
+  // ACIS's circle (docs/ids.md, "Circles of a cut sphere"): each half has ONE curve, the closed cut circle, and ONE
+  // vertex on it (R4: curve 1 / vertex 1 in volume 1, curve 2 / vertex 2 in volume 2). OCCT's poles lay on this
+  // circle and made it two arcs and two vertices per half (curves 1-4, vertices 1-4 until the fifth session of 25
+  // Dec); the hemisphere is rebuilt with its pole at its middle and a hidden seam from the pole to the vertex.
+  EXPECT_EQ(m.ids(EntityType::Curve), range(1, 2));
+  EXPECT_EQ(m.ids(EntityType::Vertex), range(1, 2));
+  for (int k : {1, 2}) {
+    EXPECT_NEAR(m.curve_length(k), 2 * M_PI * r, 1e-9) << "curve " << k;
+    EXPECT_EQ(m.owner_volumes(EntityType::Curve, k), std::vector<int>{k});
+    EXPECT_EQ(m.owner_volumes(EntityType::Vertex, k), std::vector<int>{k});
+    EXPECT_EQ(m.curve_vertices(k), (std::array<int, 2>{k, k})) << "curve " << k << " is closed at vertex " << k;
+    // where the vertex sits is not pinned down (closed_circle_vertex in geom/src/ids_sphere.cpp): the point of the circle with the largest
+    // (x, y, z), here the old pole (0, 0, r)
+    EXPECT_TRUE(near(m.vertex_position(k), {0, 0, r}, 1e-9)) << str(m.vertex_position(k));
+  }
+  for (int f : {3, 5}) {
+    EXPECT_EQ(m.surface_seams(f).size(), 1u) << "surface " << f << ": a hidden seam from its pole to vertex";
+    for (int c : m.surface_seams(f)) EXPECT_LT(c, 0);
+  }
   expect_valid(s);
   run(s, "webcut volume all with plane yplane\n");
+  // ACIS's counts after the second cut: 4 quarters of 3 curves (two half circles and the z axis) and 2 vertices
+  EXPECT_EQ(m.ids(EntityType::Curve).size(), 12u);
+  EXPECT_EQ(m.ids(EntityType::Vertex).size(), 8u);
+  // R7: the circle's vertex (0, 0, r) lies on the second cut: its first image in each half keeps its id
+  EXPECT_EQ(vertex_at(m, {0, 0, r}), 1);
   // [J] 4 x 3 new faces 6-17, in the order 1a, 3, 2a, 4
   ASSERT_EQ(m.ids(EntityType::Volume), range(1, 4));
   EXPECT_EQ(m.ids(EntityType::Surface), range(6, 17));
@@ -661,6 +684,13 @@ TEST(CubitIds, E_SphereCutByXYAndZPlanes) {
   EXPECT_EQ(surface_at(m, {c, 0, c}, Y, 3), 36);
   EXPECT_EQ(sphere_of(m, 3), 37);
   EXPECT_TRUE(near(surface_centroid(m, 37), {r / 2, -r / 2, r / 2}, 1e-6));
+  // ACIS's topology after the three cuts: 8 octants of 6 curves and 4 vertices, none merged: 48 curves, 32 vertices.
+  // Every curve is split by the third cut (R8: the half circles of the x and y cuts at z = 0, the z axis at the
+  // centre), so all 48 are new: 15-62 after the 14 of the first two cuts (2 + 12). Vertices 1-32: the first cut's
+  // vertex (0, 0, r) and the second cut's stay corners of the octants and keep their ids (R7).
+  EXPECT_EQ(m.ids(EntityType::Curve), range(15, 62));
+  EXPECT_EQ(m.ids(EntityType::Vertex), range(1, 32));
+  for (int v = 1; v <= 8; ++v) EXPECT_EQ(m.volume_curves(v).size(), 6u) << "volume " << v;
   const Vec3 n37 = surface_normal(m, 37);
   EXPECT_GT(n37.x, 0);  // outward on the octant
   EXPECT_LT(n37.y, 0);
@@ -687,7 +717,14 @@ TEST(CubitIds, E_SphereCapAroundTheSeamIsOneFace) {
   EXPECT_EQ(m.surface_kind(3), geom::SurfaceKind::Sphere);
   EXPECT_NEAR(m.surface_area(3), M_PI, 1e-7);  // 2 pi r h with h = 0.5
   EXPECT_TRUE(near(surface_centroid(m, 3), {0.75, 0, 0}, 1e-6));
-  EXPECT_TRUE(m.surface_seams(3).empty());
+  // ACIS's circle: one closed curve and one vertex per piece, not the two arcs between OCCT's two seam crossings
+  EXPECT_EQ(m.ids(EntityType::Curve), range(1, 2));
+  EXPECT_EQ(m.ids(EntityType::Vertex), range(1, 2));
+  for (int k : {1, 2}) {
+    EXPECT_NEAR(m.curve_length(k), 2 * M_PI * std::sqrt(0.75), 1e-9) << "curve " << k;
+    EXPECT_EQ(m.curve_vertices(k), (std::array<int, 2>{k, k}));
+  }
+  EXPECT_NEAR(m.surface_area(5), 3 * M_PI, 1e-7);  // the rest, rebuilt with its pole at (-1, 0, 0)
   expect_valid(s);
   run(s, "surface 3 size 0.2\nmesh surface 3\nbrick x 1\n");
   EXPECT_GT(s.mesh.surface_quads[3].size(), 10u);
@@ -774,7 +811,13 @@ TEST(CubitIds, HollowSphereCutThroughItsPolesHasOneFacePerSphere) {
   for (int f : {5, 8}) {
     EXPECT_NEAR(m.surface_area(f), 2 * M_PI * 25, 1e-7) << f;
     EXPECT_TRUE(near(surface_centroid(m, f), {f == 5 ? 2.5 : -2.5, 0, 0}, 1e-6)) << f;
-    EXPECT_TRUE(m.surface_seams(f).empty()) << "surface " << f << " is opened: no seam";
+  }
+  // one closed curve per circle, one vertex each: outer then inner circle of volume 1 (curves 1, 2), then volume 2's
+  EXPECT_EQ(m.ids(EntityType::Curve), range(1, 4));
+  EXPECT_EQ(m.ids(EntityType::Vertex), range(1, 4));
+  for (int k = 1; k <= 4; ++k) {
+    EXPECT_NEAR(m.curve_length(k), 2 * M_PI * (k % 2 ? 10 : 5), 1e-7) << "curve " << k;
+    EXPECT_EQ(m.owner_volumes(EntityType::Curve, k), std::vector<int>{k <= 2 ? 1 : 2});
   }
   expect_valid(s);
   // the octants: 5 faces each (CUBIT's count), and the joined inner hemisphere is split by the next cut
