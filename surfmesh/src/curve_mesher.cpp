@@ -59,6 +59,71 @@ int chord_intervals(double length, double turn, double sagitta) {
   return std::max(1, static_cast<int>(std::ceil(turn / step - 1e-9)));
 }
 
+std::optional<SizeRequest> owners_size(const geom::Model& model, const std::map<int, SurfaceSpec>& table,
+                                       const std::vector<int>& owners, double extent) {
+  double sum = 0;
+  int n = 0;
+  bool automatic = false;
+  for (int o : owners) {
+    auto it = table.find(o);
+    if (it == table.end()) continue;
+    const SurfaceSpec& sp = it->second;
+    if (sp.size) {
+      sum += *sp.size;
+    } else if (extent > 0 && sp.intervals && *sp.intervals > 0) {
+      sum += extent / *sp.intervals;
+    } else if (sp.auto_factor) {
+      sum += auto_size(model, *sp.auto_factor);
+      automatic = true;
+    } else {
+      continue;
+    }
+    ++n;
+  }
+  if (n == 0) return std::nullopt;
+  return SizeRequest{sum / n, automatic};
+}
+
+SizeRequest fallback_size(const geom::Model& model, const MeshSpecs& specs) {
+  if (specs.default_size) return {*specs.default_size, false};
+  return {auto_size(model, 5.0), true};
+}
+
+double chord_sagitta(const geom::Model& model, const MeshSpecs& specs, const std::vector<int>& volumes, double r,
+                     bool two_way) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  if (!(specs.volume_tolerance > 0) || !std::isfinite(r) || !(r > 0)) return inf;
+  double limit = inf;
+  for (int v : volumes) limit = std::min(limit, sagitta_limit(model, specs, v));
+  if (!std::isfinite(limit)) return inf;
+  // a solid cylinder (V / A = r / 2) has 0.75 f r, a solid sphere (r / 3, halved two-way) 0.25 f r
+  const double floor = (two_way ? 0.25 : 0.75) * specs.volume_tolerance * r;
+  return std::max((two_way ? 0.5 : 1.0) * limit, floor);
+}
+
+CurvatureIntervals curvature_intervals(const geom::Model& model, const MeshSpecs& specs, const std::vector<int>& volumes,
+                                       double length, double turn) {
+  CurvatureIntervals ci;
+  if (!(turn > 1e-6)) return ci;
+  if (specs.arc_intervals > 0)
+    ci.quarter_turn = static_cast<int>(std::ceil(specs.arc_intervals * turn / (0.5 * std::numbers::pi) - 0.05));
+  if (length > 0) {
+    const double sagitta = chord_sagitta(model, specs, volumes, length / turn);
+    if (std::isfinite(sagitta)) ci.chord = chord_intervals(length, turn, sagitta);
+  }
+  return ci;
+}
+
+double curvature_spacing(const geom::Model& model, const MeshSpecs& specs, const std::vector<int>& volumes, double r,
+                         bool two_way) {
+  double h = std::numeric_limits<double>::infinity();
+  if (!std::isfinite(r) || !(r > 0)) return h;
+  if (specs.arc_intervals > 0) h = 0.5 * std::numbers::pi * r / specs.arc_intervals;
+  const double sagitta = chord_sagitta(model, specs, volumes, r, two_way);
+  if (std::isfinite(sagitta) && sagitta < r) h = std::min(h, 2 * std::acos(1 - sagitta / r) * r);
+  return h;
+}
+
 double curve_gap(const geom::Model& model, int curve, double* width) {
   constexpr int K = 12;
   auto samples = [&](int c) {
@@ -168,49 +233,17 @@ CurveTarget curve_target(const geom::Model& model, const ModelMesh& mesh, const 
       }
     }
     if (specs.arc_intervals <= 0 && !(specs.volume_tolerance > 0)) return target;
-    const double turn = curve_turning(model, curve);
-    if (specs.arc_intervals > 0)
-      target = std::max(target, std::ceil(specs.arc_intervals * turn / (0.5 * std::numbers::pi) - 0.05));
-    if (specs.volume_tolerance > 0 && turn > 1e-6) {
-      double sagitta = std::numeric_limits<double>::infinity();
-      for (int v : vols) sagitta = std::min(sagitta, sagitta_limit(model, specs, v));
-      if (std::isfinite(sagitta)) {
-        const int n = chord_intervals(len, turn, sagitta);
-        if (n > target)
-          log::debug("surfmesh", "curve {}: {} intervals for a chord error of {:.3g} (turn {:.3g}, length {:.3g})", curve,
-                     n, sagitta, turn, len);
-        target = std::max(target, static_cast<double>(n));
-        chord_min = n;
-      }
-    }
-    return target;
+    const CurvatureIntervals ci = curvature_intervals(model, specs, vols, len, curve_turning(model, curve));
+    if (ci.chord > std::max(target, static_cast<double>(ci.quarter_turn)))
+      log::debug("surfmesh", "curve {}: {} intervals for the chord error (length {:.3g})", curve, ci.chord, len);
+    chord_min = ci.chord;
+    return std::max(target, static_cast<double>(ci.count()));
   };
-  // sizes: mean over the owners that set one (surfaces first, then volumes)
-  for (const auto* table : {&specs.surfaces, &specs.volumes}) {
-    const std::vector<int>& owners = table == &specs.surfaces ? surfs : vols;
-    double sum = 0;
-    int n = 0;
-    bool automatic = false;
-    for (int o : owners) {
-      auto it = table->find(o);
-      if (it == table->end()) continue;
-      if (it->second.size) {
-        sum += *it->second.size;
-        ++n;
-      } else if (it->second.auto_factor) {
-        sum += auto_size(model, *it->second.auto_factor);
-        ++n;
-        automatic = true;
-      }
-    }
-    if (n > 0) {
-      t.target = automatic ? curved(sum / n) : from_size(sum / n);
-      t.thin_min = thin_min;
-      t.chord_min = chord_min;
-      return t;
-    }
-  }
-  t.target = specs.default_size ? from_size(*specs.default_size) : curved(auto_size(model, 5.0));
+  // sizes: mean over the owners that set one (surfaces first, then volumes), else the default
+  std::optional<SizeRequest> size = owners_size(model, specs.surfaces, surfs);
+  if (!size) size = owners_size(model, specs.volumes, vols);
+  const SizeRequest req = size ? *size : fallback_size(model, specs);
+  t.target = req.automatic ? curved(req.size) : from_size(req.size);
   t.thin_min = thin_min;
   t.chord_min = chord_min;
   return t;

@@ -51,32 +51,31 @@ struct Plan {
   mutable bool paved_instead = false;  ///< set by mesh_one when a thin ring was paved
 };
 
-/// Target element size of a surface (its own size or count, else its volumes', else the defaults).
-double surface_size(const geom::Model& model, const MeshSpecs& specs, int s, double extent) {
-  auto from = [&](const SurfaceSpec& sp) -> std::optional<double> {
-    if (sp.size) return *sp.size;
-    if (sp.intervals && *sp.intervals > 0) return extent / *sp.intervals;
-    if (sp.auto_factor) return auto_size(model, *sp.auto_factor);
-    return std::nullopt;
-  };
-  if (auto it = specs.surfaces.find(s); it != specs.surfaces.end())
-    if (auto v = from(it->second)) return *v;
-  double sum = 0;
-  int n = 0;
-  for (int v : model.surface_volumes(s))
-    if (auto it = specs.volumes.find(v); it != specs.volumes.end())
-      if (auto x = from(it->second)) sum += *x, ++n;
-  if (n > 0) return sum / n;
-  return specs.default_size ? *specs.default_size : auto_size(model, 5.0);
+/// Target element size of a surface (its own size or count, else its volumes', else the defaults) and whether it is
+/// automatic: owners_size() over the surface, then over its volumes, then fallback_size(), as curve_target() does.
+SizeRequest surface_size_request(const geom::Model& model, const MeshSpecs& specs, int s, double extent) {
+  if (auto own = owners_size(model, specs.surfaces, {s}, extent)) return *own;
+  if (auto vol = owners_size(model, specs.volumes, model.surface_volumes(s), extent)) return *vol;
+  return fallback_size(model, specs);
 }
 
-/// The smallest radius of curvature of surface s across the rings of the hole and circle schemes, estimated from the
-/// turn of its normal between neighbours of a 7 x 7 grid over its (u, v) bounds: infinity on planes, cylinders and
-/// cones (straight along their generators, the direction of those rings there; their circles are sized as curves).
-double surface_min_radius(const geom::Model& model, int s) {
+double surface_size(const geom::Model& model, const MeshSpecs& specs, int s, double extent) {
+  return surface_size_request(model, specs, s, extent).size;
+}
+
+/// The curvature of a face across the rings of the hole and circle schemes, estimated from the turn of its normal
+/// between neighbours of a 7 x 7 grid over its (u, v) bounds: the smallest radius of curvature (infinity on planes),
+/// and whether it curves one way only (cylinders and cones by their kind; other faces when the normal turns along one
+/// parameter direction only, such as a B-spline or extruded cylinder).
+struct SurfaceCurvature {
+  double min_radius = std::numeric_limits<double>::infinity();
+  bool one_way = false;
+};
+
+SurfaceCurvature surface_curvature(const geom::Model& model, int s) {
+  SurfaceCurvature c;
   const geom::SurfaceKind kind = model.surface_kind(s);
-  if (kind == geom::SurfaceKind::Plane || kind == geom::SurfaceKind::Cylinder || kind == geom::SurfaceKind::Cone)
-    return std::numeric_limits<double>::infinity();
+  if (kind == geom::SurfaceKind::Plane) return c;
   const geom::UVBox b = model.surface_uv_bounds(s);
   constexpr int K = 6;
   std::vector<Vec3> p, n;
@@ -86,57 +85,42 @@ double surface_min_radius(const geom::Model& model, int s) {
       p.push_back(model.surface_point(s, u, v));
       n.push_back(model.surface_normal(s, u, v));
     }
-  double kappa = 0;
-  auto pair = [&](int a, int c) {
-    const double d = norm(p[a] - p[c]), ln = norm(n[a]) * norm(n[c]);
+  std::array<double, 2> kappa{0, 0};  // the largest turn rate along u and along v
+  auto pair = [&](int a, int e, int dir) {
+    const double d = norm(p[a] - p[e]), ln = norm(n[a]) * norm(n[e]);
     if (!(d > 1e-12) || !(ln > 1e-12)) return;  // a pole or a degenerate side
-    kappa = std::max(kappa, std::acos(std::clamp(dot(n[a], n[c]) / ln, -1.0, 1.0)) / d);
+    kappa[dir] = std::max(kappa[dir], std::acos(std::clamp(dot(n[a], n[e]) / ln, -1.0, 1.0)) / d);
   };
   for (int i = 0; i <= K; ++i)
     for (int j = 0; j <= K; ++j) {
-      if (i < K) pair(i * (K + 1) + j, (i + 1) * (K + 1) + j);
-      if (j < K) pair(i * (K + 1) + j, i * (K + 1) + j + 1);
+      if (i < K) pair(i * (K + 1) + j, (i + 1) * (K + 1) + j, 0);
+      if (j < K) pair(i * (K + 1) + j, i * (K + 1) + j + 1, 1);
     }
-  return kappa > 0 ? 1 / kappa : std::numeric_limits<double>::infinity();
+  const double most = std::max(kappa[0], kappa[1]);
+  if (most > 0) c.min_radius = 1 / most;
+  c.one_way = kind == geom::SurfaceKind::Cylinder || kind == geom::SurfaceKind::Cone ||
+              std::min(kappa[0], kappa[1]) <= 1e-3 * most;
+  return c;
 }
 
-/// The size inside a curved face of smallest radius of curvature r (a whole sphere, a hole or circle face: the
-/// schemes that set their interior spacing themselves): surface_size(), and when that is an automatic size (size
-/// auto, or none), with the curvature sizing of the curves (curve_target()): at least specs.arc_intervals intervals per
-/// quarter circle, and a chord error of at most the smallest sagitta_limit() of its volumes, half of it on faces that
-/// may curve both ways (the bilinear quads of a sphere lie below it by 4/3 of their edges' sagitta on average, a
-/// cylinder's strips by 2/3).
-double curved_surface_size(const geom::Model& model, const MeshSpecs& specs, int s, double r, double extent) {
-  double size = surface_size(model, specs, s, extent);
-  if (!std::isfinite(r) || !(r > 0)) return size;
-  auto automatic = [&](const SurfaceSpec& sp) { return !sp.size && !(sp.intervals && *sp.intervals > 0); };
-  bool is_auto = true;
-  bool from_surface = false;
-  if (auto it = specs.surfaces.find(s); it != specs.surfaces.end() && !automatic(it->second)) is_auto = false;
-  else if (it != specs.surfaces.end() && it->second.auto_factor) from_surface = true;
-  if (is_auto && !from_surface) {
-    bool any = false;
-    for (int v : model.surface_volumes(s))
-      if (auto it = specs.volumes.find(v); it != specs.volumes.end()) {
-        if (!automatic(it->second)) is_auto = false;
-        any = any || it->second.auto_factor.has_value();
-      }
-    if (!any && specs.default_size) is_auto = false;
-  }
-  if (!is_auto) return size;
-  if (specs.arc_intervals > 0) size = std::min(size, 0.5 * std::numbers::pi * r / specs.arc_intervals);
-  const geom::SurfaceKind kind = model.surface_kind(s);
-  const bool one_way = kind == geom::SurfaceKind::Cylinder || kind == geom::SurfaceKind::Cone;
-  double sagitta = std::numeric_limits<double>::infinity();
-  for (int v : model.surface_volumes(s)) sagitta = std::min(sagitta, (one_way ? 1.0 : 0.5) * sagitta_limit(model, specs, v));
-  if (std::isfinite(sagitta) && sagitta < r) {
-    const double h = 2 * std::acos(1 - sagitta / r) * r;  // the arc of one chord of that sagitta
-    if (h < size)
-      log::debug("surfmesh", "surface {}: size {:.3g} inside (radius of curvature {:.3g}) for a chord error of {:.3g}", s,
-                 h, r, sagitta);
-    size = std::min(size, h);
-  }
-  return size;
+/// The size inside a curved face (a whole sphere, a hole or circle face: the schemes that set their interior spacing
+/// themselves) of smallest radius of curvature r: surface_size(), and when that is automatic, at most
+/// curvature_spacing() over the face's volumes (the rules of the curves, with the half sagitta of faces that may
+/// curve both ways unless `one_way`).
+double curved_surface_size(const geom::Model& model, const MeshSpecs& specs, int s, double r, bool one_way,
+                           double extent) {
+  const SizeRequest req = surface_size_request(model, specs, s, extent);
+  if (!req.automatic) return req.size;
+  const double h = curvature_spacing(model, specs, model.surface_volumes(s), r, !one_way);
+  if (h < req.size)
+    log::debug("surfmesh", "surface {}: size {:.3g} inside (radius of curvature {:.3g}{})", s, h, r,
+               one_way ? ", one way" : "");
+  return std::min(req.size, h);
+}
+
+double curved_surface_size(const geom::Model& model, const MeshSpecs& specs, int s, double extent) {
+  const SurfaceCurvature c = surface_curvature(model, s);
+  return curved_surface_size(model, specs, s, c.min_radius, c.one_way, extent);
 }
 
 const SurfaceSpec* surface_spec(const MeshSpecs& specs, int s) {
@@ -196,7 +180,7 @@ int thin_ring_rings(const geom::Model& model, const MeshSpecs& specs, const std:
       for (int k = 0; k < 24; ++k) pts[l].push_back(model.curve_point_at_length(cu.curve, len * (k + 0.5) / 24));
     }
   // the size across: with the curvature sizing on a curved ring (a sphere zone is no thin ring at a coarse size)
-  const double h = curved_surface_size(model, specs, s, surface_min_radius(model, s), std::max(length[0], length[1]));
+  const double h = curved_surface_size(model, specs, s, std::max(length[0], length[1]));
   const double gap = model.surface_area(s) / (0.5 * (length[0] + length[1]));
   if (!(gap > 0) || gap > 0.75 * h) return 0;
   for (int l = 0; l < 2; ++l)
@@ -272,7 +256,7 @@ Plan plan_surface(const geom::Model& model, const MeshSpecs& specs, int s) {
       perimeter += model.curve_length(cu.curve);
     }
     p.scheme = Scheme::Circle;
-    p.circle_size = curved_surface_size(model, specs, s, surface_min_radius(model, s), perimeter);
+    p.circle_size = curved_surface_size(model, specs, s, perimeter);
     return p;
   }
   if (want == Scheme::Hole) {
@@ -300,7 +284,7 @@ Plan plan_surface(const geom::Model& model, const MeshSpecs& specs, int s) {
     const double dist = model.surface_area(s) / (0.5 * (length[0] + length[1]));
     p.hole_rings = std::max(1, static_cast<int>(std::lround(dist / h)));
     // across a curved ring (a sphere zone between two circles) the curvature sizing of automatic sizes
-    const double hc = curved_surface_size(model, specs, s, surface_min_radius(model, s), std::max(length[0], length[1]));
+    const double hc = curved_surface_size(model, specs, s, std::max(length[0], length[1]));
     if (hc < h) p.hole_rings = std::max(p.hole_rings, static_cast<int>(std::ceil(dist / hc - 0.05)));
     return p;
   }
@@ -309,7 +293,7 @@ Plan plan_surface(const geom::Model& model, const MeshSpecs& specs, int s) {
       const double circumference = 2 * std::numbers::pi * dom.sphere_radius();
       p.scheme = Scheme::Pave;
       p.sphere_ring = detail::sphere_equator_nodes(
-          dom.sphere_radius(), curved_surface_size(model, specs, s, dom.sphere_radius(), circumference));
+          dom.sphere_radius(), curved_surface_size(model, specs, s, dom.sphere_radius(), false, circumference));
       return p;
     }
     const double quarter = std::numbers::pi / 2 * dom.sphere_radius();  // a cube edge on the sphere
@@ -317,7 +301,7 @@ Plan plan_surface(const geom::Model& model, const MeshSpecs& specs, int s) {
     // n per cube edge: the grid lines through a cube face's centre span a quarter circle
     p.cubed_n = std::max(1, static_cast<int>(std::lround(quarter / surface_size(model, specs, s, quarter))));
     p.cubed_n = std::max(p.cubed_n, static_cast<int>(std::ceil(
-                                        quarter / curved_surface_size(model, specs, s, dom.sphere_radius(), quarter) - 0.05)));
+                                        quarter / curved_surface_size(model, specs, s, dom.sphere_radius(), false, quarter) - 0.05)));
     return p;
   }
   if (dom.closed_ovoid()) {
@@ -334,7 +318,7 @@ Plan plan_surface(const geom::Model& model, const MeshSpecs& specs, int s) {
       const double quarter = std::numbers::pi / 2 * a[k];
       int& n = p.cubed_axes[static_cast<std::size_t>(k)];
       n = std::max(1, static_cast<int>(std::lround(quarter / surface_size(model, specs, s, quarter))));
-      n = std::max(n, static_cast<int>(std::ceil(quarter / curved_surface_size(model, specs, s, lo * lo / hi, quarter) -
+      n = std::max(n, static_cast<int>(std::ceil(quarter / curved_surface_size(model, specs, s, lo * lo / hi, false, quarter) -
                                                  0.05)));
     }
     p.cubed_n = std::max({p.cubed_axes[0], p.cubed_axes[1], p.cubed_axes[2]});

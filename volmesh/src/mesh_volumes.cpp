@@ -761,30 +761,22 @@ HexMesh weave_volume(VolumeRun& r, QuadMesh& qm, std::vector<NodeId>& l2g,
   }
 }
 
-/// Layers of a sweep: a count set on a linking curve, else the linking length over the size CUBIT would use.
+/// Layers of a sweep: a count set on a linking curve or the volume, else the linking length over the size of the
+/// volume (its own size or automatic size), else of the source surface, else the default (surfmesh::owners_size and
+/// fallback_size, as the curves' and faces' sizes); a revolution at an automatic size also follows the curvature rules
+/// of the curves (surfmesh::curvature_intervals) along the path of the source's point farthest from the axis (its
+/// chords there have the largest sagitta).
 int sweep_layers(const VolumeRun& r, const sweep::SweepPlan& plan) {
   const surfmesh::MeshSpecs& sp = r.specs;
   for (int c : plan.linking_curves)
     if (auto it = sp.curves.find(c); it != sp.curves.end() && it->second.intervals) return *it->second.intervals;
   if (auto it = sp.volumes.find(plan.volume); it != sp.volumes.end() && it->second.intervals) return *it->second.intervals;
-  double size = 0;
-  if (auto it = sp.volumes.find(plan.volume); it != sp.volumes.end() && it->second.size) size = *it->second.size;
-  else if (auto is = sp.surfaces.find(plan.source); is != sp.surfaces.end() && is->second.size) size = *is->second.size;
-  else if (sp.default_size) size = *sp.default_size;
-  else if (auto it = sp.volumes.find(plan.volume); it != sp.volumes.end() && it->second.auto_factor)
-    size = surfmesh::auto_size(r.model, *it->second.auto_factor);
-  else size = surfmesh::auto_size(r.model);
-  int layers = std::max(1, static_cast<int>(std::lround(plan.path_length / size)));
-  const bool automatic = !(sp.volumes.count(plan.volume) && sp.volumes.at(plan.volume).size) &&
-                         !(sp.surfaces.count(plan.source) && sp.surfaces.at(plan.source).size) && !sp.default_size;
-  if (!plan.rotation || !automatic || !(std::abs(plan.angle) > 0)) return layers;
-  // a revolution at an automatic size: the curvature sizing of the curves (surfmesh::curve_target) along the path of
-  // the source's point farthest from the axis (its chords there have the largest sagitta)
+  std::optional<surfmesh::SizeRequest> size = surfmesh::owners_size(r.model, sp.volumes, {plan.volume});
+  if (!size) size = surfmesh::owners_size(r.model, sp.surfaces, {plan.source});
+  const surfmesh::SizeRequest req = size ? *size : surfmesh::fallback_size(r.model, sp);
+  int layers = std::max(1, static_cast<int>(std::lround(plan.path_length / req.size)));
+  if (!plan.rotation || !req.automatic || !(std::abs(plan.angle) > 0)) return layers;
   const double turn = std::abs(plan.angle);
-  if (sp.arc_intervals > 0)
-    layers = std::max(layers, static_cast<int>(std::ceil(sp.arc_intervals * turn / (0.5 * std::numbers::pi) - 0.05)));
-  const double sagitta = surfmesh::sagitta_limit(r.model, sp, plan.volume);
-  if (!std::isfinite(sagitta)) return layers;
   const Vec3 axis = normalized(plan.axis_dir);
   double reach = 0;
   for (const auto& loop : r.model.surface_loops(plan.source))
@@ -795,12 +787,10 @@ int sweep_layers(const VolumeRun& r, const sweep::SweepPlan& plan) {
         reach = std::max(reach, norm(d - dot(d, axis) * axis));
       }
     }
-  if (reach > 0) {
-    const int n = surfmesh::chord_intervals(reach * turn, turn, sagitta);
-    if (n > layers) log::debug("mesh", "volume {}: {} sweep layers for a chord error of {:.3g} on the revolution", plan.volume, n, sagitta);
-    layers = std::max(layers, n);
-  }
-  return layers;
+  const surfmesh::CurvatureIntervals ci = surfmesh::curvature_intervals(r.model, sp, {plan.volume}, reach * turn, turn);
+  if (ci.chord > std::max(layers, ci.quarter_turn))
+    log::debug("mesh", "volume {}: {} sweep layers for the chord error on the revolution", plan.volume, ci.chord);
+  return std::max(layers, ci.count());
 }
 
 /// CUBIT's volume `scheme auto` picks sweep for an extrusion or revolution whose source is not a mapped face (a
