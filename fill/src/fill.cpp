@@ -15,6 +15,7 @@
 #include "hexloom/primal/quality_report.hpp"
 #include "hexloom/primal/smooth.hpp"
 #include "hexloom/primal/worst.hpp"
+#include "hexloom/quality/metrics.hpp"
 
 namespace hexloom::fill {
 namespace {
@@ -70,6 +71,64 @@ double boundary_corner_bound(const QuadMesh& boundary) {
 bool finer_tets_may_help(const FillReport& rep, const FillOptions& opts) {
   return rep.min_scaled_jacobian < opts.retry_below && rep.tets <= opts.retry_max_tets &&
          rep.min_scaled_jacobian < opts.retry_bound_share * rep.boundary_bound;
+}
+
+bool finer_fill_is_kept(const FillReport& kept, const FillReport& finer, const FillOptions& opts) {
+  const double a = kept.min_scaled_jacobian, b = finer.min_scaled_jacobian;
+  return b > a && (b >= opts.retry_below || b - a >= 0.5 * (opts.retry_below - a));
+}
+
+std::size_t pull_back_inverting_projections(HexMesh& hm, std::size_t first, const std::vector<Vec3>& flat,
+                                            const std::vector<bool>& movable) {
+  if (primal::count_inverted(hm).inverted == 0) return 0;
+  const std::size_t nb = flat.size();
+  auto sj_at = [&](std::size_t h, bool flat_nodes) {
+    const Hex& hx = hm.hexes().raw()[h];
+    quality::HexCoords c;
+    for (int i = 0; i < 8; ++i) {
+      const std::size_t n = hx[i].idx();
+      c[i] = flat_nodes && n >= first && n < first + nb ? flat[n - first] : hm.position(hx[i]);
+    }
+    return quality::hex_scaled_jacobian(c);
+  };
+  // a hex is pulled back from while inverted or, projected, below half its unprojected scaled Jacobian and 0.1: a
+  // barely valid hex after the projection is as hard for the smoothers as an inverted one
+  auto bad = [&](std::size_t h) {
+    const double q = sj_at(h, false);
+    return q <= 0 || (q < 0.1 && q < 0.5 * sj_at(h, true));
+  };
+  std::vector<std::vector<std::uint32_t>> hexes_of(nb);  // per new boundary node, its hexes
+  std::vector<std::uint32_t> inverted;
+  for (std::size_t h = 0; h < hm.num_hexes(); ++h) {
+    for (const NodeId n : hm.hexes().raw()[h])
+      if (n.idx() >= first && n.idx() < first + nb) hexes_of[n.idx() - first].push_back(static_cast<std::uint32_t>(h));
+    if (bad(h)) inverted.push_back(static_cast<std::uint32_t>(h));
+  }
+  std::vector<int> pulls(nb, 0);
+  std::size_t pulled = 0;
+  while (!inverted.empty()) {
+    std::set<std::size_t> nodes;  // this round's nodes to pull back
+    for (const std::uint32_t h : inverted)
+      for (const NodeId n : hm.hexes().raw()[h])
+        if (n.idx() >= first && n.idx() < first + nb && movable[n.idx() - first] &&
+            hm.position(n) != flat[n.idx() - first])
+          nodes.insert(n.idx() - first);
+    if (nodes.empty()) break;  // inverted by nodes this cannot move (a neighbour's): the untangler's work
+    std::set<std::uint32_t> touched;
+    for (const std::size_t i : nodes) {
+      const NodeId n{first + i};
+      if (pulls[i]++ == 0) ++pulled;
+      hm.set_position(n, pulls[i] >= 6 ? flat[i] : flat[i] + 0.5 * (hm.position(n) - flat[i]));
+      touched.insert(hexes_of[i].begin(), hexes_of[i].end());
+    }
+    std::set<std::uint32_t> still(inverted.begin(), inverted.end());
+    for (const std::uint32_t h : touched) {
+      if (bad(h)) still.insert(h);
+      else still.erase(h);
+    }
+    inverted.assign(still.begin(), still.end());
+  }
+  return pulled;
 }
 
 void set_quality(FillReport& rep, const HexMesh& hexes) {

@@ -13,6 +13,7 @@
 #include "hexloom/fill/fill.hpp"
 #include "hexloom/fill/random_surfaces.hpp"
 #include "hexloom/fill/tets.hpp"
+#include "hexloom/primal/smooth.hpp"
 #include "hexloom/quality/metrics.hpp"
 
 using namespace hexloom;
@@ -263,6 +264,52 @@ TEST(Fill, TheBoundaryQuadsBoundTheFillsMinimum) {
   rep.min_scaled_jacobian = 0.1;
   rep.tets = o.retry_max_tets + 1;
   EXPECT_FALSE(finer_tets_may_help(rep, o));
+
+  // and a finer fill is kept when it reaches the floor (0.2) or half way to it from the first fill's minimum
+  FillReport first, finer;
+  first.min_scaled_jacobian = 0.1;
+  for (const auto& [min, kept] : {std::pair{0.21, true}, {0.151, true}, {0.149, false}, {0.1, false}, {0.05, false}}) {
+    finer.min_scaled_jacobian = min;
+    EXPECT_EQ(finer_fill_is_kept(first, finer, o), kept) << min;
+  }
+  first.min_scaled_jacobian = 0.005;  // gmsh_simple4's volume 3
+  finer.min_scaled_jacobian = 0.019;
+  EXPECT_FALSE(finer_fill_is_kept(first, finer, o));
+}
+
+// A diced boundary node pushed through its hexes (as a projection onto a surface that curves against the facets
+// can) is pulled back towards where the dicing put it until no hex is inverted; a node marked fixed is not moved.
+TEST(Fill, NodesWhoseProjectionInvertsHexesArePulledBack) {
+  QuadMesh cube;
+  add_cube(cube, 2, 0.5, {0, 0, 0}, false);
+  FillOptions o;
+  o.smooth = false;
+  FillResult r = fill_by_tet_dicing(cube, o);
+  expect_valid_fill(cube, r);
+  const std::size_t first = cube.num_nodes(), nb = r.hexes.num_nodes() - first;
+  // the diced node closest to the middle of the face z = 1: push it 0.8 inwards, past its hexes' far nodes
+  std::size_t pick = first;
+  for (std::size_t n = first; n < r.hexes.num_nodes(); ++n) {
+    const Vec3 p = r.hexes.position(NodeId{n}), c{0.5, 0.5, 1.0}, q = r.hexes.position(NodeId{pick});
+    if (norm(p - c) < norm(q - c)) pick = n;
+  }
+  std::vector<Vec3> flat(nb);
+  for (std::size_t i = 0; i < nb; ++i) flat[i] = r.hexes.position(NodeId{first + i});
+  const Vec3 pushed = flat[pick - first] + Vec3{0, 0, -0.8};
+  r.hexes.set_position(NodeId{pick}, pushed);
+  ASSERT_GT(primal::count_inverted(r.hexes).inverted, 0u);
+
+  std::vector<bool> movable(nb, true);
+  movable[pick - first] = false;  // fixed: nothing else can mend it
+  EXPECT_EQ(pull_back_inverting_projections(r.hexes, first, flat, movable), 0u);
+  EXPECT_EQ(r.hexes.position(NodeId{pick}), pushed);
+
+  movable[pick - first] = true;
+  EXPECT_EQ(pull_back_inverting_projections(r.hexes, first, flat, movable), 1u);
+  EXPECT_EQ(primal::count_inverted(r.hexes).inverted, 0u);
+  const double left = norm(r.hexes.position(NodeId{pick}) - flat[pick - first]);
+  EXPECT_LT(left, 0.4 + 1e-12);  // at least one halving of the 0.8
+  EXPECT_EQ(check_valid(r.hexes, &r.boundary), std::vector<std::string>{});
 }
 
 TEST(Fill, AHollowCubeFillsAroundItsCavity) {

@@ -131,7 +131,9 @@ Attempt fill_attempt(const geom::Model& model, const ModelMesh& mesh, int v, con
     qb.add_quad({P(q[0]), P(q[1]), P(q[2]), P(q[3])}, f.boundary.quad_owner(QuadId{i}));
   }
 
-  // the new boundary nodes onto their curves and surfaces
+  // the new boundary nodes onto their curves and surfaces (`flat`: where the dicing put them)
+  std::vector<Vec3> flat(n1 - n0);
+  for (std::size_t n = n0; n < n1; ++n) flat[n - n0] = qb.position(NodeId{n});
   const primal::Projector proj = primal::geom_projector(model, qb);
   for (std::size_t n = n0; n < n1; ++n)
     if (auto p = proj(NodeId{n}, qb.position(NodeId{n}))) qb.set_position(NodeId{n}, *p);
@@ -163,6 +165,9 @@ Attempt fill_attempt(const geom::Model& model, const ModelMesh& mesh, int v, con
   for (std::size_t i = 0; i < n0; ++i) bo.fixed_nodes.push_back(NodeId{i});
   for (std::size_t n = n0; n < n1; ++n)
     if (reused[n - n0].valid()) bo.fixed_nodes.push_back(NodeId{n});
+  std::vector<bool> movable(n1 - n0, true);
+  for (std::size_t n = n0; n < n1; ++n) movable[n - n0] = !reused[n - n0].valid();
+  out.report.pulled_back = fill::pull_back_inverting_projections(hm, n0, flat, movable);
   if (primal::count_inverted(hm).inverted > 0) {
     primal::UntangleOptions uo;
     uo.boundary = bo;
@@ -250,7 +255,7 @@ VolumeFill fill_whole_volume(const geom::Model& model, ModelMesh& mesh, int v, Q
   best.out.report.tet_size_factor = opts.tets.size_factor;
   const double first_min = best.out.report.min_scaled_jacobian;
   // a poor minimum where Netgen's interior tets are coarse (a keyway's concave edges): finer tets inside, kept when
-  // their minimum is higher (docs/fill.md)
+  // their minimum is enough higher (fill::finer_fill_is_kept, docs/fill.md)
   for (double factor : opts.retry_size_factors) {
     if (!fill::finer_tets_may_help(best.out.report, opts)) break;
     fill::FillOptions finer = opts;
@@ -258,7 +263,7 @@ VolumeFill fill_whole_volume(const geom::Model& model, ModelMesh& mesh, int v, Q
     Attempt a = fill_attempt(model, mesh, v, qm, l2g, finer, shared);
     ++best.out.report.retries;
     a.out.report.retries = best.out.report.retries;
-    if (a.out.report.min_scaled_jacobian > best.out.report.min_scaled_jacobian) {
+    if (fill::finer_fill_is_kept(best.out.report, a.out.report, opts)) {
       a.out.report.tet_size_factor = finer.tets.size_factor;
       best = std::move(a);
     }

@@ -655,6 +655,10 @@ HexMesh fill_volume(VolumeRun& r, QuadMesh& qm, std::vector<NodeId>& l2g, const 
   if (vf.report.sharp_points > 0)
     tets_note += fmt::format("; the tets at {} sharp surface point{} remade from their surface edges",
                              vf.report.sharp_points, vf.report.sharp_points == 1 ? "" : "s");
+  if (vf.report.pulled_back > 0)
+    tets_note += fmt::format("; {} new surface node{} kept short of the geometry, where projecting {} onto it inverted "
+                             "hexes", vf.report.pulled_back, vf.report.pulled_back == 1 ? "" : "s",
+                             vf.report.pulled_back == 1 ? "it" : "them");
   const fill::FillOptions& fo = r.opts.fill.options;
   if (vf.report.retries == 0 && vf.report.min_scaled_jacobian < fo.retry_below &&
       vf.report.tets <= fo.retry_max_tets && !fill::finer_tets_may_help(vf.report, fo))
@@ -666,8 +670,9 @@ HexMesh fill_volume(VolumeRun& r, QuadMesh& qm, std::vector<NodeId>& l2g, const 
                                    "scaled Jacobian was {:.3f}", vf.report.tet_size_factor,
                                    vf.report.first_min_scaled_jacobian)
                      : fmt::format("; {} fill{} with finer tets inside did not raise the first one's min scaled "
-                                   "Jacobian {:.3f}", vf.report.retries, vf.report.retries == 1 ? "" : "s",
-                                   vf.report.first_min_scaled_jacobian);
+                                   "Jacobian {:.3f} to {:g} or half way to it", vf.report.retries,
+                                   vf.report.retries == 1 ? "" : "s", vf.report.first_min_scaled_jacobian,
+                                   r.opts.fill.options.retry_below);
   r.info("mesh", "volume {}: fill: {} tets (Netgen{}) diced into {} hexes, min scaled Jacobian {:.3f}, mean {:.3f} "
          "({:.2f} s: tets {:.2f} s, smoothing {:.2f} s); its {} surface quads are each split into two triangles and "
          "diced: the surface mesh is now {} quads",

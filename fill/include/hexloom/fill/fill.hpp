@@ -55,6 +55,8 @@ struct FillReport {
   /// Mean ratio of the tets (1 regular, 0 flat), minimum and mean: the dicing inherits their shape.
   double tet_min_quality = 0, tet_mean_quality = 0;
   std::size_t inverted = 0;  ///< hexes with a non-positive scaled Jacobian
+  /// New boundary nodes kept short of their surface or curve because projecting them there inverted a hex (volmesh).
+  std::size_t pulled_back = 0;
   /// The smallest |sine| of a corner angle of the fill's boundary quads (boundary_corner_bound): no hex on the
   /// boundary, and so no fill of this boundary, has a scaled Jacobian above it.
   double boundary_bound = 1.0;
@@ -94,6 +96,21 @@ double boundary_corner_bound(const QuadMesh& boundary);
 /// Whether a fill with finer tets inside may raise this fill's minimum (FillOptions::retry_below, retry_max_tets,
 /// retry_bound_share): below the floor, not too big, and not already near the bound its boundary quads set.
 bool finer_tets_may_help(const FillReport& rep, const FillOptions& opts);
+
+/// Whether a fill with finer tets (`finer`) is kept instead of `kept`: its minimum reaches FillOptions::retry_below,
+/// or closes at least half of the gap from `kept`'s minimum to it. Finer tets cost about (1 / size factor)^3 as many
+/// hexes; a gain short of that (gmsh_simple4's volume 3: 0.005 -> 0.019 for 15 times the hexes) is not worth them.
+bool finer_fill_is_kept(const FillReport& kept, const FillReport& finer, const FillOptions& opts);
+
+/// Projecting the new boundary nodes onto curved surfaces can invert hexes where the surface curves against the
+/// facets (a thin wedge between a cylinder and a plane cut through it: gmsh_simple4's volume 3), and the untangler
+/// then degenerates them. The dicing before the projection is valid (the dicing of valid tets), so each new boundary
+/// node of an inverted hex (`first` + i, `flat[i]` where the dicing put it, `movable[i]` unless a neighbour's fill
+/// fixed it) is pulled back towards `flat`, halving its offset each round and all the way from the sixth, until no
+/// hex is inverted or nearly so (below half its unprojected scaled Jacobian and 0.1). Such nodes stay off the surface by a fraction of the facets' sagitta; the sliding smoother moves
+/// them back onto it where that inverts nothing. Returns the number of nodes pulled back.
+std::size_t pull_back_inverting_projections(HexMesh& hm, std::size_t first, const std::vector<Vec3>& flat,
+                                            const std::vector<bool>& movable);
 
 /// Set the report's min / mean scaled Jacobian and inverted count from `hexes` (primal::mesh_summary).
 void set_quality(FillReport& rep, const HexMesh& hexes);
