@@ -439,8 +439,9 @@ std::vector<CavityHex> path_hexes(const std::vector<State>& states, int si, cons
 /// identifies. Every violation the child can have that its parent had not (a face used three times, two hexes
 /// sharing two faces, two hexes meeting improperly, two faces sharing two edges) pairs such a changed element
 /// with one that shares a node of it in the set A of the changed elements' nodes (after the identification). So
-/// the check of the hexes touching A, the root quads touching A and the child's quads finds exactly the new
-/// violations; a check of a subset never finds one that is not there.
+/// the check of the hexes touching A, the root quads touching A and the child's quads touching A finds exactly the new
+/// violations; a check of a subset never finds one that is not there. (The child's quads that do not touch A are left
+/// out too: each is a quad of the parent that shares no node with a changed element.)
 struct PathIndex {
   std::vector<CavityHex> hexes;            ///< the path's hexes, seams applied
   std::vector<std::pair<U, U>> by_node;    ///< (node, hex) sorted
@@ -520,7 +521,14 @@ struct PathIndex {
       lroot.push_back(root[i]);
       lout.push_back(i < outside.size() ? outside[i] : kNo);
     }
-    return complex_ok(local, child, lroot, lout);
+    // the child's quads that touch A (a quad that does not shares no node with what the step changed)
+    std::vector<CavityQuad> lchild;
+    for (const CavityQuad& q : child) {
+      bool touches = false;
+      for (U v : q) touches = touches || std::binary_search(A.begin(), A.end(), v);
+      if (touches) lchild.push_back(q);
+    }
+    return complex_ok(local, lchild, lroot, lout);
   }
 };
 
