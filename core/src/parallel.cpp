@@ -9,8 +9,10 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <thread>
@@ -26,6 +28,27 @@ struct ThreadCensus::State {
     ids.insert(std::this_thread::get_id());
   }
 };
+
+namespace {
+/// One loop run under a census: the thread that called the loop holds back from its blocks (for at most a second)
+/// until another thread has run one, so a loop of two or more blocks in an arena of two or more slots uses two threads
+/// however short it is (without it, a worker that is slow to wake finds a short loop done; on this machine a 2-thread
+/// smoothing test ran every block on one thread). Which thread runs which block cannot change a result (the blocks'
+/// bounds do not depend on the threads), only whether two threads ran.
+struct CensusLoop {
+  std::thread::id caller = std::this_thread::get_id();
+  std::atomic<bool> other_ran{false};
+  void before_block() {
+    if (std::this_thread::get_id() != caller) {
+      other_ran.store(true, std::memory_order_release);
+      return;
+    }
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(1);
+    while (!other_ran.load(std::memory_order_acquire) && std::chrono::steady_clock::now() < until)
+      std::this_thread::yield();
+  }
+};
+}  // namespace
 
 namespace {
 std::mutex g_mutex;
@@ -87,10 +110,13 @@ void for_blocks(std::size_t n, std::size_t grain, const std::function<void(std::
     for (std::size_t b = 0; b < nb; ++b) f(b * grain, std::min(n, (b + 1) * grain));
     return;
   }
+  std::optional<CensusLoop> census;
+  if (g_census.load(std::memory_order_acquire)) census.emplace();
   auto loop = [&] {
     tbb::parallel_for(
         tbb::blocked_range<std::size_t>(0, nb, 1),
         [&](const tbb::blocked_range<std::size_t>& r) {
+          if (census) census->before_block();
           note_block();
           for (std::size_t b = r.begin(); b != r.end(); ++b) f(b * grain, std::min(n, (b + 1) * grain));
         },

@@ -347,11 +347,16 @@ TEST(Untangle, HexWithAnInvertedCornerOfFixedNodesIsReportedAndLeftAlone) {
 }
 
 namespace {
-/// Smooth (or untangle) a copy of `start` with `threads` threads.
+/// Smooth (or untangle) a copy of `start` with `threads` threads; the run must have used that many (also on a one-core
+/// machine: set_threads gives the loops an arena of that many slots), or a comparison of 1 and 2 threads proves nothing.
 HexMesh smoothed_with(const HexMesh& start, int threads, bool untangle_only, SmoothResult& r) {
   parallel::set_threads(threads);
   HexMesh m = start;
-  r = untangle_only ? untangle(m) : smooth_shape(m);
+  {
+    parallel::ThreadCensus census;
+    r = untangle_only ? untangle(m) : smooth_shape(m);
+    EXPECT_EQ(census.threads(), threads) << "threads that ran blocks";
+  }
   parallel::set_threads(0);
   return m;
 }
@@ -485,7 +490,11 @@ TEST(ImproveWorst, OneAndTwoThreadsGiveTheSameMesh) {
   auto run = [&](int threads, SmoothResult& r) {
     parallel::set_threads(threads);
     HexMesh m = start;
-    r = improve_worst(m, o);
+    {
+      parallel::ThreadCensus census;
+      r = improve_worst(m, o);
+      EXPECT_EQ(census.threads(), threads) << "threads that ran blocks";
+    }
     parallel::set_threads(0);
     return m;
   };

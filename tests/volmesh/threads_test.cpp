@@ -1,5 +1,7 @@
 // The same mesh for any thread count: a woven brick and a woven sphere (placement's multigrid solve, link check,
-// smoothing, quality) meshed with 1 thread and with 2 are equal bit for bit, connectivity and positions.
+// smoothing, quality) meshed with 1 thread and with 2 are equal bit for bit, connectivity and positions. Each run must
+// have used its threads (parallel::ThreadCensus): at 12^3 hexes and size 0.3 every loop was one block, so the
+// "2-thread" runs were serial and the comparison could not fail.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -23,9 +25,11 @@ Meshed mesh_with(int threads, bool sphere) {
   surfmesh::MeshSpecs specs;
   volmesh::Options opts;
   const int v = sphere ? model.sphere(1.0) : model.brick(2, 3, 4);
-  if (sphere) specs.default_size = 0.3;
-  else specs.volumes[v].intervals = 12;
+  if (sphere) specs.default_size = 0.12;
+  else specs.volumes[v].intervals = 20;  // 8,000 hexes, 9,261 nodes: two blocks or more in the loops
+  parallel::ThreadCensus census;  // the run must have used that many threads (also on one core), or the comparison proves nothing
   volmesh::Result r = volmesh::mesh_volumes(model, mesh, specs, {volmesh::VolumeRequest{v, volmesh::VolumeScheme::Weave}}, opts);
+  EXPECT_EQ(census.threads(), threads) << "threads that ran blocks";
   parallel::set_threads(0);
   EXPECT_TRUE(r.ok()) << r.volumes.back().report.error;
   return {std::move(r.volumes[0].hexes), r.volumes[0].report.summary};
@@ -77,7 +81,7 @@ TEST(Threads, SettingTheCount) {
 
 TEST(Threads, WovenBrickIsTheSameForOneAndTwoThreads) {
   const Meshed one = mesh_with(1, false), two = mesh_with(2, false);
-  EXPECT_EQ(one.hexes.num_hexes(), 12u * 12 * 12);
+  EXPECT_EQ(one.hexes.num_hexes(), 20u * 20 * 20);
   expect_same(one, two);
 }
 

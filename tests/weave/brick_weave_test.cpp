@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <optional>
 #include <set>
 
 #include "hexloom/core/parallel.hpp"
@@ -101,8 +102,12 @@ TEST(BrickWeave, FirstPositionsAreTheSameForOneAndTwoThreads) {
   parallel::set_threads(1);
   WeaveResult one = hexloom::weave::weave(m);
   parallel::set_threads(2);
+  std::optional<parallel::ThreadCensus> census(std::in_place);
   WeaveResult two = hexloom::weave::weave(m);
+  const int used = census->threads();
+  census.reset();
   parallel::set_threads(0);
+  EXPECT_EQ(used, 2) << "the 2-thread weave ran its blocks on one thread: the comparison would prove nothing";
   ASSERT_TRUE(one.complete && two.complete);
   ASSERT_EQ(one.hexes.num_nodes(), 31u * 21 * 42);
   ASSERT_EQ(one.hexes.num_nodes(), two.hexes.num_nodes());

@@ -33,8 +33,9 @@ void for_each(std::size_t n, std::size_t grain, const F& f) {
 double sum_blocks(std::size_t n, std::size_t grain, const std::function<double(std::size_t, std::size_t)>& block);
 
 /// While one lives, counts the threads that run blocks of the loops above (for tests: that a loop meant to use two
-/// threads did, so that a comparison of 1 and 2 threads can fail). One at a time; costs the loops an atomic load per
-/// block when none lives.
+/// threads did, so that a comparison of 1 and 2 threads can fail), and makes every parallel loop of two or more blocks
+/// use two threads: the calling thread waits (at most a second) before its first block until another thread has run
+/// one. One at a time; costs the loops an atomic load per block when none lives.
 class ThreadCensus {
  public:
   ThreadCensus();
