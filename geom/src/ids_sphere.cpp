@@ -9,7 +9,11 @@
 // whose poles and seam lie where they cost no visible vertex:
 //  * a face bounded by one closed circle (a cap, a hemisphere): the pole at its middle (the axis normal to the
 //    circle's plane, towards the face), the seam from the pole to the circle's one vertex;
-//  * a lune (two half great circles between two antipodal corners): the poles at the corners, the seam behind it.
+//  * a lune (two half great circles between two antipodal corners): the poles at the corners, the seam behind it;
+//  * any other face inside an open hemisphere: the poles on that hemisphere's rim, the seam behind the face;
+//  * any other face with one loop (half of a sphere without a cap): the pole at the direction of its centroid, the
+//    seam from the pole to a corner.
+// The pcurves are exact lines in the first two cases and projections (GeomProjLib, ~1e-7) in the last two.
 // Planar faces along the joined arcs (the cut faces) are rebuilt on their own surface with the joined edges. Any
 // other face along a false vertex leaves the piece as OCCT made it. The result is checked (BRepCheck, volume) and
 // the piece is kept unchanged when it fails.
@@ -512,26 +516,11 @@ TopoDS_Shape join_sphere_circles(const TopoDS_Shape& piece, Handle(BRepTools_His
       W.Closed(Standard_True);
       B.Add(F, W);
     } else {
-      // any other face inside an open hemisphere (about the direction of its centroid): the poles on the great
-      // circle that bounds that hemisphere, the seam behind the face, the pcurves projected
-      gp_Vec m(C, cen);
-      if (m.Magnitude() < 1e-3 * R) return piece;
-      m.Normalize();
-      for (const Item& it : items) {
-        BRepAdaptor_Curve c(it.e);
-        for (int k = 0; k <= 8; ++k)
-          if (gp_Vec(C, c.Value(c.FirstParameter() + (c.LastParameter() - c.FirstParameter()) * k / 8)).Dot(m) < 1e-3 * R) return piece;
-      }
-      gp_Dir a = gp_Dir(m).Crossed(gp::DX());
-      if (std::abs(gp_Dir(m).Dot(gp::DX())) > 0.9) a = gp_Dir(m).Crossed(gp::DY());
-      const gp_Ax3 ax(C, a, gp_Dir(m.Reversed()));  // u = pi at the face's middle
-      Handle(Geom_SphericalSurface) S = new Geom_SphericalSurface(ax, R);
-      B.MakeFace(F, S, Precision::Confusion());
+      // the loops as walked on the old face, with the joined edges in place of their arcs
+      std::vector<std::vector<TopoDS_Edge>> walked;
       for (TopExp_Explorer wx(ff, TopAbs_WIRE); wx.More(); wx.Next()) {
-        TopoDS_Wire W;
-        B.MakeWire(W);
+        std::vector<TopoDS_Edge> uses;
         std::vector<int> done;
-        bool any = false;
         for (BRepTools_WireExplorer ex(TopoDS::Wire(wx.Current()), ff); ex.More(); ex.Next()) {
           const TopoDS_Edge& e = ex.Current();
           if (BRep_Tool::Degenerated(e) || BRep_Tool::IsClosed(e, ff)) continue;
@@ -541,19 +530,123 @@ TopoDS_Shape join_sphere_circles(const TopoDS_Shape& piece, Handle(BRepTools_His
             done.push_back(*k);
             use = TopoDS::Edge(chains[size_t(*k)].edge.Oriented(like(chains[size_t(*k)], e)));
           }
-          {
-            const TopoDS_Edge ef = TopoDS::Edge(use.Oriented(TopAbs_FORWARD));
-            double t0, t1, ptol = 1e-9;
-            Handle(Geom_Curve) c3 = BRep_Tool::Curve(ef, t0, t1);
-            if (c3.IsNull()) return piece;
-            Handle(Geom2d_Curve) c2 = GeomProjLib::Curve2d(c3, t0, t1, S, 0.1, 2 * M_PI - 0.1, -M_PI / 2, M_PI / 2, ptol);
-            if (c2.IsNull()) return piece;
-            B.UpdateEdge(ef, c2, F, std::max(BRep_Tool::Tolerance(ef), ptol));
-          }
-          B.Add(W, use);
-          any = true;
+          uses.push_back(use);
         }
-        if (!any) continue;
+        if (!uses.empty()) walked.push_back(std::move(uses));
+      }
+      // the pcurve of a use projected on S (to 1e-9), its ends in the walk's direction
+      struct Proj {
+        Handle(Geom2d_Curve) c;
+        gp_Pnt2d start, end;
+        double tol;
+      };
+      auto project = [&](const TopoDS_Edge& use, const Handle(Geom_Surface)& S) -> std::optional<Proj> {
+        const TopoDS_Edge ef = TopoDS::Edge(use.Oriented(TopAbs_FORWARD));
+        double t0, t1, ptol = 1e-9;
+        Handle(Geom_Curve) c3 = BRep_Tool::Curve(ef, t0, t1);
+        if (c3.IsNull()) return std::nullopt;
+        Handle(Geom2d_Curve) c2 = GeomProjLib::Curve2d(c3, t0, t1, S, ptol);
+        if (c2.IsNull()) return std::nullopt;
+        const bool rev = use.Orientation() == TopAbs_REVERSED;
+        return Proj{c2, c2->Value(rev ? t1 : t0), c2->Value(rev ? t0 : t1), ptol};
+      };
+      // the edge's tolerance covers the approximation (GeomProjLib reports ~1e-7 on a unit sphere, and BRepCheck
+      // measures a little more between its samples)
+      auto set_pcurve = [&](const TopoDS_Edge& use, const Proj& pr, const Handle(Geom2d_Curve)& c2) {
+        const TopoDS_Edge ef = TopoDS::Edge(use.Oriented(TopAbs_FORWARD));
+        B.UpdateEdge(ef, c2, F, std::max(BRep_Tool::Tolerance(ef), 5 * pr.tol));
+      };
+      gp_Vec m(C, cen);
+      if (m.Magnitude() < 1e-3 * R) return piece;
+      m.Normalize();
+      bool open_hemisphere = true;
+      for (const Item& it : items) {
+        BRepAdaptor_Curve c(it.e);
+        for (int k = 0; k <= 8; ++k)
+          if (gp_Vec(C, c.Value(c.FirstParameter() + (c.LastParameter() - c.FirstParameter()) * k / 8)).Dot(m) < 1e-3 * R)
+            open_hemisphere = false;
+      }
+      if (open_hemisphere) {
+        // any other face inside an open hemisphere (about the direction of its centroid): the poles on the great
+        // circle that bounds that hemisphere, the seam behind the face, the pcurves projected
+        gp_Dir a = gp_Dir(m).Crossed(gp::DX());
+        if (std::abs(gp_Dir(m).Dot(gp::DX())) > 0.9) a = gp_Dir(m).Crossed(gp::DY());
+        const gp_Ax3 ax(C, a, gp_Dir(m.Reversed()));  // u = pi at the face's middle
+        Handle(Geom_SphericalSurface) S = new Geom_SphericalSurface(ax, R);
+        B.MakeFace(F, S, Precision::Confusion());
+        for (const auto& uses : walked) {
+          TopoDS_Wire W;
+          B.MakeWire(W);
+          for (const TopoDS_Edge& use : uses) {
+            auto pr = project(use, S);
+            if (!pr) return piece;
+            // u = pi at the middle: every pcurve inside (0, 2 pi)
+            const double mid = 0.5 * (pr->start.X() + pr->end.X());
+            const double k = std::round((M_PI - mid) / kTwoPi);
+            set_pcurve(use, *pr, k != 0 ? Handle(Geom2d_Curve)::DownCast(pr->c->Translated(gp_Vec2d(k * kTwoPi, 0))) : pr->c);
+            B.Add(W, use);
+          }
+          W.Closed(Standard_True);
+          B.Add(F, W);
+        }
+      } else {
+        // a face around the direction of its centroid (one loop with corners, e.g. half of a sphere without a cap):
+        // the pole there, the seam from the pole to a corner, the loop's pcurves projected and shifted by whole
+        // periods so that the loop runs once round the pole from u = 0 to u = 2 pi
+        if (walked.size() != 1) return piece;
+        std::vector<TopoDS_Edge> uses = walked.front();
+        std::vector<gp_Pnt> starts;
+        for (const TopoDS_Edge& u : uses) starts.push_back(BRep_Tool::Pnt(TopExp::FirstVertex(u, Standard_True)));
+        const size_t k0 = closed_circle_vertex(starts, tol);
+        std::rotate(uses.begin(), uses.begin() + long(k0), uses.end());
+        const TopoDS_Vertex K = TopExp::FirstVertex(uses.front(), Standard_True);
+        const gp_Pnt Kp = BRep_Tool::Pnt(K);
+        const gp_Dir a(m);
+        gp_Vec xv(C, Kp);
+        xv -= gp_Vec(a) * xv.Dot(gp_Vec(a));
+        if (xv.Magnitude() < 1e-3 * R) return piece;
+        const gp_Dir xd(xv);
+        const gp_Ax3 ax(C, a, xd);
+        Handle(Geom_SphericalSurface) S = new Geom_SphericalSurface(ax, R);
+        double uK, vK;
+        ElSLib::SphereParameters(ax, R, Kp, uK, vK);
+        if (!(vK < M_PI / 2 - 1e-6)) return piece;
+        B.MakeFace(F, S, Precision::Confusion());
+        TopoDS_Wire W;
+        B.MakeWire(W);
+        gp_Pnt2d at(0, vK);
+        for (size_t i = 0; i < uses.size(); ++i) {
+          auto pr = project(uses[i], S);
+          if (!pr) return piece;
+          const double k = std::round((at.X() - pr->start.X()) / kTwoPi);
+          Handle(Geom2d_Curve) c2 = pr->c;
+          if (k != 0) c2 = Handle(Geom2d_Curve)::DownCast(c2->Translated(gp_Vec2d(k * kTwoPi, 0)));
+          const gp_Pnt2d s0(pr->start.X() + k * kTwoPi, pr->start.Y()), e0(pr->end.X() + k * kTwoPi, pr->end.Y());
+          if (s0.Distance(at) > 1e-6) return piece;
+          set_pcurve(uses[i], *pr, c2);
+          B.Add(W, uses[i]);
+          at = e0;
+        }
+        if (at.Distance(gp_Pnt2d(kTwoPi, vK)) > 1e-6) return piece;  // once round the pole, counter-clockwise
+        TopoDS_Vertex P;
+        B.MakeVertex(P, ElSLib::SphereValue(0, M_PI / 2, ax, R), Precision::Confusion());
+        const gp_Dir vx(gp_Vec(C, Kp)), vy(gp_Vec(a) - gp_Vec(vx) * gp_Vec(a).Dot(gp_Vec(vx)));
+        Handle(Geom_Circle) mer = new Geom_Circle(gp_Ax2(C, vx.Crossed(vy), vx), R);
+        BRepBuilderAPI_MakeEdge mk(mer, K, P, 0, M_PI / 2 - vK);
+        if (!mk.IsDone()) return piece;
+        TopoDS_Edge Sm = mk.Edge();
+        B.UpdateEdge(Sm, new Geom2d_Line(gp_Pnt2d(kTwoPi, vK), gp_Dir2d(0, 1)), new Geom2d_Line(gp_Pnt2d(0, vK), gp_Dir2d(0, 1)),
+                     F, std::max(BRep_Tool::Tolerance(K), Precision::Confusion()));
+        TopoDS_Edge D;
+        B.MakeEdge(D);
+        B.UpdateEdge(D, new Geom2d_Line(gp_Pnt2d(kTwoPi, M_PI / 2), gp_Dir2d(-1, 0)), F, Precision::Confusion());
+        B.Range(D, F, 0, kTwoPi);
+        B.Degenerated(D, Standard_True);
+        B.Add(D, P.Oriented(TopAbs_FORWARD));
+        B.Add(D, P.Oriented(TopAbs_REVERSED));
+        B.Add(W, Sm.Oriented(TopAbs_FORWARD));
+        B.Add(W, D);
+        B.Add(W, Sm.Oriented(TopAbs_REVERSED));
         W.Closed(Standard_True);
         B.Add(F, W);
       }

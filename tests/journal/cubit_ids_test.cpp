@@ -751,6 +751,12 @@ TEST(CubitIds, SphereCutOffCentreCanBeCutAgain) {
   EXPECT_LT(volume_centroid(m, 3).z, 0);
   EXPECT_GT(volume_centroid(m, 2).z, 0);
   EXPECT_LT(volume_centroid(m, 4).z, 0);
+  // ACIS's topology: each half cap 3 curves (half circle, arc of the z = 0 circle, the chord) and 2 vertices, each
+  // half of the rest the same: 12 curves, 8 vertices. (OCCT had the cap circle's vertex inside one half circle and
+  // the rebuilt sphere's pole (-1, 0, 0) inside the z = 0 arcs of the rest: 15 / 11.)
+  EXPECT_EQ(m.ids(EntityType::Curve).size(), 12u);
+  EXPECT_EQ(m.ids(EntityType::Vertex).size(), 8u);
+  for (int v = 1; v <= 4; ++v) EXPECT_EQ(m.volume_curves(v).size(), 3u) << "volume " << v;
   expect_valid(s);
   // a plane that crosses neither the first cut nor the seam, on the larger piece's half, and a second off-centre
   // cut of the cap's half
@@ -761,6 +767,43 @@ TEST(CubitIds, SphereCutOffCentreCanBeCutAgain) {
   const double cap75 = M_PI * 0.0625 * (3 - 0.25) / 3;
   EXPECT_NEAR(m.volume_measure(1), cap75 / 2, 1e-6);
   EXPECT_NEAR(m.volume_measure(6), (cap - cap75) / 2, 1e-6);
+  // ACIS's counts: volumes 5 and 1 are half caps (3 curves), 2 and 6 half bands between two circles (4 faces, 6
+  // curves: two half circles, two arcs of z = 0, two chords, 4 vertices)
+  EXPECT_EQ(m.ids(EntityType::Curve).size(), 24u);
+  EXPECT_EQ(m.ids(EntityType::Vertex).size(), 16u);
+  for (int v : {1, 5}) EXPECT_EQ(m.volume_curves(v).size(), 3u) << "volume " << v;
+  for (int v : {2, 6}) EXPECT_EQ(m.volume_curves(v).size(), 6u) << "volume " << v;
+  expect_valid(s);
+}
+
+// A box with a spherical cavity (a sphere subtracted), cut by the three coordinate planes: the cavity's cut circles
+// run through OCCT's poles of the inner sphere, and CUBIT counts them as ACIS has them: one closed circle with one
+// vertex per half, then half circles between the quarters' corners.
+TEST(CubitIds, BoxWithASphericalCavityCutByThreePlanesHasAcisCounts) {
+  Quiet q;
+  Session s;
+  run(s, "brick x 4\nsphere radius 1\nsubtract volume 2 from volume 1\nwebcut volume all with plane xplane\n");
+  const auto& m = s.model;
+  ASSERT_EQ(m.ids(EntityType::Volume), (std::vector<int>{1, 3}));
+  // each half: 7 surfaces (5 of the box, the cut face with its hole, the cavity's hemisphere), 13 curves (12 of the
+  // half box and the circle), 9 vertices
+  EXPECT_EQ(m.ids(EntityType::Surface).size(), 14u);
+  EXPECT_EQ(m.ids(EntityType::Curve).size(), 26u);
+  EXPECT_EQ(m.ids(EntityType::Vertex).size(), 18u);
+  for (int v : {1, 3}) EXPECT_EQ(m.volume_curves(v).size(), 13u) << "volume " << v;
+  expect_valid(s);
+  run(s, "webcut volume all with plane yplane\n");
+  // each quarter: 7 surfaces, 15 curves (the z edge at the cavity split in two, two half circles), 10 vertices
+  EXPECT_EQ(m.ids(EntityType::Surface).size(), 28u);
+  EXPECT_EQ(m.ids(EntityType::Curve).size(), 60u);
+  EXPECT_EQ(m.ids(EntityType::Vertex).size(), 40u);
+  run(s, "webcut volume all with plane zplane\n");
+  // each octant: 7 surfaces, 15 curves (12 of the box less the corner at the centre, 3 arcs), 10 vertices
+  ASSERT_EQ(m.ids(EntityType::Volume).size(), 8u);
+  EXPECT_EQ(m.ids(EntityType::Surface).size(), 56u);
+  EXPECT_EQ(m.ids(EntityType::Curve).size(), 120u);
+  EXPECT_EQ(m.ids(EntityType::Vertex).size(), 80u);
+  for (int v : m.ids(EntityType::Volume)) EXPECT_EQ(m.volume_curves(v).size(), 15u) << "volume " << v;
   expect_valid(s);
 }
 
