@@ -244,6 +244,7 @@ CurveTarget curve_target(const geom::Model& model, const ModelMesh& mesh, const 
   if (!size) size = owners_size(model, specs.volumes, vols);
   const SizeRequest req = size ? *size : fallback_size(model, specs);
   t.target = req.automatic ? curved(req.size) : from_size(req.size);
+  t.automatic = req.automatic;
   t.thin_min = thin_min;
   t.chord_min = chord_min;
   return t;

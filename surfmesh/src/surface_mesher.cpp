@@ -830,6 +830,46 @@ void warn_poor_surfaces(const std::vector<SurfaceMeshReport>& reports) {
             reports.size() == 1 ? "" : "s", poor.size() == 1 ? "s" : "ve", kPoor, list);
 }
 
+/// Size grading of the paved faces: the advancing front grades sizes inside a face only as far as the face has room,
+/// so a small face where fine arcs (the curvature rules) meet coarse straight curves (a 90-degree sector 0.21 wide:
+/// an arc of 6 intervals between two lines of 1) is left with a front of 8 nodes on which no row fits, and the
+/// indirect fallback's quads reach 0.21. Each curve of a paved face gets a spacing of at most h + kGrade w, h the
+/// finest spacing of the face's curves of more than one interval, w the face's mean width (2 area / perimeter): a
+/// wide face is not changed, a small one is made about even. Only automatic sizes are raised (counts and sizes set
+/// by the user are kept). The raised count is a lower bound for the matching (with
+/// the chord bounds it follows from, dropped with them). Repeated while a raise refines another face's finest curve.
+void grade_paved_faces(const geom::Model& model, const std::map<int, Plan>& plans, std::map<int, CurveTarget>& targets) {
+  constexpr double kGrade = 0.5;
+  for (int pass = 0; pass < 4; ++pass) {
+    bool changed = false;
+    for (const auto& [s, p] : plans) {
+      if (p.scheme != Scheme::Pave || p.cubed_n > 0 || p.sphere_ring > 0 || p.apex) continue;
+      double perimeter = 0, finest = std::numeric_limits<double>::infinity();
+      for (const auto& loop : p.loops)
+        for (const auto& cu : loop) {
+          const double len = model.curve_length(cu.curve);
+          perimeter += len;
+          const CurveTarget& t = targets.at(cu.curve);
+          if (t.target > 1.5 && len > 0) finest = std::min(finest, len / t.target);
+        }
+      if (!std::isfinite(finest) || !(perimeter > 0)) continue;
+      const double limit = finest + kGrade * 2 * model.surface_area(s) / perimeter;
+      for (const auto& loop : p.loops)
+        for (const auto& cu : loop) {
+          CurveTarget& t = targets.at(cu.curve);
+          const double len = model.curve_length(cu.curve);
+          if (t.fixed || !t.automatic || !(len / t.target > limit * 1.0001)) continue;
+          log::debug("surfmesh", "curve {}: {:.3g} -> {:.3g} intervals, graded in surface {} (spacing at most {:.3g})",
+                     cu.curve, t.target, len / limit, s, limit);
+          t.target = len / limit;
+          t.chord_min = std::max(t.chord_min, static_cast<int>(std::ceil(t.target - 0.05)));
+          changed = true;
+        }
+    }
+    if (!changed) break;
+  }
+}
+
 std::vector<SurfaceMeshReport> run(const geom::Model& model, ModelMesh& mesh, const MeshSpecs& specs,
                                    const std::vector<int>& surfaces, const std::vector<int>& volumes) {
   std::vector<int> todo;
@@ -850,6 +890,7 @@ std::vector<SurfaceMeshReport> run(const geom::Model& model, ModelMesh& mesh, co
     for (const auto& loop : plans[s].loops)  // loops include the seams of periodic faces
       for (const auto& cu : loop)
         if (!targets.count(cu.curve)) targets[cu.curve] = curve_target(model, mesh, specs, cu.curve);
+  grade_paved_faces(model, plans, targets);
   std::vector<SurfaceMeshReport> reports;
   const std::map<int, Plan> first_plans = plans;
   for (int round = 0;; ++round) {
@@ -913,6 +954,9 @@ std::vector<SurfaceMeshReport> run(const geom::Model& model, ModelMesh& mesh, co
       }
       try {
         n = solve_intervals(P);
+        for (const auto& [c, k] : n)
+          if (auto it = P.curves.find(c); it != P.curves.end())
+            log::debug("surfmesh", "curve {}: {} intervals (target {:.3g})", c, k, it->second.target);
         break;
       } catch (const IntervalMatchingError& e) {
         bool any_thin = false;

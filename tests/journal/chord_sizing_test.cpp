@@ -257,3 +257,39 @@ TEST(ChordSizing, HoleSchemeOnACylinderFaceFollowsItsCurvatureOneWay) {
   EXPECT_EQ(sq.inverted, 0u);
   EXPECT_GT(sq.min_scaled_jacobian, 0.3);
 }
+
+// A quarter cylinder of radius 0.3 and height 0.42 next to a 10-cube (the automatic size, 1.7, comes from the cube):
+// each 90-degree arc gets the chord count (6 or 7 intervals at the floor 0.75 f r) and each radial line 0.3 long one
+// interval, and the advancing front found no row on the sectors' 8-node fronts: 4 quads with min scaled Jacobian 0.20
+// (Gmsh's primitives demo had four such faces). Paved faces are graded: a curve's spacing is at most the finest
+// spacing of the face's curves plus half the face's mean width, so the lines get 3 intervals here.
+TEST(ChordSizing, SmallSectorFaceIsGradedBetweenItsFineArcAndItsLines) {
+  Quiet q;
+  Session s;
+  for (const char* line : {"brick x 10", "move volume 1 x 20", "cylinder height 0.42 radius 0.3",
+                           "webcut volume 2 with plane xplane", "webcut volume 2 with plane yplane", "delete volume 3 4",
+                           "volume 2 size auto factor 5"})
+    s.execute_line(line);
+  std::vector<int> sectors;  // plane faces of a circle and two lines
+  for (int f : s.model.volume_surfaces(2)) {
+    const auto loops = s.model.surface_loops(f);
+    if (s.model.surface_kind(f) == geom::SurfaceKind::Plane && loops.size() == 1 && loops[0].size() == 3) sectors.push_back(f);
+  }
+  ASSERT_EQ(sectors.size(), 2u);
+  const auto reports = surfmesh::mesh_volume_surfaces(s.model, s.mesh, s.specs, {2});
+  std::size_t quads = 0;
+  for (int f : s.model.volume_surfaces(2)) quads += s.mesh.surface_quads.at(f).size();
+  EXPECT_EQ(quads % 2, 0u) << "the volume's surface mesh is even";
+  for (int f : sectors) {
+    const auto loops = s.model.surface_loops(f);
+    for (const auto& cu : loops[0]) {
+      const int n = static_cast<int>(s.mesh.curve_nodes.at(cu.curve).size()) - 1;
+      if (s.model.curve_kind(cu.curve) == geom::CurveKind::Circle) EXPECT_GE(n, 6) << "the arc keeps its chord count";
+      else EXPECT_GE(n, 2) << "line " << cu.curve << " graded (1 before)";
+    }
+    const surfmesh::SurfaceQuality sq = surfmesh::surface_quality(s.model, s.mesh, f);
+    EXPECT_EQ(sq.inverted, 0u) << "surface " << f;
+    EXPECT_GE(sq.min_scaled_jacobian, 0.3) << "surface " << f << " (0.195 before)";
+  }
+  for (int f : s.model.volume_surfaces(2)) EXPECT_EQ(surfmesh::surface_quality(s.model, s.mesh, f).inverted, 0u);
+}

@@ -25,6 +25,8 @@ struct CurveTarget {
   /// equalities (a cylinder's circles opposite its seam's neighbours) and is dropped with it when the matching is
   /// infeasible.
   int chord_min = 0;
+  /// The target comes from an automatic size (size auto, or no size): the grading of paved faces may raise it.
+  bool automatic = false;
 };
 
 /// Automatic size at a CUBIT size factor (1 fine .. 10 coarse, default 5):
