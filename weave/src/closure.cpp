@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <stdexcept>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -22,6 +23,60 @@ constexpr U kNo = 0xffffffffu;
 
 std::uint64_t directed(U a, U b) { return (static_cast<std::uint64_t>(a) << 32) | b; }
 
+/// Local indices 0, 1, ... of the nodes of a quad surface in the order of their first use, through a scratch array
+/// indexed by node id (per thread, cleared after use): where the nodes' order does not matter this replaces sorting
+/// the node ids (the search builds, hashes and checks every child surface; the sorts were a third of its time).
+/// One at a time per thread.
+class LocalNodes {
+ public:
+  explicit LocalNodes(const std::vector<CavityQuad>& qs) {
+    if (busy()) throw std::logic_error("LocalNodes: one at a time");
+    busy() = true;
+    corner_.resize(qs.size() * 4);
+    for (std::size_t i = 0; i < corner_.size(); ++i) {
+      const U v = qs[i / 4][i % 4];
+      U& s = slot(v);
+      if (s == kNo) {
+        s = static_cast<U>(ids_.size());
+        ids_.push_back(v);
+      }
+      corner_[i] = s;
+    }
+  }
+  ~LocalNodes() {
+    for (U v : ids_) slot(v) = kNo;
+    busy() = false;
+  }
+  LocalNodes(const LocalNodes&) = delete;
+  LocalNodes& operator=(const LocalNodes&) = delete;
+  std::size_t size() const { return ids_.size(); }
+  U id(U local) const { return ids_[local]; }
+  /// The local index of corner k of quad q.
+  U at(std::size_t q, std::size_t k) const { return corner_[q * 4 + k]; }
+
+ private:
+  /// The scratch entry of node v: cavity nodes and the closure's new nodes are below 2^30, the search's own start at
+  /// 2^30 + (the cavity's first new node): two arrays, each about as long as the front has nodes.
+  static U& slot(U v) {
+    struct Scratch {
+      std::vector<U> low, high;
+      std::unordered_map<U, U> rest;  // (ids beyond both: not made by the search; kept correct all the same)
+    };
+    thread_local Scratch sc;
+    constexpr U kHigh = 1u << 30, kMax = 1u << 26;
+    std::vector<U>& a = v < kHigh ? sc.low : sc.high;
+    const U i = v < kHigh ? v : v - kHigh;
+    if (i >= kMax) return sc.rest.try_emplace(v, kNo).first->second;
+    if (i >= a.size()) a.resize(std::max<std::size_t>(std::size_t{i} + 1, 2 * a.size()), kNo);
+    return a[i];
+  }
+  static bool& busy() {
+    thread_local bool b = false;
+    return b;
+  }
+  std::vector<U> ids_, corner_;
+};
+
 /// Directed-edge adjacency of a quad surface: neighbour quad and its local edge across every quad edge.
 struct Adjacency {
   std::vector<std::array<U, 4>> nb;  ///< nb[q][k]: quad across edge k (nodes k, k+1) of q, kNo if open
@@ -29,6 +84,46 @@ struct Adjacency {
   std::string error;
 
   explicit Adjacency(const std::vector<CavityQuad>& qs) {
+    if (!by_node(qs)) by_sorted_edges(qs);
+  }
+
+ private:
+  /// Each node's outgoing edges (CSR over LocalNodes), the twin of edge a -> b found among b's: false (nothing kept)
+  /// when an edge is used twice in one direction or is open, for by_sorted_edges to build it and name the first such
+  /// edge as before. On a valid surface the twins are unique, so both give the same nb and nbk.
+  bool by_node(const std::vector<CavityQuad>& qs) {
+    const LocalNodes ln(qs);
+    std::vector<U> off(ln.size() + 1, 0), out(qs.size() * 4), to(qs.size() * 4);
+    for (std::size_t i = 0; i < out.size(); ++i) ++off[ln.at(i / 4, i % 4) + 1];
+    for (std::size_t v = 0; v < ln.size(); ++v) off[v + 1] += off[v];
+    {
+      std::vector<U> fill(off.begin(), off.end() - 1);
+      for (std::size_t i = 0; i < out.size(); ++i) {
+        const U a = ln.at(i / 4, i % 4), slot = fill[a]++;
+        out[slot] = static_cast<U>(i);                // the directed edge: quad i / 4, local edge i % 4
+        to[slot] = ln.at(i / 4, (i % 4 + 1) % 4);  // its end
+      }
+    }
+    for (std::size_t v = 0; v < ln.size(); ++v)
+      for (U x = off[v]; x < off[v + 1]; ++x)
+        for (U y = off[v]; y < x; ++y)
+          if (to[x] == to[y]) return false;  // used twice in the same direction
+    nb.assign(qs.size(), {kNo, kNo, kNo, kNo});
+    nbk = nb;
+    for (U q = 0; q < qs.size(); ++q)
+      for (U k = 0; k < 4; ++k) {
+        const U a = ln.at(q, k), b = ln.at(q, (k + 1) % 4);
+        U twin = kNo;
+        for (U x = off[b]; x < off[b + 1] && twin == kNo; ++x)
+          if (to[x] == a) twin = out[x];
+        if (twin == kNo) return false;  // open
+        nb[q][k] = twin / 4;
+        nbk[q][k] = twin % 4;
+      }
+    return true;
+  }
+
+  void by_sorted_edges(const std::vector<CavityQuad>& qs) {
     // sorted directed edges (the search builds many small surfaces: a sorted vector beats a hash map here)
     std::vector<std::pair<std::uint64_t, U>> de;
     de.reserve(qs.size() * 4);
@@ -257,19 +352,28 @@ std::string surface_problem(const std::vector<CavityQuad>& qs, const Adjacency& 
       for (int j = 0; j < i; ++j)
         if (adj.nb[q][i] == adj.nb[q][j]) return fmt::format("two quads share two edges (at node {})", qs[q][i]);
   // node valence (distinct neighbours) and Euler characteristic of one connected component
-  std::vector<std::pair<U, U>> dir;  // directed edges (each undirected edge appears both ways when closed)
-  dir.reserve(qs.size() * 4);
-  for (const auto& q : qs)
-    for (int k = 0; k < 4; ++k) dir.push_back({q[k], q[(k + 1) % 4]});
-  std::sort(dir.begin(), dir.end());
-  const std::size_t edges = dir.size() / 2;
+  const std::size_t edges = qs.size() * 2;  // each undirected edge appears both ways (closed)
   std::size_t nodes = 0;
-  for (std::size_t i = 0; i < dir.size();) {
-    std::size_t j = i;
-    while (j < dir.size() && dir[j].first == dir[i].first) ++j;
-    if (j - i < 3) return fmt::format("node {} has valence {}", dir[i].first, j - i);
-    ++nodes;
-    i = j;
+  bool low = false;  // a node of valence below 3: found again in node order below, to name the first
+  {
+    const LocalNodes ln(qs);
+    std::vector<U> out(ln.size(), 0);
+    for (std::size_t i = 0; i < qs.size() * 4; ++i) ++out[ln.at(i / 4, i % 4)];
+    nodes = ln.size();
+    for (U d : out) low = low || d < 3;
+  }
+  if (low) {
+    std::vector<std::pair<U, U>> dir;  // directed edges
+    dir.reserve(qs.size() * 4);
+    for (const auto& q : qs)
+      for (int k = 0; k < 4; ++k) dir.push_back({q[k], q[(k + 1) % 4]});
+    std::sort(dir.begin(), dir.end());
+    for (std::size_t i = 0; i < dir.size();) {
+      std::size_t j = i;
+      while (j < dir.size() && dir[j].first == dir[i].first) ++j;
+      if (j - i < 3) return fmt::format("node {} has valence {}", dir[i].first, j - i);
+      i = j;
+    }
   }
   const long euler = static_cast<long>(nodes) - static_cast<long>(edges) + static_cast<long>(qs.size());
   if (euler != 2) return fmt::format("Euler characteristic {} (not a sphere)", euler);
@@ -294,24 +398,20 @@ std::string surface_problem(const std::vector<CavityQuad>& qs, const Adjacency& 
 /// Weisfeiler-Lehman hash of a quad surface's node graph: equal for isomorphic surfaces (collisions are possible
 /// and only make the search skip a state).
 std::uint64_t surface_hash(const std::vector<CavityQuad>& S, U fixed_below) {
-  std::vector<U> ids;
-  ids.reserve(S.size() * 4);
-  for (const auto& q : S) ids.insert(ids.end(), q.begin(), q.end());
-  std::sort(ids.begin(), ids.end());
-  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-  auto index = [&](U v) { return static_cast<U>(std::lower_bound(ids.begin(), ids.end(), v) - ids.begin()); };
+  // (the nodes' local order does not change the hash: every step below is symmetric in it)
+  const LocalNodes ln(S);
+  const std::size_t nn = ln.size();
   // the directed edges as one array per node (CSR): node i's successors are nbr[off[i] .. off[i+1])
-  std::vector<U> local(S.size() * 4), off(ids.size() + 1, 0), nbr(S.size() * 4);
-  for (std::size_t i = 0; i < local.size(); ++i) local[i] = index(S[i / 4][i % 4]);
-  for (std::size_t i = 0; i < local.size(); ++i) ++off[local[i] + 1];
-  for (std::size_t i = 0; i < ids.size(); ++i) off[i + 1] += off[i];
+  std::vector<U> off(nn + 1, 0), nbr(S.size() * 4);
+  for (std::size_t i = 0; i < nbr.size(); ++i) ++off[ln.at(i / 4, i % 4) + 1];
+  for (std::size_t i = 0; i < nn; ++i) off[i + 1] += off[i];
   {
     std::vector<U> fill(off.begin(), off.end() - 1);
-    for (std::size_t i = 0; i < local.size(); ++i) nbr[fill[local[i]]++] = local[(i / 4) * 4 + (i % 4 + 1) % 4];
+    for (std::size_t i = 0; i < nbr.size(); ++i) nbr[fill[ln.at(i / 4, i % 4)]++] = ln.at(i / 4, (i % 4 + 1) % 4);
   }
-  std::vector<std::uint64_t> c(ids.size()), c2(ids.size());
-  for (std::size_t i = 0; i < ids.size(); ++i)
-    c[i] = 2 * (off[i + 1] - off[i]) + (ids[i] < fixed_below ? 1 : 0);  // cavity nodes differ
+  std::vector<std::uint64_t> c(nn), c2(nn);
+  for (std::size_t i = 0; i < nn; ++i)
+    c[i] = 2 * (off[i + 1] - off[i]) + (ln.id(static_cast<U>(i)) < fixed_below ? 1 : 0);  // cavity nodes differ
   auto mix = [](std::uint64_t h, std::uint64_t x) {
     h ^= x + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
     return h;
