@@ -54,7 +54,91 @@ double tet_mean_ratio(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d
   return 12.0 * std::pow(3.0 * v, 2.0 / 3.0) / l2;
 }
 
+/// The smallest signed sine of a corner angle of the quads `quads` of `b` (positive: convex and turning with `normal`),
+/// with node `moved` at `at`.
+double min_corner_sine(const QuadMesh& b, const std::vector<QuadId>& quads, NodeId moved, const Vec3& at,
+                       const Vec3& normal) {
+  double lo = 1.0;
+  for (const QuadId q : quads) {
+    const Quad& n = b.quad(q);
+    Vec3 p[4];
+    for (int k = 0; k < 4; ++k) p[k] = n[k] == moved ? at : b.position(n[k]);
+    for (int k = 0; k < 4; ++k) {
+      const Vec3 e1 = p[(k + 1) % 4] - p[k], e2 = p[(k + 3) % 4] - p[k];
+      const double l = norm(e1) * norm(e2);
+      lo = std::min(lo, l > 0 ? dot(cross(e1, e2), normal) / l : -1.0);
+    }
+  }
+  return lo;
+}
+
+double hex_sj(const HexMesh& m, std::uint32_t h) {
+  const Hex& hx = m.hexes().raw()[h];
+  quality::HexCoords c;
+  for (int i = 0; i < 8; ++i) c[i] = m.position(hx[i]);
+  return quality::hex_scaled_jacobian(c);
+}
+
 }  // namespace
+
+std::size_t place_face_nodes(FillResult& r) {
+  // per triangle centroid: its three diced quads and the hexes that use it
+  std::vector<std::int64_t> slot(r.hexes.num_nodes(), -1);
+  std::vector<const BoundaryNode*> faces;
+  for (const BoundaryNode& b : r.boundary_nodes)
+    if (!b.a.valid()) {
+      slot[b.node.idx()] = static_cast<std::int64_t>(faces.size());
+      faces.push_back(&b);
+    }
+  std::vector<std::vector<QuadId>> quads_of(faces.size());
+  std::vector<std::vector<std::uint32_t>> hexes_of(faces.size());
+  for (std::size_t i = 0; i < r.boundary.num_quads(); ++i)
+    for (const NodeId n : r.boundary.quad(QuadId{i}))
+      if (slot[n.idx()] >= 0) quads_of[static_cast<std::size_t>(slot[n.idx()])].push_back(QuadId{i});
+  for (std::size_t h = 0; h < r.hexes.num_hexes(); ++h)
+    for (const NodeId n : r.hexes.hexes().raw()[h])
+      if (slot[n.idx()] >= 0) hexes_of[static_cast<std::size_t>(slot[n.idx()])].push_back(static_cast<std::uint32_t>(h));
+  std::size_t moved = 0;
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    const BoundaryNode& b = *faces[f];
+    const NodeId g = b.node;
+    const Vec3 a = r.hexes.position(b.tri[0]), bb = r.hexes.position(b.tri[1]), c = r.hexes.position(b.tri[2]);
+    const Vec3 nrm = cross(bb - a, c - a);
+    if (norm(nrm) == 0) continue;
+    const Vec3 normal = nrm / norm(nrm);
+    auto at = [&](double l0, double l1) { return l0 * a + l1 * bb + (1 - l0 - l1) * c; };
+    const Vec3 start = r.hexes.position(g);
+    double best = min_corner_sine(r.boundary, quads_of[f], g, start, normal);
+    double bl0 = 1.0 / 3, bl1 = 1.0 / 3;
+    // a grid over the triangle's middle (every barycentric coordinate at least 0.1), then a finer one around the best
+    for (double step : {1.0 / 24, 1.0 / 96}) {
+      const double c0 = bl0, c1 = bl1;
+      const int span = step > 0.02 ? 24 : 4;
+      for (int i = -span; i <= span; ++i)
+        for (int j = -span; j <= span; ++j) {
+          const double l0 = step > 0.02 ? i * step + 0.5 : c0 + i * step, l1 = step > 0.02 ? j * step + 0.5 : c1 + j * step;
+          if (l0 < 0.1 || l1 < 0.1 || 1 - l0 - l1 < 0.1) continue;
+          const double q = min_corner_sine(r.boundary, quads_of[f], g, at(l0, l1), normal);
+          if (q > best) best = q, bl0 = l0, bl1 = l1;
+        }
+    }
+    const Vec3 to = at(bl0, bl1);
+    if (norm(to - start) == 0) continue;
+    // kept when the hexes that use the node stay valid and their worst does not drop below min(0.3, its old value)
+    double before = 1.0;
+    for (const std::uint32_t h : hexes_of[f]) before = std::min(before, hex_sj(r.hexes, h));
+    r.hexes.set_position(g, to);
+    double after = 1.0;
+    for (const std::uint32_t h : hexes_of[f]) after = std::min(after, hex_sj(r.hexes, h));
+    if (after > 0 && after >= std::min(0.3, before)) {
+      r.boundary.set_position(g, to);
+      ++moved;
+    } else {
+      r.hexes.set_position(g, start);
+    }
+  }
+  return moved;
+}
 
 double boundary_corner_bound(const QuadMesh& boundary) {
   double bound = 1.0;
@@ -74,13 +158,13 @@ bool finer_tets_may_help(const FillReport& rep, const FillOptions& opts) {
 }
 
 bool finer_fill_is_kept(const FillReport& kept, const FillReport& finer, const FillOptions& opts) {
-  const double a = kept.min_scaled_jacobian, b = finer.min_scaled_jacobian;
-  return b > a && (b >= opts.retry_below || b - a >= 0.5 * (opts.retry_below - a));
+  // the gap is measured to a floor of at most 0.2, so that a high `set fill quality` does not discard real gains
+  const double a = kept.min_scaled_jacobian, b = finer.min_scaled_jacobian, floor = std::min(opts.retry_below, 0.2);
+  return b > a && (b >= floor || b - a >= 0.5 * (floor - a));
 }
 
 std::size_t pull_back_inverting_projections(HexMesh& hm, std::size_t first, const std::vector<Vec3>& flat,
                                             const std::vector<bool>& movable) {
-  if (primal::count_inverted(hm).inverted == 0) return 0;
   const std::size_t nb = flat.size();
   auto sj_at = [&](std::size_t h, bool flat_nodes) {
     const Hex& hx = hm.hexes().raw()[h];
@@ -97,12 +181,17 @@ std::size_t pull_back_inverting_projections(HexMesh& hm, std::size_t first, cons
     const double q = sj_at(h, false);
     return q <= 0 || (q < 0.1 && q < 0.5 * sj_at(h, true));
   };
+  // the hexes with a node that is off its unprojected place, and among them the bad ones
   std::vector<std::vector<std::uint32_t>> hexes_of(nb);  // per new boundary node, its hexes
   std::vector<std::uint32_t> inverted;
   for (std::size_t h = 0; h < hm.num_hexes(); ++h) {
+    bool moved = false;
     for (const NodeId n : hm.hexes().raw()[h])
-      if (n.idx() >= first && n.idx() < first + nb) hexes_of[n.idx() - first].push_back(static_cast<std::uint32_t>(h));
-    if (bad(h)) inverted.push_back(static_cast<std::uint32_t>(h));
+      if (n.idx() >= first && n.idx() < first + nb) {
+        hexes_of[n.idx() - first].push_back(static_cast<std::uint32_t>(h));
+        moved = moved || hm.position(n) != flat[n.idx() - first];
+      }
+    if (moved && bad(h)) inverted.push_back(static_cast<std::uint32_t>(h));
   }
   std::vector<int> pulls(nb, 0);
   std::size_t pulled = 0;
@@ -278,6 +367,9 @@ FillResult fill_by_tet_dicing(const QuadMesh& surface, const FillOptions& opts) 
   rep.boundary_quads = out.boundary.num_quads();
   rep.seconds_dice = seconds_since(t0);
   dice_phase.reset();
+
+  // the triangles' centroids where their three diced quads are better shaped (a right triangle's centroid gives 3/5)
+  if (opts.place_face_nodes) rep.face_nodes_moved = place_face_nodes(out);
 
   // 4. smoothing (boundary fixed)
   if (opts.smooth) {

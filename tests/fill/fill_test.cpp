@@ -232,8 +232,10 @@ TEST(Fill, TwoByTwoByTwoCubeSurfaceFillsWithItsVolume) {
 }
 
 // A hex's corner on a boundary quad has two edges in the quad, so its scaled Jacobian is at most the sine of the
-// quad's angle there. The diced cube's worst corner is at a triangle's centroid in the quad of its right angle:
-// from (2/3, 1/3) to (1, 1/2) and to (1/2, 0) on a unit square, a sine of 3/5; no filled hex gets above it.
+// quad's angle there. With the triangles' nodes at their centroids, the diced cube's worst corner is at a centroid in
+// the quad of its right angle: from (2/3, 1/3) to (1, 1/2) and to (1/2, 0) on a unit square, a sine of 3/5. Placed by
+// place_face_nodes, the worst is the 45 degrees at a diagonal's end, which no node placement changes. No filled hex
+// gets above the bound.
 TEST(Fill, TheBoundaryQuadsBoundTheFillsMinimum) {
   QuadMesh rhombus;
   for (const Vec3& p : {Vec3{0, 0, 0}, Vec3{1, 0, 0}, Vec3{1.5, std::sqrt(0.75), 0}, Vec3{0.5, std::sqrt(0.75), 0}})
@@ -245,10 +247,18 @@ TEST(Fill, TheBoundaryQuadsBoundTheFillsMinimum) {
   QuadMesh cube;
   add_cube(cube, 2, 0.5, {0, 0, 0}, false);
   EXPECT_NEAR(boundary_corner_bound(cube), 1.0, 1e-12);
+  FillOptions centroids;
+  centroids.place_face_nodes = false;
+  const FillResult c = fill_by_tet_dicing(cube, centroids);
+  expect_valid_fill(cube, c);
+  EXPECT_NEAR(c.report.boundary_bound, 0.6, 1e-9);
+  EXPECT_LE(c.report.min_scaled_jacobian, c.report.boundary_bound);
+  EXPECT_EQ(c.report.face_nodes_moved, 0u);
   const FillResult r = fill_by_tet_dicing(cube);
   expect_valid_fill(cube, r);
-  EXPECT_NEAR(r.report.boundary_bound, 0.6, 1e-9);
+  EXPECT_NEAR(r.report.boundary_bound, std::sqrt(0.5), 1e-9);
   EXPECT_LE(r.report.min_scaled_jacobian, r.report.boundary_bound);
+  EXPECT_EQ(r.report.face_nodes_moved, 48u);  // every triangle of the 24 quads
 
   // finer tets are tried below the floor only while the minimum is clearly under the bound
   FillOptions o;

@@ -145,7 +145,7 @@ Attempt fill_attempt(const geom::Model& model, const ModelMesh& mesh, int v, con
   if (shared) {
     for (const fill::BoundaryNode& b : f.boundary_nodes) reused[P(b.node).idx() - n0] = shared_node(*shared, l2g, b);
     for (std::size_t n = n0; n < n1; ++n)
-      if (reused[n - n0].valid()) qb.set_position(NodeId{n}, mesh.position(reused[n - n0]));
+      if (reused[n - n0].valid()) qb.set_position(NodeId{n}, flat[n - n0] = mesh.position(reused[n - n0]));
   }
 
   // the hexes in the new numbering
@@ -257,7 +257,12 @@ VolumeFill fill_whole_volume(const geom::Model& model, ModelMesh& mesh, int v, Q
   // a poor minimum where Netgen's interior tets are coarse (a keyway's concave edges): finer tets inside, kept when
   // their minimum is enough higher (fill::finer_fill_is_kept, docs/fill.md)
   for (double factor : opts.retry_size_factors) {
-    if (!fill::finer_tets_may_help(best.out.report, opts)) break;
+    if (!fill::finer_tets_may_help(best.out.report, opts)) {
+      // below the floor and not too big: the boundary's bound is why
+      fill::FillReport& b = best.out.report;
+      b.retry_skipped_by_bound = b.retries == 0 && b.min_scaled_jacobian < opts.retry_below && b.tets <= opts.retry_max_tets;
+      break;
+    }
     fill::FillOptions finer = opts;
     finer.tets.size_factor = factor * opts.tets.size_factor;
     Attempt a = fill_attempt(model, mesh, v, qm, l2g, finer, shared);

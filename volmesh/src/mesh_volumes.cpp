@@ -657,11 +657,9 @@ HexMesh fill_volume(VolumeRun& r, QuadMesh& qm, std::vector<NodeId>& l2g, const 
                              vf.report.sharp_points, vf.report.sharp_points == 1 ? "" : "s");
   if (vf.report.pulled_back > 0)
     tets_note += fmt::format("; {} new surface node{} kept short of the geometry, where projecting {} onto it inverted "
-                             "hexes", vf.report.pulled_back, vf.report.pulled_back == 1 ? "" : "s",
+                             "hexes or nearly so", vf.report.pulled_back, vf.report.pulled_back == 1 ? "" : "s",
                              vf.report.pulled_back == 1 ? "it" : "them");
-  const fill::FillOptions& fo = r.opts.fill.options;
-  if (vf.report.retries == 0 && vf.report.min_scaled_jacobian < fo.retry_below &&
-      vf.report.tets <= fo.retry_max_tets && !fill::finer_tets_may_help(vf.report, fo))
+  if (vf.report.retry_skipped_by_bound)
     tets_note += fmt::format("; not made again with finer tets: its surface quads bound the minimum (their worst "
                              "corner has sine {:.3f})", vf.report.boundary_bound);
   if (vf.report.retries > 0)
@@ -672,7 +670,7 @@ HexMesh fill_volume(VolumeRun& r, QuadMesh& qm, std::vector<NodeId>& l2g, const 
                      : fmt::format("; {} fill{} with finer tets inside did not raise the first one's min scaled "
                                    "Jacobian {:.3f} to {:g} or half way to it", vf.report.retries,
                                    vf.report.retries == 1 ? "" : "s", vf.report.first_min_scaled_jacobian,
-                                   r.opts.fill.options.retry_below);
+                                   std::min(r.opts.fill.options.retry_below, 0.2));
   r.info("mesh", "volume {}: fill: {} tets (Netgen{}) diced into {} hexes, min scaled Jacobian {:.3f}, mean {:.3f} "
          "({:.2f} s: tets {:.2f} s, smoothing {:.2f} s); its {} surface quads are each split into two triangles and "
          "diced: the surface mesh is now {} quads",

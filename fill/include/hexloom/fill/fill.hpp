@@ -44,6 +44,9 @@ struct FillOptions {
   /// No retry either when the first fill's minimum is at least this share of the boundary's bound
   /// (FillReport::boundary_bound): finer tets inside cannot lift a minimum that the surface quads set.
   double retry_bound_share = 0.8;
+  /// Move each boundary triangle's centroid node to where its three diced quads have the best worst corner
+  /// (place_face_nodes).
+  bool place_face_nodes = true;
 };
 
 struct FillReport {
@@ -57,6 +60,9 @@ struct FillReport {
   std::size_t inverted = 0;  ///< hexes with a non-positive scaled Jacobian
   /// New boundary nodes kept short of their surface or curve because projecting them there inverted a hex (volmesh).
   std::size_t pulled_back = 0;
+  std::size_t face_nodes_moved = 0;  ///< triangle centroids moved by place_face_nodes
+  /// volmesh: no fill with finer tets was made because the boundary bounds the minimum (retry_bound_share)
+  bool retry_skipped_by_bound = false;
   /// The smallest |sine| of a corner angle of the fill's boundary quads (boundary_corner_bound): no hex on the
   /// boundary, and so no fill of this boundary, has a scaled Jacobian above it.
   double boundary_bound = 1.0;
@@ -93,12 +99,19 @@ struct FillResult {
 /// its scaled Jacobian is at most the sine of the face's angle there). 1 for an empty mesh; 0 at a degenerate corner.
 double boundary_corner_bound(const QuadMesh& boundary);
 
+/// Each boundary triangle's node (its centroid after the dicing) moved, within the triangle's plane and at least 0.1
+/// from every side in barycentric terms, to where the smallest corner sine of its three diced quads is largest (a grid
+/// search): on a right triangle the centroid's worst corner has a sine of 3/5, nearer the right angle it has more. A
+/// move is kept when the hexes using the node stay valid and their worst does not drop below min(0.3, its old value);
+/// `r.boundary` follows. Returns the number of nodes moved.
+std::size_t place_face_nodes(FillResult& r);
+
 /// Whether a fill with finer tets inside may raise this fill's minimum (FillOptions::retry_below, retry_max_tets,
 /// retry_bound_share): below the floor, not too big, and not already near the bound its boundary quads set.
 bool finer_tets_may_help(const FillReport& rep, const FillOptions& opts);
 
-/// Whether a fill with finer tets (`finer`) is kept instead of `kept`: its minimum reaches FillOptions::retry_below,
-/// or closes at least half of the gap from `kept`'s minimum to it. Finer tets cost about (1 / size factor)^3 as many
+/// Whether a fill with finer tets (`finer`) is kept instead of `kept`: its minimum reaches min(0.2,
+/// FillOptions::retry_below), or closes at least half of the gap from `kept`'s minimum to it. Finer tets cost about (1 / size factor)^3 as many
 /// hexes; a gain short of that (gmsh_simple4's volume 3: 0.005 -> 0.019 for 15 times the hexes) is not worth them.
 bool finer_fill_is_kept(const FillReport& kept, const FillReport& finer, const FillOptions& opts);
 
