@@ -103,6 +103,7 @@ std::vector<int> Model::subtract(const std::vector<int>& tools_in, const std::ve
           throw GeometryError(fmt::format("subtract: volume {} is a sheet body and takes nothing away from the solid "
                                           "volume {} (cut the solid with 'webcut ... with sheet')", t, b));
   std::map<int, std::unique_ptr<BRepAlgoAPI_Cut>> cuts;
+  std::map<int, std::vector<Handle(BRepTools_History)>> circle_histories;
   CopySet cs;
   std::vector<NewVolume> added;
   std::vector<int> out;
@@ -118,6 +119,12 @@ std::vector<int> Model::subtract(const std::vector<int>& tools_in, const std::ve
       check_done(*cut, fmt::format("subtract from volume {}", b));
       auto pieces = detail::pieces_of(cut->Shape(), m.is_sheet(b));  // P5: a COMPOUND
       if (pieces.empty()) throw GeometryError(fmt::format("subtract: nothing is left of volume {}", b));
+      // a sphere's circles as ACIS has them (ids.hpp, join_sphere_circles): a spherical dimple's rim is one curve
+      for (TopoDS_Shape& p : pieces) {
+        Handle(BRepTools_History) h;
+        p = ids::join_sphere_circles(p, h);
+        if (!h.IsNull()) circle_histories[b].push_back(h);
+      }
       for (size_t k = 0; k < pieces.size(); ++k) {
         bool reuse = !o.keep && k == 0;
         int id = reuse ? b : m.fresh_volume();
@@ -140,6 +147,11 @@ std::vector<int> Model::subtract(const std::vector<int>& tools_in, const std::ve
     if (it == cuts.end()) return;  // tool shapes: the hole faces get new ids
     TopTools_ListOfShape mid;
     bop_images(*it->second, old, mid);
+    for (const Handle(BRepTools_History)& h : circle_histories[ov]) {
+      TopTools_ListOfShape next;
+      for (const TopoDS_Shape& s : mid) ids::through(h, s, next);
+      mid = next;
+    }
     for (const TopoDS_Shape& s : mid) cs.images(s, imgs, ov);
   });
   std::sort(out.begin(), out.end());

@@ -807,6 +807,29 @@ TEST(CubitIds, BoxWithASphericalCavityCutByThreePlanesHasAcisCounts) {
   expect_valid(s);
 }
 
+// R11 with a sphere tool: a dimple in a face. The rim (the sphere's circle through OCCT's poles) is ONE closed curve
+// with one vertex, as in ACIS: curves 1-12 of the brick and 13, vertices 1-8 and 9 (two arcs and two vertices until
+// the fifth session of 25 Dec).
+TEST(CubitIds, R11_SubtractASphereLeavesADimpleWithOneRimCurve) {
+  Quiet q;
+  Session s;
+  run(s, "brick x 2\nsphere radius 0.5\nmove volume 2 x 1\nsubtract volume 2 from volume 1\n");
+  const auto& m = s.model;
+  ASSERT_EQ(m.ids(EntityType::Volume), std::vector<int>{1});
+  // surfaces 1-5 untouched; the dimple (from the tool) first, then the trimmed +x face
+  EXPECT_EQ(m.ids(EntityType::Surface), (std::vector<int>{1, 2, 3, 4, 5, 8, 9}));
+  EXPECT_EQ(m.surface_kind(8), geom::SurfaceKind::Sphere);
+  EXPECT_NEAR(m.surface_area(8), 2 * M_PI * 0.25, 1e-9);
+  EXPECT_EQ(surface_at(m, {1, 0, 0}, X), 9);  // the +x face, trimmed (R11: a new id)
+  EXPECT_NEAR(m.surface_area(9), 4 - M_PI * 0.25, 1e-9);
+  EXPECT_EQ(m.ids(EntityType::Curve), range(1, 13));
+  EXPECT_EQ(m.ids(EntityType::Vertex), range(1, 9));
+  EXPECT_NEAR(m.curve_length(13), M_PI, 1e-9);
+  EXPECT_EQ(m.curve_vertices(13), (std::array<int, 2>{9, 9}));
+  EXPECT_NEAR(m.volume_measure(1), 8 - 2.0 / 3.0 * M_PI * 0.125, 1e-6);
+  expect_valid(s);
+}
+
 // ---- F: a hollow sphere octant -----------------------------------------------------------------------------
 namespace {
 /// The sphere face of `volume` (a piece of a hollow sphere centred at the origin) on the outer (`outer`) or inner
