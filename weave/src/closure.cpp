@@ -481,7 +481,7 @@ bool complex_ok(const std::vector<CavityHex>& hexes, const std::vector<CavityQua
   }
   std::sort(uses.begin(), uses.end());
   std::vector<std::uint64_t> pairs;
-  std::vector<std::pair<std::uint64_t, U>> edge_face;  // (edge, distinct face)
+  std::vector<std::pair<std::uint64_t, U>> edge_face;  // (edge, 4 x distinct face + its edge)
   U nf = 0;
   for (std::size_t i = 0; i < uses.size(); ++nf) {
     std::size_t j = i;
@@ -489,28 +489,57 @@ bool complex_ok(const std::vector<CavityHex>& hexes, const std::vector<CavityQua
     if (j - i > 2) return false;
     if (j - i == 2 && uses[i].user != kMark && uses[i + 1].user != kMark)
       pairs.push_back(detail::pair_key(uses[i].user, uses[i + 1].user));
-    for (int k = 0; k < 4; ++k) edge_face.push_back({detail::pair_key(uses[i].cyc[k], uses[i].cyc[(k + 1) % 4]), nf});
+    for (U k = 0; k < 4; ++k)
+      edge_face.push_back({detail::pair_key(uses[i].cyc[k], uses[i].cyc[(k + 1) % 4]), nf * 4 + k});
     i = j;
   }
   std::sort(pairs.begin(), pairs.end());
   if (std::adjacent_find(pairs.begin(), pairs.end()) != pairs.end()) return false;  // two hexes share two faces
+  // The two checks below visit, for each element, the others that share a node (or an edge) with it through the runs
+  // of a sorted (key, element) list, with a stamp per element, instead of listing every pair and sorting the list:
+  // the same pairs, each checked once. [run_begin[x], run_end[x]) is the run of entry x's key.
+  auto runs = [](const auto& sorted, std::vector<U>& run_begin, std::vector<U>& run_end) {
+    for (std::size_t i = 0; i < sorted.size();) {
+      std::size_t j = i;
+      while (j < sorted.size() && sorted[j].first == sorted[i].first) ++j;
+      for (std::size_t x = i; x < j; ++x) {
+        run_begin[sorted[x].second] = static_cast<U>(i);
+        run_end[sorted[x].second] = static_cast<U>(j);
+      }
+      i = j;
+    }
+  };
   // every two hexes meet in one node, an edge of both or a face of both (anything else has no embedding)
-  std::vector<std::pair<U, U>> node_hex;
-  for (U h = 0; h < hexes.size(); ++h)
-    for (U v : hexes[h]) node_hex.push_back({v, h});
-  std::sort(node_hex.begin(), node_hex.end());
-  pairs.clear();
-  detail::pairs_sharing_a_key(node_hex, pairs);
-  std::sort(pairs.begin(), pairs.end());
-  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
-  for (std::uint64_t key : pairs)
-    if (!detail::hexes_meet_properly(hexes[key >> 32], hexes[key & 0xffffffffu])) return false;
-  // no two faces share two edges
+  {
+    std::vector<std::pair<U, U>> node_hex;  // (node, 8 x hex + corner)
+    node_hex.reserve(hexes.size() * 8);
+    for (U h = 0; h < hexes.size(); ++h)
+      for (U c = 0; c < 8; ++c) node_hex.push_back({hexes[h][c], h * 8 + c});
+    std::sort(node_hex.begin(), node_hex.end());
+    std::vector<U> rb(node_hex.size()), re(node_hex.size()), seen(hexes.size(), kNo);
+    runs(node_hex, rb, re);
+    for (U h = 0; h < hexes.size(); ++h)
+      for (U c = 0; c < 8; ++c)
+        for (U x = rb[h * 8 + c]; x < re[h * 8 + c]; ++x) {
+          const U g = node_hex[x].second / 8;
+          if (g <= h || seen[g] == h) continue;
+          seen[g] = h;
+          if (!detail::hexes_meet_properly(hexes[h], hexes[g])) return false;
+        }
+  }
+  // no two faces share two edges (a face's four edges are distinct: its nodes are, for hexes and quads alike)
   std::sort(edge_face.begin(), edge_face.end());
-  pairs.clear();
-  detail::pairs_sharing_a_key(edge_face, pairs);
-  std::sort(pairs.begin(), pairs.end());
-  return std::adjacent_find(pairs.begin(), pairs.end()) == pairs.end();
+  std::vector<U> rb(edge_face.size()), re(edge_face.size()), seen(nf, kNo);
+  runs(edge_face, rb, re);
+  for (U f = 0; f < nf; ++f)
+    for (U k = 0; k < 4; ++k)
+      for (U x = rb[f * 4 + k]; x < re[f * 4 + k]; ++x) {
+        const U g = edge_face[x].second / 4;
+        if (g == f) continue;
+        if (seen[g] == f) return false;
+        seen[g] = f;
+      }
+  return true;
 }
 
 /// The hexes added on the path from the root to state `si`, then by `next` (a step not stored yet), with each
