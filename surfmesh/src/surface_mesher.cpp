@@ -364,6 +364,9 @@ Plan plan_surface(const geom::Model& model, const MeshSpecs& specs, int s) {
       }
     }
     p.scheme = Scheme::Pave;
+    std::string angles;
+    for (double a : p.dloops[0].angle) angles += fmt::format(" {:.0f}", a * 180 / std::numbers::pi);
+    log::debug("surfmesh", "surface {}: paved; the corner angles of its outer loop (degrees):{}", s, angles);
     return p;
   }
   p.scheme = want;

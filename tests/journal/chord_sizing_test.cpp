@@ -293,3 +293,32 @@ TEST(ChordSizing, SmallSectorFaceIsGradedBetweenItsFineArcAndItsLines) {
   }
   for (int f : s.model.volume_surfaces(2)) EXPECT_EQ(surfmesh::surface_quality(s.model, s.mesh, f).inverted, 0u);
 }
+
+// A whole torus left to scheme auto (its tube's O-grid revolved) at an automatic size follows the curves' curvature
+// rules: a quarter of the tube circle (radius 1) needs the chord count at 0.75 f r, 7 (4k = 28 around the tube), and
+// the outer equator (radius 4) 26 steps; before, the size alone gave 2 x 2 and 19 steps at factor 10 (8 around the
+// tube: the mesh 10 % short of the torus).
+TEST(ChordSizing, WholeTorusAtAnAutomaticSizeFollowsTheCurvatureRules) {
+  Quiet q;
+  Session s;
+  s.execute_line("torus major 3 minor 1");
+  const double cad = 2 * kPi * kPi * 3;
+  EXPECT_NEAR(s.model.volume_measure(1), cad, 1e-6 * cad);
+  EXPECT_EQ(surfmesh::curvature_intervals(s.model, s.specs, {1}, kPi / 2, kPi / 2).count(), 7);
+  EXPECT_EQ(surfmesh::curvature_intervals(s.model, s.specs, {1}, 2 * kPi * 4, 2 * kPi).count(), 26);
+  const fs::path dir = fs::temp_directory_path() / ("hexloom_chord_torus_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path exo = dir / "torus.e";
+  s.execute_line("volume 1 size auto factor 10");
+  s.execute_line("volume 1 scheme auto");
+  s.execute_line("mesh volume 1");
+  EXPECT_EQ(s.mesh.volume_hexes.at(1).size(), static_cast<std::size_t>((7 * 7 + 28) * 26)) << "the O-grid revolved";
+  s.execute_line("block 1 volume 1");
+  s.execute_line("export mesh '" + exo.string() + "' overwrite");
+  hexloom::test::ExodusExpect want;
+  want.min_sj = 0.2;
+  const hexloom::test::ExodusFacts got = hexloom::test::expect_valid_exodus(exo, want);
+  fs::remove_all(dir);
+  EXPECT_NEAR(got.volume, cad, 0.02 * cad);
+  EXPECT_LT(got.volume, cad);
+}

@@ -8,9 +8,11 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <unordered_map>
 
 #include "hexloom/core/error.hpp"
+#include "hexloom/surfmesh/curve_mesher.hpp"
 #include "hexloom/surfmesh/surface_mesher.hpp"
 #include "named_schemes.hpp"
 #include "structured.hpp"
@@ -68,10 +70,21 @@ NamedSchemeResult torus_volume(const geom::Model& model, ModelMesh& mesh, const 
   if (!(t.R > t.r && t.r > 0))
     throw MeshError(fmt::format("volume {}: surface {} is no ring torus (major {} minor {})", v, f, t.R, t.r));
   const double size = volume_mesh_size(model, specs, v);
-  const int k = std::max(1, static_cast<int>(std::lround(std::numbers::pi / 2 * t.r / size)));  // per quarter tube
+  int k = std::max(1, static_cast<int>(std::lround(std::numbers::pi / 2 * t.r / size)));  // per quarter tube
   const double a = 0.5 * t.r / std::sqrt(2.0);  // the square's half width: its corners at half the tube radius
   const int L = std::max(1, static_cast<int>(std::lround((t.r - 0.5 * t.r) / size)));
-  const int N = std::max(3, static_cast<int>(std::lround(2 * std::numbers::pi * t.R / size)));
+  int N = std::max(3, static_cast<int>(std::lround(2 * std::numbers::pi * t.R / size)));
+  // an automatic size follows the curvature rules of the curves (surfmesh::curvature_intervals): a quarter of the tube
+  // circle, and the outer equator (radius R + r, whose chords have the largest sagitta) for the steps
+  std::optional<surfmesh::SizeRequest> req = surfmesh::owners_size(model, specs.volumes, {v}, 1.0);
+  if (!req) req = surfmesh::owners_size(model, specs.surfaces, {f}, 1.0);
+  if (!req) req = surfmesh::fallback_size(model, specs);
+  if (req->automatic) {
+    const double quarter = std::numbers::pi / 2;
+    k = std::max(k, surfmesh::curvature_intervals(model, specs, {v}, quarter * t.r, quarter).count());
+    N = std::max(N, surfmesh::curvature_intervals(model, specs, {v}, 2 * std::numbers::pi * (t.R + t.r),
+                                                  2 * std::numbers::pi).count());
+  }
 
   // the cross-section: 2-D points (x away from the axis, y along it) and quads
   std::vector<std::array<double, 2>> pts;
