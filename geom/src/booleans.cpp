@@ -10,6 +10,7 @@
 #include <ShapeUpgrade_UnifySameDomain.hxx>
 #include <Standard_Failure.hxx>
 #include <TopTools_ListOfShape.hxx>
+#include <TopTools_MapOfShape.hxx>
 
 #include <algorithm>
 #include <fmt/format.h>
@@ -38,6 +39,35 @@ void bop_images(BRepAlgoAPI_BuilderAlgo& op, const TopoDS_Shape& old, TopTools_L
   } else if (!op.IsDeleted(old)) {
     out.Append(old);
   }
+}
+
+/// The images through `images` of the hidden seams of `vols` (ids.hpp, drop_dead_seams: a periodic face opened by
+/// the boolean has no seam in CUBIT).
+TopTools_MapOfShape seam_images(const Model::Impl& m, const std::vector<int>& vols,
+                                const std::function<void(const TopoDS_Shape&, TopTools_ListOfShape&)>& images) {
+  TopTools_MapOfShape seams;
+  for (const auto& [id, al] : m.curves.aliases)
+    if (id < 0)
+      for (const Alias& a : al)
+        if (std::find(vols.begin(), vols.end(), a.volume) != vols.end()) {
+          TopTools_ListOfShape imgs;
+          images(a.shape, imgs);
+          for (const TopoDS_Shape& e : imgs) seams.Add(e);
+        }
+  return seams;
+}
+
+/// A boolean's piece with the circles of its spheres as ACIS has them: the faces on both sides of an old seam joined
+/// (drop_dead_seams), then the arcs of one circle joined (join_sphere_circles); the histories are appended.
+TopoDS_Shape acis_circles(const TopoDS_Shape& piece, const TopTools_MapOfShape& seams,
+                          std::vector<Handle(BRepTools_History)>& histories) {
+  Handle(BRepTools_History) h;
+  TopoDS_Shape q = ids::drop_dead_seams(piece, seams, h);
+  if (!h.IsNull()) histories.push_back(h);
+  Handle(BRepTools_History) hc;
+  q = ids::join_sphere_circles(q, hc);
+  if (!hc.IsNull()) histories.push_back(hc);
+  return q;
 }
 
 void history_images(const Handle(BRepTools_History)& h, const TopoDS_Shape& s, TopTools_ListOfShape& out) {
@@ -120,10 +150,12 @@ std::vector<int> Model::subtract(const std::vector<int>& tools_in, const std::ve
       auto pieces = detail::pieces_of(cut->Shape(), m.is_sheet(b));  // P5: a COMPOUND
       if (pieces.empty()) throw GeometryError(fmt::format("subtract: nothing is left of volume {}", b));
       // a sphere's circles as ACIS has them (ids.hpp, join_sphere_circles): a spherical dimple's rim is one curve
-      for (TopoDS_Shape& p : pieces) {
-        Handle(BRepTools_History) h;
-        p = ids::join_sphere_circles(p, h);
-        if (!h.IsNull()) circle_histories[b].push_back(h);
+      {
+        std::vector<int> inputs = tools;
+        inputs.push_back(b);
+        const TopTools_MapOfShape seams =
+            seam_images(m, inputs, [&](const TopoDS_Shape& e, TopTools_ListOfShape& out) { bop_images(*cut, e, out); });
+        for (TopoDS_Shape& p : pieces) p = acis_circles(p, seams, circle_histories[b]);
       }
       for (size_t k = 0; k < pieces.size(); ++k) {
         bool reuse = !o.keep && k == 0;
@@ -219,6 +251,7 @@ std::vector<int> Model::intersect(const std::vector<int>& vin, const BooleanOpti
   std::vector<int> out;
   // Common of all: fold pairwise, keeping each step's history
   std::vector<std::unique_ptr<BRepAlgoAPI_Common>> steps;
+  std::vector<Handle(BRepTools_History)> circle_histories;
   try {
     TopoDS_Shape acc = m.solid(vols[0]);
     for (size_t k = 1; k < vols.size(); ++k) {
@@ -236,6 +269,18 @@ std::vector<int> Model::intersect(const std::vector<int>& vin, const BooleanOpti
     }
     auto pieces = detail::pieces_of(acc, any_sheet(m, vols));
     if (pieces.empty()) throw GeometryError("intersect: the volumes do not overlap (empty result)");
+    // a sphere's circles as ACIS has them (ids.hpp, join_sphere_circles)
+    const TopTools_MapOfShape seams = seam_images(m, vols, [&](const TopoDS_Shape& e, TopTools_ListOfShape& out) {
+      TopTools_ListOfShape cur;
+      cur.Append(e);
+      for (auto& st : steps) {
+        TopTools_ListOfShape next;
+        for (const TopoDS_Shape& x : cur) bop_images(*st, x, next);
+        cur = next;
+      }
+      out.Append(cur);
+    });
+    for (TopoDS_Shape& p : pieces) p = acis_circles(p, seams, circle_histories);
     int body = o.keep ? m.fresh_body() : m.vols.at(vols[0]).body;
     for (size_t k = 0; k < pieces.size(); ++k) {
       int id = (!o.keep && k == 0) ? vols[0] : m.fresh_volume();
@@ -251,6 +296,11 @@ std::vector<int> Model::intersect(const std::vector<int>& vin, const BooleanOpti
     for (auto& st : steps) {
       TopTools_ListOfShape next;
       for (const TopoDS_Shape& s : cur) bop_images(*st, s, next);
+      cur = next;
+    }
+    for (const Handle(BRepTools_History)& h : circle_histories) {
+      TopTools_ListOfShape next;
+      for (const TopoDS_Shape& s : cur) ids::through(h, s, next);
       cur = next;
     }
     for (const TopoDS_Shape& s : cur) cs.images(s, imgs);

@@ -830,6 +830,26 @@ TEST(CubitIds, R11_SubtractASphereLeavesADimpleWithOneRimCurve) {
   expect_valid(s);
 }
 
+// intersect of a sphere and a box that holds half of it: ACIS's hemisphere, one face on the sphere (OCCT split it at
+// its old seam, +x, into two quarter spheres with the seam between them as a visible curve), one closed circle with
+// one vertex (OCCT: two arcs between the poles): 2 surfaces, 1 curve, 1 vertex, all new (R8).
+TEST(CubitIds, R11_IntersectOfASphereAndABoxIsAHemisphereWithOneCircle) {
+  Quiet q;
+  Session s;
+  run(s, "sphere radius 1\nbrick x 4\nmove volume 2 x 2\nintersect volume 1 2\n");
+  const auto& m = s.model;
+  ASSERT_EQ(m.ids(EntityType::Volume), std::vector<int>{1});
+  EXPECT_EQ(m.ids(EntityType::Surface), (std::vector<int>{8, 9}));
+  EXPECT_EQ(surface_at(m, {0, 0, 0}, -X), 8);  // the brick's -x face, trimmed to the disk
+  EXPECT_EQ(sphere_of(m, 1), 9);
+  EXPECT_NEAR(m.surface_area(9), 2 * M_PI, 1e-9);
+  EXPECT_EQ(m.ids(EntityType::Curve), std::vector<int>{13});
+  EXPECT_EQ(m.ids(EntityType::Vertex), std::vector<int>{9});
+  EXPECT_NEAR(m.curve_length(13), 2 * M_PI, 1e-9);
+  EXPECT_NEAR(m.volume_measure(1), 2.0 / 3.0 * M_PI, 1e-6);
+  expect_valid(s);
+}
+
 // ---- F: a hollow sphere octant -----------------------------------------------------------------------------
 namespace {
 /// The sphere face of `volume` (a piece of a hollow sphere centred at the origin) on the outer (`outer`) or inner
