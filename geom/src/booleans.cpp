@@ -11,6 +11,10 @@
 #include <Standard_Failure.hxx>
 #include <TopTools_ListOfShape.hxx>
 #include <TopTools_MapOfShape.hxx>
+#include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
+#include <TopExp.hxx>
+#include <TopoDS.hxx>
+#include <BRepAdaptor_Surface.hxx>
 
 #include <algorithm>
 #include <fmt/format.h>
@@ -61,8 +65,19 @@ TopTools_MapOfShape seam_images(const Model::Impl& m, const std::vector<int>& vo
 /// (drop_dead_seams), then the arcs of one circle joined (join_sphere_circles); the histories are appended.
 TopoDS_Shape acis_circles(const TopoDS_Shape& piece, const TopTools_MapOfShape& seams,
                           std::vector<Handle(BRepTools_History)>& histories) {
+  // only the seams of spheres: a boolean's cylinders and cones keep OCCT's faces (as before; the meshers' tests of
+  // CAD parts count them)
+  TopTools_MapOfShape sphere_seams;
+  TopTools_IndexedDataMapOfShapeListOfShape ef;
+  TopExp::MapShapesAndUniqueAncestors(piece, TopAbs_EDGE, TopAbs_FACE, ef);
+  for (int i = 1; i <= ef.Extent(); ++i) {
+    if (!seams.Contains(ef.FindKey(i))) continue;
+    bool sphere = false;
+    for (const TopoDS_Shape& f : ef(i)) sphere = sphere || BRepAdaptor_Surface(TopoDS::Face(f)).GetType() == GeomAbs_Sphere;
+    if (sphere) sphere_seams.Add(ef.FindKey(i));
+  }
   Handle(BRepTools_History) h;
-  TopoDS_Shape q = ids::drop_dead_seams(piece, seams, h);
+  TopoDS_Shape q = ids::drop_dead_seams(piece, sphere_seams, h);
   if (!h.IsNull()) histories.push_back(h);
   Handle(BRepTools_History) hc;
   q = ids::join_sphere_circles(q, hc);
