@@ -15,6 +15,9 @@
 namespace hexloom::surfmesh {
 namespace {
 
+/// Seconds after which a GLPK search stops whatever its step limit (Lp::solve).
+constexpr int kSearchSecondsBackstop = 60;
+
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// The limits are counts of steps of GLPK's search (IntervalWork), not time: a search stopped at its limit stops at the
@@ -61,6 +64,10 @@ class Mip {
     p.msg_lev = GLP_MSG_OFF;
     p.fp_heur = GLP_ON;
     p.mip_gap = 0.02;
+    // a wall-clock backstop far above any measured search (every traced program that found an assignment took at
+    // most 261 steps, docs/surfmesh.md): the step limit counts callbacks, and time spent between them (a long LP
+    // re-solve, the feasibility pump) would otherwise be unbounded. Said when it is hit.
+    p.tm_lim = kSearchSecondsBackstop * 1000;
     struct Search {
       long max_steps;
       long steps = 0;
@@ -75,7 +82,10 @@ class Mip {
       if (++s->steps >= s->max_steps) glp_ios_terminate(tree);
     };
     const int rc = glp_intopt(lp_, &p);
-    const bool stopped = rc == GLP_ESTOP;
+    if (rc == GLP_ETMLIM)
+      log::warn("surfmesh", "interval matching: a search stopped at its time backstop of {} s after {} steps ({} nodes)",
+                kSearchSecondsBackstop, search.steps, search.nodes);
+    const bool stopped = rc == GLP_ESTOP || rc == GLP_ETMLIM;
     if (work) {
       ++work->programs;
       work->steps += search.steps;

@@ -269,7 +269,8 @@ TEST(Untangle, GlobalPhaseIsTheSameForOneAndTwoThreads) {
   }
   parallel::set_threads(0);
   EXPECT_EQ(used[0], 1);
-  ASSERT_EQ(used[1], 2) << "the 2-thread run used one thread: the comparison below would prove nothing";
+  // at least 2: over many loops another worker may take the arena's second slot on a machine with more cores
+  ASSERT_GE(used[1], 2) << "the 2-thread run used one thread: the comparison below would prove nothing";
   EXPECT_GT(g[0].hexes, 4 * 64u);
   EXPECT_GT(g[0].dmin_after, 0.0);
   EXPECT_EQ(g[0].iterations, g[1].iterations);
@@ -355,7 +356,9 @@ HexMesh smoothed_with(const HexMesh& start, int threads, bool untangle_only, Smo
   {
     parallel::ThreadCensus census;
     r = untangle_only ? untangle(m) : smooth_shape(m);
-    EXPECT_EQ(census.threads(), threads) << "threads that ran blocks";
+    // one thread exactly; with more, at least that many (another worker may take a slot over many loops)
+    if (threads == 1) EXPECT_EQ(census.threads(), 1) << "threads that ran blocks";
+    else EXPECT_GE(census.threads(), threads) << "threads that ran blocks";
   }
   parallel::set_threads(0);
   return m;
@@ -493,7 +496,9 @@ TEST(ImproveWorst, OneAndTwoThreadsGiveTheSameMesh) {
     {
       parallel::ThreadCensus census;
       r = improve_worst(m, o);
-      EXPECT_EQ(census.threads(), threads) << "threads that ran blocks";
+      // one thread exactly; with more, at least that many (another worker may take a slot over many loops)
+      if (threads == 1) EXPECT_EQ(census.threads(), 1) << "threads that ran blocks";
+      else EXPECT_GE(census.threads(), threads) << "threads that ran blocks";
     }
     parallel::set_threads(0);
     return m;

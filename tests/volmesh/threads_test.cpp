@@ -29,7 +29,9 @@ Meshed mesh_with(int threads, bool sphere) {
   else specs.volumes[v].intervals = 20;  // 8,000 hexes, 9,261 nodes: two blocks or more in the loops
   parallel::ThreadCensus census;  // the run must have used that many threads (also on one core), or the comparison proves nothing
   volmesh::Result r = volmesh::mesh_volumes(model, mesh, specs, {volmesh::VolumeRequest{v, volmesh::VolumeScheme::Weave}}, opts);
-  EXPECT_EQ(census.threads(), threads) << "threads that ran blocks";
+  // one thread exactly; with more, at least that many (another worker may take a slot over many loops)
+  if (threads == 1) EXPECT_EQ(census.threads(), 1) << "threads that ran blocks";
+  else EXPECT_GE(census.threads(), threads) << "threads that ran blocks";
   parallel::set_threads(0);
   EXPECT_TRUE(r.ok()) << r.volumes.back().report.error;
   return {std::move(r.volumes[0].hexes), r.volumes[0].report.summary};

@@ -107,7 +107,8 @@ TEST(BrickWeave, FirstPositionsAreTheSameForOneAndTwoThreads) {
   const int used = census->threads();
   census.reset();
   parallel::set_threads(0);
-  EXPECT_EQ(used, 2) << "the 2-thread weave ran its blocks on one thread: the comparison would prove nothing";
+  // at least 2: over many loops another worker may take the arena's second slot on a machine with more cores
+  EXPECT_GE(used, 2) << "the 2-thread weave ran its blocks on one thread: the comparison would prove nothing";
   ASSERT_TRUE(one.complete && two.complete);
   ASSERT_EQ(one.hexes.num_nodes(), 31u * 21 * 42);
   ASSERT_EQ(one.hexes.num_nodes(), two.hexes.num_nodes());
