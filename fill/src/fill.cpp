@@ -152,9 +152,15 @@ double boundary_corner_bound(const QuadMesh& boundary) {
   return bound;
 }
 
+Retry retry_verdict(const FillReport& rep, const FillOptions& opts) {
+  if (!(rep.min_scaled_jacobian < opts.retry_below)) return Retry::AboveFloor;
+  if (rep.tets > opts.retry_max_tets) return Retry::TooBig;
+  if (!(rep.min_scaled_jacobian < opts.retry_bound_share * rep.boundary_bound)) return Retry::BoundedBySurface;
+  return Retry::MayHelp;
+}
+
 bool finer_tets_may_help(const FillReport& rep, const FillOptions& opts) {
-  return rep.min_scaled_jacobian < opts.retry_below && rep.tets <= opts.retry_max_tets &&
-         rep.min_scaled_jacobian < opts.retry_bound_share * rep.boundary_bound;
+  return retry_verdict(rep, opts) == Retry::MayHelp;
 }
 
 bool finer_fill_is_kept(const FillReport& kept, const FillReport& finer, const FillOptions& opts) {
@@ -166,20 +172,20 @@ bool finer_fill_is_kept(const FillReport& kept, const FillReport& finer, const F
 std::size_t pull_back_inverting_projections(HexMesh& hm, std::size_t first, const std::vector<Vec3>& flat,
                                             const std::vector<bool>& movable) {
   const std::size_t nb = flat.size();
-  auto sj_at = [&](std::size_t h, bool flat_nodes) {
+  auto flat_sj = [&](std::size_t h) {  // with the new boundary nodes where the dicing put them
     const Hex& hx = hm.hexes().raw()[h];
     quality::HexCoords c;
     for (int i = 0; i < 8; ++i) {
       const std::size_t n = hx[i].idx();
-      c[i] = flat_nodes && n >= first && n < first + nb ? flat[n - first] : hm.position(hx[i]);
+      c[i] = n >= first && n < first + nb ? flat[n - first] : hm.position(hx[i]);
     }
     return quality::hex_scaled_jacobian(c);
   };
   // a hex is pulled back from while inverted or, projected, below half its unprojected scaled Jacobian and 0.1: a
   // barely valid hex after the projection is as hard for the smoothers as an inverted one
   auto bad = [&](std::size_t h) {
-    const double q = sj_at(h, false);
-    return q <= 0 || (q < 0.1 && q < 0.5 * sj_at(h, true));
+    const double q = hex_sj(hm, static_cast<std::uint32_t>(h));
+    return q <= 0 || (q < 0.1 && q < 0.5 * flat_sj(h));
   };
   // the hexes with a node that is off its unprojected place, and among them the bad ones
   std::vector<std::vector<std::uint32_t>> hexes_of(nb);  // per new boundary node, its hexes

@@ -257,10 +257,8 @@ VolumeFill fill_whole_volume(const geom::Model& model, ModelMesh& mesh, int v, Q
   // a poor minimum where Netgen's interior tets are coarse (a keyway's concave edges): finer tets inside, kept when
   // their minimum is enough higher (fill::finer_fill_is_kept, docs/fill.md)
   for (double factor : opts.retry_size_factors) {
-    if (!fill::finer_tets_may_help(best.out.report, opts)) {
-      // below the floor and not too big: the boundary's bound is why
-      fill::FillReport& b = best.out.report;
-      b.retry_skipped_by_bound = b.retries == 0 && b.min_scaled_jacobian < opts.retry_below && b.tets <= opts.retry_max_tets;
+    if (const fill::Retry why = fill::retry_verdict(best.out.report, opts); why != fill::Retry::MayHelp) {
+      best.out.report.retry_skipped_by_bound = why == fill::Retry::BoundedBySurface && best.out.report.retries == 0;
       break;
     }
     fill::FillOptions finer = opts;

@@ -110,6 +110,10 @@ std::size_t place_face_nodes(FillResult& r);
 /// retry_bound_share): below the floor, not too big, and not already near the bound its boundary quads set.
 bool finer_tets_may_help(const FillReport& rep, const FillOptions& opts);
 
+/// Why a fill is or is not made again with finer tets (the clauses of finer_tets_may_help, in that order).
+enum class Retry { MayHelp, AboveFloor, TooBig, BoundedBySurface };
+Retry retry_verdict(const FillReport& rep, const FillOptions& opts);
+
 /// Whether a fill with finer tets (`finer`) is kept instead of `kept`: its minimum reaches min(0.2,
 /// FillOptions::retry_below), or closes at least half of the gap from `kept`'s minimum to it. Finer tets cost about (1 / size factor)^3 as many
 /// hexes; a gain short of that (gmsh_simple4's volume 3: 0.005 -> 0.019 for 15 times the hexes) is not worth them.
