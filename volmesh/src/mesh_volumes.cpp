@@ -916,16 +916,11 @@ void mesh_named(VolumeRun& r, const Timer& timer, VolumeScheme scheme, const Sch
 bool auto_hollow_sphere(const VolumeRun& r) {
   const std::vector<int> surfs = r.model.volume_surfaces(r.v());
   if (surfs.size() != 2) return false;
-  BBox box[2];
-  for (std::size_t i = 0; i < 2; ++i) {
-    const int f = surfs[i];
+  for (const int f : surfs)
     if (r.model.surface_kind(f) != geom::SurfaceKind::Sphere || user_scheme(r, f) != Scheme::Auto ||
         r.mesh.is_meshed(GeomRef::surface(f)) || !surfmesh::bounded_by_seams_only(r.model, f))  // not a part of a sphere
       return false;
-    box[i] = r.model.bbox(geom::EntityType::Surface, f);
-  }
-  const double tol = 1e-6 * std::max(box[0].diagonal(), box[1].diagonal());
-  return distance(box[0].center(), box[1].center()) < tol;
+  return detail::concentric_whole_spheres(r.model, r.v(), surfs[0], surfs[1]);
 }
 
 /// A named scheme that scheme auto takes before weaving, with the reason: tetprimitive for a volume shaped like a

@@ -40,6 +40,10 @@ struct NamedSchemeResult {
 NamedSchemeResult mesh_named_scheme(const geom::Model& model, ModelMesh& mesh, const surfmesh::MeshSpecs& specs, int v,
                                     VolumeScheme s, const SchemeOptions& options);
 
+/// Whether surfaces a and b of volume v are whole spheres with one centre, as scheme sphere needs them for a hollow
+/// sphere (scheme auto asks the same question before choosing it).
+bool concentric_whole_spheres(const geom::Model& model, int v, int a, int b);
+
 // The schemes (one file each).
 NamedSchemeResult tetprimitive_volume(const geom::Model& model, ModelMesh& mesh, const surfmesh::MeshSpecs& specs,
                                       int v);

@@ -49,6 +49,11 @@ SphereFace sphere_face(const geom::Model& model, int v, int f) {
   return s;
 }
 
+/// The two spheres of a hollow sphere share their centre (to 1e-6 of the larger radius).
+bool concentric(const SphereFace& a, const SphereFace& b) {
+  return distance(a.centre, b.centre) <= 1e-6 * std::max(a.radius, b.radius);
+}
+
 /// Cube lattice direction of integer point k in [0, m]^3: the equiangular coordinates tan(pi/4 (2k/m - 1)).
 Vec3 cube_point(const std::array<int, 3>& k, int m) {
   Vec3 p;
@@ -157,6 +162,14 @@ std::vector<double> layer_fractions(int n, double bias) {
 
 }  // namespace
 
+bool concentric_whole_spheres(const geom::Model& model, int v, int a, int b) {
+  try {
+    return concentric(sphere_face(model, v, a), sphere_face(model, v, b));
+  } catch (const MeshError&) {
+    return false;  // not a whole sphere
+  }
+}
+
 NamedSchemeResult sphere_volume(const geom::Model& model, ModelMesh& mesh, const surfmesh::MeshSpecs& specs, int v,
                                 const SchemeOptions& o) {
   const std::vector<int> surfs = model.volume_surfaces(v);
@@ -169,7 +182,7 @@ NamedSchemeResult sphere_volume(const geom::Model& model, ModelMesh& mesh, const
   std::sort(faces.begin(), faces.end(), [](const SphereFace& a, const SphereFace& b) { return a.radius > b.radius; });
   const SphereFace& outer = faces.front();
   const bool hollow = faces.size() == 2;
-  if (hollow && distance(faces[0].centre, faces[1].centre) > 1e-6 * outer.radius)
+  if (hollow && !concentric(faces[0], faces[1]))
     throw MeshError(fmt::format("volume {}: scheme sphere needs concentric spheres; surfaces {} and {} have centres {} "
                                 "apart",
                                 v, faces[0].surface, faces[1].surface, distance(faces[0].centre, faces[1].centre)));
