@@ -85,16 +85,6 @@ TopoDS_Shape acis_circles(const TopoDS_Shape& piece, const TopTools_MapOfShape& 
   return q;
 }
 
-void history_images(const Handle(BRepTools_History)& h, const TopoDS_Shape& s, TopTools_ListOfShape& out) {
-  if (h.IsNull()) { out.Append(s); return; }
-  const TopTools_ListOfShape& mod = h->Modified(s);
-  if (!mod.IsEmpty()) {
-    for (const TopoDS_Shape& x : mod) out.Append(x);
-  } else if (!h->IsRemoved(s)) {
-    out.Append(s);
-  }
-}
-
 void check_done(BRepAlgoAPI_BuilderAlgo& op, const std::string& cmd) {
   if (!op.IsDone() || op.HasErrors()) throw GeometryError(fmt::format("{}: the boolean operation failed", cmd));
 }
@@ -249,7 +239,7 @@ std::vector<int> Model::unite(const std::vector<int>& vin, const BooleanOptions&
   m.commit(o.keep ? std::vector<int>{} : vols, added, [&](int, const TopoDS_Shape& old, TopTools_ListOfShape& imgs) {
     TopTools_ListOfShape a, b;
     bop_images(fuse, old, a);
-    for (const TopoDS_Shape& s : a) history_images(h, s, b);
+    for (const TopoDS_Shape& s : a) ids::through(h, s, b);
     for (const TopoDS_Shape& s : b) cs.images(s, imgs);
   });
   std::sort(out.begin(), out.end());
